@@ -1,0 +1,77 @@
+//! The 1976 standard atmosphere (to 20 km) and the CS-25.341 design gust velocity.
+
+use crate::units::{FT, SLUG_PER_FT3, Units};
+
+/// Density [slug/ft^3 | kg/m^3] at geometric altitude [ft | m], 0..20 km; None outside.
+/// Troposphere: rho = rho0 (T/T0)^(g/(R a) - 1), T = T0 - a h; above 11 km isothermal.
+pub fn density(altitude: f64, units: Units) -> Option<f64> {
+    let h_m = altitude * units.metres_per_length();
+    if !(-0.5..=20_000.0).contains(&h_m) {
+        return None;
+    }
+    const T0: f64 = 288.15;
+    const LAPSE: f64 = 0.0065;
+    const RHO0: f64 = 1.225;
+    const G: f64 = 9.80665;
+    const R: f64 = 287.052_87;
+    let exponent = G / (R * LAPSE) - 1.0;
+    let rho_si = if h_m <= 11_000.0 {
+        RHO0 * ((T0 - LAPSE * h_m) / T0).powf(exponent)
+    } else {
+        let t11 = T0 - LAPSE * 11_000.0;
+        let rho11 = RHO0 * (t11 / T0).powf(exponent);
+        rho11 * (-(G / (R * t11)) * (h_m - 11_000.0)).exp()
+    };
+    Some(match units {
+        Units::Us => rho_si / SLUG_PER_FT3,
+        Units::Si => rho_si,
+    })
+}
+
+/// CS-25.341(a) design gust velocity, true airspeed [ft/s | m/s]:
+/// U_ds = U_ref F_g (H / 350 ft)^(1/6), U_ref (EAS) 56 ft/s at sea level to 44 ft/s at
+/// 15,000 ft, then to 20.86 ft/s at 60,000 ft (linear), converted to TAS with sqrt(rho0/rho).
+/// None if H is outside 30..350 ft.
+pub fn cs25_design_gust(altitude: f64, gradient: f64, fg: f64, rho: f64, units: Units) -> Option<f64> {
+    let to_ft = units.metres_per_length() / FT;
+    let h_ft = altitude * to_ft;
+    let gradient_ft = gradient * to_ft;
+    if !(30.0 - 1e-9..=350.0 + 1e-9).contains(&gradient_ft) {
+        return None;
+    }
+    let u_ref_eas_fps = if h_ft <= 15_000.0 {
+        56.0 - (56.0 - 44.0) * h_ft.max(0.0) / 15_000.0
+    } else {
+        44.0 - (44.0 - 20.86) * (h_ft.min(60_000.0) - 15_000.0) / 45_000.0
+    };
+    let rho0 = density(0.0, units)?;
+    let u_tas_fps = u_ref_eas_fps * (rho0 / rho).sqrt();
+    Some(u_tas_fps * fg * (gradient_ft / 350.0).powf(1.0 / 6.0) / to_ft)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn val_sea_level_density_matches_paper() {
+        // The paper's rho = 0.0023769 slug/ft^3.
+        let rho = density(0.0, Units::Us).unwrap();
+        assert!((rho - 0.0023769).abs() < 5e-8, "{rho}");
+        assert!((density(0.0, Units::Si).unwrap() - 1.225).abs() < 1e-12);
+        // 1976 standard atmosphere, 10 km: 0.41351 kg/m^3; 15 km: 0.19476 kg/m^3 (geopotential
+        // tables; geometric-vs-geopotential difference is below 0.5 % here).
+        assert!((density(10_000.0, Units::Si).unwrap() / 0.41351 - 1.0).abs() < 6e-3);
+        assert!((density(15_000.0, Units::Si).unwrap() / 0.19476 - 1.0).abs() < 6e-3);
+        assert!(density(30_000.0, Units::Si).is_none());
+    }
+
+    #[test]
+    fn val_cs25_gust_sea_level_350ft_is_56fps() {
+        let u = cs25_design_gust(0.0, 350.0, 1.0, density(0.0, Units::Us).unwrap(), Units::Us).unwrap();
+        assert!((u - 56.0).abs() < 1e-9);
+        let u30 = cs25_design_gust(0.0, 30.0, 0.5, density(0.0, Units::Us).unwrap(), Units::Us).unwrap();
+        assert!((u30 - 28.0 * (30.0f64 / 350.0).powf(1.0 / 6.0)).abs() < 1e-9);
+        assert!(cs25_design_gust(0.0, 400.0, 1.0, 0.0023769, Units::Us).is_none());
+    }
+}

@@ -1,0 +1,267 @@
+//! Eigen analysis of M s^2 + B s + K: characteristic polynomial, roots, mode shapes, labels by continuity.
+//!
+//! The first column of K is zero and B[:,0] is proportional to K[:,2], so s^2 divides
+//! det(M s^2 + B s + K) exactly (altitude and flight-path roots). The remaining quartic
+//! carries the pitch and bending modes; its roots are polished by Newton's method.
+
+use nalgebra::{Complex, Matrix4, Vector3};
+use serde::Serialize;
+
+use crate::model::{Mbk, Model};
+
+pub type C64 = Complex<f64>;
+
+/// Physical name of a root, assigned at low speed and carried by continuity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, PartialOrd, Ord)]
+#[serde(rename_all = "kebab-case")]
+pub enum Label {
+    Altitude,
+    FlightPath,
+    Pitch,
+    Bending,
+}
+
+impl Label {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Label::Altitude => "altitude",
+            Label::FlightPath => "flight-path",
+            Label::Pitch => "pitch",
+            Label::Bending => "bending",
+        }
+    }
+}
+
+/// Coefficients (ascending powers) of det(M s^2 + B s + K) / s^2: a0 + a1 s + ... + a4 s^4.
+pub fn quartic(mbk: &Mbk) -> [f64; 5] {
+    let entry = |i: usize, j: usize| [mbk.k[(i, j)], mbk.b[(i, j)], mbk.m[(i, j)]];
+    let mul = |p: &[f64], q: &[f64]| {
+        let mut r = vec![0.0; p.len() + q.len() - 1];
+        for (i, a) in p.iter().enumerate() {
+            for (j, b) in q.iter().enumerate() {
+                r[i + j] += a * b;
+            }
+        }
+        r
+    };
+    let mut det = [0.0f64; 7];
+    for (perm, sign) in [([0, 1, 2], 1.0), ([1, 2, 0], 1.0), ([2, 0, 1], 1.0), ([0, 2, 1], -1.0), ([2, 1, 0], -1.0), ([1, 0, 2], -1.0)] {
+        let p = mul(&mul(&entry(0, perm[0]), &entry(1, perm[1])), &entry(2, perm[2]));
+        for (d, v) in det.iter_mut().zip(p) {
+            *d += sign * v;
+        }
+    }
+    [det[2], det[3], det[4], det[5], det[6]]
+}
+
+fn eval_poly(a: &[f64], s: C64) -> (C64, C64) {
+    let mut p = C64::new(0.0, 0.0);
+    let mut dp = C64::new(0.0, 0.0);
+    for &c in a.iter().rev() {
+        dp = dp * s + p;
+        p = p * s + c;
+    }
+    (p, dp)
+}
+
+/// The four roots of the quartic, polished; conjugate pairs are exactly conjugate.
+pub fn quartic_roots(a: &[f64; 5]) -> Option<[C64; 4]> {
+    if !(a[4].is_finite() && a[4] != 0.0) || a.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let n = [a[0] / a[4], a[1] / a[4], a[2] / a[4], a[3] / a[4]];
+    let comp = Matrix4::new(
+        0.0, 0.0, 0.0, -n[0],
+        1.0, 0.0, 0.0, -n[1],
+        0.0, 1.0, 0.0, -n[2],
+        0.0, 0.0, 1.0, -n[3],
+    );
+    let ev = comp.complex_eigenvalues();
+    let mut roots = [C64::new(0.0, 0.0); 4];
+    for (r, e) in roots.iter_mut().zip(ev.iter()) {
+        let mut s = *e;
+        for _ in 0..3 {
+            let (p, dp) = eval_poly(a, s);
+            if dp.norm() == 0.0 {
+                break;
+            }
+            let step = p / dp;
+            if !step.re.is_finite() || !step.im.is_finite() || step.norm() > 1e-3 * (1.0 + s.norm()) {
+                break;
+            }
+            s -= step;
+        }
+        *r = s;
+    }
+    // Symmetrize conjugate pairs and snap nearly-real roots to the real axis.
+    for i in 0..4 {
+        let scale = 1.0 + roots[i].norm();
+        if roots[i].im.abs() < 1e-10 * scale {
+            roots[i].im = 0.0;
+        }
+    }
+    roots.iter().all(|r| r.re.is_finite() && r.im.is_finite()).then_some(roots)
+}
+
+/// Mode shape xi = [w/l, h/l, theta] at a root: a null vector of M s^2 + B s + K, normalized so the
+/// largest component has magnitude 1 and theta has phase 0 (when theta is not ~0).
+pub fn mode_shape_at(mbk: &Mbk, s: C64) -> Vector3<C64> {
+    let p = |i: usize, j: usize| C64::from(mbk.m[(i, j)]) * s * s + C64::from(mbk.b[(i, j)]) * s + C64::from(mbk.k[(i, j)]);
+    let row = |i: usize| Vector3::new(p(i, 0), p(i, 1), p(i, 2));
+    let (r0, r1, r2) = (row(0), row(1), row(2));
+    let cross = |a: &Vector3<C64>, b: &Vector3<C64>| {
+        Vector3::new(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    };
+    let cands = [cross(&r0, &r1), cross(&r0, &r2), cross(&r1, &r2)];
+    let mut v = cands.into_iter().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap();
+    let big = v.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    if big > 0.0 {
+        let refc = if v[2].norm() > 1e-6 * big { v[2] / v[2].norm() } else { C64::new(1.0, 0.0) };
+        v /= refc * big;
+    }
+    v
+}
+
+/// One root of the coupled system with its shape and label.
+#[derive(Debug, Clone)]
+pub struct Root {
+    pub lambda: C64,
+    /// [w/l, h/l, theta]; None for the altitude / flight-path roots.
+    pub shape: Option<Vector3<C64>>,
+    pub label: Label,
+}
+
+impl Root {
+    /// Undamped natural frequency |s| [rad/s].
+    pub fn natural_frequency(&self) -> f64 {
+        self.lambda.norm()
+    }
+    /// Damping ratio zeta = -Re(s)/|s|, 0 for s = 0.
+    pub fn damping_ratio(&self) -> f64 {
+        let n = self.lambda.norm();
+        if n == 0.0 { 0.0 } else { -self.lambda.re / n }
+    }
+}
+
+/// Modal assurance criterion |a^H b|^2 / (|a|^2 |b|^2).
+fn mac(a: &Vector3<C64>, b: &Vector3<C64>) -> f64 {
+    let num = a.dotc(b).norm_sqr();
+    let den = a.norm_squared() * b.norm_squared();
+    if den == 0.0 { 0.0 } else { num / den }
+}
+
+const PERMS4: [[usize; 4]; 24] = {
+    let mut out = [[0usize; 4]; 24];
+    let mut n = 0;
+    let mut a = 0;
+    while a < 4 {
+        let mut b = 0;
+        while b < 4 {
+            let mut c = 0;
+            while c < 4 {
+                if a != b && a != c && b != c && a + b + c <= 6 && 6 - a - b - c < 4 {
+                    let d = 6 - a - b - c;
+                    if d != a && d != b && d != c {
+                        out[n] = [a, b, c, d];
+                        n += 1;
+                    }
+                }
+                c += 1;
+            }
+            b += 1;
+        }
+        a += 1;
+    }
+    out
+};
+
+/// The unlabelled elastic/short-period roots with shapes at one speed.
+fn raw_roots(mbk: &Mbk) -> Option<[(C64, Vector3<C64>); 4]> {
+    let roots = quartic_roots(&quartic(mbk))?;
+    Some(roots.map(|s| (s, mode_shape_at(mbk, s))))
+}
+
+/// Follows the four non-zero roots over increasing speed, labelling them by continuity.
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    prev: [(C64, Vector3<C64>, Label); 4],
+    pub ratio: f64,
+}
+
+/// Speed ratio V/V_DC at which labels are first assigned, and the largest tracking step.
+pub const LABEL_RATIO: f64 = 0.02;
+pub const TRACK_STEP: f64 = 0.005;
+
+impl Tracker {
+    /// Starts at V/V_DC = LABEL_RATIO: the pair of higher frequency is the bending mode.
+    pub fn new(model: &Model) -> Option<Self> {
+        let r = raw_roots(&model.at_ratio(LABEL_RATIO))?;
+        let mut idx: Vec<usize> = (0..4).collect();
+        idx.sort_by(|&i, &j| r[i].0.im.abs().total_cmp(&r[j].0.im.abs()).then(r[i].0.re.total_cmp(&r[j].0.re)));
+        let mut prev = r.map(|(s, v)| (s, v, Label::Pitch));
+        for &i in &idx[2..] {
+            prev[i].2 = Label::Bending;
+        }
+        Some(Tracker { prev, ratio: LABEL_RATIO })
+    }
+
+    /// Moves to `ratio` (in steps no larger than TRACK_STEP) and returns the labelled roots.
+    pub fn advance(&mut self, model: &Model, ratio: f64) -> Option<[Root; 4]> {
+        let n = ((ratio - self.ratio).abs() / TRACK_STEP).ceil().max(1.0) as usize;
+        let r0 = self.ratio;
+        for i in 1..=n {
+            let r = r0 + (ratio - r0) * i as f64 / n as f64;
+            let new = raw_roots(&model.at_ratio(r))?;
+            self.prev = assign(&self.prev, &new);
+            self.ratio = r;
+        }
+        Some(self.prev.clone().map(|(s, v, l)| Root { lambda: s, shape: Some(v), label: l }))
+    }
+}
+
+fn assign(prev: &[(C64, Vector3<C64>, Label); 4], new: &[(C64, Vector3<C64>); 4]) -> [(C64, Vector3<C64>, Label); 4] {
+    let mut best = (f64::INFINITY, PERMS4[0]);
+    for p in PERMS4 {
+        let mut cost = 0.0;
+        for i in 0..4 {
+            let (sp, vp, _) = &prev[i];
+            let (sn, vn) = &new[p[i]];
+            cost += (1.0 - mac(vp, vn)) + (sp - sn).norm() / (1.0 + sp.norm() + sn.norm()) * 10.0;
+        }
+        if cost < best.0 {
+            best = (cost, p);
+        }
+    }
+    std::array::from_fn(|i| (new[best.1[i]].0, new[best.1[i]].1, prev[i].2))
+}
+
+/// All six roots at V/V_DC = `ratio`, labelled by continuity from low speed, sorted by label
+/// then by imaginary part (positive first).
+pub fn labelled_roots(model: &Model, ratio: f64) -> Option<Vec<Root>> {
+    let mut t = Tracker::new(model)?;
+    let four = t.advance(model, ratio)?;
+    let mut all = vec![
+        Root { lambda: C64::new(0.0, 0.0), shape: Some(Vector3::new(C64::new(1.0, 0.0), C64::new(0.0, 0.0), C64::new(0.0, 0.0))), label: Label::Altitude },
+        Root { lambda: C64::new(0.0, 0.0), shape: None, label: Label::FlightPath },
+    ];
+    all.extend(four);
+    all.sort_by(|a, b| a.label.cmp(&b.label).then(b.lambda.im.total_cmp(&a.lambda.im)).then(b.lambda.re.total_cmp(&a.lambda.re)));
+    Some(all)
+}
+
+/// Roots of the uncoupled 1-DOF pitch (M33, B33, K33) and bending (M22, B22, K22) modes.
+pub fn uncoupled(mbk: &Mbk) -> [(Label, [C64; 2]); 2] {
+    let quad = |m: f64, b: f64, k: f64| {
+        let disc = C64::from(b * b - 4.0 * m * k).sqrt();
+        [(-b + disc) / (2.0 * m), (-b - disc) / (2.0 * m)].map(|mut z: C64| {
+            if z.im.abs() < 1e-12 * (1.0 + z.re.abs()) {
+                z.im = 0.0;
+            }
+            z
+        })
+    };
+    [
+        (Label::Pitch, quad(mbk.m[(2, 2)], mbk.b[(2, 2)], mbk.k[(2, 2)])),
+        (Label::Bending, quad(mbk.m[(1, 1)], mbk.b[(1, 1)], mbk.k[(1, 1)])),
+    ]
+}

@@ -1,0 +1,56 @@
+//! Error values of the library: scenario input errors and numerical trouble.
+
+use std::path::PathBuf;
+
+use thiserror::Error;
+
+/// Bad input in a scenario file or a `--set` override. Every variant names the file and the
+/// key; the binary maps these to exit code 2.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ScenarioError {
+    #[error("{}: cannot read: {message}", file.display())]
+    Io { file: PathBuf, message: String },
+    #[error("{}: not valid TOML: {message}", file.display())]
+    Syntax { file: PathBuf, message: String },
+    #[error("{}: missing key `{key}`", file.display())]
+    Missing { file: PathBuf, key: String },
+    #[error("{}: unknown key `{key}`; expected one of {expected}", file.display())]
+    Unknown { file: PathBuf, key: String, expected: String },
+    #[error("{}: `{key}`: expected {expected}, found {found}", file.display())]
+    Invalid { file: PathBuf, key: String, expected: String, found: String },
+    #[error("{}: --set {spec}: expected {expected}", file.display())]
+    Override { file: PathBuf, spec: String, expected: String },
+}
+
+/// Numerical trouble: never a panic, never NaN in an output.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum NumericError {
+    #[error("mass matrix is not positive definite at V = {speed}: {detail}")]
+    MassNotPositiveDefinite { speed: f64, detail: String },
+    #[error("integration failed at t = {t_s} s: {detail}")]
+    Integration { t_s: f64, detail: String },
+    #[error("non-finite value in {what} at t = {t_s} s")]
+    NonFinite { what: String, t_s: f64 },
+    #[error("eigenvalue computation failed at V = {speed}: {detail}")]
+    Eigen { speed: f64, detail: String },
+    #[error("{0}")]
+    Other(String),
+}
+
+/// Any library error.
+#[derive(Debug, Error)]
+pub enum Error {
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    #[error(transparent)]
+    Numeric(#[from] NumericError),
+    #[error("{context}: {source}")]
+    Io { context: String, source: std::io::Error },
+    #[error("{0}")]
+    Output(String),
+    /// A request that does not make sense for the scenario or options (exit code 2).
+    #[error("{0}")]
+    Usage(String),
+}
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,238 @@
+//! Time integration with `ode_solvers` (the only module that uses it): sampled exactly on the
+//! output grid, restarted at input breakpoints, in bounded-memory chunks.
+//!
+//! Each solver run integrates in local time tau = t - t_start from 0, so the dense-output grid
+//! (which ode_solvers builds by adding dx) stays within round-off of t_k = k / rate.
+
+use ode_solvers::{Dop853, Dopri5, Rk4, System};
+
+use crate::error::NumericError;
+use crate::inputs::GustField;
+use crate::scenario::Method;
+use crate::statespace::{StateSpace, Vec6};
+
+/// Solver settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    pub method: Method,
+    pub rtol: f64,
+    pub atol: f64,
+    /// rk4 step [s]; rounded down so it divides the output interval. Default: the interval.
+    pub rk4_step_s: Option<f64>,
+    /// Output samples per solver run (bounds memory), default 2048.
+    pub chunk_samples: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings { method: Method::Dopri5, rtol: 1e-9, atol: 1e-12, rk4_step_s: None, chunk_samples: 2048 }
+    }
+}
+
+/// What the sink wants after a sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    Continue,
+    Stop,
+}
+
+/// Solver work counters over a whole run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct WorkStats {
+    pub evaluations: u64,
+    pub accepted_steps: u64,
+    pub rejected_steps: u64,
+    pub solver_runs: u64,
+}
+
+struct Rhs<'a> {
+    ss: &'a StateSpace,
+    input: &'a GustField,
+    t_offset: f64,
+    limit: &'a dyn Fn(&Vec6) -> bool,
+}
+
+impl System<f64, Vec6> for Rhs<'_> {
+    #[inline]
+    fn system(&self, tau: f64, x: &Vec6, dx: &mut Vec6) {
+        *dx = self.ss.derivative(x, self.input.velocity(self.t_offset + tau));
+    }
+
+    /// Called at accepted steps only: stop once the state leaves the amplitude limit, so a
+    /// growing response never reaches overflow.
+    fn solout(&mut self, _tau: f64, x: &Vec6, _dx: &Vec6) -> bool {
+        (self.limit)(x) || x.iter().any(|v| !v.is_finite())
+    }
+}
+
+/// A grid of output times t_k = k dt, k = 0..=n.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    pub dt: f64,
+    pub n: usize,
+}
+
+impl Grid {
+    pub fn time(&self, k: usize) -> f64 {
+        k as f64 * self.dt
+    }
+}
+
+/// Integrates x' = A x + G w_g(t) from x(0) = x0 and calls `sink(k, t_k, x_k)` for every grid
+/// sample in order until the grid ends, the sink says stop or `limit(x)` holds at an accepted
+/// step (then the samples up to there are delivered and the run ends). The integration
+/// restarts at every breakpoint of the input.
+pub fn run(
+    ss: &StateSpace,
+    input: &mut GustField,
+    x0: Vec6,
+    grid: Grid,
+    settings: &Settings,
+    limit: &dyn Fn(&Vec6) -> bool,
+    sink: &mut dyn FnMut(usize, f64, &Vec6) -> Flow,
+) -> Result<WorkStats, NumericError> {
+    let mut stats = WorkStats::default();
+    let breaks: Vec<f64> = input.breakpoints().into_iter().filter(|&b| b > 0.0 && b < grid.time(grid.n)).collect();
+    if sink(0, 0.0, &x0) == Flow::Stop {
+        return Ok(stats);
+    }
+    let mut x = x0;
+    let mut k = 0usize;
+    let mut t = 0.0f64; // current time, possibly off-grid at a breakpoint
+    let mut h_hint = 0.0;
+    while k < grid.n {
+        let k_end = (k + settings.chunk_samples.max(1)).min(grid.n);
+        let t_chunk_end = grid.time(k_end);
+        input.prepare(t_chunk_end + grid.dt);
+        // Pieces between breakpoints inside this chunk.
+        let mut stops: Vec<f64> = breaks.iter().copied().filter(|&b| b > t && b < t_chunk_end).collect();
+        stops.push(t_chunk_end);
+        for stop in stops {
+            // Grid samples in (t, stop]: k+1 ..= k_last.
+            let k_last = ((stop / grid.dt) + 1e-9).floor() as usize;
+            let k_last = k_last.min(k_end);
+            let first_grid = k + 1;
+            let on_grid = (t - grid.time(k)).abs() <= 1e-12 * (1.0 + t.abs());
+            // Off-grid start (after a breakpoint): step to the next grid point first.
+            if !on_grid && first_grid <= k_last {
+                let tg = grid.time(first_grid);
+                let (ys, done) = solve(ss, input, t, tg, 1, &x, settings, limit, &mut h_hint, &mut stats)?;
+                if ys.len() < 2 || done {
+                    return Ok(stats);
+                }
+                x = ys[1];
+                t = tg;
+                k = first_grid;
+                if sink(k, t, &x) == Flow::Stop {
+                    return Ok(stats);
+                }
+            }
+            if k_last > k {
+                let n_out = k_last - k;
+                let (ys, done) = solve(ss, input, grid.time(k), grid.time(k_last), n_out, &x, settings, limit, &mut h_hint, &mut stats)?;
+                for (i, y) in ys.iter().enumerate().skip(1) {
+                    let kk = k + i;
+                    if limit(y) || y.iter().any(|v| !v.is_finite()) || sink(kk, grid.time(kk), y) == Flow::Stop {
+                        return Ok(stats);
+                    }
+                }
+                if done || ys.len() < n_out + 1 {
+                    return Ok(stats);
+                }
+                x = ys[n_out];
+                k = k_last;
+                t = grid.time(k);
+            }
+            // Off-grid end (a breakpoint): integrate to it without output.
+            if stop < grid.time(k_last.max(k)) + 1e-12 || (stop - t).abs() <= 1e-12 * (1.0 + t.abs()) {
+                continue;
+            }
+            if stop > t {
+                let (ys, done) = solve(ss, input, t, stop, 1, &x, settings, limit, &mut h_hint, &mut stats)?;
+                if ys.len() < 2 || done {
+                    return Ok(stats);
+                }
+                x = ys[1];
+                t = stop;
+            }
+        }
+        input.forget_before(t);
+    }
+    Ok(stats)
+}
+
+/// One solver run from t0 to t1 with n_out equal output intervals; returns the n_out + 1
+/// states (fewer if the limit stopped it) and whether it stopped early.
+#[allow(clippy::too_many_arguments)]
+fn solve(
+    ss: &StateSpace,
+    input: &GustField,
+    t0: f64,
+    t1: f64,
+    n_out: usize,
+    x0: &Vec6,
+    s: &Settings,
+    limit: &dyn Fn(&Vec6) -> bool,
+    h_hint: &mut f64,
+    stats: &mut WorkStats,
+) -> Result<(Vec<Vec6>, bool), NumericError> {
+    let span = t1 - t0;
+    let dx = span / n_out as f64;
+    let rhs = Rhs { ss, input, t_offset: t0, limit };
+    let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration { t_s: t0, detail: e.to_string() };
+    stats.solver_runs += 1;
+    let (taus, ys): (Vec<f64>, Vec<Vec6>) = match s.method {
+        Method::Dopri5 | Method::Dop853 => {
+            let h0 = h_hint.min(span);
+            let out = ode_solvers::OutputType::Dense;
+            let st;
+            let res;
+            if s.method == Method::Dopri5 {
+                let mut solver = Dopri5::from_param(rhs, 0.0, span, dx, *x0, s.rtol, s.atol, 0.9, 0.04, 0.2, 10.0, span, h0, 1_000_000, 1000, out);
+                st = solver.integrate().map_err(err)?;
+                res = (solver.x_out().clone(), solver.y_out().clone());
+            } else {
+                let mut solver = Dop853::from_param(rhs, 0.0, span, dx, *x0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, span, h0, 1_000_000, 1000, out);
+                st = solver.integrate().map_err(err)?;
+                res = (solver.x_out().clone(), solver.y_out().clone());
+            }
+            stats.evaluations += st.num_eval as u64;
+            stats.accepted_steps += st.accepted_steps as u64;
+            stats.rejected_steps += st.rejected_steps as u64;
+            if st.accepted_steps > 0 && n_out > 1 {
+                *h_hint = span / st.accepted_steps as f64;
+            }
+            res
+        }
+        Method::Rk4 => {
+            let h_target = s.rk4_step_s.unwrap_or(dx).min(dx);
+            let sub = (dx / h_target - 1e-9).ceil().max(1.0) as usize;
+            let n_steps = sub * n_out;
+            let mut step = span / n_steps as f64;
+            if ((span / step).ceil() as usize) > n_steps {
+                step *= 1.0 + 4.0 * f64::EPSILON;
+            }
+            let mut solver = Rk4::new(rhs, 0.0, *x0, span, step);
+            let st = solver.integrate().map_err(err)?;
+            stats.evaluations += st.num_eval as u64;
+            stats.accepted_steps += st.accepted_steps as u64;
+            let xs: Vec<f64> = solver.x_out().iter().step_by(sub).copied().collect();
+            let ys: Vec<Vec6> = solver.y_out().iter().step_by(sub).copied().collect();
+            (xs, ys)
+        }
+    };
+    // Keep one state per output time (dense output may repeat the endpoint).
+    let mut out: Vec<Vec6> = Vec::with_capacity(n_out + 1);
+    let mut next = 0usize;
+    for (tau, y) in taus.iter().zip(ys) {
+        if next > n_out {
+            break;
+        }
+        if (tau - next as f64 * dx).abs() <= 1e-7 * dx {
+            out.push(y);
+            next += 1;
+        }
+    }
+    let stopped = out.len() < n_out + 1 || out.last().is_some_and(|y| limit(y));
+    Ok((out, stopped))
+}

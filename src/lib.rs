@@ -1,0 +1,17 @@
+//! flexfly: time-domain flight simulation of a flexible forward-swept-wing aircraft.
+//!
+//! Data flows one way: [`scenario`] -> [`model`] (M, B, K) -> [`statespace`] ->
+//! {[`eigen`], [`stability`] | [`integrate`] with [`inputs`] -> [`detect`]} -> outputs.
+
+pub mod atmosphere;
+pub mod eigen;
+pub mod inputs;
+pub mod integrate;
+pub mod error;
+pub mod model;
+pub mod scenario;
+pub mod stability;
+pub mod statespace;
+pub mod units;
+
+pub use error::{Error, NumericError, ScenarioError};

@@ -1,0 +1,228 @@
+//! The aircraft model: M, B, K of MODEL.md from physical parameters, and its closed-form results.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::scenario::{Aircraft, Flight, Scenario, SpeedSpec};
+
+/// int_0^1 gamma d eta
+const I_G: f64 = 2.0 / 5.0;
+/// int_0^1 gamma^2 d eta
+const I_GG: f64 = 104.0 / 405.0;
+/// int_0^1 eta gamma d eta
+const I_EG: f64 = 13.0 / 45.0;
+
+/// Bending mode shape gamma(eta) = (6 eta^2 - 4 eta^3 + eta^4)/3, gamma(1) = 1.
+pub fn mode_shape(eta: f64) -> f64 {
+    (6.0 * eta * eta - 4.0 * eta.powi(3) + eta.powi(4)) / 3.0
+}
+
+/// Quantities derived once from the aircraft and air density (independent of speed).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Derived {
+    pub s: f64,
+    pub c: f64,
+    pub t: f64,
+    pub beta_p: f64,
+    pub ybar: f64,
+    pub zbar: f64,
+    pub e: f64,
+    pub mu: f64,
+    pub g: f64,
+    pub k_s: f64,
+    /// S = 2 b l, one wing half [ft^2 | m^2]
+    pub area: f64,
+    /// M_T [slug | kg]
+    pub total_mass: f64,
+    pub rho: f64,
+}
+
+impl Derived {
+    pub fn new(a: &Aircraft, rho: f64) -> Self {
+        let lam = a.sweep_deg.to_radians();
+        let (s, c) = lam.sin_cos();
+        let l = a.semi_span_len;
+        let b = a.semichord;
+        let area = 2.0 * b * l * l;
+        let total_mass = a.mass_per_area * 2.0 * area;
+        let beta = a.mass_ratio;
+        Derived {
+            s,
+            c,
+            t: s / c,
+            beta_p: beta / (1.0 + beta),
+            ybar: a.wing_position + s / 2.0,
+            zbar: a.wing_position + b / 2.0 * c,
+            e: a.stabilizer_effectiveness / c,
+            mu: std::f64::consts::PI * rho * area * (b * l) / total_mass,
+            g: std::f64::consts::PI * b * c / a.lift_slope,
+            k_s: a.bending_frequency_rad_s.powi(2) * beta / (1.0 + beta) * I_GG,
+            area,
+            total_mass,
+            rho,
+        }
+    }
+
+    /// D = rho V S CLa c / M_T [1/s]
+    pub fn d_factor(&self, a: &Aircraft, v: f64) -> f64 {
+        self.rho * v * self.area * a.lift_slope * self.c / self.total_mass
+    }
+
+    /// Q = rho V^2 S CLa c^2 / (M_T l) [1/s^2]
+    pub fn q_factor(&self, a: &Aircraft, v: f64) -> f64 {
+        self.rho * v * v * self.area * a.lift_slope * self.c * self.c / (self.total_mass * a.semi_span_len)
+    }
+}
+
+/// The second-order system M xi'' + B xi' + K xi = F w_g at one speed; xi = [w/l, h/l, theta].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mbk {
+    pub m: Matrix3<f64>,
+    pub b: Matrix3<f64>,
+    pub k: Matrix3<f64>,
+    /// Gust force per unit gust velocity (upward positive) [1/(ft | m)]: F = -B[:,0] / l.
+    pub f_gust: Vector3<f64>,
+    /// V [ft/s | m/s]
+    pub speed: f64,
+}
+
+/// M = M1 + mu M2 (MODEL.md); independent of speed.
+pub fn mass_matrix(a: &Aircraft, d: &Derived) -> Matrix3<f64> {
+    let beta = a.mass_ratio;
+    let bp = d.beta_p;
+    let (s, c, b) = (d.s, d.c, a.semichord);
+    let m1_33 = a.fuselage_gyration.powi(2) / (1.0 + beta)
+        + beta * (d.zbar + s / 2.0).powi(2)
+        + bp * (s * s / 12.0 + a.wing_gyration.powi(2) * c * c);
+    let m1 = Matrix3::new(
+        1.0, I_G * bp, 0.0,
+        I_G * bp, I_GG * bp, bp * (I_G * d.zbar + I_EG * s),
+        0.0, bp * (I_G * d.zbar + I_EG * s), m1_33,
+    );
+    let y = d.ybar;
+    let m2_13 = y + b / 2.0 * c;
+    let m2_23 = I_G * (y + 2.0 / 9.0 * s + b / 2.0 * c);
+    let m2_33 = y * y + s * s / 12.0 + y * b * c + 3.0 / 8.0 * b * b * c * c;
+    let m2 = Matrix3::new(
+        1.0, I_G, m2_13,
+        I_G, I_GG, m2_23,
+        m2_13, m2_23, m2_33,
+    );
+    m1 + m2 * d.mu
+}
+
+impl Mbk {
+    /// Builds the matrices at speed `v` [ft/s | m/s].
+    pub fn new(a: &Aircraft, d: &Derived, v: f64) -> Self {
+        let (s, c, b, g, y, e) = (d.s, d.c, a.semichord, d.g, d.ybar, d.e);
+        let dd = a.stabilizer_position;
+        let bw = Matrix3::new(
+            1.0, I_G, y + b * c + g,
+            I_G, I_GG, I_G * (y + 2.0 / 9.0 * s + b * c + g),
+            y, I_G * (y + 2.0 / 9.0 * s), y * y + s * s / 12.0 + y * b * c + g * (y + b * c),
+        );
+        let bc = Matrix3::new(
+            1.0, 0.0, -dd,
+            0.0, 0.0, 0.0,
+            -dd, 0.0, dd * dd,
+        );
+        let bmat = (bw + bc * e) * d.d_factor(a, v);
+        let q = d.q_factor(a, v);
+        let t = d.t;
+        let kmat = Matrix3::new(
+            0.0, q * t, q / c * (1.0 + e),
+            0.0, q / 2.0 * t + d.k_s, I_G * q / c,
+            0.0, q * t * (y + s / 10.0), q / c * (y - dd * e),
+        );
+        let f_gust = -bmat.column(0) / a.semi_span_len;
+        Mbk { m: mass_matrix(a, d), b: bmat, k: kmat, f_gust, speed: v }
+    }
+}
+
+/// Checks that M is positive definite (for any density up to the given one, M2 enters with
+/// mu >= 0, so the check is at the flight density). Returns a reason when not.
+pub fn check_mass_matrix(a: &Aircraft, rho: f64) -> Result<(), String> {
+    let d = Derived::new(a, rho);
+    let m = mass_matrix(a, &d);
+    if m.iter().any(|x| !x.is_finite()) {
+        return Err("non-finite mass matrix entries".into());
+    }
+    match m.cholesky() {
+        Some(_) => Ok(()),
+        None => {
+            let ev = m.symmetric_eigenvalues();
+            Err(format!("mass matrix eigenvalues {:.4e}, {:.4e}, {:.4e}", ev[0], ev[1], ev[2]))
+        }
+    }
+}
+
+/// Cantilever wing divergence speed V_DC [ft/s | m/s]: Q_DC = -2 k_s / tan(Lambda).
+pub fn v_dc(a: &Aircraft, d: &Derived) -> f64 {
+    let q_dc = -2.0 * d.k_s / d.t;
+    (q_dc * a.semi_span_len * d.total_mass / (d.rho * d.area * a.lift_slope * d.c * d.c)).sqrt()
+}
+
+/// The paper's Eq. (4), static aircraft divergence V_DA / V_DC =
+/// sqrt(5 (ybar - d e) / (ybar - 5 d e - 0.4 s)); None when the ratio is negative or infinite.
+pub fn static_divergence_ratio(a: &Aircraft, d: &Derived) -> Option<f64> {
+    let dd = a.stabilizer_position;
+    let num = 5.0 * (d.ybar - dd * d.e);
+    let den = d.ybar - 5.0 * dd * d.e - 0.4 * d.s;
+    let r = num / den;
+    (r.is_finite() && r > 0.0 && den.abs() > 1e-14).then(|| r.sqrt())
+}
+
+/// Rigid-aircraft static margin as a fraction of the semi-span l: distance of the rigid
+/// aircraft's neutral point aft of the c.g., (ybar - d e)/(1 + e). Positive = stable.
+pub fn static_margin(a: &Aircraft, d: &Derived) -> f64 {
+    (d.ybar - a.stabilizer_position * d.e) / (1.0 + d.e)
+}
+
+/// A scenario's model, ready for any speed.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub aircraft: Aircraft,
+    pub derived: Derived,
+    /// V_DC [ft/s | m/s]
+    pub v_dc: f64,
+}
+
+impl Model {
+    pub fn new(aircraft: &Aircraft, rho: f64) -> Self {
+        let derived = Derived::new(aircraft, rho);
+        let v_dc = v_dc(aircraft, &derived);
+        Model { aircraft: aircraft.clone(), derived, v_dc }
+    }
+
+    pub fn from_scenario(sc: &Scenario) -> Self {
+        Self::new(&sc.aircraft, sc.flight.density)
+    }
+
+    /// The flight speed [ft/s | m/s] a flight condition asks for.
+    pub fn speed_of(&self, flight: &Flight) -> f64 {
+        match flight.speed {
+            SpeedSpec::Speed(v) => v,
+            SpeedSpec::Ratio(r) => r * self.v_dc,
+        }
+    }
+
+    pub fn at_speed(&self, v: f64) -> Mbk {
+        Mbk::new(&self.aircraft, &self.derived, v)
+    }
+
+    pub fn at_ratio(&self, r: f64) -> Mbk {
+        self.at_speed(r * self.v_dc)
+    }
+
+    pub fn static_divergence_ratio(&self) -> Option<f64> {
+        static_divergence_ratio(&self.aircraft, &self.derived)
+    }
+
+    pub fn static_margin(&self) -> f64 {
+        static_margin(&self.aircraft, &self.derived)
+    }
+
+    /// Semichord [ft | m].
+    pub fn semichord_len(&self) -> f64 {
+        self.aircraft.semichord * self.aircraft.semi_span_len
+    }
+}

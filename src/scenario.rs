@@ -1,0 +1,715 @@
+//! Scenario files: TOML parsing, `--set` overrides and validation into checked domain types.
+//!
+//! Raw serde structs (`Raw*`) mirror the file; [`Scenario`] and its parts are the checked
+//! values every later stage uses without re-checking.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::atmosphere;
+use crate::error::ScenarioError;
+use crate::units::Units;
+
+// ---------------------------------------------------------------------------------------------
+// Raw file format
+// ---------------------------------------------------------------------------------------------
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScenario {
+    name: Option<String>,
+    description: Option<String>,
+    units: Option<String>,
+    aircraft: RawAircraft,
+    flight: RawFlight,
+    initial: Option<RawInitial>,
+    gust: Option<Vec<RawGust>>,
+    simulation: Option<RawSimulation>,
+    detection: Option<RawDetection>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAircraft {
+    sweep_deg: f64,
+    mass_ratio: f64,
+    fuselage_gyration: f64,
+    wing_gyration: Option<f64>,
+    semichord: f64,
+    semi_span: f64,
+    bending_frequency: f64,
+    mass_per_area: f64,
+    lift_slope: Option<f64>,
+    wing_position: f64,
+    stabilizer_position: f64,
+    stabilizer_effectiveness: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFlight {
+    altitude: Option<f64>,
+    density: Option<f64>,
+    speed: Option<f64>,
+    speed_ratio: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawInitial {
+    plunge: Option<f64>,
+    pitch_deg: Option<f64>,
+    tip_deflection: Option<f64>,
+    plunge_rate: Option<f64>,
+    pitch_rate_deg_s: Option<f64>,
+    tip_rate: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGust {
+    #[serde(rename = "type")]
+    kind: String,
+    start: Option<f64>,
+    amplitude: Option<toml::Value>,
+    gradient: Option<f64>,
+    fg: Option<f64>,
+    duration: Option<f64>,
+    frequency: Option<f64>,
+    frequency_end: Option<f64>,
+    sigma: Option<f64>,
+    scale_length: Option<f64>,
+    seed: Option<u64>,
+    file: Option<String>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSimulation {
+    duration: Option<f64>,
+    output_rate: Option<f64>,
+    method: Option<String>,
+    rtol: Option<f64>,
+    atol: Option<f64>,
+    step: Option<f64>,
+    limit_pitch_deg: Option<f64>,
+    limit_tip_deflection: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDetection {
+    stop_on_growth: Option<bool>,
+    window: Option<f64>,
+    growth_threshold: Option<f64>,
+    confirm_windows: Option<u32>,
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checked domain types
+// ---------------------------------------------------------------------------------------------
+
+/// The aircraft's physical parameters (MODEL.md, Table A). Lengths other than `semi_span_len`
+/// are fractions of the semi-span l.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Aircraft {
+    /// Lambda [deg], -90 < sweep < 0 (forward swept). Default: none (required).
+    pub sweep_deg: f64,
+    /// beta = 2 m l / M_F, wing mass over fuselage mass, > 0.
+    pub mass_ratio: f64,
+    /// r0: fuselage radius of gyration / l, >= 0.
+    pub fuselage_gyration: f64,
+    /// r_alpha: wing section radius of gyration / l, >= 0, default 0.
+    pub wing_gyration: f64,
+    /// b: semichord normal to the wing axis / l, > 0.
+    pub semichord: f64,
+    /// l: semi-span along the swept axis [ft | m], > 0.
+    pub semi_span_len: f64,
+    /// omega0: in-vacuo cantilever bending frequency [rad/s], > 0.
+    pub bending_frequency_rad_s: f64,
+    /// M_T / (2 S): total mass per total wing area [slug/ft^2 | kg/m^2], > 0.
+    pub mass_per_area: f64,
+    /// CL_alpha: wing section lift slope [1/rad], > 0, default 2 pi.
+    pub lift_slope: f64,
+    /// x: c.g. to wing-root quarter chord / l, positive aft.
+    pub wing_position: f64,
+    /// d: c.g. to canard (d > 0) or tail (d < 0) centre of pressure / l, positive ahead.
+    pub stabilizer_position: f64,
+    /// f = (S_c/S)(CLa_c/CLa), >= 0.
+    pub stabilizer_effectiveness: f64,
+}
+
+impl Default for Aircraft {
+    /// Table A of the paper, case 1 (wing/canard) at x = 0.45, d = 0.30.
+    fn default() -> Self {
+        Aircraft {
+            sweep_deg: -30.0,
+            mass_ratio: 0.11,
+            fuselage_gyration: 0.61,
+            wing_gyration: 0.0,
+            semichord: 0.1453,
+            semi_span_len: 15.0,
+            bending_frequency_rad_s: 68.0,
+            mass_per_area: 3.8,
+            lift_slope: 2.0 * std::f64::consts::PI,
+            wing_position: 0.45,
+            stabilizer_position: 0.30,
+            stabilizer_effectiveness: 0.17,
+        }
+    }
+}
+
+/// How the flight speed is given.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub enum SpeedSpec {
+    /// V [ft/s | m/s].
+    Speed(f64),
+    /// V / V_DC.
+    Ratio(f64),
+}
+
+/// The flight condition.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Flight {
+    /// Altitude [ft | m], standard atmosphere.
+    pub altitude: f64,
+    /// Air density [slug/ft^3 | kg/m^3]: the atmosphere's at `altitude` unless overridden.
+    pub density: f64,
+    pub speed: SpeedSpec,
+}
+
+/// Initial disturbance, physical units; zero where not given.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct Initial {
+    /// c.g. plunge, positive down [ft | m].
+    pub plunge: f64,
+    /// pitch attitude, nose up [deg].
+    pub pitch_deg: f64,
+    /// wing tip bending deflection, positive down [ft | m].
+    pub tip_deflection: f64,
+    /// [ft/s | m/s]
+    pub plunge_rate: f64,
+    /// [deg/s]
+    pub pitch_rate_deg_s: f64,
+    /// [ft/s | m/s]
+    pub tip_rate: f64,
+}
+
+impl Initial {
+    pub fn is_zero(&self) -> bool {
+        *self == Initial::default()
+    }
+}
+
+/// Gust amplitude: given, or the CS-25.341 design gust velocity.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub enum GustShape {
+    /// U/2 (1 - cos(pi V (t - start) / H)) for 0 <= t - start <= 2H/V.
+    OneMinusCosine { amplitude: f64, gradient: f64 },
+    /// Step of `amplitude` from `start`, lasting `duration` [s] (forever if None).
+    SharpEdged { amplitude: f64, duration: Option<f64> },
+    /// amplitude sin(phase(t)), frequency [rad/s] swept linearly to `frequency_end` over `duration`.
+    Sine { amplitude: f64, frequency: f64, frequency_end: f64, duration: Option<f64> },
+    /// Dryden vertical turbulence (MIL-F-8785C): sigma [ft/s | m/s], scale length L [ft | m].
+    Dryden { sigma: f64, scale_length: f64, seed: u64, duration: Option<f64> },
+    /// Tabulated (t [s] relative to start, w_g) from a CSV file, linearly interpolated.
+    Table {
+        file: PathBuf,
+        #[serde(skip)]
+        t_s: Vec<f64>,
+        #[serde(skip)]
+        w: Vec<f64>,
+    },
+}
+
+/// One vertical gust, upward positive [ft/s | m/s].
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Gust {
+    /// Start time [s], >= 0, default 0.
+    pub start: f64,
+    pub shape: GustShape,
+}
+
+/// Integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    Dopri5,
+    Dop853,
+    Rk4,
+}
+
+impl Method {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Dopri5 => "dopri5",
+            Method::Dop853 => "dop853",
+            Method::Rk4 => "rk4",
+        }
+    }
+}
+
+/// Run settings.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Simulation {
+    /// Simulated time [s], > 0, default 10.
+    pub duration_s: f64,
+    /// Output sampling rate [Hz], > 0, default 1000.
+    pub output_rate_hz: f64,
+    /// Default dopri5.
+    pub method: Method,
+    /// Relative tolerance (dopri5/dop853), default 1e-9.
+    pub rtol: f64,
+    /// Absolute tolerance on the nondimensional state, default 1e-12.
+    pub atol: f64,
+    /// rk4 step [s], default 1 / output_rate; rounded down to divide the output interval.
+    pub step_s: Option<f64>,
+    /// Amplitude limit on |pitch| [deg], default 90.
+    pub limit_pitch_deg: f64,
+    /// Amplitude limit on |tip deflection| [ft | m], default the semi-span.
+    pub limit_tip_deflection: f64,
+}
+
+impl Default for Simulation {
+    fn default() -> Self {
+        Simulation {
+            duration_s: 10.0,
+            output_rate_hz: 1000.0,
+            method: Method::Dopri5,
+            rtol: 1e-9,
+            atol: 1e-12,
+            step_s: None,
+            limit_pitch_deg: 90.0,
+            limit_tip_deflection: 15.0,
+        }
+    }
+}
+
+/// Growth-detection settings (see `detect`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Detection {
+    /// End the run once growth is confirmed, default false.
+    pub stop_on_growth: bool,
+    /// Sliding window length [s], default: 3 periods of the slowest oscillatory mode, >= 0.2 s.
+    pub window_s: Option<f64>,
+    /// |sigma| below this is `neutral` [1/s], default 0.02.
+    pub growth_threshold: f64,
+    /// Consecutive windows that must agree before growth is confirmed, default 3.
+    pub confirm_windows: u32,
+}
+
+impl Default for Detection {
+    fn default() -> Self {
+        Detection { stop_on_growth: false, window_s: None, growth_threshold: 0.02, confirm_windows: 3 }
+    }
+}
+
+/// A checked scenario.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Scenario {
+    /// Where it came from (for messages).
+    pub source: PathBuf,
+    pub name: String,
+    pub description: String,
+    pub units: Units,
+    pub aircraft: Aircraft,
+    pub flight: Flight,
+    pub initial: Initial,
+    pub gusts: Vec<Gust>,
+    pub simulation: Simulation,
+    pub detection: Detection,
+}
+
+// ---------------------------------------------------------------------------------------------
+// Loading
+// ---------------------------------------------------------------------------------------------
+
+/// Reads, overrides (`section.key=value`) and validates a scenario file.
+pub fn load(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
+    let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
+        file: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    from_str(&text, path, overrides)
+}
+
+/// Like [`load`], from text; `path` names the source in messages and anchors relative files.
+pub fn from_str(text: &str, path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
+    let file = path.to_path_buf();
+    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Syntax {
+        file: file.clone(),
+        message: e.to_string().trim_end().to_string(),
+    })?;
+    let mut root = toml::Value::Table(table);
+    for o in overrides {
+        apply_override(&mut root, o, &file)?;
+    }
+    let raw: RawScenario = serde_path_to_error::deserialize(root)
+        .map_err(|e| serde_error(&file, e))?;
+    validate(raw, &file)
+}
+
+/// Applies `section.key=value` (value parsed as TOML, else taken as a string). Array-of-tables
+/// entries are addressed by index: `gust.0.amplitude=10`.
+fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(), ScenarioError> {
+    let bad = |expected: &str| ScenarioError::Override {
+        file: file.to_path_buf(),
+        spec: spec.to_string(),
+        expected: expected.to_string(),
+    };
+    let (key, value_text) = spec.split_once('=').ok_or_else(|| bad("section.key=value"))?;
+    let value_text = value_text.trim();
+    let value: toml::Value = format!("v = {value_text}")
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(value_text.to_string()));
+    let parts: Vec<&str> = key.trim().split('.').collect();
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(bad("section.key=value"));
+    }
+    let mut cur = root;
+    for (i, part) in parts.iter().enumerate() {
+        let last = i + 1 == parts.len();
+        cur = match cur {
+            toml::Value::Table(t) => {
+                if last {
+                    t.insert(part.to_string(), value);
+                    return Ok(());
+                }
+                t.entry(part.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()))
+            }
+            toml::Value::Array(a) => {
+                let len = a.len();
+                let idx: usize = part.parse().map_err(|_| bad("an array index, e.g. gust.0.amplitude"))?;
+                let slot = a.get_mut(idx).ok_or_else(|| bad(&format!("an index below {len}")))?;
+                if last {
+                    *slot = value;
+                    return Ok(());
+                }
+                slot
+            }
+            _ => return Err(bad("a key inside a table")),
+        };
+    }
+    Ok(())
+}
+
+fn serde_error(file: &Path, e: serde_path_to_error::Error<toml::de::Error>) -> ScenarioError {
+    let path = e.path().to_string();
+    let inner = e.into_inner();
+    let msg = inner.message().to_string();
+    let join = |k: &str| if path == "." || path.is_empty() { k.to_string() } else { format!("{path}.{k}") };
+    if let Some(rest) = msg.strip_prefix("missing field `") {
+        let field = rest.split('`').next().unwrap_or("");
+        return ScenarioError::Missing { file: file.to_path_buf(), key: join(field) };
+    }
+    if let Some(rest) = msg.strip_prefix("unknown field `") {
+        let field = rest.split('`').next().unwrap_or("");
+        let expected = msg.split_once(", expected ").map(|(_, e)| e.to_string()).unwrap_or_default();
+        let key = path.clone();
+        let key = if key.ends_with(field) { key } else { join(field) };
+        return ScenarioError::Unknown { file: file.to_path_buf(), key, expected };
+    }
+    // Type errors: "invalid type: string \"x\", expected f64"
+    let (found, expected) = match msg.split_once(", expected ") {
+        Some((f, ex)) => (f.trim_start_matches("invalid type: ").to_string(), ex.to_string()),
+        None => (String::new(), msg.clone()),
+    };
+    ScenarioError::Invalid { file: file.to_path_buf(), key: path, expected, found }
+}
+
+struct Checker<'a> {
+    file: &'a Path,
+}
+
+impl Checker<'_> {
+    fn invalid(&self, key: &str, expected: &str, found: impl std::fmt::Display) -> ScenarioError {
+        ScenarioError::Invalid {
+            file: self.file.to_path_buf(),
+            key: key.to_string(),
+            expected: expected.to_string(),
+            found: found.to_string(),
+        }
+    }
+    fn finite(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
+        if v.is_finite() { Ok(v) } else { Err(self.invalid(key, "a finite number", v)) }
+    }
+    fn positive(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
+        if v.is_finite() && v > 0.0 { Ok(v) } else { Err(self.invalid(key, "a number > 0", v)) }
+    }
+    fn non_negative(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
+        if v.is_finite() && v >= 0.0 { Ok(v) } else { Err(self.invalid(key, "a number >= 0", v)) }
+    }
+}
+
+fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
+    let c = Checker { file };
+    let units = match raw.units.as_deref() {
+        None | Some("us") => Units::Us,
+        Some("si") => Units::Si,
+        Some(other) => return Err(c.invalid("units", "\"us\" or \"si\"", format!("\"{other}\""))),
+    };
+    let a = raw.aircraft;
+    let sweep = c.finite("aircraft.sweep_deg", a.sweep_deg)?;
+    if !(sweep > -90.0 && sweep < 0.0) {
+        return Err(c.invalid(
+            "aircraft.sweep_deg",
+            "a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep)",
+            sweep,
+        ));
+    }
+    let aircraft = Aircraft {
+        sweep_deg: sweep,
+        mass_ratio: c.positive("aircraft.mass_ratio", a.mass_ratio)?,
+        fuselage_gyration: c.non_negative("aircraft.fuselage_gyration", a.fuselage_gyration)?,
+        wing_gyration: c.non_negative("aircraft.wing_gyration", a.wing_gyration.unwrap_or(0.0))?,
+        semichord: c.positive("aircraft.semichord", a.semichord)?,
+        semi_span_len: c.positive("aircraft.semi_span", a.semi_span)?,
+        bending_frequency_rad_s: c.positive("aircraft.bending_frequency", a.bending_frequency)?,
+        mass_per_area: c.positive("aircraft.mass_per_area", a.mass_per_area)?,
+        lift_slope: c.positive("aircraft.lift_slope", a.lift_slope.unwrap_or(2.0 * std::f64::consts::PI))?,
+        wing_position: c.finite("aircraft.wing_position", a.wing_position)?,
+        stabilizer_position: c.finite("aircraft.stabilizer_position", a.stabilizer_position)?,
+        stabilizer_effectiveness: c.non_negative("aircraft.stabilizer_effectiveness", a.stabilizer_effectiveness)?,
+    };
+    // The mass matrix must be positive definite at every speed; M2's contribution is checked
+    // with the flight density below.
+    let f = raw.flight;
+    let altitude = c.finite("flight.altitude", f.altitude.unwrap_or(0.0))?;
+    let density = match f.density {
+        Some(rho) => c.positive("flight.density", rho)?,
+        None => atmosphere::density(altitude, units).ok_or_else(|| {
+            c.invalid("flight.altitude", "an altitude within the standard atmosphere, 0 to 20 km (65,617 ft)", altitude)
+        })?,
+    };
+    let speed = match (f.speed, f.speed_ratio) {
+        (Some(v), None) => SpeedSpec::Speed(c.positive("flight.speed", v)?),
+        (None, Some(r)) => SpeedSpec::Ratio(c.positive("flight.speed_ratio", r)?),
+        (Some(_), Some(_)) => {
+            return Err(c.invalid("flight.speed", "exactly one of flight.speed and flight.speed_ratio", "both"));
+        }
+        (None, None) => {
+            return Err(c.invalid("flight.speed", "exactly one of flight.speed and flight.speed_ratio", "neither"));
+        }
+    };
+    let flight = Flight { altitude, density, speed };
+    crate::model::check_mass_matrix(&aircraft, density).map_err(|why| {
+        c.invalid("aircraft", "parameters giving a positive-definite mass matrix", why)
+    })?;
+
+    let ri = raw.initial.unwrap_or_default();
+    let initial = Initial {
+        plunge: c.finite("initial.plunge", ri.plunge.unwrap_or(0.0))?,
+        pitch_deg: c.finite("initial.pitch_deg", ri.pitch_deg.unwrap_or(0.0))?,
+        tip_deflection: c.finite("initial.tip_deflection", ri.tip_deflection.unwrap_or(0.0))?,
+        plunge_rate: c.finite("initial.plunge_rate", ri.plunge_rate.unwrap_or(0.0))?,
+        pitch_rate_deg_s: c.finite("initial.pitch_rate_deg_s", ri.pitch_rate_deg_s.unwrap_or(0.0))?,
+        tip_rate: c.finite("initial.tip_rate", ri.tip_rate.unwrap_or(0.0))?,
+    };
+
+    let mut gusts = Vec::new();
+    for (i, g) in raw.gust.unwrap_or_default().into_iter().enumerate() {
+        gusts.push(validate_gust(&c, i, g, units, &flight, file)?);
+    }
+
+    let rs = raw.simulation.unwrap_or_default();
+    let d = Simulation::default();
+    let method = match rs.method.as_deref() {
+        None | Some("dopri5") => Method::Dopri5,
+        Some("dop853") => Method::Dop853,
+        Some("rk4") => Method::Rk4,
+        Some(other) => {
+            return Err(c.invalid("simulation.method", "\"dopri5\", \"dop853\" or \"rk4\"", format!("\"{other}\"")));
+        }
+    };
+    let simulation = Simulation {
+        duration_s: c.positive("simulation.duration", rs.duration.unwrap_or(d.duration_s))?,
+        output_rate_hz: c.positive("simulation.output_rate", rs.output_rate.unwrap_or(d.output_rate_hz))?,
+        method,
+        rtol: c.positive("simulation.rtol", rs.rtol.unwrap_or(d.rtol))?,
+        atol: c.positive("simulation.atol", rs.atol.unwrap_or(d.atol))?,
+        step_s: rs.step.map(|s| c.positive("simulation.step", s)).transpose()?,
+        limit_pitch_deg: c.positive("simulation.limit_pitch_deg", rs.limit_pitch_deg.unwrap_or(d.limit_pitch_deg))?,
+        limit_tip_deflection: c.positive(
+            "simulation.limit_tip_deflection",
+            rs.limit_tip_deflection.unwrap_or(aircraft.semi_span_len),
+        )?,
+    };
+    let samples = simulation.duration_s * simulation.output_rate_hz;
+    if samples > 1e9 {
+        return Err(c.invalid("simulation.output_rate", "at most 1e9 output samples in a run", samples));
+    }
+
+    let rd = raw.detection.unwrap_or_default();
+    let dd = Detection::default();
+    let detection = Detection {
+        stop_on_growth: rd.stop_on_growth.unwrap_or(dd.stop_on_growth),
+        window_s: rd.window.map(|w| c.positive("detection.window", w)).transpose()?,
+        growth_threshold: c.positive("detection.growth_threshold", rd.growth_threshold.unwrap_or(dd.growth_threshold))?,
+        confirm_windows: match rd.confirm_windows.unwrap_or(dd.confirm_windows) {
+            0 => return Err(c.invalid("detection.confirm_windows", "an integer >= 1", 0)),
+            n => n,
+        },
+    };
+
+    Ok(Scenario {
+        source: file.to_path_buf(),
+        name: raw.name.unwrap_or_else(|| file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()),
+        description: raw.description.unwrap_or_default(),
+        units,
+        aircraft,
+        flight,
+        initial,
+        gusts,
+        simulation,
+        detection,
+    })
+}
+
+fn validate_gust(
+    c: &Checker,
+    i: usize,
+    g: RawGust,
+    units: Units,
+    flight: &Flight,
+    file: &Path,
+) -> Result<Gust, ScenarioError> {
+    let key = |k: &str| format!("gust[{i}].{k}");
+    let start = c.non_negative(&key("start"), g.start.unwrap_or(0.0))?;
+    let number = |k: &str, v: Option<f64>| -> Result<f64, ScenarioError> {
+        v.ok_or_else(|| ScenarioError::Missing { file: file.to_path_buf(), key: key(k) })
+    };
+    let amplitude_num = |v: &Option<toml::Value>| -> Result<f64, ScenarioError> {
+        match v {
+            Some(toml::Value::Float(x)) => c.finite(&key("amplitude"), *x),
+            Some(toml::Value::Integer(x)) => Ok(*x as f64),
+            Some(other) => Err(c.invalid(&key("amplitude"), "a velocity [ft/s | m/s]", other)),
+            None => Err(ScenarioError::Missing { file: file.to_path_buf(), key: key("amplitude") }),
+        }
+    };
+    let duration = g.duration.map(|d| c.positive(&key("duration"), d)).transpose()?;
+    let allowed: &[&str];
+    let shape = match g.kind.as_str() {
+        "one_minus_cosine" => {
+            allowed = &["amplitude", "gradient", "fg"];
+            let gradient = c.positive(&key("gradient"), number("gradient", g.gradient)?)?;
+            let amplitude = match &g.amplitude {
+                Some(toml::Value::String(s)) if s == "cs25" => {
+                    let fg = number("fg", g.fg)?;
+                    if !(fg > 0.0 && fg <= 1.0) {
+                        return Err(c.invalid(&key("fg"), "a flight profile alleviation factor 0 < fg <= 1", fg));
+                    }
+                    atmosphere::cs25_design_gust(flight.altitude, gradient, fg, flight.density, units)
+                        .ok_or_else(|| c.invalid(&key("gradient"), "a gust gradient H within 30 to 350 ft (9 to 107 m)", gradient))?
+                }
+                Some(toml::Value::String(s)) => {
+                    return Err(c.invalid(&key("amplitude"), "a velocity [ft/s | m/s] or \"cs25\"", format!("\"{s}\"")));
+                }
+                other => amplitude_num(other)?,
+            };
+            GustShape::OneMinusCosine { amplitude, gradient }
+        }
+        "sharp_edged" => {
+            allowed = &["amplitude", "duration"];
+            GustShape::SharpEdged { amplitude: amplitude_num(&g.amplitude)?, duration }
+        }
+        "sine" => {
+            allowed = &["amplitude", "frequency", "frequency_end", "duration"];
+            let frequency = c.positive(&key("frequency"), number("frequency", g.frequency)?)?;
+            let frequency_end = match g.frequency_end {
+                Some(fe) => {
+                    let fe = c.positive(&key("frequency_end"), fe)?;
+                    if duration.is_none() {
+                        return Err(ScenarioError::Missing { file: file.to_path_buf(), key: key("duration") });
+                    }
+                    fe
+                }
+                None => frequency,
+            };
+            GustShape::Sine { amplitude: amplitude_num(&g.amplitude)?, frequency, frequency_end, duration }
+        }
+        "dryden" => {
+            allowed = &["sigma", "scale_length", "seed", "duration"];
+            let sigma = c.positive(&key("sigma"), number("sigma", g.sigma)?)?;
+            let default_l = match units {
+                Units::Us => 1750.0,
+                Units::Si => 533.4,
+            };
+            let scale_length = c.positive(&key("scale_length"), g.scale_length.unwrap_or(default_l))?;
+            GustShape::Dryden { sigma, scale_length, seed: g.seed.unwrap_or(0), duration }
+        }
+        "table" => {
+            allowed = &["file"];
+            let rel = g.file.clone().ok_or_else(|| ScenarioError::Missing { file: file.to_path_buf(), key: key("file") })?;
+            let path = file.parent().unwrap_or(Path::new(".")).join(&rel);
+            let (t_s, w) = read_gust_table(&path).map_err(|why| c.invalid(&key("file"), "a CSV file of t_s, w_g rows with increasing t", format!("{}: {why}", path.display())))?;
+            GustShape::Table { file: path, t_s, w }
+        }
+        other => {
+            return Err(c.invalid(
+                &key("type"),
+                "\"one_minus_cosine\", \"sharp_edged\", \"sine\", \"dryden\" or \"table\"",
+                format!("\"{other}\""),
+            ));
+        }
+    };
+    // Keys that do not belong to this gust type are errors, not silently ignored.
+    let present: [(&str, bool); 10] = [
+        ("amplitude", g.amplitude.is_some()),
+        ("gradient", g.gradient.is_some()),
+        ("fg", g.fg.is_some()),
+        ("duration", g.duration.is_some()),
+        ("frequency", g.frequency.is_some()),
+        ("frequency_end", g.frequency_end.is_some()),
+        ("sigma", g.sigma.is_some()),
+        ("scale_length", g.scale_length.is_some()),
+        ("seed", g.seed.is_some()),
+        ("file", g.file.is_some()),
+    ];
+    for (k, is) in present {
+        if is && !allowed.contains(&k) {
+            return Err(ScenarioError::Unknown {
+                file: file.to_path_buf(),
+                key: key(k),
+                expected: format!("for type = \"{}\": `type`, `start`, {}", g.kind, allowed.iter().map(|a| format!("`{a}`")).collect::<Vec<_>>().join(", ")),
+            });
+        }
+    }
+    Ok(Gust { start, shape })
+}
+
+fn read_gust_table(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
+    let mut rdr = csv::ReaderBuilder::new().has_headers(false).comment(Some(b'#')).from_path(path).map_err(|e| e.to_string())?;
+    let (mut t, mut w) = (Vec::new(), Vec::new());
+    for (n, rec) in rdr.records().enumerate() {
+        let rec = rec.map_err(|e| e.to_string())?;
+        if rec.len() < 2 {
+            return Err(format!("row {}: expected 2 columns", n + 1));
+        }
+        let (a, b) = (rec[0].trim().parse::<f64>(), rec[1].trim().parse::<f64>());
+        match (a, b) {
+            (Ok(a), Ok(b)) if a.is_finite() && b.is_finite() => {
+                if t.last().is_some_and(|&l| a <= l) {
+                    return Err(format!("row {}: t must increase", n + 1));
+                }
+                t.push(a);
+                w.push(b);
+            }
+            _ if n == 0 => continue, // header row
+            _ => return Err(format!("row {}: expected two numbers", n + 1)),
+        }
+    }
+    if t.len() < 2 {
+        return Err("fewer than 2 rows".into());
+    }
+    Ok((t, w))
+}
+
+impl Scenario {
+    /// The resolved scenario as TOML-like text (for logs and viewers).
+    pub fn resolved_text(&self) -> String {
+        toml::to_string_pretty(self).unwrap_or_else(|e| format!("(unprintable: {e})"))
+    }
+}

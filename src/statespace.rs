@@ -1,0 +1,54 @@
+//! First-order form x' = A x + G w_g of the second-order model, x = [xi; xi'].
+
+use nalgebra::{Matrix3, SMatrix, SVector};
+
+use crate::error::NumericError;
+use crate::model::Mbk;
+
+pub type Mat6 = SMatrix<f64, 6, 6>;
+pub type Vec6 = SVector<f64, 6>;
+
+/// A = [[0, I], [-M^-1 K, -M^-1 B]], G = [0; M^-1 F]; M^-1 is applied by Cholesky solves,
+/// never formed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateSpace {
+    pub a: Mat6,
+    /// Input column per unit gust velocity (upward) [1/(ft | m)] per s^2 scaling of xi''.
+    pub g: Vec6,
+    /// V [ft/s | m/s]
+    pub speed: f64,
+}
+
+impl StateSpace {
+    pub fn new(mbk: &Mbk) -> Result<Self, NumericError> {
+        let chol = mbk.m.cholesky().ok_or_else(|| NumericError::MassNotPositiveDefinite {
+            speed: mbk.speed,
+            detail: format!("M = {:?}", mbk.m.as_slice()),
+        })?;
+        let mk: Matrix3<f64> = chol.solve(&mbk.k);
+        let mb: Matrix3<f64> = chol.solve(&mbk.b);
+        let mf = chol.solve(&mbk.f_gust);
+        let mut a = Mat6::zeros();
+        for i in 0..3 {
+            a[(i, i + 3)] = 1.0;
+            for j in 0..3 {
+                a[(i + 3, j)] = -mk[(i, j)];
+                a[(i + 3, j + 3)] = -mb[(i, j)];
+            }
+        }
+        let mut g = Vec6::zeros();
+        for i in 0..3 {
+            g[i + 3] = mf[i];
+        }
+        if a.iter().chain(g.iter()).any(|x| !x.is_finite()) {
+            return Err(NumericError::NonFinite { what: "state matrix A".into(), t_s: 0.0 });
+        }
+        Ok(StateSpace { a, g, speed: mbk.speed })
+    }
+
+    /// x' = A x + G w_g
+    #[inline]
+    pub fn derivative(&self, x: &Vec6, w_g: f64) -> Vec6 {
+        self.a * x + self.g * w_g
+    }
+}

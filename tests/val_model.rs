@@ -1,0 +1,114 @@
+//! Checks the model against MODEL.md's reference table and the paper's numbers.
+
+use flexfly::eigen::{self, Label};
+use flexfly::model::Model;
+use flexfly::scenario::Aircraft;
+use flexfly::stability::{self, Critical, SearchOptions};
+use nalgebra::Matrix3;
+
+const RHO_SL: f64 = 0.0023769;
+
+fn case1(x: f64) -> Model {
+    Model::new(&Aircraft { wing_position: x, ..Aircraft::default() }, RHO_SL)
+}
+
+fn case2(x: f64, d: f64) -> Model {
+    Model::new(&Aircraft { wing_position: x, stabilizer_position: d, ..Aircraft::default() }, RHO_SL)
+}
+
+/// MODEL.md prints entries to 6-7 significant digits: each must match to 1e-6 relative or to
+/// half a unit in its last printed digit, whichever is looser.
+fn assert_matrix(name: &str, got: &Matrix3<f64>, want: [[&str; 3]; 3]) {
+    for i in 0..3 {
+        for j in 0..3 {
+            let (g, text) = (got[(i, j)], want[i][j]);
+            let w: f64 = text.parse().unwrap();
+            let decimals = text.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
+            let tol = (1e-6 * w.abs()).max(0.5 * 10f64.powi(-decimals));
+            let ok = if w == 0.0 { g.abs() < 1e-12 } else { (g - w).abs() <= tol };
+            assert!(ok, "{name}[{i}][{j}] = {g}, MODEL.md {w} (tolerance {tol:e})");
+        }
+    }
+}
+
+#[test]
+fn val_v_dc_case1_sea_level_2036_8() {
+    let m = case1(0.45);
+    assert!((m.v_dc - 2036.8).abs() < 0.05, "V_DC = {}", m.v_dc);
+    assert!((0.86 * m.v_dc - 1751.67).abs() < 0.01);
+}
+
+#[test]
+fn val_transcription_mbk_at_086_vdc_matches_model_md() {
+    let mbk = case1(0.45).at_ratio(0.86);
+    assert_matrix("M", &mbk.m, [["1.002141", "0.04049621", "0.000563018"], ["0.04049621", "0.02599757", "0.006147553"], ["0.000563018", "0.006147553", "0.3450904"]]);
+    assert_matrix("B", &mbk.b, [["3.566159", "1.192397", "0.983312"], ["1.192397", "0.765489", "0.331056"], ["0.420649", "0.105991", "0.370142"]]);
+    assert_matrix("K", &mbk.k, [["0.0", "-174.0575", "416.4497"], ["0.0", "30.64128", "139.2460"], ["0.0", "-26.10863", "49.12260"]]);
+}
+
+#[test]
+fn val_eigenvalues_at_086_vdc_match_model_md_and_state_matrix() {
+    let model = case1(0.45);
+    let roots = eigen::labelled_roots(&model, 0.86).unwrap();
+    let want = [(-0.69311, 23.31004, Label::Pitch), (-15.39997, 29.74490, Label::Bending)];
+    for (re, im, label) in want {
+        for sign in [1.0, -1.0] {
+            let w = eigen::C64::new(re, sign * im);
+            let got = roots.iter().min_by(|a, b| (a.lambda - w).norm().total_cmp(&(b.lambda - w).norm())).unwrap();
+            assert!((got.lambda - w).norm() / w.norm() < 1e-6, "{w} vs {}", got.lambda);
+            assert_eq!(got.label, label, "label of {w}");
+        }
+    }
+    // Independent method: eigenvalues of the 6x6 state matrix A (Schur, not the quartic).
+    let ss = flexfly::statespace::StateSpace::new(&model.at_ratio(0.86)).unwrap();
+    let ev = ss.a.complex_eigenvalues();
+    let mut near_zero = 0;
+    for e in ev.iter() {
+        if e.norm() < 1e-5 {
+            near_zero += 1;
+            continue;
+        }
+        let best = roots.iter().map(|r| (r.lambda - e).norm()).fold(f64::INFINITY, f64::min);
+        assert!(best / e.norm() < 1e-8, "A eigenvalue {e} not among the quartic's roots");
+    }
+    assert_eq!(near_zero, 2, "exact double zero root: {ev:?}");
+}
+
+#[test]
+fn val_flutter_case1_x045_paper_086_vdc_23_rad_s() {
+    // Paper: V_F = 0.86 V_DC at 23 rad/s; this model: 0.867 and 23.8 rad/s.
+    let s = stability::analyze(&case1(0.45), &SearchOptions::default()).unwrap();
+    let f = s.flutter.iter().find(|f| f.onset).expect("flutter");
+    assert!((f.speed_ratio - 0.867).abs() < 5e-4, "V_F/V_DC = {}", f.speed_ratio);
+    assert!((f.frequency - 23.8).abs() < 0.05, "omega_F = {}", f.frequency);
+    assert_eq!(f.mode, Label::Pitch, "the paper's body-freedom flutter is the pitch mode");
+    // Paper: k = 0.02-0.03.
+    assert!((f.reduced_frequency - 0.029).abs() < 5e-4, "k = {}", f.reduced_frequency);
+    assert_eq!(s.critical, Critical::Flutter);
+    // Bisection to 1e-6 relative: the crossing root's real part is ~0 there.
+    let roots = eigen::quartic_roots(&eigen::quartic(&case1(0.45).at_ratio(f.speed_ratio))).unwrap();
+    let closest = roots.iter().map(|r| r.re.abs()).fold(f64::INFINITY, f64::min);
+    assert!(closest < 1e-4, "Re at crossing {closest}");
+}
+
+#[test]
+fn val_eq4_static_divergence_case1_x045_paper_2_59() {
+    let r = case1(0.45).static_divergence_ratio().unwrap();
+    assert!((r - 2.585).abs() < 5e-4, "V_DA/V_DC = {r}");
+}
+
+#[test]
+fn val_flutter_case1_x033_higher_than_x045_paper_trend() {
+    let s = stability::analyze(&case1(0.33), &SearchOptions::default()).unwrap();
+    let f = s.flutter.iter().find(|f| f.onset).expect("flutter");
+    assert!((f.speed_ratio - 0.967).abs() < 5e-4, "V_F/V_DC = {}", f.speed_ratio);
+}
+
+#[test]
+fn val_case2_x030_flutter_at_d_minus_1_5_not_at_minus_2_0() {
+    let with = stability::analyze(&case2(0.30, -1.5), &SearchOptions::default()).unwrap();
+    let f = with.flutter.iter().find(|f| f.onset).expect("paper: flutter before divergence at d = -1.5");
+    assert!((f.speed_ratio - 1.0).abs() < 0.1, "V_F ~ V_DC, got {}", f.speed_ratio);
+    let without = stability::analyze(&case2(0.30, -2.0), &SearchOptions::default()).unwrap();
+    assert!(without.flutter.iter().all(|f| !f.onset), "paper: no flutter at d = -2.0: {:?}", without.flutter);
+}
