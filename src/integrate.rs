@@ -4,6 +4,8 @@
 //! Each solver run integrates in local time tau = t - t_start from 0, so the dense-output grid
 //! (which ode_solvers builds by adding dx) stays within round-off of t_k = k / rate.
 
+use std::cell::Cell;
+
 use ode_solvers::{Dop853, Dopri5, Rk4, System};
 
 use crate::error::NumericError;
@@ -50,6 +52,7 @@ struct Rhs<'a> {
     input: &'a GustField,
     t_offset: f64,
     limit: &'a dyn Fn(&Vec6) -> bool,
+    hit: &'a Cell<Option<(f64, Vec6)>>,
 }
 
 impl System<f64, Vec6> for Rhs<'_> {
@@ -60,8 +63,12 @@ impl System<f64, Vec6> for Rhs<'_> {
 
     /// Called at accepted steps only: stop once the state leaves the amplitude limit, so a
     /// growing response never reaches overflow.
-    fn solout(&mut self, _tau: f64, x: &Vec6, _dx: &Vec6) -> bool {
-        (self.limit)(x) || x.iter().any(|v| !v.is_finite())
+    fn solout(&mut self, tau: f64, x: &Vec6, _dx: &Vec6) -> bool {
+        let out = (self.limit)(x) || x.iter().any(|v| !v.is_finite());
+        if out && self.hit.get().is_none() {
+            self.hit.set(Some((self.t_offset + tau, *x)));
+        }
+        out
     }
 }
 
@@ -78,9 +85,17 @@ impl Grid {
     }
 }
 
-/// Integrates x' = A x + G w_g(t) from x(0) = x0 and calls `sink(k, t_k, x_k)` for every grid
-/// sample in order until the grid ends, the sink says stop or `limit(x)` holds at an accepted
-/// step (then the samples up to there are delivered and the run ends). The integration
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcome {
+    pub stats: WorkStats,
+    /// Time and state where `limit` first held, if it did.
+    pub limit_hit: Option<(f64, Vec6)>,
+}
+
+/// Integrates x' = A x + G w_g(t) from x(0) = x0 and calls `sink(k, t_k, x_k, w_g(t_k))` for
+/// every grid sample in order until the grid ends, the sink says stop or `limit(x)` holds at an
+/// accepted step (then the samples before it are delivered and the run ends). The integration
 /// restarts at every breakpoint of the input.
 pub fn run(
     ss: &StateSpace,
@@ -89,11 +104,32 @@ pub fn run(
     grid: Grid,
     settings: &Settings,
     limit: &dyn Fn(&Vec6) -> bool,
-    sink: &mut dyn FnMut(usize, f64, &Vec6) -> Flow,
+    sink: &mut dyn FnMut(usize, f64, &Vec6, f64) -> Flow,
+) -> Result<Outcome, NumericError> {
+    let hit = Cell::new(None);
+    let stats = run_inner(ss, input, x0, grid, settings, limit, &hit, sink)?;
+    Ok(Outcome { stats, limit_hit: hit.get() })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_inner(
+    ss: &StateSpace,
+    input: &mut GustField,
+    x0: Vec6,
+    grid: Grid,
+    settings: &Settings,
+    limit: &dyn Fn(&Vec6) -> bool,
+    hit: &Cell<Option<(f64, Vec6)>>,
+    sink: &mut dyn FnMut(usize, f64, &Vec6, f64) -> Flow,
 ) -> Result<WorkStats, NumericError> {
     let mut stats = WorkStats::default();
     let breaks: Vec<f64> = input.breakpoints().into_iter().filter(|&b| b > 0.0 && b < grid.time(grid.n)).collect();
-    if sink(0, 0.0, &x0) == Flow::Stop {
+    input.prepare(grid.time(settings.chunk_samples.min(grid.n)) + grid.dt);
+    if limit(&x0) {
+        hit.set(Some((0.0, x0)));
+        return Ok(stats);
+    }
+    if sink(0, 0.0, &x0, input.velocity(0.0)) == Flow::Stop {
         return Ok(stats);
     }
     let mut x = x0;
@@ -116,23 +152,31 @@ pub fn run(
             // Off-grid start (after a breakpoint): step to the next grid point first.
             if !on_grid && first_grid <= k_last {
                 let tg = grid.time(first_grid);
-                let (ys, done) = solve(ss, input, t, tg, 1, &x, settings, limit, &mut h_hint, &mut stats)?;
+                let (ys, done) = solve(ss, input, t, tg, 1, &x, settings, limit, hit, &mut h_hint, &mut stats)?;
                 if ys.len() < 2 || done {
                     return Ok(stats);
                 }
                 x = ys[1];
                 t = tg;
                 k = first_grid;
-                if sink(k, t, &x) == Flow::Stop {
+                if sink(k, t, &x, input.velocity(t)) == Flow::Stop {
                     return Ok(stats);
                 }
             }
             if k_last > k {
                 let n_out = k_last - k;
-                let (ys, done) = solve(ss, input, grid.time(k), grid.time(k_last), n_out, &x, settings, limit, &mut h_hint, &mut stats)?;
+                let (ys, done) = solve(ss, input, grid.time(k), grid.time(k_last), n_out, &x, settings, limit, hit, &mut h_hint, &mut stats)?;
                 for (i, y) in ys.iter().enumerate().skip(1) {
                     let kk = k + i;
-                    if limit(y) || y.iter().any(|v| !v.is_finite()) || sink(kk, grid.time(kk), y) == Flow::Stop {
+                    let tk = grid.time(kk);
+                    if limit(y) || y.iter().any(|v| !v.is_finite()) {
+                        // The first sample beyond the limit is earlier than the step end.
+                        if hit.get().is_none_or(|(th, _)| tk < th) {
+                            hit.set(Some((tk, *y)));
+                        }
+                        return Ok(stats);
+                    }
+                    if sink(kk, tk, y, input.velocity(tk)) == Flow::Stop {
                         return Ok(stats);
                     }
                 }
@@ -148,7 +192,7 @@ pub fn run(
                 continue;
             }
             if stop > t {
-                let (ys, done) = solve(ss, input, t, stop, 1, &x, settings, limit, &mut h_hint, &mut stats)?;
+                let (ys, done) = solve(ss, input, t, stop, 1, &x, settings, limit, hit, &mut h_hint, &mut stats)?;
                 if ys.len() < 2 || done {
                     return Ok(stats);
                 }
@@ -173,12 +217,13 @@ fn solve(
     x0: &Vec6,
     s: &Settings,
     limit: &dyn Fn(&Vec6) -> bool,
+    hit: &Cell<Option<(f64, Vec6)>>,
     h_hint: &mut f64,
     stats: &mut WorkStats,
 ) -> Result<(Vec<Vec6>, bool), NumericError> {
     let span = t1 - t0;
     let dx = span / n_out as f64;
-    let rhs = Rhs { ss, input, t_offset: t0, limit };
+    let rhs = Rhs { ss, input, t_offset: t0, limit, hit };
     let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration { t_s: t0, detail: e.to_string() };
     stats.solver_runs += 1;
     let (taus, ys): (Vec<f64>, Vec<Vec6>) = match s.method {

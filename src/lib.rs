@@ -4,12 +4,14 @@
 //! {[`eigen`], [`stability`] | [`integrate`] with [`inputs`] -> [`detect`]} -> outputs.
 
 pub mod atmosphere;
+pub mod detect;
 pub mod eigen;
 pub mod inputs;
 pub mod integrate;
 pub mod error;
 pub mod model;
 pub mod scenario;
+pub mod simulate;
 pub mod stability;
 pub mod statespace;
 pub mod units;

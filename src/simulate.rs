@@ -1,0 +1,371 @@
+//! A perturbed flight: initial state and gusts integrated in time, physical output channels,
+//! amplitude limit and growth detection, streamed in chunks to observers.
+
+use serde::Serialize;
+
+use crate::detect::{DetectionReport, Monitor};
+use crate::error::{Error, NumericError};
+use crate::inputs::GustField;
+use crate::integrate::{self, Flow, Grid, Settings, WorkStats};
+use crate::model::Model;
+use crate::scenario::{Initial, Scenario};
+use crate::statespace::{StateSpace, Vec6};
+use crate::units::Units;
+
+/// Output channels, in this order in every `Sample`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Channel {
+    Plunge,
+    Pitch,
+    TipDeflection,
+    PlungeRate,
+    PitchRate,
+    TipRate,
+    Alpha,
+    LoadFactor,
+    Gust,
+}
+
+pub const CHANNELS: [Channel; 9] = [
+    Channel::Plunge,
+    Channel::Pitch,
+    Channel::TipDeflection,
+    Channel::PlungeRate,
+    Channel::PitchRate,
+    Channel::TipRate,
+    Channel::Alpha,
+    Channel::LoadFactor,
+    Channel::Gust,
+];
+
+impl Channel {
+    /// Entity-friendly name (`signals/<name>`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Channel::Plunge => "plunge",
+            Channel::Pitch => "pitch",
+            Channel::TipDeflection => "tip_deflection",
+            Channel::PlungeRate => "plunge_rate",
+            Channel::PitchRate => "pitch_rate",
+            Channel::TipRate => "tip_rate",
+            Channel::Alpha => "alpha",
+            Channel::LoadFactor => "load_factor",
+            Channel::Gust => "gust",
+        }
+    }
+
+    /// Unit text.
+    pub fn unit(&self, u: Units) -> &'static str {
+        match self {
+            Channel::Plunge | Channel::TipDeflection => u.length(),
+            Channel::Pitch | Channel::Alpha => "deg",
+            Channel::PitchRate => "deg/s",
+            Channel::PlungeRate | Channel::TipRate | Channel::Gust => u.speed(),
+            Channel::LoadFactor => "g",
+        }
+    }
+
+    /// CSV column name with the unit: `plunge_ft`, `pitch_deg`, `plunge_rate_ft_s`, ...
+    pub fn column(&self, u: Units) -> String {
+        let tag = match self {
+            Channel::Plunge | Channel::TipDeflection => u.length(),
+            Channel::Pitch | Channel::Alpha => "deg",
+            Channel::PitchRate => "deg_s",
+            Channel::PlungeRate | Channel::TipRate | Channel::Gust => u.speed_tag(),
+            Channel::LoadFactor => "g",
+        };
+        format!("{}_{}", self.name(), tag)
+    }
+
+    /// Sign convention, for labels.
+    pub fn description(&self) -> &'static str {
+        match self {
+            Channel::Plunge => "c.g. plunge, positive down",
+            Channel::Pitch => "pitch attitude, nose up",
+            Channel::TipDeflection => "wing tip bending deflection, positive down",
+            Channel::PlungeRate => "c.g. plunge rate, positive down",
+            Channel::PitchRate => "pitch rate, nose up",
+            Channel::TipRate => "tip bending rate, positive down",
+            Channel::Alpha => "rigid angle of attack theta + w'/V",
+            Channel::LoadFactor => "incremental c.g. load factor -w''/g0, positive up",
+            Channel::Gust => "vertical gust velocity, positive up",
+        }
+    }
+}
+
+/// One output sample in physical units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    pub t_s: f64,
+    /// Values in `CHANNELS` order.
+    pub values: [f64; 9],
+    /// Nondimensional state [w/l, h/l, theta, w'/l, h'/l, theta'].
+    pub state: [f64; 6],
+}
+
+impl Sample {
+    pub fn get(&self, c: Channel) -> f64 {
+        self.values[c as usize]
+    }
+}
+
+/// Receives the run's samples chunk by chunk and its events.
+pub trait Observer {
+    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error>;
+    /// A text event at time t [s] (growth confirmed, amplitude limit, ...).
+    fn event(&mut self, _t_s: f64, _warn: bool, _message: &str) -> Result<(), Error> {
+        Ok(())
+    }
+}
+
+/// Why the run ended.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+#[serde(tag = "reason", rename_all = "snake_case")]
+pub enum StopReason {
+    Completed,
+    AmplitudeLimit { t_s: f64, channel: String, value: f64, limit: f64 },
+    GrowthConfirmed { t_s: f64 },
+}
+
+/// Peak |value| of a channel.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Peak {
+    pub channel: String,
+    pub unit: String,
+    pub max_abs: f64,
+    pub t_s: f64,
+    pub final_value: f64,
+}
+
+/// The run's settings as resolved.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct RunSettings {
+    pub method: String,
+    pub rtol: f64,
+    pub atol: f64,
+    pub output_rate_hz: f64,
+    pub duration_s: f64,
+    pub speed: f64,
+    pub speed_ratio: f64,
+    pub density: f64,
+    pub units: Units,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SimReport {
+    pub scenario: String,
+    pub settings: RunSettings,
+    pub samples: usize,
+    pub t_end_s: f64,
+    pub stop: StopReason,
+    pub peaks: Vec<Peak>,
+    pub detection: DetectionReport,
+    pub work: WorkStats,
+}
+
+/// The model at the scenario's flight condition, in first-order form.
+pub struct Prepared {
+    pub model: Model,
+    pub speed: f64,
+    pub ss: StateSpace,
+}
+
+pub fn prepare(sc: &Scenario) -> Result<Prepared, NumericError> {
+    let model = Model::from_scenario(sc);
+    let speed = model.speed_of(&sc.flight);
+    let ss = StateSpace::new(&model.at_speed(speed))?;
+    Ok(Prepared { model, speed, ss })
+}
+
+/// Initial state from physical initial values.
+pub fn initial_state(init: &Initial, l: f64) -> Vec6 {
+    Vec6::from([
+        init.plunge / l,
+        init.tip_deflection / l,
+        init.pitch_deg.to_radians(),
+        init.plunge_rate / l,
+        init.tip_rate / l,
+        init.pitch_rate_deg_s.to_radians(),
+    ])
+}
+
+/// Computes the output channels from the state and gust.
+pub fn channels(ss: &StateSpace, x: &Vec6, w_g: f64, l: f64, units: Units) -> [f64; 9] {
+    let xdot = ss.derivative(x, w_g);
+    [
+        l * x[0],
+        x[2].to_degrees(),
+        l * x[1],
+        l * x[3],
+        x[5].to_degrees(),
+        l * x[4],
+        (x[2] + l * x[3] / ss.speed).to_degrees(),
+        -l * xdot[3] / units.g0(),
+        w_g,
+    ]
+}
+
+/// Runs the scenario's simulation, feeding every observer.
+pub fn run(sc: &Scenario, observers: &mut [&mut dyn Observer], progress: &mut dyn FnMut(f64)) -> Result<SimReport, Error> {
+    let p = prepare(sc)?;
+    let x0 = initial_state(&sc.initial, sc.aircraft.semi_span_len);
+    run_from(sc, &p, x0, observers, progress)
+}
+
+/// Like [`run`] from a given initial state.
+pub fn run_from(
+    sc: &Scenario,
+    p: &Prepared,
+    x0: Vec6,
+    observers: &mut [&mut dyn Observer],
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimReport, Error> {
+    let sim = &sc.simulation;
+    let l = sc.aircraft.semi_span_len;
+    let units = sc.units;
+    let dt = 1.0 / sim.output_rate_hz;
+    let n = (sim.duration_s * sim.output_rate_hz + 1e-9).floor() as usize;
+    let grid = Grid { dt, n };
+    let mut gusts = GustField::new(&sc.gusts, p.speed, dt);
+    let settings = Settings { method: sim.method, rtol: sim.rtol, atol: sim.atol, rk4_step_s: sim.step_s, ..Settings::default() };
+    let lim_pitch = sim.limit_pitch_deg.to_radians();
+    let lim_tip = sim.limit_tip_deflection / l;
+    let limit = |x: &Vec6| x[2].abs() > lim_pitch || x[1].abs() > lim_tip;
+    // Forced intervals (for detection): each gust from its start to its end.
+    let gust_spans: Vec<(f64, f64)> = sc
+        .gusts
+        .iter()
+        .map(|g| {
+            use crate::scenario::GustShape as G;
+            let end = match &g.shape {
+                G::OneMinusCosine { gradient, .. } => g.start + 2.0 * gradient / p.speed,
+                G::SharpEdged { duration, .. } | G::Sine { duration, .. } | G::Dryden { duration, .. } => {
+                    duration.map_or(f64::INFINITY, |d| g.start + d)
+                }
+                G::Table { t_s, .. } => g.start + t_s[t_s.len() - 1],
+            };
+            (g.start, end)
+        })
+        .collect();
+    let omega0 = sc.aircraft.bending_frequency_rad_s;
+    let mut monitor = Monitor::new(&sc.detection, dt);
+    let mut chunk: Vec<Sample> = Vec::with_capacity(1024);
+    let mut peaks = [(0.0f64, 0.0f64); 9];
+    let mut last = [0.0f64; 9];
+    let mut count = 0usize;
+    let mut t_end = 0.0;
+    let mut stop = StopReason::Completed;
+    let mut failure: Option<Error> = None;
+    let mut pending_events: Vec<(f64, bool, String)> = Vec::new();
+    let stop_on_growth = sc.detection.stop_on_growth;
+    let duration = sim.duration_s;
+
+    let mut flush = |chunk: &mut Vec<Sample>, events: &mut Vec<(f64, bool, String)>, observers: &mut [&mut dyn Observer]| -> Result<(), Error> {
+        for o in observers.iter_mut() {
+            o.chunk(chunk)?;
+        }
+        for (t, warn, msg) in events.drain(..) {
+            for o in observers.iter_mut() {
+                o.event(t, warn, &msg)?;
+            }
+        }
+        chunk.clear();
+        Ok(())
+    };
+
+    let stats = {
+        let mut sink = |_k: usize, t: f64, x: &Vec6, w_g: f64| -> Flow {
+            let values = channels(&p.ss, x, w_g, l, units);
+            if values.iter().any(|v| !v.is_finite()) {
+                failure = Some(NumericError::NonFinite { what: "output channels".into(), t_s: t }.into());
+                return Flow::Stop;
+            }
+            for (i, v) in values.iter().enumerate() {
+                if v.abs() > peaks[i].0 {
+                    peaks[i] = (v.abs(), t);
+                }
+            }
+            last = values;
+            count += 1;
+            t_end = t;
+            let forced = gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
+            let z = [x[2] + l * x[3] / p.ss.speed, x[1], x[5] / omega0, x[4] / omega0];
+            let mut flow = Flow::Continue;
+            if let Some(rep) = monitor.push(t, z, forced) {
+                pending_events.push((
+                    t,
+                    true,
+                    format!(
+                        "growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)",
+                        rep.verdict.name(),
+                        rep.growth_rate,
+                        rep.frequency,
+                        rep.onset_time.unwrap_or(t)
+                    ),
+                ));
+                if stop_on_growth {
+                    stop = StopReason::GrowthConfirmed { t_s: t };
+                    flow = Flow::Stop;
+                }
+            }
+            chunk.push(Sample { t_s: t, values, state: x.as_slice().try_into().unwrap() });
+            if chunk.len() >= 1024 || flow == Flow::Stop {
+                if let Err(e) = flush(&mut chunk, &mut pending_events, observers) {
+                    failure = Some(e);
+                    return Flow::Stop;
+                }
+                progress(t / duration);
+            }
+            flow
+        };
+        integrate::run(&p.ss, &mut gusts, x0, grid, &settings, &limit, &mut sink)
+    };
+    let outcome = stats?;
+    let stats = outcome.stats;
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    if let Some((t_hit, x)) = outcome.limit_hit {
+        let (pitch_deg, tip) = (x[2].to_degrees(), x[1] * l);
+        let (ch, value, lim) = if pitch_deg.abs() > sim.limit_pitch_deg {
+            ("pitch", pitch_deg, sim.limit_pitch_deg)
+        } else {
+            ("tip_deflection", tip, sim.limit_tip_deflection)
+        };
+        let unit = if ch == "pitch" { "deg" } else { units.length() };
+        pending_events.push((
+            t_hit,
+            true,
+            format!("amplitude limit: |{ch}| = {:.4} {unit} exceeds {lim} {unit} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", value.abs()),
+        ));
+        stop = StopReason::AmplitudeLimit { t_s: t_hit, channel: ch.into(), value, limit: lim };
+    }
+    flush(&mut chunk, &mut pending_events, observers)?;
+    progress(1.0);
+    let detection = monitor.report();
+    let peaks = crate::simulate::CHANNELS
+        .iter()
+        .enumerate()
+        .map(|(i, c)| Peak { channel: c.name().into(), unit: c.unit(units).into(), max_abs: peaks[i].0, t_s: peaks[i].1, final_value: last[i] })
+        .collect();
+    Ok(SimReport {
+        scenario: sc.name.clone(),
+        settings: RunSettings {
+            method: sim.method.name().into(),
+            rtol: sim.rtol,
+            atol: sim.atol,
+            output_rate_hz: sim.output_rate_hz,
+            duration_s: sim.duration_s,
+            speed: p.speed,
+            speed_ratio: p.speed / p.model.v_dc,
+            density: sc.flight.density,
+            units,
+        },
+        samples: count,
+        t_end_s: t_end,
+        stop,
+        peaks,
+        detection,
+        work: stats,
+    })
+}

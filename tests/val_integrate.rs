@@ -1,0 +1,118 @@
+//! Time integration against the exact solution x(t) = expm(A t) x0 (and the exact
+//! discretization of a step gust), and rk4's order of convergence.
+
+use flexfly::inputs::GustField;
+use flexfly::integrate::{self, Flow, Grid, Settings};
+use flexfly::model::Model;
+use flexfly::scenario::{Aircraft, Gust, GustShape, Method};
+use flexfly::statespace::{Mat6, StateSpace, Vec6};
+use nalgebra::SMatrix;
+
+fn case1_ss(ratio: f64) -> StateSpace {
+    let m = Model::new(&Aircraft::default(), 0.0023769);
+    StateSpace::new(&m.at_ratio(ratio)).unwrap()
+}
+
+fn x0() -> Vec6 {
+    // 1 deg pitch, a little tip deflection: excites every mode.
+    Vec6::from([0.0, 0.002, 1f64.to_radians(), 0.0, 0.0, 0.0])
+}
+
+fn simulate(ss: &StateSpace, gusts: &[Gust], settings: Settings, grid: Grid) -> Vec<(f64, Vec6)> {
+    let mut field = GustField::new(gusts, ss.speed, grid.dt);
+    let mut out = Vec::new();
+    let mut sink = |_k: usize, t: f64, x: &Vec6, _w: f64| {
+        out.push((t, *x));
+        Flow::Continue
+    };
+    integrate::run(ss, &mut field, x0(), grid, &settings, &|_: &Vec6| false, &mut sink).unwrap();
+    out
+}
+
+/// x(t) for a step gust of `u` from `t_g`: piecewise exact via the augmented exponential.
+fn exact(ss: &StateSpace, t: f64, t_g: f64, u: f64) -> Vec6 {
+    let free = |x: Vec6, dt: f64| (ss.a * dt).exp() * x;
+    if t <= t_g || u == 0.0 {
+        return free(x0(), t);
+    }
+    let xg = free(x0(), t_g);
+    let mut aug = SMatrix::<f64, 7, 7>::zeros();
+    aug.fixed_view_mut::<6, 6>(0, 0).copy_from(&ss.a);
+    aug.fixed_view_mut::<6, 1>(0, 6).copy_from(&(ss.g * u));
+    let e = (aug * (t - t_g)).exp();
+    let phi: Mat6 = e.fixed_view::<6, 6>(0, 0).into();
+    let gam: Vec6 = e.fixed_view::<6, 1>(0, 6).into();
+    phi * xg + gam
+}
+
+fn max_rel_error(ss: &StateSpace, run: &[(f64, Vec6)], t_g: f64, u: f64) -> f64 {
+    let ex: Vec<Vec6> = run.iter().map(|(t, _)| exact(ss, *t, t_g, u)).collect();
+    let scale = ex.iter().map(|x| x.norm()).fold(0.0, f64::max);
+    run.iter().zip(&ex).map(|((_, x), e)| (x - e).norm() / scale).fold(0.0, f64::max)
+}
+
+#[test]
+fn val_dopri5_and_dop853_match_matrix_exponential_to_1e8() {
+    let ss = case1_ss(0.86);
+    let grid = Grid { dt: 1e-3, n: 5000 };
+    for method in [Method::Dopri5, Method::Dop853] {
+        let run = simulate(&ss, &[], Settings { method, rtol: 1e-12, atol: 1e-15, ..Settings::default() }, grid);
+        assert_eq!(run.len(), 5001, "one sample per grid point");
+        for (k, (t, _)) in run.iter().enumerate() {
+            assert_eq!(*t, k as f64 * 1e-3, "samples exactly on the grid");
+        }
+        let err = max_rel_error(&ss, &run, 0.0, 0.0);
+        assert!(err < 1e-8, "{method:?}: max relative error {err:e}");
+    }
+}
+
+#[test]
+fn val_step_gust_off_grid_start_matches_exact_discretization() {
+    // The gust starts between samples (t = 0.1234 s): the integrator must restart there.
+    let ss = case1_ss(0.80);
+    let (t_g, u) = (0.1234, 10.0);
+    let gust = Gust { start: t_g, shape: GustShape::SharpEdged { amplitude: u, duration: None } };
+    let grid = Grid { dt: 1e-3, n: 2000 };
+    for method in [Method::Dopri5, Method::Dop853] {
+        let run = simulate(&ss, std::slice::from_ref(&gust), Settings { method, rtol: 1e-12, atol: 1e-15, ..Settings::default() }, grid);
+        let err = max_rel_error(&ss, &run, t_g, u);
+        assert!(err < 1e-8, "{method:?}: max relative error {err:e}");
+    }
+}
+
+#[test]
+fn val_rk4_converges_at_fourth_order() {
+    let ss = case1_ss(0.86);
+    let grid = Grid { dt: 4e-3, n: 500 };
+    let errs: Vec<f64> = [4e-3, 2e-3, 1e-3]
+        .iter()
+        .map(|&h| {
+            let run = simulate(&ss, &[], Settings { method: Method::Rk4, rk4_step_s: Some(h), ..Settings::default() }, grid);
+            max_rel_error(&ss, &run, 0.0, 0.0)
+        })
+        .collect();
+    for w in errs.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!((order - 4.0).abs() < 0.3, "observed order {order} from errors {errs:?}");
+    }
+}
+
+#[test]
+fn val_amplitude_limit_stops_before_overflow() {
+    // 1.5 V_DC: an aperiodic root near +34/s; without a limit the state would overflow.
+    let ss = case1_ss(1.5);
+    let grid = Grid { dt: 1e-3, n: 200_000 };
+    let mut field = GustField::default();
+    let mut last = Vec6::zeros();
+    let mut n = 0;
+    let lim = 90f64.to_radians();
+    let outcome = integrate::run(&ss, &mut field, x0(), grid, &Settings::default(), &|x: &Vec6| x[2].abs() > lim, &mut |_, _, x, _| {
+        last = *x;
+        n += 1;
+        Flow::Continue
+    })
+    .unwrap();
+    let (t_hit, x_hit) = outcome.limit_hit.expect("limit reached");
+    assert!(x_hit[2].abs() > lim && x_hit.iter().all(|v| v.is_finite()));
+    assert!(last[2].abs() <= lim && n > 10 && (t_hit - (n - 1) as f64 * 1e-3) <= 1e-3 + 1e-12, "t_hit {t_hit}, n {n}");
+}
