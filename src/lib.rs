@@ -10,10 +10,12 @@ pub mod inputs;
 pub mod integrate;
 pub mod error;
 pub mod model;
+pub mod report;
 pub mod scenario;
 pub mod simulate;
 pub mod stability;
 pub mod statespace;
 pub mod units;
+pub mod viz;
 
 pub use error::{Error, NumericError, ScenarioError};

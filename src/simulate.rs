@@ -260,7 +260,7 @@ pub fn run_from(
     let stop_on_growth = sc.detection.stop_on_growth;
     let duration = sim.duration_s;
 
-    let mut flush = |chunk: &mut Vec<Sample>, events: &mut Vec<(f64, bool, String)>, observers: &mut [&mut dyn Observer]| -> Result<(), Error> {
+    let flush = |chunk: &mut Vec<Sample>, events: &mut Vec<(f64, bool, String)>, observers: &mut [&mut dyn Observer]| -> Result<(), Error> {
         for o in observers.iter_mut() {
             o.chunk(chunk)?;
         }

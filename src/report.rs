@@ -1,0 +1,325 @@
+//! Results as JSON values and human-readable tables (modes, stability, locus, simulation).
+
+use std::fmt::Write as _;
+use std::io::Write;
+use std::path::Path;
+
+use nalgebra::Matrix3;
+use serde_json::{Value, json};
+
+use crate::eigen::{self, C64, Label, Root, Tracker};
+use crate::error::{Error, NumericError};
+use crate::model::Model;
+use crate::simulate::{CHANNELS, Observer, Sample, SimReport, StopReason};
+use crate::stability::Stability;
+use crate::units::Units;
+
+fn mat(m: &Matrix3<f64>) -> Value {
+    json!((0..3).map(|i| (0..3).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>())
+}
+
+fn polar(c: C64) -> Value {
+    json!({"magnitude": c.norm(), "phase_deg": if c.norm() == 0.0 { 0.0 } else { c.arg().to_degrees() }})
+}
+
+fn root_json(r: &Root) -> Value {
+    let mut v = json!({
+        "label": r.label.name(),
+        "re": r.lambda.re,
+        "im": r.lambda.im,
+        "frequency_rad_s": r.lambda.im.abs(),
+        "frequency_hz": r.lambda.im.abs() / (2.0 * std::f64::consts::PI),
+        "natural_frequency_rad_s": r.natural_frequency(),
+        "damping_ratio": r.damping_ratio(),
+    });
+    if let Some(s) = &r.shape {
+        v["shape"] = json!({"plunge": polar(s[0]), "tip_deflection": polar(s[1]), "pitch": polar(s[2])});
+    }
+    v
+}
+
+/// The six roots at one speed ratio with shapes, matrices and uncoupled modes.
+pub struct ModesResult {
+    pub speed: f64,
+    pub speed_ratio: f64,
+    pub roots: Vec<Root>,
+    pub mbk: crate::model::Mbk,
+}
+
+pub fn modes(model: &Model, speed_ratio: f64) -> Result<ModesResult, NumericError> {
+    let roots = eigen::labelled_roots(model, speed_ratio)
+        .ok_or_else(|| NumericError::Eigen { speed: speed_ratio * model.v_dc, detail: "root finding failed".into() })?;
+    Ok(ModesResult { speed: speed_ratio * model.v_dc, speed_ratio, roots, mbk: model.at_ratio(speed_ratio) })
+}
+
+impl ModesResult {
+    pub fn to_json(&self, model: &Model, units: Units) -> Value {
+        let unc: Vec<Value> = eigen::uncoupled(&self.mbk)
+            .iter()
+            .flat_map(|(l, rs)| rs.iter().map(move |r| json!({"label": l.name(), "re": r.re, "im": r.im})))
+            .collect();
+        json!({
+            "speed": self.speed,
+            "speed_ratio": self.speed_ratio,
+            "v_dc": model.v_dc,
+            "units": units,
+            "eigenvalues": self.roots.iter().map(root_json).collect::<Vec<_>>(),
+            "uncoupled": unc,
+            "M": mat(&self.mbk.m),
+            "B": mat(&self.mbk.b),
+            "K": mat(&self.mbk.k),
+            "coordinates": ["w/l (plunge, down)", "h/l (tip bending, down)", "theta (pitch, nose up)"],
+        })
+    }
+
+    pub fn to_text(&self, model: &Model, units: Units) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "V = {:.2} {} = {:.4} V_DC (V_DC = {:.2} {})", self.speed, units.speed(), self.speed_ratio, model.v_dc, units.speed());
+        let _ = writeln!(s, "\n{:<12} {:>12} {:>12} {:>10} {:>9} {:>9}", "mode", "Re [1/s]", "Im [rad/s]", "f [Hz]", "zeta", "stable");
+        for r in &self.roots {
+            let _ = writeln!(
+                s,
+                "{:<12} {:>12.5} {:>12.5} {:>10.4} {:>9.4} {:>9}",
+                r.label.name(),
+                r.lambda.re,
+                r.lambda.im,
+                r.lambda.im.abs() / (2.0 * std::f64::consts::PI),
+                r.damping_ratio(),
+                if r.lambda.re > 1e-9 { "NO" } else if r.lambda.re < -1e-9 { "yes" } else { "neutral" }
+            );
+        }
+        let _ = writeln!(s, "\nmode shapes (magnitude, phase relative to pitch):");
+        let _ = writeln!(s, "{:<12} {:>12} {:>22} {:>22} {:>22}", "mode", "Im [rad/s]", "plunge w/l", "pitch theta", "tip bending h/l");
+        for r in self.roots.iter().filter(|r| r.lambda.im >= 0.0) {
+            if let (Some(v), true) = (&r.shape, r.lambda.norm() > 0.0) {
+                let f = |c: C64| format!("{:.4} @ {:+7.1} deg", c.norm(), c.arg().to_degrees());
+                let _ = writeln!(s, "{:<12} {:>12.4} {:>22} {:>22} {:>22}", r.label.name(), r.lambda.im, f(v[0]), f(v[2]), f(v[1]));
+            }
+        }
+        let _ = writeln!(s, "\nuncoupled modes (the paper's dashed loci):");
+        for (l, rs) in eigen::uncoupled(&self.mbk) {
+            let _ = writeln!(s, "  {:<8} {:>10.5} {:+10.5}i", l.name(), rs[0].re, rs[0].im);
+        }
+        s
+    }
+}
+
+pub fn stability_json(st: &Stability, units: Units) -> Value {
+    let mut v = serde_json::to_value(st).unwrap_or(Value::Null);
+    v["units"] = json!(units);
+    v
+}
+
+pub fn stability_text(st: &Stability, units: Units) -> String {
+    let mut s = String::new();
+    let sp = units.speed();
+    let _ = writeln!(s, "cantilever wing divergence V_DC = {:.2} {sp}", st.v_dc);
+    let _ = writeln!(s, "searched V/V_DC = {:.3} .. {:.3}", st.searched[0], st.searched[1]);
+    if st.flutter.is_empty() {
+        let _ = writeln!(s, "flutter: none");
+    } else {
+        let _ = writeln!(s, "flutter crossings:");
+        let _ = writeln!(s, "  {:<14} {:<8} {:>10} {:>12} {:>12} {:>9} {:>8}", "", "mode", "V/V_DC", &format!("V [{sp}]"), "omega [r/s]", "omega/w0", "k");
+        for f in &st.flutter {
+            let _ = writeln!(
+                s,
+                "  {:<14} {:<8} {:>10.6} {:>12.2} {:>12.4} {:>9.4} {:>8.4}",
+                if f.onset { "goes unstable" } else { "restabilizes" },
+                f.mode.name(),
+                f.speed_ratio,
+                f.speed,
+                f.frequency,
+                f.frequency_ratio,
+                f.reduced_frequency
+            );
+        }
+    }
+    match &st.divergence_static {
+        Some(d) => _ = writeln!(s, "static aircraft divergence, Eq. (4): V_DA/V_DC = {:.4} ({:.1} {sp})", d.speed_ratio, d.speed),
+        None => _ = writeln!(s, "static aircraft divergence, Eq. (4): none (ratio under the root negative or infinite)"),
+    }
+    if st.divergence_crossings.is_empty() {
+        let _ = writeln!(s, "dynamic aircraft divergence (real root through zero): none");
+    }
+    for d in &st.divergence_crossings {
+        let _ = writeln!(
+            s,
+            "dynamic aircraft divergence: a real root {} at V/V_DC = {:.6} ({:.1} {sp})",
+            if d.onset { "goes unstable" } else { "restabilizes" },
+            d.speed_ratio,
+            d.speed
+        );
+    }
+    let _ = writeln!(s, "rigid-aircraft static margin: {:+.4} l = {:+.3} wing chords ({})", st.static_margin, st.static_margin_chord, if st.static_margin > 0.0 { "stable" } else { "unstable" });
+    let _ = writeln!(s, "\n{}", st.summary);
+    s
+}
+
+/// Root locus over V/V_DC with tracked labels and uncoupled modes.
+pub struct LocusPoint {
+    pub speed_ratio: f64,
+    pub speed: f64,
+    pub roots: [Root; 4],
+    pub uncoupled: [(Label, [C64; 2]); 2],
+}
+
+pub fn locus(model: &Model, from: f64, to: f64, steps: usize) -> Result<Vec<LocusPoint>, NumericError> {
+    let fail = |r: f64| NumericError::Eigen { speed: r * model.v_dc, detail: "root finding failed".into() };
+    let mut tracker = Tracker::new(model).ok_or_else(|| fail(eigen::LABEL_RATIO))?;
+    let n = steps.max(1);
+    (0..=n)
+        .map(|i| {
+            let r = from + (to - from) * i as f64 / n as f64;
+            let roots = tracker.advance(model, r).ok_or_else(|| fail(r))?;
+            Ok(LocusPoint { speed_ratio: r, speed: r * model.v_dc, roots, uncoupled: eigen::uncoupled(&model.at_ratio(r)) })
+        })
+        .collect()
+}
+
+pub fn locus_json(points: &[LocusPoint], model: &Model) -> Value {
+    json!({
+        "v_dc": model.v_dc,
+        "points": points.iter().map(|p| json!({
+            "speed_ratio": p.speed_ratio,
+            "speed": p.speed,
+            "roots": p.roots.iter().map(|r| json!({"label": r.label.name(), "re": r.lambda.re, "im": r.lambda.im})).collect::<Vec<_>>(),
+            "uncoupled": p.uncoupled.iter().flat_map(|(l, rs)| rs.iter().map(move |r| json!({"label": l.name(), "re": r.re, "im": r.im}))).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>()
+    })
+}
+
+pub fn locus_text(points: &[LocusPoint]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{:>8} {:>22} {:>22} {:>22} {:>22}", "V/V_DC", "pitch (+)", "bending (+)", "uncoupled pitch", "uncoupled bending");
+    for p in points {
+        let pick = |l: Label| {
+            p.roots.iter().filter(|r| r.label == l).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im).then(a.lambda.re.total_cmp(&b.lambda.re))).map(|r| r.lambda)
+        };
+        let f = |c: Option<C64>| c.map_or("-".to_string(), |c| format!("{:.3} {:+.3}i", c.re, c.im));
+        let _ = writeln!(s, "{:>8.4} {:>22} {:>22} {:>22} {:>22}", p.speed_ratio, f(pick(Label::Pitch)), f(pick(Label::Bending)), f(Some(p.uncoupled[0].1[0])), f(Some(p.uncoupled[1].1[0])));
+    }
+    s
+}
+
+/// Writes a file atomically: into a temporary file beside it, renamed on success, so an
+/// existing file is never left half-written.
+pub fn write_atomic(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Error> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let ctx = |what: &str| format!("{what} {}", path.display());
+    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::Io { context: ctx("cannot create a file beside"), source: e })?;
+    {
+        let mut w = std::io::BufWriter::new(tmp.as_file_mut());
+        f(&mut w).map_err(|e| Error::Io { context: ctx("cannot write"), source: e })?;
+        w.flush().map_err(|e| Error::Io { context: ctx("cannot write"), source: e })?;
+    }
+    tmp.persist(path).map_err(|e| Error::Io { context: ctx("cannot write"), source: e.error })?;
+    Ok(())
+}
+
+pub fn locus_csv(points: &[LocusPoint], path: &Path) -> Result<(), Error> {
+    write_atomic(path, |w| {
+        let mut c = csv::Writer::from_writer(w);
+        c.write_record(["speed_ratio", "speed", "label", "coupled", "re", "im"])?;
+        for p in points {
+            for r in &p.roots {
+                c.write_record([p.speed_ratio.to_string(), p.speed.to_string(), r.label.name().into(), "true".into(), r.lambda.re.to_string(), r.lambda.im.to_string()])?;
+            }
+            for (l, rs) in &p.uncoupled {
+                for r in rs {
+                    c.write_record([p.speed_ratio.to_string(), p.speed.to_string(), l.name().into(), "false".into(), r.re.to_string(), r.im.to_string()])?;
+                }
+            }
+        }
+        c.flush()
+    })
+}
+
+/// Streams simulation samples into a CSV file (moved into place only when finished, so an
+/// existing file is never left half-written). Floats use Rust's shortest round-trip form.
+pub struct CsvObserver {
+    path: std::path::PathBuf,
+    tmp: Option<tempfile::NamedTempFile>,
+    writer: std::io::BufWriter<std::fs::File>,
+}
+
+impl CsvObserver {
+    pub fn create(path: &Path, units: Units) -> Result<Self, Error> {
+        let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let ctx = || format!("cannot write {}", path.display());
+        let tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::Io { context: ctx(), source: e })?;
+        let file = tmp.reopen().map_err(|e| Error::Io { context: ctx(), source: e })?;
+        let mut writer = std::io::BufWriter::with_capacity(1 << 16, file);
+        let mut header = vec!["t_s".to_string()];
+        header.extend(CHANNELS.iter().map(|c| c.column(units)));
+        writeln!(writer, "{}", header.join(",")).map_err(|e| Error::Io { context: ctx(), source: e })?;
+        Ok(CsvObserver { path: path.to_path_buf(), tmp: Some(tmp), writer })
+    }
+
+    /// Flushes and moves the file into place.
+    pub fn finish(mut self) -> Result<(), Error> {
+        let ctx = format!("cannot write {}", self.path.display());
+        self.writer.flush().map_err(|e| Error::Io { context: ctx.clone(), source: e })?;
+        if let Some(tmp) = self.tmp.take() {
+            tmp.persist(&self.path).map_err(|e| Error::Io { context: ctx, source: e.error })?;
+        }
+        Ok(())
+    }
+}
+
+impl Observer for CsvObserver {
+    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
+        let io = |e| Error::Io { context: "cannot write CSV".into(), source: e };
+        for s in samples {
+            write!(self.writer, "{}", s.t_s).map_err(io)?;
+            for v in s.values {
+                write!(self.writer, ",{v}").map_err(io)?;
+            }
+            self.writer.write_all(b"\n").map_err(io)?;
+        }
+        Ok(())
+    }
+}
+
+pub fn sim_json(r: &SimReport) -> Value {
+    serde_json::to_value(r).unwrap_or(Value::Null)
+}
+
+pub fn sim_text(r: &SimReport) -> String {
+    let mut s = String::new();
+    let u = r.settings.units;
+    let _ = writeln!(s, "{}", r.scenario);
+    let _ = writeln!(
+        s,
+        "V = {:.2} {} ({:.4} V_DC), {} rtol {:e}, {} samples at {} Hz to t = {:.3} s",
+        r.settings.speed,
+        u.speed(),
+        r.settings.speed_ratio,
+        r.settings.method,
+        r.settings.rtol,
+        r.samples,
+        r.settings.output_rate_hz,
+        r.t_end_s
+    );
+    match &r.stop {
+        StopReason::Completed => {}
+        StopReason::AmplitudeLimit { t_s, channel, limit, .. } => {
+            let _ = writeln!(s, "stopped: amplitude limit |{channel}| > {limit} at t = {t_s:.4} s");
+        }
+        StopReason::GrowthConfirmed { t_s } => _ = writeln!(s, "stopped: growth confirmed at t = {t_s:.4} s"),
+    }
+    let _ = writeln!(s, "\n{:<16} {:>8} {:>14} {:>10} {:>14}", "channel", "unit", "peak |x|", "at t [s]", "final");
+    for p in &r.peaks {
+        let _ = writeln!(s, "{:<16} {:>8} {:>14.6e} {:>10.4} {:>14.6e}", p.channel, p.unit, p.max_abs, p.t_s, p.final_value);
+    }
+    let d = &r.detection;
+    let _ = writeln!(
+        s,
+        "\ndetection: {} (sigma = {:+.4} 1/s{}{}{})",
+        d.verdict.name(),
+        d.growth_rate,
+        if d.frequency > 0.0 { format!(", omega = {:.3} rad/s", d.frequency) } else { String::new() },
+        d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s")),
+        d.time_to_double.map_or(String::new(), |t| format!(", doubles every {t:.3} s"))
+    );
+    s
+}

@@ -1,0 +1,419 @@
+//! Rerun output (the only module that uses `rerun`): recordings of simulations, loci and modes.
+//!
+//! Sinks are opened before any work so an unreachable viewer fails first; a recording always
+//! ends with a bounded flush and a disconnect, so `.rrd` files get their footer and nothing hangs.
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use rerun::{RecordingStream, RecordingStreamBuilder};
+
+use crate::eigen::{C64, Label};
+use crate::error::Error;
+use crate::model::{Model, mode_shape};
+use crate::report::{LocusPoint, ModesResult};
+use crate::scenario::Scenario;
+use crate::simulate::{CHANNELS, Channel, Observer, Prepared, Sample, SimReport};
+
+/// `--connect` without a URL.
+pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
+/// Default deformation exaggeration of the 3-D aircraft (plunge, pitch and bending alike).
+pub const DEFAULT_EXAGGERATION: f64 = 5.0;
+/// 3-D frames per simulated second.
+pub const AIRCRAFT_FPS: f64 = 50.0;
+/// How long a flush may wait for a viewer.
+pub const FLUSH_TIMEOUT: Duration = Duration::from_secs(20);
+/// How long the start-up probe waits for a viewer to accept data.
+pub const CONNECT_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// Where a recording goes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RerunSink {
+    Spawn,
+    Connect(String),
+    Save(PathBuf),
+    Stdout,
+}
+
+fn rr_err(context: &str, e: impl std::fmt::Display) -> Error {
+    Error::Output(format!("rerun: {context}: {e}"))
+}
+
+/// An open recording; `finish` completes it.
+pub struct Recording {
+    rec: RecordingStream,
+    /// (temporary path, final path) for `--save`: moved into place when complete.
+    save: Option<(PathBuf, PathBuf)>,
+    sink: RerunSink,
+}
+
+impl Recording {
+    pub fn open(sink: &RerunSink, recording_name: &str, blueprint: rerun::blueprint::Blueprint) -> Result<Self, Error> {
+        let b = RecordingStreamBuilder::new("flexfly").with_blueprint(blueprint);
+        let mut save = None;
+        let rec = match sink {
+            RerunSink::Spawn => b.spawn().map_err(|e| rr_err("cannot spawn a viewer (is `rerun` on PATH?)", e))?,
+            RerunSink::Connect(url) => b.connect_grpc_opts(url.clone()).map_err(|e| rr_err(&format!("cannot connect to {url}"), e))?,
+            RerunSink::Save(path) => {
+                let tmp = temp_beside(path);
+                let rec = b.save(&tmp).map_err(|e| rr_err(&format!("cannot write {}", path.display()), e))?;
+                save = Some((tmp, path.clone()));
+                rec
+            }
+            RerunSink::Stdout => b.stdout().map_err(|e| rr_err("cannot write to stdout", e))?,
+        };
+        rec.send_recording_name(recording_name).map_err(|e| rr_err("recording name", e))?;
+        let r = Recording { rec, save, sink: sink.clone() };
+        if matches!(sink, RerunSink::Connect(_) | RerunSink::Spawn) {
+            // Probe: with nothing listening, data would only buffer; fail before any work.
+            r.rec.flush_with_timeout(CONNECT_TIMEOUT).map_err(|e| r.unreachable(e))?;
+        }
+        Ok(r)
+    }
+
+    fn unreachable(&self, e: impl std::fmt::Display) -> Error {
+        match &self.sink {
+            RerunSink::Connect(url) => rr_err(&format!("no viewer accepted data at {url} (start one with `rerun`, or use --save FILE.rrd)"), e),
+            _ => rr_err("the viewer did not accept data", e),
+        }
+    }
+
+    pub fn stream(&self) -> &RecordingStream {
+        &self.rec
+    }
+
+    /// Flushes (bounded), disconnects (writes the .rrd footer) and moves a saved file into place.
+    pub fn finish(self) -> Result<(), Error> {
+        let flushed = self.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.unreachable(e));
+        self.rec.disconnect();
+        if let Some((tmp, path)) = &self.save {
+            std::fs::rename(tmp, path).map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e })?;
+        }
+        flushed
+    }
+}
+
+fn temp_beside(path: &Path) -> PathBuf {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "recording.rrd".into());
+    path.with_file_name(format!(".{name}.{}.partial", std::process::id()))
+}
+
+fn color(c: Channel) -> [u8; 3] {
+    match c {
+        Channel::Plunge => [31, 119, 180],
+        Channel::Pitch => [214, 39, 40],
+        Channel::TipDeflection => [44, 160, 44],
+        Channel::PlungeRate => [100, 160, 220],
+        Channel::PitchRate => [240, 120, 120],
+        Channel::TipRate => [120, 200, 120],
+        Channel::Alpha => [148, 103, 189],
+        Channel::LoadFactor => [140, 86, 75],
+        Channel::Gust => [127, 127, 127],
+    }
+}
+
+fn label_color(l: Label) -> [u8; 3] {
+    match l {
+        Label::Pitch => [214, 39, 40],
+        Label::Bending => [31, 119, 180],
+        Label::Altitude => [127, 127, 127],
+        Label::FlightPath => [90, 90, 90],
+    }
+}
+
+/// Wireframe of the aircraft in body axes (x forward, y left, z up) [ft | m] for a
+/// nondimensional tip deflection h/l (positive down), already exaggerated.
+pub struct Geometry {
+    l: f64,
+    sweep: f64,
+    b: f64,
+    root_x: f64,
+    stab_x: f64,
+    stab_span: f64,
+    nose_x: f64,
+    tail_x: f64,
+}
+
+impl Geometry {
+    pub fn new(sc: &Scenario) -> Self {
+        let a = &sc.aircraft;
+        let l = a.semi_span_len;
+        let root_x = -a.wing_position * l;
+        let stab_x = a.stabilizer_position * l;
+        let chord = 2.0 * a.semichord * l;
+        Geometry {
+            l,
+            sweep: a.sweep_deg.to_radians(),
+            b: a.semichord * l,
+            root_x,
+            stab_x,
+            stab_span: (a.stabilizer_effectiveness.max(0.05) * 2.0).sqrt() * l * 0.6,
+            nose_x: stab_x.max(root_x + chord).max(0.3 * l) + 0.25 * l,
+            tail_x: stab_x.min(root_x - 2.0 * chord).min(-0.3 * l) - 0.25 * l,
+        }
+    }
+
+    /// Closed outlines: fuselage, right wing, left wing, stabilizer.
+    pub fn strips(&self, h_tip: f64) -> Vec<Vec<[f32; 3]>> {
+        let (s, c) = self.sweep.sin_cos();
+        let n = 16;
+        let wing = |side: f64| {
+            let mut le = Vec::new();
+            let mut te = Vec::new();
+            for i in 0..=n {
+                let eta = i as f64 / n as f64;
+                let z = -h_tip * self.l * mode_shape(eta);
+                // Axis point (quarter chord), axis direction (-s, -c*side) in (x, y).
+                let (px, py) = (self.root_x - eta * self.l * s, -side * eta * self.l * c);
+                // In-plane normal toward the leading edge.
+                let (nx, ny) = (c, -side * s);
+                le.push([(px + 0.5 * self.b * nx) as f32, (py + 0.5 * self.b * ny) as f32, z as f32]);
+                te.push([(px - 1.5 * self.b * nx) as f32, (py - 1.5 * self.b * ny) as f32, z as f32]);
+            }
+            te.reverse();
+            le.extend(te);
+            le.push(le[0]);
+            le
+        };
+        let w = 0.05 * self.l;
+        let fus = vec![
+            [self.nose_x as f32, 0.0, 0.0],
+            [(self.nose_x - 2.0 * w) as f32, w as f32, 0.0],
+            [self.tail_x as f32, w as f32, 0.0],
+            [self.tail_x as f32, -w as f32, 0.0],
+            [(self.nose_x - 2.0 * w) as f32, -w as f32, 0.0],
+            [self.nose_x as f32, 0.0, 0.0],
+        ];
+        let (sx, ss, sc) = (self.stab_x, self.stab_span, 0.12 * self.l);
+        let stab = vec![
+            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
+            [(sx + 0.25 * sc) as f32, -ss as f32, 0.0],
+            [(sx - 0.75 * sc) as f32, -ss as f32, 0.0],
+            [(sx - 0.75 * sc) as f32, ss as f32, 0.0],
+            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
+        ];
+        vec![fus, wing(1.0), wing(-1.0), stab]
+    }
+}
+
+const STRIP_COLORS: [[u8; 3]; 4] = [[170, 170, 170], [31, 119, 180], [31, 119, 180], [255, 127, 14]];
+
+/// Logs the airframe pose: plunge w/l (down) and pitch theta, exaggerated, at the current time.
+fn log_pose(rec: &RecordingStream, geo: &Geometry, state: &[f64; 6], ex: f64) -> Result<(), Error> {
+    let z = -(state[0] * geo.l * ex) as f32;
+    let theta = (state[2] * ex) as f32;
+    // Nose-up pitch is a rotation about -y (y points left).
+    let tf = rerun::Transform3D::from_translation_rotation(
+        [0.0, 0.0, z],
+        rerun::RotationAxisAngle::new([0.0, -1.0, 0.0], rerun::Angle::from_radians(theta)),
+    );
+    rec.log("aircraft", &tf).map_err(|e| rr_err("log", e))?;
+    rec.log(
+        "aircraft/airframe",
+        &rerun::LineStrips3D::new(geo.strips(state[1] * ex)).with_colors(STRIP_COLORS).with_radii([rerun::Radius::new_ui_points(1.5)]),
+    )
+    .map_err(|e| rr_err("log", e))
+}
+
+fn log_static_aircraft(rec: &RecordingStream) -> Result<(), Error> {
+    rec.log_static("aircraft", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))
+}
+
+/// Records a simulation as it runs: signals in batches, the 3-D aircraft at AIRCRAFT_FPS.
+pub struct SimRecorder {
+    rec: Recording,
+    geo: Geometry,
+    ex: f64,
+    next_frame_t: f64,
+    units: crate::units::Units,
+}
+
+impl SimRecorder {
+    pub fn new(sink: &RerunSink, sc: &Scenario, p: &Prepared, exaggerate: f64) -> Result<Self, Error> {
+        use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView, Vertical};
+        let bp = Blueprint::new(Horizontal::new([
+            Vertical::new([
+                TimeSeriesView::new("pitch, alpha [deg]").with_contents(["/signals/pitch", "/signals/alpha"]).into(),
+                TimeSeriesView::new(format!("plunge, tip deflection [{}]", sc.units.length())).with_contents(["/signals/plunge", "/signals/tip_deflection"]).into(),
+                TimeSeriesView::new("load factor [g], gust").with_contents(["/signals/load_factor", "/signals/gust"]).into(),
+            ])
+            .into(),
+            Vertical::new([
+                Spatial3DView::new(format!("aircraft (deformation x{exaggerate})")).with_origin("/aircraft").into(),
+                TextLogView::new("events").with_origin("/events").into(),
+                TextDocumentView::new("scenario").with_origin("/scenario").into(),
+            ])
+            .with_row_shares([3.0, 1.0, 1.0])
+            .into(),
+        ]));
+        let rec = Recording::open(sink, &sc.name, bp)?;
+        let r = rec.stream();
+        let u = sc.units;
+        for c in CHANNELS {
+            r.log_static(
+                format!("signals/{}", c.name()),
+                &rerun::SeriesLines::new().with_names([format!("{} [{}]", c.name(), c.unit(u))]).with_colors([color(c)]),
+            )
+            .map_err(|e| rr_err("log", e))?;
+        }
+        let doc = format!(
+            "# {}\n\n{}\n\nV = {:.2} {} = {:.4} V_DC, deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
+            sc.name,
+            sc.description,
+            p.speed,
+            u.speed(),
+            p.speed / p.model.v_dc,
+            sc.resolved_text()
+        );
+        r.log_static("scenario", &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
+        log_static_aircraft(r)?;
+        Ok(SimRecorder { geo: Geometry::new(sc), rec, ex: exaggerate, next_frame_t: 0.0, units: u })
+    }
+
+    /// Completes the recording: the verdict as a last event, then flush and footer.
+    pub fn finish(mut self, report: Option<&SimReport>) -> Result<(), Error> {
+        if let Some(r) = report {
+            let d = &r.detection;
+            let msg = format!(
+                "verdict: {} (sigma = {:+.4} 1/s, omega = {:.3} rad/s{})",
+                d.verdict.name(),
+                d.growth_rate,
+                d.frequency,
+                d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s"))
+            );
+            let level = if matches!(d.verdict, crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence) { "WARN" } else { "INFO" };
+            self.log_event(r.t_end_s, level, &msg)?;
+        }
+        let _ = &mut self.units;
+        self.rec.finish()
+    }
+
+    fn log_event(&self, t: f64, level: &str, msg: &str) -> Result<(), Error> {
+        let r = self.rec.stream();
+        r.set_duration_secs("sim_time", t);
+        r.log("events", &rerun::TextLog::new(msg).with_level(rerun::TextLogLevel::from(level))).map_err(|e| rr_err("log", e))
+    }
+}
+
+impl Observer for SimRecorder {
+    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
+        if samples.is_empty() {
+            return Ok(());
+        }
+        let r = self.rec.stream();
+        let times: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
+        for c in CHANNELS {
+            let values: Vec<f64> = samples.iter().map(|s| s.get(c)).collect();
+            r.send_columns(
+                format!("signals/{}", c.name()),
+                [rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied())],
+                rerun::Scalars::new(values).columns_of_unit_batches().map_err(|e| rr_err("columns", e))?,
+            )
+            .map_err(|e| rr_err("send_columns", e))?;
+        }
+        for s in samples {
+            if s.t_s + 1e-12 >= self.next_frame_t {
+                r.set_duration_secs("sim_time", s.t_s);
+                log_pose(r, &self.geo, &s.state, self.ex)?;
+                self.next_frame_t += 1.0 / AIRCRAFT_FPS;
+            }
+        }
+        Ok(())
+    }
+
+    fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
+        self.log_event(t_s, if warn { "WARN" } else { "INFO" }, message)
+    }
+}
+
+/// Records a root locus on the `airspeed` timeline (sequence, V/V_DC x 10^4): roots as points
+/// in the s-plane coloured by label, plus the whole locus as static paths.
+pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Result<(), Error> {
+    use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView};
+    let bp = Blueprint::new(Horizontal::new([Spatial2DView::new("s-plane (Re, Im) [1/s]").with_origin("/locus").into()]));
+    let rec = Recording::open(sink, &format!("{} — root locus", sc.name), bp)?;
+    let r = rec.stream();
+    let mut paths: Vec<(Label, bool, Vec<[f32; 2]>)> = Vec::new();
+    for (i, l) in [Label::Pitch, Label::Bending].into_iter().enumerate() {
+        for upper in [true, false] {
+            let path: Vec<[f32; 2]> = pts
+                .iter()
+                .filter_map(|p| {
+                    let mut rs: Vec<C64> = p.roots.iter().filter(|r| r.label == l).map(|r| r.lambda).collect();
+                    rs.sort_by(|a, b| b.im.total_cmp(&a.im).then(b.re.total_cmp(&a.re)));
+                    let z = if upper { rs.first() } else { rs.last() }?;
+                    Some([z.re as f32, z.im as f32])
+                })
+                .collect();
+            let _ = i;
+            paths.push((l, upper, path));
+        }
+    }
+    r.log_static(
+        "locus/paths",
+        &rerun::LineStrips2D::new(paths.iter().map(|p| p.2.clone())).with_colors(paths.iter().map(|p| label_color(p.0))).with_labels(paths.iter().map(|p| p.0.name())),
+    )
+    .map_err(|e| rr_err("log", e))?;
+    for p in pts {
+        r.set_time_sequence("airspeed", (p.speed_ratio * 1e4).round() as i64);
+        r.log(
+            "locus/roots",
+            &rerun::Points2D::new(p.roots.iter().map(|x| [x.lambda.re as f32, x.lambda.im as f32]))
+                .with_colors(p.roots.iter().map(|x| label_color(x.label)))
+                .with_labels(p.roots.iter().map(|x| format!("{} {:.3}{:+.3}i @ {:.3} V_DC", x.label.name(), x.lambda.re, x.lambda.im, p.speed_ratio)))
+                .with_radii([rerun::Radius::new_ui_points(5.0)]),
+        )
+        .map_err(|e| rr_err("log", e))?;
+        r.log(
+            "locus/uncoupled",
+            &rerun::Points2D::new(p.uncoupled.iter().flat_map(|(_, rs)| rs.iter().map(|z| [z.re as f32, z.im as f32])))
+                .with_colors([[160, 160, 160]])
+                .with_radii([rerun::Radius::new_ui_points(3.0)]),
+        )
+        .map_err(|e| rr_err("log", e))?;
+    }
+    rec.finish()
+}
+
+/// Records the eigenvalue table and, with `animate`, a mode shape on the 3-D aircraft over two
+/// periods (timeline `mode_time`): xi(t) = Re(v e^{i omega t}), scaled to the exaggeration.
+pub fn record_modes(sink: &RerunSink, sc: &Scenario, model: &Model, res: &ModesResult, animate: Option<&str>, ex: f64) -> Result<(), Error> {
+    use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView};
+    let bp = Blueprint::new(Horizontal::new([
+        Spatial3DView::new("mode shape").with_origin("/aircraft").into(),
+        TextDocumentView::new("eigenvalues").with_origin("/modes").into(),
+    ]));
+    let rec = Recording::open(sink, &format!("{} — modes", sc.name), bp)?;
+    let r = rec.stream();
+    r.log_static("modes", &rerun::TextDocument::new(format!("```\n{}\n```", res.to_text(model, sc.units))).with_media_type(rerun::MediaType::markdown()))
+        .map_err(|e| rr_err("log", e))?;
+    log_static_aircraft(r)?;
+    if let Some(name) = animate {
+        let label = match name {
+            "pitch" => Label::Pitch,
+            "bending" => Label::Bending,
+            other => return Err(Error::Usage(format!("--animate: expected `pitch` or `bending`, found `{other}`"))),
+        };
+        let root = res
+            .roots
+            .iter()
+            .filter(|x| x.label == label && x.lambda.im >= 0.0)
+            .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+            .ok_or_else(|| Error::Usage(format!("no {name} root at this speed")))?;
+        let v = root.shape.ok_or_else(|| Error::Usage("mode has no shape".into()))?;
+        let omega = root.lambda.im.abs().max(1e-3);
+        let geo = Geometry::new(sc);
+        // Scale: largest component to 0.05 (w/l, h/l) or 0.05 rad before exaggeration.
+        let scale = 0.05 / v.iter().map(|c| c.norm()).fold(1e-12, f64::max);
+        let period = 2.0 * std::f64::consts::PI / omega;
+        let frames = 120;
+        for i in 0..=frames {
+            let t = 2.0 * period * i as f64 / frames as f64;
+            let ph = C64::new(0.0, omega * t).exp();
+            let xi = [(v[0] * ph).re * scale, (v[1] * ph).re * scale, (v[2] * ph).re * scale];
+            r.set_duration_secs("mode_time", t);
+            log_pose(r, &geo, &[xi[0], xi[1], xi[2], 0.0, 0.0, 0.0], ex / DEFAULT_EXAGGERATION)?;
+        }
+    }
+    rec.finish()
+}
