@@ -14,7 +14,7 @@ pub enum ScenarioError {
     Syntax { file: PathBuf, message: String },
     #[error("{}: missing key `{key}`", file.display())]
     Missing { file: PathBuf, key: String },
-    #[error("{}: unknown key `{key}`; expected one of {expected}", file.display())]
+    #[error("{}: unknown key `{key}`; expected {expected}", file.display())]
     Unknown { file: PathBuf, key: String, expected: String },
     #[error("{}: `{key}`: expected {expected}, found {found}", file.display())]
     Invalid { file: PathBuf, key: String, expected: String, found: String },

@@ -673,7 +673,7 @@ fn validate_gust(
             return Err(ScenarioError::Unknown {
                 file: file.to_path_buf(),
                 key: key(k),
-                expected: format!("for type = \"{}\": `type`, `start`, {}", g.kind, allowed.iter().map(|a| format!("`{a}`")).collect::<Vec<_>>().join(", ")),
+                expected: format!("for type = \"{}\" one of `type`, `start`, {}", g.kind, allowed.iter().map(|a| format!("`{a}`")).collect::<Vec<_>>().join(", ")),
             });
         }
     }

@@ -1,0 +1,77 @@
+//! The binary: exit codes, JSON shapes, files left intact on error.
+
+use std::process::Command;
+
+fn flexfly() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_flexfly"))
+}
+
+#[test]
+fn bad_scenario_exits_2_with_file_and_key() {
+    let out = flexfly().args(["stability", "scenarios/case1_x045.toml", "--set", "aircraft.mass_ratio=0"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("scenarios/case1_x045.toml: `aircraft.mass_ratio`: expected a number > 0, found 0"), "{err}");
+}
+
+#[test]
+fn missing_file_exits_2() {
+    let out = flexfly().args(["modes", "no/such.toml"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no/such.toml: cannot read"));
+}
+
+#[test]
+fn modes_json_has_documented_keys() {
+    let out = flexfly().args(["modes", "scenarios/case1_x045.toml", "--speed-ratio", "0.86", "--json"]).output().unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 6);
+    assert!((v["speed_ratio"].as_f64().unwrap() - 0.86).abs() < 1e-12);
+    for k in ["speed", "M", "B", "K"] {
+        assert!(!v[k].is_null(), "{k}");
+    }
+    let pitch = v["eigenvalues"].as_array().unwrap().iter().find(|e| e["label"] == "pitch" && e["im"].as_f64().unwrap() > 0.0).unwrap();
+    assert!((pitch["re"].as_f64().unwrap() + 0.69311).abs() < 1e-4);
+}
+
+#[test]
+fn stability_json_has_documented_keys() {
+    let out = flexfly().args(["stability", "scenarios/case1_x045.toml", "--json"]).output().unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((v["v_dc"].as_f64().unwrap() - 2036.8).abs() < 0.1);
+    let f = &v["flutter"][0];
+    assert!((f["speed_ratio"].as_f64().unwrap() - 0.867).abs() < 1e-3 && f["frequency"].as_f64().is_some() && f["speed"].as_f64().is_some());
+    assert!((v["divergence_static"]["speed_ratio"].as_f64().unwrap() - 2.585).abs() < 1e-3);
+    assert!(v["divergence_dynamic"]["speed_ratio"].as_f64().is_some());
+}
+
+#[test]
+fn simulate_csv_header_and_no_nan_at_amplitude_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("run.csv");
+    let out = flexfly()
+        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--json", "--set", "flight.speed_ratio=1.5", "--set", "simulation.duration=20", "--csv"])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["stop"]["reason"], "amplitude_limit");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(header.starts_with("t_s,plunge_ft,pitch_deg,tip_deflection_ft,"), "{header}");
+    assert!(!text.contains("NaN") && !text.contains("inf"));
+    assert!(text.lines().count() > 10);
+}
+
+#[test]
+fn failed_run_leaves_existing_csv_untouched() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("keep.csv");
+    std::fs::write(&csv, "precious\n").unwrap();
+    let out = flexfly().args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--set", "simulation.rtol=-1", "--csv"]).arg(&csv).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "precious\n");
+}

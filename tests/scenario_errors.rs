@@ -1,0 +1,94 @@
+//! Scenario validation: exact error messages naming the file, the key and what was expected.
+
+use std::path::Path;
+
+use flexfly::scenario::{self, SpeedSpec};
+
+const GOOD: &str = include_str!("../scenarios/case1_x045.toml");
+
+fn err(text: &str, set: &[&str]) -> String {
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    scenario::from_str(text, Path::new("s.toml"), &set).unwrap_err().to_string()
+}
+
+#[test]
+fn bundled_case1_parses_with_paper_values() {
+    let sc = scenario::from_str(GOOD, Path::new("s.toml"), &[]).unwrap();
+    assert_eq!(sc.aircraft, flexfly::scenario::Aircraft::default());
+    assert_eq!(sc.flight.speed, SpeedSpec::Ratio(0.9));
+}
+
+#[test]
+fn unknown_key_names_file_key_and_alternatives() {
+    let e = err(&GOOD.replace("bending_frequency", "bendng_frequency"), &[]);
+    assert!(e.starts_with("s.toml: unknown key `aircraft.bendng_frequency`; expected one of `sweep_deg`"), "{e}");
+}
+
+#[test]
+fn missing_key_is_named() {
+    let e = err(&GOOD.replace("semi_span = 15.0\n", ""), &[]);
+    assert_eq!(e, "s.toml: missing key `aircraft.semi_span`");
+}
+
+#[test]
+fn out_of_range_values_say_what_was_expected() {
+    assert_eq!(err(GOOD, &["aircraft.mass_ratio=-0.1"]), "s.toml: `aircraft.mass_ratio`: expected a number > 0, found -0.1");
+    assert_eq!(
+        err(GOOD, &["aircraft.sweep_deg=-95"]),
+        "s.toml: `aircraft.sweep_deg`: expected a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep), found -95"
+    );
+    assert_eq!(err(GOOD, &["aircraft.bending_frequency=0"]), "s.toml: `aircraft.bending_frequency`: expected a number > 0, found 0");
+}
+
+#[test]
+fn speed_and_speed_ratio_exactly_one() {
+    assert_eq!(err(GOOD, &["flight.speed=1800"]), "s.toml: `flight.speed`: expected exactly one of flight.speed and flight.speed_ratio, found both");
+    assert_eq!(
+        err(&GOOD.replace("speed_ratio = 0.9\n", ""), &[]),
+        "s.toml: `flight.speed`: expected exactly one of flight.speed and flight.speed_ratio, found neither"
+    );
+}
+
+#[test]
+fn wrong_type_names_key() {
+    let e = err(GOOD, &["aircraft.mass_ratio=\"heavy\""]);
+    assert_eq!(e, "s.toml: `aircraft.mass_ratio`: expected f64, found string \"heavy\"");
+}
+
+#[test]
+fn negative_density_is_rejected() {
+    let e = err(GOOD, &["flight.density=-1"]);
+    assert_eq!(e, "s.toml: `flight.density`: expected a number > 0, found -1");
+}
+
+#[test]
+fn set_override_of_unknown_section_key_is_an_error() {
+    let e = err(GOOD, &["aircraft.wingspan=3"]);
+    assert!(e.starts_with("s.toml: unknown key `aircraft.wingspan`"), "{e}");
+    let e = err(GOOD, &["nonsense"]);
+    assert_eq!(e, "s.toml: --set nonsense: expected section.key=value");
+}
+
+#[test]
+fn set_override_changes_value_before_validation() {
+    let sc = scenario::from_str(GOOD, Path::new("s.toml"), &["aircraft.wing_position=0.33".into(), "flight.speed_ratio=0.5".into()]).unwrap();
+    assert_eq!(sc.aircraft.wing_position, 0.33);
+    assert_eq!(sc.flight.speed, SpeedSpec::Ratio(0.5));
+}
+
+#[test]
+fn gust_keys_are_checked_per_type() {
+    let text = format!("{GOOD}\n[[gust]]\ntype = \"sine\"\namplitude = 3.0\nfrequency = 20.0\ngradient = 100.0\n");
+    let e = err(&text, &[]);
+    assert_eq!(e, "s.toml: unknown key `gust[0].gradient`; expected for type = \"sine\" one of `type`, `start`, `amplitude`, `frequency`, `frequency_end`, `duration`");
+    let text = format!("{GOOD}\n[[gust]]\ntype = \"gale\"\n");
+    assert_eq!(err(&text, &[]), "s.toml: `gust[0].type`: expected \"one_minus_cosine\", \"sharp_edged\", \"sine\", \"dryden\" or \"table\", found \"gale\"");
+    let text = format!("{GOOD}\n[[gust]]\ntype = \"one_minus_cosine\"\ngradient = 500.0\namplitude = \"cs25\"\nfg = 1.0\n");
+    assert_eq!(err(&text, &[]), "s.toml: `gust[0].gradient`: expected a gust gradient H within 30 to 350 ft (9 to 107 m), found 500");
+}
+
+#[test]
+fn syntax_error_names_file() {
+    let e = err("name = ", &[]);
+    assert!(e.starts_with("s.toml: not valid TOML:"), "{e}");
+}
