@@ -15,7 +15,9 @@ pub mod scenario;
 pub mod simulate;
 pub mod stability;
 pub mod statespace;
+pub mod sysid;
 pub mod units;
+pub mod validate;
 pub mod viz;
 
 pub use error::{Error, NumericError, ScenarioError};

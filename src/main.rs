@@ -106,6 +106,21 @@ enum Command {
         #[command(flatten)]
         rerun: RerunArgs,
     },
+    /// Check the eigenvalues against modes identified (ERA) from a simulated free response
+    Validate {
+        scenario: PathBuf,
+        /// Relative tolerance on each root
+        #[arg(long, default_value_t = 1e-3)]
+        tolerance: f64,
+        /// Identification window after the gusts [s]
+        #[arg(long, default_value_t = 2.0)]
+        window: f64,
+        /// Also bracket the flutter speed from time-domain runs alone
+        #[arg(long)]
+        flutter_search: bool,
+        #[arg(long)]
+        json: bool,
+    },
     /// Integrate a perturbed flight in time (initial disturbance and gusts)
     Simulate {
         scenario: PathBuf,
@@ -135,7 +150,7 @@ fn print_json(v: &serde_json::Value) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn run(cli: Cli) -> anyhow::Result<()> {
+fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Modes { scenario, speed_ratio, speed, json, animate, exaggerate, rerun } => {
             let sc = load(&scenario, &cli.set)?;
@@ -186,6 +201,28 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 print!("{}", report::locus_text(&pts));
             }
         }
+        Command::Validate { scenario, tolerance, window, flutter_search, json } => {
+            let sc = load(&scenario, &cli.set)?;
+            if !(tolerance > 0.0 && window > 0.0) {
+                return Err(Error::Usage(format!("--tolerance/--window: expected positive numbers, found {tolerance}, {window}")).into());
+            }
+            let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, ..Default::default() };
+            let v = flexfly::validate::validate(&sc, &opts)?;
+            let fs = if flutter_search { Some(flexfly::validate::flutter_search(&sc, 0.1, 2.0, 38, 1e-4, &opts)?) } else { None };
+            if json {
+                let mut j = serde_json::to_value(&v)?;
+                if let Some(f) = &fs {
+                    j["flutter_search"] = serde_json::to_value(f)?;
+                }
+                print_json(&j)?;
+            } else {
+                print!("{}", report::validation_text(&v, fs.as_ref()));
+            }
+            let fs_ok = fs.as_ref().is_none_or(|f| f.rel_difference.is_none_or(|d| d <= 1e-3) && f.time_domain.is_some() == f.eigen.is_some());
+            if !(v.pass && fs_ok) {
+                return Ok(ExitCode::from(1));
+            }
+        }
         Command::Simulate { scenario, csv, json, exaggerate, quiet, rerun } => {
             let sc = load(&scenario, &cli.set)?;
             let prepared = flexfly::simulate::prepare(&sc)?;
@@ -230,13 +267,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
             let usage = matches!(e.downcast_ref::<Error>(), Some(Error::Scenario(_) | Error::Usage(_)));

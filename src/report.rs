@@ -323,3 +323,32 @@ pub fn sim_text(r: &SimReport) -> String {
     );
     s
 }
+
+pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::validate::FlutterSearch>) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "free response at V = {:.2} ({:.4} V_DC), ERA over plunge, bending, pitch: {} samples, t = {:.3} .. {:.3} s", v.speed, v.speed_ratio, v.samples, v.window[0], v.window[1]);
+    let _ = writeln!(s, "{:<9} {:>24} {:>24} {:>10} {:>8} {:>6}", "mode", "eigenvalue", "identified", "rel error", "tol", "");
+    for m in &v.modes {
+        let _ = writeln!(
+            s,
+            "{:<9} {:>24} {:>24} {:>10.2e} {:>8.0e} {:>6}",
+            m.label.name(),
+            format!("{:.5} {:+.5}i", m.eigen.re, m.eigen.im),
+            format!("{:.5} {:+.5}i", m.identified.re, m.identified.im),
+            m.rel_error,
+            m.tolerance,
+            if m.pass { "pass" } else { "FAIL" }
+        );
+        if let Some(n) = &m.note {
+            let _ = writeln!(s, "          note: {n}");
+        }
+    }
+    let _ = writeln!(s, "{}", if v.pass { "PASS: the time domain confirms the eigenvalues" } else { "FAIL: the time domain disagrees with the eigenvalues" });
+    if let Some(f) = fs {
+        match (f.time_domain, f.eigen) {
+            (Some(t), Some(e)) => _ = writeln!(s, "flutter speed: time domain {:.5} V_DC ({:.3} rad/s), eigen analysis {:.5} V_DC, difference {:.1e} ({} runs)", t, f.time_domain_frequency.unwrap_or(0.0), e, f.rel_difference.unwrap_or(0.0), f.runs),
+            (t, e) => _ = writeln!(s, "flutter speed: time domain {t:?}, eigen analysis {e:?} ({} runs)", f.runs),
+        }
+    }
+    s
+}

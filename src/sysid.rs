@@ -1,0 +1,98 @@
+//! Modal identification from sampled free responses: the Eigensystem Realization Algorithm.
+//!
+//! For a free response y_k = C A_d^k x0 of several outputs, the block Hankel matrices
+//! H0[i,j] = y_{i+j} and H1[i,j] = y_{i+j+1} give, from the rank-n SVD H0 = U S V^T,
+//! A_d = S^-1/2 U^T H1 V S^-1/2; its eigenvalues z map to s = ln(z) / dt.
+
+use nalgebra::{Complex, DMatrix};
+
+use crate::eigen::C64;
+use crate::error::NumericError;
+
+/// Identified continuous-time poles with their singular values (for diagnostics).
+#[derive(Debug, Clone)]
+pub struct Identified {
+    pub poles: Vec<C64>,
+    pub singular_values: Vec<f64>,
+    /// Sample interval used [s].
+    pub dt: f64,
+}
+
+/// ERA on `outputs[k][channel]`, sampled every `dt` [s], for a model of order `order`.
+/// Channels are scaled to unit RMS first, so no output dominates by its units.
+pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, NumericError> {
+    let n = outputs.len();
+    let p = outputs.first().map_or(0, |v| v.len());
+    if p == 0 || n < 2 * order + 4 {
+        return Err(NumericError::Other(format!("ERA needs at least {} samples, got {n}", 2 * order + 4)));
+    }
+    let mut scale = vec![0.0; p];
+    for y in outputs {
+        for (s, v) in scale.iter_mut().zip(y) {
+            *s += v * v;
+        }
+    }
+    let scale: Vec<f64> = scale.iter().map(|s| { let r = (s / n as f64).sqrt(); if r > 0.0 { 1.0 / r } else { 0.0 } }).collect();
+    // Rows r (block), columns c with r + c = n - 1 (H1 needs one more sample); square-ish in
+    // the number of scalar rows and columns.
+    let c = ((n - 1) * p / (p + 1)).max(order + 1).min(n - 2);
+    let r = (n - 1 - c).max(1);
+    if r * p < order || c < order {
+        return Err(NumericError::Other(format!("ERA: window too short for order {order}")));
+    }
+    let h = |shift: usize| {
+        DMatrix::from_fn(r * p, c, |i, j| {
+            let (blk, ch) = (i / p, i % p);
+            outputs[blk + j + shift][ch] * scale[ch]
+        })
+    };
+    let h0 = h(0);
+    let h1 = h(1);
+    let svd = h0.svd(true, true);
+    let (u, vt) = (svd.u.ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?, svd.v_t.ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?);
+    // Sort singular values descending (nalgebra does not guarantee order).
+    let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
+    idx.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
+    let sv: Vec<f64> = idx.iter().map(|&i| svd.singular_values[i]).collect();
+    let order = order.min(sv.iter().filter(|&&s| s > sv[0] * 1e-13).count());
+    if order == 0 {
+        return Err(NumericError::Other("ERA: zero response".into()));
+    }
+    let un = DMatrix::from_fn(r * p, order, |i, j| u[(i, idx[j])]);
+    let vn = DMatrix::from_fn(c, order, |i, j| vt[(idx[j], i)]);
+    let s_inv_sqrt = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(order, sv[..order].iter().map(|s| 1.0 / s.sqrt())));
+    let ad = &s_inv_sqrt * un.transpose() * &h1 * &vn * &s_inv_sqrt;
+    let z = ad.complex_eigenvalues();
+    let poles = z
+        .iter()
+        .map(|z: &Complex<f64>| {
+            let s = z.ln() / dt;
+            if s.im.abs() < 1e-9 { C64::new(s.re, 0.0) } else { s }
+        })
+        .collect();
+    Ok(Identified { poles, singular_values: sv, dt })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn val_era_recovers_two_damped_modes_exactly() {
+        let (s1, s2) = (C64::new(-0.7, 23.3), C64::new(-15.4, 29.7));
+        let dt = 0.004;
+        let out: Vec<Vec<f64>> = (0..250)
+            .map(|k| {
+                let t = k as f64 * dt;
+                let a = (s1 * t).exp();
+                let b = (s2 * t).exp();
+                vec![(a * C64::new(1.0, 0.3)).re + (b * C64::new(0.2, -0.1)).re, (a * C64::new(0.1, 0.0)).re + (b * C64::new(1.0, 0.5)).re]
+            })
+            .collect();
+        let id = era(&out, dt, 4).unwrap();
+        for s in [s1, s2, s1.conj(), s2.conj()] {
+            let best = id.poles.iter().map(|p| (p - s).norm() / s.norm()).fold(f64::INFINITY, f64::min);
+            assert!(best < 1e-8, "{s}: {best:e} in {:?}", id.poles);
+        }
+    }
+}

@@ -1,0 +1,226 @@
+//! Time-domain validation of the eigen analysis: modes identified (ERA) from simulated free
+//! responses, compared root by root; the flutter speed bracketed from time-domain runs alone.
+
+use serde::Serialize;
+
+use crate::eigen::{self, C64, Label};
+use crate::error::{Error, NumericError};
+use crate::scenario::{GustShape, Initial, Scenario, SpeedSpec};
+use crate::simulate::{self, Observer, Sample};
+use crate::sysid;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ValidateOptions {
+    /// Pass/fail tolerance on |s_id - s_eig| / |s_eig|, default 1e-3.
+    pub tolerance: f64,
+    /// Relaxed tolerance for modes that decay below the noise floor within the window, default 1e-2.
+    pub faded_tolerance: f64,
+    /// Identification window [s], default 2.
+    pub window_s: f64,
+}
+
+impl Default for ValidateOptions {
+    fn default() -> Self {
+        ValidateOptions { tolerance: 1e-3, faded_tolerance: 1e-2, window_s: 2.0 }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Complex {
+    pub re: f64,
+    pub im: f64,
+}
+
+impl From<C64> for Complex {
+    fn from(c: C64) -> Self {
+        Complex { re: c.re, im: c.im }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ModeCheck {
+    pub label: Label,
+    pub eigen: Complex,
+    pub identified: Complex,
+    pub rel_error: f64,
+    pub tolerance: f64,
+    pub pass: bool,
+    /// Why a relaxed tolerance applies, if it does.
+    pub note: Option<String>,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Validation {
+    pub pass: bool,
+    pub speed: f64,
+    pub speed_ratio: f64,
+    /// Start and end of the identification window [s].
+    pub window: [f64; 2],
+    pub samples: usize,
+    pub modes: Vec<ModeCheck>,
+}
+
+struct Collect {
+    t: Vec<f64>,
+    x: Vec<[f64; 6]>,
+    from_t: f64,
+}
+
+impl Observer for Collect {
+    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
+        for s in samples.iter().filter(|s| s.t_s >= self.from_t - 1e-12) {
+            self.t.push(s.t_s);
+            self.x.push(s.state);
+        }
+        Ok(())
+    }
+}
+
+/// A default disturbance that excites every mode: pitch, bending and their rates.
+pub fn default_initial(l: f64) -> Initial {
+    Initial { pitch_deg: 1.0, tip_deflection: 0.01 * l, tip_rate: 0.2 * l, pitch_rate_deg_s: 5.0, ..Initial::default() }
+}
+
+/// End of the last gust [s] (identification starts after it); error for endless gusts.
+fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
+    let mut end: f64 = 0.0;
+    for (i, g) in sc.gusts.iter().enumerate() {
+        let e = match &g.shape {
+            GustShape::OneMinusCosine { gradient, .. } => Some(g.start + 2.0 * gradient / speed),
+            GustShape::SharpEdged { duration, .. } | GustShape::Sine { duration, .. } | GustShape::Dryden { duration, .. } => duration.map(|d| g.start + d),
+            GustShape::Table { t_s, .. } => Some(g.start + t_s[t_s.len() - 1]),
+        };
+        end = end.max(e.ok_or_else(|| Error::Usage(format!("validate identifies the free response after the gusts, but gust[{i}] has no end: give it a `duration`")))?);
+    }
+    Ok(end)
+}
+
+/// Simulates the scenario's free response (after its gusts) and identifies the modes.
+pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
+    let p = simulate::prepare(sc)?;
+    let l = sc.aircraft.semi_span_len;
+    let init = if sc.initial.is_zero() && sc.gusts.is_empty() { default_initial(l) } else { sc.initial };
+    let t0 = gusts_end(sc, p.speed)?;
+    let mut run_sc = sc.clone();
+    run_sc.simulation.duration_s = t0 + opts.window_s;
+    run_sc.simulation.rtol = sc.simulation.rtol.min(1e-11);
+    run_sc.simulation.atol = sc.simulation.atol.min(1e-15);
+    run_sc.detection.stop_on_growth = false;
+    let mut col = Collect { t: Vec::new(), x: Vec::new(), from_t: t0 };
+    let x0 = simulate::initial_state(&init, l);
+    simulate::run_from(&run_sc, &p, x0, &mut [&mut col], &mut |_| {})?;
+    let n = col.x.len();
+    if n < 60 {
+        return Err(NumericError::Other(format!("only {n} free-response samples before the amplitude limit; too few to identify the modes")).into());
+    }
+    // Decimate to at most ~320 samples: the Hankel matrices stay small, |s| dt stays << pi.
+    let q = (n / 320).max(1);
+    let dt = q as f64 / sc.simulation.output_rate_hz;
+    let outputs: Vec<Vec<f64>> = col.x.iter().step_by(q).map(|x| vec![x[0], x[1], x[2]]).collect();
+    let id = sysid::era(&outputs, dt, 6)?;
+    let window_len = col.t[n - 1] - col.t[0];
+    let roots = eigen::labelled_roots(&p.model, p.speed / p.model.v_dc)
+        .ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: "root finding failed".into() })?;
+    let mut used = vec![false; id.poles.len()];
+    let mut modes = Vec::new();
+    for r in roots.iter().filter(|r| !matches!(r.label, Label::Altitude | Label::FlightPath)) {
+        let (j, best) = id
+            .poles
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| !used[*j])
+            .min_by(|a, b| (a.1 - r.lambda).norm().total_cmp(&(b.1 - r.lambda).norm()))
+            .map(|(j, z)| (j, *z))
+            .ok_or_else(|| NumericError::Other("ERA found fewer poles than the model has".into()))?;
+        used[j] = true;
+        let rel = (best - r.lambda).norm() / r.lambda.norm();
+        // A mode whose amplitude falls by more than 1e6 within the window leaves too little
+        // signal above round-off for the strict tolerance.
+        let fade = (r.lambda.re * window_len).exp();
+        let (tolerance, note) = if fade < 1e-6 {
+            (opts.faded_tolerance, Some(format!("decays by {fade:.1e} within the {window_len:.2} s window: below the noise floor, tolerance {:.0e}", opts.faded_tolerance)))
+        } else {
+            (opts.tolerance, None)
+        };
+        modes.push(ModeCheck { label: r.label, eigen: r.lambda.into(), identified: best.into(), rel_error: rel, tolerance, pass: rel <= tolerance, note });
+    }
+    Ok(Validation {
+        pass: modes.iter().all(|m| m.pass),
+        speed: p.speed,
+        speed_ratio: p.speed / p.model.v_dc,
+        window: [col.t[0], col.t[n - 1]],
+        samples: outputs.len(),
+        modes,
+    })
+}
+
+/// Largest growth rate of an identified oscillatory pole (|Im| > 0.5 rad/s) at V/V_DC = r,
+/// from a free response alone.
+pub fn time_domain_growth(sc: &Scenario, r: f64, opts: &ValidateOptions) -> Result<(f64, f64), Error> {
+    let mut s = sc.clone();
+    s.flight.speed = SpeedSpec::Ratio(r);
+    s.gusts.clear();
+    s.initial = default_initial(sc.aircraft.semi_span_len);
+    let v = validate(&s, opts)?;
+    let best = v
+        .modes
+        .iter()
+        .filter(|m| m.identified.im.abs() > 0.5)
+        .max_by(|a, b| a.identified.re.total_cmp(&b.identified.re))
+        .map(|m| (m.identified.re, m.identified.im.abs()))
+        .unwrap_or((f64::NEG_INFINITY, 0.0));
+    Ok(best)
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FlutterSearch {
+    /// Time-domain V_F / V_DC (None: no oscillatory growth found in the range).
+    pub time_domain: Option<f64>,
+    pub time_domain_frequency: Option<f64>,
+    /// Eigen-analysis V_F / V_DC.
+    pub eigen: Option<f64>,
+    pub rel_difference: Option<f64>,
+    pub runs: usize,
+}
+
+/// Brackets the flutter speed from time-domain runs: scan, then bisect on the identified
+/// growth rate to `rel_tol`.
+pub fn flutter_search(sc: &Scenario, from: f64, to: f64, steps: usize, rel_tol: f64, opts: &ValidateOptions) -> Result<FlutterSearch, Error> {
+    let mut runs = 0;
+    let mut g = |r: f64| -> Result<(f64, f64), Error> {
+        runs += 1;
+        time_domain_growth(sc, r, opts)
+    };
+    let mut prev = (from, g(from)?);
+    let mut found = None;
+    for i in 1..=steps {
+        let r = from + (to - from) * i as f64 / steps as f64;
+        let cur = g(r)?;
+        if prev.1.0 < 0.0 && cur.0 >= 0.0 {
+            found = Some((prev.0, r));
+            break;
+        }
+        prev = (r, cur);
+    }
+    let (time_domain, freq) = match found {
+        Some((mut lo, mut hi)) => {
+            let mut w = 0.0;
+            while hi - lo > rel_tol * hi {
+                let mid = 0.5 * (lo + hi);
+                let (s, om) = g(mid)?;
+                w = om;
+                if s < 0.0 { lo = mid } else { hi = mid }
+            }
+            (Some(0.5 * (lo + hi)), Some(w))
+        }
+        None => (None, None),
+    };
+    let model = crate::model::Model::from_scenario(sc);
+    let st = crate::stability::analyze(&model, &crate::stability::SearchOptions { from_ratio: from, to_ratio: to, ..Default::default() })?;
+    let eigen = st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio);
+    let rel_difference = match (time_domain, eigen) {
+        (Some(a), Some(b)) => Some((a - b).abs() / b),
+        _ => None,
+    };
+    Ok(FlutterSearch { time_domain, time_domain_frequency: freq, eigen, rel_difference, runs })
+}
