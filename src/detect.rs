@@ -2,9 +2,10 @@
 //!
 //! The monitored vector excludes the neutral altitude and flight-path roots: the rigid angle of
 //! attack alpha, the tip deflection h/l and the rates theta'/omega0, (h'/l)/omega0 are all zero
-//! in both, so a steady climb or altitude change is not mistaken for growth. Each window's mean
-//! square E_j gives sigma_j = ln(E_j / E_{j-1}) / (2 W); sign changes of the dominant component
-//! tell oscillatory from aperiodic growth.
+//! in both, so a steady climb or altitude change is not mistaken for growth. Each free-response
+//! window is identified with ERA (order 4, the remaining roots): the most unstable pole gives
+//! sigma and omega; growth over `confirm_windows` consecutive windows is confirmed. Windows
+//! with an input acting are judged by their energy only (a driven response is not free).
 
 use serde::Serialize;
 
@@ -48,14 +49,6 @@ pub struct DetectionReport {
     pub windows: usize,
 }
 
-#[derive(Debug, Clone, Copy)]
-struct WindowStat {
-    t_start: f64,
-    mean_sq: f64,
-    crossings: usize,
-    forced: bool,
-}
-
 /// Sliding-window growth monitor, fed sample by sample.
 #[derive(Debug, Clone)]
 pub struct Monitor {
@@ -65,19 +58,28 @@ pub struct Monitor {
     buf: Vec<[f64; 4]>,
     buf_t0: f64,
     buf_forced: bool,
-    windows: Vec<WindowStat>,
-    peak_mean_sq: f64,
-    confirmed: Option<(usize, Verdict)>,
+    windows: usize,
+    peak_rms: f64,
+    /// (window start, kind, sigma, omega) of consecutive growing windows.
+    streak: Vec<(f64, Verdict, f64, f64)>,
+    confirmed: Option<DetectionReport>,
+    last_free: Option<(f64, f64, f64)>,
+    last_forced_energy: Vec<f64>,
 }
 
-/// Default window [s]: a second holds several periods of every oscillatory mode of this
-/// aircraft class (pitch ~ 20 rad/s and faster).
-pub const DEFAULT_WINDOW_S: f64 = 1.0;
+/// Default window [s]: long enough for ERA to separate the modes (several pitch periods at
+/// flutter), short enough to confirm growth within a second or two.
+pub const DEFAULT_WINDOW_S: f64 = 0.5;
+/// Below this fraction of its peak RMS the response is at the integrator's noise floor
+/// (tolerances ~1e-9): identification there would fit round-off.
+const NOISE_FLOOR: f64 = 1e-6;
+/// Windows are decimated to at most this many samples for identification.
+const ERA_SAMPLES: usize = 120;
 
 impl Monitor {
     pub fn new(settings: &Detection, dt: f64) -> Self {
         let w = settings.window_s.unwrap_or(DEFAULT_WINDOW_S);
-        let per_window = ((w / dt).round() as usize).max(8);
+        let per_window = ((w / dt).round() as usize).max(16);
         Monitor {
             settings: settings.clone(),
             dt,
@@ -85,9 +87,12 @@ impl Monitor {
             buf: Vec::with_capacity(per_window),
             buf_t0: 0.0,
             buf_forced: false,
-            windows: Vec::new(),
-            peak_mean_sq: 0.0,
+            windows: 0,
+            peak_rms: 0.0,
+            streak: Vec::new(),
             confirmed: None,
+            last_free: None,
+            last_forced_energy: Vec::new(),
         }
     }
 
@@ -107,125 +112,116 @@ impl Monitor {
         if self.buf.len() < self.per_window {
             return None;
         }
-        let n = self.buf.len() as f64;
-        let mean_sq = self.buf.iter().map(|v| v.iter().map(|x| x * x).sum::<f64>()).sum::<f64>() / n;
-        // Dominant component: largest mean square in the window.
-        let dom = (0..4)
-            .max_by(|&a, &b| {
-                let ea: f64 = self.buf.iter().map(|v| v[a] * v[a]).sum();
-                let eb: f64 = self.buf.iter().map(|v| v[b] * v[b]).sum();
-                ea.total_cmp(&eb)
-            })
-            .unwrap_or(0);
-        let crossings = self.buf.windows(2).filter(|p| (p[0][dom] > 0.0) != (p[1][dom] > 0.0)).count();
-        self.windows.push(WindowStat { t_start: self.buf_t0, mean_sq, crossings, forced: self.buf_forced });
-        self.peak_mean_sq = self.peak_mean_sq.max(mean_sq);
+        self.windows += 1;
+        let rms = rms(&self.buf);
+        self.peak_rms = self.peak_rms.max(rms);
+        let mut out = None;
+        if self.buf_forced {
+            self.last_forced_energy.push(rms);
+            self.streak.clear();
+        } else if let Some((sigma, omega)) = self.identify() {
+            self.last_free = Some((self.buf_t0, sigma, omega));
+            if sigma > self.settings.growth_threshold && self.confirmed.is_none() {
+                let kind = if omega > 0.0 { Verdict::Flutter } else { Verdict::Divergence };
+                if self.streak.last().is_some_and(|s| s.1 != kind) {
+                    self.streak.clear();
+                }
+                self.streak.push((self.buf_t0, kind, sigma, omega));
+                if self.streak.len() >= self.settings.confirm_windows as usize {
+                    let rep = growth_report(kind, sigma, omega, self.streak[0].0, self.window_s(), self.windows);
+                    self.confirmed = Some(rep.clone());
+                    out = Some(rep);
+                }
+            } else {
+                self.streak.clear();
+            }
+        }
         self.buf.clear();
-        if self.confirmed.is_some() {
-            return None;
-        }
-        let need = self.settings.confirm_windows as usize;
-        let j = self.windows.len();
-        if j < need + 1 {
-            return None;
-        }
-        let kinds: Vec<Option<Verdict>> = (j - need..j).map(|i| self.classify_growth(i)).collect();
-        let first = kinds[0]?;
-        if kinds.iter().all(|k| *k == Some(first)) {
-            self.confirmed = Some((j - need, first));
-            return Some(self.report());
-        }
-        None
+        out
     }
 
-    fn sigma(&self, i: usize) -> Option<f64> {
-        if i == 0 {
+    /// The most unstable pole identified in the current buffer: (sigma, omega).
+    fn identify(&self) -> Option<(f64, f64)> {
+        if self.buf.len() < 16 {
             return None;
         }
-        let (a, b) = (self.windows[i - 1].mean_sq, self.windows[i].mean_sq);
-        (a > 0.0 && b > 0.0).then(|| (b / a).ln() / (2.0 * self.window_s()))
+        let rms = rms(&self.buf);
+        if rms <= NOISE_FLOOR * self.peak_rms || rms == 0.0 {
+            // Decayed to round-off: nothing left to identify; report as decaying fast.
+            return Some(self.last_free.map_or((-f64::INFINITY, 0.0), |l| (l.1.min(-self.settings.growth_threshold * 2.0), l.2)));
+        }
+        let q = (self.buf.len() / ERA_SAMPLES).max(1);
+        let out: Vec<Vec<f64>> = self.buf.iter().step_by(q).map(|z| z.to_vec()).collect();
+        let id = crate::sysid::era(&out, q as f64 * self.dt, 4).ok()?;
+        // Only poles that carry a visible share of the response count.
+        let big = id.amplitudes.iter().copied().filter(|a| a.is_finite()).fold(0.0, f64::max);
+        id.poles
+            .iter()
+            .zip(&id.amplitudes)
+            .filter(|(p, a)| p.re.is_finite() && p.im.is_finite() && **a >= 1e-3 * big)
+            .map(|(p, _)| p)
+            .max_by(|a, b| a.re.total_cmp(&b.re))
+            .map(|p| (p.re, if p.im.abs() > 0.5 { p.im.abs() } else { 0.0 }))
     }
 
-    /// Growth kind of window i, if it grows beyond the threshold.
-    fn classify_growth(&self, i: usize) -> Option<Verdict> {
-        let s = self.sigma(i)?;
-        let w = &self.windows[i];
-        // A window that is still being driven (a gust just started) is not evidence of growth.
-        if s <= self.settings.growth_threshold || w.forced || self.windows[i - 1].forced {
-            return None;
-        }
-        if w.mean_sq < 1e-24 * self.peak_mean_sq.max(1e-300) {
-            return None;
-        }
-        Some(if w.crossings >= 2 { Verdict::Flutter } else { Verdict::Divergence })
-    }
-
-    /// The verdict so far (final once the run ended).
+    /// The verdict so far (final once the run ended): confirmed growth, or the latest free
+    /// window (including a partial one at the end of a short run).
     pub fn report(&self) -> DetectionReport {
-        let window_s = self.window_s();
-        let nw = self.windows.len();
-        let freq = |i: usize| {
-            let c = self.windows[i].crossings;
-            if c >= 2 { std::f64::consts::PI * c as f64 / window_s } else { 0.0 }
-        };
-        if let Some((first, kind)) = self.confirmed {
-            // Growth rate over all windows since onset: least squares of ln E against time.
-            let idx: Vec<usize> = (first.max(1)..nw).collect();
-            let sig = ls_sigma(&idx.iter().map(|&i| (self.windows[i].t_start, self.windows[i].mean_sq)).collect::<Vec<_>>())
-                .or_else(|| self.sigma(first))
-                .unwrap_or(0.0);
-            let frequency = if kind == Verdict::Flutter { freq(nw - 1) } else { 0.0 };
-            return DetectionReport {
-                verdict: kind,
-                growth_rate: sig,
-                frequency,
-                onset_time: Some(self.windows[first].t_start),
-                time_to_double: (sig > 0.0).then(|| std::f64::consts::LN_2 / sig),
-                window_s,
-                windows: nw,
-            };
+        if let Some(c) = &self.confirmed {
+            let mut c = c.clone();
+            if let Some((_, s, w)) = self.last_free.filter(|l| l.1.is_finite() && l.1 > 0.0) {
+                c.growth_rate = s;
+                c.frequency = if c.verdict == Verdict::Flutter { w } else { 0.0 };
+                c.time_to_double = Some(std::f64::consts::LN_2 / s);
+            }
+            c.windows = self.windows;
+            return c;
         }
-        // No confirmed growth: judge the last free-response windows above the noise floor.
-        let live: Vec<usize> = (1..nw).filter(|&i| self.windows[i].mean_sq > 1e-24 * self.peak_mean_sq).collect();
-        let tail: Vec<usize> = live.iter().rev().take(3).rev().copied().collect();
-        let sig = if tail.len() >= 2 {
-            ls_sigma(&tail.iter().map(|&i| (self.windows[i].t_start, self.windows[i].mean_sq)).collect::<Vec<_>>()).unwrap_or(0.0)
-        } else {
-            tail.first().and_then(|&i| self.sigma(i)).unwrap_or(0.0)
+        let thr = self.settings.growth_threshold;
+        let partial = if !self.buf_forced { self.identify() } else { None };
+        let latest = match (partial, self.buf.len() * 2 >= self.per_window || self.last_free.is_none()) {
+            (Some(p), true) => Some(p),
+            _ => self.last_free.map(|l| (l.1, l.2)),
         };
-        let decayed_out = nw > 1 && live.len() + 1 < nw;
-        let forced = tail.iter().any(|&i| self.windows[i].forced);
-        let verdict = if decayed_out || sig < -self.settings.growth_threshold || (forced && sig <= self.settings.growth_threshold) {
-            Verdict::Stable
-        } else if sig > self.settings.growth_threshold {
-            // Growing but not yet confirmed over enough windows.
-            if tail.last().is_some_and(|&i| self.windows[i].crossings >= 2) { Verdict::Flutter } else { Verdict::Divergence }
-        } else {
-            Verdict::Neutral
+        let forced_tail = self.buf_forced || (self.last_free.is_none() && !self.last_forced_energy.is_empty());
+        let (verdict, sigma, omega) = match latest {
+            _ if forced_tail => {
+                // Driven to the end (continuous turbulence): bounded unless the energy grows.
+                let e = &self.last_forced_energy;
+                let growing = e.len() >= 4 && e[e.len() - 1] > 4.0 * e[e.len() / 2].max(1e-300) && e.windows(2).rev().take(3).all(|w| w[1] > w[0]);
+                let s = if e.len() >= 2 { (e[e.len() - 1] / e[e.len() - 2].max(1e-300)).ln() / self.window_s() } else { 0.0 };
+                (if growing { Verdict::Divergence } else { Verdict::Stable }, s, 0.0)
+            }
+            Some((s, w)) if s > thr => (if w > 0.0 { Verdict::Flutter } else { Verdict::Divergence }, s, w),
+            Some((s, w)) if s < -thr => (Verdict::Stable, if s.is_finite() { s } else { f64::NEG_INFINITY }, w),
+            Some((s, w)) => (Verdict::Neutral, s, w),
+            None => (Verdict::Neutral, 0.0, 0.0),
         };
-        let frequency = tail.last().map_or(0.0, |&i| freq(i));
+        let sigma = if sigma.is_finite() { sigma } else { -1e3 };
         DetectionReport {
             verdict,
-            growth_rate: sig,
-            frequency,
+            growth_rate: sigma,
+            frequency: omega,
             onset_time: None,
-            time_to_double: (sig > self.settings.growth_threshold).then(|| std::f64::consts::LN_2 / sig),
-            window_s,
-            windows: nw,
+            time_to_double: (matches!(verdict, Verdict::Flutter | Verdict::Divergence) && sigma > 0.0).then(|| std::f64::consts::LN_2 / sigma),
+            window_s: self.window_s(),
+            windows: self.windows,
         }
     }
 }
 
-/// sigma from a least-squares line through ln(E) = 2 sigma t + c.
-fn ls_sigma(pts: &[(f64, f64)]) -> Option<f64> {
-    let pts: Vec<(f64, f64)> = pts.iter().filter(|p| p.1 > 0.0).map(|&(t, e)| (t, e.ln())).collect();
-    if pts.len() < 2 {
-        return None;
+fn rms(buf: &[[f64; 4]]) -> f64 {
+    (buf.iter().map(|v| v.iter().map(|x| x * x).sum::<f64>()).sum::<f64>() / buf.len().max(1) as f64).sqrt()
+}
+
+fn growth_report(kind: Verdict, sigma: f64, omega: f64, onset: f64, window_s: f64, windows: usize) -> DetectionReport {
+    DetectionReport {
+        verdict: kind,
+        growth_rate: sigma,
+        frequency: if kind == Verdict::Flutter { omega } else { 0.0 },
+        onset_time: Some(onset),
+        time_to_double: Some(std::f64::consts::LN_2 / sigma),
+        window_s,
+        windows,
     }
-    let n = pts.len() as f64;
-    let mt = pts.iter().map(|p| p.0).sum::<f64>() / n;
-    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
-    let sxx: f64 = pts.iter().map(|p| (p.0 - mt).powi(2)).sum();
-    let sxy: f64 = pts.iter().map(|p| (p.0 - mt) * (p.1 - my)).sum();
-    (sxx > 0.0).then(|| sxy / sxx / 2.0)
 }

@@ -13,6 +13,9 @@ use crate::error::NumericError;
 #[derive(Debug, Clone)]
 pub struct Identified {
     pub poles: Vec<C64>,
+    /// Peak contribution of each pole to the (scaled) outputs over the window, from a least-
+    /// squares fit y_k = sum_i c_i z_i^k: spurious poles fitted to round-off come out tiny.
+    pub amplitudes: Vec<f64>,
     pub singular_values: Vec<f64>,
     /// Sample interval used [s].
     pub dt: f64,
@@ -63,6 +66,7 @@ pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, Nu
     let s_inv_sqrt = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(order, sv[..order].iter().map(|s| 1.0 / s.sqrt())));
     let ad = &s_inv_sqrt * un.transpose() * &h1 * &vn * &s_inv_sqrt;
     let z = ad.complex_eigenvalues();
+    let amplitudes = modal_amplitudes(outputs, &scale, &z.iter().copied().collect::<Vec<_>>());
     let poles = z
         .iter()
         .map(|z: &Complex<f64>| {
@@ -70,7 +74,23 @@ pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, Nu
             if s.im.abs() < 1e-9 { C64::new(s.re, 0.0) } else { s }
         })
         .collect();
-    Ok(Identified { poles, singular_values: sv, dt })
+    Ok(Identified { poles, amplitudes, singular_values: sv, dt })
+}
+
+/// Least-squares amplitudes of discrete poles z_i in the scaled outputs.
+fn modal_amplitudes(outputs: &[Vec<f64>], scale: &[f64], z: &[C64]) -> Vec<f64> {
+    let (n, p, m) = (outputs.len(), scale.len(), z.len());
+    let v = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
+    let y = DMatrix::from_fn(n, p, |k, c| C64::new(outputs[k][c] * scale[c], 0.0));
+    let Ok(c) = v.clone().svd(true, true).solve(&y, 1e-14) else {
+        return vec![f64::NAN; m];
+    };
+    (0..m)
+        .map(|i| {
+            let coef = c.row(i).iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+            coef * z[i].norm().powi(n as i32 - 1).max(1.0)
+        })
+        .collect()
 }
 
 #[cfg(test)]
