@@ -1,0 +1,178 @@
+//! Rerun recordings decoded in Rust and checked against the CSV output; streaming to a headless
+//! receiver; an unreachable viewer fails fast and clearly.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use re_chunk::Chunk;
+use rerun::external::re_log_encoding::DecoderApp;
+use rerun::external::re_log_types::LogMsg;
+
+fn flexfly() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_flexfly"))
+}
+
+/// entity -> (t_s -> first scalar) for every scalar series on `sim_time`; plus all entity paths.
+fn decode(path: &Path, tolerate_truncation: bool) -> (BTreeMap<String, BTreeMap<i64, f64>>, Vec<String>) {
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    let mut series: BTreeMap<String, BTreeMap<i64, f64>> = BTreeMap::new();
+    let mut entities = Vec::new();
+    for msg in DecoderApp::decode_lazy(file) {
+        let msg = match msg {
+            Ok(m) => m,
+            Err(e) if tolerate_truncation => {
+                eprintln!("decode stopped: {e}");
+                break;
+            }
+            Err(e) => panic!("{}: {e}", path.display()),
+        };
+        let LogMsg::ArrowMsg(store, arrow) = msg else { continue };
+        if store.kind() != rerun::StoreKind::Recording {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+        let ent = chunk.entity_path().to_string();
+        entities.push(ent.clone());
+        let Some(times) = chunk.timelines().iter().find(|(n, _)| n.as_str() == "sim_time").map(|(_, c)| c.times_raw().to_vec()) else { continue };
+        for id in chunk.components_identifiers().collect::<Vec<_>>() {
+            if !id.as_str().contains("scalars") {
+                continue;
+            }
+            let s = series.entry(ent.clone()).or_default();
+            for (t, vals) in times.iter().zip(chunk.iter_slices::<f64>(id)) {
+                if let Some(v) = vals.first() {
+                    s.insert(*t, *v);
+                }
+            }
+        }
+    }
+    entities.sort();
+    entities.dedup();
+    (series, entities)
+}
+
+fn csv_columns(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    let header: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
+    let rows = r.records().map(|rec| rec.unwrap().iter().map(|x| x.parse::<f64>().unwrap()).collect()).collect();
+    (header, rows)
+}
+
+fn run_saved(dir: &Path, extra: &[&str]) -> (PathBuf, PathBuf) {
+    let (csv, rrd) = (dir.join("run.csv"), dir.join("run.rrd"));
+    let out = flexfly()
+        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--csv"])
+        .arg(&csv)
+        .arg("--save")
+        .arg(&rrd)
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    (csv, rrd)
+}
+
+fn assert_series_match_csv(series: &BTreeMap<String, BTreeMap<i64, f64>>, csv: &Path) {
+    let (header, rows) = csv_columns(csv);
+    for (col, name) in header.iter().enumerate().skip(1) {
+        let entity = format!("/signals/{}", flexfly::simulate::CHANNELS[col - 1].name());
+        assert!(name.starts_with(&entity["/signals/".len()..]), "{name} vs {entity}");
+        let s = series.get(&entity).unwrap_or_else(|| panic!("{entity} missing; have {:?}", series.keys()));
+        assert_eq!(s.len(), rows.len(), "{entity}: samples");
+        for row in &rows {
+            let t_ns = (row[0] * 1e9).round() as i64;
+            let got = s.get(&t_ns).unwrap_or_else(|| panic!("{entity}: no sample at t = {}", row[0]));
+            assert_eq!(got.to_bits(), row[col].to_bits(), "{entity} at t = {}", row[0]);
+        }
+    }
+}
+
+#[test]
+fn saved_rrd_series_equal_csv_and_aircraft_is_recorded() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, rrd) = run_saved(dir.path(), &[]);
+    let (series, entities) = decode(&rrd, false);
+    assert_series_match_csv(&series, &csv);
+    for e in ["/aircraft", "/aircraft/airframe", "/events", "/scenario"] {
+        assert!(entities.iter().any(|x| x == e), "{e} missing in {entities:?}");
+    }
+    // No partial file left beside the recording.
+    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+}
+
+#[test]
+fn rrd_is_complete_after_amplitude_limit_stop() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, rrd) = run_saved(dir.path(), &["--set", "flight.speed_ratio=1.5"]);
+    let (series, _) = decode(&rrd, false);
+    assert_series_match_csv(&series, &csv);
+    assert!(csv_columns(&csv).1.len() < 200, "the amplitude limit ended the run early");
+}
+
+#[test]
+fn unreachable_viewer_fails_fast_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("never.csv");
+    let start = Instant::now();
+    let out = flexfly()
+        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--connect", "rerun+http://127.0.0.1:9/proxy", "--csv"])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(start.elapsed() < Duration::from_secs(30), "took {:?}", start.elapsed());
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no viewer accepted data at rerun+http://127.0.0.1:9/proxy"), "{err}");
+    assert!(!csv.exists());
+}
+
+fn rerun_cli() -> Option<PathBuf> {
+    if let Ok(p) = std::env::var("FLEXFLY_RERUN_CLI") {
+        return Some(PathBuf::from(p));
+    }
+    let ok = Command::new("rerun").arg("--version").stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
+    ok.then(|| PathBuf::from("rerun"))
+}
+
+#[test]
+fn streams_to_headless_receiver_on_loopback() {
+    let Some(cli) = rerun_cli() else {
+        eprintln!("SKIPPED: no `rerun` CLI (set FLEXFLY_RERUN_CLI; .ci/run installs it)");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let received = dir.path().join("received.rrd");
+    let port = 19000 + (std::process::id() % 1000) as u16;
+    let mut server = Command::new(&cli)
+        .arg("--save")
+        .arg(&received)
+        .args(["--bind", "127.0.0.1", "--port", &port.to_string()])
+        .env("RERUN_ANALYTICS", "0")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    // Wait for the receiver to listen.
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+        assert!(Instant::now() < deadline, "receiver did not start");
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    let csv = dir.path().join("sent.csv");
+    let out = flexfly()
+        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--connect", &format!("rerun+http://127.0.0.1:{port}/proxy"), "--csv"])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(2));
+    let _ = server.kill();
+    let _ = server.wait();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // The receiver's file has no footer (it was killed): decode what arrived.
+    let (series, entities) = decode(&received, true);
+    assert_series_match_csv(&series, &csv);
+    assert!(entities.iter().any(|e| e == "/aircraft/airframe"));
+}
