@@ -1,1 +1,54 @@
-fn main() {}
+//! Benchmarks: the 20 s case-1 run at 0.86 V_DC (dopri5, dop853) against stepping the exact
+//! discrete transition matrix on the same grid; the stability analysis of one configuration.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use flexfly::inputs::GustField;
+use flexfly::integrate::{self, Flow, Grid, Settings};
+use flexfly::model::Model;
+use flexfly::scenario::{Aircraft, Method};
+use flexfly::stability::{self, SearchOptions};
+use flexfly::statespace::{StateSpace, Vec6};
+
+fn setup() -> (StateSpace, Vec6, Grid) {
+    let m = Model::new(&Aircraft::default(), 0.0023769);
+    let ss = StateSpace::new(&m.at_ratio(0.86)).unwrap();
+    let x0 = Vec6::from([0.0, 0.0, 1f64.to_radians(), 0.0, 0.0, 0.0]);
+    (ss, x0, Grid { dt: 1e-3, n: 20_000 })
+}
+
+fn bench(c: &mut Criterion) {
+    let (ss, x0, grid) = setup();
+    let mut g = c.benchmark_group("case1_086_20s_1khz");
+    for method in [Method::Dopri5, Method::Dop853] {
+        g.bench_function(format!("integrate_{}_rtol1e-9", method.name()), |b| {
+            b.iter(|| {
+                let mut field = GustField::default();
+                let mut acc = 0.0;
+                let mut sink = |_k: usize, _t: f64, x: &Vec6, _w: f64| {
+                    acc += x[2];
+                    Flow::Continue
+                };
+                integrate::run(&ss, &mut field, x0, grid, &Settings { method, rtol: 1e-9, atol: 1e-12, ..Settings::default() }, &|_: &Vec6| false, &mut sink).unwrap();
+                std::hint::black_box(acc)
+            })
+        });
+    }
+    let phi = (ss.a * grid.dt).exp();
+    g.bench_function("exact_transition_matrix_stepping", |b| {
+        b.iter(|| {
+            let mut x = x0;
+            let mut acc = 0.0;
+            for _ in 0..grid.n {
+                x = phi * x;
+                acc += x[2];
+            }
+            std::hint::black_box(acc)
+        })
+    });
+    g.finish();
+    let model = Model::new(&Aircraft::default(), 0.0023769);
+    c.bench_function("stability_analysis_case1", |b| b.iter(|| stability::analyze(&model, &SearchOptions::default()).unwrap()));
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -74,7 +74,7 @@ pub const DEFAULT_WINDOW_S: f64 = 0.5;
 /// (tolerances ~1e-9): identification there would fit round-off.
 const NOISE_FLOOR: f64 = 1e-6;
 /// Windows are decimated to at most this many samples for identification.
-const ERA_SAMPLES: usize = 120;
+const ERA_SAMPLES: usize = 64;
 
 impl Monitor {
     pub fn new(settings: &Detection, dt: f64) -> Self {
