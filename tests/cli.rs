@@ -75,3 +75,25 @@ fn failed_run_leaves_existing_csv_untouched() {
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(std::fs::read_to_string(&csv).unwrap(), "precious\n");
 }
+
+#[test]
+fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("locus.csv");
+    let out = flexfly().args(["locus", "scenarios/case1_x045.toml", "--from", "0.8", "--to", "0.95", "--steps", "15", "--csv"]).arg(&csv).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let mut r = csv::Reader::from_path(&csv).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    // 16 speeds x (4 coupled + 4 uncoupled roots).
+    assert_eq!(rows.len(), 16 * 8);
+    // The coupled pitch root with Im > 0 crosses into the right half plane between 0.86 and 0.87.
+    let pitch_re = |ratio: f64| -> f64 {
+        rows.iter()
+            .filter(|x| x[3] == *"true" && x[2] == *"pitch" && (x[0].parse::<f64>().unwrap() - ratio).abs() < 1e-9 && x[5].parse::<f64>().unwrap() > 0.0)
+            .map(|x| x[4].parse::<f64>().unwrap())
+            .next()
+            .unwrap()
+    };
+    assert!(pitch_re(0.86) < 0.0 && pitch_re(0.87) > 0.0);
+    assert!(rows.iter().any(|x| x[3] == *"false" && x[2] == *"bending"));
+}
