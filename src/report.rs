@@ -326,7 +326,7 @@ pub fn sim_text(r: &SimReport) -> String {
 
 pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::validate::FlutterSearch>) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "free response at V = {:.2} ({:.4} V_DC), ERA over plunge, bending, pitch: {} samples, t = {:.3} .. {:.3} s", v.speed, v.speed_ratio, v.samples, v.window[0], v.window[1]);
+    let _ = writeln!(s, "free response at V = {:.2} {} ({:.4} V_DC), ERA over plunge, bending, pitch: {} samples, t = {:.3} .. {:.3} s", v.speed, v.units.speed(), v.speed_ratio, v.samples, v.window[0], v.window[1]);
     let _ = writeln!(s, "{:<9} {:>24} {:>24} {:>10} {:>8} {:>6}", "mode", "eigenvalue", "identified", "rel error", "tol", "");
     for m in &v.modes {
         let _ = writeln!(

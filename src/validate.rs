@@ -54,6 +54,7 @@ pub struct Validation {
     pub pass: bool,
     pub speed: f64,
     pub speed_ratio: f64,
+    pub units: crate::units::Units,
     /// Start and end of the identification window [s].
     pub window: [f64; 2],
     pub samples: usize,
@@ -148,6 +149,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         pass: modes.iter().all(|m| m.pass),
         speed: p.speed,
         speed_ratio: p.speed / p.model.v_dc,
+        units: sc.units,
         window: [col.t[0], col.t[n - 1]],
         samples: outputs.len(),
         modes,
