@@ -231,6 +231,19 @@ pub struct Gust {
     pub shape: GustShape,
 }
 
+impl Gust {
+    /// When the gust ends [s] at flight speed `speed` [ft/s | m/s]; None if it never ends.
+    pub fn end_s(&self, speed: f64) -> Option<f64> {
+        match &self.shape {
+            GustShape::OneMinusCosine { gradient, .. } => Some(self.start + 2.0 * gradient / speed),
+            GustShape::SharpEdged { duration, .. } | GustShape::Sine { duration, .. } | GustShape::Dryden { duration, .. } => {
+                duration.map(|d| self.start + d)
+            }
+            GustShape::Table { t_s, .. } => Some(self.start + t_s[t_s.len() - 1]),
+        }
+    }
+}
+
 /// Integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]

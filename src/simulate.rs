@@ -232,21 +232,7 @@ pub fn run_from(
     let lim_tip = sim.limit_tip_deflection / l;
     let limit = |x: &Vec6| x[2].abs() > lim_pitch || x[1].abs() > lim_tip;
     // Forced intervals (for detection): each gust from its start to its end.
-    let gust_spans: Vec<(f64, f64)> = sc
-        .gusts
-        .iter()
-        .map(|g| {
-            use crate::scenario::GustShape as G;
-            let end = match &g.shape {
-                G::OneMinusCosine { gradient, .. } => g.start + 2.0 * gradient / p.speed,
-                G::SharpEdged { duration, .. } | G::Sine { duration, .. } | G::Dryden { duration, .. } => {
-                    duration.map_or(f64::INFINITY, |d| g.start + d)
-                }
-                G::Table { t_s, .. } => g.start + t_s[t_s.len() - 1],
-            };
-            (g.start, end)
-        })
-        .collect();
+    let gust_spans: Vec<(f64, f64)> = sc.gusts.iter().map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY))).collect();
     let omega0 = sc.aircraft.bending_frequency_rad_s;
     let mut monitor = Monitor::new(&sc.detection, dt);
     let mut chunk: Vec<Sample> = Vec::with_capacity(1024);

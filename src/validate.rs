@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::eigen::{self, C64, Label};
 use crate::error::{Error, NumericError};
-use crate::scenario::{GustShape, Initial, Scenario, SpeedSpec};
+use crate::scenario::{Initial, Scenario, SpeedSpec};
 use crate::simulate::{self, Observer, Sample};
 use crate::sysid;
 
@@ -86,12 +86,7 @@ pub fn default_initial(l: f64) -> Initial {
 fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
     let mut end: f64 = 0.0;
     for (i, g) in sc.gusts.iter().enumerate() {
-        let e = match &g.shape {
-            GustShape::OneMinusCosine { gradient, .. } => Some(g.start + 2.0 * gradient / speed),
-            GustShape::SharpEdged { duration, .. } | GustShape::Sine { duration, .. } | GustShape::Dryden { duration, .. } => duration.map(|d| g.start + d),
-            GustShape::Table { t_s, .. } => Some(g.start + t_s[t_s.len() - 1]),
-        };
-        end = end.max(e.ok_or_else(|| Error::Usage(format!("validate identifies the free response after the gusts, but gust[{i}] has no end: give it a `duration`")))?);
+        end = end.max(g.end_s(speed).ok_or_else(|| Error::Usage(format!("validate identifies the free response after the gusts, but gust[{i}] has no end: give it a `duration`")))?);
     }
     Ok(end)
 }

@@ -225,7 +225,6 @@ pub struct SimRecorder {
     geo: Geometry,
     ex: f64,
     next_frame_t: f64,
-    units: crate::units::Units,
 }
 
 impl SimRecorder {
@@ -267,11 +266,11 @@ impl SimRecorder {
         );
         r.log_static("scenario", &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
         log_static_aircraft(r)?;
-        Ok(SimRecorder { geo: Geometry::new(sc), rec, ex: exaggerate, next_frame_t: 0.0, units: u })
+        Ok(SimRecorder { geo: Geometry::new(sc), rec, ex: exaggerate, next_frame_t: 0.0 })
     }
 
     /// Completes the recording: the verdict as a last event, then flush and footer.
-    pub fn finish(mut self, report: Option<&SimReport>) -> Result<(), Error> {
+    pub fn finish(self, report: Option<&SimReport>) -> Result<(), Error> {
         if let Some(r) = report {
             let d = &r.detection;
             let msg = format!(
@@ -284,7 +283,6 @@ impl SimRecorder {
             let level = if matches!(d.verdict, crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence) { "WARN" } else { "INFO" };
             self.log_event(r.t_end_s, level, &msg)?;
         }
-        let _ = &mut self.units;
         self.rec.finish()
     }
 
@@ -334,7 +332,7 @@ pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Resu
     let rec = Recording::open(sink, &format!("{} — root locus", sc.name), bp)?;
     let r = rec.stream();
     let mut paths: Vec<(Label, bool, Vec<[f32; 2]>)> = Vec::new();
-    for (i, l) in [Label::Pitch, Label::Bending].into_iter().enumerate() {
+    for l in [Label::Pitch, Label::Bending] {
         for upper in [true, false] {
             let path: Vec<[f32; 2]> = pts
                 .iter()
@@ -345,7 +343,6 @@ pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Resu
                     Some([z.re as f32, z.im as f32])
                 })
                 .collect();
-            let _ = i;
             paths.push((l, upper, path));
         }
     }
