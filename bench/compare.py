@@ -61,7 +61,7 @@ def main():
     tmp = Path(tempfile.mkdtemp())
 
     def flexfly():
-        subprocess.run([exe, "simulate", str(SCEN), "--quiet", "--csv", str(tmp / "flexfly.csv")], check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([exe, "simulate", str(SCEN), "--quiet", "--csv", str(tmp / "flexfly.csv"), "--channels", "plunge,pitch,tip_deflection"], check=True, stdout=subprocess.DEVNULL)
 
     def scipy_run():
         sol = solve_ivp(lambda _t, x: A @ x, (0.0, 20.0), x0, method="DOP853", t_eval=t, rtol=1e-9, atol=1e-12)

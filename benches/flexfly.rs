@@ -5,6 +5,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use flexfly::inputs::GustField;
 use flexfly::integrate::{self, Flow, Grid, Settings};
 use flexfly::model::Model;
+use flexfly::report::CsvObserver;
+use flexfly::simulate::{self, Channel, Observer};
 use flexfly::scenario::{Aircraft, Method};
 use flexfly::stability::{self, SearchOptions};
 use flexfly::statespace::{StateSpace, Vec6};
@@ -45,6 +47,28 @@ fn bench(c: &mut Criterion) {
             std::hint::black_box(acc)
         })
     });
+    // The whole `simulate` job in-process (scenario parse, integration, channels, detection,
+    // peaks), with and without the 4-column CSV that bench/compare.py writes.
+    let scen = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_086.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let cols = [Channel::Plunge, Channel::Pitch, Channel::TipDeflection];
+    for with_csv in [false, true] {
+        g.bench_function(if with_csv { "simulate_end_to_end_csv4" } else { "simulate_end_to_end_no_output" }, |b| {
+            b.iter(|| {
+                let sc = flexfly::scenario::load(&scen, &[]).unwrap();
+                let mut csv = with_csv.then(|| CsvObserver::create(&dir.path().join("b.csv"), sc.units, Some(&cols)).unwrap());
+                let mut obs: Vec<&mut dyn Observer> = Vec::new();
+                if let Some(c) = csv.as_mut() {
+                    obs.push(c);
+                }
+                let r = simulate::run(&sc, &mut obs, &mut |_| {}).unwrap();
+                if let Some(c) = csv {
+                    c.finish().unwrap();
+                }
+                std::hint::black_box(r.samples)
+            })
+        });
+    }
     g.finish();
     let model = Model::new(&Aircraft::default(), 0.0023769);
     c.bench_function("stability_analysis_case1", |b| b.iter(|| stability::analyze(&model, &SearchOptions::default()).unwrap()));

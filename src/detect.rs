@@ -75,6 +75,8 @@ pub const DEFAULT_WINDOW_S: f64 = 0.5;
 const NOISE_FLOOR: f64 = 1e-6;
 /// Windows are decimated to at most this many samples for identification.
 const ERA_SAMPLES: usize = 64;
+/// Block rows of the monitor's Hankel matrix: 3 x 4 channels = 12 rows, three times the order.
+const ERA_BLOCK_ROWS: usize = 3;
 
 impl Monitor {
     pub fn new(settings: &Detection, dt: f64) -> Self {
@@ -152,7 +154,7 @@ impl Monitor {
         }
         let q = (self.buf.len() / ERA_SAMPLES).max(1);
         let out: Vec<Vec<f64>> = self.buf.iter().step_by(q).map(|z| z.to_vec()).collect();
-        let id = crate::sysid::era(&out, q as f64 * self.dt, 4).ok()?;
+        let id = crate::sysid::era_shaped(&out, q as f64 * self.dt, 4, Some(ERA_BLOCK_ROWS)).ok()?;
         // Only poles that carry a visible share of the response count.
         let big = id.amplitudes.iter().copied().filter(|a| a.is_finite()).fold(0.0, f64::max);
         id.poles

@@ -226,20 +226,33 @@ fn solve(
     let rhs = Rhs { ss, input, t_offset: t0, limit, hit };
     let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration { t_s: t0, detail: e.to_string() };
     stats.solver_runs += 1;
-    let (taus, ys): (Vec<f64>, Vec<Vec6>) = match s.method {
+    // Keep one state per output time (dense output may repeat the endpoint).
+    let mut out: Vec<Vec6> = Vec::with_capacity(n_out + 1);
+    let mut keep = |taus: &[f64], ys: &[Vec6], stride: usize| {
+        let mut next = 0usize;
+        for (tau, y) in taus.iter().step_by(stride).zip(ys.iter().step_by(stride)) {
+            if next > n_out {
+                break;
+            }
+            if (tau - next as f64 * dx).abs() <= 1e-7 * dx {
+                out.push(*y);
+                next += 1;
+            }
+        }
+    };
+    match s.method {
         Method::Dopri5 | Method::Dop853 => {
             let h0 = h_hint.min(span);
             let out = ode_solvers::OutputType::Dense;
             let st;
-            let res;
             if s.method == Method::Dopri5 {
                 let mut solver = Dopri5::from_param(rhs, 0.0, span, dx, *x0, s.rtol, s.atol, 0.9, 0.04, 0.2, 10.0, span, h0, 1_000_000, 1000, out);
                 st = solver.integrate().map_err(err)?;
-                res = (solver.x_out().clone(), solver.y_out().clone());
+                keep(solver.x_out(), solver.y_out(), 1);
             } else {
                 let mut solver = Dop853::from_param(rhs, 0.0, span, dx, *x0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, span, h0, 1_000_000, 1000, out);
                 st = solver.integrate().map_err(err)?;
-                res = (solver.x_out().clone(), solver.y_out().clone());
+                keep(solver.x_out(), solver.y_out(), 1);
             }
             stats.evaluations += st.num_eval as u64;
             stats.accepted_steps += st.accepted_steps as u64;
@@ -247,7 +260,6 @@ fn solve(
             if st.accepted_steps > 0 && n_out > 1 {
                 *h_hint = span / st.accepted_steps as f64;
             }
-            res
         }
         Method::Rk4 => {
             let h_target = s.rk4_step_s.unwrap_or(dx).min(dx);
@@ -261,21 +273,7 @@ fn solve(
             let st = solver.integrate().map_err(err)?;
             stats.evaluations += st.num_eval as u64;
             stats.accepted_steps += st.accepted_steps as u64;
-            let xs: Vec<f64> = solver.x_out().iter().step_by(sub).copied().collect();
-            let ys: Vec<Vec6> = solver.y_out().iter().step_by(sub).copied().collect();
-            (xs, ys)
-        }
-    };
-    // Keep one state per output time (dense output may repeat the endpoint).
-    let mut out: Vec<Vec6> = Vec::with_capacity(n_out + 1);
-    let mut next = 0usize;
-    for (tau, y) in taus.iter().zip(ys) {
-        if next > n_out {
-            break;
-        }
-        if (tau - next as f64 * dx).abs() <= 1e-7 * dx {
-            out.push(y);
-            next += 1;
+            keep(solver.x_out(), solver.y_out(), sub);
         }
     }
     let stopped = out.len() < n_out + 1 || out.last().is_some_and(|y| limit(y));

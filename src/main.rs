@@ -127,6 +127,10 @@ enum Command {
         /// Write the time histories as CSV
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
+        /// CSV columns after t_s, comma-separated [default: all]: plunge, pitch, tip_deflection,
+        /// plunge_rate, pitch_rate, tip_rate, alpha, load_factor, gust
+        #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
+        channels: Vec<String>,
         /// Print a JSON summary instead of the table
         #[arg(long)]
         json: bool,
@@ -223,11 +227,20 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Simulate { scenario, csv, json, exaggerate, quiet, rerun } => {
+        Command::Simulate { scenario, csv, channels, json, exaggerate, quiet, rerun } => {
             let sc = load(&scenario, &cli.set)?;
+            let channels = channels
+                .iter()
+                .map(|n| {
+                    flexfly::simulate::Channel::from_name(n.trim()).ok_or_else(|| {
+                        let names: Vec<&str> = flexfly::simulate::CHANNELS.iter().map(|c| c.name()).collect();
+                        Error::Usage(format!("--channels: expected channel names among {}, found `{n}`", names.join(", ")))
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
             let prepared = flexfly::simulate::prepare(&sc)?;
             // Open every sink before any work, so a bad path or an absent viewer fails first.
-            let mut csv_obs = csv.as_ref().map(|p| report::CsvObserver::create(p, sc.units)).transpose()?;
+            let mut csv_obs = csv.as_ref().map(|p| report::CsvObserver::create(p, sc.units, (!channels.is_empty()).then_some(channels.as_slice()))).transpose()?;
             let mut rr = rerun.sink().map(|s| viz::SimRecorder::new(&s, &sc, &prepared, exaggerate)).transpose()?;
             let bar = (!quiet && !json && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
                 let b = indicatif::ProgressBar::new(1000);

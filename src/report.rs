@@ -10,7 +10,7 @@ use serde_json::{Value, json};
 use crate::eigen::{self, C64, Label, Root, Tracker};
 use crate::error::{Error, NumericError};
 use crate::model::Model;
-use crate::simulate::{CHANNELS, Observer, Sample, SimReport, StopReason};
+use crate::simulate::{CHANNELS, Channel, Observer, Sample, SimReport, StopReason};
 use crate::stability::Stability;
 use crate::units::Units;
 
@@ -238,21 +238,29 @@ pub fn locus_csv(points: &[LocusPoint], path: &Path) -> Result<(), Error> {
 /// existing file is never left half-written). Floats use Rust's shortest round-trip form.
 pub struct CsvObserver {
     path: std::path::PathBuf,
+    /// Indices into `CHANNELS` written after `t_s`, in order.
+    columns: Vec<usize>,
     tmp: Option<tempfile::NamedTempFile>,
     writer: std::io::BufWriter<std::fs::File>,
 }
 
 impl CsvObserver {
-    pub fn create(path: &Path, units: Units) -> Result<Self, Error> {
+    /// A CSV of `t_s` and `channels` (None: all of `CHANNELS`), written to a temporary file
+    /// beside `path` and moved into place by [`finish`](Self::finish).
+    pub fn create(path: &Path, units: Units, channels: Option<&[Channel]>) -> Result<Self, Error> {
         let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
         let ctx = || format!("cannot write {}", path.display());
         let tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::Io { context: ctx(), source: e })?;
         let file = tmp.reopen().map_err(|e| Error::Io { context: ctx(), source: e })?;
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, file);
+        let columns: Vec<usize> = match channels {
+            Some(list) => list.iter().filter_map(|c| CHANNELS.iter().position(|k| k == c)).collect(),
+            None => (0..CHANNELS.len()).collect(),
+        };
         let mut header = vec!["t_s".to_string()];
-        header.extend(CHANNELS.iter().map(|c| c.column(units)));
+        header.extend(columns.iter().map(|&i| CHANNELS[i].column(units)));
         writeln!(writer, "{}", header.join(",")).map_err(|e| Error::Io { context: ctx(), source: e })?;
-        Ok(CsvObserver { path: path.to_path_buf(), tmp: Some(tmp), writer })
+        Ok(CsvObserver { path: path.to_path_buf(), columns, tmp: Some(tmp), writer })
     }
 
     /// Flushes and moves the file into place.
@@ -267,14 +275,25 @@ impl CsvObserver {
 }
 
 impl Observer for CsvObserver {
+    /// Shortest round-trip formatting (zmij): parsing a value back gives the same f64, at a
+    /// fraction of `Display`'s cost; -0 is written as 0.
     fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
-        let io = |e| Error::Io { context: "cannot write CSV".into(), source: e };
+        let mut fmt = zmij::Buffer::new();
+        let mut line = Vec::with_capacity(256);
         for s in samples {
-            write!(self.writer, "{}", s.t_s).map_err(io)?;
-            for v in s.values {
-                write!(self.writer, ",{v}").map_err(io)?;
+            line.clear();
+            for (i, v) in std::iter::once(s.t_s).chain(self.columns.iter().map(|&c| s.values[c])).enumerate() {
+                if i > 0 {
+                    line.push(b',');
+                }
+                if v == 0.0 {
+                    line.push(b'0');
+                } else {
+                    line.extend_from_slice(fmt.format(v).as_bytes());
+                }
             }
-            self.writer.write_all(b"\n").map_err(io)?;
+            line.push(b'\n');
+            self.writer.write_all(&line).map_err(|e| Error::Io { context: format!("cannot write {}", self.path.display()), source: e })?;
         }
         Ok(())
     }

@@ -39,6 +39,11 @@ pub const CHANNELS: [Channel; 9] = [
 ];
 
 impl Channel {
+    /// The channel called `name` (as in [`name`](Self::name)).
+    pub fn from_name(name: &str) -> Option<Channel> {
+        CHANNELS.iter().copied().find(|c| c.name() == name)
+    }
+
     /// Entity-friendly name (`signals/<name>`).
     pub fn name(&self) -> &'static str {
         match self {
@@ -192,6 +197,7 @@ pub fn initial_state(init: &Initial, l: f64) -> Vec6 {
 /// Computes the output channels from the state and gust.
 pub fn channels(ss: &StateSpace, x: &Vec6, w_g: f64, l: f64, units: Units) -> [f64; 9] {
     let xdot = ss.derivative(x, w_g);
+    // `+ 0.0` turns -0 into 0, so no output shows a signed zero.
     [
         l * x[0],
         x[2].to_degrees(),
@@ -203,6 +209,7 @@ pub fn channels(ss: &StateSpace, x: &Vec6, w_g: f64, l: f64, units: Units) -> [f
         -l * xdot[3] / units.g0(),
         w_g,
     ]
+    .map(|v| v + 0.0)
 }
 
 /// Runs the scenario's simulation, feeding every observer.

@@ -24,6 +24,13 @@ pub struct Identified {
 /// ERA on `outputs[k][channel]`, sampled every `dt` [s], for a model of order `order`.
 /// Channels are scaled to unit RMS first, so no output dominates by its units.
 pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, NumericError> {
+    era_shaped(outputs, dt, order, None)
+}
+
+/// ERA with `block_rows` block rows in the Hankel matrix (None: square-ish, the most robust to
+/// noise). A short, wide Hankel (a few block rows, r p >= 3 order) costs O(r^2 p^2 n) instead
+/// of O(n^3) and is exact for noise-free data; the growth monitor uses it on every window.
+pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>) -> Result<Identified, NumericError> {
     let n = outputs.len();
     let p = outputs.first().map_or(0, |v| v.len());
     if p == 0 || n < 2 * order + 4 {
@@ -38,7 +45,10 @@ pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, Nu
     let scale: Vec<f64> = scale.iter().map(|s| { let r = (s / n as f64).sqrt(); if r > 0.0 { 1.0 / r } else { 0.0 } }).collect();
     // Rows r (block), columns c with r + c = n - 1 (H1 needs one more sample); square-ish in
     // the number of scalar rows and columns.
-    let c = ((n - 1) * p / (p + 1)).max(order + 1).min(n - 2);
+    let c = match block_rows {
+        Some(r) => n - 1 - r.clamp(1, n - 2),
+        None => ((n - 1) * p / (p + 1)).max(order + 1).min(n - 2),
+    };
     let r = (n - 1 - c).max(1);
     if r * p < order || c < order {
         return Err(NumericError::Other(format!("ERA: window too short for order {order}")));

@@ -97,3 +97,43 @@ fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
     assert!(pitch_re(0.86) < 0.0 && pitch_re(0.87) > 0.0);
     assert!(rows.iter().any(|x| x[3] == *"false" && x[2] == *"bending"));
 }
+
+/// Fixed bug: the gust channel was written as `-0` in the CSV (and as -0.0 to Rerun).
+#[test]
+fn regress_csv_has_no_signed_zero() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("z.csv");
+    let out = flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.05", "--csv"]).arg(&csv).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let zeros = text.lines().skip(1).flat_map(|l| l.split(',')).filter(|f| f.starts_with('-') && f[1..].parse::<f64>() == Ok(0.0)).count();
+    assert_eq!(zeros, 0);
+    assert!(text.lines().nth(1).unwrap().ends_with(",0"), "gust column at t = 0");
+}
+
+#[test]
+fn simulate_channels_selects_csv_columns_in_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let (all, some) = (dir.path().join("all.csv"), dir.path().join("some.csv"));
+    for (path, extra) in [(&all, None), (&some, Some("tip_deflection,pitch"))] {
+        let mut cmd = flexfly();
+        cmd.args(["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.2", "--csv"]).arg(path);
+        if let Some(e) = extra {
+            cmd.args(["--channels", e]);
+        }
+        assert!(cmd.output().unwrap().status.success());
+    }
+    let read = |p: &std::path::Path| std::fs::read_to_string(p).unwrap();
+    let (a, s) = (read(&all), read(&some));
+    assert_eq!(s.lines().next().unwrap(), "t_s,tip_deflection_ft,pitch_deg");
+    let head: Vec<&str> = a.lines().next().unwrap().split(',').collect();
+    let (ip, it) = (head.iter().position(|h| *h == "pitch_deg").unwrap(), head.iter().position(|h| *h == "tip_deflection_ft").unwrap());
+    assert_eq!(a.lines().count(), s.lines().count());
+    for (la, ls) in a.lines().zip(s.lines()).skip(1) {
+        let fa: Vec<&str> = la.split(',').collect();
+        assert_eq!(ls, format!("{},{},{}", fa[0], fa[it], fa[ip]));
+    }
+    let bad = flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q", "--channels", "pitch,yaw"]).output().unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("found `yaw`"));
+}
