@@ -34,21 +34,21 @@ impl Label {
 
 /// Coefficients (ascending powers) of det(M s^2 + B s + K) / s^2: a0 + a1 s + ... + a4 s^4.
 pub fn quartic(mbk: &Mbk) -> [f64; 5] {
+    // Entry (i, j) of M s^2 + B s + K as coefficients [s^0, s^1, s^2].
     let entry = |i: usize, j: usize| [mbk.k[(i, j)], mbk.b[(i, j)], mbk.m[(i, j)]];
-    let mul = |p: &[f64], q: &[f64]| {
-        let mut r = vec![0.0; p.len() + q.len() - 1];
-        for (i, a) in p.iter().enumerate() {
-            for (j, b) in q.iter().enumerate() {
-                r[i + j] += a * b;
-            }
-        }
-        r
-    };
     let mut det = [0.0f64; 7];
     for (perm, sign) in [([0, 1, 2], 1.0), ([1, 2, 0], 1.0), ([2, 0, 1], 1.0), ([0, 2, 1], -1.0), ([2, 1, 0], -1.0), ([1, 0, 2], -1.0)] {
-        let p = mul(&mul(&entry(0, perm[0]), &entry(1, perm[1])), &entry(2, perm[2]));
-        for (d, v) in det.iter_mut().zip(p) {
-            *d += sign * v;
+        let (a, b, c) = (entry(0, perm[0]), entry(1, perm[1]), entry(2, perm[2]));
+        let mut ab = [0.0f64; 5];
+        for (i, x) in a.iter().enumerate() {
+            for (j, y) in b.iter().enumerate() {
+                ab[i + j] += x * y;
+            }
+        }
+        for (i, x) in ab.iter().enumerate() {
+            for (j, y) in c.iter().enumerate() {
+                det[i + j] += sign * x * y;
+            }
         }
     }
     [det[2], det[3], det[4], det[5], det[6]]
@@ -113,10 +113,10 @@ pub fn mode_shape_at(mbk: &Mbk, s: C64) -> Vector3<C64> {
         Vector3::new(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
     };
     let cands = [cross(&r0, &r1), cross(&r0, &r2), cross(&r1, &r2)];
-    let mut v = cands.into_iter().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap();
-    let big = v.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    let mut v = cands.into_iter().max_by(|a, b| a.norm_squared().total_cmp(&b.norm_squared())).unwrap();
+    let big = v.iter().map(|c| c.norm_sqr()).fold(0.0, f64::max).sqrt();
     if big > 0.0 {
-        let refc = if v[2].norm() > 1e-6 * big { v[2] / v[2].norm() } else { C64::new(1.0, 0.0) };
+        let refc = if abs(v[2]) > 1e-6 * big { v[2] / abs(v[2]) } else { C64::new(1.0, 0.0) };
         v /= refc * big;
     }
     v
@@ -144,6 +144,13 @@ impl Root {
 }
 
 /// Modal assurance criterion |a^H b|^2 / (|a|^2 |b|^2).
+/// |z| without `hypot`'s overflow guard (roots and shapes here are far from overflow); the
+/// tracker calls it dozens of times per step.
+#[inline]
+fn abs(z: C64) -> f64 {
+    z.norm_sqr().sqrt()
+}
+
 fn mac(a: &Vector3<C64>, b: &Vector3<C64>) -> f64 {
     let num = a.dotc(b).norm_sqr();
     let den = a.norm_squared() * b.norm_squared();
@@ -220,16 +227,19 @@ impl Tracker {
 }
 
 fn assign(prev: &[(C64, Vector3<C64>, Label); 4], new: &[(C64, Vector3<C64>); 4]) -> [(C64, Vector3<C64>, Label); 4] {
+    // Pairing cost of previous root i with new root j: shape mismatch plus relative distance.
+    let cost: [[f64; 4]; 4] = std::array::from_fn(|i| {
+        let (sp, vp, _) = &prev[i];
+        std::array::from_fn(|j| {
+            let (sn, vn) = &new[j];
+            (1.0 - mac(vp, vn)) + abs(sp - sn) / (1.0 + abs(*sp) + abs(*sn)) * 10.0
+        })
+    });
     let mut best = (f64::INFINITY, PERMS4[0]);
     for p in PERMS4 {
-        let mut cost = 0.0;
-        for i in 0..4 {
-            let (sp, vp, _) = &prev[i];
-            let (sn, vn) = &new[p[i]];
-            cost += (1.0 - mac(vp, vn)) + (sp - sn).norm() / (1.0 + sp.norm() + sn.norm()) * 10.0;
-        }
-        if cost < best.0 {
-            best = (cost, p);
+        let total: f64 = (0..4).map(|i| cost[i][p[i]]).sum();
+        if total < best.0 {
+            best = (total, p);
         }
     }
     std::array::from_fn(|i| (new[best.1[i]].0, new[best.1[i]].1, prev[i].2))

@@ -131,10 +131,12 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
     let mut flutter = Vec::new();
     let mut divs = Vec::new();
     let mut tracker = Tracker::new(model).ok_or_else(|| NumericError::Eigen { speed: r0 * model.v_dc, detail: "no roots".into() })?;
-    let (mut h_prev, mut a_prev) = (h3(grid[0]), a0(grid[0]));
+    let c0 = coeffs(grid[0]);
+    let (mut h_prev, mut a_prev) = (hurwitz3(&c0), c0[0]);
     for w in grid.windows(2) {
         let (lo, hi) = (w[0], w[1]);
-        let (h_hi, a_hi) = (h3(hi), a0(hi));
+        let c = coeffs(hi);
+        let (h_hi, a_hi) = (hurwitz3(&c), c[0]);
         if (h_prev > 0.0) != (h_hi > 0.0) {
             let r = bisect(&h3, lo, hi, tol);
             let a = coeffs(r);
