@@ -22,6 +22,15 @@ pub enum Label {
 }
 
 impl Label {
+    /// The oscillatory mode called `name` (`pitch` or `bending`).
+    pub fn mode_from_name(name: &str) -> Option<Label> {
+        match name {
+            "pitch" => Some(Label::Pitch),
+            "bending" => Some(Label::Bending),
+            _ => None,
+        }
+    }
+
     pub fn name(&self) -> &'static str {
         match self {
             Label::Altitude => "altitude",

@@ -1,7 +1,7 @@
 //! flexfly: time-domain flight simulation of a flexible forward-swept-wing aircraft.
 //!
 //! Data flows one way: [`scenario`] -> [`model`] (M, B, K) -> [`statespace`] ->
-//! {[`eigen`], [`stability`] | [`integrate`] with [`inputs`] -> [`detect`]} -> outputs.
+//! {[`eigen`], [`stability`] ([`sweep`] over parameters) | [`integrate`] with [`inputs`] -> [`detect`]} -> outputs.
 
 pub mod atmosphere;
 pub mod detect;
@@ -10,11 +10,13 @@ pub mod inputs;
 pub mod integrate;
 pub mod error;
 pub mod model;
+pub mod plot;
 pub mod report;
 pub mod scenario;
 pub mod simulate;
 pub mod stability;
 pub mod statespace;
+pub mod sweep;
 pub mod sysid;
 pub mod units;
 pub mod validate;

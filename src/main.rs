@@ -68,6 +68,12 @@ enum Command {
         /// Animate this mode's eigenvector on the 3-D aircraft in Rerun (pitch | bending)
         #[arg(long, value_name = "MODE", num_args = 0..=1, default_missing_value = "pitch")]
         animate: Option<String>,
+        /// Draw a mode shape (phasors and one cycle, the paper's Fig. 4) as PNG or SVG
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
+        /// Mode drawn by --plot (pitch | bending) [default: the least damped]
+        #[arg(long, value_name = "MODE")]
+        mode: Option<String>,
         /// Deformation exaggeration for the 3-D aircraft
         #[arg(long, default_value_t = viz::DEFAULT_EXAGGERATION)]
         exaggerate: f64,
@@ -101,6 +107,9 @@ enum Command {
         /// Write the locus as CSV
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
+        /// Draw the root locus (the paper's Figs. 3, 5, 9) as PNG or SVG
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
         #[arg(long)]
         json: bool,
         #[command(flatten)]
@@ -121,6 +130,65 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Stability over a swept scenario key (1-D), or a map over two keys (2-D), in parallel
+    Sweep {
+        scenario: PathBuf,
+        /// The swept key, any numeric scenario value, e.g. aircraft.wing_position
+        #[arg(long, value_name = "SECTION.KEY")]
+        param: String,
+        /// First value of --param
+        #[arg(long, allow_negative_numbers = true)]
+        from: f64,
+        /// Last value of --param
+        #[arg(long, allow_negative_numbers = true)]
+        to: f64,
+        /// Number of values from --from to --to, both included
+        #[arg(long, default_value_t = 21)]
+        steps: usize,
+        /// A second swept key: a 2-D map (the second key varies fastest)
+        #[arg(long, value_name = "SECTION.KEY", requires_all = ["from2", "to2"])]
+        param2: Option<String>,
+        #[arg(long, allow_negative_numbers = true, requires = "param2")]
+        from2: Option<f64>,
+        #[arg(long, allow_negative_numbers = true, requires = "param2")]
+        to2: Option<f64>,
+        #[arg(long, default_value_t = 21, requires = "param2")]
+        steps2: usize,
+        /// Lowest V/V_DC searched at each point
+        #[arg(long, default_value_t = 0.02)]
+        speed_from: f64,
+        /// Highest V/V_DC searched at each point
+        #[arg(long, default_value_t = 3.0)]
+        speed_to: f64,
+        /// Speed-sweep intervals before bisection at each point
+        #[arg(long, default_value_t = 600)]
+        speed_steps: usize,
+        /// Compute only the K-th of N slices (prints its JSON; join the slices with `merge`)
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        /// Write the JSON to this file instead of stdout
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+        /// Write one CSV row per point
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Draw the sweep (1-D: speeds, frequency and static margin; 2-D: map) as PNG or SVG
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
+        #[arg(long)]
+        json: bool,
+        /// No progress bar
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Join the JSON of `sweep --shard K/N` runs into the unsharded sweep's JSON
+    Merge {
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// Write the joined JSON to this file instead of stdout
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+    },
     /// Integrate a perturbed flight in time (initial disturbance and gusts)
     Simulate {
         scenario: PathBuf,
@@ -131,6 +199,9 @@ enum Command {
         /// plunge_rate, pitch_rate, tip_rate, alpha, load_factor, gust
         #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
         channels: Vec<String>,
+        /// Draw the time histories with the detection verdict as PNG or SVG
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
         /// Print a JSON summary instead of the table
         #[arg(long)]
         json: bool,
@@ -154,16 +225,46 @@ fn print_json(v: &serde_json::Value) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// JSON to `out` (written atomically) or stdout.
+fn emit_json(v: &serde_json::Value, out: Option<&PathBuf>) -> anyhow::Result<()> {
+    match out {
+        Some(p) => Ok(report::write_atomic(p, |w| writeln!(w, "{}", serde_json::to_string_pretty(v)?))?),
+        None => print_json(v),
+    }
+}
+
+fn progress_bar(total: u64, quiet: bool, what: &str) -> Option<indicatif::ProgressBar> {
+    (!quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
+        let b = indicatif::ProgressBar::new(total);
+        let style = format!("{{elapsed_precise}} [{{bar:40}}] {{pos}}/{{len}} {what}, eta {{eta}}");
+        b.set_style(indicatif::ProgressStyle::with_template(&style).unwrap());
+        b
+    })
+}
+
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
-        Command::Modes { scenario, speed_ratio, speed, json, animate, exaggerate, rerun } => {
+        Command::Modes { scenario, speed_ratio, speed, json, animate, plot, mode, exaggerate, rerun } => {
             let sc = load(&scenario, &cli.set)?;
+            let mode = mode
+                .as_deref()
+                .map(|m| flexfly::eigen::Label::mode_from_name(m).ok_or_else(|| Error::Usage(format!("--mode: expected `pitch` or `bending`, found `{m}`"))))
+                .transpose()?;
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
             let model = flexfly::model::Model::from_scenario(&sc);
             let v = speed.or(speed_ratio.map(|r| r * model.v_dc)).unwrap_or_else(|| model.speed_of(&sc.flight));
             if !(v.is_finite() && v > 0.0) {
                 return Err(Error::Usage(format!("--speed/--speed-ratio: expected a positive speed, found {v}")).into());
             }
             let res = report::modes(&model, v / model.v_dc)?;
+            if let Some(p) = &plot {
+                let label = mode.unwrap_or_else(|| {
+                    res.roots.iter().filter(|r| r.shape.is_some() && r.lambda.im > 0.0).max_by(|a, b| a.lambda.re.total_cmp(&b.lambda.re)).map_or(flexfly::eigen::Label::Pitch, |r| r.label)
+                });
+                flexfly::plot::mode_shape(&res, label, sc.units, p)?;
+            }
             if let Some(sink) = rerun.sink() {
                 viz::record_modes(&sink, &sc, &model, &res, animate.as_deref(), exaggerate)?;
             }
@@ -186,15 +287,22 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print!("{}", report::stability_text(&st, sc.units));
             }
         }
-        Command::Locus { scenario, from, to, steps, csv, json, rerun } => {
+        Command::Locus { scenario, from, to, steps, csv, plot, json, rerun } => {
             let sc = load(&scenario, &cli.set)?;
             if !(from > 0.0 && to > from && steps >= 1) {
                 return Err(Error::Usage(format!("--from/--to/--steps: expected 0 < from < to and steps >= 1, found {from} .. {to}, {steps}")).into());
+            }
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
             }
             let model = flexfly::model::Model::from_scenario(&sc);
             let pts = report::locus(&model, from, to, steps)?;
             if let Some(path) = &csv {
                 report::locus_csv(&pts, path)?;
+            }
+            if let Some(p) = &plot {
+                let st = stability::analyze(&model, &SearchOptions { from_ratio: from, to_ratio: to, ..SearchOptions::default() })?;
+                flexfly::plot::locus(&pts, Some(&st), &format!("{}: root locus, V/V_DC = {from} .. {to}", sc.name), p)?;
             }
             if let Some(sink) = rerun.sink() {
                 viz::record_locus(&sink, &sc, &pts)?;
@@ -227,7 +335,73 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Simulate { scenario, csv, channels, json, exaggerate, quiet, rerun } => {
+        Command::Sweep {
+            scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, out, csv, plot, json, quiet,
+        } => {
+            if !(speed_from > 0.0 && speed_to > speed_from && speed_steps >= 2) {
+                return Err(Error::Usage(format!("--speed-from/--speed-to/--speed-steps: expected 0 < from < to and steps >= 2, found {speed_from} .. {speed_to}, {speed_steps}")).into());
+            }
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
+            let template = scenario::Template::load(&scenario, &cli.set)?;
+            let spec = flexfly::sweep::SweepSpec {
+                axis: flexfly::sweep::Axis { key: param, from, to, steps },
+                axis2: param2.map(|key| flexfly::sweep::Axis { key, from: from2.unwrap_or(0.0), to: to2.unwrap_or(0.0), steps: steps2 }),
+                search: SearchOptions { from_ratio: speed_from, to_ratio: speed_to, steps: speed_steps, ..SearchOptions::default() },
+            };
+            let shard = shard.as_deref().map(flexfly::sweep::Shard::parse).transpose()?.unwrap_or(flexfly::sweep::Shard::WHOLE);
+            let bar = progress_bar(shard.range(spec.len()).len() as u64, quiet, "points");
+            let tick = || {
+                if let Some(b) = &bar {
+                    b.inc(1);
+                }
+            };
+            let result = flexfly::sweep::run(&template, &spec, shard, &tick)?;
+            if let Some(b) = bar {
+                b.finish_and_clear();
+            }
+            if let Some(p) = &csv {
+                report::write_atomic(p, |w| {
+                    let mut c = csv::Writer::from_writer(w);
+                    let mut head: Vec<String> = report::sweep::CSV_HEADER.iter().map(|s| s.to_string()).collect();
+                    head[0] = spec.axis.key.clone();
+                    head[1] = spec.axis2.as_ref().map_or("value2".into(), |a| a.key.clone());
+                    c.write_record(&head)?;
+                    for row in report::sweep::csv_rows(&result) {
+                        c.write_record(&row)?;
+                    }
+                    c.flush()
+                })?;
+            }
+            if let Some(p) = &plot {
+                flexfly::plot::sweep(&result, p)?;
+            }
+            if json || out.is_some() || shard != flexfly::sweep::Shard::WHOLE {
+                emit_json(&report::sweep::to_json(&result), out.as_ref())?;
+            } else {
+                print!("{}", report::sweep::to_text(&result));
+            }
+            let failed = result.points.iter().filter(|p| p.result.is_err()).count();
+            if failed > 0 {
+                eprintln!("error: {failed} of {} points failed (see their `error` entries)", result.points.len());
+                return Ok(ExitCode::from(1));
+            }
+        }
+        Command::Merge { files, out } => {
+            let mut docs = Vec::new();
+            for f in &files {
+                let name = f.display().to_string();
+                let text = std::fs::read_to_string(f).map_err(|e| Error::Usage(format!("{name}: cannot read: {e}")))?;
+                let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Usage(format!("{name}: expected sweep JSON: {e}")))?;
+                docs.push((name, v));
+            }
+            emit_json(&report::sweep::merge(&docs)?, out.as_ref())?;
+        }
+        Command::Simulate { scenario, csv, channels, plot, json, exaggerate, quiet, rerun } => {
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
             let sc = load(&scenario, &cli.set)?;
             let channels = channels
                 .iter()
@@ -242,6 +416,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             // Open every sink before any work, so a bad path or an absent viewer fails first.
             let mut csv_obs = csv.as_ref().map(|p| report::CsvObserver::create(p, sc.units, (!channels.is_empty()).then_some(channels.as_slice()))).transpose()?;
             let mut rr = rerun.sink().map(|s| viz::SimRecorder::new(&s, &sc, &prepared, exaggerate)).transpose()?;
+            let mut plot_obs = plot.as_ref().map(|_| flexfly::plot::PlotObserver::new((sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize));
             let bar = (!quiet && !json && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
                 let b = indicatif::ProgressBar::new(1000);
                 b.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% simulated, eta {eta}").unwrap());
@@ -260,6 +435,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if let Some(r) = rr.as_mut() {
                     obs.push(r);
                 }
+                if let Some(p) = plot_obs.as_mut() {
+                    obs.push(p);
+                }
                 let x0 = flexfly::simulate::initial_state(&sc.initial, sc.aircraft.semi_span_len);
                 flexfly::simulate::run_from(&sc, &prepared, x0, &mut obs, &mut progress)
             };
@@ -273,6 +451,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 c.finish()?;
             }
             rr_done?;
+            if let (Some(p), Some(o)) = (&plot, plot_obs) {
+                o.finish(&report, sc.units, p)?;
+            }
             if json {
                 print_json(&report::sim_json(&report))?;
             } else {

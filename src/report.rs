@@ -1,5 +1,7 @@
 //! Results as JSON values and human-readable tables (modes, stability, locus, simulation).
 
+pub mod sweep;
+
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -203,10 +205,23 @@ pub fn locus_text(points: &[LocusPoint]) -> String {
 
 /// Writes a file atomically: into a temporary file beside it, renamed on success, so an
 /// existing file is never left half-written.
-pub fn write_atomic(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Error> {
+/// A temporary file beside `path` (same directory, so the final rename is atomic), ending in
+/// `suffix`, readable by everyone like a normally created file (tempfile's default is 0600).
+pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile, Error> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let mut b = tempfile::Builder::new();
+    b.prefix(".flexfly-").suffix(suffix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        b.permissions(std::fs::Permissions::from_mode(0o644));
+    }
+    b.tempfile_in(dir).map_err(|e| Error::Io { context: format!("cannot create a file beside {}", path.display()), source: e })
+}
+
+pub fn write_atomic(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Error> {
     let ctx = |what: &str| format!("{what} {}", path.display());
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::Io { context: ctx("cannot create a file beside"), source: e })?;
+    let mut tmp = temp_beside(path, ".tmp")?;
     {
         let mut w = std::io::BufWriter::new(tmp.as_file_mut());
         f(&mut w).map_err(|e| Error::Io { context: ctx("cannot write"), source: e })?;
@@ -248,9 +263,8 @@ impl CsvObserver {
     /// A CSV of `t_s` and `channels` (None: all of `CHANNELS`), written to a temporary file
     /// beside `path` and moved into place by [`finish`](Self::finish).
     pub fn create(path: &Path, units: Units, channels: Option<&[Channel]>) -> Result<Self, Error> {
-        let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
         let ctx = || format!("cannot write {}", path.display());
-        let tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::Io { context: ctx(), source: e })?;
+        let tmp = temp_beside(path, ".csv.tmp")?;
         let file = tmp.reopen().map_err(|e| Error::Io { context: ctx(), source: e })?;
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, file);
         let columns: Vec<usize> = match channels {

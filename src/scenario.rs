@@ -349,18 +349,61 @@ pub fn load(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError
 
 /// Like [`load`], from text; `path` names the source in messages and anchors relative files.
 pub fn from_str(text: &str, path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
-    let file = path.to_path_buf();
-    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Syntax {
-        file: file.clone(),
-        message: e.to_string().trim_end().to_string(),
-    })?;
-    let mut root = toml::Value::Table(table);
-    for o in overrides {
-        apply_override(&mut root, o, &file)?;
+    Template::parse(text, path, overrides)?.instantiate(&[])
+}
+
+/// A scenario file parsed once (its TOML tree with the overrides applied) and validated per
+/// instance with further overrides: a sweep builds thousands of scenarios without re-reading
+/// or re-parsing the file.
+#[derive(Debug, Clone)]
+pub struct Template {
+    root: toml::Value,
+    file: PathBuf,
+}
+
+impl Template {
+    /// Reads and parses `path`, applying `overrides` (`section.key=value`).
+    pub fn load(path: &Path, overrides: &[String]) -> Result<Template, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io { file: path.to_path_buf(), message: e.to_string() })?;
+        Template::parse(&text, path, overrides)
     }
-    let raw: RawScenario = serde_path_to_error::deserialize(root)
-        .map_err(|e| serde_error(&file, e))?;
-    validate(raw, &file)
+
+    /// Like [`load`](Self::load), from text.
+    pub fn parse(text: &str, path: &Path, overrides: &[String]) -> Result<Template, ScenarioError> {
+        let file = path.to_path_buf();
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Syntax {
+            file: file.clone(),
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        let mut root = toml::Value::Table(table);
+        for o in overrides {
+            apply_override(&mut root, o, &file)?;
+        }
+        Ok(Template { root, file })
+    }
+
+    /// The validated scenario with `extra` overrides applied on top.
+    pub fn instantiate(&self, extra: &[String]) -> Result<Scenario, ScenarioError> {
+        let mut root = self.root.clone();
+        for o in extra {
+            apply_override(&mut root, o, &self.file)?;
+        }
+        let raw: RawScenario = serde_path_to_error::deserialize(root).map_err(|e| serde_error(&self.file, e))?;
+        validate(raw, &self.file)
+    }
+
+    /// FNV-1a (64 bit) of the parsed, overridden TOML: equal for the same scenario content and
+    /// overrides on any machine (shards of one sweep must share it).
+    pub fn fingerprint(&self) -> String {
+        let text = toml::to_string(&self.root).unwrap_or_default();
+        let h = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3));
+        format!("{h:016x}")
+    }
+
+    /// The file this template came from.
+    pub fn file(&self) -> &Path {
+        &self.file
+    }
 }
 
 /// Applies `section.key=value` (value parsed as TOML, else taken as a string). Array-of-tables

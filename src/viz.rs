@@ -386,11 +386,7 @@ pub fn record_modes(sink: &RerunSink, sc: &Scenario, model: &Model, res: &ModesR
         .map_err(|e| rr_err("log", e))?;
     log_static_aircraft(r)?;
     if let Some(name) = animate {
-        let label = match name {
-            "pitch" => Label::Pitch,
-            "bending" => Label::Bending,
-            other => return Err(Error::Usage(format!("--animate: expected `pitch` or `bending`, found `{other}`"))),
-        };
+        let label = Label::mode_from_name(name).ok_or_else(|| Error::Usage(format!("--animate: expected `pitch` or `bending`, found `{name}`")))?;
         let root = res
             .roots
             .iter()

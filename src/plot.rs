@@ -1,0 +1,549 @@
+//! Figures as PNG or SVG (the only module that uses `plotters`): root locus, sweeps and maps,
+//! mode shapes and simulated time histories, in the paper's style.
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::eigen::{C64, Label};
+use crate::error::Error;
+use crate::report::{LocusPoint, ModesResult};
+use crate::simulate::{CHANNELS, Channel, Observer, Sample, SimReport};
+use crate::stability::{Critical, Stability};
+use crate::sweep::SweepResult;
+use crate::units::Units;
+
+const FONT: &str = "sans-serif";
+const BENDING: RGBColor = RGBColor(31, 119, 180);
+const PITCH: RGBColor = RGBColor(214, 39, 40);
+const GREEN: RGBColor = RGBColor(44, 160, 44);
+const GREY: RGBColor = RGBColor(120, 120, 120);
+
+fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    // DejaVu Sans is bundled, so figures render the same on every machine (no system fonts).
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, include_bytes!("../assets/fonts/DejaVuSans.ttf"));
+    });
+}
+
+/// Checks that `path` ends in .png or .svg (before any work is done).
+pub fn check_path(path: &Path) -> Result<(), Error> {
+    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        Some("png" | "svg") => Ok(()),
+        _ => Err(Error::Usage(format!("--plot {}: expected a file name ending in .png or .svg", path.display()))),
+    }
+}
+
+type Res = Result<(), String>;
+
+fn e2s<E: std::fmt::Display>(e: E) -> String {
+    e.to_string()
+}
+
+/// Draws with `$body` (a generic function of the drawing area) into a temporary file beside
+/// `$path` with the same extension, then moves it into place: never a half-written figure.
+macro_rules! render {
+    ($path:expr, $size:expr, |$root:ident| $body:expr) => {{
+        let path: &Path = $path;
+        check_path(path)?;
+        register_font();
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("png").to_ascii_lowercase();
+        let ctx = |what: &str| format!("{what} {}", path.display());
+        let tmp = crate::report::temp_beside(path, &format!(".{ext}"))?;
+        let tp = tmp.path().to_path_buf();
+        let res: Res = if ext == "svg" {
+            let $root = SVGBackend::new(&tp, $size).into_drawing_area();
+            $body.and_then(|_| $root.present().map_err(e2s))
+        } else {
+            let $root = BitMapBackend::new(&tp, $size).into_drawing_area();
+            $body.and_then(|_| $root.present().map_err(e2s))
+        };
+        res.map_err(|e| Error::Output(format!("cannot draw {}: {e}", path.display())))?;
+        tmp.persist(path).map_err(|e| Error::Io { context: ctx("cannot write"), source: e.error })?;
+        Ok(())
+    }};
+}
+
+fn label_color(l: Label) -> RGBColor {
+    match l {
+        Label::Bending => BENDING,
+        Label::Pitch => PITCH,
+        _ => GREY,
+    }
+}
+
+fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
+    let (lo, hi) = if (hi - lo).abs() < 1e-12 { (lo - 0.5, hi + 0.5) } else { (lo, hi) };
+    let d = (hi - lo) * frac;
+    (lo - d, hi + d)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Root locus (Figs. 3, 5, 9)
+// ---------------------------------------------------------------------------------------------
+
+/// The upper half of the s-plane over V/V_DC: coupled roots solid (by tracked label), uncoupled
+/// pitch and bending roots dashed, speed marks every 0.2 V_DC, and the flutter onset if any.
+pub fn locus(points: &[LocusPoint], stability: Option<&Stability>, title: &str, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 760), |root| locus_chart(&root, points, stability, title))
+}
+
+/// Branch `j` of label `l`: the j-th root of that label ordered by Im, then Re, descending.
+fn branch(p: &LocusPoint, l: Label, j: usize) -> Option<C64> {
+    let mut r: Vec<C64> = p.roots.iter().filter(|r| r.label == l).map(|r| r.lambda).collect();
+    r.sort_by(|a, b| b.im.total_cmp(&a.im).then(b.re.total_cmp(&a.re)));
+    r.get(j).copied()
+}
+
+fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[LocusPoint], stability: Option<&Stability>, title: &str) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let all: Vec<C64> = points.iter().flat_map(|p| p.roots.iter().map(|r| r.lambda).chain(p.uncoupled.iter().flat_map(|u| u.1))).filter(|z| z.im >= 0.0).collect();
+    let (x0, x1) = pad(all.iter().map(|z| z.re).fold(f64::INFINITY, f64::min).min(0.0), all.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max).max(0.0), 0.05);
+    let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, (FONT, 22))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, -0.03 * y1..y1)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc("Re(s) = sigma [1/s]")
+        .y_desc("Im(s) = omega [rad/s]")
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 18))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(e2s)?;
+    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, -0.03 * y1), (0.0, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    for l in [Label::Bending, Label::Pitch] {
+        let c = label_color(l);
+        for j in 0..2 {
+            let pts: Vec<(f64, f64)> = points.iter().filter_map(|p| branch(p, l, j)).filter(|z| z.im >= -1e-9).map(|z| (z.re, z.im)).collect();
+            if pts.len() < 2 {
+                continue;
+            }
+            let s = chart.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?;
+            if j == 0 {
+                s.label(format!("{} mode (coupled)", l.name())).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            }
+        }
+        let idx = if l == Label::Pitch { 0 } else { 1 };
+        let un: Vec<(f64, f64)> = points.iter().map(|p| p.uncoupled[idx].1[0]).map(|z| if z.im < 0.0 { z.conj() } else { z }).map(|z| (z.re, z.im)).collect();
+        chart
+            .draw_series(DashedLineSeries::new(un, 8, 6, c.mix(0.8).stroke_width(2)))
+            .map_err(e2s)?
+            .label(format!("{} mode (uncoupled)", l.name()))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], c.mix(0.8).stroke_width(1)));
+    }
+    // Speed marks every 0.2 V/V_DC on the upper coupled roots.
+    let step = 0.2;
+    let mut marks = Vec::new();
+    for p in points {
+        let q = (p.speed_ratio / step).round() * step;
+        if (p.speed_ratio - q).abs() < 1e-6 && q > 0.0 {
+            for l in [Label::Bending, Label::Pitch] {
+                if let Some(z) = branch(p, l, 0).filter(|z| z.im > 0.0) {
+                    marks.push((z, q));
+                }
+            }
+        }
+    }
+    chart
+        .draw_series(marks.iter().map(|(z, q)| {
+            EmptyElement::at((z.re, z.im)) + Circle::new((0, 0), 4, BLACK.filled()) + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
+        }))
+        .map_err(e2s)?
+        .label("V/V_DC marks")
+        .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
+    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
+        let lbl = format!("flutter onset V = {:.4} V_DC, omega = {:.2} rad/s", f.speed_ratio, f.frequency);
+        chart
+            .draw_series(std::iter::once(Cross::new((0.0, f.frequency), 9, BLACK.stroke_width(3))))
+            .map_err(e2s)?
+            .label(lbl)
+            .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 15))
+        .draw()
+        .map_err(e2s)?;
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sweeps (Figs. 6, 7, 10-12) and 2-D maps
+// ---------------------------------------------------------------------------------------------
+
+/// 1-D: instability speeds (V_F, V_DA static and dynamic) over the swept key with the static
+/// margin on a second axis, and omega_F/omega0 below. 2-D: a map of the critical instability.
+pub fn sweep(r: &SweepResult, path: &Path) -> Result<(), Error> {
+    if r.spec.axis2.is_some() {
+        render!(path, (1000, 800), |root| map_chart(&root, r))
+    } else {
+        render!(path, (1000, 900), |root| sweep_chart(&root, r))
+    }
+}
+
+fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let title = format!("{}: stability against {}", r.scenario, r.spec.axis.key);
+    let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
+    let (top, bottom) = root.split_vertically((62).percent_height());
+    let ok: Vec<(f64, &Stability)> = r.points.iter().filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s))).collect();
+    let (x0, x1) = (r.spec.axis.from.min(r.spec.axis.to), r.spec.axis.from.max(r.spec.axis.to));
+    let vmax = r.spec.search.to_ratio;
+    let flutter: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, f.speed_ratio))).collect();
+    let stat: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.divergence_static.as_ref().map(|d| (*x, d.speed_ratio))).filter(|p| p.1 <= vmax).collect();
+    let dynm: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.divergence_dynamic.as_ref().map(|d| (*x, d.speed_ratio))).collect();
+    let sm: Vec<(f64, f64)> = ok.iter().map(|(x, s)| (*x, s.static_margin)).collect();
+    let (s0, s1) = pad(sm.iter().map(|p| p.1).fold(f64::INFINITY, f64::min), sm.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max), 0.1);
+    // Up to the highest instability shown (plus room for the legend), at most the search range.
+    let vmax = flutter.iter().chain(&stat).chain(&dynm).map(|p| p.1).fold(0.0, f64::max).mul_add(1.3, 0.0).clamp(0.2, vmax);
+    let mut chart = ChartBuilder::on(&top)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(64)
+        .right_y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, 0.0..vmax)
+        .map_err(e2s)?
+        .set_secondary_coord(x0..x1, s0..s1);
+    chart
+        .configure_mesh()
+        .x_desc(key_desc(&r.spec.axis.key))
+        .y_desc("instability speed V / V_DC")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
+    chart.configure_secondary_axes().y_desc("static margin / l").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    // The statically unstable side (static margin < 0) is shaded: not flyable without
+    // augmentation, so the paper discounts instability speeds there.
+    for w in sm.windows(2) {
+        let ((xa, sa), (xb, sb)) = (w[0], w[1]);
+        if sa < 0.0 || sb < 0.0 {
+            let cut = |x_neg: f64, x_pos: f64, s_neg: f64, s_pos: f64| x_neg + (x_pos - x_neg) * (-s_neg) / (s_pos - s_neg);
+            let (l, r_) = match (sa < 0.0, sb < 0.0) {
+                (true, true) => (xa, xb),
+                (true, false) => (xa, cut(xa, xb, sa, sb)),
+                _ => (cut(xb, xa, sb, sa), xb),
+            };
+            chart.draw_series(std::iter::once(Rectangle::new([(l, 0.0), (r_, vmax)], GREY.mix(0.15).filled()))).map_err(e2s)?;
+        }
+    }
+    if let Some((xa, _)) = sm.iter().find(|p| p.1 < 0.0) {
+        chart.draw_series(std::iter::once(Text::new("statically unstable", (*xa, vmax * 0.04), (FONT, 14)))).map_err(e2s)?;
+    }
+    // Separate runs of consecutive points, so a curve that leaves the range is not bridged.
+    let runs = |pts: &[(f64, f64)]| -> Vec<Vec<(f64, f64)>> {
+        let dx = r.spec.axis.value(1) - r.spec.axis.value(0);
+        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+        for &p in pts {
+            match out.last_mut() {
+                Some(run) if run.last().is_some_and(|q| (p.0 - q.0).abs() <= dx.abs() * 1.01) => run.push(p),
+                _ => out.push(vec![p]),
+            }
+        }
+        out
+    };
+    for (i, run) in runs(&flutter).into_iter().enumerate() {
+        let s = chart.draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(3)).map_err(e2s)?;
+        if i == 0 {
+            s.label("V_F / V_DC, body-freedom flutter").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3)));
+        }
+    }
+    for (i, run) in runs(&stat).into_iter().enumerate() {
+        let s = chart.draw_series(DashedLineSeries::new(run, 8, 5, BENDING.stroke_width(3))).map_err(e2s)?;
+        if i == 0 {
+            s.label("V_DA / V_DC, static (Eq. 4)").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BENDING.stroke_width(1)));
+        }
+    }
+    if !dynm.is_empty() {
+        chart
+            .draw_series(dynm.iter().map(|&p| Circle::new(p, 4, BENDING.stroke_width(2))))
+            .map_err(e2s)?
+            .label("V_DA / V_DC, real root through zero")
+            .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.stroke_width(2)));
+    }
+    chart
+        .draw_secondary_series(LineSeries::new(sm, GREEN.stroke_width(2)))
+        .map_err(e2s)?
+        .label("static margin / l (right axis)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(2)));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 15))
+        .draw()
+        .map_err(e2s)?;
+
+    let freq: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, f.frequency_ratio))).collect();
+    let f1 = freq.iter().map(|p| p.1).fold(0.0, f64::max).max(0.1) * 1.15;
+    let mut c2 = ChartBuilder::on(&bottom)
+        .margin(12)
+        .margin_right(12 + 64)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, 0.0..f1)
+        .map_err(e2s)?;
+    c2.configure_mesh()
+        .x_desc(key_desc(&r.spec.axis.key))
+        .y_desc("flutter frequency omega_F / omega_0")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
+    for run in runs(&freq) {
+        c2.draw_series(LineSeries::new(run, PITCH.stroke_width(3)).point_size(3)).map_err(e2s)?;
+    }
+    Ok(())
+}
+
+/// Axis title for a scenario key: the paper's symbol for the usual ones.
+fn key_desc(key: &str) -> String {
+    match key {
+        "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),
+        "aircraft.stabilizer_position" => "stabilizer position d / l (ahead of the c.g.; < 0: tail)".into(),
+        "aircraft.sweep_deg" => "wing sweep Lambda [deg]".into(),
+        "aircraft.mass_ratio" => "wing / fuselage mass ratio beta".into(),
+        "aircraft.stabilizer_effectiveness" => "stabilizer effectiveness".into(),
+        "aircraft.bending_frequency" => "bending frequency omega_0 [rad/s]".into(),
+        "flight.altitude" => "altitude".into(),
+        other => other.to_string(),
+    }
+}
+
+fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let a1 = &r.spec.axis;
+    let Some(a2) = r.spec.axis2.as_ref() else { return Ok(()) };
+    let title = format!("{}: the critical instability", r.scenario);
+    let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
+    let (main, legend) = root.split_horizontally((86).percent_width());
+    let half = |a: &crate::sweep::Axis| if a.steps > 1 { (a.to - a.from).abs() / (a.steps - 1) as f64 / 2.0 } else { 0.5 };
+    let (h1, h2) = (half(a1), half(a2));
+    let (x0, x1) = (a1.from.min(a1.to) - h1, a1.from.max(a1.to) + h1);
+    let (y0, y1) = (a2.from.min(a2.to) - h2, a2.from.max(a2.to) + h2);
+    // Colour scale over the critical speeds found.
+    let crit: Vec<f64> = r.points.iter().filter_map(|p| p.result.as_ref().ok().filter(|s| matches!(s.critical, Critical::Flutter | Critical::Divergence)).and_then(|s| s.critical_speed_ratio)).collect();
+    let (vmin, vmax) = pad(crit.iter().copied().fold(f64::INFINITY, f64::min).min(r.spec.search.to_ratio), crit.iter().copied().fold(0.0, f64::max), 0.02);
+    let vmin = vmin.max(0.0);
+    let mut chart = ChartBuilder::on(&main)
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(key_desc(&a1.key))
+        .y_desc(key_desc(&a2.key))
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
+    // Flutter cells in reds, divergence in blues, darker = lower critical speed.
+    let shade = |base: (f64, f64, f64), v: f64| {
+        let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.85 + 0.15;
+        RGBColor((255.0 - (255.0 - base.0) * t) as u8, (255.0 - (255.0 - base.1) * t) as u8, (255.0 - (255.0 - base.2) * t) as u8)
+    };
+    chart
+        .draw_series(r.points.iter().map(|p| {
+            let v2 = p.value2.unwrap_or(0.0);
+            let color = match p.result.as_ref().map(|s| (s.critical, s.critical_speed_ratio)) {
+                Ok((Critical::Flutter, Some(v))) => shade((200.0, 20.0, 30.0), v),
+                Ok((Critical::Divergence, Some(v))) => shade((20.0, 80.0, 200.0), v),
+                Ok((Critical::UnstableAtLowSpeed, _)) => RGBColor(40, 40, 40),
+                Ok(_) => RGBColor(235, 235, 235),
+                Err(_) => RGBColor(255, 0, 255),
+            };
+            Rectangle::new([(p.value - h1, v2 - h2), (p.value + h1, v2 + h2)], color.filled())
+        }))
+        .map_err(e2s)?;
+    // Legend: the two colour scales and the special cells.
+    let mut lg = ChartBuilder::on(&legend).margin(16).margin_bottom(90).x_label_area_size(10).y_label_area_size(52).build_cartesian_2d(0.0..2.0, vmin..vmax).map_err(e2s)?;
+    lg.configure_mesh().disable_mesh().disable_x_axis().y_desc("critical V / V_DC").label_style((FONT, 13)).axis_desc_style((FONT, 15)).draw().map_err(e2s)?;
+    let n = 60;
+    lg.draw_series((0..n).flat_map(|i| {
+        let v = vmin + (vmax - vmin) * (i as f64 + 0.5) / n as f64;
+        let dv = (vmax - vmin) / n as f64 / 2.0;
+        [
+            Rectangle::new([(0.0, v - dv), (1.0, v + dv)], shade((200.0, 20.0, 30.0), v).filled()),
+            Rectangle::new([(1.0, v - dv), (2.0, v + dv)], shade((20.0, 80.0, 200.0), v).filled()),
+        ]
+    }))
+    .map_err(e2s)?;
+    lg.draw_series(std::iter::once(Rectangle::new([(0.0, vmin), (2.0, vmax)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    let (_, lh) = legend.dim_in_pixel();
+    for (i, line) in ["left: flutter", "right: divergence", "light grey: none", "black: unstable", "at low speed"].iter().enumerate() {
+        legend.draw(&Text::new(*line, (8, lh as i32 - 80 + 14 * i as i32), (FONT, 12))).map_err(e2s)?;
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mode shape (Fig. 4)
+// ---------------------------------------------------------------------------------------------
+
+/// The chosen mode's eigenvector: phasors of plunge w/l, tip bending h/l and pitch theta
+/// (normalized to |theta| = 1 at phase 0), and the motion over one cycle.
+pub fn mode_shape(m: &ModesResult, label: Label, units: Units, path: &Path) -> Result<(), Error> {
+    let root = m
+        .roots
+        .iter()
+        .filter(|r| r.label == label && r.shape.is_some())
+        .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+        .ok_or_else(|| Error::Usage(format!("no {} mode with a shape at V/V_DC = {:.4}", label.name(), m.speed_ratio)))?;
+    let shape = root.shape.unwrap_or_default();
+    let lambda = root.lambda;
+    let title = format!("{} mode at V = {:.4} V_DC: s = {:+.4} {:+.3}i 1/s ({} units)", label.name(), m.speed_ratio, lambda.re, lambda.im, units.length());
+    render!(path, (1100, 560), |area| mode_chart(&area, &shape, lambda, &title))
+}
+
+fn mode_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, v: &nalgebra::Vector3<C64>, lambda: C64, title: &str) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(title, (FONT, 20)).map_err(e2s)?;
+    let (left, right) = root.split_horizontally((44).percent_width());
+    let refc = if v[2].norm() > 1e-12 { v[2] } else { C64::new(1.0, 0.0) };
+    let comps = [("plunge w/l (down +)", v[0] / refc, GREEN), ("tip bending h/l (down +)", v[1] / refc, BENDING), ("pitch theta (nose up +)", v[2] / refc, PITCH)];
+    let big = comps.iter().map(|c| c.1.norm()).fold(0.0, f64::max).max(1e-12) * 1.15;
+    let mut ph = ChartBuilder::on(&left).margin(16).x_label_area_size(40).y_label_area_size(56).build_cartesian_2d(-big..big, -big..big).map_err(e2s)?;
+    ph.configure_mesh().x_desc("Re (pitch = 1)").y_desc("Im").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    for (name, z, c) in comps {
+        ph.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (z.re, z.im)], c.stroke_width(4))))
+            .map_err(e2s)?
+            .label(format!("{name}: |{:.3}| at {:+.0} deg", z.norm(), z.arg().to_degrees()))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(4)));
+        ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled()))).map_err(e2s)?;
+    }
+    ph.configure_series_labels().position(SeriesLabelPosition::LowerLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 13)).draw().map_err(e2s)?;
+    let mut tc = ChartBuilder::on(&right).margin(16).x_label_area_size(40).y_label_area_size(56).build_cartesian_2d(0.0..1.0, -big..big).map_err(e2s)?;
+    tc.configure_mesh().x_desc("fraction of a cycle, t omega / 2 pi").y_desc("amplitude (pitch = 1)").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    for (_, z, c) in comps {
+        let pts = (0..=200).map(|i| {
+            let f = i as f64 / 200.0;
+            (f, (z * C64::from_polar(1.0, 2.0 * std::f64::consts::PI * f)).re)
+        });
+        tc.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?;
+    }
+    let _ = lambda;
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Time histories
+// ---------------------------------------------------------------------------------------------
+
+/// Keeps every n-th sample (and the last) so a figure of any run length stays small.
+pub struct PlotObserver {
+    stride: usize,
+    seen: usize,
+    kept: Vec<(f64, [f64; 9])>,
+    last: Option<(f64, [f64; 9])>,
+    events: Vec<(f64, String)>,
+}
+
+impl PlotObserver {
+    /// For a run of about `expected_samples` samples; keeps at most ~4000.
+    pub fn new(expected_samples: usize) -> Self {
+        PlotObserver { stride: expected_samples.div_ceil(4000).max(1), seen: 0, kept: Vec::new(), last: None, events: Vec::new() }
+    }
+
+    /// Draws pitch, tip deflection, plunge and (if non-zero) the gust, with the verdict.
+    pub fn finish(mut self, report: &SimReport, units: Units, path: &Path) -> Result<(), Error> {
+        if let Some(l) = self.last.take()
+            && self.kept.last().is_none_or(|k| k.0 < l.0)
+        {
+            self.kept.push(l);
+        }
+        let data = self.kept;
+        let events = self.events;
+        render!(path, (1100, 900), |root| sim_chart(&root, &data, &events, report, units))
+    }
+}
+
+impl Observer for PlotObserver {
+    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
+        for s in samples {
+            if self.seen.is_multiple_of(self.stride) {
+                self.kept.push((s.t_s, s.values));
+            }
+            self.seen += 1;
+            self.last = Some((s.t_s, s.values));
+        }
+        Ok(())
+    }
+
+    fn event(&mut self, t_s: f64, _warn: bool, message: &str) -> Result<(), Error> {
+        self.events.push((t_s, message.to_string()));
+        Ok(())
+    }
+}
+
+fn sim_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &[(f64, [f64; 9])], events: &[(f64, String)], r: &SimReport, units: Units) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let d = &r.detection;
+    let verdict = format!(
+        "detection: {} (sigma = {:+.3} 1/s{}{})",
+        d.verdict.name(),
+        d.growth_rate,
+        if d.frequency > 0.0 { format!(", omega = {:.2} rad/s", d.frequency) } else { String::new() },
+        d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.2} s"))
+    );
+    let title = format!("{}  |  {:.4} V_DC  |  {verdict}", r.scenario, r.settings.speed_ratio);
+    let root = root.titled(&title, (FONT, 18)).map_err(e2s)?;
+    let gust_i = CHANNELS.iter().position(|c| *c == Channel::Gust).unwrap_or(8);
+    let has_gust = data.iter().any(|s| s.1[gust_i] != 0.0);
+    let mut chans = vec![Channel::Pitch, Channel::TipDeflection, Channel::Plunge];
+    if has_gust {
+        chans.push(Channel::Gust);
+    }
+    let panels = root.split_evenly((chans.len(), 1));
+    let t1 = data.last().map_or(1.0, |s| s.0).max(1e-6);
+    for (k, (panel, ch)) in panels.iter().zip(&chans).enumerate() {
+        let i = CHANNELS.iter().position(|c| c == ch).unwrap_or(0);
+        let (y0, y1) = pad(data.iter().map(|s| s.1[i]).fold(f64::INFINITY, f64::min), data.iter().map(|s| s.1[i]).fold(f64::NEG_INFINITY, f64::max), 0.08);
+        let mut c = ChartBuilder::on(panel)
+            .margin(8)
+            .x_label_area_size(if k + 1 == chans.len() { 40 } else { 22 })
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..t1, y0..y1)
+            .map_err(e2s)?;
+        let ydesc = format!("{} [{}]", ch.name(), ch.unit(units));
+        let mut mesh = c.configure_mesh();
+        mesh.y_desc(ydesc.as_str()).label_style((FONT, 13)).axis_desc_style((FONT, 15));
+        if k + 1 == chans.len() {
+            mesh.x_desc("time t [s]");
+        }
+        mesh.draw().map_err(e2s)?;
+        let color = match ch {
+            Channel::Pitch => PITCH,
+            Channel::TipDeflection => BENDING,
+            Channel::Plunge => GREEN,
+            _ => GREY,
+        };
+        c.draw_series(LineSeries::new(data.iter().map(|s| (s.0, s.1[i])), color.stroke_width(2))).map_err(e2s)?;
+        if let Some(t) = d.onset_time {
+            c.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+        }
+        for (t, _) in events {
+            c.draw_series(DashedLineSeries::new(vec![(*t, y0), (*t, y1)], 5, 4, BLACK.stroke_width(1))).map_err(e2s)?;
+        }
+        if k == 0 {
+            for (j, (t, msg)) in events.iter().enumerate() {
+                c.draw_series(std::iter::once(Text::new(format!("t = {t:.2} s: {msg}"), (0.01 * t1, y1 - (y1 - y0) * (0.1 + 0.12 * j as f64)), (FONT, 13)))).map_err(e2s)?;
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,225 @@
+//! Sweep outputs: JSON (with shards and their merge), the table or map, and CSV rows.
+
+use serde_json::{Value, json};
+
+use crate::error::Error;
+use crate::stability::{self, Stability};
+use crate::sweep::{Axis, Point, Shard, SweepResult};
+
+/// The sweep JSON: `{"param", "points": [{"value", ["value2",] ...stability JSON...}]}` plus
+/// the grid and search settings (what `merge` checks shards against); a shard adds `"shard"`.
+pub fn to_json(r: &SweepResult) -> Value {
+    let s = &r.spec;
+    let axis = |a: &Axis| json!({"key": a.key, "from": a.from, "to": a.to, "steps": a.steps});
+    let mut root = json!({
+        "scenario": r.scenario,
+        "scenario_fingerprint": r.fingerprint,
+        "param": s.axis.key,
+        "axis": axis(&s.axis),
+        "search": {"from": s.search.from_ratio, "to": s.search.to_ratio, "steps": s.search.steps, "rel_tol": s.search.rel_tol},
+        "points": r.points.iter().map(point_json).collect::<Vec<_>>(),
+    });
+    if let Some(a2) = &s.axis2 {
+        root["param2"] = json!(a2.key);
+        root["axis2"] = axis(a2);
+    }
+    if r.shard != Shard::WHOLE {
+        let range = r.shard.range(s.len());
+        root["shard"] = json!({"index": r.shard.index, "count": r.shard.count, "first": range.start, "points_total": s.len()});
+    }
+    root
+}
+
+fn point_json(p: &Point) -> Value {
+    let mut v = match &p.result {
+        Ok(st) => super::stability_json(st, p.units),
+        Err(e) => json!({"error": e}),
+    };
+    v["value"] = json!(p.value);
+    if let Some(v2) = p.value2 {
+        v["value2"] = json!(v2);
+    }
+    v
+}
+
+/// Joins shard JSON documents (any order) into the unsharded sweep's JSON. Every shard of one
+/// sweep must be present exactly once, and all must describe the same sweep.
+pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
+    let bad = |name: &str, why: String| Error::Usage(format!("{name}: {why}"));
+    let Some((first_name, first)) = docs.first() else {
+        return Err(Error::Usage("merge: expected at least one shard file".into()));
+    };
+    let header = |v: &Value| {
+        let mut h = v.clone();
+        if let Some(m) = h.as_object_mut() {
+            m.remove("points");
+            m.remove("shard");
+        }
+        h
+    };
+    let shard_of = |name: &str, v: &Value| -> Result<(usize, usize, usize, usize), Error> {
+        let s = &v["shard"];
+        if !v["points"].is_array() {
+            return Err(bad(name, "expected a sweep JSON document (with `points`)".into()));
+        }
+        if s.is_null() {
+            return Ok((1, 1, 0, v["points"].as_array().map_or(0, |p| p.len())));
+        }
+        let num = |k: &str| s[k].as_u64().map(|x| x as usize).ok_or_else(|| bad(name, format!("`shard.{k}`: expected a non-negative integer")));
+        Ok((num("index")?, num("count")?, num("first")?, num("points_total")?))
+    };
+    let h0 = header(first);
+    let (_, count, _, total) = shard_of(first_name, first)?;
+    let mut slots: Vec<Option<(usize, &Value)>> = vec![None; count];
+    for (name, doc) in docs {
+        if header(doc) != h0 {
+            return Err(bad(name, format!("a different sweep from {first_name} (scenario content, parameters, grid or search differ)")));
+        }
+        let (k, n, first_index, t) = shard_of(name, doc)?;
+        if n != count || t != total || k == 0 || k > n {
+            return Err(bad(name, format!("shard {k}/{n} of {t} points does not belong with {count} shards of {total}")));
+        }
+        let expected = Shard { index: k, count: n }.range(total);
+        let pts = doc["points"].as_array().map_or(0, |p| p.len());
+        if first_index != expected.start || pts != expected.len() {
+            return Err(bad(name, format!("shard {k}/{n}: expected {} points from index {}, found {pts} from {first_index}", expected.len(), expected.start)));
+        }
+        if slots[k - 1].replace((k, doc)).is_some() {
+            return Err(bad(name, format!("shard {k}/{n} given twice")));
+        }
+    }
+    let missing: Vec<String> = slots.iter().enumerate().filter(|(_, s)| s.is_none()).map(|(i, _)| format!("{}/{count}", i + 1)).collect();
+    if !missing.is_empty() {
+        return Err(Error::Usage(format!("merge: missing shard(s) {}", missing.join(", "))));
+    }
+    let mut out = h0;
+    let points: Vec<Value> = slots.into_iter().flatten().flat_map(|(_, d)| d["points"].as_array().cloned().unwrap_or_default()).collect();
+    out["points"] = Value::Array(points);
+    Ok(out)
+}
+
+/// Fixed-width table of a 1-D sweep, or a map of the critical instability for a 2-D one.
+pub fn to_text(r: &SweepResult) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let opt = |x: Option<f64>, w: usize| x.map_or(format!("{:>w$}", "-"), |v| format!("{v:>w$.4}"));
+    let _ = writeln!(s, "{}: sweep of {}{}", r.scenario, r.spec.axis.key, r.spec.axis2.as_ref().map_or(String::new(), |a| format!(" x {}", a.key)));
+    if let Some(a2) = &r.spec.axis2 {
+        let _ = writeln!(s, "critical instability and V/V_DC (F flutter, D divergence, U unstable at low speed, - none); rows {}, columns {}", r.spec.axis.key, a2.key);
+        let _ = write!(s, "{:>10}", "");
+        for c in (0..a2.steps).map(|j| a2.value(j)) {
+            let _ = write!(s, " {c:>8.4}");
+        }
+        s.push('\n');
+        let mut row = usize::MAX;
+        for p in &r.points {
+            let i = p.index / a2.steps;
+            if i != row {
+                if row != usize::MAX {
+                    s.push('\n');
+                }
+                row = i;
+                let _ = write!(s, "{:>10.4}", p.value);
+                for _ in 0..(p.index % a2.steps) {
+                    let _ = write!(s, " {:>8}", "");
+                }
+            }
+            let cell = match &p.result {
+                Ok(st) => match (st.critical, st.critical_speed_ratio) {
+                    (stability::Critical::Flutter, Some(v)) => format!("F{v:.3}"),
+                    (stability::Critical::Divergence, Some(v)) => format!("D{v:.3}"),
+                    (stability::Critical::UnstableAtLowSpeed, _) => "U".into(),
+                    _ => "-".into(),
+                },
+                Err(_) => "error".into(),
+            };
+            let _ = write!(s, " {cell:>8}");
+        }
+        s.push('\n');
+    } else {
+        let _ = writeln!(
+            s,
+            "{:>12} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical",
+            "value", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l"
+        );
+        for p in &r.points {
+            match &p.result {
+                Ok(st) => {
+                    let f = st.flutter.iter().find(|f| f.onset);
+                    let _ = writeln!(
+                        s,
+                        "{:>12.6} {} {} {} {} {} {} {:>9.4}  {}",
+                        p.value,
+                        opt(f.map(|f| f.speed_ratio), 9),
+                        opt(f.map(|f| f.frequency), 10),
+                        opt(f.map(|f| f.frequency_ratio), 9),
+                        opt(f.map(|f| f.reduced_frequency), 8),
+                        opt(st.divergence_static.as_ref().map(|d| d.speed_ratio), 10),
+                        opt(st.divergence_dynamic.as_ref().map(|d| d.speed_ratio), 10),
+                        st.static_margin,
+                        critical_name(st)
+                    );
+                }
+                Err(e) => _ = writeln!(s, "{:>12.6} error: {e}", p.value),
+            }
+        }
+    }
+    s
+}
+
+fn critical_name(st: &Stability) -> String {
+    match (st.critical, st.critical_speed_ratio) {
+        (stability::Critical::Flutter, Some(v)) => format!("flutter at {v:.4}"),
+        (stability::Critical::Divergence, Some(v)) => format!("divergence at {v:.4}"),
+        (stability::Critical::UnstableAtLowSpeed, _) => "unstable at low speed".into(),
+        _ => "none".into(),
+    }
+}
+
+/// CSV columns, one row per point.
+pub const CSV_HEADER: [&str; 13] = [
+    "value",
+    "value2",
+    "v_dc",
+    "flutter_speed_ratio",
+    "flutter_frequency_rad_s",
+    "flutter_frequency_ratio",
+    "reduced_frequency",
+    "divergence_static_ratio",
+    "divergence_dynamic_ratio",
+    "static_margin_l",
+    "static_margin_chord",
+    "critical",
+    "critical_speed_ratio",
+];
+
+/// The CSV rows (`CSV_HEADER` order; empty fields for absent values).
+pub fn csv_rows(r: &SweepResult) -> Vec<Vec<String>> {
+    let o = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v:?}"));
+    r.points
+        .iter()
+        .map(|p| {
+            let mut row = vec![format!("{:?}", p.value), o(p.value2)];
+            match &p.result {
+                Ok(st) => {
+                    let f = st.flutter.iter().find(|f| f.onset);
+                    row.extend([
+                        format!("{:?}", st.v_dc),
+                        o(f.map(|f| f.speed_ratio)),
+                        o(f.map(|f| f.frequency)),
+                        o(f.map(|f| f.frequency_ratio)),
+                        o(f.map(|f| f.reduced_frequency)),
+                        o(st.divergence_static.as_ref().map(|d| d.speed_ratio)),
+                        o(st.divergence_dynamic.as_ref().map(|d| d.speed_ratio)),
+                        format!("{:?}", st.static_margin),
+                        format!("{:?}", st.static_margin_chord),
+                        serde_json::to_value(st.critical).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default(),
+                        o(st.critical_speed_ratio),
+                    ]);
+                }
+                Err(_) => row.extend(std::iter::repeat_n(String::new(), 9).chain(["error".to_string(), String::new()])),
+            }
+            row
+        })
+        .collect()
+}

@@ -1,0 +1,172 @@
+//! Parameter sweeps: the stability analysis over a 1-D or 2-D grid of scenario values, in
+//! parallel, in deterministic shards that merge back into the unsharded result.
+
+use rayon::prelude::*;
+
+use crate::error::{Error, ScenarioError};
+use crate::model::Model;
+use crate::scenario::{Scenario, Template};
+use crate::stability::{self, SearchOptions, Stability};
+use crate::units::Units;
+
+/// One swept scenario key: `steps` values evenly spaced from `from` to `to`, both included.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// `section.key`, any numeric scenario key (e.g. `aircraft.wing_position`).
+    pub key: String,
+    pub from: f64,
+    pub to: f64,
+    /// Number of values, >= 1 (1: just `from`).
+    pub steps: usize,
+}
+
+impl Axis {
+    /// The i-th value; the ends are exactly `from` and `to`. Interior values are rounded to 9
+    /// decimal digits below the step, so -1.9 + 0.03 is -1.87 (as typed), not -1.8699999999999999.
+    pub fn value(&self, i: usize) -> f64 {
+        if self.steps <= 1 || i == 0 {
+            return self.from;
+        }
+        if i + 1 == self.steps {
+            return self.to;
+        }
+        let step = (self.to - self.from) / (self.steps - 1) as f64;
+        let v = self.from + step * i as f64;
+        let decimals = (9 - step.abs().log10().floor() as i32).clamp(0, 17) as usize;
+        format!("{v:.decimals$}").parse().unwrap_or(v)
+    }
+
+    fn check(&self, flag: &str) -> Result<(), Error> {
+        if self.steps == 0 || !self.from.is_finite() || !self.to.is_finite() {
+            return Err(Error::Usage(format!("{flag}: expected finite --from/--to and --steps >= 1, found {} .. {}, {}", self.from, self.to, self.steps)));
+        }
+        Ok(())
+    }
+}
+
+/// A sweep: one axis, or two (a map; the second varies fastest).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepSpec {
+    pub axis: Axis,
+    pub axis2: Option<Axis>,
+    pub search: SearchOptions,
+}
+
+impl SweepSpec {
+    /// Points in the whole sweep.
+    pub fn len(&self) -> usize {
+        self.axis.steps * self.axis2.as_ref().map_or(1, |a| a.steps)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// (value, value2) of point `index` (row-major: value outer, value2 inner).
+    pub fn coords(&self, index: usize) -> (f64, Option<f64>) {
+        match &self.axis2 {
+            Some(a2) => (self.axis.value(index / a2.steps), Some(a2.value(index % a2.steps))),
+            None => (self.axis.value(index), None),
+        }
+    }
+}
+
+/// The K-th (1-based) of N contiguous, deterministic slices of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    pub const WHOLE: Shard = Shard { index: 1, count: 1 };
+
+    /// Parses `K/N` with 1 <= K <= N.
+    pub fn parse(text: &str) -> Result<Shard, Error> {
+        let bad = || Error::Usage(format!("--shard: expected K/N with 1 <= K <= N, found `{text}`"));
+        let (k, n) = text.split_once('/').ok_or_else(bad)?;
+        let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        if k == 0 || n == 0 || k > n {
+            return Err(bad());
+        }
+        Ok(Shard { index: k, count: n })
+    }
+
+    /// Point indices of this shard among `total`: [floor((K-1) T / N), floor(K T / N)).
+    pub fn range(&self, total: usize) -> std::ops::Range<usize> {
+        let at = |k: usize| ((k as u128 * total as u128) / self.count as u128) as usize;
+        at(self.index - 1)..at(self.index)
+    }
+}
+
+/// One evaluated point.
+#[derive(Debug, Clone)]
+pub struct Point {
+    pub index: usize,
+    pub value: f64,
+    pub value2: Option<f64>,
+    pub units: Units,
+    /// The analysis, or why it failed at this point (numerical trouble).
+    pub result: Result<Stability, String>,
+}
+
+/// A sweep's (or a shard's) points, in index order.
+#[derive(Debug, Clone)]
+pub struct SweepResult {
+    pub scenario: String,
+    /// [`Template::fingerprint`] of the base scenario.
+    pub fingerprint: String,
+    pub spec: SweepSpec,
+    pub shard: Shard,
+    pub points: Vec<Point>,
+}
+
+fn overrides(spec: &SweepSpec, value: f64, value2: Option<f64>) -> Vec<String> {
+    // `{:?}` prints the shortest string that parses back to the same f64.
+    let mut o = vec![format!("{}={:?}", spec.axis.key, value)];
+    if let (Some(a2), Some(v2)) = (&spec.axis2, value2) {
+        o.push(format!("{}={:?}", a2.key, v2));
+    }
+    o
+}
+
+/// Evaluates the shard's points of `spec` on `template` in parallel; `tick` is called once per
+/// finished point (from worker threads). Every point's scenario is validated before any
+/// analysis runs, so a bad value fails the whole sweep with the key and value named.
+pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<SweepResult, Error> {
+    spec.axis.check("--param")?;
+    if let Some(a2) = &spec.axis2 {
+        a2.check("--param2")?;
+        if a2.key == spec.axis.key {
+            return Err(Error::Usage(format!("--param2: expected a key other than --param, found `{}` twice", a2.key)));
+        }
+    }
+    let range = shard.range(spec.len());
+    let scenarios: Vec<(usize, f64, Option<f64>, Scenario)> = range
+        .into_par_iter()
+        .map(|i| {
+            let (v, v2) = spec.coords(i);
+            let sc = template.instantiate(&overrides(spec, v, v2)).map_err(|e| point_error(e, spec, v, v2))?;
+            Ok((i, v, v2, sc))
+        })
+        .collect::<Result<_, Error>>()?;
+    let name = scenarios.first().map(|s| s.3.name.clone()).unwrap_or_default();
+    let points = scenarios
+        .into_par_iter()
+        .map(|(index, value, value2, sc)| {
+            let model = Model::from_scenario(&sc);
+            let result = stability::analyze(&model, &spec.search).map_err(|e| e.to_string());
+            tick();
+            Point { index, value, value2, units: sc.units, result }
+        })
+        .collect();
+    Ok(SweepResult { scenario: name, fingerprint: template.fingerprint(), spec: spec.clone(), shard, points })
+}
+
+fn point_error(e: ScenarioError, spec: &SweepSpec, v: f64, v2: Option<f64>) -> Error {
+    let at = match (&spec.axis2, v2) {
+        (Some(a2), Some(v2)) => format!("{} = {v}, {} = {v2}", spec.axis.key, a2.key),
+        _ => format!("{} = {v}", spec.axis.key),
+    };
+    Error::Usage(format!("sweep point {at}: {e}"))
+}
