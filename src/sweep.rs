@@ -142,14 +142,16 @@ pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn()
         }
     }
     let range = shard.range(spec.len());
-    let scenarios: Vec<(usize, f64, Option<f64>, Scenario)> = range
+    let checked: Vec<Result<(usize, f64, Option<f64>, Scenario), Error>> = range
         .into_par_iter()
         .map(|i| {
             let (v, v2) = spec.coords(i);
             let sc = template.instantiate(&overrides(spec, v, v2)).map_err(|e| point_error(e, spec, v, v2))?;
             Ok((i, v, v2, sc))
         })
-        .collect::<Result<_, Error>>()?;
+        .collect();
+    // The first bad point in sweep order, whichever thread found it first.
+    let scenarios: Vec<(usize, f64, Option<f64>, Scenario)> = checked.into_iter().collect::<Result<_, Error>>()?;
     let name = scenarios.first().map(|s| s.3.name.clone()).unwrap_or_default();
     let points = scenarios
         .into_par_iter()

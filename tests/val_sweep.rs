@@ -176,3 +176,14 @@ fn val_paper_fig12_case2_x035_flutter_vanishes_beyond_d_about_minus_2_6() {
     assert!(r.points[first..].iter().all(has));
     assert!((-2.75..=-2.45).contains(&d_edge), "edge at d = {d_edge}");
 }
+
+/// Fixed bug: with several bad values, the error named whichever point a worker thread
+/// validated first; it must name the first bad point in sweep order.
+#[test]
+fn regress_sweep_error_names_first_bad_point_in_order() {
+    for _ in 0..5 {
+        let out = flexfly().args(["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.mass_ratio", "--from", "-0.3", "--to", "0.0", "--steps", "16"]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("sweep point aircraft.mass_ratio = -0.3:"), "{}", String::from_utf8_lossy(&out.stderr));
+    }
+}
