@@ -204,9 +204,12 @@ pub struct Tracker {
     pub ratio: f64,
 }
 
-/// Speed ratio V/V_DC at which labels are first assigned, and the largest tracking step.
+/// Speed ratio V/V_DC at which labels are first assigned, and the first tracking step.
 pub const LABEL_RATIO: f64 = 0.02;
 pub const TRACK_STEP: f64 = 0.005;
+/// Adaptive tracking bounds (see [`Tracker::advance`]).
+pub const TRACK_STEP_MAX: f64 = 0.04;
+pub const TRACK_STEP_MIN: f64 = 0.000625;
 
 impl Tracker {
     /// Starts at V/V_DC = LABEL_RATIO: the pair of higher frequency is the bending mode.
@@ -221,21 +224,37 @@ impl Tracker {
         Some(Tracker { prev, ratio: LABEL_RATIO })
     }
 
-    /// Moves to `ratio` (in steps no larger than TRACK_STEP) and returns the labelled roots.
+    /// Moves to `ratio` and returns the labelled roots. Steps adapt: up to TRACK_STEP_MAX while
+    /// the pairing of old and new roots is unambiguous (the best permutation far cheaper than
+    /// the next), halved down to TRACK_STEP_MIN where roots approach each other.
     pub fn advance(&mut self, model: &Model, ratio: f64) -> Option<[Root; 4]> {
-        let n = ((ratio - self.ratio).abs() / TRACK_STEP).ceil().max(1.0) as usize;
-        let r0 = self.ratio;
-        for i in 1..=n {
-            let r = r0 + (ratio - r0) * i as f64 / n as f64;
+        let dir = if ratio >= self.ratio { 1.0 } else { -1.0 };
+        let mut h = TRACK_STEP;
+        while (ratio - self.ratio) * dir > 1e-15 {
+            let step = h.min((ratio - self.ratio).abs());
+            let r = if step >= (ratio - self.ratio).abs() { ratio } else { self.ratio + dir * step };
             let new = raw_roots(&model.at_ratio(r))?;
-            self.prev = assign(&self.prev, &new);
+            let (next, best, second) = assign(&self.prev, &new);
+            // The pairing cost grows with the step (root motion); a clear winner is one the next
+            // best pairing costs several times more than.
+            if step > TRACK_STEP_MIN * 1.000001 && second <= 4.0 * best + 0.5 {
+                h = step / 2.0;
+                continue;
+            }
+            self.prev = next;
             self.ratio = r;
+            if second > 10.0 * best + 1.0 {
+                h = (step * 2.0).min(TRACK_STEP_MAX);
+            }
         }
         Some(self.prev.clone().map(|(s, v, l)| Root { lambda: s, shape: Some(v), label: l }))
     }
 }
 
-fn assign(prev: &[(C64, Vector3<C64>, Label); 4], new: &[(C64, Vector3<C64>); 4]) -> [(C64, Vector3<C64>, Label); 4] {
+/// The new roots in the order of `prev` (labels carried over), with the cost of that pairing and
+/// of the second-best one.
+#[allow(clippy::type_complexity)]
+fn assign(prev: &[(C64, Vector3<C64>, Label); 4], new: &[(C64, Vector3<C64>); 4]) -> ([(C64, Vector3<C64>, Label); 4], f64, f64) {
     // Pairing cost of previous root i with new root j: shape mismatch plus relative distance.
     let cost: [[f64; 4]; 4] = std::array::from_fn(|i| {
         let (sp, vp, _) = &prev[i];
@@ -245,13 +264,17 @@ fn assign(prev: &[(C64, Vector3<C64>, Label); 4], new: &[(C64, Vector3<C64>); 4]
         })
     });
     let mut best = (f64::INFINITY, PERMS4[0]);
+    let mut second = f64::INFINITY;
     for p in PERMS4 {
         let total: f64 = (0..4).map(|i| cost[i][p[i]]).sum();
         if total < best.0 {
+            second = best.0;
             best = (total, p);
+        } else if total < second {
+            second = total;
         }
     }
-    std::array::from_fn(|i| (new[best.1[i]].0, new[best.1[i]].1, prev[i].2))
+    (std::array::from_fn(|i| (new[best.1[i]].0, new[best.1[i]].1, prev[i].2)), best.0, second)
 }
 
 /// All six roots at V/V_DC = `ratio`, labelled by continuity from low speed, sorted by label

@@ -203,8 +203,6 @@ pub fn locus_text(points: &[LocusPoint]) -> String {
     s
 }
 
-/// Writes a file atomically: into a temporary file beside it, renamed on success, so an
-/// existing file is never left half-written.
 /// A temporary file beside `path` (same directory, so the final rename is atomic), ending in
 /// `suffix`, readable by everyone like a normally created file (tempfile's default is 0600).
 pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile, Error> {
@@ -219,6 +217,8 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile,
     b.tempfile_in(dir).map_err(|e| Error::Io { context: format!("cannot create a file beside {}", path.display()), source: e })
 }
 
+/// Writes a file atomically: into a temporary file beside it, renamed on success, so an
+/// existing file is never left half-written.
 pub fn write_atomic(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Error> {
     let ctx = |what: &str| format!("{what} {}", path.display());
     let mut tmp = temp_beside(path, ".tmp")?;
@@ -231,17 +231,32 @@ pub fn write_atomic(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Resu
     Ok(())
 }
 
+/// Shortest round-trip text of `v` (zmij), "0" for either zero: what every CSV writes.
+pub fn fmt_f64(buf: &mut zmij::Buffer, v: f64) -> &str {
+    if v == 0.0 { "0" } else { buf.format(v) }
+}
+
 pub fn locus_csv(points: &[LocusPoint], path: &Path) -> Result<(), Error> {
     write_atomic(path, |w| {
         let mut c = csv::Writer::from_writer(w);
         c.write_record(["speed_ratio", "speed", "label", "coupled", "re", "im"])?;
+        let mut b = zmij::Buffer::new();
+        let mut row = |c: &mut csv::Writer<&mut dyn Write>, p: &LocusPoint, label: &str, coupled: &str, z: C64| -> csv::Result<()> {
+            c.write_field(fmt_f64(&mut b, p.speed_ratio))?;
+            c.write_field(fmt_f64(&mut b, p.speed))?;
+            c.write_field(label)?;
+            c.write_field(coupled)?;
+            c.write_field(fmt_f64(&mut b, z.re))?;
+            c.write_field(fmt_f64(&mut b, z.im))?;
+            c.write_record(None::<&[u8]>)
+        };
         for p in points {
             for r in &p.roots {
-                c.write_record([p.speed_ratio.to_string(), p.speed.to_string(), r.label.name().into(), "true".into(), r.lambda.re.to_string(), r.lambda.im.to_string()])?;
+                row(&mut c, p, r.label.name(), "true", r.lambda)?;
             }
             for (l, rs) in &p.uncoupled {
                 for r in rs {
-                    c.write_record([p.speed_ratio.to_string(), p.speed.to_string(), l.name().into(), "false".into(), r.re.to_string(), r.im.to_string()])?;
+                    row(&mut c, p, l.name(), "false", *r)?;
                 }
             }
         }
@@ -300,11 +315,7 @@ impl Observer for CsvObserver {
                 if i > 0 {
                     line.push(b',');
                 }
-                if v == 0.0 {
-                    line.push(b'0');
-                } else {
-                    line.extend_from_slice(fmt.format(v).as_bytes());
-                }
+                line.extend_from_slice(fmt_f64(&mut fmt, v).as_bytes());
             }
             line.push(b'\n');
             self.writer.write_all(&line).map_err(|e| Error::Io { context: format!("cannot write {}", self.path.display()), source: e })?;
