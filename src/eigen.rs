@@ -91,25 +91,69 @@ pub fn quartic_roots(a: &[f64; 5]) -> Option<[C64; 4]> {
         let mut s = *e;
         for _ in 0..3 {
             let (p, dp) = eval_poly(a, s);
-            if dp.norm() == 0.0 {
+            if dp.norm_sqr() == 0.0 {
                 break;
             }
             let step = p / dp;
-            if !step.re.is_finite() || !step.im.is_finite() || step.norm() > 1e-3 * (1.0 + s.norm()) {
+            if !step.re.is_finite() || !step.im.is_finite() || abs(step) > 1e-3 * (1.0 + abs(s)) {
                 break;
             }
             s -= step;
         }
         *r = s;
     }
-    // Symmetrize conjugate pairs and snap nearly-real roots to the real axis.
-    for i in 0..4 {
-        let scale = 1.0 + roots[i].norm();
-        if roots[i].im.abs() < 1e-10 * scale {
-            roots[i].im = 0.0;
+    // Snap nearly-real roots to the real axis.
+    for r in roots.iter_mut() {
+        if r.im.abs() < 1e-10 * (1.0 + abs(*r)) {
+            r.im = 0.0;
         }
     }
     roots.iter().all(|r| r.re.is_finite() && r.im.is_finite()).then_some(roots)
+}
+
+/// The four roots by Newton's method from `guess` (the roots a small speed step earlier): the
+/// continuation that makes tracking cheap. None, and the caller falls back to the companion
+/// matrix, unless every start converges and the four results are distinct (then they are all
+/// the roots of the quartic).
+fn quartic_roots_near(a: &[f64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
+    if !(a[4].is_finite() && a[4] != 0.0) || a.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let mut out = *guess;
+    for r in out.iter_mut() {
+        let mut s = *r;
+        let mut converged = false;
+        for _ in 0..12 {
+            let (p, dp) = eval_poly(a, s);
+            if dp.norm_sqr() == 0.0 {
+                return None;
+            }
+            let step = p / dp;
+            s -= step;
+            if !(s.re.is_finite() && s.im.is_finite()) {
+                return None;
+            }
+            if abs(step) <= 1e-14 * (1.0 + abs(s)) {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            return None;
+        }
+        if s.im.abs() < 1e-10 * (1.0 + abs(s)) {
+            s.im = 0.0;
+        }
+        *r = s;
+    }
+    for i in 0..4 {
+        for j in i + 1..4 {
+            if abs(out[i] - out[j]) <= 1e-7 * (1.0 + abs(out[i])) {
+                return None;
+            }
+        }
+    }
+    Some(out)
 }
 
 /// Mode shape xi = [w/l, h/l, theta] at a root: a null vector of M s^2 + B s + K, normalized so the
@@ -197,6 +241,13 @@ fn raw_roots(mbk: &Mbk) -> Option<[(C64, Vector3<C64>); 4]> {
     Some(roots.map(|s| (s, mode_shape_at(mbk, s))))
 }
 
+/// Like [`raw_roots`], continuing from the roots `near` (falls back to the companion matrix).
+fn raw_roots_near(mbk: &Mbk, near: &[C64; 4]) -> Option<[(C64, Vector3<C64>); 4]> {
+    let a = quartic(mbk);
+    let roots = quartic_roots_near(&a, near).or_else(|| quartic_roots(&a))?;
+    Some(roots.map(|s| (s, mode_shape_at(mbk, s))))
+}
+
 /// Follows the four non-zero roots over increasing speed, labelling them by continuity.
 #[derive(Debug, Clone)]
 pub struct Tracker {
@@ -233,7 +284,7 @@ impl Tracker {
         while (ratio - self.ratio) * dir > 1e-15 {
             let step = h.min((ratio - self.ratio).abs());
             let r = if step >= (ratio - self.ratio).abs() { ratio } else { self.ratio + dir * step };
-            let new = raw_roots(&model.at_ratio(r))?;
+            let new = raw_roots_near(&model.at_ratio(r), &self.prev.clone().map(|p| p.0))?;
             let (next, best, second) = assign(&self.prev, &new);
             // The pairing cost grows with the step (root motion); a clear winner is one the next
             // best pairing costs several times more than.
@@ -306,4 +357,30 @@ pub fn uncoupled(mbk: &Mbk) -> [(Label, [C64; 2]); 2] {
         (Label::Pitch, quad(mbk.m[(2, 2)], mbk.b[(2, 2)], mbk.k[(2, 2)])),
         (Label::Bending, quad(mbk.m[(1, 1)], mbk.b[(1, 1)], mbk.k[(1, 1)])),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::Aircraft;
+
+    /// The tracker's Newton continuation returns the same four roots as the companion matrix
+    /// (an independent method), at every speed of a sweep through the flutter crossing and the
+    /// bending root's split onto the real axis.
+    #[test]
+    fn val_continuation_roots_equal_companion_roots() {
+        for ac in [Aircraft::default(), Aircraft { wing_position: 0.30, stabilizer_position: -2.0, ..Aircraft::default() }] {
+            let model = Model::new(&ac, 0.0023769);
+            let mut t = Tracker::new(&model).unwrap();
+            for i in 0..300 {
+                let r = 0.03 + 0.005 * i as f64;
+                let tracked = t.advance(&model, r).unwrap();
+                let direct = quartic_roots(&quartic(&model.at_ratio(r))).unwrap();
+                for z in direct {
+                    let best = tracked.iter().map(|x| abs(x.lambda - z) / (1.0 + abs(z))).fold(f64::INFINITY, f64::min);
+                    assert!(best < 1e-9, "V/V_DC = {r}: {z} missing from {:?}", tracked.iter().map(|x| x.lambda).collect::<Vec<_>>());
+                }
+            }
+        }
+    }
 }
