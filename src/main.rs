@@ -309,6 +309,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             if json {
                 print_json(&report::locus_json(&pts, &model))?;
+            } else if let Some(p) = &csv {
+                // The CSV holds the locus; the terminal gets a line, not thousands of rows.
+                println!("{}: {} speeds from {from} to {to} V/V_DC written to {}", sc.name, pts.len(), p.display());
             } else {
                 print!("{}", report::locus_text(&pts));
             }

@@ -236,31 +236,35 @@ pub fn fmt_f64(buf: &mut zmij::Buffer, v: f64) -> &str {
     if v == 0.0 { "0" } else { buf.format(v) }
 }
 
+/// The locus as CSV rows (speed_ratio, speed, label, coupled, re, im). Every field is a number
+/// or a fixed word, so no quoting is ever needed and lines are assembled directly.
 pub fn locus_csv(points: &[LocusPoint], path: &Path) -> Result<(), Error> {
     write_atomic(path, |w| {
-        let mut c = csv::Writer::from_writer(w);
-        c.write_record(["speed_ratio", "speed", "label", "coupled", "re", "im"])?;
+        w.write_all(b"speed_ratio,speed,label,coupled,re,im\n")?;
         let mut b = zmij::Buffer::new();
-        let mut row = |c: &mut csv::Writer<&mut dyn Write>, p: &LocusPoint, label: &str, coupled: &str, z: C64| -> csv::Result<()> {
-            c.write_field(fmt_f64(&mut b, p.speed_ratio))?;
-            c.write_field(fmt_f64(&mut b, p.speed))?;
-            c.write_field(label)?;
-            c.write_field(coupled)?;
-            c.write_field(fmt_f64(&mut b, z.re))?;
-            c.write_field(fmt_f64(&mut b, z.im))?;
-            c.write_record(None::<&[u8]>)
-        };
+        let mut line = Vec::with_capacity(128);
         for p in points {
-            for r in &p.roots {
-                row(&mut c, p, r.label.name(), "true", r.lambda)?;
-            }
-            for (l, rs) in &p.uncoupled {
-                for r in rs {
-                    row(&mut c, p, l.name(), "false", *r)?;
+            // Six rows per speed share their two leading fields: format them once.
+            let mut head = fmt_f64(&mut b, p.speed_ratio).as_bytes().to_vec();
+            head.push(b',');
+            head.extend_from_slice(fmt_f64(&mut b, p.speed).as_bytes());
+            let rows = p.roots.iter().map(|r| (r.label.name(), "true", r.lambda)).chain(p.uncoupled.iter().flat_map(|(l, rs)| rs.iter().map(move |r| (l.name(), "false", *r))));
+            for (label, coupled, z) in rows {
+                line.clear();
+                line.extend_from_slice(&head);
+                for f in [label, coupled] {
+                    line.push(b',');
+                    line.extend_from_slice(f.as_bytes());
                 }
+                for v in [z.re, z.im] {
+                    line.push(b',');
+                    line.extend_from_slice(fmt_f64(&mut b, v).as_bytes());
+                }
+                line.push(b'\n');
+                w.write_all(&line)?;
             }
         }
-        c.flush()
+        Ok(())
     })
 }
 
