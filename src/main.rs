@@ -129,6 +129,8 @@ enum Command {
         flutter_search: bool,
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        rerun: RerunArgs,
     },
     /// Stability over a swept scenario key (1-D), or a map over two keys (2-D), in parallel
     Sweep {
@@ -316,7 +318,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print!("{}", report::locus_text(&pts));
             }
         }
-        Command::Validate { scenario, tolerance, window, flutter_search, json } => {
+        Command::Validate { scenario, tolerance, window, flutter_search, json, rerun } => {
             let sc = load(&scenario, &cli.set)?;
             if !(tolerance > 0.0 && window > 0.0) {
                 return Err(Error::Usage(format!("--tolerance/--window: expected positive numbers, found {tolerance}, {window}")).into());
@@ -324,6 +326,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, ..Default::default() };
             let v = flexfly::validate::validate(&sc, &opts)?;
             let fs = if flutter_search { Some(flexfly::validate::flutter_search(&sc, 0.1, 2.0, 38, 1e-4, &opts)?) } else { None };
+            if let Some(sink) = rerun.sink() {
+                viz::record_validation(&sink, &sc, &v, &report::validation_text(&v, fs.as_ref()))?;
+            }
             if json {
                 let mut j = serde_json::to_value(&v)?;
                 if let Some(f) = &fs {

@@ -52,7 +52,11 @@ impl Recording {
         let b = RecordingStreamBuilder::new("flexfly").with_blueprint(blueprint);
         let mut save = None;
         let rec = match sink {
-            RerunSink::Spawn => b.spawn().map_err(|e| rr_err("cannot spawn a viewer (is `rerun` on PATH?)", e))?,
+            RerunSink::Spawn => {
+                // A spawned viewer listens on 0.0.0.0 unless told otherwise: keep it on loopback.
+                let opts = rerun::SpawnOptions { extra_args: vec!["--bind".into(), "127.0.0.1".into()], ..Default::default() };
+                b.spawn_opts(&opts).map_err(|e| rr_err("cannot spawn a viewer (is `rerun` on PATH?)", e))?
+            }
             RerunSink::Connect(url) => b.connect_grpc_opts(url.clone()).map_err(|e| rr_err(&format!("cannot connect to {url}"), e))?,
             RerunSink::Save(path) => {
                 let tmp = temp_beside(path);
@@ -408,5 +412,37 @@ pub fn record_modes(sink: &RerunSink, sc: &Scenario, model: &Model, res: &ModesR
             log_pose(r, &geo, &[xi[0], xi[1], xi[2], 0.0, 0.0, 0.0], ex / DEFAULT_EXAGGERATION)?;
         }
     }
+    rec.finish()
+}
+
+/// Records a `validate` run: eigenvalues (large, by label) and the roots ERA identified from the
+/// simulated free response (small, black) in the s-plane, and the check table as a document.
+pub fn record_validation(sink: &RerunSink, sc: &Scenario, v: &crate::validate::Validation, text: &str) -> Result<(), Error> {
+    use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TextDocumentView};
+    let bp = Blueprint::new(Horizontal::new([
+        Spatial2DView::new("s-plane (Re, Im) [1/s]: eigenvalues vs identified").with_origin("/validation/roots").into(),
+        TextDocumentView::new("checks").with_origin("/validation/table").into(),
+    ]));
+    let rec = Recording::open(sink, &format!("{} — validation", sc.name), bp)?;
+    let r = rec.stream();
+    let pt = |c: &crate::validate::Complex| [c.re as f32, c.im as f32];
+    r.log_static(
+        "validation/roots/eigen",
+        &rerun::Points2D::new(v.modes.iter().map(|m| pt(&m.eigen)))
+            .with_colors(v.modes.iter().map(|m| label_color(m.label)))
+            .with_labels(v.modes.iter().map(|m| format!("{} eigen {:.4}{:+.4}i", m.label.name(), m.eigen.re, m.eigen.im)))
+            .with_radii([rerun::Radius::new_ui_points(7.0)]),
+    )
+    .map_err(|e| rr_err("log", e))?;
+    r.log_static(
+        "validation/roots/identified",
+        &rerun::Points2D::new(v.modes.iter().map(|m| pt(&m.identified)))
+            .with_colors([[0, 0, 0]])
+            .with_labels(v.modes.iter().map(|m| format!("identified, rel. error {:.1e} ({})", m.rel_error, if m.pass { "pass" } else { "FAIL" })))
+            .with_radii([rerun::Radius::new_ui_points(3.0)]),
+    )
+    .map_err(|e| rr_err("log", e))?;
+    r.log_static("validation/table", &rerun::TextDocument::new(format!("```\n{text}\n```")).with_media_type(rerun::MediaType::markdown()))
+        .map_err(|e| rr_err("log", e))?;
     rec.finish()
 }

@@ -176,3 +176,41 @@ fn streams_to_headless_receiver_on_loopback() {
     assert_series_match_csv(&series, &csv);
     assert!(entities.iter().any(|e| e == "/aircraft/airframe"));
 }
+
+/// `--stdout` writes a complete recording to stdout (for `| rerun -`): decoded, it holds the
+/// same pitch series as a saved file of the same run.
+#[test]
+fn stdout_recording_equals_saved_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let (piped, saved) = (dir.path().join("piped.rrd"), dir.path().join("saved.rrd"));
+    let args = ["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.5"];
+    let out = flexfly().args(args).arg("--stdout").stderr(Stdio::inherit()).output().unwrap();
+    assert!(out.status.success());
+    std::fs::write(&piped, &out.stdout).unwrap();
+    assert!(flexfly().args(args).arg("--save").arg(&saved).output().unwrap().status.success());
+    let (a, ents) = decode(&piped, false);
+    let (b, _) = decode(&saved, false);
+    assert_eq!(a["/signals/pitch"].len(), 501);
+    assert_eq!(a["/signals/pitch"], b["/signals/pitch"]);
+    assert!(ents.iter().any(|e| e.starts_with("/aircraft")), "{ents:?}");
+}
+
+/// `locus`, `modes --animate` and `validate` recordings hold their entities.
+#[test]
+fn locus_modes_and_validate_recordings_have_their_entities() {
+    let dir = tempfile::tempdir().unwrap();
+    let runs: [(&str, Vec<&str>, &[&str]); 3] = [
+        ("locus.rrd", vec!["locus", "scenarios/case1_x045.toml", "--from", "0.5", "--to", "1.0", "--steps", "20"], &["/locus/paths", "/locus/roots", "/locus/uncoupled"]),
+        ("modes.rrd", vec!["modes", "scenarios/case1_x045.toml", "--speed-ratio", "0.867", "--animate", "pitch"], &["/modes", "/aircraft"]),
+        ("validate.rrd", vec!["validate", "scenarios/case1_x045.toml"], &["/validation/roots/eigen", "/validation/roots/identified", "/validation/table"]),
+    ];
+    for (file, args, expected) in runs {
+        let path = dir.path().join(file);
+        let out = flexfly().args(&args).arg("--save").arg(&path).output().unwrap();
+        assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        let (_, ents) = decode(&path, false);
+        for e in expected {
+            assert!(ents.iter().any(|x| x.starts_with(e)), "{file}: {e} missing from {ents:?}");
+        }
+    }
+}
