@@ -177,6 +177,9 @@ enum Command {
         /// Draw the sweep (1-D: speeds, frequency and static margin; 2-D: map) as PNG or SVG
         #[arg(long, value_name = "FILE.png|FILE.svg")]
         plot: Option<PathBuf>,
+        /// --plot against the static margin instead of the swept key (the paper's Fig. 8)
+        #[arg(long)]
+        plot_static_margin: bool,
         #[arg(long)]
         json: bool,
         /// No progress bar
@@ -344,7 +347,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
         }
         Command::Sweep {
-            scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, out, csv, plot, json, quiet,
+            scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, out, csv, plot, plot_static_margin, json, quiet,
         } => {
             if !(speed_from > 0.0 && speed_to > speed_from && speed_steps >= 2) {
                 return Err(Error::Usage(format!("--speed-from/--speed-to/--speed-steps: expected 0 < from < to and steps >= 2, found {speed_from} .. {speed_to}, {speed_steps}")).into());
@@ -383,7 +386,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 })?;
             }
             if let Some(p) = &plot {
-                flexfly::plot::sweep(&result, p)?;
+                flexfly::plot::sweep(&result, plot_static_margin, p)?;
             }
             if json || out.is_some() || shard != flexfly::sweep::Shard::WHOLE {
                 emit_json(&report::sweep::to_json(&result), out.as_ref())?;

@@ -184,12 +184,99 @@ fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[Locu
 
 /// 1-D: instability speeds (V_F, V_DA static and dynamic) over the swept key with the static
 /// margin on a second axis, and omega_F/omega0 below. 2-D: a map of the critical instability.
-pub fn sweep(r: &SweepResult, path: &Path) -> Result<(), Error> {
-    if r.spec.axis2.is_some() {
-        render!(path, (1000, 800), |root| map_chart(&root, r))
-    } else {
-        render!(path, (1000, 900), |root| sweep_chart(&root, r))
+///
+/// A 2-D sweep with at most `FAMILY_MAX` values of the first key is drawn as a family of curves
+/// against the second key instead (the paper's Fig. 8 style), and `against_static_margin` puts
+/// the static margin on the horizontal axis of a 1-D sweep or a family.
+pub fn sweep(r: &SweepResult, against_static_margin: bool, path: &Path) -> Result<(), Error> {
+    match &r.spec.axis2 {
+        Some(_) if r.spec.axis.steps > FAMILY_MAX => render!(path, (1000, 800), |root| map_chart(&root, r)),
+        Some(_) => render!(path, (1000, 760), |root| family_chart(&root, r, against_static_margin)),
+        None if against_static_margin => render!(path, (1000, 760), |root| family_chart(&root, r, true)),
+        None => render!(path, (1000, 900), |root| sweep_chart(&root, r)),
     }
+}
+
+/// Most curves in a family plot; more values of the first key make a map.
+pub const FAMILY_MAX: usize = 6;
+
+const FAMILY: [RGBColor; FAMILY_MAX] = [PITCH, BENDING, GREEN, RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(140, 86, 75)];
+
+/// Instability speeds against the inner key (or the static margin), one colour per value of the
+/// outer key: V_F solid, V_DA (Eq. 4) dashed, the dynamic divergence as circles.
+fn family_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult, against_sm: bool) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let inner = r.spec.axis2.as_ref().unwrap_or(&r.spec.axis);
+    let xdesc = if against_sm { "static margin / l (neutral point aft of the c.g.)".to_string() } else { key_desc(&inner.key) };
+    let title = format!("{}: instability speeds against {}", r.scenario, if against_sm { "static margin" } else { inner.key.as_str() });
+    let root = root.titled(&title, (FONT, 20)).map_err(e2s)?;
+    let per_row = if r.spec.axis2.is_some() { inner.steps } else { r.points.len().max(1) };
+    let x_of = |p: &crate::sweep::Point| -> Option<f64> {
+        let st = p.result.as_ref().ok()?;
+        Some(if against_sm { st.static_margin } else { p.value2.unwrap_or(p.value) })
+    };
+    let xs: Vec<f64> = r.points.iter().filter_map(x_of).collect();
+    let (x0, x1) = pad(xs.iter().copied().fold(f64::INFINITY, f64::min), xs.iter().copied().fold(f64::NEG_INFINITY, f64::max), 0.02);
+    let cap = r.spec.search.to_ratio;
+    let speeds = |p: &crate::sweep::Point| -> [Option<f64>; 3] {
+        let Ok(st) = p.result.as_ref() else { return [None; 3] };
+        [st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio), st.divergence_static.as_ref().map(|d| d.speed_ratio).filter(|v| *v <= cap), st.divergence_dynamic.as_ref().map(|d| d.speed_ratio)]
+    };
+    let ymax = r.points.iter().flat_map(|p| speeds(p).into_iter().flatten()).fold(0.0, f64::max).mul_add(1.25, 0.0).clamp(0.2, cap);
+    let mut chart = ChartBuilder::on(&root).margin(14).x_label_area_size(44).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..ymax).map_err(e2s)?;
+    chart.configure_mesh().x_desc(xdesc.as_str()).y_desc("instability speed V / V_DC").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    if against_sm {
+        chart.draw_series(std::iter::once(Rectangle::new([(x0.min(0.0), 0.0), (0.0f64.max(x0), ymax)], GREY.mix(0.15).filled()))).map_err(e2s)?;
+    }
+    for (row, pts) in r.points.chunks(per_row).enumerate() {
+        let c = FAMILY[row % FAMILY_MAX];
+        let name = match (&r.spec.axis2, pts.first()) {
+            (Some(_), Some(p)) => format!("{} = {}", r.spec.axis.key.rsplit('.').next().unwrap_or(""), p.value),
+            _ => String::new(),
+        };
+        // Runs of consecutive points that have the quantity; a gap breaks the curve.
+        let runs = |k: usize| -> Vec<Vec<(f64, f64)>> {
+            let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+            for p in pts {
+                match (x_of(p), speeds(p)[k]) {
+                    (Some(x), Some(v)) => out.last_mut().unwrap().push((x, v)),
+                    _ if out.last().is_some_and(|r| !r.is_empty()) => out.push(Vec::new()),
+                    _ => {}
+                }
+            }
+            out.retain(|r| !r.is_empty());
+            out
+        };
+        for (i, run) in runs(0).into_iter().enumerate() {
+            let s = chart.draw_series(LineSeries::new(run, c.stroke_width(3))).map_err(e2s)?;
+            if i == 0 {
+                s.label(format!("{name} V_F / V_DC").trim().to_string()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            }
+        }
+        for (i, run) in runs(1).into_iter().enumerate() {
+            let s = chart.draw_series(DashedLineSeries::new(run, 8, 5, c.stroke_width(2))).map_err(e2s)?;
+            if i == 0 {
+                s.label(format!("{name} V_DA / V_DC, Eq. (4)").trim().to_string()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], c.stroke_width(1)));
+            }
+        }
+        let dynm: Vec<(f64, f64)> = runs(2).into_iter().flatten().collect();
+        if !dynm.is_empty() {
+            chart
+                .draw_series(dynm.iter().map(|&p| Circle::new(p, 3, c.stroke_width(1))))
+                .map_err(e2s)?
+                .label(format!("{name} V_DA / V_DC, real root through zero").trim().to_string())
+                .legend(move |(x, y)| Circle::new((x + 12, y), 3, c.stroke_width(1)));
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()
+        .map_err(e2s)?;
+    Ok(())
 }
 
 fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult) -> Res {

@@ -137,3 +137,38 @@ fn simulate_channels_selects_csv_columns_in_order() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("found `yaw`"));
 }
+
+/// Every `--plot` writes a real PNG or SVG (checked by signature and size), and a bad file
+/// name is refused with exit code 2 before any work, leaving nothing behind.
+#[test]
+fn plots_are_written_as_png_and_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = "scenarios/paper/case1_x045.toml";
+    let runs: Vec<(&str, Vec<&str>)> = vec![
+        ("locus.png", vec!["locus", s, "--from", "0.2", "--to", "1.2", "--steps", "50"]),
+        ("modes.svg", vec!["modes", s, "--speed-ratio", "0.867"]),
+        ("sweep.png", vec!["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "5"]),
+        ("family.svg", vec!["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.4", "--steps", "2", "--param2", "aircraft.stabilizer_position", "--from2", "-1", "--to2", "0.3", "--steps2", "6", "--plot-static-margin"]),
+        ("map.png", vec!["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "8", "--param2", "aircraft.stabilizer_position", "--from2", "-1", "--to2", "0.3", "--steps2", "5"]),
+        ("sim.png", vec!["simulate", "scenarios/case1_x045.toml", "-q"]),
+    ];
+    for (file, args) in runs {
+        let path = dir.path().join(file);
+        let out = flexfly().args(&args).arg("--plot").arg(&path).output().unwrap();
+        assert!(out.status.success(), "{file}: {}", String::from_utf8_lossy(&out.stderr));
+        let bytes = std::fs::read(&path).unwrap();
+        if file.ends_with(".png") {
+            assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{file}");
+            assert!(bytes.len() > 20_000, "{file}: {} bytes", bytes.len());
+        } else {
+            let text = String::from_utf8(bytes).unwrap();
+            assert!(text.contains("<svg") && text.contains("</svg>") && text.len() > 10_000, "{file}");
+        }
+    }
+    let bad = dir.path().join("figure.jpg");
+    let out = flexfly().args(["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--plot"]).arg(&bad).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("expected a file name ending in .png or .svg"));
+    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).filter(|n| n.starts_with('.') || n.ends_with(".jpg")).collect();
+    assert!(left.is_empty(), "{left:?}");
+}

@@ -27,6 +27,9 @@ ff locus $P/case1_x033.toml --from 0.05 --to 1.2 --steps 230 --plot $OUT/fig05_l
 # Figs. 6 and 7: V_F/V_DC, omega_F/omega_0 and V_DA/V_DC against wing position, static margin.
 ff sweep $P/case1_x045.toml --set 'name="Case 1 (Figs. 6, 7)"' --param aircraft.wing_position --from 0.25 --to 0.55 --steps 121 \
   --plot $OUT/fig06_07_wing_position_case1.png --csv $OUT/fig06_07_wing_position_case1.csv
+# Fig. 8: V_DA/V_DC against static margin (varied by the stabilizer position) at three wing positions.
+ff sweep $P/case2_x030.toml --set 'name="Case 2 (Fig. 8)"' --param aircraft.wing_position --from 0.25 --to 0.35 --steps 3 \
+  --param2 aircraft.stabilizer_position --from2 -3.0 --to2 0.5 --steps2 141 --plot-static-margin --plot $OUT/fig08_divergence_vs_static_margin.png
 # Fig. 9: root loci, case 2, x = 0.30, tail at d = -1.5 and d = -2.0.
 ff locus $P/case2_x030.toml --from 0.05 --to 1.2 --steps 230 --plot $OUT/fig09a_locus_case2_x030_d-1.5.png
 ff locus $P/case2_x030.toml --set aircraft.stabilizer_position=-2.0 --set 'name="Case 2, x = 0.30, tail d = -2.0 (Fig. 9)"' \
