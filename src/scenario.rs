@@ -304,7 +304,7 @@ impl Default for Simulation {
 pub struct Detection {
     /// End the run once growth is confirmed, default false.
     pub stop_on_growth: bool,
-    /// Sliding window length [s], default: 3 periods of the slowest oscillatory mode, >= 0.2 s.
+    /// Sliding window length [s], > 0, default `detect::DEFAULT_WINDOW_S` (0.5 s).
     pub window_s: Option<f64>,
     /// |sigma| below this is `neutral` [1/s], default 0.02.
     pub growth_threshold: f64,

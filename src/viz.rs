@@ -229,7 +229,12 @@ pub struct SimRecorder {
     geo: Geometry,
     ex: f64,
     next_frame_t: f64,
+    chunks: usize,
 }
+
+/// Chunks between bounded flushes: the SDK queues what a sink has not taken yet, so a long run
+/// would otherwise hold much of its recording in memory (a 1 h run: ~220 MB without this).
+const FLUSH_EVERY_CHUNKS: usize = 32;
 
 impl SimRecorder {
     pub fn new(sink: &RerunSink, sc: &Scenario, p: &Prepared, exaggerate: f64) -> Result<Self, Error> {
@@ -270,7 +275,7 @@ impl SimRecorder {
         );
         r.log_static("scenario", &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
         log_static_aircraft(r)?;
-        Ok(SimRecorder { geo: Geometry::new(sc), rec, ex: exaggerate, next_frame_t: 0.0 })
+        Ok(SimRecorder { geo: Geometry::new(sc), rec, ex: exaggerate, next_frame_t: 0.0, chunks: 0 })
     }
 
     /// Completes the recording: the verdict as a last event, then flush and footer.
@@ -319,6 +324,10 @@ impl Observer for SimRecorder {
                 log_pose(r, &self.geo, &s.state, self.ex)?;
                 self.next_frame_t += 1.0 / AIRCRAFT_FPS;
             }
+        }
+        self.chunks += 1;
+        if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
+            self.rec.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.rec.unreachable(e))?;
         }
         Ok(())
     }
