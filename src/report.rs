@@ -237,35 +237,40 @@ pub fn fmt_f64(buf: &mut zmij::Buffer, v: f64) -> &str {
 }
 
 /// The locus as CSV rows (speed_ratio, speed, label, coupled, re, im). Every field is a number
-/// or a fixed word, so no quoting is ever needed and lines are assembled directly.
+/// or a fixed word, so no quoting is ever needed and lines are assembled directly; blocks of
+/// speeds are formatted in parallel and written in order.
 pub fn locus_csv(points: &[LocusPoint], path: &Path) -> Result<(), Error> {
+    use rayon::prelude::*;
+    let blocks: Vec<Vec<u8>> = points.par_chunks(512).map(locus_csv_block).collect();
     write_atomic(path, |w| {
         w.write_all(b"speed_ratio,speed,label,coupled,re,im\n")?;
-        let mut b = zmij::Buffer::new();
-        let mut line = Vec::with_capacity(128);
-        for p in points {
-            // Six rows per speed share their two leading fields: format them once.
-            let mut head = fmt_f64(&mut b, p.speed_ratio).as_bytes().to_vec();
-            head.push(b',');
-            head.extend_from_slice(fmt_f64(&mut b, p.speed).as_bytes());
-            let rows = p.roots.iter().map(|r| (r.label.name(), "true", r.lambda)).chain(p.uncoupled.iter().flat_map(|(l, rs)| rs.iter().map(move |r| (l.name(), "false", *r))));
-            for (label, coupled, z) in rows {
-                line.clear();
-                line.extend_from_slice(&head);
-                for f in [label, coupled] {
-                    line.push(b',');
-                    line.extend_from_slice(f.as_bytes());
-                }
-                for v in [z.re, z.im] {
-                    line.push(b',');
-                    line.extend_from_slice(fmt_f64(&mut b, v).as_bytes());
-                }
-                line.push(b'\n');
-                w.write_all(&line)?;
-            }
-        }
-        Ok(())
+        blocks.iter().try_for_each(|b| w.write_all(b))
     })
+}
+
+fn locus_csv_block(points: &[LocusPoint]) -> Vec<u8> {
+    let mut b = zmij::Buffer::new();
+    let mut out = Vec::with_capacity(points.len() * 6 * 64);
+    for p in points {
+        // Six rows per speed share their two leading fields: format them once.
+        let mut head = fmt_f64(&mut b, p.speed_ratio).as_bytes().to_vec();
+        head.push(b',');
+        head.extend_from_slice(fmt_f64(&mut b, p.speed).as_bytes());
+        let rows = p.roots.iter().map(|r| (r.label.name(), "true", r.lambda)).chain(p.uncoupled.iter().flat_map(|(l, rs)| rs.iter().map(move |r| (l.name(), "false", *r))));
+        for (label, coupled, z) in rows {
+            out.extend_from_slice(&head);
+            for f in [label, coupled] {
+                out.push(b',');
+                out.extend_from_slice(f.as_bytes());
+            }
+            for v in [z.re, z.im] {
+                out.push(b',');
+                out.extend_from_slice(fmt_f64(&mut b, v).as_bytes());
+            }
+            out.push(b'\n');
+        }
+    }
+    out
 }
 
 /// Streams simulation samples into a CSV file (moved into place only when finished, so an
