@@ -165,18 +165,35 @@ pub struct LocusPoint {
     pub uncoupled: [(Label, [C64; 2]); 2],
 }
 
+/// The locus at `steps + 1` speeds from `from` to `to` (V/V_DC). Long loci are computed in 8
+/// blocks in parallel; each block's tracker reaches its first speed by continuity from
+/// `eigen::LABEL_RATIO`, exactly as one tracker running through would, so the labels do not
+/// depend on the blocking (and the blocking does not depend on the number of threads).
 pub fn locus(model: &Model, from: f64, to: f64, steps: usize) -> Result<Vec<LocusPoint>, NumericError> {
-    let fail = |r: f64| NumericError::Eigen { speed: r * model.v_dc, detail: "root finding failed".into() };
-    let mut tracker = Tracker::new(model).ok_or_else(|| fail(eigen::LABEL_RATIO))?;
+    use rayon::prelude::*;
     let n = steps.max(1);
-    (0..=n)
-        .map(|i| {
-            let r = from + (to - from) * i as f64 / n as f64;
-            let roots = tracker.advance(model, r).ok_or_else(|| fail(r))?;
-            Ok(LocusPoint { speed_ratio: r, speed: r * model.v_dc, roots, uncoupled: eigen::uncoupled(&model.at_ratio(r)) })
+    let blocks = if n + 1 >= LOCUS_PARALLEL_MIN { 8 } else { 1 };
+    let per = (n + 1).div_ceil(blocks);
+    let parts: Vec<Vec<LocusPoint>> = (0..blocks)
+        .into_par_iter()
+        .map(|b| {
+            let fail = |r: f64| NumericError::Eigen { speed: r * model.v_dc, detail: "root finding failed".into() };
+            let mut tracker = Tracker::new(model).ok_or_else(|| fail(eigen::LABEL_RATIO))?;
+            let range = (b * per)..((b + 1) * per).min(n + 1);
+            let mut out = Vec::with_capacity(range.len());
+            for i in range {
+                let r = from + (to - from) * i as f64 / n as f64;
+                let roots = tracker.advance(model, r).ok_or_else(|| fail(r))?;
+                out.push(LocusPoint { speed_ratio: r, speed: r * model.v_dc, roots, uncoupled: eigen::uncoupled(&model.at_ratio(r)) });
+            }
+            Ok(out)
         })
-        .collect()
+        .collect::<Result<_, NumericError>>()?;
+    Ok(parts.into_iter().flatten().collect())
 }
+
+/// Loci of at least this many speeds are computed in parallel blocks.
+const LOCUS_PARALLEL_MIN: usize = 4096;
 
 pub fn locus_json(points: &[LocusPoint], model: &Model) -> Value {
     json!({
