@@ -112,3 +112,23 @@ fn val_case2_x030_flutter_at_d_minus_1_5_not_at_minus_2_0() {
     let without = stability::analyze(&case2(0.30, -2.0), &SearchOptions::default()).unwrap();
     assert!(without.flutter.iter().all(|f| !f.onset), "paper: no flutter at d = -2.0: {:?}", without.flutter);
 }
+
+/// A long locus is computed in parallel blocks; it equals one tracker running through every
+/// speed: the same labels, roots to 1e-12.
+#[test]
+fn val_blocked_locus_equals_sequential_tracking() {
+    let model = flexfly::model::Model::new(&flexfly::scenario::Aircraft::default(), 0.0023769);
+    let n = 5000;
+    let pts = flexfly::report::locus(&model, 0.05, 1.5, n).unwrap();
+    assert_eq!(pts.len(), n + 1);
+    let mut t = flexfly::eigen::Tracker::new(&model).unwrap();
+    for (i, p) in pts.iter().enumerate() {
+        let r = 0.05 + 1.45 * i as f64 / n as f64;
+        assert_eq!(p.speed_ratio, r);
+        let seq = t.advance(&model, r).unwrap();
+        for (a, b) in p.roots.iter().zip(&seq) {
+            assert_eq!(a.label, b.label, "V/V_DC = {r}");
+            assert!((a.lambda - b.lambda).norm() < 1e-12 * (1.0 + b.lambda.norm()), "V/V_DC = {r}: {} vs {}", a.lambda, b.lambda);
+        }
+    }
+}
