@@ -170,6 +170,8 @@ fn streams_to_headless_receiver_on_loopback() {
     std::thread::sleep(Duration::from_secs(2));
     let _ = server.kill();
     let _ = server.wait();
+    // The pip `rerun` is a wrapper: killing it leaves the real receiver running.
+    let _ = Command::new("pkill").arg("-f").arg(received.to_str().unwrap()).status();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     // The receiver's file has no footer (it was killed): decode what arrived.
     let (series, entities) = decode(&received, true);
@@ -213,4 +215,57 @@ fn locus_modes_and_validate_recordings_have_their_entities() {
             assert!(ents.iter().any(|x| x.starts_with(e)), "{file}: {e} missing from {ents:?}");
         }
     }
+}
+
+/// `--spawn` starts a viewer (here a stand-in `rerun` on PATH that runs the real CLI as a
+/// headless receiver), bound to loopback, and everything arrives.
+#[cfg(unix)]
+#[test]
+fn spawn_starts_a_loopback_viewer_that_receives_everything() {
+    use std::os::unix::fs::PermissionsExt;
+    let Some(cli) = rerun_cli() else {
+        eprintln!("SKIPPED: no `rerun` CLI (set FLEXFLY_RERUN_CLI; .ci/run installs it)");
+        return;
+    };
+    if std::net::TcpStream::connect(("127.0.0.1", 9876)).is_ok() {
+        eprintln!("SKIPPED: a viewer already listens on 9876 (spawn would reuse it)");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let bin = dir.path().join("bin");
+    std::fs::create_dir(&bin).unwrap();
+    let fake = bin.join("rerun");
+    std::fs::write(
+        &fake,
+        "#!/bin/sh\nif [ \"$1\" = \"--version\" ]; then exec \"$FLEXFLY_REAL_RERUN\" --version; fi\n\
+         echo \"$@\" > \"$FLEXFLY_SPAWN_OUT.args\"\n\
+         exec \"$FLEXFLY_REAL_RERUN\" --save \"$FLEXFLY_SPAWN_OUT\" \"$@\"\n",
+    )
+    .unwrap();
+    std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let (received, csv) = (dir.path().join("spawned.rrd"), dir.path().join("sent.csv"));
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
+    // The spawned viewer outlives flexfly and inherits its stdout/stderr: files, not pipes,
+    // or waiting for flexfly's output would wait for the viewer too.
+    let log = dir.path().join("flexfly.log");
+    let status = flexfly()
+        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--spawn", "--csv"])
+        .arg(&csv)
+        .env("PATH", path)
+        .env("FLEXFLY_REAL_RERUN", &cli)
+        .env("FLEXFLY_SPAWN_OUT", &received)
+        .env("RERUN_ANALYTICS", "0")
+        .stdout(Stdio::null())
+        .stderr(std::fs::File::create(&log).unwrap())
+        .status()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(2));
+    // The pip `rerun` is a wrapper around the real binary: stop every process saving there.
+    let _ = Command::new("pkill").arg("-f").arg(received.to_str().unwrap()).status();
+    assert!(status.success(), "{}", std::fs::read_to_string(&log).unwrap_or_default());
+    let args = std::fs::read_to_string(dir.path().join("spawned.rrd.args")).unwrap();
+    assert!(args.contains("--bind 127.0.0.1"), "{args}");
+    let (series, entities) = decode(&received, true);
+    assert_series_match_csv(&series, &csv);
+    assert!(entities.iter().any(|e| e == "/aircraft/airframe"));
 }
