@@ -203,24 +203,41 @@ impl Geometry {
 const STRIP_COLORS: [[u8; 3]; 4] = [[170, 170, 170], [31, 119, 180], [31, 119, 180], [255, 127, 14]];
 
 /// Logs the airframe pose: plunge w/l (down) and pitch theta, exaggerated, at the current time.
-fn log_pose(rec: &RecordingStream, geo: &Geometry, state: &[f64; 6], ex: f64) -> Result<(), Error> {
+/// The rigid-body pose of the airframe: plunge (down) and pitch (nose up), exaggerated.
+fn pose(geo: &Geometry, state: &[f64; 6], ex: f64) -> ([f32; 3], rerun::RotationAxisAngle) {
     let z = -(state[0] * geo.l * ex) as f32;
     let theta = (state[2] * ex) as f32;
     // Nose-up pitch is a rotation about -y (y points left).
-    let tf = rerun::Transform3D::from_translation_rotation(
-        [0.0, 0.0, z],
-        rerun::RotationAxisAngle::new([0.0, -1.0, 0.0], rerun::Angle::from_radians(theta)),
-    );
-    rec.log("aircraft", &tf).map_err(|e| rr_err("log", e))?;
-    rec.log(
-        "aircraft/airframe",
-        &rerun::LineStrips3D::new(geo.strips(state[1] * ex)).with_colors(STRIP_COLORS).with_radii([rerun::Radius::new_ui_points(1.5)]),
-    )
-    .map_err(|e| rr_err("log", e))
+    ([0.0, 0.0, z], rerun::RotationAxisAngle::new([0.0, -1.0, 0.0], rerun::Angle::from_radians(theta)))
 }
 
+fn log_pose(rec: &RecordingStream, geo: &Geometry, state: &[f64; 6], ex: f64) -> Result<(), Error> {
+    let (t, r) = pose(geo, state, ex);
+    rec.log("aircraft", &rerun::Transform3D::from_translation_rotation(t, r)).map_err(|e| rr_err("log", e))?;
+    rec.log("aircraft/airframe", &rerun::LineStrips3D::new(geo.strips(state[1] * ex))).map_err(|e| rr_err("log", e))
+}
+
+/// Airframe frames at times `t_s` from `states`, as one column batch per entity (a row per
+/// frame), instead of two `log` calls per frame through the batcher.
+fn send_poses(rec: &RecordingStream, geo: &Geometry, t_s: &[f64], states: &[[f64; 6]], ex: f64) -> Result<(), Error> {
+    if t_s.is_empty() {
+        return Ok(());
+    }
+    let time = || [rerun::TimeColumn::new_duration_secs("sim_time", t_s.iter().copied())];
+    let (tr, rot): (Vec<[f32; 3]>, Vec<rerun::RotationAxisAngle>) = states.iter().map(|x| pose(geo, x, ex)).unzip();
+    let cols = rerun::Transform3D::update_fields().with_many_translation(tr).with_many_rotation_axis_angle(rot).columns_of_unit_batches().map_err(|e| rr_err("columns", e))?;
+    rec.send_columns("aircraft", time(), cols).map_err(|e| rr_err("send_columns", e))?;
+    let frames: Vec<Vec<Vec<[f32; 3]>>> = states.iter().map(|x| geo.strips(x[1] * ex)).collect();
+    let lengths: Vec<usize> = frames.iter().map(|f| f.len()).collect();
+    let cols = rerun::LineStrips3D::update_fields().with_strips(frames.into_iter().flatten()).columns(lengths).map_err(|e| rr_err("columns", e))?;
+    rec.send_columns("aircraft/airframe", time(), cols).map_err(|e| rr_err("send_columns", e))
+}
+
+/// View coordinates, and the airframe's colours and line widths once (static) for all frames.
 fn log_static_aircraft(rec: &RecordingStream) -> Result<(), Error> {
-    rec.log_static("aircraft", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))
+    rec.log_static("aircraft", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))?;
+    rec.log_static("aircraft/airframe", &rerun::LineStrips3D::update_fields().with_colors(STRIP_COLORS).with_radii([rerun::Radius::new_ui_points(1.5)]))
+        .map_err(|e| rr_err("log", e))
 }
 
 /// Records a simulation as it runs: signals in batches, the 3-D aircraft at AIRCRAFT_FPS.
@@ -318,13 +335,15 @@ impl Observer for SimRecorder {
             )
             .map_err(|e| rr_err("send_columns", e))?;
         }
+        let (mut ft, mut fx) = (Vec::new(), Vec::new());
         for s in samples {
             if s.t_s + 1e-12 >= self.next_frame_t {
-                r.set_duration_secs("sim_time", s.t_s);
-                log_pose(r, &self.geo, &s.state, self.ex)?;
+                ft.push(s.t_s);
+                fx.push(s.state);
                 self.next_frame_t += 1.0 / AIRCRAFT_FPS;
             }
         }
+        send_poses(r, &self.geo, &ft, &fx, self.ex)?;
         self.chunks += 1;
         if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
             self.rec.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.rec.unreachable(e))?;
