@@ -132,3 +132,26 @@ fn val_blocked_locus_equals_sequential_tracking() {
         }
     }
 }
+
+/// The same aircraft in SI units (m, kg/m^2, m of altitude) gives V_DC converted exactly by
+/// 0.3048 m/ft (ISA density in kg/m^3) and the same flutter ratio and frequency.
+#[test]
+fn val_si_units_give_the_same_aircraft() {
+    let us = flexfly::scenario::load(std::path::Path::new("scenarios/paper/case1_x045.toml"), &[]).unwrap();
+    let slug_per_ft2_in_kg_per_m2 = 14.593_902_937_206_364 / (0.3048 * 0.3048);
+    let si = flexfly::scenario::load(
+        std::path::Path::new("scenarios/paper/case1_x045.toml"),
+        &[
+            "units=\"si\"".into(),
+            format!("aircraft.semi_span={:?}", 15.0 * 0.3048),
+            format!("aircraft.mass_per_area={:?}", 3.8 * slug_per_ft2_in_kg_per_m2),
+        ],
+    )
+    .unwrap();
+    let (mu, ms) = (Model::from_scenario(&us), Model::from_scenario(&si));
+    assert!((ms.v_dc / (mu.v_dc * 0.3048) - 1.0).abs() < 1e-6, "{} m/s vs {} ft/s", ms.v_dc, mu.v_dc);
+    let (a, b) = (stability::analyze(&mu, &SearchOptions::default()).unwrap(), stability::analyze(&ms, &SearchOptions::default()).unwrap());
+    let (fa, fb) = (&a.flutter[0], &b.flutter[0]);
+    assert!((fa.speed_ratio - fb.speed_ratio).abs() < 1e-6 && (fa.frequency - fb.frequency).abs() < 1e-5, "{fa:?} vs {fb:?}");
+    assert!((fb.speed - fa.speed * 0.3048).abs() < 1e-3 * fb.speed);
+}
