@@ -13,6 +13,7 @@ The numpy model is an independent implementation of ../shared/MODEL.md; it is ch
 `flexfly modes --json` (M, B, K) and its flutter speeds against flexfly's map (printed).
 
     python bench/sweep_compare.py [path/to/flexfly] [N]
+    python bench/sweep_compare.py path/to/flexfly --check   # CI: 12 x 12 map, agreement only
 """
 import json
 import math
@@ -105,21 +106,49 @@ def timed(f, n):
     return statistics.median(ts), out
 
 
-def main():
-    exe = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "target" / "release" / "flexfly")
-    n = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-    tmp = Path(tempfile.mkdtemp())
-
-    # The independent model equals flexfly's matrices.
+def check_matrices(exe):
+    """The independent model equals flexfly's M, B, K (from `modes --json`)."""
     j = json.loads(subprocess.run([exe, "modes", str(CASE1), "--speed-ratio", "0.86", "--json"], check=True, capture_output=True, text=True).stdout)
     M, B1, K0, K2, v_dc = model(0.45, 0.30)
     v = 0.86 * v_dc
     worst = 0.0
     for name, mine in (("M", M), ("B", v * B1), ("K", K0 + v * v * K2)):
         worst = max(worst, np.max(np.abs(np.array(j[name]) - mine)) / np.max(np.abs(mine)))
-    # flexfly takes sea-level density from its ISA model, this script the paper's 0.0023769.
-    assert worst < 1e-7, worst
+    assert worst < 1e-8, worst
     print(f"numpy model matches flexfly's M, B, K at 0.86 V_DC to {worst:.1e} relative (V_DC = {v_dc:.2f} ft/s)")
+
+
+def compare_map(exe, tmp, nx, nd):
+    """flexfly's map against the numpy loop's: (points agreeing on flutter or none, max rel. diff of V_F)."""
+    xs, ds = np.linspace(0.20, 0.55, nx), np.linspace(-3.0, 0.5, nd)
+    args = ["--param", "aircraft.wing_position", "--from", "0.2", "--to", "0.55", "--steps", str(nx),
+            "--param2", "aircraft.stabilizer_position", "--from2", "-3.0", "--to2", "0.5", "--steps2", str(nd)]
+    subprocess.run([exe, "sweep", str(CASE2), *args, "--quiet", "--out", str(tmp / "check.json")], check=True)
+    doc = json.loads((tmp / "check.json").read_text())
+    agree, diffs = 0, [0.0]
+    for idx, p in enumerate(doc["points"]):
+        i, k = divmod(idx, nd)
+        assert abs(p["value"] - xs[i]) < 1e-9 and abs(p["value2"] - ds[k]) < 1e-9, (p["value"], p["value2"])
+        mine = next((f["speed_ratio"] for f in p["flutter"] if f["onset"]), None)
+        theirs = flutter_ratio(xs[i], ds[k])
+        if (mine is None) == (theirs is None):
+            agree += 1
+            if mine is not None:
+                diffs.append(abs(mine - theirs) / theirs)
+    return agree, len(doc["points"]), max(diffs)
+
+
+def main():
+    exe = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "target" / "release" / "flexfly")
+    tmp = Path(tempfile.mkdtemp())
+    if len(sys.argv) > 2 and sys.argv[2] == "--check":
+        check_matrices(exe)
+        agree, total, worst = compare_map(exe, tmp, 12, 12)
+        print(f"independent numpy model: flutter found/absent alike at {agree} of {total} points, V_F within {worst:.1e}")
+        sys.exit(0 if agree == total and worst < 1e-6 else 1)
+    n = int(sys.argv[2]) if len(sys.argv) > 2 else 3
+
+    check_matrices(exe)
 
     xs, ds = np.linspace(0.20, 0.55, 100), np.linspace(-3.0, 0.5, 100)
     grid_args = ["--param", "aircraft.wing_position", "--from", "0.2", "--to", "0.55", "--steps", "100",
