@@ -373,17 +373,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 b.finish_and_clear();
             }
             if let Some(p) = &csv {
-                report::write_atomic(p, |w| {
-                    let mut c = csv::Writer::from_writer(w);
-                    let mut head: Vec<String> = report::sweep::CSV_HEADER.iter().map(|s| s.to_string()).collect();
-                    head[0] = spec.axis.key.clone();
-                    head[1] = spec.axis2.as_ref().map_or("value2".into(), |a| a.key.clone());
-                    c.write_record(&head)?;
-                    for row in report::sweep::csv_rows(&result) {
-                        c.write_record(&row)?;
-                    }
-                    c.flush()
-                })?;
+                report::sweep::write_csv(&result, p)?;
             }
             if let Some(p) = &plot {
                 flexfly::plot::sweep(&result, plot_static_margin, p)?;

@@ -193,6 +193,22 @@ pub const CSV_HEADER: [&str; 13] = [
     "critical_speed_ratio",
 ];
 
+/// Writes the sweep as CSV (atomically): `CSV_HEADER` with the swept keys naming the first two
+/// columns.
+pub fn write_csv(r: &SweepResult, path: &std::path::Path) -> Result<(), Error> {
+    super::write_atomic(path, |w| {
+        let mut c = csv::Writer::from_writer(w);
+        let mut head: Vec<String> = CSV_HEADER.iter().map(|s| s.to_string()).collect();
+        head[0] = r.spec.axis.key.clone();
+        head[1] = r.spec.axis2.as_ref().map_or("value2".into(), |a| a.key.clone());
+        c.write_record(&head)?;
+        for row in csv_rows(r) {
+            c.write_record(&row)?;
+        }
+        c.flush()
+    })
+}
+
 /// The CSV rows (`CSV_HEADER` order; empty fields for absent values).
 pub fn csv_rows(r: &SweepResult) -> Vec<Vec<String>> {
     let o = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v:?}"));
