@@ -187,3 +187,27 @@ fn regress_sweep_error_names_first_bad_point_in_order() {
         assert!(String::from_utf8_lossy(&out.stderr).contains("sweep point aircraft.mass_ratio = -0.3:"), "{}", String::from_utf8_lossy(&out.stderr));
     }
 }
+
+/// The sweep CSV carries the same numbers as the JSON, one row per point, keys as headers.
+#[test]
+fn sweep_csv_matches_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("s.csv");
+    let args = ["sweep", "scenarios/paper/case2_x030.toml", "--param", "aircraft.stabilizer_position", "--from", "-2.0", "--to", "-1.0", "--steps", "11"];
+    let j = json_of(&[&args[..], &["--json"]].concat());
+    let out = flexfly().args(args).arg("--csv").arg(&csv).output().unwrap();
+    assert!(out.status.success());
+    let mut r = csv::Reader::from_path(&csv).unwrap();
+    let head: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(head[0], "aircraft.stabilizer_position");
+    assert_eq!(head[3], "flutter_speed_ratio");
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    let pts = j["points"].as_array().unwrap();
+    assert_eq!(rows.len(), pts.len());
+    for (row, p) in rows.iter().zip(pts) {
+        assert_eq!(row[0].parse::<f64>().unwrap(), p["value"].as_f64().unwrap());
+        let vf = p["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).map(|f| f["speed_ratio"].as_f64().unwrap());
+        assert_eq!(row[3].parse::<f64>().ok(), vf, "{:?}", row);
+        assert_eq!(&row[11], p["critical"].as_str().unwrap());
+    }
+}
