@@ -75,6 +75,10 @@ fn label_color(l: Label) -> RGBColor {
 }
 
 fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
+    // No finite data (every point failed): any range will do, the plot shows nothing.
+    if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+        return (0.0, 1.0);
+    }
     let (lo, hi) = if (hi - lo).abs() < 1e-12 { (lo - 0.5, hi + 0.5) } else { (lo, hi) };
     let d = (hi - lo) * frac;
     (lo - d, hi + d)

@@ -31,6 +31,9 @@ impl Axis {
             return self.to;
         }
         let step = (self.to - self.from) / (self.steps - 1) as f64;
+        if step == 0.0 {
+            return self.from;
+        }
         let v = self.from + step * i as f64;
         let decimals = (9 - step.abs().log10().floor() as i32).clamp(0, 17) as usize;
         format!("{v:.decimals$}").parse().unwrap_or(v)

@@ -211,3 +211,11 @@ fn sweep_csv_matches_json() {
         assert_eq!(&row[11], p["critical"].as_str().unwrap());
     }
 }
+
+/// Fixed bug: with --from equal to --to and several steps, the zero step made the rounding of
+/// interior values overflow and round them to integers.
+#[test]
+fn regress_zero_step_axis_keeps_its_value() {
+    let a = Axis { key: "aircraft.wing_position".into(), from: 0.3, to: 0.3, steps: 3 };
+    assert_eq!((0..3).map(|i| a.value(i)).collect::<Vec<_>>(), [0.3, 0.3, 0.3]);
+}
