@@ -172,3 +172,19 @@ fn plots_are_written_as_png_and_svg() {
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).filter(|n| n.starts_with('.') || n.ends_with(".jpg")).collect();
     assert!(left.is_empty(), "{left:?}");
 }
+
+/// Fixed bug: outputs written through a temporary file kept its 0600 mode; they must be
+/// readable like any normally created file.
+#[cfg(unix)]
+#[test]
+fn regress_outputs_are_world_readable() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, png, json) = (dir.path().join("a.csv"), dir.path().join("a.png"), dir.path().join("a.json"));
+    assert!(flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.1", "--csv"]).arg(&csv).arg("--plot").arg(&png).output().unwrap().status.success());
+    assert!(flexfly().args(["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.wing_position", "--from", "0.4", "--to", "0.5", "--steps", "2", "-q", "--out"]).arg(&json).output().unwrap().status.success());
+    for p in [&csv, &png, &json] {
+        let mode = std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode & 0o044, 0o044, "{}: {mode:o}", p.display());
+    }
+}
