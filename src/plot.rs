@@ -332,6 +332,8 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
     if let Some((xa, _)) = sm.iter().find(|p| p.1 < 0.0) {
         chart.draw_series(std::iter::once(Text::new("statically unstable", (*xa, vmax * 0.04), (FONT, 14)))).map_err(e2s)?;
     }
+    // Markers on the points of a short sweep; a long one reads better as plain curves.
+    let marker = if r.points.len() <= 40 { 3 } else { 0 };
     // Separate runs of consecutive points, so a curve that leaves the range is not bridged.
     let runs = |pts: &[(f64, f64)]| -> Vec<Vec<(f64, f64)>> {
         let dx = r.spec.axis.value(1) - r.spec.axis.value(0);
@@ -345,7 +347,7 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         out
     };
     for (i, run) in runs(&flutter).into_iter().enumerate() {
-        let s = chart.draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(3)).map_err(e2s)?;
+        let s = chart.draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(marker)).map_err(e2s)?;
         if i == 0 {
             s.label("V_F / V_DC, body-freedom flutter").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3)));
         }
@@ -358,7 +360,7 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
     }
     if !dynm.is_empty() {
         chart
-            .draw_series(dynm.iter().map(|&p| Circle::new(p, 4, BENDING.stroke_width(2))))
+            .draw_series(dynm.iter().map(|&p| Circle::new(p, marker.max(2) + 1, BENDING.stroke_width(if marker > 0 { 2 } else { 1 }))))
             .map_err(e2s)?
             .label("V_DA / V_DC, real root through zero")
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.stroke_width(2)));
@@ -394,7 +396,7 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         .draw()
         .map_err(e2s)?;
     for run in runs(&freq) {
-        c2.draw_series(LineSeries::new(run, PITCH.stroke_width(3)).point_size(3)).map_err(e2s)?;
+        c2.draw_series(LineSeries::new(run, PITCH.stroke_width(3)).point_size(marker)).map_err(e2s)?;
     }
     Ok(())
 }
