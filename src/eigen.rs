@@ -12,7 +12,7 @@ use crate::model::{Mbk, Model};
 pub type C64 = Complex<f64>;
 
 /// Physical name of a root, assigned at low speed and carried by continuity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize, PartialOrd, Ord)]
 #[serde(rename_all = "kebab-case")]
 pub enum Label {
     Altitude,

@@ -193,6 +193,15 @@ enum Command {
         /// Write the joined JSON to this file instead of stdout
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
+        /// Also write the joined sweep as CSV
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Also draw the joined sweep (as `sweep --plot`)
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
+        /// --plot against the static margin
+        #[arg(long)]
+        plot_static_margin: bool,
     },
     /// Integrate a perturbed flight in time (initial disturbance and gusts)
     Simulate {
@@ -389,7 +398,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Merge { files, out } => {
+        Command::Merge { files, out, csv, plot, plot_static_margin } => {
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
             let mut docs = Vec::new();
             for f in &files {
                 let name = f.display().to_string();
@@ -397,7 +409,17 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Usage(format!("{name}: expected sweep JSON: {e}")))?;
                 docs.push((name, v));
             }
-            emit_json(&report::sweep::merge(&docs)?, out.as_ref())?;
+            let merged = report::sweep::merge(&docs)?;
+            if csv.is_some() || plot.is_some() {
+                let result = report::sweep::from_json(&merged)?;
+                if let Some(p) = &csv {
+                    report::sweep::write_csv(&result, p)?;
+                }
+                if let Some(p) = &plot {
+                    flexfly::plot::sweep(&result, plot_static_margin, p)?;
+                }
+            }
+            emit_json(&merged, out.as_ref())?;
         }
         Command::Simulate { scenario, csv, channels, plot, json, exaggerate, quiet, rerun } => {
             if let Some(p) = &plot {

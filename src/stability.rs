@@ -6,7 +6,7 @@
 //! crosses zero where a0 changes sign. Both are smooth in V, so a sweep plus bisection finds
 //! every crossing, also a mode that goes unstable and restabilizes.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::eigen::{self, Label, Tracker};
 use crate::error::NumericError;
@@ -32,7 +32,7 @@ impl Default for SearchOptions {
 }
 
 /// A root pair crossing the imaginary axis.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct FlutterCrossing {
     /// V [ft/s | m/s]
     pub speed: f64,
@@ -51,7 +51,7 @@ pub struct FlutterCrossing {
 }
 
 /// A real root crossing zero (dynamic aircraft divergence).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct DivergenceCrossing {
     pub speed: f64,
     pub speed_ratio: f64,
@@ -59,14 +59,14 @@ pub struct DivergenceCrossing {
 }
 
 /// Eq. (4) static divergence.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct StaticDivergence {
     pub speed: f64,
     pub speed_ratio: f64,
 }
 
 /// What limits the aircraft first.
-#[derive(Debug, Clone, Copy, Serialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
 pub enum Critical {
     Flutter,
@@ -76,7 +76,7 @@ pub enum Critical {
     None,
 }
 
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct Stability {
     /// V_DC [ft/s | m/s]
     pub v_dc: f64,

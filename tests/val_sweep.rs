@@ -219,3 +219,26 @@ fn regress_zero_step_axis_keeps_its_value() {
     let a = Axis { key: "aircraft.wing_position".into(), from: 0.3, to: 0.3, steps: 3 };
     assert_eq!((0..3).map(|i| a.value(i)).collect::<Vec<_>>(), [0.3, 0.3, 0.3]);
 }
+
+/// `merge --csv --plot` gives the unsharded sweep's CSV byte for byte, and its figure.
+#[test]
+fn merged_csv_equals_unsharded_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = [
+        "sweep", "scenarios/paper/case2_x030.toml", "--param", "aircraft.wing_position", "--from", "0.25", "--to", "0.45", "--steps", "4",
+        "--param2", "aircraft.stabilizer_position", "--from2", "-2.5", "--to2", "0.0", "--steps2", "3", "--speed-steps", "200",
+    ];
+    let whole = dir.path().join("whole.csv");
+    assert!(flexfly().args(base).arg("--csv").arg(&whole).output().unwrap().status.success());
+    let mut files = Vec::new();
+    for k in 1..=2 {
+        let f = dir.path().join(format!("s{k}.json"));
+        assert!(flexfly().args(base).args(["--shard", &format!("{k}/2"), "--out"]).arg(&f).output().unwrap().status.success());
+        files.push(f);
+    }
+    let (merged, png) = (dir.path().join("merged.csv"), dir.path().join("merged.png"));
+    let out = flexfly().arg("merge").args(&files).arg("--csv").arg(&merged).arg("--plot").arg(&png).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(std::fs::read_to_string(&merged).unwrap(), std::fs::read_to_string(&whole).unwrap());
+    assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
+}

@@ -98,6 +98,58 @@ pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
     Ok(out)
 }
 
+/// The sweep back from its JSON (a `merge` result or an unsharded `--json`), so merged shards
+/// can be tabulated, written as CSV and plotted like a sweep run in one piece.
+pub fn from_json(v: &Value) -> Result<SweepResult, Error> {
+    let bad = |what: &str| Error::Usage(format!("merge: expected a sweep JSON document: {what}"));
+    let axis = |a: &Value| -> Result<Axis, Error> {
+        Ok(Axis {
+            key: a["key"].as_str().ok_or_else(|| bad("`axis.key`"))?.to_string(),
+            from: a["from"].as_f64().ok_or_else(|| bad("`axis.from`"))?,
+            to: a["to"].as_f64().ok_or_else(|| bad("`axis.to`"))?,
+            steps: a["steps"].as_u64().ok_or_else(|| bad("`axis.steps`"))? as usize,
+        })
+    };
+    let s = &v["search"];
+    let num = |k: &str| s[k].as_f64().ok_or_else(|| bad(&format!("`search.{k}`")));
+    let spec = crate::sweep::SweepSpec {
+        axis: axis(&v["axis"])?,
+        axis2: if v["axis2"].is_null() { None } else { Some(axis(&v["axis2"])?) },
+        search: crate::stability::SearchOptions { from_ratio: num("from")?, to_ratio: num("to")?, steps: num("steps")? as usize, rel_tol: num("rel_tol")? },
+    };
+    let first = v["shard"]["first"].as_u64().unwrap_or(0) as usize;
+    let points = v["points"]
+        .as_array()
+        .ok_or_else(|| bad("`points`"))?
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let result = match p["error"].as_str() {
+                Some(e) => Err(e.to_string()),
+                None => Ok(serde_json::from_value::<Stability>(p.clone()).map_err(|e| bad(&format!("point {i}: {e}")))?),
+            };
+            Ok(Point {
+                index: first + i,
+                value: p["value"].as_f64().ok_or_else(|| bad(&format!("point {i}: `value`")))?,
+                value2: p["value2"].as_f64(),
+                units: serde_json::from_value(p["units"].clone()).unwrap_or(crate::units::Units::Us),
+                result,
+            })
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    let shard = match (v["shard"]["index"].as_u64(), v["shard"]["count"].as_u64()) {
+        (Some(k), Some(n)) => Shard { index: k as usize, count: n as usize },
+        _ => Shard::WHOLE,
+    };
+    Ok(SweepResult {
+        scenario: v["scenario"].as_str().unwrap_or_default().to_string(),
+        fingerprint: v["scenario_fingerprint"].as_str().unwrap_or_default().to_string(),
+        spec,
+        shard,
+        points,
+    })
+}
+
 /// Fixed-width table of a 1-D sweep, or a map of the critical instability for a 2-D one.
 pub fn to_text(r: &SweepResult) -> String {
     use std::fmt::Write as _;
