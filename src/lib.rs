@@ -1,7 +1,8 @@
 //! flexfly: time-domain flight simulation of a flexible forward-swept-wing aircraft.
 //!
 //! Data flows one way: [`scenario`] -> [`model`] (M, B, K) -> [`statespace`] ->
-//! {[`eigen`], [`stability`] ([`sweep`] over parameters) | [`integrate`] with [`inputs`] -> [`detect`]} -> outputs.
+//! {[`eigen`], [`stability`] ([`sweep`] over parameters) | [`integrate`] with [`inputs`] -> [`detect`]}
+//! -> outputs: [`report`] (tables, JSON, CSV), [`viz`] (Rerun), [`plot`] (PNG/SVG figures).
 
 pub mod atmosphere;
 pub mod detect;
