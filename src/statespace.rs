@@ -46,9 +46,19 @@ impl StateSpace {
         Ok(StateSpace { a, g, speed: mbk.speed })
     }
 
-    /// x' = A x + G w_g
+    /// x' = A x + G w_g, using A's structure: the top half of x' is the rates x[3..6], and only
+    /// the bottom 3 x 6 block (and G, which is zero on top) is multiplied: 18 products, not 36.
     #[inline]
     pub fn derivative(&self, x: &Vec6, w_g: f64) -> Vec6 {
-        self.a * x + self.g * w_g
+        let mut d = Vec6::zeros();
+        for i in 0..3 {
+            d[i] = x[i + 3];
+            let mut acc = self.g[i + 3] * w_g;
+            for j in 0..6 {
+                acc += self.a[(i + 3, j)] * x[j];
+            }
+            d[i + 3] = acc;
+        }
+        d
     }
 }
