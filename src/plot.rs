@@ -520,16 +520,18 @@ fn mode_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, v: &nalgebra::V
         ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled()))).map_err(e2s)?;
     }
     ph.configure_series_labels().position(SeriesLabelPosition::LowerLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 13)).draw().map_err(e2s)?;
-    let mut tc = ChartBuilder::on(&right).margin(16).x_label_area_size(40).y_label_area_size(56).build_cartesian_2d(0.0..1.0, -big..big).map_err(e2s)?;
+    let period = if lambda.im.abs() > 1e-9 { 2.0 * std::f64::consts::PI / lambda.im.abs() } else { 1.0 };
+    let grow = (lambda.re * period).exp().max(1.0);
+    let mut tc = ChartBuilder::on(&right).margin(16).x_label_area_size(40).y_label_area_size(76).build_cartesian_2d(0.0..1.0, -big * grow..big * grow).map_err(e2s)?;
     tc.configure_mesh().x_desc("fraction of a cycle, t omega / 2 pi").y_desc("amplitude (pitch = 1)").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    // Re(v e^{s t}) over one period 2 pi / omega: the envelope grows or decays by e^{2 pi sigma / omega}.
     for (_, z, c) in comps {
         let pts = (0..=200).map(|i| {
             let f = i as f64 / 200.0;
-            (f, (z * C64::from_polar(1.0, 2.0 * std::f64::consts::PI * f)).re)
+            (f, (z * (lambda * (f * period)).exp()).re)
         });
         tc.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?;
     }
-    let _ = lambda;
     Ok(())
 }
 
