@@ -156,6 +156,10 @@ pub fn to_text(r: &SweepResult) -> String {
     let mut s = String::new();
     let opt = |x: Option<f64>, w: usize| x.map_or(format!("{:>w$}", "-"), |v| format!("{v:>w$.4}"));
     let _ = writeln!(s, "{}: sweep of {}{}", r.scenario, r.spec.axis.key, r.spec.axis2.as_ref().map_or(String::new(), |a| format!(" x {}", a.key)));
+    if r.spec.axis2.is_none() {
+        let unit = r.points.first().map_or("", |p| p.units.speed());
+        let _ = writeln!(s, "(V_DC in {unit}; speeds as fractions of each point's V_DC)");
+    }
     if let Some(a2) = &r.spec.axis2 {
         let _ = writeln!(s, "critical instability and V/V_DC (F flutter, D divergence, U unstable at low speed, - none); rows {}, columns {}", r.spec.axis.key, a2.key);
         let _ = write!(s, "{:>10}", "");
@@ -191,8 +195,8 @@ pub fn to_text(r: &SweepResult) -> String {
     } else {
         let _ = writeln!(
             s,
-            "{:>12} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical",
-            "value", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l"
+            "{:>12} {:>9} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical",
+            "value", "V_DC", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l"
         );
         for p in &r.points {
             match &p.result {
@@ -200,8 +204,9 @@ pub fn to_text(r: &SweepResult) -> String {
                     let f = st.flutter.iter().find(|f| f.onset);
                     let _ = writeln!(
                         s,
-                        "{:>12.6} {} {} {} {} {} {} {:>9.4}  {}",
+                        "{:>12.6} {:>9.2} {} {} {} {} {} {} {:>9.4}  {}",
                         p.value,
+                        st.v_dc,
                         opt(f.map(|f| f.speed_ratio), 9),
                         opt(f.map(|f| f.frequency), 10),
                         opt(f.map(|f| f.frequency_ratio), 9),
