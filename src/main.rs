@@ -52,6 +52,41 @@ impl RerunArgs {
     }
 }
 
+/// Where a sweep (`sweep`, or the joined shards of `merge`) goes besides the terminal.
+#[derive(Args, Clone, Default)]
+struct SweepOutputs {
+    /// Write the JSON to this file instead of stdout
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    /// Write one CSV row per point
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Draw the sweep (1-D: speeds, frequency and static margin; 2-D: map) as PNG or SVG
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    plot: Option<PathBuf>,
+    /// --plot against the static margin instead of the swept key (the paper's Fig. 8)
+    #[arg(long)]
+    plot_static_margin: bool,
+}
+
+impl SweepOutputs {
+    /// Refuses a bad figure name before any work.
+    fn check(&self) -> Result<(), Error> {
+        self.plot.as_deref().map_or(Ok(()), flexfly::plot::check_path)
+    }
+
+    /// Writes the CSV and the figure, if asked for.
+    fn write(&self, result: &flexfly::sweep::SweepResult) -> Result<(), Error> {
+        if let Some(p) = &self.csv {
+            report::sweep::write_csv(result, p)?;
+        }
+        if let Some(p) = &self.plot {
+            flexfly::plot::sweep(result, self.plot_static_margin, p)?;
+        }
+        Ok(())
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Eigenvalues, damping and mode shapes at one speed
@@ -168,18 +203,8 @@ enum Command {
         /// Compute only the K-th of N slices (prints its JSON; join the slices with `merge`)
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
-        /// Write the JSON to this file instead of stdout
-        #[arg(long, value_name = "FILE")]
-        out: Option<PathBuf>,
-        /// Write one CSV row per point
-        #[arg(long, value_name = "FILE")]
-        csv: Option<PathBuf>,
-        /// Draw the sweep (1-D: speeds, frequency and static margin; 2-D: map) as PNG or SVG
-        #[arg(long, value_name = "FILE.png|FILE.svg")]
-        plot: Option<PathBuf>,
-        /// --plot against the static margin instead of the swept key (the paper's Fig. 8)
-        #[arg(long)]
-        plot_static_margin: bool,
+        #[command(flatten)]
+        outputs: SweepOutputs,
         #[arg(long)]
         json: bool,
         /// No progress bar
@@ -190,18 +215,8 @@ enum Command {
     Merge {
         #[arg(required = true)]
         files: Vec<PathBuf>,
-        /// Write the joined JSON to this file instead of stdout
-        #[arg(long, value_name = "FILE")]
-        out: Option<PathBuf>,
-        /// Also write the joined sweep as CSV
-        #[arg(long, value_name = "FILE")]
-        csv: Option<PathBuf>,
-        /// Also draw the joined sweep (as `sweep --plot`)
-        #[arg(long, value_name = "FILE.png|FILE.svg")]
-        plot: Option<PathBuf>,
-        /// --plot against the static margin
-        #[arg(long)]
-        plot_static_margin: bool,
+        #[command(flatten)]
+        outputs: SweepOutputs,
     },
     /// Integrate a perturbed flight in time (initial disturbance and gusts)
     Simulate {
@@ -356,14 +371,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
         }
         Command::Sweep {
-            scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, out, csv, plot, plot_static_margin, json, quiet,
+            scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, outputs, json, quiet,
         } => {
             if !(speed_from > 0.0 && speed_to > speed_from && speed_steps >= 2) {
                 return Err(Error::Usage(format!("--speed-from/--speed-to/--speed-steps: expected 0 < from < to and steps >= 2, found {speed_from} .. {speed_to}, {speed_steps}")).into());
             }
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            outputs.check()?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
             let spec = flexfly::sweep::SweepSpec {
                 axis: flexfly::sweep::Axis { key: param, from, to, steps },
@@ -381,14 +394,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if let Some(b) = bar {
                 b.finish_and_clear();
             }
-            if let Some(p) = &csv {
-                report::sweep::write_csv(&result, p)?;
-            }
-            if let Some(p) = &plot {
-                flexfly::plot::sweep(&result, plot_static_margin, p)?;
-            }
-            if json || out.is_some() || shard != flexfly::sweep::Shard::WHOLE {
-                emit_json(&report::sweep::to_json(&result), out.as_ref())?;
+            outputs.write(&result)?;
+            if json || outputs.out.is_some() || shard != flexfly::sweep::Shard::WHOLE {
+                emit_json(&report::sweep::to_json(&result), outputs.out.as_ref())?;
             } else {
                 print!("{}", report::sweep::to_text(&result));
             }
@@ -398,10 +406,8 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Merge { files, out, csv, plot, plot_static_margin } => {
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+        Command::Merge { files, outputs } => {
+            outputs.check()?;
             let mut docs = Vec::new();
             for f in &files {
                 let name = f.display().to_string();
@@ -410,16 +416,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 docs.push((name, v));
             }
             let merged = report::sweep::merge(&docs)?;
-            if csv.is_some() || plot.is_some() {
-                let result = report::sweep::from_json(&merged)?;
-                if let Some(p) = &csv {
-                    report::sweep::write_csv(&result, p)?;
-                }
-                if let Some(p) = &plot {
-                    flexfly::plot::sweep(&result, plot_static_margin, p)?;
-                }
+            if outputs.csv.is_some() || outputs.plot.is_some() {
+                outputs.write(&report::sweep::from_json(&merged)?)?;
             }
-            emit_json(&merged, out.as_ref())?;
+            emit_json(&merged, outputs.out.as_ref())?;
         }
         Command::Simulate { scenario, csv, channels, plot, json, exaggerate, quiet, rerun } => {
             if let Some(p) = &plot {
