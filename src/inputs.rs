@@ -105,8 +105,10 @@ impl GustField {
     }
 
     /// w_g(t) [ft/s | m/s]. Breakpoints belong to the later piece (right-continuous).
+    /// w_g(t): the sum of every part, +0 with none (`Sum` for f64 would start from -0).
+    #[inline]
     pub fn velocity(&self, t: f64) -> f64 {
-        self.parts.iter().map(|p| p.velocity(t)).sum()
+        self.parts.iter().fold(0.0, |acc, p| acc + p.velocity(t))
     }
 }
 

@@ -58,8 +58,7 @@ struct Rhs<'a> {
 impl System<f64, Vec6> for Rhs<'_> {
     #[inline]
     fn system(&self, tau: f64, x: &Vec6, dx: &mut Vec6) {
-        let w = if self.input.is_empty() { 0.0 } else { self.input.velocity(self.t_offset + tau) };
-        *dx = self.ss.derivative(x, w);
+        *dx = self.ss.derivative(x, self.input.velocity(self.t_offset + tau));
     }
 
     /// Called at accepted steps only: stop once the state leaves the amplitude limit, so a
