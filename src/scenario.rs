@@ -400,10 +400,20 @@ impl Template {
         format!("{h:016x}")
     }
 
+    /// The scenario's `name` (after overrides), as [`Scenario::name`] would give it.
+    pub fn name(&self) -> String {
+        self.root.get("name").and_then(|v| v.as_str()).map_or_else(|| default_name(&self.file), String::from)
+    }
+
     /// The file this template came from.
     pub fn file(&self) -> &Path {
         &self.file
     }
+}
+
+/// A scenario without `name` is called after its file.
+fn default_name(file: &Path) -> String {
+    file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
 /// Applies `section.key=value` (value parsed as TOML, else taken as a string). Array-of-tables
@@ -612,7 +622,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
 
     Ok(Scenario {
         source: file.to_path_buf(),
-        name: raw.name.unwrap_or_else(|| file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()),
+        name: raw.name.unwrap_or_else(|| default_name(file)),
         description: raw.description.unwrap_or_default(),
         units,
         aircraft,

@@ -155,7 +155,6 @@ pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn()
         .collect();
     // The first bad point in sweep order, whichever thread found it first.
     let scenarios: Vec<(usize, f64, Option<f64>, Scenario)> = checked.into_iter().collect::<Result<_, Error>>()?;
-    let name = scenarios.first().map(|s| s.3.name.clone()).unwrap_or_default();
     let points = scenarios
         .into_par_iter()
         .map(|(index, value, value2, sc)| {
@@ -165,7 +164,7 @@ pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn()
             Point { index, value, value2, units: sc.units, result }
         })
         .collect();
-    Ok(SweepResult { scenario: name, fingerprint: template.fingerprint(), spec: spec.clone(), shard, points })
+    Ok(SweepResult { scenario: template.name(), fingerprint: template.fingerprint(), spec: spec.clone(), shard, points })
 }
 
 fn point_error(e: ScenarioError, spec: &SweepSpec, v: f64, v2: Option<f64>) -> Error {

@@ -242,3 +242,22 @@ fn merged_csv_equals_unsharded_csv() {
     assert_eq!(std::fs::read_to_string(&merged).unwrap(), std::fs::read_to_string(&whole).unwrap());
     assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
 }
+
+/// Fixed bug: a shard with no points (more shards than points) took its scenario name from its
+/// first point, wrote an empty name, and `merge` refused it as a different sweep.
+#[test]
+fn regress_empty_shard_merges() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = ["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.wing_position", "--from", "0.4", "--to", "0.5", "--steps", "2", "--speed-steps", "100"];
+    let whole = flexfly().args(base).arg("--json").output().unwrap();
+    assert!(whole.status.success());
+    let mut files = Vec::new();
+    for k in 1..=3 {
+        let f = dir.path().join(format!("s{k}.json"));
+        assert!(flexfly().args(base).args(["--shard", &format!("{k}/3"), "--out"]).arg(&f).output().unwrap().status.success());
+        files.push(f);
+    }
+    let merged = flexfly().arg("merge").args(&files).output().unwrap();
+    assert!(merged.status.success(), "{}", String::from_utf8_lossy(&merged.stderr));
+    assert_eq!(merged.stdout, whole.stdout);
+}
