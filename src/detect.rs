@@ -55,7 +55,12 @@ pub struct Monitor {
     settings: Detection,
     dt: f64,
     per_window: usize,
-    buf: Vec<[f64; 4]>,
+    /// Monitored channels per sample; `buf` holds them flat, sample after sample.
+    channels: usize,
+    /// ERA model order and Hankel block rows.
+    order: usize,
+    block_rows: usize,
+    buf: Vec<f64>,
     buf_t0: f64,
     buf_forced: bool,
     windows: usize,
@@ -80,13 +85,26 @@ const ERA_BLOCK_ROWS: usize = 3;
 
 impl Monitor {
     pub fn new(settings: &Detection, dt: f64) -> Self {
+        Self::with_channels(settings, dt, 4, 4)
+    }
+
+    /// A monitor of `channels` signals identified with ERA of order `order` (the number of
+    /// non-neutral roots the signals can show).
+    pub fn with_channels(settings: &Detection, dt: f64, channels: usize, order: usize) -> Self {
         let w = settings.window_s.unwrap_or(DEFAULT_WINDOW_S);
         let per_window = ((w / dt).round() as usize).max(16);
+        let channels = channels.max(1);
+        let order = order.clamp(1, 2 * ERA_SAMPLES / 3);
+        // Scalar Hankel rows at least three times the order, as for the paper's 3 x 4.
+        let block_rows = (3 * order).div_ceil(channels).clamp(ERA_BLOCK_ROWS, ERA_SAMPLES / 2);
         Monitor {
             settings: settings.clone(),
             dt,
             per_window,
-            buf: Vec::with_capacity(per_window),
+            channels,
+            order,
+            block_rows,
+            buf: Vec::with_capacity(per_window * channels),
             buf_t0: 0.0,
             buf_forced: false,
             windows: 0,
@@ -104,18 +122,19 @@ impl Monitor {
 
     /// Feeds one sample; `forced` = an input acts at this time. Returns Some(report) when growth
     /// is confirmed at this sample (once).
-    pub fn push(&mut self, t: f64, z: [f64; 4], forced: bool) -> Option<DetectionReport> {
+    pub fn push(&mut self, t: f64, z: &[f64], forced: bool) -> Option<DetectionReport> {
         if self.buf.is_empty() {
             self.buf_t0 = t;
             self.buf_forced = false;
         }
-        self.buf.push(z);
+        debug_assert_eq!(z.len(), self.channels);
+        self.buf.extend_from_slice(z);
         self.buf_forced |= forced;
-        if self.buf.len() < self.per_window {
+        if self.samples() < self.per_window {
             return None;
         }
         self.windows += 1;
-        let rms = rms(&self.buf);
+        let rms = rms(&self.buf, self.channels);
         self.peak_rms = self.peak_rms.max(rms);
         let mut out = None;
         if self.buf_forced {
@@ -143,18 +162,22 @@ impl Monitor {
     }
 
     /// The most unstable pole identified in the current buffer: (sigma, omega).
+    fn samples(&self) -> usize {
+        self.buf.len() / self.channels
+    }
+
     fn identify(&self) -> Option<(f64, f64)> {
-        if self.buf.len() < 16 {
+        if self.samples() < 16 {
             return None;
         }
-        let rms = rms(&self.buf);
+        let rms = rms(&self.buf, self.channels);
         if rms <= NOISE_FLOOR * self.peak_rms || rms == 0.0 {
             // Decayed to round-off: nothing left to identify; report as decaying fast.
             return Some(self.last_free.map_or((-f64::INFINITY, 0.0), |l| (l.1.min(-self.settings.growth_threshold * 2.0), l.2)));
         }
-        let q = (self.buf.len() / ERA_SAMPLES).max(1);
-        let out: Vec<Vec<f64>> = self.buf.iter().step_by(q).map(|z| z.to_vec()).collect();
-        let id = crate::sysid::era_shaped(&out, q as f64 * self.dt, 4, Some(ERA_BLOCK_ROWS)).ok()?;
+        let q = (self.samples() / ERA_SAMPLES).max(1);
+        let out: Vec<Vec<f64>> = self.buf.chunks_exact(self.channels).step_by(q).map(|z| z.to_vec()).collect();
+        let id = crate::sysid::era_shaped(&out, q as f64 * self.dt, self.order, Some(self.block_rows)).ok()?;
         // Only poles that carry a visible share of the response count.
         let big = id.amplitudes.iter().copied().filter(|a| a.is_finite()).fold(0.0, f64::max);
         id.poles
@@ -181,7 +204,7 @@ impl Monitor {
         }
         let thr = self.settings.growth_threshold;
         let partial = if !self.buf_forced { self.identify() } else { None };
-        let latest = match (partial, self.buf.len() * 2 >= self.per_window || self.last_free.is_none()) {
+        let latest = match (partial, self.samples() * 2 >= self.per_window || self.last_free.is_none()) {
             (Some(p), true) => Some(p),
             _ => self.last_free.map(|l| (l.1, l.2)),
         };
@@ -212,8 +235,9 @@ impl Monitor {
     }
 }
 
-fn rms(buf: &[[f64; 4]]) -> f64 {
-    (buf.iter().map(|v| v.iter().map(|x| x * x).sum::<f64>()).sum::<f64>() / buf.len().max(1) as f64).sqrt()
+/// RMS over samples of the channel vector's length (`buf` flat, `channels` per sample).
+fn rms(buf: &[f64], channels: usize) -> f64 {
+    (buf.iter().map(|x| x * x).sum::<f64>() / (buf.len() / channels).max(1) as f64).sqrt()
 }
 
 fn growth_report(kind: Verdict, sigma: f64, omega: f64, onset: f64, window_s: f64, windows: usize) -> DetectionReport {

@@ -4,8 +4,10 @@
 //! Each solver run integrates in local time tau = t - t_start from 0, so the dense-output grid
 //! (which ode_solvers builds by adding dx) stays within round-off of t_k = k / rate.
 
-use std::cell::Cell;
+use std::cell::RefCell;
 
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OVector};
 use ode_solvers::{Dop853, Dopri5, Rk4, System};
 
 use crate::error::NumericError;
@@ -47,26 +49,57 @@ pub struct WorkStats {
     pub solver_runs: u64,
 }
 
-struct Rhs<'a> {
-    ss: &'a StateSpace,
-    input: &'a GustField,
-    t_offset: f64,
-    limit: &'a dyn Fn(&Vec6) -> bool,
-    hit: &'a Cell<Option<(f64, Vec6)>>,
+/// A linear system x' = A x + g w_g of state dimension D: the paper model's fixed-size
+/// [`StateSpace`] or any model's assembled system.
+pub trait Dynamics<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    fn derivative_into(&self, x: &OVector<f64, D>, w_g: f64, dx: &mut OVector<f64, D>);
 }
 
-impl System<f64, Vec6> for Rhs<'_> {
+impl Dynamics<nalgebra::U6> for StateSpace {
     #[inline]
-    fn system(&self, tau: f64, x: &Vec6, dx: &mut Vec6) {
-        *dx = self.ss.derivative(x, self.input.velocity(self.t_offset + tau));
+    fn derivative_into(&self, x: &Vec6, w_g: f64, dx: &mut Vec6) {
+        *dx = self.derivative(x, w_g);
+    }
+}
+
+impl Dynamics<nalgebra::Dyn> for crate::sim::assembly::LinearSystem {
+    #[inline]
+    fn derivative_into(&self, x: &nalgebra::DVector<f64>, w_g: f64, dx: &mut nalgebra::DVector<f64>) {
+        crate::sim::assembly::LinearSystem::derivative_into(self, x, w_g, dx);
+    }
+}
+
+type Hit<D> = RefCell<Option<(f64, OVector<f64, D>)>>;
+
+struct Rhs<'a, D: Dim, S: Dynamics<D>>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    ss: &'a S,
+    input: &'a GustField,
+    t_offset: f64,
+    limit: &'a dyn Fn(&OVector<f64, D>) -> bool,
+    hit: &'a Hit<D>,
+}
+
+impl<D: Dim, S: Dynamics<D>> System<f64, OVector<f64, D>> for Rhs<'_, D, S>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    #[inline]
+    fn system(&self, tau: f64, x: &OVector<f64, D>, dx: &mut OVector<f64, D>) {
+        self.ss.derivative_into(x, self.input.velocity(self.t_offset + tau), dx);
     }
 
     /// Called at accepted steps only: stop once the state leaves the amplitude limit, so a
     /// growing response never reaches overflow.
-    fn solout(&mut self, tau: f64, x: &Vec6, _dx: &Vec6) -> bool {
+    fn solout(&mut self, tau: f64, x: &OVector<f64, D>, _dx: &OVector<f64, D>) -> bool {
         let out = (self.limit)(x) || x.iter().any(|v| !v.is_finite());
-        if out && self.hit.get().is_none() {
-            self.hit.set(Some((self.t_offset + tau, *x)));
+        if out && self.hit.borrow().is_none() {
+            *self.hit.borrow_mut() = Some((self.t_offset + tau, x.clone()));
         }
         out
     }
@@ -86,47 +119,55 @@ impl Grid {
 }
 
 /// How a run ended.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Outcome {
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome<V = Vec6> {
     pub stats: WorkStats,
     /// Time and state where `limit` first held, if it did.
-    pub limit_hit: Option<(f64, Vec6)>,
+    pub limit_hit: Option<(f64, V)>,
 }
 
 /// Integrates x' = A x + G w_g(t) from x(0) = x0 and calls `sink(k, t_k, x_k, w_g(t_k))` for
 /// every grid sample in order until the grid ends, the sink says stop or `limit(x)` holds at an
 /// accepted step (then the samples before it are delivered and the run ends). The integration
 /// restarts at every breakpoint of the input.
-pub fn run(
-    ss: &StateSpace,
+pub fn run<D: Dim, S: Dynamics<D>>(
+    ss: &S,
     input: &mut GustField,
-    x0: Vec6,
+    x0: OVector<f64, D>,
     grid: Grid,
     settings: &Settings,
-    limit: &dyn Fn(&Vec6) -> bool,
-    sink: &mut dyn FnMut(usize, f64, &Vec6, f64) -> Flow,
-) -> Result<Outcome, NumericError> {
-    let hit = Cell::new(None);
+    limit: &dyn Fn(&OVector<f64, D>) -> bool,
+    sink: &mut dyn FnMut(usize, f64, &OVector<f64, D>, f64) -> Flow,
+) -> Result<Outcome<OVector<f64, D>>, NumericError>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
+    let hit = RefCell::new(None);
     let stats = run_inner(ss, input, x0, grid, settings, limit, &hit, sink)?;
-    Ok(Outcome { stats, limit_hit: hit.get() })
+    Ok(Outcome { stats, limit_hit: hit.into_inner() })
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run_inner(
-    ss: &StateSpace,
+fn run_inner<D: Dim, S: Dynamics<D>>(
+    ss: &S,
     input: &mut GustField,
-    x0: Vec6,
+    x0: OVector<f64, D>,
     grid: Grid,
     settings: &Settings,
-    limit: &dyn Fn(&Vec6) -> bool,
-    hit: &Cell<Option<(f64, Vec6)>>,
-    sink: &mut dyn FnMut(usize, f64, &Vec6, f64) -> Flow,
-) -> Result<WorkStats, NumericError> {
+    limit: &dyn Fn(&OVector<f64, D>) -> bool,
+    hit: &Hit<D>,
+    sink: &mut dyn FnMut(usize, f64, &OVector<f64, D>, f64) -> Flow,
+) -> Result<WorkStats, NumericError>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
     let mut stats = WorkStats::default();
     let breaks: Vec<f64> = input.breakpoints().into_iter().filter(|&b| b > 0.0 && b < grid.time(grid.n)).collect();
     input.prepare(grid.time(settings.chunk_samples.min(grid.n)) + grid.dt);
     if limit(&x0) {
-        hit.set(Some((0.0, x0)));
+        *hit.borrow_mut() = Some((0.0, x0));
         return Ok(stats);
     }
     if sink(0, 0.0, &x0, input.velocity(0.0)) == Flow::Stop {
@@ -156,7 +197,7 @@ fn run_inner(
                 if ys.len() < 2 || done {
                     return Ok(stats);
                 }
-                x = ys[1];
+                x = ys[1].clone();
                 t = tg;
                 k = first_grid;
                 if sink(k, t, &x, input.velocity(t)) == Flow::Stop {
@@ -171,8 +212,8 @@ fn run_inner(
                     let tk = grid.time(kk);
                     if limit(y) || y.iter().any(|v| !v.is_finite()) {
                         // The first sample beyond the limit is earlier than the step end.
-                        if hit.get().is_none_or(|(th, _)| tk < th) {
-                            hit.set(Some((tk, *y)));
+                        if hit.borrow().as_ref().is_none_or(|(th, _)| tk < *th) {
+                            *hit.borrow_mut() = Some((tk, y.clone()));
                         }
                         return Ok(stats);
                     }
@@ -183,7 +224,7 @@ fn run_inner(
                 if done || ys.len() < n_out + 1 {
                     return Ok(stats);
                 }
-                x = ys[n_out];
+                x = ys[n_out].clone();
                 k = k_last;
                 t = grid.time(k);
             }
@@ -196,7 +237,7 @@ fn run_inner(
                 if ys.len() < 2 || done {
                     return Ok(stats);
                 }
-                x = ys[1];
+                x = ys[1].clone();
                 t = stop;
             }
         }
@@ -208,34 +249,38 @@ fn run_inner(
 /// One solver run from t0 to t1 with n_out equal output intervals; returns the n_out + 1
 /// states (fewer if the limit stopped it) and whether it stopped early.
 #[allow(clippy::too_many_arguments)]
-fn solve(
-    ss: &StateSpace,
+fn solve<D: Dim, S: Dynamics<D>>(
+    ss: &S,
     input: &GustField,
     t0: f64,
     t1: f64,
     n_out: usize,
-    x0: &Vec6,
+    x0: &OVector<f64, D>,
     s: &Settings,
-    limit: &dyn Fn(&Vec6) -> bool,
-    hit: &Cell<Option<(f64, Vec6)>>,
+    limit: &dyn Fn(&OVector<f64, D>) -> bool,
+    hit: &Hit<D>,
     h_hint: &mut f64,
     stats: &mut WorkStats,
-) -> Result<(Vec<Vec6>, bool), NumericError> {
+) -> Result<(Vec<OVector<f64, D>>, bool), NumericError>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
     let span = t1 - t0;
     let dx = span / n_out as f64;
     let rhs = Rhs { ss, input, t_offset: t0, limit, hit };
     let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration { t_s: t0, detail: e.to_string() };
     stats.solver_runs += 1;
     // Keep one state per output time (dense output may repeat the endpoint).
-    let mut out: Vec<Vec6> = Vec::with_capacity(n_out + 1);
-    let mut keep = |taus: &[f64], ys: &[Vec6], stride: usize| {
+    let mut out: Vec<OVector<f64, D>> = Vec::with_capacity(n_out + 1);
+    let mut keep = |taus: &[f64], ys: &[OVector<f64, D>], stride: usize| {
         let mut next = 0usize;
         for (tau, y) in taus.iter().step_by(stride).zip(ys.iter().step_by(stride)) {
             if next > n_out {
                 break;
             }
             if (tau - next as f64 * dx).abs() <= 1e-7 * dx {
-                out.push(*y);
+                out.push(y.clone());
                 next += 1;
             }
         }
@@ -246,11 +291,11 @@ fn solve(
             let out = ode_solvers::OutputType::Dense;
             let st;
             if s.method == Method::Dopri5 {
-                let mut solver = Dopri5::from_param(rhs, 0.0, span, dx, *x0, s.rtol, s.atol, 0.9, 0.04, 0.2, 10.0, span, h0, 1_000_000, 1000, out);
+                let mut solver = Dopri5::from_param(rhs, 0.0, span, dx, x0.clone(), s.rtol, s.atol, 0.9, 0.04, 0.2, 10.0, span, h0, 1_000_000, 1000, out);
                 st = solver.integrate().map_err(err)?;
                 keep(solver.x_out(), solver.y_out(), 1);
             } else {
-                let mut solver = Dop853::from_param(rhs, 0.0, span, dx, *x0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, span, h0, 1_000_000, 1000, out);
+                let mut solver = Dop853::from_param(rhs, 0.0, span, dx, x0.clone(), s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, span, h0, 1_000_000, 1000, out);
                 st = solver.integrate().map_err(err)?;
                 keep(solver.x_out(), solver.y_out(), 1);
             }
@@ -269,7 +314,7 @@ fn solve(
             if ((span / step).ceil() as usize) > n_steps {
                 step *= 1.0 + 4.0 * f64::EPSILON;
             }
-            let mut solver = Rk4::new(rhs, 0.0, *x0, span, step);
+            let mut solver = Rk4::new(rhs, 0.0, x0.clone(), span, step);
             let st = solver.integrate().map_err(err)?;
             stats.evaluations += st.num_eval as u64;
             stats.accepted_steps += st.accepted_steps as u64;

@@ -4,6 +4,7 @@
 //! {[`eigen`], [`stability`] ([`sweep`] over parameters) | [`integrate`] with [`inputs`] -> [`detect`]}
 //! -> outputs: [`report`] (tables, JSON, CSV), [`viz`] (Rerun), [`plot`] (PNG/SVG figures).
 
+pub mod analysis;
 pub mod atmosphere;
 pub mod detect;
 pub mod eigen;
@@ -14,6 +15,7 @@ pub mod model;
 pub mod plot;
 pub mod report;
 pub mod scenario;
+pub mod sim;
 pub mod simulate;
 pub mod stability;
 pub mod statespace;

@@ -595,7 +595,7 @@ fn sim_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &[(f64, [f
         if d.frequency > 0.0 { format!(", omega = {:.2} rad/s", d.frequency) } else { String::new() },
         d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.2} s"))
     );
-    let title = format!("{}  |  {:.4} V_DC  |  {verdict}", r.scenario, r.settings.speed_ratio);
+    let title = format!("{}  |  {:.4} V_DC  |  {verdict}", r.scenario, r.settings.speed_ratio.unwrap_or(0.0));
     let root = root.titled(&title, (FONT, 18)).map_err(e2s)?;
     let gust_i = CHANNELS.iter().position(|c| *c == Channel::Gust).unwrap_or(8);
     let has_gust = data.iter().any(|s| s.1[gust_i] != 0.0);

@@ -360,10 +360,10 @@ pub fn sim_text(r: &SimReport) -> String {
     let _ = writeln!(s, "{}", r.scenario);
     let _ = writeln!(
         s,
-        "V = {:.2} {} ({:.4} V_DC), {} rtol {:e}, {} samples at {} Hz to t = {:.3} s",
+        "V = {:.2} {}{}, {} rtol {:e}, {} samples at {} Hz to t = {:.3} s",
         r.settings.speed,
         u.speed(),
-        r.settings.speed_ratio,
+        r.settings.speed_ratio.map_or(String::new(), |x| format!(" ({x:.4} {})", if r.paper { "V_DC" } else { "V_ref" })),
         r.settings.method,
         r.settings.rtol,
         r.samples,

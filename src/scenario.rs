@@ -21,12 +21,19 @@ struct RawScenario {
     name: Option<String>,
     description: Option<String>,
     units: Option<String>,
-    aircraft: RawAircraft,
+    aircraft: Option<RawAircraft>,
+    model: Option<RawModelRef>,
     flight: RawFlight,
-    initial: Option<RawInitial>,
+    initial: Option<toml::Table>,
     gust: Option<Vec<RawGust>>,
     simulation: Option<RawSimulation>,
     detection: Option<RawDetection>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawModelRef {
+    file: String,
 }
 
 #[derive(Debug, Deserialize)]
@@ -95,6 +102,7 @@ struct RawSimulation {
     step: Option<f64>,
     limit_pitch_deg: Option<f64>,
     limit_tip_deflection: Option<f64>,
+    limit: Option<toml::Table>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -282,6 +290,9 @@ pub struct Simulation {
     pub limit_pitch_deg: f64,
     /// Amplitude limit on |tip deflection| [ft | m], default the semi-span.
     pub limit_tip_deflection: f64,
+    /// Amplitude limits on a model file's outputs or DOFs by name (`limit.<name> = value`,
+    /// > 0, in the output's unit): the run stops once |value| exceeds it. Default none.
+    pub limits: Vec<(String, f64)>,
 }
 
 impl Default for Simulation {
@@ -295,6 +306,7 @@ impl Default for Simulation {
             step_s: None,
             limit_pitch_deg: 90.0,
             limit_tip_deflection: 15.0,
+            limits: Vec::new(),
         }
     }
 }
@@ -318,6 +330,55 @@ impl Default for Detection {
     }
 }
 
+/// Which model a scenario flies.
+pub enum Plant {
+    /// The paper aircraft of `Scenario::aircraft`.
+    Paper,
+    /// A model file (`[model] file = ...`); `Scenario::aircraft` is then unused (Table A).
+    File {
+        model: std::sync::Arc<crate::model::matrices::MatrixModel>,
+        /// Initial state [xi; xi'] in the model's coordinates (zero where not given).
+        initial: Vec<f64>,
+    },
+}
+
+impl std::fmt::Debug for Plant {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Plant::Paper => write!(f, "Paper"),
+            Plant::File { model, initial } => write!(f, "File({}, {initial:?})", model.source.display()),
+        }
+    }
+}
+
+impl PartialEq for Plant {
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Plant::Paper, Plant::Paper) => true,
+            (Plant::File { model: a, initial: x }, Plant::File { model: b, initial: y }) => std::sync::Arc::ptr_eq(a, b) && x == y || (**a == **b && x == y),
+            _ => false,
+        }
+    }
+}
+
+impl Clone for Plant {
+    fn clone(&self) -> Self {
+        match self {
+            Plant::Paper => Plant::Paper,
+            Plant::File { model, initial } => Plant::File { model: model.clone(), initial: initial.clone() },
+        }
+    }
+}
+
+impl serde::Serialize for Plant {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Plant::Paper => s.serialize_str("paper"),
+            Plant::File { model, .. } => s.serialize_str(&model.source.display().to_string()),
+        }
+    }
+}
+
 /// A checked scenario.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Scenario {
@@ -332,6 +393,18 @@ pub struct Scenario {
     pub gusts: Vec<Gust>,
     pub simulation: Simulation,
     pub detection: Detection,
+    /// Which model flies: the paper aircraft or a model file.
+    pub plant: Plant,
+}
+
+impl Scenario {
+    /// The model file, if the scenario names one.
+    pub fn model_file(&self) -> Option<&std::sync::Arc<crate::model::matrices::MatrixModel>> {
+        match &self.plant {
+            Plant::File { model, .. } => Some(model),
+            Plant::Paper => None,
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -411,6 +484,16 @@ impl Template {
     }
 }
 
+/// At most ~200 characters of an offending input, so a message stays readable.
+pub fn clip(s: &str) -> String {
+    const MAX: usize = 200;
+    if s.chars().count() <= MAX {
+        return s.to_string();
+    }
+    let head: String = s.chars().take(MAX).collect();
+    format!("{head}... ({} characters in all)", s.chars().count())
+}
+
 /// A scenario without `name` is called after its file.
 fn default_name(file: &Path) -> String {
     file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
@@ -462,7 +545,7 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
     Ok(())
 }
 
-fn serde_error(file: &Path, e: serde_path_to_error::Error<toml::de::Error>) -> ScenarioError {
+pub(crate) fn serde_error(file: &Path, e: serde_path_to_error::Error<toml::de::Error>) -> ScenarioError {
     let path = e.path().to_string();
     let inner = e.into_inner();
     let msg = inner.message().to_string();
@@ -517,28 +600,50 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         Some("si") => Units::Si,
         Some(other) => return Err(c.invalid("units", "\"us\" or \"si\"", format!("\"{other}\""))),
     };
-    let a = raw.aircraft;
-    let sweep = c.finite("aircraft.sweep_deg", a.sweep_deg)?;
-    if !(sweep > -90.0 && sweep < 0.0) {
-        return Err(c.invalid(
-            "aircraft.sweep_deg",
-            "a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep)",
-            sweep,
-        ));
-    }
-    let aircraft = Aircraft {
-        sweep_deg: sweep,
-        mass_ratio: c.positive("aircraft.mass_ratio", a.mass_ratio)?,
-        fuselage_gyration: c.non_negative("aircraft.fuselage_gyration", a.fuselage_gyration)?,
-        wing_gyration: c.non_negative("aircraft.wing_gyration", a.wing_gyration.unwrap_or(0.0))?,
-        semichord: c.positive("aircraft.semichord", a.semichord)?,
-        semi_span_len: c.positive("aircraft.semi_span", a.semi_span)?,
-        bending_frequency_rad_s: c.positive("aircraft.bending_frequency", a.bending_frequency)?,
-        mass_per_area: c.positive("aircraft.mass_per_area", a.mass_per_area)?,
-        lift_slope: c.positive("aircraft.lift_slope", a.lift_slope.unwrap_or(2.0 * std::f64::consts::PI))?,
-        wing_position: c.finite("aircraft.wing_position", a.wing_position)?,
-        stabilizer_position: c.finite("aircraft.stabilizer_position", a.stabilizer_position)?,
-        stabilizer_effectiveness: c.non_negative("aircraft.stabilizer_effectiveness", a.stabilizer_effectiveness)?,
+    // The plant: the paper aircraft ([aircraft]) or a model file ([model] file = ...).
+    let model_file = match (raw.aircraft.is_some(), &raw.model) {
+        (true, Some(_)) => return Err(c.invalid("model", "either [aircraft] (the paper aircraft) or [model] file = \"...\" (a model file), not both", "both")),
+        (false, None) => return Err(ScenarioError::Missing { file: file.to_path_buf(), key: "aircraft".into() }),
+        (_, Some(m)) => {
+            let path = file.parent().unwrap_or(Path::new(".")).join(&m.file);
+            Some(load_model_cached(&path)?)
+        }
+        (true, None) => None,
+    };
+    let units = match (&model_file, raw.units.as_deref()) {
+        (Some(m), None) => m.units,
+        (Some(m), Some(_)) if m.units != units => {
+            return Err(c.invalid("units", &format!("the model file's units (\"{}\")", if m.units == Units::Si { "si" } else { "us" }), format!("\"{}\"", if units == Units::Si { "si" } else { "us" })));
+        }
+        _ => units,
+    };
+    let aircraft = match raw.aircraft {
+        None => Aircraft::default(),
+        Some(a) => {
+            let sweep = c.finite("aircraft.sweep_deg", a.sweep_deg)?;
+            if !(sweep > -90.0 && sweep < 0.0) {
+                return Err(c.invalid(
+                    "aircraft.sweep_deg",
+                    "a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep)",
+                    sweep,
+                ));
+            }
+            let aircraft = Aircraft {
+                sweep_deg: sweep,
+                mass_ratio: c.positive("aircraft.mass_ratio", a.mass_ratio)?,
+                fuselage_gyration: c.non_negative("aircraft.fuselage_gyration", a.fuselage_gyration)?,
+                wing_gyration: c.non_negative("aircraft.wing_gyration", a.wing_gyration.unwrap_or(0.0))?,
+                semichord: c.positive("aircraft.semichord", a.semichord)?,
+                semi_span_len: c.positive("aircraft.semi_span", a.semi_span)?,
+                bending_frequency_rad_s: c.positive("aircraft.bending_frequency", a.bending_frequency)?,
+                mass_per_area: c.positive("aircraft.mass_per_area", a.mass_per_area)?,
+                lift_slope: c.positive("aircraft.lift_slope", a.lift_slope.unwrap_or(2.0 * std::f64::consts::PI))?,
+                wing_position: c.finite("aircraft.wing_position", a.wing_position)?,
+                stabilizer_position: c.finite("aircraft.stabilizer_position", a.stabilizer_position)?,
+                stabilizer_effectiveness: c.non_negative("aircraft.stabilizer_effectiveness", a.stabilizer_effectiveness)?,
+            };
+            aircraft
+        }
     };
     // The mass matrix must be positive definite at every speed; M2's contribution is checked
     // with the flight density below.
@@ -552,7 +657,12 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     };
     let speed = match (f.speed, f.speed_ratio) {
         (Some(v), None) => SpeedSpec::Speed(c.positive("flight.speed", v)?),
-        (None, Some(r)) => SpeedSpec::Ratio(c.positive("flight.speed_ratio", r)?),
+        (None, Some(r)) => {
+            if model_file.as_ref().is_some_and(|m| m.reference_speed.is_none()) {
+                return Err(c.invalid("flight.speed_ratio", "flight.speed: the model file has no reference_speed for a ratio to multiply", r));
+            }
+            SpeedSpec::Ratio(c.positive("flight.speed_ratio", r)?)
+        }
         (Some(_), Some(_)) => {
             return Err(c.invalid("flight.speed", "exactly one of flight.speed and flight.speed_ratio", "both"));
         }
@@ -561,18 +671,54 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         }
     };
     let flight = Flight { altitude, density, speed };
-    crate::model::check_mass_matrix(&aircraft, density).map_err(|why| {
-        c.invalid("aircraft", "parameters giving a positive-definite mass matrix", why)
-    })?;
-
-    let ri = raw.initial.unwrap_or_default();
-    let initial = Initial {
-        plunge: c.finite("initial.plunge", ri.plunge.unwrap_or(0.0))?,
-        pitch_deg: c.finite("initial.pitch_deg", ri.pitch_deg.unwrap_or(0.0))?,
-        tip_deflection: c.finite("initial.tip_deflection", ri.tip_deflection.unwrap_or(0.0))?,
-        plunge_rate: c.finite("initial.plunge_rate", ri.plunge_rate.unwrap_or(0.0))?,
-        pitch_rate_deg_s: c.finite("initial.pitch_rate_deg_s", ri.pitch_rate_deg_s.unwrap_or(0.0))?,
-        tip_rate: c.finite("initial.tip_rate", ri.tip_rate.unwrap_or(0.0))?,
+    let (initial, plant) = match model_file {
+        None => {
+            crate::model::check_mass_matrix(&aircraft, density).map_err(|why| {
+                c.invalid("aircraft", "parameters giving a positive-definite mass matrix", why)
+            })?;
+            let ri: RawInitial = match raw.initial {
+                None => RawInitial::default(),
+                Some(t) => serde_path_to_error::deserialize(toml::Value::Table(t)).map_err(|e| prefix_key(serde_error(file, e), "initial"))?,
+            };
+            let initial = Initial {
+                plunge: c.finite("initial.plunge", ri.plunge.unwrap_or(0.0))?,
+                pitch_deg: c.finite("initial.pitch_deg", ri.pitch_deg.unwrap_or(0.0))?,
+                tip_deflection: c.finite("initial.tip_deflection", ri.tip_deflection.unwrap_or(0.0))?,
+                plunge_rate: c.finite("initial.plunge_rate", ri.plunge_rate.unwrap_or(0.0))?,
+                pitch_rate_deg_s: c.finite("initial.pitch_rate_deg_s", ri.pitch_rate_deg_s.unwrap_or(0.0))?,
+                tip_rate: c.finite("initial.tip_rate", ri.tip_rate.unwrap_or(0.0))?,
+            };
+            (initial, Plant::Paper)
+        }
+        Some(m) => {
+            if m.mass_at(density).cholesky().is_none() {
+                return Err(c.invalid(
+                    "flight.density",
+                    &format!("a density at which the mass matrix M - (rho b_r^2 / 2) A2 of {} is positive definite", m.source.display()),
+                    density,
+                ));
+            }
+            let n = m.dofs.len();
+            let mut x0 = vec![0.0; 2 * n];
+            for (k, v) in raw.initial.unwrap_or_default() {
+                let key = format!("initial.{k}");
+                let slot = m.dofs.iter().position(|d| *d == k).or_else(|| k.strip_suffix("_rate").and_then(|b| m.dofs.iter().position(|d| d == b)).map(|i| i + n));
+                let Some(slot) = slot else {
+                    return Err(ScenarioError::Unknown {
+                        file: file.to_path_buf(),
+                        key,
+                        expected: clip(&format!("a DOF of the model or its rate: {}", m.dofs.iter().flat_map(|d| [d.clone(), format!("{d}_rate")]).collect::<Vec<_>>().join(", "))),
+                    });
+                };
+                let x = match v {
+                    toml::Value::Float(x) => x,
+                    toml::Value::Integer(i) => i as f64,
+                    other => return Err(c.invalid(&key, "a number (in the model's coordinates)", other.type_str())),
+                };
+                x0[slot] = c.finite(&key, x)?;
+            }
+            (Initial::default(), Plant::File { model: m, initial: x0 })
+        }
     };
 
     let mut gusts = Vec::new();
@@ -602,7 +748,27 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             "simulation.limit_tip_deflection",
             rs.limit_tip_deflection.unwrap_or(aircraft.semi_span_len),
         )?,
+        limits: Vec::new(),
     };
+    let mut simulation = simulation;
+    if let Some(t) = rs.limit {
+        let names: Vec<String> = match &plant {
+            Plant::File { model, .. } => model.outputs.iter().map(|o| o.name.clone()).chain(model.dofs.iter().cloned()).collect(),
+            Plant::Paper => return Err(c.invalid("simulation.limit", "simulation.limit_pitch_deg / limit_tip_deflection for the paper aircraft (limit.<name> is for model files)", "a limit table")),
+        };
+        for (k, v) in t {
+            let key = format!("simulation.limit.{k}");
+            if !names.contains(&k) {
+                return Err(ScenarioError::Unknown { file: file.to_path_buf(), key, expected: clip(&format!("an output or DOF of the model: {}", names.join(", "))) });
+            }
+            let x = match v {
+                toml::Value::Float(x) => x,
+                toml::Value::Integer(i) => i as f64,
+                other => return Err(c.invalid(&key, "a number > 0 (in the output's unit)", other.type_str())),
+            };
+            simulation.limits.push((k, c.positive(&key, x)?));
+        }
+    }
     let samples = simulation.duration_s * simulation.output_rate_hz;
     if samples > 1e9 {
         return Err(c.invalid("simulation.output_rate", "at most 1e9 output samples in a run", samples));
@@ -631,7 +797,41 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         gusts,
         simulation,
         detection,
+        plant,
     })
+}
+
+/// Prefixes a serde error's key with `section.` (for tables deserialized on their own).
+fn prefix_key(e: ScenarioError, section: &str) -> ScenarioError {
+    let fix = |k: String| if k.is_empty() || k == "." { section.to_string() } else { format!("{section}.{k}") };
+    match e {
+        ScenarioError::Missing { file, key } => ScenarioError::Missing { file, key: fix(key) },
+        ScenarioError::Unknown { file, key, expected } => ScenarioError::Unknown { file, key: fix(key), expected },
+        ScenarioError::Invalid { file, key, expected, found } => ScenarioError::Invalid { file, key: fix(key), expected, found },
+        other => other,
+    }
+}
+
+/// Model files read once per process (a sweep instantiates thousands of scenarios), keyed by
+/// path, size and modification time so an edited file is read again.
+fn load_model_cached(path: &Path) -> Result<std::sync::Arc<crate::model::matrices::MatrixModel>, ScenarioError> {
+    use std::sync::{Arc, Mutex, OnceLock};
+    type Key = (PathBuf, u64, Option<std::time::SystemTime>);
+    static CACHE: OnceLock<Mutex<Vec<(Key, Arc<crate::model::matrices::MatrixModel>)>>> = OnceLock::new();
+    let meta = std::fs::metadata(path).map_err(|e| ScenarioError::Io { file: path.to_path_buf(), message: e.to_string() })?;
+    let key: Key = (path.to_path_buf(), meta.len(), meta.modified().ok());
+    let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
+    if let Some((_, m)) = cache.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).cloned()) {
+        return Ok(m);
+    }
+    let m = Arc::new(crate::model::matrices::MatrixModel::load(path)?);
+    if let Ok(mut c) = cache.lock() {
+        if c.len() >= 16 {
+            c.remove(0);
+        }
+        c.push((key, m.clone()));
+    }
+    Ok(m)
 }
 
 fn validate_gust(

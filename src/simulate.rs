@@ -151,7 +151,8 @@ pub struct RunSettings {
     pub output_rate_hz: f64,
     pub duration_s: f64,
     pub speed: f64,
-    pub speed_ratio: f64,
+    /// V / V_DC (paper aircraft) or V / the model file's reference speed, if it has one.
+    pub speed_ratio: Option<f64>,
     pub density: f64,
     pub units: Units,
 }
@@ -159,6 +160,9 @@ pub struct RunSettings {
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct SimReport {
     pub scenario: String,
+    /// The paper aircraft (speed ratios are to V_DC), not a model file.
+    #[serde(skip)]
+    pub paper: bool,
     pub settings: RunSettings,
     pub samples: usize,
     pub t_end_s: f64,
@@ -284,7 +288,7 @@ pub fn run_from(
             let forced = gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
             let z = [x[2] + l * x[3] / p.ss.speed, x[1], x[5] / omega0, x[4] / omega0];
             let mut flow = Flow::Continue;
-            if let Some(rep) = monitor.push(t, z, forced) {
+            if let Some(rep) = monitor.push(t, &z, forced) {
                 pending_events.push((
                     t,
                     true,
@@ -343,6 +347,7 @@ pub fn run_from(
         .collect();
     Ok(SimReport {
         scenario: sc.name.clone(),
+        paper: true,
         settings: RunSettings {
             method: sim.method.name().into(),
             rtol: sim.rtol,
@@ -350,7 +355,7 @@ pub fn run_from(
             output_rate_hz: sim.output_rate_hz,
             duration_s: sim.duration_s,
             speed: p.speed,
-            speed_ratio: p.speed / p.model.v_dc,
+            speed_ratio: Some(p.speed / p.model.v_dc),
             density: sc.flight.density,
             units,
         },

@@ -1,4 +1,4 @@
-//! The aircraft model: M, B, K of MODEL.md from physical parameters, and its closed-form results.
+//! The paper aircraft (Weisshaar & Zeiler 1983): M, B, K of MODEL.md from physical parameters, and its closed-form results.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -224,5 +224,75 @@ impl Model {
     /// Semichord [ft | m].
     pub fn semichord_len(&self) -> f64 {
         self.aircraft.semichord * self.aircraft.semi_span_len
+    }
+}
+
+/// The paper aircraft as a Roger-form model file would hold it: the same M, B, K at every
+/// speed and density, with b_r = b l / cos(Lambda) (the normal-flow semichord, so that
+/// p = s b_r / V is Theodorsen's normal-flow reduced frequency). Coordinates w/l, h/l, theta;
+/// the outputs are the physical channels that need no speed (alpha does).
+///
+/// From MODEL.md: M = M1 + mu M2 with mu M2 = -(rho b_r^2 / 2) A2; B = -(rho V b_r / 2) A1;
+/// K = K_s - q A0 with K_s = k_s at (bending, bending); the gust force -B[:,0] / l = (q / V) G0.
+pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) -> super::matrices::MatrixModel {
+    use nalgebra::{DMatrix, DVector};
+    let a = &model.aircraft;
+    let rho = model.derived.rho;
+    let l = a.semi_span_len;
+    let b_r = a.semichord * l / model.derived.c;
+    let v = model.v_dc;
+    let q = 0.5 * rho * v * v;
+    let mbk = model.at_speed(v);
+    let m1 = mass_matrix(a, &Derived::new(a, 0.0));
+    let dm = |m: &Matrix3<f64>| DMatrix::from_fn(3, 3, |i, j| m[(i, j)]);
+    let mut k_s = DMatrix::zeros(3, 3);
+    k_s[(1, 1)] = model.derived.k_s;
+    let a2 = dm(&((mbk.m - m1) * (-2.0 / (rho * b_r * b_r))));
+    let a1 = dm(&(mbk.b * (-2.0 / (rho * v * b_r))));
+    let a0 = (dm(&mbk.k) - &k_s) * (-1.0 / q);
+    let g0 = DVector::from_fn(3, |i, _| mbk.f_gust[i] * v / q);
+    let deg = 180.0 / std::f64::consts::PI;
+    let row = |x: [f64; 3]| DVector::from_row_slice(&x);
+    let out = |name: &str, unit: &str, d: [f64; 3], vel: [f64; 3], acc: [f64; 3]| super::OutputDef {
+        name: name.into(),
+        unit: unit.into(),
+        displacement: row(d),
+        velocity: row(vel),
+        acceleration: row(acc),
+    };
+    let (len, spd) = (units.length(), units.speed());
+    let z = [0.0; 3];
+    let outputs = vec![
+        out("plunge", len, [l, 0.0, 0.0], z, z),
+        out("pitch", "deg", [0.0, 0.0, deg], z, z),
+        out("tip_deflection", len, [0.0, l, 0.0], z, z),
+        out("plunge_rate", spd, z, [l, 0.0, 0.0], z),
+        out("pitch_rate", "deg/s", z, [0.0, 0.0, deg], z),
+        out("tip_rate", spd, z, [0.0, l, 0.0], z),
+        out("load_factor", "g", z, z, [-l / units.g0(), 0.0, 0.0]),
+    ];
+    super::matrices::MatrixModel {
+        source: std::path::PathBuf::new(),
+        name: name.into(),
+        description: format!(
+            "The paper aircraft (Weisshaar & Zeiler 1983) exported by flexfly {}: coordinates w/l (plunge, down), h/l (tip bending, down), theta (pitch, nose up); V_DC = {v:?}",
+            env!("CARGO_PKG_VERSION")
+        ),
+        units,
+        reference_length: b_r,
+        reference_speed: Some(v),
+        dofs: vec!["w_l".into(), "h_l".into(), "theta".into()],
+        rigid: vec![true, false, false],
+        mass: dm(&m1),
+        damping: DMatrix::zeros(3, 3),
+        stiffness: k_s,
+        a0,
+        a1,
+        a2,
+        lags: Vec::new(),
+        g0,
+        gust_lags: Vec::new(),
+        outputs,
+        geometry: None,
     }
 }

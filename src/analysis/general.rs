@@ -1,0 +1,535 @@
+//! Roots, mode shapes, tracking and stability boundaries of any [`Aeroelastic`] model.
+//!
+//! Roots are the eigenvalues of the motion block of the assembled state matrix (real Schur).
+//! A root's mode shape is the null vector of the n x n dynamic matrix
+//! D(s) = M s^2 + C s + K - sum_j L_j s / (s + r_j), which also fixes its lag states
+//! (x_j = s xi / (s + r_j)): a root whose lag states dominate is labelled `lag`.
+//! Roots are labelled at low speed by their dominant coordinate (kinetic energy share
+//! |xi_i|^2 M_ii) and carried by continuity (root distance plus 1 - MAC).
+//!
+//! Flutter: the largest real part of the oscillatory roots changes sign (bisected).
+//! Divergence: a real root crosses zero, where the lowest non-vanishing coefficient c_r of
+//! P(s) = det D(s) prod_j (s + r_j)^n changes sign; r is the number of roots at s = 0 (rigid
+//! body). c_r is extracted exactly by a discrete Fourier transform of P on a small circle,
+//! so the neutral rigid-body roots never blur the crossing.
+
+use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
+
+use crate::error::NumericError;
+use crate::model::{Aeroelastic, FlightPoint, SecondOrder};
+use crate::sim::assembly::LinearSystem;
+
+pub type C64 = Complex<f64>;
+
+/// What a root is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RootKind {
+    /// A structural / flight-dynamic root (oscillatory or real).
+    Mode,
+    /// An aerodynamic lag root (its lag states dominate).
+    Lag,
+    /// A neutral rigid-body root at s = 0.
+    Zero,
+}
+
+/// One root with its mode shape over the coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GRoot {
+    pub lambda: C64,
+    pub kind: RootKind,
+    /// Name carried by continuity (a DOF name, `lag` or `rigid`).
+    pub label: String,
+    /// xi part, scaled so the largest entry is 1 (real).
+    pub shape: Vec<C64>,
+}
+
+impl GRoot {
+    pub fn natural_frequency(&self) -> f64 {
+        self.lambda.norm()
+    }
+    pub fn damping_ratio(&self) -> f64 {
+        let w = self.lambda.norm();
+        if w > 0.0 { -self.lambda.re / w } else { 0.0 }
+    }
+}
+
+/// The system of `model` at speed `v` and density `rho`.
+pub fn system_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(SecondOrder, LinearSystem), NumericError> {
+    if !(v.is_finite() && v > 0.0) {
+        return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
+    }
+    let so = model.second_order(&FlightPoint { speed: v, density: rho });
+    let sys = LinearSystem::assemble(&so)?;
+    Ok((so, sys))
+}
+
+/// Eigenvalues of the motion block.
+pub fn eigenvalues(sys: &LinearSystem) -> Result<Vec<C64>, NumericError> {
+    let m = sys.motion();
+    if m.iter().any(|x| !x.is_finite()) {
+        return Err(NumericError::Eigen { speed: sys.speed, detail: "non-finite state matrix".into() });
+    }
+    let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 100_000)
+        .ok_or_else(|| NumericError::Eigen { speed: sys.speed, detail: "Schur iteration did not converge".into() })?;
+    let ev: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+    if ev.iter().any(|e| !(e.re.is_finite() && e.im.is_finite())) {
+        return Err(NumericError::Eigen { speed: sys.speed, detail: "non-finite eigenvalue".into() });
+    }
+    Ok(ev)
+}
+
+/// D(s) = M s^2 + C s + K - sum_j L_j s / (s + r_j).
+pub fn dynamic_matrix(so: &SecondOrder, s: C64) -> DMatrix<C64> {
+    let n = so.n();
+    DMatrix::from_fn(n, n, |i, j| {
+        let mut d = C64::new(so.m[(i, j)], 0.0) * s * s + s * so.c[(i, j)] + C64::new(so.k[(i, j)], 0.0);
+        for lag in &so.lags {
+            d -= s / (s + lag.rate_1_s) * lag.gain[(i, j)];
+        }
+        d
+    })
+}
+
+/// The null vector of D(lambda) by inverse iteration, largest entry scaled to 1.
+pub fn shape_at(so: &SecondOrder, lambda: C64) -> Vec<C64> {
+    let n = so.n();
+    let scale = 1.0 + lambda.norm();
+    for shift in [1e-13, 1e-10, 1e-7] {
+        let s = lambda + C64::new(shift * scale, shift * scale);
+        let lu = dynamic_matrix(so, s).lu();
+        let mut v = DVector::from_fn(n, |i, _| C64::new(1.0 + 0.1 * i as f64, 0.3 - 0.05 * i as f64));
+        let mut ok = true;
+        for _ in 0..2 {
+            match lu.solve(&v) {
+                Some(w) if w.iter().all(|c| c.re.is_finite() && c.im.is_finite()) => {
+                    let nrm = w.iter().map(|c| c.norm()).fold(0.0, f64::max);
+                    if nrm == 0.0 {
+                        ok = false;
+                        break;
+                    }
+                    v = w.map(|c| c / nrm);
+                }
+                _ => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if ok {
+            let k = (0..n).max_by(|&a, &b| v[a].norm().total_cmp(&v[b].norm())).unwrap_or(0);
+            let pivot = v[k];
+            if pivot.norm() > 0.0 {
+                return v.iter().map(|c| c / pivot).collect();
+            }
+        }
+    }
+    vec![C64::new(0.0, 0.0); n]
+}
+
+/// Roots at one speed with kinds and shapes (labels: dominant coordinate, not yet tracked).
+pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
+    let (so, sys) = system_at(model, rho, v)?;
+    let ev = eigenvalues(&sys)?;
+    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mut out = Vec::with_capacity(ev.len());
+    for &lambda in &ev {
+        let lambda = if lambda.im.abs() <= 1e-12 * scale { C64::new(lambda.re, 0.0) } else { lambda };
+        let zero = lambda.norm() <= ZERO_TOL * scale;
+        let shape = if zero { shape_at(&so, C64::new(0.0, 0.0)) } else { shape_at(&so, lambda) };
+        let lag_ratio = so.lags.iter().map(|l| (lambda / (lambda + l.rate_1_s)).norm()).fold(0.0, f64::max);
+        let kind = if zero {
+            RootKind::Zero
+        } else if lambda.im.abs() <= 1e-9 * scale && lag_ratio > LAG_RATIO {
+            RootKind::Lag
+        } else {
+            RootKind::Mode
+        };
+        let label = match kind {
+            RootKind::Zero => "rigid".to_string(),
+            RootKind::Lag => "lag".to_string(),
+            RootKind::Mode => dominant(model, &so, &shape),
+        };
+        out.push(GRoot { lambda, kind, label, shape });
+    }
+    Ok(out)
+}
+
+/// |lambda| below this fraction of the largest root is a neutral rigid-body root: a defective
+/// double zero comes out of floating-point Schur perturbed by ~sqrt(eps) ~ 1.5e-8.
+pub const ZERO_TOL: f64 = 1e-6;
+/// A real root whose lag states exceed its coordinates by this factor is a lag root.
+const LAG_RATIO: f64 = 3.0;
+
+fn dominant(model: &dyn Aeroelastic, so: &SecondOrder, shape: &[C64]) -> String {
+    let k = (0..shape.len())
+        .max_by(|&a, &b| (shape[a].norm_sqr() * so.m[(a, a)].abs()).total_cmp(&(shape[b].norm_sqr() * so.m[(b, b)].abs())))
+        .unwrap_or(0);
+    model.dofs().get(k).cloned().unwrap_or_default()
+}
+
+fn mac(a: &[C64], b: &[C64]) -> f64 {
+    let dot: C64 = a.iter().zip(b).map(|(x, y)| x.conj() * y).sum();
+    let na: f64 = a.iter().map(|x| x.norm_sqr()).sum();
+    let nb: f64 = b.iter().map(|x| x.norm_sqr()).sum();
+    if na > 0.0 && nb > 0.0 { dot.norm_sqr() / (na * nb) } else { 0.0 }
+}
+
+/// Pairs `next` with `prev` by continuity (greedy on root distance / scale + (1 - MAC)) and
+/// gives each new root the label of its partner.
+pub fn carry_labels(prev: &[GRoot], next: &mut [GRoot]) {
+    let scale = prev.iter().chain(next.iter()).map(|r| r.lambda.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(prev.len() * next.len());
+    for (i, p) in prev.iter().enumerate() {
+        for (j, q) in next.iter().enumerate() {
+            let kind_cost = if p.kind == q.kind { 0.0 } else { 0.5 };
+            pairs.push(((p.lambda - q.lambda).norm() / scale + 0.2 * (1.0 - mac(&p.shape, &q.shape)) + kind_cost, i, j));
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut used_p = vec![false; prev.len()];
+    let mut used_n = vec![false; next.len()];
+    for (_, i, j) in pairs {
+        if used_p[i] || used_n[j] {
+            continue;
+        }
+        used_p[i] = true;
+        used_n[j] = true;
+        if next[j].kind == RootKind::Mode && prev[i].kind == RootKind::Mode {
+            next[j].label = prev[i].label.clone();
+        }
+    }
+}
+
+/// Initial labels: the dominant coordinate, made unique per oscillatory pair (`pitch`,
+/// `pitch-2`, ... by frequency) so that two modes of one coordinate stay apart.
+fn unique_labels(roots: &mut [GRoot]) {
+    let mut order: Vec<usize> = (0..roots.len()).filter(|&i| roots[i].kind == RootKind::Mode && roots[i].lambda.im >= 0.0).collect();
+    order.sort_by(|&a, &b| roots[a].lambda.norm().total_cmp(&roots[b].lambda.norm()));
+    let mut seen: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    for i in order {
+        let c = seen.entry(roots[i].label.clone()).or_insert(0);
+        *c += 1;
+        if *c > 1 {
+            let new = format!("{}-{}", roots[i].label, c);
+            let l = roots[i].lambda;
+            roots[i].label = new.clone();
+            if l.im > 0.0 {
+                // Its conjugate carries the same name.
+                if let Some(j) = (0..roots.len()).filter(|&j| roots[j].kind == RootKind::Mode && roots[j].lambda.im < 0.0).min_by(|&a, &b| (roots[a].lambda - l.conj()).norm().total_cmp(&(roots[b].lambda - l.conj()).norm())) {
+                    roots[j].label = new;
+                }
+            }
+        }
+    }
+}
+
+/// Tracks roots over increasing speeds from a low-speed labelling.
+pub struct GTracker<'a> {
+    model: &'a dyn Aeroelastic,
+    rho: f64,
+    prev: Vec<GRoot>,
+    v_prev: f64,
+}
+
+impl<'a> GTracker<'a> {
+    /// Labels at speed `v0` by dominant coordinate.
+    pub fn new(model: &'a dyn Aeroelastic, rho: f64, v0: f64) -> Result<Self, NumericError> {
+        let mut prev = roots_at(model, rho, v0)?;
+        unique_labels(&mut prev);
+        Ok(GTracker { model, rho, prev, v_prev: v0 })
+    }
+
+    pub fn roots(&self) -> &[GRoot] {
+        &self.prev
+    }
+
+    /// Roots at `v`, labels carried by continuity in steps of at most 2% of speed.
+    pub fn advance(&mut self, v: f64) -> Result<&[GRoot], NumericError> {
+        let steps = ((v / self.v_prev).ln().abs() / 0.02).ceil().clamp(1.0, 400.0) as usize;
+        for k in 1..=steps {
+            let vk = self.v_prev * (v / self.v_prev).powf(k as f64 / steps as f64);
+            let mut next = roots_at(self.model, self.rho, if k == steps { v } else { vk })?;
+            carry_labels(&self.prev, &mut next);
+            self.prev = next;
+        }
+        self.v_prev = v;
+        Ok(&self.prev)
+    }
+}
+
+/// The speed labels start from: 2% of the reference speed, or of `v`.
+pub fn label_speed(model: &dyn Aeroelastic, v: f64) -> f64 {
+    let base = model.reference_speed().unwrap_or(v);
+    (0.02 * base).min(v)
+}
+
+/// Labelled roots at speed `v`, sorted: modes by frequency (upper half-plane first), then real.
+pub fn labelled_roots(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
+    let mut t = GTracker::new(model, rho, label_speed(model, v))?;
+    let mut r = t.advance(v)?.to_vec();
+    sort_roots(&mut r);
+    Ok(r)
+}
+
+fn sort_roots(r: &mut [GRoot]) {
+    r.sort_by(|a, b| {
+        let ka = (a.kind != RootKind::Mode, a.lambda.im < 0.0, a.lambda.im.abs() == 0.0);
+        let kb = (b.kind != RootKind::Mode, b.lambda.im < 0.0, b.lambda.im.abs() == 0.0);
+        ka.cmp(&kb).then(a.lambda.im.abs().total_cmp(&b.lambda.im.abs())).then(a.lambda.re.total_cmp(&b.lambda.re))
+    });
+}
+
+/// A locus point: speed and its labelled roots.
+#[derive(Debug, Clone)]
+pub struct GLocusPoint {
+    pub speed: f64,
+    pub roots: Vec<GRoot>,
+}
+
+/// Root locus over speeds `v0 .. v1` in `steps` intervals, labels by continuity.
+pub fn locus(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<Vec<GLocusPoint>, NumericError> {
+    let mut t = GTracker::new(model, rho, label_speed(model, v0))?;
+    let mut out = Vec::with_capacity(steps + 1);
+    for i in 0..=steps {
+        let v = v0 + (v1 - v0) * i as f64 / steps.max(1) as f64;
+        let mut r = t.advance(v)?.to_vec();
+        sort_roots(&mut r);
+        out.push(GLocusPoint { speed: v, roots: r });
+    }
+    Ok(out)
+}
+
+/// A root pair crossing the imaginary axis.
+#[derive(Debug, Clone, Serialize, serde::Deserialize, PartialEq)]
+pub struct GFlutter {
+    /// V [ft/s | m/s]
+    pub speed: f64,
+    /// V / reference speed, when the model has one.
+    pub speed_ratio: Option<f64>,
+    /// omega [rad/s]
+    pub frequency: f64,
+    pub frequency_hz: f64,
+    /// k = omega b_r / V
+    pub reduced_frequency: f64,
+    /// true: stable below, unstable above.
+    pub onset: bool,
+    pub mode: String,
+}
+
+/// A real root crossing zero.
+#[derive(Debug, Clone, Serialize, serde::Deserialize, PartialEq)]
+pub struct GDivergence {
+    pub speed: f64,
+    pub speed_ratio: Option<f64>,
+    pub onset: bool,
+}
+
+/// Stability boundaries of any model over a speed range.
+#[derive(Debug, Clone, Serialize, serde::Deserialize, PartialEq)]
+pub struct GStability {
+    pub model: String,
+    pub reference_speed: Option<f64>,
+    pub density: f64,
+    /// Neutral rigid-body roots at s = 0 (excluded from both criteria).
+    pub zero_roots: usize,
+    pub flutter: Vec<GFlutter>,
+    pub divergence: Vec<GDivergence>,
+    /// `flutter`, `divergence`, `unstable_at_low_speed` or `none`.
+    pub critical: String,
+    pub critical_speed: Option<f64>,
+    /// [from, to] speeds searched [ft/s | m/s].
+    pub searched: [f64; 2],
+    pub summary: String,
+}
+
+fn bisect(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, flo: f64) -> Result<f64, NumericError> {
+    for _ in 0..200 {
+        if hi - lo <= 1e-13 * hi.abs() {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        let fm = f(mid)?;
+        if fm == 0.0 {
+            return Ok(mid);
+        }
+        if (fm > 0.0) == (flo > 0.0) { lo = mid } else { hi = mid }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+/// The largest real part of the oscillatory (non-zero, non-lag) roots, and that root.
+fn flutter_margin(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(f64, C64), NumericError> {
+    let (_, sys) = system_at(model, rho, v)?;
+    let ev = eigenvalues(&sys)?;
+    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let best = ev
+        .iter()
+        .filter(|e| e.norm() > ZERO_TOL * scale && e.im.abs() > 1e-9 * scale)
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .copied();
+    Ok(best.map_or((f64::NEG_INFINITY, C64::new(0.0, 0.0)), |e| (e.re, e)))
+}
+
+/// c_r of P(s) = det D(s) prod_j (s + r_j)^n, up to a positive factor: the DFT of P on a
+/// circle of radius `radius` (16 points: higher coefficients alias in as radius^16).
+fn divergence_coefficient(model: &dyn Aeroelastic, rho: f64, v: f64, r: usize, radius: f64) -> Result<f64, NumericError> {
+    let so = model.second_order(&FlightPoint { speed: v, density: rho });
+    let n = so.n();
+    const POINTS: usize = 16;
+    let mut logs = Vec::with_capacity(POINTS);
+    for m in 0..POINTS {
+        let theta = 2.0 * std::f64::consts::PI * (m as f64 + 0.5) / POINTS as f64;
+        let s = C64::from_polar(radius, theta);
+        let d = dynamic_matrix(&so, s);
+        let lu = d.lu();
+        let u = lu.u();
+        let mut log_abs = 0.0;
+        let mut phase = C64::new(lu.p().determinant::<f64>(), 0.0);
+        for i in 0..n {
+            let x = u[(i, i)];
+            let a = x.norm();
+            if a == 0.0 {
+                return Ok(0.0);
+            }
+            log_abs += a.ln();
+            phase *= x / a;
+        }
+        for lag in &so.lags {
+            let f = s + lag.rate_1_s;
+            log_abs += n as f64 * f.norm().ln();
+            phase *= (f / f.norm()).powu(n as u32);
+        }
+        // Divide by s^r (the DFT's kernel for coefficient r).
+        log_abs -= r as f64 * radius.ln();
+        phase *= C64::from_polar(1.0, -(r as f64) * theta);
+        logs.push((log_abs, phase));
+    }
+    let top = logs.iter().map(|l| l.0).fold(f64::NEG_INFINITY, f64::max);
+    let sum: C64 = logs.iter().map(|(la, ph)| ph * (la - top).exp()).sum();
+    if !(sum.re.is_finite()) {
+        return Err(NumericError::Eigen { speed: v, detail: "divergence determinant not finite".into() });
+    }
+    Ok(sum.re)
+}
+
+/// Flutter and divergence crossings between speeds `v0` and `v1` (grid of `steps`
+/// intervals, each sign change bisected to 1e-13 relative).
+pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<GStability, NumericError> {
+    let steps = steps.max(2);
+    let grid: Vec<f64> = (0..=steps).map(|i| v0 + (v1 - v0) * i as f64 / steps as f64).collect();
+    let low = roots_at(model, rho, v0)?;
+    let r = low.iter().filter(|x| x.kind == RootKind::Zero).count();
+    let radius = {
+        let mut mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
+        mags.sort_by(f64::total_cmp);
+        1e-3 * mags.get(mags.len() / 2).copied().unwrap_or(1.0)
+    };
+    let ratio = |v: f64| model.reference_speed().map(|r| v / r);
+    let mut tracker = GTracker::new(model, rho, label_speed(model, v0))?;
+    tracker.advance(v0)?;
+    let mut flutter = Vec::new();
+    let mut divergence = Vec::new();
+    let (mut g_prev, _) = flutter_margin(model, rho, v0)?;
+    let mut c_prev = divergence_coefficient(model, rho, v0, r, radius)?;
+    let mut v_prev = v0;
+    for &v in &grid[1..] {
+        let (g, _) = flutter_margin(model, rho, v)?;
+        if g.is_finite() && g_prev.is_finite() && (g > 0.0) != (g_prev > 0.0) {
+            let mut f = |x: f64| flutter_margin(model, rho, x).map(|m| m.0);
+            let vc = bisect(&mut f, v_prev, v, g_prev)?;
+            let (gc, root) = flutter_margin(model, rho, vc)?;
+            // A pair that turned real makes the margin jump; only a true crossing counts.
+            if gc.abs() <= 1e-6 * root.norm() {
+                let roots = tracker.advance(vc)?;
+                let mode = roots
+                    .iter()
+                    .filter(|x| x.lambda.im >= 0.0)
+                    .min_by(|a, b| (a.lambda - root.conj()).norm().min((a.lambda - root).norm()).total_cmp(&(b.lambda - root).norm().min((b.lambda - root.conj()).norm())))
+                    .map_or_else(String::new, |x| x.label.clone());
+                let omega = root.im.abs();
+                flutter.push(GFlutter {
+                    speed: vc,
+                    speed_ratio: ratio(vc),
+                    frequency: omega,
+                    frequency_hz: omega / (2.0 * std::f64::consts::PI),
+                    reduced_frequency: omega * model.reference_length() / vc,
+                    onset: g > 0.0,
+                    mode,
+                });
+            }
+        }
+        let c = divergence_coefficient(model, rho, v, r, radius)?;
+        if (c > 0.0) != (c_prev > 0.0) && c != 0.0 && c_prev != 0.0 {
+            let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
+            let vc = bisect(&mut f, v_prev, v, c_prev)?;
+            // Onset when the number of roots with positive real part grows across it.
+            let count = |x: f64| -> Result<usize, NumericError> {
+                Ok(roots_at(model, rho, x)?.iter().filter(|q| q.kind != RootKind::Zero && q.lambda.re > 0.0).count())
+            };
+            let onset = count(v)? > count(v_prev)?;
+            divergence.push(GDivergence { speed: vc, speed_ratio: ratio(vc), onset });
+        }
+        tracker.advance(v)?;
+        g_prev = g;
+        c_prev = c;
+        v_prev = v;
+    }
+    let unstable_low = low.iter().any(|x| x.kind != RootKind::Zero && x.lambda.re > 0.0);
+    let first_f = flutter.iter().find(|f| f.onset);
+    let first_d = divergence.iter().find(|d| d.onset);
+    let (critical, critical_speed) = if unstable_low {
+        ("unstable_at_low_speed", Some(v0))
+    } else {
+        match (first_f, first_d) {
+            (Some(f), Some(d)) if d.speed < f.speed => ("divergence", Some(d.speed)),
+            (Some(f), _) => ("flutter", Some(f.speed)),
+            (None, Some(d)) => ("divergence", Some(d.speed)),
+            (None, None) => ("none", None),
+        }
+    };
+    let units = model.units();
+    let sp = |v: f64| match ratio(v) {
+        Some(r) => format!("V = {v:.2} {} ({r:.4} V_ref)", units.speed()),
+        None => format!("V = {v:.2} {}", units.speed()),
+    };
+    let summary = match critical {
+        "flutter" => {
+            let f = first_f.expect("flutter");
+            format!(
+                "Flutter is critical: the {} mode goes unstable at {} at {:.2} rad/s (k = {:.4}){}.",
+                f.mode,
+                sp(f.speed),
+                f.frequency,
+                f.reduced_frequency,
+                match first_d {
+                    Some(d) => format!(", before divergence at {}", sp(d.speed)),
+                    None => ", with no divergence in the searched range".into(),
+                }
+            )
+        }
+        "divergence" => format!(
+            "Divergence is critical: a real root crosses zero at {}{}.",
+            sp(first_d.expect("divergence").speed),
+            match first_f {
+                Some(f) => format!(", below the flutter speed {}", sp(f.speed)),
+                None => ", with no flutter in the searched range".into(),
+            }
+        ),
+        "unstable_at_low_speed" => format!("The model is unstable already at {}.", sp(v0)),
+        _ => format!("No instability between {} and {}.", sp(v0), sp(v1)),
+    };
+    Ok(GStability {
+        model: model.name().to_string(),
+        reference_speed: model.reference_speed(),
+        density: rho,
+        zero_roots: r,
+        flutter,
+        divergence,
+        critical: critical.into(),
+        critical_speed,
+        searched: [v0, v1],
+        summary,
+    })
+}

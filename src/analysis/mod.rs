@@ -1,0 +1,4 @@
+//! Eigen analysis of any model: roots and mode shapes, tracking over speed by continuity,
+//! flutter and divergence crossings ([`general`]).
+
+pub mod general;

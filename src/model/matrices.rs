@@ -1,0 +1,613 @@
+//! A Roger-form model read from a TOML model file (matrices inline or from NumPy `.npz`).
+//!
+//! ```text
+//! M xi'' + C xi' + K xi = q Q(p) xi + (q / V) Qg(p) w_g,   p = s b_r / V,  q = rho V^2 / 2
+//! Q(p)  = A0 + A1 p + A2 p^2 + sum_j L_j p / (p + gamma_j)
+//! Qg(p) = G0 + sum_j Lg_j gammag_j / (p + gammag_j)
+//! ```
+//!
+//! At a flight condition this is the [`SecondOrder`] system with M - (rho b_r^2 / 2) A2,
+//! C - (rho V b_r / 2) A1, K - q A0, lag rates gamma_j V / b_r and gains q L_j, gust force
+//! (q / V) G0 and gust lag gains (q / V) Lg_j.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use nalgebra::{DMatrix, DVector};
+use serde::Deserialize;
+
+use super::{Aeroelastic, FlightPoint, GeometryDef, GustLag, MotionLag, OutputDef, SecondOrder};
+use crate::error::ScenarioError;
+use crate::units::Units;
+
+/// Largest model file read [bytes]: a 50-DOF model with several lag matrices inline is ~2 MB.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+/// Largest number of generalized coordinates.
+pub const MAX_DOFS: usize = 500;
+/// Largest number of lag poles (motion or gust).
+pub const MAX_LAGS: usize = 16;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawModel {
+    name: Option<String>,
+    description: Option<String>,
+    units: Option<String>,
+    reference_length: f64,
+    reference_speed: Option<f64>,
+    dofs: Vec<String>,
+    rigid: Option<Vec<String>>,
+    structure: RawStructure,
+    aero: Option<RawAero>,
+    gust: Option<RawGustAero>,
+    output: Option<Vec<RawOutput>>,
+    geometry: Option<RawGeometry>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawStructure {
+    mass: toml::Value,
+    damping: Option<toml::Value>,
+    stiffness: Option<toml::Value>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAero {
+    #[serde(rename = "A0")]
+    a0: Option<toml::Value>,
+    #[serde(rename = "A1")]
+    a1: Option<toml::Value>,
+    #[serde(rename = "A2")]
+    a2: Option<toml::Value>,
+    lag_poles: Option<Vec<f64>>,
+    lag: Option<Vec<toml::Value>>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGustAero {
+    #[serde(rename = "G0")]
+    g0: Option<toml::Value>,
+    lag_poles: Option<Vec<f64>>,
+    lag: Option<Vec<toml::Value>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawOutput {
+    name: String,
+    unit: Option<String>,
+    displacement: Option<toml::Value>,
+    velocity: Option<toml::Value>,
+    acceleration: Option<toml::Value>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGeometry {
+    points: toml::Value,
+    lines: Option<Vec<[usize; 2]>>,
+    shapes: toml::Value,
+}
+
+/// A checked model file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MatrixModel {
+    pub source: PathBuf,
+    pub name: String,
+    pub description: String,
+    pub units: Units,
+    /// b_r [ft | m], > 0.
+    pub reference_length: f64,
+    /// [ft/s | m/s], > 0, optional.
+    pub reference_speed: Option<f64>,
+    pub dofs: Vec<String>,
+    pub rigid: Vec<bool>,
+    /// Structural M (symmetric, positive definite), C, K.
+    pub mass: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+    pub stiffness: DMatrix<f64>,
+    pub a0: DMatrix<f64>,
+    pub a1: DMatrix<f64>,
+    pub a2: DMatrix<f64>,
+    /// (gamma_j > 0, L_j)
+    pub lags: Vec<(f64, DMatrix<f64>)>,
+    pub g0: DVector<f64>,
+    /// (gammag_j > 0, Lg_j)
+    pub gust_lags: Vec<(f64, DVector<f64>)>,
+    pub outputs: Vec<OutputDef>,
+    pub geometry: Option<GeometryDef>,
+}
+
+impl MatrixModel {
+    /// The mass matrix at density rho, M - (rho b_r^2 / 2) A2 (speed-independent).
+    pub fn mass_at(&self, density: f64) -> DMatrix<f64> {
+        &self.mass - &self.a2 * (0.5 * density * self.reference_length * self.reference_length)
+    }
+
+    /// Reads and checks a model file.
+    pub fn load(path: &Path) -> Result<MatrixModel, ScenarioError> {
+        let io = |message: String| ScenarioError::Io { file: path.to_path_buf(), message };
+        let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
+        if !meta.is_file() {
+            return Err(io("not a regular file".into()));
+        }
+        if meta.len() > MAX_FILE_BYTES {
+            return Err(io(format!("{} bytes: larger than the {} MB limit for a model file (put large matrices in a .npz)", meta.len(), MAX_FILE_BYTES >> 20)));
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| io(e.to_string()))?;
+        Self::from_str(&text, path)
+    }
+
+    /// Like [`load`](Self::load), from text; `path` names the file and anchors `.npz` paths.
+    pub fn from_str(text: &str, path: &Path) -> Result<MatrixModel, ScenarioError> {
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Syntax {
+            file: path.to_path_buf(),
+            message: crate::scenario::clip(e.to_string().trim_end()),
+        })?;
+        let raw: RawModel = serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| crate::scenario::serde_error(path, e))?;
+        Loader { file: path, npz: HashMap::new() }.check(raw)
+    }
+}
+
+/// Resolves matrices (inline or `.npz`) and checks every key.
+struct Loader<'a> {
+    file: &'a Path,
+    npz: HashMap<PathBuf, npyz::npz::NpzArchive<std::io::BufReader<std::fs::File>>>,
+}
+
+/// A matrix read from a value: rows x cols, row-major data.
+struct Array {
+    shape: Vec<usize>,
+    data: Vec<f64>,
+}
+
+impl Loader<'_> {
+    fn invalid(&self, key: &str, expected: &str, found: impl std::fmt::Display) -> ScenarioError {
+        ScenarioError::Invalid {
+            file: self.file.to_path_buf(),
+            key: key.to_string(),
+            expected: expected.to_string(),
+            found: crate::scenario::clip(&found.to_string()),
+        }
+    }
+
+    /// An array from inline nested TOML arrays or `"FILE.npz:KEY"`.
+    fn array(&mut self, key: &str, v: &toml::Value) -> Result<Array, ScenarioError> {
+        let a = match v {
+            toml::Value::String(s) => self.npz_array(key, s)?,
+            toml::Value::Array(_) => {
+                let mut shape = Vec::new();
+                let mut data = Vec::new();
+                nested(v, 0, &mut shape, &mut data).map_err(|why| self.invalid(key, "nested arrays of numbers with a regular shape, or \"FILE.npz:KEY\"", why))?;
+                Array { shape, data }
+            }
+            other => return Err(self.invalid(key, "nested arrays of numbers, or \"FILE.npz:KEY\"", other.type_str())),
+        };
+        if let Some(i) = a.data.iter().position(|x| !x.is_finite()) {
+            return Err(self.invalid(key, "finite entries", format!("{} at flat index {i}", a.data[i])));
+        }
+        Ok(a)
+    }
+
+    fn npz_array(&mut self, key: &str, spec: &str) -> Result<Array, ScenarioError> {
+        let expected = "\"FILE.npz:KEY\" naming an array in a NumPy .npz file (path relative to the model file)";
+        let (file, name) = spec.rsplit_once(':').ok_or_else(|| self.invalid(key, expected, format!("\"{spec}\"")))?;
+        if file.is_empty() || name.is_empty() {
+            return Err(self.invalid(key, expected, format!("\"{spec}\"")));
+        }
+        let path = self.file.parent().unwrap_or(Path::new(".")).join(file);
+        if !self.npz.contains_key(&path) {
+            let archive = npyz::npz::NpzArchive::open(&path).map_err(|e| self.invalid(key, expected, format!("{}: {e}", path.display())))?;
+            self.npz.insert(path.clone(), archive);
+        }
+        let file_name = self.file.to_path_buf();
+        let Some(archive) = self.npz.get_mut(&path) else {
+            return Err(ScenarioError::Io { file: path, message: "archive not open".into() });
+        };
+        let names: Vec<String> = archive.array_names().map(String::from).collect();
+        let npy = match archive.by_name(name) {
+            Ok(Some(f)) => f,
+            Ok(None) => {
+                return Err(ScenarioError::Invalid {
+                    file: file_name,
+                    key: key.into(),
+                    expected: format!("an array called `{name}` in {}", path.display()),
+                    found: crate::scenario::clip(&format!("arrays {}", names.join(", "))),
+                });
+            }
+            Err(e) => {
+                return Err(ScenarioError::Invalid { file: file_name, key: key.into(), expected: expected.into(), found: crate::scenario::clip(&format!("{}: {e}", path.display())) });
+            }
+        };
+        let shape: Vec<usize> = npy.shape().iter().map(|&d| d as usize).collect();
+        let order = npy.order();
+        let mut data: Vec<f64> = npy
+            .into_vec::<f64>()
+            .map_err(|e| self.invalid(key, "a float64 array", format!("{}:{name}: {e}", path.display())))?;
+        if order == npyz::Order::Fortran && shape.len() >= 2 {
+            data = fortran_to_c(&data, &shape);
+        }
+        Ok(Array { shape, data })
+    }
+
+    fn matrix(&mut self, key: &str, v: Option<&toml::Value>, n: usize) -> Result<DMatrix<f64>, ScenarioError> {
+        let Some(v) = v else { return Ok(DMatrix::zeros(n, n)) };
+        let a = self.array(key, v)?;
+        if a.shape != [n, n] {
+            return Err(self.invalid(key, &format!("a {n} x {n} matrix (one row and column per DOF)"), shape_text(&a.shape)));
+        }
+        Ok(DMatrix::from_row_slice(n, n, &a.data))
+    }
+
+    fn vector(&mut self, key: &str, v: Option<&toml::Value>, n: usize) -> Result<DVector<f64>, ScenarioError> {
+        let Some(v) = v else { return Ok(DVector::zeros(n)) };
+        let a = self.array(key, v)?;
+        if a.shape != [n] {
+            return Err(self.invalid(key, &format!("a vector of {n} numbers (one per DOF)"), shape_text(&a.shape)));
+        }
+        Ok(DVector::from_vec(a.data))
+    }
+
+    fn poles(&self, key: &str, p: &[f64]) -> Result<(), ScenarioError> {
+        if p.len() > MAX_LAGS {
+            return Err(self.invalid(key, &format!("at most {MAX_LAGS} lag poles"), p.len()));
+        }
+        for (i, &g) in p.iter().enumerate() {
+            if !(g.is_finite() && g > 0.0) {
+                return Err(self.invalid(&format!("{key}[{i}]"), "a lag pole gamma > 0 (reduced, p = s b_r / V)", g));
+            }
+        }
+        Ok(())
+    }
+
+    fn check(mut self, raw: RawModel) -> Result<MatrixModel, ScenarioError> {
+        let units = match raw.units.as_deref() {
+            None | Some("us") => Units::Us,
+            Some("si") => Units::Si,
+            Some(other) => return Err(self.invalid("units", "\"us\" or \"si\"", format!("\"{other}\""))),
+        };
+        let b_r = raw.reference_length;
+        if !(b_r.is_finite() && b_r > 0.0) {
+            return Err(self.invalid("reference_length", "a length b_r > 0 [m | ft]", b_r));
+        }
+        if let Some(v) = raw.reference_speed
+            && !(v.is_finite() && v > 0.0)
+        {
+            return Err(self.invalid("reference_speed", "a speed > 0 [m/s | ft/s]", v));
+        }
+        let n = raw.dofs.len();
+        if n == 0 || n > MAX_DOFS {
+            return Err(self.invalid("dofs", &format!("1 to {MAX_DOFS} coordinate names"), n));
+        }
+        for (i, d) in raw.dofs.iter().enumerate() {
+            if !valid_name(d) {
+                return Err(self.invalid(&format!("dofs[{i}]"), "a name of letters, digits and _ (it names outputs and [initial] keys)", format!("\"{d}\"")));
+            }
+            if raw.dofs[..i].contains(d) {
+                return Err(self.invalid(&format!("dofs[{i}]"), "distinct names", format!("\"{d}\" twice")));
+            }
+            if d.ends_with("_rate") {
+                return Err(self.invalid(&format!("dofs[{i}]"), "a name not ending in `_rate` (reserved for [initial] rates)", format!("\"{d}\"")));
+            }
+        }
+        let mut rigid = vec![false; n];
+        for (i, r) in raw.rigid.unwrap_or_default().iter().enumerate() {
+            let j = raw.dofs.iter().position(|d| d == r).ok_or_else(|| self.invalid(&format!("rigid[{i}]"), &format!("one of the dofs ({})", raw.dofs.join(", ")), format!("\"{r}\"")))?;
+            rigid[j] = true;
+        }
+
+        let mass = self.matrix("structure.mass", Some(&raw.structure.mass), n)?;
+        let asym = (&mass - mass.transpose()).amax();
+        if asym > 1e-12 * mass.amax().max(f64::MIN_POSITIVE) {
+            return Err(self.invalid("structure.mass", "a symmetric matrix", format!("max |M - M^T| = {asym:e}")));
+        }
+        if mass.clone().cholesky().is_none() {
+            return Err(self.invalid("structure.mass", "a positive-definite matrix", format!("eigenvalues {}", eig_text(&mass))));
+        }
+        let damping = self.matrix("structure.damping", raw.structure.damping.as_ref(), n)?;
+        let stiffness = self.matrix("structure.stiffness", raw.structure.stiffness.as_ref(), n)?;
+
+        let aero = raw.aero.unwrap_or_default();
+        let a0 = self.matrix("aero.A0", aero.a0.as_ref(), n)?;
+        let a1 = self.matrix("aero.A1", aero.a1.as_ref(), n)?;
+        let a2 = self.matrix("aero.A2", aero.a2.as_ref(), n)?;
+        let poles = aero.lag_poles.unwrap_or_default();
+        self.poles("aero.lag_poles", &poles)?;
+        let lag_values = aero.lag.unwrap_or_default();
+        if lag_values.len() != poles.len() {
+            return Err(self.invalid("aero.lag", &format!("one n x n matrix per lag pole ({})", poles.len()), format!("{} matrices", lag_values.len())));
+        }
+        let mut lags = Vec::new();
+        for (j, (g, v)) in poles.iter().zip(&lag_values).enumerate() {
+            lags.push((*g, self.matrix(&format!("aero.lag[{j}]"), Some(v), n)?));
+        }
+
+        let gust = raw.gust.unwrap_or_default();
+        let g0 = self.vector("gust.G0", gust.g0.as_ref(), n)?;
+        let gpoles = gust.lag_poles.unwrap_or_default();
+        self.poles("gust.lag_poles", &gpoles)?;
+        let glag_values = gust.lag.unwrap_or_default();
+        if glag_values.len() != gpoles.len() {
+            return Err(self.invalid("gust.lag", &format!("one n-vector per gust lag pole ({})", gpoles.len()), format!("{} vectors", glag_values.len())));
+        }
+        let mut gust_lags = Vec::new();
+        for (j, (g, v)) in gpoles.iter().zip(&glag_values).enumerate() {
+            gust_lags.push((*g, self.vector(&format!("gust.lag[{j}]"), Some(v), n)?));
+        }
+
+        let mut outputs: Vec<OutputDef> = Vec::new();
+        for (i, o) in raw.output.unwrap_or_default().into_iter().enumerate() {
+            let key = |k: &str| format!("output[{i}].{k}");
+            if !valid_name(&o.name) {
+                return Err(self.invalid(&key("name"), "a name of letters, digits and _", format!("\"{}\"", o.name)));
+            }
+            if raw.dofs.contains(&o.name) || outputs.iter().any(|p| p.name == o.name) || o.name == "gust" || o.name.ends_with("_rate") && raw.dofs.iter().any(|d| format!("{d}_rate") == o.name) {
+                return Err(self.invalid(&key("name"), "a name distinct from the DOFs, their rates, `gust` and the other outputs", format!("\"{}\"", o.name)));
+            }
+            if o.displacement.is_none() && o.velocity.is_none() && o.acceleration.is_none() {
+                return Err(ScenarioError::Missing { file: self.file.to_path_buf(), key: key("displacement") });
+            }
+            outputs.push(OutputDef {
+                displacement: self.vector(&key("displacement"), o.displacement.as_ref(), n)?,
+                velocity: self.vector(&key("velocity"), o.velocity.as_ref(), n)?,
+                acceleration: self.vector(&key("acceleration"), o.acceleration.as_ref(), n)?,
+                unit: o.unit.unwrap_or_default(),
+                name: o.name,
+            });
+        }
+
+        let geometry = match raw.geometry {
+            None => None,
+            Some(g) => {
+                let p = self.array("geometry.points", &g.points)?;
+                if p.shape.len() != 2 || p.shape[1] != 3 || p.shape[0] == 0 {
+                    return Err(self.invalid("geometry.points", "a list of [x, y, z] points", shape_text(&p.shape)));
+                }
+                let np = p.shape[0];
+                let points: Vec<[f64; 3]> = p.data.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
+                let lines = g.lines.unwrap_or_default();
+                if let Some((i, l)) = lines.iter().enumerate().find(|(_, l)| l[0] >= np || l[1] >= np) {
+                    return Err(self.invalid(&format!("geometry.lines[{i}]"), &format!("point indices below {np}"), format!("{l:?}")));
+                }
+                let s = self.array("geometry.shapes", &g.shapes)?;
+                if s.shape != [n, np, 3] {
+                    return Err(self.invalid("geometry.shapes", &format!("{n} x {np} x 3 (per DOF, each point's displacement per unit coordinate)"), shape_text(&s.shape)));
+                }
+                let shapes = s.data.chunks(np * 3).map(|c| DMatrix::from_row_slice(np, 3, c)).collect();
+                Some(GeometryDef { points, lines, shapes })
+            }
+        };
+
+        Ok(MatrixModel {
+            source: self.file.to_path_buf(),
+            name: raw.name.unwrap_or_else(|| self.file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()),
+            description: raw.description.unwrap_or_default(),
+            units,
+            reference_length: b_r,
+            reference_speed: raw.reference_speed,
+            dofs: raw.dofs,
+            rigid,
+            mass,
+            damping,
+            stiffness,
+            a0,
+            a1,
+            a2,
+            lags,
+            g0,
+            gust_lags,
+            outputs,
+            geometry,
+        })
+    }
+}
+
+fn valid_name(s: &str) -> bool {
+    !s.is_empty() && s.len() <= 64 && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') && !s.starts_with(|c: char| c.is_ascii_digit())
+}
+
+fn shape_text(shape: &[usize]) -> String {
+    if shape.is_empty() {
+        "a scalar".into()
+    } else {
+        shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" x ")
+    }
+}
+
+fn eig_text(m: &DMatrix<f64>) -> String {
+    let ev = m.clone().symmetric_eigenvalues();
+    ev.iter().take(6).map(|e| format!("{e:.4e}")).collect::<Vec<_>>().join(", ")
+}
+
+/// Flattens nested TOML arrays (row-major), recording the shape; ragged or non-numeric is an error.
+fn nested(v: &toml::Value, depth: usize, shape: &mut Vec<usize>, out: &mut Vec<f64>) -> Result<(), String> {
+    match v {
+        toml::Value::Array(items) => {
+            if depth > 3 {
+                return Err("more than 3 levels of nesting".into());
+            }
+            if shape.len() == depth {
+                shape.push(items.len());
+            } else if shape.len() < depth || shape[depth] != items.len() {
+                return Err(format!("ragged: a row of {} where others have {}", items.len(), shape.get(depth).copied().unwrap_or(0)));
+            }
+            for it in items {
+                nested(it, depth + 1, shape, out)?;
+            }
+            Ok(())
+        }
+        toml::Value::Float(x) if shape.len() == depth => {
+            out.push(*x);
+            Ok(())
+        }
+        toml::Value::Integer(x) if shape.len() == depth => {
+            out.push(*x as f64);
+            Ok(())
+        }
+        toml::Value::Float(_) | toml::Value::Integer(_) => Err("ragged: a number where a row was expected".into()),
+        other => Err(format!("a {} where a number was expected", other.type_str())),
+    }
+}
+
+/// Column-major (Fortran order) data of `shape` to row-major.
+fn fortran_to_c(data: &[f64], shape: &[usize]) -> Vec<f64> {
+    let total: usize = shape.iter().product();
+    let mut out = vec![0.0; total];
+    let mut idx = vec![0usize; shape.len()];
+    for (f, &x) in data.iter().enumerate().take(total) {
+        // idx from the Fortran flat index f (first index fastest).
+        let mut r = f;
+        for (d, n) in shape.iter().enumerate() {
+            idx[d] = r % n;
+            r /= n;
+        }
+        let c = idx.iter().zip(shape).fold(0usize, |acc, (i, n)| acc * n + i);
+        out[c] = x;
+    }
+    out
+}
+
+impl Aeroelastic for MatrixModel {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn units(&self) -> Units {
+        self.units
+    }
+    fn dofs(&self) -> &[String] {
+        &self.dofs
+    }
+    fn rigid(&self) -> &[bool] {
+        &self.rigid
+    }
+    fn reference_speed(&self) -> Option<f64> {
+        self.reference_speed
+    }
+    fn reference_length(&self) -> f64 {
+        self.reference_length
+    }
+    fn second_order(&self, f: &FlightPoint) -> SecondOrder {
+        let (v, rho, b) = (f.speed, f.density, self.reference_length);
+        let q = 0.5 * rho * v * v;
+        SecondOrder {
+            m: self.mass_at(rho),
+            c: &self.damping - &self.a1 * (0.5 * rho * v * b),
+            k: &self.stiffness - &self.a0 * q,
+            lags: self.lags.iter().map(|(g, l)| MotionLag { rate_1_s: g * v / b, gain: l * q }).collect(),
+            gust: &self.g0 * (q / v),
+            gust_lags: self.gust_lags.iter().map(|(g, l)| GustLag { rate_1_s: g * v / b, gain: l * (q / v) }).collect(),
+            speed: v,
+        }
+    }
+    fn outputs(&self) -> &[OutputDef] {
+        &self.outputs
+    }
+    fn geometry(&self) -> Option<&GeometryDef> {
+        self.geometry.as_ref()
+    }
+    fn motion_lags(&self) -> usize {
+        self.lags.len()
+    }
+    fn gust_lags(&self) -> usize {
+        self.gust_lags.len()
+    }
+}
+
+/// Writes a model as a model file: matrices inline, or into `npz` (path as written in the TOML,
+/// relative to the model file) when given. Numbers are written in shortest round-trip form, so
+/// reading the file back gives the same bits.
+pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, std::io::Error> {
+    use std::fmt::Write as _;
+    let mut writer = match npz {
+        Some((path, _)) => Some(npyz::npz::NpzWriter::create(path)?),
+        None => None,
+    };
+    let mut s = String::new();
+    let q = |t: &str| toml::Value::String(t.to_string()).to_string();
+    let num = |x: f64| format!("{:?}", x + 0.0);
+    let vec_text = |v: &[f64]| format!("[{}]", v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", "));
+    let mat_text = |m: &DMatrix<f64>| {
+        let rows: Vec<String> = (0..m.nrows()).map(|i| vec_text(&m.row(i).iter().copied().collect::<Vec<_>>())).collect();
+        format!("[\n  {},\n]", rows.join(",\n  "))
+    };
+    let mut put = |key: &str, shape: &[u64], data: Vec<f64>, inline: String| -> Result<String, std::io::Error> {
+        match (&mut writer, npz) {
+            (Some(w), Some((_, rel))) => {
+                use npyz::WriterBuilder;
+                let mut a = w.array::<f64>(key, Default::default())?.default_dtype().shape(shape).begin_nd()?;
+                a.extend(data)?;
+                a.finish()?;
+                Ok(q(&format!("{rel}:{key}")))
+            }
+            _ => Ok(inline),
+        }
+    };
+    let row_major = |m: &DMatrix<f64>| -> Vec<f64> { (0..m.nrows()).flat_map(|i| m.row(i).iter().copied().collect::<Vec<_>>()).collect() };
+    let n = m.dofs.len() as u64;
+    let mut mat = |key: &str, mm: &DMatrix<f64>| put(key, &[n, n], row_major(mm), mat_text(mm));
+    let _ = writeln!(s, "# flexfly model file (Roger form); see scenarios/README.md");
+    let _ = writeln!(s, "name = {}", q(&m.name));
+    if !m.description.is_empty() {
+        let _ = writeln!(s, "description = {}", q(&m.description));
+    }
+    let _ = writeln!(s, "units = {}", q(if m.units == Units::Si { "si" } else { "us" }));
+    let _ = writeln!(s, "reference_length = {}", num(m.reference_length));
+    if let Some(v) = m.reference_speed {
+        let _ = writeln!(s, "reference_speed = {}", num(v));
+    }
+    let _ = writeln!(s, "dofs = [{}]", m.dofs.iter().map(|d| q(d)).collect::<Vec<_>>().join(", "));
+    let rigid: Vec<String> = m.dofs.iter().zip(&m.rigid).filter(|(_, r)| **r).map(|(d, _)| q(d)).collect();
+    if !rigid.is_empty() {
+        let _ = writeln!(s, "rigid = [{}]", rigid.join(", "));
+    }
+    let _ = writeln!(s, "\n[structure]\nmass = {}", mat("M", &m.mass)?);
+    let _ = writeln!(s, "damping = {}", mat("C", &m.damping)?);
+    let _ = writeln!(s, "stiffness = {}", mat("K", &m.stiffness)?);
+    let _ = writeln!(s, "\n[aero]\nA0 = {}", mat("A0", &m.a0)?);
+    let _ = writeln!(s, "A1 = {}", mat("A1", &m.a1)?);
+    let _ = writeln!(s, "A2 = {}", mat("A2", &m.a2)?);
+    if !m.lags.is_empty() {
+        let _ = writeln!(s, "lag_poles = {}", vec_text(&m.lags.iter().map(|l| l.0).collect::<Vec<_>>()));
+        let mut ls = Vec::new();
+        for (j, (_, l)) in m.lags.iter().enumerate() {
+            ls.push(mat(&format!("L{}", j + 1), l)?);
+        }
+        let _ = writeln!(s, "lag = [{}]", ls.join(", "));
+    }
+    let mut vect = |key: &str, v: &DVector<f64>| put(key, &[n], v.iter().copied().collect(), vec_text(v.as_slice()));
+    let _ = writeln!(s, "\n[gust]\nG0 = {}", vect("G0", &m.g0)?);
+    if !m.gust_lags.is_empty() {
+        let _ = writeln!(s, "lag_poles = {}", vec_text(&m.gust_lags.iter().map(|l| l.0).collect::<Vec<_>>()));
+        let mut ls = Vec::new();
+        for (j, (_, l)) in m.gust_lags.iter().enumerate() {
+            ls.push(vect(&format!("Lg{}", j + 1), l)?);
+        }
+        let _ = writeln!(s, "lag = [{}]", ls.join(", "));
+    }
+    for o in &m.outputs {
+        let _ = writeln!(s, "\n[[output]]\nname = {}\nunit = {}", q(&o.name), q(&o.unit));
+        for (k, v) in [("displacement", &o.displacement), ("velocity", &o.velocity), ("acceleration", &o.acceleration)] {
+            if v.iter().any(|x| *x != 0.0) {
+                let _ = writeln!(s, "{k} = {}", vec_text(v.as_slice()));
+            }
+        }
+    }
+    if let Some(g) = &m.geometry {
+        let np = g.points.len() as u64;
+        let pts: Vec<String> = g.points.iter().map(|p| vec_text(p)).collect();
+        let _ = writeln!(s, "\n[geometry]\npoints = [{}]", pts.join(", "));
+        let _ = writeln!(s, "lines = [{}]", g.lines.iter().map(|l| format!("[{}, {}]", l[0], l[1])).collect::<Vec<_>>().join(", "));
+        let data: Vec<f64> = g.shapes.iter().flat_map(row_major).collect();
+        let inline = format!("[{}]", g.shapes.iter().map(|sh| mat_text(sh)).collect::<Vec<_>>().join(", "));
+        let _ = writeln!(s, "shapes = {}", put("PHI", &[n, np, 3], data, inline)?);
+    }
+    if let Some(mut w) = writer {
+        use std::io::Write as _;
+        let mut f = w.zip_writer().finish().map_err(|e| std::io::Error::other(e.to_string()))?;
+        f.flush()?;
+    }
+    Ok(s)
+}

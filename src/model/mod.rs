@@ -1,0 +1,144 @@
+//! Aeroelastic models: the plug-in trait [`Aeroelastic`], the paper aircraft ([`paper`]) and
+//! Roger-form models read from files ([`matrices`]).
+//!
+//! Every model hands the rest of flexfly the same thing at a flight condition: the
+//! [`SecondOrder`] system
+//!
+//! ```text
+//! M xi'' + C xi' + K xi = sum_j L_j x_j + f w_g + sum_j g_j z_j
+//! x_j' = -r_j x_j + xi'          (motion lag states, n each)
+//! z_j' = rg_j (w_g - z_j)        (gust lag states, 1 each)
+//! ```
+//!
+//! with the aerodynamics already folded into M, C, K (quasi-steady terms) and the lag gains.
+
+pub mod matrices;
+pub mod paper;
+
+pub use paper::*;
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::units::Units;
+
+/// A flight condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightPoint {
+    /// V [ft/s | m/s], > 0.
+    pub speed: f64,
+    /// rho [slug/ft^3 | kg/m^3], > 0.
+    pub density: f64,
+}
+
+/// One aerodynamic lag term acting on the motion: state x' = -rate x + xi', force gain x.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionLag {
+    /// r = gamma V / b_r [1/s]
+    pub rate_1_s: f64,
+    /// q L_j (n x n)
+    pub gain: DMatrix<f64>,
+}
+
+/// One gust lag term: state z' = rate (w_g - z), force gain z.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GustLag {
+    /// rg = gamma_g V / b_r [1/s]
+    pub rate_1_s: f64,
+    /// (q / V) Lg_j (n) [force per unit gust velocity]
+    pub gain: DVector<f64>,
+}
+
+/// The second-order system of a model at one flight condition (see the module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SecondOrder {
+    pub m: DMatrix<f64>,
+    pub c: DMatrix<f64>,
+    pub k: DMatrix<f64>,
+    pub lags: Vec<MotionLag>,
+    /// Direct gust force per unit gust velocity (upward) f.
+    pub gust: DVector<f64>,
+    pub gust_lags: Vec<GustLag>,
+    /// V [ft/s | m/s]
+    pub speed: f64,
+}
+
+impl SecondOrder {
+    pub fn n(&self) -> usize {
+        self.m.nrows()
+    }
+}
+
+/// A physical output y = displacement . xi + velocity . xi' + acceleration . xi''.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputDef {
+    /// Entity and CSV name, e.g. `tip_deflection`.
+    pub name: String,
+    /// Unit text, e.g. `m`, `deg`, `g`.
+    pub unit: String,
+    pub displacement: DVector<f64>,
+    pub velocity: DVector<f64>,
+    pub acceleration: DVector<f64>,
+}
+
+impl OutputDef {
+    /// The CSV column: `name_unit` with the unit made identifier-safe (`m/s` -> `m_s`).
+    pub fn column(&self) -> String {
+        let tag: String = self.unit.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
+        if tag.is_empty() { self.name.clone() } else { format!("{}_{}", self.name, tag) }
+    }
+}
+
+/// What the 3-D view draws: points deformed by the mode shapes, joined by lines.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeometryDef {
+    /// Undeformed points [ft | m].
+    pub points: Vec<[f64; 3]>,
+    /// Point index pairs.
+    pub lines: Vec<[usize; 2]>,
+    /// Per DOF, the displacement of each point per unit xi (points x 3).
+    pub shapes: Vec<DMatrix<f64>>,
+}
+
+impl GeometryDef {
+    /// The deformed points for coordinates xi, displacements scaled by `exaggerate`.
+    pub fn deformed(&self, xi: &[f64], exaggerate: f64) -> Vec<[f64; 3]> {
+        self.points
+            .iter()
+            .enumerate()
+            .map(|(p, x0)| {
+                let mut x = *x0;
+                for (shape, q) in self.shapes.iter().zip(xi) {
+                    for (a, xa) in x.iter_mut().enumerate() {
+                        *xa += exaggerate * q * shape[(p, a)];
+                    }
+                }
+                x
+            })
+            .collect()
+    }
+}
+
+/// A linear aeroelastic model: n generalized coordinates, their second-order system at any
+/// flight condition, physical outputs and (optionally) geometry and a reference speed.
+pub trait Aeroelastic: Send + Sync {
+    fn name(&self) -> &str;
+    fn units(&self) -> Units;
+    /// Names of the coordinates xi, in order.
+    fn dofs(&self) -> &[String];
+    /// Per DOF: a rigid-body coordinate (no structural stiffness)?
+    fn rigid(&self) -> &[bool];
+    /// What `flight.speed_ratio` multiplies [ft/s | m/s] (V_DC for the paper aircraft).
+    fn reference_speed(&self) -> Option<f64>;
+    /// b_r [ft | m]: reduced frequency k = omega b_r / V.
+    fn reference_length(&self) -> f64;
+    fn second_order(&self, flight: &FlightPoint) -> SecondOrder;
+    fn outputs(&self) -> &[OutputDef];
+    fn geometry(&self) -> Option<&GeometryDef>;
+    /// Motion lag poles (each adds n states).
+    fn motion_lags(&self) -> usize;
+    /// Gust lag poles (each adds one state).
+    fn gust_lags(&self) -> usize;
+    fn n(&self) -> usize {
+        self.dofs().len()
+    }
+}

@@ -1,0 +1,118 @@
+//! First-order form x' = A x + g w_g of a [`SecondOrder`] system with its lag states.
+//!
+//! x = [xi (n); xi' (n); x_1 .. x_L (n each); z_1 .. z_G (1 each)], with
+//!
+//! ```text
+//! xi''  = M^-1 (-K xi - C xi' + sum_j L_j x_j + f w_g + sum_j g_j z_j)
+//! x_j'  = xi' - r_j x_j
+//! z_j'  = rg_j (w_g - z_j)
+//! ```
+//!
+//! The first 2n + nL states are the motion (their eigenvalues are the aircraft's roots); the
+//! gust states are input filters. M^-1 is applied by Cholesky solves, never formed.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::error::NumericError;
+use crate::model::{OutputDef, SecondOrder};
+
+/// The assembled linear system at one flight condition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearSystem {
+    pub a: DMatrix<f64>,
+    pub g: DVector<f64>,
+    /// Generalized coordinates.
+    pub n: usize,
+    /// Motion states 2n + nL.
+    pub n_motion: usize,
+    /// V [ft/s | m/s]
+    pub speed: f64,
+}
+
+impl LinearSystem {
+    pub fn assemble(so: &SecondOrder) -> Result<Self, NumericError> {
+        let n = so.n();
+        let nl = so.lags.len();
+        let ng = so.gust_lags.len();
+        let n_motion = 2 * n + n * nl;
+        let total = n_motion + ng;
+        let chol = so.m.clone().cholesky().ok_or_else(|| NumericError::MassNotPositiveDefinite {
+            speed: so.speed,
+            detail: "M (with the aerodynamic mass A2) has no Cholesky factor".into(),
+        })?;
+        let mut a = DMatrix::zeros(total, total);
+        let mut g = DVector::zeros(total);
+        let mk = chol.solve(&so.k);
+        let mc = chol.solve(&so.c);
+        let mf = chol.solve(&so.gust);
+        for i in 0..n {
+            a[(i, n + i)] = 1.0;
+            for j in 0..n {
+                a[(n + i, j)] = -mk[(i, j)];
+                a[(n + i, n + j)] = -mc[(i, j)];
+            }
+            g[n + i] = mf[i];
+        }
+        for (l, lag) in so.lags.iter().enumerate() {
+            let ml = chol.solve(&lag.gain);
+            let off = 2 * n + l * n;
+            for i in 0..n {
+                a[(off + i, n + i)] = 1.0;
+                a[(off + i, off + i)] = -lag.rate_1_s;
+                for j in 0..n {
+                    a[(n + i, off + j)] = ml[(i, j)];
+                }
+            }
+        }
+        for (l, gl) in so.gust_lags.iter().enumerate() {
+            let mg = chol.solve(&gl.gain);
+            let row = n_motion + l;
+            a[(row, row)] = -gl.rate_1_s;
+            g[row] = gl.rate_1_s;
+            for i in 0..n {
+                a[(n + i, row)] = mg[i];
+            }
+        }
+        if a.iter().chain(g.iter()).any(|x| !x.is_finite()) {
+            return Err(NumericError::NonFinite { what: format!("state matrix A at V = {}", so.speed), t_s: 0.0 });
+        }
+        Ok(LinearSystem { a, g, n, n_motion, speed: so.speed })
+    }
+
+    pub fn states(&self) -> usize {
+        self.a.nrows()
+    }
+
+    /// The motion block (no gust filter states): its eigenvalues are the aircraft's roots.
+    pub fn motion(&self) -> DMatrix<f64> {
+        self.a.view((0, 0), (self.n_motion, self.n_motion)).into_owned()
+    }
+
+    /// dx = A x + g w_g.
+    #[inline]
+    pub fn derivative_into(&self, x: &DVector<f64>, w_g: f64, dx: &mut DVector<f64>) {
+        dx.gemv(1.0, &self.a, x, 0.0);
+        dx.axpy(w_g, &self.g, 1.0);
+    }
+
+    /// Output rows y = c . x + d w_g for an output definition (xi'' from the state equation).
+    pub fn output_row(&self, o: &OutputDef) -> (DVector<f64>, f64) {
+        let n = self.n;
+        let mut c = DVector::zeros(self.states());
+        for i in 0..n {
+            c[i] += o.displacement[i];
+            c[n + i] += o.velocity[i];
+        }
+        let mut d = 0.0;
+        for i in 0..n {
+            let ai = o.acceleration[i];
+            if ai != 0.0 {
+                for j in 0..self.states() {
+                    c[j] += ai * self.a[(n + i, j)];
+                }
+                d += ai * self.g[n + i];
+            }
+        }
+        (c, d)
+    }
+}

@@ -1,0 +1,323 @@
+//! A perturbed flight of a model file: its assembled system integrated in time (lag and gust
+//! states with the rest), every DOF, rate and `[[output]]` as a channel, amplitude limits by
+//! name, growth detection, CSV streamed in chunks.
+//!
+//! Lag and gust states start at zero: the aircraft at rest in the air before the disturbance.
+
+use std::io::Write;
+use std::path::Path;
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::detect::Monitor;
+use crate::error::{Error, NumericError};
+use crate::inputs::GustField;
+use crate::integrate::{self, Flow, Grid, Settings};
+use crate::model::matrices::MatrixModel;
+use crate::model::{Aeroelastic, FlightPoint, SecondOrder};
+use crate::scenario::{Plant, Scenario, SpeedSpec};
+use crate::sim::assembly::LinearSystem;
+use crate::simulate::{Peak, RunSettings, SimReport, StopReason};
+
+/// One output channel: y = c . x + d w_g.
+#[derive(Debug, Clone)]
+pub struct Channel {
+    pub name: String,
+    pub unit: String,
+    /// CSV column (`name_unit`).
+    pub column: String,
+    c: DVector<f64>,
+    d: f64,
+}
+
+/// A model file's scenario at its flight condition, ready to integrate.
+pub struct Prepared<'a> {
+    pub model: &'a MatrixModel,
+    pub speed: f64,
+    pub density: f64,
+    pub so: SecondOrder,
+    pub sys: LinearSystem,
+    /// DOFs, their rates, the model's outputs, then the gust.
+    pub channels: Vec<Channel>,
+    /// Rows of the growth monitor: the state with the neutral rigid-body subspace projected out.
+    monitor: DMatrix<f64>,
+    monitor_order: usize,
+    pub x0: DVector<f64>,
+}
+
+/// The speed of a flight condition for a model file [ft/s | m/s].
+pub fn speed_of(model: &MatrixModel, spec: SpeedSpec) -> f64 {
+    match spec {
+        SpeedSpec::Speed(v) => v,
+        SpeedSpec::Ratio(r) => r * model.reference_speed.unwrap_or(f64::NAN),
+    }
+}
+
+/// The channel list of a model file (DOFs, rates, outputs, gust), without a system.
+pub fn channel_names(model: &MatrixModel) -> Vec<(String, String)> {
+    let mut out: Vec<(String, String)> = model.dofs.iter().map(|d| (d.clone(), String::new())).collect();
+    out.extend(model.dofs.iter().map(|d| (format!("{d}_rate"), "1/s".to_string())));
+    out.extend(model.outputs.iter().map(|o| (o.name.clone(), o.unit.clone())));
+    out.push(("gust".into(), model.units.speed().into()));
+    out
+}
+
+pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
+    let Plant::File { model, initial } = &sc.plant else {
+        return Err(Error::Usage("sim::general runs model files; the paper aircraft has its own path".into()));
+    };
+    let model: &MatrixModel = model;
+    let speed = speed_of(model, sc.flight.speed);
+    let density = sc.flight.density;
+    let so = model.second_order(&FlightPoint { speed, density });
+    let sys = LinearSystem::assemble(&so)?;
+    let n = model.n();
+    let total = sys.states();
+    let mut channels = Vec::new();
+    for (i, d) in model.dofs.iter().enumerate() {
+        let mut c = DVector::zeros(total);
+        c[i] = 1.0;
+        channels.push(Channel { name: d.clone(), unit: String::new(), column: d.clone(), c, d: 0.0 });
+    }
+    for (i, d) in model.dofs.iter().enumerate() {
+        let mut c = DVector::zeros(total);
+        c[n + i] = 1.0;
+        let name = format!("{d}_rate");
+        channels.push(Channel { column: format!("{name}_1_s"), name, unit: "1/s".into(), c, d: 0.0 });
+    }
+    for o in &model.outputs {
+        let (c, d) = sys.output_row(o);
+        channels.push(Channel { name: o.name.clone(), unit: o.unit.clone(), column: o.column(), c, d });
+    }
+    channels.push(Channel { name: "gust".into(), unit: model.units.speed().into(), column: format!("gust_{}", model.units.speed_tag()), c: DVector::zeros(total), d: 1.0 });
+    let (monitor, monitor_order) = monitor_rows(&sys)?;
+    let mut x0 = DVector::zeros(total);
+    for (i, v) in initial.iter().enumerate() {
+        x0[i] = *v;
+    }
+    Ok(Prepared { model, speed, density, so, sys, channels, monitor, monitor_order, x0 })
+}
+
+/// Monitor rows: the coordinates and rates of (I - P0) x, P0 the spectral projector onto the
+/// neutral roots at s = 0 (rigid-body altitude, heading, steady climb): those are constant or
+/// ramp in a free flight and are not growth. P0 = V0 (W0^T V0)^-1 W0^T with V0, W0 the null
+/// spaces of A^r and (A^T)^r, r the number of zero roots. Returns the rows and the number of
+/// roots the monitored signals can show (the ERA order).
+fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericError> {
+    let n = sys.n;
+    let nm = sys.n_motion;
+    let total = sys.states();
+    let a = sys.motion();
+    let ev = crate::analysis::general::eigenvalues(sys)?;
+    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let r = ev.iter().filter(|e| e.norm() <= crate::analysis::general::ZERO_TOL * scale).count();
+    let mut proj = DMatrix::<f64>::identity(nm, nm);
+    if r > 0 {
+        let mut ar = a.clone();
+        for _ in 1..r {
+            ar = &ar * &a;
+        }
+        let null = |m: DMatrix<f64>| -> Option<DMatrix<f64>> {
+            let svd = m.svd(false, true);
+            let vt = svd.v_t?;
+            let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
+            idx.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
+            Some(DMatrix::from_fn(vt.ncols(), r, |row, k| vt[(idx[k], row)]))
+        };
+        let bad = || NumericError::Eigen { speed: sys.speed, detail: "rigid-body subspace of the monitor".into() };
+        let v0 = null(ar.clone()).ok_or_else(bad)?;
+        let w0 = null(ar.transpose()).ok_or_else(bad)?;
+        let g = (w0.transpose() * &v0).try_inverse().ok_or_else(bad)?;
+        proj -= &v0 * g * w0.transpose();
+    }
+    // Coordinates and rates only (lag states are not measured).
+    let mut rows = DMatrix::zeros(2 * n, total);
+    for i in 0..2 * n {
+        for j in 0..nm {
+            rows[(i, j)] = proj[(i, j)];
+        }
+    }
+    if rows.iter().any(|x| !x.is_finite()) {
+        return Err(NumericError::NonFinite { what: "growth monitor projection".into(), t_s: 0.0 });
+    }
+    Ok((rows, nm - r))
+}
+
+/// Receives the run's rows chunk by chunk: `t_s` and one value per channel.
+pub trait Observer {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error>;
+    fn event(&mut self, _t_s: f64, _warn: bool, _message: &str) -> Result<(), Error> {
+        Ok(())
+    }
+}
+
+/// CSV of `t_s` and every channel, written beside the target and moved into place on finish.
+pub struct CsvWriter {
+    path: std::path::PathBuf,
+    tmp: Option<tempfile::NamedTempFile>,
+    writer: std::io::BufWriter<std::fs::File>,
+}
+
+impl CsvWriter {
+    pub fn create(path: &Path, p: &Prepared) -> Result<Self, Error> {
+        let ctx = || format!("cannot write {}", path.display());
+        let tmp = crate::report::temp_beside(path, ".csv.tmp")?;
+        let file = tmp.reopen().map_err(|e| Error::Io { context: ctx(), source: e })?;
+        let mut writer = std::io::BufWriter::with_capacity(1 << 16, file);
+        let header: Vec<String> = std::iter::once("t_s".to_string()).chain(p.channels.iter().map(|c| c.column.clone())).collect();
+        writeln!(writer, "{}", header.join(",")).map_err(|e| Error::Io { context: ctx(), source: e })?;
+        Ok(CsvWriter { path: path.to_path_buf(), tmp: Some(tmp), writer })
+    }
+
+    pub fn finish(mut self) -> Result<(), Error> {
+        let ctx = format!("cannot write {}", self.path.display());
+        self.writer.flush().map_err(|e| Error::Io { context: ctx.clone(), source: e })?;
+        if let Some(tmp) = self.tmp.take() {
+            tmp.persist(&self.path).map_err(|e| Error::Io { context: ctx, source: e.error })?;
+        }
+        Ok(())
+    }
+}
+
+impl Observer for CsvWriter {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+        let mut fmt = zmij::Buffer::new();
+        let mut line = Vec::with_capacity(32 * (channels + 1));
+        for (k, t) in t_s.iter().enumerate() {
+            line.clear();
+            line.extend_from_slice(crate::report::fmt_f64(&mut fmt, *t).as_bytes());
+            for v in &values[k * channels..(k + 1) * channels] {
+                line.push(b',');
+                line.extend_from_slice(crate::report::fmt_f64(&mut fmt, *v).as_bytes());
+            }
+            line.push(b'\n');
+            self.writer.write_all(&line).map_err(|e| Error::Io { context: format!("cannot write {}", self.path.display()), source: e })?;
+        }
+        Ok(())
+    }
+}
+
+/// Integrates the scenario, feeding every observer; the report has a peak per channel.
+pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], progress: &mut dyn FnMut(f64)) -> Result<SimReport, Error> {
+    let sim = &sc.simulation;
+    let dt = 1.0 / sim.output_rate_hz;
+    let n_samples = (sim.duration_s * sim.output_rate_hz + 1e-9).floor() as usize;
+    let grid = Grid { dt, n: n_samples };
+    let mut gusts = GustField::new(&sc.gusts, p.speed, dt);
+    let settings = Settings { method: sim.method, rtol: sim.rtol, atol: sim.atol, rk4_step_s: sim.step_s, ..Settings::default() };
+    let nch = p.channels.len();
+    // Limits by channel index; a blow-up past 1e150 in any state ends the run too.
+    let limits: Vec<(usize, f64)> = sim.limits.iter().filter_map(|(name, lim)| p.channels.iter().position(|c| &c.name == name).map(|i| (i, *lim))).collect();
+    let limit_rows: Vec<(DVector<f64>, f64, f64)> = limits.iter().map(|&(i, lim)| (p.channels[i].c.clone(), p.channels[i].d, lim)).collect();
+    let limit = |x: &DVector<f64>| x.iter().any(|v| v.abs() > 1e150) || limit_rows.iter().any(|(c, _, lim)| c.dot(x).abs() > *lim);
+    let gust_spans: Vec<(f64, f64)> = sc.gusts.iter().map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY))).collect();
+    let mut monitor = Monitor::with_channels(&sc.detection, dt, p.monitor.nrows(), p.monitor_order);
+    let mut peaks = vec![(0.0f64, 0.0f64); nch];
+    let mut last = vec![0.0f64; nch];
+    let mut t_chunk: Vec<f64> = Vec::with_capacity(1024);
+    let mut v_chunk: Vec<f64> = Vec::with_capacity(1024 * nch);
+    let mut count = 0usize;
+    let mut t_end = 0.0;
+    let mut stop = StopReason::Completed;
+    let mut failure: Option<Error> = None;
+    let mut events: Vec<(f64, bool, String)> = Vec::new();
+    let mut z = DVector::zeros(p.monitor.nrows());
+    let duration = sim.duration_s;
+    let flush = |t_chunk: &mut Vec<f64>, v_chunk: &mut Vec<f64>, events: &mut Vec<(f64, bool, String)>, observers: &mut [&mut dyn Observer]| -> Result<(), Error> {
+        for o in observers.iter_mut() {
+            o.chunk(t_chunk, v_chunk, nch)?;
+        }
+        for (t, warn, msg) in events.drain(..) {
+            for o in observers.iter_mut() {
+                o.event(t, warn, &msg)?;
+            }
+        }
+        t_chunk.clear();
+        v_chunk.clear();
+        Ok(())
+    };
+    let outcome = {
+        let mut sink = |_k: usize, t: f64, x: &DVector<f64>, w_g: f64| -> Flow {
+            let start = v_chunk.len();
+            for (i, ch) in p.channels.iter().enumerate() {
+                let v = ch.c.dot(x) + ch.d * w_g + 0.0;
+                if !v.is_finite() {
+                    failure = Some(NumericError::NonFinite { what: format!("output `{}`", ch.name), t_s: t }.into());
+                    return Flow::Stop;
+                }
+                if v.abs() > peaks[i].0 {
+                    peaks[i] = (v.abs(), t);
+                }
+                v_chunk.push(v);
+            }
+            last.copy_from_slice(&v_chunk[start..]);
+            t_chunk.push(t);
+            count += 1;
+            t_end = t;
+            let forced = gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
+            z.gemv(1.0, &p.monitor, x, 0.0);
+            let mut flow = Flow::Continue;
+            if let Some(rep) = monitor.push(t, z.as_slice(), forced) {
+                events.push((t, true, format!("growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)", rep.verdict.name(), rep.growth_rate, rep.frequency, rep.onset_time.unwrap_or(t))));
+                if sc.detection.stop_on_growth {
+                    stop = StopReason::GrowthConfirmed { t_s: t };
+                    flow = Flow::Stop;
+                }
+            }
+            if t_chunk.len() >= 1024 || flow == Flow::Stop {
+                if let Err(e) = flush(&mut t_chunk, &mut v_chunk, &mut events, observers) {
+                    failure = Some(e);
+                    return Flow::Stop;
+                }
+                progress(t / duration);
+            }
+            flow
+        };
+        integrate::run(&p.sys, &mut gusts, p.x0.clone(), grid, &settings, &limit, &mut sink)?
+    };
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    if let Some((t_hit, x)) = &outcome.limit_hit {
+        match limit_rows.iter().zip(&limits).find(|((c, _, lim), _)| c.dot(x).abs() > *lim) {
+            Some(((c, _, lim), (i, _))) => {
+                let ch = &p.channels[*i];
+                let value = c.dot(x);
+                events.push((*t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
+                stop = StopReason::AmplitudeLimit { t_s: *t_hit, channel: ch.name.clone(), value, limit: *lim };
+            }
+            None => {
+                return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
+            }
+        }
+    }
+    flush(&mut t_chunk, &mut v_chunk, &mut events, observers)?;
+    progress(1.0);
+    let peaks = p
+        .channels
+        .iter()
+        .enumerate()
+        .map(|(i, c)| Peak { channel: c.name.clone(), unit: c.unit.clone(), max_abs: peaks[i].0, t_s: peaks[i].1, final_value: last[i] })
+        .collect();
+    Ok(SimReport {
+        scenario: sc.name.clone(),
+        paper: false,
+        settings: RunSettings {
+            method: sim.method.name().into(),
+            rtol: sim.rtol,
+            atol: sim.atol,
+            output_rate_hz: sim.output_rate_hz,
+            duration_s: sim.duration_s,
+            speed: p.speed,
+            speed_ratio: p.model.reference_speed.map(|r| p.speed / r),
+            density: p.density,
+            units: p.model.units,
+        },
+        samples: count,
+        t_end_s: t_end,
+        stop,
+        peaks,
+        detection: monitor.report(),
+        work: outcome.stats,
+    })
+}
