@@ -218,6 +218,16 @@ enum Command {
         #[command(flatten)]
         outputs: SweepOutputs,
     },
+    /// Write the scenario's paper aircraft as a model file (Roger form), to run as `[model] file`
+    ExportModel {
+        scenario: PathBuf,
+        /// The model file to write (TOML)
+        #[arg(long, value_name = "FILE.toml")]
+        out: PathBuf,
+        /// Put the matrices in this NumPy .npz beside the TOML instead of inline
+        #[arg(long, value_name = "FILE.npz")]
+        npz: Option<PathBuf>,
+    },
     /// Integrate a perturbed flight in time (initial disturbance and gusts)
     Simulate {
         scenario: PathBuf,
@@ -247,6 +257,19 @@ enum Command {
 
 fn load(path: &PathBuf, set: &[String]) -> Result<Scenario, Error> {
     Ok(scenario::load(path, set)?)
+}
+
+/// Refuses what model files do not have yet (figures and Rerun recordings of general models).
+fn file_model_unsupported(what: &str) -> anyhow::Error {
+    Error::Usage(format!("{what} is available for the paper aircraft ([aircraft]) only so far, not for model files ([model] file)")).into()
+}
+
+/// Speeds from --from/--to: ratios of the model's reference speed, or speeds when it has none.
+fn speed_range(m: &dyn flexfly::model::Aeroelastic, from: f64, to: f64) -> (f64, f64) {
+    match m.reference_speed() {
+        Some(r) => (from * r, to * r),
+        None => (from, to),
+    }
 }
 
 fn print_json(v: &serde_json::Value) -> anyhow::Result<()> {
@@ -282,6 +305,27 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
+            if let Some(m) = sc.model_file() {
+                if plot.is_some() || animate.is_some() || rerun.sink().is_some() {
+                    return Err(file_model_unsupported("modes --plot, --animate and the Rerun sinks"));
+                }
+                let v = match (speed, speed_ratio, m.reference_speed) {
+                    (Some(v), _, _) => v,
+                    (None, Some(r), Some(vr)) => r * vr,
+                    (None, Some(_), None) => return Err(Error::Usage("--speed-ratio: the model file has no reference_speed; give --speed".into()).into()),
+                    (None, None, _) => flexfly::sim::general::speed_of(m, sc.flight.speed),
+                };
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(Error::Usage(format!("--speed/--speed-ratio: expected a positive speed, found {v}")).into());
+                }
+                let roots = flexfly::analysis::general::labelled_roots(m.as_ref(), sc.flight.density, v)?;
+                if json {
+                    print_json(&report::general::modes_json(m.as_ref(), v, sc.flight.density, &roots))?;
+                } else {
+                    print!("{}", report::general::modes_text(m.as_ref(), v, &roots));
+                }
+                return Ok(ExitCode::SUCCESS);
+            }
             let model = flexfly::model::Model::from_scenario(&sc);
             let v = speed.or(speed_ratio.map(|r| r * model.v_dc)).unwrap_or_else(|| model.speed_of(&sc.flight));
             if !(v.is_finite() && v > 0.0) {
@@ -308,6 +352,16 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if !(from > 0.0 && to > from) {
                 return Err(Error::Usage(format!("--from/--to: expected 0 < from < to, found {from} .. {to}")).into());
             }
+            if let Some(m) = sc.model_file() {
+                let (v0, v1) = speed_range(m.as_ref(), from, to);
+                let st = flexfly::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, steps)?;
+                if json {
+                    print_json(&serde_json::to_value(&st)?)?;
+                } else {
+                    print!("{}", report::general::stability_text(&st, m.as_ref()));
+                }
+                return Ok(ExitCode::SUCCESS);
+            }
             let model = flexfly::model::Model::from_scenario(&sc);
             let st = stability::analyze(&model, &SearchOptions { from_ratio: from, to_ratio: to, steps, ..SearchOptions::default() })?;
             if json {
@@ -323,6 +377,24 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
+            }
+            if let Some(m) = sc.model_file() {
+                if plot.is_some() || rerun.sink().is_some() {
+                    return Err(file_model_unsupported("locus --plot and the Rerun sinks"));
+                }
+                let (v0, v1) = speed_range(m.as_ref(), from, to);
+                let pts = flexfly::analysis::general::locus(m.as_ref(), sc.flight.density, v0, v1, steps)?;
+                if let Some(path) = &csv {
+                    report::general::locus_csv(m.as_ref(), &pts, path)?;
+                }
+                if json {
+                    print_json(&report::general::locus_json(m.as_ref(), &pts))?;
+                } else if let Some(p) = &csv {
+                    println!("{}: {} speeds from {v0} to {v1} written to {}", sc.name, pts.len(), p.display());
+                } else {
+                    print!("{}", report::general::locus_text(m.as_ref(), &pts));
+                }
+                return Ok(ExitCode::SUCCESS);
             }
             let model = flexfly::model::Model::from_scenario(&sc);
             let pts = report::locus(&model, from, to, steps)?;
@@ -349,6 +421,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let sc = load(&scenario, &cli.set)?;
             if !(tolerance > 0.0 && window > 0.0) {
                 return Err(Error::Usage(format!("--tolerance/--window: expected positive numbers, found {tolerance}, {window}")).into());
+            }
+            if sc.model_file().is_some() {
+                return Err(file_model_unsupported("validate"));
             }
             let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, ..Default::default() };
             let v = flexfly::validate::validate(&sc, &opts)?;
@@ -378,6 +453,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             outputs.check()?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
+            if template.instantiate(&[])?.model_file().is_some() {
+                return Err(file_model_unsupported("sweep"));
+            }
             let spec = flexfly::sweep::SweepSpec {
                 axis: flexfly::sweep::Axis { key: param, from, to, steps },
                 axis2: param2.map(|key| flexfly::sweep::Axis { key, from: from2.unwrap_or(0.0), to: to2.unwrap_or(0.0), steps: steps2 }),
@@ -421,6 +499,34 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             emit_json(&merged, outputs.out.as_ref())?;
         }
+        Command::ExportModel { scenario, out, npz } => {
+            let sc = load(&scenario, &cli.set)?;
+            if sc.model_file().is_some() {
+                return Err(Error::Usage(format!("{}: export-model writes the paper aircraft; this scenario already names a model file", scenario.display())).into());
+            }
+            let model = flexfly::model::Model::from_scenario(&sc);
+            let mm = flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name);
+            // The .npz path as the TOML refers to it: relative to the model file's directory.
+            let rel = npz.as_ref().map(|p| {
+                let same_dir = p.parent().map(|d| d.as_os_str().is_empty()).unwrap_or(true) && out.parent().map(|d| d.as_os_str().is_empty()).unwrap_or(true) || p.parent() == out.parent();
+                if same_dir {
+                    p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default()
+                } else {
+                    std::path::absolute(p).map(|a| a.display().to_string()).unwrap_or_else(|_| p.display().to_string())
+                }
+            });
+            let text = match (&npz, &rel) {
+                (Some(p), Some(r)) => {
+                    let tmp = report::temp_beside(p, ".npz.tmp")?;
+                    let text = flexfly::model::matrices::to_toml(&mm, Some((tmp.path(), r))).map_err(|e| Error::Io { context: format!("cannot write {}", p.display()), source: e })?;
+                    tmp.persist(p).map_err(|e| Error::Io { context: format!("cannot write {}", p.display()), source: e.error })?;
+                    text
+                }
+                _ => flexfly::model::matrices::to_toml(&mm, None).map_err(|e| Error::Io { context: format!("cannot write {}", out.display()), source: e })?,
+            };
+            report::write_atomic(&out, |w| w.write_all(text.as_bytes()))?;
+            eprintln!("{}: the paper aircraft at rho = {} written to {}{}", sc.name, sc.flight.density, out.display(), npz.as_ref().map_or(String::new(), |p| format!(" (matrices in {})", p.display())));
+        }
         Command::Simulate { scenario, csv, channels, plot, json, exaggerate, quiet, rerun } => {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
@@ -435,6 +541,30 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
+            if sc.model_file().is_some() {
+                if plot.is_some() || rerun.sink().is_some() || !channels.is_empty() {
+                    return Err(file_model_unsupported("simulate --plot, --channels and the Rerun sinks"));
+                }
+                let p = flexfly::sim::general::prepare(&sc)?;
+                let mut csv_w = csv.as_ref().map(|path| flexfly::sim::general::CsvWriter::create(path, &p)).transpose()?;
+                let result = {
+                    let mut obs: Vec<&mut dyn flexfly::sim::general::Observer> = Vec::new();
+                    if let Some(c) = csv_w.as_mut() {
+                        obs.push(c);
+                    }
+                    flexfly::sim::general::run(&sc, &p, &mut obs, &mut |_| {})
+                };
+                let report = result?;
+                if let Some(c) = csv_w {
+                    c.finish()?;
+                }
+                if json {
+                    print_json(&report::sim_json(&report))?;
+                } else {
+                    print!("{}", report::sim_text(&report));
+                }
+                return Ok(ExitCode::SUCCESS);
+            }
             let prepared = flexfly::simulate::prepare(&sc)?;
             // Open every sink before any work, so a bad path or an absent viewer fails first.
             let mut csv_obs = csv.as_ref().map(|p| report::CsvObserver::create(p, sc.units, (!channels.is_empty()).then_some(channels.as_slice()))).transpose()?;

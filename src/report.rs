@@ -1,5 +1,6 @@
 //! Results as JSON values and human-readable tables (modes, stability, locus, simulation).
 
+pub mod general;
 pub mod sweep;
 
 use std::fmt::Write as _;

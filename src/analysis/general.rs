@@ -51,7 +51,7 @@ impl GRoot {
     }
     pub fn damping_ratio(&self) -> f64 {
         let w = self.lambda.norm();
-        if w > 0.0 { -self.lambda.re / w } else { 0.0 }
+        if w > 0.0 && self.kind != RootKind::Zero { -self.lambda.re / w } else { 0.0 }
     }
 }
 
@@ -433,6 +433,7 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
     let mut divergence = Vec::new();
     let (mut g_prev, _) = flutter_margin(model, rho, v0)?;
     let mut c_prev = divergence_coefficient(model, rho, v0, r, radius)?;
+    let c_low = c_prev;
     let mut v_prev = v0;
     for &v in &grid[1..] {
         let (g, _) = flutter_margin(model, rho, v)?;
@@ -464,11 +465,9 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
         if (c > 0.0) != (c_prev > 0.0) && c != 0.0 && c_prev != 0.0 {
             let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
             let vc = bisect(&mut f, v_prev, v, c_prev)?;
-            // Onset when the number of roots with positive real part grows across it.
-            let count = |x: f64| -> Result<usize, NumericError> {
-                Ok(roots_at(model, rho, x)?.iter().filter(|q| q.kind != RootKind::Zero && q.lambda.re > 0.0).count())
-            };
-            let onset = count(v)? > count(v_prev)?;
+            // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
+            // aircraft's a0 criterion), whatever else is unstable there already.
+            let onset = (c > 0.0) != (c_low > 0.0);
             divergence.push(GDivergence { speed: vc, speed_ratio: ratio(vc), onset });
         }
         tracker.advance(v)?;
