@@ -1,0 +1,298 @@
+//! Model files against independent results: the exported paper aircraft against the paper
+//! model's own (specialised) analysis and simulation, the typical section against a Routh-Hurwitz
+//! calculation and the analytic divergence speed, random n = 20 and 50 models against the
+//! matrix exponential.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use flexfly::analysis::general;
+use flexfly::model::matrices::{self, MatrixModel};
+use flexfly::model::{Aeroelastic, FlightPoint, Model};
+use flexfly::stability::{self, SearchOptions};
+use nalgebra::{DMatrix, DVector};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn exe() -> &'static str {
+    env!("CARGO_BIN_EXE_flexfly")
+}
+
+fn exported(scenario: &str) -> (flexfly::scenario::Scenario, Model, MatrixModel) {
+    let sc = flexfly::scenario::load(&root().join(scenario), &[]).unwrap();
+    let model = Model::from_scenario(&sc);
+    let mm = flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name);
+    // Through the file format: written, read back, bit-identical numbers.
+    let text = matrices::to_toml(&mm, None).unwrap();
+    let back = MatrixModel::from_str(&text, Path::new("exported.toml")).unwrap();
+    assert_eq!(back.mass, mm.mass);
+    assert_eq!(back.a0, mm.a0);
+    assert_eq!(back.a1, mm.a1);
+    assert_eq!(back.a2, mm.a2);
+    assert_eq!(back.g0, mm.g0);
+    (sc, model, back)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs())
+}
+
+#[test]
+fn val_export_roundtrip_eigenvalues_flutter_divergence() {
+    for scenario in ["scenarios/case1_x045.toml", "scenarios/case1_x033.toml", "scenarios/case2_x030_d-1.5.toml", "scenarios/case2_x035.toml", "scenarios/case2_x025.toml"] {
+        let (sc, model, mm) = exported(scenario);
+        let rho = sc.flight.density;
+        for r in [0.3, 0.86, 1.2, 2.0] {
+            let paper = flexfly::eigen::labelled_roots(&model, r).unwrap();
+            let (_, sys) = general::system_at(&mm, rho, r * model.v_dc).unwrap();
+            let ev = general::eigenvalues(&sys).unwrap();
+            let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max);
+            for p in paper.iter().filter(|p| p.lambda.norm() > 1e-6 * scale) {
+                let d = ev.iter().map(|e| (e - p.lambda).norm()).fold(f64::INFINITY, f64::min);
+                assert!(d <= 1e-9 * scale, "{scenario} at {r} V_DC: paper root {} has no match within 1e-9 (nearest {d:e})", p.lambda);
+            }
+            assert_eq!(ev.iter().filter(|e| e.norm() <= general::ZERO_TOL * scale).count(), 2, "{scenario}: the two neutral roots");
+        }
+        let st = stability::analyze(&model, &SearchOptions::default()).unwrap();
+        let g = general::stability(&mm, rho, 0.02 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
+        assert_eq!(g.flutter.len(), st.flutter.len(), "{scenario}: flutter crossings {:?} vs {:?}", g.flutter, st.flutter);
+        for (a, b) in g.flutter.iter().zip(&st.flutter) {
+            assert!(rel(a.speed, b.speed) < 1e-9, "{scenario}: flutter {} vs {}", a.speed, b.speed);
+            assert!(rel(a.frequency, b.frequency) < 1e-7, "{scenario}: frequency {} vs {}", a.frequency, b.frequency);
+            assert_eq!(a.onset, b.onset);
+        }
+        assert_eq!(g.divergence.len(), st.divergence_crossings.len(), "{scenario}: divergence {:?} vs {:?}", g.divergence, st.divergence_crossings);
+        for (a, b) in g.divergence.iter().zip(&st.divergence_crossings) {
+            assert!(rel(a.speed, b.speed) < 1e-9, "{scenario}: divergence {} vs {}", a.speed, b.speed);
+            assert_eq!(a.onset, b.onset);
+        }
+        let critical = match st.critical {
+            stability::Critical::Flutter => "flutter",
+            stability::Critical::Divergence => "divergence",
+            stability::Critical::UnstableAtLowSpeed => "unstable_at_low_speed",
+            stability::Critical::None => "none",
+        };
+        assert_eq!(g.critical, critical, "{scenario}");
+    }
+}
+
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    (header, rows)
+}
+
+/// The exported paper aircraft flies the same gust encounter (and free responses) as the
+/// paper model: every common CSV column within 1e-9 of its peak.
+#[test]
+fn val_export_roundtrip_simulate_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    for (scenario, sets) in [
+        ("scenarios/gust_1cos.toml", vec![]),
+        ("scenarios/flight_088_flutter.toml", vec!["simulation.duration=3"]),
+        ("scenarios/case2_x030_d-1.5.toml", vec!["simulation.duration=2", "initial.pitch_deg=0.5"]),
+    ] {
+        let src = root().join(scenario);
+        let model_path = dir.path().join("m.toml");
+        let mut cmd = Command::new(exe());
+        cmd.args(["export-model", src.to_str().unwrap(), "--out", model_path.to_str().unwrap()]);
+        for s in &sets {
+            cmd.args(["--set", s]);
+        }
+        assert!(cmd.output().unwrap().status.success());
+        // The same scenario with [model] in place of [aircraft].
+        let text = std::fs::read_to_string(&src).unwrap();
+        let start = text.find("[aircraft]").unwrap();
+        let end = text[start..].find("\n[").map(|i| start + i + 1).unwrap();
+        let mut file_sc = format!("{}[model]\nfile = \"m.toml\"\n\n{}", &text[..start], &text[end..]);
+        // [initial] in the model's coordinates (w/l, h/l, theta and their rates).
+        if let Some(i0) = file_sc.find("[initial]") {
+            let i1 = file_sc[i0 + 1..].find("\n[").map_or(file_sc.len(), |i| i0 + 2 + i);
+            file_sc.replace_range(i0..i1, "");
+        }
+        let sets_ref: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let paper = flexfly::scenario::load(&src, &sets_ref).unwrap();
+        let x0 = flexfly::simulate::initial_state(&paper.initial, paper.aircraft.semi_span_len);
+        let names = ["w_l", "h_l", "theta", "w_l_rate", "h_l_rate", "theta_rate"];
+        file_sc.push_str("\n[initial]\n");
+        for (k, v) in names.iter().zip(x0.iter()) {
+            file_sc.push_str(&format!("{k} = {v:?}\n"));
+        }
+        let sc_path = dir.path().join("s.toml");
+        std::fs::write(&sc_path, &file_sc).unwrap();
+        let run = |s: &Path, csv: &Path, sets: &[&str]| {
+            let mut c = Command::new(exe());
+            c.args(["simulate", s.to_str().unwrap(), "-q", "--csv", csv.to_str().unwrap()]);
+            for x in sets {
+                c.args(["--set", x]);
+            }
+            let o = c.output().unwrap();
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        };
+        let (pa, fa) = (dir.path().join("p.csv"), dir.path().join("f.csv"));
+        run(&src, &pa, &sets);
+        let file_sets: Vec<&str> = sets.iter().copied().filter(|s| s.starts_with("simulation.")).collect();
+        run(&sc_path, &fa, &file_sets);
+        let (hp, rp) = read_csv(&pa);
+        let (hf, rf) = read_csv(&fa);
+        assert_eq!(rp.len(), rf.len(), "{scenario}: sample count");
+        let mut compared = 0;
+        for (ip, name) in hp.iter().enumerate() {
+            let Some(jf) = hf.iter().position(|h| h == name) else { continue };
+            compared += 1;
+            let peak = rp.iter().map(|r| r[ip].abs()).fold(0.0, f64::max).max(1e-300);
+            for (a, b) in rp.iter().zip(&rf) {
+                assert!((a[ip] - b[jf]).abs() <= 1e-9 * peak, "{scenario}: {name} at t = {}: {} vs {}", a[0], a[ip], b[jf]);
+            }
+        }
+        assert_eq!(compared, 9, "{scenario}: t_s, 7 outputs and the gust are common");
+    }
+}
+
+/// `export-model --npz` gives the same model as inline matrices.
+#[test]
+fn val_export_npz_equals_inline() {
+    let dir = tempfile::tempdir().unwrap();
+    let src = root().join("scenarios/case1_x045.toml");
+    let inline = dir.path().join("inline.toml");
+    let npz_toml = dir.path().join("npz.toml");
+    let npz = dir.path().join("paper.npz");
+    let run = |args: &[&str]| {
+        let o = Command::new(exe()).args(args).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    run(&["export-model", src.to_str().unwrap(), "--out", inline.to_str().unwrap()]);
+    run(&["export-model", src.to_str().unwrap(), "--out", npz_toml.to_str().unwrap(), "--npz", npz.to_str().unwrap()]);
+    assert!(std::fs::read_to_string(&npz_toml).unwrap().contains("\"paper.npz:A0\""));
+    let a = MatrixModel::load(&inline).unwrap();
+    let b = MatrixModel::load(&npz_toml).unwrap();
+    assert_eq!((a.mass, a.stiffness, a.a0, a.a1, a.a2, a.g0), (b.mass, b.stiffness, b.a0, b.a1, b.a2, b.g0));
+}
+
+/// Quartic coefficients (ascending) of det(M s^2 + C s + K) for 2 x 2 matrices.
+fn quartic2(m: &DMatrix<f64>, c: &DMatrix<f64>, k: &DMatrix<f64>) -> [f64; 5] {
+    let e = |i: usize, j: usize| [k[(i, j)], c[(i, j)], m[(i, j)]];
+    let mul = |a: [f64; 3], b: [f64; 3]| {
+        let mut r = [0.0; 5];
+        for (i, x) in a.iter().enumerate() {
+            for (j, y) in b.iter().enumerate() {
+                r[i + j] += x * y;
+            }
+        }
+        r
+    };
+    let (p, q) = (mul(e(0, 0), e(1, 1)), mul(e(0, 1), e(1, 0)));
+    [p[0] - q[0], p[1] - q[1], p[2] - q[2], p[3] - q[3], p[4] - q[4]]
+}
+
+/// The typical section's flutter speed from the Routh-Hurwitz criterion on its own quartic,
+/// built here from the model file's matrices and the Roger-form scaling, and its divergence
+/// speed in closed form: q_D = k_theta / (4 pi b^2 (1/2 + a)), i.e. U_D = sqrt(8) b omega_theta.
+#[test]
+fn val_typical_section_flutter_and_divergence() {
+    let mm = MatrixModel::load(&root().join("scenarios/models/typical_section.toml")).unwrap();
+    let (rho, b) = (1.225, mm.reference_length);
+    let h3 = |u: f64| {
+        let q = 0.5 * rho * u * u;
+        let c = &mm.damping - &mm.a1 * (0.5 * rho * u * b);
+        let k = &mm.stiffness - &mm.a0 * q;
+        let a = quartic2(&mm.mass, &c, &k);
+        a[1] * a[2] * a[3] - a[0] * a[3] * a[3] - a[4] * a[1] * a[1]
+    };
+    // Bracket and bisect the Hurwitz determinant's first sign change.
+    let (mut lo, mut hi) = (1.0, 1.0);
+    while h3(hi) > 0.0 {
+        lo = hi;
+        hi += 0.5;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if h3(mid) > 0.0 { lo = mid } else { hi = mid }
+    }
+    let u_f = 0.5 * (lo + hi);
+    let st = general::stability(&mm, rho, 0.5, 75.0, 300).unwrap();
+    let f = st.flutter.iter().find(|f| f.onset).expect("flutter");
+    assert!(rel(f.speed, u_f) < 1e-9, "flutter {} vs Routh-Hurwitz {}", f.speed, u_f);
+    assert_eq!(f.mode, "pitch");
+    let u_d = 8f64.sqrt() * b * 50.0;
+    let d = st.divergence.iter().find(|d| d.onset).expect("divergence");
+    assert!(rel(d.speed, u_d) < 1e-9, "divergence {} vs {}", d.speed, u_d);
+    assert_eq!(st.critical, "flutter");
+}
+
+/// A random stable model of n coordinates: M = I + R R^T / (4n), K = diag(omega_i^2) plus a
+/// small symmetric coupling, Rayleigh damping, and a mild aerodynamic stiffness and damping.
+fn random_model(n: usize, seed: u64) -> String {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let r = DMatrix::from_fn(n, n, |_, _| rng.random_range(-1.0..1.0));
+    let m = DMatrix::identity(n, n) + &r * r.transpose() / (4.0 * n as f64);
+    let mut k = DMatrix::from_fn(n, n, |i, j| if i == j { (5.0 + 3.0 * i as f64).powi(2) } else { 0.0 });
+    for i in 0..n {
+        for j in 0..i {
+            let x = rng.random_range(-1.0..1.0);
+            k[(i, j)] = x;
+            k[(j, i)] = x;
+        }
+    }
+    let c = &m * 0.4 + &k * 2e-3;
+    let a0 = DMatrix::from_fn(n, n, |_, _| rng.random_range(-0.05..0.05));
+    let a1 = DMatrix::from_fn(n, n, |i, j| if i == j { -0.5 } else { rng.random_range(-0.02..0.02) });
+    let mat = |m: &DMatrix<f64>| format!("[{}]", (0..n).map(|i| format!("[{}]", m.row(i).iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))).collect::<Vec<_>>().join(", "));
+    let dofs: Vec<String> = (0..n).map(|i| format!("\"q{i}\"")).collect();
+    format!(
+        "name = \"random {n}\"\nunits = \"si\"\nreference_length = 1.0\ndofs = [{}]\n[structure]\nmass = {}\ndamping = {}\nstiffness = {}\n[aero]\nA0 = {}\nA1 = {}\n",
+        dofs.join(", "),
+        mat(&m),
+        mat(&c),
+        mat(&k),
+        mat(&a0),
+        mat(&a1)
+    )
+}
+
+struct Collect(Vec<(f64, Vec<f64>)>);
+impl flexfly::sim::general::Observer for Collect {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), flexfly::Error> {
+        for (k, t) in t_s.iter().enumerate() {
+            self.0.push((*t, values[k * channels..(k + 1) * channels].to_vec()));
+        }
+        Ok(())
+    }
+}
+
+/// n = 20 and 50: the integrated free response equals expm(A t) x0 to 1e-8.
+#[test]
+fn val_random_models_against_matrix_exponential() {
+    let dir = tempfile::tempdir().unwrap();
+    for (n, seed) in [(20usize, 1u64), (50, 2)] {
+        std::fs::write(dir.path().join("m.toml"), random_model(n, seed)).unwrap();
+        let init: Vec<String> = (0..n).map(|i| format!("q{i} = {:?}", 0.01 * ((i * 7 % 5) as f64 - 2.0))).collect();
+        let sc_text = format!("[model]\nfile = \"m.toml\"\n[flight]\nspeed = 10.0\ndensity = 1.0\n[initial]\n{}\n[simulation]\nduration = 2.0\nrtol = 1e-10\natol = 1e-13\n", init.join("\n"));
+        let sc_path = dir.path().join("s.toml");
+        std::fs::write(&sc_path, sc_text).unwrap();
+        let sc = flexfly::scenario::load(&sc_path, &[]).unwrap();
+        let p = flexfly::sim::general::prepare(&sc).unwrap();
+        let mut obs = Collect(Vec::new());
+        flexfly::sim::general::run(&sc, &p, &mut [&mut obs], &mut |_| {}).unwrap();
+        let x0 = p.x0.clone();
+        let scale = x0.amax();
+        for t in [0.25, 1.0, 2.0] {
+            let k = (t * 1000.0) as usize;
+            let (tk, row) = &obs.0[k];
+            assert!((tk - t).abs() < 1e-12);
+            let exact: DVector<f64> = (&p.sys.a * *tk).exp() * &x0;
+            for i in 0..2 * n {
+                assert!((row[i] - exact[i]).abs() <= 1e-8 * scale, "n = {n}, t = {t}: state {i}: {} vs {}", row[i], exact[i]);
+            }
+        }
+        // And its eigenvalues all decay (the model is stable), as the stability analysis says.
+        let (_, sys) = general::system_at(p.model as &dyn Aeroelastic, 1.0, 10.0).unwrap();
+        assert!(general::eigenvalues(&sys).unwrap().iter().all(|e| e.re < 0.0));
+        let _ = FlightPoint { speed: 10.0, density: 1.0 };
+    }
+}
