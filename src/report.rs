@@ -291,32 +291,27 @@ fn locus_csv_block(points: &[LocusPoint]) -> Vec<u8> {
     out
 }
 
-/// Streams simulation samples into a CSV file (moved into place only when finished, so an
-/// existing file is never left half-written). Floats use Rust's shortest round-trip form.
-pub struct CsvObserver {
+/// A CSV streamed into a temporary file beside its target and moved into place only by
+/// [`finish`](Self::finish), so an existing file is never left half-written.
+pub struct AtomicCsv {
     path: std::path::PathBuf,
-    /// Indices into `CHANNELS` written after `t_s`, in order.
-    columns: Vec<usize>,
     tmp: Option<tempfile::NamedTempFile>,
     writer: std::io::BufWriter<std::fs::File>,
 }
 
-impl CsvObserver {
-    /// A CSV of `t_s` and `channels` (None: all of `CHANNELS`), written to a temporary file
-    /// beside `path` and moved into place by [`finish`](Self::finish).
-    pub fn create(path: &Path, units: Units, channels: Option<&[Channel]>) -> Result<Self, Error> {
-        let ctx = || format!("cannot write {}", path.display());
+impl AtomicCsv {
+    /// Creates the temporary file and writes the header row.
+    pub fn create(path: &Path, header: &[String]) -> Result<Self, Error> {
         let tmp = temp_beside(path, ".csv.tmp")?;
-        let file = tmp.reopen().map_err(|e| Error::Io { context: ctx(), source: e })?;
-        let mut writer = std::io::BufWriter::with_capacity(1 << 16, file);
-        let columns: Vec<usize> = match channels {
-            Some(list) => list.iter().filter_map(|c| CHANNELS.iter().position(|k| k == c)).collect(),
-            None => (0..CHANNELS.len()).collect(),
-        };
-        let mut header = vec!["t_s".to_string()];
-        header.extend(columns.iter().map(|&i| CHANNELS[i].column(units)));
-        writeln!(writer, "{}", header.join(",")).map_err(|e| Error::Io { context: ctx(), source: e })?;
-        Ok(CsvObserver { path: path.to_path_buf(), columns, tmp: Some(tmp), writer })
+        let file = tmp.reopen().map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e })?;
+        let mut out = AtomicCsv { path: path.to_path_buf(), tmp: Some(tmp), writer: std::io::BufWriter::with_capacity(1 << 16, file) };
+        out.write_line(format!("{}\n", header.join(",")).as_bytes())?;
+        Ok(out)
+    }
+
+    /// Writes one line (with its newline).
+    pub fn write_line(&mut self, line: &[u8]) -> Result<(), Error> {
+        self.writer.write_all(line).map_err(|e| Error::Io { context: format!("cannot write {}", self.path.display()), source: e })
     }
 
     /// Flushes and moves the file into place.
@@ -327,6 +322,33 @@ impl CsvObserver {
             tmp.persist(&self.path).map_err(|e| Error::Io { context: ctx, source: e.error })?;
         }
         Ok(())
+    }
+}
+
+/// Streams simulation samples into a CSV file (moved into place only when finished, so an
+/// existing file is never left half-written). Floats use Rust's shortest round-trip form.
+pub struct CsvObserver {
+    /// Indices into `CHANNELS` written after `t_s`, in order.
+    columns: Vec<usize>,
+    out: AtomicCsv,
+}
+
+impl CsvObserver {
+    /// A CSV of `t_s` and `channels` (None: all of `CHANNELS`), written to a temporary file
+    /// beside `path` and moved into place by [`finish`](Self::finish).
+    pub fn create(path: &Path, units: Units, channels: Option<&[Channel]>) -> Result<Self, Error> {
+        let columns: Vec<usize> = match channels {
+            Some(list) => list.iter().filter_map(|c| CHANNELS.iter().position(|k| k == c)).collect(),
+            None => (0..CHANNELS.len()).collect(),
+        };
+        let mut header = vec!["t_s".to_string()];
+        header.extend(columns.iter().map(|&i| CHANNELS[i].column(units)));
+        Ok(CsvObserver { columns, out: AtomicCsv::create(path, &header)? })
+    }
+
+    /// Flushes and moves the file into place.
+    pub fn finish(self) -> Result<(), Error> {
+        self.out.finish()
     }
 }
 
@@ -345,7 +367,7 @@ impl Observer for CsvObserver {
                 line.extend_from_slice(fmt_f64(&mut fmt, v).as_bytes());
             }
             line.push(b'\n');
-            self.writer.write_all(&line).map_err(|e| Error::Io { context: format!("cannot write {}", self.path.display()), source: e })?;
+            self.out.write_line(&line)?;
         }
         Ok(())
     }

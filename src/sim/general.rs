@@ -4,7 +4,6 @@
 //!
 //! Lag and gust states start at zero: the aircraft at rest in the air before the disturbance.
 
-use std::io::Write;
 use std::path::Path;
 
 use nalgebra::{DMatrix, DVector};
@@ -152,30 +151,16 @@ pub trait Observer {
 }
 
 /// CSV of `t_s` and every channel, written beside the target and moved into place on finish.
-pub struct CsvWriter {
-    path: std::path::PathBuf,
-    tmp: Option<tempfile::NamedTempFile>,
-    writer: std::io::BufWriter<std::fs::File>,
-}
+pub struct CsvWriter(crate::report::AtomicCsv);
 
 impl CsvWriter {
     pub fn create(path: &Path, p: &Prepared) -> Result<Self, Error> {
-        let ctx = || format!("cannot write {}", path.display());
-        let tmp = crate::report::temp_beside(path, ".csv.tmp")?;
-        let file = tmp.reopen().map_err(|e| Error::Io { context: ctx(), source: e })?;
-        let mut writer = std::io::BufWriter::with_capacity(1 << 16, file);
         let header: Vec<String> = std::iter::once("t_s".to_string()).chain(p.channels.iter().map(|c| c.column.clone())).collect();
-        writeln!(writer, "{}", header.join(",")).map_err(|e| Error::Io { context: ctx(), source: e })?;
-        Ok(CsvWriter { path: path.to_path_buf(), tmp: Some(tmp), writer })
+        Ok(CsvWriter(crate::report::AtomicCsv::create(path, &header)?))
     }
 
-    pub fn finish(mut self) -> Result<(), Error> {
-        let ctx = format!("cannot write {}", self.path.display());
-        self.writer.flush().map_err(|e| Error::Io { context: ctx.clone(), source: e })?;
-        if let Some(tmp) = self.tmp.take() {
-            tmp.persist(&self.path).map_err(|e| Error::Io { context: ctx, source: e.error })?;
-        }
-        Ok(())
+    pub fn finish(self) -> Result<(), Error> {
+        self.0.finish()
     }
 }
 
@@ -191,7 +176,7 @@ impl Observer for CsvWriter {
                 line.extend_from_slice(crate::report::fmt_f64(&mut fmt, *v).as_bytes());
             }
             line.push(b'\n');
-            self.writer.write_all(&line).map_err(|e| Error::Io { context: format!("cannot write {}", self.path.display()), source: e })?;
+            self.0.write_line(&line)?;
         }
         Ok(())
     }
