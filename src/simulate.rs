@@ -157,6 +157,23 @@ pub struct RunSettings {
     pub units: Units,
 }
 
+impl RunSettings {
+    /// The settings of a run of `sim` at speed V [ft/s | m/s] and density rho.
+    pub fn new(sim: &crate::scenario::Simulation, speed: f64, speed_ratio: Option<f64>, density: f64, units: Units) -> Self {
+        RunSettings {
+            method: sim.method.name().into(),
+            rtol: sim.rtol,
+            atol: sim.atol,
+            output_rate_hz: sim.output_rate_hz,
+            duration_s: sim.duration_s,
+            speed,
+            speed_ratio,
+            density,
+            units,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct SimReport {
     pub scenario: String,
@@ -348,17 +365,7 @@ pub fn run_from(
     Ok(SimReport {
         scenario: sc.name.clone(),
         paper: true,
-        settings: RunSettings {
-            method: sim.method.name().into(),
-            rtol: sim.rtol,
-            atol: sim.atol,
-            output_rate_hz: sim.output_rate_hz,
-            duration_s: sim.duration_s,
-            speed: p.speed,
-            speed_ratio: Some(p.speed / p.model.v_dc),
-            density: sc.flight.density,
-            units,
-        },
+        settings: RunSettings::new(sim, p.speed, Some(p.speed / p.model.v_dc), sc.flight.density, units),
         samples: count,
         t_end_s: t_end,
         stop,

@@ -287,17 +287,7 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
     Ok(SimReport {
         scenario: sc.name.clone(),
         paper: false,
-        settings: RunSettings {
-            method: sim.method.name().into(),
-            rtol: sim.rtol,
-            atol: sim.atol,
-            output_rate_hz: sim.output_rate_hz,
-            duration_s: sim.duration_s,
-            speed: p.speed,
-            speed_ratio: p.model.reference_speed.map(|r| p.speed / r),
-            density: p.density,
-            units: p.model.units,
-        },
+        settings: RunSettings::new(sim, p.speed, p.model.reference_speed.map(|r| p.speed / r), p.density, p.model.units),
         samples: count,
         t_end_s: t_end,
         stop,
