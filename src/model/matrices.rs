@@ -263,6 +263,29 @@ impl Loader<'_> {
         Ok(())
     }
 
+    /// `section.lag_poles` (checked) paired with `section.lag`, one term each read by `read`.
+    fn lag_terms<T>(
+        &mut self,
+        section: &str,
+        expected: &str,
+        found: &str,
+        poles: Option<Vec<f64>>,
+        values: Option<Vec<toml::Value>>,
+        read: impl Fn(&mut Self, &str, &toml::Value) -> Result<T, ScenarioError>,
+    ) -> Result<Vec<(f64, T)>, ScenarioError> {
+        let poles = poles.unwrap_or_default();
+        self.poles(&format!("{section}.lag_poles"), &poles)?;
+        let values = values.unwrap_or_default();
+        if values.len() != poles.len() {
+            return Err(self.invalid(&format!("{section}.lag"), &format!("{expected} ({})", poles.len()), format!("{} {found}", values.len())));
+        }
+        let mut out = Vec::with_capacity(poles.len());
+        for (j, (g, v)) in poles.iter().zip(&values).enumerate() {
+            out.push((*g, read(self, &format!("{section}.lag[{j}]"), v)?));
+        }
+        Ok(out)
+    }
+
     fn check(mut self, raw: RawModel) -> Result<MatrixModel, ScenarioError> {
         let units = match raw.units.as_deref() {
             None | Some("us") => Units::Us,
@@ -314,29 +337,11 @@ impl Loader<'_> {
         let a0 = self.matrix("aero.A0", aero.a0.as_ref(), n)?;
         let a1 = self.matrix("aero.A1", aero.a1.as_ref(), n)?;
         let a2 = self.matrix("aero.A2", aero.a2.as_ref(), n)?;
-        let poles = aero.lag_poles.unwrap_or_default();
-        self.poles("aero.lag_poles", &poles)?;
-        let lag_values = aero.lag.unwrap_or_default();
-        if lag_values.len() != poles.len() {
-            return Err(self.invalid("aero.lag", &format!("one n x n matrix per lag pole ({})", poles.len()), format!("{} matrices", lag_values.len())));
-        }
-        let mut lags = Vec::new();
-        for (j, (g, v)) in poles.iter().zip(&lag_values).enumerate() {
-            lags.push((*g, self.matrix(&format!("aero.lag[{j}]"), Some(v), n)?));
-        }
+        let lags = self.lag_terms("aero", "one n x n matrix per lag pole", "matrices", aero.lag_poles, aero.lag, |l, key, v| l.matrix(key, Some(v), n))?;
 
         let gust = raw.gust.unwrap_or_default();
         let g0 = self.vector("gust.G0", gust.g0.as_ref(), n)?;
-        let gpoles = gust.lag_poles.unwrap_or_default();
-        self.poles("gust.lag_poles", &gpoles)?;
-        let glag_values = gust.lag.unwrap_or_default();
-        if glag_values.len() != gpoles.len() {
-            return Err(self.invalid("gust.lag", &format!("one n-vector per gust lag pole ({})", gpoles.len()), format!("{} vectors", glag_values.len())));
-        }
-        let mut gust_lags = Vec::new();
-        for (j, (g, v)) in gpoles.iter().zip(&glag_values).enumerate() {
-            gust_lags.push((*g, self.vector(&format!("gust.lag[{j}]"), Some(v), n)?));
-        }
+        let gust_lags = self.lag_terms("gust", "one n-vector per gust lag pole", "vectors", gust.lag_poles, gust.lag, |l, key, v| l.vector(key, Some(v), n))?;
 
         let mut outputs: Vec<OutputDef> = Vec::new();
         for (i, o) in raw.output.unwrap_or_default().into_iter().enumerate() {
