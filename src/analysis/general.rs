@@ -226,6 +226,7 @@ fn unique_labels(roots: &mut [GRoot]) {
 }
 
 /// Tracks roots over increasing speeds from a low-speed labelling.
+#[derive(Clone)]
 pub struct GTracker<'a> {
     model: &'a dyn Aeroelastic,
     rho: f64,
@@ -362,14 +363,18 @@ fn bisect(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut 
 /// The largest real part of the oscillatory (non-zero, non-lag) roots, and that root.
 fn flutter_margin(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(f64, C64), NumericError> {
     let (_, sys) = system_at(model, rho, v)?;
-    let ev = eigenvalues(&sys)?;
+    Ok(margin(&eigenvalues(&sys)?))
+}
+
+/// The largest real part among the oscillatory roots of `ev` that are not at s = 0, and that root.
+fn margin(ev: &[C64]) -> (f64, C64) {
     let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let best = ev
         .iter()
         .filter(|e| e.norm() > ZERO_TOL * scale && e.im.abs() > 1e-9 * scale)
         .max_by(|a, b| a.re.total_cmp(&b.re))
         .copied();
-    Ok(best.map_or((f64::NEG_INFINITY, C64::new(0.0, 0.0)), |e| (e.re, e)))
+    best.map_or((f64::NEG_INFINITY, C64::new(0.0, 0.0)), |e| (e.re, e))
 }
 
 /// c_r of P(s) = det D(s) prod_j (s + r_j)^n, up to a positive factor: the DFT of P on a
@@ -419,36 +424,36 @@ fn divergence_coefficient(model: &dyn Aeroelastic, rho: f64, v: f64, r: usize, r
 pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<GStability, NumericError> {
     let steps = steps.max(2);
     let grid: Vec<f64> = (0..=steps).map(|i| v0 + (v1 - v0) * i as f64 / steps as f64).collect();
-    let low = roots_at(model, rho, v0)?;
+    let ratio = |v: f64| model.reference_speed().map(|r| v / r);
+    // One eigen solve per grid speed: the tracker's roots give the flutter margin too.
+    let mut tracker = GTracker::new(model, rho, label_speed(model, v0))?;
+    let low = tracker.advance(v0)?.to_vec();
+    let lambdas = |roots: &[GRoot]| roots.iter().map(|x| x.lambda).collect::<Vec<_>>();
     let r = low.iter().filter(|x| x.kind == RootKind::Zero).count();
     let radius = {
         let mut mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
         mags.sort_by(f64::total_cmp);
         1e-3 * mags.get(mags.len() / 2).copied().unwrap_or(1.0)
     };
-    let ratio = |v: f64| model.reference_speed().map(|r| v / r);
-    let mut tracker = GTracker::new(model, rho, label_speed(model, v0))?;
-    tracker.advance(v0)?;
     let mut flutter = Vec::new();
     let mut divergence = Vec::new();
-    let (mut g_prev, _) = flutter_margin(model, rho, v0)?;
+    let (mut g_prev, _) = margin(&lambdas(&low));
     let mut c_prev = divergence_coefficient(model, rho, v0, r, radius)?;
     let c_low = c_prev;
     let mut v_prev = v0;
     for &v in &grid[1..] {
-        let (g, _) = flutter_margin(model, rho, v)?;
+        let below = tracker.clone();
+        let (g, _) = margin(&lambdas(tracker.advance(v)?));
         if g.is_finite() && g_prev.is_finite() && (g > 0.0) != (g_prev > 0.0) {
             let mut f = |x: f64| flutter_margin(model, rho, x).map(|m| m.0);
             let vc = bisect(&mut f, v_prev, v, g_prev)?;
             let (gc, root) = flutter_margin(model, rho, vc)?;
             // A pair that turned real makes the margin jump; only a true crossing counts.
             if gc.abs() <= 1e-6 * root.norm() {
-                let roots = tracker.advance(vc)?;
-                let mode = roots
-                    .iter()
-                    .filter(|x| x.lambda.im >= 0.0)
-                    .min_by(|a, b| (a.lambda - root.conj()).norm().min((a.lambda - root).norm()).total_cmp(&(b.lambda - root).norm().min((b.lambda - root.conj()).norm())))
-                    .map_or_else(String::new, |x| x.label.clone());
+                // Labels at the crossing, tracked from the grid speed below it.
+                let mut at = below;
+                let dist = |x: &GRoot| (x.lambda - root).norm().min((x.lambda - root.conj()).norm());
+                let mode = at.advance(vc)?.iter().filter(|x| x.lambda.im >= 0.0).min_by(|a, b| dist(a).total_cmp(&dist(b))).map_or_else(String::new, |x| x.label.clone());
                 let omega = root.im.abs();
                 flutter.push(GFlutter {
                     speed: vc,
@@ -470,7 +475,6 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
             let onset = (c > 0.0) != (c_low > 0.0);
             divergence.push(GDivergence { speed: vc, speed_ratio: ratio(vc), onset });
         }
-        tracker.advance(v)?;
         g_prev = g;
         c_prev = c;
         v_prev = v;
