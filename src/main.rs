@@ -506,10 +506,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             let model = flexfly::model::Model::from_scenario(&sc);
             let mm = flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name);
-            // The .npz path as the TOML refers to it: relative to the model file's directory.
+            // The .npz as the TOML names it: relative to the model file when beside it.
             let rel = npz.as_ref().map(|p| {
-                let same_dir = p.parent().map(|d| d.as_os_str().is_empty()).unwrap_or(true) && out.parent().map(|d| d.as_os_str().is_empty()).unwrap_or(true) || p.parent() == out.parent();
-                if same_dir {
+                if p.parent() == out.parent() {
                     p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default()
                 } else {
                     std::path::absolute(p).map(|a| a.display().to_string()).unwrap_or_else(|_| p.display().to_string())

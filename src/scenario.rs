@@ -331,6 +331,7 @@ impl Default for Detection {
 }
 
 /// Which model a scenario flies.
+#[derive(Clone, PartialEq)]
 pub enum Plant {
     /// The paper aircraft of `Scenario::aircraft`.
     Paper,
@@ -347,25 +348,6 @@ impl std::fmt::Debug for Plant {
         match self {
             Plant::Paper => write!(f, "Paper"),
             Plant::File { model, initial } => write!(f, "File({}, {initial:?})", model.source.display()),
-        }
-    }
-}
-
-impl PartialEq for Plant {
-    fn eq(&self, other: &Self) -> bool {
-        match (self, other) {
-            (Plant::Paper, Plant::Paper) => true,
-            (Plant::File { model: a, initial: x }, Plant::File { model: b, initial: y }) => std::sync::Arc::ptr_eq(a, b) && x == y || (**a == **b && x == y),
-            _ => false,
-        }
-    }
-}
-
-impl Clone for Plant {
-    fn clone(&self) -> Self {
-        match self {
-            Plant::Paper => Plant::Paper,
-            Plant::File { model, initial } => Plant::File { model: model.clone(), initial: initial.clone() },
         }
     }
 }
@@ -736,7 +718,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             return Err(c.invalid("simulation.method", "\"dopri5\", \"dop853\" or \"rk4\"", format!("\"{other}\"")));
         }
     };
-    let simulation = Simulation {
+    let mut simulation = Simulation {
         duration_s: c.positive("simulation.duration", rs.duration.unwrap_or(d.duration_s))?,
         output_rate_hz: c.positive("simulation.output_rate", rs.output_rate.unwrap_or(d.output_rate_hz))?,
         method,
@@ -750,7 +732,6 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         )?,
         limits: Vec::new(),
     };
-    let mut simulation = simulation;
     if let Some(t) = rs.limit {
         let names: Vec<String> = match &plant {
             Plant::File { model, .. } => model.outputs.iter().map(|o| o.name.clone()).chain(model.dofs.iter().cloned()).collect(),

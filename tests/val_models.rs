@@ -8,7 +8,7 @@ use std::process::Command;
 
 use flexfly::analysis::general;
 use flexfly::model::matrices::{self, MatrixModel};
-use flexfly::model::{Aeroelastic, FlightPoint, Model};
+use flexfly::model::{Aeroelastic, Model};
 use flexfly::stability::{self, SearchOptions};
 use nalgebra::{DMatrix, DVector};
 
@@ -293,6 +293,5 @@ fn val_random_models_against_matrix_exponential() {
         // And its eigenvalues all decay (the model is stable), as the stability analysis says.
         let (_, sys) = general::system_at(p.model as &dyn Aeroelastic, 1.0, 10.0).unwrap();
         assert!(general::eigenvalues(&sys).unwrap().iter().all(|e| e.re < 0.0));
-        let _ = FlightPoint { speed: 10.0, density: 1.0 };
     }
 }

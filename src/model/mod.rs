@@ -99,25 +99,6 @@ pub struct GeometryDef {
     pub shapes: Vec<DMatrix<f64>>,
 }
 
-impl GeometryDef {
-    /// The deformed points for coordinates xi, displacements scaled by `exaggerate`.
-    pub fn deformed(&self, xi: &[f64], exaggerate: f64) -> Vec<[f64; 3]> {
-        self.points
-            .iter()
-            .enumerate()
-            .map(|(p, x0)| {
-                let mut x = *x0;
-                for (shape, q) in self.shapes.iter().zip(xi) {
-                    for (a, xa) in x.iter_mut().enumerate() {
-                        *xa += exaggerate * q * shape[(p, a)];
-                    }
-                }
-                x
-            })
-            .collect()
-    }
-}
-
 /// A linear aeroelastic model: n generalized coordinates, their second-order system at any
 /// flight condition, physical outputs and (optionally) geometry and a reference speed.
 pub trait Aeroelastic: Send + Sync {

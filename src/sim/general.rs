@@ -13,7 +13,7 @@ use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
 use crate::integrate::{self, Flow, Grid, Settings};
 use crate::model::matrices::MatrixModel;
-use crate::model::{Aeroelastic, FlightPoint, SecondOrder};
+use crate::model::{Aeroelastic, FlightPoint};
 use crate::scenario::{Plant, Scenario, SpeedSpec};
 use crate::sim::assembly::LinearSystem;
 use crate::simulate::{Peak, RunSettings, SimReport, StopReason};
@@ -34,7 +34,6 @@ pub struct Prepared<'a> {
     pub model: &'a MatrixModel,
     pub speed: f64,
     pub density: f64,
-    pub so: SecondOrder,
     pub sys: LinearSystem,
     /// DOFs, their rates, the model's outputs, then the gust.
     pub channels: Vec<Channel>,
@@ -50,15 +49,6 @@ pub fn speed_of(model: &MatrixModel, spec: SpeedSpec) -> f64 {
         SpeedSpec::Speed(v) => v,
         SpeedSpec::Ratio(r) => r * model.reference_speed.unwrap_or(f64::NAN),
     }
-}
-
-/// The channel list of a model file (DOFs, rates, outputs, gust), without a system.
-pub fn channel_names(model: &MatrixModel) -> Vec<(String, String)> {
-    let mut out: Vec<(String, String)> = model.dofs.iter().map(|d| (d.clone(), String::new())).collect();
-    out.extend(model.dofs.iter().map(|d| (format!("{d}_rate"), "1/s".to_string())));
-    out.extend(model.outputs.iter().map(|o| (o.name.clone(), o.unit.clone())));
-    out.push(("gust".into(), model.units.speed().into()));
-    out
 }
 
 pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
@@ -94,7 +84,7 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
     for (i, v) in initial.iter().enumerate() {
         x0[i] = *v;
     }
-    Ok(Prepared { model, speed, density, so, sys, channels, monitor, monitor_order, x0 })
+    Ok(Prepared { model, speed, density, sys, channels, monitor, monitor_order, x0 })
 }
 
 /// Monitor rows: the coordinates and rates of (I - P0) x, P0 the spectral projector onto the
