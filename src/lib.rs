@@ -6,8 +6,8 @@
 
 pub mod analysis;
 pub mod atmosphere;
-pub mod detect;
 pub mod eigen;
+pub mod ident;
 pub mod inputs;
 pub mod integrate;
 pub mod error;
@@ -20,9 +20,8 @@ pub mod simulate;
 pub mod stability;
 pub mod statespace;
 pub mod sweep;
-pub mod sysid;
 pub mod units;
-pub mod validate;
 pub mod viz;
 
+pub use ident::{detect, sysid, validate};
 pub use error::{Error, NumericError, ScenarioError};

@@ -76,12 +76,30 @@ impl SweepOutputs {
     }
 
     /// Writes the CSV and the figure, if asked for.
-    fn write(&self, result: &flexfly::sweep::SweepResult) -> Result<(), Error> {
+    fn write(&self, result: &flexfly::sweep::Sweep) -> Result<(), Error> {
+        use flexfly::sweep::Sweep;
         if let Some(p) = &self.csv {
-            report::sweep::write_csv(result, p)?;
+            match result {
+                Sweep::Paper(r) => report::sweep::write_csv(r, p)?,
+                Sweep::File(r) => report::sweep::write_csv(r, p)?,
+            }
         }
         if let Some(p) = &self.plot {
-            flexfly::plot::sweep(result, self.plot_static_margin, p)?;
+            match result {
+                Sweep::Paper(r) => flexfly::plot::sweep(r, self.plot_static_margin, p)?,
+                Sweep::File(_) => return Err(Error::Usage("--plot of a sweep is available for the paper aircraft only so far, not for model files ([model] file); use --csv".into())),
+            }
+        }
+        Ok(())
+    }
+
+    /// Refuses, before any work, what this sweep's model cannot give.
+    fn check_model(&self, file_model: bool) -> Result<(), Error> {
+        if file_model && self.plot.is_some() {
+            return Err(Error::Usage("--plot of a sweep is available for the paper aircraft only so far, not for model files ([model] file); use --csv".into()));
+        }
+        if file_model && self.plot_static_margin {
+            return Err(Error::Usage("--plot-static-margin: model files have no static margin (it is the paper aircraft's)".into()));
         }
         Ok(())
     }
@@ -294,6 +312,15 @@ fn progress_bar(total: u64, quiet: bool, what: &str) -> Option<indicatif::Progre
     })
 }
 
+/// The simulated-time progress bar (0..1000), on a terminal only.
+fn sim_progress_bar(quiet: bool) -> Option<indicatif::ProgressBar> {
+    (!quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
+        let b = indicatif::ProgressBar::new(1000);
+        b.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% simulated, eta {eta}").unwrap());
+        b
+    })
+}
+
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Modes { scenario, speed_ratio, speed, json, animate, plot, mode, exaggerate, rerun } => {
@@ -422,9 +449,6 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if !(tolerance > 0.0 && window > 0.0) {
                 return Err(Error::Usage(format!("--tolerance/--window: expected positive numbers, found {tolerance}, {window}")).into());
             }
-            if sc.model_file().is_some() {
-                return Err(file_model_unsupported("validate"));
-            }
             let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, ..Default::default() };
             let v = flexfly::validate::validate(&sc, &opts)?;
             let fs = if flutter_search { Some(flexfly::validate::flutter_search(&sc, 0.1, 2.0, 38, 1e-4, &opts)?) } else { None };
@@ -453,9 +477,8 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             outputs.check()?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
-            if template.instantiate(&[])?.model_file().is_some() {
-                return Err(file_model_unsupported("sweep"));
-            }
+            let file_model = template.instantiate(&[])?.model_file().is_some();
+            outputs.check_model(file_model)?;
             let spec = flexfly::sweep::SweepSpec {
                 axis: flexfly::sweep::Axis { key: param, from, to, steps },
                 axis2: param2.map(|key| flexfly::sweep::Axis { key, from: from2.unwrap_or(0.0), to: to2.unwrap_or(0.0), steps: steps2 }),
@@ -468,19 +491,23 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     b.inc(1);
                 }
             };
-            let result = flexfly::sweep::run(&template, &spec, shard, &tick)?;
+            let result = flexfly::sweep::run_any(&template, &spec, shard, &tick)?;
             if let Some(b) = bar {
                 b.finish_and_clear();
             }
             outputs.write(&result)?;
-            if json || outputs.out.is_some() || shard != flexfly::sweep::Shard::WHOLE {
-                emit_json(&report::sweep::to_json(&result), outputs.out.as_ref())?;
+            let as_json = json || outputs.out.is_some() || shard != flexfly::sweep::Shard::WHOLE;
+            let (doc, text, failed, total) = match &result {
+                flexfly::sweep::Sweep::Paper(r) => (report::sweep::to_json(r), report::sweep::to_text(r), r.points.iter().filter(|p| p.result.is_err()).count(), r.points.len()),
+                flexfly::sweep::Sweep::File(r) => (report::sweep::to_json(r), report::sweep::to_text(r), r.points.iter().filter(|p| p.result.is_err()).count(), r.points.len()),
+            };
+            if as_json {
+                emit_json(&doc, outputs.out.as_ref())?;
             } else {
-                print!("{}", report::sweep::to_text(&result));
+                print!("{text}");
             }
-            let failed = result.points.iter().filter(|p| p.result.is_err()).count();
             if failed > 0 {
-                eprintln!("error: {failed} of {} points failed (see their `error` entries)", result.points.len());
+                eprintln!("error: {failed} of {total} points failed (see their `error` entries)");
                 return Ok(ExitCode::from(1));
             }
         }
@@ -494,8 +521,15 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 docs.push((name, v));
             }
             let merged = report::sweep::merge(&docs)?;
+            let file_model = report::sweep::is_file_sweep(&merged);
+            outputs.check_model(file_model)?;
             if outputs.csv.is_some() || outputs.plot.is_some() {
-                outputs.write(&report::sweep::from_json(&merged)?)?;
+                let result = if file_model {
+                    flexfly::sweep::Sweep::File(report::sweep::from_json(&merged)?)
+                } else {
+                    flexfly::sweep::Sweep::Paper(report::sweep::from_json(&merged)?)
+                };
+                outputs.write(&result)?;
             }
             emit_json(&merged, outputs.out.as_ref())?;
         }
@@ -531,6 +565,59 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 flexfly::plot::check_path(p)?;
             }
             let sc = load(&scenario, &cli.set)?;
+            if sc.model_file().is_some() {
+                let p = flexfly::sim::general::prepare(&sc)?;
+                let selected = channels
+                    .iter()
+                    .map(|n| {
+                        p.channels.iter().position(|c| c.name == n.trim()).ok_or_else(|| {
+                            let names: Vec<&str> = p.channels.iter().map(|c| c.name.as_str()).collect();
+                            Error::Usage(format!("--channels: expected channel names among {}, found `{n}`", names.join(", ")))
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                // Open every sink before any work, so a bad path or an absent viewer fails first.
+                let mut csv_w = csv.as_ref().map(|path| flexfly::sim::general::CsvWriter::create(path, &p, (!selected.is_empty()).then_some(selected.as_slice()))).transpose()?;
+                let mut rr = rerun.sink().map(|s| viz::FileRecorder::new(&s, &sc, &p, exaggerate)).transpose()?;
+                let mut plot_obs = plot.as_ref().map(|_| flexfly::plot::FilePlotObserver::new((sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize));
+                let bar = sim_progress_bar(quiet || json);
+                let mut progress = |f: f64| {
+                    if let Some(b) = &bar {
+                        b.set_position((f * 1000.0) as u64);
+                    }
+                };
+                let result = {
+                    let mut obs: Vec<&mut dyn flexfly::sim::general::Observer> = Vec::new();
+                    if let Some(c) = csv_w.as_mut() {
+                        obs.push(c);
+                    }
+                    if let Some(r) = rr.as_mut() {
+                        obs.push(r);
+                    }
+                    if let Some(o) = plot_obs.as_mut() {
+                        obs.push(o);
+                    }
+                    flexfly::sim::general::run(&sc, &p, &mut obs, &mut progress)
+                };
+                if let Some(b) = bar {
+                    b.finish_and_clear();
+                }
+                let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
+                let report = result?;
+                if let Some(c) = csv_w {
+                    c.finish()?;
+                }
+                rr_done?;
+                if let (Some(path), Some(o)) = (&plot, plot_obs) {
+                    o.finish(&report, &p, path)?;
+                }
+                if json {
+                    print_json(&report::sim_json(&report))?;
+                } else {
+                    print!("{}", report::sim_text(&report));
+                }
+                return Ok(ExitCode::SUCCESS);
+            }
             let channels = channels
                 .iter()
                 .map(|n| {
@@ -540,40 +627,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            if sc.model_file().is_some() {
-                if plot.is_some() || rerun.sink().is_some() || !channels.is_empty() {
-                    return Err(file_model_unsupported("simulate --plot, --channels and the Rerun sinks"));
-                }
-                let p = flexfly::sim::general::prepare(&sc)?;
-                let mut csv_w = csv.as_ref().map(|path| flexfly::sim::general::CsvWriter::create(path, &p)).transpose()?;
-                let result = {
-                    let mut obs: Vec<&mut dyn flexfly::sim::general::Observer> = Vec::new();
-                    if let Some(c) = csv_w.as_mut() {
-                        obs.push(c);
-                    }
-                    flexfly::sim::general::run(&sc, &p, &mut obs, &mut |_| {})
-                };
-                let report = result?;
-                if let Some(c) = csv_w {
-                    c.finish()?;
-                }
-                if json {
-                    print_json(&report::sim_json(&report))?;
-                } else {
-                    print!("{}", report::sim_text(&report));
-                }
-                return Ok(ExitCode::SUCCESS);
-            }
             let prepared = flexfly::simulate::prepare(&sc)?;
             // Open every sink before any work, so a bad path or an absent viewer fails first.
             let mut csv_obs = csv.as_ref().map(|p| report::CsvObserver::create(p, sc.units, (!channels.is_empty()).then_some(channels.as_slice()))).transpose()?;
             let mut rr = rerun.sink().map(|s| viz::SimRecorder::new(&s, &sc, &prepared, exaggerate)).transpose()?;
             let mut plot_obs = plot.as_ref().map(|_| flexfly::plot::PlotObserver::new((sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize));
-            let bar = (!quiet && !json && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
-                let b = indicatif::ProgressBar::new(1000);
-                b.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% simulated, eta {eta}").unwrap());
-                b
-            });
+            let bar = sim_progress_bar(quiet || json);
             let mut progress = |f: f64| {
                 if let Some(b) = &bar {
                     b.set_position((f * 1000.0) as u64);

@@ -585,50 +585,74 @@ impl Observer for PlotObserver {
     }
 }
 
-fn sim_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &[(f64, [f64; 9])], events: &[(f64, String)], r: &SimReport, units: Units) -> Res {
-    root.fill(&WHITE).map_err(e2s)?;
+/// One panel of a time-history figure.
+struct Trace {
+    /// Axis label, with the unit.
+    label: String,
+    color: RGBColor,
+    /// Index in each kept row.
+    column: usize,
+}
+
+fn verdict_text(r: &SimReport) -> String {
     let d = &r.detection;
-    let verdict = format!(
+    format!(
         "detection: {} (sigma = {:+.3} 1/s{}{})",
         d.verdict.name(),
         d.growth_rate,
         if d.frequency > 0.0 { format!(", omega = {:.2} rad/s", d.frequency) } else { String::new() },
         d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.2} s"))
-    );
-    let title = format!("{}  |  {:.4} V_DC  |  {verdict}", r.scenario, r.settings.speed_ratio.unwrap_or(0.0));
-    let root = root.titled(&title, (FONT, 18)).map_err(e2s)?;
+    )
+}
+
+fn sim_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &[(f64, [f64; 9])], events: &[(f64, String)], r: &SimReport, units: Units) -> Res {
+    let title = format!("{}  |  {:.4} V_DC  |  {}", r.scenario, r.settings.speed_ratio.unwrap_or(0.0), verdict_text(r));
     let gust_i = CHANNELS.iter().position(|c| *c == Channel::Gust).unwrap_or(8);
     let has_gust = data.iter().any(|s| s.1[gust_i] != 0.0);
     let mut chans = vec![Channel::Pitch, Channel::TipDeflection, Channel::Plunge];
     if has_gust {
         chans.push(Channel::Gust);
     }
-    let panels = root.split_evenly((chans.len(), 1));
+    let traces: Vec<Trace> = chans
+        .iter()
+        .map(|ch| Trace {
+            label: format!("{} [{}]", ch.name(), ch.unit(units)),
+            color: match ch {
+                Channel::Pitch => PITCH,
+                Channel::TipDeflection => BENDING,
+                Channel::Plunge => GREEN,
+                _ => GREY,
+            },
+            column: CHANNELS.iter().position(|c| c == ch).unwrap_or(0),
+        })
+        .collect();
+    traces_chart(root, &title, data, &traces, events, r.detection.onset_time)
+}
+
+/// Stacked panels, one per trace, over time, with the events and the growth onset marked.
+fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(root: &DrawingArea<DB, Shift>, title: &str, data: &[(f64, R)], traces: &[Trace], events: &[(f64, String)], onset: Option<f64>) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(title, (FONT, 18)).map_err(e2s)?;
+    let panels = root.split_evenly((traces.len().max(1), 1));
     let t1 = data.last().map_or(1.0, |s| s.0).max(1e-6);
-    for (k, (panel, ch)) in panels.iter().zip(&chans).enumerate() {
-        let i = CHANNELS.iter().position(|c| c == ch).unwrap_or(0);
-        let (y0, y1) = pad(data.iter().map(|s| s.1[i]).fold(f64::INFINITY, f64::min), data.iter().map(|s| s.1[i]).fold(f64::NEG_INFINITY, f64::max), 0.08);
+    for (k, (panel, tr)) in panels.iter().zip(traces).enumerate() {
+        let i = tr.column;
+        let val = |s: &(f64, R)| s.1.as_ref()[i];
+        let (y0, y1) = pad(data.iter().map(val).fold(f64::INFINITY, f64::min), data.iter().map(val).fold(f64::NEG_INFINITY, f64::max), 0.08);
         let mut c = ChartBuilder::on(panel)
             .margin(8)
-            .x_label_area_size(if k + 1 == chans.len() { 40 } else { 22 })
+            .x_label_area_size(if k + 1 == traces.len() { 40 } else { 22 })
             .y_label_area_size(80)
             .build_cartesian_2d(0.0..t1, y0..y1)
             .map_err(e2s)?;
-        let ydesc = format!("{} [{}]", ch.name(), ch.unit(units));
         let mut mesh = c.configure_mesh();
-        mesh.y_desc(ydesc.as_str()).label_style((FONT, 13)).axis_desc_style((FONT, 15));
-        if k + 1 == chans.len() {
+        mesh.y_desc(tr.label.as_str()).label_style((FONT, 13)).axis_desc_style((FONT, 15));
+        if k + 1 == traces.len() {
             mesh.x_desc("time t [s]");
         }
         mesh.draw().map_err(e2s)?;
-        let color = match ch {
-            Channel::Pitch => PITCH,
-            Channel::TipDeflection => BENDING,
-            Channel::Plunge => GREEN,
-            _ => GREY,
-        };
-        c.draw_series(LineSeries::new(data.iter().map(|s| (s.0, s.1[i])), color.stroke_width(2))).map_err(e2s)?;
-        if let Some(t) = d.onset_time {
+        c.draw_series(LineSeries::new(data.iter().map(|s| (s.0, val(s))), tr.color.stroke_width(2))).map_err(e2s)?;
+        if let Some(t) = onset {
             c.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
         }
         for (t, _) in events {
@@ -641,4 +665,70 @@ fn sim_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &[(f64, [f
         }
     }
     Ok(())
+}
+
+const TRACE_COLORS: [RGBColor; 6] = [PITCH, BENDING, GREEN, RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(140, 86, 75)];
+
+/// Time histories of a model file's run, kept every `stride` samples (at most ~4000 rows).
+pub struct FilePlotObserver {
+    stride: usize,
+    seen: usize,
+    kept: Vec<(f64, Vec<f64>)>,
+    last: Option<(f64, Vec<f64>)>,
+    events: Vec<(f64, String)>,
+}
+
+impl FilePlotObserver {
+    pub fn new(expected_samples: usize) -> Self {
+        FilePlotObserver { stride: expected_samples.div_ceil(4000).max(1), seen: 0, kept: Vec::new(), last: None, events: Vec::new() }
+    }
+
+    /// Draws the model's `[[output]]` channels (its DOFs when it has none; at most 5) and the
+    /// gust when there is one, with the verdict.
+    pub fn finish(mut self, report: &SimReport, p: &crate::sim::general::Prepared, path: &Path) -> Result<(), Error> {
+        if let Some(l) = self.last.take()
+            && self.kept.last().is_none_or(|k| k.0 < l.0)
+        {
+            self.kept.push(l);
+        }
+        let n = p.model.dofs.len();
+        let outputs = p.channels.len() - 2 * n - 1;
+        let mut cols: Vec<usize> = if outputs > 0 { (2 * n..2 * n + outputs).collect() } else { (0..n).collect() };
+        cols.truncate(5);
+        let gust = p.channels.len() - 1;
+        if self.kept.iter().any(|s| s.1[gust] != 0.0) {
+            cols.push(gust);
+        }
+        let traces: Vec<Trace> = cols
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| {
+                let c = &p.channels[i];
+                Trace { label: if c.unit.is_empty() { c.name.clone() } else { format!("{} [{}]", c.name, c.unit) }, color: if i == gust { GREY } else { TRACE_COLORS[k % TRACE_COLORS.len()] }, column: i }
+            })
+            .collect();
+        let ratio = report.settings.speed_ratio.map_or(String::new(), |r| format!(" = {r:.4} V_ref"));
+        let title = format!("{}  |  V = {:.2} {}{ratio}  |  {}", report.scenario, p.speed, p.model.units.speed(), verdict_text(report));
+        let (data, events) = (self.kept, self.events);
+        render!(path, (1100, 900), |root| traces_chart(&root, &title, &data, &traces, &events, report.detection.onset_time))
+    }
+}
+
+impl crate::sim::general::Observer for FilePlotObserver {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+        for (k, t) in t_s.iter().enumerate() {
+            let row = &values[k * channels..(k + 1) * channels];
+            if self.seen.is_multiple_of(self.stride) {
+                self.kept.push((*t, row.to_vec()));
+            }
+            self.seen += 1;
+            self.last = Some((*t, row.to_vec()));
+        }
+        Ok(())
+    }
+
+    fn event(&mut self, t_s: f64, _warn: bool, message: &str) -> Result<(), Error> {
+        self.events.push((t_s, message.to_string()));
+        Ok(())
+    }
 }

@@ -419,13 +419,16 @@ pub fn sim_text(r: &SimReport) -> String {
 
 pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::validate::FlutterSearch>) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "free response at V = {:.2} {} ({:.4} V_DC), ERA over plunge, bending, pitch: {} samples, t = {:.3} .. {:.3} s", v.speed, v.units.speed(), v.speed_ratio, v.samples, v.window[0], v.window[1]);
-    let _ = writeln!(s, "{:<9} {:>24} {:>24} {:>10} {:>8} {:>6}", "mode", "eigenvalue", "identified", "rel error", "tol", "");
+    let ratio = v.speed_ratio.map_or(String::new(), |r| format!(" ({r:.4} {})", v.reference));
+    let signals = if v.signals.len() > 6 { format!("{} signals", v.signals.len()) } else { v.signals.join(", ") };
+    let _ = writeln!(s, "free response at V = {:.2} {}{ratio}, ERA over {signals}: {} samples, t = {:.3} .. {:.3} s", v.speed, v.units.speed(), v.samples, v.window[0], v.window[1]);
+    let w = v.modes.iter().map(|m| m.label.len()).max().unwrap_or(0).max(9);
+    let _ = writeln!(s, "{:<w$} {:>24} {:>24} {:>10} {:>8} {:>6}", "mode", "eigenvalue", "identified", "rel error", "tol", "");
     for m in &v.modes {
         let _ = writeln!(
             s,
-            "{:<9} {:>24} {:>24} {:>10.2e} {:>8.0e} {:>6}",
-            m.label.name(),
+            "{:<w$} {:>24} {:>24} {:>10.2e} {:>8.0e} {:>6}",
+            m.label,
             format!("{:.5} {:+.5}i", m.eigen.re, m.eigen.im),
             format!("{:.5} {:+.5}i", m.identified.re, m.identified.im),
             m.rel_error,

@@ -3,6 +3,7 @@
 
 use rayon::prelude::*;
 
+use crate::analysis::general::GStability;
 use crate::error::{Error, ScenarioError};
 use crate::model::Model;
 use crate::scenario::{Scenario, Template};
@@ -102,26 +103,33 @@ impl Shard {
     }
 }
 
-/// One evaluated point.
+/// One evaluated point: the paper aircraft's [`Stability`], or a model file's [`GStability`].
 #[derive(Debug, Clone)]
-pub struct Point {
+pub struct Point<S = Stability> {
     pub index: usize,
     pub value: f64,
     pub value2: Option<f64>,
     pub units: Units,
     /// The analysis, or why it failed at this point (numerical trouble).
-    pub result: Result<Stability, String>,
+    pub result: Result<S, String>,
 }
 
 /// A sweep's (or a shard's) points, in index order.
 #[derive(Debug, Clone)]
-pub struct SweepResult {
+pub struct SweepResult<S = Stability> {
     pub scenario: String,
     /// [`Template::fingerprint`] of the base scenario.
     pub fingerprint: String,
     pub spec: SweepSpec,
     pub shard: Shard,
-    pub points: Vec<Point>,
+    pub points: Vec<Point<S>>,
+}
+
+/// A sweep of either kind of model.
+#[derive(Debug, Clone)]
+pub enum Sweep {
+    Paper(SweepResult),
+    File(SweepResult<GStability>),
 }
 
 fn overrides(spec: &SweepSpec, value: f64, value2: Option<f64>) -> Vec<String> {
@@ -133,10 +141,37 @@ fn overrides(spec: &SweepSpec, value: f64, value2: Option<f64>) -> Vec<String> {
     o
 }
 
-/// Evaluates the shard's points of `spec` on `template` in parallel; `tick` is called once per
-/// finished point (from worker threads). Every point's scenario is validated before any
-/// analysis runs, so a bad value fails the whole sweep with the key and value named.
+/// Evaluates the shard's points of `spec` on the template's model, whichever kind it is.
+pub fn run_any(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<Sweep, Error> {
+    let base = template.instantiate(&[]).map_err(Error::Scenario)?;
+    Ok(if base.model_file().is_some() { Sweep::File(run_file(template, spec, shard, tick)?) } else { Sweep::Paper(run(template, spec, shard, tick)?) })
+}
+
+/// Evaluates the shard's points of `spec` on `template` (the paper aircraft) in parallel;
+/// `tick` is called once per finished point (from worker threads). Every point's scenario is
+/// validated before any analysis runs, so a bad value fails the whole sweep with the key and
+/// value named.
 pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<SweepResult, Error> {
+    run_with(template, spec, shard, tick, &|sc| {
+        if sc.model_file().is_some() {
+            return Err("sweep::run analyses the paper aircraft; this point names a model file".into());
+        }
+        stability::analyze(&Model::from_scenario(sc), &spec.search).map_err(|e| e.to_string())
+    })
+}
+
+/// Like [`run`], for a model file: the search range is `spec.search`'s ratios of the model's
+/// reference speed (speeds when it has none), at each point's density.
+pub fn run_file(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<SweepResult<GStability>, Error> {
+    run_with(template, spec, shard, tick, &|sc| {
+        let m = sc.model_file().ok_or_else(|| "sweep::run_file analyses model files; this point is the paper aircraft".to_string())?;
+        let r = m.reference_speed.unwrap_or(1.0);
+        let (v0, v1) = (spec.search.from_ratio * r, spec.search.to_ratio * r);
+        crate::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, spec.search.steps).map_err(|e| e.to_string())
+    })
+}
+
+fn run_with<S: Send>(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync), analyze: &(dyn Fn(&Scenario) -> Result<S, String> + Sync)) -> Result<SweepResult<S>, Error> {
     spec.axis.check("--param")?;
     if let Some(a2) = &spec.axis2 {
         a2.check("--param2")?;
@@ -158,8 +193,7 @@ pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn()
     let points = scenarios
         .into_par_iter()
         .map(|(index, value, value2, sc)| {
-            let model = Model::from_scenario(&sc);
-            let result = stability::analyze(&model, &spec.search).map_err(|e| e.to_string());
+            let result = analyze(&sc);
             tick();
             Point { index, value, value2, units: sc.units, result }
         })

@@ -10,7 +10,8 @@ use rerun::{RecordingStream, RecordingStreamBuilder};
 
 use crate::eigen::{C64, Label};
 use crate::error::Error;
-use crate::model::{Model, mode_shape};
+use crate::model::Model;
+use crate::model::paper::Airframe as Geometry;
 use crate::report::{LocusPoint, ModesResult};
 use crate::scenario::Scenario;
 use crate::simulate::{CHANNELS, Channel, Observer, Prepared, Sample, SimReport};
@@ -125,81 +126,6 @@ fn label_color(l: Label) -> [u8; 3] {
     }
 }
 
-/// Wireframe of the aircraft in body axes (x forward, y left, z up) [ft | m] for a
-/// nondimensional tip deflection h/l (positive down), already exaggerated.
-pub struct Geometry {
-    l: f64,
-    sweep: f64,
-    b: f64,
-    root_x: f64,
-    stab_x: f64,
-    stab_span: f64,
-    nose_x: f64,
-    tail_x: f64,
-}
-
-impl Geometry {
-    pub fn new(sc: &Scenario) -> Self {
-        let a = &sc.aircraft;
-        let l = a.semi_span_len;
-        let root_x = -a.wing_position * l;
-        let stab_x = a.stabilizer_position * l;
-        let chord = 2.0 * a.semichord * l;
-        Geometry {
-            l,
-            sweep: a.sweep_deg.to_radians(),
-            b: a.semichord * l,
-            root_x,
-            stab_x,
-            stab_span: (a.stabilizer_effectiveness.max(0.05) * 2.0).sqrt() * l * 0.6,
-            nose_x: stab_x.max(root_x + chord).max(0.3 * l) + 0.25 * l,
-            tail_x: stab_x.min(root_x - 2.0 * chord).min(-0.3 * l) - 0.25 * l,
-        }
-    }
-
-    /// Closed outlines: fuselage, right wing, left wing, stabilizer.
-    pub fn strips(&self, h_tip: f64) -> Vec<Vec<[f32; 3]>> {
-        let (s, c) = self.sweep.sin_cos();
-        let n = 16;
-        let wing = |side: f64| {
-            let mut le = Vec::new();
-            let mut te = Vec::new();
-            for i in 0..=n {
-                let eta = i as f64 / n as f64;
-                let z = -h_tip * self.l * mode_shape(eta);
-                // Axis point (quarter chord), axis direction (-s, -c*side) in (x, y).
-                let (px, py) = (self.root_x - eta * self.l * s, -side * eta * self.l * c);
-                // In-plane normal toward the leading edge.
-                let (nx, ny) = (c, -side * s);
-                le.push([(px + 0.5 * self.b * nx) as f32, (py + 0.5 * self.b * ny) as f32, z as f32]);
-                te.push([(px - 1.5 * self.b * nx) as f32, (py - 1.5 * self.b * ny) as f32, z as f32]);
-            }
-            te.reverse();
-            le.extend(te);
-            le.push(le[0]);
-            le
-        };
-        let w = 0.05 * self.l;
-        let fus = vec![
-            [self.nose_x as f32, 0.0, 0.0],
-            [(self.nose_x - 2.0 * w) as f32, w as f32, 0.0],
-            [self.tail_x as f32, w as f32, 0.0],
-            [self.tail_x as f32, -w as f32, 0.0],
-            [(self.nose_x - 2.0 * w) as f32, -w as f32, 0.0],
-            [self.nose_x as f32, 0.0, 0.0],
-        ];
-        let (sx, ss, sc) = (self.stab_x, self.stab_span, 0.12 * self.l);
-        let stab = vec![
-            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
-            [(sx + 0.25 * sc) as f32, -ss as f32, 0.0],
-            [(sx - 0.75 * sc) as f32, -ss as f32, 0.0],
-            [(sx - 0.75 * sc) as f32, ss as f32, 0.0],
-            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
-        ];
-        vec![fus, wing(1.0), wing(-1.0), stab]
-    }
-}
-
 const STRIP_COLORS: [[u8; 3]; 4] = [[170, 170, 170], [31, 119, 180], [31, 119, 180], [255, 127, 14]];
 
 /// Logs the airframe pose: plunge w/l (down) and pitch theta, exaggerated, at the current time.
@@ -292,7 +218,7 @@ impl SimRecorder {
         );
         r.log_static("scenario", &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
         log_static_aircraft(r)?;
-        Ok(SimRecorder { geo: Geometry::new(sc), rec, ex: exaggerate, next_frame_t: 0.0, chunks: 0 })
+        Ok(SimRecorder { geo: Geometry::new(&sc.aircraft), rec, ex: exaggerate, next_frame_t: 0.0, chunks: 0 })
     }
 
     /// Completes the recording: the verdict as a last event, then flush and footer.
@@ -427,7 +353,7 @@ pub fn record_modes(sink: &RerunSink, sc: &Scenario, model: &Model, res: &ModesR
             .ok_or_else(|| Error::Usage(format!("no {name} root at this speed")))?;
         let v = root.shape.ok_or_else(|| Error::Usage("mode has no shape".into()))?;
         let omega = root.lambda.im.abs().max(1e-3);
-        let geo = Geometry::new(sc);
+        let geo = Geometry::new(&sc.aircraft);
         // Scale: largest component to 0.05 (w/l, h/l) or 0.05 rad before exaggeration.
         let scale = 0.05 / v.iter().map(|c| c.norm()).fold(1e-12, f64::max);
         let period = 2.0 * std::f64::consts::PI / omega;
@@ -457,8 +383,8 @@ pub fn record_validation(sink: &RerunSink, sc: &Scenario, v: &crate::validate::V
     r.log_static(
         "validation/roots/eigen",
         &rerun::Points2D::new(v.modes.iter().map(|m| pt(&m.eigen)))
-            .with_colors(v.modes.iter().map(|m| label_color(m.label)))
-            .with_labels(v.modes.iter().map(|m| format!("{} eigen {:.4}{:+.4}i", m.label.name(), m.eigen.re, m.eigen.im)))
+            .with_colors(v.modes.iter().map(|m| Label::mode_from_name(&m.label).map_or([127, 127, 127], label_color)))
+            .with_labels(v.modes.iter().map(|m| format!("{} eigen {:.4}{:+.4}i", m.label, m.eigen.re, m.eigen.im)))
             .with_radii([rerun::Radius::new_ui_points(7.0)]),
     )
     .map_err(|e| rr_err("log", e))?;
@@ -473,4 +399,185 @@ pub fn record_validation(sink: &RerunSink, sc: &Scenario, v: &crate::validate::V
     r.log_static("validation/table", &rerun::TextDocument::new(format!("```\n{text}\n```")).with_media_type(rerun::MediaType::markdown()))
         .map_err(|e| rr_err("log", e))?;
     rec.finish()
+}
+
+/// A Rerun entity path part from a channel or label name (letters, digits, `_`, `-`).
+fn entity_name(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' || c == '-' { c } else { '_' }).collect()
+}
+
+/// A fixed palette for the channels and labels of model files (tab10).
+const PALETTE: [[u8; 3]; 10] = [
+    [31, 119, 180],
+    [214, 39, 40],
+    [44, 160, 44],
+    [255, 127, 14],
+    [148, 103, 189],
+    [140, 86, 75],
+    [227, 119, 194],
+    [127, 127, 127],
+    [188, 189, 34],
+    [23, 190, 207],
+];
+
+/// `[geometry]` deformed by the coordinates, exaggerated: p + ex sum_i xi_i shape_i.
+struct Deformer {
+    geometry: crate::model::GeometryDef,
+    ex: f64,
+}
+
+impl Deformer {
+    fn segments(&self, xi: &[f64]) -> Vec<Vec<[f32; 3]>> {
+        let g = &self.geometry;
+        let at = |k: usize| -> [f32; 3] {
+            let mut p = g.points[k];
+            for (i, s) in g.shapes.iter().enumerate() {
+                let x = xi.get(i).copied().unwrap_or(0.0) * self.ex;
+                if x != 0.0 {
+                    for (c, pc) in p.iter_mut().enumerate() {
+                        *pc += x * s[(k, c)];
+                    }
+                }
+            }
+            [p[0] as f32, p[1] as f32, p[2] as f32]
+        };
+        let pts: Vec<[f32; 3]> = (0..g.points.len()).map(at).collect();
+        g.lines.iter().map(|l| vec![pts[l[0]], pts[l[1]]]).collect()
+    }
+}
+
+/// Records a model file's simulation as it runs: every DOF, rate, `[[output]]` and the gust as
+/// time series, the `[geometry]` deformed by the coordinates at AIRCRAFT_FPS, and the events.
+pub struct FileRecorder {
+    rec: Recording,
+    paths: Vec<String>,
+    n: usize,
+    deformer: Option<Deformer>,
+    next_frame_t: f64,
+    frame_t: Vec<f64>,
+    frames: Vec<Vec<Vec<[f32; 3]>>>,
+    chunks: usize,
+}
+
+impl FileRecorder {
+    pub fn new(sink: &RerunSink, sc: &Scenario, p: &crate::sim::general::Prepared, exaggerate: f64) -> Result<Self, Error> {
+        use crate::model::Aeroelastic;
+        use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView, Vertical};
+        let model = p.model;
+        let n = model.n();
+        let paths: Vec<String> = p.channels.iter().map(|c| format!("signals/{}", entity_name(&c.name))).collect();
+        let contents = |r: std::ops::Range<usize>| -> Vec<String> { r.map(|i| format!("/{}", paths[i])).collect() };
+        let mut views: Vec<rerun::blueprint::ContainerLike> = vec![
+            TimeSeriesView::new("coordinates").with_contents(contents(0..n)).into(),
+            TimeSeriesView::new("rates [1/s]").with_contents(contents(n..2 * n)).into(),
+        ];
+        // Outputs grouped by unit, one view per unit.
+        let mut units: Vec<&str> = Vec::new();
+        for o in model.outputs() {
+            if !units.contains(&o.unit.as_str()) {
+                units.push(&o.unit);
+            }
+        }
+        for u in &units {
+            let idx: Vec<String> = model.outputs().iter().enumerate().filter(|(_, o)| o.unit == *u).map(|(i, _)| format!("/{}", paths[2 * n + i])).collect();
+            views.push(TimeSeriesView::new(format!("outputs [{u}]")).with_contents(idx).into());
+        }
+        views.push(TimeSeriesView::new(format!("gust [{}]", model.units.speed())).with_contents([format!("/{}", paths[paths.len() - 1])]).into());
+        let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
+        let mut shares = Vec::new();
+        if model.geometry().is_some() {
+            right.push(Spatial3DView::new(format!("geometry (deformation x{exaggerate})")).with_origin("/geometry").into());
+            shares.push(3.0);
+        }
+        right.push(TextLogView::new("events").with_origin("/events").into());
+        right.push(TextDocumentView::new("scenario").with_origin("/scenario").into());
+        shares.extend([1.0, 1.0]);
+        let bp = Blueprint::new(Horizontal::new([Vertical::new(views).into(), Vertical::new(right).with_row_shares(shares).into()]));
+        let rec = Recording::open(sink, &sc.name, bp)?;
+        let r = rec.stream();
+        for (i, c) in p.channels.iter().enumerate() {
+            let name = if c.unit.is_empty() { c.name.clone() } else { format!("{} [{}]", c.name, c.unit) };
+            r.log_static(paths[i].as_str(), &rerun::SeriesLines::new().with_names([name]).with_colors([PALETTE[i % PALETTE.len()]])).map_err(|e| rr_err("log", e))?;
+        }
+        let ratio = model.reference_speed.map_or(String::new(), |vr| format!(" = {:.4} V_ref", p.speed / vr));
+        let doc = format!(
+            "# {}\n\n{}\n\nModel file `{}` ({n} DOF, {} states). V = {:.2} {}{ratio}, rho = {}; deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
+            sc.name,
+            sc.description,
+            model.source.display(),
+            p.sys.states(),
+            p.speed,
+            model.units.speed(),
+            p.density,
+            sc.resolved_text()
+        );
+        r.log_static("scenario", &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
+        let deformer = model.geometry().cloned().map(|geometry| Deformer { geometry, ex: exaggerate });
+        if deformer.is_some() {
+            r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))?;
+            r.log_static("geometry/lines", &rerun::LineStrips3D::update_fields().with_colors([[31, 119, 180]]).with_radii([rerun::Radius::new_ui_points(1.5)]))
+                .map_err(|e| rr_err("log", e))?;
+        }
+        Ok(FileRecorder { rec, paths, n, deformer, next_frame_t: 0.0, frame_t: Vec::new(), frames: Vec::new(), chunks: 0 })
+    }
+
+    /// Completes the recording: the verdict as a last event, then flush and footer.
+    pub fn finish(self, report: Option<&SimReport>) -> Result<(), Error> {
+        if let Some(r) = report {
+            let d = &r.detection;
+            let msg = format!("verdict: {} (sigma = {:+.4} 1/s, omega = {:.3} rad/s{})", d.verdict.name(), d.growth_rate, d.frequency, d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s")));
+            let level = if matches!(d.verdict, crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence) { "WARN" } else { "INFO" };
+            let s = self.rec.stream();
+            s.set_duration_secs("sim_time", r.t_end_s);
+            s.log("events", &rerun::TextLog::new(msg).with_level(rerun::TextLogLevel::from(level))).map_err(|e| rr_err("log", e))?;
+        }
+        self.rec.finish()
+    }
+}
+
+impl crate::sim::general::Observer for FileRecorder {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+        if t_s.is_empty() {
+            return Ok(());
+        }
+        let r = self.rec.stream();
+        for (i, path) in self.paths.iter().enumerate().take(channels) {
+            let v: Vec<f64> = (0..t_s.len()).map(|k| values[k * channels + i]).collect();
+            r.send_columns(
+                path.as_str(),
+                [rerun::TimeColumn::new_duration_secs("sim_time", t_s.iter().copied())],
+                rerun::Scalars::new(v).columns_of_unit_batches().map_err(|e| rr_err("columns", e))?,
+            )
+            .map_err(|e| rr_err("send_columns", e))?;
+        }
+        if !self.frame_t.is_empty() {
+            let frames = std::mem::take(&mut self.frames);
+            let lengths: Vec<usize> = frames.iter().map(|f| f.len()).collect();
+            let cols = rerun::LineStrips3D::update_fields().with_strips(frames.into_iter().flatten()).columns(lengths).map_err(|e| rr_err("columns", e))?;
+            let times = std::mem::take(&mut self.frame_t);
+            r.send_columns("geometry/lines", [rerun::TimeColumn::new_duration_secs("sim_time", times)], cols).map_err(|e| rr_err("send_columns", e))?;
+        }
+        self.chunks += 1;
+        if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
+            self.rec.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.rec.unreachable(e))?;
+        }
+        Ok(())
+    }
+
+    fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
+        let r = self.rec.stream();
+        r.set_duration_secs("sim_time", t_s);
+        r.log("events", &rerun::TextLog::new(message).with_level(rerun::TextLogLevel::from(if warn { "WARN" } else { "INFO" }))).map_err(|e| rr_err("log", e))
+    }
+
+    fn state(&mut self, t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
+        if let Some(d) = &self.deformer
+            && t_s + 1e-12 >= self.next_frame_t
+        {
+            self.frames.push(d.segments(&x.as_slice()[..self.n]));
+            self.frame_t.push(t_s);
+            self.next_frame_t += 1.0 / AIRCRAFT_FPS;
+        }
+        Ok(())
+    }
 }

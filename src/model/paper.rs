@@ -1,6 +1,6 @@
 //! The paper aircraft (Weisshaar & Zeiler 1983): M, B, K of MODEL.md from physical parameters, and its closed-form results.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use crate::scenario::{Aircraft, Flight, Scenario, SpeedSpec};
 
@@ -227,6 +227,116 @@ impl Model {
     }
 }
 
+/// Wireframe of the aircraft in body axes (x forward, y left, z up) [ft | m]: what the 3-D
+/// view draws, and the exported model file's `[geometry]`.
+pub struct Airframe {
+    /// Semi-span l [ft | m].
+    pub l: f64,
+    sweep: f64,
+    b: f64,
+    root_x: f64,
+    stab_x: f64,
+    stab_span: f64,
+    nose_x: f64,
+    tail_x: f64,
+}
+
+impl Airframe {
+    pub fn new(a: &Aircraft) -> Self {
+        let l = a.semi_span_len;
+        let root_x = -a.wing_position * l;
+        let stab_x = a.stabilizer_position * l;
+        let chord = 2.0 * a.semichord * l;
+        Airframe {
+            l,
+            sweep: a.sweep_deg.to_radians(),
+            b: a.semichord * l,
+            root_x,
+            stab_x,
+            stab_span: (a.stabilizer_effectiveness.max(0.05) * 2.0).sqrt() * l * 0.6,
+            nose_x: stab_x.max(root_x + chord).max(0.3 * l) + 0.25 * l,
+            tail_x: stab_x.min(root_x - 2.0 * chord).min(-0.3 * l) - 0.25 * l,
+        }
+    }
+
+    /// Closed outlines: fuselage, right wing, left wing, stabilizer.
+    pub fn strips(&self, h_tip: f64) -> Vec<Vec<[f32; 3]>> {
+        let (s, c) = self.sweep.sin_cos();
+        let n = 16;
+        let wing = |side: f64| {
+            let mut le = Vec::new();
+            let mut te = Vec::new();
+            for i in 0..=n {
+                let eta = i as f64 / n as f64;
+                let z = -h_tip * self.l * mode_shape(eta);
+                // Axis point (quarter chord), axis direction (-s, -c*side) in (x, y).
+                let (px, py) = (self.root_x - eta * self.l * s, -side * eta * self.l * c);
+                // In-plane normal toward the leading edge.
+                let (nx, ny) = (c, -side * s);
+                le.push([(px + 0.5 * self.b * nx) as f32, (py + 0.5 * self.b * ny) as f32, z as f32]);
+                te.push([(px - 1.5 * self.b * nx) as f32, (py - 1.5 * self.b * ny) as f32, z as f32]);
+            }
+            te.reverse();
+            le.extend(te);
+            le.push(le[0]);
+            le
+        };
+        let w = 0.05 * self.l;
+        let fus = vec![
+            [self.nose_x as f32, 0.0, 0.0],
+            [(self.nose_x - 2.0 * w) as f32, w as f32, 0.0],
+            [self.tail_x as f32, w as f32, 0.0],
+            [self.tail_x as f32, -w as f32, 0.0],
+            [(self.nose_x - 2.0 * w) as f32, -w as f32, 0.0],
+            [self.nose_x as f32, 0.0, 0.0],
+        ];
+        let (sx, ss, sc) = (self.stab_x, self.stab_span, 0.12 * self.l);
+        let stab = vec![
+            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
+            [(sx + 0.25 * sc) as f32, -ss as f32, 0.0],
+            [(sx - 0.75 * sc) as f32, -ss as f32, 0.0],
+            [(sx - 0.75 * sc) as f32, ss as f32, 0.0],
+            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
+        ];
+        vec![fus, wing(1.0), wing(-1.0), stab]
+    }
+}
+
+impl Airframe {
+    /// The undeformed outline as a model file's geometry, with linear shapes per coordinate:
+    /// w/l moves every point by (0, 0, -l); h/l bends the wing by -l phi(eta) (fuselage and
+    /// stabilizer stay); theta (nose up, about -y) moves (x, y, z) by (-z, 0, x).
+    pub fn geometry_def(&self) -> super::GeometryDef {
+        let strips = self.strips(0.0);
+        let mut points: Vec<[f64; 3]> = Vec::new();
+        let mut lines = Vec::new();
+        let mut bend = Vec::new();
+        let n = 16;
+        for (k, s) in strips.iter().enumerate() {
+            let first = points.len();
+            // The closing point repeats the first: join back to it instead.
+            let body = &s[..s.len() - 1];
+            for (i, p) in body.iter().enumerate() {
+                points.push([p[0] as f64, p[1] as f64, p[2] as f64]);
+                // Wing strips (1, 2): leading edge eta = i/n, then the trailing edge back.
+                let eta = if k == 1 || k == 2 { if i <= n { i as f64 / n as f64 } else { (2 * n + 1 - i) as f64 / n as f64 } } else { -1.0 };
+                bend.push(if eta >= 0.0 { -self.l * mode_shape(eta) } else { 0.0 });
+                lines.push([first + i, first + (i + 1) % body.len()]);
+            }
+        }
+        let np = points.len();
+        let plunge = DMatrix::from_fn(np, 3, |_, c| if c == 2 { -self.l } else { 0.0 });
+        let bending = DMatrix::from_fn(np, 3, |i, c| if c == 2 { bend[i] } else { 0.0 });
+        let pitch = DMatrix::from_fn(np, 3, |i, c| match c {
+            0 => -points[i][2],
+            2 => points[i][0],
+            _ => 0.0,
+        });
+        super::GeometryDef { points, lines, shapes: vec![plunge, bending, pitch] }
+    }
+}
+
+
 /// The paper aircraft as a Roger-form model file would hold it: the same M, B, K at every
 /// speed and density, with b_r = b l / cos(Lambda) (the normal-flow semichord, so that
 /// p = s b_r / V is Theodorsen's normal-flow reduced frequency). Coordinates w/l, h/l, theta;
@@ -235,7 +345,7 @@ impl Model {
 /// From MODEL.md: M = M1 + mu M2 with mu M2 = -(rho b_r^2 / 2) A2; B = -(rho V b_r / 2) A1;
 /// K = K_s - q A0 with K_s = k_s at (bending, bending); the gust force -B[:,0] / l = (q / V) G0.
 pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) -> super::matrices::MatrixModel {
-    use nalgebra::{DMatrix, DVector};
+    use nalgebra::DVector;
     let a = &model.aircraft;
     let rho = model.derived.rho;
     let l = a.semi_span_len;
@@ -293,6 +403,6 @@ pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) ->
         g0,
         gust_lags: Vec::new(),
         outputs,
-        geometry: None,
+        geometry: Some(Airframe::new(a).geometry_def()),
     }
 }

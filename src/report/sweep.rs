@@ -3,12 +3,14 @@
 use serde_json::{Value, json};
 
 use crate::error::Error;
+use crate::analysis::general::GStability;
 use crate::stability::{self, Stability};
+use crate::units::Units;
 use crate::sweep::{Axis, Point, Shard, SweepResult};
 
 /// The sweep JSON: `{"param", "points": [{"value", ["value2",] ...stability JSON...}]}` plus
 /// the grid and search settings (what `merge` checks shards against); a shard adds `"shard"`.
-pub fn to_json(r: &SweepResult) -> Value {
+pub fn to_json<S: SweepRow>(r: &SweepResult<S>) -> Value {
     let s = &r.spec;
     let axis = |a: &Axis| json!({"key": a.key, "from": a.from, "to": a.to, "steps": a.steps});
     let mut root = json!({
@@ -30,9 +32,9 @@ pub fn to_json(r: &SweepResult) -> Value {
     root
 }
 
-fn point_json(p: &Point) -> Value {
+fn point_json<S: SweepRow>(p: &Point<S>) -> Value {
     let mut v = match &p.result {
-        Ok(st) => super::stability_json(st, p.units),
+        Ok(st) => st.json(p.units),
         Err(e) => json!({"error": e}),
     };
     v["value"] = json!(p.value);
@@ -100,7 +102,7 @@ pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
 
 /// The sweep back from its JSON (a `merge` result or an unsharded `--json`), so merged shards
 /// can be tabulated, written as CSV and plotted like a sweep run in one piece.
-pub fn from_json(v: &Value) -> Result<SweepResult, Error> {
+pub fn from_json<S: SweepRow>(v: &Value) -> Result<SweepResult<S>, Error> {
     let bad = |what: &str| Error::Usage(format!("merge: expected a sweep JSON document: {what}"));
     let axis = |a: &Value| -> Result<Axis, Error> {
         Ok(Axis {
@@ -126,7 +128,7 @@ pub fn from_json(v: &Value) -> Result<SweepResult, Error> {
         .map(|(i, p)| {
             let result = match p["error"].as_str() {
                 Some(e) => Err(e.to_string()),
-                None => Ok(serde_json::from_value::<Stability>(p.clone()).map_err(|e| bad(&format!("point {i}: {e}")))?),
+                None => Ok(S::parse(p).map_err(|e| bad(&format!("point {i}: {e}")))?),
             };
             Ok(Point {
                 index: first + i,
@@ -151,17 +153,16 @@ pub fn from_json(v: &Value) -> Result<SweepResult, Error> {
 }
 
 /// Fixed-width table of a 1-D sweep, or a map of the critical instability for a 2-D one.
-pub fn to_text(r: &SweepResult) -> String {
+pub fn to_text<S: SweepRow>(r: &SweepResult<S>) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
-    let opt = |x: Option<f64>, w: usize| x.map_or(format!("{:>w$}", "-"), |v| format!("{v:>w$.4}"));
     let _ = writeln!(s, "{}: sweep of {}{}", r.scenario, r.spec.axis.key, r.spec.axis2.as_ref().map_or(String::new(), |a| format!(" x {}", a.key)));
+    let units = r.points.first().map_or(crate::units::Units::Us, |p| p.units);
     if r.spec.axis2.is_none() {
-        let unit = r.points.first().map_or("", |p| p.units.speed());
-        let _ = writeln!(s, "(V_DC in {unit}; speeds as fractions of each point's V_DC)");
+        let _ = writeln!(s, "{}", S::legend(units));
     }
     if let Some(a2) = &r.spec.axis2 {
-        let _ = writeln!(s, "critical instability and V/V_DC (F flutter, D divergence, U unstable at low speed, - none); rows {}, columns {}", r.spec.axis.key, a2.key);
+        let _ = writeln!(s, "critical instability and {} (F flutter, D divergence, U unstable at low speed, - none); rows {}, columns {}", S::map_speed(units), r.spec.axis.key, a2.key);
         let _ = write!(s, "{:>10}", "");
         for c in (0..a2.steps).map(|j| a2.value(j)) {
             let _ = write!(s, " {c:>8.4}");
@@ -181,42 +182,17 @@ pub fn to_text(r: &SweepResult) -> String {
                 }
             }
             let cell = match &p.result {
-                Ok(st) => match (st.critical, st.critical_speed_ratio) {
-                    (stability::Critical::Flutter, Some(v)) => format!("F{v:.3}"),
-                    (stability::Critical::Divergence, Some(v)) => format!("D{v:.3}"),
-                    (stability::Critical::UnstableAtLowSpeed, _) => "U".into(),
-                    _ => "-".into(),
-                },
+                Ok(st) => st.cell(),
                 Err(_) => "error".into(),
             };
             let _ = write!(s, " {cell:>8}");
         }
         s.push('\n');
     } else {
-        let _ = writeln!(
-            s,
-            "{:>12} {:>9} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical",
-            "value", "V_DC", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l"
-        );
+        let _ = writeln!(s, "{:>12} {}", "value", S::table_header());
         for p in &r.points {
             match &p.result {
-                Ok(st) => {
-                    let f = st.flutter.iter().find(|f| f.onset);
-                    let _ = writeln!(
-                        s,
-                        "{:>12.6} {:>9.2} {} {} {} {} {} {} {:>9.4}  {}",
-                        p.value,
-                        st.v_dc,
-                        opt(f.map(|f| f.speed_ratio), 9),
-                        opt(f.map(|f| f.frequency), 10),
-                        opt(f.map(|f| f.frequency_ratio), 9),
-                        opt(f.map(|f| f.reduced_frequency), 8),
-                        opt(st.divergence_static.as_ref().map(|d| d.speed_ratio), 10),
-                        opt(st.divergence_dynamic.as_ref().map(|d| d.speed_ratio), 10),
-                        st.static_margin,
-                        critical_name(st)
-                    );
-                }
+                Ok(st) => _ = writeln!(s, "{:>12.6} {}", p.value, st.table_row()),
                 Err(e) => _ = writeln!(s, "{:>12.6} error: {e}", p.value),
             }
         }
@@ -224,40 +200,12 @@ pub fn to_text(r: &SweepResult) -> String {
     s
 }
 
-fn critical_name(st: &Stability) -> String {
-    match (st.critical, st.critical_speed_ratio) {
-        (stability::Critical::Flutter, Some(v)) => format!("flutter at {v:.4}"),
-        (stability::Critical::Divergence, Some(v)) => format!("divergence at {v:.4}"),
-        (stability::Critical::UnstableAtLowSpeed, _) => "unstable at low speed".into(),
-        _ => "none".into(),
-    }
-}
-
-/// CSV columns, one row per point.
-pub const CSV_HEADER: [&str; 13] = [
-    "value",
-    "value2",
-    "v_dc",
-    "flutter_speed_ratio",
-    "flutter_frequency_rad_s",
-    "flutter_frequency_ratio",
-    "reduced_frequency",
-    "divergence_static_ratio",
-    "divergence_dynamic_ratio",
-    "static_margin_l",
-    "static_margin_chord",
-    "critical",
-    "critical_speed_ratio",
-];
-
-/// Writes the sweep as CSV (atomically): `CSV_HEADER` with the swept keys naming the first two
-/// columns.
-pub fn write_csv(r: &SweepResult, path: &std::path::Path) -> Result<(), Error> {
+/// Writes the sweep as CSV (atomically): the swept keys, then [`SweepRow::CSV_COLUMNS`].
+pub fn write_csv<S: SweepRow>(r: &SweepResult<S>, path: &std::path::Path) -> Result<(), Error> {
     super::write_atomic(path, |w| {
         let mut c = csv::Writer::from_writer(w);
-        let mut head: Vec<String> = CSV_HEADER.iter().map(|s| s.to_string()).collect();
-        head[0] = r.spec.axis.key.clone();
-        head[1] = r.spec.axis2.as_ref().map_or("value2".into(), |a| a.key.clone());
+        let mut head: Vec<String> = vec![r.spec.axis.key.clone(), r.spec.axis2.as_ref().map_or("value2".into(), |a| a.key.clone())];
+        head.extend(S::CSV_COLUMNS.iter().map(|s| s.to_string()));
         c.write_record(&head)?;
         for row in csv_rows(r) {
             c.write_record(&row)?;
@@ -266,33 +214,220 @@ pub fn write_csv(r: &SweepResult, path: &std::path::Path) -> Result<(), Error> {
     })
 }
 
-/// The CSV rows (`CSV_HEADER` order; empty fields for absent values).
-pub fn csv_rows(r: &SweepResult) -> Vec<Vec<String>> {
-    let o = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v:?}"));
+/// The CSV rows (value, value2, then [`SweepRow::CSV_COLUMNS`]; empty fields for absent values).
+pub fn csv_rows<S: SweepRow>(r: &SweepResult<S>) -> Vec<Vec<String>> {
     r.points
         .iter()
         .map(|p| {
-            let mut row = vec![format!("{:?}", p.value), o(p.value2)];
+            let mut row = vec![format!("{:?}", p.value), opt_field(p.value2)];
             match &p.result {
-                Ok(st) => {
-                    let f = st.flutter.iter().find(|f| f.onset);
-                    row.extend([
-                        format!("{:?}", st.v_dc),
-                        o(f.map(|f| f.speed_ratio)),
-                        o(f.map(|f| f.frequency)),
-                        o(f.map(|f| f.frequency_ratio)),
-                        o(f.map(|f| f.reduced_frequency)),
-                        o(st.divergence_static.as_ref().map(|d| d.speed_ratio)),
-                        o(st.divergence_dynamic.as_ref().map(|d| d.speed_ratio)),
-                        format!("{:?}", st.static_margin),
-                        format!("{:?}", st.static_margin_chord),
-                        serde_json::to_value(st.critical).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default(),
-                        o(st.critical_speed_ratio),
-                    ]);
+                Ok(st) => row.extend(st.csv_fields()),
+                Err(_) => {
+                    let k = S::CSV_COLUMNS.len();
+                    row.extend((0..k).map(|i| if S::CSV_COLUMNS[i] == "critical" { "error".to_string() } else { String::new() }));
                 }
-                Err(_) => row.extend(std::iter::repeat_n(String::new(), 9).chain(["error".to_string(), String::new()])),
             }
             row
         })
         .collect()
+}
+
+fn opt_field(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| format!("{v:?}"))
+}
+
+/// Whether a sweep JSON document holds a model file's points (they name their `model`).
+pub fn is_file_sweep(v: &Value) -> bool {
+    v["points"].as_array().is_some_and(|p| p.iter().any(|p| p.get("model").is_some()))
+}
+
+/// What one point of a sweep is, for the table, the map, the CSV and the JSON.
+pub trait SweepRow: Sized {
+    /// CSV columns after the two swept keys.
+    const CSV_COLUMNS: &'static [&'static str];
+    fn json(&self, units: Units) -> Value;
+    fn parse(v: &Value) -> Result<Self, String>;
+    /// The line above a 1-D table.
+    fn legend(units: Units) -> String;
+    /// What a map cell's number is.
+    fn map_speed(units: Units) -> String;
+    /// A map cell: `F0.923`, `D1.200`, `U` or `-`.
+    fn cell(&self) -> String;
+    fn table_header() -> String;
+    fn table_row(&self) -> String;
+    fn csv_fields(&self) -> Vec<String>;
+}
+
+fn opt(x: Option<f64>, w: usize) -> String {
+    x.map_or(format!("{:>w$}", "-"), |v| format!("{v:>w$.4}"))
+}
+
+impl SweepRow for Stability {
+    const CSV_COLUMNS: &'static [&'static str] = &[
+        "v_dc",
+        "flutter_speed_ratio",
+        "flutter_frequency_rad_s",
+        "flutter_frequency_ratio",
+        "reduced_frequency",
+        "divergence_static_ratio",
+        "divergence_dynamic_ratio",
+        "static_margin_l",
+        "static_margin_chord",
+        "critical",
+        "critical_speed_ratio",
+    ];
+
+    fn json(&self, units: Units) -> Value {
+        super::stability_json(self, units)
+    }
+
+    fn parse(v: &Value) -> Result<Self, String> {
+        serde_json::from_value(v.clone()).map_err(|e| e.to_string())
+    }
+
+    fn legend(units: Units) -> String {
+        format!("(V_DC in {}; speeds as fractions of each point's V_DC)", units.speed())
+    }
+
+    fn map_speed(_: Units) -> String {
+        "V/V_DC".into()
+    }
+
+    fn cell(&self) -> String {
+        match (self.critical, self.critical_speed_ratio) {
+            (stability::Critical::Flutter, Some(v)) => format!("F{v:.3}"),
+            (stability::Critical::Divergence, Some(v)) => format!("D{v:.3}"),
+            (stability::Critical::UnstableAtLowSpeed, _) => "U".into(),
+            _ => "-".into(),
+        }
+    }
+
+    fn table_header() -> String {
+        format!("{:>9} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical", "V_DC", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l")
+    }
+
+    fn table_row(&self) -> String {
+        let f = self.flutter.iter().find(|f| f.onset);
+        let critical = match (self.critical, self.critical_speed_ratio) {
+            (stability::Critical::Flutter, Some(v)) => format!("flutter at {v:.4}"),
+            (stability::Critical::Divergence, Some(v)) => format!("divergence at {v:.4}"),
+            (stability::Critical::UnstableAtLowSpeed, _) => "unstable at low speed".into(),
+            _ => "none".into(),
+        };
+        format!(
+            "{:>9.2} {} {} {} {} {} {} {:>9.4}  {critical}",
+            self.v_dc,
+            opt(f.map(|f| f.speed_ratio), 9),
+            opt(f.map(|f| f.frequency), 10),
+            opt(f.map(|f| f.frequency_ratio), 9),
+            opt(f.map(|f| f.reduced_frequency), 8),
+            opt(self.divergence_static.as_ref().map(|d| d.speed_ratio), 10),
+            opt(self.divergence_dynamic.as_ref().map(|d| d.speed_ratio), 10),
+            self.static_margin,
+        )
+    }
+
+    fn csv_fields(&self) -> Vec<String> {
+        let f = self.flutter.iter().find(|f| f.onset);
+        vec![
+            format!("{:?}", self.v_dc),
+            opt_field(f.map(|f| f.speed_ratio)),
+            opt_field(f.map(|f| f.frequency)),
+            opt_field(f.map(|f| f.frequency_ratio)),
+            opt_field(f.map(|f| f.reduced_frequency)),
+            opt_field(self.divergence_static.as_ref().map(|d| d.speed_ratio)),
+            opt_field(self.divergence_dynamic.as_ref().map(|d| d.speed_ratio)),
+            format!("{:?}", self.static_margin),
+            format!("{:?}", self.static_margin_chord),
+            serde_json::to_value(self.critical).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default(),
+            opt_field(self.critical_speed_ratio),
+        ]
+    }
+}
+
+impl SweepRow for GStability {
+    const CSV_COLUMNS: &'static [&'static str] = &[
+        "flutter_speed",
+        "flutter_speed_ratio",
+        "flutter_frequency_rad_s",
+        "reduced_frequency",
+        "flutter_mode",
+        "divergence_speed",
+        "divergence_speed_ratio",
+        "critical",
+        "critical_speed",
+    ];
+
+    fn json(&self, units: Units) -> Value {
+        let mut v = serde_json::to_value(self).unwrap_or(Value::Null);
+        v["units"] = json!(units);
+        v
+    }
+
+    fn parse(v: &Value) -> Result<Self, String> {
+        let mut v = v.clone();
+        if let Some(m) = v.as_object_mut() {
+            m.remove("units");
+            m.remove("value");
+            m.remove("value2");
+        }
+        serde_json::from_value(v).map_err(|e| e.to_string())
+    }
+
+    fn legend(units: Units) -> String {
+        format!("(speeds in {}; ratios of the model's reference speed where it has one)", units.speed())
+    }
+
+    fn map_speed(units: Units) -> String {
+        format!("V [{}]", units.speed())
+    }
+
+    fn cell(&self) -> String {
+        match (self.critical.as_str(), self.critical_speed) {
+            ("flutter", Some(v)) => format!("F{v:.3}"),
+            ("divergence", Some(v)) => format!("D{v:.3}"),
+            ("unstable_at_low_speed", _) => "U".into(),
+            _ => "-".into(),
+        }
+    }
+
+    fn table_header() -> String {
+        format!("{:>10} {:>9} {:>10} {:>8} {:>10} {:>9}  critical", "V_F", "V_F/V_ref", "w_F [r/s]", "k", "V_D", "V_D/V_ref")
+    }
+
+    fn table_row(&self) -> String {
+        let f = self.flutter.iter().find(|f| f.onset);
+        let d = self.divergence.iter().find(|d| d.onset);
+        let critical = match (self.critical.as_str(), self.critical_speed) {
+            ("flutter", Some(v)) => format!("flutter ({}) at {v:.4}", f.map_or("", |f| f.mode.as_str())),
+            ("divergence", Some(v)) => format!("divergence at {v:.4}"),
+            ("unstable_at_low_speed", _) => "unstable at low speed".into(),
+            _ => "none".into(),
+        };
+        format!(
+            "{} {} {} {} {} {}  {critical}",
+            opt(f.map(|f| f.speed), 10),
+            opt(f.and_then(|f| f.speed_ratio), 9),
+            opt(f.map(|f| f.frequency), 10),
+            opt(f.map(|f| f.reduced_frequency), 8),
+            opt(d.map(|d| d.speed), 10),
+            opt(d.and_then(|d| d.speed_ratio), 9),
+        )
+    }
+
+    fn csv_fields(&self) -> Vec<String> {
+        let f = self.flutter.iter().find(|f| f.onset);
+        let d = self.divergence.iter().find(|d| d.onset);
+        vec![
+            opt_field(f.map(|f| f.speed)),
+            opt_field(f.and_then(|f| f.speed_ratio)),
+            opt_field(f.map(|f| f.frequency)),
+            opt_field(f.map(|f| f.reduced_frequency)),
+            f.map_or(String::new(), |f| f.mode.clone()),
+            opt_field(d.map(|d| d.speed)),
+            opt_field(d.and_then(|d| d.speed_ratio)),
+            self.critical.clone(),
+            opt_field(self.critical_speed),
+        ]
+    }
 }

@@ -43,6 +43,14 @@ pub struct Prepared<'a> {
     pub x0: DVector<f64>,
 }
 
+impl Prepared<'_> {
+    /// The growth monitor's rows (coordinates and rates with the neutral rigid-body part
+    /// projected out) and the number of roots they can show.
+    pub fn monitor(&self) -> (&DMatrix<f64>, usize) {
+        (&self.monitor, self.monitor_order)
+    }
+}
+
 /// The speed of a flight condition for a model file [ft/s | m/s].
 pub fn speed_of(model: &MatrixModel, spec: SpeedSpec) -> f64 {
     match spec {
@@ -138,35 +146,46 @@ pub trait Observer {
     fn event(&mut self, _t_s: f64, _warn: bool, _message: &str) -> Result<(), Error> {
         Ok(())
     }
+    /// The full state at each output sample (for identification); ignored by default.
+    fn state(&mut self, _t_s: f64, _x: &DVector<f64>) -> Result<(), Error> {
+        Ok(())
+    }
 }
 
-/// CSV of `t_s` and every channel, written beside the target and moved into place on finish.
-pub struct CsvWriter(crate::report::AtomicCsv);
+/// CSV of `t_s` and every channel (or the selected ones, in the order given), written beside
+/// the target and moved into place on finish.
+pub struct CsvWriter {
+    out: crate::report::AtomicCsv,
+    /// Channel indices of the columns after t_s.
+    columns: Vec<usize>,
+}
 
 impl CsvWriter {
-    pub fn create(path: &Path, p: &Prepared) -> Result<Self, Error> {
-        let header: Vec<String> = std::iter::once("t_s".to_string()).chain(p.channels.iter().map(|c| c.column.clone())).collect();
-        Ok(CsvWriter(crate::report::AtomicCsv::create(path, &header)?))
+    pub fn create(path: &Path, p: &Prepared, select: Option<&[usize]>) -> Result<Self, Error> {
+        let columns: Vec<usize> = select.map_or_else(|| (0..p.channels.len()).collect(), |s| s.to_vec());
+        let header: Vec<String> = std::iter::once("t_s".to_string()).chain(columns.iter().map(|&i| p.channels[i].column.clone())).collect();
+        Ok(CsvWriter { out: crate::report::AtomicCsv::create(path, &header)?, columns })
     }
 
     pub fn finish(self) -> Result<(), Error> {
-        self.0.finish()
+        self.out.finish()
     }
 }
 
 impl Observer for CsvWriter {
     fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
         let mut fmt = zmij::Buffer::new();
-        let mut line = Vec::with_capacity(32 * (channels + 1));
+        let mut line = Vec::with_capacity(32 * (self.columns.len() + 1));
         for (k, t) in t_s.iter().enumerate() {
             line.clear();
             line.extend_from_slice(crate::report::fmt_f64(&mut fmt, *t).as_bytes());
-            for v in &values[k * channels..(k + 1) * channels] {
+            let row = &values[k * channels..(k + 1) * channels];
+            for &i in &self.columns {
                 line.push(b',');
-                line.extend_from_slice(crate::report::fmt_f64(&mut fmt, *v).as_bytes());
+                line.extend_from_slice(crate::report::fmt_f64(&mut fmt, row[i]).as_bytes());
             }
             line.push(b'\n');
-            self.0.write_line(&line)?;
+            self.out.write_line(&line)?;
         }
         Ok(())
     }
@@ -226,6 +245,12 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
                 v_chunk.push(v);
             }
             last.copy_from_slice(&v_chunk[start..]);
+            for o in observers.iter_mut() {
+                if let Err(e) = o.state(t, x) {
+                    failure = Some(e);
+                    return Flow::Stop;
+                }
+            }
             t_chunk.push(t);
             count += 1;
             t_end = t;

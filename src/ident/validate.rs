@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::eigen::{self, C64, Label};
 use crate::error::{Error, NumericError};
-use crate::scenario::{Initial, Scenario, SpeedSpec};
+use crate::scenario::{Initial, Plant, Scenario, SpeedSpec};
 use crate::simulate::{self, Observer, Sample};
 use crate::sysid;
 
@@ -39,7 +39,8 @@ impl From<C64> for Complex {
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ModeCheck {
-    pub label: Label,
+    /// The root's name (`pitch`, `bending`; a DOF name or `lag` for model files).
+    pub label: String,
     pub eigen: Complex,
     pub identified: Complex,
     pub rel_error: f64,
@@ -53,11 +54,17 @@ pub struct ModeCheck {
 pub struct Validation {
     pub pass: bool,
     pub speed: f64,
-    pub speed_ratio: f64,
+    /// V over the reference speed (V_DC for the paper aircraft; None: the model has none).
+    pub speed_ratio: Option<f64>,
     pub units: crate::units::Units,
     /// Start and end of the identification window [s].
     pub window: [f64; 2],
     pub samples: usize,
+    /// The signals ERA identified from.
+    pub signals: Vec<String>,
+    /// What speed_ratio divides by (`V_DC`, `V_ref`).
+    #[serde(skip)]
+    pub reference: &'static str,
     pub modes: Vec<ModeCheck>,
 }
 
@@ -83,7 +90,7 @@ pub fn default_initial(l: f64) -> Initial {
 }
 
 /// End of the last gust [s] (identification starts after it); error for endless gusts.
-fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
+pub(crate) fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
     let mut end: f64 = 0.0;
     for (i, g) in sc.gusts.iter().enumerate() {
         end = end.max(g.end_s(speed).ok_or_else(|| Error::Usage(format!("validate identifies the free response after the gusts, but gust[{i}] has no end: give it a `duration`")))?);
@@ -93,6 +100,9 @@ fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
 
 /// Simulates the scenario's free response (after its gusts) and identifies the modes.
 pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
+    if sc.model_file().is_some() {
+        return super::general::validate(sc, opts);
+    }
     let p = simulate::prepare(sc)?;
     let l = sc.aircraft.semi_span_len;
     let init = if sc.initial.is_zero() && sc.gusts.is_empty() { default_initial(l) } else { sc.initial };
@@ -117,38 +127,47 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let window_len = col.t[n - 1] - col.t[0];
     let roots = eigen::labelled_roots(&p.model, p.speed / p.model.v_dc)
         .ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: "root finding failed".into() })?;
-    let mut used = vec![false; id.poles.len()];
-    let mut modes = Vec::new();
-    for r in roots.iter().filter(|r| !matches!(r.label, Label::Altitude | Label::FlightPath)) {
-        let (j, best) = id
-            .poles
+    let named: Vec<(String, C64)> = roots.iter().filter(|r| !matches!(r.label, Label::Altitude | Label::FlightPath)).map(|r| (r.label.name().to_string(), r.lambda)).collect();
+    let modes = check_roots(&named, &id.poles, window_len, opts)?;
+    Ok(Validation {
+        pass: modes.iter().all(|m| m.pass),
+        speed: p.speed,
+        speed_ratio: Some(p.speed / p.model.v_dc),
+        units: sc.units,
+        window: [col.t[0], col.t[n - 1]],
+        samples: outputs.len(),
+        signals: ["plunge", "bending", "pitch"].map(String::from).to_vec(),
+        reference: "V_DC",
+        modes,
+    })
+}
+
+/// Pairs each predicted root with the nearest unused identified pole (greedy, in the order
+/// given) and grades it: |s_id - s| / |s| against `opts.tolerance`, or the relaxed
+/// `opts.faded_tolerance` for a root whose amplitude falls by more than 1e6 within the window
+/// (too little signal above round-off for the strict tolerance).
+pub(crate) fn check_roots(roots: &[(String, C64)], poles: &[C64], window_len: f64, opts: &ValidateOptions) -> Result<Vec<ModeCheck>, Error> {
+    let mut used = vec![false; poles.len()];
+    let mut modes = Vec::with_capacity(roots.len());
+    for (label, lambda) in roots {
+        let (j, best) = poles
             .iter()
             .enumerate()
             .filter(|(j, _)| !used[*j])
-            .min_by(|a, b| (a.1 - r.lambda).norm().total_cmp(&(b.1 - r.lambda).norm()))
+            .min_by(|a, b| (a.1 - lambda).norm().total_cmp(&(b.1 - lambda).norm()))
             .map(|(j, z)| (j, *z))
             .ok_or_else(|| NumericError::Other("ERA found fewer poles than the model has".into()))?;
         used[j] = true;
-        let rel = (best - r.lambda).norm() / r.lambda.norm();
-        // A mode whose amplitude falls by more than 1e6 within the window leaves too little
-        // signal above round-off for the strict tolerance.
-        let fade = (r.lambda.re * window_len).exp();
+        let rel = (best - lambda).norm() / lambda.norm();
+        let fade = (lambda.re * window_len).exp();
         let (tolerance, note) = if fade < 1e-6 {
             (opts.faded_tolerance, Some(format!("decays by {fade:.1e} within the {window_len:.2} s window: below the noise floor, tolerance {:.0e}", opts.faded_tolerance)))
         } else {
             (opts.tolerance, None)
         };
-        modes.push(ModeCheck { label: r.label, eigen: r.lambda.into(), identified: best.into(), rel_error: rel, tolerance, pass: rel <= tolerance, note });
+        modes.push(ModeCheck { label: label.clone(), eigen: (*lambda).into(), identified: best.into(), rel_error: rel, tolerance, pass: rel <= tolerance, note });
     }
-    Ok(Validation {
-        pass: modes.iter().all(|m| m.pass),
-        speed: p.speed,
-        speed_ratio: p.speed / p.model.v_dc,
-        units: sc.units,
-        window: [col.t[0], col.t[n - 1]],
-        samples: outputs.len(),
-        modes,
-    })
+    Ok(modes)
 }
 
 /// Largest growth rate of an identified oscillatory pole (|Im| > 0.5 rad/s) at V/V_DC = r,
@@ -157,7 +176,11 @@ pub fn time_domain_growth(sc: &Scenario, r: f64, opts: &ValidateOptions) -> Resu
     let mut s = sc.clone();
     s.flight.speed = SpeedSpec::Ratio(r);
     s.gusts.clear();
-    s.initial = default_initial(sc.aircraft.semi_span_len);
+    match &mut s.plant {
+        Plant::Paper => s.initial = default_initial(sc.aircraft.semi_span_len),
+        // Zero: the general path then excites every root by its eigenvector.
+        Plant::File { initial, .. } => initial.iter_mut().for_each(|v| *v = 0.0),
+    }
     let v = validate(&s, opts)?;
     let best = v
         .modes
@@ -181,8 +204,11 @@ pub struct FlutterSearch {
 }
 
 /// Brackets the flutter speed from time-domain runs: scan, then bisect on the identified
-/// growth rate to `rel_tol`.
+/// growth rate to `rel_tol`. Speeds are ratios of V_DC, or of a model file's reference speed.
 pub fn flutter_search(sc: &Scenario, from: f64, to: f64, steps: usize, rel_tol: f64, opts: &ValidateOptions) -> Result<FlutterSearch, Error> {
+    if sc.model_file().is_some_and(|m| m.reference_speed.is_none()) {
+        return Err(Error::Usage("--flutter-search scans ratios of the reference speed; the model file has no reference_speed".into()));
+    }
     let mut runs = 0;
     let mut g = |r: f64| -> Result<(f64, f64), Error> {
         runs += 1;
@@ -212,9 +238,18 @@ pub fn flutter_search(sc: &Scenario, from: f64, to: f64, steps: usize, rel_tol: 
         }
         None => (None, None),
     };
-    let model = crate::model::Model::from_scenario(sc);
-    let st = crate::stability::analyze(&model, &crate::stability::SearchOptions { from_ratio: from, to_ratio: to, ..Default::default() })?;
-    let eigen = st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio);
+    let eigen = match sc.model_file() {
+        None => {
+            let model = crate::model::Model::from_scenario(sc);
+            let st = crate::stability::analyze(&model, &crate::stability::SearchOptions { from_ratio: from, to_ratio: to, ..Default::default() })?;
+            st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio)
+        }
+        Some(m) => {
+            let vr = m.reference_speed.unwrap_or(f64::NAN);
+            let st = crate::analysis::general::stability(m.as_ref(), sc.flight.density, from * vr, to * vr, 600)?;
+            st.flutter.iter().find(|f| f.onset).and_then(|f| f.speed_ratio)
+        }
+    };
     let rel_difference = match (time_domain, eigen) {
         (Some(a), Some(b)) => Some((a - b).abs() / b),
         _ => None,
