@@ -439,10 +439,14 @@ pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::valid
             let _ = writeln!(s, "          note: {n}");
         }
     }
+    if !v.unobservable.is_empty() {
+        let list: Vec<String> = v.unobservable.iter().map(|u| format!("{} {:.5} {:+.5}i", u.label, u.eigen.re, u.eigen.im)).collect();
+        let _ = writeln!(s, "not observable in {} (not checked): {}", if v.signals.len() > 6 { "the signals" } else { "these signals" }, list.join(", "));
+    }
     let _ = writeln!(s, "{}", if v.pass { "PASS: the time domain confirms the eigenvalues" } else { "FAIL: the time domain disagrees with the eigenvalues" });
     if let Some(f) = fs {
         match (f.time_domain, f.eigen) {
-            (Some(t), Some(e)) => _ = writeln!(s, "flutter speed: time domain {:.5} V_DC ({:.3} rad/s), eigen analysis {:.5} V_DC, difference {:.1e} ({} runs)", t, f.time_domain_frequency.unwrap_or(0.0), e, f.rel_difference.unwrap_or(0.0), f.runs),
+            (Some(t), Some(e)) => _ = writeln!(s, "flutter speed: time domain {:.5} {r} ({:.3} rad/s), eigen analysis {:.5} {r}, difference {:.1e} ({} runs)", t, f.time_domain_frequency.unwrap_or(0.0), e, f.rel_difference.unwrap_or(0.0), f.runs, r = v.reference),
             (t, e) => _ = writeln!(s, "flutter speed: time domain {t:?}, eigen analysis {e:?} ({} runs)", f.runs),
         }
     }

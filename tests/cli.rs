@@ -188,3 +188,82 @@ fn regress_outputs_are_world_readable() {
         assert_eq!(mode & 0o044, 0o044, "{}: {mode:o}", p.display());
     }
 }
+
+/// `simulate --channels` on a model file picks its channels by name, in the order given.
+#[test]
+fn model_file_channels_select_csv_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("run.csv");
+    let out = flexfly().args(["simulate", "scenarios/lag_section.toml", "--quiet", "--channels", "trailing_edge,pitch", "--csv"]).arg(&csv).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().next().unwrap(), "t_s,trailing_edge_m,pitch");
+    // Trailing edge = plunge + 0.6 pitch at t = 0 (plunge 0, pitch 1 deg).
+    let row1: Vec<f64> = text.lines().nth(1).unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    assert!((row1[1] - 0.6 * row1[2]).abs() < 1e-15, "{row1:?}");
+}
+
+#[test]
+fn model_file_unknown_channel_exits_2_listing_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("run.csv");
+    let out = flexfly().args(["simulate", "scenarios/lag_section.toml", "--quiet", "--channels", "pitch,alpha", "--csv"]).arg(&csv).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--channels: expected channel names among plunge, pitch, plunge_rate, pitch_rate, plunge_mm, pitch_deg, trailing_edge, gust, found `alpha`"), "{err}");
+    assert!(!csv.exists());
+}
+
+/// A model-file sweep refuses `--plot` before any work: the CSV asked for beside it is not written.
+#[test]
+fn model_file_sweep_plot_refused_before_writing() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, png) = (dir.path().join("s.csv"), dir.path().join("s.png"));
+    let out = flexfly().args(["sweep", "scenarios/typical_section.toml", "--param", "flight.density", "--from", "1", "--to", "1.2", "--steps", "3", "--quiet", "--csv"]).arg(&csv).arg("--plot").arg(&png).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--plot of a sweep is available for the paper aircraft only"));
+    assert!(!csv.exists() && !png.exists());
+}
+
+/// Model-file sweeps shard and merge like the paper's: the joined shards are the whole sweep.
+#[test]
+fn model_file_sweep_shards_merge_to_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["sweep", "scenarios/lag_section.toml", "--param", "flight.density", "--from", "1.0", "--to", "1.4", "--steps", "5", "--speed-from", "0.2", "--speed-to", "3", "--speed-steps", "120", "--quiet"];
+    let whole = flexfly().args(args).arg("--json").output().unwrap();
+    assert!(whole.status.success(), "{}", String::from_utf8_lossy(&whole.stderr));
+    let mut files = Vec::new();
+    for k in 1..=3 {
+        let f = dir.path().join(format!("s{k}.json"));
+        let o = flexfly().args(args).args(["--shard", &format!("{k}/3"), "--out"]).arg(&f).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        files.push(f);
+    }
+    files.reverse();
+    let csv = dir.path().join("m.csv");
+    let merged = flexfly().arg("merge").args(&files).arg("--csv").arg(&csv).output().unwrap();
+    assert!(merged.status.success(), "{}", String::from_utf8_lossy(&merged.stderr));
+    let a: serde_json::Value = serde_json::from_slice(&whole.stdout).unwrap();
+    let b: serde_json::Value = serde_json::from_slice(&merged.stdout).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(a["points"].as_array().unwrap().len(), 5);
+    assert!(a["points"][0]["flutter"][0]["speed"].as_f64().unwrap() > 0.0);
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(rows.lines().count(), 6);
+    assert!(rows.starts_with("flight.density,value2,flutter_speed,"));
+}
+
+/// `simulate --plot` and `validate` on a model file: a figure is written, ERA passes (exit 0).
+#[test]
+fn model_file_plot_and_validate() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("run.png");
+    let out = flexfly().args(["simulate", "scenarios/typical_section.toml", "--quiet", "--plot"]).arg(&png).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
+    let out = flexfly().args(["validate", "scenarios/lag_section.toml", "--json"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["pass"], true);
+    assert_eq!(v["unobservable"].as_array().unwrap().len(), 2);
+}

@@ -269,3 +269,59 @@ fn spawn_starts_a_loopback_viewer_that_receives_everything() {
     assert_series_match_csv(&series, &csv);
     assert!(entities.iter().any(|e| e == "/aircraft/airframe"));
 }
+
+/// A model file's recording: every CSV column (DOFs, rates, outputs, gust) equals its
+/// `/signals/<name>` series bit for bit, and the `[geometry]` is drawn at 50 frames per second
+/// with the chord's trailing-edge point moving as the `trailing_edge` output says.
+#[test]
+fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, rrd) = (dir.path().join("lag.csv"), dir.path().join("lag.rrd"));
+    let scenario = "scenarios/lag_section.toml";
+    let out = flexfly().args(["simulate", scenario, "--quiet", "--exaggerate", "1", "--set", "simulation.duration=1.0", "--csv"]).arg(&csv).arg("--save").arg(&rrd).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let sc = flexfly::scenario::load(Path::new(scenario), &[]).unwrap();
+    let p = flexfly::sim::general::prepare(&sc).unwrap();
+    let (series, entities) = decode(&rrd, false);
+    let (header, rows) = csv_columns(&csv);
+    assert_eq!(header.len(), p.channels.len() + 1);
+    for (k, ch) in p.channels.iter().enumerate() {
+        assert_eq!(header[k + 1], ch.column);
+        let entity = format!("/signals/{}", ch.name);
+        let s = series.get(&entity).unwrap_or_else(|| panic!("{entity} missing; have {:?}", series.keys()));
+        assert_eq!(s.len(), rows.len(), "{entity}: samples");
+        for row in &rows {
+            let got = s[&((row[0] * 1e9).round() as i64)];
+            assert_eq!(got.to_bits(), row[k + 1].to_bits(), "{entity} at t = {}", row[0]);
+        }
+    }
+    for e in ["/geometry", "/geometry/lines", "/events", "/scenario"] {
+        assert!(entities.iter().any(|x| x == e), "{e} missing in {entities:?}");
+    }
+    // The drawn chord: strips [[LE, EA], [EA, TE]]; the TE point's z is -(trailing_edge output)
+    // (deflection down, z up), exaggeration 1.
+    let file = std::io::BufReader::new(std::fs::File::open(&rrd).unwrap());
+    let mut frames: BTreeMap<i64, f32> = BTreeMap::new();
+    for msg in DecoderApp::decode_lazy(file) {
+        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else { continue };
+        if store.kind() != rerun::StoreKind::Recording {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+        if chunk.entity_path().to_string() != "/geometry/lines" {
+            continue;
+        }
+        let Some(times) = chunk.timelines().iter().find(|(n, _)| n.as_str() == "sim_time").map(|(_, c)| c.times_raw().to_vec()) else { continue };
+        let id = chunk.components_identifiers().find(|c| c.as_str().contains("strips")).expect("strips component");
+        for (t, strips) in times.iter().zip(chunk.iter_component::<rerun::components::LineStrip3D>(id)) {
+            let te = strips.as_slice()[1].0[1];
+            frames.insert(*t, te.z());
+        }
+    }
+    assert!((49..=51).contains(&frames.len()), "{} frames for 1 s at 50 fps", frames.len());
+    let te_col = header.iter().position(|h| h == "trailing_edge_m").unwrap();
+    for (t, z) in &frames {
+        let row = rows.iter().find(|r| ((r[0] * 1e9).round() as i64) == *t).unwrap();
+        assert!((f64::from(*z) + row[te_col]).abs() < 1e-6, "t = {t} ns: drawn z {z}, output {}", row[te_col]);
+    }
+}

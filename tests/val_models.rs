@@ -12,6 +12,8 @@ use flexfly::model::{Aeroelastic, Model};
 use flexfly::stability::{self, SearchOptions};
 use nalgebra::{DMatrix, DVector};
 
+type C64 = nalgebra::Complex<f64>;
+
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
@@ -192,10 +194,10 @@ fn quartic2(m: &DMatrix<f64>, c: &DMatrix<f64>, k: &DMatrix<f64>) -> [f64; 5] {
 /// The typical section's flutter speed from the Routh-Hurwitz criterion on its own quartic,
 /// built here from the model file's matrices and the Roger-form scaling, and its divergence
 /// speed in closed form: q_D = k_theta / (4 pi b^2 (1/2 + a)), i.e. U_D = sqrt(8) b omega_theta.
-#[test]
-fn val_typical_section_flutter_and_divergence() {
-    let mm = MatrixModel::load(&root().join("scenarios/models/typical_section.toml")).unwrap();
-    let (rho, b) = (1.225, mm.reference_length);
+/// The typical section's flutter speed at density `rho` from the Routh-Hurwitz criterion on its
+/// own quartic, built here from the model file's matrices and the Roger-form scaling.
+fn routh_hurwitz_flutter(mm: &MatrixModel, rho: f64) -> f64 {
+    let b = mm.reference_length;
     let h3 = |u: f64| {
         let q = 0.5 * rho * u * u;
         let c = &mm.damping - &mm.a1 * (0.5 * rho * u * b);
@@ -213,7 +215,16 @@ fn val_typical_section_flutter_and_divergence() {
         let mid = 0.5 * (lo + hi);
         if h3(mid) > 0.0 { lo = mid } else { hi = mid }
     }
-    let u_f = 0.5 * (lo + hi);
+    0.5 * (lo + hi)
+}
+
+/// The typical section's flutter speed against Routh-Hurwitz, and its divergence speed in closed
+/// form: q_D = k_theta / (4 pi b^2 (1/2 + a)), i.e. U_D = sqrt(8) b omega_theta at rho = 1.225.
+#[test]
+fn val_typical_section_flutter_and_divergence() {
+    let mm = MatrixModel::load(&root().join("scenarios/models/typical_section.toml")).unwrap();
+    let (rho, b) = (1.225, mm.reference_length);
+    let u_f = routh_hurwitz_flutter(&mm, rho);
     let st = general::stability(&mm, rho, 0.5, 75.0, 300).unwrap();
     let f = st.flutter.iter().find(|f| f.onset).expect("flutter");
     assert!(rel(f.speed, u_f) < 1e-9, "flutter {} vs Routh-Hurwitz {}", f.speed, u_f);
@@ -222,6 +233,71 @@ fn val_typical_section_flutter_and_divergence() {
     let d = st.divergence.iter().find(|d| d.onset).expect("divergence");
     assert!(rel(d.speed, u_d) < 1e-9, "divergence {} vs {}", d.speed, u_d);
     assert_eq!(st.critical, "flutter");
+}
+
+/// `sweep --param flight.density` on a model file: at every density the flutter speed is the
+/// Routh-Hurwitz one and the divergence speed is U_D sqrt(1.225 / rho) (q_D is fixed).
+#[test]
+fn val_density_sweep_of_typical_section() {
+    let mm = MatrixModel::load(&root().join("scenarios/models/typical_section.toml")).unwrap();
+    let template = flexfly::scenario::Template::load(&root().join("scenarios/typical_section.toml"), &[]).unwrap();
+    let spec = flexfly::sweep::SweepSpec {
+        axis: flexfly::sweep::Axis { key: "flight.density".into(), from: 0.9, to: 1.5, steps: 4 },
+        axis2: None,
+        search: SearchOptions { from_ratio: 0.02, to_ratio: 3.5, steps: 400, ..SearchOptions::default() },
+    };
+    let r = flexfly::sweep::run_file(&template, &spec, flexfly::sweep::Shard::WHOLE, &|| {}).unwrap();
+    assert_eq!(r.points.len(), 4);
+    let u_d0 = 8f64.sqrt() * mm.reference_length * 50.0;
+    for p in &r.points {
+        let st = p.result.as_ref().unwrap();
+        let f = st.flutter.iter().find(|f| f.onset).unwrap();
+        assert!(rel(f.speed, routh_hurwitz_flutter(&mm, p.value)) < 1e-9, "rho {}: flutter {}", p.value, f.speed);
+        let d = st.divergence.iter().find(|d| d.onset).unwrap();
+        assert!(rel(d.speed, u_d0 * (1.225 / p.value).sqrt()) < 1e-9, "rho {}: divergence {}", p.value, d.speed);
+    }
+}
+
+/// `validate` on the model with lag states: ERA on the simulated free response finds the two
+/// oscillatory pairs and the two observable lag roots to 1e-8; the other two lag roots, the
+/// lag states of plunge (no lag term acts on plunge: the first column of each L_j is zero), are
+/// exactly -gamma_j V / b and reported as unobservable, not checked.
+#[test]
+fn val_validate_lag_model_by_era() {
+    let sc = flexfly::scenario::load(&root().join("scenarios/lag_section.toml"), &[]).unwrap();
+    let v = flexfly::validate::validate(&sc, &flexfly::validate::ValidateOptions::default()).unwrap();
+    assert!(v.pass, "{v:?}");
+    assert_eq!(v.modes.len(), 6, "{:?}", v.modes);
+    assert_eq!(v.modes.iter().filter(|m| m.label == "lag").count(), 2);
+    for m in &v.modes {
+        assert!(m.rel_error < 1e-8, "{} {:?}: {:e}", m.label, m.eigen, m.rel_error);
+    }
+    let mut hidden: Vec<f64> = v.unobservable.iter().map(|u| u.eigen.re).collect();
+    hidden.sort_by(f64::total_cmp);
+    let (speed, b) = (25.0, 0.5);
+    assert_eq!(hidden.len(), 2);
+    assert!(rel(hidden[0], -0.3 * speed / b) < 1e-9 && rel(hidden[1], -0.0455 * speed / b) < 1e-9, "{hidden:?}");
+}
+
+/// `validate` on the exported paper aircraft confirms the same roots as on the paper model.
+#[test]
+fn val_validate_exported_paper_aircraft() {
+    let (sc, model, mm) = exported("scenarios/case1_x045.toml");
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("paper.toml"), matrices::to_toml(&mm, None).unwrap()).unwrap();
+    std::fs::write(dir.path().join("sc.toml"), format!("[model]\nfile = \"paper.toml\"\n[flight]\nspeed_ratio = 0.8\ndensity = {:?}\n", sc.flight.density)).unwrap();
+    let file_sc = flexfly::scenario::load(&dir.path().join("sc.toml"), &[]).unwrap();
+    let opts = flexfly::validate::ValidateOptions::default();
+    let v = flexfly::validate::validate(&file_sc, &opts).unwrap();
+    assert!(v.pass, "{v:?}");
+    let paper = flexfly::eigen::labelled_roots(&model, 0.8).unwrap();
+    let osc: Vec<_> = paper.iter().filter(|r| r.lambda.im != 0.0).collect();
+    assert_eq!(v.modes.len(), osc.len());
+    for r in osc {
+        let m = v.modes.iter().min_by(|a, b| (C64::new(a.eigen.re, a.eigen.im) - r.lambda).norm().total_cmp(&(C64::new(b.eigen.re, b.eigen.im) - r.lambda).norm())).unwrap();
+        let id = C64::new(m.identified.re, m.identified.im);
+        assert!((id - r.lambda).norm() / r.lambda.norm() < 1e-8, "paper root {} identified as {id}", r.lambda);
+    }
 }
 
 /// A random stable model of n coordinates: M = I + R R^T / (4n), K = diag(omega_i^2) plus a

@@ -1,43 +1,78 @@
 //! `validate` for model files: ERA on a simulated free response against the assembled roots.
 //!
-//! The free response starts from every non-zero root's eigenvector at once (unless the scenario
-//! gives `[initial]` or gusts), so each root is in the signal with the same displacement
-//! amplitude; ERA sees the coordinates and rates with the neutral rigid-body part projected out.
+//! ERA sees the coordinates and rates with the neutral rigid-body part projected out. The free
+//! response starts from every observable root's eigenvector at once (unless the scenario gives
+//! `[initial]` or gusts), each equally visible. A root the signals cannot see (its eigenvector
+//! has no coordinate or rate part, like the lag state of a coordinate no lag term acts on) is
+//! reported as unobservable, not checked, and not counted in the ERA order.
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 
 use crate::analysis::general::{self as ga, C64, GRoot, RootKind};
 use crate::error::{Error, NumericError};
-use crate::model::SecondOrder;
+use crate::model::Aeroelastic;
 use crate::scenario::{Plant, Scenario};
 use crate::sim::general::{self as sg, Observer, Prepared};
 use crate::sysid;
 use crate::validate::{ValidateOptions, Validation, check_roots, gusts_end};
 
-/// The motion state of root `r` (conjugate pairs: its real part), coordinates scaled to 1:
-/// [phi; s phi; s phi / (s + r_j) per lag pole], the eigenvector of the assembled A.
-fn eigenstate(so: &SecondOrder, r: &GRoot, total: usize) -> DVector<f64> {
-    let n = so.n();
-    let s = r.lambda;
-    let mut x = DVector::zeros(total);
-    for (i, phi) in r.shape.iter().enumerate() {
-        x[i] = phi.re;
-        x[n + i] = (s * phi).re;
-        for (j, lag) in so.lags.iter().enumerate() {
-            x[2 * n + j * n + i] = (s * phi / (s + C64::new(lag.rate_1_s, 0.0))).re;
+/// The right eigenvector of the motion block of `a` for the root `lambda`, by two steps of
+/// inverse iteration with a shift of 1e-10 |lambda| (unit 2-norm).
+pub fn eigenvector(a: &DMatrix<f64>, lambda: C64) -> Option<DVector<C64>> {
+    let n = a.nrows();
+    let shift = lambda + C64::new(1e-10, 1e-10) * (1.0 + lambda.norm());
+    let m = DMatrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0) - if i == j { shift } else { C64::new(0.0, 0.0) });
+    let lu = m.lu();
+    let mut v = DVector::from_fn(n, |i, _| C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos()));
+    for _ in 0..2 {
+        let w = lu.solve(&v)?;
+        let nrm = w.norm();
+        if !(nrm.is_finite() && nrm > 0.0) {
+            return None;
         }
+        v = w / C64::new(nrm, 0.0);
     }
-    x
+    Some(v)
 }
 
-/// Sum of the eigenstates of every non-zero root (one per conjugate pair), scaled so that the
-/// largest coordinate is 0.01 (model units): a disturbance that excites every root.
-pub fn modal_initial(so: &SecondOrder, roots: &[GRoot], total: usize) -> DVector<f64> {
-    let mut x = DVector::zeros(total);
-    for r in roots.iter().filter(|r| r.kind != RootKind::Zero && r.lambda.im >= 0.0) {
-        x += eigenstate(so, r, total);
+/// What the free response is made of: each non-zero root with its eigenvector and how much of
+/// it the monitored signals see (||C v|| for unit ||v||).
+struct RootSignal {
+    label: String,
+    lambda: C64,
+    v: DVector<C64>,
+    visibility: f64,
+}
+
+/// A root whose visibility is below this fraction of the most visible one is not observable
+/// in the coordinates and rates (e.g. the lag state of a coordinate no lag term acts on).
+const UNOBSERVABLE: f64 = 1e-8;
+
+fn root_signals(p: &Prepared, roots: &[GRoot]) -> Result<Vec<RootSignal>, Error> {
+    let a = p.sys.motion();
+    let nm = a.nrows();
+    let (c, _) = p.monitor();
+    let c = c.columns(0, nm).map(|x| C64::new(x, 0.0));
+    let mut out = Vec::new();
+    for r in roots.iter().filter(|r| r.kind != RootKind::Zero) {
+        let v = eigenvector(&a, r.lambda).ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: format!("no eigenvector for the root {:.6}{:+.6}i", r.lambda.re, r.lambda.im) })?;
+        let visibility = (&c * &v).norm();
+        out.push(RootSignal { label: r.label.clone(), lambda: r.lambda, v, visibility });
     }
-    let peak = x.rows(0, so.n()).amax();
+    Ok(out)
+}
+
+/// Sum of the real parts of the observable roots' eigenvectors (one per conjugate pair), each
+/// scaled to unit size in the signals, then all scaled so that the largest coordinate is 0.01
+/// (model units): a disturbance that shows every observable root equally.
+fn modal_initial(signals: &[RootSignal], n: usize, total: usize) -> DVector<f64> {
+    let mut x = DVector::zeros(total);
+    for s in signals.iter().filter(|s| s.lambda.im >= 0.0 && s.visibility > 0.0) {
+        for (i, c) in s.v.iter().enumerate() {
+            x[i] += c.re / s.visibility;
+        }
+    }
+    let peak = x.rows(0, n).amax();
     if peak > 0.0 { x * (0.01 / peak) } else { x }
 }
 
@@ -68,10 +103,13 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         return Err(Error::Usage("ident::general validates model files; the paper aircraft has its own path".into()));
     };
     let mut p = sg::prepare(sc)?;
-    let (so, _) = ga::system_at(model.as_ref(), p.density, p.speed)?;
     let roots = ga::labelled_roots(model.as_ref(), p.density, p.speed)?;
+    let signals = root_signals(&p, &roots)?;
+    let most = signals.iter().map(|s| s.visibility).fold(0.0, f64::max);
+    let (seen, hidden): (Vec<&RootSignal>, Vec<&RootSignal>) = signals.iter().partition(|s| s.visibility > UNOBSERVABLE * most);
     if sc.gusts.is_empty() && p.x0.iter().all(|v| *v == 0.0) {
-        p.x0 = modal_initial(&so, &roots, p.sys.states());
+        let seen_owned: Vec<RootSignal> = seen.iter().map(|s| RootSignal { label: s.label.clone(), lambda: s.lambda, v: s.v.clone(), visibility: s.visibility }).collect();
+        p.x0 = modal_initial(&seen_owned, model.n(), p.sys.states());
     }
     let t0 = gusts_end(sc, p.speed)?;
     let mut run_sc = sc.clone();
@@ -83,7 +121,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     sg::run(&run_sc, &p, &mut [&mut col], &mut |_| {})?;
     let (t, y) = (col.t, col.y);
     let n = y.len();
-    let order = p.monitor().1;
+    let order = seen.len();
     if n < 60.max(2 * order + 8) {
         return Err(NumericError::Other(format!("only {n} free-response samples before the amplitude limit; too few to identify {order} roots")).into());
     }
@@ -96,7 +134,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let outputs: Vec<Vec<f64>> = y.into_iter().step_by(q).collect();
     let id = sysid::era(&outputs, q as f64 * dt0, order)?;
     let window_len = t[n - 1] - t[0];
-    let named: Vec<(String, C64)> = roots.iter().filter(|r| r.kind != RootKind::Zero).map(|r| (r.label.clone(), r.lambda)).collect();
+    let named: Vec<(String, C64)> = seen.iter().map(|r| (r.label.clone(), r.lambda)).collect();
     let modes = check_roots(&named, &id.poles, window_len, opts)?;
     let names = model.dofs.iter().cloned().chain(model.dofs.iter().map(|d| format!("{d}_rate"))).collect();
     Ok(Validation {
@@ -109,5 +147,6 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         signals: names,
         reference: "V_ref",
         modes,
+        unobservable: hidden.iter().map(|s| crate::validate::Unobserved { label: s.label.clone(), eigen: s.lambda.into() }).collect(),
     })
 }

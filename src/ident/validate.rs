@@ -66,6 +66,16 @@ pub struct Validation {
     #[serde(skip)]
     pub reference: &'static str,
     pub modes: Vec<ModeCheck>,
+    /// Roots the identified signals cannot show (not checked).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unobservable: Vec<Unobserved>,
+}
+
+/// A root outside what the measured signals can show.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Unobserved {
+    pub label: String,
+    pub eigen: Complex,
 }
 
 struct Collect {
@@ -139,6 +149,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         signals: ["plunge", "bending", "pitch"].map(String::from).to_vec(),
         reference: "V_DC",
         modes,
+        unobservable: Vec::new(),
     })
 }
 
