@@ -277,11 +277,6 @@ fn load(path: &PathBuf, set: &[String]) -> Result<Scenario, Error> {
     Ok(scenario::load(path, set)?)
 }
 
-/// Refuses what model files do not have yet (figures and Rerun recordings of general models).
-fn file_model_unsupported(what: &str) -> anyhow::Error {
-    Error::Usage(format!("{what} is available for the paper aircraft ([aircraft]) only so far, not for model files ([model] file)")).into()
-}
-
 /// Speeds from --from/--to: ratios of the model's reference speed, or speeds when it has none.
 fn speed_range(m: &dyn flexfly::model::Aeroelastic, from: f64, to: f64) -> (f64, f64) {
     match m.reference_speed() {
@@ -325,17 +320,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Modes { scenario, speed_ratio, speed, json, animate, plot, mode, exaggerate, rerun } => {
             let sc = load(&scenario, &cli.set)?;
-            let mode = mode
-                .as_deref()
-                .map(|m| flexfly::eigen::Label::mode_from_name(m).ok_or_else(|| Error::Usage(format!("--mode: expected `pitch` or `bending`, found `{m}`"))))
-                .transpose()?;
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
             if let Some(m) = sc.model_file() {
-                if plot.is_some() || animate.is_some() || rerun.sink().is_some() {
-                    return Err(file_model_unsupported("modes --plot, --animate and the Rerun sinks"));
-                }
                 let v = match (speed, speed_ratio, m.reference_speed) {
                     (Some(v), _, _) => v,
                     (None, Some(r), Some(vr)) => r * vr,
@@ -346,13 +334,45 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     return Err(Error::Usage(format!("--speed/--speed-ratio: expected a positive speed, found {v}")).into());
                 }
                 let roots = flexfly::analysis::general::labelled_roots(m.as_ref(), sc.flight.density, v)?;
+                let labels = viz::oscillatory_labels(&roots);
+                let pick = |flag: &str, name: &str| -> Result<String, Error> {
+                    if labels.iter().any(|l| l == name) { Ok(name.to_string()) } else { Err(Error::Usage(format!("{flag}: expected the label of an oscillatory root ({}), found `{name}`", labels.join(", ")))) }
+                };
+                // --animate without a name, and --plot without --mode: the least damped mode.
+                let least_damped = roots
+                    .iter()
+                    .filter(|r| r.kind == flexfly::analysis::general::RootKind::Mode && r.lambda.im > 0.0)
+                    .max_by(|a, b| a.lambda.re.total_cmp(&b.lambda.re))
+                    .map(|r| r.label.clone());
+                let animate = match animate.as_deref() {
+                    Some("pitch") if !labels.iter().any(|l| l == "pitch") => least_damped.clone(),
+                    Some(a) => Some(pick("--animate", a)?),
+                    None => None,
+                };
+                let text = report::general::modes_text(m.as_ref(), v, &roots);
+                if let Some(path) = &plot {
+                    let label = match mode.as_deref() {
+                        Some(name) => pick("--mode", name)?,
+                        None => least_damped.clone().ok_or_else(|| Error::Usage("--plot: no oscillatory root at this speed".into()))?,
+                    };
+                    let root = roots.iter().filter(|r| r.label == label && r.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im)).ok_or_else(|| Error::Usage(format!("--mode: no `{label}` root")))?;
+                    let title = format!("{label} mode at V = {v:.4} {}: s = {:+.4} {:+.3}i 1/s", m.units.speed(), root.lambda.re, root.lambda.im);
+                    flexfly::plot::mode_shape_general(&m.dofs, root, &title, path)?;
+                }
+                if let Some(sink) = rerun.sink() {
+                    viz::record_modes_general(&sink, &sc, m, &roots, &text, animate.as_deref(), exaggerate)?;
+                }
                 if json {
                     print_json(&report::general::modes_json(m.as_ref(), v, sc.flight.density, &roots))?;
                 } else {
-                    print!("{}", report::general::modes_text(m.as_ref(), v, &roots));
+                    print!("{text}");
                 }
                 return Ok(ExitCode::SUCCESS);
             }
+            let mode = mode
+                .as_deref()
+                .map(|m| flexfly::eigen::Label::mode_from_name(m).ok_or_else(|| Error::Usage(format!("--mode: expected `pitch` or `bending`, found `{m}`"))))
+                .transpose()?;
             let model = flexfly::model::Model::from_scenario(&sc);
             let v = speed.or(speed_ratio.map(|r| r * model.v_dc)).unwrap_or_else(|| model.speed_of(&sc.flight));
             if !(v.is_finite() && v > 0.0) {
@@ -406,13 +426,17 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 flexfly::plot::check_path(p)?;
             }
             if let Some(m) = sc.model_file() {
-                if plot.is_some() || rerun.sink().is_some() {
-                    return Err(file_model_unsupported("locus --plot and the Rerun sinks"));
-                }
                 let (v0, v1) = speed_range(m.as_ref(), from, to);
                 let pts = flexfly::analysis::general::locus(m.as_ref(), sc.flight.density, v0, v1, steps)?;
                 if let Some(path) = &csv {
                     report::general::locus_csv(m.as_ref(), &pts, path)?;
+                }
+                if let Some(path) = &plot {
+                    let st = flexfly::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, 600)?;
+                    flexfly::plot::locus_general(&pts, Some(&st), &format!("{}: root locus, V = {v0:.4} .. {v1:.4} {}", sc.name, m.units.speed()), path)?;
+                }
+                if let Some(sink) = rerun.sink() {
+                    viz::record_locus_general(&sink, &sc, m.as_ref(), &pts)?;
                 }
                 if json {
                     print_json(&report::general::locus_json(m.as_ref(), &pts))?;

@@ -182,6 +182,68 @@ fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[Locu
     Ok(())
 }
 
+/// A model file's root locus: each labelled oscillatory root (upper half-plane) as a path over
+/// speed, real roots as small points, the flutter onset marked.
+pub fn locus_general(points: &[crate::analysis::general::GLocusPoint], stability: Option<&crate::analysis::general::GStability>, title: &str, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 760), |root| locus_general_chart(&root, points, stability, title))
+}
+
+fn locus_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[crate::analysis::general::GLocusPoint], stability: Option<&crate::analysis::general::GStability>, title: &str) -> Res {
+    use crate::analysis::general::RootKind;
+    root.fill(&WHITE).map_err(e2s)?;
+    let all: Vec<C64> = points.iter().flat_map(|p| p.roots.iter().filter(|r| r.kind != RootKind::Zero).map(|r| r.lambda)).filter(|z| z.im >= 0.0).collect();
+    let (x0, x1) = pad(all.iter().map(|z| z.re).fold(f64::INFINITY, f64::min).min(0.0), all.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max).max(0.0), 0.05);
+    let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
+    let mut chart = ChartBuilder::on(root).caption(title, (FONT, 20)).margin(16).x_label_area_size(48).y_label_area_size(64).build_cartesian_2d(x0..x1, -0.03 * y1..y1).map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc("Re(s) = sigma [1/s]")
+        .y_desc("Im(s) = omega [rad/s]")
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 18))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(e2s)?;
+    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, -0.03 * y1), (0.0, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    let mut labels: Vec<String> = Vec::new();
+    for p in points {
+        for r in p.roots.iter().filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0) {
+            if !labels.contains(&r.label) {
+                labels.push(r.label.clone());
+            }
+        }
+    }
+    for (k, l) in labels.iter().enumerate() {
+        let c = TRACE_COLORS[k % TRACE_COLORS.len()];
+        let pts: Vec<(f64, f64)> = points
+            .iter()
+            .filter_map(|p| p.roots.iter().filter(|r| &r.label == l && r.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im)))
+            .map(|r| (r.lambda.re, r.lambda.im))
+            .collect();
+        if pts.len() >= 2 {
+            chart.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?.label(l.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+    }
+    let real: Vec<(f64, f64)> = points.iter().flat_map(|p| p.roots.iter().filter(|r| r.kind != RootKind::Zero && r.lambda.im == 0.0).map(|r| (r.lambda.re, 0.0))).collect();
+    if !real.is_empty() {
+        chart
+            .draw_series(real.into_iter().map(|xy| Circle::new(xy, 2, GREY.filled())))
+            .map_err(e2s)?
+            .label("real roots (all speeds)")
+            .legend(|(x, y)| Circle::new((x + 12, y), 3, GREY.filled()));
+    }
+    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
+        let lbl = format!("flutter onset V = {:.4}, omega = {:.2} rad/s ({})", f.speed, f.frequency, f.mode);
+        chart
+            .draw_series(std::iter::once(Cross::new((0.0, f.frequency), 9, BLACK.stroke_width(3))))
+            .map_err(e2s)?
+            .label(lbl)
+            .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 15)).draw().map_err(e2s)?;
+    Ok(())
+}
+
 // ---------------------------------------------------------------------------------------------
 // Sweeps (Figs. 6, 7, 10-12) and 2-D maps
 // ---------------------------------------------------------------------------------------------
@@ -500,19 +562,35 @@ pub fn mode_shape(m: &ModesResult, label: Label, units: Units, path: &Path) -> R
     let shape = root.shape.unwrap_or_default();
     let lambda = root.lambda;
     let title = format!("{} mode at V = {:.4} V_DC: s = {:+.4} {:+.3}i 1/s ({} units)", label.name(), m.speed_ratio, lambda.re, lambda.im, units.length());
-    render!(path, (1100, 560), |area| mode_chart(&area, &shape, lambda, &title))
+    let v = shape;
+    let refc = if v[2].norm() > 1e-12 { v[2] } else { C64::new(1.0, 0.0) };
+    let comps = vec![("plunge w/l (down +)".to_string(), v[0] / refc, GREEN), ("tip bending h/l (down +)".to_string(), v[1] / refc, BENDING), ("pitch theta (nose up +)".to_string(), v[2] / refc, PITCH)];
+    render!(path, (1100, 560), |area| mode_chart(&area, &comps, lambda, &title, "pitch"))
 }
 
-fn mode_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, v: &nalgebra::Vector3<C64>, lambda: C64, title: &str) -> Res {
+/// A model file's mode shape (the root of `label` in the upper half-plane with the highest
+/// frequency): phasors of its largest coordinates (at most 6) relative to the largest, and
+/// one cycle of each.
+pub fn mode_shape_general(dofs: &[String], root: &crate::analysis::general::GRoot, title: &str, path: &Path) -> Result<(), Error> {
+    let mut idx: Vec<usize> = (0..root.shape.len()).collect();
+    idx.sort_by(|&a, &b| root.shape[b].norm().total_cmp(&root.shape[a].norm()));
+    idx.truncate(TRACE_COLORS.len());
+    let refc = root.shape.get(idx[0]).copied().filter(|c| c.norm() > 0.0).unwrap_or(C64::new(1.0, 0.0));
+    let comps: Vec<(String, C64, RGBColor)> = idx.iter().enumerate().map(|(k, &i)| (dofs[i].clone(), root.shape[i] / refc, TRACE_COLORS[k])).collect();
+    let reference = dofs[idx[0]].clone();
+    render!(path, (1100, 560), |area| mode_chart(&area, &comps, root.lambda, title, &reference))
+}
+
+fn mode_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, comps: &[(String, C64, RGBColor)], lambda: C64, title: &str, reference: &str) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let root = root.titled(title, (FONT, 20)).map_err(e2s)?;
     let (left, right) = root.split_horizontally((44).percent_width());
-    let refc = if v[2].norm() > 1e-12 { v[2] } else { C64::new(1.0, 0.0) };
-    let comps = [("plunge w/l (down +)", v[0] / refc, GREEN), ("tip bending h/l (down +)", v[1] / refc, BENDING), ("pitch theta (nose up +)", v[2] / refc, PITCH)];
     let big = comps.iter().map(|c| c.1.norm()).fold(0.0, f64::max).max(1e-12) * 1.15;
     let mut ph = ChartBuilder::on(&left).margin(16).x_label_area_size(40).y_label_area_size(56).build_cartesian_2d(-big..big, -big..big).map_err(e2s)?;
-    ph.configure_mesh().x_desc("Re (pitch = 1)").y_desc("Im").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
-    for (name, z, c) in comps {
+    let re_desc = format!("Re ({reference} = 1)");
+    let amp_desc = format!("amplitude ({reference} = 1)");
+    ph.configure_mesh().x_desc(re_desc.as_str()).y_desc("Im").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    for (name, z, c) in comps.iter().cloned() {
         ph.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (z.re, z.im)], c.stroke_width(4))))
             .map_err(e2s)?
             .label(format!("{name}: |{:.3}| at {:+.0} deg", z.norm(), z.arg().to_degrees()))
@@ -523,9 +601,9 @@ fn mode_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, v: &nalgebra::V
     let period = if lambda.im.abs() > 1e-9 { 2.0 * std::f64::consts::PI / lambda.im.abs() } else { 1.0 };
     let grow = (lambda.re * period).exp().max(1.0);
     let mut tc = ChartBuilder::on(&right).margin(16).x_label_area_size(40).y_label_area_size(76).build_cartesian_2d(0.0..1.0, -big * grow..big * grow).map_err(e2s)?;
-    tc.configure_mesh().x_desc("fraction of a cycle, t omega / 2 pi").y_desc("amplitude (pitch = 1)").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    tc.configure_mesh().x_desc("fraction of a cycle, t omega / 2 pi").y_desc(amp_desc.as_str()).label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
     // Re(v e^{s t}) over one period 2 pi / omega: the envelope grows or decays by e^{2 pi sigma / omega}.
-    for (_, z, c) in comps {
+    for &(_, z, c) in comps {
         let pts = (0..=200).map(|i| {
             let f = i as f64 / 200.0;
             (f, (z * (lambda * (f * period)).exp()).re)

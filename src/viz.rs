@@ -581,3 +581,107 @@ impl crate::sim::general::Observer for FileRecorder {
         Ok(())
     }
 }
+
+/// The `airspeed` timeline value of speed `v`: V / V_ref x 10^4 when the model has a reference
+/// speed (as for the paper's V/V_DC), else V x 10^3 (V in the model's units).
+fn airspeed_tick(model: &dyn crate::model::Aeroelastic, v: f64) -> i64 {
+    match model.reference_speed() {
+        Some(r) => (v / r * 1e4).round() as i64,
+        None => (v * 1e3).round() as i64,
+    }
+}
+
+/// Records a model file's root locus on the `airspeed` timeline: the roots at each speed as
+/// points in the s-plane coloured by label, and each label's upper root path (static).
+pub fn record_locus_general(sink: &RerunSink, sc: &Scenario, model: &dyn crate::model::Aeroelastic, pts: &[crate::analysis::general::GLocusPoint]) -> Result<(), Error> {
+    use crate::analysis::general::RootKind;
+    use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView};
+    let bp = Blueprint::new(Horizontal::new([Spatial2DView::new("s-plane (Re, Im) [1/s]").with_origin("/locus").into()]));
+    let rec = Recording::open(sink, &format!("{} — root locus", sc.name), bp)?;
+    let r = rec.stream();
+    let mut labels: Vec<String> = Vec::new();
+    for p in pts {
+        for x in &p.roots {
+            if !labels.contains(&x.label) {
+                labels.push(x.label.clone());
+            }
+        }
+    }
+    let color = |l: &str| PALETTE[labels.iter().position(|x| x == l).unwrap_or(0) % PALETTE.len()];
+    let paths: Vec<(String, Vec<[f32; 2]>)> = labels
+        .iter()
+        .map(|l| {
+            let path = pts
+                .iter()
+                .filter_map(|p| p.roots.iter().filter(|x| &x.label == l && x.kind == RootKind::Mode && x.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im)))
+                .map(|x| [x.lambda.re as f32, x.lambda.im as f32])
+                .collect();
+            (l.clone(), path)
+        })
+        .filter(|(_, p): &(String, Vec<[f32; 2]>)| p.len() >= 2)
+        .collect();
+    r.log_static(
+        "locus/paths",
+        &rerun::LineStrips2D::new(paths.iter().map(|p| p.1.clone())).with_colors(paths.iter().map(|p| color(&p.0))).with_labels(paths.iter().map(|p| p.0.clone())),
+    )
+    .map_err(|e| rr_err("log", e))?;
+    let unit = model.units().speed();
+    for p in pts {
+        r.set_time_sequence("airspeed", airspeed_tick(model, p.speed));
+        let shown: Vec<&crate::analysis::general::GRoot> = p.roots.iter().filter(|x| x.kind != RootKind::Zero).collect();
+        r.log(
+            "locus/roots",
+            &rerun::Points2D::new(shown.iter().map(|x| [x.lambda.re as f32, x.lambda.im as f32]))
+                .with_colors(shown.iter().map(|x| color(&x.label)))
+                .with_labels(shown.iter().map(|x| format!("{} {:.3}{:+.3}i @ V = {:.3} {unit}", x.label, x.lambda.re, x.lambda.im, p.speed)))
+                .with_radii([rerun::Radius::new_ui_points(5.0)]),
+        )
+        .map_err(|e| rr_err("log", e))?;
+    }
+    rec.finish()
+}
+
+/// Records a model file's eigenvalue table and, with `animate` (a root label), that mode on the
+/// `[geometry]` over two periods (timeline `mode_time`): xi(t) = Re(phi e^{i omega t}), the
+/// largest coordinate scaled to `ex` x 0.01.
+pub fn record_modes_general(sink: &RerunSink, sc: &Scenario, model: &crate::model::matrices::MatrixModel, roots: &[crate::analysis::general::GRoot], table: &str, animate: Option<&str>, ex: f64) -> Result<(), Error> {
+    use crate::model::Aeroelastic;
+    use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView};
+    let bp = Blueprint::new(Horizontal::new([Spatial3DView::new("mode shape").with_origin("/geometry").into(), TextDocumentView::new("eigenvalues").with_origin("/modes").into()]));
+    let rec = Recording::open(sink, &format!("{} — modes", sc.name), bp)?;
+    let r = rec.stream();
+    r.log_static("modes", &rerun::TextDocument::new(format!("```\n{table}\n```")).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
+    if let Some(name) = animate {
+        let g = model.geometry().ok_or_else(|| Error::Usage(format!("--animate: the model file {} has no [geometry] to draw", model.source.display())))?;
+        let root = roots
+            .iter()
+            .filter(|x| x.label == name && x.lambda.im > 0.0)
+            .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+            .ok_or_else(|| Error::Usage(format!("--animate: expected the label of an oscillatory root ({}), found `{name}`", oscillatory_labels(roots).join(", "))))?;
+        r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))?;
+        r.log_static("geometry/lines", &rerun::LineStrips3D::update_fields().with_colors([[214, 39, 40]]).with_radii([rerun::Radius::new_ui_points(1.5)])).map_err(|e| rr_err("log", e))?;
+        let d = Deformer { geometry: g.clone(), ex };
+        let omega = root.lambda.im;
+        let period = 2.0 * std::f64::consts::PI / omega;
+        let frames = 120;
+        for i in 0..=frames {
+            let t = 2.0 * period * i as f64 / frames as f64;
+            let ph = C64::new(0.0, omega * t).exp();
+            let xi: Vec<f64> = root.shape.iter().map(|c| (c * ph).re * 0.01).collect();
+            r.set_duration_secs("mode_time", t);
+            r.log("geometry/lines", &rerun::LineStrips3D::new(d.segments(&xi))).map_err(|e| rr_err("log", e))?;
+        }
+    }
+    rec.finish()
+}
+
+/// Labels of the oscillatory roots (upper half-plane), once each.
+pub fn oscillatory_labels(roots: &[crate::analysis::general::GRoot]) -> Vec<String> {
+    let mut v: Vec<String> = Vec::new();
+    for r in roots.iter().filter(|r| r.kind == crate::analysis::general::RootKind::Mode && r.lambda.im > 0.0) {
+        if !v.contains(&r.label) {
+            v.push(r.label.clone());
+        }
+    }
+    v
+}

@@ -253,7 +253,8 @@ fn model_file_sweep_shards_merge_to_whole() {
     assert!(rows.starts_with("flight.density,value2,flutter_speed,"));
 }
 
-/// `simulate --plot` and `validate` on a model file: a figure is written, ERA passes (exit 0).
+/// `simulate`, `modes` and `locus --plot` and `validate` on a model file: figures are written,
+/// a mode that is not there is refused (exit 2), ERA passes (exit 0).
 #[test]
 fn model_file_plot_and_validate() {
     let dir = tempfile::tempdir().unwrap();
@@ -261,6 +262,15 @@ fn model_file_plot_and_validate() {
     let out = flexfly().args(["simulate", "scenarios/typical_section.toml", "--quiet", "--plot"]).arg(&png).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
+    for args in [&["modes", "scenarios/lag_section.toml", "--mode", "plunge", "--plot"][..], &["locus", "scenarios/lag_section.toml", "--plot"][..]] {
+        let f = dir.path().join(format!("{}.svg", args[0]));
+        let out = flexfly().args(args).arg(&f).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(std::fs::read_to_string(&f).unwrap().contains("<svg"));
+    }
+    let out = flexfly().args(["modes", "scenarios/lag_section.toml", "--mode", "bending", "--plot"]).arg(dir.path().join("x.png")).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--mode: expected the label of an oscillatory root (plunge, pitch), found `bending`"));
     let out = flexfly().args(["validate", "scenarios/lag_section.toml", "--json"]).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();

@@ -325,3 +325,36 @@ fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
         assert!((f64::from(*z) + row[te_col]).abs() < 1e-6, "t = {t} ns: drawn z {z}, output {}", row[te_col]);
     }
 }
+
+/// `locus --save` and `modes --animate --save` on a model file: the roots on the `airspeed`
+/// timeline (one frame per speed) and the animated `[geometry]`.
+#[test]
+fn model_file_locus_and_modes_recordings() {
+    let dir = tempfile::tempdir().unwrap();
+    let (locus, modes) = (dir.path().join("locus.rrd"), dir.path().join("modes.rrd"));
+    let out = flexfly().args(["locus", "scenarios/lag_section.toml", "--from", "0.2", "--to", "1.6", "--steps", "70", "--csv"]).arg(dir.path().join("l.csv")).arg("--save").arg(&locus).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly().args(["modes", "scenarios/lag_section.toml", "--animate", "pitch", "--save"]).arg(&modes).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let file = std::io::BufReader::new(std::fs::File::open(&locus).unwrap());
+    let mut ticks = std::collections::BTreeSet::new();
+    for msg in DecoderApp::decode_lazy(file) {
+        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else { continue };
+        if store.kind() != rerun::StoreKind::Recording {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+        if chunk.entity_path().to_string() == "/locus/roots"
+            && let Some((_, c)) = chunk.timelines().iter().find(|(n, _)| n.as_str() == "airspeed")
+        {
+            ticks.extend(c.times_raw().iter().copied());
+        }
+    }
+    // V / V_ref x 10^4 from 0.2 to 1.6 in 70 steps.
+    assert_eq!(ticks.len(), 71);
+    assert_eq!((*ticks.first().unwrap(), *ticks.last().unwrap()), (2000, 16000));
+    let (_, entities) = decode(&modes, false);
+    for e in ["/geometry", "/geometry/lines", "/modes"] {
+        assert!(entities.iter().any(|x| x == e), "{e} missing in {entities:?}");
+    }
+}
