@@ -74,5 +74,38 @@ fn bench(c: &mut Criterion) {
     c.bench_function("stability_analysis_case1", |b| b.iter(|| stability::analyze(&model, &SearchOptions::default()).unwrap()));
 }
 
-criterion_group!(benches, bench);
+#[path = "../tests/support/random_model.rs"]
+mod support;
+
+/// Time per simulated second of a model file through the general path (`sim::general::run`:
+/// assembled n-DOF system, every channel, detection), n = 3 (the exported paper aircraft) and
+/// random models of n = 10, 20, 50 with natural frequencies spread over the same band
+/// (5 .. 60 rad/s), so the step count stays comparable and the per-step O(n^2) cost shows;
+/// beside it, the paper's fixed-size path for the same 1 s.
+fn bench_general(c: &mut Criterion) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut g = c.benchmark_group("model_file_1s_1khz");
+    g.sample_size(20);
+    let paper = Model::new(&Aircraft::default(), 0.0023769);
+    let mm = flexfly::model::paper::to_matrix_model(&paper, flexfly::units::Units::Us, "paper");
+    let mut models = vec![(3usize, flexfly::model::matrices::to_toml(&mm, None).unwrap(), "speed_ratio = 0.86\ndensity = 0.0023769".to_string(), "theta = 0.017453292519943295")];
+    for n in [10usize, 20, 50] {
+        let omegas: Vec<f64> = (0..n).map(|i| 5.0 + 55.0 * i as f64 / (n - 1) as f64).collect();
+        models.push((n, support::random_model(&omegas, 7), "speed = 30.0\ndensity = 1.225".to_string(), "q0 = 0.01"));
+    }
+    for (n, text, flight, initial) in &models {
+        std::fs::write(dir.path().join(format!("m{n}.toml")), text).unwrap();
+        let scen = dir.path().join(format!("s{n}.toml"));
+        std::fs::write(&scen, format!("[model]\nfile = \"m{n}.toml\"\n[flight]\n{flight}\n[initial]\n{initial}\n[simulation]\nduration = 1.0\nmethod = \"dop853\"\nrtol = 1e-9\natol = 1e-12\n")).unwrap();
+        let sc = flexfly::scenario::load(&scen, &[]).unwrap();
+        let p = flexfly::sim::general::prepare(&sc).unwrap();
+        g.bench_function(format!("general_n{n}"), |b| b.iter(|| std::hint::black_box(flexfly::sim::general::run(&sc, &p, &mut [], &mut |_| {}).unwrap().samples)));
+    }
+    let scen = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_086.toml");
+    let sc = flexfly::scenario::load(&scen, &["simulation.duration=1.0".into()]).unwrap();
+    g.bench_function("paper_fixed_size_n3", |b| b.iter(|| std::hint::black_box(simulate::run(&sc, &mut [], &mut |_| {}).unwrap().samples)));
+    g.finish();
+}
+
+criterion_group!(benches, bench, bench_general);
 criterion_main!(benches);

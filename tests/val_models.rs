@@ -300,35 +300,13 @@ fn val_validate_exported_paper_aircraft() {
     }
 }
 
-/// A random stable model of n coordinates: M = I + R R^T / (4n), K = diag(omega_i^2) plus a
-/// small symmetric coupling, Rayleigh damping, and a mild aerodynamic stiffness and damping.
+#[path = "support/random_model.rs"]
+mod support;
+
+/// The random model of the matrix-exponential check: omega_i = 5 + 3 i rad/s.
 fn random_model(n: usize, seed: u64) -> String {
-    use rand::{Rng, SeedableRng};
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    let r = DMatrix::from_fn(n, n, |_, _| rng.random_range(-1.0..1.0));
-    let m = DMatrix::identity(n, n) + &r * r.transpose() / (4.0 * n as f64);
-    let mut k = DMatrix::from_fn(n, n, |i, j| if i == j { (5.0 + 3.0 * i as f64).powi(2) } else { 0.0 });
-    for i in 0..n {
-        for j in 0..i {
-            let x = rng.random_range(-1.0..1.0);
-            k[(i, j)] = x;
-            k[(j, i)] = x;
-        }
-    }
-    let c = &m * 0.4 + &k * 2e-3;
-    let a0 = DMatrix::from_fn(n, n, |_, _| rng.random_range(-0.05..0.05));
-    let a1 = DMatrix::from_fn(n, n, |i, j| if i == j { -0.5 } else { rng.random_range(-0.02..0.02) });
-    let mat = |m: &DMatrix<f64>| format!("[{}]", (0..n).map(|i| format!("[{}]", m.row(i).iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))).collect::<Vec<_>>().join(", "));
-    let dofs: Vec<String> = (0..n).map(|i| format!("\"q{i}\"")).collect();
-    format!(
-        "name = \"random {n}\"\nunits = \"si\"\nreference_length = 1.0\ndofs = [{}]\n[structure]\nmass = {}\ndamping = {}\nstiffness = {}\n[aero]\nA0 = {}\nA1 = {}\n",
-        dofs.join(", "),
-        mat(&m),
-        mat(&c),
-        mat(&k),
-        mat(&a0),
-        mat(&a1)
-    )
+    let omegas: Vec<f64> = (0..n).map(|i| 5.0 + 3.0 * i as f64).collect();
+    support::random_model(&omegas, seed)
 }
 
 struct Collect(Vec<(f64, Vec<f64>)>);
