@@ -572,16 +572,18 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     std::path::absolute(p).map(|a| a.display().to_string()).unwrap_or_else(|_| p.display().to_string())
                 }
             });
-            let text = match (&npz, &rel) {
-                (Some(p), Some(r)) => {
-                    let tmp = report::temp_beside(p, ".npz.tmp")?;
-                    let text = flexfly::model::matrices::to_toml(&mm, Some((tmp.path(), r))).map_err(|e| Error::Io { context: format!("cannot write {}", p.display()), source: e })?;
-                    tmp.persist(p).map_err(|e| Error::Io { context: format!("cannot write {}", p.display()), source: e.error })?;
-                    text
-                }
-                _ => flexfly::model::matrices::to_toml(&mm, None).map_err(|e| Error::Io { context: format!("cannot write {}", out.display()), source: e })?,
-            };
-            report::write_atomic(&out, |w| w.write_all(text.as_bytes()))?;
+            let io = |p: &PathBuf, e: std::io::Error| Error::Io { context: format!("cannot write {}", p.display()), source: e };
+            // Both files complete as temporaries first, then moved into place back to back, the
+            // .npz first: a failure leaves neither, and the TOML never names a half-written .npz.
+            let npz_tmp = npz.as_ref().map(|p| report::temp_beside(p, ".npz.tmp")).transpose()?;
+            let text = flexfly::model::matrices::to_toml(&mm, npz_tmp.as_ref().zip(rel.as_deref()).map(|(t, r)| (t.path(), r))).map_err(|e| io(npz.as_ref().unwrap_or(&out), e))?;
+            let mut toml_tmp = report::temp_beside(&out, ".toml.tmp")?;
+            use std::io::Write as _;
+            toml_tmp.write_all(text.as_bytes()).and_then(|_| toml_tmp.as_file().sync_all()).map_err(|e| io(&out, e))?;
+            if let (Some(t), Some(p)) = (npz_tmp, &npz) {
+                t.persist(p).map_err(|e| io(p, e.error))?;
+            }
+            toml_tmp.persist(&out).map_err(|e| io(&out, e.error))?;
             eprintln!("{}: the paper aircraft at rho = {} written to {}{}", sc.name, sc.flight.density, out.display(), npz.as_ref().map_or(String::new(), |p| format!(" (matrices in {})", p.display())));
         }
         Command::Simulate { scenario, csv, channels, plot, json, exaggerate, quiet, rerun } => {

@@ -277,3 +277,16 @@ fn model_file_plot_and_validate() {
     assert_eq!(v["pass"], true);
     assert_eq!(v["unobservable"].as_array().unwrap().len(), 2);
 }
+
+/// `export-model --npz` whose TOML cannot be written leaves no .npz behind (both files are
+/// complete temporaries before either is moved into place; the .npz used to land first).
+#[test]
+fn export_model_failed_toml_leaves_no_npz() {
+    let dir = tempfile::tempdir().unwrap();
+    let npz = dir.path().join("m.npz");
+    let out = flexfly().args(["export-model", "scenarios/case1_x045.toml", "--out"]).arg(dir.path().join("missing/m.toml")).arg("--npz").arg(&npz).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot create a file beside"));
+    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert!(left.is_empty(), "{left:?}");
+}
