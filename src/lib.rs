@@ -4,6 +4,7 @@
 //! {[`eigen`], [`stability`] ([`sweep`] over parameters) | [`integrate`] with [`inputs`] -> [`detect`]}
 //! -> outputs: [`report`] (tables, JSON, CSV), [`viz`] (Rerun), [`plot`] (PNG/SVG figures).
 
+pub mod aero;
 pub mod analysis;
 pub mod atmosphere;
 pub mod eigen;

@@ -559,11 +559,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Command::ExportModel { scenario, out, npz } => {
             let sc = load(&scenario, &cli.set)?;
-            if sc.model_file().is_some() {
-                return Err(Error::Usage(format!("{}: export-model writes the paper aircraft; this scenario already names a model file", scenario.display())).into());
-            }
-            let model = flexfly::model::Model::from_scenario(&sc);
-            let mm = flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name);
+            let mm = match sc.model_file() {
+                // The paper aircraft with unsteady aerodynamics: already built from [aircraft].
+                Some(m) if m.source.as_os_str().is_empty() => m.as_ref().clone(),
+                Some(_) => return Err(Error::Usage(format!("{}: export-model writes the paper aircraft; this scenario already names a model file", scenario.display())).into()),
+                None => flexfly::model::paper::to_matrix_model(&flexfly::model::Model::from_scenario(&sc), sc.units, &sc.name),
+            };
             // The .npz as the TOML names it: relative to the model file when beside it.
             let rel = npz.as_ref().map(|p| {
                 if p.parent() == out.parent() {

@@ -28,6 +28,15 @@ struct RawScenario {
     gust: Option<Vec<RawGust>>,
     simulation: Option<RawSimulation>,
     detection: Option<RawDetection>,
+    aerodynamics: Option<RawAerodynamics>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAerodynamics {
+    theory: Option<String>,
+    wagner: Option<Vec<[f64; 2]>>,
+    kussner: Option<Vec<[f64; 2]>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -375,8 +384,12 @@ pub struct Scenario {
     pub gusts: Vec<Gust>,
     pub simulation: Simulation,
     pub detection: Detection,
-    /// Which model flies: the paper aircraft or a model file.
+    /// Which model flies: the paper aircraft or a model file. The paper aircraft with unsteady
+    /// aerodynamics flies as a model file built from `[aircraft]` (lag states need the general
+    /// path); its source path is empty.
     pub plant: Plant,
+    /// The paper aircraft's aerodynamic theory (`[aerodynamics]`).
+    pub aero: crate::aero::Theory,
 }
 
 impl Scenario {
@@ -653,6 +666,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         }
     };
     let flight = Flight { altitude, density, speed };
+    let model_is_file = model_file.is_some();
     let (initial, plant) = match model_file {
         None => {
             crate::model::check_mass_matrix(&aircraft, density).map_err(|why| {
@@ -767,7 +781,18 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         },
     };
 
+    let aero = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
+    let plant = match (&aero, plant) {
+        (crate::aero::Theory::Unsteady { .. }, Plant::Paper) => {
+            let model = crate::model::Model::new(&aircraft, density);
+            let name = raw.name.clone().unwrap_or_else(|| default_name(file));
+            let mm = crate::model::paper::to_matrix_model_with(&model, units, &name, &aero);
+            Plant::File { model: std::sync::Arc::new(mm), initial: crate::simulate::initial_state(&initial, aircraft.semi_span_len).iter().copied().collect() }
+        }
+        (_, p) => p,
+    };
     Ok(Scenario {
+        aero,
         source: file.to_path_buf(),
         name: raw.name.unwrap_or_else(|| default_name(file)),
         description: raw.description.unwrap_or_default(),
@@ -780,6 +805,43 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         detection,
         plant,
     })
+}
+
+/// `[aerodynamics]`: theory (`quasi_steady` | `unsteady`), Wagner and Kussner terms as
+/// [[A, b], ...] with A > 0, b > 0 (Wagner: sum A < 1, so C(inf) = 1 - sum A > 0).
+fn validate_aerodynamics(c: &Checker, raw: Option<RawAerodynamics>, model_file: bool) -> Result<crate::aero::Theory, ScenarioError> {
+    use crate::aero::{JONES_WAGNER, KUSSNER, Theory};
+    let Some(r) = raw else { return Ok(Theory::QuasiSteady) };
+    let unsteady = match r.theory.as_deref() {
+        None | Some("quasi_steady") => false,
+        Some("unsteady") => true,
+        Some(other) => return Err(c.invalid("aerodynamics.theory", "\"quasi_steady\" or \"unsteady\"", format!("\"{other}\""))),
+    };
+    if model_file && (unsteady || r.wagner.is_some() || r.kussner.is_some()) {
+        return Err(c.invalid("aerodynamics", "no [aerodynamics] with a model file (its lag terms are in the file; [aerodynamics] is the paper aircraft's)", "[aerodynamics]"));
+    }
+    let terms = |key: &str, v: Option<Vec<[f64; 2]>>, default: &[(f64, f64)], sum_below_1: bool| -> Result<Vec<(f64, f64)>, ScenarioError> {
+        let Some(v) = v else { return Ok(default.to_vec()) };
+        if !unsteady {
+            return Err(c.invalid(key, "terms only with theory = \"unsteady\"", "quasi_steady"));
+        }
+        if v.is_empty() || v.len() > crate::model::matrices::MAX_LAGS {
+            return Err(c.invalid(key, &format!("1 to {} [A, b] pairs", crate::model::matrices::MAX_LAGS), format!("{} pairs", v.len())));
+        }
+        for (i, [a, b]) in v.iter().enumerate() {
+            if !(a.is_finite() && *a > 0.0 && b.is_finite() && *b > 0.0) {
+                return Err(c.invalid(&format!("{key}[{i}]"), "[A, b] with A > 0 and b > 0 (finite)", format!("[{a}, {b}]")));
+            }
+        }
+        let sum: f64 = v.iter().map(|t| t[0]).sum();
+        if sum_below_1 && sum >= 1.0 {
+            return Err(c.invalid(key, "amplitudes summing below 1 (C(inf) = 1 - sum A > 0)", sum));
+        }
+        Ok(v.into_iter().map(|[a, b]| (a, b)).collect())
+    };
+    let wagner = terms("aerodynamics.wagner", r.wagner, &JONES_WAGNER, true)?;
+    let kussner = terms("aerodynamics.kussner", r.kussner, &KUSSNER, false)?;
+    Ok(if unsteady { Theory::Unsteady { wagner, kussner } } else { Theory::QuasiSteady })
 }
 
 /// Prefixes a serde error's key with `section.` (for tables deserialized on their own).

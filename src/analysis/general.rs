@@ -166,7 +166,7 @@ fn dominant(model: &dyn Aeroelastic, so: &SecondOrder, shape: &[C64]) -> String 
     let k = (0..shape.len())
         .max_by(|&a, &b| (shape[a].norm_sqr() * so.m[(a, a)].abs()).total_cmp(&(shape[b].norm_sqr() * so.m[(b, b)].abs())))
         .unwrap_or(0);
-    model.dofs().get(k).cloned().unwrap_or_default()
+    model.mode_labels().get(k).cloned().unwrap_or_default()
 }
 
 fn mac(a: &[C64], b: &[C64]) -> f64 {

@@ -2,3 +2,4 @@
 //! flutter and divergence crossings ([`general`]).
 
 pub mod general;
+pub mod pk;

@@ -37,6 +37,7 @@ struct RawModel {
     reference_speed: Option<f64>,
     dofs: Vec<String>,
     rigid: Option<Vec<String>>,
+    mode_labels: Option<Vec<String>>,
     structure: RawStructure,
     aero: Option<RawAero>,
     gust: Option<RawGustAero>,
@@ -119,6 +120,8 @@ pub struct MatrixModel {
     pub gust_lags: Vec<(f64, DVector<f64>)>,
     pub outputs: Vec<OutputDef>,
     pub geometry: Option<GeometryDef>,
+    /// Per DOF, the name of a mode it dominates (default: the DOF's name).
+    pub mode_labels: Vec<String>,
 }
 
 impl MatrixModel {
@@ -321,6 +324,11 @@ impl Loader<'_> {
             let j = raw.dofs.iter().position(|d| d == r).ok_or_else(|| self.invalid(&format!("rigid[{i}]"), &format!("one of the dofs ({})", raw.dofs.join(", ")), format!("\"{r}\"")))?;
             rigid[j] = true;
         }
+        let mode_labels = match raw.mode_labels {
+            None => raw.dofs.clone(),
+            Some(l) if l.len() == n && l.iter().all(|x| !x.trim().is_empty()) => l,
+            Some(l) => return Err(self.invalid("mode_labels", &format!("{n} non-empty names, one per DOF"), format!("{} names", l.len()))),
+        };
 
         let mass = self.matrix("structure.mass", Some(&raw.structure.mass), n)?;
         let asym = (&mass - mass.transpose()).amax();
@@ -406,6 +414,7 @@ impl Loader<'_> {
             gust_lags,
             outputs,
             geometry,
+            mode_labels,
         })
     }
 }
@@ -488,6 +497,9 @@ impl Aeroelastic for MatrixModel {
     fn rigid(&self) -> &[bool] {
         &self.rigid
     }
+    fn mode_labels(&self) -> &[String] {
+        &self.mode_labels
+    }
     fn reference_speed(&self) -> Option<f64> {
         self.reference_speed
     }
@@ -567,6 +579,9 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
     let rigid: Vec<String> = m.dofs.iter().zip(&m.rigid).filter(|(_, r)| **r).map(|(d, _)| q(d)).collect();
     if !rigid.is_empty() {
         let _ = writeln!(s, "rigid = [{}]", rigid.join(", "));
+    }
+    if m.mode_labels != m.dofs {
+        let _ = writeln!(s, "mode_labels = [{}]", m.mode_labels.iter().map(|d| q(d)).collect::<Vec<_>>().join(", "));
     }
     let _ = writeln!(s, "\n[structure]\nmass = {}", mat("M", &m.mass)?);
     let _ = writeln!(s, "damping = {}", mat("C", &m.damping)?);

@@ -108,6 +108,10 @@ pub trait Aeroelastic: Send + Sync {
     fn dofs(&self) -> &[String];
     /// Per DOF: a rigid-body coordinate (no structural stiffness)?
     fn rigid(&self) -> &[bool];
+    /// Per DOF, the name of a mode it dominates (roots are labelled by it).
+    fn mode_labels(&self) -> &[String] {
+        self.dofs()
+    }
     /// What `flight.speed_ratio` multiplies [ft/s | m/s] (V_DC for the paper aircraft).
     fn reference_speed(&self) -> Option<f64>;
     /// b_r [ft | m]: reduced frequency k = omega b_r / V.

@@ -138,6 +138,42 @@ impl Mbk {
     }
 }
 
+/// The aerodynamic parts of B and K (MODEL.md, "Unsteady aerodynamics"): B = B_nc + B_c + B_can,
+/// K = K_s + K_c + K_can. Theodorsen's C(k) multiplies only the wing's circulatory lift,
+/// f = B_c xi' + K_c xi; the non-circulatory (apparent-mass) terms and the canard stay.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroSplit {
+    /// The g terms of D Bw: the mid-chord V alpha-dot lift and the -pi rho b^3 V alpha-dot / 2 moment.
+    pub b_nc: Matrix3<f64>,
+    /// D Bw without the g terms: the wing's circulatory lift from the 3/4-chord downwash.
+    pub b_c: Matrix3<f64>,
+    /// D e Bc: the canard.
+    pub b_can: Matrix3<f64>,
+    /// k_s at (bending, bending).
+    pub k_s: Matrix3<f64>,
+    pub k_c: Matrix3<f64>,
+    /// The e terms of K: K_13 = (Q/c) e, K_33 = -(Q/c) d e.
+    pub k_can: Matrix3<f64>,
+}
+
+impl AeroSplit {
+    pub fn new(a: &Aircraft, d: &Derived, v: f64) -> Self {
+        let mbk = Mbk::new(a, d, v);
+        let (b, c, g, y, e) = (a.semichord, d.c, d.g, d.ybar, d.e);
+        let dd = a.stabilizer_position;
+        let dv = d.d_factor(a, v);
+        let q = d.q_factor(a, v);
+        let b_nc = Matrix3::new(0.0, 0.0, g, 0.0, 0.0, I_G * g, 0.0, 0.0, g * (y + b * c)) * dv;
+        let b_can = Matrix3::new(1.0, 0.0, -dd, 0.0, 0.0, 0.0, -dd, 0.0, dd * dd) * (dv * e);
+        let mut k_s = Matrix3::zeros();
+        k_s[(1, 1)] = d.k_s;
+        let mut k_can = Matrix3::zeros();
+        k_can[(0, 2)] = q / c * e;
+        k_can[(2, 2)] = -q / c * dd * e;
+        AeroSplit { b_c: mbk.b - b_nc - b_can, b_nc, b_can, k_c: mbk.k - k_s - k_can, k_s, k_can }
+    }
+}
+
 /// Checks that M is positive definite (for any density up to the given one, M2 enters with
 /// mu >= 0, so the check is at the flight density). Returns a reason when not.
 pub fn check_mass_matrix(a: &Aircraft, rho: f64) -> Result<(), String> {
@@ -345,6 +381,21 @@ impl Airframe {
 /// From MODEL.md: M = M1 + mu M2 with mu M2 = -(rho b_r^2 / 2) A2; B = -(rho V b_r / 2) A1;
 /// K = K_s - q A0 with K_s = k_s at (bending, bending); the gust force -B[:,0] / l = (q / V) G0.
 pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) -> super::matrices::MatrixModel {
+    to_matrix_model_with(model, units, name, &crate::aero::Theory::QuasiSteady)
+}
+
+/// [`to_matrix_model`] with the aerodynamic theory: unsteady adds the Wagner terms as motion lag
+/// poles and the Kussner terms as gust poles. With C(p) = 1 - sum_j A_j p / (p + b_j) on the
+/// circulatory force f = (B_c s + K_c) xi and p = s b_r / V (b_r / V is MODEL.md's tau):
+///
+/// ```text
+/// C(p) f = (1 - sum A_j) B_c s xi + K_c xi - sum_j A_j p / (p + b_j) (K_c - (b_j / tau) B_c) xi
+/// ```
+///
+/// so A1 loses (sum A_j) A1_c, and L_j = A_j (b_j A1_c - A0_c) at pole b_j (speed-independent:
+/// K_c = -q A0_c, (b_j / tau) B_c = -q b_j A1_c). The gust's circulatory share G0_c
+/// (-B_c[:,0] / l = (q / V) G0_c) moves from G0 to the gust poles: Lg_j = a_j G0_c at b_j.
+pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &str, theory: &crate::aero::Theory) -> super::matrices::MatrixModel {
     use nalgebra::DVector;
     let a = &model.aircraft;
     let rho = model.derived.rho;
@@ -381,7 +432,7 @@ pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) ->
         out("tip_rate", spd, z, [0.0, l, 0.0], z),
         out("load_factor", "g", z, z, [-l / units.g0(), 0.0, 0.0]),
     ];
-    super::matrices::MatrixModel {
+    let mut mm = super::matrices::MatrixModel {
         source: std::path::PathBuf::new(),
         name: name.into(),
         description: format!(
@@ -404,5 +455,18 @@ pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) ->
         gust_lags: Vec::new(),
         outputs,
         geometry: Some(Airframe::new(a).geometry_def()),
+        mode_labels: vec!["pitch".into(), "bending".into(), "pitch".into()],
+    };
+    if let crate::aero::Theory::Unsteady { wagner, kussner } = theory {
+        let split = AeroSplit::new(a, &model.derived, v);
+        let a1_c = dm(&split.b_c) * (-2.0 / (rho * v * b_r));
+        let a0_c = dm(&split.k_c) * (-1.0 / q);
+        let g0_c = DVector::from_fn(3, |i, _| -split.b_c[(i, 0)] / l * v / q);
+        mm.a1 -= &a1_c * wagner.iter().map(|t| t.0).sum::<f64>();
+        mm.lags = wagner.iter().map(|&(aj, bj)| (bj, (&a1_c * bj - &a0_c) * aj)).collect();
+        mm.g0 -= &g0_c;
+        mm.gust_lags = kussner.iter().map(|&(aj, bj)| (bj, &g0_c * aj)).collect();
+        mm.description = format!("{} Unsteady: Wagner {wagner:?} on the wing's circulatory lift, Kussner {kussner:?} on its gust share (poles in p = s b_r / V).", mm.description);
     }
+    mm
 }
