@@ -105,6 +105,21 @@ impl SweepOutputs {
     }
 }
 
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum StabilityMethod {
+    Eigen,
+    Pk,
+}
+
+/// The paper aircraft of a scenario (quasi-steady, or built unsteady from [aircraft]); None for a
+/// model file of the user's.
+fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
+    match sc.model_file() {
+        Some(m) if !m.source.as_os_str().is_empty() => None,
+        _ => Some(flexfly::model::Model::from_scenario(sc)),
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Eigenvalues, damping and mode shapes at one speed
@@ -143,6 +158,26 @@ enum Command {
         #[arg(long, default_value_t = 3.0)]
         to: f64,
         /// Sweep intervals before bisection
+        #[arg(long, default_value_t = 600)]
+        steps: usize,
+        /// eigen: eigenvalues of the state matrix (with lag states when unsteady); pk: p-k in the
+        /// frequency domain with Theodorsen's C(k) (C = 1 when quasi-steady), paper aircraft only
+        #[arg(long, value_enum, default_value = "eigen")]
+        method: StabilityMethod,
+        #[arg(long)]
+        json: bool,
+    },
+    /// The paper aircraft's flutter and divergence under quasi-steady, unsteady (lag states) and
+    /// p-k (Theodorsen) aerodynamics, side by side
+    Compare {
+        scenario: PathBuf,
+        /// Lowest V/V_DC searched
+        #[arg(long, default_value_t = 0.1)]
+        from: f64,
+        /// Highest V/V_DC searched
+        #[arg(long, default_value_t = 3.0)]
+        to: f64,
+        /// Speed-grid intervals before bisection
         #[arg(long, default_value_t = 600)]
         steps: usize,
         #[arg(long)]
@@ -394,10 +429,22 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print!("{}", res.to_text(&model, sc.units));
             }
         }
-        Command::Stability { scenario, from, to, steps, json } => {
+        Command::Stability { scenario, from, to, steps, method, json } => {
             let sc = load(&scenario, &cli.set)?;
             if !(from > 0.0 && to > from) {
                 return Err(Error::Usage(format!("--from/--to: expected 0 < from < to, found {from} .. {to}")).into());
+            }
+            if method == StabilityMethod::Pk {
+                let model = paper_model(&sc).ok_or_else(|| Error::Usage("--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file has no Theodorsen function".into()))?;
+                let unsteady = sc.aero.is_unsteady();
+                let c_of_k = |k: f64| if unsteady { flexfly::aero::theodorsen(k) } else { flexfly::aero::C64::new(1.0, 0.0) };
+                let p = flexfly::analysis::pk::flutter(&model, &c_of_k, &flexfly::analysis::pk::PkOptions { from_ratio: from, to_ratio: to, steps, ..Default::default() })?;
+                if json {
+                    print_json(&serde_json::to_value(&p)?)?;
+                } else {
+                    print!("{}", report::pk_text(&sc.name, &p, sc.units, unsteady));
+                }
+                return Ok(ExitCode::SUCCESS);
             }
             if let Some(m) = sc.model_file() {
                 let (v0, v1) = speed_range(m.as_ref(), from, to);
@@ -415,6 +462,19 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print_json(&report::stability_json(&st, sc.units))?;
             } else {
                 print!("{}", report::stability_text(&st, sc.units));
+            }
+        }
+        Command::Compare { scenario, from, to, steps, json } => {
+            let sc = load(&scenario, &cli.set)?;
+            if !(from > 0.0 && to > from && steps >= 2) {
+                return Err(Error::Usage(format!("--from/--to/--steps: expected 0 < from < to and steps >= 2, found {from} .. {to}, {steps}")).into());
+            }
+            let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
+            let c = flexfly::analysis::compare::compare(&model, &sc.aero, from, to, steps)?;
+            if json {
+                print_json(&serde_json::to_value(&c)?)?;
+            } else {
+                print!("{}", report::comparison_text(&sc.name, &c, sc.units));
             }
         }
         Command::Locus { scenario, from, to, steps, csv, plot, json, rerun } => {

@@ -452,3 +452,55 @@ pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::valid
     }
     s
 }
+
+/// The side-by-side table of `compare`.
+pub fn comparison_text(name: &str, c: &crate::analysis::compare::Comparison, units: Units) -> String {
+    let mut s = String::new();
+    let o = |x: Option<f64>, p: usize| x.map_or("-".to_string(), |v| format!("{v:.p$}"));
+    let _ = writeln!(s, "{name}: V_DC = {:.2} {}, searched {} .. {} V_DC", c.v_dc, units.speed(), c.searched[0], c.searched[1]);
+    let _ = writeln!(s, "{:<40} {:<22} {:>9} {:>10} {:>8} {:>8} {:>9}  critical", "theory", "method", "V_F/V_DC", "w_F [r/s]", "k", "k paper", "V_DA/V_DC");
+    for r in &c.rows {
+        let _ = writeln!(
+            s,
+            "{:<40} {:<22} {:>9} {:>10} {:>8} {:>8} {:>9}  {}",
+            r.theory,
+            r.method,
+            o(r.flutter_speed_ratio, 4),
+            o(r.flutter_frequency, 2),
+            o(r.reduced_frequency, 4),
+            o(r.reduced_frequency_paper, 4),
+            o(r.divergence_speed_ratio, 4),
+            r.critical
+        );
+    }
+    let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
+    let _ = writeln!(s, "flutter speed against quasi-steady: lag states {}, p-k (Theodorsen) {}", pct(c.shift_state_space), pct(c.shift_pk));
+    let _ = writeln!(s, "k = omega b l / (V cos Lambda) is the normal-flow reduced frequency C(k) takes; the paper quotes omega b l / V. p-k divergence: at k = 0, C = 1, the quasi-steady value.");
+    s
+}
+
+/// The p-k crossings.
+pub fn pk_text(name: &str, p: &crate::analysis::pk::PkResult, units: Units, unsteady: bool) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{name}: p-k with {}, V_DC = {:.2} {}, searched {} .. {} V_DC", if unsteady { "Theodorsen's C(k)" } else { "C(k) = 1 (quasi-steady)" }, p.v_dc, units.speed(), p.searched[0], p.searched[1]);
+    for f in &p.flutter {
+        let _ = writeln!(
+            s,
+            "flutter {}: V = {:.6} V_DC ({:.2} {}), omega = {:.4} rad/s, k = {:.5} (normal flow; paper's omega b l / V: {:.5}), C(k) = {:.4} {:+.4}i, mode {}",
+            if f.onset { "onset" } else { "end (restabilizes)" },
+            f.speed_ratio,
+            f.speed,
+            units.speed(),
+            f.frequency,
+            f.reduced_frequency,
+            f.reduced_frequency_paper,
+            f.c_re,
+            f.c_im,
+            f.mode
+        );
+    }
+    if p.flutter.is_empty() {
+        let _ = writeln!(s, "no flutter crossing in the range");
+    }
+    s
+}

@@ -77,3 +77,77 @@ fn val_pk_theodorsen_case1() {
     let s = ss.flutter.iter().find(|f| f.onset).unwrap();
     assert!(rel(s.speed, f.speed) < 0.02, "Jones state space {} vs Theodorsen p-k {}", s.speed, f.speed);
 }
+
+/// A sharp-edged gust on the unsteady aircraft held still (structural mass x 1e9, so the motion
+/// and its aerodynamic forces stay ~1e-9 of the gust's): the integrated generalized force
+/// M xi'' equals (q / V)(G0_qs + G0_c psi(V t / b_r)) w_g with Kussner's psi(s) = 1 -
+/// 0.5 e^{-0.13 s} - 0.5 e^{-s}: zero circulatory gust lift at the gust front, half of it after
+/// about 3.3 semichords.
+#[test]
+fn val_sharp_edged_gust_follows_kussner() {
+    use nalgebra::DVector;
+    let (mut sc, model) = case1();
+    let mut mm = sc.model_file().unwrap().as_ref().clone();
+    let qs = flexfly::model::paper::to_matrix_model(&model, sc.units, "qs");
+    mm.mass *= 1e9;
+    mm.outputs = (0..3)
+        .map(|i| flexfly::model::OutputDef { name: format!("acc{i}"), unit: "1/s2".into(), displacement: DVector::zeros(3), velocity: DVector::zeros(3), acceleration: DVector::from_fn(3, |j, _| if i == j { 1.0 } else { 0.0 }) })
+        .collect();
+    let text = "[[gust]]\ntype = \"sharp_edged\"\namplitude = 10.0\n";
+    let g: flexfly::scenario::Scenario = flexfly::scenario::Template::parse(
+        &format!("{}\n{text}", std::fs::read_to_string(root().join("scenarios/case1_x045_unsteady.toml")).unwrap()),
+        &root().join("scenarios/case1_x045_unsteady.toml"),
+        &[],
+    )
+    .unwrap()
+    .instantiate(&[])
+    .unwrap();
+    sc.gusts = g.gusts.clone();
+    sc.simulation.duration_s = 0.1;
+    let m_eff = mm.mass_at(sc.flight.density);
+    sc.plant = flexfly::scenario::Plant::File { model: std::sync::Arc::new(mm), initial: vec![0.0; 6] };
+    let p = flexfly::sim::general::prepare(&sc).unwrap();
+    struct Rows(Vec<(f64, Vec<f64>)>);
+    impl flexfly::sim::general::Observer for Rows {
+        fn chunk(&mut self, t: &[f64], v: &[f64], n: usize) -> Result<(), flexfly::Error> {
+            for (k, t) in t.iter().enumerate() {
+                self.0.push((*t, v[k * n..(k + 1) * n].to_vec()));
+            }
+            Ok(())
+        }
+    }
+    let mut rows = Rows(Vec::new());
+    flexfly::sim::general::run(&sc, &p, &mut [&mut rows], &mut |_| {}).unwrap();
+    let acc0 = 6; // after 3 DOFs and 3 rates
+    let v = p.speed;
+    let q = 0.5 * sc.flight.density * v * v;
+    let m = sc.model_file().unwrap();
+    let g0_c = &qs.g0 - &m.g0; // the circulatory share moved to the gust poles
+    let b_r = m.reference_length;
+    let mut worst = 0.0f64;
+    for (t, y) in rows.0.iter().skip(1) {
+        let s = v * t / b_r;
+        let psi = 1.0 - aero::KUSSNER.iter().map(|&(a, b)| a * (-b * s).exp()).sum::<f64>();
+        let force = (&m.g0 + &g0_c * psi) * (q / v * 10.0);
+        let got = &m_eff * DVector::from_fn(3, |i, _| y[acc0 + i]);
+        worst = worst.max((got - &force).norm() / force.norm());
+    }
+    assert!(worst < 1e-6, "generalized gust force differs from Kussner's by {worst:e} (relative)");
+    // The circulatory share is a real part of the gust force: psi matters.
+    assert!(g0_c.norm() > 0.3 * qs.g0.norm());
+}
+
+/// ERA `validate` with the lag states on passes at 0.5, 0.8 and 1.0 of the unsteady V_F.
+#[test]
+fn val_validate_unsteady_by_era() {
+    let (sc, model) = case1();
+    let m = sc.model_file().unwrap();
+    let g = general::stability(m.as_ref(), sc.flight.density, 0.1 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
+    let vf = g.flutter.iter().find(|f| f.onset).unwrap().speed / model.v_dc;
+    for frac in [0.5, 0.8, 1.0] {
+        let s = flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &[format!("flight.speed_ratio={:?}", frac * vf), "initial.pitch_deg=0".into()]).unwrap();
+        let v = flexfly::validate::validate(&s, &flexfly::validate::ValidateOptions::default()).unwrap();
+        assert!(v.pass, "{frac} V_F: {v:?}");
+        assert!(v.modes.iter().filter(|m| m.label == "pitch").count() == 2, "{frac}: {:?}", v.modes);
+    }
+}

@@ -1,5 +1,6 @@
 //! Eigen analysis of any model: roots and mode shapes, tracking over speed by continuity,
 //! flutter and divergence crossings ([`general`]).
 
+pub mod compare;
 pub mod general;
 pub mod pk;

@@ -1,0 +1,108 @@
+//! The paper aircraft under three aerodynamic theories side by side: quasi-steady eigenvalues,
+//! unsteady lag-state eigenvalues (Wagner), and p-k with Theodorsen's exact C(k).
+
+use serde::Serialize;
+
+use crate::aero::{self, Theory};
+use crate::error::NumericError;
+use crate::model::Model;
+
+/// One theory's flutter and divergence.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TheoryRow {
+    pub theory: String,
+    pub method: String,
+    /// Flutter onset V_F / V_DC (None: none in the range).
+    pub flutter_speed_ratio: Option<f64>,
+    /// omega_F [rad/s]
+    pub flutter_frequency: Option<f64>,
+    /// k = omega b l / (V cos Lambda) at flutter (normal flow, what C(k) takes).
+    pub reduced_frequency: Option<f64>,
+    /// The paper's k = omega b l / V.
+    pub reduced_frequency_paper: Option<f64>,
+    pub flutter_mode: Option<String>,
+    /// First aperiodic (real-root) divergence onset V_DA / V_DC.
+    pub divergence_speed_ratio: Option<f64>,
+    /// The critical instability: flutter, divergence, none.
+    pub critical: String,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Comparison {
+    pub v_dc: f64,
+    pub searched: [f64; 2],
+    pub rows: Vec<TheoryRow>,
+    /// (V_F unsteady state space - V_F quasi-steady) / V_F quasi-steady, and the same for p-k.
+    pub shift_state_space: Option<f64>,
+    pub shift_pk: Option<f64>,
+}
+
+fn critical(f: Option<f64>, d: Option<f64>) -> String {
+    match (f, d) {
+        (Some(f), Some(d)) if d < f => "divergence".into(),
+        (Some(_), _) => "flutter".into(),
+        (None, Some(_)) => "divergence".into(),
+        (None, None) => "none".into(),
+    }
+}
+
+/// Compares the theories over V/V_DC = `from .. to` (`steps` grid intervals). The Wagner and
+/// Kussner terms come from `theory` when it is unsteady, else R.T. Jones's and Kussner's.
+pub fn compare(model: &Model, theory: &Theory, from: f64, to: f64, steps: usize) -> Result<Comparison, NumericError> {
+    let cos = model.derived.c;
+    let st = crate::stability::analyze(model, &crate::stability::SearchOptions { from_ratio: from, to_ratio: to, steps, ..Default::default() })?;
+    let qf = st.flutter.iter().find(|f| f.onset);
+    let qd = st.divergence_crossings.iter().find(|d| d.onset).map(|d| d.speed_ratio);
+    let qs = TheoryRow {
+        theory: "quasi-steady, C(k) = 1".into(),
+        method: "eigenvalues, 6 states".into(),
+        flutter_speed_ratio: qf.map(|f| f.speed_ratio),
+        flutter_frequency: qf.map(|f| f.frequency),
+        reduced_frequency: qf.map(|f| f.reduced_frequency / cos),
+        reduced_frequency_paper: qf.map(|f| f.reduced_frequency),
+        flutter_mode: qf.map(|f| f.mode.name().to_string()),
+        divergence_speed_ratio: qd,
+        critical: critical(qf.map(|f| f.speed_ratio), qd),
+    };
+    let unsteady = match theory {
+        Theory::Unsteady { .. } => theory.clone(),
+        Theory::QuasiSteady => Theory::Unsteady { wagner: aero::JONES_WAGNER.to_vec(), kussner: aero::KUSSNER.to_vec() },
+    };
+    let Theory::Unsteady { wagner, .. } = &unsteady else { unreachable!("built unsteady above") };
+    let mm = crate::model::paper::to_matrix_model_with(model, crate::units::Units::Us, "compare", &unsteady);
+    let g = crate::analysis::general::stability(&mm, model.derived.rho, from * model.v_dc, to * model.v_dc, steps)?;
+    let gf = g.flutter.iter().find(|f| f.onset);
+    let gd = g.divergence.iter().find(|d| d.onset).map(|d| d.speed / model.v_dc);
+    let nl = wagner.len();
+    let ss = TheoryRow {
+        theory: format!("unsteady, Wagner ({nl} terms{})", if wagner.as_slice() == aero::JONES_WAGNER { ", R.T. Jones" } else { "" }),
+        method: format!("eigenvalues, {} states", 6 + 3 * nl),
+        flutter_speed_ratio: gf.map(|f| f.speed / model.v_dc),
+        flutter_frequency: gf.map(|f| f.frequency),
+        reduced_frequency: gf.map(|f| f.reduced_frequency),
+        reduced_frequency_paper: gf.map(|f| f.reduced_frequency * cos),
+        flutter_mode: gf.map(|f| f.mode.clone()),
+        divergence_speed_ratio: gd,
+        critical: critical(gf.map(|f| f.speed / model.v_dc), gd),
+    };
+    let p = crate::analysis::pk::flutter(model, &aero::theodorsen, &crate::analysis::pk::PkOptions { from_ratio: from.max(0.05), to_ratio: to, steps, ..Default::default() })?;
+    let pf = p.flutter.iter().find(|f| f.onset);
+    // At k = 0, C = 1: the p-k divergence is the quasi-steady one.
+    let pk_row = TheoryRow {
+        theory: "unsteady, Theodorsen C(k)".into(),
+        method: "p-k".into(),
+        flutter_speed_ratio: pf.map(|f| f.speed_ratio),
+        flutter_frequency: pf.map(|f| f.frequency),
+        reduced_frequency: pf.map(|f| f.reduced_frequency),
+        reduced_frequency_paper: pf.map(|f| f.reduced_frequency_paper),
+        flutter_mode: pf.map(|f| f.mode.clone()),
+        divergence_speed_ratio: qd,
+        critical: critical(pf.map(|f| f.speed_ratio), qd),
+    };
+    let shift = |r: &TheoryRow| match (r.flutter_speed_ratio, qs.flutter_speed_ratio) {
+        (Some(a), Some(b)) => Some((a - b) / b),
+        _ => None,
+    };
+    let (shift_state_space, shift_pk) = (shift(&ss), shift(&pk_row));
+    Ok(Comparison { v_dc: model.v_dc, searched: [from, to], rows: vec![qs, ss, pk_row], shift_state_space, shift_pk })
+}
