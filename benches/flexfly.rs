@@ -72,6 +72,13 @@ fn bench(c: &mut Criterion) {
     g.finish();
     let model = Model::new(&Aircraft::default(), 0.0023769);
     c.bench_function("stability_analysis_case1", |b| b.iter(|| stability::analyze(&model, &SearchOptions::default()).unwrap()));
+    // Unsteady: the 12-state lag-state eigen analysis (same 600-point grid) and p-k with
+    // Theodorsen's C(k).
+    let theory = flexfly::aero::Theory::Unsteady { wagner: flexfly::aero::JONES_WAGNER.to_vec(), kussner: flexfly::aero::KUSSNER.to_vec() };
+    let mm = flexfly::model::paper::to_matrix_model_with(&model, flexfly::units::Units::Us, "unsteady", &theory);
+    let (v0, v1) = (0.02 * model.v_dc, 3.0 * model.v_dc);
+    c.bench_function("stability_analysis_case1_lag_states", |b| b.iter(|| flexfly::analysis::general::stability(&mm, model.derived.rho, v0, v1, 600).unwrap()));
+    c.bench_function("pk_theodorsen_case1", |b| b.iter(|| flexfly::analysis::pk::flutter(&model, &flexfly::aero::theodorsen, &flexfly::analysis::pk::PkOptions::default()).unwrap()));
 }
 
 #[path = "../tests/support/random_model.rs"]
