@@ -92,3 +92,29 @@ fn syntax_error_names_file() {
     let e = err("name = ", &[]);
     assert!(e.starts_with("s.toml: not valid TOML:"), "{e}");
 }
+
+#[test]
+fn aerodynamics_section_errors_name_the_key() {
+    let with = |extra: &str| format!("{GOOD}\n[aerodynamics]\n{extra}\n");
+    assert_eq!(err(&with("theory = \"potential\""), &[]), "s.toml: `aerodynamics.theory`: expected \"quasi_steady\" or \"unsteady\", found \"potential\"");
+    assert_eq!(err(&with("wagner = [[0.2, 0.1]]"), &[]), "s.toml: `aerodynamics.wagner`: expected terms only with theory = \"unsteady\", found quasi_steady");
+    assert_eq!(
+        err(&with("theory = \"unsteady\"\nwagner = [[0.2, -0.1]]"), &[]),
+        "s.toml: `aerodynamics.wagner[0]`: expected [A, b] with A > 0 and b > 0 (finite), found [0.2, -0.1]"
+    );
+    assert_eq!(err(&with("theory = \"unsteady\"\nwagner = [[0.6, 0.1], [0.5, 1.0]]"), &[]), "s.toml: `aerodynamics.wagner`: expected amplitudes summing below 1 (C(inf) = 1 - sum A > 0), found 1.1");
+    assert!(err(&with("theory = \"unsteady\"\nlag = 3"), &[]).starts_with("s.toml: unknown key `aerodynamics.lag`"));
+}
+
+/// The unsteady paper aircraft flies as a Roger-form model with 2 motion and 2 gust poles;
+/// quasi-steady (the default, or said explicitly) stays the paper's own path.
+#[test]
+fn unsteady_theory_builds_the_lag_state_model() {
+    let sc = scenario::from_str(&format!("{GOOD}\n[aerodynamics]\ntheory = \"unsteady\"\n"), Path::new("s.toml"), &[]).unwrap();
+    let m = sc.model_file().expect("built model");
+    assert!(m.source.as_os_str().is_empty());
+    assert_eq!((m.lags.len(), m.gust_lags.len()), (2, 2));
+    assert_eq!(m.lags[1].0, 0.3);
+    let qs = scenario::from_str(&format!("{GOOD}\n[aerodynamics]\ntheory = \"quasi_steady\"\n"), Path::new("s.toml"), &[]).unwrap();
+    assert!(qs.model_file().is_none());
+}
