@@ -470,7 +470,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Err(Error::Usage(format!("--from/--to/--steps: expected 0 < from < to and steps >= 2, found {from} .. {to}, {steps}")).into());
             }
             let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
-            let c = flexfly::analysis::compare::compare(&model, &sc.aero, from, to, steps)?;
+            let c = flexfly::analysis::compare::compare(&model, &sc.aero, sc.wagner_fit.as_ref(), from, to, steps)?;
             if json {
                 print_json(&serde_json::to_value(&c)?)?;
             } else {

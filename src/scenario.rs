@@ -35,8 +35,11 @@ struct RawScenario {
 #[serde(deny_unknown_fields)]
 struct RawAerodynamics {
     theory: Option<String>,
-    wagner: Option<Vec<[f64; 2]>>,
+    /// [[A, b], ...] or "fit".
+    wagner: Option<toml::Value>,
     kussner: Option<Vec<[f64; 2]>>,
+    fit_terms: Option<i64>,
+    fit_k_max: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -390,6 +393,8 @@ pub struct Scenario {
     pub plant: Plant,
     /// The paper aircraft's aerodynamic theory (`[aerodynamics]`).
     pub aero: crate::aero::Theory,
+    /// With `wagner = "fit"`: the fitted terms and their error.
+    pub wagner_fit: Option<crate::aero::WagnerFit>,
 }
 
 impl Scenario {
@@ -781,7 +786,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         },
     };
 
-    let aero = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
+    let (aero, wagner_fit) = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
     let plant = match (&aero, plant) {
         (crate::aero::Theory::Unsteady { .. }, Plant::Paper) => {
             let model = crate::model::Model::new(&aircraft, density);
@@ -793,6 +798,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     };
     Ok(Scenario {
         aero,
+        wagner_fit,
         source: file.to_path_buf(),
         name: raw.name.unwrap_or_else(|| default_name(file)),
         description: raw.description.unwrap_or_default(),
@@ -809,9 +815,9 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
 
 /// `[aerodynamics]`: theory (`quasi_steady` | `unsteady`), Wagner and Kussner terms as
 /// [[A, b], ...] with A > 0, b > 0 (Wagner: sum A < 1, so C(inf) = 1 - sum A > 0).
-fn validate_aerodynamics(c: &Checker, raw: Option<RawAerodynamics>, model_file: bool) -> Result<crate::aero::Theory, ScenarioError> {
+fn validate_aerodynamics(c: &Checker, raw: Option<RawAerodynamics>, model_file: bool) -> Result<(crate::aero::Theory, Option<crate::aero::WagnerFit>), ScenarioError> {
     use crate::aero::{JONES_WAGNER, KUSSNER, Theory};
-    let Some(r) = raw else { return Ok(Theory::QuasiSteady) };
+    let Some(r) = raw else { return Ok((Theory::QuasiSteady, None)) };
     let unsteady = match r.theory.as_deref() {
         None | Some("quasi_steady") => false,
         Some("unsteady") => true,
@@ -839,9 +845,33 @@ fn validate_aerodynamics(c: &Checker, raw: Option<RawAerodynamics>, model_file: 
         }
         Ok(v.into_iter().map(|[a, b]| (a, b)).collect())
     };
-    let wagner = terms("aerodynamics.wagner", r.wagner, &JONES_WAGNER, true)?;
     let kussner = terms("aerodynamics.kussner", r.kussner, &KUSSNER, false)?;
-    Ok(if unsteady { Theory::Unsteady { wagner, kussner } } else { Theory::QuasiSteady })
+    let fit_asked = matches!(&r.wagner, Some(toml::Value::String(t)) if t == "fit");
+    if !fit_asked && (r.fit_terms.is_some() || r.fit_k_max.is_some()) {
+        return Err(c.invalid("aerodynamics.fit_terms", "fit_terms and fit_k_max only with wagner = \"fit\"", "no fit"));
+    }
+    let (wagner, fit) = match r.wagner {
+        Some(toml::Value::String(t)) if t == "fit" => {
+            if !unsteady {
+                return Err(c.invalid("aerodynamics.wagner", "terms only with theory = \"unsteady\"", "quasi_steady"));
+            }
+            let n = r.fit_terms.unwrap_or(4);
+            if !(1..=crate::model::matrices::MAX_LAGS as i64).contains(&n) {
+                return Err(c.invalid("aerodynamics.fit_terms", &format!("an integer from 1 to {}", crate::model::matrices::MAX_LAGS), n));
+            }
+            let k_max = c.positive("aerodynamics.fit_k_max", r.fit_k_max.unwrap_or(1.0))?;
+            let f = crate::aero::fit_wagner_cached(n as usize, k_max);
+            (f.terms.clone(), Some(f))
+        }
+        Some(toml::Value::Array(a)) => {
+            let pairs: Result<Vec<[f64; 2]>, _> = toml::Value::Array(a).try_into();
+            let pairs = pairs.map_err(|_| c.invalid("aerodynamics.wagner", "[[A, b], ...] pairs of numbers, or \"fit\"", "another value"))?;
+            (terms("aerodynamics.wagner", Some(pairs), &JONES_WAGNER, true)?, None)
+        }
+        Some(other) => return Err(c.invalid("aerodynamics.wagner", "[[A, b], ...] pairs of numbers, or \"fit\"", other.type_str())),
+        None => (JONES_WAGNER.to_vec(), None),
+    };
+    Ok((if unsteady { Theory::Unsteady { wagner, kussner } } else { Theory::QuasiSteady }, fit))
 }
 
 /// Prefixes a serde error's key with `section.` (for tables deserialized on their own).

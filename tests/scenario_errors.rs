@@ -118,3 +118,15 @@ fn unsteady_theory_builds_the_lag_state_model() {
     let qs = scenario::from_str(&format!("{GOOD}\n[aerodynamics]\ntheory = \"quasi_steady\"\n"), Path::new("s.toml"), &[]).unwrap();
     assert!(qs.model_file().is_none());
 }
+
+#[test]
+fn wagner_fit_keys() {
+    let with = |extra: &str| format!("{GOOD}\n[aerodynamics]\n{extra}\n");
+    assert_eq!(err(&with("theory = \"unsteady\"\nfit_terms = 3"), &[]), "s.toml: `aerodynamics.fit_terms`: expected fit_terms and fit_k_max only with wagner = \"fit\", found no fit");
+    assert_eq!(err(&with("theory = \"unsteady\"\nwagner = \"fit\"\nfit_terms = 0"), &[]), "s.toml: `aerodynamics.fit_terms`: expected an integer from 1 to 16, found 0");
+    assert_eq!(err(&with("theory = \"unsteady\"\nwagner = \"jones\""), &[]), "s.toml: `aerodynamics.wagner`: expected [[A, b], ...] pairs of numbers, or \"fit\", found string");
+    let sc = scenario::from_str(&with("theory = \"unsteady\"\nwagner = \"fit\"\nfit_terms = 2"), Path::new("s.toml"), &[]).unwrap();
+    let fit = sc.wagner_fit.as_ref().expect("fit");
+    assert_eq!(fit.terms.len(), 2);
+    assert_eq!(sc.model_file().unwrap().lags.len(), 2);
+}

@@ -151,3 +151,27 @@ fn val_validate_unsteady_by_era() {
         assert!(v.modes.iter().filter(|m| m.label == "pitch").count() == 2, "{frac}: {:?}", v.modes);
     }
 }
+
+/// A least-squares rational fit of Theodorsen's C(ik): its error falls with the number of
+/// terms and, with 4 terms, brings the lag-state flutter speed of case 1 within 0.1% of p-k.
+#[test]
+fn val_wagner_fit_converges_to_theodorsen_pk() {
+    let (_, model) = case1();
+    let p = pk::flutter(&model, &aero::theodorsen, &pk::PkOptions::default()).unwrap();
+    let v_pk = p.flutter.iter().find(|f| f.onset).unwrap().speed;
+    let mut prev = f64::INFINITY;
+    for n in 2..=6 {
+        let fit = aero::fit_wagner(n, 1.0);
+        assert!(fit.max_error < prev, "N = {n}: error {} not below {prev}", fit.max_error);
+        prev = fit.max_error;
+        let theory = aero::Theory::Unsteady { wagner: fit.terms.clone(), kussner: aero::KUSSNER.to_vec() };
+        let mm = flexfly::model::paper::to_matrix_model_with(&model, flexfly::units::Units::Us, "fit", &theory);
+        let g = general::stability(&mm, model.derived.rho, 0.1 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
+        let Some(f) = g.flutter.iter().find(|f| f.onset) else { panic!("N = {n}: no flutter; fit {:?}; {}", fit.terms, g.summary) };
+        let v = f.speed;
+        eprintln!("N = {n}: max |error| {:.2e}, V_F {:.6} V_DC, p-k {:.6}, diff {:+.3e}", fit.max_error, v / model.v_dc, v_pk / model.v_dc, (v - v_pk) / v_pk);
+        if n >= 4 {
+            assert!(rel(v, v_pk) < 1e-3, "N = {n}: {v} vs p-k {v_pk}");
+        }
+    }
+}

@@ -63,3 +63,107 @@ impl Theory {
         }
     }
 }
+
+/// A rational approximation of Theodorsen's function fitted by least squares.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct WagnerFit {
+    /// (A_j, b_j): C(p) = 1 - sum A_j p / (p + b_j), so C(0) = 1 exactly.
+    pub terms: Vec<(f64, f64)>,
+    /// max |C(ik) - fit(ik)| over the fitted k range.
+    pub max_error: f64,
+    /// Fitted over k = 1e-3 k_max .. k_max (log-spaced, 200 points: dense where body-freedom
+    /// flutter sits, k ~ 0.03).
+    pub k_max: f64,
+}
+
+/// Fits `n` lag terms (n = 1..=MAX_LAGS) to Theodorsen's C(ik) for k up to `k_max`, by variable
+/// projection: for given poles b_j the amplitudes A_j are linear least squares (real and
+/// imaginary parts stacked); the log-poles, kept within [1e-3, 10] k_max, are improved by
+/// golden-section line searches, one coordinate at a time, from log-spaced starting poles.
+/// Deterministic.
+pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
+    use nalgebra::{DMatrix, DVector};
+    let m = 200;
+    let ks: Vec<f64> = (0..m).map(|i| k_max * 10f64.powf(-3.0 * (1.0 - i as f64 / (m - 1) as f64))).collect();
+    let target: Vec<C64> = ks.iter().map(|&k| theodorsen(k)).collect();
+    let amplitudes = |theta: &[f64]| -> (DVector<f64>, f64) {
+        let mut a = DMatrix::zeros(2 * m, theta.len());
+        let mut y = DVector::zeros(2 * m);
+        for (i, &k) in ks.iter().enumerate() {
+            let r = C64::new(1.0, 0.0) - target[i];
+            y[2 * i] = r.re;
+            y[2 * i + 1] = r.im;
+            let p = C64::new(0.0, k);
+            for (j, t) in theta.iter().enumerate() {
+                let f = p / (p + t.exp());
+                a[(2 * i, j)] = f.re;
+                a[(2 * i + 1, j)] = f.im;
+            }
+        }
+        match a.clone().svd(true, true).solve(&y, 1e-15) {
+            Ok(x) => {
+                let res = (&a * &x - &y).norm_squared();
+                (x, if res.is_finite() { res } else { f64::INFINITY })
+            }
+            Err(_) => (DVector::zeros(theta.len()), f64::INFINITY),
+        }
+    };
+    let n = n.max(1);
+    let (lo, hi) = ((0.01 * k_max).ln(), (3.0 * k_max).ln());
+    let mut theta: Vec<f64> = (0..n).map(|j| lo + (hi - lo) * (j as f64 + 0.5) / n as f64).collect();
+    let mut best = amplitudes(&theta).1;
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    for sweep in 0..40 {
+        let width = 1.5 / (1.0 + sweep as f64 / 8.0);
+        let before = best;
+        for j in 0..n {
+            let eval = |x: f64, th: &mut Vec<f64>| {
+                let old = th[j];
+                th[j] = x;
+                let r = amplitudes(th).1;
+                th[j] = old;
+                r
+            };
+            // Poles stay within [1e-3, 10] k_max: beyond, a term only mimics a p or constant term
+            // and makes a stiff, spurious lag state.
+            let (pmin, pmax) = ((1e-3 * k_max).ln(), (10.0 * k_max).ln());
+            let (mut a, mut b) = ((theta[j] - width).max(pmin), (theta[j] + width).min(pmax));
+            let mut th = theta.clone();
+            for _ in 0..40 {
+                let (c, d) = (b - g * (b - a), a + g * (b - a));
+                if eval(c, &mut th) < eval(d, &mut th) { b = d } else { a = c }
+            }
+            let x = 0.5 * (a + b);
+            let r = eval(x, &mut th);
+            if r < best {
+                best = r;
+                theta[j] = x;
+            }
+        }
+        if before - best <= 1e-14 * before.max(1e-300) {
+            break;
+        }
+    }
+    let (amps, _) = amplitudes(&theta);
+    let mut terms: Vec<(f64, f64)> = theta.iter().zip(amps.iter()).map(|(t, a)| (*a, t.exp())).collect();
+    terms.sort_by(|x, y| x.1.total_cmp(&y.1));
+    let max_error = ks.iter().zip(&target).map(|(&k, c)| (wagner_rational(&terms, C64::new(0.0, k)) - c).norm()).fold(0.0, f64::max);
+    WagnerFit { terms, max_error, k_max }
+}
+
+/// [`fit_wagner`], computed once per (n, k_max) per process (a sweep builds many scenarios).
+pub fn fit_wagner_cached(n: usize, k_max: f64) -> WagnerFit {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static CACHE: OnceLock<Mutex<HashMap<(usize, u64), WagnerFit>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let key = (n, k_max.to_bits());
+    if let Some(f) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+        return f;
+    }
+    let f = fit_wagner(n, k_max);
+    if let Ok(mut c) = cache.lock() {
+        c.insert(key, f.clone());
+    }
+    f
+}

@@ -48,7 +48,7 @@ fn critical(f: Option<f64>, d: Option<f64>) -> String {
 
 /// Compares the theories over V/V_DC = `from .. to` (`steps` grid intervals). The Wagner and
 /// Kussner terms come from `theory` when it is unsteady, else R.T. Jones's and Kussner's.
-pub fn compare(model: &Model, theory: &Theory, from: f64, to: f64, steps: usize) -> Result<Comparison, NumericError> {
+pub fn compare(model: &Model, theory: &Theory, fit: Option<&aero::WagnerFit>, from: f64, to: f64, steps: usize) -> Result<Comparison, NumericError> {
     let cos = model.derived.c;
     let st = crate::stability::analyze(model, &crate::stability::SearchOptions { from_ratio: from, to_ratio: to, steps, ..Default::default() })?;
     let qf = st.flutter.iter().find(|f| f.onset);
@@ -75,7 +75,10 @@ pub fn compare(model: &Model, theory: &Theory, from: f64, to: f64, steps: usize)
     let gd = g.divergence.iter().find(|d| d.onset).map(|d| d.speed / model.v_dc);
     let nl = wagner.len();
     let ss = TheoryRow {
-        theory: format!("unsteady, Wagner ({nl} terms{})", if wagner.as_slice() == aero::JONES_WAGNER { ", R.T. Jones" } else { "" }),
+        theory: match fit {
+            Some(f) => format!("unsteady, fit ({nl} terms, err {:.1e})", f.max_error),
+            None => format!("unsteady, Wagner ({nl} terms{})", if wagner.as_slice() == aero::JONES_WAGNER { ", R.T. Jones" } else { "" }),
+        },
         method: format!("eigenvalues, {} states", 6 + 3 * nl),
         flutter_speed_ratio: gf.map(|f| f.speed / model.v_dc),
         flutter_frequency: gf.map(|f| f.frequency),
