@@ -180,6 +180,9 @@ enum Command {
         /// Speed-grid intervals before bisection
         #[arg(long, default_value_t = 600)]
         steps: usize,
+        /// Draw both theories' root loci (pitch and bending) and the three flutter points as PNG or SVG
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
         #[arg(long)]
         json: bool,
     },
@@ -464,13 +467,23 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print!("{}", report::stability_text(&st, sc.units));
             }
         }
-        Command::Compare { scenario, from, to, steps, json } => {
+        Command::Compare { scenario, from, to, steps, plot, json } => {
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
             let sc = load(&scenario, &cli.set)?;
             if !(from > 0.0 && to > from && steps >= 2) {
                 return Err(Error::Usage(format!("--from/--to/--steps: expected 0 < from < to and steps >= 2, found {from} .. {to}, {steps}")).into());
             }
             let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
             let c = flexfly::analysis::compare::compare(&model, &sc.aero, sc.wagner_fit.as_ref(), from, to, steps)?;
+            if let Some(path) = &plot {
+                let qs = report::locus(&model, from, to.min(1.5), 280)?;
+                let theory = if sc.aero.is_unsteady() { sc.aero.clone() } else { flexfly::aero::Theory::Unsteady { wagner: flexfly::aero::JONES_WAGNER.to_vec(), kussner: flexfly::aero::KUSSNER.to_vec() } };
+                let mm = flexfly::model::paper::to_matrix_model_with(&model, sc.units, &sc.name, &theory);
+                let us = flexfly::analysis::general::locus(&mm, sc.flight.density, from * model.v_dc, to.min(1.5) * model.v_dc, 280)?;
+                flexfly::plot::compare_locus(&qs, &us, &c, &format!("{}: quasi-steady vs unsteady, V/V_DC = {from} .. {}", sc.name, to.min(1.5)), path)?;
+            }
             if json {
                 print_json(&serde_json::to_value(&c)?)?;
             } else {

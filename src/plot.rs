@@ -244,6 +244,57 @@ fn locus_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points
     Ok(())
 }
 
+/// `compare --plot`: the quasi-steady locus (solid) and the unsteady lag-state locus (dashed)
+/// of the pitch and bending modes in one s-plane, with each theory's flutter point.
+pub fn compare_locus(qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint], cmp: &crate::analysis::compare::Comparison, title: &str, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 760), |root| compare_chart(&root, qs, us, cmp, title))
+}
+
+fn compare_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint], cmp: &crate::analysis::compare::Comparison, title: &str) -> Res {
+    use crate::analysis::general::RootKind;
+    root.fill(&WHITE).map_err(e2s)?;
+    let upper_us = |l: &str| -> Vec<(f64, f64)> {
+        us.iter().filter_map(|p| p.roots.iter().filter(|r| r.kind == RootKind::Mode && r.label == l && r.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))).map(|r| (r.lambda.re, r.lambda.im)).collect()
+    };
+    let upper_qs = |l: Label| -> Vec<(f64, f64)> { qs.iter().filter_map(|p| branch(p, l, 0)).filter(|z| z.im > 0.0).map(|z| (z.re, z.im)).collect() };
+    let curves: Vec<(String, Vec<(f64, f64)>, RGBColor, bool)> = vec![
+        ("pitch, quasi-steady".into(), upper_qs(Label::Pitch), PITCH, false),
+        ("bending, quasi-steady".into(), upper_qs(Label::Bending), BENDING, false),
+        ("pitch, unsteady (lag states)".into(), upper_us("pitch"), PITCH, true),
+        ("bending, unsteady (lag states)".into(), upper_us("bending"), BENDING, true),
+    ];
+    let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| c.1.iter().copied()).collect();
+    let (x0, x1) = pad(all.iter().map(|z| z.0).fold(0.0, f64::min), all.iter().map(|z| z.0).fold(0.0, f64::max), 0.05);
+    let y1 = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.08 + 1.0;
+    let mut chart = ChartBuilder::on(root).caption(title, (FONT, 20)).margin(16).x_label_area_size(48).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..y1).map_err(e2s)?;
+    chart.configure_mesh().x_desc("Re(s) = sigma [1/s]").y_desc("Im(s) = omega [rad/s]").label_style((FONT, 16)).axis_desc_style((FONT, 18)).light_line_style(WHITE.mix(0.0)).draw().map_err(e2s)?;
+    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (0.0, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    for (name, pts, c, dashed) in curves {
+        if pts.len() < 2 {
+            continue;
+        }
+        let c = c;
+        if dashed {
+            chart.draw_series(DashedLineSeries::new(pts, 8, 6, c.stroke_width(3))).map_err(e2s)?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], c.stroke_width(2)));
+        } else {
+            chart.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+    }
+    let marks = [(0usize, BLACK), (1, RGBColor(148, 103, 189)), (2, RGBColor(255, 127, 14))];
+    for (i, c) in marks {
+        let Some(r) = cmp.rows.get(i) else { continue };
+        if let (Some(v), Some(w)) = (r.flutter_speed_ratio, r.flutter_frequency) {
+            chart
+                .draw_series(std::iter::once(Cross::new((0.0, w), 9, c.stroke_width(3))))
+                .map_err(e2s)?
+                .label(format!("flutter, {}: {v:.4} V_DC, {w:.2} rad/s ({})", r.theory, r.method))
+                .legend(move |(x, y)| Cross::new((x + 12, y), 6, c.stroke_width(2)));
+        }
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 14)).draw().map_err(e2s)?;
+    Ok(())
+}
+
 // ---------------------------------------------------------------------------------------------
 // Sweeps (Figs. 6, 7, 10-12) and 2-D maps
 // ---------------------------------------------------------------------------------------------

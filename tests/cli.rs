@@ -290,3 +290,22 @@ fn export_model_failed_toml_leaves_no_npz() {
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert!(left.is_empty(), "{left:?}");
 }
+
+/// `compare`: three theories for the paper aircraft (JSON), a figure, and a clear refusal for
+/// a model file.
+#[test]
+fn compare_three_theories() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("c.svg");
+    let out = flexfly().args(["compare", "scenarios/case1_x045.toml", "--json", "--plot"]).arg(&svg).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    let vf: Vec<f64> = rows.iter().map(|r| r["flutter_speed_ratio"].as_f64().unwrap()).collect();
+    assert!(vf[1] < vf[0] && vf[2] < vf[0], "{vf:?}");
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let out = flexfly().args(["compare", "scenarios/typical_section.toml"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("compare: the theories are the paper aircraft's"));
+}
