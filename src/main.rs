@@ -315,6 +315,27 @@ fn load(path: &PathBuf, set: &[String]) -> Result<Scenario, Error> {
     Ok(scenario::load(path, set)?)
 }
 
+/// Most grid intervals of `stability`, `locus`, `compare` and per sweep axis; most sweep points.
+const MAX_STEPS: usize = 1_000_000;
+const MAX_SWEEP_POINTS: usize = 10_000_000;
+
+/// A speed range --from/--to (ratios of the reference speed) with --steps intervals: finite,
+/// 0 < from < to <= 1000, 1 <= steps <= 1e6.
+fn check_range(flags: &str, from: f64, to: f64, steps: usize) -> Result<(), Error> {
+    if !(from.is_finite() && to.is_finite() && from > 0.0 && to > from && to <= flexfly::scenario::MAX_SPEED_RATIO && (1..=MAX_STEPS).contains(&steps)) {
+        return Err(Error::Usage(format!("{flags}: expected 0 < from < to <= {} and 1 <= steps <= {MAX_STEPS}, found {from} .. {to}, {steps}", flexfly::scenario::MAX_SPEED_RATIO)));
+    }
+    Ok(())
+}
+
+/// A finite number for flag `flag` within `lo ..= hi`.
+fn check_number(flag: &str, x: f64, lo: f64, hi: f64) -> Result<(), Error> {
+    if !(x.is_finite() && x >= lo && x <= hi) {
+        return Err(Error::Usage(format!("{flag}: expected a number from {lo} to {hi}, found {x}")));
+    }
+    Ok(())
+}
+
 /// Speeds from --from/--to: ratios of the model's reference speed, or speeds when it has none.
 fn speed_range(m: &dyn flexfly::model::Aeroelastic, from: f64, to: f64) -> (f64, f64) {
     match m.reference_speed() {
@@ -323,9 +344,30 @@ fn speed_range(m: &dyn flexfly::model::Aeroelastic, from: f64, to: f64) -> (f64,
     }
 }
 
+/// Where results go: stdout, or stderr when stdout carries a Rerun recording (`--stdout`).
+static TEXT_TO_STDERR: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Writes results to stdout (one writer for every command): a closed pipe (`| head`) ends the
+/// program quietly with exit 0, as ripgrep does; any other write error (e.g. `> /dev/full`) is an
+/// error with context (exit 1), never a panic.
+fn out(text: &str) -> anyhow::Result<()> {
+    use std::io::Write as _;
+    let res = if TEXT_TO_STDERR.load(std::sync::atomic::Ordering::Relaxed) {
+        let mut e = std::io::stderr().lock();
+        e.write_all(text.as_bytes()).and_then(|_| e.flush())
+    } else {
+        let mut o = std::io::stdout().lock();
+        o.write_all(text.as_bytes()).and_then(|_| o.flush())
+    };
+    match res {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => Err(Error::Io { context: "cannot write to stdout".into(), source: e }.into()),
+    }
+}
+
 fn print_json(v: &serde_json::Value) -> anyhow::Result<()> {
-    println!("{}", serde_json::to_string_pretty(v)?);
-    Ok(())
+    out(&format!("{}\n", serde_json::to_string_pretty(v)?))
 }
 
 /// JSON to `out` (written atomically) or stdout.
@@ -355,8 +397,21 @@ fn sim_progress_bar(quiet: bool) -> Option<indicatif::ProgressBar> {
 }
 
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+    let stdout_recording = match &cli.command {
+        Command::Modes { rerun, .. } | Command::Locus { rerun, .. } | Command::Validate { rerun, .. } | Command::Simulate { rerun, .. } => rerun.sink() == Some(RerunSink::Stdout),
+        _ => false,
+    };
+    // `--stdout` carries the recording only: the text goes to stderr.
+    TEXT_TO_STDERR.store(stdout_recording, std::sync::atomic::Ordering::Relaxed);
     match cli.command {
         Command::Modes { scenario, speed_ratio, speed, json, animate, plot, mode, exaggerate, rerun } => {
+            check_number("--exaggerate", exaggerate, 0.0, 1e6)?;
+            if let Some(r) = speed_ratio {
+                check_number("--speed-ratio", r, f64::MIN_POSITIVE, flexfly::scenario::MAX_SPEED_RATIO)?;
+            }
+            if let Some(v) = speed {
+                check_number("--speed", v, f64::MIN_POSITIVE, f64::MAX)?;
+            }
             let sc = load(&scenario, &cli.set)?;
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
@@ -403,7 +458,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if json {
                     print_json(&report::general::modes_json(m.as_ref(), v, sc.flight.density, &roots))?;
                 } else {
-                    print!("{text}");
+                    out(&text)?;
                 }
                 return Ok(ExitCode::SUCCESS);
             }
@@ -413,6 +468,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 .transpose()?;
             let model = flexfly::model::Model::from_scenario(&sc);
             let v = speed.or(speed_ratio.map(|r| r * model.v_dc)).unwrap_or_else(|| model.speed_of(&sc.flight));
+            if v / model.v_dc > flexfly::scenario::MAX_SPEED_RATIO {
+                return Err(Error::Usage(format!("--speed: expected at most {} V_DC = {:.1}, found {v}", flexfly::scenario::MAX_SPEED_RATIO, flexfly::scenario::MAX_SPEED_RATIO * model.v_dc)).into());
+            }
             if !(v.is_finite() && v > 0.0) {
                 return Err(Error::Usage(format!("--speed/--speed-ratio: expected a positive speed, found {v}")).into());
             }
@@ -429,14 +487,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if json {
                 print_json(&res.to_json(&model, sc.units))?;
             } else {
-                print!("{}", res.to_text(&model, sc.units));
+                out(&res.to_text(&model, sc.units))?;
             }
         }
         Command::Stability { scenario, from, to, steps, method, json } => {
             let sc = load(&scenario, &cli.set)?;
-            if !(from > 0.0 && to > from) {
-                return Err(Error::Usage(format!("--from/--to: expected 0 < from < to, found {from} .. {to}")).into());
-            }
+            check_range("--from/--to/--steps", from, to, steps)?;
             if method == StabilityMethod::Pk {
                 let model = paper_model(&sc).ok_or_else(|| Error::Usage("--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file has no Theodorsen function".into()))?;
                 let unsteady = sc.aero.is_unsteady();
@@ -445,7 +501,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if json {
                     print_json(&serde_json::to_value(&p)?)?;
                 } else {
-                    print!("{}", report::pk_text(&sc.name, &p, sc.units, unsteady));
+                    out(&report::pk_text(&sc.name, &p, sc.units, unsteady))?;
                 }
                 return Ok(ExitCode::SUCCESS);
             }
@@ -455,7 +511,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if json {
                     print_json(&serde_json::to_value(&st)?)?;
                 } else {
-                    print!("{}", report::general::stability_text(&st, m.as_ref()));
+                    out(&report::general::stability_text(&st, m.as_ref()))?;
                 }
                 return Ok(ExitCode::SUCCESS);
             }
@@ -464,7 +520,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if json {
                 print_json(&report::stability_json(&st, sc.units))?;
             } else {
-                print!("{}", report::stability_text(&st, sc.units));
+                out(&report::stability_text(&st, sc.units))?;
             }
         }
         Command::Compare { scenario, from, to, steps, plot, json } => {
@@ -472,9 +528,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 flexfly::plot::check_path(p)?;
             }
             let sc = load(&scenario, &cli.set)?;
-            if !(from > 0.0 && to > from && steps >= 2) {
-                return Err(Error::Usage(format!("--from/--to/--steps: expected 0 < from < to and steps >= 2, found {from} .. {to}, {steps}")).into());
-            }
+            check_range("--from/--to/--steps", from, to, steps.max(1))?;
             let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
             let c = flexfly::analysis::compare::compare(&model, &sc.aero, sc.wagner_fit.as_ref(), from, to, steps)?;
             if let Some(path) = &plot {
@@ -487,14 +541,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if json {
                 print_json(&serde_json::to_value(&c)?)?;
             } else {
-                print!("{}", report::comparison_text(&sc.name, &c, sc.units));
+                out(&report::comparison_text(&sc.name, &c, sc.units))?;
             }
         }
         Command::Locus { scenario, from, to, steps, csv, plot, json, rerun } => {
             let sc = load(&scenario, &cli.set)?;
-            if !(from > 0.0 && to > from && steps >= 1) {
-                return Err(Error::Usage(format!("--from/--to/--steps: expected 0 < from < to and steps >= 1, found {from} .. {to}, {steps}")).into());
-            }
+            check_range("--from/--to/--steps", from, to, steps)?;
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
@@ -514,9 +566,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if json {
                     print_json(&report::general::locus_json(m.as_ref(), &pts))?;
                 } else if let Some(p) = &csv {
-                    println!("{}: {} speeds from {v0} to {v1} written to {}", sc.name, pts.len(), p.display());
+                    out(&format!("{}: {} speeds from {v0} to {v1} written to {}\n", sc.name, pts.len(), p.display()))?;
                 } else {
-                    print!("{}", report::general::locus_text(m.as_ref(), &pts));
+                    out(&report::general::locus_text(m.as_ref(), &pts))?;
                 }
                 return Ok(ExitCode::SUCCESS);
             }
@@ -536,16 +588,15 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print_json(&report::locus_json(&pts, &model))?;
             } else if let Some(p) = &csv {
                 // The CSV holds the locus; the terminal gets a line, not thousands of rows.
-                println!("{}: {} speeds from {from} to {to} V/V_DC written to {}", sc.name, pts.len(), p.display());
+                out(&format!("{}: {} speeds from {from} to {to} V/V_DC written to {}\n", sc.name, pts.len(), p.display()))?;
             } else {
-                print!("{}", report::locus_text(&pts));
+                out(&report::locus_text(&pts))?;
             }
         }
         Command::Validate { scenario, tolerance, window, flutter_search, json, rerun } => {
             let sc = load(&scenario, &cli.set)?;
-            if !(tolerance > 0.0 && window > 0.0) {
-                return Err(Error::Usage(format!("--tolerance/--window: expected positive numbers, found {tolerance}, {window}")).into());
-            }
+            check_number("--tolerance", tolerance, f64::MIN_POSITIVE, 1.0)?;
+            check_number("--window", window, 1e-3, 1e4)?;
             let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, ..Default::default() };
             let v = flexfly::validate::validate(&sc, &opts)?;
             let fs = if flutter_search { Some(flexfly::validate::flutter_search(&sc, 0.1, 2.0, 38, 1e-4, &opts)?) } else { None };
@@ -559,7 +610,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 }
                 print_json(&j)?;
             } else {
-                print!("{}", report::validation_text(&v, fs.as_ref()));
+                out(&report::validation_text(&v, fs.as_ref()))?;
             }
             let fs_ok = fs.as_ref().is_none_or(|f| f.rel_difference.is_none_or(|d| d <= 1e-3) && f.time_domain.is_some() == f.eigen.is_some());
             if !(v.pass && fs_ok) {
@@ -569,8 +620,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Sweep {
             scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, outputs, json, quiet,
         } => {
-            if !(speed_from > 0.0 && speed_to > speed_from && speed_steps >= 2) {
-                return Err(Error::Usage(format!("--speed-from/--speed-to/--speed-steps: expected 0 < from < to and steps >= 2, found {speed_from} .. {speed_to}, {speed_steps}")).into());
+            check_range("--speed-from/--speed-to/--speed-steps", speed_from, speed_to, speed_steps.max(1))?;
+            let points = steps.checked_mul(if param2.is_some() { steps2 } else { 1 }).filter(|&p| p <= MAX_SWEEP_POINTS && steps <= MAX_STEPS && steps2 <= MAX_STEPS);
+            if points.is_none() {
+                return Err(Error::Usage(format!("--steps/--steps2: expected at most {MAX_STEPS} per axis and {MAX_SWEEP_POINTS} points in all, found {steps} x {}", if param2.is_some() { steps2 } else { 1 })).into());
             }
             outputs.check()?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
@@ -601,7 +654,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if as_json {
                 emit_json(&doc, outputs.out.as_ref())?;
             } else {
-                print!("{text}");
+                out(&text)?;
             }
             if failed > 0 {
                 eprintln!("error: {failed} of {total} points failed (see their `error` entries)");
@@ -661,6 +714,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             eprintln!("{}: the paper aircraft at rho = {} written to {}{}", sc.name, sc.flight.density, out.display(), npz.as_ref().map_or(String::new(), |p| format!(" (matrices in {})", p.display())));
         }
         Command::Simulate { scenario, csv, channels, plot, json, exaggerate, quiet, rerun } => {
+            check_number("--exaggerate", exaggerate, 0.0, 1e6)?;
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
@@ -714,7 +768,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if json {
                     print_json(&report::sim_json(&report))?;
                 } else {
-                    print!("{}", report::sim_text(&report));
+                    out(&report::sim_text(&report))?;
                 }
                 return Ok(ExitCode::SUCCESS);
             }
@@ -768,7 +822,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if json {
                 print_json(&report::sim_json(&report))?;
             } else {
-                print!("{}", report::sim_text(&report));
+                out(&report::sim_text(&report))?;
             }
         }
     }

@@ -411,6 +411,15 @@ impl Scenario {
 // Loading
 // ---------------------------------------------------------------------------------------------
 
+/// Highest `simulation.output_rate` [Hz].
+pub const MAX_OUTPUT_RATE_HZ: f64 = 1e6;
+/// Most output samples in one run (duration x output_rate).
+pub const MAX_SAMPLES: f64 = 1e8;
+/// Most rk4 steps per output interval (the solver keeps every step of a chunk).
+pub const MAX_RK4_STEPS_PER_SAMPLE: f64 = 1000.0;
+/// Highest `flight.speed_ratio`.
+pub const MAX_SPEED_RATIO: f64 = 1000.0;
+
 /// Reads, overrides (`section.key=value`) and validates a scenario file.
 pub fn load(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
     let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
@@ -661,7 +670,11 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             if model_file.as_ref().is_some_and(|m| m.reference_speed.is_none()) {
                 return Err(c.invalid("flight.speed_ratio", "flight.speed: the model file has no reference_speed for a ratio to multiply", r));
             }
-            SpeedSpec::Ratio(c.positive("flight.speed_ratio", r)?)
+            let r = c.positive("flight.speed_ratio", r)?;
+            if r > MAX_SPEED_RATIO {
+                return Err(c.invalid("flight.speed_ratio", &format!("at most {MAX_SPEED_RATIO}"), r));
+            }
+            SpeedSpec::Ratio(r)
         }
         (Some(_), Some(_)) => {
             return Err(c.invalid("flight.speed", "exactly one of flight.speed and flight.speed_ratio", "both"));
@@ -769,16 +782,33 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             simulation.limits.push((k, c.positive(&key, x)?));
         }
     }
+    if simulation.output_rate_hz > MAX_OUTPUT_RATE_HZ {
+        return Err(c.invalid("simulation.output_rate", &format!("at most {MAX_OUTPUT_RATE_HZ:e} Hz"), simulation.output_rate_hz));
+    }
     let samples = simulation.duration_s * simulation.output_rate_hz;
-    if samples > 1e9 {
-        return Err(c.invalid("simulation.output_rate", "at most 1e9 output samples in a run", samples));
+    if samples > MAX_SAMPLES {
+        return Err(c.invalid("simulation.duration", &format!("at most {MAX_SAMPLES:e} output samples in a run (duration x output_rate; 24 h at 1 kHz is 8.64e7)"), samples));
+    }
+    if let Some(h) = simulation.step_s
+        && h * MAX_RK4_STEPS_PER_SAMPLE < 1.0 / simulation.output_rate_hz
+    {
+        return Err(c.invalid("simulation.step", &format!("at least 1/{MAX_RK4_STEPS_PER_SAMPLE} of the output interval 1/output_rate = {:e} s", 1.0 / simulation.output_rate_hz), h));
     }
 
     let rd = raw.detection.unwrap_or_default();
     let dd = Detection::default();
     let detection = Detection {
         stop_on_growth: rd.stop_on_growth.unwrap_or(dd.stop_on_growth),
-        window_s: rd.window.map(|w| c.positive("detection.window", w)).transpose()?,
+        window_s: rd
+            .window
+            .map(|w| {
+                let w = c.positive("detection.window", w)?;
+                if w > simulation.duration_s || w * simulation.output_rate_hz > 1e6 {
+                    return Err(c.invalid("detection.window", &format!("at most the run's duration ({} s) and 1e6 samples", simulation.duration_s), w));
+                }
+                Ok(w)
+            })
+            .transpose()?,
         growth_threshold: c.positive("detection.growth_threshold", rd.growth_threshold.unwrap_or(dd.growth_threshold))?,
         confirm_windows: match rd.confirm_windows.unwrap_or(dd.confirm_windows) {
             0 => return Err(c.invalid("detection.confirm_windows", "an integer >= 1", 0)),

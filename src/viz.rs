@@ -3,7 +3,7 @@
 //! Sinks are opened before any work so an unreachable viewer fails first; a recording always
 //! ends with a bounded flush and a disconnect, so `.rrd` files get their footer and nothing hangs.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
 use rerun::{RecordingStream, RecordingStreamBuilder};
@@ -43,8 +43,9 @@ fn rr_err(context: &str, e: impl std::fmt::Display) -> Error {
 /// An open recording; `finish` completes it.
 pub struct Recording {
     rec: RecordingStream,
-    /// (temporary path, final path) for `--save`: moved into place when complete.
-    save: Option<(PathBuf, PathBuf)>,
+    /// (temporary file, final path) for `--save`: moved into place when complete, removed
+    /// (on drop) on any error path.
+    save: Option<(tempfile::TempPath, PathBuf)>,
     sink: RerunSink,
 }
 
@@ -60,7 +61,9 @@ impl Recording {
             }
             RerunSink::Connect(url) => b.connect_grpc_opts(url.clone()).map_err(|e| rr_err(&format!("cannot connect to {url}"), e))?,
             RerunSink::Save(path) => {
-                let tmp = temp_beside(path);
+                // An unpredictable name created with O_EXCL beside the target (no planted
+                // symlink is followed); deleted unless the recording completes.
+                let tmp = crate::report::temp_beside(path, ".rrd.partial")?.into_temp_path();
                 let rec = b.save(&tmp).map_err(|e| rr_err(&format!("cannot write {}", path.display()), e))?;
                 save = Some((tmp, path.clone()));
                 rec
@@ -87,21 +90,19 @@ impl Recording {
         &self.rec
     }
 
-    /// Flushes (bounded), disconnects (writes the .rrd footer) and moves a saved file into place.
+    /// Flushes (bounded), disconnects (writes the .rrd footer) and, only when that succeeded,
+    /// moves a saved file into place: a failed recording never replaces an existing one.
     pub fn finish(self) -> Result<(), Error> {
         let flushed = self.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.unreachable(e));
         self.rec.disconnect();
-        if let Some((tmp, path)) = &self.save {
-            std::fs::rename(tmp, path).map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e })?;
+        flushed?;
+        if let Some((tmp, path)) = self.save {
+            tmp.persist(&path).map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e.error })?;
         }
-        flushed
+        Ok(())
     }
 }
 
-fn temp_beside(path: &Path) -> PathBuf {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "recording.rrd".into());
-    path.with_file_name(format!(".{name}.{}.partial", std::process::id()))
-}
 
 fn color(c: Channel) -> [u8; 3] {
     match c {
