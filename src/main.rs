@@ -829,7 +829,22 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// SIGINT/SIGTERM: remove the temporary outputs (targets stay as they were) and exit 128 + signal.
+fn install_signal_cleanup() {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    if let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) {
+        std::thread::spawn(move || {
+            if let Some(sig) = signals.forever().next() {
+                report::remove_temporaries();
+                eprintln!("flexfly: interrupted (signal {sig}); temporary outputs removed, existing files unchanged");
+                std::process::exit(128 + sig);
+            }
+        });
+    }
+}
+
 fn main() -> ExitCode {
+    install_signal_cleanup();
     let cli = Cli::parse();
     match run(cli) {
         Ok(code) => code,

@@ -221,18 +221,44 @@ pub fn locus_text(points: &[LocusPoint]) -> String {
     s
 }
 
+/// Every temporary output file created in this process (`temp_beside`), so a SIGINT/SIGTERM
+/// handler can remove them; a path that was already moved into place is simply gone.
+static TEMPORARIES: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// Removes every temporary output file not yet moved into place (for a signal handler).
+pub fn remove_temporaries() {
+    if let Ok(list) = TEMPORARIES.lock() {
+        for p in list.iter() {
+            let _ = std::fs::remove_file(p);
+        }
+    }
+}
+
 /// A temporary file beside `path` (same directory, so the final rename is atomic), ending in
-/// `suffix`, readable by everyone like a normally created file (tempfile's default is 0600).
+/// `suffix`: an unpredictable `.flexfly-XXXXXX` name created with O_EXCL (a planted symlink is
+/// never followed), with the permissions of the file it will replace, or 0644 for a new one
+/// (tempfile's default is 0600). Refuses (exit 2) to replace anything but a regular file: a
+/// symlink, a directory or a device node stays as it is.
 pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile, Error> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let existing = std::fs::symlink_metadata(path).ok();
+    if let Some(md) = &existing
+        && !md.file_type().is_file()
+    {
+        return Err(Error::Usage(format!("{}: not a regular file (a symlink, directory or device); refusing to replace it", path.display())));
+    }
     let mut b = tempfile::Builder::new();
     b.prefix(".flexfly-").suffix(suffix);
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
-        b.permissions(std::fs::Permissions::from_mode(0o644));
+        b.permissions(existing.map_or_else(|| std::fs::Permissions::from_mode(0o644), |md| md.permissions()));
     }
-    b.tempfile_in(dir).map_err(|e| Error::Io { context: format!("cannot create a file beside {}", path.display()), source: e })
+    let f = b.tempfile_in(dir).map_err(|e| Error::Io { context: format!("cannot create a file beside {}", path.display()), source: e })?;
+    if let Ok(mut list) = TEMPORARIES.lock() {
+        list.push(f.path().to_path_buf());
+    }
+    Ok(f)
 }
 
 /// Writes a file atomically: into a temporary file beside it, renamed on success, so an

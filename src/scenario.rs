@@ -422,11 +422,23 @@ pub const MAX_SPEED_RATIO: f64 = 1000.0;
 
 /// Reads, overrides (`section.key=value`) and validates a scenario file.
 pub fn load(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
-    let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
-        file: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
-    from_str(&text, path, overrides)
+    from_str(&read_limited(path)?, path, overrides)
+}
+
+/// Largest scenario file read [bytes].
+pub const MAX_SCENARIO_BYTES: u64 = 16 << 20;
+
+/// Reads a scenario file, refusing one larger than [`MAX_SCENARIO_BYTES`] before reading it.
+fn read_limited(path: &Path) -> Result<String, ScenarioError> {
+    let io = |message: String| ScenarioError::Io { file: path.to_path_buf(), message };
+    let md = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
+    if md.is_dir() {
+        return Err(io("a directory, not a scenario file".into()));
+    }
+    if md.len() > MAX_SCENARIO_BYTES {
+        return Err(io(format!("{} bytes; a scenario file is at most {} MB", md.len(), MAX_SCENARIO_BYTES >> 20)));
+    }
+    std::fs::read_to_string(path).map_err(|e| io(e.to_string()))
 }
 
 /// Like [`load`], from text; `path` names the source in messages and anchors relative files.
@@ -446,8 +458,7 @@ pub struct Template {
 impl Template {
     /// Reads and parses `path`, applying `overrides` (`section.key=value`).
     pub fn load(path: &Path, overrides: &[String]) -> Result<Template, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io { file: path.to_path_buf(), message: e.to_string() })?;
-        Template::parse(&text, path, overrides)
+        Template::parse(&read_limited(path)?, path, overrides)
     }
 
     /// Like [`load`](Self::load), from text.

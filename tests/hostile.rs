@@ -149,3 +149,79 @@ fn stdout_recording_has_no_text() {
     assert!(!out.contains("detection:"), "the table went into the recording");
     assert!(err.contains("detection:"), "{err}");
 }
+
+/// SIGTERM (and SIGINT) during a long run with `--csv` and `--save` onto existing files: the
+/// temporaries are removed, the old files are byte-identical, exit 128 + signal.
+#[test]
+fn signal_mid_run_removes_temporaries_and_keeps_old_files() {
+    for (sig, code) in [("-TERM", 143), ("-INT", 130)] {
+        let dir = tempfile::tempdir().unwrap();
+        let (csv, rrd) = (dir.path().join("out.csv"), dir.path().join("out.rrd"));
+        std::fs::write(&csv, b"old csv").unwrap();
+        std::fs::write(&rrd, b"old rrd").unwrap();
+        let mut child = flexfly()
+            .args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", "simulation.duration=3600", "--csv"])
+            .arg(&csv)
+            .arg("--save")
+            .arg(&rrd)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Wait until the temporaries exist and hold data.
+        let start = Instant::now();
+        while listing(dir.path()).len() < 4 {
+            assert!(start.elapsed() < Duration::from_secs(10), "no temporaries: {:?}", listing(dir.path()));
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        std::thread::sleep(Duration::from_millis(300));
+        assert!(Command::new("kill").arg(sig).arg(child.id().to_string()).status().unwrap().success());
+        let status = loop {
+            if let Some(s) = child.try_wait().unwrap() {
+                break s;
+            }
+            assert!(start.elapsed() < Duration::from_secs(20), "did not stop on {sig}");
+            std::thread::sleep(Duration::from_millis(20));
+        };
+        let mut err = String::new();
+        child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        assert_eq!(status.code(), Some(code), "{sig}: {err}");
+        assert!(err.contains("temporary outputs removed"), "{err}");
+        assert_eq!(listing(dir.path()), vec!["out.csv".to_string(), "out.rrd".to_string()], "{sig}");
+        assert_eq!(std::fs::read(&csv).unwrap(), b"old csv");
+        assert_eq!(std::fs::read(&rrd).unwrap(), b"old rrd");
+    }
+}
+
+/// A symlink, a directory or a device as the target is refused (exit 2) and left as it is; an
+/// existing 0600 file keeps its permissions when replaced.
+#[test]
+fn targets_that_are_not_regular_files_are_refused() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("target.csv");
+    std::fs::write(&target, b"keep").unwrap();
+    let link = dir.path().join("link.csv");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    expect(&["simulate", S, "-q", "--csv", link.to_str().unwrap()], 2, "not a regular file (a symlink, directory or device); refusing to replace it");
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert_eq!(std::fs::read(&target).unwrap(), b"keep");
+    expect(&["simulate", S, "-q", "--save", "/dev/null"], 2, "/dev/null: not a regular file");
+    let private = dir.path().join("private.csv");
+    std::fs::write(&private, b"x").unwrap();
+    std::fs::set_permissions(&private, std::fs::Permissions::from_mode(0o600)).unwrap();
+    let (c, _, err) = run(flexfly().args(["simulate", S, "-q", "--set", "simulation.duration=0.1", "--csv", private.to_str().unwrap()]));
+    assert_eq!(c, Some(0), "{err}");
+    assert_eq!(std::fs::metadata(&private).unwrap().permissions().mode() & 0o777, 0o600);
+    assert!(std::fs::read_to_string(&private).unwrap().starts_with("t_s,"));
+}
+
+#[test]
+fn oversized_and_directory_scenarios_are_refused_before_reading() {
+    let dir = tempfile::tempdir().unwrap();
+    let big = dir.path().join("big.toml");
+    let f = std::fs::File::create(&big).unwrap();
+    f.set_len(17 << 20).unwrap();
+    expect(&["stability", big.to_str().unwrap()], 2, "bytes; a scenario file is at most 16 MB");
+    expect(&["stability", dir.path().to_str().unwrap()], 2, "a directory, not a scenario file");
+}
