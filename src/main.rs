@@ -397,12 +397,21 @@ fn sim_progress_bar(quiet: bool) -> Option<indicatif::ProgressBar> {
 }
 
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
-    let stdout_recording = match &cli.command {
-        Command::Modes { rerun, .. } | Command::Locus { rerun, .. } | Command::Validate { rerun, .. } | Command::Simulate { rerun, .. } => rerun.sink() == Some(RerunSink::Stdout),
+    let dash = |p: &Option<PathBuf>| p.as_deref().is_some_and(report::is_stdout);
+    let stdout_taken = match &cli.command {
+        Command::Modes { rerun, .. } | Command::Validate { rerun, .. } => rerun.sink() == Some(RerunSink::Stdout),
+        Command::Locus { rerun, csv, .. } | Command::Simulate { rerun, csv, .. } => rerun.sink() == Some(RerunSink::Stdout) || dash(csv),
+        Command::Sweep { outputs, .. } | Command::Merge { outputs, .. } => dash(&outputs.csv),
         _ => false,
     };
-    // `--stdout` carries the recording only: the text goes to stderr.
-    TEXT_TO_STDERR.store(stdout_recording, std::sync::atomic::Ordering::Relaxed);
+    if let Command::Simulate { rerun, csv, .. } | Command::Locus { rerun, csv, .. } = &cli.command
+        && rerun.sink() == Some(RerunSink::Stdout)
+        && dash(csv)
+    {
+        return Err(Error::Usage("--stdout and --csv -: only one output can go to stdout".into()).into());
+    }
+    // `--stdout` (or `--csv -`) carries that output only: the text goes to stderr.
+    TEXT_TO_STDERR.store(stdout_taken, std::sync::atomic::Ordering::Relaxed);
     match cli.command {
         Command::Modes { scenario, speed_ratio, speed, json, animate, plot, mode, exaggerate, rerun } => {
             check_number("--exaggerate", exaggerate, 0.0, 1e6)?;
@@ -849,6 +858,12 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(code) => code,
         Err(e) => {
+            // A closed pipe on a `-` output: the reader is gone, nothing to say.
+            if let Some(Error::Io { source, .. }) = e.downcast_ref::<Error>()
+                && source.kind() == std::io::ErrorKind::BrokenPipe
+            {
+                return ExitCode::SUCCESS;
+            }
             eprintln!("error: {e:#}");
             let usage = matches!(e.downcast_ref::<Error>(), Some(Error::Scenario(_) | Error::Usage(_)));
             ExitCode::from(if usage { 2 } else { 1 })

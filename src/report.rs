@@ -265,6 +265,10 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile,
 /// existing file is never left half-written.
 pub fn write_atomic(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Error> {
     let ctx = |what: &str| format!("{what} {}", path.display());
+    if is_stdout(path) {
+        let mut w = std::io::BufWriter::new(std::io::stdout().lock());
+        return f(&mut w).and_then(|_| w.flush()).map_err(|e| Error::Io { context: "cannot write to stdout".into(), source: e });
+    }
     let mut tmp = temp_beside(path, ".tmp")?;
     {
         let mut w = std::io::BufWriter::new(tmp.as_file_mut());
@@ -322,15 +326,25 @@ fn locus_csv_block(points: &[LocusPoint]) -> Vec<u8> {
 pub struct AtomicCsv {
     path: std::path::PathBuf,
     tmp: Option<tempfile::NamedTempFile>,
-    writer: std::io::BufWriter<std::fs::File>,
+    writer: std::io::BufWriter<Box<dyn Write + Send>>,
+}
+
+/// `-` as an output path: standard output.
+pub fn is_stdout(path: &Path) -> bool {
+    path.as_os_str() == "-"
 }
 
 impl AtomicCsv {
-    /// Creates the temporary file and writes the header row.
+    /// Creates the temporary file (or, for `-`, writes to stdout) and writes the header row.
     pub fn create(path: &Path, header: &[String]) -> Result<Self, Error> {
-        let tmp = temp_beside(path, ".csv.tmp")?;
-        let file = tmp.reopen().map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e })?;
-        let mut out = AtomicCsv { path: path.to_path_buf(), tmp: Some(tmp), writer: std::io::BufWriter::with_capacity(1 << 16, file) };
+        let (tmp, sink): (Option<tempfile::NamedTempFile>, Box<dyn Write + Send>) = if is_stdout(path) {
+            (None, Box::new(std::io::stdout()))
+        } else {
+            let tmp = temp_beside(path, ".csv.tmp")?;
+            let file = tmp.reopen().map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e })?;
+            (Some(tmp), Box::new(file))
+        };
+        let mut out = AtomicCsv { path: path.to_path_buf(), tmp, writer: std::io::BufWriter::with_capacity(1 << 16, sink) };
         out.write_line(format!("{}\n", header.join(",")).as_bytes())?;
         Ok(out)
     }

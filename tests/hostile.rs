@@ -225,3 +225,20 @@ fn oversized_and_directory_scenarios_are_refused_before_reading() {
     expect(&["stability", big.to_str().unwrap()], 2, "bytes; a scenario file is at most 16 MB");
     expect(&["stability", dir.path().to_str().unwrap()], 2, "a directory, not a scenario file");
 }
+
+/// `-` is stdout for CSV and JSON (no file named `-`); the text table then goes to stderr.
+#[test]
+fn dash_means_stdout() {
+    let dir = tempfile::tempdir().unwrap();
+    let (c, out, err) = run(flexfly().current_dir(env!("CARGO_MANIFEST_DIR")).args(["simulate", S, "-q", "--set", "simulation.duration=0.01", "--csv", "-", "--channels", "pitch"]));
+    assert_eq!(c, Some(0), "{err}");
+    assert!(out.starts_with("t_s,pitch_deg\n0,0.02\n"), "{out}");
+    assert_eq!(out.lines().count(), 12);
+    assert!(err.contains("detection:"), "{err}");
+    let (c, out, err) = run(flexfly().args(["sweep", S, "--param", "aircraft.wing_position", "--from", "0.4", "--to", "0.45", "--steps", "2", "-q", "--out", "-"]));
+    assert_eq!(c, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["points"].as_array().unwrap().len(), 2);
+    assert!(!Path::new("-").exists() && listing(dir.path()).is_empty());
+    expect(&["simulate", S, "-q", "--csv", "-", "--stdout"], 2, "--stdout and --csv -: only one output can go to stdout");
+}
