@@ -767,10 +767,11 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 }
                 let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
                 let report = result?;
+                // A failed recording fails the command: the CSV is then not moved into place.
+                rr_done?;
                 if let Some(c) = csv_w {
                     c.finish()?;
                 }
-                rr_done?;
                 if let (Some(path), Some(o)) = (&plot, plot_obs) {
                     o.finish(&report, &p, path)?;
                 }
@@ -821,10 +822,11 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             // Whatever happened, complete the outputs that already hold data.
             let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
             let report = result?;
+            // A failed recording fails the command: the CSV is then not moved into place.
+            rr_done?;
             if let Some(c) = csv_obs {
                 c.finish()?;
             }
-            rr_done?;
             if let (Some(p), Some(o)) = (&plot, plot_obs) {
                 o.finish(&report, sc.units, p)?;
             }

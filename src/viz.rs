@@ -22,8 +22,10 @@ pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
 pub const DEFAULT_EXAGGERATION: f64 = 5.0;
 /// 3-D frames per simulated second.
 pub const AIRCRAFT_FPS: f64 = 50.0;
-/// How long a flush may wait for a viewer.
-pub const FLUSH_TIMEOUT: Duration = Duration::from_secs(20);
+/// How long a flush may wait for a viewer; after one timeout the recording is abandoned (no
+/// further flush, no disconnect, which could wait forever on a viewer that accepts and never
+/// answers).
+pub const FLUSH_TIMEOUT: Duration = Duration::from_secs(10);
 /// How long the start-up probe waits for a viewer to accept data.
 pub const CONNECT_TIMEOUT: Duration = Duration::from_secs(5);
 
@@ -47,6 +49,8 @@ pub struct Recording {
     /// (on drop) on any error path.
     save: Option<(tempfile::TempPath, PathBuf)>,
     sink: RerunSink,
+    /// A flush timed out: the viewer is not answering.
+    dead: bool,
 }
 
 impl Recording {
@@ -71,12 +75,33 @@ impl Recording {
             RerunSink::Stdout => b.stdout().map_err(|e| rr_err("cannot write to stdout", e))?,
         };
         rec.send_recording_name(recording_name).map_err(|e| rr_err("recording name", e))?;
-        let r = Recording { rec, save, sink: sink.clone() };
+        let r = Recording { rec, save, sink: sink.clone(), dead: false };
         if matches!(sink, RerunSink::Connect(_) | RerunSink::Spawn) {
             // Probe: with nothing listening, data would only buffer; fail before any work.
-            r.rec.flush_with_timeout(CONNECT_TIMEOUT).map_err(|e| r.unreachable(e))?;
+            if let Err(e) = r.rec.flush_with_timeout(CONNECT_TIMEOUT) {
+                let err = r.unreachable(e);
+                r.abandon();
+                return Err(err);
+            }
         }
         Ok(r)
+    }
+
+    /// Drops the stream without a disconnect or a blocking drop (the SDK threads end with the
+    /// process); a `--save` temporary is removed.
+    fn abandon(self) {
+        std::mem::forget(self.rec);
+    }
+
+    /// A bounded flush between chunks; a timeout marks the recording dead.
+    fn flush_bounded(&mut self) -> Result<(), Error> {
+        if self.dead {
+            return Err(self.unreachable("an earlier flush timed out"));
+        }
+        self.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| {
+            self.dead = true;
+            self.unreachable(e)
+        })
     }
 
     fn unreachable(&self, e: impl std::fmt::Display) -> Error {
@@ -93,9 +118,23 @@ impl Recording {
     /// Flushes (bounded), disconnects (writes the .rrd footer) and, only when that succeeded,
     /// moves a saved file into place: a failed recording never replaces an existing one.
     pub fn finish(self) -> Result<(), Error> {
-        let flushed = self.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.unreachable(e));
-        self.rec.disconnect();
-        flushed?;
+        let flushed = if self.dead { Err(self.unreachable("an earlier flush timed out")) } else { self.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.unreachable(e)) };
+        if let Err(e) = flushed {
+            self.abandon();
+            return Err(e);
+        }
+        // A viewer that accepts and never answers can hold a disconnect forever: bound it.
+        let (done_tx, done_rx) = std::sync::mpsc::channel();
+        let rec = self.rec.clone();
+        std::thread::spawn(move || {
+            rec.disconnect();
+            let _ = done_tx.send(());
+        });
+        if done_rx.recv_timeout(FLUSH_TIMEOUT).is_err() {
+            let e = self.unreachable(format!("the disconnect did not complete within {} s", FLUSH_TIMEOUT.as_secs()));
+            self.abandon();
+            return Err(e);
+        }
         if let Some((tmp, path)) = self.save {
             tmp.persist(&path).map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e.error })?;
         }
@@ -273,7 +312,7 @@ impl Observer for SimRecorder {
         send_poses(r, &self.geo, &ft, &fx, self.ex)?;
         self.chunks += 1;
         if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
-            self.rec.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.rec.unreachable(e))?;
+            self.rec.flush_bounded()?;
         }
         Ok(())
     }
@@ -560,7 +599,7 @@ impl crate::sim::general::Observer for FileRecorder {
         }
         self.chunks += 1;
         if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
-            self.rec.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.rec.unreachable(e))?;
+            self.rec.flush_bounded()?;
         }
         Ok(())
     }

@@ -16,6 +16,10 @@ fn flexfly() -> Command {
 
 /// Runs with a 10 s deadline: (exit code, stdout, stderr).
 fn run(cmd: &mut Command) -> (Option<i32>, String, String) {
+    run_within(cmd, Duration::from_secs(10))
+}
+
+fn run_within(cmd: &mut Command, deadline: Duration) -> (Option<i32>, String, String) {
     let mut child = cmd.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let start = Instant::now();
     let mut out = child.stdout.take().unwrap();
@@ -34,9 +38,9 @@ fn run(cmd: &mut Command) -> (Option<i32>, String, String) {
         if let Some(st) = child.try_wait().unwrap() {
             break st;
         }
-        if start.elapsed() > Duration::from_secs(10) {
+        if start.elapsed() > deadline {
             let _ = child.kill();
-            panic!("did not finish within 10 s: {cmd:?}");
+            panic!("did not finish within {deadline:?}: {cmd:?}");
         }
         std::thread::sleep(Duration::from_millis(10));
     };
@@ -135,7 +139,7 @@ fn failed_recording_leaves_no_partial_and_keeps_the_old_file() {
     std::fs::write(&rrd, b"old recording").unwrap();
     expect(&["modes", S, "--animate", "foo", "--save", rrd.to_str().unwrap()], 2, "--animate");
     assert_eq!(listing(dir.path()), vec!["m.rrd".to_string()]);
-    assert_eq!(std::fs::read(&rrd).unwrap(), b"old recording");
+    assert!(std::fs::read(&rrd).unwrap() == b"old recording", "the old recording was replaced");
     let model_rrd = dir.path().join("g.rrd");
     expect(&["modes", "scenarios/lag_section.toml", "--animate", "bending", "--save", model_rrd.to_str().unwrap()], 2, "--animate: expected the label of an oscillatory root (plunge, pitch), found `bending`");
     assert_eq!(listing(dir.path()), vec!["m.rrd".to_string()]);
@@ -188,8 +192,8 @@ fn signal_mid_run_removes_temporaries_and_keeps_old_files() {
         assert_eq!(status.code(), Some(code), "{sig}: {err}");
         assert!(err.contains("temporary outputs removed"), "{err}");
         assert_eq!(listing(dir.path()), vec!["out.csv".to_string(), "out.rrd".to_string()], "{sig}");
-        assert_eq!(std::fs::read(&csv).unwrap(), b"old csv");
-        assert_eq!(std::fs::read(&rrd).unwrap(), b"old rrd");
+        assert!(std::fs::read(&csv).unwrap() == b"old csv", "{sig}: the old CSV was replaced");
+        assert!(std::fs::read(&rrd).unwrap() == b"old rrd", "{sig}: the old recording was replaced");
     }
 }
 
@@ -241,4 +245,35 @@ fn dash_means_stdout() {
     assert_eq!(v["points"].as_array().unwrap().len(), 2);
     assert!(!Path::new("-").exists() && listing(dir.path()).is_empty());
     expect(&["simulate", S, "-q", "--csv", "-", "--stdout"], 2, "--stdout and --csv -: only one output can go to stdout");
+}
+
+/// A viewer that accepts the connection and never answers: every Rerun command gives up after
+/// the bounded connect probe / flush (10 s) with exit 1 and says no viewer accepted data.
+#[test]
+fn silent_viewer_is_a_bounded_failure() {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = listener.local_addr().unwrap().port();
+    std::thread::spawn(move || {
+        let mut held = Vec::new();
+        for c in listener.incoming() {
+            held.push(c);
+        }
+    });
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("run.csv");
+    std::fs::write(&csv, b"old").unwrap();
+    let cases: Vec<Vec<String>> = vec![
+        vec!["simulate".into(), S.into(), "-q".into(), "--csv".into(), csv.display().to_string(), "--connect".into(), url.clone()],
+        vec!["locus".into(), S.into(), "--steps".into(), "20".into(), "--connect".into(), url.clone()],
+    ];
+    for args in cases {
+        let start = Instant::now();
+        let (c, _, err) = run_within(flexfly().args(&args), Duration::from_secs(30));
+        assert_eq!(c, Some(1), "{args:?}: {err}");
+        assert!(err.contains(&format!("no viewer accepted data at {url}")), "{err}");
+        assert!(start.elapsed() < Duration::from_secs(25), "{args:?} took {:?}", start.elapsed());
+    }
+    assert!(std::fs::read(&csv).unwrap() == b"old", "the old CSV was replaced");
+    assert_eq!(listing(dir.path()), vec!["run.csv".to_string()]);
 }
