@@ -116,6 +116,16 @@ impl Grid {
     pub fn time(&self, k: usize) -> f64 {
         k as f64 * self.dt
     }
+
+    /// The last sample index k with t_k <= t (a time within round-off of a sample counts as on
+    /// it). The tolerance is relative to k: at k ~ 3e7 (9 h at 1 kHz), t / dt is off an integer by
+    /// ~4e-9 from rounding alone, which an absolute 1e-9 missed (a zero-length solver run then
+    /// failed with a step-size underflow at t = 32772 s).
+    pub fn last_index_at_or_before(&self, t: f64) -> usize {
+        let r = t / self.dt;
+        let nearest = r.round();
+        (if (r - nearest).abs() <= 1e-9 * nearest.abs().max(1.0) { nearest } else { r.floor() }).max(0.0) as usize
+    }
 }
 
 /// How a run ended.
@@ -186,8 +196,7 @@ where
         stops.push(t_chunk_end);
         for stop in stops {
             // Grid samples in (t, stop]: k+1 ..= k_last.
-            let k_last = ((stop / grid.dt) + 1e-9).floor() as usize;
-            let k_last = k_last.min(k_end);
+            let k_last = if stop == t_chunk_end { k_end } else { grid.last_index_at_or_before(stop) }.min(k_end);
             let first_grid = k + 1;
             let on_grid = (t - grid.time(k)).abs() <= 1e-12 * (1.0 + t.abs());
             // Off-grid start (after a breakpoint): step to the next grid point first.

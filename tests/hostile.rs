@@ -277,3 +277,11 @@ fn silent_viewer_is_a_bounded_failure() {
     assert!(std::fs::read(&csv).unwrap() == b"old", "the old CSV was replaced");
     assert_eq!(listing(dir.path()), vec!["run.csv".to_string()]);
 }
+
+/// A run past t = 32772 s (it used to stop there with "step size underflow") completes.
+#[test]
+fn long_run_completes() {
+    let (c, out, err) = run_within(flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", "simulation.duration=40000"]), Duration::from_secs(120));
+    assert_eq!(c, Some(0), "{err}");
+    assert!(out.contains("to t = 40000.000 s"), "{out}");
+}

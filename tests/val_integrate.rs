@@ -116,3 +116,17 @@ fn val_amplitude_limit_stops_before_overflow() {
     assert!(x_hit[2].abs() > lim && x_hit.iter().all(|v| v.is_finite()));
     assert!(last[2].abs() <= lim && n > 10 && (t_hit - (n - 1) as f64 * 1e-3) <= 1e-3 + 1e-12, "t_hit {t_hit}, n {n}");
 }
+
+/// Bug: past t = 32772.096 s at 1 kHz, t_k / dt came out ~4e-9 below k, the chunk's last
+/// sample was taken as k - 1, and a zero-length solver run failed ("step size underflow").
+/// Every sample time maps back to its own index, for runs of up to 1e8 samples.
+#[test]
+fn sample_index_of_sample_time_is_exact_at_large_k() {
+    for dt in [1e-3, 1e-4, 1.0 / 3.0e3] {
+        let grid = flexfly::integrate::Grid { dt, n: 100_000_000 };
+        for k in (0..100_000_000usize).step_by(9_973).chain(32_772_000..32_773_000) {
+            assert_eq!(grid.last_index_at_or_before(grid.time(k)), k, "dt {dt}, k {k}");
+            assert_eq!(grid.last_index_at_or_before(grid.time(k) + 0.5 * dt), k);
+        }
+    }
+}
