@@ -285,3 +285,29 @@ fn long_run_completes() {
     assert_eq!(c, Some(0), "{err}");
     assert!(out.contains("to t = 40000.000 s"), "{out}");
 }
+
+/// Determinism: the same scenario and seed give byte-identical CSV, JSON and sweep outputs with
+/// 1 and 2 worker threads.
+#[test]
+fn outputs_are_identical_with_one_and_two_threads() {
+    let mut seen: Vec<Vec<Vec<u8>>> = Vec::new();
+    for threads in ["1", "2"] {
+        let dir = tempfile::tempdir().unwrap();
+        let csv = dir.path().join("d.csv");
+        let mut outs = Vec::new();
+        let o = flexfly().env("RAYON_NUM_THREADS", threads).args(["simulate", "scenarios/dryden.toml", "-q", "--json", "--csv"]).arg(&csv).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        outs.push(o.stdout);
+        outs.push(std::fs::read(&csv).unwrap());
+        let o = flexfly().env("RAYON_NUM_THREADS", threads).args(["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "9", "--json", "-q"]).output().unwrap();
+        assert!(o.status.success());
+        outs.push(o.stdout);
+        let o = flexfly().env("RAYON_NUM_THREADS", threads).args(["locus", S, "--steps", "3000", "--json"]).output().unwrap();
+        assert!(o.status.success());
+        outs.push(o.stdout);
+        seen.push(outs);
+    }
+    for (i, (a, b)) in seen[0].iter().zip(&seen[1]).enumerate() {
+        assert!(a == b, "output {i} differs between 1 and 2 threads");
+    }
+}
