@@ -611,7 +611,34 @@ impl Checker<'_> {
     fn non_negative(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
         if v.is_finite() && v >= 0.0 { Ok(v) } else { Err(self.invalid(key, "a number >= 0", v)) }
     }
+    /// `v` (already checked for sign) within the documented physical range `lo ..= hi`.
+    fn within(&self, key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, ScenarioError> {
+        if v >= lo && v <= hi { Ok(v) } else { Err(self.invalid(key, &format!("a number from {} to {} (the physical range flexfly accepts)", short_number(lo), short_number(hi)), short_number(v))) }
+    }
 }
+
+/// A number as typed for moderate magnitudes, in exponent form (`1e308`) otherwise: messages
+/// stay short.
+fn short_number(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) { format!("{v:e}") } else { format!("{v}") }
+}
+
+/// Physical ranges of the `[aircraft]` keys (after their sign checks): far beyond any aircraft,
+/// but they keep V_DC, the matrices and the roots finite.
+const AIRCRAFT_RANGES: [(&str, f64, f64); 12] = [
+    ("aircraft.sweep_deg", -90.0, 0.0),
+    ("aircraft.mass_ratio", 1e-6, 100.0),
+    ("aircraft.fuselage_gyration", 0.0, 10.0),
+    ("aircraft.wing_gyration", 0.0, 10.0),
+    ("aircraft.semichord", 1e-4, 10.0),
+    ("aircraft.semi_span", 1e-3, 1e4),
+    ("aircraft.bending_frequency", 1e-3, 1e4),
+    ("aircraft.mass_per_area", 1e-3, 1e6),
+    ("aircraft.lift_slope", 1e-3, 100.0),
+    ("aircraft.wing_position", -100.0, 100.0),
+    ("aircraft.stabilizer_position", -100.0, 100.0),
+    ("aircraft.stabilizer_effectiveness", 0.0, 100.0),
+];
 
 fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     let c = Checker { file };
@@ -662,6 +689,23 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
                 stabilizer_position: c.finite("aircraft.stabilizer_position", a.stabilizer_position)?,
                 stabilizer_effectiveness: c.non_negative("aircraft.stabilizer_effectiveness", a.stabilizer_effectiveness)?,
             };
+            let values = [
+                aircraft.sweep_deg,
+                aircraft.mass_ratio,
+                aircraft.fuselage_gyration,
+                aircraft.wing_gyration,
+                aircraft.semichord,
+                aircraft.semi_span_len,
+                aircraft.bending_frequency_rad_s,
+                aircraft.mass_per_area,
+                aircraft.lift_slope,
+                aircraft.wing_position,
+                aircraft.stabilizer_position,
+                aircraft.stabilizer_effectiveness,
+            ];
+            for ((key, lo, hi), v) in AIRCRAFT_RANGES.iter().zip(values) {
+                c.within(key, v, *lo, *hi)?;
+            }
             aircraft
         }
     };

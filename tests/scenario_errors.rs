@@ -130,3 +130,15 @@ fn wagner_fit_keys() {
     assert_eq!(fit.terms.len(), 2);
     assert_eq!(sc.model_file().unwrap().lags.len(), 2);
 }
+
+/// Extreme aircraft values are bad input (exit 2, key named, a short number), not a numerical
+/// failure deep in the analysis.
+#[test]
+fn extreme_aircraft_values_are_out_of_the_physical_range() {
+    assert_eq!(err(GOOD, &["aircraft.mass_ratio=1e308"]), "s.toml: `aircraft.mass_ratio`: expected a number from 1e-6 to 100 (the physical range flexfly accepts), found 1e308");
+    assert_eq!(err(GOOD, &["aircraft.mass_per_area=1e-300"]), "s.toml: `aircraft.mass_per_area`: expected a number from 0.001 to 1e6 (the physical range flexfly accepts), found 1e-300");
+    for kv in ["aircraft.bending_frequency=1e300", "aircraft.lift_slope=1e308", "aircraft.semi_span=1e9", "aircraft.wing_position=1e5"] {
+        let e = err(GOOD, &[kv]);
+        assert!(e.contains("the physical range flexfly accepts") && e.len() < 200, "{kv}: {e}");
+    }
+}
