@@ -87,16 +87,16 @@ impl SweepOutputs {
         if let Some(p) = &self.plot {
             match result {
                 Sweep::Paper(r) => flexfly::plot::sweep(r, self.plot_static_margin, p)?,
-                Sweep::File(_) => return Err(Error::Usage("--plot of a sweep is available for the paper aircraft only so far, not for model files ([model] file); use --csv".into())),
+                Sweep::File(r) => flexfly::plot::sweep_general(r, p)?,
             }
         }
         Ok(())
     }
 
     /// Refuses, before any work, what this sweep's model cannot give.
-    fn check_model(&self, file_model: bool) -> Result<(), Error> {
-        if file_model && self.plot.is_some() {
-            return Err(Error::Usage("--plot of a sweep is available for the paper aircraft only so far, not for model files ([model] file); use --csv".into()));
+    fn check_model(&self, file_model: bool, two_d: bool) -> Result<(), Error> {
+        if file_model && two_d && self.plot.is_some() {
+            return Err(Error::Usage("--plot of a model file's sweep draws 1-D sweeps only so far; use --csv for a 2-D map".into()));
         }
         if file_model && self.plot_static_margin {
             return Err(Error::Usage("--plot-static-margin: model files have no static margin (it is the paper aircraft's)".into()));
@@ -637,7 +637,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             outputs.check()?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
             let file_model = template.instantiate(&[])?.model_file().is_some();
-            outputs.check_model(file_model)?;
+            outputs.check_model(file_model, param2.is_some())?;
             let spec = flexfly::sweep::SweepSpec {
                 axis: flexfly::sweep::Axis { key: param, from, to, steps },
                 axis2: param2.map(|key| flexfly::sweep::Axis { key, from: from2.unwrap_or(0.0), to: to2.unwrap_or(0.0), steps: steps2 }),
@@ -681,7 +681,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             let merged = report::sweep::merge(&docs)?;
             let file_model = report::sweep::is_file_sweep(&merged);
-            outputs.check_model(file_model)?;
+            outputs.check_model(file_model, !merged["axis2"].is_null())?;
             if outputs.csv.is_some() || outputs.plot.is_some() {
                 let result = if file_model {
                     flexfly::sweep::Sweep::File(report::sweep::from_json(&merged)?)

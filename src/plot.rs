@@ -515,6 +515,47 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
 }
 
 /// Axis title for a scenario key: the paper's symbol for the usual ones.
+/// A model file's 1-D sweep (the unsteady paper aircraft's too): flutter and divergence onset
+/// speeds (as ratios of the reference speed when the model has one) and the flutter frequency.
+pub fn sweep_general(r: &crate::sweep::SweepResult<crate::analysis::general::GStability>, path: &Path) -> Result<(), Error> {
+    if r.spec.axis2.is_some() {
+        return Err(Error::Usage("--plot of a model file's sweep draws 1-D sweeps only so far; use --csv for a 2-D map".into()));
+    }
+    render!(path, (1000, 760), |root| sweep_general_chart(&root, r))
+}
+
+fn sweep_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &crate::sweep::SweepResult<crate::analysis::general::GStability>) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(&format!("{}: stability against {}", r.scenario, r.spec.axis.key), (FONT, 22)).map_err(e2s)?;
+    let (top, bottom) = root.split_vertically((62).percent_height());
+    let ok: Vec<(f64, &crate::analysis::general::GStability)> = r.points.iter().filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s))).collect();
+    let ratio = ok.first().is_some_and(|(_, s)| s.reference_speed.is_some());
+    let sp = |v: f64, s: &crate::analysis::general::GStability| s.reference_speed.map_or(v, |vr| v / vr);
+    let flutter: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, sp(f.speed, s)))).collect();
+    let diverg: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.divergence.iter().find(|d| d.onset).map(|d| (*x, sp(d.speed, s)))).collect();
+    let freq: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, f.frequency))).collect();
+    let (x0, x1) = (r.spec.axis.from.min(r.spec.axis.to), r.spec.axis.from.max(r.spec.axis.to));
+    let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
+    let vmax = flutter.iter().chain(&diverg).map(|p| p.1).fold(0.0, f64::max) * 1.3 + 1e-9;
+    let ydesc = if ratio { "instability speed V / V_ref" } else { "instability speed V" };
+    let mut chart = ChartBuilder::on(&top).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..vmax.max(1e-6)).map_err(e2s)?;
+    chart.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc(ydesc).label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    if !flutter.is_empty() {
+        chart.draw_series(LineSeries::new(flutter.clone(), PITCH.stroke_width(3))).map_err(e2s)?.label("flutter onset").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3)));
+        chart.draw_series(flutter.iter().map(|&p| Circle::new(p, 3, PITCH.filled()))).map_err(e2s)?;
+    }
+    if !diverg.is_empty() {
+        // Points only: where divergence leaves the searched range there is no value to join.
+        chart.draw_series(diverg.iter().map(|&p| Circle::new(p, 4, BENDING.filled()))).map_err(e2s)?.label("divergence onset").legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.filled()));
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 15)).draw().map_err(e2s)?;
+    let fmax = freq.iter().map(|p| p.1).fold(0.0, f64::max) * 1.2 + 1e-9;
+    let mut fc = ChartBuilder::on(&bottom).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6)).map_err(e2s)?;
+    fc.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc("flutter frequency [rad/s]").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    fc.draw_series(LineSeries::new(freq, GREEN.stroke_width(3))).map_err(e2s)?;
+    Ok(())
+}
+
 fn key_desc(key: &str) -> String {
     match key {
         "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),

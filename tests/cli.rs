@@ -214,15 +214,20 @@ fn model_file_unknown_channel_exits_2_listing_names() {
     assert!(!csv.exists());
 }
 
-/// A model-file sweep refuses `--plot` before any work: the CSV asked for beside it is not written.
+/// A model-file sweep draws a 1-D `--plot`; a 2-D one is refused before any work (the CSV asked
+/// for beside it is not written).
 #[test]
-fn model_file_sweep_plot_refused_before_writing() {
+fn model_file_sweep_plot() {
     let dir = tempfile::tempdir().unwrap();
     let (csv, png) = (dir.path().join("s.csv"), dir.path().join("s.png"));
-    let out = flexfly().args(["sweep", "scenarios/typical_section.toml", "--param", "flight.density", "--from", "1", "--to", "1.2", "--steps", "3", "--quiet", "--csv"]).arg(&csv).arg("--plot").arg(&png).output().unwrap();
+    let base = ["sweep", "scenarios/typical_section.toml", "--param", "flight.density", "--from", "1", "--to", "1.2", "--steps", "3", "--quiet"];
+    let out = flexfly().args(base).args(["--param2", "initial.pitch", "--from2", "0", "--to2", "0.1", "--steps2", "2", "--csv"]).arg(&csv).arg("--plot").arg(&png).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--plot of a sweep is available for the paper aircraft only"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--plot of a model file's sweep draws 1-D sweeps only so far"));
     assert!(!csv.exists() && !png.exists());
+    let out = flexfly().args(base).arg("--plot").arg(&png).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
 }
 
 /// Model-file sweeps shard and merge like the paper's: the joined shards are the whole sweep.
