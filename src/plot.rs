@@ -101,18 +101,10 @@ fn branch(p: &LocusPoint, l: Label, j: usize) -> Option<C64> {
     r.get(j).copied()
 }
 
-fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[LocusPoint], stability: Option<&Stability>, title: &str) -> Res {
-    root.fill(&WHITE).map_err(e2s)?;
-    let all: Vec<C64> = points.iter().flat_map(|p| p.roots.iter().map(|r| r.lambda).chain(p.uncoupled.iter().flat_map(|u| u.1))).filter(|z| z.im >= 0.0).collect();
-    let (x0, x1) = pad(all.iter().map(|z| z.re).fold(f64::INFINITY, f64::min).min(0.0), all.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max).max(0.0), 0.05);
-    let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
-    let mut chart = ChartBuilder::on(root)
-        .caption(title, (FONT, 22))
-        .margin(16)
-        .x_label_area_size(48)
-        .y_label_area_size(64)
-        .build_cartesian_2d(x0..x1, -0.03 * y1..y1)
-        .map_err(e2s)?;
+/// The frame every root-locus figure shares: an s-plane chart (Re, Im) over `x` and `y` with
+/// its axis labels and the imaginary axis drawn.
+fn s_plane<'a, DB: DrawingBackend>(root: &'a DrawingArea<DB, Shift>, title: &str, caption: u32, x: (f64, f64), y: (f64, f64)) -> Result<ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>, String> {
+    let mut chart = ChartBuilder::on(root).caption(title, (FONT, caption)).margin(16).x_label_area_size(48).y_label_area_size(64).build_cartesian_2d(x.0..x.1, y.0..y.1).map_err(e2s)?;
     chart
         .configure_mesh()
         .x_desc("Re(s) = sigma [1/s]")
@@ -122,7 +114,16 @@ fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[Locu
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(e2s)?;
-    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, -0.03 * y1), (0.0, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, y.0), (0.0, y.1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    Ok(chart)
+}
+
+fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[LocusPoint], stability: Option<&Stability>, title: &str) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let all: Vec<C64> = points.iter().flat_map(|p| p.roots.iter().map(|r| r.lambda).chain(p.uncoupled.iter().flat_map(|u| u.1))).filter(|z| z.im >= 0.0).collect();
+    let (x0, x1) = pad(all.iter().map(|z| z.re).fold(f64::INFINITY, f64::min).min(0.0), all.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max).max(0.0), 0.05);
+    let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
+    let mut chart = s_plane(root, title, 22, (x0, x1), (-0.03 * y1, y1))?;
     for l in [Label::Bending, Label::Pitch] {
         let c = label_color(l);
         for j in 0..2 {
@@ -194,17 +195,7 @@ fn locus_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points
     let all: Vec<C64> = points.iter().flat_map(|p| p.roots.iter().filter(|r| r.kind != RootKind::Zero).map(|r| r.lambda)).filter(|z| z.im >= 0.0).collect();
     let (x0, x1) = pad(all.iter().map(|z| z.re).fold(f64::INFINITY, f64::min).min(0.0), all.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max).max(0.0), 0.05);
     let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
-    let mut chart = ChartBuilder::on(root).caption(title, (FONT, 20)).margin(16).x_label_area_size(48).y_label_area_size(64).build_cartesian_2d(x0..x1, -0.03 * y1..y1).map_err(e2s)?;
-    chart
-        .configure_mesh()
-        .x_desc("Re(s) = sigma [1/s]")
-        .y_desc("Im(s) = omega [rad/s]")
-        .label_style((FONT, 16))
-        .axis_desc_style((FONT, 18))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(e2s)?;
-    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, -0.03 * y1), (0.0, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    let mut chart = s_plane(root, title, 20, (x0, x1), (-0.03 * y1, y1))?;
     let mut labels: Vec<String> = Vec::new();
     for p in points {
         for r in p.roots.iter().filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0) {
@@ -266,9 +257,7 @@ fn compare_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, qs: &[LocusP
     let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| c.1.iter().copied()).collect();
     let (x0, x1) = pad(all.iter().map(|z| z.0).fold(0.0, f64::min), all.iter().map(|z| z.0).fold(0.0, f64::max), 0.05);
     let y1 = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.08 + 1.0;
-    let mut chart = ChartBuilder::on(root).caption(title, (FONT, 20)).margin(16).x_label_area_size(48).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..y1).map_err(e2s)?;
-    chart.configure_mesh().x_desc("Re(s) = sigma [1/s]").y_desc("Im(s) = omega [rad/s]").label_style((FONT, 16)).axis_desc_style((FONT, 18)).light_line_style(WHITE.mix(0.0)).draw().map_err(e2s)?;
-    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (0.0, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    let mut chart = s_plane(root, title, 20, (x0, x1), (0.0, y1))?;
     for (name, pts, c, dashed) in curves {
         if pts.len() < 2 {
             continue;

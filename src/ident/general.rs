@@ -14,7 +14,7 @@ use crate::model::Aeroelastic;
 use crate::scenario::{Plant, Scenario};
 use crate::sim::general::{self as sg, Observer, Prepared};
 use crate::sysid;
-use crate::validate::{ValidateOptions, Validation, check_roots, gusts_end};
+use crate::validate::{ValidateOptions, Validation, check_roots, free_response_run};
 
 /// The right eigenvector of the motion block of `a` for the root `lambda`, by two steps of
 /// inverse iteration with a shift of 1e-10 |lambda| (unit 2-norm).
@@ -65,7 +65,7 @@ fn root_signals(p: &Prepared, roots: &[GRoot]) -> Result<Vec<RootSignal>, Error>
 /// Sum of the real parts of the observable roots' eigenvectors (one per conjugate pair), each
 /// scaled to unit size in the signals, then all scaled so that the largest coordinate is 0.01
 /// (model units): a disturbance that shows every observable root equally.
-fn modal_initial(signals: &[RootSignal], n: usize, total: usize) -> DVector<f64> {
+fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64> {
     let mut x = DVector::zeros(total);
     for s in signals.iter().filter(|s| s.lambda.im >= 0.0 && s.visibility > 0.0) {
         for (i, c) in s.v.iter().enumerate() {
@@ -108,15 +108,9 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let most = signals.iter().map(|s| s.visibility).fold(0.0, f64::max);
     let (seen, hidden): (Vec<&RootSignal>, Vec<&RootSignal>) = signals.iter().partition(|s| s.visibility > UNOBSERVABLE * most);
     if sc.gusts.is_empty() && p.x0.iter().all(|v| *v == 0.0) {
-        let seen_owned: Vec<RootSignal> = seen.iter().map(|s| RootSignal { label: s.label.clone(), lambda: s.lambda, v: s.v.clone(), visibility: s.visibility }).collect();
-        p.x0 = modal_initial(&seen_owned, model.n(), p.sys.states());
+        p.x0 = modal_initial(&seen, model.n(), p.sys.states());
     }
-    let t0 = gusts_end(sc, p.speed)?;
-    let mut run_sc = sc.clone();
-    run_sc.simulation.duration_s = t0 + opts.window_s;
-    run_sc.simulation.rtol = sc.simulation.rtol.min(1e-11);
-    run_sc.simulation.atol = sc.simulation.atol.min(1e-15);
-    run_sc.detection.stop_on_growth = false;
+    let (t0, run_sc) = free_response_run(sc, p.speed, opts)?;
     let mut col = Collect { p: &p, from_t: t0, t: Vec::new(), y: Vec::new() };
     sg::run(&run_sc, &p, &mut [&mut col], &mut |_| {})?;
     let (t, y) = (col.t, col.y);

@@ -100,12 +100,24 @@ pub fn default_initial(l: f64) -> Initial {
 }
 
 /// End of the last gust [s] (identification starts after it); error for endless gusts.
-pub(crate) fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
+fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
     let mut end: f64 = 0.0;
     for (i, g) in sc.gusts.iter().enumerate() {
         end = end.max(g.end_s(speed).ok_or_else(|| Error::Usage(format!("validate identifies the free response after the gusts, but gust[{i}] has no end: give it a `duration`")))?);
     }
     Ok(end)
+}
+
+/// The run `validate` integrates: to the end of the gusts plus the identification window, at
+/// tight tolerances, never stopped by detected growth. Returns the window start and the scenario.
+pub(crate) fn free_response_run(sc: &Scenario, speed: f64, opts: &ValidateOptions) -> Result<(f64, Scenario), Error> {
+    let t0 = gusts_end(sc, speed)?;
+    let mut run_sc = sc.clone();
+    run_sc.simulation.duration_s = t0 + opts.window_s;
+    run_sc.simulation.rtol = sc.simulation.rtol.min(1e-11);
+    run_sc.simulation.atol = sc.simulation.atol.min(1e-15);
+    run_sc.detection.stop_on_growth = false;
+    Ok((t0, run_sc))
 }
 
 /// Simulates the scenario's free response (after its gusts) and identifies the modes.
@@ -116,12 +128,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let p = simulate::prepare(sc)?;
     let l = sc.aircraft.semi_span_len;
     let init = if sc.initial.is_zero() && sc.gusts.is_empty() { default_initial(l) } else { sc.initial };
-    let t0 = gusts_end(sc, p.speed)?;
-    let mut run_sc = sc.clone();
-    run_sc.simulation.duration_s = t0 + opts.window_s;
-    run_sc.simulation.rtol = sc.simulation.rtol.min(1e-11);
-    run_sc.simulation.atol = sc.simulation.atol.min(1e-15);
-    run_sc.detection.stop_on_growth = false;
+    let (t0, run_sc) = free_response_run(sc, p.speed, opts)?;
     let mut col = Collect { t: Vec::new(), x: Vec::new(), from_t: t0 };
     let x0 = simulate::initial_state(&init, l);
     simulate::run_from(&run_sc, &p, x0, &mut [&mut col], &mut |_| {})?;
