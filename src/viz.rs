@@ -115,6 +115,30 @@ impl Recording {
         &self.rec
     }
 
+    /// A simulation event on `/events` at `t` [s] on `sim_time`.
+    fn log_event(&self, t: f64, warn: bool, msg: &str) -> Result<(), Error> {
+        self.rec.set_duration_secs("sim_time", t);
+        self.rec.log("events", &rerun::TextLog::new(msg).with_level(rerun::TextLogLevel::from(if warn { "WARN" } else { "INFO" }))).map_err(|e| rr_err("log", e))
+    }
+
+    /// Completes a simulation's recording: the detection verdict as its last event (a warning
+    /// for flutter or divergence), then [`finish`](Self::finish).
+    fn finish_run(self, report: Option<&SimReport>) -> Result<(), Error> {
+        if let Some(r) = report {
+            let d = &r.detection;
+            let msg = format!(
+                "verdict: {} (sigma = {:+.4} 1/s, omega = {:.3} rad/s{})",
+                d.verdict.name(),
+                d.growth_rate,
+                d.frequency,
+                d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s"))
+            );
+            let warn = matches!(d.verdict, crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence);
+            self.log_event(r.t_end_s, warn, &msg)?;
+        }
+        self.finish()
+    }
+
     /// Flushes (bounded), disconnects (writes the .rrd footer) and, only when that succeeded,
     /// moves a saved file into place: a failed recording never replaces an existing one.
     pub fn finish(self) -> Result<(), Error> {
@@ -263,25 +287,7 @@ impl SimRecorder {
 
     /// Completes the recording: the verdict as a last event, then flush and footer.
     pub fn finish(self, report: Option<&SimReport>) -> Result<(), Error> {
-        if let Some(r) = report {
-            let d = &r.detection;
-            let msg = format!(
-                "verdict: {} (sigma = {:+.4} 1/s, omega = {:.3} rad/s{})",
-                d.verdict.name(),
-                d.growth_rate,
-                d.frequency,
-                d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s"))
-            );
-            let level = if matches!(d.verdict, crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence) { "WARN" } else { "INFO" };
-            self.log_event(r.t_end_s, level, &msg)?;
-        }
-        self.rec.finish()
-    }
-
-    fn log_event(&self, t: f64, level: &str, msg: &str) -> Result<(), Error> {
-        let r = self.rec.stream();
-        r.set_duration_secs("sim_time", t);
-        r.log("events", &rerun::TextLog::new(msg).with_level(rerun::TextLogLevel::from(level))).map_err(|e| rr_err("log", e))
+        self.rec.finish_run(report)
     }
 }
 
@@ -318,7 +324,7 @@ impl Observer for SimRecorder {
     }
 
     fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
-        self.log_event(t_s, if warn { "WARN" } else { "INFO" }, message)
+        self.rec.log_event(t_s, warn, message)
     }
 }
 
@@ -563,15 +569,7 @@ impl FileRecorder {
 
     /// Completes the recording: the verdict as a last event, then flush and footer.
     pub fn finish(self, report: Option<&SimReport>) -> Result<(), Error> {
-        if let Some(r) = report {
-            let d = &r.detection;
-            let msg = format!("verdict: {} (sigma = {:+.4} 1/s, omega = {:.3} rad/s{})", d.verdict.name(), d.growth_rate, d.frequency, d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s")));
-            let level = if matches!(d.verdict, crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence) { "WARN" } else { "INFO" };
-            let s = self.rec.stream();
-            s.set_duration_secs("sim_time", r.t_end_s);
-            s.log("events", &rerun::TextLog::new(msg).with_level(rerun::TextLogLevel::from(level))).map_err(|e| rr_err("log", e))?;
-        }
-        self.rec.finish()
+        self.rec.finish_run(report)
     }
 }
 
@@ -605,9 +603,7 @@ impl crate::sim::general::Observer for FileRecorder {
     }
 
     fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
-        let r = self.rec.stream();
-        r.set_duration_secs("sim_time", t_s);
-        r.log("events", &rerun::TextLog::new(message).with_level(rerun::TextLogLevel::from(if warn { "WARN" } else { "INFO" }))).map_err(|e| rr_err("log", e))
+        self.rec.log_event(t_s, warn, message)
     }
 
     fn state(&mut self, t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
