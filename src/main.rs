@@ -537,7 +537,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 flexfly::plot::check_path(p)?;
             }
             let sc = load(&scenario, &cli.set)?;
-            check_range("--from/--to/--steps", from, to, steps.max(1))?;
+            check_range("--from/--to/--steps", from, to, steps)?;
+            if steps < 2 {
+                return Err(Error::Usage(format!("--steps: expected at least 2 grid intervals, found {steps}")).into());
+            }
             let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
             let c = flexfly::analysis::compare::compare(&model, &sc.aero, sc.wagner_fit.as_ref(), from, to, steps)?;
             if let Some(path) = &plot {
@@ -629,7 +632,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Sweep {
             scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, outputs, json, quiet,
         } => {
-            check_range("--speed-from/--speed-to/--speed-steps", speed_from, speed_to, speed_steps.max(1))?;
+            check_range("--speed-from/--speed-to/--speed-steps", speed_from, speed_to, speed_steps)?;
+            if speed_steps < 2 {
+                return Err(Error::Usage(format!("--speed-steps: expected at least 2 grid intervals, found {speed_steps}")).into());
+            }
             let points = steps.checked_mul(if param2.is_some() { steps2 } else { 1 }).filter(|&p| p <= MAX_SWEEP_POINTS && steps <= MAX_STEPS && steps2 <= MAX_STEPS);
             if points.is_none() {
                 return Err(Error::Usage(format!("--steps/--steps2: expected at most {MAX_STEPS} per axis and {MAX_SWEEP_POINTS} points in all, found {steps} x {}", if param2.is_some() { steps2 } else { 1 })).into());

@@ -102,6 +102,9 @@ fn closed_pipe_ends_quietly() {
 fn huge_grids_are_refused_with_the_limit() {
     expect(&["stability", S, "--steps", "18446744073709551615"], 2, "--from/--to/--steps: expected 0 < from < to <= 1000 and 1 <= steps <= 1000000, found 0.02 .. 3, 18446744073709551615");
     expect(&["locus", S, "--steps", "1000000000"], 2, "1 <= steps <= 1000000");
+    // Grids that need two intervals keep needing them.
+    expect(&["compare", S, "--steps", "1"], 2, "--steps: expected at least 2 grid intervals, found 1");
+    expect(&["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "2", "--speed-steps", "1"], 2, "--speed-steps: expected at least 2 grid intervals, found 1");
     expect(&["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "4294967296", "--param2", "aircraft.stabilizer_position", "--from2", "0", "--to2", "1", "--steps2", "4294967296"], 2, "--steps/--steps2: expected at most 1000000 per axis and 10000000 points in all");
     expect(&["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "5000", "--param2", "aircraft.stabilizer_position", "--from2", "0", "--to2", "1", "--steps2", "5000"], 2, "10000000 points in all, found 5000 x 5000");
 }
