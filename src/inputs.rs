@@ -69,6 +69,14 @@ impl GustField {
         self.parts.is_empty()
     }
 
+    /// The largest step an adaptive solver may take [s]: sampled turbulence is linear between
+    /// samples with a kink at each, and a step across many kinks can pass the error test with a
+    /// wrong answer (or trip dop853's stiffness test), so a step spans at most one sample
+    /// interval. None: every other input is smooth between its breakpoints.
+    pub fn max_step_s(&self) -> Option<f64> {
+        self.parts.iter().filter_map(|p| if let Part::Dryden(d) = p { Some(d.dt) } else { None }).reduce(f64::min)
+    }
+
     /// Times where an input or its derivative jumps: the integrator restarts there.
     pub fn breakpoints(&self) -> Vec<f64> {
         let mut b = Vec::new();

@@ -296,23 +296,53 @@ where
     };
     match s.method {
         Method::Dopri5 | Method::Dop853 => {
-            let h0 = h_hint.min(span);
-            let out = ode_solvers::OutputType::Dense;
-            let st;
-            if s.method == Method::Dopri5 {
-                let mut solver = Dopri5::from_param(rhs, 0.0, span, dx, x0.clone(), s.rtol, s.atol, 0.9, 0.04, 0.2, 10.0, span, h0, 1_000_000, 1000, out);
-                st = solver.integrate().map_err(err)?;
-                keep(solver.x_out(), solver.y_out(), 1);
+            let h_max = input.max_step_s().map_or(span, |h| h.min(span));
+            let h0 = h_hint.min(h_max);
+            // Interior grid points from the dense output, the end point from a separate run over
+            // the last interval: ode_solvers' dense output extrapolates the step before the last
+            // one to the end point whenever that step stops within one output interval of it
+            // (its end-point test runs at every step), a wrong state at the end of each run once
+            // steps are no longer than the output interval (sampled turbulence).
+            let one_run = |rhs: Rhs<'_, D, S>, from: f64, to: f64, dense: bool, y0: OVector<f64, D>| -> Result<(Vec<f64>, Vec<OVector<f64, D>>, ode_solvers::dop_shared::Stats), NumericError> {
+                let out = if dense { ode_solvers::OutputType::Dense } else { ode_solvers::OutputType::Sparse };
+                let len = to - from;
+                let (h_max, h0) = (h_max.min(len), h0.min(len));
+                if s.method == Method::Dopri5 {
+                    let mut solver = Dopri5::from_param(rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.04, 0.2, 10.0, h_max, h0, 1_000_000, 1000, out);
+                    let st = solver.integrate().map_err(err)?;
+                    Ok((solver.x_out().clone(), solver.y_out().clone(), st))
+                } else {
+                    let mut solver = Dop853::from_param(rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, h_max, h0, 1_000_000, 1000, out);
+                    let st = solver.integrate().map_err(err)?;
+                    Ok((solver.x_out().clone(), solver.y_out().clone(), st))
+                }
+            };
+            let mut accepted = 0usize;
+            let mut add = |a: &ode_solvers::dop_shared::Stats| {
+                stats.evaluations += a.num_eval as u64;
+                stats.accepted_steps += a.accepted_steps as u64;
+                stats.rejected_steps += a.rejected_steps as u64;
+                accepted += a.accepted_steps as usize;
+            };
+            if n_out > 1 {
+                let (xs, ys, st1) = one_run(rhs, 0.0, span, true, x0.clone())?;
+                add(&st1);
+                keep(&xs, &ys, 1);
+                out.truncate(n_out);
             } else {
-                let mut solver = Dop853::from_param(rhs, 0.0, span, dx, x0.clone(), s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, span, h0, 1_000_000, 1000, out);
-                st = solver.integrate().map_err(err)?;
-                keep(solver.x_out(), solver.y_out(), 1);
+                out.push(x0.clone());
             }
-            stats.evaluations += st.num_eval as u64;
-            stats.accepted_steps += st.accepted_steps as u64;
-            stats.rejected_steps += st.rejected_steps as u64;
-            if st.accepted_steps > 0 && n_out > 1 {
-                *h_hint = span / st.accepted_steps as f64;
+            if out.len() == n_out && !out.last().is_some_and(|y| limit(y)) {
+                let from = (n_out - 1) as f64 * dx;
+                let tail = Rhs { ss, input, t_offset: t0, limit, hit };
+                let (_, ys, st2) = one_run(tail, from, span, false, out[n_out - 1].clone())?;
+                add(&st2);
+                if let Some(y) = ys.last() {
+                    out.push(y.clone());
+                }
+            }
+            if accepted > 0 && n_out > 1 {
+                *h_hint = span / accepted as f64;
             }
         }
         Method::Rk4 => {

@@ -20,6 +20,8 @@ use crate::error::NumericError;
 use crate::model::{Aeroelastic, FlightPoint, SecondOrder};
 use crate::sim::assembly::LinearSystem;
 
+use super::charpoly;
+
 pub type C64 = Complex<f64>;
 
 /// What a root is.
@@ -419,17 +421,222 @@ fn divergence_coefficient(model: &dyn Aeroelastic, rho: f64, v: f64, r: usize, r
     Ok(sum.re)
 }
 
+/// How [`stability_with`] finds the crossings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CrossingMethod {
+    /// Hurwitz tests on the characteristic polynomial when its degree is at most
+    /// [`MAX_HURWITZ_DEGREE`], else eigenvalues.
+    Auto,
+    /// The largest real part of the oscillatory eigenvalues (real Schur at every grid speed).
+    Eigenvalues,
+    /// Sign changes of H_(d-1) and c_r of the characteristic polynomial ([`charpoly`]); an
+    /// error where `Auto` would fall back to eigenvalues.
+    Hurwitz,
+}
+
+/// Above this degree (non-zero roots) the Hurwitz determinant's rounding is no longer small
+/// against its sign changes and `Auto` uses eigenvalues.
+pub const MAX_HURWITZ_DEGREE: usize = 24;
+
 /// Flutter and divergence crossings between speeds `v0` and `v1` (grid of `steps`
 /// intervals, each sign change bisected to 1e-13 relative).
 pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<GStability, NumericError> {
+    stability_with(model, rho, v0, v1, steps, CrossingMethod::Auto)
+}
+
+/// [`stability`] with a chosen crossing method (both give the same crossings; the test suite
+/// checks one against the other).
+pub fn stability_with(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize, method: CrossingMethod) -> Result<GStability, NumericError> {
     let steps = steps.max(2);
     let grid: Vec<f64> = (0..=steps).map(|i| v0 + (v1 - v0) * i as f64 / steps as f64).collect();
-    let ratio = |v: f64| model.reference_speed().map(|r| v / r);
-    // One eigen solve per grid speed: the tracker's roots give the flutter margin too.
-    let mut tracker = GTracker::new(model, rho, label_speed(model, v0))?;
+    let tracker = GTracker::new(model, rho, label_speed(model, v0))?;
+    let r = tracker.roots().iter().filter(|x| x.kind == RootKind::Zero).count();
+    let degree = tracker.roots().len() - r;
+    let use_poly = match method {
+        CrossingMethod::Auto => degree <= MAX_HURWITZ_DEGREE,
+        CrossingMethod::Eigenvalues => false,
+        CrossingMethod::Hurwitz => true,
+    };
+    let found = if use_poly { crossings_by_polynomial(model, rho, &grid, tracker.clone(), r)? } else { None };
+    let (low, flutter, divergence) = match found {
+        Some(x) => x,
+        None if method == CrossingMethod::Hurwitz => {
+            return Err(NumericError::Eigen { speed: v0, detail: "the characteristic polynomial could not be followed over the speed range".into() });
+        }
+        None => crossings_by_eigenvalues(model, rho, &grid, tracker, r)?,
+    };
+    Ok(finish(model, rho, v0, v1, r, &low, flutter, divergence))
+}
+
+type Crossings = (Vec<GRoot>, Vec<GFlutter>, Vec<GDivergence>);
+
+fn flutter_at(model: &dyn Aeroelastic, vc: f64, root: C64, onset: bool, mode: String) -> GFlutter {
+    let omega = root.im.abs();
+    GFlutter {
+        speed: vc,
+        speed_ratio: model.reference_speed().map(|r| vc / r),
+        frequency: omega,
+        frequency_hz: omega / (2.0 * std::f64::consts::PI),
+        reduced_frequency: omega * model.reference_length() / vc,
+        onset,
+        mode,
+    }
+}
+
+/// Grid of Hurwitz tests: per speed one polynomial (N/2 + 1 determinants of n x n), no
+/// eigenvalues; each crossing then costs one real Schur (frequency, and the check that a pair
+/// is on the axis) and a Newton continuation of its root back to the low-speed labels.
+/// None when the polynomial is unusable (the eigenvalue path then runs).
+fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tracker: GTracker, r: usize) -> Result<Option<Crossings>, NumericError> {
+    let v0 = grid[0];
+    let start = tracker.clone();
+    let mut tracker = tracker;
+    let low = tracker.advance(v0)?.to_vec();
+    let degree = low.len() - r;
+    let mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm().ln()).collect();
+    let radius0 = if mags.is_empty() { 1.0 } else { (mags.iter().sum::<f64>() / mags.len() as f64).exp() };
+    let circle = std::cell::RefCell::new(charpoly::Circle::new(model.n(), model.motion_lags()));
+    let poly = |v: f64, radius: f64| -> Result<Option<charpoly::ScaledPoly>, NumericError> {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
+        }
+        let p = charpoly::scaled(&model.second_order(&FlightPoint { speed: v, density: rho }), radius, r, &mut circle.borrow_mut());
+        Ok(p.filter(|p| p.degree() == degree && p.a[degree] > 0.0 && p.a.iter().all(|x| x.is_finite())))
+    };
+    let small = {
+        let mut m: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
+        m.sort_by(f64::total_cmp);
+        1e-3 * m.get(m.len() / 2).copied().unwrap_or(1.0)
+    };
+    let c_at = |v: f64| -> Result<f64, NumericError> {
+        let c = charpoly::low_coefficient(&model.second_order(&FlightPoint { speed: v, density: rho }), r, small);
+        if c.is_finite() { Ok(c) } else { Err(NumericError::Eigen { speed: v, detail: "divergence determinant not finite".into() }) }
+    };
+    let mut polys: Vec<charpoly::ScaledPoly> = Vec::with_capacity(grid.len());
+    let mut radius = radius0;
+    for &v in grid {
+        let Some(p) = poly(v, radius)? else { return Ok(None) };
+        radius = p.balanced_radius();
+        polys.push(p);
+    }
+    // c_r from the balanced circle is exact to ~1e-14 of the largest coefficient: its sign is
+    // trusted above 1e-9; near a sign change the small circle decides (and is bisected).
+    let mut accurate: Vec<Option<f64>> = vec![None; grid.len()];
+    let mut c_exact = |k: usize| -> Result<f64, NumericError> {
+        if let Some(c) = accurate[k] {
+            return Ok(c);
+        }
+        let c = c_at(grid[k])?;
+        accurate[k] = Some(c);
+        Ok(c)
+    };
+    let c_low = c_exact(0)?;
+    let mut flutter = Vec::new();
+    let mut divergence = Vec::new();
+    for k in 1..grid.len() {
+        let lo = &polys[k - 1];
+        let (h_lo, h_hi) = (lo.hurwitz(), polys[k].hurwitz());
+        if (h_lo > 0.0) != (h_hi > 0.0) && h_lo != 0.0 && h_hi != 0.0 {
+            let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
+            let v_h = bisect(&mut f, grid[k - 1], grid[k], h_lo)?;
+            // H also vanishes where two real roots are opposite; only a pair on the axis counts.
+            // The crossing is then polished on the eigenvalues themselves (one secant step), so
+            // its accuracy does not depend on the polynomial's conditioning.
+            let Some((vc, root, rising)) = polish(model, rho, v_h)? else { continue };
+            // Newton cannot follow a pair back through the double real root it was born from;
+            // then the labels are carried over the grid by eigenvectors, as the eigenvalue path does.
+            let mode = match label_back(&polys[..k], grid, &low, root, &poly)? {
+                Some(m) => m,
+                None => {
+                    let mut t = start.clone();
+                    for &v in &grid[..k] {
+                        t.advance(v)?;
+                    }
+                    nearest_label(t.advance(vc)?, root)
+                }
+            };
+            flutter.push(flutter_at(model, vc, root, rising, mode));
+        }
+        let (a_lo, a_hi) = (lo.a[0], polys[k].a[0]);
+        if (a_lo > 0.0) != (a_hi > 0.0) || a_lo.abs().min(a_hi.abs()) < 1e-9 {
+            let (c_prev, c) = (c_exact(k - 1)?, c_exact(k)?);
+            if (c > 0.0) != (c_prev > 0.0) && c != 0.0 && c_prev != 0.0 {
+                let mut f = |x: f64| c_at(x);
+                let vc = bisect(&mut f, grid[k - 1], grid[k], c_prev)?;
+                let onset = (c > 0.0) != (c_low > 0.0);
+                divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
+            }
+        }
+    }
+    Ok(Some((low, flutter, divergence)))
+}
+
+/// The oscillatory root nearest the imaginary axis at `v` (None unless within 1e-6 of it), the
+/// speed where its real part vanishes by one secant step on the eigenvalues, and whether that
+/// real part rises with speed (onset).
+fn polish(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Option<(f64, C64, bool)>, NumericError> {
+    let nearest_axis = |v: f64| -> Result<Vec<C64>, NumericError> {
+        let (_, sys) = system_at(model, rho, v)?;
+        let ev = eigenvalues(&sys)?;
+        let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        Ok(ev.into_iter().filter(|e| e.im > 1e-9 * scale && e.norm() > ZERO_TOL * scale).collect())
+    };
+    let ev = nearest_axis(v)?;
+    let Some(root) = ev.iter().min_by(|a, b| (a.re.abs() / a.norm()).total_cmp(&(b.re.abs() / b.norm()))).copied() else { return Ok(None) };
+    if root.re.abs() > 1e-6 * root.norm() {
+        return Ok(None);
+    }
+    let dv = 1e-6 * v;
+    let Some(next) = nearest_axis(v + dv)?.into_iter().min_by(|a, b| (a - root).norm().total_cmp(&(b - root).norm())) else { return Ok(None) };
+    let slope = (next.re - root.re) / dv;
+    let vc = if slope != 0.0 && (root.re / slope).abs() < dv { v - root.re / slope } else { v };
+    let root = if vc == v { root } else { nearest_axis(vc)?.into_iter().min_by(|a, b| (a - root).norm().total_cmp(&(b - root).norm())).unwrap_or(root) };
+    Ok(Some((vc, root, slope > 0.0)))
+}
+
+/// The label of the upper-half-plane root of `roots` nearest to `root` or its conjugate.
+fn nearest_label(roots: &[GRoot], root: C64) -> String {
+    let dist = |x: &GRoot| (x.lambda - root).norm().min((x.lambda - root.conj()).norm());
+    roots.iter().filter(|x| x.lambda.im >= 0.0).min_by(|a, b| dist(a).total_cmp(&dist(b))).map_or_else(String::new, |x| x.label.clone())
+}
+
+fn degenerate(v: f64) -> NumericError {
+    NumericError::Eigen { speed: v, detail: "the characteristic polynomial lost degree (singular M?)".into() }
+}
+
+/// The low-speed label of the root `root` found between `grid[polys.len() - 1]` and the next grid
+/// speed: Newton continuation on the stored polynomials down to `grid[0]` (sub-steps where a grid
+/// step exceeds 5% of speed), then the nearest labelled root there.
+fn label_back(
+    polys: &[charpoly::ScaledPoly],
+    grid: &[f64],
+    low: &[GRoot],
+    root: C64,
+    poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
+) -> Result<Option<String>, NumericError> {
+    let mut s = root;
+    for k in (0..polys.len()).rev() {
+        let v_above = grid[k + 1];
+        let sub = ((v_above / grid[k]).ln() / 0.05).ceil().max(1.0) as usize;
+        for j in 1..sub {
+            let v = v_above * (grid[k] / v_above).powf(j as f64 / sub as f64);
+            let Some(p) = poly(v, polys[k].radius)? else { return Ok(None) };
+            let Some(next) = p.root_near(s) else { return Ok(None) };
+            s = next;
+        }
+        let Some(next) = polys[k].root_near(s) else { return Ok(None) };
+        s = next;
+    }
+    let s = if s.im < 0.0 { s.conj() } else { s };
+    Ok(low.iter().filter(|x| x.kind == RootKind::Mode && x.lambda.im >= 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm())).map(|x| x.label.clone()))
+}
+
+/// Real Schur at every grid speed, labels carried along (the path for large models).
+fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
+    let v0 = grid[0];
+    let mut tracker = tracker;
     let low = tracker.advance(v0)?.to_vec();
     let lambdas = |roots: &[GRoot]| roots.iter().map(|x| x.lambda).collect::<Vec<_>>();
-    let r = low.iter().filter(|x| x.kind == RootKind::Zero).count();
     let radius = {
         let mut mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
         mags.sort_by(f64::total_cmp);
@@ -452,18 +659,8 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
             if gc.abs() <= 1e-6 * root.norm() {
                 // Labels at the crossing, tracked from the grid speed below it.
                 let mut at = below;
-                let dist = |x: &GRoot| (x.lambda - root).norm().min((x.lambda - root.conj()).norm());
-                let mode = at.advance(vc)?.iter().filter(|x| x.lambda.im >= 0.0).min_by(|a, b| dist(a).total_cmp(&dist(b))).map_or_else(String::new, |x| x.label.clone());
-                let omega = root.im.abs();
-                flutter.push(GFlutter {
-                    speed: vc,
-                    speed_ratio: ratio(vc),
-                    frequency: omega,
-                    frequency_hz: omega / (2.0 * std::f64::consts::PI),
-                    reduced_frequency: omega * model.reference_length() / vc,
-                    onset: g > 0.0,
-                    mode,
-                });
+                let mode = nearest_label(at.advance(vc)?, root);
+                flutter.push(flutter_at(model, vc, root, g > 0.0, mode));
             }
         }
         let c = divergence_coefficient(model, rho, v, r, radius)?;
@@ -473,12 +670,18 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
             // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
             // aircraft's a0 criterion), whatever else is unstable there already.
             let onset = (c > 0.0) != (c_low > 0.0);
-            divergence.push(GDivergence { speed: vc, speed_ratio: ratio(vc), onset });
+            divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
         }
         g_prev = g;
         c_prev = c;
         v_prev = v;
     }
+    Ok((low, flutter, divergence))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, r: usize, low: &[GRoot], flutter: Vec<GFlutter>, divergence: Vec<GDivergence>) -> GStability {
+    let ratio = |v: f64| model.reference_speed().map(|r| v / r);
     let unstable_low = low.iter().any(|x| x.kind != RootKind::Zero && x.lambda.re > 0.0);
     let first_f = flutter.iter().find(|f| f.onset);
     let first_d = divergence.iter().find(|d| d.onset);
@@ -523,7 +726,7 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
         "unstable_at_low_speed" => format!("The model is unstable already at {}.", sp(v0)),
         _ => format!("No instability between {} and {}.", sp(v0), sp(v1)),
     };
-    Ok(GStability {
+    GStability {
         model: model.name().to_string(),
         reference_speed: model.reference_speed(),
         density: rho,
@@ -534,5 +737,5 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
         critical_speed,
         searched: [v0, v1],
         summary,
-    })
+    }
 }

@@ -1,0 +1,282 @@
+//! The characteristic polynomial of a (lag-state) model at one speed and its Hurwitz tests.
+//!
+//! P(s) = det D(s) prod_j (s + r_j)^n, D(s) = M s^2 + C s + K - sum_j L_j s / (s + r_j), is a
+//! real polynomial of degree N = 2n + nL whose roots are the motion roots. Its coefficients come
+//! from exact interpolation on the circle |s| = rho (N + 1 points, half of them by conjugate
+//! symmetry): with rho near the roots' geometric mean the scaled coefficients c_k rho^k are
+//! balanced and the interpolation (a unitary DFT) loses nothing. With the r rigid-body zeros
+//! stripped, p(s) = sum_k c_(k+r) s^k generalises the paper's quartic: a pair crosses the
+//! imaginary axis where the Hurwitz determinant H_(d-1) of p changes sign (Orlando: H_(d-1) is
+//! a_d^(d-1) prod_(i<j) (s_i + s_j) up to sign), a real root crosses zero where c_r does.
+
+use nalgebra::Complex;
+
+use crate::model::SecondOrder;
+
+type C64 = Complex<f64>;
+
+/// Scaled coefficients of one speed's polynomial with its r zero roots stripped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScaledPoly {
+    /// rho [1/s]: the polynomial is in s' = s / rho.
+    pub radius: f64,
+    /// a_k = c_(k+r) rho^(k+r) / max, ascending, k = 0..=d (a_d > 0 for a positive-definite M).
+    pub a: Vec<f64>,
+}
+
+impl ScaledPoly {
+    pub fn degree(&self) -> usize {
+        self.a.len() - 1
+    }
+
+    /// The radius that balances the next speed's coefficients: the geometric mean of the
+    /// non-zero roots' magnitudes, |a_0 / a_d|^(1/d) rho.
+    pub fn balanced_radius(&self) -> f64 {
+        let d = self.degree();
+        let g = (self.a[0] / self.a[d]).abs().powf(1.0 / d as f64) * self.radius;
+        if g.is_finite() && g > 0.0 { g } else { self.radius }
+    }
+
+    /// p(s) and p'(s) at an unscaled s.
+    fn eval(&self, s: C64) -> (C64, C64) {
+        let z = s / self.radius;
+        let (mut p, mut dp) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+        for &c in self.a.iter().rev() {
+            dp = dp * z + p;
+            p = p * z + c;
+        }
+        (p, dp / self.radius)
+    }
+
+    /// The root of p nearest to `guess` by Newton's method, to 1e-10 relative or until rounding
+    /// stalls it (enough to follow a root). None if it does not converge.
+    pub fn root_near(&self, guess: C64) -> Option<C64> {
+        let mut s = guess;
+        let mut prev = f64::INFINITY;
+        for _ in 0..60 {
+            let (p, dp) = self.eval(s);
+            if dp.norm() == 0.0 {
+                return None;
+            }
+            let step = (p / dp).norm();
+            s -= p / dp;
+            // A real polynomial's real root is approached along the axis: snap what is left of
+            // the imaginary part (it would otherwise shrink into subnormals).
+            if s.im.abs() <= 1e-12 * s.norm() {
+                s.im = 0.0;
+            }
+            if !(s.re.is_finite() && s.im.is_finite()) {
+                return None;
+            }
+            let scale = s.norm().max(self.radius * 1e-10);
+            // Converged, or stalled at the rounding of the coefficients (no quadratic progress
+            // any more, already close): far-apart roots limit how well a small one is resolved.
+            if step <= 1e-10 * scale || (step <= 1e-6 * scale && step > 0.5 * prev) {
+                return Some(s);
+            }
+            prev = step;
+        }
+        None
+    }
+
+    /// The Hurwitz determinant H_(d-1) of p (H_ij = b_(2j-i), b_k = a_(d-k)), by LU with
+    /// partial pivoting; for the quartic it is a1 a2 a3 - a4 a1^2 - a0 a3^2.
+    pub fn hurwitz(&self) -> f64 {
+        let d = self.degree();
+        if d < 2 {
+            return 1.0;
+        }
+        let m = d - 1;
+        let b = |k: isize| if k < 0 || k > d as isize { 0.0 } else { self.a[d - k as usize] };
+        let mut h: Vec<f64> = (0..m * m).map(|idx| b(2 * (idx % m + 1) as isize - (idx / m + 1) as isize)).collect();
+        det_real(&mut h, m)
+    }
+}
+
+/// Determinant of the m x m row-major matrix in `h` (overwritten).
+fn det_real(h: &mut [f64], m: usize) -> f64 {
+    let mut det = 1.0;
+    for col in 0..m {
+        let piv = (col..m).max_by(|&x, &y| h[x * m + col].abs().total_cmp(&h[y * m + col].abs())).unwrap_or(col);
+        if h[piv * m + col] == 0.0 {
+            return 0.0;
+        }
+        if piv != col {
+            for j in 0..m {
+                h.swap(piv * m + j, col * m + j);
+            }
+            det = -det;
+        }
+        let p = h[col * m + col];
+        det *= p;
+        for i in col + 1..m {
+            let f = h[i * m + col] / p;
+            if f != 0.0 {
+                for j in col + 1..m {
+                    h[i * m + j] -= f * h[col * m + j];
+                }
+            }
+        }
+    }
+    det
+}
+
+/// det D(s) prod_j (s + r_j)^n, with `work` (n x n) and `lag` (one per lag) as scratch.
+fn p_at(so: &SecondOrder, s: C64, work: &mut Vec<C64>, lag: &mut Vec<C64>) -> C64 {
+    let n = so.n();
+    lag.clear();
+    lag.extend(so.lags.iter().map(|l| s / (s + l.rate_1_s)));
+    let s2 = s * s;
+    let (m, c, k) = (so.m.as_slice(), so.c.as_slice(), so.k.as_slice());
+    work.clear();
+    // Row-major from the column-major matrices (the determinant does not care, the pivoting does
+    // not either).
+    for idx in 0..n * n {
+        let mut d = s2 * m[idx] + s * c[idx] + k[idx];
+        for (f, l) in lag.iter().zip(&so.lags) {
+            d -= f * l.gain.as_slice()[idx];
+        }
+        work.push(d);
+    }
+    let mut det = C64::new(1.0, 0.0);
+    for col in 0..n {
+        let mut piv = col;
+        for x in col + 1..n {
+            if work[x * n + col].norm_sqr() > work[piv * n + col].norm_sqr() {
+                piv = x;
+            }
+        }
+        if work[piv * n + col].norm_sqr() == 0.0 {
+            return C64::new(0.0, 0.0);
+        }
+        if piv != col {
+            for j in 0..n {
+                work.swap(piv * n + j, col * n + j);
+            }
+            det = -det;
+        }
+        let p = work[col * n + col];
+        det *= p;
+        let inv = 1.0 / p;
+        for i in col + 1..n {
+            let f = work[i * n + col] * inv;
+            for j in col + 1..n {
+                let w = work[col * n + j];
+                work[i * n + j] -= f * w;
+            }
+        }
+    }
+    for l in &so.lags {
+        det *= (s + l.rate_1_s).powu(n as u32);
+    }
+    det
+}
+
+/// The k-th roots of unity for interpolating polynomials of degree k - 1, computed once.
+#[derive(Debug, Clone)]
+pub struct Circle {
+    unit: Vec<C64>,
+    work: Vec<C64>,
+    lag: Vec<C64>,
+    samples: Vec<C64>,
+}
+
+impl Circle {
+    /// For the polynomial of a model of `n` coordinates and `lags` motion lags.
+    pub fn new(n: usize, lags: usize) -> Self {
+        let k = 2 * n + n * lags + 1;
+        let unit = (0..k).map(|m| C64::from_polar(1.0, 2.0 * std::f64::consts::PI * m as f64 / k as f64)).collect();
+        Circle { unit, work: Vec::with_capacity(n * n), lag: Vec::with_capacity(lags), samples: Vec::with_capacity(k / 2 + 1) }
+    }
+}
+
+/// The polynomial of `so` on the circle of `radius`, its `r` lowest coefficients (the rigid-body
+/// zeros) dropped, scaled so that the largest |a_k| is 1. None if it is not finite, vanishes or
+/// `circle` was made for another size.
+pub fn scaled(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> Option<ScaledPoly> {
+    let big_n = 2 * so.n() + so.n() * so.lags.len();
+    let k = big_n + 1;
+    if circle.unit.len() != k {
+        return None;
+    }
+    // Samples m = 0..=k/2; the rest are their conjugates.
+    let half = k / 2;
+    let Circle { unit, work, lag, samples } = circle;
+    samples.clear();
+    for u in unit.iter().take(half + 1) {
+        let p = p_at(so, u * radius, work, lag);
+        samples.push(p);
+    }
+    let mut a = Vec::with_capacity(k - r.min(big_n));
+    for j in r.min(big_n)..=big_n {
+        // c_j rho^j = (1/k) sum_m P(s_m) e^(-i j theta_m), the sum folded by conjugate symmetry.
+        let mut acc = samples[0].re;
+        for (m, pm) in samples.iter().enumerate().skip(1) {
+            let term = (pm * unit[(j * m) % k].conj()).re;
+            // m and k - m are distinct unless 2m = k.
+            acc += if 2 * m == k { term } else { 2.0 * term };
+        }
+        a.push(acc / k as f64);
+    }
+    let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
+    if !(top.is_finite() && top > 0.0) || a.len() < 2 {
+        return None;
+    }
+    a.iter_mut().for_each(|x| *x /= top);
+    Some(ScaledPoly { radius, a })
+}
+
+/// c_r of P, up to a positive factor, from a small circle (`radius` well below every non-zero
+/// root): the DFT of P(s) / s^r over 16 points, where the higher coefficients alias in only as
+/// radius^16. Interpolation on the balanced circle gives c_r with an absolute error of eps times
+/// the largest coefficient, too coarse when the roots spread over decades (a fast lag pole).
+pub fn low_coefficient(so: &SecondOrder, r: usize, radius: f64) -> f64 {
+    const POINTS: usize = 16;
+    let (mut work, mut lag) = (Vec::with_capacity(so.n() * so.n()), Vec::new());
+    // theta_m = 2 pi (m + 1/2) / 16: the points m and 15 - m are conjugate, so 8 suffice.
+    let mut sum = 0.0;
+    for m in 0..POINTS / 2 {
+        let theta = 2.0 * std::f64::consts::PI * (m as f64 + 0.5) / POINTS as f64;
+        let p = p_at(so, C64::from_polar(radius, theta), &mut work, &mut lag);
+        sum += (p * C64::from_polar(radius.powi(-(r as i32)), -(r as f64) * theta)).re;
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    /// A 1-DOF system m s^2 + c s + k: P = m s^2 + c s + k exactly.
+    #[test]
+    fn val_interpolated_coefficients_equal_the_polynomial() {
+        let so = SecondOrder {
+            m: DMatrix::from_element(1, 1, 2.0),
+            c: DMatrix::from_element(1, 1, 0.3),
+            k: DMatrix::from_element(1, 1, 50.0),
+            lags: vec![crate::model::MotionLag { rate_1_s: 4.0, gain: DMatrix::from_element(1, 1, 1.5) }],
+            gust: nalgebra::DVector::zeros(1),
+            gust_lags: vec![],
+            speed: 1.0,
+        };
+        // (2 s^2 + 0.3 s + 50)(s + 4) - 1.5 s = 2 s^3 + 8.3 s^2 + 50.2 s - ... : expand exactly.
+        let expect = [200.0, 50.0 + 1.2 - 1.5, 0.3 + 8.0, 2.0];
+        for radius in [0.5, 3.0, 40.0] {
+            let p = scaled(&so, radius, 0, &mut Circle::new(1, 1)).unwrap();
+            let top = (0..4).map(|k| (expect[k] * radius.powi(k as i32)).abs()).fold(0.0, f64::max);
+            for k in 0..4 {
+                let want = expect[k] * radius.powi(k as i32) / top;
+                assert!((p.a[k] - want).abs() < 1e-14, "radius {radius} k {k}: {} vs {want}", p.a[k]);
+            }
+        }
+    }
+
+    #[test]
+    fn val_hurwitz_of_a_quartic_is_the_closed_form() {
+        let a = [1.3, 2.1, 3.7, 0.9, 0.4];
+        let p = ScaledPoly { radius: 1.0, a: a.to_vec() };
+        let h3 = a[1] * a[2] * a[3] - a[4] * a[1] * a[1] - a[0] * a[3] * a[3];
+        assert!((p.hurwitz() - h3).abs() < 1e-13 * h3.abs().max(1.0));
+    }
+}
