@@ -14,7 +14,7 @@ pub enum ScenarioError {
     Syntax { file: PathBuf, message: String },
     #[error("{}: missing key `{key}`", file.display())]
     Missing { file: PathBuf, key: String },
-    #[error("{}: unknown key `{key}`; expected {expected}", file.display())]
+    #[error("{}: unknown key `{}`; expected {expected}", file.display(), quote(key))]
     Unknown { file: PathBuf, key: String, expected: String },
     #[error("{}: `{key}`: expected {expected}, found {found}", file.display())]
     Invalid { file: PathBuf, key: String, expected: String, found: String },
@@ -54,3 +54,11 @@ pub enum Error {
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// At most 200 characters of user input in a message (a 100 kB key stays readable).
+fn quote(s: &str) -> String {
+    match s.char_indices().nth(200) {
+        Some((i, _)) => format!("{}...", &s[..i]),
+        None => s.to_string(),
+    }
+}

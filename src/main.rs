@@ -180,9 +180,24 @@ enum Command {
         /// Speed-grid intervals before bisection
         #[arg(long, default_value_t = 600)]
         steps: usize,
-        /// Draw both theories' root loci (pitch and bending) and the three flutter points as PNG or SVG
+        /// Draw both theories' root loci (pitch and bending) and the three flutter points as PNG or
+        /// SVG; with --sweep, the three theories' flutter and divergence speeds against the key
         #[arg(long, value_name = "FILE.png|FILE.svg")]
         plot: Option<PathBuf>,
+        /// Compare over a sweep of this scenario key (e.g. aircraft.wing_position: the paper's
+        /// Fig. 6 with both theories) from --sweep-from to --sweep-to in --sweep-steps values
+        #[arg(long, value_name = "KEY")]
+        sweep: Option<String>,
+        #[arg(long, requires = "sweep")]
+        sweep_from: Option<f64>,
+        #[arg(long, requires = "sweep")]
+        sweep_to: Option<f64>,
+        /// Values of the swept key (>= 2)
+        #[arg(long, default_value_t = 21)]
+        sweep_steps: usize,
+        /// No progress bar
+        #[arg(long, short)]
+        quiet: bool,
         #[arg(long)]
         json: bool,
     },
@@ -532,7 +547,60 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&report::stability_text(&st, sc.units))?;
             }
         }
-        Command::Compare { scenario, from, to, steps, plot, json } => {
+        Command::Compare { scenario, from, to, steps, plot, sweep: Some(key), sweep_from, sweep_to, sweep_steps, quiet, json } => {
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
+            check_range("--from/--to/--steps", from, to, steps)?;
+            let (Some(a), Some(b)) = (sweep_from, sweep_to) else {
+                return Err(Error::Usage("--sweep: give the range with --sweep-from and --sweep-to".into()).into());
+            };
+            check_range("--sweep-from/--sweep-to/--sweep-steps", a, b, sweep_steps)?;
+            if sweep_steps < 2 || steps < 2 || sweep_steps > MAX_STEPS {
+                return Err(Error::Usage(format!("--sweep-steps/--steps: expected 2 ..= {MAX_STEPS} values and at least 2 speed intervals, found {sweep_steps} and {steps}")).into());
+            }
+            let template = scenario::Template::load(&scenario, &cli.set)?;
+            if paper_model(&template.instantiate(&[])?).is_none() {
+                return Err(Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()).into());
+            }
+            let spec = flexfly::sweep::SweepSpec {
+                axis: flexfly::sweep::Axis { key, from: a, to: b, steps: sweep_steps },
+                axis2: None,
+                search: SearchOptions { from_ratio: from, to_ratio: to, steps, ..SearchOptions::default() },
+            };
+            let bar = progress_bar(spec.len() as u64, quiet, "points");
+            let tick = || {
+                if let Some(b) = &bar {
+                    b.inc(1);
+                }
+            };
+            let r = flexfly::sweep::run_compare(&template, &spec, flexfly::sweep::Shard::WHOLE, &tick)?;
+            if let Some(b) = bar {
+                b.finish_and_clear();
+            }
+            if let Some(path) = &plot {
+                flexfly::plot::compare_sweep(&r, path)?;
+            }
+            if json {
+                let points: Vec<serde_json::Value> = r
+                    .points
+                    .iter()
+                    .map(|p| match &p.result {
+                        Ok(c) => serde_json::json!({ "value": p.value, "comparison": c }),
+                        Err(e) => serde_json::json!({ "value": p.value, "error": e }),
+                    })
+                    .collect();
+                print_json(&serde_json::json!({ "scenario": r.scenario, "key": r.spec.axis.key, "points": points }))?;
+            } else {
+                out(&report::comparison_sweep_text(&r))?;
+            }
+            let failed = r.points.iter().filter(|p| p.result.is_err()).count();
+            if failed > 0 {
+                eprintln!("error: {failed} of {} points failed", r.points.len());
+                return Ok(ExitCode::from(1));
+            }
+        }
+        Command::Compare { scenario, from, to, steps, plot, json, .. } => {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
@@ -872,7 +940,16 @@ fn main() -> ExitCode {
             {
                 return ExitCode::SUCCESS;
             }
-            eprintln!("error: {e:#}");
+            // The chain, each cause once (an error whose message already quotes its source would
+            // otherwise print it twice).
+            let mut msg = e.to_string();
+            for cause in e.chain().skip(1) {
+                let c = cause.to_string();
+                if !msg.contains(&c) {
+                    msg = format!("{msg}: {c}");
+                }
+            }
+            eprintln!("error: {msg}");
             let usage = matches!(e.downcast_ref::<Error>(), Some(Error::Scenario(_) | Error::Usage(_)));
             ExitCode::from(if usage { 2 } else { 1 })
         }

@@ -545,6 +545,49 @@ fn sweep_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &cr
     Ok(())
 }
 
+/// Flutter (lines) and divergence (markers) onset V / V_DC of the three theories against the
+/// swept key, and the flutter frequencies below: the paper's Fig. 6/7 with unsteady aerodynamics.
+pub fn compare_sweep(r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 760), |root| compare_sweep_chart(&root, r))
+}
+
+fn compare_sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(&format!("{}: quasi-steady vs unsteady against {}", r.scenario, r.spec.axis.key), (FONT, 22)).map_err(e2s)?;
+    let (top, bottom) = root.split_vertically((62).percent_height());
+    let ok: Vec<(f64, &crate::analysis::compare::Comparison)> = r.points.iter().filter_map(|p| p.result.as_ref().ok().map(|c| (p.value, c))).collect();
+    let theories: [(&str, RGBColor); 3] = [("quasi-steady", RGBColor(40, 90, 200)), ("unsteady, lag states", RGBColor(220, 90, 20)), ("unsteady, p-k Theodorsen", RGBColor(30, 150, 60))];
+    let series = |i: usize, f: &dyn Fn(&crate::analysis::compare::TheoryRow) -> Option<f64>| -> Vec<(f64, f64)> { ok.iter().filter_map(|(x, c)| f(&c.rows[i]).map(|v| (*x, v))).collect() };
+    let (x0, x1) = (r.spec.axis.from.min(r.spec.axis.to), r.spec.axis.from.max(r.spec.axis.to));
+    let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
+    let vmax = ok.iter().flat_map(|(_, c)| c.rows.iter().flat_map(|t| [t.flutter_speed_ratio, t.divergence_speed_ratio])).flatten().fold(0.0, f64::max) * 1.15 + 1e-9;
+    let mut chart = ChartBuilder::on(&top).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..vmax.max(1e-6)).map_err(e2s)?;
+    chart.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc("onset speed V / V_DC").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    for (i, (name, color)) in theories.iter().enumerate() {
+        let color = *color;
+        let fl = series(i, &|t| t.flutter_speed_ratio);
+        if !fl.is_empty() {
+            chart.draw_series(LineSeries::new(fl.clone(), color.stroke_width(3))).map_err(e2s)?.label(format!("flutter, {name}")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3)));
+        }
+        // p-k's divergence is the quasi-steady one (C(0) = 1): drawn once.
+        if i < 2 {
+            let dv = series(i, &|t| t.divergence_speed_ratio);
+            if !dv.is_empty() {
+                let size = if i == 0 { 6 } else { 3 };
+                chart.draw_series(dv.iter().map(|&p| TriangleMarker::new(p, size, color.filled()))).map_err(e2s)?.label(format!("divergence, {name}")).legend(move |(x, y)| TriangleMarker::new((x + 12, y), size, color.filled()));
+            }
+        }
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 14)).draw().map_err(e2s)?;
+    let fmax = ok.iter().flat_map(|(_, c)| c.rows.iter().filter_map(|t| t.flutter_frequency)).fold(0.0, f64::max) * 1.2 + 1e-9;
+    let mut fc = ChartBuilder::on(&bottom).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6)).map_err(e2s)?;
+    fc.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc("flutter frequency [rad/s]").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    for (i, (_, color)) in theories.iter().enumerate() {
+        fc.draw_series(LineSeries::new(series(i, &|t| t.flutter_frequency), color.stroke_width(3))).map_err(e2s)?;
+    }
+    Ok(())
+}
+
 fn key_desc(key: &str) -> String {
     match key {
         "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),

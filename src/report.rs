@@ -254,6 +254,9 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile,
         use std::os::unix::fs::PermissionsExt;
         b.permissions(existing.map_or_else(|| std::fs::Permissions::from_mode(0o644), |md| md.permissions()));
     }
+    if !dir.is_dir() {
+        return Err(Error::Usage(format!("{}: the directory {} does not exist", path.display(), dir.display())));
+    }
     let f = b.tempfile_in(dir).map_err(|e| Error::Io { context: format!("cannot create a file beside {}", path.display()), source: e })?;
     if let Ok(mut list) = TEMPORARIES.lock() {
         list.push(f.path().to_path_buf());
@@ -542,5 +545,39 @@ pub fn pk_text(name: &str, p: &crate::analysis::pk::PkResult, units: Units, unst
     if p.flutter.is_empty() {
         let _ = writeln!(s, "no flutter crossing in the range");
     }
+    s
+}
+
+/// The three theories' flutter and divergence speeds (V / V_DC) at each point of a sweep.
+pub fn comparison_sweep_text(r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>) -> String {
+    use std::fmt::Write as _;
+    let mut s = format!("{}: flutter and divergence onset V / V_DC by theory against {}\n", r.scenario, r.spec.axis.key);
+    let cell = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
+    let _ = writeln!(s, "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>12} {:>12}", r.spec.axis.key.rsplit('.').next().unwrap_or(""), "V_F qs", "V_F ss", "V_F p-k", "V_D qs", "V_D ss", "shift ss", "critical qs", "critical ss");
+    for p in &r.points {
+        match &p.result {
+            Ok(c) => {
+                let (q, u, k) = (&c.rows[0], &c.rows[1], &c.rows[2]);
+                let shift = c.shift_state_space.map_or_else(|| "-".to_string(), |x| format!("{:+.2}%", 100.0 * x));
+                let _ = writeln!(
+                    s,
+                    "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>12} {:>12}",
+                    crate::scenario::short_number(p.value),
+                    cell(q.flutter_speed_ratio),
+                    cell(u.flutter_speed_ratio),
+                    cell(k.flutter_speed_ratio),
+                    cell(q.divergence_speed_ratio),
+                    cell(u.divergence_speed_ratio),
+                    shift,
+                    q.critical,
+                    u.critical
+                );
+            }
+            Err(e) => {
+                let _ = writeln!(s, "{:>10}  error: {e}", crate::scenario::short_number(p.value));
+            }
+        }
+    }
+    s.push_str("qs: quasi-steady C(k) = 1; ss: lag-state eigenvalues (unsteady); p-k: Theodorsen C(k); shift: (V_F ss - V_F qs) / V_F qs\n");
     s
 }

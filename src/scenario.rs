@@ -619,7 +619,7 @@ impl Checker<'_> {
 
 /// A number as typed for moderate magnitudes, in exponent form (`1e308`) otherwise: messages
 /// stay short.
-fn short_number(v: f64) -> String {
+pub(crate) fn short_number(v: f64) -> String {
     if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) { format!("{v:e}") } else { format!("{v}") }
 }
 
@@ -824,6 +824,9 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         )?,
         limits: Vec::new(),
     };
+    if initial.pitch_deg.abs() >= simulation.limit_pitch_deg {
+        return Err(c.invalid("initial.pitch_deg", &format!("|pitch_deg| below simulation.limit_pitch_deg = {}", simulation.limit_pitch_deg), short_number(initial.pitch_deg)));
+    }
     if let Some(t) = rs.limit {
         let names: Vec<String> = match &plant {
             Plant::File { model, .. } => model.outputs.iter().map(|o| o.name.clone()).chain(model.dofs.iter().cloned()).collect(),
@@ -1114,14 +1117,17 @@ fn read_gust_table(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
     let (mut t, mut w) = (Vec::new(), Vec::new());
     for (n, rec) in rdr.records().enumerate() {
         let rec = rec.map_err(|e| e.to_string())?;
-        if rec.len() < 2 {
-            return Err(format!("row {}: expected 2 columns", n + 1));
+        if rec.len() != 2 {
+            return Err(format!("row {}: expected 2 columns (t_s, w_g), found {}", n + 1, rec.len()));
         }
         let (a, b) = (rec[0].trim().parse::<f64>(), rec[1].trim().parse::<f64>());
         match (a, b) {
             (Ok(a), Ok(b)) if a.is_finite() && b.is_finite() => {
                 if t.last().is_some_and(|&l| a <= l) {
                     return Err(format!("row {}: t must increase", n + 1));
+                }
+                if a < 0.0 {
+                    return Err(format!("row {}: t_s = {a} is before the gust's start (t_s >= 0)", n + 1));
                 }
                 t.push(a);
                 w.push(b);

@@ -171,6 +171,18 @@ pub fn run_file(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn
     })
 }
 
+/// The three aerodynamic theories ([`crate::analysis::compare`]) at each point of a sweep of the
+/// paper aircraft: the paper's Fig. 6/7 with quasi-steady, lag-state and p-k boundaries.
+pub fn run_compare(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<SweepResult<crate::analysis::compare::Comparison>, Error> {
+    run_with(template, spec, shard, tick, &|sc| {
+        if sc.model_file().is_some_and(|m| !m.source.as_os_str().is_empty()) {
+            return Err("compare: the theories are the paper aircraft's; this point names a model file".into());
+        }
+        let s = &spec.search;
+        crate::analysis::compare::compare(&Model::from_scenario(sc), &sc.aero, sc.wagner_fit.as_ref(), s.from_ratio, s.to_ratio, s.steps).map_err(|e| e.to_string())
+    })
+}
+
 fn run_with<S: Send>(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync), analyze: &(dyn Fn(&Scenario) -> Result<S, String> + Sync)) -> Result<SweepResult<S>, Error> {
     spec.axis.check("--param")?;
     if let Some(a2) = &spec.axis2 {

@@ -107,6 +107,8 @@ impl Recording {
     fn unreachable(&self, e: impl std::fmt::Display) -> Error {
         match &self.sink {
             RerunSink::Connect(url) => rr_err(&format!("no viewer accepted data at {url} (start one with `rerun`, or use --save FILE.rrd)"), e),
+            // rerun's file writer reports only that it stopped, not the OS error.
+            RerunSink::Save(path) => rr_err(&format!("cannot write the recording {} (rerun's file writer stopped: disk full or I/O error)", path.display()), e),
             _ => rr_err("the viewer did not accept data", e),
         }
     }

@@ -290,8 +290,9 @@ fn export_model_failed_toml_leaves_no_npz() {
     let dir = tempfile::tempdir().unwrap();
     let npz = dir.path().join("m.npz");
     let out = flexfly().args(["export-model", "scenarios/case1_x045.toml", "--out"]).arg(dir.path().join("missing/m.toml")).arg("--npz").arg(&npz).output().unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot create a file beside"));
+    // A missing output directory is a bad argument: exit 2, checked before anything is written.
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing does not exist"), "{}", String::from_utf8_lossy(&out.stderr));
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert!(left.is_empty(), "{left:?}");
 }

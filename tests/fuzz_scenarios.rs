@@ -107,7 +107,7 @@ fn valid_scenario() -> impl Strategy<Value = Vec<String>> {
             if unsteady {
                 set.push("aerodynamics.theory=\"unsteady\"".into());
             }
-            set.push(["", "gust.0.type=\"1-cosine\"", "gust.0.type=\"sharp-edged\"", "gust.0.type=\"dryden\""][gust].to_string());
+            set.push(["", "gust.0.type=\"one_minus_cosine\"", "gust.0.type=\"sharp_edged\"", "gust.0.type=\"dryden\""][gust].to_string());
             set.retain(|s| !s.is_empty());
             set
         })
@@ -118,8 +118,8 @@ fn gust_section(set: &[String]) -> String {
         Some(s) => {
             let ty = s.trim_start_matches("gust.0.type=");
             let extra = match ty {
-                "\"1-cosine\"" => "amplitude = 5.0\ngradient = 20.0",
-                "\"sharp-edged\"" => "amplitude = 2.0",
+                "\"one_minus_cosine\"" => "amplitude = 5.0\ngradient = 20.0",
+                "\"sharp_edged\"" => "amplitude = 2.0",
                 _ => "sigma = 3.0\nseed = 4",
             };
             format!("\n[[gust]]\ntype = {ty}\n{extra}\n")

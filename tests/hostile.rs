@@ -314,3 +314,94 @@ fn outputs_are_identical_with_one_and_two_threads() {
         assert!(a == b, "output {i} differs between 1 and 2 threads");
     }
 }
+
+/// The corpus (`tests/hostile/cases.tsv`, written by `make_corpus.py`): malformed scenarios,
+/// gust tables, model files, merge inputs and flag sets. Each ends within 10 s with the stated
+/// exit code, no panic, a bounded message that names the file (or flag) and the key, and
+/// leaves both the corpus and the scratch directory (with its `old.csv`, `old.json`) unchanged.
+#[test]
+fn corpus_cases_fail_cleanly() {
+    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/hostile");
+    let table = std::fs::read_to_string(corpus.join("cases.tsv")).unwrap();
+    let rows: Vec<Vec<String>> = table.lines().filter(|l| !l.starts_with('#') && !l.is_empty()).map(|l| l.split('\t').map(String::from).collect()).collect();
+    assert!(rows.len() >= 80, "the corpus has {} cases", rows.len());
+    let files_before = listing(&corpus);
+    let mut failures = Vec::new();
+    for row in &rows {
+        let [name, args, code, needles] = &row[..] else { panic!("bad row {row:?}") };
+        let scratch = tempfile::tempdir().unwrap();
+        let d = scratch.path().to_str().unwrap().to_string();
+        std::fs::write(scratch.path().join("old.csv"), "t_s,pitch_rad\n0,1\n").unwrap();
+        std::fs::write(scratch.path().join("old.json"), "{\"old\": true}\n").unwrap();
+        let argv: Vec<String> = args.split(' ').map(|a| a.replace("{f}", name).replace("{d}", &d)).collect();
+        let (c, _, err) = run(flexfly().current_dir(&corpus).args(&argv));
+        let code: i32 = code.parse().unwrap();
+        let mut why = Vec::new();
+        if c != Some(code) {
+            why.push(format!("exit {c:?}, expected {code}"));
+        }
+        if err.contains("panicked") {
+            why.push("panicked".into());
+        }
+        for n in needles.split(" && ").filter(|n| !n.is_empty()) {
+            let n = n.replace("{d}", &d);
+            if !err.contains(&n) {
+                why.push(format!("message lacks `{n}`"));
+            }
+        }
+        let names_a_file = needles.split(" && ").any(|n| [".toml", ".csv", ".npz", ".json"].iter().any(|e| n.ends_with(e)));
+        if code == 2 && args.contains("{f}") && !names_a_file && !err.contains(name.as_str()) {
+            why.push(format!("message does not name `{name}`"));
+        }
+        if err.len() > 2000 {
+            why.push(format!("message of {} bytes", err.len()));
+        }
+        if listing(scratch.path()) != ["old.csv", "old.json"] {
+            why.push(format!("scratch directory now {:?}", listing(scratch.path())));
+        }
+        if std::fs::read_to_string(scratch.path().join("old.csv")).unwrap() != "t_s,pitch_rad\n0,1\n" {
+            why.push("old.csv changed".into());
+        }
+        if !why.is_empty() {
+            failures.push(format!("{name} ({args}): {}\n    stderr: {}", why.join("; "), err.chars().take(300).collect::<String>().trim_end()));
+        }
+    }
+    assert_eq!(listing(&corpus), files_before, "files left in the corpus directory");
+    assert!(failures.is_empty(), "{} of {} corpus cases failed:\n{}", failures.len(), rows.len(), failures.join("\n"));
+}
+
+/// A full disk during `--save`, `--csv` and `--plot` onto existing files: a 256 KiB tmpfs (when
+/// this test may mount one, e.g. as root; otherwise it says SKIPPED) holds the old outputs;
+/// flexfly runs out of space, exits 1 naming the output, removes its temporaries, and the old
+/// files are byte-identical.
+#[test]
+fn full_disk_keeps_old_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let mnt = dir.path().join("small");
+    std::fs::create_dir(&mnt).unwrap();
+    let mounted = Command::new("mount").args(["-t", "tmpfs", "-o", "size=256k", "tmpfs"]).arg(&mnt).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
+    if !mounted {
+        eprintln!("SKIPPED: cannot mount a tmpfs here (needs root)");
+        return;
+    }
+    struct Unmount<'a>(&'a Path);
+    impl Drop for Unmount<'_> {
+        fn drop(&mut self) {
+            let _ = Command::new("umount").arg(self.0).status();
+        }
+    }
+    let _guard = Unmount(&mnt);
+    let old: Vec<u8> = (0..200_000u32).map(|i| (i % 251) as u8).collect();
+    for (flag, name) in [("--save", "o.rrd"), ("--csv", "o.csv"), ("--plot", "o.png")] {
+        let target = mnt.join(name);
+        std::fs::write(&target, &old).unwrap();
+        let (c, _, err) = run(flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", "simulation.duration=60", flag]).arg(&target));
+        assert_eq!(c, Some(1), "{flag}: {err}");
+        assert!(!err.contains("panicked"), "{flag}: {err}");
+        let full = err.to_lowercase().contains("no space") || err.contains("disk full");
+        assert!(err.contains(name) && full, "{flag}: {err}");
+        assert_eq!(listing(&mnt), vec![name.to_string()], "{flag}: temporaries left");
+        assert!(std::fs::read(&target).unwrap() == old, "{flag}: the old file was changed");
+        std::fs::remove_file(&target).unwrap();
+    }
+}

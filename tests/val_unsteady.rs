@@ -175,3 +175,17 @@ fn val_wagner_fit_converges_to_theodorsen_pk() {
         }
     }
 }
+
+/// Bug: at wing positions where the aircraft diverges (x = 0.2, 0.22 of case 1), p-k reported the
+/// real root's zero crossing as a "flutter" onset at 0 rad/s. A flutter crossing is oscillatory.
+#[test]
+fn pk_reports_no_zero_frequency_flutter() {
+    for x in [0.2, 0.22, 0.3] {
+        let sc = flexfly::scenario::load(&root().join("scenarios/case1_x045.toml"), &[format!("aircraft.wing_position={x}")]).unwrap();
+        let model = Model::new(&sc.aircraft, sc.flight.density);
+        let p = pk::flutter(&model, &aero::theodorsen, &pk::PkOptions::default()).unwrap();
+        for f in &p.flutter {
+            assert!(f.frequency > 0.1, "x = {x}: p-k flutter at {} V_DC with omega = {}", f.speed_ratio, f.frequency);
+        }
+    }
+}

@@ -184,6 +184,12 @@ pub fn flutter(model: &Model, c_of_k: &dyn Fn(f64) -> C64, opts: &PkOptions) -> 
                 }
                 let rc = 0.5 * (lo + hi);
                 let sc = solve_at(rc, s_lo)?;
+                // A crossing at zero frequency (k below 1e-6) is a real root, not flutter: the
+                // neutral rigid-body root at s = 0 wanders across the axis by rounding.
+                if sc.im.abs() * AtSpeed::new(model, speed(rc)).tau <= 1e-6 {
+                    *s_prev = s;
+                    continue;
+                }
                 let at = AtSpeed::new(model, speed(rc));
                 let k = sc.im.abs() * at.tau;
                 let ck = c_of_k(k);
