@@ -83,6 +83,10 @@ where
     t_offset: f64,
     limit: &'a dyn Fn(&OVector<f64, D>) -> bool,
     hit: &'a Hit<D>,
+    /// (a, b): set `late` when a step ends strictly inside, the last output interval (see
+    /// `solve`: then the dense end point is an extrapolation).
+    late_window: (f64, f64),
+    late: &'a std::cell::Cell<bool>,
 }
 
 impl<D: Dim, S: Dynamics<D>> System<f64, OVector<f64, D>> for Rhs<'_, D, S>
@@ -97,6 +101,11 @@ where
     /// Called at accepted steps only: stop once the state leaves the amplitude limit, so a
     /// growing response never reaches overflow.
     fn solout(&mut self, tau: f64, x: &OVector<f64, D>, _dx: &OVector<f64, D>) -> bool {
+        // Dense output calls this at grid points too; only a step end falls strictly inside
+        // the last interval.
+        if tau > self.late_window.0 && tau < self.late_window.1 {
+            self.late.set(true);
+        }
         let out = (self.limit)(x) || x.iter().any(|v| !v.is_finite());
         if out && self.hit.borrow().is_none() {
             *self.hit.borrow_mut() = Some((self.t_offset + tau, x.clone()));
@@ -277,7 +286,9 @@ where
 {
     let span = t1 - t0;
     let dx = span / n_out as f64;
-    let rhs = Rhs { ss, input, t_offset: t0, limit, hit };
+    let late = std::cell::Cell::new(false);
+    let window = ((n_out as f64 - 1.0 + 1e-9) * dx, span * (1.0 - 1e-12));
+    let rhs = Rhs { ss, input, t_offset: t0, limit, hit, late_window: window, late: &late };
     let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration { t_s: t0, detail: e.to_string() };
     stats.solver_runs += 1;
     // Keep one state per output time (dense output may repeat the endpoint).
@@ -298,23 +309,26 @@ where
         Method::Dopri5 | Method::Dop853 => {
             let h_max = input.max_step_s().map_or(span, |h| h.min(span));
             let h0 = h_hint.min(h_max);
-            // Interior grid points from the dense output, the end point from a separate run over
-            // the last interval: ode_solvers' dense output extrapolates the step before the last
-            // one to the end point whenever that step stops within one output interval of it
-            // (its end-point test runs at every step), a wrong state at the end of each run once
-            // steps are no longer than the output interval (sampled turbulence).
-            let one_run = |rhs: Rhs<'_, D, S>, from: f64, to: f64, dense: bool, y0: OVector<f64, D>| -> Result<(Vec<f64>, Vec<OVector<f64, D>>, ode_solvers::dop_shared::Stats), NumericError> {
+            // Grid points from the dense output. ode_solvers' dense output extrapolates the step
+            // before the last one to the end point whenever that step ends inside the last output
+            // interval (its end-point test runs at every step): a wrong state at the end of the
+            // run, common once steps are no longer than the output interval (sampled
+            // turbulence). `solout` sees that step end; then the end point comes from a separate
+            // run over the last interval.
+            let one_run = |rhs: Rhs<'_, D, S>, from: f64, to: f64, dense: bool, y0: OVector<f64, D>, take: &mut dyn FnMut(&[f64], &[OVector<f64, D>])| -> Result<ode_solvers::dop_shared::Stats, NumericError> {
                 let out = if dense { ode_solvers::OutputType::Dense } else { ode_solvers::OutputType::Sparse };
                 let len = to - from;
                 let (h_max, h0) = (h_max.min(len), h0.min(len));
                 if s.method == Method::Dopri5 {
                     let mut solver = Dopri5::from_param(rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.04, 0.2, 10.0, h_max, h0, 1_000_000, 1000, out);
                     let st = solver.integrate().map_err(err)?;
-                    Ok((solver.x_out().clone(), solver.y_out().clone(), st))
+                    take(solver.x_out(), solver.y_out());
+                    Ok(st)
                 } else {
                     let mut solver = Dop853::from_param(rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, h_max, h0, 1_000_000, 1000, out);
                     let st = solver.integrate().map_err(err)?;
-                    Ok((solver.x_out().clone(), solver.y_out().clone(), st))
+                    take(solver.x_out(), solver.y_out());
+                    Ok(st)
                 }
             };
             let mut accepted = 0usize;
@@ -324,22 +338,27 @@ where
                 stats.rejected_steps += a.rejected_steps as u64;
                 accepted += a.accepted_steps as usize;
             };
+            let mut out_end = None;
             if n_out > 1 {
-                let (xs, ys, st1) = one_run(rhs, 0.0, span, true, x0.clone())?;
+                let st1 = one_run(rhs, 0.0, span, true, x0.clone(), &mut |xs, ys| keep(xs, ys, 1))?;
                 add(&st1);
-                keep(&xs, &ys, 1);
-                out.truncate(n_out);
+                if out.len() > n_out {
+                    out_end = out.pop();
+                }
             } else {
                 out.push(x0.clone());
             }
-            if out.len() == n_out && !out.last().is_some_and(|y| limit(y)) {
+            // The dense end point is right unless a step ended inside the last interval.
+            if n_out > 1 && out.len() == n_out && !late.get() {
+                out.extend(out_end);
+            } else if out.len() == n_out && !out.last().is_some_and(|y| limit(y)) {
                 let from = (n_out - 1) as f64 * dx;
-                let tail = Rhs { ss, input, t_offset: t0, limit, hit };
-                let (_, ys, st2) = one_run(tail, from, span, false, out[n_out - 1].clone())?;
+                let no_late = std::cell::Cell::new(false);
+                let tail = Rhs { ss, input, t_offset: t0, limit, hit, late_window: (0.0, 0.0), late: &no_late };
+                let mut end = None;
+                let st2 = one_run(tail, from, span, false, out[n_out - 1].clone(), &mut |_, ys| end = ys.last().cloned())?;
                 add(&st2);
-                if let Some(y) = ys.last() {
-                    out.push(y.clone());
-                }
+                out.extend(end);
             }
             if accepted > 0 && n_out > 1 {
                 *h_hint = span / accepted as f64;

@@ -560,7 +560,7 @@ fn compare_sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &cr
     let series = |i: usize, f: &dyn Fn(&crate::analysis::compare::TheoryRow) -> Option<f64>| -> Vec<(f64, f64)> { ok.iter().filter_map(|(x, c)| f(&c.rows[i]).map(|v| (*x, v))).collect() };
     let (x0, x1) = (r.spec.axis.from.min(r.spec.axis.to), r.spec.axis.from.max(r.spec.axis.to));
     let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
-    let vmax = ok.iter().flat_map(|(_, c)| c.rows.iter().flat_map(|t| [t.flutter_speed_ratio, t.divergence_speed_ratio])).flatten().fold(0.0, f64::max) * 1.15 + 1e-9;
+    let vmax = ok.iter().flat_map(|(_, c)| c.rows.iter().flat_map(|t| [t.flutter_speed_ratio, t.divergence_speed_ratio])).flatten().fold(0.0, f64::max) * 1.5 + 1e-9;
     let mut chart = ChartBuilder::on(&top).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..vmax.max(1e-6)).map_err(e2s)?;
     chart.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc("onset speed V / V_DC").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
     for (i, (name, color)) in theories.iter().enumerate() {

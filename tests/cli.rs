@@ -315,3 +315,31 @@ fn compare_three_theories() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("compare: the theories are the paper aircraft's"));
 }
+
+/// `compare --sweep`: the three theories at each swept value; each point equals `compare` run on
+/// that value alone (the sweep changes nothing but the key), and the figure is drawn.
+#[test]
+fn compare_sweep_equals_pointwise_compare() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("s.png");
+    let out = flexfly()
+        .args(["compare", "scenarios/case1_x045.toml", "--sweep", "aircraft.wing_position", "--sweep-from", "0.3", "--sweep-to", "0.5", "--sweep-steps", "3", "-q", "--json", "--plot"])
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3);
+    for p in points {
+        let x = p["value"].as_f64().unwrap();
+        let one = flexfly().args(["compare", "scenarios/case1_x045.toml", "--json", "--set"]).arg(format!("aircraft.wing_position={x:?}")).output().unwrap();
+        assert!(one.status.success());
+        let w: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
+        assert_eq!(p["comparison"]["rows"], w["rows"], "x = {x}");
+    }
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
+    let out = flexfly().args(["compare", "scenarios/case1_x045.toml", "--sweep", "aircraft.wing_position", "--sweep-from", "0.3"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--sweep-to"), "{}", String::from_utf8_lossy(&out.stderr));
+}
