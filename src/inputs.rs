@@ -69,13 +69,33 @@ impl GustField {
         self.parts.is_empty()
     }
 
-    /// The largest step an adaptive solver may take [s]: sampled turbulence is linear between
-    /// samples with a kink at each, and a step across many kinks can pass the error test with a
-    /// wrong answer (or trip dop853's stiffness test), so a step spans at most one sample
-    /// interval. None: every other input is smooth between its breakpoints.
-    pub fn max_step_s(&self) -> Option<f64> {
-        self.parts.iter().filter_map(|p| if let Part::Dryden(d) = p { Some(d.dt) } else { None }).reduce(f64::min)
+    /// The sample times of sampled turbulence in (t0, t1) [s]: the input is linear between them
+    /// with a kink at each, so the integrator restarts there (a step across a kink costs an
+    /// adaptive method dozens of rejected steps, or trips dop853's stiffness test).
+    pub fn kinks_in(&self, t0: f64, t1: f64) -> Vec<f64> {
+        let mut out = Vec::new();
+        for p in &self.parts {
+            if let Part::Dryden(d) = p {
+                let (a, b) = (t0.max(d.start), t1.min(d.end));
+                if b <= a {
+                    continue;
+                }
+                let mut j = ((a - d.start) / d.dt).floor().max(0.0) as u64;
+                loop {
+                    let t = d.start + j as f64 * d.dt;
+                    if t >= b {
+                        break;
+                    }
+                    if t > a {
+                        out.push(t);
+                    }
+                    j += 1;
+                }
+            }
+        }
+        out
     }
+
 
     /// Times where an input or its derivative jumps: the integrator restarts there.
     pub fn breakpoints(&self) -> Vec<f64> {

@@ -202,6 +202,11 @@ where
         input.prepare(t_chunk_end + grid.dt);
         // Pieces between breakpoints inside this chunk.
         let mut stops: Vec<f64> = breaks.iter().copied().filter(|&b| b > t && b < t_chunk_end).collect();
+        stops.extend(input.kinks_in(t, t_chunk_end));
+        stops.sort_by(f64::total_cmp);
+        // Kinks on the grid come out within rounding of the grid times: one stop each.
+        stops.dedup_by(|b, a| (*b - *a).abs() <= 1e-12 * (1.0 + a.abs()));
+        stops.retain(|&x| (t_chunk_end - x).abs() > 1e-12 * (1.0 + x.abs()));
         stops.push(t_chunk_end);
         for stop in stops {
             // Grid samples in (t, stop]: k+1 ..= k_last.
@@ -307,7 +312,7 @@ where
     };
     match s.method {
         Method::Dopri5 | Method::Dop853 => {
-            let h_max = input.max_step_s().map_or(span, |h| h.min(span));
+            let h_max = span;
             let h0 = h_hint.min(h_max);
             // Grid points from the dense output. ode_solvers' dense output extrapolates the step
             // before the last one to the end point whenever that step ends inside the last output

@@ -83,10 +83,11 @@ fn val_step_gust_off_grid_start_matches_exact_discretization() {
 /// Bug: with Dryden turbulence and steps no longer than the output interval, the state at the end
 /// of every solver run (each 1000-sample chunk here) was ode_solvers' dense output extrapolated
 /// from the step before (velocities off by 1e4x). Sampled turbulence is linear between samples
-/// with a kink at each, so a step now spans at most one sample, and the end point comes from its
-/// own run. dopri5 matches the exact first-order-hold discretization (augmented exponential of
-/// [A g 0; 0 0 1; 0 0 0]) on every sample interval. (dop853 with turbulence is refused by the
-/// scenario: ode_solvers' dop853 stiffness test misfires on it.)
+/// with a kink at each; the integrator now restarts at every sample and the end point of a dense
+/// run is checked. dopri5 matches the exact first-order-hold discretization (augmented
+/// exponential of [A g 0; 0 0 1; 0 0 0]) on every sample interval. (dop853 with turbulence is
+/// refused by the scenario: in ode_solvers 0.6 it trips its stiffness test, and with that test
+/// off it takes ~500 steps per sample.)
 #[test]
 fn val_dryden_with_dopri5_and_dop853_matches_exact_first_order_hold() {
     let ss = case1_ss(0.80);
