@@ -238,6 +238,39 @@ enum Command {
         #[command(flatten)]
         rerun: RerunArgs,
     },
+    /// Modes from a time history in a CSV file (any source): ERA on a free decay, NExT-ERA on a
+    /// turbulence response, order by a stabilization diagram
+    Identify {
+        data: PathBuf,
+        /// Channel columns (default: every column but the time)
+        #[arg(long, value_delimiter = ',')]
+        columns: Option<Vec<String>>,
+        /// The time column [s] (default `t_s`, else the first column)
+        #[arg(long)]
+        time: Option<String>,
+        /// era (free decay, impulse) or next-era (output-only, turbulence-excited)
+        #[arg(long, default_value = "era")]
+        method: String,
+        /// Highest model order of the stabilization diagram (even, 4 ..= 200)
+        #[arg(long, default_value_t = 20)]
+        max_order: usize,
+        /// Samples (era, default 4000) or correlation lags (next-era, default 1000) in the window
+        #[arg(long)]
+        window: Option<usize>,
+        /// Average each K samples into one first (oversampled data: the Hankel matrix then spans
+        /// a period of the slow modes; modes above 1 / (4 K dt) Hz alias). Default: samples /
+        /// 2000 for era, / 20000 for next-era, at least 1
+        #[arg(long)]
+        decimate: Option<usize>,
+        /// Pair the identified modes with this scenario's eigenvalues at its speed
+        #[arg(long, value_name = "SCENARIO")]
+        against: Option<PathBuf>,
+        /// Draw the stabilization diagram (PNG or SVG)
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
+        #[arg(long)]
+        json: bool,
+    },
     /// Stability over a swept scenario key (1-D), or a map over two keys (2-D), in parallel
     Sweep {
         scenario: PathBuf,
@@ -742,6 +775,54 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if failed > 0 {
                 eprintln!("error: {failed} of {total} points failed (see their `error` entries)");
                 return Ok(ExitCode::from(1));
+            }
+        }
+        Command::Identify { data, columns, time, method, max_order, window, decimate, against, plot, json } => {
+            use flexfly::ident::modal;
+            let method = match method.as_str() {
+                "era" => modal::Method::Era,
+                "next-era" => modal::Method::NextEra,
+                other => return Err(Error::Usage(format!("--method: expected era or next-era, found `{}`", other.chars().take(40).collect::<String>())).into()),
+            };
+            if !(4..=200).contains(&max_order) {
+                return Err(Error::Usage(format!("--max-order: expected 4 ..= 200, found {max_order}")).into());
+            }
+            if window.is_some_and(|w| !(20..=100_000).contains(&w)) {
+                return Err(Error::Usage(format!("--window: expected 20 ..= 100000 samples, found {}", window.unwrap_or(0))).into());
+            }
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
+            let rec = flexfly::ident::data::read_csv(&data, time.as_deref(), columns.as_deref())?;
+            if let Some(k) = decimate.filter(|k| !(1..=10_000).contains(k)) {
+                return Err(Error::Usage(format!("--decimate: expected 1 ..= 10000, found {k}")).into());
+            }
+            let id = modal::identify(&rec, &modal::Options { method, max_order, window, decimate })?;
+            let eig = match &against {
+                Some(path) => {
+                    let sc = load(path, &cli.set)?;
+                    let (mm, v) = match sc.model_file() {
+                        Some(m) => (m.as_ref().clone(), flexfly::sim::general::speed_of(m, sc.flight.speed)),
+                        None => {
+                            let model = flexfly::model::Model::from_scenario(&sc);
+                            (flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name), model.speed_of(&sc.flight))
+                        }
+                    };
+                    Some(flexfly::analysis::general::labelled_roots(&mm, sc.flight.density, v)?)
+                }
+                None => None,
+            };
+            if let Some(path) = &plot {
+                flexfly::plot::stabilization(&id, &data.file_name().map_or_else(|| data.display().to_string(), |n| n.to_string_lossy().into_owned()), path)?;
+            }
+            if json {
+                let mut v = serde_json::to_value(&id)?;
+                if let Some(roots) = &eig {
+                    v["against"] = serde_json::Value::Array(report::identify_pairs(&id, roots).into_iter().map(|p| serde_json::to_value(p).unwrap_or_default()).collect());
+                }
+                print_json(&v)?;
+            } else {
+                out(&report::identify_text(&data.display().to_string(), &id, eig.as_deref()))?;
             }
         }
         Command::Merge { files, outputs } => {

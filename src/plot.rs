@@ -588,6 +588,28 @@ fn compare_sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &cr
     Ok(())
 }
 
+/// The stabilization diagram: every oscillatory pole by model order against frequency, stable
+/// ones filled; the identified modes as vertical lines.
+pub fn stabilization(id: &crate::ident::modal::Identification, name: &str, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 640), |root| stabilization_chart(&root, id, name))
+}
+
+fn stabilization_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, id: &crate::ident::modal::Identification, name: &str) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(&format!("{name}: stabilization diagram"), (FONT, 22)).map_err(e2s)?;
+    let fmax = id.diagram.iter().map(|p| p.frequency).fold(0.0, f64::max).max(1e-6) * 1.05;
+    let omax = id.diagram.iter().map(|p| p.order).max().unwrap_or(2) as f64 + 2.0;
+    let mut chart = ChartBuilder::on(&root).margin(12).x_label_area_size(40).y_label_area_size(56).build_cartesian_2d(0.0..fmax, 0.0..omax).map_err(e2s)?;
+    chart.configure_mesh().x_desc("frequency omega [rad/s]").y_desc("model order").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    for m in &id.modes {
+        chart.draw_series(LineSeries::new(vec![(m.frequency, 0.0), (m.frequency, omax)], GREEN.mix(0.6).stroke_width(2))).map_err(e2s)?;
+    }
+    chart.draw_series(id.diagram.iter().filter(|p| !p.stable).map(|p| Circle::new((p.frequency, p.order as f64), 3, BLACK.mix(0.5)))).map_err(e2s)?.label("pole").legend(|(x, y)| Circle::new((x + 12, y), 3, BLACK.mix(0.5)));
+    chart.draw_series(id.diagram.iter().filter(|p| p.stable).map(|p| Circle::new((p.frequency, p.order as f64), 4, RED.filled()))).map_err(e2s)?.label("stable (frequency 1%, damping 5%)").legend(|(x, y)| Circle::new((x + 12, y), 4, RED.filled()));
+    chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 15)).draw().map_err(e2s)?;
+    Ok(())
+}
+
 fn key_desc(key: &str) -> String {
     match key {
         "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),

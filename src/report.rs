@@ -581,3 +581,74 @@ pub fn comparison_sweep_text(r: &crate::sweep::SweepResult<crate::analysis::comp
     s.push_str("qs: quasi-steady C(k) = 1; ss: lag-state eigenvalues (unsteady); p-k: Theodorsen C(k); shift: (V_F ss - V_F qs) / V_F qs\n");
     s
 }
+
+/// An identified mode beside the nearest eigenvalue of a scenario.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct IdPair {
+    pub frequency: f64,
+    pub damping_ratio: f64,
+    pub label: String,
+    pub eigen_frequency: f64,
+    pub eigen_damping_ratio: f64,
+    /// (identified - eigen) / eigen
+    pub frequency_error: f64,
+    /// identified - eigen
+    pub damping_error: f64,
+}
+
+/// Pairs each identified mode with the nearest oscillatory eigenvalue (upper half-plane).
+pub fn identify_pairs(id: &crate::ident::modal::Identification, roots: &[crate::analysis::general::GRoot]) -> Vec<IdPair> {
+    id.modes
+        .iter()
+        .filter_map(|m| {
+            let s = crate::eigen::C64::new(m.sigma, m.frequency);
+            let r = roots.iter().filter(|r| r.lambda.im > 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm()))?;
+            Some(IdPair {
+                frequency: m.frequency,
+                damping_ratio: m.damping_ratio,
+                label: r.label.clone(),
+                eigen_frequency: r.lambda.im,
+                eigen_damping_ratio: r.damping_ratio(),
+                frequency_error: (m.frequency - r.lambda.im) / r.lambda.im,
+                damping_error: m.damping_ratio - r.damping_ratio(),
+            })
+        })
+        .collect()
+}
+
+pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots: Option<&[crate::analysis::general::GRoot]>) -> String {
+    use std::fmt::Write as _;
+    let method = match id.method {
+        crate::ident::modal::Method::Era => "ERA",
+        crate::ident::modal::Method::NextEra => "NExT-ERA",
+    };
+    let mut s = format!(
+        "{name}: {method} on {} channel(s) ({}), {} sample(s) averaged into one, dt = {} s, window {} {}\n",
+        id.channels.len(),
+        id.channels.join(", "),
+        id.decimated,
+        (id.dt * 1e9).round() / 1e9,
+        id.window,
+        if id.method == crate::ident::modal::Method::Era { "samples" } else { "lags" }
+    );
+    if id.method == crate::ident::modal::Method::NextEra {
+        s.push_str("note: NExT-ERA is not validated yet (README, \"Identification\"); shapes are over the channel x reference correlations\n");
+    }
+    if id.modes.is_empty() {
+        s.push_str("no mode stayed stable over the orders of the stabilization diagram\n");
+        return s;
+    }
+    let _ = writeln!(s, "{:>12} {:>10} {:>10} {:>12} {:>8} {:>9}  shape |.|@deg", "omega rad/s", "f Hz", "zeta", "sigma 1/s", "stable", "amplitude");
+    for m in &id.modes {
+        let shape: Vec<String> = m.shape.iter().map(|(a, p)| format!("{a:.3}@{p:.0}")).collect();
+        let _ = writeln!(s, "{:>12.4} {:>10.4} {:>10.5} {:>12.5} {:>8} {:>9.3}  {}", m.frequency, m.frequency_hz, m.damping_ratio, m.sigma, m.stable_orders, m.amplitude, shape.join(" "));
+    }
+    if let Some(roots) = roots {
+        s.push_str("against the eigenvalues:\n");
+        let _ = writeln!(s, "{:>12} {:>10} {:>10} {:>12} {:>10} {:>12} {:>10}", "mode", "omega", "zeta", "eigen omega", "eigen zeta", "d omega", "d zeta");
+        for p in identify_pairs(id, roots) {
+            let _ = writeln!(s, "{:>12} {:>10.4} {:>10.5} {:>12.4} {:>10.5} {:>+11.3}% {:>+10.5}", p.label, p.frequency, p.damping_ratio, p.eigen_frequency, p.eigen_damping_ratio, 100.0 * p.frequency_error, p.damping_error);
+        }
+    }
+    s
+}

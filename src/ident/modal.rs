@@ -1,0 +1,209 @@
+//! Modes from a [`Record`]: ERA on free decays, NExT-ERA (correlation functions) on responses to
+//! unmeasured turbulence, model order chosen by a stabilization diagram.
+//!
+//! A pole is stable at order n when the order below has a pole within 1% in frequency, 5% (plus
+//! 0.002 absolute) in damping ratio. Physical modes are the oscillatory poles of the highest
+//! order that stayed stable over the last [`MIN_STABLE`] orders and carry at least 1% of the
+//! largest modal amplitude.
+
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+use super::data::Record;
+use super::sysid;
+use crate::eigen::C64;
+use crate::error::NumericError;
+
+/// Orders a physical pole must stay stable over.
+pub const MIN_STABLE: usize = 3;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Free decay or impulse response: ERA on the samples.
+    Era,
+    /// Output-only: ERA on the cross-correlation functions (Natural Excitation Technique).
+    NextEra,
+}
+
+/// Settings; `Default` gives ERA up to order 20 on at most 4000 samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    pub method: Method,
+    /// Highest model order (even, >= 4), default 20.
+    pub max_order: usize,
+    /// Samples (ERA) or correlation lags (NExT) in the Hankel window, default 4000 / 1000.
+    pub window: Option<usize>,
+    /// Average each K samples into one, default 1. A moving average is an FIR filter: a sum of
+    /// exponentials stays one with the same poles (each scaled by a factor common to all
+    /// channels, so shapes keep too), and fewer, wider-spaced samples let the Hankel matrix
+    /// span a period of slow modes: far less noise-sensitive when the data are oversampled.
+    /// Modes above 1 / (4 K dt) Hz alias. None: K = samples / 2000 (ERA) or / 20000 (NExT),
+    /// at least 1, so the window spans the record.
+    pub decimate: Option<usize>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { method: Method::Era, max_order: 20, window: None, decimate: None }
+    }
+}
+
+/// One identified mode.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct IdMode {
+    /// s = sigma + i omega [1/s]
+    pub sigma: f64,
+    /// omega [rad/s]
+    pub frequency: f64,
+    pub frequency_hz: f64,
+    pub damping_ratio: f64,
+    /// Orders over which it stayed stable.
+    pub stable_orders: usize,
+    /// Relative modal amplitude (largest = 1).
+    pub amplitude: f64,
+    /// Shape over the channels (|.|, phase deg), largest entry 1 at 0 deg.
+    pub shape: Vec<(f64, f64)>,
+}
+
+/// One point of the stabilization diagram.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct DiagramPole {
+    pub order: usize,
+    pub frequency: f64,
+    pub damping_ratio: f64,
+    pub stable: bool,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Identification {
+    pub method: Method,
+    pub channels: Vec<String>,
+    /// Sample interval after decimation [s].
+    pub dt: f64,
+    /// Samples averaged into one.
+    pub decimated: usize,
+    /// Samples (ERA) or lags (NExT) used.
+    pub window: usize,
+    pub modes: Vec<IdMode>,
+    pub diagram: Vec<DiagramPole>,
+}
+
+fn zeta(s: C64) -> f64 {
+    let w = s.norm();
+    if w > 0.0 { -s.re / w } else { 0.0 }
+}
+
+/// Cross-correlations R_ij(tau) = mean_k y_i(k + tau) y_j(k), tau = 0..lags, channels i, j: each
+/// column j of references is an impulse-like free response of the system (NExT).
+fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
+    let p = rows[0].len();
+    let n = rows.len();
+    let mean: Vec<f64> = (0..p).map(|c| rows.iter().map(|r| r[c]).sum::<f64>() / n as f64).collect();
+    let y: Vec<Vec<f64>> = rows.iter().map(|r| r.iter().zip(&mean).map(|(v, m)| v - m).collect()).collect();
+    (0..lags)
+        .map(|tau| {
+            let m = n - tau;
+            let mut out = vec![0.0; p * p];
+            for k in 0..m {
+                let (a, b) = (&y[k + tau], &y[k]);
+                for i in 0..p {
+                    for j in 0..p {
+                        out[i * p + j] += a[i] * b[j];
+                    }
+                }
+            }
+            out.iter_mut().for_each(|v| *v /= m as f64);
+            out
+        })
+        .collect()
+}
+
+/// Identifies the modes of `rec`.
+pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericError> {
+    let max_order = opts.max_order.max(4) & !1;
+    let k = opts.decimate.unwrap_or(rec.rows.len() / if opts.method == Method::Era { 2000 } else { 20_000 }).max(1);
+    let rows: Vec<Vec<f64>> = if k == 1 {
+        rec.rows.clone()
+    } else {
+        rec.rows.chunks_exact(k).map(|c| (0..c[0].len()).map(|ch| c.iter().map(|r| r[ch]).sum::<f64>() / k as f64).collect()).collect()
+    };
+    let dt = rec.dt * k as f64;
+    if rows.len() < 20 {
+        return Err(NumericError::Other(format!("identify: {} samples after decimating by {k}", rows.len())));
+    }
+    let data: Vec<Vec<f64>> = match opts.method {
+        Method::Era => rows[..rows.len().min(opts.window.unwrap_or(4000))].to_vec(),
+        Method::NextEra => {
+            let lags = opts.window.unwrap_or(1000).min(rows.len() / 4);
+            correlations(&rows, lags)
+        }
+    };
+    let p = data[0].len();
+    let block_rows = (2 * max_order).div_ceil(p) + 10;
+    if data.len() < block_rows + 2 * max_order + 4 {
+        return Err(NumericError::Other(format!("identify: {} samples in the window, need at least {} for order {max_order}", data.len(), block_rows + 2 * max_order + 4)));
+    }
+    let mut diagram = Vec::new();
+    let mut prev: Vec<C64> = Vec::new();
+    // Per pole of the current order: how many orders in a row it has been stable.
+    let mut run_prev: Vec<usize> = Vec::new();
+    let mut last = None;
+    for order in (2..=max_order).step_by(2) {
+        let id = sysid::era_shaped(&data, dt, order, Some(block_rows))?;
+        let mut runs = Vec::with_capacity(id.poles.len());
+        for &s in &id.poles {
+            let matched = prev.iter().enumerate().filter(|(_, q)| q.im > 0.0).find(|(_, q)| ((q.im - s.im) / s.im).abs() <= 0.01 && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002);
+            let run = matched.map_or(0, |(j, _)| run_prev[j] + 1);
+            runs.push(run);
+            if s.im > 0.0 {
+                diagram.push(DiagramPole { order, frequency: s.im, damping_ratio: zeta(s), stable: run > 0 });
+            }
+        }
+        prev = id.poles.clone();
+        run_prev = runs.clone();
+        last = Some((id, runs));
+    }
+    let (id, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
+    // Amplitudes relative to the strongest stable oscillatory pole (a spurious pole of an
+    // ill-conditioned fit can carry any amplitude).
+    let stable = |i: usize| id.poles[i].im > 0.0 && runs[i] + 1 >= MIN_STABLE;
+    let top = (0..id.poles.len()).filter(|&i| stable(i)).map(|i| id.amplitudes[i]).filter(|a| a.is_finite()).fold(0.0, f64::max);
+    let z: Vec<C64> = id.poles.iter().map(|s| (s * dt).exp()).collect();
+    let shapes = shapes(&data, &z);
+    let mut modes: Vec<IdMode> = id
+        .poles
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| stable(*i) && id.amplitudes[*i] >= 0.01 * top)
+        .map(|(i, &s)| IdMode {
+            sigma: s.re,
+            frequency: s.im,
+            frequency_hz: s.im / (2.0 * std::f64::consts::PI),
+            damping_ratio: zeta(s),
+            stable_orders: runs[i] + 1,
+            amplitude: id.amplitudes[i] / top,
+            shape: shapes[i].clone(),
+        })
+        .collect();
+    modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram })
+}
+
+/// Shapes over the channels: least-squares coefficients of y_k = sum_i c_i z_i^k over the
+/// window, per pole the channels' (|c|, arg c) with the largest |c| = 1 at 0 deg.
+fn shapes(data: &[Vec<f64>], z: &[C64]) -> Vec<Vec<(f64, f64)>> {
+    let (n, p, m) = (data.len(), data[0].len(), z.len());
+    let v = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
+    let y = DMatrix::from_fn(n, p, |k, c| C64::new(data[k][c], 0.0));
+    let Ok(c) = v.svd(true, true).solve(&y, 1e-14) else {
+        return vec![vec![(0.0, 0.0); p]; m];
+    };
+    (0..m)
+        .map(|i| {
+            let row: Vec<C64> = (0..p).map(|ch| c[(i, ch)]).collect();
+            let big = row.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(C64::new(1.0, 0.0));
+            row.iter().map(|x| if big.norm() > 0.0 { let r = x / big; (r.norm(), r.arg().to_degrees()) } else { (0.0, 0.0) }).collect()
+        })
+        .collect()
+}

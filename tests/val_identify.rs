@@ -1,0 +1,131 @@
+//! `identify` against known answers: a record written by an independent numpy script (two
+//! damped modes, 1% noise), flexfly's own free decay with 2% sensor noise against the
+//! eigenvalues, and bad data files.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn flexfly() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_flexfly"));
+    c.current_dir(root());
+    c
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = flexfly().args(args).output().unwrap();
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// `tests/data/two_mode.csv` (tests/data/make_two_mode.py): omega 12 rad/s, zeta 0.04 and
+/// omega 47 rad/s, zeta 0.12, shapes (1, 0.6, -0.3) and (0.2, -0.5, 1), 1% noise.
+#[test]
+fn val_identify_record_from_numpy() {
+    let v = json(&["identify", "tests/data/two_mode.csv", "--time", "time", "--json"]);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 2, "{modes:?}");
+    for (m, (w, z, shape)) in modes.iter().zip([(12.0f64, 0.04f64, [1.0f64, 0.6, -0.3]), (47.0, 0.12, [0.2, -0.5, 1.0])]) {
+        let wd = w * (1.0f64 - z * z).sqrt();
+        let (f, zeta) = (m["frequency"].as_f64().unwrap(), m["damping_ratio"].as_f64().unwrap());
+        assert!(rel(f, wd) < 5e-3, "omega_d {f} vs {wd}");
+        assert!(rel(zeta, z) < 0.05, "zeta {zeta} vs {z}");
+        let big = shape.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        for (c, want) in m["shape"].as_array().unwrap().iter().zip(shape) {
+            let (mag, phase) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
+            assert!((mag - want.abs() / big).abs() < 0.02, "shape {mag} vs {}", want.abs() / big);
+            let sign_flip = (phase.abs() - 180.0).abs() < 5.0;
+            let same = phase.abs() < 5.0;
+            assert!(if want * shape[shape.iter().position(|x| x.abs() == big).unwrap()] < 0.0 { sign_flip } else { same }, "phase {phase} for {want}");
+        }
+    }
+}
+
+/// Case 1 at 0.8 V_F from 1 deg of pitch, 2% noise (relative RMS) on plunge, pitch and tip:
+/// body-freedom flutter and bending modes within 0.5% in frequency and 5% in damping ratio of
+/// the eigenvalues.
+#[test]
+fn val_identify_noisy_free_decay_against_eigenvalues() {
+    let dir = tempfile::tempdir().unwrap();
+    let st = json(&["stability", "scenarios/case1_x045.toml", "--json"]);
+    let vf = st["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).unwrap()["speed_ratio"].as_f64().unwrap();
+    let set = format!("flight.speed_ratio={:?}", 0.8 * vf);
+    let clean = dir.path().join("clean.csv");
+    let out = flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", &set, "--channels", "plunge,pitch,tip_deflection", "--csv"]).arg(&clean).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let noisy = dir.path().join("noisy.csv");
+    add_noise(&clean, &noisy, 0.02, 7);
+    let scen = dir.path().join("s.toml");
+    std::fs::write(&scen, std::fs::read_to_string(root().join("scenarios/flight_080_decaying.toml")).unwrap().replace("speed_ratio = 0.80", &format!("speed_ratio = {:?}", 0.8 * vf))).unwrap();
+    let v = json(&["identify", noisy.to_str().unwrap(), "--against", scen.to_str().unwrap(), "--json"]);
+    let pairs = v["against"].as_array().unwrap();
+    for label in ["pitch", "bending"] {
+        let p = pairs.iter().find(|p| p["label"] == label).unwrap_or_else(|| panic!("no {label} mode in {pairs:?}"));
+        let (df, fz, ez) = (p["frequency_error"].as_f64().unwrap(), p["damping_ratio"].as_f64().unwrap(), p["eigen_damping_ratio"].as_f64().unwrap());
+        eprintln!("{label}: d omega {:+.3e}, zeta {fz:.5} vs {ez:.5}", df);
+        assert!(df.abs() < 5e-3, "{label}: frequency off by {df:e}");
+        assert!(rel(fz, ez) < 0.05, "{label}: zeta {fz} vs {ez}");
+    }
+}
+
+/// Adds Gaussian noise of `level` times each channel's RMS (seeded) to every column but t_s.
+fn add_noise(from: &Path, to: &Path, level: f64, seed: u64) {
+    let text = std::fs::read_to_string(from).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let p = rows[0].len();
+    let rms: Vec<f64> = (0..p).map(|c| (rows.iter().map(|r| r[c] * r[c]).sum::<f64>() / rows.len() as f64).sqrt()).collect();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let n = Normal::new(0.0, 1.0).unwrap();
+    let mut out = format!("{header}\n");
+    for r in &rows {
+        let vals: Vec<String> = r.iter().enumerate().map(|(c, v)| if c == 0 { format!("{v}") } else { format!("{:e}", v + level * rms[c] * n.sample(&mut rng)) }).collect();
+        out.push_str(&vals.join(","));
+        out.push('\n');
+    }
+    std::fs::write(to, out).unwrap();
+}
+
+/// Bad data files: exit 2 naming the file and what is wrong, no panic.
+#[test]
+fn bad_data_files_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let good: String = (0..100).map(|k| format!("{},{}\n", k as f64 * 0.01, (k as f64 * 0.3).sin())).collect();
+    let cases: Vec<(&str, String, &str)> = vec![
+        ("empty.csv", String::new(), "header"),
+        ("one_column.csv", format!("t_s\n{}", (0..100).map(|k| format!("{k}\n")).collect::<String>()), "at least one channel"),
+        ("few.csv", "t_s,y\n0,1\n0.01,2\n".into(), "at least 50 samples"),
+        ("nan.csv", format!("t_s,y\n{}", good.replacen(",0.29552020666133955", ",nan", 1)), "finite"),
+        ("text.csv", format!("t_s,y\n{}", good.replacen(",0.29552020666133955", ",abc", 1)), "expected a number"),
+        ("backwards.csv", format!("t_s,y\n0.5,1\n{good}"), "does not increase"),
+        ("gap.csv", format!("t_s,y\n{}", good.lines().filter(|l| !l.starts_with("0.5,")).map(|l| format!("{l}\n")).collect::<String>()), "off the uniform grid"),
+        ("short_row.csv", format!("t_s,y\n{good}0.99\n"), "row"),
+    ];
+    for (name, text, needle) in cases {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        let out = flexfly().args(["identify"]).arg(&path).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(name) && err.contains(needle), "{name}: expected `{needle}` in {err}");
+    }
+    for (args, needle) in [(vec!["--columns", "nosuch"], "--columns: no column `nosuch`"), (vec!["--time", "when"], "--time: no column `when`"), (vec!["--method", "fft"], "--method"), (vec!["--max-order", "2"], "--max-order")] {
+        let out = flexfly().args(["identify", "tests/data/two_mode.csv"]).args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    let out = flexfly().args(["identify"]).arg(dir.path()).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
