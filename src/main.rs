@@ -271,6 +271,24 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// A simulated subcritical flight-test programme: free decays with sensor noise at each
+    /// speed, ERA, damping against speed, and the flutter speed predicted from them
+    FlightTest {
+        scenario: PathBuf,
+        /// Test speeds V / V_ref (V_DC for the paper aircraft), at least 3
+        #[arg(long, value_delimiter = ',', required = true)]
+        speeds: Vec<f64>,
+        /// Run length at each speed [s]
+        #[arg(long, default_value_t = 10.0)]
+        duration: f64,
+        /// Gaussian sensor noise relative to each channel's RMS (0 ..= 1)
+        #[arg(long, default_value_t = 0.02)]
+        noise: f64,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long)]
+        json: bool,
+    },
     /// Stability over a swept scenario key (1-D), or a map over two keys (2-D), in parallel
     Sweep {
         scenario: PathBuf,
@@ -823,6 +841,20 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print_json(&v)?;
             } else {
                 out(&report::identify_text(&data.display().to_string(), &id, eig.as_deref()))?;
+            }
+        }
+        Command::FlightTest { scenario, speeds, duration, noise, seed, json } => {
+            if speeds.len() < 3 || speeds.iter().any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0)) {
+                return Err(Error::Usage(format!("--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}")).into());
+            }
+            check_number("--duration", duration, 0.5, 3600.0)?;
+            check_number("--noise", noise, 0.0, 1.0)?;
+            let template = scenario::Template::load(&scenario, &cli.set)?;
+            let p = flexfly::ident::flight_test::run(&template, &flexfly::ident::flight_test::Options { speeds, duration_s: duration, noise, seed })?;
+            if json {
+                print_json(&serde_json::to_value(&p)?)?;
+            } else {
+                out(&report::flight_test_text(&p))?;
             }
         }
         Command::Merge { files, outputs } => {

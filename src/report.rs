@@ -652,3 +652,24 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
     }
     s
 }
+
+pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
+    use std::fmt::Write as _;
+    let mut s = format!("{}: subcritical flight test (free decays, ERA)\n", p.scenario);
+    let _ = writeln!(s, "{:>8}  {:>10} {:>10} {:>10} {:>10} {:>10}", "V/V_ref", "mode", "omega", "zeta", "eigen zeta", "sigma");
+    for pt in &p.points {
+        for (label, m, ez, _) in &pt.modes {
+            let _ = writeln!(s, "{:>8.4}  {:>10} {:>10.4} {:>10.5} {:>10.5} {:>10.4}", pt.speed_ratio, label, m.frequency, m.damping_ratio, ez, m.sigma);
+        }
+    }
+    let v = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
+    let err = |x: Option<f64>| match (x, p.eigen) {
+        (Some(a), Some(b)) => format!(" ({:+.2}% against the eigen value)", 100.0 * (a - b) / b),
+        _ => String::new(),
+    };
+    let _ = writeln!(s, "flutter speed V_F / V_ref predicted from the test points ({} and {}):", p.modes[0], p.modes[1]);
+    let _ = writeln!(s, "  damping extrapolation (sigma of {} quadratic in V): {}{}", p.modes[0], v(p.damping_extrapolation), err(p.damping_extrapolation));
+    let _ = writeln!(s, "  Zimmerman-Weissenburger flutter margin (quadratic in q): {}{}", v(p.flutter_margin), err(p.flutter_margin));
+    let _ = writeln!(s, "  eigen analysis: {}", v(p.eigen));
+    s
+}

@@ -2,6 +2,7 @@
 
 pub mod data;
 pub mod detect;
+pub mod flight_test;
 pub mod general;
 pub mod modal;
 pub mod sysid;

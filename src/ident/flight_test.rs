@@ -1,0 +1,186 @@
+//! A simulated subcritical flight-test programme: at each speed a free decay with sensor noise,
+//! ERA, the modes' damping; the flutter speed predicted from those points alone, by damping
+//! extrapolation and by the Zimmerman-Weissenburger flutter margin, against the eigen answer.
+//!
+//! Flutter margin of two modes s_k = b_k +- i w_k (b_k < 0 stable), Zimmerman & Weissenburger
+//! (1964):
+//! F = ((w2^2 - w1^2) / 2 + (b2^2 - b1^2) / 2)^2 + 4 b1 b2 ((w2^2 + w1^2) / 2 + 2 ((b1 + b2) / 2)^2)
+//!     - ((b2 - b1) / (b2 + b1) ((w2^2 - w1^2) / 2) + 2 ((b1 + b2) / 2)^2)^2,
+//! positive while stable, zero at binary flutter, and for a two-mode quasi-steady system a
+//! quadratic in dynamic pressure: the root of a quadratic fit of F against q predicts q_F.
+
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+use serde::Serialize;
+
+use super::data::Record;
+use super::modal::{self, IdMode};
+use crate::analysis::general;
+use crate::error::Error;
+use crate::model::Aeroelastic;
+use crate::scenario::{Scenario, Template};
+
+/// Settings; `Default`: 10 s runs from the scenario's initial state, 2% noise, seed 1.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// Test speeds V / V_ref.
+    pub speeds: Vec<f64>,
+    /// Run length [s], default 10.
+    pub duration_s: f64,
+    /// Gaussian sensor noise, relative to each channel's RMS, default 0.02.
+    pub noise: f64,
+    pub seed: u64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { speeds: vec![], duration_s: 10.0, noise: 0.02, seed: 1 }
+    }
+}
+
+/// One test point: identified modes paired with the eigenvalue labels at that speed.
+#[derive(Debug, Clone, Serialize)]
+pub struct TestPoint {
+    pub speed_ratio: f64,
+    pub speed: f64,
+    /// (label, identified mode, eigen damping ratio, eigen frequency)
+    pub modes: Vec<(String, IdMode, f64, f64)>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Programme {
+    pub scenario: String,
+    pub points: Vec<TestPoint>,
+    /// The two modes of the flutter margin (the least damped at the last point and its partner).
+    pub modes: [String; 2],
+    /// V_F / V_ref from extrapolating the critical mode's decay rate (quadratic in V) to zero.
+    pub damping_extrapolation: Option<f64>,
+    /// V_F / V_ref from the flutter margin (quadratic in q = V^2) reaching zero.
+    pub flutter_margin: Option<f64>,
+    /// The eigen analysis' V_F / V_ref.
+    pub eigen: Option<f64>,
+}
+
+/// Zimmerman-Weissenburger flutter margin of two modes s = b + i w.
+pub fn flutter_margin(m1: (f64, f64), m2: (f64, f64)) -> f64 {
+    let ((b1, w1), (b2, w2)) = (m1, m2);
+    let (dw, sw, bm) = ((w2 * w2 - w1 * w1) / 2.0, (w2 * w2 + w1 * w1) / 2.0, (b1 + b2) / 2.0);
+    let a = dw + (b2 * b2 - b1 * b1) / 2.0;
+    let c = (b2 - b1) / (b2 + b1) * dw + 2.0 * bm * bm;
+    a * a + 4.0 * b1 * b2 * (sw + 2.0 * bm * bm) - c * c
+}
+
+/// Least-squares quadratic y = c0 + c1 x + c2 x^2 and its smallest root above `x_min`.
+fn quadratic_root(xs: &[f64], ys: &[f64], x_min: f64) -> Option<f64> {
+    if xs.len() < 3 {
+        return None;
+    }
+    let a = nalgebra::DMatrix::from_fn(xs.len(), 3, |i, j| xs[i].powi(j as i32));
+    let b = nalgebra::DVector::from_column_slice(ys);
+    let c = a.clone().svd(true, true).solve(&b, 1e-14).ok()?;
+    let (c0, c1, c2) = (c[0], c[1], c[2]);
+    let roots: Vec<f64> = if c2.abs() < 1e-14 * (c1.abs() + c0.abs()) {
+        vec![-c0 / c1]
+    } else {
+        let d = c1 * c1 - 4.0 * c2 * c0;
+        if d < 0.0 {
+            return None;
+        }
+        vec![(-c1 - d.sqrt()) / (2.0 * c2), (-c1 + d.sqrt()) / (2.0 * c2)]
+    };
+    roots.into_iter().filter(|r| r.is_finite() && *r > x_min).min_by(f64::total_cmp)
+}
+
+/// Runs the programme on `template` at `opts.speeds`.
+pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
+    let base = template.instantiate(&[]).map_err(Error::Scenario)?;
+    let mut points = Vec::new();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
+    let normal = Normal::new(0.0, 1.0).map_err(|e| Error::Usage(e.to_string()))?;
+    let (mm, rho) = model_of(&base);
+    let v_ref = mm.reference_speed().unwrap_or(1.0);
+    for &r in &opts.speeds {
+        let speed = match base.flight.speed {
+            crate::scenario::SpeedSpec::Ratio(_) => format!("flight.speed_ratio={r:?}"),
+            _ => format!("flight.speed={:?}", r * v_ref),
+        };
+        let sc = template.instantiate(&[speed, format!("simulation.duration={:?}", opts.duration_s)]).map_err(Error::Scenario)?;
+        let sc = Scenario { gusts: Vec::new(), ..sc };
+        let mut rec = free_decay(&sc)?;
+        // Sensor noise, relative to each channel's RMS.
+        let p = rec.rows[0].len();
+        let rms: Vec<f64> = (0..p).map(|c| (rec.rows.iter().map(|x| x[c] * x[c]).sum::<f64>() / rec.rows.len() as f64).sqrt()).collect();
+        for row in &mut rec.rows {
+            for (c, v) in row.iter_mut().enumerate() {
+                *v += opts.noise * rms[c] * normal.sample(&mut rng);
+            }
+        }
+        let id = modal::identify(&rec, &modal::Options::default())?;
+        let v = r * v_ref;
+        let roots = general::labelled_roots(&mm, rho, v)?;
+        let modes = id
+            .modes
+            .iter()
+            .filter_map(|m| {
+                let s = crate::eigen::C64::new(m.sigma, m.frequency);
+                let e = roots.iter().filter(|x| x.lambda.im > 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm()))?;
+                Some((e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im))
+            })
+            .collect();
+        points.push(TestPoint { speed_ratio: r, speed: v, modes });
+    }
+    let eigen = general::stability(&mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?.flutter.iter().find(|f| f.onset).map(|f| f.speed / v_ref);
+    // The critical mode: least damped at the fastest point; its partner: the other mode seen there.
+    let last = points.iter().max_by(|a, b| a.speed_ratio.total_cmp(&b.speed_ratio));
+    let critical = last.and_then(|p| p.modes.iter().max_by(|a, b| a.1.sigma.total_cmp(&b.1.sigma)).map(|m| m.0.clone())).unwrap_or_default();
+    let partner = last.and_then(|p| p.modes.iter().filter(|m| m.0 != critical).min_by(|a, b| a.1.sigma.total_cmp(&b.1.sigma).reverse()).map(|m| m.0.clone())).unwrap_or_default();
+    let find = |p: &TestPoint, l: &str| p.modes.iter().find(|m| m.0 == l).map(|m| (m.1.sigma, m.1.frequency));
+    let r_max = last.map_or(0.0, |p| p.speed_ratio);
+    let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().filter_map(|p| find(p, &critical).map(|(b, _)| (p.speed_ratio, b))).unzip();
+    let damping_extrapolation = quadratic_root(&xs, &ys, r_max);
+    let (qs, fs): (Vec<f64>, Vec<f64>) = points.iter().filter_map(|p| Some((p.speed_ratio * p.speed_ratio, flutter_margin(find(p, &critical)?, find(p, &partner)?)))).unzip();
+    let flutter_margin_v = quadratic_root(&qs, &fs, r_max * r_max).map(f64::sqrt);
+    Ok(Programme { scenario: base.name.clone(), points, modes: [critical, partner], damping_extrapolation, flutter_margin: flutter_margin_v, eigen })
+}
+
+fn model_of(sc: &Scenario) -> (crate::model::matrices::MatrixModel, f64) {
+    match sc.model_file() {
+        Some(m) => (m.as_ref().clone(), sc.flight.density),
+        None => {
+            let model = crate::model::Model::from_scenario(sc);
+            (crate::model::paper::to_matrix_model(&model, sc.units, &sc.name), sc.flight.density)
+        }
+    }
+}
+
+/// The run's displacement channels as a record: plunge, pitch and tip deflection for the paper
+/// aircraft, every output of a model file.
+fn free_decay(sc: &Scenario) -> Result<Record, Error> {
+    let dt = 1.0 / sc.simulation.output_rate_hz;
+    if sc.model_file().is_none() {
+        struct Keep(Vec<Vec<f64>>);
+        impl crate::simulate::Observer for Keep {
+            fn chunk(&mut self, samples: &[crate::simulate::Sample]) -> Result<(), Error> {
+                use crate::simulate::Channel;
+                self.0.extend(samples.iter().map(|s| vec![s.get(Channel::Plunge), s.get(Channel::Pitch), s.get(Channel::TipDeflection)]));
+                Ok(())
+            }
+        }
+        let mut k = Keep(Vec::new());
+        crate::simulate::run(sc, &mut [&mut k], &mut |_| {})?;
+        Ok(Record { names: vec!["plunge".into(), "pitch".into(), "tip_deflection".into()], dt, t0: 0.0, rows: k.0 })
+    } else {
+        struct Keep(Vec<Vec<f64>>);
+        impl crate::sim::general::Observer for Keep {
+            fn chunk(&mut self, _t: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+                self.0.extend(values.chunks(channels).map(|c| c.to_vec()));
+                Ok(())
+            }
+        }
+        let p = crate::sim::general::prepare(sc)?;
+        let mut k = Keep(Vec::new());
+        crate::sim::general::run(sc, &p, &mut [&mut k], &mut |_| {})?;
+        let n = k.0.first().map_or(0, |r| r.len());
+        Ok(Record { names: (0..n).map(|i| format!("y{i}")).collect(), dt, t0: 0.0, rows: k.0 })
+    }
+}
