@@ -947,7 +947,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     if let Some(o) = plot_obs.as_mut() {
                         obs.push(o);
                     }
-                    flexfly::sim::general::run(&sc, &p, &mut obs, &mut progress)
+                    if sc.measurement.noise > 0.0 {
+                        let mut noisy = flexfly::sim::general::Noisy::new(&sc, &p, &mut obs)?;
+                        flexfly::sim::general::run(&sc, &p, &mut [&mut noisy], &mut progress)
+                    } else {
+                        flexfly::sim::general::run(&sc, &p, &mut obs, &mut progress)
+                    }
                 };
                 if let Some(b) = bar {
                     b.finish_and_clear();
@@ -1001,7 +1006,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     obs.push(p);
                 }
                 let x0 = flexfly::simulate::initial_state(&sc.initial, sc.aircraft.semi_span_len);
-                flexfly::simulate::run_from(&sc, &prepared, x0, &mut obs, &mut progress)
+                if sc.measurement.noise > 0.0 {
+                    let mut noisy = flexfly::simulate::Noisy::new(&sc, &mut obs)?;
+                    flexfly::simulate::run_from(&sc, &prepared, x0, &mut [&mut noisy], &mut progress)
+                } else {
+                    flexfly::simulate::run_from(&sc, &prepared, x0, &mut obs, &mut progress)
+                }
             };
             if let Some(b) = bar {
                 b.finish_and_clear();

@@ -29,6 +29,14 @@ struct RawScenario {
     simulation: Option<RawSimulation>,
     detection: Option<RawDetection>,
     aerodynamics: Option<RawAerodynamics>,
+    measurement: Option<RawMeasurement>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMeasurement {
+    noise: Option<f64>,
+    seed: Option<u64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -342,6 +350,15 @@ impl Default for Detection {
     }
 }
 
+/// Sensor noise on the outputs (`[measurement]`): never on the dynamics or the detection.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Measurement {
+    /// Gaussian noise, relative to each output channel's RMS over the run, 0 ..= 1, default 0.
+    pub noise: f64,
+    /// Noise generator seed, default 0.
+    pub seed: u64,
+}
+
 /// Which model a scenario flies.
 #[derive(Clone, PartialEq)]
 pub enum Plant {
@@ -395,6 +412,7 @@ pub struct Scenario {
     pub aero: crate::aero::Theory,
     /// With `wagner = "fit"`: the fitted terms and their error.
     pub wagner_fit: Option<crate::aero::WagnerFit>,
+    pub measurement: Measurement,
 }
 
 impl Scenario {
@@ -879,6 +897,8 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         },
     };
 
+    let rm = raw.measurement.unwrap_or_default();
+    let measurement = Measurement { noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?, seed: rm.seed.unwrap_or(0) };
     let (aero, wagner_fit) = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
     let plant = match (&aero, plant) {
         (crate::aero::Theory::Unsteady { .. }, Plant::Paper) => {
@@ -903,6 +923,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         simulation,
         detection,
         plant,
+        measurement,
     })
 }
 

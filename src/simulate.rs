@@ -374,3 +374,64 @@ pub fn run_from(
         work: stats,
     })
 }
+
+/// Sensor noise on what the observers see (`[measurement] noise`): Gaussian, `noise` times each
+/// channel's RMS over the run (from a first, silent run of the same scenario), seeded, the same
+/// noisy samples for every observer. The input channel (gust) and the state (the viewer's
+/// animation) stay clean; the dynamics and the detection never see the noise.
+pub struct Noisy<'a, 'b> {
+    inner: &'a mut [&'b mut dyn Observer],
+    sigma: [f64; 9],
+    rng: rand_chacha::ChaCha8Rng,
+    buf: Vec<Sample>,
+}
+
+impl<'a, 'b> Noisy<'a, 'b> {
+    pub fn new(sc: &Scenario, inner: &'a mut [&'b mut dyn Observer]) -> Result<Self, Error> {
+        struct Rms([f64; 9], usize);
+        impl Observer for Rms {
+            fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
+                for s in samples {
+                    for (a, v) in self.0.iter_mut().zip(&s.values) {
+                        *a += v * v;
+                    }
+                }
+                self.1 += samples.len();
+                Ok(())
+            }
+        }
+        let mut rms = Rms([0.0; 9], 0);
+        run(sc, &mut [&mut rms], &mut |_| {})?;
+        let n = rms.1.max(1) as f64;
+        let mut sigma = rms.0.map(|a| sc.measurement.noise * (a / n).sqrt());
+        sigma[Channel::Gust as usize] = 0.0;
+        use rand::SeedableRng;
+        Ok(Noisy { inner, sigma, rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed), buf: Vec::new() })
+    }
+}
+
+impl Observer for Noisy<'_, '_> {
+    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
+        use rand_distr::Distribution;
+        self.buf.clear();
+        self.buf.extend_from_slice(samples);
+        for s in &mut self.buf {
+            for (v, sd) in s.values.iter_mut().zip(&self.sigma) {
+                if *sd > 0.0 {
+                    let z: f64 = rand_distr::StandardNormal.sample(&mut self.rng);
+                    *v += sd * z;
+                }
+            }
+        }
+        for o in self.inner.iter_mut() {
+            o.chunk(&self.buf)?;
+        }
+        Ok(())
+    }
+    fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
+        for o in self.inner.iter_mut() {
+            o.event(t_s, warn, message)?;
+        }
+        Ok(())
+    }
+}

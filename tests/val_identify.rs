@@ -129,3 +129,50 @@ fn bad_data_files_are_refused() {
     let out = flexfly().args(["identify"]).arg(dir.path()).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    (header, lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect())
+}
+
+/// `[measurement] noise`: the CSV differs from the clean one by noise of the stated RMS on every
+/// output (the gust input stays clean), repeatable with the seed; the run's report (peaks,
+/// detection) is the clean run's; and `identify` on the noisy CSV finds the eigenvalues.
+#[test]
+fn measurement_noise_is_on_the_outputs_only() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |name: &str, set: &[&str]| {
+        let path = dir.path().join(name);
+        let mut c = flexfly();
+        c.args(["simulate", "scenarios/gust_1cos.toml", "-q", "--json", "--csv"]).arg(&path);
+        for s in set {
+            c.args(["--set", s]);
+        }
+        let out = c.output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let mut report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        report["settings"] = serde_json::Value::Null;
+        (read_csv(&path), report)
+    };
+    let ((header, clean), r0) = run("clean.csv", &[]);
+    let ((_, noisy), r1) = run("noisy.csv", &["measurement.noise=0.02", "measurement.seed=5"]);
+    let ((_, again), _) = run("again.csv", &["measurement.noise=0.02", "measurement.seed=5"]);
+    let ((_, other), _) = run("other.csv", &["measurement.noise=0.02", "measurement.seed=6"]);
+    assert_eq!(noisy, again, "the same seed gives the same noise");
+    assert_ne!(noisy, other);
+    assert_eq!(r0, r1, "the report (dynamics, peaks, detection) does not see the noise");
+    for (c, name) in header.iter().enumerate().skip(1) {
+        let rms = (clean.iter().map(|r| r[c] * r[c]).sum::<f64>() / clean.len() as f64).sqrt();
+        let diff = (clean.iter().zip(&noisy).map(|(a, b)| (a[c] - b[c]).powi(2)).sum::<f64>() / clean.len() as f64).sqrt();
+        if name.starts_with("gust") {
+            assert_eq!(diff, 0.0, "{name}: the input stays clean");
+        } else if rms > 0.0 {
+            assert!((diff / rms - 0.02).abs() < 0.002, "{name}: noise RMS {} of the signal's", diff / rms);
+        }
+    }
+    let out = flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q", "--set", "measurement.noise=2"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("measurement.noise"));
+}

@@ -311,3 +311,69 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
         work: outcome.stats,
     })
 }
+
+/// Sensor noise for model files, as [`crate::simulate::Noisy`]: every channel, relative to its
+/// RMS over a first, silent run; the state stays clean.
+pub struct Noisy<'a, 'b> {
+    inner: &'a mut [&'b mut dyn Observer],
+    sigma: Vec<f64>,
+    rng: rand_chacha::ChaCha8Rng,
+    buf: Vec<f64>,
+}
+
+impl<'a, 'b> Noisy<'a, 'b> {
+    pub fn new(sc: &Scenario, p: &Prepared, inner: &'a mut [&'b mut dyn Observer]) -> Result<Self, Error> {
+        struct Rms(Vec<f64>, usize);
+        impl Observer for Rms {
+            fn chunk(&mut self, _t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+                if self.0.len() != channels {
+                    self.0 = vec![0.0; channels];
+                }
+                for row in values.chunks(channels) {
+                    for (a, v) in self.0.iter_mut().zip(row) {
+                        *a += v * v;
+                    }
+                    self.1 += 1;
+                }
+                Ok(())
+            }
+        }
+        let mut rms = Rms(Vec::new(), 0);
+        run(sc, p, &mut [&mut rms], &mut |_| {})?;
+        let n = rms.1.max(1) as f64;
+        let sigma = rms.0.iter().map(|a| sc.measurement.noise * (a / n).sqrt()).collect();
+        use rand::SeedableRng;
+        Ok(Noisy { inner, sigma, rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed), buf: Vec::new() })
+    }
+}
+
+impl Observer for Noisy<'_, '_> {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+        use rand_distr::Distribution;
+        self.buf.clear();
+        self.buf.extend_from_slice(values);
+        for (i, v) in self.buf.iter_mut().enumerate() {
+            let sd = self.sigma.get(i % channels.max(1)).copied().unwrap_or(0.0);
+            if sd > 0.0 {
+                let z: f64 = rand_distr::StandardNormal.sample(&mut self.rng);
+                *v += sd * z;
+            }
+        }
+        for o in self.inner.iter_mut() {
+            o.chunk(t_s, &self.buf, channels)?;
+        }
+        Ok(())
+    }
+    fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
+        for o in self.inner.iter_mut() {
+            o.event(t_s, warn, message)?;
+        }
+        Ok(())
+    }
+    fn state(&mut self, t_s: f64, x: &DVector<f64>) -> Result<(), Error> {
+        for o in self.inner.iter_mut() {
+            o.state(t_s, x)?;
+        }
+        Ok(())
+    }
+}
