@@ -259,7 +259,7 @@ enum Command {
         window: Option<usize>,
         /// Average each K samples into one first (oversampled data: the Hankel matrix then spans
         /// a period of the slow modes; modes above 1 / (4 K dt) Hz alias). Default: samples /
-        /// 2000 for era, / 20000 for next-era, at least 1
+        /// 2000 for era, / 20000 for next-era, 1 ..= 10
         #[arg(long)]
         decimate: Option<usize>,
         /// Pair the identified modes with this scenario's eigenvalues at its speed

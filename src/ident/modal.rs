@@ -14,6 +14,10 @@ use super::sysid;
 use crate::eigen::C64;
 use crate::error::NumericError;
 
+/// The most samples the automatic decimation averages (at 1 kHz modes up to 25 Hz stay clear
+/// of aliasing).
+pub const MAX_AUTO_DECIMATE: usize = 10;
+
 /// Orders a physical pole must stay stable over.
 pub const MIN_STABLE: usize = 3;
 
@@ -39,7 +43,7 @@ pub struct Options {
     /// channels, so shapes keep too), and fewer, wider-spaced samples let the Hankel matrix
     /// span a period of slow modes: far less noise-sensitive when the data are oversampled.
     /// Modes above 1 / (4 K dt) Hz alias. None: K = samples / 2000 (ERA) or / 20000 (NExT),
-    /// at least 1, so the window spans the record.
+    /// 1 ..= [`MAX_AUTO_DECIMATE`], so the window spans a free decay of a few seconds.
     pub decimate: Option<usize>,
 }
 
@@ -122,7 +126,7 @@ fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
 /// Identifies the modes of `rec`.
 pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericError> {
     let max_order = opts.max_order.max(4) & !1;
-    let k = opts.decimate.unwrap_or(rec.rows.len() / if opts.method == Method::Era { 2000 } else { 20_000 }).max(1);
+    let k = opts.decimate.unwrap_or((rec.rows.len() / if opts.method == Method::Era { 2000 } else { 20_000 }).min(MAX_AUTO_DECIMATE)).max(1);
     let rows: Vec<Vec<f64>> = if k == 1 {
         rec.rows.clone()
     } else {
@@ -149,10 +153,13 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     // Per pole of the current order: how many orders in a row it has been stable.
     let mut run_prev: Vec<usize> = Vec::new();
     let mut last = None;
-    for order in (2..=max_order).step_by(2) {
-        let id = sysid::era_shaped(&data, dt, order, Some(block_rows))?;
-        let mut runs = Vec::with_capacity(id.poles.len());
-        for &s in &id.poles {
+    // The realizations of every order in parallel (one SVD each), then the bookkeeping in order.
+    use rayon::prelude::*;
+    let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
+    let all: Vec<Vec<C64>> = orders.par_iter().map(|&o| sysid::era_poles(&data, dt, o, Some(block_rows))).collect::<Result<_, _>>()?;
+    for (&order, poles) in orders.iter().zip(all) {
+        let mut runs = Vec::with_capacity(poles.len());
+        for &s in &poles {
             let matched = prev.iter().enumerate().filter(|(_, q)| q.im > 0.0).find(|(_, q)| ((q.im - s.im) / s.im).abs() <= 0.01 && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002);
             let run = matched.map_or(0, |(j, _)| run_prev[j] + 1);
             runs.push(run);
@@ -160,11 +167,16 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
                 diagram.push(DiagramPole { order, frequency: s.im, damping_ratio: zeta(s), stable: run > 0 });
             }
         }
-        prev = id.poles.clone();
+        prev = poles;
         run_prev = runs.clone();
-        last = Some((id, runs));
+        last = Some((order, runs));
     }
-    let (id, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
+    let (order, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
+    // The highest order again, with the modal amplitudes (the same realization: same poles).
+    let id = sysid::era_shaped(&data, dt, order, Some(block_rows))?;
+    if id.poles.len() != runs.len() {
+        return Err(NumericError::Other("identify: the realization changed between runs".into()));
+    }
     // Amplitudes relative to the strongest stable oscillatory pole (a spurious pole of an
     // ill-conditioned fit can carry any amplitude).
     let stable = |i: usize| id.poles[i].im > 0.0 && runs[i] + 1 >= MIN_STABLE;

@@ -31,6 +31,16 @@ pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, Nu
 /// noise). A short, wide Hankel (a few block rows, r p >= 3 order) costs O(r^2 p^2 n) instead
 /// of O(n^3) and is exact for noise-free data; the growth monitor uses it on every window.
 pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>) -> Result<Identified, NumericError> {
+    era_inner(outputs, dt, order, block_rows, true)
+}
+
+/// [`era_shaped`] without the modal amplitudes (their least-squares fit over the window costs
+/// more than the realization; a stabilization diagram needs them at one order only).
+pub fn era_poles(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>) -> Result<Vec<C64>, NumericError> {
+    Ok(era_inner(outputs, dt, order, block_rows, false)?.poles)
+}
+
+fn era_inner(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>, with_amplitudes: bool) -> Result<Identified, NumericError> {
     let n = outputs.len();
     let p = outputs.first().map_or(0, |v| v.len());
     if p == 0 || n < 2 * order + 4 {
@@ -76,7 +86,7 @@ pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Optio
     let s_inv_sqrt = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(order, sv[..order].iter().map(|s| 1.0 / s.sqrt())));
     let ad = &s_inv_sqrt * un.transpose() * &h1 * &vn * &s_inv_sqrt;
     let z = ad.complex_eigenvalues();
-    let amplitudes = modal_amplitudes(outputs, &scale, &z.iter().copied().collect::<Vec<_>>());
+    let amplitudes = if with_amplitudes { modal_amplitudes(outputs, &scale, &z.iter().copied().collect::<Vec<_>>()) } else { Vec::new() };
     let poles = z
         .iter()
         .map(|z: &Complex<f64>| {
