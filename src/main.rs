@@ -286,6 +286,9 @@ enum Command {
         noise: f64,
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Damping, frequency and flutter margin against speed (PNG or SVG)
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
         #[arg(long)]
         json: bool,
     },
@@ -843,7 +846,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&report::identify_text(&data.display().to_string(), &id, eig.as_deref()))?;
             }
         }
-        Command::FlightTest { scenario, speeds, duration, noise, seed, json } => {
+        Command::FlightTest { scenario, speeds, duration, noise, seed, plot, json } => {
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
             if speeds.len() < 3 || speeds.iter().any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0)) {
                 return Err(Error::Usage(format!("--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}")).into());
             }
@@ -851,6 +857,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             check_number("--noise", noise, 0.0, 1.0)?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
             let p = flexfly::ident::flight_test::run(&template, &flexfly::ident::flight_test::Options { speeds, duration_s: duration, noise, seed })?;
+            if let Some(path) = &plot {
+                flexfly::plot::flight_test(&p, path)?;
+            }
             if json {
                 print_json(&serde_json::to_value(&p)?)?;
             } else {

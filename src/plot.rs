@@ -610,6 +610,56 @@ fn stabilization_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, id: &c
     Ok(())
 }
 
+/// The flight-test figure: damping ratio and frequency of the two modes against speed (eigen
+/// curves, identified points), and the flutter margin with its quadratic fit and predicted V_F.
+pub fn flight_test(p: &crate::ident::flight_test::Programme, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 1000), |root| flight_test_chart(&root, p))
+}
+
+fn flight_test_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, p: &crate::ident::flight_test::Programme) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(&format!("{}: subcritical flight test", p.scenario), (FONT, 22)).map_err(e2s)?;
+    let panels = root.split_evenly((3, 1));
+    let x0 = p.points.iter().map(|q| q.speed_ratio).fold(f64::INFINITY, f64::min) * 0.95;
+    let x1 = p.eigen_curves.iter().map(|c| c.0).fold(0.0, f64::max).max(p.flutter_margin.unwrap_or(0.0)) * 1.02;
+    let colors = [PITCH, BENDING];
+    for (panel, (ydesc, pick)) in panels.iter().take(2).zip([("damping ratio", 0usize), ("frequency [rad/s]", 1)]) {
+        let val = |z: f64, w: f64| if pick == 0 { z } else { w };
+        let ys: Vec<f64> = p.eigen_curves.iter().map(|c| val(c.2, c.3)).collect();
+        let (lo, hi) = (ys.iter().copied().fold(0.0f64, f64::min), ys.iter().copied().fold(0.0f64, f64::max) * 1.1 + 1e-9);
+        let mut chart = ChartBuilder::on(panel).margin(10).x_label_area_size(36).y_label_area_size(60).build_cartesian_2d(x0..x1, lo..hi).map_err(e2s)?;
+        chart.configure_mesh().x_desc("V / V_ref").y_desc(ydesc).label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+        for (mode, color) in p.modes.iter().zip(colors) {
+            let curve: Vec<(f64, f64)> = p.eigen_curves.iter().filter(|c| &c.1 == mode).map(|c| (c.0, val(c.2, c.3))).collect();
+            chart.draw_series(LineSeries::new(curve, color.stroke_width(2))).map_err(e2s)?.label(format!("{mode}: eigenvalues")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
+            let pts: Vec<(f64, f64)> = p.points.iter().flat_map(|q| q.modes.iter().filter(|m| &m.0 == mode).map(move |m| (q.speed_ratio, val(m.1.damping_ratio, m.1.frequency)))).collect();
+            chart.draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled()))).map_err(e2s)?.label(format!("{mode}: identified")).legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
+        }
+        if let Some(vf) = p.eigen {
+            chart.draw_series(LineSeries::new(vec![(vf, lo), (vf, hi)], BLACK.mix(0.5).stroke_width(1))).map_err(e2s)?;
+        }
+        chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 13)).draw().map_err(e2s)?;
+    }
+    // F in units of its largest test value.
+    let scale = p.margin_points.iter().map(|m| m.1.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mut chart = ChartBuilder::on(&panels[2]).margin(10).x_label_area_size(36).y_label_area_size(60).build_cartesian_2d(x0..x1, -0.15..1.1).map_err(e2s)?;
+    chart.configure_mesh().x_desc("V / V_ref").y_desc("flutter margin F / largest F").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    if let Some([c0, c1, c2]) = p.margin_fit {
+        let fit: Vec<(f64, f64)> = (0..=100).map(|i| x0 + (x1 - x0) * i as f64 / 100.0).map(|v| (v, (c0 + c1 * v * v + c2 * v.powi(4)) / scale)).filter(|c| c.1 > -0.15).collect();
+        chart.draw_series(LineSeries::new(fit, GREEN.stroke_width(2))).map_err(e2s)?.label("quadratic in q = V^2").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(2)));
+    }
+    chart.draw_series(p.margin_points.iter().map(|&(v, f)| Circle::new((v, f / scale), 5, BLACK.filled()))).map_err(e2s)?.label("from the identified modes").legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.filled()));
+    chart.draw_series(LineSeries::new(vec![(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(e2s)?;
+    if let Some(vf) = p.flutter_margin {
+        chart.draw_series(std::iter::once(TriangleMarker::new((vf, 0.0), 8, RED.filled()))).map_err(e2s)?.label(format!("predicted V_F = {vf:.4}")).legend(|(x, y)| TriangleMarker::new((x + 12, y), 6, RED.filled()));
+    }
+    if let Some(vf) = p.eigen {
+        chart.draw_series(std::iter::once(Cross::new((vf, 0.0), 8, BLACK.stroke_width(2)))).map_err(e2s)?.label(format!("eigen V_F = {vf:.4}")).legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 13)).draw().map_err(e2s)?;
+    Ok(())
+}
+
 fn key_desc(key: &str) -> String {
     match key {
         "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),

@@ -343,3 +343,20 @@ fn compare_sweep_equals_pointwise_compare() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--sweep-to"), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+/// `flight-test --plot --json`: the points, both predictions and the figure; too few speeds is
+/// exit 2.
+#[test]
+fn flight_test_plot_and_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("f.png");
+    let out = flexfly().args(["flight-test", "scenarios/flight_080_decaying.toml", "--speeds", "0.5,0.6,0.7,0.78", "--duration", "4", "--json", "--plot"]).arg(&png).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["points"].as_array().unwrap().len(), 4);
+    let (pred, eig) = (v["flutter_margin"].as_f64().unwrap(), v["eigen"].as_f64().unwrap());
+    assert!((pred - eig).abs() < 0.03 * eig, "{pred} vs {eig}");
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
+    let out = flexfly().args(["flight-test", "scenarios/flight_080_decaying.toml", "--speeds", "0.5,0.6"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -59,6 +59,11 @@ pub struct Programme {
     pub flutter_margin: Option<f64>,
     /// The eigen analysis' V_F / V_ref.
     pub eigen: Option<f64>,
+    /// The two modes' eigenvalues over the tested range and beyond: (V / V_ref, label, zeta, omega).
+    pub eigen_curves: Vec<(f64, String, f64, f64)>,
+    /// Flutter margin at each test point (V / V_ref, F) and the quadratic fit's coefficients in q.
+    pub margin_points: Vec<(f64, f64)>,
+    pub margin_fit: Option<[f64; 3]>,
 }
 
 /// Zimmerman-Weissenburger flutter margin of two modes s = b + i w.
@@ -70,15 +75,20 @@ pub fn flutter_margin(m1: (f64, f64), m2: (f64, f64)) -> f64 {
     a * a + 4.0 * b1 * b2 * (sw + 2.0 * bm * bm) - c * c
 }
 
-/// Least-squares quadratic y = c0 + c1 x + c2 x^2 and its smallest root above `x_min`.
-fn quadratic_root(xs: &[f64], ys: &[f64], x_min: f64) -> Option<f64> {
+/// Least-squares quadratic y = c0 + c1 x + c2 x^2.
+fn quadratic_fit(xs: &[f64], ys: &[f64]) -> Option<[f64; 3]> {
     if xs.len() < 3 {
         return None;
     }
     let a = nalgebra::DMatrix::from_fn(xs.len(), 3, |i, j| xs[i].powi(j as i32));
     let b = nalgebra::DVector::from_column_slice(ys);
-    let c = a.clone().svd(true, true).solve(&b, 1e-14).ok()?;
-    let (c0, c1, c2) = (c[0], c[1], c[2]);
+    let c = a.svd(true, true).solve(&b, 1e-14).ok()?;
+    Some([c[0], c[1], c[2]])
+}
+
+/// The least-squares quadratic's smallest root above `x_min`.
+fn quadratic_root(xs: &[f64], ys: &[f64], x_min: f64) -> Option<f64> {
+    let [c0, c1, c2] = quadratic_fit(xs, ys)?;
     let roots: Vec<f64> = if c2.abs() < 1e-14 * (c1.abs() + c0.abs()) {
         vec![-c0 / c1]
     } else {
@@ -140,7 +150,18 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     let damping_extrapolation = quadratic_root(&xs, &ys, r_max);
     let (qs, fs): (Vec<f64>, Vec<f64>) = points.iter().filter_map(|p| Some((p.speed_ratio * p.speed_ratio, flutter_margin(find(p, &critical)?, find(p, &partner)?)))).unzip();
     let flutter_margin_v = quadratic_root(&qs, &fs, r_max * r_max).map(f64::sqrt);
-    Ok(Programme { scenario: base.name.clone(), points, modes: [critical, partner], damping_extrapolation, flutter_margin: flutter_margin_v, eigen })
+    let margin_fit = quadratic_fit(&qs, &fs);
+    let margin_points = qs.iter().zip(&fs).map(|(q, f)| (q.sqrt(), *f)).collect();
+    // The two modes' eigenvalues from the slowest test speed to past the flutter speed.
+    let r_min = opts.speeds.iter().copied().fold(f64::INFINITY, f64::min);
+    let r_top = eigen.unwrap_or(r_max).max(r_max) * 1.1;
+    let mut eigen_curves = Vec::new();
+    for pt in general::locus(&mm, rho, r_min * v_ref, r_top * v_ref, 120)? {
+        for r in pt.roots.iter().filter(|x| x.lambda.im > 0.0 && (x.label == critical || x.label == partner)) {
+            eigen_curves.push((pt.speed / v_ref, r.label.clone(), r.damping_ratio(), r.lambda.im));
+        }
+    }
+    Ok(Programme { scenario: base.name.clone(), points, modes: [critical, partner], damping_extrapolation, flutter_margin: flutter_margin_v, eigen, eigen_curves, margin_points, margin_fit })
 }
 
 fn model_of(sc: &Scenario) -> (crate::model::matrices::MatrixModel, f64) {
