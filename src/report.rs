@@ -638,11 +638,12 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
         s.push_str("no mode stayed stable over the orders of the stabilization diagram\n");
         return s;
     }
-    let _ = writeln!(s, "{:>12} {:>10} {:>10} {:>12} {:>8} {:>9}  shape |.|@deg", "omega rad/s", "f Hz", "zeta", "sigma 1/s", "stable", "amplitude");
+    let _ = writeln!(s, "{:>12} {:>9} {:>10} {:>9} {:>10} {:>12} {:>7} {:>9}  shape |.|@deg", "omega rad/s", "+-", "zeta", "+-", "f Hz", "sigma 1/s", "stable", "amplitude");
     for m in &id.modes {
         let shape: Vec<String> = m.shape.iter().map(|(a, p)| format!("{a:.3}@{p:.0}")).collect();
-        let _ = writeln!(s, "{:>12.4} {:>10.4} {:>10.5} {:>12.5} {:>8} {:>9.3}  {}", m.frequency, m.frequency_hz, m.damping_ratio, m.sigma, m.stable_orders, m.amplitude, shape.join(" "));
+        let _ = writeln!(s, "{:>12.4} {:>9.2e} {:>10.5} {:>9.2e} {:>10.4} {:>12.5} {:>7} {:>9.3}  {}", m.frequency, m.frequency_spread, m.damping_ratio, m.damping_spread, m.frequency_hz, m.sigma, m.stable_orders, m.amplitude, shape.join(" "));
     }
+    s.push_str("+-: standard deviation over the orders where the mode is stable\n");
     if let Some(roots) = roots {
         s.push_str("against the eigenvalues:\n");
         let _ = writeln!(s, "{:>12} {:>10} {:>10} {:>12} {:>10} {:>12} {:>10}", "mode", "omega", "zeta", "eigen omega", "eigen zeta", "d omega", "d zeta");

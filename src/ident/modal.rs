@@ -64,6 +64,10 @@ pub struct IdMode {
     pub damping_ratio: f64,
     /// Orders over which it stayed stable.
     pub stable_orders: usize,
+    /// Standard deviation of omega [rad/s] and of zeta over those orders: how much the model
+    /// order moves the estimate (not a statistical confidence interval).
+    pub frequency_spread: f64,
+    pub damping_spread: f64,
     /// Relative modal amplitude (largest = 1).
     pub amplitude: f64,
     /// Shape over the channels (|.|, phase deg), largest entry 1 at 0 deg.
@@ -150,8 +154,10 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     }
     let mut diagram = Vec::new();
     let mut prev: Vec<C64> = Vec::new();
-    // Per pole of the current order: how many orders in a row it has been stable.
+    // Per pole of the current order: how many orders in a row it has been stable, and the poles
+    // of that chain.
     let mut run_prev: Vec<usize> = Vec::new();
+    let mut chain_prev: Vec<Vec<C64>> = Vec::new();
     let mut last = None;
     // The realizations of every order in parallel (one SVD each), then the bookkeeping in order.
     use rayon::prelude::*;
@@ -159,18 +165,24 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     let all: Vec<Vec<C64>> = orders.par_iter().map(|&o| sysid::era_poles(&data, dt, o, Some(block_rows))).collect::<Result<_, _>>()?;
     for (&order, poles) in orders.iter().zip(all) {
         let mut runs = Vec::with_capacity(poles.len());
+        let mut chains = Vec::with_capacity(poles.len());
         for &s in &poles {
             let matched = prev.iter().enumerate().filter(|(_, q)| q.im > 0.0).find(|(_, q)| ((q.im - s.im) / s.im).abs() <= 0.01 && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002);
             let run = matched.map_or(0, |(j, _)| run_prev[j] + 1);
+            let mut chain = matched.map_or_else(Vec::new, |(j, _)| chain_prev[j].clone());
+            chain.push(s);
             runs.push(run);
+            chains.push(chain);
             if s.im > 0.0 {
                 diagram.push(DiagramPole { order, frequency: s.im, damping_ratio: zeta(s), stable: run > 0 });
             }
         }
         prev = poles;
         run_prev = runs.clone();
+        chain_prev = chains.clone();
         last = Some((order, runs));
     }
+    let chains = chain_prev;
     let (order, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
     // The highest order again, with the modal amplitudes (the same realization: same poles).
     let id = sysid::era_shaped(&data, dt, order, Some(block_rows))?;
@@ -194,12 +206,23 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
             frequency_hz: s.im / (2.0 * std::f64::consts::PI),
             damping_ratio: zeta(s),
             stable_orders: runs[i] + 1,
+            frequency_spread: spread(chains.get(i).map_or(&[][..], |c| &c[..]), |p| p.im),
+            damping_spread: spread(chains.get(i).map_or(&[][..], |c| &c[..]), zeta),
             amplitude: id.amplitudes[i] / top,
             shape: shapes[i].clone(),
         })
         .collect();
     modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
     Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram })
+}
+
+fn spread(chain: &[C64], f: impl Fn(C64) -> f64) -> f64 {
+    if chain.len() < 2 {
+        return 0.0;
+    }
+    let v: Vec<f64> = chain.iter().map(|&p| f(p)).collect();
+    let m = v.iter().sum::<f64>() / v.len() as f64;
+    (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
 }
 
 /// Shapes over the channels: least-squares coefficients of y_k = sum_i c_i z_i^k over the
