@@ -176,3 +176,34 @@ fn measurement_noise_is_on_the_outputs_only() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("measurement.noise"));
 }
+
+/// A 100 MB record (1.7 million rows) is read and identified in bounded time: the window, not
+/// the record, sets the work.
+#[test]
+fn large_record_is_bounded() {
+    use std::io::Write as _;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("big.csv");
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&path).unwrap());
+    writeln!(f, "t_s,a,b,c").unwrap();
+    let mut k = 0u64;
+    while f.get_ref().metadata().unwrap().len() < 100_000_000 {
+        for _ in 0..10_000 {
+            let t = k as f64 * 1e-3;
+            let e = (-0.5 * t).exp();
+            writeln!(f, "{t:.3},{:.12e},{:.12e},{:.12e}", e * (12.0 * t).cos(), e * (12.0 * t).sin(), e * (40.0 * t + 1.0).cos()).unwrap();
+            k += 1;
+        }
+        f.flush().unwrap();
+    }
+    drop(f);
+    let start = std::time::Instant::now();
+    let v = json(&["identify", path.to_str().unwrap(), "--json"]);
+    let secs = start.elapsed().as_secs_f64();
+    assert!(secs < 20.0, "{secs} s");
+    let f: Vec<f64> = v["modes"].as_array().unwrap().iter().map(|m| m["frequency"].as_f64().unwrap()).collect();
+    // e^(-t/2) cos(w t): poles -1/2 +- i w.
+    for w in [12.0f64, 40.0] {
+        assert!(f.iter().any(|x| (x - w).abs() < 1e-4 * w), "{w} not in {f:?}");
+    }
+}
