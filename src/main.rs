@@ -292,6 +292,31 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The tuned discrete gust (CS-25.341(a)): 1-cosine gusts of U_ds(H) over the gradient
+    /// range, each output's worst peak and the gradient that gives it, in parallel
+    GustLoads {
+        scenario: PathBuf,
+        /// Shortest gradient H [ft | m] (CS-25: 30 ft, 9 m)
+        #[arg(long)]
+        from: Option<f64>,
+        /// Longest gradient H [ft | m] (CS-25: 350 ft, 107 m)
+        #[arg(long)]
+        to: Option<f64>,
+        /// Gradients from --from to --to, both included
+        #[arg(long, default_value_t = 33)]
+        steps: usize,
+        /// Flight profile alleviation factor F_g (0 < F_g <= 1)
+        #[arg(long, default_value_t = 1.0)]
+        fg: f64,
+        /// Gust start [s]
+        #[arg(long, default_value_t = 0.1)]
+        start: f64,
+        /// Peak against H per channel (PNG or SVG)
+        #[arg(long, value_name = "FILE.png|FILE.svg")]
+        plot: Option<PathBuf>,
+        #[arg(long)]
+        json: bool,
+    },
     /// Stability over a swept scenario key (1-D), or a map over two keys (2-D), in parallel
     Sweep {
         scenario: PathBuf,
@@ -864,6 +889,35 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print_json(&serde_json::to_value(&p)?)?;
             } else {
                 out(&report::flight_test_text(&p))?;
+            }
+        }
+        Command::GustLoads { scenario, from, to, steps, fg, start, plot, json } => {
+            if let Some(p) = &plot {
+                flexfly::plot::check_path(p)?;
+            }
+            let sc = load(&scenario, &cli.set)?;
+            let (lo, hi) = match sc.units {
+                flexfly::units::Units::Us => (30.0, 350.0),
+                flexfly::units::Units::Si => (30.0 * 0.3048, 350.0 * 0.3048),
+            };
+            let (from, to) = (from.unwrap_or(lo), to.unwrap_or(hi));
+            if !(from >= lo - 1e-9 && to <= hi + 1e-9 && from < to) {
+                return Err(Error::Usage(format!("--from/--to: expected gradients within the CS-25 range {lo} ..= {hi} {} with --from < --to, found {from} .. {to}", sc.units.length())).into());
+            }
+            if !(2..=10_000).contains(&steps) {
+                return Err(Error::Usage(format!("--steps: expected 2 ..= 10000 gradients, found {steps}")).into());
+            }
+            check_number("--fg", fg, 1e-6, 1.0)?;
+            check_number("--start", start, 0.0, sc.simulation.duration_s)?;
+            let gradients: Vec<f64> = (0..steps).map(|i| from + (to - from) * i as f64 / (steps - 1) as f64).collect();
+            let r = flexfly::sim::gust_loads::tuned_gust(&sc, &gradients, fg, start)?;
+            if let Some(path) = &plot {
+                flexfly::plot::gust_loads(&r, path)?;
+            }
+            if json {
+                print_json(&serde_json::to_value(&r)?)?;
+            } else {
+                out(&report::gust_loads_text(&r, sc.units))?;
             }
         }
         Command::Merge { files, outputs } => {

@@ -660,6 +660,31 @@ fn flight_test_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, p: &crat
     Ok(())
 }
 
+/// Each channel's peak against the gust gradient, normalised by its worst (the classic tuned-
+/// gust figure), the worst H marked.
+pub fn gust_loads(r: &crate::sim::gust_loads::TunedGust, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 640), |root| gust_loads_chart(&root, r))
+}
+
+fn gust_loads_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &crate::sim::gust_loads::TunedGust) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(&format!("{}: tuned discrete gust, peak against gradient", r.scenario), (FONT, 22)).map_err(e2s)?;
+    let (x0, x1) = (r.runs.first().map_or(0.0, |x| x.gradient), r.runs.last().map_or(1.0, |x| x.gradient));
+    let mut chart = ChartBuilder::on(&root).margin(12).x_label_area_size(40).y_label_area_size(60).build_cartesian_2d(x0..x1, 0.0..1.05).map_err(e2s)?;
+    chart.configure_mesh().x_desc("gust gradient H").y_desc("|peak| / worst |peak|").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    for (c, w) in r.worst.iter().enumerate() {
+        if w.peak <= 0.0 {
+            continue;
+        }
+        let color = Palette99::pick(c).to_rgba();
+        let line: Vec<(f64, f64)> = r.runs.iter().map(|x| (x.gradient, x.peaks[c].2 / w.peak)).collect();
+        chart.draw_series(LineSeries::new(line, color.stroke_width(2))).map_err(e2s)?.label(format!("{} (worst at H = {:.0})", w.channel, w.gradient)).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
+        chart.draw_series(std::iter::once(Circle::new((w.gradient, 1.0), 5, color.filled()))).map_err(e2s)?;
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 14)).draw().map_err(e2s)?;
+    Ok(())
+}
+
 fn key_desc(key: &str) -> String {
     match key {
         "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),

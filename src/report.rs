@@ -674,3 +674,14 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
     let _ = writeln!(s, "  eigen analysis: {}", v(p.eigen));
     s
 }
+
+pub fn gust_loads_text(r: &crate::sim::gust_loads::TunedGust, units: crate::units::Units) -> String {
+    use std::fmt::Write as _;
+    let mut s = format!("{}: tuned discrete gust (CS-25.341(a), F_g = {}), {} gradients {} .. {} {}\n", r.scenario, r.fg, r.runs.len(), r.runs.first().map_or(0.0, |x| x.gradient), r.runs.last().map_or(0.0, |x| x.gradient), units.length());
+    let _ = writeln!(s, "{:>20} {:>10} {:>14} {:>10}", "channel", "unit", "worst |peak|", "at H");
+    for w in &r.worst {
+        let _ = writeln!(s, "{:>20} {:>10} {:>14.6e} {:>10.1}{}", w.channel, w.unit, w.peak, w.gradient, if w.at_range_end { "  (range end)" } else { "" });
+    }
+    s.push_str("up gusts from rest; a down gust gives the negated response (linear), so the same |peak|\n");
+    s
+}

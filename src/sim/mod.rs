@@ -4,3 +4,4 @@
 pub mod assembly;
 
 pub mod general;
+pub mod gust_loads;

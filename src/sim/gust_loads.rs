@@ -1,0 +1,109 @@
+//! The tuned discrete gust (CS-25.341(a)): 1-cosine gusts of U_ds(H) over the gradient range,
+//! each output's worst peak and the gradient that gives it.
+//!
+//! U_ds = U_ref F_g (H / 350 ft)^(1/6) ([`crate::atmosphere::cs25_design_gust`]). The aircraft
+//! starts at rest in the air (zero state): the response is linear in U, so a down gust gives the
+//! negated response and the worst |peak| of up and down gusts is the same; up gusts are flown.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::error::Error;
+use crate::scenario::{Gust, GustShape, Initial, Scenario};
+
+/// One gradient's run: U_ds and every channel's largest |value|.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct GradientRun {
+    /// H [ft | m]
+    pub gradient: f64,
+    /// U_ds, true airspeed [ft/s | m/s]
+    pub amplitude: f64,
+    /// (channel, unit, max |y|, t [s]) per channel.
+    pub peaks: Vec<(String, String, f64, f64)>,
+}
+
+/// Each channel's worst peak over the gradients (refined between grid points).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Worst {
+    pub channel: String,
+    pub unit: String,
+    pub peak: f64,
+    /// The gradient H giving it [ft | m].
+    pub gradient: f64,
+    /// At an end of the searched range (the design value may lie beyond it).
+    pub at_range_end: bool,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TunedGust {
+    pub scenario: String,
+    pub fg: f64,
+    pub runs: Vec<GradientRun>,
+    pub worst: Vec<Worst>,
+}
+
+/// Flies `sc` (its gusts and initial state replaced) under 1-cosine gusts of U_ds(H), starting
+/// at `start_s`, for each H in `gradients`, in parallel.
+pub fn tuned_gust(sc: &Scenario, gradients: &[f64], fg: f64, start_s: f64) -> Result<TunedGust, Error> {
+    let fly = |h: f64| -> Result<GradientRun, Error> {
+        {
+            let u = crate::atmosphere::cs25_design_gust(sc.flight.altitude, h, fg, sc.flight.density, sc.units)
+                .ok_or_else(|| Error::Usage(format!("gradient {h}: outside the CS-25 range 30 ..= 350 ft (9 ..= 107 m)")))?;
+            let mut s = sc.clone();
+            s.gusts = vec![Gust { start: start_s, shape: GustShape::OneMinusCosine { amplitude: u, gradient: h } }];
+            s.initial = Initial::default();
+            let peaks = match s.model_file() {
+                None => crate::simulate::run(&s, &mut [], &mut |_| {})?.peaks,
+                Some(_) => {
+                    // At rest in the air: the model file's own initial state is cleared too.
+                    if let crate::scenario::Plant::File { initial, .. } = &mut s.plant {
+                        initial.iter_mut().for_each(|x| *x = 0.0);
+                    }
+                    let p = crate::sim::general::prepare(&s)?;
+                    crate::sim::general::run(&s, &p, &mut [], &mut |_| {})?.peaks
+                }
+            };
+            let peaks = peaks.into_iter().filter(|p| !p.channel.starts_with("gust")).map(|p| (p.channel, p.unit, p.max_abs, p.t_s)).collect();
+            Ok(GradientRun { gradient: h, amplitude: u, peaks })
+        }
+    };
+    let runs: Vec<GradientRun> = gradients.par_iter().map(|&h| fly(h)).collect::<Result<_, Error>>()?;
+    let (lo, hi) = (gradients.iter().copied().fold(f64::INFINITY, f64::min), gradients.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    let channels = runs.first().map_or(0, |r| r.peaks.len());
+    // Each channel's worst: the best grid gradient, then a golden-section search between its
+    // neighbours (to 1e-4 of the range), so the answer does not depend on the grid.
+    let worst: Vec<Worst> = (0..channels)
+        .into_par_iter()
+        .map(|c| {
+            let i = (0..runs.len()).max_by(|&a, &b| runs[a].peaks[c].2.total_cmp(&runs[b].peaks[c].2)).expect("runs");
+            let (mut a, mut b) = (runs[i.saturating_sub(1)].gradient, runs[(i + 1).min(runs.len() - 1)].gradient);
+            let (mut best_h, mut best) = (runs[i].gradient, runs[i].peaks[c].2);
+            let g = 0.5 * (5f64.sqrt() - 1.0);
+            let peak = |h: f64| fly(h).map(|r| r.peaks[c].2);
+            let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+            let (mut f1, mut f2) = (peak(x1)?, peak(x2)?);
+            while b - a > 1e-4 * (hi - lo) {
+                if f1 > f2 {
+                    b = x2;
+                    (x2, f2) = (x1, f1);
+                    x1 = b - g * (b - a);
+                    f1 = peak(x1)?;
+                } else {
+                    a = x1;
+                    (x1, f1) = (x2, f2);
+                    x2 = a + g * (b - a);
+                    f2 = peak(x2)?;
+                }
+            }
+            for (x, f) in [(x1, f1), (x2, f2)] {
+                if f > best {
+                    (best_h, best) = (x, f);
+                }
+            }
+            let (name, unit) = (runs[0].peaks[c].0.clone(), runs[0].peaks[c].1.clone());
+            let end = (best_h - lo).abs() <= 1e-3 * (hi - lo) || (best_h - hi).abs() <= 1e-3 * (hi - lo);
+            Ok(Worst { channel: name, unit, peak: best, gradient: best_h, at_range_end: end })
+        })
+        .collect::<Result<_, Error>>()?;
+    Ok(TunedGust { scenario: sc.name.clone(), fg, runs, worst })
+}

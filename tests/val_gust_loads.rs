@@ -1,0 +1,51 @@
+//! The tuned discrete gust: grid-independent worst peaks, each run the same as `simulate` with
+//! that gust, and bad input refused.
+
+use std::path::PathBuf;
+
+use flexfly::sim::gust_loads::tuned_gust;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs())
+}
+
+#[test]
+fn val_worst_peaks_do_not_depend_on_the_gradient_grid() {
+    let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
+    let grid = |n: usize| (0..n).map(|i| 30.0 + 320.0 * i as f64 / (n - 1) as f64).collect::<Vec<_>>();
+    let coarse = tuned_gust(&sc, &grid(17), 1.0, 0.1).unwrap();
+    let fine = tuned_gust(&sc, &grid(161), 1.0, 0.1).unwrap();
+    for (a, b) in coarse.worst.iter().zip(&fine.worst) {
+        assert_eq!(a.channel, b.channel);
+        assert!(rel(a.peak, b.peak) < 1e-3, "{}: {} vs {}", a.channel, a.peak, b.peak);
+        // Worst H strictly inside the range or at an end, and flagged as such.
+        assert!(a.gradient >= 30.0 && a.gradient <= 350.0);
+        assert_eq!(a.at_range_end, a.gradient < 30.4 || a.gradient > 349.6, "{}: H = {}", a.channel, a.gradient);
+    }
+}
+
+/// One gradient's peaks equal `simulate` on the bundled scenario (its CS-25 gust at H = 150 ft,
+/// from 0.5 s, the aircraft at rest).
+#[test]
+fn each_gradient_run_is_simulate_with_that_gust() {
+    let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
+    assert_eq!(sc.initial, flexfly::scenario::Initial::default());
+    let r = tuned_gust(&sc, &[150.0], 1.0, 0.5).unwrap();
+    let sim = flexfly::simulate::run(&sc, &mut [], &mut |_| {}).unwrap();
+    for (p, q) in r.runs[0].peaks.iter().zip(sim.peaks.iter().filter(|p| !p.channel.starts_with("gust"))) {
+        assert_eq!(p.0, q.channel);
+        assert_eq!(p.2, q.max_abs, "{}", p.0);
+    }
+}
+
+#[test]
+fn bad_gust_loads_input_is_refused() {
+    for args in [&["--from", "10"][..], &["--fg", "0"], &["--steps", "1"], &["--from", "200", "--to", "100"], &["--start", "nan"]] {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_flexfly")).current_dir(root()).args(["gust-loads", "scenarios/gust_1cos.toml"]).args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+}
