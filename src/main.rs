@@ -317,6 +317,25 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Continuous turbulence in the frequency domain: exact transfer functions from the gust to
+    /// every output, output PSDs, A-bar (RMS per unit RMS gust) and N0
+    Turbulence {
+        scenario: PathBuf,
+        /// dryden or von-karman
+        #[arg(long, default_value = "von-karman")]
+        spectrum: String,
+        /// RMS gust velocity sigma_w [ft/s | m/s]
+        #[arg(long, default_value_t = 1.0)]
+        sigma: f64,
+        /// Scale length L [ft | m] (default 2500 ft, 762 m)
+        #[arg(long)]
+        scale: Option<f64>,
+        /// Frequencies (log-spaced, 1e-3 rad/s to 100x the largest root)
+        #[arg(long, default_value_t = 2000)]
+        frequencies: usize,
+        #[arg(long)]
+        json: bool,
+    },
     /// Stability over a swept scenario key (1-D), or a map over two keys (2-D), in parallel
     Sweep {
         scenario: PathBuf,
@@ -918,6 +937,51 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print_json(&serde_json::to_value(&r)?)?;
             } else {
                 out(&report::gust_loads_text(&r, sc.units))?;
+            }
+        }
+        Command::Turbulence { scenario, spectrum, sigma, scale, frequencies, json } => {
+            use flexfly::analysis::turbulence::{self, Spectrum};
+            let spectrum = match spectrum.as_str() {
+                "dryden" => Spectrum::Dryden,
+                "von-karman" => Spectrum::VonKarman,
+                other => return Err(Error::Usage(format!("--spectrum: expected dryden or von-karman, found `{}`", other.chars().take(40).collect::<String>())).into()),
+            };
+            check_number("--sigma", sigma, 1e-9, 1e4)?;
+            if !(100..=1_000_000).contains(&frequencies) {
+                return Err(Error::Usage(format!("--frequencies: expected 100 ..= 1000000, found {frequencies}")).into());
+            }
+            let sc = load(&scenario, &cli.set)?;
+            let scale = scale.unwrap_or(match sc.units {
+                flexfly::units::Units::Us => 2500.0,
+                flexfly::units::Units::Si => 762.0,
+            });
+            check_number("--scale", scale, 1e-3, 1e6)?;
+            let (mm, v) = match sc.model_file() {
+                Some(m) => (m.as_ref().clone(), flexfly::sim::general::speed_of(m, sc.flight.speed)),
+                None => {
+                    let model = flexfly::model::Model::from_scenario(&sc);
+                    (flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name), model.speed_of(&sc.flight))
+                }
+            };
+            let r = turbulence::analyze(&mm, sc.flight.density, v, spectrum, sigma, scale, frequencies)?;
+            if json {
+                print_json(&serde_json::to_value(&r)?)?;
+            } else {
+                use std::fmt::Write as _;
+                let mut s = format!("{}: {:?} turbulence, sigma_w = {sigma} {}, L = {scale} {}, V = {v:.2} {}\n", sc.name, spectrum, sc.units.speed(), sc.units.length(), sc.units.speed());
+                let _ = writeln!(s, "{:>16} {:>8} {:>14} {:>10} {:>14}", "output", "unit", "A-bar", "N0 Hz", "RMS");
+                for o in &r.outputs {
+                    match (o.a_bar, o.n0, o.rms) {
+                        (Some(a), Some(n0), Some(rms)) => {
+                            let _ = writeln!(s, "{:>16} {:>8} {:>14.6e} {:>10.4} {:>14.6e}", o.name, o.unit, a, n0, rms);
+                        }
+                        _ => {
+                            let _ = writeln!(s, "{:>16} {:>8}   drifts (a rigid-body displacement: no RMS)", o.name, o.unit);
+                        }
+                    }
+                }
+                s.push_str("A-bar: output RMS per unit RMS gust velocity; N0: mean rate of zero up-crossings\n");
+                out(&s)?;
             }
         }
         Command::Merge { files, outputs } => {

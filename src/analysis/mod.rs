@@ -5,3 +5,4 @@ pub mod charpoly;
 pub mod compare;
 pub mod general;
 pub mod pk;
+pub mod turbulence;

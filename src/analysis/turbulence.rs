@@ -1,0 +1,137 @@
+//! Continuous turbulence in the frequency domain: the exact transfer function from w_g to every
+//! output, the output PSDs, A-bar and N0.
+//!
+//! H_y(i w) = c_y (i w I - A)^-1 g + d_y from the assembled state space (lag and gust states
+//! included). One-sided gust PSDs in time frequency w [rad/s], T = L / V, integrating to sigma^2:
+//! Dryden     Phi(w) = sigma^2 T/pi (1 + 3 (T w)^2) / (1 + (T w)^2)^2;
+//! von Karman Phi(w) = sigma^2 T/pi (1 + 8/3 (1.339 T w)^2) / (1 + (1.339 T w)^2)^(11/6).
+//! A-bar = sigma_y / sigma_w = sqrt(int |H|^2 Phi dw) / sigma; N0 = (1/2pi) sqrt(int w^2 |H|^2
+//! Phi dw / int |H|^2 Phi dw) [Hz] (Rice's rate of up-crossings of zero).
+
+use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
+
+use crate::error::NumericError;
+use crate::model::{Aeroelastic, FlightPoint};
+use crate::sim::assembly::LinearSystem;
+
+type C64 = Complex<f64>;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Spectrum {
+    Dryden,
+    VonKarman,
+}
+
+impl Spectrum {
+    /// One-sided Phi(w) [(velocity)^2 s/rad] for intensity `sigma` and T = L / V [s].
+    pub fn psd(self, sigma: f64, t: f64, w: f64) -> f64 {
+        let x = t * w;
+        match self {
+            Spectrum::Dryden => sigma * sigma * t / std::f64::consts::PI * (1.0 + 3.0 * x * x) / (1.0 + x * x).powi(2),
+            Spectrum::VonKarman => {
+                let y = 1.339 * x;
+                sigma * sigma * t / std::f64::consts::PI * (1.0 + 8.0 / 3.0 * y * y) / (1.0 + y * y).powf(11.0 / 6.0)
+            }
+        }
+    }
+}
+
+/// One output's statistics per unit RMS gust.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct OutputStats {
+    pub name: String,
+    pub unit: String,
+    /// sigma_y / sigma_w [output unit per (ft/s | m/s)]; None for an output that drifts (a
+    /// rigid-body displacement: |H|^2 ~ 1/w^2 at low frequency, a random walk without RMS).
+    pub a_bar: Option<f64>,
+    /// [Hz]
+    pub n0: Option<f64>,
+    /// sigma_y at the given sigma_w [output unit]
+    pub rms: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct TurbulenceResult {
+    pub spectrum: Spectrum,
+    /// sigma_w [ft/s | m/s]
+    pub sigma: f64,
+    /// L [ft | m]
+    pub scale_length: f64,
+    pub speed: f64,
+    pub outputs: Vec<OutputStats>,
+    /// w [rad/s]
+    pub frequencies: Vec<f64>,
+    /// Phi_w(w)
+    pub gust_psd: Vec<f64>,
+    /// Phi_y(w) per output
+    pub output_psd: Vec<Vec<f64>>,
+}
+
+/// The analysis at speed `v` over `n` log-spaced frequencies from 1e-3 to 100x the largest root.
+pub fn analyze(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, sigma: f64, scale_length: f64, n: usize) -> Result<TurbulenceResult, NumericError> {
+    let so = model.second_order(&FlightPoint { speed: v, density: rho });
+    let sys = LinearSystem::assemble(&so)?;
+    let ns = sys.states();
+    let w_max = 100.0 * crate::analysis::general::eigenvalues(&sys)?.iter().map(|e| e.norm()).fold(1.0, f64::max);
+    let (lo, hi) = (1e-3f64.ln(), w_max.ln());
+    let freqs: Vec<f64> = (0..n).map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()).collect();
+    let rows: Vec<(DVector<f64>, f64)> = model.outputs().iter().map(|o| sys.output_row(o)).collect();
+    let a = sys.a.map(|x| C64::new(x, 0.0));
+    let g = sys.g.map(|x| C64::new(x, 0.0));
+    let t = scale_length / v;
+    let mut output_psd = vec![Vec::with_capacity(n); rows.len()];
+    let mut gust_psd = Vec::with_capacity(n);
+    for &w in &freqs {
+        let m = DMatrix::from_diagonal_element(ns, ns, C64::new(0.0, w)) - &a;
+        let x = m.lu().solve(&g).ok_or_else(|| NumericError::Eigen { speed: v, detail: format!("i w I - A singular at w = {w}") })?;
+        let phi = spectrum.psd(sigma, t, w);
+        gust_psd.push(phi);
+        for (k, (c, d)) in rows.iter().enumerate() {
+            let h: C64 = c.iter().zip(x.iter()).map(|(ci, xi)| xi * *ci).sum::<C64>() + d;
+            output_psd[k].push(h.norm_sqr() * phi);
+        }
+    }
+    let trap = |y: &dyn Fn(usize) -> f64| (1..n).map(|i| 0.5 * (y(i) + y(i - 1)) * (freqs[i] - freqs[i - 1])).sum::<f64>();
+    let outputs = model
+        .outputs()
+        .iter()
+        .zip(&output_psd)
+        .map(|(o, p)| {
+            let m0 = trap(&|i| p[i]);
+            let m2 = trap(&|i| freqs[i] * freqs[i] * p[i]);
+            // Drift: the PSD still rises as 1/w^2 a decade above the lowest frequency.
+            let k = freqs.iter().position(|&w| w >= 10.0 * freqs[0]).unwrap_or(n - 1);
+            let drift = p[k] > 0.0 && p[0] / p[k] > 30.0;
+            let rms = (!drift).then(|| m0.sqrt());
+            OutputStats {
+                name: o.name.clone(),
+                unit: o.unit.clone(),
+                a_bar: rms.map(|r| r / sigma),
+                n0: rms.map(|_| if m0 > 0.0 { (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI) } else { 0.0 }),
+                rms,
+            }
+        })
+        .collect();
+    Ok(TurbulenceResult { spectrum, sigma, scale_length, speed: v, outputs, frequencies: freqs, gust_psd, output_psd })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both spectra integrate to sigma^2.
+    #[test]
+    fn val_spectra_integrate_to_sigma_squared() {
+        for s in [Spectrum::Dryden, Spectrum::VonKarman] {
+            let (sigma, t) = (3.0, 1.2);
+            let n = 200_000;
+            let (lo, hi) = (1e-6f64.ln(), 1e6f64.ln());
+            let w: Vec<f64> = (0..n).map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()).collect();
+            let int: f64 = (1..n).map(|i| 0.5 * (s.psd(sigma, t, w[i]) + s.psd(sigma, t, w[i - 1])) * (w[i] - w[i - 1])).sum();
+            // von Karman's tail ~ w^(-5/3) leaves ~1e-4 beyond 1e6.
+            assert!((int / (sigma * sigma) - 1.0).abs() < 2e-3, "{s:?}: {int}");
+        }
+    }
+}
