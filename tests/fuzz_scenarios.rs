@@ -21,7 +21,7 @@ const KEYS: &[&str] = &[
 
 fn value() -> impl Strategy<Value = String> {
     prop_oneof![
-        any::<f64>().prop_map(|x| format!("{x:?}").replace("NaN", "nan").replace("inf", "inf")),
+        any::<f64>().prop_map(|x| format!("{x:?}").replace("NaN", "nan")),
         (-1e3f64..1e3).prop_map(|x| format!("{x:?}")),
         any::<i64>().prop_map(|x| x.to_string()),
         Just("nan".to_string()),
