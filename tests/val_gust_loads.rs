@@ -29,17 +29,26 @@ fn val_worst_peaks_do_not_depend_on_the_gradient_grid() {
 }
 
 /// One gradient's peaks equal `simulate` on the bundled scenario (its CS-25 gust at H = 150 ft,
-/// from 0.5 s, the aircraft at rest).
+/// from 0.5 s, the aircraft at rest) through the paper's own fixed-size path, to 1e-7; the
+/// root bending moment is the mode-displacement constant times the tip deflection.
 #[test]
 fn each_gradient_run_is_simulate_with_that_gust() {
     let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
     assert_eq!(sc.initial, flexfly::scenario::Initial::default());
     let r = tuned_gust(&sc, &[150.0], 1.0, 0.5).unwrap();
     let sim = flexfly::simulate::run(&sc, &mut [], &mut |_| {}).unwrap();
-    for (p, q) in r.runs[0].peaks.iter().zip(sim.peaks.iter().filter(|p| !p.channel.starts_with("gust"))) {
-        assert_eq!(p.0, q.channel);
-        assert_eq!(p.2, q.max_abs, "{}", p.0);
+    let find = |name: &str| r.runs[0].peaks.iter().find(|p| p.0 == name).unwrap_or_else(|| panic!("{name}")).2;
+    for q in sim.peaks.iter().filter(|p| !p.channel.starts_with("gust") && p.channel != "alpha") {
+        assert!(rel(find(&q.channel), q.max_abs) < 1e-7, "{}: {} vs {}", q.channel, find(&q.channel), q.max_abs);
     }
+    // M_root = (13/81) omega0^2 beta' M_T l h (the mode-displacement constant; M_T = 497 slug).
+    let a = &sc.aircraft;
+    let m_t = flexfly::model::Model::new(a, sc.flight.density).derived.total_mass;
+    assert!((m_t - 497.0).abs() < 1.0, "M_T = {m_t}");
+    let beta_p = a.mass_ratio / (1.0 + a.mass_ratio);
+    let k = 13.0 / 81.0 * a.bending_frequency_rad_s.powi(2) * beta_p * m_t * a.semi_span_len;
+    let ratio = find("root_bending_moment") / find("tip_deflection");
+    assert!(rel(ratio, k) < 1e-9, "{ratio} vs {k}");
 }
 
 #[test]

@@ -423,6 +423,11 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
     };
     let (len, spd) = (units.length(), units.speed());
     let z = [0.0; 3];
+    let (moment_unit, force_unit) = match units {
+        crate::units::Units::Us => ("lbf ft", "lbf"),
+        crate::units::Units::Si => ("N m", "N"),
+    };
+    let w0sq_mass = a.bending_frequency_rad_s * a.bending_frequency_rad_s * model.derived.beta_p * model.derived.total_mass;
     let outputs = vec![
         out("plunge", len, [l, 0.0, 0.0], z, z),
         out("pitch", "deg", [0.0, 0.0, deg], z, z),
@@ -431,6 +436,13 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
         out("pitch_rate", "deg/s", z, [0.0, 0.0, deg], z),
         out("tip_rate", spd, z, [0.0, l, 0.0], z),
         out("load_factor", "g", z, z, [-l / units.g0(), 0.0, 0.0]),
+        // Wing-root loads per wing half by the mode-displacement method: with the assumed shape
+        // gamma(eta) = (6 eta^2 - 4 eta^3 + eta^4)/3 and a uniform beam, omega0^2 = (16/5 EI/l^3)
+        // / (m l 104/405), so EI = (13/162) omega0^2 m l^4 with m = beta' M_T / (2 l) the wing's
+        // mass per unit span; M_root = EI h'' (0) = 4 EI h / l^2 = (13/81) omega0^2 beta' M_T l h,
+        // V_root = -EI h'''(0) = 8 EI h / l^3 = (52/81) omega0^2 beta' M_T h (h = l xi_2).
+        out("root_bending_moment", moment_unit, [0.0, 13.0 / 81.0 * w0sq_mass * l * l, 0.0], z, z),
+        out("root_shear", force_unit, [0.0, 52.0 / 81.0 * w0sq_mass * l, 0.0], z, z),
     ];
     let mut mm = super::matrices::MatrixModel {
         source: std::path::PathBuf::new(),

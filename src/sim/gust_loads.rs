@@ -52,17 +52,25 @@ pub fn tuned_gust(sc: &Scenario, gradients: &[f64], fg: f64, start_s: f64) -> Re
             let mut s = sc.clone();
             s.gusts = vec![Gust { start: start_s, shape: GustShape::OneMinusCosine { amplitude: u, gradient: h } }];
             s.initial = Initial::default();
-            let peaks = match s.model_file() {
-                None => crate::simulate::run(&s, &mut [], &mut |_| {})?.peaks,
-                Some(_) => {
-                    // At rest in the air: the model file's own initial state is cleared too.
-                    if let crate::scenario::Plant::File { initial, .. } = &mut s.plant {
-                        initial.iter_mut().for_each(|x| *x = 0.0);
-                    }
-                    let p = crate::sim::general::prepare(&s)?;
-                    crate::sim::general::run(&s, &p, &mut [], &mut |_| {})?.peaks
-                }
-            };
+            // The paper aircraft flies as its exported model: that one has the wing-root bending
+            // moment and shear outputs.
+            let paper = s.model_file().is_none();
+            if paper {
+                let model = crate::model::Model::from_scenario(&s);
+                let mm = crate::model::paper::to_matrix_model(&model, s.units, &s.name);
+                s.plant = crate::scenario::Plant::File { model: std::sync::Arc::new(mm), initial: vec![0.0; 6] };
+            }
+            // At rest in the air: the model's own initial state is cleared too.
+            if let crate::scenario::Plant::File { initial, .. } = &mut s.plant {
+                initial.iter_mut().for_each(|x| *x = 0.0);
+            }
+            let p = crate::sim::general::prepare(&s)?;
+            let mut peaks = crate::sim::general::run(&s, &p, &mut [], &mut |_| {})?.peaks;
+            if paper {
+                // The named outputs, not the nondimensional coordinates.
+                let names: Vec<String> = s.model_file().map(|m| m.outputs.iter().map(|o| o.name.clone()).collect()).unwrap_or_default();
+                peaks.retain(|p| names.contains(&p.channel));
+            }
             let peaks = peaks.into_iter().filter(|p| !p.channel.starts_with("gust")).map(|p| (p.channel, p.unit, p.max_abs, p.t_s)).collect();
             Ok(GradientRun { gradient: h, amplitude: u, peaks })
         }
