@@ -89,17 +89,24 @@ impl ScaledPoly {
         let m = d - 1;
         let b = |k: isize| if k < 0 || k > d as isize { 0.0 } else { self.a[d - k as usize] };
         let mut h: Vec<f64> = (0..m * m).map(|idx| b(2 * (idx % m + 1) as isize - (idx / m + 1) as isize)).collect();
-        det_real(&mut h, m)
+        det_in_place(&mut h, m)
     }
 }
 
-/// Determinant of the m x m row-major matrix in `h` (overwritten).
-fn det_real(h: &mut [f64], m: usize) -> f64 {
-    let mut det = 1.0;
+/// Determinant of the m x m row-major matrix in `h` (overwritten) by LU with partial pivoting,
+/// for real (the Hurwitz matrix) and complex (D(s)) entries; scratch buffers keep it allocation-
+/// free on the per-speed path.
+fn det_in_place<T: nalgebra::ComplexField>(h: &mut [T], m: usize) -> T {
+    let mut det = T::one();
     for col in 0..m {
-        let piv = (col..m).max_by(|&x, &y| h[x * m + col].abs().total_cmp(&h[y * m + col].abs())).unwrap_or(col);
-        if h[piv * m + col] == 0.0 {
-            return 0.0;
+        let mut piv = col;
+        for x in col + 1..m {
+            if h[x * m + col].clone().modulus_squared() > h[piv * m + col].clone().modulus_squared() {
+                piv = x;
+            }
+        }
+        if h[piv * m + col].is_zero() {
+            return T::zero();
         }
         if piv != col {
             for j in 0..m {
@@ -107,13 +114,16 @@ fn det_real(h: &mut [f64], m: usize) -> f64 {
             }
             det = -det;
         }
-        let p = h[col * m + col];
-        det *= p;
+        let p = h[col * m + col].clone();
+        det *= p.clone();
+        let inv = T::one() / p;
         for i in col + 1..m {
-            let f = h[i * m + col] / p;
-            if f != 0.0 {
+            let f = h[i * m + col].clone() * inv.clone();
+            // The Hurwitz matrix is half zeros: skip the rows with nothing to eliminate.
+            if !f.is_zero() {
                 for j in col + 1..m {
-                    h[i * m + j] -= f * h[col * m + j];
+                    let w = h[col * m + j].clone();
+                    h[i * m + j] -= f.clone() * w;
                 }
             }
         }
@@ -138,34 +148,7 @@ fn p_at(so: &SecondOrder, s: C64, work: &mut Vec<C64>, lag: &mut Vec<C64>) -> C6
         }
         work.push(d);
     }
-    let mut det = C64::new(1.0, 0.0);
-    for col in 0..n {
-        let mut piv = col;
-        for x in col + 1..n {
-            if work[x * n + col].norm_sqr() > work[piv * n + col].norm_sqr() {
-                piv = x;
-            }
-        }
-        if work[piv * n + col].norm_sqr() == 0.0 {
-            return C64::new(0.0, 0.0);
-        }
-        if piv != col {
-            for j in 0..n {
-                work.swap(piv * n + j, col * n + j);
-            }
-            det = -det;
-        }
-        let p = work[col * n + col];
-        det *= p;
-        let inv = 1.0 / p;
-        for i in col + 1..n {
-            let f = work[i * n + col] * inv;
-            for j in col + 1..n {
-                let w = work[col * n + j];
-                work[i * n + j] -= f * w;
-            }
-        }
-    }
+    let mut det = det_in_place(work, n);
     for l in &so.lags {
         det *= (s + l.rate_1_s).powu(n as u32);
     }
