@@ -866,13 +866,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let eig = match &against {
                 Some(path) => {
                     let sc = load(path, &cli.set)?;
-                    let (mm, v) = match sc.model_file() {
-                        Some(m) => (m.as_ref().clone(), flexfly::sim::general::speed_of(m, sc.flight.speed)),
-                        None => {
-                            let model = flexfly::model::Model::from_scenario(&sc);
-                            (flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name), model.speed_of(&sc.flight))
-                        }
-                    };
+                    let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
                     Some(flexfly::analysis::general::labelled_roots(&mm, sc.flight.density, v)?)
                 }
                 None => None,
@@ -956,13 +950,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 flexfly::units::Units::Si => 762.0,
             });
             check_number("--scale", scale, 1e-3, 1e6)?;
-            let (mm, v) = match sc.model_file() {
-                Some(m) => (m.as_ref().clone(), flexfly::sim::general::speed_of(m, sc.flight.speed)),
-                None => {
-                    let model = flexfly::model::Model::from_scenario(&sc);
-                    (flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name), model.speed_of(&sc.flight))
-                }
-            };
+            let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
             let r = turbulence::analyze(&mm, sc.flight.density, v, spectrum, sigma, scale, frequencies)?;
             if json {
                 print_json(&serde_json::to_value(&r)?)?;

@@ -598,20 +598,16 @@ pub struct IdPair {
 
 /// Pairs each identified mode with the nearest oscillatory eigenvalue (upper half-plane).
 pub fn identify_pairs(id: &crate::ident::modal::Identification, roots: &[crate::analysis::general::GRoot]) -> Vec<IdPair> {
-    id.modes
-        .iter()
-        .filter_map(|m| {
-            let s = crate::eigen::C64::new(m.sigma, m.frequency);
-            let r = roots.iter().filter(|r| r.lambda.im > 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm()))?;
-            Some(IdPair {
-                frequency: m.frequency,
-                damping_ratio: m.damping_ratio,
-                label: r.label.clone(),
-                eigen_frequency: r.lambda.im,
-                eigen_damping_ratio: r.damping_ratio(),
-                frequency_error: (m.frequency - r.lambda.im) / r.lambda.im,
-                damping_error: m.damping_ratio - r.damping_ratio(),
-            })
+    crate::ident::modal::nearest_roots(&id.modes, roots)
+        .into_iter()
+        .map(|(m, r)| IdPair {
+            frequency: m.frequency,
+            damping_ratio: m.damping_ratio,
+            label: r.label.clone(),
+            eigen_frequency: r.lambda.im,
+            eigen_damping_ratio: r.damping_ratio(),
+            frequency_error: (m.frequency - r.lambda.im) / r.lambda.im,
+            damping_error: m.damping_ratio - r.damping_ratio(),
         })
         .collect()
 }

@@ -107,7 +107,8 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     let mut points = Vec::new();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
     let normal = Normal::new(0.0, 1.0).map_err(|e| Error::Usage(e.to_string()))?;
-    let (mm, rho) = model_of(&base);
+    let (mm, _) = crate::sim::general::matrix_model_of(&base);
+    let rho = base.flight.density;
     let v_ref = mm.reference_speed().unwrap_or(1.0);
     for &r in &opts.speeds {
         let speed = match base.flight.speed {
@@ -128,15 +129,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         let id = modal::identify(&rec, &modal::Options::default())?;
         let v = r * v_ref;
         let roots = general::labelled_roots(&mm, rho, v)?;
-        let modes = id
-            .modes
-            .iter()
-            .filter_map(|m| {
-                let s = crate::eigen::C64::new(m.sigma, m.frequency);
-                let e = roots.iter().filter(|x| x.lambda.im > 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm()))?;
-                Some((e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im))
-            })
-            .collect();
+        let modes = modal::nearest_roots(&id.modes, &roots).into_iter().map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im)).collect();
         points.push(TestPoint { speed_ratio: r, speed: v, modes });
     }
     let eigen = general::stability(&mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?.flutter.iter().find(|f| f.onset).map(|f| f.speed / v_ref);
@@ -162,16 +155,6 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         }
     }
     Ok(Programme { scenario: base.name.clone(), points, modes: [critical, partner], damping_extrapolation, flutter_margin: flutter_margin_v, eigen, eigen_curves, margin_points, margin_fit })
-}
-
-fn model_of(sc: &Scenario) -> (crate::model::matrices::MatrixModel, f64) {
-    match sc.model_file() {
-        Some(m) => (m.as_ref().clone(), sc.flight.density),
-        None => {
-            let model = crate::model::Model::from_scenario(sc);
-            (crate::model::paper::to_matrix_model(&model, sc.units, &sc.name), sc.flight.density)
-        }
-    }
 }
 
 /// The run's displacement channels as a record: plunge, pitch and tip deflection for the paper

@@ -216,6 +216,17 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram })
 }
 
+/// Each identified mode with the nearest oscillatory eigenvalue (upper half-plane) of `roots`.
+pub fn nearest_roots<'a, 'r>(modes: &'a [IdMode], roots: &'r [crate::analysis::general::GRoot]) -> Vec<(&'a IdMode, &'r crate::analysis::general::GRoot)> {
+    modes
+        .iter()
+        .filter_map(|m| {
+            let s = C64::new(m.sigma, m.frequency);
+            roots.iter().filter(|x| x.lambda.im > 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm())).map(|r| (m, r))
+        })
+        .collect()
+}
+
 fn spread(chain: &[C64], f: impl Fn(C64) -> f64) -> f64 {
     if chain.len() < 2 {
         return 0.0;

@@ -59,6 +59,19 @@ pub fn speed_of(model: &MatrixModel, spec: SpeedSpec) -> f64 {
     }
 }
 
+/// The scenario's aircraft as a matrix model (its model file, or the paper aircraft exported,
+/// quasi-steady) and its flight speed [ft/s | m/s]: what the frequency-domain and
+/// identification commands work on.
+pub fn matrix_model_of(sc: &Scenario) -> (MatrixModel, f64) {
+    match sc.model_file() {
+        Some(m) => (m.as_ref().clone(), speed_of(m, sc.flight.speed)),
+        None => {
+            let model = crate::model::Model::from_scenario(sc);
+            (crate::model::paper::to_matrix_model(&model, sc.units, &sc.name), model.speed_of(&sc.flight))
+        }
+    }
+}
+
 pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
     let Plant::File { model, initial } = &sc.plant else {
         return Err(Error::Usage("sim::general runs model files; the paper aircraft has its own path".into()));

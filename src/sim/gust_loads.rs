@@ -45,30 +45,30 @@ pub struct TunedGust {
 /// Flies `sc` (its gusts and initial state replaced) under 1-cosine gusts of U_ds(H), starting
 /// at `start_s`, for each H in `gradients`, in parallel.
 pub fn tuned_gust(sc: &Scenario, gradients: &[f64], fg: f64, start_s: f64) -> Result<TunedGust, Error> {
+    // The paper aircraft flies as its exported model (built once): that one has the wing-root
+    // bending moment and shear outputs.
+    let paper = sc.model_file().is_none();
+    let mut base = sc.clone();
+    base.initial = Initial::default();
+    if paper {
+        let (mm, _) = crate::sim::general::matrix_model_of(sc);
+        base.plant = crate::scenario::Plant::File { model: std::sync::Arc::new(mm), initial: vec![0.0; 6] };
+    }
+    // At rest in the air: the model's own initial state is cleared too.
+    if let crate::scenario::Plant::File { initial, .. } = &mut base.plant {
+        initial.iter_mut().for_each(|x| *x = 0.0);
+    }
+    // The named outputs of the paper aircraft, not its nondimensional coordinates.
+    let names: Option<Vec<String>> = paper.then(|| base.model_file().map(|m| m.outputs.iter().map(|o| o.name.clone()).collect()).unwrap_or_default());
     let fly = |h: f64| -> Result<GradientRun, Error> {
         {
             let u = crate::atmosphere::cs25_design_gust(sc.flight.altitude, h, fg, sc.flight.density, sc.units)
                 .ok_or_else(|| Error::Usage(format!("gradient {h}: outside the CS-25 range 30 ..= 350 ft (9 ..= 107 m)")))?;
-            let mut s = sc.clone();
+            let mut s = base.clone();
             s.gusts = vec![Gust { start: start_s, shape: GustShape::OneMinusCosine { amplitude: u, gradient: h } }];
-            s.initial = Initial::default();
-            // The paper aircraft flies as its exported model: that one has the wing-root bending
-            // moment and shear outputs.
-            let paper = s.model_file().is_none();
-            if paper {
-                let model = crate::model::Model::from_scenario(&s);
-                let mm = crate::model::paper::to_matrix_model(&model, s.units, &s.name);
-                s.plant = crate::scenario::Plant::File { model: std::sync::Arc::new(mm), initial: vec![0.0; 6] };
-            }
-            // At rest in the air: the model's own initial state is cleared too.
-            if let crate::scenario::Plant::File { initial, .. } = &mut s.plant {
-                initial.iter_mut().for_each(|x| *x = 0.0);
-            }
             let p = crate::sim::general::prepare(&s)?;
             let mut peaks = crate::sim::general::run(&s, &p, &mut [], &mut |_| {})?.peaks;
-            if paper {
-                // The named outputs, not the nondimensional coordinates.
-                let names: Vec<String> = s.model_file().map(|m| m.outputs.iter().map(|o| o.name.clone()).collect()).unwrap_or_default();
+            if let Some(names) = &names {
                 peaks.retain(|p| names.contains(&p.channel));
             }
             let peaks = peaks.into_iter().filter(|p| !p.channel.starts_with("gust")).map(|p| (p.channel, p.unit, p.max_abs, p.t_s)).collect();
