@@ -58,9 +58,34 @@ pub fn design_gust_formula(altitude: f64, gradient: f64, fg: f64, rho: f64, unit
     Some(u_tas_fps * fg * (gradient_ft / 350.0).powf(1.0 / 6.0) / to_ft)
 }
 
+/// CS-25.341(b)(3) limit turbulence intensity at V_C, true airspeed [ft/s | m/s]:
+/// U_sigma = U_sigma,ref F_g, U_sigma,ref 90 ft/s (27.43 m/s) at sea level, linear to 79 ft/s
+/// (24.08 m/s) at 24,000 ft (7315 m), then constant to 60,000 ft (above: held, the rule ends).
+/// At V_D it is half this, linear in between (the caller's speed factor). The design load is
+/// P = P_1g +- U_sigma A-bar (CS-25.341(b)(1)).
+pub fn cs25_turbulence_intensity(altitude: f64, fg: f64, units: Units) -> f64 {
+    let to_ft = units.metres_per_length() / FT;
+    let h_ft = (altitude * to_ft).max(0.0);
+    let u_ref_fps = if h_ft <= 24_000.0 { 90.0 - (90.0 - 79.0) * h_ft / 24_000.0 } else { 79.0 };
+    u_ref_fps * fg / to_ft
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn val_cs25_turbulence_intensity_table() {
+        // CS-25.341(b)(3): 90 ft/s TAS at sea level, 79 ft/s at 24,000 ft and above; SI 27.43
+        // and 24.08 m/s (rounded in the rule).
+        let us = |h: f64| cs25_turbulence_intensity(h, 1.0, Units::Us);
+        assert!((us(0.0) - 90.0).abs() < 1e-12);
+        assert!((us(12_000.0) - 84.5).abs() < 1e-12);
+        assert!((us(24_000.0) - 79.0).abs() < 1e-12 && (us(40_000.0) - 79.0).abs() < 1e-12);
+        assert!((cs25_turbulence_intensity(0.0, 1.0, Units::Si) - 27.43).abs() < 5e-3);
+        assert!((cs25_turbulence_intensity(7315.0, 1.0, Units::Si) - 24.08).abs() < 5e-3);
+        assert!((cs25_turbulence_intensity(0.0, 0.8, Units::Us) - 72.0).abs() < 1e-12);
+    }
 
     #[test]
     fn val_sea_level_density_matches_paper() {

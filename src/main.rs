@@ -334,6 +334,14 @@ enum Command {
         /// RMS gust velocity sigma_w [ft/s | m/s]
         #[arg(long, default_value_t = 1.0)]
         sigma: f64,
+        /// Flight profile alleviation factor F_g of the design turbulence intensity, 0 < Fg <= 1
+        /// (U_sigma = U_sigma,ref(altitude) Fg, CS-25.341(b)(3) at V_C)
+        #[arg(long, default_value_t = 1.0)]
+        fg: f64,
+        /// The design turbulence intensity U_sigma [ft/s | m/s TAS] instead of CS-25.341(b)(3)'s
+        /// (e.g. half of it at V_D)
+        #[arg(long, value_name = "U")]
+        u_sigma: Option<f64>,
         /// Scale length L [ft | m] (default 2500 ft, 762 m)
         #[arg(long)]
         scale: Option<f64>,
@@ -972,7 +980,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&report::gust_loads_text(&r, sc.units))?;
             }
         }
-        Command::Turbulence { scenario, spectrum, sigma, scale, frequencies, monte_carlo, seed, duration, settle, shard, quiet, json } => {
+        Command::Turbulence { scenario, spectrum, sigma, fg, u_sigma, scale, frequencies, monte_carlo, seed, duration, settle, shard, quiet, json } => {
             use flexfly::analysis::turbulence::{self, Spectrum};
             let spectrum = match spectrum.as_str() {
                 "dryden" => Spectrum::Dryden,
@@ -990,7 +998,18 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             });
             check_number("--scale", scale, 1e-3, 1e6)?;
             let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
-            let r = turbulence::analyze(&mm, sc.flight.density, v, spectrum, sigma, scale, frequencies)?;
+            check_number("--fg", fg, 1e-6, 1.0)?;
+            let design = match u_sigma {
+                Some(u) => {
+                    check_number("--u-sigma", u, 1e-9, 1e4)?;
+                    turbulence::DesignIntensity { u_sigma: u, source: "--u-sigma".into() }
+                }
+                None => turbulence::DesignIntensity {
+                    u_sigma: flexfly::atmosphere::cs25_turbulence_intensity(sc.flight.altitude, fg, sc.units),
+                    source: format!("CS-25.341(b)(3) at V_C, altitude {} {}, Fg = {fg}", sc.flight.altitude, sc.units.length()),
+                },
+            };
+            let r = turbulence::analyze(&mm, sc.flight.density, v, spectrum, sigma, scale, frequencies)?.with_design(design);
             if let Some(runs) = monte_carlo {
                 use flexfly::sim::monte_carlo;
                 if !(2..=1_000_000).contains(&runs) {
@@ -1024,11 +1043,11 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             } else {
                 use std::fmt::Write as _;
                 let mut s = format!("{}: {:?} turbulence, sigma_w = {sigma} {}, L = {scale} {}, V = {v:.2} {}\n", sc.name, spectrum, sc.units.speed(), sc.units.length(), sc.units.speed());
-                let _ = writeln!(s, "{:>16} {:>8} {:>14} {:>10} {:>14}", "output", "unit", "A-bar", "N0 Hz", "RMS");
+                let _ = writeln!(s, "{:>16} {:>8} {:>14} {:>10} {:>14} {:>14}", "output", "unit", "A-bar", "N0 Hz", "RMS", "U_sigma A-bar");
                 for o in &r.outputs {
                     match (o.a_bar, o.n0, o.rms) {
                         (Some(a), Some(n0), Some(rms)) => {
-                            let _ = writeln!(s, "{:>16} {:>8} {:>14.6e} {:>10.4} {:>14.6e}", o.name, o.unit, a, n0, rms);
+                            let _ = writeln!(s, "{:>16} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14.6e}", o.name, o.unit, a, n0, rms, o.design_load.unwrap_or(f64::NAN));
                         }
                         _ => {
                             let _ = writeln!(s, "{:>16} {:>8}   drifts (a rigid-body displacement: no RMS)", o.name, o.unit);
@@ -1036,6 +1055,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     }
                 }
                 s.push_str("A-bar: output RMS per unit RMS gust velocity; N0: mean rate of zero up-crossings\n");
+                if let Some(d) = &r.design {
+                    let _ = writeln!(s, "design load P = P_1g +- U_sigma A-bar, U_sigma = {:.4} {} TAS ({})", d.u_sigma, sc.units.speed(), d.source);
+                }
                 out(&s)?;
             }
         }

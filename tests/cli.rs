@@ -434,3 +434,34 @@ fn monte_carlo_merge_into_a_missing_directory_prints_nothing() {
     assert!(out.stdout.is_empty(), "{}", String::from_utf8_lossy(&out.stdout));
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not exist"));
 }
+
+/// `turbulence` design loads: U_sigma from CS-25.341(b)(3) (90 ft/s TAS at sea level, 79 ft/s
+/// from 24,000 ft, times --fg) or --u-sigma, and every output's U_sigma A-bar; a bad --fg is
+/// exit 2 naming it.
+#[test]
+fn turbulence_design_load_is_u_sigma_times_a_bar() {
+    let run = |extra: &[&str]| {
+        let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--frequencies", "200", "--json"]).args(extra).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    for (extra, u) in [(&[][..], 90.0), (&["--fg", "0.5"][..], 45.0), (&["--set", "flight.altitude=30000"][..], 79.0), (&["--u-sigma", "42.5"][..], 42.5)] {
+        let v = run(extra);
+        assert!((v["design"]["u_sigma"].as_f64().unwrap() - u).abs() < 1e-9, "{extra:?}: {}", v["design"]);
+        let mut checked = 0;
+        for o in v["outputs"].as_array().unwrap() {
+            match o["a_bar"].as_f64() {
+                Some(a) => {
+                    let d = o["design_load"].as_f64().unwrap();
+                    assert!((d - u * a).abs() <= 1e-12 * d.abs(), "{}: {d} vs {u} x {a}", o["name"]);
+                    checked += 1;
+                }
+                None => assert!(o["design_load"].is_null()),
+            }
+        }
+        assert!(checked >= 5);
+    }
+    let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--fg", "1.5"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--fg"), "{}", String::from_utf8_lossy(&out.stderr));
+}

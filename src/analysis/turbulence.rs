@@ -50,6 +50,18 @@ pub struct OutputStats {
     pub n0: Option<f64>,
     /// sigma_y at the given sigma_w [output unit]
     pub rms: Option<f64>,
+    /// The design load increment U_sigma A-bar [output unit] (CS-25.341(b)(1): P = P_1g +- it),
+    /// once [`TurbulenceResult::with_design`] set U_sigma.
+    pub design_load: Option<f64>,
+}
+
+/// The limit turbulence intensity the design loads use.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct DesignIntensity {
+    /// U_sigma, true airspeed [ft/s | m/s]
+    pub u_sigma: f64,
+    /// Where it came from, e.g. "CS-25.341(b)(3) at 0 ft, Fg = 1".
+    pub source: String,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -67,6 +79,8 @@ pub struct TurbulenceResult {
     pub gust_psd: Vec<f64>,
     /// Phi_y(w) per output
     pub output_psd: Vec<Vec<f64>>,
+    /// U_sigma of the design loads, if set.
+    pub design: Option<DesignIntensity>,
     /// The assembled system x' = A x + g w_g, y = c x + d w_g these come from (for checks
     /// elsewhere, e.g. bench/turbulence_scipy.py).
     pub state_space: StateSpaceRows,
@@ -79,6 +93,18 @@ pub struct StateSpaceRows {
     pub g: Vec<f64>,
     /// (name, c, d) per output
     pub outputs: Vec<(String, Vec<f64>, f64)>,
+}
+
+impl TurbulenceResult {
+    /// Sets U_sigma and every output's design load increment U_sigma A-bar (none for a drifting
+    /// output).
+    pub fn with_design(mut self, design: DesignIntensity) -> Self {
+        for o in &mut self.outputs {
+            o.design_load = o.a_bar.map(|a| a * design.u_sigma);
+        }
+        self.design = Some(design);
+        self
+    }
 }
 
 impl Spectrum {
@@ -144,6 +170,7 @@ fn analyze_with(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, s
                 a_bar: rms.map(|r| r / sigma),
                 n0: rms.map(|_| if m0 > 0.0 { (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI) } else { 0.0 }),
                 rms,
+                design_load: None,
             }
         })
         .collect();
@@ -152,7 +179,7 @@ fn analyze_with(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, s
         g: sys.g.iter().copied().collect(),
         outputs: model.outputs().iter().zip(&rows).map(|(o, (c, d))| (o.name.clone(), c.iter().copied().collect(), *d)).collect(),
     };
-    Ok(TurbulenceResult { spectrum, sigma, scale_length, speed: v, outputs, frequencies: freqs, gust_psd, output_psd, state_space })
+    Ok(TurbulenceResult { spectrum, sigma, scale_length, speed: v, outputs, frequencies: freqs, gust_psd, output_psd, design: None, state_space })
 }
 
 #[cfg(test)]
