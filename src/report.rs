@@ -627,9 +627,6 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
         id.window,
         if id.method == crate::ident::modal::Method::Era { "samples" } else { "lags" }
     );
-    if id.method == crate::ident::modal::Method::NextEra {
-        s.push_str("note: NExT-ERA is not validated yet (README, \"Identification\"); shapes are over the channel x reference correlations\n");
-    }
     if id.modes.is_empty() {
         s.push_str("no mode stayed stable over the orders of the stabilization diagram\n");
         return s;
@@ -640,6 +637,14 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
         let _ = writeln!(s, "{:>12.4} {:>9.2e} {:>10.5} {:>9.2e} {:>10.4} {:>12.5} {:>7} {:>9.3}  {}", m.frequency, m.frequency_spread, m.damping_ratio, m.damping_spread, m.frequency_hz, m.sigma, m.stable_orders, m.amplitude, shape.join(" "));
     }
     s.push_str("+-: standard deviation over the orders where the mode is stable\n");
+    if id.modes.iter().any(|m| m.floor.is_some()) {
+        s.push_str("the record's information floor (Cramer-Rao, one mode under white noise; NExT-ERA scatters ~2-2.5x it):\n");
+        for m in &id.modes {
+            if let Some((fw, fz)) = m.floor {
+                let _ = writeln!(s, "{:>12.4}  omega +-{:.2}%  zeta +-{:.1}%", m.frequency, 100.0 * fw / m.frequency, 100.0 * fz / m.damping_ratio);
+            }
+        }
+    }
     if id.modes.iter().any(|m| m.segments.is_some()) {
         let _ = writeln!(s, "over data segments:\n{:>12} {:>10} {:>12} {:>12}", "omega rad/s", "found", "std omega", "std zeta");
         for m in &id.modes {

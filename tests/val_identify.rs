@@ -232,3 +232,69 @@ fn val_identify_segment_spread_covers_the_error() {
     let out = flexfly().args(["identify", "tests/data/two_mode.csv", "--segments", "1"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// NExT-ERA on turbulence only: case 1 at 0.8 V_F, 120 s of Dryden turbulence (12 seeds), 2%
+/// sensor noise on pitch and tip deflection, default settings. A single 120 s record holds the
+/// body-freedom frequency only to about +-1.1% (the Cramer-Rao floor sqrt(zeta / (omega T)),
+/// which the identification reports; even the optimal estimator is within 1% on ~60% of such
+/// records), so the check is statistical: the mode is found in every record, without bias
+/// (mean frequency error < 2%, three standard errors of a 12-record mean; mean damping error
+/// < 10%), its scatter under 3x the floor, the median damping error under 15%, and its shape
+/// (tip over pitch) that of ERA on a free decay within 10% and 10 deg.
+#[test]
+fn val_next_era_turbulence_against_eigenvalues_and_cramer_rao_floor() {
+    let dir = tempfile::tempdir().unwrap();
+    let st = json(&["stability", "scenarios/case1_x045.toml", "--json"]);
+    let vf = st["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).unwrap()["speed_ratio"].as_f64().unwrap();
+    let set = format!("flight.speed_ratio={:?}", 0.8 * vf);
+    let channels = "pitch_deg,tip_deflection_ft";
+    // The shape of reference: ERA on a noise-free free decay (exact to 1e-5 in the test above).
+    let free = dir.path().join("free.csv");
+    let out = flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", &set, "--channels", "pitch,tip_deflection", "--csv"]).arg(&free).output().unwrap();
+    assert!(out.status.success());
+    let era = json(&["identify", free.to_str().unwrap(), "--columns", channels, "--json"]);
+    let era_bff = era["modes"].as_array().unwrap().iter().min_by(|a, b| a["frequency"].as_f64().unwrap().total_cmp(&b["frequency"].as_f64().unwrap())).unwrap().clone();
+    let shape = |m: &serde_json::Value| (m["shape"][1][0].as_f64().unwrap() / m["shape"][0][0].as_f64().unwrap(), m["shape"][1][1].as_f64().unwrap() - m["shape"][0][1].as_f64().unwrap());
+    let (ref_ratio, ref_phase) = shape(&era_bff);
+
+    let seeds: Vec<u64> = (1..=12).collect();
+    let results: Vec<(f64, f64, f64, f64, (f64, f64))> = std::thread::scope(|s| {
+        let handles: Vec<_> = seeds
+            .iter()
+            .map(|&seed| {
+                let (dir, set) = (dir.path().to_path_buf(), set.clone());
+                s.spawn(move || {
+                    let csv = dir.join(format!("turb{seed}.csv"));
+                    let (gs, ms) = (format!("gust.0.seed={seed}"), format!("measurement.seed={seed}"));
+                    let args = ["simulate", "scenarios/dryden.toml", "-q", "--set", &set, "--set", "simulation.duration=120", "--set", &gs, "--set", "measurement.noise=0.02", "--set", &ms, "--channels", "pitch,tip_deflection", "--csv"];
+                    let out = flexfly().args(args).arg(&csv).output().unwrap();
+                    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+                    let v = json(&["identify", csv.to_str().unwrap(), "--columns", channels, "--method", "next-era", "--against", "scenarios/dryden.toml", "--set", &set, "--json"]);
+                    let p = v["against"].as_array().unwrap().iter().find(|p| p["label"] == "pitch" && p["frequency_error"].as_f64().unwrap().abs() < 0.1).unwrap_or_else(|| panic!("seed {seed}: no body-freedom mode in {}", v["against"])).clone();
+                    let m = v["modes"].as_array().unwrap().iter().find(|m| (m["frequency"].as_f64().unwrap() - p["frequency"].as_f64().unwrap()).abs() < 1e-12).unwrap().clone();
+                    let (fz, ez) = (p["damping_ratio"].as_f64().unwrap(), p["eigen_damping_ratio"].as_f64().unwrap());
+                    let floor = (m["floor"][0].as_f64().unwrap() / m["frequency"].as_f64().unwrap(), m["floor"][1].as_f64().unwrap() / fz);
+                    (p["frequency_error"].as_f64().unwrap(), rel(fz, ez) * (fz - ez).signum(), floor.0, floor.1, shape(&m))
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let n = results.len() as f64;
+    let mean = |f: &dyn Fn(&(f64, f64, f64, f64, (f64, f64))) -> f64| results.iter().map(f).sum::<f64>() / n;
+    let (bias_w, bias_z) = (mean(&|r| r.0), mean(&|r| r.1));
+    let (rms_w, rms_z) = (mean(&|r| r.0 * r.0).sqrt(), mean(&|r| r.1 * r.1).sqrt());
+    let (floor_w, floor_z) = (mean(&|r| r.2), mean(&|r| r.3));
+    let mut abs_z: Vec<f64> = results.iter().map(|r| r.1.abs()).collect();
+    abs_z.sort_by(f64::total_cmp);
+    let median_z = 0.5 * (abs_z[5] + abs_z[6]);
+    let mut ratios: Vec<f64> = results.iter().map(|r| r.4.0).collect();
+    ratios.sort_by(f64::total_cmp);
+    let mut phases: Vec<f64> = results.iter().map(|r| (r.4.1 - ref_phase + 540.0).rem_euclid(360.0) - 180.0).collect();
+    phases.sort_by(f64::total_cmp);
+    eprintln!("NExT-ERA, 12 x 120 s: frequency bias {bias_w:+.4}, rms {rms_w:.4} (floor {floor_w:.4}); damping bias {bias_z:+.3}, rms {rms_z:.3} (floor {floor_z:.3}), median |error| {median_z:.3}; shape ratio median {:.3} vs {ref_ratio:.3}, phase median {:+.1} deg off", 0.5 * (ratios[5] + ratios[6]), 0.5 * (phases[5] + phases[6]));
+    assert!(bias_w.abs() < 0.02 && bias_z.abs() < 0.10, "biased: {bias_w} {bias_z}");
+    assert!(rms_w < 3.0 * floor_w && rms_z < 3.0 * floor_z, "scatter {rms_w} {rms_z} against floors {floor_w} {floor_z}");
+    assert!(median_z < 0.15, "median damping error {median_z}");
+    assert!(rel(0.5 * (ratios[5] + ratios[6]), ref_ratio) < 0.10 && (0.5 * (phases[5] + phases[6])).abs() < 10.0, "shape {ratios:?} {phases:?} vs {ref_ratio} {ref_phase}");
+}

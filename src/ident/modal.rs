@@ -1,10 +1,9 @@
 //! Modes from a [`Record`]: ERA on free decays, NExT-ERA (correlation functions) on responses to
 //! unmeasured turbulence, model order chosen by a stabilization diagram.
 //!
-//! A pole is stable at order n when the order below has a pole within 1% in frequency, 5% (plus
-//! 0.002 absolute) in damping ratio. Physical modes are the oscillatory poles of the highest
-//! order that stayed stable over the last [`MIN_STABLE`] orders and carry at least 1% of the
-//! largest modal amplitude.
+//! ERA keeps the poles of the highest order stable over the last orders ([`chain_modes`]);
+//! NExT-ERA, whose poles jitter with the order by their statistical scatter, clusters the poles
+//! of all orders ([`cluster_modes`]).
 
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -17,6 +16,9 @@ use crate::error::NumericError;
 /// The most samples the automatic decimation averages (at 1 kHz modes up to 25 Hz stay clear
 /// of aliasing).
 pub const MAX_AUTO_DECIMATE: usize = 10;
+
+/// The longest correlation record the automatic NExT window looks at [lags].
+pub const MAX_AUTO_LAGS: usize = 4000;
 
 /// Orders a physical pole must stay stable over.
 pub const MIN_STABLE: usize = 3;
@@ -74,6 +76,11 @@ pub struct IdMode {
     pub shape: Vec<(f64, f64)>,
     /// The spread over data segments ([`identify_segments`]), if asked for.
     pub segments: Option<SegmentSpread>,
+    /// NExT only: the record's information floor, the Cramer-Rao bound on the standard deviation
+    /// of omega [rad/s] and of zeta for one mode driven by white noise, fully observed without
+    /// noise over the record length T: sqrt(zeta omega / T) and sqrt(zeta / (omega T)). No
+    /// estimator does better on average; NExT-ERA scatters about 2-2.5x this (README).
+    pub floor: Option<(f64, f64)>,
 }
 
 /// One mode identified again on each of K consecutive segments of the record: the statistical
@@ -125,7 +132,9 @@ fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
     let n = rows.len();
     let mean: Vec<f64> = (0..p).map(|c| rows.iter().map(|r| r[c]).sum::<f64>() / n as f64).collect();
     let y: Vec<Vec<f64>> = rows.iter().map(|r| r.iter().zip(&mean).map(|(v, m)| v - m).collect()).collect();
+    use rayon::prelude::*;
     (0..lags)
+        .into_par_iter()
         .map(|tau| {
             let m = n - tau;
             let mut out = vec![0.0; p * p];
@@ -141,6 +150,27 @@ fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
             out
         })
         .collect()
+}
+
+/// NExT's automatic window: the lag where the correlations have decayed into their estimation
+/// noise. e(tau) = sqrt(sum_ij rho_ij(tau)^2) / p with rho_ij = R_ij / sqrt(R_ii(0) R_jj(0)); its
+/// noise floor is the median over the second half of the lags computed (a correlation estimate
+/// from N samples scatters by ~1/sqrt(N) times the correlation's own spread, whatever the
+/// lag); the window ends where e stays below 2.5 x that floor for the next 5 % of the lags.
+/// Past it, Hankel columns are noise: they widen the scatter without adding signal.
+fn auto_lags(r: &[Vec<f64>]) -> usize {
+    let n = r.len();
+    let p = (r[0].len() as f64).sqrt().round() as usize;
+    let d: Vec<f64> = (0..p).map(|i| r[0][i * p + i].max(f64::MIN_POSITIVE).sqrt()).collect();
+    let e: Vec<f64> = r
+        .iter()
+        .map(|m| (0..p * p).map(|k| (m[k] / (d[k / p] * d[k % p])).powi(2)).sum::<f64>().sqrt() / p as f64)
+        .collect();
+    let mut tail = e[n / 2..].to_vec();
+    tail.sort_by(f64::total_cmp);
+    let floor = tail[tail.len() / 2];
+    let span = (n / 20).max(1);
+    (1..n / 2).find(|&tau| e[tau..(tau + span).min(n)].iter().all(|&v| v < 2.5 * floor)).unwrap_or(n / 2)
 }
 
 /// Identifies the modes of `rec`.
@@ -159,10 +189,19 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     let data: Vec<Vec<f64>> = match opts.method {
         Method::Era => rows[..rows.len().min(opts.window.unwrap_or(4000))].to_vec(),
         Method::NextEra => {
-            let lags = opts.window.unwrap_or(1000).min(rows.len() / 4);
+            let p = rows[0].len();
+            let shortest = ((2 * max_order).div_ceil(p) + 10) + 2 * max_order + 4;
+            let mut r = match opts.window {
+                Some(w) => correlations(&rows, w.min(rows.len() / 4) + 1),
+                None => {
+                    let mut r = correlations(&rows, (rows.len() / 8).min(MAX_AUTO_LAGS) + 1);
+                    let lags = auto_lags(&r).max(shortest).min(r.len() - 1);
+                    r.truncate(lags + 1);
+                    r
+                }
+            };
             // From lag 1: R(0) carries the sensors' (white) noise variance, which is no free
             // response of the system.
-            let mut r = correlations(&rows, lags + 1);
             r.remove(0);
             r
         }
@@ -180,6 +219,24 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     if data.len() < block_rows + 2 * max_order + 4 {
         return Err(NumericError::Other(format!("identify: {} samples in the window, need at least {} for order {max_order}", data.len(), block_rows + 2 * max_order + 4)));
     }
+    // The realizations of every order in parallel (one SVD each), then the bookkeeping in order.
+    use rayon::prelude::*;
+    let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
+    let (modes, diagram) = match &blocks {
+        None => {
+            let all: Vec<Vec<C64>> = orders.par_iter().map(|&o| sysid::era_poles(&data, dt, o, Some(block_rows))).collect::<Result<_, _>>()?;
+            chain_modes(&data, dt, &orders, &all, block_rows)?
+        }
+        Some(b) => cluster_modes(&data, dt, &orders, &sysid::era_blocks_modes(b, dt, &orders, block_rows)?, rows.len() as f64 * dt),
+    };
+    Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram })
+}
+
+/// ERA's selection: a pole is stable at an order when the order below has one within 1 % in
+/// frequency and 5 % (+ 0.002) in damping ratio; the modes are the poles of the highest order
+/// stable over the last [`MIN_STABLE`] orders, with at least 1 % of the largest amplitude. A free
+/// decay's poles barely move with the order, so this is tight and exact.
+fn chain_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], all: &[Vec<C64>], block_rows: usize) -> Result<(Vec<IdMode>, Vec<DiagramPole>), NumericError> {
     let mut diagram = Vec::new();
     let mut prev: Vec<C64> = Vec::new();
     // Per pole of the current order: how many orders in a row it has been stable, and the poles
@@ -187,18 +244,10 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     let mut run_prev: Vec<usize> = Vec::new();
     let mut chain_prev: Vec<Vec<C64>> = Vec::new();
     let mut last = None;
-    // The realizations of every order in parallel (one SVD each), then the bookkeeping in order.
-    use rayon::prelude::*;
-    let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
-    let all: Vec<Vec<C64>> = match &blocks {
-        Some(b) => sysid::era_blocks_poles(b, dt, &orders, block_rows)?,
-        None => orders.par_iter().map(|&o| sysid::era_poles(&data, dt, o, Some(block_rows))).collect::<Result<_, _>>()?,
-    };
-    let last_poles = all.last().cloned().unwrap_or_default();
     for (&order, poles) in orders.iter().zip(all) {
         let mut runs = Vec::with_capacity(poles.len());
         let mut chains = Vec::with_capacity(poles.len());
-        for &s in &poles {
+        for &s in poles {
             let matched = prev.iter().enumerate().filter(|(_, q)| q.im > 0.0).find(|(_, q)| ((q.im - s.im) / s.im).abs() <= 0.01 && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002);
             let run = matched.map_or(0, |(j, _)| run_prev[j] + 1);
             let mut chain = matched.map_or_else(Vec::new, |(j, _)| chain_prev[j].clone());
@@ -209,7 +258,7 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
                 diagram.push(DiagramPole { order, frequency: s.im, damping_ratio: zeta(s), stable: run > 0 });
             }
         }
-        prev = poles;
+        prev = poles.clone();
         run_prev = runs.clone();
         chain_prev = chains.clone();
         last = Some((order, runs));
@@ -217,25 +266,16 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     let chains = chain_prev;
     let (order, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
     // The highest order again, with the modal amplitudes (the same realization: same poles).
-    let id = match &blocks {
-        None => sysid::era_shaped(&data, dt, order, Some(block_rows))?,
-        Some(_) => {
-            let poles = last_poles;
-            let z: Vec<C64> = poles.iter().map(|s| (s * dt).exp()).collect();
-            sysid::Identified { amplitudes: sysid::amplitudes(&data, &z), poles, singular_values: Vec::new(), dt }
-        }
-    };
+    let id = sysid::era_shaped(data, dt, order, Some(block_rows))?;
     if id.poles.len() != runs.len() {
         return Err(NumericError::Other("identify: the realization changed between runs".into()));
     }
     // Amplitudes relative to the strongest stable oscillatory pole (a spurious pole of an
     // ill-conditioned fit can carry any amplitude).
-    // A stationary (turbulence) response comes from a stable system: a growing pole of NExT is
-    // noise.
-    let stable = |i: usize| id.poles[i].im > 0.0 && runs[i] + 1 >= MIN_STABLE && (blocks.is_none() || id.poles[i].re < 0.0);
+    let stable = |i: usize| id.poles[i].im > 0.0 && runs[i] + 1 >= MIN_STABLE;
     let top = (0..id.poles.len()).filter(|&i| stable(i)).map(|i| id.amplitudes[i]).filter(|a| a.is_finite()).fold(0.0, f64::max);
     let z: Vec<C64> = id.poles.iter().map(|s| (s * dt).exp()).collect();
-    let shapes = shapes(&data, &z);
+    let shapes = shapes(data, &z);
     let mut modes: Vec<IdMode> = id
         .poles
         .iter()
@@ -252,10 +292,106 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
             amplitude: id.amplitudes[i] / top,
             shape: shapes[i].clone(),
             segments: None,
+            floor: None,
         })
         .collect();
     modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
-    Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram })
+    Ok((modes, diagram))
+}
+
+/// Relative frequency and damping-ratio tolerances of [`cluster_modes`].
+const CLUSTER_FREQUENCY: f64 = 0.02;
+const CLUSTER_DAMPING: f64 = 0.3;
+
+/// NExT's selection. On a turbulence record a physical pole moves with the model order by about
+/// its own statistical scatter (1-3 % in frequency on 120 s), more than [`chain_modes`]' 1 %,
+/// while noise poles scatter widely; so the poles of all orders are clustered. Candidates are
+/// oscillatory, decaying (a stationary response comes from a stable system) and zeta < 0.6. The
+/// pole with the most orders holding a candidate within 2 % in frequency and 0.3 zeta + 0.005 in
+/// damping ratio seeds a cluster of itself and the nearest such pole of each other order; they
+/// leave the pool, and so on. A cluster over at least half the orders (and [`MIN_STABLE`]) is a
+/// mode: the medians of its frequencies and damping ratios, its scatter the spread.
+fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], modes: &[Vec<(C64, Vec<C64>)>], record_s: f64) -> (Vec<IdMode>, Vec<DiagramPole>) {
+    let all: Vec<Vec<C64>> = modes.iter().map(|o| o.iter().map(|(s, _)| *s).collect()).collect();
+    let all = &all[..];
+    let candidate = |s: &C64| s.im > 0.0 && s.re < 0.0 && zeta(*s) < 0.6;
+    let mut pool: Vec<(usize, usize)> = all.iter().enumerate().flat_map(|(k, ps)| ps.iter().enumerate().filter(|(_, s)| candidate(s)).map(move |(i, _)| (k, i))).collect();
+    let near = |a: C64, b: C64| ((b.im - a.im) / a.im).abs() <= CLUSTER_FREQUENCY && (zeta(b) - zeta(a)).abs() <= CLUSTER_DAMPING * zeta(a) + 0.005;
+    let members_of = |pool: &[(usize, usize)], seed: (usize, usize)| {
+        let s = all[seed.0][seed.1];
+        let mut best: Vec<Option<(usize, usize)>> = vec![None; all.len()];
+        best[seed.0] = Some(seed);
+        for &(k, i) in pool {
+            let q = all[k][i];
+            if k != seed.0 && near(s, q) && best[k].is_none_or(|(_, j)| (q - s).norm() < (all[k][j] - s).norm()) {
+                best[k] = Some((k, i));
+            }
+        }
+        best.into_iter().flatten().collect::<Vec<_>>()
+    };
+    let needed = MIN_STABLE.max(orders.len().div_ceil(2));
+    let mut clusters: Vec<Vec<(usize, usize)>> = Vec::new();
+    while !pool.is_empty() {
+        let Some(members) = pool.iter().map(|&seed| members_of(&pool, seed)).max_by_key(|m| m.len()) else { break };
+        pool.retain(|x| !members.contains(x));
+        if members.len() >= needed {
+            clusters.push(members);
+        }
+    }
+    let diagram = orders
+        .iter()
+        .enumerate()
+        .flat_map(|(k, &order)| {
+            let clusters = &clusters;
+            all[k].iter().enumerate().filter(|(_, s)| s.im > 0.0).map(move |(i, s)| DiagramPole { order, frequency: s.im, damping_ratio: zeta(*s), stable: clusters.iter().any(|c| c.contains(&(k, i))) })
+        })
+        .collect();
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        let n = v.len();
+        if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+    };
+    let poles: Vec<(C64, Vec<C64>)> = clusters
+        .iter()
+        .map(|c| {
+            let members: Vec<C64> = c.iter().map(|&(k, i)| all[k][i]).collect();
+            let (wd, z) = (median(members.iter().map(|s| s.im).collect()), median(members.iter().map(|&s| zeta(s)).collect()));
+            let wn = wd / (1.0 - z * z).max(1e-12).sqrt();
+            (C64::new(-z * wn, wd), members)
+        })
+        .collect();
+    if poles.is_empty() {
+        return (Vec::new(), diagram);
+    }
+    // Amplitudes: one least-squares fit of the correlations by the modes' poles (and conjugates)
+    // and the real poles of the highest order (the turbulence filter's, the slow rigid-body
+    // ones), so the modes need not share a realization. Shapes: the realization's C psi of the
+    // member of the highest order.
+    let mut z: Vec<C64> = poles.iter().flat_map(|(s, _)| [(s * dt).exp(), (s.conj() * dt).exp()]).collect();
+    z.extend(all.last().into_iter().flatten().filter(|s| s.im == 0.0 && s.re < 0.0).map(|s| (s * dt).exp()));
+    let amplitudes = sysid::amplitudes(data, &z);
+    let shape_of = |c: &[(usize, usize)]| c.iter().max_by_key(|(k, _)| *k).map_or_else(Vec::new, |&(k, i)| normalized(&modes[k][i].1));
+    let top = (0..poles.len()).map(|m| amplitudes[2 * m]).filter(|a| a.is_finite()).fold(0.0, f64::max);
+    let mut modes: Vec<IdMode> = poles
+        .iter()
+        .enumerate()
+        .filter(|(m, _)| amplitudes[2 * m] >= 0.01 * top)
+        .map(|(m, (s, members))| IdMode {
+            sigma: s.re,
+            frequency: s.im,
+            frequency_hz: s.im / (2.0 * std::f64::consts::PI),
+            damping_ratio: zeta(*s),
+            stable_orders: members.len(),
+            frequency_spread: spread(members, |p| p.im),
+            damping_spread: spread(members, zeta),
+            amplitude: amplitudes[2 * m] / top,
+            shape: shape_of(&clusters[m]),
+            segments: None,
+            floor: Some(((zeta(*s) * s.norm() / record_s).sqrt(), (zeta(*s) / (s.norm() * record_s)).sqrt())),
+        })
+        .collect();
+    modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    (modes, diagram)
 }
 
 /// [`identify`] on the whole record, then again on each of `k` (>= 2) consecutive equal segments
@@ -315,19 +451,22 @@ fn spread(chain: &[C64], f: impl Fn(C64) -> f64) -> f64 {
 }
 
 /// Shapes over the channels: least-squares coefficients of y_k = sum_i c_i z_i^k over the
-/// window, per pole the channels' (|c|, arg c) with the largest |c| = 1 at 0 deg.
+/// window, per pole the channels' [`normalized`] c.
 fn shapes(data: &[Vec<f64>], z: &[C64]) -> Vec<Vec<(f64, f64)>> {
-    let (n, p, m) = (data.len(), data[0].len(), z.len());
+    let (n, p, m) = (data.len(), data.first().map_or(0, Vec::len), z.len());
+    if n == 0 || p == 0 || m == 0 {
+        return vec![vec![(0.0, 0.0); p]; m];
+    }
     let v = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
     let y = DMatrix::from_fn(n, p, |k, c| C64::new(data[k][c], 0.0));
     let Ok(c) = v.svd(true, true).solve(&y, 1e-14) else {
         return vec![vec![(0.0, 0.0); p]; m];
     };
-    (0..m)
-        .map(|i| {
-            let row: Vec<C64> = (0..p).map(|ch| c[(i, ch)]).collect();
-            let big = row.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(C64::new(1.0, 0.0));
-            row.iter().map(|x| if big.norm() > 0.0 { let r = x / big; (r.norm(), r.arg().to_degrees()) } else { (0.0, 0.0) }).collect()
-        })
-        .collect()
+    (0..m).map(|i| normalized(&(0..p).map(|ch| c[(i, ch)]).collect::<Vec<_>>())).collect()
+}
+
+/// A shape as (|.|, phase deg) with its largest entry 1 at 0 deg.
+fn normalized(row: &[C64]) -> Vec<(f64, f64)> {
+    let big = row.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(C64::new(1.0, 0.0));
+    row.iter().map(|x| if big.norm() > 0.0 { let r = x / big; (r.norm(), r.arg().to_degrees()) } else { (0.0, 0.0) }).collect()
 }

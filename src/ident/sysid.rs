@@ -63,7 +63,7 @@ fn era_inner(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usi
             outputs[blk + j + shift][ch] * scale[ch]
         })
     };
-    let (ad, sv) = balanced(h(0), &h(1), order)?;
+    let (ad, sv, _) = balanced(h(0), &h(1), order, 0)?;
     let z = ad.complex_eigenvalues();
     let amplitudes = if with_amplitudes { modal_amplitudes(outputs, &scale, &z.iter().copied().collect::<Vec<_>>()) } else { Vec::new() };
     let poles = z.iter().map(|z| continuous(*z, dt)).collect();
@@ -73,7 +73,8 @@ fn era_inner(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usi
 /// The balanced realization A_d = S^-1/2 U^T H1 V S^-1/2 from the SVD of H0, of order at most
 /// `order` and the numerical rank of H0 (singular values above 1e-13 of the largest), with the
 /// singular values in decreasing order.
-fn balanced(h0: DMatrix<f64>, h1: &DMatrix<f64>, order: usize) -> Result<(DMatrix<f64>, Vec<f64>), NumericError> {
+/// Also the first `c_rows` rows of the observability matrix U S^1/2: the output matrix C.
+fn balanced(h0: DMatrix<f64>, h1: &DMatrix<f64>, order: usize, c_rows: usize) -> Result<(DMatrix<f64>, Vec<f64>, DMatrix<f64>), NumericError> {
     let (rows, cols) = h0.shape();
     let svd = h0.svd(true, true);
     let (u, vt) = (svd.u.ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?, svd.v_t.ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?);
@@ -88,7 +89,8 @@ fn balanced(h0: DMatrix<f64>, h1: &DMatrix<f64>, order: usize) -> Result<(DMatri
     let un = DMatrix::from_fn(rows, order, |i, j| u[(i, idx[j])]);
     let vn = DMatrix::from_fn(cols, order, |i, j| vt[(idx[j], i)]);
     let s_inv_sqrt = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(order, sv[..order].iter().map(|s| 1.0 / s.sqrt())));
-    Ok((&s_inv_sqrt * un.transpose() * h1 * &vn * &s_inv_sqrt, sv))
+    let c = DMatrix::from_fn(c_rows.min(rows), order, |i, j| un[(i, j)] * sv[j].sqrt());
+    Ok((&s_inv_sqrt * un.transpose() * h1 * &vn * &s_inv_sqrt, sv, c))
 }
 
 /// s = ln(z) / dt, a real pole kept exactly real.
@@ -105,8 +107,9 @@ fn continuous(z: Complex<f64>, dt: f64) -> C64 {
 /// matrix of rank n, which is what ERA assumes.
 ///
 /// One SVD serves every order in `orders` (a realization of order n truncates it to its n
-/// largest singular values): the poles per order, in the order given.
-pub fn era_blocks_poles(blocks: &[DMatrix<f64>], dt: f64, orders: &[usize], block_rows: usize) -> Result<Vec<Vec<C64>>, NumericError> {
+/// largest singular values): per order, in the order given, each pole with its mode shape over
+/// the p response channels, C psi (psi the eigenvector of A), in the channels' own units.
+pub fn era_blocks_modes(blocks: &[DMatrix<f64>], dt: f64, orders: &[usize], block_rows: usize) -> Result<Vec<Vec<(C64, Vec<C64>)>>, NumericError> {
     let order = orders.iter().copied().max().unwrap_or(0);
     let n = blocks.len();
     let (p, m) = blocks.first().map_or((0, 0), |b| b.shape());
@@ -130,13 +133,23 @@ pub fn era_blocks_poles(blocks: &[DMatrix<f64>], dt: f64, orders: &[usize], bloc
     };
     let (sr, sc) = (rms(m, true), rms(p, false));
     let h = |shift: usize| DMatrix::from_fn(br * p, bc * m, |i, j| blocks[i / p + j / m + shift][(i % p, j % m)] * sr[i % p] * sc[j % m]);
-    let (full, _) = balanced(h(0), &h(1), order)?;
+    let (full, _, c) = balanced(h(0), &h(1), order, p)?;
     let top = full.nrows();
     Ok(orders
         .iter()
         .map(|&o| {
             let o = o.min(top);
-            full.view((0, 0), (o, o)).clone_owned().complex_eigenvalues().iter().map(|z| continuous(*z, dt)).collect()
+            let a = full.view((0, 0), (o, o)).clone_owned();
+            a.complex_eigenvalues()
+                .iter()
+                .map(|z| {
+                    let shape = super::general::eigenvector(&a, *z).map_or_else(
+                        || vec![C64::new(0.0, 0.0); p],
+                        |psi| (0..p).map(|i| (0..o).map(|j| psi[j] * c[(i, j)]).sum::<C64>() / if sr[i] > 0.0 { sr[i] } else { 1.0 }).collect(),
+                    );
+                    (continuous(*z, dt), shape)
+                })
+                .collect()
         })
         .collect())
 }
@@ -162,6 +175,9 @@ fn channel_scales(outputs: &[Vec<f64>]) -> Vec<f64> {
 /// Least-squares amplitudes of discrete poles z_i in the scaled outputs.
 fn modal_amplitudes(outputs: &[Vec<f64>], scale: &[f64], z: &[C64]) -> Vec<f64> {
     let (n, p, m) = (outputs.len(), scale.len(), z.len());
+    if n == 0 || p == 0 || m == 0 {
+        return vec![f64::NAN; m];
+    }
     let v = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
     let y = DMatrix::from_fn(n, p, |k, c| C64::new(outputs[k][c] * scale[c], 0.0));
     let Ok(c) = v.clone().svd(true, true).solve(&y, 1e-14) else {
@@ -194,11 +210,15 @@ mod tests {
                 DMatrix::from_fn(2, 2, |i, j| 2.0 * (c[i][0] * a * x[0][j] + c[i][1] * b * x[1][j]).re)
             })
             .collect();
-        let all = era_blocks_poles(&blocks, dt, &[2, 4], 30).unwrap();
+        let all = era_blocks_modes(&blocks, dt, &[2, 4], 30).unwrap();
         assert_eq!(all[0].len(), 2);
-        for s in [s1, s2, s1.conj(), s2.conj()] {
-            let best = all[1].iter().map(|p| (p - s).norm() / s.norm()).fold(f64::INFINITY, f64::min);
+        for (k, s) in [s1, s2, s1.conj(), s2.conj()].into_iter().enumerate() {
+            let (best, shape) = all[1].iter().map(|(p, sh)| ((p - s).norm() / s.norm(), sh)).min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
             assert!(best < 1e-8, "{s}: {best:e} in {:?}", all[1]);
+            // The shape is column k % 2 of c (its conjugate for s*), up to a complex factor.
+            let want: Vec<C64> = (0..2).map(|i| if k < 2 { c[i][k % 2] } else { c[i][k % 2].conj() }).collect();
+            let ratio = shape[0] / want[0];
+            assert!((shape[1] / ratio - want[1]).norm() < 1e-6, "{s}: shape {shape:?} vs {want:?}");
         }
     }
 
