@@ -627,8 +627,13 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
         id.window,
         if id.method == crate::ident::modal::Method::Era { "samples" } else { "lags" }
     );
+    if let Some(note) = &id.note {
+        let _ = writeln!(s, "{note}");
+    }
     if id.modes.is_empty() {
-        s.push_str("no mode stayed stable over the orders of the stabilization diagram\n");
+        if id.note.is_none() {
+            s.push_str("no mode stayed stable over the orders of the stabilization diagram\n");
+        }
         return s;
     }
     let _ = writeln!(s, "{:>12} {:>9} {:>10} {:>9} {:>10} {:>12} {:>7} {:>9}  shape |.|@deg", "omega rad/s", "+-", "zeta", "+-", "f Hz", "sigma 1/s", "stable", "amplitude");

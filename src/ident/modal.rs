@@ -118,6 +118,8 @@ pub struct Identification {
     pub window: usize,
     pub modes: Vec<IdMode>,
     pub diagram: Vec<DiagramPole>,
+    /// Why there are no modes, when the data say so before any fit.
+    pub note: Option<String>,
 }
 
 fn zeta(s: C64) -> f64 {
@@ -158,7 +160,10 @@ fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
 /// from N samples scatters by ~1/sqrt(N) times the correlation's own spread, whatever the
 /// lag); the window ends where e stays below 2.5 x that floor for the next 5 % of the lags.
 /// Past it, Hankel columns are noise: they widen the scatter without adding signal.
-fn auto_lags(r: &[Vec<f64>]) -> usize {
+/// Also the peak of e over the first 5 lags in units of that floor: below [`MIN_SIGNAL`] the
+/// record is noise to the correlations (poles fitted to it would be consistent over orders, as
+/// they fit the same noise, yet mean nothing).
+fn auto_lags(r: &[Vec<f64>]) -> (usize, f64) {
     let n = r.len();
     let p = (r[0].len() as f64).sqrt().round() as usize;
     let d: Vec<f64> = (0..p).map(|i| r[0][i * p + i].max(f64::MIN_POSITIVE).sqrt()).collect();
@@ -170,8 +175,12 @@ fn auto_lags(r: &[Vec<f64>]) -> usize {
     tail.sort_by(f64::total_cmp);
     let floor = tail[tail.len() / 2];
     let span = (n / 20).max(1);
-    (1..n / 2).find(|&tau| e[tau..(tau + span).min(n)].iter().all(|&v| v < 2.5 * floor)).unwrap_or(n / 2)
+    let lags = (1..n / 2).find(|&tau| e[tau..(tau + span).min(n)].iter().all(|&v| v < 2.5 * floor)).unwrap_or(n / 2);
+    (lags, e[1..n.min(6)].iter().copied().fold(0.0, f64::max) / floor.max(f64::MIN_POSITIVE))
 }
+
+/// The least correlation peak, in noise floors, NExT identifies from.
+pub const MIN_SIGNAL: f64 = 5.0;
 
 /// Identifies the modes of `rec`.
 pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericError> {
@@ -191,15 +200,23 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
         Method::NextEra => {
             let p = rows[0].len();
             let shortest = ((2 * max_order).div_ceil(p) + 10) + 2 * max_order + 4;
-            let mut r = match opts.window {
-                Some(w) => correlations(&rows, w.min(rows.len() / 4) + 1),
-                None => {
-                    let mut r = correlations(&rows, (rows.len() / 8).min(MAX_AUTO_LAGS) + 1);
-                    let lags = auto_lags(&r).max(shortest).min(r.len() - 1);
-                    r.truncate(lags + 1);
-                    r
-                }
-            };
+            let long = (rows.len() / 8).min(MAX_AUTO_LAGS);
+            let mut r = correlations(&rows, long.max(opts.window.map_or(0, |w| w.min(rows.len() / 4))) + 1);
+            let (auto, signal) = auto_lags(&r[..long + 1]);
+            if signal < MIN_SIGNAL {
+                return Ok(Identification {
+                    method: opts.method,
+                    channels: rec.names.clone(),
+                    dt,
+                    decimated: k,
+                    window: 0,
+                    modes: Vec::new(),
+                    diagram: Vec::new(),
+                    note: Some(format!("the correlations are at their estimation noise from the first lags (peak {signal:.1}x the noise floor, {MIN_SIGNAL}x needed): no response to identify")),
+                });
+            }
+            let lags = opts.window.map_or(auto.max(shortest), |w| w.min(rows.len() / 4)).min(r.len() - 1);
+            r.truncate(lags + 1);
             // From lag 1: R(0) carries the sensors' (white) noise variance, which is no free
             // response of the system.
             r.remove(0);
@@ -229,7 +246,7 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
         }
         Some(b) => cluster_modes(&data, dt, &orders, &sysid::era_blocks_modes(b, dt, &orders, block_rows)?, rows.len() as f64 * dt),
     };
-    Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram })
+    Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram, note: None })
 }
 
 /// ERA's selection: a pole is stable at an order when the order below has one within 1 % in
@@ -469,4 +486,25 @@ fn shapes(data: &[Vec<f64>], z: &[C64]) -> Vec<Vec<(f64, f64)>> {
 fn normalized(row: &[C64]) -> Vec<(f64, f64)> {
     let big = row.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(C64::new(1.0, 0.0));
     row.iter().map(|x| if big.norm() > 0.0 { let r = x / big; (r.norm(), r.arg().to_degrees()) } else { (0.0, 0.0) }).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal};
+
+    /// White noise has no mode: NExT-ERA says so (the correlations are at their noise floor)
+    /// instead of fitting consistent poles to the noise, or panicking in the fit of no poles.
+    #[test]
+    fn regress_next_era_on_white_noise_returns_without_panic() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let normal = Normal::new(0.0, 1.0).unwrap();
+        for seed in 0..4 {
+            let rows: Vec<Vec<f64>> = (0..6000 + 1000 * seed).map(|_| vec![normal.sample(&mut rng), normal.sample(&mut rng)]).collect();
+            let rec = Record { names: vec!["a".into(), "b".into()], dt: 0.01, t0: 0.0, rows };
+            let id = identify(&rec, &Options { method: Method::NextEra, ..Options::default() }).unwrap();
+            assert!(id.modes.is_empty() && id.note.is_some(), "{:?}", id.modes);
+        }
+    }
 }
