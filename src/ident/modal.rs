@@ -237,12 +237,14 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
         return Err(NumericError::Other(format!("identify: {} samples in the window, need at least {} for order {max_order}", data.len(), block_rows + 2 * max_order + 4)));
     }
     // The realizations of every order in parallel (one SVD each), then the bookkeeping in order.
-    use rayon::prelude::*;
     let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
     let (modes, diagram) = match &blocks {
         None => {
-            let all: Vec<Vec<C64>> = orders.par_iter().map(|&o| sysid::era_poles(&data, dt, o, Some(block_rows))).collect::<Result<_, _>>()?;
-            chain_modes(&data, dt, &orders, &all, block_rows)?
+            // One block Hankel (p x 1 Markov parameters) and one SVD for every order: each
+            // order's balanced realization is a truncation of the largest.
+            let single: Vec<DMatrix<f64>> = data.iter().map(|v| DMatrix::from_column_slice(v.len(), 1, v)).collect();
+            let all: Vec<Vec<C64>> = sysid::era_blocks_modes(&single, dt, &orders, block_rows)?.into_iter().map(|o| o.into_iter().map(|(s, _)| s).collect()).collect();
+            chain_modes(&data, dt, &orders, &all)?
         }
         Some(b) => cluster_modes(&data, dt, &orders, &sysid::era_blocks_modes(b, dt, &orders, block_rows)?, rows.len() as f64 * dt),
     };
@@ -253,7 +255,7 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
 /// frequency and 5 % (+ 0.002) in damping ratio; the modes are the poles of the highest order
 /// stable over the last [`MIN_STABLE`] orders, with at least 1 % of the largest amplitude. A free
 /// decay's poles barely move with the order, so this is tight and exact.
-fn chain_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], all: &[Vec<C64>], block_rows: usize) -> Result<(Vec<IdMode>, Vec<DiagramPole>), NumericError> {
+fn chain_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], all: &[Vec<C64>]) -> Result<(Vec<IdMode>, Vec<DiagramPole>), NumericError> {
     let mut diagram = Vec::new();
     let mut prev: Vec<C64> = Vec::new();
     // Per pole of the current order: how many orders in a row it has been stable, and the poles
@@ -281,17 +283,15 @@ fn chain_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], all: &[Vec<C64>], b
         last = Some((order, runs));
     }
     let chains = chain_prev;
-    let (order, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
-    // The highest order again, with the modal amplitudes (the same realization: same poles).
-    let id = sysid::era_shaped(data, dt, order, Some(block_rows))?;
-    if id.poles.len() != runs.len() {
-        return Err(NumericError::Other("identify: the realization changed between runs".into()));
-    }
+    let (_, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
+    // The highest order's poles with their modal amplitudes.
+    let poles = all.last().cloned().unwrap_or_default();
+    let z: Vec<C64> = poles.iter().map(|s| (s * dt).exp()).collect();
+    let id = sysid::Identified { amplitudes: sysid::amplitudes(data, &z), poles, singular_values: Vec::new(), dt };
     // Amplitudes relative to the strongest stable oscillatory pole (a spurious pole of an
     // ill-conditioned fit can carry any amplitude).
     let stable = |i: usize| id.poles[i].im > 0.0 && runs[i] + 1 >= MIN_STABLE;
     let top = (0..id.poles.len()).filter(|&i| stable(i)).map(|i| id.amplitudes[i]).filter(|a| a.is_finite()).fold(0.0, f64::max);
-    let z: Vec<C64> = id.poles.iter().map(|s| (s * dt).exp()).collect();
     let shapes = shapes(data, &z);
     let mut modes: Vec<IdMode> = id
         .poles

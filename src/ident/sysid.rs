@@ -34,12 +34,6 @@ pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Optio
     era_inner(outputs, dt, order, block_rows, true)
 }
 
-/// [`era_shaped`] without the modal amplitudes (their least-squares fit over the window costs
-/// more than the realization; a stabilization diagram needs them at one order only).
-pub fn era_poles(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>) -> Result<Vec<C64>, NumericError> {
-    Ok(era_inner(outputs, dt, order, block_rows, false)?.poles)
-}
-
 fn era_inner(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>, with_amplitudes: bool) -> Result<Identified, NumericError> {
     let n = outputs.len();
     let p = outputs.first().map_or(0, |v| v.len());
