@@ -278,16 +278,21 @@ enum Command {
         #[command(flatten)]
         rerun: RerunArgs,
     },
-    /// A simulated subcritical flight-test programme: free decays with sensor noise at each
-    /// speed, ERA, damping against speed, and the flutter speed predicted from them
+    /// A simulated subcritical flight-test programme: free decays (ERA) or turbulence responses
+    /// (NExT-ERA) with sensor noise at each speed, damping against speed, and the flutter speed
+    /// predicted from them
     FlightTest {
         scenario: PathBuf,
         /// Test speeds V / V_ref (V_DC for the paper aircraft), at least 3
         #[arg(long, value_delimiter = ',', required = true)]
         speeds: Vec<f64>,
-        /// Run length at each speed [s]
-        #[arg(long, default_value_t = 10.0)]
-        duration: f64,
+        /// Run length at each speed [s] (default 10, or 120 with --turbulence)
+        #[arg(long)]
+        duration: Option<f64>,
+        /// Fly Dryden turbulence of this RMS [ft/s | m/s] from rest instead of free decays, and
+        /// identify output-only (NExT-ERA)
+        #[arg(long, value_name = "SIGMA")]
+        turbulence: Option<f64>,
         /// Gaussian sensor noise relative to each channel's RMS (0 ..= 1)
         #[arg(long, default_value_t = 0.02)]
         noise: f64,
@@ -925,17 +930,21 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&text)?;
             }
         }
-        Command::FlightTest { scenario, speeds, duration, noise, seed, plot, json } => {
+        Command::FlightTest { scenario, speeds, duration, turbulence, noise, seed, plot, json } => {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
             if speeds.len() < 3 || speeds.iter().any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0)) {
                 return Err(Error::Usage(format!("--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}")).into());
             }
+            let duration = duration.unwrap_or(if turbulence.is_some() { 120.0 } else { 10.0 });
             check_number("--duration", duration, 0.5, 3600.0)?;
+            if let Some(sigma) = turbulence {
+                check_number("--turbulence", sigma, 1e-9, 1e4)?;
+            }
             check_number("--noise", noise, 0.0, 1.0)?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
-            let p = flexfly::ident::flight_test::run(&template, &flexfly::ident::flight_test::Options { speeds, duration_s: duration, noise, seed })?;
+            let p = flexfly::ident::flight_test::run(&template, &flexfly::ident::flight_test::Options { speeds, duration_s: duration, turbulence, noise, seed })?;
             if let Some(path) = &plot {
                 flexfly::plot::flight_test(&p, path)?;
             }

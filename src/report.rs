@@ -670,7 +670,10 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
 
 pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
     use std::fmt::Write as _;
-    let mut s = format!("{}: subcritical flight test (free decays, ERA)\n", p.scenario);
+    let mut s = match p.turbulence {
+        None => format!("{}: subcritical flight test ({} s free decays, ERA)\n", p.scenario, p.duration_s),
+        Some(sigma) => format!("{}: subcritical flight test ({} s of Dryden turbulence, sigma {sigma}, NExT-ERA)\n", p.scenario, p.duration_s),
+    };
     let _ = writeln!(s, "{:>8}  {:>10} {:>10} {:>10} {:>10} {:>10}", "V/V_ref", "mode", "omega", "zeta", "eigen zeta", "sigma");
     for pt in &p.points {
         for (label, m, ez, _) in &pt.modes {
@@ -678,13 +681,18 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
         }
     }
     let v = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
+    let sd = |x: Option<f64>| x.map_or_else(String::new, |v| format!(" +- {v:.4}"));
     let err = |x: Option<f64>| match (x, p.eigen) {
         (Some(a), Some(b)) => format!(" ({:+.2}% against the eigen value)", 100.0 * (a - b) / b),
         _ => String::new(),
     };
     let _ = writeln!(s, "flutter speed V_F / V_ref predicted from the test points ({} and {}):", p.modes[0], p.modes[1]);
-    let _ = writeln!(s, "  damping extrapolation (sigma of {} quadratic in V): {}{}", p.modes[0], v(p.damping_extrapolation), err(p.damping_extrapolation));
-    let _ = writeln!(s, "  Zimmerman-Weissenburger flutter margin (quadratic in q): {}{}", v(p.flutter_margin), err(p.flutter_margin));
+    let fit = |d: Option<usize>| if d == Some(1) { "linear (the quadratic has no root)" } else { "quadratic" };
+    let _ = writeln!(s, "  damping extrapolation (sigma of {} {} in V): {}{}{}", p.modes[0], fit(p.damping_extrapolation_degree), v(p.damping_extrapolation), sd(p.damping_extrapolation_sd), err(p.damping_extrapolation));
+    let _ = writeln!(s, "  Zimmerman-Weissenburger flutter margin ({} in q): {}{}{}", fit(p.flutter_margin_degree), v(p.flutter_margin), sd(p.flutter_margin_sd), err(p.flutter_margin));
+    if p.damping_extrapolation_sd.is_some() || p.flutter_margin_sd.is_some() {
+        s.push_str("  +-: one standard deviation from the fit's residuals (delta method)\n");
+    }
     let _ = writeln!(s, "  eigen analysis: {}", v(p.eigen));
     s
 }

@@ -1,5 +1,5 @@
-//! A simulated subcritical flight-test programme: at each speed a free decay with sensor noise,
-//! ERA, the modes' damping; the flutter speed predicted from those points alone, by damping
+//! A simulated subcritical flight-test programme: at each speed a free decay (ERA) or a
+//! turbulence response (NExT-ERA) with sensor noise, the modes' damping; the flutter speed predicted from those points alone, by damping
 //! extrapolation and by the Zimmerman-Weissenburger flutter margin, against the eigen answer.
 //!
 //! Flutter margin of two modes s_k = b_k +- i w_k (b_k < 0 stable), Zimmerman & Weissenburger
@@ -20,13 +20,17 @@ use crate::error::Error;
 use crate::model::Aeroelastic;
 use crate::scenario::{Scenario, Template};
 
-/// Settings; `Default`: 10 s runs from the scenario's initial state, 2% noise, seed 1.
+/// Settings; `Default`: 10 s free decays from the scenario's initial state, 2% noise, seed 1.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Options {
     /// Test speeds V / V_ref.
     pub speeds: Vec<f64>,
-    /// Run length [s], default 10.
+    /// Run length [s], default 10 (a free decay; 120 is a turbulence record's usual length).
     pub duration_s: f64,
+    /// Instead of free decays: Dryden turbulence of this RMS [ft/s | m/s] (L = 1750 ft, 533.4 m;
+    /// seed `seed` + the point's index) from rest, identified output-only by NExT-ERA on pitch
+    /// and tip deflection (plunge drifts under turbulence); a model file's every output.
+    pub turbulence: Option<f64>,
     /// Gaussian sensor noise, relative to each channel's RMS, default 0.02.
     pub noise: f64,
     pub seed: u64,
@@ -34,7 +38,7 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { speeds: vec![], duration_s: 10.0, noise: 0.02, seed: 1 }
+        Options { speeds: vec![], duration_s: 10.0, turbulence: None, noise: 0.02, seed: 1 }
     }
 }
 
@@ -50,13 +54,25 @@ pub struct TestPoint {
 #[derive(Debug, Clone, Serialize)]
 pub struct Programme {
     pub scenario: String,
+    /// The runs' Dryden turbulence RMS [ft/s | m/s] (NExT-ERA), or None: free decays (ERA).
+    pub turbulence: Option<f64>,
+    /// Run length [s].
+    pub duration_s: f64,
     pub points: Vec<TestPoint>,
     /// The two modes of the flutter margin (the least damped at the last point and its partner).
     pub modes: [String; 2],
     /// V_F / V_ref from extrapolating the critical mode's decay rate (quadratic in V) to zero.
     pub damping_extrapolation: Option<f64>,
+    /// Its standard deviation from the fit's residuals (delta method; 4 points or more).
+    pub damping_extrapolation_sd: Option<f64>,
+    /// The fit's degree: 2, or 1 where the quadratic has no root past the last point.
+    pub damping_extrapolation_degree: Option<usize>,
     /// V_F / V_ref from the flutter margin (quadratic in q = V^2) reaching zero.
     pub flutter_margin: Option<f64>,
+    /// Its standard deviation, likewise.
+    pub flutter_margin_sd: Option<f64>,
+    /// The fit's degree in q, likewise.
+    pub flutter_margin_degree: Option<usize>,
     /// The eigen analysis' V_F / V_ref.
     pub eigen: Option<f64>,
     /// The two modes' eigenvalues over the tested range and beyond: (V / V_ref, label, zeta, omega).
@@ -75,20 +91,19 @@ pub fn flutter_margin(m1: (f64, f64), m2: (f64, f64)) -> f64 {
     a * a + 4.0 * b1 * b2 * (sw + 2.0 * bm * bm) - c * c
 }
 
-/// Least-squares quadratic y = c0 + c1 x + c2 x^2.
-fn quadratic_fit(xs: &[f64], ys: &[f64]) -> Option<[f64; 3]> {
-    if xs.len() < 3 {
+/// Least-squares polynomial y = c0 + c1 x + c2 x^2 of `degree` 1 (c2 = 0) or 2.
+fn poly_fit(xs: &[f64], ys: &[f64], degree: usize) -> Option<[f64; 3]> {
+    if xs.len() <= degree {
         return None;
     }
-    let a = nalgebra::DMatrix::from_fn(xs.len(), 3, |i, j| xs[i].powi(j as i32));
+    let a = nalgebra::DMatrix::from_fn(xs.len(), degree + 1, |i, j| xs[i].powi(j as i32));
     let b = nalgebra::DVector::from_column_slice(ys);
     let c = a.svd(true, true).solve(&b, 1e-14).ok()?;
-    Some([c[0], c[1], c[2]])
+    Some([c[0], c[1], if degree == 2 { c[2] } else { 0.0 }])
 }
 
-/// The least-squares quadratic's smallest root above `x_min`.
-fn quadratic_root(xs: &[f64], ys: &[f64], x_min: f64) -> Option<f64> {
-    let [c0, c1, c2] = quadratic_fit(xs, ys)?;
+/// The polynomial's smallest real root above `x_min`.
+fn smallest_root([c0, c1, c2]: [f64; 3], x_min: f64) -> Option<f64> {
     let roots: Vec<f64> = if c2.abs() < 1e-14 * (c1.abs() + c0.abs()) {
         vec![-c0 / c1]
     } else {
@@ -101,6 +116,34 @@ fn quadratic_root(xs: &[f64], ys: &[f64], x_min: f64) -> Option<f64> {
     roots.into_iter().filter(|r| r.is_finite() && *r > x_min).min_by(f64::total_cmp)
 }
 
+/// The standard deviation of the root `x` of the least-squares polynomial through (xs, ys), by
+/// the delta method: the coefficients' covariance s^2 (A^T A)^-1 from the residuals (n - degree
+/// - 1 degrees of freedom, at least 1), and dx/dc_j = -x^j / p'(x).
+fn root_sd(xs: &[f64], ys: &[f64], x: f64, degree: usize) -> Option<f64> {
+    let (n, m) = (xs.len(), degree + 1);
+    if n <= m {
+        return None;
+    }
+    let [c0, c1, c2] = poly_fit(xs, ys, degree)?;
+    let rss: f64 = xs.iter().zip(ys).map(|(&xi, &yi)| (yi - c0 - c1 * xi - c2 * xi * xi).powi(2)).sum();
+    let a = nalgebra::DMatrix::from_fn(n, m, |i, j| xs[i].powi(j as i32));
+    let cov = (a.transpose() * &a).try_inverse()? * (rss / (n - m) as f64);
+    let g = nalgebra::DVector::from_fn(m, |j, _| x.powi(j as i32)) / -(c1 + 2.0 * c2 * x);
+    let var = (g.transpose() * cov * &g)[(0, 0)];
+    (var.is_finite() && var >= 0.0).then(|| var.sqrt())
+}
+
+/// An extrapolation to zero: the least-squares quadratic's smallest root above `x_min`, or, if
+/// it has none (noisy points can bend it away from zero), the least-squares line's. The root,
+/// its standard deviation, the coefficients and the degree used.
+fn extrapolate(xs: &[f64], ys: &[f64], x_min: f64) -> Option<(f64, Option<f64>, [f64; 3], usize)> {
+    [2, 1].into_iter().find_map(|degree| {
+        let c = poly_fit(xs, ys, degree)?;
+        let x = smallest_root(c, x_min)?;
+        Some((x, root_sd(xs, ys, x, degree), c, degree))
+    })
+}
+
 /// Runs the programme on `template` at `opts.speeds`.
 pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     let base = template.instantiate(&[]).map_err(Error::Scenario)?;
@@ -110,14 +153,30 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     let (mm, _) = crate::sim::general::matrix_model_of(&base);
     let rho = base.flight.density;
     let v_ref = mm.reference_speed().unwrap_or(1.0);
-    for &r in &opts.speeds {
+    for (index, &r) in opts.speeds.iter().enumerate() {
         let speed = match base.flight.speed {
             crate::scenario::SpeedSpec::Ratio(_) => format!("flight.speed_ratio={r:?}"),
             _ => format!("flight.speed={:?}", r * v_ref),
         };
         let sc = template.instantiate(&[speed, format!("simulation.duration={:?}", opts.duration_s)]).map_err(Error::Scenario)?;
-        let sc = Scenario { gusts: Vec::new(), ..sc };
-        let mut rec = free_decay(&sc)?;
+        let mut rec = match opts.turbulence {
+            None => free_decay(&Scenario { gusts: Vec::new(), ..sc })?,
+            Some(sigma) => {
+                let scale_length = match sc.units {
+                    crate::units::Units::Us => 1750.0,
+                    crate::units::Units::Si => 533.4,
+                };
+                let gust = crate::scenario::Gust { start: 0.0, shape: crate::scenario::GustShape::Dryden { sigma, scale_length, seed: opts.seed.wrapping_add(index as u64), duration: None } };
+                let mut rec = free_decay(&Scenario { gusts: vec![gust], initial: Default::default(), ..sc })?;
+                if rec.names.first().is_some_and(|n| n == "plunge") {
+                    rec.names.remove(0);
+                    rec.rows.iter_mut().for_each(|row| {
+                        row.remove(0);
+                    });
+                }
+                rec
+            }
+        };
         // Sensor noise, relative to each channel's RMS.
         let p = rec.rows[0].len();
         let rms: Vec<f64> = (0..p).map(|c| (rec.rows.iter().map(|x| x[c] * x[c]).sum::<f64>() / rec.rows.len() as f64).sqrt()).collect();
@@ -126,7 +185,8 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
                 *v += opts.noise * rms[c] * normal.sample(&mut rng);
             }
         }
-        let id = modal::identify(&rec, &modal::Options::default())?;
+        let method = if opts.turbulence.is_some() { modal::Method::NextEra } else { modal::Method::Era };
+        let id = modal::identify(&rec, &modal::Options { method, ..modal::Options::default() })?;
         let v = r * v_ref;
         let roots = general::labelled_roots(&mm, rho, v)?;
         let modes = modal::nearest_roots(&id.modes, &roots).into_iter().map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im)).collect();
@@ -136,14 +196,23 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     // The critical mode: least damped at the fastest point; its partner: the other mode seen there.
     let last = points.iter().max_by(|a, b| a.speed_ratio.total_cmp(&b.speed_ratio));
     let critical = last.and_then(|p| p.modes.iter().max_by(|a, b| a.1.sigma.total_cmp(&b.1.sigma)).map(|m| m.0.clone())).unwrap_or_default();
-    let partner = last.and_then(|p| p.modes.iter().filter(|m| m.0 != critical).min_by(|a, b| a.1.sigma.total_cmp(&b.1.sigma).reverse()).map(|m| m.0.clone())).unwrap_or_default();
+    // The partner: the other mode identified at the most points (a heavily damped mode can go
+    // unseen at some, above all under turbulence), ties to the least damped at the last point.
+    let seen = |l: &str| points.iter().filter(|p| p.modes.iter().any(|m| m.0 == l)).count();
+    let at_last = |l: &str| last.and_then(|p| p.modes.iter().find(|m| m.0 == l)).map_or(f64::NEG_INFINITY, |m| m.1.sigma);
+    let mut labels: Vec<String> = points.iter().flat_map(|p| p.modes.iter().map(|m| m.0.clone())).filter(|l| *l != critical).collect();
+    labels.sort();
+    labels.dedup();
+    let partner = labels.into_iter().max_by(|a, b| seen(a).cmp(&seen(b)).then(at_last(a).total_cmp(&at_last(b)))).unwrap_or_default();
     let find = |p: &TestPoint, l: &str| p.modes.iter().find(|m| m.0 == l).map(|m| (m.1.sigma, m.1.frequency));
     let r_max = last.map_or(0.0, |p| p.speed_ratio);
     let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().filter_map(|p| find(p, &critical).map(|(b, _)| (p.speed_ratio, b))).unzip();
-    let damping_extrapolation = quadratic_root(&xs, &ys, r_max);
+    let damping = extrapolate(&xs, &ys, r_max);
     let (qs, fs): (Vec<f64>, Vec<f64>) = points.iter().filter_map(|p| Some((p.speed_ratio * p.speed_ratio, flutter_margin(find(p, &critical)?, find(p, &partner)?)))).unzip();
-    let flutter_margin_v = quadratic_root(&qs, &fs, r_max * r_max).map(f64::sqrt);
-    let margin_fit = quadratic_fit(&qs, &fs);
+    let margin = extrapolate(&qs, &fs, r_max * r_max);
+    let flutter_margin_v = margin.map(|m| m.0.sqrt());
+    let flutter_margin_sd = margin.and_then(|(q, sd, _, _)| sd.map(|sd_q| sd_q / (2.0 * q.sqrt())));
+    let margin_fit = margin.map(|m| m.2).or_else(|| poly_fit(&qs, &fs, 2));
     let margin_points = qs.iter().zip(&fs).map(|(q, f)| (q.sqrt(), *f)).collect();
     // The two modes' eigenvalues from the slowest test speed to past the flutter speed.
     let r_min = opts.speeds.iter().copied().fold(f64::INFINITY, f64::min);
@@ -154,7 +223,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
             eigen_curves.push((pt.speed / v_ref, r.label.clone(), r.damping_ratio(), r.lambda.im));
         }
     }
-    Ok(Programme { scenario: base.name.clone(), points, modes: [critical, partner], damping_extrapolation, flutter_margin: flutter_margin_v, eigen, eigen_curves, margin_points, margin_fit })
+    Ok(Programme { scenario: base.name.clone(), turbulence: opts.turbulence, duration_s: opts.duration_s, points, modes: [critical, partner], damping_extrapolation: damping.map(|d| d.0), damping_extrapolation_sd: damping.and_then(|d| d.1), damping_extrapolation_degree: damping.map(|d| d.3), flutter_margin: flutter_margin_v, flutter_margin_sd, flutter_margin_degree: margin.map(|m| m.3), eigen, eigen_curves, margin_points, margin_fit })
 }
 
 /// The run's displacement channels as a record: plunge, pitch and tip deflection for the paper

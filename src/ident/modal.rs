@@ -158,8 +158,10 @@ fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
 /// noise. e(tau) = sqrt(sum_ij rho_ij(tau)^2) / p with rho_ij = R_ij / sqrt(R_ii(0) R_jj(0)); its
 /// noise floor is the median over the second half of the lags computed (a correlation estimate
 /// from N samples scatters by ~1/sqrt(N) times the correlation's own spread, whatever the
-/// lag); the window ends where e stays below 2.5 x that floor for the next 5 % of the lags.
-/// Past it, Hankel columns are noise: they widen the scatter without adding signal.
+/// lag); the window ends where e stays below 2.5 x that floor, or 10 % of its peak, for the next
+/// 5 % of the lags. Past it, Hankel columns are noise or the slow tail of the turbulence filter
+/// and the rigid-body motion (which a long record lifts above its lower floor): they widen the
+/// scatter, and split the modes over pole pairs, without adding to them.
 /// Also the peak of e over the first 5 lags in units of that floor: below [`MIN_SIGNAL`] the
 /// record is noise to the correlations (poles fitted to it would be consistent over orders, as
 /// they fit the same noise, yet mean nothing).
@@ -175,8 +177,10 @@ fn auto_lags(r: &[Vec<f64>]) -> (usize, f64) {
     tail.sort_by(f64::total_cmp);
     let floor = tail[tail.len() / 2];
     let span = (n / 20).max(1);
-    let lags = (1..n / 2).find(|&tau| e[tau..(tau + span).min(n)].iter().all(|&v| v < 2.5 * floor)).unwrap_or(n / 2);
-    (lags, e[1..n.min(6)].iter().copied().fold(0.0, f64::max) / floor.max(f64::MIN_POSITIVE))
+    let peak = e[1..n.min(6)].iter().copied().fold(0.0, f64::max);
+    let threshold = (2.5 * floor).max(0.1 * peak);
+    let lags = (1..n / 2).find(|&tau| e[tau..(tau + span).min(n)].iter().all(|&v| v < threshold)).unwrap_or(n / 2);
+    (lags, peak / floor.max(f64::MIN_POSITIVE))
 }
 
 /// The least correlation peak, in noise floors, NExT identifies from.
