@@ -633,7 +633,14 @@ fn flight_test_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, p: &crat
             let curve: Vec<(f64, f64)> = p.eigen_curves.iter().filter(|c| &c.1 == mode).map(|c| (c.0, val(c.2, c.3))).collect();
             chart.draw_series(LineSeries::new(curve, color.stroke_width(2))).map_err(e2s)?.label(format!("{mode}: eigenvalues")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
             let pts: Vec<(f64, f64)> = p.points.iter().flat_map(|q| q.modes.iter().filter(|m| &m.0 == mode).map(move |m| (q.speed_ratio, val(m.1.damping_ratio, m.1.frequency)))).collect();
-            chart.draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled()))).map_err(e2s)?.label(format!("{mode}: identified")).legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
+            // Error bars: one standard deviation (IdMode::uncertainty).
+            let bars: Vec<(f64, f64, f64)> = p.points.iter().flat_map(|q| q.modes.iter().filter(|m| &m.0 == mode).map(move |m| {
+                let (sw, sz) = m.1.uncertainty();
+                let (y, e) = (val(m.1.damping_ratio, m.1.frequency), val(sz, sw));
+                (q.speed_ratio, y - e, y + e)
+            })).collect();
+            chart.draw_series(bars.iter().map(|&(x, lo, hi)| PathElement::new(vec![(x, lo), (x, hi)], color.stroke_width(2)))).map_err(e2s)?;
+            chart.draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled()))).map_err(e2s)?.label(format!("{mode}: identified, +-1 sd")).legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
         }
         if let Some(vf) = p.eigen {
             chart.draw_series(LineSeries::new(vec![(vf, lo), (vf, hi)], BLACK.mix(0.5).stroke_width(1))).map_err(e2s)?;

@@ -189,7 +189,16 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         let id = modal::identify(&rec, &modal::Options { method, ..modal::Options::default() })?;
         let v = r * v_ref;
         let roots = general::labelled_roots(&mm, rho, v)?;
-        let modes = modal::nearest_roots(&id.modes, &roots).into_iter().map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im)).collect();
+        // One identified mode per eigenvalue label, the nearest (a spurious pole nearest to the
+        // same eigenvalue would otherwise pose as a second body-freedom mode).
+        let mut pairs = modal::nearest_roots(&id.modes, &roots);
+        pairs.sort_by(|a, b| {
+            let d = |(m, e): &(&IdMode, &general::GRoot)| (crate::eigen::C64::new(m.sigma, m.frequency) - e.lambda).norm();
+            a.1.label.cmp(&b.1.label).then(d(a).total_cmp(&d(b)))
+        });
+        pairs.dedup_by(|b, a| a.1.label == b.1.label);
+        pairs.sort_by(|a, b| a.0.frequency.total_cmp(&b.0.frequency));
+        let modes = pairs.into_iter().map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im)).collect();
         points.push(TestPoint { speed_ratio: r, speed: v, modes });
     }
     let eigen = general::stability(&mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?.flutter.iter().find(|f| f.onset).map(|f| f.speed / v_ref);

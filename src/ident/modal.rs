@@ -122,6 +122,22 @@ pub struct Identification {
     pub note: Option<String>,
 }
 
+/// NExT-ERA's measured scatter in units of the Cramer-Rao floor (case 1 at 0.8 V_F, 24 records
+/// of 120 s: 2.3 in frequency, 2.2 in damping ratio; README).
+pub const NEXT_SCATTER_PER_FLOOR: f64 = 2.3;
+
+impl IdMode {
+    /// One standard deviation of (omega [rad/s], zeta): the spread over orders, or under
+    /// NExT-ERA the larger of that and its measured scatter, [`NEXT_SCATTER_PER_FLOOR`] x the
+    /// record's Cramer-Rao floor (the spread over orders of a turbulence record understates it).
+    pub fn uncertainty(&self) -> (f64, f64) {
+        match self.floor {
+            Some((fw, fz)) => (self.frequency_spread.max(NEXT_SCATTER_PER_FLOOR * fw), self.damping_spread.max(NEXT_SCATTER_PER_FLOOR * fz)),
+            None => (self.frequency_spread, self.damping_spread),
+        }
+    }
+}
+
 fn zeta(s: C64) -> f64 {
     let w = s.norm();
     if w > 0.0 { -s.re / w } else { 0.0 }
