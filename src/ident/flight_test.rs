@@ -144,6 +144,16 @@ fn extrapolate(xs: &[f64], ys: &[f64], x_min: f64) -> Option<(f64, Option<f64>, 
     })
 }
 
+/// One identified mode per eigenvalue label, the nearest to it, in order of frequency: a spurious
+/// pole nearest to the same eigenvalue would otherwise pose as a second body-freedom mode.
+fn one_per_label<'a, 'r>(mut pairs: Vec<(&'a IdMode, &'r general::GRoot)>) -> Vec<(&'a IdMode, &'r general::GRoot)> {
+    let d = |(m, e): &(&IdMode, &general::GRoot)| (crate::eigen::C64::new(m.sigma, m.frequency) - e.lambda).norm();
+    pairs.sort_by(|a, b| a.1.label.cmp(&b.1.label).then(d(a).total_cmp(&d(b))));
+    pairs.dedup_by(|b, a| a.1.label == b.1.label);
+    pairs.sort_by(|a, b| a.0.frequency.total_cmp(&b.0.frequency));
+    pairs
+}
+
 /// Runs the programme on `template` at `opts.speeds`.
 pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     let base = template.instantiate(&[]).map_err(Error::Scenario)?;
@@ -189,16 +199,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         let id = modal::identify(&rec, &modal::Options { method, ..modal::Options::default() })?;
         let v = r * v_ref;
         let roots = general::labelled_roots(&mm, rho, v)?;
-        // One identified mode per eigenvalue label, the nearest (a spurious pole nearest to the
-        // same eigenvalue would otherwise pose as a second body-freedom mode).
-        let mut pairs = modal::nearest_roots(&id.modes, &roots);
-        pairs.sort_by(|a, b| {
-            let d = |(m, e): &(&IdMode, &general::GRoot)| (crate::eigen::C64::new(m.sigma, m.frequency) - e.lambda).norm();
-            a.1.label.cmp(&b.1.label).then(d(a).total_cmp(&d(b)))
-        });
-        pairs.dedup_by(|b, a| a.1.label == b.1.label);
-        pairs.sort_by(|a, b| a.0.frequency.total_cmp(&b.0.frequency));
-        let modes = pairs.into_iter().map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im)).collect();
+        let modes = one_per_label(modal::nearest_roots(&id.modes, &roots)).into_iter().map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im)).collect();
         points.push(TestPoint { speed_ratio: r, speed: v, modes });
     }
     let eigen = general::stability(&mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?.flutter.iter().find(|f| f.onset).map(|f| f.speed / v_ref);
@@ -264,5 +265,24 @@ fn free_decay(sc: &Scenario) -> Result<Record, Error> {
         crate::sim::general::run(sc, &p, &mut [&mut k], &mut |_| {})?;
         let n = k.0.first().map_or(0, |r| r.len());
         Ok(Record { names: (0..n).map(|i| format!("y{i}")).collect(), dt, t0: 0.0, rows: k.0 })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two identified modes nearest to the same eigenvalue (a spurious NExT pole at 21 rad/s
+    /// beside the body-freedom mode at 8.1): only the nearer is kept for that label.
+    #[test]
+    fn regress_one_identified_mode_per_label() {
+        let mode = |w: f64, z: f64| IdMode { sigma: -z * w, frequency: w, frequency_hz: 0.0, damping_ratio: z, stable_orders: 5, frequency_spread: 0.0, damping_spread: 0.0, amplitude: 1.0, shape: vec![], segments: None, floor: None };
+        let root = |label: &str, w: f64, z: f64| general::GRoot { lambda: crate::eigen::C64::new(-z * w, w), kind: general::RootKind::Mode, label: label.into(), shape: vec![] };
+        let (bff, spurious, bending) = (mode(8.1, 0.19), mode(21.0, 0.04), mode(59.4, 0.136));
+        let roots = [root("pitch", 8.095, 0.195), root("bending", 59.29, 0.1357)];
+        let modes = [spurious, bff, bending];
+        let kept = one_per_label(modal::nearest_roots(&modes, &roots));
+        let got: Vec<(&str, f64)> = kept.iter().map(|(m, e)| (e.label.as_str(), m.frequency)).collect();
+        assert_eq!(got, vec![("pitch", 8.1), ("bending", 59.4)]);
     }
 }
