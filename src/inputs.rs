@@ -95,6 +95,12 @@ impl GustField {
 
     /// Sampled turbulence whose samples (kinks) all fall on the output grid of interval `dt` [s]:
     /// the integrator can then step from sample to sample in one run instead of restarting at each.
+    /// Whether w_g is linear between its kinks (sampled turbulence only): with the kinks on
+    /// the grid, the first-order hold of the samples is exact.
+    pub fn only_turbulence(&self) -> bool {
+        !self.parts.is_empty() && self.parts.iter().all(|p| matches!(p, Part::Turbulence(_)))
+    }
+
     pub fn kinks_on_grid(&self, dt: f64) -> bool {
         let mut any = false;
         for p in &self.parts {
@@ -304,13 +310,32 @@ impl Shaped {
 
     fn extend_to(&mut self, t_end: f64) {
         let t_end = t_end.min(self.end);
+        // The samples the loop below adds, reserved at once (pushing them grew the vector a
+        // dozen times over a long run).
+        let have = self.first_index + self.samples.len();
+        let want = ((t_end + self.dt - self.start) / self.dt).floor();
+        if want.is_finite() && want > have as f64 {
+            self.samples.reserve((want as usize + 1).saturating_sub(have));
+        }
         while self.start + (self.first_index + self.samples.len()) as f64 * self.dt <= t_end + self.dt {
             for v in self.noise.iter_mut() {
                 *v = StandardNormal.sample(&mut self.rng);
             }
-            // In place: three heap vectors per sample otherwise (half the time of `exact`).
-            self.next.gemv(1.0, &self.phi, &self.state, 0.0);
-            self.next.gemv(1.0, &self.q_sqrt, &self.noise, 1.0);
+            // next = phi state + q_sqrt noise in place, by index: the filter has 1 to 4 states,
+            // where two gemv calls cost more than the arithmetic (and heap vectors, half the
+            // time of `exact`). The sums run in gemv's order, so the samples are the same bits.
+            let n = self.state.len();
+            let (phi, q, s, z) = (self.phi.as_slice(), self.q_sqrt.as_slice(), self.state.as_slice(), self.noise.as_slice());
+            for (i, out) in self.next.iter_mut().enumerate() {
+                let mut acc = phi[i] * s[0];
+                for j in 1..n {
+                    acc += phi[i + j * n] * s[j];
+                }
+                for j in 0..n {
+                    acc += q[i + j * n] * z[j];
+                }
+                *out = acc;
+            }
             std::mem::swap(&mut self.state, &mut self.next);
             self.samples.push(self.c.dot(&self.state.transpose()));
         }

@@ -255,3 +255,46 @@ fn val_exact_step_gust_to_round_off() {
     let err = max_rel_error(&ss, &run, 0.2505, 10.0);
     assert!(err < 1e-11, "{err:e}");
 }
+
+/// `exact` on turbulence alone takes the first-order hold of the samples (two products per
+/// step): it equals the augmented exponential of [A g 0; 0 0 1; 0 0 0] interval by interval to
+/// round-off, and the general quadrature path (the same turbulence beside a zero step gust,
+/// which keeps it) to 1e-12.
+#[test]
+fn val_exact_first_order_hold_on_turbulence_to_round_off() {
+    let ss = case1_ss(0.80);
+    let grid = Grid { dt: 1e-3, n: 5000 };
+    let dryden = Gust { start: 0.0, shape: GustShape::Dryden { sigma: 5.0, scale_length: 1750.0, seed: 2, duration: None } };
+    let zero = Gust { start: 0.0, shape: GustShape::SharpEdged { amplitude: 0.0, duration: None } };
+    let run = |gusts: &[Gust]| {
+        let mut field = GustField::new(gusts, ss.speed, grid.dt);
+        let mut out: Vec<(Vec6, f64)> = Vec::new();
+        let mut sink = |_k: usize, _t: f64, x: &Vec6, w: f64| {
+            out.push((*x, w));
+            Flow::Continue
+        };
+        integrate::run(&ss, &mut field, x0(), grid, &Settings { method: Method::Exact, ..Settings::default() }, &|_: &Vec6| false, &mut sink).unwrap();
+        out
+    };
+    let hold = run(std::slice::from_ref(&dryden));
+    let quad = run(&[dryden.clone(), zero]);
+    let scale = hold.iter().map(|r| r.0.norm()).fold(0.0, f64::max);
+    let diff = hold.iter().zip(&quad).map(|(a, b)| (a.0 - b.0).norm()).fold(0.0, f64::max);
+    assert!(diff <= 1e-12 * scale, "hold vs quadrature {:e}", diff / scale);
+    let mut aug = SMatrix::<f64, 8, 8>::zeros();
+    aug.fixed_view_mut::<6, 6>(0, 0).copy_from(&ss.a);
+    aug.fixed_view_mut::<6, 1>(0, 6).copy_from(&ss.g);
+    aug[(6, 7)] = 1.0;
+    let e = (aug * grid.dt).exp();
+    let worst = (0..grid.n)
+        .map(|k| {
+            let mut z = nalgebra::SVector::<f64, 8>::zeros();
+            z.fixed_rows_mut::<6>(0).copy_from(&hold[k].0);
+            z[6] = hold[k].1;
+            z[7] = (hold[k + 1].1 - hold[k].1) / grid.dt;
+            let x: Vec6 = (e * z).fixed_rows::<6>(0).into();
+            (hold[k + 1].0 - x).norm()
+        })
+        .fold(0.0, f64::max);
+    assert!(worst <= 1e-12 * scale, "one interval against the augmented exponential {:e}", worst / scale);
+}

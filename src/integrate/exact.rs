@@ -26,6 +26,10 @@ where
     phi: OMatrix<f64, D, D>,
     gamma: [OVector<f64, D>; 4],
     s: [f64; 4],
+    /// The same quadrature for an input linear over the step, w(t + s) = (1 - s/h) w(t) +
+    /// (s/h) w(t + h): x(t + h) = Phi x + Gamma_0 w(t) + Gamma_1 w(t + h), exact (first-order
+    /// hold), two products instead of four input evaluations.
+    hold: [OVector<f64, D>; 2],
 }
 
 impl<D: Dim> Step<D>
@@ -35,7 +39,8 @@ where
     fn new(dim: D, a: &DMatrix<f64>, g: &DVector<f64>, h: f64) -> Self {
         let vec = |v: DVector<f64>| OVector::<f64, D>::from_iterator_generic(dim, U1, v.iter().copied());
         let gamma = GAUSS4.map(|(x, w)| vec(expm(a * (h * (1.0 - x))) * g * (h * w)));
-        Step { phi: OMatrix::<f64, D, D>::from_iterator_generic(dim, dim, expm(a * h).iter().copied()), gamma, s: GAUSS4.map(|(x, _)| h * x) }
+        let hold = [0, 1].map(|end| gamma.iter().zip(GAUSS4).fold(gamma[0].clone() * 0.0, |acc, (gm, (x, _))| acc + gm * if end == 0 { 1.0 - x } else { x }));
+        Step { phi: OMatrix::<f64, D, D>::from_iterator_generic(dim, dim, expm(a * h).iter().copied()), gamma, s: GAUSS4.map(|(x, _)| h * x), hold }
     }
 
     fn finite(&self) -> bool {
@@ -49,6 +54,14 @@ where
                 tmp.axpy(input.velocity(t + s), gam, 1.0);
             }
         }
+        std::mem::swap(x, tmp);
+    }
+
+    /// [`Self::advance`] for an input linear over the step from `w0` to `w1`.
+    fn advance_linear(&self, w0: f64, w1: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
+        tmp.gemv(1.0, &self.phi, x, 0.0);
+        tmp.axpy(w0, &self.hold[0], 1.0);
+        tmp.axpy(w1, &self.hold[1], 1.0);
         std::mem::swap(x, tmp);
     }
 }
@@ -85,13 +98,17 @@ where
     if limit(&x0) {
         return Ok(Outcome { stats, limit_hit: Some((0.0, x0)) });
     }
-    if sink(0, 0.0, &x0, input.velocity(0.0)) == Flow::Stop {
+    // Turbulence alone, sampled on the grid from t = 0 on: linear over every step.
+    let linear = input.only_turbulence() && kinks_on_grid && breaks.is_empty();
+    let mut w0 = input.velocity(0.0);
+    if sink(0, 0.0, &x0, w0) == Flow::Stop {
         return Ok(Outcome { stats, limit_hit: None });
     }
     let mut x = x0;
     let mut tmp = x.clone();
     let mut next_break = 0usize;
     let near = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + a.abs());
+    let mut cuts: Vec<f64> = Vec::new();
     for k in 0..grid.n {
         let (t0, t1) = (grid.time(k), grid.time(k + 1));
         if k % chunk == 0 {
@@ -103,11 +120,16 @@ where
         while next_break < breaks.len() && (breaks[next_break] < t0 || near(breaks[next_break], t0)) {
             next_break += 1;
         }
-        let mut cuts: Vec<f64> = breaks[next_break..].iter().copied().take_while(|&b| b < t1 && !near(b, t1)).collect();
+        let w1 = input.velocity(t1);
+        cuts.clear();
+        cuts.extend(breaks[next_break..].iter().copied().take_while(|&b| b < t1 && !near(b, t1)));
         if !kinks_on_grid {
             cuts.extend(input.kinks_in(t0, t1).into_iter().filter(|&b| !near(b, t0) && !near(b, t1)));
         }
-        if cuts.is_empty() {
+        if linear {
+            full.advance_linear(w0, w1, &mut x, &mut tmp);
+            stats.accepted_steps += 1;
+        } else if cuts.is_empty() {
             full.advance(input, t0, &mut x, &mut tmp);
             stats.accepted_steps += 1;
         } else {
@@ -115,7 +137,7 @@ where
             cuts.dedup_by(|b, a| near(*a, *b));
             cuts.push(t1);
             let mut p = t0;
-            for c in cuts {
+            for &c in &cuts {
                 Step::new(dim, &a, &g, c - p).advance(input, p, &mut x, &mut tmp);
                 stats.accepted_steps += 1;
                 p = c;
@@ -124,9 +146,10 @@ where
         if !x.iter().all(|v| v.is_finite()) || limit(&x) {
             return Ok(Outcome { stats, limit_hit: Some((t1, x)) });
         }
-        if sink(k + 1, t1, &x, input.velocity(t1)) == Flow::Stop {
+        if sink(k + 1, t1, &x, w1) == Flow::Stop {
             break;
         }
+        w0 = w1;
     }
     Ok(Outcome { stats, limit_hit: None })
 }
