@@ -1056,7 +1056,8 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 for o in &r.outputs {
                     match (o.a_bar, o.n0, o.rms) {
                         (Some(a), Some(n0), Some(rms)) => {
-                            let _ = writeln!(s, "{:>16} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14.6e}", o.name, o.unit, a, n0, rms, o.design_load.unwrap_or(f64::NAN));
+                            let design = o.design_load.map_or_else(|| "-".to_string(), |d| format!("{d:.6e}"));
+                            let _ = writeln!(s, "{:>16} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14}", o.name, o.unit, a, n0, rms, design);
                         }
                         _ => {
                             let _ = writeln!(s, "{:>16} {:>8}   drifts (a rigid-body displacement: no RMS)", o.name, o.unit);

@@ -254,6 +254,17 @@ pub enum GustShape {
     },
 }
 
+/// The default turbulence scale length [ft | m]: MIL-F-8785C Dryden 1750 ft (533.4 m); von
+/// Karman 2500 ft (762 m, FAR 25 App. G).
+pub fn default_scale_length(units: Units, dryden: bool) -> f64 {
+    match (units, dryden) {
+        (Units::Us, true) => 1750.0,
+        (Units::Si, true) => 533.4,
+        (Units::Us, false) => 2500.0,
+        (Units::Si, false) => 762.0,
+    }
+}
+
 /// One vertical gust, upward positive [ft/s | m/s].
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Gust {
@@ -1092,14 +1103,7 @@ fn validate_gust(
             allowed = &["sigma", "scale_length", "seed", "duration"];
             let sigma = c.positive(&key("sigma"), number("sigma", g.sigma)?)?;
             let dryden = kind == "dryden";
-            // Scale lengths: MIL-F-8785C Dryden 1750 ft; von Karman 2500 ft (FAR 25 App. G).
-            let default_l = match (units, dryden) {
-                (Units::Us, true) => 1750.0,
-                (Units::Si, true) => 533.4,
-                (Units::Us, false) => 2500.0,
-                (Units::Si, false) => 762.0,
-            };
-            let scale_length = c.positive(&key("scale_length"), g.scale_length.unwrap_or(default_l))?;
+            let scale_length = c.positive(&key("scale_length"), g.scale_length.unwrap_or(default_scale_length(units, dryden)))?;
             let seed = g.seed.unwrap_or(0);
             if dryden {
                 GustShape::Dryden { sigma, scale_length, seed, duration }

@@ -51,22 +51,27 @@ fn val_identify_record_from_numpy() {
     }
 }
 
+/// `--set` for case 1 at 0.8 of its eigen flutter speed (from `stability`).
+fn case1_at_08_vf() -> String {
+    let st = json(&["stability", "scenarios/case1_x045.toml", "--json"]);
+    let vf = st["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).unwrap()["speed_ratio"].as_f64().unwrap();
+    format!("flight.speed_ratio={:?}", 0.8 * vf)
+}
+
 /// Case 1 at 0.8 V_F from 1 deg of pitch, 2% noise (relative RMS) on plunge, pitch and tip:
 /// body-freedom flutter and bending modes within 0.5% in frequency and 5% in damping ratio of
 /// the eigenvalues.
 #[test]
 fn val_identify_noisy_free_decay_against_eigenvalues() {
     let dir = tempfile::tempdir().unwrap();
-    let st = json(&["stability", "scenarios/case1_x045.toml", "--json"]);
-    let vf = st["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).unwrap()["speed_ratio"].as_f64().unwrap();
-    let set = format!("flight.speed_ratio={:?}", 0.8 * vf);
+    let set = case1_at_08_vf();
     let clean = dir.path().join("clean.csv");
     let out = flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", &set, "--channels", "plunge,pitch,tip_deflection", "--csv"]).arg(&clean).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let noisy = dir.path().join("noisy.csv");
     add_noise(&clean, &noisy, 0.02, 7);
     let scen = dir.path().join("s.toml");
-    std::fs::write(&scen, std::fs::read_to_string(root().join("scenarios/flight_080_decaying.toml")).unwrap().replace("speed_ratio = 0.80", &format!("speed_ratio = {:?}", 0.8 * vf))).unwrap();
+    std::fs::write(&scen, std::fs::read_to_string(root().join("scenarios/flight_080_decaying.toml")).unwrap().replace("speed_ratio = 0.80", &set.replace("flight.speed_ratio=", "speed_ratio = "))).unwrap();
     let v = json(&["identify", noisy.to_str().unwrap(), "--against", scen.to_str().unwrap(), "--json"]);
     let pairs = v["against"].as_array().unwrap();
     for label in ["pitch", "bending"] {
@@ -244,9 +249,7 @@ fn val_identify_segment_spread_covers_the_error() {
 #[test]
 fn val_next_era_turbulence_against_eigenvalues_and_cramer_rao_floor() {
     let dir = tempfile::tempdir().unwrap();
-    let st = json(&["stability", "scenarios/case1_x045.toml", "--json"]);
-    let vf = st["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).unwrap()["speed_ratio"].as_f64().unwrap();
-    let set = format!("flight.speed_ratio={:?}", 0.8 * vf);
+    let set = case1_at_08_vf();
     let channels = "pitch_deg,tip_deflection_ft";
     // The shape of reference: ERA on a noise-free free decay (exact to 1e-5 in the test above).
     let free = dir.path().join("free.csv");

@@ -172,10 +172,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         let mut rec = match opts.turbulence {
             None => free_decay(&Scenario { gusts: Vec::new(), ..sc })?,
             Some(sigma) => {
-                let scale_length = match sc.units {
-                    crate::units::Units::Us => 1750.0,
-                    crate::units::Units::Si => 533.4,
-                };
+                let scale_length = crate::scenario::default_scale_length(sc.units, true);
                 let gust = crate::scenario::Gust { start: 0.0, shape: crate::scenario::GustShape::Dryden { sigma, scale_length, seed: opts.seed.wrapping_add(index as u64), duration: None } };
                 let mut rec = free_decay(&Scenario { gusts: vec![gust], initial: Default::default(), ..sc })?;
                 if rec.names.first().is_some_and(|n| n == "plunge") {

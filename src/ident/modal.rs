@@ -202,6 +202,16 @@ fn auto_lags(r: &[Vec<f64>]) -> (usize, f64) {
 /// The least correlation peak, in noise floors, NExT identifies from.
 pub const MIN_SIGNAL: f64 = 5.0;
 
+/// Hankel block rows for orders up to `max_order` from `p` channels: 2 max_order / p + 10.
+fn block_rows_for(max_order: usize, p: usize) -> usize {
+    (2 * max_order).div_ceil(p) + 10
+}
+
+/// The fewest samples (lags) a window of `block_rows` block rows needs for `max_order`.
+fn shortest_window(block_rows: usize, max_order: usize) -> usize {
+    block_rows + 2 * max_order + 4
+}
+
 /// Identifies the modes of `rec`.
 pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericError> {
     let max_order = opts.max_order.max(4) & !1;
@@ -218,8 +228,7 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     let data: Vec<Vec<f64>> = match opts.method {
         Method::Era => rows[..rows.len().min(opts.window.unwrap_or(4000))].to_vec(),
         Method::NextEra => {
-            let p = rows[0].len();
-            let shortest = ((2 * max_order).div_ceil(p) + 10) + 2 * max_order + 4;
+            let shortest = shortest_window(block_rows_for(max_order, rows[0].len()), max_order);
             let long = (rows.len() / 8).min(MAX_AUTO_LAGS);
             let mut r = correlations(&rows, long.max(opts.window.map_or(0, |w| w.min(rows.len() / 4))) + 1);
             let (auto, signal) = auto_lags(&r[..long + 1]);
@@ -243,30 +252,27 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
             r
         }
     };
-    let p = data[0].len();
-    let mut block_rows = (2 * max_order).div_ceil(p) + 10;
+    let mut block_rows = block_rows_for(max_order, data[0].len());
     // NExT: the correlations as p x p Markov parameters (response channel x reference) of one
     // multi-reference Hankel matrix; its poles, the stacked `data` for amplitudes and shapes.
     let blocks: Option<Vec<DMatrix<f64>>> = (opts.method == Method::NextEra).then(|| {
         let ch = rows[0].len();
-        block_rows = ((2 * max_order).div_ceil(ch) + 10).max((data.len() / 3).min(60));
+        block_rows = block_rows_for(max_order, ch).max((data.len() / 3).min(60));
         data.iter().map(|v| DMatrix::from_row_slice(ch, ch, v)).collect()
     });
 
-    if data.len() < block_rows + 2 * max_order + 4 {
-        return Err(NumericError::Other(format!("identify: {} samples in the window, need at least {} for order {max_order}", data.len(), block_rows + 2 * max_order + 4)));
+    if data.len() < shortest_window(block_rows, max_order) {
+        return Err(NumericError::Other(format!("identify: {} samples in the window, need at least {} for order {max_order}", data.len(), shortest_window(block_rows, max_order))));
     }
-    // The realizations of every order in parallel (one SVD each), then the bookkeeping in order.
+    // One block Hankel and one SVD for every order (ERA's free decay as p x 1 Markov
+    // parameters): each order's balanced realization is a truncation of the largest.
     let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
     let (modes, diagram) = match &blocks {
         None => {
-            // One block Hankel (p x 1 Markov parameters) and one SVD for every order: each
-            // order's balanced realization is a truncation of the largest.
             let single: Vec<DMatrix<f64>> = data.iter().map(|v| DMatrix::from_column_slice(v.len(), 1, v)).collect();
-            let all: Vec<Vec<C64>> = sysid::era_blocks_modes(&single, dt, &orders, block_rows)?.into_iter().map(|o| o.into_iter().map(|(s, _)| s).collect()).collect();
-            chain_modes(&data, dt, &orders, &all)?
+            chain_modes(&data, dt, &orders, &sysid::era_blocks(&single, dt, &orders, block_rows)?.poles)?
         }
-        Some(b) => cluster_modes(&data, dt, &orders, &sysid::era_blocks_modes(b, dt, &orders, block_rows)?, rows.len() as f64 * dt),
+        Some(b) => cluster_modes(&data, dt, &orders, &sysid::era_blocks(b, dt, &orders, block_rows)?, rows.len() as f64 * dt),
     };
     Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram, note: None })
 }
@@ -348,9 +354,8 @@ const CLUSTER_DAMPING: f64 = 0.3;
 /// damping ratio seeds a cluster of itself and the nearest such pole of each other order; they
 /// leave the pool, and so on. A cluster over at least half the orders (and [`MIN_STABLE`]) is a
 /// mode: the medians of its frequencies and damping ratios, its scatter the spread.
-fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], modes: &[Vec<(C64, Vec<C64>)>], record_s: f64) -> (Vec<IdMode>, Vec<DiagramPole>) {
-    let all: Vec<Vec<C64>> = modes.iter().map(|o| o.iter().map(|(s, _)| *s).collect()).collect();
-    let all = &all[..];
+fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], realization: &sysid::BlockRealization, record_s: f64) -> (Vec<IdMode>, Vec<DiagramPole>) {
+    let all = &realization.poles[..];
     let candidate = |s: &C64| s.im > 0.0 && s.re < 0.0 && zeta(*s) < 0.6;
     let mut pool: Vec<(usize, usize)> = all.iter().enumerate().flat_map(|(k, ps)| ps.iter().enumerate().filter(|(_, s)| candidate(s)).map(move |(i, _)| (k, i))).collect();
     let near = |a: C64, b: C64| ((b.im - a.im) / a.im).abs() <= CLUSTER_FREQUENCY && (zeta(b) - zeta(a)).abs() <= CLUSTER_DAMPING * zeta(a) + 0.005;
@@ -407,7 +412,7 @@ fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], modes: &[Vec<(C64
     let mut z: Vec<C64> = poles.iter().flat_map(|(s, _)| [(s * dt).exp(), (s.conj() * dt).exp()]).collect();
     z.extend(all.last().into_iter().flatten().filter(|s| s.im == 0.0 && s.re < 0.0).map(|s| (s * dt).exp()));
     let amplitudes = sysid::amplitudes(data, &z);
-    let shape_of = |c: &[(usize, usize)]| c.iter().max_by_key(|(k, _)| *k).map_or_else(Vec::new, |&(k, i)| normalized(&modes[k][i].1));
+    let shape_of = |c: &[(usize, usize)]| c.iter().max_by_key(|(k, _)| *k).map_or_else(Vec::new, |&(k, i)| normalized(&realization.shape(k, all[k][i])));
     let top = (0..poles.len()).map(|m| amplitudes[2 * m]).filter(|a| a.is_finite()).fold(0.0, f64::max);
     let mut modes: Vec<IdMode> = poles
         .iter()

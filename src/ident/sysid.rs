@@ -31,10 +31,6 @@ pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, Nu
 /// noise). A short, wide Hankel (a few block rows, r p >= 3 order) costs O(r^2 p^2 n) instead
 /// of O(n^3) and is exact for noise-free data; the growth monitor uses it on every window.
 pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>) -> Result<Identified, NumericError> {
-    era_inner(outputs, dt, order, block_rows, true)
-}
-
-fn era_inner(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>, with_amplitudes: bool) -> Result<Identified, NumericError> {
     let n = outputs.len();
     let p = outputs.first().map_or(0, |v| v.len());
     if p == 0 || n < 2 * order + 4 {
@@ -59,7 +55,7 @@ fn era_inner(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usi
     };
     let (ad, sv, _) = balanced(h(0), &h(1), order, 0)?;
     let z = ad.complex_eigenvalues();
-    let amplitudes = if with_amplitudes { modal_amplitudes(outputs, &scale, &z.iter().copied().collect::<Vec<_>>()) } else { Vec::new() };
+    let amplitudes = modal_amplitudes(outputs, &scale, &z.iter().copied().collect::<Vec<_>>());
     let poles = z.iter().map(|z| continuous(*z, dt)).collect();
     Ok(Identified { poles, amplitudes, singular_values: sv, dt })
 }
@@ -101,9 +97,9 @@ fn continuous(z: Complex<f64>, dt: f64) -> C64 {
 /// matrix of rank n, which is what ERA assumes.
 ///
 /// One SVD serves every order in `orders` (a realization of order n truncates it to its n
-/// largest singular values): per order, in the order given, each pole with its mode shape over
-/// the p response channels, C psi (psi the eigenvector of A), in the channels' own units.
-pub fn era_blocks_modes(blocks: &[DMatrix<f64>], dt: f64, orders: &[usize], block_rows: usize) -> Result<Vec<Vec<(C64, Vec<C64>)>>, NumericError> {
+/// largest singular values): the poles per order, in the order given, and on demand a pole's
+/// mode shape ([`BlockRealization::shape`]).
+pub fn era_blocks(blocks: &[DMatrix<f64>], dt: f64, orders: &[usize], block_rows: usize) -> Result<BlockRealization, NumericError> {
     let order = orders.iter().copied().max().unwrap_or(0);
     let n = blocks.len();
     let (p, m) = blocks.first().map_or((0, 0), |b| b.shape());
@@ -129,23 +125,37 @@ pub fn era_blocks_modes(blocks: &[DMatrix<f64>], dt: f64, orders: &[usize], bloc
     let h = |shift: usize| DMatrix::from_fn(br * p, bc * m, |i, j| blocks[i / p + j / m + shift][(i % p, j % m)] * sr[i % p] * sc[j % m]);
     let (full, _, c) = balanced(h(0), &h(1), order, p)?;
     let top = full.nrows();
-    Ok(orders
-        .iter()
-        .map(|&o| {
-            let o = o.min(top);
-            let a = full.view((0, 0), (o, o)).clone_owned();
-            a.complex_eigenvalues()
-                .iter()
-                .map(|z| {
-                    let shape = super::general::eigenvector(&a, *z).map_or_else(
-                        || vec![C64::new(0.0, 0.0); p],
-                        |psi| (0..p).map(|i| (0..o).map(|j| psi[j] * c[(i, j)]).sum::<C64>() / if sr[i] > 0.0 { sr[i] } else { 1.0 }).collect(),
-                    );
-                    (continuous(*z, dt), shape)
-                })
-                .collect()
-        })
-        .collect())
+    let sizes: Vec<usize> = orders.iter().map(|&o| o.min(top)).collect();
+    let poles = sizes.iter().map(|&o| full.view((0, 0), (o, o)).clone_owned().complex_eigenvalues().iter().map(|z| continuous(*z, dt)).collect()).collect();
+    Ok(BlockRealization { poles, sizes, a: full, c, row_scale: sr, dt })
+}
+
+/// [`era_blocks`]' realization: every order's poles, and the balanced A and C they truncate.
+pub struct BlockRealization {
+    /// s per order [1/s], in the order given.
+    pub poles: Vec<Vec<C64>>,
+    /// Each order's state dimension (the order, at most the rank).
+    sizes: Vec<usize>,
+    a: DMatrix<f64>,
+    c: DMatrix<f64>,
+    /// 1 / RMS of each response channel (the Hankel rows' scaling, undone in shapes).
+    row_scale: Vec<f64>,
+    dt: f64,
+}
+
+impl BlockRealization {
+    /// The mode shape of pole `s` of the `order_index`-th order over the p response channels,
+    /// C psi (psi the eigenvector of that order's A for e^{s dt}), in the channels' own units;
+    /// zeros if the eigenvector does not converge.
+    pub fn shape(&self, order_index: usize, s: C64) -> Vec<C64> {
+        let o = self.sizes[order_index];
+        let p = self.c.nrows();
+        let a = self.a.view((0, 0), (o, o)).clone_owned();
+        super::general::eigenvector(&a, (s * self.dt).exp()).map_or_else(
+            || vec![C64::new(0.0, 0.0); p],
+            |psi| (0..p).map(|i| (0..o).map(|j| psi[j] * self.c[(i, j)]).sum::<C64>() / if self.row_scale[i] > 0.0 { self.row_scale[i] } else { 1.0 }).collect(),
+        )
+    }
 }
 
 /// Relative modal amplitudes of the poles `z` (discrete, e^{s dt}) in a free response.
@@ -204,11 +214,13 @@ mod tests {
                 DMatrix::from_fn(2, 2, |i, j| 2.0 * (c[i][0] * a * x[0][j] + c[i][1] * b * x[1][j]).re)
             })
             .collect();
-        let all = era_blocks_modes(&blocks, dt, &[2, 4], 30).unwrap();
+        let real = era_blocks(&blocks, dt, &[2, 4], 30).unwrap();
+        let all = &real.poles;
         assert_eq!(all[0].len(), 2);
         for (k, s) in [s1, s2, s1.conj(), s2.conj()].into_iter().enumerate() {
-            let (best, shape) = all[1].iter().map(|(p, sh)| ((p - s).norm() / s.norm(), sh)).min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+            let (best, p) = all[1].iter().map(|p| ((p - s).norm() / s.norm(), *p)).min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
             assert!(best < 1e-8, "{s}: {best:e} in {:?}", all[1]);
+            let shape = real.shape(1, p);
             // The shape is column k % 2 of c (its conjugate for s*), up to a complex factor.
             let want: Vec<C64> = (0..2).map(|i| if k < 2 { c[i][k % 2] } else { c[i][k % 2].conj() }).collect();
             let ratio = shape[0] / want[0];

@@ -115,32 +115,34 @@ where
             input.prepare(grid.time((k + chunk).min(grid.n)) + grid.dt);
             input.forget_before(t0);
         }
-        // Input breakpoints strictly inside this interval (on a grid time they need nothing:
-        // the quadrature never evaluates the input at an interval's ends).
-        while next_break < breaks.len() && (breaks[next_break] < t0 || near(breaks[next_break], t0)) {
-            next_break += 1;
-        }
         let w1 = input.velocity(t1);
-        cuts.clear();
-        cuts.extend(breaks[next_break..].iter().copied().take_while(|&b| b < t1 && !near(b, t1)));
-        if !kinks_on_grid {
-            cuts.extend(input.kinks_in(t0, t1).into_iter().filter(|&b| !near(b, t0) && !near(b, t1)));
-        }
         if linear {
             full.advance_linear(w0, w1, &mut x, &mut tmp);
             stats.accepted_steps += 1;
-        } else if cuts.is_empty() {
-            full.advance(input, t0, &mut x, &mut tmp);
-            stats.accepted_steps += 1;
         } else {
-            cuts.sort_by(f64::total_cmp);
-            cuts.dedup_by(|b, a| near(*a, *b));
-            cuts.push(t1);
-            let mut p = t0;
-            for &c in &cuts {
-                Step::new(dim, &a, &g, c - p).advance(input, p, &mut x, &mut tmp);
+            // Input breakpoints strictly inside this interval (on a grid time they need nothing:
+            // the quadrature never evaluates the input at an interval's ends).
+            while next_break < breaks.len() && (breaks[next_break] < t0 || near(breaks[next_break], t0)) {
+                next_break += 1;
+            }
+            cuts.clear();
+            cuts.extend(breaks[next_break..].iter().copied().take_while(|&b| b < t1 && !near(b, t1)));
+            if !kinks_on_grid {
+                cuts.extend(input.kinks_in(t0, t1).into_iter().filter(|&b| !near(b, t0) && !near(b, t1)));
+            }
+            if cuts.is_empty() {
+                full.advance(input, t0, &mut x, &mut tmp);
                 stats.accepted_steps += 1;
-                p = c;
+            } else {
+                cuts.sort_by(f64::total_cmp);
+                cuts.dedup_by(|b, a| near(*a, *b));
+                cuts.push(t1);
+                let mut p = t0;
+                for &c in &cuts {
+                    Step::new(dim, &a, &g, c - p).advance(input, p, &mut x, &mut tmp);
+                    stats.accepted_steps += 1;
+                    p = c;
+                }
             }
         }
         if !x.iter().all(|v| v.is_finite()) || limit(&x) {
