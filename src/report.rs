@@ -643,7 +643,7 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
     }
     s.push_str("+-: standard deviation over the orders where the mode is stable\n");
     if id.modes.iter().any(|m| m.floor.is_some()) {
-        s.push_str("the record's information floor (Cramer-Rao, one mode under white noise; NExT-ERA scatters ~2-2.5x it):\n");
+        s.push_str("the record's information floor (Cramer-Rao, one mode under white noise; NExT-ERA scatters ~2.3x it):\n");
         for m in &id.modes {
             if let Some((fw, fz)) = m.floor {
                 let _ = writeln!(s, "{:>12.4}  omega +-{:.2}%  zeta +-{:.1}%", m.frequency, 100.0 * fw / m.frequency, 100.0 * fz / m.damping_ratio);

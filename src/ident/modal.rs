@@ -79,7 +79,7 @@ pub struct IdMode {
     /// NExT only: the record's information floor, the Cramer-Rao bound on the standard deviation
     /// of omega [rad/s] and of zeta for one mode driven by white noise, fully observed without
     /// noise over the record length T: sqrt(zeta omega / T) and sqrt(zeta / (omega T)). No
-    /// estimator does better on average; NExT-ERA scatters about 2-2.5x this (README).
+    /// estimator does better on average; NExT-ERA scatters about 2.3x this (README).
     pub floor: Option<(f64, f64)>,
 }
 
@@ -123,7 +123,7 @@ pub struct Identification {
 }
 
 /// NExT-ERA's measured scatter in units of the Cramer-Rao floor (case 1 at 0.8 V_F, 24 records
-/// of 120 s: 2.3 in frequency, 2.2 in damping ratio; README).
+/// of 120 s: 2.3 in frequency, 2.4 in damping ratio; README).
 pub const NEXT_SCATTER_PER_FLOOR: f64 = 2.3;
 
 impl IdMode {
