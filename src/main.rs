@@ -1050,25 +1050,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if json {
                 print_json(&serde_json::to_value(&r)?)?;
             } else {
-                use std::fmt::Write as _;
-                let mut s = format!("{}: {:?} turbulence, sigma_w = {sigma} {}, L = {scale} {}, V = {v:.2} {}\n", sc.name, spectrum, sc.units.speed(), sc.units.length(), sc.units.speed());
-                let _ = writeln!(s, "{:>16} {:>8} {:>14} {:>10} {:>14} {:>14}", "output", "unit", "A-bar", "N0 Hz", "RMS", "U_sigma A-bar");
-                for o in &r.outputs {
-                    match (o.a_bar, o.n0, o.rms) {
-                        (Some(a), Some(n0), Some(rms)) => {
-                            let design = o.design_load.map_or_else(|| "-".to_string(), |d| format!("{d:.6e}"));
-                            let _ = writeln!(s, "{:>16} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14}", o.name, o.unit, a, n0, rms, design);
-                        }
-                        _ => {
-                            let _ = writeln!(s, "{:>16} {:>8}   drifts (a rigid-body displacement: no RMS)", o.name, o.unit);
-                        }
-                    }
-                }
-                s.push_str("A-bar: output RMS per unit RMS gust velocity; N0: mean rate of zero up-crossings\n");
-                if let Some(d) = &r.design {
-                    let _ = writeln!(s, "design load P = P_1g +- U_sigma A-bar, U_sigma = {:.4} {} TAS ({})", d.u_sigma, sc.units.speed(), d.source);
-                }
-                out(&s)?;
+                out(&report::turbulence_text(&sc.name, sc.units, &r))?;
             }
         }
         Command::Merge { files, outputs } => {

@@ -697,12 +697,42 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
     s
 }
 
+/// The `turbulence` table: A-bar, N0, RMS and the design load per output.
+pub fn turbulence_text(scenario: &str, units: crate::units::Units, r: &crate::analysis::turbulence::TurbulenceResult) -> String {
+    use std::fmt::Write as _;
+    let w = name_width(r.outputs.iter().map(|o| o.name.as_str()), 16);
+    let mut s = format!("{}: {:?} turbulence, sigma_w = {} {}, L = {} {}, V = {:.2} {}\n", scenario, r.spectrum, r.sigma, units.speed(), r.scale_length, units.length(), r.speed, units.speed());
+    let _ = writeln!(s, "{:>w$} {:>8} {:>14} {:>10} {:>14} {:>14}", "output", "unit", "A-bar", "N0 Hz", "RMS", "U_sigma A-bar");
+    for o in &r.outputs {
+        match (o.a_bar, o.n0, o.rms) {
+            (Some(a), Some(n0), Some(rms)) => {
+                let design = o.design_load.map_or_else(|| "-".to_string(), |d| format!("{d:.6e}"));
+                let _ = writeln!(s, "{:>w$} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14}", o.name, o.unit, a, n0, rms, design);
+            }
+            _ => {
+                let _ = writeln!(s, "{:>w$} {:>8}   drifts (a rigid-body displacement: no RMS)", o.name, o.unit);
+            }
+        }
+    }
+    s.push_str("A-bar: output RMS per unit RMS gust velocity; N0: mean rate of zero up-crossings\n");
+    if let Some(d) = &r.design {
+        let _ = writeln!(s, "design load P = P_1g +- U_sigma A-bar, U_sigma = {:.4} {} TAS ({})", d.u_sigma, units.speed(), d.source);
+    }
+    s
+}
+
+/// The width of a right-aligned name column: the longest name, at least `min`.
+fn name_width<'a>(names: impl Iterator<Item = &'a str>, min: usize) -> usize {
+    names.map(str::len).max().unwrap_or(0).max(min)
+}
+
 pub fn gust_loads_text(r: &crate::sim::gust_loads::TunedGust, units: crate::units::Units) -> String {
     use std::fmt::Write as _;
+    let nw = name_width(r.worst.iter().map(|w| w.channel.as_str()), 20);
     let mut s = format!("{}: tuned discrete gust (CS-25.341(a), F_g = {}), {} gradients {} .. {} {}\n", r.scenario, r.fg, r.runs.len(), r.runs.first().map_or(0.0, |x| x.gradient), r.runs.last().map_or(0.0, |x| x.gradient), units.length());
-    let _ = writeln!(s, "{:>20} {:>10} {:>14} {:>10}", "channel", "unit", "worst |peak|", "at H");
+    let _ = writeln!(s, "{:>nw$} {:>10} {:>14} {:>10}", "channel", "unit", "worst |peak|", "at H");
     for w in &r.worst {
-        let _ = writeln!(s, "{:>20} {:>10} {:>14.6e} {:>10.1}{}", w.channel, w.unit, w.peak, w.gradient, if w.at_range_end { "  (range end)" } else { "" });
+        let _ = writeln!(s, "{:>nw$} {:>10} {:>14.6e} {:>10.1}{}", w.channel, w.unit, w.peak, w.gradient, if w.at_range_end { "  (range end)" } else { "" });
     }
     s.push_str("up gusts from rest; a down gust gives the negated response (linear), so the same |peak|\n");
     s
@@ -787,17 +817,18 @@ pub fn monte_carlo_text(doc: &serde_json::Value) -> String {
         doc["settle_s"],
         doc["seed"]
     );
-    let _ = writeln!(s, "{:>16} {:>8} {:>13} {:>13} {:>13} {:>29} {:>7}", "output", "unit", "PSD RMS", "filter RMS", "MC RMS", "95 % interval", "inside");
+    let w = name_width(mc["outputs"].as_array().into_iter().flatten().map(|o| o["name"].as_str().unwrap_or("")), 16);
+    let _ = writeln!(s, "{:>w$} {:>8} {:>13} {:>13} {:>13} {:>29} {:>7}", "output", "unit", "PSD RMS", "filter RMS", "MC RMS", "95 % interval", "inside");
     for o in mc["outputs"].as_array().into_iter().flatten() {
         let (name, unit) = (o["name"].as_str().unwrap_or(""), o["unit"].as_str().unwrap_or(""));
         match (o["psd_rms"].as_f64(), o["filter_rms"].as_f64()) {
             (Some(p), Some(f)) => {
                 let (lo, hi) = (o["ci_low"].as_f64().unwrap_or(f64::NAN), o["ci_high"].as_f64().unwrap_or(f64::NAN));
                 let inside = if o["inside"].as_bool() == Some(true) { "yes" } else { "NO" };
-                let _ = writeln!(s, "{name:>16} {unit:>8} {p:>13.5e} {f:>13.5e} {:>13.5e} [{lo:>12.5e}, {hi:>12.5e}] {inside:>7}", o["rms"].as_f64().unwrap_or(f64::NAN));
+                let _ = writeln!(s, "{name:>w$} {unit:>8} {p:>13.5e} {f:>13.5e} {:>13.5e} [{lo:>12.5e}, {hi:>12.5e}] {inside:>7}", o["rms"].as_f64().unwrap_or(f64::NAN));
             }
             _ => {
-                let _ = writeln!(s, "{name:>16} {unit:>8}   drifts (a rigid-body displacement: no RMS)");
+                let _ = writeln!(s, "{name:>w$} {unit:>8}   drifts (a rigid-body displacement: no RMS)");
             }
         }
     }

@@ -48,6 +48,24 @@ fn poles_lags_and_names() {
     assert!(err(&GOOD.replace("name = \"plunge_mm\"", "name = \"pitch\"")).starts_with("m.toml: `output[0].name`"));
 }
 
+/// An output's aerodynamic load rows (force summation): lag rows one per aero lag pole, n each,
+/// finite; an output of aero rows alone is allowed.
+#[test]
+fn output_aero_rows_are_checked() {
+    let lag = include_str!("../scenarios/models/lag_section.toml");
+    let with = |rows: &str| lag.replace("name = \"trailing_edge\"", &format!("name = \"trailing_edge\"\n{rows}"));
+    assert!(MatrixModel::from_str(&with("A0 = [0.0, 1.0]\nlag = [[1.0, 0.0], [0.0, 2.0]]\nG0 = 0.5"), Path::new("m.toml")).is_ok());
+    let only = lag.replace("displacement = [1.0, 0.6]", "A1 = [1.0, 0.6]");
+    let m = MatrixModel::from_str(&only, Path::new("m.toml")).unwrap();
+    assert_eq!(m.outputs[2].aero.as_ref().unwrap().a1.as_slice(), [1.0, 0.6]);
+    assert_eq!(err(&with("lag = [[1.0, 0.0]]")), "m.toml: `output[2].lag`: expected one n-vector per aero lag pole (2), found 1 vectors");
+    assert_eq!(err(&with("lag = [[1.0, 0.0], [1.0]]")), "m.toml: `output[2].lag[1]`: expected a vector of 2 numbers (one per DOF), found 1");
+    assert_eq!(err(&with("A2 = [1.0, 0.0, 3.0]")), "m.toml: `output[2].A2`: expected a vector of 2 numbers (one per DOF), found 3");
+    assert_eq!(err(&with("gust_lag = [1.0]")), "m.toml: `output[2].gust_lag`: expected one number per gust lag pole (0), found 1 numbers");
+    assert!(err(&with("G0 = nan")).starts_with("m.toml: `output[2].G0`: expected finite numbers"), "{}", err(&with("G0 = nan")));
+    assert!(err(&with("A3 = [1.0, 0.0]")).starts_with("m.toml: unknown key `output"), "{}", err(&with("A3 = [1.0, 0.0]")));
+}
+
 #[test]
 fn non_finite_and_ragged_entries() {
     let bad = GOOD.lines().map(|l| if l.starts_with("G0 = ") { "G0 = [nan, 1.0]".to_string() } else { l.to_string() }).collect::<Vec<_>>().join("\n");

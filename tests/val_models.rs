@@ -34,6 +34,7 @@ fn exported(scenario: &str) -> (flexfly::scenario::Scenario, Model, MatrixModel)
     assert_eq!(back.a1, mm.a1);
     assert_eq!(back.a2, mm.a2);
     assert_eq!(back.g0, mm.g0);
+    assert_eq!(back.outputs, mm.outputs);
     (sc, model, back)
 }
 

@@ -113,7 +113,7 @@ fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
     let psd = analyze_filter(&mm, sc.flight.density, v, Spectrum::Dryden, 5.0, 1750.0, 4000).unwrap();
     for name in ["tip_deflection", "load_factor"] {
         let k = names.iter().position(|n| n == name).unwrap();
-        let (c, d) = sys.output_row(&mm.outputs()[k]);
+        let (c, d) = sys.output_row(&mm.output_rows(&FlightPoint { speed: v, density: sc.flight.density })[k]);
         let dt = 1e-3;
         let grid = Grid { dt, n: 420_000 };
         let gust = Gust { start: 0.0, shape: GustShape::Dryden { sigma: 5.0, scale_length: 1750.0, seed: 77, duration: None } };

@@ -91,7 +91,7 @@ fn val_sharp_edged_gust_follows_kussner() {
     let qs = flexfly::model::paper::to_matrix_model(&model, sc.units, "qs");
     mm.mass *= 1e9;
     mm.outputs = (0..3)
-        .map(|i| flexfly::model::OutputDef { name: format!("acc{i}"), unit: "1/s2".into(), displacement: DVector::zeros(3), velocity: DVector::zeros(3), acceleration: DVector::from_fn(3, |j, _| if i == j { 1.0 } else { 0.0 }) })
+        .map(|i| flexfly::model::OutputDef { name: format!("acc{i}"), unit: "1/s2".into(), displacement: DVector::zeros(3), velocity: DVector::zeros(3), acceleration: DVector::from_fn(3, |j, _| if i == j { 1.0 } else { 0.0 }), aero: None })
         .collect();
     let text = "[[gust]]\ntype = \"sharp_edged\"\namplitude = 10.0\n";
     let g: flexfly::scenario::Scenario = flexfly::scenario::Template::parse(

@@ -130,13 +130,14 @@ pub fn analyze_filter(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spect
 
 #[allow(clippy::too_many_arguments)]
 fn analyze_with(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, sigma: f64, scale_length: f64, n: usize, psd: &dyn Fn(f64, f64) -> f64) -> Result<TurbulenceResult, NumericError> {
-    let so = model.second_order(&FlightPoint { speed: v, density: rho });
+    let flight = FlightPoint { speed: v, density: rho };
+    let so = model.second_order(&flight);
     let sys = LinearSystem::assemble(&so)?;
     let ns = sys.states();
     let w_max = 100.0 * crate::analysis::general::eigenvalues(&sys)?.iter().map(|e| e.norm()).fold(1.0, f64::max);
     let (lo, hi) = (1e-3f64.ln(), w_max.ln());
     let freqs: Vec<f64> = (0..n).map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()).collect();
-    let rows: Vec<(DVector<f64>, f64)> = model.outputs().iter().map(|o| sys.output_row(o)).collect();
+    let rows: Vec<(DVector<f64>, f64)> = model.output_rows(&flight).iter().map(|o| sys.output_row(o)).collect();
     let a = sys.a.map(|x| C64::new(x, 0.0));
     let g = sys.g.map(|x| C64::new(x, 0.0));
     let t = scale_length / v;

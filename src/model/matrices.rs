@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::{DMatrix, DVector};
 use serde::Deserialize;
 
-use super::{Aeroelastic, FlightPoint, GeometryDef, GustLag, MotionLag, OutputDef, SecondOrder};
+use super::{Aeroelastic, FlightPoint, GeometryDef, GustLag, MotionLag, OutputAero, OutputDef, SecondOrder};
 use crate::error::ScenarioError;
 use crate::units::Units;
 
@@ -83,6 +83,16 @@ struct RawOutput {
     displacement: Option<toml::Value>,
     velocity: Option<toml::Value>,
     acceleration: Option<toml::Value>,
+    #[serde(rename = "A0")]
+    a0: Option<toml::Value>,
+    #[serde(rename = "A1")]
+    a1: Option<toml::Value>,
+    #[serde(rename = "A2")]
+    a2: Option<toml::Value>,
+    lag: Option<Vec<toml::Value>>,
+    #[serde(rename = "G0")]
+    g0: Option<f64>,
+    gust_lag: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -360,13 +370,41 @@ impl Loader<'_> {
             if raw.dofs.contains(&o.name) || outputs.iter().any(|p| p.name == o.name) || o.name == "gust" || o.name.ends_with("_rate") && raw.dofs.iter().any(|d| format!("{d}_rate") == o.name) {
                 return Err(self.invalid(&key("name"), "a name distinct from the DOFs, their rates, `gust` and the other outputs", format!("\"{}\"", o.name)));
             }
-            if o.displacement.is_none() && o.velocity.is_none() && o.acceleration.is_none() {
+            let has_aero = o.a0.is_some() || o.a1.is_some() || o.a2.is_some() || o.lag.is_some() || o.g0.is_some() || o.gust_lag.is_some();
+            if o.displacement.is_none() && o.velocity.is_none() && o.acceleration.is_none() && !has_aero {
                 return Err(ScenarioError::Missing { file: self.file.to_path_buf(), key: key("displacement") });
             }
+            let aero = if has_aero {
+                // Omitted lag rows are zero, like every other row; a list must have one per pole.
+                let lag = o.lag.unwrap_or_else(|| vec![toml::Value::Array(vec![toml::Value::Float(0.0); n]); lags.len()]);
+                if lag.len() != lags.len() {
+                    return Err(self.invalid(&key("lag"), &format!("one n-vector per aero lag pole ({})", lags.len()), format!("{} vectors", lag.len())));
+                }
+                let lag = lag.iter().enumerate().map(|(j, v)| self.vector(&key(&format!("lag[{j}]")), Some(v), n)).collect::<Result<Vec<_>, _>>()?;
+                let gust_lag = o.gust_lag.unwrap_or_else(|| vec![0.0; gust_lags.len()]);
+                if gust_lag.len() != gust_lags.len() {
+                    return Err(self.invalid(&key("gust_lag"), &format!("one number per gust lag pole ({})", gust_lags.len()), format!("{} numbers", gust_lag.len())));
+                }
+                let g0 = o.g0.unwrap_or(0.0);
+                if let Some(x) = std::iter::once(g0).chain(gust_lag.iter().copied()).find(|x| !x.is_finite()) {
+                    return Err(self.invalid(&key("G0"), "finite numbers (G0 and gust_lag)", x));
+                }
+                Some(OutputAero {
+                    a0: self.vector(&key("A0"), o.a0.as_ref(), n)?,
+                    a1: self.vector(&key("A1"), o.a1.as_ref(), n)?,
+                    a2: self.vector(&key("A2"), o.a2.as_ref(), n)?,
+                    lags: lag,
+                    g0,
+                    gust_lags: gust_lag,
+                })
+            } else {
+                None
+            };
             outputs.push(OutputDef {
                 displacement: self.vector(&key("displacement"), o.displacement.as_ref(), n)?,
                 velocity: self.vector(&key("velocity"), o.velocity.as_ref(), n)?,
                 acceleration: self.vector(&key("acceleration"), o.acceleration.as_ref(), n)?,
+                aero,
                 unit: o.unit.unwrap_or_default(),
                 name: o.name,
             });
@@ -612,6 +650,18 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
         for (k, v) in [("displacement", &o.displacement), ("velocity", &o.velocity), ("acceleration", &o.acceleration)] {
             if v.iter().any(|x| *x != 0.0) {
                 let _ = writeln!(s, "{k} = {}", vec_text(v.as_slice()));
+            }
+        }
+        if let Some(a) = &o.aero {
+            for (k, v) in [("A0", &a.a0), ("A1", &a.a1), ("A2", &a.a2)] {
+                let _ = writeln!(s, "{k} = {}", vec_text(v.as_slice()));
+            }
+            if !a.lags.is_empty() {
+                let _ = writeln!(s, "lag = [{}]", a.lags.iter().map(|l| vec_text(l.as_slice())).collect::<Vec<_>>().join(", "));
+            }
+            let _ = writeln!(s, "G0 = {}", num(a.g0));
+            if !a.gust_lags.is_empty() {
+                let _ = writeln!(s, "gust_lag = {}", vec_text(&a.gust_lags));
             }
         }
     }

@@ -68,7 +68,9 @@ impl SecondOrder {
     }
 }
 
-/// A physical output y = displacement . xi + velocity . xi' + acceleration . xi''.
+/// A physical output y = displacement . xi + velocity . xi' + acceleration . xi'' plus, when
+/// it carries an aerodynamic load (a force-summation load), that load in the model's own
+/// Roger form ([`OutputAero`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputDef {
     /// Entity and CSV name, e.g. `tip_deflection`.
@@ -78,9 +80,63 @@ pub struct OutputDef {
     pub displacement: DVector<f64>,
     pub velocity: DVector<f64>,
     pub acceleration: DVector<f64>,
+    pub aero: Option<OutputAero>,
+}
+
+/// The aerodynamic part of an output, scaled like the model's generalized aerodynamic force:
+///
+/// ```text
+/// y_aero = q (A0 . xi + (b_r/V) A1 . xi' + (b_r/V)^2 A2 . xi'' + sum_j L_j . x_j)
+///        + (q/V) (G0 w_g + sum_j Lg_j z_j)
+/// ```
+///
+/// with the model's lag states x_j, z_j: one row per motion lag pole, one number per gust pole.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputAero {
+    pub a0: DVector<f64>,
+    pub a1: DVector<f64>,
+    pub a2: DVector<f64>,
+    pub lags: Vec<DVector<f64>>,
+    pub g0: f64,
+    pub gust_lags: Vec<f64>,
+}
+
+/// An output's rows at one flight condition: y = displacement . xi + velocity . xi'
+/// + acceleration . xi'' + sum_j lags_j . x_j + gust w_g + sum_j gust_lags_j z_j.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputRows {
+    pub displacement: DVector<f64>,
+    pub velocity: DVector<f64>,
+    pub acceleration: DVector<f64>,
+    pub lags: Vec<DVector<f64>>,
+    pub gust: f64,
+    pub gust_lags: Vec<f64>,
 }
 
 impl OutputDef {
+    /// The rows at a flight condition (b_r the model's reference length).
+    pub fn at(&self, f: &FlightPoint, b_r: f64) -> OutputRows {
+        let mut r = OutputRows {
+            displacement: self.displacement.clone(),
+            velocity: self.velocity.clone(),
+            acceleration: self.acceleration.clone(),
+            lags: Vec::new(),
+            gust: 0.0,
+            gust_lags: Vec::new(),
+        };
+        if let Some(a) = &self.aero {
+            let (v, rho) = (f.speed, f.density);
+            let q = 0.5 * rho * v * v;
+            r.displacement.axpy(q, &a.a0, 1.0);
+            r.velocity.axpy(0.5 * rho * v * b_r, &a.a1, 1.0);
+            r.acceleration.axpy(0.5 * rho * b_r * b_r, &a.a2, 1.0);
+            r.lags = a.lags.iter().map(|l| l * q).collect();
+            r.gust = a.g0 * q / v;
+            r.gust_lags = a.gust_lags.iter().map(|g| g * q / v).collect();
+        }
+        r
+    }
+
     /// The CSV column: `name_unit` with the unit made identifier-safe (`m/s` -> `m_s`).
     pub fn column(&self) -> String {
         let tag: String = self.unit.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
@@ -118,6 +174,10 @@ pub trait Aeroelastic: Send + Sync {
     fn reference_length(&self) -> f64;
     fn second_order(&self, flight: &FlightPoint) -> SecondOrder;
     fn outputs(&self) -> &[OutputDef];
+    /// Every output's rows at a flight condition.
+    fn output_rows(&self, f: &FlightPoint) -> Vec<OutputRows> {
+        self.outputs().iter().map(|o| o.at(f, self.reference_length())).collect()
+    }
     fn geometry(&self) -> Option<&GeometryDef>;
     /// Motion lag poles (each adds n states).
     fn motion_lags(&self) -> usize;

@@ -372,6 +372,93 @@ impl Airframe {
     }
 }
 
+/// The wing's net downward load per unit eta at one span station, both halves, in the model's
+/// force unit (M_T l per unit eta, so M_T l^2 int eta p d eta is a moment), as coefficients on
+/// xi'', xi', xi and w_g [ft/s | m/s]. Strip by strip it is what M, B and K integrate
+/// (MODEL.md): with a = x + eta s the quarter-chord line's distance aft of the c.g.,
+///
+/// ```text
+/// p(eta) = - beta' (w'' + gamma h'' + (zbar + eta s) theta'')         wing inertia (mass line)
+///          - mu    (w'' + gamma h'' + (a + b c / 2) theta'')           apparent mass, mid-chord
+///          - D     (w' + gamma h' + (a + b c) theta' + g theta')       3/4-chord downwash + V alpha-dot
+///          - (Q/c) (theta + c t gamma' h)                             angle of attack, bending wash-in
+///          - D w_g / l                                                 gust
+/// ```
+///
+/// (xi = [w, h, theta] nondimensional). The section moments (the 3/8 b^2 c^2 and
+/// -pi rho b^3 V alpha-dot / 2 terms, and r_alpha) twist the wing and bend nothing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WingStrip {
+    /// Wing inertia (structural), on xi''.
+    pub inertia: [f64; 3],
+    /// Apparent mass, on xi''.
+    pub apparent_mass: [f64; 3],
+    /// Circulatory lift from the 3/4-chord downwash, on xi' (what C(k) multiplies).
+    pub circulatory_rate: [f64; 3],
+    /// The non-circulatory V alpha-dot lift, on xi'.
+    pub noncirculatory_rate: [f64; 3],
+    /// Circulatory lift from the angle of attack, on xi.
+    pub circulatory: [f64; 3],
+    /// Per unit upward gust velocity.
+    pub gust: f64,
+}
+
+impl WingStrip {
+    pub fn at(a: &Aircraft, d: &Derived, v: f64, eta: f64) -> Self {
+        let gam = mode_shape(eta);
+        let gam_p = (12.0 * eta - 12.0 * eta * eta + 4.0 * eta.powi(3)) / 3.0;
+        let (b, s, c) = (a.semichord, d.s, d.c);
+        let arm = a.wing_position + eta * s;
+        let dv = d.d_factor(a, v);
+        let q = d.q_factor(a, v);
+        WingStrip {
+            inertia: [-d.beta_p, -d.beta_p * gam, -d.beta_p * (d.zbar + eta * s)],
+            apparent_mass: [-d.mu, -d.mu * gam, -d.mu * (arm + b * c / 2.0)],
+            circulatory_rate: [-dv, -dv * gam, -dv * (arm + b * c)],
+            noncirculatory_rate: [0.0, 0.0, -dv * d.g],
+            circulatory: [0.0, -q * d.t * gam_p, -q / c],
+            gust: -dv / a.semi_span_len,
+        }
+    }
+
+    /// The strip integrated against a weight w(eta) with moments
+    /// `[int w, int w gamma, int w eta, int w gamma']` (weight 1: the root shear; eta: the
+    /// root bending moment over l). Exact: every term is one of the four.
+    pub fn integrated(a: &Aircraft, d: &Derived, v: f64, w: [f64; 4]) -> Self {
+        let [i0, ig, ie, igp] = w;
+        let (b, s, c) = (a.semichord, d.s, d.c);
+        let x = a.wing_position;
+        let dv = d.d_factor(a, v);
+        let q = d.q_factor(a, v);
+        WingStrip {
+            inertia: [-d.beta_p * i0, -d.beta_p * ig, -d.beta_p * (d.zbar * i0 + s * ie)],
+            apparent_mass: [-d.mu * i0, -d.mu * ig, -d.mu * ((x + b * c / 2.0) * i0 + s * ie)],
+            circulatory_rate: [-dv * i0, -dv * ig, -dv * ((x + b * c) * i0 + s * ie)],
+            noncirculatory_rate: [0.0, 0.0, -dv * d.g * i0],
+            circulatory: [0.0, -q * d.t * igp, -q / c * i0],
+            gust: -dv / a.semi_span_len * i0,
+        }
+    }
+}
+
+/// Weight moments `[int w, int w gamma, int w eta, int w gamma']` of w = 1 (root shear).
+pub const SHEAR_WEIGHT: [f64; 4] = [1.0, I_G, 0.5, 1.0];
+/// ... and of w = eta (root bending moment over l).
+pub const MOMENT_WEIGHT: [f64; 4] = [0.5, I_EG, 1.0 / 3.0, 3.0 / 5.0];
+
+/// Theodorsen's C(p) in Roger form on a circulatory force q (A0_c + p A1_c) xi (p = s b_r / V):
+///
+/// ```text
+/// C(p) f = q [A0_c + p (1 - sum A_j) A1_c + sum_j A_j (b_j A1_c - A0_c) p / (p + b_j)] xi
+/// ```
+///
+/// so A1 loses (sum A_j) A1_c and each Wagner pole b_j gains the lag term A_j (b_j A1_c - A0_c).
+/// The same for a model's force (n x n) and an output's load row (n x 1).
+fn wagner_roger(a1: &mut DMatrix<f64>, a1_c: &DMatrix<f64>, a0_c: &DMatrix<f64>, wagner: &[(f64, f64)]) -> Vec<(f64, DMatrix<f64>)> {
+    *a1 -= a1_c * wagner.iter().map(|t| t.0).sum::<f64>();
+    wagner.iter().map(|&(aj, bj)| (bj, (a1_c * bj - a0_c) * aj)).collect()
+}
+
 
 /// The paper aircraft as a Roger-form model file would hold it: the same M, B, K at every
 /// speed and density, with b_r = b l / cos(Lambda) (the normal-flow semichord, so that
@@ -420,6 +507,7 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
         displacement: row(d),
         velocity: row(vel),
         acceleration: row(acc),
+        aero: None,
     };
     let (len, spd) = (units.length(), units.speed());
     let z = [0.0; 3];
@@ -440,9 +528,9 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
         // gamma(eta) = (6 eta^2 - 4 eta^3 + eta^4)/3 and a uniform beam, omega0^2 = (16/5 EI/l^3)
         // / (m l 104/405), so EI = (13/162) omega0^2 m l^4 with m = beta' M_T / (2 l) the wing's
         // mass per unit span; M_root = EI h'' (0) = 4 EI h / l^2 = (13/81) omega0^2 beta' M_T l h,
-        // V_root = -EI h'''(0) = 8 EI h / l^3 = (52/81) omega0^2 beta' M_T h (h = l xi_2).
+        // V_root = -EI h'''(0) = 8 EI h / l^3 = (26/81) omega0^2 beta' M_T h (h = l xi_2).
         out("root_bending_moment", moment_unit, [0.0, 13.0 / 81.0 * w0sq_mass * l * l, 0.0], z, z),
-        out("root_shear", force_unit, [0.0, 52.0 / 81.0 * w0sq_mass * l, 0.0], z, z),
+        out("root_shear", force_unit, [0.0, 26.0 / 81.0 * w0sq_mass * l, 0.0], z, z),
     ];
     let mut mm = super::matrices::MatrixModel {
         source: std::path::PathBuf::new(),
@@ -469,13 +557,44 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
         geometry: Some(Airframe::new(a).geometry_def()),
         mode_labels: vec!["pitch".into(), "bending".into(), "pitch".into()],
     };
+    // The same root loads by force summation: the strip loads of [`WingStrip`] times eta (the
+    // moment arm along the axis) or 1, integrated in closed form, per wing half.
+    let mass_l = model.derived.total_mass * l;
+    for (name, unit, weight, scale) in [("root_bending_moment_fs", moment_unit, MOMENT_WEIGHT, mass_l * l / 2.0), ("root_shear_fs", force_unit, SHEAR_WEIGHT, mass_l / 2.0)] {
+        let w = WingStrip::integrated(a, &model.derived, v, weight);
+        let col = |x: [f64; 3], k: f64| DMatrix::from_column_slice(3, 1, &x.map(|e| e * scale * k));
+        let (k2, k1) = (2.0 / (rho * b_r * b_r), 2.0 / (rho * v * b_r));
+        let a1_c = col(w.circulatory_rate, k1);
+        let mut a1 = &a1_c + col(w.noncirculatory_rate, k1);
+        let a0 = col(w.circulatory, 1.0 / q);
+        let g0_c = w.gust * scale * v / q;
+        let (lags, g0, gust_lags) = match theory {
+            crate::aero::Theory::Unsteady { wagner, kussner } => (wagner_roger(&mut a1, &a1_c, &a0, wagner), 0.0, kussner.iter().map(|&(aj, _)| aj * g0_c).collect()),
+            _ => (Vec::new(), g0_c, Vec::new()),
+        };
+        let vec = |m: &DMatrix<f64>| DVector::from_column_slice(m.as_slice());
+        mm.outputs.push(super::OutputDef {
+            name: name.into(),
+            unit: unit.into(),
+            displacement: DVector::zeros(3),
+            velocity: DVector::zeros(3),
+            acceleration: vec(&col(w.inertia, 1.0)),
+            aero: Some(super::OutputAero {
+                a0: vec(&a0),
+                a1: vec(&a1),
+                a2: vec(&col(w.apparent_mass, k2)),
+                lags: lags.iter().map(|(_, m)| vec(m)).collect(),
+                g0,
+                gust_lags,
+            }),
+        });
+    }
     if let crate::aero::Theory::Unsteady { wagner, kussner } = theory {
         let split = AeroSplit::new(a, &model.derived, v);
         let a1_c = dm(&split.b_c) * (-2.0 / (rho * v * b_r));
         let a0_c = dm(&split.k_c) * (-1.0 / q);
         let g0_c = DVector::from_fn(3, |i, _| -split.b_c[(i, 0)] / l * v / q);
-        mm.a1 -= &a1_c * wagner.iter().map(|t| t.0).sum::<f64>();
-        mm.lags = wagner.iter().map(|&(aj, bj)| (bj, (&a1_c * bj - &a0_c) * aj)).collect();
+        mm.lags = wagner_roger(&mut mm.a1, &a1_c, &a0_c, wagner);
         mm.g0 -= &g0_c;
         mm.gust_lags = kussner.iter().map(|&(aj, bj)| (bj, &g0_c * aj)).collect();
         mm.description = format!("{} Unsteady: Wagner {wagner:?} on the wing's circulatory lift, Kussner {kussner:?} on its gust share (poles in p = s b_r / V).", mm.description);

@@ -14,7 +14,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::NumericError;
-use crate::model::{OutputDef, SecondOrder};
+use crate::model::{OutputRows, SecondOrder};
 
 /// The assembled linear system at one flight condition.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,15 +95,25 @@ impl LinearSystem {
         dx.axpy(w_g, &self.g, 1.0);
     }
 
-    /// Output rows y = c . x + d w_g for an output definition (xi'' from the state equation).
-    pub fn output_row(&self, o: &OutputDef) -> (DVector<f64>, f64) {
+    /// Output rows y = c . x + d w_g for an output at this flight condition (xi'' from the
+    /// state equation, so an acceleration row brings the gust and lag forces with it).
+    pub fn output_row(&self, o: &OutputRows) -> (DVector<f64>, f64) {
         let n = self.n;
         let mut c = DVector::zeros(self.states());
         for i in 0..n {
             c[i] += o.displacement[i];
             c[n + i] += o.velocity[i];
         }
-        let mut d = 0.0;
+        for (l, row) in o.lags.iter().enumerate() {
+            let off = 2 * n + l * n;
+            for i in 0..n {
+                c[off + i] += row[i];
+            }
+        }
+        for (l, g) in o.gust_lags.iter().enumerate() {
+            c[self.n_motion + l] += g;
+        }
+        let mut d = o.gust;
         for i in 0..n {
             let ai = o.acceleration[i];
             if ai != 0.0 {

@@ -79,7 +79,8 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
     let model: &MatrixModel = model;
     let speed = speed_of(model, sc.flight.speed);
     let density = sc.flight.density;
-    let so = model.second_order(&FlightPoint { speed, density });
+    let flight = FlightPoint { speed, density };
+    let so = model.second_order(&flight);
     let sys = LinearSystem::assemble(&so)?;
     let n = model.n();
     let total = sys.states();
@@ -96,7 +97,7 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
         channels.push(Channel { column: format!("{name}_1_s"), name, unit: "1/s".into(), c, d: 0.0 });
     }
     for o in &model.outputs {
-        let (c, d) = sys.output_row(o);
+        let (c, d) = sys.output_row(&o.at(&flight, model.reference_length));
         channels.push(Channel { name: o.name.clone(), unit: o.unit.clone(), column: o.column(), c, d });
     }
     channels.push(Channel { name: "gust".into(), unit: model.units.speed().into(), column: format!("gust_{}", model.units.speed_tag()), c: DVector::zeros(total), d: 1.0 });

@@ -94,9 +94,10 @@ pub fn output_names(model: &dyn Aeroelastic) -> Vec<(String, String)> {
 /// density, output rate and integration settings, in parallel.
 pub fn run(sc: &Scenario, model: &dyn Aeroelastic, v: f64, opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<McResult, Error> {
     let sim = &sc.simulation;
-    let so = model.second_order(&FlightPoint { speed: v, density: sc.flight.density });
+    let flight = FlightPoint { speed: v, density: sc.flight.density };
+    let so = model.second_order(&flight);
     let sys = LinearSystem::assemble(&so)?;
-    let rows: Vec<(DVector<f64>, f64)> = model.outputs().iter().map(|o| sys.output_row(o)).collect();
+    let rows: Vec<(DVector<f64>, f64)> = model.output_rows(&flight).iter().map(|o| sys.output_row(o)).collect();
     let dt = 1.0 / sim.output_rate_hz;
     let grid = Grid { dt, n: ((opts.settle_s + opts.duration_s) / dt).round() as usize };
     let first = (opts.settle_s / dt).round() as usize;
