@@ -159,6 +159,7 @@ impl GustField {
 }
 
 impl Part {
+    #[inline]
     fn velocity(&self, t: f64) -> f64 {
         match self {
             Part::OneMinusCosine { start, amplitude, length_s } => {
@@ -355,7 +356,8 @@ impl Shaped {
             return 0.0;
         }
         let x = (t - self.start) / self.dt;
-        let k = x.floor() as usize;
+        // x >= 0 here, so truncation is floor (and no libm call: the solvers ask 6-15 times a step).
+        let k = x as usize;
         let i = k.saturating_sub(self.first_index);
         match (self.samples.get(i), self.samples.get(i + 1)) {
             (Some(a), Some(b)) => a + (b - a) * (x - k as f64),
