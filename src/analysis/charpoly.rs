@@ -95,9 +95,18 @@ impl ScaledPoly {
             return 1.0;
         }
         let m = d - 1;
-        let b = |k: isize| if k < 0 || k > d as isize { 0.0 } else { self.a[d - k as usize] };
+        // Row i (1-based) holds b_(2j-i), j = 1..=m: b_k = a_(d-k) for 0 <= k <= d, else 0.
         h.clear();
-        h.extend((0..m * m).map(|idx| b(2 * (idx % m + 1) as isize - (idx / m + 1) as isize)));
+        h.resize(m * m, 0.0);
+        for i in 1..=m {
+            let row = &mut h[(i - 1) * m..i * m];
+            for (j, x) in row.iter_mut().enumerate() {
+                let k = 2 * (j + 1);
+                if k >= i && k - i <= d {
+                    *x = self.a[d - (k - i)];
+                }
+            }
+        }
         det_in_place(h, m)
     }
 }
@@ -212,8 +221,14 @@ pub fn scaled(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> O
     for j in r.min(big_n)..=big_n {
         // c_j rho^j = (1/k) sum_m P(s_m) e^(-i j theta_m), the sum folded by conjugate symmetry.
         let mut acc = samples[0].re;
+        let mut idx = 0; // (j m) mod k, stepped without a division
         for (m, pm) in samples.iter().enumerate().skip(1) {
-            let term = (pm * unit[(j * m) % k].conj()).re;
+            idx += j;
+            if idx >= k {
+                idx %= k;
+            }
+            let u = unit[idx];
+            let term = pm.re * u.re + pm.im * u.im;
             // m and k - m are distinct unless 2m = k.
             acc += if 2 * m == k { term } else { 2.0 * term };
         }

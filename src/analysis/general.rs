@@ -347,17 +347,45 @@ pub struct GStability {
     pub summary: String,
 }
 
-fn bisect(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, flo: f64) -> Result<f64, NumericError> {
+/// The sign change of `f` in [lo, hi] (f(lo) = flo and f(hi) = fhi of opposite signs) to 1e-13
+/// relative, by the Illinois variant of regula falsi: superlinear on the smooth determinants
+/// (10-15 evaluations where bisection took 45), and never leaves the bracket; a step that does
+/// not at least halve the bracket in three tries is followed by a bisection.
+fn bisect(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64) -> Result<f64, NumericError> {
+    let mut side = 0i8;
+    let mut width = hi - lo;
+    let mut slow = 0;
     for _ in 0..200 {
         if hi - lo <= 1e-13 * hi.abs() {
             break;
         }
-        let mid = 0.5 * (lo + hi);
-        let fm = f(mid)?;
-        if fm == 0.0 {
-            return Ok(mid);
+        let secant = (lo * fhi - hi * flo) / (fhi - flo);
+        let x = if slow >= 3 || !(secant > lo && secant < hi) { 0.5 * (lo + hi) } else { secant };
+        if x == 0.5 * (lo + hi) {
+            slow = 0;
         }
-        if (fm > 0.0) == (flo > 0.0) { lo = mid } else { hi = mid }
+        let fx = f(x)?;
+        if fx == 0.0 {
+            return Ok(x);
+        }
+        if (fx > 0.0) == (flo > 0.0) {
+            (lo, flo) = (x, fx);
+            if side == -1 {
+                fhi *= 0.5;
+            }
+            side = -1;
+        } else {
+            (hi, fhi) = (x, fx);
+            if side == 1 {
+                flo *= 0.5;
+            }
+            side = 1;
+        }
+        if hi - lo > 0.5 * width {
+            slow += 1;
+        } else {
+            (width, slow) = (hi - lo, 0);
+        }
     }
     Ok(0.5 * (lo + hi))
 }
@@ -541,7 +569,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         let (h_lo, h_hi) = (hs[k - 1], hs[k]);
         if (h_lo > 0.0) != (h_hi > 0.0) && h_lo != 0.0 && h_hi != 0.0 {
             let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
-            let v_h = bisect(&mut f, grid[k - 1], grid[k], h_lo)?;
+            let v_h = bisect(&mut f, grid[k - 1], grid[k], h_lo, h_hi)?;
             // H also vanishes where two real roots are opposite; only a pair on the axis counts.
             // The crossing is then polished on the eigenvalues themselves (one secant step), so
             // its accuracy does not depend on the polynomial's conditioning.
@@ -565,7 +593,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             let (c_prev, c) = (c_exact(k - 1)?, c_exact(k)?);
             if (c > 0.0) != (c_prev > 0.0) && c != 0.0 && c_prev != 0.0 {
                 let mut f = |x: f64| c_at(x);
-                let vc = bisect(&mut f, grid[k - 1], grid[k], c_prev)?;
+                let vc = bisect(&mut f, grid[k - 1], grid[k], c_prev, c)?;
                 let onset = (c > 0.0) != (c_low > 0.0);
                 divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
             }
@@ -618,17 +646,37 @@ fn label_back(
     poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
 ) -> Result<Option<String>, NumericError> {
     let mut s = root;
+    // The previous (speed, root) of the walk: Newton starts from the straight-line prediction
+    // through the last two, and its answer is kept only when the correction is small against the
+    // predicted move (the same branch; near a collision of two real roots it is not), else
+    // Newton starts again from the last root, as without a prediction.
+    let mut last: Option<(f64, C64)> = None;
+    let mut v_s = grid[polys.len()];
+    let mut step = |p: &charpoly::ScaledPoly, v: f64, s: &mut C64| -> bool {
+        let predicted = match last {
+            Some((v_l, s_l)) if v_l != v_s => Some(*s + (*s - s_l) * ((v - v_s) / (v_s - v_l))),
+            _ => None,
+        };
+        let from_prediction = predicted.and_then(|g| p.root_near(g).filter(|x| (x - g).norm() <= 0.1 * (g - *s).norm()));
+        let Some(next) = from_prediction.or_else(|| p.root_near(*s)) else { return false };
+        last = Some((v_s, *s));
+        v_s = v;
+        *s = next;
+        true
+    };
     for k in (0..polys.len()).rev() {
         let v_above = grid[k + 1];
         let sub = ((v_above / grid[k]).ln() / 0.05).ceil().max(1.0) as usize;
         for j in 1..sub {
             let v = v_above * (grid[k] / v_above).powf(j as f64 / sub as f64);
             let Some(p) = poly(v, polys[k].radius)? else { return Ok(None) };
-            let Some(next) = p.root_near(s) else { return Ok(None) };
-            s = next;
+            if !step(&p, v, &mut s) {
+                return Ok(None);
+            }
         }
-        let Some(next) = polys[k].root_near(s) else { return Ok(None) };
-        s = next;
+        if !step(&polys[k], grid[k], &mut s) {
+            return Ok(None);
+        }
     }
     let s = if s.im < 0.0 { s.conj() } else { s };
     Ok(low.iter().filter(|x| x.kind == RootKind::Mode && x.lambda.im >= 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm())).map(|x| x.label.clone()))
@@ -656,7 +704,7 @@ fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tra
         let (g, _) = margin(&lambdas(tracker.advance(v)?));
         if g.is_finite() && g_prev.is_finite() && (g > 0.0) != (g_prev > 0.0) {
             let mut f = |x: f64| flutter_margin(model, rho, x).map(|m| m.0);
-            let vc = bisect(&mut f, v_prev, v, g_prev)?;
+            let vc = bisect(&mut f, v_prev, v, g_prev, g)?;
             let (gc, root) = flutter_margin(model, rho, vc)?;
             // A pair that turned real makes the margin jump; only a true crossing counts.
             if gc.abs() <= 1e-6 * root.norm() {
@@ -669,7 +717,7 @@ fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tra
         let c = divergence_coefficient(model, rho, v, r, radius)?;
         if (c > 0.0) != (c_prev > 0.0) && c != 0.0 && c_prev != 0.0 {
             let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
-            let vc = bisect(&mut f, v_prev, v, c_prev)?;
+            let vc = bisect(&mut f, v_prev, v, c_prev, c)?;
             // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
             // aircraft's a0 criterion), whatever else is unstable there already.
             let onset = (c > 0.0) != (c_low > 0.0);
