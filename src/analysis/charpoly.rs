@@ -94,6 +94,45 @@ impl ScaledPoly {
         if d < 2 {
             return 1.0;
         }
+        if let Some(x) = self.hurwitz_by_routh(h) {
+            return x;
+        }
+        self.hurwitz_by_lu(h)
+    }
+
+    /// H_(d-1) as the product of the Routh array's first column r_2 .. r_d (r_(k+1) =
+    /// H_k / H_(k-1)): elimination without pivoting on the Hurwitz matrix, O(d^2) instead of
+    /// the LU's O(d^3). None where a multiplier exceeds 1e3 (a small leading entry: no pivoting
+    /// to protect it), for the LU to decide.
+    fn hurwitz_by_routh(&self, h: &mut Vec<f64>) -> Option<f64> {
+        let d = self.degree();
+        let w = d / 2 + 1;
+        let b = |k: usize| if k <= d { self.a[d - k] } else { 0.0 };
+        h.clear();
+        h.extend((0..w).map(|j| b(2 * j)));
+        h.extend((0..w).map(|j| b(2 * j + 1)));
+        let (mut upper, mut lower) = (0, w);
+        let mut prod = h[lower];
+        for _ in 2..d {
+            let p = h[lower];
+            let q = h[upper] / p;
+            if !(q.abs() <= 1e3) {
+                return None;
+            }
+            // The new row replaces the upper one: r_new[j] = upper[j + 1] - q lower[j + 1].
+            for j in 0..w - 1 {
+                h[upper + j] = h[upper + j + 1] - q * h[lower + j + 1];
+            }
+            h[upper + w - 1] = 0.0;
+            std::mem::swap(&mut upper, &mut lower);
+            prod *= h[lower];
+        }
+        Some(prod)
+    }
+
+    /// H_(d-1) by LU with partial pivoting of the Hurwitz matrix.
+    fn hurwitz_by_lu(&self, h: &mut Vec<f64>) -> f64 {
+        let d = self.degree();
         let m = d - 1;
         // Row i (1-based) holds b_(2j-i), j = 1..=m: b_k = a_(d-k) for 0 <= k <= d, else 0.
         h.clear();
@@ -294,5 +333,46 @@ mod tests {
         let p = ScaledPoly { radius: 1.0, a: a.to_vec() };
         let h3 = a[1] * a[2] * a[3] - a[4] * a[1] * a[1] - a[0] * a[3] * a[3];
         assert!((p.hurwitz() - h3).abs() < 1e-13 * h3.abs().max(1.0));
+    }
+
+    /// The Routh product equals the pivoted LU's determinant of the Hurwitz matrix, for stable
+    /// and unstable polynomials of degree 2..=14 (both signs of H), and a vanishing leading
+    /// entry (b1 = 0, where Routh cannot start) goes to the LU.
+    #[test]
+    fn val_hurwitz_by_routh_equals_lu() {
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut signs, mut h) = ([0usize; 2], Vec::new());
+        for d in 2..=14 {
+            for case in 0..40 {
+                // Products of stable factors, with one factor made unstable in half the cases.
+                let mut a = vec![1.0];
+                for f in 0..d / 2 {
+                    let (re, im) = (if case % 2 == 1 && f == 0 { 0.3 } else { -0.2 - next() }, 0.2 + 2.0 * next());
+                    let q = [re * re + im * im, -2.0 * re, 1.0];
+                    a = (0..a.len() + 2).map(|k| (0..3).filter(|&i| i <= k && k - i < a.len()).map(|i| q[i] * a[k - i]).sum()).collect();
+                }
+                if d % 2 == 1 {
+                    let r = 0.5 + next();
+                    a = (0..a.len() + 1).map(|k| if k == 0 { r * a[0] } else if k == a.len() { a[k - 1] } else { r * a[k] + a[k - 1] }).collect();
+                }
+                let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
+                let p = ScaledPoly { radius: 1.0, a: a.iter().map(|x| x / top).collect() };
+                let lu = p.hurwitz_by_lu(&mut h);
+                let routh = p.hurwitz_by_routh(&mut h).unwrap_or(lu);
+                // Same sign; the value to the rounding of a product of up to 13 pivots (1e-25 at
+                // the worst case here, where the two differ in the 10th digit).
+                assert!((routh > 0.0) == (lu > 0.0) && (routh - lu).abs() <= 1e-8 * lu.abs(), "d = {d}, case {case}: {routh} vs {lu}");
+                signs[(lu > 0.0) as usize] += 1;
+            }
+        }
+        assert!(signs[0] > 50 && signs[1] > 50, "{signs:?}");
+        // p = s^3 + s + 1: b = [1, 0, 1, 1], H_2 = b1 b2 - b0 b3 = -1.
+        let p = ScaledPoly { radius: 1.0, a: vec![1.0, 1.0, 0.0, 1.0] };
+        assert_eq!(p.hurwitz_by_routh(&mut h), None);
+        assert!((p.hurwitz() + 1.0).abs() < 1e-15);
     }
 }

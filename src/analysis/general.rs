@@ -524,11 +524,14 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     let mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm().ln()).collect();
     let radius0 = if mags.is_empty() { 1.0 } else { (mags.iter().sum::<f64>() / mags.len() as f64).exp() };
     let circle = std::cell::RefCell::new(charpoly::Circle::new(model.n(), model.motion_lags()));
+    let so = std::cell::RefCell::new(model.second_order(&FlightPoint { speed: v0, density: rho }));
     let poly = |v: f64, radius: f64| -> Result<Option<charpoly::ScaledPoly>, NumericError> {
         if !(v.is_finite() && v > 0.0) {
             return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
         }
-        let p = charpoly::scaled(&model.second_order(&FlightPoint { speed: v, density: rho }), radius, r, &mut circle.borrow_mut());
+        let mut so = so.borrow_mut();
+        model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
+        let p = charpoly::scaled(&so, radius, r, &mut circle.borrow_mut());
         Ok(p.filter(|p| p.degree() == degree && p.a[degree] > 0.0 && p.a.iter().all(|x| x.is_finite())))
     };
     let small = {

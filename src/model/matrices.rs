@@ -557,6 +557,41 @@ impl Aeroelastic for MatrixModel {
             speed: v,
         }
     }
+    fn second_order_into(&self, f: &FlightPoint, out: &mut SecondOrder) {
+        let n = self.mass.nrows();
+        if out.m.nrows() != n || out.lags.len() != self.lags.len() || out.gust_lags.len() != self.gust_lags.len() {
+            *out = self.second_order(f);
+            return;
+        }
+        // Element by element the same expressions as `second_order`, so the same bits.
+        let (v, rho, b) = (f.speed, f.density, self.reference_length);
+        let q = 0.5 * rho * v * v;
+        let (xm, xc) = (0.5 * rho * b * b, 0.5 * rho * v * b);
+        let fill = |o: &mut DMatrix<f64>, base: &DMatrix<f64>, aero: &DMatrix<f64>, x: f64| {
+            for ((o, b), a) in o.iter_mut().zip(base.iter()).zip(aero.iter()) {
+                *o = b - a * x;
+            }
+        };
+        fill(&mut out.m, &self.mass, &self.a2, xm);
+        fill(&mut out.c, &self.damping, &self.a1, xc);
+        fill(&mut out.k, &self.stiffness, &self.a0, q);
+        for (o, (g, l)) in out.lags.iter_mut().zip(&self.lags) {
+            o.rate_1_s = g * v / b;
+            for (o, l) in o.gain.iter_mut().zip(l.iter()) {
+                *o = l * q;
+            }
+        }
+        for (o, g) in out.gust.iter_mut().zip(self.g0.iter()) {
+            *o = g * (q / v);
+        }
+        for (o, (g, l)) in out.gust_lags.iter_mut().zip(&self.gust_lags) {
+            o.rate_1_s = g * v / b;
+            for (o, l) in o.gain.iter_mut().zip(l.iter()) {
+                *o = l * (q / v);
+            }
+        }
+        out.speed = v;
+    }
     fn outputs(&self) -> &[OutputDef] {
         &self.outputs
     }

@@ -173,6 +173,11 @@ pub trait Aeroelastic: Send + Sync {
     /// b_r [ft | m]: reduced frequency k = omega b_r / V.
     fn reference_length(&self) -> f64;
     fn second_order(&self, flight: &FlightPoint) -> SecondOrder;
+    /// [`Self::second_order`] into `out`, reusing its storage where the model can: the same
+    /// numbers, without the allocations (the stability analysis asks at every grid speed).
+    fn second_order_into(&self, flight: &FlightPoint, out: &mut SecondOrder) {
+        *out = self.second_order(flight);
+    }
     fn outputs(&self) -> &[OutputDef];
     /// Every output's rows at a flight condition.
     fn output_rows(&self, f: &FlightPoint) -> Vec<OutputRows> {
