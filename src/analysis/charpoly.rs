@@ -51,6 +51,11 @@ impl ScaledPoly {
     /// The root of p nearest to `guess` by Newton's method, to 1e-10 relative or until rounding
     /// stalls it (enough to follow a root). None if it does not converge.
     pub fn root_near(&self, guess: C64) -> Option<C64> {
+        self.root_near_within(guess, 1e-10)
+    }
+
+    /// [`Self::root_near`], converged once a Newton step is at most `tol` of the root.
+    pub fn root_near_within(&self, guess: C64, tol: f64) -> Option<C64> {
         let mut s = guess;
         let mut prev = f64::INFINITY;
         for _ in 0..60 {
@@ -74,7 +79,7 @@ impl ScaledPoly {
             let scale = s.norm_sqr().sqrt().max(self.radius * 1e-10);
             // Converged, or stalled at the rounding of the coefficients (no quadratic progress
             // any more, already close): far-apart roots limit how well a small one is resolved.
-            if step <= 1e-10 * scale || (step <= 1e-6 * scale && step > 0.5 * prev) {
+            if step <= tol * scale || (step <= 1e-6 * scale && step > 0.5 * prev) {
                 return Some(s);
             }
             prev = step;
@@ -243,6 +248,21 @@ impl Circle {
 /// zeros) dropped, scaled so that the largest |a_k| is 1. None if it is not finite, vanishes or
 /// `circle` was made for another size.
 pub fn scaled(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> Option<ScaledPoly> {
+    normalized(radius, coefficients(so, radius, r, circle)?)
+}
+
+/// c_j rho^j, j = r..=N, before the normalization of [`scaled`].
+fn normalized(radius: f64, mut a: Vec<f64>) -> Option<ScaledPoly> {
+    let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
+    if !(top.is_finite() && top > 0.0) || a.len() < 2 {
+        return None;
+    }
+    a.iter_mut().for_each(|x| *x /= top);
+    Some(ScaledPoly { radius, a })
+}
+
+/// The coefficients c_j rho^j (j = r..=N) of [`scaled`], not normalized.
+pub fn coefficients(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> Option<Vec<f64>> {
     let big_n = 2 * so.n() + so.n() * so.lags.len();
     let k = big_n + 1;
     if circle.unit.len() != k {
@@ -273,12 +293,88 @@ pub fn scaled(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> O
         }
         a.push(acc / k as f64);
     }
-    let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
-    if !(top.is_finite() && top > 0.0) || a.len() < 2 {
-        return None;
+    Some(a)
+}
+
+/// The coefficients of [`coefficients`] on one circle as polynomials in the speed over
+/// [v_lo, v_hi], by Chebyshev interpolation: exact (to rounding) for a model whose M, C, K, lag
+/// gains and rates are polynomials of degree 0, 1, 2, 2 and 1 in V (a Roger-form model). Then
+/// every entry of D(s) prod_j (s + r_j) has total degree 2 + L in (s, V), the determinant N =
+/// n (2 + L), and the coefficient c_j of s^j degree at most N - j in V (N - r for the kept
+/// ones). One patch of N - r + 1 exact polynomials serves any number of speeds at N - r + 1
+/// multiply-adds per coefficient; the caller checks it against an exact polynomial.
+#[derive(Debug, Clone)]
+pub struct SpeedPatch {
+    mid: f64,
+    half: f64,
+    radius: f64,
+    /// Chebyshev coefficients, term-major: term t of polynomial coefficient j at t * len + j.
+    cheb: Vec<f64>,
+    len: usize,
+    terms: usize,
+}
+
+impl SpeedPatch {
+    /// Fits the coefficients at the `degree + 1` Chebyshev nodes of [v_lo, v_hi]; `at(v)` gives
+    /// them exactly. None if any is missing.
+    pub fn fit(v_lo: f64, v_hi: f64, radius: f64, degree: usize, at: &mut dyn FnMut(f64) -> Option<Vec<f64>>) -> Option<Self> {
+        let m = degree + 1;
+        let (mid, half) = (0.5 * (v_lo + v_hi), 0.5 * (v_hi - v_lo));
+        let theta = |i: usize| std::f64::consts::PI * (i as f64 + 0.5) / m as f64;
+        let mut samples: Vec<Vec<f64>> = Vec::with_capacity(m);
+        for i in 0..m {
+            samples.push(at(mid + half * theta(i).cos())?);
+        }
+        let len = samples[0].len();
+        if samples.iter().any(|s| s.len() != len) {
+            return None;
+        }
+        let mut cheb = vec![0.0; len * m];
+        for t in 0..m {
+            let w = if t == 0 { 1.0 } else { 2.0 } / m as f64;
+            for (i, s) in samples.iter().enumerate() {
+                let c = (t as f64 * theta(i)).cos() * w;
+                for (j, x) in s.iter().enumerate() {
+                    cheb[t * len + j] += c * x;
+                }
+            }
+        }
+        Some(SpeedPatch { mid, half, radius, cheb, len, terms: m })
     }
-    a.iter_mut().for_each(|x| *x /= top);
-    Some(ScaledPoly { radius, a })
+
+    /// The coefficients at speed `v` (Clenshaw, all coefficients side by side: independent
+    /// chains), not normalized.
+    pub fn coefficients(&self, v: f64) -> Vec<f64> {
+        let x = (v - self.mid) / self.half;
+        let n = self.len;
+        // b holds b_(t+1) in [..n] and b_(t+2) in [n..]; the result is built in the first half.
+        let mut b = vec![0.0; 2 * n];
+        let two_x = 2.0 * x;
+        for t in (1..self.terms).rev() {
+            let c = &self.cheb[t * n..(t + 1) * n];
+            let (b1, b2) = b.split_at_mut(n);
+            for j in 0..n {
+                let next = two_x * b1[j] - b2[j] + c[j];
+                b2[j] = b1[j];
+                b1[j] = next;
+            }
+        }
+        let (b1, b2) = b.split_at_mut(n);
+        for j in 0..n {
+            b1[j] = x * b1[j] - b2[j] + self.cheb[j];
+        }
+        b.truncate(n);
+        b
+    }
+
+    /// The scaled polynomial at speed `v`, as [`scaled`] would give it on this patch's circle.
+    pub fn at(&self, v: f64) -> Option<ScaledPoly> {
+        normalized(self.radius, self.coefficients(v))
+    }
+
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
 }
 
 /// c_r of P, up to a positive factor, from a small circle (`radius` well below every non-zero
@@ -333,6 +429,34 @@ mod tests {
         let p = ScaledPoly { radius: 1.0, a: a.to_vec() };
         let h3 = a[1] * a[2] * a[3] - a[4] * a[1] * a[1] - a[0] * a[3] * a[3];
         assert!((p.hurwitz() - h3).abs() < 1e-13 * h3.abs().max(1.0));
+    }
+
+    /// A speed patch of the lag-state paper aircraft (N = 12 in V) reproduces the exact
+    /// coefficients at speeds between its nodes to 1e-12 of the largest, over the range where the
+    /// stability grid uses it, and a patch of too low a degree does not (the check would refuse it).
+    #[test]
+    fn val_speed_patch_equals_exact_coefficients() {
+        use crate::model::{Aeroelastic, FlightPoint, Model};
+        let model = Model::new(&crate::scenario::Aircraft::default(), 0.0023769);
+        let theory = crate::aero::Theory::Unsteady { wagner: crate::aero::JONES_WAGNER.to_vec(), kussner: crate::aero::KUSSNER.to_vec() };
+        let mm = crate::model::paper::to_matrix_model_with(&model, crate::units::Units::Us, "u", &theory);
+        let mut circle = Circle::new(3, 2);
+        let mut exact = |v: f64| coefficients(&mm.second_order(&FlightPoint { speed: v, density: 0.0023769 }), 25.0, 2, &mut circle);
+        let (lo, hi) = (1600.0, 2800.0);
+        // N - r = 12 - 2: the degree bound the stability grid uses.
+        let patch = SpeedPatch::fit(lo, hi, 25.0, 10, &mut exact).unwrap();
+        let low = SpeedPatch::fit(lo, hi, 25.0, 8, &mut exact).unwrap();
+        let (mut worst, mut worst_low) = (0.0f64, 0.0f64);
+        for i in 0..=40 {
+            let v = lo + (hi - lo) * (i as f64 + 0.37) / 41.0;
+            let e = exact(v).unwrap();
+            let top = e.iter().fold(0.0f64, |t, x| t.max(x.abs()));
+            let err = |p: &SpeedPatch| p.coefficients(v).iter().zip(&e).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / top;
+            worst = worst.max(err(&patch));
+            worst_low = worst_low.max(err(&low));
+        }
+        assert!(worst < 1e-12, "{worst:e}");
+        assert!(worst_low > 1e-9, "{worst_low:e}");
     }
 
     /// The Routh product equals the pivoted LU's determinant of the Hurwitz matrix, for stable

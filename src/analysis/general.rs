@@ -250,6 +250,9 @@ impl<'a> GTracker<'a> {
 
     /// Roots at `v`, labels carried by continuity in steps of at most 2% of speed.
     pub fn advance(&mut self, v: f64) -> Result<&[GRoot], NumericError> {
+        if v == self.v_prev {
+            return Ok(&self.prev);
+        }
         let steps = ((v / self.v_prev).ln().abs() / 0.02).ceil().clamp(1.0, 400.0) as usize;
         for k in 1..=steps {
             let vk = self.v_prev * (v / self.v_prev).powf(k as f64 / steps as f64);
@@ -532,7 +535,12 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         let mut so = so.borrow_mut();
         model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
         let p = charpoly::scaled(&so, radius, r, &mut circle.borrow_mut());
-        Ok(p.filter(|p| p.degree() == degree && p.a[degree] > 0.0 && p.a.iter().all(|x| x.is_finite())))
+        Ok(p.filter(|p| usable(p, degree)))
+    };
+    let raw = |v: f64, radius: f64| -> Option<Vec<f64>> {
+        let mut so = so.borrow_mut();
+        model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
+        charpoly::coefficients(&so, radius, r, &mut circle.borrow_mut())
     };
     let small = {
         let mut m: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
@@ -545,10 +553,35 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     };
     let mut polys: Vec<charpoly::ScaledPoly> = Vec::with_capacity(grid.len());
     let mut radius = radius0;
-    for &v in grid {
-        let Some(p) = poly(v, radius)? else { return Ok(None) };
-        radius = p.balanced_radius();
-        polys.push(p);
+    // c_j has degree N - j in V (charpoly::SpeedPatch), the kept ones N - r at most.
+    let speed_degree = 2 * model.n() + model.n() * model.motion_lags() - r;
+    let mut k = 0;
+    while k < grid.len() {
+        // Speeds within a factor f = min(2, 1000^(1/N)): one patch of exact polynomials in V
+        // where it has many more grid speeds than nodes (a coefficient of degree N then changes
+        // by at most f^N = 1000 in it), checked between nodes at both ends against the exact
+        // polynomial; elsewhere, or if a check fails (a model not polynomial in V), every speed
+        // exactly.
+        let span = 1000f64.powf(1.0 / speed_degree as f64).min(2.0);
+        let mut end = k + 1;
+        while end < grid.len() && grid[end] <= span * grid[k] {
+            end += 1;
+        }
+        // A patch costs N + 4 exact polynomials (nodes, its circle, two checks).
+        let patch = if end - k > speed_degree + 8 { speed_patch(&poly, &raw, grid[k], grid[end - 1], radius, speed_degree)? } else { None };
+        for &v in &grid[k..end] {
+            let p = match &patch {
+                Some(patch) => patch.at(v).filter(|p| usable(p, degree)),
+                None => poly(v, radius)?,
+            };
+            let Some(p) = p else { return Ok(None) };
+            radius = p.balanced_radius();
+            polys.push(p);
+        }
+        if let Some(patch) = &patch {
+            radius = patch.radius();
+        }
+        k = end;
     }
     // c_r from the balanced circle is exact to ~1e-14 of the largest coefficient: its sign is
     // trusted above 1e-9; near a sign change the small circle decides (and is bisected).
@@ -567,10 +600,24 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     // One Hurwitz determinant per grid speed (each serves two intervals).
     let mut scratch = Vec::new();
     let hs: Vec<f64> = polys.iter().map(|p| p.hurwitz_with(&mut scratch)).collect();
+    let change = |a: f64, b: f64| (a > 0.0) != (b > 0.0) && a != 0.0 && b != 0.0;
+    // A patch's H is exact to rounding, which can flip its sign right at a crossing: a sign
+    // change there is confirmed on the exact polynomials of its interval and both neighbours
+    // (off patches they are the grid's own, so this changes nothing).
+    let mut exact_h: Vec<Option<f64>> = vec![None; grid.len()];
+    let mut exact = |i: usize| -> Result<f64, NumericError> {
+        if let Some(h) = exact_h[i] {
+            return Ok(h);
+        }
+        let h = poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i]))?;
+        exact_h[i] = Some(h);
+        Ok(h)
+    };
     for k in 1..grid.len() {
         let lo = &polys[k - 1];
-        let (h_lo, h_hi) = (hs[k - 1], hs[k]);
-        if (h_lo > 0.0) != (h_hi > 0.0) && h_lo != 0.0 && h_hi != 0.0 {
+        let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| change(hs[j - 1], hs[j]));
+        let (h_lo, h_hi) = if near { (exact(k - 1)?, exact(k)?) } else { (hs[k - 1], hs[k]) };
+        if near && change(h_lo, h_hi) {
             let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
             let v_h = bisect(&mut f, grid[k - 1], grid[k], h_lo, h_hi)?;
             // H also vanishes where two real roots are opposite; only a pair on the axis counts.
@@ -605,6 +652,38 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     Ok(Some((low, flutter, divergence)))
 }
 
+fn usable(p: &charpoly::ScaledPoly, degree: usize) -> bool {
+    p.degree() == degree && p.a[degree] > 0.0 && p.a.iter().all(|x| x.is_finite())
+}
+
+/// A [`charpoly::SpeedPatch`] over [v_lo, v_hi] on the balanced circle of its middle speed, if it
+/// reproduces the exact polynomial between its outermost nodes at both ends to 1e-12 of that
+/// speed's largest coefficient (None otherwise: the caller then takes every speed exactly).
+fn speed_patch(
+    poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
+    raw: &dyn Fn(f64, f64) -> Option<Vec<f64>>,
+    v_lo: f64,
+    v_hi: f64,
+    radius: f64,
+    speed_degree: usize,
+) -> Result<Option<charpoly::SpeedPatch>, NumericError> {
+    let Some(middle) = poly(0.5 * (v_lo + v_hi), radius)? else { return Ok(None) };
+    let rho = middle.balanced_radius();
+    let Some(patch) = charpoly::SpeedPatch::fit(v_lo, v_hi, rho, speed_degree, &mut |v| raw(v, rho)) else { return Ok(None) };
+    // Near the ends, where a wrong degree shows first and the low end's smaller coefficients
+    // carry the patch's absolute rounding.
+    for x in [0.003, 0.997] {
+        let v = v_lo + (v_hi - v_lo) * x;
+        let (Some(exact), fitted) = (raw(v, rho), patch.coefficients(v)) else { return Ok(None) };
+        let top = exact.iter().fold(0.0f64, |t, x| t.max(x.abs()));
+        let err = exact.iter().zip(&fitted).fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
+        if exact.len() != fitted.len() || !(err <= 1e-12 * top) {
+            return Ok(None);
+        }
+    }
+    Ok(Some(patch))
+}
+
 /// The oscillatory root nearest the imaginary axis at `v` (None unless within 1e-6 of it), the
 /// speed where its real part vanishes by one secant step on the eigenvalues, and whether that
 /// real part rises with speed (onset).
@@ -624,7 +703,9 @@ fn polish(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Option<(f64, C64,
     let Some(next) = nearest_axis(v + dv)?.into_iter().min_by(|a, b| (a - root).norm().total_cmp(&(b - root).norm())) else { return Ok(None) };
     let slope = (next.re - root.re) / dv;
     let vc = if slope != 0.0 && (root.re / slope).abs() < dv { v - root.re / slope } else { v };
-    let root = if vc == v { root } else { nearest_axis(vc)?.into_iter().min_by(|a, b| (a - root).norm().total_cmp(&(b - root).norm())).unwrap_or(root) };
+    // The root at vc by interpolation between v and v + dv: off by the root's curvature times
+    // dv^2, 1e-12 of it.
+    let root = root + (next - root) * ((vc - v) / dv);
     Ok(Some((vc, root, slope > 0.0)))
 }
 
@@ -660,7 +741,9 @@ fn label_back(
             Some((v_l, s_l)) if v_l != v_s => Some(*s + (*s - s_l) * ((v - v_s) / (v_s - v_l))),
             _ => None,
         };
-        let from_prediction = predicted.and_then(|g| p.root_near(g).filter(|x| (x - g).norm() <= 0.1 * (g - *s).norm()));
+        // From a prediction one Newton step suffices (its correction is the prediction's error,
+        // the answer is then good to its square): the walk needs the branch, not 1e-10.
+        let from_prediction = predicted.and_then(|g| p.root_near_within(g, 1e-4).filter(|x| (x - g).norm() <= 0.1 * (g - *s).norm()));
         let Some(next) = from_prediction.or_else(|| p.root_near(*s)) else { return false };
         last = Some((v_s, *s));
         v_s = v;
