@@ -736,7 +736,7 @@ fn label_back(
     // Newton starts again from the last root, as without a prediction.
     let mut last: Option<(f64, C64)> = None;
     let mut v_s = grid[polys.len()];
-    let mut step = |p: &charpoly::ScaledPoly, v: f64, s: &mut C64| -> bool {
+    let mut step = |p: &charpoly::ScaledPoly, v: f64, s: &mut C64, predicted_only: bool| -> bool {
         let predicted = match last {
             Some((v_l, s_l)) if v_l != v_s => Some(*s + (*s - s_l) * ((v - v_s) / (v_s - v_l))),
             _ => None,
@@ -744,25 +744,45 @@ fn label_back(
         // From a prediction one Newton step suffices (its correction is the prediction's error,
         // the answer is then good to its square): the walk needs the branch, not 1e-10.
         let from_prediction = predicted.and_then(|g| p.root_near_within(g, 1e-4).filter(|x| (x - g).norm() <= 0.1 * (g - *s).norm()));
-        let Some(next) = from_prediction.or_else(|| p.root_near(*s)) else { return false };
+        let next = if predicted_only { from_prediction } else { from_prediction.or_else(|| p.root_near(*s)) };
+        let Some(next) = next else { return false };
         last = Some((v_s, *s));
         v_s = v;
         *s = next;
         true
     };
-    for k in (0..polys.len()).rev() {
-        let v_above = grid[k + 1];
-        let sub = ((v_above / grid[k]).ln() / 0.05).ceil().max(1.0) as usize;
+    // Down the grid with a stride that doubles (to 16 grid speeds, 5 % of speed) while the
+    // prediction holds and falls back to single grid steps where it does not: where the root
+    // moves straight, most grid polynomials are not needed to stay on its branch.
+    let mut k = polys.len();
+    let mut stride = 1usize;
+    while k > 0 {
+        if stride > 1 {
+            let j = k.saturating_sub(stride);
+            let ok = grid[j] * 1.05 >= grid[k] && step(&polys[j], grid[j], &mut s, true);
+            if ok {
+                k = j;
+                stride = (2 * stride).min(16);
+                continue;
+            }
+            stride /= 2;
+            continue;
+        }
+        let k1 = k - 1;
+        let v_above = grid[k];
+        let sub = ((v_above / grid[k1]).ln() / 0.05).ceil().max(1.0) as usize;
         for j in 1..sub {
-            let v = v_above * (grid[k] / v_above).powf(j as f64 / sub as f64);
-            let Some(p) = poly(v, polys[k].radius)? else { return Ok(None) };
-            if !step(&p, v, &mut s) {
+            let v = v_above * (grid[k1] / v_above).powf(j as f64 / sub as f64);
+            let Some(p) = poly(v, polys[k1].radius)? else { return Ok(None) };
+            if !step(&p, v, &mut s, false) {
                 return Ok(None);
             }
         }
-        if !step(&polys[k], grid[k], &mut s) {
+        if !step(&polys[k1], grid[k1], &mut s, false) {
             return Ok(None);
         }
+        k = k1;
+        stride = 2;
     }
     let s = if s.im < 0.0 { s.conj() } else { s };
     Ok(low.iter().filter(|x| x.kind == RootKind::Mode && x.lambda.im >= 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm())).map(|x| x.label.clone()))
