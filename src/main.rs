@@ -347,7 +347,8 @@ enum Command {
         /// (e.g. half of it at V_D)
         #[arg(long, value_name = "U")]
         u_sigma: Option<f64>,
-        /// Scale length L [ft | m] (default 2500 ft, 762 m)
+        /// Scale length L [ft | m] (default: 1750 ft, 533.4 m for Dryden, MIL-F-8785C; 2500 ft,
+        /// 762 m for von Karman, FAR 25 Appendix G: the defaults of scenario gusts)
         #[arg(long)]
         scale: Option<f64>,
         /// Frequencies (log-spaced, 1e-3 rad/s to 100x the largest root)
@@ -1001,10 +1002,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Err(Error::Usage(format!("--frequencies: expected 100 ..= 1000000, found {frequencies}")).into());
             }
             let sc = load(&scenario, &cli.set)?;
-            let scale = scale.unwrap_or(match sc.units {
-                flexfly::units::Units::Us => 2500.0,
-                flexfly::units::Units::Si => 762.0,
-            });
+            let scale = scale.unwrap_or_else(|| flexfly::scenario::default_scale_length(sc.units, matches!(spectrum, Spectrum::Dryden)));
             check_number("--scale", scale, 1e-3, 1e6)?;
             let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
             check_number("--fg", fg, 1e-6, 1.0)?;

@@ -465,3 +465,19 @@ fn turbulence_design_load_is_u_sigma_times_a_bar() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--fg"), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+/// `turbulence --spectrum dryden` without `--scale` used von Karman's 2500 ft; its default is
+/// now Dryden's own 1750 ft (533.4 m), the same as a scenario's Dryden gust, and von Karman's
+/// stays 2500 ft.
+#[test]
+fn regress_turbulence_default_scale_follows_the_spectrum() {
+    let run = |extra: &[&str]| {
+        let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--frequencies", "200", "--json"]).args(extra).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let dryden = run(&["--spectrum", "dryden"]);
+    assert_eq!(dryden["scale_length"].as_f64(), Some(1750.0));
+    assert_eq!(dryden["outputs"], run(&["--spectrum", "dryden", "--scale", "1750"])["outputs"]);
+    assert_eq!(run(&[])["scale_length"].as_f64(), Some(2500.0));
+}
