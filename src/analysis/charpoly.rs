@@ -121,7 +121,8 @@ impl ScaledPoly {
         for _ in 2..d {
             let p = h[lower];
             let q = h[upper] / p;
-            if !(q.abs() <= 1e3) {
+            let bounded = q.abs() <= 1e3; // false for NaN too
+            if !bounded {
                 return None;
             }
             // The new row replaces the upper one: r_new[j] = upper[j + 1] - q lower[j + 1].

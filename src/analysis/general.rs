@@ -677,7 +677,8 @@ fn speed_patch(
         let (Some(exact), fitted) = (raw(v, rho), patch.coefficients(v)) else { return Ok(None) };
         let top = exact.iter().fold(0.0f64, |t, x| t.max(x.abs()));
         let err = exact.iter().zip(&fitted).fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
-        if exact.len() != fitted.len() || !(err <= 1e-12 * top) {
+        let close = err <= 1e-12 * top; // false for NaN too
+        if exact.len() != fitted.len() || !close {
             return Ok(None);
         }
     }
