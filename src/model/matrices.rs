@@ -545,25 +545,27 @@ impl Aeroelastic for MatrixModel {
         self.reference_length
     }
     fn second_order(&self, f: &FlightPoint) -> SecondOrder {
-        let (v, rho, b) = (f.speed, f.density, self.reference_length);
-        let q = 0.5 * rho * v * v;
-        SecondOrder {
-            m: self.mass_at(rho),
-            c: &self.damping - &self.a1 * (0.5 * rho * v * b),
-            k: &self.stiffness - &self.a0 * q,
-            lags: self.lags.iter().map(|(g, l)| MotionLag { rate_1_s: g * v / b, gain: l * q }).collect(),
-            gust: &self.g0 * (q / v),
-            gust_lags: self.gust_lags.iter().map(|(g, l)| GustLag { rate_1_s: g * v / b, gain: l * (q / v) }).collect(),
-            speed: v,
-        }
+        let n = self.mass.nrows();
+        let mut out = SecondOrder {
+            m: DMatrix::zeros(n, n),
+            c: DMatrix::zeros(n, n),
+            k: DMatrix::zeros(n, n),
+            lags: self.lags.iter().map(|_| MotionLag { rate_1_s: 0.0, gain: DMatrix::zeros(n, n) }).collect(),
+            gust: DVector::zeros(n),
+            gust_lags: self.gust_lags.iter().map(|_| GustLag { rate_1_s: 0.0, gain: DVector::zeros(n) }).collect(),
+            speed: f.speed,
+        };
+        self.second_order_into(f, &mut out);
+        out
     }
+    /// M - (rho b_r^2/2) A2, C - (rho V b_r/2) A1, K - q A0, q L_j, (q/V) G0, (q/V) Lg_j, in
+    /// place (the same numbers as [`Self::mass_at`] for M).
     fn second_order_into(&self, f: &FlightPoint, out: &mut SecondOrder) {
         let n = self.mass.nrows();
         if out.m.nrows() != n || out.lags.len() != self.lags.len() || out.gust_lags.len() != self.gust_lags.len() {
             *out = self.second_order(f);
             return;
         }
-        // Element by element the same expressions as `second_order`, so the same bits.
         let (v, rho, b) = (f.speed, f.density, self.reference_length);
         let q = 0.5 * rho * v * v;
         let (xm, xc) = (0.5 * rho * b * b, 0.5 * rho * v * b);

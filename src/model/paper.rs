@@ -16,6 +16,11 @@ pub fn mode_shape(eta: f64) -> f64 {
     (6.0 * eta * eta - 4.0 * eta.powi(3) + eta.powi(4)) / 3.0
 }
 
+/// gamma'(eta) = (12 eta - 12 eta^2 + 4 eta^3)/3, the bending slope per unit tip deflection over l.
+pub fn mode_slope(eta: f64) -> f64 {
+    (12.0 * eta - 12.0 * eta * eta + 4.0 * eta.powi(3)) / 3.0
+}
+
 /// Quantities derived once from the aircraft and air density (independent of speed).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Derived {
@@ -404,21 +409,9 @@ pub struct WingStrip {
 }
 
 impl WingStrip {
+    /// The strip at span station eta: the point weight, moments [1, gamma, eta, gamma'].
     pub fn at(a: &Aircraft, d: &Derived, v: f64, eta: f64) -> Self {
-        let gam = mode_shape(eta);
-        let gam_p = (12.0 * eta - 12.0 * eta * eta + 4.0 * eta.powi(3)) / 3.0;
-        let (b, s, c) = (a.semichord, d.s, d.c);
-        let arm = a.wing_position + eta * s;
-        let dv = d.d_factor(a, v);
-        let q = d.q_factor(a, v);
-        WingStrip {
-            inertia: [-d.beta_p, -d.beta_p * gam, -d.beta_p * (d.zbar + eta * s)],
-            apparent_mass: [-d.mu, -d.mu * gam, -d.mu * (arm + b * c / 2.0)],
-            circulatory_rate: [-dv, -dv * gam, -dv * (arm + b * c)],
-            noncirculatory_rate: [0.0, 0.0, -dv * d.g],
-            circulatory: [0.0, -q * d.t * gam_p, -q / c],
-            gust: -dv / a.semi_span_len,
-        }
+        Self::integrated(a, d, v, [1.0, mode_shape(eta), eta, mode_slope(eta)])
     }
 
     /// The strip integrated against a weight w(eta) with moments
