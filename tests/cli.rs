@@ -435,18 +435,20 @@ fn monte_carlo_merge_into_a_missing_directory_prints_nothing() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not exist"));
 }
 
+/// `turbulence scenarios/dryden.toml --frequencies 200 --json` with `extra`, which must succeed.
+fn turbulence_json(extra: &[&str]) -> serde_json::Value {
+    let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--frequencies", "200", "--json"]).args(extra).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+}
+
 /// `turbulence` design loads: U_sigma from CS-25.341(b)(3) (90 ft/s TAS at sea level, 79 ft/s
 /// from 24,000 ft, times --fg) or --u-sigma, and every output's U_sigma A-bar; a bad --fg is
 /// exit 2 naming it.
 #[test]
 fn turbulence_design_load_is_u_sigma_times_a_bar() {
-    let run = |extra: &[&str]| {
-        let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--frequencies", "200", "--json"]).args(extra).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
-    };
     for (extra, u) in [(&[][..], 90.0), (&["--fg", "0.5"][..], 45.0), (&["--set", "flight.altitude=30000"][..], 79.0), (&["--u-sigma", "42.5"][..], 42.5)] {
-        let v = run(extra);
+        let v = turbulence_json(extra);
         assert!((v["design"]["u_sigma"].as_f64().unwrap() - u).abs() < 1e-9, "{extra:?}: {}", v["design"]);
         let mut checked = 0;
         for o in v["outputs"].as_array().unwrap() {
@@ -471,13 +473,8 @@ fn turbulence_design_load_is_u_sigma_times_a_bar() {
 /// stays 2500 ft.
 #[test]
 fn regress_turbulence_default_scale_follows_the_spectrum() {
-    let run = |extra: &[&str]| {
-        let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--frequencies", "200", "--json"]).args(extra).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
-    };
-    let dryden = run(&["--spectrum", "dryden"]);
+    let dryden = turbulence_json(&["--spectrum", "dryden"]);
     assert_eq!(dryden["scale_length"].as_f64(), Some(1750.0));
-    assert_eq!(dryden["outputs"], run(&["--spectrum", "dryden", "--scale", "1750"])["outputs"]);
-    assert_eq!(run(&[])["scale_length"].as_f64(), Some(2500.0));
+    assert_eq!(dryden["outputs"], turbulence_json(&["--spectrum", "dryden", "--scale", "1750"])["outputs"]);
+    assert_eq!(turbulence_json(&[])["scale_length"].as_f64(), Some(2500.0));
 }

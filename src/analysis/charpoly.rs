@@ -252,14 +252,20 @@ pub fn scaled(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> O
     normalized(radius, coefficients(so, radius, r, circle)?)
 }
 
-/// c_j rho^j, j = r..=N, before the normalization of [`scaled`].
-fn normalized(radius: f64, mut a: Vec<f64>) -> Option<ScaledPoly> {
-    let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
+/// [`scaled`]'s normalization of the coefficients of [`coefficients`]: the largest |a_k| made 1.
+/// None if they vanish, are not finite or are fewer than two.
+pub fn normalized(radius: f64, mut a: Vec<f64>) -> Option<ScaledPoly> {
+    let top = max_abs(&a);
     if !(top.is_finite() && top > 0.0) || a.len() < 2 {
         return None;
     }
     a.iter_mut().for_each(|x| *x /= top);
     Some(ScaledPoly { radius, a })
+}
+
+/// The largest |x| of `a` (0 if empty).
+pub fn max_abs(a: &[f64]) -> f64 {
+    a.iter().fold(0.0f64, |t, x| t.max(x.abs()))
 }
 
 /// The coefficients c_j rho^j (j = r..=N) of [`scaled`], not normalized.
@@ -432,7 +438,7 @@ mod tests {
         assert!((p.hurwitz() - h3).abs() < 1e-13 * h3.abs().max(1.0));
     }
 
-    /// A speed patch of the lag-state paper aircraft (N = 12 in V) reproduces the exact
+    /// A speed patch of the lag-state paper aircraft (degree N - r = 10 in V) reproduces the exact
     /// coefficients at speeds between its nodes to 1e-12 of the largest, over the range where the
     /// stability grid uses it, and a patch of too low a degree does not (the check would refuse it).
     #[test]

@@ -7,7 +7,7 @@
 //! Roots are labelled at low speed by their dominant coordinate (kinetic energy share
 //! |xi_i|^2 M_ii) and carried by continuity (root distance plus 1 - MAC).
 //!
-//! Flutter: the largest real part of the oscillatory roots changes sign (bisected).
+//! Flutter: the largest real part of the oscillatory roots changes sign (located by regula falsi).
 //! Divergence: a real root crosses zero, where the lowest non-vanishing coefficient c_r of
 //! P(s) = det D(s) prod_j (s + r_j)^n changes sign; r is the number of roots at s = 0 (rigid
 //! body). c_r is extracted exactly by a discrete Fourier transform of P on a small circle,
@@ -354,7 +354,7 @@ pub struct GStability {
 /// relative, by the Illinois variant of regula falsi: superlinear on the smooth determinants
 /// (10-15 evaluations where bisection took 45), and never leaves the bracket; a step that does
 /// not at least halve the bracket in three tries is followed by a bisection.
-fn bisect(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64) -> Result<f64, NumericError> {
+fn root_in_bracket(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64) -> Result<f64, NumericError> {
     let mut side = 0i8;
     let mut width = hi - lo;
     let mut slow = 0;
@@ -363,8 +363,9 @@ fn bisect(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut 
             break;
         }
         let secant = (lo * fhi - hi * flo) / (fhi - flo);
-        let x = if slow >= 3 || !(secant > lo && secant < hi) { 0.5 * (lo + hi) } else { secant };
-        if x == 0.5 * (lo + hi) {
+        let bisecting = slow >= 3 || !(secant > lo && secant < hi);
+        let x = if bisecting { 0.5 * (lo + hi) } else { secant };
+        if bisecting {
             slow = 0;
         }
         let fx = f(x)?;
@@ -470,7 +471,7 @@ pub enum CrossingMethod {
 pub const MAX_HURWITZ_DEGREE: usize = 24;
 
 /// Flutter and divergence crossings between speeds `v0` and `v1` (grid of `steps`
-/// intervals, each sign change bisected to 1e-13 relative).
+/// intervals, each sign change located to 1e-13 relative).
 pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<GStability, NumericError> {
     stability_with(model, rho, v0, v1, steps, CrossingMethod::Auto)
 }
@@ -528,19 +529,17 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     let radius0 = if mags.is_empty() { 1.0 } else { (mags.iter().sum::<f64>() / mags.len() as f64).exp() };
     let circle = std::cell::RefCell::new(charpoly::Circle::new(model.n(), model.motion_lags()));
     let so = std::cell::RefCell::new(model.second_order(&FlightPoint { speed: v0, density: rho }));
-    let poly = |v: f64, radius: f64| -> Result<Option<charpoly::ScaledPoly>, NumericError> {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
-        }
-        let mut so = so.borrow_mut();
-        model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
-        let p = charpoly::scaled(&so, radius, r, &mut circle.borrow_mut());
-        Ok(p.filter(|p| usable(p, degree)))
-    };
+    // The coefficients at one speed, before and after charpoly::scaled's normalization.
     let raw = |v: f64, radius: f64| -> Option<Vec<f64>> {
         let mut so = so.borrow_mut();
         model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
         charpoly::coefficients(&so, radius, r, &mut circle.borrow_mut())
+    };
+    let poly = |v: f64, radius: f64| -> Result<Option<charpoly::ScaledPoly>, NumericError> {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
+        }
+        Ok(raw(v, radius).and_then(|a| charpoly::normalized(radius, a)).filter(|p| usable(p, degree)))
     };
     let small = {
         let mut m: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
@@ -555,71 +554,57 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     let mut radius = radius0;
     // c_j has degree N - j in V (charpoly::SpeedPatch), the kept ones N - r at most.
     let speed_degree = 2 * model.n() + model.n() * model.motion_lags() - r;
+    // Speeds within a factor f = min(2, 1000^(1/(N - r))): one patch of exact polynomials in V
+    // where it has many more grid speeds than nodes (a coefficient of degree N - r then changes
+    // by at most f^(N - r) = 1000 in it), checked between nodes at both ends against the exact
+    // polynomial; elsewhere, or if a check fails (a model not polynomial in V), every speed
+    // exactly.
+    let span = 1000f64.powf(1.0 / speed_degree as f64).min(2.0);
     let mut k = 0;
     while k < grid.len() {
-        // Speeds within a factor f = min(2, 1000^(1/N)): one patch of exact polynomials in V
-        // where it has many more grid speeds than nodes (a coefficient of degree N then changes
-        // by at most f^N = 1000 in it), checked between nodes at both ends against the exact
-        // polynomial; elsewhere, or if a check fails (a model not polynomial in V), every speed
-        // exactly.
-        let span = 1000f64.powf(1.0 / speed_degree as f64).min(2.0);
         let mut end = k + 1;
         while end < grid.len() && grid[end] <= span * grid[k] {
             end += 1;
         }
         // A patch costs N + 4 exact polynomials (nodes, its circle, two checks).
         let patch = if end - k > speed_degree + 8 { speed_patch(&poly, &raw, grid[k], grid[end - 1], radius, speed_degree)? } else { None };
-        for &v in &grid[k..end] {
-            let p = match &patch {
-                Some(patch) => patch.at(v).filter(|p| usable(p, degree)),
-                None => poly(v, radius)?,
-            };
-            let Some(p) = p else { return Ok(None) };
-            radius = p.balanced_radius();
-            polys.push(p);
-        }
         if let Some(patch) = &patch {
+            for &v in &grid[k..end] {
+                let Some(p) = patch.at(v).filter(|p| usable(p, degree)) else { return Ok(None) };
+                polys.push(p);
+            }
             radius = patch.radius();
+        } else {
+            for &v in &grid[k..end] {
+                let Some(p) = poly(v, radius)? else { return Ok(None) };
+                radius = p.balanced_radius();
+                polys.push(p);
+            }
         }
         k = end;
     }
     // c_r from the balanced circle is exact to ~1e-14 of the largest coefficient: its sign is
-    // trusted above 1e-9; near a sign change the small circle decides (and is bisected).
+    // trusted above 1e-9; near a sign change the small circle decides (and is refined).
     let mut accurate: Vec<Option<f64>> = vec![None; grid.len()];
-    let mut c_exact = |k: usize| -> Result<f64, NumericError> {
-        if let Some(c) = accurate[k] {
-            return Ok(c);
-        }
-        let c = c_at(grid[k])?;
-        accurate[k] = Some(c);
-        Ok(c)
-    };
+    let mut c_exact = |k: usize| cached(&mut accurate, k, || c_at(grid[k]));
     let c_low = c_exact(0)?;
     let mut flutter = Vec::new();
     let mut divergence = Vec::new();
     // One Hurwitz determinant per grid speed (each serves two intervals).
     let mut scratch = Vec::new();
     let hs: Vec<f64> = polys.iter().map(|p| p.hurwitz_with(&mut scratch)).collect();
-    let change = |a: f64, b: f64| (a > 0.0) != (b > 0.0) && a != 0.0 && b != 0.0;
     // A patch's H is exact to rounding, which can flip its sign right at a crossing: a sign
     // change there is confirmed on the exact polynomials of its interval and both neighbours
     // (off patches they are the grid's own, so this changes nothing).
     let mut exact_h: Vec<Option<f64>> = vec![None; grid.len()];
-    let mut exact = |i: usize| -> Result<f64, NumericError> {
-        if let Some(h) = exact_h[i] {
-            return Ok(h);
-        }
-        let h = poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i]))?;
-        exact_h[i] = Some(h);
-        Ok(h)
-    };
+    let mut exact = |i: usize| cached(&mut exact_h, i, || poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i])));
     for k in 1..grid.len() {
         let lo = &polys[k - 1];
-        let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| change(hs[j - 1], hs[j]));
+        let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| sign_change(hs[j - 1], hs[j]));
         let (h_lo, h_hi) = if near { (exact(k - 1)?, exact(k)?) } else { (hs[k - 1], hs[k]) };
-        if near && change(h_lo, h_hi) {
+        if near && sign_change(h_lo, h_hi) {
             let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
-            let v_h = bisect(&mut f, grid[k - 1], grid[k], h_lo, h_hi)?;
+            let v_h = root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi)?;
             // H also vanishes where two real roots are opposite; only a pair on the axis counts.
             // The crossing is then polished on the eigenvalues themselves (one secant step), so
             // its accuracy does not depend on the polynomial's conditioning.
@@ -641,15 +626,30 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         let (a_lo, a_hi) = (lo.a[0], polys[k].a[0]);
         if (a_lo > 0.0) != (a_hi > 0.0) || a_lo.abs().min(a_hi.abs()) < 1e-9 {
             let (c_prev, c) = (c_exact(k - 1)?, c_exact(k)?);
-            if (c > 0.0) != (c_prev > 0.0) && c != 0.0 && c_prev != 0.0 {
+            if sign_change(c_prev, c) {
                 let mut f = |x: f64| c_at(x);
-                let vc = bisect(&mut f, grid[k - 1], grid[k], c_prev, c)?;
+                let vc = root_in_bracket(&mut f, grid[k - 1], grid[k], c_prev, c)?;
                 let onset = (c > 0.0) != (c_low > 0.0);
                 divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
             }
         }
     }
     Ok(Some((low, flutter, divergence)))
+}
+
+/// a and b are non-zero and of opposite signs.
+fn sign_change(a: f64, b: f64) -> bool {
+    (a > 0.0) != (b > 0.0) && a != 0.0 && b != 0.0
+}
+
+/// `cache[i]`, computed by `f` the first time.
+fn cached(cache: &mut [Option<f64>], i: usize, f: impl FnOnce() -> Result<f64, NumericError>) -> Result<f64, NumericError> {
+    if let Some(x) = cache[i] {
+        return Ok(x);
+    }
+    let x = f()?;
+    cache[i] = Some(x);
+    Ok(x)
 }
 
 fn usable(p: &charpoly::ScaledPoly, degree: usize) -> bool {
@@ -675,9 +675,8 @@ fn speed_patch(
     for x in [0.003, 0.997] {
         let v = v_lo + (v_hi - v_lo) * x;
         let (Some(exact), fitted) = (raw(v, rho), patch.coefficients(v)) else { return Ok(None) };
-        let top = exact.iter().fold(0.0f64, |t, x| t.max(x.abs()));
         let err = exact.iter().zip(&fitted).fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
-        let close = err <= 1e-12 * top; // false for NaN too
+        let close = err <= 1e-12 * charpoly::max_abs(&exact); // false for NaN too
         if exact.len() != fitted.len() || !close {
             return Ok(None);
         }
@@ -811,7 +810,7 @@ fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tra
         let (g, _) = margin(&lambdas(tracker.advance(v)?));
         if g.is_finite() && g_prev.is_finite() && (g > 0.0) != (g_prev > 0.0) {
             let mut f = |x: f64| flutter_margin(model, rho, x).map(|m| m.0);
-            let vc = bisect(&mut f, v_prev, v, g_prev, g)?;
+            let vc = root_in_bracket(&mut f, v_prev, v, g_prev, g)?;
             let (gc, root) = flutter_margin(model, rho, vc)?;
             // A pair that turned real makes the margin jump; only a true crossing counts.
             if gc.abs() <= 1e-6 * root.norm() {
@@ -822,9 +821,9 @@ fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tra
             }
         }
         let c = divergence_coefficient(model, rho, v, r, radius)?;
-        if (c > 0.0) != (c_prev > 0.0) && c != 0.0 && c_prev != 0.0 {
+        if sign_change(c_prev, c) {
             let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
-            let vc = bisect(&mut f, v_prev, v, c_prev, c)?;
+            let vc = root_in_bracket(&mut f, v_prev, v, c_prev, c)?;
             // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
             // aircraft's a0 criterion), whatever else is unstable there already.
             let onset = (c > 0.0) != (c_low > 0.0);

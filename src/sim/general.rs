@@ -96,8 +96,8 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
         let name = format!("{d}_rate");
         channels.push(Channel { column: format!("{name}_1_s"), name, unit: "1/s".into(), c, d: 0.0 });
     }
-    for o in &model.outputs {
-        let (c, d) = sys.output_row(&o.at(&flight, model.reference_length));
+    for (o, rows) in model.outputs.iter().zip(model.output_rows(&flight)) {
+        let (c, d) = sys.output_row(&rows);
         channels.push(Channel { name: o.name.clone(), unit: o.unit.clone(), column: o.column(), c, d });
     }
     channels.push(Channel { name: "gust".into(), unit: model.units.speed().into(), column: format!("gust_{}", model.units.speed_tag()), c: DVector::zeros(total), d: 1.0 });
