@@ -110,6 +110,24 @@ impl ScaledPoly {
     /// the LU's O(d^3). None where a multiplier exceeds 1e3 (a small leading entry: no pivoting
     /// to protect it), for the LU to decide.
     fn hurwitz_by_routh(&self, h: &mut Vec<f64>) -> Option<f64> {
+        self.routh(h).map(|(prod, _)| prod)
+    }
+
+    /// At a zero of H_(d-1): s^2 of the pair of roots with s_i + s_j = 0 (Orlando), from the
+    /// Routh array's s^2 row [r0, r1], whose auxiliary polynomial r0 s^2 + r1 then divides p.
+    /// Negative: a pair on the imaginary axis, s = +-i sqrt(-s^2); positive: two opposite real
+    /// roots. None without a Routh array (d < 3, or a multiplier beyond 1e3).
+    pub fn axis_pair_square(&self, h: &mut Vec<f64>) -> Option<f64> {
+        if self.degree() < 3 {
+            return None;
+        }
+        let (_, upper) = self.routh(h)?;
+        let s2 = -h[upper + 1] / h[upper] * self.radius * self.radius;
+        s2.is_finite().then_some(s2)
+    }
+
+    /// The Routh array's first-column product H_(d-1) and where its s^2 row starts in `h`.
+    fn routh(&self, h: &mut Vec<f64>) -> Option<(f64, usize)> {
         let d = self.degree();
         let w = d / 2 + 1;
         let b = |k: usize| if k <= d { self.a[d - k] } else { 0.0 };
@@ -133,7 +151,7 @@ impl ScaledPoly {
             std::mem::swap(&mut upper, &mut lower);
             prod *= h[lower];
         }
-        Some(prod)
+        Some((prod, upper))
     }
 
     /// H_(d-1) by LU with partial pivoting of the Hurwitz matrix.
@@ -225,6 +243,38 @@ fn p_at(so: &SecondOrder, s: C64, work: &mut Vec<C64>, lag: &mut Vec<C64>) -> C6
         det *= (s + l.rate_1_s).powu(n as u32);
     }
     det
+}
+
+/// The root of P(s) = det D(s) prod_j (s + r_j)^n nearest `guess` (a root of the interpolated
+/// polynomial), by Newton's method on P evaluated directly, its derivative by central
+/// differences: accurate to the rounding of det D(s), as an eigenvalue is, where the
+/// interpolated coefficients of a high degree are not. Also the last Newton step, the error
+/// estimate once rounding stalls it. None if P or the step is not finite.
+pub fn refine_root(so: &SecondOrder, guess: C64) -> Option<(C64, f64)> {
+    let (mut work, mut lag) = (Vec::with_capacity(so.n() * so.n()), Vec::with_capacity(so.lags.len()));
+    let mut s = guess;
+    let mut last = f64::INFINITY;
+    for _ in 0..8 {
+        // Truncation h^2 of the derivative, rounding eps / h: both far below what Newton needs.
+        let h = 1e-6 * s.norm();
+        let f = p_at(so, s, &mut work, &mut lag);
+        let df = (p_at(so, s + h, &mut work, &mut lag) - p_at(so, s - h, &mut work, &mut lag)) / (2.0 * h);
+        let delta = f / df;
+        let step = delta.norm();
+        if !step.is_finite() {
+            return None;
+        }
+        if step >= last {
+            // Stalled at the rounding of P: this step is noise of the root's own size.
+            return Some((s, step));
+        }
+        s -= delta;
+        last = step;
+        if step <= 1e-15 * s.norm() {
+            break;
+        }
+    }
+    Some((s, last))
 }
 
 /// The k-th roots of unity for interpolating polynomials of degree k - 1, computed once.
@@ -464,6 +514,63 @@ mod tests {
         }
         assert!(worst < 1e-12, "{worst:e}");
         assert!(worst_low > 1e-9, "{worst_low:e}");
+    }
+
+    /// p = (s^2 + w^2) q(s) with q stable: H_(d-1) vanishes and the Routh array's auxiliary gives
+    /// s^2 = -w^2; with (s^2 - w^2) instead, two opposite real roots, +w^2; on a circle of radius
+    /// rho the answer is in unscaled s.
+    #[test]
+    fn val_axis_pair_square_is_the_pair_at_a_hurwitz_zero() {
+        let mul = |a: &[f64], q: &[f64]| -> Vec<f64> { (0..a.len() + q.len() - 1).map(|k| (0..q.len()).filter(|&i| i <= k && k - i < a.len()).map(|i| q[i] * a[k - i]).sum()).collect() };
+        // q = (s^2 + 0.8 s + 5)(s^2 + 0.3 s + 0.7)(s + 2): stable, degree 5.
+        let q = mul(&mul(&[5.0, 0.8, 1.0], &[0.7, 0.3, 1.0]), &[2.0, 1.0]);
+        let mut h = Vec::new();
+        for (w2, sign) in [(1.7f64, -1.0), (0.4, 1.0), (12.0, -1.0)] {
+            for rho in [1.0f64, 3.0] {
+                // In s' = s / rho: a_k = c_k rho^k.
+                let c = mul(&q, &[-sign * w2, 0.0, 1.0]);
+                let a: Vec<f64> = c.iter().enumerate().map(|(k, x)| x * rho.powi(k as i32)).collect();
+                let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
+                let p = ScaledPoly { radius: rho, a: a.iter().map(|x| x / top).collect() };
+                assert!(p.hurwitz().abs() < 1e-13, "w2 {w2}: H = {}", p.hurwitz());
+                let s2 = p.axis_pair_square(&mut h).unwrap();
+                assert!((s2 - sign * w2).abs() < 1e-12 * w2, "w2 {w2} rho {rho}: {s2}");
+            }
+        }
+    }
+
+    /// Newton on det D(s) from a root perturbed by 1e-6 returns the real-Schur eigenvalue to
+    /// 1e-12 of its size, for the lag-state aircraft with a six-term Wagner fit (degree 24, where
+    /// the roots of the interpolated polynomial are not that close), and its error estimate says
+    /// so.
+    #[test]
+    fn val_refined_roots_equal_the_eigenvalues() {
+        use crate::model::{Aeroelastic, FlightPoint, Model};
+        let model = Model::new(&crate::scenario::Aircraft::default(), 0.0023769);
+        let theory = crate::aero::Theory::Unsteady { wagner: crate::aero::fit_wagner(6, 1.0).terms, kussner: crate::aero::KUSSNER.to_vec() };
+        let mm = crate::model::paper::to_matrix_model_with(&model, crate::units::Units::Us, "u", &theory);
+        let (mut checked, mut worst_interpolated) = (0, 0.0f64);
+        for v in [0.4 * model.v_dc, 0.85 * model.v_dc, 2.5 * model.v_dc] {
+            let (_, sys) = crate::analysis::general::system_at(&mm, 0.0023769, v).unwrap();
+            let ev = crate::analysis::general::eigenvalues(&sys).unwrap();
+            let so = mm.second_order(&FlightPoint { speed: v, density: 0.0023769 });
+            let scale = ev.iter().fold(0.0f64, |t, e| t.max(e.norm()));
+            let nonzero: Vec<f64> = ev.iter().map(|e| e.norm()).filter(|&x| x > 1e-6 * scale).collect();
+            let radius = (nonzero.iter().map(|x| x.ln()).sum::<f64>() / nonzero.len() as f64).exp();
+            let p = scaled(&so, radius, ev.len() - nonzero.len(), &mut Circle::new(3, so.lags.len())).unwrap();
+            // The oscillatory roots (the crossings' kind), well apart from the others.
+            for &e in ev.iter().filter(|e| e.im > 1e-3 * scale) {
+                let interpolated = p.root_near(e).unwrap();
+                worst_interpolated = worst_interpolated.max((interpolated - e).norm() / e.norm());
+                let (root, err) = refine_root(&so, e * C64::new(1.0 + 1e-6, 1e-6)).unwrap();
+                assert!((root - e).norm() < 1e-12 * e.norm(), "v {v}: {root} vs {e}");
+                assert!(err < 1e-11 * e.norm(), "v {v}: error estimate {err:e}");
+                checked += 1;
+            }
+        }
+        assert!(checked >= 5, "{checked}");
+        // Where the refinement matters: the interpolated polynomial's own roots are off by ~3e-8.
+        assert!(worst_interpolated > 1e-10, "{worst_interpolated:e}");
     }
 
     /// The Routh product equals the pivoted LU's determinant of the Hurwitz matrix, for stable

@@ -516,8 +516,9 @@ fn flutter_at(model: &dyn Aeroelastic, vc: f64, root: C64, onset: bool, mode: St
 }
 
 /// Grid of Hurwitz tests: per speed one polynomial (N/2 + 1 determinants of n x n), no
-/// eigenvalues; each crossing then costs one real Schur (frequency, and the check that a pair
-/// is on the axis) and a Newton continuation of its root back to the low-speed labels.
+/// eigenvalues; each crossing then costs a Newton polish on det D(s) (frequency, and the check
+/// that a pair is on the axis; a real Schur where that cannot decide) and a Newton continuation
+/// of its root back to the low-speed labels.
 /// None when the polynomial is unusable (the eigenvalue path then runs).
 fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tracker: GTracker, r: usize) -> Result<Option<Crossings>, NumericError> {
     let v0 = grid[0];
@@ -540,6 +541,11 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
         }
         Ok(raw(v, radius).and_then(|a| charpoly::normalized(radius, a)).filter(|p| usable(p, degree)))
+    };
+    let refine = |v: f64, guess: C64| -> Option<(C64, f64)> {
+        let mut so = so.borrow_mut();
+        model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
+        charpoly::refine_root(&so, guess)
     };
     let small = {
         let mut m: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
@@ -606,9 +612,14 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
             let v_h = root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi)?;
             // H also vanishes where two real roots are opposite; only a pair on the axis counts.
-            // The crossing is then polished on the eigenvalues themselves (one secant step), so
-            // its accuracy does not depend on the polynomial's conditioning.
-            let Some((vc, root, rising)) = polish(model, rho, v_h)? else { continue };
+            // The crossing is then polished on det D(s) itself (Newton from the polynomial's
+            // root, one secant step in speed), so its accuracy does not depend on the
+            // interpolated coefficients; where that cannot vouch for itself, on the eigenvalues.
+            let polished = match polish_on_polynomial(&poly, &refine, v_h, lo.radius, &mut scratch)? {
+                Some(x) => x,
+                None => polish(model, rho, v_h)?,
+            };
+            let Some((vc, root, rising)) = polished else { continue };
             // Newton cannot follow a pair back through the double real root it was born from;
             // then the labels are carried over the grid by eigenvectors, as the eigenvalue path does.
             let mode = match label_back(&polys[..k], grid, &low, root, &poly)? {
@@ -709,6 +720,43 @@ fn polish(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Option<(f64, C64,
     Ok(Some((vc, root, slope > 0.0)))
 }
 
+/// [`polish`] on the characteristic polynomial, without eigenvalues: at the zero `v` of H_(d-1)
+/// the Routh array's auxiliary polynomial gives the pair with s_i + s_j = 0 (two opposite real
+/// roots: Some(None), nothing crosses); Newton refines it on det D(s) at v and v + dv and one
+/// secant step sets its real part to zero. None (the eigenvalues decide) where it cannot vouch
+/// for the answer: no Routh array, Newton leaving the pair, or the roots' rounding (the last
+/// Newton steps) above 1e-12 of the speed once divided by the real part's rate of change.
+fn polish_on_polynomial(
+    poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
+    refine: &dyn Fn(f64, C64) -> Option<(C64, f64)>,
+    v: f64,
+    radius: f64,
+    scratch: &mut Vec<f64>,
+) -> Result<Option<Option<(f64, C64, bool)>>, NumericError> {
+    let Some(p) = poly(v, radius)? else { return Ok(None) };
+    let Some(s2) = p.axis_pair_square(scratch) else { return Ok(None) };
+    if s2 > 1e-6 * radius * radius {
+        return Ok(Some(None));
+    }
+    if s2 >= 0.0 {
+        return Ok(None);
+    }
+    let guess = C64::new(0.0, (-s2).sqrt());
+    let Some((root, e0)) = p.root_near(guess).and_then(|s| refine(v, s)) else { return Ok(None) };
+    if !((root - guess).norm() <= 0.1 * guess.im && root.re.abs() <= 1e-6 * root.norm()) {
+        return Ok(None);
+    }
+    let dv = 1e-6 * v;
+    let Some((next, e1)) = refine(v + dv, root) else { return Ok(None) };
+    let slope = (next.re - root.re) / dv;
+    if !(e0.max(e1) <= 1e-12 * v * slope.abs()) {
+        return Ok(None);
+    }
+    let vc = if slope != 0.0 && (root.re / slope).abs() < dv { v - root.re / slope } else { v };
+    let root = root + (next - root) * ((vc - v) / dv);
+    Ok(Some(Some((vc, root, slope > 0.0))))
+}
+
 /// The label of the upper-half-plane root of `roots` nearest to `root` or its conjugate.
 fn nearest_label(roots: &[GRoot], root: C64) -> String {
     let dist = |x: &GRoot| (x.lambda - root).norm().min((x.lambda - root.conj()).norm());
@@ -721,7 +769,8 @@ fn degenerate(v: f64) -> NumericError {
 
 /// The low-speed label of the root `root` found between `grid[polys.len() - 1]` and the next grid
 /// speed: Newton continuation on the stored polynomials down to `grid[0]` (sub-steps where a grid
-/// step exceeds 5% of speed), then the nearest labelled root there.
+/// step exceeds 5% of speed and the straight-line prediction does not hold over it), then the
+/// nearest labelled root there.
 fn label_back(
     polys: &[charpoly::ScaledPoly],
     grid: &[f64],
@@ -771,6 +820,12 @@ fn label_back(
         let k1 = k - 1;
         let v_above = grid[k];
         let sub = ((v_above / grid[k1]).ln() / 0.05).ceil().max(1.0) as usize;
+        // Where the prediction holds, a grid step longer than 5 % needs no sub-steps either.
+        if sub > 1 && step(&polys[k1], grid[k1], &mut s, true) {
+            k = k1;
+            stride = 2;
+            continue;
+        }
         for j in 1..sub {
             let v = v_above * (grid[k1] / v_above).powf(j as f64 / sub as f64);
             let Some(p) = poly(v, polys[k1].radius)? else { return Ok(None) };
