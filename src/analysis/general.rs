@@ -69,6 +69,7 @@ pub fn system_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(SecondOrd
 
 /// Eigenvalues of the motion block.
 pub fn eigenvalues(sys: &LinearSystem) -> Result<Vec<C64>, NumericError> {
+    charpoly::bump(4);
     let m = sys.motion();
     if m.iter().any(|x| !x.is_finite()) {
         return Err(NumericError::Eigen { speed: sys.speed, detail: "non-finite state matrix".into() });
@@ -132,6 +133,7 @@ pub fn shape_at(so: &SecondOrder, lambda: C64) -> Vec<C64> {
 
 /// Roots at one speed with kinds and shapes (labels: dominant coordinate, not yet tracked).
 pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
+    charpoly::bump(7);
     let (so, sys) = system_at(model, rho, v)?;
     let ev = eigenvalues(&sys)?;
     let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
@@ -350,16 +352,16 @@ pub struct GStability {
     pub summary: String,
 }
 
-/// The sign change of `f` in [lo, hi] (f(lo) = flo and f(hi) = fhi of opposite signs) to 1e-13
+/// The sign change of `f` in [lo, hi] (f(lo) = flo and f(hi) = fhi of opposite signs) to `tol`
 /// relative, by the Illinois variant of regula falsi: superlinear on the smooth determinants
 /// (10-15 evaluations where bisection took 45), and never leaves the bracket; a step that does
 /// not at least halve the bracket in three tries is followed by a bisection.
-fn root_in_bracket(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64) -> Result<f64, NumericError> {
+fn root_in_bracket(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64, tol: f64) -> Result<f64, NumericError> {
     let mut side = 0i8;
     let mut width = hi - lo;
     let mut slow = 0;
     for _ in 0..200 {
-        if hi - lo <= 1e-13 * hi.abs() {
+        if hi - lo <= tol * hi.abs() {
             break;
         }
         let secant = (lo * fhi - hi * flo) / (fhi - flo);
@@ -553,6 +555,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         1e-3 * m.get(m.len() / 2).copied().unwrap_or(1.0)
     };
     let c_at = |v: f64| -> Result<f64, NumericError> {
+        charpoly::bump(8);
         let c = charpoly::low_coefficient(&model.second_order(&FlightPoint { speed: v, density: rho }), r, small);
         if c.is_finite() { Ok(c) } else { Err(NumericError::Eigen { speed: v, detail: "divergence determinant not finite".into() }) }
     };
@@ -574,6 +577,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         }
         // A patch costs N + 4 exact polynomials (nodes, its circle, two checks).
         let patch = if end - k > speed_degree + 8 { speed_patch(&poly, &raw, grid[k], grid[end - 1], radius, speed_degree)? } else { None };
+        if std::env::var("PATCHDBG").is_ok() { eprintln!("patch k={k} end={end} v={} {} ok={}", grid[k], grid[end-1], patch.is_some()); }
         if let Some(patch) = &patch {
             for &v in &grid[k..end] {
                 let Some(p) = patch.at(v).filter(|p| usable(p, degree)) else { return Ok(None) };
@@ -582,6 +586,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             radius = patch.radius();
         } else {
             for &v in &grid[k..end] {
+                charpoly::bump(10);
                 let Some(p) = poly(v, radius)? else { return Ok(None) };
                 radius = p.balanced_radius();
                 polys.push(p);
@@ -603,14 +608,16 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     // change there is confirmed on the exact polynomials of its interval and both neighbours
     // (off patches they are the grid's own, so this changes nothing).
     let mut exact_h: Vec<Option<f64>> = vec![None; grid.len()];
-    let mut exact = |i: usize| cached(&mut exact_h, i, || poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i])));
+    let mut exact = |i: usize| cached(&mut exact_h, i, || { charpoly::bump(11); 0.0; poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i])) });
     for k in 1..grid.len() {
         let lo = &polys[k - 1];
         let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| sign_change(hs[j - 1], hs[j]));
         let (h_lo, h_hi) = if near { (exact(k - 1)?, exact(k)?) } else { (hs[k - 1], hs[k]) };
         if near && sign_change(h_lo, h_hi) {
-            let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
-            let v_h = root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi)?;
+            let mut f = |x: f64| { charpoly::bump(12); poly(x, lo.radius) }?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
+            // To 1e-10: the polish's secant step in speed takes the rest (it reaches 1e-6 of v),
+            // where the interpolated H is down to its rounding anyway.
+            let v_h = root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi, 1e-10)?;
             // H also vanishes where two real roots are opposite; only a pair on the axis counts.
             // The crossing is then polished on det D(s) itself (Newton from the polynomial's
             // root, one secant step in speed), so its accuracy does not depend on the
@@ -625,6 +632,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             let mode = match label_back(&polys[..k], grid, &low, root, &poly)? {
                 Some(m) => m,
                 None => {
+                    charpoly::bump(15);
                     let mut t = start.clone();
                     for &v in &grid[..k] {
                         t.advance(v)?;
@@ -639,7 +647,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             let (c_prev, c) = (c_exact(k - 1)?, c_exact(k)?);
             if sign_change(c_prev, c) {
                 let mut f = |x: f64| c_at(x);
-                let vc = root_in_bracket(&mut f, grid[k - 1], grid[k], c_prev, c)?;
+                let vc = root_in_bracket(&mut f, grid[k - 1], grid[k], c_prev, c, 1e-13)?;
                 let onset = (c > 0.0) != (c_low > 0.0);
                 divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
             }
@@ -678,6 +686,7 @@ fn speed_patch(
     radius: f64,
     speed_degree: usize,
 ) -> Result<Option<charpoly::SpeedPatch>, NumericError> {
+    charpoly::bump(14);
     let Some(middle) = poly(0.5 * (v_lo + v_hi), radius)? else { return Ok(None) };
     let rho = middle.balanced_radius();
     let Some(patch) = charpoly::SpeedPatch::fit(v_lo, v_hi, rho, speed_degree, &mut |v| raw(v, rho)) else { return Ok(None) };
@@ -828,6 +837,7 @@ fn label_back(
         }
         for j in 1..sub {
             let v = v_above * (grid[k1] / v_above).powf(j as f64 / sub as f64);
+            charpoly::bump(13);
             let Some(p) = poly(v, polys[k1].radius)? else { return Ok(None) };
             if !step(&p, v, &mut s, false) {
                 return Ok(None);
@@ -865,7 +875,7 @@ fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tra
         let (g, _) = margin(&lambdas(tracker.advance(v)?));
         if g.is_finite() && g_prev.is_finite() && (g > 0.0) != (g_prev > 0.0) {
             let mut f = |x: f64| flutter_margin(model, rho, x).map(|m| m.0);
-            let vc = root_in_bracket(&mut f, v_prev, v, g_prev, g)?;
+            let vc = root_in_bracket(&mut f, v_prev, v, g_prev, g, 1e-13)?;
             let (gc, root) = flutter_margin(model, rho, vc)?;
             // A pair that turned real makes the margin jump; only a true crossing counts.
             if gc.abs() <= 1e-6 * root.norm() {
@@ -878,7 +888,7 @@ fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tra
         let c = divergence_coefficient(model, rho, v, r, radius)?;
         if sign_change(c_prev, c) {
             let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
-            let vc = root_in_bracket(&mut f, v_prev, v, c_prev, c)?;
+            let vc = root_in_bracket(&mut f, v_prev, v, c_prev, c, 1e-13)?;
             // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
             // aircraft's a0 criterion), whatever else is unstable there already.
             let onset = (c > 0.0) != (c_low > 0.0);
