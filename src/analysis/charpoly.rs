@@ -135,28 +135,34 @@ impl ScaledPoly {
     fn routh(&self, h: &mut Vec<f64>) -> Option<(f64, usize)> {
         let d = self.degree();
         let w = d / 2 + 1;
-        let b = |k: usize| if k <= d { self.a[d - k] } else { 0.0 };
         h.clear();
-        h.extend((0..w).map(|j| b(2 * j)));
-        h.extend((0..w).map(|j| b(2 * j + 1)));
-        let (mut upper, mut lower) = (0, w);
-        let mut prod = h[lower];
-        for _ in 2..d {
-            let p = h[lower];
-            let q = h[upper] / p;
+        h.resize(2 * w, 0.0);
+        // Rows s^d and s^(d-1): a_d, a_(d-2), ... and a_(d-1), a_(d-3), ...
+        for (k, x) in self.a.iter().rev().enumerate() {
+            h[(k % 2) * w + k / 2] = *x;
+        }
+        let (first, second) = h.split_at_mut(w);
+        let (mut upper, mut lower) = (first, second);
+        let mut upper_first = true;
+        let mut prod = lower[0];
+        // The row of s^(d-i) has (d - i) / 2 + 1 entries: the rest are zeros it need not touch.
+        for i in 2..d {
+            let q = upper[0] / lower[0];
             let bounded = q.abs() <= 1e3; // false for NaN too
             if !bounded {
                 return None;
             }
             // The new row replaces the upper one: r_new[j] = upper[j + 1] - q lower[j + 1].
-            for j in 0..w - 1 {
-                h[upper + j] = h[upper + j + 1] - q * h[lower + j + 1];
+            let len = (d - i) / 2 + 1;
+            for j in 0..len {
+                upper[j] = upper[j + 1] - q * lower[j + 1];
             }
-            h[upper + w - 1] = 0.0;
+            upper[len] = 0.0;
             std::mem::swap(&mut upper, &mut lower);
-            prod *= h[lower];
+            upper_first = !upper_first;
+            prod *= lower[0];
         }
-        Some((prod, upper))
+        Some((prod, if upper_first { 0 } else { w }))
     }
 
     /// H_(d-1) by LU with partial pivoting of the Hurwitz matrix.
@@ -375,7 +381,6 @@ pub struct SpeedPatch {
     /// Chebyshev coefficients, term-major: term t of polynomial coefficient j at t * len + j.
     cheb: Vec<f64>,
     len: usize,
-    terms: usize,
 }
 
 impl SpeedPatch {
@@ -384,52 +389,56 @@ impl SpeedPatch {
     pub fn fit(v_lo: f64, v_hi: f64, radius: f64, degree: usize, at: &mut dyn FnMut(f64) -> Option<Vec<f64>>) -> Option<Self> {
         let m = degree + 1;
         let (mid, half) = (0.5 * (v_lo + v_hi), 0.5 * (v_hi - v_lo));
-        let theta = |i: usize| std::f64::consts::PI * (i as f64 + 0.5) / m as f64;
+        let nodes: Vec<f64> = (0..m).map(|i| (std::f64::consts::PI * (i as f64 + 0.5) / m as f64).cos()).collect();
         let mut samples: Vec<Vec<f64>> = Vec::with_capacity(m);
-        for i in 0..m {
-            samples.push(at(mid + half * theta(i).cos())?);
+        for &x in &nodes {
+            samples.push(at(mid + half * x)?);
         }
         let len = samples[0].len();
         if samples.iter().any(|s| s.len() != len) {
             return None;
         }
         let mut cheb = vec![0.0; len * m];
-        for t in 0..m {
-            let w = if t == 0 { 1.0 } else { 2.0 } / m as f64;
-            for (i, s) in samples.iter().enumerate() {
-                let c = (t as f64 * theta(i)).cos() * w;
+        for (s, &x) in samples.iter().zip(&nodes) {
+            // T_t(x_i) = cos(t theta_i) by the three-term recurrence.
+            let (mut t_prev, mut t_cur) = (1.0, x);
+            for t in 0..m {
+                let tt = if t == 0 { 1.0 } else { t_cur };
+                let c = tt * if t == 0 { 1.0 } else { 2.0 } / m as f64;
                 for (j, x) in s.iter().enumerate() {
                     cheb[t * len + j] += c * x;
                 }
+                if t > 0 {
+                    (t_prev, t_cur) = (t_cur, 2.0 * x * t_cur - t_prev);
+                }
             }
         }
-        Some(SpeedPatch { mid, half, radius, cheb, len, terms: m })
+        Some(SpeedPatch { mid, half, radius, cheb, len })
     }
 
-    /// The coefficients at speed `v` (Clenshaw, all coefficients side by side: independent
-    /// chains), not normalized.
+    /// The coefficients at speed `v`, not normalized.
     pub fn coefficients(&self, v: f64) -> Vec<f64> {
-        bump(5);
+        let mut out = Vec::with_capacity(self.len);
+        self.coefficients_into(v, &mut out);
+        out
+    }
+
+    /// [`Self::coefficients`] into `out`: sum_t c_t T_t(x), T_t by the three-term recurrence
+    /// once, then one multiply-add per term and coefficient with no chain between the
+    /// coefficients (Clenshaw's chain through every term was three times slower here).
+    pub fn coefficients_into(&self, v: f64, out: &mut Vec<f64>) {
         let x = (v - self.mid) / self.half;
-        let n = self.len;
-        // b holds b_(t+1) in [..n] and b_(t+2) in [n..]; the result is built in the first half.
-        let mut b = vec![0.0; 2 * n];
-        let two_x = 2.0 * x;
-        for t in (1..self.terms).rev() {
-            let c = &self.cheb[t * n..(t + 1) * n];
-            let (b1, b2) = b.split_at_mut(n);
-            for j in 0..n {
-                let next = two_x * b1[j] - b2[j] + c[j];
-                b2[j] = b1[j];
-                b1[j] = next;
+        let mut rows = self.cheb.chunks_exact(self.len);
+        out.clear();
+        out.extend_from_slice(rows.next().expect("one term at least"));
+        let acc = &mut out[..];
+        let (mut t_prev, mut t_cur) = (1.0, x);
+        for row in rows {
+            for (a, c) in acc.iter_mut().zip(row) {
+                *a += t_cur * c;
             }
+            (t_prev, t_cur) = (t_cur, 2.0 * x * t_cur - t_prev);
         }
-        let (b1, b2) = b.split_at_mut(n);
-        for j in 0..n {
-            b1[j] = x * b1[j] - b2[j] + self.cheb[j];
-        }
-        b.truncate(n);
-        b
     }
 
     /// The scaled polynomial at speed `v`, as [`scaled`] would give it on this patch's circle.
