@@ -14,8 +14,6 @@ use nalgebra::Complex;
 use crate::model::SecondOrder;
 
 type C64 = Complex<f64>;
-pub static CNT: [std::sync::atomic::AtomicUsize; 20] = [const { std::sync::atomic::AtomicUsize::new(0) }; 20];
-pub fn bump(i: usize) { CNT[i].fetch_add(1, std::sync::atomic::Ordering::Relaxed); }
 
 /// Scaled coefficients of one speed's polynomial with its r zero roots stripped.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,11 +56,9 @@ impl ScaledPoly {
 
     /// [`Self::root_near`], converged once a Newton step is at most `tol` of the root.
     pub fn root_near_within(&self, guess: C64, tol: f64) -> Option<C64> {
-        bump(2);
         let mut s = guess;
         let mut prev = f64::INFINITY;
         for _ in 0..60 {
-            bump(3);
             let (p, dp) = self.eval(s);
             if dp.norm() == 0.0 {
                 return None;
@@ -99,7 +95,6 @@ impl ScaledPoly {
 
     /// [`Self::hurwitz`] with `h` as the matrix's scratch (no allocation once it has grown).
     pub fn hurwitz_with(&self, h: &mut Vec<f64>) -> f64 {
-        bump(6);
         let d = self.degree();
         if d < 2 {
             return 1.0;
@@ -225,7 +220,6 @@ fn det_in_place<T: nalgebra::ComplexField>(h: &mut [T], m: usize) -> T {
 
 /// det D(s) prod_j (s + r_j)^n, with `work` (n x n) and `lag` (one per lag) as scratch.
 fn p_at(so: &SecondOrder, s: C64, work: &mut Vec<C64>, lag: &mut Vec<C64>) -> C64 {
-    bump(1);
     let n = so.n();
     lag.clear();
     lag.extend(so.lags.iter().map(|l| s / (s + l.rate_1_s)));
@@ -332,7 +326,6 @@ pub fn max_abs(a: &[f64]) -> f64 {
 
 /// The coefficients c_j rho^j (j = r..=N) of [`scaled`], not normalized.
 pub fn coefficients(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> Option<Vec<f64>> {
-    bump(0);
     let big_n = 2 * so.n() + so.n() * so.lags.len();
     let k = big_n + 1;
     if circle.unit.len() != k {

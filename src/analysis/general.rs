@@ -69,7 +69,6 @@ pub fn system_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(SecondOrd
 
 /// Eigenvalues of the motion block.
 pub fn eigenvalues(sys: &LinearSystem) -> Result<Vec<C64>, NumericError> {
-    charpoly::bump(4);
     let m = sys.motion();
     if m.iter().any(|x| !x.is_finite()) {
         return Err(NumericError::Eigen { speed: sys.speed, detail: "non-finite state matrix".into() });
@@ -133,7 +132,6 @@ pub fn shape_at(so: &SecondOrder, lambda: C64) -> Vec<C64> {
 
 /// Roots at one speed with kinds and shapes (labels: dominant coordinate, not yet tracked).
 pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
-    charpoly::bump(7);
     let (so, sys) = system_at(model, rho, v)?;
     let ev = eigenvalues(&sys)?;
     let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
@@ -555,7 +553,6 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         1e-3 * m.get(m.len() / 2).copied().unwrap_or(1.0)
     };
     let c_at = |v: f64| -> Result<f64, NumericError> {
-        charpoly::bump(8);
         let c = charpoly::low_coefficient(&model.second_order(&FlightPoint { speed: v, density: rho }), r, small);
         if c.is_finite() { Ok(c) } else { Err(NumericError::Eigen { speed: v, detail: "divergence determinant not finite".into() }) }
     };
@@ -577,7 +574,6 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         }
         // A patch costs N + 4 exact polynomials (nodes, its circle, two checks).
         let patch = if end - k > speed_degree + 8 { speed_patch(&poly, &raw, grid[k], grid[end - 1], radius, speed_degree)? } else { None };
-        if std::env::var("PATCHDBG").is_ok() { eprintln!("patch k={k} end={end} v={} {} ok={}", grid[k], grid[end-1], patch.is_some()); }
         if let Some(patch) = &patch {
             for &v in &grid[k..end] {
                 let Some(p) = patch.at(v).filter(|p| usable(p, degree)) else { return Ok(None) };
@@ -586,7 +582,6 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             radius = patch.radius();
         } else {
             for &v in &grid[k..end] {
-                charpoly::bump(10);
                 let Some(p) = poly(v, radius)? else { return Ok(None) };
                 radius = p.balanced_radius();
                 polys.push(p);
@@ -608,13 +603,13 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     // change there is confirmed on the exact polynomials of its interval and both neighbours
     // (off patches they are the grid's own, so this changes nothing).
     let mut exact_h: Vec<Option<f64>> = vec![None; grid.len()];
-    let mut exact = |i: usize| cached(&mut exact_h, i, || { charpoly::bump(11); 0.0; poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i])) });
+    let mut exact = |i: usize| cached(&mut exact_h, i, || poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i])));
     for k in 1..grid.len() {
         let lo = &polys[k - 1];
         let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| sign_change(hs[j - 1], hs[j]));
         let (h_lo, h_hi) = if near { (exact(k - 1)?, exact(k)?) } else { (hs[k - 1], hs[k]) };
         if near && sign_change(h_lo, h_hi) {
-            let mut f = |x: f64| { charpoly::bump(12); poly(x, lo.radius) }?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
+            let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
             // To 1e-10: the polish's secant step in speed takes the rest (it reaches 1e-6 of v),
             // where the interpolated H is down to its rounding anyway.
             let v_h = root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi, 1e-10)?;
@@ -632,7 +627,6 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             let mode = match label_back(&polys[..k], grid, &low, root, &poly)? {
                 Some(m) => m,
                 None => {
-                    charpoly::bump(15);
                     let mut t = start.clone();
                     for &v in &grid[..k] {
                         t.advance(v)?;
@@ -686,7 +680,6 @@ fn speed_patch(
     radius: f64,
     speed_degree: usize,
 ) -> Result<Option<charpoly::SpeedPatch>, NumericError> {
-    charpoly::bump(14);
     let Some(middle) = poly(0.5 * (v_lo + v_hi), radius)? else { return Ok(None) };
     let rho = middle.balanced_radius();
     let Some(patch) = charpoly::SpeedPatch::fit(v_lo, v_hi, rho, speed_degree, &mut |v| raw(v, rho)) else { return Ok(None) };
@@ -837,7 +830,6 @@ fn label_back(
         }
         for j in 1..sub {
             let v = v_above * (grid[k1] / v_above).powf(j as f64 / sub as f64);
-            charpoly::bump(13);
             let Some(p) = poly(v, polys[k1].radius)? else { return Ok(None) };
             if !step(&p, v, &mut s, false) {
                 return Ok(None);
