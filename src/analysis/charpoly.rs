@@ -60,7 +60,7 @@ impl ScaledPoly {
         let mut prev = f64::INFINITY;
         for _ in 0..60 {
             let (p, dp) = self.eval(s);
-            if dp.norm() == 0.0 {
+            if dp.re == 0.0 && dp.im == 0.0 {
                 return None;
             }
             // sqrt of norm_sqr, not norm (hypot): no overflow risk at these magnitudes, and
@@ -68,15 +68,16 @@ impl ScaledPoly {
             let delta = p / dp;
             let step = delta.norm_sqr().sqrt();
             s -= delta;
+            let size = s.norm_sqr().sqrt();
             // A real polynomial's real root is approached along the axis: snap what is left of
             // the imaginary part (it would otherwise shrink into subnormals).
-            if s.im.abs() <= 1e-12 * s.norm() {
+            if s.im.abs() <= 1e-12 * size {
                 s.im = 0.0;
             }
             if !(s.re.is_finite() && s.im.is_finite()) {
                 return None;
             }
-            let scale = s.norm_sqr().sqrt().max(self.radius * 1e-10);
+            let scale = size.max(self.radius * 1e-10);
             // Converged, or stalled at the rounding of the coefficients (no quadratic progress
             // any more, already close): far-apart roots limit how well a small one is resolved.
             if step <= tol * scale || (step <= 1e-6 * scale && step > 0.5 * prev) {
