@@ -566,6 +566,9 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     // polynomial; elsewhere, or if a check fails (a model not polynomial in V), every speed
     // exactly.
     let span = 1000f64.powf(1.0 / speed_degree as f64).min(2.0);
+    // The patches, and which one each grid speed was taken from.
+    let mut patches: Vec<charpoly::SpeedPatch> = Vec::new();
+    let mut patch_of: Vec<Option<usize>> = vec![None; grid.len()];
     let mut k = 0;
     while k < grid.len() {
         let mut end = k + 1;
@@ -574,12 +577,14 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         }
         // A patch costs N + 4 exact polynomials (nodes, its circle, two checks).
         let patch = if end - k > speed_degree + 8 { speed_patch(&poly, &raw, grid[k], grid[end - 1], radius, speed_degree)? } else { None };
-        if let Some(patch) = &patch {
+        if let Some(patch) = patch {
             for &v in &grid[k..end] {
                 let Some(p) = patch.at(v).filter(|p| usable(p, degree)) else { return Ok(None) };
                 polys.push(p);
             }
             radius = patch.radius();
+            patch_of[k..end].fill(Some(patches.len()));
+            patches.push(patch);
         } else {
             for &v in &grid[k..end] {
                 let Some(p) = poly(v, radius)? else { return Ok(None) };
@@ -609,10 +614,23 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| sign_change(hs[j - 1], hs[j]));
         let (h_lo, h_hi) = if near { (exact(k - 1)?, exact(k)?) } else { (hs[k - 1], hs[k]) };
         if near && sign_change(h_lo, h_hi) {
-            let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
-            // To 1e-10: the polish's secant step in speed takes the rest (it reaches 1e-6 of v),
-            // where the interpolated H is down to its rounding anyway.
-            let v_h = root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi, 1e-10)?;
+            // To 1e-9: the polish's secant step in speed takes the rest (it reaches 1e-6 of v).
+            // Inside a patch whose H changes sign here too, on the patch (its H is that of the
+            // exact polynomials to their rounding), else on exact polynomials.
+            let inside = match (patch_of[k - 1], patch_of[k]) {
+                (Some(a), Some(b)) if a == b && sign_change(hs[k - 1], hs[k]) => Some(&patches[a]),
+                _ => None,
+            };
+            let v_h = match inside {
+                Some(patch) => {
+                    let mut f = |x: f64| patch.at(x).filter(|p| usable(p, degree)).map(|p| p.hurwitz_with(&mut scratch)).ok_or_else(|| degenerate(x));
+                    root_in_bracket(&mut f, grid[k - 1], grid[k], hs[k - 1], hs[k], 1e-9)?
+                }
+                None => {
+                    let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
+                    root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi, 1e-9)?
+                }
+            };
             // H also vanishes where two real roots are opposite; only a pair on the axis counts.
             // The crossing is then polished on det D(s) itself (Newton from the polynomial's
             // root, one secant step in speed), so its accuracy does not depend on the
