@@ -37,14 +37,32 @@ impl ScaledPoly {
         if g.is_finite() && g > 0.0 { g } else { self.radius }
     }
 
-    /// p(s) and p'(s) at an unscaled s.
+    /// p(s) and p'(s) at an unscaled s, in real arithmetic: with z, z* the roots of
+    /// s^2 - r s - q (r = 2 Re z, q = -|z|^2), p = (s^2 - r s - q) Q + b1 s + b0 gives
+    /// p(z) = b1 z + b0 and p'(z) = (2z - r) Q(z) + b1 = 2i Im(z) Q(z) + b1, Q(z) the same way
+    /// (Goertzel's recurrence: two real multiply-adds per coefficient and pass, against four
+    /// multiplications of complex Horner, and a shorter chain).
     fn eval(&self, s: C64) -> (C64, C64) {
         let z = s / self.radius;
-        let (mut p, mut dp) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
-        for &c in self.a.iter().rev() {
-            dp = dp * z + p;
-            p = p * z + c;
+        let (r, q) = (2.0 * z.re, -(z.re * z.re + z.im * z.im));
+        let a = &self.a;
+        let n = a.len() - 1;
+        // b_k = a_k + r b_(k+1) + q b_(k+2) down to k = 1; b_k (k >= 2) is Q's coefficient
+        // Q_(k-2), fed to Q's own recurrence c_j = Q_j + r c_(j+1) + q c_(j+2), j >= 1.
+        let (mut b1, mut b2) = (0.0, 0.0);
+        let (mut c1, mut c2) = (0.0, 0.0);
+        for k in (1..=n).rev() {
+            let b = a[k] + r * b1 + q * b2;
+            (b2, b1) = (b1, b);
+            if k >= 3 {
+                let c = b + r * c1 + q * c2;
+                (c2, c1) = (c1, c);
+            }
         }
+        // Here b1 = b_1, b2 = b_2 = Q_0, and c1 = c_1, c2 = c_2 of Q (zero where Q is shorter).
+        let p = C64::new(b1 * z.re + a[0] + q * b2, b1 * z.im);
+        let q_at = if n >= 2 { C64::new(c1 * z.re + b2 + q * c2, c1 * z.im) } else { C64::new(0.0, 0.0) };
+        let dp = C64::new(b1 - 2.0 * z.im * q_at.im, 2.0 * z.im * q_at.re);
         (p, dp / self.radius)
     }
 
@@ -487,6 +505,37 @@ mod tests {
             for k in 0..4 {
                 let want = expect[k] * radius.powi(k as i32) / top;
                 assert!((p.a[k] - want).abs() < 1e-14, "radius {radius} k {k}: {} vs {want}", p.a[k]);
+            }
+        }
+    }
+
+    /// The real-arithmetic p and p' equal complex Horner for degrees 1..=14 at complex, real and
+    /// imaginary points, on and off the unit circle.
+    #[test]
+    fn val_eval_equals_complex_horner() {
+        let mut seed = 99u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for d in 1..=14 {
+            let p = ScaledPoly { radius: 1.7, a: (0..=d).map(|_| next()).collect() };
+            for s in [C64::new(0.3, 2.1), C64::new(-1.9, 0.0), C64::new(0.0, -3.3), C64::new(-0.2, 0.05), C64::new(2.5, -1.5)] {
+                let z = s / p.radius;
+                let (mut h, mut dh) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+                let (mut size, mut dsize) = (0.0, 0.0);
+                for &c in p.a.iter().rev() {
+                    dh = dh * z + h;
+                    h = h * z + c;
+                    dsize = dsize * z.norm() + size;
+                    size = size * z.norm() + c.abs();
+                }
+                dh /= p.radius;
+                let (v, dv) = p.eval(s);
+                // Rounding of either method: a few eps per term of sum |a_k z^k| (of p' for p').
+                let tol = 1e-15 * (1.0 + d as f64);
+                assert!((v - h).norm() <= tol * size, "d {d} s {s}: {v} vs {h}");
+                assert!((dv - dh).norm() <= tol * dsize / p.radius, "d {d} s {s}: {dv} vs {dh}");
             }
         }
     }

@@ -812,7 +812,7 @@ fn label_back(
         };
         // From a prediction one Newton step suffices (its correction is the prediction's error,
         // the answer is then good to its square): the walk needs the branch, not 1e-10.
-        let from_prediction = predicted.and_then(|g| p.root_near_within(g, 1e-4).filter(|x| (x - g).norm_sqr() <= 0.01 * (g - *s).norm_sqr()));
+        let from_prediction = predicted.and_then(|g| p.root_near_within(g, 1e-3).filter(|x| (x - g).norm_sqr() <= 0.01 * (g - *s).norm_sqr()));
         let next = if predicted_only { from_prediction } else { from_prediction.or_else(|| p.root_near(*s)) };
         let Some(next) = next else { return false };
         last = Some((v_s, *s));
