@@ -635,9 +635,9 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             // The crossing is then polished on det D(s) itself (Newton from the polynomial's
             // root, one secant step in speed), so its accuracy does not depend on the
             // interpolated coefficients; where that cannot vouch for itself, on the eigenvalues.
-            let polished = match polish_on_polynomial(&poly, &refine, v_h, lo.radius, &mut scratch)? {
+            let polished = match polish_on_polynomial(&poly, &refine, v_h, grid[k - 1], grid[k], lo.radius, &mut scratch)? {
                 Some(x) => x,
-                None => polish(model, rho, v_h)?,
+                None => polish(model, rho, v_h, grid[k - 1], grid[k])?,
             };
             let Some((vc, root, rising)) = polished else { continue };
             // Newton cannot follow a pair back through the double real root it was born from;
@@ -715,10 +715,10 @@ fn speed_patch(
     Ok(Some(patch))
 }
 
-/// The oscillatory root nearest the imaginary axis at `v` (None unless within 1e-6 of it), the
-/// speed where its real part vanishes by one secant step on the eigenvalues, and whether that
-/// real part rises with speed (onset).
-fn polish(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Option<(f64, C64, bool)>, NumericError> {
+/// The oscillatory root nearest the imaginary axis at `v` (None unless within 1e-3 of it), the
+/// speed in [lo, hi] where its real part vanishes by secant steps on the eigenvalues, and whether
+/// that real part rises with speed (onset).
+fn polish(model: &dyn Aeroelastic, rho: f64, v: f64, lo: f64, hi: f64) -> Result<Option<(f64, C64, bool)>, NumericError> {
     let nearest_axis = |v: f64| -> Result<Vec<C64>, NumericError> {
         let (_, sys) = system_at(model, rho, v)?;
         let ev = eigenvalues(&sys)?;
@@ -727,54 +727,90 @@ fn polish(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Option<(f64, C64,
     };
     let ev = nearest_axis(v)?;
     let Some(root) = ev.iter().min_by(|a, b| (a.re.abs() / a.norm()).total_cmp(&(b.re.abs() / b.norm()))).copied() else { return Ok(None) };
-    if root.re.abs() > 1e-6 * root.norm() {
+    if root.re.abs() > 1e-3 * root.norm() {
         return Ok(None);
     }
-    let dv = 1e-6 * v;
-    let Some(next) = nearest_axis(v + dv)?.into_iter().min_by(|a, b| (a - root).norm().total_cmp(&(b - root).norm())) else { return Ok(None) };
-    let slope = (next.re - root.re) / dv;
-    let vc = if slope != 0.0 && (root.re / slope).abs() < dv { v - root.re / slope } else { v };
-    // The root at vc by interpolation between v and v + dv: off by the root's curvature times
-    // dv^2, 1e-12 of it.
-    let root = root + (next - root) * ((vc - v) / dv);
-    Ok(Some((vc, root, slope > 0.0)))
+    // Schur's eigenvalues are backward stable: no rounding estimate to check.
+    let mut at = |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> { Ok(nearest_axis(v)?.into_iter().min_by(|a, b| (a - guess).norm().total_cmp(&(b - guess).norm())).map(|x| (x, 0.0))) };
+    secant_to_axis(&mut at, v, root, 0.0, lo, hi)
 }
 
-/// [`polish`] on the characteristic polynomial, without eigenvalues: at the zero `v` of H_(d-1)
-/// the Routh array's auxiliary polynomial gives the pair with s_i + s_j = 0 (two opposite real
-/// roots: Some(None), nothing crosses); Newton refines it on det D(s) at v and v + dv and one
-/// secant step sets its real part to zero. None (the eigenvalues decide) where it cannot vouch
-/// for the answer: no Routh array, Newton leaving the pair, or the roots' rounding (the last
-/// Newton steps) above 1e-12 of the speed once divided by the real part's rate of change.
+/// Secant steps in speed from `root` at `v` (with rounding estimate `e0`) to where its real part
+/// vanishes, within (lo, hi): `at(v, guess)` is the root near `guess` at speed v and its
+/// rounding estimate. The slope comes from v and v + dv (dv = 1e-6 v); a step shorter than dv
+/// ends it, with the root interpolated there (off by its curvature times dv^2, 1e-12 of it).
+/// None if a root is lost, its rounding exceeds 1e-12 of the speed once divided by the slope,
+/// a step leaves the bracket, or four steps do not converge.
+fn secant_to_axis(
+    at: &mut dyn FnMut(f64, C64) -> Result<Option<(C64, f64)>, NumericError>,
+    mut v: f64,
+    mut root: C64,
+    mut e0: f64,
+    lo: f64,
+    hi: f64,
+) -> Result<Option<(f64, C64, bool)>, NumericError> {
+    for _ in 0..4 {
+        let dv = 1e-6 * v;
+        let Some((next, e1)) = at(v + dv, root)? else { return Ok(None) };
+        let slope = (next.re - root.re) / dv;
+        if !(e0.max(e1) <= 1e-12 * v * slope.abs()) {
+            return Ok(None);
+        }
+        let step = -root.re / slope;
+        if step.abs() < dv {
+            return Ok(Some((v + step, root + (next - root) * (step / dv), slope > 0.0)));
+        }
+        if !(v + step > lo && v + step < hi) {
+            return Ok(None);
+        }
+        let predicted = root + (next - root) * (step / dv);
+        v += step;
+        let Some((r, e)) = at(v, predicted)? else { return Ok(None) };
+        (root, e0) = (r, e);
+    }
+    Ok(None)
+}
+
+/// [`polish`] on the characteristic polynomial, without eigenvalues: near the zero `v` of
+/// H_(d-1) in [lo, hi] the Routh array's auxiliary polynomial gives the pair with
+/// s_i + s_j = 0 (two opposite real roots, confirmed by Newton on p: Some(None), nothing
+/// crosses); Newton refines it on
+/// det D(s), and [`secant_to_axis`] sets its real part to zero (the located zero of an
+/// interpolated H can be off by more than one secant step reaches). None (the eigenvalues
+/// decide) where it cannot vouch for the answer: no Routh array, Newton leaving the pair, or
+/// the secant failing.
+#[allow(clippy::too_many_arguments)]
 fn polish_on_polynomial(
     poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
     refine: &dyn Fn(f64, C64) -> Option<(C64, f64)>,
     v: f64,
+    lo: f64,
+    hi: f64,
     radius: f64,
     scratch: &mut Vec<f64>,
 ) -> Result<Option<Option<(f64, C64, bool)>>, NumericError> {
     let Some(p) = poly(v, radius)? else { return Ok(None) };
     let Some(s2) = p.axis_pair_square(scratch) else { return Ok(None) };
     if s2 > 1e-6 * radius * radius {
-        return Ok(Some(None));
+        // Only if p has the two opposite real roots: the Routh array of a polynomial whose
+        // coefficients span many decades can be wrong (case 2 with a six-term Wagner fit).
+        let sigma = s2.sqrt();
+        let real = |x: Option<C64>| x.filter(|r| r.im == 0.0).map(|r| r.re);
+        return Ok(match (real(p.root_near(C64::new(sigma, 0.0))), real(p.root_near(C64::new(-sigma, 0.0)))) {
+            (Some(a), Some(b)) if (a + b).abs() <= 1e-6 * (a.abs() + b.abs()) => Some(None),
+            _ => None,
+        });
     }
     if s2 >= 0.0 {
         return Ok(None);
     }
     let guess = C64::new(0.0, (-s2).sqrt());
     let Some((root, e0)) = p.root_near(guess).and_then(|s| refine(v, s)) else { return Ok(None) };
-    if !((root - guess).norm() <= 0.1 * guess.im && root.re.abs() <= 1e-6 * root.norm()) {
+    if !((root - guess).norm() <= 0.1 * guess.im && root.re.abs() <= 1e-3 * root.norm()) {
         return Ok(None);
     }
-    let dv = 1e-6 * v;
-    let Some((next, e1)) = refine(v + dv, root) else { return Ok(None) };
-    let slope = (next.re - root.re) / dv;
-    if !(e0.max(e1) <= 1e-12 * v * slope.abs()) {
-        return Ok(None);
-    }
-    let vc = if slope != 0.0 && (root.re / slope).abs() < dv { v - root.re / slope } else { v };
-    let root = root + (next - root) * ((vc - v) / dv);
-    Ok(Some(Some((vc, root, slope > 0.0))))
+    let mut at = |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> { Ok(refine(v, guess)) };
+    Ok(secant_to_axis(&mut at, v, root, e0, lo, hi)?.map(Some))
 }
 
 /// The label of the upper-half-plane root of `roots` nearest to `root` or its conjugate.
