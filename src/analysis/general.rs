@@ -560,12 +560,13 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     let mut radius = radius0;
     // c_j has degree N - j in V (charpoly::SpeedPatch), the kept ones N - r at most.
     let speed_degree = 2 * model.n() + model.n() * model.motion_lags() - r;
-    // Speeds within a factor f = min(2, 1000^(1/(N - r))): one patch of exact polynomials in V
+    // Speeds within a factor f = min(3, 1e5^(1/(N - r))): one patch of exact polynomials in V
     // where it has many more grid speeds than nodes (a coefficient of degree N - r then changes
-    // by at most f^(N - r) = 1000 in it), checked between nodes at both ends against the exact
-    // polynomial; elsewhere, or if a check fails (a model not polynomial in V), every speed
+    // by at most f^(N - r) = 1e5 in it), checked between nodes at both ends against the exact
+    // polynomial (to 1e-12; the paper aircraft's patches reach 1e-14, the fitted six-term model's
+    // 1.2e-13); elsewhere, or if a check fails (a model not polynomial in V), every speed
     // exactly.
-    let span = 1000f64.powf(1.0 / speed_degree as f64).min(2.0);
+    let span = 1e5f64.powf(1.0 / speed_degree as f64).min(3.0);
     // The patches, and which one each grid speed was taken from.
     let mut patches: Vec<charpoly::SpeedPatch> = Vec::new();
     let mut patch_of: Vec<Option<usize>> = vec![None; grid.len()];
