@@ -62,6 +62,8 @@ fn val_hurwitz_crossings_equal_eigenvalue_crossings() {
         ];
         for (tname, theory) in theories {
             let mm = flexfly::model::paper::to_matrix_model_with(&model, sc.units, "x", &theory);
+            // A coarser grid too: other patches, brackets and polish starts.
+            both(&format!("{scenario} {tname} 200"), &mm, model.derived.rho, v0, v1, 200);
             let h = both(&format!("{scenario} {tname}"), &mm, model.derived.rho, v0, v1, 600);
             if tname == "quasi-steady" {
                 // And the paper's own quartic analysis.
