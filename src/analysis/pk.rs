@@ -86,26 +86,34 @@ impl AtSpeed {
         }
     }
 
-    fn det(&self, s: C64, ck: C64) -> C64 {
-        let d = Matrix3::from_fn(|i, j| {
-            s * s * self.m[(i, j)] + s * (self.b_qs[(i, j)] + ck * self.b_c[(i, j)]) + self.k_qs[(i, j)] + ck * self.k_c[(i, j)]
-        });
+    /// det D(s) = det(M s^2 + (B_qs + C B_c) s + K_qs + C K_c), with `b` = B_qs + C B_c and
+    /// `kc` = C K_c formed once per C ([`Self::at_c`]).
+    fn det(&self, s: C64, (b, kc): &(Matrix3<C64>, Matrix3<C64>)) -> C64 {
+        let s2 = s * s;
+        let d = Matrix3::from_fn(|i, j| s2 * self.m[(i, j)] + s * b[(i, j)] + self.k_qs[(i, j)] + kc[(i, j)]);
         d.determinant()
+    }
+
+    fn at_c(&self, ck: C64) -> (Matrix3<C64>, Matrix3<C64>) {
+        (Matrix3::from_fn(|i, j| self.b_qs[(i, j)] + ck * self.b_c[(i, j)]), Matrix3::from_fn(|i, j| ck * self.k_c[(i, j)]))
     }
 
     /// The root of det D(s; C) = 0 near `s0` at fixed C (Newton).
     fn newton(&self, s0: C64, ck: C64) -> Option<C64> {
+        let ck = self.at_c(ck);
         let mut s = s0;
+        // Magnitudes as sqrt(norm_sqr), not norm (hypot): hypot was 30 % of p-k.
+        let size = |z: C64| z.norm_sqr().sqrt();
         for _ in 0..60 {
-            let f = self.det(s, ck);
-            let h = 1e-7 * (1.0 + s.norm());
-            let df = (self.det(s + h, ck) - self.det(s - h, ck)) / (2.0 * h);
-            if df.norm() == 0.0 || !(df.re.is_finite() && df.im.is_finite()) {
+            let f = self.det(s, &ck);
+            let h = 1e-7 * (1.0 + size(s));
+            let df = (self.det(s + h, &ck) - self.det(s - h, &ck)) / (2.0 * h);
+            if (df.re == 0.0 && df.im == 0.0) || !(df.re.is_finite() && df.im.is_finite()) {
                 return None;
             }
             let ds = f / df;
             s -= ds;
-            if ds.norm() <= 1e-14 * (1.0 + s.norm()) {
+            if size(ds) <= 1e-14 * (1.0 + size(s)) {
                 break;
             }
         }
