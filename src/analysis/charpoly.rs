@@ -412,16 +412,11 @@ impl SpeedPatch {
         }
         let mut cheb = vec![0.0; len * m];
         for (s, &x) in samples.iter().zip(&nodes) {
-            // T_t(x_i) = cos(t theta_i) by the three-term recurrence.
-            let (mut t_prev, mut t_cur) = (1.0, x);
-            for t in 0..m {
-                let tt = if t == 0 { 1.0 } else { t_cur };
+            // T_t(x_i) = cos(t theta_i).
+            for (t, tt) in chebyshev_t(x).take(m).enumerate() {
                 let c = tt * if t == 0 { 1.0 } else { 2.0 } / m as f64;
                 for (j, x) in s.iter().enumerate() {
                     cheb[t * len + j] += c * x;
-                }
-                if t > 0 {
-                    (t_prev, t_cur) = (t_cur, 2.0 * x * t_cur - t_prev);
                 }
             }
         }
@@ -435,21 +430,19 @@ impl SpeedPatch {
         out
     }
 
-    /// [`Self::coefficients`] into `out`: sum_t c_t T_t(x), T_t by the three-term recurrence
-    /// once, then one multiply-add per term and coefficient with no chain between the
-    /// coefficients (Clenshaw's chain through every term was three times slower here).
+    /// [`Self::coefficients`] into `out`: sum_t c_t T_t(x), T_t by [`chebyshev_t`] once, then
+    /// one multiply-add per term and coefficient with no chain between the coefficients
+    /// (Clenshaw's chain through every term was three times slower here).
     pub fn coefficients_into(&self, v: f64, out: &mut Vec<f64>) {
         let x = (v - self.mid) / self.half;
         let mut rows = self.cheb.chunks_exact(self.len);
         out.clear();
         out.extend_from_slice(rows.next().expect("one term at least"));
         let acc = &mut out[..];
-        let (mut t_prev, mut t_cur) = (1.0, x);
-        for row in rows {
+        for (row, tt) in rows.zip(chebyshev_t(x).skip(1)) {
             for (a, c) in acc.iter_mut().zip(row) {
-                *a += t_cur * c;
+                *a += tt * c;
             }
-            (t_prev, t_cur) = (t_cur, 2.0 * x * t_cur - t_prev);
         }
     }
 
@@ -461,6 +454,16 @@ impl SpeedPatch {
     pub fn radius(&self) -> f64 {
         self.radius
     }
+}
+
+/// T_0(x), T_1(x), ... by the recurrence T_(t+1) = 2x T_t - T_(t-1), started from T_(-1) = T_1.
+fn chebyshev_t(x: f64) -> impl Iterator<Item = f64> {
+    let (mut prev, mut cur) = (x, 1.0);
+    std::iter::from_fn(move || {
+        let t = cur;
+        (prev, cur) = (cur, 2.0 * x * cur - prev);
+        Some(t)
+    })
 }
 
 /// c_r of P, up to a positive factor, from a small circle (`radius` well below every non-zero

@@ -615,7 +615,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
         let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| sign_change(hs[j - 1], hs[j]));
         let (h_lo, h_hi) = if near { (exact(k - 1)?, exact(k)?) } else { (hs[k - 1], hs[k]) };
         if near && sign_change(h_lo, h_hi) {
-            // To 1e-9: the polish's secant step in speed takes the rest (it reaches 1e-6 of v).
+            // To 1e-9: the polish's secant steps in speed take the rest.
             // Inside a patch whose H changes sign here too, on the patch (its H is that of the
             // exact polynomials to their rounding), else on exact polynomials.
             let inside = match (patch_of[k - 1], patch_of[k]) {
@@ -634,7 +634,7 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             };
             // H also vanishes where two real roots are opposite; only a pair on the axis counts.
             // The crossing is then polished on det D(s) itself (Newton from the polynomial's
-            // root, one secant step in speed), so its accuracy does not depend on the
+            // root, secant steps in speed), so its accuracy does not depend on the
             // interpolated coefficients; where that cannot vouch for itself, on the eigenvalues.
             let polished = match polish_on_polynomial(&poly, &refine, v_h, grid[k - 1], grid[k], lo.radius, &mut scratch)? {
                 Some(x) => x,
@@ -775,11 +775,10 @@ fn secant_to_axis(
 /// [`polish`] on the characteristic polynomial, without eigenvalues: near the zero `v` of
 /// H_(d-1) in [lo, hi] the Routh array's auxiliary polynomial gives the pair with
 /// s_i + s_j = 0 (two opposite real roots, confirmed by Newton on p: Some(None), nothing
-/// crosses); Newton refines it on
-/// det D(s), and [`secant_to_axis`] sets its real part to zero (the located zero of an
-/// interpolated H can be off by more than one secant step reaches). None (the eigenvalues
-/// decide) where it cannot vouch for the answer: no Routh array, Newton leaving the pair, or
-/// the secant failing.
+/// crosses); Newton refines it on det D(s), and [`secant_to_axis`] sets its real part to zero
+/// (the located zero of an interpolated H can be off by more than one secant step reaches).
+/// None (the eigenvalues decide) where it cannot vouch for the answer: no Routh array, Newton
+/// leaving the pair, or the secant failing.
 #[allow(clippy::too_many_arguments)]
 fn polish_on_polynomial(
     poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,

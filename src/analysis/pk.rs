@@ -100,14 +100,14 @@ impl AtSpeed {
 
     /// The root of det D(s; C) = 0 near `s0` at fixed C (Newton).
     fn newton(&self, s0: C64, ck: C64) -> Option<C64> {
-        let ck = self.at_c(ck);
+        let c_terms = self.at_c(ck);
         let mut s = s0;
         // Magnitudes as sqrt(norm_sqr), not norm (hypot): hypot was 30 % of p-k.
         let size = |z: C64| z.norm_sqr().sqrt();
         for _ in 0..60 {
-            let f = self.det(s, &ck);
+            let f = self.det(s, &c_terms);
             let h = 1e-7 * (1.0 + size(s));
-            let df = (self.det(s + h, &ck) - self.det(s - h, &ck)) / (2.0 * h);
+            let df = (self.det(s + h, &c_terms) - self.det(s - h, &c_terms)) / (2.0 * h);
             if (df.re == 0.0 && df.im == 0.0) || !(df.re.is_finite() && df.im.is_finite()) {
                 return None;
             }
