@@ -370,16 +370,18 @@ fn corpus_cases_fail_cleanly() {
     assert!(failures.is_empty(), "{} of {} corpus cases failed:\n{}", failures.len(), rows.len(), failures.join("\n"));
 }
 
-/// A full disk during `--save`, `--csv` and `--plot` onto existing files: a 256 KiB tmpfs (when
-/// this test may mount one, e.g. as root; otherwise it says SKIPPED) holds the old outputs;
-/// flexfly runs out of space, exits 1 naming the output, removes its temporaries, and the old
-/// files are byte-identical.
+/// A full disk during `--save`, `--csv` and `--plot` onto existing files: a small tmpfs (when
+/// this test may mount one, e.g. as root; otherwise it says SKIPPED) holds the old output and a
+/// filler written until the disk refuses more, then a 32 KiB pad is freed; flexfly runs out of
+/// space, exits 1 naming the output, removes its temporaries, and the old file is byte-identical.
+/// The disk is filled by writing, not sized by arithmetic: a kernel that backs tmpfs with large
+/// folios charges more blocks than the bytes written (a 200 kB file did not fit in 256 KiB on CI).
 #[test]
 fn full_disk_keeps_old_outputs() {
     let dir = tempfile::tempdir().unwrap();
     let mnt = dir.path().join("small");
     std::fs::create_dir(&mnt).unwrap();
-    let mounted = Command::new("mount").args(["-t", "tmpfs", "-o", "size=256k", "tmpfs"]).arg(&mnt).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
+    let mounted = Command::new("mount").args(["-t", "tmpfs", "-o", "size=8m", "tmpfs"]).arg(&mnt).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
     if !mounted {
         eprintln!("SKIPPED: cannot mount a tmpfs here (needs root)");
         return;
@@ -395,13 +397,33 @@ fn full_disk_keeps_old_outputs() {
     for (flag, name) in [("--save", "o.rrd"), ("--csv", "o.csv"), ("--plot", "o.png")] {
         let target = mnt.join(name);
         std::fs::write(&target, &old).unwrap();
+        fill_leaving(&mnt, 32 << 10);
         let (c, _, err) = run(flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", "simulation.duration=60", flag]).arg(&target));
         assert_eq!(c, Some(1), "{flag}: {err}");
         assert!(!err.contains("panicked"), "{flag}: {err}");
         let full = err.to_lowercase().contains("no space") || err.contains("disk full");
         assert!(err.contains(name) && full, "{flag}: {err}");
-        assert_eq!(listing(&mnt), vec![name.to_string()], "{flag}: temporaries left");
+        assert_eq!(listing(&mnt), vec!["filler".to_string(), name.to_string()], "{flag}: temporaries left");
         assert!(std::fs::read(&target).unwrap() == old, "{flag}: the old file was changed");
         std::fs::remove_file(&target).unwrap();
+        std::fs::remove_file(mnt.join("filler")).unwrap();
     }
+}
+
+/// Writes `dir/filler` until the file system refuses more, then frees a pad of `pad_bytes`
+/// written beforehand: whole files free all their blocks whatever the page size or folio policy.
+fn fill_leaving(dir: &Path, pad_bytes: usize) {
+    use std::io::Write;
+    let pad = dir.join("pad");
+    std::fs::write(&pad, vec![7u8; pad_bytes]).unwrap();
+    let mut f = std::fs::File::create(dir.join("filler")).unwrap();
+    let chunk = vec![0u8; 4096];
+    let refused = loop {
+        if let Err(e) = f.write_all(&chunk).and_then(|_| f.sync_data()) {
+            break e;
+        }
+    };
+    assert_eq!(refused.raw_os_error(), Some(28), "filling {}: {refused}", dir.display());
+    drop(f);
+    std::fs::remove_file(&pad).unwrap();
 }
