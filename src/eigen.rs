@@ -284,7 +284,7 @@ impl Tracker {
         while (ratio - self.ratio) * dir > 1e-15 {
             let step = h.min((ratio - self.ratio).abs());
             let r = if step >= (ratio - self.ratio).abs() { ratio } else { self.ratio + dir * step };
-            let new = raw_roots_near(&model.at_ratio(r), &self.prev.clone().map(|p| p.0))?;
+            let new = raw_roots_near(&model.at_ratio(r), &self.prev.map(|p| p.0))?;
             let (next, best, second) = assign(&self.prev, &new);
             // The pairing cost grows with the step (root motion); a clear winner is one the next
             // best pairing costs several times more than.
@@ -298,7 +298,7 @@ impl Tracker {
                 h = (step * 2.0).min(TRACK_STEP_MAX);
             }
         }
-        Some(self.prev.clone().map(|(s, v, l)| Root { lambda: s, shape: Some(v), label: l }))
+        Some(self.prev.map(|(s, v, l)| Root { lambda: s, shape: Some(v), label: l }))
     }
 }
 

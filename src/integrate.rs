@@ -509,7 +509,7 @@ where
             // The dense end point is right unless a step ended inside the last interval.
             if n_out > 1 && out.len() == n_out && !late.get() {
                 out.extend(out_end);
-            } else if out.len() == n_out && !out.last().is_some_and(|y| limit(y)) {
+            } else if out.len() == n_out && !out.last().is_some_and(&limit) {
                 let from = (n_out - 1) as f64 * dx;
                 let (no_late, no_cut) = (std::cell::Cell::new(false), std::cell::Cell::new(None));
                 let tail = Rhs { ss, input, t_offset: t0, limit, hit, late_window: (0.0, 0.0), late: &no_late, align_dt: 0.0, misaligned: &no_cut };
@@ -542,6 +542,6 @@ where
             keep(solver.x_out(), solver.y_out(), sub);
         }
     }
-    let stopped = out.len() < n_out + 1 || out.last().is_some_and(|y| limit(y));
+    let stopped = out.len() < n_out + 1 || out.last().is_some_and(&limit);
     Ok(Attempt::Done((out, stopped)))
 }

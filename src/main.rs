@@ -1,6 +1,6 @@
 //! The `flexfly` command line: parses arguments and dispatches to the library.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
@@ -464,7 +464,7 @@ enum Command {
     },
 }
 
-fn load(path: &PathBuf, set: &[String]) -> Result<Scenario, Error> {
+fn load(path: &Path, set: &[String]) -> Result<Scenario, Error> {
     Ok(scenario::load(path, set)?)
 }
 

@@ -262,7 +262,6 @@ fn compare_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, qs: &[LocusP
         if pts.len() < 2 {
             continue;
         }
-        let c = c;
         if dashed {
             chart.draw_series(DashedLineSeries::new(pts, 8, 6, c.stroke_width(3))).map_err(e2s)?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], c.stroke_width(2)));
         } else {

@@ -162,7 +162,7 @@ proptest! {
                 let p = flexfly::sim::general::prepare(&sc);
                 match p {
                     Ok(p) => flexfly::sim::general::run(&sc, &p, &mut [&mut obs], &mut |_| {}).map(|r| serde_json::to_value(&r).unwrap()),
-                    Err(e) => Err(e.into()),
+                    Err(e) => Err(e),
                 }
             }
         };

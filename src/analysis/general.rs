@@ -754,6 +754,8 @@ fn secant_to_axis(
         let dv = 1e-6 * v;
         let Some((next, e1)) = at(v + dv, root)? else { return Ok(None) };
         let slope = (next.re - root.re) / dv;
+        // Written so that a NaN error or slope also gives up.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(e0.max(e1) <= 1e-12 * v * slope.abs()) {
             return Ok(None);
         }

@@ -708,7 +708,7 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
         let _ = writeln!(s, "\n[geometry]\npoints = [{}]", pts.join(", "));
         let _ = writeln!(s, "lines = [{}]", g.lines.iter().map(|l| format!("[{}, {}]", l[0], l[1])).collect::<Vec<_>>().join(", "));
         let data: Vec<f64> = g.shapes.iter().flat_map(row_major).collect();
-        let inline = format!("[{}]", g.shapes.iter().map(|sh| mat_text(sh)).collect::<Vec<_>>().join(", "));
+        let inline = format!("[{}]", g.shapes.iter().map(mat_text).collect::<Vec<_>>().join(", "));
         let _ = writeln!(s, "shapes = {}", put("PHI", &[n, np, 3], data, inline)?);
     }
     if let Some(mut w) = writer {
