@@ -230,6 +230,11 @@ enum Command {
         /// Identification window after the gusts [s]
         #[arg(long, default_value_t = 2.0)]
         window: f64,
+        /// Check a root only if its predicted (Cramer-Rao) identification error from this
+        /// response is this many times below its tolerance; 0 checks every root. Model files
+        /// and lag states only, where the response's modal makeup is known
+        #[arg(long, default_value_t = 30.0)]
+        margin: f64,
         /// Also bracket the flutter speed from time-domain runs alone
         #[arg(long)]
         flutter_search: bool,
@@ -811,11 +816,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&report::locus_text(&pts))?;
             }
         }
-        Command::Validate { scenario, tolerance, window, flutter_search, json, rerun } => {
+        Command::Validate { scenario, tolerance, window, margin, flutter_search, json, rerun } => {
             let sc = load(&scenario, &cli.set)?;
             check_number("--tolerance", tolerance, f64::MIN_POSITIVE, 1.0)?;
             check_number("--window", window, 1e-3, 1e4)?;
-            let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, ..Default::default() };
+            check_number("--margin", margin, 0.0, 1e12)?;
+            let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, margin, ..Default::default() };
             let v = flexfly::validate::validate(&sc, &opts)?;
             let fs = if flutter_search { Some(flexfly::validate::flutter_search(&sc, 0.1, 2.0, 38, 1e-4, &opts)?) } else { None };
             if let Some(sink) = rerun.sink() {

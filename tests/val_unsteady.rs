@@ -152,6 +152,40 @@ fn val_validate_unsteady_by_era() {
     }
 }
 
+/// The bundled unsteady scenario with its own pitch disturbance (bug: `validate` graded lag
+/// roots the disturbance hardly excites, and let a weak root take a strong one's ERA pole, so
+/// it said FAIL): below, near and above the unsteady V_F the oscillatory pairs are checked and
+/// pass (far above it, at 1.0 V_DC, the pitch pair), every checked root passes, and a root left out is one whose Cramer-Rao error for this
+/// response exceeds its tolerance over the margin. Grading every root (margin 0) fails, so the
+/// prediction is what separates them.
+#[test]
+fn val_validate_unsteady_with_its_pitch_disturbance() {
+    let opts = flexfly::validate::ValidateOptions::default();
+    for (ratio, pitch_deg) in [(0.5, 1.0), (0.8, 0.02), (0.9, 1.0), (1.0, 0.02)] {
+        let s = flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &[format!("flight.speed_ratio={ratio}"), format!("initial.pitch_deg={pitch_deg}")]).unwrap();
+        let v = flexfly::validate::validate(&s, &opts).unwrap();
+        assert!(v.pass, "{ratio} V_DC: {v:?}");
+        // At 1.0 V_DC the flutter mode grows e^17 in the window and swamps the bending pair.
+        let pairs: &[&str] = if ratio < 1.0 { &["pitch", "bending"] } else { &["pitch"] };
+        for name in pairs {
+            assert!(v.modes.iter().filter(|m| m.label == *name && m.eigen.im != 0.0).count() == 2, "{ratio}: {name} pair not checked: {v:?}");
+        }
+        assert_eq!(v.modes.len() + v.unidentifiable.len() + v.unobservable.len(), 10, "{ratio}: every non-zero root is accounted for");
+        for m in &v.modes {
+            assert!(m.predicted_error.unwrap() * opts.margin <= m.tolerance, "{ratio}: {m:?}");
+        }
+        for u in &v.unidentifiable {
+            assert!(u.predicted_error * opts.margin > u.tolerance, "{ratio}: {u:?}");
+        }
+        if ratio == 0.8 {
+            assert!(v.modes.iter().filter(|m| m.label == "lag").count() >= 3, "{:?}", v.modes);
+        }
+    }
+    let s = flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &["flight.speed_ratio=0.5".into(), "initial.pitch_deg=1".into()]).unwrap();
+    let all = flexfly::validate::validate(&s, &flexfly::validate::ValidateOptions { margin: 0.0, ..opts }).unwrap();
+    assert!(!all.pass && all.unidentifiable.is_empty(), "{all:?}");
+}
+
 /// A least-squares rational fit of Theodorsen's C(ik): its error falls with the number of
 /// terms and, with 4 terms, brings the lag-state flutter speed of case 1 within 0.1% of p-k.
 #[test]

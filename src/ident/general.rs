@@ -48,6 +48,10 @@ struct RootSignal {
 /// in the coordinates and rates (e.g. the lag state of a coordinate no lag term acts on).
 const UNOBSERVABLE: f64 = 1e-8;
 
+/// The noise the identification's error is predicted for, relative to the response's RMS:
+/// the validate runs' integration tolerance (rtol 1e-11).
+const INTEGRATION_NOISE: f64 = 1e-11;
+
 fn root_signals(p: &Prepared, roots: &[GRoot]) -> Result<Vec<RootSignal>, Error> {
     let a = p.sys.motion();
     let nm = a.nrows();
@@ -76,12 +80,97 @@ fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64
     if peak > 0.0 { x * (0.01 / peak) } else { x }
 }
 
+/// Each root's part of the monitored signals at the window's start, b = C v c with
+/// c = u^T x(t_0) / u^T v (u the left eigenvector, a right one of A^T): y(t) = sum b e^(s (t - t_0)).
+fn modal_parts(p: &Prepared, signals: &[&RootSignal], x_start: &DVector<f64>) -> Result<Vec<DVector<C64>>, Error> {
+    let a = p.sys.motion();
+    let nm = a.nrows();
+    let at = a.transpose();
+    let (c, _) = p.monitor();
+    let c = c.columns(0, nm).map(|x| C64::new(x, 0.0));
+    let x = x_start.rows(0, nm).map(|v| C64::new(v, 0.0));
+    let mut out = Vec::with_capacity(signals.len());
+    for s in signals {
+        let u = eigenvector(&at, s.lambda).ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: format!("no left eigenvector for the root {:.6}{:+.6}i", s.lambda.re, s.lambda.im) })?;
+        let coef = (u.transpose() * &x)[0] / (u.transpose() * &s.v)[0];
+        out.push(&c * &s.v * coef);
+    }
+    Ok(out)
+}
+
+/// The Cramer-Rao bound on each root's relative error, |delta s| / |s|, for identifying the
+/// response y(t_k) = sum_i b_i e^(s_i (t_k - t_0)) (conjugate pairs: 2 Re) from samples at
+/// `t` with white noise of standard deviation `sigma` on every channel, the s_i and all of
+/// b_i unknown (ERA knows neither the roots nor their shapes). It accounts for how strongly
+/// each root is excited, how fast it fades, and how close its neighbours are.
+fn predicted_errors(parts: &[DVector<C64>], signals: &[&RootSignal], t: &[f64], sigma: f64) -> Vec<f64> {
+    let ch = parts.first().map_or(0, |b| b.len());
+    let rows = t.len() * ch;
+    // Columns: per root, d/ds (re[, im]) then d/db_j (re[, im]); conjugates share their partner's.
+    let mut cols: Vec<DVector<f64>> = Vec::new();
+    let mut lam_cols: Vec<Option<(usize, usize)>> = Vec::with_capacity(parts.len());
+    for (b, s) in parts.iter().zip(signals) {
+        if s.lambda.im < 0.0 {
+            lam_cols.push(None);
+            continue;
+        }
+        let complex = s.lambda.im > 0.0;
+        let k = if complex { 2.0 } else { 1.0 };
+        let e: Vec<C64> = t.iter().map(|tk| (s.lambda * (tk - t[0])).exp()).collect();
+        let col = |f: &dyn Fn(usize, usize) -> C64, imag: bool| -> DVector<f64> {
+            DVector::from_fn(rows, |r, _| {
+                let z = f(r / ch, r % ch);
+                k * if imag { -z.im } else { z.re }
+            })
+        };
+        let first = cols.len();
+        let dlam = |kk: usize, j: usize| b[j] * e[kk] * (t[kk] - t[0]);
+        cols.push(col(&dlam, false));
+        if complex {
+            cols.push(col(&dlam, true));
+        }
+        lam_cols.push(Some((first, cols.len() - first)));
+        for j in 0..ch {
+            let db = |kk: usize, jj: usize| if jj == j { e[kk] } else { C64::new(0.0, 0.0) };
+            cols.push(col(&db, false));
+            if complex {
+                cols.push(col(&db, true));
+            }
+        }
+    }
+    let np = cols.len();
+    let norms: Vec<f64> = cols.iter().map(|c| c.norm().max(f64::MIN_POSITIVE)).collect();
+    let mut f = DMatrix::<f64>::zeros(np, np);
+    for i in 0..np {
+        for j in i..np {
+            let v = cols[i].dot(&cols[j]) / (norms[i] * norms[j]);
+            f[(i, j)] = v;
+            f[(j, i)] = v;
+        }
+        // A floor on the scaled information: a direction the data cannot tell apart gets a
+        // variance of about 1e13 in scaled units, not an infinite or negative one.
+        f[(i, i)] += 1e-13;
+    }
+    let inv = f.cholesky().map(|c| c.inverse());
+    let mut out = vec![f64::INFINITY; parts.len()];
+    for (i, s) in signals.iter().enumerate() {
+        let idx = if s.lambda.im < 0.0 { signals.iter().position(|o| o.lambda.im > 0.0 && (o.lambda.conj() - s.lambda).norm() <= 1e-9 * s.lambda.norm()) } else { Some(i) };
+        if let (Some(inv), Some(Some((c0, nc)))) = (&inv, idx.map(|x| lam_cols[x])) {
+            let var: f64 = (c0..c0 + nc).map(|c| inv[(c, c)] / (norms[c] * norms[c])).sum();
+            out[i] = sigma * var.sqrt() / s.lambda.norm();
+        }
+    }
+    out
+}
+
 /// Collects the monitored signals from `from_t` on.
 struct Collect<'a> {
     p: &'a Prepared<'a>,
     from_t: f64,
     t: Vec<f64>,
     y: Vec<Vec<f64>>,
+    /// The state at the window's first sample.
+    x_start: Option<DVector<f64>>,
 }
 
 impl Observer for Collect<'_> {
@@ -90,6 +179,9 @@ impl Observer for Collect<'_> {
     }
     fn state(&mut self, t_s: f64, x: &DVector<f64>) -> Result<(), Error> {
         if t_s >= self.from_t - 1e-12 {
+            if self.x_start.is_none() {
+                self.x_start = Some(x.clone());
+            }
             self.t.push(t_s);
             self.y.push((self.p.monitor().0 * x).iter().copied().collect());
         }
@@ -111,28 +203,34 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         p.x0 = modal_initial(&seen, model.n(), p.sys.states());
     }
     let (t0, run_sc) = free_response_run(sc, p.speed, opts)?;
-    let mut col = Collect { p: &p, from_t: t0, t: Vec::new(), y: Vec::new() };
+    let mut col = Collect { p: &p, from_t: t0, t: Vec::new(), y: Vec::new(), x_start: None };
     sg::run(&run_sc, &p, &mut [&mut col], &mut |_| {})?;
     let (t, y) = (col.t, col.y);
+
     let n = y.len();
     let order = seen.len();
     if n < 60.max(2 * order + 8) {
         return Err(NumericError::Other(format!("only {n} free-response samples before the amplitude limit; too few to identify {order} roots")).into());
     }
+    let x_start = col.x_start.as_ref().ok_or_else(|| NumericError::Other("no free-response sample in the window".into()))?;
+    let parts = modal_parts(&p, &seen, x_start)?;
     // Decimate to about 320 samples (small Hankel matrices), but keep |s| dt <= 1 for the
     // fastest root: ERA cannot tell s from s + 2 pi i / dt.
     let dt0 = 1.0 / sc.simulation.output_rate_hz;
     let fastest = roots.iter().map(|r| r.lambda.norm()).fold(0.0, f64::max);
     let alias_cap = if fastest > 0.0 { (1.0 / (fastest * dt0)).floor().max(1.0) as usize } else { usize::MAX };
     let q = (n / 320).clamp(1, alias_cap);
+    let rms = (y.iter().flatten().map(|v| v * v).sum::<f64>() / (y.len() * y[0].len()).max(1) as f64).sqrt();
     let outputs: Vec<Vec<f64>> = y.into_iter().step_by(q).collect();
+    let td: Vec<f64> = t.iter().copied().step_by(q).collect();
+    let predicted = predicted_errors(&parts, &seen, &td, INTEGRATION_NOISE * rms);
     let id = sysid::era(&outputs, q as f64 * dt0, order)?;
     let window_len = t[n - 1] - t[0];
     let named: Vec<(String, C64)> = seen.iter().map(|r| (r.label.clone(), r.lambda)).collect();
-    let modes = check_roots(&named, &id.poles, window_len, opts)?;
+    let (modes, unidentifiable) = check_roots(&named, Some(&predicted), &id.poles, window_len, opts)?;
     let names = model.dofs.iter().cloned().chain(model.dofs.iter().map(|d| format!("{d}_rate"))).collect();
     Ok(Validation {
-        pass: modes.iter().all(|m| m.pass),
+        pass: !modes.is_empty() && modes.iter().all(|m| m.pass),
         speed: p.speed,
         speed_ratio: model.reference_speed.map(|r| p.speed / r),
         units: model.units,
@@ -142,5 +240,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         reference: "V_ref",
         modes,
         unobservable: hidden.iter().map(|s| crate::validate::Unobserved { label: s.label.clone(), eigen: s.lambda.into() }).collect(),
+        unidentifiable,
+        margin: opts.margin,
     })
 }

@@ -17,11 +17,18 @@ pub struct ValidateOptions {
     pub faded_tolerance: f64,
     /// Identification window [s], default 2.
     pub window_s: f64,
+    /// How far below its tolerance a root's predicted identification error must lie for the
+    /// root to be checked, default 30 (0: check every root). The prediction is the Cramer-Rao
+    /// bound for this response with noise at the validate runs' integration error (rtol 1e-11);
+    /// a root the response cannot show that well (too weakly excited, faded, or too close to a
+    /// stronger neighbour) is listed as not identifiable, not graded. Only where the response's
+    /// modal makeup is known (model files and lag states).
+    pub margin: f64,
 }
 
 impl Default for ValidateOptions {
     fn default() -> Self {
-        ValidateOptions { tolerance: 1e-3, faded_tolerance: 1e-2, window_s: 2.0 }
+        ValidateOptions { tolerance: 1e-3, faded_tolerance: 1e-2, window_s: 2.0, margin: 30.0 }
     }
 }
 
@@ -48,6 +55,9 @@ pub struct ModeCheck {
     pub pass: bool,
     /// Why a relaxed tolerance applies, if it does.
     pub note: Option<String>,
+    /// The Cramer-Rao bound on rel_error for this response, where known.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub predicted_error: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -69,6 +79,23 @@ pub struct Validation {
     /// Roots the identified signals cannot show (not checked).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub unobservable: Vec<Unobserved>,
+    /// Roots the free response cannot show well enough to check (see `ValidateOptions::margin`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unidentifiable: Vec<Unidentifiable>,
+    /// The margin the roots were held to.
+    #[serde(skip)]
+    pub margin: f64,
+}
+
+/// A root whose predicted identification error from this response exceeds its tolerance over
+/// the margin: the disturbance hardly excites it, it fades before the window, or a stronger
+/// root next to it hides it.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Unidentifiable {
+    pub label: String,
+    pub eigen: Complex,
+    pub predicted_error: f64,
+    pub tolerance: f64,
 }
 
 /// A root outside what the measured signals can show.
@@ -145,9 +172,9 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let roots = eigen::labelled_roots(&p.model, p.speed / p.model.v_dc)
         .ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: "root finding failed".into() })?;
     let named: Vec<(String, C64)> = roots.iter().filter(|r| !matches!(r.label, Label::Altitude | Label::FlightPath)).map(|r| (r.label.name().to_string(), r.lambda)).collect();
-    let modes = check_roots(&named, &id.poles, window_len, opts)?;
+    let (modes, unidentifiable) = check_roots(&named, None, &id.poles, window_len, opts)?;
     Ok(Validation {
-        pass: modes.iter().all(|m| m.pass),
+        pass: !modes.is_empty() && modes.iter().all(|m| m.pass),
         speed: p.speed,
         speed_ratio: Some(p.speed / p.model.v_dc),
         units: sc.units,
@@ -157,17 +184,39 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         reference: "V_DC",
         modes,
         unobservable: Vec::new(),
+        unidentifiable,
+        margin: opts.margin,
     })
 }
 
-/// Pairs each predicted root with the nearest unused identified pole (greedy, in the order
-/// given) and grades it: |s_id - s| / |s| against `opts.tolerance`, or the relaxed
-/// `opts.faded_tolerance` for a root whose amplitude falls by more than 1e6 within the window
-/// (too little signal above round-off for the strict tolerance).
-pub(crate) fn check_roots(roots: &[(String, C64)], poles: &[C64], window_len: f64, opts: &ValidateOptions) -> Result<Vec<ModeCheck>, Error> {
+/// Pairs each predicted root with the nearest unused identified pole and grades it:
+/// |s_id - s| / |s| against `opts.tolerance`, or the relaxed `opts.faded_tolerance` for a root
+/// whose amplitude falls by more than 1e6 within the window (too little signal above round-off
+/// for the strict tolerance). Without `predicted` errors the roots choose in the order given;
+/// with them the best-determined choose first (a weak root cannot take a strong one's pole),
+/// and a root predicted worse than its tolerance over `opts.margin` is returned as
+/// unidentifiable instead. Checks keep the order given.
+pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, poles: &[C64], window_len: f64, opts: &ValidateOptions) -> Result<(Vec<ModeCheck>, Vec<Unidentifiable>), Error> {
+    let mut order: Vec<usize> = (0..roots.len()).collect();
+    if let Some(pe) = predicted {
+        order.sort_by(|&a, &b| pe[a].total_cmp(&pe[b]));
+    }
     let mut used = vec![false; poles.len()];
-    let mut modes = Vec::with_capacity(roots.len());
-    for (label, lambda) in roots {
+    let mut checks: Vec<(usize, ModeCheck)> = Vec::with_capacity(roots.len());
+    let mut unidentifiable = Vec::new();
+    for i in order {
+        let (label, lambda) = &roots[i];
+        let fade = (lambda.re * window_len).exp();
+        let (tolerance, note) = if fade < 1e-6 {
+            (opts.faded_tolerance, Some(format!("decays by {fade:.1e} within the {window_len:.2} s window: below the noise floor, tolerance {:.0e}", opts.faded_tolerance)))
+        } else {
+            (opts.tolerance, None)
+        };
+        let predicted_error = predicted.map(|pe| pe[i]);
+        if let Some(e) = predicted_error.filter(|e| !(e * opts.margin <= tolerance)) {
+            unidentifiable.push(Unidentifiable { label: label.clone(), eigen: (*lambda).into(), predicted_error: e, tolerance });
+            continue;
+        }
         let (j, best) = poles
             .iter()
             .enumerate()
@@ -177,15 +226,10 @@ pub(crate) fn check_roots(roots: &[(String, C64)], poles: &[C64], window_len: f6
             .ok_or_else(|| NumericError::Other("ERA found fewer poles than the model has".into()))?;
         used[j] = true;
         let rel = (best - lambda).norm() / lambda.norm();
-        let fade = (lambda.re * window_len).exp();
-        let (tolerance, note) = if fade < 1e-6 {
-            (opts.faded_tolerance, Some(format!("decays by {fade:.1e} within the {window_len:.2} s window: below the noise floor, tolerance {:.0e}", opts.faded_tolerance)))
-        } else {
-            (opts.tolerance, None)
-        };
-        modes.push(ModeCheck { label: label.clone(), eigen: (*lambda).into(), identified: best.into(), rel_error: rel, tolerance, pass: rel <= tolerance, note });
+        checks.push((i, ModeCheck { label: label.clone(), eigen: (*lambda).into(), identified: best.into(), rel_error: rel, tolerance, pass: rel <= tolerance, note, predicted_error }));
     }
-    Ok(modes)
+    checks.sort_by_key(|c| c.0);
+    Ok((checks.into_iter().map(|c| c.1).collect(), unidentifiable))
 }
 
 /// Largest growth rate of an identified oscillatory pole (|Im| > 0.5 rad/s) at V/V_DC = r,
