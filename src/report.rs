@@ -487,8 +487,15 @@ pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::valid
         let _ = writeln!(s, "not observable in {} (not checked): {}", if v.signals.len() > 6 { "the signals" } else { "these signals" }, list.join(", "));
     }
     if !v.unidentifiable.is_empty() {
-        let list: Vec<String> = v.unidentifiable.iter().map(|u| format!("{} {:.5} {:+.5}i (predicted {:.0e})", u.label, u.eigen.re, u.eigen.im, u.predicted_error)).collect();
-        let _ = writeln!(s, "not identifiable from this response (Cramer-Rao error above tolerance / {}: too weakly excited, faded, or hidden by a close root; not checked): {}", v.margin, list.join(", "));
+        let list: Vec<String> = v
+            .unidentifiable
+            .iter()
+            .map(|u| match &u.not_separable_from {
+                Some(o) => format!("{} {:.5} {:+.5}i (within 2 tol of {:.5} {:+.5}i)", u.label, u.eigen.re, u.eigen.im, o.re, o.im),
+                None => format!("{} {:.5} {:+.5}i (predicted {:.0e})", u.label, u.eigen.re, u.eigen.im, u.predicted_error),
+            })
+            .collect();
+        let _ = writeln!(s, "not identifiable from this response (not checked: a Cramer-Rao error above tolerance / {}, i.e. too weakly excited, faded or swamped; or within twice the tolerance of a better-determined root): {}", v.margin, list.join(", "));
     }
     let _ = writeln!(s, "{}", if v.pass { "PASS: the time domain confirms the eigenvalues" } else { "FAIL: the time domain disagrees with the eigenvalues" });
     if let Some(f) = fs {

@@ -155,9 +155,11 @@ fn val_validate_unsteady_by_era() {
 /// The bundled unsteady scenario with its own pitch disturbance (bug: `validate` graded lag
 /// roots the disturbance hardly excites, and let a weak root take a strong one's ERA pole, so
 /// it said FAIL): below, near and above the unsteady V_F the oscillatory pairs are checked and
-/// pass (far above it, at 1.0 V_DC, the pitch pair), every checked root passes, and a root left out is one whose Cramer-Rao error for this
-/// response exceeds its tolerance over the margin. Grading every root (margin 0) fails, so the
-/// prediction is what separates them.
+/// pass (far above it, at 1.0 V_DC, the pitch pair), every checked root passes, and a root left
+/// out is one whose Cramer-Rao error for this response exceeds its tolerance over the margin, or
+/// that lies within twice its tolerance of a better-determined root (the Wagner poles come in
+/// such pairs, one per lagged DOF). Grading every root (margin 0) fails, so these rules are what
+/// separates them.
 #[test]
 fn val_validate_unsteady_with_its_pitch_disturbance() {
     let opts = flexfly::validate::ValidateOptions::default();
@@ -175,7 +177,8 @@ fn val_validate_unsteady_with_its_pitch_disturbance() {
             assert!(m.predicted_error.unwrap() * opts.margin <= m.tolerance, "{ratio}: {m:?}");
         }
         for u in &v.unidentifiable {
-            assert!(u.predicted_error * opts.margin > u.tolerance, "{ratio}: {u:?}");
+            let close = u.not_separable_from.as_ref().is_some_and(|o| C64::new(o.re - u.eigen.re, o.im - u.eigen.im).norm() <= 2.0 * u.tolerance * C64::new(u.eigen.re, u.eigen.im).norm());
+            assert!(u.predicted_error * opts.margin > u.tolerance || close, "{ratio}: {u:?}");
         }
         if ratio == 0.8 {
             assert!(v.modes.iter().filter(|m| m.label == "lag").count() >= 3, "{:?}", v.modes);

@@ -18,7 +18,8 @@ pub struct ValidateOptions {
     /// Identification window [s], default 2.
     pub window_s: f64,
     /// How far below its tolerance a root's predicted identification error must lie for the
-    /// root to be checked, default 30 (0: check every root). The prediction is the Cramer-Rao
+    /// root to be checked, default 30 (0: check every root, also those within twice their
+    /// tolerance of a better-determined one). The prediction is the Cramer-Rao
     /// bound for this response with noise at the validate runs' integration error (rtol 1e-11);
     /// a root the response cannot show that well (too weakly excited, faded, or too close to a
     /// stronger neighbour) is listed as not identifiable, not graded. Only where the response's
@@ -96,6 +97,10 @@ pub struct Unidentifiable {
     pub eigen: Complex,
     pub predicted_error: f64,
     pub tolerance: f64,
+    /// A better-determined root closer than twice the tolerance: at this tolerance an
+    /// identified pole could belong to either, and ERA merges such pairs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub not_separable_from: Option<Complex>,
 }
 
 /// A root outside what the measured signals can show.
@@ -194,8 +199,9 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
 /// whose amplitude falls by more than 1e6 within the window (too little signal above round-off
 /// for the strict tolerance). Without `predicted` errors the roots choose in the order given;
 /// with them the best-determined choose first (a weak root cannot take a strong one's pole),
-/// and a root predicted worse than its tolerance over `opts.margin` is returned as
-/// unidentifiable instead. Checks keep the order given.
+/// and a root predicted worse than its tolerance over `opts.margin`, or within twice its
+/// tolerance of a better-determined root, is returned as unidentifiable instead. Checks keep
+/// the order given.
 pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, poles: &[C64], window_len: f64, opts: &ValidateOptions) -> Result<(Vec<ModeCheck>, Vec<Unidentifiable>), Error> {
     let mut order: Vec<usize> = (0..roots.len()).collect();
     if let Some(pe) = predicted {
@@ -204,6 +210,7 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
     let mut used = vec![false; poles.len()];
     let mut checks: Vec<(usize, ModeCheck)> = Vec::with_capacity(roots.len());
     let mut unidentifiable = Vec::new();
+    let ranked = order.clone();
     for i in order {
         let (label, lambda) = &roots[i];
         let fade = (lambda.re * window_len).exp();
@@ -213,9 +220,13 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
             (opts.tolerance, None)
         };
         let predicted_error = predicted.map(|pe| pe[i]);
-        if let Some(e) = predicted_error.filter(|e| !(e * opts.margin <= tolerance)) {
-            unidentifiable.push(Unidentifiable { label: label.clone(), eigen: (*lambda).into(), predicted_error: e, tolerance });
-            continue;
+        // Margin 0 checks every root.
+        if let Some(e) = predicted_error.filter(|_| opts.margin > 0.0) {
+            let better = ranked.iter().take_while(|&&k| k != i).map(|&k| roots[k].1).find(|s| (s - lambda).norm() <= 2.0 * tolerance * lambda.norm());
+            if !(e * opts.margin <= tolerance) || better.is_some() {
+                unidentifiable.push(Unidentifiable { label: label.clone(), eigen: (*lambda).into(), predicted_error: e, tolerance, not_separable_from: better.map(Into::into) });
+                continue;
+            }
         }
         let (j, best) = poles
             .iter()
