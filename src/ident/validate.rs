@@ -223,7 +223,10 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
         // Margin 0 checks every root.
         if let Some(e) = predicted_error.filter(|_| opts.margin > 0.0) {
             let better = ranked.iter().take_while(|&&k| k != i).map(|&k| roots[k].1).find(|s| (s - lambda).norm() <= 2.0 * tolerance * lambda.norm());
-            if !(e * opts.margin <= tolerance) || better.is_some() {
+            // Written so that a NaN prediction is not identifiable either.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
+            let unclear = !(e * opts.margin <= tolerance);
+            if unclear || better.is_some() {
                 unidentifiable.push(Unidentifiable { label: label.clone(), eigen: (*lambda).into(), predicted_error: e, tolerance, not_separable_from: better.map(Into::into) });
                 continue;
             }
