@@ -1022,15 +1022,21 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     source: format!("CS-25.341(b)(3) at V_C, altitude {} {}, Fg = {fg}", sc.flight.altitude, sc.units.length()),
                 },
             };
+            let shard = match monte_carlo {
+                Some(runs) => {
+                    if !(2..=1_000_000).contains(&runs) {
+                        return Err(Error::Usage(format!("--monte-carlo: expected 2 ..= 1000000 runs, found {runs}")).into());
+                    }
+                    check_number("--duration", duration, 1e-3, 1e6)?;
+                    check_number("--settle", settle, 0.0, 1e6)?;
+                    shard.as_deref().map(flexfly::sweep::Shard::parse).transpose()?.unwrap_or(flexfly::sweep::Shard::WHOLE)
+                }
+                None => flexfly::sweep::Shard::WHOLE,
+            };
+            flexfly::sim::general::require_stable(&sc, &mm, v, if monte_carlo.is_some() { "continuous turbulence (Monte Carlo statistics)" } else { "continuous turbulence (PSD loads)" })?;
             let r = turbulence::analyze(&mm, sc.flight.density, v, spectrum, sigma, scale, frequencies)?.with_design(design);
             if let Some(runs) = monte_carlo {
                 use flexfly::sim::monte_carlo;
-                if !(2..=1_000_000).contains(&runs) {
-                    return Err(Error::Usage(format!("--monte-carlo: expected 2 ..= 1000000 runs, found {runs}")).into());
-                }
-                check_number("--duration", duration, 1e-3, 1e6)?;
-                check_number("--settle", settle, 0.0, 1e6)?;
-                let shard = shard.as_deref().map(flexfly::sweep::Shard::parse).transpose()?.unwrap_or(flexfly::sweep::Shard::WHOLE);
                 let opts = monte_carlo::Options { filter: spectrum.filter(), sigma, scale_length: scale, runs, seed, duration_s: duration, settle_s: settle, shard };
                 let bar = progress_bar(shard.range(runs).len() as u64, quiet, "runs");
                 let tick = || {

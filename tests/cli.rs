@@ -478,3 +478,26 @@ fn regress_turbulence_default_scale_follows_the_spectrum() {
     assert_eq!(dryden["outputs"], turbulence_json(&["--spectrum", "dryden", "--scale", "1750"])["outputs"]);
     assert_eq!(turbulence_json(&[])["scale_length"].as_f64(), Some(2500.0));
 }
+
+/// Bug: `turbulence` printed PSD RMS values and `gust-loads` worst peaks (1e5 deg of pitch) for
+/// case 1 at 0.90 V_DC, above the flutter speed, where no stationary response and no worst peak
+/// exist. Both now refuse exactly above the eigen analysis's flutter speed (quasi-steady and
+/// unsteady), exit 2 naming the file and `[flight]`, and still run just below it.
+#[test]
+fn val_loads_refuse_an_unstable_flight_from_the_flutter_speed_on() {
+    for theory in ["quasi_steady", "unsteady"] {
+        let th = format!("aerodynamics.theory=\"{theory}\"");
+        let st = flexfly().args(["stability", "scenarios/case1_x045.toml", "--json", "--set", &th]).output().unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&st.stdout).unwrap();
+        let vf = v["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).unwrap()["speed_ratio"].as_f64().unwrap();
+        for (args, what) in [(&["turbulence", "--frequencies", "200"][..], "continuous turbulence"), (&["turbulence", "--monte-carlo", "2", "--duration", "1"][..], "Monte Carlo"), (&["gust-loads", "--steps", "2"][..], "tuned discrete gust")] {
+            let run = |ratio: f64| flexfly().args(&args[..1]).arg("scenarios/case1_x045.toml").args(&args[1..]).args(["--json", "--set", &th, "--set", &format!("flight.speed_ratio={ratio}")]).output().unwrap();
+            let below = run(vf * (1.0 - 1e-3));
+            assert!(below.status.success(), "{theory} {what} below V_F: {}", String::from_utf8_lossy(&below.stderr));
+            let above = run(vf * (1.0 + 1e-3));
+            let err = String::from_utf8_lossy(&above.stderr);
+            assert_eq!(above.status.code(), Some(2), "{theory} {what} above V_F: {err}");
+            assert!(err.contains("scenarios/case1_x045.toml: [flight]") && err.contains(what) && err.contains("unstable (flutter") && above.stdout.is_empty(), "{err}");
+        }
+    }
+}

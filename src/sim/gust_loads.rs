@@ -48,10 +48,11 @@ pub fn tuned_gust(sc: &Scenario, gradients: &[f64], fg: f64, start_s: f64) -> Re
     // The paper aircraft flies as its exported model (built once): that one has the wing-root
     // bending moment and shear outputs.
     let paper = sc.model_file().is_none();
+    let (mm, v) = crate::sim::general::matrix_model_of(sc);
+    crate::sim::general::require_stable(sc, &mm, v, "the tuned discrete gust (worst peaks)")?;
     let mut base = sc.clone();
     base.initial = Initial::default();
     if paper {
-        let (mm, _) = crate::sim::general::matrix_model_of(sc);
         base.plant = crate::scenario::Plant::File { model: std::sync::Arc::new(mm), initial: vec![0.0; 6] };
     }
     // At rest in the air: the model's own initial state is cleared too.
