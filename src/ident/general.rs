@@ -224,7 +224,11 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let outputs: Vec<Vec<f64>> = y.into_iter().step_by(q).collect();
     let td: Vec<f64> = t.iter().copied().step_by(q).collect();
     let predicted = predicted_errors(&parts, &seen, &td, INTEGRATION_NOISE * rms);
-    let id = sysid::era(&outputs, q as f64 * dt0, order)?;
+    // A fast root caps the decimation, and a square Hankel of 2000 samples costs a 1700 x 1700
+    // SVD (40 s); past 400 samples a wide one of about 400 scalar rows keeps it to about a second.
+    let channels = outputs.first().map_or(1, |y| y.len()).max(1);
+    let block_rows = (outputs.len() > 400).then(|| (400 / channels).max(order.div_ceil(channels) + 2));
+    let id = sysid::era_shaped(&outputs, q as f64 * dt0, order, block_rows)?;
     let window_len = t[n - 1] - t[0];
     let named: Vec<(String, C64)> = seen.iter().map(|r| (r.label.clone(), r.lambda)).collect();
     let (modes, unidentifiable) = check_roots(&named, Some(&predicted), &id.poles, window_len, opts)?;
