@@ -4,7 +4,9 @@
 //! response starts from every observable root's eigenvector at once (unless the scenario gives
 //! `[initial]` or gusts), each equally visible. A root the signals cannot see (its eigenvector
 //! has no coordinate or rate part, like the lag state of a coordinate no lag term acts on) is
-//! reported as unobservable, not checked, and not counted in the ERA order.
+//! reported as unobservable, not checked, and not counted in the ERA order. A root this very
+//! response cannot show to well within its tolerance (its Cramer-Rao bound, see
+//! `ValidateOptions::margin`) is reported as not identifiable and not graded.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -206,7 +208,6 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let mut col = Collect { p: &p, from_t: t0, t: Vec::new(), y: Vec::new(), x_start: None };
     sg::run(&run_sc, &p, &mut [&mut col], &mut |_| {})?;
     let (t, y) = (col.t, col.y);
-
     let n = y.len();
     let order = seen.len();
     if n < 60.max(2 * order + 8) {
