@@ -507,6 +507,16 @@ impl Template {
             message: e.to_string().trim_end().to_string(),
         })?;
         let mut root = toml::Value::Table(table);
+        let mut speed_key: Option<&str> = None;
+        for o in overrides {
+            let key = o.split_once('=').map_or(o.as_str(), |(k, _)| k).trim();
+            if let Some(&k) = SPEED_KEYS.iter().find(|&&k| k == key) {
+                match speed_key {
+                    Some(first) if first != k => return Err(ScenarioError::Override { file, spec: clip(o), expected: format!("one of flight.speed and flight.speed_ratio, not both (`{first}` is set too)") }),
+                    _ => speed_key = Some(k),
+                }
+            }
+        }
         for o in overrides {
             apply_override(&mut root, o, &file)?;
         }
@@ -557,8 +567,13 @@ fn default_name(file: &Path) -> String {
     file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
+/// The two ways to give the flight speed; an override of one replaces the other.
+const SPEED_KEYS: [&str; 2] = ["flight.speed", "flight.speed_ratio"];
+
 /// Applies `section.key=value` (value parsed as TOML, else taken as a string). Array-of-tables
-/// entries are addressed by index: `gust.0.amplitude=10`.
+/// entries are addressed by index: `gust.0.amplitude=10`. Setting `flight.speed` removes
+/// `flight.speed_ratio` and the other way round: `--set flight.speed=1800` on a file that
+/// gives a ratio means "fly at 1800", not "give both".
 fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(), ScenarioError> {
     let bad = |expected: &str| ScenarioError::Override {
         file: file.to_path_buf(),
@@ -582,6 +597,13 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
         cur = match cur {
             toml::Value::Table(t) => {
                 if last {
+                    if i == 1 && parts[0] == "flight" {
+                        match *part {
+                            "speed" => _ = t.remove("speed_ratio"),
+                            "speed_ratio" => _ = t.remove("speed"),
+                            _ => {}
+                        }
+                    }
                     t.insert(part.to_string(), value);
                     return Ok(());
                 }

@@ -40,9 +40,22 @@ fn out_of_range_values_say_what_was_expected() {
     assert_eq!(err(GOOD, &["aircraft.bending_frequency=0"]), "s.toml: `aircraft.bending_frequency`: expected a number > 0, found 0");
 }
 
+/// Bug: `--set flight.speed=1800` on a file that gives `speed_ratio` (or `--set
+/// flight.speed_ratio` on one that gives `speed`, as `validate scenarios/lag_section.toml`) was
+/// refused as "found both"; the override now replaces the other key.
+#[test]
+fn regress_a_speed_override_replaces_the_other_speed_key() {
+    let sc = scenario::from_str(GOOD, Path::new("s.toml"), &["flight.speed=1800".into()]).unwrap();
+    assert_eq!(sc.flight.speed, SpeedSpec::Speed(1800.0));
+    let by_speed = GOOD.replace("speed_ratio = 0.9\n", "speed = 1800\n");
+    let sc = scenario::from_str(&by_speed, Path::new("s.toml"), &["flight.speed_ratio=0.5".into()]).unwrap();
+    assert_eq!(sc.flight.speed, SpeedSpec::Ratio(0.5));
+}
+
 #[test]
 fn speed_and_speed_ratio_exactly_one() {
-    assert_eq!(err(GOOD, &["flight.speed=1800"]), "s.toml: `flight.speed`: expected exactly one of flight.speed and flight.speed_ratio, found both");
+    assert_eq!(err(&GOOD.replace("speed_ratio = 0.9\n", "speed_ratio = 0.9\nspeed = 1800\n"), &[]), "s.toml: `flight.speed`: expected exactly one of flight.speed and flight.speed_ratio, found both");
+    assert_eq!(err(GOOD, &["flight.speed=1800", "flight.speed_ratio=0.8"]), "s.toml: --set flight.speed_ratio=0.8: expected one of flight.speed and flight.speed_ratio, not both (`flight.speed` is set too)");
     assert_eq!(
         err(&GOOD.replace("speed_ratio = 0.9\n", ""), &[]),
         "s.toml: `flight.speed`: expected exactly one of flight.speed and flight.speed_ratio, found neither"
