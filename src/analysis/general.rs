@@ -402,13 +402,27 @@ fn flutter_margin(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(f64, C64
 
 /// The largest real part among the oscillatory roots of `ev` that are not at s = 0, and that root.
 fn margin(ev: &[C64]) -> (f64, C64) {
+    rightmost(ev, true).0.map_or((f64::NEG_INFINITY, C64::new(0.0, 0.0)), |e| (e.re, e))
+}
+
+/// The root of `ev` with the largest real part among those not at s = 0 (|s| > ZERO_TOL of the
+/// largest |s|), oscillatory ones only (|Im s| > 1e-9 of it) if `oscillatory`; and that scale.
+fn rightmost(ev: &[C64], oscillatory: bool) -> (Option<C64>, f64) {
     let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let best = ev
         .iter()
-        .filter(|e| e.norm() > ZERO_TOL * scale && e.im.abs() > 1e-9 * scale)
+        .filter(|e| e.norm() > ZERO_TOL * scale && (!oscillatory || e.im.abs() > 1e-9 * scale))
         .max_by(|a, b| a.re.total_cmp(&b.re))
         .copied();
-    best.map_or((f64::NEG_INFINITY, C64::new(0.0, 0.0)), |e| (e.re, e))
+    (best, scale)
+}
+
+/// The growing root at (rho, V), if any: the rightmost root not at s = 0, when its real part
+/// exceeds 1e-9 of the largest |s|; with whether it oscillates (flutter) or not (divergence).
+pub fn growing_root(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Option<(C64, bool)>, NumericError> {
+    let (_, sys) = system_at(model, rho, v)?;
+    let (best, scale) = rightmost(&eigenvalues(&sys)?, false);
+    Ok(best.filter(|s| s.re > 1e-9 * scale).map(|s| (s, s.im.abs() > 1e-9 * scale)))
 }
 
 /// c_r of P(s) = det D(s) prod_j (s + r_j)^n, up to a positive factor: the DFT of P on a

@@ -72,19 +72,14 @@ pub fn matrix_model_of(sc: &Scenario) -> (MatrixModel, f64) {
     }
 }
 
-/// Refuses a flight condition where the aircraft is unstable: a root with Re s above 1e-9 of
-/// the largest |s| (the neutral rigid-body roots, |s| <= ZERO_TOL of it, excluded). `what`
-/// (PSD loads, Monte Carlo statistics, tuned-gust peaks) assumes a response that settles; a
-/// growing one has no stationary RMS and no worst peak, only the length of the run.
+/// Refuses a flight condition where the aircraft is unstable (`analysis::general::growing_root`:
+/// the neutral rigid-body roots excluded). `what` (PSD loads, Monte Carlo statistics, tuned-gust
+/// peaks) assumes a response that settles; a growing one has no stationary RMS and no worst
+/// peak, only the length of the run.
 pub fn require_stable(sc: &Scenario, model: &MatrixModel, v: f64, what: &str) -> Result<(), Error> {
-    use crate::analysis::general::{ZERO_TOL, eigenvalues};
-    let so = crate::model::Aeroelastic::second_order(model, &crate::model::FlightPoint { speed: v, density: sc.flight.density });
-    let ev = eigenvalues(&LinearSystem::assemble(&so)?)?;
-    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max);
-    let worst = ev.iter().filter(|e| e.norm() > ZERO_TOL * scale).max_by(|a, b| a.re.total_cmp(&b.re));
-    match worst {
-        Some(s) if s.re > 1e-9 * scale => {
-            let kind = if s.im.abs() > 1e-9 * scale { "flutter" } else { "divergence" };
+    match crate::analysis::general::growing_root(model, sc.flight.density, v)? {
+        Some((s, oscillates)) => {
+            let kind = if oscillates { "flutter" } else { "divergence" };
             Err(Error::Usage(format!(
                 "{}: [flight]: {what} needs a stable aircraft, but at V = {v:.2} {} it is unstable ({kind}: the root s = {:.4} {:+.4}i 1/s grows); fly below the instability (`flexfly stability` gives its speed), or watch the growth with `flexfly simulate`",
                 sc.source.display(),
@@ -93,7 +88,7 @@ pub fn require_stable(sc: &Scenario, model: &MatrixModel, v: f64, what: &str) ->
                 s.im.abs(),
             )))
         }
-        _ => Ok(()),
+        None => Ok(()),
     }
 }
 
