@@ -37,12 +37,13 @@ pub fn eigenvector(a: &DMatrix<f64>, lambda: C64) -> Option<DVector<C64>> {
     Some(v)
 }
 
-/// What the free response is made of: each non-zero root with its eigenvector and how much of
-/// it the monitored signals see (||C v|| for unit ||v||).
+/// What the free response is made of: each non-zero root with its eigenvector, its shape in
+/// the monitored signals C v, and how much of it they see (||C v|| for unit ||v||).
 struct RootSignal {
     label: String,
     lambda: C64,
     v: DVector<C64>,
+    cv: DVector<C64>,
     visibility: f64,
 }
 
@@ -62,8 +63,9 @@ fn root_signals(p: &Prepared, roots: &[GRoot]) -> Result<Vec<RootSignal>, Error>
     let mut out = Vec::new();
     for r in roots.iter().filter(|r| r.kind != RootKind::Zero) {
         let v = eigenvector(&a, r.lambda).ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: format!("no eigenvector for the root {:.6}{:+.6}i", r.lambda.re, r.lambda.im) })?;
-        let visibility = (&c * &v).norm();
-        out.push(RootSignal { label: r.label.clone(), lambda: r.lambda, v, visibility });
+        let cv = &c * &v;
+        let visibility = cv.norm();
+        out.push(RootSignal { label: r.label.clone(), lambda: r.lambda, v, cv, visibility });
     }
     Ok(out)
 }
@@ -85,17 +87,13 @@ fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64
 /// Each root's part of the monitored signals at the window's start, b = C v c with
 /// c = u^T x(t_0) / u^T v (u the left eigenvector, a right one of A^T): y(t) = sum b e^(s (t - t_0)).
 fn modal_parts(p: &Prepared, signals: &[&RootSignal], x_start: &DVector<f64>) -> Result<Vec<DVector<C64>>, Error> {
-    let a = p.sys.motion();
-    let nm = a.nrows();
-    let at = a.transpose();
-    let (c, _) = p.monitor();
-    let c = c.columns(0, nm).map(|x| C64::new(x, 0.0));
-    let x = x_start.rows(0, nm).map(|v| C64::new(v, 0.0));
+    let at = p.sys.motion().transpose();
+    let x = x_start.rows(0, at.nrows()).map(|v| C64::new(v, 0.0));
     let mut out = Vec::with_capacity(signals.len());
     for s in signals {
         let u = eigenvector(&at, s.lambda).ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: format!("no left eigenvector for the root {:.6}{:+.6}i", s.lambda.re, s.lambda.im) })?;
         let coef = (u.transpose() * &x)[0] / (u.transpose() * &s.v)[0];
-        out.push(&c * &s.v * coef);
+        out.push(&s.cv * coef);
     }
     Ok(out)
 }

@@ -210,8 +210,7 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
     let mut used = vec![false; poles.len()];
     let mut checks: Vec<(usize, ModeCheck)> = Vec::with_capacity(roots.len());
     let mut unidentifiable = Vec::new();
-    let ranked = order.clone();
-    for i in order {
+    for (rank, &i) in order.iter().enumerate() {
         let (label, lambda) = &roots[i];
         let fade = (lambda.re * window_len).exp();
         let (tolerance, note) = if fade < 1e-6 {
@@ -222,7 +221,7 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
         let predicted_error = predicted.map(|pe| pe[i]);
         // Margin 0 checks every root.
         if let Some(e) = predicted_error.filter(|_| opts.margin > 0.0) {
-            let better = ranked.iter().take_while(|&&k| k != i).map(|&k| roots[k].1).find(|s| (s - lambda).norm() <= 2.0 * tolerance * lambda.norm());
+            let better = order[..rank].iter().map(|&k| roots[k].1).find(|s| (s - lambda).norm() <= 2.0 * tolerance * lambda.norm());
             // Written so that a NaN prediction is not identifiable either.
             #[allow(clippy::neg_cmp_op_on_partial_ord)]
             let unclear = !(e * opts.margin <= tolerance);
