@@ -591,19 +591,17 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
     if parts.iter().any(|p| p.is_empty()) {
         return Err(bad("section.key=value"));
     }
+    if let Some(k) = SPEED_KEYS.iter().position(|&k| k == key.trim()) {
+        if let Some(toml::Value::Table(flight)) = root.get_mut("flight") {
+            flight.remove(SPEED_KEYS[1 - k].trim_start_matches("flight."));
+        }
+    }
     let mut cur = root;
     for (i, part) in parts.iter().enumerate() {
         let last = i + 1 == parts.len();
         cur = match cur {
             toml::Value::Table(t) => {
                 if last {
-                    if i == 1 && parts[0] == "flight" {
-                        match *part {
-                            "speed" => _ = t.remove("speed_ratio"),
-                            "speed_ratio" => _ = t.remove("speed"),
-                            _ => {}
-                        }
-                    }
                     t.insert(part.to_string(), value);
                     return Ok(());
                 }
