@@ -11,6 +11,7 @@ pub mod eigen;
 pub mod ident;
 pub mod inputs;
 pub mod integrate;
+pub mod linalg;
 pub mod error;
 pub mod model;
 pub mod plot;

@@ -1,0 +1,174 @@
+//! Dense non-symmetric eigendecompositions (faer), converted at the boundary to nalgebra types.
+//!
+//! nalgebra's real Schur has no eigenvectors and is slow past ~50 states; faer's Hessenberg +
+//! multishift QR gives eigenvalues and left/right eigenvectors in one O(n^3) decomposition.
+//! Every decomposition here runs on the calling thread (`Par::Seq`): callers parallelize over
+//! speeds or runs, which keeps results independent of the thread count.
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{self, ComputeEigenvectors};
+use faer::{Mat, Par};
+use nalgebra::{Complex, DMatrix};
+
+pub type C64 = Complex<f64>;
+
+/// Eigenvalues with right (and optionally left) eigenvectors as columns: A v_i = s_i v_i and
+/// u_i^H A = s_i u_i^H. Conjugate pairs come next to each other, upper half-plane first.
+#[derive(Debug, Clone)]
+pub struct Eigen {
+    pub values: Vec<C64>,
+    pub right: DMatrix<C64>,
+    pub left: Option<DMatrix<C64>>,
+}
+
+/// Why a decomposition failed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum EigenFailure {
+    NonFinite,
+    NoConvergence,
+}
+
+impl std::fmt::Display for EigenFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            EigenFailure::NonFinite => "non-finite matrix or eigenvalue",
+            EigenFailure::NoConvergence => "the QR iteration did not converge",
+        })
+    }
+}
+
+fn to_faer(a: &DMatrix<f64>) -> Result<Mat<f64>, EigenFailure> {
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(EigenFailure::NonFinite);
+    }
+    Ok(Mat::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)]))
+}
+
+fn decompose(a: &DMatrix<f64>, left: bool, right: bool) -> Result<(Vec<C64>, Option<Mat<f64>>, Option<Mat<f64>>), EigenFailure> {
+    let n = a.nrows();
+    assert_eq!(n, a.ncols(), "square matrix");
+    if n == 0 {
+        return Ok((Vec::new(), left.then(|| Mat::zeros(0, 0)), right.then(|| Mat::zeros(0, 0))));
+    }
+    let fa = to_faer(a)?;
+    let yes = |b: bool| if b { ComputeEigenvectors::Yes } else { ComputeEigenvectors::No };
+    let par = Par::Seq;
+    let mut buf = MemBuffer::new(evd::evd_scratch::<f64>(n, yes(left), yes(right), par, Default::default()));
+    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
+    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
+    let mut ul = left.then(|| Mat::<f64>::zeros(n, n));
+    let mut ur = right.then(|| Mat::<f64>::zeros(n, n));
+    evd::evd_real(fa.as_ref(), s_re.as_mut(), s_im.as_mut(), ul.as_mut().map(|m| m.as_mut()), ur.as_mut().map(|m| m.as_mut()), par, MemStack::new(&mut buf), Default::default())
+        .map_err(|_| EigenFailure::NoConvergence)?;
+    let values: Vec<C64> = (0..n).map(|i| C64::new(s_re[i], s_im[i])).collect();
+    if values.iter().any(|s| !(s.re.is_finite() && s.im.is_finite())) {
+        return Err(EigenFailure::NonFinite);
+    }
+    Ok((values, ul, ur))
+}
+
+/// Eigenvalues only (about a third of the work of [`eigen`]).
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, EigenFailure> {
+    Ok(decompose(a, false, false)?.0)
+}
+
+/// Eigenvalues and right eigenvectors, and the left ones too if `left`.
+pub fn eigen(a: &DMatrix<f64>, left: bool) -> Result<Eigen, EigenFailure> {
+    let (values, ul, ur) = decompose(a, left, true)?;
+    let right = complex_vectors(&values, ur.as_ref().expect("right vectors"));
+    let left = ul.as_ref().map(|u| complex_vectors(&values, u));
+    for m in std::iter::once(&right).chain(left.as_ref()) {
+        if m.iter().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
+            return Err(EigenFailure::NonFinite);
+        }
+    }
+    Ok(Eigen { values, right, left })
+}
+
+/// LAPACK's real storage of eigenvectors (a pair's columns j, j+1 = re, im of v_j) as complex
+/// columns (v_{j+1} = conj v_j).
+fn complex_vectors(values: &[C64], u: &Mat<f64>) -> DMatrix<C64> {
+    let n = values.len();
+    let mut out = DMatrix::<C64>::zeros(n, n);
+    let mut j = 0;
+    while j < n {
+        if values[j].im == 0.0 || j + 1 == n {
+            for i in 0..n {
+                out[(i, j)] = C64::new(u[(i, j)], 0.0);
+            }
+            j += 1;
+        } else {
+            for i in 0..n {
+                out[(i, j)] = C64::new(u[(i, j)], u[(i, j + 1)]);
+                out[(i, j + 1)] = C64::new(u[(i, j)], -u[(i, j + 1)]);
+            }
+            j += 2;
+        }
+    }
+    out
+}
+
+/// 2-norm condition number estimate of the eigenvector matrix V (columns scaled to unit
+/// norm): sigma_max / sigma_min of V. Large (> 1e8) means a defective or nearly defective
+/// matrix, where modal coordinates amplify rounding by that factor.
+pub fn vector_condition(v: &DMatrix<C64>) -> f64 {
+    let n = v.ncols();
+    if n == 0 {
+        return 1.0;
+    }
+    let mut w = v.clone();
+    for j in 0..n {
+        let nrm = w.column(j).norm();
+        if nrm > 0.0 {
+            w.column_mut(j).unscale_mut(nrm);
+        }
+    }
+    let sv = w.singular_values();
+    let max = sv.iter().copied().fold(0.0, f64::max);
+    let min = sv.iter().copied().fold(f64::INFINITY, f64::min);
+    if min > 0.0 { max / min } else { f64::INFINITY }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn val_eigen_pairs_satisfy_the_definition() {
+        // A rotation-scaling block, a real root and a coupling: A v = s v, u^H A = s u^H.
+        let a = DMatrix::from_row_slice(4, 4, &[-0.1, 2.0, 0.3, 0.0, -2.0, -0.1, 0.0, 0.5, 0.0, 0.0, -3.0, 1.0, 0.2, 0.0, 0.0, -0.7]);
+        let e = eigen(&a, true).unwrap();
+        let ac = a.map(|x| C64::new(x, 0.0));
+        let left = e.left.as_ref().unwrap();
+        for (j, &s) in e.values.iter().enumerate() {
+            let v = e.right.column(j);
+            let r = &ac * v - v * s;
+            assert!(r.norm() < 1e-13 * v.norm(), "right residual {}", r.norm());
+            let u = left.column(j);
+            let l = u.adjoint() * &ac - u.adjoint() * s;
+            assert!(l.norm() < 1e-13 * u.norm(), "left residual {}", l.norm());
+        }
+        let mut ev = eigenvalues(&a).unwrap();
+        ev.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+        let mut ew = e.values.clone();
+        ew.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+        for (x, y) in ev.iter().zip(&ew) {
+            assert!((x - y).norm() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn val_jordan_block_is_ill_conditioned() {
+        let a = DMatrix::from_row_slice(2, 2, &[-1.0, 1.0, 0.0, -1.0]);
+        let e = eigen(&a, false).unwrap();
+        assert!(vector_condition(&e.right) > 1e7);
+        let d = DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -2.0]);
+        assert!((vector_condition(&eigen(&d, false).unwrap().right) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn val_nonfinite_is_an_error() {
+        let a = DMatrix::from_row_slice(2, 2, &[f64::NAN, 0.0, 0.0, 1.0]);
+        assert_eq!(eigenvalues(&a).unwrap_err(), EigenFailure::NonFinite);
+    }
+}
