@@ -157,9 +157,10 @@ enum Command {
         /// Highest V/V_DC searched
         #[arg(long, default_value_t = 3.0)]
         to: f64,
-        /// Sweep intervals before bisection
-        #[arg(long, default_value_t = 600)]
-        steps: usize,
+        /// Grid intervals before the crossings are located (default: 600 on the characteristic
+        /// polynomial; a model file above 24 roots is followed by adaptive continuation instead)
+        #[arg(long)]
+        steps: Option<usize>,
         /// eigen: eigenvalues of the state matrix (with lag states when unsteady); pk: p-k in the
         /// frequency domain with Theodorsen's C(k) (C = 1 when quasi-steady), paper aircraft only
         #[arg(long, value_enum, default_value = "eigen")]
@@ -657,8 +658,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&res.to_text(&model, sc.units))?;
             }
         }
-        Command::Stability { scenario, from, to, steps, method, json } => {
+        Command::Stability { scenario, from, to, steps: steps_flag, method, json } => {
             let sc = load(&scenario, &cli.set)?;
+            let steps = steps_flag.unwrap_or(flexfly::analysis::general::DEFAULT_STEPS);
             check_range("--from/--to/--steps", from, to, steps)?;
             if method == StabilityMethod::Pk {
                 let model = paper_model(&sc).ok_or_else(|| Error::Usage("--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file has no Theodorsen function".into()))?;
@@ -674,7 +676,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             if let Some(m) = sc.model_file() {
                 let (v0, v1) = speed_range(m.as_ref(), from, to);
-                let st = flexfly::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, steps)?;
+                let st = match steps_flag {
+                    Some(steps) => flexfly::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, steps)?,
+                    None => flexfly::analysis::general::stability_default(m.as_ref(), sc.flight.density, v0, v1)?,
+                };
                 if json {
                     print_json(&serde_json::to_value(&st)?)?;
                 } else {

@@ -13,7 +13,7 @@
 //! body). c_r is extracted exactly by a discrete Fourier transform of P on a small circle,
 //! so the neutral rigid-body roots never blur the crossing.
 
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::{Complex, DMatrix};
 use serde::Serialize;
 
 use crate::error::NumericError;
@@ -67,19 +67,9 @@ pub fn system_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(SecondOrd
     Ok((so, sys))
 }
 
-/// Eigenvalues of the motion block.
+/// Eigenvalues of the motion block (faer's Hessenberg + multishift QR, O(n^3)).
 pub fn eigenvalues(sys: &LinearSystem) -> Result<Vec<C64>, NumericError> {
-    let m = sys.motion();
-    if m.iter().any(|x| !x.is_finite()) {
-        return Err(NumericError::Eigen { speed: sys.speed, detail: "non-finite state matrix".into() });
-    }
-    let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 100_000)
-        .ok_or_else(|| NumericError::Eigen { speed: sys.speed, detail: "Schur iteration did not converge".into() })?;
-    let ev: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
-    if ev.iter().any(|e| !(e.re.is_finite() && e.im.is_finite())) {
-        return Err(NumericError::Eigen { speed: sys.speed, detail: "non-finite eigenvalue".into() });
-    }
-    Ok(ev)
+    crate::linalg::eigenvalues(&sys.motion()).map_err(|e| NumericError::Eigen { speed: sys.speed, detail: e.to_string() })
 }
 
 /// D(s) = M s^2 + C s + K - sum_j L_j s / (s + r_j).
@@ -94,52 +84,18 @@ pub fn dynamic_matrix(so: &SecondOrder, s: C64) -> DMatrix<C64> {
     })
 }
 
-/// The null vector of D(lambda) by inverse iteration, largest entry scaled to 1.
-pub fn shape_at(so: &SecondOrder, lambda: C64) -> Vec<C64> {
-    let n = so.n();
-    let scale = 1.0 + lambda.norm();
-    for shift in [1e-13, 1e-10, 1e-7] {
-        let s = lambda + C64::new(shift * scale, shift * scale);
-        let lu = dynamic_matrix(so, s).lu();
-        let mut v = DVector::from_fn(n, |i, _| C64::new(1.0 + 0.1 * i as f64, 0.3 - 0.05 * i as f64));
-        let mut ok = true;
-        for _ in 0..2 {
-            match lu.solve(&v) {
-                Some(w) if w.iter().all(|c| c.re.is_finite() && c.im.is_finite()) => {
-                    let nrm = w.iter().map(|c| c.norm()).fold(0.0, f64::max);
-                    if nrm == 0.0 {
-                        ok = false;
-                        break;
-                    }
-                    v = w.map(|c| c / nrm);
-                }
-                _ => {
-                    ok = false;
-                    break;
-                }
-            }
-        }
-        if ok {
-            let k = (0..n).max_by(|&a, &b| v[a].norm().total_cmp(&v[b].norm())).unwrap_or(0);
-            let pivot = v[k];
-            if pivot.norm() > 0.0 {
-                return v.iter().map(|c| c / pivot).collect();
-            }
-        }
-    }
-    vec![C64::new(0.0, 0.0); n]
-}
-
 /// Roots at one speed with kinds and shapes (labels: dominant coordinate, not yet tracked).
 pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
     let (so, sys) = system_at(model, rho, v)?;
-    let ev = eigenvalues(&sys)?;
-    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let mut out = Vec::with_capacity(ev.len());
-    for &lambda in &ev {
+    let e = crate::linalg::eigen(&sys.motion(), false).map_err(|e| NumericError::Eigen { speed: v, detail: e.to_string() })?;
+    let n = so.n();
+    let scale = e.values.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mut out = Vec::with_capacity(e.values.len());
+    for (col, &lambda) in e.values.iter().enumerate() {
         let lambda = if lambda.im.abs() <= 1e-12 * scale { C64::new(lambda.re, 0.0) } else { lambda };
         let zero = lambda.norm() <= ZERO_TOL * scale;
-        let shape = if zero { shape_at(&so, C64::new(0.0, 0.0)) } else { shape_at(&so, lambda) };
+        // The eigenvector is [xi; s xi; x_1 ..]: its first n entries are the mode shape.
+        let shape = normalized_shape(e.right.column(col).rows(0, n).iter().copied());
         let lag_ratio = so.lags.iter().map(|l| (lambda / (lambda + l.rate_1_s)).norm()).fold(0.0, f64::max);
         let kind = if zero {
             RootKind::Zero
@@ -156,6 +112,13 @@ pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>,
         out.push(GRoot { lambda, kind, label, shape });
     }
     Ok(out)
+}
+
+/// A shape scaled so that its largest entry is 1 (zeros if it has none).
+fn normalized_shape(xi: impl Iterator<Item = C64>) -> Vec<C64> {
+    let v: Vec<C64> = xi.collect();
+    let pivot = v.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or_default();
+    if pivot.norm() > 0.0 && pivot.re.is_finite() && pivot.im.is_finite() { v.iter().map(|c| c / pivot).collect() } else { vec![C64::new(0.0, 0.0); v.len()] }
 }
 
 /// |lambda| below this fraction of the largest root is a neutral rigid-body root: a defective
@@ -178,30 +141,109 @@ fn mac(a: &[C64], b: &[C64]) -> f64 {
     if na > 0.0 && nb > 0.0 { dot.norm_sqr() / (na * nb) } else { 0.0 }
 }
 
-/// Pairs `next` with `prev` by continuity (greedy on root distance / scale + (1 - MAC)) and
-/// gives each new root the label of its partner.
-pub fn carry_labels(prev: &[GRoot], next: &mut [GRoot]) {
+/// Candidates per root in [`carry_labels`]: the nearest this many roots to its prediction.
+const CANDIDATES: usize = 4;
+
+/// Pairs `next` with `prev` by continuity and gives each new root the label of its partner:
+/// greedy on distance to the predicted root / scale + 0.2 (1 - MAC), over the
+/// [`CANDIDATES`] roots nearest each prediction (all pairs among any left over). `predicted[i]`
+/// is where `prev[i]` is expected now. Returns `next[j]`'s partner in `prev`, and whether every
+/// oscillatory pairing was clear ([`clear_pairing`]; nearly real pairs exempt).
+pub fn carry_labels(prev: &[GRoot], predicted: &[C64], next: &mut [GRoot]) -> (Vec<usize>, bool) {
     let scale = prev.iter().chain(next.iter()).map(|r| r.lambda.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(prev.len() * next.len());
+    let k = CANDIDATES.min(next.len());
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(prev.len() * k);
+    let mut clear = true;
+    let mut near: Vec<(f64, usize)> = Vec::with_capacity(next.len());
+    let cost = |p: &GRoot, q: &GRoot, d: f64| d / scale + 0.2 * (1.0 - mac(&p.shape, &q.shape)) + if p.kind == q.kind { 0.0 } else { 0.5 };
+    let mut nearest = vec![usize::MAX; prev.len()];
     for (i, p) in prev.iter().enumerate() {
-        for (j, q) in next.iter().enumerate() {
-            let kind_cost = if p.kind == q.kind { 0.0 } else { 0.5 };
-            pairs.push(((p.lambda - q.lambda).norm() / scale + 0.2 * (1.0 - mac(&p.shape, &q.shape)) + kind_cost, i, j));
+        near.clear();
+        near.extend(next.iter().enumerate().map(|(j, q)| ((q.lambda - predicted[i]).norm(), j)));
+        if k < near.len() {
+            near.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
+        }
+        near[..k].sort_by(|a, b| a.0.total_cmp(&b.0));
+        if p.kind == RootKind::Mode {
+            let (ok, j0) = clear_pairing(prev, i, predicted[i], next, scale);
+            nearest[i] = j0;
+            // A pair so damped that it is nearly real (zeta > 0.9987, often a cluster of lag
+            // roots split into pairs) has no mode to follow.
+            clear &= ok || p.lambda.im.abs() < 0.05 * p.lambda.re.abs();
+        }
+        for &(d, j) in &near[..k] {
+            pairs.push((cost(p, &next[j], d), i, j));
         }
     }
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut used_p = vec![false; prev.len()];
-    let mut used_n = vec![false; next.len()];
-    for (_, i, j) in pairs {
-        if used_p[i] || used_n[j] {
+    let mut partner = vec![usize::MAX; next.len()];
+    let assign = |pairs: &[(f64, usize, usize)], used_p: &mut [bool], partner: &mut [usize]| {
+        for &(_, i, j) in pairs {
+            if used_p[i] || partner[j] != usize::MAX {
+                continue;
+            }
+            used_p[i] = true;
+            partner[j] = i;
+        }
+    };
+    assign(&pairs, &mut used_p, &mut partner);
+    if partner.iter().any(|&p| p == usize::MAX) {
+        // Candidates taken by others: all pairs among the rest.
+        let mut rest: Vec<(f64, usize, usize)> = Vec::new();
+        for (i, p) in prev.iter().enumerate().filter(|(i, _)| !used_p[*i]) {
+            for (j, q) in next.iter().enumerate().filter(|(j, _)| partner[*j] == usize::MAX) {
+                rest.push((cost(p, q, (q.lambda - predicted[i]).norm()), i, j));
+            }
+        }
+        rest.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assign(&rest, &mut used_p, &mut partner);
+    }
+    for (j, &i) in partner.iter().enumerate() {
+        if i == usize::MAX {
             continue;
         }
-        used_p[i] = true;
-        used_n[j] = true;
-        if next[j].kind == RootKind::Mode && prev[i].kind == RootKind::Mode {
-            next[j].label = prev[i].label.clone();
+        if prev[i].kind == RootKind::Mode {
+            // Taking the nearest root's conjugate instead gives the same label.
+            clear &= (nearest[i] != usize::MAX && fold(next[nearest[i]].lambda) == fold(next[j].lambda)) || prev[i].lambda.im.abs() < 0.05 * prev[i].lambda.re.abs();
+            if next[j].kind == RootKind::Mode {
+                next[j].label = prev[i].label.clone();
+            }
         }
     }
+    (partner, clear)
+}
+
+/// A root folded into the upper half-plane: a pair and its conjugate carry one label.
+fn fold(s: C64) -> C64 {
+    if s.im < 0.0 { s.conj() } else { s }
+}
+
+/// Whether the pairing of `prev[i]` is clear, and the root of `next` nearest its prediction
+/// (pairs folded together): the nearest is at most a quarter as far as any other pair, and the
+/// root moved at most half its distance to the nearest other root or was predicted to a tenth
+/// of it (a longer, poorly predicted move can jump branches where two roots veer past each
+/// other); or it moved by rounding only.
+fn clear_pairing(prev: &[GRoot], i: usize, predicted: C64, next: &[GRoot], scale: f64) -> (bool, usize) {
+    let p = fold(predicted);
+    let (mut d0, mut j0) = (f64::INFINITY, usize::MAX);
+    for (j, q) in next.iter().enumerate() {
+        let d = (fold(q.lambda) - p).norm();
+        if d < d0 {
+            (d0, j0) = (d, j);
+        }
+    }
+    if j0 == usize::MAX {
+        return (false, j0);
+    }
+    let f0 = fold(next[j0].lambda);
+    let d1 = next.iter().map(|q| fold(q.lambda)).filter(|&f| f != f0).map(|f| (f - p).norm()).fold(f64::INFINITY, f64::min);
+    let here = fold(prev[i].lambda);
+    let sep = prev.iter().map(|r| fold(r.lambda)).filter(|&f| f != here).map(|f| (f - here).norm()).fold(f64::INFINITY, f64::min);
+    let moved = (f0 - here).norm();
+    let tiny = 1e-9 * scale;
+    let ok = (d0 <= tiny || d0 <= 0.25 * d1) && (moved <= tiny || moved <= 0.5 * sep || d0 <= 0.1 * sep);
+    (ok, j0)
 }
 
 /// Initial labels: the dominant coordinate, made unique per oscillatory pair (`pitch`,
@@ -227,40 +269,79 @@ fn unique_labels(roots: &mut [GRoot]) {
     }
 }
 
-/// Tracks roots over increasing speeds from a low-speed labelling.
+/// Tracks roots over speed from a low-speed labelling, by continuity.
+///
+/// Steps in log speed adapt: a step whose pairing is clear ([`carry_labels`]) doubles the next
+/// one (to [`MAX_STEP`]), an unclear one is retried at half the length (down to [`MIN_STEP`],
+/// where the greedy pairing is taken as it is). Each root's rate dlambda/dV from its last step
+/// predicts where it will be.
 #[derive(Clone)]
 pub struct GTracker<'a> {
     model: &'a dyn Aeroelastic,
     rho: f64,
     prev: Vec<GRoot>,
+    /// dlambda/dV of each root of `prev`, from its last step (0 before the first).
+    rate: Vec<C64>,
     v_prev: f64,
+    /// The next step's length in ln V.
+    step: f64,
+    /// Decompositions made, for the benchmarks and tests.
+    pub decompositions: usize,
 }
+
+/// The longest tracking step in ln V (a factor e^0.25 = 1.28 of speed).
+pub const MAX_STEP: f64 = 0.25;
+/// The shortest: below it a pairing that is still unclear is taken as the greedy gives it.
+pub const MIN_STEP: f64 = 1e-3;
 
 impl<'a> GTracker<'a> {
     /// Labels at speed `v0` by dominant coordinate.
     pub fn new(model: &'a dyn Aeroelastic, rho: f64, v0: f64) -> Result<Self, NumericError> {
         let mut prev = roots_at(model, rho, v0)?;
         unique_labels(&mut prev);
-        Ok(GTracker { model, rho, prev, v_prev: v0 })
+        let rate = vec![C64::new(0.0, 0.0); prev.len()];
+        Ok(GTracker { model, rho, prev, rate, v_prev: v0, step: 0.02, decompositions: 1 })
     }
 
     pub fn roots(&self) -> &[GRoot] {
         &self.prev
     }
 
-    /// Roots at `v`, labels carried by continuity in steps of at most 2% of speed.
+    /// Roots at `v`, labels carried by continuity.
     pub fn advance(&mut self, v: f64) -> Result<&[GRoot], NumericError> {
-        if v == self.v_prev {
-            return Ok(&self.prev);
-        }
-        let steps = ((v / self.v_prev).ln().abs() / 0.02).ceil().clamp(1.0, 400.0) as usize;
-        for k in 1..=steps {
-            let vk = self.v_prev * (v / self.v_prev).powf(k as f64 / steps as f64);
-            let mut next = roots_at(self.model, self.rho, if k == steps { v } else { vk })?;
-            carry_labels(&self.prev, &mut next);
+        self.advance_onto(v, None)
+    }
+
+    /// [`Self::advance`], with the roots at `v` already computed (`at_v`, from [`roots_at`]):
+    /// used when the step to `v` is clear, else the step is subdivided.
+    pub fn advance_onto(&mut self, v: f64, at_v: Option<Vec<GRoot>>) -> Result<&[GRoot], NumericError> {
+        let mut at_v = at_v;
+        while self.v_prev != v {
+            let remaining = (v / self.v_prev).ln();
+            let whole = remaining.abs() <= self.step || (at_v.is_some() && remaining.abs() <= MAX_STEP);
+            let h = if whole { remaining } else { self.step.copysign(remaining) };
+            let vk = if whole { v } else { self.v_prev * h.exp() };
+            let mut next = match (whole, at_v.take()) {
+                (true, Some(r)) => r,
+                _ => {
+                    self.decompositions += 1;
+                    roots_at(self.model, self.rho, vk)?
+                }
+            };
+            let dv = vk - self.v_prev;
+            let predicted: Vec<C64> = self.prev.iter().zip(&self.rate).map(|(r, d)| r.lambda + d * dv).collect();
+            let (partner, clear) = carry_labels(&self.prev, &predicted, &mut next);
+            if !clear && h.abs() > MIN_STEP {
+                self.step = (0.5 * h.abs()).max(MIN_STEP);
+                continue;
+            }
+            self.rate = partner.iter().zip(&next).map(|(&i, q)| if i == usize::MAX { C64::new(0.0, 0.0) } else { (q.lambda - self.prev[i].lambda) / dv }).collect();
             self.prev = next;
+            self.v_prev = vk;
+            if clear {
+                self.step = (2.0 * h.abs()).clamp(MIN_STEP, MAX_STEP);
+            }
         }
-        self.v_prev = v;
         Ok(&self.prev)
     }
 }
@@ -294,15 +375,21 @@ pub struct GLocusPoint {
     pub roots: Vec<GRoot>,
 }
 
-/// Root locus over speeds `v0 .. v1` in `steps` intervals, labels by continuity.
+/// Root locus over speeds `v0 .. v1` in `steps` intervals, labels by continuity. The grid's
+/// roots are computed in parallel, a chunk of speeds at a time; the labels then follow them in
+/// order (with sub-steps only where a grid step's pairing is unclear).
 pub fn locus(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<Vec<GLocusPoint>, NumericError> {
+    use rayon::prelude::*;
     let mut t = GTracker::new(model, rho, label_speed(model, v0))?;
+    let speeds: Vec<f64> = (0..=steps).map(|i| v0 + (v1 - v0) * i as f64 / steps.max(1) as f64).collect();
     let mut out = Vec::with_capacity(steps + 1);
-    for i in 0..=steps {
-        let v = v0 + (v1 - v0) * i as f64 / steps.max(1) as f64;
-        let mut r = t.advance(v)?.to_vec();
-        sort_roots(&mut r);
-        out.push(GLocusPoint { speed: v, roots: r });
+    for chunk in speeds.chunks(4 * rayon::current_num_threads().max(1)) {
+        let roots: Vec<Vec<GRoot>> = chunk.par_iter().map(|&v| roots_at(model, rho, v)).collect::<Result<_, _>>()?;
+        for (&v, at_v) in chunk.iter().zip(roots) {
+            let mut r = t.advance_onto(v, Some(at_v))?.to_vec();
+            sort_roots(&mut r);
+            out.push(GLocusPoint { speed: v, roots: r });
+        }
     }
     Ok(out)
 }
@@ -478,6 +565,11 @@ pub enum CrossingMethod {
     /// Sign changes of H_(d-1) and c_r of the characteristic polynomial ([`charpoly`]); an
     /// error where `Auto` would fall back to eigenvalues.
     Hurwitz,
+    /// Adaptive continuation on the eigenvalues (`steps` unused): see
+    /// [`crossings_by_continuation`].
+    Continuation,
+    /// `Auto`, with continuation instead of the eigenvalue grid ([`stability_default`]).
+    AutoAdaptive,
 }
 
 /// Above this degree (non-zero roots) the Hurwitz determinant's rounding is no longer small
@@ -490,6 +582,16 @@ pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usi
     stability_with(model, rho, v0, v1, steps, CrossingMethod::Auto)
 }
 
+/// The default search: Hurwitz tests on a grid of [`DEFAULT_STEPS`] intervals where the
+/// characteristic polynomial is usable (degree <= [`MAX_HURWITZ_DEGREE`]), else adaptive
+/// continuation on the eigenvalues.
+pub fn stability_default(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64) -> Result<GStability, NumericError> {
+    stability_with(model, rho, v0, v1, DEFAULT_STEPS, CrossingMethod::AutoAdaptive)
+}
+
+/// Grid intervals of the default search on the characteristic polynomial.
+pub const DEFAULT_STEPS: usize = 600;
+
 /// [`stability`] with a chosen crossing method (both give the same crossings; the test suite
 /// checks one against the other).
 pub fn stability_with(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize, method: CrossingMethod) -> Result<GStability, NumericError> {
@@ -499,8 +601,8 @@ pub fn stability_with(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps
     let r = tracker.roots().iter().filter(|x| x.kind == RootKind::Zero).count();
     let degree = tracker.roots().len() - r;
     let use_poly = match method {
-        CrossingMethod::Auto => degree <= MAX_HURWITZ_DEGREE,
-        CrossingMethod::Eigenvalues => false,
+        CrossingMethod::Auto | CrossingMethod::AutoAdaptive => degree <= MAX_HURWITZ_DEGREE,
+        CrossingMethod::Eigenvalues | CrossingMethod::Continuation => false,
         CrossingMethod::Hurwitz => true,
     };
     let found = if use_poly { crossings_by_polynomial(model, rho, &grid, tracker.clone(), r)? } else { None };
@@ -509,6 +611,7 @@ pub fn stability_with(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps
         None if method == CrossingMethod::Hurwitz => {
             return Err(NumericError::Eigen { speed: v0, detail: "the characteristic polynomial could not be followed over the speed range".into() });
         }
+        None if matches!(method, CrossingMethod::Continuation | CrossingMethod::AutoAdaptive) => crossings_by_continuation(model, rho, v0, v1, tracker, r)?,
         None => crossings_by_eigenvalues(model, rho, &grid, tracker, r)?,
     };
     Ok(finish(model, rho, v0, v1, r, &low, flutter, divergence))
@@ -867,6 +970,12 @@ fn label_back(
         let from_prediction = predicted.and_then(|g| p.root_near_within(g, 1e-3).filter(|x| (x - g).norm_sqr() <= 0.01 * (g - *s).norm_sqr()));
         let next = if predicted_only { from_prediction } else { from_prediction.or_else(|| p.root_near(*s)) };
         let Some(next) = next else { return false };
+        // A pair this close to the real axis may be about to split into two real roots, going
+        // down in speed: which branch continues it is not Newton's to say (the labels are then
+        // carried forward by eigenvectors).
+        if next.im.abs() < 0.05 * next.re.abs() {
+            return false;
+        }
         last = Some((v_s, *s));
         v_s = v;
         *s = next;
@@ -915,12 +1024,176 @@ fn label_back(
     Ok(low.iter().filter(|x| x.kind == RootKind::Mode && x.lambda.im >= 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm())).map(|x| x.label.clone()))
 }
 
-/// Real Schur at every grid speed, labels carried along (the path for large models).
+/// The eigenvalues of the motion block at speed `v`.
+fn eigenvalues_at(model: &dyn Aeroelastic, rho: f64, v: f64, threads: crate::linalg::Threads) -> Result<Vec<C64>, NumericError> {
+    let (_, sys) = system_at(model, rho, v)?;
+    crate::linalg::eigenvalues_on(&sys.motion(), threads).map_err(|e| NumericError::Eigen { speed: v, detail: e.to_string() })
+}
+
+/// The sign of c_r from the roots: P(s) = c_d prod (s - s_i), so c_r = c_d prod (-s_i) over the
+/// roots other than the `r` smallest (the neutral rigid-body roots); complex pairs give
+/// |s_i|^2 > 0, so it is (-1)^(real roots > 0), up to the sign of c_d (det M > 0, fixed).
+fn divergence_sign(ev: &[C64], r: usize) -> f64 {
+    let mut mags: Vec<(f64, usize)> = ev.iter().enumerate().map(|(i, e)| (e.norm(), i)).collect();
+    mags.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let positive = mags[r.min(mags.len())..].iter().filter(|&&(_, i)| ev[i].im == 0.0 && ev[i].re > 0.0).count();
+    if positive % 2 == 0 { 1.0 } else { -1.0 }
+}
+
+/// A sampled speed: the flutter margin and the sign of the divergence coefficient there.
+#[derive(Debug, Clone, Copy)]
+struct Sample {
+    v: f64,
+    margin: f64,
+    /// The root that sets the margin (upper half-plane).
+    root: Option<C64>,
+    divergence: f64,
+}
+
+fn sample(ev: &[C64], v: f64, r: usize) -> Sample {
+    let (g, s) = margin(ev);
+    Sample { v, margin: g, root: g.is_finite().then(|| if s.im < 0.0 { s.conj() } else { s }), divergence: divergence_sign(ev, r) }
+}
+
+/// Eigenvalues at every grid speed, in parallel (labels tracked to each crossing only).
 fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
-    let v0 = grid[0];
+    use rayon::prelude::*;
+    let samples: Vec<Sample> = grid.par_iter().map(|&v| Ok(sample(&eigenvalues_at(model, rho, v, crate::linalg::Threads::One)?, v, r))).collect::<Result<_, NumericError>>()?;
+    crossings_between(model, rho, &samples, tracker, r)
+}
+
+/// Fewest steps of [`crossings_by_continuation`] over the speed range (its longest step).
+pub const CONTINUATION_MIN_STEPS: usize = 40;
+
+/// Adaptive continuation in speed on the eigenvalues, the default for models above
+/// [`MAX_HURWITZ_DEGREE`]: each root's path is extrapolated (through the last three accepted
+/// speeds) and the step accepted when every root lands within 0.1 |Re s| + 1e-4 |s| + 1e-6
+/// max|s| of its prediction, nearer to it than half the distance to any other root; the step
+/// then grows as q^(-1/3) (at most 2x, to 1/[`CONTINUATION_MIN_STEPS`] of the range) and shrinks
+/// likewise on rejection. A root's real part can therefore not cross and come back between
+/// samples unnoticed unless its path bends by more than a tenth of its distance to the axis.
+fn crossings_by_continuation(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
+    let span = v1 - v0;
+    let (h_max, h_min) = (span / CONTINUATION_MIN_STEPS as f64, span * 1e-7);
+    // One speed after the other: each decomposition gets the cores.
+    let threads = crate::linalg::Threads::Pool;
+    let ev0 = eigenvalues_at(model, rho, v0, threads)?;
+    let mut samples = vec![sample(&ev0, v0, r)];
+    let mut hist: std::collections::VecDeque<(f64, Vec<C64>)> = std::collections::VecDeque::from([(v0, ev0)]);
+    let mut h = span * 1e-3;
+    let mut v = v0;
+    let mut pred: Vec<C64> = Vec::new();
+    while v < v1 {
+        let vn = if v1 - (v + h) < 0.1 * h { v1 } else { v + h };
+        let ev = eigenvalues_at(model, rho, vn, threads)?;
+        predict(&hist, vn, &mut pred);
+        let (ordered, q) = follow(&pred, &ev, r);
+        if q > 1.0 && vn - v > h_min {
+            h = (vn - v) * (0.8 * q.powf(-1.0 / 3.0)).clamp(0.2, 0.9);
+            continue;
+        }
+        samples.push(sample(&ordered, vn, r));
+        hist.push_back((vn, ordered));
+        if hist.len() > 3 {
+            hist.pop_front();
+        }
+        h = ((vn - v) * (0.8 * q.max(1e-12).powf(-1.0 / 3.0)).min(2.0)).clamp(h_min, h_max);
+        v = vn;
+    }
+    crossings_between(model, rho, &samples, tracker, r)
+}
+
+/// Each root's value at `v` by Lagrange extrapolation through the accepted speeds in `hist`.
+fn predict(hist: &std::collections::VecDeque<(f64, Vec<C64>)>, v: f64, out: &mut Vec<C64>) {
+    let m = hist[0].1.len();
+    out.clear();
+    out.resize(m, C64::new(0.0, 0.0));
+    for (a, (va, ea)) in hist.iter().enumerate() {
+        let w: f64 = hist.iter().enumerate().filter(|&(b, _)| b != a).map(|(_, (vb, _))| (v - vb) / (va - vb)).product();
+        for (o, e) in out.iter_mut().zip(ea) {
+            *o += e * w;
+        }
+    }
+}
+
+/// The roots `ev` in the order of their predictions `pred` (greedy on distance), and the worst
+/// ratio of a root's prediction error to what it is allowed (see [`crossings_by_continuation`]);
+/// a root as near to another root's prediction as to its own counts as an error too.
+fn follow(pred: &[C64], ev: &[C64], r: usize) -> (Vec<C64>, f64) {
+    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let k = CANDIDATES.min(ev.len());
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(pred.len() * k);
+    let mut near: Vec<(f64, usize)> = Vec::with_capacity(ev.len());
+    let mut second = vec![f64::INFINITY; pred.len()];
+    for (i, p) in pred.iter().enumerate() {
+        near.clear();
+        near.extend(ev.iter().enumerate().map(|(j, e)| ((e - p).norm(), j)));
+        if k < near.len() {
+            near.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
+        }
+        near[..k].sort_by(|a, b| a.0.total_cmp(&b.0));
+        second[i] = near.get(1).map_or(f64::INFINITY, |x| x.0);
+        pairs.extend(near[..k].iter().map(|&(d, j)| (d, i, j)));
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut of = vec![usize::MAX; pred.len()];
+    let mut taken = vec![false; ev.len()];
+    for &(_, i, j) in &pairs {
+        if of[i] == usize::MAX && !taken[j] {
+            of[i] = j;
+            taken[j] = true;
+        }
+    }
+    // Any left over (their candidates taken, in a cluster of lag roots): the nearest free root.
+    for i in 0..pred.len() {
+        if of[i] == usize::MAX {
+            let j = (0..ev.len()).filter(|&j| !taken[j]).min_by(|&a, &b| (ev[a] - pred[i]).norm().total_cmp(&(ev[b] - pred[i]).norm())).unwrap_or(0);
+            of[i] = j;
+            taken[j] = true;
+        }
+    }
+    // The r smallest roots are the neutral rigid-body ones: not followed.
+    let mut mags: Vec<(f64, usize)> = pred.iter().enumerate().map(|(i, p)| (p.norm(), i)).collect();
+    mags.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut q = 0.0f64;
+    for &(_, i) in &mags[r.min(mags.len())..] {
+        let e = ev[of[i]];
+        let d = (e - pred[i]).norm();
+        let allowed = 0.1 * e.re.abs() + 1e-4 * e.norm() + 1e-6 * scale;
+        q = q.max(d / allowed);
+        // A swap within a cluster of real (lag) roots, or of two well-damped roots, changes
+        // neither criterion.
+        if pred[i].im != 0.0 && -pred[i].re < 0.3 * pred[i].norm() && d > allowed * 1e-2 && second[i] < 2.0 * d {
+            q = q.max(2.0);
+        }
+    }
+    (of.iter().map(|&j| ev[j]).collect(), q)
+}
+
+/// The flutter crossing between samples `a` and `b` (margins of opposite signs): the rightmost
+/// oscillatory root, interpolated to where the margin's chord crosses zero, refined by Newton on
+/// det D(s) ([`charpoly::refine_root`]) and moved onto the axis by [`secant_to_axis`]. None
+/// where Newton fails or the root it finds is not the rightmost there (the caller then locates
+/// the crossing on the eigenvalues).
+fn secant_on_dynamic_matrix(model: &dyn Aeroelastic, rho: f64, a: Sample, b: Sample, so: &mut SecondOrder) -> Result<Option<(f64, C64, bool)>, NumericError> {
+    let (Some(ra), Some(rb)) = (a.root, b.root) else { return Ok(None) };
+    let x = a.margin / (a.margin - b.margin);
+    let v = a.v + x * (b.v - a.v);
+    let guess = ra + (rb - ra) * x;
+    let mut refine = |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> {
+        model.second_order_into(&FlightPoint { speed: v, density: rho }, so);
+        Ok(charpoly::refine_root(so, guess).filter(|(s, _)| (s - guess).norm() <= 0.1 * guess.norm()))
+    };
+    let Some((root, e0)) = refine(v, guess)? else { return Ok(None) };
+    secant_to_axis(&mut refine, v, root, e0, a.v, b.v)
+}
+
+/// Crossings between consecutive samples: flutter margin sign changes by regula falsi on the
+/// eigenvalues, divergence by regula falsi on c_r; labels tracked to each flutter crossing.
+fn crossings_between(model: &dyn Aeroelastic, rho: f64, samples: &[Sample], tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
+    let v0 = samples[0].v;
     let mut tracker = tracker;
     let low = tracker.advance(v0)?.to_vec();
-    let lambdas = |roots: &[GRoot]| roots.iter().map(|x| x.lambda).collect::<Vec<_>>();
     let radius = {
         let mut mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
         mags.sort_by(f64::total_cmp);
@@ -928,37 +1201,54 @@ fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tra
     };
     let mut flutter = Vec::new();
     let mut divergence = Vec::new();
-    let (mut g_prev, _) = margin(&lambdas(&low));
-    let mut c_prev = divergence_coefficient(model, rho, v0, r, radius)?;
-    let c_low = c_prev;
-    let mut v_prev = v0;
-    for &v in &grid[1..] {
-        let below = tracker.clone();
-        let (g, _) = margin(&lambdas(tracker.advance(v)?));
+    let mut c_low = None;
+    let mut so = model.second_order(&FlightPoint { speed: v0, density: rho });
+    for w in samples.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (g_prev, g) = (a.margin, b.margin);
         if g.is_finite() && g_prev.is_finite() && (g > 0.0) != (g_prev > 0.0) {
-            let mut f = |x: f64| flutter_margin(model, rho, x).map(|m| m.0);
-            let vc = root_in_bracket(&mut f, v_prev, v, g_prev, g, 1e-13)?;
-            let (gc, root) = flutter_margin(model, rho, vc)?;
+            // Secant steps in speed on the crossing root, refined by Newton on det D(s) (n x n
+            // determinants, not an eigenvalue problem of the whole state); regula falsi on
+            // the eigenvalues where that cannot vouch for itself.
+            let on_axis = |vc: f64| -> Result<Option<(f64, (f64, C64))>, NumericError> {
+                let m = flutter_margin(model, rho, vc)?;
+                Ok((m.0.abs() <= 1e-6 * m.1.norm()).then_some((vc, m)))
+            };
+            let found = match secant_on_dynamic_matrix(model, rho, a, b, &mut so)? {
+                Some((vc, _, _)) => on_axis(vc)?,
+                None => None,
+            };
+            let (vc, (gc, root)) = match found {
+                Some(x) => x,
+                None => {
+                    let mut f = |x: f64| flutter_margin(model, rho, x).map(|m| m.0);
+                    let vc = root_in_bracket(&mut f, a.v, b.v, g_prev, g, 1e-13)?;
+                    (vc, flutter_margin(model, rho, vc)?)
+                }
+            };
             // A pair that turned real makes the margin jump; only a true crossing counts.
             if gc.abs() <= 1e-6 * root.norm() {
-                // Labels at the crossing, tracked from the grid speed below it.
-                let mut at = below;
-                let mode = nearest_label(at.advance(vc)?, root);
+                // Crossings come in increasing speed: one tracker follows the labels to each.
+                let mode = nearest_label(tracker.advance(vc)?, root);
                 flutter.push(flutter_at(model, vc, root, g > 0.0, mode));
             }
         }
-        let c = divergence_coefficient(model, rho, v, r, radius)?;
-        if sign_change(c_prev, c) {
-            let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
-            let vc = root_in_bracket(&mut f, v_prev, v, c_prev, c, 1e-13)?;
-            // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
-            // aircraft's a0 criterion), whatever else is unstable there already.
-            let onset = (c > 0.0) != (c_low > 0.0);
-            divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
+        if a.divergence != b.divergence {
+            let c_lo = divergence_coefficient(model, rho, a.v, r, radius)?;
+            let c_hi = divergence_coefficient(model, rho, b.v, r, radius)?;
+            let c_first = match c_low {
+                Some(c) => c,
+                None => *c_low.insert(divergence_coefficient(model, rho, v0, r, radius)?),
+            };
+            if sign_change(c_lo, c_hi) {
+                let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
+                let vc = root_in_bracket(&mut f, a.v, b.v, c_lo, c_hi, 1e-13)?;
+                // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
+                // aircraft's a0 criterion), whatever else is unstable there already.
+                let onset = (c_hi > 0.0) != (c_first > 0.0);
+                divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
+            }
         }
-        g_prev = g;
-        c_prev = c;
-        v_prev = v;
     }
     Ok((low, flutter, divergence))
 }
