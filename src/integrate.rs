@@ -7,6 +7,7 @@
 use std::cell::RefCell;
 
 mod exact;
+pub mod modal;
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, Dim, OVector};
@@ -167,6 +168,142 @@ pub struct Outcome<V = Vec6> {
     pub stats: WorkStats,
     /// Time and state where `limit` first held, if it did.
     pub limit_hit: Option<(f64, V)>,
+    /// How the `exact` method stepped ([`run_chunked`] only).
+    pub stepping: Option<Stepping>,
+}
+
+/// Modal (block-diagonal, O(n) a step) or dense (O(n^2)) exact stepping.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SteppingKind {
+    Modal,
+    Dense,
+}
+
+/// What the `exact` method used, and why.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Stepping {
+    pub kind: SteppingKind,
+    /// cond(T) of the modal basis, columns scaled to unit norm (infinite where not formed).
+    pub condition: f64,
+    /// The largest block of B (n for dense).
+    pub largest_block: usize,
+    /// Why dense, where it is.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+impl Stepping {
+    /// One line for reports: `stepping: modal (cond(T) = 1.2e3, largest block 2)`.
+    pub fn describe(&self) -> String {
+        match self.kind {
+            SteppingKind::Modal => format!("stepping: modal (cond(T) = {:.2e}, largest block {})", self.condition, self.largest_block),
+            SteppingKind::Dense => format!("stepping: dense ({})", self.note.as_deref().unwrap_or("modal form refused")),
+        }
+    }
+}
+
+/// Columns per [`StateChunk`] at most (the state history a chunk holds: n x 512 doubles).
+pub const CHUNK_COLUMNS: usize = 512;
+
+/// Consecutive grid samples k0 .. k0 + len: their times, gust velocities and states as
+/// columns, in the run's coordinates (z with x = T z as announced by
+/// [`ChunkSink::coordinates`], or x itself).
+pub struct StateChunk<'a> {
+    pub k0: usize,
+    pub t_s: &'a [f64],
+    pub w_g: &'a [f64],
+    pub states: nalgebra::DMatrixView<'a, f64>,
+}
+
+/// Receives a run's samples a chunk at a time, so outputs are one matrix product per chunk.
+pub trait ChunkSink {
+    /// Called once before the first chunk: the states are z with x = T z (`None`: x itself).
+    fn coordinates(&mut self, t: Option<&DMatrix<f64>>);
+    /// The samples of `c` in order; `Stop` ends the run after the sample the sink stopped at
+    /// (the rest of the chunk is dropped).
+    fn chunk(&mut self, c: &StateChunk<'_>) -> Flow;
+    /// Whether the sink may stop a run at a sample on its own (growth detection): the
+    /// adaptive methods then hand it one sample at a time, so the solver stops where it did.
+    fn stops_early(&self) -> bool {
+        false
+    }
+}
+
+/// Collects per-sample states into a preallocated n x width matrix and hands it to a
+/// [`ChunkSink`] when full; no allocation per sample.
+struct ChunkBuffer {
+    states: DMatrix<f64>,
+    t_s: Vec<f64>,
+    w_g: Vec<f64>,
+    k0: usize,
+    stopped: bool,
+}
+
+impl ChunkBuffer {
+    fn new(n: usize, width: usize) -> Self {
+        ChunkBuffer { states: DMatrix::zeros(n, width), t_s: Vec::with_capacity(width), w_g: Vec::with_capacity(width), k0: 0, stopped: false }
+    }
+
+    fn push<D: Dim>(&mut self, sink: &mut dyn ChunkSink, k: usize, t: f64, x: &OVector<f64, D>, w: f64) -> Flow
+    where
+        DefaultAllocator: Allocator<D>,
+    {
+        if self.t_s.is_empty() {
+            self.k0 = k;
+        }
+        let j = self.t_s.len();
+        self.states.column_mut(j).iter_mut().zip(x.iter()).for_each(|(a, b)| *a = *b);
+        self.t_s.push(t);
+        self.w_g.push(w);
+        if self.t_s.len() == self.states.ncols() { self.flush(sink) } else { Flow::Continue }
+    }
+
+    fn flush(&mut self, sink: &mut dyn ChunkSink) -> Flow {
+        if self.stopped {
+            return Flow::Stop;
+        }
+        let len = self.t_s.len();
+        if len > 0 {
+            let c = StateChunk { k0: self.k0, t_s: &self.t_s, w_g: &self.w_g, states: self.states.columns(0, len) };
+            if sink.chunk(&c) == Flow::Stop {
+                self.stopped = true;
+            }
+        }
+        self.t_s.clear();
+        self.w_g.clear();
+        if self.stopped { Flow::Stop } else { Flow::Continue }
+    }
+
+    /// Delivers what is left; `Stop` if the sink stopped at any chunk.
+    fn finish(&mut self, sink: &mut dyn ChunkSink) -> Flow {
+        self.flush(sink)
+    }
+}
+
+/// [`run`] delivering the samples in chunks. `exact` steps in modal coordinates where it can
+/// (and returns how in `stepping`); there `limit` is not called (the sink checks its outputs)
+/// and a run ends only where a state passes [`exact::GUARD`] or turns non-finite (`limit_hit`,
+/// as x). The other methods run as [`run`], their samples buffered.
+pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
+    ss: &S,
+    input: &mut GustField,
+    x0: DVector<f64>,
+    grid: Grid,
+    settings: &Settings,
+    limit: &dyn Fn(&DVector<f64>) -> bool,
+    sink: &mut dyn ChunkSink,
+) -> Result<Outcome<DVector<f64>>, NumericError> {
+    if settings.method == Method::Exact {
+        return exact::run_chunked(ss, input, x0, grid, settings.chunk_samples, sink);
+    }
+    sink.coordinates(None);
+    let width = if sink.stops_early() { 1 } else { settings.chunk_samples.clamp(1, CHUNK_COLUMNS) };
+    let mut buf = ChunkBuffer::new(x0.len(), width);
+    let out = run(ss, input, x0, grid, settings, limit, &mut |k, t, x, w| buf.push(sink, k, t, x, w))?;
+    // A sink that stopped inside the last chunk stopped before any later limit hit.
+    let limit_hit = if buf.finish(sink) == Flow::Stop { None } else { out.limit_hit };
+    Ok(Outcome { limit_hit, ..out })
 }
 
 /// Integrates x' = A x + G w_g(t) from x(0) = x0 and calls `sink(k, t_k, x_k, w_g(t_k))` for
@@ -191,7 +328,7 @@ where
     }
     let hit = RefCell::new(None);
     let stats = run_inner(ss, input, x0, grid, settings, limit, &hit, sink)?;
-    Ok(Outcome { stats, limit_hit: hit.into_inner() })
+    Ok(Outcome { stats, limit_hit: hit.into_inner(), stepping: None })
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -436,6 +436,9 @@ pub fn sim_text(r: &SimReport) -> String {
         r.settings.output_rate_hz,
         r.t_end_s
     );
+    if let Some(st) = &r.stepping {
+        let _ = writeln!(s, "{}", st.describe());
+    }
     match &r.stop {
         StopReason::Completed => {}
         StopReason::AmplitudeLimit { t_s, channel, limit, .. } => {

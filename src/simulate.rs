@@ -187,6 +187,9 @@ pub struct SimReport {
     pub peaks: Vec<Peak>,
     pub detection: DetectionReport,
     pub work: WorkStats,
+    /// Modal or dense stepping of the `exact` method on a model file (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stepping: Option<integrate::Stepping>,
 }
 
 /// The model at the scenario's flight condition, in first-order form.
@@ -372,6 +375,7 @@ pub fn run_from(
         peaks,
         detection,
         work: stats,
+        stepping: None,
     })
 }
 

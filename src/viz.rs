@@ -647,6 +647,9 @@ impl crate::sim::general::Observer for FileRecorder {
         }
         Ok(())
     }
+    fn wants_state(&self) -> bool {
+        self.deformer.is_some()
+    }
 }
 
 /// The `airspeed` timeline value of speed `v`: V / V_ref x 10^4 when the model has a reference

@@ -187,6 +187,9 @@ impl Observer for Collect<'_> {
         }
         Ok(())
     }
+    fn wants_state(&self) -> bool {
+        true
+    }
 }
 
 /// Simulates the model file's free response (after its gusts) and identifies its roots.

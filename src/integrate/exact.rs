@@ -4,7 +4,7 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, Dim, OMatrix, OVector, U1};
 
-use super::{Dynamics, Flow, Grid, Outcome, Sink, WorkStats};
+use super::{CHUNK_COLUMNS, ChunkBuffer, ChunkSink, Dynamics, Flow, Grid, Outcome, Sink, Stepping, SteppingKind, WorkStats};
 use crate::error::NumericError;
 use crate::inputs::GustField;
 
@@ -70,7 +70,264 @@ fn expm(m: DMatrix<f64>) -> DMatrix<f64> {
     m.exp()
 }
 
+/// One exact step of the grid interval (or of a piece of it, between input breakpoints), in
+/// the coordinates the stepper keeps its state in.
+trait Stepper<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    fn advance(&self, input: &GustField, t: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>);
+    fn advance_linear(&self, w0: f64, w1: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>);
+    /// A step of length `h` [s] from `t` (a piece of an interval cut at a breakpoint).
+    fn advance_piece(&mut self, input: &GustField, t: f64, h: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>);
+}
+
+/// Dense stepping: Phi = e^{A dt} in full (O(n^2) a step); pieces rebuild their own step.
+struct Dense<'a, D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    full: Step<D>,
+    dim: D,
+    a: &'a DMatrix<f64>,
+    g: &'a DVector<f64>,
+}
+
+impl<D: Dim> Stepper<D> for Dense<'_, D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn advance(&self, input: &GustField, t: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
+        self.full.advance(input, t, x, tmp);
+    }
+    fn advance_linear(&self, w0: f64, w1: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
+        self.full.advance_linear(w0, w1, x, tmp);
+    }
+    fn advance_piece(&mut self, input: &GustField, t: f64, h: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
+        Step::new(self.dim, self.a, self.g, h).advance(input, t, x, tmp);
+    }
+}
+
+/// The step in modal coordinates z (x = T z): per block z_b <- Phi_b z_b + sum_i Gamma_{i,b}
+/// w(t + s_i), Phi_b = e^{B_b h}; O(n) a step for 1x1 and 2x2 blocks.
+struct ModalStep {
+    /// (first row, size, offset into `b` and `phi`) per block.
+    blocks: Vec<(usize, usize, usize)>,
+    /// B_b column-major, concatenated.
+    b: Vec<f64>,
+    g_z: DVector<f64>,
+    phi: Vec<f64>,
+    gamma: [DVector<f64>; 4],
+    hold: [DVector<f64>; 2],
+    s: [f64; 4],
+}
+
+impl ModalStep {
+    fn new(m: &super::modal::Modal, h: f64) -> Self {
+        let mut blocks = Vec::with_capacity(m.blocks.len());
+        let mut b = Vec::new();
+        for (r0, size, blk) in &m.blocks {
+            blocks.push((*r0, *size, b.len()));
+            b.extend_from_slice(blk.as_slice());
+        }
+        let n = m.g_z.len();
+        let z = DVector::zeros(n);
+        let mut st = ModalStep { blocks, phi: vec![0.0; b.len()], b, g_z: m.g_z.clone(), gamma: [z.clone(), z.clone(), z.clone(), z.clone()], hold: [z.clone(), z], s: [0.0; 4] };
+        st.fill(h);
+        st
+    }
+
+    fn finite(&self) -> bool {
+        self.phi.iter().chain(self.gamma.iter().flat_map(|g| g.iter())).all(|v| v.is_finite())
+    }
+
+    /// e^{B_b tau} into `out` (column-major, size m): analytic for m <= 2, Pade beyond (allocates;
+    /// only cluster blocks of 3 or more roots).
+    fn block_exp(b: &[f64], m: usize, tau: f64, out: &mut [f64]) {
+        match m {
+            1 => out[0] = (b[0] * tau).exp(),
+            2 => out.copy_from_slice(&super::modal::exp2([b[0], b[1], b[2], b[3]], tau)),
+            _ => out.copy_from_slice((DMatrix::from_column_slice(m, m, b) * tau).exp().as_slice()),
+        }
+    }
+
+    /// Recomputes Phi, Gamma_i and the hold vectors for step length `h` [s] in place.
+    fn fill(&mut self, h: f64) {
+        let mut e = [0.0f64; 4];
+        let mut big = Vec::new();
+        for &(r0, m, o) in &self.blocks {
+            let b = &self.b[o..o + m * m];
+            Self::block_exp(b, m, h, &mut self.phi[o..o + m * m]);
+            for (i, (x, w)) in GAUSS4.iter().enumerate() {
+                let ex: &mut [f64] = if m <= 2 {
+                    &mut e[..m * m]
+                } else {
+                    big.resize(m * m, 0.0);
+                    &mut big[..]
+                };
+                Self::block_exp(b, m, h * (1.0 - x), ex);
+                for r in 0..m {
+                    let mut acc = 0.0;
+                    for c in 0..m {
+                        acc += ex[r + c * m] * self.g_z[r0 + c];
+                    }
+                    self.gamma[i][r0 + r] = acc * h * w;
+                }
+            }
+        }
+        for end in 0..2 {
+            self.hold[end].fill(0.0);
+            for (i, (x, _)) in GAUSS4.iter().enumerate() {
+                let f = if end == 0 { 1.0 - x } else { *x };
+                self.hold[end].axpy(f, &self.gamma[i], 1.0);
+            }
+        }
+        self.s = GAUSS4.map(|(x, _)| h * x);
+    }
+
+    /// tmp = Phi z, block by block.
+    #[inline]
+    fn transition(&self, z: &DVector<f64>, tmp: &mut DVector<f64>) {
+        for &(r0, m, o) in &self.blocks {
+            let p = &self.phi[o..o + m * m];
+            match m {
+                1 => tmp[r0] = p[0] * z[r0],
+                2 => {
+                    let (a, b) = (z[r0], z[r0 + 1]);
+                    tmp[r0] = p[0] * a + p[2] * b;
+                    tmp[r0 + 1] = p[1] * a + p[3] * b;
+                }
+                _ => {
+                    for r in 0..m {
+                        let mut acc = 0.0;
+                        for c in 0..m {
+                            acc += p[r + c * m] * z[r0 + c];
+                        }
+                        tmp[r0 + r] = acc;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Modal stepping with a scratch step for pieces (refilled in place, no allocation for 1x1 and
+/// 2x2 blocks).
+struct Modal {
+    full: ModalStep,
+    piece: ModalStep,
+}
+
+impl Stepper<nalgebra::Dyn> for Modal {
+    fn advance(&self, input: &GustField, t: f64, z: &mut DVector<f64>, tmp: &mut DVector<f64>) {
+        advance_modal(&self.full, input, t, z, tmp);
+    }
+    fn advance_linear(&self, w0: f64, w1: f64, z: &mut DVector<f64>, tmp: &mut DVector<f64>) {
+        self.full.transition(z, tmp);
+        tmp.axpy(w0, &self.full.hold[0], 1.0);
+        tmp.axpy(w1, &self.full.hold[1], 1.0);
+        std::mem::swap(z, tmp);
+    }
+    fn advance_piece(&mut self, input: &GustField, t: f64, h: f64, z: &mut DVector<f64>, tmp: &mut DVector<f64>) {
+        self.piece.fill(h);
+        advance_modal(&self.piece, input, t, z, tmp);
+    }
+}
+
+fn advance_modal(st: &ModalStep, input: &GustField, t: f64, z: &mut DVector<f64>, tmp: &mut DVector<f64>) {
+    st.transition(z, tmp);
+    if !input.is_empty() {
+        for (gam, s) in st.gamma.iter().zip(st.s) {
+            tmp.axpy(input.velocity(t + s), gam, 1.0);
+        }
+    }
+    std::mem::swap(z, tmp);
+}
+
+/// The stepping loop shared by [`run`] and [`run_chunked`]: `emit(k, t_k, x_k, w_g(t_k))` for
+/// every sample from k = 0 until the grid ends or it says stop; a state where `stop_at` holds is
+/// not emitted and ends the run, returned with its time.
+fn march<D: Dim, St: Stepper<D>>(
+    step: &mut St,
+    input: &mut GustField,
+    x0: OVector<f64, D>,
+    grid: Grid,
+    chunk: usize,
+    stop_at: &dyn Fn(&OVector<f64, D>) -> bool,
+    emit: &mut dyn FnMut(usize, f64, &OVector<f64, D>, f64) -> Flow,
+) -> (WorkStats, Option<(f64, OVector<f64, D>)>)
+where
+    DefaultAllocator: Allocator<D>,
+{
+    let t_end = grid.time(grid.n);
+    let breaks: Vec<f64> = input.breakpoints().into_iter().filter(|&b| b > 0.0 && b < t_end).collect();
+    let kinks_on_grid = input.kinks_on_grid(grid.dt);
+    let chunk = chunk.max(1);
+    input.prepare(grid.time(chunk.min(grid.n)) + grid.dt);
+    let mut stats = WorkStats::default();
+    if stop_at(&x0) {
+        return (stats, Some((0.0, x0)));
+    }
+    // Turbulence alone, sampled on the grid from t = 0 on: linear over every step.
+    let linear = input.only_turbulence() && kinks_on_grid && breaks.is_empty();
+    let mut w0 = input.velocity(0.0);
+    if emit(0, 0.0, &x0, w0) == Flow::Stop {
+        return (stats, None);
+    }
+    let mut x = x0;
+    let mut tmp = x.clone();
+    let mut next_break = 0usize;
+    let near = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + a.abs());
+    let mut cuts: Vec<f64> = Vec::new();
+    for k in 0..grid.n {
+        let (t0, t1) = (grid.time(k), grid.time(k + 1));
+        if k % chunk == 0 {
+            input.prepare(grid.time((k + chunk).min(grid.n)) + grid.dt);
+            input.forget_before(t0);
+        }
+        let w1 = input.velocity(t1);
+        if linear {
+            step.advance_linear(w0, w1, &mut x, &mut tmp);
+            stats.accepted_steps += 1;
+        } else {
+            // Input breakpoints strictly inside this interval (on a grid time they need nothing:
+            // the quadrature never evaluates the input at an interval's ends).
+            while next_break < breaks.len() && (breaks[next_break] < t0 || near(breaks[next_break], t0)) {
+                next_break += 1;
+            }
+            cuts.clear();
+            cuts.extend(breaks[next_break..].iter().copied().take_while(|&b| b < t1 && !near(b, t1)));
+            if !kinks_on_grid {
+                cuts.extend(input.kinks_in(t0, t1).into_iter().filter(|&b| !near(b, t0) && !near(b, t1)));
+            }
+            if cuts.is_empty() {
+                step.advance(input, t0, &mut x, &mut tmp);
+                stats.accepted_steps += 1;
+            } else {
+                cuts.sort_by(f64::total_cmp);
+                cuts.dedup_by(|b, a| near(*a, *b));
+                cuts.push(t1);
+                let mut p = t0;
+                for &c in &cuts {
+                    step.advance_piece(input, p, c - p, &mut x, &mut tmp);
+                    stats.accepted_steps += 1;
+                    p = c;
+                }
+            }
+        }
+        if stop_at(&x) {
+            return (stats, Some((t1, x)));
+        }
+        if emit(k + 1, t1, &x, w1) == Flow::Stop {
+            break;
+        }
+        w0 = w1;
+    }
+    (stats, None)
+}
+
 /// Same contract as [`super::run`]; `chunk` samples of turbulence are generated at a time.
+/// Dense stepping in the state's own dimension type.
 pub fn run<D: Dim, S: Dynamics<D>>(
     ss: &S,
     input: &mut GustField,
@@ -89,69 +346,51 @@ where
     if !full.finite() {
         return Err(NumericError::Integration { t_s: 0.0, detail: "the transition matrix e^{A dt} is not finite".into() });
     }
-    let t_end = grid.time(grid.n);
-    let breaks: Vec<f64> = input.breakpoints().into_iter().filter(|&b| b > 0.0 && b < t_end).collect();
-    let kinks_on_grid = input.kinks_on_grid(grid.dt);
-    let chunk = chunk.max(1);
-    input.prepare(grid.time(chunk.min(grid.n)) + grid.dt);
-    let mut stats = WorkStats::default();
-    if limit(&x0) {
-        return Ok(Outcome { stats, limit_hit: Some((0.0, x0)) });
-    }
-    // Turbulence alone, sampled on the grid from t = 0 on: linear over every step.
-    let linear = input.only_turbulence() && kinks_on_grid && breaks.is_empty();
-    let mut w0 = input.velocity(0.0);
-    if sink(0, 0.0, &x0, w0) == Flow::Stop {
-        return Ok(Outcome { stats, limit_hit: None });
-    }
-    let mut x = x0;
-    let mut tmp = x.clone();
-    let mut next_break = 0usize;
-    let near = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + a.abs());
-    let mut cuts: Vec<f64> = Vec::new();
-    for k in 0..grid.n {
-        let (t0, t1) = (grid.time(k), grid.time(k + 1));
-        if k % chunk == 0 {
-            input.prepare(grid.time((k + chunk).min(grid.n)) + grid.dt);
-            input.forget_before(t0);
-        }
-        let w1 = input.velocity(t1);
-        if linear {
-            full.advance_linear(w0, w1, &mut x, &mut tmp);
-            stats.accepted_steps += 1;
-        } else {
-            // Input breakpoints strictly inside this interval (on a grid time they need nothing:
-            // the quadrature never evaluates the input at an interval's ends).
-            while next_break < breaks.len() && (breaks[next_break] < t0 || near(breaks[next_break], t0)) {
-                next_break += 1;
+    let mut step = Dense { full, dim, a: &a, g: &g };
+    let stop_at = |x: &OVector<f64, D>| !x.iter().all(|v| v.is_finite()) || limit(x);
+    let (stats, limit_hit) = march(&mut step, input, x0, grid, chunk, &stop_at, sink);
+    Ok(Outcome { stats, limit_hit, stepping: None })
+}
+
+/// A state past this magnitude (or non-finite) ends a chunked exact run: the blow-up guard.
+pub const GUARD: f64 = 1e150;
+
+/// [`super::run_chunked`] for the `exact` method: modal stepping where A block-diagonalizes
+/// with cond(T) <= [`super::modal::CONDITION_MAX`], dense otherwise.
+pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(ss: &S, input: &mut GustField, x0: DVector<f64>, grid: Grid, chunk: usize, sink: &mut dyn ChunkSink) -> Result<Outcome<DVector<f64>>, NumericError> {
+    let (a, g) = ss.matrices();
+    let n = x0.len();
+    let width = chunk.clamp(1, CHUNK_COLUMNS);
+    let mut buf = ChunkBuffer::new(n, width);
+    let guard = |x: &DVector<f64>| x.iter().any(|v| !(v.abs() <= GUARD));
+    let (stats, hit, stepping) = match super::modal::decompose(&a, &g) {
+        Ok(m) => {
+            let full = ModalStep::new(&m, grid.dt);
+            if !full.finite() {
+                return Err(NumericError::Integration { t_s: 0.0, detail: "the modal transition e^{B dt} is not finite".into() });
             }
-            cuts.clear();
-            cuts.extend(breaks[next_break..].iter().copied().take_while(|&b| b < t1 && !near(b, t1)));
-            if !kinks_on_grid {
-                cuts.extend(input.kinks_in(t0, t1).into_iter().filter(|&b| !near(b, t0) && !near(b, t1)));
+            let z0 = m.lu.solve(&x0).ok_or_else(|| NumericError::Integration { t_s: 0.0, detail: "modal basis T is singular".into() })?;
+            let largest = m.blocks.iter().map(|b| b.1).max().unwrap_or(0);
+            let stepping = Stepping { kind: SteppingKind::Modal, condition: m.condition, largest_block: largest, note: None };
+            sink.coordinates(Some(&m.t));
+            let mut step = Modal { piece: ModalStep::new(&m, grid.dt), full };
+            let (stats, hit) = march(&mut step, input, z0, grid, chunk, &guard, &mut |k, t, z, w| buf.push(sink, k, t, z, w));
+            // Identification and limits downstream read x: the one state formed here.
+            (stats, hit.map(|(t, z)| (t, &m.t * z)), stepping)
+        }
+        Err(r) => {
+            let full = Step::new(nalgebra::Dyn(n), &a, &g, grid.dt);
+            if !full.finite() {
+                return Err(NumericError::Integration { t_s: 0.0, detail: "the transition matrix e^{A dt} is not finite".into() });
             }
-            if cuts.is_empty() {
-                full.advance(input, t0, &mut x, &mut tmp);
-                stats.accepted_steps += 1;
-            } else {
-                cuts.sort_by(f64::total_cmp);
-                cuts.dedup_by(|b, a| near(*a, *b));
-                cuts.push(t1);
-                let mut p = t0;
-                for &c in &cuts {
-                    Step::new(dim, &a, &g, c - p).advance(input, p, &mut x, &mut tmp);
-                    stats.accepted_steps += 1;
-                    p = c;
-                }
-            }
+            let stepping = Stepping { kind: SteppingKind::Dense, condition: r.condition, largest_block: n, note: Some(r.reason) };
+            sink.coordinates(None);
+            let mut step = Dense { full, dim: nalgebra::Dyn(n), a: &a, g: &g };
+            let (stats, hit) = march(&mut step, input, x0, grid, chunk, &guard, &mut |k, t, x, w| buf.push(sink, k, t, x, w));
+            (stats, hit, stepping)
         }
-        if !x.iter().all(|v| v.is_finite()) || limit(&x) {
-            return Ok(Outcome { stats, limit_hit: Some((t1, x)) });
-        }
-        if sink(k + 1, t1, &x, w1) == Flow::Stop {
-            break;
-        }
-        w0 = w1;
-    }
-    Ok(Outcome { stats, limit_hit: None })
+    };
+    // A sink that stopped on a sample before the guard tripped ended the run there.
+    let hit = if buf.finish(sink) == Flow::Stop { None } else { hit };
+    Ok(Outcome { stats, limit_hit: hit, stepping: Some(stepping) })
 }

@@ -184,6 +184,10 @@ pub trait Observer {
     fn state(&mut self, _t_s: f64, _x: &DVector<f64>) -> Result<(), Error> {
         Ok(())
     }
+    /// Whether [`Self::state`] is wanted: x is formed (x = T z in modal coordinates) only then.
+    fn wants_state(&self) -> bool {
+        false
+    }
 }
 
 /// CSV of `t_s` and every channel (or the selected ones, in the order given), written beside
@@ -225,6 +229,155 @@ impl Observer for CsvWriter {
     }
 }
 
+/// The channel and monitor rows in the run's coordinates, the per-chunk products and
+/// everything [`run`] accumulates per sample. Outputs are GEMMs over a chunk of states: Y = C X
+/// (C T in modal coordinates z, x = T z) and the monitor's Z = M X, allocated once.
+struct Outputs<'o, 'b> {
+    sc: &'o Scenario,
+    p: &'o Prepared<'o>,
+    observers: &'o mut [&'b mut dyn Observer],
+    progress: &'o mut dyn FnMut(f64),
+    /// Limits by channel index, in `simulation.limit` order: |c . x| > limit stops the run.
+    limits: &'o [(usize, f64)],
+    gust_spans: Vec<(f64, f64)>,
+    /// C (channels x states), in run coordinates once `coordinates` ran.
+    c: DMatrix<f64>,
+    d: Vec<f64>,
+    /// Monitor rows in run coordinates; `None`: they are the first rows of C (no rigid-body
+    /// projection), so Z is the top of Y.
+    m: Option<DMatrix<f64>>,
+    /// T where the states are modal (x = T z), for observers of the state.
+    t: Option<DMatrix<f64>>,
+    wants_state: bool,
+    y: DMatrix<f64>,
+    z: DMatrix<f64>,
+    x: DVector<f64>,
+    monitor: Monitor,
+    peaks: Vec<(f64, f64)>,
+    last: Vec<f64>,
+    t_chunk: Vec<f64>,
+    v_chunk: Vec<f64>,
+    count: usize,
+    t_end: f64,
+    stop: StopReason,
+    failure: Option<Error>,
+    events: Vec<(f64, bool, String)>,
+    /// (t, channel index, c . x, limit) of the first sample past a limit.
+    hit: Option<(f64, usize, f64, f64)>,
+}
+
+impl Outputs<'_, '_> {
+    fn flush(&mut self) -> Result<(), Error> {
+        let nch = self.d.len();
+        for o in self.observers.iter_mut() {
+            o.chunk(&self.t_chunk, &self.v_chunk, nch)?;
+        }
+        for (t, warn, msg) in self.events.drain(..) {
+            for o in self.observers.iter_mut() {
+                o.event(t, warn, &msg)?;
+            }
+        }
+        self.t_chunk.clear();
+        self.v_chunk.clear();
+        Ok(())
+    }
+
+    /// One sample: column j of Y (and of Z). `Stop` at a limit, a failure or confirmed growth.
+    fn sample(&mut self, j: usize, t: f64, w_g: f64, states: &nalgebra::DMatrixView<'_, f64>) -> Flow {
+        let nch = self.d.len();
+        for &(i, lim) in self.limits {
+            let v = self.y[(i, j)];
+            if v.abs() > lim {
+                self.hit = Some((t, i, v, lim));
+                return Flow::Stop;
+            }
+        }
+        let start = self.v_chunk.len();
+        for i in 0..nch {
+            let v = self.y[(i, j)] + self.d[i] * w_g + 0.0;
+            if !v.is_finite() {
+                self.failure = Some(NumericError::NonFinite { what: format!("output `{}`", self.p.channels[i].name), t_s: t }.into());
+                return Flow::Stop;
+            }
+            if v.abs() > self.peaks[i].0 {
+                self.peaks[i] = (v.abs(), t);
+            }
+            self.v_chunk.push(v);
+        }
+        self.last.copy_from_slice(&self.v_chunk[start..]);
+        if self.wants_state {
+            match &self.t {
+                Some(tm) => self.x.gemv(1.0, tm, &states.column(j), 0.0),
+                None => self.x.copy_from(&states.column(j)),
+            }
+            for o in self.observers.iter_mut() {
+                if let Err(e) = o.state(t, &self.x) {
+                    self.failure = Some(e);
+                    return Flow::Stop;
+                }
+            }
+        }
+        self.t_chunk.push(t);
+        self.count += 1;
+        self.t_end = t;
+        let forced = self.gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
+        let rows = self.p.monitor.nrows();
+        let z = match &self.m {
+            Some(_) => &self.z.as_slice()[j * rows..(j + 1) * rows],
+            None => &self.y.as_slice()[j * nch..j * nch + rows],
+        };
+        let mut flow = Flow::Continue;
+        if let Some(rep) = self.monitor.push(t, z, forced) {
+            self.events.push((t, true, format!("growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)", rep.verdict.name(), rep.growth_rate, rep.frequency, rep.onset_time.unwrap_or(t))));
+            if self.sc.detection.stop_on_growth {
+                self.stop = StopReason::GrowthConfirmed { t_s: t };
+                flow = Flow::Stop;
+            }
+        }
+        if self.t_chunk.len() >= 1024 || flow == Flow::Stop {
+            if let Err(e) = self.flush() {
+                self.failure = Some(e);
+                return Flow::Stop;
+            }
+            (self.progress)(t / self.sc.simulation.duration_s);
+        }
+        flow
+    }
+}
+
+impl integrate::ChunkSink for Outputs<'_, '_> {
+    fn coordinates(&mut self, t: Option<&DMatrix<f64>>) {
+        if let Some(t) = t {
+            self.c = &self.c * t;
+            self.m = self.m.take().map(|m| m * t);
+            self.t = Some(t.clone());
+        }
+    }
+
+    fn chunk(&mut self, c: &integrate::StateChunk<'_>) -> Flow {
+        let len = c.t_s.len();
+        if self.y.ncols() < len {
+            // Only the first chunk can be wider than the scratch (sized for CHUNK_COLUMNS).
+            self.y = DMatrix::zeros(self.c.nrows(), len);
+            self.z = DMatrix::zeros(self.m.as_ref().map_or(0, |m| m.nrows()), len);
+        }
+        self.y.columns_mut(0, len).gemm(1.0, &self.c, &c.states, 0.0);
+        if let Some(m) = &self.m {
+            self.z.columns_mut(0, len).gemm(1.0, m, &c.states, 0.0);
+        }
+        for j in 0..len {
+            if self.sample(j, c.t_s[j], c.w_g[j], &c.states) == Flow::Stop {
+                return Flow::Stop;
+            }
+        }
+        Flow::Continue
+    }
+
+    fn stops_early(&self) -> bool {
+        self.sc.detection.stop_on_growth
+    }
+}
+
 /// Integrates the scenario, feeding every observer; the report has a peak per channel.
 pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], progress: &mut dyn FnMut(f64)) -> Result<SimReport, Error> {
     let sim = &sc.simulation;
@@ -234,115 +387,84 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
     let mut gusts = GustField::new(&sc.gusts, p.speed, dt);
     let settings = Settings { method: sim.method, rtol: sim.rtol, atol: sim.atol, rk4_step_s: sim.step_s, ..Settings::default() };
     let nch = p.channels.len();
+    let total = p.sys.states();
     // Limits by channel index; a blow-up past 1e150 in any state ends the run too.
     let limits: Vec<(usize, f64)> = sim.limits.iter().filter_map(|(name, lim)| p.channels.iter().position(|c| &c.name == name).map(|i| (i, *lim))).collect();
     let limit_rows: Vec<(DVector<f64>, f64, f64)> = limits.iter().map(|&(i, lim)| (p.channels[i].c.clone(), p.channels[i].d, lim)).collect();
     let limit = |x: &DVector<f64>| x.iter().any(|v| v.abs() > 1e150) || limit_rows.iter().any(|(c, _, lim)| c.dot(x).abs() > *lim);
-    let gust_spans: Vec<(f64, f64)> = sc.gusts.iter().map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY))).collect();
-    let mut monitor = Monitor::with_channels(&sc.detection, dt, p.monitor.nrows(), p.monitor_order);
-    let mut peaks = vec![(0.0f64, 0.0f64); nch];
-    let mut last = vec![0.0f64; nch];
-    let mut t_chunk: Vec<f64> = Vec::with_capacity(1024);
-    let mut v_chunk: Vec<f64> = Vec::with_capacity(1024 * nch);
-    let mut count = 0usize;
-    let mut t_end = 0.0;
-    let mut stop = StopReason::Completed;
-    let mut failure: Option<Error> = None;
-    let mut events: Vec<(f64, bool, String)> = Vec::new();
-    let mut z = DVector::zeros(p.monitor.nrows());
-    let duration = sim.duration_s;
-    let flush = |t_chunk: &mut Vec<f64>, v_chunk: &mut Vec<f64>, events: &mut Vec<(f64, bool, String)>, observers: &mut [&mut dyn Observer]| -> Result<(), Error> {
-        for o in observers.iter_mut() {
-            o.chunk(t_chunk, v_chunk, nch)?;
-        }
-        for (t, warn, msg) in events.drain(..) {
-            for o in observers.iter_mut() {
-                o.event(t, warn, &msg)?;
-            }
-        }
-        t_chunk.clear();
-        v_chunk.clear();
-        Ok(())
+    let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
+    let rows = p.monitor.nrows();
+    let m = if rows <= nch && c.rows(0, rows) == p.monitor { None } else { Some(p.monitor.clone()) };
+    let width = integrate::CHUNK_COLUMNS;
+    let wants_state = observers.iter().any(|o| o.wants_state());
+    let mut out = Outputs {
+        sc,
+        p,
+        observers,
+        progress,
+        limits: &limits,
+        gust_spans: sc.gusts.iter().map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY))).collect(),
+        z: DMatrix::zeros(m.as_ref().map_or(0, |m| m.nrows()), width),
+        y: DMatrix::zeros(nch, width),
+        c,
+        d: p.channels.iter().map(|ch| ch.d).collect(),
+        m,
+        t: None,
+        wants_state,
+        x: DVector::zeros(total),
+        monitor: Monitor::with_channels(&sc.detection, dt, rows, p.monitor_order),
+        peaks: vec![(0.0f64, 0.0f64); nch],
+        last: vec![0.0f64; nch],
+        t_chunk: Vec::with_capacity(1024),
+        v_chunk: Vec::with_capacity(1024 * nch),
+        count: 0,
+        t_end: 0.0,
+        stop: StopReason::Completed,
+        failure: None,
+        events: Vec::new(),
+        hit: None,
     };
-    let outcome = {
-        let mut sink = |_k: usize, t: f64, x: &DVector<f64>, w_g: f64| -> Flow {
-            let start = v_chunk.len();
-            for (i, ch) in p.channels.iter().enumerate() {
-                let v = ch.c.dot(x) + ch.d * w_g + 0.0;
-                if !v.is_finite() {
-                    failure = Some(NumericError::NonFinite { what: format!("output `{}`", ch.name), t_s: t }.into());
-                    return Flow::Stop;
-                }
-                if v.abs() > peaks[i].0 {
-                    peaks[i] = (v.abs(), t);
-                }
-                v_chunk.push(v);
-            }
-            last.copy_from_slice(&v_chunk[start..]);
-            for o in observers.iter_mut() {
-                if let Err(e) = o.state(t, x) {
-                    failure = Some(e);
-                    return Flow::Stop;
-                }
-            }
-            t_chunk.push(t);
-            count += 1;
-            t_end = t;
-            let forced = gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
-            z.gemv(1.0, &p.monitor, x, 0.0);
-            let mut flow = Flow::Continue;
-            if let Some(rep) = monitor.push(t, z.as_slice(), forced) {
-                events.push((t, true, format!("growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)", rep.verdict.name(), rep.growth_rate, rep.frequency, rep.onset_time.unwrap_or(t))));
-                if sc.detection.stop_on_growth {
-                    stop = StopReason::GrowthConfirmed { t_s: t };
-                    flow = Flow::Stop;
-                }
-            }
-            if t_chunk.len() >= 1024 || flow == Flow::Stop {
-                if let Err(e) = flush(&mut t_chunk, &mut v_chunk, &mut events, observers) {
-                    failure = Some(e);
-                    return Flow::Stop;
-                }
-                progress(t / duration);
-            }
-            flow
-        };
-        integrate::run(&p.sys, &mut gusts, p.x0.clone(), grid, &settings, &limit, &mut sink)?
-    };
-    if let Some(e) = failure {
+    let outcome = integrate::run_chunked(&p.sys, &mut gusts, p.x0.clone(), grid, &settings, &limit, &mut out)?;
+    if let Some(e) = out.failure.take() {
         return Err(e);
     }
-    if let Some((t_hit, x)) = &outcome.limit_hit {
+    let t_end = out.t_end;
+    if let Some((t_hit, i, value, lim)) = out.hit {
+        let ch = &p.channels[i];
+        out.events.push((t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
+        out.stop = StopReason::AmplitudeLimit { t_s: t_hit, channel: ch.name.clone(), value, limit: lim };
+    } else if let Some((t_hit, x)) = &outcome.limit_hit {
         match limit_rows.iter().zip(&limits).find(|((c, _, lim), _)| c.dot(x).abs() > *lim) {
             Some(((c, _, lim), (i, _))) => {
                 let ch = &p.channels[*i];
                 let value = c.dot(x);
-                events.push((*t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
-                stop = StopReason::AmplitudeLimit { t_s: *t_hit, channel: ch.name.clone(), value, limit: *lim };
+                out.events.push((*t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
+                out.stop = StopReason::AmplitudeLimit { t_s: *t_hit, channel: ch.name.clone(), value, limit: *lim };
             }
             None => {
                 return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
             }
         }
     }
-    flush(&mut t_chunk, &mut v_chunk, &mut events, observers)?;
-    progress(1.0);
+    out.flush()?;
+    (out.progress)(1.0);
     let peaks = p
         .channels
         .iter()
         .enumerate()
-        .map(|(i, c)| Peak { channel: c.name.clone(), unit: c.unit.clone(), max_abs: peaks[i].0, t_s: peaks[i].1, final_value: last[i] })
+        .map(|(i, c)| Peak { channel: c.name.clone(), unit: c.unit.clone(), max_abs: out.peaks[i].0, t_s: out.peaks[i].1, final_value: out.last[i] })
         .collect();
     Ok(SimReport {
         scenario: sc.name.clone(),
         paper: false,
         settings: RunSettings::new(sim, p.speed, p.model.reference_speed.map(|r| p.speed / r), p.density, p.model.units),
-        samples: count,
+        samples: out.count,
         t_end_s: t_end,
-        stop,
+        stop: out.stop,
         peaks,
-        detection: monitor.report(),
+        detection: out.monitor.report(),
         work: outcome.stats,
+        stepping: outcome.stepping,
     })
 }
 
@@ -409,5 +531,8 @@ impl Observer for Noisy<'_, '_> {
             o.state(t_s, x)?;
         }
         Ok(())
+    }
+    fn wants_state(&self) -> bool {
+        self.inner.iter().any(|o| o.wants_state())
     }
 }
