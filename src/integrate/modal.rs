@@ -17,6 +17,9 @@ const CLUSTER_TOL: f64 = 1e-5;
 const ROOT_CONDITION_MAX: f64 = 1e6;
 /// Above this condition of T, modal coordinates amplify rounding past ~1e-8 relative: dense.
 pub const CONDITION_MAX: f64 = 1e8;
+/// Largest cluster block [roots]: past it a step costs O(m^2) in that block and dense
+/// stepping of the whole state is as cheap and better understood.
+pub const BLOCK_MAX: usize = 32;
 /// Largest off-block part of T^-1 A T, relative to its norm, that may be dropped: the modal
 /// step then differs from e^{A dt} by about this times cond(T).
 const OFF_BLOCK_MAX: f64 = 1e-11;
@@ -123,6 +126,9 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
         } else {
             // The cluster's invariant subspace: orthogonal to every other root's left vectors.
             let m: usize = c.iter().map(|&p| units[p].len()).sum();
+            if m > BLOCK_MAX {
+                return Err(refuse(f64::INFINITY, format!("a cluster of {m} near-equal roots exceeds the {BLOCK_MAX}-root block limit")));
+            }
             let others: Vec<DVector<f64>> = (0..units.len()).filter(|p| !c.contains(p)).flat_map(|p| unit_columns(left, p)).collect();
             let mut w = DMatrix::<f64>::zeros(n, n);
             for (r, o) in others.iter().enumerate() {
