@@ -298,6 +298,83 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
         return exact::run_chunked(ss, input, x0, grid, settings.chunk_samples, sink);
     }
     sink.coordinates(None);
+    // Small systems run fixed-size: every vector operation of the solver's stages is then stack
+    // arithmetic, not a heap vector per temporary.
+    macro_rules! fixed {
+        ($($n:literal)*) => {
+            match x0.len() {
+                $($n => return run_fixed::<$n>(&Fixed::<$n>::new(ss), input, &x0, grid, settings, limit, sink),)*
+                _ => {}
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 18 20 22 24);
+    run_buffered(ss, input, x0, grid, settings, limit, sink)
+}
+
+/// The largest state dimension [`run_chunked`] integrates fixed-size.
+pub const FIXED_SIZE_MAX: usize = 24;
+
+/// x' = A x + g w_g with A and g as fixed-size (N x N, N) matrices, copied from a dynamic system.
+struct Fixed<const N: usize> {
+    a: nalgebra::SMatrix<f64, N, N>,
+    g: nalgebra::SVector<f64, N>,
+}
+
+impl<const N: usize> Fixed<N> {
+    fn new<S: Dynamics<nalgebra::Dyn>>(ss: &S) -> Self {
+        let (a, g) = ss.matrices();
+        Fixed { a: nalgebra::SMatrix::from_column_slice(a.as_slice()), g: nalgebra::SVector::from_column_slice(g.as_slice()) }
+    }
+}
+
+impl<const N: usize> Dynamics<nalgebra::Const<N>> for Fixed<N> {
+    /// dx = A x + g w_g, the same gemv then axpy as the dynamic system.
+    #[inline]
+    fn derivative_into(&self, x: &nalgebra::SVector<f64, N>, w_g: f64, dx: &mut nalgebra::SVector<f64, N>) {
+        dx.gemv(1.0, &self.a, x, 0.0);
+        dx.axpy(w_g, &self.g, 1.0);
+    }
+    fn matrices(&self) -> (DMatrix<f64>, DVector<f64>) {
+        (DMatrix::from_column_slice(N, N, self.a.as_slice()), DVector::from_column_slice(self.g.as_slice()))
+    }
+}
+
+/// [`run_buffered`] on a fixed-size copy of the system; `limit` sees the state through one
+/// preallocated dynamic vector.
+fn run_fixed<const N: usize>(
+    ss: &Fixed<N>,
+    input: &mut GustField,
+    x0: &DVector<f64>,
+    grid: Grid,
+    settings: &Settings,
+    limit: &dyn Fn(&DVector<f64>) -> bool,
+    sink: &mut dyn ChunkSink,
+) -> Result<Outcome<DVector<f64>>, NumericError> {
+    let scratch = RefCell::new(DVector::zeros(N));
+    let limit_n = |x: &nalgebra::SVector<f64, N>| {
+        let mut s = scratch.borrow_mut();
+        s.copy_from_slice(x.as_slice());
+        limit(&s)
+    };
+    let out = run_buffered(ss, input, nalgebra::SVector::<f64, N>::from_column_slice(x0.as_slice()), grid, settings, &limit_n, sink)?;
+    Ok(Outcome { stats: out.stats, limit_hit: out.limit_hit.map(|(t, x)| (t, DVector::from_column_slice(x.as_slice()))), stepping: out.stepping })
+}
+
+/// An adaptive or rk4 run whose samples a [`ChunkBuffer`] collects for the sink.
+fn run_buffered<D: Dim, S: Dynamics<D>>(
+    ss: &S,
+    input: &mut GustField,
+    x0: OVector<f64, D>,
+    grid: Grid,
+    settings: &Settings,
+    limit: &dyn Fn(&OVector<f64, D>) -> bool,
+    sink: &mut dyn ChunkSink,
+) -> Result<Outcome<OVector<f64, D>>, NumericError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
     let width = if sink.stops_early() { 1 } else { settings.chunk_samples.clamp(1, CHUNK_COLUMNS) };
     let mut buf = ChunkBuffer::new(x0.len(), width);
     let out = run(ss, input, x0, grid, settings, limit, &mut |k, t, x, w| buf.push(sink, k, t, x, w))?;

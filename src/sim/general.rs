@@ -282,64 +282,83 @@ impl Outputs<'_, '_> {
         Ok(())
     }
 
-    /// One sample: column j of Y (and of Z). `Stop` at a limit, a failure or confirmed growth.
-    fn sample(&mut self, j: usize, t: f64, w_g: f64, states: &nalgebra::DMatrixView<'_, f64>) -> Flow {
+    /// Samples 0..len of the chunk whose Y = C X (and Z = M X) are computed, in bulk: the
+    /// channel values v = y + d w_g (+ 0.0: no negative zeros in the output) go straight into
+    /// the row-major `v_chunk` (column j of Y is row j), peaks are a pass over them. Stops (a
+    /// limit on c . x, a non-finite value, confirmed growth, a failing observer) end the chunk
+    /// at the same sample as one sample at a time would.
+    fn samples(&mut self, len: usize, c: &integrate::StateChunk<'_>) -> Flow {
         let nch = self.d.len();
-        for &(i, lim) in self.limits {
-            let v = self.y[(i, j)];
-            if v.abs() > lim {
-                self.hit = Some((t, i, v, lim));
-                return Flow::Stop;
+        let y = self.y.columns(0, len);
+        let mut end = len;
+        if !self.limits.is_empty() {
+            if let Some((j, i, v, lim)) = (0..len).find_map(|j| self.limits.iter().find(|&&(i, lim)| y[(i, j)].abs() > lim).map(|&(i, lim)| (j, i, y[(i, j)], lim))) {
+                self.hit = Some((c.t_s[j], i, v, lim));
+                end = j;
             }
         }
         let start = self.v_chunk.len();
-        for i in 0..nch {
-            let v = self.y[(i, j)] + self.d[i] * w_g + 0.0;
-            if !v.is_finite() {
-                self.failure = Some(NumericError::NonFinite { what: format!("output `{}`", self.p.channels[i].name), t_s: t }.into());
-                return Flow::Stop;
+        self.v_chunk.resize(start + end * nch, 0.0);
+        let cols = self.y.as_slice().chunks_exact(nch);
+        for ((out, col), &w) in self.v_chunk[start..].chunks_exact_mut(nch).zip(cols).zip(c.w_g) {
+            for ((o, y), d) in out.iter_mut().zip(col).zip(&self.d) {
+                *o = y + d * w + 0.0;
             }
-            if v.abs() > self.peaks[i].0 {
-                self.peaks[i] = (v.abs(), t);
-            }
-            self.v_chunk.push(v);
         }
-        self.last.copy_from_slice(&self.v_chunk[start..]);
-        if self.wants_state {
-            match &self.t {
-                Some(tm) => self.x.gemv(1.0, tm, &states.column(j), 0.0),
-                None => self.x.copy_from(&states.column(j)),
-            }
-            for o in self.observers.iter_mut() {
-                if let Err(e) = o.state(t, &self.x) {
+        if let Some(bad) = self.v_chunk[start..].iter().position(|v| !v.is_finite()) {
+            let (j, i) = (bad / nch, bad % nch);
+            self.failure = Some(NumericError::NonFinite { what: format!("output `{}`", self.p.channels[i].name), t_s: c.t_s[j] }.into());
+            end = j;
+        }
+        let mut flow = if end < len { Flow::Stop } else { Flow::Continue };
+        let rows = self.p.monitor.nrows();
+        for j in 0..end {
+            let t = c.t_s[j];
+            if self.wants_state {
+                match &self.t {
+                    Some(tm) => self.x.gemv(1.0, tm, &c.states.column(j), 0.0),
+                    None => self.x.copy_from(&c.states.column(j)),
+                }
+                if let Some(e) = self.observers.iter_mut().find_map(|o| o.state(t, &self.x).err()) {
                     self.failure = Some(e);
-                    return Flow::Stop;
+                    (end, flow) = (j, Flow::Stop);
+                    break;
+                }
+            }
+            let forced = self.gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
+            let z = match &self.m {
+                Some(_) => &self.z.as_slice()[j * rows..(j + 1) * rows],
+                None => &self.y.as_slice()[j * nch..j * nch + rows],
+            };
+            if let Some(rep) = self.monitor.push(t, z, forced) {
+                self.events.push((t, true, format!("growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)", rep.verdict.name(), rep.growth_rate, rep.frequency, rep.onset_time.unwrap_or(t))));
+                if self.sc.detection.stop_on_growth {
+                    self.stop = StopReason::GrowthConfirmed { t_s: t };
+                    (end, flow) = (j + 1, Flow::Stop);
+                    break;
                 }
             }
         }
-        self.t_chunk.push(t);
-        self.count += 1;
-        self.t_end = t;
-        let forced = self.gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
-        let rows = self.p.monitor.nrows();
-        let z = match &self.m {
-            Some(_) => &self.z.as_slice()[j * rows..(j + 1) * rows],
-            None => &self.y.as_slice()[j * nch..j * nch + rows],
-        };
-        let mut flow = Flow::Continue;
-        if let Some(rep) = self.monitor.push(t, z, forced) {
-            self.events.push((t, true, format!("growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)", rep.verdict.name(), rep.growth_rate, rep.frequency, rep.onset_time.unwrap_or(t))));
-            if self.sc.detection.stop_on_growth {
-                self.stop = StopReason::GrowthConfirmed { t_s: t };
-                flow = Flow::Stop;
+        self.v_chunk.truncate(start + end * nch);
+        for (row, &t) in self.v_chunk[start..].chunks_exact(nch).zip(c.t_s) {
+            for (p, v) in self.peaks.iter_mut().zip(row) {
+                if v.abs() > p.0 {
+                    *p = (v.abs(), t);
+                }
             }
         }
-        if self.t_chunk.len() >= 1024 || flow == Flow::Stop {
+        if end > 0 {
+            self.last.copy_from_slice(&self.v_chunk[start + (end - 1) * nch..]);
+            self.t_end = c.t_s[end - 1];
+        }
+        self.t_chunk.extend_from_slice(&c.t_s[..end]);
+        self.count += end;
+        if end > 0 && (self.t_chunk.len() >= 1024 || flow == Flow::Stop) {
             if let Err(e) = self.flush() {
                 self.failure = Some(e);
                 return Flow::Stop;
             }
-            (self.progress)(t / self.sc.simulation.duration_s);
+            (self.progress)(self.t_end / self.sc.simulation.duration_s);
         }
         flow
     }
@@ -365,12 +384,7 @@ impl integrate::ChunkSink for Outputs<'_, '_> {
         if let Some(m) = &self.m {
             self.z.columns_mut(0, len).gemm(1.0, m, &c.states, 0.0);
         }
-        for j in 0..len {
-            if self.sample(j, c.t_s[j], c.w_g[j], &c.states) == Flow::Stop {
-                return Flow::Stop;
-            }
-        }
-        Flow::Continue
+        self.samples(len, c)
     }
 
     fn stops_early(&self) -> bool {
