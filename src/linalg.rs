@@ -50,7 +50,8 @@ pub enum Threads {
     /// On the calling thread.
     #[default]
     One,
-    /// On rayon's pool (worth it from ~100 states on).
+    /// On rayon's pool, from 100 states (for one large decomposition on many cores: on 2 cores
+    /// it was slower than one thread at 200-300 states).
     Pool,
 }
 

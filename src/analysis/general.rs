@@ -1075,8 +1075,8 @@ pub const CONTINUATION_MIN_STEPS: usize = 40;
 fn crossings_by_continuation(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
     let span = v1 - v0;
     let (h_max, h_min) = (span / CONTINUATION_MIN_STEPS as f64, span * 1e-7);
-    // One speed after the other: each decomposition gets the cores.
-    let threads = crate::linalg::Threads::Pool;
+    // One thread per decomposition: faer's parallel QR was slower at 200-300 states on 2 cores.
+    let threads = crate::linalg::Threads::One;
     let ev0 = eigenvalues_at(model, rho, v0, threads)?;
     let mut samples = vec![sample(&ev0, v0, r)];
     let mut hist: std::collections::VecDeque<(f64, Vec<C64>)> = std::collections::VecDeque::from([(v0, ev0)]);
