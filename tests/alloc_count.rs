@@ -29,6 +29,11 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// The counter is process-wide and the harness runs tests on parallel threads: each test holds
+/// this for its whole body, so no other test allocates while one counts (the two tests counted
+/// each other's allocations: 1325 in 1 s and 975 in 2 s).
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Allocations of one run of `n` modes for `duration_s` at 1 kHz with `method`.
 fn allocations(n: usize, method: &str, duration_s: f64) -> u64 {
     let dir = tempfile::tempdir().unwrap();
@@ -59,6 +64,7 @@ fn growth_per_sample(n: usize, method: &str) -> f64 {
 /// path before: bounded here at 0.3.
 #[test]
 fn alloc_fixed_size_no_per_sample_allocation() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     for method in ["dopri5", "dop853"] {
         let g = growth_per_sample(3, method);
         assert!(g < 0.3, "{method}: {g} allocations per sample");
@@ -70,6 +76,7 @@ fn alloc_fixed_size_no_per_sample_allocation() {
 /// (measured 2.15 per sample, from 8.99). dop853 still allocates per stage (measured 8.78).
 #[test]
 fn alloc_dynamic_size_dopri5_stages_in_place() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let g = growth_per_sample(20, "dopri5");
     assert!(g < 2.5, "dopri5: {g} allocations per sample");
     let g = growth_per_sample(20, "dop853");
