@@ -2,8 +2,8 @@
 //!
 //! nalgebra's real Schur has no eigenvectors and is slow past ~50 states; faer's Hessenberg +
 //! multishift QR gives eigenvalues and left/right eigenvectors in one O(n^3) decomposition.
-//! Decompositions run on the calling thread unless asked ([`Threads`]): callers that
-//! parallelize over speeds or runs keep each one sequential.
+//! Every decomposition runs on the calling thread (`Par::Seq`): callers parallelize over speeds
+//! or runs (faer's parallel QR inside one decomposition was slower on 2 cores at 200-300 states).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
@@ -44,18 +44,7 @@ fn to_faer(a: &DMatrix<f64>) -> Result<Mat<f64>, EigenFailure> {
     Ok(Mat::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)]))
 }
 
-/// Where one decomposition runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Threads {
-    /// On the calling thread.
-    #[default]
-    One,
-    /// On rayon's pool, from 100 states (for one large decomposition on many cores: on 2 cores
-    /// it was slower than one thread at 200-300 states).
-    Pool,
-}
-
-fn decompose(a: &DMatrix<f64>, left: bool, right: bool, threads: Threads) -> Result<(Vec<C64>, Option<Mat<f64>>, Option<Mat<f64>>), EigenFailure> {
+fn decompose(a: &DMatrix<f64>, left: bool, right: bool) -> Result<(Vec<C64>, Option<Mat<f64>>, Option<Mat<f64>>), EigenFailure> {
     let n = a.nrows();
     assert_eq!(n, a.ncols(), "square matrix");
     if n == 0 {
@@ -63,10 +52,7 @@ fn decompose(a: &DMatrix<f64>, left: bool, right: bool, threads: Threads) -> Res
     }
     let fa = to_faer(a)?;
     let yes = |b: bool| if b { ComputeEigenvectors::Yes } else { ComputeEigenvectors::No };
-    let par = match threads {
-        Threads::Pool if n >= 100 => Par::rayon(0),
-        _ => Par::Seq,
-    };
+    let par = Par::Seq;
     let mut buf = MemBuffer::new(evd::evd_scratch::<f64>(n, yes(left), yes(right), par, Default::default()));
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
@@ -81,17 +67,12 @@ fn decompose(a: &DMatrix<f64>, left: bool, right: bool, threads: Threads) -> Res
     Ok((values, ul, ur))
 }
 
-/// Eigenvalues only (about a third of the work of [`eigen`]).
-pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, EigenFailure> {
-    eigenvalues_on(a, Threads::One)
-}
-
 /// Up to this size eigenvalues come from nalgebra's real Schur: as fast or faster there (6 us
 /// against 12 us at n = 6), and it keeps the small models' eigenvalues what they were.
 pub const SMALL: usize = 64;
 
-/// [`eigenvalues`] on the chosen threads.
-pub fn eigenvalues_on(a: &DMatrix<f64>, threads: Threads) -> Result<Vec<C64>, EigenFailure> {
+/// Eigenvalues only (about a third of the work of [`eigen`]).
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, EigenFailure> {
     if a.nrows() <= SMALL {
         if a.iter().any(|x| !x.is_finite()) {
             return Err(EigenFailure::NonFinite);
@@ -103,12 +84,12 @@ pub fn eigenvalues_on(a: &DMatrix<f64>, threads: Threads) -> Result<Vec<C64>, Ei
         }
         return Ok(ev);
     }
-    Ok(decompose(a, false, false, threads)?.0)
+    Ok(decompose(a, false, false)?.0)
 }
 
 /// Eigenvalues and right eigenvectors, and the left ones too if `left`.
 pub fn eigen(a: &DMatrix<f64>, left: bool) -> Result<Eigen, EigenFailure> {
-    let (values, ul, ur) = decompose(a, left, true, Threads::One)?;
+    let (values, ul, ur) = decompose(a, left, true)?;
     let right = complex_vectors(&values, ur.as_ref().expect("right vectors"));
     let left = ul.as_ref().map(|u| complex_vectors(&values, u));
     for m in std::iter::once(&right).chain(left.as_ref()) {

@@ -483,8 +483,7 @@ fn root_in_bracket(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: 
 
 /// The largest real part of the oscillatory (non-zero, non-lag) roots, and that root.
 fn flutter_margin(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(f64, C64), NumericError> {
-    let (_, sys) = system_at(model, rho, v)?;
-    Ok(margin(&eigenvalues(&sys)?))
+    Ok(margin(&eigenvalues_at(model, rho, v)?))
 }
 
 /// The largest real part among the oscillatory roots of `ev` that are not at s = 0, and that root.
@@ -1025,9 +1024,9 @@ fn label_back(
 }
 
 /// The eigenvalues of the motion block at speed `v`.
-fn eigenvalues_at(model: &dyn Aeroelastic, rho: f64, v: f64, threads: crate::linalg::Threads) -> Result<Vec<C64>, NumericError> {
+fn eigenvalues_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<C64>, NumericError> {
     let (_, sys) = system_at(model, rho, v)?;
-    crate::linalg::eigenvalues_on(&sys.motion(), threads).map_err(|e| NumericError::Eigen { speed: v, detail: e.to_string() })
+    eigenvalues(&sys)
 }
 
 /// The sign of c_r from the roots: P(s) = c_d prod (s - s_i), so c_r = c_d prod (-s_i) over the
@@ -1058,7 +1057,7 @@ fn sample(ev: &[C64], v: f64, r: usize) -> Sample {
 /// Eigenvalues at every grid speed, in parallel (labels tracked to each crossing only).
 fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
     use rayon::prelude::*;
-    let samples: Vec<Sample> = grid.par_iter().map(|&v| Ok(sample(&eigenvalues_at(model, rho, v, crate::linalg::Threads::One)?, v, r))).collect::<Result<_, NumericError>>()?;
+    let samples: Vec<Sample> = grid.par_iter().map(|&v| Ok(sample(&eigenvalues_at(model, rho, v)?, v, r))).collect::<Result<_, NumericError>>()?;
     crossings_between(model, rho, &samples, tracker, r)
 }
 
@@ -1075,9 +1074,7 @@ pub const CONTINUATION_MIN_STEPS: usize = 40;
 fn crossings_by_continuation(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
     let span = v1 - v0;
     let (h_max, h_min) = (span / CONTINUATION_MIN_STEPS as f64, span * 1e-7);
-    // One thread per decomposition: faer's parallel QR was slower at 200-300 states on 2 cores.
-    let threads = crate::linalg::Threads::One;
-    let ev0 = eigenvalues_at(model, rho, v0, threads)?;
+    let ev0 = eigenvalues_at(model, rho, v0)?;
     let mut samples = vec![sample(&ev0, v0, r)];
     let mut hist: std::collections::VecDeque<(f64, Vec<C64>)> = std::collections::VecDeque::from([(v0, ev0)]);
     let mut h = span * 1e-3;
@@ -1085,7 +1082,7 @@ fn crossings_by_continuation(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64
     let mut pred: Vec<C64> = Vec::new();
     while v < v1 {
         let vn = if v1 - (v + h) < 0.1 * h { v1 } else { v + h };
-        let ev = eigenvalues_at(model, rho, vn, threads)?;
+        let ev = eigenvalues_at(model, rho, vn)?;
         predict(&hist, vn, &mut pred);
         let (ordered, q) = follow(&pred, &ev, r);
         if q > 1.0 && vn - v > h_min {
