@@ -30,7 +30,8 @@ fn val_eigenvalues_match_nalgebra_schur() {
     for (n, lags) in [(20usize, vec![]), (50, vec![]), (30, vec![0.2, 0.6])] {
         let m = load(&support::random_flutter_model(&omegas(n), 3, 0.5, &lags, 10.0));
         let (_, sys) = general::system_at(&m, 1.0, 7.0).unwrap();
-        let ours = general::eigenvalues(&sys).unwrap();
+        // faer's decomposition itself (general::eigenvalues takes nalgebra's up to 64 states).
+        let ours = flexfly::linalg::eigen(&sys.motion(), false).unwrap().values;
         let theirs: Vec<C64> = nalgebra::linalg::Schur::try_new(sys.motion(), f64::EPSILON, 100_000).unwrap().complex_eigenvalues().iter().copied().collect();
         assert_eq!(ours.len(), theirs.len());
         let scale = theirs.iter().map(|e| e.norm()).fold(0.0, f64::max);
