@@ -6,8 +6,8 @@ use flexfly::inputs::GustField;
 use flexfly::integrate::{self, Flow, Grid, Settings};
 use flexfly::model::Model;
 use flexfly::report::CsvObserver;
-use flexfly::simulate::{self, Channel, Observer};
 use flexfly::scenario::{Aircraft, Method};
+use flexfly::simulate::{self, Channel, Observer};
 use flexfly::stability::{self, SearchOptions};
 use flexfly::statespace::{StateSpace, Vec6};
 
@@ -15,7 +15,14 @@ fn setup() -> (StateSpace, Vec6, Grid) {
     let m = Model::new(&Aircraft::default(), 0.0023769);
     let ss = StateSpace::new(&m.at_ratio(0.86)).unwrap();
     let x0 = Vec6::from([0.0, 0.0, 1f64.to_radians(), 0.0, 0.0, 0.0]);
-    (ss, x0, Grid { dt: 1e-3, n: 20_000 })
+    (
+        ss,
+        x0,
+        Grid {
+            dt: 1e-3,
+            n: 20_000,
+        },
+    )
 }
 
 fn bench(c: &mut Criterion) {
@@ -30,7 +37,21 @@ fn bench(c: &mut Criterion) {
                     acc += x[2];
                     Flow::Continue
                 };
-                integrate::run(&ss, &mut field, x0, grid, &Settings { method, rtol: 1e-9, atol: 1e-12, ..Settings::default() }, &|_: &Vec6| false, &mut sink).unwrap();
+                integrate::run(
+                    &ss,
+                    &mut field,
+                    x0,
+                    grid,
+                    &Settings {
+                        method,
+                        rtol: 1e-9,
+                        atol: 1e-12,
+                        ..Settings::default()
+                    },
+                    &|_: &Vec6| false,
+                    &mut sink,
+                )
+                .unwrap();
                 std::hint::black_box(acc)
             })
         });
@@ -53,32 +74,65 @@ fn bench(c: &mut Criterion) {
     let dir = tempfile::tempdir().unwrap();
     let cols = [Channel::Plunge, Channel::Pitch, Channel::TipDeflection];
     for with_csv in [false, true] {
-        g.bench_function(if with_csv { "simulate_end_to_end_csv4" } else { "simulate_end_to_end_no_output" }, |b| {
-            b.iter(|| {
-                let sc = flexfly::scenario::load(&scen, &[]).unwrap();
-                let mut csv = with_csv.then(|| CsvObserver::create(&dir.path().join("b.csv"), sc.units, Some(&cols)).unwrap());
-                let mut obs: Vec<&mut dyn Observer> = Vec::new();
-                if let Some(c) = csv.as_mut() {
-                    obs.push(c);
-                }
-                let r = simulate::run(&sc, &mut obs, &mut |_| {}).unwrap();
-                if let Some(c) = csv {
-                    c.finish().unwrap();
-                }
-                std::hint::black_box(r.samples)
-            })
-        });
+        g.bench_function(
+            if with_csv {
+                "simulate_end_to_end_csv4"
+            } else {
+                "simulate_end_to_end_no_output"
+            },
+            |b| {
+                b.iter(|| {
+                    let sc = flexfly::scenario::load(&scen, &[]).unwrap();
+                    let mut csv = with_csv.then(|| {
+                        CsvObserver::create(&dir.path().join("b.csv"), sc.units, Some(&cols))
+                            .unwrap()
+                    });
+                    let mut obs: Vec<&mut dyn Observer> = Vec::new();
+                    if let Some(c) = csv.as_mut() {
+                        obs.push(c);
+                    }
+                    let r = simulate::run(&sc, &mut obs, &mut |_| {}).unwrap();
+                    if let Some(c) = csv {
+                        c.finish().unwrap();
+                    }
+                    std::hint::black_box(r.samples)
+                })
+            },
+        );
     }
     g.finish();
     let model = Model::new(&Aircraft::default(), 0.0023769);
-    c.bench_function("stability_analysis_case1", |b| b.iter(|| stability::analyze(&model, &SearchOptions::default()).unwrap()));
+    c.bench_function("stability_analysis_case1", |b| {
+        b.iter(|| stability::analyze(&model, &SearchOptions::default()).unwrap())
+    });
     // Unsteady: the 12-state lag-state eigen analysis (same 600-point grid) and p-k with
     // Theodorsen's C(k).
-    let theory = flexfly::aero::Theory::Unsteady { wagner: flexfly::aero::JONES_WAGNER.to_vec(), kussner: flexfly::aero::KUSSNER.to_vec() };
-    let mm = flexfly::model::paper::to_matrix_model_with(&model, flexfly::units::Units::Us, "unsteady", &theory);
+    let theory = flexfly::aero::Theory::Unsteady {
+        wagner: flexfly::aero::JONES_WAGNER.to_vec(),
+        kussner: flexfly::aero::KUSSNER.to_vec(),
+    };
+    let mm = flexfly::model::paper::to_matrix_model_with(
+        &model,
+        flexfly::units::Units::Us,
+        "unsteady",
+        &theory,
+    );
     let (v0, v1) = (0.02 * model.v_dc, 3.0 * model.v_dc);
-    c.bench_function("stability_analysis_case1_lag_states", |b| b.iter(|| flexfly::analysis::general::stability(&mm, model.derived.rho, v0, v1, 600).unwrap()));
-    c.bench_function("pk_theodorsen_case1", |b| b.iter(|| flexfly::analysis::pk::flutter(&model, &flexfly::aero::theodorsen, &flexfly::analysis::pk::PkOptions::default()).unwrap()));
+    c.bench_function("stability_analysis_case1_lag_states", |b| {
+        b.iter(|| {
+            flexfly::analysis::general::stability(&mm, model.derived.rho, v0, v1, 600).unwrap()
+        })
+    });
+    c.bench_function("pk_theodorsen_case1", |b| {
+        b.iter(|| {
+            flexfly::analysis::pk::flutter(
+                &model,
+                &flexfly::aero::theodorsen,
+                &flexfly::analysis::pk::PkOptions::default(),
+            )
+            .unwrap()
+        })
+    });
 }
 
 #[path = "../tests/support/random_model.rs"]
@@ -95,10 +149,22 @@ fn bench_general(c: &mut Criterion) {
     g.sample_size(20);
     let paper = Model::new(&Aircraft::default(), 0.0023769);
     let mm = flexfly::model::paper::to_matrix_model(&paper, flexfly::units::Units::Us, "paper");
-    let mut models = vec![(3usize, flexfly::model::matrices::to_toml(&mm, None).unwrap(), "speed_ratio = 0.86\ndensity = 0.0023769".to_string(), "theta = 0.017453292519943295")];
+    let mut models = vec![(
+        3usize,
+        flexfly::model::matrices::to_toml(&mm, None).unwrap(),
+        "speed_ratio = 0.86\ndensity = 0.0023769".to_string(),
+        "theta = 0.017453292519943295",
+    )];
     for n in [10usize, 20, 50] {
-        let omegas: Vec<f64> = (0..n).map(|i| 5.0 + 55.0 * i as f64 / (n - 1) as f64).collect();
-        models.push((n, support::random_model(&omegas, 7), "speed = 30.0\ndensity = 1.225".to_string(), "q0 = 0.01"));
+        let omegas: Vec<f64> = (0..n)
+            .map(|i| 5.0 + 55.0 * i as f64 / (n - 1) as f64)
+            .collect();
+        models.push((
+            n,
+            support::random_model(&omegas, 7),
+            "speed = 30.0\ndensity = 1.225".to_string(),
+            "q0 = 0.01",
+        ));
     }
     for (n, text, flight, initial) in &models {
         std::fs::write(dir.path().join(format!("m{n}.toml")), text).unwrap();
@@ -106,11 +172,21 @@ fn bench_general(c: &mut Criterion) {
         std::fs::write(&scen, format!("[model]\nfile = \"m{n}.toml\"\n[flight]\n{flight}\n[initial]\n{initial}\n[simulation]\nduration = 1.0\nmethod = \"dop853\"\nrtol = 1e-9\natol = 1e-12\n")).unwrap();
         let sc = flexfly::scenario::load(&scen, &[]).unwrap();
         let p = flexfly::sim::general::prepare(&sc).unwrap();
-        g.bench_function(format!("general_n{n}"), |b| b.iter(|| std::hint::black_box(flexfly::sim::general::run(&sc, &p, &mut [], &mut |_| {}).unwrap().samples)));
+        g.bench_function(format!("general_n{n}"), |b| {
+            b.iter(|| {
+                std::hint::black_box(
+                    flexfly::sim::general::run(&sc, &p, &mut [], &mut |_| {})
+                        .unwrap()
+                        .samples,
+                )
+            })
+        });
     }
     let scen = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_086.toml");
     let sc = flexfly::scenario::load(&scen, &["simulation.duration=1.0".into()]).unwrap();
-    g.bench_function("paper_fixed_size_n3", |b| b.iter(|| std::hint::black_box(simulate::run(&sc, &mut [], &mut |_| {}).unwrap().samples)));
+    g.bench_function("paper_fixed_size_n3", |b| {
+        b.iter(|| std::hint::black_box(simulate::run(&sc, &mut [], &mut |_| {}).unwrap().samples))
+    });
     g.finish();
 }
 
@@ -122,25 +198,53 @@ fn bench_turbulence(c: &mut Criterion) {
     let m = Model::new(&Aircraft::default(), 0.0023769);
     let ss = StateSpace::new(&m.at_ratio(0.80)).unwrap();
     let x0 = Vec6::from([0.0, 0.0, 1f64.to_radians(), 0.0, 0.0, 0.0]);
-    let grid = Grid { dt: 1e-3, n: 60_000 };
+    let grid = Grid {
+        dt: 1e-3,
+        n: 60_000,
+    };
     let dryden = flexfly::scenario::Gust {
         start: 0.0,
-        shape: flexfly::scenario::GustShape::Dryden { sigma: 5.0, scale_length: 1750.0, seed: 1, duration: None },
+        shape: flexfly::scenario::GustShape::Dryden {
+            sigma: 5.0,
+            scale_length: 1750.0,
+            seed: 1,
+            duration: None,
+        },
     };
     let mut g = c.benchmark_group("turbulence_60s_1khz");
     g.sample_size(10);
     for method in [Method::Dopri5, Method::Dop853, Method::Rk4, Method::Exact] {
         for turbulent in [false, true] {
-            let name = format!("{}_{}", method.name(), if turbulent { "dryden" } else { "free" });
+            let name = format!(
+                "{}_{}",
+                method.name(),
+                if turbulent { "dryden" } else { "free" }
+            );
             g.bench_function(name, |b| {
                 b.iter(|| {
-                    let mut field = if turbulent { GustField::new(std::slice::from_ref(&dryden), ss.speed, grid.dt) } else { GustField::default() };
+                    let mut field = if turbulent {
+                        GustField::new(std::slice::from_ref(&dryden), ss.speed, grid.dt)
+                    } else {
+                        GustField::default()
+                    };
                     let mut acc = 0.0;
                     let mut sink = |_k: usize, _t: f64, x: &Vec6, _w: f64| {
                         acc += x[2] * x[2];
                         Flow::Continue
                     };
-                    integrate::run(&ss, &mut field, x0, grid, &Settings { method, ..Settings::default() }, &|_: &Vec6| false, &mut sink).unwrap();
+                    integrate::run(
+                        &ss,
+                        &mut field,
+                        x0,
+                        grid,
+                        &Settings {
+                            method,
+                            ..Settings::default()
+                        },
+                        &|_: &Vec6| false,
+                        &mut sink,
+                    )
+                    .unwrap();
                     std::hint::black_box(acc)
                 })
             });

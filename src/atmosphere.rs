@@ -32,7 +32,13 @@ pub fn density(altitude: f64, units: Units) -> Option<f64> {
 /// U_ds = U_ref F_g (H / 350 ft)^(1/6), U_ref (EAS) 56 ft/s at sea level to 44 ft/s at
 /// 15,000 ft, then to 20.86 ft/s at 60,000 ft (linear), converted to TAS with sqrt(rho0/rho).
 /// None if H is outside 30..350 ft.
-pub fn cs25_design_gust(altitude: f64, gradient: f64, fg: f64, rho: f64, units: Units) -> Option<f64> {
+pub fn cs25_design_gust(
+    altitude: f64,
+    gradient: f64,
+    fg: f64,
+    rho: f64,
+    units: Units,
+) -> Option<f64> {
     let gradient_ft = gradient * units.metres_per_length() / FT;
     if !(30.0 - 1e-9..=350.0 + 1e-9).contains(&gradient_ft) {
         return None;
@@ -41,7 +47,13 @@ pub fn cs25_design_gust(altitude: f64, gradient: f64, fg: f64, rho: f64, units: 
 }
 
 /// The same formula at any H > 0 (`gust-loads` past the CS range, with a warning).
-pub fn design_gust_formula(altitude: f64, gradient: f64, fg: f64, rho: f64, units: Units) -> Option<f64> {
+pub fn design_gust_formula(
+    altitude: f64,
+    gradient: f64,
+    fg: f64,
+    rho: f64,
+    units: Units,
+) -> Option<f64> {
     let to_ft = units.metres_per_length() / FT;
     let h_ft = altitude * to_ft;
     let gradient_ft = gradient * to_ft;
@@ -66,7 +78,11 @@ pub fn design_gust_formula(altitude: f64, gradient: f64, fg: f64, rho: f64, unit
 pub fn cs25_turbulence_intensity(altitude: f64, fg: f64, units: Units) -> f64 {
     let to_ft = units.metres_per_length() / FT;
     let h_ft = (altitude * to_ft).max(0.0);
-    let u_ref_fps = if h_ft <= 24_000.0 { 90.0 - (90.0 - 79.0) * h_ft / 24_000.0 } else { 79.0 };
+    let u_ref_fps = if h_ft <= 24_000.0 {
+        90.0 - (90.0 - 79.0) * h_ft / 24_000.0
+    } else {
+        79.0
+    };
     u_ref_fps * fg / to_ft
 }
 
@@ -102,9 +118,11 @@ mod tests {
 
     #[test]
     fn val_cs25_gust_sea_level_350ft_is_56fps() {
-        let u = cs25_design_gust(0.0, 350.0, 1.0, density(0.0, Units::Us).unwrap(), Units::Us).unwrap();
+        let u =
+            cs25_design_gust(0.0, 350.0, 1.0, density(0.0, Units::Us).unwrap(), Units::Us).unwrap();
         assert!((u - 56.0).abs() < 1e-9);
-        let u30 = cs25_design_gust(0.0, 30.0, 0.5, density(0.0, Units::Us).unwrap(), Units::Us).unwrap();
+        let u30 =
+            cs25_design_gust(0.0, 30.0, 0.5, density(0.0, Units::Us).unwrap(), Units::Us).unwrap();
         assert!((u30 - 28.0 * (30.0f64 / 350.0).powf(1.0 / 6.0)).abs() < 1e-9);
         assert!(cs25_design_gust(0.0, 400.0, 1.0, 0.0023769, Units::Us).is_none());
     }

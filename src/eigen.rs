@@ -12,7 +12,9 @@ use crate::model::{Mbk, Model};
 pub type C64 = Complex<f64>;
 
 /// Physical name of a root, assigned at low speed and carried by continuity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize, PartialOrd, Ord)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize, PartialOrd, Ord,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum Label {
     Altitude,
@@ -46,7 +48,14 @@ pub fn quartic(mbk: &Mbk) -> [f64; 5] {
     // Entry (i, j) of M s^2 + B s + K as coefficients [s^0, s^1, s^2].
     let entry = |i: usize, j: usize| [mbk.k[(i, j)], mbk.b[(i, j)], mbk.m[(i, j)]];
     let mut det = [0.0f64; 7];
-    for (perm, sign) in [([0, 1, 2], 1.0), ([1, 2, 0], 1.0), ([2, 0, 1], 1.0), ([0, 2, 1], -1.0), ([2, 1, 0], -1.0), ([1, 0, 2], -1.0)] {
+    for (perm, sign) in [
+        ([0, 1, 2], 1.0),
+        ([1, 2, 0], 1.0),
+        ([2, 0, 1], 1.0),
+        ([0, 2, 1], -1.0),
+        ([2, 1, 0], -1.0),
+        ([1, 0, 2], -1.0),
+    ] {
         let (a, b, c) = (entry(0, perm[0]), entry(1, perm[1]), entry(2, perm[2]));
         let mut ab = [0.0f64; 5];
         for (i, x) in a.iter().enumerate() {
@@ -80,10 +89,7 @@ pub fn quartic_roots(a: &[f64; 5]) -> Option<[C64; 4]> {
     }
     let n = [a[0] / a[4], a[1] / a[4], a[2] / a[4], a[3] / a[4]];
     let comp = Matrix4::new(
-        0.0, 0.0, 0.0, -n[0],
-        1.0, 0.0, 0.0, -n[1],
-        0.0, 1.0, 0.0, -n[2],
-        0.0, 0.0, 1.0, -n[3],
+        0.0, 0.0, 0.0, -n[0], 1.0, 0.0, 0.0, -n[1], 0.0, 1.0, 0.0, -n[2], 0.0, 0.0, 1.0, -n[3],
     );
     let ev = comp.complex_eigenvalues();
     let mut roots = [C64::new(0.0, 0.0); 4];
@@ -108,7 +114,10 @@ pub fn quartic_roots(a: &[f64; 5]) -> Option<[C64; 4]> {
             r.im = 0.0;
         }
     }
-    roots.iter().all(|r| r.re.is_finite() && r.im.is_finite()).then_some(roots)
+    roots
+        .iter()
+        .all(|r| r.re.is_finite() && r.im.is_finite())
+        .then_some(roots)
 }
 
 /// The four roots by Newton's method from `guess` (the roots a small speed step earlier): the
@@ -159,17 +168,30 @@ fn quartic_roots_near(a: &[f64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
 /// Mode shape xi = [w/l, h/l, theta] at a root: a null vector of M s^2 + B s + K, normalized so the
 /// largest component has magnitude 1 and theta has phase 0 (when theta is not ~0).
 pub fn mode_shape_at(mbk: &Mbk, s: C64) -> Vector3<C64> {
-    let p = |i: usize, j: usize| C64::from(mbk.m[(i, j)]) * s * s + C64::from(mbk.b[(i, j)]) * s + C64::from(mbk.k[(i, j)]);
+    let p = |i: usize, j: usize| {
+        C64::from(mbk.m[(i, j)]) * s * s + C64::from(mbk.b[(i, j)]) * s + C64::from(mbk.k[(i, j)])
+    };
     let row = |i: usize| Vector3::new(p(i, 0), p(i, 1), p(i, 2));
     let (r0, r1, r2) = (row(0), row(1), row(2));
     let cross = |a: &Vector3<C64>, b: &Vector3<C64>| {
-        Vector3::new(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+        Vector3::new(
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        )
     };
     let cands = [cross(&r0, &r1), cross(&r0, &r2), cross(&r1, &r2)];
-    let mut v = cands.into_iter().max_by(|a, b| a.norm_squared().total_cmp(&b.norm_squared())).unwrap();
+    let mut v = cands
+        .into_iter()
+        .max_by(|a, b| a.norm_squared().total_cmp(&b.norm_squared()))
+        .unwrap();
     let big = v.iter().map(|c| c.norm_sqr()).fold(0.0, f64::max).sqrt();
     if big > 0.0 {
-        let refc = if abs(v[2]) > 1e-6 * big { v[2] / abs(v[2]) } else { C64::new(1.0, 0.0) };
+        let refc = if abs(v[2]) > 1e-6 * big {
+            v[2] / abs(v[2])
+        } else {
+            C64::new(1.0, 0.0)
+        };
         v /= refc * big;
     }
     v
@@ -267,12 +289,21 @@ impl Tracker {
     pub fn new(model: &Model) -> Option<Self> {
         let r = raw_roots(&model.at_ratio(LABEL_RATIO))?;
         let mut idx: Vec<usize> = (0..4).collect();
-        idx.sort_by(|&i, &j| r[i].0.im.abs().total_cmp(&r[j].0.im.abs()).then(r[i].0.re.total_cmp(&r[j].0.re)));
+        idx.sort_by(|&i, &j| {
+            r[i].0
+                .im
+                .abs()
+                .total_cmp(&r[j].0.im.abs())
+                .then(r[i].0.re.total_cmp(&r[j].0.re))
+        });
         let mut prev = r.map(|(s, v)| (s, v, Label::Pitch));
         for &i in &idx[2..] {
             prev[i].2 = Label::Bending;
         }
-        Some(Tracker { prev, ratio: LABEL_RATIO })
+        Some(Tracker {
+            prev,
+            ratio: LABEL_RATIO,
+        })
     }
 
     /// Moves to `ratio` and returns the labelled roots. Steps adapt: up to TRACK_STEP_MAX while
@@ -283,7 +314,11 @@ impl Tracker {
         let mut h = TRACK_STEP;
         while (ratio - self.ratio) * dir > 1e-15 {
             let step = h.min((ratio - self.ratio).abs());
-            let r = if step >= (ratio - self.ratio).abs() { ratio } else { self.ratio + dir * step };
+            let r = if step >= (ratio - self.ratio).abs() {
+                ratio
+            } else {
+                self.ratio + dir * step
+            };
             let new = raw_roots_near(&model.at_ratio(r), &self.prev.map(|p| p.0))?;
             let (next, best, second) = assign(&self.prev, &new);
             // The pairing cost grows with the step (root motion); a clear winner is one the next
@@ -298,14 +333,21 @@ impl Tracker {
                 h = (step * 2.0).min(TRACK_STEP_MAX);
             }
         }
-        Some(self.prev.map(|(s, v, l)| Root { lambda: s, shape: Some(v), label: l }))
+        Some(self.prev.map(|(s, v, l)| Root {
+            lambda: s,
+            shape: Some(v),
+            label: l,
+        }))
     }
 }
 
 /// The new roots in the order of `prev` (labels carried over), with the cost of that pairing and
 /// of the second-best one.
 #[allow(clippy::type_complexity)]
-fn assign(prev: &[(C64, Vector3<C64>, Label); 4], new: &[(C64, Vector3<C64>); 4]) -> ([(C64, Vector3<C64>, Label); 4], f64, f64) {
+fn assign(
+    prev: &[(C64, Vector3<C64>, Label); 4],
+    new: &[(C64, Vector3<C64>); 4],
+) -> ([(C64, Vector3<C64>, Label); 4], f64, f64) {
     // Pairing cost of previous root i with new root j: shape mismatch plus relative distance.
     let cost: [[f64; 4]; 4] = std::array::from_fn(|i| {
         let (sp, vp, _) = &prev[i];
@@ -325,7 +367,11 @@ fn assign(prev: &[(C64, Vector3<C64>, Label); 4], new: &[(C64, Vector3<C64>); 4]
             second = total;
         }
     }
-    (std::array::from_fn(|i| (new[best.1[i]].0, new[best.1[i]].1, prev[i].2)), best.0, second)
+    (
+        std::array::from_fn(|i| (new[best.1[i]].0, new[best.1[i]].1, prev[i].2)),
+        best.0,
+        second,
+    )
 }
 
 /// All six roots at V/V_DC = `ratio`, labelled by continuity from low speed, sorted by label
@@ -334,11 +380,28 @@ pub fn labelled_roots(model: &Model, ratio: f64) -> Option<Vec<Root>> {
     let mut t = Tracker::new(model)?;
     let four = t.advance(model, ratio)?;
     let mut all = vec![
-        Root { lambda: C64::new(0.0, 0.0), shape: Some(Vector3::new(C64::new(1.0, 0.0), C64::new(0.0, 0.0), C64::new(0.0, 0.0))), label: Label::Altitude },
-        Root { lambda: C64::new(0.0, 0.0), shape: None, label: Label::FlightPath },
+        Root {
+            lambda: C64::new(0.0, 0.0),
+            shape: Some(Vector3::new(
+                C64::new(1.0, 0.0),
+                C64::new(0.0, 0.0),
+                C64::new(0.0, 0.0),
+            )),
+            label: Label::Altitude,
+        },
+        Root {
+            lambda: C64::new(0.0, 0.0),
+            shape: None,
+            label: Label::FlightPath,
+        },
     ];
     all.extend(four);
-    all.sort_by(|a, b| a.label.cmp(&b.label).then(b.lambda.im.total_cmp(&a.lambda.im)).then(b.lambda.re.total_cmp(&a.lambda.re)));
+    all.sort_by(|a, b| {
+        a.label
+            .cmp(&b.label)
+            .then(b.lambda.im.total_cmp(&a.lambda.im))
+            .then(b.lambda.re.total_cmp(&a.lambda.re))
+    });
     Some(all)
 }
 
@@ -354,8 +417,14 @@ pub fn uncoupled(mbk: &Mbk) -> [(Label, [C64; 2]); 2] {
         })
     };
     [
-        (Label::Pitch, quad(mbk.m[(2, 2)], mbk.b[(2, 2)], mbk.k[(2, 2)])),
-        (Label::Bending, quad(mbk.m[(1, 1)], mbk.b[(1, 1)], mbk.k[(1, 1)])),
+        (
+            Label::Pitch,
+            quad(mbk.m[(2, 2)], mbk.b[(2, 2)], mbk.k[(2, 2)]),
+        ),
+        (
+            Label::Bending,
+            quad(mbk.m[(1, 1)], mbk.b[(1, 1)], mbk.k[(1, 1)]),
+        ),
     ]
 }
 
@@ -369,7 +438,14 @@ mod tests {
     /// bending root's split onto the real axis.
     #[test]
     fn val_continuation_roots_equal_companion_roots() {
-        for ac in [Aircraft::default(), Aircraft { wing_position: 0.30, stabilizer_position: -2.0, ..Aircraft::default() }] {
+        for ac in [
+            Aircraft::default(),
+            Aircraft {
+                wing_position: 0.30,
+                stabilizer_position: -2.0,
+                ..Aircraft::default()
+            },
+        ] {
             let model = Model::new(&ac, 0.0023769);
             let mut t = Tracker::new(&model).unwrap();
             for i in 0..300 {
@@ -377,8 +453,15 @@ mod tests {
                 let tracked = t.advance(&model, r).unwrap();
                 let direct = quartic_roots(&quartic(&model.at_ratio(r))).unwrap();
                 for z in direct {
-                    let best = tracked.iter().map(|x| abs(x.lambda - z) / (1.0 + abs(z))).fold(f64::INFINITY, f64::min);
-                    assert!(best < 1e-9, "V/V_DC = {r}: {z} missing from {:?}", tracked.iter().map(|x| x.lambda).collect::<Vec<_>>());
+                    let best = tracked
+                        .iter()
+                        .map(|x| abs(x.lambda - z) / (1.0 + abs(z)))
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(
+                        best < 1e-9,
+                        "V/V_DC = {r}: {z} missing from {:?}",
+                        tracked.iter().map(|x| x.lambda).collect::<Vec<_>>()
+                    );
                 }
             }
         }

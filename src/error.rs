@@ -15,11 +15,24 @@ pub enum ScenarioError {
     #[error("{}: missing key `{key}`", file.display())]
     Missing { file: PathBuf, key: String },
     #[error("{}: unknown key `{}`; expected {expected}", file.display(), quote(key))]
-    Unknown { file: PathBuf, key: String, expected: String },
+    Unknown {
+        file: PathBuf,
+        key: String,
+        expected: String,
+    },
     #[error("{}: `{key}`: expected {expected}, found {found}", file.display())]
-    Invalid { file: PathBuf, key: String, expected: String, found: String },
+    Invalid {
+        file: PathBuf,
+        key: String,
+        expected: String,
+        found: String,
+    },
     #[error("{}: --set {spec}: expected {expected}", file.display())]
-    Override { file: PathBuf, spec: String, expected: String },
+    Override {
+        file: PathBuf,
+        spec: String,
+        expected: String,
+    },
 }
 
 /// Numerical trouble: never a panic, never NaN in an output.
@@ -45,7 +58,10 @@ pub enum Error {
     #[error(transparent)]
     Numeric(#[from] NumericError),
     #[error("{context}: {source}")]
-    Io { context: String, source: std::io::Error },
+    Io {
+        context: String,
+        source: std::io::Error,
+    },
     #[error("{0}")]
     Output(String),
     /// A request that does not make sense for the scenario or options (exit code 2).

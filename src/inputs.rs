@@ -14,10 +14,29 @@ use crate::scenario::{Gust, GustShape};
 /// One gust with its time base resolved at the flight speed.
 #[derive(Debug, Clone)]
 enum Part {
-    OneMinusCosine { start: f64, amplitude: f64, length_s: f64 },
-    Step { start: f64, amplitude: f64, end: f64 },
-    Sine { start: f64, amplitude: f64, w0: f64, w1: f64, duration: f64, end: f64 },
-    Table { start: f64, t_s: Vec<f64>, w: Vec<f64> },
+    OneMinusCosine {
+        start: f64,
+        amplitude: f64,
+        length_s: f64,
+    },
+    Step {
+        start: f64,
+        amplitude: f64,
+        end: f64,
+    },
+    Sine {
+        start: f64,
+        amplitude: f64,
+        w0: f64,
+        w1: f64,
+        duration: f64,
+        end: f64,
+    },
+    Table {
+        start: f64,
+        t_s: Vec<f64>,
+        w: Vec<f64>,
+    },
     /// Sampled Dryden or von Karman turbulence.
     Turbulence(Box<Shaped>),
 }
@@ -35,15 +54,28 @@ impl GustField {
         let parts = gusts
             .iter()
             .map(|g| match &g.shape {
-                GustShape::OneMinusCosine { amplitude, gradient } => {
-                    Part::OneMinusCosine { start: g.start, amplitude: *amplitude, length_s: 2.0 * gradient / speed }
-                }
-                GustShape::SharpEdged { amplitude, duration } => Part::Step {
+                GustShape::OneMinusCosine {
+                    amplitude,
+                    gradient,
+                } => Part::OneMinusCosine {
+                    start: g.start,
+                    amplitude: *amplitude,
+                    length_s: 2.0 * gradient / speed,
+                },
+                GustShape::SharpEdged {
+                    amplitude,
+                    duration,
+                } => Part::Step {
                     start: g.start,
                     amplitude: *amplitude,
                     end: duration.map_or(f64::INFINITY, |d| g.start + d),
                 },
-                GustShape::Sine { amplitude, frequency, frequency_end, duration } => Part::Sine {
+                GustShape::Sine {
+                    amplitude,
+                    frequency,
+                    frequency_end,
+                    duration,
+                } => Part::Sine {
                     start: g.start,
                     amplitude: *amplitude,
                     w0: *frequency,
@@ -51,11 +83,39 @@ impl GustField {
                     duration: duration.unwrap_or(f64::INFINITY),
                     end: duration.map_or(f64::INFINITY, |d| g.start + d),
                 },
-                GustShape::Table { t_s, w, .. } => Part::Table { start: g.start, t_s: t_s.clone(), w: w.clone() },
-                GustShape::Dryden { sigma, scale_length, seed, duration } | GustShape::VonKarman { sigma, scale_length, seed, duration } => {
-                    let filter = if matches!(g.shape, GustShape::Dryden { .. }) { Filter::Dryden } else { Filter::VonKarman };
+                GustShape::Table { t_s, w, .. } => Part::Table {
+                    start: g.start,
+                    t_s: t_s.clone(),
+                    w: w.clone(),
+                },
+                GustShape::Dryden {
+                    sigma,
+                    scale_length,
+                    seed,
+                    duration,
+                }
+                | GustShape::VonKarman {
+                    sigma,
+                    scale_length,
+                    seed,
+                    duration,
+                } => {
+                    let filter = if matches!(g.shape, GustShape::Dryden { .. }) {
+                        Filter::Dryden
+                    } else {
+                        Filter::VonKarman
+                    };
                     let end = duration.map_or(f64::INFINITY, |d| g.start + d);
-                    Part::Turbulence(Box::new(Shaped::new(filter, *sigma, *scale_length, speed, sample_dt, *seed, g.start, end)))
+                    Part::Turbulence(Box::new(Shaped::new(
+                        filter,
+                        *sigma,
+                        *scale_length,
+                        speed,
+                        sample_dt,
+                        *seed,
+                        g.start,
+                        end,
+                    )))
                 }
             })
             .collect();
@@ -106,7 +166,8 @@ impl GustField {
         for p in &self.parts {
             if let Part::Turbulence(d) = p {
                 let r = d.start / dt;
-                if (d.dt - dt).abs() > 1e-12 * dt || (r - r.round()).abs() > 1e-9 * r.abs().max(1.0) {
+                if (d.dt - dt).abs() > 1e-12 * dt || (r - r.round()).abs() > 1e-9 * r.abs().max(1.0)
+                {
                     return false;
                 }
                 any = true;
@@ -120,9 +181,15 @@ impl GustField {
         let mut b = Vec::new();
         for p in &self.parts {
             match p {
-                Part::OneMinusCosine { start, length_s, .. } => b.extend([*start, start + length_s]),
-                Part::Step { start, end, .. } | Part::Sine { start, end, .. } => b.extend([*start, *end]),
-                Part::Table { start, t_s, .. } => b.extend([start + t_s[0], start + t_s[t_s.len() - 1]]),
+                Part::OneMinusCosine {
+                    start, length_s, ..
+                } => b.extend([*start, start + length_s]),
+                Part::Step { start, end, .. } | Part::Sine { start, end, .. } => {
+                    b.extend([*start, *end])
+                }
+                Part::Table { start, t_s, .. } => {
+                    b.extend([start + t_s[0], start + t_s[t_s.len() - 1]])
+                }
                 Part::Turbulence(d) => b.extend([d.start, d.end]),
             }
         }
@@ -162,7 +229,11 @@ impl Part {
     #[inline]
     fn velocity(&self, t: f64) -> f64 {
         match self {
-            Part::OneMinusCosine { start, amplitude, length_s } => {
+            Part::OneMinusCosine {
+                start,
+                amplitude,
+                length_s,
+            } => {
                 let tau = t - start;
                 if (0.0..*length_s).contains(&tau) {
                     0.5 * amplitude * (1.0 - (2.0 * std::f64::consts::PI * tau / length_s).cos())
@@ -170,13 +241,32 @@ impl Part {
                     0.0
                 }
             }
-            Part::Step { start, amplitude, end } => {
-                if t >= *start && t < *end { *amplitude } else { 0.0 }
+            Part::Step {
+                start,
+                amplitude,
+                end,
+            } => {
+                if t >= *start && t < *end {
+                    *amplitude
+                } else {
+                    0.0
+                }
             }
-            Part::Sine { start, amplitude, w0, w1, duration, end } => {
+            Part::Sine {
+                start,
+                amplitude,
+                w0,
+                w1,
+                duration,
+                end,
+            } => {
                 if t >= *start && t < *end {
                     let tau = t - start;
-                    let chirp = if duration.is_finite() { (w1 - w0) * tau * tau / (2.0 * duration) } else { 0.0 };
+                    let chirp = if duration.is_finite() {
+                        (w1 - w0) * tau * tau / (2.0 * duration)
+                    } else {
+                        0.0
+                    };
                     amplitude * (w0 * tau + chirp).sin()
                 } else {
                     0.0
@@ -230,9 +320,26 @@ impl Filter {
                 let (b1, b2, b3) = (2.9958, 1.9754, 0.1539);
                 let (a1, a2) = (2.7478, 0.3398);
                 let t3 = b3 * t * t * t;
-                let f = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0, -1.0 / t3, -b1 * t / t3, -b2 * t * t / t3]);
+                let f = DMatrix::from_row_slice(
+                    3,
+                    3,
+                    &[
+                        0.0,
+                        1.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                        1.0,
+                        -1.0 / t3,
+                        -b1 * t / t3,
+                        -b2 * t * t / t3,
+                    ],
+                );
                 let g = k / t3;
-                (f, RowDVector::from_row_slice(&[g, g * a1 * t, g * a2 * t * t]))
+                (
+                    f,
+                    RowDVector::from_row_slice(&[g, g * a1 * t, g * a2 * t * t]),
+                )
             }
         }
     }
@@ -244,7 +351,10 @@ impl Filter {
         let one = nalgebra::Complex::new(1.0, 0.0);
         let h = match self {
             Filter::Dryden => (one + s * 3f64.sqrt()) / ((one + s) * (one + s)),
-            Filter::VonKarman => (one + s * 2.7478 + s * s * 0.3398) / (one + s * 2.9958 + s * s * 1.9754 + s * s * s * 0.1539),
+            Filter::VonKarman => {
+                (one + s * 2.7478 + s * s * 0.3398)
+                    / (one + s * 2.9958 + s * s * 1.9754 + s * s * s * 0.1539)
+            }
         };
         sigma * sigma * t * h.norm_sqr() / std::f64::consts::PI
     }
@@ -273,20 +383,47 @@ pub struct Shaped {
 
 impl Shaped {
     #[allow(clippy::too_many_arguments)]
-    pub fn new(filter: Filter, sigma: f64, scale_length: f64, speed: f64, dt: f64, seed: u64, start: f64, end: f64) -> Self {
+    pub fn new(
+        filter: Filter,
+        sigma: f64,
+        scale_length: f64,
+        speed: f64,
+        dt: f64,
+        seed: u64,
+        start: f64,
+        end: f64,
+    ) -> Self {
         let (phi, qd, c, p_inf) = Self::discretize(filter, sigma, scale_length / speed, dt);
         let n = phi.nrows();
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let p_sqrt = sym_sqrt(&p_inf);
         let n0 = DVector::from_fn(n, |_, _| StandardNormal.sample(&mut rng));
         let state = p_sqrt * n0;
-        let mut d = Shaped { start, end, dt, phi, q_sqrt: sym_sqrt(&qd), c, state, next: DVector::zeros(n), noise: DVector::zeros(n), rng, first_index: 0, samples: Vec::new() };
+        let mut d = Shaped {
+            start,
+            end,
+            dt,
+            phi,
+            q_sqrt: sym_sqrt(&qd),
+            c,
+            state,
+            next: DVector::zeros(n),
+            noise: DVector::zeros(n),
+            rng,
+            first_index: 0,
+            samples: Vec::new(),
+        };
         d.samples.push(d.c.dot(&d.state.transpose()));
         d
     }
 
     /// (Phi, Qd, C, P_inf) of the filter sampled at dt; C P_inf C^T is the filter's variance.
-    pub fn discretize(filter: Filter, sigma: f64, t_c: f64, dt: f64) -> (DMatrix<f64>, DMatrix<f64>, RowDVector<f64>, DMatrix<f64>) {
+    pub fn discretize(
+        filter: Filter,
+        sigma: f64,
+        t_c: f64,
+        dt: f64,
+    ) -> (DMatrix<f64>, DMatrix<f64>, RowDVector<f64>, DMatrix<f64>) {
         let (f, c) = filter.realization(sigma, t_c);
         let n = f.nrows();
         // Van Loan: expm([[-F, G G^T], [0, F^T]] dt) = [[., Phi^-1 Qd], [0, Phi^T]], G = e_n.
@@ -316,9 +453,12 @@ impl Shaped {
         let have = self.first_index + self.samples.len();
         let want = ((t_end + self.dt - self.start) / self.dt).floor();
         if want.is_finite() && want > have as f64 {
-            self.samples.reserve((want as usize + 1).saturating_sub(have));
+            self.samples
+                .reserve((want as usize + 1).saturating_sub(have));
         }
-        while self.start + (self.first_index + self.samples.len()) as f64 * self.dt <= t_end + self.dt {
+        while self.start + (self.first_index + self.samples.len()) as f64 * self.dt
+            <= t_end + self.dt
+        {
             for v in self.noise.iter_mut() {
                 *v = StandardNormal.sample(&mut self.rng);
             }
@@ -326,7 +466,12 @@ impl Shaped {
             // where two gemv calls cost more than the arithmetic (and heap vectors, half the
             // time of `exact`). The sums run in gemv's order, so the samples are the same bits.
             let n = self.state.len();
-            let (phi, q, s, z) = (self.phi.as_slice(), self.q_sqrt.as_slice(), self.state.as_slice(), self.noise.as_slice());
+            let (phi, q, s, z) = (
+                self.phi.as_slice(),
+                self.q_sqrt.as_slice(),
+                self.state.as_slice(),
+                self.noise.as_slice(),
+            );
             for (i, out) in self.next.iter_mut().enumerate() {
                 let mut acc = phi[i] * s[0];
                 for j in 1..n {
@@ -367,8 +512,25 @@ impl Shaped {
     }
 
     /// Generates `n` samples from a fresh generator (for tests and tables).
-    pub fn sample_series(filter: Filter, sigma: f64, scale_length: f64, speed: f64, dt: f64, seed: u64, n: usize) -> Vec<f64> {
-        let mut d = Shaped::new(filter, sigma, scale_length, speed, dt, seed, 0.0, f64::INFINITY);
+    pub fn sample_series(
+        filter: Filter,
+        sigma: f64,
+        scale_length: f64,
+        speed: f64,
+        dt: f64,
+        seed: u64,
+        n: usize,
+    ) -> Vec<f64> {
+        let mut d = Shaped::new(
+            filter,
+            sigma,
+            scale_length,
+            speed,
+            dt,
+            seed,
+            0.0,
+            f64::INFINITY,
+        );
         d.extend_to((n as f64 - 1.5) * dt);
         d.samples.truncate(n);
         d.samples
@@ -406,17 +568,33 @@ mod tests {
         assert!(resid.norm() / p.norm() < 1e-9, "{resid}");
         let var = (&c * &p * c.transpose())[0];
         let (lo, hi, n) = (1e-4f64.ln(), 1e5f64.ln(), 200_000);
-        let w: Vec<f64> = (0..n).map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()).collect();
-        let integral: f64 = (1..n).map(|i| 0.5 * (Filter::VonKarman.psd(sigma, t, w[i]) + Filter::VonKarman.psd(sigma, t, w[i - 1])) * (w[i] - w[i - 1])).sum();
+        let w: Vec<f64> = (0..n)
+            .map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())
+            .collect();
+        let integral: f64 = (1..n)
+            .map(|i| {
+                0.5 * (Filter::VonKarman.psd(sigma, t, w[i])
+                    + Filter::VonKarman.psd(sigma, t, w[i - 1]))
+                    * (w[i] - w[i - 1])
+            })
+            .sum();
         assert!((integral / var - 1.0).abs() < 1e-3, "{integral} vs {var}");
-        assert!((var / (sigma * sigma) - 0.9605).abs() < 2e-3, "{}", var / (sigma * sigma));
+        assert!(
+            (var / (sigma * sigma) - 0.9605).abs() < 2e-3,
+            "{}",
+            var / (sigma * sigma)
+        );
         let exact = |w: f64| {
             let y = 1.339 * t * w;
-            sigma * sigma * t / std::f64::consts::PI * (1.0 + 8.0 / 3.0 * y * y) / (1.0 + y * y).powf(11.0 / 6.0)
+            sigma * sigma * t / std::f64::consts::PI * (1.0 + 8.0 / 3.0 * y * y)
+                / (1.0 + y * y).powf(11.0 / 6.0)
         };
         for &tw in &[0.01, 0.1, 0.5, 1.0, 3.0, 10.0] {
             let r = Filter::VonKarman.psd(sigma, t, tw / t) / exact(tw / t);
-            assert!((r - 1.0).abs() < if tw <= 1.0 { 0.01 } else { 0.05 }, "T w = {tw}: ratio {r}");
+            assert!(
+                (r - 1.0).abs() < if tw <= 1.0 { 0.01 } else { 0.05 },
+                "T w = {tw}: ratio {r}"
+            );
         }
     }
 
@@ -430,14 +608,25 @@ mod tests {
         let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len() - 1) as f64;
         assert!((var / (sigma * sigma) - 1.0).abs() < 0.12, "variance {var}");
         let again = Shaped::sample_series(Filter::Dryden, sigma, 1750.0, 1800.0, 0.01, 7, 200_000);
-        assert!(v.iter().zip(&again).all(|(a, b)| a.to_bits() == b.to_bits()), "same seed, same bits");
+        assert!(
+            v.iter()
+                .zip(&again)
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            "same seed, same bits"
+        );
         let other = Shaped::sample_series(Filter::Dryden, sigma, 1750.0, 1800.0, 0.01, 8, 1000);
         assert_ne!(v[..1000], other[..]);
     }
 
     #[test]
     fn val_one_minus_cosine_peaks_at_amplitude_after_h_of_travel() {
-        let g = Gust { start: 1.0, shape: GustShape::OneMinusCosine { amplitude: 20.0, gradient: 300.0 } };
+        let g = Gust {
+            start: 1.0,
+            shape: GustShape::OneMinusCosine {
+                amplitude: 20.0,
+                gradient: 300.0,
+            },
+        };
         let f = GustField::new(&[g], 1500.0, 1e-3);
         assert_eq!(f.velocity(0.999), 0.0);
         assert!((f.velocity(1.0 + 300.0 / 1500.0) - 20.0).abs() < 1e-12);

@@ -32,7 +32,13 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { method: Method::Dopri5, rtol: 1e-9, atol: 1e-12, rk4_step_s: None, chunk_samples: 2048 }
+        Settings {
+            method: Method::Dopri5,
+            rtol: 1e-9,
+            atol: 1e-12,
+            rk4_step_s: None,
+            chunk_samples: 2048,
+        }
     }
 }
 
@@ -69,13 +75,21 @@ impl Dynamics<nalgebra::U6> for StateSpace {
         *dx = self.derivative(x, w_g);
     }
     fn matrices(&self) -> (DMatrix<f64>, DVector<f64>) {
-        (DMatrix::from_column_slice(6, 6, self.a.as_slice()), DVector::from_column_slice(self.g.as_slice()))
+        (
+            DMatrix::from_column_slice(6, 6, self.a.as_slice()),
+            DVector::from_column_slice(self.g.as_slice()),
+        )
     }
 }
 
 impl Dynamics<nalgebra::Dyn> for crate::sim::assembly::LinearSystem {
     #[inline]
-    fn derivative_into(&self, x: &nalgebra::DVector<f64>, w_g: f64, dx: &mut nalgebra::DVector<f64>) {
+    fn derivative_into(
+        &self,
+        x: &nalgebra::DVector<f64>,
+        w_g: f64,
+        dx: &mut nalgebra::DVector<f64>,
+    ) {
         crate::sim::assembly::LinearSystem::derivative_into(self, x, w_g, dx);
     }
     fn matrices(&self) -> (DMatrix<f64>, DVector<f64>) {
@@ -113,7 +127,8 @@ where
 {
     #[inline]
     fn system(&self, tau: f64, x: &OVector<f64, D>, dx: &mut OVector<f64, D>) {
-        self.ss.derivative_into(x, self.input.velocity(self.t_offset + tau), dx);
+        self.ss
+            .derivative_into(x, self.input.velocity(self.t_offset + tau), dx);
     }
 
     /// Called at accepted steps only: stop once the state leaves the amplitude limit, so a
@@ -158,7 +173,12 @@ impl Grid {
     pub fn last_index_at_or_before(&self, t: f64) -> usize {
         let r = t / self.dt;
         let nearest = r.round();
-        (if (r - nearest).abs() <= 1e-9 * nearest.abs().max(1.0) { nearest } else { r.floor() }).max(0.0) as usize
+        (if (r - nearest).abs() <= 1e-9 * nearest.abs().max(1.0) {
+            nearest
+        } else {
+            r.floor()
+        })
+        .max(0.0) as usize
     }
 }
 
@@ -197,8 +217,14 @@ impl Stepping {
     /// One line for reports: `stepping: modal (cond(T) = 1.2e3, largest block 2)`.
     pub fn describe(&self) -> String {
         match self.kind {
-            SteppingKind::Modal => format!("stepping: modal (cond(T) = {:.2e}, largest block {})", self.condition, self.largest_block),
-            SteppingKind::Dense => format!("stepping: dense ({})", self.note.as_deref().unwrap_or("modal form refused")),
+            SteppingKind::Modal => format!(
+                "stepping: modal (cond(T) = {:.2e}, largest block {})",
+                self.condition, self.largest_block
+            ),
+            SteppingKind::Dense => format!(
+                "stepping: dense ({})",
+                self.note.as_deref().unwrap_or("modal form refused")
+            ),
         }
     }
 }
@@ -242,10 +268,23 @@ struct ChunkBuffer {
 
 impl ChunkBuffer {
     fn new(n: usize, width: usize) -> Self {
-        ChunkBuffer { states: DMatrix::zeros(n, width), t_s: Vec::with_capacity(width), w_g: Vec::with_capacity(width), k0: 0, stopped: false }
+        ChunkBuffer {
+            states: DMatrix::zeros(n, width),
+            t_s: Vec::with_capacity(width),
+            w_g: Vec::with_capacity(width),
+            k0: 0,
+            stopped: false,
+        }
     }
 
-    fn push<D: Dim>(&mut self, sink: &mut dyn ChunkSink, k: usize, t: f64, x: &OVector<f64, D>, w: f64) -> Flow
+    fn push<D: Dim>(
+        &mut self,
+        sink: &mut dyn ChunkSink,
+        k: usize,
+        t: f64,
+        x: &OVector<f64, D>,
+        w: f64,
+    ) -> Flow
     where
         DefaultAllocator: Allocator<D>,
     {
@@ -253,10 +292,18 @@ impl ChunkBuffer {
             self.k0 = k;
         }
         let j = self.t_s.len();
-        self.states.column_mut(j).iter_mut().zip(x.iter()).for_each(|(a, b)| *a = *b);
+        self.states
+            .column_mut(j)
+            .iter_mut()
+            .zip(x.iter())
+            .for_each(|(a, b)| *a = *b);
         self.t_s.push(t);
         self.w_g.push(w);
-        if self.t_s.len() == self.states.ncols() { self.flush(sink) } else { Flow::Continue }
+        if self.t_s.len() == self.states.ncols() {
+            self.flush(sink)
+        } else {
+            Flow::Continue
+        }
     }
 
     fn flush(&mut self, sink: &mut dyn ChunkSink) -> Flow {
@@ -265,14 +312,23 @@ impl ChunkBuffer {
         }
         let len = self.t_s.len();
         if len > 0 {
-            let c = StateChunk { k0: self.k0, t_s: &self.t_s, w_g: &self.w_g, states: self.states.columns(0, len) };
+            let c = StateChunk {
+                k0: self.k0,
+                t_s: &self.t_s,
+                w_g: &self.w_g,
+                states: self.states.columns(0, len),
+            };
             if sink.chunk(&c) == Flow::Stop {
                 self.stopped = true;
             }
         }
         self.t_s.clear();
         self.w_g.clear();
-        if self.stopped { Flow::Stop } else { Flow::Continue }
+        if self.stopped {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        }
     }
 
     /// Delivers what is left; `Stop` if the sink stopped at any chunk.
@@ -324,19 +380,30 @@ struct Fixed<const N: usize> {
 impl<const N: usize> Fixed<N> {
     fn new<S: Dynamics<nalgebra::Dyn>>(ss: &S) -> Self {
         let (a, g) = ss.matrices();
-        Fixed { a: nalgebra::SMatrix::from_column_slice(a.as_slice()), g: nalgebra::SVector::from_column_slice(g.as_slice()) }
+        Fixed {
+            a: nalgebra::SMatrix::from_column_slice(a.as_slice()),
+            g: nalgebra::SVector::from_column_slice(g.as_slice()),
+        }
     }
 }
 
 impl<const N: usize> Dynamics<nalgebra::Const<N>> for Fixed<N> {
     /// dx = A x + g w_g, the same gemv then axpy as the dynamic system.
     #[inline]
-    fn derivative_into(&self, x: &nalgebra::SVector<f64, N>, w_g: f64, dx: &mut nalgebra::SVector<f64, N>) {
+    fn derivative_into(
+        &self,
+        x: &nalgebra::SVector<f64, N>,
+        w_g: f64,
+        dx: &mut nalgebra::SVector<f64, N>,
+    ) {
         dx.gemv(1.0, &self.a, x, 0.0);
         dx.axpy(w_g, &self.g, 1.0);
     }
     fn matrices(&self) -> (DMatrix<f64>, DVector<f64>) {
-        (DMatrix::from_column_slice(N, N, self.a.as_slice()), DVector::from_column_slice(self.g.as_slice()))
+        (
+            DMatrix::from_column_slice(N, N, self.a.as_slice()),
+            DVector::from_column_slice(self.g.as_slice()),
+        )
     }
 }
 
@@ -357,8 +424,22 @@ fn run_fixed<const N: usize>(
         s.copy_from_slice(x.as_slice());
         limit(&s)
     };
-    let out = run_buffered(ss, input, nalgebra::SVector::<f64, N>::from_column_slice(x0.as_slice()), grid, settings, &limit_n, sink)?;
-    Ok(Outcome { stats: out.stats, limit_hit: out.limit_hit.map(|(t, x)| (t, DVector::from_column_slice(x.as_slice()))), stepping: out.stepping })
+    let out = run_buffered(
+        ss,
+        input,
+        nalgebra::SVector::<f64, N>::from_column_slice(x0.as_slice()),
+        grid,
+        settings,
+        &limit_n,
+        sink,
+    )?;
+    Ok(Outcome {
+        stats: out.stats,
+        limit_hit: out
+            .limit_hit
+            .map(|(t, x)| (t, DVector::from_column_slice(x.as_slice()))),
+        stepping: out.stepping,
+    })
 }
 
 /// An adaptive or rk4 run whose samples a [`ChunkBuffer`] collects for the sink.
@@ -375,11 +456,21 @@ where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
     OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
 {
-    let width = if sink.stops_early() { 1 } else { settings.chunk_samples.clamp(1, CHUNK_COLUMNS) };
+    let width = if sink.stops_early() {
+        1
+    } else {
+        settings.chunk_samples.clamp(1, CHUNK_COLUMNS)
+    };
     let mut buf = ChunkBuffer::new(x0.len(), width);
-    let out = run(ss, input, x0, grid, settings, limit, &mut |k, t, x, w| buf.push(sink, k, t, x, w))?;
+    let out = run(ss, input, x0, grid, settings, limit, &mut |k, t, x, w| {
+        buf.push(sink, k, t, x, w)
+    })?;
     // A sink that stopped inside the last chunk stopped before any later limit hit.
-    let limit_hit = if buf.finish(sink) == Flow::Stop { None } else { out.limit_hit };
+    let limit_hit = if buf.finish(sink) == Flow::Stop {
+        None
+    } else {
+        out.limit_hit
+    };
     Ok(Outcome { limit_hit, ..out })
 }
 
@@ -405,7 +496,11 @@ where
     }
     let hit = RefCell::new(None);
     let stats = run_inner(ss, input, x0, grid, settings, limit, &hit, sink)?;
-    Ok(Outcome { stats, limit_hit: hit.into_inner(), stepping: None })
+    Ok(Outcome {
+        stats,
+        limit_hit: hit.into_inner(),
+        stepping: None,
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -424,7 +519,11 @@ where
     OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
 {
     let mut stats = WorkStats::default();
-    let breaks: Vec<f64> = input.breakpoints().into_iter().filter(|&b| b > 0.0 && b < grid.time(grid.n)).collect();
+    let breaks: Vec<f64> = input
+        .breakpoints()
+        .into_iter()
+        .filter(|&b| b > 0.0 && b < grid.time(grid.n))
+        .collect();
     input.prepare(grid.time(settings.chunk_samples.min(grid.n)) + grid.dt);
     if limit(&x0) {
         *hit.borrow_mut() = Some((0.0, x0));
@@ -436,14 +535,22 @@ where
     let mut x = x0;
     let mut k = 0usize;
     let mut t = 0.0f64; // current time, possibly off-grid at a breakpoint
-    let mut hint = Hint { h: 0.0, per_interval: false, clean: false };
+    let mut hint = Hint {
+        h: 0.0,
+        per_interval: false,
+        clean: false,
+    };
     let aligned = input.kinks_on_grid(grid.dt);
     while k < grid.n {
         let k_end = (k + settings.chunk_samples.max(1)).min(grid.n);
         let t_chunk_end = grid.time(k_end);
         input.prepare(t_chunk_end + grid.dt);
         // Pieces between breakpoints inside this chunk.
-        let mut stops: Vec<f64> = breaks.iter().copied().filter(|&b| b > t && b < t_chunk_end).collect();
+        let mut stops: Vec<f64> = breaks
+            .iter()
+            .copied()
+            .filter(|&b| b > t && b < t_chunk_end)
+            .collect();
         if !aligned {
             stops.extend(input.kinks_in(t, t_chunk_end));
         }
@@ -454,13 +561,20 @@ where
         stops.push(t_chunk_end);
         for stop in stops {
             // Grid samples in (t, stop]: k+1 ..= k_last.
-            let k_last = if stop == t_chunk_end { k_end } else { grid.last_index_at_or_before(stop) }.min(k_end);
+            let k_last = if stop == t_chunk_end {
+                k_end
+            } else {
+                grid.last_index_at_or_before(stop)
+            }
+            .min(k_end);
             let first_grid = k + 1;
             let on_grid = (t - grid.time(k)).abs() <= 1e-12 * (1.0 + t.abs());
             // Off-grid start (after a breakpoint): step to the next grid point first.
             if !on_grid && first_grid <= k_last {
                 let tg = grid.time(first_grid);
-                let (ys, done) = solve(ss, input, t, tg, 1, &x, settings, limit, hit, &mut hint, &mut stats, false)?;
+                let (ys, done) = solve(
+                    ss, input, t, tg, 1, &x, settings, limit, hit, &mut hint, &mut stats, false,
+                )?;
                 if ys.len() < 2 || done {
                     return Ok(stats);
                 }
@@ -473,7 +587,20 @@ where
             }
             if k_last > k {
                 let n_out = k_last - k;
-                let (ys, done) = solve(ss, input, grid.time(k), grid.time(k_last), n_out, &x, settings, limit, hit, &mut hint, &mut stats, aligned)?;
+                let (ys, done) = solve(
+                    ss,
+                    input,
+                    grid.time(k),
+                    grid.time(k_last),
+                    n_out,
+                    &x,
+                    settings,
+                    limit,
+                    hit,
+                    &mut hint,
+                    &mut stats,
+                    aligned,
+                )?;
                 for (i, y) in ys.iter().enumerate().skip(1) {
                     let kk = k + i;
                     let tk = grid.time(kk);
@@ -496,11 +623,15 @@ where
                 t = grid.time(k);
             }
             // Off-grid end (a breakpoint): integrate to it without output.
-            if stop < grid.time(k_last.max(k)) + 1e-12 || (stop - t).abs() <= 1e-12 * (1.0 + t.abs()) {
+            if stop < grid.time(k_last.max(k)) + 1e-12
+                || (stop - t).abs() <= 1e-12 * (1.0 + t.abs())
+            {
                 continue;
             }
             if stop > t {
-                let (ys, done) = solve(ss, input, t, stop, 1, &x, settings, limit, hit, &mut hint, &mut stats, false)?;
+                let (ys, done) = solve(
+                    ss, input, t, stop, 1, &x, settings, limit, hit, &mut hint, &mut stats, false,
+                )?;
                 if ys.len() < 2 || done {
                     return Ok(stats);
                 }
@@ -546,7 +677,10 @@ where
     OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
 {
     if !kinks_on_grid || n_out == 1 || s.method == Method::Rk4 {
-        return Ok(solve_once(ss, input, t0, t1, n_out, x0, s, limit, hit, hint, stats, None)?.done());
+        return Ok(solve_once(
+            ss, input, t0, t1, n_out, x0, s, limit, hit, hint, stats, None,
+        )?
+        .done());
     }
     let dx = (t1 - t0) / n_out as f64;
     // One run per interval if the last span ended so and ran without a cut (it made no aligned
@@ -557,7 +691,24 @@ where
     while out.len() <= n_out {
         let i0 = out.len() - 1;
         let a = t0 + i0 as f64 * dx;
-        let attempt = if per_interval { None } else { Some(solve_once(ss, input, a, t1, n_out - i0, &out[i0], s, limit, hit, hint, stats, Some(dx))?) };
+        let attempt = if per_interval {
+            None
+        } else {
+            Some(solve_once(
+                ss,
+                input,
+                a,
+                t1,
+                n_out - i0,
+                &out[i0],
+                s,
+                limit,
+                hit,
+                hint,
+                stats,
+                Some(dx),
+            )?)
+        };
         match attempt {
             Some(Attempt::Done((ys, done))) => {
                 out.extend(ys.into_iter().skip(1));
@@ -582,7 +733,10 @@ where
         }
         let a = t0 + i0 as f64 * dx;
         let b = if i0 + 1 == n_out { t1 } else { a + dx };
-        let (ys, done) = solve_once(ss, input, a, b, 1, &out[i0], s, limit, hit, hint, stats, None)?.done();
+        let (ys, done) = solve_once(
+            ss, input, a, b, 1, &out[i0], s, limit, hit, hint, stats, None,
+        )?
+        .done();
         out.extend(ys.into_iter().skip(1));
         if done || out.len() < i0 + 2 {
             return Ok((out, true));
@@ -650,8 +804,21 @@ where
     let window = ((n_out as f64 - 1.0 - 1e-9) * dx, span * (1.0 - 1e-12));
     let misaligned = std::cell::Cell::new(None);
     let align_dt = align.unwrap_or(0.0);
-    let rhs = Rhs { ss, input, t_offset: t0, limit, hit, late_window: window, late: &late, align_dt, misaligned: &misaligned };
-    let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration { t_s: t0, detail: e.to_string() };
+    let rhs = Rhs {
+        ss,
+        input,
+        t_offset: t0,
+        limit,
+        hit,
+        late_window: window,
+        late: &late,
+        align_dt,
+        misaligned: &misaligned,
+    };
+    let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration {
+        t_s: t0,
+        detail: e.to_string(),
+    };
     stats.solver_runs += 1;
     // Keep one state per output time (dense output may repeat the endpoint).
     let mut out: Vec<OVector<f64, D>> = Vec::with_capacity(n_out + 1);
@@ -683,17 +850,33 @@ where
             // a smaller error even at err ~ 0.06, which cuts the alignment; the plain controller
             // keeps h_max unless err > 0.9^5.
             let beta = if align.is_some() { 0.0 } else { 0.04 };
-            let one_run = |rhs: Rhs<'_, D, S>, from: f64, to: f64, dense: bool, y0: OVector<f64, D>, take: &mut dyn FnMut(&[f64], &[OVector<f64, D>])| -> Result<ode_solvers::dop_shared::Stats, NumericError> {
-                let out = if dense { ode_solvers::OutputType::Dense } else { ode_solvers::OutputType::Sparse };
+            let one_run = |rhs: Rhs<'_, D, S>,
+                           from: f64,
+                           to: f64,
+                           dense: bool,
+                           y0: OVector<f64, D>,
+                           take: &mut dyn FnMut(&[f64], &[OVector<f64, D>])|
+             -> Result<ode_solvers::dop_shared::Stats, NumericError> {
+                let out = if dense {
+                    ode_solvers::OutputType::Dense
+                } else {
+                    ode_solvers::OutputType::Sparse
+                };
                 let len = to - from;
                 let (h_max, h0) = (h_max.min(len), h0.min(len));
                 if s.method == Method::Dopri5 {
-                    let mut solver = Dopri5::from_param(rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, beta, 0.2, 10.0, h_max, h0, 1_000_000, 1000, out);
+                    let mut solver = Dopri5::from_param(
+                        rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, beta, 0.2, 10.0, h_max, h0,
+                        1_000_000, 1000, out,
+                    );
                     let st = solver.integrate().map_err(err)?;
                     take(solver.x_out(), solver.y_out());
                     Ok(st)
                 } else {
-                    let mut solver = Dop853::from_param(rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, h_max, h0, 1_000_000, 1000, out);
+                    let mut solver = Dop853::from_param(
+                        rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, h_max, h0,
+                        1_000_000, 1000, out,
+                    );
                     let st = solver.integrate().map_err(err)?;
                     take(solver.x_out(), solver.y_out());
                     Ok(st)
@@ -709,7 +892,9 @@ where
             };
             let mut out_end = None;
             if n_out > 1 {
-                let st1 = one_run(rhs, 0.0, span, true, x0.clone(), &mut |xs, ys| keep(xs, ys, 1))?;
+                let st1 = one_run(rhs, 0.0, span, true, x0.clone(), &mut |xs, ys| {
+                    keep(xs, ys, 1)
+                })?;
                 add(&st1);
                 if misaligned.get().is_some() {
                     return Ok(Attempt::Cut(out));
@@ -726,9 +911,26 @@ where
             } else if out.len() == n_out && !out.last().is_some_and(&limit) {
                 let from = (n_out - 1) as f64 * dx;
                 let (no_late, no_cut) = (std::cell::Cell::new(false), std::cell::Cell::new(None));
-                let tail = Rhs { ss, input, t_offset: t0, limit, hit, late_window: (0.0, 0.0), late: &no_late, align_dt: 0.0, misaligned: &no_cut };
+                let tail = Rhs {
+                    ss,
+                    input,
+                    t_offset: t0,
+                    limit,
+                    hit,
+                    late_window: (0.0, 0.0),
+                    late: &no_late,
+                    align_dt: 0.0,
+                    misaligned: &no_cut,
+                };
                 let mut end = None;
-                let st2 = one_run(tail, from, span, false, out[n_out - 1].clone(), &mut |_, ys| end = ys.last().cloned())?;
+                let st2 = one_run(
+                    tail,
+                    from,
+                    span,
+                    false,
+                    out[n_out - 1].clone(),
+                    &mut |_, ys| end = ys.last().cloned(),
+                )?;
                 add(&st2);
                 out.extend(end);
             }
@@ -736,7 +938,11 @@ where
                 // A one-interval run (between turbulence samples) ends on a truncated step, so
                 // its mean step understates the natural one and would stick there from run to
                 // run: without a rejection, offer the next run twice as much.
-                let probe = if n_out == 1 && rejected == 0 { 2.0 } else { 1.0 };
+                let probe = if n_out == 1 && rejected == 0 {
+                    2.0
+                } else {
+                    1.0
+                };
                 hint.h = probe * span / accepted as f64;
             }
         }

@@ -44,24 +44,56 @@ fn to_faer(a: &DMatrix<f64>) -> Result<Mat<f64>, EigenFailure> {
     Ok(Mat::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)]))
 }
 
-fn decompose(a: &DMatrix<f64>, left: bool, right: bool) -> Result<(Vec<C64>, Option<Mat<f64>>, Option<Mat<f64>>), EigenFailure> {
+fn decompose(
+    a: &DMatrix<f64>,
+    left: bool,
+    right: bool,
+) -> Result<(Vec<C64>, Option<Mat<f64>>, Option<Mat<f64>>), EigenFailure> {
     let n = a.nrows();
     assert_eq!(n, a.ncols(), "square matrix");
     if n == 0 {
-        return Ok((Vec::new(), left.then(|| Mat::zeros(0, 0)), right.then(|| Mat::zeros(0, 0))));
+        return Ok((
+            Vec::new(),
+            left.then(|| Mat::zeros(0, 0)),
+            right.then(|| Mat::zeros(0, 0)),
+        ));
     }
     let fa = to_faer(a)?;
-    let yes = |b: bool| if b { ComputeEigenvectors::Yes } else { ComputeEigenvectors::No };
+    let yes = |b: bool| {
+        if b {
+            ComputeEigenvectors::Yes
+        } else {
+            ComputeEigenvectors::No
+        }
+    };
     let par = Par::Seq;
-    let mut buf = MemBuffer::new(evd::evd_scratch::<f64>(n, yes(left), yes(right), par, Default::default()));
+    let mut buf = MemBuffer::new(evd::evd_scratch::<f64>(
+        n,
+        yes(left),
+        yes(right),
+        par,
+        Default::default(),
+    ));
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut ul = left.then(|| Mat::<f64>::zeros(n, n));
     let mut ur = right.then(|| Mat::<f64>::zeros(n, n));
-    evd::evd_real(fa.as_ref(), s_re.as_mut(), s_im.as_mut(), ul.as_mut().map(|m| m.as_mut()), ur.as_mut().map(|m| m.as_mut()), par, MemStack::new(&mut buf), Default::default())
-        .map_err(|_| EigenFailure::NoConvergence)?;
+    evd::evd_real(
+        fa.as_ref(),
+        s_re.as_mut(),
+        s_im.as_mut(),
+        ul.as_mut().map(|m| m.as_mut()),
+        ur.as_mut().map(|m| m.as_mut()),
+        par,
+        MemStack::new(&mut buf),
+        Default::default(),
+    )
+    .map_err(|_| EigenFailure::NoConvergence)?;
     let values: Vec<C64> = (0..n).map(|i| C64::new(s_re[i], s_im[i])).collect();
-    if values.iter().any(|s| !(s.re.is_finite() && s.im.is_finite())) {
+    if values
+        .iter()
+        .any(|s| !(s.re.is_finite() && s.im.is_finite()))
+    {
         return Err(EigenFailure::NonFinite);
     }
     Ok((values, ul, ur))
@@ -77,7 +109,8 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, EigenFailure> {
         if a.iter().any(|x| !x.is_finite()) {
             return Err(EigenFailure::NonFinite);
         }
-        let schur = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 100_000).ok_or(EigenFailure::NoConvergence)?;
+        let schur = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 100_000)
+            .ok_or(EigenFailure::NoConvergence)?;
         let ev: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
         if ev.iter().any(|e| !(e.re.is_finite() && e.im.is_finite())) {
             return Err(EigenFailure::NonFinite);
@@ -97,7 +130,11 @@ pub fn eigen(a: &DMatrix<f64>, left: bool) -> Result<Eigen, EigenFailure> {
             return Err(EigenFailure::NonFinite);
         }
     }
-    Ok(Eigen { values, right, left })
+    Ok(Eigen {
+        values,
+        right,
+        left,
+    })
 }
 
 /// LAPACK's real storage of eigenvectors (a pair's columns j, j+1 = re, im of v_j) as complex
@@ -151,7 +188,13 @@ mod tests {
     #[test]
     fn val_eigen_pairs_satisfy_the_definition() {
         // A rotation-scaling block, a real root and a coupling: A v = s v, u^H A = s u^H.
-        let a = DMatrix::from_row_slice(4, 4, &[-0.1, 2.0, 0.3, 0.0, -2.0, -0.1, 0.0, 0.5, 0.0, 0.0, -3.0, 1.0, 0.2, 0.0, 0.0, -0.7]);
+        let a = DMatrix::from_row_slice(
+            4,
+            4,
+            &[
+                -0.1, 2.0, 0.3, 0.0, -2.0, -0.1, 0.0, 0.5, 0.0, 0.0, -3.0, 1.0, 0.2, 0.0, 0.0, -0.7,
+            ],
+        );
         let e = eigen(&a, true).unwrap();
         let ac = a.map(|x| C64::new(x, 0.0));
         let left = e.left.as_ref().unwrap();

@@ -11,7 +11,11 @@ use flexfly::stability::{self, SearchOptions};
 use flexfly::viz::{self, RerunSink};
 
 #[derive(Parser)]
-#[command(name = "flexfly", version, about = "Time-domain flight simulation of a flexible forward-swept-wing aircraft (body-freedom flutter, aeroelastic divergence)")]
+#[command(
+    name = "flexfly",
+    version,
+    about = "Time-domain flight simulation of a flexible forward-swept-wing aircraft (body-freedom flutter, aeroelastic divergence)"
+)]
 struct Cli {
     /// Override a scenario value before validation, e.g. --set aircraft.wing_position=0.33 (repeatable)
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE", global = true)]
@@ -72,7 +76,9 @@ struct SweepOutputs {
 impl SweepOutputs {
     /// Refuses a bad figure name before any work.
     fn check(&self) -> Result<(), Error> {
-        self.plot.as_deref().map_or(Ok(()), flexfly::plot::check_path)
+        self.plot
+            .as_deref()
+            .map_or(Ok(()), flexfly::plot::check_path)
     }
 
     /// Writes the CSV and the figure, if asked for.
@@ -481,8 +487,17 @@ const MAX_SWEEP_POINTS: usize = 10_000_000;
 /// A speed range --from/--to (ratios of the reference speed) with --steps intervals: finite,
 /// 0 < from < to <= 1000, 1 <= steps <= 1e6.
 fn check_range(flags: &str, from: f64, to: f64, steps: usize) -> Result<(), Error> {
-    if !(from.is_finite() && to.is_finite() && from > 0.0 && to > from && to <= flexfly::scenario::MAX_SPEED_RATIO && (1..=MAX_STEPS).contains(&steps)) {
-        return Err(Error::Usage(format!("{flags}: expected 0 < from < to <= {} and 1 <= steps <= {MAX_STEPS}, found {from} .. {to}, {steps}", flexfly::scenario::MAX_SPEED_RATIO)));
+    if !(from.is_finite()
+        && to.is_finite()
+        && from > 0.0
+        && to > from
+        && to <= flexfly::scenario::MAX_SPEED_RATIO
+        && (1..=MAX_STEPS).contains(&steps))
+    {
+        return Err(Error::Usage(format!(
+            "{flags}: expected 0 < from < to <= {} and 1 <= steps <= {MAX_STEPS}, found {from} .. {to}, {steps}",
+            flexfly::scenario::MAX_SPEED_RATIO
+        )));
     }
     Ok(())
 }
@@ -490,7 +505,9 @@ fn check_range(flags: &str, from: f64, to: f64, steps: usize) -> Result<(), Erro
 /// A finite number for flag `flag` within `lo ..= hi`.
 fn check_number(flag: &str, x: f64, lo: f64, hi: f64) -> Result<(), Error> {
     if !(x.is_finite() && x >= lo && x <= hi) {
-        return Err(Error::Usage(format!("{flag}: expected a number from {lo} to {hi}, found {x}")));
+        return Err(Error::Usage(format!(
+            "{flag}: expected a number from {lo} to {hi}, found {x}"
+        )));
     }
     Ok(())
 }
@@ -521,7 +538,11 @@ fn out(text: &str) -> anyhow::Result<()> {
     match res {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
-        Err(e) => Err(Error::Io { context: "cannot write to stdout".into(), source: e }.into()),
+        Err(e) => Err(Error::Io {
+            context: "cannot write to stdout".into(),
+            source: e,
+        }
+        .into()),
     }
 }
 
@@ -532,7 +553,9 @@ fn print_json(v: &serde_json::Value) -> anyhow::Result<()> {
 /// JSON to `out` (written atomically) or stdout.
 fn emit_json(v: &serde_json::Value, out: Option<&PathBuf>) -> anyhow::Result<()> {
     match out {
-        Some(p) => Ok(report::write_atomic(p, |w| writeln!(w, "{}", serde_json::to_string_pretty(v)?))?),
+        Some(p) => Ok(report::write_atomic(p, |w| {
+            writeln!(w, "{}", serde_json::to_string_pretty(v)?)
+        })?),
         None => print_json(v),
     }
 }
@@ -550,7 +573,12 @@ fn progress_bar(total: u64, quiet: bool, what: &str) -> Option<indicatif::Progre
 fn sim_progress_bar(quiet: bool) -> Option<indicatif::ProgressBar> {
     (!quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
         let b = indicatif::ProgressBar::new(1000);
-        b.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% simulated, eta {eta}").unwrap());
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:40}] {percent}% simulated, eta {eta}",
+            )
+            .unwrap(),
+        );
         b
     })
 }
@@ -558,8 +586,12 @@ fn sim_progress_bar(quiet: bool) -> Option<indicatif::ProgressBar> {
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     let dash = |p: &Option<PathBuf>| p.as_deref().is_some_and(report::is_stdout);
     let stdout_taken = match &cli.command {
-        Command::Modes { rerun, .. } | Command::Validate { rerun, .. } | Command::Identify { rerun, .. } => rerun.sink() == Some(RerunSink::Stdout),
-        Command::Locus { rerun, csv, .. } | Command::Simulate { rerun, csv, .. } => rerun.sink() == Some(RerunSink::Stdout) || dash(csv),
+        Command::Modes { rerun, .. }
+        | Command::Validate { rerun, .. }
+        | Command::Identify { rerun, .. } => rerun.sink() == Some(RerunSink::Stdout),
+        Command::Locus { rerun, csv, .. } | Command::Simulate { rerun, csv, .. } => {
+            rerun.sink() == Some(RerunSink::Stdout) || dash(csv)
+        }
         Command::Sweep { outputs, .. } | Command::Merge { outputs, .. } => dash(&outputs.csv),
         _ => false,
     };
@@ -567,15 +599,32 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         && rerun.sink() == Some(RerunSink::Stdout)
         && dash(csv)
     {
-        return Err(Error::Usage("--stdout and --csv -: only one output can go to stdout".into()).into());
+        return Err(
+            Error::Usage("--stdout and --csv -: only one output can go to stdout".into()).into(),
+        );
     }
     // `--stdout` (or `--csv -`) carries that output only: the text goes to stderr.
     TEXT_TO_STDERR.store(stdout_taken, std::sync::atomic::Ordering::Relaxed);
     match cli.command {
-        Command::Modes { scenario, speed_ratio, speed, json, animate, plot, mode, exaggerate, rerun } => {
+        Command::Modes {
+            scenario,
+            speed_ratio,
+            speed,
+            json,
+            animate,
+            plot,
+            mode,
+            exaggerate,
+            rerun,
+        } => {
             check_number("--exaggerate", exaggerate, 0.0, 1e6)?;
             if let Some(r) = speed_ratio {
-                check_number("--speed-ratio", r, f64::MIN_POSITIVE, flexfly::scenario::MAX_SPEED_RATIO)?;
+                check_number(
+                    "--speed-ratio",
+                    r,
+                    f64::MIN_POSITIVE,
+                    flexfly::scenario::MAX_SPEED_RATIO,
+                )?;
             }
             if let Some(v) = speed {
                 check_number("--speed", v, f64::MIN_POSITIVE, f64::MAX)?;
@@ -585,24 +634,42 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 flexfly::plot::check_path(p)?;
             }
             if let Some(m) = sc.model_file() {
-                let v = match (speed, speed_ratio, m.reference_speed) {
-                    (Some(v), _, _) => v,
-                    (None, Some(r), Some(vr)) => r * vr,
-                    (None, Some(_), None) => return Err(Error::Usage("--speed-ratio: the model file has no reference_speed; give --speed".into()).into()),
-                    (None, None, _) => flexfly::sim::general::speed_of(m, sc.flight.speed),
-                };
+                let v =
+                    match (speed, speed_ratio, m.reference_speed) {
+                        (Some(v), _, _) => v,
+                        (None, Some(r), Some(vr)) => r * vr,
+                        (None, Some(_), None) => return Err(Error::Usage(
+                            "--speed-ratio: the model file has no reference_speed; give --speed"
+                                .into(),
+                        )
+                        .into()),
+                        (None, None, _) => flexfly::sim::general::speed_of(m, sc.flight.speed),
+                    };
                 if !(v.is_finite() && v > 0.0) {
-                    return Err(Error::Usage(format!("--speed/--speed-ratio: expected a positive speed, found {v}")).into());
+                    return Err(Error::Usage(format!(
+                        "--speed/--speed-ratio: expected a positive speed, found {v}"
+                    ))
+                    .into());
                 }
-                let roots = flexfly::analysis::general::labelled_roots(m.as_ref(), sc.flight.density, v)?;
+                let roots =
+                    flexfly::analysis::general::labelled_roots(m.as_ref(), sc.flight.density, v)?;
                 let labels = viz::oscillatory_labels(&roots);
                 let pick = |flag: &str, name: &str| -> Result<String, Error> {
-                    if labels.iter().any(|l| l == name) { Ok(name.to_string()) } else { Err(Error::Usage(format!("{flag}: expected the label of an oscillatory root ({}), found `{name}`", labels.join(", ")))) }
+                    if labels.iter().any(|l| l == name) {
+                        Ok(name.to_string())
+                    } else {
+                        Err(Error::Usage(format!(
+                            "{flag}: expected the label of an oscillatory root ({}), found `{name}`",
+                            labels.join(", ")
+                        )))
+                    }
                 };
                 // --animate without a name, and --plot without --mode: the least damped mode.
                 let least_damped = roots
                     .iter()
-                    .filter(|r| r.kind == flexfly::analysis::general::RootKind::Mode && r.lambda.im > 0.0)
+                    .filter(|r| {
+                        r.kind == flexfly::analysis::general::RootKind::Mode && r.lambda.im > 0.0
+                    })
                     .max_by(|a, b| a.lambda.re.total_cmp(&b.lambda.re))
                     .map(|r| r.label.clone());
                 let animate = match animate.as_deref() {
@@ -614,17 +681,41 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if let Some(path) = &plot {
                     let label = match mode.as_deref() {
                         Some(name) => pick("--mode", name)?,
-                        None => least_damped.clone().ok_or_else(|| Error::Usage("--plot: no oscillatory root at this speed".into()))?,
+                        None => least_damped.clone().ok_or_else(|| {
+                            Error::Usage("--plot: no oscillatory root at this speed".into())
+                        })?,
                     };
-                    let root = roots.iter().filter(|r| r.label == label && r.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im)).ok_or_else(|| Error::Usage(format!("--mode: no `{label}` root")))?;
-                    let title = format!("{label} mode at V = {v:.4} {}: s = {:+.4} {:+.3}i 1/s", m.units.speed(), root.lambda.re, root.lambda.im);
+                    let root = roots
+                        .iter()
+                        .filter(|r| r.label == label && r.lambda.im > 0.0)
+                        .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+                        .ok_or_else(|| Error::Usage(format!("--mode: no `{label}` root")))?;
+                    let title = format!(
+                        "{label} mode at V = {v:.4} {}: s = {:+.4} {:+.3}i 1/s",
+                        m.units.speed(),
+                        root.lambda.re,
+                        root.lambda.im
+                    );
                     flexfly::plot::mode_shape_general(&m.dofs, root, &title, path)?;
                 }
                 if let Some(sink) = rerun.sink() {
-                    viz::record_modes_general(&sink, &sc, m, &roots, &text, animate.as_deref(), exaggerate)?;
+                    viz::record_modes_general(
+                        &sink,
+                        &sc,
+                        m,
+                        &roots,
+                        &text,
+                        animate.as_deref(),
+                        exaggerate,
+                    )?;
                 }
                 if json {
-                    print_json(&report::general::modes_json(m.as_ref(), v, sc.flight.density, &roots))?;
+                    print_json(&report::general::modes_json(
+                        m.as_ref(),
+                        v,
+                        sc.flight.density,
+                        &roots,
+                    ))?;
                 } else {
                     out(&text)?;
                 }
@@ -632,20 +723,40 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             let mode = mode
                 .as_deref()
-                .map(|m| flexfly::eigen::Label::mode_from_name(m).ok_or_else(|| Error::Usage(format!("--mode: expected `pitch` or `bending`, found `{m}`"))))
+                .map(|m| {
+                    flexfly::eigen::Label::mode_from_name(m).ok_or_else(|| {
+                        Error::Usage(format!(
+                            "--mode: expected `pitch` or `bending`, found `{m}`"
+                        ))
+                    })
+                })
                 .transpose()?;
             let model = flexfly::model::Model::from_scenario(&sc);
-            let v = speed.or(speed_ratio.map(|r| r * model.v_dc)).unwrap_or_else(|| model.speed_of(&sc.flight));
+            let v = speed
+                .or(speed_ratio.map(|r| r * model.v_dc))
+                .unwrap_or_else(|| model.speed_of(&sc.flight));
             if v / model.v_dc > flexfly::scenario::MAX_SPEED_RATIO {
-                return Err(Error::Usage(format!("--speed: expected at most {} V_DC = {:.1}, found {v}", flexfly::scenario::MAX_SPEED_RATIO, flexfly::scenario::MAX_SPEED_RATIO * model.v_dc)).into());
+                return Err(Error::Usage(format!(
+                    "--speed: expected at most {} V_DC = {:.1}, found {v}",
+                    flexfly::scenario::MAX_SPEED_RATIO,
+                    flexfly::scenario::MAX_SPEED_RATIO * model.v_dc
+                ))
+                .into());
             }
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::Usage(format!("--speed/--speed-ratio: expected a positive speed, found {v}")).into());
+                return Err(Error::Usage(format!(
+                    "--speed/--speed-ratio: expected a positive speed, found {v}"
+                ))
+                .into());
             }
             let res = report::modes(&model, v / model.v_dc)?;
             if let Some(p) = &plot {
                 let label = mode.unwrap_or_else(|| {
-                    res.roots.iter().filter(|r| r.shape.is_some() && r.lambda.im > 0.0).max_by(|a, b| a.lambda.re.total_cmp(&b.lambda.re)).map_or(flexfly::eigen::Label::Pitch, |r| r.label)
+                    res.roots
+                        .iter()
+                        .filter(|r| r.shape.is_some() && r.lambda.im > 0.0)
+                        .max_by(|a, b| a.lambda.re.total_cmp(&b.lambda.re))
+                        .map_or(flexfly::eigen::Label::Pitch, |r| r.label)
                 });
                 flexfly::plot::mode_shape(&res, label, sc.units, p)?;
             }
@@ -658,15 +769,37 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&res.to_text(&model, sc.units))?;
             }
         }
-        Command::Stability { scenario, from, to, steps: steps_flag, method, json } => {
+        Command::Stability {
+            scenario,
+            from,
+            to,
+            steps: steps_flag,
+            method,
+            json,
+        } => {
             let sc = load(&scenario, &cli.set)?;
             let steps = steps_flag.unwrap_or(flexfly::analysis::general::DEFAULT_STEPS);
             check_range("--from/--to/--steps", from, to, steps)?;
             if method == StabilityMethod::Pk {
                 let model = paper_model(&sc).ok_or_else(|| Error::Usage("--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file has no Theodorsen function".into()))?;
                 let unsteady = sc.aero.is_unsteady();
-                let c_of_k = |k: f64| if unsteady { flexfly::aero::theodorsen(k) } else { flexfly::aero::C64::new(1.0, 0.0) };
-                let p = flexfly::analysis::pk::flutter(&model, &c_of_k, &flexfly::analysis::pk::PkOptions { from_ratio: from, to_ratio: to, steps, ..Default::default() })?;
+                let c_of_k = |k: f64| {
+                    if unsteady {
+                        flexfly::aero::theodorsen(k)
+                    } else {
+                        flexfly::aero::C64::new(1.0, 0.0)
+                    }
+                };
+                let p = flexfly::analysis::pk::flutter(
+                    &model,
+                    &c_of_k,
+                    &flexfly::analysis::pk::PkOptions {
+                        from_ratio: from,
+                        to_ratio: to,
+                        steps,
+                        ..Default::default()
+                    },
+                )?;
                 if json {
                     print_json(&serde_json::to_value(&p)?)?;
                 } else {
@@ -677,8 +810,19 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if let Some(m) = sc.model_file() {
                 let (v0, v1) = speed_range(m.as_ref(), from, to);
                 let st = match steps_flag {
-                    Some(steps) => flexfly::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, steps)?,
-                    None => flexfly::analysis::general::stability_default(m.as_ref(), sc.flight.density, v0, v1)?,
+                    Some(steps) => flexfly::analysis::general::stability(
+                        m.as_ref(),
+                        sc.flight.density,
+                        v0,
+                        v1,
+                        steps,
+                    )?,
+                    None => flexfly::analysis::general::stability_default(
+                        m.as_ref(),
+                        sc.flight.density,
+                        v0,
+                        v1,
+                    )?,
                 };
                 if json {
                     print_json(&serde_json::to_value(&st)?)?;
@@ -688,20 +832,43 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::SUCCESS);
             }
             let model = flexfly::model::Model::from_scenario(&sc);
-            let st = stability::analyze(&model, &SearchOptions { from_ratio: from, to_ratio: to, steps, ..SearchOptions::default() })?;
+            let st = stability::analyze(
+                &model,
+                &SearchOptions {
+                    from_ratio: from,
+                    to_ratio: to,
+                    steps,
+                    ..SearchOptions::default()
+                },
+            )?;
             if json {
                 print_json(&report::stability_json(&st, sc.units))?;
             } else {
                 out(&report::stability_text(&st, sc.units))?;
             }
         }
-        Command::Compare { scenario, from, to, steps, plot, sweep: Some(key), sweep_from, sweep_to, sweep_steps, quiet, json } => {
+        Command::Compare {
+            scenario,
+            from,
+            to,
+            steps,
+            plot,
+            sweep: Some(key),
+            sweep_from,
+            sweep_to,
+            sweep_steps,
+            quiet,
+            json,
+        } => {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
             check_range("--from/--to/--steps", from, to, steps)?;
             let (Some(a), Some(b)) = (sweep_from, sweep_to) else {
-                return Err(Error::Usage("--sweep: give the range with --sweep-from and --sweep-to".into()).into());
+                return Err(Error::Usage(
+                    "--sweep: give the range with --sweep-from and --sweep-to".into(),
+                )
+                .into());
             };
             check_range("--sweep-from/--sweep-to/--sweep-steps", a, b, sweep_steps)?;
             if sweep_steps < 2 || steps < 2 || sweep_steps > MAX_STEPS {
@@ -712,9 +879,19 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Err(Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()).into());
             }
             let spec = flexfly::sweep::SweepSpec {
-                axis: flexfly::sweep::Axis { key, from: a, to: b, steps: sweep_steps },
+                axis: flexfly::sweep::Axis {
+                    key,
+                    from: a,
+                    to: b,
+                    steps: sweep_steps,
+                },
                 axis2: None,
-                search: SearchOptions { from_ratio: from, to_ratio: to, steps, ..SearchOptions::default() },
+                search: SearchOptions {
+                    from_ratio: from,
+                    to_ratio: to,
+                    steps,
+                    ..SearchOptions::default()
+                },
             };
             let bar = progress_bar(spec.len() as u64, quiet, "points");
             let tick = || {
@@ -722,7 +899,8 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     b.inc(1);
                 }
             };
-            let r = flexfly::sweep::run_compare(&template, &spec, flexfly::sweep::Shard::WHOLE, &tick)?;
+            let r =
+                flexfly::sweep::run_compare(&template, &spec, flexfly::sweep::Shard::WHOLE, &tick)?;
             if let Some(b) = bar {
                 b.finish_and_clear();
             }
@@ -738,7 +916,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                         Err(e) => serde_json::json!({ "value": p.value, "error": e }),
                     })
                     .collect();
-                print_json(&serde_json::json!({ "scenario": r.scenario, "key": r.spec.axis.key, "points": points }))?;
+                print_json(
+                    &serde_json::json!({ "scenario": r.scenario, "key": r.spec.axis.key, "points": points }),
+                )?;
             } else {
                 out(&report::comparison_sweep_text(&r))?;
             }
@@ -748,23 +928,66 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Compare { scenario, from, to, steps, plot, json, .. } => {
+        Command::Compare {
+            scenario,
+            from,
+            to,
+            steps,
+            plot,
+            json,
+            ..
+        } => {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
             let sc = load(&scenario, &cli.set)?;
             check_range("--from/--to/--steps", from, to, steps)?;
             if steps < 2 {
-                return Err(Error::Usage(format!("--steps: expected at least 2 grid intervals, found {steps}")).into());
+                return Err(Error::Usage(format!(
+                    "--steps: expected at least 2 grid intervals, found {steps}"
+                ))
+                .into());
             }
             let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
-            let c = flexfly::analysis::compare::compare(&model, &sc.aero, sc.wagner_fit.as_ref(), from, to, steps)?;
+            let c = flexfly::analysis::compare::compare(
+                &model,
+                &sc.aero,
+                sc.wagner_fit.as_ref(),
+                from,
+                to,
+                steps,
+            )?;
             if let Some(path) = &plot {
                 let qs = report::locus(&model, from, to.min(1.5), 280)?;
-                let theory = if sc.aero.is_unsteady() { sc.aero.clone() } else { flexfly::aero::Theory::Unsteady { wagner: flexfly::aero::JONES_WAGNER.to_vec(), kussner: flexfly::aero::KUSSNER.to_vec() } };
-                let mm = flexfly::model::paper::to_matrix_model_with(&model, sc.units, &sc.name, &theory);
-                let us = flexfly::analysis::general::locus(&mm, sc.flight.density, from * model.v_dc, to.min(1.5) * model.v_dc, 280)?;
-                flexfly::plot::compare_locus(&qs, &us, &c, &format!("{}: quasi-steady vs unsteady, V/V_DC = {from} .. {}", sc.name, to.min(1.5)), path)?;
+                let theory = if sc.aero.is_unsteady() {
+                    sc.aero.clone()
+                } else {
+                    flexfly::aero::Theory::Unsteady {
+                        wagner: flexfly::aero::JONES_WAGNER.to_vec(),
+                        kussner: flexfly::aero::KUSSNER.to_vec(),
+                    }
+                };
+                let mm = flexfly::model::paper::to_matrix_model_with(
+                    &model, sc.units, &sc.name, &theory,
+                );
+                let us = flexfly::analysis::general::locus(
+                    &mm,
+                    sc.flight.density,
+                    from * model.v_dc,
+                    to.min(1.5) * model.v_dc,
+                    280,
+                )?;
+                flexfly::plot::compare_locus(
+                    &qs,
+                    &us,
+                    &c,
+                    &format!(
+                        "{}: quasi-steady vs unsteady, V/V_DC = {from} .. {}",
+                        sc.name,
+                        to.min(1.5)
+                    ),
+                    path,
+                )?;
             }
             if json {
                 print_json(&serde_json::to_value(&c)?)?;
@@ -772,7 +995,16 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&report::comparison_text(&sc.name, &c, sc.units))?;
             }
         }
-        Command::Locus { scenario, from, to, steps, csv, plot, json, rerun } => {
+        Command::Locus {
+            scenario,
+            from,
+            to,
+            steps,
+            csv,
+            plot,
+            json,
+            rerun,
+        } => {
             let sc = load(&scenario, &cli.set)?;
             check_range("--from/--to/--steps", from, to, steps)?;
             if let Some(p) = &plot {
@@ -780,13 +1012,34 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             if let Some(m) = sc.model_file() {
                 let (v0, v1) = speed_range(m.as_ref(), from, to);
-                let pts = flexfly::analysis::general::locus(m.as_ref(), sc.flight.density, v0, v1, steps)?;
+                let pts = flexfly::analysis::general::locus(
+                    m.as_ref(),
+                    sc.flight.density,
+                    v0,
+                    v1,
+                    steps,
+                )?;
                 if let Some(path) = &csv {
                     report::general::locus_csv(m.as_ref(), &pts, path)?;
                 }
                 if let Some(path) = &plot {
-                    let st = flexfly::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, 600)?;
-                    flexfly::plot::locus_general(&pts, Some(&st), &format!("{}: root locus, V = {v0:.4} .. {v1:.4} {}", sc.name, m.units.speed()), path)?;
+                    let st = flexfly::analysis::general::stability(
+                        m.as_ref(),
+                        sc.flight.density,
+                        v0,
+                        v1,
+                        600,
+                    )?;
+                    flexfly::plot::locus_general(
+                        &pts,
+                        Some(&st),
+                        &format!(
+                            "{}: root locus, V = {v0:.4} .. {v1:.4} {}",
+                            sc.name,
+                            m.units.speed()
+                        ),
+                        path,
+                    )?;
                 }
                 if let Some(sink) = rerun.sink() {
                     viz::record_locus_general(&sink, &sc, m.as_ref(), &pts)?;
@@ -794,7 +1047,12 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if json {
                     print_json(&report::general::locus_json(m.as_ref(), &pts))?;
                 } else if let Some(p) = &csv {
-                    out(&format!("{}: {} speeds from {v0} to {v1} written to {}\n", sc.name, pts.len(), p.display()))?;
+                    out(&format!(
+                        "{}: {} speeds from {v0} to {v1} written to {}\n",
+                        sc.name,
+                        pts.len(),
+                        p.display()
+                    ))?;
                 } else {
                     out(&report::general::locus_text(m.as_ref(), &pts))?;
                 }
@@ -806,8 +1064,20 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 report::locus_csv(&pts, path)?;
             }
             if let Some(p) = &plot {
-                let st = stability::analyze(&model, &SearchOptions { from_ratio: from, to_ratio: to, ..SearchOptions::default() })?;
-                flexfly::plot::locus(&pts, Some(&st), &format!("{}: root locus, V/V_DC = {from} .. {to}", sc.name), p)?;
+                let st = stability::analyze(
+                    &model,
+                    &SearchOptions {
+                        from_ratio: from,
+                        to_ratio: to,
+                        ..SearchOptions::default()
+                    },
+                )?;
+                flexfly::plot::locus(
+                    &pts,
+                    Some(&st),
+                    &format!("{}: root locus, V/V_DC = {from} .. {to}", sc.name),
+                    p,
+                )?;
             }
             if let Some(sink) = rerun.sink() {
                 viz::record_locus(&sink, &sc, &pts)?;
@@ -816,19 +1086,43 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 print_json(&report::locus_json(&pts, &model))?;
             } else if let Some(p) = &csv {
                 // The CSV holds the locus; the terminal gets a line, not thousands of rows.
-                out(&format!("{}: {} speeds from {from} to {to} V/V_DC written to {}\n", sc.name, pts.len(), p.display()))?;
+                out(&format!(
+                    "{}: {} speeds from {from} to {to} V/V_DC written to {}\n",
+                    sc.name,
+                    pts.len(),
+                    p.display()
+                ))?;
             } else {
                 out(&report::locus_text(&pts))?;
             }
         }
-        Command::Validate { scenario, tolerance, window, margin, flutter_search, json, rerun } => {
+        Command::Validate {
+            scenario,
+            tolerance,
+            window,
+            margin,
+            flutter_search,
+            json,
+            rerun,
+        } => {
             let sc = load(&scenario, &cli.set)?;
             check_number("--tolerance", tolerance, f64::MIN_POSITIVE, 1.0)?;
             check_number("--window", window, 1e-3, 1e4)?;
             check_number("--margin", margin, 0.0, 1e12)?;
-            let opts = flexfly::validate::ValidateOptions { tolerance, window_s: window, margin, ..Default::default() };
+            let opts = flexfly::validate::ValidateOptions {
+                tolerance,
+                window_s: window,
+                margin,
+                ..Default::default()
+            };
             let v = flexfly::validate::validate(&sc, &opts)?;
-            let fs = if flutter_search { Some(flexfly::validate::flutter_search(&sc, 0.1, 2.0, 38, 1e-4, &opts)?) } else { None };
+            let fs = if flutter_search {
+                Some(flexfly::validate::flutter_search(
+                    &sc, 0.1, 2.0, 38, 1e-4, &opts,
+                )?)
+            } else {
+                None
+            };
             if let Some(sink) = rerun.sink() {
                 viz::record_validation(&sink, &sc, &v, &report::validation_text(&v, fs.as_ref()))?;
             }
@@ -841,19 +1135,47 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             } else {
                 out(&report::validation_text(&v, fs.as_ref()))?;
             }
-            let fs_ok = fs.as_ref().is_none_or(|f| f.rel_difference.is_none_or(|d| d <= 1e-3) && f.time_domain.is_some() == f.eigen.is_some());
+            let fs_ok = fs.as_ref().is_none_or(|f| {
+                f.rel_difference.is_none_or(|d| d <= 1e-3)
+                    && f.time_domain.is_some() == f.eigen.is_some()
+            });
             if !(v.pass && fs_ok) {
                 return Ok(ExitCode::from(1));
             }
         }
         Command::Sweep {
-            scenario, param, from, to, steps, param2, from2, to2, steps2, speed_from, speed_to, speed_steps, shard, outputs, json, quiet,
+            scenario,
+            param,
+            from,
+            to,
+            steps,
+            param2,
+            from2,
+            to2,
+            steps2,
+            speed_from,
+            speed_to,
+            speed_steps,
+            shard,
+            outputs,
+            json,
+            quiet,
         } => {
-            check_range("--speed-from/--speed-to/--speed-steps", speed_from, speed_to, speed_steps)?;
+            check_range(
+                "--speed-from/--speed-to/--speed-steps",
+                speed_from,
+                speed_to,
+                speed_steps,
+            )?;
             if speed_steps < 2 {
-                return Err(Error::Usage(format!("--speed-steps: expected at least 2 grid intervals, found {speed_steps}")).into());
+                return Err(Error::Usage(format!(
+                    "--speed-steps: expected at least 2 grid intervals, found {speed_steps}"
+                ))
+                .into());
             }
-            let points = steps.checked_mul(if param2.is_some() { steps2 } else { 1 }).filter(|&p| p <= MAX_SWEEP_POINTS && steps <= MAX_STEPS && steps2 <= MAX_STEPS);
+            let points = steps
+                .checked_mul(if param2.is_some() { steps2 } else { 1 })
+                .filter(|&p| p <= MAX_SWEEP_POINTS && steps <= MAX_STEPS && steps2 <= MAX_STEPS);
             if points.is_none() {
                 return Err(Error::Usage(format!("--steps/--steps2: expected at most {MAX_STEPS} per axis and {MAX_SWEEP_POINTS} points in all, found {steps} x {}", if param2.is_some() { steps2 } else { 1 })).into());
             }
@@ -862,11 +1184,30 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let file_model = template.instantiate(&[])?.model_file().is_some();
             outputs.check_model(file_model, param2.is_some())?;
             let spec = flexfly::sweep::SweepSpec {
-                axis: flexfly::sweep::Axis { key: param, from, to, steps },
-                axis2: param2.map(|key| flexfly::sweep::Axis { key, from: from2.unwrap_or(0.0), to: to2.unwrap_or(0.0), steps: steps2 }),
-                search: SearchOptions { from_ratio: speed_from, to_ratio: speed_to, steps: speed_steps, ..SearchOptions::default() },
+                axis: flexfly::sweep::Axis {
+                    key: param,
+                    from,
+                    to,
+                    steps,
+                },
+                axis2: param2.map(|key| flexfly::sweep::Axis {
+                    key,
+                    from: from2.unwrap_or(0.0),
+                    to: to2.unwrap_or(0.0),
+                    steps: steps2,
+                }),
+                search: SearchOptions {
+                    from_ratio: speed_from,
+                    to_ratio: speed_to,
+                    steps: speed_steps,
+                    ..SearchOptions::default()
+                },
             };
-            let shard = shard.as_deref().map(flexfly::sweep::Shard::parse).transpose()?.unwrap_or(flexfly::sweep::Shard::WHOLE);
+            let shard = shard
+                .as_deref()
+                .map(flexfly::sweep::Shard::parse)
+                .transpose()?
+                .unwrap_or(flexfly::sweep::Shard::WHOLE);
             let bar = progress_bar(shard.range(spec.len()).len() as u64, quiet, "points");
             let tick = || {
                 if let Some(b) = &bar {
@@ -880,8 +1221,18 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             outputs.write(&result)?;
             let as_json = json || outputs.out.is_some() || shard != flexfly::sweep::Shard::WHOLE;
             let (doc, text, failed, total) = match &result {
-                flexfly::sweep::Sweep::Paper(r) => (report::sweep::to_json(r), report::sweep::to_text(r), r.points.iter().filter(|p| p.result.is_err()).count(), r.points.len()),
-                flexfly::sweep::Sweep::File(r) => (report::sweep::to_json(r), report::sweep::to_text(r), r.points.iter().filter(|p| p.result.is_err()).count(), r.points.len()),
+                flexfly::sweep::Sweep::Paper(r) => (
+                    report::sweep::to_json(r),
+                    report::sweep::to_text(r),
+                    r.points.iter().filter(|p| p.result.is_err()).count(),
+                    r.points.len(),
+                ),
+                flexfly::sweep::Sweep::File(r) => (
+                    report::sweep::to_json(r),
+                    report::sweep::to_text(r),
+                    r.points.iter().filter(|p| p.result.is_err()).count(),
+                    r.points.len(),
+                ),
             };
             if as_json {
                 emit_json(&doc, outputs.out.as_ref())?;
@@ -893,40 +1244,91 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Identify { data, columns, time, method, max_order, window, decimate, segments, against, plot, json, rerun } => {
+        Command::Identify {
+            data,
+            columns,
+            time,
+            method,
+            max_order,
+            window,
+            decimate,
+            segments,
+            against,
+            plot,
+            json,
+            rerun,
+        } => {
             if segments == 1 || segments > 100 {
-                return Err(Error::Usage(format!("--segments: expected 0 (off) or 2 ..= 100, found {segments}")).into());
+                return Err(Error::Usage(format!(
+                    "--segments: expected 0 (off) or 2 ..= 100, found {segments}"
+                ))
+                .into());
             }
             use flexfly::ident::modal;
             let method = match method.as_str() {
                 "era" => modal::Method::Era,
                 "next-era" => modal::Method::NextEra,
-                other => return Err(Error::Usage(format!("--method: expected era or next-era, found `{}`", other.chars().take(40).collect::<String>())).into()),
+                other => {
+                    return Err(Error::Usage(format!(
+                        "--method: expected era or next-era, found `{}`",
+                        other.chars().take(40).collect::<String>()
+                    ))
+                    .into());
+                }
             };
             if !(4..=200).contains(&max_order) {
-                return Err(Error::Usage(format!("--max-order: expected 4 ..= 200, found {max_order}")).into());
+                return Err(Error::Usage(format!(
+                    "--max-order: expected 4 ..= 200, found {max_order}"
+                ))
+                .into());
             }
             if window.is_some_and(|w| !(20..=100_000).contains(&w)) {
-                return Err(Error::Usage(format!("--window: expected 20 ..= 100000 samples, found {}", window.unwrap_or(0))).into());
+                return Err(Error::Usage(format!(
+                    "--window: expected 20 ..= 100000 samples, found {}",
+                    window.unwrap_or(0)
+                ))
+                .into());
             }
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
             let rec = flexfly::ident::data::read_csv(&data, time.as_deref(), columns.as_deref())?;
             if let Some(k) = decimate.filter(|k| !(1..=10_000).contains(k)) {
-                return Err(Error::Usage(format!("--decimate: expected 1 ..= 10000, found {k}")).into());
+                return Err(
+                    Error::Usage(format!("--decimate: expected 1 ..= 10000, found {k}")).into(),
+                );
             }
-            let id = modal::identify_segments(&rec, &modal::Options { method, max_order, window, decimate }, segments)?;
+            let id = modal::identify_segments(
+                &rec,
+                &modal::Options {
+                    method,
+                    max_order,
+                    window,
+                    decimate,
+                },
+                segments,
+            )?;
             let eig = match &against {
                 Some(path) => {
                     let sc = load(path, &cli.set)?;
                     let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
-                    Some(flexfly::analysis::general::labelled_roots(&mm, sc.flight.density, v)?)
+                    Some(flexfly::analysis::general::labelled_roots(
+                        &mm,
+                        sc.flight.density,
+                        v,
+                    )?)
                 }
                 None => None,
             };
             if let Some(path) = &plot {
-                flexfly::plot::stabilization(&id, &data.file_name().map_or_else(|| data.display().to_string(), |n| n.to_string_lossy().into_owned()), path)?;
+                flexfly::plot::stabilization(
+                    &id,
+                    &data.file_name().map_or_else(
+                        || data.display().to_string(),
+                        |n| n.to_string_lossy().into_owned(),
+                    ),
+                    path,
+                )?;
             }
             let text = report::identify_text(&data.display().to_string(), &id, eig.as_deref());
             if let Some(sink) = rerun.sink() {
@@ -935,19 +1337,40 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if json {
                 let mut v = serde_json::to_value(&id)?;
                 if let Some(roots) = &eig {
-                    v["against"] = serde_json::Value::Array(report::identify_pairs(&id, roots).into_iter().map(|p| serde_json::to_value(p).unwrap_or_default()).collect());
+                    v["against"] = serde_json::Value::Array(
+                        report::identify_pairs(&id, roots)
+                            .into_iter()
+                            .map(|p| serde_json::to_value(p).unwrap_or_default())
+                            .collect(),
+                    );
                 }
                 print_json(&v)?;
             } else {
                 out(&text)?;
             }
         }
-        Command::FlightTest { scenario, speeds, duration, turbulence, noise, seed, plot, json } => {
+        Command::FlightTest {
+            scenario,
+            speeds,
+            duration,
+            turbulence,
+            noise,
+            seed,
+            plot,
+            json,
+        } => {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
-            if speeds.len() < 3 || speeds.iter().any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0)) {
-                return Err(Error::Usage(format!("--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}")).into());
+            if speeds.len() < 3
+                || speeds
+                    .iter()
+                    .any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0))
+            {
+                return Err(Error::Usage(format!(
+                    "--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}"
+                ))
+                .into());
             }
             let duration = duration.unwrap_or(if turbulence.is_some() { 120.0 } else { 10.0 });
             check_number("--duration", duration, 0.5, 3600.0)?;
@@ -956,7 +1379,16 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             check_number("--noise", noise, 0.0, 1.0)?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
-            let p = flexfly::ident::flight_test::run(&template, &flexfly::ident::flight_test::Options { speeds, duration_s: duration, turbulence, noise, seed })?;
+            let p = flexfly::ident::flight_test::run(
+                &template,
+                &flexfly::ident::flight_test::Options {
+                    speeds,
+                    duration_s: duration,
+                    turbulence,
+                    noise,
+                    seed,
+                },
+            )?;
             if let Some(path) = &plot {
                 flexfly::plot::flight_test(&p, path)?;
             }
@@ -966,7 +1398,16 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&report::flight_test_text(&p))?;
             }
         }
-        Command::GustLoads { scenario, from, to, steps, fg, start, plot, json } => {
+        Command::GustLoads {
+            scenario,
+            from,
+            to,
+            steps,
+            fg,
+            start,
+            plot,
+            json,
+        } => {
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
             }
@@ -986,11 +1427,16 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 );
             }
             if !(2..=10_000).contains(&steps) {
-                return Err(Error::Usage(format!("--steps: expected 2 ..= 10000 gradients, found {steps}")).into());
+                return Err(Error::Usage(format!(
+                    "--steps: expected 2 ..= 10000 gradients, found {steps}"
+                ))
+                .into());
             }
             check_number("--fg", fg, 1e-6, 1.0)?;
             check_number("--start", start, 0.0, sc.simulation.duration_s)?;
-            let gradients: Vec<f64> = (0..steps).map(|i| from + (to - from) * i as f64 / (steps - 1) as f64).collect();
+            let gradients: Vec<f64> = (0..steps)
+                .map(|i| from + (to - from) * i as f64 / (steps - 1) as f64)
+                .collect();
             let r = flexfly::sim::gust_loads::tuned_gust(&sc, &gradients, fg, start)?;
             if let Some(path) = &plot {
                 flexfly::plot::gust_loads(&r, path)?;
@@ -1001,48 +1447,122 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 out(&report::gust_loads_text(&r, sc.units))?;
             }
         }
-        Command::Turbulence { scenario, spectrum, sigma, fg, u_sigma, scale, frequencies, monte_carlo, seed, duration, settle, shard, quiet, json } => {
+        Command::Turbulence {
+            scenario,
+            spectrum,
+            sigma,
+            fg,
+            u_sigma,
+            scale,
+            frequencies,
+            monte_carlo,
+            seed,
+            duration,
+            settle,
+            shard,
+            quiet,
+            json,
+        } => {
             use flexfly::analysis::turbulence::{self, Spectrum};
             let spectrum = match spectrum.as_str() {
                 "dryden" => Spectrum::Dryden,
                 "von-karman" => Spectrum::VonKarman,
-                other => return Err(Error::Usage(format!("--spectrum: expected dryden or von-karman, found `{}`", other.chars().take(40).collect::<String>())).into()),
+                other => {
+                    return Err(Error::Usage(format!(
+                        "--spectrum: expected dryden or von-karman, found `{}`",
+                        other.chars().take(40).collect::<String>()
+                    ))
+                    .into());
+                }
             };
             check_number("--sigma", sigma, 1e-9, 1e4)?;
             if !(100..=1_000_000).contains(&frequencies) {
-                return Err(Error::Usage(format!("--frequencies: expected 100 ..= 1000000, found {frequencies}")).into());
+                return Err(Error::Usage(format!(
+                    "--frequencies: expected 100 ..= 1000000, found {frequencies}"
+                ))
+                .into());
             }
             let sc = load(&scenario, &cli.set)?;
-            let scale = scale.unwrap_or_else(|| flexfly::scenario::default_scale_length(sc.units, matches!(spectrum, Spectrum::Dryden)));
+            let scale = scale.unwrap_or_else(|| {
+                flexfly::scenario::default_scale_length(
+                    sc.units,
+                    matches!(spectrum, Spectrum::Dryden),
+                )
+            });
             check_number("--scale", scale, 1e-3, 1e6)?;
             let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
             check_number("--fg", fg, 1e-6, 1.0)?;
             let design = match u_sigma {
                 Some(u) => {
                     check_number("--u-sigma", u, 1e-9, 1e4)?;
-                    turbulence::DesignIntensity { u_sigma: u, source: "--u-sigma".into() }
+                    turbulence::DesignIntensity {
+                        u_sigma: u,
+                        source: "--u-sigma".into(),
+                    }
                 }
                 None => turbulence::DesignIntensity {
-                    u_sigma: flexfly::atmosphere::cs25_turbulence_intensity(sc.flight.altitude, fg, sc.units),
-                    source: format!("CS-25.341(b)(3) at V_C, altitude {} {}, Fg = {fg}", sc.flight.altitude, sc.units.length()),
+                    u_sigma: flexfly::atmosphere::cs25_turbulence_intensity(
+                        sc.flight.altitude,
+                        fg,
+                        sc.units,
+                    ),
+                    source: format!(
+                        "CS-25.341(b)(3) at V_C, altitude {} {}, Fg = {fg}",
+                        sc.flight.altitude,
+                        sc.units.length()
+                    ),
                 },
             };
             let shard = match monte_carlo {
                 Some(runs) => {
                     if !(2..=1_000_000).contains(&runs) {
-                        return Err(Error::Usage(format!("--monte-carlo: expected 2 ..= 1000000 runs, found {runs}")).into());
+                        return Err(Error::Usage(format!(
+                            "--monte-carlo: expected 2 ..= 1000000 runs, found {runs}"
+                        ))
+                        .into());
                     }
                     check_number("--duration", duration, 1e-3, 1e6)?;
                     check_number("--settle", settle, 0.0, 1e6)?;
-                    shard.as_deref().map(flexfly::sweep::Shard::parse).transpose()?.unwrap_or(flexfly::sweep::Shard::WHOLE)
+                    shard
+                        .as_deref()
+                        .map(flexfly::sweep::Shard::parse)
+                        .transpose()?
+                        .unwrap_or(flexfly::sweep::Shard::WHOLE)
                 }
                 None => flexfly::sweep::Shard::WHOLE,
             };
-            flexfly::sim::general::require_stable(&sc, &mm, v, if monte_carlo.is_some() { "continuous turbulence (Monte Carlo statistics)" } else { "continuous turbulence (PSD loads)" })?;
-            let r = turbulence::analyze(&mm, sc.flight.density, v, spectrum, sigma, scale, frequencies)?.with_design(design);
+            flexfly::sim::general::require_stable(
+                &sc,
+                &mm,
+                v,
+                if monte_carlo.is_some() {
+                    "continuous turbulence (Monte Carlo statistics)"
+                } else {
+                    "continuous turbulence (PSD loads)"
+                },
+            )?;
+            let r = turbulence::analyze(
+                &mm,
+                sc.flight.density,
+                v,
+                spectrum,
+                sigma,
+                scale,
+                frequencies,
+            )?
+            .with_design(design);
             if let Some(runs) = monte_carlo {
                 use flexfly::sim::monte_carlo;
-                let opts = monte_carlo::Options { filter: spectrum.filter(), sigma, scale_length: scale, runs, seed, duration_s: duration, settle_s: settle, shard };
+                let opts = monte_carlo::Options {
+                    filter: spectrum.filter(),
+                    sigma,
+                    scale_length: scale,
+                    runs,
+                    seed,
+                    duration_s: duration,
+                    settle_s: settle,
+                    shard,
+                };
                 let bar = progress_bar(shard.range(runs).len() as u64, quiet, "runs");
                 let tick = || {
                     if let Some(b) = &bar {
@@ -1053,7 +1573,15 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if let Some(b) = bar {
                     b.finish_and_clear();
                 }
-                let filt = turbulence::analyze_filter(&mm, sc.flight.density, v, spectrum, sigma, scale, frequencies)?;
+                let filt = turbulence::analyze_filter(
+                    &mm,
+                    sc.flight.density,
+                    v,
+                    spectrum,
+                    sigma,
+                    scale,
+                    frequencies,
+                )?;
                 let doc = report::monte_carlo_json(&sc.name, &r, &filt, &mc, &opts);
                 if json || shard != flexfly::sweep::Shard::WHOLE {
                     print_json(&doc)?;
@@ -1073,8 +1601,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let mut docs = Vec::new();
             for f in &files {
                 let name = f.display().to_string();
-                let text = std::fs::read_to_string(f).map_err(|e| Error::Usage(format!("{name}: cannot read: {e}")))?;
-                let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Usage(format!("{name}: expected sweep JSON: {e}")))?;
+                let text = std::fs::read_to_string(f)
+                    .map_err(|e| Error::Usage(format!("{name}: cannot read: {e}")))?;
+                let v: serde_json::Value = serde_json::from_str(&text)
+                    .map_err(|e| Error::Usage(format!("{name}: expected sweep JSON: {e}")))?;
                 docs.push((name, v));
             }
             if docs.iter().any(|(_, v)| !v["monte_carlo"].is_null()) {
@@ -1110,26 +1640,62 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             // The .npz as the TOML names it: relative to the model file when beside it.
             let rel = npz.as_ref().map(|p| {
                 if p.parent() == out.parent() {
-                    p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default()
+                    p.file_name()
+                        .map(|f| f.to_string_lossy().into_owned())
+                        .unwrap_or_default()
                 } else {
-                    std::path::absolute(p).map(|a| a.display().to_string()).unwrap_or_else(|_| p.display().to_string())
+                    std::path::absolute(p)
+                        .map(|a| a.display().to_string())
+                        .unwrap_or_else(|_| p.display().to_string())
                 }
             });
-            let io = |p: &PathBuf, e: std::io::Error| Error::Io { context: format!("cannot write {}", p.display()), source: e };
+            let io = |p: &PathBuf, e: std::io::Error| Error::Io {
+                context: format!("cannot write {}", p.display()),
+                source: e,
+            };
             // Both files complete as temporaries first, then moved into place back to back, the
             // .npz first: a failure leaves neither, and the TOML never names a half-written .npz.
-            let npz_tmp = npz.as_ref().map(|p| report::temp_beside(p, ".npz.tmp")).transpose()?;
-            let text = flexfly::model::matrices::to_toml(&mm, npz_tmp.as_ref().zip(rel.as_deref()).map(|(t, r)| (t.path(), r))).map_err(|e| io(npz.as_ref().unwrap_or(&out), e))?;
+            let npz_tmp = npz
+                .as_ref()
+                .map(|p| report::temp_beside(p, ".npz.tmp"))
+                .transpose()?;
+            let text = flexfly::model::matrices::to_toml(
+                &mm,
+                npz_tmp
+                    .as_ref()
+                    .zip(rel.as_deref())
+                    .map(|(t, r)| (t.path(), r)),
+            )
+            .map_err(|e| io(npz.as_ref().unwrap_or(&out), e))?;
             let mut toml_tmp = report::temp_beside(&out, ".toml.tmp")?;
             use std::io::Write as _;
-            toml_tmp.write_all(text.as_bytes()).and_then(|_| toml_tmp.as_file().sync_all()).map_err(|e| io(&out, e))?;
+            toml_tmp
+                .write_all(text.as_bytes())
+                .and_then(|_| toml_tmp.as_file().sync_all())
+                .map_err(|e| io(&out, e))?;
             if let (Some(t), Some(p)) = (npz_tmp, &npz) {
                 t.persist(p).map_err(|e| io(p, e.error))?;
             }
             toml_tmp.persist(&out).map_err(|e| io(&out, e.error))?;
-            eprintln!("{}: the paper aircraft at rho = {} written to {}{}", sc.name, sc.flight.density, out.display(), npz.as_ref().map_or(String::new(), |p| format!(" (matrices in {})", p.display())));
+            eprintln!(
+                "{}: the paper aircraft at rho = {} written to {}{}",
+                sc.name,
+                sc.flight.density,
+                out.display(),
+                npz.as_ref()
+                    .map_or(String::new(), |p| format!(" (matrices in {})", p.display()))
+            );
         }
-        Command::Simulate { scenario, csv, channels, plot, json, exaggerate, quiet, rerun } => {
+        Command::Simulate {
+            scenario,
+            csv,
+            channels,
+            plot,
+            json,
+            exaggerate,
+            quiet,
+            rerun,
+        } => {
             check_number("--exaggerate", exaggerate, 0.0, 1e6)?;
             if let Some(p) = &plot {
                 flexfly::plot::check_path(p)?;
@@ -1140,16 +1706,39 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 let selected = channels
                     .iter()
                     .map(|n| {
-                        p.channels.iter().position(|c| c.name == n.trim()).ok_or_else(|| {
-                            let names: Vec<&str> = p.channels.iter().map(|c| c.name.as_str()).collect();
-                            Error::Usage(format!("--channels: expected channel names among {}, found `{n}`", names.join(", ")))
-                        })
+                        p.channels
+                            .iter()
+                            .position(|c| c.name == n.trim())
+                            .ok_or_else(|| {
+                                let names: Vec<&str> =
+                                    p.channels.iter().map(|c| c.name.as_str()).collect();
+                                Error::Usage(format!(
+                                    "--channels: expected channel names among {}, found `{n}`",
+                                    names.join(", ")
+                                ))
+                            })
                     })
                     .collect::<Result<Vec<_>, _>>()?;
                 // Open every sink before any work, so a bad path or an absent viewer fails first.
-                let mut csv_w = csv.as_ref().map(|path| flexfly::sim::general::CsvWriter::create(path, &p, (!selected.is_empty()).then_some(selected.as_slice()))).transpose()?;
-                let mut rr = rerun.sink().map(|s| viz::FileRecorder::new(&s, &sc, &p, exaggerate)).transpose()?;
-                let mut plot_obs = plot.as_ref().map(|_| flexfly::plot::FilePlotObserver::new((sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize));
+                let mut csv_w = csv
+                    .as_ref()
+                    .map(|path| {
+                        flexfly::sim::general::CsvWriter::create(
+                            path,
+                            &p,
+                            (!selected.is_empty()).then_some(selected.as_slice()),
+                        )
+                    })
+                    .transpose()?;
+                let mut rr = rerun
+                    .sink()
+                    .map(|s| viz::FileRecorder::new(&s, &sc, &p, exaggerate))
+                    .transpose()?;
+                let mut plot_obs = plot.as_ref().map(|_| {
+                    flexfly::plot::FilePlotObserver::new(
+                        (sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize,
+                    )
+                });
                 let bar = sim_progress_bar(quiet || json);
                 let mut progress = |f: f64| {
                     if let Some(b) = &bar {
@@ -1198,16 +1787,38 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 .iter()
                 .map(|n| {
                     flexfly::simulate::Channel::from_name(n.trim()).ok_or_else(|| {
-                        let names: Vec<&str> = flexfly::simulate::CHANNELS.iter().map(|c| c.name()).collect();
-                        Error::Usage(format!("--channels: expected channel names among {}, found `{n}`", names.join(", ")))
+                        let names: Vec<&str> = flexfly::simulate::CHANNELS
+                            .iter()
+                            .map(|c| c.name())
+                            .collect();
+                        Error::Usage(format!(
+                            "--channels: expected channel names among {}, found `{n}`",
+                            names.join(", ")
+                        ))
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             let prepared = flexfly::simulate::prepare(&sc)?;
             // Open every sink before any work, so a bad path or an absent viewer fails first.
-            let mut csv_obs = csv.as_ref().map(|p| report::CsvObserver::create(p, sc.units, (!channels.is_empty()).then_some(channels.as_slice()))).transpose()?;
-            let mut rr = rerun.sink().map(|s| viz::SimRecorder::new(&s, &sc, &prepared, exaggerate)).transpose()?;
-            let mut plot_obs = plot.as_ref().map(|_| flexfly::plot::PlotObserver::new((sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize));
+            let mut csv_obs = csv
+                .as_ref()
+                .map(|p| {
+                    report::CsvObserver::create(
+                        p,
+                        sc.units,
+                        (!channels.is_empty()).then_some(channels.as_slice()),
+                    )
+                })
+                .transpose()?;
+            let mut rr = rerun
+                .sink()
+                .map(|s| viz::SimRecorder::new(&s, &sc, &prepared, exaggerate))
+                .transpose()?;
+            let mut plot_obs = plot.as_ref().map(|_| {
+                flexfly::plot::PlotObserver::new(
+                    (sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize,
+                )
+            });
             let bar = sim_progress_bar(quiet || json);
             let mut progress = |f: f64| {
                 if let Some(b) = &bar {
@@ -1228,7 +1839,13 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 let x0 = flexfly::simulate::initial_state(&sc.initial, sc.aircraft.semi_span_len);
                 if sc.measurement.noise > 0.0 {
                     let mut noisy = flexfly::simulate::Noisy::new(&sc, &mut obs)?;
-                    flexfly::simulate::run_from(&sc, &prepared, x0, &mut [&mut noisy], &mut progress)
+                    flexfly::simulate::run_from(
+                        &sc,
+                        &prepared,
+                        x0,
+                        &mut [&mut noisy],
+                        &mut progress,
+                    )
                 } else {
                     flexfly::simulate::run_from(&sc, &prepared, x0, &mut obs, &mut progress)
                 }
@@ -1264,7 +1881,9 @@ fn install_signal_cleanup() {
         std::thread::spawn(move || {
             if let Some(sig) = signals.forever().next() {
                 report::remove_temporaries();
-                eprintln!("flexfly: interrupted (signal {sig}); temporary outputs removed, existing files unchanged");
+                eprintln!(
+                    "flexfly: interrupted (signal {sig}); temporary outputs removed, existing files unchanged"
+                );
                 std::process::exit(128 + sig);
             }
         });
@@ -1293,7 +1912,10 @@ fn main() -> ExitCode {
                 }
             }
             eprintln!("error: {msg}");
-            let usage = matches!(e.downcast_ref::<Error>(), Some(Error::Scenario(_) | Error::Usage(_)));
+            let usage = matches!(
+                e.downcast_ref::<Error>(),
+                Some(Error::Scenario(_) | Error::Usage(_))
+            );
             ExitCode::from(if usage { 2 } else { 1 })
         }
     }

@@ -24,15 +24,27 @@ fn register_font() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     // DejaVu Sans is bundled, so figures render the same on every machine (no system fonts).
     ONCE.call_once(|| {
-        let _ = plotters::style::register_font(FONT, FontStyle::Normal, include_bytes!("../assets/fonts/DejaVuSans.ttf"));
+        let _ = plotters::style::register_font(
+            FONT,
+            FontStyle::Normal,
+            include_bytes!("../assets/fonts/DejaVuSans.ttf"),
+        );
     });
 }
 
 /// Checks that `path` ends in .png or .svg (before any work is done).
 pub fn check_path(path: &Path) -> Result<(), Error> {
-    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
         Some("png" | "svg") => Ok(()),
-        _ => Err(Error::Usage(format!("--plot {}: expected a file name ending in .png or .svg", path.display()))),
+        _ => Err(Error::Usage(format!(
+            "--plot {}: expected a file name ending in .png or .svg",
+            path.display()
+        ))),
     }
 }
 
@@ -49,7 +61,11 @@ macro_rules! render {
         let path: &Path = $path;
         check_path(path)?;
         register_font();
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("png").to_ascii_lowercase();
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .unwrap_or("png")
+            .to_ascii_lowercase();
         let ctx = |what: &str| format!("{what} {}", path.display());
         let tmp = crate::report::temp_beside(path, &format!(".{ext}"))?;
         let tp = tmp.path().to_path_buf();
@@ -61,7 +77,10 @@ macro_rules! render {
             $body.and_then(|_| $root.present().map_err(e2s))
         };
         res.map_err(|e| Error::Output(format!("cannot draw {}: {e}", path.display())))?;
-        tmp.persist(path).map_err(|e| Error::Io { context: ctx("cannot write"), source: e.error })?;
+        tmp.persist(path).map_err(|e| Error::Io {
+            context: ctx("cannot write"),
+            source: e.error,
+        })?;
         Ok(())
     }};
 }
@@ -79,7 +98,11 @@ fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
     if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
         return (0.0, 1.0);
     }
-    let (lo, hi) = if (hi - lo).abs() < 1e-12 { (lo - 0.5, hi + 0.5) } else { (lo, hi) };
+    let (lo, hi) = if (hi - lo).abs() < 1e-12 {
+        (lo - 0.5, hi + 0.5)
+    } else {
+        (lo, hi)
+    };
     let d = (hi - lo) * frac;
     (lo - d, hi + d)
 }
@@ -90,21 +113,52 @@ fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
 
 /// The upper half of the s-plane over V/V_DC: coupled roots solid (by tracked label), uncoupled
 /// pitch and bending roots dashed, speed marks every 0.2 V_DC, and the flutter onset if any.
-pub fn locus(points: &[LocusPoint], stability: Option<&Stability>, title: &str, path: &Path) -> Result<(), Error> {
-    render!(path, (1000, 760), |root| locus_chart(&root, points, stability, title))
+pub fn locus(
+    points: &[LocusPoint],
+    stability: Option<&Stability>,
+    title: &str,
+    path: &Path,
+) -> Result<(), Error> {
+    render!(path, (1000, 760), |root| locus_chart(
+        &root, points, stability, title
+    ))
 }
 
 /// Branch `j` of label `l`: the j-th root of that label ordered by Im, then Re, descending.
 fn branch(p: &LocusPoint, l: Label, j: usize) -> Option<C64> {
-    let mut r: Vec<C64> = p.roots.iter().filter(|r| r.label == l).map(|r| r.lambda).collect();
+    let mut r: Vec<C64> = p
+        .roots
+        .iter()
+        .filter(|r| r.label == l)
+        .map(|r| r.lambda)
+        .collect();
     r.sort_by(|a, b| b.im.total_cmp(&a.im).then(b.re.total_cmp(&a.re)));
     r.get(j).copied()
 }
 
 /// The frame every root-locus figure shares: an s-plane chart (Re, Im) over `x` and `y` with
 /// its axis labels and the imaginary axis drawn.
-fn s_plane<'a, DB: DrawingBackend>(root: &'a DrawingArea<DB, Shift>, title: &str, caption: u32, x: (f64, f64), y: (f64, f64)) -> Result<ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>, String> {
-    let mut chart = ChartBuilder::on(root).caption(title, (FONT, caption)).margin(16).x_label_area_size(48).y_label_area_size(64).build_cartesian_2d(x.0..x.1, y.0..y.1).map_err(e2s)?;
+fn s_plane<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    caption: u32,
+    x: (f64, f64),
+    y: (f64, f64),
+) -> Result<
+    ChartContext<
+        'a,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    String,
+> {
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, (FONT, caption))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(e2s)?;
     chart
         .configure_mesh()
         .x_desc("Re(s) = sigma [1/s]")
@@ -114,35 +168,84 @@ fn s_plane<'a, DB: DrawingBackend>(root: &'a DrawingArea<DB, Shift>, title: &str
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(e2s)?;
-    chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, y.0), (0.0, y.1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, y.0), (0.0, y.1)],
+            BLACK.stroke_width(1),
+        )))
+        .map_err(e2s)?;
     Ok(chart)
 }
 
-fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[LocusPoint], stability: Option<&Stability>, title: &str) -> Res {
+fn locus_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    points: &[LocusPoint],
+    stability: Option<&Stability>,
+    title: &str,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let all: Vec<C64> = points.iter().flat_map(|p| p.roots.iter().map(|r| r.lambda).chain(p.uncoupled.iter().flat_map(|u| u.1))).filter(|z| z.im >= 0.0).collect();
-    let (x0, x1) = pad(all.iter().map(|z| z.re).fold(f64::INFINITY, f64::min).min(0.0), all.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max).max(0.0), 0.05);
+    let all: Vec<C64> = points
+        .iter()
+        .flat_map(|p| {
+            p.roots
+                .iter()
+                .map(|r| r.lambda)
+                .chain(p.uncoupled.iter().flat_map(|u| u.1))
+        })
+        .filter(|z| z.im >= 0.0)
+        .collect();
+    let (x0, x1) = pad(
+        all.iter()
+            .map(|z| z.re)
+            .fold(f64::INFINITY, f64::min)
+            .min(0.0),
+        all.iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+            .max(0.0),
+        0.05,
+    );
     let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
     let mut chart = s_plane(root, title, 22, (x0, x1), (-0.03 * y1, y1))?;
     for l in [Label::Bending, Label::Pitch] {
         let c = label_color(l);
         for j in 0..2 {
-            let pts: Vec<(f64, f64)> = points.iter().filter_map(|p| branch(p, l, j)).filter(|z| z.im >= -1e-9).map(|z| (z.re, z.im)).collect();
+            let pts: Vec<(f64, f64)> = points
+                .iter()
+                .filter_map(|p| branch(p, l, j))
+                .filter(|z| z.im >= -1e-9)
+                .map(|z| (z.re, z.im))
+                .collect();
             if pts.len() < 2 {
                 continue;
             }
-            let s = chart.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?;
+            let s = chart
+                .draw_series(LineSeries::new(pts, c.stroke_width(3)))
+                .map_err(e2s)?;
             if j == 0 {
-                s.label(format!("{} mode (coupled)", l.name())).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+                s.label(format!("{} mode (coupled)", l.name()))
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                    });
             }
         }
         let idx = if l == Label::Pitch { 0 } else { 1 };
-        let un: Vec<(f64, f64)> = points.iter().map(|p| p.uncoupled[idx].1[0]).map(|z| if z.im < 0.0 { z.conj() } else { z }).map(|z| (z.re, z.im)).collect();
+        let un: Vec<(f64, f64)> = points
+            .iter()
+            .map(|p| p.uncoupled[idx].1[0])
+            .map(|z| if z.im < 0.0 { z.conj() } else { z })
+            .map(|z| (z.re, z.im))
+            .collect();
         chart
             .draw_series(DashedLineSeries::new(un, 8, 6, c.mix(0.8).stroke_width(2)))
             .map_err(e2s)?
             .label(format!("{} mode (uncoupled)", l.name()))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], c.mix(0.8).stroke_width(1)));
+            .legend(move |(x, y)| {
+                PathElement::new(
+                    vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)],
+                    c.mix(0.8).stroke_width(1),
+                )
+            });
     }
     // Speed marks every 0.2 V/V_DC on the upper coupled roots.
     let step = 0.2;
@@ -159,15 +262,24 @@ fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[Locu
     }
     chart
         .draw_series(marks.iter().map(|(z, q)| {
-            EmptyElement::at((z.re, z.im)) + Circle::new((0, 0), 4, BLACK.filled()) + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
+            EmptyElement::at((z.re, z.im))
+                + Circle::new((0, 0), 4, BLACK.filled())
+                + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
         }))
         .map_err(e2s)?
         .label("V/V_DC marks")
         .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
     if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
-        let lbl = format!("flutter onset V = {:.4} V_DC, omega = {:.2} rad/s", f.speed_ratio, f.frequency);
+        let lbl = format!(
+            "flutter onset V = {:.4} V_DC, omega = {:.2} rad/s",
+            f.speed_ratio, f.frequency
+        );
         chart
-            .draw_series(std::iter::once(Cross::new((0.0, f.frequency), 9, BLACK.stroke_width(3))))
+            .draw_series(std::iter::once(Cross::new(
+                (0.0, f.frequency),
+                9,
+                BLACK.stroke_width(3),
+            )))
             .map_err(e2s)?
             .label(lbl)
             .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
@@ -185,20 +297,55 @@ fn locus_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[Locu
 
 /// A model file's root locus: each labelled oscillatory root (upper half-plane) as a path over
 /// speed, real roots as small points, the flutter onset marked.
-pub fn locus_general(points: &[crate::analysis::general::GLocusPoint], stability: Option<&crate::analysis::general::GStability>, title: &str, path: &Path) -> Result<(), Error> {
-    render!(path, (1000, 760), |root| locus_general_chart(&root, points, stability, title))
+pub fn locus_general(
+    points: &[crate::analysis::general::GLocusPoint],
+    stability: Option<&crate::analysis::general::GStability>,
+    title: &str,
+    path: &Path,
+) -> Result<(), Error> {
+    render!(path, (1000, 760), |root| locus_general_chart(
+        &root, points, stability, title
+    ))
 }
 
-fn locus_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points: &[crate::analysis::general::GLocusPoint], stability: Option<&crate::analysis::general::GStability>, title: &str) -> Res {
+fn locus_general_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    points: &[crate::analysis::general::GLocusPoint],
+    stability: Option<&crate::analysis::general::GStability>,
+    title: &str,
+) -> Res {
     use crate::analysis::general::RootKind;
     root.fill(&WHITE).map_err(e2s)?;
-    let all: Vec<C64> = points.iter().flat_map(|p| p.roots.iter().filter(|r| r.kind != RootKind::Zero).map(|r| r.lambda)).filter(|z| z.im >= 0.0).collect();
-    let (x0, x1) = pad(all.iter().map(|z| z.re).fold(f64::INFINITY, f64::min).min(0.0), all.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max).max(0.0), 0.05);
+    let all: Vec<C64> = points
+        .iter()
+        .flat_map(|p| {
+            p.roots
+                .iter()
+                .filter(|r| r.kind != RootKind::Zero)
+                .map(|r| r.lambda)
+        })
+        .filter(|z| z.im >= 0.0)
+        .collect();
+    let (x0, x1) = pad(
+        all.iter()
+            .map(|z| z.re)
+            .fold(f64::INFINITY, f64::min)
+            .min(0.0),
+        all.iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+            .max(0.0),
+        0.05,
+    );
     let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
     let mut chart = s_plane(root, title, 20, (x0, x1), (-0.03 * y1, y1))?;
     let mut labels: Vec<String> = Vec::new();
     for p in points {
-        for r in p.roots.iter().filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0) {
+        for r in p
+            .roots
+            .iter()
+            .filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0)
+        {
             if !labels.contains(&r.label) {
                 labels.push(r.label.clone());
             }
@@ -208,14 +355,33 @@ fn locus_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points
         let c = TRACE_COLORS[k % TRACE_COLORS.len()];
         let pts: Vec<(f64, f64)> = points
             .iter()
-            .filter_map(|p| p.roots.iter().filter(|r| &r.label == l && r.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im)))
+            .filter_map(|p| {
+                p.roots
+                    .iter()
+                    .filter(|r| &r.label == l && r.lambda.im > 0.0)
+                    .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+            })
             .map(|r| (r.lambda.re, r.lambda.im))
             .collect();
         if pts.len() >= 2 {
-            chart.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?.label(l.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            chart
+                .draw_series(LineSeries::new(pts, c.stroke_width(3)))
+                .map_err(e2s)?
+                .label(l.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                });
         }
     }
-    let real: Vec<(f64, f64)> = points.iter().flat_map(|p| p.roots.iter().filter(|r| r.kind != RootKind::Zero && r.lambda.im == 0.0).map(|r| (r.lambda.re, 0.0))).collect();
+    let real: Vec<(f64, f64)> = points
+        .iter()
+        .flat_map(|p| {
+            p.roots
+                .iter()
+                .filter(|r| r.kind != RootKind::Zero && r.lambda.im == 0.0)
+                .map(|r| (r.lambda.re, 0.0))
+        })
+        .collect();
     if !real.is_empty() {
         chart
             .draw_series(real.into_iter().map(|xy| Circle::new(xy, 2, GREY.filled())))
@@ -224,38 +390,104 @@ fn locus_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, points
             .legend(|(x, y)| Circle::new((x + 12, y), 3, GREY.filled()));
     }
     if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
-        let lbl = format!("flutter onset V = {:.4}, omega = {:.2} rad/s ({})", f.speed, f.frequency, f.mode);
+        let lbl = format!(
+            "flutter onset V = {:.4}, omega = {:.2} rad/s ({})",
+            f.speed, f.frequency, f.mode
+        );
         chart
-            .draw_series(std::iter::once(Cross::new((0.0, f.frequency), 9, BLACK.stroke_width(3))))
+            .draw_series(std::iter::once(Cross::new(
+                (0.0, f.frequency),
+                9,
+                BLACK.stroke_width(3),
+            )))
             .map_err(e2s)?
             .label(lbl)
             .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 15)).draw().map_err(e2s)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 15))
+        .draw()
+        .map_err(e2s)?;
     Ok(())
 }
 
 /// `compare --plot`: the quasi-steady locus (solid) and the unsteady lag-state locus (dashed)
 /// of the pitch and bending modes in one s-plane, with each theory's flutter point.
-pub fn compare_locus(qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint], cmp: &crate::analysis::compare::Comparison, title: &str, path: &Path) -> Result<(), Error> {
-    render!(path, (1000, 760), |root| compare_chart(&root, qs, us, cmp, title))
+pub fn compare_locus(
+    qs: &[LocusPoint],
+    us: &[crate::analysis::general::GLocusPoint],
+    cmp: &crate::analysis::compare::Comparison,
+    title: &str,
+    path: &Path,
+) -> Result<(), Error> {
+    render!(path, (1000, 760), |root| compare_chart(
+        &root, qs, us, cmp, title
+    ))
 }
 
-fn compare_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint], cmp: &crate::analysis::compare::Comparison, title: &str) -> Res {
+fn compare_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    qs: &[LocusPoint],
+    us: &[crate::analysis::general::GLocusPoint],
+    cmp: &crate::analysis::compare::Comparison,
+    title: &str,
+) -> Res {
     use crate::analysis::general::RootKind;
     root.fill(&WHITE).map_err(e2s)?;
     let upper_us = |l: &str| -> Vec<(f64, f64)> {
-        us.iter().filter_map(|p| p.roots.iter().filter(|r| r.kind == RootKind::Mode && r.label == l && r.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))).map(|r| (r.lambda.re, r.lambda.im)).collect()
+        us.iter()
+            .filter_map(|p| {
+                p.roots
+                    .iter()
+                    .filter(|r| r.kind == RootKind::Mode && r.label == l && r.lambda.im > 0.0)
+                    .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+            })
+            .map(|r| (r.lambda.re, r.lambda.im))
+            .collect()
     };
-    let upper_qs = |l: Label| -> Vec<(f64, f64)> { qs.iter().filter_map(|p| branch(p, l, 0)).filter(|z| z.im > 0.0).map(|z| (z.re, z.im)).collect() };
+    let upper_qs = |l: Label| -> Vec<(f64, f64)> {
+        qs.iter()
+            .filter_map(|p| branch(p, l, 0))
+            .filter(|z| z.im > 0.0)
+            .map(|z| (z.re, z.im))
+            .collect()
+    };
     let curves: Vec<(String, Vec<(f64, f64)>, RGBColor, bool)> = vec![
-        ("pitch, quasi-steady".into(), upper_qs(Label::Pitch), PITCH, false),
-        ("bending, quasi-steady".into(), upper_qs(Label::Bending), BENDING, false),
-        ("pitch, unsteady (lag states)".into(), upper_us("pitch"), PITCH, true),
-        ("bending, unsteady (lag states)".into(), upper_us("bending"), BENDING, true),
+        (
+            "pitch, quasi-steady".into(),
+            upper_qs(Label::Pitch),
+            PITCH,
+            false,
+        ),
+        (
+            "bending, quasi-steady".into(),
+            upper_qs(Label::Bending),
+            BENDING,
+            false,
+        ),
+        (
+            "pitch, unsteady (lag states)".into(),
+            upper_us("pitch"),
+            PITCH,
+            true,
+        ),
+        (
+            "bending, unsteady (lag states)".into(),
+            upper_us("bending"),
+            BENDING,
+            true,
+        ),
     ];
     let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| c.1.iter().copied()).collect();
-    let (x0, x1) = pad(all.iter().map(|z| z.0).fold(0.0, f64::min), all.iter().map(|z| z.0).fold(0.0, f64::max), 0.05);
+    let (x0, x1) = pad(
+        all.iter().map(|z| z.0).fold(0.0, f64::min),
+        all.iter().map(|z| z.0).fold(0.0, f64::max),
+        0.05,
+    );
     let y1 = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.08 + 1.0;
     let mut chart = s_plane(root, title, 20, (x0, x1), (0.0, y1))?;
     for (name, pts, c, dashed) in curves {
@@ -263,23 +495,52 @@ fn compare_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, qs: &[LocusP
             continue;
         }
         if dashed {
-            chart.draw_series(DashedLineSeries::new(pts, 8, 6, c.stroke_width(3))).map_err(e2s)?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], c.stroke_width(2)));
+            chart
+                .draw_series(DashedLineSeries::new(pts, 8, 6, c.stroke_width(3)))
+                .map_err(e2s)?
+                .label(name)
+                .legend(move |(x, y)| {
+                    PathElement::new(
+                        vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)],
+                        c.stroke_width(2),
+                    )
+                });
         } else {
-            chart.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            chart
+                .draw_series(LineSeries::new(pts, c.stroke_width(3)))
+                .map_err(e2s)?
+                .label(name)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                });
         }
     }
-    let marks = [(0usize, BLACK), (1, RGBColor(148, 103, 189)), (2, RGBColor(255, 127, 14))];
+    let marks = [
+        (0usize, BLACK),
+        (1, RGBColor(148, 103, 189)),
+        (2, RGBColor(255, 127, 14)),
+    ];
     for (i, c) in marks {
         let Some(r) = cmp.rows.get(i) else { continue };
         if let (Some(v), Some(w)) = (r.flutter_speed_ratio, r.flutter_frequency) {
             chart
                 .draw_series(std::iter::once(Cross::new((0.0, w), 9, c.stroke_width(3))))
                 .map_err(e2s)?
-                .label(format!("flutter, {}: {v:.4} V_DC, {w:.2} rad/s ({})", r.theory, r.method))
+                .label(format!(
+                    "flutter, {}: {v:.4} V_DC, {w:.2} rad/s ({})",
+                    r.theory, r.method
+                ))
                 .legend(move |(x, y)| Cross::new((x + 12, y), 6, c.stroke_width(2)));
         }
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 14)).draw().map_err(e2s)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .draw()
+        .map_err(e2s)?;
     Ok(())
 }
 
@@ -295,9 +556,17 @@ fn compare_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, qs: &[LocusP
 /// the static margin on the horizontal axis of a 1-D sweep or a family.
 pub fn sweep(r: &SweepResult, against_static_margin: bool, path: &Path) -> Result<(), Error> {
     match &r.spec.axis2 {
-        Some(_) if r.spec.axis.steps > FAMILY_MAX => render!(path, (1000, 800), |root| map_chart(&root, r)),
-        Some(_) => render!(path, (1000, 760), |root| family_chart(&root, r, against_static_margin)),
-        None if against_static_margin => render!(path, (1000, 760), |root| family_chart(&root, r, true)),
+        Some(_) if r.spec.axis.steps > FAMILY_MAX => {
+            render!(path, (1000, 800), |root| map_chart(&root, r))
+        }
+        Some(_) => render!(path, (1000, 760), |root| family_chart(
+            &root,
+            r,
+            against_static_margin
+        )),
+        None if against_static_margin => {
+            render!(path, (1000, 760), |root| family_chart(&root, r, true))
+        }
         None => render!(path, (1000, 900), |root| sweep_chart(&root, r)),
     }
 }
@@ -305,38 +574,109 @@ pub fn sweep(r: &SweepResult, against_static_margin: bool, path: &Path) -> Resul
 /// Most curves in a family plot; more values of the first key make a map.
 pub const FAMILY_MAX: usize = 6;
 
-const FAMILY: [RGBColor; FAMILY_MAX] = [PITCH, BENDING, GREEN, RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(140, 86, 75)];
+const FAMILY: [RGBColor; FAMILY_MAX] = [
+    PITCH,
+    BENDING,
+    GREEN,
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+];
 
 /// Instability speeds against the inner key (or the static margin), one colour per value of the
 /// outer key: V_F solid, V_DA (Eq. 4) dashed, the dynamic divergence as circles.
-fn family_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult, against_sm: bool) -> Res {
+fn family_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &SweepResult,
+    against_sm: bool,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let inner = r.spec.axis2.as_ref().unwrap_or(&r.spec.axis);
-    let xdesc = if against_sm { "static margin / l (neutral point aft of the c.g.)".to_string() } else { key_desc(&inner.key) };
-    let title = format!("{}: instability speeds against {}", r.scenario, if against_sm { "static margin" } else { inner.key.as_str() });
+    let xdesc = if against_sm {
+        "static margin / l (neutral point aft of the c.g.)".to_string()
+    } else {
+        key_desc(&inner.key)
+    };
+    let title = format!(
+        "{}: instability speeds against {}",
+        r.scenario,
+        if against_sm {
+            "static margin"
+        } else {
+            inner.key.as_str()
+        }
+    );
     let root = root.titled(&title, (FONT, 20)).map_err(e2s)?;
-    let per_row = if r.spec.axis2.is_some() { inner.steps } else { r.points.len().max(1) };
+    let per_row = if r.spec.axis2.is_some() {
+        inner.steps
+    } else {
+        r.points.len().max(1)
+    };
     let x_of = |p: &crate::sweep::Point| -> Option<f64> {
         let st = p.result.as_ref().ok()?;
-        Some(if against_sm { st.static_margin } else { p.value2.unwrap_or(p.value) })
+        Some(if against_sm {
+            st.static_margin
+        } else {
+            p.value2.unwrap_or(p.value)
+        })
     };
     let xs: Vec<f64> = r.points.iter().filter_map(x_of).collect();
-    let (x0, x1) = pad(xs.iter().copied().fold(f64::INFINITY, f64::min), xs.iter().copied().fold(f64::NEG_INFINITY, f64::max), 0.02);
+    let (x0, x1) = pad(
+        xs.iter().copied().fold(f64::INFINITY, f64::min),
+        xs.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        0.02,
+    );
     let cap = r.spec.search.to_ratio;
     let speeds = |p: &crate::sweep::Point| -> [Option<f64>; 3] {
-        let Ok(st) = p.result.as_ref() else { return [None; 3] };
-        [st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio), st.divergence_static.as_ref().map(|d| d.speed_ratio).filter(|v| *v <= cap), st.divergence_dynamic.as_ref().map(|d| d.speed_ratio)]
+        let Ok(st) = p.result.as_ref() else {
+            return [None; 3];
+        };
+        [
+            st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio),
+            st.divergence_static
+                .as_ref()
+                .map(|d| d.speed_ratio)
+                .filter(|v| *v <= cap),
+            st.divergence_dynamic.as_ref().map(|d| d.speed_ratio),
+        ]
     };
-    let ymax = r.points.iter().flat_map(|p| speeds(p).into_iter().flatten()).fold(0.0, f64::max).mul_add(1.25, 0.0).clamp(0.2, cap);
-    let mut chart = ChartBuilder::on(&root).margin(14).x_label_area_size(44).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..ymax).map_err(e2s)?;
-    chart.configure_mesh().x_desc(xdesc.as_str()).y_desc("instability speed V / V_DC").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    let ymax = r
+        .points
+        .iter()
+        .flat_map(|p| speeds(p).into_iter().flatten())
+        .fold(0.0, f64::max)
+        .mul_add(1.25, 0.0)
+        .clamp(0.2, cap);
+    let mut chart = ChartBuilder::on(&root)
+        .margin(14)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, 0.0..ymax)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc(xdesc.as_str())
+        .y_desc("instability speed V / V_DC")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
     if against_sm {
-        chart.draw_series(std::iter::once(Rectangle::new([(x0.min(0.0), 0.0), (0.0f64.max(x0), ymax)], GREY.mix(0.15).filled()))).map_err(e2s)?;
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(x0.min(0.0), 0.0), (0.0f64.max(x0), ymax)],
+                GREY.mix(0.15).filled(),
+            )))
+            .map_err(e2s)?;
     }
     for (row, pts) in r.points.chunks(per_row).enumerate() {
         let c = FAMILY[row % FAMILY_MAX];
         let name = match (&r.spec.axis2, pts.first()) {
-            (Some(_), Some(p)) => format!("{} = {}", r.spec.axis.key.rsplit('.').next().unwrap_or(""), p.value),
+            (Some(_), Some(p)) => format!(
+                "{} = {}",
+                r.spec.axis.key.rsplit('.').next().unwrap_or(""),
+                p.value
+            ),
             _ => String::new(),
         };
         // Runs of consecutive points that have the quantity; a gap breaks the curve.
@@ -353,15 +693,28 @@ fn family_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResu
             out
         };
         for (i, run) in runs(0).into_iter().enumerate() {
-            let s = chart.draw_series(LineSeries::new(run, c.stroke_width(3))).map_err(e2s)?;
+            let s = chart
+                .draw_series(LineSeries::new(run, c.stroke_width(3)))
+                .map_err(e2s)?;
             if i == 0 {
-                s.label(format!("{name} V_F / V_DC").trim().to_string()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+                s.label(format!("{name} V_F / V_DC").trim().to_string())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                    });
             }
         }
         for (i, run) in runs(1).into_iter().enumerate() {
-            let s = chart.draw_series(DashedLineSeries::new(run, 8, 5, c.stroke_width(2))).map_err(e2s)?;
+            let s = chart
+                .draw_series(DashedLineSeries::new(run, 8, 5, c.stroke_width(2)))
+                .map_err(e2s)?;
             if i == 0 {
-                s.label(format!("{name} V_DA / V_DC, Eq. (4)").trim().to_string()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], c.stroke_width(1)));
+                s.label(format!("{name} V_DA / V_DC, Eq. (4)").trim().to_string())
+                    .legend(move |(x, y)| {
+                        PathElement::new(
+                            vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)],
+                            c.stroke_width(1),
+                        )
+                    });
             }
         }
         let dynm: Vec<(f64, f64)> = runs(2).into_iter().flatten().collect();
@@ -369,7 +722,11 @@ fn family_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResu
             chart
                 .draw_series(dynm.iter().map(|&p| Circle::new(p, 3, c.stroke_width(1))))
                 .map_err(e2s)?
-                .label(format!("{name} V_DA / V_DC, real root through zero").trim().to_string())
+                .label(
+                    format!("{name} V_DA / V_DC, real root through zero")
+                        .trim()
+                        .to_string(),
+                )
                 .legend(move |(x, y)| Circle::new((x + 12, y), 3, c.stroke_width(1)));
         }
     }
@@ -389,16 +746,49 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
     let title = format!("{}: stability against {}", r.scenario, r.spec.axis.key);
     let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
     let (top, bottom) = root.split_vertically((62).percent_height());
-    let ok: Vec<(f64, &Stability)> = r.points.iter().filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s))).collect();
-    let (x0, x1) = (r.spec.axis.from.min(r.spec.axis.to), r.spec.axis.from.max(r.spec.axis.to));
+    let ok: Vec<(f64, &Stability)> = r
+        .points
+        .iter()
+        .filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s)))
+        .collect();
+    let (x0, x1) = (
+        r.spec.axis.from.min(r.spec.axis.to),
+        r.spec.axis.from.max(r.spec.axis.to),
+    );
     let vmax = r.spec.search.to_ratio;
-    let flutter: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, f.speed_ratio))).collect();
-    let stat: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.divergence_static.as_ref().map(|d| (*x, d.speed_ratio))).filter(|p| p.1 <= vmax).collect();
-    let dynm: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.divergence_dynamic.as_ref().map(|d| (*x, d.speed_ratio))).collect();
+    let flutter: Vec<(f64, f64)> = ok
+        .iter()
+        .filter_map(|(x, s)| {
+            s.flutter
+                .iter()
+                .find(|f| f.onset)
+                .map(|f| (*x, f.speed_ratio))
+        })
+        .collect();
+    let stat: Vec<(f64, f64)> = ok
+        .iter()
+        .filter_map(|(x, s)| s.divergence_static.as_ref().map(|d| (*x, d.speed_ratio)))
+        .filter(|p| p.1 <= vmax)
+        .collect();
+    let dynm: Vec<(f64, f64)> = ok
+        .iter()
+        .filter_map(|(x, s)| s.divergence_dynamic.as_ref().map(|d| (*x, d.speed_ratio)))
+        .collect();
     let sm: Vec<(f64, f64)> = ok.iter().map(|(x, s)| (*x, s.static_margin)).collect();
-    let (s0, s1) = pad(sm.iter().map(|p| p.1).fold(f64::INFINITY, f64::min), sm.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max), 0.1);
+    let (s0, s1) = pad(
+        sm.iter().map(|p| p.1).fold(f64::INFINITY, f64::min),
+        sm.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max),
+        0.1,
+    );
     // Up to the highest instability shown (plus room for the legend), at most the search range.
-    let vmax = flutter.iter().chain(&stat).chain(&dynm).map(|p| p.1).fold(0.0, f64::max).mul_add(1.3, 0.0).clamp(0.2, vmax);
+    let vmax = flutter
+        .iter()
+        .chain(&stat)
+        .chain(&dynm)
+        .map(|p| p.1)
+        .fold(0.0, f64::max)
+        .mul_add(1.3, 0.0)
+        .clamp(0.2, vmax);
     let mut chart = ChartBuilder::on(&top)
         .margin(12)
         .x_label_area_size(40)
@@ -415,23 +805,42 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    chart.configure_secondary_axes().y_desc("static margin / l").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    chart
+        .configure_secondary_axes()
+        .y_desc("static margin / l")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
     // The statically unstable side (static margin < 0) is shaded: not flyable without
     // augmentation, so the paper discounts instability speeds there.
     for w in sm.windows(2) {
         let ((xa, sa), (xb, sb)) = (w[0], w[1]);
         if sa < 0.0 || sb < 0.0 {
-            let cut = |x_neg: f64, x_pos: f64, s_neg: f64, s_pos: f64| x_neg + (x_pos - x_neg) * (-s_neg) / (s_pos - s_neg);
+            let cut = |x_neg: f64, x_pos: f64, s_neg: f64, s_pos: f64| {
+                x_neg + (x_pos - x_neg) * (-s_neg) / (s_pos - s_neg)
+            };
             let (l, r_) = match (sa < 0.0, sb < 0.0) {
                 (true, true) => (xa, xb),
                 (true, false) => (xa, cut(xa, xb, sa, sb)),
                 _ => (cut(xb, xa, sb, sa), xb),
             };
-            chart.draw_series(std::iter::once(Rectangle::new([(l, 0.0), (r_, vmax)], GREY.mix(0.15).filled()))).map_err(e2s)?;
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(l, 0.0), (r_, vmax)],
+                    GREY.mix(0.15).filled(),
+                )))
+                .map_err(e2s)?;
         }
     }
     if let Some((xa, _)) = sm.iter().find(|p| p.1 < 0.0) {
-        chart.draw_series(std::iter::once(Text::new("statically unstable", (*xa, vmax * 0.04), (FONT, 14)))).map_err(e2s)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                "statically unstable",
+                (*xa, vmax * 0.04),
+                (FONT, 14),
+            )))
+            .map_err(e2s)?;
     }
     // Markers on the points of a short sweep; a long one reads better as plain curves.
     let marker = if r.points.len() <= 40 { 3 } else { 0 };
@@ -441,27 +850,48 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
         for &p in pts {
             match out.last_mut() {
-                Some(run) if run.last().is_some_and(|q| (p.0 - q.0).abs() <= dx.abs() * 1.01) => run.push(p),
+                Some(run)
+                    if run
+                        .last()
+                        .is_some_and(|q| (p.0 - q.0).abs() <= dx.abs() * 1.01) =>
+                {
+                    run.push(p)
+                }
                 _ => out.push(vec![p]),
             }
         }
         out
     };
     for (i, run) in runs(&flutter).into_iter().enumerate() {
-        let s = chart.draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(marker)).map_err(e2s)?;
+        let s = chart
+            .draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(marker))
+            .map_err(e2s)?;
         if i == 0 {
-            s.label("V_F / V_DC, body-freedom flutter").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3)));
+            s.label("V_F / V_DC, body-freedom flutter")
+                .legend(|(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3))
+                });
         }
     }
     for (i, run) in runs(&stat).into_iter().enumerate() {
-        let s = chart.draw_series(DashedLineSeries::new(run, 8, 5, BENDING.stroke_width(3))).map_err(e2s)?;
+        let s = chart
+            .draw_series(DashedLineSeries::new(run, 8, 5, BENDING.stroke_width(3)))
+            .map_err(e2s)?;
         if i == 0 {
-            s.label("V_DA / V_DC, static (Eq. 4)").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BENDING.stroke_width(1)));
+            s.label("V_DA / V_DC, static (Eq. 4)").legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 24, y)], BENDING.stroke_width(1))
+            });
         }
     }
     if !dynm.is_empty() {
         chart
-            .draw_series(dynm.iter().map(|&p| Circle::new(p, marker.max(2) + 1, BENDING.stroke_width(if marker > 0 { 2 } else { 1 }))))
+            .draw_series(dynm.iter().map(|&p| {
+                Circle::new(
+                    p,
+                    marker.max(2) + 1,
+                    BENDING.stroke_width(if marker > 0 { 2 } else { 1 }),
+                )
+            }))
             .map_err(e2s)?
             .label("V_DA / V_DC, real root through zero")
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.stroke_width(2)));
@@ -480,7 +910,15 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         .draw()
         .map_err(e2s)?;
 
-    let freq: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, f.frequency_ratio))).collect();
+    let freq: Vec<(f64, f64)> = ok
+        .iter()
+        .filter_map(|(x, s)| {
+            s.flutter
+                .iter()
+                .find(|f| f.onset)
+                .map(|f| (*x, f.frequency_ratio))
+        })
+        .collect();
     let f1 = freq.iter().map(|p| p.1).fold(0.0, f64::max).max(0.1) * 1.15;
     let mut c2 = ChartBuilder::on(&bottom)
         .margin(12)
@@ -497,7 +935,8 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         .draw()
         .map_err(e2s)?;
     for run in runs(&freq) {
-        c2.draw_series(LineSeries::new(run, PITCH.stroke_width(3)).point_size(marker)).map_err(e2s)?;
+        c2.draw_series(LineSeries::new(run, PITCH.stroke_width(3)).point_size(marker))
+            .map_err(e2s)?;
     }
     Ok(())
 }
@@ -505,107 +944,357 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
 /// Axis title for a scenario key: the paper's symbol for the usual ones.
 /// A model file's 1-D sweep (the unsteady paper aircraft's too): flutter and divergence onset
 /// speeds (as ratios of the reference speed when the model has one) and the flutter frequency.
-pub fn sweep_general(r: &crate::sweep::SweepResult<crate::analysis::general::GStability>, path: &Path) -> Result<(), Error> {
+pub fn sweep_general(
+    r: &crate::sweep::SweepResult<crate::analysis::general::GStability>,
+    path: &Path,
+) -> Result<(), Error> {
     if r.spec.axis2.is_some() {
-        return Err(Error::Usage("--plot of a model file's sweep draws 1-D sweeps only so far; use --csv for a 2-D map".into()));
+        return Err(Error::Usage(
+            "--plot of a model file's sweep draws 1-D sweeps only so far; use --csv for a 2-D map"
+                .into(),
+        ));
     }
     render!(path, (1000, 760), |root| sweep_general_chart(&root, r))
 }
 
-fn sweep_general_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &crate::sweep::SweepResult<crate::analysis::general::GStability>) -> Res {
+fn sweep_general_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &crate::sweep::SweepResult<crate::analysis::general::GStability>,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let root = root.titled(&format!("{}: stability against {}", r.scenario, r.spec.axis.key), (FONT, 22)).map_err(e2s)?;
+    let root = root
+        .titled(
+            &format!("{}: stability against {}", r.scenario, r.spec.axis.key),
+            (FONT, 22),
+        )
+        .map_err(e2s)?;
     let (top, bottom) = root.split_vertically((62).percent_height());
-    let ok: Vec<(f64, &crate::analysis::general::GStability)> = r.points.iter().filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s))).collect();
+    let ok: Vec<(f64, &crate::analysis::general::GStability)> = r
+        .points
+        .iter()
+        .filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s)))
+        .collect();
     let ratio = ok.first().is_some_and(|(_, s)| s.reference_speed.is_some());
-    let sp = |v: f64, s: &crate::analysis::general::GStability| s.reference_speed.map_or(v, |vr| v / vr);
-    let flutter: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, sp(f.speed, s)))).collect();
-    let diverg: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.divergence.iter().find(|d| d.onset).map(|d| (*x, sp(d.speed, s)))).collect();
-    let freq: Vec<(f64, f64)> = ok.iter().filter_map(|(x, s)| s.flutter.iter().find(|f| f.onset).map(|f| (*x, f.frequency))).collect();
-    let (x0, x1) = (r.spec.axis.from.min(r.spec.axis.to), r.spec.axis.from.max(r.spec.axis.to));
+    let sp =
+        |v: f64, s: &crate::analysis::general::GStability| s.reference_speed.map_or(v, |vr| v / vr);
+    let flutter: Vec<(f64, f64)> = ok
+        .iter()
+        .filter_map(|(x, s)| {
+            s.flutter
+                .iter()
+                .find(|f| f.onset)
+                .map(|f| (*x, sp(f.speed, s)))
+        })
+        .collect();
+    let diverg: Vec<(f64, f64)> = ok
+        .iter()
+        .filter_map(|(x, s)| {
+            s.divergence
+                .iter()
+                .find(|d| d.onset)
+                .map(|d| (*x, sp(d.speed, s)))
+        })
+        .collect();
+    let freq: Vec<(f64, f64)> = ok
+        .iter()
+        .filter_map(|(x, s)| {
+            s.flutter
+                .iter()
+                .find(|f| f.onset)
+                .map(|f| (*x, f.frequency))
+        })
+        .collect();
+    let (x0, x1) = (
+        r.spec.axis.from.min(r.spec.axis.to),
+        r.spec.axis.from.max(r.spec.axis.to),
+    );
     let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
-    let vmax = flutter.iter().chain(&diverg).map(|p| p.1).fold(0.0, f64::max) * 1.3 + 1e-9;
-    let ydesc = if ratio { "instability speed V / V_ref" } else { "instability speed V" };
-    let mut chart = ChartBuilder::on(&top).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..vmax.max(1e-6)).map_err(e2s)?;
-    chart.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc(ydesc).label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    let vmax = flutter
+        .iter()
+        .chain(&diverg)
+        .map(|p| p.1)
+        .fold(0.0, f64::max)
+        * 1.3
+        + 1e-9;
+    let ydesc = if ratio {
+        "instability speed V / V_ref"
+    } else {
+        "instability speed V"
+    };
+    let mut chart = ChartBuilder::on(&top)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, 0.0..vmax.max(1e-6))
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc(key_desc(&r.spec.axis.key))
+        .y_desc(ydesc)
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
     if !flutter.is_empty() {
-        chart.draw_series(LineSeries::new(flutter.clone(), PITCH.stroke_width(3))).map_err(e2s)?.label("flutter onset").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3)));
-        chart.draw_series(flutter.iter().map(|&p| Circle::new(p, 3, PITCH.filled()))).map_err(e2s)?;
+        chart
+            .draw_series(LineSeries::new(flutter.clone(), PITCH.stroke_width(3)))
+            .map_err(e2s)?
+            .label("flutter onset")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3)));
+        chart
+            .draw_series(flutter.iter().map(|&p| Circle::new(p, 3, PITCH.filled())))
+            .map_err(e2s)?;
     }
     if !diverg.is_empty() {
         // Points only: where divergence leaves the searched range there is no value to join.
-        chart.draw_series(diverg.iter().map(|&p| Circle::new(p, 4, BENDING.filled()))).map_err(e2s)?.label("divergence onset").legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.filled()));
+        chart
+            .draw_series(diverg.iter().map(|&p| Circle::new(p, 4, BENDING.filled())))
+            .map_err(e2s)?
+            .label("divergence onset")
+            .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.filled()));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 15)).draw().map_err(e2s)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 15))
+        .draw()
+        .map_err(e2s)?;
     let fmax = freq.iter().map(|p| p.1).fold(0.0, f64::max) * 1.2 + 1e-9;
-    let mut fc = ChartBuilder::on(&bottom).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6)).map_err(e2s)?;
-    fc.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc("flutter frequency [rad/s]").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
-    fc.draw_series(LineSeries::new(freq, GREEN.stroke_width(3))).map_err(e2s)?;
+    let mut fc = ChartBuilder::on(&bottom)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6))
+        .map_err(e2s)?;
+    fc.configure_mesh()
+        .x_desc(key_desc(&r.spec.axis.key))
+        .y_desc("flutter frequency [rad/s]")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
+    fc.draw_series(LineSeries::new(freq, GREEN.stroke_width(3)))
+        .map_err(e2s)?;
     Ok(())
 }
 
 /// Flutter (lines) and divergence (markers) onset V / V_DC of the three theories against the
 /// swept key, and the flutter frequencies below: the paper's Fig. 6/7 with unsteady aerodynamics.
-pub fn compare_sweep(r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>, path: &Path) -> Result<(), Error> {
+pub fn compare_sweep(
+    r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>,
+    path: &Path,
+) -> Result<(), Error> {
     render!(path, (1000, 760), |root| compare_sweep_chart(&root, r))
 }
 
-fn compare_sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>) -> Res {
+fn compare_sweep_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let root = root.titled(&format!("{}: quasi-steady vs unsteady against {}", r.scenario, r.spec.axis.key), (FONT, 22)).map_err(e2s)?;
+    let root = root
+        .titled(
+            &format!(
+                "{}: quasi-steady vs unsteady against {}",
+                r.scenario, r.spec.axis.key
+            ),
+            (FONT, 22),
+        )
+        .map_err(e2s)?;
     let (top, bottom) = root.split_vertically((62).percent_height());
-    let ok: Vec<(f64, &crate::analysis::compare::Comparison)> = r.points.iter().filter_map(|p| p.result.as_ref().ok().map(|c| (p.value, c))).collect();
-    let theories: [(&str, RGBColor); 3] = [("quasi-steady", RGBColor(40, 90, 200)), ("unsteady, lag states", RGBColor(220, 90, 20)), ("unsteady, p-k Theodorsen", RGBColor(30, 150, 60))];
-    let series = |i: usize, f: &dyn Fn(&crate::analysis::compare::TheoryRow) -> Option<f64>| -> Vec<(f64, f64)> { ok.iter().filter_map(|(x, c)| f(&c.rows[i]).map(|v| (*x, v))).collect() };
-    let (x0, x1) = (r.spec.axis.from.min(r.spec.axis.to), r.spec.axis.from.max(r.spec.axis.to));
+    let ok: Vec<(f64, &crate::analysis::compare::Comparison)> = r
+        .points
+        .iter()
+        .filter_map(|p| p.result.as_ref().ok().map(|c| (p.value, c)))
+        .collect();
+    let theories: [(&str, RGBColor); 3] = [
+        ("quasi-steady", RGBColor(40, 90, 200)),
+        ("unsteady, lag states", RGBColor(220, 90, 20)),
+        ("unsteady, p-k Theodorsen", RGBColor(30, 150, 60)),
+    ];
+    let series = |i: usize,
+                  f: &dyn Fn(&crate::analysis::compare::TheoryRow) -> Option<f64>|
+     -> Vec<(f64, f64)> {
+        ok.iter()
+            .filter_map(|(x, c)| f(&c.rows[i]).map(|v| (*x, v)))
+            .collect()
+    };
+    let (x0, x1) = (
+        r.spec.axis.from.min(r.spec.axis.to),
+        r.spec.axis.from.max(r.spec.axis.to),
+    );
     let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
-    let vmax = ok.iter().flat_map(|(_, c)| c.rows.iter().flat_map(|t| [t.flutter_speed_ratio, t.divergence_speed_ratio])).flatten().fold(0.0, f64::max) * 1.5 + 1e-9;
-    let mut chart = ChartBuilder::on(&top).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..vmax.max(1e-6)).map_err(e2s)?;
-    chart.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc("onset speed V / V_DC").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    let vmax = ok
+        .iter()
+        .flat_map(|(_, c)| {
+            c.rows
+                .iter()
+                .flat_map(|t| [t.flutter_speed_ratio, t.divergence_speed_ratio])
+        })
+        .flatten()
+        .fold(0.0, f64::max)
+        * 1.5
+        + 1e-9;
+    let mut chart = ChartBuilder::on(&top)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, 0.0..vmax.max(1e-6))
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc(key_desc(&r.spec.axis.key))
+        .y_desc("onset speed V / V_DC")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
     for (i, (name, color)) in theories.iter().enumerate() {
         let color = *color;
         let fl = series(i, &|t| t.flutter_speed_ratio);
         if !fl.is_empty() {
-            chart.draw_series(LineSeries::new(fl.clone(), color.stroke_width(3))).map_err(e2s)?.label(format!("flutter, {name}")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3)));
+            chart
+                .draw_series(LineSeries::new(fl.clone(), color.stroke_width(3)))
+                .map_err(e2s)?
+                .label(format!("flutter, {name}"))
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
+                });
         }
         // p-k's divergence is the quasi-steady one (C(0) = 1): drawn once.
         if i < 2 {
             let dv = series(i, &|t| t.divergence_speed_ratio);
             if !dv.is_empty() {
                 let size = if i == 0 { 6 } else { 3 };
-                chart.draw_series(dv.iter().map(|&p| TriangleMarker::new(p, size, color.filled()))).map_err(e2s)?.label(format!("divergence, {name}")).legend(move |(x, y)| TriangleMarker::new((x + 12, y), size, color.filled()));
+                chart
+                    .draw_series(
+                        dv.iter()
+                            .map(|&p| TriangleMarker::new(p, size, color.filled())),
+                    )
+                    .map_err(e2s)?
+                    .label(format!("divergence, {name}"))
+                    .legend(move |(x, y)| TriangleMarker::new((x + 12, y), size, color.filled()));
             }
         }
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 14)).draw().map_err(e2s)?;
-    let fmax = ok.iter().flat_map(|(_, c)| c.rows.iter().filter_map(|t| t.flutter_frequency)).fold(0.0, f64::max) * 1.2 + 1e-9;
-    let mut fc = ChartBuilder::on(&bottom).margin(12).x_label_area_size(40).y_label_area_size(64).build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6)).map_err(e2s)?;
-    fc.configure_mesh().x_desc(key_desc(&r.spec.axis.key)).y_desc("flutter frequency [rad/s]").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .draw()
+        .map_err(e2s)?;
+    let fmax = ok
+        .iter()
+        .flat_map(|(_, c)| c.rows.iter().filter_map(|t| t.flutter_frequency))
+        .fold(0.0, f64::max)
+        * 1.2
+        + 1e-9;
+    let mut fc = ChartBuilder::on(&bottom)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6))
+        .map_err(e2s)?;
+    fc.configure_mesh()
+        .x_desc(key_desc(&r.spec.axis.key))
+        .y_desc("flutter frequency [rad/s]")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
     for (i, (_, color)) in theories.iter().enumerate() {
-        fc.draw_series(LineSeries::new(series(i, &|t| t.flutter_frequency), color.stroke_width(3))).map_err(e2s)?;
+        fc.draw_series(LineSeries::new(
+            series(i, &|t| t.flutter_frequency),
+            color.stroke_width(3),
+        ))
+        .map_err(e2s)?;
     }
     Ok(())
 }
 
 /// The stabilization diagram: every oscillatory pole by model order against frequency, stable
 /// ones filled; the identified modes as vertical lines.
-pub fn stabilization(id: &crate::ident::modal::Identification, name: &str, path: &Path) -> Result<(), Error> {
-    render!(path, (1000, 640), |root| stabilization_chart(&root, id, name))
+pub fn stabilization(
+    id: &crate::ident::modal::Identification,
+    name: &str,
+    path: &Path,
+) -> Result<(), Error> {
+    render!(path, (1000, 640), |root| stabilization_chart(
+        &root, id, name
+    ))
 }
 
-fn stabilization_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, id: &crate::ident::modal::Identification, name: &str) -> Res {
+fn stabilization_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    id: &crate::ident::modal::Identification,
+    name: &str,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let root = root.titled(&format!("{name}: stabilization diagram"), (FONT, 22)).map_err(e2s)?;
-    let fmax = id.diagram.iter().map(|p| p.frequency).fold(0.0, f64::max).max(1e-6) * 1.05;
+    let root = root
+        .titled(&format!("{name}: stabilization diagram"), (FONT, 22))
+        .map_err(e2s)?;
+    let fmax = id
+        .diagram
+        .iter()
+        .map(|p| p.frequency)
+        .fold(0.0, f64::max)
+        .max(1e-6)
+        * 1.05;
     let omax = id.diagram.iter().map(|p| p.order).max().unwrap_or(2) as f64 + 2.0;
-    let mut chart = ChartBuilder::on(&root).margin(12).x_label_area_size(40).y_label_area_size(56).build_cartesian_2d(0.0..fmax, 0.0..omax).map_err(e2s)?;
-    chart.configure_mesh().x_desc("frequency omega [rad/s]").y_desc("model order").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    let mut chart = ChartBuilder::on(&root)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(56)
+        .build_cartesian_2d(0.0..fmax, 0.0..omax)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc("frequency omega [rad/s]")
+        .y_desc("model order")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
     for m in &id.modes {
-        chart.draw_series(LineSeries::new(vec![(m.frequency, 0.0), (m.frequency, omax)], GREEN.mix(0.6).stroke_width(2))).map_err(e2s)?;
+        chart
+            .draw_series(LineSeries::new(
+                vec![(m.frequency, 0.0), (m.frequency, omax)],
+                GREEN.mix(0.6).stroke_width(2),
+            ))
+            .map_err(e2s)?;
     }
-    chart.draw_series(id.diagram.iter().filter(|p| !p.stable).map(|p| Circle::new((p.frequency, p.order as f64), 3, BLACK.mix(0.5)))).map_err(e2s)?.label("pole").legend(|(x, y)| Circle::new((x + 12, y), 3, BLACK.mix(0.5)));
-    chart.draw_series(id.diagram.iter().filter(|p| p.stable).map(|p| Circle::new((p.frequency, p.order as f64), 4, RED.filled()))).map_err(e2s)?.label("stable (frequency 1%, damping 5%)").legend(|(x, y)| Circle::new((x + 12, y), 4, RED.filled()));
-    chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 15)).draw().map_err(e2s)?;
+    chart
+        .draw_series(
+            id.diagram
+                .iter()
+                .filter(|p| !p.stable)
+                .map(|p| Circle::new((p.frequency, p.order as f64), 3, BLACK.mix(0.5))),
+        )
+        .map_err(e2s)?
+        .label("pole")
+        .legend(|(x, y)| Circle::new((x + 12, y), 3, BLACK.mix(0.5)));
+    chart
+        .draw_series(
+            id.diagram
+                .iter()
+                .filter(|p| p.stable)
+                .map(|p| Circle::new((p.frequency, p.order as f64), 4, RED.filled())),
+        )
+        .map_err(e2s)?
+        .label("stable (frequency 1%, damping 5%)")
+        .legend(|(x, y)| Circle::new((x + 12, y), 4, RED.filled()));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 15))
+        .draw()
+        .map_err(e2s)?;
     Ok(())
 }
 
@@ -615,54 +1304,199 @@ pub fn flight_test(p: &crate::ident::flight_test::Programme, path: &Path) -> Res
     render!(path, (1000, 1000), |root| flight_test_chart(&root, p))
 }
 
-fn flight_test_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, p: &crate::ident::flight_test::Programme) -> Res {
+fn flight_test_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    p: &crate::ident::flight_test::Programme,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let root = root.titled(&format!("{}: subcritical flight test", p.scenario), (FONT, 22)).map_err(e2s)?;
+    let root = root
+        .titled(
+            &format!("{}: subcritical flight test", p.scenario),
+            (FONT, 22),
+        )
+        .map_err(e2s)?;
     let panels = root.split_evenly((3, 1));
-    let x0 = p.points.iter().map(|q| q.speed_ratio).fold(f64::INFINITY, f64::min) * 0.95;
-    let x1 = p.eigen_curves.iter().map(|c| c.0).fold(0.0, f64::max).max(p.flutter_margin.unwrap_or(0.0)) * 1.02;
+    let x0 = p
+        .points
+        .iter()
+        .map(|q| q.speed_ratio)
+        .fold(f64::INFINITY, f64::min)
+        * 0.95;
+    let x1 = p
+        .eigen_curves
+        .iter()
+        .map(|c| c.0)
+        .fold(0.0, f64::max)
+        .max(p.flutter_margin.unwrap_or(0.0))
+        * 1.02;
     let colors = [PITCH, BENDING];
-    for (panel, (ydesc, pick)) in panels.iter().take(2).zip([("damping ratio", 0usize), ("frequency [rad/s]", 1)]) {
+    for (panel, (ydesc, pick)) in panels
+        .iter()
+        .take(2)
+        .zip([("damping ratio", 0usize), ("frequency [rad/s]", 1)])
+    {
         let val = |z: f64, w: f64| if pick == 0 { z } else { w };
         let ys: Vec<f64> = p.eigen_curves.iter().map(|c| val(c.2, c.3)).collect();
-        let (lo, hi) = (ys.iter().copied().fold(0.0f64, f64::min), ys.iter().copied().fold(0.0f64, f64::max) * 1.1 + 1e-9);
-        let mut chart = ChartBuilder::on(panel).margin(10).x_label_area_size(36).y_label_area_size(60).build_cartesian_2d(x0..x1, lo..hi).map_err(e2s)?;
-        chart.configure_mesh().x_desc("V / V_ref").y_desc(ydesc).label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+        let (lo, hi) = (
+            ys.iter().copied().fold(0.0f64, f64::min),
+            ys.iter().copied().fold(0.0f64, f64::max) * 1.1 + 1e-9,
+        );
+        let mut chart = ChartBuilder::on(panel)
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0..x1, lo..hi)
+            .map_err(e2s)?;
+        chart
+            .configure_mesh()
+            .x_desc("V / V_ref")
+            .y_desc(ydesc)
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .draw()
+            .map_err(e2s)?;
         for (mode, color) in p.modes.iter().zip(colors) {
-            let curve: Vec<(f64, f64)> = p.eigen_curves.iter().filter(|c| &c.1 == mode).map(|c| (c.0, val(c.2, c.3))).collect();
-            chart.draw_series(LineSeries::new(curve, color.stroke_width(2))).map_err(e2s)?.label(format!("{mode}: eigenvalues")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
-            let pts: Vec<(f64, f64)> = p.points.iter().flat_map(|q| q.modes.iter().filter(|m| &m.0 == mode).map(move |m| (q.speed_ratio, val(m.1.damping_ratio, m.1.frequency)))).collect();
+            let curve: Vec<(f64, f64)> = p
+                .eigen_curves
+                .iter()
+                .filter(|c| &c.1 == mode)
+                .map(|c| (c.0, val(c.2, c.3)))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(curve, color.stroke_width(2)))
+                .map_err(e2s)?
+                .label(format!("{mode}: eigenvalues"))
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2))
+                });
+            let pts: Vec<(f64, f64)> = p
+                .points
+                .iter()
+                .flat_map(|q| {
+                    q.modes
+                        .iter()
+                        .filter(|m| &m.0 == mode)
+                        .map(move |m| (q.speed_ratio, val(m.1.damping_ratio, m.1.frequency)))
+                })
+                .collect();
             // Error bars: one standard deviation (IdMode::uncertainty).
-            let bars: Vec<(f64, f64, f64)> = p.points.iter().flat_map(|q| q.modes.iter().filter(|m| &m.0 == mode).map(move |m| {
-                let (sw, sz) = m.1.uncertainty();
-                let (y, e) = (val(m.1.damping_ratio, m.1.frequency), val(sz, sw));
-                (q.speed_ratio, y - e, y + e)
-            })).collect();
-            chart.draw_series(bars.iter().map(|&(x, lo, hi)| PathElement::new(vec![(x, lo), (x, hi)], color.stroke_width(2)))).map_err(e2s)?;
-            chart.draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled()))).map_err(e2s)?.label(format!("{mode}: identified, +-1 sd")).legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
+            let bars: Vec<(f64, f64, f64)> = p
+                .points
+                .iter()
+                .flat_map(|q| {
+                    q.modes.iter().filter(|m| &m.0 == mode).map(move |m| {
+                        let (sw, sz) = m.1.uncertainty();
+                        let (y, e) = (val(m.1.damping_ratio, m.1.frequency), val(sz, sw));
+                        (q.speed_ratio, y - e, y + e)
+                    })
+                })
+                .collect();
+            chart
+                .draw_series(bars.iter().map(|&(x, lo, hi)| {
+                    PathElement::new(vec![(x, lo), (x, hi)], color.stroke_width(2))
+                }))
+                .map_err(e2s)?;
+            chart
+                .draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled())))
+                .map_err(e2s)?
+                .label(format!("{mode}: identified, +-1 sd"))
+                .legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
         }
         if let Some(vf) = p.eigen {
-            chart.draw_series(LineSeries::new(vec![(vf, lo), (vf, hi)], BLACK.mix(0.5).stroke_width(1))).map_err(e2s)?;
+            chart
+                .draw_series(LineSeries::new(
+                    vec![(vf, lo), (vf, hi)],
+                    BLACK.mix(0.5).stroke_width(1),
+                ))
+                .map_err(e2s)?;
         }
-        chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 13)).draw().map_err(e2s)?;
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font((FONT, 13))
+            .draw()
+            .map_err(e2s)?;
     }
     // F in units of its largest test value.
-    let scale = p.margin_points.iter().map(|m| m.1.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let mut chart = ChartBuilder::on(&panels[2]).margin(10).x_label_area_size(36).y_label_area_size(60).build_cartesian_2d(x0..x1, -0.15..1.1).map_err(e2s)?;
-    chart.configure_mesh().x_desc("V / V_ref").y_desc("flutter margin F / largest F").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    let scale = p
+        .margin_points
+        .iter()
+        .map(|m| m.1.abs())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let mut chart = ChartBuilder::on(&panels[2])
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, -0.15..1.1)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc("V / V_ref")
+        .y_desc("flutter margin F / largest F")
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 16))
+        .draw()
+        .map_err(e2s)?;
     if let Some([c0, c1, c2]) = p.margin_fit {
-        let fit: Vec<(f64, f64)> = (0..=100).map(|i| x0 + (x1 - x0) * i as f64 / 100.0).map(|v| (v, (c0 + c1 * v * v + c2 * v.powi(4)) / scale)).filter(|c| c.1 > -0.15).collect();
-        chart.draw_series(LineSeries::new(fit, GREEN.stroke_width(2))).map_err(e2s)?.label("quadratic in q = V^2").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(2)));
+        let fit: Vec<(f64, f64)> = (0..=100)
+            .map(|i| x0 + (x1 - x0) * i as f64 / 100.0)
+            .map(|v| (v, (c0 + c1 * v * v + c2 * v.powi(4)) / scale))
+            .filter(|c| c.1 > -0.15)
+            .collect();
+        chart
+            .draw_series(LineSeries::new(fit, GREEN.stroke_width(2)))
+            .map_err(e2s)?
+            .label("quadratic in q = V^2")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(2)));
     }
-    chart.draw_series(p.margin_points.iter().map(|&(v, f)| Circle::new((v, f / scale), 5, BLACK.filled()))).map_err(e2s)?.label("from the identified modes").legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.filled()));
-    chart.draw_series(LineSeries::new(vec![(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(e2s)?;
+    chart
+        .draw_series(
+            p.margin_points
+                .iter()
+                .map(|&(v, f)| Circle::new((v, f / scale), 5, BLACK.filled())),
+        )
+        .map_err(e2s)?
+        .label("from the identified modes")
+        .legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.filled()));
+    chart
+        .draw_series(LineSeries::new(
+            vec![(x0, 0.0), (x1, 0.0)],
+            BLACK.stroke_width(1),
+        ))
+        .map_err(e2s)?;
     if let Some(vf) = p.flutter_margin {
-        chart.draw_series(std::iter::once(TriangleMarker::new((vf, 0.0), 8, RED.filled()))).map_err(e2s)?.label(format!("predicted V_F = {vf:.4}")).legend(|(x, y)| TriangleMarker::new((x + 12, y), 6, RED.filled()));
+        chart
+            .draw_series(std::iter::once(TriangleMarker::new(
+                (vf, 0.0),
+                8,
+                RED.filled(),
+            )))
+            .map_err(e2s)?
+            .label(format!("predicted V_F = {vf:.4}"))
+            .legend(|(x, y)| TriangleMarker::new((x + 12, y), 6, RED.filled()));
     }
     if let Some(vf) = p.eigen {
-        chart.draw_series(std::iter::once(Cross::new((vf, 0.0), 8, BLACK.stroke_width(2)))).map_err(e2s)?.label(format!("eigen V_F = {vf:.4}")).legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
+        chart
+            .draw_series(std::iter::once(Cross::new(
+                (vf, 0.0),
+                8,
+                BLACK.stroke_width(2),
+            )))
+            .map_err(e2s)?
+            .label(format!("eigen V_F = {vf:.4}"))
+            .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 13)).draw().map_err(e2s)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()
+        .map_err(e2s)?;
     Ok(())
 }
 
@@ -672,29 +1506,77 @@ pub fn gust_loads(r: &crate::sim::gust_loads::TunedGust, path: &Path) -> Result<
     render!(path, (1000, 640), |root| gust_loads_chart(&root, r))
 }
 
-fn gust_loads_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &crate::sim::gust_loads::TunedGust) -> Res {
+fn gust_loads_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &crate::sim::gust_loads::TunedGust,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let root = root.titled(&format!("{}: tuned discrete gust, peak against gradient", r.scenario), (FONT, 22)).map_err(e2s)?;
-    let (x0, x1) = (r.runs.first().map_or(0.0, |x| x.gradient), r.runs.last().map_or(1.0, |x| x.gradient));
-    let mut chart = ChartBuilder::on(&root).margin(12).x_label_area_size(40).y_label_area_size(60).build_cartesian_2d(x0..x1, 0.0..1.05).map_err(e2s)?;
-    chart.configure_mesh().x_desc("gust gradient H").y_desc("|peak| / worst |peak|").label_style((FONT, 15)).axis_desc_style((FONT, 17)).draw().map_err(e2s)?;
+    let root = root
+        .titled(
+            &format!("{}: tuned discrete gust, peak against gradient", r.scenario),
+            (FONT, 22),
+        )
+        .map_err(e2s)?;
+    let (x0, x1) = (
+        r.runs.first().map_or(0.0, |x| x.gradient),
+        r.runs.last().map_or(1.0, |x| x.gradient),
+    );
+    let mut chart = ChartBuilder::on(&root)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, 0.0..1.05)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc("gust gradient H")
+        .y_desc("|peak| / worst |peak|")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(e2s)?;
     for (c, w) in r.worst.iter().enumerate() {
         if w.peak <= 0.0 {
             continue;
         }
         let color = Palette99::pick(c).to_rgba();
-        let line: Vec<(f64, f64)> = r.runs.iter().map(|x| (x.gradient, x.peaks[c].2 / w.peak)).collect();
-        chart.draw_series(LineSeries::new(line, color.stroke_width(2))).map_err(e2s)?.label(format!("{} (worst at H = {:.0})", w.channel, w.gradient)).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
-        chart.draw_series(std::iter::once(Circle::new((w.gradient, 1.0), 5, color.filled()))).map_err(e2s)?;
+        let line: Vec<(f64, f64)> = r
+            .runs
+            .iter()
+            .map(|x| (x.gradient, x.peaks[c].2 / w.peak))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(line, color.stroke_width(2)))
+            .map_err(e2s)?
+            .label(format!("{} (worst at H = {:.0})", w.channel, w.gradient))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2))
+            });
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                (w.gradient, 1.0),
+                5,
+                color.filled(),
+            )))
+            .map_err(e2s)?;
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 14)).draw().map_err(e2s)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .draw()
+        .map_err(e2s)?;
     Ok(())
 }
 
 fn key_desc(key: &str) -> String {
     match key {
         "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),
-        "aircraft.stabilizer_position" => "stabilizer position d / l (ahead of the c.g.; < 0: tail)".into(),
+        "aircraft.stabilizer_position" => {
+            "stabilizer position d / l (ahead of the c.g.; < 0: tail)".into()
+        }
         "aircraft.sweep_deg" => "wing sweep Lambda [deg]".into(),
         "aircraft.mass_ratio" => "wing / fuselage mass ratio beta".into(),
         "aircraft.stabilizer_effectiveness" => "stabilizer effectiveness".into(),
@@ -707,17 +1589,42 @@ fn key_desc(key: &str) -> String {
 fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let a1 = &r.spec.axis;
-    let Some(a2) = r.spec.axis2.as_ref() else { return Ok(()) };
+    let Some(a2) = r.spec.axis2.as_ref() else {
+        return Ok(());
+    };
     let title = format!("{}: the critical instability", r.scenario);
     let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
     let (main, legend) = root.split_horizontally((86).percent_width());
-    let half = |a: &crate::sweep::Axis| if a.steps > 1 { (a.to - a.from).abs() / (a.steps - 1) as f64 / 2.0 } else { 0.5 };
+    let half = |a: &crate::sweep::Axis| {
+        if a.steps > 1 {
+            (a.to - a.from).abs() / (a.steps - 1) as f64 / 2.0
+        } else {
+            0.5
+        }
+    };
     let (h1, h2) = (half(a1), half(a2));
     let (x0, x1) = (a1.from.min(a1.to) - h1, a1.from.max(a1.to) + h1);
     let (y0, y1) = (a2.from.min(a2.to) - h2, a2.from.max(a2.to) + h2);
     // Colour scale over the critical speeds found.
-    let crit: Vec<f64> = r.points.iter().filter_map(|p| p.result.as_ref().ok().filter(|s| matches!(s.critical, Critical::Flutter | Critical::Divergence)).and_then(|s| s.critical_speed_ratio)).collect();
-    let (vmin, vmax) = pad(crit.iter().copied().fold(f64::INFINITY, f64::min).min(r.spec.search.to_ratio), crit.iter().copied().fold(0.0, f64::max), 0.02);
+    let crit: Vec<f64> = r
+        .points
+        .iter()
+        .filter_map(|p| {
+            p.result
+                .as_ref()
+                .ok()
+                .filter(|s| matches!(s.critical, Critical::Flutter | Critical::Divergence))
+                .and_then(|s| s.critical_speed_ratio)
+        })
+        .collect();
+    let (vmin, vmax) = pad(
+        crit.iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min)
+            .min(r.spec.search.to_ratio),
+        crit.iter().copied().fold(0.0, f64::max),
+        0.02,
+    );
     let vmin = vmin.max(0.0);
     let mut chart = ChartBuilder::on(&main)
         .margin(12)
@@ -737,38 +1644,87 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
     // Flutter cells in reds, divergence in blues, darker = lower critical speed.
     let shade = |base: (f64, f64, f64), v: f64| {
         let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.85 + 0.15;
-        RGBColor((255.0 - (255.0 - base.0) * t) as u8, (255.0 - (255.0 - base.1) * t) as u8, (255.0 - (255.0 - base.2) * t) as u8)
+        RGBColor(
+            (255.0 - (255.0 - base.0) * t) as u8,
+            (255.0 - (255.0 - base.1) * t) as u8,
+            (255.0 - (255.0 - base.2) * t) as u8,
+        )
     };
     chart
         .draw_series(r.points.iter().map(|p| {
             let v2 = p.value2.unwrap_or(0.0);
-            let color = match p.result.as_ref().map(|s| (s.critical, s.critical_speed_ratio)) {
+            let color = match p
+                .result
+                .as_ref()
+                .map(|s| (s.critical, s.critical_speed_ratio))
+            {
                 Ok((Critical::Flutter, Some(v))) => shade((200.0, 20.0, 30.0), v),
                 Ok((Critical::Divergence, Some(v))) => shade((20.0, 80.0, 200.0), v),
                 Ok((Critical::UnstableAtLowSpeed, _)) => RGBColor(40, 40, 40),
                 Ok(_) => RGBColor(235, 235, 235),
                 Err(_) => RGBColor(255, 0, 255),
             };
-            Rectangle::new([(p.value - h1, v2 - h2), (p.value + h1, v2 + h2)], color.filled())
+            Rectangle::new(
+                [(p.value - h1, v2 - h2), (p.value + h1, v2 + h2)],
+                color.filled(),
+            )
         }))
         .map_err(e2s)?;
     // Legend: the two colour scales and the special cells.
-    let mut lg = ChartBuilder::on(&legend).margin(16).margin_bottom(90).x_label_area_size(10).y_label_area_size(52).build_cartesian_2d(0.0..2.0, vmin..vmax).map_err(e2s)?;
-    lg.configure_mesh().disable_mesh().disable_x_axis().y_desc("critical V / V_DC").label_style((FONT, 13)).axis_desc_style((FONT, 15)).draw().map_err(e2s)?;
+    let mut lg = ChartBuilder::on(&legend)
+        .margin(16)
+        .margin_bottom(90)
+        .x_label_area_size(10)
+        .y_label_area_size(52)
+        .build_cartesian_2d(0.0..2.0, vmin..vmax)
+        .map_err(e2s)?;
+    lg.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc("critical V / V_DC")
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 15))
+        .draw()
+        .map_err(e2s)?;
     let n = 60;
     lg.draw_series((0..n).flat_map(|i| {
         let v = vmin + (vmax - vmin) * (i as f64 + 0.5) / n as f64;
         let dv = (vmax - vmin) / n as f64 / 2.0;
         [
-            Rectangle::new([(0.0, v - dv), (1.0, v + dv)], shade((200.0, 20.0, 30.0), v).filled()),
-            Rectangle::new([(1.0, v - dv), (2.0, v + dv)], shade((20.0, 80.0, 200.0), v).filled()),
+            Rectangle::new(
+                [(0.0, v - dv), (1.0, v + dv)],
+                shade((200.0, 20.0, 30.0), v).filled(),
+            ),
+            Rectangle::new(
+                [(1.0, v - dv), (2.0, v + dv)],
+                shade((20.0, 80.0, 200.0), v).filled(),
+            ),
         ]
     }))
     .map_err(e2s)?;
-    lg.draw_series(std::iter::once(Rectangle::new([(0.0, vmin), (2.0, vmax)], BLACK.stroke_width(1)))).map_err(e2s)?;
+    lg.draw_series(std::iter::once(Rectangle::new(
+        [(0.0, vmin), (2.0, vmax)],
+        BLACK.stroke_width(1),
+    )))
+    .map_err(e2s)?;
     let (_, lh) = legend.dim_in_pixel();
-    for (i, line) in ["left: flutter", "right: divergence", "light grey: none", "black: unstable", "at low speed"].iter().enumerate() {
-        legend.draw(&Text::new(*line, (8, lh as i32 - 80 + 14 * i as i32), (FONT, 12))).map_err(e2s)?;
+    for (i, line) in [
+        "left: flutter",
+        "right: divergence",
+        "light grey: none",
+        "black: unstable",
+        "at low speed",
+    ]
+    .iter()
+    .enumerate()
+    {
+        legend
+            .draw(&Text::new(
+                *line,
+                (8, lh as i32 - 80 + 14 * i as i32),
+                (FONT, 12),
+            ))
+            .map_err(e2s)?;
     }
     Ok(())
 }
@@ -785,57 +1741,152 @@ pub fn mode_shape(m: &ModesResult, label: Label, units: Units, path: &Path) -> R
         .iter()
         .filter(|r| r.label == label && r.shape.is_some())
         .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-        .ok_or_else(|| Error::Usage(format!("no {} mode with a shape at V/V_DC = {:.4}", label.name(), m.speed_ratio)))?;
+        .ok_or_else(|| {
+            Error::Usage(format!(
+                "no {} mode with a shape at V/V_DC = {:.4}",
+                label.name(),
+                m.speed_ratio
+            ))
+        })?;
     let shape = root.shape.unwrap_or_default();
     let lambda = root.lambda;
-    let title = format!("{} mode at V = {:.4} V_DC: s = {:+.4} {:+.3}i 1/s ({} units)", label.name(), m.speed_ratio, lambda.re, lambda.im, units.length());
+    let title = format!(
+        "{} mode at V = {:.4} V_DC: s = {:+.4} {:+.3}i 1/s ({} units)",
+        label.name(),
+        m.speed_ratio,
+        lambda.re,
+        lambda.im,
+        units.length()
+    );
     let v = shape;
-    let refc = if v[2].norm() > 1e-12 { v[2] } else { C64::new(1.0, 0.0) };
-    let comps = vec![("plunge w/l (down +)".to_string(), v[0] / refc, GREEN), ("tip bending h/l (down +)".to_string(), v[1] / refc, BENDING), ("pitch theta (nose up +)".to_string(), v[2] / refc, PITCH)];
-    render!(path, (1100, 560), |area| mode_chart(&area, &comps, lambda, &title, "pitch"))
+    let refc = if v[2].norm() > 1e-12 {
+        v[2]
+    } else {
+        C64::new(1.0, 0.0)
+    };
+    let comps = vec![
+        ("plunge w/l (down +)".to_string(), v[0] / refc, GREEN),
+        ("tip bending h/l (down +)".to_string(), v[1] / refc, BENDING),
+        ("pitch theta (nose up +)".to_string(), v[2] / refc, PITCH),
+    ];
+    render!(path, (1100, 560), |area| mode_chart(
+        &area, &comps, lambda, &title, "pitch"
+    ))
 }
 
 /// A model file's mode shape (the root of `label` in the upper half-plane with the highest
 /// frequency): phasors of its largest coordinates (at most 6) relative to the largest, and
 /// one cycle of each.
-pub fn mode_shape_general(dofs: &[String], root: &crate::analysis::general::GRoot, title: &str, path: &Path) -> Result<(), Error> {
+pub fn mode_shape_general(
+    dofs: &[String],
+    root: &crate::analysis::general::GRoot,
+    title: &str,
+    path: &Path,
+) -> Result<(), Error> {
     let mut idx: Vec<usize> = (0..root.shape.len()).collect();
     idx.sort_by(|&a, &b| root.shape[b].norm().total_cmp(&root.shape[a].norm()));
     idx.truncate(TRACE_COLORS.len());
-    let refc = root.shape.get(idx[0]).copied().filter(|c| c.norm() > 0.0).unwrap_or(C64::new(1.0, 0.0));
-    let comps: Vec<(String, C64, RGBColor)> = idx.iter().enumerate().map(|(k, &i)| (dofs[i].clone(), root.shape[i] / refc, TRACE_COLORS[k])).collect();
+    let refc = root
+        .shape
+        .get(idx[0])
+        .copied()
+        .filter(|c| c.norm() > 0.0)
+        .unwrap_or(C64::new(1.0, 0.0));
+    let comps: Vec<(String, C64, RGBColor)> = idx
+        .iter()
+        .enumerate()
+        .map(|(k, &i)| (dofs[i].clone(), root.shape[i] / refc, TRACE_COLORS[k]))
+        .collect();
     let reference = dofs[idx[0]].clone();
-    render!(path, (1100, 560), |area| mode_chart(&area, &comps, root.lambda, title, &reference))
+    render!(path, (1100, 560), |area| mode_chart(
+        &area,
+        &comps,
+        root.lambda,
+        title,
+        &reference
+    ))
 }
 
-fn mode_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, comps: &[(String, C64, RGBColor)], lambda: C64, title: &str, reference: &str) -> Res {
+fn mode_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    comps: &[(String, C64, RGBColor)],
+    lambda: C64,
+    title: &str,
+    reference: &str,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let root = root.titled(title, (FONT, 20)).map_err(e2s)?;
     let (left, right) = root.split_horizontally((44).percent_width());
-    let big = comps.iter().map(|c| c.1.norm()).fold(0.0, f64::max).max(1e-12) * 1.15;
-    let mut ph = ChartBuilder::on(&left).margin(16).x_label_area_size(40).y_label_area_size(56).build_cartesian_2d(-big..big, -big..big).map_err(e2s)?;
+    let big = comps
+        .iter()
+        .map(|c| c.1.norm())
+        .fold(0.0, f64::max)
+        .max(1e-12)
+        * 1.15;
+    let mut ph = ChartBuilder::on(&left)
+        .margin(16)
+        .x_label_area_size(40)
+        .y_label_area_size(56)
+        .build_cartesian_2d(-big..big, -big..big)
+        .map_err(e2s)?;
     let re_desc = format!("Re ({reference} = 1)");
     let amp_desc = format!("amplitude ({reference} = 1)");
-    ph.configure_mesh().x_desc(re_desc.as_str()).y_desc("Im").label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    ph.configure_mesh()
+        .x_desc(re_desc.as_str())
+        .y_desc("Im")
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 16))
+        .draw()
+        .map_err(e2s)?;
     for (name, z, c) in comps.iter().cloned() {
-        ph.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (z.re, z.im)], c.stroke_width(4))))
-            .map_err(e2s)?
-            .label(format!("{name}: |{:.3}| at {:+.0} deg", z.norm(), z.arg().to_degrees()))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(4)));
-        ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled()))).map_err(e2s)?;
+        ph.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (z.re, z.im)],
+            c.stroke_width(4),
+        )))
+        .map_err(e2s)?
+        .label(format!(
+            "{name}: |{:.3}| at {:+.0} deg",
+            z.norm(),
+            z.arg().to_degrees()
+        ))
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(4)));
+        ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled())))
+            .map_err(e2s)?;
     }
-    ph.configure_series_labels().position(SeriesLabelPosition::LowerLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).label_font((FONT, 13)).draw().map_err(e2s)?;
-    let period = if lambda.im.abs() > 1e-9 { 2.0 * std::f64::consts::PI / lambda.im.abs() } else { 1.0 };
+    ph.configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()
+        .map_err(e2s)?;
+    let period = if lambda.im.abs() > 1e-9 {
+        2.0 * std::f64::consts::PI / lambda.im.abs()
+    } else {
+        1.0
+    };
     let grow = (lambda.re * period).exp().max(1.0);
-    let mut tc = ChartBuilder::on(&right).margin(16).x_label_area_size(40).y_label_area_size(76).build_cartesian_2d(0.0..1.0, -big * grow..big * grow).map_err(e2s)?;
-    tc.configure_mesh().x_desc("fraction of a cycle, t omega / 2 pi").y_desc(amp_desc.as_str()).label_style((FONT, 14)).axis_desc_style((FONT, 16)).draw().map_err(e2s)?;
+    let mut tc = ChartBuilder::on(&right)
+        .margin(16)
+        .x_label_area_size(40)
+        .y_label_area_size(76)
+        .build_cartesian_2d(0.0..1.0, -big * grow..big * grow)
+        .map_err(e2s)?;
+    tc.configure_mesh()
+        .x_desc("fraction of a cycle, t omega / 2 pi")
+        .y_desc(amp_desc.as_str())
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 16))
+        .draw()
+        .map_err(e2s)?;
     // Re(v e^{s t}) over one period 2 pi / omega: the envelope grows or decays by e^{2 pi sigma / omega}.
     for &(_, z, c) in comps {
         let pts = (0..=200).map(|i| {
             let f = i as f64 / 200.0;
             (f, (z * (lambda * (f * period)).exp()).re)
         });
-        tc.draw_series(LineSeries::new(pts, c.stroke_width(3))).map_err(e2s)?;
+        tc.draw_series(LineSeries::new(pts, c.stroke_width(3)))
+            .map_err(e2s)?;
     }
     Ok(())
 }
@@ -856,7 +1907,13 @@ pub struct PlotObserver {
 impl PlotObserver {
     /// For a run of about `expected_samples` samples; keeps at most ~4000.
     pub fn new(expected_samples: usize) -> Self {
-        PlotObserver { stride: expected_samples.div_ceil(4000).max(1), seen: 0, kept: Vec::new(), last: None, events: Vec::new() }
+        PlotObserver {
+            stride: expected_samples.div_ceil(4000).max(1),
+            seen: 0,
+            kept: Vec::new(),
+            last: None,
+            events: Vec::new(),
+        }
     }
 
     /// Draws pitch, tip deflection, plunge and (if non-zero) the gust, with the verdict.
@@ -868,7 +1925,9 @@ impl PlotObserver {
         }
         let data = self.kept;
         let events = self.events;
-        render!(path, (1100, 900), |root| sim_chart(&root, &data, &events, report, units))
+        render!(path, (1100, 900), |root| sim_chart(
+            &root, &data, &events, report, units
+        ))
     }
 }
 
@@ -905,14 +1964,33 @@ fn verdict_text(r: &SimReport) -> String {
         "detection: {} (sigma = {:+.3} 1/s{}{})",
         d.verdict.name(),
         d.growth_rate,
-        if d.frequency > 0.0 { format!(", omega = {:.2} rad/s", d.frequency) } else { String::new() },
-        d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.2} s"))
+        if d.frequency > 0.0 {
+            format!(", omega = {:.2} rad/s", d.frequency)
+        } else {
+            String::new()
+        },
+        d.onset_time
+            .map_or(String::new(), |t| format!(", onset t = {t:.2} s"))
     )
 }
 
-fn sim_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &[(f64, [f64; 9])], events: &[(f64, String)], r: &SimReport, units: Units) -> Res {
-    let title = format!("{}  |  {:.4} V_DC  |  {}", r.scenario, r.settings.speed_ratio.unwrap_or(0.0), verdict_text(r));
-    let gust_i = CHANNELS.iter().position(|c| *c == Channel::Gust).unwrap_or(8);
+fn sim_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    data: &[(f64, [f64; 9])],
+    events: &[(f64, String)],
+    r: &SimReport,
+    units: Units,
+) -> Res {
+    let title = format!(
+        "{}  |  {:.4} V_DC  |  {}",
+        r.scenario,
+        r.settings.speed_ratio.unwrap_or(0.0),
+        verdict_text(r)
+    );
+    let gust_i = CHANNELS
+        .iter()
+        .position(|c| *c == Channel::Gust)
+        .unwrap_or(8);
     let has_gust = data.iter().any(|s| s.1[gust_i] != 0.0);
     let mut chans = vec![Channel::Pitch, Channel::TipDeflection, Channel::Plunge];
     if has_gust {
@@ -935,7 +2013,14 @@ fn sim_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &[(f64, [f
 }
 
 /// Stacked panels, one per trace, over time, with the events and the growth onset marked.
-fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(root: &DrawingArea<DB, Shift>, title: &str, data: &[(f64, R)], traces: &[Trace], events: &[(f64, String)], onset: Option<f64>) -> Res {
+fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    data: &[(f64, R)],
+    traces: &[Trace],
+    events: &[(f64, String)],
+    onset: Option<f64>,
+) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let root = root.titled(title, (FONT, 18)).map_err(e2s)?;
     let panels = root.split_evenly((traces.len().max(1), 1));
@@ -943,7 +2028,11 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(root: &DrawingArea<DB, Shif
     for (k, (panel, tr)) in panels.iter().zip(traces).enumerate() {
         let i = tr.column;
         let val = |s: &(f64, R)| s.1.as_ref()[i];
-        let (y0, y1) = pad(data.iter().map(val).fold(f64::INFINITY, f64::min), data.iter().map(val).fold(f64::NEG_INFINITY, f64::max), 0.08);
+        let (y0, y1) = pad(
+            data.iter().map(val).fold(f64::INFINITY, f64::min),
+            data.iter().map(val).fold(f64::NEG_INFINITY, f64::max),
+            0.08,
+        );
         let mut c = ChartBuilder::on(panel)
             .margin(8)
             .x_label_area_size(if k + 1 == traces.len() { 40 } else { 22 })
@@ -951,28 +2040,56 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(root: &DrawingArea<DB, Shif
             .build_cartesian_2d(0.0..t1, y0..y1)
             .map_err(e2s)?;
         let mut mesh = c.configure_mesh();
-        mesh.y_desc(tr.label.as_str()).label_style((FONT, 13)).axis_desc_style((FONT, 15));
+        mesh.y_desc(tr.label.as_str())
+            .label_style((FONT, 13))
+            .axis_desc_style((FONT, 15));
         if k + 1 == traces.len() {
             mesh.x_desc("time t [s]");
         }
         mesh.draw().map_err(e2s)?;
-        c.draw_series(LineSeries::new(data.iter().map(|s| (s.0, val(s))), tr.color.stroke_width(2))).map_err(e2s)?;
+        c.draw_series(LineSeries::new(
+            data.iter().map(|s| (s.0, val(s))),
+            tr.color.stroke_width(2),
+        ))
+        .map_err(e2s)?;
         if let Some(t) = onset {
-            c.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], BLACK.stroke_width(1)))).map_err(e2s)?;
+            c.draw_series(std::iter::once(PathElement::new(
+                vec![(t, y0), (t, y1)],
+                BLACK.stroke_width(1),
+            )))
+            .map_err(e2s)?;
         }
         for (t, _) in events {
-            c.draw_series(DashedLineSeries::new(vec![(*t, y0), (*t, y1)], 5, 4, BLACK.stroke_width(1))).map_err(e2s)?;
+            c.draw_series(DashedLineSeries::new(
+                vec![(*t, y0), (*t, y1)],
+                5,
+                4,
+                BLACK.stroke_width(1),
+            ))
+            .map_err(e2s)?;
         }
         if k == 0 {
             for (j, (t, msg)) in events.iter().enumerate() {
-                c.draw_series(std::iter::once(Text::new(format!("t = {t:.2} s: {msg}"), (0.01 * t1, y1 - (y1 - y0) * (0.1 + 0.12 * j as f64)), (FONT, 13)))).map_err(e2s)?;
+                c.draw_series(std::iter::once(Text::new(
+                    format!("t = {t:.2} s: {msg}"),
+                    (0.01 * t1, y1 - (y1 - y0) * (0.1 + 0.12 * j as f64)),
+                    (FONT, 13),
+                )))
+                .map_err(e2s)?;
             }
         }
     }
     Ok(())
 }
 
-const TRACE_COLORS: [RGBColor; 6] = [PITCH, BENDING, GREEN, RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(140, 86, 75)];
+const TRACE_COLORS: [RGBColor; 6] = [
+    PITCH,
+    BENDING,
+    GREEN,
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+];
 
 /// Time histories of a model file's run, kept every `stride` samples (at most ~4000 rows).
 pub struct FilePlotObserver {
@@ -985,12 +2102,23 @@ pub struct FilePlotObserver {
 
 impl FilePlotObserver {
     pub fn new(expected_samples: usize) -> Self {
-        FilePlotObserver { stride: expected_samples.div_ceil(4000).max(1), seen: 0, kept: Vec::new(), last: None, events: Vec::new() }
+        FilePlotObserver {
+            stride: expected_samples.div_ceil(4000).max(1),
+            seen: 0,
+            kept: Vec::new(),
+            last: None,
+            events: Vec::new(),
+        }
     }
 
     /// Draws the model's `[[output]]` channels (its DOFs when it has none; at most 5) and the
     /// gust when there is one, with the verdict.
-    pub fn finish(mut self, report: &SimReport, p: &crate::sim::general::Prepared, path: &Path) -> Result<(), Error> {
+    pub fn finish(
+        mut self,
+        report: &SimReport,
+        p: &crate::sim::general::Prepared,
+        path: &Path,
+    ) -> Result<(), Error> {
         if let Some(l) = self.last.take()
             && self.kept.last().is_none_or(|k| k.0 < l.0)
         {
@@ -998,7 +2126,11 @@ impl FilePlotObserver {
         }
         let n = p.model.dofs.len();
         let outputs = p.channels.len() - 2 * n - 1;
-        let mut cols: Vec<usize> = if outputs > 0 { (2 * n..2 * n + outputs).collect() } else { (0..n).collect() };
+        let mut cols: Vec<usize> = if outputs > 0 {
+            (2 * n..2 * n + outputs).collect()
+        } else {
+            (0..n).collect()
+        };
         cols.truncate(5);
         let gust = p.channels.len() - 1;
         if self.kept.iter().any(|s| s.1[gust] != 0.0) {
@@ -1009,13 +2141,41 @@ impl FilePlotObserver {
             .enumerate()
             .map(|(k, &i)| {
                 let c = &p.channels[i];
-                Trace { label: if c.unit.is_empty() { c.name.clone() } else { format!("{} [{}]", c.name, c.unit) }, color: if i == gust { GREY } else { TRACE_COLORS[k % TRACE_COLORS.len()] }, column: i }
+                Trace {
+                    label: if c.unit.is_empty() {
+                        c.name.clone()
+                    } else {
+                        format!("{} [{}]", c.name, c.unit)
+                    },
+                    color: if i == gust {
+                        GREY
+                    } else {
+                        TRACE_COLORS[k % TRACE_COLORS.len()]
+                    },
+                    column: i,
+                }
             })
             .collect();
-        let ratio = report.settings.speed_ratio.map_or(String::new(), |r| format!(" = {r:.4} V_ref"));
-        let title = format!("{}  |  V = {:.2} {}{ratio}  |  {}", report.scenario, p.speed, p.model.units.speed(), verdict_text(report));
+        let ratio = report
+            .settings
+            .speed_ratio
+            .map_or(String::new(), |r| format!(" = {r:.4} V_ref"));
+        let title = format!(
+            "{}  |  V = {:.2} {}{ratio}  |  {}",
+            report.scenario,
+            p.speed,
+            p.model.units.speed(),
+            verdict_text(report)
+        );
         let (data, events) = (self.kept, self.events);
-        render!(path, (1100, 900), |root| traces_chart(&root, &title, &data, &traces, &events, report.detection.onset_time))
+        render!(path, (1100, 900), |root| traces_chart(
+            &root,
+            &title,
+            &data,
+            &traces,
+            &events,
+            report.detection.onset_time
+        ))
     }
 }
 

@@ -18,7 +18,11 @@ use crate::stability::Stability;
 use crate::units::Units;
 
 fn mat(m: &Matrix3<f64>) -> Value {
-    json!((0..3).map(|i| (0..3).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>())
+    json!(
+        (0..3)
+            .map(|i| (0..3).map(|j| m[(i, j)]).collect::<Vec<_>>())
+            .collect::<Vec<_>>()
+    )
 }
 
 fn polar(c: C64) -> Value {
@@ -36,7 +40,8 @@ fn root_json(r: &Root) -> Value {
         "damping_ratio": r.damping_ratio(),
     });
     if let Some(s) = &r.shape {
-        v["shape"] = json!({"plunge": polar(s[0]), "tip_deflection": polar(s[1]), "pitch": polar(s[2])});
+        v["shape"] =
+            json!({"plunge": polar(s[0]), "tip_deflection": polar(s[1]), "pitch": polar(s[2])});
     }
     v
 }
@@ -50,16 +55,26 @@ pub struct ModesResult {
 }
 
 pub fn modes(model: &Model, speed_ratio: f64) -> Result<ModesResult, NumericError> {
-    let roots = eigen::labelled_roots(model, speed_ratio)
-        .ok_or_else(|| NumericError::Eigen { speed: speed_ratio * model.v_dc, detail: "root finding failed".into() })?;
-    Ok(ModesResult { speed: speed_ratio * model.v_dc, speed_ratio, roots, mbk: model.at_ratio(speed_ratio) })
+    let roots = eigen::labelled_roots(model, speed_ratio).ok_or_else(|| NumericError::Eigen {
+        speed: speed_ratio * model.v_dc,
+        detail: "root finding failed".into(),
+    })?;
+    Ok(ModesResult {
+        speed: speed_ratio * model.v_dc,
+        speed_ratio,
+        roots,
+        mbk: model.at_ratio(speed_ratio),
+    })
 }
 
 impl ModesResult {
     pub fn to_json(&self, model: &Model, units: Units) -> Value {
         let unc: Vec<Value> = eigen::uncoupled(&self.mbk)
             .iter()
-            .flat_map(|(l, rs)| rs.iter().map(move |r| json!({"label": l.name(), "re": r.re, "im": r.im})))
+            .flat_map(|(l, rs)| {
+                rs.iter()
+                    .map(move |r| json!({"label": l.name(), "re": r.re, "im": r.im}))
+            })
             .collect();
         json!({
             "speed": self.speed,
@@ -77,8 +92,20 @@ impl ModesResult {
 
     pub fn to_text(&self, model: &Model, units: Units) -> String {
         let mut s = String::new();
-        let _ = writeln!(s, "V = {:.2} {} = {:.4} V_DC (V_DC = {:.2} {})", self.speed, units.speed(), self.speed_ratio, model.v_dc, units.speed());
-        let _ = writeln!(s, "\n{:<12} {:>12} {:>12} {:>10} {:>9} {:>9}", "mode", "Re [1/s]", "Im [rad/s]", "f [Hz]", "zeta", "stable");
+        let _ = writeln!(
+            s,
+            "V = {:.2} {} = {:.4} V_DC (V_DC = {:.2} {})",
+            self.speed,
+            units.speed(),
+            self.speed_ratio,
+            model.v_dc,
+            units.speed()
+        );
+        let _ = writeln!(
+            s,
+            "\n{:<12} {:>12} {:>12} {:>10} {:>9} {:>9}",
+            "mode", "Re [1/s]", "Im [rad/s]", "f [Hz]", "zeta", "stable"
+        );
         for r in &self.roots {
             let _ = writeln!(
                 s,
@@ -88,20 +115,44 @@ impl ModesResult {
                 r.lambda.im,
                 r.lambda.im.abs() / (2.0 * std::f64::consts::PI),
                 r.damping_ratio(),
-                if r.lambda.re > 1e-9 { "NO" } else if r.lambda.re < -1e-9 { "yes" } else { "neutral" }
+                if r.lambda.re > 1e-9 {
+                    "NO"
+                } else if r.lambda.re < -1e-9 {
+                    "yes"
+                } else {
+                    "neutral"
+                }
             );
         }
         let _ = writeln!(s, "\nmode shapes (magnitude, phase relative to pitch):");
-        let _ = writeln!(s, "{:<12} {:>12} {:>22} {:>22} {:>22}", "mode", "Im [rad/s]", "plunge w/l", "pitch theta", "tip bending h/l");
+        let _ = writeln!(
+            s,
+            "{:<12} {:>12} {:>22} {:>22} {:>22}",
+            "mode", "Im [rad/s]", "plunge w/l", "pitch theta", "tip bending h/l"
+        );
         for r in self.roots.iter().filter(|r| r.lambda.im >= 0.0) {
             if let (Some(v), true) = (&r.shape, r.lambda.norm() > 0.0) {
                 let f = |c: C64| format!("{:.4} @ {:+7.1} deg", c.norm(), c.arg().to_degrees());
-                let _ = writeln!(s, "{:<12} {:>12.4} {:>22} {:>22} {:>22}", r.label.name(), r.lambda.im, f(v[0]), f(v[2]), f(v[1]));
+                let _ = writeln!(
+                    s,
+                    "{:<12} {:>12.4} {:>22} {:>22} {:>22}",
+                    r.label.name(),
+                    r.lambda.im,
+                    f(v[0]),
+                    f(v[2]),
+                    f(v[1])
+                );
             }
         }
         let _ = writeln!(s, "\nuncoupled modes (the paper's dashed loci):");
         for (l, rs) in eigen::uncoupled(&self.mbk) {
-            let _ = writeln!(s, "  {:<8} {:>10.5} {:+10.5}i", l.name(), rs[0].re, rs[0].im);
+            let _ = writeln!(
+                s,
+                "  {:<8} {:>10.5} {:+10.5}i",
+                l.name(),
+                rs[0].re,
+                rs[0].im
+            );
         }
         s
     }
@@ -117,17 +168,35 @@ pub fn stability_text(st: &Stability, units: Units) -> String {
     let mut s = String::new();
     let sp = units.speed();
     let _ = writeln!(s, "cantilever wing divergence V_DC = {:.2} {sp}", st.v_dc);
-    let _ = writeln!(s, "searched V/V_DC = {:.3} .. {:.3}", st.searched[0], st.searched[1]);
+    let _ = writeln!(
+        s,
+        "searched V/V_DC = {:.3} .. {:.3}",
+        st.searched[0], st.searched[1]
+    );
     if st.flutter.is_empty() {
         let _ = writeln!(s, "flutter: none");
     } else {
         let _ = writeln!(s, "flutter crossings:");
-        let _ = writeln!(s, "  {:<14} {:<8} {:>10} {:>12} {:>12} {:>9} {:>8}", "", "mode", "V/V_DC", &format!("V [{sp}]"), "omega [r/s]", "omega/w0", "k");
+        let _ = writeln!(
+            s,
+            "  {:<14} {:<8} {:>10} {:>12} {:>12} {:>9} {:>8}",
+            "",
+            "mode",
+            "V/V_DC",
+            &format!("V [{sp}]"),
+            "omega [r/s]",
+            "omega/w0",
+            "k"
+        );
         for f in &st.flutter {
             let _ = writeln!(
                 s,
                 "  {:<14} {:<8} {:>10.6} {:>12.2} {:>12.4} {:>9.4} {:>8.4}",
-                if f.onset { "goes unstable" } else { "restabilizes" },
+                if f.onset {
+                    "goes unstable"
+                } else {
+                    "restabilizes"
+                },
                 f.mode.name(),
                 f.speed_ratio,
                 f.speed,
@@ -138,22 +207,50 @@ pub fn stability_text(st: &Stability, units: Units) -> String {
         }
     }
     match &st.divergence_static {
-        Some(d) => _ = writeln!(s, "static aircraft divergence, Eq. (4): V_DA/V_DC = {:.4} ({:.1} {sp})", d.speed_ratio, d.speed),
-        None => _ = writeln!(s, "static aircraft divergence, Eq. (4): none (ratio under the root negative or infinite)"),
+        Some(d) => {
+            _ = writeln!(
+                s,
+                "static aircraft divergence, Eq. (4): V_DA/V_DC = {:.4} ({:.1} {sp})",
+                d.speed_ratio, d.speed
+            )
+        }
+        None => {
+            _ = writeln!(
+                s,
+                "static aircraft divergence, Eq. (4): none (ratio under the root negative or infinite)"
+            )
+        }
     }
     if st.divergence_crossings.is_empty() {
-        let _ = writeln!(s, "dynamic aircraft divergence (real root through zero): none");
+        let _ = writeln!(
+            s,
+            "dynamic aircraft divergence (real root through zero): none"
+        );
     }
     for d in &st.divergence_crossings {
         let _ = writeln!(
             s,
             "dynamic aircraft divergence: a real root {} at V/V_DC = {:.6} ({:.1} {sp})",
-            if d.onset { "goes unstable" } else { "restabilizes" },
+            if d.onset {
+                "goes unstable"
+            } else {
+                "restabilizes"
+            },
             d.speed_ratio,
             d.speed
         );
     }
-    let _ = writeln!(s, "rigid-aircraft static margin: {:+.4} l = {:+.3} wing chords ({})", st.static_margin, st.static_margin_chord, if st.static_margin > 0.0 { "stable" } else { "unstable" });
+    let _ = writeln!(
+        s,
+        "rigid-aircraft static margin: {:+.4} l = {:+.3} wing chords ({})",
+        st.static_margin,
+        st.static_margin_chord,
+        if st.static_margin > 0.0 {
+            "stable"
+        } else {
+            "unstable"
+        }
+    );
     let _ = writeln!(s, "\n{}", st.summary);
     s
 }
@@ -170,7 +267,12 @@ pub struct LocusPoint {
 /// blocks in parallel; each block's tracker reaches its first speed by continuity from
 /// `eigen::LABEL_RATIO`, exactly as one tracker running through would, so the labels do not
 /// depend on the blocking (and the blocking does not depend on the number of threads).
-pub fn locus(model: &Model, from: f64, to: f64, steps: usize) -> Result<Vec<LocusPoint>, NumericError> {
+pub fn locus(
+    model: &Model,
+    from: f64,
+    to: f64,
+    steps: usize,
+) -> Result<Vec<LocusPoint>, NumericError> {
     use rayon::prelude::*;
     let n = steps.max(1);
     let blocks = if n + 1 >= LOCUS_PARALLEL_MIN { 8 } else { 1 };
@@ -178,14 +280,22 @@ pub fn locus(model: &Model, from: f64, to: f64, steps: usize) -> Result<Vec<Locu
     let parts: Vec<Vec<LocusPoint>> = (0..blocks)
         .into_par_iter()
         .map(|b| {
-            let fail = |r: f64| NumericError::Eigen { speed: r * model.v_dc, detail: "root finding failed".into() };
+            let fail = |r: f64| NumericError::Eigen {
+                speed: r * model.v_dc,
+                detail: "root finding failed".into(),
+            };
             let mut tracker = Tracker::new(model).ok_or_else(|| fail(eigen::LABEL_RATIO))?;
             let range = (b * per)..((b + 1) * per).min(n + 1);
             let mut out = Vec::with_capacity(range.len());
             for i in range {
                 let r = from + (to - from) * i as f64 / n as f64;
                 let roots = tracker.advance(model, r).ok_or_else(|| fail(r))?;
-                out.push(LocusPoint { speed_ratio: r, speed: r * model.v_dc, roots, uncoupled: eigen::uncoupled(&model.at_ratio(r)) });
+                out.push(LocusPoint {
+                    speed_ratio: r,
+                    speed: r * model.v_dc,
+                    roots,
+                    uncoupled: eigen::uncoupled(&model.at_ratio(r)),
+                });
             }
             Ok(out)
         })
@@ -210,13 +320,35 @@ pub fn locus_json(points: &[LocusPoint], model: &Model) -> Value {
 
 pub fn locus_text(points: &[LocusPoint]) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "{:>8} {:>22} {:>22} {:>22} {:>22}", "V/V_DC", "pitch (+)", "bending (+)", "uncoupled pitch", "uncoupled bending");
+    let _ = writeln!(
+        s,
+        "{:>8} {:>22} {:>22} {:>22} {:>22}",
+        "V/V_DC", "pitch (+)", "bending (+)", "uncoupled pitch", "uncoupled bending"
+    );
     for p in points {
         let pick = |l: Label| {
-            p.roots.iter().filter(|r| r.label == l).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im).then(a.lambda.re.total_cmp(&b.lambda.re))).map(|r| r.lambda)
+            p.roots
+                .iter()
+                .filter(|r| r.label == l)
+                .max_by(|a, b| {
+                    a.lambda
+                        .im
+                        .total_cmp(&b.lambda.im)
+                        .then(a.lambda.re.total_cmp(&b.lambda.re))
+                })
+                .map(|r| r.lambda)
         };
-        let f = |c: Option<C64>| c.map_or("-".to_string(), |c| format!("{:.3} {:+.3}i", c.re, c.im));
-        let _ = writeln!(s, "{:>8.4} {:>22} {:>22} {:>22} {:>22}", p.speed_ratio, f(pick(Label::Pitch)), f(pick(Label::Bending)), f(Some(p.uncoupled[0].1[0])), f(Some(p.uncoupled[1].1[0])));
+        let f =
+            |c: Option<C64>| c.map_or("-".to_string(), |c| format!("{:.3} {:+.3}i", c.re, c.im));
+        let _ = writeln!(
+            s,
+            "{:>8.4} {:>22} {:>22} {:>22} {:>22}",
+            p.speed_ratio,
+            f(pick(Label::Pitch)),
+            f(pick(Label::Bending)),
+            f(Some(p.uncoupled[0].1[0])),
+            f(Some(p.uncoupled[1].1[0]))
+        );
     }
     s
 }
@@ -240,24 +372,40 @@ pub fn remove_temporaries() {
 /// (tempfile's default is 0600). Refuses (exit 2) to replace anything but a regular file: a
 /// symlink, a directory or a device node stays as it is.
 pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile, Error> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     let existing = std::fs::symlink_metadata(path).ok();
     if let Some(md) = &existing
         && !md.file_type().is_file()
     {
-        return Err(Error::Usage(format!("{}: not a regular file (a symlink, directory or device); refusing to replace it", path.display())));
+        return Err(Error::Usage(format!(
+            "{}: not a regular file (a symlink, directory or device); refusing to replace it",
+            path.display()
+        )));
     }
     let mut b = tempfile::Builder::new();
     b.prefix(".flexfly-").suffix(suffix);
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
-        b.permissions(existing.map_or_else(|| std::fs::Permissions::from_mode(0o644), |md| md.permissions()));
+        b.permissions(existing.map_or_else(
+            || std::fs::Permissions::from_mode(0o644),
+            |md| md.permissions(),
+        ));
     }
     if !dir.is_dir() {
-        return Err(Error::Usage(format!("{}: the directory {} does not exist", path.display(), dir.display())));
+        return Err(Error::Usage(format!(
+            "{}: the directory {} does not exist",
+            path.display(),
+            dir.display()
+        )));
     }
-    let f = b.tempfile_in(dir).map_err(|e| Error::Io { context: format!("cannot create a file beside {}", path.display()), source: e })?;
+    let f = b.tempfile_in(dir).map_err(|e| Error::Io {
+        context: format!("cannot create a file beside {}", path.display()),
+        source: e,
+    })?;
     if let Ok(mut list) = TEMPORARIES.lock() {
         list.push(f.path().to_path_buf());
     }
@@ -266,19 +414,34 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile,
 
 /// Writes a file atomically: into a temporary file beside it, renamed on success, so an
 /// existing file is never left half-written.
-pub fn write_atomic(path: &Path, f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Error> {
+pub fn write_atomic(
+    path: &Path,
+    f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), Error> {
     let ctx = |what: &str| format!("{what} {}", path.display());
     if is_stdout(path) {
         let mut w = std::io::BufWriter::new(std::io::stdout().lock());
-        return f(&mut w).and_then(|_| w.flush()).map_err(|e| Error::Io { context: "cannot write to stdout".into(), source: e });
+        return f(&mut w).and_then(|_| w.flush()).map_err(|e| Error::Io {
+            context: "cannot write to stdout".into(),
+            source: e,
+        });
     }
     let mut tmp = temp_beside(path, ".tmp")?;
     {
         let mut w = std::io::BufWriter::new(tmp.as_file_mut());
-        f(&mut w).map_err(|e| Error::Io { context: ctx("cannot write"), source: e })?;
-        w.flush().map_err(|e| Error::Io { context: ctx("cannot write"), source: e })?;
+        f(&mut w).map_err(|e| Error::Io {
+            context: ctx("cannot write"),
+            source: e,
+        })?;
+        w.flush().map_err(|e| Error::Io {
+            context: ctx("cannot write"),
+            source: e,
+        })?;
     }
-    tmp.persist(path).map_err(|e| Error::Io { context: ctx("cannot write"), source: e.error })?;
+    tmp.persist(path).map_err(|e| Error::Io {
+        context: ctx("cannot write"),
+        source: e.error,
+    })?;
     Ok(())
 }
 
@@ -307,7 +470,15 @@ fn locus_csv_block(points: &[LocusPoint]) -> Vec<u8> {
         let mut head = fmt_f64(&mut b, p.speed_ratio).as_bytes().to_vec();
         head.push(b',');
         head.extend_from_slice(fmt_f64(&mut b, p.speed).as_bytes());
-        let rows = p.roots.iter().map(|r| (r.label.name(), "true", r.lambda)).chain(p.uncoupled.iter().flat_map(|(l, rs)| rs.iter().map(move |r| (l.name(), "false", *r))));
+        let rows = p
+            .roots
+            .iter()
+            .map(|r| (r.label.name(), "true", r.lambda))
+            .chain(
+                p.uncoupled
+                    .iter()
+                    .flat_map(|(l, rs)| rs.iter().map(move |r| (l.name(), "false", *r))),
+            );
         for (label, coupled, z) in rows {
             out.extend_from_slice(&head);
             for f in [label, coupled] {
@@ -340,29 +511,46 @@ pub fn is_stdout(path: &Path) -> bool {
 impl AtomicCsv {
     /// Creates the temporary file (or, for `-`, writes to stdout) and writes the header row.
     pub fn create(path: &Path, header: &[String]) -> Result<Self, Error> {
-        let (tmp, sink): (Option<tempfile::NamedTempFile>, Box<dyn Write + Send>) = if is_stdout(path) {
-            (None, Box::new(std::io::stdout()))
-        } else {
-            let tmp = temp_beside(path, ".csv.tmp")?;
-            let file = tmp.reopen().map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e })?;
-            (Some(tmp), Box::new(file))
+        let (tmp, sink): (Option<tempfile::NamedTempFile>, Box<dyn Write + Send>) =
+            if is_stdout(path) {
+                (None, Box::new(std::io::stdout()))
+            } else {
+                let tmp = temp_beside(path, ".csv.tmp")?;
+                let file = tmp.reopen().map_err(|e| Error::Io {
+                    context: format!("cannot write {}", path.display()),
+                    source: e,
+                })?;
+                (Some(tmp), Box::new(file))
+            };
+        let mut out = AtomicCsv {
+            path: path.to_path_buf(),
+            tmp,
+            writer: std::io::BufWriter::with_capacity(1 << 16, sink),
         };
-        let mut out = AtomicCsv { path: path.to_path_buf(), tmp, writer: std::io::BufWriter::with_capacity(1 << 16, sink) };
         out.write_line(format!("{}\n", header.join(",")).as_bytes())?;
         Ok(out)
     }
 
     /// Writes one line (with its newline).
     pub fn write_line(&mut self, line: &[u8]) -> Result<(), Error> {
-        self.writer.write_all(line).map_err(|e| Error::Io { context: format!("cannot write {}", self.path.display()), source: e })
+        self.writer.write_all(line).map_err(|e| Error::Io {
+            context: format!("cannot write {}", self.path.display()),
+            source: e,
+        })
     }
 
     /// Flushes and moves the file into place.
     pub fn finish(mut self) -> Result<(), Error> {
         let ctx = format!("cannot write {}", self.path.display());
-        self.writer.flush().map_err(|e| Error::Io { context: ctx.clone(), source: e })?;
+        self.writer.flush().map_err(|e| Error::Io {
+            context: ctx.clone(),
+            source: e,
+        })?;
         if let Some(tmp) = self.tmp.take() {
-            tmp.persist(&self.path).map_err(|e| Error::Io { context: ctx, source: e.error })?;
+            tmp.persist(&self.path).map_err(|e| Error::Io {
+                context: ctx,
+                source: e.error,
+            })?;
         }
         Ok(())
     }
@@ -381,12 +569,18 @@ impl CsvObserver {
     /// beside `path` and moved into place by [`finish`](Self::finish).
     pub fn create(path: &Path, units: Units, channels: Option<&[Channel]>) -> Result<Self, Error> {
         let columns: Vec<usize> = match channels {
-            Some(list) => list.iter().filter_map(|c| CHANNELS.iter().position(|k| k == c)).collect(),
+            Some(list) => list
+                .iter()
+                .filter_map(|c| CHANNELS.iter().position(|k| k == c))
+                .collect(),
             None => (0..CHANNELS.len()).collect(),
         };
         let mut header = vec!["t_s".to_string()];
         header.extend(columns.iter().map(|&i| CHANNELS[i].column(units)));
-        Ok(CsvObserver { columns, out: AtomicCsv::create(path, &header)? })
+        Ok(CsvObserver {
+            columns,
+            out: AtomicCsv::create(path, &header)?,
+        })
     }
 
     /// Flushes and moves the file into place.
@@ -403,7 +597,10 @@ impl Observer for CsvObserver {
         let mut line = Vec::with_capacity(256);
         for s in samples {
             line.clear();
-            for (i, v) in std::iter::once(s.t_s).chain(self.columns.iter().map(|&c| s.values[c])).enumerate() {
+            for (i, v) in std::iter::once(s.t_s)
+                .chain(self.columns.iter().map(|&c| s.values[c]))
+                .enumerate()
+            {
                 if i > 0 {
                     line.push(b',');
                 }
@@ -429,9 +626,16 @@ pub fn sim_text(r: &SimReport) -> String {
         "V = {:.2} {}{}, {}{}, {} samples at {} Hz to t = {:.3} s",
         r.settings.speed,
         u.speed(),
-        r.settings.speed_ratio.map_or(String::new(), |x| format!(" ({x:.4} {})", if r.paper { "V_DC" } else { "V_ref" })),
+        r.settings.speed_ratio.map_or(String::new(), |x| format!(
+            " ({x:.4} {})",
+            if r.paper { "V_DC" } else { "V_ref" }
+        )),
         r.settings.method,
-        if matches!(r.settings.method.as_str(), "dopri5" | "dop853") { format!(" rtol {:e}", r.settings.rtol) } else { String::new() },
+        if matches!(r.settings.method.as_str(), "dopri5" | "dop853") {
+            format!(" rtol {:e}", r.settings.rtol)
+        } else {
+            String::new()
+        },
         r.samples,
         r.settings.output_rate_hz,
         r.t_end_s
@@ -441,14 +645,32 @@ pub fn sim_text(r: &SimReport) -> String {
     }
     match &r.stop {
         StopReason::Completed => {}
-        StopReason::AmplitudeLimit { t_s, channel, limit, .. } => {
-            let _ = writeln!(s, "stopped: amplitude limit |{channel}| > {limit} at t = {t_s:.4} s");
+        StopReason::AmplitudeLimit {
+            t_s,
+            channel,
+            limit,
+            ..
+        } => {
+            let _ = writeln!(
+                s,
+                "stopped: amplitude limit |{channel}| > {limit} at t = {t_s:.4} s"
+            );
         }
-        StopReason::GrowthConfirmed { t_s } => _ = writeln!(s, "stopped: growth confirmed at t = {t_s:.4} s"),
+        StopReason::GrowthConfirmed { t_s } => {
+            _ = writeln!(s, "stopped: growth confirmed at t = {t_s:.4} s")
+        }
     }
-    let _ = writeln!(s, "\n{:<16} {:>8} {:>14} {:>10} {:>14}", "channel", "unit", "peak |x|", "at t [s]", "final");
+    let _ = writeln!(
+        s,
+        "\n{:<16} {:>8} {:>14} {:>10} {:>14}",
+        "channel", "unit", "peak |x|", "at t [s]", "final"
+    );
     for p in &r.peaks {
-        let _ = writeln!(s, "{:<16} {:>8} {:>14.6e} {:>10.4} {:>14.6e}", p.channel, p.unit, p.max_abs, p.t_s, p.final_value);
+        let _ = writeln!(
+            s,
+            "{:<16} {:>8} {:>14.6e} {:>10.4} {:>14.6e}",
+            p.channel, p.unit, p.max_abs, p.t_s, p.final_value
+        );
     }
     let d = &r.detection;
     let _ = writeln!(
@@ -456,20 +678,53 @@ pub fn sim_text(r: &SimReport) -> String {
         "\ndetection: {} (sigma = {:+.4} 1/s{}{}{})",
         d.verdict.name(),
         d.growth_rate,
-        if d.frequency > 0.0 { format!(", omega = {:.3} rad/s", d.frequency) } else { String::new() },
-        d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s")),
-        d.time_to_double.map_or(String::new(), |t| format!(", doubles every {t:.3} s"))
+        if d.frequency > 0.0 {
+            format!(", omega = {:.3} rad/s", d.frequency)
+        } else {
+            String::new()
+        },
+        d.onset_time
+            .map_or(String::new(), |t| format!(", onset t = {t:.3} s")),
+        d.time_to_double
+            .map_or(String::new(), |t| format!(", doubles every {t:.3} s"))
     );
     s
 }
 
-pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::validate::FlutterSearch>) -> String {
+pub fn validation_text(
+    v: &crate::validate::Validation,
+    fs: Option<&crate::validate::FlutterSearch>,
+) -> String {
     let mut s = String::new();
-    let ratio = v.speed_ratio.map_or(String::new(), |r| format!(" ({r:.4} {})", v.reference));
-    let signals = if v.signals.len() > 6 { format!("{} signals", v.signals.len()) } else { v.signals.join(", ") };
-    let _ = writeln!(s, "free response at V = {:.2} {}{ratio}, ERA over {signals}: {} samples, t = {:.3} .. {:.3} s", v.speed, v.units.speed(), v.samples, v.window[0], v.window[1]);
-    let w = v.modes.iter().map(|m| m.label.len()).max().unwrap_or(0).max(9);
-    let _ = writeln!(s, "{:<w$} {:>24} {:>24} {:>10} {:>8} {:>6}", "mode", "eigenvalue", "identified", "rel error", "tol", "");
+    let ratio = v
+        .speed_ratio
+        .map_or(String::new(), |r| format!(" ({r:.4} {})", v.reference));
+    let signals = if v.signals.len() > 6 {
+        format!("{} signals", v.signals.len())
+    } else {
+        v.signals.join(", ")
+    };
+    let _ = writeln!(
+        s,
+        "free response at V = {:.2} {}{ratio}, ERA over {signals}: {} samples, t = {:.3} .. {:.3} s",
+        v.speed,
+        v.units.speed(),
+        v.samples,
+        v.window[0],
+        v.window[1]
+    );
+    let w = v
+        .modes
+        .iter()
+        .map(|m| m.label.len())
+        .max()
+        .unwrap_or(0)
+        .max(9);
+    let _ = writeln!(
+        s,
+        "{:<w$} {:>24} {:>24} {:>10} {:>8} {:>6}",
+        "mode", "eigenvalue", "identified", "rel error", "tol", ""
+    );
     for m in &v.modes {
         let _ = writeln!(
             s,
@@ -486,36 +741,100 @@ pub fn validation_text(v: &crate::validate::Validation, fs: Option<&crate::valid
         }
     }
     if !v.unobservable.is_empty() {
-        let list: Vec<String> = v.unobservable.iter().map(|u| format!("{} {:.5} {:+.5}i", u.label, u.eigen.re, u.eigen.im)).collect();
-        let _ = writeln!(s, "not observable in {} (not checked): {}", if v.signals.len() > 6 { "the signals" } else { "these signals" }, list.join(", "));
+        let list: Vec<String> = v
+            .unobservable
+            .iter()
+            .map(|u| format!("{} {:.5} {:+.5}i", u.label, u.eigen.re, u.eigen.im))
+            .collect();
+        let _ = writeln!(
+            s,
+            "not observable in {} (not checked): {}",
+            if v.signals.len() > 6 {
+                "the signals"
+            } else {
+                "these signals"
+            },
+            list.join(", ")
+        );
     }
     if !v.unidentifiable.is_empty() {
         let list: Vec<String> = v
             .unidentifiable
             .iter()
             .map(|u| match &u.not_separable_from {
-                Some(o) => format!("{} {:.5} {:+.5}i (within 2 tol of {:.5} {:+.5}i)", u.label, u.eigen.re, u.eigen.im, o.re, o.im),
-                None => format!("{} {:.5} {:+.5}i (predicted {:.0e})", u.label, u.eigen.re, u.eigen.im, u.predicted_error),
+                Some(o) => format!(
+                    "{} {:.5} {:+.5}i (within 2 tol of {:.5} {:+.5}i)",
+                    u.label, u.eigen.re, u.eigen.im, o.re, o.im
+                ),
+                None => format!(
+                    "{} {:.5} {:+.5}i (predicted {:.0e})",
+                    u.label, u.eigen.re, u.eigen.im, u.predicted_error
+                ),
             })
             .collect();
-        let _ = writeln!(s, "not identifiable from this response (not checked: a Cramer-Rao error above tolerance / {}, i.e. too weakly excited, faded or swamped; or within twice the tolerance of a better-determined root): {}", v.margin, list.join(", "));
+        let _ = writeln!(
+            s,
+            "not identifiable from this response (not checked: a Cramer-Rao error above tolerance / {}, i.e. too weakly excited, faded or swamped; or within twice the tolerance of a better-determined root): {}",
+            v.margin,
+            list.join(", ")
+        );
     }
-    let _ = writeln!(s, "{}", if v.pass { "PASS: the time domain confirms the eigenvalues" } else { "FAIL: the time domain disagrees with the eigenvalues" });
+    let _ = writeln!(
+        s,
+        "{}",
+        if v.pass {
+            "PASS: the time domain confirms the eigenvalues"
+        } else {
+            "FAIL: the time domain disagrees with the eigenvalues"
+        }
+    );
     if let Some(f) = fs {
         match (f.time_domain, f.eigen) {
-            (Some(t), Some(e)) => _ = writeln!(s, "flutter speed: time domain {:.5} {r} ({:.3} rad/s), eigen analysis {:.5} {r}, difference {:.1e} ({} runs)", t, f.time_domain_frequency.unwrap_or(0.0), e, f.rel_difference.unwrap_or(0.0), f.runs, r = v.reference),
-            (t, e) => _ = writeln!(s, "flutter speed: time domain {t:?}, eigen analysis {e:?} ({} runs)", f.runs),
+            (Some(t), Some(e)) => {
+                _ = writeln!(
+                    s,
+                    "flutter speed: time domain {:.5} {r} ({:.3} rad/s), eigen analysis {:.5} {r}, difference {:.1e} ({} runs)",
+                    t,
+                    f.time_domain_frequency.unwrap_or(0.0),
+                    e,
+                    f.rel_difference.unwrap_or(0.0),
+                    f.runs,
+                    r = v.reference
+                )
+            }
+            (t, e) => {
+                _ = writeln!(
+                    s,
+                    "flutter speed: time domain {t:?}, eigen analysis {e:?} ({} runs)",
+                    f.runs
+                )
+            }
         }
     }
     s
 }
 
 /// The side-by-side table of `compare`.
-pub fn comparison_text(name: &str, c: &crate::analysis::compare::Comparison, units: Units) -> String {
+pub fn comparison_text(
+    name: &str,
+    c: &crate::analysis::compare::Comparison,
+    units: Units,
+) -> String {
     let mut s = String::new();
     let o = |x: Option<f64>, p: usize| x.map_or("-".to_string(), |v| format!("{v:.p$}"));
-    let _ = writeln!(s, "{name}: V_DC = {:.2} {}, searched {} .. {} V_DC", c.v_dc, units.speed(), c.searched[0], c.searched[1]);
-    let _ = writeln!(s, "{:<40} {:<22} {:>9} {:>10} {:>8} {:>8} {:>9}  critical", "theory", "method", "V_F/V_DC", "w_F [r/s]", "k", "k paper", "V_DA/V_DC");
+    let _ = writeln!(
+        s,
+        "{name}: V_DC = {:.2} {}, searched {} .. {} V_DC",
+        c.v_dc,
+        units.speed(),
+        c.searched[0],
+        c.searched[1]
+    );
+    let _ = writeln!(
+        s,
+        "{:<40} {:<22} {:>9} {:>10} {:>8} {:>8} {:>9}  critical",
+        "theory", "method", "V_F/V_DC", "w_F [r/s]", "k", "k paper", "V_DA/V_DC"
+    );
     for r in &c.rows {
         let _ = writeln!(
             s,
@@ -531,20 +850,49 @@ pub fn comparison_text(name: &str, c: &crate::analysis::compare::Comparison, uni
         );
     }
     let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
-    let _ = writeln!(s, "flutter speed against quasi-steady: lag states {}, p-k (Theodorsen) {}", pct(c.shift_state_space), pct(c.shift_pk));
-    let _ = writeln!(s, "k = omega b l / (V cos Lambda) is the normal-flow reduced frequency C(k) takes; the paper quotes omega b l / V. p-k divergence: at k = 0, C = 1, the quasi-steady value.");
+    let _ = writeln!(
+        s,
+        "flutter speed against quasi-steady: lag states {}, p-k (Theodorsen) {}",
+        pct(c.shift_state_space),
+        pct(c.shift_pk)
+    );
+    let _ = writeln!(
+        s,
+        "k = omega b l / (V cos Lambda) is the normal-flow reduced frequency C(k) takes; the paper quotes omega b l / V. p-k divergence: at k = 0, C = 1, the quasi-steady value."
+    );
     s
 }
 
 /// The p-k crossings.
-pub fn pk_text(name: &str, p: &crate::analysis::pk::PkResult, units: Units, unsteady: bool) -> String {
+pub fn pk_text(
+    name: &str,
+    p: &crate::analysis::pk::PkResult,
+    units: Units,
+    unsteady: bool,
+) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "{name}: p-k with {}, V_DC = {:.2} {}, searched {} .. {} V_DC", if unsteady { "Theodorsen's C(k)" } else { "C(k) = 1 (quasi-steady)" }, p.v_dc, units.speed(), p.searched[0], p.searched[1]);
+    let _ = writeln!(
+        s,
+        "{name}: p-k with {}, V_DC = {:.2} {}, searched {} .. {} V_DC",
+        if unsteady {
+            "Theodorsen's C(k)"
+        } else {
+            "C(k) = 1 (quasi-steady)"
+        },
+        p.v_dc,
+        units.speed(),
+        p.searched[0],
+        p.searched[1]
+    );
     for f in &p.flutter {
         let _ = writeln!(
             s,
             "flutter {}: V = {:.6} V_DC ({:.2} {}), omega = {:.4} rad/s, k = {:.5} (normal flow; paper's omega b l / V: {:.5}), C(k) = {:.4} {:+.4}i, mode {}",
-            if f.onset { "onset" } else { "end (restabilizes)" },
+            if f.onset {
+                "onset"
+            } else {
+                "end (restabilizes)"
+            },
             f.speed_ratio,
             f.speed,
             units.speed(),
@@ -563,16 +911,35 @@ pub fn pk_text(name: &str, p: &crate::analysis::pk::PkResult, units: Units, unst
 }
 
 /// The three theories' flutter and divergence speeds (V / V_DC) at each point of a sweep.
-pub fn comparison_sweep_text(r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>) -> String {
+pub fn comparison_sweep_text(
+    r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>,
+) -> String {
     use std::fmt::Write as _;
-    let mut s = format!("{}: flutter and divergence onset V / V_DC by theory against {}\n", r.scenario, r.spec.axis.key);
+    let mut s = format!(
+        "{}: flutter and divergence onset V / V_DC by theory against {}\n",
+        r.scenario, r.spec.axis.key
+    );
     let cell = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
-    let _ = writeln!(s, "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>12} {:>12}", r.spec.axis.key.rsplit('.').next().unwrap_or(""), "V_F qs", "V_F ss", "V_F p-k", "V_D qs", "V_D ss", "shift ss", "critical qs", "critical ss");
+    let _ = writeln!(
+        s,
+        "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>12} {:>12}",
+        r.spec.axis.key.rsplit('.').next().unwrap_or(""),
+        "V_F qs",
+        "V_F ss",
+        "V_F p-k",
+        "V_D qs",
+        "V_D ss",
+        "shift ss",
+        "critical qs",
+        "critical ss"
+    );
     for p in &r.points {
         match &p.result {
             Ok(c) => {
                 let (q, u, k) = (&c.rows[0], &c.rows[1], &c.rows[2]);
-                let shift = c.shift_state_space.map_or_else(|| "-".to_string(), |x| format!("{:+.2}%", 100.0 * x));
+                let shift = c
+                    .shift_state_space
+                    .map_or_else(|| "-".to_string(), |x| format!("{:+.2}%", 100.0 * x));
                 let _ = writeln!(
                     s,
                     "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>12} {:>12}",
@@ -588,7 +955,11 @@ pub fn comparison_sweep_text(r: &crate::sweep::SweepResult<crate::analysis::comp
                 );
             }
             Err(e) => {
-                let _ = writeln!(s, "{:>10}  error: {e}", crate::scenario::short_number(p.value));
+                let _ = writeln!(
+                    s,
+                    "{:>10}  error: {e}",
+                    crate::scenario::short_number(p.value)
+                );
             }
         }
     }
@@ -611,7 +982,10 @@ pub struct IdPair {
 }
 
 /// Pairs each identified mode with the nearest oscillatory eigenvalue (upper half-plane).
-pub fn identify_pairs(id: &crate::ident::modal::Identification, roots: &[crate::analysis::general::GRoot]) -> Vec<IdPair> {
+pub fn identify_pairs(
+    id: &crate::ident::modal::Identification,
+    roots: &[crate::analysis::general::GRoot],
+) -> Vec<IdPair> {
     crate::ident::modal::nearest_roots(&id.modes, roots)
         .into_iter()
         .map(|(m, r)| IdPair {
@@ -626,7 +1000,11 @@ pub fn identify_pairs(id: &crate::ident::modal::Identification, roots: &[crate::
         .collect()
 }
 
-pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots: Option<&[crate::analysis::general::GRoot]>) -> String {
+pub fn identify_text(
+    name: &str,
+    id: &crate::ident::modal::Identification,
+    roots: Option<&[crate::analysis::general::GRoot]>,
+) -> String {
     use std::fmt::Write as _;
     let method = match id.method {
         crate::ident::modal::Method::Era => "ERA",
@@ -639,7 +1017,11 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
         id.decimated,
         (id.dt * 1e9).round() / 1e9,
         id.window,
-        if id.method == crate::ident::modal::Method::Era { "samples" } else { "lags" }
+        if id.method == crate::ident::modal::Method::Era {
+            "samples"
+        } else {
+            "lags"
+        }
     );
     if let Some(note) = &id.note {
         let _ = writeln!(s, "{note}");
@@ -650,33 +1032,84 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
         }
         return s;
     }
-    let _ = writeln!(s, "{:>12} {:>9} {:>10} {:>9} {:>10} {:>12} {:>7} {:>9}  shape |.|@deg", "omega rad/s", "+-", "zeta", "+-", "f Hz", "sigma 1/s", "stable", "amplitude");
+    let _ = writeln!(
+        s,
+        "{:>12} {:>9} {:>10} {:>9} {:>10} {:>12} {:>7} {:>9}  shape |.|@deg",
+        "omega rad/s", "+-", "zeta", "+-", "f Hz", "sigma 1/s", "stable", "amplitude"
+    );
     for m in &id.modes {
-        let shape: Vec<String> = m.shape.iter().map(|(a, p)| format!("{a:.3}@{p:.0}")).collect();
-        let _ = writeln!(s, "{:>12.4} {:>9.2e} {:>10.5} {:>9.2e} {:>10.4} {:>12.5} {:>7} {:>9.3}  {}", m.frequency, m.frequency_spread, m.damping_ratio, m.damping_spread, m.frequency_hz, m.sigma, m.stable_orders, m.amplitude, shape.join(" "));
+        let shape: Vec<String> = m
+            .shape
+            .iter()
+            .map(|(a, p)| format!("{a:.3}@{p:.0}"))
+            .collect();
+        let _ = writeln!(
+            s,
+            "{:>12.4} {:>9.2e} {:>10.5} {:>9.2e} {:>10.4} {:>12.5} {:>7} {:>9.3}  {}",
+            m.frequency,
+            m.frequency_spread,
+            m.damping_ratio,
+            m.damping_spread,
+            m.frequency_hz,
+            m.sigma,
+            m.stable_orders,
+            m.amplitude,
+            shape.join(" ")
+        );
     }
     s.push_str("+-: standard deviation over the orders where the mode is stable\n");
     if id.modes.iter().any(|m| m.floor.is_some()) {
         s.push_str("the record's information floor (Cramer-Rao, one mode under white noise; NExT-ERA scatters ~2.3x it):\n");
         for m in &id.modes {
             if let Some((fw, fz)) = m.floor {
-                let _ = writeln!(s, "{:>12.4}  omega +-{:.2}%  zeta +-{:.1}%", m.frequency, 100.0 * fw / m.frequency, 100.0 * fz / m.damping_ratio);
+                let _ = writeln!(
+                    s,
+                    "{:>12.4}  omega +-{:.2}%  zeta +-{:.1}%",
+                    m.frequency,
+                    100.0 * fw / m.frequency,
+                    100.0 * fz / m.damping_ratio
+                );
             }
         }
     }
     if id.modes.iter().any(|m| m.segments.is_some()) {
-        let _ = writeln!(s, "over data segments:\n{:>12} {:>10} {:>12} {:>12}", "omega rad/s", "found", "std omega", "std zeta");
+        let _ = writeln!(
+            s,
+            "over data segments:\n{:>12} {:>10} {:>12} {:>12}",
+            "omega rad/s", "found", "std omega", "std zeta"
+        );
         for m in &id.modes {
             if let Some(g) = &m.segments {
-                let _ = writeln!(s, "{:>12.4} {:>10} {:>12.3e} {:>12.3e}", m.frequency, format!("{}/{}", g.found, g.segments), g.frequency_std, g.damping_std);
+                let _ = writeln!(
+                    s,
+                    "{:>12.4} {:>10} {:>12.3e} {:>12.3e}",
+                    m.frequency,
+                    format!("{}/{}", g.found, g.segments),
+                    g.frequency_std,
+                    g.damping_std
+                );
             }
         }
     }
     if let Some(roots) = roots {
         s.push_str("against the eigenvalues:\n");
-        let _ = writeln!(s, "{:>12} {:>10} {:>10} {:>12} {:>10} {:>12} {:>10}", "mode", "omega", "zeta", "eigen omega", "eigen zeta", "d omega", "d zeta");
+        let _ = writeln!(
+            s,
+            "{:>12} {:>10} {:>10} {:>12} {:>10} {:>12} {:>10}",
+            "mode", "omega", "zeta", "eigen omega", "eigen zeta", "d omega", "d zeta"
+        );
         for p in identify_pairs(id, roots) {
-            let _ = writeln!(s, "{:>12} {:>10.4} {:>10.5} {:>12.4} {:>10.5} {:>+11.3}% {:>+10.5}", p.label, p.frequency, p.damping_ratio, p.eigen_frequency, p.eigen_damping_ratio, 100.0 * p.frequency_error, p.damping_error);
+            let _ = writeln!(
+                s,
+                "{:>12} {:>10.4} {:>10.5} {:>12.4} {:>10.5} {:>+11.3}% {:>+10.5}",
+                p.label,
+                p.frequency,
+                p.damping_ratio,
+                p.eigen_frequency,
+                p.eigen_damping_ratio,
+                100.0 * p.frequency_error,
+                p.damping_error
+            );
         }
     }
     s
@@ -685,13 +1118,27 @@ pub fn identify_text(name: &str, id: &crate::ident::modal::Identification, roots
 pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
     use std::fmt::Write as _;
     let mut s = match p.turbulence {
-        None => format!("{}: subcritical flight test ({} s free decays, ERA)\n", p.scenario, p.duration_s),
-        Some(sigma) => format!("{}: subcritical flight test ({} s of Dryden turbulence, sigma {sigma}, NExT-ERA)\n", p.scenario, p.duration_s),
+        None => format!(
+            "{}: subcritical flight test ({} s free decays, ERA)\n",
+            p.scenario, p.duration_s
+        ),
+        Some(sigma) => format!(
+            "{}: subcritical flight test ({} s of Dryden turbulence, sigma {sigma}, NExT-ERA)\n",
+            p.scenario, p.duration_s
+        ),
     };
-    let _ = writeln!(s, "{:>8}  {:>10} {:>10} {:>10} {:>10} {:>10}", "V/V_ref", "mode", "omega", "zeta", "eigen zeta", "sigma");
+    let _ = writeln!(
+        s,
+        "{:>8}  {:>10} {:>10} {:>10} {:>10} {:>10}",
+        "V/V_ref", "mode", "omega", "zeta", "eigen zeta", "sigma"
+    );
     for pt in &p.points {
         for (label, m, ez, _) in &pt.modes {
-            let _ = writeln!(s, "{:>8.4}  {:>10} {:>10.4} {:>10.5} {:>10.5} {:>10.4}", pt.speed_ratio, label, m.frequency, m.damping_ratio, ez, m.sigma);
+            let _ = writeln!(
+                s,
+                "{:>8.4}  {:>10} {:>10.4} {:>10.5} {:>10.5} {:>10.4}",
+                pt.speed_ratio, label, m.frequency, m.damping_ratio, ez, m.sigma
+            );
         }
     }
     let v = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
@@ -700,10 +1147,35 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
         (Some(a), Some(b)) => format!(" ({:+.2}% against the eigen value)", 100.0 * (a - b) / b),
         _ => String::new(),
     };
-    let _ = writeln!(s, "flutter speed V_F / V_ref predicted from the test points ({} and {}):", p.modes[0], p.modes[1]);
-    let fit = |d: Option<usize>| if d == Some(1) { "linear (the quadratic has no root)" } else { "quadratic" };
-    let _ = writeln!(s, "  damping extrapolation (sigma of {} {} in V): {}{}{}", p.modes[0], fit(p.damping_extrapolation_degree), v(p.damping_extrapolation), sd(p.damping_extrapolation_sd), err(p.damping_extrapolation));
-    let _ = writeln!(s, "  Zimmerman-Weissenburger flutter margin ({} in q): {}{}{}", fit(p.flutter_margin_degree), v(p.flutter_margin), sd(p.flutter_margin_sd), err(p.flutter_margin));
+    let _ = writeln!(
+        s,
+        "flutter speed V_F / V_ref predicted from the test points ({} and {}):",
+        p.modes[0], p.modes[1]
+    );
+    let fit = |d: Option<usize>| {
+        if d == Some(1) {
+            "linear (the quadratic has no root)"
+        } else {
+            "quadratic"
+        }
+    };
+    let _ = writeln!(
+        s,
+        "  damping extrapolation (sigma of {} {} in V): {}{}{}",
+        p.modes[0],
+        fit(p.damping_extrapolation_degree),
+        v(p.damping_extrapolation),
+        sd(p.damping_extrapolation_sd),
+        err(p.damping_extrapolation)
+    );
+    let _ = writeln!(
+        s,
+        "  Zimmerman-Weissenburger flutter margin ({} in q): {}{}{}",
+        fit(p.flutter_margin_degree),
+        v(p.flutter_margin),
+        sd(p.flutter_margin_sd),
+        err(p.flutter_margin)
+    );
     if p.damping_extrapolation_sd.is_some() || p.flutter_margin_sd.is_some() {
         s.push_str("  +-: one standard deviation from the fit's residuals (delta method)\n");
     }
@@ -712,25 +1184,61 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
 }
 
 /// The `turbulence` table: A-bar, N0, RMS and the design load per output.
-pub fn turbulence_text(scenario: &str, units: crate::units::Units, r: &crate::analysis::turbulence::TurbulenceResult) -> String {
+pub fn turbulence_text(
+    scenario: &str,
+    units: crate::units::Units,
+    r: &crate::analysis::turbulence::TurbulenceResult,
+) -> String {
     use std::fmt::Write as _;
     let w = name_width(r.outputs.iter().map(|o| o.name.as_str()), 16);
-    let mut s = format!("{}: {:?} turbulence, sigma_w = {} {}, L = {} {}, V = {:.2} {}\n", scenario, r.spectrum, r.sigma, units.speed(), r.scale_length, units.length(), r.speed, units.speed());
-    let _ = writeln!(s, "{:>w$} {:>8} {:>14} {:>10} {:>14} {:>14}", "output", "unit", "A-bar", "N0 Hz", "RMS", "U_sigma A-bar");
+    let mut s = format!(
+        "{}: {:?} turbulence, sigma_w = {} {}, L = {} {}, V = {:.2} {}\n",
+        scenario,
+        r.spectrum,
+        r.sigma,
+        units.speed(),
+        r.scale_length,
+        units.length(),
+        r.speed,
+        units.speed()
+    );
+    let _ = writeln!(
+        s,
+        "{:>w$} {:>8} {:>14} {:>10} {:>14} {:>14}",
+        "output", "unit", "A-bar", "N0 Hz", "RMS", "U_sigma A-bar"
+    );
     for o in &r.outputs {
         match (o.a_bar, o.n0, o.rms) {
             (Some(a), Some(n0), Some(rms)) => {
-                let design = o.design_load.map_or_else(|| "-".to_string(), |d| format!("{d:.6e}"));
-                let _ = writeln!(s, "{:>w$} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14}", o.name, o.unit, a, n0, rms, design);
+                let design = o
+                    .design_load
+                    .map_or_else(|| "-".to_string(), |d| format!("{d:.6e}"));
+                let _ = writeln!(
+                    s,
+                    "{:>w$} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14}",
+                    o.name, o.unit, a, n0, rms, design
+                );
             }
             _ => {
-                let _ = writeln!(s, "{:>w$} {:>8}   drifts (a rigid-body displacement: no RMS)", o.name, o.unit);
+                let _ = writeln!(
+                    s,
+                    "{:>w$} {:>8}   drifts (a rigid-body displacement: no RMS)",
+                    o.name, o.unit
+                );
             }
         }
     }
-    s.push_str("A-bar: output RMS per unit RMS gust velocity; N0: mean rate of zero up-crossings\n");
+    s.push_str(
+        "A-bar: output RMS per unit RMS gust velocity; N0: mean rate of zero up-crossings\n",
+    );
     if let Some(d) = &r.design {
-        let _ = writeln!(s, "design load P = P_1g +- U_sigma A-bar, U_sigma = {:.4} {} TAS ({})", d.u_sigma, units.speed(), d.source);
+        let _ = writeln!(
+            s,
+            "design load P = P_1g +- U_sigma A-bar, U_sigma = {:.4} {} TAS ({})",
+            d.u_sigma,
+            units.speed(),
+            d.source
+        );
     }
     s
 }
@@ -740,15 +1248,40 @@ fn name_width<'a>(names: impl Iterator<Item = &'a str>, min: usize) -> usize {
     names.map(str::len).max().unwrap_or(0).max(min)
 }
 
-pub fn gust_loads_text(r: &crate::sim::gust_loads::TunedGust, units: crate::units::Units) -> String {
+pub fn gust_loads_text(
+    r: &crate::sim::gust_loads::TunedGust,
+    units: crate::units::Units,
+) -> String {
     use std::fmt::Write as _;
     let nw = name_width(r.worst.iter().map(|w| w.channel.as_str()), 20);
-    let mut s = format!("{}: tuned discrete gust (CS-25.341(a), F_g = {}), {} gradients {} .. {} {}\n", r.scenario, r.fg, r.runs.len(), r.runs.first().map_or(0.0, |x| x.gradient), r.runs.last().map_or(0.0, |x| x.gradient), units.length());
-    let _ = writeln!(s, "{:>nw$} {:>10} {:>14} {:>10}", "channel", "unit", "worst |peak|", "at H");
+    let mut s = format!(
+        "{}: tuned discrete gust (CS-25.341(a), F_g = {}), {} gradients {} .. {} {}\n",
+        r.scenario,
+        r.fg,
+        r.runs.len(),
+        r.runs.first().map_or(0.0, |x| x.gradient),
+        r.runs.last().map_or(0.0, |x| x.gradient),
+        units.length()
+    );
+    let _ = writeln!(
+        s,
+        "{:>nw$} {:>10} {:>14} {:>10}",
+        "channel", "unit", "worst |peak|", "at H"
+    );
     for w in &r.worst {
-        let _ = writeln!(s, "{:>nw$} {:>10} {:>14.6e} {:>10.1}{}", w.channel, w.unit, w.peak, w.gradient, if w.at_range_end { "  (range end)" } else { "" });
+        let _ = writeln!(
+            s,
+            "{:>nw$} {:>10} {:>14.6e} {:>10.1}{}",
+            w.channel,
+            w.unit,
+            w.peak,
+            w.gradient,
+            if w.at_range_end { "  (range end)" } else { "" }
+        );
     }
-    s.push_str("up gusts from rest; a down gust gives the negated response (linear), so the same |peak|\n");
+    s.push_str(
+        "up gusts from rest; a down gust gives the negated response (linear), so the same |peak|\n",
+    );
     s
 }
 
@@ -762,7 +1295,12 @@ pub fn monte_carlo_json(
     mc: &crate::sim::monte_carlo::McResult,
     opts: &crate::sim::monte_carlo::Options,
 ) -> serde_json::Value {
-    let rms: Vec<(Option<f64>, Option<f64>)> = psd.outputs.iter().zip(&filter.outputs).map(|(p, f)| (p.rms, f.rms)).collect();
+    let rms: Vec<(Option<f64>, Option<f64>)> = psd
+        .outputs
+        .iter()
+        .zip(&filter.outputs)
+        .map(|(p, f)| (p.rms, f.rms))
+        .collect();
     let outputs = monte_carlo_rows(&mc.outputs, &rms);
     serde_json::json!({
         "scenario": scenario,
@@ -775,7 +1313,10 @@ pub fn monte_carlo_json(
 
 /// Per output: the Monte Carlo RMS and interval, the (exact-spectrum, filter) PSD RMS beside it,
 /// and whether the interval holds the filter's (None for a drifting output).
-fn monte_carlo_rows(mc: &[crate::sim::monte_carlo::OutputRms], rms: &[(Option<f64>, Option<f64>)]) -> Vec<serde_json::Value> {
+fn monte_carlo_rows(
+    mc: &[crate::sim::monte_carlo::OutputRms],
+    rms: &[(Option<f64>, Option<f64>)],
+) -> Vec<serde_json::Value> {
     mc.iter()
         .zip(rms)
         .map(|(m, (p, f))| {
@@ -794,26 +1335,61 @@ pub fn merge_monte_carlo(docs: &[(String, serde_json::Value)]) -> Result<serde_j
     let (first_name, first) = &docs[0];
     let mut parts = Vec::new();
     for (name, d) in docs {
-        for k in ["scenario", "spectrum", "sigma", "scale_length", "speed", "seed", "runs_total", "duration_s", "settle_s"] {
+        for k in [
+            "scenario",
+            "spectrum",
+            "sigma",
+            "scale_length",
+            "speed",
+            "seed",
+            "runs_total",
+            "duration_s",
+            "settle_s",
+        ] {
             if d[k] != first[k] {
-                return Err(Error::Usage(format!("{name}: `{k}` is {} but {} in {first_name}: not shards of one Monte Carlo set", d[k], first[k])));
+                return Err(Error::Usage(format!(
+                    "{name}: `{k}` is {} but {} in {first_name}: not shards of one Monte Carlo set",
+                    d[k], first[k]
+                )));
             }
         }
-        let runs: Runs = serde_json::from_value(d["monte_carlo"]["per_run"].clone()).map_err(|e| Error::Usage(format!("{name}: expected `monte_carlo.per_run` of a Monte Carlo shard: {e}")))?;
+        let runs: Runs =
+            serde_json::from_value(d["monte_carlo"]["per_run"].clone()).map_err(|e| {
+                Error::Usage(format!(
+                    "{name}: expected `monte_carlo.per_run` of a Monte Carlo shard: {e}"
+                ))
+            })?;
         parts.push((name.clone(), runs));
     }
     let all = monte_carlo::merge(&parts)?;
-    let outs = first["monte_carlo"]["outputs"].as_array().cloned().unwrap_or_default();
-    let names: Vec<(String, String)> = outs.iter().map(|o| (o["name"].as_str().unwrap_or("").to_string(), o["unit"].as_str().unwrap_or("").to_string())).collect();
+    let outs = first["monte_carlo"]["outputs"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default();
+    let names: Vec<(String, String)> = outs
+        .iter()
+        .map(|o| {
+            (
+                o["name"].as_str().unwrap_or("").to_string(),
+                o["unit"].as_str().unwrap_or("").to_string(),
+            )
+        })
+        .collect();
     if names.len() != all.mean_square.len() {
-        return Err(Error::Usage(format!("{first_name}: expected one output row per mean square")));
+        return Err(Error::Usage(format!(
+            "{first_name}: expected one output row per mean square"
+        )));
     }
     let mc = monte_carlo::summarize(&names, all);
-    let rms: Vec<(Option<f64>, Option<f64>)> = outs.iter().map(|o| (o["psd_rms"].as_f64(), o["filter_rms"].as_f64())).collect();
+    let rms: Vec<(Option<f64>, Option<f64>)> = outs
+        .iter()
+        .map(|o| (o["psd_rms"].as_f64(), o["filter_rms"].as_f64()))
+        .collect();
     let outputs = monte_carlo_rows(&mc.outputs, &rms);
     let mut doc = first.clone();
     doc["shard"] = serde_json::json!(format!("merged from {} files", docs.len()));
-    doc["monte_carlo"] = serde_json::json!({ "runs": mc.runs, "outputs": outputs, "per_run": mc.per_run });
+    doc["monte_carlo"] =
+        serde_json::json!({ "runs": mc.runs, "outputs": outputs, "per_run": mc.per_run });
     Ok(doc)
 }
 
@@ -831,18 +1407,46 @@ pub fn monte_carlo_text(doc: &serde_json::Value) -> String {
         doc["settle_s"],
         doc["seed"]
     );
-    let w = name_width(mc["outputs"].as_array().into_iter().flatten().map(|o| o["name"].as_str().unwrap_or("")), 16);
-    let _ = writeln!(s, "{:>w$} {:>8} {:>13} {:>13} {:>13} {:>29} {:>7}", "output", "unit", "PSD RMS", "filter RMS", "MC RMS", "95 % interval", "inside");
+    let w = name_width(
+        mc["outputs"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|o| o["name"].as_str().unwrap_or("")),
+        16,
+    );
+    let _ = writeln!(
+        s,
+        "{:>w$} {:>8} {:>13} {:>13} {:>13} {:>29} {:>7}",
+        "output", "unit", "PSD RMS", "filter RMS", "MC RMS", "95 % interval", "inside"
+    );
     for o in mc["outputs"].as_array().into_iter().flatten() {
-        let (name, unit) = (o["name"].as_str().unwrap_or(""), o["unit"].as_str().unwrap_or(""));
+        let (name, unit) = (
+            o["name"].as_str().unwrap_or(""),
+            o["unit"].as_str().unwrap_or(""),
+        );
         match (o["psd_rms"].as_f64(), o["filter_rms"].as_f64()) {
             (Some(p), Some(f)) => {
-                let (lo, hi) = (o["ci_low"].as_f64().unwrap_or(f64::NAN), o["ci_high"].as_f64().unwrap_or(f64::NAN));
-                let inside = if o["inside"].as_bool() == Some(true) { "yes" } else { "NO" };
-                let _ = writeln!(s, "{name:>w$} {unit:>8} {p:>13.5e} {f:>13.5e} {:>13.5e} [{lo:>12.5e}, {hi:>12.5e}] {inside:>7}", o["rms"].as_f64().unwrap_or(f64::NAN));
+                let (lo, hi) = (
+                    o["ci_low"].as_f64().unwrap_or(f64::NAN),
+                    o["ci_high"].as_f64().unwrap_or(f64::NAN),
+                );
+                let inside = if o["inside"].as_bool() == Some(true) {
+                    "yes"
+                } else {
+                    "NO"
+                };
+                let _ = writeln!(
+                    s,
+                    "{name:>w$} {unit:>8} {p:>13.5e} {f:>13.5e} {:>13.5e} [{lo:>12.5e}, {hi:>12.5e}] {inside:>7}",
+                    o["rms"].as_f64().unwrap_or(f64::NAN)
+                );
             }
             _ => {
-                let _ = writeln!(s, "{name:>w$} {unit:>8}   drifts (a rigid-body displacement: no RMS)");
+                let _ = writeln!(
+                    s,
+                    "{name:>w$} {unit:>8}   drifts (a rigid-body displacement: no RMS)"
+                );
             }
         }
     }

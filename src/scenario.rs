@@ -236,14 +236,32 @@ pub enum GustShape {
     /// U/2 (1 - cos(pi V (t - start) / H)) for 0 <= t - start <= 2H/V.
     OneMinusCosine { amplitude: f64, gradient: f64 },
     /// Step of `amplitude` from `start`, lasting `duration` [s] (forever if None).
-    SharpEdged { amplitude: f64, duration: Option<f64> },
+    SharpEdged {
+        amplitude: f64,
+        duration: Option<f64>,
+    },
     /// amplitude sin(phase(t)), frequency [rad/s] swept linearly to `frequency_end` over `duration`.
-    Sine { amplitude: f64, frequency: f64, frequency_end: f64, duration: Option<f64> },
+    Sine {
+        amplitude: f64,
+        frequency: f64,
+        frequency_end: f64,
+        duration: Option<f64>,
+    },
     /// Dryden vertical turbulence (MIL-F-8785C): sigma [ft/s | m/s], scale length L [ft | m].
-    Dryden { sigma: f64, scale_length: f64, seed: u64, duration: Option<f64> },
+    Dryden {
+        sigma: f64,
+        scale_length: f64,
+        seed: u64,
+        duration: Option<f64>,
+    },
     /// von Karman vertical turbulence by the rational shaping filter of MIL-HDBK-1797
     /// (`inputs::Filter`): sigma [ft/s | m/s], scale length L [ft | m] (default 2500 ft, 762 m).
-    VonKarman { sigma: f64, scale_length: f64, seed: u64, duration: Option<f64> },
+    VonKarman {
+        sigma: f64,
+        scale_length: f64,
+        seed: u64,
+        duration: Option<f64>,
+    },
     /// Tabulated (t [s] relative to start, w_g) from a CSV file, linearly interpolated.
     Table {
         file: PathBuf,
@@ -278,9 +296,10 @@ impl Gust {
     pub fn end_s(&self, speed: f64) -> Option<f64> {
         match &self.shape {
             GustShape::OneMinusCosine { gradient, .. } => Some(self.start + 2.0 * gradient / speed),
-            GustShape::SharpEdged { duration, .. } | GustShape::Sine { duration, .. } | GustShape::Dryden { duration, .. } | GustShape::VonKarman { duration, .. } => {
-                duration.map(|d| self.start + d)
-            }
+            GustShape::SharpEdged { duration, .. }
+            | GustShape::Sine { duration, .. }
+            | GustShape::Dryden { duration, .. }
+            | GustShape::VonKarman { duration, .. } => duration.map(|d| self.start + d),
             GustShape::Table { t_s, .. } => Some(self.start + t_s[t_s.len() - 1]),
         }
     }
@@ -366,7 +385,12 @@ pub struct Detection {
 
 impl Default for Detection {
     fn default() -> Self {
-        Detection { stop_on_growth: false, window_s: None, growth_threshold: 0.02, confirm_windows: 3 }
+        Detection {
+            stop_on_growth: false,
+            window_s: None,
+            growth_threshold: 0.02,
+            confirm_windows: 3,
+        }
     }
 }
 
@@ -396,7 +420,9 @@ impl std::fmt::Debug for Plant {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Plant::Paper => write!(f, "Paper"),
-            Plant::File { model, initial } => write!(f, "File({}, {initial:?})", model.source.display()),
+            Plant::File { model, initial } => {
+                write!(f, "File({}, {initial:?})", model.source.display())
+            }
         }
     }
 }
@@ -468,13 +494,20 @@ pub const MAX_SCENARIO_BYTES: u64 = 16 << 20;
 
 /// Reads a scenario file, refusing one larger than [`MAX_SCENARIO_BYTES`] before reading it.
 fn read_limited(path: &Path) -> Result<String, ScenarioError> {
-    let io = |message: String| ScenarioError::Io { file: path.to_path_buf(), message };
+    let io = |message: String| ScenarioError::Io {
+        file: path.to_path_buf(),
+        message,
+    };
     let md = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
     if md.is_dir() {
         return Err(io("a directory, not a scenario file".into()));
     }
     if md.len() > MAX_SCENARIO_BYTES {
-        return Err(io(format!("{} bytes; a scenario file is at most {} MB", md.len(), MAX_SCENARIO_BYTES >> 20)));
+        return Err(io(format!(
+            "{} bytes; a scenario file is at most {} MB",
+            md.len(),
+            MAX_SCENARIO_BYTES >> 20
+        )));
     }
     std::fs::read_to_string(path).map_err(|e| io(e.to_string()))
 }
@@ -502,17 +535,27 @@ impl Template {
     /// Like [`load`](Self::load), from text.
     pub fn parse(text: &str, path: &Path, overrides: &[String]) -> Result<Template, ScenarioError> {
         let file = path.to_path_buf();
-        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Syntax {
-            file: file.clone(),
-            message: e.to_string().trim_end().to_string(),
-        })?;
+        let table: toml::Table =
+            text.parse()
+                .map_err(|e: toml::de::Error| ScenarioError::Syntax {
+                    file: file.clone(),
+                    message: e.to_string().trim_end().to_string(),
+                })?;
         let mut root = toml::Value::Table(table);
         let mut speed_key: Option<&str> = None;
         for o in overrides {
             let key = o.split_once('=').map_or(o.as_str(), |(k, _)| k).trim();
             if let Some(&k) = SPEED_KEYS.iter().find(|&&k| k == key) {
                 match speed_key {
-                    Some(first) if first != k => return Err(ScenarioError::Override { file, spec: clip(o), expected: format!("one of flight.speed and flight.speed_ratio, not both (`{first}` is set too)") }),
+                    Some(first) if first != k => {
+                        return Err(ScenarioError::Override {
+                            file,
+                            spec: clip(o),
+                            expected: format!(
+                                "one of flight.speed and flight.speed_ratio, not both (`{first}` is set too)"
+                            ),
+                        });
+                    }
                     _ => speed_key = Some(k),
                 }
             }
@@ -529,7 +572,8 @@ impl Template {
         for o in extra {
             apply_override(&mut root, o, &self.file)?;
         }
-        let raw: RawScenario = serde_path_to_error::deserialize(root).map_err(|e| serde_error(&self.file, e))?;
+        let raw: RawScenario =
+            serde_path_to_error::deserialize(root).map_err(|e| serde_error(&self.file, e))?;
         validate(raw, &self.file)
     }
 
@@ -537,13 +581,18 @@ impl Template {
     /// overrides on any machine (shards of one sweep must share it).
     pub fn fingerprint(&self) -> String {
         let text = toml::to_string(&self.root).unwrap_or_default();
-        let h = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3));
+        let h = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+            (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+        });
         format!("{h:016x}")
     }
 
     /// The scenario's `name` (after overrides), as [`Scenario::name`] would give it.
     pub fn name(&self) -> String {
-        self.root.get("name").and_then(|v| v.as_str()).map_or_else(|| default_name(&self.file), String::from)
+        self.root
+            .get("name")
+            .and_then(|v| v.as_str())
+            .map_or_else(|| default_name(&self.file), String::from)
     }
 
     /// The file this template came from.
@@ -564,7 +613,9 @@ pub fn clip(s: &str) -> String {
 
 /// A scenario without `name` is called after its file.
 fn default_name(file: &Path) -> String {
-    file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+    file.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 /// The two ways to give the flight speed; an override of one replaces the other.
@@ -580,7 +631,9 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
         spec: spec.to_string(),
         expected: expected.to_string(),
     };
-    let (key, value_text) = spec.split_once('=').ok_or_else(|| bad("section.key=value"))?;
+    let (key, value_text) = spec
+        .split_once('=')
+        .ok_or_else(|| bad("section.key=value"))?;
     let value_text = value_text.trim();
     let value: toml::Value = format!("v = {value_text}")
         .parse::<toml::Table>()
@@ -605,12 +658,17 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
                     t.insert(part.to_string(), value);
                     return Ok(());
                 }
-                t.entry(part.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()))
+                t.entry(part.to_string())
+                    .or_insert_with(|| toml::Value::Table(toml::Table::new()))
             }
             toml::Value::Array(a) => {
                 let len = a.len();
-                let idx: usize = part.parse().map_err(|_| bad("an array index, e.g. gust.0.amplitude"))?;
-                let slot = a.get_mut(idx).ok_or_else(|| bad(&format!("an index below {len}")))?;
+                let idx: usize = part
+                    .parse()
+                    .map_err(|_| bad("an array index, e.g. gust.0.amplitude"))?;
+                let slot = a
+                    .get_mut(idx)
+                    .ok_or_else(|| bad(&format!("an index below {len}")))?;
                 if last {
                     *slot = value;
                     return Ok(());
@@ -623,28 +681,59 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
     Ok(())
 }
 
-pub(crate) fn serde_error(file: &Path, e: serde_path_to_error::Error<toml::de::Error>) -> ScenarioError {
+pub(crate) fn serde_error(
+    file: &Path,
+    e: serde_path_to_error::Error<toml::de::Error>,
+) -> ScenarioError {
     let path = e.path().to_string();
     let inner = e.into_inner();
     let msg = inner.message().to_string();
-    let join = |k: &str| if path == "." || path.is_empty() { k.to_string() } else { format!("{path}.{k}") };
+    let join = |k: &str| {
+        if path == "." || path.is_empty() {
+            k.to_string()
+        } else {
+            format!("{path}.{k}")
+        }
+    };
     if let Some(rest) = msg.strip_prefix("missing field `") {
         let field = rest.split('`').next().unwrap_or("");
-        return ScenarioError::Missing { file: file.to_path_buf(), key: join(field) };
+        return ScenarioError::Missing {
+            file: file.to_path_buf(),
+            key: join(field),
+        };
     }
     if let Some(rest) = msg.strip_prefix("unknown field `") {
         let field = rest.split('`').next().unwrap_or("");
-        let expected = msg.split_once(", expected ").map(|(_, e)| e.to_string()).unwrap_or_default();
+        let expected = msg
+            .split_once(", expected ")
+            .map(|(_, e)| e.to_string())
+            .unwrap_or_default();
         let key = path.clone();
-        let key = if key.ends_with(field) { key } else { join(field) };
-        return ScenarioError::Unknown { file: file.to_path_buf(), key, expected };
+        let key = if key.ends_with(field) {
+            key
+        } else {
+            join(field)
+        };
+        return ScenarioError::Unknown {
+            file: file.to_path_buf(),
+            key,
+            expected,
+        };
     }
     // Type errors: "invalid type: string \"x\", expected f64"
     let (found, expected) = match msg.split_once(", expected ") {
-        Some((f, ex)) => (f.trim_start_matches("invalid type: ").to_string(), ex.to_string()),
+        Some((f, ex)) => (
+            f.trim_start_matches("invalid type: ").to_string(),
+            ex.to_string(),
+        ),
         None => (String::new(), msg.clone()),
     };
-    ScenarioError::Invalid { file: file.to_path_buf(), key: path, expected, found }
+    ScenarioError::Invalid {
+        file: file.to_path_buf(),
+        key: path,
+        expected,
+        found,
+    }
 }
 
 struct Checker<'a> {
@@ -661,24 +750,52 @@ impl Checker<'_> {
         }
     }
     fn finite(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
-        if v.is_finite() { Ok(v) } else { Err(self.invalid(key, "a finite number", v)) }
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.invalid(key, "a finite number", v))
+        }
     }
     fn positive(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
-        if v.is_finite() && v > 0.0 { Ok(v) } else { Err(self.invalid(key, "a number > 0", v)) }
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.invalid(key, "a number > 0", v))
+        }
     }
     fn non_negative(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
-        if v.is_finite() && v >= 0.0 { Ok(v) } else { Err(self.invalid(key, "a number >= 0", v)) }
+        if v.is_finite() && v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(self.invalid(key, "a number >= 0", v))
+        }
     }
     /// `v` (already checked for sign) within the documented physical range `lo ..= hi`.
     fn within(&self, key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, ScenarioError> {
-        if v >= lo && v <= hi { Ok(v) } else { Err(self.invalid(key, &format!("a number from {} to {} (the physical range flexfly accepts)", short_number(lo), short_number(hi)), short_number(v))) }
+        if v >= lo && v <= hi {
+            Ok(v)
+        } else {
+            Err(self.invalid(
+                key,
+                &format!(
+                    "a number from {} to {} (the physical range flexfly accepts)",
+                    short_number(lo),
+                    short_number(hi)
+                ),
+                short_number(v),
+            ))
+        }
     }
 }
 
 /// A number as typed for moderate magnitudes, in exponent form (`1e308`) otherwise: messages
 /// stay short.
 pub(crate) fn short_number(v: f64) -> String {
-    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) { format!("{v:e}") } else { format!("{v}") }
+    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 /// Physical ranges of the `[aircraft]` keys (after their sign checks): far beyond any aircraft,
@@ -718,7 +835,14 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     let units = match (&model_file, raw.units.as_deref()) {
         (Some(m), None) => m.units,
         (Some(m), Some(_)) if m.units != units => {
-            return Err(c.invalid("units", &format!("the model file's units (\"{}\")", if m.units == Units::Si { "si" } else { "us" }), format!("\"{}\"", if units == Units::Si { "si" } else { "us" })));
+            return Err(c.invalid(
+                "units",
+                &format!(
+                    "the model file's units (\"{}\")",
+                    if m.units == Units::Si { "si" } else { "us" }
+                ),
+                format!("\"{}\"", if units == Units::Si { "si" } else { "us" }),
+            ));
         }
         _ => units,
     };
@@ -736,16 +860,26 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             let aircraft = Aircraft {
                 sweep_deg: sweep,
                 mass_ratio: c.positive("aircraft.mass_ratio", a.mass_ratio)?,
-                fuselage_gyration: c.non_negative("aircraft.fuselage_gyration", a.fuselage_gyration)?,
-                wing_gyration: c.non_negative("aircraft.wing_gyration", a.wing_gyration.unwrap_or(0.0))?,
+                fuselage_gyration: c
+                    .non_negative("aircraft.fuselage_gyration", a.fuselage_gyration)?,
+                wing_gyration: c
+                    .non_negative("aircraft.wing_gyration", a.wing_gyration.unwrap_or(0.0))?,
                 semichord: c.positive("aircraft.semichord", a.semichord)?,
                 semi_span_len: c.positive("aircraft.semi_span", a.semi_span)?,
-                bending_frequency_rad_s: c.positive("aircraft.bending_frequency", a.bending_frequency)?,
+                bending_frequency_rad_s: c
+                    .positive("aircraft.bending_frequency", a.bending_frequency)?,
                 mass_per_area: c.positive("aircraft.mass_per_area", a.mass_per_area)?,
-                lift_slope: c.positive("aircraft.lift_slope", a.lift_slope.unwrap_or(2.0 * std::f64::consts::PI))?,
+                lift_slope: c.positive(
+                    "aircraft.lift_slope",
+                    a.lift_slope.unwrap_or(2.0 * std::f64::consts::PI),
+                )?,
                 wing_position: c.finite("aircraft.wing_position", a.wing_position)?,
-                stabilizer_position: c.finite("aircraft.stabilizer_position", a.stabilizer_position)?,
-                stabilizer_effectiveness: c.non_negative("aircraft.stabilizer_effectiveness", a.stabilizer_effectiveness)?,
+                stabilizer_position: c
+                    .finite("aircraft.stabilizer_position", a.stabilizer_position)?,
+                stabilizer_effectiveness: c.non_negative(
+                    "aircraft.stabilizer_effectiveness",
+                    a.stabilizer_effectiveness,
+                )?,
             };
             let values = [
                 aircraft.sweep_deg,
@@ -774,45 +908,81 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     let density = match f.density {
         Some(rho) => c.positive("flight.density", rho)?,
         None => atmosphere::density(altitude, units).ok_or_else(|| {
-            c.invalid("flight.altitude", "an altitude within the standard atmosphere, 0 to 20 km (65,617 ft)", altitude)
+            c.invalid(
+                "flight.altitude",
+                "an altitude within the standard atmosphere, 0 to 20 km (65,617 ft)",
+                altitude,
+            )
         })?,
     };
     let speed = match (f.speed, f.speed_ratio) {
         (Some(v), None) => SpeedSpec::Speed(c.positive("flight.speed", v)?),
         (None, Some(r)) => {
-            if model_file.as_ref().is_some_and(|m| m.reference_speed.is_none()) {
-                return Err(c.invalid("flight.speed_ratio", "flight.speed: the model file has no reference_speed for a ratio to multiply", r));
+            if model_file
+                .as_ref()
+                .is_some_and(|m| m.reference_speed.is_none())
+            {
+                return Err(c.invalid(
+                    "flight.speed_ratio",
+                    "flight.speed: the model file has no reference_speed for a ratio to multiply",
+                    r,
+                ));
             }
             let r = c.positive("flight.speed_ratio", r)?;
             if r > MAX_SPEED_RATIO {
-                return Err(c.invalid("flight.speed_ratio", &format!("at most {MAX_SPEED_RATIO}"), r));
+                return Err(c.invalid(
+                    "flight.speed_ratio",
+                    &format!("at most {MAX_SPEED_RATIO}"),
+                    r,
+                ));
             }
             SpeedSpec::Ratio(r)
         }
         (Some(_), Some(_)) => {
-            return Err(c.invalid("flight.speed", "exactly one of flight.speed and flight.speed_ratio", "both"));
+            return Err(c.invalid(
+                "flight.speed",
+                "exactly one of flight.speed and flight.speed_ratio",
+                "both",
+            ));
         }
         (None, None) => {
-            return Err(c.invalid("flight.speed", "exactly one of flight.speed and flight.speed_ratio", "neither"));
+            return Err(c.invalid(
+                "flight.speed",
+                "exactly one of flight.speed and flight.speed_ratio",
+                "neither",
+            ));
         }
     };
-    let flight = Flight { altitude, density, speed };
+    let flight = Flight {
+        altitude,
+        density,
+        speed,
+    };
     let model_is_file = model_file.is_some();
     let (initial, plant) = match model_file {
         None => {
             crate::model::check_mass_matrix(&aircraft, density).map_err(|why| {
-                c.invalid("aircraft", "parameters giving a positive-definite mass matrix", why)
+                c.invalid(
+                    "aircraft",
+                    "parameters giving a positive-definite mass matrix",
+                    why,
+                )
             })?;
             let ri: RawInitial = match raw.initial {
                 None => RawInitial::default(),
-                Some(t) => serde_path_to_error::deserialize(toml::Value::Table(t)).map_err(|e| prefix_key(serde_error(file, e), "initial"))?,
+                Some(t) => serde_path_to_error::deserialize(toml::Value::Table(t))
+                    .map_err(|e| prefix_key(serde_error(file, e), "initial"))?,
             };
             let initial = Initial {
                 plunge: c.finite("initial.plunge", ri.plunge.unwrap_or(0.0))?,
                 pitch_deg: c.finite("initial.pitch_deg", ri.pitch_deg.unwrap_or(0.0))?,
-                tip_deflection: c.finite("initial.tip_deflection", ri.tip_deflection.unwrap_or(0.0))?,
+                tip_deflection: c
+                    .finite("initial.tip_deflection", ri.tip_deflection.unwrap_or(0.0))?,
                 plunge_rate: c.finite("initial.plunge_rate", ri.plunge_rate.unwrap_or(0.0))?,
-                pitch_rate_deg_s: c.finite("initial.pitch_rate_deg_s", ri.pitch_rate_deg_s.unwrap_or(0.0))?,
+                pitch_rate_deg_s: c.finite(
+                    "initial.pitch_rate_deg_s",
+                    ri.pitch_rate_deg_s.unwrap_or(0.0),
+                )?,
                 tip_rate: c.finite("initial.tip_rate", ri.tip_rate.unwrap_or(0.0))?,
             };
             (initial, Plant::Paper)
@@ -829,22 +999,45 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             let mut x0 = vec![0.0; 2 * n];
             for (k, v) in raw.initial.unwrap_or_default() {
                 let key = format!("initial.{k}");
-                let slot = m.dofs.iter().position(|d| *d == k).or_else(|| k.strip_suffix("_rate").and_then(|b| m.dofs.iter().position(|d| d == b)).map(|i| i + n));
+                let slot = m.dofs.iter().position(|d| *d == k).or_else(|| {
+                    k.strip_suffix("_rate")
+                        .and_then(|b| m.dofs.iter().position(|d| d == b))
+                        .map(|i| i + n)
+                });
                 let Some(slot) = slot else {
                     return Err(ScenarioError::Unknown {
                         file: file.to_path_buf(),
                         key,
-                        expected: clip(&format!("a DOF of the model or its rate: {}", m.dofs.iter().flat_map(|d| [d.clone(), format!("{d}_rate")]).collect::<Vec<_>>().join(", "))),
+                        expected: clip(&format!(
+                            "a DOF of the model or its rate: {}",
+                            m.dofs
+                                .iter()
+                                .flat_map(|d| [d.clone(), format!("{d}_rate")])
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        )),
                     });
                 };
                 let x = match v {
                     toml::Value::Float(x) => x,
                     toml::Value::Integer(i) => i as f64,
-                    other => return Err(c.invalid(&key, "a number (in the model's coordinates)", other.type_str())),
+                    other => {
+                        return Err(c.invalid(
+                            &key,
+                            "a number (in the model's coordinates)",
+                            other.type_str(),
+                        ));
+                    }
                 };
                 x0[slot] = c.finite(&key, x)?;
             }
-            (Initial::default(), Plant::File { model: m, initial: x0 })
+            (
+                Initial::default(),
+                Plant::File {
+                    model: m,
+                    initial: x0,
+                },
+            )
         }
     };
 
@@ -861,17 +1054,30 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         Some("rk4") => Method::Rk4,
         Some("exact") => Method::Exact,
         Some(other) => {
-            return Err(c.invalid("simulation.method", "\"dopri5\", \"dop853\", \"rk4\" or \"exact\"", format!("\"{other}\"")));
+            return Err(c.invalid(
+                "simulation.method",
+                "\"dopri5\", \"dop853\", \"rk4\" or \"exact\"",
+                format!("\"{other}\""),
+            ));
         }
     };
     let mut simulation = Simulation {
         duration_s: c.positive("simulation.duration", rs.duration.unwrap_or(d.duration_s))?,
-        output_rate_hz: c.positive("simulation.output_rate", rs.output_rate.unwrap_or(d.output_rate_hz))?,
+        output_rate_hz: c.positive(
+            "simulation.output_rate",
+            rs.output_rate.unwrap_or(d.output_rate_hz),
+        )?,
         method,
         rtol: c.positive("simulation.rtol", rs.rtol.unwrap_or(d.rtol))?,
         atol: c.positive("simulation.atol", rs.atol.unwrap_or(d.atol))?,
-        step_s: rs.step.map(|s| c.positive("simulation.step", s)).transpose()?,
-        limit_pitch_deg: c.positive("simulation.limit_pitch_deg", rs.limit_pitch_deg.unwrap_or(d.limit_pitch_deg))?,
+        step_s: rs
+            .step
+            .map(|s| c.positive("simulation.step", s))
+            .transpose()?,
+        limit_pitch_deg: c.positive(
+            "simulation.limit_pitch_deg",
+            rs.limit_pitch_deg.unwrap_or(d.limit_pitch_deg),
+        )?,
         limit_tip_deflection: c.positive(
             "simulation.limit_tip_deflection",
             rs.limit_tip_deflection.unwrap_or(aircraft.semi_span_len),
@@ -879,7 +1085,14 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         limits: Vec::new(),
     };
     if initial.pitch_deg.abs() >= simulation.limit_pitch_deg {
-        return Err(c.invalid("initial.pitch_deg", &format!("|pitch_deg| below simulation.limit_pitch_deg = {}", simulation.limit_pitch_deg), short_number(initial.pitch_deg)));
+        return Err(c.invalid(
+            "initial.pitch_deg",
+            &format!(
+                "|pitch_deg| below simulation.limit_pitch_deg = {}",
+                simulation.limit_pitch_deg
+            ),
+            short_number(initial.pitch_deg),
+        ));
     }
     if let Some(t) = rs.limit {
         let names: Vec<String> = match &plant {
@@ -889,18 +1102,35 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         for (k, v) in t {
             let key = format!("simulation.limit.{k}");
             if !names.contains(&k) {
-                return Err(ScenarioError::Unknown { file: file.to_path_buf(), key, expected: clip(&format!("an output or DOF of the model: {}", names.join(", "))) });
+                return Err(ScenarioError::Unknown {
+                    file: file.to_path_buf(),
+                    key,
+                    expected: clip(&format!(
+                        "an output or DOF of the model: {}",
+                        names.join(", ")
+                    )),
+                });
             }
             let x = match v {
                 toml::Value::Float(x) => x,
                 toml::Value::Integer(i) => i as f64,
-                other => return Err(c.invalid(&key, "a number > 0 (in the output's unit)", other.type_str())),
+                other => {
+                    return Err(c.invalid(
+                        &key,
+                        "a number > 0 (in the output's unit)",
+                        other.type_str(),
+                    ));
+                }
             };
             simulation.limits.push((k, c.positive(&key, x)?));
         }
     }
     if simulation.output_rate_hz > MAX_OUTPUT_RATE_HZ {
-        return Err(c.invalid("simulation.output_rate", &format!("at most {MAX_OUTPUT_RATE_HZ:e} Hz"), simulation.output_rate_hz));
+        return Err(c.invalid(
+            "simulation.output_rate",
+            &format!("at most {MAX_OUTPUT_RATE_HZ:e} Hz"),
+            simulation.output_rate_hz,
+        ));
     }
     let samples = simulation.duration_s * simulation.output_rate_hz;
     if samples > MAX_SAMPLES {
@@ -921,12 +1151,22 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             .map(|w| {
                 let w = c.positive("detection.window", w)?;
                 if w > simulation.duration_s || w * simulation.output_rate_hz > 1e6 {
-                    return Err(c.invalid("detection.window", &format!("at most the run's duration ({} s) and 1e6 samples", simulation.duration_s), w));
+                    return Err(c.invalid(
+                        "detection.window",
+                        &format!(
+                            "at most the run's duration ({} s) and 1e6 samples",
+                            simulation.duration_s
+                        ),
+                        w,
+                    ));
                 }
                 Ok(w)
             })
             .transpose()?,
-        growth_threshold: c.positive("detection.growth_threshold", rd.growth_threshold.unwrap_or(dd.growth_threshold))?,
+        growth_threshold: c.positive(
+            "detection.growth_threshold",
+            rd.growth_threshold.unwrap_or(dd.growth_threshold),
+        )?,
         confirm_windows: match rd.confirm_windows.unwrap_or(dd.confirm_windows) {
             0 => return Err(c.invalid("detection.confirm_windows", "an integer >= 1", 0)),
             n => n,
@@ -934,14 +1174,23 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     };
 
     let rm = raw.measurement.unwrap_or_default();
-    let measurement = Measurement { noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?, seed: rm.seed.unwrap_or(0) };
+    let measurement = Measurement {
+        noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?,
+        seed: rm.seed.unwrap_or(0),
+    };
     let (aero, wagner_fit) = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
     let plant = match (&aero, plant) {
         (crate::aero::Theory::Unsteady { .. }, Plant::Paper) => {
             let model = crate::model::Model::new(&aircraft, density);
             let name = raw.name.clone().unwrap_or_else(|| default_name(file));
             let mm = crate::model::paper::to_matrix_model_with(&model, units, &name, &aero);
-            Plant::File { model: std::sync::Arc::new(mm), initial: crate::simulate::initial_state(&initial, aircraft.semi_span_len).iter().copied().collect() }
+            Plant::File {
+                model: std::sync::Arc::new(mm),
+                initial: crate::simulate::initial_state(&initial, aircraft.semi_span_len)
+                    .iter()
+                    .copied()
+                    .collect(),
+            }
         }
         (_, p) => p,
     };
@@ -965,49 +1214,91 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
 
 /// `[aerodynamics]`: theory (`quasi_steady` | `unsteady`), Wagner and Kussner terms as
 /// [[A, b], ...] with A > 0, b > 0 (Wagner: sum A < 1, so C(inf) = 1 - sum A > 0).
-fn validate_aerodynamics(c: &Checker, raw: Option<RawAerodynamics>, model_file: bool) -> Result<(crate::aero::Theory, Option<crate::aero::WagnerFit>), ScenarioError> {
+fn validate_aerodynamics(
+    c: &Checker,
+    raw: Option<RawAerodynamics>,
+    model_file: bool,
+) -> Result<(crate::aero::Theory, Option<crate::aero::WagnerFit>), ScenarioError> {
     use crate::aero::{JONES_WAGNER, KUSSNER, Theory};
-    let Some(r) = raw else { return Ok((Theory::QuasiSteady, None)) };
+    let Some(r) = raw else {
+        return Ok((Theory::QuasiSteady, None));
+    };
     let unsteady = match r.theory.as_deref() {
         None | Some("quasi_steady") => false,
         Some("unsteady") => true,
-        Some(other) => return Err(c.invalid("aerodynamics.theory", "\"quasi_steady\" or \"unsteady\"", format!("\"{other}\""))),
+        Some(other) => {
+            return Err(c.invalid(
+                "aerodynamics.theory",
+                "\"quasi_steady\" or \"unsteady\"",
+                format!("\"{other}\""),
+            ));
+        }
     };
     if model_file && (unsteady || r.wagner.is_some() || r.kussner.is_some()) {
         return Err(c.invalid("aerodynamics", "no [aerodynamics] with a model file (its lag terms are in the file; [aerodynamics] is the paper aircraft's)", "[aerodynamics]"));
     }
-    let terms = |key: &str, v: Option<Vec<[f64; 2]>>, default: &[(f64, f64)], sum_below_1: bool| -> Result<Vec<(f64, f64)>, ScenarioError> {
-        let Some(v) = v else { return Ok(default.to_vec()) };
+    let terms = |key: &str,
+                 v: Option<Vec<[f64; 2]>>,
+                 default: &[(f64, f64)],
+                 sum_below_1: bool|
+     -> Result<Vec<(f64, f64)>, ScenarioError> {
+        let Some(v) = v else {
+            return Ok(default.to_vec());
+        };
         if !unsteady {
             return Err(c.invalid(key, "terms only with theory = \"unsteady\"", "quasi_steady"));
         }
         if v.is_empty() || v.len() > crate::model::matrices::MAX_LAGS {
-            return Err(c.invalid(key, &format!("1 to {} [A, b] pairs", crate::model::matrices::MAX_LAGS), format!("{} pairs", v.len())));
+            return Err(c.invalid(
+                key,
+                &format!("1 to {} [A, b] pairs", crate::model::matrices::MAX_LAGS),
+                format!("{} pairs", v.len()),
+            ));
         }
         for (i, [a, b]) in v.iter().enumerate() {
             if !(a.is_finite() && *a > 0.0 && b.is_finite() && *b > 0.0) {
-                return Err(c.invalid(&format!("{key}[{i}]"), "[A, b] with A > 0 and b > 0 (finite)", format!("[{a}, {b}]")));
+                return Err(c.invalid(
+                    &format!("{key}[{i}]"),
+                    "[A, b] with A > 0 and b > 0 (finite)",
+                    format!("[{a}, {b}]"),
+                ));
             }
         }
         let sum: f64 = v.iter().map(|t| t[0]).sum();
         if sum_below_1 && sum >= 1.0 {
-            return Err(c.invalid(key, "amplitudes summing below 1 (C(inf) = 1 - sum A > 0)", sum));
+            return Err(c.invalid(
+                key,
+                "amplitudes summing below 1 (C(inf) = 1 - sum A > 0)",
+                sum,
+            ));
         }
         Ok(v.into_iter().map(|[a, b]| (a, b)).collect())
     };
     let kussner = terms("aerodynamics.kussner", r.kussner, &KUSSNER, false)?;
     let fit_asked = matches!(&r.wagner, Some(toml::Value::String(t)) if t == "fit");
     if !fit_asked && (r.fit_terms.is_some() || r.fit_k_max.is_some()) {
-        return Err(c.invalid("aerodynamics.fit_terms", "fit_terms and fit_k_max only with wagner = \"fit\"", "no fit"));
+        return Err(c.invalid(
+            "aerodynamics.fit_terms",
+            "fit_terms and fit_k_max only with wagner = \"fit\"",
+            "no fit",
+        ));
     }
     let (wagner, fit) = match r.wagner {
         Some(toml::Value::String(t)) if t == "fit" => {
             if !unsteady {
-                return Err(c.invalid("aerodynamics.wagner", "terms only with theory = \"unsteady\"", "quasi_steady"));
+                return Err(c.invalid(
+                    "aerodynamics.wagner",
+                    "terms only with theory = \"unsteady\"",
+                    "quasi_steady",
+                ));
             }
             let n = r.fit_terms.unwrap_or(4);
             if !(1..=crate::model::matrices::MAX_LAGS as i64).contains(&n) {
-                return Err(c.invalid("aerodynamics.fit_terms", &format!("an integer from 1 to {}", crate::model::matrices::MAX_LAGS), n));
+                return Err(c.invalid(
+                    "aerodynamics.fit_terms",
+                    &format!("an integer from 1 to {}", crate::model::matrices::MAX_LAGS),
+                    n,
+                ));
             }
             let k_max = c.positive("aerodynamics.fit_k_max", r.fit_k_max.unwrap_or(1.0))?;
             let f = crate::aero::fit_wagner_cached(n as usize, k_max);
@@ -1015,36 +1306,95 @@ fn validate_aerodynamics(c: &Checker, raw: Option<RawAerodynamics>, model_file: 
         }
         Some(toml::Value::Array(a)) => {
             let pairs: Result<Vec<[f64; 2]>, _> = toml::Value::Array(a).try_into();
-            let pairs = pairs.map_err(|_| c.invalid("aerodynamics.wagner", "[[A, b], ...] pairs of numbers, or \"fit\"", "another value"))?;
-            (terms("aerodynamics.wagner", Some(pairs), &JONES_WAGNER, true)?, None)
+            let pairs = pairs.map_err(|_| {
+                c.invalid(
+                    "aerodynamics.wagner",
+                    "[[A, b], ...] pairs of numbers, or \"fit\"",
+                    "another value",
+                )
+            })?;
+            (
+                terms("aerodynamics.wagner", Some(pairs), &JONES_WAGNER, true)?,
+                None,
+            )
         }
-        Some(other) => return Err(c.invalid("aerodynamics.wagner", "[[A, b], ...] pairs of numbers, or \"fit\"", other.type_str())),
+        Some(other) => {
+            return Err(c.invalid(
+                "aerodynamics.wagner",
+                "[[A, b], ...] pairs of numbers, or \"fit\"",
+                other.type_str(),
+            ));
+        }
         None => (JONES_WAGNER.to_vec(), None),
     };
-    Ok((if unsteady { Theory::Unsteady { wagner, kussner } } else { Theory::QuasiSteady }, fit))
+    Ok((
+        if unsteady {
+            Theory::Unsteady { wagner, kussner }
+        } else {
+            Theory::QuasiSteady
+        },
+        fit,
+    ))
 }
 
 /// Prefixes a serde error's key with `section.` (for tables deserialized on their own).
 fn prefix_key(e: ScenarioError, section: &str) -> ScenarioError {
-    let fix = |k: String| if k.is_empty() || k == "." { section.to_string() } else { format!("{section}.{k}") };
+    let fix = |k: String| {
+        if k.is_empty() || k == "." {
+            section.to_string()
+        } else {
+            format!("{section}.{k}")
+        }
+    };
     match e {
-        ScenarioError::Missing { file, key } => ScenarioError::Missing { file, key: fix(key) },
-        ScenarioError::Unknown { file, key, expected } => ScenarioError::Unknown { file, key: fix(key), expected },
-        ScenarioError::Invalid { file, key, expected, found } => ScenarioError::Invalid { file, key: fix(key), expected, found },
+        ScenarioError::Missing { file, key } => ScenarioError::Missing {
+            file,
+            key: fix(key),
+        },
+        ScenarioError::Unknown {
+            file,
+            key,
+            expected,
+        } => ScenarioError::Unknown {
+            file,
+            key: fix(key),
+            expected,
+        },
+        ScenarioError::Invalid {
+            file,
+            key,
+            expected,
+            found,
+        } => ScenarioError::Invalid {
+            file,
+            key: fix(key),
+            expected,
+            found,
+        },
         other => other,
     }
 }
 
 /// Model files read once per process (a sweep instantiates thousands of scenarios), keyed by
 /// path, size and modification time so an edited file is read again.
-fn load_model_cached(path: &Path) -> Result<std::sync::Arc<crate::model::matrices::MatrixModel>, ScenarioError> {
+fn load_model_cached(
+    path: &Path,
+) -> Result<std::sync::Arc<crate::model::matrices::MatrixModel>, ScenarioError> {
     use std::sync::{Arc, Mutex, OnceLock};
     type Key = (PathBuf, u64, Option<std::time::SystemTime>);
-    static CACHE: OnceLock<Mutex<Vec<(Key, Arc<crate::model::matrices::MatrixModel>)>>> = OnceLock::new();
-    let meta = std::fs::metadata(path).map_err(|e| ScenarioError::Io { file: path.to_path_buf(), message: e.to_string() })?;
+    static CACHE: OnceLock<Mutex<Vec<(Key, Arc<crate::model::matrices::MatrixModel>)>>> =
+        OnceLock::new();
+    let meta = std::fs::metadata(path).map_err(|e| ScenarioError::Io {
+        file: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
     let key: Key = (path.to_path_buf(), meta.len(), meta.modified().ok());
     let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
-    if let Some((_, m)) = cache.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).cloned()) {
+    if let Some((_, m)) = cache
+        .lock()
+        .ok()
+        .and_then(|c| c.iter().find(|(k, _)| *k == key).cloned())
+    {
         return Ok(m);
     }
     let m = Arc::new(crate::model::matrices::MatrixModel::load(path)?);
@@ -1068,17 +1418,26 @@ fn validate_gust(
     let key = |k: &str| format!("gust[{i}].{k}");
     let start = c.non_negative(&key("start"), g.start.unwrap_or(0.0))?;
     let number = |k: &str, v: Option<f64>| -> Result<f64, ScenarioError> {
-        v.ok_or_else(|| ScenarioError::Missing { file: file.to_path_buf(), key: key(k) })
+        v.ok_or_else(|| ScenarioError::Missing {
+            file: file.to_path_buf(),
+            key: key(k),
+        })
     };
     let amplitude_num = |v: &Option<toml::Value>| -> Result<f64, ScenarioError> {
         match v {
             Some(toml::Value::Float(x)) => c.finite(&key("amplitude"), *x),
             Some(toml::Value::Integer(x)) => Ok(*x as f64),
             Some(other) => Err(c.invalid(&key("amplitude"), "a velocity [ft/s | m/s]", other)),
-            None => Err(ScenarioError::Missing { file: file.to_path_buf(), key: key("amplitude") }),
+            None => Err(ScenarioError::Missing {
+                file: file.to_path_buf(),
+                key: key("amplitude"),
+            }),
         }
     };
-    let duration = g.duration.map(|d| c.positive(&key("duration"), d)).transpose()?;
+    let duration = g
+        .duration
+        .map(|d| c.positive(&key("duration"), d))
+        .transpose()?;
     let allowed: &[&str];
     let shape = match g.kind.as_str() {
         "one_minus_cosine" => {
@@ -1088,21 +1447,47 @@ fn validate_gust(
                 Some(toml::Value::String(s)) if s == "cs25" => {
                     let fg = number("fg", g.fg)?;
                     if !(fg > 0.0 && fg <= 1.0) {
-                        return Err(c.invalid(&key("fg"), "a flight profile alleviation factor 0 < fg <= 1", fg));
+                        return Err(c.invalid(
+                            &key("fg"),
+                            "a flight profile alleviation factor 0 < fg <= 1",
+                            fg,
+                        ));
                     }
-                    atmosphere::cs25_design_gust(flight.altitude, gradient, fg, flight.density, units)
-                        .ok_or_else(|| c.invalid(&key("gradient"), "a gust gradient H within 30 to 350 ft (9 to 107 m)", gradient))?
+                    atmosphere::cs25_design_gust(
+                        flight.altitude,
+                        gradient,
+                        fg,
+                        flight.density,
+                        units,
+                    )
+                    .ok_or_else(|| {
+                        c.invalid(
+                            &key("gradient"),
+                            "a gust gradient H within 30 to 350 ft (9 to 107 m)",
+                            gradient,
+                        )
+                    })?
                 }
                 Some(toml::Value::String(s)) => {
-                    return Err(c.invalid(&key("amplitude"), "a velocity [ft/s | m/s] or \"cs25\"", format!("\"{s}\"")));
+                    return Err(c.invalid(
+                        &key("amplitude"),
+                        "a velocity [ft/s | m/s] or \"cs25\"",
+                        format!("\"{s}\""),
+                    ));
                 }
                 other => amplitude_num(other)?,
             };
-            GustShape::OneMinusCosine { amplitude, gradient }
+            GustShape::OneMinusCosine {
+                amplitude,
+                gradient,
+            }
         }
         "sharp_edged" => {
             allowed = &["amplitude", "duration"];
-            GustShape::SharpEdged { amplitude: amplitude_num(&g.amplitude)?, duration }
+            GustShape::SharpEdged {
+                amplitude: amplitude_num(&g.amplitude)?,
+                duration,
+            }
         }
         "sine" => {
             allowed = &["amplitude", "frequency", "frequency_end", "duration"];
@@ -1111,31 +1496,62 @@ fn validate_gust(
                 Some(fe) => {
                     let fe = c.positive(&key("frequency_end"), fe)?;
                     if duration.is_none() {
-                        return Err(ScenarioError::Missing { file: file.to_path_buf(), key: key("duration") });
+                        return Err(ScenarioError::Missing {
+                            file: file.to_path_buf(),
+                            key: key("duration"),
+                        });
                     }
                     fe
                 }
                 None => frequency,
             };
-            GustShape::Sine { amplitude: amplitude_num(&g.amplitude)?, frequency, frequency_end, duration }
+            GustShape::Sine {
+                amplitude: amplitude_num(&g.amplitude)?,
+                frequency,
+                frequency_end,
+                duration,
+            }
         }
         kind @ ("dryden" | "von_karman") => {
             allowed = &["sigma", "scale_length", "seed", "duration"];
             let sigma = c.positive(&key("sigma"), number("sigma", g.sigma)?)?;
             let dryden = kind == "dryden";
-            let scale_length = c.positive(&key("scale_length"), g.scale_length.unwrap_or(default_scale_length(units, dryden)))?;
+            let scale_length = c.positive(
+                &key("scale_length"),
+                g.scale_length
+                    .unwrap_or(default_scale_length(units, dryden)),
+            )?;
             let seed = g.seed.unwrap_or(0);
             if dryden {
-                GustShape::Dryden { sigma, scale_length, seed, duration }
+                GustShape::Dryden {
+                    sigma,
+                    scale_length,
+                    seed,
+                    duration,
+                }
             } else {
-                GustShape::VonKarman { sigma, scale_length, seed, duration }
+                GustShape::VonKarman {
+                    sigma,
+                    scale_length,
+                    seed,
+                    duration,
+                }
             }
         }
         "table" => {
             allowed = &["file"];
-            let rel = g.file.clone().ok_or_else(|| ScenarioError::Missing { file: file.to_path_buf(), key: key("file") })?;
+            let rel = g.file.clone().ok_or_else(|| ScenarioError::Missing {
+                file: file.to_path_buf(),
+                key: key("file"),
+            })?;
             let path = file.parent().unwrap_or(Path::new(".")).join(&rel);
-            let (t_s, w) = read_gust_table(&path).map_err(|why| c.invalid(&key("file"), "a CSV file of t_s, w_g rows with increasing t", format!("{}: {why}", path.display())))?;
+            let (t_s, w) = read_gust_table(&path).map_err(|why| {
+                c.invalid(
+                    &key("file"),
+                    "a CSV file of t_s, w_g rows with increasing t",
+                    format!("{}: {why}", path.display()),
+                )
+            })?;
             GustShape::Table { file: path, t_s, w }
         }
         other => {
@@ -1164,7 +1580,15 @@ fn validate_gust(
             return Err(ScenarioError::Unknown {
                 file: file.to_path_buf(),
                 key: key(k),
-                expected: format!("for type = \"{}\" one of `type`, `start`, {}", g.kind, allowed.iter().map(|a| format!("`{a}`")).collect::<Vec<_>>().join(", ")),
+                expected: format!(
+                    "for type = \"{}\" one of `type`, `start`, {}",
+                    g.kind,
+                    allowed
+                        .iter()
+                        .map(|a| format!("`{a}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
             });
         }
     }
@@ -1172,12 +1596,20 @@ fn validate_gust(
 }
 
 fn read_gust_table(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
-    let mut rdr = csv::ReaderBuilder::new().has_headers(false).comment(Some(b'#')).from_path(path).map_err(|e| e.to_string())?;
+    let mut rdr = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .comment(Some(b'#'))
+        .from_path(path)
+        .map_err(|e| e.to_string())?;
     let (mut t, mut w) = (Vec::new(), Vec::new());
     for (n, rec) in rdr.records().enumerate() {
         let rec = rec.map_err(|e| e.to_string())?;
         if rec.len() != 2 {
-            return Err(format!("row {}: expected 2 columns (t_s, w_g), found {}", n + 1, rec.len()));
+            return Err(format!(
+                "row {}: expected 2 columns (t_s, w_g), found {}",
+                n + 1,
+                rec.len()
+            ));
         }
         let (a, b) = (rec[0].trim().parse::<f64>(), rec[1].trim().parse::<f64>());
         match (a, b) {
@@ -1186,7 +1618,10 @@ fn read_gust_table(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
                     return Err(format!("row {}: t must increase", n + 1));
                 }
                 if a < 0.0 {
-                    return Err(format!("row {}: t_s = {a} is before the gust's start (t_s >= 0)", n + 1));
+                    return Err(format!(
+                        "row {}: t_s = {a} is before the gust's start (t_s >= 0)",
+                        n + 1
+                    ));
                 }
                 t.push(a);
                 w.push(b);

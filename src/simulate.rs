@@ -128,8 +128,15 @@ pub trait Observer {
 #[serde(tag = "reason", rename_all = "snake_case")]
 pub enum StopReason {
     Completed,
-    AmplitudeLimit { t_s: f64, channel: String, value: f64, limit: f64 },
-    GrowthConfirmed { t_s: f64 },
+    AmplitudeLimit {
+        t_s: f64,
+        channel: String,
+        value: f64,
+        limit: f64,
+    },
+    GrowthConfirmed {
+        t_s: f64,
+    },
 }
 
 /// Peak |value| of a channel.
@@ -159,7 +166,13 @@ pub struct RunSettings {
 
 impl RunSettings {
     /// The settings of a run of `sim` at speed V [ft/s | m/s] and density rho.
-    pub fn new(sim: &crate::scenario::Simulation, speed: f64, speed_ratio: Option<f64>, density: f64, units: Units) -> Self {
+    pub fn new(
+        sim: &crate::scenario::Simulation,
+        speed: f64,
+        speed_ratio: Option<f64>,
+        density: f64,
+        units: Units,
+    ) -> Self {
         RunSettings {
             method: sim.method.name().into(),
             rtol: sim.rtol,
@@ -237,7 +250,11 @@ pub fn channels(ss: &StateSpace, x: &Vec6, w_g: f64, l: f64, units: Units) -> [f
 }
 
 /// Runs the scenario's simulation, feeding every observer.
-pub fn run(sc: &Scenario, observers: &mut [&mut dyn Observer], progress: &mut dyn FnMut(f64)) -> Result<SimReport, Error> {
+pub fn run(
+    sc: &Scenario,
+    observers: &mut [&mut dyn Observer],
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimReport, Error> {
     let p = prepare(sc)?;
     let x0 = initial_state(&sc.initial, sc.aircraft.semi_span_len);
     run_from(sc, &p, x0, observers, progress)
@@ -258,12 +275,22 @@ pub fn run_from(
     let n = (sim.duration_s * sim.output_rate_hz + 1e-9).floor() as usize;
     let grid = Grid { dt, n };
     let mut gusts = GustField::new(&sc.gusts, p.speed, dt);
-    let settings = Settings { method: sim.method, rtol: sim.rtol, atol: sim.atol, rk4_step_s: sim.step_s, ..Settings::default() };
+    let settings = Settings {
+        method: sim.method,
+        rtol: sim.rtol,
+        atol: sim.atol,
+        rk4_step_s: sim.step_s,
+        ..Settings::default()
+    };
     let lim_pitch = sim.limit_pitch_deg.to_radians();
     let lim_tip = sim.limit_tip_deflection / l;
     let limit = |x: &Vec6| x[2].abs() > lim_pitch || x[1].abs() > lim_tip;
     // Forced intervals (for detection): each gust from its start to its end.
-    let gust_spans: Vec<(f64, f64)> = sc.gusts.iter().map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY))).collect();
+    let gust_spans: Vec<(f64, f64)> = sc
+        .gusts
+        .iter()
+        .map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY)))
+        .collect();
     let omega0 = sc.aircraft.bending_frequency_rad_s;
     let mut monitor = Monitor::new(&sc.detection, dt);
     let mut chunk: Vec<Sample> = Vec::with_capacity(1024);
@@ -277,7 +304,10 @@ pub fn run_from(
     let stop_on_growth = sc.detection.stop_on_growth;
     let duration = sim.duration_s;
 
-    let flush = |chunk: &mut Vec<Sample>, events: &mut Vec<(f64, bool, String)>, observers: &mut [&mut dyn Observer]| -> Result<(), Error> {
+    let flush = |chunk: &mut Vec<Sample>,
+                 events: &mut Vec<(f64, bool, String)>,
+                 observers: &mut [&mut dyn Observer]|
+     -> Result<(), Error> {
         for o in observers.iter_mut() {
             o.chunk(chunk)?;
         }
@@ -294,7 +324,13 @@ pub fn run_from(
         let mut sink = |_k: usize, t: f64, x: &Vec6, w_g: f64| -> Flow {
             let values = channels(&p.ss, x, w_g, l, units);
             if values.iter().any(|v| !v.is_finite()) {
-                failure = Some(NumericError::NonFinite { what: "output channels".into(), t_s: t }.into());
+                failure = Some(
+                    NumericError::NonFinite {
+                        what: "output channels".into(),
+                        t_s: t,
+                    }
+                    .into(),
+                );
                 return Flow::Stop;
             }
             for (i, v) in values.iter().enumerate() {
@@ -306,7 +342,12 @@ pub fn run_from(
             count += 1;
             t_end = t;
             let forced = gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
-            let z = [x[2] + l * x[3] / p.ss.speed, x[1], x[5] / omega0, x[4] / omega0];
+            let z = [
+                x[2] + l * x[3] / p.ss.speed,
+                x[1],
+                x[5] / omega0,
+                x[4] / omega0,
+            ];
             let mut flow = Flow::Continue;
             if let Some(rep) = monitor.push(t, &z, forced) {
                 pending_events.push((
@@ -325,7 +366,11 @@ pub fn run_from(
                     flow = Flow::Stop;
                 }
             }
-            chunk.push(Sample { t_s: t, values, state: x.as_slice().try_into().unwrap() });
+            chunk.push(Sample {
+                t_s: t,
+                values,
+                state: x.as_slice().try_into().unwrap(),
+            });
             if chunk.len() >= 1024 || flow == Flow::Stop {
                 if let Err(e) = flush(&mut chunk, &mut pending_events, observers) {
                     failure = Some(e);
@@ -355,7 +400,12 @@ pub fn run_from(
             true,
             format!("amplitude limit: |{ch}| = {:.4} {unit} exceeds {lim} {unit} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", value.abs()),
         ));
-        stop = StopReason::AmplitudeLimit { t_s: t_hit, channel: ch.into(), value, limit: lim };
+        stop = StopReason::AmplitudeLimit {
+            t_s: t_hit,
+            channel: ch.into(),
+            value,
+            limit: lim,
+        };
     }
     flush(&mut chunk, &mut pending_events, observers)?;
     progress(1.0);
@@ -363,12 +413,24 @@ pub fn run_from(
     let peaks = crate::simulate::CHANNELS
         .iter()
         .enumerate()
-        .map(|(i, c)| Peak { channel: c.name().into(), unit: c.unit(units).into(), max_abs: peaks[i].0, t_s: peaks[i].1, final_value: last[i] })
+        .map(|(i, c)| Peak {
+            channel: c.name().into(),
+            unit: c.unit(units).into(),
+            max_abs: peaks[i].0,
+            t_s: peaks[i].1,
+            final_value: last[i],
+        })
         .collect();
     Ok(SimReport {
         scenario: sc.name.clone(),
         paper: true,
-        settings: RunSettings::new(sim, p.speed, Some(p.speed / p.model.v_dc), sc.flight.density, units),
+        settings: RunSettings::new(
+            sim,
+            p.speed,
+            Some(p.speed / p.model.v_dc),
+            sc.flight.density,
+            units,
+        ),
         samples: count,
         t_end_s: t_end,
         stop,
@@ -410,7 +472,12 @@ impl<'a, 'b> Noisy<'a, 'b> {
         let mut sigma = rms.0.map(|a| sc.measurement.noise * (a / n).sqrt());
         sigma[Channel::Gust as usize] = 0.0;
         use rand::SeedableRng;
-        Ok(Noisy { inner, sigma, rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed), buf: Vec::new() })
+        Ok(Noisy {
+            inner,
+            sigma,
+            rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed),
+            buf: Vec::new(),
+        })
     }
 }
 

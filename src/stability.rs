@@ -27,7 +27,12 @@ pub struct SearchOptions {
 
 impl Default for SearchOptions {
     fn default() -> Self {
-        SearchOptions { from_ratio: 0.02, to_ratio: 3.0, steps: 600, rel_tol: 1e-6 }
+        SearchOptions {
+            from_ratio: 0.02,
+            to_ratio: 3.0,
+            steps: 600,
+            rel_tol: 1e-6,
+        }
     }
 }
 
@@ -114,7 +119,11 @@ fn bisect(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, tol: f64) -> f64 {
         if fm == 0.0 {
             return mid;
         }
-        if (fm > 0.0) == (flo > 0.0) { lo = mid } else { hi = mid }
+        if (fm > 0.0) == (flo > 0.0) {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     0.5 * (lo + hi)
 }
@@ -126,11 +135,16 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
     let h3 = |r: f64| hurwitz3(&coeffs(r));
     let a0 = |r: f64| coeffs(r)[0];
     let tol = opts.rel_tol * 1e-3;
-    let grid: Vec<f64> = (0..=n).map(|i| r0 + (r1 - r0) * i as f64 / n as f64).collect();
+    let grid: Vec<f64> = (0..=n)
+        .map(|i| r0 + (r1 - r0) * i as f64 / n as f64)
+        .collect();
 
     let mut flutter = Vec::new();
     let mut divs = Vec::new();
-    let mut tracker = Tracker::new(model).ok_or_else(|| NumericError::Eigen { speed: r0 * model.v_dc, detail: "no roots".into() })?;
+    let mut tracker = Tracker::new(model).ok_or_else(|| NumericError::Eigen {
+        speed: r0 * model.v_dc,
+        detail: "no roots".into(),
+    })?;
     let c0 = coeffs(grid[0]);
     let (mut h_prev, mut a_prev) = (hurwitz3(&c0), c0[0]);
     for w in grid.windows(2) {
@@ -144,9 +158,22 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
             if w2 > 0.0 {
                 let omega = w2.sqrt();
                 // Label: the tracked root nearest i*omega at the crossing.
-                let roots = tracker.advance(model, r).ok_or_else(|| NumericError::Eigen { speed: r * model.v_dc, detail: "roots failed".into() })?;
+                let roots = tracker
+                    .advance(model, r)
+                    .ok_or_else(|| NumericError::Eigen {
+                        speed: r * model.v_dc,
+                        detail: "roots failed".into(),
+                    })?;
                 let target = eigen::C64::new(0.0, omega);
-                let mode = roots.iter().min_by(|x, y| (x.lambda - target).norm().total_cmp(&(y.lambda - target).norm())).map(|x| x.label).unwrap_or(Label::Pitch);
+                let mode = roots
+                    .iter()
+                    .min_by(|x, y| {
+                        (x.lambda - target)
+                            .norm()
+                            .total_cmp(&(y.lambda - target).norm())
+                    })
+                    .map(|x| x.label)
+                    .unwrap_or(Label::Pitch);
                 let v = r * model.v_dc;
                 flutter.push(FlutterCrossing {
                     speed: v,
@@ -162,22 +189,34 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
         }
         if (a_prev > 0.0) != (a_hi > 0.0) {
             let r = bisect(&a0, lo, hi, tol);
-            divs.push(DivergenceCrossing { speed: r * model.v_dc, speed_ratio: r, onset: a_hi < 0.0 });
+            divs.push(DivergenceCrossing {
+                speed: r * model.v_dc,
+                speed_ratio: r,
+                onset: a_hi < 0.0,
+            });
         }
         h_prev = h_hi;
         a_prev = a_hi;
     }
 
-    let low_roots = eigen::quartic_roots(&coeffs(r0)).ok_or_else(|| NumericError::Eigen { speed: r0 * model.v_dc, detail: "roots failed".into() })?;
+    let low_roots = eigen::quartic_roots(&coeffs(r0)).ok_or_else(|| NumericError::Eigen {
+        speed: r0 * model.v_dc,
+        detail: "roots failed".into(),
+    })?;
     let unstable_low = low_roots.iter().any(|s| s.re > 0.0);
-    let divergence_static = model.static_divergence_ratio().map(|r| StaticDivergence { speed: r * model.v_dc, speed_ratio: r });
+    let divergence_static = model.static_divergence_ratio().map(|r| StaticDivergence {
+        speed: r * model.v_dc,
+        speed_ratio: r,
+    });
     let divergence_dynamic = divs.iter().find(|d| d.onset).cloned();
     let first_flutter = flutter.iter().find(|f| f.onset);
     let (critical, critical_speed_ratio) = if unstable_low {
         (Critical::UnstableAtLowSpeed, Some(r0))
     } else {
         match (first_flutter, &divergence_dynamic) {
-            (Some(f), Some(d)) if d.speed_ratio < f.speed_ratio => (Critical::Divergence, Some(d.speed_ratio)),
+            (Some(f), Some(d)) if d.speed_ratio < f.speed_ratio => {
+                (Critical::Divergence, Some(d.speed_ratio))
+            }
             (Some(f), _) => (Critical::Flutter, Some(f.speed_ratio)),
             (None, Some(d)) => (Critical::Divergence, Some(d.speed_ratio)),
             (None, None) => (Critical::None, None),

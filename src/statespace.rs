@@ -21,10 +21,13 @@ pub struct StateSpace {
 
 impl StateSpace {
     pub fn new(mbk: &Mbk) -> Result<Self, NumericError> {
-        let chol = mbk.m.cholesky().ok_or_else(|| NumericError::MassNotPositiveDefinite {
-            speed: mbk.speed,
-            detail: format!("M = {:?}", mbk.m.as_slice()),
-        })?;
+        let chol = mbk
+            .m
+            .cholesky()
+            .ok_or_else(|| NumericError::MassNotPositiveDefinite {
+                speed: mbk.speed,
+                detail: format!("M = {:?}", mbk.m.as_slice()),
+            })?;
         let mk: Matrix3<f64> = chol.solve(&mbk.k);
         let mb: Matrix3<f64> = chol.solve(&mbk.b);
         let mf = chol.solve(&mbk.f_gust);
@@ -41,9 +44,16 @@ impl StateSpace {
             g[i + 3] = mf[i];
         }
         if a.iter().chain(g.iter()).any(|x| !x.is_finite()) {
-            return Err(NumericError::NonFinite { what: "state matrix A".into(), t_s: 0.0 });
+            return Err(NumericError::NonFinite {
+                what: "state matrix A".into(),
+                t_s: 0.0,
+            });
         }
-        Ok(StateSpace { a, g, speed: mbk.speed })
+        Ok(StateSpace {
+            a,
+            g,
+            speed: mbk.speed,
+        })
     }
 
     /// x' = A x + G w_g, using A's structure: the top half of x' is the rates x[3..6], and only

@@ -42,7 +42,10 @@ impl Axis {
 
     fn check(&self, flag: &str) -> Result<(), Error> {
         if self.steps == 0 || !self.from.is_finite() || !self.to.is_finite() {
-            return Err(Error::Usage(format!("{flag}: expected finite --from/--to and --steps >= 1, found {} .. {}, {}", self.from, self.to, self.steps)));
+            return Err(Error::Usage(format!(
+                "{flag}: expected finite --from/--to and --steps >= 1, found {} .. {}, {}",
+                self.from, self.to, self.steps
+            )));
         }
         Ok(())
     }
@@ -69,7 +72,10 @@ impl SweepSpec {
     /// (value, value2) of point `index` (row-major: value outer, value2 inner).
     pub fn coords(&self, index: usize) -> (f64, Option<f64>) {
         match &self.axis2 {
-            Some(a2) => (self.axis.value(index / a2.steps), Some(a2.value(index % a2.steps))),
+            Some(a2) => (
+                self.axis.value(index / a2.steps),
+                Some(a2.value(index % a2.steps)),
+            ),
             None => (self.axis.value(index), None),
         }
     }
@@ -87,9 +93,16 @@ impl Shard {
 
     /// Parses `K/N` with 1 <= K <= N.
     pub fn parse(text: &str) -> Result<Shard, Error> {
-        let bad = || Error::Usage(format!("--shard: expected K/N with 1 <= K <= N, found `{text}`"));
+        let bad = || {
+            Error::Usage(format!(
+                "--shard: expected K/N with 1 <= K <= N, found `{text}`"
+            ))
+        };
         let (k, n) = text.split_once('/').ok_or_else(bad)?;
-        let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        let (k, n): (usize, usize) = (
+            k.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
         if k == 0 || n == 0 || k > n {
             return Err(bad());
         }
@@ -142,19 +155,35 @@ fn overrides(spec: &SweepSpec, value: f64, value2: Option<f64>) -> Vec<String> {
 }
 
 /// Evaluates the shard's points of `spec` on the template's model, whichever kind it is.
-pub fn run_any(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<Sweep, Error> {
+pub fn run_any(
+    template: &Template,
+    spec: &SweepSpec,
+    shard: Shard,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Sweep, Error> {
     let base = template.instantiate(&[]).map_err(Error::Scenario)?;
-    Ok(if base.model_file().is_some() { Sweep::File(run_file(template, spec, shard, tick)?) } else { Sweep::Paper(run(template, spec, shard, tick)?) })
+    Ok(if base.model_file().is_some() {
+        Sweep::File(run_file(template, spec, shard, tick)?)
+    } else {
+        Sweep::Paper(run(template, spec, shard, tick)?)
+    })
 }
 
 /// Evaluates the shard's points of `spec` on `template` (the paper aircraft) in parallel;
 /// `tick` is called once per finished point (from worker threads). Every point's scenario is
 /// validated before any analysis runs, so a bad value fails the whole sweep with the key and
 /// value named.
-pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<SweepResult, Error> {
+pub fn run(
+    template: &Template,
+    spec: &SweepSpec,
+    shard: Shard,
+    tick: &(dyn Fn() + Sync),
+) -> Result<SweepResult, Error> {
     run_with(template, spec, shard, tick, &|sc| {
         if sc.model_file().is_some() {
-            return Err("sweep::run analyses the paper aircraft; this point names a model file".into());
+            return Err(
+                "sweep::run analyses the paper aircraft; this point names a model file".into(),
+            );
         }
         stability::analyze(&Model::from_scenario(sc), &spec.search).map_err(|e| e.to_string())
     })
@@ -162,33 +191,75 @@ pub fn run(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn()
 
 /// Like [`run`], for a model file: the search range is `spec.search`'s ratios of the model's
 /// reference speed (speeds when it has none), at each point's density.
-pub fn run_file(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<SweepResult<GStability>, Error> {
+pub fn run_file(
+    template: &Template,
+    spec: &SweepSpec,
+    shard: Shard,
+    tick: &(dyn Fn() + Sync),
+) -> Result<SweepResult<GStability>, Error> {
     run_with(template, spec, shard, tick, &|sc| {
-        let m = sc.model_file().ok_or_else(|| "sweep::run_file analyses model files; this point is the paper aircraft".to_string())?;
+        let m = sc.model_file().ok_or_else(|| {
+            "sweep::run_file analyses model files; this point is the paper aircraft".to_string()
+        })?;
         let r = m.reference_speed.unwrap_or(1.0);
         let (v0, v1) = (spec.search.from_ratio * r, spec.search.to_ratio * r);
-        crate::analysis::general::stability(m.as_ref(), sc.flight.density, v0, v1, spec.search.steps).map_err(|e| e.to_string())
+        crate::analysis::general::stability(
+            m.as_ref(),
+            sc.flight.density,
+            v0,
+            v1,
+            spec.search.steps,
+        )
+        .map_err(|e| e.to_string())
     })
 }
 
 /// The three aerodynamic theories ([`crate::analysis::compare`]) at each point of a sweep of the
 /// paper aircraft: the paper's Fig. 6/7 with quasi-steady, lag-state and p-k boundaries.
-pub fn run_compare(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync)) -> Result<SweepResult<crate::analysis::compare::Comparison>, Error> {
+pub fn run_compare(
+    template: &Template,
+    spec: &SweepSpec,
+    shard: Shard,
+    tick: &(dyn Fn() + Sync),
+) -> Result<SweepResult<crate::analysis::compare::Comparison>, Error> {
     run_with(template, spec, shard, tick, &|sc| {
-        if sc.model_file().is_some_and(|m| !m.source.as_os_str().is_empty()) {
-            return Err("compare: the theories are the paper aircraft's; this point names a model file".into());
+        if sc
+            .model_file()
+            .is_some_and(|m| !m.source.as_os_str().is_empty())
+        {
+            return Err(
+                "compare: the theories are the paper aircraft's; this point names a model file"
+                    .into(),
+            );
         }
         let s = &spec.search;
-        crate::analysis::compare::compare(&Model::from_scenario(sc), &sc.aero, sc.wagner_fit.as_ref(), s.from_ratio, s.to_ratio, s.steps).map_err(|e| e.to_string())
+        crate::analysis::compare::compare(
+            &Model::from_scenario(sc),
+            &sc.aero,
+            sc.wagner_fit.as_ref(),
+            s.from_ratio,
+            s.to_ratio,
+            s.steps,
+        )
+        .map_err(|e| e.to_string())
     })
 }
 
-fn run_with<S: Send>(template: &Template, spec: &SweepSpec, shard: Shard, tick: &(dyn Fn() + Sync), analyze: &(dyn Fn(&Scenario) -> Result<S, String> + Sync)) -> Result<SweepResult<S>, Error> {
+fn run_with<S: Send>(
+    template: &Template,
+    spec: &SweepSpec,
+    shard: Shard,
+    tick: &(dyn Fn() + Sync),
+    analyze: &(dyn Fn(&Scenario) -> Result<S, String> + Sync),
+) -> Result<SweepResult<S>, Error> {
     spec.axis.check("--param")?;
     if let Some(a2) = &spec.axis2 {
         a2.check("--param2")?;
         if a2.key == spec.axis.key {
-            return Err(Error::Usage(format!("--param2: expected a key other than --param, found `{}` twice", a2.key)));
+            return Err(Error::Usage(format!(
+                "--param2: expected a key other than --param, found `{}` twice",
+                a2.key
+            )));
         }
     }
     let range = shard.range(spec.len());
@@ -196,21 +267,36 @@ fn run_with<S: Send>(template: &Template, spec: &SweepSpec, shard: Shard, tick: 
         .into_par_iter()
         .map(|i| {
             let (v, v2) = spec.coords(i);
-            let sc = template.instantiate(&overrides(spec, v, v2)).map_err(|e| point_error(e, spec, v, v2))?;
+            let sc = template
+                .instantiate(&overrides(spec, v, v2))
+                .map_err(|e| point_error(e, spec, v, v2))?;
             Ok((i, v, v2, sc))
         })
         .collect();
     // The first bad point in sweep order, whichever thread found it first.
-    let scenarios: Vec<(usize, f64, Option<f64>, Scenario)> = checked.into_iter().collect::<Result<_, Error>>()?;
+    let scenarios: Vec<(usize, f64, Option<f64>, Scenario)> =
+        checked.into_iter().collect::<Result<_, Error>>()?;
     let points = scenarios
         .into_par_iter()
         .map(|(index, value, value2, sc)| {
             let result = analyze(&sc);
             tick();
-            Point { index, value, value2, units: sc.units, result }
+            Point {
+                index,
+                value,
+                value2,
+                units: sc.units,
+                result,
+            }
         })
         .collect();
-    Ok(SweepResult { scenario: template.name(), fingerprint: template.fingerprint(), spec: spec.clone(), shard, points })
+    Ok(SweepResult {
+        scenario: template.name(),
+        fingerprint: template.fingerprint(),
+        spec: spec.clone(),
+        shard,
+        points,
+    })
 }
 
 fn point_error(e: ScenarioError, spec: &SweepSpec, v: f64, v2: Option<f64>) -> Error {

@@ -54,28 +54,48 @@ pub struct Recording {
 }
 
 impl Recording {
-    pub fn open(sink: &RerunSink, recording_name: &str, blueprint: rerun::blueprint::Blueprint) -> Result<Self, Error> {
+    pub fn open(
+        sink: &RerunSink,
+        recording_name: &str,
+        blueprint: rerun::blueprint::Blueprint,
+    ) -> Result<Self, Error> {
         let b = RecordingStreamBuilder::new("flexfly").with_blueprint(blueprint);
         let mut save = None;
         let rec = match sink {
             RerunSink::Spawn => {
                 // A spawned viewer listens on 0.0.0.0 unless told otherwise: keep it on loopback.
-                let opts = rerun::SpawnOptions { extra_args: vec!["--bind".into(), "127.0.0.1".into()], ..Default::default() };
-                b.spawn_opts(&opts).map_err(|e| rr_err("cannot spawn a viewer (is `rerun` on PATH?)", e))?
+                let opts = rerun::SpawnOptions {
+                    extra_args: vec!["--bind".into(), "127.0.0.1".into()],
+                    ..Default::default()
+                };
+                b.spawn_opts(&opts)
+                    .map_err(|e| rr_err("cannot spawn a viewer (is `rerun` on PATH?)", e))?
             }
-            RerunSink::Connect(url) => b.connect_grpc_opts(url.clone()).map_err(|e| rr_err(&format!("cannot connect to {url}"), e))?,
+            RerunSink::Connect(url) => b
+                .connect_grpc_opts(url.clone())
+                .map_err(|e| rr_err(&format!("cannot connect to {url}"), e))?,
             RerunSink::Save(path) => {
                 // An unpredictable name created with O_EXCL beside the target (no planted
                 // symlink is followed); deleted unless the recording completes.
                 let tmp = crate::report::temp_beside(path, ".rrd.partial")?.into_temp_path();
-                let rec = b.save(&tmp).map_err(|e| rr_err(&format!("cannot write {}", path.display()), e))?;
+                let rec = b
+                    .save(&tmp)
+                    .map_err(|e| rr_err(&format!("cannot write {}", path.display()), e))?;
                 save = Some((tmp, path.clone()));
                 rec
             }
-            RerunSink::Stdout => b.stdout().map_err(|e| rr_err("cannot write to stdout", e))?,
+            RerunSink::Stdout => b
+                .stdout()
+                .map_err(|e| rr_err("cannot write to stdout", e))?,
         };
-        rec.send_recording_name(recording_name).map_err(|e| rr_err("recording name", e))?;
-        let r = Recording { rec, save, sink: sink.clone(), dead: false };
+        rec.send_recording_name(recording_name)
+            .map_err(|e| rr_err("recording name", e))?;
+        let r = Recording {
+            rec,
+            save,
+            sink: sink.clone(),
+            dead: false,
+        };
         if matches!(sink, RerunSink::Connect(_) | RerunSink::Spawn) {
             // Probe: with nothing listening, data would only buffer; fail before any work.
             if let Err(e) = r.rec.flush_with_timeout(CONNECT_TIMEOUT) {
@@ -106,9 +126,20 @@ impl Recording {
 
     fn unreachable(&self, e: impl std::fmt::Display) -> Error {
         match &self.sink {
-            RerunSink::Connect(url) => rr_err(&format!("no viewer accepted data at {url} (start one with `rerun`, or use --save FILE.rrd)"), e),
+            RerunSink::Connect(url) => rr_err(
+                &format!(
+                    "no viewer accepted data at {url} (start one with `rerun`, or use --save FILE.rrd)"
+                ),
+                e,
+            ),
             // rerun's file writer reports only that it stopped, not the OS error.
-            RerunSink::Save(path) => rr_err(&format!("cannot write the recording {} (rerun's file writer stopped: disk full or I/O error)", path.display()), e),
+            RerunSink::Save(path) => rr_err(
+                &format!(
+                    "cannot write the recording {} (rerun's file writer stopped: disk full or I/O error)",
+                    path.display()
+                ),
+                e,
+            ),
             _ => rr_err("the viewer did not accept data", e),
         }
     }
@@ -120,7 +151,16 @@ impl Recording {
     /// A simulation event on `/events` at `t` [s] on `sim_time`.
     fn log_event(&self, t: f64, warn: bool, msg: &str) -> Result<(), Error> {
         self.rec.set_duration_secs("sim_time", t);
-        self.rec.log("events", &rerun::TextLog::new(msg).with_level(rerun::TextLogLevel::from(if warn { "WARN" } else { "INFO" }))).map_err(|e| rr_err("log", e))
+        self.rec
+            .log(
+                "events",
+                &rerun::TextLog::new(msg).with_level(rerun::TextLogLevel::from(if warn {
+                    "WARN"
+                } else {
+                    "INFO"
+                })),
+            )
+            .map_err(|e| rr_err("log", e))
     }
 
     /// Completes a simulation's recording: the detection verdict as its last event (a warning
@@ -133,9 +173,13 @@ impl Recording {
                 d.verdict.name(),
                 d.growth_rate,
                 d.frequency,
-                d.onset_time.map_or(String::new(), |t| format!(", onset t = {t:.3} s"))
+                d.onset_time
+                    .map_or(String::new(), |t| format!(", onset t = {t:.3} s"))
             );
-            let warn = matches!(d.verdict, crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence);
+            let warn = matches!(
+                d.verdict,
+                crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence
+            );
             self.log_event(r.t_end_s, warn, &msg)?;
         }
         self.finish()
@@ -144,7 +188,13 @@ impl Recording {
     /// Flushes (bounded), disconnects (writes the .rrd footer) and, only when that succeeded,
     /// moves a saved file into place: a failed recording never replaces an existing one.
     pub fn finish(self) -> Result<(), Error> {
-        let flushed = if self.dead { Err(self.unreachable("an earlier flush timed out")) } else { self.rec.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| self.unreachable(e)) };
+        let flushed = if self.dead {
+            Err(self.unreachable("an earlier flush timed out"))
+        } else {
+            self.rec
+                .flush_with_timeout(FLUSH_TIMEOUT)
+                .map_err(|e| self.unreachable(e))
+        };
         if let Err(e) = flushed {
             self.abandon();
             return Err(e);
@@ -157,17 +207,22 @@ impl Recording {
             let _ = done_tx.send(());
         });
         if done_rx.recv_timeout(FLUSH_TIMEOUT).is_err() {
-            let e = self.unreachable(format!("the disconnect did not complete within {} s", FLUSH_TIMEOUT.as_secs()));
+            let e = self.unreachable(format!(
+                "the disconnect did not complete within {} s",
+                FLUSH_TIMEOUT.as_secs()
+            ));
             self.abandon();
             return Err(e);
         }
         if let Some((tmp, path)) = self.save {
-            tmp.persist(&path).map_err(|e| Error::Io { context: format!("cannot write {}", path.display()), source: e.error })?;
+            tmp.persist(&path).map_err(|e| Error::Io {
+                context: format!("cannot write {}", path.display()),
+                source: e.error,
+            })?;
         }
         Ok(())
     }
 }
-
 
 fn color(c: Channel) -> [u8; 3] {
     match c {
@@ -192,7 +247,12 @@ fn label_color(l: Label) -> [u8; 3] {
     }
 }
 
-const STRIP_COLORS: [[u8; 3]; 4] = [[170, 170, 170], [31, 119, 180], [31, 119, 180], [255, 127, 14]];
+const STRIP_COLORS: [[u8; 3]; 4] = [
+    [170, 170, 170],
+    [31, 119, 180],
+    [31, 119, 180],
+    [255, 127, 14],
+];
 
 /// Logs the airframe pose: plunge w/l (down) and pitch theta, exaggerated, at the current time.
 /// The rigid-body pose of the airframe: plunge (down) and pitch (nose up), exaggerated.
@@ -200,36 +260,74 @@ fn pose(geo: &Geometry, state: &[f64; 6], ex: f64) -> ([f32; 3], rerun::Rotation
     let z = -(state[0] * geo.l * ex) as f32;
     let theta = (state[2] * ex) as f32;
     // Nose-up pitch is a rotation about -y (y points left).
-    ([0.0, 0.0, z], rerun::RotationAxisAngle::new([0.0, -1.0, 0.0], rerun::Angle::from_radians(theta)))
+    (
+        [0.0, 0.0, z],
+        rerun::RotationAxisAngle::new([0.0, -1.0, 0.0], rerun::Angle::from_radians(theta)),
+    )
 }
 
 fn log_pose(rec: &RecordingStream, geo: &Geometry, state: &[f64; 6], ex: f64) -> Result<(), Error> {
     let (t, r) = pose(geo, state, ex);
-    rec.log("aircraft", &rerun::Transform3D::from_translation_rotation(t, r)).map_err(|e| rr_err("log", e))?;
-    rec.log("aircraft/airframe", &rerun::LineStrips3D::new(geo.strips(state[1] * ex))).map_err(|e| rr_err("log", e))
+    rec.log(
+        "aircraft",
+        &rerun::Transform3D::from_translation_rotation(t, r),
+    )
+    .map_err(|e| rr_err("log", e))?;
+    rec.log(
+        "aircraft/airframe",
+        &rerun::LineStrips3D::new(geo.strips(state[1] * ex)),
+    )
+    .map_err(|e| rr_err("log", e))
 }
 
 /// Airframe frames at times `t_s` from `states`, as one column batch per entity (a row per
 /// frame), instead of two `log` calls per frame through the batcher.
-fn send_poses(rec: &RecordingStream, geo: &Geometry, t_s: &[f64], states: &[[f64; 6]], ex: f64) -> Result<(), Error> {
+fn send_poses(
+    rec: &RecordingStream,
+    geo: &Geometry,
+    t_s: &[f64],
+    states: &[[f64; 6]],
+    ex: f64,
+) -> Result<(), Error> {
     if t_s.is_empty() {
         return Ok(());
     }
-    let time = || [rerun::TimeColumn::new_duration_secs("sim_time", t_s.iter().copied())];
-    let (tr, rot): (Vec<[f32; 3]>, Vec<rerun::RotationAxisAngle>) = states.iter().map(|x| pose(geo, x, ex)).unzip();
-    let cols = rerun::Transform3D::update_fields().with_many_translation(tr).with_many_rotation_axis_angle(rot).columns_of_unit_batches().map_err(|e| rr_err("columns", e))?;
-    rec.send_columns("aircraft", time(), cols).map_err(|e| rr_err("send_columns", e))?;
+    let time = || {
+        [rerun::TimeColumn::new_duration_secs(
+            "sim_time",
+            t_s.iter().copied(),
+        )]
+    };
+    let (tr, rot): (Vec<[f32; 3]>, Vec<rerun::RotationAxisAngle>) =
+        states.iter().map(|x| pose(geo, x, ex)).unzip();
+    let cols = rerun::Transform3D::update_fields()
+        .with_many_translation(tr)
+        .with_many_rotation_axis_angle(rot)
+        .columns_of_unit_batches()
+        .map_err(|e| rr_err("columns", e))?;
+    rec.send_columns("aircraft", time(), cols)
+        .map_err(|e| rr_err("send_columns", e))?;
     let frames: Vec<Vec<Vec<[f32; 3]>>> = states.iter().map(|x| geo.strips(x[1] * ex)).collect();
     let lengths: Vec<usize> = frames.iter().map(|f| f.len()).collect();
-    let cols = rerun::LineStrips3D::update_fields().with_strips(frames.into_iter().flatten()).columns(lengths).map_err(|e| rr_err("columns", e))?;
-    rec.send_columns("aircraft/airframe", time(), cols).map_err(|e| rr_err("send_columns", e))
+    let cols = rerun::LineStrips3D::update_fields()
+        .with_strips(frames.into_iter().flatten())
+        .columns(lengths)
+        .map_err(|e| rr_err("columns", e))?;
+    rec.send_columns("aircraft/airframe", time(), cols)
+        .map_err(|e| rr_err("send_columns", e))
 }
 
 /// View coordinates, and the airframe's colours and line widths once (static) for all frames.
 fn log_static_aircraft(rec: &RecordingStream) -> Result<(), Error> {
-    rec.log_static("aircraft", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))?;
-    rec.log_static("aircraft/airframe", &rerun::LineStrips3D::update_fields().with_colors(STRIP_COLORS).with_radii([rerun::Radius::new_ui_points(1.5)]))
-        .map_err(|e| rr_err("log", e))
+    rec.log_static("aircraft", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
+        .map_err(|e| rr_err("log", e))?;
+    rec.log_static(
+        "aircraft/airframe",
+        &rerun::LineStrips3D::update_fields()
+            .with_colors(STRIP_COLORS)
+            .with_radii([rerun::Radius::new_ui_points(1.5)]),
+    )
+    .map_err(|e| rr_err("log", e))
 }
 
 /// Records a simulation as it runs: signals in batches, the 3-D aircraft at AIRCRAFT_FPS.
@@ -246,19 +344,37 @@ pub struct SimRecorder {
 const FLUSH_EVERY_CHUNKS: usize = 32;
 
 impl SimRecorder {
-    pub fn new(sink: &RerunSink, sc: &Scenario, p: &Prepared, exaggerate: f64) -> Result<Self, Error> {
-        use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView, Vertical};
+    pub fn new(
+        sink: &RerunSink,
+        sc: &Scenario,
+        p: &Prepared,
+        exaggerate: f64,
+    ) -> Result<Self, Error> {
+        use rerun::blueprint::{
+            Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView,
+            Vertical,
+        };
         let bp = Blueprint::new(Horizontal::new([
             Vertical::new([
-                TimeSeriesView::new("pitch, alpha [deg]").with_contents(["/signals/pitch", "/signals/alpha"]).into(),
-                TimeSeriesView::new(format!("plunge, tip deflection [{}]", sc.units.length())).with_contents(["/signals/plunge", "/signals/tip_deflection"]).into(),
-                TimeSeriesView::new("load factor [g], gust").with_contents(["/signals/load_factor", "/signals/gust"]).into(),
+                TimeSeriesView::new("pitch, alpha [deg]")
+                    .with_contents(["/signals/pitch", "/signals/alpha"])
+                    .into(),
+                TimeSeriesView::new(format!("plunge, tip deflection [{}]", sc.units.length()))
+                    .with_contents(["/signals/plunge", "/signals/tip_deflection"])
+                    .into(),
+                TimeSeriesView::new("load factor [g], gust")
+                    .with_contents(["/signals/load_factor", "/signals/gust"])
+                    .into(),
             ])
             .into(),
             Vertical::new([
-                Spatial3DView::new(format!("aircraft (deformation x{exaggerate})")).with_origin("/aircraft").into(),
+                Spatial3DView::new(format!("aircraft (deformation x{exaggerate})"))
+                    .with_origin("/aircraft")
+                    .into(),
                 TextLogView::new("events").with_origin("/events").into(),
-                TextDocumentView::new("scenario").with_origin("/scenario").into(),
+                TextDocumentView::new("scenario")
+                    .with_origin("/scenario")
+                    .into(),
             ])
             .with_row_shares([3.0, 1.0, 1.0])
             .into(),
@@ -269,7 +385,9 @@ impl SimRecorder {
         for c in CHANNELS {
             r.log_static(
                 format!("signals/{}", c.name()),
-                &rerun::SeriesLines::new().with_names([format!("{} [{}]", c.name(), c.unit(u))]).with_colors([color(c)]),
+                &rerun::SeriesLines::new()
+                    .with_names([format!("{} [{}]", c.name(), c.unit(u))])
+                    .with_colors([color(c)]),
             )
             .map_err(|e| rr_err("log", e))?;
         }
@@ -282,9 +400,19 @@ impl SimRecorder {
             p.speed / p.model.v_dc,
             sc.resolved_text()
         );
-        r.log_static("scenario", &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
+        r.log_static(
+            "scenario",
+            &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown()),
+        )
+        .map_err(|e| rr_err("log", e))?;
         log_static_aircraft(r)?;
-        Ok(SimRecorder { geo: Geometry::new(&sc.aircraft), rec, ex: exaggerate, next_frame_t: 0.0, chunks: 0 })
+        Ok(SimRecorder {
+            geo: Geometry::new(&sc.aircraft),
+            rec,
+            ex: exaggerate,
+            next_frame_t: 0.0,
+            chunks: 0,
+        })
     }
 
     /// Completes the recording: the verdict as a last event, then flush and footer.
@@ -304,8 +432,13 @@ impl Observer for SimRecorder {
             let values: Vec<f64> = samples.iter().map(|s| s.get(c)).collect();
             r.send_columns(
                 format!("signals/{}", c.name()),
-                [rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied())],
-                rerun::Scalars::new(values).columns_of_unit_batches().map_err(|e| rr_err("columns", e))?,
+                [rerun::TimeColumn::new_duration_secs(
+                    "sim_time",
+                    times.iter().copied(),
+                )],
+                rerun::Scalars::new(values)
+                    .columns_of_unit_batches()
+                    .map_err(|e| rr_err("columns", e))?,
             )
             .map_err(|e| rr_err("send_columns", e))?;
         }
@@ -334,7 +467,11 @@ impl Observer for SimRecorder {
 /// in the s-plane coloured by label, plus the whole locus as static paths.
 pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Result<(), Error> {
     use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView};
-    let bp = Blueprint::new(Horizontal::new([Spatial2DView::new("s-plane (Re, Im) [1/s]").with_origin("/locus").into()]));
+    let bp = Blueprint::new(Horizontal::new([Spatial2DView::new(
+        "s-plane (Re, Im) [1/s]",
+    )
+    .with_origin("/locus")
+    .into()]));
     let rec = Recording::open(sink, &format!("{} — root locus", sc.name), bp)?;
     let r = rec.stream();
     let mut paths: Vec<(Label, bool, Vec<[f32; 2]>)> = Vec::new();
@@ -343,7 +480,12 @@ pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Resu
             let path: Vec<[f32; 2]> = pts
                 .iter()
                 .filter_map(|p| {
-                    let mut rs: Vec<C64> = p.roots.iter().filter(|r| r.label == l).map(|r| r.lambda).collect();
+                    let mut rs: Vec<C64> = p
+                        .roots
+                        .iter()
+                        .filter(|r| r.label == l)
+                        .map(|r| r.lambda)
+                        .collect();
                     rs.sort_by(|a, b| b.im.total_cmp(&a.im).then(b.re.total_cmp(&a.re)));
                     let z = if upper { rs.first() } else { rs.last() }?;
                     Some([z.re as f32, z.im as f32])
@@ -354,24 +496,42 @@ pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Resu
     }
     r.log_static(
         "locus/paths",
-        &rerun::LineStrips2D::new(paths.iter().map(|p| p.2.clone())).with_colors(paths.iter().map(|p| label_color(p.0))).with_labels(paths.iter().map(|p| p.0.name())),
+        &rerun::LineStrips2D::new(paths.iter().map(|p| p.2.clone()))
+            .with_colors(paths.iter().map(|p| label_color(p.0)))
+            .with_labels(paths.iter().map(|p| p.0.name())),
     )
     .map_err(|e| rr_err("log", e))?;
     for p in pts {
         r.set_time_sequence("airspeed", (p.speed_ratio * 1e4).round() as i64);
         r.log(
             "locus/roots",
-            &rerun::Points2D::new(p.roots.iter().map(|x| [x.lambda.re as f32, x.lambda.im as f32]))
-                .with_colors(p.roots.iter().map(|x| label_color(x.label)))
-                .with_labels(p.roots.iter().map(|x| format!("{} {:.3}{:+.3}i @ {:.3} V_DC", x.label.name(), x.lambda.re, x.lambda.im, p.speed_ratio)))
-                .with_radii([rerun::Radius::new_ui_points(5.0)]),
+            &rerun::Points2D::new(
+                p.roots
+                    .iter()
+                    .map(|x| [x.lambda.re as f32, x.lambda.im as f32]),
+            )
+            .with_colors(p.roots.iter().map(|x| label_color(x.label)))
+            .with_labels(p.roots.iter().map(|x| {
+                format!(
+                    "{} {:.3}{:+.3}i @ {:.3} V_DC",
+                    x.label.name(),
+                    x.lambda.re,
+                    x.lambda.im,
+                    p.speed_ratio
+                )
+            }))
+            .with_radii([rerun::Radius::new_ui_points(5.0)]),
         )
         .map_err(|e| rr_err("log", e))?;
         r.log(
             "locus/uncoupled",
-            &rerun::Points2D::new(p.uncoupled.iter().flat_map(|(_, rs)| rs.iter().map(|z| [z.re as f32, z.im as f32])))
-                .with_colors([[160, 160, 160]])
-                .with_radii([rerun::Radius::new_ui_points(3.0)]),
+            &rerun::Points2D::new(
+                p.uncoupled
+                    .iter()
+                    .flat_map(|(_, rs)| rs.iter().map(|z| [z.re as f32, z.im as f32])),
+            )
+            .with_colors([[160, 160, 160]])
+            .with_radii([rerun::Radius::new_ui_points(3.0)]),
         )
         .map_err(|e| rr_err("log", e))?;
     }
@@ -380,26 +540,47 @@ pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Resu
 
 /// Records the eigenvalue table and, with `animate`, a mode shape on the 3-D aircraft over two
 /// periods (timeline `mode_time`): xi(t) = Re(v e^{i omega t}), scaled to the exaggeration.
-pub fn record_modes(sink: &RerunSink, sc: &Scenario, model: &Model, res: &ModesResult, animate: Option<&str>, ex: f64) -> Result<(), Error> {
+pub fn record_modes(
+    sink: &RerunSink,
+    sc: &Scenario,
+    model: &Model,
+    res: &ModesResult,
+    animate: Option<&str>,
+    ex: f64,
+) -> Result<(), Error> {
     use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView};
     let bp = Blueprint::new(Horizontal::new([
-        Spatial3DView::new("mode shape").with_origin("/aircraft").into(),
-        TextDocumentView::new("eigenvalues").with_origin("/modes").into(),
+        Spatial3DView::new("mode shape")
+            .with_origin("/aircraft")
+            .into(),
+        TextDocumentView::new("eigenvalues")
+            .with_origin("/modes")
+            .into(),
     ]));
     let rec = Recording::open(sink, &format!("{} — modes", sc.name), bp)?;
     let r = rec.stream();
-    r.log_static("modes", &rerun::TextDocument::new(format!("```\n{}\n```", res.to_text(model, sc.units))).with_media_type(rerun::MediaType::markdown()))
-        .map_err(|e| rr_err("log", e))?;
+    r.log_static(
+        "modes",
+        &rerun::TextDocument::new(format!("```\n{}\n```", res.to_text(model, sc.units)))
+            .with_media_type(rerun::MediaType::markdown()),
+    )
+    .map_err(|e| rr_err("log", e))?;
     log_static_aircraft(r)?;
     if let Some(name) = animate {
-        let label = Label::mode_from_name(name).ok_or_else(|| Error::Usage(format!("--animate: expected `pitch` or `bending`, found `{name}`")))?;
+        let label = Label::mode_from_name(name).ok_or_else(|| {
+            Error::Usage(format!(
+                "--animate: expected `pitch` or `bending`, found `{name}`"
+            ))
+        })?;
         let root = res
             .roots
             .iter()
             .filter(|x| x.label == label && x.lambda.im >= 0.0)
             .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
             .ok_or_else(|| Error::Usage(format!("no {name} root at this speed")))?;
-        let v = root.shape.ok_or_else(|| Error::Usage("mode has no shape".into()))?;
+        let v = root
+            .shape
+            .ok_or_else(|| Error::Usage("mode has no shape".into()))?;
         let omega = root.lambda.im.abs().max(1e-3);
         let geo = Geometry::new(&sc.aircraft);
         // Scale: largest component to 0.05 (w/l, h/l) or 0.05 rad before exaggeration.
@@ -409,9 +590,18 @@ pub fn record_modes(sink: &RerunSink, sc: &Scenario, model: &Model, res: &ModesR
         for i in 0..=frames {
             let t = 2.0 * period * i as f64 / frames as f64;
             let ph = C64::new(0.0, omega * t).exp();
-            let xi = [(v[0] * ph).re * scale, (v[1] * ph).re * scale, (v[2] * ph).re * scale];
+            let xi = [
+                (v[0] * ph).re * scale,
+                (v[1] * ph).re * scale,
+                (v[2] * ph).re * scale,
+            ];
             r.set_duration_secs("mode_time", t);
-            log_pose(r, &geo, &[xi[0], xi[1], xi[2], 0.0, 0.0, 0.0], ex / DEFAULT_EXAGGERATION)?;
+            log_pose(
+                r,
+                &geo,
+                &[xi[0], xi[1], xi[2], 0.0, 0.0, 0.0],
+                ex / DEFAULT_EXAGGERATION,
+            )?;
         }
     }
     rec.finish()
@@ -419,11 +609,20 @@ pub fn record_modes(sink: &RerunSink, sc: &Scenario, model: &Model, res: &ModesR
 
 /// Records a `validate` run: eigenvalues (large, by label) and the roots ERA identified from the
 /// simulated free response (small, black) in the s-plane, and the check table as a document.
-pub fn record_validation(sink: &RerunSink, sc: &Scenario, v: &crate::validate::Validation, text: &str) -> Result<(), Error> {
+pub fn record_validation(
+    sink: &RerunSink,
+    sc: &Scenario,
+    v: &crate::validate::Validation,
+    text: &str,
+) -> Result<(), Error> {
     use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TextDocumentView};
     let bp = Blueprint::new(Horizontal::new([
-        Spatial2DView::new("s-plane (Re, Im) [1/s]: eigenvalues vs identified").with_origin("/validation/roots").into(),
-        TextDocumentView::new("checks").with_origin("/validation/table").into(),
+        Spatial2DView::new("s-plane (Re, Im) [1/s]: eigenvalues vs identified")
+            .with_origin("/validation/roots")
+            .into(),
+        TextDocumentView::new("checks")
+            .with_origin("/validation/table")
+            .into(),
     ]));
     let rec = Recording::open(sink, &format!("{} — validation", sc.name), bp)?;
     let r = rec.stream();
@@ -431,8 +630,16 @@ pub fn record_validation(sink: &RerunSink, sc: &Scenario, v: &crate::validate::V
     r.log_static(
         "validation/roots/eigen",
         &rerun::Points2D::new(v.modes.iter().map(|m| pt(&m.eigen)))
-            .with_colors(v.modes.iter().map(|m| Label::mode_from_name(&m.label).map_or([127, 127, 127], label_color)))
-            .with_labels(v.modes.iter().map(|m| format!("{} eigen {:.4}{:+.4}i", m.label, m.eigen.re, m.eigen.im)))
+            .with_colors(
+                v.modes
+                    .iter()
+                    .map(|m| Label::mode_from_name(&m.label).map_or([127, 127, 127], label_color)),
+            )
+            .with_labels(
+                v.modes
+                    .iter()
+                    .map(|m| format!("{} eigen {:.4}{:+.4}i", m.label, m.eigen.re, m.eigen.im)),
+            )
             .with_radii([rerun::Radius::new_ui_points(7.0)]),
     )
     .map_err(|e| rr_err("log", e))?;
@@ -440,47 +647,96 @@ pub fn record_validation(sink: &RerunSink, sc: &Scenario, v: &crate::validate::V
         "validation/roots/identified",
         &rerun::Points2D::new(v.modes.iter().map(|m| pt(&m.identified)))
             .with_colors([[0, 0, 0]])
-            .with_labels(v.modes.iter().map(|m| format!("identified, rel. error {:.1e} ({})", m.rel_error, if m.pass { "pass" } else { "FAIL" })))
+            .with_labels(v.modes.iter().map(|m| {
+                format!(
+                    "identified, rel. error {:.1e} ({})",
+                    m.rel_error,
+                    if m.pass { "pass" } else { "FAIL" }
+                )
+            }))
             .with_radii([rerun::Radius::new_ui_points(3.0)]),
     )
     .map_err(|e| rr_err("log", e))?;
-    r.log_static("validation/table", &rerun::TextDocument::new(format!("```\n{text}\n```")).with_media_type(rerun::MediaType::markdown()))
-        .map_err(|e| rr_err("log", e))?;
+    r.log_static(
+        "validation/table",
+        &rerun::TextDocument::new(format!("```\n{text}\n```"))
+            .with_media_type(rerun::MediaType::markdown()),
+    )
+    .map_err(|e| rr_err("log", e))?;
     rec.finish()
 }
 
 /// The stabilization diagram of `identify`: every pole as (frequency [rad/s], model order),
 /// stable ones (within the tolerances of the order below) large and green, the rest small and
 /// grey, the physical modes marked above the highest order; and the text report.
-pub fn record_identification(sink: &RerunSink, name: &str, id: &crate::ident::modal::Identification, text: &str) -> Result<(), Error> {
+pub fn record_identification(
+    sink: &RerunSink,
+    name: &str,
+    id: &crate::ident::modal::Identification,
+    text: &str,
+) -> Result<(), Error> {
     use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TextDocumentView};
     let bp = Blueprint::new(Horizontal::new([
-        Spatial2DView::new("stabilization diagram: frequency [rad/s] vs model order").with_origin("/identify/diagram").into(),
-        TextDocumentView::new("modes").with_origin("/identify/table").into(),
+        Spatial2DView::new("stabilization diagram: frequency [rad/s] vs model order")
+            .with_origin("/identify/diagram")
+            .into(),
+        TextDocumentView::new("modes")
+            .with_origin("/identify/table")
+            .into(),
     ]));
     let rec = Recording::open(sink, &format!("{name} — identification"), bp)?;
     let r = rec.stream();
-    for (path, stable, color, radius) in [("identify/diagram/stable", true, [44, 160, 44], 3.0), ("identify/diagram/unstable", false, [150, 150, 150], 1.5)] {
-        let pts: Vec<[f32; 2]> = id.diagram.iter().filter(|p| p.stable == stable).map(|p| [p.frequency as f32, p.order as f32]).collect();
-        r.log_static(path, &rerun::Points2D::new(pts).with_colors([color]).with_radii([rerun::Radius::new_ui_points(radius)])).map_err(|e| rr_err("log", e))?;
+    for (path, stable, color, radius) in [
+        ("identify/diagram/stable", true, [44, 160, 44], 3.0),
+        ("identify/diagram/unstable", false, [150, 150, 150], 1.5),
+    ] {
+        let pts: Vec<[f32; 2]> = id
+            .diagram
+            .iter()
+            .filter(|p| p.stable == stable)
+            .map(|p| [p.frequency as f32, p.order as f32])
+            .collect();
+        r.log_static(
+            path,
+            &rerun::Points2D::new(pts)
+                .with_colors([color])
+                .with_radii([rerun::Radius::new_ui_points(radius)]),
+        )
+        .map_err(|e| rr_err("log", e))?;
     }
     let top = id.diagram.iter().map(|p| p.order).max().unwrap_or(0) as f32 + 2.0;
     r.log_static(
         "identify/diagram/modes",
         &rerun::Points2D::new(id.modes.iter().map(|m| [m.frequency as f32, top]))
             .with_colors([[214, 39, 40]])
-            .with_labels(id.modes.iter().map(|m| format!("{:.3} rad/s, zeta {:.4}", m.frequency, m.damping_ratio)))
+            .with_labels(
+                id.modes
+                    .iter()
+                    .map(|m| format!("{:.3} rad/s, zeta {:.4}", m.frequency, m.damping_ratio)),
+            )
             .with_radii([rerun::Radius::new_ui_points(6.0)]),
     )
     .map_err(|e| rr_err("log", e))?;
-    r.log_static("identify/table", &rerun::TextDocument::new(format!("```\n{text}\n```")).with_media_type(rerun::MediaType::markdown()))
-        .map_err(|e| rr_err("log", e))?;
+    r.log_static(
+        "identify/table",
+        &rerun::TextDocument::new(format!("```\n{text}\n```"))
+            .with_media_type(rerun::MediaType::markdown()),
+    )
+    .map_err(|e| rr_err("log", e))?;
     rec.finish()
 }
 
 /// A Rerun entity path part from a channel or label name (letters, digits, `_`, `-`).
 fn entity_name(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' || c == '-' { c } else { '_' }).collect()
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }
 
 /// A fixed palette for the channels and labels of model files (tab10).
@@ -537,16 +793,34 @@ pub struct FileRecorder {
 }
 
 impl FileRecorder {
-    pub fn new(sink: &RerunSink, sc: &Scenario, p: &crate::sim::general::Prepared, exaggerate: f64) -> Result<Self, Error> {
+    pub fn new(
+        sink: &RerunSink,
+        sc: &Scenario,
+        p: &crate::sim::general::Prepared,
+        exaggerate: f64,
+    ) -> Result<Self, Error> {
         use crate::model::Aeroelastic;
-        use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView, Vertical};
+        use rerun::blueprint::{
+            Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView,
+            Vertical,
+        };
         let model = p.model;
         let n = model.n();
-        let paths: Vec<String> = p.channels.iter().map(|c| format!("signals/{}", entity_name(&c.name))).collect();
-        let contents = |r: std::ops::Range<usize>| -> Vec<String> { r.map(|i| format!("/{}", paths[i])).collect() };
+        let paths: Vec<String> = p
+            .channels
+            .iter()
+            .map(|c| format!("signals/{}", entity_name(&c.name)))
+            .collect();
+        let contents = |r: std::ops::Range<usize>| -> Vec<String> {
+            r.map(|i| format!("/{}", paths[i])).collect()
+        };
         let mut views: Vec<rerun::blueprint::ContainerLike> = vec![
-            TimeSeriesView::new("coordinates").with_contents(contents(0..n)).into(),
-            TimeSeriesView::new("rates [1/s]").with_contents(contents(n..2 * n)).into(),
+            TimeSeriesView::new("coordinates")
+                .with_contents(contents(0..n))
+                .into(),
+            TimeSeriesView::new("rates [1/s]")
+                .with_contents(contents(n..2 * n))
+                .into(),
         ];
         // Outputs grouped by unit, one view per unit.
         let mut units: Vec<&str> = Vec::new();
@@ -556,27 +830,64 @@ impl FileRecorder {
             }
         }
         for u in &units {
-            let idx: Vec<String> = model.outputs().iter().enumerate().filter(|(_, o)| o.unit == *u).map(|(i, _)| format!("/{}", paths[2 * n + i])).collect();
-            views.push(TimeSeriesView::new(format!("outputs [{u}]")).with_contents(idx).into());
+            let idx: Vec<String> = model
+                .outputs()
+                .iter()
+                .enumerate()
+                .filter(|(_, o)| o.unit == *u)
+                .map(|(i, _)| format!("/{}", paths[2 * n + i]))
+                .collect();
+            views.push(
+                TimeSeriesView::new(format!("outputs [{u}]"))
+                    .with_contents(idx)
+                    .into(),
+            );
         }
-        views.push(TimeSeriesView::new(format!("gust [{}]", model.units.speed())).with_contents([format!("/{}", paths[paths.len() - 1])]).into());
+        views.push(
+            TimeSeriesView::new(format!("gust [{}]", model.units.speed()))
+                .with_contents([format!("/{}", paths[paths.len() - 1])])
+                .into(),
+        );
         let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
         let mut shares = Vec::new();
         if model.geometry().is_some() {
-            right.push(Spatial3DView::new(format!("geometry (deformation x{exaggerate})")).with_origin("/geometry").into());
+            right.push(
+                Spatial3DView::new(format!("geometry (deformation x{exaggerate})"))
+                    .with_origin("/geometry")
+                    .into(),
+            );
             shares.push(3.0);
         }
         right.push(TextLogView::new("events").with_origin("/events").into());
-        right.push(TextDocumentView::new("scenario").with_origin("/scenario").into());
+        right.push(
+            TextDocumentView::new("scenario")
+                .with_origin("/scenario")
+                .into(),
+        );
         shares.extend([1.0, 1.0]);
-        let bp = Blueprint::new(Horizontal::new([Vertical::new(views).into(), Vertical::new(right).with_row_shares(shares).into()]));
+        let bp = Blueprint::new(Horizontal::new([
+            Vertical::new(views).into(),
+            Vertical::new(right).with_row_shares(shares).into(),
+        ]));
         let rec = Recording::open(sink, &sc.name, bp)?;
         let r = rec.stream();
         for (i, c) in p.channels.iter().enumerate() {
-            let name = if c.unit.is_empty() { c.name.clone() } else { format!("{} [{}]", c.name, c.unit) };
-            r.log_static(paths[i].as_str(), &rerun::SeriesLines::new().with_names([name]).with_colors([PALETTE[i % PALETTE.len()]])).map_err(|e| rr_err("log", e))?;
+            let name = if c.unit.is_empty() {
+                c.name.clone()
+            } else {
+                format!("{} [{}]", c.name, c.unit)
+            };
+            r.log_static(
+                paths[i].as_str(),
+                &rerun::SeriesLines::new()
+                    .with_names([name])
+                    .with_colors([PALETTE[i % PALETTE.len()]]),
+            )
+            .map_err(|e| rr_err("log", e))?;
         }
-        let ratio = model.reference_speed.map_or(String::new(), |vr| format!(" = {:.4} V_ref", p.speed / vr));
+        let ratio = model
+            .reference_speed
+            .map_or(String::new(), |vr| format!(" = {:.4} V_ref", p.speed / vr));
         let doc = format!(
             "# {}\n\n{}\n\nModel file `{}` ({n} DOF, {} states). V = {:.2} {}{ratio}, rho = {}; deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
             sc.name,
@@ -588,14 +899,36 @@ impl FileRecorder {
             p.density,
             sc.resolved_text()
         );
-        r.log_static("scenario", &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
-        let deformer = model.geometry().cloned().map(|geometry| Deformer { geometry, ex: exaggerate });
+        r.log_static(
+            "scenario",
+            &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown()),
+        )
+        .map_err(|e| rr_err("log", e))?;
+        let deformer = model.geometry().cloned().map(|geometry| Deformer {
+            geometry,
+            ex: exaggerate,
+        });
         if deformer.is_some() {
-            r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))?;
-            r.log_static("geometry/lines", &rerun::LineStrips3D::update_fields().with_colors([[31, 119, 180]]).with_radii([rerun::Radius::new_ui_points(1.5)]))
+            r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
                 .map_err(|e| rr_err("log", e))?;
+            r.log_static(
+                "geometry/lines",
+                &rerun::LineStrips3D::update_fields()
+                    .with_colors([[31, 119, 180]])
+                    .with_radii([rerun::Radius::new_ui_points(1.5)]),
+            )
+            .map_err(|e| rr_err("log", e))?;
         }
-        Ok(FileRecorder { rec, paths, n, deformer, next_frame_t: 0.0, frame_t: Vec::new(), frames: Vec::new(), chunks: 0 })
+        Ok(FileRecorder {
+            rec,
+            paths,
+            n,
+            deformer,
+            next_frame_t: 0.0,
+            frame_t: Vec::new(),
+            frames: Vec::new(),
+            chunks: 0,
+        })
     }
 
     /// Completes the recording: the verdict as a last event, then flush and footer.
@@ -614,17 +947,30 @@ impl crate::sim::general::Observer for FileRecorder {
             let v: Vec<f64> = (0..t_s.len()).map(|k| values[k * channels + i]).collect();
             r.send_columns(
                 path.as_str(),
-                [rerun::TimeColumn::new_duration_secs("sim_time", t_s.iter().copied())],
-                rerun::Scalars::new(v).columns_of_unit_batches().map_err(|e| rr_err("columns", e))?,
+                [rerun::TimeColumn::new_duration_secs(
+                    "sim_time",
+                    t_s.iter().copied(),
+                )],
+                rerun::Scalars::new(v)
+                    .columns_of_unit_batches()
+                    .map_err(|e| rr_err("columns", e))?,
             )
             .map_err(|e| rr_err("send_columns", e))?;
         }
         if !self.frame_t.is_empty() {
             let frames = std::mem::take(&mut self.frames);
             let lengths: Vec<usize> = frames.iter().map(|f| f.len()).collect();
-            let cols = rerun::LineStrips3D::update_fields().with_strips(frames.into_iter().flatten()).columns(lengths).map_err(|e| rr_err("columns", e))?;
+            let cols = rerun::LineStrips3D::update_fields()
+                .with_strips(frames.into_iter().flatten())
+                .columns(lengths)
+                .map_err(|e| rr_err("columns", e))?;
             let times = std::mem::take(&mut self.frame_t);
-            r.send_columns("geometry/lines", [rerun::TimeColumn::new_duration_secs("sim_time", times)], cols).map_err(|e| rr_err("send_columns", e))?;
+            r.send_columns(
+                "geometry/lines",
+                [rerun::TimeColumn::new_duration_secs("sim_time", times)],
+                cols,
+            )
+            .map_err(|e| rr_err("send_columns", e))?;
         }
         self.chunks += 1;
         if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
@@ -663,10 +1009,19 @@ fn airspeed_tick(model: &dyn crate::model::Aeroelastic, v: f64) -> i64 {
 
 /// Records a model file's root locus on the `airspeed` timeline: the roots at each speed as
 /// points in the s-plane coloured by label, and each label's upper root path (static).
-pub fn record_locus_general(sink: &RerunSink, sc: &Scenario, model: &dyn crate::model::Aeroelastic, pts: &[crate::analysis::general::GLocusPoint]) -> Result<(), Error> {
+pub fn record_locus_general(
+    sink: &RerunSink,
+    sc: &Scenario,
+    model: &dyn crate::model::Aeroelastic,
+    pts: &[crate::analysis::general::GLocusPoint],
+) -> Result<(), Error> {
     use crate::analysis::general::RootKind;
     use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView};
-    let bp = Blueprint::new(Horizontal::new([Spatial2DView::new("s-plane (Re, Im) [1/s]").with_origin("/locus").into()]));
+    let bp = Blueprint::new(Horizontal::new([Spatial2DView::new(
+        "s-plane (Re, Im) [1/s]",
+    )
+    .with_origin("/locus")
+    .into()]));
     let rec = Recording::open(sink, &format!("{} — root locus", sc.name), bp)?;
     let r = rec.stream();
     let mut labels: Vec<String> = Vec::new();
@@ -683,7 +1038,12 @@ pub fn record_locus_general(sink: &RerunSink, sc: &Scenario, model: &dyn crate::
         .map(|l| {
             let path = pts
                 .iter()
-                .filter_map(|p| p.roots.iter().filter(|x| &x.label == l && x.kind == RootKind::Mode && x.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im)))
+                .filter_map(|p| {
+                    p.roots
+                        .iter()
+                        .filter(|x| &x.label == l && x.kind == RootKind::Mode && x.lambda.im > 0.0)
+                        .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+                })
                 .map(|x| [x.lambda.re as f32, x.lambda.im as f32])
                 .collect();
             (l.clone(), path)
@@ -692,19 +1052,34 @@ pub fn record_locus_general(sink: &RerunSink, sc: &Scenario, model: &dyn crate::
         .collect();
     r.log_static(
         "locus/paths",
-        &rerun::LineStrips2D::new(paths.iter().map(|p| p.1.clone())).with_colors(paths.iter().map(|p| color(&p.0))).with_labels(paths.iter().map(|p| p.0.clone())),
+        &rerun::LineStrips2D::new(paths.iter().map(|p| p.1.clone()))
+            .with_colors(paths.iter().map(|p| color(&p.0)))
+            .with_labels(paths.iter().map(|p| p.0.clone())),
     )
     .map_err(|e| rr_err("log", e))?;
     let unit = model.units().speed();
     for p in pts {
         r.set_time_sequence("airspeed", airspeed_tick(model, p.speed));
-        let shown: Vec<&crate::analysis::general::GRoot> = p.roots.iter().filter(|x| x.kind != RootKind::Zero).collect();
+        let shown: Vec<&crate::analysis::general::GRoot> = p
+            .roots
+            .iter()
+            .filter(|x| x.kind != RootKind::Zero)
+            .collect();
         r.log(
             "locus/roots",
-            &rerun::Points2D::new(shown.iter().map(|x| [x.lambda.re as f32, x.lambda.im as f32]))
-                .with_colors(shown.iter().map(|x| color(&x.label)))
-                .with_labels(shown.iter().map(|x| format!("{} {:.3}{:+.3}i @ V = {:.3} {unit}", x.label, x.lambda.re, x.lambda.im, p.speed)))
-                .with_radii([rerun::Radius::new_ui_points(5.0)]),
+            &rerun::Points2D::new(
+                shown
+                    .iter()
+                    .map(|x| [x.lambda.re as f32, x.lambda.im as f32]),
+            )
+            .with_colors(shown.iter().map(|x| color(&x.label)))
+            .with_labels(shown.iter().map(|x| {
+                format!(
+                    "{} {:.3}{:+.3}i @ V = {:.3} {unit}",
+                    x.label, x.lambda.re, x.lambda.im, p.speed
+                )
+            }))
+            .with_radii([rerun::Radius::new_ui_points(5.0)]),
         )
         .map_err(|e| rr_err("log", e))?;
     }
@@ -714,23 +1089,63 @@ pub fn record_locus_general(sink: &RerunSink, sc: &Scenario, model: &dyn crate::
 /// Records a model file's eigenvalue table and, with `animate` (a root label), that mode on the
 /// `[geometry]` over two periods (timeline `mode_time`): xi(t) = Re(phi e^{i omega t}), the
 /// largest coordinate scaled to `ex` x 0.01.
-pub fn record_modes_general(sink: &RerunSink, sc: &Scenario, model: &crate::model::matrices::MatrixModel, roots: &[crate::analysis::general::GRoot], table: &str, animate: Option<&str>, ex: f64) -> Result<(), Error> {
+pub fn record_modes_general(
+    sink: &RerunSink,
+    sc: &Scenario,
+    model: &crate::model::matrices::MatrixModel,
+    roots: &[crate::analysis::general::GRoot],
+    table: &str,
+    animate: Option<&str>,
+    ex: f64,
+) -> Result<(), Error> {
     use crate::model::Aeroelastic;
     use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView};
-    let bp = Blueprint::new(Horizontal::new([Spatial3DView::new("mode shape").with_origin("/geometry").into(), TextDocumentView::new("eigenvalues").with_origin("/modes").into()]));
+    let bp = Blueprint::new(Horizontal::new([
+        Spatial3DView::new("mode shape")
+            .with_origin("/geometry")
+            .into(),
+        TextDocumentView::new("eigenvalues")
+            .with_origin("/modes")
+            .into(),
+    ]));
     let rec = Recording::open(sink, &format!("{} — modes", sc.name), bp)?;
     let r = rec.stream();
-    r.log_static("modes", &rerun::TextDocument::new(format!("```\n{table}\n```")).with_media_type(rerun::MediaType::markdown())).map_err(|e| rr_err("log", e))?;
+    r.log_static(
+        "modes",
+        &rerun::TextDocument::new(format!("```\n{table}\n```"))
+            .with_media_type(rerun::MediaType::markdown()),
+    )
+    .map_err(|e| rr_err("log", e))?;
     if let Some(name) = animate {
-        let g = model.geometry().ok_or_else(|| Error::Usage(format!("--animate: the model file {} has no [geometry] to draw", model.source.display())))?;
+        let g = model.geometry().ok_or_else(|| {
+            Error::Usage(format!(
+                "--animate: the model file {} has no [geometry] to draw",
+                model.source.display()
+            ))
+        })?;
         let root = roots
             .iter()
             .filter(|x| x.label == name && x.lambda.im > 0.0)
             .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-            .ok_or_else(|| Error::Usage(format!("--animate: expected the label of an oscillatory root ({}), found `{name}`", oscillatory_labels(roots).join(", "))))?;
-        r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(|e| rr_err("log", e))?;
-        r.log_static("geometry/lines", &rerun::LineStrips3D::update_fields().with_colors([[214, 39, 40]]).with_radii([rerun::Radius::new_ui_points(1.5)])).map_err(|e| rr_err("log", e))?;
-        let d = Deformer { geometry: g.clone(), ex };
+            .ok_or_else(|| {
+                Error::Usage(format!(
+                    "--animate: expected the label of an oscillatory root ({}), found `{name}`",
+                    oscillatory_labels(roots).join(", ")
+                ))
+            })?;
+        r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
+            .map_err(|e| rr_err("log", e))?;
+        r.log_static(
+            "geometry/lines",
+            &rerun::LineStrips3D::update_fields()
+                .with_colors([[214, 39, 40]])
+                .with_radii([rerun::Radius::new_ui_points(1.5)]),
+        )
+        .map_err(|e| rr_err("log", e))?;
+        let d = Deformer {
+            geometry: g.clone(),
+            ex,
+        };
         let omega = root.lambda.im;
         let period = 2.0 * std::f64::consts::PI / omega;
         let frames = 120;
@@ -739,7 +1154,8 @@ pub fn record_modes_general(sink: &RerunSink, sc: &Scenario, model: &crate::mode
             let ph = C64::new(0.0, omega * t).exp();
             let xi: Vec<f64> = root.shape.iter().map(|c| (c * ph).re * 0.01).collect();
             r.set_duration_secs("mode_time", t);
-            r.log("geometry/lines", &rerun::LineStrips3D::new(d.segments(&xi))).map_err(|e| rr_err("log", e))?;
+            r.log("geometry/lines", &rerun::LineStrips3D::new(d.segments(&xi)))
+                .map_err(|e| rr_err("log", e))?;
         }
     }
     rec.finish()
@@ -748,7 +1164,10 @@ pub fn record_modes_general(sink: &RerunSink, sc: &Scenario, model: &crate::mode
 /// Labels of the oscillatory roots (upper half-plane), once each.
 pub fn oscillatory_labels(roots: &[crate::analysis::general::GRoot]) -> Vec<String> {
     let mut v: Vec<String> = Vec::new();
-    for r in roots.iter().filter(|r| r.kind == crate::analysis::general::RootKind::Mode && r.lambda.im > 0.0) {
+    for r in roots
+        .iter()
+        .filter(|r| r.kind == crate::analysis::general::RootKind::Mode && r.lambda.im > 0.0)
+    {
         if !v.contains(&r.label) {
             v.push(r.label.clone());
         }

@@ -37,7 +37,9 @@ static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// Allocations of one run of `n` modes for `duration_s` at 1 kHz with `method`.
 fn allocations(n: usize, method: &str, duration_s: f64) -> u64 {
     let dir = tempfile::tempdir().unwrap();
-    let omegas: Vec<f64> = (0..n).map(|i| 5.0 + 55.0 * i as f64 / (n.max(2) - 1) as f64).collect();
+    let omegas: Vec<f64> = (0..n)
+        .map(|i| 5.0 + 55.0 * i as f64 / (n.max(2) - 1) as f64)
+        .collect();
     std::fs::write(dir.path().join("m.toml"), support::random_model(&omegas, 7)).unwrap();
     let scen = dir.path().join("s.toml");
     std::fs::write(&scen, format!("[model]\nfile = \"m.toml\"\n[flight]\nspeed = 30.0\ndensity = 1.225\n[initial]\nq0 = 0.01\n[simulation]\nduration = {duration_s}\nmethod = \"{method}\"\nrtol = 1e-9\natol = 1e-12\n")).unwrap();

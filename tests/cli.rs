@@ -8,10 +8,23 @@ fn flexfly() -> Command {
 
 #[test]
 fn bad_scenario_exits_2_with_file_and_key() {
-    let out = flexfly().args(["stability", "scenarios/case1_x045.toml", "--set", "aircraft.mass_ratio=0"]).output().unwrap();
+    let out = flexfly()
+        .args([
+            "stability",
+            "scenarios/case1_x045.toml",
+            "--set",
+            "aircraft.mass_ratio=0",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("scenarios/case1_x045.toml: `aircraft.mass_ratio`: expected a number > 0, found 0"), "{err}");
+    assert!(
+        err.contains(
+            "scenarios/case1_x045.toml: `aircraft.mass_ratio`: expected a number > 0, found 0"
+        ),
+        "{err}"
+    );
 }
 
 #[test]
@@ -23,7 +36,16 @@ fn missing_file_exits_2() {
 
 #[test]
 fn modes_json_has_documented_keys() {
-    let out = flexfly().args(["modes", "scenarios/case1_x045.toml", "--speed-ratio", "0.86", "--json"]).output().unwrap();
+    let out = flexfly()
+        .args([
+            "modes",
+            "scenarios/case1_x045.toml",
+            "--speed-ratio",
+            "0.86",
+            "--json",
+        ])
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 6);
@@ -31,18 +53,30 @@ fn modes_json_has_documented_keys() {
     for k in ["speed", "M", "B", "K"] {
         assert!(!v[k].is_null(), "{k}");
     }
-    let pitch = v["eigenvalues"].as_array().unwrap().iter().find(|e| e["label"] == "pitch" && e["im"].as_f64().unwrap() > 0.0).unwrap();
+    let pitch = v["eigenvalues"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["label"] == "pitch" && e["im"].as_f64().unwrap() > 0.0)
+        .unwrap();
     assert!((pitch["re"].as_f64().unwrap() + 0.69311).abs() < 1e-4);
 }
 
 #[test]
 fn stability_json_has_documented_keys() {
-    let out = flexfly().args(["stability", "scenarios/case1_x045.toml", "--json"]).output().unwrap();
+    let out = flexfly()
+        .args(["stability", "scenarios/case1_x045.toml", "--json"])
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!((v["v_dc"].as_f64().unwrap() - 2036.8).abs() < 0.1);
     let f = &v["flutter"][0];
-    assert!((f["speed_ratio"].as_f64().unwrap() - 0.867).abs() < 1e-3 && f["frequency"].as_f64().is_some() && f["speed"].as_f64().is_some());
+    assert!(
+        (f["speed_ratio"].as_f64().unwrap() - 0.867).abs() < 1e-3
+            && f["frequency"].as_f64().is_some()
+            && f["speed"].as_f64().is_some()
+    );
     assert!((v["divergence_static"]["speed_ratio"].as_f64().unwrap() - 2.585).abs() < 1e-3);
     assert!(v["divergence_dynamic"]["speed_ratio"].as_f64().is_some());
 }
@@ -52,16 +86,33 @@ fn simulate_csv_header_and_no_nan_at_amplitude_limit() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("run.csv");
     let out = flexfly()
-        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--json", "--set", "flight.speed_ratio=1.5", "--set", "simulation.duration=20", "--csv"])
+        .args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "--quiet",
+            "--json",
+            "--set",
+            "flight.speed_ratio=1.5",
+            "--set",
+            "simulation.duration=20",
+            "--csv",
+        ])
         .arg(&csv)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["stop"]["reason"], "amplitude_limit");
     let text = std::fs::read_to_string(&csv).unwrap();
     let header = text.lines().next().unwrap();
-    assert!(header.starts_with("t_s,plunge_ft,pitch_deg,tip_deflection_ft,"), "{header}");
+    assert!(
+        header.starts_with("t_s,plunge_ft,pitch_deg,tip_deflection_ft,"),
+        "{header}"
+    );
     assert!(!text.contains("NaN") && !text.contains("inf"));
     assert!(text.lines().count() > 10);
 }
@@ -71,7 +122,18 @@ fn failed_run_leaves_existing_csv_untouched() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("keep.csv");
     std::fs::write(&csv, "precious\n").unwrap();
-    let out = flexfly().args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--set", "simulation.rtol=-1", "--csv"]).arg(&csv).output().unwrap();
+    let out = flexfly()
+        .args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "--quiet",
+            "--set",
+            "simulation.rtol=-1",
+            "--csv",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(std::fs::read_to_string(&csv).unwrap(), "precious\n");
 }
@@ -80,8 +142,26 @@ fn failed_run_leaves_existing_csv_untouched() {
 fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("locus.csv");
-    let out = flexfly().args(["locus", "scenarios/case1_x045.toml", "--from", "0.8", "--to", "0.95", "--steps", "15", "--csv"]).arg(&csv).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "locus",
+            "scenarios/case1_x045.toml",
+            "--from",
+            "0.8",
+            "--to",
+            "0.95",
+            "--steps",
+            "15",
+            "--csv",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let mut r = csv::Reader::from_path(&csv).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     // 16 speeds x (4 coupled + 4 uncoupled roots).
@@ -89,7 +169,12 @@ fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
     // The coupled pitch root with Im > 0 crosses into the right half plane between 0.86 and 0.87.
     let pitch_re = |ratio: f64| -> f64 {
         rows.iter()
-            .filter(|x| x[3] == *"true" && x[2] == *"pitch" && (x[0].parse::<f64>().unwrap() - ratio).abs() < 1e-9 && x[5].parse::<f64>().unwrap() > 0.0)
+            .filter(|x| {
+                x[3] == *"true"
+                    && x[2] == *"pitch"
+                    && (x[0].parse::<f64>().unwrap() - ratio).abs() < 1e-9
+                    && x[5].parse::<f64>().unwrap() > 0.0
+            })
             .map(|x| x[4].parse::<f64>().unwrap())
             .next()
             .unwrap()
@@ -103,12 +188,35 @@ fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
 fn regress_csv_has_no_signed_zero() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("z.csv");
-    let out = flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.05", "--csv"]).arg(&csv).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "-q",
+            "--set",
+            "simulation.duration=0.05",
+            "--csv",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
-    let zeros = text.lines().skip(1).flat_map(|l| l.split(',')).filter(|f| f.starts_with('-') && f[1..].parse::<f64>() == Ok(0.0)).count();
+    let zeros = text
+        .lines()
+        .skip(1)
+        .flat_map(|l| l.split(','))
+        .filter(|f| f.starts_with('-') && f[1..].parse::<f64>() == Ok(0.0))
+        .count();
     assert_eq!(zeros, 0);
-    assert!(text.lines().nth(1).unwrap().ends_with(",0"), "gust column at t = 0");
+    assert!(
+        text.lines().nth(1).unwrap().ends_with(",0"),
+        "gust column at t = 0"
+    );
 }
 
 #[test]
@@ -117,7 +225,15 @@ fn simulate_channels_selects_csv_columns_in_order() {
     let (all, some) = (dir.path().join("all.csv"), dir.path().join("some.csv"));
     for (path, extra) in [(&all, None), (&some, Some("tip_deflection,pitch"))] {
         let mut cmd = flexfly();
-        cmd.args(["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.2", "--csv"]).arg(path);
+        cmd.args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "-q",
+            "--set",
+            "simulation.duration=0.2",
+            "--csv",
+        ])
+        .arg(path);
         if let Some(e) = extra {
             cmd.args(["--channels", e]);
         }
@@ -127,13 +243,25 @@ fn simulate_channels_selects_csv_columns_in_order() {
     let (a, s) = (read(&all), read(&some));
     assert_eq!(s.lines().next().unwrap(), "t_s,tip_deflection_ft,pitch_deg");
     let head: Vec<&str> = a.lines().next().unwrap().split(',').collect();
-    let (ip, it) = (head.iter().position(|h| *h == "pitch_deg").unwrap(), head.iter().position(|h| *h == "tip_deflection_ft").unwrap());
+    let (ip, it) = (
+        head.iter().position(|h| *h == "pitch_deg").unwrap(),
+        head.iter().position(|h| *h == "tip_deflection_ft").unwrap(),
+    );
     assert_eq!(a.lines().count(), s.lines().count());
     for (la, ls) in a.lines().zip(s.lines()).skip(1) {
         let fa: Vec<&str> = la.split(',').collect();
         assert_eq!(ls, format!("{},{},{}", fa[0], fa[it], fa[ip]));
     }
-    let bad = flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q", "--channels", "pitch,yaw"]).output().unwrap();
+    let bad = flexfly()
+        .args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "-q",
+            "--channels",
+            "pitch,yaw",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("found `yaw`"));
 }
@@ -145,31 +273,129 @@ fn plots_are_written_as_png_and_svg() {
     let dir = tempfile::tempdir().unwrap();
     let s = "scenarios/paper/case1_x045.toml";
     let runs: Vec<(&str, Vec<&str>)> = vec![
-        ("locus.png", vec!["locus", s, "--from", "0.2", "--to", "1.2", "--steps", "50"]),
+        (
+            "locus.png",
+            vec!["locus", s, "--from", "0.2", "--to", "1.2", "--steps", "50"],
+        ),
         ("modes.svg", vec!["modes", s, "--speed-ratio", "0.867"]),
-        ("sweep.png", vec!["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "5"]),
-        ("family.svg", vec!["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.4", "--steps", "2", "--param2", "aircraft.stabilizer_position", "--from2", "-1", "--to2", "0.3", "--steps2", "6", "--plot-static-margin"]),
-        ("map.png", vec!["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "8", "--param2", "aircraft.stabilizer_position", "--from2", "-1", "--to2", "0.3", "--steps2", "5"]),
-        ("sim.png", vec!["simulate", "scenarios/case1_x045.toml", "-q"]),
+        (
+            "sweep.png",
+            vec![
+                "sweep",
+                s,
+                "--param",
+                "aircraft.wing_position",
+                "--from",
+                "0.3",
+                "--to",
+                "0.5",
+                "--steps",
+                "5",
+            ],
+        ),
+        (
+            "family.svg",
+            vec![
+                "sweep",
+                s,
+                "--param",
+                "aircraft.wing_position",
+                "--from",
+                "0.3",
+                "--to",
+                "0.4",
+                "--steps",
+                "2",
+                "--param2",
+                "aircraft.stabilizer_position",
+                "--from2",
+                "-1",
+                "--to2",
+                "0.3",
+                "--steps2",
+                "6",
+                "--plot-static-margin",
+            ],
+        ),
+        (
+            "map.png",
+            vec![
+                "sweep",
+                s,
+                "--param",
+                "aircraft.wing_position",
+                "--from",
+                "0.3",
+                "--to",
+                "0.5",
+                "--steps",
+                "8",
+                "--param2",
+                "aircraft.stabilizer_position",
+                "--from2",
+                "-1",
+                "--to2",
+                "0.3",
+                "--steps2",
+                "5",
+            ],
+        ),
+        (
+            "sim.png",
+            vec!["simulate", "scenarios/case1_x045.toml", "-q"],
+        ),
     ];
     for (file, args) in runs {
         let path = dir.path().join(file);
-        let out = flexfly().args(&args).arg("--plot").arg(&path).output().unwrap();
-        assert!(out.status.success(), "{file}: {}", String::from_utf8_lossy(&out.stderr));
+        let out = flexfly()
+            .args(&args)
+            .arg("--plot")
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{file}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let bytes = std::fs::read(&path).unwrap();
         if file.ends_with(".png") {
             assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{file}");
             assert!(bytes.len() > 20_000, "{file}: {} bytes", bytes.len());
         } else {
             let text = String::from_utf8(bytes).unwrap();
-            assert!(text.contains("<svg") && text.contains("</svg>") && text.len() > 10_000, "{file}");
+            assert!(
+                text.contains("<svg") && text.contains("</svg>") && text.len() > 10_000,
+                "{file}"
+            );
         }
     }
     let bad = dir.path().join("figure.jpg");
-    let out = flexfly().args(["sweep", s, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--plot"]).arg(&bad).output().unwrap();
+    let out = flexfly()
+        .args([
+            "sweep",
+            s,
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.5",
+            "--plot",
+        ])
+        .arg(&bad)
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("expected a file name ending in .png or .svg"));
-    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).filter(|n| n.starts_with('.') || n.ends_with(".jpg")).collect();
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("expected a file name ending in .png or .svg")
+    );
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.starts_with('.') || n.ends_with(".jpg"))
+        .collect();
     assert!(left.is_empty(), "{left:?}");
 }
 
@@ -180,9 +406,51 @@ fn plots_are_written_as_png_and_svg() {
 fn regress_outputs_are_world_readable() {
     use std::os::unix::fs::PermissionsExt;
     let dir = tempfile::tempdir().unwrap();
-    let (csv, png, json) = (dir.path().join("a.csv"), dir.path().join("a.png"), dir.path().join("a.json"));
-    assert!(flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.1", "--csv"]).arg(&csv).arg("--plot").arg(&png).output().unwrap().status.success());
-    assert!(flexfly().args(["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.wing_position", "--from", "0.4", "--to", "0.5", "--steps", "2", "-q", "--out"]).arg(&json).output().unwrap().status.success());
+    let (csv, png, json) = (
+        dir.path().join("a.csv"),
+        dir.path().join("a.png"),
+        dir.path().join("a.json"),
+    );
+    assert!(
+        flexfly()
+            .args([
+                "simulate",
+                "scenarios/case1_x045.toml",
+                "-q",
+                "--set",
+                "simulation.duration=0.1",
+                "--csv"
+            ])
+            .arg(&csv)
+            .arg("--plot")
+            .arg(&png)
+            .output()
+            .unwrap()
+            .status
+            .success()
+    );
+    assert!(
+        flexfly()
+            .args([
+                "sweep",
+                "scenarios/paper/case1_x045.toml",
+                "--param",
+                "aircraft.wing_position",
+                "--from",
+                "0.4",
+                "--to",
+                "0.5",
+                "--steps",
+                "2",
+                "-q",
+                "--out"
+            ])
+            .arg(&json)
+            .output()
+            .unwrap()
+            .status
+            .success()
+    );
     for p in [&csv, &png, &json] {
         let mode = std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
         assert_eq!(mode & 0o044, 0o044, "{}: {mode:o}", p.display());
@@ -194,12 +462,33 @@ fn regress_outputs_are_world_readable() {
 fn model_file_channels_select_csv_columns() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("run.csv");
-    let out = flexfly().args(["simulate", "scenarios/lag_section.toml", "--quiet", "--channels", "trailing_edge,pitch", "--csv"]).arg(&csv).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "simulate",
+            "scenarios/lag_section.toml",
+            "--quiet",
+            "--channels",
+            "trailing_edge,pitch",
+            "--csv",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().next().unwrap(), "t_s,trailing_edge_m,pitch");
     // Trailing edge = plunge + 0.6 pitch at t = 0 (plunge 0, pitch 1 deg).
-    let row1: Vec<f64> = text.lines().nth(1).unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    let row1: Vec<f64> = text
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
     assert!((row1[1] - 0.6 * row1[2]).abs() < 1e-15, "{row1:?}");
 }
 
@@ -207,7 +496,18 @@ fn model_file_channels_select_csv_columns() {
 fn model_file_unknown_channel_exits_2_listing_names() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("run.csv");
-    let out = flexfly().args(["simulate", "scenarios/lag_section.toml", "--quiet", "--channels", "pitch,alpha", "--csv"]).arg(&csv).output().unwrap();
+    let out = flexfly()
+        .args([
+            "simulate",
+            "scenarios/lag_section.toml",
+            "--quiet",
+            "--channels",
+            "pitch,alpha",
+            "--csv",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--channels: expected channel names among plunge, pitch, plunge_rate, pitch_rate, plunge_mm, pitch_deg, trailing_edge, gust, found `alpha`"), "{err}");
@@ -220,13 +520,54 @@ fn model_file_unknown_channel_exits_2_listing_names() {
 fn model_file_sweep_plot() {
     let dir = tempfile::tempdir().unwrap();
     let (csv, png) = (dir.path().join("s.csv"), dir.path().join("s.png"));
-    let base = ["sweep", "scenarios/typical_section.toml", "--param", "flight.density", "--from", "1", "--to", "1.2", "--steps", "3", "--quiet"];
-    let out = flexfly().args(base).args(["--param2", "initial.pitch", "--from2", "0", "--to2", "0.1", "--steps2", "2", "--csv"]).arg(&csv).arg("--plot").arg(&png).output().unwrap();
+    let base = [
+        "sweep",
+        "scenarios/typical_section.toml",
+        "--param",
+        "flight.density",
+        "--from",
+        "1",
+        "--to",
+        "1.2",
+        "--steps",
+        "3",
+        "--quiet",
+    ];
+    let out = flexfly()
+        .args(base)
+        .args([
+            "--param2",
+            "initial.pitch",
+            "--from2",
+            "0",
+            "--to2",
+            "0.1",
+            "--steps2",
+            "2",
+            "--csv",
+        ])
+        .arg(&csv)
+        .arg("--plot")
+        .arg(&png)
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--plot of a model file's sweep draws 1-D sweeps only so far"));
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("--plot of a model file's sweep draws 1-D sweeps only so far")
+    );
     assert!(!csv.exists() && !png.exists());
-    let out = flexfly().args(base).arg("--plot").arg(&png).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args(base)
+        .arg("--plot")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
 }
 
@@ -234,20 +575,57 @@ fn model_file_sweep_plot() {
 #[test]
 fn model_file_sweep_shards_merge_to_whole() {
     let dir = tempfile::tempdir().unwrap();
-    let args = ["sweep", "scenarios/lag_section.toml", "--param", "flight.density", "--from", "1.0", "--to", "1.4", "--steps", "5", "--speed-from", "0.2", "--speed-to", "3", "--speed-steps", "120", "--quiet"];
+    let args = [
+        "sweep",
+        "scenarios/lag_section.toml",
+        "--param",
+        "flight.density",
+        "--from",
+        "1.0",
+        "--to",
+        "1.4",
+        "--steps",
+        "5",
+        "--speed-from",
+        "0.2",
+        "--speed-to",
+        "3",
+        "--speed-steps",
+        "120",
+        "--quiet",
+    ];
     let whole = flexfly().args(args).arg("--json").output().unwrap();
-    assert!(whole.status.success(), "{}", String::from_utf8_lossy(&whole.stderr));
+    assert!(
+        whole.status.success(),
+        "{}",
+        String::from_utf8_lossy(&whole.stderr)
+    );
     let mut files = Vec::new();
     for k in 1..=3 {
         let f = dir.path().join(format!("s{k}.json"));
-        let o = flexfly().args(args).args(["--shard", &format!("{k}/3"), "--out"]).arg(&f).output().unwrap();
+        let o = flexfly()
+            .args(args)
+            .args(["--shard", &format!("{k}/3"), "--out"])
+            .arg(&f)
+            .output()
+            .unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         files.push(f);
     }
     files.reverse();
     let csv = dir.path().join("m.csv");
-    let merged = flexfly().arg("merge").args(&files).arg("--csv").arg(&csv).output().unwrap();
-    assert!(merged.status.success(), "{}", String::from_utf8_lossy(&merged.stderr));
+    let merged = flexfly()
+        .arg("merge")
+        .args(&files)
+        .arg("--csv")
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        merged.status.success(),
+        "{}",
+        String::from_utf8_lossy(&merged.stderr)
+    );
     let a: serde_json::Value = serde_json::from_slice(&whole.stdout).unwrap();
     let b: serde_json::Value = serde_json::from_slice(&merged.stdout).unwrap();
     assert_eq!(a, b);
@@ -264,20 +642,65 @@ fn model_file_sweep_shards_merge_to_whole() {
 fn model_file_plot_and_validate() {
     let dir = tempfile::tempdir().unwrap();
     let png = dir.path().join("run.png");
-    let out = flexfly().args(["simulate", "scenarios/typical_section.toml", "--quiet", "--plot"]).arg(&png).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "simulate",
+            "scenarios/typical_section.toml",
+            "--quiet",
+            "--plot",
+        ])
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
-    for args in [&["modes", "scenarios/lag_section.toml", "--mode", "plunge", "--plot"][..], &["locus", "scenarios/lag_section.toml", "--plot"][..]] {
+    for args in [
+        &[
+            "modes",
+            "scenarios/lag_section.toml",
+            "--mode",
+            "plunge",
+            "--plot",
+        ][..],
+        &["locus", "scenarios/lag_section.toml", "--plot"][..],
+    ] {
         let f = dir.path().join(format!("{}.svg", args[0]));
         let out = flexfly().args(args).arg(&f).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         assert!(std::fs::read_to_string(&f).unwrap().contains("<svg"));
     }
-    let out = flexfly().args(["modes", "scenarios/lag_section.toml", "--mode", "bending", "--plot"]).arg(dir.path().join("x.png")).output().unwrap();
+    let out = flexfly()
+        .args([
+            "modes",
+            "scenarios/lag_section.toml",
+            "--mode",
+            "bending",
+            "--plot",
+        ])
+        .arg(dir.path().join("x.png"))
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--mode: expected the label of an oscillatory root (plunge, pitch), found `bending`"));
-    let out = flexfly().args(["validate", "scenarios/lag_section.toml", "--json"]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains(
+        "--mode: expected the label of an oscillatory root (plunge, pitch), found `bending`"
+    ));
+    let out = flexfly()
+        .args(["validate", "scenarios/lag_section.toml", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["pass"], true);
     assert_eq!(v["unobservable"].as_array().unwrap().len(), 2);
@@ -289,11 +712,24 @@ fn model_file_plot_and_validate() {
 fn export_model_failed_toml_leaves_no_npz() {
     let dir = tempfile::tempdir().unwrap();
     let npz = dir.path().join("m.npz");
-    let out = flexfly().args(["export-model", "scenarios/case1_x045.toml", "--out"]).arg(dir.path().join("missing/m.toml")).arg("--npz").arg(&npz).output().unwrap();
+    let out = flexfly()
+        .args(["export-model", "scenarios/case1_x045.toml", "--out"])
+        .arg(dir.path().join("missing/m.toml"))
+        .arg("--npz")
+        .arg(&npz)
+        .output()
+        .unwrap();
     // A missing output directory is a bad argument: exit 2, checked before anything is written.
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("missing does not exist"), "{}", String::from_utf8_lossy(&out.stderr));
-    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("missing does not exist"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert!(left.is_empty(), "{left:?}");
 }
 
@@ -303,17 +739,34 @@ fn export_model_failed_toml_leaves_no_npz() {
 fn compare_three_theories() {
     let dir = tempfile::tempdir().unwrap();
     let svg = dir.path().join("c.svg");
-    let out = flexfly().args(["compare", "scenarios/case1_x045.toml", "--json", "--plot"]).arg(&svg).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args(["compare", "scenarios/case1_x045.toml", "--json", "--plot"])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 3);
-    let vf: Vec<f64> = rows.iter().map(|r| r["flutter_speed_ratio"].as_f64().unwrap()).collect();
+    let vf: Vec<f64> = rows
+        .iter()
+        .map(|r| r["flutter_speed_ratio"].as_f64().unwrap())
+        .collect();
     assert!(vf[1] < vf[0] && vf[2] < vf[0], "{vf:?}");
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
-    let out = flexfly().args(["compare", "scenarios/typical_section.toml"]).output().unwrap();
+    let out = flexfly()
+        .args(["compare", "scenarios/typical_section.toml"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("compare: the theories are the paper aircraft's"));
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("compare: the theories are the paper aircraft's")
+    );
 }
 
 /// `compare --sweep`: the three theories at each swept value; each point equals `compare` run on
@@ -323,25 +776,61 @@ fn compare_sweep_equals_pointwise_compare() {
     let dir = tempfile::tempdir().unwrap();
     let png = dir.path().join("s.png");
     let out = flexfly()
-        .args(["compare", "scenarios/case1_x045.toml", "--sweep", "aircraft.wing_position", "--sweep-from", "0.3", "--sweep-to", "0.5", "--sweep-steps", "3", "-q", "--json", "--plot"])
+        .args([
+            "compare",
+            "scenarios/case1_x045.toml",
+            "--sweep",
+            "aircraft.wing_position",
+            "--sweep-from",
+            "0.3",
+            "--sweep-to",
+            "0.5",
+            "--sweep-steps",
+            "3",
+            "-q",
+            "--json",
+            "--plot",
+        ])
         .arg(&png)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let points = v["points"].as_array().unwrap();
     assert_eq!(points.len(), 3);
     for p in points {
         let x = p["value"].as_f64().unwrap();
-        let one = flexfly().args(["compare", "scenarios/case1_x045.toml", "--json", "--set"]).arg(format!("aircraft.wing_position={x:?}")).output().unwrap();
+        let one = flexfly()
+            .args(["compare", "scenarios/case1_x045.toml", "--json", "--set"])
+            .arg(format!("aircraft.wing_position={x:?}"))
+            .output()
+            .unwrap();
         assert!(one.status.success());
         let w: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
         assert_eq!(p["comparison"]["rows"], w["rows"], "x = {x}");
     }
     assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
-    let out = flexfly().args(["compare", "scenarios/case1_x045.toml", "--sweep", "aircraft.wing_position", "--sweep-from", "0.3"]).output().unwrap();
+    let out = flexfly()
+        .args([
+            "compare",
+            "scenarios/case1_x045.toml",
+            "--sweep",
+            "aircraft.wing_position",
+            "--sweep-from",
+            "0.3",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--sweep-to"), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("--sweep-to"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 /// `flight-test --plot --json`: the points, both predictions and the figure; too few speeds is
@@ -350,14 +839,42 @@ fn compare_sweep_equals_pointwise_compare() {
 fn flight_test_plot_and_json() {
     let dir = tempfile::tempdir().unwrap();
     let png = dir.path().join("f.png");
-    let out = flexfly().args(["flight-test", "scenarios/flight_080_decaying.toml", "--speeds", "0.5,0.6,0.7,0.78", "--duration", "4", "--json", "--plot"]).arg(&png).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "flight-test",
+            "scenarios/flight_080_decaying.toml",
+            "--speeds",
+            "0.5,0.6,0.7,0.78",
+            "--duration",
+            "4",
+            "--json",
+            "--plot",
+        ])
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["points"].as_array().unwrap().len(), 4);
-    let (pred, eig) = (v["flutter_margin"].as_f64().unwrap(), v["eigen"].as_f64().unwrap());
+    let (pred, eig) = (
+        v["flutter_margin"].as_f64().unwrap(),
+        v["eigen"].as_f64().unwrap(),
+    );
     assert!((pred - eig).abs() < 0.03 * eig, "{pred} vs {eig}");
     assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
-    let out = flexfly().args(["flight-test", "scenarios/flight_080_decaying.toml", "--speeds", "0.5,0.6"]).output().unwrap();
+    let out = flexfly()
+        .args([
+            "flight-test",
+            "scenarios/flight_080_decaying.toml",
+            "--speeds",
+            "0.5,0.6",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
 
@@ -375,17 +892,45 @@ fn val_every_bundled_scenario_runs_with_every_method() {
     assert!(files.len() >= 15, "{files:?}");
     for f in &files {
         let run = |method: &str| -> serde_json::Value {
-            let out = flexfly().arg("simulate").arg(f).args(["--json", "-q", "--set", &format!("simulation.method=\"{method}\"")]).output().unwrap();
-            assert!(out.status.success(), "{} {method}: {}", f.display(), String::from_utf8_lossy(&out.stderr));
+            let out = flexfly()
+                .arg("simulate")
+                .arg(f)
+                .args([
+                    "--json",
+                    "-q",
+                    "--set",
+                    &format!("simulation.method=\"{method}\""),
+                ])
+                .output()
+                .unwrap();
+            assert!(
+                out.status.success(),
+                "{} {method}: {}",
+                f.display(),
+                String::from_utf8_lossy(&out.stderr)
+            );
             serde_json::from_slice(&out.stdout).unwrap()
         };
         let exact = run("exact");
         for method in ["dopri5", "dop853", "rk4"] {
             let v = run(method);
             assert_eq!(v["samples"], exact["samples"], "{} {method}", f.display());
-            for (p, q) in v["peaks"].as_array().unwrap().iter().zip(exact["peaks"].as_array().unwrap()) {
-                let (a, b) = (p["max_abs"].as_f64().unwrap(), q["max_abs"].as_f64().unwrap());
-                assert!((a - b).abs() <= 1e-5 * b.abs() + 1e-12, "{} {method} {}: {a} vs {b}", f.display(), p["channel"]);
+            for (p, q) in v["peaks"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .zip(exact["peaks"].as_array().unwrap())
+            {
+                let (a, b) = (
+                    p["max_abs"].as_f64().unwrap(),
+                    q["max_abs"].as_f64().unwrap(),
+                );
+                assert!(
+                    (a - b).abs() <= 1e-5 * b.abs() + 1e-12,
+                    "{} {method} {}: {a} vs {b}",
+                    f.display(),
+                    p["channel"]
+                );
             }
         }
     }
@@ -396,26 +941,67 @@ fn val_every_bundled_scenario_runs_with_every_method() {
 #[test]
 fn regress_monte_carlo_shards_merge_into_the_whole_set() {
     let dir = tempfile::tempdir().unwrap();
-    let args = ["turbulence", "scenarios/dryden.toml", "--monte-carlo", "12", "--duration", "5", "--settle", "2", "--set", "simulation.method=\"exact\"", "--json"];
+    let args = [
+        "turbulence",
+        "scenarios/dryden.toml",
+        "--monte-carlo",
+        "12",
+        "--duration",
+        "5",
+        "--settle",
+        "2",
+        "--set",
+        "simulation.method=\"exact\"",
+        "--json",
+    ];
     let whole = flexfly().args(args).output().unwrap();
-    assert!(whole.status.success(), "{}", String::from_utf8_lossy(&whole.stderr));
+    assert!(
+        whole.status.success(),
+        "{}",
+        String::from_utf8_lossy(&whole.stderr)
+    );
     let whole: serde_json::Value = serde_json::from_slice(&whole.stdout).unwrap();
     let mut files = Vec::new();
     for k in 1..=3 {
-        let out = flexfly().args(args).args(["--shard", &format!("{k}/3")]).output().unwrap();
+        let out = flexfly()
+            .args(args)
+            .args(["--shard", &format!("{k}/3")])
+            .output()
+            .unwrap();
         assert!(out.status.success());
         let p = dir.path().join(format!("s{k}.json"));
         std::fs::write(&p, &out.stdout).unwrap();
         files.push(p);
     }
     let merged = dir.path().join("m.json");
-    let out = flexfly().arg("merge").args(&files).arg("--out").arg(&merged).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let merged: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&merged).unwrap()).unwrap();
+    let out = flexfly()
+        .arg("merge")
+        .args(&files)
+        .arg("--out")
+        .arg(&merged)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let merged: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&merged).unwrap()).unwrap();
     assert_eq!(merged["monte_carlo"]["runs"], 12);
-    assert_eq!(merged["monte_carlo"]["per_run"], whole["monte_carlo"]["per_run"]);
-    assert_eq!(merged["monte_carlo"]["outputs"], whole["monte_carlo"]["outputs"]);
-    let out = flexfly().arg("merge").args([&files[0], &files[0]]).output().unwrap();
+    assert_eq!(
+        merged["monte_carlo"]["per_run"],
+        whole["monte_carlo"]["per_run"]
+    );
+    assert_eq!(
+        merged["monte_carlo"]["outputs"],
+        whole["monte_carlo"]["outputs"]
+    );
+    let out = flexfly()
+        .arg("merge")
+        .args([&files[0], &files[0]])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("seed 0 is already in another shard"));
 }
@@ -425,20 +1011,59 @@ fn regress_monte_carlo_shards_merge_into_the_whole_set() {
 #[test]
 fn monte_carlo_merge_into_a_missing_directory_prints_nothing() {
     let dir = tempfile::tempdir().unwrap();
-    let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--monte-carlo", "2", "--duration", "1", "--settle", "0", "--set", "simulation.method=\"exact\"", "--json"]).output().unwrap();
+    let out = flexfly()
+        .args([
+            "turbulence",
+            "scenarios/dryden.toml",
+            "--monte-carlo",
+            "2",
+            "--duration",
+            "1",
+            "--settle",
+            "0",
+            "--set",
+            "simulation.method=\"exact\"",
+            "--json",
+        ])
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let shard = dir.path().join("s.json");
     std::fs::write(&shard, &out.stdout).unwrap();
-    let out = flexfly().arg("merge").arg(&shard).arg("--out").arg(dir.path().join("no/such/m.json")).output().unwrap();
+    let out = flexfly()
+        .arg("merge")
+        .arg(&shard)
+        .arg("--out")
+        .arg(dir.path().join("no/such/m.json"))
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(out.stdout.is_empty(), "{}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not exist"));
 }
 
 /// `turbulence scenarios/dryden.toml --frequencies 200 --json` with `extra`, which must succeed.
 fn turbulence_json(extra: &[&str]) -> serde_json::Value {
-    let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--frequencies", "200", "--json"]).args(extra).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "turbulence",
+            "scenarios/dryden.toml",
+            "--frequencies",
+            "200",
+            "--json",
+        ])
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
 }
 
@@ -447,15 +1072,28 @@ fn turbulence_json(extra: &[&str]) -> serde_json::Value {
 /// exit 2 naming it.
 #[test]
 fn turbulence_design_load_is_u_sigma_times_a_bar() {
-    for (extra, u) in [(&[][..], 90.0), (&["--fg", "0.5"][..], 45.0), (&["--set", "flight.altitude=30000"][..], 79.0), (&["--u-sigma", "42.5"][..], 42.5)] {
+    for (extra, u) in [
+        (&[][..], 90.0),
+        (&["--fg", "0.5"][..], 45.0),
+        (&["--set", "flight.altitude=30000"][..], 79.0),
+        (&["--u-sigma", "42.5"][..], 42.5),
+    ] {
         let v = turbulence_json(extra);
-        assert!((v["design"]["u_sigma"].as_f64().unwrap() - u).abs() < 1e-9, "{extra:?}: {}", v["design"]);
+        assert!(
+            (v["design"]["u_sigma"].as_f64().unwrap() - u).abs() < 1e-9,
+            "{extra:?}: {}",
+            v["design"]
+        );
         let mut checked = 0;
         for o in v["outputs"].as_array().unwrap() {
             match o["a_bar"].as_f64() {
                 Some(a) => {
                     let d = o["design_load"].as_f64().unwrap();
-                    assert!((d - u * a).abs() <= 1e-12 * d.abs(), "{}: {d} vs {u} x {a}", o["name"]);
+                    assert!(
+                        (d - u * a).abs() <= 1e-12 * d.abs(),
+                        "{}: {d} vs {u} x {a}",
+                        o["name"]
+                    );
                     checked += 1;
                 }
                 None => assert!(o["design_load"].is_null()),
@@ -463,9 +1101,16 @@ fn turbulence_design_load_is_u_sigma_times_a_bar() {
         }
         assert!(checked >= 5);
     }
-    let out = flexfly().args(["turbulence", "scenarios/dryden.toml", "--fg", "1.5"]).output().unwrap();
+    let out = flexfly()
+        .args(["turbulence", "scenarios/dryden.toml", "--fg", "1.5"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--fg"), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("--fg"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 /// `turbulence --spectrum dryden` without `--scale` used von Karman's 2500 ft; its default is
@@ -475,7 +1120,10 @@ fn turbulence_design_load_is_u_sigma_times_a_bar() {
 fn regress_turbulence_default_scale_follows_the_spectrum() {
     let dryden = turbulence_json(&["--spectrum", "dryden"]);
     assert_eq!(dryden["scale_length"].as_f64(), Some(1750.0));
-    assert_eq!(dryden["outputs"], turbulence_json(&["--spectrum", "dryden", "--scale", "1750"])["outputs"]);
+    assert_eq!(
+        dryden["outputs"],
+        turbulence_json(&["--spectrum", "dryden", "--scale", "1750"])["outputs"]
+    );
     assert_eq!(turbulence_json(&[])["scale_length"].as_f64(), Some(2500.0));
 }
 
@@ -487,17 +1135,71 @@ fn regress_turbulence_default_scale_follows_the_spectrum() {
 fn val_loads_refuse_an_unstable_flight_from_the_flutter_speed_on() {
     for theory in ["quasi_steady", "unsteady"] {
         let th = format!("aerodynamics.theory=\"{theory}\"");
-        let st = flexfly().args(["stability", "scenarios/case1_x045.toml", "--json", "--set", &th]).output().unwrap();
+        let st = flexfly()
+            .args([
+                "stability",
+                "scenarios/case1_x045.toml",
+                "--json",
+                "--set",
+                &th,
+            ])
+            .output()
+            .unwrap();
         let v: serde_json::Value = serde_json::from_slice(&st.stdout).unwrap();
-        let vf = v["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).unwrap()["speed_ratio"].as_f64().unwrap();
-        for (args, what) in [(&["turbulence", "--frequencies", "200"][..], "continuous turbulence"), (&["turbulence", "--monte-carlo", "2", "--duration", "1"][..], "Monte Carlo"), (&["gust-loads", "--steps", "2"][..], "tuned discrete gust")] {
-            let run = |ratio: f64| flexfly().args(&args[..1]).arg("scenarios/case1_x045.toml").args(&args[1..]).args(["--json", "--set", &th, "--set", &format!("flight.speed_ratio={ratio}")]).output().unwrap();
+        let vf = v["flutter"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| f["onset"] == true)
+            .unwrap()["speed_ratio"]
+            .as_f64()
+            .unwrap();
+        for (args, what) in [
+            (
+                &["turbulence", "--frequencies", "200"][..],
+                "continuous turbulence",
+            ),
+            (
+                &["turbulence", "--monte-carlo", "2", "--duration", "1"][..],
+                "Monte Carlo",
+            ),
+            (&["gust-loads", "--steps", "2"][..], "tuned discrete gust"),
+        ] {
+            let run = |ratio: f64| {
+                flexfly()
+                    .args(&args[..1])
+                    .arg("scenarios/case1_x045.toml")
+                    .args(&args[1..])
+                    .args([
+                        "--json",
+                        "--set",
+                        &th,
+                        "--set",
+                        &format!("flight.speed_ratio={ratio}"),
+                    ])
+                    .output()
+                    .unwrap()
+            };
             let below = run(vf * (1.0 - 1e-3));
-            assert!(below.status.success(), "{theory} {what} below V_F: {}", String::from_utf8_lossy(&below.stderr));
+            assert!(
+                below.status.success(),
+                "{theory} {what} below V_F: {}",
+                String::from_utf8_lossy(&below.stderr)
+            );
             let above = run(vf * (1.0 + 1e-3));
             let err = String::from_utf8_lossy(&above.stderr);
-            assert_eq!(above.status.code(), Some(2), "{theory} {what} above V_F: {err}");
-            assert!(err.contains("scenarios/case1_x045.toml: [flight]") && err.contains(what) && err.contains("unstable (flutter") && above.stdout.is_empty(), "{err}");
+            assert_eq!(
+                above.status.code(),
+                Some(2),
+                "{theory} {what} above V_F: {err}"
+            );
+            assert!(
+                err.contains("scenarios/case1_x045.toml: [flight]")
+                    && err.contains(what)
+                    && err.contains("unstable (flutter")
+                    && above.stdout.is_empty(),
+                "{err}"
+            );
         }
     }
 }

@@ -11,12 +11,39 @@ use proptest::prelude::*;
 const GOOD: &str = include_str!("../scenarios/case1_x045.toml");
 
 const KEYS: &[&str] = &[
-    "aircraft.sweep_deg", "aircraft.mass_ratio", "aircraft.fuselage_gyration", "aircraft.wing_gyration", "aircraft.semichord",
-    "aircraft.semi_span", "aircraft.bending_frequency", "aircraft.mass_per_area", "aircraft.lift_slope", "aircraft.wing_position",
-    "aircraft.stabilizer_position", "aircraft.stabilizer_effectiveness", "flight.altitude", "flight.speed_ratio", "flight.speed",
-    "flight.density", "initial.pitch_deg", "initial.plunge", "simulation.duration", "simulation.output_rate", "simulation.method",
-    "simulation.rtol", "simulation.atol", "simulation.step", "detection.window", "aerodynamics.theory", "aerodynamics.wagner",
-    "aerodynamics.fit_terms", "aerodynamics.fit_k_max", "units", "name", "model.file", "nosuch.key",
+    "aircraft.sweep_deg",
+    "aircraft.mass_ratio",
+    "aircraft.fuselage_gyration",
+    "aircraft.wing_gyration",
+    "aircraft.semichord",
+    "aircraft.semi_span",
+    "aircraft.bending_frequency",
+    "aircraft.mass_per_area",
+    "aircraft.lift_slope",
+    "aircraft.wing_position",
+    "aircraft.stabilizer_position",
+    "aircraft.stabilizer_effectiveness",
+    "flight.altitude",
+    "flight.speed_ratio",
+    "flight.speed",
+    "flight.density",
+    "initial.pitch_deg",
+    "initial.plunge",
+    "simulation.duration",
+    "simulation.output_rate",
+    "simulation.method",
+    "simulation.rtol",
+    "simulation.atol",
+    "simulation.step",
+    "detection.window",
+    "aerodynamics.theory",
+    "aerodynamics.wagner",
+    "aerodynamics.fit_terms",
+    "aerodynamics.fit_k_max",
+    "units",
+    "name",
+    "model.file",
+    "nosuch.key",
 ];
 
 fn value() -> impl Strategy<Value = String> {
@@ -83,34 +110,57 @@ proptest! {
 fn valid_scenario() -> impl Strategy<Value = Vec<String>> {
     let log = |lo: f64, hi: f64| (lo.ln()..hi.ln()).prop_map(f64::exp);
     (
-        (-80.0f64..-5.0, log(1e-3, 10.0), 0.0f64..2.0, log(1e-2, 1.0), log(1.0, 100.0)),
-        (log(1.0, 500.0), log(0.1, 100.0), 0.5f64..10.0, -2.0f64..2.0, -2.0f64..2.0, 0.0f64..1.0),
+        (
+            -80.0f64..-5.0,
+            log(1e-3, 10.0),
+            0.0f64..2.0,
+            log(1e-2, 1.0),
+            log(1.0, 100.0),
+        ),
+        (
+            log(1.0, 500.0),
+            log(0.1, 100.0),
+            0.5f64..10.0,
+            -2.0f64..2.0,
+            -2.0f64..2.0,
+            0.0f64..1.0,
+        ),
         (log(0.02, 3.0), any::<bool>(), 0usize..4, -10.0f64..10.0),
     )
-        .prop_map(|((sweep, mu, rg, b, l), (wb, m, cla, x, d, eta), (ratio, unsteady, gust, pitch))| {
-            let mut set = vec![
-                format!("aircraft.sweep_deg={sweep:?}"),
-                format!("aircraft.mass_ratio={mu:?}"),
-                format!("aircraft.fuselage_gyration={rg:?}"),
-                format!("aircraft.semichord={b:?}"),
-                format!("aircraft.semi_span={l:?}"),
-                format!("aircraft.bending_frequency={wb:?}"),
-                format!("aircraft.mass_per_area={m:?}"),
-                format!("aircraft.lift_slope={cla:?}"),
-                format!("aircraft.wing_position={x:?}"),
-                format!("aircraft.stabilizer_position={d:?}"),
-                format!("aircraft.stabilizer_effectiveness={eta:?}"),
-                format!("flight.speed_ratio={ratio:?}"),
-                format!("initial.pitch_deg={pitch:?}"),
-                "simulation.duration=0.2".to_string(),
-            ];
-            if unsteady {
-                set.push("aerodynamics.theory=\"unsteady\"".into());
-            }
-            set.push(["", "gust.0.type=\"one_minus_cosine\"", "gust.0.type=\"sharp_edged\"", "gust.0.type=\"dryden\""][gust].to_string());
-            set.retain(|s| !s.is_empty());
-            set
-        })
+        .prop_map(
+            |((sweep, mu, rg, b, l), (wb, m, cla, x, d, eta), (ratio, unsteady, gust, pitch))| {
+                let mut set = vec![
+                    format!("aircraft.sweep_deg={sweep:?}"),
+                    format!("aircraft.mass_ratio={mu:?}"),
+                    format!("aircraft.fuselage_gyration={rg:?}"),
+                    format!("aircraft.semichord={b:?}"),
+                    format!("aircraft.semi_span={l:?}"),
+                    format!("aircraft.bending_frequency={wb:?}"),
+                    format!("aircraft.mass_per_area={m:?}"),
+                    format!("aircraft.lift_slope={cla:?}"),
+                    format!("aircraft.wing_position={x:?}"),
+                    format!("aircraft.stabilizer_position={d:?}"),
+                    format!("aircraft.stabilizer_effectiveness={eta:?}"),
+                    format!("flight.speed_ratio={ratio:?}"),
+                    format!("initial.pitch_deg={pitch:?}"),
+                    "simulation.duration=0.2".to_string(),
+                ];
+                if unsteady {
+                    set.push("aerodynamics.theory=\"unsteady\"".into());
+                }
+                set.push(
+                    [
+                        "",
+                        "gust.0.type=\"one_minus_cosine\"",
+                        "gust.0.type=\"sharp_edged\"",
+                        "gust.0.type=\"dryden\"",
+                    ][gust]
+                        .to_string(),
+                );
+                set.retain(|s| !s.is_empty());
+                set
+            },
+        )
 }
 
 fn gust_section(set: &[String]) -> String {

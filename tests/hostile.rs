@@ -20,7 +20,11 @@ fn run(cmd: &mut Command) -> (Option<i32>, String, String) {
 }
 
 fn run_within(cmd: &mut Command, deadline: Duration) -> (Option<i32>, String, String) {
-    let mut child = cmd.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let mut child = cmd
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
     let start = Instant::now();
     let mut out = child.stdout.take().unwrap();
     let mut err = child.stderr.take().unwrap();
@@ -45,18 +49,28 @@ fn run_within(cmd: &mut Command, deadline: Duration) -> (Option<i32>, String, St
         std::thread::sleep(Duration::from_millis(10));
     };
     let (o, e) = (t_out.join().unwrap(), t_err.join().unwrap());
-    (status.code(), String::from_utf8_lossy(&o).into_owned(), String::from_utf8_lossy(&e).into_owned())
+    (
+        status.code(),
+        String::from_utf8_lossy(&o).into_owned(),
+        String::from_utf8_lossy(&e).into_owned(),
+    )
 }
 
 fn expect(args: &[&str], code: i32, message: &str) {
     let (c, _, err) = run(flexfly().args(args));
     assert_eq!(c, Some(code), "{args:?}: {err}");
-    assert!(err.contains(message), "{args:?}: expected `{message}` in: {err}");
+    assert!(
+        err.contains(message),
+        "{args:?}: expected `{message}` in: {err}"
+    );
     assert!(!err.contains("panicked"), "{args:?}: {err}");
 }
 
 fn listing(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
     v.sort();
     v
 }
@@ -67,9 +81,22 @@ fn full_stdout_is_exit_1_with_a_message() {
         eprintln!("SKIPPED: no /dev/full");
         return;
     }
-    for args in [&["stability", S][..], &["modes", S, "--json"][..], &["simulate", S, "-q"][..], &["locus", S, "--steps", "20"][..]] {
-        let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
-        let out = flexfly().args(args).stdout(full).stderr(Stdio::piped()).output().unwrap();
+    for args in [
+        &["stability", S][..],
+        &["modes", S, "--json"][..],
+        &["simulate", S, "-q"][..],
+        &["locus", S, "--steps", "20"][..],
+    ] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let out = flexfly()
+            .args(args)
+            .stdout(full)
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
         assert!(err.contains("cannot write to stdout"), "{args:?}: {err}");
@@ -79,7 +106,14 @@ fn full_stdout_is_exit_1_with_a_message() {
 /// `flexfly locus ... | head -1`: the reader goes away; flexfly ends quietly with exit 0.
 #[test]
 fn closed_pipe_ends_quietly() {
-    let mut child = flexfly().args(["locus", S, "--from", "0.05", "--to", "1.5", "--steps", "20000"]).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let mut child = flexfly()
+        .args([
+            "locus", S, "--from", "0.05", "--to", "1.5", "--steps", "20000",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
     let mut first = [0u8; 64];
     let mut out = child.stdout.take().unwrap();
     out.read_exact(&mut first).unwrap();
@@ -89,47 +123,186 @@ fn closed_pipe_ends_quietly() {
         if let Some(s) = child.try_wait().unwrap() {
             break s;
         }
-        assert!(start.elapsed() < Duration::from_secs(10), "still running after the pipe closed");
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "still running after the pipe closed"
+        );
         std::thread::sleep(Duration::from_millis(10));
     };
     let mut err = String::new();
-    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
     assert_eq!(status.code(), Some(0), "{err}");
     assert!(err.is_empty(), "{err}");
 }
 
 #[test]
 fn huge_grids_are_refused_with_the_limit() {
-    expect(&["stability", S, "--steps", "18446744073709551615"], 2, "--from/--to/--steps: expected 0 < from < to <= 1000 and 1 <= steps <= 1000000, found 0.02 .. 3, 18446744073709551615");
-    expect(&["locus", S, "--steps", "1000000000"], 2, "1 <= steps <= 1000000");
+    expect(
+        &["stability", S, "--steps", "18446744073709551615"],
+        2,
+        "--from/--to/--steps: expected 0 < from < to <= 1000 and 1 <= steps <= 1000000, found 0.02 .. 3, 18446744073709551615",
+    );
+    expect(
+        &["locus", S, "--steps", "1000000000"],
+        2,
+        "1 <= steps <= 1000000",
+    );
     // Grids that need two intervals keep needing them.
-    expect(&["compare", S, "--steps", "1"], 2, "--steps: expected at least 2 grid intervals, found 1");
-    expect(&["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "2", "--speed-steps", "1"], 2, "--speed-steps: expected at least 2 grid intervals, found 1");
-    expect(&["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "4294967296", "--param2", "aircraft.stabilizer_position", "--from2", "0", "--to2", "1", "--steps2", "4294967296"], 2, "--steps/--steps2: expected at most 1000000 per axis and 10000000 points in all");
-    expect(&["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "5000", "--param2", "aircraft.stabilizer_position", "--from2", "0", "--to2", "1", "--steps2", "5000"], 2, "10000000 points in all, found 5000 x 5000");
+    expect(
+        &["compare", S, "--steps", "1"],
+        2,
+        "--steps: expected at least 2 grid intervals, found 1",
+    );
+    expect(
+        &[
+            "sweep",
+            S,
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.5",
+            "--steps",
+            "2",
+            "--speed-steps",
+            "1",
+        ],
+        2,
+        "--speed-steps: expected at least 2 grid intervals, found 1",
+    );
+    expect(
+        &[
+            "sweep",
+            S,
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.5",
+            "--steps",
+            "4294967296",
+            "--param2",
+            "aircraft.stabilizer_position",
+            "--from2",
+            "0",
+            "--to2",
+            "1",
+            "--steps2",
+            "4294967296",
+        ],
+        2,
+        "--steps/--steps2: expected at most 1000000 per axis and 10000000 points in all",
+    );
+    expect(
+        &[
+            "sweep",
+            S,
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.5",
+            "--steps",
+            "5000",
+            "--param2",
+            "aircraft.stabilizer_position",
+            "--from2",
+            "0",
+            "--to2",
+            "1",
+            "--steps2",
+            "5000",
+        ],
+        2,
+        "10000000 points in all, found 5000 x 5000",
+    );
 }
 
 #[test]
 fn huge_runs_are_refused_with_the_key() {
-    expect(&["simulate", S, "--set", "simulation.method=\"rk4\"", "--set", "simulation.step=1e-9", "--set", "simulation.duration=1"], 2, "`simulation.step`: expected at least 1/1000 of the output interval");
-    expect(&["simulate", S, "--set", "simulation.output_rate=1e9"], 2, "`simulation.output_rate`: expected at most 1e6 Hz, found 1000000000");
-    expect(&["simulate", S, "--set", "simulation.duration=1e7"], 2, "`simulation.duration`: expected at most 1e8 output samples in a run");
-    expect(&["simulate", S, "--set", "detection.window=1e12"], 2, "`detection.window`: expected at most the run's duration (4 s) and 1e6 samples, found 1000000000000");
+    expect(
+        &[
+            "simulate",
+            S,
+            "--set",
+            "simulation.method=\"rk4\"",
+            "--set",
+            "simulation.step=1e-9",
+            "--set",
+            "simulation.duration=1",
+        ],
+        2,
+        "`simulation.step`: expected at least 1/1000 of the output interval",
+    );
+    expect(
+        &["simulate", S, "--set", "simulation.output_rate=1e9"],
+        2,
+        "`simulation.output_rate`: expected at most 1e6 Hz, found 1000000000",
+    );
+    expect(
+        &["simulate", S, "--set", "simulation.duration=1e7"],
+        2,
+        "`simulation.duration`: expected at most 1e8 output samples in a run",
+    );
+    expect(
+        &["simulate", S, "--set", "detection.window=1e12"],
+        2,
+        "`detection.window`: expected at most the run's duration (4 s) and 1e6 samples, found 1000000000000",
+    );
 }
 
 #[test]
 fn extreme_and_non_finite_values_are_refused() {
     expect(&["locus", S, "--to", "1e300"], 2, "0 < from < to <= 1000");
-    expect(&["modes", S, "--speed-ratio", "1e300"], 2, "--speed-ratio: expected a number from");
-    expect(&["modes", S, "--speed", "1e300"], 2, "--speed: expected at most 1000 V_DC");
+    expect(
+        &["modes", S, "--speed-ratio", "1e300"],
+        2,
+        "--speed-ratio: expected a number from",
+    );
+    expect(
+        &["modes", S, "--speed", "1e300"],
+        2,
+        "--speed: expected at most 1000 V_DC",
+    );
     expect(&["stability", S, "--to", "inf"], 2, "0 < from < to <= 1000");
-    expect(&["validate", S, "--window", "inf"], 2, "--window: expected a number from 0.001 to 10000, found inf");
-    expect(&["validate", S, "--tolerance", "NaN"], 2, "--tolerance: expected a number");
-    expect(&["simulate", S, "--set", "flight.speed_ratio=1e6"], 2, "`flight.speed_ratio`: expected at most 1000, found 1000000");
+    expect(
+        &["validate", S, "--window", "inf"],
+        2,
+        "--window: expected a number from 0.001 to 10000, found inf",
+    );
+    expect(
+        &["validate", S, "--tolerance", "NaN"],
+        2,
+        "--tolerance: expected a number",
+    );
+    expect(
+        &["simulate", S, "--set", "flight.speed_ratio=1e6"],
+        2,
+        "`flight.speed_ratio`: expected at most 1000, found 1000000",
+    );
     let dir = tempfile::tempdir().unwrap();
     let rrd = dir.path().join("x.rrd");
     for cmd in ["simulate", "modes"] {
-        expect(&[cmd, S, "--exaggerate", "nan", "--save", rrd.to_str().unwrap()], 2, "--exaggerate: expected a number from 0 to 1000000, found NaN");
+        expect(
+            &[
+                cmd,
+                S,
+                "--exaggerate",
+                "nan",
+                "--save",
+                rrd.to_str().unwrap(),
+            ],
+            2,
+            "--exaggerate: expected a number from 0 to 1000000, found NaN",
+        );
     }
     assert!(listing(dir.path()).is_empty());
 }
@@ -140,20 +313,55 @@ fn failed_recording_leaves_no_partial_and_keeps_the_old_file() {
     let dir = tempfile::tempdir().unwrap();
     let rrd = dir.path().join("m.rrd");
     std::fs::write(&rrd, b"old recording").unwrap();
-    expect(&["modes", S, "--animate", "foo", "--save", rrd.to_str().unwrap()], 2, "--animate");
+    expect(
+        &[
+            "modes",
+            S,
+            "--animate",
+            "foo",
+            "--save",
+            rrd.to_str().unwrap(),
+        ],
+        2,
+        "--animate",
+    );
     assert_eq!(listing(dir.path()), vec!["m.rrd".to_string()]);
-    assert!(std::fs::read(&rrd).unwrap() == b"old recording", "the old recording was replaced");
+    assert!(
+        std::fs::read(&rrd).unwrap() == b"old recording",
+        "the old recording was replaced"
+    );
     let model_rrd = dir.path().join("g.rrd");
-    expect(&["modes", "scenarios/lag_section.toml", "--animate", "bending", "--save", model_rrd.to_str().unwrap()], 2, "--animate: expected the label of an oscillatory root (plunge, pitch), found `bending`");
+    expect(
+        &[
+            "modes",
+            "scenarios/lag_section.toml",
+            "--animate",
+            "bending",
+            "--save",
+            model_rrd.to_str().unwrap(),
+        ],
+        2,
+        "--animate: expected the label of an oscillatory root (plunge, pitch), found `bending`",
+    );
     assert_eq!(listing(dir.path()), vec!["m.rrd".to_string()]);
 }
 
 /// `--stdout` carries the recording only: the table goes to stderr.
 #[test]
 fn stdout_recording_has_no_text() {
-    let (c, out, err) = run(flexfly().args(["simulate", S, "-q", "--set", "simulation.duration=0.2", "--stdout"]));
+    let (c, out, err) = run(flexfly().args([
+        "simulate",
+        S,
+        "-q",
+        "--set",
+        "simulation.duration=0.2",
+        "--stdout",
+    ]));
     assert_eq!(c, Some(0), "{err}");
-    assert!(!out.contains("detection:"), "the table went into the recording");
+    assert!(
+        !out.contains("detection:"),
+        "the table went into the recording"
+    );
     assert!(err.contains("detection:"), "{err}");
 }
 
@@ -167,7 +375,14 @@ fn signal_mid_run_removes_temporaries_and_keeps_old_files() {
         std::fs::write(&csv, b"old csv").unwrap();
         std::fs::write(&rrd, b"old rrd").unwrap();
         let mut child = flexfly()
-            .args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", "simulation.duration=3600", "--csv"])
+            .args([
+                "simulate",
+                "scenarios/flight_080_decaying.toml",
+                "-q",
+                "--set",
+                "simulation.duration=3600",
+                "--csv",
+            ])
             .arg(&csv)
             .arg("--save")
             .arg(&rrd)
@@ -178,25 +393,54 @@ fn signal_mid_run_removes_temporaries_and_keeps_old_files() {
         // Wait until the temporaries exist and hold data.
         let start = Instant::now();
         while listing(dir.path()).len() < 4 {
-            assert!(start.elapsed() < Duration::from_secs(10), "no temporaries: {:?}", listing(dir.path()));
+            assert!(
+                start.elapsed() < Duration::from_secs(10),
+                "no temporaries: {:?}",
+                listing(dir.path())
+            );
             std::thread::sleep(Duration::from_millis(20));
         }
         std::thread::sleep(Duration::from_millis(300));
-        assert!(Command::new("kill").arg(sig).arg(child.id().to_string()).status().unwrap().success());
+        assert!(
+            Command::new("kill")
+                .arg(sig)
+                .arg(child.id().to_string())
+                .status()
+                .unwrap()
+                .success()
+        );
         let status = loop {
             if let Some(s) = child.try_wait().unwrap() {
                 break s;
             }
-            assert!(start.elapsed() < Duration::from_secs(20), "did not stop on {sig}");
+            assert!(
+                start.elapsed() < Duration::from_secs(20),
+                "did not stop on {sig}"
+            );
             std::thread::sleep(Duration::from_millis(20));
         };
         let mut err = String::new();
-        child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        child
+            .stderr
+            .take()
+            .unwrap()
+            .read_to_string(&mut err)
+            .unwrap();
         assert_eq!(status.code(), Some(code), "{sig}: {err}");
         assert!(err.contains("temporary outputs removed"), "{err}");
-        assert_eq!(listing(dir.path()), vec!["out.csv".to_string(), "out.rrd".to_string()], "{sig}");
-        assert!(std::fs::read(&csv).unwrap() == b"old csv", "{sig}: the old CSV was replaced");
-        assert!(std::fs::read(&rrd).unwrap() == b"old rrd", "{sig}: the old recording was replaced");
+        assert_eq!(
+            listing(dir.path()),
+            vec!["out.csv".to_string(), "out.rrd".to_string()],
+            "{sig}"
+        );
+        assert!(
+            std::fs::read(&csv).unwrap() == b"old csv",
+            "{sig}: the old CSV was replaced"
+        );
+        assert!(
+            std::fs::read(&rrd).unwrap() == b"old rrd",
+            "{sig}: the old recording was replaced"
+        );
     }
 }
 
@@ -210,17 +454,45 @@ fn targets_that_are_not_regular_files_are_refused() {
     std::fs::write(&target, b"keep").unwrap();
     let link = dir.path().join("link.csv");
     std::os::unix::fs::symlink(&target, &link).unwrap();
-    expect(&["simulate", S, "-q", "--csv", link.to_str().unwrap()], 2, "not a regular file (a symlink, directory or device); refusing to replace it");
-    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    expect(
+        &["simulate", S, "-q", "--csv", link.to_str().unwrap()],
+        2,
+        "not a regular file (a symlink, directory or device); refusing to replace it",
+    );
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
     assert_eq!(std::fs::read(&target).unwrap(), b"keep");
-    expect(&["simulate", S, "-q", "--save", "/dev/null"], 2, "/dev/null: not a regular file");
+    expect(
+        &["simulate", S, "-q", "--save", "/dev/null"],
+        2,
+        "/dev/null: not a regular file",
+    );
     let private = dir.path().join("private.csv");
     std::fs::write(&private, b"x").unwrap();
     std::fs::set_permissions(&private, std::fs::Permissions::from_mode(0o600)).unwrap();
-    let (c, _, err) = run(flexfly().args(["simulate", S, "-q", "--set", "simulation.duration=0.1", "--csv", private.to_str().unwrap()]));
+    let (c, _, err) = run(flexfly().args([
+        "simulate",
+        S,
+        "-q",
+        "--set",
+        "simulation.duration=0.1",
+        "--csv",
+        private.to_str().unwrap(),
+    ]));
     assert_eq!(c, Some(0), "{err}");
-    assert_eq!(std::fs::metadata(&private).unwrap().permissions().mode() & 0o777, 0o600);
-    assert!(std::fs::read_to_string(&private).unwrap().starts_with("t_s,"));
+    assert_eq!(
+        std::fs::metadata(&private).unwrap().permissions().mode() & 0o777,
+        0o600
+    );
+    assert!(
+        std::fs::read_to_string(&private)
+            .unwrap()
+            .starts_with("t_s,")
+    );
 }
 
 #[test]
@@ -229,25 +501,61 @@ fn oversized_and_directory_scenarios_are_refused_before_reading() {
     let big = dir.path().join("big.toml");
     let f = std::fs::File::create(&big).unwrap();
     f.set_len(17 << 20).unwrap();
-    expect(&["stability", big.to_str().unwrap()], 2, "bytes; a scenario file is at most 16 MB");
-    expect(&["stability", dir.path().to_str().unwrap()], 2, "a directory, not a scenario file");
+    expect(
+        &["stability", big.to_str().unwrap()],
+        2,
+        "bytes; a scenario file is at most 16 MB",
+    );
+    expect(
+        &["stability", dir.path().to_str().unwrap()],
+        2,
+        "a directory, not a scenario file",
+    );
 }
 
 /// `-` is stdout for CSV and JSON (no file named `-`); the text table then goes to stderr.
 #[test]
 fn dash_means_stdout() {
     let dir = tempfile::tempdir().unwrap();
-    let (c, out, err) = run(flexfly().current_dir(env!("CARGO_MANIFEST_DIR")).args(["simulate", S, "-q", "--set", "simulation.duration=0.01", "--csv", "-", "--channels", "pitch"]));
+    let (c, out, err) = run(flexfly().current_dir(env!("CARGO_MANIFEST_DIR")).args([
+        "simulate",
+        S,
+        "-q",
+        "--set",
+        "simulation.duration=0.01",
+        "--csv",
+        "-",
+        "--channels",
+        "pitch",
+    ]));
     assert_eq!(c, Some(0), "{err}");
     assert!(out.starts_with("t_s,pitch_deg\n0,0.02\n"), "{out}");
     assert_eq!(out.lines().count(), 12);
     assert!(err.contains("detection:"), "{err}");
-    let (c, out, err) = run(flexfly().args(["sweep", S, "--param", "aircraft.wing_position", "--from", "0.4", "--to", "0.45", "--steps", "2", "-q", "--out", "-"]));
+    let (c, out, err) = run(flexfly().args([
+        "sweep",
+        S,
+        "--param",
+        "aircraft.wing_position",
+        "--from",
+        "0.4",
+        "--to",
+        "0.45",
+        "--steps",
+        "2",
+        "-q",
+        "--out",
+        "-",
+    ]));
     assert_eq!(c, Some(0), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["points"].as_array().unwrap().len(), 2);
     assert!(!Path::new("-").exists() && listing(dir.path()).is_empty());
-    expect(&["simulate", S, "-q", "--csv", "-", "--stdout"], 2, "--stdout and --csv -: only one output can go to stdout");
+    expect(
+        &["simulate", S, "-q", "--csv", "-", "--stdout"],
+        2,
+        "--stdout and --csv -: only one output can go to stdout",
+    );
 }
 
 /// A viewer that accepts the connection and never answers: every Rerun command gives up after
@@ -267,24 +575,58 @@ fn silent_viewer_is_a_bounded_failure() {
     let csv = dir.path().join("run.csv");
     std::fs::write(&csv, b"old").unwrap();
     let cases: Vec<Vec<String>> = vec![
-        vec!["simulate".into(), S.into(), "-q".into(), "--csv".into(), csv.display().to_string(), "--connect".into(), url.clone()],
-        vec!["locus".into(), S.into(), "--steps".into(), "20".into(), "--connect".into(), url.clone()],
+        vec![
+            "simulate".into(),
+            S.into(),
+            "-q".into(),
+            "--csv".into(),
+            csv.display().to_string(),
+            "--connect".into(),
+            url.clone(),
+        ],
+        vec![
+            "locus".into(),
+            S.into(),
+            "--steps".into(),
+            "20".into(),
+            "--connect".into(),
+            url.clone(),
+        ],
     ];
     for args in cases {
         let start = Instant::now();
         let (c, _, err) = run_within(flexfly().args(&args), Duration::from_secs(30));
         assert_eq!(c, Some(1), "{args:?}: {err}");
-        assert!(err.contains(&format!("no viewer accepted data at {url}")), "{err}");
-        assert!(start.elapsed() < Duration::from_secs(25), "{args:?} took {:?}", start.elapsed());
+        assert!(
+            err.contains(&format!("no viewer accepted data at {url}")),
+            "{err}"
+        );
+        assert!(
+            start.elapsed() < Duration::from_secs(25),
+            "{args:?} took {:?}",
+            start.elapsed()
+        );
     }
-    assert!(std::fs::read(&csv).unwrap() == b"old", "the old CSV was replaced");
+    assert!(
+        std::fs::read(&csv).unwrap() == b"old",
+        "the old CSV was replaced"
+    );
     assert_eq!(listing(dir.path()), vec!["run.csv".to_string()]);
 }
 
 /// A run past t = 32772 s (it used to stop there with "step size underflow") completes.
 #[test]
 fn long_run_completes() {
-    let (c, out, err) = run_within(flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", "simulation.duration=40000"]), Duration::from_secs(120));
+    let (c, out, err) = run_within(
+        flexfly().args([
+            "simulate",
+            "scenarios/flight_080_decaying.toml",
+            "-q",
+            "--set",
+            "simulation.duration=40000",
+        ]),
+        Duration::from_secs(120),
+    );
     assert_eq!(c, Some(0), "{err}");
     assert!(out.contains("to t = 40000.000 s"), "{out}");
 }
@@ -298,14 +640,40 @@ fn outputs_are_identical_with_one_and_two_threads() {
         let dir = tempfile::tempdir().unwrap();
         let csv = dir.path().join("d.csv");
         let mut outs = Vec::new();
-        let o = flexfly().env("RAYON_NUM_THREADS", threads).args(["simulate", "scenarios/dryden.toml", "-q", "--json", "--csv"]).arg(&csv).output().unwrap();
+        let o = flexfly()
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["simulate", "scenarios/dryden.toml", "-q", "--json", "--csv"])
+            .arg(&csv)
+            .output()
+            .unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         outs.push(o.stdout);
         outs.push(std::fs::read(&csv).unwrap());
-        let o = flexfly().env("RAYON_NUM_THREADS", threads).args(["sweep", S, "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.5", "--steps", "9", "--json", "-q"]).output().unwrap();
+        let o = flexfly()
+            .env("RAYON_NUM_THREADS", threads)
+            .args([
+                "sweep",
+                S,
+                "--param",
+                "aircraft.wing_position",
+                "--from",
+                "0.3",
+                "--to",
+                "0.5",
+                "--steps",
+                "9",
+                "--json",
+                "-q",
+            ])
+            .output()
+            .unwrap();
         assert!(o.status.success());
         outs.push(o.stdout);
-        let o = flexfly().env("RAYON_NUM_THREADS", threads).args(["locus", S, "--steps", "3000", "--json"]).output().unwrap();
+        let o = flexfly()
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["locus", S, "--steps", "3000", "--json"])
+            .output()
+            .unwrap();
         assert!(o.status.success());
         outs.push(o.stdout);
         seen.push(outs);
@@ -323,17 +691,26 @@ fn outputs_are_identical_with_one_and_two_threads() {
 fn corpus_cases_fail_cleanly() {
     let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/hostile");
     let table = std::fs::read_to_string(corpus.join("cases.tsv")).unwrap();
-    let rows: Vec<Vec<String>> = table.lines().filter(|l| !l.starts_with('#') && !l.is_empty()).map(|l| l.split('\t').map(String::from).collect()).collect();
+    let rows: Vec<Vec<String>> = table
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.is_empty())
+        .map(|l| l.split('\t').map(String::from).collect())
+        .collect();
     assert!(rows.len() >= 80, "the corpus has {} cases", rows.len());
     let files_before = listing(&corpus);
     let mut failures = Vec::new();
     for row in &rows {
-        let [name, args, code, needles] = &row[..] else { panic!("bad row {row:?}") };
+        let [name, args, code, needles] = &row[..] else {
+            panic!("bad row {row:?}")
+        };
         let scratch = tempfile::tempdir().unwrap();
         let d = scratch.path().to_str().unwrap().to_string();
         std::fs::write(scratch.path().join("old.csv"), "t_s,pitch_rad\n0,1\n").unwrap();
         std::fs::write(scratch.path().join("old.json"), "{\"old\": true}\n").unwrap();
-        let argv: Vec<String> = args.split(' ').map(|a| a.replace("{f}", name).replace("{d}", &d)).collect();
+        let argv: Vec<String> = args
+            .split(' ')
+            .map(|a| a.replace("{f}", name).replace("{d}", &d))
+            .collect();
         let (c, _, err) = run(flexfly().current_dir(&corpus).args(&argv));
         let code: i32 = code.parse().unwrap();
         let mut why = Vec::new();
@@ -349,7 +726,11 @@ fn corpus_cases_fail_cleanly() {
                 why.push(format!("message lacks `{n}`"));
             }
         }
-        let names_a_file = needles.split(" && ").any(|n| [".toml", ".csv", ".npz", ".json"].iter().any(|e| n.ends_with(e)));
+        let names_a_file = needles.split(" && ").any(|n| {
+            [".toml", ".csv", ".npz", ".json"]
+                .iter()
+                .any(|e| n.ends_with(e))
+        });
         if code == 2 && args.contains("{f}") && !names_a_file && !err.contains(name.as_str()) {
             why.push(format!("message does not name `{name}`"));
         }
@@ -357,17 +738,36 @@ fn corpus_cases_fail_cleanly() {
             why.push(format!("message of {} bytes", err.len()));
         }
         if listing(scratch.path()) != ["old.csv", "old.json"] {
-            why.push(format!("scratch directory now {:?}", listing(scratch.path())));
+            why.push(format!(
+                "scratch directory now {:?}",
+                listing(scratch.path())
+            ));
         }
-        if std::fs::read_to_string(scratch.path().join("old.csv")).unwrap() != "t_s,pitch_rad\n0,1\n" {
+        if std::fs::read_to_string(scratch.path().join("old.csv")).unwrap()
+            != "t_s,pitch_rad\n0,1\n"
+        {
             why.push("old.csv changed".into());
         }
         if !why.is_empty() {
-            failures.push(format!("{name} ({args}): {}\n    stderr: {}", why.join("; "), err.chars().take(300).collect::<String>().trim_end()));
+            failures.push(format!(
+                "{name} ({args}): {}\n    stderr: {}",
+                why.join("; "),
+                err.chars().take(300).collect::<String>().trim_end()
+            ));
         }
     }
-    assert_eq!(listing(&corpus), files_before, "files left in the corpus directory");
-    assert!(failures.is_empty(), "{} of {} corpus cases failed:\n{}", failures.len(), rows.len(), failures.join("\n"));
+    assert_eq!(
+        listing(&corpus),
+        files_before,
+        "files left in the corpus directory"
+    );
+    assert!(
+        failures.is_empty(),
+        "{} of {} corpus cases failed:\n{}",
+        failures.len(),
+        rows.len(),
+        failures.join("\n")
+    );
 }
 
 /// A full disk during `--save`, `--csv` and `--plot` onto existing files: a small tmpfs (when
@@ -381,7 +781,12 @@ fn full_disk_keeps_old_outputs() {
     let dir = tempfile::tempdir().unwrap();
     let mnt = dir.path().join("small");
     std::fs::create_dir(&mnt).unwrap();
-    let mounted = Command::new("mount").args(["-t", "tmpfs", "-o", "size=8m", "tmpfs"]).arg(&mnt).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
+    let mounted = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=8m", "tmpfs"])
+        .arg(&mnt)
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
     if !mounted {
         eprintln!("SKIPPED: cannot mount a tmpfs here (needs root)");
         return;
@@ -398,13 +803,29 @@ fn full_disk_keeps_old_outputs() {
         let target = mnt.join(name);
         std::fs::write(&target, &old).unwrap();
         fill_leaving(&mnt, 32 << 10);
-        let (c, _, err) = run(flexfly().args(["simulate", "scenarios/flight_080_decaying.toml", "-q", "--set", "simulation.duration=60", flag]).arg(&target));
+        let (c, _, err) = run(flexfly()
+            .args([
+                "simulate",
+                "scenarios/flight_080_decaying.toml",
+                "-q",
+                "--set",
+                "simulation.duration=60",
+                flag,
+            ])
+            .arg(&target));
         assert_eq!(c, Some(1), "{flag}: {err}");
         assert!(!err.contains("panicked"), "{flag}: {err}");
         let full = err.to_lowercase().contains("no space") || err.contains("disk full");
         assert!(err.contains(name) && full, "{flag}: {err}");
-        assert_eq!(listing(&mnt), vec!["filler".to_string(), name.to_string()], "{flag}: temporaries left");
-        assert!(std::fs::read(&target).unwrap() == old, "{flag}: the old file was changed");
+        assert_eq!(
+            listing(&mnt),
+            vec!["filler".to_string(), name.to_string()],
+            "{flag}: temporaries left"
+        );
+        assert!(
+            std::fs::read(&target).unwrap() == old,
+            "{flag}: the old file was changed"
+        );
         std::fs::remove_file(&target).unwrap();
         std::fs::remove_file(mnt.join("filler")).unwrap();
     }
@@ -423,7 +844,12 @@ fn fill_leaving(dir: &Path, pad_bytes: usize) {
             break e;
         }
     };
-    assert_eq!(refused.raw_os_error(), Some(28), "filling {}: {refused}", dir.display());
+    assert_eq!(
+        refused.raw_os_error(),
+        Some(28),
+        "filling {}: {refused}",
+        dir.display()
+    );
     drop(f);
     std::fs::remove_file(&pad).unwrap();
 }

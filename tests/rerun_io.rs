@@ -15,7 +15,10 @@ fn flexfly() -> Command {
 }
 
 /// entity -> (t_s -> first scalar) for every scalar series on `sim_time`; plus all entity paths.
-fn decode(path: &Path, tolerate_truncation: bool) -> (BTreeMap<String, BTreeMap<i64, f64>>, Vec<String>) {
+fn decode(
+    path: &Path,
+    tolerate_truncation: bool,
+) -> (BTreeMap<String, BTreeMap<i64, f64>>, Vec<String>) {
     let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
     let mut series: BTreeMap<String, BTreeMap<i64, f64>> = BTreeMap::new();
     let mut entities = Vec::new();
@@ -28,14 +31,23 @@ fn decode(path: &Path, tolerate_truncation: bool) -> (BTreeMap<String, BTreeMap<
             }
             Err(e) => panic!("{}: {e}", path.display()),
         };
-        let LogMsg::ArrowMsg(store, arrow) = msg else { continue };
+        let LogMsg::ArrowMsg(store, arrow) = msg else {
+            continue;
+        };
         if store.kind() != rerun::StoreKind::Recording {
             continue;
         }
         let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
         let ent = chunk.entity_path().to_string();
         entities.push(ent.clone());
-        let Some(times) = chunk.timelines().iter().find(|(n, _)| n.as_str() == "sim_time").map(|(_, c)| c.times_raw().to_vec()) else { continue };
+        let Some(times) = chunk
+            .timelines()
+            .iter()
+            .find(|(n, _)| n.as_str() == "sim_time")
+            .map(|(_, c)| c.times_raw().to_vec())
+        else {
+            continue;
+        };
         for id in chunk.components_identifiers().collect::<Vec<_>>() {
             if !id.as_str().contains("scalars") {
                 continue;
@@ -56,7 +68,15 @@ fn decode(path: &Path, tolerate_truncation: bool) -> (BTreeMap<String, BTreeMap<
 fn csv_columns(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut r = csv::Reader::from_path(path).unwrap();
     let header: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
-    let rows = r.records().map(|rec| rec.unwrap().iter().map(|x| x.parse::<f64>().unwrap()).collect()).collect();
+    let rows = r
+        .records()
+        .map(|rec| {
+            rec.unwrap()
+                .iter()
+                .map(|x| x.parse::<f64>().unwrap())
+                .collect()
+        })
+        .collect();
     (header, rows)
 }
 
@@ -70,7 +90,11 @@ fn run_saved(dir: &Path, extra: &[&str]) -> (PathBuf, PathBuf) {
         .args(extra)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     (csv, rrd)
 }
 
@@ -78,13 +102,25 @@ fn assert_series_match_csv(series: &BTreeMap<String, BTreeMap<i64, f64>>, csv: &
     let (header, rows) = csv_columns(csv);
     for (col, name) in header.iter().enumerate().skip(1) {
         let entity = format!("/signals/{}", flexfly::simulate::CHANNELS[col - 1].name());
-        assert!(name.starts_with(&entity["/signals/".len()..]), "{name} vs {entity}");
-        let s = series.get(&entity).unwrap_or_else(|| panic!("{entity} missing; have {:?}", series.keys()));
+        assert!(
+            name.starts_with(&entity["/signals/".len()..]),
+            "{name} vs {entity}"
+        );
+        let s = series
+            .get(&entity)
+            .unwrap_or_else(|| panic!("{entity} missing; have {:?}", series.keys()));
         assert_eq!(s.len(), rows.len(), "{entity}: samples");
         for row in &rows {
             let t_ns = (row[0] * 1e9).round() as i64;
-            let got = s.get(&t_ns).unwrap_or_else(|| panic!("{entity}: no sample at t = {}", row[0]));
-            assert_eq!(got.to_bits(), row[col].to_bits(), "{entity} at t = {}", row[0]);
+            let got = s
+                .get(&t_ns)
+                .unwrap_or_else(|| panic!("{entity}: no sample at t = {}", row[0]));
+            assert_eq!(
+                got.to_bits(),
+                row[col].to_bits(),
+                "{entity} at t = {}",
+                row[0]
+            );
         }
     }
 }
@@ -96,10 +132,16 @@ fn saved_rrd_series_equal_csv_and_aircraft_is_recorded() {
     let (series, entities) = decode(&rrd, false);
     assert_series_match_csv(&series, &csv);
     for e in ["/aircraft", "/aircraft/airframe", "/events", "/scenario"] {
-        assert!(entities.iter().any(|x| x == e), "{e} missing in {entities:?}");
+        assert!(
+            entities.iter().any(|x| x == e),
+            "{e} missing in {entities:?}"
+        );
     }
     // No partial file left beside the recording.
-    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names.len(), 2, "{names:?}");
 }
 
@@ -109,7 +151,10 @@ fn rrd_is_complete_after_amplitude_limit_stop() {
     let (csv, rrd) = run_saved(dir.path(), &["--set", "flight.speed_ratio=1.5"]);
     let (series, _) = decode(&rrd, false);
     assert_series_match_csv(&series, &csv);
-    assert!(csv_columns(&csv).1.len() < 200, "the amplitude limit ended the run early");
+    assert!(
+        csv_columns(&csv).1.len() < 200,
+        "the amplitude limit ended the run early"
+    );
 }
 
 #[test]
@@ -118,14 +163,28 @@ fn unreachable_viewer_fails_fast_and_writes_nothing() {
     let csv = dir.path().join("never.csv");
     let start = Instant::now();
     let out = flexfly()
-        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--connect", "rerun+http://127.0.0.1:9/proxy", "--csv"])
+        .args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "--quiet",
+            "--connect",
+            "rerun+http://127.0.0.1:9/proxy",
+            "--csv",
+        ])
         .arg(&csv)
         .output()
         .unwrap();
-    assert!(start.elapsed() < Duration::from_secs(30), "took {:?}", start.elapsed());
+    assert!(
+        start.elapsed() < Duration::from_secs(30),
+        "took {:?}",
+        start.elapsed()
+    );
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("no viewer accepted data at rerun+http://127.0.0.1:9/proxy"), "{err}");
+    assert!(
+        err.contains("no viewer accepted data at rerun+http://127.0.0.1:9/proxy"),
+        "{err}"
+    );
     assert!(!csv.exists());
 }
 
@@ -133,7 +192,12 @@ fn rerun_cli() -> Option<PathBuf> {
     if let Ok(p) = std::env::var("FLEXFLY_RERUN_CLI") {
         return Some(PathBuf::from(p));
     }
-    let ok = Command::new("rerun").arg("--version").stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
+    let ok = Command::new("rerun")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
     ok.then(|| PathBuf::from("rerun"))
 }
 
@@ -163,7 +227,14 @@ fn streams_to_headless_receiver_on_loopback() {
     }
     let csv = dir.path().join("sent.csv");
     let out = flexfly()
-        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--connect", &format!("rerun+http://127.0.0.1:{port}/proxy"), "--csv"])
+        .args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "--quiet",
+            "--connect",
+            &format!("rerun+http://127.0.0.1:{port}/proxy"),
+            "--csv",
+        ])
         .arg(&csv)
         .output()
         .unwrap();
@@ -171,8 +242,15 @@ fn streams_to_headless_receiver_on_loopback() {
     let _ = server.kill();
     let _ = server.wait();
     // The pip `rerun` is a wrapper: killing it leaves the real receiver running.
-    let _ = Command::new("pkill").arg("-f").arg(received.to_str().unwrap()).status();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let _ = Command::new("pkill")
+        .arg("-f")
+        .arg(received.to_str().unwrap())
+        .status();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     // The receiver's file has no footer (it was killed): decode what arrived.
     let (series, entities) = decode(&received, true);
     assert_series_match_csv(&series, &csv);
@@ -185,11 +263,31 @@ fn streams_to_headless_receiver_on_loopback() {
 fn stdout_recording_equals_saved_recording() {
     let dir = tempfile::tempdir().unwrap();
     let (piped, saved) = (dir.path().join("piped.rrd"), dir.path().join("saved.rrd"));
-    let args = ["simulate", "scenarios/case1_x045.toml", "-q", "--set", "simulation.duration=0.5"];
-    let out = flexfly().args(args).arg("--stdout").stderr(Stdio::inherit()).output().unwrap();
+    let args = [
+        "simulate",
+        "scenarios/case1_x045.toml",
+        "-q",
+        "--set",
+        "simulation.duration=0.5",
+    ];
+    let out = flexfly()
+        .args(args)
+        .arg("--stdout")
+        .stderr(Stdio::inherit())
+        .output()
+        .unwrap();
     assert!(out.status.success());
     std::fs::write(&piped, &out.stdout).unwrap();
-    assert!(flexfly().args(args).arg("--save").arg(&saved).output().unwrap().status.success());
+    assert!(
+        flexfly()
+            .args(args)
+            .arg("--save")
+            .arg(&saved)
+            .output()
+            .unwrap()
+            .status
+            .success()
+    );
     let (a, ents) = decode(&piped, false);
     let (b, _) = decode(&saved, false);
     assert_eq!(a["/signals/pitch"].len(), 501);
@@ -202,18 +300,71 @@ fn stdout_recording_equals_saved_recording() {
 fn locus_modes_and_validate_recordings_have_their_entities() {
     let dir = tempfile::tempdir().unwrap();
     let runs: [(&str, Vec<&str>, &[&str]); 4] = [
-        ("identify.rrd", vec!["identify", "tests/data/two_mode.csv", "--time", "time"], &["/identify/diagram/stable", "/identify/diagram/unstable", "/identify/diagram/modes", "/identify/table"]),
-        ("locus.rrd", vec!["locus", "scenarios/case1_x045.toml", "--from", "0.5", "--to", "1.0", "--steps", "20"], &["/locus/paths", "/locus/roots", "/locus/uncoupled"]),
-        ("modes.rrd", vec!["modes", "scenarios/case1_x045.toml", "--speed-ratio", "0.867", "--animate", "pitch"], &["/modes", "/aircraft"]),
-        ("validate.rrd", vec!["validate", "scenarios/case1_x045.toml"], &["/validation/roots/eigen", "/validation/roots/identified", "/validation/table"]),
+        (
+            "identify.rrd",
+            vec!["identify", "tests/data/two_mode.csv", "--time", "time"],
+            &[
+                "/identify/diagram/stable",
+                "/identify/diagram/unstable",
+                "/identify/diagram/modes",
+                "/identify/table",
+            ],
+        ),
+        (
+            "locus.rrd",
+            vec![
+                "locus",
+                "scenarios/case1_x045.toml",
+                "--from",
+                "0.5",
+                "--to",
+                "1.0",
+                "--steps",
+                "20",
+            ],
+            &["/locus/paths", "/locus/roots", "/locus/uncoupled"],
+        ),
+        (
+            "modes.rrd",
+            vec![
+                "modes",
+                "scenarios/case1_x045.toml",
+                "--speed-ratio",
+                "0.867",
+                "--animate",
+                "pitch",
+            ],
+            &["/modes", "/aircraft"],
+        ),
+        (
+            "validate.rrd",
+            vec!["validate", "scenarios/case1_x045.toml"],
+            &[
+                "/validation/roots/eigen",
+                "/validation/roots/identified",
+                "/validation/table",
+            ],
+        ),
     ];
     for (file, args, expected) in runs {
         let path = dir.path().join(file);
-        let out = flexfly().args(&args).arg("--save").arg(&path).output().unwrap();
-        assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        let out = flexfly()
+            .args(&args)
+            .arg("--save")
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let (_, ents) = decode(&path, false);
         for e in expected {
-            assert!(ents.iter().any(|x| x.starts_with(e)), "{file}: {e} missing from {ents:?}");
+            assert!(
+                ents.iter().any(|x| x.starts_with(e)),
+                "{file}: {e} missing from {ents:?}"
+            );
         }
     }
 }
@@ -245,12 +396,22 @@ fn spawn_starts_a_loopback_viewer_that_receives_everything() {
     .unwrap();
     std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
     let (received, csv) = (dir.path().join("spawned.rrd"), dir.path().join("sent.csv"));
-    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
     // The spawned viewer outlives flexfly and inherits its stdout/stderr: files, not pipes,
     // or waiting for flexfly's output would wait for the viewer too.
     let log = dir.path().join("flexfly.log");
     let status = flexfly()
-        .args(["simulate", "scenarios/case1_x045.toml", "--quiet", "--spawn", "--csv"])
+        .args([
+            "simulate",
+            "scenarios/case1_x045.toml",
+            "--quiet",
+            "--spawn",
+            "--csv",
+        ])
         .arg(&csv)
         .env("PATH", path)
         .env("FLEXFLY_REAL_RERUN", &cli)
@@ -262,8 +423,15 @@ fn spawn_starts_a_loopback_viewer_that_receives_everything() {
         .unwrap();
     std::thread::sleep(Duration::from_secs(2));
     // The pip `rerun` is a wrapper around the real binary: stop every process saving there.
-    let _ = Command::new("pkill").arg("-f").arg(received.to_str().unwrap()).status();
-    assert!(status.success(), "{}", std::fs::read_to_string(&log).unwrap_or_default());
+    let _ = Command::new("pkill")
+        .arg("-f")
+        .arg(received.to_str().unwrap())
+        .status();
+    assert!(
+        status.success(),
+        "{}",
+        std::fs::read_to_string(&log).unwrap_or_default()
+    );
     let args = std::fs::read_to_string(dir.path().join("spawned.rrd.args")).unwrap();
     assert!(args.contains("--bind 127.0.0.1"), "{args}");
     let (series, entities) = decode(&received, true);
@@ -279,8 +447,27 @@ fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
     let dir = tempfile::tempdir().unwrap();
     let (csv, rrd) = (dir.path().join("lag.csv"), dir.path().join("lag.rrd"));
     let scenario = "scenarios/lag_section.toml";
-    let out = flexfly().args(["simulate", scenario, "--quiet", "--exaggerate", "1", "--set", "simulation.duration=1.0", "--csv"]).arg(&csv).arg("--save").arg(&rrd).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "simulate",
+            scenario,
+            "--quiet",
+            "--exaggerate",
+            "1",
+            "--set",
+            "simulation.duration=1.0",
+            "--csv",
+        ])
+        .arg(&csv)
+        .arg("--save")
+        .arg(&rrd)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let sc = flexfly::scenario::load(Path::new(scenario), &[]).unwrap();
     let p = flexfly::sim::general::prepare(&sc).unwrap();
     let (series, entities) = decode(&rrd, false);
@@ -289,22 +476,34 @@ fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
     for (k, ch) in p.channels.iter().enumerate() {
         assert_eq!(header[k + 1], ch.column);
         let entity = format!("/signals/{}", ch.name);
-        let s = series.get(&entity).unwrap_or_else(|| panic!("{entity} missing; have {:?}", series.keys()));
+        let s = series
+            .get(&entity)
+            .unwrap_or_else(|| panic!("{entity} missing; have {:?}", series.keys()));
         assert_eq!(s.len(), rows.len(), "{entity}: samples");
         for row in &rows {
             let got = s[&((row[0] * 1e9).round() as i64)];
-            assert_eq!(got.to_bits(), row[k + 1].to_bits(), "{entity} at t = {}", row[0]);
+            assert_eq!(
+                got.to_bits(),
+                row[k + 1].to_bits(),
+                "{entity} at t = {}",
+                row[0]
+            );
         }
     }
     for e in ["/geometry", "/geometry/lines", "/events", "/scenario"] {
-        assert!(entities.iter().any(|x| x == e), "{e} missing in {entities:?}");
+        assert!(
+            entities.iter().any(|x| x == e),
+            "{e} missing in {entities:?}"
+        );
     }
     // The drawn chord: strips [[LE, EA], [EA, TE]]; the TE point's z is -(trailing_edge output)
     // (deflection down, z up), exaggeration 1.
     let file = std::io::BufReader::new(std::fs::File::open(&rrd).unwrap());
     let mut frames: BTreeMap<i64, f32> = BTreeMap::new();
     for msg in DecoderApp::decode_lazy(file) {
-        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else { continue };
+        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else {
+            continue;
+        };
         if store.kind() != rerun::StoreKind::Recording {
             continue;
         }
@@ -312,18 +511,42 @@ fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
         if chunk.entity_path().to_string() != "/geometry/lines" {
             continue;
         }
-        let Some(times) = chunk.timelines().iter().find(|(n, _)| n.as_str() == "sim_time").map(|(_, c)| c.times_raw().to_vec()) else { continue };
-        let id = chunk.components_identifiers().find(|c| c.as_str().contains("strips")).expect("strips component");
-        for (t, strips) in times.iter().zip(chunk.iter_component::<rerun::components::LineStrip3D>(id)) {
+        let Some(times) = chunk
+            .timelines()
+            .iter()
+            .find(|(n, _)| n.as_str() == "sim_time")
+            .map(|(_, c)| c.times_raw().to_vec())
+        else {
+            continue;
+        };
+        let id = chunk
+            .components_identifiers()
+            .find(|c| c.as_str().contains("strips"))
+            .expect("strips component");
+        for (t, strips) in times
+            .iter()
+            .zip(chunk.iter_component::<rerun::components::LineStrip3D>(id))
+        {
             let te = strips.as_slice()[1].0[1];
             frames.insert(*t, te.z());
         }
     }
-    assert!((49..=51).contains(&frames.len()), "{} frames for 1 s at 50 fps", frames.len());
+    assert!(
+        (49..=51).contains(&frames.len()),
+        "{} frames for 1 s at 50 fps",
+        frames.len()
+    );
     let te_col = header.iter().position(|h| h == "trailing_edge_m").unwrap();
     for (t, z) in &frames {
-        let row = rows.iter().find(|r| ((r[0] * 1e9).round() as i64) == *t).unwrap();
-        assert!((f64::from(*z) + row[te_col]).abs() < 1e-6, "t = {t} ns: drawn z {z}, output {}", row[te_col]);
+        let row = rows
+            .iter()
+            .find(|r| ((r[0] * 1e9).round() as i64) == *t)
+            .unwrap();
+        assert!(
+            (f64::from(*z) + row[te_col]).abs() < 1e-6,
+            "t = {t} ns: drawn z {z}, output {}",
+            row[te_col]
+        );
     }
 }
 
@@ -333,29 +556,74 @@ fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
 fn model_file_locus_and_modes_recordings() {
     let dir = tempfile::tempdir().unwrap();
     let (locus, modes) = (dir.path().join("locus.rrd"), dir.path().join("modes.rrd"));
-    let out = flexfly().args(["locus", "scenarios/lag_section.toml", "--from", "0.2", "--to", "1.6", "--steps", "70", "--csv"]).arg(dir.path().join("l.csv")).arg("--save").arg(&locus).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let out = flexfly().args(["modes", "scenarios/lag_section.toml", "--animate", "pitch", "--save"]).arg(&modes).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = flexfly()
+        .args([
+            "locus",
+            "scenarios/lag_section.toml",
+            "--from",
+            "0.2",
+            "--to",
+            "1.6",
+            "--steps",
+            "70",
+            "--csv",
+        ])
+        .arg(dir.path().join("l.csv"))
+        .arg("--save")
+        .arg(&locus)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = flexfly()
+        .args([
+            "modes",
+            "scenarios/lag_section.toml",
+            "--animate",
+            "pitch",
+            "--save",
+        ])
+        .arg(&modes)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let file = std::io::BufReader::new(std::fs::File::open(&locus).unwrap());
     let mut ticks = std::collections::BTreeSet::new();
     for msg in DecoderApp::decode_lazy(file) {
-        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else { continue };
+        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else {
+            continue;
+        };
         if store.kind() != rerun::StoreKind::Recording {
             continue;
         }
         let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
         if chunk.entity_path().to_string() == "/locus/roots"
-            && let Some((_, c)) = chunk.timelines().iter().find(|(n, _)| n.as_str() == "airspeed")
+            && let Some((_, c)) = chunk
+                .timelines()
+                .iter()
+                .find(|(n, _)| n.as_str() == "airspeed")
         {
             ticks.extend(c.times_raw().iter().copied());
         }
     }
     // V / V_ref x 10^4 from 0.2 to 1.6 in 70 steps.
     assert_eq!(ticks.len(), 71);
-    assert_eq!((*ticks.first().unwrap(), *ticks.last().unwrap()), (2000, 16000));
+    assert_eq!(
+        (*ticks.first().unwrap(), *ticks.last().unwrap()),
+        (2000, 16000)
+    );
     let (_, entities) = decode(&modes, false);
     for e in ["/geometry", "/geometry/lines", "/modes"] {
-        assert!(entities.iter().any(|x| x == e), "{e} missing in {entities:?}");
+        assert!(
+            entities.iter().any(|x| x == e),
+            "{e} missing in {entities:?}"
+        );
     }
 }

@@ -21,21 +21,52 @@ fn agree(name: &str, hurwitz: &GStability, eigen: &GStability) {
     // frequency, direction and label; Hurwitz may also see a second mode crossing while another is
     // already unstable, which the margin cannot.
     for e in &eigen.flutter {
-        let h = hurwitz.flutter.iter().min_by(|a, b| rel(a.speed, e.speed).total_cmp(&rel(b.speed, e.speed))).unwrap_or_else(|| panic!("{name}: no Hurwitz crossing; eigen {e:?}"));
-        assert!(rel(h.speed, e.speed) < 1e-9, "{name}: flutter {} vs eigen {}", h.speed, e.speed);
-        assert!(rel(h.frequency, e.frequency) < 1e-7, "{name}: omega {} vs {}", h.frequency, e.frequency);
+        let h = hurwitz
+            .flutter
+            .iter()
+            .min_by(|a, b| rel(a.speed, e.speed).total_cmp(&rel(b.speed, e.speed)))
+            .unwrap_or_else(|| panic!("{name}: no Hurwitz crossing; eigen {e:?}"));
+        assert!(
+            rel(h.speed, e.speed) < 1e-9,
+            "{name}: flutter {} vs eigen {}",
+            h.speed,
+            e.speed
+        );
+        assert!(
+            rel(h.frequency, e.frequency) < 1e-7,
+            "{name}: omega {} vs {}",
+            h.frequency,
+            e.frequency
+        );
         assert_eq!(h.onset, e.onset, "{name}: onset at {}", e.speed);
         assert_eq!(h.mode, e.mode, "{name}: mode at {}", e.speed);
     }
-    assert_eq!(hurwitz.divergence.len(), eigen.divergence.len(), "{name}: divergence {:?} vs {:?}", hurwitz.divergence, eigen.divergence);
+    assert_eq!(
+        hurwitz.divergence.len(),
+        eigen.divergence.len(),
+        "{name}: divergence {:?} vs {:?}",
+        hurwitz.divergence,
+        eigen.divergence
+    );
     for (h, e) in hurwitz.divergence.iter().zip(&eigen.divergence) {
-        assert!(rel(h.speed, e.speed) < 1e-9, "{name}: divergence {} vs {}", h.speed, e.speed);
+        assert!(
+            rel(h.speed, e.speed) < 1e-9,
+            "{name}: divergence {} vs {}",
+            h.speed,
+            e.speed
+        );
         assert_eq!(h.onset, e.onset);
     }
     assert_eq!(hurwitz.critical, eigen.critical, "{name}");
     assert_eq!(hurwitz.zero_roots, eigen.zero_roots);
-    let (a, b) = (hurwitz.critical_speed.unwrap_or(0.0), eigen.critical_speed.unwrap_or(0.0));
-    assert!(a == b || rel(a, b) < 1e-9, "{name}: critical speed {a} vs {b}");
+    let (a, b) = (
+        hurwitz.critical_speed.unwrap_or(0.0),
+        eigen.critical_speed.unwrap_or(0.0),
+    );
+    assert!(
+        a == b || rel(a, b) < 1e-9,
+        "{name}: critical speed {a} vs {b}"
+    );
 }
 
 fn both(name: &str, m: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> GStability {
@@ -51,31 +82,73 @@ fn both(name: &str, m: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usiz
 #[test]
 fn val_hurwitz_crossings_equal_eigenvalue_crossings() {
     let fit6 = flexfly::aero::fit_wagner(6, 1.0).terms;
-    for scenario in ["case1_x045.toml", "case1_x033.toml", "case2_x030_d-1.5.toml", "case2_x035.toml", "case2_x025.toml"] {
+    for scenario in [
+        "case1_x045.toml",
+        "case1_x033.toml",
+        "case2_x030_d-1.5.toml",
+        "case2_x035.toml",
+        "case2_x025.toml",
+    ] {
         let sc = flexfly::scenario::load(&root().join("scenarios").join(scenario), &[]).unwrap();
         let model = Model::new(&sc.aircraft, sc.flight.density);
         let (v0, v1) = (0.02 * model.v_dc, 3.0 * model.v_dc);
         let theories = [
             ("quasi-steady", flexfly::aero::Theory::QuasiSteady),
-            ("jones", flexfly::aero::Theory::Unsteady { wagner: flexfly::aero::JONES_WAGNER.to_vec(), kussner: flexfly::aero::KUSSNER.to_vec() }),
-            ("fit6", flexfly::aero::Theory::Unsteady { wagner: fit6.clone(), kussner: flexfly::aero::KUSSNER.to_vec() }),
+            (
+                "jones",
+                flexfly::aero::Theory::Unsteady {
+                    wagner: flexfly::aero::JONES_WAGNER.to_vec(),
+                    kussner: flexfly::aero::KUSSNER.to_vec(),
+                },
+            ),
+            (
+                "fit6",
+                flexfly::aero::Theory::Unsteady {
+                    wagner: fit6.clone(),
+                    kussner: flexfly::aero::KUSSNER.to_vec(),
+                },
+            ),
         ];
         for (tname, theory) in theories {
             let mm = flexfly::model::paper::to_matrix_model_with(&model, sc.units, "x", &theory);
             // A coarser grid too: other patches, brackets and polish starts.
-            both(&format!("{scenario} {tname} 200"), &mm, model.derived.rho, v0, v1, 200);
-            let h = both(&format!("{scenario} {tname}"), &mm, model.derived.rho, v0, v1, 600);
+            both(
+                &format!("{scenario} {tname} 200"),
+                &mm,
+                model.derived.rho,
+                v0,
+                v1,
+                200,
+            );
+            let h = both(
+                &format!("{scenario} {tname}"),
+                &mm,
+                model.derived.rho,
+                v0,
+                v1,
+                600,
+            );
             if tname == "quasi-steady" {
                 // And the paper's own quartic analysis.
-                let st = flexfly::stability::analyze(&model, &flexfly::stability::SearchOptions::default()).unwrap();
+                let st = flexfly::stability::analyze(
+                    &model,
+                    &flexfly::stability::SearchOptions::default(),
+                )
+                .unwrap();
                 assert_eq!(h.flutter.len(), st.flutter.len(), "{scenario}");
                 for (a, b) in h.flutter.iter().zip(&st.flutter) {
-                    assert!(rel(a.speed, b.speed) < 1e-9 && a.onset == b.onset, "{scenario}: {a:?} vs {b:?}");
+                    assert!(
+                        rel(a.speed, b.speed) < 1e-9 && a.onset == b.onset,
+                        "{scenario}: {a:?} vs {b:?}"
+                    );
                 }
             }
         }
     }
-    for (file, rho, v0, v1) in [("typical_section.toml", 1.225, 0.5, 75.0), ("lag_section.toml", 1.225, 0.5, 75.0)] {
+    for (file, rho, v0, v1) in [
+        ("typical_section.toml", 1.225, 0.5, 75.0),
+        ("lag_section.toml", 1.225, 0.5, 75.0),
+    ] {
         let mm = MatrixModel::load(&root().join("scenarios/models").join(file)).unwrap();
         both(file, &mm, rho, v0, v1, 300);
     }

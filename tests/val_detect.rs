@@ -14,17 +14,27 @@ fn scenario(file: &str, set: &[String]) -> Scenario {
 }
 
 fn at(ratio: f64) -> Scenario {
-    scenario("scenarios/flight_080_decaying.toml", &[format!("flight.speed_ratio={ratio}")])
+    scenario(
+        "scenarios/flight_080_decaying.toml",
+        &[format!("flight.speed_ratio={ratio}")],
+    )
 }
 
 /// The most unstable of the four non-zero roots (the double zero root excluded).
 fn most_unstable(sc: &Scenario, ratio: f64) -> eigen::C64 {
     let m = Model::from_scenario(sc);
     let r = eigen::quartic_roots(&eigen::quartic(&m.at_ratio(ratio))).unwrap();
-    r.into_iter().max_by(|a, b| a.re.total_cmp(&b.re).then(a.im.abs().total_cmp(&b.im.abs()))).unwrap()
+    r.into_iter()
+        .max_by(|a, b| {
+            a.re.total_cmp(&b.re)
+                .then(a.im.abs().total_cmp(&b.im.abs()))
+        })
+        .unwrap()
 }
 
-const RATIOS: [f64; 15] = [0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.87, 0.9, 1.0, 1.1, 1.2, 1.3, 1.5, 1.6];
+const RATIOS: [f64; 15] = [
+    0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.87, 0.9, 1.0, 1.1, 1.2, 1.3, 1.5, 1.6,
+];
 
 #[test]
 fn val_detection_verdict_matches_most_unstable_eigenvalue_0_3_to_1_6_vdc() {
@@ -40,12 +50,18 @@ fn val_detection_verdict_matches_most_unstable_eigenvalue_0_3_to_1_6_vdc() {
         } else {
             Verdict::Divergence
         };
-        assert_eq!(d.verdict, want, "V/V_DC = {r}: eigenvalue {lam}, detection {d:?}");
+        assert_eq!(
+            d.verdict, want,
+            "V/V_DC = {r}: eigenvalue {lam}, detection {d:?}"
+        );
         if want != Verdict::Stable {
             // Growth rate and frequency of the growing mode to 1e-3 relative of |lambda|.
             let id = eigen::C64::new(d.growth_rate, d.frequency);
             let target = eigen::C64::new(lam.re, lam.im.abs());
-            assert!((id - target).norm() / lam.norm() < 1e-3, "V/V_DC = {r}: identified {id}, eigen {lam}");
+            assert!(
+                (id - target).norm() / lam.norm() < 1e-3,
+                "V/V_DC = {r}: identified {id}, eigen {lam}"
+            );
         }
     }
 }
@@ -58,7 +74,10 @@ fn val_validate_passes_0_3_to_1_6_vdc_including_amplitude_limited_runs() {
         let v = validate::validate(&sc, &ValidateOptions::default()).unwrap();
         assert!(v.pass, "V/V_DC = {r}: {v:#?}");
         for m in &v.modes {
-            assert!(m.rel_error <= 1e-3 || (m.note.is_some() && m.rel_error <= 1e-2), "{r}: {m:?}");
+            assert!(
+                m.rel_error <= 1e-3 || (m.note.is_some() && m.rel_error <= 1e-2),
+                "{r}: {m:?}"
+            );
         }
     }
     // At 1.5 V_DC the aperiodic root is +34/s: the amplitude limit ends the run within 0.1 s.
@@ -69,9 +88,13 @@ fn val_validate_passes_0_3_to_1_6_vdc_including_amplitude_limited_runs() {
 #[test]
 fn val_time_domain_flutter_speed_matches_stability_to_1e3() {
     let sc = at(0.8);
-    let fs = validate::flutter_search(&sc, 0.5, 1.2, 14, 1e-5, &ValidateOptions::default()).unwrap();
+    let fs =
+        validate::flutter_search(&sc, 0.5, 1.2, 14, 1e-5, &ValidateOptions::default()).unwrap();
     let (td, eig) = (fs.time_domain.unwrap(), fs.eigen.unwrap());
-    assert!((td - eig).abs() / eig < 1e-3, "time domain {td}, eigen {eig}");
+    assert!(
+        (td - eig).abs() / eig < 1e-3,
+        "time domain {td}, eigen {eig}"
+    );
     assert!((fs.time_domain_frequency.unwrap() - 23.8).abs() < 0.1);
 }
 
@@ -80,21 +103,39 @@ fn val_gust_and_dryden_responses_get_a_verdict_without_false_flutter() {
     for file in ["scenarios/gust_1cos.toml", "scenarios/dryden.toml"] {
         let sc = scenario(file, &[]);
         let rep = simulate::run(&sc, &mut [], &mut |_| {}).unwrap();
-        assert_eq!(rep.detection.verdict, Verdict::Stable, "{file}: {:?}", rep.detection);
+        assert_eq!(
+            rep.detection.verdict,
+            Verdict::Stable,
+            "{file}: {:?}",
+            rep.detection
+        );
         assert!(rep.peaks.iter().all(|p| p.max_abs.is_finite()));
     }
     // Above V_F the same gust excites flutter, and the detector says so.
-    let sc = scenario("scenarios/gust_1cos.toml", &["flight.speed_ratio=0.9".into(), "gust.0.fg=0.01".into()]);
+    let sc = scenario(
+        "scenarios/gust_1cos.toml",
+        &["flight.speed_ratio=0.9".into(), "gust.0.fg=0.01".into()],
+    );
     let rep = simulate::run(&sc, &mut [], &mut |_| {}).unwrap();
-    assert_eq!(rep.detection.verdict, Verdict::Flutter, "{:?}", rep.detection);
+    assert_eq!(
+        rep.detection.verdict,
+        Verdict::Flutter,
+        "{:?}",
+        rep.detection
+    );
 }
 
 #[test]
 fn stop_on_growth_ends_the_run_and_keeps_the_history() {
-    let sc = scenario("scenarios/flight_088_flutter.toml", &["detection.stop_on_growth=true".into()]);
+    let sc = scenario(
+        "scenarios/flight_088_flutter.toml",
+        &["detection.stop_on_growth=true".into()],
+    );
     let rep = simulate::run(&sc, &mut [], &mut |_| {}).unwrap();
     match rep.stop {
-        simulate::StopReason::GrowthConfirmed { t_s } => assert!(t_s < 3.0 && rep.t_end_s == t_s, "{t_s}"),
+        simulate::StopReason::GrowthConfirmed { t_s } => {
+            assert!(t_s < 3.0 && rep.t_end_s == t_s, "{t_s}")
+        }
         other => panic!("{other:?}"),
     }
     assert_eq!(rep.detection.verdict, Verdict::Flutter);

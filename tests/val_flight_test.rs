@@ -4,12 +4,30 @@
 use flexfly::ident::flight_test::{self, Options};
 
 fn predict(scenario: &str, fractions: &[f64]) -> (f64, f64) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios").join(scenario);
-    let template = flexfly::scenario::Template::load(&path, &["initial.pitch_deg=1".into()]).unwrap();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(scenario);
+    let template =
+        flexfly::scenario::Template::load(&path, &["initial.pitch_deg=1".into()]).unwrap();
     // The eigen V_F first, then test points at fractions of it (at most 0.9 V_F).
-    let probe = flight_test::run(&template, &Options { speeds: vec![0.3, 0.4, 0.5], duration_s: 2.0, ..Options::default() }).unwrap();
+    let probe = flight_test::run(
+        &template,
+        &Options {
+            speeds: vec![0.3, 0.4, 0.5],
+            duration_s: 2.0,
+            ..Options::default()
+        },
+    )
+    .unwrap();
     let vf = probe.eigen.expect("flutter");
-    let p = flight_test::run(&template, &Options { speeds: fractions.iter().map(|f| f * vf).collect(), ..Options::default() }).unwrap();
+    let p = flight_test::run(
+        &template,
+        &Options {
+            speeds: fractions.iter().map(|f| f * vf).collect(),
+            ..Options::default()
+        },
+    )
+    .unwrap();
     (p.flutter_margin.expect("a flutter-margin prediction"), vf)
 }
 
@@ -17,8 +35,14 @@ fn predict(scenario: &str, fractions: &[f64]) -> (f64, f64) {
 fn val_flutter_margin_predicts_case1_and_case2_flutter() {
     for scenario in ["case1_x045.toml", "case2_x030_d-1.5.toml"] {
         let (pred, vf) = predict(scenario, &[0.5, 0.6, 0.7, 0.8, 0.9]);
-        eprintln!("{scenario}: flutter margin {pred:.5} V_ref, eigen {vf:.5} ({:+.3}%)", 100.0 * (pred - vf) / vf);
-        assert!((pred - vf).abs() < 0.03 * vf, "{scenario}: {pred} against {vf}");
+        eprintln!(
+            "{scenario}: flutter margin {pred:.5} V_ref, eigen {vf:.5} ({:+.3}%)",
+            100.0 * (pred - vf) / vf
+        );
+        assert!(
+            (pred - vf).abs() < 0.03 * vf,
+            "{scenario}: {pred} against {vf}"
+        );
     }
 }
 
@@ -42,19 +66,55 @@ fn val_flutter_margin_is_zero_at_a_neutral_pair() {
 fn val_flutter_margin_from_turbulence_records() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/case1_x045.toml");
     let template = flexfly::scenario::Template::load(&path, &[]).unwrap();
-    let probe = flight_test::run(&template, &Options { speeds: vec![0.3, 0.4, 0.5], duration_s: 2.0, ..Options::default() }).unwrap();
+    let probe = flight_test::run(
+        &template,
+        &Options {
+            speeds: vec![0.3, 0.4, 0.5],
+            duration_s: 2.0,
+            ..Options::default()
+        },
+    )
+    .unwrap();
     let vf = probe.eigen.expect("flutter");
     let speeds: Vec<f64> = [0.5, 0.6, 0.7, 0.8, 0.9].iter().map(|f| f * vf).collect();
     let mut errors: Vec<f64> = (1..=6)
         .map(|seed| {
-            let p = flight_test::run(&template, &Options { speeds: speeds.clone(), duration_s: 120.0, turbulence: Some(5.0), seed, ..Options::default() }).unwrap();
-            let bff: Vec<_> = p.points.iter().filter_map(|pt| pt.modes.iter().find(|m| m.0 == "pitch")).collect();
-            assert!(bff.len() >= 4, "seed {seed}: the body-freedom mode at {} speeds", bff.len());
+            let p = flight_test::run(
+                &template,
+                &Options {
+                    speeds: speeds.clone(),
+                    duration_s: 120.0,
+                    turbulence: Some(5.0),
+                    seed,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            let bff: Vec<_> = p
+                .points
+                .iter()
+                .filter_map(|pt| pt.modes.iter().find(|m| m.0 == "pitch"))
+                .collect();
+            assert!(
+                bff.len() >= 4,
+                "seed {seed}: the body-freedom mode at {} speeds",
+                bff.len()
+            );
             for (_, m, eigen_zeta, _) in &bff {
-                assert!((m.damping_ratio - eigen_zeta).abs() < 0.3 * eigen_zeta, "seed {seed}: zeta {} against {eigen_zeta}", m.damping_ratio);
+                assert!(
+                    (m.damping_ratio - eigen_zeta).abs() < 0.3 * eigen_zeta,
+                    "seed {seed}: zeta {} against {eigen_zeta}",
+                    m.damping_ratio
+                );
             }
-            let pred = p.flutter_margin.unwrap_or_else(|| panic!("seed {seed}: no prediction"));
-            eprintln!("seed {seed}: V_F {pred:.4} +- {:?} against {vf:.4} ({:+.2}%)", p.flutter_margin_sd, 100.0 * (pred - vf) / vf);
+            let pred = p
+                .flutter_margin
+                .unwrap_or_else(|| panic!("seed {seed}: no prediction"));
+            eprintln!(
+                "seed {seed}: V_F {pred:.4} +- {:?} against {vf:.4} ({:+.2}%)",
+                p.flutter_margin_sd,
+                100.0 * (pred - vf) / vf
+            );
             ((pred - vf) / vf).abs()
         })
         .collect();

@@ -25,7 +25,16 @@ fn simulate(ss: &StateSpace, gusts: &[Gust], settings: Settings, grid: Grid) -> 
         out.push((t, *x));
         Flow::Continue
     };
-    integrate::run(ss, &mut field, x0(), grid, &settings, &|_: &Vec6| false, &mut sink).unwrap();
+    integrate::run(
+        ss,
+        &mut field,
+        x0(),
+        grid,
+        &settings,
+        &|_: &Vec6| false,
+        &mut sink,
+    )
+    .unwrap();
     out
 }
 
@@ -48,7 +57,10 @@ fn exact(ss: &StateSpace, t: f64, t_g: f64, u: f64) -> Vec6 {
 fn max_rel_error(ss: &StateSpace, run: &[(f64, Vec6)], t_g: f64, u: f64) -> f64 {
     let ex: Vec<Vec6> = run.iter().map(|(t, _)| exact(ss, *t, t_g, u)).collect();
     let scale = ex.iter().map(|x| x.norm()).fold(0.0, f64::max);
-    run.iter().zip(&ex).map(|((_, x), e)| (x - e).norm() / scale).fold(0.0, f64::max)
+    run.iter()
+        .zip(&ex)
+        .map(|((_, x), e)| (x - e).norm() / scale)
+        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -56,7 +68,17 @@ fn val_dopri5_and_dop853_match_matrix_exponential_to_1e8() {
     let ss = case1_ss(0.86);
     let grid = Grid { dt: 1e-3, n: 5000 };
     for method in [Method::Dopri5, Method::Dop853] {
-        let run = simulate(&ss, &[], Settings { method, rtol: 1e-12, atol: 1e-15, ..Settings::default() }, grid);
+        let run = simulate(
+            &ss,
+            &[],
+            Settings {
+                method,
+                rtol: 1e-12,
+                atol: 1e-15,
+                ..Settings::default()
+            },
+            grid,
+        );
         assert_eq!(run.len(), 5001, "one sample per grid point");
         for (k, (t, _)) in run.iter().enumerate() {
             assert_eq!(*t, k as f64 * 1e-3, "samples exactly on the grid");
@@ -71,10 +93,26 @@ fn val_step_gust_off_grid_start_matches_exact_discretization() {
     // The gust starts between samples (t = 0.1234 s): the integrator must restart there.
     let ss = case1_ss(0.80);
     let (t_g, u) = (0.1234, 10.0);
-    let gust = Gust { start: t_g, shape: GustShape::SharpEdged { amplitude: u, duration: None } };
+    let gust = Gust {
+        start: t_g,
+        shape: GustShape::SharpEdged {
+            amplitude: u,
+            duration: None,
+        },
+    };
     let grid = Grid { dt: 1e-3, n: 2000 };
     for method in [Method::Dopri5, Method::Dop853] {
-        let run = simulate(&ss, std::slice::from_ref(&gust), Settings { method, rtol: 1e-12, atol: 1e-15, ..Settings::default() }, grid);
+        let run = simulate(
+            &ss,
+            std::slice::from_ref(&gust),
+            Settings {
+                method,
+                rtol: 1e-12,
+                atol: 1e-15,
+                ..Settings::default()
+            },
+            grid,
+        );
         let err = max_rel_error(&ss, &run, t_g, u);
         assert!(err < 1e-8, "{method:?}: max relative error {err:e}");
     }
@@ -90,7 +128,15 @@ fn val_step_gust_off_grid_start_matches_exact_discretization() {
 #[test]
 fn val_dryden_with_dopri5_and_dop853_matches_exact_first_order_hold() {
     let ss = case1_ss(0.80);
-    let gust = Gust { start: 0.0, shape: GustShape::Dryden { sigma: 5.0, scale_length: 1750.0, seed: 1, duration: None } };
+    let gust = Gust {
+        start: 0.0,
+        shape: GustShape::Dryden {
+            sigma: 5.0,
+            scale_length: 1750.0,
+            seed: 1,
+            duration: None,
+        },
+    };
     let grid = Grid { dt: 1e-3, n: 5000 };
     let mut aug = SMatrix::<f64, 8, 8>::zeros();
     aug.fixed_view_mut::<6, 6>(0, 0).copy_from(&ss.a);
@@ -104,13 +150,42 @@ fn val_dryden_with_dopri5_and_dop853_matches_exact_first_order_hold() {
             run.push((*x, w));
             Flow::Continue
         };
-        integrate::run(&ss, &mut field, x0(), grid, &Settings { method, rtol: 1e-12, atol: 1e-15, chunk_samples: 1000, ..Settings::default() }, &|_: &Vec6| false, &mut sink)
-            .unwrap_or_else(|err| panic!("{method:?}: {err}"));
+        integrate::run(
+            &ss,
+            &mut field,
+            x0(),
+            grid,
+            &Settings {
+                method,
+                rtol: 1e-12,
+                atol: 1e-15,
+                chunk_samples: 1000,
+                ..Settings::default()
+            },
+            &|_: &Vec6| false,
+            &mut sink,
+        )
+        .unwrap_or_else(|err| panic!("{method:?}: {err}"));
         assert_eq!(run.len(), grid.n + 1);
         // The input reported at each sample is the generator's sequence (chunked generation).
-        let series = flexfly::inputs::Shaped::sample_series(flexfly::inputs::Filter::Dryden, 5.0, 1750.0, ss.speed, grid.dt, 1, grid.n + 1);
-        assert!(run.iter().zip(&series).all(|(r, w)| (r.1 - w).abs() <= 1e-12 * (1.0 + w.abs())));
-        assert!(run.iter().map(|r| r.1.abs()).fold(0.0, f64::max) > 1.0, "turbulence present");
+        let series = flexfly::inputs::Shaped::sample_series(
+            flexfly::inputs::Filter::Dryden,
+            5.0,
+            1750.0,
+            ss.speed,
+            grid.dt,
+            1,
+            grid.n + 1,
+        );
+        assert!(
+            run.iter()
+                .zip(&series)
+                .all(|(r, w)| (r.1 - w).abs() <= 1e-12 * (1.0 + w.abs()))
+        );
+        assert!(
+            run.iter().map(|r| r.1.abs()).fold(0.0, f64::max) > 1.0,
+            "turbulence present"
+        );
         let (mut worst, mut scale) = (0.0f64, 0.0f64);
         for k in 0..grid.n {
             // One interval at a time from the integrated state: the local error.
@@ -124,7 +199,11 @@ fn val_dryden_with_dopri5_and_dop853_matches_exact_first_order_hold() {
             worst = worst.max((run[k + 1].0 - x).norm());
             scale = scale.max(x.norm());
         }
-        assert!(worst / scale < 1e-8, "{method:?}: max relative error {:e}", worst / scale);
+        assert!(
+            worst / scale < 1e-8,
+            "{method:?}: max relative error {:e}",
+            worst / scale
+        );
     }
 }
 
@@ -135,13 +214,25 @@ fn val_rk4_converges_at_fourth_order() {
     let errs: Vec<f64> = [4e-3, 2e-3, 1e-3]
         .iter()
         .map(|&h| {
-            let run = simulate(&ss, &[], Settings { method: Method::Rk4, rk4_step_s: Some(h), ..Settings::default() }, grid);
+            let run = simulate(
+                &ss,
+                &[],
+                Settings {
+                    method: Method::Rk4,
+                    rk4_step_s: Some(h),
+                    ..Settings::default()
+                },
+                grid,
+            );
             max_rel_error(&ss, &run, 0.0, 0.0)
         })
         .collect();
     for w in errs.windows(2) {
         let order = (w[0] / w[1]).log2();
-        assert!((order - 4.0).abs() < 0.3, "observed order {order} from errors {errs:?}");
+        assert!(
+            (order - 4.0).abs() < 0.3,
+            "observed order {order} from errors {errs:?}"
+        );
     }
 }
 
@@ -149,20 +240,34 @@ fn val_rk4_converges_at_fourth_order() {
 fn val_amplitude_limit_stops_before_overflow() {
     // 1.5 V_DC: an aperiodic root near +34/s; without a limit the state would overflow.
     let ss = case1_ss(1.5);
-    let grid = Grid { dt: 1e-3, n: 200_000 };
+    let grid = Grid {
+        dt: 1e-3,
+        n: 200_000,
+    };
     let mut field = GustField::default();
     let mut last = Vec6::zeros();
     let mut n = 0;
     let lim = 90f64.to_radians();
-    let outcome = integrate::run(&ss, &mut field, x0(), grid, &Settings::default(), &|x: &Vec6| x[2].abs() > lim, &mut |_, _, x, _| {
-        last = *x;
-        n += 1;
-        Flow::Continue
-    })
+    let outcome = integrate::run(
+        &ss,
+        &mut field,
+        x0(),
+        grid,
+        &Settings::default(),
+        &|x: &Vec6| x[2].abs() > lim,
+        &mut |_, _, x, _| {
+            last = *x;
+            n += 1;
+            Flow::Continue
+        },
+    )
     .unwrap();
     let (t_hit, x_hit) = outcome.limit_hit.expect("limit reached");
     assert!(x_hit[2].abs() > lim && x_hit.iter().all(|v| v.is_finite()));
-    assert!(last[2].abs() <= lim && n > 10 && (t_hit - (n - 1) as f64 * 1e-3) <= 1e-3 + 1e-12, "t_hit {t_hit}, n {n}");
+    assert!(
+        last[2].abs() <= lim && n > 10 && (t_hit - (n - 1) as f64 * 1e-3) <= 1e-3 + 1e-12,
+        "t_hit {t_hit}, n {n}"
+    );
 }
 
 /// Bug: past t = 32772.096 s at 1 kHz, t_k / dt came out ~4e-9 below k, the chunk's last
@@ -172,8 +277,15 @@ fn val_amplitude_limit_stops_before_overflow() {
 fn sample_index_of_sample_time_is_exact_at_large_k() {
     for dt in [1e-3, 1e-4, 1.0 / 3.0e3] {
         let grid = flexfly::integrate::Grid { dt, n: 100_000_000 };
-        for k in (0..100_000_000usize).step_by(9_973).chain(32_772_000..32_773_000) {
-            assert_eq!(grid.last_index_at_or_before(grid.time(k)), k, "dt {dt}, k {k}");
+        for k in (0..100_000_000usize)
+            .step_by(9_973)
+            .chain(32_772_000..32_773_000)
+        {
+            assert_eq!(
+                grid.last_index_at_or_before(grid.time(k)),
+                k,
+                "dt {dt}, k {k}"
+            );
             assert_eq!(grid.last_index_at_or_before(grid.time(k) + 0.5 * dt), k);
         }
     }
@@ -190,17 +302,36 @@ fn val_dop853_time_dependent_forcing() {
     let grid = Grid { dt: 1e-3, n: 1 };
     let gust = Gust {
         start: 0.0,
-        shape: GustShape::Table { file: "ramp.csv".into(), t_s: vec![0.0, 0.002], w: vec![5.0, 5.2] },
+        shape: GustShape::Table {
+            file: "ramp.csv".into(),
+            t_s: vec![0.0, 0.002],
+            w: vec![5.0, 5.2],
+        },
     };
     let mut field = GustField::new(std::slice::from_ref(&gust), ss.speed, grid.dt);
     let mut last = Vec6::zeros();
-    let out = integrate::run(&ss, &mut field, x0(), grid, &Settings { method: Method::Dop853, ..Settings::default() }, &|_: &Vec6| false, &mut |_, _, x, _| {
-        last = *x;
-        Flow::Continue
-    })
+    let out = integrate::run(
+        &ss,
+        &mut field,
+        x0(),
+        grid,
+        &Settings {
+            method: Method::Dop853,
+            ..Settings::default()
+        },
+        &|_: &Vec6| false,
+        &mut |_, _, x, _| {
+            last = *x;
+            Flow::Continue
+        },
+    )
     .unwrap();
     // From the initial-step guess up, growing at most 6x per step (the bug: ~590 steps).
-    assert!(out.stats.accepted_steps + out.stats.rejected_steps <= 8, "{:?}", out.stats);
+    assert!(
+        out.stats.accepted_steps + out.stats.rejected_steps <= 8,
+        "{:?}",
+        out.stats
+    );
     let mut aug = SMatrix::<f64, 8, 8>::zeros();
     aug.fixed_view_mut::<6, 6>(0, 0).copy_from(&ss.a);
     aug.fixed_view_mut::<6, 1>(0, 6).copy_from(&ss.g);
@@ -210,7 +341,10 @@ fn val_dop853_time_dependent_forcing() {
     z[6] = 5.0;
     z[7] = 100.0;
     let exact: Vec6 = ((aug * grid.dt).exp() * z).fixed_rows::<6>(0).into();
-    assert!((last - exact).norm() <= 1e-9 * exact.norm(), "{last} vs {exact}");
+    assert!(
+        (last - exact).norm() <= 1e-9 * exact.norm(),
+        "{last} vs {exact}"
+    );
 }
 
 /// `exact` (the exact discretization, no ODE solver) against dopri5 at rtol 1e-10, sample by
@@ -219,15 +353,56 @@ fn val_dop853_time_dependent_forcing() {
 #[test]
 fn val_exact_equals_dopri5_on_free_one_minus_cosine_and_dryden() {
     let ss = case1_ss(0.86);
-    let grid = Grid { dt: 1e-3, n: 10_000 };
+    let grid = Grid {
+        dt: 1e-3,
+        n: 10_000,
+    };
     let cases: [(&str, Vec<Gust>); 3] = [
         ("free", vec![]),
-        ("1-cosine", vec![Gust { start: 0.5004, shape: GustShape::OneMinusCosine { amplitude: 20.0, gradient: 250.0 } }]),
-        ("dryden", vec![Gust { start: 0.0, shape: GustShape::Dryden { sigma: 5.0, scale_length: 1750.0, seed: 3, duration: None } }]),
+        (
+            "1-cosine",
+            vec![Gust {
+                start: 0.5004,
+                shape: GustShape::OneMinusCosine {
+                    amplitude: 20.0,
+                    gradient: 250.0,
+                },
+            }],
+        ),
+        (
+            "dryden",
+            vec![Gust {
+                start: 0.0,
+                shape: GustShape::Dryden {
+                    sigma: 5.0,
+                    scale_length: 1750.0,
+                    seed: 3,
+                    duration: None,
+                },
+            }],
+        ),
     ];
     for (name, gusts) in cases {
-        let rk = simulate(&ss, &gusts, Settings { method: Method::Dopri5, rtol: 1e-10, atol: 1e-14, ..Settings::default() }, grid);
-        let ex = simulate(&ss, &gusts, Settings { method: Method::Exact, ..Settings::default() }, grid);
+        let rk = simulate(
+            &ss,
+            &gusts,
+            Settings {
+                method: Method::Dopri5,
+                rtol: 1e-10,
+                atol: 1e-14,
+                ..Settings::default()
+            },
+            grid,
+        );
+        let ex = simulate(
+            &ss,
+            &gusts,
+            Settings {
+                method: Method::Exact,
+                ..Settings::default()
+            },
+            grid,
+        );
         assert_eq!(rk.len(), ex.len(), "{name}");
         let scale = ex.iter().map(|(_, x)| x.norm()).fold(0.0, f64::max);
         let worst = rk.iter().zip(&ex).map(|((ta, a), (tb, b))| {
@@ -238,8 +413,20 @@ fn val_exact_equals_dopri5_on_free_one_minus_cosine_and_dryden() {
         assert!(worst < 1e-8, "{name}: max relative difference {worst:e}");
         if !gusts.is_empty() {
             // The gust matters: the response differs from the free one by far more than that.
-            let free = simulate(&ss, &[], Settings { method: Method::Exact, ..Settings::default() }, grid);
-            let d = free.iter().zip(&ex).map(|((_, a), (_, b))| (a - b).norm()).fold(0.0, f64::max);
+            let free = simulate(
+                &ss,
+                &[],
+                Settings {
+                    method: Method::Exact,
+                    ..Settings::default()
+                },
+                grid,
+            );
+            let d = free
+                .iter()
+                .zip(&ex)
+                .map(|((_, a), (_, b))| (a - b).norm())
+                .fold(0.0, f64::max);
             assert!(d / scale > 1e-3, "{name}: {d}");
         }
     }
@@ -250,8 +437,22 @@ fn val_exact_equals_dopri5_on_free_one_minus_cosine_and_dryden() {
 fn val_exact_step_gust_to_round_off() {
     let ss = case1_ss(0.86);
     let grid = Grid { dt: 1e-3, n: 3000 };
-    let gust = Gust { start: 0.2505, shape: GustShape::SharpEdged { amplitude: 10.0, duration: None } };
-    let run = simulate(&ss, &[gust], Settings { method: Method::Exact, ..Settings::default() }, grid);
+    let gust = Gust {
+        start: 0.2505,
+        shape: GustShape::SharpEdged {
+            amplitude: 10.0,
+            duration: None,
+        },
+    };
+    let run = simulate(
+        &ss,
+        &[gust],
+        Settings {
+            method: Method::Exact,
+            ..Settings::default()
+        },
+        grid,
+    );
     let err = max_rel_error(&ss, &run, 0.2505, 10.0);
     assert!(err < 1e-11, "{err:e}");
 }
@@ -264,8 +465,22 @@ fn val_exact_step_gust_to_round_off() {
 fn val_exact_first_order_hold_on_turbulence_to_round_off() {
     let ss = case1_ss(0.80);
     let grid = Grid { dt: 1e-3, n: 5000 };
-    let dryden = Gust { start: 0.0, shape: GustShape::Dryden { sigma: 5.0, scale_length: 1750.0, seed: 2, duration: None } };
-    let zero = Gust { start: 0.0, shape: GustShape::SharpEdged { amplitude: 0.0, duration: None } };
+    let dryden = Gust {
+        start: 0.0,
+        shape: GustShape::Dryden {
+            sigma: 5.0,
+            scale_length: 1750.0,
+            seed: 2,
+            duration: None,
+        },
+    };
+    let zero = Gust {
+        start: 0.0,
+        shape: GustShape::SharpEdged {
+            amplitude: 0.0,
+            duration: None,
+        },
+    };
     let run = |gusts: &[Gust]| {
         let mut field = GustField::new(gusts, ss.speed, grid.dt);
         let mut out: Vec<(Vec6, f64)> = Vec::new();
@@ -273,14 +488,34 @@ fn val_exact_first_order_hold_on_turbulence_to_round_off() {
             out.push((*x, w));
             Flow::Continue
         };
-        integrate::run(&ss, &mut field, x0(), grid, &Settings { method: Method::Exact, ..Settings::default() }, &|_: &Vec6| false, &mut sink).unwrap();
+        integrate::run(
+            &ss,
+            &mut field,
+            x0(),
+            grid,
+            &Settings {
+                method: Method::Exact,
+                ..Settings::default()
+            },
+            &|_: &Vec6| false,
+            &mut sink,
+        )
+        .unwrap();
         out
     };
     let hold = run(std::slice::from_ref(&dryden));
     let quad = run(&[dryden.clone(), zero]);
     let scale = hold.iter().map(|r| r.0.norm()).fold(0.0, f64::max);
-    let diff = hold.iter().zip(&quad).map(|(a, b)| (a.0 - b.0).norm()).fold(0.0, f64::max);
-    assert!(diff <= 1e-12 * scale, "hold vs quadrature {:e}", diff / scale);
+    let diff = hold
+        .iter()
+        .zip(&quad)
+        .map(|(a, b)| (a.0 - b.0).norm())
+        .fold(0.0, f64::max);
+    assert!(
+        diff <= 1e-12 * scale,
+        "hold vs quadrature {:e}",
+        diff / scale
+    );
     let mut aug = SMatrix::<f64, 8, 8>::zeros();
     aug.fixed_view_mut::<6, 6>(0, 0).copy_from(&ss.a);
     aug.fixed_view_mut::<6, 1>(0, 6).copy_from(&ss.g);
@@ -296,5 +531,9 @@ fn val_exact_first_order_hold_on_turbulence_to_round_off() {
             (hold[k + 1].0 - x).norm()
         })
         .fold(0.0, f64::max);
-    assert!(worst <= 1e-12 * scale, "one interval against the augmented exponential {:e}", worst / scale);
+    assert!(
+        worst <= 1e-12 * scale,
+        "one interval against the augmented exponential {:e}",
+        worst / scale
+    );
 }

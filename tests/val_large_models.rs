@@ -28,18 +28,37 @@ fn load(text: &str) -> MatrixModel {
 #[test]
 fn val_eigenvalues_match_nalgebra_schur() {
     for (n, lags) in [(20usize, vec![]), (50, vec![]), (30, vec![0.2, 0.6])] {
-        let m = load(&support::random_flutter_model(&omegas(n), 3, 0.5, &lags, 10.0));
+        let m = load(&support::random_flutter_model(
+            &omegas(n),
+            3,
+            0.5,
+            &lags,
+            10.0,
+        ));
         let (_, sys) = general::system_at(&m, 1.0, 7.0).unwrap();
         // faer's decomposition itself (general::eigenvalues takes nalgebra's up to 64 states).
         let ours = flexfly::linalg::eigen(&sys.motion(), false).unwrap().values;
-        let theirs: Vec<C64> = nalgebra::linalg::Schur::try_new(sys.motion(), f64::EPSILON, 100_000).unwrap().complex_eigenvalues().iter().copied().collect();
+        let theirs: Vec<C64> =
+            nalgebra::linalg::Schur::try_new(sys.motion(), f64::EPSILON, 100_000)
+                .unwrap()
+                .complex_eigenvalues()
+                .iter()
+                .copied()
+                .collect();
         assert_eq!(ours.len(), theirs.len());
         let scale = theirs.iter().map(|e| e.norm()).fold(0.0, f64::max);
         let mut used = vec![false; theirs.len()];
         for e in &ours {
-            let j = (0..theirs.len()).filter(|&j| !used[j]).min_by(|&a, &b| (theirs[a] - e).norm().total_cmp(&(theirs[b] - e).norm())).unwrap();
+            let j = (0..theirs.len())
+                .filter(|&j| !used[j])
+                .min_by(|&a, &b| (theirs[a] - e).norm().total_cmp(&(theirs[b] - e).norm()))
+                .unwrap();
             used[j] = true;
-            assert!((theirs[j] - e).norm() <= 1e-10 * scale, "n = {n}: {e} vs {}", theirs[j]);
+            assert!(
+                (theirs[j] - e).norm() <= 1e-10 * scale,
+                "n = {n}: {e} vs {}",
+                theirs[j]
+            );
         }
     }
 }
@@ -48,12 +67,24 @@ fn val_eigenvalues_match_nalgebra_schur() {
 /// rounding level against ||D(s)|| ||xi|| (1e-11: eps times the eigenvector's condition).
 #[test]
 fn val_mode_shapes_are_null_vectors_of_the_dynamic_matrix() {
-    let m = load(&support::random_flutter_model(&omegas(25), 4, 0.5, &[0.3], 10.0));
+    let m = load(&support::random_flutter_model(
+        &omegas(25),
+        4,
+        0.5,
+        &[0.3],
+        10.0,
+    ));
     let roots = general::roots_at(&m, 1.0, 6.0).unwrap();
-    let so = m.second_order(&flexfly::model::FlightPoint { speed: 6.0, density: 1.0 });
+    let so = m.second_order(&flexfly::model::FlightPoint {
+        speed: 6.0,
+        density: 1.0,
+    });
     let mut checked = 0;
     // Pairs so damped they are nearly real (split lag clusters) have ill-conditioned vectors.
-    for r in roots.iter().filter(|r| r.kind == RootKind::Mode && r.lambda.im.abs() > 0.05 * r.lambda.re.abs()) {
+    for r in roots
+        .iter()
+        .filter(|r| r.kind == RootKind::Mode && r.lambda.im.abs() > 0.05 * r.lambda.re.abs())
+    {
         let d = general::dynamic_matrix(&so, r.lambda);
         let xi = nalgebra::DVector::from_column_slice(&r.shape);
         let res = (&d * &xi).norm() / (d.norm() * xi.norm());
@@ -69,21 +100,55 @@ fn val_mode_shapes_are_null_vectors_of_the_dynamic_matrix() {
 #[test]
 fn val_continuation_finds_the_grid_crossings() {
     let mut flutter_seen = 0;
-    for (n, lags, seed) in [(15usize, vec![], 5u64), (40, vec![], 6), (12, vec![0.25, 0.8], 7)] {
-        let m = load(&support::random_flutter_model(&omegas(n), seed, 0.5, &lags, 10.0));
+    for (n, lags, seed) in [
+        (15usize, vec![], 5u64),
+        (40, vec![], 6),
+        (12, vec![0.25, 0.8], 7),
+    ] {
+        let m = load(&support::random_flutter_model(
+            &omegas(n),
+            seed,
+            0.5,
+            &lags,
+            10.0,
+        ));
         let (v0, v1) = (0.2, 30.0);
         let cont = general::stability_default(&m, 1.0, v0, v1).unwrap();
-        let grid = general::stability_with(&m, 1.0, v0, v1, 600, CrossingMethod::Eigenvalues).unwrap();
-        assert_eq!(cont.flutter.len(), grid.flutter.len(), "n = {n}: {:?} vs {:?}", cont.flutter, grid.flutter);
+        let grid =
+            general::stability_with(&m, 1.0, v0, v1, 600, CrossingMethod::Eigenvalues).unwrap();
+        assert_eq!(
+            cont.flutter.len(),
+            grid.flutter.len(),
+            "n = {n}: {:?} vs {:?}",
+            cont.flutter,
+            grid.flutter
+        );
         assert_eq!(cont.divergence.len(), grid.divergence.len(), "n = {n}");
         for (a, b) in cont.flutter.iter().zip(&grid.flutter) {
-            assert!((a.speed - b.speed).abs() <= 1e-9 * b.speed, "n = {n}: {} vs {}", a.speed, b.speed);
+            assert!(
+                (a.speed - b.speed).abs() <= 1e-9 * b.speed,
+                "n = {n}: {} vs {}",
+                a.speed,
+                b.speed
+            );
             assert!((a.frequency - b.frequency).abs() <= 1e-8 * b.frequency);
             assert_eq!((a.onset, &a.mode), (b.onset, &b.mode));
             let (_, sys) = general::system_at(&m, 1.0, a.speed).unwrap();
-            let ev = nalgebra::linalg::Schur::try_new(sys.motion(), f64::EPSILON, 100_000).unwrap().complex_eigenvalues();
-            let near = ev.iter().min_by(|x, y| (x.im.abs() - a.frequency).abs().total_cmp(&(y.im.abs() - a.frequency).abs())).unwrap();
-            assert!(near.re.abs() <= 1e-8 * near.norm(), "n = {n}: root {near} at the flutter speed");
+            let ev = nalgebra::linalg::Schur::try_new(sys.motion(), f64::EPSILON, 100_000)
+                .unwrap()
+                .complex_eigenvalues();
+            let near = ev
+                .iter()
+                .min_by(|x, y| {
+                    (x.im.abs() - a.frequency)
+                        .abs()
+                        .total_cmp(&(y.im.abs() - a.frequency).abs())
+                })
+                .unwrap();
+            assert!(
+                near.re.abs() <= 1e-8 * near.norm(),
+                "n = {n}: root {near} at the flutter speed"
+            );
             flutter_seen += 1;
         }
         for (a, b) in cont.divergence.iter().zip(&grid.divergence) {
@@ -91,25 +156,42 @@ fn val_continuation_finds_the_grid_crossings() {
         }
         assert_eq!(cont.critical, grid.critical);
     }
-    assert!(flutter_seen >= 3, "the coupled models were meant to flutter: {flutter_seen} crossings");
+    assert!(
+        flutter_seen >= 3,
+        "the coupled models were meant to flutter: {flutter_seen} crossings"
+    );
 }
 
 /// Adaptive tracking gives every oscillatory root the label that 2000 fixed steps of 0.2 % give.
 #[test]
 fn val_adaptive_labels_match_fine_steps() {
-    let m = load(&support::random_flutter_model(&omegas(20), 8, 0.5, &[0.4], 10.0));
+    let m = load(&support::random_flutter_model(
+        &omegas(20),
+        8,
+        0.5,
+        &[0.4],
+        10.0,
+    ));
     let v = 9.0;
     let adaptive = general::labelled_roots(&m, 1.0, v).unwrap();
     let v0 = general::label_speed(&m, v);
     let mut t = general::GTracker::new(&m, 1.0, v0).unwrap();
     let steps = ((v / v0).ln() / 2e-3).ceil() as usize;
     for k in 1..=steps {
-        t.advance(v0 * (v / v0).powf(k as f64 / steps as f64)).unwrap();
+        t.advance(v0 * (v / v0).powf(k as f64 / steps as f64))
+            .unwrap();
     }
     let fine = t.roots();
     let mut checked = 0;
     for r in adaptive.iter().filter(|r| r.kind == RootKind::Mode) {
-        let f = fine.iter().min_by(|a, b| (a.lambda - r.lambda).norm().total_cmp(&(b.lambda - r.lambda).norm())).unwrap();
+        let f = fine
+            .iter()
+            .min_by(|a, b| {
+                (a.lambda - r.lambda)
+                    .norm()
+                    .total_cmp(&(b.lambda - r.lambda).norm())
+            })
+            .unwrap();
         assert!((f.lambda - r.lambda).norm() < 1e-9 * r.lambda.norm());
         assert_eq!(f.label, r.label, "root {}", r.lambda);
         checked += 1;

@@ -11,39 +11,78 @@ mod support;
 
 struct Collect(Vec<(f64, Vec<f64>)>);
 impl flexfly::sim::general::Observer for Collect {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), flexfly::Error> {
+    fn chunk(
+        &mut self,
+        t_s: &[f64],
+        values: &[f64],
+        channels: usize,
+    ) -> Result<(), flexfly::Error> {
         for (k, t) in t_s.iter().enumerate() {
-            self.0.push((*t, values[k * channels..(k + 1) * channels].to_vec()));
+            self.0
+                .push((*t, values[k * channels..(k + 1) * channels].to_vec()));
         }
         Ok(())
     }
 }
 
 /// Loads a scenario on the model text; `extra` goes after the [simulation] table.
-fn scenario(dir: &std::path::Path, model: &str, initial: &str, extra: &str) -> flexfly::scenario::Scenario {
+fn scenario(
+    dir: &std::path::Path,
+    model: &str,
+    initial: &str,
+    extra: &str,
+) -> flexfly::scenario::Scenario {
     std::fs::write(dir.join("m.toml"), model).unwrap();
-    let text = format!("[model]\nfile = \"m.toml\"\n[flight]\nspeed = 10.0\ndensity = 1.0\n[initial]\n{initial}\n[simulation]\nduration = 3.0\nmethod = \"exact\"\n{extra}");
+    let text = format!(
+        "[model]\nfile = \"m.toml\"\n[flight]\nspeed = 10.0\ndensity = 1.0\n[initial]\n{initial}\n[simulation]\nduration = 3.0\nmethod = \"exact\"\n{extra}"
+    );
     std::fs::write(dir.join("s.toml"), text).unwrap();
     flexfly::scenario::load(&dir.join("s.toml"), &[]).unwrap()
 }
 
 /// Runs the scenario (modal where it can) and, on the same system and gusts, the dense
 /// per-sample exact stepper; returns both state histories (DOFs and rates) and the report.
-fn modal_and_dense(sc: &flexfly::scenario::Scenario) -> (Vec<Vec<f64>>, Vec<DVector<f64>>, flexfly::simulate::SimReport, DVector<f64>) {
+fn modal_and_dense(
+    sc: &flexfly::scenario::Scenario,
+) -> (
+    Vec<Vec<f64>>,
+    Vec<DVector<f64>>,
+    flexfly::simulate::SimReport,
+    DVector<f64>,
+) {
     let p = flexfly::sim::general::prepare(sc).unwrap();
     let mut obs = Collect(Vec::new());
     let report = flexfly::sim::general::run(sc, &p, &mut [&mut obs], &mut |_| {}).unwrap();
     let dt = 1.0 / sc.simulation.output_rate_hz;
-    let grid = Grid { dt, n: (sc.simulation.duration_s * sc.simulation.output_rate_hz + 1e-9).floor() as usize };
+    let grid = Grid {
+        dt,
+        n: (sc.simulation.duration_s * sc.simulation.output_rate_hz + 1e-9).floor() as usize,
+    };
     let mut field = GustField::new(&sc.gusts, p.speed, dt);
     let mut dense = Vec::new();
-    let settings = Settings { method: Method::Exact, ..Settings::default() };
-    integrate::run(&p.sys, &mut field, p.x0.clone(), grid, &settings, &|_: &DVector<f64>| false, &mut |_, _, x, _| {
-        dense.push(x.clone());
-        Flow::Continue
-    })
+    let settings = Settings {
+        method: Method::Exact,
+        ..Settings::default()
+    };
+    integrate::run(
+        &p.sys,
+        &mut field,
+        p.x0.clone(),
+        grid,
+        &settings,
+        &|_: &DVector<f64>| false,
+        &mut |_, _, x, _| {
+            dense.push(x.clone());
+            Flow::Continue
+        },
+    )
     .unwrap();
-    (obs.0.into_iter().map(|(_, v)| v).collect(), dense, report, p.x0.clone())
+    (
+        obs.0.into_iter().map(|(_, v)| v).collect(),
+        dense,
+        report,
+        p.x0.clone(),
+    )
 }
 
 /// Random 20- and 50-mode models, released and hit by a 1-cosine gust (breakpoints inside
@@ -54,23 +93,45 @@ fn val_modal_equals_dense_on_random_models() {
     let dir = tempfile::tempdir().unwrap();
     for (n, seed) in [(20usize, 11u64), (50, 12)] {
         let omegas: Vec<f64> = (0..n).map(|i| 2.0 + 1.7 * i as f64).collect();
-        let init: Vec<String> = (0..n).map(|i| format!("q{i} = {:?}", 0.01 * ((i * 7 % 5) as f64 - 2.0))).collect();
+        let init: Vec<String> = (0..n)
+            .map(|i| format!("q{i} = {:?}", 0.01 * ((i * 7 % 5) as f64 - 2.0)))
+            .collect();
         let gust = "[[gust]]\ntype = \"one_minus_cosine\"\nstart = 1.0003\ngradient = 3.65\namplitude = 0.5\n";
-        let sc = scenario(dir.path(), &support::random_model(&omegas, seed), &init.join("\n"), gust);
+        let sc = scenario(
+            dir.path(),
+            &support::random_model(&omegas, seed),
+            &init.join("\n"),
+            gust,
+        );
         let (modal, dense, report, x0) = modal_and_dense(&sc);
         let st = report.stepping.as_ref().expect("stepping reported");
         assert_eq!(st.kind, SteppingKind::Modal, "{st:?}");
         assert!(st.condition < 1e6, "{st:?}");
         assert_eq!(modal.len(), dense.len());
-        let scale = dense.iter().flat_map(|x| x.rows(0, 2 * n).iter().map(|v| v.abs()).collect::<Vec<_>>()).fold(0.0, f64::max);
-        let worst = modal.iter().zip(&dense).flat_map(|(y, x)| (0..2 * n).map(move |i| (y[i] - x[i]).abs())).fold(0.0, f64::max);
-        assert!(worst <= 1e-10 * scale, "n = {n}: modal vs dense {worst:.3e} of max {scale:.3e}");
+        let scale = dense
+            .iter()
+            .flat_map(|x| x.rows(0, 2 * n).iter().map(|v| v.abs()).collect::<Vec<_>>())
+            .fold(0.0, f64::max);
+        let worst = modal
+            .iter()
+            .zip(&dense)
+            .flat_map(|(y, x)| (0..2 * n).map(move |i| (y[i] - x[i]).abs()))
+            .fold(0.0, f64::max);
+        assert!(
+            worst <= 1e-10 * scale,
+            "n = {n}: modal vs dense {worst:.3e} of max {scale:.3e}"
+        );
         // Before the gust: the free response, against nalgebra's expm.
         let p = flexfly::sim::general::prepare(&sc).unwrap();
         for k in [1usize, 250, 1000] {
             let exact = (&p.sys.a * (k as f64 * 1e-3)).exp() * &x0;
             for i in 0..2 * n {
-                assert!((modal[k][i] - exact[i]).abs() <= 1e-10 * scale, "n = {n}, k = {k}, state {i}: {} vs {}", modal[k][i], exact[i]);
+                assert!(
+                    (modal[k][i] - exact[i]).abs() <= 1e-10 * scale,
+                    "n = {n}, k = {k}, state {i}: {} vs {}",
+                    modal[k][i],
+                    exact[i]
+                );
             }
         }
     }
@@ -83,7 +144,12 @@ fn val_modal_equals_dense_on_random_models() {
 fn val_jordan_block_is_kept_as_one_block() {
     let dir = tempfile::tempdir().unwrap();
     let model = "name = \"free plunge\"\nunits = \"si\"\nreference_length = 1.0\ndofs = [\"h\", \"theta\"]\nrigid = [\"h\"]\n[structure]\nmass = [[2.0, 0.0], [0.0, 1.0]]\ndamping = [[0.0, 0.0], [0.0, 0.2]]\nstiffness = [[0.0, 0.0], [0.0, 100.0]]\n[aero]\nA0 = [[0.0, 0.0], [0.0, 0.0]]\nA1 = [[0.0, 0.0], [0.0, 0.0]]\n";
-    let sc = scenario(dir.path(), model, "h = 0.3\nh_rate = -0.2\ntheta = 0.05", "");
+    let sc = scenario(
+        dir.path(),
+        model,
+        "h = 0.3\nh_rate = -0.2\ntheta = 0.05",
+        "",
+    );
     let (modal, dense, report, _) = modal_and_dense(&sc);
     let st = report.stepping.as_ref().expect("stepping reported");
     assert_eq!(st.kind, SteppingKind::Modal, "{st:?}");
@@ -91,9 +157,18 @@ fn val_jordan_block_is_kept_as_one_block() {
     assert!(st.condition < 1e3, "{st:?}");
     for (k, (y, x)) in modal.iter().zip(&dense).enumerate() {
         let t = k as f64 * 1e-3;
-        assert!((y[0] - (0.3 - 0.2 * t)).abs() < 1e-12, "h at t = {t}: {}", y[0]);
+        assert!(
+            (y[0] - (0.3 - 0.2 * t)).abs() < 1e-12,
+            "h at t = {t}: {}",
+            y[0]
+        );
         for i in 0..4 {
-            assert!((y[i] - x[i]).abs() < 1e-12, "state {i} at t = {t}: {} vs {}", y[i], x[i]);
+            assert!(
+                (y[i] - x[i]).abs() < 1e-12,
+                "state {i} at t = {t}: {} vs {}",
+                y[i],
+                x[i]
+            );
         }
     }
     let text = flexfly::report::sim_text(&report);
@@ -106,8 +181,25 @@ fn val_jordan_block_is_kept_as_one_block() {
 fn val_fallback_to_dense_is_reported() {
     let dir = tempfile::tempdir().unwrap();
     let n = 24;
-    let diag =
-        |v: f64| format!("[{}]", (0..n).map(|i| format!("[{}]", (0..n).map(|j| if i == j { format!("{v:?}") } else { "0.0".into() }).collect::<Vec<_>>().join(", "))).collect::<Vec<_>>().join(", "));
+    let diag = |v: f64| {
+        format!(
+            "[{}]",
+            (0..n)
+                .map(|i| format!(
+                    "[{}]",
+                    (0..n)
+                        .map(|j| if i == j {
+                            format!("{v:?}")
+                        } else {
+                            "0.0".into()
+                        })
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    };
     let dofs: Vec<String> = (0..n).map(|i| format!("\"q{i}\"")).collect();
     let model = format!(
         "name = \"repeated\"\nunits = \"si\"\nreference_length = 1.0\ndofs = [{}]\n[structure]\nmass = {}\ndamping = {}\nstiffness = {}\n[aero]\nA0 = {}\nA1 = {}\n",
@@ -118,14 +210,22 @@ fn val_fallback_to_dense_is_reported() {
         diag(0.0),
         diag(0.0)
     );
-    let init: Vec<String> = (0..n).map(|i| format!("q{i} = {:?}", 0.001 * i as f64)).collect();
+    let init: Vec<String> = (0..n)
+        .map(|i| format!("q{i} = {:?}", 0.001 * i as f64))
+        .collect();
     let sc = scenario(dir.path(), &model, &init.join("\n"), "");
     let (modal, dense, report, _) = modal_and_dense(&sc);
     let st = report.stepping.as_ref().expect("stepping reported");
     assert_eq!(st.kind, SteppingKind::Dense, "{st:?}");
-    assert!(st.note.as_deref().unwrap_or("").contains("block limit"), "{st:?}");
+    assert!(
+        st.note.as_deref().unwrap_or("").contains("block limit"),
+        "{st:?}"
+    );
     let text = flexfly::report::sim_text(&report);
-    assert!(text.contains("stepping: dense (a cluster of 48 near-equal roots"), "{text}");
+    assert!(
+        text.contains("stepping: dense (a cluster of 48 near-equal roots"),
+        "{text}"
+    );
     let json = flexfly::report::sim_json(&report);
     assert_eq!(json["stepping"]["kind"], "dense", "{json}");
     for (y, x) in modal.iter().zip(&dense) {

@@ -9,11 +9,24 @@ use nalgebra::Matrix3;
 const RHO_SL: f64 = 0.0023769;
 
 fn case1(x: f64) -> Model {
-    Model::new(&Aircraft { wing_position: x, ..Aircraft::default() }, RHO_SL)
+    Model::new(
+        &Aircraft {
+            wing_position: x,
+            ..Aircraft::default()
+        },
+        RHO_SL,
+    )
 }
 
 fn case2(x: f64, d: f64) -> Model {
-    Model::new(&Aircraft { wing_position: x, stabilizer_position: d, ..Aircraft::default() }, RHO_SL)
+    Model::new(
+        &Aircraft {
+            wing_position: x,
+            stabilizer_position: d,
+            ..Aircraft::default()
+        },
+        RHO_SL,
+    )
 }
 
 /// MODEL.md prints entries to 6-7 significant digits: each must match to 1e-6 relative or to
@@ -25,8 +38,15 @@ fn assert_matrix(name: &str, got: &Matrix3<f64>, want: [[&str; 3]; 3]) {
             let w: f64 = text.parse().unwrap();
             let decimals = text.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
             let tol = (1e-6 * w.abs()).max(0.5 * 10f64.powi(-decimals));
-            let ok = if w == 0.0 { g.abs() < 1e-12 } else { (g - w).abs() <= tol };
-            assert!(ok, "{name}[{i}][{j}] = {g}, MODEL.md {w} (tolerance {tol:e})");
+            let ok = if w == 0.0 {
+                g.abs() < 1e-12
+            } else {
+                (g - w).abs() <= tol
+            };
+            assert!(
+                ok,
+                "{name}[{i}][{j}] = {g}, MODEL.md {w} (tolerance {tol:e})"
+            );
         }
     }
 }
@@ -41,21 +61,55 @@ fn val_v_dc_case1_sea_level_2036_8() {
 #[test]
 fn val_transcription_mbk_at_086_vdc_matches_model_md() {
     let mbk = case1(0.45).at_ratio(0.86);
-    assert_matrix("M", &mbk.m, [["1.002141", "0.04049621", "0.000563018"], ["0.04049621", "0.02599757", "0.006147553"], ["0.000563018", "0.006147553", "0.3450904"]]);
-    assert_matrix("B", &mbk.b, [["3.566159", "1.192397", "0.983312"], ["1.192397", "0.765489", "0.331056"], ["0.420649", "0.105991", "0.370142"]]);
-    assert_matrix("K", &mbk.k, [["0.0", "-174.0575", "416.4497"], ["0.0", "30.64128", "139.2460"], ["0.0", "-26.10863", "49.12260"]]);
+    assert_matrix(
+        "M",
+        &mbk.m,
+        [
+            ["1.002141", "0.04049621", "0.000563018"],
+            ["0.04049621", "0.02599757", "0.006147553"],
+            ["0.000563018", "0.006147553", "0.3450904"],
+        ],
+    );
+    assert_matrix(
+        "B",
+        &mbk.b,
+        [
+            ["3.566159", "1.192397", "0.983312"],
+            ["1.192397", "0.765489", "0.331056"],
+            ["0.420649", "0.105991", "0.370142"],
+        ],
+    );
+    assert_matrix(
+        "K",
+        &mbk.k,
+        [
+            ["0.0", "-174.0575", "416.4497"],
+            ["0.0", "30.64128", "139.2460"],
+            ["0.0", "-26.10863", "49.12260"],
+        ],
+    );
 }
 
 #[test]
 fn val_eigenvalues_at_086_vdc_match_model_md_and_state_matrix() {
     let model = case1(0.45);
     let roots = eigen::labelled_roots(&model, 0.86).unwrap();
-    let want = [(-0.69311, 23.31004, Label::Pitch), (-15.39997, 29.74490, Label::Bending)];
+    let want = [
+        (-0.69311, 23.31004, Label::Pitch),
+        (-15.39997, 29.74490, Label::Bending),
+    ];
     for (re, im, label) in want {
         for sign in [1.0, -1.0] {
             let w = eigen::C64::new(re, sign * im);
-            let got = roots.iter().min_by(|a, b| (a.lambda - w).norm().total_cmp(&(b.lambda - w).norm())).unwrap();
-            assert!((got.lambda - w).norm() / w.norm() < 1e-6, "{w} vs {}", got.lambda);
+            let got = roots
+                .iter()
+                .min_by(|a, b| (a.lambda - w).norm().total_cmp(&(b.lambda - w).norm()))
+                .unwrap();
+            assert!(
+                (got.lambda - w).norm() / w.norm() < 1e-6,
+                "{w} vs {}",
+                got.lambda
+            );
             assert_eq!(got.label, label, "label of {w}");
         }
     }
@@ -68,8 +122,14 @@ fn val_eigenvalues_at_086_vdc_match_model_md_and_state_matrix() {
             near_zero += 1;
             continue;
         }
-        let best = roots.iter().map(|r| (r.lambda - e).norm()).fold(f64::INFINITY, f64::min);
-        assert!(best / e.norm() < 1e-8, "A eigenvalue {e} not among the quartic's roots");
+        let best = roots
+            .iter()
+            .map(|r| (r.lambda - e).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            best / e.norm() < 1e-8,
+            "A eigenvalue {e} not among the quartic's roots"
+        );
     }
     assert_eq!(near_zero, 2, "exact double zero root: {ev:?}");
 }
@@ -79,15 +139,35 @@ fn val_flutter_case1_x045_paper_086_vdc_23_rad_s() {
     // Paper: V_F = 0.86 V_DC at 23 rad/s; this model: 0.867 and 23.8 rad/s.
     let s = stability::analyze(&case1(0.45), &SearchOptions::default()).unwrap();
     let f = s.flutter.iter().find(|f| f.onset).expect("flutter");
-    assert!((f.speed_ratio - 0.867).abs() < 5e-4, "V_F/V_DC = {}", f.speed_ratio);
-    assert!((f.frequency - 23.8).abs() < 0.05, "omega_F = {}", f.frequency);
-    assert_eq!(f.mode, Label::Pitch, "the paper's body-freedom flutter is the pitch mode");
+    assert!(
+        (f.speed_ratio - 0.867).abs() < 5e-4,
+        "V_F/V_DC = {}",
+        f.speed_ratio
+    );
+    assert!(
+        (f.frequency - 23.8).abs() < 0.05,
+        "omega_F = {}",
+        f.frequency
+    );
+    assert_eq!(
+        f.mode,
+        Label::Pitch,
+        "the paper's body-freedom flutter is the pitch mode"
+    );
     // Paper: k = 0.02-0.03.
-    assert!((f.reduced_frequency - 0.029).abs() < 5e-4, "k = {}", f.reduced_frequency);
+    assert!(
+        (f.reduced_frequency - 0.029).abs() < 5e-4,
+        "k = {}",
+        f.reduced_frequency
+    );
     assert_eq!(s.critical, Critical::Flutter);
     // Bisection to 1e-6 relative: the crossing root's real part is ~0 there.
-    let roots = eigen::quartic_roots(&eigen::quartic(&case1(0.45).at_ratio(f.speed_ratio))).unwrap();
-    let closest = roots.iter().map(|r| r.re.abs()).fold(f64::INFINITY, f64::min);
+    let roots =
+        eigen::quartic_roots(&eigen::quartic(&case1(0.45).at_ratio(f.speed_ratio))).unwrap();
+    let closest = roots
+        .iter()
+        .map(|r| r.re.abs())
+        .fold(f64::INFINITY, f64::min);
     assert!(closest < 1e-4, "Re at crossing {closest}");
 }
 
@@ -101,16 +181,32 @@ fn val_eq4_static_divergence_case1_x045_paper_2_59() {
 fn val_flutter_case1_x033_higher_than_x045_paper_trend() {
     let s = stability::analyze(&case1(0.33), &SearchOptions::default()).unwrap();
     let f = s.flutter.iter().find(|f| f.onset).expect("flutter");
-    assert!((f.speed_ratio - 0.967).abs() < 5e-4, "V_F/V_DC = {}", f.speed_ratio);
+    assert!(
+        (f.speed_ratio - 0.967).abs() < 5e-4,
+        "V_F/V_DC = {}",
+        f.speed_ratio
+    );
 }
 
 #[test]
 fn val_case2_x030_flutter_at_d_minus_1_5_not_at_minus_2_0() {
     let with = stability::analyze(&case2(0.30, -1.5), &SearchOptions::default()).unwrap();
-    let f = with.flutter.iter().find(|f| f.onset).expect("paper: flutter before divergence at d = -1.5");
-    assert!((f.speed_ratio - 1.0).abs() < 0.1, "V_F ~ V_DC, got {}", f.speed_ratio);
+    let f = with
+        .flutter
+        .iter()
+        .find(|f| f.onset)
+        .expect("paper: flutter before divergence at d = -1.5");
+    assert!(
+        (f.speed_ratio - 1.0).abs() < 0.1,
+        "V_F ~ V_DC, got {}",
+        f.speed_ratio
+    );
     let without = stability::analyze(&case2(0.30, -2.0), &SearchOptions::default()).unwrap();
-    assert!(without.flutter.iter().all(|f| !f.onset), "paper: no flutter at d = -2.0: {:?}", without.flutter);
+    assert!(
+        without.flutter.iter().all(|f| !f.onset),
+        "paper: no flutter at d = -2.0: {:?}",
+        without.flutter
+    );
 }
 
 /// A long locus is computed in parallel blocks; it equals one tracker running through every
@@ -128,7 +224,12 @@ fn val_blocked_locus_equals_sequential_tracking() {
         let seq = t.advance(&model, r).unwrap();
         for (a, b) in p.roots.iter().zip(&seq) {
             assert_eq!(a.label, b.label, "V/V_DC = {r}");
-            assert!((a.lambda - b.lambda).norm() < 1e-12 * (1.0 + b.lambda.norm()), "V/V_DC = {r}: {} vs {}", a.lambda, b.lambda);
+            assert!(
+                (a.lambda - b.lambda).norm() < 1e-12 * (1.0 + b.lambda.norm()),
+                "V/V_DC = {r}: {} vs {}",
+                a.lambda,
+                b.lambda
+            );
         }
     }
 }
@@ -137,21 +238,37 @@ fn val_blocked_locus_equals_sequential_tracking() {
 /// 0.3048 m/ft (ISA density in kg/m^3) and the same flutter ratio and frequency.
 #[test]
 fn val_si_units_give_the_same_aircraft() {
-    let us = flexfly::scenario::load(std::path::Path::new("scenarios/paper/case1_x045.toml"), &[]).unwrap();
+    let us = flexfly::scenario::load(std::path::Path::new("scenarios/paper/case1_x045.toml"), &[])
+        .unwrap();
     let slug_per_ft2_in_kg_per_m2 = 14.593_902_937_206_364 / (0.3048 * 0.3048);
     let si = flexfly::scenario::load(
         std::path::Path::new("scenarios/paper/case1_x045.toml"),
         &[
             "units=\"si\"".into(),
             format!("aircraft.semi_span={:?}", 15.0 * 0.3048),
-            format!("aircraft.mass_per_area={:?}", 3.8 * slug_per_ft2_in_kg_per_m2),
+            format!(
+                "aircraft.mass_per_area={:?}",
+                3.8 * slug_per_ft2_in_kg_per_m2
+            ),
         ],
     )
     .unwrap();
     let (mu, ms) = (Model::from_scenario(&us), Model::from_scenario(&si));
-    assert!((ms.v_dc / (mu.v_dc * 0.3048) - 1.0).abs() < 1e-6, "{} m/s vs {} ft/s", ms.v_dc, mu.v_dc);
-    let (a, b) = (stability::analyze(&mu, &SearchOptions::default()).unwrap(), stability::analyze(&ms, &SearchOptions::default()).unwrap());
+    assert!(
+        (ms.v_dc / (mu.v_dc * 0.3048) - 1.0).abs() < 1e-6,
+        "{} m/s vs {} ft/s",
+        ms.v_dc,
+        mu.v_dc
+    );
+    let (a, b) = (
+        stability::analyze(&mu, &SearchOptions::default()).unwrap(),
+        stability::analyze(&ms, &SearchOptions::default()).unwrap(),
+    );
     let (fa, fb) = (&a.flutter[0], &b.flutter[0]);
-    assert!((fa.speed_ratio - fb.speed_ratio).abs() < 1e-6 && (fa.frequency - fb.frequency).abs() < 1e-5, "{fa:?} vs {fb:?}");
+    assert!(
+        (fa.speed_ratio - fb.speed_ratio).abs() < 1e-6
+            && (fa.frequency - fb.frequency).abs() < 1e-5,
+        "{fa:?} vs {fb:?}"
+    );
     assert!((fb.speed - fa.speed * 0.3048).abs() < 1e-3 * fb.speed);
 }

@@ -44,7 +44,13 @@ fn rel(a: f64, b: f64) -> f64 {
 
 #[test]
 fn val_export_roundtrip_eigenvalues_flutter_divergence() {
-    for scenario in ["scenarios/case1_x045.toml", "scenarios/case1_x033.toml", "scenarios/case2_x030_d-1.5.toml", "scenarios/case2_x035.toml", "scenarios/case2_x025.toml"] {
+    for scenario in [
+        "scenarios/case1_x045.toml",
+        "scenarios/case1_x033.toml",
+        "scenarios/case2_x030_d-1.5.toml",
+        "scenarios/case2_x035.toml",
+        "scenarios/case2_x025.toml",
+    ] {
         let (sc, model, mm) = exported(scenario);
         let rho = sc.flight.density;
         for r in [0.3, 0.86, 1.2, 2.0] {
@@ -53,22 +59,62 @@ fn val_export_roundtrip_eigenvalues_flutter_divergence() {
             let ev = general::eigenvalues(&sys).unwrap();
             let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max);
             for p in paper.iter().filter(|p| p.lambda.norm() > 1e-6 * scale) {
-                let d = ev.iter().map(|e| (e - p.lambda).norm()).fold(f64::INFINITY, f64::min);
-                assert!(d <= 1e-9 * scale, "{scenario} at {r} V_DC: paper root {} has no match within 1e-9 (nearest {d:e})", p.lambda);
+                let d = ev
+                    .iter()
+                    .map(|e| (e - p.lambda).norm())
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    d <= 1e-9 * scale,
+                    "{scenario} at {r} V_DC: paper root {} has no match within 1e-9 (nearest {d:e})",
+                    p.lambda
+                );
             }
-            assert_eq!(ev.iter().filter(|e| e.norm() <= general::ZERO_TOL * scale).count(), 2, "{scenario}: the two neutral roots");
+            assert_eq!(
+                ev.iter()
+                    .filter(|e| e.norm() <= general::ZERO_TOL * scale)
+                    .count(),
+                2,
+                "{scenario}: the two neutral roots"
+            );
         }
         let st = stability::analyze(&model, &SearchOptions::default()).unwrap();
         let g = general::stability(&mm, rho, 0.02 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
-        assert_eq!(g.flutter.len(), st.flutter.len(), "{scenario}: flutter crossings {:?} vs {:?}", g.flutter, st.flutter);
+        assert_eq!(
+            g.flutter.len(),
+            st.flutter.len(),
+            "{scenario}: flutter crossings {:?} vs {:?}",
+            g.flutter,
+            st.flutter
+        );
         for (a, b) in g.flutter.iter().zip(&st.flutter) {
-            assert!(rel(a.speed, b.speed) < 1e-9, "{scenario}: flutter {} vs {}", a.speed, b.speed);
-            assert!(rel(a.frequency, b.frequency) < 1e-7, "{scenario}: frequency {} vs {}", a.frequency, b.frequency);
+            assert!(
+                rel(a.speed, b.speed) < 1e-9,
+                "{scenario}: flutter {} vs {}",
+                a.speed,
+                b.speed
+            );
+            assert!(
+                rel(a.frequency, b.frequency) < 1e-7,
+                "{scenario}: frequency {} vs {}",
+                a.frequency,
+                b.frequency
+            );
             assert_eq!(a.onset, b.onset);
         }
-        assert_eq!(g.divergence.len(), st.divergence_crossings.len(), "{scenario}: divergence {:?} vs {:?}", g.divergence, st.divergence_crossings);
+        assert_eq!(
+            g.divergence.len(),
+            st.divergence_crossings.len(),
+            "{scenario}: divergence {:?} vs {:?}",
+            g.divergence,
+            st.divergence_crossings
+        );
         for (a, b) in g.divergence.iter().zip(&st.divergence_crossings) {
-            assert!(rel(a.speed, b.speed) < 1e-9, "{scenario}: divergence {} vs {}", a.speed, b.speed);
+            assert!(
+                rel(a.speed, b.speed) < 1e-9,
+                "{scenario}: divergence {} vs {}",
+                a.speed,
+                b.speed
+            );
             assert_eq!(a.onset, b.onset);
         }
         let critical = match st.critical {
@@ -85,7 +131,9 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
     let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
     (header, rows)
 }
 
@@ -96,13 +144,24 @@ fn val_export_roundtrip_simulate_csv() {
     let dir = tempfile::tempdir().unwrap();
     for (scenario, sets) in [
         ("scenarios/gust_1cos.toml", vec![]),
-        ("scenarios/flight_088_flutter.toml", vec!["simulation.duration=3"]),
-        ("scenarios/case2_x030_d-1.5.toml", vec!["simulation.duration=2", "initial.pitch_deg=0.5"]),
+        (
+            "scenarios/flight_088_flutter.toml",
+            vec!["simulation.duration=3"],
+        ),
+        (
+            "scenarios/case2_x030_d-1.5.toml",
+            vec!["simulation.duration=2", "initial.pitch_deg=0.5"],
+        ),
     ] {
         let src = root().join(scenario);
         let model_path = dir.path().join("m.toml");
         let mut cmd = Command::new(exe());
-        cmd.args(["export-model", src.to_str().unwrap(), "--out", model_path.to_str().unwrap()]);
+        cmd.args([
+            "export-model",
+            src.to_str().unwrap(),
+            "--out",
+            model_path.to_str().unwrap(),
+        ]);
         for s in &sets {
             cmd.args(["--set", s]);
         }
@@ -111,10 +170,16 @@ fn val_export_roundtrip_simulate_csv() {
         let text = std::fs::read_to_string(&src).unwrap();
         let start = text.find("[aircraft]").unwrap();
         let end = text[start..].find("\n[").map(|i| start + i + 1).unwrap();
-        let mut file_sc = format!("{}[model]\nfile = \"m.toml\"\n\n{}", &text[..start], &text[end..]);
+        let mut file_sc = format!(
+            "{}[model]\nfile = \"m.toml\"\n\n{}",
+            &text[..start],
+            &text[end..]
+        );
         // [initial] in the model's coordinates (w/l, h/l, theta and their rates).
         if let Some(i0) = file_sc.find("[initial]") {
-            let i1 = file_sc[i0 + 1..].find("\n[").map_or(file_sc.len(), |i| i0 + 2 + i);
+            let i1 = file_sc[i0 + 1..]
+                .find("\n[")
+                .map_or(file_sc.len(), |i| i0 + 2 + i);
             file_sc.replace_range(i0..i1, "");
         }
         let sets_ref: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
@@ -129,7 +194,13 @@ fn val_export_roundtrip_simulate_csv() {
         std::fs::write(&sc_path, &file_sc).unwrap();
         let run = |s: &Path, csv: &Path, sets: &[&str]| {
             let mut c = Command::new(exe());
-            c.args(["simulate", s.to_str().unwrap(), "-q", "--csv", csv.to_str().unwrap()]);
+            c.args([
+                "simulate",
+                s.to_str().unwrap(),
+                "-q",
+                "--csv",
+                csv.to_str().unwrap(),
+            ]);
             for x in sets {
                 c.args(["--set", x]);
             }
@@ -138,21 +209,40 @@ fn val_export_roundtrip_simulate_csv() {
         };
         let (pa, fa) = (dir.path().join("p.csv"), dir.path().join("f.csv"));
         run(&src, &pa, &sets);
-        let file_sets: Vec<&str> = sets.iter().copied().filter(|s| s.starts_with("simulation.")).collect();
+        let file_sets: Vec<&str> = sets
+            .iter()
+            .copied()
+            .filter(|s| s.starts_with("simulation."))
+            .collect();
         run(&sc_path, &fa, &file_sets);
         let (hp, rp) = read_csv(&pa);
         let (hf, rf) = read_csv(&fa);
         assert_eq!(rp.len(), rf.len(), "{scenario}: sample count");
         let mut compared = 0;
         for (ip, name) in hp.iter().enumerate() {
-            let Some(jf) = hf.iter().position(|h| h == name) else { continue };
+            let Some(jf) = hf.iter().position(|h| h == name) else {
+                continue;
+            };
             compared += 1;
-            let peak = rp.iter().map(|r| r[ip].abs()).fold(0.0, f64::max).max(1e-300);
+            let peak = rp
+                .iter()
+                .map(|r| r[ip].abs())
+                .fold(0.0, f64::max)
+                .max(1e-300);
             for (a, b) in rp.iter().zip(&rf) {
-                assert!((a[ip] - b[jf]).abs() <= 1e-9 * peak, "{scenario}: {name} at t = {}: {} vs {}", a[0], a[ip], b[jf]);
+                assert!(
+                    (a[ip] - b[jf]).abs() <= 1e-9 * peak,
+                    "{scenario}: {name} at t = {}: {} vs {}",
+                    a[0],
+                    a[ip],
+                    b[jf]
+                );
             }
         }
-        assert_eq!(compared, 9, "{scenario}: t_s, 7 outputs and the gust are common");
+        assert_eq!(
+            compared, 9,
+            "{scenario}: t_s, 7 outputs and the gust are common"
+        );
     }
 }
 
@@ -168,12 +258,31 @@ fn val_export_npz_equals_inline() {
         let o = Command::new(exe()).args(args).output().unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     };
-    run(&["export-model", src.to_str().unwrap(), "--out", inline.to_str().unwrap()]);
-    run(&["export-model", src.to_str().unwrap(), "--out", npz_toml.to_str().unwrap(), "--npz", npz.to_str().unwrap()]);
-    assert!(std::fs::read_to_string(&npz_toml).unwrap().contains("\"paper.npz:A0\""));
+    run(&[
+        "export-model",
+        src.to_str().unwrap(),
+        "--out",
+        inline.to_str().unwrap(),
+    ]);
+    run(&[
+        "export-model",
+        src.to_str().unwrap(),
+        "--out",
+        npz_toml.to_str().unwrap(),
+        "--npz",
+        npz.to_str().unwrap(),
+    ]);
+    assert!(
+        std::fs::read_to_string(&npz_toml)
+            .unwrap()
+            .contains("\"paper.npz:A0\"")
+    );
     let a = MatrixModel::load(&inline).unwrap();
     let b = MatrixModel::load(&npz_toml).unwrap();
-    assert_eq!((a.mass, a.stiffness, a.a0, a.a1, a.a2, a.g0), (b.mass, b.stiffness, b.a0, b.a1, b.a2, b.g0));
+    assert_eq!(
+        (a.mass, a.stiffness, a.a0, a.a1, a.a2, a.g0),
+        (b.mass, b.stiffness, b.a0, b.a1, b.a2, b.g0)
+    );
 }
 
 /// Quartic coefficients (ascending) of det(M s^2 + C s + K) for 2 x 2 matrices.
@@ -189,7 +298,13 @@ fn quartic2(m: &DMatrix<f64>, c: &DMatrix<f64>, k: &DMatrix<f64>) -> [f64; 5] {
         r
     };
     let (p, q) = (mul(e(0, 0), e(1, 1)), mul(e(0, 1), e(1, 0)));
-    [p[0] - q[0], p[1] - q[1], p[2] - q[2], p[3] - q[3], p[4] - q[4]]
+    [
+        p[0] - q[0],
+        p[1] - q[1],
+        p[2] - q[2],
+        p[3] - q[3],
+        p[4] - q[4],
+    ]
 }
 
 /// The typical section's flutter speed from the Routh-Hurwitz criterion on its own quartic,
@@ -228,11 +343,21 @@ fn val_typical_section_flutter_and_divergence() {
     let u_f = routh_hurwitz_flutter(&mm, rho);
     let st = general::stability(&mm, rho, 0.5, 75.0, 300).unwrap();
     let f = st.flutter.iter().find(|f| f.onset).expect("flutter");
-    assert!(rel(f.speed, u_f) < 1e-9, "flutter {} vs Routh-Hurwitz {}", f.speed, u_f);
+    assert!(
+        rel(f.speed, u_f) < 1e-9,
+        "flutter {} vs Routh-Hurwitz {}",
+        f.speed,
+        u_f
+    );
     assert_eq!(f.mode, "pitch");
     let u_d = 8f64.sqrt() * b * 50.0;
     let d = st.divergence.iter().find(|d| d.onset).expect("divergence");
-    assert!(rel(d.speed, u_d) < 1e-9, "divergence {} vs {}", d.speed, u_d);
+    assert!(
+        rel(d.speed, u_d) < 1e-9,
+        "divergence {} vs {}",
+        d.speed,
+        u_d
+    );
     assert_eq!(st.critical, "flutter");
 }
 
@@ -241,21 +366,44 @@ fn val_typical_section_flutter_and_divergence() {
 #[test]
 fn val_density_sweep_of_typical_section() {
     let mm = MatrixModel::load(&root().join("scenarios/models/typical_section.toml")).unwrap();
-    let template = flexfly::scenario::Template::load(&root().join("scenarios/typical_section.toml"), &[]).unwrap();
+    let template =
+        flexfly::scenario::Template::load(&root().join("scenarios/typical_section.toml"), &[])
+            .unwrap();
     let spec = flexfly::sweep::SweepSpec {
-        axis: flexfly::sweep::Axis { key: "flight.density".into(), from: 0.9, to: 1.5, steps: 4 },
+        axis: flexfly::sweep::Axis {
+            key: "flight.density".into(),
+            from: 0.9,
+            to: 1.5,
+            steps: 4,
+        },
         axis2: None,
-        search: SearchOptions { from_ratio: 0.02, to_ratio: 3.5, steps: 400, ..SearchOptions::default() },
+        search: SearchOptions {
+            from_ratio: 0.02,
+            to_ratio: 3.5,
+            steps: 400,
+            ..SearchOptions::default()
+        },
     };
-    let r = flexfly::sweep::run_file(&template, &spec, flexfly::sweep::Shard::WHOLE, &|| {}).unwrap();
+    let r =
+        flexfly::sweep::run_file(&template, &spec, flexfly::sweep::Shard::WHOLE, &|| {}).unwrap();
     assert_eq!(r.points.len(), 4);
     let u_d0 = 8f64.sqrt() * mm.reference_length * 50.0;
     for p in &r.points {
         let st = p.result.as_ref().unwrap();
         let f = st.flutter.iter().find(|f| f.onset).unwrap();
-        assert!(rel(f.speed, routh_hurwitz_flutter(&mm, p.value)) < 1e-9, "rho {}: flutter {}", p.value, f.speed);
+        assert!(
+            rel(f.speed, routh_hurwitz_flutter(&mm, p.value)) < 1e-9,
+            "rho {}: flutter {}",
+            p.value,
+            f.speed
+        );
         let d = st.divergence.iter().find(|d| d.onset).unwrap();
-        assert!(rel(d.speed, u_d0 * (1.225 / p.value).sqrt()) < 1e-9, "rho {}: divergence {}", p.value, d.speed);
+        assert!(
+            rel(d.speed, u_d0 * (1.225 / p.value).sqrt()) < 1e-9,
+            "rho {}: divergence {}",
+            p.value,
+            d.speed
+        );
     }
 }
 
@@ -266,18 +414,28 @@ fn val_density_sweep_of_typical_section() {
 #[test]
 fn val_validate_lag_model_by_era() {
     let sc = flexfly::scenario::load(&root().join("scenarios/lag_section.toml"), &[]).unwrap();
-    let v = flexfly::validate::validate(&sc, &flexfly::validate::ValidateOptions::default()).unwrap();
+    let v =
+        flexfly::validate::validate(&sc, &flexfly::validate::ValidateOptions::default()).unwrap();
     assert!(v.pass, "{v:?}");
     assert_eq!(v.modes.len(), 6, "{:?}", v.modes);
     assert_eq!(v.modes.iter().filter(|m| m.label == "lag").count(), 2);
     for m in &v.modes {
-        assert!(m.rel_error < 1e-8, "{} {:?}: {:e}", m.label, m.eigen, m.rel_error);
+        assert!(
+            m.rel_error < 1e-8,
+            "{} {:?}: {:e}",
+            m.label,
+            m.eigen,
+            m.rel_error
+        );
     }
     let mut hidden: Vec<f64> = v.unobservable.iter().map(|u| u.eigen.re).collect();
     hidden.sort_by(f64::total_cmp);
     let (speed, b) = (25.0, 0.5);
     assert_eq!(hidden.len(), 2);
-    assert!(rel(hidden[0], -0.3 * speed / b) < 1e-9 && rel(hidden[1], -0.0455 * speed / b) < 1e-9, "{hidden:?}");
+    assert!(
+        rel(hidden[0], -0.3 * speed / b) < 1e-9 && rel(hidden[1], -0.0455 * speed / b) < 1e-9,
+        "{hidden:?}"
+    );
 }
 
 /// `validate` on the exported paper aircraft confirms the same roots as on the paper model.
@@ -285,8 +443,19 @@ fn val_validate_lag_model_by_era() {
 fn val_validate_exported_paper_aircraft() {
     let (sc, model, mm) = exported("scenarios/case1_x045.toml");
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("paper.toml"), matrices::to_toml(&mm, None).unwrap()).unwrap();
-    std::fs::write(dir.path().join("sc.toml"), format!("[model]\nfile = \"paper.toml\"\n[flight]\nspeed_ratio = 0.8\ndensity = {:?}\n", sc.flight.density)).unwrap();
+    std::fs::write(
+        dir.path().join("paper.toml"),
+        matrices::to_toml(&mm, None).unwrap(),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("sc.toml"),
+        format!(
+            "[model]\nfile = \"paper.toml\"\n[flight]\nspeed_ratio = 0.8\ndensity = {:?}\n",
+            sc.flight.density
+        ),
+    )
+    .unwrap();
     let file_sc = flexfly::scenario::load(&dir.path().join("sc.toml"), &[]).unwrap();
     let opts = flexfly::validate::ValidateOptions::default();
     let v = flexfly::validate::validate(&file_sc, &opts).unwrap();
@@ -295,9 +464,21 @@ fn val_validate_exported_paper_aircraft() {
     let osc: Vec<_> = paper.iter().filter(|r| r.lambda.im != 0.0).collect();
     assert_eq!(v.modes.len(), osc.len());
     for r in osc {
-        let m = v.modes.iter().min_by(|a, b| (C64::new(a.eigen.re, a.eigen.im) - r.lambda).norm().total_cmp(&(C64::new(b.eigen.re, b.eigen.im) - r.lambda).norm())).unwrap();
+        let m = v
+            .modes
+            .iter()
+            .min_by(|a, b| {
+                (C64::new(a.eigen.re, a.eigen.im) - r.lambda)
+                    .norm()
+                    .total_cmp(&(C64::new(b.eigen.re, b.eigen.im) - r.lambda).norm())
+            })
+            .unwrap();
         let id = C64::new(m.identified.re, m.identified.im);
-        assert!((id - r.lambda).norm() / r.lambda.norm() < 1e-8, "paper root {} identified as {id}", r.lambda);
+        assert!(
+            (id - r.lambda).norm() / r.lambda.norm() < 1e-8,
+            "paper root {} identified as {id}",
+            r.lambda
+        );
     }
 }
 
@@ -312,9 +493,15 @@ fn random_model(n: usize, seed: u64) -> String {
 
 struct Collect(Vec<(f64, Vec<f64>)>);
 impl flexfly::sim::general::Observer for Collect {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), flexfly::Error> {
+    fn chunk(
+        &mut self,
+        t_s: &[f64],
+        values: &[f64],
+        channels: usize,
+    ) -> Result<(), flexfly::Error> {
         for (k, t) in t_s.iter().enumerate() {
-            self.0.push((*t, values[k * channels..(k + 1) * channels].to_vec()));
+            self.0
+                .push((*t, values[k * channels..(k + 1) * channels].to_vec()));
         }
         Ok(())
     }
@@ -326,8 +513,13 @@ fn val_random_models_against_matrix_exponential() {
     let dir = tempfile::tempdir().unwrap();
     for (n, seed) in [(20usize, 1u64), (50, 2)] {
         std::fs::write(dir.path().join("m.toml"), random_model(n, seed)).unwrap();
-        let init: Vec<String> = (0..n).map(|i| format!("q{i} = {:?}", 0.01 * ((i * 7 % 5) as f64 - 2.0))).collect();
-        let sc_text = format!("[model]\nfile = \"m.toml\"\n[flight]\nspeed = 10.0\ndensity = 1.0\n[initial]\n{}\n[simulation]\nduration = 2.0\nrtol = 1e-10\natol = 1e-13\n", init.join("\n"));
+        let init: Vec<String> = (0..n)
+            .map(|i| format!("q{i} = {:?}", 0.01 * ((i * 7 % 5) as f64 - 2.0)))
+            .collect();
+        let sc_text = format!(
+            "[model]\nfile = \"m.toml\"\n[flight]\nspeed = 10.0\ndensity = 1.0\n[initial]\n{}\n[simulation]\nduration = 2.0\nrtol = 1e-10\natol = 1e-13\n",
+            init.join("\n")
+        );
         let sc_path = dir.path().join("s.toml");
         std::fs::write(&sc_path, sc_text).unwrap();
         let sc = flexfly::scenario::load(&sc_path, &[]).unwrap();
@@ -342,11 +534,21 @@ fn val_random_models_against_matrix_exponential() {
             assert!((tk - t).abs() < 1e-12);
             let exact: DVector<f64> = (&p.sys.a * *tk).exp() * &x0;
             for i in 0..2 * n {
-                assert!((row[i] - exact[i]).abs() <= 1e-8 * scale, "n = {n}, t = {t}: state {i}: {} vs {}", row[i], exact[i]);
+                assert!(
+                    (row[i] - exact[i]).abs() <= 1e-8 * scale,
+                    "n = {n}, t = {t}: state {i}: {} vs {}",
+                    row[i],
+                    exact[i]
+                );
             }
         }
         // And its eigenvalues all decay (the model is stable), as the stability analysis says.
         let (_, sys) = general::system_at(p.model as &dyn Aeroelastic, 1.0, 10.0).unwrap();
-        assert!(general::eigenvalues(&sys).unwrap().iter().all(|e| e.re < 0.0));
+        assert!(
+            general::eigenvalues(&sys)
+                .unwrap()
+                .iter()
+                .all(|e| e.re < 0.0)
+        );
     }
 }

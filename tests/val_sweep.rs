@@ -14,12 +14,25 @@ fn flexfly() -> Command {
 
 fn json_of(args: &[&str]) -> Value {
     let out = flexfly().args(args).output().unwrap();
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
 fn spec(key: &str, from: f64, to: f64, steps: usize) -> SweepSpec {
-    SweepSpec { axis: Axis { key: key.into(), from, to, steps }, axis2: None, search: SearchOptions::default() }
+    SweepSpec {
+        axis: Axis {
+            key: key.into(),
+            from,
+            to,
+            steps,
+        },
+        axis2: None,
+        search: SearchOptions::default(),
+    }
 }
 
 fn run(file: &str, s: &SweepSpec) -> sweep::SweepResult {
@@ -29,58 +42,148 @@ fn run(file: &str, s: &SweepSpec) -> sweep::SweepResult {
 
 #[test]
 fn sweep_points_equal_single_stability_runs() {
-    let sw = json_of(&["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.wing_position", "--from", "0.30", "--to", "0.55", "--steps", "6", "--json"]);
+    let sw = json_of(&[
+        "sweep",
+        "scenarios/paper/case1_x045.toml",
+        "--param",
+        "aircraft.wing_position",
+        "--from",
+        "0.30",
+        "--to",
+        "0.55",
+        "--steps",
+        "6",
+        "--json",
+    ]);
     assert_eq!(sw["param"], "aircraft.wing_position");
     let points = sw["points"].as_array().unwrap();
     assert_eq!(points.len(), 6);
     for p in points {
         let x = p["value"].as_f64().unwrap();
-        let single = json_of(&["stability", "scenarios/paper/case1_x045.toml", "--set", &format!("aircraft.wing_position={x:?}"), "--json"]);
+        let single = json_of(&[
+            "stability",
+            "scenarios/paper/case1_x045.toml",
+            "--set",
+            &format!("aircraft.wing_position={x:?}"),
+            "--json",
+        ]);
         let mut p = p.clone();
         p.as_object_mut().unwrap().remove("value");
         assert_eq!(p, single, "x = {x}");
     }
-    let xs: Vec<f64> = points.iter().map(|p| p["value"].as_f64().unwrap()).collect();
-    assert_eq!(xs, [0.3, 0.35, 0.4, 0.45, 0.5, 0.55], "values as typed, ends exact");
+    let xs: Vec<f64> = points
+        .iter()
+        .map(|p| p["value"].as_f64().unwrap())
+        .collect();
+    assert_eq!(
+        xs,
+        [0.3, 0.35, 0.4, 0.45, 0.5, 0.55],
+        "values as typed, ends exact"
+    );
 }
 
 #[test]
 fn sharded_and_merged_equals_unsharded() {
     let dir = tempfile::tempdir().unwrap();
     let base = [
-        "sweep", "scenarios/paper/case2_x030.toml", "--param", "aircraft.wing_position", "--from", "0.25", "--to", "0.45", "--steps", "5",
-        "--param2", "aircraft.stabilizer_position", "--from2", "-2.5", "--to2", "0.0", "--steps2", "4", "--speed-steps", "200",
+        "sweep",
+        "scenarios/paper/case2_x030.toml",
+        "--param",
+        "aircraft.wing_position",
+        "--from",
+        "0.25",
+        "--to",
+        "0.45",
+        "--steps",
+        "5",
+        "--param2",
+        "aircraft.stabilizer_position",
+        "--from2",
+        "-2.5",
+        "--to2",
+        "0.0",
+        "--steps2",
+        "4",
+        "--speed-steps",
+        "200",
     ];
     let whole = flexfly().args(base).arg("--json").output().unwrap();
     assert!(whole.status.success());
     let v: Value = serde_json::from_slice(&whole.stdout).unwrap();
     assert_eq!(v["points"].as_array().unwrap().len(), 20);
     assert_eq!(v["param2"], "aircraft.stabilizer_position");
-    assert!(v["points"].as_array().unwrap().iter().all(|p| p["value2"].is_number()));
+    assert!(
+        v["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|p| p["value2"].is_number())
+    );
     // Three uneven shards (6, 7, 7 points), merged in shuffled order.
     let mut files = Vec::new();
     for k in 1..=3 {
         let f = dir.path().join(format!("s{k}.json"));
-        let out = flexfly().args(base).args(["--shard", &format!("{k}/3"), "--out"]).arg(&f).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let out = flexfly()
+            .args(base)
+            .args(["--shard", &format!("{k}/3"), "--out"])
+            .arg(&f)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         files.push(f);
     }
-    let merged = flexfly().arg("merge").args([&files[2], &files[0], &files[1]]).output().unwrap();
-    assert!(merged.status.success(), "{}", String::from_utf8_lossy(&merged.stderr));
-    assert_eq!(String::from_utf8(merged.stdout).unwrap(), String::from_utf8(whole.stdout).unwrap());
+    let merged = flexfly()
+        .arg("merge")
+        .args([&files[2], &files[0], &files[1]])
+        .output()
+        .unwrap();
+    assert!(
+        merged.status.success(),
+        "{}",
+        String::from_utf8_lossy(&merged.stderr)
+    );
+    assert_eq!(
+        String::from_utf8(merged.stdout).unwrap(),
+        String::from_utf8(whole.stdout).unwrap()
+    );
 
     // A missing or repeated shard, or a shard of another sweep, is refused with exit code 2.
-    let missing = flexfly().arg("merge").args([&files[0], &files[2]]).output().unwrap();
+    let missing = flexfly()
+        .arg("merge")
+        .args([&files[0], &files[2]])
+        .output()
+        .unwrap();
     assert_eq!(missing.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&missing.stderr).contains("missing shard(s) 2/3"));
-    let twice = flexfly().arg("merge").args([&files[0], &files[1], &files[1], &files[2]]).output().unwrap();
+    let twice = flexfly()
+        .arg("merge")
+        .args([&files[0], &files[1], &files[1], &files[2]])
+        .output()
+        .unwrap();
     assert_eq!(twice.status.code(), Some(2));
     let other = dir.path().join("other.json");
-    let out = flexfly().args(base).args(["--set", "aircraft.sweep_deg=-25", "--shard", "2/3", "--out"]).arg(&other).output().unwrap();
+    let out = flexfly()
+        .args(base)
+        .args(["--set", "aircraft.sweep_deg=-25", "--shard", "2/3", "--out"])
+        .arg(&other)
+        .output()
+        .unwrap();
     assert!(out.status.success());
-    let mixed = flexfly().arg("merge").args([&files[0], &other, &files[2]]).output().unwrap();
+    let mixed = flexfly()
+        .arg("merge")
+        .args([&files[0], &other, &files[2]])
+        .output()
+        .unwrap();
     assert_eq!(mixed.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&mixed.stderr).contains("a different sweep"), "{}", String::from_utf8_lossy(&mixed.stderr));
+    assert!(
+        String::from_utf8_lossy(&mixed.stderr).contains("a different sweep"),
+        "{}",
+        String::from_utf8_lossy(&mixed.stderr)
+    );
 }
 
 #[test]
@@ -100,14 +203,62 @@ fn shards_partition_every_sweep_size() {
 
 #[test]
 fn bad_sweep_key_or_value_exits_2_naming_it() {
-    let out = flexfly().args(["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.wing_positon", "--from", "0.3", "--to", "0.4"]).output().unwrap();
+    let out = flexfly()
+        .args([
+            "sweep",
+            "scenarios/paper/case1_x045.toml",
+            "--param",
+            "aircraft.wing_positon",
+            "--from",
+            "0.3",
+            "--to",
+            "0.4",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("wing_positon"), "{}", String::from_utf8_lossy(&out.stderr));
-    let out = flexfly().args(["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.mass_ratio", "--from", "-0.1", "--to", "0.2", "--steps", "4"]).output().unwrap();
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("wing_positon"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = flexfly()
+        .args([
+            "sweep",
+            "scenarios/paper/case1_x045.toml",
+            "--param",
+            "aircraft.mass_ratio",
+            "--from",
+            "-0.1",
+            "--to",
+            "0.2",
+            "--steps",
+            "4",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("sweep point aircraft.mass_ratio = -0.1") && err.contains("`aircraft.mass_ratio`: expected"), "{err}");
-    let out = flexfly().args(["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.wing_position", "--from", "0.3", "--to", "0.4", "--shard", "4/3"]).output().unwrap();
+    assert!(
+        err.contains("sweep point aircraft.mass_ratio = -0.1")
+            && err.contains("`aircraft.mass_ratio`: expected"),
+        "{err}"
+    );
+    let out = flexfly()
+        .args([
+            "sweep",
+            "scenarios/paper/case1_x045.toml",
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.4",
+            "--shard",
+            "4/3",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
 
@@ -115,37 +266,71 @@ fn bad_sweep_key_or_value_exits_2_naming_it() {
 /// frequency stays near one third of the wing's bending frequency.
 #[test]
 fn val_paper_fig6_flutter_speed_rises_as_wing_moves_toward_cg() {
-    let r = run("scenarios/paper/case1_x045.toml", &spec("aircraft.wing_position", 0.33, 0.55, 23));
+    let r = run(
+        "scenarios/paper/case1_x045.toml",
+        &spec("aircraft.wing_position", 0.33, 0.55, 23),
+    );
     let vf: Vec<(f64, f64, f64)> = r
         .points
         .iter()
         .map(|p| {
             let st = p.result.as_ref().unwrap();
-            let f = st.flutter.iter().find(|f| f.onset).expect("flutter at every x");
+            let f = st
+                .flutter
+                .iter()
+                .find(|f| f.onset)
+                .expect("flutter at every x");
             (p.value, f.speed_ratio, f.frequency_ratio)
         })
         .collect();
     for w in vf.windows(2) {
         assert!(w[0].1 > w[1].1, "V_F must fall as x grows: {w:?}");
     }
-    assert!(vf.iter().all(|p| (0.28..0.40).contains(&p.2)), "omega_F/omega0 near 1/3: {vf:?}");
+    assert!(
+        vf.iter().all(|p| (0.28..0.40).contains(&p.2)),
+        "omega_F/omega0 near 1/3: {vf:?}"
+    );
     // Where the static margin is positive (x >= 0.33 here), flutter is the critical instability.
-    assert!(r.points.iter().all(|p| p.result.as_ref().unwrap().critical == flexfly::stability::Critical::Flutter));
+    assert!(
+        r.points
+            .iter()
+            .all(|p| p.result.as_ref().unwrap().critical == flexfly::stability::Critical::Flutter)
+    );
 }
 
 /// Fig. 7: V_DA (Eq. 4) grows without bound as x falls toward about 0.35 and does not exist just
 /// forward of it.
 #[test]
 fn val_paper_fig7_divergence_speed_goes_to_infinity_near_x_035() {
-    let r = run("scenarios/paper/case1_x045.toml", &spec("aircraft.wing_position", 0.33, 0.40, 71));
-    let sd: Vec<(f64, Option<f64>)> = r.points.iter().map(|p| (p.value, p.result.as_ref().unwrap().divergence_static.as_ref().map(|d| d.speed_ratio))).collect();
+    let r = run(
+        "scenarios/paper/case1_x045.toml",
+        &spec("aircraft.wing_position", 0.33, 0.40, 71),
+    );
+    let sd: Vec<(f64, Option<f64>)> = r
+        .points
+        .iter()
+        .map(|p| {
+            (
+                p.value,
+                p.result
+                    .as_ref()
+                    .unwrap()
+                    .divergence_static
+                    .as_ref()
+                    .map(|d| d.speed_ratio),
+            )
+        })
+        .collect();
     let first = sd.iter().position(|p| p.1.is_some()).unwrap();
     let x_star = sd[first].0;
     assert!((0.33..0.37).contains(&x_star), "asymptote at x = {x_star}");
     assert!(sd[..first].iter().all(|p| p.1.is_none()));
     assert!(sd[first].1.unwrap() > 10.0, "{:?}", sd[first]);
     for w in sd[first..].windows(2) {
-        assert!(w[0].1.unwrap() > w[1].1.unwrap(), "V_DA falls away from the asymptote: {w:?}");
+        assert!(
+            w[0].1.unwrap() > w[1].1.unwrap(),
+            "V_DA falls away from the asymptote: {w:?}"
+        );
     }
 }
 
@@ -153,23 +338,37 @@ fn val_paper_fig7_divergence_speed_goes_to_infinity_near_x_035() {
 /// tails aft of about d = -1.8 (paper: between -1.80 and -1.95).
 #[test]
 fn val_paper_fig10_case2_x030_flutter_vanishes_aft_of_d_about_minus_1_8() {
-    let r = run("scenarios/paper/case2_x030.toml", &spec("aircraft.stabilizer_position", -2.5, -1.0, 151));
+    let r = run(
+        "scenarios/paper/case2_x030.toml",
+        &spec("aircraft.stabilizer_position", -2.5, -1.0, 151),
+    );
     for p in &r.points {
         let st = p.result.as_ref().unwrap();
         let d = st.divergence_static.as_ref().unwrap();
-        assert!((d.speed_ratio - 1.0).abs() < 1e-12, "d = {}: {}", p.value, d.speed_ratio);
+        assert!(
+            (d.speed_ratio - 1.0).abs() < 1e-12,
+            "d = {}: {}",
+            p.value,
+            d.speed_ratio
+        );
     }
     let has = |p: &sweep::Point| p.result.as_ref().unwrap().flutter.iter().any(|f| f.onset);
     let first = r.points.iter().position(has).unwrap();
     let d_edge = r.points[first].value;
-    assert!(r.points[first..].iter().all(has), "flutter at every d forward of the edge");
+    assert!(
+        r.points[first..].iter().all(has),
+        "flutter at every d forward of the edge"
+    );
     assert!((-1.95..=-1.70).contains(&d_edge), "edge at d = {d_edge}");
 }
 
 /// Fig. 12: case 2 at x = 0.35: flutter disappears beyond about d = -2.6 (paper: -2.62).
 #[test]
 fn val_paper_fig12_case2_x035_flutter_vanishes_beyond_d_about_minus_2_6() {
-    let r = run("scenarios/paper/case2_x035.toml", &spec("aircraft.stabilizer_position", -3.0, -2.0, 101));
+    let r = run(
+        "scenarios/paper/case2_x035.toml",
+        &spec("aircraft.stabilizer_position", -3.0, -2.0, 101),
+    );
     let has = |p: &sweep::Point| p.result.as_ref().unwrap().flutter.iter().any(|f| f.onset);
     let first = r.points.iter().position(has).unwrap();
     let d_edge = r.points[first].value;
@@ -182,9 +381,28 @@ fn val_paper_fig12_case2_x035_flutter_vanishes_beyond_d_about_minus_2_6() {
 #[test]
 fn regress_sweep_error_names_first_bad_point_in_order() {
     for _ in 0..5 {
-        let out = flexfly().args(["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.mass_ratio", "--from", "-0.3", "--to", "0.0", "--steps", "16"]).output().unwrap();
+        let out = flexfly()
+            .args([
+                "sweep",
+                "scenarios/paper/case1_x045.toml",
+                "--param",
+                "aircraft.mass_ratio",
+                "--from",
+                "-0.3",
+                "--to",
+                "0.0",
+                "--steps",
+                "16",
+            ])
+            .output()
+            .unwrap();
         assert_eq!(out.status.code(), Some(2));
-        assert!(String::from_utf8_lossy(&out.stderr).contains("sweep point aircraft.mass_ratio = -0.3:"), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            String::from_utf8_lossy(&out.stderr)
+                .contains("sweep point aircraft.mass_ratio = -0.3:"),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 }
 
@@ -193,9 +411,25 @@ fn regress_sweep_error_names_first_bad_point_in_order() {
 fn sweep_csv_matches_json() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("s.csv");
-    let args = ["sweep", "scenarios/paper/case2_x030.toml", "--param", "aircraft.stabilizer_position", "--from", "-2.0", "--to", "-1.0", "--steps", "11"];
+    let args = [
+        "sweep",
+        "scenarios/paper/case2_x030.toml",
+        "--param",
+        "aircraft.stabilizer_position",
+        "--from",
+        "-2.0",
+        "--to",
+        "-1.0",
+        "--steps",
+        "11",
+    ];
     let j = json_of(&[&args[..], &["--json"]].concat());
-    let out = flexfly().args(args).arg("--csv").arg(&csv).output().unwrap();
+    let out = flexfly()
+        .args(args)
+        .arg("--csv")
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let mut r = csv::Reader::from_path(&csv).unwrap();
     let head: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
@@ -206,7 +440,12 @@ fn sweep_csv_matches_json() {
     assert_eq!(rows.len(), pts.len());
     for (row, p) in rows.iter().zip(pts) {
         assert_eq!(row[0].parse::<f64>().unwrap(), p["value"].as_f64().unwrap());
-        let vf = p["flutter"].as_array().unwrap().iter().find(|f| f["onset"] == true).map(|f| f["speed_ratio"].as_f64().unwrap());
+        let vf = p["flutter"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| f["onset"] == true)
+            .map(|f| f["speed_ratio"].as_f64().unwrap());
         assert_eq!(row[3].parse::<f64>().ok(), vf, "{:?}", row);
         assert_eq!(&row[11], p["critical"].as_str().unwrap());
     }
@@ -216,8 +455,16 @@ fn sweep_csv_matches_json() {
 /// interior values overflow and round them to integers.
 #[test]
 fn regress_zero_step_axis_keeps_its_value() {
-    let a = Axis { key: "aircraft.wing_position".into(), from: 0.3, to: 0.3, steps: 3 };
-    assert_eq!((0..3).map(|i| a.value(i)).collect::<Vec<_>>(), [0.3, 0.3, 0.3]);
+    let a = Axis {
+        key: "aircraft.wing_position".into(),
+        from: 0.3,
+        to: 0.3,
+        steps: 3,
+    };
+    assert_eq!(
+        (0..3).map(|i| a.value(i)).collect::<Vec<_>>(),
+        [0.3, 0.3, 0.3]
+    );
 }
 
 /// `merge --csv --plot` gives the unsharded sweep's CSV byte for byte, and its figure.
@@ -225,21 +472,72 @@ fn regress_zero_step_axis_keeps_its_value() {
 fn merged_csv_equals_unsharded_csv() {
     let dir = tempfile::tempdir().unwrap();
     let base = [
-        "sweep", "scenarios/paper/case2_x030.toml", "--param", "aircraft.wing_position", "--from", "0.25", "--to", "0.45", "--steps", "4",
-        "--param2", "aircraft.stabilizer_position", "--from2", "-2.5", "--to2", "0.0", "--steps2", "3", "--speed-steps", "200",
+        "sweep",
+        "scenarios/paper/case2_x030.toml",
+        "--param",
+        "aircraft.wing_position",
+        "--from",
+        "0.25",
+        "--to",
+        "0.45",
+        "--steps",
+        "4",
+        "--param2",
+        "aircraft.stabilizer_position",
+        "--from2",
+        "-2.5",
+        "--to2",
+        "0.0",
+        "--steps2",
+        "3",
+        "--speed-steps",
+        "200",
     ];
     let whole = dir.path().join("whole.csv");
-    assert!(flexfly().args(base).arg("--csv").arg(&whole).output().unwrap().status.success());
+    assert!(
+        flexfly()
+            .args(base)
+            .arg("--csv")
+            .arg(&whole)
+            .output()
+            .unwrap()
+            .status
+            .success()
+    );
     let mut files = Vec::new();
     for k in 1..=2 {
         let f = dir.path().join(format!("s{k}.json"));
-        assert!(flexfly().args(base).args(["--shard", &format!("{k}/2"), "--out"]).arg(&f).output().unwrap().status.success());
+        assert!(
+            flexfly()
+                .args(base)
+                .args(["--shard", &format!("{k}/2"), "--out"])
+                .arg(&f)
+                .output()
+                .unwrap()
+                .status
+                .success()
+        );
         files.push(f);
     }
     let (merged, png) = (dir.path().join("merged.csv"), dir.path().join("merged.png"));
-    let out = flexfly().arg("merge").args(&files).arg("--csv").arg(&merged).arg("--plot").arg(&png).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    assert_eq!(std::fs::read_to_string(&merged).unwrap(), std::fs::read_to_string(&whole).unwrap());
+    let out = flexfly()
+        .arg("merge")
+        .args(&files)
+        .arg("--csv")
+        .arg(&merged)
+        .arg("--plot")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(&merged).unwrap(),
+        std::fs::read_to_string(&whole).unwrap()
+    );
     assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
 }
 
@@ -248,16 +546,42 @@ fn merged_csv_equals_unsharded_csv() {
 #[test]
 fn regress_empty_shard_merges() {
     let dir = tempfile::tempdir().unwrap();
-    let base = ["sweep", "scenarios/paper/case1_x045.toml", "--param", "aircraft.wing_position", "--from", "0.4", "--to", "0.5", "--steps", "2", "--speed-steps", "100"];
+    let base = [
+        "sweep",
+        "scenarios/paper/case1_x045.toml",
+        "--param",
+        "aircraft.wing_position",
+        "--from",
+        "0.4",
+        "--to",
+        "0.5",
+        "--steps",
+        "2",
+        "--speed-steps",
+        "100",
+    ];
     let whole = flexfly().args(base).arg("--json").output().unwrap();
     assert!(whole.status.success());
     let mut files = Vec::new();
     for k in 1..=3 {
         let f = dir.path().join(format!("s{k}.json"));
-        assert!(flexfly().args(base).args(["--shard", &format!("{k}/3"), "--out"]).arg(&f).output().unwrap().status.success());
+        assert!(
+            flexfly()
+                .args(base)
+                .args(["--shard", &format!("{k}/3"), "--out"])
+                .arg(&f)
+                .output()
+                .unwrap()
+                .status
+                .success()
+        );
         files.push(f);
     }
     let merged = flexfly().arg("merge").args(&files).output().unwrap();
-    assert!(merged.status.success(), "{}", String::from_utf8_lossy(&merged.stderr));
+    assert!(
+        merged.status.success(),
+        "{}",
+        String::from_utf8_lossy(&merged.stderr)
+    );
     assert_eq!(merged.stdout, whole.stdout);
 }

@@ -10,14 +10,30 @@ fn root() -> PathBuf {
 
 #[test]
 fn val_dryden_psd_rms_matches_a_long_time_domain_run() {
-    let sc = flexfly::scenario::load(&root().join("scenarios/dryden.toml"), &["simulation.duration=600".into()]).unwrap();
+    let sc = flexfly::scenario::load(
+        &root().join("scenarios/dryden.toml"),
+        &["simulation.duration=600".into()],
+    )
+    .unwrap();
     let model = flexfly::model::Model::from_scenario(&sc);
     let mm = flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name);
     let v = model.speed_of(&sc.flight);
-    let psd = flexfly::analysis::turbulence::analyze(&mm, sc.flight.density, v, flexfly::analysis::turbulence::Spectrum::Dryden, 5.0, 1750.0, 4000).unwrap();
+    let psd = flexfly::analysis::turbulence::analyze(
+        &mm,
+        sc.flight.density,
+        v,
+        flexfly::analysis::turbulence::Spectrum::Dryden,
+        5.0,
+        1750.0,
+        4000,
+    )
+    .unwrap();
     struct Sums(Vec<[f64; 2]>, usize);
     impl flexfly::simulate::Observer for Sums {
-        fn chunk(&mut self, samples: &[flexfly::simulate::Sample]) -> Result<(), flexfly::error::Error> {
+        fn chunk(
+            &mut self,
+            samples: &[flexfly::simulate::Sample],
+        ) -> Result<(), flexfly::error::Error> {
             for s in samples {
                 // Past the first 20 s (the start from rest).
                 if s.t_s >= 20.0 {
@@ -35,19 +51,44 @@ fn val_dryden_psd_rms_matches_a_long_time_domain_run() {
     flexfly::simulate::run(&sc, &mut [&mut sums], &mut |_| {}).unwrap();
     let n = sums.1 as f64;
     use flexfly::simulate::Channel;
-    for (channel, name) in [(Channel::Pitch, "pitch"), (Channel::TipDeflection, "tip_deflection"), (Channel::PitchRate, "pitch_rate"), (Channel::LoadFactor, "load_factor")] {
+    for (channel, name) in [
+        (Channel::Pitch, "pitch"),
+        (Channel::TipDeflection, "tip_deflection"),
+        (Channel::PitchRate, "pitch_rate"),
+        (Channel::LoadFactor, "load_factor"),
+    ] {
         let [s1, s2] = sums.0[channel as usize];
         let rms_time = (s2 / n - (s1 / n).powi(2)).sqrt();
         let o = psd.outputs.iter().find(|o| o.name == name).unwrap();
         let rms_psd = o.rms.unwrap();
-        eprintln!("{name}: time {rms_time:.5}, PSD {rms_psd:.5} ({:+.2}%)", 100.0 * (rms_time - rms_psd) / rms_psd);
+        eprintln!(
+            "{name}: time {rms_time:.5}, PSD {rms_psd:.5} ({:+.2}%)",
+            100.0 * (rms_time - rms_psd) / rms_psd
+        );
         // 580 s is ~1000 correlation times of these outputs: the RMS estimate scatters ~2%.
-        assert!((rms_time - rms_psd).abs() < 0.05 * rms_psd, "{name}: {rms_time} vs {rms_psd}");
+        assert!(
+            (rms_time - rms_psd).abs() < 0.05 * rms_psd,
+            "{name}: {rms_time} vs {rms_psd}"
+        );
     }
-    assert!(psd.outputs.iter().find(|o| o.name == "plunge").unwrap().rms.is_none(), "plunge drifts");
+    assert!(
+        psd.outputs
+            .iter()
+            .find(|o| o.name == "plunge")
+            .unwrap()
+            .rms
+            .is_none(),
+        "plunge drifts"
+    );
 }
 
-fn case1(set: &[&str]) -> (flexfly::scenario::Scenario, flexfly::model::matrices::MatrixModel, f64) {
+fn case1(
+    set: &[&str],
+) -> (
+    flexfly::scenario::Scenario,
+    flexfly::model::matrices::MatrixModel,
+    f64,
+) {
     let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
     let sc = flexfly::scenario::load(&root().join("scenarios/dryden.toml"), &set).unwrap();
     let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
@@ -71,7 +112,16 @@ fn val_monte_carlo_rms_interval_contains_the_psd_rms() {
         let psd = analyze_filter(&mm, sc.flight.density, v, spectrum, 5.0, 2500.0, 4000).unwrap();
         for seed in [0, 1000] {
             let sc = if seed == 0 { &sc } else { &sc_exact };
-            let opts = Options { filter: spectrum.filter(), sigma: 5.0, scale_length: 2500.0, runs: 200, seed, duration_s: 30.0, settle_s: 10.0, ..Options::default() };
+            let opts = Options {
+                filter: spectrum.filter(),
+                sigma: 5.0,
+                scale_length: 2500.0,
+                runs: 200,
+                seed,
+                duration_s: 30.0,
+                settle_s: 10.0,
+                ..Options::default()
+            };
             let mc = monte_carlo::run(sc, &mm, v, &opts, &|| {}).unwrap();
             assert_eq!(mc.runs, 200);
             let mut checked = 0;
@@ -80,11 +130,24 @@ fn val_monte_carlo_rms_interval_contains_the_psd_rms() {
                 let Some(r) = p.rms else { continue };
                 let se = (m.ci_high.powi(2) - m.ci_low.powi(2)) / (2.0 * 1.96);
                 let z = (m.rms.powi(2) - r * r) / se;
-                eprintln!("{spectrum:?} seed {seed} {}: MC {:.5e} [{:.5e}, {:.5e}], PSD {r:.5e}, z {z:+.2}", m.name, m.rms, m.ci_low, m.ci_high);
+                eprintln!(
+                    "{spectrum:?} seed {seed} {}: MC {:.5e} [{:.5e}, {:.5e}], PSD {r:.5e}, z {z:+.2}",
+                    m.name, m.rms, m.ci_low, m.ci_high
+                );
                 if seed == 0 {
-                    assert!(m.ci_low <= r && r <= m.ci_high, "{spectrum:?} {}: {r} outside [{}, {}]", m.name, m.ci_low, m.ci_high);
+                    assert!(
+                        m.ci_low <= r && r <= m.ci_high,
+                        "{spectrum:?} {}: {r} outside [{}, {}]",
+                        m.name,
+                        m.ci_low,
+                        m.ci_high
+                    );
                 } else {
-                    assert!(z.abs() < 3.0, "{spectrum:?} seed {seed} {}: z = {z}", m.name);
+                    assert!(
+                        z.abs() < 3.0,
+                        "{spectrum:?} seed {seed} {}: z = {z}",
+                        m.name
+                    );
                 }
                 // The interval is a few percent wide: the check has teeth.
                 assert!(m.ci_high - m.ci_low < 0.06 * r, "{}", m.name);
@@ -107,28 +170,66 @@ fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
     use flexfly::scenario::{Gust, GustShape};
     use nalgebra::DVector;
     let (sc, mm, v) = case1(&[]);
-    let so = mm.second_order(&FlightPoint { speed: v, density: sc.flight.density });
+    let so = mm.second_order(&FlightPoint {
+        speed: v,
+        density: sc.flight.density,
+    });
     let sys = flexfly::sim::assembly::LinearSystem::assemble(&so).unwrap();
     let names: Vec<String> = mm.outputs().iter().map(|o| o.name.clone()).collect();
-    let psd = analyze_filter(&mm, sc.flight.density, v, Spectrum::Dryden, 5.0, 1750.0, 4000).unwrap();
+    let psd = analyze_filter(
+        &mm,
+        sc.flight.density,
+        v,
+        Spectrum::Dryden,
+        5.0,
+        1750.0,
+        4000,
+    )
+    .unwrap();
     for name in ["tip_deflection", "load_factor"] {
         let k = names.iter().position(|n| n == name).unwrap();
-        let (c, d) = sys.output_row(&mm.output_rows(&FlightPoint { speed: v, density: sc.flight.density })[k]);
+        let (c, d) = sys.output_row(
+            &mm.output_rows(&FlightPoint {
+                speed: v,
+                density: sc.flight.density,
+            })[k],
+        );
         let dt = 1e-3;
         let grid = Grid { dt, n: 420_000 };
-        let gust = Gust { start: 0.0, shape: GustShape::Dryden { sigma: 5.0, scale_length: 1750.0, seed: 77, duration: None } };
+        let gust = Gust {
+            start: 0.0,
+            shape: GustShape::Dryden {
+                sigma: 5.0,
+                scale_length: 1750.0,
+                seed: 77,
+                duration: None,
+            },
+        };
         let mut field = GustField::new(&[gust], v, dt);
         let mut y = Vec::with_capacity(grid.n + 1);
-        integrate::run(&sys, &mut field, DVector::zeros(sys.states()), grid, &Settings::default(), &|_: &DVector<f64>| false, &mut |_, _, x, w| {
-            y.push(c.dot(x) + d * w);
-            Flow::Continue
-        })
+        integrate::run(
+            &sys,
+            &mut field,
+            DVector::zeros(sys.states()),
+            grid,
+            &Settings::default(),
+            &|_: &DVector<f64>| false,
+            &mut |_, _, x, w| {
+                y.push(c.dot(x) + d * w);
+                Flow::Continue
+            },
+        )
         .unwrap();
         let y = &y[20_000..]; // past the start from rest
         let m = 16_384;
-        let hann: Vec<f64> = (0..m).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / m as f64).cos()).collect();
+        let hann: Vec<f64> = (0..m)
+            .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / m as f64).cos())
+            .collect();
         let u: f64 = hann.iter().map(|w| w * w).sum();
-        let starts: Vec<usize> = (0..).map(|j| j * m / 2).take_while(|s| s + m <= y.len()).collect();
+        let starts: Vec<usize> = (0..)
+            .map(|j| j * m / 2)
+            .take_while(|s| s + m <= y.len())
+            .collect();
         let nu = 1.9 * starts.len() as f64;
         // 99.9 % band of chi2_nu / nu (normal approximation with nu ~ 90): +- 3.3 sqrt(2 / nu).
         let band = 3.3 * (2.0 / nu).sqrt();
@@ -153,7 +254,10 @@ fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
             let t = (w.ln() - f[j - 1].ln()) / (f[j].ln() - f[j - 1].ln());
             let exact = (p[j - 1].ln() + t * (p[j].ln() - p[j - 1].ln())).exp();
             let r = est / exact;
-            assert!((r - 1.0).abs() < band, "{name} at {w:.2} rad/s: Welch / PSD = {r:.3} (band +-{band:.3})");
+            assert!(
+                (r - 1.0).abs() < band,
+                "{name} at {w:.2} rad/s: Welch / PSD = {r:.3} (band +-{band:.3})"
+            );
         }
     }
 }

@@ -16,7 +16,8 @@ fn rel(a: f64, b: f64) -> f64 {
 }
 
 fn case1() -> (flexfly::scenario::Scenario, Model) {
-    let sc = flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &[]).unwrap();
+    let sc =
+        flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &[]).unwrap();
     let model = Model::new(&sc.aircraft, sc.flight.density);
     (sc, model)
 }
@@ -24,9 +25,18 @@ fn case1() -> (flexfly::scenario::Scenario, Model) {
 /// Tabulated Theodorsen values (Bisplinghoff, Ashley & Halfman; Fung) and the limits.
 #[test]
 fn val_theodorsen_against_table() {
-    for (k, re, im) in [(0.1, 0.832, -0.172), (0.5, 0.598, -0.151), (1.0, 0.539, -0.100), (0.05, 0.909, -0.130), (2.0, 0.513, -0.058)] {
+    for (k, re, im) in [
+        (0.1, 0.832, -0.172),
+        (0.5, 0.598, -0.151),
+        (1.0, 0.539, -0.100),
+        (0.05, 0.909, -0.130),
+        (2.0, 0.513, -0.058),
+    ] {
         let c = aero::theodorsen(k);
-        assert!((c.re - re).abs() < 1e-3 && (c.im - im).abs() < 1e-3, "C({k}) = {c}, table {re} {im}");
+        assert!(
+            (c.re - re).abs() < 1e-3 && (c.im - im).abs() < 1e-3,
+            "C({k}) = {c}, table {re} {im}"
+        );
     }
     assert_eq!(aero::theodorsen(0.0), C64::new(1.0, 0.0));
     assert!((aero::theodorsen(1e-6) - C64::new(1.0, 0.0)).norm() < 1e-4);
@@ -40,13 +50,30 @@ fn val_pk_with_jones_equals_lag_state_eigenvalues() {
     let (sc, model) = case1();
     let m = sc.model_file().unwrap();
     assert_eq!(m.lags.len(), 2);
-    let ss = general::stability(m.as_ref(), sc.flight.density, 0.1 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
+    let ss = general::stability(
+        m.as_ref(),
+        sc.flight.density,
+        0.1 * model.v_dc,
+        3.0 * model.v_dc,
+        600,
+    )
+    .unwrap();
     let f_ss = ss.flutter.iter().find(|f| f.onset).unwrap();
     let jones = |k: f64| aero::wagner_rational(&JONES_WAGNER, C64::new(0.0, k));
     let p = pk::flutter(&model, &jones, &pk::PkOptions::default()).unwrap();
     let f_pk = p.flutter.iter().find(|f| f.onset).unwrap();
-    assert!(rel(f_pk.speed, f_ss.speed) < 1e-6, "p-k (Jones) {} vs state space {}", f_pk.speed, f_ss.speed);
-    assert!(rel(f_pk.frequency, f_ss.frequency) < 1e-6, "omega {} vs {}", f_pk.frequency, f_ss.frequency);
+    assert!(
+        rel(f_pk.speed, f_ss.speed) < 1e-6,
+        "p-k (Jones) {} vs state space {}",
+        f_pk.speed,
+        f_ss.speed
+    );
+    assert!(
+        rel(f_pk.frequency, f_ss.frequency) < 1e-6,
+        "omega {} vs {}",
+        f_pk.frequency,
+        f_ss.frequency
+    );
     assert_eq!(f_pk.mode, "pitch");
 }
 
@@ -58,7 +85,12 @@ fn val_pk_quasi_steady_equals_eigen_analysis() {
     let st = stability::analyze(&model, &SearchOptions::default()).unwrap();
     let a = p.flutter.iter().find(|f| f.onset).unwrap();
     let b = st.flutter.iter().find(|f| f.onset).unwrap();
-    assert!(rel(a.speed_ratio, b.speed_ratio) < 1e-8, "{} vs {}", a.speed_ratio, b.speed_ratio);
+    assert!(
+        rel(a.speed_ratio, b.speed_ratio) < 1e-8,
+        "{} vs {}",
+        a.speed_ratio,
+        b.speed_ratio
+    );
     assert!(rel(a.frequency, b.frequency) < 1e-8);
 }
 
@@ -71,11 +103,28 @@ fn val_pk_theodorsen_case1() {
     let f = p.flutter.iter().find(|f| f.onset).unwrap();
     let qs = stability::analyze(&model, &SearchOptions::default()).unwrap();
     let q = qs.flutter.iter().find(|f| f.onset).unwrap();
-    assert!(f.speed_ratio < q.speed_ratio, "p-k {} vs quasi-steady {}", f.speed_ratio, q.speed_ratio);
+    assert!(
+        f.speed_ratio < q.speed_ratio,
+        "p-k {} vs quasi-steady {}",
+        f.speed_ratio,
+        q.speed_ratio
+    );
     let m = sc.model_file().unwrap();
-    let ss = general::stability(m.as_ref(), sc.flight.density, 0.1 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
+    let ss = general::stability(
+        m.as_ref(),
+        sc.flight.density,
+        0.1 * model.v_dc,
+        3.0 * model.v_dc,
+        600,
+    )
+    .unwrap();
     let s = ss.flutter.iter().find(|f| f.onset).unwrap();
-    assert!(rel(s.speed, f.speed) < 0.02, "Jones state space {} vs Theodorsen p-k {}", s.speed, f.speed);
+    assert!(
+        rel(s.speed, f.speed) < 0.02,
+        "Jones state space {} vs Theodorsen p-k {}",
+        s.speed,
+        f.speed
+    );
 }
 
 /// A sharp-edged gust on the unsteady aircraft held still (structural mass x 1e9, so the motion
@@ -91,11 +140,21 @@ fn val_sharp_edged_gust_follows_kussner() {
     let qs = flexfly::model::paper::to_matrix_model(&model, sc.units, "qs");
     mm.mass *= 1e9;
     mm.outputs = (0..3)
-        .map(|i| flexfly::model::OutputDef { name: format!("acc{i}"), unit: "1/s2".into(), displacement: DVector::zeros(3), velocity: DVector::zeros(3), acceleration: DVector::from_fn(3, |j, _| if i == j { 1.0 } else { 0.0 }), aero: None })
+        .map(|i| flexfly::model::OutputDef {
+            name: format!("acc{i}"),
+            unit: "1/s2".into(),
+            displacement: DVector::zeros(3),
+            velocity: DVector::zeros(3),
+            acceleration: DVector::from_fn(3, |j, _| if i == j { 1.0 } else { 0.0 }),
+            aero: None,
+        })
         .collect();
     let text = "[[gust]]\ntype = \"sharp_edged\"\namplitude = 10.0\n";
     let g: flexfly::scenario::Scenario = flexfly::scenario::Template::parse(
-        &format!("{}\n{text}", std::fs::read_to_string(root().join("scenarios/case1_x045_unsteady.toml")).unwrap()),
+        &format!(
+            "{}\n{text}",
+            std::fs::read_to_string(root().join("scenarios/case1_x045_unsteady.toml")).unwrap()
+        ),
         &root().join("scenarios/case1_x045_unsteady.toml"),
         &[],
     )
@@ -105,7 +164,10 @@ fn val_sharp_edged_gust_follows_kussner() {
     sc.gusts = g.gusts.clone();
     sc.simulation.duration_s = 0.1;
     let m_eff = mm.mass_at(sc.flight.density);
-    sc.plant = flexfly::scenario::Plant::File { model: std::sync::Arc::new(mm), initial: vec![0.0; 6] };
+    sc.plant = flexfly::scenario::Plant::File {
+        model: std::sync::Arc::new(mm),
+        initial: vec![0.0; 6],
+    };
     let p = flexfly::sim::general::prepare(&sc).unwrap();
     struct Rows(Vec<(f64, Vec<f64>)>);
     impl flexfly::sim::general::Observer for Rows {
@@ -127,12 +189,19 @@ fn val_sharp_edged_gust_follows_kussner() {
     let mut worst = 0.0f64;
     for (t, y) in rows.0.iter().skip(1) {
         let s = v * t / b_r;
-        let psi = 1.0 - aero::KUSSNER.iter().map(|&(a, b)| a * (-b * s).exp()).sum::<f64>();
+        let psi = 1.0
+            - aero::KUSSNER
+                .iter()
+                .map(|&(a, b)| a * (-b * s).exp())
+                .sum::<f64>();
         let force = (&m.g0 + &g0_c * psi) * (q / v * 10.0);
         let got = &m_eff * DVector::from_fn(3, |i, _| y[acc0 + i]);
         worst = worst.max((got - &force).norm() / force.norm());
     }
-    assert!(worst < 1e-6, "generalized gust force differs from Kussner's by {worst:e} (relative)");
+    assert!(
+        worst < 1e-6,
+        "generalized gust force differs from Kussner's by {worst:e} (relative)"
+    );
     // The circulatory share is a real part of the gust force: psi matters.
     assert!(g0_c.norm() > 0.3 * qs.g0.norm());
 }
@@ -142,13 +211,32 @@ fn val_sharp_edged_gust_follows_kussner() {
 fn val_validate_unsteady_by_era() {
     let (sc, model) = case1();
     let m = sc.model_file().unwrap();
-    let g = general::stability(m.as_ref(), sc.flight.density, 0.1 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
+    let g = general::stability(
+        m.as_ref(),
+        sc.flight.density,
+        0.1 * model.v_dc,
+        3.0 * model.v_dc,
+        600,
+    )
+    .unwrap();
     let vf = g.flutter.iter().find(|f| f.onset).unwrap().speed / model.v_dc;
     for frac in [0.5, 0.8, 1.0] {
-        let s = flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &[format!("flight.speed_ratio={:?}", frac * vf), "initial.pitch_deg=0".into()]).unwrap();
-        let v = flexfly::validate::validate(&s, &flexfly::validate::ValidateOptions::default()).unwrap();
+        let s = flexfly::scenario::load(
+            &root().join("scenarios/case1_x045_unsteady.toml"),
+            &[
+                format!("flight.speed_ratio={:?}", frac * vf),
+                "initial.pitch_deg=0".into(),
+            ],
+        )
+        .unwrap();
+        let v = flexfly::validate::validate(&s, &flexfly::validate::ValidateOptions::default())
+            .unwrap();
         assert!(v.pass, "{frac} V_F: {v:?}");
-        assert!(v.modes.iter().filter(|m| m.label == "pitch").count() == 2, "{frac}: {:?}", v.modes);
+        assert!(
+            v.modes.iter().filter(|m| m.label == "pitch").count() == 2,
+            "{frac}: {:?}",
+            v.modes
+        );
     }
 }
 
@@ -164,28 +252,77 @@ fn val_validate_unsteady_by_era() {
 fn val_validate_unsteady_with_its_pitch_disturbance() {
     let opts = flexfly::validate::ValidateOptions::default();
     for (ratio, pitch_deg) in [(0.5, 1.0), (0.8, 0.02), (0.9, 1.0), (1.0, 0.02)] {
-        let s = flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &[format!("flight.speed_ratio={ratio}"), format!("initial.pitch_deg={pitch_deg}")]).unwrap();
+        let s = flexfly::scenario::load(
+            &root().join("scenarios/case1_x045_unsteady.toml"),
+            &[
+                format!("flight.speed_ratio={ratio}"),
+                format!("initial.pitch_deg={pitch_deg}"),
+            ],
+        )
+        .unwrap();
         let v = flexfly::validate::validate(&s, &opts).unwrap();
         assert!(v.pass, "{ratio} V_DC: {v:?}");
         // At 1.0 V_DC the flutter mode grows e^17 in the window and swamps the bending pair.
-        let pairs: &[&str] = if ratio < 1.0 { &["pitch", "bending"] } else { &["pitch"] };
+        let pairs: &[&str] = if ratio < 1.0 {
+            &["pitch", "bending"]
+        } else {
+            &["pitch"]
+        };
         for name in pairs {
-            assert!(v.modes.iter().filter(|m| m.label == *name && m.eigen.im != 0.0).count() == 2, "{ratio}: {name} pair not checked: {v:?}");
+            assert!(
+                v.modes
+                    .iter()
+                    .filter(|m| m.label == *name && m.eigen.im != 0.0)
+                    .count()
+                    == 2,
+                "{ratio}: {name} pair not checked: {v:?}"
+            );
         }
-        assert_eq!(v.modes.len() + v.unidentifiable.len() + v.unobservable.len(), 10, "{ratio}: every non-zero root is accounted for");
+        assert_eq!(
+            v.modes.len() + v.unidentifiable.len() + v.unobservable.len(),
+            10,
+            "{ratio}: every non-zero root is accounted for"
+        );
         for m in &v.modes {
-            assert!(m.predicted_error.unwrap() * opts.margin <= m.tolerance, "{ratio}: {m:?}");
+            assert!(
+                m.predicted_error.unwrap() * opts.margin <= m.tolerance,
+                "{ratio}: {m:?}"
+            );
         }
         for u in &v.unidentifiable {
-            let close = u.not_separable_from.as_ref().is_some_and(|o| C64::new(o.re - u.eigen.re, o.im - u.eigen.im).norm() <= 2.0 * u.tolerance * C64::new(u.eigen.re, u.eigen.im).norm());
-            assert!(u.predicted_error * opts.margin > u.tolerance || close, "{ratio}: {u:?}");
+            let close = u.not_separable_from.as_ref().is_some_and(|o| {
+                C64::new(o.re - u.eigen.re, o.im - u.eigen.im).norm()
+                    <= 2.0 * u.tolerance * C64::new(u.eigen.re, u.eigen.im).norm()
+            });
+            assert!(
+                u.predicted_error * opts.margin > u.tolerance || close,
+                "{ratio}: {u:?}"
+            );
         }
         if ratio == 0.8 {
-            assert!(v.modes.iter().filter(|m| m.label == "lag").count() >= 3, "{:?}", v.modes);
+            assert!(
+                v.modes.iter().filter(|m| m.label == "lag").count() >= 3,
+                "{:?}",
+                v.modes
+            );
         }
     }
-    let s = flexfly::scenario::load(&root().join("scenarios/case1_x045_unsteady.toml"), &["flight.speed_ratio=0.5".into(), "initial.pitch_deg=1".into()]).unwrap();
-    let all = flexfly::validate::validate(&s, &flexfly::validate::ValidateOptions { margin: 0.0, ..opts }).unwrap();
+    let s = flexfly::scenario::load(
+        &root().join("scenarios/case1_x045_unsteady.toml"),
+        &[
+            "flight.speed_ratio=0.5".into(),
+            "initial.pitch_deg=1".into(),
+        ],
+    )
+    .unwrap();
+    let all = flexfly::validate::validate(
+        &s,
+        &flexfly::validate::ValidateOptions {
+            margin: 0.0,
+            ..opts
+        },
+    )
+    .unwrap();
     assert!(!all.pass && all.unidentifiable.is_empty(), "{all:?}");
 }
 
@@ -199,14 +336,41 @@ fn val_wagner_fit_converges_to_theodorsen_pk() {
     let mut prev = f64::INFINITY;
     for n in 2..=6 {
         let fit = aero::fit_wagner(n, 1.0);
-        assert!(fit.max_error < prev, "N = {n}: error {} not below {prev}", fit.max_error);
+        assert!(
+            fit.max_error < prev,
+            "N = {n}: error {} not below {prev}",
+            fit.max_error
+        );
         prev = fit.max_error;
-        let theory = aero::Theory::Unsteady { wagner: fit.terms.clone(), kussner: aero::KUSSNER.to_vec() };
-        let mm = flexfly::model::paper::to_matrix_model_with(&model, flexfly::units::Units::Us, "fit", &theory);
-        let g = general::stability(&mm, model.derived.rho, 0.1 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
-        let Some(f) = g.flutter.iter().find(|f| f.onset) else { panic!("N = {n}: no flutter; fit {:?}; {}", fit.terms, g.summary) };
+        let theory = aero::Theory::Unsteady {
+            wagner: fit.terms.clone(),
+            kussner: aero::KUSSNER.to_vec(),
+        };
+        let mm = flexfly::model::paper::to_matrix_model_with(
+            &model,
+            flexfly::units::Units::Us,
+            "fit",
+            &theory,
+        );
+        let g = general::stability(
+            &mm,
+            model.derived.rho,
+            0.1 * model.v_dc,
+            3.0 * model.v_dc,
+            600,
+        )
+        .unwrap();
+        let Some(f) = g.flutter.iter().find(|f| f.onset) else {
+            panic!("N = {n}: no flutter; fit {:?}; {}", fit.terms, g.summary)
+        };
         let v = f.speed;
-        eprintln!("N = {n}: max |error| {:.2e}, V_F {:.6} V_DC, p-k {:.6}, diff {:+.3e}", fit.max_error, v / model.v_dc, v_pk / model.v_dc, (v - v_pk) / v_pk);
+        eprintln!(
+            "N = {n}: max |error| {:.2e}, V_F {:.6} V_DC, p-k {:.6}, diff {:+.3e}",
+            fit.max_error,
+            v / model.v_dc,
+            v_pk / model.v_dc,
+            (v - v_pk) / v_pk
+        );
         if n >= 4 {
             assert!(rel(v, v_pk) < 1e-3, "N = {n}: {v} vs p-k {v_pk}");
         }
@@ -218,11 +382,20 @@ fn val_wagner_fit_converges_to_theodorsen_pk() {
 #[test]
 fn pk_reports_no_zero_frequency_flutter() {
     for x in [0.2, 0.22, 0.3] {
-        let sc = flexfly::scenario::load(&root().join("scenarios/case1_x045.toml"), &[format!("aircraft.wing_position={x}")]).unwrap();
+        let sc = flexfly::scenario::load(
+            &root().join("scenarios/case1_x045.toml"),
+            &[format!("aircraft.wing_position={x}")],
+        )
+        .unwrap();
         let model = Model::new(&sc.aircraft, sc.flight.density);
         let p = pk::flutter(&model, &aero::theodorsen, &pk::PkOptions::default()).unwrap();
         for f in &p.flutter {
-            assert!(f.frequency > 0.1, "x = {x}: p-k flutter at {} V_DC with omega = {}", f.speed_ratio, f.frequency);
+            assert!(
+                f.frequency > 0.1,
+                "x = {x}: p-k flutter at {} V_DC with omega = {}",
+                f.speed_ratio,
+                f.frequency
+            );
         }
     }
 }

@@ -27,7 +27,9 @@ pub fn theodorsen(k: f64) -> C64 {
 /// C(p) = (1 - sum A_j) + sum A_j b_j / (p + b_j); C(ik) is its frequency response.
 pub fn wagner_rational(terms: &[(f64, f64)], p: C64) -> C64 {
     let direct = 1.0 - terms.iter().map(|t| t.0).sum::<f64>();
-    terms.iter().fold(C64::new(direct, 0.0), |acc, &(a, b)| acc + a * b / (p + b))
+    terms
+        .iter()
+        .fold(C64::new(direct, 0.0), |acc, &(a, b)| acc + a * b / (p + b))
 }
 
 /// The Wagner step response phi(s) = 1 - sum A_j e^{-b_j s} (s in semichords travelled).
@@ -84,7 +86,9 @@ pub struct WagnerFit {
 pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
     use nalgebra::{DMatrix, DVector};
     let m = 200;
-    let ks: Vec<f64> = (0..m).map(|i| k_max * 10f64.powf(-3.0 * (1.0 - i as f64 / (m - 1) as f64))).collect();
+    let ks: Vec<f64> = (0..m)
+        .map(|i| k_max * 10f64.powf(-3.0 * (1.0 - i as f64 / (m - 1) as f64)))
+        .collect();
     let target: Vec<C64> = ks.iter().map(|&k| theodorsen(k)).collect();
     let amplitudes = |theta: &[f64]| -> (DVector<f64>, f64) {
         let mut a = DMatrix::zeros(2 * m, theta.len());
@@ -110,7 +114,9 @@ pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
     };
     let n = n.max(1);
     let (lo, hi) = ((0.01 * k_max).ln(), (3.0 * k_max).ln());
-    let mut theta: Vec<f64> = (0..n).map(|j| lo + (hi - lo) * (j as f64 + 0.5) / n as f64).collect();
+    let mut theta: Vec<f64> = (0..n)
+        .map(|j| lo + (hi - lo) * (j as f64 + 0.5) / n as f64)
+        .collect();
     let mut best = amplitudes(&theta).1;
     let g = (5f64.sqrt() - 1.0) / 2.0;
     for sweep in 0..40 {
@@ -131,7 +137,11 @@ pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
             let mut th = theta.clone();
             for _ in 0..40 {
                 let (c, d) = (b - g * (b - a), a + g * (b - a));
-                if eval(c, &mut th) < eval(d, &mut th) { b = d } else { a = c }
+                if eval(c, &mut th) < eval(d, &mut th) {
+                    b = d
+                } else {
+                    a = c
+                }
             }
             let x = 0.5 * (a + b);
             let r = eval(x, &mut th);
@@ -145,10 +155,22 @@ pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
         }
     }
     let (amps, _) = amplitudes(&theta);
-    let mut terms: Vec<(f64, f64)> = theta.iter().zip(amps.iter()).map(|(t, a)| (*a, t.exp())).collect();
+    let mut terms: Vec<(f64, f64)> = theta
+        .iter()
+        .zip(amps.iter())
+        .map(|(t, a)| (*a, t.exp()))
+        .collect();
     terms.sort_by(|x, y| x.1.total_cmp(&y.1));
-    let max_error = ks.iter().zip(&target).map(|(&k, c)| (wagner_rational(&terms, C64::new(0.0, k)) - c).norm()).fold(0.0, f64::max);
-    WagnerFit { terms, max_error, k_max }
+    let max_error = ks
+        .iter()
+        .zip(&target)
+        .map(|(&k, c)| (wagner_rational(&terms, C64::new(0.0, k)) - c).norm())
+        .fold(0.0, f64::max);
+    WagnerFit {
+        terms,
+        max_error,
+        k_max,
+    }
 }
 
 /// [`fit_wagner`], computed once per (n, k_max) per process (a sweep builds many scenarios).

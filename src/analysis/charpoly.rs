@@ -34,7 +34,11 @@ impl ScaledPoly {
     pub fn balanced_radius(&self) -> f64 {
         let d = self.degree();
         let g = (self.a[0] / self.a[d]).abs().powf(1.0 / d as f64) * self.radius;
-        if g.is_finite() && g > 0.0 { g } else { self.radius }
+        if g.is_finite() && g > 0.0 {
+            g
+        } else {
+            self.radius
+        }
     }
 
     /// p(s) and p'(s) at an unscaled s, in real arithmetic: with z, z* the roots of
@@ -61,7 +65,11 @@ impl ScaledPoly {
         }
         // Here b1 = b_1, b2 = b_2 = Q_0, and c1 = c_1, c2 = c_2 of Q (zero where Q is shorter).
         let p = C64::new(b1 * z.re + a[0] + q * b2, b1 * z.im);
-        let q_at = if n >= 2 { C64::new(c1 * z.re + b2 + q * c2, c1 * z.im) } else { C64::new(0.0, 0.0) };
+        let q_at = if n >= 2 {
+            C64::new(c1 * z.re + b2 + q * c2, c1 * z.im)
+        } else {
+            C64::new(0.0, 0.0)
+        };
         let dp = C64::new(b1 - 2.0 * z.im * q_at.im, 2.0 * z.im * q_at.re);
         (p, dp / self.radius)
     }
@@ -207,7 +215,8 @@ fn det_in_place<T: nalgebra::ComplexField>(h: &mut [T], m: usize) -> T {
     for col in 0..m {
         let mut piv = col;
         for x in col + 1..m {
-            if h[x * m + col].clone().modulus_squared() > h[piv * m + col].clone().modulus_squared() {
+            if h[x * m + col].clone().modulus_squared() > h[piv * m + col].clone().modulus_squared()
+            {
                 piv = x;
             }
         }
@@ -260,7 +269,8 @@ fn p_at(so: &SecondOrder, s: C64, work: &mut Vec<C64>, lag: &mut Vec<C64>) -> C6
         2 => work[0] * work[3] - work[1] * work[2],
         3 => {
             let w = &work[..9];
-            w[0] * (w[4] * w[8] - w[5] * w[7]) - w[1] * (w[3] * w[8] - w[5] * w[6]) + w[2] * (w[3] * w[7] - w[4] * w[6])
+            w[0] * (w[4] * w[8] - w[5] * w[7]) - w[1] * (w[3] * w[8] - w[5] * w[6])
+                + w[2] * (w[3] * w[7] - w[4] * w[6])
         }
         _ => det_in_place(work, n),
     };
@@ -276,14 +286,18 @@ fn p_at(so: &SecondOrder, s: C64, work: &mut Vec<C64>, lag: &mut Vec<C64>) -> C6
 /// interpolated coefficients of a high degree are not. Also the last Newton step, the error
 /// estimate once rounding stalls it. None if P or the step is not finite.
 pub fn refine_root(so: &SecondOrder, guess: C64) -> Option<(C64, f64)> {
-    let (mut work, mut lag) = (Vec::with_capacity(so.n() * so.n()), Vec::with_capacity(so.lags.len()));
+    let (mut work, mut lag) = (
+        Vec::with_capacity(so.n() * so.n()),
+        Vec::with_capacity(so.lags.len()),
+    );
     let mut s = guess;
     let mut last = f64::INFINITY;
     for _ in 0..8 {
         // Truncation h^2 of the derivative, rounding eps / h: both far below what Newton needs.
         let h = 1e-6 * s.norm();
         let f = p_at(so, s, &mut work, &mut lag);
-        let df = (p_at(so, s + h, &mut work, &mut lag) - p_at(so, s - h, &mut work, &mut lag)) / (2.0 * h);
+        let df = (p_at(so, s + h, &mut work, &mut lag) - p_at(so, s - h, &mut work, &mut lag))
+            / (2.0 * h);
         let delta = f / df;
         let step = delta.norm();
         if !step.is_finite() {
@@ -315,8 +329,15 @@ impl Circle {
     /// For the polynomial of a model of `n` coordinates and `lags` motion lags.
     pub fn new(n: usize, lags: usize) -> Self {
         let k = 2 * n + n * lags + 1;
-        let unit = (0..k).map(|m| C64::from_polar(1.0, 2.0 * std::f64::consts::PI * m as f64 / k as f64)).collect();
-        Circle { unit, work: Vec::with_capacity(n * n), lag: Vec::with_capacity(lags), samples: Vec::with_capacity(k / 2 + 1) }
+        let unit = (0..k)
+            .map(|m| C64::from_polar(1.0, 2.0 * std::f64::consts::PI * m as f64 / k as f64))
+            .collect();
+        Circle {
+            unit,
+            work: Vec::with_capacity(n * n),
+            lag: Vec::with_capacity(lags),
+            samples: Vec::with_capacity(k / 2 + 1),
+        }
     }
 }
 
@@ -344,7 +365,12 @@ pub fn max_abs(a: &[f64]) -> f64 {
 }
 
 /// The coefficients c_j rho^j (j = r..=N) of [`scaled`], not normalized.
-pub fn coefficients(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle) -> Option<Vec<f64>> {
+pub fn coefficients(
+    so: &SecondOrder,
+    radius: f64,
+    r: usize,
+    circle: &mut Circle,
+) -> Option<Vec<f64>> {
     let big_n = 2 * so.n() + so.n() * so.lags.len();
     let k = big_n + 1;
     if circle.unit.len() != k {
@@ -352,7 +378,12 @@ pub fn coefficients(so: &SecondOrder, radius: f64, r: usize, circle: &mut Circle
     }
     // Samples m = 0..=k/2; the rest are their conjugates.
     let half = k / 2;
-    let Circle { unit, work, lag, samples } = circle;
+    let Circle {
+        unit,
+        work,
+        lag,
+        samples,
+    } = circle;
     samples.clear();
     for u in unit.iter().take(half + 1) {
         let p = p_at(so, u * radius, work, lag);
@@ -398,10 +429,18 @@ pub struct SpeedPatch {
 impl SpeedPatch {
     /// Fits the coefficients at the `degree + 1` Chebyshev nodes of [v_lo, v_hi]; `at(v)` gives
     /// them exactly. None if any is missing.
-    pub fn fit(v_lo: f64, v_hi: f64, radius: f64, degree: usize, at: &mut dyn FnMut(f64) -> Option<Vec<f64>>) -> Option<Self> {
+    pub fn fit(
+        v_lo: f64,
+        v_hi: f64,
+        radius: f64,
+        degree: usize,
+        at: &mut dyn FnMut(f64) -> Option<Vec<f64>>,
+    ) -> Option<Self> {
         let m = degree + 1;
         let (mid, half) = (0.5 * (v_lo + v_hi), 0.5 * (v_hi - v_lo));
-        let nodes: Vec<f64> = (0..m).map(|i| (std::f64::consts::PI * (i as f64 + 0.5) / m as f64).cos()).collect();
+        let nodes: Vec<f64> = (0..m)
+            .map(|i| (std::f64::consts::PI * (i as f64 + 0.5) / m as f64).cos())
+            .collect();
         let mut samples: Vec<Vec<f64>> = Vec::with_capacity(m);
         for &x in &nodes {
             samples.push(at(mid + half * x)?);
@@ -420,7 +459,13 @@ impl SpeedPatch {
                 }
             }
         }
-        Some(SpeedPatch { mid, half, radius, cheb, len })
+        Some(SpeedPatch {
+            mid,
+            half,
+            radius,
+            cheb,
+            len,
+        })
     }
 
     /// The coefficients at speed `v`, not normalized.
@@ -495,7 +540,10 @@ mod tests {
             m: DMatrix::from_element(1, 1, 2.0),
             c: DMatrix::from_element(1, 1, 0.3),
             k: DMatrix::from_element(1, 1, 50.0),
-            lags: vec![crate::model::MotionLag { rate_1_s: 4.0, gain: DMatrix::from_element(1, 1, 1.5) }],
+            lags: vec![crate::model::MotionLag {
+                rate_1_s: 4.0,
+                gain: DMatrix::from_element(1, 1, 1.5),
+            }],
             gust: nalgebra::DVector::zeros(1),
             gust_lags: vec![],
             speed: 1.0,
@@ -504,10 +552,16 @@ mod tests {
         let expect = [200.0, 50.0 + 1.2 - 1.5, 0.3 + 8.0, 2.0];
         for radius in [0.5, 3.0, 40.0] {
             let p = scaled(&so, radius, 0, &mut Circle::new(1, 1)).unwrap();
-            let top = (0..4).map(|k| (expect[k] * radius.powi(k as i32)).abs()).fold(0.0, f64::max);
+            let top = (0..4)
+                .map(|k| (expect[k] * radius.powi(k as i32)).abs())
+                .fold(0.0, f64::max);
             for k in 0..4 {
                 let want = expect[k] * radius.powi(k as i32) / top;
-                assert!((p.a[k] - want).abs() < 1e-14, "radius {radius} k {k}: {} vs {want}", p.a[k]);
+                assert!(
+                    (p.a[k] - want).abs() < 1e-14,
+                    "radius {radius} k {k}: {} vs {want}",
+                    p.a[k]
+                );
             }
         }
     }
@@ -518,12 +572,23 @@ mod tests {
     fn val_eval_equals_complex_horner() {
         let mut seed = 99u64;
         let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         for d in 1..=14 {
-            let p = ScaledPoly { radius: 1.7, a: (0..=d).map(|_| next()).collect() };
-            for s in [C64::new(0.3, 2.1), C64::new(-1.9, 0.0), C64::new(0.0, -3.3), C64::new(-0.2, 0.05), C64::new(2.5, -1.5)] {
+            let p = ScaledPoly {
+                radius: 1.7,
+                a: (0..=d).map(|_| next()).collect(),
+            };
+            for s in [
+                C64::new(0.3, 2.1),
+                C64::new(-1.9, 0.0),
+                C64::new(0.0, -3.3),
+                C64::new(-0.2, 0.05),
+                C64::new(2.5, -1.5),
+            ] {
                 let z = s / p.radius;
                 let (mut h, mut dh) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
                 let (mut size, mut dsize) = (0.0, 0.0);
@@ -538,7 +603,10 @@ mod tests {
                 // Rounding of either method: a few eps per term of sum |a_k z^k| (of p' for p').
                 let tol = 1e-15 * (1.0 + d as f64);
                 assert!((v - h).norm() <= tol * size, "d {d} s {s}: {v} vs {h}");
-                assert!((dv - dh).norm() <= tol * dsize / p.radius, "d {d} s {s}: {dv} vs {dh}");
+                assert!(
+                    (dv - dh).norm() <= tol * dsize / p.radius,
+                    "d {d} s {s}: {dv} vs {dh}"
+                );
             }
         }
     }
@@ -546,7 +614,10 @@ mod tests {
     #[test]
     fn val_hurwitz_of_a_quartic_is_the_closed_form() {
         let a = [1.3, 2.1, 3.7, 0.9, 0.4];
-        let p = ScaledPoly { radius: 1.0, a: a.to_vec() };
+        let p = ScaledPoly {
+            radius: 1.0,
+            a: a.to_vec(),
+        };
         let h3 = a[1] * a[2] * a[3] - a[4] * a[1] * a[1] - a[0] * a[3] * a[3];
         assert!((p.hurwitz() - h3).abs() < 1e-13 * h3.abs().max(1.0));
     }
@@ -558,10 +629,28 @@ mod tests {
     fn val_speed_patch_equals_exact_coefficients() {
         use crate::model::{Aeroelastic, FlightPoint, Model};
         let model = Model::new(&crate::scenario::Aircraft::default(), 0.0023769);
-        let theory = crate::aero::Theory::Unsteady { wagner: crate::aero::JONES_WAGNER.to_vec(), kussner: crate::aero::KUSSNER.to_vec() };
-        let mm = crate::model::paper::to_matrix_model_with(&model, crate::units::Units::Us, "u", &theory);
+        let theory = crate::aero::Theory::Unsteady {
+            wagner: crate::aero::JONES_WAGNER.to_vec(),
+            kussner: crate::aero::KUSSNER.to_vec(),
+        };
+        let mm = crate::model::paper::to_matrix_model_with(
+            &model,
+            crate::units::Units::Us,
+            "u",
+            &theory,
+        );
         let mut circle = Circle::new(3, 2);
-        let mut exact = |v: f64| coefficients(&mm.second_order(&FlightPoint { speed: v, density: 0.0023769 }), 25.0, 2, &mut circle);
+        let mut exact = |v: f64| {
+            coefficients(
+                &mm.second_order(&FlightPoint {
+                    speed: v,
+                    density: 0.0023769,
+                }),
+                25.0,
+                2,
+                &mut circle,
+            )
+        };
         let (lo, hi) = (1600.0, 2800.0);
         // N - r = 12 - 2: the degree bound the stability grid uses.
         let patch = SpeedPatch::fit(lo, hi, 25.0, 10, &mut exact).unwrap();
@@ -571,7 +660,13 @@ mod tests {
             let v = lo + (hi - lo) * (i as f64 + 0.37) / 41.0;
             let e = exact(v).unwrap();
             let top = e.iter().fold(0.0f64, |t, x| t.max(x.abs()));
-            let err = |p: &SpeedPatch| p.coefficients(v).iter().zip(&e).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / top;
+            let err = |p: &SpeedPatch| {
+                p.coefficients(v)
+                    .iter()
+                    .zip(&e)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+                    / top
+            };
             worst = worst.max(err(&patch));
             worst_low = worst_low.max(err(&low));
         }
@@ -584,7 +679,16 @@ mod tests {
     /// rho the answer is in unscaled s.
     #[test]
     fn val_axis_pair_square_is_the_pair_at_a_hurwitz_zero() {
-        let mul = |a: &[f64], q: &[f64]| -> Vec<f64> { (0..a.len() + q.len() - 1).map(|k| (0..q.len()).filter(|&i| i <= k && k - i < a.len()).map(|i| q[i] * a[k - i]).sum()).collect() };
+        let mul = |a: &[f64], q: &[f64]| -> Vec<f64> {
+            (0..a.len() + q.len() - 1)
+                .map(|k| {
+                    (0..q.len())
+                        .filter(|&i| i <= k && k - i < a.len())
+                        .map(|i| q[i] * a[k - i])
+                        .sum()
+                })
+                .collect()
+        };
         // q = (s^2 + 0.8 s + 5)(s^2 + 0.3 s + 0.7)(s + 2): stable, degree 5.
         let q = mul(&mul(&[5.0, 0.8, 1.0], &[0.7, 0.3, 1.0]), &[2.0, 1.0]);
         let mut h = Vec::new();
@@ -592,12 +696,22 @@ mod tests {
             for rho in [1.0f64, 3.0] {
                 // In s' = s / rho: a_k = c_k rho^k.
                 let c = mul(&q, &[-sign * w2, 0.0, 1.0]);
-                let a: Vec<f64> = c.iter().enumerate().map(|(k, x)| x * rho.powi(k as i32)).collect();
+                let a: Vec<f64> = c
+                    .iter()
+                    .enumerate()
+                    .map(|(k, x)| x * rho.powi(k as i32))
+                    .collect();
                 let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
-                let p = ScaledPoly { radius: rho, a: a.iter().map(|x| x / top).collect() };
+                let p = ScaledPoly {
+                    radius: rho,
+                    a: a.iter().map(|x| x / top).collect(),
+                };
                 assert!(p.hurwitz().abs() < 1e-13, "w2 {w2}: H = {}", p.hurwitz());
                 let s2 = p.axis_pair_square(&mut h).unwrap();
-                assert!((s2 - sign * w2).abs() < 1e-12 * w2, "w2 {w2} rho {rho}: {s2}");
+                assert!(
+                    (s2 - sign * w2).abs() < 1e-12 * w2,
+                    "w2 {w2} rho {rho}: {s2}"
+                );
             }
         }
     }
@@ -610,17 +724,38 @@ mod tests {
     fn val_refined_roots_equal_the_eigenvalues() {
         use crate::model::{Aeroelastic, FlightPoint, Model};
         let model = Model::new(&crate::scenario::Aircraft::default(), 0.0023769);
-        let theory = crate::aero::Theory::Unsteady { wagner: crate::aero::fit_wagner(6, 1.0).terms, kussner: crate::aero::KUSSNER.to_vec() };
-        let mm = crate::model::paper::to_matrix_model_with(&model, crate::units::Units::Us, "u", &theory);
+        let theory = crate::aero::Theory::Unsteady {
+            wagner: crate::aero::fit_wagner(6, 1.0).terms,
+            kussner: crate::aero::KUSSNER.to_vec(),
+        };
+        let mm = crate::model::paper::to_matrix_model_with(
+            &model,
+            crate::units::Units::Us,
+            "u",
+            &theory,
+        );
         let (mut checked, mut worst_interpolated) = (0, 0.0f64);
         for v in [0.4 * model.v_dc, 0.85 * model.v_dc, 2.5 * model.v_dc] {
             let (_, sys) = crate::analysis::general::system_at(&mm, 0.0023769, v).unwrap();
             let ev = crate::analysis::general::eigenvalues(&sys).unwrap();
-            let so = mm.second_order(&FlightPoint { speed: v, density: 0.0023769 });
+            let so = mm.second_order(&FlightPoint {
+                speed: v,
+                density: 0.0023769,
+            });
             let scale = ev.iter().fold(0.0f64, |t, e| t.max(e.norm()));
-            let nonzero: Vec<f64> = ev.iter().map(|e| e.norm()).filter(|&x| x > 1e-6 * scale).collect();
+            let nonzero: Vec<f64> = ev
+                .iter()
+                .map(|e| e.norm())
+                .filter(|&x| x > 1e-6 * scale)
+                .collect();
             let radius = (nonzero.iter().map(|x| x.ln()).sum::<f64>() / nonzero.len() as f64).exp();
-            let p = scaled(&so, radius, ev.len() - nonzero.len(), &mut Circle::new(3, so.lags.len())).unwrap();
+            let p = scaled(
+                &so,
+                radius,
+                ev.len() - nonzero.len(),
+                &mut Circle::new(3, so.lags.len()),
+            )
+            .unwrap();
             // The oscillatory roots (the crossings' kind), well apart from the others.
             for &e in ev.iter().filter(|e| e.im > 1e-3 * scale) {
                 let interpolated = p.root_near(e).unwrap();
@@ -643,7 +778,9 @@ mod tests {
     fn val_hurwitz_by_routh_equals_lu() {
         let mut seed = 12345u64;
         let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         let (mut signs, mut h) = ([0usize; 2], Vec::new());
@@ -652,27 +789,60 @@ mod tests {
                 // Products of stable factors, with one factor made unstable in half the cases.
                 let mut a = vec![1.0];
                 for f in 0..d / 2 {
-                    let (re, im) = (if case % 2 == 1 && f == 0 { 0.3 } else { -0.2 - next() }, 0.2 + 2.0 * next());
+                    let (re, im) = (
+                        if case % 2 == 1 && f == 0 {
+                            0.3
+                        } else {
+                            -0.2 - next()
+                        },
+                        0.2 + 2.0 * next(),
+                    );
                     let q = [re * re + im * im, -2.0 * re, 1.0];
-                    a = (0..a.len() + 2).map(|k| (0..3).filter(|&i| i <= k && k - i < a.len()).map(|i| q[i] * a[k - i]).sum()).collect();
+                    a = (0..a.len() + 2)
+                        .map(|k| {
+                            (0..3)
+                                .filter(|&i| i <= k && k - i < a.len())
+                                .map(|i| q[i] * a[k - i])
+                                .sum()
+                        })
+                        .collect();
                 }
                 if d % 2 == 1 {
                     let r = 0.5 + next();
-                    a = (0..a.len() + 1).map(|k| if k == 0 { r * a[0] } else if k == a.len() { a[k - 1] } else { r * a[k] + a[k - 1] }).collect();
+                    a = (0..a.len() + 1)
+                        .map(|k| {
+                            if k == 0 {
+                                r * a[0]
+                            } else if k == a.len() {
+                                a[k - 1]
+                            } else {
+                                r * a[k] + a[k - 1]
+                            }
+                        })
+                        .collect();
                 }
                 let top = a.iter().fold(0.0f64, |t, x| t.max(x.abs()));
-                let p = ScaledPoly { radius: 1.0, a: a.iter().map(|x| x / top).collect() };
+                let p = ScaledPoly {
+                    radius: 1.0,
+                    a: a.iter().map(|x| x / top).collect(),
+                };
                 let lu = p.hurwitz_by_lu(&mut h);
                 let routh = p.hurwitz_by_routh(&mut h).unwrap_or(lu);
                 // Same sign; the value to the rounding of a product of up to 13 pivots (1e-25 at
                 // the worst case here, where the two differ in the 10th digit).
-                assert!((routh > 0.0) == (lu > 0.0) && (routh - lu).abs() <= 1e-8 * lu.abs(), "d = {d}, case {case}: {routh} vs {lu}");
+                assert!(
+                    (routh > 0.0) == (lu > 0.0) && (routh - lu).abs() <= 1e-8 * lu.abs(),
+                    "d = {d}, case {case}: {routh} vs {lu}"
+                );
                 signs[(lu > 0.0) as usize] += 1;
             }
         }
         assert!(signs[0] > 50 && signs[1] > 50, "{signs:?}");
         // p = s^3 + s + 1: b = [1, 0, 1, 1], H_2 = b1 b2 - b0 b3 = -1.
-        let p = ScaledPoly { radius: 1.0, a: vec![1.0, 1.0, 0.0, 1.0] };
+        let p = ScaledPoly {
+            radius: 1.0,
+            a: vec![1.0, 1.0, 0.0, 1.0],
+        };
         assert_eq!(p.hurwitz_by_routh(&mut h), None);
         assert!((p.hurwitz() + 1.0).abs() < 1e-15);
     }

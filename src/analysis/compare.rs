@@ -48,11 +48,30 @@ fn critical(f: Option<f64>, d: Option<f64>) -> String {
 
 /// Compares the theories over V/V_DC = `from .. to` (`steps` grid intervals). The Wagner and
 /// Kussner terms come from `theory` when it is unsteady, else R.T. Jones's and Kussner's.
-pub fn compare(model: &Model, theory: &Theory, fit: Option<&aero::WagnerFit>, from: f64, to: f64, steps: usize) -> Result<Comparison, NumericError> {
+pub fn compare(
+    model: &Model,
+    theory: &Theory,
+    fit: Option<&aero::WagnerFit>,
+    from: f64,
+    to: f64,
+    steps: usize,
+) -> Result<Comparison, NumericError> {
     let cos = model.derived.c;
-    let st = crate::stability::analyze(model, &crate::stability::SearchOptions { from_ratio: from, to_ratio: to, steps, ..Default::default() })?;
+    let st = crate::stability::analyze(
+        model,
+        &crate::stability::SearchOptions {
+            from_ratio: from,
+            to_ratio: to,
+            steps,
+            ..Default::default()
+        },
+    )?;
     let qf = st.flutter.iter().find(|f| f.onset);
-    let qd = st.divergence_crossings.iter().find(|d| d.onset).map(|d| d.speed_ratio);
+    let qd = st
+        .divergence_crossings
+        .iter()
+        .find(|d| d.onset)
+        .map(|d| d.speed_ratio);
     let qs = TheoryRow {
         theory: "quasi-steady, C(k) = 1".into(),
         method: "eigenvalues, 6 states".into(),
@@ -66,18 +85,45 @@ pub fn compare(model: &Model, theory: &Theory, fit: Option<&aero::WagnerFit>, fr
     };
     let unsteady = match theory {
         Theory::Unsteady { .. } => theory.clone(),
-        Theory::QuasiSteady => Theory::Unsteady { wagner: aero::JONES_WAGNER.to_vec(), kussner: aero::KUSSNER.to_vec() },
+        Theory::QuasiSteady => Theory::Unsteady {
+            wagner: aero::JONES_WAGNER.to_vec(),
+            kussner: aero::KUSSNER.to_vec(),
+        },
     };
-    let Theory::Unsteady { wagner, .. } = &unsteady else { unreachable!("built unsteady above") };
-    let mm = crate::model::paper::to_matrix_model_with(model, crate::units::Units::Us, "compare", &unsteady);
-    let g = crate::analysis::general::stability(&mm, model.derived.rho, from * model.v_dc, to * model.v_dc, steps)?;
+    let Theory::Unsteady { wagner, .. } = &unsteady else {
+        unreachable!("built unsteady above")
+    };
+    let mm = crate::model::paper::to_matrix_model_with(
+        model,
+        crate::units::Units::Us,
+        "compare",
+        &unsteady,
+    );
+    let g = crate::analysis::general::stability(
+        &mm,
+        model.derived.rho,
+        from * model.v_dc,
+        to * model.v_dc,
+        steps,
+    )?;
     let gf = g.flutter.iter().find(|f| f.onset);
-    let gd = g.divergence.iter().find(|d| d.onset).map(|d| d.speed / model.v_dc);
+    let gd = g
+        .divergence
+        .iter()
+        .find(|d| d.onset)
+        .map(|d| d.speed / model.v_dc);
     let nl = wagner.len();
     let ss = TheoryRow {
         theory: match fit {
             Some(f) => format!("unsteady, fit ({nl} terms, err {:.1e})", f.max_error),
-            None => format!("unsteady, Wagner ({nl} terms{})", if wagner.as_slice() == aero::JONES_WAGNER { ", R.T. Jones" } else { "" }),
+            None => format!(
+                "unsteady, Wagner ({nl} terms{})",
+                if wagner.as_slice() == aero::JONES_WAGNER {
+                    ", R.T. Jones"
+                } else {
+                    ""
+                }
+            ),
         },
         method: format!("eigenvalues, {} states", 6 + 3 * nl),
         flutter_speed_ratio: gf.map(|f| f.speed / model.v_dc),
@@ -88,7 +134,16 @@ pub fn compare(model: &Model, theory: &Theory, fit: Option<&aero::WagnerFit>, fr
         divergence_speed_ratio: gd,
         critical: critical(gf.map(|f| f.speed / model.v_dc), gd),
     };
-    let p = crate::analysis::pk::flutter(model, &aero::theodorsen, &crate::analysis::pk::PkOptions { from_ratio: from.max(0.05), to_ratio: to, steps, ..Default::default() })?;
+    let p = crate::analysis::pk::flutter(
+        model,
+        &aero::theodorsen,
+        &crate::analysis::pk::PkOptions {
+            from_ratio: from.max(0.05),
+            to_ratio: to,
+            steps,
+            ..Default::default()
+        },
+    )?;
     let pf = p.flutter.iter().find(|f| f.onset);
     // At k = 0, C = 1: the p-k divergence is the quasi-steady one.
     let pk_row = TheoryRow {
@@ -107,5 +162,11 @@ pub fn compare(model: &Model, theory: &Theory, fit: Option<&aero::WagnerFit>, fr
         _ => None,
     };
     let (shift_state_space, shift_pk) = (shift(&ss), shift(&pk_row));
-    Ok(Comparison { v_dc: model.v_dc, searched: [from, to], rows: vec![qs, ss, pk_row], shift_state_space, shift_pk })
+    Ok(Comparison {
+        v_dc: model.v_dc,
+        searched: [from, to],
+        rows: vec![qs, ss, pk_row],
+        shift_state_space,
+        shift_pk,
+    })
 }

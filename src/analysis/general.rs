@@ -53,30 +53,48 @@ impl GRoot {
     }
     pub fn damping_ratio(&self) -> f64 {
         let w = self.lambda.norm();
-        if w > 0.0 && self.kind != RootKind::Zero { -self.lambda.re / w } else { 0.0 }
+        if w > 0.0 && self.kind != RootKind::Zero {
+            -self.lambda.re / w
+        } else {
+            0.0
+        }
     }
 }
 
 /// The system of `model` at speed `v` and density `rho`.
-pub fn system_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(SecondOrder, LinearSystem), NumericError> {
+pub fn system_at(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+) -> Result<(SecondOrder, LinearSystem), NumericError> {
     if !(v.is_finite() && v > 0.0) {
-        return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
+        return Err(NumericError::Eigen {
+            speed: v,
+            detail: "speed must be positive and finite".into(),
+        });
     }
-    let so = model.second_order(&FlightPoint { speed: v, density: rho });
+    let so = model.second_order(&FlightPoint {
+        speed: v,
+        density: rho,
+    });
     let sys = LinearSystem::assemble(&so)?;
     Ok((so, sys))
 }
 
 /// Eigenvalues of the motion block (faer's Hessenberg + multishift QR, O(n^3)).
 pub fn eigenvalues(sys: &LinearSystem) -> Result<Vec<C64>, NumericError> {
-    crate::linalg::eigenvalues(&sys.motion()).map_err(|e| NumericError::Eigen { speed: sys.speed, detail: e.to_string() })
+    crate::linalg::eigenvalues(&sys.motion()).map_err(|e| NumericError::Eigen {
+        speed: sys.speed,
+        detail: e.to_string(),
+    })
 }
 
 /// D(s) = M s^2 + C s + K - sum_j L_j s / (s + r_j).
 pub fn dynamic_matrix(so: &SecondOrder, s: C64) -> DMatrix<C64> {
     let n = so.n();
     DMatrix::from_fn(n, n, |i, j| {
-        let mut d = C64::new(so.m[(i, j)], 0.0) * s * s + s * so.c[(i, j)] + C64::new(so.k[(i, j)], 0.0);
+        let mut d =
+            C64::new(so.m[(i, j)], 0.0) * s * s + s * so.c[(i, j)] + C64::new(so.k[(i, j)], 0.0);
         for lag in &so.lags {
             d -= s / (s + lag.rate_1_s) * lag.gain[(i, j)];
         }
@@ -87,16 +105,32 @@ pub fn dynamic_matrix(so: &SecondOrder, s: C64) -> DMatrix<C64> {
 /// Roots at one speed with kinds and shapes (labels: dominant coordinate, not yet tracked).
 pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
     let (so, sys) = system_at(model, rho, v)?;
-    let e = crate::linalg::eigen(&sys.motion(), false).map_err(|e| NumericError::Eigen { speed: v, detail: e.to_string() })?;
+    let e = crate::linalg::eigen(&sys.motion(), false).map_err(|e| NumericError::Eigen {
+        speed: v,
+        detail: e.to_string(),
+    })?;
     let n = so.n();
-    let scale = e.values.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = e
+        .values
+        .iter()
+        .map(|e| e.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let mut out = Vec::with_capacity(e.values.len());
     for (col, &lambda) in e.values.iter().enumerate() {
-        let lambda = if lambda.im.abs() <= 1e-12 * scale { C64::new(lambda.re, 0.0) } else { lambda };
+        let lambda = if lambda.im.abs() <= 1e-12 * scale {
+            C64::new(lambda.re, 0.0)
+        } else {
+            lambda
+        };
         let zero = lambda.norm() <= ZERO_TOL * scale;
         // The eigenvector is [xi; s xi; x_1 ..]: its first n entries are the mode shape.
         let shape = normalized_shape(e.right.column(col).rows(0, n).iter().copied());
-        let lag_ratio = so.lags.iter().map(|l| (lambda / (lambda + l.rate_1_s)).norm()).fold(0.0, f64::max);
+        let lag_ratio = so
+            .lags
+            .iter()
+            .map(|l| (lambda / (lambda + l.rate_1_s)).norm())
+            .fold(0.0, f64::max);
         let kind = if zero {
             RootKind::Zero
         } else if lambda.im.abs() <= 1e-9 * scale && lag_ratio > LAG_RATIO {
@@ -109,7 +143,12 @@ pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>,
             RootKind::Lag => "lag".to_string(),
             RootKind::Mode => dominant(model, &so, &shape),
         };
-        out.push(GRoot { lambda, kind, label, shape });
+        out.push(GRoot {
+            lambda,
+            kind,
+            label,
+            shape,
+        });
     }
     Ok(out)
 }
@@ -117,8 +156,16 @@ pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>,
 /// A shape scaled so that its largest entry is 1 (zeros if it has none).
 fn normalized_shape(xi: impl Iterator<Item = C64>) -> Vec<C64> {
     let v: Vec<C64> = xi.collect();
-    let pivot = v.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or_default();
-    if pivot.norm() > 0.0 && pivot.re.is_finite() && pivot.im.is_finite() { v.iter().map(|c| c / pivot).collect() } else { vec![C64::new(0.0, 0.0); v.len()] }
+    let pivot = v
+        .iter()
+        .copied()
+        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+        .unwrap_or_default();
+    if pivot.norm() > 0.0 && pivot.re.is_finite() && pivot.im.is_finite() {
+        v.iter().map(|c| c / pivot).collect()
+    } else {
+        vec![C64::new(0.0, 0.0); v.len()]
+    }
 }
 
 /// |lambda| below this fraction of the largest root is a neutral rigid-body root: a defective
@@ -129,7 +176,10 @@ const LAG_RATIO: f64 = 3.0;
 
 fn dominant(model: &dyn Aeroelastic, so: &SecondOrder, shape: &[C64]) -> String {
     let k = (0..shape.len())
-        .max_by(|&a, &b| (shape[a].norm_sqr() * so.m[(a, a)].abs()).total_cmp(&(shape[b].norm_sqr() * so.m[(b, b)].abs())))
+        .max_by(|&a, &b| {
+            (shape[a].norm_sqr() * so.m[(a, a)].abs())
+                .total_cmp(&(shape[b].norm_sqr() * so.m[(b, b)].abs()))
+        })
         .unwrap_or(0);
     model.mode_labels().get(k).cloned().unwrap_or_default()
 }
@@ -138,7 +188,11 @@ fn mac(a: &[C64], b: &[C64]) -> f64 {
     let dot: C64 = a.iter().zip(b).map(|(x, y)| x.conj() * y).sum();
     let na: f64 = a.iter().map(|x| x.norm_sqr()).sum();
     let nb: f64 = b.iter().map(|x| x.norm_sqr()).sum();
-    if na > 0.0 && nb > 0.0 { dot.norm_sqr() / (na * nb) } else { 0.0 }
+    if na > 0.0 && nb > 0.0 {
+        dot.norm_sqr() / (na * nb)
+    } else {
+        0.0
+    }
 }
 
 /// Candidates per root in [`carry_labels`]: the nearest this many roots to its prediction.
@@ -150,16 +204,27 @@ const CANDIDATES: usize = 4;
 /// is where `prev[i]` is expected now. Returns `next[j]`'s partner in `prev`, and whether every
 /// oscillatory pairing was clear ([`clear_pairing`]; nearly real pairs exempt).
 pub fn carry_labels(prev: &[GRoot], predicted: &[C64], next: &mut [GRoot]) -> (Vec<usize>, bool) {
-    let scale = prev.iter().chain(next.iter()).map(|r| r.lambda.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = prev
+        .iter()
+        .chain(next.iter())
+        .map(|r| r.lambda.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let k = CANDIDATES.min(next.len());
     let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(prev.len() * k);
     let mut clear = true;
     let mut near: Vec<(f64, usize)> = Vec::with_capacity(next.len());
-    let cost = |p: &GRoot, q: &GRoot, d: f64| d / scale + 0.2 * (1.0 - mac(&p.shape, &q.shape)) + if p.kind == q.kind { 0.0 } else { 0.5 };
+    let cost = |p: &GRoot, q: &GRoot, d: f64| {
+        d / scale + 0.2 * (1.0 - mac(&p.shape, &q.shape)) + if p.kind == q.kind { 0.0 } else { 0.5 }
+    };
     let mut nearest = vec![usize::MAX; prev.len()];
     for (i, p) in prev.iter().enumerate() {
         near.clear();
-        near.extend(next.iter().enumerate().map(|(j, q)| ((q.lambda - predicted[i]).norm(), j)));
+        near.extend(
+            next.iter()
+                .enumerate()
+                .map(|(j, q)| ((q.lambda - predicted[i]).norm(), j)),
+        );
         if k < near.len() {
             near.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
         }
@@ -192,7 +257,11 @@ pub fn carry_labels(prev: &[GRoot], predicted: &[C64], next: &mut [GRoot]) -> (V
         // Candidates taken by others: all pairs among the rest.
         let mut rest: Vec<(f64, usize, usize)> = Vec::new();
         for (i, p) in prev.iter().enumerate().filter(|(i, _)| !used_p[*i]) {
-            for (j, q) in next.iter().enumerate().filter(|(j, _)| partner[*j] == usize::MAX) {
+            for (j, q) in next
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| partner[*j] == usize::MAX)
+            {
                 rest.push((cost(p, q, (q.lambda - predicted[i]).norm()), i, j));
             }
         }
@@ -205,7 +274,9 @@ pub fn carry_labels(prev: &[GRoot], predicted: &[C64], next: &mut [GRoot]) -> (V
         }
         if prev[i].kind == RootKind::Mode {
             // Taking the nearest root's conjugate instead gives the same label.
-            clear &= (nearest[i] != usize::MAX && fold(next[nearest[i]].lambda) == fold(next[j].lambda)) || prev[i].lambda.im.abs() < 0.05 * prev[i].lambda.re.abs();
+            clear &= (nearest[i] != usize::MAX
+                && fold(next[nearest[i]].lambda) == fold(next[j].lambda))
+                || prev[i].lambda.im.abs() < 0.05 * prev[i].lambda.re.abs();
             if next[j].kind == RootKind::Mode {
                 next[j].label = prev[i].label.clone();
             }
@@ -224,7 +295,13 @@ fn fold(s: C64) -> C64 {
 /// root moved at most half its distance to the nearest other root or was predicted to a tenth
 /// of it (a longer, poorly predicted move can jump branches where two roots veer past each
 /// other); or it moved by rounding only.
-fn clear_pairing(prev: &[GRoot], i: usize, predicted: C64, next: &[GRoot], scale: f64) -> (bool, usize) {
+fn clear_pairing(
+    prev: &[GRoot],
+    i: usize,
+    predicted: C64,
+    next: &[GRoot],
+    scale: f64,
+) -> (bool, usize) {
     let p = fold(predicted);
     let (mut d0, mut j0) = (f64::INFINITY, usize::MAX);
     for (j, q) in next.iter().enumerate() {
@@ -237,19 +314,32 @@ fn clear_pairing(prev: &[GRoot], i: usize, predicted: C64, next: &[GRoot], scale
         return (false, j0);
     }
     let f0 = fold(next[j0].lambda);
-    let d1 = next.iter().map(|q| fold(q.lambda)).filter(|&f| f != f0).map(|f| (f - p).norm()).fold(f64::INFINITY, f64::min);
+    let d1 = next
+        .iter()
+        .map(|q| fold(q.lambda))
+        .filter(|&f| f != f0)
+        .map(|f| (f - p).norm())
+        .fold(f64::INFINITY, f64::min);
     let here = fold(prev[i].lambda);
-    let sep = prev.iter().map(|r| fold(r.lambda)).filter(|&f| f != here).map(|f| (f - here).norm()).fold(f64::INFINITY, f64::min);
+    let sep = prev
+        .iter()
+        .map(|r| fold(r.lambda))
+        .filter(|&f| f != here)
+        .map(|f| (f - here).norm())
+        .fold(f64::INFINITY, f64::min);
     let moved = (f0 - here).norm();
     let tiny = 1e-9 * scale;
-    let ok = (d0 <= tiny || d0 <= 0.25 * d1) && (moved <= tiny || moved <= 0.5 * sep || d0 <= 0.1 * sep);
+    let ok =
+        (d0 <= tiny || d0 <= 0.25 * d1) && (moved <= tiny || moved <= 0.5 * sep || d0 <= 0.1 * sep);
     (ok, j0)
 }
 
 /// Initial labels: the dominant coordinate, made unique per oscillatory pair (`pitch`,
 /// `pitch-2`, ... by frequency) so that two modes of one coordinate stay apart.
 fn unique_labels(roots: &mut [GRoot]) {
-    let mut order: Vec<usize> = (0..roots.len()).filter(|&i| roots[i].kind == RootKind::Mode && roots[i].lambda.im >= 0.0).collect();
+    let mut order: Vec<usize> = (0..roots.len())
+        .filter(|&i| roots[i].kind == RootKind::Mode && roots[i].lambda.im >= 0.0)
+        .collect();
     order.sort_by(|&a, &b| roots[a].lambda.norm().total_cmp(&roots[b].lambda.norm()));
     let mut seen: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
     for i in order {
@@ -261,7 +351,14 @@ fn unique_labels(roots: &mut [GRoot]) {
             roots[i].label = new.clone();
             if l.im > 0.0 {
                 // Its conjugate carries the same name.
-                if let Some(j) = (0..roots.len()).filter(|&j| roots[j].kind == RootKind::Mode && roots[j].lambda.im < 0.0).min_by(|&a, &b| (roots[a].lambda - l.conj()).norm().total_cmp(&(roots[b].lambda - l.conj()).norm())) {
+                if let Some(j) = (0..roots.len())
+                    .filter(|&j| roots[j].kind == RootKind::Mode && roots[j].lambda.im < 0.0)
+                    .min_by(|&a, &b| {
+                        (roots[a].lambda - l.conj())
+                            .norm()
+                            .total_cmp(&(roots[b].lambda - l.conj()).norm())
+                    })
+                {
                     roots[j].label = new;
                 }
             }
@@ -300,7 +397,15 @@ impl<'a> GTracker<'a> {
         let mut prev = roots_at(model, rho, v0)?;
         unique_labels(&mut prev);
         let rate = vec![C64::new(0.0, 0.0); prev.len()];
-        Ok(GTracker { model, rho, prev, rate, v_prev: v0, step: 0.02, decompositions: 1 })
+        Ok(GTracker {
+            model,
+            rho,
+            prev,
+            rate,
+            v_prev: v0,
+            step: 0.02,
+            decompositions: 1,
+        })
     }
 
     pub fn roots(&self) -> &[GRoot] {
@@ -314,12 +419,21 @@ impl<'a> GTracker<'a> {
 
     /// [`Self::advance`], with the roots at `v` already computed (`at_v`, from [`roots_at`]):
     /// used when the step to `v` is clear, else the step is subdivided.
-    pub fn advance_onto(&mut self, v: f64, at_v: Option<Vec<GRoot>>) -> Result<&[GRoot], NumericError> {
+    pub fn advance_onto(
+        &mut self,
+        v: f64,
+        at_v: Option<Vec<GRoot>>,
+    ) -> Result<&[GRoot], NumericError> {
         let mut at_v = at_v;
         while self.v_prev != v {
             let remaining = (v / self.v_prev).ln();
-            let whole = remaining.abs() <= self.step || (at_v.is_some() && remaining.abs() <= MAX_STEP);
-            let h = if whole { remaining } else { self.step.copysign(remaining) };
+            let whole =
+                remaining.abs() <= self.step || (at_v.is_some() && remaining.abs() <= MAX_STEP);
+            let h = if whole {
+                remaining
+            } else {
+                self.step.copysign(remaining)
+            };
             let vk = if whole { v } else { self.v_prev * h.exp() };
             let mut next = match (whole, at_v.take()) {
                 (true, Some(r)) => r,
@@ -329,13 +443,28 @@ impl<'a> GTracker<'a> {
                 }
             };
             let dv = vk - self.v_prev;
-            let predicted: Vec<C64> = self.prev.iter().zip(&self.rate).map(|(r, d)| r.lambda + d * dv).collect();
+            let predicted: Vec<C64> = self
+                .prev
+                .iter()
+                .zip(&self.rate)
+                .map(|(r, d)| r.lambda + d * dv)
+                .collect();
             let (partner, clear) = carry_labels(&self.prev, &predicted, &mut next);
             if !clear && h.abs() > MIN_STEP {
                 self.step = (0.5 * h.abs()).max(MIN_STEP);
                 continue;
             }
-            self.rate = partner.iter().zip(&next).map(|(&i, q)| if i == usize::MAX { C64::new(0.0, 0.0) } else { (q.lambda - self.prev[i].lambda) / dv }).collect();
+            self.rate = partner
+                .iter()
+                .zip(&next)
+                .map(|(&i, q)| {
+                    if i == usize::MAX {
+                        C64::new(0.0, 0.0)
+                    } else {
+                        (q.lambda - self.prev[i].lambda) / dv
+                    }
+                })
+                .collect();
             self.prev = next;
             self.v_prev = vk;
             if clear {
@@ -353,7 +482,11 @@ pub fn label_speed(model: &dyn Aeroelastic, v: f64) -> f64 {
 }
 
 /// Labelled roots at speed `v`, sorted: modes by frequency (upper half-plane first), then real.
-pub fn labelled_roots(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
+pub fn labelled_roots(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+) -> Result<Vec<GRoot>, NumericError> {
     let mut t = GTracker::new(model, rho, label_speed(model, v))?;
     let mut r = t.advance(v)?.to_vec();
     sort_roots(&mut r);
@@ -362,9 +495,19 @@ pub fn labelled_roots(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<G
 
 fn sort_roots(r: &mut [GRoot]) {
     r.sort_by(|a, b| {
-        let ka = (a.kind != RootKind::Mode, a.lambda.im < 0.0, a.lambda.im.abs() == 0.0);
-        let kb = (b.kind != RootKind::Mode, b.lambda.im < 0.0, b.lambda.im.abs() == 0.0);
-        ka.cmp(&kb).then(a.lambda.im.abs().total_cmp(&b.lambda.im.abs())).then(a.lambda.re.total_cmp(&b.lambda.re))
+        let ka = (
+            a.kind != RootKind::Mode,
+            a.lambda.im < 0.0,
+            a.lambda.im.abs() == 0.0,
+        );
+        let kb = (
+            b.kind != RootKind::Mode,
+            b.lambda.im < 0.0,
+            b.lambda.im.abs() == 0.0,
+        );
+        ka.cmp(&kb)
+            .then(a.lambda.im.abs().total_cmp(&b.lambda.im.abs()))
+            .then(a.lambda.re.total_cmp(&b.lambda.re))
     });
 }
 
@@ -378,13 +521,24 @@ pub struct GLocusPoint {
 /// Root locus over speeds `v0 .. v1` in `steps` intervals, labels by continuity. The grid's
 /// roots are computed in parallel, a chunk of speeds at a time; the labels then follow them in
 /// order (with sub-steps only where a grid step's pairing is unclear).
-pub fn locus(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<Vec<GLocusPoint>, NumericError> {
+pub fn locus(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v0: f64,
+    v1: f64,
+    steps: usize,
+) -> Result<Vec<GLocusPoint>, NumericError> {
     use rayon::prelude::*;
     let mut t = GTracker::new(model, rho, label_speed(model, v0))?;
-    let speeds: Vec<f64> = (0..=steps).map(|i| v0 + (v1 - v0) * i as f64 / steps.max(1) as f64).collect();
+    let speeds: Vec<f64> = (0..=steps)
+        .map(|i| v0 + (v1 - v0) * i as f64 / steps.max(1) as f64)
+        .collect();
     let mut out = Vec::with_capacity(steps + 1);
     for chunk in speeds.chunks(4 * rayon::current_num_threads().max(1)) {
-        let roots: Vec<Vec<GRoot>> = chunk.par_iter().map(|&v| roots_at(model, rho, v)).collect::<Result<_, _>>()?;
+        let roots: Vec<Vec<GRoot>> = chunk
+            .par_iter()
+            .map(|&v| roots_at(model, rho, v))
+            .collect::<Result<_, _>>()?;
         for (&v, at_v) in chunk.iter().zip(roots) {
             let mut r = t.advance_onto(v, Some(at_v))?.to_vec();
             sort_roots(&mut r);
@@ -441,7 +595,14 @@ pub struct GStability {
 /// relative, by the Illinois variant of regula falsi: superlinear on the smooth determinants
 /// (10-15 evaluations where bisection took 45), and never leaves the bracket; a step that does
 /// not at least halve the bracket in three tries is followed by a bisection.
-fn root_in_bracket(f: &mut dyn FnMut(f64) -> Result<f64, NumericError>, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64, tol: f64) -> Result<f64, NumericError> {
+fn root_in_bracket(
+    f: &mut dyn FnMut(f64) -> Result<f64, NumericError>,
+    mut lo: f64,
+    mut hi: f64,
+    mut flo: f64,
+    mut fhi: f64,
+    tol: f64,
+) -> Result<f64, NumericError> {
     let mut side = 0i8;
     let mut width = hi - lo;
     let mut slow = 0;
@@ -488,13 +649,19 @@ fn flutter_margin(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<(f64, C64
 
 /// The largest real part among the oscillatory roots of `ev` that are not at s = 0, and that root.
 fn margin(ev: &[C64]) -> (f64, C64) {
-    rightmost(ev, true).0.map_or((f64::NEG_INFINITY, C64::new(0.0, 0.0)), |e| (e.re, e))
+    rightmost(ev, true)
+        .0
+        .map_or((f64::NEG_INFINITY, C64::new(0.0, 0.0)), |e| (e.re, e))
 }
 
 /// The root of `ev` with the largest real part among those not at s = 0 (|s| > ZERO_TOL of the
 /// largest |s|), oscillatory ones only (|Im s| > 1e-9 of it) if `oscillatory`; and that scale.
 fn rightmost(ev: &[C64], oscillatory: bool) -> (Option<C64>, f64) {
-    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = ev
+        .iter()
+        .map(|e| e.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let best = ev
         .iter()
         .filter(|e| e.norm() > ZERO_TOL * scale && (!oscillatory || e.im.abs() > 1e-9 * scale))
@@ -505,16 +672,31 @@ fn rightmost(ev: &[C64], oscillatory: bool) -> (Option<C64>, f64) {
 
 /// The growing root at (rho, V), if any: the rightmost root not at s = 0, when its real part
 /// exceeds 1e-9 of the largest |s|; with whether it oscillates (flutter) or not (divergence).
-pub fn growing_root(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Option<(C64, bool)>, NumericError> {
+pub fn growing_root(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+) -> Result<Option<(C64, bool)>, NumericError> {
     let (_, sys) = system_at(model, rho, v)?;
     let (best, scale) = rightmost(&eigenvalues(&sys)?, false);
-    Ok(best.filter(|s| s.re > 1e-9 * scale).map(|s| (s, s.im.abs() > 1e-9 * scale)))
+    Ok(best
+        .filter(|s| s.re > 1e-9 * scale)
+        .map(|s| (s, s.im.abs() > 1e-9 * scale)))
 }
 
 /// c_r of P(s) = det D(s) prod_j (s + r_j)^n, up to a positive factor: the DFT of P on a
 /// circle of radius `radius` (16 points: higher coefficients alias in as radius^16).
-fn divergence_coefficient(model: &dyn Aeroelastic, rho: f64, v: f64, r: usize, radius: f64) -> Result<f64, NumericError> {
-    let so = model.second_order(&FlightPoint { speed: v, density: rho });
+fn divergence_coefficient(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+    r: usize,
+    radius: f64,
+) -> Result<f64, NumericError> {
+    let so = model.second_order(&FlightPoint {
+        speed: v,
+        density: rho,
+    });
     let n = so.n();
     const POINTS: usize = 16;
     let mut logs = Vec::with_capacity(POINTS);
@@ -548,7 +730,10 @@ fn divergence_coefficient(model: &dyn Aeroelastic, rho: f64, v: f64, r: usize, r
     let top = logs.iter().map(|l| l.0).fold(f64::NEG_INFINITY, f64::max);
     let sum: C64 = logs.iter().map(|(la, ph)| ph * (la - top).exp()).sum();
     if !(sum.re.is_finite()) {
-        return Err(NumericError::Eigen { speed: v, detail: "divergence determinant not finite".into() });
+        return Err(NumericError::Eigen {
+            speed: v,
+            detail: "divergence determinant not finite".into(),
+        });
     }
     Ok(sum.re)
 }
@@ -577,15 +762,33 @@ pub const MAX_HURWITZ_DEGREE: usize = 24;
 
 /// Flutter and divergence crossings between speeds `v0` and `v1` (grid of `steps`
 /// intervals, each sign change located to 1e-13 relative).
-pub fn stability(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Result<GStability, NumericError> {
+pub fn stability(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v0: f64,
+    v1: f64,
+    steps: usize,
+) -> Result<GStability, NumericError> {
     stability_with(model, rho, v0, v1, steps, CrossingMethod::Auto)
 }
 
 /// The default search: Hurwitz tests on a grid of [`DEFAULT_STEPS`] intervals where the
 /// characteristic polynomial is usable (degree <= [`MAX_HURWITZ_DEGREE`]), else adaptive
 /// continuation on the eigenvalues.
-pub fn stability_default(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64) -> Result<GStability, NumericError> {
-    stability_with(model, rho, v0, v1, DEFAULT_STEPS, CrossingMethod::AutoAdaptive)
+pub fn stability_default(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v0: f64,
+    v1: f64,
+) -> Result<GStability, NumericError> {
+    stability_with(
+        model,
+        rho,
+        v0,
+        v1,
+        DEFAULT_STEPS,
+        CrossingMethod::AutoAdaptive,
+    )
 }
 
 /// Grid intervals of the default search on the characteristic polynomial.
@@ -593,24 +796,51 @@ pub const DEFAULT_STEPS: usize = 600;
 
 /// [`stability`] with a chosen crossing method (both give the same crossings; the test suite
 /// checks one against the other).
-pub fn stability_with(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize, method: CrossingMethod) -> Result<GStability, NumericError> {
+pub fn stability_with(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v0: f64,
+    v1: f64,
+    steps: usize,
+    method: CrossingMethod,
+) -> Result<GStability, NumericError> {
     let steps = steps.max(2);
-    let grid: Vec<f64> = (0..=steps).map(|i| v0 + (v1 - v0) * i as f64 / steps as f64).collect();
+    let grid: Vec<f64> = (0..=steps)
+        .map(|i| v0 + (v1 - v0) * i as f64 / steps as f64)
+        .collect();
     let tracker = GTracker::new(model, rho, label_speed(model, v0))?;
-    let r = tracker.roots().iter().filter(|x| x.kind == RootKind::Zero).count();
+    let r = tracker
+        .roots()
+        .iter()
+        .filter(|x| x.kind == RootKind::Zero)
+        .count();
     let degree = tracker.roots().len() - r;
     let use_poly = match method {
         CrossingMethod::Auto | CrossingMethod::AutoAdaptive => degree <= MAX_HURWITZ_DEGREE,
         CrossingMethod::Eigenvalues | CrossingMethod::Continuation => false,
         CrossingMethod::Hurwitz => true,
     };
-    let found = if use_poly { crossings_by_polynomial(model, rho, &grid, tracker.clone(), r)? } else { None };
+    let found = if use_poly {
+        crossings_by_polynomial(model, rho, &grid, tracker.clone(), r)?
+    } else {
+        None
+    };
     let (low, flutter, divergence) = match found {
         Some(x) => x,
         None if method == CrossingMethod::Hurwitz => {
-            return Err(NumericError::Eigen { speed: v0, detail: "the characteristic polynomial could not be followed over the speed range".into() });
+            return Err(NumericError::Eigen {
+                speed: v0,
+                detail: "the characteristic polynomial could not be followed over the speed range"
+                    .into(),
+            });
         }
-        None if matches!(method, CrossingMethod::Continuation | CrossingMethod::AutoAdaptive) => crossings_by_continuation(model, rho, v0, v1, tracker, r)?,
+        None if matches!(
+            method,
+            CrossingMethod::Continuation | CrossingMethod::AutoAdaptive
+        ) =>
+        {
+            crossings_by_continuation(model, rho, v0, v1, tracker, r)?
+        }
         None => crossings_by_eigenvalues(model, rho, &grid, tracker, r)?,
     };
     Ok(finish(model, rho, v0, v1, r, &low, flutter, divergence))
@@ -636,41 +866,93 @@ fn flutter_at(model: &dyn Aeroelastic, vc: f64, root: C64, onset: bool, mode: St
 /// that a pair is on the axis; a real Schur where that cannot decide) and a Newton continuation
 /// of its root back to the low-speed labels.
 /// None when the polynomial is unusable (the eigenvalue path then runs).
-fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tracker: GTracker, r: usize) -> Result<Option<Crossings>, NumericError> {
+fn crossings_by_polynomial(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    grid: &[f64],
+    tracker: GTracker,
+    r: usize,
+) -> Result<Option<Crossings>, NumericError> {
     let v0 = grid[0];
     let start = tracker.clone();
     let mut tracker = tracker;
     let low = tracker.advance(v0)?.to_vec();
     let degree = low.len() - r;
-    let mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm().ln()).collect();
-    let radius0 = if mags.is_empty() { 1.0 } else { (mags.iter().sum::<f64>() / mags.len() as f64).exp() };
+    let mags: Vec<f64> = low
+        .iter()
+        .filter(|x| x.kind != RootKind::Zero)
+        .map(|x| x.lambda.norm().ln())
+        .collect();
+    let radius0 = if mags.is_empty() {
+        1.0
+    } else {
+        (mags.iter().sum::<f64>() / mags.len() as f64).exp()
+    };
     let circle = std::cell::RefCell::new(charpoly::Circle::new(model.n(), model.motion_lags()));
-    let so = std::cell::RefCell::new(model.second_order(&FlightPoint { speed: v0, density: rho }));
+    let so = std::cell::RefCell::new(model.second_order(&FlightPoint {
+        speed: v0,
+        density: rho,
+    }));
     // The coefficients at one speed, before and after charpoly::scaled's normalization.
     let raw = |v: f64, radius: f64| -> Option<Vec<f64>> {
         let mut so = so.borrow_mut();
-        model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
+        model.second_order_into(
+            &FlightPoint {
+                speed: v,
+                density: rho,
+            },
+            &mut so,
+        );
         charpoly::coefficients(&so, radius, r, &mut circle.borrow_mut())
     };
     let poly = |v: f64, radius: f64| -> Result<Option<charpoly::ScaledPoly>, NumericError> {
         if !(v.is_finite() && v > 0.0) {
-            return Err(NumericError::Eigen { speed: v, detail: "speed must be positive and finite".into() });
+            return Err(NumericError::Eigen {
+                speed: v,
+                detail: "speed must be positive and finite".into(),
+            });
         }
-        Ok(raw(v, radius).and_then(|a| charpoly::normalized(radius, a)).filter(|p| usable(p, degree)))
+        Ok(raw(v, radius)
+            .and_then(|a| charpoly::normalized(radius, a))
+            .filter(|p| usable(p, degree)))
     };
     let refine = |v: f64, guess: C64| -> Option<(C64, f64)> {
         let mut so = so.borrow_mut();
-        model.second_order_into(&FlightPoint { speed: v, density: rho }, &mut so);
+        model.second_order_into(
+            &FlightPoint {
+                speed: v,
+                density: rho,
+            },
+            &mut so,
+        );
         charpoly::refine_root(&so, guess)
     };
     let small = {
-        let mut m: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
+        let mut m: Vec<f64> = low
+            .iter()
+            .filter(|x| x.kind != RootKind::Zero)
+            .map(|x| x.lambda.norm())
+            .collect();
         m.sort_by(f64::total_cmp);
         1e-3 * m.get(m.len() / 2).copied().unwrap_or(1.0)
     };
     let c_at = |v: f64| -> Result<f64, NumericError> {
-        let c = charpoly::low_coefficient(&model.second_order(&FlightPoint { speed: v, density: rho }), r, small);
-        if c.is_finite() { Ok(c) } else { Err(NumericError::Eigen { speed: v, detail: "divergence determinant not finite".into() }) }
+        let c = charpoly::low_coefficient(
+            &model.second_order(&FlightPoint {
+                speed: v,
+                density: rho,
+            }),
+            r,
+            small,
+        );
+        if c.is_finite() {
+            Ok(c)
+        } else {
+            Err(NumericError::Eigen {
+                speed: v,
+                detail: "divergence determinant not finite".into(),
+            })
+        }
     };
     let mut polys: Vec<charpoly::ScaledPoly> = Vec::with_capacity(grid.len());
     let mut radius = radius0;
@@ -693,10 +975,16 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             end += 1;
         }
         // A patch costs N + 4 exact polynomials (nodes, its circle, two checks).
-        let patch = if end - k > speed_degree + 8 { speed_patch(&poly, &raw, grid[k], grid[end - 1], radius, speed_degree)? } else { None };
+        let patch = if end - k > speed_degree + 8 {
+            speed_patch(&poly, &raw, grid[k], grid[end - 1], radius, speed_degree)?
+        } else {
+            None
+        };
         if let Some(patch) = patch {
             for &v in &grid[k..end] {
-                let Some(p) = patch.at(v).filter(|p| usable(p, degree)) else { return Ok(None) };
+                let Some(p) = patch.at(v).filter(|p| usable(p, degree)) else {
+                    return Ok(None);
+                };
                 polys.push(p);
             }
             radius = patch.radius();
@@ -704,7 +992,9 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             patches.push(patch);
         } else {
             for &v in &grid[k..end] {
-                let Some(p) = poly(v, radius)? else { return Ok(None) };
+                let Some(p) = poly(v, radius)? else {
+                    return Ok(None);
+                };
                 radius = p.balanced_radius();
                 polys.push(p);
             }
@@ -725,11 +1015,22 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
     // change there is confirmed on the exact polynomials of its interval and both neighbours
     // (off patches they are the grid's own, so this changes nothing).
     let mut exact_h: Vec<Option<f64>> = vec![None; grid.len()];
-    let mut exact = |i: usize| cached(&mut exact_h, i, || poly(grid[i], polys[i].radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(grid[i])));
+    let mut exact = |i: usize| {
+        cached(&mut exact_h, i, || {
+            poly(grid[i], polys[i].radius)?
+                .map(|p| p.hurwitz())
+                .ok_or_else(|| degenerate(grid[i]))
+        })
+    };
     for k in 1..grid.len() {
         let lo = &polys[k - 1];
-        let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1)).any(|j| sign_change(hs[j - 1], hs[j]));
-        let (h_lo, h_hi) = if near { (exact(k - 1)?, exact(k)?) } else { (hs[k - 1], hs[k]) };
+        let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1))
+            .any(|j| sign_change(hs[j - 1], hs[j]));
+        let (h_lo, h_hi) = if near {
+            (exact(k - 1)?, exact(k)?)
+        } else {
+            (hs[k - 1], hs[k])
+        };
         if near && sign_change(h_lo, h_hi) {
             // To 1e-9: the polish's secant steps in speed take the rest.
             // Inside a patch whose H changes sign here too, on the patch (its H is that of the
@@ -740,11 +1041,21 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             };
             let v_h = match inside {
                 Some(patch) => {
-                    let mut f = |x: f64| patch.at(x).filter(|p| usable(p, degree)).map(|p| p.hurwitz_with(&mut scratch)).ok_or_else(|| degenerate(x));
+                    let mut f = |x: f64| {
+                        patch
+                            .at(x)
+                            .filter(|p| usable(p, degree))
+                            .map(|p| p.hurwitz_with(&mut scratch))
+                            .ok_or_else(|| degenerate(x))
+                    };
                     root_in_bracket(&mut f, grid[k - 1], grid[k], hs[k - 1], hs[k], 1e-9)?
                 }
                 None => {
-                    let mut f = |x: f64| poly(x, lo.radius)?.map(|p| p.hurwitz()).ok_or_else(|| degenerate(x));
+                    let mut f = |x: f64| {
+                        poly(x, lo.radius)?
+                            .map(|p| p.hurwitz())
+                            .ok_or_else(|| degenerate(x))
+                    };
                     root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi, 1e-9)?
                 }
             };
@@ -752,11 +1063,21 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
             // The crossing is then polished on det D(s) itself (Newton from the polynomial's
             // root, secant steps in speed), so its accuracy does not depend on the
             // interpolated coefficients; where that cannot vouch for itself, on the eigenvalues.
-            let polished = match polish_on_polynomial(&poly, &refine, v_h, grid[k - 1], grid[k], lo.radius, &mut scratch)? {
+            let polished = match polish_on_polynomial(
+                &poly,
+                &refine,
+                v_h,
+                grid[k - 1],
+                grid[k],
+                lo.radius,
+                &mut scratch,
+            )? {
                 Some(x) => x,
                 None => polish(model, rho, v_h, grid[k - 1], grid[k])?,
             };
-            let Some((vc, root, rising)) = polished else { continue };
+            let Some((vc, root, rising)) = polished else {
+                continue;
+            };
             // Newton cannot follow a pair back through the double real root it was born from;
             // then the labels are carried over the grid by eigenvectors, as the eigenvalue path does.
             let mode = match label_back(&polys[..k], grid, &low, root, &poly)? {
@@ -778,7 +1099,11 @@ fn crossings_by_polynomial(model: &dyn Aeroelastic, rho: f64, grid: &[f64], trac
                 let mut f = |x: f64| c_at(x);
                 let vc = root_in_bracket(&mut f, grid[k - 1], grid[k], c_prev, c, 1e-13)?;
                 let onset = (c > 0.0) != (c_low > 0.0);
-                divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
+                divergence.push(GDivergence {
+                    speed: vc,
+                    speed_ratio: model.reference_speed().map(|r| vc / r),
+                    onset,
+                });
             }
         }
     }
@@ -791,7 +1116,11 @@ fn sign_change(a: f64, b: f64) -> bool {
 }
 
 /// `cache[i]`, computed by `f` the first time.
-fn cached(cache: &mut [Option<f64>], i: usize, f: impl FnOnce() -> Result<f64, NumericError>) -> Result<f64, NumericError> {
+fn cached(
+    cache: &mut [Option<f64>],
+    i: usize,
+    f: impl FnOnce() -> Result<f64, NumericError>,
+) -> Result<f64, NumericError> {
     if let Some(x) = cache[i] {
         return Ok(x);
     }
@@ -815,15 +1144,26 @@ fn speed_patch(
     radius: f64,
     speed_degree: usize,
 ) -> Result<Option<charpoly::SpeedPatch>, NumericError> {
-    let Some(middle) = poly(0.5 * (v_lo + v_hi), radius)? else { return Ok(None) };
+    let Some(middle) = poly(0.5 * (v_lo + v_hi), radius)? else {
+        return Ok(None);
+    };
     let rho = middle.balanced_radius();
-    let Some(patch) = charpoly::SpeedPatch::fit(v_lo, v_hi, rho, speed_degree, &mut |v| raw(v, rho)) else { return Ok(None) };
+    let Some(patch) =
+        charpoly::SpeedPatch::fit(v_lo, v_hi, rho, speed_degree, &mut |v| raw(v, rho))
+    else {
+        return Ok(None);
+    };
     // Near the ends, where a wrong degree shows first and the low end's smaller coefficients
     // carry the patch's absolute rounding.
     for x in [0.003, 0.997] {
         let v = v_lo + (v_hi - v_lo) * x;
-        let (Some(exact), fitted) = (raw(v, rho), patch.coefficients(v)) else { return Ok(None) };
-        let err = exact.iter().zip(&fitted).fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
+        let (Some(exact), fitted) = (raw(v, rho), patch.coefficients(v)) else {
+            return Ok(None);
+        };
+        let err = exact
+            .iter()
+            .zip(&fitted)
+            .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
         let close = err <= 1e-12 * charpoly::max_abs(&exact); // false for NaN too
         if exact.len() != fitted.len() || !close {
             return Ok(None);
@@ -835,20 +1175,44 @@ fn speed_patch(
 /// The oscillatory root nearest the imaginary axis at `v` (None unless within 1e-3 of it), the
 /// speed in [lo, hi] where its real part vanishes by secant steps on the eigenvalues, and whether
 /// that real part rises with speed (onset).
-fn polish(model: &dyn Aeroelastic, rho: f64, v: f64, lo: f64, hi: f64) -> Result<Option<(f64, C64, bool)>, NumericError> {
+fn polish(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+    lo: f64,
+    hi: f64,
+) -> Result<Option<(f64, C64, bool)>, NumericError> {
     let nearest_axis = |v: f64| -> Result<Vec<C64>, NumericError> {
         let (_, sys) = system_at(model, rho, v)?;
         let ev = eigenvalues(&sys)?;
-        let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-        Ok(ev.into_iter().filter(|e| e.im > 1e-9 * scale && e.norm() > ZERO_TOL * scale).collect())
+        let scale = ev
+            .iter()
+            .map(|e| e.norm())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        Ok(ev
+            .into_iter()
+            .filter(|e| e.im > 1e-9 * scale && e.norm() > ZERO_TOL * scale)
+            .collect())
     };
     let ev = nearest_axis(v)?;
-    let Some(root) = ev.iter().min_by(|a, b| (a.re.abs() / a.norm()).total_cmp(&(b.re.abs() / b.norm()))).copied() else { return Ok(None) };
+    let Some(root) = ev
+        .iter()
+        .min_by(|a, b| (a.re.abs() / a.norm()).total_cmp(&(b.re.abs() / b.norm())))
+        .copied()
+    else {
+        return Ok(None);
+    };
     if root.re.abs() > 1e-3 * root.norm() {
         return Ok(None);
     }
     // Schur's eigenvalues are backward stable: no rounding estimate to check.
-    let mut at = |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> { Ok(nearest_axis(v)?.into_iter().min_by(|a, b| (a - guess).norm().total_cmp(&(b - guess).norm())).map(|x| (x, 0.0))) };
+    let mut at = |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> {
+        Ok(nearest_axis(v)?
+            .into_iter()
+            .min_by(|a, b| (a - guess).norm().total_cmp(&(b - guess).norm()))
+            .map(|x| (x, 0.0)))
+    };
     secant_to_axis(&mut at, v, root, 0.0, lo, hi)
 }
 
@@ -868,7 +1232,9 @@ fn secant_to_axis(
 ) -> Result<Option<(f64, C64, bool)>, NumericError> {
     for _ in 0..4 {
         let dv = 1e-6 * v;
-        let Some((next, e1)) = at(v + dv, root)? else { return Ok(None) };
+        let Some((next, e1)) = at(v + dv, root)? else {
+            return Ok(None);
+        };
         let slope = (next.re - root.re) / dv;
         // Written so that a NaN error or slope also gives up.
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -877,14 +1243,20 @@ fn secant_to_axis(
         }
         let step = -root.re / slope;
         if step.abs() < dv {
-            return Ok(Some((v + step, root + (next - root) * (step / dv), slope > 0.0)));
+            return Ok(Some((
+                v + step,
+                root + (next - root) * (step / dv),
+                slope > 0.0,
+            )));
         }
         if !(v + step > lo && v + step < hi) {
             return Ok(None);
         }
         let predicted = root + (next - root) * (step / dv);
         v += step;
-        let Some((r, e)) = at(v, predicted)? else { return Ok(None) };
+        let Some((r, e)) = at(v, predicted)? else {
+            return Ok(None);
+        };
         (root, e0) = (r, e);
     }
     Ok(None)
@@ -907,38 +1279,61 @@ fn polish_on_polynomial(
     radius: f64,
     scratch: &mut Vec<f64>,
 ) -> Result<Option<Option<(f64, C64, bool)>>, NumericError> {
-    let Some(p) = poly(v, radius)? else { return Ok(None) };
-    let Some(s2) = p.axis_pair_square(scratch) else { return Ok(None) };
+    let Some(p) = poly(v, radius)? else {
+        return Ok(None);
+    };
+    let Some(s2) = p.axis_pair_square(scratch) else {
+        return Ok(None);
+    };
     if s2 > 1e-6 * radius * radius {
         // Only if p has the two opposite real roots: the Routh array of a polynomial whose
         // coefficients span many decades can be wrong (case 2 with a six-term Wagner fit).
         let sigma = s2.sqrt();
         let real = |x: Option<C64>| x.filter(|r| r.im == 0.0).map(|r| r.re);
-        return Ok(match (real(p.root_near(C64::new(sigma, 0.0))), real(p.root_near(C64::new(-sigma, 0.0)))) {
-            (Some(a), Some(b)) if (a + b).abs() <= 1e-6 * (a.abs() + b.abs()) => Some(None),
-            _ => None,
-        });
+        return Ok(
+            match (
+                real(p.root_near(C64::new(sigma, 0.0))),
+                real(p.root_near(C64::new(-sigma, 0.0))),
+            ) {
+                (Some(a), Some(b)) if (a + b).abs() <= 1e-6 * (a.abs() + b.abs()) => Some(None),
+                _ => None,
+            },
+        );
     }
     if s2 >= 0.0 {
         return Ok(None);
     }
     let guess = C64::new(0.0, (-s2).sqrt());
-    let Some((root, e0)) = p.root_near(guess).and_then(|s| refine(v, s)) else { return Ok(None) };
+    let Some((root, e0)) = p.root_near(guess).and_then(|s| refine(v, s)) else {
+        return Ok(None);
+    };
     if !((root - guess).norm() <= 0.1 * guess.im && root.re.abs() <= 1e-3 * root.norm()) {
         return Ok(None);
     }
-    let mut at = |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> { Ok(refine(v, guess)) };
+    let mut at =
+        |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> { Ok(refine(v, guess)) };
     Ok(secant_to_axis(&mut at, v, root, e0, lo, hi)?.map(Some))
 }
 
 /// The label of the upper-half-plane root of `roots` nearest to `root` or its conjugate.
 fn nearest_label(roots: &[GRoot], root: C64) -> String {
-    let dist = |x: &GRoot| (x.lambda - root).norm().min((x.lambda - root.conj()).norm());
-    roots.iter().filter(|x| x.lambda.im >= 0.0).min_by(|a, b| dist(a).total_cmp(&dist(b))).map_or_else(String::new, |x| x.label.clone())
+    let dist = |x: &GRoot| {
+        (x.lambda - root)
+            .norm()
+            .min((x.lambda - root.conj()).norm())
+    };
+    roots
+        .iter()
+        .filter(|x| x.lambda.im >= 0.0)
+        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
+        .map_or_else(String::new, |x| x.label.clone())
 }
 
 fn degenerate(v: f64) -> NumericError {
-    NumericError::Eigen { speed: v, detail: "the characteristic polynomial lost degree (singular M?)".into() }
+    NumericError::Eigen {
+        speed: v,
+        detail: "the characteristic polynomial lost degree (singular M?)".into(),
+    }
 }
 
 /// The low-speed label of the root `root` found between `grid[polys.len() - 1]` and the next grid
@@ -966,8 +1361,15 @@ fn label_back(
         };
         // From a prediction one Newton step suffices (its correction is the prediction's error,
         // the answer is then good to its square): the walk needs the branch, not 1e-10.
-        let from_prediction = predicted.and_then(|g| p.root_near_within(g, 1e-3).filter(|x| (x - g).norm_sqr() <= 0.01 * (g - *s).norm_sqr()));
-        let next = if predicted_only { from_prediction } else { from_prediction.or_else(|| p.root_near(*s)) };
+        let from_prediction = predicted.and_then(|g| {
+            p.root_near_within(g, 1e-3)
+                .filter(|x| (x - g).norm_sqr() <= 0.01 * (g - *s).norm_sqr())
+        });
+        let next = if predicted_only {
+            from_prediction
+        } else {
+            from_prediction.or_else(|| p.root_near(*s))
+        };
         let Some(next) = next else { return false };
         // A pair this close to the real axis may be about to split into two real roots, going
         // down in speed: which branch continues it is not Newton's to say (the labels are then
@@ -1008,7 +1410,9 @@ fn label_back(
         }
         for j in 1..sub {
             let v = v_above * (grid[k1] / v_above).powf(j as f64 / sub as f64);
-            let Some(p) = poly(v, polys[k1].radius)? else { return Ok(None) };
+            let Some(p) = poly(v, polys[k1].radius)? else {
+                return Ok(None);
+            };
             if !step(&p, v, &mut s, false) {
                 return Ok(None);
             }
@@ -1020,7 +1424,11 @@ fn label_back(
         stride = 2;
     }
     let s = if s.im < 0.0 { s.conj() } else { s };
-    Ok(low.iter().filter(|x| x.kind == RootKind::Mode && x.lambda.im >= 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm())).map(|x| x.label.clone()))
+    Ok(low
+        .iter()
+        .filter(|x| x.kind == RootKind::Mode && x.lambda.im >= 0.0)
+        .min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm()))
+        .map(|x| x.label.clone()))
 }
 
 /// The eigenvalues of the motion block at speed `v`.
@@ -1035,7 +1443,10 @@ fn eigenvalues_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<C64>,
 fn divergence_sign(ev: &[C64], r: usize) -> f64 {
     let mut mags: Vec<(f64, usize)> = ev.iter().enumerate().map(|(i, e)| (e.norm(), i)).collect();
     mags.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let positive = mags[r.min(mags.len())..].iter().filter(|&&(_, i)| ev[i].im == 0.0 && ev[i].re > 0.0).count();
+    let positive = mags[r.min(mags.len())..]
+        .iter()
+        .filter(|&&(_, i)| ev[i].im == 0.0 && ev[i].re > 0.0)
+        .count();
     if positive % 2 == 0 { 1.0 } else { -1.0 }
 }
 
@@ -1051,13 +1462,27 @@ struct Sample {
 
 fn sample(ev: &[C64], v: f64, r: usize) -> Sample {
     let (g, s) = margin(ev);
-    Sample { v, margin: g, root: g.is_finite().then(|| if s.im < 0.0 { s.conj() } else { s }), divergence: divergence_sign(ev, r) }
+    Sample {
+        v,
+        margin: g,
+        root: g.is_finite().then(|| if s.im < 0.0 { s.conj() } else { s }),
+        divergence: divergence_sign(ev, r),
+    }
 }
 
 /// Eigenvalues at every grid speed, in parallel (labels tracked to each crossing only).
-fn crossings_by_eigenvalues(model: &dyn Aeroelastic, rho: f64, grid: &[f64], tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
+fn crossings_by_eigenvalues(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    grid: &[f64],
+    tracker: GTracker,
+    r: usize,
+) -> Result<Crossings, NumericError> {
     use rayon::prelude::*;
-    let samples: Vec<Sample> = grid.par_iter().map(|&v| Ok(sample(&eigenvalues_at(model, rho, v)?, v, r))).collect::<Result<_, NumericError>>()?;
+    let samples: Vec<Sample> = grid
+        .par_iter()
+        .map(|&v| Ok(sample(&eigenvalues_at(model, rho, v)?, v, r)))
+        .collect::<Result<_, NumericError>>()?;
     crossings_between(model, rho, &samples, tracker, r)
 }
 
@@ -1071,12 +1496,20 @@ pub const CONTINUATION_MIN_STEPS: usize = 40;
 /// then grows as q^(-1/3) (at most 2x, to 1/[`CONTINUATION_MIN_STEPS`] of the range) and shrinks
 /// likewise on rejection. A root's real part can therefore not cross and come back between
 /// samples unnoticed unless its path bends by more than a tenth of its distance to the axis.
-fn crossings_by_continuation(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
+fn crossings_by_continuation(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v0: f64,
+    v1: f64,
+    tracker: GTracker,
+    r: usize,
+) -> Result<Crossings, NumericError> {
     let span = v1 - v0;
     let (h_max, h_min) = (span / CONTINUATION_MIN_STEPS as f64, span * 1e-7);
     let ev0 = eigenvalues_at(model, rho, v0)?;
     let mut samples = vec![sample(&ev0, v0, r)];
-    let mut hist: std::collections::VecDeque<(f64, Vec<C64>)> = std::collections::VecDeque::from([(v0, ev0)]);
+    let mut hist: std::collections::VecDeque<(f64, Vec<C64>)> =
+        std::collections::VecDeque::from([(v0, ev0)]);
     let mut h = span * 1e-3;
     let mut v = v0;
     let mut pred: Vec<C64> = Vec::new();
@@ -1106,7 +1539,12 @@ fn predict(hist: &std::collections::VecDeque<(f64, Vec<C64>)>, v: f64, out: &mut
     out.clear();
     out.resize(m, C64::new(0.0, 0.0));
     for (a, (va, ea)) in hist.iter().enumerate() {
-        let w: f64 = hist.iter().enumerate().filter(|&(b, _)| b != a).map(|(_, (vb, _))| (v - vb) / (va - vb)).product();
+        let w: f64 = hist
+            .iter()
+            .enumerate()
+            .filter(|&(b, _)| b != a)
+            .map(|(_, (vb, _))| (v - vb) / (va - vb))
+            .product();
         for (o, e) in out.iter_mut().zip(ea) {
             *o += e * w;
         }
@@ -1117,7 +1555,11 @@ fn predict(hist: &std::collections::VecDeque<(f64, Vec<C64>)>, v: f64, out: &mut
 /// ratio of a root's prediction error to what it is allowed (see [`crossings_by_continuation`]);
 /// a root as near to another root's prediction as to its own counts as an error too.
 fn follow(pred: &[C64], ev: &[C64], r: usize) -> (Vec<C64>, f64) {
-    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = ev
+        .iter()
+        .map(|e| e.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let k = CANDIDATES.min(ev.len());
     let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(pred.len() * k);
     let mut near: Vec<(f64, usize)> = Vec::with_capacity(ev.len());
@@ -1144,13 +1586,24 @@ fn follow(pred: &[C64], ev: &[C64], r: usize) -> (Vec<C64>, f64) {
     // Any left over (their candidates taken, in a cluster of lag roots): the nearest free root.
     for i in 0..pred.len() {
         if of[i] == usize::MAX {
-            let j = (0..ev.len()).filter(|&j| !taken[j]).min_by(|&a, &b| (ev[a] - pred[i]).norm().total_cmp(&(ev[b] - pred[i]).norm())).unwrap_or(0);
+            let j = (0..ev.len())
+                .filter(|&j| !taken[j])
+                .min_by(|&a, &b| {
+                    (ev[a] - pred[i])
+                        .norm()
+                        .total_cmp(&(ev[b] - pred[i]).norm())
+                })
+                .unwrap_or(0);
             of[i] = j;
             taken[j] = true;
         }
     }
     // The r smallest roots are the neutral rigid-body ones: not followed.
-    let mut mags: Vec<(f64, usize)> = pred.iter().enumerate().map(|(i, p)| (p.norm(), i)).collect();
+    let mut mags: Vec<(f64, usize)> = pred
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.norm(), i))
+        .collect();
     mags.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut q = 0.0f64;
     for &(_, i) in &mags[r.min(mags.len())..] {
@@ -1160,7 +1613,11 @@ fn follow(pred: &[C64], ev: &[C64], r: usize) -> (Vec<C64>, f64) {
         q = q.max(d / allowed);
         // A swap within a cluster of real (lag) roots, or of two well-damped roots, changes
         // neither criterion.
-        if pred[i].im != 0.0 && -pred[i].re < 0.3 * pred[i].norm() && d > allowed * 1e-2 && second[i] < 2.0 * d {
+        if pred[i].im != 0.0
+            && -pred[i].re < 0.3 * pred[i].norm()
+            && d > allowed * 1e-2
+            && second[i] < 2.0 * d
+        {
             q = q.max(2.0);
         }
     }
@@ -1172,34 +1629,64 @@ fn follow(pred: &[C64], ev: &[C64], r: usize) -> (Vec<C64>, f64) {
 /// det D(s) ([`charpoly::refine_root`]) and moved onto the axis by [`secant_to_axis`]. None
 /// where Newton fails or the root it finds is not the rightmost there (the caller then locates
 /// the crossing on the eigenvalues).
-fn secant_on_dynamic_matrix(model: &dyn Aeroelastic, rho: f64, a: Sample, b: Sample, so: &mut SecondOrder) -> Result<Option<(f64, C64, bool)>, NumericError> {
-    let (Some(ra), Some(rb)) = (a.root, b.root) else { return Ok(None) };
+fn secant_on_dynamic_matrix(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    a: Sample,
+    b: Sample,
+    so: &mut SecondOrder,
+) -> Result<Option<(f64, C64, bool)>, NumericError> {
+    let (Some(ra), Some(rb)) = (a.root, b.root) else {
+        return Ok(None);
+    };
     let x = a.margin / (a.margin - b.margin);
     let v = a.v + x * (b.v - a.v);
     let guess = ra + (rb - ra) * x;
     let mut refine = |v: f64, guess: C64| -> Result<Option<(C64, f64)>, NumericError> {
-        model.second_order_into(&FlightPoint { speed: v, density: rho }, so);
-        Ok(charpoly::refine_root(so, guess).filter(|(s, _)| (s - guess).norm() <= 0.1 * guess.norm()))
+        model.second_order_into(
+            &FlightPoint {
+                speed: v,
+                density: rho,
+            },
+            so,
+        );
+        Ok(charpoly::refine_root(so, guess)
+            .filter(|(s, _)| (s - guess).norm() <= 0.1 * guess.norm()))
     };
-    let Some((root, e0)) = refine(v, guess)? else { return Ok(None) };
+    let Some((root, e0)) = refine(v, guess)? else {
+        return Ok(None);
+    };
     secant_to_axis(&mut refine, v, root, e0, a.v, b.v)
 }
 
 /// Crossings between consecutive samples: flutter margin sign changes by regula falsi on the
 /// eigenvalues, divergence by regula falsi on c_r; labels tracked to each flutter crossing.
-fn crossings_between(model: &dyn Aeroelastic, rho: f64, samples: &[Sample], tracker: GTracker, r: usize) -> Result<Crossings, NumericError> {
+fn crossings_between(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    samples: &[Sample],
+    tracker: GTracker,
+    r: usize,
+) -> Result<Crossings, NumericError> {
     let v0 = samples[0].v;
     let mut tracker = tracker;
     let low = tracker.advance(v0)?.to_vec();
     let radius = {
-        let mut mags: Vec<f64> = low.iter().filter(|x| x.kind != RootKind::Zero).map(|x| x.lambda.norm()).collect();
+        let mut mags: Vec<f64> = low
+            .iter()
+            .filter(|x| x.kind != RootKind::Zero)
+            .map(|x| x.lambda.norm())
+            .collect();
         mags.sort_by(f64::total_cmp);
         1e-3 * mags.get(mags.len() / 2).copied().unwrap_or(1.0)
     };
     let mut flutter = Vec::new();
     let mut divergence = Vec::new();
     let mut c_low = None;
-    let mut so = model.second_order(&FlightPoint { speed: v0, density: rho });
+    let mut so = model.second_order(&FlightPoint {
+        speed: v0,
+        density: rho,
+    });
     for w in samples.windows(2) {
         let (a, b) = (w[0], w[1]);
         let (g_prev, g) = (a.margin, b.margin);
@@ -1243,7 +1730,11 @@ fn crossings_between(model: &dyn Aeroelastic, rho: f64, samples: &[Sample], trac
                 // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
                 // aircraft's a0 criterion), whatever else is unstable there already.
                 let onset = (c_hi > 0.0) != (c_first > 0.0);
-                divergence.push(GDivergence { speed: vc, speed_ratio: model.reference_speed().map(|r| vc / r), onset });
+                divergence.push(GDivergence {
+                    speed: vc,
+                    speed_ratio: model.reference_speed().map(|r| vc / r),
+                    onset,
+                });
             }
         }
     }
@@ -1251,9 +1742,20 @@ fn crossings_between(model: &dyn Aeroelastic, rho: f64, samples: &[Sample], trac
 }
 
 #[allow(clippy::too_many_arguments)]
-fn finish(model: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, r: usize, low: &[GRoot], flutter: Vec<GFlutter>, divergence: Vec<GDivergence>) -> GStability {
+fn finish(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v0: f64,
+    v1: f64,
+    r: usize,
+    low: &[GRoot],
+    flutter: Vec<GFlutter>,
+    divergence: Vec<GDivergence>,
+) -> GStability {
     let ratio = |v: f64| model.reference_speed().map(|r| v / r);
-    let unstable_low = low.iter().any(|x| x.kind != RootKind::Zero && x.lambda.re > 0.0);
+    let unstable_low = low
+        .iter()
+        .any(|x| x.kind != RootKind::Zero && x.lambda.re > 0.0);
     let first_f = flutter.iter().find(|f| f.onset);
     let first_d = divergence.iter().find(|d| d.onset);
     let (critical, critical_speed) = if unstable_low {

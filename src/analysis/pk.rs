@@ -31,7 +31,12 @@ pub struct PkOptions {
 
 impl Default for PkOptions {
     fn default() -> Self {
-        PkOptions { from_ratio: 0.1, to_ratio: 3.0, steps: 600, k_tol: 1e-10 }
+        PkOptions {
+            from_ratio: 0.1,
+            to_ratio: 3.0,
+            steps: 600,
+            k_tol: 1e-10,
+        }
     }
 }
 
@@ -90,12 +95,17 @@ impl AtSpeed {
     /// `kc` = C K_c formed once per C ([`Self::at_c`]).
     fn det(&self, s: C64, (b, kc): &(Matrix3<C64>, Matrix3<C64>)) -> C64 {
         let s2 = s * s;
-        let d = Matrix3::from_fn(|i, j| s2 * self.m[(i, j)] + s * b[(i, j)] + self.k_qs[(i, j)] + kc[(i, j)]);
+        let d = Matrix3::from_fn(|i, j| {
+            s2 * self.m[(i, j)] + s * b[(i, j)] + self.k_qs[(i, j)] + kc[(i, j)]
+        });
         d.determinant()
     }
 
     fn at_c(&self, ck: C64) -> (Matrix3<C64>, Matrix3<C64>) {
-        (Matrix3::from_fn(|i, j| self.b_qs[(i, j)] + ck * self.b_c[(i, j)]), Matrix3::from_fn(|i, j| ck * self.k_c[(i, j)]))
+        (
+            Matrix3::from_fn(|i, j| self.b_qs[(i, j)] + ck * self.b_c[(i, j)]),
+            Matrix3::from_fn(|i, j| ck * self.k_c[(i, j)]),
+        )
     }
 
     /// The root of det D(s; C) = 0 near `s0` at fixed C (Newton).
@@ -122,9 +132,21 @@ impl AtSpeed {
 
     /// The root near `s0` with k a fixed point of k = |Im s| tau, by the secant method on
     /// h(k) = |Im s(k)| tau - k (plain fixed-point iteration can cycle at low damping).
-    fn solve(&self, s0: C64, c_of_k: &dyn Fn(f64) -> C64, k_tol: f64, v: f64) -> Result<C64, NumericError> {
-        let fail = |why: &str| NumericError::Eigen { speed: v, detail: format!("p-k: {why} from s = {s0}") };
-        let root = |k: f64, s: C64| self.newton(s, c_of_k(k)).ok_or_else(|| fail("singular Newton step"));
+    fn solve(
+        &self,
+        s0: C64,
+        c_of_k: &dyn Fn(f64) -> C64,
+        k_tol: f64,
+        v: f64,
+    ) -> Result<C64, NumericError> {
+        let fail = |why: &str| NumericError::Eigen {
+            speed: v,
+            detail: format!("p-k: {why} from s = {s0}"),
+        };
+        let root = |k: f64, s: C64| {
+            self.newton(s, c_of_k(k))
+                .ok_or_else(|| fail("singular Newton step"))
+        };
         let mut k0 = s0.im.abs() * self.tau;
         let mut s = root(k0, s0)?;
         let mut h0 = s.im.abs() * self.tau - k0;
@@ -138,7 +160,11 @@ impl AtSpeed {
             if h1.abs() <= k_tol {
                 return Ok(s);
             }
-            let dk = if (h1 - h0).abs() > 0.0 { -h1 * (k1 - k0) / (h1 - h0) } else { h1 };
+            let dk = if (h1 - h0).abs() > 0.0 {
+                -h1 * (k1 - k0) / (h1 - h0)
+            } else {
+                h1
+            };
             (k0, h0) = (k1, h1);
             k1 = (k1 + dk).max(0.0);
         }
@@ -149,11 +175,25 @@ impl AtSpeed {
 /// Flutter crossings of the oscillatory modes from `opts.from_ratio` to `opts.to_ratio` V_DC,
 /// each bisected to 1e-12 in V/V_DC. Modes start from the quasi-steady roots at the lowest
 /// speed (labels `pitch`, `bending`) and are carried from speed to speed.
-pub fn flutter(model: &Model, c_of_k: &dyn Fn(f64) -> C64, opts: &PkOptions) -> Result<PkResult, NumericError> {
-    let roots = crate::eigen::labelled_roots(model, opts.from_ratio).ok_or_else(|| NumericError::Eigen { speed: opts.from_ratio * model.v_dc, detail: "no starting roots".into() })?;
-    let mut modes: Vec<(String, C64)> = roots.iter().filter(|r| r.lambda.im > 1e-6 && r.shape.is_some()).map(|r| (r.label.name().to_string(), r.lambda)).collect();
+pub fn flutter(
+    model: &Model,
+    c_of_k: &dyn Fn(f64) -> C64,
+    opts: &PkOptions,
+) -> Result<PkResult, NumericError> {
+    let roots = crate::eigen::labelled_roots(model, opts.from_ratio).ok_or_else(|| {
+        NumericError::Eigen {
+            speed: opts.from_ratio * model.v_dc,
+            detail: "no starting roots".into(),
+        }
+    })?;
+    let mut modes: Vec<(String, C64)> = roots
+        .iter()
+        .filter(|r| r.lambda.im > 1e-6 && r.shape.is_some())
+        .map(|r| (r.label.name().to_string(), r.lambda))
+        .collect();
     let speed = |r: f64| r * model.v_dc;
-    let solve_at = |r: f64, s0: C64| AtSpeed::new(model, speed(r)).solve(s0, c_of_k, opts.k_tol, speed(r));
+    let solve_at =
+        |r: f64, s0: C64| AtSpeed::new(model, speed(r)).solve(s0, c_of_k, opts.k_tol, speed(r));
     for m in modes.iter_mut() {
         m.1 = solve_at(opts.from_ratio, m.1)?;
     }
@@ -207,7 +247,8 @@ pub fn flutter(model: &Model, c_of_k: &dyn Fn(f64) -> C64, opts: &PkOptions) -> 
                     speed: speed(rc),
                     frequency: sc.im.abs(),
                     reduced_frequency: k,
-                    reduced_frequency_paper: sc.im.abs() * a.semichord * a.semi_span_len / speed(rc),
+                    reduced_frequency_paper: sc.im.abs() * a.semichord * a.semi_span_len
+                        / speed(rc),
                     c_re: ck.re,
                     c_im: ck.im,
                     mode: label.clone(),
@@ -219,5 +260,9 @@ pub fn flutter(model: &Model, c_of_k: &dyn Fn(f64) -> C64, opts: &PkOptions) -> 
         r_prev = r;
     }
     flutter.sort_by(|a, b| a.speed_ratio.total_cmp(&b.speed_ratio));
-    Ok(PkResult { v_dc: model.v_dc, flutter, searched: [opts.from_ratio, opts.to_ratio] })
+    Ok(PkResult {
+        v_dc: model.v_dc,
+        flutter,
+        searched: [opts.from_ratio, opts.to_ratio],
+    })
 }

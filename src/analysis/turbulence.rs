@@ -29,10 +29,14 @@ impl Spectrum {
     pub fn psd(self, sigma: f64, t: f64, w: f64) -> f64 {
         let x = t * w;
         match self {
-            Spectrum::Dryden => sigma * sigma * t / std::f64::consts::PI * (1.0 + 3.0 * x * x) / (1.0 + x * x).powi(2),
+            Spectrum::Dryden => {
+                sigma * sigma * t / std::f64::consts::PI * (1.0 + 3.0 * x * x)
+                    / (1.0 + x * x).powi(2)
+            }
             Spectrum::VonKarman => {
                 let y = 1.339 * x;
-                sigma * sigma * t / std::f64::consts::PI * (1.0 + 8.0 / 3.0 * y * y) / (1.0 + y * y).powf(11.0 / 6.0)
+                sigma * sigma * t / std::f64::consts::PI * (1.0 + 8.0 / 3.0 * y * y)
+                    / (1.0 + y * y).powf(11.0 / 6.0)
             }
         }
     }
@@ -118,26 +122,68 @@ impl Spectrum {
 }
 
 /// The analysis at speed `v` over `n` log-spaced frequencies from 1e-3 to 100x the largest root.
-pub fn analyze(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, sigma: f64, scale_length: f64, n: usize) -> Result<TurbulenceResult, NumericError> {
-    analyze_with(model, rho, v, spectrum, sigma, scale_length, n, &|t, w| spectrum.psd(sigma, t, w))
+pub fn analyze(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+    spectrum: Spectrum,
+    sigma: f64,
+    scale_length: f64,
+    n: usize,
+) -> Result<TurbulenceResult, NumericError> {
+    analyze_with(model, rho, v, spectrum, sigma, scale_length, n, &|t, w| {
+        spectrum.psd(sigma, t, w)
+    })
 }
 
 /// [`analyze`] with the PSD of the time-domain shaping filter (for von Karman its rational
 /// approximation): the RMS a Monte Carlo estimate converges to.
-pub fn analyze_filter(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, sigma: f64, scale_length: f64, n: usize) -> Result<TurbulenceResult, NumericError> {
-    analyze_with(model, rho, v, spectrum, sigma, scale_length, n, &|t, w| spectrum.filter().psd(sigma, t, w))
+pub fn analyze_filter(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+    spectrum: Spectrum,
+    sigma: f64,
+    scale_length: f64,
+    n: usize,
+) -> Result<TurbulenceResult, NumericError> {
+    analyze_with(model, rho, v, spectrum, sigma, scale_length, n, &|t, w| {
+        spectrum.filter().psd(sigma, t, w)
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
-fn analyze_with(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, sigma: f64, scale_length: f64, n: usize, psd: &dyn Fn(f64, f64) -> f64) -> Result<TurbulenceResult, NumericError> {
-    let flight = FlightPoint { speed: v, density: rho };
+fn analyze_with(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+    spectrum: Spectrum,
+    sigma: f64,
+    scale_length: f64,
+    n: usize,
+    psd: &dyn Fn(f64, f64) -> f64,
+) -> Result<TurbulenceResult, NumericError> {
+    let flight = FlightPoint {
+        speed: v,
+        density: rho,
+    };
     let so = model.second_order(&flight);
     let sys = LinearSystem::assemble(&so)?;
     let ns = sys.states();
-    let w_max = 100.0 * crate::analysis::general::eigenvalues(&sys)?.iter().map(|e| e.norm()).fold(1.0, f64::max);
+    let w_max = 100.0
+        * crate::analysis::general::eigenvalues(&sys)?
+            .iter()
+            .map(|e| e.norm())
+            .fold(1.0, f64::max);
     let (lo, hi) = (1e-3f64.ln(), w_max.ln());
-    let freqs: Vec<f64> = (0..n).map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()).collect();
-    let rows: Vec<(DVector<f64>, f64)> = model.output_rows(&flight).iter().map(|o| sys.output_row(o)).collect();
+    let freqs: Vec<f64> = (0..n)
+        .map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())
+        .collect();
+    let rows: Vec<(DVector<f64>, f64)> = model
+        .output_rows(&flight)
+        .iter()
+        .map(|o| sys.output_row(o))
+        .collect();
     let a = sys.a.map(|x| C64::new(x, 0.0));
     let g = sys.g.map(|x| C64::new(x, 0.0));
     let t = scale_length / v;
@@ -145,7 +191,10 @@ fn analyze_with(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, s
     let mut gust_psd = Vec::with_capacity(n);
     for &w in &freqs {
         let m = DMatrix::from_diagonal_element(ns, ns, C64::new(0.0, w)) - &a;
-        let x = m.lu().solve(&g).ok_or_else(|| NumericError::Eigen { speed: v, detail: format!("i w I - A singular at w = {w}") })?;
+        let x = m.lu().solve(&g).ok_or_else(|| NumericError::Eigen {
+            speed: v,
+            detail: format!("i w I - A singular at w = {w}"),
+        })?;
         let phi = psd(t, w);
         gust_psd.push(phi);
         for (k, (c, d)) in rows.iter().enumerate() {
@@ -153,7 +202,11 @@ fn analyze_with(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, s
             output_psd[k].push(h.norm_sqr() * phi);
         }
     }
-    let trap = |y: &dyn Fn(usize) -> f64| (1..n).map(|i| 0.5 * (y(i) + y(i - 1)) * (freqs[i] - freqs[i - 1])).sum::<f64>();
+    let trap = |y: &dyn Fn(usize) -> f64| {
+        (1..n)
+            .map(|i| 0.5 * (y(i) + y(i - 1)) * (freqs[i] - freqs[i - 1]))
+            .sum::<f64>()
+    };
     let outputs = model
         .outputs()
         .iter()
@@ -162,25 +215,52 @@ fn analyze_with(model: &dyn Aeroelastic, rho: f64, v: f64, spectrum: Spectrum, s
             let m0 = trap(&|i| p[i]);
             let m2 = trap(&|i| freqs[i] * freqs[i] * p[i]);
             // Drift: the PSD still rises as 1/w^2 a decade above the lowest frequency.
-            let k = freqs.iter().position(|&w| w >= 10.0 * freqs[0]).unwrap_or(n - 1);
+            let k = freqs
+                .iter()
+                .position(|&w| w >= 10.0 * freqs[0])
+                .unwrap_or(n - 1);
             let drift = p[k] > 0.0 && p[0] / p[k] > 30.0;
             let rms = (!drift).then(|| m0.sqrt());
             OutputStats {
                 name: o.name.clone(),
                 unit: o.unit.clone(),
                 a_bar: rms.map(|r| r / sigma),
-                n0: rms.map(|_| if m0 > 0.0 { (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI) } else { 0.0 }),
+                n0: rms.map(|_| {
+                    if m0 > 0.0 {
+                        (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI)
+                    } else {
+                        0.0
+                    }
+                }),
                 rms,
                 design_load: None,
             }
         })
         .collect();
     let state_space = StateSpaceRows {
-        a: (0..ns).map(|i| sys.a.row(i).iter().copied().collect()).collect(),
+        a: (0..ns)
+            .map(|i| sys.a.row(i).iter().copied().collect())
+            .collect(),
         g: sys.g.iter().copied().collect(),
-        outputs: model.outputs().iter().zip(&rows).map(|(o, (c, d))| (o.name.clone(), c.iter().copied().collect(), *d)).collect(),
+        outputs: model
+            .outputs()
+            .iter()
+            .zip(&rows)
+            .map(|(o, (c, d))| (o.name.clone(), c.iter().copied().collect(), *d))
+            .collect(),
     };
-    Ok(TurbulenceResult { spectrum, sigma, scale_length, speed: v, outputs, frequencies: freqs, gust_psd, output_psd, design: None, state_space })
+    Ok(TurbulenceResult {
+        spectrum,
+        sigma,
+        scale_length,
+        speed: v,
+        outputs,
+        frequencies: freqs,
+        gust_psd,
+        output_psd,
+        design: None,
+        state_space,
+    })
 }
 
 #[cfg(test)]
@@ -194,8 +274,14 @@ mod tests {
             let (sigma, t) = (3.0, 1.2);
             let n = 200_000;
             let (lo, hi) = (1e-6f64.ln(), 1e6f64.ln());
-            let w: Vec<f64> = (0..n).map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp()).collect();
-            let int: f64 = (1..n).map(|i| 0.5 * (s.psd(sigma, t, w[i]) + s.psd(sigma, t, w[i - 1])) * (w[i] - w[i - 1])).sum();
+            let w: Vec<f64> = (0..n)
+                .map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())
+                .collect();
+            let int: f64 = (1..n)
+                .map(|i| {
+                    0.5 * (s.psd(sigma, t, w[i]) + s.psd(sigma, t, w[i - 1])) * (w[i] - w[i - 1])
+                })
+                .sum();
             // von Karman's tail ~ w^(-5/3) leaves ~1e-4 beyond 1e6.
             assert!((int / (sigma * sigma) - 1.0).abs() < 2e-3, "{s:?}: {int}");
         }

@@ -29,25 +29,72 @@ fn bad(path: &Path, what: impl std::fmt::Display) -> Error {
 
 /// Reads `path`: a header row of names, then numbers. `time`: the time column's name (default
 /// `t_s`, else the first column); `columns`: the channels (default every other column).
-pub fn read_csv(path: &Path, time: Option<&str>, columns: Option<&[String]>) -> Result<Record, Error> {
+pub fn read_csv(
+    path: &Path,
+    time: Option<&str>,
+    columns: Option<&[String]>,
+) -> Result<Record, Error> {
     let meta = std::fs::metadata(path).map_err(|e| bad(path, format!("cannot read: {e}")))?;
     if !meta.is_file() {
         return Err(bad(path, "not a regular file"));
     }
-    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_path(path).map_err(|e| bad(path, format!("cannot read: {e}")))?;
-    let header: Vec<String> = rdr.headers().map_err(|e| bad(path, format!("header row: {e}")))?.iter().map(String::from).collect();
+    let mut rdr = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .from_path(path)
+        .map_err(|e| bad(path, format!("cannot read: {e}")))?;
+    let header: Vec<String> = rdr
+        .headers()
+        .map_err(|e| bad(path, format!("header row: {e}")))?
+        .iter()
+        .map(String::from)
+        .collect();
     if header.len() < 2 {
-        return Err(bad(path, format!("expected a header with a time column and at least one channel, found {} column(s)", header.len())));
+        return Err(bad(
+            path,
+            format!(
+                "expected a header with a time column and at least one channel, found {} column(s)",
+                header.len()
+            ),
+        ));
     }
     let clip = |s: &str| s.chars().take(60).collect::<String>();
     let t_idx = match time {
-        Some(name) => header.iter().position(|h| h == name).ok_or_else(|| bad(path, format!("--time: no column `{}`; columns: {}", clip(name), header.iter().map(|h| clip(h)).collect::<Vec<_>>().join(", "))))?,
+        Some(name) => header.iter().position(|h| h == name).ok_or_else(|| {
+            bad(
+                path,
+                format!(
+                    "--time: no column `{}`; columns: {}",
+                    clip(name),
+                    header
+                        .iter()
+                        .map(|h| clip(h))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        })?,
         None => header.iter().position(|h| h == "t_s").unwrap_or(0),
     };
     let idx: Vec<usize> = match columns {
         Some(cols) => cols
             .iter()
-            .map(|c| header.iter().position(|h| h == c).ok_or_else(|| bad(path, format!("--columns: no column `{}`; columns: {}", clip(c), header.iter().map(|h| clip(h)).collect::<Vec<_>>().join(", ")))))
+            .map(|c| {
+                header.iter().position(|h| h == c).ok_or_else(|| {
+                    bad(
+                        path,
+                        format!(
+                            "--columns: no column `{}`; columns: {}",
+                            clip(c),
+                            header
+                                .iter()
+                                .map(|h| clip(h))
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ),
+                    )
+                })
+            })
             .collect::<Result<_, _>>()?,
         None => (0..header.len()).filter(|&i| i != t_idx).collect(),
     };
@@ -60,10 +107,30 @@ pub fn read_csv(path: &Path, time: Option<&str>, columns: Option<&[String]>) -> 
         let row = line + 2;
         let rec = rec.map_err(|e| bad(path, format!("row {row}: {e}")))?;
         let num = |i: usize| -> Result<f64, Error> {
-            let field = rec.get(i).ok_or_else(|| bad(path, format!("row {row}: missing column `{}`", clip(&header[i]))))?;
-            let v: f64 = field.parse().map_err(|_| bad(path, format!("row {row}, column `{}`: expected a number, found `{}`", clip(&header[i]), clip(field))))?;
+            let field = rec.get(i).ok_or_else(|| {
+                bad(
+                    path,
+                    format!("row {row}: missing column `{}`", clip(&header[i])),
+                )
+            })?;
+            let v: f64 = field.parse().map_err(|_| {
+                bad(
+                    path,
+                    format!(
+                        "row {row}, column `{}`: expected a number, found `{}`",
+                        clip(&header[i]),
+                        clip(field)
+                    ),
+                )
+            })?;
             if !v.is_finite() {
-                return Err(bad(path, format!("row {row}, column `{}`: expected a finite number, found {v}", clip(&header[i]))));
+                return Err(bad(
+                    path,
+                    format!(
+                        "row {row}, column `{}`: expected a finite number, found {v}",
+                        clip(&header[i])
+                    ),
+                ));
             }
             Ok(v)
         };
@@ -71,13 +138,26 @@ pub fn read_csv(path: &Path, time: Option<&str>, columns: Option<&[String]>) -> 
         if let Some(&prev) = t.last()
             && tk <= prev
         {
-            return Err(bad(path, format!("row {row}: time {tk} does not increase (previous {prev})")));
+            return Err(bad(
+                path,
+                format!("row {row}: time {tk} does not increase (previous {prev})"),
+            ));
         }
         t.push(tk);
-        rows.push(idx.iter().map(|&i| num(i)).collect::<Result<Vec<f64>, Error>>()?);
+        rows.push(
+            idx.iter()
+                .map(|&i| num(i))
+                .collect::<Result<Vec<f64>, Error>>()?,
+        );
     }
     if rows.len() < MIN_SAMPLES {
-        return Err(bad(path, format!("expected at least {MIN_SAMPLES} samples, found {}", rows.len())));
+        return Err(bad(
+            path,
+            format!(
+                "expected at least {MIN_SAMPLES} samples, found {}",
+                rows.len()
+            ),
+        ));
     }
     let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     steps.sort_by(f64::total_cmp);
@@ -86,8 +166,19 @@ pub fn read_csv(path: &Path, time: Option<&str>, columns: Option<&[String]>) -> 
     for (k, &tk) in t.iter().enumerate() {
         let want = t[0] + k as f64 * dt;
         if (tk - want).abs() > MAX_JITTER * tk.abs().max(dt) + 1e-3 * dt {
-            return Err(bad(path, format!("row {}: t = {tk} is off the uniform grid t0 + k dt = {want} (dt = {dt}): a gap or uneven sampling; resample first", k + 2)));
+            return Err(bad(
+                path,
+                format!(
+                    "row {}: t = {tk} is off the uniform grid t0 + k dt = {want} (dt = {dt}): a gap or uneven sampling; resample first",
+                    k + 2
+                ),
+            ));
         }
     }
-    Ok(Record { names: idx.iter().map(|&i| header[i].clone()).collect(), dt, t0: t[0], rows })
+    Ok(Record {
+        names: idx.iter().map(|&i| header[i].clone()).collect(),
+        dt,
+        t0: t[0],
+        rows,
+    })
 }

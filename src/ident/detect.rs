@@ -96,7 +96,9 @@ impl Monitor {
         let channels = channels.max(1);
         let order = order.clamp(1, 2 * ERA_SAMPLES / 3);
         // Scalar Hankel rows at least three times the order, as for the paper's 3 x 4.
-        let block_rows = (3 * order).div_ceil(channels).clamp(ERA_BLOCK_ROWS, ERA_SAMPLES / 2);
+        let block_rows = (3 * order)
+            .div_ceil(channels)
+            .clamp(ERA_BLOCK_ROWS, ERA_SAMPLES / 2);
         Monitor {
             settings: settings.clone(),
             dt,
@@ -143,13 +145,24 @@ impl Monitor {
         } else if let Some((sigma, omega)) = self.identify() {
             self.last_free = Some((self.buf_t0, sigma, omega));
             if sigma > self.settings.growth_threshold && self.confirmed.is_none() {
-                let kind = if omega > 0.0 { Verdict::Flutter } else { Verdict::Divergence };
+                let kind = if omega > 0.0 {
+                    Verdict::Flutter
+                } else {
+                    Verdict::Divergence
+                };
                 if self.streak.last().is_some_and(|s| s.1 != kind) {
                     self.streak.clear();
                 }
                 self.streak.push((self.buf_t0, kind, sigma, omega));
                 if self.streak.len() >= self.settings.confirm_windows as usize {
-                    let rep = growth_report(kind, sigma, omega, self.streak[0].0, self.window_s(), self.windows);
+                    let rep = growth_report(
+                        kind,
+                        sigma,
+                        omega,
+                        self.streak[0].0,
+                        self.window_s(),
+                        self.windows,
+                    );
                     self.confirmed = Some(rep.clone());
                     out = Some(rep);
                 }
@@ -173,13 +186,27 @@ impl Monitor {
         let rms = rms(&self.buf, self.channels);
         if rms <= NOISE_FLOOR * self.peak_rms || rms == 0.0 {
             // Decayed to round-off: nothing left to identify; report as decaying fast.
-            return Some(self.last_free.map_or((-f64::INFINITY, 0.0), |l| (l.1.min(-self.settings.growth_threshold * 2.0), l.2)));
+            return Some(self.last_free.map_or((-f64::INFINITY, 0.0), |l| {
+                (l.1.min(-self.settings.growth_threshold * 2.0), l.2)
+            }));
         }
         let q = (self.samples() / ERA_SAMPLES).max(1);
-        let out: Vec<Vec<f64>> = self.buf.chunks_exact(self.channels).step_by(q).map(|z| z.to_vec()).collect();
-        let id = crate::sysid::era_shaped(&out, q as f64 * self.dt, self.order, Some(self.block_rows)).ok()?;
+        let out: Vec<Vec<f64>> = self
+            .buf
+            .chunks_exact(self.channels)
+            .step_by(q)
+            .map(|z| z.to_vec())
+            .collect();
+        let id =
+            crate::sysid::era_shaped(&out, q as f64 * self.dt, self.order, Some(self.block_rows))
+                .ok()?;
         // Only poles that carry a visible share of the response count.
-        let big = id.amplitudes.iter().copied().filter(|a| a.is_finite()).fold(0.0, f64::max);
+        let big = id
+            .amplitudes
+            .iter()
+            .copied()
+            .filter(|a| a.is_finite())
+            .fold(0.0, f64::max);
         id.poles
             .iter()
             .zip(&id.amplitudes)
@@ -196,29 +223,67 @@ impl Monitor {
             let mut c = c.clone();
             if let Some((_, s, w)) = self.last_free.filter(|l| l.1.is_finite() && l.1 > 0.0) {
                 c.growth_rate = s;
-                c.frequency = if c.verdict == Verdict::Flutter { w } else { 0.0 };
+                c.frequency = if c.verdict == Verdict::Flutter {
+                    w
+                } else {
+                    0.0
+                };
                 c.time_to_double = Some(std::f64::consts::LN_2 / s);
             }
             c.windows = self.windows;
             return c;
         }
         let thr = self.settings.growth_threshold;
-        let partial = if !self.buf_forced { self.identify() } else { None };
-        let latest = match (partial, self.samples() * 2 >= self.per_window || self.last_free.is_none()) {
+        let partial = if !self.buf_forced {
+            self.identify()
+        } else {
+            None
+        };
+        let latest = match (
+            partial,
+            self.samples() * 2 >= self.per_window || self.last_free.is_none(),
+        ) {
             (Some(p), true) => Some(p),
             _ => self.last_free.map(|l| (l.1, l.2)),
         };
-        let forced_tail = self.buf_forced || (self.last_free.is_none() && !self.last_forced_energy.is_empty());
+        let forced_tail =
+            self.buf_forced || (self.last_free.is_none() && !self.last_forced_energy.is_empty());
         let (verdict, sigma, omega) = match latest {
             _ if forced_tail => {
                 // Driven to the end (continuous turbulence): bounded unless the energy grows.
                 let e = &self.last_forced_energy;
-                let growing = e.len() >= 4 && e[e.len() - 1] > 4.0 * e[e.len() / 2].max(1e-300) && e.windows(2).rev().take(3).all(|w| w[1] > w[0]);
-                let s = if e.len() >= 2 { (e[e.len() - 1] / e[e.len() - 2].max(1e-300)).ln() / self.window_s() } else { 0.0 };
-                (if growing { Verdict::Divergence } else { Verdict::Stable }, s, 0.0)
+                let growing = e.len() >= 4
+                    && e[e.len() - 1] > 4.0 * e[e.len() / 2].max(1e-300)
+                    && e.windows(2).rev().take(3).all(|w| w[1] > w[0]);
+                let s = if e.len() >= 2 {
+                    (e[e.len() - 1] / e[e.len() - 2].max(1e-300)).ln() / self.window_s()
+                } else {
+                    0.0
+                };
+                (
+                    if growing {
+                        Verdict::Divergence
+                    } else {
+                        Verdict::Stable
+                    },
+                    s,
+                    0.0,
+                )
             }
-            Some((s, w)) if s > thr => (if w > 0.0 { Verdict::Flutter } else { Verdict::Divergence }, s, w),
-            Some((s, w)) if s < -thr => (Verdict::Stable, if s.is_finite() { s } else { f64::NEG_INFINITY }, w),
+            Some((s, w)) if s > thr => (
+                if w > 0.0 {
+                    Verdict::Flutter
+                } else {
+                    Verdict::Divergence
+                },
+                s,
+                w,
+            ),
+            Some((s, w)) if s < -thr => (
+                Verdict::Stable,
+                if s.is_finite() { s } else { f64::NEG_INFINITY },
+                w,
+            ),
             Some((s, w)) => (Verdict::Neutral, s, w),
             None => (Verdict::Neutral, 0.0, 0.0),
         };
@@ -228,7 +293,9 @@ impl Monitor {
             growth_rate: sigma,
             frequency: omega,
             onset_time: None,
-            time_to_double: (matches!(verdict, Verdict::Flutter | Verdict::Divergence) && sigma > 0.0).then(|| std::f64::consts::LN_2 / sigma),
+            time_to_double: (matches!(verdict, Verdict::Flutter | Verdict::Divergence)
+                && sigma > 0.0)
+                .then(|| std::f64::consts::LN_2 / sigma),
             window_s: self.window_s(),
             windows: self.windows,
         }
@@ -240,7 +307,14 @@ fn rms(buf: &[f64], channels: usize) -> f64 {
     (buf.iter().map(|x| x * x).sum::<f64>() / (buf.len() / channels).max(1) as f64).sqrt()
 }
 
-fn growth_report(kind: Verdict, sigma: f64, omega: f64, onset: f64, window_s: f64, windows: usize) -> DetectionReport {
+fn growth_report(
+    kind: Verdict,
+    sigma: f64,
+    omega: f64,
+    onset: f64,
+    window_s: f64,
+    windows: usize,
+) -> DetectionReport {
     DetectionReport {
         verdict: kind,
         growth_rate: sigma,

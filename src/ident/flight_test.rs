@@ -38,7 +38,13 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { speeds: vec![], duration_s: 10.0, turbulence: None, noise: 0.02, seed: 1 }
+        Options {
+            speeds: vec![],
+            duration_s: 10.0,
+            turbulence: None,
+            noise: 0.02,
+            seed: 1,
+        }
     }
 }
 
@@ -85,7 +91,11 @@ pub struct Programme {
 /// Zimmerman-Weissenburger flutter margin of two modes s = b + i w.
 pub fn flutter_margin(m1: (f64, f64), m2: (f64, f64)) -> f64 {
     let ((b1, w1), (b2, w2)) = (m1, m2);
-    let (dw, sw, bm) = ((w2 * w2 - w1 * w1) / 2.0, (w2 * w2 + w1 * w1) / 2.0, (b1 + b2) / 2.0);
+    let (dw, sw, bm) = (
+        (w2 * w2 - w1 * w1) / 2.0,
+        (w2 * w2 + w1 * w1) / 2.0,
+        (b1 + b2) / 2.0,
+    );
     let a = dw + (b2 * b2 - b1 * b1) / 2.0;
     let c = (b2 - b1) / (b2 + b1) * dw + 2.0 * bm * bm;
     a * a + 4.0 * b1 * b2 * (sw + 2.0 * bm * bm) - c * c
@@ -113,7 +123,10 @@ fn smallest_root([c0, c1, c2]: [f64; 3], x_min: f64) -> Option<f64> {
         }
         vec![(-c1 - d.sqrt()) / (2.0 * c2), (-c1 + d.sqrt()) / (2.0 * c2)]
     };
-    roots.into_iter().filter(|r| r.is_finite() && *r > x_min).min_by(f64::total_cmp)
+    roots
+        .into_iter()
+        .filter(|r| r.is_finite() && *r > x_min)
+        .min_by(f64::total_cmp)
 }
 
 /// The standard deviation of the root `x` of the least-squares polynomial through (xs, ys), by
@@ -125,7 +138,11 @@ fn root_sd(xs: &[f64], ys: &[f64], x: f64, degree: usize) -> Option<f64> {
         return None;
     }
     let [c0, c1, c2] = poly_fit(xs, ys, degree)?;
-    let rss: f64 = xs.iter().zip(ys).map(|(&xi, &yi)| (yi - c0 - c1 * xi - c2 * xi * xi).powi(2)).sum();
+    let rss: f64 = xs
+        .iter()
+        .zip(ys)
+        .map(|(&xi, &yi)| (yi - c0 - c1 * xi - c2 * xi * xi).powi(2))
+        .sum();
     let a = nalgebra::DMatrix::from_fn(n, m, |i, j| xs[i].powi(j as i32));
     let cov = (a.transpose() * &a).try_inverse()? * (rss / (n - m) as f64);
     let g = nalgebra::DVector::from_fn(m, |j, _| x.powi(j as i32)) / -(c1 + 2.0 * c2 * x);
@@ -146,8 +163,12 @@ fn extrapolate(xs: &[f64], ys: &[f64], x_min: f64) -> Option<(f64, Option<f64>, 
 
 /// One identified mode per eigenvalue label, the nearest to it, in order of frequency: a spurious
 /// pole nearest to the same eigenvalue would otherwise pose as a second body-freedom mode.
-fn one_per_label<'a, 'r>(mut pairs: Vec<(&'a IdMode, &'r general::GRoot)>) -> Vec<(&'a IdMode, &'r general::GRoot)> {
-    let d = |(m, e): &(&IdMode, &general::GRoot)| (crate::eigen::C64::new(m.sigma, m.frequency) - e.lambda).norm();
+fn one_per_label<'a, 'r>(
+    mut pairs: Vec<(&'a IdMode, &'r general::GRoot)>,
+) -> Vec<(&'a IdMode, &'r general::GRoot)> {
+    let d = |(m, e): &(&IdMode, &general::GRoot)| {
+        (crate::eigen::C64::new(m.sigma, m.frequency) - e.lambda).norm()
+    };
     pairs.sort_by(|a, b| a.1.label.cmp(&b.1.label).then(d(a).total_cmp(&d(b))));
     pairs.dedup_by(|b, a| a.1.label == b.1.label);
     pairs.sort_by(|a, b| a.0.frequency.total_cmp(&b.0.frequency));
@@ -168,13 +189,30 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
             crate::scenario::SpeedSpec::Ratio(_) => format!("flight.speed_ratio={r:?}"),
             _ => format!("flight.speed={:?}", r * v_ref),
         };
-        let sc = template.instantiate(&[speed, format!("simulation.duration={:?}", opts.duration_s)]).map_err(Error::Scenario)?;
+        let sc = template
+            .instantiate(&[speed, format!("simulation.duration={:?}", opts.duration_s)])
+            .map_err(Error::Scenario)?;
         let mut rec = match opts.turbulence {
-            None => free_decay(&Scenario { gusts: Vec::new(), ..sc })?,
+            None => free_decay(&Scenario {
+                gusts: Vec::new(),
+                ..sc
+            })?,
             Some(sigma) => {
                 let scale_length = crate::scenario::default_scale_length(sc.units, true);
-                let gust = crate::scenario::Gust { start: 0.0, shape: crate::scenario::GustShape::Dryden { sigma, scale_length, seed: opts.seed.wrapping_add(index as u64), duration: None } };
-                let mut rec = free_decay(&Scenario { gusts: vec![gust], initial: Default::default(), ..sc })?;
+                let gust = crate::scenario::Gust {
+                    start: 0.0,
+                    shape: crate::scenario::GustShape::Dryden {
+                        sigma,
+                        scale_length,
+                        seed: opts.seed.wrapping_add(index as u64),
+                        duration: None,
+                    },
+                };
+                let mut rec = free_decay(&Scenario {
+                    gusts: vec![gust],
+                    initial: Default::default(),
+                    ..sc
+                })?;
                 if rec.names.first().is_some_and(|n| n == "plunge") {
                     rec.names.remove(0);
                     rec.rows.iter_mut().for_each(|row| {
@@ -186,36 +224,105 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         };
         // Sensor noise, relative to each channel's RMS.
         let p = rec.rows[0].len();
-        let rms: Vec<f64> = (0..p).map(|c| (rec.rows.iter().map(|x| x[c] * x[c]).sum::<f64>() / rec.rows.len() as f64).sqrt()).collect();
+        let rms: Vec<f64> = (0..p)
+            .map(|c| {
+                (rec.rows.iter().map(|x| x[c] * x[c]).sum::<f64>() / rec.rows.len() as f64).sqrt()
+            })
+            .collect();
         for row in &mut rec.rows {
             for (c, v) in row.iter_mut().enumerate() {
                 *v += opts.noise * rms[c] * normal.sample(&mut rng);
             }
         }
-        let method = if opts.turbulence.is_some() { modal::Method::NextEra } else { modal::Method::Era };
-        let id = modal::identify(&rec, &modal::Options { method, ..modal::Options::default() })?;
+        let method = if opts.turbulence.is_some() {
+            modal::Method::NextEra
+        } else {
+            modal::Method::Era
+        };
+        let id = modal::identify(
+            &rec,
+            &modal::Options {
+                method,
+                ..modal::Options::default()
+            },
+        )?;
         let v = r * v_ref;
         let roots = general::labelled_roots(&mm, rho, v)?;
-        let modes = one_per_label(modal::nearest_roots(&id.modes, &roots)).into_iter().map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im)).collect();
-        points.push(TestPoint { speed_ratio: r, speed: v, modes });
+        let modes = one_per_label(modal::nearest_roots(&id.modes, &roots))
+            .into_iter()
+            .map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im))
+            .collect();
+        points.push(TestPoint {
+            speed_ratio: r,
+            speed: v,
+            modes,
+        });
     }
-    let eigen = general::stability(&mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?.flutter.iter().find(|f| f.onset).map(|f| f.speed / v_ref);
+    let eigen = general::stability(&mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?
+        .flutter
+        .iter()
+        .find(|f| f.onset)
+        .map(|f| f.speed / v_ref);
     // The critical mode: least damped at the fastest point; its partner: the other mode seen there.
-    let last = points.iter().max_by(|a, b| a.speed_ratio.total_cmp(&b.speed_ratio));
-    let critical = last.and_then(|p| p.modes.iter().max_by(|a, b| a.1.sigma.total_cmp(&b.1.sigma)).map(|m| m.0.clone())).unwrap_or_default();
+    let last = points
+        .iter()
+        .max_by(|a, b| a.speed_ratio.total_cmp(&b.speed_ratio));
+    let critical = last
+        .and_then(|p| {
+            p.modes
+                .iter()
+                .max_by(|a, b| a.1.sigma.total_cmp(&b.1.sigma))
+                .map(|m| m.0.clone())
+        })
+        .unwrap_or_default();
     // The partner: the other mode identified at the most points (a heavily damped mode can go
     // unseen at some, above all under turbulence), ties to the least damped at the last point.
-    let seen = |l: &str| points.iter().filter(|p| p.modes.iter().any(|m| m.0 == l)).count();
-    let at_last = |l: &str| last.and_then(|p| p.modes.iter().find(|m| m.0 == l)).map_or(f64::NEG_INFINITY, |m| m.1.sigma);
-    let mut labels: Vec<String> = points.iter().flat_map(|p| p.modes.iter().map(|m| m.0.clone())).filter(|l| *l != critical).collect();
+    let seen = |l: &str| {
+        points
+            .iter()
+            .filter(|p| p.modes.iter().any(|m| m.0 == l))
+            .count()
+    };
+    let at_last = |l: &str| {
+        last.and_then(|p| p.modes.iter().find(|m| m.0 == l))
+            .map_or(f64::NEG_INFINITY, |m| m.1.sigma)
+    };
+    let mut labels: Vec<String> = points
+        .iter()
+        .flat_map(|p| p.modes.iter().map(|m| m.0.clone()))
+        .filter(|l| *l != critical)
+        .collect();
     labels.sort();
     labels.dedup();
-    let partner = labels.into_iter().max_by(|a, b| seen(a).cmp(&seen(b)).then(at_last(a).total_cmp(&at_last(b)))).unwrap_or_default();
-    let find = |p: &TestPoint, l: &str| p.modes.iter().find(|m| m.0 == l).map(|m| (m.1.sigma, m.1.frequency));
+    let partner = labels
+        .into_iter()
+        .max_by(|a, b| {
+            seen(a)
+                .cmp(&seen(b))
+                .then(at_last(a).total_cmp(&at_last(b)))
+        })
+        .unwrap_or_default();
+    let find = |p: &TestPoint, l: &str| {
+        p.modes
+            .iter()
+            .find(|m| m.0 == l)
+            .map(|m| (m.1.sigma, m.1.frequency))
+    };
     let r_max = last.map_or(0.0, |p| p.speed_ratio);
-    let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().filter_map(|p| find(p, &critical).map(|(b, _)| (p.speed_ratio, b))).unzip();
+    let (xs, ys): (Vec<f64>, Vec<f64>) = points
+        .iter()
+        .filter_map(|p| find(p, &critical).map(|(b, _)| (p.speed_ratio, b)))
+        .unzip();
     let damping = extrapolate(&xs, &ys, r_max);
-    let (qs, fs): (Vec<f64>, Vec<f64>) = points.iter().filter_map(|p| Some((p.speed_ratio * p.speed_ratio, flutter_margin(find(p, &critical)?, find(p, &partner)?)))).unzip();
+    let (qs, fs): (Vec<f64>, Vec<f64>) = points
+        .iter()
+        .filter_map(|p| {
+            Some((
+                p.speed_ratio * p.speed_ratio,
+                flutter_margin(find(p, &critical)?, find(p, &partner)?),
+            ))
+        })
+        .unzip();
     let margin = extrapolate(&qs, &fs, r_max * r_max);
     let flutter_margin_v = margin.map(|m| m.0.sqrt());
     let flutter_margin_sd = margin.and_then(|(q, sd, _, _)| sd.map(|sd_q| sd_q / (2.0 * q.sqrt())));
@@ -226,11 +333,36 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     let r_top = eigen.unwrap_or(r_max).max(r_max) * 1.1;
     let mut eigen_curves = Vec::new();
     for pt in general::locus(&mm, rho, r_min * v_ref, r_top * v_ref, 120)? {
-        for r in pt.roots.iter().filter(|x| x.lambda.im > 0.0 && (x.label == critical || x.label == partner)) {
-            eigen_curves.push((pt.speed / v_ref, r.label.clone(), r.damping_ratio(), r.lambda.im));
+        for r in pt
+            .roots
+            .iter()
+            .filter(|x| x.lambda.im > 0.0 && (x.label == critical || x.label == partner))
+        {
+            eigen_curves.push((
+                pt.speed / v_ref,
+                r.label.clone(),
+                r.damping_ratio(),
+                r.lambda.im,
+            ));
         }
     }
-    Ok(Programme { scenario: base.name.clone(), turbulence: opts.turbulence, duration_s: opts.duration_s, points, modes: [critical, partner], damping_extrapolation: damping.map(|d| d.0), damping_extrapolation_sd: damping.and_then(|d| d.1), damping_extrapolation_degree: damping.map(|d| d.3), flutter_margin: flutter_margin_v, flutter_margin_sd, flutter_margin_degree: margin.map(|m| m.3), eigen, eigen_curves, margin_points, margin_fit })
+    Ok(Programme {
+        scenario: base.name.clone(),
+        turbulence: opts.turbulence,
+        duration_s: opts.duration_s,
+        points,
+        modes: [critical, partner],
+        damping_extrapolation: damping.map(|d| d.0),
+        damping_extrapolation_sd: damping.and_then(|d| d.1),
+        damping_extrapolation_degree: damping.map(|d| d.3),
+        flutter_margin: flutter_margin_v,
+        flutter_margin_sd,
+        flutter_margin_degree: margin.map(|m| m.3),
+        eigen,
+        eigen_curves,
+        margin_points,
+        margin_fit,
+    })
 }
 
 /// The run's displacement channels as a record: plunge, pitch and tip deflection for the paper
@@ -242,13 +374,24 @@ fn free_decay(sc: &Scenario) -> Result<Record, Error> {
         impl crate::simulate::Observer for Keep {
             fn chunk(&mut self, samples: &[crate::simulate::Sample]) -> Result<(), Error> {
                 use crate::simulate::Channel;
-                self.0.extend(samples.iter().map(|s| vec![s.get(Channel::Plunge), s.get(Channel::Pitch), s.get(Channel::TipDeflection)]));
+                self.0.extend(samples.iter().map(|s| {
+                    vec![
+                        s.get(Channel::Plunge),
+                        s.get(Channel::Pitch),
+                        s.get(Channel::TipDeflection),
+                    ]
+                }));
                 Ok(())
             }
         }
         let mut k = Keep(Vec::new());
         crate::simulate::run(sc, &mut [&mut k], &mut |_| {})?;
-        Ok(Record { names: vec!["plunge".into(), "pitch".into(), "tip_deflection".into()], dt, t0: 0.0, rows: k.0 })
+        Ok(Record {
+            names: vec!["plunge".into(), "pitch".into(), "tip_deflection".into()],
+            dt,
+            t0: 0.0,
+            rows: k.0,
+        })
     } else {
         struct Keep(Vec<Vec<f64>>);
         impl crate::sim::general::Observer for Keep {
@@ -261,7 +404,12 @@ fn free_decay(sc: &Scenario) -> Result<Record, Error> {
         let mut k = Keep(Vec::new());
         crate::sim::general::run(sc, &p, &mut [&mut k], &mut |_| {})?;
         let n = k.0.first().map_or(0, |r| r.len());
-        Ok(Record { names: (0..n).map(|i| format!("y{i}")).collect(), dt, t0: 0.0, rows: k.0 })
+        Ok(Record {
+            names: (0..n).map(|i| format!("y{i}")).collect(),
+            dt,
+            t0: 0.0,
+            rows: k.0,
+        })
     }
 }
 
@@ -273,13 +421,33 @@ mod tests {
     /// beside the body-freedom mode at 8.1): only the nearer is kept for that label.
     #[test]
     fn regress_one_identified_mode_per_label() {
-        let mode = |w: f64, z: f64| IdMode { sigma: -z * w, frequency: w, frequency_hz: 0.0, damping_ratio: z, stable_orders: 5, frequency_spread: 0.0, damping_spread: 0.0, amplitude: 1.0, shape: vec![], segments: None, floor: None };
-        let root = |label: &str, w: f64, z: f64| general::GRoot { lambda: crate::eigen::C64::new(-z * w, w), kind: general::RootKind::Mode, label: label.into(), shape: vec![] };
+        let mode = |w: f64, z: f64| IdMode {
+            sigma: -z * w,
+            frequency: w,
+            frequency_hz: 0.0,
+            damping_ratio: z,
+            stable_orders: 5,
+            frequency_spread: 0.0,
+            damping_spread: 0.0,
+            amplitude: 1.0,
+            shape: vec![],
+            segments: None,
+            floor: None,
+        };
+        let root = |label: &str, w: f64, z: f64| general::GRoot {
+            lambda: crate::eigen::C64::new(-z * w, w),
+            kind: general::RootKind::Mode,
+            label: label.into(),
+            shape: vec![],
+        };
         let (bff, spurious, bending) = (mode(8.1, 0.19), mode(21.0, 0.04), mode(59.4, 0.136));
         let roots = [root("pitch", 8.095, 0.195), root("bending", 59.29, 0.1357)];
         let modes = [spurious, bff, bending];
         let kept = one_per_label(modal::nearest_roots(&modes, &roots));
-        let got: Vec<(&str, f64)> = kept.iter().map(|(m, e)| (e.label.as_str(), m.frequency)).collect();
+        let got: Vec<(&str, f64)> = kept
+            .iter()
+            .map(|(m, e)| (e.label.as_str(), m.frequency))
+            .collect();
         assert_eq!(got, vec![("pitch", 8.1), ("bending", 59.4)]);
     }
 }

@@ -23,9 +23,13 @@ use crate::validate::{ValidateOptions, Validation, check_roots, free_response_ru
 pub fn eigenvector(a: &DMatrix<f64>, lambda: C64) -> Option<DVector<C64>> {
     let n = a.nrows();
     let shift = lambda + C64::new(1e-10, 1e-10) * (1.0 + lambda.norm());
-    let m = DMatrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0) - if i == j { shift } else { C64::new(0.0, 0.0) });
+    let m = DMatrix::from_fn(n, n, |i, j| {
+        C64::new(a[(i, j)], 0.0) - if i == j { shift } else { C64::new(0.0, 0.0) }
+    });
     let lu = m.lu();
-    let mut v = DVector::from_fn(n, |i, _| C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos()));
+    let mut v = DVector::from_fn(n, |i, _| {
+        C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos())
+    });
     for _ in 0..2 {
         let w = lu.solve(&v)?;
         let nrm = w.norm();
@@ -62,10 +66,22 @@ fn root_signals(p: &Prepared, roots: &[GRoot]) -> Result<Vec<RootSignal>, Error>
     let c = c.columns(0, nm).map(|x| C64::new(x, 0.0));
     let mut out = Vec::new();
     for r in roots.iter().filter(|r| r.kind != RootKind::Zero) {
-        let v = eigenvector(&a, r.lambda).ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: format!("no eigenvector for the root {:.6}{:+.6}i", r.lambda.re, r.lambda.im) })?;
+        let v = eigenvector(&a, r.lambda).ok_or_else(|| NumericError::Eigen {
+            speed: p.speed,
+            detail: format!(
+                "no eigenvector for the root {:.6}{:+.6}i",
+                r.lambda.re, r.lambda.im
+            ),
+        })?;
         let cv = &c * &v;
         let visibility = cv.norm();
-        out.push(RootSignal { label: r.label.clone(), lambda: r.lambda, v, cv, visibility });
+        out.push(RootSignal {
+            label: r.label.clone(),
+            lambda: r.lambda,
+            v,
+            cv,
+            visibility,
+        });
     }
     Ok(out)
 }
@@ -75,7 +91,10 @@ fn root_signals(p: &Prepared, roots: &[GRoot]) -> Result<Vec<RootSignal>, Error>
 /// (model units): a disturbance that shows every observable root equally.
 fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64> {
     let mut x = DVector::zeros(total);
-    for s in signals.iter().filter(|s| s.lambda.im >= 0.0 && s.visibility > 0.0) {
+    for s in signals
+        .iter()
+        .filter(|s| s.lambda.im >= 0.0 && s.visibility > 0.0)
+    {
         for (i, c) in s.v.iter().enumerate() {
             x[i] += c.re / s.visibility;
         }
@@ -86,12 +105,22 @@ fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64
 
 /// Each root's part of the monitored signals at the window's start, b = C v c with
 /// c = u^T x(t_0) / u^T v (u the left eigenvector, a right one of A^T): y(t) = sum b e^(s (t - t_0)).
-fn modal_parts(p: &Prepared, signals: &[&RootSignal], x_start: &DVector<f64>) -> Result<Vec<DVector<C64>>, Error> {
+fn modal_parts(
+    p: &Prepared,
+    signals: &[&RootSignal],
+    x_start: &DVector<f64>,
+) -> Result<Vec<DVector<C64>>, Error> {
     let at = p.sys.motion().transpose();
     let x = x_start.rows(0, at.nrows()).map(|v| C64::new(v, 0.0));
     let mut out = Vec::with_capacity(signals.len());
     for s in signals {
-        let u = eigenvector(&at, s.lambda).ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: format!("no left eigenvector for the root {:.6}{:+.6}i", s.lambda.re, s.lambda.im) })?;
+        let u = eigenvector(&at, s.lambda).ok_or_else(|| NumericError::Eigen {
+            speed: p.speed,
+            detail: format!(
+                "no left eigenvector for the root {:.6}{:+.6}i",
+                s.lambda.re, s.lambda.im
+            ),
+        })?;
         let coef = (u.transpose() * &x)[0] / (u.transpose() * &s.v)[0];
         out.push(&s.cv * coef);
     }
@@ -103,7 +132,12 @@ fn modal_parts(p: &Prepared, signals: &[&RootSignal], x_start: &DVector<f64>) ->
 /// `t` with white noise of standard deviation `sigma` on every channel, the s_i and all of
 /// b_i unknown (ERA knows neither the roots nor their shapes). It accounts for how strongly
 /// each root is excited, how fast it fades, and how close its neighbours are.
-fn predicted_errors(parts: &[DVector<C64>], signals: &[&RootSignal], t: &[f64], sigma: f64) -> Vec<f64> {
+fn predicted_errors(
+    parts: &[DVector<C64>],
+    signals: &[&RootSignal],
+    t: &[f64],
+    sigma: f64,
+) -> Vec<f64> {
     let ch = parts.first().map_or(0, |b| b.len());
     let rows = t.len() * ch;
     // Columns: per root, d/ds (re[, im]) then d/db_j (re[, im]); conjugates share their partner's.
@@ -139,7 +173,10 @@ fn predicted_errors(parts: &[DVector<C64>], signals: &[&RootSignal], t: &[f64], 
         }
     }
     let np = cols.len();
-    let norms: Vec<f64> = cols.iter().map(|c| c.norm().max(f64::MIN_POSITIVE)).collect();
+    let norms: Vec<f64> = cols
+        .iter()
+        .map(|c| c.norm().max(f64::MIN_POSITIVE))
+        .collect();
     let mut f = DMatrix::<f64>::zeros(np, np);
     for i in 0..np {
         for j in i..np {
@@ -154,9 +191,17 @@ fn predicted_errors(parts: &[DVector<C64>], signals: &[&RootSignal], t: &[f64], 
     let inv = f.cholesky().map(|c| c.inverse());
     let mut out = vec![f64::INFINITY; parts.len()];
     for (i, s) in signals.iter().enumerate() {
-        let idx = if s.lambda.im < 0.0 { signals.iter().position(|o| o.lambda.im > 0.0 && (o.lambda.conj() - s.lambda).norm() <= 1e-9 * s.lambda.norm()) } else { Some(i) };
+        let idx = if s.lambda.im < 0.0 {
+            signals.iter().position(|o| {
+                o.lambda.im > 0.0 && (o.lambda.conj() - s.lambda).norm() <= 1e-9 * s.lambda.norm()
+            })
+        } else {
+            Some(i)
+        };
         if let (Some(inv), Some(Some((c0, nc)))) = (&inv, idx.map(|x| lam_cols[x])) {
-            let var: f64 = (c0..c0 + nc).map(|c| inv[(c, c)] / (norms[c] * norms[c])).sum();
+            let var: f64 = (c0..c0 + nc)
+                .map(|c| inv[(c, c)] / (norms[c] * norms[c]))
+                .sum();
             out[i] = sigma * var.sqrt() / s.lambda.norm();
         }
     }
@@ -183,7 +228,8 @@ impl Observer for Collect<'_> {
                 self.x_start = Some(x.clone());
             }
             self.t.push(t_s);
-            self.y.push((self.p.monitor().0 * x).iter().copied().collect());
+            self.y
+                .push((self.p.monitor().0 * x).iter().copied().collect());
         }
         Ok(())
     }
@@ -195,18 +241,28 @@ impl Observer for Collect<'_> {
 /// Simulates the model file's free response (after its gusts) and identifies its roots.
 pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
     let Plant::File { model, .. } = &sc.plant else {
-        return Err(Error::Usage("ident::general validates model files; the paper aircraft has its own path".into()));
+        return Err(Error::Usage(
+            "ident::general validates model files; the paper aircraft has its own path".into(),
+        ));
     };
     let mut p = sg::prepare(sc)?;
     let roots = ga::labelled_roots(model.as_ref(), p.density, p.speed)?;
     let signals = root_signals(&p, &roots)?;
     let most = signals.iter().map(|s| s.visibility).fold(0.0, f64::max);
-    let (seen, hidden): (Vec<&RootSignal>, Vec<&RootSignal>) = signals.iter().partition(|s| s.visibility > UNOBSERVABLE * most);
+    let (seen, hidden): (Vec<&RootSignal>, Vec<&RootSignal>) = signals
+        .iter()
+        .partition(|s| s.visibility > UNOBSERVABLE * most);
     if sc.gusts.is_empty() && p.x0.iter().all(|v| *v == 0.0) {
         p.x0 = modal_initial(&seen, model.n(), p.sys.states());
     }
     let (t0, run_sc) = free_response_run(sc, p.speed, opts)?;
-    let mut col = Collect { p: &p, from_t: t0, t: Vec::new(), y: Vec::new(), x_start: None };
+    let mut col = Collect {
+        p: &p,
+        from_t: t0,
+        t: Vec::new(),
+        y: Vec::new(),
+        x_start: None,
+    };
     sg::run(&run_sc, &p, &mut [&mut col], &mut |_| {})?;
     let (t, y) = (col.t, col.y);
     let n = y.len();
@@ -214,27 +270,43 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     if n < 60.max(2 * order + 8) {
         return Err(NumericError::Other(format!("only {n} free-response samples before the amplitude limit; too few to identify {order} roots")).into());
     }
-    let x_start = col.x_start.as_ref().ok_or_else(|| NumericError::Other("no free-response sample in the window".into()))?;
+    let x_start = col
+        .x_start
+        .as_ref()
+        .ok_or_else(|| NumericError::Other("no free-response sample in the window".into()))?;
     let parts = modal_parts(&p, &seen, x_start)?;
     // Decimate to about 320 samples (small Hankel matrices), but keep |s| dt <= 1 for the
     // fastest root: ERA cannot tell s from s + 2 pi i / dt.
     let dt0 = 1.0 / sc.simulation.output_rate_hz;
     let fastest = roots.iter().map(|r| r.lambda.norm()).fold(0.0, f64::max);
-    let alias_cap = if fastest > 0.0 { (1.0 / (fastest * dt0)).floor().max(1.0) as usize } else { usize::MAX };
+    let alias_cap = if fastest > 0.0 {
+        (1.0 / (fastest * dt0)).floor().max(1.0) as usize
+    } else {
+        usize::MAX
+    };
     let q = (n / 320).clamp(1, alias_cap);
-    let rms = (y.iter().flatten().map(|v| v * v).sum::<f64>() / (y.len() * y[0].len()).max(1) as f64).sqrt();
+    let rms = (y.iter().flatten().map(|v| v * v).sum::<f64>()
+        / (y.len() * y[0].len()).max(1) as f64)
+        .sqrt();
     let outputs: Vec<Vec<f64>> = y.into_iter().step_by(q).collect();
     let td: Vec<f64> = t.iter().copied().step_by(q).collect();
     let predicted = predicted_errors(&parts, &seen, &td, INTEGRATION_NOISE * rms);
     // A fast root caps the decimation, and a square Hankel of 2000 samples costs a 1700 x 1700
     // SVD (40 s); past 400 samples a wide one of about 400 scalar rows keeps it to about a second.
     let channels = outputs.first().map_or(1, |y| y.len()).max(1);
-    let block_rows = (outputs.len() > 400).then(|| (400 / channels).max(order.div_ceil(channels) + 2));
+    let block_rows =
+        (outputs.len() > 400).then(|| (400 / channels).max(order.div_ceil(channels) + 2));
     let id = sysid::era_shaped(&outputs, q as f64 * dt0, order, block_rows)?;
     let window_len = t[n - 1] - t[0];
     let named: Vec<(String, C64)> = seen.iter().map(|r| (r.label.clone(), r.lambda)).collect();
-    let (modes, unidentifiable) = check_roots(&named, Some(&predicted), &id.poles, window_len, opts)?;
-    let names = model.dofs.iter().cloned().chain(model.dofs.iter().map(|d| format!("{d}_rate"))).collect();
+    let (modes, unidentifiable) =
+        check_roots(&named, Some(&predicted), &id.poles, window_len, opts)?;
+    let names = model
+        .dofs
+        .iter()
+        .cloned()
+        .chain(model.dofs.iter().map(|d| format!("{d}_rate")))
+        .collect();
     Ok(Validation {
         pass: !modes.is_empty() && modes.iter().all(|m| m.pass),
         speed: p.speed,
@@ -245,7 +317,13 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         signals: names,
         reference: "V_ref",
         modes,
-        unobservable: hidden.iter().map(|s| crate::validate::Unobserved { label: s.label.clone(), eigen: s.lambda.into() }).collect(),
+        unobservable: hidden
+            .iter()
+            .map(|s| crate::validate::Unobserved {
+                label: s.label.clone(),
+                eigen: s.lambda.into(),
+            })
+            .collect(),
         unidentifiable,
         margin: opts.margin,
     })

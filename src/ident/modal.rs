@@ -51,7 +51,12 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { method: Method::Era, max_order: 20, window: None, decimate: None }
+        Options {
+            method: Method::Era,
+            max_order: 20,
+            window: None,
+            decimate: None,
+        }
     }
 }
 
@@ -132,7 +137,10 @@ impl IdMode {
     /// record's Cramer-Rao floor (the spread over orders of a turbulence record understates it).
     pub fn uncertainty(&self) -> (f64, f64) {
         match self.floor {
-            Some((fw, fz)) => (self.frequency_spread.max(NEXT_SCATTER_PER_FLOOR * fw), self.damping_spread.max(NEXT_SCATTER_PER_FLOOR * fz)),
+            Some((fw, fz)) => (
+                self.frequency_spread.max(NEXT_SCATTER_PER_FLOOR * fw),
+                self.damping_spread.max(NEXT_SCATTER_PER_FLOOR * fz),
+            ),
             None => (self.frequency_spread, self.damping_spread),
         }
     }
@@ -148,8 +156,13 @@ fn zeta(s: C64) -> f64 {
 fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
     let p = rows[0].len();
     let n = rows.len();
-    let mean: Vec<f64> = (0..p).map(|c| rows.iter().map(|r| r[c]).sum::<f64>() / n as f64).collect();
-    let y: Vec<Vec<f64>> = rows.iter().map(|r| r.iter().zip(&mean).map(|(v, m)| v - m).collect()).collect();
+    let mean: Vec<f64> = (0..p)
+        .map(|c| rows.iter().map(|r| r[c]).sum::<f64>() / n as f64)
+        .collect();
+    let y: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|r| r.iter().zip(&mean).map(|(v, m)| v - m).collect())
+        .collect();
     use rayon::prelude::*;
     (0..lags)
         .into_par_iter()
@@ -184,10 +197,18 @@ fn correlations(rows: &[Vec<f64>], lags: usize) -> Vec<Vec<f64>> {
 fn auto_lags(r: &[Vec<f64>]) -> (usize, f64) {
     let n = r.len();
     let p = (r[0].len() as f64).sqrt().round() as usize;
-    let d: Vec<f64> = (0..p).map(|i| r[0][i * p + i].max(f64::MIN_POSITIVE).sqrt()).collect();
+    let d: Vec<f64> = (0..p)
+        .map(|i| r[0][i * p + i].max(f64::MIN_POSITIVE).sqrt())
+        .collect();
     let e: Vec<f64> = r
         .iter()
-        .map(|m| (0..p * p).map(|k| (m[k] / (d[k / p] * d[k % p])).powi(2)).sum::<f64>().sqrt() / p as f64)
+        .map(|m| {
+            (0..p * p)
+                .map(|k| (m[k] / (d[k / p] * d[k % p])).powi(2))
+                .sum::<f64>()
+                .sqrt()
+                / p as f64
+        })
         .collect();
     let mut tail = e[n / 2..].to_vec();
     tail.sort_by(f64::total_cmp);
@@ -195,7 +216,9 @@ fn auto_lags(r: &[Vec<f64>]) -> (usize, f64) {
     let span = (n / 20).max(1);
     let peak = e[1..n.min(6)].iter().copied().fold(0.0, f64::max);
     let threshold = (2.5 * floor).max(0.1 * peak);
-    let lags = (1..n / 2).find(|&tau| e[tau..(tau + span).min(n)].iter().all(|&v| v < threshold)).unwrap_or(n / 2);
+    let lags = (1..n / 2)
+        .find(|&tau| e[tau..(tau + span).min(n)].iter().all(|&v| v < threshold))
+        .unwrap_or(n / 2);
     (lags, peak / floor.max(f64::MIN_POSITIVE))
 }
 
@@ -215,22 +238,46 @@ fn shortest_window(block_rows: usize, max_order: usize) -> usize {
 /// Identifies the modes of `rec`.
 pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericError> {
     let max_order = opts.max_order.max(4) & !1;
-    let k = opts.decimate.unwrap_or((rec.rows.len() / if opts.method == Method::Era { 2000 } else { 20_000 }).min(MAX_AUTO_DECIMATE)).max(1);
+    let k = opts
+        .decimate
+        .unwrap_or(
+            (rec.rows.len()
+                / if opts.method == Method::Era {
+                    2000
+                } else {
+                    20_000
+                })
+            .min(MAX_AUTO_DECIMATE),
+        )
+        .max(1);
     let rows: Vec<Vec<f64>> = if k == 1 {
         rec.rows.clone()
     } else {
-        rec.rows.chunks_exact(k).map(|c| (0..c[0].len()).map(|ch| c.iter().map(|r| r[ch]).sum::<f64>() / k as f64).collect()).collect()
+        rec.rows
+            .chunks_exact(k)
+            .map(|c| {
+                (0..c[0].len())
+                    .map(|ch| c.iter().map(|r| r[ch]).sum::<f64>() / k as f64)
+                    .collect()
+            })
+            .collect()
     };
     let dt = rec.dt * k as f64;
     if rows.len() < 20 {
-        return Err(NumericError::Other(format!("identify: {} samples after decimating by {k}", rows.len())));
+        return Err(NumericError::Other(format!(
+            "identify: {} samples after decimating by {k}",
+            rows.len()
+        )));
     }
     let data: Vec<Vec<f64>> = match opts.method {
         Method::Era => rows[..rows.len().min(opts.window.unwrap_or(4000))].to_vec(),
         Method::NextEra => {
             let shortest = shortest_window(block_rows_for(max_order, rows[0].len()), max_order);
             let long = (rows.len() / 8).min(MAX_AUTO_LAGS);
-            let mut r = correlations(&rows, long.max(opts.window.map_or(0, |w| w.min(rows.len() / 4))) + 1);
+            let mut r = correlations(
+                &rows,
+                long.max(opts.window.map_or(0, |w| w.min(rows.len() / 4))) + 1,
+            );
             let (auto, signal) = auto_lags(&r[..long + 1]);
             if signal < MIN_SIGNAL {
                 return Ok(Identification {
@@ -241,10 +288,15 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
                     window: 0,
                     modes: Vec::new(),
                     diagram: Vec::new(),
-                    note: Some(format!("the correlations are at their estimation noise from the first lags (peak {signal:.1}x the noise floor, {MIN_SIGNAL}x needed): no response to identify")),
+                    note: Some(format!(
+                        "the correlations are at their estimation noise from the first lags (peak {signal:.1}x the noise floor, {MIN_SIGNAL}x needed): no response to identify"
+                    )),
                 });
             }
-            let lags = opts.window.map_or(auto.max(shortest), |w| w.min(rows.len() / 4)).min(r.len() - 1);
+            let lags = opts
+                .window
+                .map_or(auto.max(shortest), |w| w.min(rows.len() / 4))
+                .min(r.len() - 1);
             r.truncate(lags + 1);
             // From lag 1: R(0) carries the sensors' (white) noise variance, which is no free
             // response of the system.
@@ -258,30 +310,64 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     let blocks: Option<Vec<DMatrix<f64>>> = (opts.method == Method::NextEra).then(|| {
         let ch = rows[0].len();
         block_rows = block_rows_for(max_order, ch).max((data.len() / 3).min(60));
-        data.iter().map(|v| DMatrix::from_row_slice(ch, ch, v)).collect()
+        data.iter()
+            .map(|v| DMatrix::from_row_slice(ch, ch, v))
+            .collect()
     });
 
     if data.len() < shortest_window(block_rows, max_order) {
-        return Err(NumericError::Other(format!("identify: {} samples in the window, need at least {} for order {max_order}", data.len(), shortest_window(block_rows, max_order))));
+        return Err(NumericError::Other(format!(
+            "identify: {} samples in the window, need at least {} for order {max_order}",
+            data.len(),
+            shortest_window(block_rows, max_order)
+        )));
     }
     // One block Hankel and one SVD for every order (ERA's free decay as p x 1 Markov
     // parameters): each order's balanced realization is a truncation of the largest.
     let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
     let (modes, diagram) = match &blocks {
         None => {
-            let single: Vec<DMatrix<f64>> = data.iter().map(|v| DMatrix::from_column_slice(v.len(), 1, v)).collect();
-            chain_modes(&data, dt, &orders, &sysid::era_blocks(&single, dt, &orders, block_rows)?.poles)?
+            let single: Vec<DMatrix<f64>> = data
+                .iter()
+                .map(|v| DMatrix::from_column_slice(v.len(), 1, v))
+                .collect();
+            chain_modes(
+                &data,
+                dt,
+                &orders,
+                &sysid::era_blocks(&single, dt, &orders, block_rows)?.poles,
+            )?
         }
-        Some(b) => cluster_modes(&data, dt, &orders, &sysid::era_blocks(b, dt, &orders, block_rows)?, rows.len() as f64 * dt),
+        Some(b) => cluster_modes(
+            &data,
+            dt,
+            &orders,
+            &sysid::era_blocks(b, dt, &orders, block_rows)?,
+            rows.len() as f64 * dt,
+        ),
     };
-    Ok(Identification { method: opts.method, channels: rec.names.clone(), dt, decimated: k, window: data.len(), modes, diagram, note: None })
+    Ok(Identification {
+        method: opts.method,
+        channels: rec.names.clone(),
+        dt,
+        decimated: k,
+        window: data.len(),
+        modes,
+        diagram,
+        note: None,
+    })
 }
 
 /// ERA's selection: a pole is stable at an order when the order below has one within 1 % in
 /// frequency and 5 % (+ 0.002) in damping ratio; the modes are the poles of the highest order
 /// stable over the last [`MIN_STABLE`] orders, with at least 1 % of the largest amplitude. A free
 /// decay's poles barely move with the order, so this is tight and exact.
-fn chain_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], all: &[Vec<C64>]) -> Result<(Vec<IdMode>, Vec<DiagramPole>), NumericError> {
+fn chain_modes(
+    data: &[Vec<f64>],
+    dt: f64,
+    orders: &[usize],
+    all: &[Vec<C64>],
+) -> Result<(Vec<IdMode>, Vec<DiagramPole>), NumericError> {
     let mut diagram = Vec::new();
     let mut prev: Vec<C64> = Vec::new();
     // Per pole of the current order: how many orders in a row it has been stable, and the poles
@@ -293,14 +379,26 @@ fn chain_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], all: &[Vec<C64>]) -
         let mut runs = Vec::with_capacity(poles.len());
         let mut chains = Vec::with_capacity(poles.len());
         for &s in poles {
-            let matched = prev.iter().enumerate().filter(|(_, q)| q.im > 0.0).find(|(_, q)| ((q.im - s.im) / s.im).abs() <= 0.01 && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002);
+            let matched = prev
+                .iter()
+                .enumerate()
+                .filter(|(_, q)| q.im > 0.0)
+                .find(|(_, q)| {
+                    ((q.im - s.im) / s.im).abs() <= 0.01
+                        && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002
+                });
             let run = matched.map_or(0, |(j, _)| run_prev[j] + 1);
             let mut chain = matched.map_or_else(Vec::new, |(j, _)| chain_prev[j].clone());
             chain.push(s);
             runs.push(run);
             chains.push(chain);
             if s.im > 0.0 {
-                diagram.push(DiagramPole { order, frequency: s.im, damping_ratio: zeta(s), stable: run > 0 });
+                diagram.push(DiagramPole {
+                    order,
+                    frequency: s.im,
+                    damping_ratio: zeta(s),
+                    stable: run > 0,
+                });
             }
         }
         prev = poles.clone();
@@ -313,11 +411,20 @@ fn chain_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], all: &[Vec<C64>]) -
     // The highest order's poles with their modal amplitudes.
     let poles = all.last().cloned().unwrap_or_default();
     let z: Vec<C64> = poles.iter().map(|s| (s * dt).exp()).collect();
-    let id = sysid::Identified { amplitudes: sysid::amplitudes(data, &z), poles, singular_values: Vec::new(), dt };
+    let id = sysid::Identified {
+        amplitudes: sysid::amplitudes(data, &z),
+        poles,
+        singular_values: Vec::new(),
+        dt,
+    };
     // Amplitudes relative to the strongest stable oscillatory pole (a spurious pole of an
     // ill-conditioned fit can carry any amplitude).
     let stable = |i: usize| id.poles[i].im > 0.0 && runs[i] + 1 >= MIN_STABLE;
-    let top = (0..id.poles.len()).filter(|&i| stable(i)).map(|i| id.amplitudes[i]).filter(|a| a.is_finite()).fold(0.0, f64::max);
+    let top = (0..id.poles.len())
+        .filter(|&i| stable(i))
+        .map(|i| id.amplitudes[i])
+        .filter(|a| a.is_finite())
+        .fold(0.0, f64::max);
     let shapes = shapes(data, &z);
     let mut modes: Vec<IdMode> = id
         .poles
@@ -354,18 +461,39 @@ const CLUSTER_DAMPING: f64 = 0.3;
 /// damping ratio seeds a cluster of itself and the nearest such pole of each other order; they
 /// leave the pool, and so on. A cluster over at least half the orders (and [`MIN_STABLE`]) is a
 /// mode: the medians of its frequencies and damping ratios, its scatter the spread.
-fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], realization: &sysid::BlockRealization, record_s: f64) -> (Vec<IdMode>, Vec<DiagramPole>) {
+fn cluster_modes(
+    data: &[Vec<f64>],
+    dt: f64,
+    orders: &[usize],
+    realization: &sysid::BlockRealization,
+    record_s: f64,
+) -> (Vec<IdMode>, Vec<DiagramPole>) {
     let all = &realization.poles[..];
     let candidate = |s: &C64| s.im > 0.0 && s.re < 0.0 && zeta(*s) < 0.6;
-    let mut pool: Vec<(usize, usize)> = all.iter().enumerate().flat_map(|(k, ps)| ps.iter().enumerate().filter(|(_, s)| candidate(s)).map(move |(i, _)| (k, i))).collect();
-    let near = |a: C64, b: C64| ((b.im - a.im) / a.im).abs() <= CLUSTER_FREQUENCY && (zeta(b) - zeta(a)).abs() <= CLUSTER_DAMPING * zeta(a) + 0.005;
+    let mut pool: Vec<(usize, usize)> = all
+        .iter()
+        .enumerate()
+        .flat_map(|(k, ps)| {
+            ps.iter()
+                .enumerate()
+                .filter(|(_, s)| candidate(s))
+                .map(move |(i, _)| (k, i))
+        })
+        .collect();
+    let near = |a: C64, b: C64| {
+        ((b.im - a.im) / a.im).abs() <= CLUSTER_FREQUENCY
+            && (zeta(b) - zeta(a)).abs() <= CLUSTER_DAMPING * zeta(a) + 0.005
+    };
     let members_of = |pool: &[(usize, usize)], seed: (usize, usize)| {
         let s = all[seed.0][seed.1];
         let mut best: Vec<Option<(usize, usize)>> = vec![None; all.len()];
         best[seed.0] = Some(seed);
         for &(k, i) in pool {
             let q = all[k][i];
-            if k != seed.0 && near(s, q) && best[k].is_none_or(|(_, j)| (q - s).norm() < (all[k][j] - s).norm()) {
+            if k != seed.0
+                && near(s, q)
+                && best[k].is_none_or(|(_, j)| (q - s).norm() < (all[k][j] - s).norm())
+            {
                 best[k] = Some((k, i));
             }
         }
@@ -374,7 +502,13 @@ fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], realization: &sys
     let needed = MIN_STABLE.max(orders.len().div_ceil(2));
     let mut clusters: Vec<Vec<(usize, usize)>> = Vec::new();
     while !pool.is_empty() {
-        let Some(members) = pool.iter().map(|&seed| members_of(&pool, seed)).max_by_key(|m| m.len()) else { break };
+        let Some(members) = pool
+            .iter()
+            .map(|&seed| members_of(&pool, seed))
+            .max_by_key(|m| m.len())
+        else {
+            break;
+        };
         pool.retain(|x| !members.contains(x));
         if members.len() >= needed {
             clusters.push(members);
@@ -385,19 +519,35 @@ fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], realization: &sys
         .enumerate()
         .flat_map(|(k, &order)| {
             let clusters = &clusters;
-            all[k].iter().enumerate().filter(|(_, s)| s.im > 0.0).map(move |(i, s)| DiagramPole { order, frequency: s.im, damping_ratio: zeta(*s), stable: clusters.iter().any(|c| c.contains(&(k, i))) })
+            all[k]
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| s.im > 0.0)
+                .map(move |(i, s)| DiagramPole {
+                    order,
+                    frequency: s.im,
+                    damping_ratio: zeta(*s),
+                    stable: clusters.iter().any(|c| c.contains(&(k, i))),
+                })
         })
         .collect();
     let median = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);
         let n = v.len();
-        if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+        if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        }
     };
     let poles: Vec<(C64, Vec<C64>)> = clusters
         .iter()
         .map(|c| {
             let members: Vec<C64> = c.iter().map(|&(k, i)| all[k][i]).collect();
-            let (wd, z) = (median(members.iter().map(|s| s.im).collect()), median(members.iter().map(|&s| zeta(s)).collect()));
+            let (wd, z) = (
+                median(members.iter().map(|s| s.im).collect()),
+                median(members.iter().map(|&s| zeta(s)).collect()),
+            );
             let wn = wd / (1.0 - z * z).max(1e-12).sqrt();
             (C64::new(-z * wn, wd), members)
         })
@@ -409,11 +559,29 @@ fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], realization: &sys
     // and the real poles of the highest order (the turbulence filter's, the slow rigid-body
     // ones), so the modes need not share a realization. Shapes: the realization's C psi of the
     // member of the highest order.
-    let mut z: Vec<C64> = poles.iter().flat_map(|(s, _)| [(s * dt).exp(), (s.conj() * dt).exp()]).collect();
-    z.extend(all.last().into_iter().flatten().filter(|s| s.im == 0.0 && s.re < 0.0).map(|s| (s * dt).exp()));
+    let mut z: Vec<C64> = poles
+        .iter()
+        .flat_map(|(s, _)| [(s * dt).exp(), (s.conj() * dt).exp()])
+        .collect();
+    z.extend(
+        all.last()
+            .into_iter()
+            .flatten()
+            .filter(|s| s.im == 0.0 && s.re < 0.0)
+            .map(|s| (s * dt).exp()),
+    );
     let amplitudes = sysid::amplitudes(data, &z);
-    let shape_of = |c: &[(usize, usize)]| c.iter().max_by_key(|(k, _)| *k).map_or_else(Vec::new, |&(k, i)| normalized(&realization.shape(k, all[k][i])));
-    let top = (0..poles.len()).map(|m| amplitudes[2 * m]).filter(|a| a.is_finite()).fold(0.0, f64::max);
+    let shape_of = |c: &[(usize, usize)]| {
+        c.iter()
+            .max_by_key(|(k, _)| *k)
+            .map_or_else(Vec::new, |&(k, i)| {
+                normalized(&realization.shape(k, all[k][i]))
+            })
+    };
+    let top = (0..poles.len())
+        .map(|m| amplitudes[2 * m])
+        .filter(|a| a.is_finite())
+        .fold(0.0, f64::max);
     let mut modes: Vec<IdMode> = poles
         .iter()
         .enumerate()
@@ -429,7 +597,10 @@ fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], realization: &sys
             amplitude: amplitudes[2 * m] / top,
             shape: shape_of(&clusters[m]),
             segments: None,
-            floor: Some(((zeta(*s) * s.norm() / record_s).sqrt(), (zeta(*s) / (s.norm() * record_s)).sqrt())),
+            floor: Some((
+                (zeta(*s) * s.norm() / record_s).sqrt(),
+                (zeta(*s) / (s.norm() * record_s)).sqrt(),
+            )),
         })
         .collect();
     modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
@@ -439,18 +610,30 @@ fn cluster_modes(data: &[Vec<f64>], dt: f64, orders: &[usize], realization: &sys
 /// [`identify`] on the whole record, then again on each of `k` (>= 2) consecutive equal segments
 /// with the same decimation and window (a segment too short is skipped): each whole-record
 /// mode gets the scatter of the segments' estimates nearest in frequency (within 5 %).
-pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Identification, NumericError> {
+pub fn identify_segments(
+    rec: &Record,
+    opts: &Options,
+    k: usize,
+) -> Result<Identification, NumericError> {
     use rayon::prelude::*;
     let mut whole = identify(rec, opts)?;
     if k < 2 {
         return Ok(whole);
     }
     let len = rec.rows.len() / k;
-    let sub = Options { decimate: Some(whole.decimated), ..opts.clone() };
+    let sub = Options {
+        decimate: Some(whole.decimated),
+        ..opts.clone()
+    };
     let parts: Vec<Option<Identification>> = (0..k)
         .into_par_iter()
         .map(|j| {
-            let part = Record { rows: rec.rows[j * len..(j + 1) * len].to_vec(), names: rec.names.clone(), dt: rec.dt, t0: rec.t0 + (j * len) as f64 * rec.dt };
+            let part = Record {
+                rows: rec.rows[j * len..(j + 1) * len].to_vec(),
+                names: rec.names.clone(),
+                dt: rec.dt,
+                t0: rec.t0 + (j * len) as f64 * rec.dt,
+            };
             identify(&part, &sub).ok()
         })
         .collect();
@@ -458,27 +641,49 @@ pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Ident
         let hits: Vec<&IdMode> = parts
             .iter()
             .flatten()
-            .filter_map(|p| p.modes.iter().filter(|q| ((q.frequency - m.frequency) / m.frequency).abs() <= 0.05).min_by(|a, b| (a.frequency - m.frequency).abs().total_cmp(&(b.frequency - m.frequency).abs())))
+            .filter_map(|p| {
+                p.modes
+                    .iter()
+                    .filter(|q| ((q.frequency - m.frequency) / m.frequency).abs() <= 0.05)
+                    .min_by(|a, b| {
+                        (a.frequency - m.frequency)
+                            .abs()
+                            .total_cmp(&(b.frequency - m.frequency).abs())
+                    })
+            })
             .collect();
         let std = |f: &dyn Fn(&IdMode) -> f64| {
             if hits.len() < 2 {
                 return 0.0;
             }
             let mean = hits.iter().map(|h| f(h)).sum::<f64>() / hits.len() as f64;
-            (hits.iter().map(|h| (f(h) - mean).powi(2)).sum::<f64>() / (hits.len() - 1) as f64).sqrt()
+            (hits.iter().map(|h| (f(h) - mean).powi(2)).sum::<f64>() / (hits.len() - 1) as f64)
+                .sqrt()
         };
-        m.segments = Some(SegmentSpread { segments: k, found: hits.len(), frequency_std: std(&|h| h.frequency), damping_std: std(&|h| h.damping_ratio) });
+        m.segments = Some(SegmentSpread {
+            segments: k,
+            found: hits.len(),
+            frequency_std: std(&|h| h.frequency),
+            damping_std: std(&|h| h.damping_ratio),
+        });
     }
     Ok(whole)
 }
 
 /// Each identified mode with the nearest oscillatory eigenvalue (upper half-plane) of `roots`.
-pub fn nearest_roots<'a, 'r>(modes: &'a [IdMode], roots: &'r [crate::analysis::general::GRoot]) -> Vec<(&'a IdMode, &'r crate::analysis::general::GRoot)> {
+pub fn nearest_roots<'a, 'r>(
+    modes: &'a [IdMode],
+    roots: &'r [crate::analysis::general::GRoot],
+) -> Vec<(&'a IdMode, &'r crate::analysis::general::GRoot)> {
     modes
         .iter()
         .filter_map(|m| {
             let s = C64::new(m.sigma, m.frequency);
-            roots.iter().filter(|x| x.lambda.im > 0.0).min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm())).map(|r| (m, r))
+            roots
+                .iter()
+                .filter(|x| x.lambda.im > 0.0)
+                .min_by(|a, b| (a.lambda - s).norm().total_cmp(&(b.lambda - s).norm()))
+                .map(|r| (m, r))
         })
         .collect()
 }
@@ -504,13 +709,28 @@ fn shapes(data: &[Vec<f64>], z: &[C64]) -> Vec<Vec<(f64, f64)>> {
     let Ok(c) = v.svd(true, true).solve(&y, 1e-14) else {
         return vec![vec![(0.0, 0.0); p]; m];
     };
-    (0..m).map(|i| normalized(&(0..p).map(|ch| c[(i, ch)]).collect::<Vec<_>>())).collect()
+    (0..m)
+        .map(|i| normalized(&(0..p).map(|ch| c[(i, ch)]).collect::<Vec<_>>()))
+        .collect()
 }
 
 /// A shape as (|.|, phase deg) with its largest entry 1 at 0 deg.
 fn normalized(row: &[C64]) -> Vec<(f64, f64)> {
-    let big = row.iter().copied().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(C64::new(1.0, 0.0));
-    row.iter().map(|x| if big.norm() > 0.0 { let r = x / big; (r.norm(), r.arg().to_degrees()) } else { (0.0, 0.0) }).collect()
+    let big = row
+        .iter()
+        .copied()
+        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+        .unwrap_or(C64::new(1.0, 0.0));
+    row.iter()
+        .map(|x| {
+            if big.norm() > 0.0 {
+                let r = x / big;
+                (r.norm(), r.arg().to_degrees())
+            } else {
+                (0.0, 0.0)
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -526,9 +746,23 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         let normal = Normal::new(0.0, 1.0).unwrap();
         for seed in 0..4 {
-            let rows: Vec<Vec<f64>> = (0..6000 + 1000 * seed).map(|_| vec![normal.sample(&mut rng), normal.sample(&mut rng)]).collect();
-            let rec = Record { names: vec!["a".into(), "b".into()], dt: 0.01, t0: 0.0, rows };
-            let id = identify(&rec, &Options { method: Method::NextEra, ..Options::default() }).unwrap();
+            let rows: Vec<Vec<f64>> = (0..6000 + 1000 * seed)
+                .map(|_| vec![normal.sample(&mut rng), normal.sample(&mut rng)])
+                .collect();
+            let rec = Record {
+                names: vec!["a".into(), "b".into()],
+                dt: 0.01,
+                t0: 0.0,
+                rows,
+            };
+            let id = identify(
+                &rec,
+                &Options {
+                    method: Method::NextEra,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
             assert!(id.modes.is_empty() && id.note.is_some(), "{:?}", id.modes);
         }
     }

@@ -30,11 +30,19 @@ pub fn era(outputs: &[Vec<f64>], dt: f64, order: usize) -> Result<Identified, Nu
 /// ERA with `block_rows` block rows in the Hankel matrix (None: square-ish, the most robust to
 /// noise). A short, wide Hankel (a few block rows, r p >= 3 order) costs O(r^2 p^2 n) instead
 /// of O(n^3) and is exact for noise-free data; the growth monitor uses it on every window.
-pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Option<usize>) -> Result<Identified, NumericError> {
+pub fn era_shaped(
+    outputs: &[Vec<f64>],
+    dt: f64,
+    order: usize,
+    block_rows: Option<usize>,
+) -> Result<Identified, NumericError> {
     let n = outputs.len();
     let p = outputs.first().map_or(0, |v| v.len());
     if p == 0 || n < 2 * order + 4 {
-        return Err(NumericError::Other(format!("ERA needs at least {} samples, got {n}", 2 * order + 4)));
+        return Err(NumericError::Other(format!(
+            "ERA needs at least {} samples, got {n}",
+            2 * order + 4
+        )));
     }
     let scale = channel_scales(outputs);
     // Rows r (block), columns c with r + c = n - 1 (H1 needs one more sample); square-ish in
@@ -45,7 +53,9 @@ pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Optio
     };
     let r = (n - 1 - c).max(1);
     if r * p < order || c < order {
-        return Err(NumericError::Other(format!("ERA: window too short for order {order}")));
+        return Err(NumericError::Other(format!(
+            "ERA: window too short for order {order}"
+        )));
     }
     let h = |shift: usize| {
         DMatrix::from_fn(r * p, c, |i, j| {
@@ -57,17 +67,32 @@ pub fn era_shaped(outputs: &[Vec<f64>], dt: f64, order: usize, block_rows: Optio
     let z = ad.complex_eigenvalues();
     let amplitudes = modal_amplitudes(outputs, &scale, &z.iter().copied().collect::<Vec<_>>());
     let poles = z.iter().map(|z| continuous(*z, dt)).collect();
-    Ok(Identified { poles, amplitudes, singular_values: sv, dt })
+    Ok(Identified {
+        poles,
+        amplitudes,
+        singular_values: sv,
+        dt,
+    })
 }
 
 /// The balanced realization A_d = S^-1/2 U^T H1 V S^-1/2 from the SVD of H0, of order at most
 /// `order` and the numerical rank of H0 (singular values above 1e-13 of the largest), with the
 /// singular values in decreasing order.
 /// Also the first `c_rows` rows of the observability matrix U S^1/2: the output matrix C.
-fn balanced(h0: DMatrix<f64>, h1: &DMatrix<f64>, order: usize, c_rows: usize) -> Result<(DMatrix<f64>, Vec<f64>, DMatrix<f64>), NumericError> {
+fn balanced(
+    h0: DMatrix<f64>,
+    h1: &DMatrix<f64>,
+    order: usize,
+    c_rows: usize,
+) -> Result<(DMatrix<f64>, Vec<f64>, DMatrix<f64>), NumericError> {
     let (rows, cols) = h0.shape();
     let svd = h0.svd(true, true);
-    let (u, vt) = (svd.u.ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?, svd.v_t.ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?);
+    let (u, vt) = (
+        svd.u
+            .ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?,
+        svd.v_t
+            .ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?,
+    );
     // Sort singular values descending (nalgebra does not guarantee order).
     let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
     idx.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
@@ -78,7 +103,10 @@ fn balanced(h0: DMatrix<f64>, h1: &DMatrix<f64>, order: usize, c_rows: usize) ->
     }
     let un = DMatrix::from_fn(rows, order, |i, j| u[(i, idx[j])]);
     let vn = DMatrix::from_fn(cols, order, |i, j| vt[(idx[j], i)]);
-    let s_inv_sqrt = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(order, sv[..order].iter().map(|s| 1.0 / s.sqrt())));
+    let s_inv_sqrt = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+        order,
+        sv[..order].iter().map(|s| 1.0 / s.sqrt()),
+    ));
     let c = DMatrix::from_fn(c_rows.min(rows), order, |i, j| un[(i, j)] * sv[j].sqrt());
     Ok((&s_inv_sqrt * un.transpose() * h1 * &vn * &s_inv_sqrt, sv, c))
 }
@@ -86,7 +114,11 @@ fn balanced(h0: DMatrix<f64>, h1: &DMatrix<f64>, order: usize, c_rows: usize) ->
 /// s = ln(z) / dt, a real pole kept exactly real.
 fn continuous(z: Complex<f64>, dt: f64) -> C64 {
     let s = z.ln() / dt;
-    if s.im.abs() < 1e-9 { C64::new(s.re, 0.0) } else { s }
+    if s.im.abs() < 1e-9 {
+        C64::new(s.re, 0.0)
+    } else {
+        s
+    }
 }
 
 /// Poles of a multi-reference realization from matrix Markov parameters `blocks[k]` (p x m,
@@ -99,35 +131,73 @@ fn continuous(z: Complex<f64>, dt: f64) -> C64 {
 /// One SVD serves every order in `orders` (a realization of order n truncates it to its n
 /// largest singular values): the poles per order, in the order given, and on demand a pole's
 /// mode shape ([`BlockRealization::shape`]).
-pub fn era_blocks(blocks: &[DMatrix<f64>], dt: f64, orders: &[usize], block_rows: usize) -> Result<BlockRealization, NumericError> {
+pub fn era_blocks(
+    blocks: &[DMatrix<f64>],
+    dt: f64,
+    orders: &[usize],
+    block_rows: usize,
+) -> Result<BlockRealization, NumericError> {
     let order = orders.iter().copied().max().unwrap_or(0);
     let n = blocks.len();
     let (p, m) = blocks.first().map_or((0, 0), |b| b.shape());
     if p == 0 || m == 0 || n < 4 {
-        return Err(NumericError::Other(format!("ERA: {n} correlation lags are too few")));
+        return Err(NumericError::Other(format!(
+            "ERA: {n} correlation lags are too few"
+        )));
     }
     let br = block_rows.clamp(1, n - 2);
     let bc = n - 1 - br;
     if br * p < order || bc * m < order {
-        return Err(NumericError::Other(format!("ERA: window too short for order {order}")));
+        return Err(NumericError::Other(format!(
+            "ERA: window too short for order {order}"
+        )));
     }
     let rms = |k: usize, rows: bool| {
         let len = if rows { p } else { m };
         (0..len)
             .map(|i| {
-                let s: f64 = blocks.iter().map(|b| (0..if rows { m } else { p }).map(|j| if rows { b[(i, j)] } else { b[(j, i)] }).map(|v| v * v).sum::<f64>()).sum();
+                let s: f64 = blocks
+                    .iter()
+                    .map(|b| {
+                        (0..if rows { m } else { p })
+                            .map(|j| if rows { b[(i, j)] } else { b[(j, i)] })
+                            .map(|v| v * v)
+                            .sum::<f64>()
+                    })
+                    .sum();
                 let r = (s / (n * k) as f64).sqrt();
                 if r > 0.0 { 1.0 / r } else { 0.0 }
             })
             .collect::<Vec<f64>>()
     };
     let (sr, sc) = (rms(m, true), rms(p, false));
-    let h = |shift: usize| DMatrix::from_fn(br * p, bc * m, |i, j| blocks[i / p + j / m + shift][(i % p, j % m)] * sr[i % p] * sc[j % m]);
+    let h = |shift: usize| {
+        DMatrix::from_fn(br * p, bc * m, |i, j| {
+            blocks[i / p + j / m + shift][(i % p, j % m)] * sr[i % p] * sc[j % m]
+        })
+    };
     let (full, _, c) = balanced(h(0), &h(1), order, p)?;
     let top = full.nrows();
     let sizes: Vec<usize> = orders.iter().map(|&o| o.min(top)).collect();
-    let poles = sizes.iter().map(|&o| full.view((0, 0), (o, o)).clone_owned().complex_eigenvalues().iter().map(|z| continuous(*z, dt)).collect()).collect();
-    Ok(BlockRealization { poles, sizes, a: full, c, row_scale: sr, dt })
+    let poles = sizes
+        .iter()
+        .map(|&o| {
+            full.view((0, 0), (o, o))
+                .clone_owned()
+                .complex_eigenvalues()
+                .iter()
+                .map(|z| continuous(*z, dt))
+                .collect()
+        })
+        .collect();
+    Ok(BlockRealization {
+        poles,
+        sizes,
+        a: full,
+        c,
+        row_scale: sr,
+        dt,
+    })
 }
 
 /// [`era_blocks`]' realization: every order's poles, and the balanced A and C they truncate.
@@ -153,7 +223,18 @@ impl BlockRealization {
         let a = self.a.view((0, 0), (o, o)).clone_owned();
         super::general::eigenvector(&a, (s * self.dt).exp()).map_or_else(
             || vec![C64::new(0.0, 0.0); p],
-            |psi| (0..p).map(|i| (0..o).map(|j| psi[j] * self.c[(i, j)]).sum::<C64>() / if self.row_scale[i] > 0.0 { self.row_scale[i] } else { 1.0 }).collect(),
+            |psi| {
+                (0..p)
+                    .map(|i| {
+                        (0..o).map(|j| psi[j] * self.c[(i, j)]).sum::<C64>()
+                            / if self.row_scale[i] > 0.0 {
+                                self.row_scale[i]
+                            } else {
+                                1.0
+                            }
+                    })
+                    .collect()
+            },
         )
     }
 }
@@ -173,7 +254,13 @@ fn channel_scales(outputs: &[Vec<f64>]) -> Vec<f64> {
             *s += v * v;
         }
     }
-    scale.iter().map(|s| { let r = (s / n as f64).sqrt(); if r > 0.0 { 1.0 / r } else { 0.0 } }).collect()
+    scale
+        .iter()
+        .map(|s| {
+            let r = (s / n as f64).sqrt();
+            if r > 0.0 { 1.0 / r } else { 0.0 }
+        })
+        .collect()
 }
 
 /// Least-squares amplitudes of discrete poles z_i in the scaled outputs.
@@ -205,26 +292,49 @@ mod tests {
     fn val_era_blocks_recovers_two_damped_modes_exactly() {
         let (s1, s2) = (C64::new(-0.9, 12.4), C64::new(-10.0, 48.0));
         let dt = 0.01;
-        let c = [[C64::new(1.0, 0.2), C64::new(0.3, -0.1)], [C64::new(-0.4, 0.1), C64::new(1.0, 0.4)]];
-        let x = [[C64::new(0.7, 0.0), C64::new(0.2, 0.5)], [C64::new(-0.3, 0.2), C64::new(0.9, -0.1)]];
+        let c = [
+            [C64::new(1.0, 0.2), C64::new(0.3, -0.1)],
+            [C64::new(-0.4, 0.1), C64::new(1.0, 0.4)],
+        ];
+        let x = [
+            [C64::new(0.7, 0.0), C64::new(0.2, 0.5)],
+            [C64::new(-0.3, 0.2), C64::new(0.9, -0.1)],
+        ];
         let blocks: Vec<DMatrix<f64>> = (1..120)
             .map(|k| {
                 let t = k as f64 * dt;
                 let (a, b) = ((s1 * t).exp(), (s2 * t).exp());
-                DMatrix::from_fn(2, 2, |i, j| 2.0 * (c[i][0] * a * x[0][j] + c[i][1] * b * x[1][j]).re)
+                DMatrix::from_fn(2, 2, |i, j| {
+                    2.0 * (c[i][0] * a * x[0][j] + c[i][1] * b * x[1][j]).re
+                })
             })
             .collect();
         let real = era_blocks(&blocks, dt, &[2, 4], 30).unwrap();
         let all = &real.poles;
         assert_eq!(all[0].len(), 2);
         for (k, s) in [s1, s2, s1.conj(), s2.conj()].into_iter().enumerate() {
-            let (best, p) = all[1].iter().map(|p| ((p - s).norm() / s.norm(), *p)).min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+            let (best, p) = all[1]
+                .iter()
+                .map(|p| ((p - s).norm() / s.norm(), *p))
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .unwrap();
             assert!(best < 1e-8, "{s}: {best:e} in {:?}", all[1]);
             let shape = real.shape(1, p);
             // The shape is column k % 2 of c (its conjugate for s*), up to a complex factor.
-            let want: Vec<C64> = (0..2).map(|i| if k < 2 { c[i][k % 2] } else { c[i][k % 2].conj() }).collect();
+            let want: Vec<C64> = (0..2)
+                .map(|i| {
+                    if k < 2 {
+                        c[i][k % 2]
+                    } else {
+                        c[i][k % 2].conj()
+                    }
+                })
+                .collect();
             let ratio = shape[0] / want[0];
-            assert!((shape[1] / ratio - want[1]).norm() < 1e-6, "{s}: shape {shape:?} vs {want:?}");
+            assert!(
+                (shape[1] / ratio - want[1]).norm() < 1e-6,
+                "{s}: shape {shape:?} vs {want:?}"
+            );
         }
     }
 
@@ -237,12 +347,19 @@ mod tests {
                 let t = k as f64 * dt;
                 let a = (s1 * t).exp();
                 let b = (s2 * t).exp();
-                vec![(a * C64::new(1.0, 0.3)).re + (b * C64::new(0.2, -0.1)).re, (a * C64::new(0.1, 0.0)).re + (b * C64::new(1.0, 0.5)).re]
+                vec![
+                    (a * C64::new(1.0, 0.3)).re + (b * C64::new(0.2, -0.1)).re,
+                    (a * C64::new(0.1, 0.0)).re + (b * C64::new(1.0, 0.5)).re,
+                ]
             })
             .collect();
         let id = era(&out, dt, 4).unwrap();
         for s in [s1, s2, s1.conj(), s2.conj()] {
-            let best = id.poles.iter().map(|p| (p - s).norm() / s.norm()).fold(f64::INFINITY, f64::min);
+            let best = id
+                .poles
+                .iter()
+                .map(|p| (p - s).norm() / s.norm())
+                .fold(f64::INFINITY, f64::min);
             assert!(best < 1e-8, "{s}: {best:e} in {:?}", id.poles);
         }
     }

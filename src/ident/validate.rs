@@ -29,7 +29,12 @@ pub struct ValidateOptions {
 
 impl Default for ValidateOptions {
     fn default() -> Self {
-        ValidateOptions { tolerance: 1e-3, faded_tolerance: 1e-2, window_s: 2.0, margin: 30.0 }
+        ValidateOptions {
+            tolerance: 1e-3,
+            faded_tolerance: 1e-2,
+            window_s: 2.0,
+            margin: 30.0,
+        }
     }
 }
 
@@ -128,7 +133,13 @@ impl Observer for Collect {
 
 /// A default disturbance that excites every mode: pitch, bending and their rates.
 pub fn default_initial(l: f64) -> Initial {
-    Initial { pitch_deg: 1.0, tip_deflection: 0.01 * l, tip_rate: 0.2 * l, pitch_rate_deg_s: 5.0, ..Initial::default() }
+    Initial {
+        pitch_deg: 1.0,
+        tip_deflection: 0.01 * l,
+        tip_rate: 0.2 * l,
+        pitch_rate_deg_s: 5.0,
+        ..Initial::default()
+    }
 }
 
 /// End of the last gust [s] (identification starts after it); error for endless gusts.
@@ -142,7 +153,11 @@ fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
 
 /// The run `validate` integrates: to the end of the gusts plus the identification window, at
 /// tight tolerances, never stopped by detected growth. Returns the window start and the scenario.
-pub(crate) fn free_response_run(sc: &Scenario, speed: f64, opts: &ValidateOptions) -> Result<(f64, Scenario), Error> {
+pub(crate) fn free_response_run(
+    sc: &Scenario,
+    speed: f64,
+    opts: &ValidateOptions,
+) -> Result<(f64, Scenario), Error> {
     let t0 = gusts_end(sc, speed)?;
     let mut run_sc = sc.clone();
     run_sc.simulation.duration_s = t0 + opts.window_s;
@@ -159,9 +174,17 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     }
     let p = simulate::prepare(sc)?;
     let l = sc.aircraft.semi_span_len;
-    let init = if sc.initial.is_zero() && sc.gusts.is_empty() { default_initial(l) } else { sc.initial };
+    let init = if sc.initial.is_zero() && sc.gusts.is_empty() {
+        default_initial(l)
+    } else {
+        sc.initial
+    };
     let (t0, run_sc) = free_response_run(sc, p.speed, opts)?;
-    let mut col = Collect { t: Vec::new(), x: Vec::new(), from_t: t0 };
+    let mut col = Collect {
+        t: Vec::new(),
+        x: Vec::new(),
+        from_t: t0,
+    };
     let x0 = simulate::initial_state(&init, l);
     simulate::run_from(&run_sc, &p, x0, &mut [&mut col], &mut |_| {})?;
     let n = col.x.len();
@@ -171,12 +194,25 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     // Decimate to at most ~320 samples: the Hankel matrices stay small, |s| dt stays << pi.
     let q = (n / 320).max(1);
     let dt = q as f64 / sc.simulation.output_rate_hz;
-    let outputs: Vec<Vec<f64>> = col.x.iter().step_by(q).map(|x| vec![x[0], x[1], x[2]]).collect();
+    let outputs: Vec<Vec<f64>> = col
+        .x
+        .iter()
+        .step_by(q)
+        .map(|x| vec![x[0], x[1], x[2]])
+        .collect();
     let id = sysid::era(&outputs, dt, 6)?;
     let window_len = col.t[n - 1] - col.t[0];
-    let roots = eigen::labelled_roots(&p.model, p.speed / p.model.v_dc)
-        .ok_or_else(|| NumericError::Eigen { speed: p.speed, detail: "root finding failed".into() })?;
-    let named: Vec<(String, C64)> = roots.iter().filter(|r| !matches!(r.label, Label::Altitude | Label::FlightPath)).map(|r| (r.label.name().to_string(), r.lambda)).collect();
+    let roots = eigen::labelled_roots(&p.model, p.speed / p.model.v_dc).ok_or_else(|| {
+        NumericError::Eigen {
+            speed: p.speed,
+            detail: "root finding failed".into(),
+        }
+    })?;
+    let named: Vec<(String, C64)> = roots
+        .iter()
+        .filter(|r| !matches!(r.label, Label::Altitude | Label::FlightPath))
+        .map(|r| (r.label.name().to_string(), r.lambda))
+        .collect();
     let (modes, unidentifiable) = check_roots(&named, None, &id.poles, window_len, opts)?;
     Ok(Validation {
         pass: !modes.is_empty() && modes.iter().all(|m| m.pass),
@@ -202,7 +238,13 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
 /// and a root predicted worse than its tolerance over `opts.margin`, or within twice its
 /// tolerance of a better-determined root, is returned as unidentifiable instead. Checks keep
 /// the order given.
-pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, poles: &[C64], window_len: f64, opts: &ValidateOptions) -> Result<(Vec<ModeCheck>, Vec<Unidentifiable>), Error> {
+pub(crate) fn check_roots(
+    roots: &[(String, C64)],
+    predicted: Option<&[f64]>,
+    poles: &[C64],
+    window_len: f64,
+    opts: &ValidateOptions,
+) -> Result<(Vec<ModeCheck>, Vec<Unidentifiable>), Error> {
     let mut order: Vec<usize> = (0..roots.len()).collect();
     if let Some(pe) = predicted {
         order.sort_by(|&a, &b| pe[a].total_cmp(&pe[b]));
@@ -214,19 +256,34 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
         let (label, lambda) = &roots[i];
         let fade = (lambda.re * window_len).exp();
         let (tolerance, note) = if fade < 1e-6 {
-            (opts.faded_tolerance, Some(format!("decays by {fade:.1e} within the {window_len:.2} s window: below the noise floor, tolerance {:.0e}", opts.faded_tolerance)))
+            (
+                opts.faded_tolerance,
+                Some(format!(
+                    "decays by {fade:.1e} within the {window_len:.2} s window: below the noise floor, tolerance {:.0e}",
+                    opts.faded_tolerance
+                )),
+            )
         } else {
             (opts.tolerance, None)
         };
         let predicted_error = predicted.map(|pe| pe[i]);
         // Margin 0 checks every root.
         if let Some(e) = predicted_error.filter(|_| opts.margin > 0.0) {
-            let better = order[..rank].iter().map(|&k| roots[k].1).find(|s| (s - lambda).norm() <= 2.0 * tolerance * lambda.norm());
+            let better = order[..rank]
+                .iter()
+                .map(|&k| roots[k].1)
+                .find(|s| (s - lambda).norm() <= 2.0 * tolerance * lambda.norm());
             // Written so that a NaN prediction is not identifiable either.
             #[allow(clippy::neg_cmp_op_on_partial_ord)]
             let unclear = !(e * opts.margin <= tolerance);
             if unclear || better.is_some() {
-                unidentifiable.push(Unidentifiable { label: label.clone(), eigen: (*lambda).into(), predicted_error: e, tolerance, not_separable_from: better.map(Into::into) });
+                unidentifiable.push(Unidentifiable {
+                    label: label.clone(),
+                    eigen: (*lambda).into(),
+                    predicted_error: e,
+                    tolerance,
+                    not_separable_from: better.map(Into::into),
+                });
                 continue;
             }
         }
@@ -236,10 +293,24 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
             .filter(|(j, _)| !used[*j])
             .min_by(|a, b| (a.1 - lambda).norm().total_cmp(&(b.1 - lambda).norm()))
             .map(|(j, z)| (j, *z))
-            .ok_or_else(|| NumericError::Other("ERA found fewer poles than the model has".into()))?;
+            .ok_or_else(|| {
+                NumericError::Other("ERA found fewer poles than the model has".into())
+            })?;
         used[j] = true;
         let rel = (best - lambda).norm() / lambda.norm();
-        checks.push((i, ModeCheck { label: label.clone(), eigen: (*lambda).into(), identified: best.into(), rel_error: rel, tolerance, pass: rel <= tolerance, note, predicted_error }));
+        checks.push((
+            i,
+            ModeCheck {
+                label: label.clone(),
+                eigen: (*lambda).into(),
+                identified: best.into(),
+                rel_error: rel,
+                tolerance,
+                pass: rel <= tolerance,
+                note,
+                predicted_error,
+            },
+        ));
     }
     checks.sort_by_key(|c| c.0);
     Ok((checks.into_iter().map(|c| c.1).collect(), unidentifiable))
@@ -247,7 +318,11 @@ pub(crate) fn check_roots(roots: &[(String, C64)], predicted: Option<&[f64]>, po
 
 /// Largest growth rate of an identified oscillatory pole (|Im| > 0.5 rad/s) at V/V_DC = r,
 /// from a free response alone.
-pub fn time_domain_growth(sc: &Scenario, r: f64, opts: &ValidateOptions) -> Result<(f64, f64), Error> {
+pub fn time_domain_growth(
+    sc: &Scenario,
+    r: f64,
+    opts: &ValidateOptions,
+) -> Result<(f64, f64), Error> {
     let mut s = sc.clone();
     s.flight.speed = SpeedSpec::Ratio(r);
     s.gusts.clear();
@@ -280,7 +355,14 @@ pub struct FlutterSearch {
 
 /// Brackets the flutter speed from time-domain runs: scan, then bisect on the identified
 /// growth rate to `rel_tol`. Speeds are ratios of V_DC, or of a model file's reference speed.
-pub fn flutter_search(sc: &Scenario, from: f64, to: f64, steps: usize, rel_tol: f64, opts: &ValidateOptions) -> Result<FlutterSearch, Error> {
+pub fn flutter_search(
+    sc: &Scenario,
+    from: f64,
+    to: f64,
+    steps: usize,
+    rel_tol: f64,
+    opts: &ValidateOptions,
+) -> Result<FlutterSearch, Error> {
     if sc.model_file().is_some_and(|m| m.reference_speed.is_none()) {
         return Err(Error::Usage("--flutter-search scans ratios of the reference speed; the model file has no reference_speed".into()));
     }
@@ -316,18 +398,40 @@ pub fn flutter_search(sc: &Scenario, from: f64, to: f64, steps: usize, rel_tol: 
     let eigen = match sc.model_file() {
         None => {
             let model = crate::model::Model::from_scenario(sc);
-            let st = crate::stability::analyze(&model, &crate::stability::SearchOptions { from_ratio: from, to_ratio: to, ..Default::default() })?;
+            let st = crate::stability::analyze(
+                &model,
+                &crate::stability::SearchOptions {
+                    from_ratio: from,
+                    to_ratio: to,
+                    ..Default::default()
+                },
+            )?;
             st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio)
         }
         Some(m) => {
             let vr = m.reference_speed.unwrap_or(f64::NAN);
-            let st = crate::analysis::general::stability(m.as_ref(), sc.flight.density, from * vr, to * vr, 600)?;
-            st.flutter.iter().find(|f| f.onset).and_then(|f| f.speed_ratio)
+            let st = crate::analysis::general::stability(
+                m.as_ref(),
+                sc.flight.density,
+                from * vr,
+                to * vr,
+                600,
+            )?;
+            st.flutter
+                .iter()
+                .find(|f| f.onset)
+                .and_then(|f| f.speed_ratio)
         }
     };
     let rel_difference = match (time_domain, eigen) {
         (Some(a), Some(b)) => Some((a - b).abs() / b),
         _ => None,
     };
-    Ok(FlutterSearch { time_domain, time_domain_frequency: freq, eigen, rel_difference, runs })
+    Ok(FlutterSearch {
+        time_domain,
+        time_domain_frequency: freq,
+        eigen,
+        rel_difference,
+        runs,
+    })
 }

@@ -4,16 +4,31 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, Dim, OMatrix, OVector, U1};
 
-use super::{CHUNK_COLUMNS, ChunkBuffer, ChunkSink, Dynamics, Flow, Grid, Outcome, Sink, Stepping, SteppingKind, WorkStats};
+use super::{
+    CHUNK_COLUMNS, ChunkBuffer, ChunkSink, Dynamics, Flow, Grid, Outcome, Sink, Stepping,
+    SteppingKind, WorkStats,
+};
 use crate::error::NumericError;
 use crate::inputs::GustField;
 
 /// 4-point Gauss-Legendre nodes and weights on [0, 1].
 const GAUSS4: [(f64, f64); 4] = [
-    (0.5 - 0.5 * 0.861_136_311_594_052_6, 0.5 * 0.347_854_845_137_453_8),
-    (0.5 - 0.5 * 0.339_981_043_584_856_3, 0.5 * 0.652_145_154_862_546_2),
-    (0.5 + 0.5 * 0.339_981_043_584_856_3, 0.5 * 0.652_145_154_862_546_2),
-    (0.5 + 0.5 * 0.861_136_311_594_052_6, 0.5 * 0.347_854_845_137_453_8),
+    (
+        0.5 - 0.5 * 0.861_136_311_594_052_6,
+        0.5 * 0.347_854_845_137_453_8,
+    ),
+    (
+        0.5 - 0.5 * 0.339_981_043_584_856_3,
+        0.5 * 0.652_145_154_862_546_2,
+    ),
+    (
+        0.5 + 0.5 * 0.339_981_043_584_856_3,
+        0.5 * 0.652_145_154_862_546_2,
+    ),
+    (
+        0.5 + 0.5 * 0.861_136_311_594_052_6,
+        0.5 * 0.347_854_845_137_453_8,
+    ),
 ];
 
 /// One step of length h: x(t + h) = Phi x(t) + sum_i Gamma_i w_g(t + s_i), with Phi = e^{A h},
@@ -37,17 +52,39 @@ where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
     fn new(dim: D, a: &DMatrix<f64>, g: &DVector<f64>, h: f64) -> Self {
-        let vec = |v: DVector<f64>| OVector::<f64, D>::from_iterator_generic(dim, U1, v.iter().copied());
+        let vec =
+            |v: DVector<f64>| OVector::<f64, D>::from_iterator_generic(dim, U1, v.iter().copied());
         let gamma = GAUSS4.map(|(x, w)| vec(expm(a * (h * (1.0 - x))) * g * (h * w)));
-        let hold = [0, 1].map(|end| gamma.iter().zip(GAUSS4).fold(gamma[0].clone() * 0.0, |acc, (gm, (x, _))| acc + gm * if end == 0 { 1.0 - x } else { x }));
-        Step { phi: OMatrix::<f64, D, D>::from_iterator_generic(dim, dim, expm(a * h).iter().copied()), gamma, s: GAUSS4.map(|(x, _)| h * x), hold }
+        let hold = [0, 1].map(|end| {
+            gamma
+                .iter()
+                .zip(GAUSS4)
+                .fold(gamma[0].clone() * 0.0, |acc, (gm, (x, _))| {
+                    acc + gm * if end == 0 { 1.0 - x } else { x }
+                })
+        });
+        Step {
+            phi: OMatrix::<f64, D, D>::from_iterator_generic(dim, dim, expm(a * h).iter().copied()),
+            gamma,
+            s: GAUSS4.map(|(x, _)| h * x),
+            hold,
+        }
     }
 
     fn finite(&self) -> bool {
-        self.phi.iter().chain(self.gamma.iter().flat_map(|g| g.iter())).all(|v| v.is_finite())
+        self.phi
+            .iter()
+            .chain(self.gamma.iter().flat_map(|g| g.iter()))
+            .all(|v| v.is_finite())
     }
 
-    fn advance(&self, input: &GustField, t: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
+    fn advance(
+        &self,
+        input: &GustField,
+        t: f64,
+        x: &mut OVector<f64, D>,
+        tmp: &mut OVector<f64, D>,
+    ) {
         tmp.gemv(1.0, &self.phi, x, 0.0);
         if !input.is_empty() {
             for (gam, s) in self.gamma.iter().zip(self.s) {
@@ -76,10 +113,23 @@ trait Stepper<D: Dim>
 where
     DefaultAllocator: Allocator<D>,
 {
-    fn advance(&self, input: &GustField, t: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>);
+    fn advance(
+        &self,
+        input: &GustField,
+        t: f64,
+        x: &mut OVector<f64, D>,
+        tmp: &mut OVector<f64, D>,
+    );
     fn advance_linear(&self, w0: f64, w1: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>);
     /// A step of length `h` [s] from `t` (a piece of an interval cut at a breakpoint).
-    fn advance_piece(&mut self, input: &GustField, t: f64, h: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>);
+    fn advance_piece(
+        &mut self,
+        input: &GustField,
+        t: f64,
+        h: f64,
+        x: &mut OVector<f64, D>,
+        tmp: &mut OVector<f64, D>,
+    );
 }
 
 /// Dense stepping: Phi = e^{A dt} in full (O(n^2) a step); pieces rebuild their own step.
@@ -97,13 +147,26 @@ impl<D: Dim> Stepper<D> for Dense<'_, D>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
-    fn advance(&self, input: &GustField, t: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
+    fn advance(
+        &self,
+        input: &GustField,
+        t: f64,
+        x: &mut OVector<f64, D>,
+        tmp: &mut OVector<f64, D>,
+    ) {
         self.full.advance(input, t, x, tmp);
     }
     fn advance_linear(&self, w0: f64, w1: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
         self.full.advance_linear(w0, w1, x, tmp);
     }
-    fn advance_piece(&mut self, input: &GustField, t: f64, h: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
+    fn advance_piece(
+        &mut self,
+        input: &GustField,
+        t: f64,
+        h: f64,
+        x: &mut OVector<f64, D>,
+        tmp: &mut OVector<f64, D>,
+    ) {
         Step::new(self.dim, self.a, self.g, h).advance(input, t, x, tmp);
     }
 }
@@ -132,13 +195,24 @@ impl ModalStep {
         }
         let n = m.g_z.len();
         let z = DVector::zeros(n);
-        let mut st = ModalStep { blocks, phi: vec![0.0; b.len()], b, g_z: m.g_z.clone(), gamma: [z.clone(), z.clone(), z.clone(), z.clone()], hold: [z.clone(), z], s: [0.0; 4] };
+        let mut st = ModalStep {
+            blocks,
+            phi: vec![0.0; b.len()],
+            b,
+            g_z: m.g_z.clone(),
+            gamma: [z.clone(), z.clone(), z.clone(), z.clone()],
+            hold: [z.clone(), z],
+            s: [0.0; 4],
+        };
         st.fill(h);
         st
     }
 
     fn finite(&self) -> bool {
-        self.phi.iter().chain(self.gamma.iter().flat_map(|g| g.iter())).all(|v| v.is_finite())
+        self.phi
+            .iter()
+            .chain(self.gamma.iter().flat_map(|g| g.iter()))
+            .all(|v| v.is_finite())
     }
 
     /// e^{B_b tau} into `out` (column-major, size m): analytic for m <= 2, Pade beyond (allocates;
@@ -228,13 +302,26 @@ impl Stepper<nalgebra::Dyn> for Modal {
         tmp.axpy(w1, &self.full.hold[1], 1.0);
         std::mem::swap(z, tmp);
     }
-    fn advance_piece(&mut self, input: &GustField, t: f64, h: f64, z: &mut DVector<f64>, tmp: &mut DVector<f64>) {
+    fn advance_piece(
+        &mut self,
+        input: &GustField,
+        t: f64,
+        h: f64,
+        z: &mut DVector<f64>,
+        tmp: &mut DVector<f64>,
+    ) {
         self.piece.fill(h);
         advance_modal(&self.piece, input, t, z, tmp);
     }
 }
 
-fn advance_modal(st: &ModalStep, input: &GustField, t: f64, z: &mut DVector<f64>, tmp: &mut DVector<f64>) {
+fn advance_modal(
+    st: &ModalStep,
+    input: &GustField,
+    t: f64,
+    z: &mut DVector<f64>,
+    tmp: &mut DVector<f64>,
+) {
     st.transition(z, tmp);
     if !input.is_empty() {
         for (gam, s) in st.gamma.iter().zip(st.s) {
@@ -260,7 +347,11 @@ where
     DefaultAllocator: Allocator<D>,
 {
     let t_end = grid.time(grid.n);
-    let breaks: Vec<f64> = input.breakpoints().into_iter().filter(|&b| b > 0.0 && b < t_end).collect();
+    let breaks: Vec<f64> = input
+        .breakpoints()
+        .into_iter()
+        .filter(|&b| b > 0.0 && b < t_end)
+        .collect();
     let kinks_on_grid = input.kinks_on_grid(grid.dt);
     let chunk = chunk.max(1);
     input.prepare(grid.time(chunk.min(grid.n)) + grid.dt);
@@ -292,13 +383,25 @@ where
         } else {
             // Input breakpoints strictly inside this interval (on a grid time they need nothing:
             // the quadrature never evaluates the input at an interval's ends).
-            while next_break < breaks.len() && (breaks[next_break] < t0 || near(breaks[next_break], t0)) {
+            while next_break < breaks.len()
+                && (breaks[next_break] < t0 || near(breaks[next_break], t0))
+            {
                 next_break += 1;
             }
             cuts.clear();
-            cuts.extend(breaks[next_break..].iter().copied().take_while(|&b| b < t1 && !near(b, t1)));
+            cuts.extend(
+                breaks[next_break..]
+                    .iter()
+                    .copied()
+                    .take_while(|&b| b < t1 && !near(b, t1)),
+            );
             if !kinks_on_grid {
-                cuts.extend(input.kinks_in(t0, t1).into_iter().filter(|&b| !near(b, t0) && !near(b, t1)));
+                cuts.extend(
+                    input
+                        .kinks_in(t0, t1)
+                        .into_iter()
+                        .filter(|&b| !near(b, t0) && !near(b, t1)),
+                );
             }
             if cuts.is_empty() {
                 step.advance(input, t0, &mut x, &mut tmp);
@@ -344,12 +447,24 @@ where
     let dim = x0.shape_generic().0;
     let full = Step::new(dim, &a, &g, grid.dt);
     if !full.finite() {
-        return Err(NumericError::Integration { t_s: 0.0, detail: "the transition matrix e^{A dt} is not finite".into() });
+        return Err(NumericError::Integration {
+            t_s: 0.0,
+            detail: "the transition matrix e^{A dt} is not finite".into(),
+        });
     }
-    let mut step = Dense { full, dim, a: &a, g: &g };
+    let mut step = Dense {
+        full,
+        dim,
+        a: &a,
+        g: &g,
+    };
     let stop_at = |x: &OVector<f64, D>| !x.iter().all(|v| v.is_finite()) || limit(x);
     let (stats, limit_hit) = march(&mut step, input, x0, grid, chunk, &stop_at, sink);
-    Ok(Outcome { stats, limit_hit, stepping: None })
+    Ok(Outcome {
+        stats,
+        limit_hit,
+        stepping: None,
+    })
 }
 
 /// A state past this magnitude (or non-finite) ends a chunked exact run: the blow-up guard.
@@ -357,7 +472,14 @@ pub const GUARD: f64 = 1e150;
 
 /// [`super::run_chunked`] for the `exact` method: modal stepping where A block-diagonalizes
 /// with cond(T) <= [`super::modal::CONDITION_MAX`], dense otherwise.
-pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(ss: &S, input: &mut GustField, x0: DVector<f64>, grid: Grid, chunk: usize, sink: &mut dyn ChunkSink) -> Result<Outcome<DVector<f64>>, NumericError> {
+pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
+    ss: &S,
+    input: &mut GustField,
+    x0: DVector<f64>,
+    grid: Grid,
+    chunk: usize,
+    sink: &mut dyn ChunkSink,
+) -> Result<Outcome<DVector<f64>>, NumericError> {
     let (a, g) = ss.matrices();
     let n = x0.len();
     let width = chunk.clamp(1, CHUNK_COLUMNS);
@@ -367,30 +489,81 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(ss: &S, input: &mut GustField, x0
         Ok(m) => {
             let full = ModalStep::new(&m, grid.dt);
             if !full.finite() {
-                return Err(NumericError::Integration { t_s: 0.0, detail: "the modal transition e^{B dt} is not finite".into() });
+                return Err(NumericError::Integration {
+                    t_s: 0.0,
+                    detail: "the modal transition e^{B dt} is not finite".into(),
+                });
             }
-            let z0 = m.lu.solve(&x0).ok_or_else(|| NumericError::Integration { t_s: 0.0, detail: "modal basis T is singular".into() })?;
+            let z0 = m.lu.solve(&x0).ok_or_else(|| NumericError::Integration {
+                t_s: 0.0,
+                detail: "modal basis T is singular".into(),
+            })?;
             let largest = m.blocks.iter().map(|b| b.1).max().unwrap_or(0);
-            let stepping = Stepping { kind: SteppingKind::Modal, condition: m.condition, largest_block: largest, note: None };
+            let stepping = Stepping {
+                kind: SteppingKind::Modal,
+                condition: m.condition,
+                largest_block: largest,
+                note: None,
+            };
             sink.coordinates(Some(&m.t));
-            let mut step = Modal { piece: ModalStep::new(&m, grid.dt), full };
-            let (stats, hit) = march(&mut step, input, z0, grid, chunk, &guard, &mut |k, t, z, w| buf.push(sink, k, t, z, w));
+            let mut step = Modal {
+                piece: ModalStep::new(&m, grid.dt),
+                full,
+            };
+            let (stats, hit) = march(
+                &mut step,
+                input,
+                z0,
+                grid,
+                chunk,
+                &guard,
+                &mut |k, t, z, w| buf.push(sink, k, t, z, w),
+            );
             // Identification and limits downstream read x: the one state formed here.
             (stats, hit.map(|(t, z)| (t, &m.t * z)), stepping)
         }
         Err(r) => {
             let full = Step::new(nalgebra::Dyn(n), &a, &g, grid.dt);
             if !full.finite() {
-                return Err(NumericError::Integration { t_s: 0.0, detail: "the transition matrix e^{A dt} is not finite".into() });
+                return Err(NumericError::Integration {
+                    t_s: 0.0,
+                    detail: "the transition matrix e^{A dt} is not finite".into(),
+                });
             }
-            let stepping = Stepping { kind: SteppingKind::Dense, condition: r.condition, largest_block: n, note: Some(r.reason) };
+            let stepping = Stepping {
+                kind: SteppingKind::Dense,
+                condition: r.condition,
+                largest_block: n,
+                note: Some(r.reason),
+            };
             sink.coordinates(None);
-            let mut step = Dense { full, dim: nalgebra::Dyn(n), a: &a, g: &g };
-            let (stats, hit) = march(&mut step, input, x0, grid, chunk, &guard, &mut |k, t, x, w| buf.push(sink, k, t, x, w));
+            let mut step = Dense {
+                full,
+                dim: nalgebra::Dyn(n),
+                a: &a,
+                g: &g,
+            };
+            let (stats, hit) = march(
+                &mut step,
+                input,
+                x0,
+                grid,
+                chunk,
+                &guard,
+                &mut |k, t, x, w| buf.push(sink, k, t, x, w),
+            );
             (stats, hit, stepping)
         }
     };
     // A sink that stopped on a sample before the guard tripped ended the run there.
-    let hit = if buf.finish(sink) == Flow::Stop { None } else { hit };
-    Ok(Outcome { stats, limit_hit: hit, stepping: Some(stepping) })
+    let hit = if buf.finish(sink) == Flow::Stop {
+        None
+    } else {
+        hit
+    };
+    Ok(Outcome {
+        stats,
+        limit_hit: hit,
+        stepping: Some(stepping),
+    })
 }

@@ -47,8 +47,12 @@ pub struct Refused {
 pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
     let n = a.nrows();
     let refuse = |condition: f64, reason: String| Refused { condition, reason };
-    let e = linalg::eigen(a, true).map_err(|f| refuse(f64::INFINITY, format!("eigendecomposition: {f}")))?;
-    let left = e.left.as_ref().ok_or_else(|| refuse(f64::INFINITY, "no left eigenvectors".into()))?;
+    let e = linalg::eigen(a, true)
+        .map_err(|f| refuse(f64::INFINITY, format!("eigendecomposition: {f}")))?;
+    let left = e
+        .left
+        .as_ref()
+        .ok_or_else(|| refuse(f64::INFINITY, "no left eigenvectors".into()))?;
     // Units: a real root or a conjugate pair (upper half-plane first, as linalg returns them).
     let mut units: Vec<Vec<usize>> = Vec::new();
     let mut j = 0;
@@ -61,7 +65,12 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
             j += 1;
         }
     }
-    let scale = e.values.iter().map(|s| s.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = e
+        .values
+        .iter()
+        .map(|s| s.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let values = &e.values;
     let dist = |p: usize, q: usize| -> f64 {
         let mut d = f64::INFINITY;
@@ -94,7 +103,10 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
         let (u, v) = (left.column(i), e.right.column(i));
         let kappa = u.norm() * v.norm() / u.dotc(&v).norm().max(f64::MIN_POSITIVE);
         if kappa > ROOT_CONDITION_MAX && units.len() > 1 {
-            let q = (0..units.len()).filter(|&q| q != p).min_by(|&x, &y| dist(p, x).total_cmp(&dist(p, y))).unwrap_or(p);
+            let q = (0..units.len())
+                .filter(|&q| q != p)
+                .min_by(|&x, &y| dist(p, x).total_cmp(&dist(p, y)))
+                .unwrap_or(p);
             let (rp, rq) = (root(&mut parent, p), root(&mut parent, q));
             parent[rp] = rq;
         }
@@ -127,20 +139,36 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
             // The cluster's invariant subspace: orthogonal to every other root's left vectors.
             let m: usize = c.iter().map(|&p| units[p].len()).sum();
             if m > BLOCK_MAX {
-                return Err(refuse(f64::INFINITY, format!("a cluster of {m} near-equal roots exceeds the {BLOCK_MAX}-root block limit")));
+                return Err(refuse(
+                    f64::INFINITY,
+                    format!(
+                        "a cluster of {m} near-equal roots exceeds the {BLOCK_MAX}-root block limit"
+                    ),
+                ));
             }
-            let others: Vec<DVector<f64>> = (0..units.len()).filter(|p| !c.contains(p)).flat_map(|p| unit_columns(left, p)).collect();
+            let others: Vec<DVector<f64>> = (0..units.len())
+                .filter(|p| !c.contains(p))
+                .flat_map(|p| unit_columns(left, p))
+                .collect();
             let mut w = DMatrix::<f64>::zeros(n, n);
             for (r, o) in others.iter().enumerate() {
                 w.row_mut(r).copy_from(&o.transpose());
             }
             let svd = w.svd(false, true);
-            let vt = svd.v_t.ok_or_else(|| refuse(f64::INFINITY, "cluster subspace SVD".into()))?;
+            let vt = svd
+                .v_t
+                .ok_or_else(|| refuse(f64::INFINITY, "cluster subspace SVD".into()))?;
             let mut idx: Vec<usize> = (0..n).collect();
             idx.sort_by(|&x, &y| svd.singular_values[x].total_cmp(&svd.singular_values[y]));
-            let gap = svd.singular_values[idx[m.min(n - 1)]] / svd.singular_values.max().max(f64::MIN_POSITIVE);
+            let gap = svd.singular_values[idx[m.min(n - 1)]]
+                / svd.singular_values.max().max(f64::MIN_POSITIVE);
             if m < n && gap < 1e-8 {
-                return Err(refuse(f64::INFINITY, format!("a cluster of {m} roots is not separable from the rest (gap {gap:.1e})")));
+                return Err(refuse(
+                    f64::INFINITY,
+                    format!(
+                        "a cluster of {m} roots is not separable from the rest (gap {gap:.1e})"
+                    ),
+                ));
             }
             idx[..m].iter().map(|&k| vt.row(k).transpose()).collect()
         };
@@ -152,11 +180,20 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
     }
     let condition = linalg::vector_condition(&t.map(|x| C64::new(x, 0.0)));
     if !(condition <= CONDITION_MAX) {
-        return Err(refuse(condition, format!("cond(T) = {condition:.2e} exceeds {CONDITION_MAX:.0e} (a defective or nearly defective state matrix)")));
+        return Err(refuse(
+            condition,
+            format!(
+                "cond(T) = {condition:.2e} exceeds {CONDITION_MAX:.0e} (a defective or nearly defective state matrix)"
+            ),
+        ));
     }
     let lu = t.clone().lu();
-    let b = lu.solve(&(a * &t)).ok_or_else(|| refuse(condition, "T is singular".into()))?;
-    let g_z = lu.solve(g).ok_or_else(|| refuse(condition, "T is singular".into()))?;
+    let b = lu
+        .solve(&(a * &t))
+        .ok_or_else(|| refuse(condition, "T is singular".into()))?;
+    let g_z = lu
+        .solve(g)
+        .ok_or_else(|| refuse(condition, "T is singular".into()))?;
     let mut blocks = Vec::with_capacity(sizes.len());
     let mut off = b.clone();
     let mut at = 0;
@@ -167,9 +204,18 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
     }
     let rel = off.norm() / b.norm().max(f64::MIN_POSITIVE);
     if !(rel <= OFF_BLOCK_MAX) || !g_z.iter().all(|x| x.is_finite()) {
-        return Err(refuse(condition, format!("the blocks do not decouple (off-block part {rel:.1e} of T^-1 A T)")));
+        return Err(refuse(
+            condition,
+            format!("the blocks do not decouple (off-block part {rel:.1e} of T^-1 A T)"),
+        ));
     }
-    Ok(Modal { t, lu, blocks, g_z, condition })
+    Ok(Modal {
+        t,
+        lu,
+        blocks,
+        g_z,
+        condition,
+    })
 }
 
 /// e^{B h} of a real 2x2 block b = [b00, b10, b01, b11] (column-major): with mu = tr/2 and
@@ -181,7 +227,10 @@ pub fn exp2(b: [f64; 4], h: f64) -> [f64; 4] {
     let delta = n00 * n00 + n01 * n10;
     let x = delta * h * h;
     let (c, s) = if x.abs() < 1e-6 {
-        (1.0 + x / 2.0 + x * x / 24.0 + x * x * x / 720.0, h * (1.0 + x / 6.0 + x * x / 120.0 + x * x * x / 5040.0))
+        (
+            1.0 + x / 2.0 + x * x / 24.0 + x * x * x / 720.0,
+            h * (1.0 + x / 6.0 + x * x / 120.0 + x * x * x / 5040.0),
+        )
     } else if delta > 0.0 {
         let r = delta.sqrt();
         ((r * h).cosh(), (r * h).sinh() / r)
@@ -190,7 +239,12 @@ pub fn exp2(b: [f64; 4], h: f64) -> [f64; 4] {
         ((r * h).cos(), (r * h).sin() / r)
     };
     let e = (mu * h).exp();
-    [e * (c + s * n00), e * s * n10, e * s * n01, e * (c + s * n11)]
+    [
+        e * (c + s * n00),
+        e * s * n10,
+        e * s * n01,
+        e * (c + s * n11),
+    ]
 }
 
 #[cfg(test)]
@@ -199,13 +253,21 @@ mod tests {
 
     #[test]
     fn val_exp2_matches_the_series_exponential() {
-        for b in [[-0.1, -2.0, 2.0, -0.1], [-1.0, 0.0, 1.0, -1.0], [0.5, 0.3, 0.2, -0.7], [0.0, 0.0, 1.0, 0.0]] {
+        for b in [
+            [-0.1, -2.0, 2.0, -0.1],
+            [-1.0, 0.0, 1.0, -1.0],
+            [0.5, 0.3, 0.2, -0.7],
+            [0.0, 0.0, 1.0, 0.0],
+        ] {
             for h in [1e-3, 0.1, 1.3] {
                 let m = DMatrix::from_column_slice(2, 2, &b) * h;
                 let e = m.exp();
                 let got = exp2(b, h);
                 for k in 0..4 {
-                    assert!((got[k] - e[k]).abs() < 1e-13 * (1.0 + e.norm()), "{b:?} {h}: {got:?} vs {e}");
+                    assert!(
+                        (got[k] - e[k]).abs() < 1e-13 * (1.0 + e.norm()),
+                        "{b:?} {h}: {got:?} vs {e}"
+                    );
                 }
             }
         }
@@ -214,16 +276,26 @@ mod tests {
     #[test]
     fn val_jordan_zero_is_one_cluster_block() {
         // A double zero (x'' = 0) beside a damped oscillator.
-        let a = DMatrix::from_row_slice(4, 4, &[0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -4.0, -0.2]);
+        let a = DMatrix::from_row_slice(
+            4,
+            4,
+            &[
+                0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -4.0, -0.2,
+            ],
+        );
         let g = DVector::from_vec(vec![0.0, 1.0, 0.0, 1.0]);
         let m = decompose(&a, &g).expect("block form");
         let mut sizes: Vec<usize> = m.blocks.iter().map(|b| b.1).collect();
         sizes.sort();
         assert_eq!(sizes, vec![2, 2]);
         assert!(m.condition < 1e3, "cond {}", m.condition);
-        let back = &m.t
-            * DMatrix::from_fn(4, 4, |i, j| m.blocks.iter().find(|b| i >= b.0 && i < b.0 + b.1 && j >= b.0 && j < b.0 + b.1).map_or(0.0, |b| b.2[(i - b.0, j - b.0)]))
-            * m.lu.try_inverse().unwrap();
+        let back =
+            &m.t * DMatrix::from_fn(4, 4, |i, j| {
+                m.blocks
+                    .iter()
+                    .find(|b| i >= b.0 && i < b.0 + b.1 && j >= b.0 && j < b.0 + b.1)
+                    .map_or(0.0, |b| b.2[(i - b.0, j - b.0)])
+            }) * m.lu.try_inverse().unwrap();
         assert!((back - &a).norm() < 1e-12);
     }
 }

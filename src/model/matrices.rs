@@ -16,7 +16,9 @@ use std::path::{Path, PathBuf};
 use nalgebra::{DMatrix, DVector};
 use serde::Deserialize;
 
-use super::{Aeroelastic, FlightPoint, GeometryDef, GustLag, MotionLag, OutputAero, OutputDef, SecondOrder};
+use super::{
+    Aeroelastic, FlightPoint, GeometryDef, GustLag, MotionLag, OutputAero, OutputDef, SecondOrder,
+};
 use crate::error::ScenarioError;
 use crate::units::Units;
 
@@ -142,13 +144,20 @@ impl MatrixModel {
 
     /// Reads and checks a model file.
     pub fn load(path: &Path) -> Result<MatrixModel, ScenarioError> {
-        let io = |message: String| ScenarioError::Io { file: path.to_path_buf(), message };
+        let io = |message: String| ScenarioError::Io {
+            file: path.to_path_buf(),
+            message,
+        };
         let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
         if !meta.is_file() {
             return Err(io("not a regular file".into()));
         }
         if meta.len() > MAX_FILE_BYTES {
-            return Err(io(format!("{} bytes: larger than the {} MB limit for a model file (put large matrices in a .npz)", meta.len(), MAX_FILE_BYTES >> 20)));
+            return Err(io(format!(
+                "{} bytes: larger than the {} MB limit for a model file (put large matrices in a .npz)",
+                meta.len(),
+                MAX_FILE_BYTES >> 20
+            )));
         }
         let text = std::fs::read_to_string(path).map_err(|e| io(e.to_string()))?;
         Self::from_str(&text, path)
@@ -156,12 +165,19 @@ impl MatrixModel {
 
     /// Like [`load`](Self::load), from text; `path` names the file and anchors `.npz` paths.
     pub fn from_str(text: &str, path: &Path) -> Result<MatrixModel, ScenarioError> {
-        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| ScenarioError::Syntax {
-            file: path.to_path_buf(),
-            message: crate::scenario::clip(e.to_string().trim_end()),
-        })?;
-        let raw: RawModel = serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| crate::scenario::serde_error(path, e))?;
-        Loader { file: path, npz: HashMap::new() }.check(raw)
+        let table: toml::Table =
+            text.parse()
+                .map_err(|e: toml::de::Error| ScenarioError::Syntax {
+                    file: path.to_path_buf(),
+                    message: crate::scenario::clip(e.to_string().trim_end()),
+                })?;
+        let raw: RawModel = serde_path_to_error::deserialize(toml::Value::Table(table))
+            .map_err(|e| crate::scenario::serde_error(path, e))?;
+        Loader {
+            file: path,
+            npz: HashMap::new(),
+        }
+        .check(raw)
     }
 }
 
@@ -194,31 +210,53 @@ impl Loader<'_> {
             toml::Value::Array(_) => {
                 let mut shape = Vec::new();
                 let mut data = Vec::new();
-                nested(v, 0, &mut shape, &mut data).map_err(|why| self.invalid(key, "nested arrays of numbers with a regular shape, or \"FILE.npz:KEY\"", why))?;
+                nested(v, 0, &mut shape, &mut data).map_err(|why| {
+                    self.invalid(
+                        key,
+                        "nested arrays of numbers with a regular shape, or \"FILE.npz:KEY\"",
+                        why,
+                    )
+                })?;
                 Array { shape, data }
             }
-            other => return Err(self.invalid(key, "nested arrays of numbers, or \"FILE.npz:KEY\"", other.type_str())),
+            other => {
+                return Err(self.invalid(
+                    key,
+                    "nested arrays of numbers, or \"FILE.npz:KEY\"",
+                    other.type_str(),
+                ));
+            }
         };
         if let Some(i) = a.data.iter().position(|x| !x.is_finite()) {
-            return Err(self.invalid(key, "finite entries", format!("{} at flat index {i}", a.data[i])));
+            return Err(self.invalid(
+                key,
+                "finite entries",
+                format!("{} at flat index {i}", a.data[i]),
+            ));
         }
         Ok(a)
     }
 
     fn npz_array(&mut self, key: &str, spec: &str) -> Result<Array, ScenarioError> {
         let expected = "\"FILE.npz:KEY\" naming an array in a NumPy .npz file (path relative to the model file)";
-        let (file, name) = spec.rsplit_once(':').ok_or_else(|| self.invalid(key, expected, format!("\"{spec}\"")))?;
+        let (file, name) = spec
+            .rsplit_once(':')
+            .ok_or_else(|| self.invalid(key, expected, format!("\"{spec}\"")))?;
         if file.is_empty() || name.is_empty() {
             return Err(self.invalid(key, expected, format!("\"{spec}\"")));
         }
         let path = self.file.parent().unwrap_or(Path::new(".")).join(file);
         if !self.npz.contains_key(&path) {
-            let archive = npyz::npz::NpzArchive::open(&path).map_err(|e| self.invalid(key, expected, format!("{}: {e}", path.display())))?;
+            let archive = npyz::npz::NpzArchive::open(&path)
+                .map_err(|e| self.invalid(key, expected, format!("{}: {e}", path.display())))?;
             self.npz.insert(path.clone(), archive);
         }
         let file_name = self.file.to_path_buf();
         let Some(archive) = self.npz.get_mut(&path) else {
-            return Err(ScenarioError::Io { file: path, message: "archive not open".into() });
+            return Err(ScenarioError::Io {
+                file: path,
+                message: "archive not open".into(),
+            });
         };
         let names: Vec<String> = archive.array_names().map(String::from).collect();
         let npy = match archive.by_name(name) {
@@ -232,34 +270,65 @@ impl Loader<'_> {
                 });
             }
             Err(e) => {
-                return Err(ScenarioError::Invalid { file: file_name, key: key.into(), expected: expected.into(), found: crate::scenario::clip(&format!("{}: {e}", path.display())) });
+                return Err(ScenarioError::Invalid {
+                    file: file_name,
+                    key: key.into(),
+                    expected: expected.into(),
+                    found: crate::scenario::clip(&format!("{}: {e}", path.display())),
+                });
             }
         };
         let shape: Vec<usize> = npy.shape().iter().map(|&d| d as usize).collect();
         let order = npy.order();
-        let mut data: Vec<f64> = npy
-            .into_vec::<f64>()
-            .map_err(|e| self.invalid(key, "a float64 array", format!("{}:{name}: {e}", path.display())))?;
+        let mut data: Vec<f64> = npy.into_vec::<f64>().map_err(|e| {
+            self.invalid(
+                key,
+                "a float64 array",
+                format!("{}:{name}: {e}", path.display()),
+            )
+        })?;
         if order == npyz::Order::Fortran && shape.len() >= 2 {
             data = fortran_to_c(&data, &shape);
         }
         Ok(Array { shape, data })
     }
 
-    fn matrix(&mut self, key: &str, v: Option<&toml::Value>, n: usize) -> Result<DMatrix<f64>, ScenarioError> {
-        let Some(v) = v else { return Ok(DMatrix::zeros(n, n)) };
+    fn matrix(
+        &mut self,
+        key: &str,
+        v: Option<&toml::Value>,
+        n: usize,
+    ) -> Result<DMatrix<f64>, ScenarioError> {
+        let Some(v) = v else {
+            return Ok(DMatrix::zeros(n, n));
+        };
         let a = self.array(key, v)?;
         if a.shape != [n, n] {
-            return Err(self.invalid(key, &format!("a {n} x {n} matrix (one row and column per DOF)"), shape_text(&a.shape)));
+            return Err(self.invalid(
+                key,
+                &format!("a {n} x {n} matrix (one row and column per DOF)"),
+                shape_text(&a.shape),
+            ));
         }
         Ok(DMatrix::from_row_slice(n, n, &a.data))
     }
 
-    fn vector(&mut self, key: &str, v: Option<&toml::Value>, n: usize) -> Result<DVector<f64>, ScenarioError> {
-        let Some(v) = v else { return Ok(DVector::zeros(n)) };
+    fn vector(
+        &mut self,
+        key: &str,
+        v: Option<&toml::Value>,
+        n: usize,
+    ) -> Result<DVector<f64>, ScenarioError> {
+        let Some(v) = v else {
+            return Ok(DVector::zeros(n));
+        };
         let a = self.array(key, v)?;
         if a.shape != [n] {
-            return Err(self.invalid(key, &format!("a vector of {n} numbers (one per DOF)"), shape_text(&a.shape)));
+            return Err(self.invalid(
+                key,
+                &format!("a vector of {n} numbers (one per DOF)"),
+                shape_text(&a.shape),
+            ));
         }
         Ok(DVector::from_vec(a.data))
     }
@@ -270,7 +339,11 @@ impl Loader<'_> {
         }
         for (i, &g) in p.iter().enumerate() {
             if !(g.is_finite() && g > 0.0) {
-                return Err(self.invalid(&format!("{key}[{i}]"), "a lag pole gamma > 0 (reduced, p = s b_r / V)", g));
+                return Err(self.invalid(
+                    &format!("{key}[{i}]"),
+                    "a lag pole gamma > 0 (reduced, p = s b_r / V)",
+                    g,
+                ));
             }
         }
         Ok(())
@@ -290,7 +363,11 @@ impl Loader<'_> {
         self.poles(&format!("{section}.lag_poles"), &poles)?;
         let values = values.unwrap_or_default();
         if values.len() != poles.len() {
-            return Err(self.invalid(&format!("{section}.lag"), &format!("{expected} ({})", poles.len()), format!("{} {found}", values.len())));
+            return Err(self.invalid(
+                &format!("{section}.lag"),
+                &format!("{expected} ({})", poles.len()),
+                format!("{} {found}", values.len()),
+            ));
         }
         let mut out = Vec::with_capacity(poles.len());
         for (j, (g, v)) in poles.iter().zip(&values).enumerate() {
@@ -303,7 +380,9 @@ impl Loader<'_> {
         let units = match raw.units.as_deref() {
             None | Some("us") => Units::Us,
             Some("si") => Units::Si,
-            Some(other) => return Err(self.invalid("units", "\"us\" or \"si\"", format!("\"{other}\""))),
+            Some(other) => {
+                return Err(self.invalid("units", "\"us\" or \"si\"", format!("\"{other}\"")));
+            }
         };
         let b_r = raw.reference_length;
         if !(b_r.is_finite() && b_r > 0.0) {
@@ -320,33 +399,65 @@ impl Loader<'_> {
         }
         for (i, d) in raw.dofs.iter().enumerate() {
             if !valid_name(d) {
-                return Err(self.invalid(&format!("dofs[{i}]"), "a name of letters, digits and _ (it names outputs and [initial] keys)", format!("\"{d}\"")));
+                return Err(self.invalid(
+                    &format!("dofs[{i}]"),
+                    "a name of letters, digits and _ (it names outputs and [initial] keys)",
+                    format!("\"{d}\""),
+                ));
             }
             if raw.dofs[..i].contains(d) {
-                return Err(self.invalid(&format!("dofs[{i}]"), "distinct names", format!("\"{d}\" twice")));
+                return Err(self.invalid(
+                    &format!("dofs[{i}]"),
+                    "distinct names",
+                    format!("\"{d}\" twice"),
+                ));
             }
             if d.ends_with("_rate") {
-                return Err(self.invalid(&format!("dofs[{i}]"), "a name not ending in `_rate` (reserved for [initial] rates)", format!("\"{d}\"")));
+                return Err(self.invalid(
+                    &format!("dofs[{i}]"),
+                    "a name not ending in `_rate` (reserved for [initial] rates)",
+                    format!("\"{d}\""),
+                ));
             }
         }
         let mut rigid = vec![false; n];
         for (i, r) in raw.rigid.unwrap_or_default().iter().enumerate() {
-            let j = raw.dofs.iter().position(|d| d == r).ok_or_else(|| self.invalid(&format!("rigid[{i}]"), &format!("one of the dofs ({})", raw.dofs.join(", ")), format!("\"{r}\"")))?;
+            let j = raw.dofs.iter().position(|d| d == r).ok_or_else(|| {
+                self.invalid(
+                    &format!("rigid[{i}]"),
+                    &format!("one of the dofs ({})", raw.dofs.join(", ")),
+                    format!("\"{r}\""),
+                )
+            })?;
             rigid[j] = true;
         }
         let mode_labels = match raw.mode_labels {
             None => raw.dofs.clone(),
             Some(l) if l.len() == n && l.iter().all(|x| !x.trim().is_empty()) => l,
-            Some(l) => return Err(self.invalid("mode_labels", &format!("{n} non-empty names, one per DOF"), format!("{} names", l.len()))),
+            Some(l) => {
+                return Err(self.invalid(
+                    "mode_labels",
+                    &format!("{n} non-empty names, one per DOF"),
+                    format!("{} names", l.len()),
+                ));
+            }
         };
 
         let mass = self.matrix("structure.mass", Some(&raw.structure.mass), n)?;
         let asym = (&mass - mass.transpose()).amax();
         if asym > 1e-12 * mass.amax().max(f64::MIN_POSITIVE) {
-            return Err(self.invalid("structure.mass", "a symmetric matrix", format!("max |M - M^T| = {asym:e}")));
+            return Err(self.invalid(
+                "structure.mass",
+                "a symmetric matrix",
+                format!("max |M - M^T| = {asym:e}"),
+            ));
         }
         if mass.clone().cholesky().is_none() {
-            return Err(self.invalid("structure.mass", "a positive-definite matrix", format!("eigenvalues {}", eig_text(&mass))));
+            return Err(self.invalid(
+                "structure.mass",
+                "a positive-definite matrix",
+                format!("eigenvalues {}", eig_text(&mass)),
+            ));
         }
         let damping = self.matrix("structure.damping", raw.structure.damping.as_ref(), n)?;
         let stiffness = self.matrix("structure.stiffness", raw.structure.stiffness.as_ref(), n)?;
@@ -355,38 +466,94 @@ impl Loader<'_> {
         let a0 = self.matrix("aero.A0", aero.a0.as_ref(), n)?;
         let a1 = self.matrix("aero.A1", aero.a1.as_ref(), n)?;
         let a2 = self.matrix("aero.A2", aero.a2.as_ref(), n)?;
-        let lags = self.lag_terms("aero", "one n x n matrix per lag pole", "matrices", aero.lag_poles, aero.lag, |l, key, v| l.matrix(key, Some(v), n))?;
+        let lags = self.lag_terms(
+            "aero",
+            "one n x n matrix per lag pole",
+            "matrices",
+            aero.lag_poles,
+            aero.lag,
+            |l, key, v| l.matrix(key, Some(v), n),
+        )?;
 
         let gust = raw.gust.unwrap_or_default();
         let g0 = self.vector("gust.G0", gust.g0.as_ref(), n)?;
-        let gust_lags = self.lag_terms("gust", "one n-vector per gust lag pole", "vectors", gust.lag_poles, gust.lag, |l, key, v| l.vector(key, Some(v), n))?;
+        let gust_lags = self.lag_terms(
+            "gust",
+            "one n-vector per gust lag pole",
+            "vectors",
+            gust.lag_poles,
+            gust.lag,
+            |l, key, v| l.vector(key, Some(v), n),
+        )?;
 
         let mut outputs: Vec<OutputDef> = Vec::new();
         for (i, o) in raw.output.unwrap_or_default().into_iter().enumerate() {
             let key = |k: &str| format!("output[{i}].{k}");
             if !valid_name(&o.name) {
-                return Err(self.invalid(&key("name"), "a name of letters, digits and _", format!("\"{}\"", o.name)));
+                return Err(self.invalid(
+                    &key("name"),
+                    "a name of letters, digits and _",
+                    format!("\"{}\"", o.name),
+                ));
             }
-            if raw.dofs.contains(&o.name) || outputs.iter().any(|p| p.name == o.name) || o.name == "gust" || o.name.ends_with("_rate") && raw.dofs.iter().any(|d| format!("{d}_rate") == o.name) {
-                return Err(self.invalid(&key("name"), "a name distinct from the DOFs, their rates, `gust` and the other outputs", format!("\"{}\"", o.name)));
+            if raw.dofs.contains(&o.name)
+                || outputs.iter().any(|p| p.name == o.name)
+                || o.name == "gust"
+                || o.name.ends_with("_rate")
+                    && raw.dofs.iter().any(|d| format!("{d}_rate") == o.name)
+            {
+                return Err(self.invalid(
+                    &key("name"),
+                    "a name distinct from the DOFs, their rates, `gust` and the other outputs",
+                    format!("\"{}\"", o.name),
+                ));
             }
-            let has_aero = o.a0.is_some() || o.a1.is_some() || o.a2.is_some() || o.lag.is_some() || o.g0.is_some() || o.gust_lag.is_some();
-            if o.displacement.is_none() && o.velocity.is_none() && o.acceleration.is_none() && !has_aero {
-                return Err(ScenarioError::Missing { file: self.file.to_path_buf(), key: key("displacement") });
+            let has_aero = o.a0.is_some()
+                || o.a1.is_some()
+                || o.a2.is_some()
+                || o.lag.is_some()
+                || o.g0.is_some()
+                || o.gust_lag.is_some();
+            if o.displacement.is_none()
+                && o.velocity.is_none()
+                && o.acceleration.is_none()
+                && !has_aero
+            {
+                return Err(ScenarioError::Missing {
+                    file: self.file.to_path_buf(),
+                    key: key("displacement"),
+                });
             }
             let aero = if has_aero {
                 // Omitted lag rows are zero, like every other row; a list must have one per pole.
-                let lag = o.lag.unwrap_or_else(|| vec![toml::Value::Array(vec![toml::Value::Float(0.0); n]); lags.len()]);
+                let lag = o.lag.unwrap_or_else(|| {
+                    vec![toml::Value::Array(vec![toml::Value::Float(0.0); n]); lags.len()]
+                });
                 if lag.len() != lags.len() {
-                    return Err(self.invalid(&key("lag"), &format!("one n-vector per aero lag pole ({})", lags.len()), format!("{} vectors", lag.len())));
+                    return Err(self.invalid(
+                        &key("lag"),
+                        &format!("one n-vector per aero lag pole ({})", lags.len()),
+                        format!("{} vectors", lag.len()),
+                    ));
                 }
-                let lag = lag.iter().enumerate().map(|(j, v)| self.vector(&key(&format!("lag[{j}]")), Some(v), n)).collect::<Result<Vec<_>, _>>()?;
+                let lag = lag
+                    .iter()
+                    .enumerate()
+                    .map(|(j, v)| self.vector(&key(&format!("lag[{j}]")), Some(v), n))
+                    .collect::<Result<Vec<_>, _>>()?;
                 let gust_lag = o.gust_lag.unwrap_or_else(|| vec![0.0; gust_lags.len()]);
                 if gust_lag.len() != gust_lags.len() {
-                    return Err(self.invalid(&key("gust_lag"), &format!("one number per gust lag pole ({})", gust_lags.len()), format!("{} numbers", gust_lag.len())));
+                    return Err(self.invalid(
+                        &key("gust_lag"),
+                        &format!("one number per gust lag pole ({})", gust_lags.len()),
+                        format!("{} numbers", gust_lag.len()),
+                    ));
                 }
                 let g0 = o.g0.unwrap_or(0.0);
-                if let Some(x) = std::iter::once(g0).chain(gust_lag.iter().copied()).find(|x| !x.is_finite()) {
+                if let Some(x) = std::iter::once(g0)
+                    .chain(gust_lag.iter().copied())
+                    .find(|x| !x.is_finite())
+                {
                     return Err(self.invalid(&key("G0"), "finite numbers (G0 and gust_lag)", x));
                 }
                 Some(OutputAero {
@@ -415,26 +582,51 @@ impl Loader<'_> {
             Some(g) => {
                 let p = self.array("geometry.points", &g.points)?;
                 if p.shape.len() != 2 || p.shape[1] != 3 || p.shape[0] == 0 {
-                    return Err(self.invalid("geometry.points", "a list of [x, y, z] points", shape_text(&p.shape)));
+                    return Err(self.invalid(
+                        "geometry.points",
+                        "a list of [x, y, z] points",
+                        shape_text(&p.shape),
+                    ));
                 }
                 let np = p.shape[0];
                 let points: Vec<[f64; 3]> = p.data.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
                 let lines = g.lines.unwrap_or_default();
-                if let Some((i, l)) = lines.iter().enumerate().find(|(_, l)| l[0] >= np || l[1] >= np) {
-                    return Err(self.invalid(&format!("geometry.lines[{i}]"), &format!("point indices below {np}"), format!("{l:?}")));
+                if let Some((i, l)) = lines
+                    .iter()
+                    .enumerate()
+                    .find(|(_, l)| l[0] >= np || l[1] >= np)
+                {
+                    return Err(self.invalid(
+                        &format!("geometry.lines[{i}]"),
+                        &format!("point indices below {np}"),
+                        format!("{l:?}"),
+                    ));
                 }
                 let s = self.array("geometry.shapes", &g.shapes)?;
                 if s.shape != [n, np, 3] {
                     return Err(self.invalid("geometry.shapes", &format!("{n} x {np} x 3 (per DOF, each point's displacement per unit coordinate)"), shape_text(&s.shape)));
                 }
-                let shapes = s.data.chunks(np * 3).map(|c| DMatrix::from_row_slice(np, 3, c)).collect();
-                Some(GeometryDef { points, lines, shapes })
+                let shapes = s
+                    .data
+                    .chunks(np * 3)
+                    .map(|c| DMatrix::from_row_slice(np, 3, c))
+                    .collect();
+                Some(GeometryDef {
+                    points,
+                    lines,
+                    shapes,
+                })
             }
         };
 
         Ok(MatrixModel {
             source: self.file.to_path_buf(),
-            name: raw.name.unwrap_or_else(|| self.file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()),
+            name: raw.name.unwrap_or_else(|| {
+                self.file
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_default()
+            }),
             description: raw.description.unwrap_or_default(),
             units,
             reference_length: b_r,
@@ -458,24 +650,40 @@ impl Loader<'_> {
 }
 
 fn valid_name(s: &str) -> bool {
-    !s.is_empty() && s.len() <= 64 && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') && !s.starts_with(|c: char| c.is_ascii_digit())
+    !s.is_empty()
+        && s.len() <= 64
+        && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && !s.starts_with(|c: char| c.is_ascii_digit())
 }
 
 fn shape_text(shape: &[usize]) -> String {
     if shape.is_empty() {
         "a scalar".into()
     } else {
-        shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" x ")
+        shape
+            .iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join(" x ")
     }
 }
 
 fn eig_text(m: &DMatrix<f64>) -> String {
     let ev = m.clone().symmetric_eigenvalues();
-    ev.iter().take(6).map(|e| format!("{e:.4e}")).collect::<Vec<_>>().join(", ")
+    ev.iter()
+        .take(6)
+        .map(|e| format!("{e:.4e}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Flattens nested TOML arrays (row-major), recording the shape; ragged or non-numeric is an error.
-fn nested(v: &toml::Value, depth: usize, shape: &mut Vec<usize>, out: &mut Vec<f64>) -> Result<(), String> {
+fn nested(
+    v: &toml::Value,
+    depth: usize,
+    shape: &mut Vec<usize>,
+    out: &mut Vec<f64>,
+) -> Result<(), String> {
     match v {
         toml::Value::Array(items) => {
             if depth > 3 {
@@ -484,7 +692,11 @@ fn nested(v: &toml::Value, depth: usize, shape: &mut Vec<usize>, out: &mut Vec<f
             if shape.len() == depth {
                 shape.push(items.len());
             } else if shape.len() < depth || shape[depth] != items.len() {
-                return Err(format!("ragged: a row of {} where others have {}", items.len(), shape.get(depth).copied().unwrap_or(0)));
+                return Err(format!(
+                    "ragged: a row of {} where others have {}",
+                    items.len(),
+                    shape.get(depth).copied().unwrap_or(0)
+                ));
             }
             for it in items {
                 nested(it, depth + 1, shape, out)?;
@@ -499,8 +711,13 @@ fn nested(v: &toml::Value, depth: usize, shape: &mut Vec<usize>, out: &mut Vec<f
             out.push(*x as f64);
             Ok(())
         }
-        toml::Value::Float(_) | toml::Value::Integer(_) => Err("ragged: a number where a row was expected".into()),
-        other => Err(format!("a {} where a number was expected", other.type_str())),
+        toml::Value::Float(_) | toml::Value::Integer(_) => {
+            Err("ragged: a number where a row was expected".into())
+        }
+        other => Err(format!(
+            "a {} where a number was expected",
+            other.type_str()
+        )),
     }
 }
 
@@ -516,7 +733,10 @@ fn fortran_to_c(data: &[f64], shape: &[usize]) -> Vec<f64> {
             idx[d] = r % n;
             r /= n;
         }
-        let c = idx.iter().zip(shape).fold(0usize, |acc, (i, n)| acc * n + i);
+        let c = idx
+            .iter()
+            .zip(shape)
+            .fold(0usize, |acc, (i, n)| acc * n + i);
         out[c] = x;
     }
     out
@@ -550,9 +770,23 @@ impl Aeroelastic for MatrixModel {
             m: DMatrix::zeros(n, n),
             c: DMatrix::zeros(n, n),
             k: DMatrix::zeros(n, n),
-            lags: self.lags.iter().map(|_| MotionLag { rate_1_s: 0.0, gain: DMatrix::zeros(n, n) }).collect(),
+            lags: self
+                .lags
+                .iter()
+                .map(|_| MotionLag {
+                    rate_1_s: 0.0,
+                    gain: DMatrix::zeros(n, n),
+                })
+                .collect(),
             gust: DVector::zeros(n),
-            gust_lags: self.gust_lags.iter().map(|_| GustLag { rate_1_s: 0.0, gain: DVector::zeros(n) }).collect(),
+            gust_lags: self
+                .gust_lags
+                .iter()
+                .map(|_| GustLag {
+                    rate_1_s: 0.0,
+                    gain: DVector::zeros(n),
+                })
+                .collect(),
             speed: f.speed,
         };
         self.second_order_into(f, &mut out);
@@ -562,7 +796,10 @@ impl Aeroelastic for MatrixModel {
     /// place (the same numbers as [`Self::mass_at`] for M).
     fn second_order_into(&self, f: &FlightPoint, out: &mut SecondOrder) {
         let n = self.mass.nrows();
-        if out.m.nrows() != n || out.lags.len() != self.lags.len() || out.gust_lags.len() != self.gust_lags.len() {
+        if out.m.nrows() != n
+            || out.lags.len() != self.lags.len()
+            || out.gust_lags.len() != self.gust_lags.len()
+        {
             *out = self.second_order(f);
             return;
         }
@@ -620,16 +857,31 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
     let mut s = String::new();
     let q = |t: &str| toml::Value::String(t.to_string()).to_string();
     let num = |x: f64| format!("{:?}", x + 0.0);
-    let vec_text = |v: &[f64]| format!("[{}]", v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", "));
+    let vec_text = |v: &[f64]| {
+        format!(
+            "[{}]",
+            v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
+        )
+    };
     let mat_text = |m: &DMatrix<f64>| {
-        let rows: Vec<String> = (0..m.nrows()).map(|i| vec_text(&m.row(i).iter().copied().collect::<Vec<_>>())).collect();
+        let rows: Vec<String> = (0..m.nrows())
+            .map(|i| vec_text(&m.row(i).iter().copied().collect::<Vec<_>>()))
+            .collect();
         format!("[\n  {},\n]", rows.join(",\n  "))
     };
-    let mut put = |key: &str, shape: &[u64], data: Vec<f64>, inline: String| -> Result<String, std::io::Error> {
+    let mut put = |key: &str,
+                   shape: &[u64],
+                   data: Vec<f64>,
+                   inline: String|
+     -> Result<String, std::io::Error> {
         match (&mut writer, npz) {
             (Some(w), Some((_, rel))) => {
                 use npyz::WriterBuilder;
-                let mut a = w.array::<f64>(key, Default::default())?.default_dtype().shape(shape).begin_nd()?;
+                let mut a = w
+                    .array::<f64>(key, Default::default())?
+                    .default_dtype()
+                    .shape(shape)
+                    .begin_nd()?;
                 a.extend(data)?;
                 a.finish()?;
                 Ok(q(&format!("{rel}:{key}")))
@@ -637,26 +889,55 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
             _ => Ok(inline),
         }
     };
-    let row_major = |m: &DMatrix<f64>| -> Vec<f64> { (0..m.nrows()).flat_map(|i| m.row(i).iter().copied().collect::<Vec<_>>()).collect() };
+    let row_major = |m: &DMatrix<f64>| -> Vec<f64> {
+        (0..m.nrows())
+            .flat_map(|i| m.row(i).iter().copied().collect::<Vec<_>>())
+            .collect()
+    };
     let n = m.dofs.len() as u64;
     let mut mat = |key: &str, mm: &DMatrix<f64>| put(key, &[n, n], row_major(mm), mat_text(mm));
-    let _ = writeln!(s, "# flexfly model file (Roger form); see scenarios/README.md");
+    let _ = writeln!(
+        s,
+        "# flexfly model file (Roger form); see scenarios/README.md"
+    );
     let _ = writeln!(s, "name = {}", q(&m.name));
     if !m.description.is_empty() {
         let _ = writeln!(s, "description = {}", q(&m.description));
     }
-    let _ = writeln!(s, "units = {}", q(if m.units == Units::Si { "si" } else { "us" }));
+    let _ = writeln!(
+        s,
+        "units = {}",
+        q(if m.units == Units::Si { "si" } else { "us" })
+    );
     let _ = writeln!(s, "reference_length = {}", num(m.reference_length));
     if let Some(v) = m.reference_speed {
         let _ = writeln!(s, "reference_speed = {}", num(v));
     }
-    let _ = writeln!(s, "dofs = [{}]", m.dofs.iter().map(|d| q(d)).collect::<Vec<_>>().join(", "));
-    let rigid: Vec<String> = m.dofs.iter().zip(&m.rigid).filter(|(_, r)| **r).map(|(d, _)| q(d)).collect();
+    let _ = writeln!(
+        s,
+        "dofs = [{}]",
+        m.dofs.iter().map(|d| q(d)).collect::<Vec<_>>().join(", ")
+    );
+    let rigid: Vec<String> = m
+        .dofs
+        .iter()
+        .zip(&m.rigid)
+        .filter(|(_, r)| **r)
+        .map(|(d, _)| q(d))
+        .collect();
     if !rigid.is_empty() {
         let _ = writeln!(s, "rigid = [{}]", rigid.join(", "));
     }
     if m.mode_labels != m.dofs {
-        let _ = writeln!(s, "mode_labels = [{}]", m.mode_labels.iter().map(|d| q(d)).collect::<Vec<_>>().join(", "));
+        let _ = writeln!(
+            s,
+            "mode_labels = [{}]",
+            m.mode_labels
+                .iter()
+                .map(|d| q(d))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
     }
     let _ = writeln!(s, "\n[structure]\nmass = {}", mat("M", &m.mass)?);
     let _ = writeln!(s, "damping = {}", mat("C", &m.damping)?);
@@ -665,17 +946,32 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
     let _ = writeln!(s, "A1 = {}", mat("A1", &m.a1)?);
     let _ = writeln!(s, "A2 = {}", mat("A2", &m.a2)?);
     if !m.lags.is_empty() {
-        let _ = writeln!(s, "lag_poles = {}", vec_text(&m.lags.iter().map(|l| l.0).collect::<Vec<_>>()));
+        let _ = writeln!(
+            s,
+            "lag_poles = {}",
+            vec_text(&m.lags.iter().map(|l| l.0).collect::<Vec<_>>())
+        );
         let mut ls = Vec::new();
         for (j, (_, l)) in m.lags.iter().enumerate() {
             ls.push(mat(&format!("L{}", j + 1), l)?);
         }
         let _ = writeln!(s, "lag = [{}]", ls.join(", "));
     }
-    let mut vect = |key: &str, v: &DVector<f64>| put(key, &[n], v.iter().copied().collect(), vec_text(v.as_slice()));
+    let mut vect = |key: &str, v: &DVector<f64>| {
+        put(
+            key,
+            &[n],
+            v.iter().copied().collect(),
+            vec_text(v.as_slice()),
+        )
+    };
     let _ = writeln!(s, "\n[gust]\nG0 = {}", vect("G0", &m.g0)?);
     if !m.gust_lags.is_empty() {
-        let _ = writeln!(s, "lag_poles = {}", vec_text(&m.gust_lags.iter().map(|l| l.0).collect::<Vec<_>>()));
+        let _ = writeln!(
+            s,
+            "lag_poles = {}",
+            vec_text(&m.gust_lags.iter().map(|l| l.0).collect::<Vec<_>>())
+        );
         let mut ls = Vec::new();
         for (j, (_, l)) in m.gust_lags.iter().enumerate() {
             ls.push(vect(&format!("Lg{}", j + 1), l)?);
@@ -683,8 +979,17 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
         let _ = writeln!(s, "lag = [{}]", ls.join(", "));
     }
     for o in &m.outputs {
-        let _ = writeln!(s, "\n[[output]]\nname = {}\nunit = {}", q(&o.name), q(&o.unit));
-        for (k, v) in [("displacement", &o.displacement), ("velocity", &o.velocity), ("acceleration", &o.acceleration)] {
+        let _ = writeln!(
+            s,
+            "\n[[output]]\nname = {}\nunit = {}",
+            q(&o.name),
+            q(&o.unit)
+        );
+        for (k, v) in [
+            ("displacement", &o.displacement),
+            ("velocity", &o.velocity),
+            ("acceleration", &o.acceleration),
+        ] {
             if v.iter().any(|x| *x != 0.0) {
                 let _ = writeln!(s, "{k} = {}", vec_text(v.as_slice()));
             }
@@ -694,7 +999,15 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
                 let _ = writeln!(s, "{k} = {}", vec_text(v.as_slice()));
             }
             if !a.lags.is_empty() {
-                let _ = writeln!(s, "lag = [{}]", a.lags.iter().map(|l| vec_text(l.as_slice())).collect::<Vec<_>>().join(", "));
+                let _ = writeln!(
+                    s,
+                    "lag = [{}]",
+                    a.lags
+                        .iter()
+                        .map(|l| vec_text(l.as_slice()))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
             }
             let _ = writeln!(s, "G0 = {}", num(a.g0));
             if !a.gust_lags.is_empty() {
@@ -706,14 +1019,28 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
         let np = g.points.len() as u64;
         let pts: Vec<String> = g.points.iter().map(|p| vec_text(p)).collect();
         let _ = writeln!(s, "\n[geometry]\npoints = [{}]", pts.join(", "));
-        let _ = writeln!(s, "lines = [{}]", g.lines.iter().map(|l| format!("[{}, {}]", l[0], l[1])).collect::<Vec<_>>().join(", "));
+        let _ = writeln!(
+            s,
+            "lines = [{}]",
+            g.lines
+                .iter()
+                .map(|l| format!("[{}, {}]", l[0], l[1]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
         let data: Vec<f64> = g.shapes.iter().flat_map(row_major).collect();
-        let inline = format!("[{}]", g.shapes.iter().map(mat_text).collect::<Vec<_>>().join(", "));
+        let inline = format!(
+            "[{}]",
+            g.shapes.iter().map(mat_text).collect::<Vec<_>>().join(", ")
+        );
         let _ = writeln!(s, "shapes = {}", put("PHI", &[n, np, 3], data, inline)?);
     }
     if let Some(mut w) = writer {
         use std::io::Write as _;
-        let mut f = w.zip_writer().finish().map_err(|e| std::io::Error::other(e.to_string()))?;
+        let mut f = w
+            .zip_writer()
+            .finish()
+            .map_err(|e| std::io::Error::other(e.to_string()))?;
         f.flush()?;
     }
     Ok(s)

@@ -139,8 +139,16 @@ impl OutputDef {
 
     /// The CSV column: `name_unit` with the unit made identifier-safe (`m/s` -> `m_s`).
     pub fn column(&self) -> String {
-        let tag: String = self.unit.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
-        if tag.is_empty() { self.name.clone() } else { format!("{}_{}", self.name, tag) }
+        let tag: String = self
+            .unit
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+            .collect();
+        if tag.is_empty() {
+            self.name.clone()
+        } else {
+            format!("{}_{}", self.name, tag)
+        }
     }
 }
 
@@ -181,7 +189,10 @@ pub trait Aeroelastic: Send + Sync {
     fn outputs(&self) -> &[OutputDef];
     /// Every output's rows at a flight condition.
     fn output_rows(&self, f: &FlightPoint) -> Vec<OutputRows> {
-        self.outputs().iter().map(|o| o.at(f, self.reference_length())).collect()
+        self.outputs()
+            .iter()
+            .map(|o| o.at(f, self.reference_length()))
+            .collect()
     }
     fn geometry(&self) -> Option<&GeometryDef>;
     /// Motion lag poles (each adds n states).

@@ -74,7 +74,8 @@ impl Derived {
 
     /// Q = rho V^2 S CLa c^2 / (M_T l) [1/s^2]
     pub fn q_factor(&self, a: &Aircraft, v: f64) -> f64 {
-        self.rho * v * v * self.area * a.lift_slope * self.c * self.c / (self.total_mass * a.semi_span_len)
+        self.rho * v * v * self.area * a.lift_slope * self.c * self.c
+            / (self.total_mass * a.semi_span_len)
     }
 }
 
@@ -99,19 +100,21 @@ pub fn mass_matrix(a: &Aircraft, d: &Derived) -> Matrix3<f64> {
         + beta * (d.zbar + s / 2.0).powi(2)
         + bp * (s * s / 12.0 + a.wing_gyration.powi(2) * c * c);
     let m1 = Matrix3::new(
-        1.0, I_G * bp, 0.0,
-        I_G * bp, I_GG * bp, bp * (I_G * d.zbar + I_EG * s),
-        0.0, bp * (I_G * d.zbar + I_EG * s), m1_33,
+        1.0,
+        I_G * bp,
+        0.0,
+        I_G * bp,
+        I_GG * bp,
+        bp * (I_G * d.zbar + I_EG * s),
+        0.0,
+        bp * (I_G * d.zbar + I_EG * s),
+        m1_33,
     );
     let y = d.ybar;
     let m2_13 = y + b / 2.0 * c;
     let m2_23 = I_G * (y + 2.0 / 9.0 * s + b / 2.0 * c);
     let m2_33 = y * y + s * s / 12.0 + y * b * c + 3.0 / 8.0 * b * b * c * c;
-    let m2 = Matrix3::new(
-        1.0, I_G, m2_13,
-        I_G, I_GG, m2_23,
-        m2_13, m2_23, m2_33,
-    );
+    let m2 = Matrix3::new(1.0, I_G, m2_13, I_G, I_GG, m2_23, m2_13, m2_23, m2_33);
     m1 + m2 * d.mu
 }
 
@@ -121,25 +124,39 @@ impl Mbk {
         let (s, c, b, g, y, e) = (d.s, d.c, a.semichord, d.g, d.ybar, d.e);
         let dd = a.stabilizer_position;
         let bw = Matrix3::new(
-            1.0, I_G, y + b * c + g,
-            I_G, I_GG, I_G * (y + 2.0 / 9.0 * s + b * c + g),
-            y, I_G * (y + 2.0 / 9.0 * s), y * y + s * s / 12.0 + y * b * c + g * (y + b * c),
+            1.0,
+            I_G,
+            y + b * c + g,
+            I_G,
+            I_GG,
+            I_G * (y + 2.0 / 9.0 * s + b * c + g),
+            y,
+            I_G * (y + 2.0 / 9.0 * s),
+            y * y + s * s / 12.0 + y * b * c + g * (y + b * c),
         );
-        let bc = Matrix3::new(
-            1.0, 0.0, -dd,
-            0.0, 0.0, 0.0,
-            -dd, 0.0, dd * dd,
-        );
+        let bc = Matrix3::new(1.0, 0.0, -dd, 0.0, 0.0, 0.0, -dd, 0.0, dd * dd);
         let bmat = (bw + bc * e) * d.d_factor(a, v);
         let q = d.q_factor(a, v);
         let t = d.t;
         let kmat = Matrix3::new(
-            0.0, q * t, q / c * (1.0 + e),
-            0.0, q / 2.0 * t + d.k_s, I_G * q / c,
-            0.0, q * t * (y + s / 10.0), q / c * (y - dd * e),
+            0.0,
+            q * t,
+            q / c * (1.0 + e),
+            0.0,
+            q / 2.0 * t + d.k_s,
+            I_G * q / c,
+            0.0,
+            q * t * (y + s / 10.0),
+            q / c * (y - dd * e),
         );
         let f_gust = -bmat.column(0) / a.semi_span_len;
-        Mbk { m: mass_matrix(a, d), b: bmat, k: kmat, f_gust, speed: v }
+        Mbk {
+            m: mass_matrix(a, d),
+            b: bmat,
+            k: kmat,
+            f_gust,
+            speed: v,
+        }
     }
 }
 
@@ -175,7 +192,14 @@ impl AeroSplit {
         let mut k_can = Matrix3::zeros();
         k_can[(0, 2)] = q / c * e;
         k_can[(2, 2)] = -q / c * dd * e;
-        AeroSplit { b_c: mbk.b - b_nc - b_can, b_nc, b_can, k_c: mbk.k - k_s - k_can, k_s, k_can }
+        AeroSplit {
+            b_c: mbk.b - b_nc - b_can,
+            b_nc,
+            b_can,
+            k_c: mbk.k - k_s - k_can,
+            k_s,
+            k_can,
+        }
     }
 }
 
@@ -191,7 +215,10 @@ pub fn check_mass_matrix(a: &Aircraft, rho: f64) -> Result<(), String> {
         Some(_) => Ok(()),
         None => {
             let ev = m.symmetric_eigenvalues();
-            Err(format!("mass matrix eigenvalues {:.4e}, {:.4e}, {:.4e}", ev[0], ev[1], ev[2]))
+            Err(format!(
+                "mass matrix eigenvalues {:.4e}, {:.4e}, {:.4e}",
+                ev[0], ev[1], ev[2]
+            ))
         }
     }
 }
@@ -231,7 +258,11 @@ impl Model {
     pub fn new(aircraft: &Aircraft, rho: f64) -> Self {
         let derived = Derived::new(aircraft, rho);
         let v_dc = v_dc(aircraft, &derived);
-        Model { aircraft: aircraft.clone(), derived, v_dc }
+        Model {
+            aircraft: aircraft.clone(),
+            derived,
+            v_dc,
+        }
     }
 
     pub fn from_scenario(sc: &Scenario) -> Self {
@@ -314,8 +345,16 @@ impl Airframe {
                 let (px, py) = (self.root_x - eta * self.l * s, -side * eta * self.l * c);
                 // In-plane normal toward the leading edge.
                 let (nx, ny) = (c, -side * s);
-                le.push([(px + 0.5 * self.b * nx) as f32, (py + 0.5 * self.b * ny) as f32, z as f32]);
-                te.push([(px - 1.5 * self.b * nx) as f32, (py - 1.5 * self.b * ny) as f32, z as f32]);
+                le.push([
+                    (px + 0.5 * self.b * nx) as f32,
+                    (py + 0.5 * self.b * ny) as f32,
+                    z as f32,
+                ]);
+                te.push([
+                    (px - 1.5 * self.b * nx) as f32,
+                    (py - 1.5 * self.b * ny) as f32,
+                    z as f32,
+                ]);
             }
             te.reverse();
             le.extend(te);
@@ -360,8 +399,20 @@ impl Airframe {
             for (i, p) in body.iter().enumerate() {
                 points.push([p[0] as f64, p[1] as f64, p[2] as f64]);
                 // Wing strips (1, 2): leading edge eta = i/n, then the trailing edge back.
-                let eta = if k == 1 || k == 2 { if i <= n { i as f64 / n as f64 } else { (2 * n + 1 - i) as f64 / n as f64 } } else { -1.0 };
-                bend.push(if eta >= 0.0 { -self.l * mode_shape(eta) } else { 0.0 });
+                let eta = if k == 1 || k == 2 {
+                    if i <= n {
+                        i as f64 / n as f64
+                    } else {
+                        (2 * n + 1 - i) as f64 / n as f64
+                    }
+                } else {
+                    -1.0
+                };
+                bend.push(if eta >= 0.0 {
+                    -self.l * mode_shape(eta)
+                } else {
+                    0.0
+                });
                 lines.push([first + i, first + (i + 1) % body.len()]);
             }
         }
@@ -373,7 +424,11 @@ impl Airframe {
             2 => points[i][0],
             _ => 0.0,
         });
-        super::GeometryDef { points, lines, shapes: vec![plunge, bending, pitch] }
+        super::GeometryDef {
+            points,
+            lines,
+            shapes: vec![plunge, bending, pitch],
+        }
     }
 }
 
@@ -424,8 +479,16 @@ impl WingStrip {
         let dv = d.d_factor(a, v);
         let q = d.q_factor(a, v);
         WingStrip {
-            inertia: [-d.beta_p * i0, -d.beta_p * ig, -d.beta_p * (d.zbar * i0 + s * ie)],
-            apparent_mass: [-d.mu * i0, -d.mu * ig, -d.mu * ((x + b * c / 2.0) * i0 + s * ie)],
+            inertia: [
+                -d.beta_p * i0,
+                -d.beta_p * ig,
+                -d.beta_p * (d.zbar * i0 + s * ie),
+            ],
+            apparent_mass: [
+                -d.mu * i0,
+                -d.mu * ig,
+                -d.mu * ((x + b * c / 2.0) * i0 + s * ie),
+            ],
             circulatory_rate: [-dv * i0, -dv * ig, -dv * ((x + b * c) * i0 + s * ie)],
             noncirculatory_rate: [0.0, 0.0, -dv * d.g * i0],
             circulatory: [0.0, -q * d.t * igp, -q / c * i0],
@@ -447,11 +510,18 @@ pub const MOMENT_WEIGHT: [f64; 4] = [0.5, I_EG, 1.0 / 3.0, 3.0 / 5.0];
 ///
 /// so A1 loses (sum A_j) A1_c and each Wagner pole b_j gains the lag term A_j (b_j A1_c - A0_c).
 /// The same for a model's force (n x n) and an output's load row (n x 1).
-fn wagner_roger(a1: &mut DMatrix<f64>, a1_c: &DMatrix<f64>, a0_c: &DMatrix<f64>, wagner: &[(f64, f64)]) -> Vec<(f64, DMatrix<f64>)> {
+fn wagner_roger(
+    a1: &mut DMatrix<f64>,
+    a1_c: &DMatrix<f64>,
+    a0_c: &DMatrix<f64>,
+    wagner: &[(f64, f64)],
+) -> Vec<(f64, DMatrix<f64>)> {
     *a1 -= a1_c * wagner.iter().map(|t| t.0).sum::<f64>();
-    wagner.iter().map(|&(aj, bj)| (bj, (a1_c * bj - a0_c) * aj)).collect()
+    wagner
+        .iter()
+        .map(|&(aj, bj)| (bj, (a1_c * bj - a0_c) * aj))
+        .collect()
 }
-
 
 /// The paper aircraft as a Roger-form model file would hold it: the same M, B, K at every
 /// speed and density, with b_r = b l / cos(Lambda) (the normal-flow semichord, so that
@@ -460,7 +530,11 @@ fn wagner_roger(a1: &mut DMatrix<f64>, a1_c: &DMatrix<f64>, a0_c: &DMatrix<f64>,
 ///
 /// From MODEL.md: M = M1 + mu M2 with mu M2 = -(rho b_r^2 / 2) A2; B = -(rho V b_r / 2) A1;
 /// K = K_s - q A0 with K_s = k_s at (bending, bending); the gust force -B[:,0] / l = (q / V) G0.
-pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) -> super::matrices::MatrixModel {
+pub fn to_matrix_model(
+    model: &Model,
+    units: crate::units::Units,
+    name: &str,
+) -> super::matrices::MatrixModel {
     to_matrix_model_with(model, units, name, &crate::aero::Theory::QuasiSteady)
 }
 
@@ -475,7 +549,12 @@ pub fn to_matrix_model(model: &Model, units: crate::units::Units, name: &str) ->
 /// so A1 loses (sum A_j) A1_c, and L_j = A_j (b_j A1_c - A0_c) at pole b_j (speed-independent:
 /// K_c = -q A0_c, (b_j / tau) B_c = -q b_j A1_c). The gust's circulatory share G0_c
 /// (-B_c[:,0] / l = (q / V) G0_c) moves from G0 to the gust poles: Lg_j = a_j G0_c at b_j.
-pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &str, theory: &crate::aero::Theory) -> super::matrices::MatrixModel {
+pub fn to_matrix_model_with(
+    model: &Model,
+    units: crate::units::Units,
+    name: &str,
+    theory: &crate::aero::Theory,
+) -> super::matrices::MatrixModel {
     use nalgebra::DVector;
     let a = &model.aircraft;
     let rho = model.derived.rho;
@@ -494,21 +573,25 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
     let g0 = DVector::from_fn(3, |i, _| mbk.f_gust[i] * v / q);
     let deg = 180.0 / std::f64::consts::PI;
     let row = |x: [f64; 3]| DVector::from_row_slice(&x);
-    let out = |name: &str, unit: &str, d: [f64; 3], vel: [f64; 3], acc: [f64; 3]| super::OutputDef {
-        name: name.into(),
-        unit: unit.into(),
-        displacement: row(d),
-        velocity: row(vel),
-        acceleration: row(acc),
-        aero: None,
-    };
+    let out =
+        |name: &str, unit: &str, d: [f64; 3], vel: [f64; 3], acc: [f64; 3]| super::OutputDef {
+            name: name.into(),
+            unit: unit.into(),
+            displacement: row(d),
+            velocity: row(vel),
+            acceleration: row(acc),
+            aero: None,
+        };
     let (len, spd) = (units.length(), units.speed());
     let z = [0.0; 3];
     let (moment_unit, force_unit) = match units {
         crate::units::Units::Us => ("lbf ft", "lbf"),
         crate::units::Units::Si => ("N m", "N"),
     };
-    let w0sq_mass = a.bending_frequency_rad_s * a.bending_frequency_rad_s * model.derived.beta_p * model.derived.total_mass;
+    let w0sq_mass = a.bending_frequency_rad_s
+        * a.bending_frequency_rad_s
+        * model.derived.beta_p
+        * model.derived.total_mass;
     let outputs = vec![
         out("plunge", len, [l, 0.0, 0.0], z, z),
         out("pitch", "deg", [0.0, 0.0, deg], z, z),
@@ -522,8 +605,20 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
         // / (m l 104/405), so EI = (13/162) omega0^2 m l^4 with m = beta' M_T / (2 l) the wing's
         // mass per unit span; M_root = EI h'' (0) = 4 EI h / l^2 = (13/81) omega0^2 beta' M_T l h,
         // V_root = -EI h'''(0) = 8 EI h / l^3 = (26/81) omega0^2 beta' M_T h (h = l xi_2).
-        out("root_bending_moment", moment_unit, [0.0, 13.0 / 81.0 * w0sq_mass * l * l, 0.0], z, z),
-        out("root_shear", force_unit, [0.0, 26.0 / 81.0 * w0sq_mass * l, 0.0], z, z),
+        out(
+            "root_bending_moment",
+            moment_unit,
+            [0.0, 13.0 / 81.0 * w0sq_mass * l * l, 0.0],
+            z,
+            z,
+        ),
+        out(
+            "root_shear",
+            force_unit,
+            [0.0, 26.0 / 81.0 * w0sq_mass * l, 0.0],
+            z,
+            z,
+        ),
     ];
     let mut mm = super::matrices::MatrixModel {
         source: std::path::PathBuf::new(),
@@ -553,7 +648,15 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
     // The same root loads by force summation: the strip loads of [`WingStrip`] times eta (the
     // moment arm along the axis) or 1, integrated in closed form, per wing half.
     let mass_l = model.derived.total_mass * l;
-    for (name, unit, weight, scale) in [("root_bending_moment_fs", moment_unit, MOMENT_WEIGHT, mass_l * l / 2.0), ("root_shear_fs", force_unit, SHEAR_WEIGHT, mass_l / 2.0)] {
+    for (name, unit, weight, scale) in [
+        (
+            "root_bending_moment_fs",
+            moment_unit,
+            MOMENT_WEIGHT,
+            mass_l * l / 2.0,
+        ),
+        ("root_shear_fs", force_unit, SHEAR_WEIGHT, mass_l / 2.0),
+    ] {
         let w = WingStrip::integrated(a, &model.derived, v, weight);
         let col = |x: [f64; 3], k: f64| DMatrix::from_column_slice(3, 1, &x.map(|e| e * scale * k));
         let (k2, k1) = (2.0 / (rho * b_r * b_r), 2.0 / (rho * v * b_r));
@@ -562,7 +665,11 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
         let a0 = col(w.circulatory, 1.0 / q);
         let g0_c = w.gust * scale * v / q;
         let (lags, g0, gust_lags) = match theory {
-            crate::aero::Theory::Unsteady { wagner, kussner } => (wagner_roger(&mut a1, &a1_c, &a0, wagner), 0.0, kussner.iter().map(|&(aj, _)| aj * g0_c).collect()),
+            crate::aero::Theory::Unsteady { wagner, kussner } => (
+                wagner_roger(&mut a1, &a1_c, &a0, wagner),
+                0.0,
+                kussner.iter().map(|&(aj, _)| aj * g0_c).collect(),
+            ),
             _ => (Vec::new(), g0_c, Vec::new()),
         };
         let vec = |m: &DMatrix<f64>| DVector::from_column_slice(m.as_slice());
@@ -590,7 +697,10 @@ pub fn to_matrix_model_with(model: &Model, units: crate::units::Units, name: &st
         mm.lags = wagner_roger(&mut mm.a1, &a1_c, &a0_c, wagner);
         mm.g0 -= &g0_c;
         mm.gust_lags = kussner.iter().map(|&(aj, bj)| (bj, &g0_c * aj)).collect();
-        mm.description = format!("{} Unsteady: Wagner {wagner:?} on the wing's circulatory lift, Kussner {kussner:?} on its gust share (poles in p = s b_r / V).", mm.description);
+        mm.description = format!(
+            "{} Unsteady: Wagner {wagner:?} on the wing's circulatory lift, Kussner {kussner:?} on its gust share (poles in p = s b_r / V).",
+            mm.description
+        );
     }
     mm
 }

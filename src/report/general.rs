@@ -31,7 +31,11 @@ fn root_json(r: &GRoot, dofs: &[String]) -> Value {
 
 fn speed_text(model: &dyn Aeroelastic, v: f64) -> String {
     match model.reference_speed() {
-        Some(r) => format!("V = {v:.2} {} = {:.4} V_ref (V_ref = {r:.2})", model.units().speed(), v / r),
+        Some(r) => format!(
+            "V = {v:.2} {} = {:.4} V_ref (V_ref = {r:.2})",
+            model.units().speed(),
+            v / r
+        ),
         None => format!("V = {v:.2} {}", model.units().speed()),
     }
 }
@@ -51,7 +55,11 @@ pub fn modes_json(model: &dyn Aeroelastic, v: f64, rho: f64, roots: &[GRoot]) ->
 pub fn modes_text(model: &dyn Aeroelastic, v: f64, roots: &[GRoot]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{}: {}", model.name(), speed_text(model, v));
-    let _ = writeln!(s, "\n{:<14} {:>6} {:>13} {:>13} {:>10} {:>9} {:>9}", "mode", "kind", "Re [1/s]", "Im [rad/s]", "f [Hz]", "zeta", "stable");
+    let _ = writeln!(
+        s,
+        "\n{:<14} {:>6} {:>13} {:>13} {:>10} {:>9} {:>9}",
+        "mode", "kind", "Re [1/s]", "Im [rad/s]", "f [Hz]", "zeta", "stable"
+    );
     for r in roots {
         let _ = writeln!(
             s,
@@ -62,21 +70,38 @@ pub fn modes_text(model: &dyn Aeroelastic, v: f64, roots: &[GRoot]) -> String {
             r.lambda.im,
             r.lambda.im.abs() / (2.0 * std::f64::consts::PI),
             r.damping_ratio(),
-            if r.kind == RootKind::Zero { "neutral" } else if r.lambda.re > 0.0 { "NO" } else { "yes" }
+            if r.kind == RootKind::Zero {
+                "neutral"
+            } else if r.lambda.re > 0.0 {
+                "NO"
+            } else {
+                "yes"
+            }
         );
     }
     let dofs = model.dofs();
     let shown = dofs.len().min(6);
-    let _ = writeln!(s, "\nmode shapes (magnitude @ phase, first {shown} of {} coordinates):", dofs.len());
+    let _ = writeln!(
+        s,
+        "\nmode shapes (magnitude @ phase, first {shown} of {} coordinates):",
+        dofs.len()
+    );
     let _ = write!(s, "{:<14} {:>11}", "mode", "Im [rad/s]");
     for d in &dofs[..shown] {
         let _ = write!(s, " {:>20}", d);
     }
     let _ = writeln!(s);
-    for r in roots.iter().filter(|r| r.kind == RootKind::Mode && r.lambda.im >= 0.0) {
+    for r in roots
+        .iter()
+        .filter(|r| r.kind == RootKind::Mode && r.lambda.im >= 0.0)
+    {
         let _ = write!(s, "{:<14} {:>11.4}", r.label, r.lambda.im);
         for c in &r.shape[..shown] {
-            let _ = write!(s, " {:>20}", format!("{:.4} @ {:+7.1} deg", c.norm(), c.arg().to_degrees()));
+            let _ = write!(
+                s,
+                " {:>20}",
+                format!("{:.4} @ {:+7.1} deg", c.norm(), c.arg().to_degrees())
+            );
         }
         let _ = writeln!(s);
     }
@@ -86,13 +111,21 @@ pub fn modes_text(model: &dyn Aeroelastic, v: f64, roots: &[GRoot]) -> String {
 pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
     let mut s = String::new();
     let u = model.units().speed();
-    let _ = writeln!(s, "{}: searched V = {:.2} .. {:.2} {u}, rho = {}, {} neutral rigid-body root(s)", st.model, st.searched[0], st.searched[1], st.density, st.zero_roots);
+    let _ = writeln!(
+        s,
+        "{}: searched V = {:.2} .. {:.2} {u}, rho = {}, {} neutral rigid-body root(s)",
+        st.model, st.searched[0], st.searched[1], st.density, st.zero_roots
+    );
     let ratio = |r: Option<f64>| r.map_or(String::new(), |r| format!(" ({r:.6} V_ref)"));
     for f in &st.flutter {
         let _ = writeln!(
             s,
             "flutter {}: V = {:.4} {u}{}, omega = {:.4} rad/s ({:.4} Hz), k = {:.5}, mode {}",
-            if f.onset { "onset" } else { "end (restabilizes)" },
+            if f.onset {
+                "onset"
+            } else {
+                "end (restabilizes)"
+            },
             f.speed,
             ratio(f.speed_ratio),
             f.frequency,
@@ -102,7 +135,13 @@ pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
         );
     }
     for d in &st.divergence {
-        let _ = writeln!(s, "divergence {}: V = {:.4} {u}{}", if d.onset { "onset" } else { "end" }, d.speed, ratio(d.speed_ratio));
+        let _ = writeln!(
+            s,
+            "divergence {}: V = {:.4} {u}{}",
+            if d.onset { "onset" } else { "end" },
+            d.speed,
+            ratio(d.speed_ratio)
+        );
     }
     if st.flutter.is_empty() && st.divergence.is_empty() {
         let _ = writeln!(s, "no flutter or divergence crossing");
@@ -128,7 +167,11 @@ pub fn locus_text(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> String {
     let mut s = String::new();
     let mut labels: Vec<String> = Vec::new();
     for p in points {
-        for r in p.roots.iter().filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0) {
+        for r in p
+            .roots
+            .iter()
+            .filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0)
+        {
             if !labels.contains(&r.label) {
                 labels.push(r.label.clone());
             }
@@ -142,8 +185,19 @@ pub fn locus_text(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> String {
     for p in points {
         let _ = write!(s, "{:>12.3}", p.speed);
         for l in &labels {
-            let r = p.roots.iter().filter(|r| &r.label == l && r.lambda.im > 0.0).max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im));
-            let _ = write!(s, " {:>24}", r.map_or("-".to_string(), |r| format!("{:.4} {:+.4}i", r.lambda.re, r.lambda.im)));
+            let r = p
+                .roots
+                .iter()
+                .filter(|r| &r.label == l && r.lambda.im > 0.0)
+                .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im));
+            let _ = write!(
+                s,
+                " {:>24}",
+                r.map_or("-".to_string(), |r| format!(
+                    "{:.4} {:+.4}i",
+                    r.lambda.re, r.lambda.im
+                ))
+            );
         }
         let _ = writeln!(s);
     }
@@ -151,17 +205,32 @@ pub fn locus_text(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> String {
 }
 
 /// The locus as CSV: one row per speed and root (speed, speed_ratio, label, kind, re, im).
-pub fn locus_csv(model: &dyn Aeroelastic, points: &[GLocusPoint], path: &Path) -> Result<(), Error> {
+pub fn locus_csv(
+    model: &dyn Aeroelastic,
+    points: &[GLocusPoint],
+    path: &Path,
+) -> Result<(), Error> {
     crate::report::write_atomic(path, |w| {
-        writeln!(w, "speed_{},speed_ratio,label,kind,re,im", model.units().speed_tag())?;
+        writeln!(
+            w,
+            "speed_{},speed_ratio,label,kind,re,im",
+            model.units().speed_tag()
+        )?;
         let mut buf = zmij::Buffer::new();
         for p in points {
-            let ratio = model.reference_speed().map_or(String::new(), |r| crate::report::fmt_f64(&mut buf, p.speed / r).to_string());
+            let ratio = model.reference_speed().map_or(String::new(), |r| {
+                crate::report::fmt_f64(&mut buf, p.speed / r).to_string()
+            });
             let speed = crate::report::fmt_f64(&mut buf, p.speed).to_string();
             for r in &p.roots {
                 let re = crate::report::fmt_f64(&mut buf, r.lambda.re).to_string();
                 let im = crate::report::fmt_f64(&mut buf, r.lambda.im).to_string();
-                writeln!(w, "{speed},{ratio},{},{},{re},{im}", r.label, kind_name(r.kind))?;
+                writeln!(
+                    w,
+                    "{speed},{ratio},{},{},{re},{im}",
+                    r.label,
+                    kind_name(r.kind)
+                )?;
             }
         }
         Ok(())

@@ -2,11 +2,11 @@
 
 use serde_json::{Value, json};
 
-use crate::error::Error;
 use crate::analysis::general::GStability;
+use crate::error::Error;
 use crate::stability::{self, Stability};
-use crate::units::Units;
 use crate::sweep::{Axis, Point, Shard, SweepResult};
+use crate::units::Units;
 
 /// The sweep JSON: `{"param", "points": [{"value", ["value2",] ...stability JSON...}]}` plus
 /// the grid and search settings (what `merge` checks shards against); a shard adds `"shard"`.
@@ -49,7 +49,9 @@ fn point_json<S: SweepRow>(p: &Point<S>) -> Value {
 pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
     let bad = |name: &str, why: String| Error::Usage(format!("{name}: {why}"));
     let Some((first_name, first)) = docs.first() else {
-        return Err(Error::Usage("merge: expected at least one shard file".into()));
+        return Err(Error::Usage(
+            "merge: expected at least one shard file".into(),
+        ));
     };
     let header = |v: &Value| {
         let mut h = v.clone();
@@ -62,40 +64,84 @@ pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
     let shard_of = |name: &str, v: &Value| -> Result<(usize, usize, usize, usize), Error> {
         let s = &v["shard"];
         if !v["points"].is_array() {
-            return Err(bad(name, "expected a sweep JSON document (with `points`)".into()));
+            return Err(bad(
+                name,
+                "expected a sweep JSON document (with `points`)".into(),
+            ));
         }
         if s.is_null() {
             return Ok((1, 1, 0, v["points"].as_array().map_or(0, |p| p.len())));
         }
-        let num = |k: &str| s[k].as_u64().map(|x| x as usize).ok_or_else(|| bad(name, format!("`shard.{k}`: expected a non-negative integer")));
-        Ok((num("index")?, num("count")?, num("first")?, num("points_total")?))
+        let num = |k: &str| {
+            s[k].as_u64().map(|x| x as usize).ok_or_else(|| {
+                bad(
+                    name,
+                    format!("`shard.{k}`: expected a non-negative integer"),
+                )
+            })
+        };
+        Ok((
+            num("index")?,
+            num("count")?,
+            num("first")?,
+            num("points_total")?,
+        ))
     };
     let h0 = header(first);
     let (_, count, _, total) = shard_of(first_name, first)?;
     let mut slots: Vec<Option<(usize, &Value)>> = vec![None; count];
     for (name, doc) in docs {
         if header(doc) != h0 {
-            return Err(bad(name, format!("a different sweep from {first_name} (scenario content, parameters, grid or search differ)")));
+            return Err(bad(
+                name,
+                format!(
+                    "a different sweep from {first_name} (scenario content, parameters, grid or search differ)"
+                ),
+            ));
         }
         let (k, n, first_index, t) = shard_of(name, doc)?;
         if n != count || t != total || k == 0 || k > n {
-            return Err(bad(name, format!("shard {k}/{n} of {t} points does not belong with {count} shards of {total}")));
+            return Err(bad(
+                name,
+                format!(
+                    "shard {k}/{n} of {t} points does not belong with {count} shards of {total}"
+                ),
+            ));
         }
         let expected = Shard { index: k, count: n }.range(total);
         let pts = doc["points"].as_array().map_or(0, |p| p.len());
         if first_index != expected.start || pts != expected.len() {
-            return Err(bad(name, format!("shard {k}/{n}: expected {} points from index {}, found {pts} from {first_index}", expected.len(), expected.start)));
+            return Err(bad(
+                name,
+                format!(
+                    "shard {k}/{n}: expected {} points from index {}, found {pts} from {first_index}",
+                    expected.len(),
+                    expected.start
+                ),
+            ));
         }
         if slots[k - 1].replace((k, doc)).is_some() {
             return Err(bad(name, format!("shard {k}/{n} given twice")));
         }
     }
-    let missing: Vec<String> = slots.iter().enumerate().filter(|(_, s)| s.is_none()).map(|(i, _)| format!("{}/{count}", i + 1)).collect();
+    let missing: Vec<String> = slots
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.is_none())
+        .map(|(i, _)| format!("{}/{count}", i + 1))
+        .collect();
     if !missing.is_empty() {
-        return Err(Error::Usage(format!("merge: missing shard(s) {}", missing.join(", "))));
+        return Err(Error::Usage(format!(
+            "merge: missing shard(s) {}",
+            missing.join(", ")
+        )));
     }
     let mut out = h0;
-    let points: Vec<Value> = slots.into_iter().flatten().flat_map(|(_, d)| d["points"].as_array().cloned().unwrap_or_default()).collect();
+    let points: Vec<Value> = slots
+        .into_iter()
+        .flatten()
+        .flat_map(|(_, d)| d["points"].as_array().cloned().unwrap_or_default())
+        .collect();
     out["points"] = Value::Array(points);
     Ok(out)
 }
@@ -106,7 +152,10 @@ pub fn from_json<S: SweepRow>(v: &Value) -> Result<SweepResult<S>, Error> {
     let bad = |what: &str| Error::Usage(format!("merge: expected a sweep JSON document: {what}"));
     let axis = |a: &Value| -> Result<Axis, Error> {
         Ok(Axis {
-            key: a["key"].as_str().ok_or_else(|| bad("`axis.key`"))?.to_string(),
+            key: a["key"]
+                .as_str()
+                .ok_or_else(|| bad("`axis.key`"))?
+                .to_string(),
             from: a["from"].as_f64().ok_or_else(|| bad("`axis.from`"))?,
             to: a["to"].as_f64().ok_or_else(|| bad("`axis.to`"))?,
             steps: a["steps"].as_u64().ok_or_else(|| bad("`axis.steps`"))? as usize,
@@ -116,8 +165,17 @@ pub fn from_json<S: SweepRow>(v: &Value) -> Result<SweepResult<S>, Error> {
     let num = |k: &str| s[k].as_f64().ok_or_else(|| bad(&format!("`search.{k}`")));
     let spec = crate::sweep::SweepSpec {
         axis: axis(&v["axis"])?,
-        axis2: if v["axis2"].is_null() { None } else { Some(axis(&v["axis2"])?) },
-        search: crate::stability::SearchOptions { from_ratio: num("from")?, to_ratio: num("to")?, steps: num("steps")? as usize, rel_tol: num("rel_tol")? },
+        axis2: if v["axis2"].is_null() {
+            None
+        } else {
+            Some(axis(&v["axis2"])?)
+        },
+        search: crate::stability::SearchOptions {
+            from_ratio: num("from")?,
+            to_ratio: num("to")?,
+            steps: num("steps")? as usize,
+            rel_tol: num("rel_tol")?,
+        },
     };
     let first = v["shard"]["first"].as_u64().unwrap_or(0) as usize;
     let points = v["points"]
@@ -132,20 +190,29 @@ pub fn from_json<S: SweepRow>(v: &Value) -> Result<SweepResult<S>, Error> {
             };
             Ok(Point {
                 index: first + i,
-                value: p["value"].as_f64().ok_or_else(|| bad(&format!("point {i}: `value`")))?,
+                value: p["value"]
+                    .as_f64()
+                    .ok_or_else(|| bad(&format!("point {i}: `value`")))?,
                 value2: p["value2"].as_f64(),
-                units: serde_json::from_value(p["units"].clone()).unwrap_or(crate::units::Units::Us),
+                units: serde_json::from_value(p["units"].clone())
+                    .unwrap_or(crate::units::Units::Us),
                 result,
             })
         })
         .collect::<Result<Vec<_>, Error>>()?;
     let shard = match (v["shard"]["index"].as_u64(), v["shard"]["count"].as_u64()) {
-        (Some(k), Some(n)) => Shard { index: k as usize, count: n as usize },
+        (Some(k), Some(n)) => Shard {
+            index: k as usize,
+            count: n as usize,
+        },
         _ => Shard::WHOLE,
     };
     Ok(SweepResult {
         scenario: v["scenario"].as_str().unwrap_or_default().to_string(),
-        fingerprint: v["scenario_fingerprint"].as_str().unwrap_or_default().to_string(),
+        fingerprint: v["scenario_fingerprint"]
+            .as_str()
+            .unwrap_or_default()
+            .to_string(),
         spec,
         shard,
         points,
@@ -156,13 +223,31 @@ pub fn from_json<S: SweepRow>(v: &Value) -> Result<SweepResult<S>, Error> {
 pub fn to_text<S: SweepRow>(r: &SweepResult<S>) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
-    let _ = writeln!(s, "{}: sweep of {}{}", r.scenario, r.spec.axis.key, r.spec.axis2.as_ref().map_or(String::new(), |a| format!(" x {}", a.key)));
-    let units = r.points.first().map_or(crate::units::Units::Us, |p| p.units);
+    let _ = writeln!(
+        s,
+        "{}: sweep of {}{}",
+        r.scenario,
+        r.spec.axis.key,
+        r.spec
+            .axis2
+            .as_ref()
+            .map_or(String::new(), |a| format!(" x {}", a.key))
+    );
+    let units = r
+        .points
+        .first()
+        .map_or(crate::units::Units::Us, |p| p.units);
     if r.spec.axis2.is_none() {
         let _ = writeln!(s, "{}", S::legend(units));
     }
     if let Some(a2) = &r.spec.axis2 {
-        let _ = writeln!(s, "critical instability and {} (F flutter, D divergence, U unstable at low speed, - none); rows {}, columns {}", S::map_speed(units), r.spec.axis.key, a2.key);
+        let _ = writeln!(
+            s,
+            "critical instability and {} (F flutter, D divergence, U unstable at low speed, - none); rows {}, columns {}",
+            S::map_speed(units),
+            r.spec.axis.key,
+            a2.key
+        );
         let _ = write!(s, "{:>10}", "");
         for c in (0..a2.steps).map(|j| a2.value(j)) {
             let _ = write!(s, " {c:>8.4}");
@@ -204,7 +289,13 @@ pub fn to_text<S: SweepRow>(r: &SweepResult<S>) -> String {
 pub fn write_csv<S: SweepRow>(r: &SweepResult<S>, path: &std::path::Path) -> Result<(), Error> {
     super::write_atomic(path, |w| {
         let mut c = csv::Writer::from_writer(w);
-        let mut head: Vec<String> = vec![r.spec.axis.key.clone(), r.spec.axis2.as_ref().map_or("value2".into(), |a| a.key.clone())];
+        let mut head: Vec<String> = vec![
+            r.spec.axis.key.clone(),
+            r.spec
+                .axis2
+                .as_ref()
+                .map_or("value2".into(), |a| a.key.clone()),
+        ];
         head.extend(S::CSV_COLUMNS.iter().map(|s| s.to_string()));
         c.write_record(&head)?;
         for row in csv_rows(r) {
@@ -224,7 +315,13 @@ pub fn csv_rows<S: SweepRow>(r: &SweepResult<S>) -> Vec<Vec<String>> {
                 Ok(st) => row.extend(st.csv_fields()),
                 Err(_) => {
                     let k = S::CSV_COLUMNS.len();
-                    row.extend((0..k).map(|i| if S::CSV_COLUMNS[i] == "critical" { "error".to_string() } else { String::new() }));
+                    row.extend((0..k).map(|i| {
+                        if S::CSV_COLUMNS[i] == "critical" {
+                            "error".to_string()
+                        } else {
+                            String::new()
+                        }
+                    }));
                 }
             }
             row
@@ -238,7 +335,9 @@ fn opt_field(x: Option<f64>) -> String {
 
 /// Whether a sweep JSON document holds a model file's points (they name their `model`).
 pub fn is_file_sweep(v: &Value) -> bool {
-    v["points"].as_array().is_some_and(|p| p.iter().any(|p| p.get("model").is_some()))
+    v["points"]
+        .as_array()
+        .is_some_and(|p| p.iter().any(|p| p.get("model").is_some()))
 }
 
 /// What one point of a sweep is, for the table, the map, the CSV and the JSON.
@@ -286,7 +385,10 @@ impl SweepRow for Stability {
     }
 
     fn legend(units: Units) -> String {
-        format!("(V_DC in {}; speeds as fractions of each point's V_DC)", units.speed())
+        format!(
+            "(V_DC in {}; speeds as fractions of each point's V_DC)",
+            units.speed()
+        )
     }
 
     fn map_speed(_: Units) -> String {
@@ -303,7 +405,10 @@ impl SweepRow for Stability {
     }
 
     fn table_header() -> String {
-        format!("{:>9} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical", "V_DC", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l")
+        format!(
+            "{:>9} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical",
+            "V_DC", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l"
+        )
     }
 
     fn table_row(&self) -> String {
@@ -339,7 +444,10 @@ impl SweepRow for Stability {
             opt_field(self.divergence_dynamic.as_ref().map(|d| d.speed_ratio)),
             format!("{:?}", self.static_margin),
             format!("{:?}", self.static_margin_chord),
-            serde_json::to_value(self.critical).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default(),
+            serde_json::to_value(self.critical)
+                .ok()
+                .and_then(|v| v.as_str().map(String::from))
+                .unwrap_or_default(),
             opt_field(self.critical_speed_ratio),
         ]
     }
@@ -375,7 +483,10 @@ impl SweepRow for GStability {
     }
 
     fn legend(units: Units) -> String {
-        format!("(speeds in {}; ratios of the model's reference speed where it has one)", units.speed())
+        format!(
+            "(speeds in {}; ratios of the model's reference speed where it has one)",
+            units.speed()
+        )
     }
 
     fn map_speed(units: Units) -> String {
@@ -392,14 +503,19 @@ impl SweepRow for GStability {
     }
 
     fn table_header() -> String {
-        format!("{:>10} {:>9} {:>10} {:>8} {:>10} {:>9}  critical", "V_F", "V_F/V_ref", "w_F [r/s]", "k", "V_D", "V_D/V_ref")
+        format!(
+            "{:>10} {:>9} {:>10} {:>8} {:>10} {:>9}  critical",
+            "V_F", "V_F/V_ref", "w_F [r/s]", "k", "V_D", "V_D/V_ref"
+        )
     }
 
     fn table_row(&self) -> String {
         let f = self.flutter.iter().find(|f| f.onset);
         let d = self.divergence.iter().find(|d| d.onset);
         let critical = match (self.critical.as_str(), self.critical_speed) {
-            ("flutter", Some(v)) => format!("flutter ({}) at {v:.4}", f.map_or("", |f| f.mode.as_str())),
+            ("flutter", Some(v)) => {
+                format!("flutter ({}) at {v:.4}", f.map_or("", |f| f.mode.as_str()))
+            }
             ("divergence", Some(v)) => format!("divergence at {v:.4}"),
             ("unstable_at_low_speed", _) => "unstable at low speed".into(),
             _ => "none".into(),

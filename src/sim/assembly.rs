@@ -36,10 +36,13 @@ impl LinearSystem {
         let ng = so.gust_lags.len();
         let n_motion = 2 * n + n * nl;
         let total = n_motion + ng;
-        let chol = so.m.clone().cholesky().ok_or_else(|| NumericError::MassNotPositiveDefinite {
-            speed: so.speed,
-            detail: "M (with the aerodynamic mass A2) has no Cholesky factor".into(),
-        })?;
+        let chol =
+            so.m.clone()
+                .cholesky()
+                .ok_or_else(|| NumericError::MassNotPositiveDefinite {
+                    speed: so.speed,
+                    detail: "M (with the aerodynamic mass A2) has no Cholesky factor".into(),
+                })?;
         let mut a = DMatrix::zeros(total, total);
         let mut g = DVector::zeros(total);
         let mk = chol.solve(&so.k);
@@ -74,9 +77,18 @@ impl LinearSystem {
             }
         }
         if a.iter().chain(g.iter()).any(|x| !x.is_finite()) {
-            return Err(NumericError::NonFinite { what: format!("state matrix A at V = {}", so.speed), t_s: 0.0 });
+            return Err(NumericError::NonFinite {
+                what: format!("state matrix A at V = {}", so.speed),
+                t_s: 0.0,
+            });
         }
-        Ok(LinearSystem { a, g, n, n_motion, speed: so.speed })
+        Ok(LinearSystem {
+            a,
+            g,
+            n,
+            n_motion,
+            speed: so.speed,
+        })
     }
 
     pub fn states(&self) -> usize {
@@ -85,7 +97,9 @@ impl LinearSystem {
 
     /// The motion block (no gust filter states): its eigenvalues are the aircraft's roots.
     pub fn motion(&self) -> DMatrix<f64> {
-        self.a.view((0, 0), (self.n_motion, self.n_motion)).into_owned()
+        self.a
+            .view((0, 0), (self.n_motion, self.n_motion))
+            .into_owned()
     }
 
     /// dx = A x + g w_g.

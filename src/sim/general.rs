@@ -67,7 +67,10 @@ pub fn matrix_model_of(sc: &Scenario) -> (MatrixModel, f64) {
         Some(m) => (m.as_ref().clone(), speed_of(m, sc.flight.speed)),
         None => {
             let model = crate::model::Model::from_scenario(sc);
-            (crate::model::paper::to_matrix_model(&model, sc.units, &sc.name), model.speed_of(&sc.flight))
+            (
+                crate::model::paper::to_matrix_model(&model, sc.units, &sc.name),
+                model.speed_of(&sc.flight),
+            )
         }
     }
 }
@@ -94,7 +97,9 @@ pub fn require_stable(sc: &Scenario, model: &MatrixModel, v: f64, what: &str) ->
 
 pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
     let Plant::File { model, initial } = &sc.plant else {
-        return Err(Error::Usage("sim::general runs model files; the paper aircraft has its own path".into()));
+        return Err(Error::Usage(
+            "sim::general runs model files; the paper aircraft has its own path".into(),
+        ));
     };
     let model: &MatrixModel = model;
     let speed = speed_of(model, sc.flight.speed);
@@ -108,25 +113,58 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
     for (i, d) in model.dofs.iter().enumerate() {
         let mut c = DVector::zeros(total);
         c[i] = 1.0;
-        channels.push(Channel { name: d.clone(), unit: String::new(), column: d.clone(), c, d: 0.0 });
+        channels.push(Channel {
+            name: d.clone(),
+            unit: String::new(),
+            column: d.clone(),
+            c,
+            d: 0.0,
+        });
     }
     for (i, d) in model.dofs.iter().enumerate() {
         let mut c = DVector::zeros(total);
         c[n + i] = 1.0;
         let name = format!("{d}_rate");
-        channels.push(Channel { column: format!("{name}_1_s"), name, unit: "1/s".into(), c, d: 0.0 });
+        channels.push(Channel {
+            column: format!("{name}_1_s"),
+            name,
+            unit: "1/s".into(),
+            c,
+            d: 0.0,
+        });
     }
     for (o, rows) in model.outputs.iter().zip(model.output_rows(&flight)) {
         let (c, d) = sys.output_row(&rows);
-        channels.push(Channel { name: o.name.clone(), unit: o.unit.clone(), column: o.column(), c, d });
+        channels.push(Channel {
+            name: o.name.clone(),
+            unit: o.unit.clone(),
+            column: o.column(),
+            c,
+            d,
+        });
     }
-    channels.push(Channel { name: "gust".into(), unit: model.units.speed().into(), column: format!("gust_{}", model.units.speed_tag()), c: DVector::zeros(total), d: 1.0 });
+    channels.push(Channel {
+        name: "gust".into(),
+        unit: model.units.speed().into(),
+        column: format!("gust_{}", model.units.speed_tag()),
+        c: DVector::zeros(total),
+        d: 1.0,
+    });
     let (monitor, monitor_order) = monitor_rows(&sys)?;
     let mut x0 = DVector::zeros(total);
     for (i, v) in initial.iter().enumerate() {
         x0[i] = *v;
     }
-    Ok(Prepared { model, speed, density, sys, channels, monitor, monitor_order, x0 })
+    Ok(Prepared {
+        model,
+        speed,
+        density,
+        sys,
+        channels,
+        monitor,
+        monitor_order,
+        x0,
+    })
 }
 
 /// Monitor rows: the coordinates and rates of (I - P0) x, P0 the spectral projector onto the
@@ -140,8 +178,15 @@ fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericErro
     let total = sys.states();
     let a = sys.motion();
     let ev = crate::analysis::general::eigenvalues(sys)?;
-    let scale = ev.iter().map(|e| e.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let r = ev.iter().filter(|e| e.norm() <= crate::analysis::general::ZERO_TOL * scale).count();
+    let scale = ev
+        .iter()
+        .map(|e| e.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let r = ev
+        .iter()
+        .filter(|e| e.norm() <= crate::analysis::general::ZERO_TOL * scale)
+        .count();
     let mut proj = DMatrix::<f64>::identity(nm, nm);
     if r > 0 {
         let mut ar = a.clone();
@@ -155,7 +200,10 @@ fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericErro
             idx.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
             Some(DMatrix::from_fn(vt.ncols(), r, |row, k| vt[(idx[k], row)]))
         };
-        let bad = || NumericError::Eigen { speed: sys.speed, detail: "rigid-body subspace of the monitor".into() };
+        let bad = || NumericError::Eigen {
+            speed: sys.speed,
+            detail: "rigid-body subspace of the monitor".into(),
+        };
         let v0 = null(ar.clone()).ok_or_else(bad)?;
         let w0 = null(ar.transpose()).ok_or_else(bad)?;
         let g = (w0.transpose() * &v0).try_inverse().ok_or_else(bad)?;
@@ -169,7 +217,10 @@ fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericErro
         }
     }
     if rows.iter().any(|x| !x.is_finite()) {
-        return Err(NumericError::NonFinite { what: "growth monitor projection".into(), t_s: 0.0 });
+        return Err(NumericError::NonFinite {
+            what: "growth monitor projection".into(),
+            t_s: 0.0,
+        });
     }
     Ok((rows, nm - r))
 }
@@ -200,9 +251,15 @@ pub struct CsvWriter {
 
 impl CsvWriter {
     pub fn create(path: &Path, p: &Prepared, select: Option<&[usize]>) -> Result<Self, Error> {
-        let columns: Vec<usize> = select.map_or_else(|| (0..p.channels.len()).collect(), |s| s.to_vec());
-        let header: Vec<String> = std::iter::once("t_s".to_string()).chain(columns.iter().map(|&i| p.channels[i].column.clone())).collect();
-        Ok(CsvWriter { out: crate::report::AtomicCsv::create(path, &header)?, columns })
+        let columns: Vec<usize> =
+            select.map_or_else(|| (0..p.channels.len()).collect(), |s| s.to_vec());
+        let header: Vec<String> = std::iter::once("t_s".to_string())
+            .chain(columns.iter().map(|&i| p.channels[i].column.clone()))
+            .collect();
+        Ok(CsvWriter {
+            out: crate::report::AtomicCsv::create(path, &header)?,
+            columns,
+        })
     }
 
     pub fn finish(self) -> Result<(), Error> {
@@ -292,7 +349,12 @@ impl Outputs<'_, '_> {
         let y = self.y.columns(0, len);
         let mut end = len;
         if !self.limits.is_empty() {
-            if let Some((j, i, v, lim)) = (0..len).find_map(|j| self.limits.iter().find(|&&(i, lim)| y[(i, j)].abs() > lim).map(|&(i, lim)| (j, i, y[(i, j)], lim))) {
+            if let Some((j, i, v, lim)) = (0..len).find_map(|j| {
+                self.limits
+                    .iter()
+                    .find(|&&(i, lim)| y[(i, j)].abs() > lim)
+                    .map(|&(i, lim)| (j, i, y[(i, j)], lim))
+            }) {
                 self.hit = Some((c.t_s[j], i, v, lim));
                 end = j;
             }
@@ -300,17 +362,31 @@ impl Outputs<'_, '_> {
         let start = self.v_chunk.len();
         self.v_chunk.resize(start + end * nch, 0.0);
         let cols = self.y.as_slice().chunks_exact(nch);
-        for ((out, col), &w) in self.v_chunk[start..].chunks_exact_mut(nch).zip(cols).zip(c.w_g) {
+        for ((out, col), &w) in self.v_chunk[start..]
+            .chunks_exact_mut(nch)
+            .zip(cols)
+            .zip(c.w_g)
+        {
             for ((o, y), d) in out.iter_mut().zip(col).zip(&self.d) {
                 *o = y + d * w + 0.0;
             }
         }
         if let Some(bad) = self.v_chunk[start..].iter().position(|v| !v.is_finite()) {
             let (j, i) = (bad / nch, bad % nch);
-            self.failure = Some(NumericError::NonFinite { what: format!("output `{}`", self.p.channels[i].name), t_s: c.t_s[j] }.into());
+            self.failure = Some(
+                NumericError::NonFinite {
+                    what: format!("output `{}`", self.p.channels[i].name),
+                    t_s: c.t_s[j],
+                }
+                .into(),
+            );
             end = j;
         }
-        let mut flow = if end < len { Flow::Stop } else { Flow::Continue };
+        let mut flow = if end < len {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        };
         let rows = self.p.monitor.nrows();
         for j in 0..end {
             let t = c.t_s[j];
@@ -319,13 +395,20 @@ impl Outputs<'_, '_> {
                     Some(tm) => self.x.gemv(1.0, tm, &c.states.column(j), 0.0),
                     None => self.x.copy_from(&c.states.column(j)),
                 }
-                if let Some(e) = self.observers.iter_mut().find_map(|o| o.state(t, &self.x).err()) {
+                if let Some(e) = self
+                    .observers
+                    .iter_mut()
+                    .find_map(|o| o.state(t, &self.x).err())
+                {
                     self.failure = Some(e);
                     (end, flow) = (j, Flow::Stop);
                     break;
                 }
             }
-            let forced = self.gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
+            let forced = self
+                .gust_spans
+                .iter()
+                .any(|&(a, b)| t >= a && t <= b + 0.05);
             let z = match &self.m {
                 Some(_) => &self.z.as_slice()[j * rows..(j + 1) * rows],
                 None => &self.y.as_slice()[j * nch..j * nch + rows],
@@ -348,7 +431,8 @@ impl Outputs<'_, '_> {
             }
         }
         if end > 0 {
-            self.last.copy_from_slice(&self.v_chunk[start + (end - 1) * nch..]);
+            self.last
+                .copy_from_slice(&self.v_chunk[start + (end - 1) * nch..]);
             self.t_end = c.t_s[end - 1];
         }
         self.t_chunk.extend_from_slice(&c.t_s[..end]);
@@ -380,7 +464,9 @@ impl integrate::ChunkSink for Outputs<'_, '_> {
             self.y = DMatrix::zeros(self.c.nrows(), len);
             self.z = DMatrix::zeros(self.m.as_ref().map_or(0, |m| m.nrows()), len);
         }
-        self.y.columns_mut(0, len).gemm(1.0, &self.c, &c.states, 0.0);
+        self.y
+            .columns_mut(0, len)
+            .gemm(1.0, &self.c, &c.states, 0.0);
         if let Some(m) = &self.m {
             self.z.columns_mut(0, len).gemm(1.0, m, &c.states, 0.0);
         }
@@ -393,22 +479,52 @@ impl integrate::ChunkSink for Outputs<'_, '_> {
 }
 
 /// Integrates the scenario, feeding every observer; the report has a peak per channel.
-pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], progress: &mut dyn FnMut(f64)) -> Result<SimReport, Error> {
+pub fn run(
+    sc: &Scenario,
+    p: &Prepared,
+    observers: &mut [&mut dyn Observer],
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimReport, Error> {
     let sim = &sc.simulation;
     let dt = 1.0 / sim.output_rate_hz;
     let n_samples = (sim.duration_s * sim.output_rate_hz + 1e-9).floor() as usize;
     let grid = Grid { dt, n: n_samples };
     let mut gusts = GustField::new(&sc.gusts, p.speed, dt);
-    let settings = Settings { method: sim.method, rtol: sim.rtol, atol: sim.atol, rk4_step_s: sim.step_s, ..Settings::default() };
+    let settings = Settings {
+        method: sim.method,
+        rtol: sim.rtol,
+        atol: sim.atol,
+        rk4_step_s: sim.step_s,
+        ..Settings::default()
+    };
     let nch = p.channels.len();
     let total = p.sys.states();
     // Limits by channel index; a blow-up past 1e150 in any state ends the run too.
-    let limits: Vec<(usize, f64)> = sim.limits.iter().filter_map(|(name, lim)| p.channels.iter().position(|c| &c.name == name).map(|i| (i, *lim))).collect();
-    let limit_rows: Vec<(DVector<f64>, f64, f64)> = limits.iter().map(|&(i, lim)| (p.channels[i].c.clone(), p.channels[i].d, lim)).collect();
-    let limit = |x: &DVector<f64>| x.iter().any(|v| v.abs() > 1e150) || limit_rows.iter().any(|(c, _, lim)| c.dot(x).abs() > *lim);
+    let limits: Vec<(usize, f64)> = sim
+        .limits
+        .iter()
+        .filter_map(|(name, lim)| {
+            p.channels
+                .iter()
+                .position(|c| &c.name == name)
+                .map(|i| (i, *lim))
+        })
+        .collect();
+    let limit_rows: Vec<(DVector<f64>, f64, f64)> = limits
+        .iter()
+        .map(|&(i, lim)| (p.channels[i].c.clone(), p.channels[i].d, lim))
+        .collect();
+    let limit = |x: &DVector<f64>| {
+        x.iter().any(|v| v.abs() > 1e150)
+            || limit_rows.iter().any(|(c, _, lim)| c.dot(x).abs() > *lim)
+    };
     let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
     let rows = p.monitor.nrows();
-    let m = if rows <= nch && c.rows(0, rows) == p.monitor { None } else { Some(p.monitor.clone()) };
+    let m = if rows <= nch && c.rows(0, rows) == p.monitor {
+        None
+    } else {
+        Some(p.monitor.clone())
+    };
     let width = integrate::CHUNK_COLUMNS;
     let wants_state = observers.iter().any(|o| o.wants_state());
     let mut out = Outputs {
@@ -417,7 +533,11 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
         observers,
         progress,
         limits: &limits,
-        gust_spans: sc.gusts.iter().map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY))).collect(),
+        gust_spans: sc
+            .gusts
+            .iter()
+            .map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY)))
+            .collect(),
         z: DMatrix::zeros(m.as_ref().map_or(0, |m| m.nrows()), width),
         y: DMatrix::zeros(nch, width),
         c,
@@ -438,7 +558,15 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
         events: Vec::new(),
         hit: None,
     };
-    let outcome = integrate::run_chunked(&p.sys, &mut gusts, p.x0.clone(), grid, &settings, &limit, &mut out)?;
+    let outcome = integrate::run_chunked(
+        &p.sys,
+        &mut gusts,
+        p.x0.clone(),
+        grid,
+        &settings,
+        &limit,
+        &mut out,
+    )?;
     if let Some(e) = out.failure.take() {
         return Err(e);
     }
@@ -446,14 +574,28 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
     if let Some((t_hit, i, value, lim)) = out.hit {
         let ch = &p.channels[i];
         out.events.push((t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
-        out.stop = StopReason::AmplitudeLimit { t_s: t_hit, channel: ch.name.clone(), value, limit: lim };
+        out.stop = StopReason::AmplitudeLimit {
+            t_s: t_hit,
+            channel: ch.name.clone(),
+            value,
+            limit: lim,
+        };
     } else if let Some((t_hit, x)) = &outcome.limit_hit {
-        match limit_rows.iter().zip(&limits).find(|((c, _, lim), _)| c.dot(x).abs() > *lim) {
+        match limit_rows
+            .iter()
+            .zip(&limits)
+            .find(|((c, _, lim), _)| c.dot(x).abs() > *lim)
+        {
             Some(((c, _, lim), (i, _))) => {
                 let ch = &p.channels[*i];
                 let value = c.dot(x);
                 out.events.push((*t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
-                out.stop = StopReason::AmplitudeLimit { t_s: *t_hit, channel: ch.name.clone(), value, limit: *lim };
+                out.stop = StopReason::AmplitudeLimit {
+                    t_s: *t_hit,
+                    channel: ch.name.clone(),
+                    value,
+                    limit: *lim,
+                };
             }
             None => {
                 return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
@@ -466,12 +608,24 @@ pub fn run(sc: &Scenario, p: &Prepared, observers: &mut [&mut dyn Observer], pro
         .channels
         .iter()
         .enumerate()
-        .map(|(i, c)| Peak { channel: c.name.clone(), unit: c.unit.clone(), max_abs: out.peaks[i].0, t_s: out.peaks[i].1, final_value: out.last[i] })
+        .map(|(i, c)| Peak {
+            channel: c.name.clone(),
+            unit: c.unit.clone(),
+            max_abs: out.peaks[i].0,
+            t_s: out.peaks[i].1,
+            final_value: out.last[i],
+        })
         .collect();
     Ok(SimReport {
         scenario: sc.name.clone(),
         paper: false,
-        settings: RunSettings::new(sim, p.speed, p.model.reference_speed.map(|r| p.speed / r), p.density, p.model.units),
+        settings: RunSettings::new(
+            sim,
+            p.speed,
+            p.model.reference_speed.map(|r| p.speed / r),
+            p.density,
+            p.model.units,
+        ),
         samples: out.count,
         t_end_s: t_end,
         stop: out.stop,
@@ -492,10 +646,19 @@ pub struct Noisy<'a, 'b> {
 }
 
 impl<'a, 'b> Noisy<'a, 'b> {
-    pub fn new(sc: &Scenario, p: &Prepared, inner: &'a mut [&'b mut dyn Observer]) -> Result<Self, Error> {
+    pub fn new(
+        sc: &Scenario,
+        p: &Prepared,
+        inner: &'a mut [&'b mut dyn Observer],
+    ) -> Result<Self, Error> {
         struct Rms(Vec<f64>, usize);
         impl Observer for Rms {
-            fn chunk(&mut self, _t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+            fn chunk(
+                &mut self,
+                _t_s: &[f64],
+                values: &[f64],
+                channels: usize,
+            ) -> Result<(), Error> {
                 if self.0.len() != channels {
                     self.0 = vec![0.0; channels];
                 }
@@ -511,9 +674,18 @@ impl<'a, 'b> Noisy<'a, 'b> {
         let mut rms = Rms(Vec::new(), 0);
         run(sc, p, &mut [&mut rms], &mut |_| {})?;
         let n = rms.1.max(1) as f64;
-        let sigma = rms.0.iter().map(|a| sc.measurement.noise * (a / n).sqrt()).collect();
+        let sigma = rms
+            .0
+            .iter()
+            .map(|a| sc.measurement.noise * (a / n).sqrt())
+            .collect();
         use rand::SeedableRng;
-        Ok(Noisy { inner, sigma, rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed), buf: Vec::new() })
+        Ok(Noisy {
+            inner,
+            sigma,
+            rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed),
+            buf: Vec::new(),
+        })
     }
 }
 

@@ -44,7 +44,12 @@ pub struct TunedGust {
 
 /// Flies `sc` (its gusts and initial state replaced) under 1-cosine gusts of U_ds(H), starting
 /// at `start_s`, for each H in `gradients`, in parallel.
-pub fn tuned_gust(sc: &Scenario, gradients: &[f64], fg: f64, start_s: f64) -> Result<TunedGust, Error> {
+pub fn tuned_gust(
+    sc: &Scenario,
+    gradients: &[f64],
+    fg: f64,
+    start_s: f64,
+) -> Result<TunedGust, Error> {
     // The paper aircraft flies as its exported model (built once): that one has the wing-root
     // bending moment and shear outputs.
     let paper = sc.model_file().is_none();
@@ -53,40 +58,78 @@ pub fn tuned_gust(sc: &Scenario, gradients: &[f64], fg: f64, start_s: f64) -> Re
     let mut base = sc.clone();
     base.initial = Initial::default();
     if paper {
-        base.plant = crate::scenario::Plant::File { model: std::sync::Arc::new(mm), initial: vec![0.0; 6] };
+        base.plant = crate::scenario::Plant::File {
+            model: std::sync::Arc::new(mm),
+            initial: vec![0.0; 6],
+        };
     }
     // At rest in the air: the model's own initial state is cleared too.
     if let crate::scenario::Plant::File { initial, .. } = &mut base.plant {
         initial.iter_mut().for_each(|x| *x = 0.0);
     }
     // The named outputs of the paper aircraft, not its nondimensional coordinates.
-    let names: Option<Vec<String>> = paper.then(|| base.model_file().map(|m| m.outputs.iter().map(|o| o.name.clone()).collect()).unwrap_or_default());
+    let names: Option<Vec<String>> = paper.then(|| {
+        base.model_file()
+            .map(|m| m.outputs.iter().map(|o| o.name.clone()).collect())
+            .unwrap_or_default()
+    });
     let fly = |h: f64| -> Result<GradientRun, Error> {
         {
             // Past the CS range 30 ..= 350 ft the caller has warned; the formula extends.
-            let u = crate::atmosphere::design_gust_formula(sc.flight.altitude, h, fg, sc.flight.density, sc.units)
-                .ok_or_else(|| Error::Usage(format!("gradient {h}: expected a gust gradient > 0")))?;
+            let u = crate::atmosphere::design_gust_formula(
+                sc.flight.altitude,
+                h,
+                fg,
+                sc.flight.density,
+                sc.units,
+            )
+            .ok_or_else(|| Error::Usage(format!("gradient {h}: expected a gust gradient > 0")))?;
             let mut s = base.clone();
-            s.gusts = vec![Gust { start: start_s, shape: GustShape::OneMinusCosine { amplitude: u, gradient: h } }];
+            s.gusts = vec![Gust {
+                start: start_s,
+                shape: GustShape::OneMinusCosine {
+                    amplitude: u,
+                    gradient: h,
+                },
+            }];
             let p = crate::sim::general::prepare(&s)?;
             let mut peaks = crate::sim::general::run(&s, &p, &mut [], &mut |_| {})?.peaks;
             if let Some(names) = &names {
                 peaks.retain(|p| names.contains(&p.channel));
             }
-            let peaks = peaks.into_iter().filter(|p| !p.channel.starts_with("gust")).map(|p| (p.channel, p.unit, p.max_abs, p.t_s)).collect();
-            Ok(GradientRun { gradient: h, amplitude: u, peaks })
+            let peaks = peaks
+                .into_iter()
+                .filter(|p| !p.channel.starts_with("gust"))
+                .map(|p| (p.channel, p.unit, p.max_abs, p.t_s))
+                .collect();
+            Ok(GradientRun {
+                gradient: h,
+                amplitude: u,
+                peaks,
+            })
         }
     };
-    let runs: Vec<GradientRun> = gradients.par_iter().map(|&h| fly(h)).collect::<Result<_, Error>>()?;
-    let (lo, hi) = (gradients.iter().copied().fold(f64::INFINITY, f64::min), gradients.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    let runs: Vec<GradientRun> = gradients
+        .par_iter()
+        .map(|&h| fly(h))
+        .collect::<Result<_, Error>>()?;
+    let (lo, hi) = (
+        gradients.iter().copied().fold(f64::INFINITY, f64::min),
+        gradients.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    );
     let channels = runs.first().map_or(0, |r| r.peaks.len());
     // Each channel's worst: the best grid gradient, then a golden-section search between its
     // neighbours (to 1e-4 of the range), so the answer does not depend on the grid.
     let worst: Vec<Worst> = (0..channels)
         .into_par_iter()
         .map(|c| {
-            let i = (0..runs.len()).max_by(|&a, &b| runs[a].peaks[c].2.total_cmp(&runs[b].peaks[c].2)).expect("runs");
-            let (mut a, mut b) = (runs[i.saturating_sub(1)].gradient, runs[(i + 1).min(runs.len() - 1)].gradient);
+            let i = (0..runs.len())
+                .max_by(|&a, &b| runs[a].peaks[c].2.total_cmp(&runs[b].peaks[c].2))
+                .expect("runs");
+            let (mut a, mut b) = (
+                runs[i.saturating_sub(1)].gradient,
+                runs[(i + 1).min(runs.len() - 1)].gradient,
+            );
             let (mut best_h, mut best) = (runs[i].gradient, runs[i].peaks[c].2);
             let g = 0.5 * (5f64.sqrt() - 1.0);
             let peak = |h: f64| fly(h).map(|r| r.peaks[c].2);
@@ -111,9 +154,21 @@ pub fn tuned_gust(sc: &Scenario, gradients: &[f64], fg: f64, start_s: f64) -> Re
                 }
             }
             let (name, unit) = (runs[0].peaks[c].0.clone(), runs[0].peaks[c].1.clone());
-            let end = (best_h - lo).abs() <= 1e-3 * (hi - lo) || (best_h - hi).abs() <= 1e-3 * (hi - lo);
-            Ok(Worst { channel: name, unit, peak: best, gradient: best_h, at_range_end: end })
+            let end =
+                (best_h - lo).abs() <= 1e-3 * (hi - lo) || (best_h - hi).abs() <= 1e-3 * (hi - lo);
+            Ok(Worst {
+                channel: name,
+                unit,
+                peak: best,
+                gradient: best_h,
+                at_range_end: end,
+            })
         })
         .collect::<Result<_, Error>>()?;
-    Ok(TunedGust { scenario: sc.name.clone(), fg, runs, worst })
+    Ok(TunedGust {
+        scenario: sc.name.clone(),
+        fg,
+        runs,
+        worst,
+    })
 }

@@ -9,10 +9,10 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, NumericError};
 use crate::inputs::{Filter, GustField};
 use crate::integrate::{self, Dynamics, Flow, Grid, Settings};
-use crate::statespace::{Mat6, StateSpace, Vec6};
 use crate::model::{Aeroelastic, FlightPoint};
 use crate::scenario::{Gust, GustShape, Scenario};
 use crate::sim::assembly::LinearSystem;
+use crate::statespace::{Mat6, StateSpace, Vec6};
 use crate::sweep::Shard;
 
 /// A Monte Carlo set. Every run starts at rest in stationary turbulence (the filter state drawn
@@ -37,7 +37,16 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { filter: Filter::VonKarman, sigma: 1.0, scale_length: 2500.0, runs: 200, seed: 0, duration_s: 60.0, settle_s: 10.0, shard: Shard::WHOLE }
+        Options {
+            filter: Filter::VonKarman,
+            sigma: 1.0,
+            scale_length: 2500.0,
+            runs: 200,
+            seed: 0,
+            duration_s: 60.0,
+            settle_s: 10.0,
+            shard: Shard::WHOLE,
+        }
     }
 }
 
@@ -77,40 +86,113 @@ pub fn summarize(names: &[(String, String)], per_run: Runs) -> McResult {
         .zip(&per_run.mean_square)
         .map(|((name, unit), ms)| {
             let mean = ms.iter().sum::<f64>() / n as f64;
-            let var = if n > 1 { ms.iter().map(|m| (m - mean).powi(2)).sum::<f64>() / (n - 1) as f64 } else { f64::INFINITY };
+            let var = if n > 1 {
+                ms.iter().map(|m| (m - mean).powi(2)).sum::<f64>() / (n - 1) as f64
+            } else {
+                f64::INFINITY
+            };
             let se = (var / n as f64).sqrt();
-            OutputRms { name: name.clone(), unit: unit.clone(), rms: mean.sqrt(), ci_low: (mean - 1.96 * se).max(0.0).sqrt(), ci_high: (mean + 1.96 * se).sqrt() }
+            OutputRms {
+                name: name.clone(),
+                unit: unit.clone(),
+                rms: mean.sqrt(),
+                ci_low: (mean - 1.96 * se).max(0.0).sqrt(),
+                ci_high: (mean + 1.96 * se).sqrt(),
+            }
         })
         .collect();
-    McResult { runs: n, outputs, per_run }
+    McResult {
+        runs: n,
+        outputs,
+        per_run,
+    }
 }
 
 /// (name, unit) of the model's outputs, in the order of [`Runs::mean_square`].
 pub fn output_names(model: &dyn Aeroelastic) -> Vec<(String, String)> {
-    model.outputs().iter().map(|o| (o.name.clone(), o.unit.clone())).collect()
+    model
+        .outputs()
+        .iter()
+        .map(|o| (o.name.clone(), o.unit.clone()))
+        .collect()
 }
 
 /// Flies this shard's runs of `opts` for `model` at speed `v` [ft/s | m/s] with the scenario's
 /// density, output rate and integration settings, in parallel.
-pub fn run(sc: &Scenario, model: &dyn Aeroelastic, v: f64, opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<McResult, Error> {
+pub fn run(
+    sc: &Scenario,
+    model: &dyn Aeroelastic,
+    v: f64,
+    opts: &Options,
+    tick: &(dyn Fn() + Sync),
+) -> Result<McResult, Error> {
     let sim = &sc.simulation;
-    let flight = FlightPoint { speed: v, density: sc.flight.density };
+    let flight = FlightPoint {
+        speed: v,
+        density: sc.flight.density,
+    };
     let so = model.second_order(&flight);
     let sys = LinearSystem::assemble(&so)?;
-    let rows: Vec<(DVector<f64>, f64)> = model.output_rows(&flight).iter().map(|o| sys.output_row(o)).collect();
+    let rows: Vec<(DVector<f64>, f64)> = model
+        .output_rows(&flight)
+        .iter()
+        .map(|o| sys.output_row(o))
+        .collect();
     let dt = 1.0 / sim.output_rate_hz;
-    let grid = Grid { dt, n: ((opts.settle_s + opts.duration_s) / dt).round() as usize };
+    let grid = Grid {
+        dt,
+        n: ((opts.settle_s + opts.duration_s) / dt).round() as usize,
+    };
     let first = (opts.settle_s / dt).round() as usize;
-    let settings = Settings { method: sim.method, rtol: sim.rtol, atol: sim.atol, rk4_step_s: sim.step_s, ..Settings::default() };
-    let seeds: Vec<u64> = opts.shard.range(opts.runs).map(|i| opts.seed.wrapping_add(i as u64)).collect();
+    let settings = Settings {
+        method: sim.method,
+        rtol: sim.rtol,
+        atol: sim.atol,
+        rk4_step_s: sim.step_s,
+        ..Settings::default()
+    };
+    let seeds: Vec<u64> = opts
+        .shard
+        .range(opts.runs)
+        .map(|i| opts.seed.wrapping_add(i as u64))
+        .collect();
     // Six states (the paper aircraft, quasi-steady) fly the fixed-size system: ~5x faster than
     // the heap-allocated one under ode_solvers.
     let per_seed = if sys.states() == 6 {
-        let ss = StateSpace { a: Mat6::from_iterator(sys.a.iter().copied()), g: Vec6::from_iterator(sys.g.iter().copied()), speed: v };
-        let rows6: Vec<(Vec6, f64)> = rows.iter().map(|(c, d)| (Vec6::from_iterator(c.iter().copied()), *d)).collect();
-        fly_all(&ss, Vec6::zeros(), &rows6, &seeds, opts, v, grid, first, &settings, tick)
+        let ss = StateSpace {
+            a: Mat6::from_iterator(sys.a.iter().copied()),
+            g: Vec6::from_iterator(sys.g.iter().copied()),
+            speed: v,
+        };
+        let rows6: Vec<(Vec6, f64)> = rows
+            .iter()
+            .map(|(c, d)| (Vec6::from_iterator(c.iter().copied()), *d))
+            .collect();
+        fly_all(
+            &ss,
+            Vec6::zeros(),
+            &rows6,
+            &seeds,
+            opts,
+            v,
+            grid,
+            first,
+            &settings,
+            tick,
+        )
     } else {
-        fly_all(&sys, DVector::zeros(sys.states()), &rows, &seeds, opts, v, grid, first, &settings, tick)
+        fly_all(
+            &sys,
+            DVector::zeros(sys.states()),
+            &rows,
+            &seeds,
+            opts,
+            v,
+            grid,
+            first,
+            &settings,
+            tick,
+        )
     };
     let mut mean_square = vec![Vec::with_capacity(seeds.len()); rows.len()];
     for r in per_seed {
@@ -145,8 +227,18 @@ where
         .map(|&seed| {
             let (sigma, scale_length, duration) = (opts.sigma, opts.scale_length, None);
             let shape = match opts.filter {
-                Filter::Dryden => GustShape::Dryden { sigma, scale_length, seed, duration },
-                Filter::VonKarman => GustShape::VonKarman { sigma, scale_length, seed, duration },
+                Filter::Dryden => GustShape::Dryden {
+                    sigma,
+                    scale_length,
+                    seed,
+                    duration,
+                },
+                Filter::VonKarman => GustShape::VonKarman {
+                    sigma,
+                    scale_length,
+                    seed,
+                    duration,
+                },
             };
             let mut field = GustField::new(&[Gust { start: 0.0, shape }], v, dt);
             let mut acc = vec![0.0; rows.len()];
@@ -159,9 +251,22 @@ where
                 }
                 Flow::Continue
             };
-            let out = integrate::run(sys, &mut field, x0.clone(), grid, settings, &|_: &OVector<f64, D>| false, &mut sink)?;
+            let out = integrate::run(
+                sys,
+                &mut field,
+                x0.clone(),
+                grid,
+                settings,
+                &|_: &OVector<f64, D>| false,
+                &mut sink,
+            )?;
             if let Some((t, _)) = out.limit_hit {
-                return Err(NumericError::Integration { t_s: t, detail: format!("seed {seed}: the response is not finite (unstable at this speed?)") });
+                return Err(NumericError::Integration {
+                    t_s: t,
+                    detail: format!(
+                        "seed {seed}: the response is not finite (unstable at this speed?)"
+                    ),
+                });
             }
             tick();
             let m = (grid.n - first) as f64;
@@ -172,17 +277,27 @@ where
 
 /// Joins shards' runs (from their JSON) into one set; the same seed twice is an error.
 pub fn merge(parts: &[(String, Runs)]) -> Result<Runs, Error> {
-    let mut all = Runs { seeds: Vec::new(), mean_square: Vec::new() };
+    let mut all = Runs {
+        seeds: Vec::new(),
+        mean_square: Vec::new(),
+    };
     for (name, r) in parts {
         if all.seeds.is_empty() && all.mean_square.is_empty() {
             all.mean_square = vec![Vec::new(); r.mean_square.len()];
         }
-        if r.mean_square.len() != all.mean_square.len() || r.mean_square.iter().any(|m| m.len() != r.seeds.len()) {
-            return Err(Error::Usage(format!("{name}: expected the outputs of the other shards, {} per run", all.mean_square.len())));
+        if r.mean_square.len() != all.mean_square.len()
+            || r.mean_square.iter().any(|m| m.len() != r.seeds.len())
+        {
+            return Err(Error::Usage(format!(
+                "{name}: expected the outputs of the other shards, {} per run",
+                all.mean_square.len()
+            )));
         }
         for s in &r.seeds {
             if all.seeds.contains(s) {
-                return Err(Error::Usage(format!("{name}: seed {s} is already in another shard")));
+                return Err(Error::Usage(format!(
+                    "{name}: seed {s} is already in another shard"
+                )));
             }
         }
         all.seeds.extend(&r.seeds);
