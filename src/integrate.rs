@@ -850,12 +850,14 @@ where
             // a smaller error even at err ~ 0.06, which cuts the alignment; the plain controller
             // keeps h_max unless err > 0.9^5.
             let beta = if align.is_some() { 0.0 } else { 0.04 };
+            // Receives each batch of output times and states.
+            type Take<'a, D> = &'a mut dyn FnMut(&[f64], &[OVector<f64, D>]);
             let one_run = |rhs: Rhs<'_, D, S>,
                            from: f64,
                            to: f64,
                            dense: bool,
                            y0: OVector<f64, D>,
-                           take: &mut dyn FnMut(&[f64], &[OVector<f64, D>])|
+                           take: Take<'_, D>|
              -> Result<ode_solvers::dop_shared::Stats, NumericError> {
                 let out = if dense {
                     ode_solvers::OutputType::Dense

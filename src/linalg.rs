@@ -44,11 +44,10 @@ fn to_faer(a: &DMatrix<f64>) -> Result<Mat<f64>, EigenFailure> {
     Ok(Mat::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)]))
 }
 
-fn decompose(
-    a: &DMatrix<f64>,
-    left: bool,
-    right: bool,
-) -> Result<(Vec<C64>, Option<Mat<f64>>, Option<Mat<f64>>), EigenFailure> {
+/// Eigenvalues with the right and left eigenvector matrices (faer's), where asked for.
+type Decomposition = (Vec<C64>, Option<Mat<f64>>, Option<Mat<f64>>);
+
+fn decompose(a: &DMatrix<f64>, left: bool, right: bool) -> Result<Decomposition, EigenFailure> {
     let n = a.nrows();
     assert_eq!(n, a.ncols(), "square matrix");
     if n == 0 {

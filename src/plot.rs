@@ -456,7 +456,8 @@ fn compare_chart<DB: DrawingBackend>(
             .map(|z| (z.re, z.im))
             .collect()
     };
-    let curves: Vec<(String, Vec<(f64, f64)>, RGBColor, bool)> = vec![
+    type Curve = (String, Vec<(f64, f64)>, RGBColor, bool);
+    let curves: Vec<Curve> = vec![
         (
             "pitch, quasi-steady".into(),
             upper_qs(Label::Pitch),

@@ -644,10 +644,10 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
     if parts.iter().any(|p| p.is_empty()) {
         return Err(bad("section.key=value"));
     }
-    if let Some(k) = SPEED_KEYS.iter().position(|&k| k == key.trim()) {
-        if let Some(toml::Value::Table(flight)) = root.get_mut("flight") {
-            flight.remove(SPEED_KEYS[1 - k].trim_start_matches("flight."));
-        }
+    if let Some(k) = SPEED_KEYS.iter().position(|&k| k == key.trim())
+        && let Some(toml::Value::Table(flight)) = root.get_mut("flight")
+    {
+        flight.remove(SPEED_KEYS[1 - k].trim_start_matches("flight."));
     }
     let mut cur = root;
     for (i, part) in parts.iter().enumerate() {
@@ -1382,8 +1382,8 @@ fn load_model_cached(
 ) -> Result<std::sync::Arc<crate::model::matrices::MatrixModel>, ScenarioError> {
     use std::sync::{Arc, Mutex, OnceLock};
     type Key = (PathBuf, u64, Option<std::time::SystemTime>);
-    static CACHE: OnceLock<Mutex<Vec<(Key, Arc<crate::model::matrices::MatrixModel>)>>> =
-        OnceLock::new();
+    type Entry = (Key, Arc<crate::model::matrices::MatrixModel>);
+    static CACHE: OnceLock<Mutex<Vec<Entry>>> = OnceLock::new();
     let meta = std::fs::metadata(path).map_err(|e| ScenarioError::Io {
         file: path.to_path_buf(),
         message: e.to_string(),

@@ -263,7 +263,8 @@ fn run_with<S: Send>(
         }
     }
     let range = shard.range(spec.len());
-    let checked: Vec<Result<(usize, f64, Option<f64>, Scenario), Error>> = range
+    type Checked = Result<(usize, f64, Option<f64>, Scenario), Error>;
+    let checked: Vec<Checked> = range
         .into_par_iter()
         .map(|i| {
             let (v, v2) = spec.coords(i);

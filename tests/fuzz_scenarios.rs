@@ -94,14 +94,13 @@ proptest! {
     #[test]
     fn random_toml_never_panics(text in toml_text(), set in prop::option::of((prop::sample::select(KEYS), value()))) {
         let set: Vec<String> = set.into_iter().map(|(k, v)| format!("{k}={v}")).collect();
-        if let Ok(sc) = flexfly::scenario::from_str(&text, Path::new("fuzz.toml"), &set) {
-            if sc.model_file().is_none() {
+        if let Ok(sc) = flexfly::scenario::from_str(&text, Path::new("fuzz.toml"), &set)
+            && sc.model_file().is_none() {
                 let p = flexfly::simulate::prepare(&sc);
                 if let Ok(p) = p {
                     let _ = flexfly::stability::analyze(&p.model, &flexfly::stability::SearchOptions { steps: 40, ..Default::default() });
                 }
             }
-        }
     }
 }
 
@@ -227,10 +226,9 @@ proptest! {
                 prop_assert!(st.flutter.iter().all(|f| f.speed.is_finite() && f.frequency.is_finite()));
                 prop_assert!(st.divergence.iter().all(|d| d.speed.is_finite()));
             }
-        } else if let Ok(p) = flexfly::simulate::prepare(&sc) {
-            if let Ok(st) = flexfly::stability::analyze(&p.model, &flexfly::stability::SearchOptions { steps: 60, ..Default::default() }) {
+        } else if let Ok(p) = flexfly::simulate::prepare(&sc)
+            && let Ok(st) = flexfly::stability::analyze(&p.model, &flexfly::stability::SearchOptions { steps: 60, ..Default::default() }) {
                 prop_assert!(st.flutter.iter().all(|f| f.speed.is_finite() && f.frequency.is_finite()));
             }
-        }
     }
 }

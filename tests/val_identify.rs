@@ -524,8 +524,9 @@ fn val_next_era_turbulence_against_eigenvalues_and_cramer_rao_floor() {
     };
     let (ref_ratio, ref_phase) = shape(&era_bff);
 
+    type SeedResult = (f64, f64, f64, f64, (f64, f64));
     let seeds: Vec<u64> = (1..=12).collect();
-    let results: Vec<(f64, f64, f64, f64, (f64, f64))> = std::thread::scope(|s| {
+    let results: Vec<SeedResult> = std::thread::scope(|s| {
         let handles: Vec<_> = seeds
             .iter()
             .map(|&seed| {
@@ -617,9 +618,7 @@ fn val_next_era_turbulence_against_eigenvalues_and_cramer_rao_floor() {
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
     let n = results.len() as f64;
-    let mean = |f: &dyn Fn(&(f64, f64, f64, f64, (f64, f64))) -> f64| {
-        results.iter().map(f).sum::<f64>() / n
-    };
+    let mean = |f: &dyn Fn(&SeedResult) -> f64| results.iter().map(f).sum::<f64>() / n;
     let (bias_w, bias_z) = (mean(&|r| r.0), mean(&|r| r.1));
     let (rms_w, rms_z) = (mean(&|r| r.0 * r.0).sqrt(), mean(&|r| r.1 * r.1).sqrt());
     let (floor_w, floor_z) = (mean(&|r| r.2), mean(&|r| r.3));

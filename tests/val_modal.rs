@@ -42,14 +42,15 @@ fn scenario(
 
 /// Runs the scenario (modal where it can) and, on the same system and gusts, the dense
 /// per-sample exact stepper; returns both state histories (DOFs and rates) and the report.
-fn modal_and_dense(
-    sc: &flexfly::scenario::Scenario,
-) -> (
+/// Modal run's samples, dense stepper's states, the report, and the initial state.
+type Histories = (
     Vec<Vec<f64>>,
     Vec<DVector<f64>>,
     flexfly::simulate::SimReport,
     DVector<f64>,
-) {
+);
+
+fn modal_and_dense(sc: &flexfly::scenario::Scenario) -> Histories {
     let p = flexfly::sim::general::prepare(sc).unwrap();
     let mut obs = Collect(Vec::new());
     let report = flexfly::sim::general::run(sc, &p, &mut [&mut obs], &mut |_| {}).unwrap();

@@ -555,8 +555,8 @@ mod tests {
             let top = (0..4)
                 .map(|k| (expect[k] * radius.powi(k as i32)).abs())
                 .fold(0.0, f64::max);
-            for k in 0..4 {
-                let want = expect[k] * radius.powi(k as i32) / top;
+            for (k, e) in expect.iter().enumerate() {
+                let want = e * radius.powi(k as i32) / top;
                 assert!(
                     (p.a[k] - want).abs() < 1e-14,
                     "radius {radius} k {k}: {} vs {want}",

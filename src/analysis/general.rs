@@ -253,7 +253,7 @@ pub fn carry_labels(prev: &[GRoot], predicted: &[C64], next: &mut [GRoot]) -> (V
         }
     };
     assign(&pairs, &mut used_p, &mut partner);
-    if partner.iter().any(|&p| p == usize::MAX) {
+    if partner.contains(&usize::MAX) {
         // Candidates taken by others: all pairs among the rest.
         let mut rest: Vec<(f64, usize, usize)> = Vec::new();
         for (i, p) in prev.iter().enumerate().filter(|(i, _)| !used_p[*i]) {
@@ -1269,6 +1269,9 @@ fn secant_to_axis(
 /// (the located zero of an interpolated H can be off by more than one secant step reaches).
 /// None (the eigenvalues decide) where it cannot vouch for the answer: no Routh array, Newton
 /// leaving the pair, or the secant failing.
+/// A crossing polished on the polynomial: speed, root on the axis, and whether it was verified.
+type PolishedCrossing = (f64, C64, bool);
+
 #[allow(clippy::too_many_arguments)]
 fn polish_on_polynomial(
     poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
@@ -1278,7 +1281,7 @@ fn polish_on_polynomial(
     hi: f64,
     radius: f64,
     scratch: &mut Vec<f64>,
-) -> Result<Option<Option<(f64, C64, bool)>>, NumericError> {
+) -> Result<Option<Option<PolishedCrossing>>, NumericError> {
     let Some(p) = poly(v, radius)? else {
         return Ok(None);
     };
@@ -1694,7 +1697,8 @@ fn crossings_between(
             // Secant steps in speed on the crossing root, refined by Newton on det D(s) (n x n
             // determinants, not an eigenvalue problem of the whole state); regula falsi on
             // the eigenvalues where that cannot vouch for itself.
-            let on_axis = |vc: f64| -> Result<Option<(f64, (f64, C64))>, NumericError> {
+            type OnAxis = Option<(f64, (f64, C64))>;
+            let on_axis = |vc: f64| -> Result<OnAxis, NumericError> {
                 let m = flutter_margin(model, rho, vc)?;
                 Ok((m.0.abs() <= 1e-6 * m.1.norm()).then_some((vc, m)))
             };

@@ -79,12 +79,16 @@ pub fn era_shaped(
 /// `order` and the numerical rank of H0 (singular values above 1e-13 of the largest), with the
 /// singular values in decreasing order.
 /// Also the first `c_rows` rows of the observability matrix U S^1/2: the output matrix C.
+/// The balanced realization's pieces: observability factor U S^1/2, singular values, and the
+/// output matrix C.
+type Balanced = (DMatrix<f64>, Vec<f64>, DMatrix<f64>);
+
 fn balanced(
     h0: DMatrix<f64>,
     h1: &DMatrix<f64>,
     order: usize,
     c_rows: usize,
-) -> Result<(DMatrix<f64>, Vec<f64>, DMatrix<f64>), NumericError> {
+) -> Result<Balanced, NumericError> {
     let (rows, cols) = h0.shape();
     let svd = h0.svd(true, true);
     let (u, vt) = (

@@ -334,6 +334,12 @@ fn advance_modal(
 /// The stepping loop shared by [`run`] and [`run_chunked`]: `emit(k, t_k, x_k, w_g(t_k))` for
 /// every sample from k = 0 until the grid ends or it says stop; a state where `stop_at` holds is
 /// not emitted and ends the run, returned with its time.
+/// Called with each sample's index, time, state and gust velocity; says whether to go on.
+type Emit<'a, D> = &'a mut dyn FnMut(usize, f64, &OVector<f64, D>, f64) -> Flow;
+
+/// The time and state where `stop_at` held, if it did.
+type Stopped<D> = Option<(f64, OVector<f64, D>)>;
+
 fn march<D: Dim, St: Stepper<D>>(
     step: &mut St,
     input: &mut GustField,
@@ -341,8 +347,8 @@ fn march<D: Dim, St: Stepper<D>>(
     grid: Grid,
     chunk: usize,
     stop_at: &dyn Fn(&OVector<f64, D>) -> bool,
-    emit: &mut dyn FnMut(usize, f64, &OVector<f64, D>, f64) -> Flow,
-) -> (WorkStats, Option<(f64, OVector<f64, D>)>)
+    emit: Emit<'_, D>,
+) -> (WorkStats, Stopped<D>)
 where
     DefaultAllocator: Allocator<D>,
 {

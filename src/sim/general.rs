@@ -344,20 +344,22 @@ impl Outputs<'_, '_> {
     /// the row-major `v_chunk` (column j of Y is row j), peaks are a pass over them. Stops (a
     /// limit on c . x, a non-finite value, confirmed growth, a failing observer) end the chunk
     /// at the same sample as one sample at a time would.
+    // `end` is set on the way out of the loop (a `break` follows), not to change its range.
+    #[allow(clippy::mut_range_bound)]
     fn samples(&mut self, len: usize, c: &integrate::StateChunk<'_>) -> Flow {
         let nch = self.d.len();
         let y = self.y.columns(0, len);
         let mut end = len;
-        if !self.limits.is_empty() {
-            if let Some((j, i, v, lim)) = (0..len).find_map(|j| {
+        if !self.limits.is_empty()
+            && let Some((j, i, v, lim)) = (0..len).find_map(|j| {
                 self.limits
                     .iter()
                     .find(|&&(i, lim)| y[(i, j)].abs() > lim)
                     .map(|&(i, lim)| (j, i, y[(i, j)], lim))
-            }) {
-                self.hit = Some((c.t_s[j], i, v, lim));
-                end = j;
-            }
+            })
+        {
+            self.hit = Some((c.t_s[j], i, v, lim));
+            end = j;
         }
         let start = self.v_chunk.len();
         self.v_chunk.resize(start + end * nch, 0.0);
