@@ -3,10 +3,11 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use flexfly::inputs::GustField;
+use flexfly::integrate::Method;
 use flexfly::integrate::{self, Flow, Grid, Settings};
 use flexfly::model::Model;
+use flexfly::model::paper::Aircraft;
 use flexfly::report::CsvObserver;
-use flexfly::scenario::{Aircraft, Method};
 use flexfly::simulate::{self, Channel, Observer};
 use flexfly::stability::{self, SearchOptions};
 use flexfly::statespace::{StateSpace, Vec6};
@@ -202,9 +203,9 @@ fn bench_turbulence(c: &mut Criterion) {
         dt: 1e-3,
         n: 60_000,
     };
-    let dryden = flexfly::scenario::Gust {
+    let dryden = flexfly::inputs::Gust {
         start: 0.0,
-        shape: flexfly::scenario::GustShape::Dryden {
+        shape: flexfly::inputs::GustShape::Dryden {
             sigma: 5.0,
             scale_length: 1750.0,
             seed: 1,

@@ -431,7 +431,7 @@ pub fn uncoupled(mbk: &Mbk) -> [(Label, [C64; 2]); 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Aircraft;
+    use crate::model::paper::Aircraft;
 
     /// The tracker's Newton continuation returns the same four roots as the companion matrix
     /// (an independent method), at every speed of a sweep through the flutter crossing and the

@@ -1,6 +1,6 @@
 //! Error values of the library: scenario input errors and numerical trouble.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
@@ -76,5 +76,70 @@ fn quote(s: &str) -> String {
     match s.char_indices().nth(200) {
         Some((i, _)) => format!("{}...", &s[..i]),
         None => s.to_string(),
+    }
+}
+
+/// At most ~200 characters of an offending input, so a message stays readable.
+pub fn clip(s: &str) -> String {
+    const MAX: usize = 200;
+    if s.chars().count() <= MAX {
+        return s.to_string();
+    }
+    let head: String = s.chars().take(MAX).collect();
+    format!("{head}... ({} characters in all)", s.chars().count())
+}
+
+pub(crate) fn serde_error(
+    file: &Path,
+    e: serde_path_to_error::Error<toml::de::Error>,
+) -> ScenarioError {
+    let path = e.path().to_string();
+    let inner = e.into_inner();
+    let msg = inner.message().to_string();
+    let join = |k: &str| {
+        if path == "." || path.is_empty() {
+            k.to_string()
+        } else {
+            format!("{path}.{k}")
+        }
+    };
+    if let Some(rest) = msg.strip_prefix("missing field `") {
+        let field = rest.split('`').next().unwrap_or("");
+        return ScenarioError::Missing {
+            file: file.to_path_buf(),
+            key: join(field),
+        };
+    }
+    if let Some(rest) = msg.strip_prefix("unknown field `") {
+        let field = rest.split('`').next().unwrap_or("");
+        let expected = msg
+            .split_once(", expected ")
+            .map(|(_, e)| e.to_string())
+            .unwrap_or_default();
+        let key = path.clone();
+        let key = if key.ends_with(field) {
+            key
+        } else {
+            join(field)
+        };
+        return ScenarioError::Unknown {
+            file: file.to_path_buf(),
+            key,
+            expected,
+        };
+    }
+    // Type errors: "invalid type: string \"x\", expected f64"
+    let (found, expected) = match msg.split_once(", expected ") {
+        Some((f, ex)) => (
+            f.trim_start_matches("invalid type: ").to_string(),
+            ex.to_string(),
+        ),
+        None => (String::new(), msg.clone()),
+    };
+    ScenarioError::Invalid {
+        file: file.to_path_buf(),
+        key: path,
+        expected,
+        found,
     }
 }

@@ -4,12 +4,14 @@
 //! (`prepare`), from the exact discretization of its vertical shaping filter, so memory stays
 //! bounded and the same seed gives the same history bit for bit.
 
+use std::path::PathBuf;
+
 use nalgebra::{DMatrix, DVector, RowDVector};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-use crate::scenario::{Gust, GustShape};
+use crate::units::Units;
 
 /// One gust with its time base resolved at the flight speed.
 #[derive(Debug, Clone)]
@@ -542,6 +544,81 @@ fn sym_sqrt(m: &DMatrix<f64>) -> DMatrix<f64> {
     let e = m.clone().symmetric_eigen();
     let d = DMatrix::from_diagonal(&e.eigenvalues.map(|x| x.max(0.0).sqrt()));
     &e.eigenvectors * d * e.eigenvectors.transpose()
+}
+
+/// Gust amplitude: given, or the CS-25.341 design gust velocity.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub enum GustShape {
+    /// U/2 (1 - cos(pi V (t - start) / H)) for 0 <= t - start <= 2H/V.
+    OneMinusCosine { amplitude: f64, gradient: f64 },
+    /// Step of `amplitude` from `start`, lasting `duration` [s] (forever if None).
+    SharpEdged {
+        amplitude: f64,
+        duration: Option<f64>,
+    },
+    /// amplitude sin(phase(t)), frequency [rad/s] swept linearly to `frequency_end` over `duration`.
+    Sine {
+        amplitude: f64,
+        frequency: f64,
+        frequency_end: f64,
+        duration: Option<f64>,
+    },
+    /// Dryden vertical turbulence (MIL-F-8785C): sigma [ft/s | m/s], scale length L [ft | m].
+    Dryden {
+        sigma: f64,
+        scale_length: f64,
+        seed: u64,
+        duration: Option<f64>,
+    },
+    /// von Karman vertical turbulence by the rational shaping filter of MIL-HDBK-1797
+    /// (`inputs::Filter`): sigma [ft/s | m/s], scale length L [ft | m] (default 2500 ft, 762 m).
+    VonKarman {
+        sigma: f64,
+        scale_length: f64,
+        seed: u64,
+        duration: Option<f64>,
+    },
+    /// Tabulated (t [s] relative to start, w_g) from a CSV file, linearly interpolated.
+    Table {
+        file: PathBuf,
+        #[serde(skip)]
+        t_s: Vec<f64>,
+        #[serde(skip)]
+        w: Vec<f64>,
+    },
+}
+
+/// The default turbulence scale length [ft | m]: MIL-F-8785C Dryden 1750 ft (533.4 m); von
+/// Karman 2500 ft (762 m, FAR 25 App. G).
+pub fn default_scale_length(units: Units, dryden: bool) -> f64 {
+    match (units, dryden) {
+        (Units::Us, true) => 1750.0,
+        (Units::Si, true) => 533.4,
+        (Units::Us, false) => 2500.0,
+        (Units::Si, false) => 762.0,
+    }
+}
+
+/// One vertical gust, upward positive [ft/s | m/s].
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Gust {
+    /// Start time [s], >= 0, default 0.
+    pub start: f64,
+    pub shape: GustShape,
+}
+
+impl Gust {
+    /// When the gust ends [s] at flight speed `speed` [ft/s | m/s]; None if it never ends.
+    pub fn end_s(&self, speed: f64) -> Option<f64> {
+        match &self.shape {
+            GustShape::OneMinusCosine { gradient, .. } => Some(self.start + 2.0 * gradient / speed),
+            GustShape::SharpEdged { duration, .. }
+            | GustShape::Sine { duration, .. }
+            | GustShape::Dryden { duration, .. }
+            | GustShape::VonKarman { duration, .. } => duration.map(|d| self.start + d),
+            GustShape::Table { t_s, .. } => Some(self.start + t_s[t_s.len() - 1]),
+        }
+    }
 }
 
 #[cfg(test)]

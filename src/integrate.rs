@@ -15,7 +15,6 @@ use ode_solvers::{Dop853, Dopri5, Rk4, System};
 
 use crate::error::NumericError;
 use crate::inputs::GustField;
-use crate::scenario::Method;
 use crate::statespace::{StateSpace, Vec6};
 
 /// Solver settings.
@@ -82,7 +81,7 @@ impl Dynamics<nalgebra::U6> for StateSpace {
     }
 }
 
-impl Dynamics<nalgebra::Dyn> for crate::sim::assembly::LinearSystem {
+impl Dynamics<nalgebra::Dyn> for crate::model::assembly::LinearSystem {
     #[inline]
     fn derivative_into(
         &self,
@@ -90,7 +89,7 @@ impl Dynamics<nalgebra::Dyn> for crate::sim::assembly::LinearSystem {
         w_g: f64,
         dx: &mut nalgebra::DVector<f64>,
     ) {
-        crate::sim::assembly::LinearSystem::derivative_into(self, x, w_g, dx);
+        crate::model::assembly::LinearSystem::derivative_into(self, x, w_g, dx);
     }
     fn matrices(&self) -> (DMatrix<f64>, DVector<f64>) {
         (self.a.clone(), self.g.clone())
@@ -966,4 +965,29 @@ where
     }
     let stopped = out.len() < n_out + 1 || out.last().is_some_and(&limit);
     Ok(Attempt::Done((out, stopped)))
+}
+
+/// Integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    Dopri5,
+    Dop853,
+    Rk4,
+    /// The exact discretization of the linear system: x_{k+1} = e^{A dt} x_k plus the gust
+    /// term by 4-point Gauss-Legendre quadrature of e^{A (dt - s)} g w_g(t_k + s) (exact to
+    /// round-off for piecewise-linear input such as sampled turbulence; ~(|lambda| dt)^8 / 8!
+    /// for smooth gusts), restarted at every input breakpoint.
+    Exact,
+}
+
+impl Method {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Dopri5 => "dopri5",
+            Method::Dop853 => "dop853",
+            Method::Rk4 => "rk4",
+            Method::Exact => "exact",
+        }
+    }
 }

@@ -122,7 +122,7 @@ enum StabilityMethod {
 fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
     match sc.model_file() {
         Some(m) if !m.source.as_os_str().is_empty() => None,
-        _ => Some(flexfly::model::Model::from_scenario(sc)),
+        _ => Some(sc.paper_model()),
     }
 }
 
@@ -553,7 +553,7 @@ fn print_json(v: &serde_json::Value) -> anyhow::Result<()> {
 /// JSON to `out` (written atomically) or stdout.
 fn emit_json(v: &serde_json::Value, out: Option<&PathBuf>) -> anyhow::Result<()> {
     match out {
-        Some(p) => Ok(report::write_atomic(p, |w| {
+        Some(p) => Ok(flexfly::io::write_atomic(p, |w| {
             writeln!(w, "{}", serde_json::to_string_pretty(v)?)
         })?),
         None => print_json(v),
@@ -584,7 +584,7 @@ fn sim_progress_bar(quiet: bool) -> Option<indicatif::ProgressBar> {
 }
 
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
-    let dash = |p: &Option<PathBuf>| p.as_deref().is_some_and(report::is_stdout);
+    let dash = |p: &Option<PathBuf>| p.as_deref().is_some_and(flexfly::io::is_stdout);
     let stdout_taken = match &cli.command {
         Command::Modes { rerun, .. }
         | Command::Validate { rerun, .. }
@@ -731,7 +731,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     })
                 })
                 .transpose()?;
-            let model = flexfly::model::Model::from_scenario(&sc);
+            let model = sc.paper_model();
             let v = speed
                 .or(speed_ratio.map(|r| r * model.v_dc))
                 .unwrap_or_else(|| model.speed_of(&sc.flight));
@@ -831,7 +831,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 }
                 return Ok(ExitCode::SUCCESS);
             }
-            let model = flexfly::model::Model::from_scenario(&sc);
+            let model = sc.paper_model();
             let st = stability::analyze(
                 &model,
                 &SearchOptions {
@@ -900,7 +900,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 }
             };
             let r =
-                flexfly::sweep::run_compare(&template, &spec, flexfly::sweep::Shard::WHOLE, &tick)?;
+                flexfly::sweep::run_compare(&template, &spec, flexfly::shard::Shard::WHOLE, &tick)?;
             if let Some(b) = bar {
                 b.finish_and_clear();
             }
@@ -1058,7 +1058,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 }
                 return Ok(ExitCode::SUCCESS);
             }
-            let model = flexfly::model::Model::from_scenario(&sc);
+            let model = sc.paper_model();
             let pts = report::locus(&model, from, to, steps)?;
             if let Some(path) = &csv {
                 report::locus_csv(&pts, path)?;
@@ -1109,15 +1109,15 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             check_number("--tolerance", tolerance, f64::MIN_POSITIVE, 1.0)?;
             check_number("--window", window, 1e-3, 1e4)?;
             check_number("--margin", margin, 0.0, 1e12)?;
-            let opts = flexfly::validate::ValidateOptions {
+            let opts = flexfly::ident::validate::ValidateOptions {
                 tolerance,
                 window_s: window,
                 margin,
                 ..Default::default()
             };
-            let v = flexfly::validate::validate(&sc, &opts)?;
+            let v = flexfly::ident::validate::validate(&sc, &opts)?;
             let fs = if flutter_search {
-                Some(flexfly::validate::flutter_search(
+                Some(flexfly::ident::validate::flutter_search(
                     &sc, 0.1, 2.0, 38, 1e-4, &opts,
                 )?)
             } else {
@@ -1205,9 +1205,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             };
             let shard = shard
                 .as_deref()
-                .map(flexfly::sweep::Shard::parse)
+                .map(flexfly::shard::Shard::parse)
                 .transpose()?
-                .unwrap_or(flexfly::sweep::Shard::WHOLE);
+                .unwrap_or(flexfly::shard::Shard::WHOLE);
             let bar = progress_bar(shard.range(spec.len()).len() as u64, quiet, "points");
             let tick = || {
                 if let Some(b) = &bar {
@@ -1219,7 +1219,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 b.finish_and_clear();
             }
             outputs.write(&result)?;
-            let as_json = json || outputs.out.is_some() || shard != flexfly::sweep::Shard::WHOLE;
+            let as_json = json || outputs.out.is_some() || shard != flexfly::shard::Shard::WHOLE;
             let (doc, text, failed, total) = match &result {
                 flexfly::sweep::Sweep::Paper(r) => (
                     report::sweep::to_json(r),
@@ -1484,7 +1484,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             let sc = load(&scenario, &cli.set)?;
             let scale = scale.unwrap_or_else(|| {
-                flexfly::scenario::default_scale_length(
+                flexfly::inputs::default_scale_length(
                     sc.units,
                     matches!(spectrum, Spectrum::Dryden),
                 )
@@ -1525,11 +1525,11 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     check_number("--settle", settle, 0.0, 1e6)?;
                     shard
                         .as_deref()
-                        .map(flexfly::sweep::Shard::parse)
+                        .map(flexfly::shard::Shard::parse)
                         .transpose()?
-                        .unwrap_or(flexfly::sweep::Shard::WHOLE)
+                        .unwrap_or(flexfly::shard::Shard::WHOLE)
                 }
-                None => flexfly::sweep::Shard::WHOLE,
+                None => flexfly::shard::Shard::WHOLE,
             };
             flexfly::sim::general::require_stable(
                 &sc,
@@ -1583,7 +1583,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     frequencies,
                 )?;
                 let doc = report::monte_carlo_json(&sc.name, &r, &filt, &mc, &opts);
-                if json || shard != flexfly::sweep::Shard::WHOLE {
+                if json || shard != flexfly::shard::Shard::WHOLE {
                     print_json(&doc)?;
                 } else {
                     out(&report::monte_carlo_text(&doc))?;
@@ -1635,7 +1635,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 // The paper aircraft with unsteady aerodynamics: already built from [aircraft].
                 Some(m) if m.source.as_os_str().is_empty() => m.as_ref().clone(),
                 Some(_) => return Err(Error::Usage(format!("{}: export-model writes the paper aircraft; this scenario already names a model file", scenario.display())).into()),
-                None => flexfly::model::paper::to_matrix_model(&flexfly::model::Model::from_scenario(&sc), sc.units, &sc.name),
+                None => flexfly::model::paper::to_matrix_model(&sc.paper_model(), sc.units, &sc.name),
             };
             // The .npz as the TOML names it: relative to the model file when beside it.
             let rel = npz.as_ref().map(|p| {
@@ -1657,7 +1657,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             // .npz first: a failure leaves neither, and the TOML never names a half-written .npz.
             let npz_tmp = npz
                 .as_ref()
-                .map(|p| report::temp_beside(p, ".npz.tmp"))
+                .map(|p| flexfly::io::temp_beside(p, ".npz.tmp"))
                 .transpose()?;
             let text = flexfly::model::matrices::to_toml(
                 &mm,
@@ -1667,7 +1667,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     .map(|(t, r)| (t.path(), r)),
             )
             .map_err(|e| io(npz.as_ref().unwrap_or(&out), e))?;
-            let mut toml_tmp = report::temp_beside(&out, ".toml.tmp")?;
+            let mut toml_tmp = flexfly::io::temp_beside(&out, ".toml.tmp")?;
             use std::io::Write as _;
             toml_tmp
                 .write_all(text.as_bytes())
@@ -1836,7 +1836,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if let Some(p) = plot_obs.as_mut() {
                     obs.push(p);
                 }
-                let x0 = flexfly::simulate::initial_state(&sc.initial, sc.aircraft.semi_span_len);
+                let x0 = flexfly::statespace::initial_state(&sc.initial, sc.aircraft.semi_span_len);
                 if sc.measurement.noise > 0.0 {
                     let mut noisy = flexfly::simulate::Noisy::new(&sc, &mut obs)?;
                     flexfly::simulate::run_from(
@@ -1880,7 +1880,7 @@ fn install_signal_cleanup() {
     if let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) {
         std::thread::spawn(move || {
             if let Some(sig) = signals.forever().next() {
-                report::remove_temporaries();
+                flexfly::io::remove_temporaries();
                 eprintln!(
                     "flexfly: interrupted (signal {sig}); temporary outputs removed, existing files unchanged"
                 );

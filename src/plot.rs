@@ -67,7 +67,7 @@ macro_rules! render {
             .unwrap_or("png")
             .to_ascii_lowercase();
         let ctx = |what: &str| format!("{what} {}", path.display());
-        let tmp = crate::report::temp_beside(path, &format!(".{ext}"))?;
+        let tmp = crate::io::temp_beside(path, &format!(".{ext}"))?;
         let tp = tmp.path().to_path_buf();
         let res: Res = if ext == "svg" {
             let $root = SVGBackend::new(&tp, $size).into_drawing_area();

@@ -8,7 +8,12 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::atmosphere;
-use crate::error::ScenarioError;
+use crate::detect::Detection;
+use crate::error::{ScenarioError, clip, serde_error};
+use crate::inputs::{Gust, GustShape, default_scale_length};
+use crate::integrate::Method;
+use crate::model::paper::{Aircraft, Initial};
+use crate::model::{Flight, SpeedSpec};
 use crate::units::Units;
 
 // ---------------------------------------------------------------------------------------------
@@ -138,198 +143,6 @@ struct RawDetection {
 // Checked domain types
 // ---------------------------------------------------------------------------------------------
 
-/// The aircraft's physical parameters (MODEL.md, Table A). Lengths other than `semi_span_len`
-/// are fractions of the semi-span l.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Aircraft {
-    /// Lambda [deg], -90 < sweep < 0 (forward swept). Default: none (required).
-    pub sweep_deg: f64,
-    /// beta = 2 m l / M_F, wing mass over fuselage mass, > 0.
-    pub mass_ratio: f64,
-    /// r0: fuselage radius of gyration / l, >= 0.
-    pub fuselage_gyration: f64,
-    /// r_alpha: wing section radius of gyration / l, >= 0, default 0.
-    pub wing_gyration: f64,
-    /// b: semichord normal to the wing axis / l, > 0.
-    pub semichord: f64,
-    /// l: semi-span along the swept axis [ft | m], > 0.
-    pub semi_span_len: f64,
-    /// omega0: in-vacuo cantilever bending frequency [rad/s], > 0.
-    pub bending_frequency_rad_s: f64,
-    /// M_T / (2 S): total mass per total wing area [slug/ft^2 | kg/m^2], > 0.
-    pub mass_per_area: f64,
-    /// CL_alpha: wing section lift slope [1/rad], > 0, default 2 pi.
-    pub lift_slope: f64,
-    /// x: c.g. to wing-root quarter chord / l, positive aft.
-    pub wing_position: f64,
-    /// d: c.g. to canard (d > 0) or tail (d < 0) centre of pressure / l, positive ahead.
-    pub stabilizer_position: f64,
-    /// f = (S_c/S)(CLa_c/CLa), >= 0.
-    pub stabilizer_effectiveness: f64,
-}
-
-impl Default for Aircraft {
-    /// Table A of the paper, case 1 (wing/canard) at x = 0.45, d = 0.30.
-    fn default() -> Self {
-        Aircraft {
-            sweep_deg: -30.0,
-            mass_ratio: 0.11,
-            fuselage_gyration: 0.61,
-            wing_gyration: 0.0,
-            semichord: 0.1453,
-            semi_span_len: 15.0,
-            bending_frequency_rad_s: 68.0,
-            mass_per_area: 3.8,
-            lift_slope: 2.0 * std::f64::consts::PI,
-            wing_position: 0.45,
-            stabilizer_position: 0.30,
-            stabilizer_effectiveness: 0.17,
-        }
-    }
-}
-
-/// How the flight speed is given.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub enum SpeedSpec {
-    /// V [ft/s | m/s].
-    Speed(f64),
-    /// V / V_DC.
-    Ratio(f64),
-}
-
-/// The flight condition.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Flight {
-    /// Altitude [ft | m], standard atmosphere.
-    pub altitude: f64,
-    /// Air density [slug/ft^3 | kg/m^3]: the atmosphere's at `altitude` unless overridden.
-    pub density: f64,
-    pub speed: SpeedSpec,
-}
-
-/// Initial disturbance, physical units; zero where not given.
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
-pub struct Initial {
-    /// c.g. plunge, positive down [ft | m].
-    pub plunge: f64,
-    /// pitch attitude, nose up [deg].
-    pub pitch_deg: f64,
-    /// wing tip bending deflection, positive down [ft | m].
-    pub tip_deflection: f64,
-    /// [ft/s | m/s]
-    pub plunge_rate: f64,
-    /// [deg/s]
-    pub pitch_rate_deg_s: f64,
-    /// [ft/s | m/s]
-    pub tip_rate: f64,
-}
-
-impl Initial {
-    pub fn is_zero(&self) -> bool {
-        *self == Initial::default()
-    }
-}
-
-/// Gust amplitude: given, or the CS-25.341 design gust velocity.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub enum GustShape {
-    /// U/2 (1 - cos(pi V (t - start) / H)) for 0 <= t - start <= 2H/V.
-    OneMinusCosine { amplitude: f64, gradient: f64 },
-    /// Step of `amplitude` from `start`, lasting `duration` [s] (forever if None).
-    SharpEdged {
-        amplitude: f64,
-        duration: Option<f64>,
-    },
-    /// amplitude sin(phase(t)), frequency [rad/s] swept linearly to `frequency_end` over `duration`.
-    Sine {
-        amplitude: f64,
-        frequency: f64,
-        frequency_end: f64,
-        duration: Option<f64>,
-    },
-    /// Dryden vertical turbulence (MIL-F-8785C): sigma [ft/s | m/s], scale length L [ft | m].
-    Dryden {
-        sigma: f64,
-        scale_length: f64,
-        seed: u64,
-        duration: Option<f64>,
-    },
-    /// von Karman vertical turbulence by the rational shaping filter of MIL-HDBK-1797
-    /// (`inputs::Filter`): sigma [ft/s | m/s], scale length L [ft | m] (default 2500 ft, 762 m).
-    VonKarman {
-        sigma: f64,
-        scale_length: f64,
-        seed: u64,
-        duration: Option<f64>,
-    },
-    /// Tabulated (t [s] relative to start, w_g) from a CSV file, linearly interpolated.
-    Table {
-        file: PathBuf,
-        #[serde(skip)]
-        t_s: Vec<f64>,
-        #[serde(skip)]
-        w: Vec<f64>,
-    },
-}
-
-/// The default turbulence scale length [ft | m]: MIL-F-8785C Dryden 1750 ft (533.4 m); von
-/// Karman 2500 ft (762 m, FAR 25 App. G).
-pub fn default_scale_length(units: Units, dryden: bool) -> f64 {
-    match (units, dryden) {
-        (Units::Us, true) => 1750.0,
-        (Units::Si, true) => 533.4,
-        (Units::Us, false) => 2500.0,
-        (Units::Si, false) => 762.0,
-    }
-}
-
-/// One vertical gust, upward positive [ft/s | m/s].
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Gust {
-    /// Start time [s], >= 0, default 0.
-    pub start: f64,
-    pub shape: GustShape,
-}
-
-impl Gust {
-    /// When the gust ends [s] at flight speed `speed` [ft/s | m/s]; None if it never ends.
-    pub fn end_s(&self, speed: f64) -> Option<f64> {
-        match &self.shape {
-            GustShape::OneMinusCosine { gradient, .. } => Some(self.start + 2.0 * gradient / speed),
-            GustShape::SharpEdged { duration, .. }
-            | GustShape::Sine { duration, .. }
-            | GustShape::Dryden { duration, .. }
-            | GustShape::VonKarman { duration, .. } => duration.map(|d| self.start + d),
-            GustShape::Table { t_s, .. } => Some(self.start + t_s[t_s.len() - 1]),
-        }
-    }
-}
-
-/// Integration method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Method {
-    Dopri5,
-    Dop853,
-    Rk4,
-    /// The exact discretization of the linear system: x_{k+1} = e^{A dt} x_k plus the gust
-    /// term by 4-point Gauss-Legendre quadrature of e^{A (dt - s)} g w_g(t_k + s) (exact to
-    /// round-off for piecewise-linear input such as sampled turbulence; ~(|lambda| dt)^8 / 8!
-    /// for smooth gusts), restarted at every input breakpoint.
-    Exact,
-}
-
-impl Method {
-    pub fn name(&self) -> &'static str {
-        match self {
-            Method::Dopri5 => "dopri5",
-            Method::Dop853 => "dop853",
-            Method::Rk4 => "rk4",
-            Method::Exact => "exact",
-        }
-    }
-}
-
 /// Run settings.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Simulation {
@@ -366,30 +179,6 @@ impl Default for Simulation {
             limit_pitch_deg: 90.0,
             limit_tip_deflection: 15.0,
             limits: Vec::new(),
-        }
-    }
-}
-
-/// Growth-detection settings (see `detect`).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Detection {
-    /// End the run once growth is confirmed, default false.
-    pub stop_on_growth: bool,
-    /// Sliding window length [s], > 0, default `detect::DEFAULT_WINDOW_S` (0.5 s).
-    pub window_s: Option<f64>,
-    /// |sigma| below this is `neutral` [1/s], default 0.02.
-    pub growth_threshold: f64,
-    /// Consecutive windows that must agree before growth is confirmed, default 3.
-    pub confirm_windows: u32,
-}
-
-impl Default for Detection {
-    fn default() -> Self {
-        Detection {
-            stop_on_growth: false,
-            window_s: None,
-            growth_threshold: 0.02,
-            confirm_windows: 3,
         }
     }
 }
@@ -462,6 +251,11 @@ pub struct Scenario {
 }
 
 impl Scenario {
+    /// The paper aircraft of `[aircraft]` at the flight's air density.
+    pub fn paper_model(&self) -> crate::model::Model {
+        crate::model::Model::new(&self.aircraft, self.flight.density)
+    }
+
     /// The model file, if the scenario names one.
     pub fn model_file(&self) -> Option<&std::sync::Arc<crate::model::matrices::MatrixModel>> {
         match &self.plant {
@@ -601,16 +395,6 @@ impl Template {
     }
 }
 
-/// At most ~200 characters of an offending input, so a message stays readable.
-pub fn clip(s: &str) -> String {
-    const MAX: usize = 200;
-    if s.chars().count() <= MAX {
-        return s.to_string();
-    }
-    let head: String = s.chars().take(MAX).collect();
-    format!("{head}... ({} characters in all)", s.chars().count())
-}
-
 /// A scenario without `name` is called after its file.
 fn default_name(file: &Path) -> String {
     file.file_stem()
@@ -679,61 +463,6 @@ fn apply_override(root: &mut toml::Value, spec: &str, file: &Path) -> Result<(),
         };
     }
     Ok(())
-}
-
-pub(crate) fn serde_error(
-    file: &Path,
-    e: serde_path_to_error::Error<toml::de::Error>,
-) -> ScenarioError {
-    let path = e.path().to_string();
-    let inner = e.into_inner();
-    let msg = inner.message().to_string();
-    let join = |k: &str| {
-        if path == "." || path.is_empty() {
-            k.to_string()
-        } else {
-            format!("{path}.{k}")
-        }
-    };
-    if let Some(rest) = msg.strip_prefix("missing field `") {
-        let field = rest.split('`').next().unwrap_or("");
-        return ScenarioError::Missing {
-            file: file.to_path_buf(),
-            key: join(field),
-        };
-    }
-    if let Some(rest) = msg.strip_prefix("unknown field `") {
-        let field = rest.split('`').next().unwrap_or("");
-        let expected = msg
-            .split_once(", expected ")
-            .map(|(_, e)| e.to_string())
-            .unwrap_or_default();
-        let key = path.clone();
-        let key = if key.ends_with(field) {
-            key
-        } else {
-            join(field)
-        };
-        return ScenarioError::Unknown {
-            file: file.to_path_buf(),
-            key,
-            expected,
-        };
-    }
-    // Type errors: "invalid type: string \"x\", expected f64"
-    let (found, expected) = match msg.split_once(", expected ") {
-        Some((f, ex)) => (
-            f.trim_start_matches("invalid type: ").to_string(),
-            ex.to_string(),
-        ),
-        None => (String::new(), msg.clone()),
-    };
-    ScenarioError::Invalid {
-        file: file.to_path_buf(),
-        key: path,
-        expected,
-        found,
-    }
 }
 
 struct Checker<'a> {
@@ -1186,7 +915,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             let mm = crate::model::paper::to_matrix_model_with(&model, units, &name, &aero);
             Plant::File {
                 model: std::sync::Arc::new(mm),
-                initial: crate::simulate::initial_state(&initial, aircraft.semi_span_len)
+                initial: crate::statespace::initial_state(&initial, aircraft.semi_span_len)
                     .iter()
                     .copied()
                     .collect(),

@@ -8,7 +8,8 @@ use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
 use crate::integrate::{self, Flow, Grid, Settings, WorkStats};
 use crate::model::Model;
-use crate::scenario::{Initial, Scenario};
+use crate::scenario::Scenario;
+use crate::statespace::initial_state;
 use crate::statespace::{StateSpace, Vec6};
 use crate::units::Units;
 
@@ -213,22 +214,10 @@ pub struct Prepared {
 }
 
 pub fn prepare(sc: &Scenario) -> Result<Prepared, NumericError> {
-    let model = Model::from_scenario(sc);
+    let model = sc.paper_model();
     let speed = model.speed_of(&sc.flight);
     let ss = StateSpace::new(&model.at_speed(speed))?;
     Ok(Prepared { model, speed, ss })
-}
-
-/// Initial state from physical initial values.
-pub fn initial_state(init: &Initial, l: f64) -> Vec6 {
-    Vec6::from([
-        init.plunge / l,
-        init.tip_deflection / l,
-        init.pitch_deg.to_radians(),
-        init.plunge_rate / l,
-        init.tip_rate / l,
-        init.pitch_rate_deg_s.to_radians(),
-    ])
 }
 
 /// Computes the output channels from the state and gust.

@@ -4,6 +4,7 @@ use nalgebra::{Matrix3, SMatrix, SVector};
 
 use crate::error::NumericError;
 use crate::model::Mbk;
+use crate::model::paper::Initial;
 
 pub type Mat6 = SMatrix<f64, 6, 6>;
 pub type Vec6 = SVector<f64, 6>;
@@ -71,4 +72,17 @@ impl StateSpace {
         }
         d
     }
+}
+
+/// The nondimensional state [w/l, w_tip/l, theta, rates] of physical initial values; `l` is
+/// the semi-span [ft | m].
+pub fn initial_state(init: &Initial, l: f64) -> Vec6 {
+    Vec6::from([
+        init.plunge / l,
+        init.tip_deflection / l,
+        init.pitch_deg.to_radians(),
+        init.plunge_rate / l,
+        init.tip_rate / l,
+        init.pitch_rate_deg_s.to_radians(),
+    ])
 }

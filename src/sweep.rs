@@ -5,7 +5,8 @@ use rayon::prelude::*;
 
 use crate::analysis::general::GStability;
 use crate::error::{Error, ScenarioError};
-use crate::model::Model;
+use crate::shard::Shard;
+
 use crate::scenario::{Scenario, Template};
 use crate::stability::{self, SearchOptions, Stability};
 use crate::units::Units;
@@ -81,41 +82,6 @@ impl SweepSpec {
     }
 }
 
-/// The K-th (1-based) of N contiguous, deterministic slices of a sweep.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Shard {
-    pub index: usize,
-    pub count: usize,
-}
-
-impl Shard {
-    pub const WHOLE: Shard = Shard { index: 1, count: 1 };
-
-    /// Parses `K/N` with 1 <= K <= N.
-    pub fn parse(text: &str) -> Result<Shard, Error> {
-        let bad = || {
-            Error::Usage(format!(
-                "--shard: expected K/N with 1 <= K <= N, found `{text}`"
-            ))
-        };
-        let (k, n) = text.split_once('/').ok_or_else(bad)?;
-        let (k, n): (usize, usize) = (
-            k.trim().parse().map_err(|_| bad())?,
-            n.trim().parse().map_err(|_| bad())?,
-        );
-        if k == 0 || n == 0 || k > n {
-            return Err(bad());
-        }
-        Ok(Shard { index: k, count: n })
-    }
-
-    /// Point indices of this shard among `total`: [floor((K-1) T / N), floor(K T / N)).
-    pub fn range(&self, total: usize) -> std::ops::Range<usize> {
-        let at = |k: usize| ((k as u128 * total as u128) / self.count as u128) as usize;
-        at(self.index - 1)..at(self.index)
-    }
-}
-
 /// One evaluated point: the paper aircraft's [`Stability`], or a model file's [`GStability`].
 #[derive(Debug, Clone)]
 pub struct Point<S = Stability> {
@@ -185,7 +151,7 @@ pub fn run(
                 "sweep::run analyses the paper aircraft; this point names a model file".into(),
             );
         }
-        stability::analyze(&Model::from_scenario(sc), &spec.search).map_err(|e| e.to_string())
+        stability::analyze(&sc.paper_model(), &spec.search).map_err(|e| e.to_string())
     })
 }
 
@@ -234,7 +200,7 @@ pub fn run_compare(
         }
         let s = &spec.search;
         crate::analysis::compare::compare(
-            &Model::from_scenario(sc),
+            &sc.paper_model(),
             &sc.aero,
             sc.wagner_fit.as_ref(),
             s.from_ratio,

@@ -77,7 +77,7 @@ impl Recording {
             RerunSink::Save(path) => {
                 // An unpredictable name created with O_EXCL beside the target (no planted
                 // symlink is followed); deleted unless the recording completes.
-                let tmp = crate::report::temp_beside(path, ".rrd.partial")?.into_temp_path();
+                let tmp = crate::io::temp_beside(path, ".rrd.partial")?.into_temp_path();
                 let rec = b
                     .save(&tmp)
                     .map_err(|e| rr_err(&format!("cannot write {}", path.display()), e))?;
@@ -612,7 +612,7 @@ pub fn record_modes(
 pub fn record_validation(
     sink: &RerunSink,
     sc: &Scenario,
-    v: &crate::validate::Validation,
+    v: &crate::ident::validate::Validation,
     text: &str,
 ) -> Result<(), Error> {
     use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TextDocumentView};
@@ -626,7 +626,7 @@ pub fn record_validation(
     ]));
     let rec = Recording::open(sink, &format!("{} — validation", sc.name), bp)?;
     let r = rec.stream();
-    let pt = |c: &crate::validate::Complex| [c.re as f32, c.im as f32];
+    let pt = |c: &crate::ident::validate::Complex| [c.re as f32, c.im as f32];
     r.log_static(
         "validation/roots/eigen",
         &rerun::Points2D::new(v.modes.iter().map(|m| pt(&m.eigen)))

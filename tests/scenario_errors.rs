@@ -2,7 +2,9 @@
 
 use std::path::Path;
 
-use flexfly::scenario::{self, SpeedSpec};
+use flexfly::scenario::{self};
+
+use flexfly::model::SpeedSpec;
 
 const GOOD: &str = include_str!("../scenarios/case1_x045.toml");
 
@@ -16,7 +18,7 @@ fn err(text: &str, set: &[&str]) -> String {
 #[test]
 fn bundled_case1_parses_with_paper_values() {
     let sc = scenario::from_str(GOOD, Path::new("s.toml"), &[]).unwrap();
-    assert_eq!(sc.aircraft, flexfly::scenario::Aircraft::default());
+    assert_eq!(sc.aircraft, flexfly::model::paper::Aircraft::default());
     assert_eq!(sc.flight.speed, SpeedSpec::Ratio(0.9));
 }
 

@@ -4,10 +4,9 @@ use std::path::Path;
 
 use flexfly::detect::Verdict;
 use flexfly::eigen;
-use flexfly::model::Model;
+use flexfly::ident::validate::{self, ValidateOptions};
 use flexfly::scenario::{self, Scenario};
 use flexfly::simulate;
-use flexfly::validate::{self, ValidateOptions};
 
 fn scenario(file: &str, set: &[String]) -> Scenario {
     scenario::load(Path::new(file), set).unwrap()
@@ -22,7 +21,7 @@ fn at(ratio: f64) -> Scenario {
 
 /// The most unstable of the four non-zero roots (the double zero root excluded).
 fn most_unstable(sc: &Scenario, ratio: f64) -> eigen::C64 {
-    let m = Model::from_scenario(sc);
+    let m = sc.paper_model();
     let r = eigen::quartic_roots(&eigen::quartic(&m.at_ratio(ratio))).unwrap();
     r.into_iter()
         .max_by(|a, b| {

@@ -50,7 +50,7 @@ fn val_worst_peaks_do_not_depend_on_the_gradient_grid() {
 #[test]
 fn each_gradient_run_is_simulate_with_that_gust() {
     let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
-    assert_eq!(sc.initial, flexfly::scenario::Initial::default());
+    assert_eq!(sc.initial, flexfly::model::paper::Initial::default());
     let r = tuned_gust(&sc, &[150.0], 1.0, 0.5).unwrap();
     let sim = flexfly::simulate::run(&sc, &mut [], &mut |_| {}).unwrap();
     let find = |name: &str| {

@@ -2,9 +2,11 @@
 //! discretization of a step gust), and rk4's order of convergence.
 
 use flexfly::inputs::GustField;
+use flexfly::inputs::{Gust, GustShape};
+use flexfly::integrate::Method;
 use flexfly::integrate::{self, Flow, Grid, Settings};
 use flexfly::model::Model;
-use flexfly::scenario::{Aircraft, Gust, GustShape, Method};
+use flexfly::model::paper::Aircraft;
 use flexfly::statespace::{Mat6, StateSpace, Vec6};
 use nalgebra::SMatrix;
 

@@ -2,8 +2,8 @@
 //! Pade expm, an independent method), and its fallback to dense stepping.
 
 use flexfly::inputs::GustField;
+use flexfly::integrate::Method;
 use flexfly::integrate::{self, Flow, Grid, Settings, SteppingKind};
-use flexfly::scenario::Method;
 use nalgebra::DVector;
 
 #[path = "support/random_model.rs"]

@@ -2,7 +2,7 @@
 
 use flexfly::eigen::{self, Label};
 use flexfly::model::Model;
-use flexfly::scenario::Aircraft;
+use flexfly::model::paper::Aircraft;
 use flexfly::stability::{self, Critical, SearchOptions};
 use nalgebra::Matrix3;
 
@@ -213,7 +213,7 @@ fn val_case2_x030_flutter_at_d_minus_1_5_not_at_minus_2_0() {
 /// speed: the same labels, roots to 1e-12.
 #[test]
 fn val_blocked_locus_equals_sequential_tracking() {
-    let model = flexfly::model::Model::new(&flexfly::scenario::Aircraft::default(), 0.0023769);
+    let model = flexfly::model::Model::new(&flexfly::model::paper::Aircraft::default(), 0.0023769);
     let n = 5000;
     let pts = flexfly::report::locus(&model, 0.05, 1.5, n).unwrap();
     assert_eq!(pts.len(), n + 1);
@@ -253,7 +253,7 @@ fn val_si_units_give_the_same_aircraft() {
         ],
     )
     .unwrap();
-    let (mu, ms) = (Model::from_scenario(&us), Model::from_scenario(&si));
+    let (mu, ms) = (us.paper_model(), si.paper_model());
     assert!(
         (ms.v_dc / (mu.v_dc * 0.3048) - 1.0).abs() < 1e-6,
         "{} m/s vs {} ft/s",

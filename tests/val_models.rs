@@ -24,7 +24,7 @@ fn exe() -> &'static str {
 
 fn exported(scenario: &str) -> (flexfly::scenario::Scenario, Model, MatrixModel) {
     let sc = flexfly::scenario::load(&root().join(scenario), &[]).unwrap();
-    let model = Model::from_scenario(&sc);
+    let model = sc.paper_model();
     let mm = flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name);
     // Through the file format: written, read back, bit-identical numbers.
     let text = matrices::to_toml(&mm, None).unwrap();
@@ -184,7 +184,7 @@ fn val_export_roundtrip_simulate_csv() {
         }
         let sets_ref: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         let paper = flexfly::scenario::load(&src, &sets_ref).unwrap();
-        let x0 = flexfly::simulate::initial_state(&paper.initial, paper.aircraft.semi_span_len);
+        let x0 = flexfly::statespace::initial_state(&paper.initial, paper.aircraft.semi_span_len);
         let names = ["w_l", "h_l", "theta", "w_l_rate", "h_l_rate", "theta_rate"];
         file_sc.push_str("\n[initial]\n");
         for (k, v) in names.iter().zip(x0.iter()) {
@@ -385,7 +385,7 @@ fn val_density_sweep_of_typical_section() {
         },
     };
     let r =
-        flexfly::sweep::run_file(&template, &spec, flexfly::sweep::Shard::WHOLE, &|| {}).unwrap();
+        flexfly::sweep::run_file(&template, &spec, flexfly::shard::Shard::WHOLE, &|| {}).unwrap();
     assert_eq!(r.points.len(), 4);
     let u_d0 = 8f64.sqrt() * mm.reference_length * 50.0;
     for p in &r.points {
@@ -414,8 +414,11 @@ fn val_density_sweep_of_typical_section() {
 #[test]
 fn val_validate_lag_model_by_era() {
     let sc = flexfly::scenario::load(&root().join("scenarios/lag_section.toml"), &[]).unwrap();
-    let v =
-        flexfly::validate::validate(&sc, &flexfly::validate::ValidateOptions::default()).unwrap();
+    let v = flexfly::ident::validate::validate(
+        &sc,
+        &flexfly::ident::validate::ValidateOptions::default(),
+    )
+    .unwrap();
     assert!(v.pass, "{v:?}");
     assert_eq!(v.modes.len(), 6, "{:?}", v.modes);
     assert_eq!(v.modes.iter().filter(|m| m.label == "lag").count(), 2);
@@ -457,8 +460,8 @@ fn val_validate_exported_paper_aircraft() {
     )
     .unwrap();
     let file_sc = flexfly::scenario::load(&dir.path().join("sc.toml"), &[]).unwrap();
-    let opts = flexfly::validate::ValidateOptions::default();
-    let v = flexfly::validate::validate(&file_sc, &opts).unwrap();
+    let opts = flexfly::ident::validate::ValidateOptions::default();
+    let v = flexfly::ident::validate::validate(&file_sc, &opts).unwrap();
     assert!(v.pass, "{v:?}");
     let paper = flexfly::eigen::labelled_roots(&model, 0.8).unwrap();
     let osc: Vec<_> = paper.iter().filter(|r| r.lambda.im != 0.0).collect();

@@ -216,7 +216,7 @@ fn val_unsteady_force_summation_is_c_of_p_on_the_circulatory_strip_load() {
         speed: v,
         density: sc.flight.density,
     };
-    let sys = flexfly::sim::assembly::LinearSystem::assemble(&mm.second_order(&flight)).unwrap();
+    let sys = flexfly::model::assembly::LinearSystem::assemble(&mm.second_order(&flight)).unwrap();
     let rows = mm.output_rows(&flight);
     let b_r = mm.reference_length;
     let (m_t, l) = (model.derived.total_mass, model.aircraft.semi_span_len);

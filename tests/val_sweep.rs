@@ -4,8 +4,9 @@
 use std::process::Command;
 
 use flexfly::scenario::Template;
+use flexfly::shard::Shard;
 use flexfly::stability::SearchOptions;
-use flexfly::sweep::{self, Axis, Shard, SweepSpec};
+use flexfly::sweep::{self, Axis, SweepSpec};
 use serde_json::Value;
 
 fn flexfly() -> Command {

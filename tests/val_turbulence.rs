@@ -15,7 +15,7 @@ fn val_dryden_psd_rms_matches_a_long_time_domain_run() {
         &["simulation.duration=600".into()],
     )
     .unwrap();
-    let model = flexfly::model::Model::from_scenario(&sc);
+    let model = sc.paper_model();
     let mm = flexfly::model::paper::to_matrix_model(&model, sc.units, &sc.name);
     let v = model.speed_of(&sc.flight);
     let psd = flexfly::analysis::turbulence::analyze(
@@ -165,16 +165,16 @@ fn val_monte_carlo_rms_interval_contains_the_psd_rms() {
 fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
     use flexfly::analysis::turbulence::{Spectrum, analyze_filter};
     use flexfly::inputs::GustField;
+    use flexfly::inputs::{Gust, GustShape};
     use flexfly::integrate::{self, Flow, Grid, Settings};
     use flexfly::model::{Aeroelastic, FlightPoint};
-    use flexfly::scenario::{Gust, GustShape};
     use nalgebra::DVector;
     let (sc, mm, v) = case1(&[]);
     let so = mm.second_order(&FlightPoint {
         speed: v,
         density: sc.flight.density,
     });
-    let sys = flexfly::sim::assembly::LinearSystem::assemble(&so).unwrap();
+    let sys = flexfly::model::assembly::LinearSystem::assemble(&so).unwrap();
     let names: Vec<String> = mm.outputs().iter().map(|o| o.name.clone()).collect();
     let psd = analyze_filter(
         &mm,

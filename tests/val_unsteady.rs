@@ -229,8 +229,11 @@ fn val_validate_unsteady_by_era() {
             ],
         )
         .unwrap();
-        let v = flexfly::validate::validate(&s, &flexfly::validate::ValidateOptions::default())
-            .unwrap();
+        let v = flexfly::ident::validate::validate(
+            &s,
+            &flexfly::ident::validate::ValidateOptions::default(),
+        )
+        .unwrap();
         assert!(v.pass, "{frac} V_F: {v:?}");
         assert!(
             v.modes.iter().filter(|m| m.label == "pitch").count() == 2,
@@ -250,7 +253,7 @@ fn val_validate_unsteady_by_era() {
 /// separates them.
 #[test]
 fn val_validate_unsteady_with_its_pitch_disturbance() {
-    let opts = flexfly::validate::ValidateOptions::default();
+    let opts = flexfly::ident::validate::ValidateOptions::default();
     for (ratio, pitch_deg) in [(0.5, 1.0), (0.8, 0.02), (0.9, 1.0), (1.0, 0.02)] {
         let s = flexfly::scenario::load(
             &root().join("scenarios/case1_x045_unsteady.toml"),
@@ -260,7 +263,7 @@ fn val_validate_unsteady_with_its_pitch_disturbance() {
             ],
         )
         .unwrap();
-        let v = flexfly::validate::validate(&s, &opts).unwrap();
+        let v = flexfly::ident::validate::validate(&s, &opts).unwrap();
         assert!(v.pass, "{ratio} V_DC: {v:?}");
         // At 1.0 V_DC the flutter mode grows e^17 in the window and swamps the bending pair.
         let pairs: &[&str] = if ratio < 1.0 {
@@ -315,9 +318,9 @@ fn val_validate_unsteady_with_its_pitch_disturbance() {
         ],
     )
     .unwrap();
-    let all = flexfly::validate::validate(
+    let all = flexfly::ident::validate::validate(
         &s,
-        &flexfly::validate::ValidateOptions {
+        &flexfly::ident::validate::ValidateOptions {
             margin: 0.0,
             ..opts
         },

@@ -628,7 +628,7 @@ mod tests {
     #[test]
     fn val_speed_patch_equals_exact_coefficients() {
         use crate::model::{Aeroelastic, FlightPoint, Model};
-        let model = Model::new(&crate::scenario::Aircraft::default(), 0.0023769);
+        let model = Model::new(&crate::model::paper::Aircraft::default(), 0.0023769);
         let theory = crate::aero::Theory::Unsteady {
             wagner: crate::aero::JONES_WAGNER.to_vec(),
             kussner: crate::aero::KUSSNER.to_vec(),
@@ -723,7 +723,7 @@ mod tests {
     #[test]
     fn val_refined_roots_equal_the_eigenvalues() {
         use crate::model::{Aeroelastic, FlightPoint, Model};
-        let model = Model::new(&crate::scenario::Aircraft::default(), 0.0023769);
+        let model = Model::new(&crate::model::paper::Aircraft::default(), 0.0023769);
         let theory = crate::aero::Theory::Unsteady {
             wagner: crate::aero::fit_wagner(6, 1.0).terms,
             kussner: crate::aero::KUSSNER.to_vec(),

@@ -17,8 +17,8 @@ use nalgebra::{Complex, DMatrix};
 use serde::Serialize;
 
 use crate::error::NumericError;
+use crate::model::assembly::LinearSystem;
 use crate::model::{Aeroelastic, FlightPoint, SecondOrder};
-use crate::sim::assembly::LinearSystem;
 
 use super::charpoly;
 

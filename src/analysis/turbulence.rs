@@ -12,8 +12,8 @@ use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 
 use crate::error::NumericError;
+use crate::model::assembly::LinearSystem;
 use crate::model::{Aeroelastic, FlightPoint};
-use crate::sim::assembly::LinearSystem;
 
 type C64 = Complex<f64>;
 

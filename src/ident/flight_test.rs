@@ -186,7 +186,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     let v_ref = mm.reference_speed().unwrap_or(1.0);
     for (index, &r) in opts.speeds.iter().enumerate() {
         let speed = match base.flight.speed {
-            crate::scenario::SpeedSpec::Ratio(_) => format!("flight.speed_ratio={r:?}"),
+            crate::model::SpeedSpec::Ratio(_) => format!("flight.speed_ratio={r:?}"),
             _ => format!("flight.speed={:?}", r * v_ref),
         };
         let sc = template
@@ -198,10 +198,10 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
                 ..sc
             })?,
             Some(sigma) => {
-                let scale_length = crate::scenario::default_scale_length(sc.units, true);
-                let gust = crate::scenario::Gust {
+                let scale_length = crate::inputs::default_scale_length(sc.units, true);
+                let gust = crate::inputs::Gust {
                     start: 0.0,
-                    shape: crate::scenario::GustShape::Dryden {
+                    shape: crate::inputs::GustShape::Dryden {
                         sigma,
                         scale_length,
                         seed: opts.seed.wrapping_add(index as u64),

@@ -12,34 +12,11 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::analysis::general::{self as ga, C64, GRoot, RootKind};
 use crate::error::{Error, NumericError};
+use crate::ident::validate::{ValidateOptions, Validation, check_roots, free_response_run};
 use crate::model::Aeroelastic;
 use crate::scenario::{Plant, Scenario};
 use crate::sim::general::{self as sg, Observer, Prepared};
-use crate::sysid;
-use crate::validate::{ValidateOptions, Validation, check_roots, free_response_run};
-
-/// The right eigenvector of the motion block of `a` for the root `lambda`, by two steps of
-/// inverse iteration with a shift of 1e-10 |lambda| (unit 2-norm).
-pub fn eigenvector(a: &DMatrix<f64>, lambda: C64) -> Option<DVector<C64>> {
-    let n = a.nrows();
-    let shift = lambda + C64::new(1e-10, 1e-10) * (1.0 + lambda.norm());
-    let m = DMatrix::from_fn(n, n, |i, j| {
-        C64::new(a[(i, j)], 0.0) - if i == j { shift } else { C64::new(0.0, 0.0) }
-    });
-    let lu = m.lu();
-    let mut v = DVector::from_fn(n, |i, _| {
-        C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos())
-    });
-    for _ in 0..2 {
-        let w = lu.solve(&v)?;
-        let nrm = w.norm();
-        if !(nrm.is_finite() && nrm > 0.0) {
-            return None;
-        }
-        v = w / C64::new(nrm, 0.0);
-    }
-    Some(v)
-}
+use crate::sysid::{self, eigenvector};
 
 /// What the free response is made of: each non-zero root with its eigenvector, its shape in
 /// the monitored signals C v, and how much of it they see (||C v|| for unit ||v||).
@@ -319,7 +296,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         modes,
         unobservable: hidden
             .iter()
-            .map(|s| crate::validate::Unobserved {
+            .map(|s| crate::ident::validate::Unobserved {
                 label: s.label.clone(),
                 eigen: s.lambda.into(),
             })

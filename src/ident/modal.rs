@@ -9,9 +9,9 @@ use nalgebra::DMatrix;
 use serde::Serialize;
 
 use super::data::Record;
-use super::sysid;
 use crate::eigen::C64;
 use crate::error::NumericError;
+use crate::sysid;
 
 /// The most samples the automatic decimation averages (at 1 kHz modes up to 25 Hz stay clear
 /// of aliasing).

@@ -5,7 +5,9 @@ use serde::Serialize;
 
 use crate::eigen::{self, C64, Label};
 use crate::error::{Error, NumericError};
-use crate::scenario::{Initial, Plant, Scenario, SpeedSpec};
+use crate::model::SpeedSpec;
+use crate::model::paper::Initial;
+use crate::scenario::{Plant, Scenario};
 use crate::simulate::{self, Observer, Sample};
 use crate::sysid;
 
@@ -185,7 +187,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         x: Vec::new(),
         from_t: t0,
     };
-    let x0 = simulate::initial_state(&init, l);
+    let x0 = crate::statespace::initial_state(&init, l);
     simulate::run_from(&run_sc, &p, x0, &mut [&mut col], &mut |_| {})?;
     let n = col.x.len();
     if n < 60 {
@@ -397,7 +399,7 @@ pub fn flutter_search(
     };
     let eigen = match sc.model_file() {
         None => {
-            let model = crate::model::Model::from_scenario(sc);
+            let model = sc.paper_model();
             let st = crate::stability::analyze(
                 &model,
                 &crate::stability::SearchOptions {

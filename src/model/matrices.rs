@@ -169,10 +169,10 @@ impl MatrixModel {
             text.parse()
                 .map_err(|e: toml::de::Error| ScenarioError::Syntax {
                     file: path.to_path_buf(),
-                    message: crate::scenario::clip(e.to_string().trim_end()),
+                    message: crate::error::clip(e.to_string().trim_end()),
                 })?;
         let raw: RawModel = serde_path_to_error::deserialize(toml::Value::Table(table))
-            .map_err(|e| crate::scenario::serde_error(path, e))?;
+            .map_err(|e| crate::error::serde_error(path, e))?;
         Loader {
             file: path,
             npz: HashMap::new(),
@@ -199,7 +199,7 @@ impl Loader<'_> {
             file: self.file.to_path_buf(),
             key: key.to_string(),
             expected: expected.to_string(),
-            found: crate::scenario::clip(&found.to_string()),
+            found: crate::error::clip(&found.to_string()),
         }
     }
 
@@ -266,7 +266,7 @@ impl Loader<'_> {
                     file: file_name,
                     key: key.into(),
                     expected: format!("an array called `{name}` in {}", path.display()),
-                    found: crate::scenario::clip(&format!("arrays {}", names.join(", "))),
+                    found: crate::error::clip(&format!("arrays {}", names.join(", "))),
                 });
             }
             Err(e) => {
@@ -274,7 +274,7 @@ impl Loader<'_> {
                     file: file_name,
                     key: key.into(),
                     expected: expected.into(),
-                    found: crate::scenario::clip(&format!("{}: {e}", path.display())),
+                    found: crate::error::clip(&format!("{}: {e}", path.display())),
                 });
             }
         };

@@ -12,6 +12,7 @@
 //!
 //! with the aerodynamics already folded into M, C, K (quasi-steady terms) and the lag gains.
 
+pub mod assembly;
 pub mod matrices;
 pub mod paper;
 
@@ -202,4 +203,23 @@ pub trait Aeroelastic: Send + Sync {
     fn n(&self) -> usize {
         self.dofs().len()
     }
+}
+
+/// How the flight speed is given.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub enum SpeedSpec {
+    /// V [ft/s | m/s].
+    Speed(f64),
+    /// V / V_DC.
+    Ratio(f64),
+}
+
+/// The flight condition.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Flight {
+    /// Altitude [ft | m], standard atmosphere.
+    pub altitude: f64,
+    /// Air density [slug/ft^3 | kg/m^3]: the atmosphere's at `altitude` unless overridden.
+    pub density: f64,
+    pub speed: SpeedSpec,
 }

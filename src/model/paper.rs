@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, Matrix3, Vector3};
 
-use crate::scenario::{Aircraft, Flight, Scenario, SpeedSpec};
+use crate::model::{Flight, SpeedSpec};
 
 /// int_0^1 gamma d eta
 const I_G: f64 = 2.0 / 5.0;
@@ -263,10 +263,6 @@ impl Model {
             derived,
             v_dc,
         }
-    }
-
-    pub fn from_scenario(sc: &Scenario) -> Self {
-        Self::new(&sc.aircraft, sc.flight.density)
     }
 
     /// The flight speed [ft/s | m/s] a flight condition asks for.
@@ -703,4 +699,77 @@ pub fn to_matrix_model_with(
         );
     }
     mm
+}
+
+/// The aircraft's physical parameters (MODEL.md, Table A). Lengths other than `semi_span_len`
+/// are fractions of the semi-span l.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Aircraft {
+    /// Lambda [deg], -90 < sweep < 0 (forward swept). Default: none (required).
+    pub sweep_deg: f64,
+    /// beta = 2 m l / M_F, wing mass over fuselage mass, > 0.
+    pub mass_ratio: f64,
+    /// r0: fuselage radius of gyration / l, >= 0.
+    pub fuselage_gyration: f64,
+    /// r_alpha: wing section radius of gyration / l, >= 0, default 0.
+    pub wing_gyration: f64,
+    /// b: semichord normal to the wing axis / l, > 0.
+    pub semichord: f64,
+    /// l: semi-span along the swept axis [ft | m], > 0.
+    pub semi_span_len: f64,
+    /// omega0: in-vacuo cantilever bending frequency [rad/s], > 0.
+    pub bending_frequency_rad_s: f64,
+    /// M_T / (2 S): total mass per total wing area [slug/ft^2 | kg/m^2], > 0.
+    pub mass_per_area: f64,
+    /// CL_alpha: wing section lift slope [1/rad], > 0, default 2 pi.
+    pub lift_slope: f64,
+    /// x: c.g. to wing-root quarter chord / l, positive aft.
+    pub wing_position: f64,
+    /// d: c.g. to canard (d > 0) or tail (d < 0) centre of pressure / l, positive ahead.
+    pub stabilizer_position: f64,
+    /// f = (S_c/S)(CLa_c/CLa), >= 0.
+    pub stabilizer_effectiveness: f64,
+}
+
+impl Default for Aircraft {
+    /// Table A of the paper, case 1 (wing/canard) at x = 0.45, d = 0.30.
+    fn default() -> Self {
+        Aircraft {
+            sweep_deg: -30.0,
+            mass_ratio: 0.11,
+            fuselage_gyration: 0.61,
+            wing_gyration: 0.0,
+            semichord: 0.1453,
+            semi_span_len: 15.0,
+            bending_frequency_rad_s: 68.0,
+            mass_per_area: 3.8,
+            lift_slope: 2.0 * std::f64::consts::PI,
+            wing_position: 0.45,
+            stabilizer_position: 0.30,
+            stabilizer_effectiveness: 0.17,
+        }
+    }
+}
+
+/// Initial disturbance, physical units; zero where not given.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct Initial {
+    /// c.g. plunge, positive down [ft | m].
+    pub plunge: f64,
+    /// pitch attitude, nose up [deg].
+    pub pitch_deg: f64,
+    /// wing tip bending deflection, positive down [ft | m].
+    pub tip_deflection: f64,
+    /// [ft/s | m/s]
+    pub plunge_rate: f64,
+    /// [deg/s]
+    pub pitch_rate_deg_s: f64,
+    /// [ft/s | m/s]
+    pub tip_rate: f64,
+}
+
+impl Initial {
+    pub fn is_zero(&self) -> bool {
+        *self == Initial::default()
+    }
 }

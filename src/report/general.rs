@@ -210,7 +210,7 @@ pub fn locus_csv(
     points: &[GLocusPoint],
     path: &Path,
 ) -> Result<(), Error> {
-    crate::report::write_atomic(path, |w| {
+    crate::io::write_atomic(path, |w| {
         writeln!(
             w,
             "speed_{},speed_ratio,label,kind,re,im",
@@ -219,12 +219,12 @@ pub fn locus_csv(
         let mut buf = zmij::Buffer::new();
         for p in points {
             let ratio = model.reference_speed().map_or(String::new(), |r| {
-                crate::report::fmt_f64(&mut buf, p.speed / r).to_string()
+                crate::io::fmt_f64(&mut buf, p.speed / r).to_string()
             });
-            let speed = crate::report::fmt_f64(&mut buf, p.speed).to_string();
+            let speed = crate::io::fmt_f64(&mut buf, p.speed).to_string();
             for r in &p.roots {
-                let re = crate::report::fmt_f64(&mut buf, r.lambda.re).to_string();
-                let im = crate::report::fmt_f64(&mut buf, r.lambda.im).to_string();
+                let re = crate::io::fmt_f64(&mut buf, r.lambda.re).to_string();
+                let im = crate::io::fmt_f64(&mut buf, r.lambda.im).to_string();
                 writeln!(
                     w,
                     "{speed},{ratio},{},{},{re},{im}",

@@ -4,8 +4,9 @@ use serde_json::{Value, json};
 
 use crate::analysis::general::GStability;
 use crate::error::Error;
+use crate::shard::Shard;
 use crate::stability::{self, Stability};
-use crate::sweep::{Axis, Point, Shard, SweepResult};
+use crate::sweep::{Axis, Point, SweepResult};
 use crate::units::Units;
 
 /// The sweep JSON: `{"param", "points": [{"value", ["value2",] ...stability JSON...}]}` plus
@@ -287,7 +288,7 @@ pub fn to_text<S: SweepRow>(r: &SweepResult<S>) -> String {
 
 /// Writes the sweep as CSV (atomically): the swept keys, then [`SweepRow::CSV_COLUMNS`].
 pub fn write_csv<S: SweepRow>(r: &SweepResult<S>, path: &std::path::Path) -> Result<(), Error> {
-    super::write_atomic(path, |w| {
+    crate::io::write_atomic(path, |w| {
         let mut c = csv::Writer::from_writer(w);
         let mut head: Vec<String> = vec![
             r.spec.axis.key.clone(),

@@ -12,10 +12,11 @@ use crate::detect::Monitor;
 use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
 use crate::integrate::{self, Flow, Grid, Settings};
+use crate::model::SpeedSpec;
+use crate::model::assembly::LinearSystem;
 use crate::model::matrices::MatrixModel;
 use crate::model::{Aeroelastic, FlightPoint};
-use crate::scenario::{Plant, Scenario, SpeedSpec};
-use crate::sim::assembly::LinearSystem;
+use crate::scenario::{Plant, Scenario};
 use crate::simulate::{Peak, RunSettings, SimReport, StopReason};
 
 /// One output channel: y = c . x + d w_g.
@@ -66,7 +67,7 @@ pub fn matrix_model_of(sc: &Scenario) -> (MatrixModel, f64) {
     match sc.model_file() {
         Some(m) => (m.as_ref().clone(), speed_of(m, sc.flight.speed)),
         None => {
-            let model = crate::model::Model::from_scenario(sc);
+            let model = sc.paper_model();
             (
                 crate::model::paper::to_matrix_model(&model, sc.units, &sc.name),
                 model.speed_of(&sc.flight),
@@ -244,7 +245,7 @@ pub trait Observer {
 /// CSV of `t_s` and every channel (or the selected ones, in the order given), written beside
 /// the target and moved into place on finish.
 pub struct CsvWriter {
-    out: crate::report::AtomicCsv,
+    out: crate::io::AtomicCsv,
     /// Channel indices of the columns after t_s.
     columns: Vec<usize>,
 }
@@ -257,7 +258,7 @@ impl CsvWriter {
             .chain(columns.iter().map(|&i| p.channels[i].column.clone()))
             .collect();
         Ok(CsvWriter {
-            out: crate::report::AtomicCsv::create(path, &header)?,
+            out: crate::io::AtomicCsv::create(path, &header)?,
             columns,
         })
     }
@@ -273,11 +274,11 @@ impl Observer for CsvWriter {
         let mut line = Vec::with_capacity(32 * (self.columns.len() + 1));
         for (k, t) in t_s.iter().enumerate() {
             line.clear();
-            line.extend_from_slice(crate::report::fmt_f64(&mut fmt, *t).as_bytes());
+            line.extend_from_slice(crate::io::fmt_f64(&mut fmt, *t).as_bytes());
             let row = &values[k * channels..(k + 1) * channels];
             for &i in &self.columns {
                 line.push(b',');
-                line.extend_from_slice(crate::report::fmt_f64(&mut fmt, row[i]).as_bytes());
+                line.extend_from_slice(crate::io::fmt_f64(&mut fmt, row[i]).as_bytes());
             }
             line.push(b'\n');
             self.out.write_line(&line)?;

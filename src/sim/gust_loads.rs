@@ -9,7 +9,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::Error;
-use crate::scenario::{Gust, GustShape, Initial, Scenario};
+use crate::inputs::{Gust, GustShape};
+use crate::model::paper::Initial;
+use crate::scenario::Scenario;
 
 /// One gradient's run: U_ds and every channel's largest |value|.
 #[derive(Debug, Clone, Serialize, PartialEq)]

@@ -1,7 +1,5 @@
-//! Simulation of any model: first-order assembly with lag states ([`assembly`]) and the
-//! general time integration loop ([`general`]).
-
-pub mod assembly;
+//! Simulation of any model: the general time integration loop ([`general`]), gust loads and
+//! Monte Carlo batches.
 
 pub mod general;
 pub mod gust_loads;

@@ -8,12 +8,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, NumericError};
 use crate::inputs::{Filter, GustField};
+use crate::inputs::{Gust, GustShape};
 use crate::integrate::{self, Dynamics, Flow, Grid, Settings};
+use crate::model::assembly::LinearSystem;
 use crate::model::{Aeroelastic, FlightPoint};
-use crate::scenario::{Gust, GustShape, Scenario};
-use crate::sim::assembly::LinearSystem;
+use crate::scenario::Scenario;
+use crate::shard::Shard;
 use crate::statespace::{Mat6, StateSpace, Vec6};
-use crate::sweep::Shard;
 
 /// A Monte Carlo set. Every run starts at rest in stationary turbulence (the filter state drawn
 /// from its stationary covariance), discards `settle_s` of the aircraft's transient and averages

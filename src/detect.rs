@@ -9,8 +9,6 @@
 
 use serde::Serialize;
 
-use crate::scenario::Detection;
-
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Verdict {
@@ -323,5 +321,29 @@ fn growth_report(
         time_to_double: Some(std::f64::consts::LN_2 / sigma),
         window_s,
         windows,
+    }
+}
+
+/// Growth-detection settings .
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Detection {
+    /// End the run once growth is confirmed, default false.
+    pub stop_on_growth: bool,
+    /// Sliding window length [s], > 0, default `detect::DEFAULT_WINDOW_S` (0.5 s).
+    pub window_s: Option<f64>,
+    /// |sigma| below this is `neutral` [1/s], default 0.02.
+    pub growth_threshold: f64,
+    /// Consecutive windows that must agree before growth is confirmed, default 3.
+    pub confirm_windows: u32,
+}
+
+impl Default for Detection {
+    fn default() -> Self {
+        Detection {
+            stop_on_growth: false,
+            window_s: None,
+            growth_threshold: 0.02,
+            confirm_windows: 3,
+        }
     }
 }

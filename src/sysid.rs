@@ -4,7 +4,7 @@
 //! H0[i,j] = y_{i+j} and H1[i,j] = y_{i+j+1} give, from the rank-n SVD H0 = U S V^T,
 //! A_d = S^-1/2 U^T H1 V S^-1/2; its eigenvalues z map to s = ln(z) / dt.
 
-use nalgebra::{Complex, DMatrix};
+use nalgebra::{Complex, DMatrix, DVector};
 
 use crate::eigen::C64;
 use crate::error::NumericError;
@@ -225,7 +225,7 @@ impl BlockRealization {
         let o = self.sizes[order_index];
         let p = self.c.nrows();
         let a = self.a.view((0, 0), (o, o)).clone_owned();
-        super::general::eigenvector(&a, (s * self.dt).exp()).map_or_else(
+        eigenvector(&a, (s * self.dt).exp()).map_or_else(
             || vec![C64::new(0.0, 0.0); p],
             |psi| {
                 (0..p)
@@ -284,6 +284,29 @@ fn modal_amplitudes(outputs: &[Vec<f64>], scale: &[f64], z: &[C64]) -> Vec<f64> 
             coef * z[i].norm().powi(n as i32 - 1).max(1.0)
         })
         .collect()
+}
+
+/// The right eigenvector of the motion block of `a` for the root `lambda`, by two steps of
+/// inverse iteration with a shift of 1e-10 |lambda| (unit 2-norm).
+pub fn eigenvector(a: &DMatrix<f64>, lambda: C64) -> Option<DVector<C64>> {
+    let n = a.nrows();
+    let shift = lambda + C64::new(1e-10, 1e-10) * (1.0 + lambda.norm());
+    let m = DMatrix::from_fn(n, n, |i, j| {
+        C64::new(a[(i, j)], 0.0) - if i == j { shift } else { C64::new(0.0, 0.0) }
+    });
+    let lu = m.lu();
+    let mut v = DVector::from_fn(n, |i, _| {
+        C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos())
+    });
+    for _ in 0..2 {
+        let w = lu.solve(&v)?;
+        let nrm = w.norm();
+        if !(nrm.is_finite() && nrm > 0.0) {
+            return None;
+        }
+        v = w / C64::new(nrm, 0.0);
+    }
+    Some(v)
 }
 
 #[cfg(test)]
