@@ -1,8 +1,21 @@
-//! flexfly: time-domain flight simulation of a flexible forward-swept-wing aircraft.
+//! flexfly: time-domain flight simulation of flexible aircraft (the paper aircraft of Weisshaar
+//! & Zeiler 1983 and models from files).
 //!
-//! Data flows one way: [`scenario`] -> [`model`] (M, B, K) -> [`statespace`] ->
-//! {[`eigen`], [`stability`] ([`sweep`] over parameters) | [`integrate`] with [`inputs`] -> [`detect`]}
-//! -> outputs: [`report`] (tables, JSON, CSV), [`viz`] (Rerun), [`plot`] (PNG/SVG figures).
+//! Data flows one way, each layer using only the ones below it (no module imports upward):
+//! - foundations: [`units`], [`error`], [`io`] (atomic output files, number format),
+//!   [`linalg`] (faer eigendecompositions), [`aero`], [`atmosphere`], [`shard`] (batch slicing);
+//! - models: [`model`] (the [`model::Aeroelastic`] trait, the paper aircraft, model files, their
+//!   first-order assembly [`model::assembly`]) and the paper's fixed-size [`statespace`];
+//!   [`inputs`] (gusts and turbulence);
+//! - numerics: [`eigen`] and [`stability`] (paper closed forms), [`analysis`] (any model),
+//!   [`integrate`] (the only user of `ode_solvers`), [`sysid`] (ERA) under [`detect`] (growth);
+//! - [`scenario`]: a checked scenario file, which builds its model;
+//! - runs: [`simulate`] and [`sim`] (time histories, gust loads, Monte Carlo), [`sweep`]
+//!   (stability over parameters), [`ident`] (identification, flight tests, validation);
+//! - outputs: [`report`] (tables, JSON, CSV), [`plot`] (PNG/SVG, the only user of `plotters`),
+//!   [`viz`] (the only user of `rerun`).
+//!
+//! `docs/ARCHITECTURE.md` draws the same flow and says where new code goes.
 
 pub mod aero;
 pub mod analysis;
