@@ -407,7 +407,7 @@ def build_cases():
                                                            "--set", "measurement.seed=5"] + SHORT, files=["sim.csv"]))
     cs.append(case("simulate-case2_x030_d-2.0-limit", ["simulate", SCEN["case2_x030_d-2.0"], "-q", "--set", "simulation.limit_pitch_deg=5",
                                                         "--set", "flight.speed_ratio=1.1"]))
-    cs.append(case("simulate-lag_section-unstable-limit", ["simulate", L, "-q", "--json", "--set", "flight.speed=45",
+    cs.append(case("simulate-lag_section-unstable-limit", ["simulate", L, "-q", "--json", "--set", "flight.speed=60",
                                                             "--set", "simulation.limit.pitch_deg=10"]))
     # bad input (exit 2 with a message naming what is wrong).
     cs.append(case("error-unknown-set-key", ["stability", P, "--set", "aircraft.wingspan=3"]))
