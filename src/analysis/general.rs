@@ -535,9 +535,12 @@ pub fn locus(
         .collect();
     let mut out = Vec::with_capacity(steps + 1);
     for chunk in speeds.chunks(4 * rayon::current_num_threads().max(1)) {
+        // The first failure in speed order, whatever the scheduling (see `crossings_by_eigenvalues`).
         let roots: Vec<Vec<GRoot>> = chunk
             .par_iter()
             .map(|&v| roots_at(model, rho, v))
+            .collect::<Vec<_>>()
+            .into_iter()
             .collect::<Result<_, _>>()?;
         for (&v, at_v) in chunk.iter().zip(roots) {
             let mut r = t.advance_onto(v, Some(at_v))?.to_vec();
@@ -1482,9 +1485,13 @@ fn crossings_by_eigenvalues(
     r: usize,
 ) -> Result<Crossings, NumericError> {
     use rayon::prelude::*;
+    // Collected whole, then the first failure in speed order: a parallel collect into Result
+    // returns whichever failure a thread met first.
     let samples: Vec<Sample> = grid
         .par_iter()
         .map(|&v| Ok(sample(&eigenvalues_at(model, rho, v)?, v, r)))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<_, NumericError>>()?;
     crossings_between(model, rho, &samples, tracker, r)
 }

@@ -111,9 +111,13 @@ pub fn tuned_gust(
             })
         }
     };
+    // Collected whole, then the first failure in gradient order: a parallel collect into Result
+    // returns whichever failure a thread met first, and the message changed with the scheduling.
     let runs: Vec<GradientRun> = gradients
         .par_iter()
         .map(|&h| fly(h))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<_, Error>>()?;
     let (lo, hi) = (
         gradients.iter().copied().fold(f64::INFINITY, f64::min),
@@ -166,6 +170,8 @@ pub fn tuned_gust(
                 at_range_end: end,
             })
         })
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<_, Error>>()?;
     Ok(TunedGust {
         scenario: sc.name.clone(),

@@ -38,8 +38,7 @@ Comparison rules:
     and all other text (words, identifiers like x045 or dop853, hex digests, whitespace,
     punctuation) compare byte for byte. Line by line: the same number of lines.
 Normalizations (the only ones; found by running every case twice and diffing, then once more
-with RAYON_NUM_THREADS=1 and =8: after them every output is bit for bit the same, given that
-the one gust-loads case of ONE_THREAD runs on one thread, see there):
+with RAYON_NUM_THREADS=1 and =8: after them every output is bit for bit the same):
   N1. .rrd: the `log_time` timeline (wall clock at logging) is dropped from every row.
   N2. .rrd: the static component `RecordingInfo:start_time` of `/__properties` (wall clock at
       the recording's start) is dropped.
@@ -99,7 +98,7 @@ def case(name, argv, files=(), setup=(), stdout=None, env=None):
     """argv: the flexfly arguments; files: output files the command writes (in its directory);
     setup: steps run first, each ("run", [args]) or ("write", name, text); stdout: "json" or
     "text" (default: json when --json is among the arguments or the command prints JSON);
-    env: environment variables set for the command (see ONE_THREAD)."""
+    env: environment variables set for the command."""
     if stdout is None:
         stdout = "json" if "--json" in argv else "text"
     c = {"name": name, "argv": list(argv), "files": list(files), "setup": list(setup), "stdout": stdout}
@@ -108,14 +107,9 @@ def case(name, argv, files=(), setup=(), stdout=None, env=None):
     return c
 
 
-# gust-loads flies its gradients in parallel and, when several of them fail, reports the error of
-# whichever failing gradient a worker thread reaches first. With 200 Hz output and the default
-# 10 s, dopri5's stiffness detection stops some gradients on case 2 at x = 0.25 and x = 0.30
-# (d = -1.5) (exit 1; at 1000 Hz, or for 3 s, they pass), and the message (its t and x) then
-# depends on the thread count and the scheduling (seen with RAYON_NUM_THREADS = 3, 4 and 8).
-# On one thread it is the first failing gradient's, every time: the one case of this failure
-# (gust-loads-case2_x025-stiff) runs on one thread.
-ONE_THREAD = {"RAYON_NUM_THREADS": "1"}
+# gust-loads-case2_x025-stiff: with 200 Hz output and the default 10 s, dopri5's stiffness
+# detection stops several gradients of case 2 at x = 0.25 (exit 1); the message is the first
+# failing gradient's on any thread count (it was once the first a thread reached).
 
 
 # A scenario exercising every gust type not in the bundled scenarios (sharp-edged, sine chirp,
@@ -300,8 +294,7 @@ def build_cases():
     G = SCEN["gust_1cos"]
     cs.append(case("gust-loads-gust_1cos-options-json", ["gust-loads", G, "--from", "50", "--to", "300", "--steps", "4", "--fg", "0.5",
                                                          "--start", "0.2", "--json", "--plot", "gl.png"], files=["gl.png"]))
-    cs.append(case("gust-loads-case2_x025-stiff", ["gust-loads", SCEN["case2_x025"], "--set", "simulation.output_rate=200"],
-                   env=ONE_THREAD))
+    cs.append(case("gust-loads-case2_x025-stiff", ["gust-loads", SCEN["case2_x025"], "--set", "simulation.output_rate=200"]))
     cs.append(case("gust-loads-lag_section-svg", ["gust-loads", L, "--steps", "4", "--plot", "gl.svg"], files=["gl.svg"]))
     # turbulence: spectra and options; Monte Carlo whole and in shards.
     DR = SCEN["dryden"]
