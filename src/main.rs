@@ -1912,10 +1912,11 @@ fn main() -> ExitCode {
                 }
             }
             eprintln!("error: {msg}");
+            // A scenario error can arrive bare (a sweep template's) or wrapped in Error.
             let usage = matches!(
                 e.downcast_ref::<Error>(),
                 Some(Error::Scenario(_) | Error::Usage(_))
-            );
+            ) || e.downcast_ref::<flexfly::ScenarioError>().is_some();
             ExitCode::from(if usage { 2 } else { 1 })
         }
     }

@@ -1203,3 +1203,48 @@ fn val_loads_refuse_an_unstable_flight_from_the_flutter_speed_on() {
         }
     }
 }
+
+/// Every command that reads a scenario exits 2 on a bad one; `sweep`, `compare --sweep` and
+/// `turbulence --monte-carlo` read theirs as a template, whose error exited 1.
+#[test]
+fn regress_bad_scenario_exits_2_in_every_command() {
+    let runs: [&[&str]; 4] = [
+        &[
+            "sweep",
+            "no/such.toml",
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.4",
+        ],
+        &[
+            "sweep",
+            "scenarios/models/lag_section.toml",
+            "--param",
+            "flight.density",
+            "--from",
+            "1",
+            "--to",
+            "1.2",
+        ],
+        &[
+            "compare",
+            "no/such.toml",
+            "--sweep",
+            "aircraft.wing_position",
+            "--sweep-from",
+            "0.3",
+            "--sweep-to",
+            "0.4",
+        ],
+        &["turbulence", "no/such.toml", "--monte-carlo", "2"],
+    ];
+    for args in runs {
+        let out = flexfly().args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(args[1]), "{args:?}: {err}");
+    }
+}
