@@ -865,10 +865,15 @@ where
                 };
                 let len = to - from;
                 let (h_max, h0) = (h_max.min(len), h0.min(len));
+                // Hairer's stiffness test is off (n_stiff = 0, vendor patch): it estimates
+                // |lambda| by |A d| / |d| along a round-off direction d, which is ||A||, not the
+                // spectral radius. In x = [xi; xi'] form ||A|| ~ omega^2 while |lambda| ~ omega,
+                // so a stable aircraft failed as "stiff" once h was long (case 2, output at
+                // 200 Hz). A truly stiff model only takes more steps (max_steps bounds them).
                 if s.method == Method::Dopri5 {
                     let mut solver = Dopri5::from_param(
                         rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, beta, 0.2, 10.0, h_max, h0,
-                        1_000_000, 1000, out,
+                        1_000_000, 0, out,
                     );
                     let st = solver.integrate().map_err(err)?;
                     take(solver.x_out(), solver.y_out());
@@ -876,7 +881,7 @@ where
                 } else {
                     let mut solver = Dop853::from_param(
                         rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, h_max, h0,
-                        1_000_000, 1000, out,
+                        1_000_000, 0, out,
                     );
                     let st = solver.integrate().map_err(err)?;
                     take(solver.x_out(), solver.y_out());

@@ -147,28 +147,28 @@ fn gradients_outside_the_cs_range_warn_and_run() {
     assert!(!String::from_utf8_lossy(&out.stderr).contains("warning"));
 }
 
-/// Several gradients fail (case 2 at x = 0.25, output at 200 Hz: dopri5 declares it stiff); the
-/// error reported was whichever a thread met first, so it changed with the thread count.
+/// Several gradients fail (here two that are not > 0, among real runs); the error reported was
+/// whichever a thread met first, so it changed with the thread count (seen on case 2 at 200 Hz).
 #[test]
 fn regress_gust_loads_failure_does_not_depend_on_the_thread_count() {
-    let sc = flexfly::scenario::load(
-        &root().join("scenarios/case2_x025.toml"),
-        &["simulation.output_rate=200".into()],
-    )
-    .unwrap();
-    // CS-25.341: 30 to 350 ft, 33 gradients (the CLI default).
-    let grid: Vec<f64> = (0..33).map(|i| 30.0 + 10.0 * i as f64).collect();
+    let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
+    // The first failure in order is the second gradient; another fails halfway, where a second
+    // thread starts.
+    let mut grid: Vec<f64> = (0..16).map(|i| 30.0 + 20.0 * i as f64).collect();
+    grid[1] = -1.0;
+    grid[8] = -2.0;
     let message = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .unwrap();
         match pool.install(|| tuned_gust(&sc, &grid, 1.0, 0.1)) {
-            Ok(_) => panic!("expected the stiff gradients to fail"),
+            Ok(_) => panic!("expected the gradients -1 and -2 to fail"),
             Err(e) => e.to_string(),
         }
     };
     let one = message(1);
+    assert!(one.contains("-1"), "{one}");
     for threads in [2, 3, 8] {
         for _ in 0..3 {
             assert_eq!(message(threads), one, "{threads} threads");

@@ -539,3 +539,51 @@ fn val_exact_first_order_hold_on_turbulence_to_round_off() {
         worst / scale
     );
 }
+
+/// Case 2 at x = 0.25, output at 200 Hz: dopri5 stopped at t = 0 with "the problem seems to
+/// become stiff" on a stable aircraft (|lambda| < 36 1/s, h lambda ~ 0.2). Hairer's stiffness
+/// estimate measures ||A|| (~ omega^2 in [xi; xi'] form), not the spectral radius. Both adaptive
+/// methods now finish and agree with the exact discretization.
+#[test]
+fn regress_dopri5_long_steps_are_not_stiff() {
+    struct Keep(Vec<[f64; 9]>);
+    impl flexfly::simulate::Observer for Keep {
+        fn chunk(&mut self, s: &[flexfly::simulate::Sample]) -> Result<(), flexfly::Error> {
+            self.0.extend(s.iter().map(|s| s.values));
+            Ok(())
+        }
+    }
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/case2_x025.toml");
+    let fly = |method: &str| {
+        let sc = flexfly::scenario::load(
+            &path,
+            &[
+                "simulation.output_rate=200".into(),
+                format!("simulation.method=\"{method}\""),
+            ],
+        )
+        .unwrap();
+        let mut keep = Keep(Vec::new());
+        let r = flexfly::simulate::run(&sc, &mut [&mut keep], &mut |_| {}).unwrap();
+        assert_eq!(r.stop, flexfly::simulate::StopReason::Completed, "{method}");
+        keep.0
+    };
+    let exact = fly("exact");
+    for method in ["dopri5", "dop853"] {
+        let run = fly(method);
+        assert_eq!(run.len(), exact.len(), "{method}");
+        // pitch [deg] and tip deflection [ft], against their peaks
+        for ch in [1, 2] {
+            let peak = exact.iter().map(|v| v[ch].abs()).fold(0.0, f64::max);
+            let err = run
+                .iter()
+                .zip(&exact)
+                .map(|(a, b)| (a[ch] - b[ch]).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                err < 1e-6 * peak,
+                "{method} channel {ch}: {err:e} of {peak:e}"
+            );
+        }
+    }
+}

@@ -107,9 +107,8 @@ def case(name, argv, files=(), setup=(), stdout=None, env=None):
     return c
 
 
-# gust-loads-case2_x025-stiff: with 200 Hz output and the default 10 s, dopri5's stiffness
-# detection stops several gradients of case 2 at x = 0.25 (exit 1); the message is the first
-# failing gradient's on any thread count (it was once the first a thread reached).
+# gust-loads-case2_x025-200hz: with 200 Hz output dopri5's stiffness test once stopped
+# several gradients of case 2 at x = 0.25 (a stable aircraft; the test is off now).
 
 
 # A scenario exercising every gust type not in the bundled scenarios (sharp-edged, sine chirp,
@@ -294,7 +293,7 @@ def build_cases():
     G = SCEN["gust_1cos"]
     cs.append(case("gust-loads-gust_1cos-options-json", ["gust-loads", G, "--from", "50", "--to", "300", "--steps", "4", "--fg", "0.5",
                                                          "--start", "0.2", "--json", "--plot", "gl.png"], files=["gl.png"]))
-    cs.append(case("gust-loads-case2_x025-stiff", ["gust-loads", SCEN["case2_x025"], "--set", "simulation.output_rate=200"]))
+    cs.append(case("gust-loads-case2_x025-200hz", ["gust-loads", SCEN["case2_x025"], "--set", "simulation.output_rate=200"]))
     cs.append(case("gust-loads-lag_section-svg", ["gust-loads", L, "--steps", "4", "--plot", "gl.svg"], files=["gl.svg"]))
     # turbulence: spectra and options; Monte Carlo whole and in shards.
     DR = SCEN["dryden"]
