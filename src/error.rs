@@ -67,6 +67,119 @@ pub enum Error {
     /// A request that does not make sense for the scenario or options (exit code 2).
     #[error("{0}")]
     Usage(String),
+    /// A parameter value the function cannot take (exit code 2), e.g. `shard` = `3/2`.
+    /// `parameter` is the library's name (an options field or argument); see [`Error::named`].
+    #[error("{}", self.named(&str::to_string))]
+    InvalidParameter {
+        parameter: &'static str,
+        expected: String,
+        found: String,
+    },
+    /// A parameter asking for what the model lacks (exit code 2), e.g. `animate` on a model
+    /// file without `[geometry]`; `reason` says what is missing.
+    #[error("{}", self.named(&str::to_string))]
+    Unsupported {
+        parameter: &'static str,
+        reason: String,
+    },
+    /// A scan over ratios of the reference speed of a model file that has none (exit code 2).
+    #[error("{}", self.named(&str::to_string))]
+    NoReferenceSpeed { parameter: &'static str },
+    /// A sweep axis (`axis`, `axis2`) that cannot be swept (exit code 2): its `from` or `to` is
+    /// not finite, or it has no `steps`.
+    #[error("{}", self.named(&str::to_string))]
+    InvalidAxis {
+        parameter: &'static str,
+        from: f64,
+        to: f64,
+        steps: usize,
+    },
+    /// Both axes of a sweep on the same scenario key (exit code 2).
+    #[error("{}", self.named(&str::to_string))]
+    SameAxisKey { key: String },
+    /// A column (the `time` column or one of the `columns`) a CSV file does not have (exit
+    /// code 2). `column` and the file's `columns` are held clipped to 60 characters each.
+    #[error("{}", self.named(&str::to_string))]
+    NoSuchColumn {
+        file: PathBuf,
+        parameter: &'static str,
+        column: String,
+        columns: Vec<String>,
+    },
+    /// A figure path whose extension names no format the plots write (.png, .svg; exit code 2).
+    #[error("{}", self.named(&str::to_string))]
+    FigureFormat { path: PathBuf },
+    /// An analysis that assumes a response that settles (`what`), asked of an aircraft that is
+    /// unstable at the scenario's flight condition (exit code 2): `kind` is `flutter` or
+    /// `divergence`, `root` the growing root (re, |im|) [1/s], `speed` in `speed_unit`.
+    #[error(
+        "{}: [flight]: {what} needs a stable aircraft, but at V = {speed:.2} {speed_unit} it is unstable ({kind}: the root s = {:.4} {:+.4}i 1/s grows)",
+        file.display(),
+        root.0,
+        root.1
+    )]
+    Unstable {
+        file: PathBuf,
+        what: String,
+        speed: f64,
+        speed_unit: &'static str,
+        kind: &'static str,
+        root: (f64, f64),
+    },
+}
+
+impl Error {
+    /// The message with each request parameter it names shown as `name(parameter)`: how a
+    /// front end puts its own spelling on the library's names (the command line: its flags).
+    /// The Display of every error is `named(&str::to_string)`, the library's names.
+    pub fn named(&self, name: &dyn Fn(&str) -> String) -> String {
+        match self {
+            Error::InvalidParameter {
+                parameter,
+                expected,
+                found,
+            } => format!("{}: expected {expected}, found {found}", name(parameter)),
+            Error::Unsupported { parameter, reason } => format!("{}: {reason}", name(parameter)),
+            Error::NoReferenceSpeed { parameter } => format!(
+                "{} scans ratios of the reference speed; the model file has no reference_speed",
+                name(parameter)
+            ),
+            Error::InvalidAxis {
+                parameter,
+                from,
+                to,
+                steps,
+            } => format!(
+                "{}: expected finite {}/{} and {} >= 1, found {from} .. {to}, {steps}",
+                name(parameter),
+                name("from"),
+                name("to"),
+                name("steps")
+            ),
+            Error::SameAxisKey { key } => format!(
+                "{}: expected a key other than {}, found `{key}` twice",
+                name("axis2"),
+                name("axis")
+            ),
+            Error::NoSuchColumn {
+                file,
+                parameter,
+                column,
+                columns,
+            } => format!(
+                "{}: {}: no column `{column}`; columns: {}",
+                file.display(),
+                name(parameter),
+                columns.join(", ")
+            ),
+            Error::FigureFormat { path } => format!(
+                "{} {}: expected a file name ending in .png or .svg",
+                name("figure"),
+                path.display()
+            ),
+            other => other.to_string(),
+        }
+    }
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;

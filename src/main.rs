@@ -1874,6 +1874,57 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The flag that sets each parameter the library names in its errors (`Error::named`).
+fn flag(parameter: &str) -> String {
+    match parameter {
+        "axis" => "--param",
+        "axis2" => "--param2",
+        "from" => "--from",
+        "to" => "--to",
+        "steps" => "--steps",
+        "shard" => "--shard",
+        "time" => "--time",
+        "columns" => "--columns",
+        "channels" => "--channels",
+        "animate" => "--animate",
+        "figure" => "--plot",
+        "flutter_search" => "--flutter-search",
+        other => other,
+    }
+    .to_string()
+}
+
+/// A library error as the user reads it: its parameters named by their flags, and where the
+/// fix is another command, that command.
+fn describe(e: &Error) -> String {
+    match e {
+        Error::Unstable { .. } => format!(
+            "{e}; fly below the instability (`flexfly stability` gives its speed), or watch the \
+             growth with `flexfly simulate`"
+        ),
+        _ => e.named(&flag),
+    }
+}
+
+/// Bad input (exit 2): a scenario error, a request the library refuses.
+fn is_bad_input(e: &anyhow::Error) -> bool {
+    matches!(
+        e.downcast_ref::<Error>(),
+        Some(
+            Error::Scenario(_)
+                | Error::Usage(_)
+                | Error::InvalidParameter { .. }
+                | Error::Unsupported { .. }
+                | Error::NoReferenceSpeed { .. }
+                | Error::InvalidAxis { .. }
+                | Error::SameAxisKey { .. }
+                | Error::NoSuchColumn { .. }
+                | Error::FigureFormat { .. }
+                | Error::Unstable { .. }
+        )
+    )
+}
+
 /// SIGINT/SIGTERM: remove the temporary outputs (targets stay as they were) and exit 128 + signal.
 fn install_signal_cleanup() {
     use signal_hook::consts::{SIGINT, SIGTERM};
@@ -1902,9 +1953,13 @@ fn main() -> ExitCode {
             {
                 return ExitCode::SUCCESS;
             }
+            // The library's errors name its parameters by their flags.
+            let mut msg = match e.downcast_ref::<Error>() {
+                Some(lib) => describe(lib),
+                None => e.to_string(),
+            };
             // The chain, each cause once (an error whose message already quotes its source would
             // otherwise print it twice).
-            let mut msg = e.to_string();
             for cause in e.chain().skip(1) {
                 let c = cause.to_string();
                 if !msg.contains(&c) {
@@ -1912,11 +1967,7 @@ fn main() -> ExitCode {
                 }
             }
             eprintln!("error: {msg}");
-            let usage = matches!(
-                e.downcast_ref::<Error>(),
-                Some(Error::Scenario(_) | Error::Usage(_))
-            );
-            ExitCode::from(if usage { 2 } else { 1 })
+            ExitCode::from(if is_bad_input(&e) { 2 } else { 1 })
         }
     }
 }

@@ -41,10 +41,9 @@ pub fn check_path(path: &Path) -> Result<(), Error> {
         .as_deref()
     {
         Some("png" | "svg") => Ok(()),
-        _ => Err(Error::Usage(format!(
-            "--plot {}: expected a file name ending in .png or .svg",
-            path.display()
-        ))),
+        _ => Err(Error::FigureFormat {
+            path: path.to_path_buf(),
+        }),
     }
 }
 
@@ -950,10 +949,12 @@ pub fn sweep_general(
     path: &Path,
 ) -> Result<(), Error> {
     if r.spec.axis2.is_some() {
-        return Err(Error::Usage(
-            "--plot of a model file's sweep draws 1-D sweeps only so far; use --csv for a 2-D map"
+        return Err(Error::Unsupported {
+            parameter: "r",
+            reason: "a model file's sweep is drawn for 1-D sweeps only so far; write a 2-D map \
+                     as CSV"
                 .into(),
-        ));
+        });
     }
     render!(path, (1000, 760), |root| sweep_general_chart(&root, r))
 }

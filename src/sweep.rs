@@ -40,12 +40,15 @@ impl Axis {
         format!("{v:.decimals$}").parse().unwrap_or(v)
     }
 
-    fn check(&self, flag: &str) -> Result<(), Error> {
+    /// `parameter`: the axis's name in [`SweepSpec`] (`axis`, `axis2`).
+    fn check(&self, parameter: &'static str) -> Result<(), Error> {
         if self.steps == 0 || !self.from.is_finite() || !self.to.is_finite() {
-            return Err(Error::Usage(format!(
-                "{flag}: expected finite --from/--to and --steps >= 1, found {} .. {}, {}",
-                self.from, self.to, self.steps
-            )));
+            return Err(Error::InvalidAxis {
+                parameter,
+                from: self.from,
+                to: self.to,
+                steps: self.steps,
+            });
         }
         Ok(())
     }
@@ -93,10 +96,10 @@ impl Shard {
 
     /// Parses `K/N` with 1 <= K <= N.
     pub fn parse(text: &str) -> Result<Shard, Error> {
-        let bad = || {
-            Error::Usage(format!(
-                "--shard: expected K/N with 1 <= K <= N, found `{text}`"
-            ))
+        let bad = || Error::InvalidParameter {
+            parameter: "shard",
+            expected: "K/N with 1 <= K <= N".into(),
+            found: format!("`{text}`"),
         };
         let (k, n) = text.split_once('/').ok_or_else(bad)?;
         let (k, n): (usize, usize) = (
@@ -252,14 +255,13 @@ fn run_with<S: Send>(
     tick: &(dyn Fn() + Sync),
     analyze: &(dyn Fn(&Scenario) -> Result<S, String> + Sync),
 ) -> Result<SweepResult<S>, Error> {
-    spec.axis.check("--param")?;
+    spec.axis.check("axis")?;
     if let Some(a2) = &spec.axis2 {
-        a2.check("--param2")?;
+        a2.check("axis2")?;
         if a2.key == spec.axis.key {
-            return Err(Error::Usage(format!(
-                "--param2: expected a key other than --param, found `{}` twice",
-                a2.key
-            )));
+            return Err(Error::SameAxisKey {
+                key: a2.key.clone(),
+            });
         }
     }
     let range = shard.range(spec.len());

@@ -567,10 +567,10 @@ pub fn record_modes(
     .map_err(|e| rr_err("log", e))?;
     log_static_aircraft(r)?;
     if let Some(name) = animate {
-        let label = Label::mode_from_name(name).ok_or_else(|| {
-            Error::Usage(format!(
-                "--animate: expected `pitch` or `bending`, found `{name}`"
-            ))
+        let label = Label::mode_from_name(name).ok_or_else(|| Error::InvalidParameter {
+            parameter: "animate",
+            expected: "`pitch` or `bending`".into(),
+            found: format!("`{name}`"),
         })?;
         let root = res
             .roots
@@ -1117,21 +1117,24 @@ pub fn record_modes_general(
     )
     .map_err(|e| rr_err("log", e))?;
     if let Some(name) = animate {
-        let g = model.geometry().ok_or_else(|| {
-            Error::Usage(format!(
-                "--animate: the model file {} has no [geometry] to draw",
+        let g = model.geometry().ok_or_else(|| Error::Unsupported {
+            parameter: "animate",
+            reason: format!(
+                "the model file {} has no [geometry] to draw",
                 model.source.display()
-            ))
+            ),
         })?;
         let root = roots
             .iter()
             .filter(|x| x.label == name && x.lambda.im > 0.0)
             .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-            .ok_or_else(|| {
-                Error::Usage(format!(
-                    "--animate: expected the label of an oscillatory root ({}), found `{name}`",
+            .ok_or_else(|| Error::InvalidParameter {
+                parameter: "animate",
+                expected: format!(
+                    "the label of an oscillatory root ({})",
                     oscillatory_labels(roots).join(", ")
-                ))
+                ),
+                found: format!("`{name}`"),
             })?;
         r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
             .map_err(|e| rr_err("log", e))?;

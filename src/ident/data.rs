@@ -59,41 +59,27 @@ pub fn read_csv(
         ));
     }
     let clip = |s: &str| s.chars().take(60).collect::<String>();
+    let missing = |parameter: &'static str, name: &str| Error::NoSuchColumn {
+        file: path.to_path_buf(),
+        parameter,
+        column: clip(name),
+        columns: header.iter().map(|h| clip(h)).collect(),
+    };
     let t_idx = match time {
-        Some(name) => header.iter().position(|h| h == name).ok_or_else(|| {
-            bad(
-                path,
-                format!(
-                    "--time: no column `{}`; columns: {}",
-                    clip(name),
-                    header
-                        .iter()
-                        .map(|h| clip(h))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            )
-        })?,
+        Some(name) => header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| missing("time", name))?,
         None => header.iter().position(|h| h == "t_s").unwrap_or(0),
     };
     let idx: Vec<usize> = match columns {
         Some(cols) => cols
             .iter()
             .map(|c| {
-                header.iter().position(|h| h == c).ok_or_else(|| {
-                    bad(
-                        path,
-                        format!(
-                            "--columns: no column `{}`; columns: {}",
-                            clip(c),
-                            header
-                                .iter()
-                                .map(|h| clip(h))
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        ),
-                    )
-                })
+                header
+                    .iter()
+                    .position(|h| h == c)
+                    .ok_or_else(|| missing("columns", c))
             })
             .collect::<Result<_, _>>()?,
         None => (0..header.len()).filter(|&i| i != t_idx).collect(),

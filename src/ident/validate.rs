@@ -364,7 +364,9 @@ pub fn flutter_search(
     opts: &ValidateOptions,
 ) -> Result<FlutterSearch, Error> {
     if sc.model_file().is_some_and(|m| m.reference_speed.is_none()) {
-        return Err(Error::Usage("--flutter-search scans ratios of the reference speed; the model file has no reference_speed".into()));
+        return Err(Error::NoReferenceSpeed {
+            parameter: "flutter_search",
+        });
     }
     let mut runs = 0;
     let mut g = |r: f64| -> Result<(f64, f64), Error> {

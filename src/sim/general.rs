@@ -81,16 +81,14 @@ pub fn matrix_model_of(sc: &Scenario) -> (MatrixModel, f64) {
 /// peak, only the length of the run.
 pub fn require_stable(sc: &Scenario, model: &MatrixModel, v: f64, what: &str) -> Result<(), Error> {
     match crate::analysis::general::growing_root(model, sc.flight.density, v)? {
-        Some((s, oscillates)) => {
-            let kind = if oscillates { "flutter" } else { "divergence" };
-            Err(Error::Usage(format!(
-                "{}: [flight]: {what} needs a stable aircraft, but at V = {v:.2} {} it is unstable ({kind}: the root s = {:.4} {:+.4}i 1/s grows); fly below the instability (`flexfly stability` gives its speed), or watch the growth with `flexfly simulate`",
-                sc.source.display(),
-                sc.units.speed(),
-                s.re,
-                s.im.abs(),
-            )))
-        }
+        Some((s, oscillates)) => Err(Error::Unstable {
+            file: sc.source.clone(),
+            what: what.to_string(),
+            speed: v,
+            speed_unit: sc.units.speed(),
+            kind: if oscillates { "flutter" } else { "divergence" },
+            root: (s.re, s.im.abs()),
+        }),
         None => Ok(()),
     }
 }
