@@ -783,16 +783,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if method == StabilityMethod::Pk {
                 let model = paper_model(&sc).ok_or_else(|| Error::Usage("--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file has no Theodorsen function".into()))?;
                 let unsteady = sc.aero.is_unsteady();
-                let c_of_k = |k: f64| {
-                    if unsteady {
-                        flexfly::aero::theodorsen(k)
-                    } else {
-                        flexfly::aero::C64::new(1.0, 0.0)
-                    }
-                };
                 let p = flexfly::analysis::pk::flutter(
                     &model,
-                    &c_of_k,
+                    &flexfly::analysis::pk::lift_deficiency(&sc.aero),
                     &flexfly::analysis::pk::PkOptions {
                         from_ratio: from,
                         to_ratio: to,
@@ -949,24 +942,21 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 .into());
             }
             let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
+            let opts = flexfly::analysis::compare::CompareOptions {
+                from_ratio: from,
+                to_ratio: to,
+                steps,
+                ..Default::default()
+            };
             let c = flexfly::analysis::compare::compare(
                 &model,
                 &sc.aero,
                 sc.wagner_fit.as_ref(),
-                from,
-                to,
-                steps,
+                &opts,
             )?;
             if let Some(path) = &plot {
                 let qs = report::locus(&model, from, to.min(1.5), 280)?;
-                let theory = if sc.aero.is_unsteady() {
-                    sc.aero.clone()
-                } else {
-                    flexfly::aero::Theory::Unsteady {
-                        wagner: flexfly::aero::JONES_WAGNER.to_vec(),
-                        kussner: flexfly::aero::KUSSNER.to_vec(),
-                    }
-                };
+                let theory = opts.unsteady_theory(&sc.aero);
                 let mm = flexfly::model::paper::to_matrix_model_with(
                     &model, sc.units, &sc.name, &theory,
                 );
@@ -1115,11 +1105,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 margin,
                 ..Default::default()
             };
+            let search = flexfly::validate::FlutterSearchOptions::default();
             let v = flexfly::validate::validate(&sc, &opts)?;
             let fs = if flutter_search {
-                Some(flexfly::validate::flutter_search(
-                    &sc, 0.1, 2.0, 38, 1e-4, &opts,
-                )?)
+                Some(flexfly::validate::flutter_search(&sc, &search, &opts)?)
             } else {
                 None
             };
@@ -1135,11 +1124,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             } else {
                 out(&report::validation_text(&v, fs.as_ref()))?;
             }
-            let fs_ok = fs.as_ref().is_none_or(|f| {
-                f.rel_difference.is_none_or(|d| d <= 1e-3)
-                    && f.time_domain.is_some() == f.eigen.is_some()
-            });
-            if !(v.pass && fs_ok) {
+            if !flexfly::validate::passes(&v, fs.as_ref(), &search) {
                 return Ok(ExitCode::from(1));
             }
         }
@@ -1372,7 +1357,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 ))
                 .into());
             }
-            let duration = duration.unwrap_or(if turbulence.is_some() { 120.0 } else { 10.0 });
+            let duration = duration.unwrap_or(
+                flexfly::ident::flight_test::Options::default_duration_s(turbulence.is_some()),
+            );
             check_number("--duration", duration, 0.5, 3600.0)?;
             if let Some(sigma) = turbulence {
                 check_number("--turbulence", sigma, 1e-9, 1e4)?;
@@ -1412,15 +1399,21 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 flexfly::plot::check_path(p)?;
             }
             let sc = load(&scenario, &cli.set)?;
-            let (lo, hi) = match sc.units {
-                flexfly::units::Units::Us => (30.0, 350.0),
-                flexfly::units::Units::Si => (30.0 * 0.3048, 350.0 * 0.3048),
+            use flexfly::sim::gust_loads::TunedGustOptions;
+            let opts = TunedGustOptions {
+                from,
+                to,
+                steps,
+                fg,
+                start_s: start,
             };
-            let (from, to) = (from.unwrap_or(lo), to.unwrap_or(hi));
-            if !(from.is_finite() && to.is_finite() && from > 0.0 && from < to && to <= 10.0 * hi) {
-                return Err(Error::Usage(format!("--from/--to: expected gradients 0 < --from < --to <= {} {} (the CS-25 range is {lo} ..= {hi}), found {from} .. {to}", 10.0 * hi, sc.units.length())).into());
+            let (lo, hi) = TunedGustOptions::cs25_range(sc.units);
+            let (from, to) = opts.range(sc.units);
+            let max = TunedGustOptions::max_gradient(sc.units);
+            if !(from.is_finite() && to.is_finite() && from > 0.0 && from < to && to <= max) {
+                return Err(Error::Usage(format!("--from/--to: expected gradients 0 < --from < --to <= {max} {} (the CS-25 range is {lo} ..= {hi}), found {from} .. {to}", sc.units.length())).into());
             }
-            if from < lo - 1e-9 || to > hi + 1e-9 {
+            if opts.outside_cs25(sc.units) {
                 eprintln!(
                     "warning: --from/--to: gradients {from} .. {to} {u} reach outside the CS-25.341(a)(3) range {lo} ..= {hi} {u}; U_ds = U_ref F_g (H / 350 ft)^(1/6) is extrapolated there",
                     u = sc.units.length()
@@ -1434,10 +1427,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
             check_number("--fg", fg, 1e-6, 1.0)?;
             check_number("--start", start, 0.0, sc.simulation.duration_s)?;
-            let gradients: Vec<f64> = (0..steps)
-                .map(|i| from + (to - from) * i as f64 / (steps - 1) as f64)
-                .collect();
-            let r = flexfly::sim::gust_loads::tuned_gust(&sc, &gradients, fg, start)?;
+            let r = flexfly::sim::gust_loads::run(&sc, &opts)?;
             if let Some(path) = &plot {
                 flexfly::plot::gust_loads(&r, path)?;
             }
@@ -1500,18 +1490,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                         source: "--u-sigma".into(),
                     }
                 }
-                None => turbulence::DesignIntensity {
-                    u_sigma: flexfly::atmosphere::cs25_turbulence_intensity(
-                        sc.flight.altitude,
-                        fg,
-                        sc.units,
-                    ),
-                    source: format!(
-                        "CS-25.341(b)(3) at V_C, altitude {} {}, Fg = {fg}",
-                        sc.flight.altitude,
-                        sc.units.length()
-                    ),
-                },
+                None => turbulence::DesignIntensity::cs25(sc.flight.altitude, fg, sc.units),
             };
             let shard = match monte_carlo {
                 Some(runs) => {
@@ -1703,22 +1682,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let sc = load(&scenario, &cli.set)?;
             if sc.model_file().is_some() {
                 let p = flexfly::sim::general::prepare(&sc)?;
-                let selected = channels
-                    .iter()
-                    .map(|n| {
-                        p.channels
-                            .iter()
-                            .position(|c| c.name == n.trim())
-                            .ok_or_else(|| {
-                                let names: Vec<&str> =
-                                    p.channels.iter().map(|c| c.name.as_str()).collect();
-                                Error::Usage(format!(
-                                    "--channels: expected channel names among {}, found `{n}`",
-                                    names.join(", ")
-                                ))
-                            })
-                    })
-                    .collect::<Result<Vec<_>, _>>()?;
+                let selected = p.channels_named(&channels)?;
                 // Open every sink before any work, so a bad path or an absent viewer fails first.
                 let mut csv_w = csv
                     .as_ref()
@@ -1756,12 +1720,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     if let Some(o) = plot_obs.as_mut() {
                         obs.push(o);
                     }
-                    if sc.measurement.noise > 0.0 {
-                        let mut noisy = flexfly::sim::general::Noisy::new(&sc, &p, &mut obs)?;
-                        flexfly::sim::general::run(&sc, &p, &mut [&mut noisy], &mut progress)
-                    } else {
-                        flexfly::sim::general::run(&sc, &p, &mut obs, &mut progress)
-                    }
+                    flexfly::sim::general::run_measured(&sc, &p, &mut obs, &mut progress)
                 };
                 if let Some(b) = bar {
                     b.finish_and_clear();
@@ -1783,21 +1742,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 }
                 return Ok(ExitCode::SUCCESS);
             }
-            let channels = channels
-                .iter()
-                .map(|n| {
-                    flexfly::simulate::Channel::from_name(n.trim()).ok_or_else(|| {
-                        let names: Vec<&str> = flexfly::simulate::CHANNELS
-                            .iter()
-                            .map(|c| c.name())
-                            .collect();
-                        Error::Usage(format!(
-                            "--channels: expected channel names among {}, found `{n}`",
-                            names.join(", ")
-                        ))
-                    })
-                })
-                .collect::<Result<Vec<_>, _>>()?;
+            let channels = flexfly::simulate::Channel::all_named(&channels)?;
             let prepared = flexfly::simulate::prepare(&sc)?;
             // Open every sink before any work, so a bad path or an absent viewer fails first.
             let mut csv_obs = csv
@@ -1836,19 +1781,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if let Some(p) = plot_obs.as_mut() {
                     obs.push(p);
                 }
-                let x0 = flexfly::simulate::initial_state(&sc.initial, sc.aircraft.semi_span_len);
-                if sc.measurement.noise > 0.0 {
-                    let mut noisy = flexfly::simulate::Noisy::new(&sc, &mut obs)?;
-                    flexfly::simulate::run_from(
-                        &sc,
-                        &prepared,
-                        x0,
-                        &mut [&mut noisy],
-                        &mut progress,
-                    )
-                } else {
-                    flexfly::simulate::run_from(&sc, &prepared, x0, &mut obs, &mut progress)
-                }
+                flexfly::simulate::run_measured(&sc, &prepared, &mut obs, &mut progress)
             };
             if let Some(b) = bar {
                 b.finish_and_clear();

@@ -44,6 +44,17 @@ impl Channel {
         CHANNELS.iter().copied().find(|c| c.name() == name)
     }
 
+    /// The channels called `names` (surrounding spaces ignored), in the order given: the
+    /// columns of a CSV of selected channels. An unknown name is an error of the parameter
+    /// `channels` listing every name.
+    pub fn all_named(names: &[String]) -> Result<Vec<Channel>, Error> {
+        let known: Vec<&str> = CHANNELS.iter().map(|c| c.name()).collect();
+        names
+            .iter()
+            .map(|n| Channel::from_name(n.trim()).ok_or_else(|| unknown_channel(&known, n)))
+            .collect()
+    }
+
     /// Entity-friendly name (`signals/<name>`).
     pub fn name(&self) -> &'static str {
         match self {
@@ -258,6 +269,32 @@ pub fn run(
     let p = prepare(sc)?;
     let x0 = initial_state(&sc.initial, sc.aircraft.semi_span_len);
     run_from(sc, &p, x0, observers, progress)
+}
+
+/// The error for a channel name not among `known` (the parameter `channels`).
+pub(crate) fn unknown_channel(known: &[&str], name: &str) -> Error {
+    Error::InvalidParameter {
+        parameter: "channels",
+        expected: format!("channel names among {}", known.join(", ")),
+        found: format!("`{name}`"),
+    }
+}
+
+/// Like [`run`] on a prepared model, the observers seeing what is measured: with
+/// `[measurement] noise`, the channels with sensor noise ([`Noisy`]), else as computed.
+pub fn run_measured(
+    sc: &Scenario,
+    p: &Prepared,
+    observers: &mut [&mut dyn Observer],
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimReport, Error> {
+    let x0 = initial_state(&sc.initial, sc.aircraft.semi_span_len);
+    if sc.measurement.noise > 0.0 {
+        let mut noisy = Noisy::new(sc, observers)?;
+        run_from(sc, p, x0, &mut [&mut noisy], progress)
+    } else {
+        run_from(sc, p, x0, observers, progress)
+    }
 }
 
 /// Like [`run`] from a given initial state.

@@ -240,9 +240,12 @@ pub fn run_compare(
             &Model::from_scenario(sc),
             &sc.aero,
             sc.wagner_fit.as_ref(),
-            s.from_ratio,
-            s.to_ratio,
-            s.steps,
+            &crate::analysis::compare::CompareOptions {
+                from_ratio: s.from_ratio,
+                to_ratio: s.to_ratio,
+                steps: s.steps,
+                ..Default::default()
+            },
         )
         .map_err(|e| e.to_string())
     })

@@ -88,8 +88,14 @@ fn val_validate_passes_0_3_to_1_6_vdc_including_amplitude_limited_runs() {
 #[test]
 fn val_time_domain_flutter_speed_matches_stability_to_1e3() {
     let sc = at(0.8);
-    let fs =
-        validate::flutter_search(&sc, 0.5, 1.2, 14, 1e-5, &ValidateOptions::default()).unwrap();
+    let search = validate::FlutterSearchOptions {
+        from_ratio: 0.5,
+        to_ratio: 1.2,
+        steps: 14,
+        rel_tol: 1e-5,
+        ..Default::default()
+    };
+    let fs = validate::flutter_search(&sc, &search, &ValidateOptions::default()).unwrap();
     let (td, eig) = (fs.time_domain.unwrap(), fs.eigen.unwrap());
     assert!(
         (td - eig).abs() / eig < 1e-3,

@@ -37,6 +37,47 @@ pub struct Comparison {
     pub shift_pk: Option<f64>,
 }
 
+/// What [`compare`] searches and which unsteady theory it sets beside the quasi-steady one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompareOptions {
+    /// Lowest V/V_DC searched, > 0 (p-k from 0.05 at the lowest); default 0.1.
+    pub from_ratio: f64,
+    /// Highest V/V_DC searched, > `from_ratio`; default 3.0.
+    pub to_ratio: f64,
+    /// Speed-grid intervals before bisection, >= 2; default 600.
+    pub steps: usize,
+    /// The unsteady theory compared when the scenario's own is quasi-steady (one that is
+    /// unsteady is compared as it is); default R.T. Jones's Wagner terms and Kussner's
+    /// ([`aero::JONES_WAGNER`], [`aero::KUSSNER`]).
+    pub unsteady: Theory,
+}
+
+impl Default for CompareOptions {
+    fn default() -> Self {
+        CompareOptions {
+            from_ratio: 0.1,
+            to_ratio: 3.0,
+            steps: 600,
+            unsteady: Theory::Unsteady {
+                wagner: aero::JONES_WAGNER.to_vec(),
+                kussner: aero::KUSSNER.to_vec(),
+            },
+        }
+    }
+}
+
+impl CompareOptions {
+    /// The unsteady theory compared for a scenario flying `theory`: its own when unsteady,
+    /// else [`Self::unsteady`].
+    pub fn unsteady_theory(&self, theory: &Theory) -> Theory {
+        if theory.is_unsteady() {
+            theory.clone()
+        } else {
+            self.unsteady.clone()
+        }
+    }
+}
+
 fn critical(f: Option<f64>, d: Option<f64>) -> String {
     match (f, d) {
         (Some(f), Some(d)) if d < f => "divergence".into(),
@@ -46,16 +87,15 @@ fn critical(f: Option<f64>, d: Option<f64>) -> String {
     }
 }
 
-/// Compares the theories over V/V_DC = `from .. to` (`steps` grid intervals). The Wagner and
-/// Kussner terms come from `theory` when it is unsteady, else R.T. Jones's and Kussner's.
+/// Compares the theories over V/V_DC = `opts.from_ratio .. opts.to_ratio`. The Wagner and
+/// Kussner terms come from `theory` when it is unsteady, else from `opts.unsteady`.
 pub fn compare(
     model: &Model,
     theory: &Theory,
     fit: Option<&aero::WagnerFit>,
-    from: f64,
-    to: f64,
-    steps: usize,
+    opts: &CompareOptions,
 ) -> Result<Comparison, NumericError> {
+    let (from, to, steps) = (opts.from_ratio, opts.to_ratio, opts.steps);
     let cos = model.derived.c;
     let st = crate::stability::analyze(
         model,
@@ -83,15 +123,11 @@ pub fn compare(
         divergence_speed_ratio: qd,
         critical: critical(qf.map(|f| f.speed_ratio), qd),
     };
-    let unsteady = match theory {
-        Theory::Unsteady { .. } => theory.clone(),
-        Theory::QuasiSteady => Theory::Unsteady {
-            wagner: aero::JONES_WAGNER.to_vec(),
-            kussner: aero::KUSSNER.to_vec(),
-        },
-    };
+    let unsteady = opts.unsteady_theory(theory);
     let Theory::Unsteady { wagner, .. } = &unsteady else {
-        unreachable!("built unsteady above")
+        return Err(NumericError::Other(
+            "compare: the unsteady theory to compare is quasi-steady".into(),
+        ));
     };
     let mm = crate::model::paper::to_matrix_model_with(
         model,

@@ -40,6 +40,16 @@ impl Default for PkOptions {
     }
 }
 
+/// The lift deficiency function p-k takes for aerodynamics `theory`: Theodorsen's C(k) when
+/// unsteady, C = 1 when quasi-steady.
+pub fn lift_deficiency(theory: &crate::aero::Theory) -> fn(f64) -> C64 {
+    if theory.is_unsteady() {
+        crate::aero::theodorsen
+    } else {
+        |_| C64::new(1.0, 0.0)
+    }
+}
+
 /// A p-k flutter crossing.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct PkFlutter {

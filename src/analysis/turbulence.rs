@@ -68,6 +68,20 @@ pub struct DesignIntensity {
     pub source: String,
 }
 
+impl DesignIntensity {
+    /// CS-25.341(b)(3)'s U_sigma at V_C at `altitude` [ft | m] times the flight profile
+    /// alleviation factor `fg` (0 < fg <= 1), in `units`.
+    pub fn cs25(altitude: f64, fg: f64, units: crate::units::Units) -> Self {
+        DesignIntensity {
+            u_sigma: crate::atmosphere::cs25_turbulence_intensity(altitude, fg, units),
+            source: format!(
+                "CS-25.341(b)(3) at V_C, altitude {altitude} {}, Fg = {fg}",
+                units.length()
+            ),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct TurbulenceResult {
     pub spectrum: Spectrum,

@@ -48,6 +48,13 @@ impl Default for Options {
     }
 }
 
+impl Options {
+    /// The usual run length [s]: 10 for a free decay, 120 for a turbulence record (`turbulent`).
+    pub fn default_duration_s(turbulent: bool) -> f64 {
+        if turbulent { 120.0 } else { 10.0 }
+    }
+}
+
 /// One test point: identified modes paired with the eigenvalue labels at that speed.
 #[derive(Debug, Clone, Serialize)]
 pub struct TestPoint {

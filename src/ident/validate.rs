@@ -342,6 +342,37 @@ pub fn time_domain_growth(
     Ok(best)
 }
 
+/// The time-domain flutter search: where it scans, how finely it bisects, and how close to the
+/// eigen analysis its flutter speed must come to pass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlutterSearchOptions {
+    /// Lowest speed scanned, a ratio of the reference speed (V_DC for the paper aircraft), > 0;
+    /// default 0.1.
+    pub from_ratio: f64,
+    /// Highest speed scanned, a ratio of the reference speed, > `from_ratio`; default 2.0.
+    pub to_ratio: f64,
+    /// Scan intervals from `from_ratio` to `to_ratio` before bisection, >= 1; default 38.
+    pub steps: usize,
+    /// Bisection ends when the bracket is narrower than `rel_tol` times its upper end,
+    /// 0 < rel_tol < 1; default 1e-4.
+    pub rel_tol: f64,
+    /// Largest relative difference |V_F,time - V_F,eigen| / V_F,eigen that passes, >= 0;
+    /// default 1e-3.
+    pub agreement: f64,
+}
+
+impl Default for FlutterSearchOptions {
+    fn default() -> Self {
+        FlutterSearchOptions {
+            from_ratio: 0.1,
+            to_ratio: 2.0,
+            steps: 38,
+            rel_tol: 1e-4,
+            agreement: 1e-3,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct FlutterSearch {
     /// Time-domain V_F / V_DC (None: no oscillatory growth found in the range).
@@ -353,16 +384,36 @@ pub struct FlutterSearch {
     pub runs: usize,
 }
 
+impl FlutterSearch {
+    /// Whether the time domain agrees with the eigen analysis: both find flutter in the range or
+    /// neither does, and where both do, within `agreement` (relative).
+    pub fn agrees(&self, agreement: f64) -> bool {
+        self.rel_difference.is_none_or(|d| d <= agreement)
+            && self.time_domain.is_some() == self.eigen.is_some()
+    }
+}
+
+/// The verdict of a validation and its flutter search, if one was run: every checked root passes
+/// and the search agrees with the eigen analysis to `search.agreement`.
+pub fn passes(v: &Validation, fs: Option<&FlutterSearch>, search: &FlutterSearchOptions) -> bool {
+    v.pass && fs.is_none_or(|f| f.agrees(search.agreement))
+}
+
 /// Brackets the flutter speed from time-domain runs: scan, then bisect on the identified
-/// growth rate to `rel_tol`. Speeds are ratios of V_DC, or of a model file's reference speed.
+/// growth rate to `search.rel_tol`. Speeds are ratios of V_DC, or of a model file's reference
+/// speed.
 pub fn flutter_search(
     sc: &Scenario,
-    from: f64,
-    to: f64,
-    steps: usize,
-    rel_tol: f64,
+    search: &FlutterSearchOptions,
     opts: &ValidateOptions,
 ) -> Result<FlutterSearch, Error> {
+    let FlutterSearchOptions {
+        from_ratio: from,
+        to_ratio: to,
+        steps,
+        rel_tol,
+        ..
+    } = *search;
     if sc.model_file().is_some_and(|m| m.reference_speed.is_none()) {
         return Err(Error::NoReferenceSpeed {
             parameter: "flutter_search",
@@ -397,7 +448,23 @@ pub fn flutter_search(
         }
         None => (None, None),
     };
-    let eigen = match sc.model_file() {
+    let eigen = eigen_flutter_ratio(sc, from, to)?;
+    let rel_difference = match (time_domain, eigen) {
+        (Some(a), Some(b)) => Some((a - b).abs() / b),
+        _ => None,
+    };
+    Ok(FlutterSearch {
+        time_domain,
+        time_domain_frequency: freq,
+        eigen,
+        rel_difference,
+        runs,
+    })
+}
+
+/// The eigen analysis's flutter onset over the same ratios of the reference speed.
+fn eigen_flutter_ratio(sc: &Scenario, from: f64, to: f64) -> Result<Option<f64>, Error> {
+    Ok(match sc.model_file() {
         None => {
             let model = crate::model::Model::from_scenario(sc);
             let st = crate::stability::analyze(
@@ -424,16 +491,5 @@ pub fn flutter_search(
                 .find(|f| f.onset)
                 .and_then(|f| f.speed_ratio)
         }
-    };
-    let rel_difference = match (time_domain, eigen) {
-        (Some(a), Some(b)) => Some((a - b).abs() / b),
-        _ => None,
-    };
-    Ok(FlutterSearch {
-        time_domain,
-        time_domain_frequency: freq,
-        eigen,
-        rel_difference,
-        runs,
     })
 }

@@ -49,6 +49,22 @@ impl Prepared<'_> {
     pub fn monitor(&self) -> (&DMatrix<f64>, usize) {
         (&self.monitor, self.monitor_order)
     }
+
+    /// Indices in [`Self::channels`] of the channels called `names` (surrounding spaces
+    /// ignored), in the order given: the columns of a CSV of selected channels ([`CsvWriter`]).
+    /// An unknown name is an error of the parameter `channels` listing every name.
+    pub fn channels_named(&self, names: &[String]) -> Result<Vec<usize>, Error> {
+        let known: Vec<&str> = self.channels.iter().map(|c| c.name.as_str()).collect();
+        names
+            .iter()
+            .map(|n| {
+                known
+                    .iter()
+                    .position(|c| *c == n.trim())
+                    .ok_or_else(|| crate::simulate::unknown_channel(&known, n))
+            })
+            .collect()
+    }
 }
 
 /// The speed of a flight condition for a model file [ft/s | m/s].
@@ -634,6 +650,22 @@ pub fn run(
         work: outcome.stats,
         stepping: outcome.stepping,
     })
+}
+
+/// Like [`run`], the observers seeing what is measured: with `[measurement] noise`, the
+/// channels with sensor noise ([`Noisy`]), else as computed.
+pub fn run_measured(
+    sc: &Scenario,
+    p: &Prepared,
+    observers: &mut [&mut dyn Observer],
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimReport, Error> {
+    if sc.measurement.noise > 0.0 {
+        let mut noisy = Noisy::new(sc, p, observers)?;
+        run(sc, p, &mut [&mut noisy], progress)
+    } else {
+        run(sc, p, observers, progress)
+    }
 }
 
 /// Sensor noise for model files, as [`crate::simulate::Noisy`]: every channel, relative to its

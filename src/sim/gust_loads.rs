@@ -10,6 +10,7 @@ use serde::Serialize;
 
 use crate::error::Error;
 use crate::scenario::{Gust, GustShape, Initial, Scenario};
+use crate::units::{FT, Units};
 
 /// One gradient's run: U_ds and every channel's largest |value|.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -40,6 +41,82 @@ pub struct TunedGust {
     pub fg: f64,
     pub runs: Vec<GradientRun>,
     pub worst: Vec<Worst>,
+}
+
+/// CS-25.341(a)(3)'s range of gust gradients H [ft]: 30 ..= 350 ft.
+pub const CS25_GRADIENTS_FT: (f64, f64) = (30.0, 350.0);
+
+/// The tuned gust search: the gradients flown (by default CS-25's range), the alleviation
+/// factor and the gust start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TunedGustOptions {
+    /// Shortest gradient H [ft | m], 0 < from < to; None: CS-25's 30 ft (9.144 m).
+    /// Default None.
+    pub from: Option<f64>,
+    /// Longest gradient H [ft | m], at most [`Self::max_gradient`]; None: CS-25's 350 ft
+    /// (106.68 m). Default None.
+    pub to: Option<f64>,
+    /// Gradients from `from` to `to`, both included, >= 2; default 33.
+    pub steps: usize,
+    /// Flight profile alleviation factor F_g, 0 < fg <= 1; default 1.
+    pub fg: f64,
+    /// Gust start [s], 0 ..= the scenario's duration; default 0.1.
+    pub start_s: f64,
+}
+
+impl Default for TunedGustOptions {
+    fn default() -> Self {
+        TunedGustOptions {
+            from: None,
+            to: None,
+            steps: 33,
+            fg: 1.0,
+            start_s: 0.1,
+        }
+    }
+}
+
+impl TunedGustOptions {
+    /// CS-25's gradient range in `units` [ft | m].
+    pub fn cs25_range(units: Units) -> (f64, f64) {
+        let (lo, hi) = CS25_GRADIENTS_FT;
+        match units {
+            Units::Us => (lo, hi),
+            Units::Si => (lo * FT, hi * FT),
+        }
+    }
+
+    /// The longest gradient searched [ft | m]: ten times CS-25's longest (the U_ds formula
+    /// extends past the CS range, a search needs no more).
+    pub fn max_gradient(units: Units) -> f64 {
+        10.0 * Self::cs25_range(units).1
+    }
+
+    /// `from` and `to` [ft | m], CS-25's where not given.
+    pub fn range(&self, units: Units) -> (f64, f64) {
+        let (lo, hi) = Self::cs25_range(units);
+        (self.from.unwrap_or(lo), self.to.unwrap_or(hi))
+    }
+
+    /// Whether the range reaches outside CS-25's (where U_ds is extrapolated).
+    pub fn outside_cs25(&self, units: Units) -> bool {
+        let ((lo, hi), (from, to)) = (Self::cs25_range(units), self.range(units));
+        from < lo - 1e-9 || to > hi + 1e-9
+    }
+
+    /// The gradients flown [ft | m]: `steps` values evenly spaced over [`Self::range`].
+    pub fn gradients(&self, units: Units) -> Vec<f64> {
+        let (from, to) = self.range(units);
+        let steps = self.steps.max(2);
+        (0..steps)
+            .map(|i| from + (to - from) * i as f64 / (steps - 1) as f64)
+            .collect()
+    }
+}
+
+/// [`tuned_gust`] over the gradients of `opts`.
+pub fn run(sc: &Scenario, opts: &TunedGustOptions) -> Result<TunedGust, Error> {
+    tuned_gust(sc, &opts.gradients(sc.units), opts.fg, opts.start_s)
 }
 
 /// Flies `sc` (its gusts and initial state replaced) under 1-cosine gusts of U_ds(H), starting
