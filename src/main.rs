@@ -1,14 +1,21 @@
 //! The `flexfly` command line: parses arguments and dispatches to the library.
 
-use std::path::{Path, PathBuf};
+mod cli;
+
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Parser, Subcommand};
 use flexfly::error::Error;
 use flexfly::report;
-use flexfly::scenario::{self, Scenario};
+use flexfly::scenario;
 use flexfly::stability::{self, SearchOptions};
-use flexfly::viz::{self, RerunSink};
+use flexfly::viz;
+
+use cli::common::{
+    BadInput, MAX_STEPS, MAX_SWEEP_POINTS, Progress, RerunArgs, SweepOutputs, bad, check_number,
+    check_plot, check_range, emit_json, load, out, paper_model, print_json, speed_range,
+};
 
 #[derive(Parser)]
 #[command(
@@ -24,106 +31,10 @@ struct Cli {
     command: Command,
 }
 
-#[derive(Args, Clone, Default)]
-struct RerunArgs {
-    /// Start a Rerun viewer and stream to it
-    #[arg(long)]
-    spawn: bool,
-    /// Stream to a running Rerun viewer [default: rerun+http://127.0.0.1:9876/proxy]
-    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = viz::DEFAULT_URL)]
-    connect: Option<String>,
-    /// Save the recording to an .rrd file
-    #[arg(long, value_name = "FILE.rrd")]
-    save: Option<PathBuf>,
-    /// Write the recording to stdout (pipe into `rerun -`)
-    #[arg(long)]
-    stdout: bool,
-}
-
-impl RerunArgs {
-    fn sink(&self) -> Option<RerunSink> {
-        if self.spawn {
-            Some(RerunSink::Spawn)
-        } else if let Some(url) = &self.connect {
-            Some(RerunSink::Connect(url.clone()))
-        } else if let Some(p) = &self.save {
-            Some(RerunSink::Save(p.clone()))
-        } else if self.stdout {
-            Some(RerunSink::Stdout)
-        } else {
-            None
-        }
-    }
-}
-
-/// Where a sweep (`sweep`, or the joined shards of `merge`) goes besides the terminal.
-#[derive(Args, Clone, Default)]
-struct SweepOutputs {
-    /// Write the JSON to this file instead of stdout
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
-    /// Write one CSV row per point
-    #[arg(long, value_name = "FILE")]
-    csv: Option<PathBuf>,
-    /// Draw the sweep (1-D: speeds, frequency and static margin; 2-D: map) as PNG or SVG
-    #[arg(long, value_name = "FILE.png|FILE.svg")]
-    plot: Option<PathBuf>,
-    /// --plot against the static margin instead of the swept key (the paper's Fig. 8)
-    #[arg(long)]
-    plot_static_margin: bool,
-}
-
-impl SweepOutputs {
-    /// Refuses a bad figure name before any work.
-    fn check(&self) -> Result<(), Error> {
-        self.plot
-            .as_deref()
-            .map_or(Ok(()), flexfly::plot::check_path)
-    }
-
-    /// Writes the CSV and the figure, if asked for.
-    fn write(&self, result: &flexfly::sweep::Sweep) -> Result<(), Error> {
-        use flexfly::sweep::Sweep;
-        if let Some(p) = &self.csv {
-            match result {
-                Sweep::Paper(r) => report::sweep::write_csv(r, p)?,
-                Sweep::File(r) => report::sweep::write_csv(r, p)?,
-            }
-        }
-        if let Some(p) = &self.plot {
-            match result {
-                Sweep::Paper(r) => flexfly::plot::sweep(r, self.plot_static_margin, p)?,
-                Sweep::File(r) => flexfly::plot::sweep_general(r, p)?,
-            }
-        }
-        Ok(())
-    }
-
-    /// Refuses, before any work, what this sweep's model cannot give.
-    fn check_model(&self, file_model: bool, two_d: bool) -> Result<(), Error> {
-        if file_model && two_d && self.plot.is_some() {
-            return Err(Error::Usage("--plot of a model file's sweep draws 1-D sweeps only so far; use --csv for a 2-D map".into()));
-        }
-        if file_model && self.plot_static_margin {
-            return Err(Error::Usage("--plot-static-margin: model files have no static margin (it is the paper aircraft's)".into()));
-        }
-        Ok(())
-    }
-}
-
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum StabilityMethod {
     Eigen,
     Pk,
-}
-
-/// The paper aircraft of a scenario (quasi-steady, or built unsteady from [aircraft]); None for a
-/// model file of the user's.
-fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
-    match sc.model_file() {
-        Some(m) if !m.source.as_os_str().is_empty() => None,
-        _ => Some(flexfly::model::Model::from_scenario(sc)),
-    }
 }
 
 #[derive(Subcommand)]
@@ -476,135 +387,18 @@ enum Command {
     },
 }
 
-fn load(path: &Path, set: &[String]) -> Result<Scenario, Error> {
-    Ok(scenario::load(path, set)?)
-}
-
-/// Most grid intervals of `stability`, `locus`, `compare` and per sweep axis; most sweep points.
-const MAX_STEPS: usize = 1_000_000;
-const MAX_SWEEP_POINTS: usize = 10_000_000;
-
-/// A speed range --from/--to (ratios of the reference speed) with --steps intervals: finite,
-/// 0 < from < to <= 1000, 1 <= steps <= 1e6.
-fn check_range(flags: &str, from: f64, to: f64, steps: usize) -> Result<(), Error> {
-    if !(from.is_finite()
-        && to.is_finite()
-        && from > 0.0
-        && to > from
-        && to <= flexfly::scenario::MAX_SPEED_RATIO
-        && (1..=MAX_STEPS).contains(&steps))
-    {
-        return Err(Error::Usage(format!(
-            "{flags}: expected 0 < from < to <= {} and 1 <= steps <= {MAX_STEPS}, found {from} .. {to}, {steps}",
-            flexfly::scenario::MAX_SPEED_RATIO
-        )));
-    }
-    Ok(())
-}
-
-/// A finite number for flag `flag` within `lo ..= hi`.
-fn check_number(flag: &str, x: f64, lo: f64, hi: f64) -> Result<(), Error> {
-    if !(x.is_finite() && x >= lo && x <= hi) {
-        return Err(Error::Usage(format!(
-            "{flag}: expected a number from {lo} to {hi}, found {x}"
-        )));
-    }
-    Ok(())
-}
-
-/// Speeds from --from/--to: ratios of the model's reference speed, or speeds when it has none.
-fn speed_range(m: &dyn flexfly::model::Aeroelastic, from: f64, to: f64) -> (f64, f64) {
-    match m.reference_speed() {
-        Some(r) => (from * r, to * r),
-        None => (from, to),
-    }
-}
-
-/// Where results go: stdout, or stderr when stdout carries a Rerun recording (`--stdout`).
-static TEXT_TO_STDERR: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-/// Writes results to stdout (one writer for every command): a closed pipe (`| head`) ends the
-/// program quietly with exit 0, as ripgrep does; any other write error (e.g. `> /dev/full`) is an
-/// error with context (exit 1), never a panic.
-fn out(text: &str) -> anyhow::Result<()> {
-    use std::io::Write as _;
-    let res = if TEXT_TO_STDERR.load(std::sync::atomic::Ordering::Relaxed) {
-        let mut e = std::io::stderr().lock();
-        e.write_all(text.as_bytes()).and_then(|_| e.flush())
-    } else {
-        let mut o = std::io::stdout().lock();
-        o.write_all(text.as_bytes()).and_then(|_| o.flush())
-    };
-    match res {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
-        Err(e) => Err(Error::Io {
-            context: "cannot write to stdout".into(),
-            source: e,
-        }
-        .into()),
-    }
-}
-
-fn print_json(v: &serde_json::Value) -> anyhow::Result<()> {
-    out(&format!("{}\n", serde_json::to_string_pretty(v)?))
-}
-
-/// JSON to `out` (written atomically) or stdout.
-fn emit_json(v: &serde_json::Value, out: Option<&PathBuf>) -> anyhow::Result<()> {
-    match out {
-        Some(p) => Ok(report::write_atomic(p, |w| {
-            writeln!(w, "{}", serde_json::to_string_pretty(v)?)
-        })?),
-        None => print_json(v),
-    }
-}
-
-fn progress_bar(total: u64, quiet: bool, what: &str) -> Option<indicatif::ProgressBar> {
-    (!quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
-        let b = indicatif::ProgressBar::new(total);
-        let style = format!("{{elapsed_precise}} [{{bar:40}}] {{pos}}/{{len}} {what}, eta {{eta}}");
-        b.set_style(indicatif::ProgressStyle::with_template(&style).unwrap());
-        b
-    })
-}
-
-/// The simulated-time progress bar (0..1000), on a terminal only.
-fn sim_progress_bar(quiet: bool) -> Option<indicatif::ProgressBar> {
-    (!quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
-        let b = indicatif::ProgressBar::new(1000);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{elapsed_precise} [{bar:40}] {percent}% simulated, eta {eta}",
-            )
-            .unwrap(),
-        );
-        b
-    })
-}
-
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
-    let dash = |p: &Option<PathBuf>| p.as_deref().is_some_and(report::is_stdout);
-    let stdout_taken = match &cli.command {
+    // `--stdout` (or `--csv -`) carries that output only: the text goes to stderr.
+    match &cli.command {
         Command::Modes { rerun, .. }
         | Command::Validate { rerun, .. }
-        | Command::Identify { rerun, .. } => rerun.sink() == Some(RerunSink::Stdout),
+        | Command::Identify { rerun, .. } => rerun.claim_stdout(None)?,
         Command::Locus { rerun, csv, .. } | Command::Simulate { rerun, csv, .. } => {
-            rerun.sink() == Some(RerunSink::Stdout) || dash(csv)
+            rerun.claim_stdout(csv.as_deref())?
         }
-        Command::Sweep { outputs, .. } | Command::Merge { outputs, .. } => dash(&outputs.csv),
-        _ => false,
-    };
-    if let Command::Simulate { rerun, csv, .. } | Command::Locus { rerun, csv, .. } = &cli.command
-        && rerun.sink() == Some(RerunSink::Stdout)
-        && dash(csv)
-    {
-        return Err(
-            Error::Usage("--stdout and --csv -: only one output can go to stdout".into()).into(),
-        );
+        Command::Sweep { outputs, .. } | Command::Merge { outputs, .. } => outputs.claim_stdout(),
+        _ => {}
     }
-    // `--stdout` (or `--csv -`) carries that output only: the text goes to stderr.
-    TEXT_TO_STDERR.store(stdout_taken, std::sync::atomic::Ordering::Relaxed);
     match cli.command {
         Command::Modes {
             scenario,
@@ -630,35 +424,31 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 check_number("--speed", v, f64::MIN_POSITIVE, f64::MAX)?;
             }
             let sc = load(&scenario, &cli.set)?;
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             if let Some(m) = sc.model_file() {
-                let v =
-                    match (speed, speed_ratio, m.reference_speed) {
-                        (Some(v), _, _) => v,
-                        (None, Some(r), Some(vr)) => r * vr,
-                        (None, Some(_), None) => return Err(Error::Usage(
-                            "--speed-ratio: the model file has no reference_speed; give --speed"
-                                .into(),
-                        )
-                        .into()),
-                        (None, None, _) => flexfly::sim::general::speed_of(m, sc.flight.speed),
-                    };
+                let v = match (speed, speed_ratio, m.reference_speed) {
+                    (Some(v), _, _) => v,
+                    (None, Some(r), Some(vr)) => r * vr,
+                    (None, Some(_), None) => {
+                        return Err(bad(
+                            "--speed-ratio: the model file has no reference_speed; give --speed",
+                        ));
+                    }
+                    (None, None, _) => flexfly::sim::general::speed_of(m, sc.flight.speed),
+                };
                 if !(v.is_finite() && v > 0.0) {
-                    return Err(Error::Usage(format!(
+                    return Err(bad(format!(
                         "--speed/--speed-ratio: expected a positive speed, found {v}"
-                    ))
-                    .into());
+                    )));
                 }
                 let roots =
                     flexfly::analysis::general::labelled_roots(m.as_ref(), sc.flight.density, v)?;
                 let labels = viz::oscillatory_labels(&roots);
-                let pick = |flag: &str, name: &str| -> Result<String, Error> {
+                let pick = |flag: &str, name: &str| -> anyhow::Result<String> {
                     if labels.iter().any(|l| l == name) {
                         Ok(name.to_string())
                     } else {
-                        Err(Error::Usage(format!(
+                        Err(bad(format!(
                             "{flag}: expected the label of an oscillatory root ({}), found `{name}`",
                             labels.join(", ")
                         )))
@@ -681,15 +471,15 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 if let Some(path) = &plot {
                     let label = match mode.as_deref() {
                         Some(name) => pick("--mode", name)?,
-                        None => least_damped.clone().ok_or_else(|| {
-                            Error::Usage("--plot: no oscillatory root at this speed".into())
-                        })?,
+                        None => least_damped
+                            .clone()
+                            .ok_or_else(|| bad("--plot: no oscillatory root at this speed"))?,
                     };
                     let root = roots
                         .iter()
                         .filter(|r| r.label == label && r.lambda.im > 0.0)
                         .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-                        .ok_or_else(|| Error::Usage(format!("--mode: no `{label}` root")))?;
+                        .ok_or_else(|| bad(format!("--mode: no `{label}` root")))?;
                     let title = format!(
                         "{label} mode at V = {v:.4} {}: s = {:+.4} {:+.3}i 1/s",
                         m.units.speed(),
@@ -725,7 +515,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 .as_deref()
                 .map(|m| {
                     flexfly::eigen::Label::mode_from_name(m).ok_or_else(|| {
-                        Error::Usage(format!(
+                        bad(format!(
                             "--mode: expected `pitch` or `bending`, found `{m}`"
                         ))
                     })
@@ -736,18 +526,16 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 .or(speed_ratio.map(|r| r * model.v_dc))
                 .unwrap_or_else(|| model.speed_of(&sc.flight));
             if v / model.v_dc > flexfly::scenario::MAX_SPEED_RATIO {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--speed: expected at most {} V_DC = {:.1}, found {v}",
                     flexfly::scenario::MAX_SPEED_RATIO,
                     flexfly::scenario::MAX_SPEED_RATIO * model.v_dc
-                ))
-                .into());
+                )));
             }
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--speed/--speed-ratio: expected a positive speed, found {v}"
-                ))
-                .into());
+                )));
             }
             let res = report::modes(&model, v / model.v_dc)?;
             if let Some(p) = &plot {
@@ -781,7 +569,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let steps = steps_flag.unwrap_or(flexfly::analysis::general::DEFAULT_STEPS);
             check_range("--from/--to/--steps", from, to, steps)?;
             if method == StabilityMethod::Pk {
-                let model = paper_model(&sc).ok_or_else(|| Error::Usage("--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file has no Theodorsen function".into()))?;
+                let model = paper_model(&sc).ok_or_else(|| bad("--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file has no Theodorsen function"))?;
                 let unsteady = sc.aero.is_unsteady();
                 let p = flexfly::analysis::pk::flutter(
                     &model,
@@ -853,23 +641,24 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             quiet,
             json,
         } => {
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             check_range("--from/--to/--steps", from, to, steps)?;
             let (Some(a), Some(b)) = (sweep_from, sweep_to) else {
-                return Err(Error::Usage(
-                    "--sweep: give the range with --sweep-from and --sweep-to".into(),
-                )
-                .into());
+                return Err(bad(
+                    "--sweep: give the range with --sweep-from and --sweep-to",
+                ));
             };
             check_range("--sweep-from/--sweep-to/--sweep-steps", a, b, sweep_steps)?;
             if sweep_steps < 2 || steps < 2 || sweep_steps > MAX_STEPS {
-                return Err(Error::Usage(format!("--sweep-steps/--steps: expected 2 ..= {MAX_STEPS} values and at least 2 speed intervals, found {sweep_steps} and {steps}")).into());
+                return Err(bad(format!(
+                    "--sweep-steps/--steps: expected 2 ..= {MAX_STEPS} values and at least 2 speed intervals, found {sweep_steps} and {steps}"
+                )));
             }
             let template = scenario::Template::load(&scenario, &cli.set)?;
             if paper_model(&template.instantiate(&[])?).is_none() {
-                return Err(Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()).into());
+                return Err(bad(
+                    "compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics",
+                ));
             }
             let spec = flexfly::sweep::SweepSpec {
                 axis: flexfly::sweep::Axis {
@@ -886,17 +675,11 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     ..SearchOptions::default()
                 },
             };
-            let bar = progress_bar(spec.len() as u64, quiet, "points");
-            let tick = || {
-                if let Some(b) = &bar {
-                    b.inc(1);
-                }
-            };
+            let bar = Progress::new(spec.len() as u64, quiet, "points");
+            let tick = || bar.tick();
             let r =
                 flexfly::sweep::run_compare(&template, &spec, flexfly::sweep::Shard::WHOLE, &tick)?;
-            if let Some(b) = bar {
-                b.finish_and_clear();
-            }
+            bar.finish();
             if let Some(path) = &plot {
                 flexfly::plot::compare_sweep(&r, path)?;
             }
@@ -930,18 +713,15 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             json,
             ..
         } => {
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             let sc = load(&scenario, &cli.set)?;
             check_range("--from/--to/--steps", from, to, steps)?;
             if steps < 2 {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--steps: expected at least 2 grid intervals, found {steps}"
-                ))
-                .into());
+                )));
             }
-            let model = paper_model(&sc).ok_or_else(|| Error::Usage("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics".into()))?;
+            let model = paper_model(&sc).ok_or_else(|| bad("compare: the theories are the paper aircraft's ([aircraft]); a model file carries its own aerodynamics"))?;
             let opts = flexfly::analysis::compare::CompareOptions {
                 from_ratio: from,
                 to_ratio: to,
@@ -997,9 +777,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         } => {
             let sc = load(&scenario, &cli.set)?;
             check_range("--from/--to/--steps", from, to, steps)?;
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             if let Some(m) = sc.model_file() {
                 let (v0, v1) = speed_range(m.as_ref(), from, to);
                 let pts = flexfly::analysis::general::locus(
@@ -1153,16 +931,18 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 speed_steps,
             )?;
             if speed_steps < 2 {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--speed-steps: expected at least 2 grid intervals, found {speed_steps}"
-                ))
-                .into());
+                )));
             }
             let points = steps
                 .checked_mul(if param2.is_some() { steps2 } else { 1 })
                 .filter(|&p| p <= MAX_SWEEP_POINTS && steps <= MAX_STEPS && steps2 <= MAX_STEPS);
             if points.is_none() {
-                return Err(Error::Usage(format!("--steps/--steps2: expected at most {MAX_STEPS} per axis and {MAX_SWEEP_POINTS} points in all, found {steps} x {}", if param2.is_some() { steps2 } else { 1 })).into());
+                return Err(bad(format!(
+                    "--steps/--steps2: expected at most {MAX_STEPS} per axis and {MAX_SWEEP_POINTS} points in all, found {steps} x {}",
+                    if param2.is_some() { steps2 } else { 1 }
+                )));
             }
             outputs.check()?;
             let template = scenario::Template::load(&scenario, &cli.set)?;
@@ -1188,21 +968,11 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     ..SearchOptions::default()
                 },
             };
-            let shard = shard
-                .as_deref()
-                .map(flexfly::sweep::Shard::parse)
-                .transpose()?
-                .unwrap_or(flexfly::sweep::Shard::WHOLE);
-            let bar = progress_bar(shard.range(spec.len()).len() as u64, quiet, "points");
-            let tick = || {
-                if let Some(b) = &bar {
-                    b.inc(1);
-                }
-            };
+            let shard = cli::common::shard(shard.as_deref())?;
+            let bar = Progress::new(shard.range(spec.len()).len() as u64, quiet, "points");
+            let tick = || bar.tick();
             let result = flexfly::sweep::run_any(&template, &spec, shard, &tick)?;
-            if let Some(b) = bar {
-                b.finish_and_clear();
-            }
+            bar.finish();
             outputs.write(&result)?;
             let as_json = json || outputs.out.is_some() || shard != flexfly::sweep::Shard::WHOLE;
             let (doc, text, failed, total) = match &result {
@@ -1244,44 +1014,36 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             rerun,
         } => {
             if segments == 1 || segments > 100 {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--segments: expected 0 (off) or 2 ..= 100, found {segments}"
-                ))
-                .into());
+                )));
             }
             use flexfly::ident::modal;
             let method = match method.as_str() {
                 "era" => modal::Method::Era,
                 "next-era" => modal::Method::NextEra,
                 other => {
-                    return Err(Error::Usage(format!(
+                    return Err(bad(format!(
                         "--method: expected era or next-era, found `{}`",
                         other.chars().take(40).collect::<String>()
-                    ))
-                    .into());
+                    )));
                 }
             };
             if !(4..=200).contains(&max_order) {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--max-order: expected 4 ..= 200, found {max_order}"
-                ))
-                .into());
+                )));
             }
             if window.is_some_and(|w| !(20..=100_000).contains(&w)) {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--window: expected 20 ..= 100000 samples, found {}",
                     window.unwrap_or(0)
-                ))
-                .into());
+                )));
             }
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             let rec = flexfly::ident::data::read_csv(&data, time.as_deref(), columns.as_deref())?;
             if let Some(k) = decimate.filter(|k| !(1..=10_000).contains(k)) {
-                return Err(
-                    Error::Usage(format!("--decimate: expected 1 ..= 10000, found {k}")).into(),
-                );
+                return Err(bad(format!("--decimate: expected 1 ..= 10000, found {k}")));
             }
             let id = modal::identify_segments(
                 &rec,
@@ -1344,18 +1106,15 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             plot,
             json,
         } => {
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             if speeds.len() < 3
                 || speeds
                     .iter()
                     .any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0))
             {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}"
-                ))
-                .into());
+                )));
             }
             let duration = duration.unwrap_or(
                 flexfly::ident::flight_test::Options::default_duration_s(turbulence.is_some()),
@@ -1395,9 +1154,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             plot,
             json,
         } => {
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             let sc = load(&scenario, &cli.set)?;
             use flexfly::sim::gust_loads::TunedGustOptions;
             let opts = TunedGustOptions {
@@ -1411,7 +1168,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let (from, to) = opts.range(sc.units);
             let max = TunedGustOptions::max_gradient(sc.units);
             if !(from.is_finite() && to.is_finite() && from > 0.0 && from < to && to <= max) {
-                return Err(Error::Usage(format!("--from/--to: expected gradients 0 < --from < --to <= {max} {} (the CS-25 range is {lo} ..= {hi}), found {from} .. {to}", sc.units.length())).into());
+                return Err(bad(format!(
+                    "--from/--to: expected gradients 0 < --from < --to <= {max} {} (the CS-25 range is {lo} ..= {hi}), found {from} .. {to}",
+                    sc.units.length()
+                )));
             }
             if opts.outside_cs25(sc.units) {
                 eprintln!(
@@ -1420,10 +1180,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 );
             }
             if !(2..=10_000).contains(&steps) {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--steps: expected 2 ..= 10000 gradients, found {steps}"
-                ))
-                .into());
+                )));
             }
             check_number("--fg", fg, 1e-6, 1.0)?;
             check_number("--start", start, 0.0, sc.simulation.duration_s)?;
@@ -1458,19 +1217,17 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 "dryden" => Spectrum::Dryden,
                 "von-karman" => Spectrum::VonKarman,
                 other => {
-                    return Err(Error::Usage(format!(
+                    return Err(bad(format!(
                         "--spectrum: expected dryden or von-karman, found `{}`",
                         other.chars().take(40).collect::<String>()
-                    ))
-                    .into());
+                    )));
                 }
             };
             check_number("--sigma", sigma, 1e-9, 1e4)?;
             if !(100..=1_000_000).contains(&frequencies) {
-                return Err(Error::Usage(format!(
+                return Err(bad(format!(
                     "--frequencies: expected 100 ..= 1000000, found {frequencies}"
-                ))
-                .into());
+                )));
             }
             let sc = load(&scenario, &cli.set)?;
             let scale = scale.unwrap_or_else(|| {
@@ -1495,18 +1252,13 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let shard = match monte_carlo {
                 Some(runs) => {
                     if !(2..=1_000_000).contains(&runs) {
-                        return Err(Error::Usage(format!(
+                        return Err(bad(format!(
                             "--monte-carlo: expected 2 ..= 1000000 runs, found {runs}"
-                        ))
-                        .into());
+                        )));
                     }
                     check_number("--duration", duration, 1e-3, 1e6)?;
                     check_number("--settle", settle, 0.0, 1e6)?;
-                    shard
-                        .as_deref()
-                        .map(flexfly::sweep::Shard::parse)
-                        .transpose()?
-                        .unwrap_or(flexfly::sweep::Shard::WHOLE)
+                    cli::common::shard(shard.as_deref())?
                 }
                 None => flexfly::sweep::Shard::WHOLE,
             };
@@ -1542,16 +1294,10 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     settle_s: settle,
                     shard,
                 };
-                let bar = progress_bar(shard.range(runs).len() as u64, quiet, "runs");
-                let tick = || {
-                    if let Some(b) = &bar {
-                        b.inc(1);
-                    }
-                };
+                let bar = Progress::new(shard.range(runs).len() as u64, quiet, "runs");
+                let tick = || bar.tick();
                 let mc = monte_carlo::run(&sc, &mm, v, &opts, &tick)?;
-                if let Some(b) = bar {
-                    b.finish_and_clear();
-                }
+                bar.finish();
                 let filt = turbulence::analyze_filter(
                     &mm,
                     sc.flight.density,
@@ -1581,9 +1327,9 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             for f in &files {
                 let name = f.display().to_string();
                 let text = std::fs::read_to_string(f)
-                    .map_err(|e| Error::Usage(format!("{name}: cannot read: {e}")))?;
+                    .map_err(|e| bad(format!("{name}: cannot read: {e}")))?;
                 let v: serde_json::Value = serde_json::from_str(&text)
-                    .map_err(|e| Error::Usage(format!("{name}: expected sweep JSON: {e}")))?;
+                    .map_err(|e| bad(format!("{name}: expected sweep JSON: {e}")))?;
                 docs.push((name, v));
             }
             if docs.iter().any(|(_, v)| !v["monte_carlo"].is_null()) {
@@ -1613,8 +1359,17 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let mm = match sc.model_file() {
                 // The paper aircraft with unsteady aerodynamics: already built from [aircraft].
                 Some(m) if m.source.as_os_str().is_empty() => m.as_ref().clone(),
-                Some(_) => return Err(Error::Usage(format!("{}: export-model writes the paper aircraft; this scenario already names a model file", scenario.display())).into()),
-                None => flexfly::model::paper::to_matrix_model(&flexfly::model::Model::from_scenario(&sc), sc.units, &sc.name),
+                Some(_) => {
+                    return Err(bad(format!(
+                        "{}: export-model writes the paper aircraft; this scenario already names a model file",
+                        scenario.display()
+                    )));
+                }
+                None => flexfly::model::paper::to_matrix_model(
+                    &flexfly::model::Model::from_scenario(&sc),
+                    sc.units,
+                    &sc.name,
+                ),
             };
             // The .npz as the TOML names it: relative to the model file when beside it.
             let rel = npz.as_ref().map(|p| {
@@ -1676,9 +1431,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             rerun,
         } => {
             check_number("--exaggerate", exaggerate, 0.0, 1e6)?;
-            if let Some(p) = &plot {
-                flexfly::plot::check_path(p)?;
-            }
+            check_plot(plot.as_deref())?;
             let sc = load(&scenario, &cli.set)?;
             if sc.model_file().is_some() {
                 let p = flexfly::sim::general::prepare(&sc)?;
@@ -1703,12 +1456,8 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                         (sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize,
                     )
                 });
-                let bar = sim_progress_bar(quiet || json);
-                let mut progress = |f: f64| {
-                    if let Some(b) = &bar {
-                        b.set_position((f * 1000.0) as u64);
-                    }
-                };
+                let bar = Progress::simulated(quiet || json);
+                let mut progress = |f: f64| bar.at(f);
                 let result = {
                     let mut obs: Vec<&mut dyn flexfly::sim::general::Observer> = Vec::new();
                     if let Some(c) = csv_w.as_mut() {
@@ -1722,9 +1471,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     }
                     flexfly::sim::general::run_measured(&sc, &p, &mut obs, &mut progress)
                 };
-                if let Some(b) = bar {
-                    b.finish_and_clear();
-                }
+                bar.finish();
                 let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
                 let report = result?;
                 // A failed recording fails the command: the CSV is then not moved into place.
@@ -1764,12 +1511,8 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     (sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize,
                 )
             });
-            let bar = sim_progress_bar(quiet || json);
-            let mut progress = |f: f64| {
-                if let Some(b) = &bar {
-                    b.set_position((f * 1000.0) as u64);
-                }
-            };
+            let bar = Progress::simulated(quiet || json);
+            let mut progress = |f: f64| bar.at(f);
             let result = {
                 let mut obs: Vec<&mut dyn flexfly::simulate::Observer> = Vec::new();
                 if let Some(c) = csv_obs.as_mut() {
@@ -1783,9 +1526,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 }
                 flexfly::simulate::run_measured(&sc, &prepared, &mut obs, &mut progress)
             };
-            if let Some(b) = bar {
-                b.finish_and_clear();
-            }
+            bar.finish();
             // Whatever happened, complete the outputs that already hold data.
             let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
             let report = result?;
@@ -1807,55 +1548,24 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// The flag that sets each parameter the library names in its errors (`Error::named`).
-fn flag(parameter: &str) -> String {
-    match parameter {
-        "axis" => "--param",
-        "axis2" => "--param2",
-        "from" => "--from",
-        "to" => "--to",
-        "steps" => "--steps",
-        "shard" => "--shard",
-        "time" => "--time",
-        "columns" => "--columns",
-        "channels" => "--channels",
-        "animate" => "--animate",
-        "figure" => "--plot",
-        "flutter_search" => "--flutter-search",
-        other => other,
-    }
-    .to_string()
-}
-
-/// A library error as the user reads it: its parameters named by their flags, and where the
-/// fix is another command, that command.
-fn describe(e: &Error) -> String {
-    match e {
-        Error::Unstable { .. } => format!(
-            "{e}; fly below the instability (`flexfly stability` gives its speed), or watch the \
-             growth with `flexfly simulate`"
-        ),
-        _ => e.named(&flag),
-    }
-}
-
 /// Bad input (exit 2): a scenario error, a request the library refuses.
 fn is_bad_input(e: &anyhow::Error) -> bool {
-    matches!(
-        e.downcast_ref::<Error>(),
-        Some(
-            Error::Scenario(_)
-                | Error::Usage(_)
-                | Error::InvalidParameter { .. }
-                | Error::Unsupported { .. }
-                | Error::NoReferenceSpeed { .. }
-                | Error::InvalidAxis { .. }
-                | Error::SameAxisKey { .. }
-                | Error::NoSuchColumn { .. }
-                | Error::FigureFormat { .. }
-                | Error::Unstable { .. }
+    e.downcast_ref::<BadInput>().is_some()
+        || matches!(
+            e.downcast_ref::<Error>(),
+            Some(
+                Error::Scenario(_)
+                    | Error::Usage(_)
+                    | Error::InvalidParameter { .. }
+                    | Error::Unsupported { .. }
+                    | Error::NoReferenceSpeed { .. }
+                    | Error::InvalidAxis { .. }
+                    | Error::SameAxisKey { .. }
+                    | Error::NoSuchColumn { .. }
+                    | Error::FigureFormat { .. }
+                    | Error::Unstable { .. }
+            )
         )
-    )
 }
 
 /// SIGINT/SIGTERM: remove the temporary outputs (targets stay as they were) and exit 128 + signal.
@@ -1888,7 +1598,7 @@ fn main() -> ExitCode {
             }
             // The library's errors name its parameters by their flags.
             let mut msg = match e.downcast_ref::<Error>() {
-                Some(lib) => describe(lib),
+                Some(lib) => cli::common::describe(lib),
                 None => e.to_string(),
             };
             // The chain, each cause once (an error whose message already quotes its source would

@@ -1,0 +1,4 @@
+//! The commands: one module each, every one flags (`Args`) -> a checked request -> library
+//! calls -> output; [`common`] holds what they share.
+
+pub mod common;
