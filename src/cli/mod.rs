@@ -2,3 +2,8 @@
 //! calls -> output; [`common`] holds what they share.
 
 pub mod common;
+
+pub mod compare;
+pub mod locus;
+pub mod modes;
+pub mod stability;

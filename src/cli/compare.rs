@@ -1,0 +1,185 @@
+//! `flexfly compare`: the paper aircraft's flutter and divergence under quasi-steady, unsteady
+//! (lag states) and p-k (Theodorsen) aerodynamics, side by side; at one point or over a sweep.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use flexfly::analysis::compare::{self, CompareOptions, Comparison};
+use flexfly::model::Model;
+use flexfly::report;
+use flexfly::scenario::{self, Scenario};
+use flexfly::stability::SearchOptions;
+use flexfly::sweep::{self, Axis, Shard, SweepSpec};
+
+use super::common::{self, MAX_STEPS, Progress, bad, out, print_json};
+
+#[derive(clap::Args)]
+pub struct Args {
+    scenario: PathBuf,
+    /// Lowest V/V_DC searched
+    #[arg(long, default_value_t = 0.1)]
+    from: f64,
+    /// Highest V/V_DC searched
+    #[arg(long, default_value_t = 3.0)]
+    to: f64,
+    /// Speed-grid intervals before bisection
+    #[arg(long, default_value_t = 600)]
+    steps: usize,
+    /// Draw both theories' root loci (pitch and bending) and the three flutter points as PNG or
+    /// SVG; with --sweep, the three theories' flutter and divergence speeds against the key
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    plot: Option<PathBuf>,
+    /// Compare over a sweep of this scenario key (e.g. aircraft.wing_position: the paper's
+    /// Fig. 6 with both theories) from --sweep-from to --sweep-to in --sweep-steps values
+    #[arg(long, value_name = "KEY")]
+    sweep: Option<String>,
+    #[arg(long, requires = "sweep")]
+    sweep_from: Option<f64>,
+    #[arg(long, requires = "sweep")]
+    sweep_to: Option<f64>,
+    /// Values of the swept key (>= 2)
+    #[arg(long, default_value_t = 21)]
+    sweep_steps: usize,
+    /// No progress bar
+    #[arg(long, short)]
+    quiet: bool,
+    #[arg(long)]
+    json: bool,
+}
+
+/// The figure's root loci end at this V/V_DC (or at --to, below it) ...
+const LOCUS_TO_RATIO: f64 = 1.5;
+/// ... in this many speed intervals.
+const LOCUS_STEPS: usize = 280;
+
+const NOT_PAPER: &str = "compare: the theories are the paper aircraft's ([aircraft]); a model \
+                         file carries its own aerodynamics";
+
+pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    common::check_plot(args.plot.as_deref())?;
+    match args.sweep.clone() {
+        Some(key) => run_sweep(&args, key, set),
+        None => run_point(&args, set),
+    }
+}
+
+/// The theories at the scenario's flight condition.
+fn run_point(args: &Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    let sc = common::load(&args.scenario, set)?;
+    common::check_range("--from/--to/--steps", args.from, args.to, args.steps)?;
+    if args.steps < 2 {
+        return Err(bad(format!(
+            "--steps: expected at least 2 grid intervals, found {}",
+            args.steps
+        )));
+    }
+    let model = common::paper_model(&sc).ok_or_else(|| bad(NOT_PAPER))?;
+    let opts = CompareOptions {
+        from_ratio: args.from,
+        to_ratio: args.to,
+        steps: args.steps,
+        ..Default::default()
+    };
+    let c = compare::compare(&model, &sc.aero, sc.wagner_fit.as_ref(), &opts)?;
+    if let Some(path) = &args.plot {
+        plot_loci(&sc, &model, &c, &opts, path)?;
+    }
+    if args.json {
+        print_json(&serde_json::to_value(&c)?)?;
+    } else {
+        out(&report::comparison_text(&sc.name, &c, sc.units))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Both theories' root loci (quasi-steady; the unsteady one compared) and the flutter points.
+fn plot_loci(
+    sc: &Scenario,
+    model: &Model,
+    c: &Comparison,
+    opts: &CompareOptions,
+    path: &Path,
+) -> anyhow::Result<()> {
+    let (from, to) = (opts.from_ratio, opts.to_ratio.min(LOCUS_TO_RATIO));
+    let qs = report::locus(model, from, to, LOCUS_STEPS)?;
+    let theory = opts.unsteady_theory(&sc.aero);
+    let mm = flexfly::model::paper::to_matrix_model_with(model, sc.units, &sc.name, &theory);
+    let (v0, v1) = (from * model.v_dc, to * model.v_dc);
+    let us = flexfly::analysis::general::locus(&mm, sc.flight.density, v0, v1, LOCUS_STEPS)?;
+    let title = format!(
+        "{}: quasi-steady vs unsteady, V/V_DC = {from} .. {to}",
+        sc.name
+    );
+    flexfly::plot::compare_locus(&qs, &us, c, &title, path)?;
+    Ok(())
+}
+
+/// The sweep's spec from the flags, checked.
+fn sweep_spec(args: &Args, key: String) -> anyhow::Result<SweepSpec> {
+    common::check_range("--from/--to/--steps", args.from, args.to, args.steps)?;
+    let (Some(a), Some(b)) = (args.sweep_from, args.sweep_to) else {
+        return Err(bad(
+            "--sweep: give the range with --sweep-from and --sweep-to",
+        ));
+    };
+    let n = args.sweep_steps;
+    common::check_range("--sweep-from/--sweep-to/--sweep-steps", a, b, n)?;
+    if n < 2 || args.steps < 2 || n > MAX_STEPS {
+        return Err(bad(format!(
+            "--sweep-steps/--steps: expected 2 ..= {MAX_STEPS} values and at least 2 speed \
+             intervals, found {n} and {}",
+            args.steps
+        )));
+    }
+    Ok(SweepSpec {
+        axis: Axis {
+            key,
+            from: a,
+            to: b,
+            steps: n,
+        },
+        axis2: None,
+        search: SearchOptions {
+            from_ratio: args.from,
+            to_ratio: args.to,
+            steps: args.steps,
+            ..SearchOptions::default()
+        },
+    })
+}
+
+/// The theories over a swept key; exit 1 when some points failed.
+fn run_sweep(args: &Args, key: String, set: &[String]) -> anyhow::Result<ExitCode> {
+    let spec = sweep_spec(args, key)?;
+    let template = scenario::Template::load(&args.scenario, set)?;
+    if common::paper_model(&template.instantiate(&[])?).is_none() {
+        return Err(bad(NOT_PAPER));
+    }
+    let bar = Progress::new(spec.len() as u64, args.quiet, "points");
+    let r = sweep::run_compare(&template, &spec, Shard::WHOLE, &|| bar.tick())?;
+    bar.finish();
+    if let Some(path) = &args.plot {
+        flexfly::plot::compare_sweep(&r, path)?;
+    }
+    if args.json {
+        let points: Vec<serde_json::Value> = r
+            .points
+            .iter()
+            .map(|p| match &p.result {
+                Ok(c) => serde_json::json!({ "value": p.value, "comparison": c }),
+                Err(e) => serde_json::json!({ "value": p.value, "error": e }),
+            })
+            .collect();
+        print_json(&serde_json::json!({
+            "scenario": r.scenario, "key": r.spec.axis.key, "points": points
+        }))?;
+    } else {
+        out(&report::comparison_sweep_text(&r))?;
+    }
+    let failed = r.points.iter().filter(|p| p.result.is_err()).count();
+    if failed > 0 {
+        eprintln!("error: {failed} of {} points failed", r.points.len());
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
+}

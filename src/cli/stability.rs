@@ -1,0 +1,107 @@
+//! `flexfly stability`: flutter and divergence speeds, static margin, and which instability is
+//! critical.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use flexfly::analysis::{general, pk};
+use flexfly::model::matrices::MatrixModel;
+use flexfly::report;
+use flexfly::scenario::Scenario;
+use flexfly::stability::{self, SearchOptions};
+
+use super::common::{self, bad, out, print_json};
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Method {
+    Eigen,
+    Pk,
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    scenario: PathBuf,
+    /// Lowest V/V_DC searched
+    #[arg(long, default_value_t = 0.02)]
+    from: f64,
+    /// Highest V/V_DC searched
+    #[arg(long, default_value_t = 3.0)]
+    to: f64,
+    /// Grid intervals before the crossings are located (default: 600 on the characteristic
+    /// polynomial; a model file above 24 roots is followed by adaptive continuation instead)
+    #[arg(long)]
+    steps: Option<usize>,
+    /// eigen: eigenvalues of the state matrix (with lag states when unsteady); pk: p-k in the
+    /// frequency domain with Theodorsen's C(k) (C = 1 when quasi-steady), paper aircraft only
+    #[arg(long, value_enum, default_value = "eigen")]
+    method: Method,
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    let sc = common::load(&args.scenario, set)?;
+    let steps = args.steps.unwrap_or(general::DEFAULT_STEPS);
+    common::check_range("--from/--to/--steps", args.from, args.to, steps)?;
+    if args.method == Method::Pk {
+        run_pk(&args, &sc, steps)?;
+    } else if let Some(m) = sc.model_file() {
+        run_file(&args, m, sc.flight.density)?;
+    } else {
+        let model = flexfly::model::Model::from_scenario(&sc);
+        let search = SearchOptions {
+            from_ratio: args.from,
+            to_ratio: args.to,
+            steps,
+            ..SearchOptions::default()
+        };
+        let st = stability::analyze(&model, &search)?;
+        if args.json {
+            print_json(&report::stability_json(&st, sc.units))?;
+        } else {
+            out(&report::stability_text(&st, sc.units))?;
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// p-k with the lift deficiency of the scenario's aerodynamics (the paper aircraft only).
+fn run_pk(args: &Args, sc: &Scenario, steps: usize) -> anyhow::Result<()> {
+    let model = common::paper_model(sc).ok_or_else(|| {
+        bad(
+            "--method pk: p-k uses the paper aircraft's strip theory ([aircraft]); a model file \
+             has no Theodorsen function",
+        )
+    })?;
+    let opts = pk::PkOptions {
+        from_ratio: args.from,
+        to_ratio: args.to,
+        steps,
+        ..Default::default()
+    };
+    let p = pk::flutter(&model, &pk::lift_deficiency(&sc.aero), &opts)?;
+    if args.json {
+        print_json(&serde_json::to_value(&p)?)
+    } else {
+        out(&report::pk_text(
+            &sc.name,
+            &p,
+            sc.units,
+            sc.aero.is_unsteady(),
+        ))
+    }
+}
+
+/// A model file: --steps on the grid, else its default search.
+fn run_file(args: &Args, m: &MatrixModel, density: f64) -> anyhow::Result<()> {
+    let (v0, v1) = common::speed_range(m, args.from, args.to);
+    let st = match args.steps {
+        Some(steps) => general::stability(m, density, v0, v1, steps)?,
+        None => general::stability_default(m, density, v0, v1)?,
+    };
+    if args.json {
+        print_json(&serde_json::to_value(&st)?)
+    } else {
+        out(&report::general::stability_text(&st, m))
+    }
+}
