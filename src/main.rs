@@ -13,8 +13,8 @@ use flexfly::stability::SearchOptions;
 use flexfly::viz;
 
 use cli::common::{
-    BadInput, MAX_STEPS, MAX_SWEEP_POINTS, Progress, RerunArgs, SweepOutputs, bad, check_number,
-    check_plot, check_range, emit_json, load, out, print_json,
+    BadChoice, BadInput, MAX_STEPS, MAX_SWEEP_POINTS, Progress, RerunArgs, SweepOutputs, bad,
+    check_number, check_plot, check_range, emit_json, load, out, print_json,
 };
 
 #[derive(Parser)]
@@ -43,118 +43,17 @@ enum Command {
     /// Root locus over V/V_DC with mode labels and the uncoupled modes
     Locus(cli::locus::Args),
     /// Check the eigenvalues against modes identified (ERA) from a simulated free response
-    Validate {
-        scenario: PathBuf,
-        /// Relative tolerance on each root
-        #[arg(long, default_value_t = 1e-3)]
-        tolerance: f64,
-        /// Identification window after the gusts [s]
-        #[arg(long, default_value_t = 2.0)]
-        window: f64,
-        /// Check a root only if its predicted (Cramer-Rao) identification error from this
-        /// response is this many times below its tolerance; 0 checks every root. Model files
-        /// and lag states only, where the response's modal makeup is known
-        #[arg(long, default_value_t = 30.0)]
-        margin: f64,
-        /// Also bracket the flutter speed from time-domain runs alone
-        #[arg(long)]
-        flutter_search: bool,
-        #[arg(long)]
-        json: bool,
-        #[command(flatten)]
-        rerun: RerunArgs,
-    },
+    Validate(cli::validate::Args),
     /// Modes from a time history in a CSV file (any source): ERA on a free decay, NExT-ERA on a
     /// turbulence response, order by a stabilization diagram
-    Identify {
-        data: PathBuf,
-        /// Channel columns (default: every column but the time)
-        #[arg(long, value_delimiter = ',')]
-        columns: Option<Vec<String>>,
-        /// The time column [s] (default `t_s`, else the first column)
-        #[arg(long)]
-        time: Option<String>,
-        /// era (free decay, impulse) or next-era (output-only, turbulence-excited)
-        #[arg(long, default_value = "era")]
-        method: String,
-        /// Highest model order of the stabilization diagram (even, 4 ..= 200)
-        #[arg(long, default_value_t = 20)]
-        max_order: usize,
-        /// Samples (era, default 4000) or correlation lags (next-era, default 1000) in the window
-        #[arg(long)]
-        window: Option<usize>,
-        /// Average each K samples into one first (oversampled data: the Hankel matrix then spans
-        /// a period of the slow modes; modes above 1 / (4 K dt) Hz alias). Default: samples /
-        /// 2000 for era, / 20000 for next-era, 1 ..= 10
-        #[arg(long)]
-        decimate: Option<usize>,
-        /// Identify again on K consecutive segments of the record and give each mode's
-        /// standard deviation over them (the estimate's statistical scatter)
-        #[arg(long, value_name = "K", default_value_t = 0)]
-        segments: usize,
-        /// Pair the identified modes with this scenario's eigenvalues at its speed
-        #[arg(long, value_name = "SCENARIO")]
-        against: Option<PathBuf>,
-        /// Draw the stabilization diagram (PNG or SVG)
-        #[arg(long, value_name = "FILE.png|FILE.svg")]
-        plot: Option<PathBuf>,
-        #[arg(long)]
-        json: bool,
-        /// Record the stabilization diagram and the modes to Rerun
-        #[command(flatten)]
-        rerun: RerunArgs,
-    },
+    Identify(cli::identify::Args),
     /// A simulated subcritical flight-test programme: free decays (ERA) or turbulence responses
     /// (NExT-ERA) with sensor noise at each speed, damping against speed, and the flutter speed
     /// predicted from them
-    FlightTest {
-        scenario: PathBuf,
-        /// Test speeds V / V_ref (V_DC for the paper aircraft), at least 3
-        #[arg(long, value_delimiter = ',', required = true)]
-        speeds: Vec<f64>,
-        /// Run length at each speed [s] (default 10, or 120 with --turbulence)
-        #[arg(long)]
-        duration: Option<f64>,
-        /// Fly Dryden turbulence of this RMS [ft/s | m/s] from rest instead of free decays, and
-        /// identify output-only (NExT-ERA)
-        #[arg(long, value_name = "SIGMA")]
-        turbulence: Option<f64>,
-        /// Gaussian sensor noise relative to each channel's RMS (0 ..= 1)
-        #[arg(long, default_value_t = 0.02)]
-        noise: f64,
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Damping, frequency and flutter margin against speed (PNG or SVG)
-        #[arg(long, value_name = "FILE.png|FILE.svg")]
-        plot: Option<PathBuf>,
-        #[arg(long)]
-        json: bool,
-    },
+    FlightTest(cli::flight_test::Args),
     /// The tuned discrete gust (CS-25.341(a)): 1-cosine gusts of U_ds(H) over the gradient
     /// range, each output's worst peak and the gradient that gives it, in parallel
-    GustLoads {
-        scenario: PathBuf,
-        /// Shortest gradient H [ft | m] (CS-25: 30 ft, 9 m)
-        #[arg(long)]
-        from: Option<f64>,
-        /// Longest gradient H [ft | m] (CS-25: 350 ft, 107 m)
-        #[arg(long)]
-        to: Option<f64>,
-        /// Gradients from --from to --to, both included
-        #[arg(long, default_value_t = 33)]
-        steps: usize,
-        /// Flight profile alleviation factor F_g (0 < F_g <= 1)
-        #[arg(long, default_value_t = 1.0)]
-        fg: f64,
-        /// Gust start [s]
-        #[arg(long, default_value_t = 0.1)]
-        start: f64,
-        /// Peak against H per channel (PNG or SVG)
-        #[arg(long, value_name = "FILE.png|FILE.svg")]
-        plot: Option<PathBuf>,
-        #[arg(long)]
-        json: bool,
-    },
+    GustLoads(cli::gust_loads::Args),
     /// Continuous turbulence in the frequency domain: exact transfer functions from the gust to
     /// every output, output PSDs, A-bar (RMS per unit RMS gust) and N0
     Turbulence {
@@ -293,60 +192,19 @@ enum Command {
 fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     // `--stdout` (or `--csv -`) carries that output only: the text goes to stderr.
     match &cli.command {
-        Command::Validate { rerun, .. } | Command::Identify { rerun, .. } => {
-            rerun.claim_stdout(None)?
-        }
         Command::Simulate { rerun, csv, .. } => rerun.claim_stdout(csv.as_deref())?,
         Command::Sweep { outputs, .. } | Command::Merge { outputs, .. } => outputs.claim_stdout(),
         _ => {}
     }
     match cli.command {
+        Command::GustLoads(a) => return cli::gust_loads::run(a, &cli.set),
+        Command::FlightTest(a) => return cli::flight_test::run(a, &cli.set),
+        Command::Identify(a) => return cli::identify::run(a, &cli.set),
+        Command::Validate(a) => return cli::validate::run(a, &cli.set),
         Command::Locus(a) => return cli::locus::run(a, &cli.set),
         Command::Compare(a) => return cli::compare::run(a, &cli.set),
         Command::Stability(a) => return cli::stability::run(a, &cli.set),
         Command::Modes(a) => return cli::modes::run(a, &cli.set),
-        Command::Validate {
-            scenario,
-            tolerance,
-            window,
-            margin,
-            flutter_search,
-            json,
-            rerun,
-        } => {
-            let sc = load(&scenario, &cli.set)?;
-            check_number("--tolerance", tolerance, f64::MIN_POSITIVE, 1.0)?;
-            check_number("--window", window, 1e-3, 1e4)?;
-            check_number("--margin", margin, 0.0, 1e12)?;
-            let opts = flexfly::validate::ValidateOptions {
-                tolerance,
-                window_s: window,
-                margin,
-                ..Default::default()
-            };
-            let search = flexfly::validate::FlutterSearchOptions::default();
-            let v = flexfly::validate::validate(&sc, &opts)?;
-            let fs = if flutter_search {
-                Some(flexfly::validate::flutter_search(&sc, &search, &opts)?)
-            } else {
-                None
-            };
-            if let Some(sink) = rerun.sink() {
-                viz::record_validation(&sink, &sc, &v, &report::validation_text(&v, fs.as_ref()))?;
-            }
-            if json {
-                let mut j = serde_json::to_value(&v)?;
-                if let Some(f) = &fs {
-                    j["flutter_search"] = serde_json::to_value(f)?;
-                }
-                print_json(&j)?;
-            } else {
-                out(&report::validation_text(&v, fs.as_ref()))?;
-            }
-            if !flexfly::validate::passes(&v, fs.as_ref(), &search) {
-                return Ok(ExitCode::from(1));
-            }
-        }
         Command::Sweep {
             scenario,
             param,
@@ -438,203 +296,6 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if failed > 0 {
                 eprintln!("error: {failed} of {total} points failed (see their `error` entries)");
                 return Ok(ExitCode::from(1));
-            }
-        }
-        Command::Identify {
-            data,
-            columns,
-            time,
-            method,
-            max_order,
-            window,
-            decimate,
-            segments,
-            against,
-            plot,
-            json,
-            rerun,
-        } => {
-            if segments == 1 || segments > 100 {
-                return Err(bad(format!(
-                    "--segments: expected 0 (off) or 2 ..= 100, found {segments}"
-                )));
-            }
-            use flexfly::ident::modal;
-            let method = match method.as_str() {
-                "era" => modal::Method::Era,
-                "next-era" => modal::Method::NextEra,
-                other => {
-                    return Err(bad(format!(
-                        "--method: expected era or next-era, found `{}`",
-                        other.chars().take(40).collect::<String>()
-                    )));
-                }
-            };
-            if !(4..=200).contains(&max_order) {
-                return Err(bad(format!(
-                    "--max-order: expected 4 ..= 200, found {max_order}"
-                )));
-            }
-            if window.is_some_and(|w| !(20..=100_000).contains(&w)) {
-                return Err(bad(format!(
-                    "--window: expected 20 ..= 100000 samples, found {}",
-                    window.unwrap_or(0)
-                )));
-            }
-            check_plot(plot.as_deref())?;
-            let rec = flexfly::ident::data::read_csv(&data, time.as_deref(), columns.as_deref())?;
-            if let Some(k) = decimate.filter(|k| !(1..=10_000).contains(k)) {
-                return Err(bad(format!("--decimate: expected 1 ..= 10000, found {k}")));
-            }
-            let id = modal::identify_segments(
-                &rec,
-                &modal::Options {
-                    method,
-                    max_order,
-                    window,
-                    decimate,
-                },
-                segments,
-            )?;
-            let eig = match &against {
-                Some(path) => {
-                    let sc = load(path, &cli.set)?;
-                    let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
-                    Some(flexfly::analysis::general::labelled_roots(
-                        &mm,
-                        sc.flight.density,
-                        v,
-                    )?)
-                }
-                None => None,
-            };
-            if let Some(path) = &plot {
-                flexfly::plot::stabilization(
-                    &id,
-                    &data.file_name().map_or_else(
-                        || data.display().to_string(),
-                        |n| n.to_string_lossy().into_owned(),
-                    ),
-                    path,
-                )?;
-            }
-            let text = report::identify_text(&data.display().to_string(), &id, eig.as_deref());
-            if let Some(sink) = rerun.sink() {
-                viz::record_identification(&sink, &data.display().to_string(), &id, &text)?;
-            }
-            if json {
-                let mut v = serde_json::to_value(&id)?;
-                if let Some(roots) = &eig {
-                    v["against"] = serde_json::Value::Array(
-                        report::identify_pairs(&id, roots)
-                            .into_iter()
-                            .map(|p| serde_json::to_value(p).unwrap_or_default())
-                            .collect(),
-                    );
-                }
-                print_json(&v)?;
-            } else {
-                out(&text)?;
-            }
-        }
-        Command::FlightTest {
-            scenario,
-            speeds,
-            duration,
-            turbulence,
-            noise,
-            seed,
-            plot,
-            json,
-        } => {
-            check_plot(plot.as_deref())?;
-            if speeds.len() < 3
-                || speeds
-                    .iter()
-                    .any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0))
-            {
-                return Err(bad(format!(
-                    "--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}"
-                )));
-            }
-            let duration = duration.unwrap_or(
-                flexfly::ident::flight_test::Options::default_duration_s(turbulence.is_some()),
-            );
-            check_number("--duration", duration, 0.5, 3600.0)?;
-            if let Some(sigma) = turbulence {
-                check_number("--turbulence", sigma, 1e-9, 1e4)?;
-            }
-            check_number("--noise", noise, 0.0, 1.0)?;
-            let template = scenario::Template::load(&scenario, &cli.set)?;
-            let p = flexfly::ident::flight_test::run(
-                &template,
-                &flexfly::ident::flight_test::Options {
-                    speeds,
-                    duration_s: duration,
-                    turbulence,
-                    noise,
-                    seed,
-                },
-            )?;
-            if let Some(path) = &plot {
-                flexfly::plot::flight_test(&p, path)?;
-            }
-            if json {
-                print_json(&serde_json::to_value(&p)?)?;
-            } else {
-                out(&report::flight_test_text(&p))?;
-            }
-        }
-        Command::GustLoads {
-            scenario,
-            from,
-            to,
-            steps,
-            fg,
-            start,
-            plot,
-            json,
-        } => {
-            check_plot(plot.as_deref())?;
-            let sc = load(&scenario, &cli.set)?;
-            use flexfly::sim::gust_loads::TunedGustOptions;
-            let opts = TunedGustOptions {
-                from,
-                to,
-                steps,
-                fg,
-                start_s: start,
-            };
-            let (lo, hi) = TunedGustOptions::cs25_range(sc.units);
-            let (from, to) = opts.range(sc.units);
-            let max = TunedGustOptions::max_gradient(sc.units);
-            if !(from.is_finite() && to.is_finite() && from > 0.0 && from < to && to <= max) {
-                return Err(bad(format!(
-                    "--from/--to: expected gradients 0 < --from < --to <= {max} {} (the CS-25 range is {lo} ..= {hi}), found {from} .. {to}",
-                    sc.units.length()
-                )));
-            }
-            if opts.outside_cs25(sc.units) {
-                eprintln!(
-                    "warning: --from/--to: gradients {from} .. {to} {u} reach outside the CS-25.341(a)(3) range {lo} ..= {hi} {u}; U_ds = U_ref F_g (H / 350 ft)^(1/6) is extrapolated there",
-                    u = sc.units.length()
-                );
-            }
-            if !(2..=10_000).contains(&steps) {
-                return Err(bad(format!(
-                    "--steps: expected 2 ..= 10000 gradients, found {steps}"
-                )));
-            }
-            check_number("--fg", fg, 1e-6, 1.0)?;
-            check_number("--start", start, 0.0, sc.simulation.duration_s)?;
-            let r = flexfly::sim::gust_loads::run(&sc, &opts)?;
-            if let Some(path) = &plot {
-                flexfly::plot::gust_loads(&r, path)?;
-            }
-            if json {
-                print_json(&serde_json::to_value(&r)?)?;
-            } else {
-                out(&report::gust_loads_text(&r, sc.units))?;
             }
         }
         Command::Turbulence {
@@ -989,6 +650,23 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// A parse error: an enum-valued flag's value that is none of its values as
+/// `error: FLAG: expected A or B, found `X`` (exit 2); any other as clap reports it (`--help`
+/// and `--version` exit 0, the rest 2).
+fn parse_error(e: clap::Error) -> ExitCode {
+    use clap::error::{ContextKind, ContextValue};
+    use std::error::Error as _;
+    if let Some(choice) = e.source().and_then(|s| s.downcast_ref::<BadChoice>()) {
+        let flag = match e.get(ContextKind::InvalidArg) {
+            Some(ContextValue::String(arg)) => arg.split(' ').next().unwrap_or_default(),
+            _ => "",
+        };
+        eprintln!("error: {flag}: {choice}");
+        return ExitCode::from(2);
+    }
+    e.exit()
+}
+
 /// Bad input (exit 2): a scenario error, a request the library refuses.
 fn is_bad_input(e: &anyhow::Error) -> bool {
     e.downcast_ref::<BadInput>().is_some()
@@ -1027,7 +705,10 @@ fn install_signal_cleanup() {
 
 fn main() -> ExitCode {
     install_signal_cleanup();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return parse_error(e),
+    };
     match run(cli) {
         Ok(code) => code,
         Err(e) => {

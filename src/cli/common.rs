@@ -29,6 +29,36 @@ pub fn bad(message: impl Into<String>) -> anyhow::Error {
     BadInput(message.into()).into()
 }
 
+/// A value of an enum-valued flag that names none of its values: `expected` lists them
+/// (`era or next-era`), `found` is the value as given (at most 40 characters).
+#[derive(Debug)]
+pub struct BadChoice {
+    pub expected: String,
+    pub found: String,
+}
+
+impl std::fmt::Display for BadChoice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "expected {}, found `{}`", self.expected, self.found)
+    }
+}
+
+impl std::error::Error for BadChoice {}
+
+/// The value parser of an enum-valued flag: its [`clap::ValueEnum`] spellings, exactly; any
+/// other value is a [`BadChoice`], which `main` reports as `FLAG: expected A or B, found `X``.
+pub fn choice<T: clap::ValueEnum>(text: &str) -> Result<T, BadChoice> {
+    T::from_str(text, false).map_err(|_| BadChoice {
+        expected: T::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value())
+            .map(|p| p.get_name().to_string())
+            .collect::<Vec<_>>()
+            .join(" or "),
+        found: text.chars().take(40).collect(),
+    })
+}
+
 /// The flag that sets each parameter the library names in its errors (`Error::named`).
 pub fn flag(parameter: &str) -> String {
     match parameter {

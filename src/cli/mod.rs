@@ -4,6 +4,10 @@
 pub mod common;
 
 pub mod compare;
+pub mod flight_test;
+pub mod gust_loads;
+pub mod identify;
 pub mod locus;
 pub mod modes;
 pub mod stability;
+pub mod validate;

@@ -1,0 +1,153 @@
+//! `flexfly identify`: modes from a time history in a CSV file (any source): ERA on a free
+//! decay, NExT-ERA on a turbulence response, order by a stabilization diagram.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use flexfly::analysis::general::GRoot;
+use flexfly::ident::modal;
+use flexfly::report;
+use flexfly::viz;
+
+use super::common::{self, RerunArgs, bad, out, print_json};
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Method {
+    /// ERA on a free decay or impulse response
+    Era,
+    /// ERA on the correlation functions of an output-only (turbulence-excited) response
+    NextEra,
+}
+
+impl From<Method> for modal::Method {
+    fn from(m: Method) -> Self {
+        match m {
+            Method::Era => modal::Method::Era,
+            Method::NextEra => modal::Method::NextEra,
+        }
+    }
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    data: PathBuf,
+    /// Channel columns (default: every column but the time)
+    #[arg(long, value_delimiter = ',')]
+    columns: Option<Vec<String>>,
+    /// The time column [s] (default `t_s`, else the first column)
+    #[arg(long)]
+    time: Option<String>,
+    /// era (free decay, impulse) or next-era (output-only, turbulence-excited)
+    #[arg(long, default_value = "era", value_parser = common::choice::<Method>)]
+    method: Method,
+    /// Highest model order of the stabilization diagram (even, 4 ..= 200)
+    #[arg(long, default_value_t = 20)]
+    max_order: usize,
+    /// Samples (era, default 4000) or correlation lags (next-era, default 1000) in the window
+    #[arg(long)]
+    window: Option<usize>,
+    /// Average each K samples into one first (oversampled data: the Hankel matrix then spans
+    /// a period of the slow modes; modes above 1 / (4 K dt) Hz alias). Default: samples /
+    /// 2000 for era, / 20000 for next-era, 1 ..= 10
+    #[arg(long)]
+    decimate: Option<usize>,
+    /// Identify again on K consecutive segments of the record and give each mode's
+    /// standard deviation over them (the estimate's statistical scatter)
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    segments: usize,
+    /// Pair the identified modes with this scenario's eigenvalues at its speed
+    #[arg(long, value_name = "SCENARIO")]
+    against: Option<PathBuf>,
+    /// Draw the stabilization diagram (PNG or SVG)
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    plot: Option<PathBuf>,
+    #[arg(long)]
+    json: bool,
+    /// Record the stabilization diagram and the modes to Rerun
+    #[command(flatten)]
+    rerun: RerunArgs,
+}
+
+/// The flags checked before the file is read.
+fn check(args: &Args) -> anyhow::Result<()> {
+    if args.segments == 1 || args.segments > 100 {
+        return Err(bad(format!(
+            "--segments: expected 0 (off) or 2 ..= 100, found {}",
+            args.segments
+        )));
+    }
+    if !(4..=200).contains(&args.max_order) {
+        return Err(bad(format!(
+            "--max-order: expected 4 ..= 200, found {}",
+            args.max_order
+        )));
+    }
+    if args.window.is_some_and(|w| !(20..=100_000).contains(&w)) {
+        return Err(bad(format!(
+            "--window: expected 20 ..= 100000 samples, found {}",
+            args.window.unwrap_or(0)
+        )));
+    }
+    common::check_plot(args.plot.as_deref())?;
+    Ok(())
+}
+
+pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    args.rerun.claim_stdout(None)?;
+    check(&args)?;
+    let rec =
+        flexfly::ident::data::read_csv(&args.data, args.time.as_deref(), args.columns.as_deref())?;
+    if let Some(k) = args.decimate.filter(|k| !(1..=10_000).contains(k)) {
+        return Err(bad(format!("--decimate: expected 1 ..= 10000, found {k}")));
+    }
+    let opts = modal::Options {
+        method: args.method.into(),
+        max_order: args.max_order,
+        window: args.window,
+        decimate: args.decimate,
+    };
+    let id = modal::identify_segments(&rec, &opts, args.segments)?;
+    let eig = args
+        .against
+        .as_deref()
+        .map(|path| eigenvalues(path, set))
+        .transpose()?;
+    let data = &args.data;
+    if let Some(path) = &args.plot {
+        let name = data.file_name().map_or_else(
+            || data.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        );
+        flexfly::plot::stabilization(&id, &name, path)?;
+    }
+    let text = report::identify_text(&data.display().to_string(), &id, eig.as_deref());
+    if let Some(sink) = args.rerun.sink() {
+        viz::record_identification(&sink, &data.display().to_string(), &id, &text)?;
+    }
+    if args.json {
+        let mut v = serde_json::to_value(&id)?;
+        if let Some(roots) = &eig {
+            v["against"] = serde_json::Value::Array(
+                report::identify_pairs(&id, roots)
+                    .into_iter()
+                    .map(|p| serde_json::to_value(p).unwrap_or_default())
+                    .collect(),
+            );
+        }
+        print_json(&v)?;
+    } else {
+        out(&text)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The eigenvalues of the scenario at `path` at its speed, labelled.
+fn eigenvalues(path: &Path, set: &[String]) -> anyhow::Result<Vec<GRoot>> {
+    let sc = common::load(path, set)?;
+    let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
+    Ok(flexfly::analysis::general::labelled_roots(
+        &mm,
+        sc.flight.density,
+        v,
+    )?)
+}
