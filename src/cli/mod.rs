@@ -4,10 +4,15 @@
 pub mod common;
 
 pub mod compare;
+pub mod export_model;
 pub mod flight_test;
 pub mod gust_loads;
 pub mod identify;
 pub mod locus;
+pub mod merge;
 pub mod modes;
+pub mod simulate;
 pub mod stability;
+pub mod sweep;
+pub mod turbulence;
 pub mod validate;

@@ -1,0 +1,102 @@
+//! `flexfly export-model`: the scenario's paper aircraft as a model file (Roger form), to run as
+//! `[model] file`.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use flexfly::error::Error;
+use flexfly::model::matrices::MatrixModel;
+use flexfly::report;
+
+use super::common::{self, bad};
+
+#[derive(clap::Args)]
+pub struct Args {
+    scenario: PathBuf,
+    /// The model file to write (TOML)
+    #[arg(long, value_name = "FILE.toml")]
+    out: PathBuf,
+    /// Put the matrices in this NumPy .npz beside the TOML instead of inline
+    #[arg(long, value_name = "FILE.npz")]
+    npz: Option<PathBuf>,
+}
+
+pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    let sc = common::load(&args.scenario, set)?;
+    let mm = match sc.model_file() {
+        // The paper aircraft with unsteady aerodynamics: already built from [aircraft].
+        Some(m) if m.source.as_os_str().is_empty() => m.as_ref().clone(),
+        Some(_) => {
+            return Err(bad(format!(
+                "{}: export-model writes the paper aircraft; this scenario already names a model \
+                 file",
+                args.scenario.display()
+            )));
+        }
+        None => flexfly::model::paper::to_matrix_model(
+            &flexfly::model::Model::from_scenario(&sc),
+            sc.units,
+            &sc.name,
+        ),
+    };
+    write(&mm, &args.out, args.npz.as_deref())?;
+    eprintln!(
+        "{}: the paper aircraft at rho = {} written to {}{}",
+        sc.name,
+        sc.flight.density,
+        args.out.display(),
+        args.npz
+            .as_ref()
+            .map_or(String::new(), |p| format!(" (matrices in {})", p.display()))
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The .npz as the TOML names it: relative to the model file when beside it, else absolute.
+fn npz_name(npz: &Path, out: &Path) -> String {
+    if npz.parent() == out.parent() {
+        npz.file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    } else {
+        std::path::absolute(npz)
+            .map(|a| a.display().to_string())
+            .unwrap_or_else(|_| npz.display().to_string())
+    }
+}
+
+fn io(p: &Path, e: std::io::Error) -> Error {
+    Error::Io {
+        context: format!("cannot write {}", p.display()),
+        source: e,
+    }
+}
+
+/// Writes the model file `out` (and the matrices to `npz`). Both files complete as temporaries
+/// first, then move into place back to back, the .npz first: a failure leaves neither, and the
+/// TOML never names a half-written .npz.
+fn write(mm: &MatrixModel, out: &Path, npz: Option<&Path>) -> Result<(), Error> {
+    let rel = npz.map(|p| npz_name(p, out));
+    let npz_tmp = npz
+        .map(|p| report::temp_beside(p, ".npz.tmp"))
+        .transpose()?;
+    let text = flexfly::model::matrices::to_toml(
+        mm,
+        npz_tmp
+            .as_ref()
+            .zip(rel.as_deref())
+            .map(|(t, r)| (t.path(), r)),
+    )
+    .map_err(|e| io(npz.unwrap_or(out), e))?;
+    let mut toml_tmp = report::temp_beside(out, ".toml.tmp")?;
+    use std::io::Write as _;
+    toml_tmp
+        .write_all(text.as_bytes())
+        .and_then(|_| toml_tmp.as_file().sync_all())
+        .map_err(|e| io(out, e))?;
+    if let (Some(t), Some(p)) = (npz_tmp, npz) {
+        t.persist(p).map_err(|e| io(p, e.error))?;
+    }
+    toml_tmp.persist(out).map_err(|e| io(out, e.error))?;
+    Ok(())
+}

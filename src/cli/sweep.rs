@@ -1,0 +1,141 @@
+//! `flexfly sweep`: stability over a swept scenario key (1-D), or a map over two keys (2-D), in
+//! parallel, whole or in shards that `merge` joins.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use flexfly::report;
+use flexfly::scenario;
+use flexfly::stability::SearchOptions;
+use flexfly::sweep::{self, Axis, Shard, Sweep, SweepSpec};
+
+use super::common::{self, MAX_STEPS, MAX_SWEEP_POINTS, Progress, SweepOutputs, bad, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    scenario: PathBuf,
+    /// The swept key, any numeric scenario value, e.g. aircraft.wing_position
+    #[arg(long, value_name = "SECTION.KEY")]
+    param: String,
+    /// First value of --param
+    #[arg(long, allow_negative_numbers = true)]
+    from: f64,
+    /// Last value of --param
+    #[arg(long, allow_negative_numbers = true)]
+    to: f64,
+    /// Number of values from --from to --to, both included
+    #[arg(long, default_value_t = 21)]
+    steps: usize,
+    /// A second swept key: a 2-D map (the second key varies fastest)
+    #[arg(long, value_name = "SECTION.KEY", requires_all = ["from2", "to2"])]
+    param2: Option<String>,
+    #[arg(long, allow_negative_numbers = true, requires = "param2")]
+    from2: Option<f64>,
+    #[arg(long, allow_negative_numbers = true, requires = "param2")]
+    to2: Option<f64>,
+    #[arg(long, default_value_t = 21, requires = "param2")]
+    steps2: usize,
+    /// Lowest V/V_DC searched at each point
+    #[arg(long, default_value_t = 0.02)]
+    speed_from: f64,
+    /// Highest V/V_DC searched at each point
+    #[arg(long, default_value_t = 3.0)]
+    speed_to: f64,
+    /// Speed-sweep intervals before bisection at each point
+    #[arg(long, default_value_t = 600)]
+    speed_steps: usize,
+    /// Compute only the K-th of N slices (prints its JSON; join the slices with `merge`)
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    #[command(flatten)]
+    outputs: SweepOutputs,
+    #[arg(long)]
+    json: bool,
+    /// No progress bar
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// The sweep's spec from the flags, checked (the axes' values are the library's to check).
+fn spec(args: &Args) -> anyhow::Result<SweepSpec> {
+    let (speed_from, speed_to, speed_steps) = (args.speed_from, args.speed_to, args.speed_steps);
+    let flags = "--speed-from/--speed-to/--speed-steps";
+    common::check_range(flags, speed_from, speed_to, speed_steps)?;
+    if speed_steps < 2 {
+        return Err(bad(format!(
+            "--speed-steps: expected at least 2 grid intervals, found {speed_steps}"
+        )));
+    }
+    let (steps, steps2) = (args.steps, args.steps2);
+    let per_key2 = if args.param2.is_some() { steps2 } else { 1 };
+    let points = steps
+        .checked_mul(per_key2)
+        .filter(|&p| p <= MAX_SWEEP_POINTS && steps <= MAX_STEPS && steps2 <= MAX_STEPS);
+    if points.is_none() {
+        return Err(bad(format!(
+            "--steps/--steps2: expected at most {MAX_STEPS} per axis and {MAX_SWEEP_POINTS} \
+             points in all, found {steps} x {per_key2}"
+        )));
+    }
+    Ok(SweepSpec {
+        axis: Axis {
+            key: args.param.clone(),
+            from: args.from,
+            to: args.to,
+            steps,
+        },
+        axis2: args.param2.clone().map(|key| Axis {
+            key,
+            from: args.from2.unwrap_or(0.0),
+            to: args.to2.unwrap_or(0.0),
+            steps: steps2,
+        }),
+        search: SearchOptions {
+            from_ratio: speed_from,
+            to_ratio: speed_to,
+            steps: speed_steps,
+            ..SearchOptions::default()
+        },
+    })
+}
+
+/// Exit 1 when some points failed.
+pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    let outputs = &args.outputs;
+    outputs.claim_stdout();
+    let spec = spec(&args)?;
+    outputs.check()?;
+    let template = scenario::Template::load(&args.scenario, set)?;
+    let file_model = template.instantiate(&[])?.model_file().is_some();
+    outputs.check_model(file_model, spec.axis2.is_some())?;
+    let shard = common::shard(args.shard.as_deref())?;
+    let bar = Progress::new(shard.range(spec.len()).len() as u64, args.quiet, "points");
+    let result = sweep::run_any(&template, &spec, shard, &|| bar.tick())?;
+    bar.finish();
+    outputs.write(&result)?;
+    let as_json = args.json || outputs.out.is_some() || shard != Shard::WHOLE;
+    let (doc, text, failed, total) = match &result {
+        Sweep::Paper(r) => (
+            report::sweep::to_json(r),
+            report::sweep::to_text(r),
+            r.points.iter().filter(|p| p.result.is_err()).count(),
+            r.points.len(),
+        ),
+        Sweep::File(r) => (
+            report::sweep::to_json(r),
+            report::sweep::to_text(r),
+            r.points.iter().filter(|p| p.result.is_err()).count(),
+            r.points.len(),
+        ),
+    };
+    if as_json {
+        common::emit_json(&doc, outputs.out.as_ref())?;
+    } else {
+        out(&text)?;
+    }
+    if failed > 0 {
+        eprintln!("error: {failed} of {total} points failed (see their `error` entries)");
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
+}

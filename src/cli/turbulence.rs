@@ -1,0 +1,191 @@
+//! `flexfly turbulence`: continuous turbulence in the frequency domain: exact transfer
+//! functions from the gust to every output, output PSDs, A-bar (RMS per unit RMS gust) and N0;
+//! with `--monte-carlo`, the same turbulence flown in the time domain beside them.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use flexfly::analysis::turbulence::{self, DesignIntensity, Spectrum, TurbulenceResult};
+use flexfly::model::matrices::MatrixModel;
+use flexfly::report;
+use flexfly::scenario::Scenario;
+use flexfly::sim::monte_carlo;
+use flexfly::sweep::Shard;
+
+use super::common::{self, Progress, bad, out, print_json};
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpectrumArg {
+    Dryden,
+    VonKarman,
+}
+
+impl From<SpectrumArg> for Spectrum {
+    fn from(s: SpectrumArg) -> Self {
+        match s {
+            SpectrumArg::Dryden => Spectrum::Dryden,
+            SpectrumArg::VonKarman => Spectrum::VonKarman,
+        }
+    }
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    scenario: PathBuf,
+    /// dryden or von-karman
+    #[arg(long, default_value = "von-karman", value_parser = common::choice::<SpectrumArg>)]
+    spectrum: SpectrumArg,
+    /// RMS gust velocity sigma_w [ft/s | m/s]
+    #[arg(long, default_value_t = 1.0)]
+    sigma: f64,
+    /// Flight profile alleviation factor F_g of the design turbulence intensity, 0 < Fg <= 1
+    /// (U_sigma = U_sigma,ref(altitude) Fg, CS-25.341(b)(3) at V_C)
+    #[arg(long, default_value_t = 1.0)]
+    fg: f64,
+    /// The design turbulence intensity U_sigma [ft/s | m/s TAS] instead of CS-25.341(b)(3)'s
+    /// (e.g. half of it at V_D)
+    #[arg(long, value_name = "U")]
+    u_sigma: Option<f64>,
+    /// Scale length L [ft | m] (default: 1750 ft, 533.4 m for Dryden, MIL-F-8785C; 2500 ft,
+    /// 762 m for von Karman, FAR 25 Appendix G: the defaults of scenario gusts)
+    #[arg(long)]
+    scale: Option<f64>,
+    /// Frequencies (log-spaced, 1e-3 rad/s to 100x the largest root)
+    #[arg(long, default_value_t = 2000)]
+    frequencies: usize,
+    /// Also fly N seeds of this turbulence in the time domain (the scenario's method and
+    /// output rate, from rest; its own gusts unused) and give each output's RMS with a 95 %
+    /// confidence interval beside the PSD RMS
+    #[arg(long, value_name = "N")]
+    monte_carlo: Option<usize>,
+    /// First seed of --monte-carlo (runs use seed, seed + 1, ...)
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Averaging time per Monte Carlo run [s]
+    #[arg(long, default_value_t = 60.0)]
+    duration: f64,
+    /// Transient discarded at the start of each Monte Carlo run [s]
+    #[arg(long, default_value_t = 10.0)]
+    settle: f64,
+    /// Only this shard K/N of the Monte Carlo runs (JSON; join the shards with `merge`)
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    #[arg(short, long)]
+    quiet: bool,
+    #[arg(long)]
+    json: bool,
+}
+
+/// The turbulence analysed, checked: the spectrum, sigma_w, L and the frequencies.
+struct Request {
+    spectrum: Spectrum,
+    sigma: f64,
+    scale: f64,
+    frequencies: usize,
+}
+
+pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    let spectrum = Spectrum::from(args.spectrum);
+    common::check_number("--sigma", args.sigma, 1e-9, 1e4)?;
+    if !(100..=1_000_000).contains(&args.frequencies) {
+        return Err(bad(format!(
+            "--frequencies: expected 100 ..= 1000000, found {}",
+            args.frequencies
+        )));
+    }
+    let sc = common::load(&args.scenario, set)?;
+    let scale = args.scale.unwrap_or_else(|| {
+        flexfly::scenario::default_scale_length(sc.units, matches!(spectrum, Spectrum::Dryden))
+    });
+    common::check_number("--scale", scale, 1e-3, 1e6)?;
+    let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
+    let design = design(&args, &sc)?;
+    let mc = args
+        .monte_carlo
+        .map(|runs| mc_options(&args, runs))
+        .transpose()?;
+    let what = if mc.is_some() {
+        "continuous turbulence (Monte Carlo statistics)"
+    } else {
+        "continuous turbulence (PSD loads)"
+    };
+    flexfly::sim::general::require_stable(&sc, &mm, v, what)?;
+    let req = Request {
+        spectrum,
+        sigma: args.sigma,
+        scale,
+        frequencies: args.frequencies,
+    };
+    let density = sc.flight.density;
+    let r = turbulence::analyze(&mm, density, v, spectrum, req.sigma, scale, req.frequencies)?
+        .with_design(design);
+    if let Some((runs, shard)) = mc {
+        return run_monte_carlo(&args, &sc, (&mm, v), &req, &r, (runs, shard));
+    }
+    if args.json {
+        print_json(&serde_json::to_value(&r)?)?;
+    } else {
+        out(&report::turbulence_text(&sc.name, sc.units, &r))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// U_sigma of the design loads: --u-sigma, else CS-25.341(b)(3)'s at the scenario's altitude.
+fn design(args: &Args, sc: &Scenario) -> anyhow::Result<DesignIntensity> {
+    common::check_number("--fg", args.fg, 1e-6, 1.0)?;
+    Ok(match args.u_sigma {
+        Some(u) => {
+            common::check_number("--u-sigma", u, 1e-9, 1e4)?;
+            DesignIntensity {
+                u_sigma: u,
+                source: "--u-sigma".into(),
+            }
+        }
+        None => DesignIntensity::cs25(sc.flight.altitude, args.fg, sc.units),
+    })
+}
+
+/// The Monte Carlo runs and the shard of them flown, checked.
+fn mc_options(args: &Args, runs: usize) -> anyhow::Result<(usize, Shard)> {
+    if !(2..=1_000_000).contains(&runs) {
+        return Err(bad(format!(
+            "--monte-carlo: expected 2 ..= 1000000 runs, found {runs}"
+        )));
+    }
+    common::check_number("--duration", args.duration, 1e-3, 1e6)?;
+    common::check_number("--settle", args.settle, 0.0, 1e6)?;
+    Ok((runs, common::shard(args.shard.as_deref())?))
+}
+
+/// The turbulence flown `runs` times (this shard of them) beside the PSD results `psd`.
+fn run_monte_carlo(
+    args: &Args,
+    sc: &Scenario,
+    (mm, v): (&MatrixModel, f64),
+    req: &Request,
+    psd: &TurbulenceResult,
+    (runs, shard): (usize, Shard),
+) -> anyhow::Result<ExitCode> {
+    let opts = monte_carlo::Options {
+        filter: req.spectrum.filter(),
+        sigma: req.sigma,
+        scale_length: req.scale,
+        runs,
+        seed: args.seed,
+        duration_s: args.duration,
+        settle_s: args.settle,
+        shard,
+    };
+    let bar = Progress::new(shard.range(runs).len() as u64, args.quiet, "runs");
+    let mc = monte_carlo::run(sc, mm, v, &opts, &|| bar.tick())?;
+    bar.finish();
+    let (rho, n) = (sc.flight.density, req.frequencies);
+    let filt = turbulence::analyze_filter(mm, rho, v, req.spectrum, req.sigma, req.scale, n)?;
+    let doc = report::monte_carlo_json(&sc.name, psd, &filt, &mc, &opts);
+    if args.json || shard != Shard::WHOLE {
+        print_json(&doc)?;
+    } else {
+        out(&report::monte_carlo_text(&doc))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
