@@ -15,10 +15,10 @@ impl Shard {
 
     /// Parses `K/N` with 1 <= K <= N.
     pub fn parse(text: &str) -> Result<Shard, Error> {
-        let bad = || {
-            Error::Usage(format!(
-                "--shard: expected K/N with 1 <= K <= N, found `{text}`"
-            ))
+        let bad = || Error::InvalidParameter {
+            parameter: "shard",
+            expected: "K/N with 1 <= K <= N".into(),
+            found: format!("`{text}`"),
         };
         let (k, n) = text.split_once('/').ok_or_else(bad)?;
         let (k, n): (usize, usize) = (

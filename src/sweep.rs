@@ -41,12 +41,15 @@ impl Axis {
         format!("{v:.decimals$}").parse().unwrap_or(v)
     }
 
-    fn check(&self, flag: &str) -> Result<(), Error> {
+    /// `parameter`: the axis's name in [`SweepSpec`] (`axis`, `axis2`).
+    fn check(&self, parameter: &'static str) -> Result<(), Error> {
         if self.steps == 0 || !self.from.is_finite() || !self.to.is_finite() {
-            return Err(Error::Usage(format!(
-                "{flag}: expected finite --from/--to and --steps >= 1, found {} .. {}, {}",
-                self.from, self.to, self.steps
-            )));
+            return Err(Error::InvalidAxis {
+                parameter,
+                from: self.from,
+                to: self.to,
+                steps: self.steps,
+            });
         }
         Ok(())
     }
@@ -203,9 +206,12 @@ pub fn run_compare(
             &sc.paper_model(),
             &sc.aero,
             sc.wagner_fit.as_ref(),
-            s.from_ratio,
-            s.to_ratio,
-            s.steps,
+            &crate::analysis::compare::CompareOptions {
+                from_ratio: s.from_ratio,
+                to_ratio: s.to_ratio,
+                steps: s.steps,
+                ..Default::default()
+            },
         )
         .map_err(|e| e.to_string())
     })
@@ -218,14 +224,13 @@ fn run_with<S: Send>(
     tick: &(dyn Fn() + Sync),
     analyze: &(dyn Fn(&Scenario) -> Result<S, String> + Sync),
 ) -> Result<SweepResult<S>, Error> {
-    spec.axis.check("--param")?;
+    spec.axis.check("axis")?;
     if let Some(a2) = &spec.axis2 {
-        a2.check("--param2")?;
+        a2.check("axis2")?;
         if a2.key == spec.axis.key {
-            return Err(Error::Usage(format!(
-                "--param2: expected a key other than --param, found `{}` twice",
-                a2.key
-            )));
+            return Err(Error::SameAxisKey {
+                key: a2.key.clone(),
+            });
         }
     }
     let range = shard.range(spec.len());
