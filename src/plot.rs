@@ -107,6 +107,39 @@ fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
     (lo - d, hi + d)
 }
 
+/// f64 on both axes: every figure's coordinates.
+type Xy =
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>;
+type Chart<'a, DB> = ChartContext<'a, DB, Xy>;
+/// A chart with a second vertical axis on the right.
+type DualChart<'a, DB> = plotters::chart::DualCoordChartContext<'a, DB, Xy, Xy>;
+
+/// The legend box every figure draws: translucent white with a black border.
+fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+    font_size: u32,
+) -> Res {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, font_size))
+        .draw()
+        .map_err(e2s)
+}
+
+/// A legend key for a solid line: 24 px of `style`.
+fn line_key(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style)
+}
+
+/// A legend key for a dashed line.
+fn dash_key(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], style)
+}
+
 // ---------------------------------------------------------------------------------------------
 // Root locus (Figs. 3, 5, 9)
 // ---------------------------------------------------------------------------------------------
@@ -144,14 +177,7 @@ fn s_plane<'a, DB: DrawingBackend>(
     caption: u32,
     x: (f64, f64),
     y: (f64, f64),
-) -> Result<
-    ChartContext<
-        'a,
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    String,
-> {
+) -> Result<Chart<'a, DB>, String> {
     let mut chart = ChartBuilder::on(root)
         .caption(title, (FONT, caption))
         .margin(16)
@@ -177,6 +203,38 @@ fn s_plane<'a, DB: DrawingBackend>(
     Ok(chart)
 }
 
+/// The s-plane extent of roots in the upper half-plane: Re padded by 5 % around them and the
+/// imaginary axis, and the top of Im (8 % above the highest root, + 1 rad/s).
+fn upper_half_extent(all: &[C64]) -> ((f64, f64), f64) {
+    let x = pad(
+        all.iter()
+            .map(|z| z.re)
+            .fold(f64::INFINITY, f64::min)
+            .min(0.0),
+        all.iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+            .max(0.0),
+        0.05,
+    );
+    let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
+    (x, y1)
+}
+
+/// The flutter onset on the imaginary axis, a cross at `frequency`.
+fn draw_onset<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, frequency: f64, label: String) -> Res {
+    chart
+        .draw_series(std::iter::once(Cross::new(
+            (0.0, frequency),
+            9,
+            BLACK.stroke_width(3),
+        )))
+        .map_err(e2s)?
+        .label(label)
+        .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
+    Ok(())
+}
+
 fn locus_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     points: &[LocusPoint],
@@ -194,60 +252,65 @@ fn locus_chart<DB: DrawingBackend>(
         })
         .filter(|z| z.im >= 0.0)
         .collect();
-    let (x0, x1) = pad(
-        all.iter()
-            .map(|z| z.re)
-            .fold(f64::INFINITY, f64::min)
-            .min(0.0),
-        all.iter()
-            .map(|z| z.re)
-            .fold(f64::NEG_INFINITY, f64::max)
-            .max(0.0),
-        0.05,
-    );
-    let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
-    let mut chart = s_plane(root, title, 22, (x0, x1), (-0.03 * y1, y1))?;
+    let (x, y1) = upper_half_extent(&all);
+    let mut chart = s_plane(root, title, 22, x, (-0.03 * y1, y1))?;
     for l in [Label::Bending, Label::Pitch] {
-        let c = label_color(l);
-        for j in 0..2 {
-            let pts: Vec<(f64, f64)> = points
-                .iter()
-                .filter_map(|p| branch(p, l, j))
-                .filter(|z| z.im >= -1e-9)
-                .map(|z| (z.re, z.im))
-                .collect();
-            if pts.len() < 2 {
-                continue;
-            }
-            let s = chart
-                .draw_series(LineSeries::new(pts, c.stroke_width(3)))
-                .map_err(e2s)?;
-            if j == 0 {
-                s.label(format!("{} mode (coupled)", l.name()))
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                    });
-            }
-        }
-        let idx = if l == Label::Pitch { 0 } else { 1 };
-        let un: Vec<(f64, f64)> = points
+        draw_label_locus(&mut chart, points, l)?;
+    }
+    draw_speed_marks(&mut chart, points)?;
+    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
+        let lbl = format!(
+            "flutter onset V = {:.4} V_DC, omega = {:.2} rad/s",
+            f.speed_ratio, f.frequency
+        );
+        draw_onset(&mut chart, f.frequency, lbl)?;
+    }
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)
+}
+
+/// One label's roots over speed: its two coupled branches solid (the first in the legend), its
+/// uncoupled root dashed.
+fn draw_label_locus<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    points: &[LocusPoint],
+    l: Label,
+) -> Res {
+    let c = label_color(l);
+    for j in 0..2 {
+        let pts: Vec<(f64, f64)> = points
             .iter()
-            .map(|p| p.uncoupled[idx].1[0])
-            .map(|z| if z.im < 0.0 { z.conj() } else { z })
+            .filter_map(|p| branch(p, l, j))
+            .filter(|z| z.im >= -1e-9)
             .map(|z| (z.re, z.im))
             .collect();
-        chart
-            .draw_series(DashedLineSeries::new(un, 8, 6, c.mix(0.8).stroke_width(2)))
-            .map_err(e2s)?
-            .label(format!("{} mode (uncoupled)", l.name()))
-            .legend(move |(x, y)| {
-                PathElement::new(
-                    vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)],
-                    c.mix(0.8).stroke_width(1),
-                )
-            });
+        if pts.len() < 2 {
+            continue;
+        }
+        let s = chart
+            .draw_series(LineSeries::new(pts, c.stroke_width(3)))
+            .map_err(e2s)?;
+        if j == 0 {
+            s.label(format!("{} mode (coupled)", l.name()))
+                .legend(line_key(c.stroke_width(3)));
+        }
     }
-    // Speed marks every 0.2 V/V_DC on the upper coupled roots.
+    let idx = if l == Label::Pitch { 0 } else { 1 };
+    let un: Vec<(f64, f64)> = points
+        .iter()
+        .map(|p| p.uncoupled[idx].1[0])
+        .map(|z| if z.im < 0.0 { z.conj() } else { z })
+        .map(|z| (z.re, z.im))
+        .collect();
+    chart
+        .draw_series(DashedLineSeries::new(un, 8, 6, c.mix(0.8).stroke_width(2)))
+        .map_err(e2s)?
+        .label(format!("{} mode (uncoupled)", l.name()))
+        .legend(dash_key(c.mix(0.8).stroke_width(1)));
+    Ok(())
+}
+
+/// Speed marks every 0.2 V/V_DC on the upper coupled roots.
+fn draw_speed_marks<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, points: &[LocusPoint]) -> Res {
     let step = 0.2;
     let mut marks = Vec::new();
     for p in points {
@@ -269,29 +332,6 @@ fn locus_chart<DB: DrawingBackend>(
         .map_err(e2s)?
         .label("V/V_DC marks")
         .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
-    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
-        let lbl = format!(
-            "flutter onset V = {:.4} V_DC, omega = {:.2} rad/s",
-            f.speed_ratio, f.frequency
-        );
-        chart
-            .draw_series(std::iter::once(Cross::new(
-                (0.0, f.frequency),
-                9,
-                BLACK.stroke_width(3),
-            )))
-            .map_err(e2s)?
-            .label(lbl)
-            .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 15))
-        .draw()
-        .map_err(e2s)?;
     Ok(())
 }
 
@@ -326,19 +366,27 @@ fn locus_general_chart<DB: DrawingBackend>(
         })
         .filter(|z| z.im >= 0.0)
         .collect();
-    let (x0, x1) = pad(
-        all.iter()
-            .map(|z| z.re)
-            .fold(f64::INFINITY, f64::min)
-            .min(0.0),
-        all.iter()
-            .map(|z| z.re)
-            .fold(f64::NEG_INFINITY, f64::max)
-            .max(0.0),
-        0.05,
-    );
-    let y1 = all.iter().map(|z| z.im).fold(0.0, f64::max) * 1.08 + 1.0;
-    let mut chart = s_plane(root, title, 20, (x0, x1), (-0.03 * y1, y1))?;
+    let (x, y1) = upper_half_extent(&all);
+    let mut chart = s_plane(root, title, 20, x, (-0.03 * y1, y1))?;
+    draw_mode_paths(&mut chart, points)?;
+    draw_real_roots(&mut chart, points)?;
+    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
+        let lbl = format!(
+            "flutter onset V = {:.4}, omega = {:.2} rad/s ({})",
+            f.speed, f.frequency, f.mode
+        );
+        draw_onset(&mut chart, f.frequency, lbl)?;
+    }
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)
+}
+
+/// Each mode label's highest upper-half-plane root over speed, one colour per label in order of
+/// first appearance.
+fn draw_mode_paths<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    points: &[crate::analysis::general::GLocusPoint],
+) -> Res {
+    use crate::analysis::general::RootKind;
     let mut labels: Vec<String> = Vec::new();
     for p in points {
         for r in p
@@ -368,11 +416,18 @@ fn locus_general_chart<DB: DrawingBackend>(
                 .draw_series(LineSeries::new(pts, c.stroke_width(3)))
                 .map_err(e2s)?
                 .label(l.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                });
+                .legend(line_key(c.stroke_width(3)));
         }
     }
+    Ok(())
+}
+
+/// The real roots (not the zero roots) of every speed as small grey points on the real axis.
+fn draw_real_roots<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    points: &[crate::analysis::general::GLocusPoint],
+) -> Res {
+    use crate::analysis::general::RootKind;
     let real: Vec<(f64, f64)> = points
         .iter()
         .flat_map(|p| {
@@ -389,29 +444,6 @@ fn locus_general_chart<DB: DrawingBackend>(
             .label("real roots (all speeds)")
             .legend(|(x, y)| Circle::new((x + 12, y), 3, GREY.filled()));
     }
-    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
-        let lbl = format!(
-            "flutter onset V = {:.4}, omega = {:.2} rad/s ({})",
-            f.speed, f.frequency, f.mode
-        );
-        chart
-            .draw_series(std::iter::once(Cross::new(
-                (0.0, f.frequency),
-                9,
-                BLACK.stroke_width(3),
-            )))
-            .map_err(e2s)?
-            .label(lbl)
-            .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 15))
-        .draw()
-        .map_err(e2s)?;
     Ok(())
 }
 
@@ -436,8 +468,38 @@ fn compare_chart<DB: DrawingBackend>(
     cmp: &crate::analysis::compare::Comparison,
     title: &str,
 ) -> Res {
-    use crate::analysis::general::RootKind;
     root.fill(&WHITE).map_err(e2s)?;
+    let curves = compare_curves(qs, us);
+    let all: Vec<(f64, f64)> = curves
+        .iter()
+        .flat_map(|c| c.points.iter().copied())
+        .collect();
+    let (x0, x1) = pad(
+        all.iter().map(|z| z.0).fold(0.0, f64::min),
+        all.iter().map(|z| z.0).fold(0.0, f64::max),
+        0.05,
+    );
+    let y1 = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.08 + 1.0;
+    let mut chart = s_plane(root, title, 20, (x0, x1), (0.0, y1))?;
+    for curve in curves {
+        draw_compare_curve(&mut chart, curve)?;
+    }
+    draw_theory_flutter(&mut chart, cmp)?;
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)
+}
+
+/// One curve of the `compare` locus.
+struct Curve {
+    name: String,
+    points: Vec<(f64, f64)>,
+    color: RGBColor,
+    dashed: bool,
+}
+
+/// The upper roots of pitch and bending: quasi-steady (by tracked label) and unsteady (the
+/// highest root of each mode label).
+fn compare_curves(qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint]) -> Vec<Curve> {
+    use crate::analysis::general::RootKind;
     let upper_us = |l: &str| -> Vec<(f64, f64)> {
         us.iter()
             .filter_map(|p| {
@@ -456,66 +518,67 @@ fn compare_chart<DB: DrawingBackend>(
             .map(|z| (z.re, z.im))
             .collect()
     };
-    type Curve = (String, Vec<(f64, f64)>, RGBColor, bool);
-    let curves: Vec<Curve> = vec![
-        (
-            "pitch, quasi-steady".into(),
-            upper_qs(Label::Pitch),
-            PITCH,
-            false,
-        ),
-        (
-            "bending, quasi-steady".into(),
+    let curve = |name: &str, points, color, dashed| Curve {
+        name: name.into(),
+        points,
+        color,
+        dashed,
+    };
+    vec![
+        curve("pitch, quasi-steady", upper_qs(Label::Pitch), PITCH, false),
+        curve(
+            "bending, quasi-steady",
             upper_qs(Label::Bending),
             BENDING,
             false,
         ),
-        (
-            "pitch, unsteady (lag states)".into(),
+        curve(
+            "pitch, unsteady (lag states)",
             upper_us("pitch"),
             PITCH,
             true,
         ),
-        (
-            "bending, unsteady (lag states)".into(),
+        curve(
+            "bending, unsteady (lag states)",
             upper_us("bending"),
             BENDING,
             true,
         ),
-    ];
-    let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| c.1.iter().copied()).collect();
-    let (x0, x1) = pad(
-        all.iter().map(|z| z.0).fold(0.0, f64::min),
-        all.iter().map(|z| z.0).fold(0.0, f64::max),
-        0.05,
-    );
-    let y1 = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.08 + 1.0;
-    let mut chart = s_plane(root, title, 20, (x0, x1), (0.0, y1))?;
-    for (name, pts, c, dashed) in curves {
-        if pts.len() < 2 {
-            continue;
-        }
-        if dashed {
-            chart
-                .draw_series(DashedLineSeries::new(pts, 8, 6, c.stroke_width(3)))
-                .map_err(e2s)?
-                .label(name)
-                .legend(move |(x, y)| {
-                    PathElement::new(
-                        vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)],
-                        c.stroke_width(2),
-                    )
-                });
-        } else {
-            chart
-                .draw_series(LineSeries::new(pts, c.stroke_width(3)))
-                .map_err(e2s)?
-                .label(name)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                });
-        }
+    ]
+}
+
+/// A curve of two points or more: dashed (unsteady) or solid (quasi-steady).
+fn draw_compare_curve<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, curve: Curve) -> Res {
+    let Curve {
+        name,
+        points,
+        color: c,
+        dashed,
+    } = curve;
+    if points.len() < 2 {
+        return Ok(());
     }
+    if dashed {
+        chart
+            .draw_series(DashedLineSeries::new(points, 8, 6, c.stroke_width(3)))
+            .map_err(e2s)?
+            .label(name)
+            .legend(dash_key(c.stroke_width(2)));
+    } else {
+        chart
+            .draw_series(LineSeries::new(points, c.stroke_width(3)))
+            .map_err(e2s)?
+            .label(name)
+            .legend(line_key(c.stroke_width(3)));
+    }
+    Ok(())
+}
+
+/// Each theory's flutter point (of the first three rows) as a cross on the imaginary axis.
+fn draw_theory_flutter<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    cmp: &crate::analysis::compare::Comparison,
+) -> Res {
     let marks = [
         (0usize, BLACK),
         (1, RGBColor(148, 103, 189)),
@@ -534,14 +597,6 @@ fn compare_chart<DB: DrawingBackend>(
                 .legend(move |(x, y)| Cross::new((x + 12, y), 6, c.stroke_width(2)));
         }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
-        .draw()
-        .map_err(e2s)?;
     Ok(())
 }
 
@@ -592,11 +647,10 @@ fn family_chart<DB: DrawingBackend>(
     against_sm: bool,
 ) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let inner = r.spec.axis2.as_ref().unwrap_or(&r.spec.axis);
-    let xdesc = if against_sm {
-        "static margin / l (neutral point aft of the c.g.)".to_string()
-    } else {
-        key_desc(&inner.key)
+    let fam = Family {
+        r,
+        against_sm,
+        cap: r.spec.search.to_ratio,
     };
     let title = format!(
         "{}: instability speeds against {}",
@@ -604,31 +658,49 @@ fn family_chart<DB: DrawingBackend>(
         if against_sm {
             "static margin"
         } else {
-            inner.key.as_str()
+            fam.inner().key.as_str()
         }
     );
     let root = root.titled(&title, (FONT, 20)).map_err(e2s)?;
+    let mut chart = family_axes(&root, &fam)?;
     let per_row = if r.spec.axis2.is_some() {
-        inner.steps
+        fam.inner().steps
     } else {
         r.points.len().max(1)
     };
-    let x_of = |p: &crate::sweep::Point| -> Option<f64> {
+    for (row, pts) in r.points.chunks(per_row).enumerate() {
+        draw_family_member(&mut chart, &fam, row, pts)?;
+    }
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+}
+
+/// A family plot of a sweep: one curve set per value of the outer key.
+struct Family<'a> {
+    r: &'a SweepResult,
+    /// The static margin on the horizontal axis instead of the inner key.
+    against_sm: bool,
+    /// The top of the search, V / V_DC: a static divergence above it is not drawn.
+    cap: f64,
+}
+
+impl Family<'_> {
+    /// The key along each curve: the second of a 2-D sweep, the only one of a 1-D sweep.
+    fn inner(&self) -> &crate::sweep::Axis {
+        self.r.spec.axis2.as_ref().unwrap_or(&self.r.spec.axis)
+    }
+
+    /// A point's horizontal position, None where it failed.
+    fn x_of(&self, p: &crate::sweep::Point) -> Option<f64> {
         let st = p.result.as_ref().ok()?;
-        Some(if against_sm {
+        Some(if self.against_sm {
             st.static_margin
         } else {
             p.value2.unwrap_or(p.value)
         })
-    };
-    let xs: Vec<f64> = r.points.iter().filter_map(x_of).collect();
-    let (x0, x1) = pad(
-        xs.iter().copied().fold(f64::INFINITY, f64::min),
-        xs.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        0.02,
-    );
-    let cap = r.spec.search.to_ratio;
-    let speeds = |p: &crate::sweep::Point| -> [Option<f64>; 3] {
+    }
+
+    /// V_F, V_DA (Eq. 4, up to the search's top) and the dynamic V_DA, all / V_DC.
+    fn speeds(&self, p: &crate::sweep::Point) -> [Option<f64>; 3] {
         let Ok(st) = p.result.as_ref() else {
             return [None; 3];
         };
@@ -637,18 +709,52 @@ fn family_chart<DB: DrawingBackend>(
             st.divergence_static
                 .as_ref()
                 .map(|d| d.speed_ratio)
-                .filter(|v| *v <= cap),
+                .filter(|v| *v <= self.cap),
             st.divergence_dynamic.as_ref().map(|d| d.speed_ratio),
         ]
+    }
+
+    /// Runs of consecutive points that have speed `k`; a gap breaks the curve.
+    fn runs(&self, pts: &[crate::sweep::Point], k: usize) -> Vec<Vec<(f64, f64)>> {
+        let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for p in pts {
+            match (self.x_of(p), self.speeds(p)[k]) {
+                (Some(x), Some(v)) => out.last_mut().unwrap().push((x, v)),
+                _ if out.last().is_some_and(|r| !r.is_empty()) => out.push(Vec::new()),
+                _ => {}
+            }
+        }
+        out.retain(|r| !r.is_empty());
+        out
+    }
+}
+
+/// The family's axes over every point's position and speeds; against the static margin, the
+/// statically unstable side (< 0) shaded.
+fn family_axes<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    fam: &Family,
+) -> Result<Chart<'a, DB>, String> {
+    let r = fam.r;
+    let xdesc = if fam.against_sm {
+        "static margin / l (neutral point aft of the c.g.)".to_string()
+    } else {
+        key_desc(&fam.inner().key)
     };
+    let xs: Vec<f64> = r.points.iter().filter_map(|p| fam.x_of(p)).collect();
+    let (x0, x1) = pad(
+        xs.iter().copied().fold(f64::INFINITY, f64::min),
+        xs.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        0.02,
+    );
     let ymax = r
         .points
         .iter()
-        .flat_map(|p| speeds(p).into_iter().flatten())
+        .flat_map(|p| fam.speeds(p).into_iter().flatten())
         .fold(0.0, f64::max)
         .mul_add(1.25, 0.0)
-        .clamp(0.2, cap);
-    let mut chart = ChartBuilder::on(&root)
+        .clamp(0.2, fam.cap);
+    let mut chart = ChartBuilder::on(root)
         .margin(14)
         .x_label_area_size(44)
         .y_label_area_size(64)
@@ -662,7 +768,7 @@ fn family_chart<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    if against_sm {
+    if fam.against_sm {
         chart
             .draw_series(std::iter::once(Rectangle::new(
                 [(x0.min(0.0), 0.0), (0.0f64.max(x0), ymax)],
@@ -670,75 +776,57 @@ fn family_chart<DB: DrawingBackend>(
             )))
             .map_err(e2s)?;
     }
-    for (row, pts) in r.points.chunks(per_row).enumerate() {
-        let c = FAMILY[row % FAMILY_MAX];
-        let name = match (&r.spec.axis2, pts.first()) {
-            (Some(_), Some(p)) => format!(
-                "{} = {}",
-                r.spec.axis.key.rsplit('.').next().unwrap_or(""),
-                p.value
-            ),
-            _ => String::new(),
-        };
-        // Runs of consecutive points that have the quantity; a gap breaks the curve.
-        let runs = |k: usize| -> Vec<Vec<(f64, f64)>> {
-            let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-            for p in pts {
-                match (x_of(p), speeds(p)[k]) {
-                    (Some(x), Some(v)) => out.last_mut().unwrap().push((x, v)),
-                    _ if out.last().is_some_and(|r| !r.is_empty()) => out.push(Vec::new()),
-                    _ => {}
-                }
-            }
-            out.retain(|r| !r.is_empty());
-            out
-        };
-        for (i, run) in runs(0).into_iter().enumerate() {
-            let s = chart
-                .draw_series(LineSeries::new(run, c.stroke_width(3)))
-                .map_err(e2s)?;
-            if i == 0 {
-                s.label(format!("{name} V_F / V_DC").trim().to_string())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                    });
-            }
-        }
-        for (i, run) in runs(1).into_iter().enumerate() {
-            let s = chart
-                .draw_series(DashedLineSeries::new(run, 8, 5, c.stroke_width(2)))
-                .map_err(e2s)?;
-            if i == 0 {
-                s.label(format!("{name} V_DA / V_DC, Eq. (4)").trim().to_string())
-                    .legend(move |(x, y)| {
-                        PathElement::new(
-                            vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)],
-                            c.stroke_width(1),
-                        )
-                    });
-            }
-        }
-        let dynm: Vec<(f64, f64)> = runs(2).into_iter().flatten().collect();
-        if !dynm.is_empty() {
-            chart
-                .draw_series(dynm.iter().map(|&p| Circle::new(p, 3, c.stroke_width(1))))
-                .map_err(e2s)?
-                .label(
-                    format!("{name} V_DA / V_DC, real root through zero")
-                        .trim()
-                        .to_string(),
-                )
-                .legend(move |(x, y)| Circle::new((x + 12, y), 3, c.stroke_width(1)));
+    Ok(chart)
+}
+
+/// One value of the outer key (`row`, its points `pts`): V_F solid, V_DA (Eq. 4) dashed, the
+/// dynamic divergence as circles, in the row's colour.
+fn draw_family_member<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    fam: &Family,
+    row: usize,
+    pts: &[crate::sweep::Point],
+) -> Res {
+    let r = fam.r;
+    let c = FAMILY[row % FAMILY_MAX];
+    let name = match (&r.spec.axis2, pts.first()) {
+        (Some(_), Some(p)) => format!(
+            "{} = {}",
+            r.spec.axis.key.rsplit('.').next().unwrap_or(""),
+            p.value
+        ),
+        _ => String::new(),
+    };
+    for (i, run) in fam.runs(pts, 0).into_iter().enumerate() {
+        let s = chart
+            .draw_series(LineSeries::new(run, c.stroke_width(3)))
+            .map_err(e2s)?;
+        if i == 0 {
+            s.label(format!("{name} V_F / V_DC").trim().to_string())
+                .legend(line_key(c.stroke_width(3)));
         }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()
-        .map_err(e2s)?;
+    for (i, run) in fam.runs(pts, 1).into_iter().enumerate() {
+        let s = chart
+            .draw_series(DashedLineSeries::new(run, 8, 5, c.stroke_width(2)))
+            .map_err(e2s)?;
+        if i == 0 {
+            s.label(format!("{name} V_DA / V_DC, Eq. (4)").trim().to_string())
+                .legend(dash_key(c.stroke_width(1)));
+        }
+    }
+    let dynm: Vec<(f64, f64)> = fam.runs(pts, 2).into_iter().flatten().collect();
+    if !dynm.is_empty() {
+        chart
+            .draw_series(dynm.iter().map(|&p| Circle::new(p, 3, c.stroke_width(1))))
+            .map_err(e2s)?
+            .label(
+                format!("{name} V_DA / V_DC, real root through zero")
+                    .trim()
+                    .to_string(),
+            )
+            .legend(move |(x, y)| Circle::new((x + 12, y), 3, c.stroke_width(1)));
+    }
     Ok(())
 }
 
@@ -747,55 +835,138 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
     let title = format!("{}: stability against {}", r.scenario, r.spec.axis.key);
     let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
     let (top, bottom) = root.split_vertically((62).percent_height());
-    let ok: Vec<(f64, &Stability)> = r
-        .points
-        .iter()
-        .filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s)))
-        .collect();
-    let (x0, x1) = (
-        r.spec.axis.from.min(r.spec.axis.to),
-        r.spec.axis.from.max(r.spec.axis.to),
-    );
-    let vmax = r.spec.search.to_ratio;
-    let flutter: Vec<(f64, f64)> = ok
-        .iter()
-        .filter_map(|(x, s)| {
-            s.flutter
+    let curves = SweepCurves::new(r);
+    let mut chart = instability_axes(&top, r, &curves)?;
+    draw_statically_unstable(&mut chart, &curves)?;
+    draw_instability_curves(&mut chart, &curves)?;
+    chart
+        .draw_secondary_series(LineSeries::new(curves.sm.clone(), GREEN.stroke_width(2)))
+        .map_err(e2s)?
+        .label("static margin / l (right axis)")
+        .legend(line_key(GREEN.stroke_width(2)));
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)?;
+    flutter_frequency_panel(&bottom, r, &curves)
+}
+
+/// What a paper aircraft's 1-D sweep figure draws, as (swept value, quantity) points.
+struct SweepCurves {
+    /// The swept range, low to high.
+    x: (f64, f64),
+    /// The top of the speed axis.
+    vmax: f64,
+    /// Flutter onset V_F / V_DC.
+    flutter: Vec<(f64, f64)>,
+    /// Static divergence V_DA / V_DC (Eq. 4), within the searched range.
+    stat: Vec<(f64, f64)>,
+    /// Dynamic divergence (a real root through zero) V_DA / V_DC.
+    dynm: Vec<(f64, f64)>,
+    /// Static margin / l.
+    sm: Vec<(f64, f64)>,
+    /// Flutter frequency omega_F / omega_0.
+    freq: Vec<(f64, f64)>,
+    /// Marker size on the points of a short sweep; a long one reads better as plain curves.
+    marker: u32,
+    /// The grid step: farther apart, two points belong to different runs.
+    dx: f64,
+}
+
+impl SweepCurves {
+    fn new(r: &SweepResult) -> Self {
+        let ok: Vec<(f64, &Stability)> = r
+            .points
+            .iter()
+            .filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s)))
+            .collect();
+        let cap = r.spec.search.to_ratio;
+        let flutter: Vec<(f64, f64)> = ok
+            .iter()
+            .filter_map(|(x, s)| {
+                s.flutter
+                    .iter()
+                    .find(|f| f.onset)
+                    .map(|f| (*x, f.speed_ratio))
+            })
+            .collect();
+        let stat: Vec<(f64, f64)> = ok
+            .iter()
+            .filter_map(|(x, s)| s.divergence_static.as_ref().map(|d| (*x, d.speed_ratio)))
+            .filter(|p| p.1 <= cap)
+            .collect();
+        let dynm: Vec<(f64, f64)> = ok
+            .iter()
+            .filter_map(|(x, s)| s.divergence_dynamic.as_ref().map(|d| (*x, d.speed_ratio)))
+            .collect();
+        // Up to the highest instability shown (plus room for the legend), at most the search
+        // range.
+        let vmax = flutter
+            .iter()
+            .chain(&stat)
+            .chain(&dynm)
+            .map(|p| p.1)
+            .fold(0.0, f64::max)
+            .mul_add(1.3, 0.0)
+            .clamp(0.2, cap);
+        SweepCurves {
+            x: (
+                r.spec.axis.from.min(r.spec.axis.to),
+                r.spec.axis.from.max(r.spec.axis.to),
+            ),
+            vmax,
+            sm: ok.iter().map(|(x, s)| (*x, s.static_margin)).collect(),
+            freq: ok
                 .iter()
-                .find(|f| f.onset)
-                .map(|f| (*x, f.speed_ratio))
-        })
-        .collect();
-    let stat: Vec<(f64, f64)> = ok
-        .iter()
-        .filter_map(|(x, s)| s.divergence_static.as_ref().map(|d| (*x, d.speed_ratio)))
-        .filter(|p| p.1 <= vmax)
-        .collect();
-    let dynm: Vec<(f64, f64)> = ok
-        .iter()
-        .filter_map(|(x, s)| s.divergence_dynamic.as_ref().map(|d| (*x, d.speed_ratio)))
-        .collect();
-    let sm: Vec<(f64, f64)> = ok.iter().map(|(x, s)| (*x, s.static_margin)).collect();
+                .filter_map(|(x, s)| {
+                    s.flutter
+                        .iter()
+                        .find(|f| f.onset)
+                        .map(|f| (*x, f.frequency_ratio))
+                })
+                .collect(),
+            flutter,
+            stat,
+            dynm,
+            marker: if r.points.len() <= 40 { 3 } else { 0 },
+            dx: r.spec.axis.value(1) - r.spec.axis.value(0),
+        }
+    }
+
+    /// Separate runs of consecutive points, so a curve that leaves the range is not bridged.
+    fn runs(&self, pts: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+        for &p in pts {
+            match out.last_mut() {
+                Some(run)
+                    if run
+                        .last()
+                        .is_some_and(|q| (p.0 - q.0).abs() <= self.dx.abs() * 1.01) =>
+                {
+                    run.push(p)
+                }
+                _ => out.push(vec![p]),
+            }
+        }
+        out
+    }
+}
+
+/// The speed axis (left) and the static-margin axis (right) over the swept key.
+fn instability_axes<'a, DB: DrawingBackend>(
+    top: &'a DrawingArea<DB, Shift>,
+    r: &SweepResult,
+    c: &SweepCurves,
+) -> Result<DualChart<'a, DB>, String> {
+    let (x0, x1) = c.x;
     let (s0, s1) = pad(
-        sm.iter().map(|p| p.1).fold(f64::INFINITY, f64::min),
-        sm.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max),
+        c.sm.iter().map(|p| p.1).fold(f64::INFINITY, f64::min),
+        c.sm.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max),
         0.1,
     );
-    // Up to the highest instability shown (plus room for the legend), at most the search range.
-    let vmax = flutter
-        .iter()
-        .chain(&stat)
-        .chain(&dynm)
-        .map(|p| p.1)
-        .fold(0.0, f64::max)
-        .mul_add(1.3, 0.0)
-        .clamp(0.2, vmax);
-    let mut chart = ChartBuilder::on(&top)
+    let mut chart = ChartBuilder::on(top)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(64)
         .right_y_label_area_size(64)
-        .build_cartesian_2d(x0..x1, 0.0..vmax)
+        .build_cartesian_2d(x0..x1, 0.0..c.vmax)
         .map_err(e2s)?
         .set_secondary_coord(x0..x1, s0..s1);
     chart
@@ -813,9 +984,17 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    // The statically unstable side (static margin < 0) is shaded: not flyable without
-    // augmentation, so the paper discounts instability speeds there.
-    for w in sm.windows(2) {
+    Ok(chart)
+}
+
+/// Shades the statically unstable side (static margin < 0): not flyable without augmentation,
+/// so the paper discounts instability speeds there.
+fn draw_statically_unstable<DB: DrawingBackend>(
+    chart: &mut DualChart<'_, DB>,
+    c: &SweepCurves,
+) -> Res {
+    let vmax = c.vmax;
+    for w in c.sm.windows(2) {
         let ((xa, sa), (xb, sb)) = (w[0], w[1]);
         if sa < 0.0 || sb < 0.0 {
             let cut = |x_neg: f64, x_pos: f64, s_neg: f64, s_pos: f64| {
@@ -834,7 +1013,7 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
                 .map_err(e2s)?;
         }
     }
-    if let Some((xa, _)) = sm.iter().find(|p| p.1 < 0.0) {
+    if let Some((xa, _)) = c.sm.iter().find(|p| p.1 < 0.0) {
         chart
             .draw_series(std::iter::once(Text::new(
                 "statically unstable",
@@ -843,50 +1022,36 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
             )))
             .map_err(e2s)?;
     }
-    // Markers on the points of a short sweep; a long one reads better as plain curves.
-    let marker = if r.points.len() <= 40 { 3 } else { 0 };
-    // Separate runs of consecutive points, so a curve that leaves the range is not bridged.
-    let runs = |pts: &[(f64, f64)]| -> Vec<Vec<(f64, f64)>> {
-        let dx = r.spec.axis.value(1) - r.spec.axis.value(0);
-        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
-        for &p in pts {
-            match out.last_mut() {
-                Some(run)
-                    if run
-                        .last()
-                        .is_some_and(|q| (p.0 - q.0).abs() <= dx.abs() * 1.01) =>
-                {
-                    run.push(p)
-                }
-                _ => out.push(vec![p]),
-            }
-        }
-        out
-    };
-    for (i, run) in runs(&flutter).into_iter().enumerate() {
+    Ok(())
+}
+
+/// V_F solid with markers, static V_DA dashed, dynamic V_DA as circles.
+fn draw_instability_curves<DB: DrawingBackend>(
+    chart: &mut DualChart<'_, DB>,
+    c: &SweepCurves,
+) -> Res {
+    let marker = c.marker;
+    for (i, run) in c.runs(&c.flutter).into_iter().enumerate() {
         let s = chart
             .draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(marker))
             .map_err(e2s)?;
         if i == 0 {
             s.label("V_F / V_DC, body-freedom flutter")
-                .legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3))
-                });
+                .legend(line_key(PITCH.stroke_width(3)));
         }
     }
-    for (i, run) in runs(&stat).into_iter().enumerate() {
+    for (i, run) in c.runs(&c.stat).into_iter().enumerate() {
         let s = chart
             .draw_series(DashedLineSeries::new(run, 8, 5, BENDING.stroke_width(3)))
             .map_err(e2s)?;
         if i == 0 {
-            s.label("V_DA / V_DC, static (Eq. 4)").legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 24, y)], BENDING.stroke_width(1))
-            });
+            s.label("V_DA / V_DC, static (Eq. 4)")
+                .legend(line_key(BENDING.stroke_width(1)));
         }
     }
-    if !dynm.is_empty() {
+    if !c.dynm.is_empty() {
         chart
-            .draw_series(dynm.iter().map(|&p| {
+            .draw_series(c.dynm.iter().map(|&p| {
                 Circle::new(
                     p,
                     marker.max(2) + 1,
@@ -897,31 +1062,18 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
             .label("V_DA / V_DC, real root through zero")
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.stroke_width(2)));
     }
-    chart
-        .draw_secondary_series(LineSeries::new(sm, GREEN.stroke_width(2)))
-        .map_err(e2s)?
-        .label("static margin / l (right axis)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 15))
-        .draw()
-        .map_err(e2s)?;
+    Ok(())
+}
 
-    let freq: Vec<(f64, f64)> = ok
-        .iter()
-        .filter_map(|(x, s)| {
-            s.flutter
-                .iter()
-                .find(|f| f.onset)
-                .map(|f| (*x, f.frequency_ratio))
-        })
-        .collect();
-    let f1 = freq.iter().map(|p| p.1).fold(0.0, f64::max).max(0.1) * 1.15;
-    let mut c2 = ChartBuilder::on(&bottom)
+/// The lower panel: omega_F / omega_0 over the swept key.
+fn flutter_frequency_panel<DB: DrawingBackend>(
+    bottom: &DrawingArea<DB, Shift>,
+    r: &SweepResult,
+    c: &SweepCurves,
+) -> Res {
+    let (x0, x1) = c.x;
+    let f1 = c.freq.iter().map(|p| p.1).fold(0.0, f64::max).max(0.1) * 1.15;
+    let mut c2 = ChartBuilder::on(bottom)
         .margin(12)
         .margin_right(12 + 64)
         .x_label_area_size(44)
@@ -935,8 +1087,8 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    for run in runs(&freq) {
-        c2.draw_series(LineSeries::new(run, PITCH.stroke_width(3)).point_size(marker))
+    for run in c.runs(&c.freq) {
+        c2.draw_series(LineSeries::new(run, PITCH.stroke_width(3)).point_size(c.marker))
             .map_err(e2s)?;
     }
     Ok(())
@@ -970,59 +1122,98 @@ fn sweep_general_chart<DB: DrawingBackend>(
         )
         .map_err(e2s)?;
     let (top, bottom) = root.split_vertically((62).percent_height());
-    let ok: Vec<(f64, &crate::analysis::general::GStability)> = r
-        .points
-        .iter()
-        .filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s)))
-        .collect();
-    let ratio = ok.first().is_some_and(|(_, s)| s.reference_speed.is_some());
-    let sp =
-        |v: f64, s: &crate::analysis::general::GStability| s.reference_speed.map_or(v, |vr| v / vr);
-    let flutter: Vec<(f64, f64)> = ok
-        .iter()
-        .filter_map(|(x, s)| {
-            s.flutter
+    let c = OnsetCurves::new(r);
+    onset_speed_panel(&top, r, &c)?;
+    let fmax = c.freq.iter().map(|p| p.1).fold(0.0, f64::max) * 1.2 + 1e-9;
+    let mut fc = frequency_axes(&bottom, r, c.x, fmax)?;
+    fc.draw_series(LineSeries::new(c.freq, GREEN.stroke_width(3)))
+        .map_err(e2s)?;
+    Ok(())
+}
+
+/// A model file's 1-D sweep as (swept value, quantity) points.
+struct OnsetCurves {
+    /// The swept range (never empty).
+    x: (f64, f64),
+    /// Speeds as ratios of the model's reference speed (it has one).
+    ratio: bool,
+    /// Flutter and divergence onset speeds.
+    flutter: Vec<(f64, f64)>,
+    diverg: Vec<(f64, f64)>,
+    /// Flutter frequency [rad/s].
+    freq: Vec<(f64, f64)>,
+}
+
+impl OnsetCurves {
+    fn new(r: &crate::sweep::SweepResult<crate::analysis::general::GStability>) -> Self {
+        let ok: Vec<(f64, &crate::analysis::general::GStability)> = r
+            .points
+            .iter()
+            .filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s)))
+            .collect();
+        let sp = |v: f64, s: &crate::analysis::general::GStability| {
+            s.reference_speed.map_or(v, |vr| v / vr)
+        };
+        let (x0, x1) = (
+            r.spec.axis.from.min(r.spec.axis.to),
+            r.spec.axis.from.max(r.spec.axis.to),
+        );
+        OnsetCurves {
+            x: (x0, if x1 > x0 { x1 } else { x0 + 1.0 }),
+            ratio: ok.first().is_some_and(|(_, s)| s.reference_speed.is_some()),
+            flutter: ok
                 .iter()
-                .find(|f| f.onset)
-                .map(|f| (*x, sp(f.speed, s)))
-        })
-        .collect();
-    let diverg: Vec<(f64, f64)> = ok
-        .iter()
-        .filter_map(|(x, s)| {
-            s.divergence
+                .filter_map(|(x, s)| {
+                    s.flutter
+                        .iter()
+                        .find(|f| f.onset)
+                        .map(|f| (*x, sp(f.speed, s)))
+                })
+                .collect(),
+            diverg: ok
                 .iter()
-                .find(|d| d.onset)
-                .map(|d| (*x, sp(d.speed, s)))
-        })
-        .collect();
-    let freq: Vec<(f64, f64)> = ok
-        .iter()
-        .filter_map(|(x, s)| {
-            s.flutter
+                .filter_map(|(x, s)| {
+                    s.divergence
+                        .iter()
+                        .find(|d| d.onset)
+                        .map(|d| (*x, sp(d.speed, s)))
+                })
+                .collect(),
+            freq: ok
                 .iter()
-                .find(|f| f.onset)
-                .map(|f| (*x, f.frequency))
-        })
-        .collect();
-    let (x0, x1) = (
-        r.spec.axis.from.min(r.spec.axis.to),
-        r.spec.axis.from.max(r.spec.axis.to),
-    );
-    let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
-    let vmax = flutter
+                .filter_map(|(x, s)| {
+                    s.flutter
+                        .iter()
+                        .find(|f| f.onset)
+                        .map(|f| (*x, f.frequency))
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The upper panel of a model file's sweep: flutter onset (line and points) and divergence
+/// onset (points) over the swept key.
+fn onset_speed_panel<DB: DrawingBackend>(
+    top: &DrawingArea<DB, Shift>,
+    r: &crate::sweep::SweepResult<crate::analysis::general::GStability>,
+    c: &OnsetCurves,
+) -> Res {
+    let (x0, x1) = c.x;
+    let vmax = c
+        .flutter
         .iter()
-        .chain(&diverg)
+        .chain(&c.diverg)
         .map(|p| p.1)
         .fold(0.0, f64::max)
         * 1.3
         + 1e-9;
-    let ydesc = if ratio {
+    let ydesc = if c.ratio {
         "instability speed V / V_ref"
     } else {
         "instability speed V"
     };
-    let mut chart = ChartBuilder::on(&top)
+    let mut chart = ChartBuilder::on(top)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(64)
@@ -1036,34 +1227,40 @@ fn sweep_general_chart<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    if !flutter.is_empty() {
+    if !c.flutter.is_empty() {
         chart
-            .draw_series(LineSeries::new(flutter.clone(), PITCH.stroke_width(3)))
+            .draw_series(LineSeries::new(c.flutter.clone(), PITCH.stroke_width(3)))
             .map_err(e2s)?
             .label("flutter onset")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], PITCH.stroke_width(3)));
+            .legend(line_key(PITCH.stroke_width(3)));
         chart
-            .draw_series(flutter.iter().map(|&p| Circle::new(p, 3, PITCH.filled())))
+            .draw_series(c.flutter.iter().map(|&p| Circle::new(p, 3, PITCH.filled())))
             .map_err(e2s)?;
     }
-    if !diverg.is_empty() {
+    if !c.diverg.is_empty() {
         // Points only: where divergence leaves the searched range there is no value to join.
         chart
-            .draw_series(diverg.iter().map(|&p| Circle::new(p, 4, BENDING.filled())))
+            .draw_series(
+                c.diverg
+                    .iter()
+                    .map(|&p| Circle::new(p, 4, BENDING.filled())),
+            )
             .map_err(e2s)?
             .label("divergence onset")
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.filled()));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 15))
-        .draw()
-        .map_err(e2s)?;
-    let fmax = freq.iter().map(|p| p.1).fold(0.0, f64::max) * 1.2 + 1e-9;
-    let mut fc = ChartBuilder::on(&bottom)
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)
+}
+
+/// The lower panel of a model file's or a comparison's sweep: flutter frequency [rad/s] from 0
+/// to `fmax` over the swept key.
+fn frequency_axes<'a, DB: DrawingBackend, S>(
+    bottom: &'a DrawingArea<DB, Shift>,
+    r: &crate::sweep::SweepResult<S>,
+    (x0, x1): (f64, f64),
+    fmax: f64,
+) -> Result<Chart<'a, DB>, String> {
+    let mut fc = ChartBuilder::on(bottom)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(64)
@@ -1076,9 +1273,7 @@ fn sweep_general_chart<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    fc.draw_series(LineSeries::new(freq, GREEN.stroke_width(3)))
-        .map_err(e2s)?;
-    Ok(())
+    Ok(fc)
 }
 
 /// Flutter (lines) and divergence (markers) onset V / V_DC of the three theories against the
@@ -1110,23 +1305,55 @@ fn compare_sweep_chart<DB: DrawingBackend>(
         .iter()
         .filter_map(|p| p.result.as_ref().ok().map(|c| (p.value, c)))
         .collect();
-    let theories: [(&str, RGBColor); 3] = [
-        ("quasi-steady", RGBColor(40, 90, 200)),
-        ("unsteady, lag states", RGBColor(220, 90, 20)),
-        ("unsteady, p-k Theodorsen", RGBColor(30, 150, 60)),
-    ];
-    let series = |i: usize,
-                  f: &dyn Fn(&crate::analysis::compare::TheoryRow) -> Option<f64>|
-     -> Vec<(f64, f64)> {
-        ok.iter()
-            .filter_map(|(x, c)| f(&c.rows[i]).map(|v| (*x, v)))
-            .collect()
-    };
     let (x0, x1) = (
         r.spec.axis.from.min(r.spec.axis.to),
         r.spec.axis.from.max(r.spec.axis.to),
     );
-    let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
+    let x = (x0, if x1 > x0 { x1 } else { x0 + 1.0 });
+    theory_onset_panel(&top, r, &ok, x)?;
+    let fmax = ok
+        .iter()
+        .flat_map(|(_, c)| c.rows.iter().filter_map(|t| t.flutter_frequency))
+        .fold(0.0, f64::max)
+        * 1.2
+        + 1e-9;
+    let mut fc = frequency_axes(&bottom, r, x, fmax)?;
+    for (i, (_, color)) in THEORIES.iter().enumerate() {
+        fc.draw_series(LineSeries::new(
+            theory_series(&ok, i, &|t| t.flutter_frequency),
+            color.stroke_width(3),
+        ))
+        .map_err(e2s)?;
+    }
+    Ok(())
+}
+
+/// The theories of a comparison's rows, in order, with their colours.
+const THEORIES: [(&str, RGBColor); 3] = [
+    ("quasi-steady", RGBColor(40, 90, 200)),
+    ("unsteady, lag states", RGBColor(220, 90, 20)),
+    ("unsteady, p-k Theodorsen", RGBColor(30, 150, 60)),
+];
+
+/// Quantity `f` of theory `i` at every swept value where it has one.
+fn theory_series(
+    ok: &[(f64, &crate::analysis::compare::Comparison)],
+    i: usize,
+    f: &dyn Fn(&crate::analysis::compare::TheoryRow) -> Option<f64>,
+) -> Vec<(f64, f64)> {
+    ok.iter()
+        .filter_map(|(x, c)| f(&c.rows[i]).map(|v| (*x, v)))
+        .collect()
+}
+
+/// The upper panel of a comparison sweep: each theory's flutter onset (line) and divergence
+/// onset (triangles) V / V_DC.
+fn theory_onset_panel<DB: DrawingBackend>(
+    top: &DrawingArea<DB, Shift>,
+    r: &crate::sweep::SweepResult<crate::analysis::compare::Comparison>,
+    ok: &[(f64, &crate::analysis::compare::Comparison)],
+    (x0, x1): (f64, f64),
+) -> Res {
     let vmax = ok
         .iter()
         .flat_map(|(_, c)| {
@@ -1138,7 +1365,7 @@ fn compare_sweep_chart<DB: DrawingBackend>(
         .fold(0.0, f64::max)
         * 1.5
         + 1e-9;
-    let mut chart = ChartBuilder::on(&top)
+    let mut chart = ChartBuilder::on(top)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(64)
@@ -1152,21 +1379,19 @@ fn compare_sweep_chart<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    for (i, (name, color)) in theories.iter().enumerate() {
+    for (i, (name, color)) in THEORIES.iter().enumerate() {
         let color = *color;
-        let fl = series(i, &|t| t.flutter_speed_ratio);
+        let fl = theory_series(ok, i, &|t| t.flutter_speed_ratio);
         if !fl.is_empty() {
             chart
                 .draw_series(LineSeries::new(fl.clone(), color.stroke_width(3)))
                 .map_err(e2s)?
                 .label(format!("flutter, {name}"))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
-                });
+                .legend(line_key(color.stroke_width(3)));
         }
         // p-k's divergence is the quasi-steady one (C(0) = 1): drawn once.
         if i < 2 {
-            let dv = series(i, &|t| t.divergence_speed_ratio);
+            let dv = theory_series(ok, i, &|t| t.divergence_speed_ratio);
             if !dv.is_empty() {
                 let size = if i == 0 { 6 } else { 3 };
                 chart
@@ -1180,41 +1405,7 @@ fn compare_sweep_chart<DB: DrawingBackend>(
             }
         }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
-        .draw()
-        .map_err(e2s)?;
-    let fmax = ok
-        .iter()
-        .flat_map(|(_, c)| c.rows.iter().filter_map(|t| t.flutter_frequency))
-        .fold(0.0, f64::max)
-        * 1.2
-        + 1e-9;
-    let mut fc = ChartBuilder::on(&bottom)
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(64)
-        .build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6))
-        .map_err(e2s)?;
-    fc.configure_mesh()
-        .x_desc(key_desc(&r.spec.axis.key))
-        .y_desc("flutter frequency [rad/s]")
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 17))
-        .draw()
-        .map_err(e2s)?;
-    for (i, (_, color)) in theories.iter().enumerate() {
-        fc.draw_series(LineSeries::new(
-            series(i, &|t| t.flutter_frequency),
-            color.stroke_width(3),
-        ))
-        .map_err(e2s)?;
-    }
-    Ok(())
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)
 }
 
 /// The stabilization diagram: every oscillatory pole by model order against frequency, stable
@@ -1288,15 +1479,7 @@ fn stabilization_chart<DB: DrawingBackend>(
         .map_err(e2s)?
         .label("stable (frequency 1%, damping 5%)")
         .legend(|(x, y)| Circle::new((x + 12, y), 4, RED.filled()));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 15))
-        .draw()
-        .map_err(e2s)?;
-    Ok(())
+    draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 15)
 }
 
 /// The flight-test figure: damping ratio and frequency of the two modes against speed (eigen
@@ -1330,104 +1513,155 @@ fn flight_test_chart<DB: DrawingBackend>(
         .fold(0.0, f64::max)
         .max(p.flutter_margin.unwrap_or(0.0))
         * 1.02;
-    let colors = [PITCH, BENDING];
-    for (panel, (ydesc, pick)) in panels
+    for (panel, quantity) in panels
         .iter()
         .take(2)
-        .zip([("damping ratio", 0usize), ("frequency [rad/s]", 1)])
+        .zip([ModeQuantity::Damping, ModeQuantity::Frequency])
     {
-        let val = |z: f64, w: f64| if pick == 0 { z } else { w };
-        let ys: Vec<f64> = p.eigen_curves.iter().map(|c| val(c.2, c.3)).collect();
-        let (lo, hi) = (
-            ys.iter().copied().fold(0.0f64, f64::min),
-            ys.iter().copied().fold(0.0f64, f64::max) * 1.1 + 1e-9,
-        );
-        let mut chart = ChartBuilder::on(panel)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, lo..hi)
-            .map_err(e2s)?;
-        chart
-            .configure_mesh()
-            .x_desc("V / V_ref")
-            .y_desc(ydesc)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
-            .draw()
-            .map_err(e2s)?;
-        for (mode, color) in p.modes.iter().zip(colors) {
-            let curve: Vec<(f64, f64)> = p
-                .eigen_curves
-                .iter()
-                .filter(|c| &c.1 == mode)
-                .map(|c| (c.0, val(c.2, c.3)))
-                .collect();
-            chart
-                .draw_series(LineSeries::new(curve, color.stroke_width(2)))
-                .map_err(e2s)?
-                .label(format!("{mode}: eigenvalues"))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2))
-                });
-            let pts: Vec<(f64, f64)> = p
-                .points
-                .iter()
-                .flat_map(|q| {
-                    q.modes
-                        .iter()
-                        .filter(|m| &m.0 == mode)
-                        .map(move |m| (q.speed_ratio, val(m.1.damping_ratio, m.1.frequency)))
-                })
-                .collect();
-            // Error bars: one standard deviation (IdMode::uncertainty).
-            let bars: Vec<(f64, f64, f64)> = p
-                .points
-                .iter()
-                .flat_map(|q| {
-                    q.modes.iter().filter(|m| &m.0 == mode).map(move |m| {
-                        let (sw, sz) = m.1.uncertainty();
-                        let (y, e) = (val(m.1.damping_ratio, m.1.frequency), val(sz, sw));
-                        (q.speed_ratio, y - e, y + e)
-                    })
-                })
-                .collect();
-            chart
-                .draw_series(bars.iter().map(|&(x, lo, hi)| {
-                    PathElement::new(vec![(x, lo), (x, hi)], color.stroke_width(2))
-                }))
-                .map_err(e2s)?;
-            chart
-                .draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled())))
-                .map_err(e2s)?
-                .label(format!("{mode}: identified, +-1 sd"))
-                .legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
+        mode_panel(panel, p, (x0, x1), quantity)?;
+    }
+    flutter_margin_panel(&panels[2], p, (x0, x1))
+}
+
+/// What a flight-test mode panel shows.
+#[derive(Clone, Copy)]
+enum ModeQuantity {
+    Damping,
+    Frequency,
+}
+
+impl ModeQuantity {
+    /// Of a damping ratio and a frequency, the one shown.
+    fn of(self, zeta: f64, omega: f64) -> f64 {
+        match self {
+            ModeQuantity::Damping => zeta,
+            ModeQuantity::Frequency => omega,
         }
-        if let Some(vf) = p.eigen {
-            chart
-                .draw_series(LineSeries::new(
-                    vec![(vf, lo), (vf, hi)],
-                    BLACK.mix(0.5).stroke_width(1),
-                ))
-                .map_err(e2s)?;
-        }
+    }
+}
+
+/// The two modes' damping ratio or frequency against speed: eigenvalue curves, identified
+/// points, and the eigen V_F as a vertical line.
+fn mode_panel<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    p: &crate::ident::flight_test::Programme,
+    (x0, x1): (f64, f64),
+    quantity: ModeQuantity,
+) -> Res {
+    let ydesc = match quantity {
+        ModeQuantity::Damping => "damping ratio",
+        ModeQuantity::Frequency => "frequency [rad/s]",
+    };
+    let ys: Vec<f64> = p
+        .eigen_curves
+        .iter()
+        .map(|c| quantity.of(c.2, c.3))
+        .collect();
+    let (lo, hi) = (
+        ys.iter().copied().fold(0.0f64, f64::min),
+        ys.iter().copied().fold(0.0f64, f64::max) * 1.1 + 1e-9,
+    );
+    let mut chart = ChartBuilder::on(panel)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, lo..hi)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_desc("V / V_ref")
+        .y_desc(ydesc)
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 16))
+        .draw()
+        .map_err(e2s)?;
+    for (mode, color) in p.modes.iter().zip([PITCH, BENDING]) {
+        draw_mode_estimates(&mut chart, p, mode, color, quantity)?;
+    }
+    if let Some(vf) = p.eigen {
         chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 13))
-            .draw()
+            .draw_series(LineSeries::new(
+                vec![(vf, lo), (vf, hi)],
+                BLACK.mix(0.5).stroke_width(1),
+            ))
             .map_err(e2s)?;
     }
-    // F in units of its largest test value.
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 13)
+}
+
+/// One mode: its eigenvalue curve, and the identified points with error bars of one standard
+/// deviation (IdMode::uncertainty).
+fn draw_mode_estimates<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    p: &crate::ident::flight_test::Programme,
+    mode: &str,
+    color: RGBColor,
+    quantity: ModeQuantity,
+) -> Res {
+    let curve: Vec<(f64, f64)> = p
+        .eigen_curves
+        .iter()
+        .filter(|c| c.1 == mode)
+        .map(|c| (c.0, quantity.of(c.2, c.3)))
+        .collect();
+    chart
+        .draw_series(LineSeries::new(curve, color.stroke_width(2)))
+        .map_err(e2s)?
+        .label(format!("{mode}: eigenvalues"))
+        .legend(line_key(color.stroke_width(2)));
+    let pts: Vec<(f64, f64)> = p
+        .points
+        .iter()
+        .flat_map(|q| {
+            q.modes
+                .iter()
+                .filter(|m| m.0 == mode)
+                .map(move |m| (q.speed_ratio, quantity.of(m.1.damping_ratio, m.1.frequency)))
+        })
+        .collect();
+    let bars: Vec<(f64, f64, f64)> = p
+        .points
+        .iter()
+        .flat_map(|q| {
+            q.modes.iter().filter(|m| m.0 == mode).map(move |m| {
+                let (sw, sz) = m.1.uncertainty();
+                let (y, e) = (
+                    quantity.of(m.1.damping_ratio, m.1.frequency),
+                    quantity.of(sz, sw),
+                );
+                (q.speed_ratio, y - e, y + e)
+            })
+        })
+        .collect();
+    chart
+        .draw_series(
+            bars.iter().map(|&(x, lo, hi)| {
+                PathElement::new(vec![(x, lo), (x, hi)], color.stroke_width(2))
+            }),
+        )
+        .map_err(e2s)?;
+    chart
+        .draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled())))
+        .map_err(e2s)?
+        .label(format!("{mode}: identified, +-1 sd"))
+        .legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
+    Ok(())
+}
+
+/// The flutter margin F (in units of its largest test value) against speed: the test points,
+/// the quadratic fit in q, and the predicted and eigen V_F on the zero line.
+fn flutter_margin_panel<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    p: &crate::ident::flight_test::Programme,
+    (x0, x1): (f64, f64),
+) -> Res {
     let scale = p
         .margin_points
         .iter()
         .map(|m| m.1.abs())
         .fold(0.0, f64::max)
         .max(f64::MIN_POSITIVE);
-    let mut chart = ChartBuilder::on(&panels[2])
+    let mut chart = ChartBuilder::on(panel)
         .margin(10)
         .x_label_area_size(36)
         .y_label_area_size(60)
@@ -1451,7 +1685,7 @@ fn flight_test_chart<DB: DrawingBackend>(
             .draw_series(LineSeries::new(fit, GREEN.stroke_width(2)))
             .map_err(e2s)?
             .label("quadratic in q = V^2")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(2)));
+            .legend(line_key(GREEN.stroke_width(2)));
     }
     chart
         .draw_series(
@@ -1468,6 +1702,15 @@ fn flight_test_chart<DB: DrawingBackend>(
             BLACK.stroke_width(1),
         ))
         .map_err(e2s)?;
+    draw_flutter_speeds(&mut chart, p)?;
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+}
+
+/// The flutter margin's predicted V_F (triangle) and the eigen analysis' (cross) at F = 0.
+fn draw_flutter_speeds<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    p: &crate::ident::flight_test::Programme,
+) -> Res {
     if let Some(vf) = p.flutter_margin {
         chart
             .draw_series(std::iter::once(TriangleMarker::new(
@@ -1490,14 +1733,6 @@ fn flight_test_chart<DB: DrawingBackend>(
             .label(format!("eigen V_F = {vf:.4}"))
             .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()
-        .map_err(e2s)?;
     Ok(())
 }
 
@@ -1550,9 +1785,7 @@ fn gust_loads_chart<DB: DrawingBackend>(
             .draw_series(LineSeries::new(line, color.stroke_width(2)))
             .map_err(e2s)?
             .label(format!("{} (worst at H = {:.0})", w.channel, w.gradient))
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2))
-            });
+            .legend(line_key(color.stroke_width(2)));
         chart
             .draw_series(std::iter::once(Circle::new(
                 (w.gradient, 1.0),
@@ -1561,15 +1794,7 @@ fn gust_loads_chart<DB: DrawingBackend>(
             )))
             .map_err(e2s)?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
-        .draw()
-        .map_err(e2s)?;
-    Ok(())
+    draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 14)
 }
 
 fn key_desc(key: &str) -> String {
@@ -1603,31 +1828,73 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
             0.5
         }
     };
-    let (h1, h2) = (half(a1), half(a2));
+    let cell = (half(a1), half(a2));
+    let shade = Shade::new(r);
+    draw_map_cells(&main, r, (a1, a2), cell, &shade)?;
+    draw_map_legend(&legend, &shade)
+}
+
+/// The map's colour scale over the critical speeds found: flutter cells in reds, divergence in
+/// blues, darker = lower critical speed.
+struct Shade {
+    vmin: f64,
+    vmax: f64,
+}
+
+/// The base colours of the flutter and divergence scales.
+const FLUTTER_SHADE: (f64, f64, f64) = (200.0, 20.0, 30.0);
+const DIVERGENCE_SHADE: (f64, f64, f64) = (20.0, 80.0, 200.0);
+
+impl Shade {
+    fn new(r: &SweepResult) -> Self {
+        let crit: Vec<f64> = r
+            .points
+            .iter()
+            .filter_map(|p| {
+                p.result
+                    .as_ref()
+                    .ok()
+                    .filter(|s| matches!(s.critical, Critical::Flutter | Critical::Divergence))
+                    .and_then(|s| s.critical_speed_ratio)
+            })
+            .collect();
+        let (vmin, vmax) = pad(
+            crit.iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min)
+                .min(r.spec.search.to_ratio),
+            crit.iter().copied().fold(0.0, f64::max),
+            0.02,
+        );
+        Shade {
+            vmin: vmin.max(0.0),
+            vmax,
+        }
+    }
+
+    /// `base` lightened towards white the higher the critical speed `v`.
+    fn color(&self, base: (f64, f64, f64), v: f64) -> RGBColor {
+        let (vmin, vmax) = (self.vmin, self.vmax);
+        let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.85 + 0.15;
+        RGBColor(
+            (255.0 - (255.0 - base.0) * t) as u8,
+            (255.0 - (255.0 - base.1) * t) as u8,
+            (255.0 - (255.0 - base.2) * t) as u8,
+        )
+    }
+}
+
+/// One cell per point, of half-widths `(h1, h2)`, coloured by its critical instability.
+fn draw_map_cells<DB: DrawingBackend>(
+    main: &DrawingArea<DB, Shift>,
+    r: &SweepResult,
+    (a1, a2): (&crate::sweep::Axis, &crate::sweep::Axis),
+    (h1, h2): (f64, f64),
+    shade: &Shade,
+) -> Res {
     let (x0, x1) = (a1.from.min(a1.to) - h1, a1.from.max(a1.to) + h1);
     let (y0, y1) = (a2.from.min(a2.to) - h2, a2.from.max(a2.to) + h2);
-    // Colour scale over the critical speeds found.
-    let crit: Vec<f64> = r
-        .points
-        .iter()
-        .filter_map(|p| {
-            p.result
-                .as_ref()
-                .ok()
-                .filter(|s| matches!(s.critical, Critical::Flutter | Critical::Divergence))
-                .and_then(|s| s.critical_speed_ratio)
-        })
-        .collect();
-    let (vmin, vmax) = pad(
-        crit.iter()
-            .copied()
-            .fold(f64::INFINITY, f64::min)
-            .min(r.spec.search.to_ratio),
-        crit.iter().copied().fold(0.0, f64::max),
-        0.02,
-    );
-    let vmin = vmin.max(0.0);
-    let mut chart = ChartBuilder::on(&main)
+    let mut chart = ChartBuilder::on(main)
         .margin(12)
         .x_label_area_size(44)
         .y_label_area_size(64)
@@ -1642,15 +1909,6 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
-    // Flutter cells in reds, divergence in blues, darker = lower critical speed.
-    let shade = |base: (f64, f64, f64), v: f64| {
-        let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.85 + 0.15;
-        RGBColor(
-            (255.0 - (255.0 - base.0) * t) as u8,
-            (255.0 - (255.0 - base.1) * t) as u8,
-            (255.0 - (255.0 - base.2) * t) as u8,
-        )
-    };
     chart
         .draw_series(r.points.iter().map(|p| {
             let v2 = p.value2.unwrap_or(0.0);
@@ -1659,8 +1917,8 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
                 .as_ref()
                 .map(|s| (s.critical, s.critical_speed_ratio))
             {
-                Ok((Critical::Flutter, Some(v))) => shade((200.0, 20.0, 30.0), v),
-                Ok((Critical::Divergence, Some(v))) => shade((20.0, 80.0, 200.0), v),
+                Ok((Critical::Flutter, Some(v))) => shade.color(FLUTTER_SHADE, v),
+                Ok((Critical::Divergence, Some(v))) => shade.color(DIVERGENCE_SHADE, v),
                 Ok((Critical::UnstableAtLowSpeed, _)) => RGBColor(40, 40, 40),
                 Ok(_) => RGBColor(235, 235, 235),
                 Err(_) => RGBColor(255, 0, 255),
@@ -1671,8 +1929,13 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
             )
         }))
         .map_err(e2s)?;
-    // Legend: the two colour scales and the special cells.
-    let mut lg = ChartBuilder::on(&legend)
+    Ok(())
+}
+
+/// The map's legend: the two colour scales side by side and the special cells explained.
+fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &Shade) -> Res {
+    let (vmin, vmax) = (shade.vmin, shade.vmax);
+    let mut lg = ChartBuilder::on(legend)
         .margin(16)
         .margin_bottom(90)
         .x_label_area_size(10)
@@ -1694,11 +1957,11 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
         [
             Rectangle::new(
                 [(0.0, v - dv), (1.0, v + dv)],
-                shade((200.0, 20.0, 30.0), v).filled(),
+                shade.color(FLUTTER_SHADE, v).filled(),
             ),
             Rectangle::new(
                 [(1.0, v - dv), (2.0, v + dv)],
-                shade((20.0, 80.0, 200.0), v).filled(),
+                shade.color(DIVERGENCE_SHADE, v).filled(),
             ),
         ]
     }))
@@ -1824,14 +2087,24 @@ fn mode_chart<DB: DrawingBackend>(
         .fold(0.0, f64::max)
         .max(1e-12)
         * 1.15;
-    let mut ph = ChartBuilder::on(&left)
+    phasor_panel(&left, comps, big, reference)?;
+    cycle_panel(&right, comps, lambda, big, reference)
+}
+
+/// The components' phasors in the complex plane (each relative to `reference`), out to `big`.
+fn phasor_panel<DB: DrawingBackend>(
+    left: &DrawingArea<DB, Shift>,
+    comps: &[(String, C64, RGBColor)],
+    big: f64,
+    reference: &str,
+) -> Res {
+    let mut ph = ChartBuilder::on(left)
         .margin(16)
         .x_label_area_size(40)
         .y_label_area_size(56)
         .build_cartesian_2d(-big..big, -big..big)
         .map_err(e2s)?;
     let re_desc = format!("Re ({reference} = 1)");
-    let amp_desc = format!("amplitude ({reference} = 1)");
     ph.configure_mesh()
         .x_desc(re_desc.as_str())
         .y_desc("Im")
@@ -1850,29 +2123,35 @@ fn mode_chart<DB: DrawingBackend>(
             z.norm(),
             z.arg().to_degrees()
         ))
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(4)));
+        .legend(line_key(c.stroke_width(4)));
         ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled())))
             .map_err(e2s)?;
     }
-    ph.configure_series_labels()
-        .position(SeriesLabelPosition::LowerLeft)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()
-        .map_err(e2s)?;
+    draw_legend(&mut ph, SeriesLabelPosition::LowerLeft, 13)
+}
+
+/// The motion over one cycle, Re(v e^{s t}) over the period 2 pi / omega: the envelope grows or
+/// decays by e^{2 pi sigma / omega}.
+fn cycle_panel<DB: DrawingBackend>(
+    right: &DrawingArea<DB, Shift>,
+    comps: &[(String, C64, RGBColor)],
+    lambda: C64,
+    big: f64,
+    reference: &str,
+) -> Res {
     let period = if lambda.im.abs() > 1e-9 {
         2.0 * std::f64::consts::PI / lambda.im.abs()
     } else {
         1.0
     };
     let grow = (lambda.re * period).exp().max(1.0);
-    let mut tc = ChartBuilder::on(&right)
+    let mut tc = ChartBuilder::on(right)
         .margin(16)
         .x_label_area_size(40)
         .y_label_area_size(76)
         .build_cartesian_2d(0.0..1.0, -big * grow..big * grow)
         .map_err(e2s)?;
+    let amp_desc = format!("amplitude ({reference} = 1)");
     tc.configure_mesh()
         .x_desc("fraction of a cycle, t omega / 2 pi")
         .y_desc(amp_desc.as_str())
@@ -1880,7 +2159,6 @@ fn mode_chart<DB: DrawingBackend>(
         .axis_desc_style((FONT, 16))
         .draw()
         .map_err(e2s)?;
-    // Re(v e^{s t}) over one period 2 pi / omega: the envelope grows or decays by e^{2 pi sigma / omega}.
     for &(_, z, c) in comps {
         let pts = (0..=200).map(|i| {
             let f = i as f64 / 200.0;
