@@ -546,93 +546,194 @@ const AIRCRAFT_RANGES: [(&str, f64, f64); 12] = [
 
 fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     let c = Checker { file };
-    let units = match raw.units.as_deref() {
-        None | Some("us") => Units::Us,
-        Some("si") => Units::Si,
-        Some(other) => return Err(c.invalid("units", "\"us\" or \"si\"", format!("\"{other}\""))),
-    };
+    let units = validate_units(&c, raw.units.as_deref())?;
     // The plant: the paper aircraft ([aircraft]) or a model file ([model] file = ...).
-    let model_file = match (raw.aircraft.is_some(), &raw.model) {
-        (true, Some(_)) => return Err(c.invalid("model", "either [aircraft] (the paper aircraft) or [model] file = \"...\" (a model file), not both", "both")),
-        (false, None) => return Err(ScenarioError::Missing { file: file.to_path_buf(), key: "aircraft".into() }),
-        (_, Some(m)) => {
-            let path = file.parent().unwrap_or(Path::new(".")).join(&m.file);
-            Some(load_model_cached(&path)?)
-        }
-        (true, None) => None,
-    };
-    let units = match (&model_file, raw.units.as_deref()) {
-        (Some(m), None) => m.units,
-        (Some(m), Some(_)) if m.units != units => {
-            return Err(c.invalid(
-                "units",
-                &format!(
-                    "the model file's units (\"{}\")",
-                    if m.units == Units::Si { "si" } else { "us" }
-                ),
-                format!("\"{}\"", if units == Units::Si { "si" } else { "us" }),
-            ));
-        }
-        _ => units,
+    let model_file = load_plant_file(&c, raw.aircraft.is_some(), raw.model.as_ref())?;
+    let units = match &model_file {
+        Some(m) => model_file_units(&c, m, raw.units.is_some(), units)?,
+        None => units,
     };
     let aircraft = match raw.aircraft {
         None => Aircraft::default(),
-        Some(a) => {
-            let sweep = c.finite("aircraft.sweep_deg", a.sweep_deg)?;
-            if !(sweep > -90.0 && sweep < 0.0) {
-                return Err(c.invalid(
-                    "aircraft.sweep_deg",
-                    "a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep)",
-                    sweep,
-                ));
-            }
-            let aircraft = Aircraft {
-                sweep_deg: sweep,
-                mass_ratio: c.positive("aircraft.mass_ratio", a.mass_ratio)?,
-                fuselage_gyration: c
-                    .non_negative("aircraft.fuselage_gyration", a.fuselage_gyration)?,
-                wing_gyration: c
-                    .non_negative("aircraft.wing_gyration", a.wing_gyration.unwrap_or(0.0))?,
-                semichord: c.positive("aircraft.semichord", a.semichord)?,
-                semi_span_len: c.positive("aircraft.semi_span", a.semi_span)?,
-                bending_frequency_rad_s: c
-                    .positive("aircraft.bending_frequency", a.bending_frequency)?,
-                mass_per_area: c.positive("aircraft.mass_per_area", a.mass_per_area)?,
-                lift_slope: c.positive(
-                    "aircraft.lift_slope",
-                    a.lift_slope.unwrap_or(2.0 * std::f64::consts::PI),
-                )?,
-                wing_position: c.finite("aircraft.wing_position", a.wing_position)?,
-                stabilizer_position: c
-                    .finite("aircraft.stabilizer_position", a.stabilizer_position)?,
-                stabilizer_effectiveness: c.non_negative(
-                    "aircraft.stabilizer_effectiveness",
-                    a.stabilizer_effectiveness,
-                )?,
-            };
-            let values = [
-                aircraft.sweep_deg,
-                aircraft.mass_ratio,
-                aircraft.fuselage_gyration,
-                aircraft.wing_gyration,
-                aircraft.semichord,
-                aircraft.semi_span_len,
-                aircraft.bending_frequency_rad_s,
-                aircraft.mass_per_area,
-                aircraft.lift_slope,
-                aircraft.wing_position,
-                aircraft.stabilizer_position,
-                aircraft.stabilizer_effectiveness,
-            ];
-            for ((key, lo, hi), v) in AIRCRAFT_RANGES.iter().zip(values) {
-                c.within(key, v, *lo, *hi)?;
-            }
-            aircraft
+        Some(a) => validate_aircraft(&c, a)?,
+    };
+    let flight = validate_flight(&c, raw.flight, units, model_file.as_deref())?;
+    let model_is_file = model_file.is_some();
+    let (initial, plant) = match model_file {
+        None => (
+            validate_paper_initial(&c, &aircraft, flight.density, raw.initial)?,
+            Plant::Paper,
+        ),
+        Some(m) => {
+            let x0 = validate_file_initial(&c, &m, flight.density, raw.initial)?;
+            (
+                Initial::default(),
+                Plant::File {
+                    model: m,
+                    initial: x0,
+                },
+            )
         }
     };
-    // The mass matrix must be positive definite at every speed; M2's contribution is checked
-    // with the flight density below.
-    let f = raw.flight;
+
+    let mut gusts = Vec::new();
+    for (i, g) in raw.gust.unwrap_or_default().into_iter().enumerate() {
+        gusts.push(validate_gust(&c, i, g, units, &flight)?);
+    }
+    let simulation = validate_simulation(
+        &c,
+        raw.simulation.unwrap_or_default(),
+        &aircraft,
+        &initial,
+        &plant,
+    )?;
+    let detection = validate_detection(&c, raw.detection.unwrap_or_default(), &simulation)?;
+    let rm = raw.measurement.unwrap_or_default();
+    let measurement = Measurement {
+        noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?,
+        seed: rm.seed.unwrap_or(0),
+    };
+    let (aero, wagner_fit) = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
+    let name = raw.name.unwrap_or_else(|| default_name(file));
+    let plant = match (&aero, plant) {
+        (crate::aero::Theory::Unsteady { .. }, Plant::Paper) => {
+            unsteady_paper_plant(&aircraft, &flight, &initial, units, &name, &aero)
+        }
+        (_, p) => p,
+    };
+    Ok(Scenario {
+        aero,
+        wagner_fit,
+        source: file.to_path_buf(),
+        name,
+        description: raw.description.unwrap_or_default(),
+        units,
+        aircraft,
+        flight,
+        initial,
+        gusts,
+        simulation,
+        detection,
+        plant,
+        measurement,
+    })
+}
+
+/// `units`: "us" (the default) or "si".
+fn validate_units(c: &Checker, units: Option<&str>) -> Result<Units, ScenarioError> {
+    match units {
+        None | Some("us") => Ok(Units::Us),
+        Some("si") => Ok(Units::Si),
+        Some(other) => Err(c.invalid("units", "\"us\" or \"si\"", format!("\"{other}\""))),
+    }
+}
+
+/// Exactly one of `[aircraft]` and `[model]`; the model file read (relative to the scenario
+/// file) when it is `[model]`.
+fn load_plant_file(
+    c: &Checker,
+    has_aircraft: bool,
+    model: Option<&RawModelRef>,
+) -> Result<Option<std::sync::Arc<crate::model::matrices::MatrixModel>>, ScenarioError> {
+    match (has_aircraft, model) {
+        (true, Some(_)) => Err(c.invalid(
+            "model",
+            "either [aircraft] (the paper aircraft) or [model] file = \"...\" (a model file), not both",
+            "both",
+        )),
+        (false, None) => Err(ScenarioError::Missing {
+            file: c.file.to_path_buf(),
+            key: "aircraft".into(),
+        }),
+        (_, Some(m)) => {
+            let path = c.file.parent().unwrap_or(Path::new(".")).join(&m.file);
+            Ok(Some(load_model_cached(&path)?))
+        }
+        (true, None) => Ok(None),
+    }
+}
+
+/// A model file's scenario flies in the file's units: `units`, when given, must be the same.
+fn model_file_units(
+    c: &Checker,
+    m: &crate::model::matrices::MatrixModel,
+    given: bool,
+    units: Units,
+) -> Result<Units, ScenarioError> {
+    if !given {
+        return Ok(m.units);
+    }
+    if m.units != units {
+        return Err(c.invalid(
+            "units",
+            &format!(
+                "the model file's units (\"{}\")",
+                if m.units == Units::Si { "si" } else { "us" }
+            ),
+            format!("\"{}\"", if units == Units::Si { "si" } else { "us" }),
+        ));
+    }
+    Ok(units)
+}
+
+/// `[aircraft]`: every key's sign, then its physical range ([`AIRCRAFT_RANGES`]).
+fn validate_aircraft(c: &Checker, a: RawAircraft) -> Result<Aircraft, ScenarioError> {
+    let sweep = c.finite("aircraft.sweep_deg", a.sweep_deg)?;
+    if !(sweep > -90.0 && sweep < 0.0) {
+        return Err(c.invalid(
+            "aircraft.sweep_deg",
+            "a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep)",
+            sweep,
+        ));
+    }
+    let aircraft = Aircraft {
+        sweep_deg: sweep,
+        mass_ratio: c.positive("aircraft.mass_ratio", a.mass_ratio)?,
+        fuselage_gyration: c.non_negative("aircraft.fuselage_gyration", a.fuselage_gyration)?,
+        wing_gyration: c.non_negative("aircraft.wing_gyration", a.wing_gyration.unwrap_or(0.0))?,
+        semichord: c.positive("aircraft.semichord", a.semichord)?,
+        semi_span_len: c.positive("aircraft.semi_span", a.semi_span)?,
+        bending_frequency_rad_s: c.positive("aircraft.bending_frequency", a.bending_frequency)?,
+        mass_per_area: c.positive("aircraft.mass_per_area", a.mass_per_area)?,
+        lift_slope: c.positive(
+            "aircraft.lift_slope",
+            a.lift_slope.unwrap_or(2.0 * std::f64::consts::PI),
+        )?,
+        wing_position: c.finite("aircraft.wing_position", a.wing_position)?,
+        stabilizer_position: c.finite("aircraft.stabilizer_position", a.stabilizer_position)?,
+        stabilizer_effectiveness: c.non_negative(
+            "aircraft.stabilizer_effectiveness",
+            a.stabilizer_effectiveness,
+        )?,
+    };
+    let values = [
+        aircraft.sweep_deg,
+        aircraft.mass_ratio,
+        aircraft.fuselage_gyration,
+        aircraft.wing_gyration,
+        aircraft.semichord,
+        aircraft.semi_span_len,
+        aircraft.bending_frequency_rad_s,
+        aircraft.mass_per_area,
+        aircraft.lift_slope,
+        aircraft.wing_position,
+        aircraft.stabilizer_position,
+        aircraft.stabilizer_effectiveness,
+    ];
+    for ((key, lo, hi), v) in AIRCRAFT_RANGES.iter().zip(values) {
+        c.within(key, v, *lo, *hi)?;
+    }
+    Ok(aircraft)
+}
+
+/// `[flight]`: the altitude, the density (given, or the standard atmosphere's at the altitude)
+/// and the speed.
+fn validate_flight(
+    c: &Checker,
+    f: RawFlight,
+    units: Units,
+    model_file: Option<&crate::model::matrices::MatrixModel>,
+) -> Result<Flight, ScenarioError> {
     let altitude = c.finite("flight.altitude", f.altitude.unwrap_or(0.0))?;
     let density = match f.density {
         Some(rho) => c.positive("flight.density", rho)?,
@@ -644,13 +745,25 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             )
         })?,
     };
-    let speed = match (f.speed, f.speed_ratio) {
-        (Some(v), None) => SpeedSpec::Speed(c.positive("flight.speed", v)?),
+    Ok(Flight {
+        altitude,
+        density,
+        speed: validate_speed(c, f.speed, f.speed_ratio, model_file)?,
+    })
+}
+
+/// Exactly one of `flight.speed` and `flight.speed_ratio` (a ratio needs the model file's
+/// reference speed).
+fn validate_speed(
+    c: &Checker,
+    speed: Option<f64>,
+    speed_ratio: Option<f64>,
+    model_file: Option<&crate::model::matrices::MatrixModel>,
+) -> Result<SpeedSpec, ScenarioError> {
+    match (speed, speed_ratio) {
+        (Some(v), None) => Ok(SpeedSpec::Speed(c.positive("flight.speed", v)?)),
         (None, Some(r)) => {
-            if model_file
-                .as_ref()
-                .is_some_and(|m| m.reference_speed.is_none())
-            {
+            if model_file.is_some_and(|m| m.reference_speed.is_none()) {
                 return Err(c.invalid(
                     "flight.speed_ratio",
                     "flight.speed: the model file has no reference_speed for a ratio to multiply",
@@ -665,117 +778,120 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
                     r,
                 ));
             }
-            SpeedSpec::Ratio(r)
+            Ok(SpeedSpec::Ratio(r))
         }
-        (Some(_), Some(_)) => {
-            return Err(c.invalid(
-                "flight.speed",
-                "exactly one of flight.speed and flight.speed_ratio",
-                "both",
-            ));
-        }
-        (None, None) => {
-            return Err(c.invalid(
-                "flight.speed",
-                "exactly one of flight.speed and flight.speed_ratio",
-                "neither",
-            ));
-        }
+        (Some(_), Some(_)) => Err(c.invalid(
+            "flight.speed",
+            "exactly one of flight.speed and flight.speed_ratio",
+            "both",
+        )),
+        (None, None) => Err(c.invalid(
+            "flight.speed",
+            "exactly one of flight.speed and flight.speed_ratio",
+            "neither",
+        )),
+    }
+}
+
+/// The paper aircraft's `[initial]` state, once its mass matrix is known to be positive
+/// definite at the flight density.
+fn validate_paper_initial(
+    c: &Checker,
+    aircraft: &Aircraft,
+    density: f64,
+    raw: Option<toml::Table>,
+) -> Result<Initial, ScenarioError> {
+    crate::model::check_mass_matrix(aircraft, density).map_err(|why| {
+        c.invalid(
+            "aircraft",
+            "parameters giving a positive-definite mass matrix",
+            why,
+        )
+    })?;
+    let ri: RawInitial = match raw {
+        None => RawInitial::default(),
+        Some(t) => serde_path_to_error::deserialize(toml::Value::Table(t))
+            .map_err(|e| prefix_key(serde_error(c.file, e), "initial"))?,
     };
-    let flight = Flight {
-        altitude,
-        density,
-        speed,
-    };
-    let model_is_file = model_file.is_some();
-    let (initial, plant) = match model_file {
-        None => {
-            crate::model::check_mass_matrix(&aircraft, density).map_err(|why| {
-                c.invalid(
-                    "aircraft",
-                    "parameters giving a positive-definite mass matrix",
-                    why,
-                )
-            })?;
-            let ri: RawInitial = match raw.initial {
-                None => RawInitial::default(),
-                Some(t) => serde_path_to_error::deserialize(toml::Value::Table(t))
-                    .map_err(|e| prefix_key(serde_error(file, e), "initial"))?,
-            };
-            let initial = Initial {
-                plunge: c.finite("initial.plunge", ri.plunge.unwrap_or(0.0))?,
-                pitch_deg: c.finite("initial.pitch_deg", ri.pitch_deg.unwrap_or(0.0))?,
-                tip_deflection: c
-                    .finite("initial.tip_deflection", ri.tip_deflection.unwrap_or(0.0))?,
-                plunge_rate: c.finite("initial.plunge_rate", ri.plunge_rate.unwrap_or(0.0))?,
-                pitch_rate_deg_s: c.finite(
-                    "initial.pitch_rate_deg_s",
-                    ri.pitch_rate_deg_s.unwrap_or(0.0),
-                )?,
-                tip_rate: c.finite("initial.tip_rate", ri.tip_rate.unwrap_or(0.0))?,
-            };
-            (initial, Plant::Paper)
-        }
-        Some(m) => {
-            if m.mass_at(density).cholesky().is_none() {
+    Ok(Initial {
+        plunge: c.finite("initial.plunge", ri.plunge.unwrap_or(0.0))?,
+        pitch_deg: c.finite("initial.pitch_deg", ri.pitch_deg.unwrap_or(0.0))?,
+        tip_deflection: c.finite("initial.tip_deflection", ri.tip_deflection.unwrap_or(0.0))?,
+        plunge_rate: c.finite("initial.plunge_rate", ri.plunge_rate.unwrap_or(0.0))?,
+        pitch_rate_deg_s: c.finite(
+            "initial.pitch_rate_deg_s",
+            ri.pitch_rate_deg_s.unwrap_or(0.0),
+        )?,
+        tip_rate: c.finite("initial.tip_rate", ri.tip_rate.unwrap_or(0.0))?,
+    })
+}
+
+/// A model file's `[initial]` state [xi; xi'] (keys: its DOFs and `<dof>_rate`), once its mass
+/// matrix is known to be positive definite at the flight density.
+fn validate_file_initial(
+    c: &Checker,
+    m: &crate::model::matrices::MatrixModel,
+    density: f64,
+    raw: Option<toml::Table>,
+) -> Result<Vec<f64>, ScenarioError> {
+    if m.mass_at(density).cholesky().is_none() {
+        return Err(c.invalid(
+            "flight.density",
+            &format!(
+                "a density at which the mass matrix M - (rho b_r^2 / 2) A2 of {} is positive definite",
+                m.source.display()
+            ),
+            density,
+        ));
+    }
+    let n = m.dofs.len();
+    let mut x0 = vec![0.0; 2 * n];
+    for (k, v) in raw.unwrap_or_default() {
+        let key = format!("initial.{k}");
+        let slot = m.dofs.iter().position(|d| *d == k).or_else(|| {
+            k.strip_suffix("_rate")
+                .and_then(|b| m.dofs.iter().position(|d| d == b))
+                .map(|i| i + n)
+        });
+        let Some(slot) = slot else {
+            return Err(ScenarioError::Unknown {
+                file: c.file.to_path_buf(),
+                key,
+                expected: clip(&format!(
+                    "a DOF of the model or its rate: {}",
+                    m.dofs
+                        .iter()
+                        .flat_map(|d| [d.clone(), format!("{d}_rate")])
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )),
+            });
+        };
+        let x = match v {
+            toml::Value::Float(x) => x,
+            toml::Value::Integer(i) => i as f64,
+            other => {
                 return Err(c.invalid(
-                    "flight.density",
-                    &format!("a density at which the mass matrix M - (rho b_r^2 / 2) A2 of {} is positive definite", m.source.display()),
-                    density,
+                    &key,
+                    "a number (in the model's coordinates)",
+                    other.type_str(),
                 ));
             }
-            let n = m.dofs.len();
-            let mut x0 = vec![0.0; 2 * n];
-            for (k, v) in raw.initial.unwrap_or_default() {
-                let key = format!("initial.{k}");
-                let slot = m.dofs.iter().position(|d| *d == k).or_else(|| {
-                    k.strip_suffix("_rate")
-                        .and_then(|b| m.dofs.iter().position(|d| d == b))
-                        .map(|i| i + n)
-                });
-                let Some(slot) = slot else {
-                    return Err(ScenarioError::Unknown {
-                        file: file.to_path_buf(),
-                        key,
-                        expected: clip(&format!(
-                            "a DOF of the model or its rate: {}",
-                            m.dofs
-                                .iter()
-                                .flat_map(|d| [d.clone(), format!("{d}_rate")])
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        )),
-                    });
-                };
-                let x = match v {
-                    toml::Value::Float(x) => x,
-                    toml::Value::Integer(i) => i as f64,
-                    other => {
-                        return Err(c.invalid(
-                            &key,
-                            "a number (in the model's coordinates)",
-                            other.type_str(),
-                        ));
-                    }
-                };
-                x0[slot] = c.finite(&key, x)?;
-            }
-            (
-                Initial::default(),
-                Plant::File {
-                    model: m,
-                    initial: x0,
-                },
-            )
-        }
-    };
-
-    let mut gusts = Vec::new();
-    for (i, g) in raw.gust.unwrap_or_default().into_iter().enumerate() {
-        gusts.push(validate_gust(&c, i, g, units, &flight, file)?);
+        };
+        x0[slot] = c.finite(&key, x)?;
     }
+    Ok(x0)
+}
 
-    let rs = raw.simulation.unwrap_or_default();
+/// `[simulation]`: the integrator and its settings, the amplitude limits, and a run size the
+/// output can hold.
+fn validate_simulation(
+    c: &Checker,
+    rs: RawSimulation,
+    aircraft: &Aircraft,
+    initial: &Initial,
+    plant: &Plant,
+) -> Result<Simulation, ScenarioError> {
     let d = Simulation::default();
     let method = match rs.method.as_deref() {
         None | Some("dopri5") => Method::Dopri5,
@@ -824,36 +940,64 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         ));
     }
     if let Some(t) = rs.limit {
-        let names: Vec<String> = match &plant {
-            Plant::File { model, .. } => model.outputs.iter().map(|o| o.name.clone()).chain(model.dofs.iter().cloned()).collect(),
-            Plant::Paper => return Err(c.invalid("simulation.limit", "simulation.limit_pitch_deg / limit_tip_deflection for the paper aircraft (limit.<name> is for model files)", "a limit table")),
-        };
-        for (k, v) in t {
-            let key = format!("simulation.limit.{k}");
-            if !names.contains(&k) {
-                return Err(ScenarioError::Unknown {
-                    file: file.to_path_buf(),
-                    key,
-                    expected: clip(&format!(
-                        "an output or DOF of the model: {}",
-                        names.join(", ")
-                    )),
-                });
-            }
-            let x = match v {
-                toml::Value::Float(x) => x,
-                toml::Value::Integer(i) => i as f64,
-                other => {
-                    return Err(c.invalid(
-                        &key,
-                        "a number > 0 (in the output's unit)",
-                        other.type_str(),
-                    ));
-                }
-            };
-            simulation.limits.push((k, c.positive(&key, x)?));
-        }
+        simulation.limits = validate_limits(c, t, plant)?;
     }
+    check_run_size(c, &simulation)?;
+    Ok(simulation)
+}
+
+/// `simulation.limit.<name> = value`: a model file's outputs and DOFs by name, each > 0.
+fn validate_limits(
+    c: &Checker,
+    t: toml::Table,
+    plant: &Plant,
+) -> Result<Vec<(String, f64)>, ScenarioError> {
+    let names: Vec<String> = match plant {
+        Plant::File { model, .. } => model
+            .outputs
+            .iter()
+            .map(|o| o.name.clone())
+            .chain(model.dofs.iter().cloned())
+            .collect(),
+        Plant::Paper => {
+            return Err(c.invalid(
+                "simulation.limit",
+                "simulation.limit_pitch_deg / limit_tip_deflection for the paper aircraft (limit.<name> is for model files)",
+                "a limit table",
+            ));
+        }
+    };
+    let mut limits = Vec::new();
+    for (k, v) in t {
+        let key = format!("simulation.limit.{k}");
+        if !names.contains(&k) {
+            return Err(ScenarioError::Unknown {
+                file: c.file.to_path_buf(),
+                key,
+                expected: clip(&format!(
+                    "an output or DOF of the model: {}",
+                    names.join(", ")
+                )),
+            });
+        }
+        let x = match v {
+            toml::Value::Float(x) => x,
+            toml::Value::Integer(i) => i as f64,
+            other => {
+                return Err(c.invalid(
+                    &key,
+                    "a number > 0 (in the output's unit)",
+                    other.type_str(),
+                ));
+            }
+        };
+        limits.push((k, c.positive(&key, x)?));
+    }
+    Ok(limits)
+}
+
+/// The output rate, the samples of a run and the rk4 steps per sample within their limits.
+fn check_run_size(c: &Checker, simulation: &Simulation) -> Result<(), ScenarioError> {
     if simulation.output_rate_hz > MAX_OUTPUT_RATE_HZ {
         return Err(c.invalid(
             "simulation.output_rate",
@@ -863,17 +1007,37 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     }
     let samples = simulation.duration_s * simulation.output_rate_hz;
     if samples > MAX_SAMPLES {
-        return Err(c.invalid("simulation.duration", &format!("at most {MAX_SAMPLES:e} output samples in a run (duration x output_rate; 24 h at 1 kHz is 8.64e7)"), samples));
+        return Err(c.invalid(
+            "simulation.duration",
+            &format!(
+                "at most {MAX_SAMPLES:e} output samples in a run (duration x output_rate; 24 h at 1 kHz is 8.64e7)"
+            ),
+            samples,
+        ));
     }
     if let Some(h) = simulation.step_s
         && h * MAX_RK4_STEPS_PER_SAMPLE < 1.0 / simulation.output_rate_hz
     {
-        return Err(c.invalid("simulation.step", &format!("at least 1/{MAX_RK4_STEPS_PER_SAMPLE} of the output interval 1/output_rate = {:e} s", 1.0 / simulation.output_rate_hz), h));
+        return Err(c.invalid(
+            "simulation.step",
+            &format!(
+                "at least 1/{MAX_RK4_STEPS_PER_SAMPLE} of the output interval 1/output_rate = {:e} s",
+                1.0 / simulation.output_rate_hz
+            ),
+            h,
+        ));
     }
+    Ok(())
+}
 
-    let rd = raw.detection.unwrap_or_default();
+/// `[detection]`: the growth detector's settings (a window within the run and 1e6 samples).
+fn validate_detection(
+    c: &Checker,
+    rd: RawDetection,
+    simulation: &Simulation,
+) -> Result<Detection, ScenarioError> {
     let dd = Detection::default();
-    let detection = Detection {
+    Ok(Detection {
         stop_on_growth: rd.stop_on_growth.unwrap_or(dd.stop_on_growth),
         window_s: rd
             .window
@@ -900,45 +1064,28 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
             0 => return Err(c.invalid("detection.confirm_windows", "an integer >= 1", 0)),
             n => n,
         },
-    };
-
-    let rm = raw.measurement.unwrap_or_default();
-    let measurement = Measurement {
-        noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?,
-        seed: rm.seed.unwrap_or(0),
-    };
-    let (aero, wagner_fit) = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
-    let plant = match (&aero, plant) {
-        (crate::aero::Theory::Unsteady { .. }, Plant::Paper) => {
-            let model = crate::model::Model::new(&aircraft, density);
-            let name = raw.name.clone().unwrap_or_else(|| default_name(file));
-            let mm = crate::model::paper::to_matrix_model_with(&model, units, &name, &aero);
-            Plant::File {
-                model: std::sync::Arc::new(mm),
-                initial: crate::statespace::initial_state(&initial, aircraft.semi_span_len)
-                    .iter()
-                    .copied()
-                    .collect(),
-            }
-        }
-        (_, p) => p,
-    };
-    Ok(Scenario {
-        aero,
-        wagner_fit,
-        source: file.to_path_buf(),
-        name: raw.name.unwrap_or_else(|| default_name(file)),
-        description: raw.description.unwrap_or_default(),
-        units,
-        aircraft,
-        flight,
-        initial,
-        gusts,
-        simulation,
-        detection,
-        plant,
-        measurement,
     })
+}
+
+/// The paper aircraft with unsteady aerodynamics flies as a model file built from
+/// `[aircraft]`: lag states need the general path.
+fn unsteady_paper_plant(
+    aircraft: &Aircraft,
+    flight: &Flight,
+    initial: &Initial,
+    units: Units,
+    name: &str,
+    aero: &crate::aero::Theory,
+) -> Plant {
+    let model = crate::model::Model::new(aircraft, flight.density);
+    let mm = crate::model::paper::to_matrix_model_with(&model, units, name, aero);
+    Plant::File {
+        model: std::sync::Arc::new(mm),
+        initial: crate::statespace::initial_state(initial, aircraft.semi_span_len)
+            .iter()
+            .copied()
+            .collect(),
+    }
 }
 
 /// `[aerodynamics]`: theory (`quasi_steady` | `unsteady`), Wagner and Kussner terms as
@@ -948,7 +1095,7 @@ fn validate_aerodynamics(
     raw: Option<RawAerodynamics>,
     model_file: bool,
 ) -> Result<(crate::aero::Theory, Option<crate::aero::WagnerFit>), ScenarioError> {
-    use crate::aero::{JONES_WAGNER, KUSSNER, Theory};
+    use crate::aero::{KUSSNER, Theory};
     let Some(r) = raw else {
         return Ok((Theory::QuasiSteady, None));
     };
@@ -964,46 +1111,20 @@ fn validate_aerodynamics(
         }
     };
     if model_file && (unsteady || r.wagner.is_some() || r.kussner.is_some()) {
-        return Err(c.invalid("aerodynamics", "no [aerodynamics] with a model file (its lag terms are in the file; [aerodynamics] is the paper aircraft's)", "[aerodynamics]"));
+        return Err(c.invalid(
+            "aerodynamics",
+            "no [aerodynamics] with a model file (its lag terms are in the file; [aerodynamics] is the paper aircraft's)",
+            "[aerodynamics]",
+        ));
     }
-    let terms = |key: &str,
-                 v: Option<Vec<[f64; 2]>>,
-                 default: &[(f64, f64)],
-                 sum_below_1: bool|
-     -> Result<Vec<(f64, f64)>, ScenarioError> {
-        let Some(v) = v else {
-            return Ok(default.to_vec());
-        };
-        if !unsteady {
-            return Err(c.invalid(key, "terms only with theory = \"unsteady\"", "quasi_steady"));
-        }
-        if v.is_empty() || v.len() > crate::model::matrices::MAX_LAGS {
-            return Err(c.invalid(
-                key,
-                &format!("1 to {} [A, b] pairs", crate::model::matrices::MAX_LAGS),
-                format!("{} pairs", v.len()),
-            ));
-        }
-        for (i, [a, b]) in v.iter().enumerate() {
-            if !(a.is_finite() && *a > 0.0 && b.is_finite() && *b > 0.0) {
-                return Err(c.invalid(
-                    &format!("{key}[{i}]"),
-                    "[A, b] with A > 0 and b > 0 (finite)",
-                    format!("[{a}, {b}]"),
-                ));
-            }
-        }
-        let sum: f64 = v.iter().map(|t| t[0]).sum();
-        if sum_below_1 && sum >= 1.0 {
-            return Err(c.invalid(
-                key,
-                "amplitudes summing below 1 (C(inf) = 1 - sum A > 0)",
-                sum,
-            ));
-        }
-        Ok(v.into_iter().map(|[a, b]| (a, b)).collect())
-    };
-    let kussner = terms("aerodynamics.kussner", r.kussner, &KUSSNER, false)?;
+    let kussner = lag_terms(
+        c,
+        unsteady,
+        "aerodynamics.kussner",
+        r.kussner,
+        &KUSSNER,
+        false,
+    )?;
     let fit_asked = matches!(&r.wagner, Some(toml::Value::String(t)) if t == "fit");
     if !fit_asked && (r.fit_terms.is_some() || r.fit_k_max.is_some()) {
         return Err(c.invalid(
@@ -1012,7 +1133,75 @@ fn validate_aerodynamics(
             "no fit",
         ));
     }
-    let (wagner, fit) = match r.wagner {
+    let (wagner, fit) = validate_wagner(c, unsteady, r.wagner, r.fit_terms, r.fit_k_max)?;
+    Ok((
+        if unsteady {
+            Theory::Unsteady { wagner, kussner }
+        } else {
+            Theory::QuasiSteady
+        },
+        fit,
+    ))
+}
+
+/// Lag terms `[[A, b], ...]` at `key`, or `default` when not given: 1 to MAX_LAGS pairs, only
+/// with the unsteady theory, A > 0 and b > 0, and with `sum_below_1` the amplitudes summing
+/// below 1.
+fn lag_terms(
+    c: &Checker,
+    unsteady: bool,
+    key: &str,
+    v: Option<Vec<[f64; 2]>>,
+    default: &[(f64, f64)],
+    sum_below_1: bool,
+) -> Result<Vec<(f64, f64)>, ScenarioError> {
+    let Some(v) = v else {
+        return Ok(default.to_vec());
+    };
+    if !unsteady {
+        return Err(c.invalid(key, "terms only with theory = \"unsteady\"", "quasi_steady"));
+    }
+    if v.is_empty() || v.len() > crate::model::matrices::MAX_LAGS {
+        return Err(c.invalid(
+            key,
+            &format!("1 to {} [A, b] pairs", crate::model::matrices::MAX_LAGS),
+            format!("{} pairs", v.len()),
+        ));
+    }
+    for (i, [a, b]) in v.iter().enumerate() {
+        if !(a.is_finite() && *a > 0.0 && b.is_finite() && *b > 0.0) {
+            return Err(c.invalid(
+                &format!("{key}[{i}]"),
+                "[A, b] with A > 0 and b > 0 (finite)",
+                format!("[{a}, {b}]"),
+            ));
+        }
+    }
+    let sum: f64 = v.iter().map(|t| t[0]).sum();
+    if sum_below_1 && sum >= 1.0 {
+        return Err(c.invalid(
+            key,
+            "amplitudes summing below 1 (C(inf) = 1 - sum A > 0)",
+            sum,
+        ));
+    }
+    Ok(v.into_iter().map(|[a, b]| (a, b)).collect())
+}
+
+/// Wagner terms (A_j, b_j) and, with `wagner = "fit"`, the fit they came from.
+type WagnerTerms = (Vec<(f64, f64)>, Option<crate::aero::WagnerFit>);
+
+/// `aerodynamics.wagner`: terms, `"fit"` (fitted to Theodorsen's function with `fit_terms`
+/// terms up to `fit_k_max`), or R.T. Jones's by default.
+fn validate_wagner(
+    c: &Checker,
+    unsteady: bool,
+    wagner: Option<toml::Value>,
+    fit_terms: Option<i64>,
+    fit_k_max: Option<f64>,
+) -> Result<WagnerTerms, ScenarioError> {
+    use crate::aero::JONES_WAGNER;
+    match wagner {
         Some(toml::Value::String(t)) if t == "fit" => {
             if !unsteady {
                 return Err(c.invalid(
@@ -1021,7 +1210,7 @@ fn validate_aerodynamics(
                     "quasi_steady",
                 ));
             }
-            let n = r.fit_terms.unwrap_or(4);
+            let n = fit_terms.unwrap_or(4);
             if !(1..=crate::model::matrices::MAX_LAGS as i64).contains(&n) {
                 return Err(c.invalid(
                     "aerodynamics.fit_terms",
@@ -1029,9 +1218,9 @@ fn validate_aerodynamics(
                     n,
                 ));
             }
-            let k_max = c.positive("aerodynamics.fit_k_max", r.fit_k_max.unwrap_or(1.0))?;
+            let k_max = c.positive("aerodynamics.fit_k_max", fit_k_max.unwrap_or(1.0))?;
             let f = crate::aero::fit_wagner_cached(n as usize, k_max);
-            (f.terms.clone(), Some(f))
+            Ok((f.terms.clone(), Some(f)))
         }
         Some(toml::Value::Array(a)) => {
             let pairs: Result<Vec<[f64; 2]>, _> = toml::Value::Array(a).try_into();
@@ -1042,28 +1231,25 @@ fn validate_aerodynamics(
                     "another value",
                 )
             })?;
-            (
-                terms("aerodynamics.wagner", Some(pairs), &JONES_WAGNER, true)?,
+            Ok((
+                lag_terms(
+                    c,
+                    unsteady,
+                    "aerodynamics.wagner",
+                    Some(pairs),
+                    &JONES_WAGNER,
+                    true,
+                )?,
                 None,
-            )
+            ))
         }
-        Some(other) => {
-            return Err(c.invalid(
-                "aerodynamics.wagner",
-                "[[A, b], ...] pairs of numbers, or \"fit\"",
-                other.type_str(),
-            ));
-        }
-        None => (JONES_WAGNER.to_vec(), None),
-    };
-    Ok((
-        if unsteady {
-            Theory::Unsteady { wagner, kussner }
-        } else {
-            Theory::QuasiSteady
-        },
-        fit,
-    ))
+        Some(other) => Err(c.invalid(
+            "aerodynamics.wagner",
+            "[[A, b], ...] pairs of numbers, or \"fit\"",
+            other.type_str(),
+        )),
+        None => Ok((JONES_WAGNER.to_vec(), None)),
+    }
 }
 
 /// Prefixes a serde error's key with `section.` (for tables deserialized on their own).
@@ -1142,156 +1328,204 @@ fn validate_gust(
     g: RawGust,
     units: Units,
     flight: &Flight,
-    file: &Path,
 ) -> Result<Gust, ScenarioError> {
-    let key = |k: &str| format!("gust[{i}].{k}");
-    let start = c.non_negative(&key("start"), g.start.unwrap_or(0.0))?;
-    let number = |k: &str, v: Option<f64>| -> Result<f64, ScenarioError> {
-        v.ok_or_else(|| ScenarioError::Missing {
-            file: file.to_path_buf(),
-            key: key(k),
-        })
-    };
-    let amplitude_num = |v: &Option<toml::Value>| -> Result<f64, ScenarioError> {
-        match v {
-            Some(toml::Value::Float(x)) => c.finite(&key("amplitude"), *x),
-            Some(toml::Value::Integer(x)) => Ok(*x as f64),
-            Some(other) => Err(c.invalid(&key("amplitude"), "a velocity [ft/s | m/s]", other)),
-            None => Err(ScenarioError::Missing {
-                file: file.to_path_buf(),
-                key: key("amplitude"),
-            }),
-        }
-    };
+    let gc = GustChecker { c, i };
+    let start = c.non_negative(&gc.key("start"), g.start.unwrap_or(0.0))?;
     let duration = g
         .duration
-        .map(|d| c.positive(&key("duration"), d))
+        .map(|d| c.positive(&gc.key("duration"), d))
         .transpose()?;
-    let allowed: &[&str];
-    let shape = match g.kind.as_str() {
-        "one_minus_cosine" => {
-            allowed = &["amplitude", "gradient", "fg"];
-            let gradient = c.positive(&key("gradient"), number("gradient", g.gradient)?)?;
-            let amplitude = match &g.amplitude {
-                Some(toml::Value::String(s)) if s == "cs25" => {
-                    let fg = number("fg", g.fg)?;
-                    if !(fg > 0.0 && fg <= 1.0) {
-                        return Err(c.invalid(
-                            &key("fg"),
-                            "a flight profile alleviation factor 0 < fg <= 1",
-                            fg,
-                        ));
-                    }
-                    atmosphere::cs25_design_gust(
-                        flight.altitude,
-                        gradient,
-                        fg,
-                        flight.density,
-                        units,
-                    )
-                    .ok_or_else(|| {
-                        c.invalid(
-                            &key("gradient"),
-                            "a gust gradient H within 30 to 350 ft (9 to 107 m)",
-                            gradient,
-                        )
-                    })?
-                }
-                Some(toml::Value::String(s)) => {
-                    return Err(c.invalid(
-                        &key("amplitude"),
-                        "a velocity [ft/s | m/s] or \"cs25\"",
-                        format!("\"{s}\""),
-                    ));
-                }
-                other => amplitude_num(other)?,
-            };
-            GustShape::OneMinusCosine {
-                amplitude,
-                gradient,
-            }
-        }
-        "sharp_edged" => {
-            allowed = &["amplitude", "duration"];
+    let (shape, allowed): (GustShape, &[&str]) = match g.kind.as_str() {
+        "one_minus_cosine" => (
+            one_minus_cosine(&gc, &g, units, flight)?,
+            &["amplitude", "gradient", "fg"],
+        ),
+        "sharp_edged" => (
             GustShape::SharpEdged {
-                amplitude: amplitude_num(&g.amplitude)?,
+                amplitude: gc.amplitude(&g.amplitude)?,
                 duration,
-            }
-        }
-        "sine" => {
-            allowed = &["amplitude", "frequency", "frequency_end", "duration"];
-            let frequency = c.positive(&key("frequency"), number("frequency", g.frequency)?)?;
-            let frequency_end = match g.frequency_end {
-                Some(fe) => {
-                    let fe = c.positive(&key("frequency_end"), fe)?;
-                    if duration.is_none() {
-                        return Err(ScenarioError::Missing {
-                            file: file.to_path_buf(),
-                            key: key("duration"),
-                        });
-                    }
-                    fe
-                }
-                None => frequency,
-            };
-            GustShape::Sine {
-                amplitude: amplitude_num(&g.amplitude)?,
-                frequency,
-                frequency_end,
-                duration,
-            }
-        }
-        kind @ ("dryden" | "von_karman") => {
-            allowed = &["sigma", "scale_length", "seed", "duration"];
-            let sigma = c.positive(&key("sigma"), number("sigma", g.sigma)?)?;
-            let dryden = kind == "dryden";
-            let scale_length = c.positive(
-                &key("scale_length"),
-                g.scale_length
-                    .unwrap_or(default_scale_length(units, dryden)),
-            )?;
-            let seed = g.seed.unwrap_or(0);
-            if dryden {
-                GustShape::Dryden {
-                    sigma,
-                    scale_length,
-                    seed,
-                    duration,
-                }
-            } else {
-                GustShape::VonKarman {
-                    sigma,
-                    scale_length,
-                    seed,
-                    duration,
-                }
-            }
-        }
-        "table" => {
-            allowed = &["file"];
-            let rel = g.file.clone().ok_or_else(|| ScenarioError::Missing {
-                file: file.to_path_buf(),
-                key: key("file"),
-            })?;
-            let path = file.parent().unwrap_or(Path::new(".")).join(&rel);
-            let (t_s, w) = read_gust_table(&path).map_err(|why| {
-                c.invalid(
-                    &key("file"),
-                    "a CSV file of t_s, w_g rows with increasing t",
-                    format!("{}: {why}", path.display()),
-                )
-            })?;
-            GustShape::Table { file: path, t_s, w }
-        }
+            },
+            &["amplitude", "duration"],
+        ),
+        "sine" => (
+            sine_gust(&gc, &g, duration)?,
+            &["amplitude", "frequency", "frequency_end", "duration"],
+        ),
+        kind @ ("dryden" | "von_karman") => (
+            turbulence_gust(&gc, &g, kind == "dryden", units, duration)?,
+            &["sigma", "scale_length", "seed", "duration"],
+        ),
+        "table" => (table_gust(&gc, &g)?, &["file"]),
         other => {
             return Err(c.invalid(
-                &key("type"),
+                &gc.key("type"),
                 "\"one_minus_cosine\", \"sharp_edged\", \"sine\", \"dryden\", \"von_karman\" or \"table\"",
                 format!("\"{other}\""),
             ));
         }
     };
-    // Keys that do not belong to this gust type are errors, not silently ignored.
+    check_gust_keys(&gc, &g, allowed)?;
+    Ok(Gust { start, shape })
+}
+
+/// Checks the keys of `gust[i]`.
+struct GustChecker<'a> {
+    c: &'a Checker<'a>,
+    i: usize,
+}
+
+impl GustChecker<'_> {
+    fn key(&self, k: &str) -> String {
+        format!("gust[{}].{k}", self.i)
+    }
+
+    /// A number the gust type requires.
+    fn number(&self, k: &str, v: Option<f64>) -> Result<f64, ScenarioError> {
+        v.ok_or_else(|| self.missing(k))
+    }
+
+    fn missing(&self, k: &str) -> ScenarioError {
+        ScenarioError::Missing {
+            file: self.c.file.to_path_buf(),
+            key: self.key(k),
+        }
+    }
+
+    /// `amplitude` as a velocity [ft/s | m/s] (required).
+    fn amplitude(&self, v: &Option<toml::Value>) -> Result<f64, ScenarioError> {
+        match v {
+            Some(toml::Value::Float(x)) => self.c.finite(&self.key("amplitude"), *x),
+            Some(toml::Value::Integer(x)) => Ok(*x as f64),
+            Some(other) => {
+                Err(self
+                    .c
+                    .invalid(&self.key("amplitude"), "a velocity [ft/s | m/s]", other))
+            }
+            None => Err(self.missing("amplitude")),
+        }
+    }
+}
+
+/// `one_minus_cosine`: a gradient H and an amplitude, given or `"cs25"` (the design gust at the
+/// flight's altitude, H and the alleviation factor `fg`).
+fn one_minus_cosine(
+    gc: &GustChecker,
+    g: &RawGust,
+    units: Units,
+    flight: &Flight,
+) -> Result<GustShape, ScenarioError> {
+    let c = gc.c;
+    let gradient = c.positive(&gc.key("gradient"), gc.number("gradient", g.gradient)?)?;
+    let amplitude = match &g.amplitude {
+        Some(toml::Value::String(s)) if s == "cs25" => {
+            let fg = gc.number("fg", g.fg)?;
+            if !(fg > 0.0 && fg <= 1.0) {
+                return Err(c.invalid(
+                    &gc.key("fg"),
+                    "a flight profile alleviation factor 0 < fg <= 1",
+                    fg,
+                ));
+            }
+            atmosphere::cs25_design_gust(flight.altitude, gradient, fg, flight.density, units)
+                .ok_or_else(|| {
+                    c.invalid(
+                        &gc.key("gradient"),
+                        "a gust gradient H within 30 to 350 ft (9 to 107 m)",
+                        gradient,
+                    )
+                })?
+        }
+        Some(toml::Value::String(s)) => {
+            return Err(c.invalid(
+                &gc.key("amplitude"),
+                "a velocity [ft/s | m/s] or \"cs25\"",
+                format!("\"{s}\""),
+            ));
+        }
+        other => gc.amplitude(other)?,
+    };
+    Ok(GustShape::OneMinusCosine {
+        amplitude,
+        gradient,
+    })
+}
+
+/// `sine`: a frequency, swept to `frequency_end` (which needs a duration) if given.
+fn sine_gust(
+    gc: &GustChecker,
+    g: &RawGust,
+    duration: Option<f64>,
+) -> Result<GustShape, ScenarioError> {
+    let c = gc.c;
+    let frequency = c.positive(&gc.key("frequency"), gc.number("frequency", g.frequency)?)?;
+    let frequency_end = match g.frequency_end {
+        Some(fe) => {
+            let fe = c.positive(&gc.key("frequency_end"), fe)?;
+            if duration.is_none() {
+                return Err(gc.missing("duration"));
+            }
+            fe
+        }
+        None => frequency,
+    };
+    Ok(GustShape::Sine {
+        amplitude: gc.amplitude(&g.amplitude)?,
+        frequency,
+        frequency_end,
+        duration,
+    })
+}
+
+/// `dryden` or `von_karman`: an RMS, a scale length (default by units and spectrum), a seed.
+fn turbulence_gust(
+    gc: &GustChecker,
+    g: &RawGust,
+    dryden: bool,
+    units: Units,
+    duration: Option<f64>,
+) -> Result<GustShape, ScenarioError> {
+    let c = gc.c;
+    let sigma = c.positive(&gc.key("sigma"), gc.number("sigma", g.sigma)?)?;
+    let scale_length = c.positive(
+        &gc.key("scale_length"),
+        g.scale_length
+            .unwrap_or(default_scale_length(units, dryden)),
+    )?;
+    let seed = g.seed.unwrap_or(0);
+    Ok(if dryden {
+        GustShape::Dryden {
+            sigma,
+            scale_length,
+            seed,
+            duration,
+        }
+    } else {
+        GustShape::VonKarman {
+            sigma,
+            scale_length,
+            seed,
+            duration,
+        }
+    })
+}
+
+/// `table`: a CSV file of (t_s, w_g) rows, relative to the scenario file.
+fn table_gust(gc: &GustChecker, g: &RawGust) -> Result<GustShape, ScenarioError> {
+    let file = gc.c.file;
+    let rel = g.file.clone().ok_or_else(|| gc.missing("file"))?;
+    let path = file.parent().unwrap_or(Path::new(".")).join(&rel);
+    let (t_s, w) = read_gust_table(&path).map_err(|why| {
+        gc.c.invalid(
+            &gc.key("file"),
+            "a CSV file of t_s, w_g rows with increasing t",
+            format!("{}: {why}", path.display()),
+        )
+    })?;
+    Ok(GustShape::Table { file: path, t_s, w })
+}
+
+/// Keys that do not belong to this gust type are errors, not silently ignored.
+fn check_gust_keys(gc: &GustChecker, g: &RawGust, allowed: &[&str]) -> Result<(), ScenarioError> {
     let present: [(&str, bool); 10] = [
         ("amplitude", g.amplitude.is_some()),
         ("gradient", g.gradient.is_some()),
@@ -1307,8 +1541,8 @@ fn validate_gust(
     for (k, is) in present {
         if is && !allowed.contains(&k) {
             return Err(ScenarioError::Unknown {
-                file: file.to_path_buf(),
-                key: key(k),
+                file: gc.c.file.to_path_buf(),
+                key: gc.key(k),
                 expected: format!(
                     "for type = \"{}\" one of `type`, `start`, {}",
                     g.kind,
@@ -1321,7 +1555,7 @@ fn validate_gust(
             });
         }
     }
-    Ok(Gust { start, shape })
+    Ok(())
 }
 
 fn read_gust_table(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
