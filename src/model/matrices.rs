@@ -393,44 +393,9 @@ impl Loader<'_> {
         {
             return Err(self.invalid("reference_speed", "a speed > 0 [m/s | ft/s]", v));
         }
+        self.check_dofs(&raw.dofs)?;
         let n = raw.dofs.len();
-        if n == 0 || n > MAX_DOFS {
-            return Err(self.invalid("dofs", &format!("1 to {MAX_DOFS} coordinate names"), n));
-        }
-        for (i, d) in raw.dofs.iter().enumerate() {
-            if !valid_name(d) {
-                return Err(self.invalid(
-                    &format!("dofs[{i}]"),
-                    "a name of letters, digits and _ (it names outputs and [initial] keys)",
-                    format!("\"{d}\""),
-                ));
-            }
-            if raw.dofs[..i].contains(d) {
-                return Err(self.invalid(
-                    &format!("dofs[{i}]"),
-                    "distinct names",
-                    format!("\"{d}\" twice"),
-                ));
-            }
-            if d.ends_with("_rate") {
-                return Err(self.invalid(
-                    &format!("dofs[{i}]"),
-                    "a name not ending in `_rate` (reserved for [initial] rates)",
-                    format!("\"{d}\""),
-                ));
-            }
-        }
-        let mut rigid = vec![false; n];
-        for (i, r) in raw.rigid.unwrap_or_default().iter().enumerate() {
-            let j = raw.dofs.iter().position(|d| d == r).ok_or_else(|| {
-                self.invalid(
-                    &format!("rigid[{i}]"),
-                    &format!("one of the dofs ({})", raw.dofs.join(", ")),
-                    format!("\"{r}\""),
-                )
-            })?;
-            rigid[j] = true;
-        }
+        let rigid = self.rigid(&raw.rigid.unwrap_or_default(), &raw.dofs)?;
         let mode_labels = match raw.mode_labels {
             None => raw.dofs.clone(),
             Some(l) if l.len() == n && l.iter().all(|x| !x.trim().is_empty()) => l,
@@ -442,181 +407,18 @@ impl Loader<'_> {
                 ));
             }
         };
-
-        let mass = self.matrix("structure.mass", Some(&raw.structure.mass), n)?;
-        let asym = (&mass - mass.transpose()).amax();
-        if asym > 1e-12 * mass.amax().max(f64::MIN_POSITIVE) {
-            return Err(self.invalid(
-                "structure.mass",
-                "a symmetric matrix",
-                format!("max |M - M^T| = {asym:e}"),
-            ));
-        }
-        if mass.clone().cholesky().is_none() {
-            return Err(self.invalid(
-                "structure.mass",
-                "a positive-definite matrix",
-                format!("eigenvalues {}", eig_text(&mass)),
-            ));
-        }
-        let damping = self.matrix("structure.damping", raw.structure.damping.as_ref(), n)?;
-        let stiffness = self.matrix("structure.stiffness", raw.structure.stiffness.as_ref(), n)?;
-
-        let aero = raw.aero.unwrap_or_default();
-        let a0 = self.matrix("aero.A0", aero.a0.as_ref(), n)?;
-        let a1 = self.matrix("aero.A1", aero.a1.as_ref(), n)?;
-        let a2 = self.matrix("aero.A2", aero.a2.as_ref(), n)?;
-        let lags = self.lag_terms(
-            "aero",
-            "one n x n matrix per lag pole",
-            "matrices",
-            aero.lag_poles,
-            aero.lag,
-            |l, key, v| l.matrix(key, Some(v), n),
-        )?;
-
-        let gust = raw.gust.unwrap_or_default();
-        let g0 = self.vector("gust.G0", gust.g0.as_ref(), n)?;
-        let gust_lags = self.lag_terms(
-            "gust",
-            "one n-vector per gust lag pole",
-            "vectors",
-            gust.lag_poles,
-            gust.lag,
-            |l, key, v| l.vector(key, Some(v), n),
-        )?;
-
+        let structure = self.structure(&raw.structure, n)?;
+        let aero = self.aero(raw.aero.unwrap_or_default(), n)?;
+        let gust = self.gust(raw.gust.unwrap_or_default(), n)?;
         let mut outputs: Vec<OutputDef> = Vec::new();
         for (i, o) in raw.output.unwrap_or_default().into_iter().enumerate() {
-            let key = |k: &str| format!("output[{i}].{k}");
-            if !valid_name(&o.name) {
-                return Err(self.invalid(
-                    &key("name"),
-                    "a name of letters, digits and _",
-                    format!("\"{}\"", o.name),
-                ));
-            }
-            if raw.dofs.contains(&o.name)
-                || outputs.iter().any(|p| p.name == o.name)
-                || o.name == "gust"
-                || o.name.ends_with("_rate")
-                    && raw.dofs.iter().any(|d| format!("{d}_rate") == o.name)
-            {
-                return Err(self.invalid(
-                    &key("name"),
-                    "a name distinct from the DOFs, their rates, `gust` and the other outputs",
-                    format!("\"{}\"", o.name),
-                ));
-            }
-            let has_aero = o.a0.is_some()
-                || o.a1.is_some()
-                || o.a2.is_some()
-                || o.lag.is_some()
-                || o.g0.is_some()
-                || o.gust_lag.is_some();
-            if o.displacement.is_none()
-                && o.velocity.is_none()
-                && o.acceleration.is_none()
-                && !has_aero
-            {
-                return Err(ScenarioError::Missing {
-                    file: self.file.to_path_buf(),
-                    key: key("displacement"),
-                });
-            }
-            let aero = if has_aero {
-                // Omitted lag rows are zero, like every other row; a list must have one per pole.
-                let lag = o.lag.unwrap_or_else(|| {
-                    vec![toml::Value::Array(vec![toml::Value::Float(0.0); n]); lags.len()]
-                });
-                if lag.len() != lags.len() {
-                    return Err(self.invalid(
-                        &key("lag"),
-                        &format!("one n-vector per aero lag pole ({})", lags.len()),
-                        format!("{} vectors", lag.len()),
-                    ));
-                }
-                let lag = lag
-                    .iter()
-                    .enumerate()
-                    .map(|(j, v)| self.vector(&key(&format!("lag[{j}]")), Some(v), n))
-                    .collect::<Result<Vec<_>, _>>()?;
-                let gust_lag = o.gust_lag.unwrap_or_else(|| vec![0.0; gust_lags.len()]);
-                if gust_lag.len() != gust_lags.len() {
-                    return Err(self.invalid(
-                        &key("gust_lag"),
-                        &format!("one number per gust lag pole ({})", gust_lags.len()),
-                        format!("{} numbers", gust_lag.len()),
-                    ));
-                }
-                let g0 = o.g0.unwrap_or(0.0);
-                if let Some(x) = std::iter::once(g0)
-                    .chain(gust_lag.iter().copied())
-                    .find(|x| !x.is_finite())
-                {
-                    return Err(self.invalid(&key("G0"), "finite numbers (G0 and gust_lag)", x));
-                }
-                Some(OutputAero {
-                    a0: self.vector(&key("A0"), o.a0.as_ref(), n)?,
-                    a1: self.vector(&key("A1"), o.a1.as_ref(), n)?,
-                    a2: self.vector(&key("A2"), o.a2.as_ref(), n)?,
-                    lags: lag,
-                    g0,
-                    gust_lags: gust_lag,
-                })
-            } else {
-                None
-            };
-            outputs.push(OutputDef {
-                displacement: self.vector(&key("displacement"), o.displacement.as_ref(), n)?,
-                velocity: self.vector(&key("velocity"), o.velocity.as_ref(), n)?,
-                acceleration: self.vector(&key("acceleration"), o.acceleration.as_ref(), n)?,
-                aero,
-                unit: o.unit.unwrap_or_default(),
-                name: o.name,
-            });
+            let lags = (aero.lags.len(), gust.lags.len());
+            let output = self.output(i, o, &raw.dofs, &outputs, lags)?;
+            outputs.push(output);
         }
-
         let geometry = match raw.geometry {
             None => None,
-            Some(g) => {
-                let p = self.array("geometry.points", &g.points)?;
-                if p.shape.len() != 2 || p.shape[1] != 3 || p.shape[0] == 0 {
-                    return Err(self.invalid(
-                        "geometry.points",
-                        "a list of [x, y, z] points",
-                        shape_text(&p.shape),
-                    ));
-                }
-                let np = p.shape[0];
-                let points: Vec<[f64; 3]> = p.data.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
-                let lines = g.lines.unwrap_or_default();
-                if let Some((i, l)) = lines
-                    .iter()
-                    .enumerate()
-                    .find(|(_, l)| l[0] >= np || l[1] >= np)
-                {
-                    return Err(self.invalid(
-                        &format!("geometry.lines[{i}]"),
-                        &format!("point indices below {np}"),
-                        format!("{l:?}"),
-                    ));
-                }
-                let s = self.array("geometry.shapes", &g.shapes)?;
-                if s.shape != [n, np, 3] {
-                    return Err(self.invalid("geometry.shapes", &format!("{n} x {np} x 3 (per DOF, each point's displacement per unit coordinate)"), shape_text(&s.shape)));
-                }
-                let shapes = s
-                    .data
-                    .chunks(np * 3)
-                    .map(|c| DMatrix::from_row_slice(np, 3, c))
-                    .collect();
-                Some(GeometryDef {
-                    points,
-                    lines,
-                    shapes,
-                })
-            }
+            Some(g) => Some(self.geometry(g, n)?),
         };
 
         Ok(MatrixModel {
@@ -633,20 +435,300 @@ impl Loader<'_> {
             reference_speed: raw.reference_speed,
             dofs: raw.dofs,
             rigid,
-            mass,
-            damping,
-            stiffness,
-            a0,
-            a1,
-            a2,
-            lags,
-            g0,
-            gust_lags,
+            mass: structure.mass,
+            damping: structure.damping,
+            stiffness: structure.stiffness,
+            a0: aero.a0,
+            a1: aero.a1,
+            a2: aero.a2,
+            lags: aero.lags,
+            g0: gust.g0,
+            gust_lags: gust.lags,
             outputs,
             geometry,
             mode_labels,
         })
     }
+
+    /// `dofs`: 1 to [`MAX_DOFS`] distinct names, none ending in `_rate`.
+    fn check_dofs(&self, dofs: &[String]) -> Result<(), ScenarioError> {
+        let n = dofs.len();
+        if n == 0 || n > MAX_DOFS {
+            return Err(self.invalid("dofs", &format!("1 to {MAX_DOFS} coordinate names"), n));
+        }
+        for (i, d) in dofs.iter().enumerate() {
+            if !valid_name(d) {
+                return Err(self.invalid(
+                    &format!("dofs[{i}]"),
+                    "a name of letters, digits and _ (it names outputs and [initial] keys)",
+                    format!("\"{d}\""),
+                ));
+            }
+            if dofs[..i].contains(d) {
+                return Err(self.invalid(
+                    &format!("dofs[{i}]"),
+                    "distinct names",
+                    format!("\"{d}\" twice"),
+                ));
+            }
+            if d.ends_with("_rate") {
+                return Err(self.invalid(
+                    &format!("dofs[{i}]"),
+                    "a name not ending in `_rate` (reserved for [initial] rates)",
+                    format!("\"{d}\""),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Per DOF, whether `rigid` names it.
+    fn rigid(&self, rigid: &[String], dofs: &[String]) -> Result<Vec<bool>, ScenarioError> {
+        let mut out = vec![false; dofs.len()];
+        for (i, r) in rigid.iter().enumerate() {
+            let j = dofs.iter().position(|d| d == r).ok_or_else(|| {
+                self.invalid(
+                    &format!("rigid[{i}]"),
+                    &format!("one of the dofs ({})", dofs.join(", ")),
+                    format!("\"{r}\""),
+                )
+            })?;
+            out[j] = true;
+        }
+        Ok(out)
+    }
+
+    /// `[structure]`: M symmetric and positive definite; C and K zero when not given.
+    fn structure(&mut self, s: &RawStructure, n: usize) -> Result<Structure, ScenarioError> {
+        let mass = self.matrix("structure.mass", Some(&s.mass), n)?;
+        let asym = (&mass - mass.transpose()).amax();
+        if asym > 1e-12 * mass.amax().max(f64::MIN_POSITIVE) {
+            return Err(self.invalid(
+                "structure.mass",
+                "a symmetric matrix",
+                format!("max |M - M^T| = {asym:e}"),
+            ));
+        }
+        if mass.clone().cholesky().is_none() {
+            return Err(self.invalid(
+                "structure.mass",
+                "a positive-definite matrix",
+                format!("eigenvalues {}", eig_text(&mass)),
+            ));
+        }
+        Ok(Structure {
+            mass,
+            damping: self.matrix("structure.damping", s.damping.as_ref(), n)?,
+            stiffness: self.matrix("structure.stiffness", s.stiffness.as_ref(), n)?,
+        })
+    }
+
+    /// `[aero]`: A0, A1, A2 (zero when not given) and one n x n matrix per lag pole.
+    fn aero(&mut self, aero: RawAero, n: usize) -> Result<AeroMatrices, ScenarioError> {
+        Ok(AeroMatrices {
+            a0: self.matrix("aero.A0", aero.a0.as_ref(), n)?,
+            a1: self.matrix("aero.A1", aero.a1.as_ref(), n)?,
+            a2: self.matrix("aero.A2", aero.a2.as_ref(), n)?,
+            lags: self.lag_terms(
+                "aero",
+                "one n x n matrix per lag pole",
+                "matrices",
+                aero.lag_poles,
+                aero.lag,
+                |l, key, v| l.matrix(key, Some(v), n),
+            )?,
+        })
+    }
+
+    /// `[gust]`: G0 (zero when not given) and one n-vector per gust lag pole.
+    fn gust(&mut self, gust: RawGustAero, n: usize) -> Result<GustForce, ScenarioError> {
+        Ok(GustForce {
+            g0: self.vector("gust.G0", gust.g0.as_ref(), n)?,
+            lags: self.lag_terms(
+                "gust",
+                "one n-vector per gust lag pole",
+                "vectors",
+                gust.lag_poles,
+                gust.lag,
+                |l, key, v| l.vector(key, Some(v), n),
+            )?,
+        })
+    }
+
+    /// `output[i]`, after the outputs `earlier`: its name, its rows on the coordinates and their
+    /// rates, and its aerodynamic rows with `lags` = (motion, gust) lag poles of the model.
+    fn output(
+        &mut self,
+        i: usize,
+        o: RawOutput,
+        dofs: &[String],
+        earlier: &[OutputDef],
+        lags: (usize, usize),
+    ) -> Result<OutputDef, ScenarioError> {
+        let n = dofs.len();
+        let key = |k: &str| format!("output[{i}].{k}");
+        if !valid_name(&o.name) {
+            return Err(self.invalid(
+                &key("name"),
+                "a name of letters, digits and _",
+                format!("\"{}\"", o.name),
+            ));
+        }
+        if dofs.contains(&o.name)
+            || earlier.iter().any(|p| p.name == o.name)
+            || o.name == "gust"
+            || o.name.ends_with("_rate") && dofs.iter().any(|d| format!("{d}_rate") == o.name)
+        {
+            return Err(self.invalid(
+                &key("name"),
+                "a name distinct from the DOFs, their rates, `gust` and the other outputs",
+                format!("\"{}\"", o.name),
+            ));
+        }
+        let has_aero = o.a0.is_some()
+            || o.a1.is_some()
+            || o.a2.is_some()
+            || o.lag.is_some()
+            || o.g0.is_some()
+            || o.gust_lag.is_some();
+        if o.displacement.is_none() && o.velocity.is_none() && o.acceleration.is_none() && !has_aero
+        {
+            return Err(ScenarioError::Missing {
+                file: self.file.to_path_buf(),
+                key: key("displacement"),
+            });
+        }
+        let aero = if has_aero {
+            Some(self.output_aero(i, &o, n, lags)?)
+        } else {
+            None
+        };
+        Ok(OutputDef {
+            displacement: self.vector(&key("displacement"), o.displacement.as_ref(), n)?,
+            velocity: self.vector(&key("velocity"), o.velocity.as_ref(), n)?,
+            acceleration: self.vector(&key("acceleration"), o.acceleration.as_ref(), n)?,
+            aero,
+            unit: o.unit.unwrap_or_default(),
+            name: o.name,
+        })
+    }
+
+    /// `output[i]`'s aerodynamic rows: A0, A1, A2, one row per motion lag pole and one number
+    /// per gust lag pole of `lags` (omitted: zero), and G0.
+    fn output_aero(
+        &mut self,
+        i: usize,
+        o: &RawOutput,
+        n: usize,
+        (lags, gust_lags): (usize, usize),
+    ) -> Result<OutputAero, ScenarioError> {
+        let key = |k: &str| format!("output[{i}].{k}");
+        // Omitted lag rows are zero, like every other row; a list must have one per pole.
+        let lag = o
+            .lag
+            .clone()
+            .unwrap_or_else(|| vec![toml::Value::Array(vec![toml::Value::Float(0.0); n]); lags]);
+        if lag.len() != lags {
+            return Err(self.invalid(
+                &key("lag"),
+                &format!("one n-vector per aero lag pole ({lags})"),
+                format!("{} vectors", lag.len()),
+            ));
+        }
+        let lag = lag
+            .iter()
+            .enumerate()
+            .map(|(j, v)| self.vector(&key(&format!("lag[{j}]")), Some(v), n))
+            .collect::<Result<Vec<_>, _>>()?;
+        let gust_lag = o.gust_lag.clone().unwrap_or_else(|| vec![0.0; gust_lags]);
+        if gust_lag.len() != gust_lags {
+            return Err(self.invalid(
+                &key("gust_lag"),
+                &format!("one number per gust lag pole ({gust_lags})"),
+                format!("{} numbers", gust_lag.len()),
+            ));
+        }
+        let g0 = o.g0.unwrap_or(0.0);
+        if let Some(x) = std::iter::once(g0)
+            .chain(gust_lag.iter().copied())
+            .find(|x| !x.is_finite())
+        {
+            return Err(self.invalid(&key("G0"), "finite numbers (G0 and gust_lag)", x));
+        }
+        Ok(OutputAero {
+            a0: self.vector(&key("A0"), o.a0.as_ref(), n)?,
+            a1: self.vector(&key("A1"), o.a1.as_ref(), n)?,
+            a2: self.vector(&key("A2"), o.a2.as_ref(), n)?,
+            lags: lag,
+            g0,
+            gust_lags: gust_lag,
+        })
+    }
+
+    /// `[geometry]`: points, lines between them, and per DOF each point's displacement.
+    fn geometry(&mut self, g: RawGeometry, n: usize) -> Result<GeometryDef, ScenarioError> {
+        let p = self.array("geometry.points", &g.points)?;
+        if p.shape.len() != 2 || p.shape[1] != 3 || p.shape[0] == 0 {
+            return Err(self.invalid(
+                "geometry.points",
+                "a list of [x, y, z] points",
+                shape_text(&p.shape),
+            ));
+        }
+        let np = p.shape[0];
+        let points: Vec<[f64; 3]> = p.data.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
+        let lines = g.lines.unwrap_or_default();
+        if let Some((i, l)) = lines
+            .iter()
+            .enumerate()
+            .find(|(_, l)| l[0] >= np || l[1] >= np)
+        {
+            return Err(self.invalid(
+                &format!("geometry.lines[{i}]"),
+                &format!("point indices below {np}"),
+                format!("{l:?}"),
+            ));
+        }
+        let s = self.array("geometry.shapes", &g.shapes)?;
+        if s.shape != [n, np, 3] {
+            return Err(self.invalid(
+                "geometry.shapes",
+                &format!("{n} x {np} x 3 (per DOF, each point's displacement per unit coordinate)"),
+                shape_text(&s.shape),
+            ));
+        }
+        let shapes = s
+            .data
+            .chunks(np * 3)
+            .map(|c| DMatrix::from_row_slice(np, 3, c))
+            .collect();
+        Ok(GeometryDef {
+            points,
+            lines,
+            shapes,
+        })
+    }
+}
+
+/// `[structure]` checked.
+struct Structure {
+    mass: DMatrix<f64>,
+    damping: DMatrix<f64>,
+    stiffness: DMatrix<f64>,
+}
+
+/// `[aero]` checked: A0, A1, A2 and the (gamma_j, L_j).
+struct AeroMatrices {
+    a0: DMatrix<f64>,
+    a1: DMatrix<f64>,
+    a2: DMatrix<f64>,
+    lags: Vec<(f64, DMatrix<f64>)>,
+}
+
+/// `[gust]` checked: G0 and the (gammag_j, Lg_j).
+struct GustForce {
+    g0: DVector<f64>,
+    lags: Vec<(f64, DVector<f64>)>,
 }
 
 fn valid_name(s: &str) -> bool {
@@ -849,33 +931,92 @@ impl Aeroelastic for MatrixModel {
 /// relative to the model file) when given. Numbers are written in shortest round-trip form, so
 /// reading the file back gives the same bits.
 pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, std::io::Error> {
-    use std::fmt::Write as _;
-    let mut writer = match npz {
-        Some((path, _)) => Some(npyz::npz::NpzWriter::create(path)?),
-        None => None,
+    let mut w = TomlWriter {
+        s: String::new(),
+        npz: match npz {
+            Some((path, rel)) => Some((npyz::npz::NpzWriter::create(path)?, rel)),
+            None => None,
+        },
+        n: m.dofs.len() as u64,
     };
-    let mut s = String::new();
-    let q = |t: &str| toml::Value::String(t.to_string()).to_string();
-    let num = |x: f64| format!("{:?}", x + 0.0);
-    let vec_text = |v: &[f64]| {
-        format!(
-            "[{}]",
-            v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
-        )
-    };
-    let mat_text = |m: &DMatrix<f64>| {
-        let rows: Vec<String> = (0..m.nrows())
-            .map(|i| vec_text(&m.row(i).iter().copied().collect::<Vec<_>>()))
-            .collect();
-        format!("[\n  {},\n]", rows.join(",\n  "))
-    };
-    let mut put = |key: &str,
-                   shape: &[u64],
-                   data: Vec<f64>,
-                   inline: String|
-     -> Result<String, std::io::Error> {
-        match (&mut writer, npz) {
-            (Some(w), Some((_, rel))) => {
+    w.header(m);
+    w.structure(m)?;
+    w.aero(m)?;
+    w.gust(m)?;
+    for o in &m.outputs {
+        w.output(o);
+    }
+    if let Some(g) = &m.geometry {
+        w.geometry(g)?;
+    }
+    if let Some((mut writer, _)) = w.npz {
+        use std::io::Write as _;
+        let mut f = writer
+            .zip_writer()
+            .finish()
+            .map_err(|e| std::io::Error::other(e.to_string()))?;
+        f.flush()?;
+    }
+    Ok(w.s)
+}
+
+/// A TOML string.
+fn toml_str(t: &str) -> String {
+    toml::Value::String(t.to_string()).to_string()
+}
+
+/// A number in shortest round-trip form (-0 as 0).
+fn toml_num(x: f64) -> String {
+    format!("{:?}", x + 0.0)
+}
+
+fn vec_text(v: &[f64]) -> String {
+    format!(
+        "[{}]",
+        v.iter()
+            .map(|x| toml_num(*x))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+}
+
+/// A matrix inline, one row per line.
+fn mat_text(m: &DMatrix<f64>) -> String {
+    let rows: Vec<String> = (0..m.nrows())
+        .map(|i| vec_text(&m.row(i).iter().copied().collect::<Vec<_>>()))
+        .collect();
+    format!("[\n  {},\n]", rows.join(",\n  "))
+}
+
+fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+    (0..m.nrows())
+        .flat_map(|i| m.row(i).iter().copied().collect::<Vec<_>>())
+        .collect()
+}
+
+/// The model file's text as it is written, table by table, and the `.npz` archive (with the
+/// path the TOML names it by) its arrays go to when there is one.
+struct TomlWriter<'a> {
+    s: String,
+    npz: Option<(
+        npyz::npz::NpzWriter<std::io::BufWriter<std::fs::File>>,
+        &'a str,
+    )>,
+    /// DOFs.
+    n: u64,
+}
+
+impl TomlWriter<'_> {
+    /// An array's value: `inline`, or with an archive `"FILE.npz:KEY"` once written there.
+    fn put(
+        &mut self,
+        key: &str,
+        shape: &[u64],
+        data: Vec<f64>,
+        inline: String,
+    ) -> Result<String, std::io::Error> {
+        match &mut self.npz {
+            Some((w, rel)) => {
                 use npyz::WriterBuilder;
                 let mut a = w
                     .array::<f64>(key, Default::default())?
@@ -884,106 +1025,147 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
                     .begin_nd()?;
                 a.extend(data)?;
                 a.finish()?;
-                Ok(q(&format!("{rel}:{key}")))
+                Ok(toml_str(&format!("{rel}:{key}")))
             }
-            _ => Ok(inline),
+            None => Ok(inline),
         }
-    };
-    let row_major = |m: &DMatrix<f64>| -> Vec<f64> {
-        (0..m.nrows())
-            .flat_map(|i| m.row(i).iter().copied().collect::<Vec<_>>())
-            .collect()
-    };
-    let n = m.dofs.len() as u64;
-    let mut mat = |key: &str, mm: &DMatrix<f64>| put(key, &[n, n], row_major(mm), mat_text(mm));
-    let _ = writeln!(
-        s,
-        "# flexfly model file (Roger form); see scenarios/README.md"
-    );
-    let _ = writeln!(s, "name = {}", q(&m.name));
-    if !m.description.is_empty() {
-        let _ = writeln!(s, "description = {}", q(&m.description));
     }
-    let _ = writeln!(
-        s,
-        "units = {}",
-        q(if m.units == Units::Si { "si" } else { "us" })
-    );
-    let _ = writeln!(s, "reference_length = {}", num(m.reference_length));
-    if let Some(v) = m.reference_speed {
-        let _ = writeln!(s, "reference_speed = {}", num(v));
+
+    /// An n x n matrix's value.
+    fn mat(&mut self, key: &str, mm: &DMatrix<f64>) -> Result<String, std::io::Error> {
+        let n = self.n;
+        self.put(key, &[n, n], row_major(mm), mat_text(mm))
     }
-    let _ = writeln!(
-        s,
-        "dofs = [{}]",
-        m.dofs.iter().map(|d| q(d)).collect::<Vec<_>>().join(", ")
-    );
-    let rigid: Vec<String> = m
-        .dofs
-        .iter()
-        .zip(&m.rigid)
-        .filter(|(_, r)| **r)
-        .map(|(d, _)| q(d))
-        .collect();
-    if !rigid.is_empty() {
-        let _ = writeln!(s, "rigid = [{}]", rigid.join(", "));
-    }
-    if m.mode_labels != m.dofs {
-        let _ = writeln!(
-            s,
-            "mode_labels = [{}]",
-            m.mode_labels
-                .iter()
-                .map(|d| q(d))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-    }
-    let _ = writeln!(s, "\n[structure]\nmass = {}", mat("M", &m.mass)?);
-    let _ = writeln!(s, "damping = {}", mat("C", &m.damping)?);
-    let _ = writeln!(s, "stiffness = {}", mat("K", &m.stiffness)?);
-    let _ = writeln!(s, "\n[aero]\nA0 = {}", mat("A0", &m.a0)?);
-    let _ = writeln!(s, "A1 = {}", mat("A1", &m.a1)?);
-    let _ = writeln!(s, "A2 = {}", mat("A2", &m.a2)?);
-    if !m.lags.is_empty() {
-        let _ = writeln!(
-            s,
-            "lag_poles = {}",
-            vec_text(&m.lags.iter().map(|l| l.0).collect::<Vec<_>>())
-        );
-        let mut ls = Vec::new();
-        for (j, (_, l)) in m.lags.iter().enumerate() {
-            ls.push(mat(&format!("L{}", j + 1), l)?);
-        }
-        let _ = writeln!(s, "lag = [{}]", ls.join(", "));
-    }
-    let mut vect = |key: &str, v: &DVector<f64>| {
-        put(
+
+    /// An n-vector's value.
+    fn vect(&mut self, key: &str, v: &DVector<f64>) -> Result<String, std::io::Error> {
+        let n = self.n;
+        self.put(
             key,
             &[n],
             v.iter().copied().collect(),
             vec_text(v.as_slice()),
         )
-    };
-    let _ = writeln!(s, "\n[gust]\nG0 = {}", vect("G0", &m.g0)?);
-    if !m.gust_lags.is_empty() {
+    }
+
+    /// The top-level keys: name, description, units, reference length and speed, DOFs.
+    fn header(&mut self, m: &MatrixModel) {
+        use std::fmt::Write as _;
+        let s = &mut self.s;
+        let q = toml_str;
         let _ = writeln!(
             s,
-            "lag_poles = {}",
-            vec_text(&m.gust_lags.iter().map(|l| l.0).collect::<Vec<_>>())
+            "# flexfly model file (Roger form); see scenarios/README.md"
         );
-        let mut ls = Vec::new();
-        for (j, (_, l)) in m.gust_lags.iter().enumerate() {
-            ls.push(vect(&format!("Lg{}", j + 1), l)?);
+        let _ = writeln!(s, "name = {}", q(&m.name));
+        if !m.description.is_empty() {
+            let _ = writeln!(s, "description = {}", q(&m.description));
         }
-        let _ = writeln!(s, "lag = [{}]", ls.join(", "));
+        let _ = writeln!(
+            s,
+            "units = {}",
+            q(if m.units == Units::Si { "si" } else { "us" })
+        );
+        let _ = writeln!(s, "reference_length = {}", toml_num(m.reference_length));
+        if let Some(v) = m.reference_speed {
+            let _ = writeln!(s, "reference_speed = {}", toml_num(v));
+        }
+        let _ = writeln!(
+            s,
+            "dofs = [{}]",
+            m.dofs.iter().map(|d| q(d)).collect::<Vec<_>>().join(", ")
+        );
+        let rigid: Vec<String> = m
+            .dofs
+            .iter()
+            .zip(&m.rigid)
+            .filter(|(_, r)| **r)
+            .map(|(d, _)| q(d))
+            .collect();
+        if !rigid.is_empty() {
+            let _ = writeln!(s, "rigid = [{}]", rigid.join(", "));
+        }
+        if m.mode_labels != m.dofs {
+            let _ = writeln!(
+                s,
+                "mode_labels = [{}]",
+                m.mode_labels
+                    .iter()
+                    .map(|d| q(d))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+        }
     }
-    for o in &m.outputs {
+
+    /// `[structure]`: M, C, K.
+    fn structure(&mut self, m: &MatrixModel) -> Result<(), std::io::Error> {
+        use std::fmt::Write as _;
+        let _ = writeln!(self.s, "\n[structure]");
+        for (k, key, mm) in [
+            ("mass", "M", &m.mass),
+            ("damping", "C", &m.damping),
+            ("stiffness", "K", &m.stiffness),
+        ] {
+            let value = self.mat(key, mm)?;
+            let _ = writeln!(self.s, "{k} = {value}");
+        }
+        Ok(())
+    }
+
+    /// `[aero]`: A0, A1, A2, the lag poles and their matrices.
+    fn aero(&mut self, m: &MatrixModel) -> Result<(), std::io::Error> {
+        use std::fmt::Write as _;
+        let _ = writeln!(self.s, "\n[aero]");
+        for (key, mm) in [("A0", &m.a0), ("A1", &m.a1), ("A2", &m.a2)] {
+            let value = self.mat(key, mm)?;
+            let _ = writeln!(self.s, "{key} = {value}");
+        }
+        if !m.lags.is_empty() {
+            let _ = writeln!(
+                self.s,
+                "lag_poles = {}",
+                vec_text(&m.lags.iter().map(|l| l.0).collect::<Vec<_>>())
+            );
+            let mut ls = Vec::new();
+            for (j, (_, l)) in m.lags.iter().enumerate() {
+                ls.push(self.mat(&format!("L{}", j + 1), l)?);
+            }
+            let _ = writeln!(self.s, "lag = [{}]", ls.join(", "));
+        }
+        Ok(())
+    }
+
+    /// `[gust]`: G0, the gust lag poles and vectors.
+    fn gust(&mut self, m: &MatrixModel) -> Result<(), std::io::Error> {
+        use std::fmt::Write as _;
+        let g0 = self.vect("G0", &m.g0)?;
+        let _ = writeln!(self.s, "\n[gust]\nG0 = {g0}");
+        if !m.gust_lags.is_empty() {
+            let _ = writeln!(
+                self.s,
+                "lag_poles = {}",
+                vec_text(&m.gust_lags.iter().map(|l| l.0).collect::<Vec<_>>())
+            );
+            let mut ls = Vec::new();
+            for (j, (_, l)) in m.gust_lags.iter().enumerate() {
+                ls.push(self.vect(&format!("Lg{}", j + 1), l)?);
+            }
+            let _ = writeln!(self.s, "lag = [{}]", ls.join(", "));
+        }
+        Ok(())
+    }
+
+    /// One `[[output]]` table (always inline): its non-zero motion rows and its aerodynamic
+    /// rows.
+    fn output(&mut self, o: &OutputDef) {
+        use std::fmt::Write as _;
+        let s = &mut self.s;
         let _ = writeln!(
             s,
             "\n[[output]]\nname = {}\nunit = {}",
-            q(&o.name),
-            q(&o.unit)
+            toml_str(&o.name),
+            toml_str(&o.unit)
         );
         for (k, v) in [
             ("displacement", &o.displacement),
@@ -1009,18 +1191,21 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
                         .join(", ")
                 );
             }
-            let _ = writeln!(s, "G0 = {}", num(a.g0));
+            let _ = writeln!(s, "G0 = {}", toml_num(a.g0));
             if !a.gust_lags.is_empty() {
                 let _ = writeln!(s, "gust_lag = {}", vec_text(&a.gust_lags));
             }
         }
     }
-    if let Some(g) = &m.geometry {
+
+    /// `[geometry]`: points and lines inline, the shapes inline or in the archive.
+    fn geometry(&mut self, g: &GeometryDef) -> Result<(), std::io::Error> {
+        use std::fmt::Write as _;
         let np = g.points.len() as u64;
         let pts: Vec<String> = g.points.iter().map(|p| vec_text(p)).collect();
-        let _ = writeln!(s, "\n[geometry]\npoints = [{}]", pts.join(", "));
+        let _ = writeln!(self.s, "\n[geometry]\npoints = [{}]", pts.join(", "));
         let _ = writeln!(
-            s,
+            self.s,
             "lines = [{}]",
             g.lines
                 .iter()
@@ -1033,15 +1218,9 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
             "[{}]",
             g.shapes.iter().map(mat_text).collect::<Vec<_>>().join(", ")
         );
-        let _ = writeln!(s, "shapes = {}", put("PHI", &[n, np, 3], data, inline)?);
+        let n = self.n;
+        let shapes = self.put("PHI", &[n, np, 3], data, inline)?;
+        let _ = writeln!(self.s, "shapes = {shapes}");
+        Ok(())
     }
-    if let Some(mut w) = writer {
-        use std::io::Write as _;
-        let mut f = w
-            .zip_writer()
-            .finish()
-            .map_err(|e| std::io::Error::other(e.to_string()))?;
-        f.flush()?;
-    }
-    Ok(s)
 }
