@@ -553,20 +553,94 @@ pub fn to_matrix_model_with(
 ) -> super::matrices::MatrixModel {
     use nalgebra::DVector;
     let a = &model.aircraft;
-    let rho = model.derived.rho;
-    let l = a.semi_span_len;
-    let b_r = a.semichord * l / model.derived.c;
-    let v = model.v_dc;
-    let q = 0.5 * rho * v * v;
+    let at = ExportPoint::of(model);
+    let (rho, b_r, v, q) = (at.rho, at.b_r, at.v, at.q);
     let mbk = model.at_speed(v);
     let m1 = mass_matrix(a, &Derived::new(a, 0.0));
-    let dm = |m: &Matrix3<f64>| DMatrix::from_fn(3, 3, |i, j| m[(i, j)]);
     let mut k_s = DMatrix::zeros(3, 3);
     k_s[(1, 1)] = model.derived.k_s;
     let a2 = dm(&((mbk.m - m1) * (-2.0 / (rho * b_r * b_r))));
     let a1 = dm(&(mbk.b * (-2.0 / (rho * v * b_r))));
     let a0 = (dm(&mbk.k) - &k_s) * (-1.0 / q);
     let g0 = DVector::from_fn(3, |i, _| mbk.f_gust[i] * v / q);
+    let mut mm = super::matrices::MatrixModel {
+        source: std::path::PathBuf::new(),
+        name: name.into(),
+        description: format!(
+            "The paper aircraft (Weisshaar & Zeiler 1983) exported by flexfly {}: coordinates w/l (plunge, down), h/l (tip bending, down), theta (pitch, nose up); V_DC = {v:?}",
+            env!("CARGO_PKG_VERSION")
+        ),
+        units,
+        reference_length: b_r,
+        reference_speed: Some(v),
+        dofs: vec!["w_l".into(), "h_l".into(), "theta".into()],
+        rigid: vec![true, false, false],
+        mass: dm(&m1),
+        damping: DMatrix::zeros(3, 3),
+        stiffness: k_s,
+        a0,
+        a1,
+        a2,
+        lags: Vec::new(),
+        g0,
+        gust_lags: Vec::new(),
+        outputs: paper_outputs(model, units),
+        geometry: Some(Airframe::new(a).geometry_def()),
+        mode_labels: vec!["pitch".into(), "bending".into(), "pitch".into()],
+    };
+    push_force_summation_loads(&mut mm, model, &at, units, theory);
+    if let crate::aero::Theory::Unsteady { wagner, kussner } = theory {
+        add_unsteady_lags(&mut mm, model, &at, wagner, kussner);
+    }
+    mm
+}
+
+/// The flight condition a paper model is exported at: V_DC at the model's density, with the
+/// semi-span l and the reference length b_r.
+struct ExportPoint {
+    rho: f64,
+    l: f64,
+    b_r: f64,
+    v: f64,
+    /// Dynamic pressure.
+    q: f64,
+}
+
+impl ExportPoint {
+    fn of(model: &Model) -> Self {
+        let a = &model.aircraft;
+        let rho = model.derived.rho;
+        let l = a.semi_span_len;
+        let v = model.v_dc;
+        ExportPoint {
+            rho,
+            l,
+            b_r: a.semichord * l / model.derived.c,
+            v,
+            q: 0.5 * rho * v * v,
+        }
+    }
+}
+
+/// A 3 x 3 matrix as a DMatrix.
+fn dm(m: &Matrix3<f64>) -> DMatrix<f64> {
+    DMatrix::from_fn(3, 3, |i, j| m[(i, j)])
+}
+
+/// The units of the root loads: (moment, force).
+fn load_units(units: crate::units::Units) -> (&'static str, &'static str) {
+    match units {
+        crate::units::Units::Us => ("lbf ft", "lbf"),
+        crate::units::Units::Si => ("N m", "N"),
+    }
+}
+
+/// The exported motion outputs (plunge, pitch, tip deflection, their rates, load factor) and
+/// the wing-root loads by the mode-displacement method.
+fn paper_outputs(model: &Model, units: crate::units::Units) -> Vec<super::OutputDef> {
+    use nalgebra::DVector;
+    let a = &model.aircraft;
+    let l = a.semi_span_len;
     let deg = 180.0 / std::f64::consts::PI;
     let row = |x: [f64; 3]| DVector::from_row_slice(&x);
     let out =
@@ -580,15 +654,12 @@ pub fn to_matrix_model_with(
         };
     let (len, spd) = (units.length(), units.speed());
     let z = [0.0; 3];
-    let (moment_unit, force_unit) = match units {
-        crate::units::Units::Us => ("lbf ft", "lbf"),
-        crate::units::Units::Si => ("N m", "N"),
-    };
+    let (moment_unit, force_unit) = load_units(units);
     let w0sq_mass = a.bending_frequency_rad_s
         * a.bending_frequency_rad_s
         * model.derived.beta_p
         * model.derived.total_mass;
-    let outputs = vec![
+    vec![
         out("plunge", len, [l, 0.0, 0.0], z, z),
         out("pitch", "deg", [0.0, 0.0, deg], z, z),
         out("tip_deflection", len, [0.0, l, 0.0], z, z),
@@ -615,34 +686,22 @@ pub fn to_matrix_model_with(
             z,
             z,
         ),
-    ];
-    let mut mm = super::matrices::MatrixModel {
-        source: std::path::PathBuf::new(),
-        name: name.into(),
-        description: format!(
-            "The paper aircraft (Weisshaar & Zeiler 1983) exported by flexfly {}: coordinates w/l (plunge, down), h/l (tip bending, down), theta (pitch, nose up); V_DC = {v:?}",
-            env!("CARGO_PKG_VERSION")
-        ),
-        units,
-        reference_length: b_r,
-        reference_speed: Some(v),
-        dofs: vec!["w_l".into(), "h_l".into(), "theta".into()],
-        rigid: vec![true, false, false],
-        mass: dm(&m1),
-        damping: DMatrix::zeros(3, 3),
-        stiffness: k_s,
-        a0,
-        a1,
-        a2,
-        lags: Vec::new(),
-        g0,
-        gust_lags: Vec::new(),
-        outputs,
-        geometry: Some(Airframe::new(a).geometry_def()),
-        mode_labels: vec!["pitch".into(), "bending".into(), "pitch".into()],
-    };
-    // The same root loads by force summation: the strip loads of [`WingStrip`] times eta (the
-    // moment arm along the axis) or 1, integrated in closed form, per wing half.
+    ]
+}
+
+/// The same root loads by force summation: the strip loads of [`WingStrip`] times eta (the
+/// moment arm along the axis) or 1, integrated in closed form, per wing half.
+fn push_force_summation_loads(
+    mm: &mut super::matrices::MatrixModel,
+    model: &Model,
+    at: &ExportPoint,
+    units: crate::units::Units,
+    theory: &crate::aero::Theory,
+) {
+    use nalgebra::DVector;
+    let a = &model.aircraft;
+    let (rho, l, b_r, v, q) = (at.rho, at.l, at.b_r, at.v, at.q);
+    let (moment_unit, force_unit) = load_units(units);
     let mass_l = model.derived.total_mass * l;
     for (name, unit, weight, scale) in [
         (
@@ -685,20 +744,30 @@ pub fn to_matrix_model_with(
             }),
         });
     }
-    if let crate::aero::Theory::Unsteady { wagner, kussner } = theory {
-        let split = AeroSplit::new(a, &model.derived, v);
-        let a1_c = dm(&split.b_c) * (-2.0 / (rho * v * b_r));
-        let a0_c = dm(&split.k_c) * (-1.0 / q);
-        let g0_c = DVector::from_fn(3, |i, _| -split.b_c[(i, 0)] / l * v / q);
-        mm.lags = wagner_roger(&mut mm.a1, &a1_c, &a0_c, wagner);
-        mm.g0 -= &g0_c;
-        mm.gust_lags = kussner.iter().map(|&(aj, bj)| (bj, &g0_c * aj)).collect();
-        mm.description = format!(
-            "{} Unsteady: Wagner {wagner:?} on the wing's circulatory lift, Kussner {kussner:?} on its gust share (poles in p = s b_r / V).",
-            mm.description
-        );
-    }
-    mm
+}
+
+/// Unsteady aerodynamics: the Wagner terms as motion lag poles on the wing's circulatory
+/// force, the Kussner terms as gust poles on its gust share.
+fn add_unsteady_lags(
+    mm: &mut super::matrices::MatrixModel,
+    model: &Model,
+    at: &ExportPoint,
+    wagner: &[(f64, f64)],
+    kussner: &[(f64, f64)],
+) {
+    use nalgebra::DVector;
+    let (rho, l, b_r, v, q) = (at.rho, at.l, at.b_r, at.v, at.q);
+    let split = AeroSplit::new(&model.aircraft, &model.derived, v);
+    let a1_c = dm(&split.b_c) * (-2.0 / (rho * v * b_r));
+    let a0_c = dm(&split.k_c) * (-1.0 / q);
+    let g0_c = DVector::from_fn(3, |i, _| -split.b_c[(i, 0)] / l * v / q);
+    mm.lags = wagner_roger(&mut mm.a1, &a1_c, &a0_c, wagner);
+    mm.g0 -= &g0_c;
+    mm.gust_lags = kussner.iter().map(|&(aj, bj)| (bj, &g0_c * aj)).collect();
+    mm.description = format!(
+        "{} Unsteady: Wagner {wagner:?} on the wing's circulatory lift, Kussner {kussner:?} on its gust share (poles in p = s b_r / V).",
+        mm.description
+    );
 }
 
 /// The aircraft's physical parameters (MODEL.md, Table A). Lengths other than `semi_span_len`
