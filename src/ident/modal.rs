@@ -250,18 +250,7 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
             .min(MAX_AUTO_DECIMATE),
         )
         .max(1);
-    let rows: Vec<Vec<f64>> = if k == 1 {
-        rec.rows.clone()
-    } else {
-        rec.rows
-            .chunks_exact(k)
-            .map(|c| {
-                (0..c[0].len())
-                    .map(|ch| c.iter().map(|r| r[ch]).sum::<f64>() / k as f64)
-                    .collect()
-            })
-            .collect()
-    };
+    let rows = decimated(&rec.rows, k);
     let dt = rec.dt * k as f64;
     if rows.len() < 20 {
         return Err(NumericError::Other(format!(
@@ -271,15 +260,9 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     }
     let data: Vec<Vec<f64>> = match opts.method {
         Method::Era => rows[..rows.len().min(opts.window.unwrap_or(4000))].to_vec(),
-        Method::NextEra => {
-            let shortest = shortest_window(block_rows_for(max_order, rows[0].len()), max_order);
-            let long = (rows.len() / 8).min(MAX_AUTO_LAGS);
-            let mut r = correlations(
-                &rows,
-                long.max(opts.window.map_or(0, |w| w.min(rows.len() / 4))) + 1,
-            );
-            let (auto, signal) = auto_lags(&r[..long + 1]);
-            if signal < MIN_SIGNAL {
+        Method::NextEra => match next_correlations(&rows, opts, max_order) {
+            Correlations::Response(r) => r,
+            Correlations::Noise { peak } => {
                 return Ok(Identification {
                     method: opts.method,
                     channels: rec.names.clone(),
@@ -289,63 +272,13 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
                     modes: Vec::new(),
                     diagram: Vec::new(),
                     note: Some(format!(
-                        "the correlations are at their estimation noise from the first lags (peak {signal:.1}x the noise floor, {MIN_SIGNAL}x needed): no response to identify"
+                        "the correlations are at their estimation noise from the first lags (peak {peak:.1}x the noise floor, {MIN_SIGNAL}x needed): no response to identify"
                     )),
                 });
             }
-            let lags = opts
-                .window
-                .map_or(auto.max(shortest), |w| w.min(rows.len() / 4))
-                .min(r.len() - 1);
-            r.truncate(lags + 1);
-            // From lag 1: R(0) carries the sensors' (white) noise variance, which is no free
-            // response of the system.
-            r.remove(0);
-            r
-        }
+        },
     };
-    let mut block_rows = block_rows_for(max_order, data[0].len());
-    // NExT: the correlations as p x p Markov parameters (response channel x reference) of one
-    // multi-reference Hankel matrix; its poles, the stacked `data` for amplitudes and shapes.
-    let blocks: Option<Vec<DMatrix<f64>>> = (opts.method == Method::NextEra).then(|| {
-        let ch = rows[0].len();
-        block_rows = block_rows_for(max_order, ch).max((data.len() / 3).min(60));
-        data.iter()
-            .map(|v| DMatrix::from_row_slice(ch, ch, v))
-            .collect()
-    });
-
-    if data.len() < shortest_window(block_rows, max_order) {
-        return Err(NumericError::Other(format!(
-            "identify: {} samples in the window, need at least {} for order {max_order}",
-            data.len(),
-            shortest_window(block_rows, max_order)
-        )));
-    }
-    // One block Hankel and one SVD for every order (ERA's free decay as p x 1 Markov
-    // parameters): each order's balanced realization is a truncation of the largest.
-    let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
-    let (modes, diagram) = match &blocks {
-        None => {
-            let single: Vec<DMatrix<f64>> = data
-                .iter()
-                .map(|v| DMatrix::from_column_slice(v.len(), 1, v))
-                .collect();
-            chain_modes(
-                &data,
-                dt,
-                &orders,
-                &sysid::era_blocks(&single, dt, &orders, block_rows)?.poles,
-            )?
-        }
-        Some(b) => cluster_modes(
-            &data,
-            dt,
-            &orders,
-            &sysid::era_blocks(b, dt, &orders, block_rows)?,
-            rows.len() as f64 * dt,
-        ),
-    };
+    let (modes, diagram) = fit_modes(&data, &rows, dt, max_order, opts.method)?;
     Ok(Identification {
         method: opts.method,
         channels: rec.names.clone(),
@@ -358,6 +291,105 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
     })
 }
 
+/// Each `k` consecutive samples averaged into one (`k` = 1: the samples as they are).
+fn decimated(rows: &[Vec<f64>], k: usize) -> Vec<Vec<f64>> {
+    if k == 1 {
+        rows.to_vec()
+    } else {
+        rows.chunks_exact(k)
+            .map(|c| {
+                (0..c[0].len())
+                    .map(|ch| c.iter().map(|r| r[ch]).sum::<f64>() / k as f64)
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+/// NExT's input: the correlation functions, or the finding that they are noise.
+enum Correlations {
+    /// From lag 1 over the window: R(0) carries the sensors' (white) noise variance, which is
+    /// no free response of the system.
+    Response(Vec<Vec<f64>>),
+    /// At their estimation noise from the first lags; `peak` in noise floors (below
+    /// [`MIN_SIGNAL`]).
+    Noise { peak: f64 },
+}
+
+/// The correlations of `rows` over the automatic window ([`auto_lags`], at least the shortest
+/// for `max_order`) or the given one.
+fn next_correlations(rows: &[Vec<f64>], opts: &Options, max_order: usize) -> Correlations {
+    let shortest = shortest_window(block_rows_for(max_order, rows[0].len()), max_order);
+    let long = (rows.len() / 8).min(MAX_AUTO_LAGS);
+    let mut r = correlations(
+        rows,
+        long.max(opts.window.map_or(0, |w| w.min(rows.len() / 4))) + 1,
+    );
+    let (auto, signal) = auto_lags(&r[..long + 1]);
+    if signal < MIN_SIGNAL {
+        return Correlations::Noise { peak: signal };
+    }
+    let lags = opts
+        .window
+        .map_or(auto.max(shortest), |w| w.min(rows.len() / 4))
+        .min(r.len() - 1);
+    r.truncate(lags + 1);
+    r.remove(0);
+    Correlations::Response(r)
+}
+
+/// The modes and the stabilization diagram of `data` (ERA: the samples; NExT: the
+/// correlations of the decimated record `rows`) for every even order up to `max_order`.
+fn fit_modes(
+    data: &[Vec<f64>],
+    rows: &[Vec<f64>],
+    dt: f64,
+    max_order: usize,
+    method: Method,
+) -> Result<(Vec<IdMode>, Vec<DiagramPole>), NumericError> {
+    let mut block_rows = block_rows_for(max_order, data[0].len());
+    // NExT: the correlations as p x p Markov parameters (response channel x reference) of one
+    // multi-reference Hankel matrix; its poles, the stacked `data` for amplitudes and shapes.
+    let blocks: Option<Vec<DMatrix<f64>>> = (method == Method::NextEra).then(|| {
+        let ch = rows[0].len();
+        block_rows = block_rows_for(max_order, ch).max((data.len() / 3).min(60));
+        data.iter()
+            .map(|v| DMatrix::from_row_slice(ch, ch, v))
+            .collect()
+    });
+    if data.len() < shortest_window(block_rows, max_order) {
+        return Err(NumericError::Other(format!(
+            "identify: {} samples in the window, need at least {} for order {max_order}",
+            data.len(),
+            shortest_window(block_rows, max_order)
+        )));
+    }
+    // One block Hankel and one SVD for every order (ERA's free decay as p x 1 Markov
+    // parameters): each order's balanced realization is a truncation of the largest.
+    let orders: Vec<usize> = (2..=max_order).step_by(2).collect();
+    match &blocks {
+        None => {
+            let single: Vec<DMatrix<f64>> = data
+                .iter()
+                .map(|v| DMatrix::from_column_slice(v.len(), 1, v))
+                .collect();
+            chain_modes(
+                data,
+                dt,
+                &orders,
+                &sysid::era_blocks(&single, dt, &orders, block_rows)?.poles,
+            )
+        }
+        Some(b) => Ok(cluster_modes(
+            data,
+            dt,
+            &orders,
+            &sysid::era_blocks(b, dt, &orders, block_rows)?,
+            rows.len() as f64 * dt,
+        )),
+    }
+}
+
 /// ERA's selection: a pole is stable at an order when the order below has one within 1 % in
 /// frequency and 5 % (+ 0.002) in damping ratio; the modes are the poles of the highest order
 /// stable over the last [`MIN_STABLE`] orders, with at least 1 % of the largest amplitude. A free
@@ -368,46 +400,7 @@ fn chain_modes(
     orders: &[usize],
     all: &[Vec<C64>],
 ) -> Result<(Vec<IdMode>, Vec<DiagramPole>), NumericError> {
-    let mut diagram = Vec::new();
-    let mut prev: Vec<C64> = Vec::new();
-    // Per pole of the current order: how many orders in a row it has been stable, and the poles
-    // of that chain.
-    let mut run_prev: Vec<usize> = Vec::new();
-    let mut chain_prev: Vec<Vec<C64>> = Vec::new();
-    let mut last = None;
-    for (&order, poles) in orders.iter().zip(all) {
-        let mut runs = Vec::with_capacity(poles.len());
-        let mut chains = Vec::with_capacity(poles.len());
-        for &s in poles {
-            let matched = prev
-                .iter()
-                .enumerate()
-                .filter(|(_, q)| q.im > 0.0)
-                .find(|(_, q)| {
-                    ((q.im - s.im) / s.im).abs() <= 0.01
-                        && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002
-                });
-            let run = matched.map_or(0, |(j, _)| run_prev[j] + 1);
-            let mut chain = matched.map_or_else(Vec::new, |(j, _)| chain_prev[j].clone());
-            chain.push(s);
-            runs.push(run);
-            chains.push(chain);
-            if s.im > 0.0 {
-                diagram.push(DiagramPole {
-                    order,
-                    frequency: s.im,
-                    damping_ratio: zeta(s),
-                    stable: run > 0,
-                });
-            }
-        }
-        prev = poles.clone();
-        run_prev = runs.clone();
-        chain_prev = chains.clone();
-        last = Some((order, runs));
-    }
-    let chains = chain_prev;
-    let (_, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
+    let (diagram, runs, chains) = stability_chains(orders, all)?;
     // The highest order's poles with their modal amplitudes.
     let poles = all.last().cloned().unwrap_or_default();
     let z: Vec<C64> = poles.iter().map(|s| (s * dt).exp()).collect();
@@ -449,6 +442,55 @@ fn chain_modes(
     Ok((modes, diagram))
 }
 
+/// What [`stability_chains`] finds: the stabilization diagram, and per pole of the highest
+/// order how many orders in a row it has been stable and the poles of its chain.
+type Chains = (Vec<DiagramPole>, Vec<usize>, Vec<Vec<C64>>);
+
+/// Follows every pole through the orders: stable at an order when the order below has an
+/// oscillatory pole within 1 % in frequency and 5 % (+ 0.002) in damping ratio.
+fn stability_chains(orders: &[usize], all: &[Vec<C64>]) -> Result<Chains, NumericError> {
+    let mut diagram = Vec::new();
+    let mut prev: Vec<C64> = Vec::new();
+    // Per pole of the current order: how many orders in a row it has been stable, and the poles
+    // of that chain.
+    let mut run_prev: Vec<usize> = Vec::new();
+    let mut chain_prev: Vec<Vec<C64>> = Vec::new();
+    let mut last = None;
+    for (&order, poles) in orders.iter().zip(all) {
+        let mut runs = Vec::with_capacity(poles.len());
+        let mut chains = Vec::with_capacity(poles.len());
+        for &s in poles {
+            let matched = prev
+                .iter()
+                .enumerate()
+                .filter(|(_, q)| q.im > 0.0)
+                .find(|(_, q)| {
+                    ((q.im - s.im) / s.im).abs() <= 0.01
+                        && (zeta(**q) - zeta(s)).abs() <= 0.05 * zeta(s).abs() + 0.002
+                });
+            let run = matched.map_or(0, |(j, _)| run_prev[j] + 1);
+            let mut chain = matched.map_or_else(Vec::new, |(j, _)| chain_prev[j].clone());
+            chain.push(s);
+            runs.push(run);
+            chains.push(chain);
+            if s.im > 0.0 {
+                diagram.push(DiagramPole {
+                    order,
+                    frequency: s.im,
+                    damping_ratio: zeta(s),
+                    stable: run > 0,
+                });
+            }
+        }
+        prev = poles.clone();
+        run_prev = runs.clone();
+        chain_prev = chains.clone();
+        last = Some((order, runs));
+    }
+    let (_, runs) = last.ok_or_else(|| NumericError::Other("identify: no order".into()))?;
+    Ok((diagram, runs, chain_prev))
+}
+
 /// Relative frequency and damping-ratio tolerances of [`cluster_modes`].
 const CLUSTER_FREQUENCY: f64 = 0.02;
 const CLUSTER_DAMPING: f64 = 0.3;
@@ -469,89 +511,9 @@ fn cluster_modes(
     record_s: f64,
 ) -> (Vec<IdMode>, Vec<DiagramPole>) {
     let all = &realization.poles[..];
-    let candidate = |s: &C64| s.im > 0.0 && s.re < 0.0 && zeta(*s) < 0.6;
-    let mut pool: Vec<(usize, usize)> = all
-        .iter()
-        .enumerate()
-        .flat_map(|(k, ps)| {
-            ps.iter()
-                .enumerate()
-                .filter(|(_, s)| candidate(s))
-                .map(move |(i, _)| (k, i))
-        })
-        .collect();
-    let near = |a: C64, b: C64| {
-        ((b.im - a.im) / a.im).abs() <= CLUSTER_FREQUENCY
-            && (zeta(b) - zeta(a)).abs() <= CLUSTER_DAMPING * zeta(a) + 0.005
-    };
-    let members_of = |pool: &[(usize, usize)], seed: (usize, usize)| {
-        let s = all[seed.0][seed.1];
-        let mut best: Vec<Option<(usize, usize)>> = vec![None; all.len()];
-        best[seed.0] = Some(seed);
-        for &(k, i) in pool {
-            let q = all[k][i];
-            if k != seed.0
-                && near(s, q)
-                && best[k].is_none_or(|(_, j)| (q - s).norm() < (all[k][j] - s).norm())
-            {
-                best[k] = Some((k, i));
-            }
-        }
-        best.into_iter().flatten().collect::<Vec<_>>()
-    };
-    let needed = MIN_STABLE.max(orders.len().div_ceil(2));
-    let mut clusters: Vec<Vec<(usize, usize)>> = Vec::new();
-    while !pool.is_empty() {
-        let Some(members) = pool
-            .iter()
-            .map(|&seed| members_of(&pool, seed))
-            .max_by_key(|m| m.len())
-        else {
-            break;
-        };
-        pool.retain(|x| !members.contains(x));
-        if members.len() >= needed {
-            clusters.push(members);
-        }
-    }
-    let diagram = orders
-        .iter()
-        .enumerate()
-        .flat_map(|(k, &order)| {
-            let clusters = &clusters;
-            all[k]
-                .iter()
-                .enumerate()
-                .filter(|(_, s)| s.im > 0.0)
-                .map(move |(i, s)| DiagramPole {
-                    order,
-                    frequency: s.im,
-                    damping_ratio: zeta(*s),
-                    stable: clusters.iter().any(|c| c.contains(&(k, i))),
-                })
-        })
-        .collect();
-    let median = |mut v: Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        let n = v.len();
-        if n % 2 == 1 {
-            v[n / 2]
-        } else {
-            0.5 * (v[n / 2 - 1] + v[n / 2])
-        }
-    };
-    let poles: Vec<(C64, Vec<C64>)> = clusters
-        .iter()
-        .map(|c| {
-            let members: Vec<C64> = c.iter().map(|&(k, i)| all[k][i]).collect();
-            let (wd, z) = (
-                median(members.iter().map(|s| s.im).collect()),
-                median(members.iter().map(|&s| zeta(s)).collect()),
-            );
-            let wn = wd / (1.0 - z * z).max(1e-12).sqrt();
-            (C64::new(-z * wn, wd), members)
-        })
-        .collect();
+    let clusters = cluster_poles(all, orders.len());
+    let diagram = cluster_diagram(orders, all, &clusters);
+    let poles = cluster_poles_median(all, &clusters);
     if poles.is_empty() {
         return (Vec::new(), diagram);
     }
@@ -605,6 +567,113 @@ fn cluster_modes(
         .collect();
     modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
     (modes, diagram)
+}
+
+/// The clusters of [`cluster_modes`] as (order index, pole index) members: repeatedly, the
+/// candidate pole with the most orders holding a near candidate seeds a cluster of itself and
+/// the nearest such pole of each other order, and they leave the pool; clusters over fewer
+/// than half of the `orders` orders (or [`MIN_STABLE`]) are dropped.
+fn cluster_poles(all: &[Vec<C64>], orders: usize) -> Vec<Vec<(usize, usize)>> {
+    let candidate = |s: &C64| s.im > 0.0 && s.re < 0.0 && zeta(*s) < 0.6;
+    let mut pool: Vec<(usize, usize)> = all
+        .iter()
+        .enumerate()
+        .flat_map(|(k, ps)| {
+            ps.iter()
+                .enumerate()
+                .filter(|(_, s)| candidate(s))
+                .map(move |(i, _)| (k, i))
+        })
+        .collect();
+    let near = |a: C64, b: C64| {
+        ((b.im - a.im) / a.im).abs() <= CLUSTER_FREQUENCY
+            && (zeta(b) - zeta(a)).abs() <= CLUSTER_DAMPING * zeta(a) + 0.005
+    };
+    let members_of = |pool: &[(usize, usize)], seed: (usize, usize)| {
+        let s = all[seed.0][seed.1];
+        let mut best: Vec<Option<(usize, usize)>> = vec![None; all.len()];
+        best[seed.0] = Some(seed);
+        for &(k, i) in pool {
+            let q = all[k][i];
+            if k != seed.0
+                && near(s, q)
+                && best[k].is_none_or(|(_, j)| (q - s).norm() < (all[k][j] - s).norm())
+            {
+                best[k] = Some((k, i));
+            }
+        }
+        best.into_iter().flatten().collect::<Vec<_>>()
+    };
+    let needed = MIN_STABLE.max(orders.div_ceil(2));
+    let mut clusters: Vec<Vec<(usize, usize)>> = Vec::new();
+    while !pool.is_empty() {
+        let Some(members) = pool
+            .iter()
+            .map(|&seed| members_of(&pool, seed))
+            .max_by_key(|m| m.len())
+        else {
+            break;
+        };
+        pool.retain(|x| !members.contains(x));
+        if members.len() >= needed {
+            clusters.push(members);
+        }
+    }
+    clusters
+}
+
+/// The stabilization diagram of [`cluster_modes`]: every oscillatory pole, stable when it is a
+/// cluster's member.
+fn cluster_diagram(
+    orders: &[usize],
+    all: &[Vec<C64>],
+    clusters: &[Vec<(usize, usize)>],
+) -> Vec<DiagramPole> {
+    orders
+        .iter()
+        .enumerate()
+        .flat_map(|(k, &order)| {
+            all[k]
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| s.im > 0.0)
+                .map(move |(i, s)| DiagramPole {
+                    order,
+                    frequency: s.im,
+                    damping_ratio: zeta(*s),
+                    stable: clusters.iter().any(|c| c.contains(&(k, i))),
+                })
+        })
+        .collect()
+}
+
+/// Each cluster's mode: the medians of its members' frequencies and damping ratios (as a
+/// pole), with the members.
+fn cluster_poles_median(
+    all: &[Vec<C64>],
+    clusters: &[Vec<(usize, usize)>],
+) -> Vec<(C64, Vec<C64>)> {
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        let n = v.len();
+        if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        }
+    };
+    clusters
+        .iter()
+        .map(|c| {
+            let members: Vec<C64> = c.iter().map(|&(k, i)| all[k][i]).collect();
+            let (wd, z) = (
+                median(members.iter().map(|s| s.im).collect()),
+                median(members.iter().map(|&s| zeta(s)).collect()),
+            );
+            let wn = wd / (1.0 - z * z).max(1e-12).sqrt();
+            (C64::new(-z * wn, wd), members)
+        })
+        .collect()
 }
 
 /// [`identify`] on the whole record, then again on each of `k` (>= 2) consecutive equal segments
