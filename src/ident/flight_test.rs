@@ -150,10 +150,14 @@ fn root_sd(xs: &[f64], ys: &[f64], x: f64, degree: usize) -> Option<f64> {
     (var.is_finite() && var >= 0.0).then(|| var.sqrt())
 }
 
+/// An extrapolation to zero: the root, its standard deviation, the fit's coefficients and
+/// degree.
+type Extrapolation = (f64, Option<f64>, [f64; 3], usize);
+
 /// An extrapolation to zero: the least-squares quadratic's smallest root above `x_min`, or, if
 /// it has none (noisy points can bend it away from zero), the least-squares line's. The root,
 /// its standard deviation, the coefficients and the degree used.
-fn extrapolate(xs: &[f64], ys: &[f64], x_min: f64) -> Option<(f64, Option<f64>, [f64; 3], usize)> {
+fn extrapolate(xs: &[f64], ys: &[f64], x_min: f64) -> Option<Extrapolation> {
     [2, 1].into_iter().find_map(|degree| {
         let c = poly_fit(xs, ys, degree)?;
         let x = smallest_root(c, x_min)?;
@@ -177,51 +181,95 @@ fn one_per_label<'a, 'r>(
 
 /// Runs the programme on `template` at `opts.speeds`.
 pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
-    let base = template.instantiate(&[]).map_err(Error::Scenario)?;
+    let mut campaign = Campaign::new(template, opts)?;
     let mut points = Vec::new();
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
-    let normal = Normal::new(0.0, 1.0).map_err(|e| Error::Usage(e.to_string()))?;
-    let (mm, _) = crate::sim::general::matrix_model_of(&base);
-    let rho = base.flight.density;
-    let v_ref = mm.reference_speed().unwrap_or(1.0);
     for (index, &r) in opts.speeds.iter().enumerate() {
-        let speed = match base.flight.speed {
-            crate::model::SpeedSpec::Ratio(_) => format!("flight.speed_ratio={r:?}"),
-            _ => format!("flight.speed={:?}", r * v_ref),
-        };
-        let sc = template
-            .instantiate(&[speed, format!("simulation.duration={:?}", opts.duration_s)])
-            .map_err(Error::Scenario)?;
-        let mut rec = match opts.turbulence {
-            None => free_decay(&Scenario {
-                gusts: Vec::new(),
-                ..sc
-            })?,
-            Some(sigma) => {
-                let scale_length = crate::inputs::default_scale_length(sc.units, true);
-                let gust = crate::inputs::Gust {
-                    start: 0.0,
-                    shape: crate::inputs::GustShape::Dryden {
-                        sigma,
-                        scale_length,
-                        seed: opts.seed.wrapping_add(index as u64),
-                        duration: None,
-                    },
-                };
-                let mut rec = free_decay(&Scenario {
-                    gusts: vec![gust],
-                    initial: Default::default(),
-                    ..sc
-                })?;
-                if rec.names.first().is_some_and(|n| n == "plunge") {
-                    rec.names.remove(0);
-                    rec.rows.iter_mut().for_each(|row| {
-                        row.remove(0);
-                    });
-                }
-                rec
-            }
-        };
+        points.push(campaign.test_point(index, r)?);
+    }
+    let (mm, rho, v_ref) = (&campaign.mm, campaign.rho, campaign.v_ref);
+    let eigen = general::stability(mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?
+        .flutter
+        .iter()
+        .find(|f| f.onset)
+        .map(|f| f.speed / v_ref);
+    let [critical, partner] = margin_modes(&points);
+    let r_max = fastest(&points).map_or(0.0, |p| p.speed_ratio);
+    let p = Predictions::new(&points, &critical, &partner, r_max);
+    // The two modes' eigenvalues from the slowest test speed to past the flutter speed.
+    let r_min = opts.speeds.iter().copied().fold(f64::INFINITY, f64::min);
+    let r_top = eigen.unwrap_or(r_max).max(r_max) * 1.1;
+    let mut eigen_curves = Vec::new();
+    for pt in general::locus(mm, rho, r_min * v_ref, r_top * v_ref, 120)? {
+        for r in pt
+            .roots
+            .iter()
+            .filter(|x| x.lambda.im > 0.0 && (x.label == critical || x.label == partner))
+        {
+            eigen_curves.push((
+                pt.speed / v_ref,
+                r.label.clone(),
+                r.damping_ratio(),
+                r.lambda.im,
+            ));
+        }
+    }
+    Ok(Programme {
+        scenario: campaign.base.name.clone(),
+        turbulence: opts.turbulence,
+        duration_s: opts.duration_s,
+        points,
+        modes: [critical, partner],
+        damping_extrapolation: p.damping.map(|d| d.0),
+        damping_extrapolation_sd: p.damping.and_then(|d| d.1),
+        damping_extrapolation_degree: p.damping.map(|d| d.3),
+        flutter_margin: p.margin.map(|m| m.0.sqrt()),
+        flutter_margin_sd: p
+            .margin
+            .and_then(|(q, sd, _, _)| sd.map(|sd_q| sd_q / (2.0 * q.sqrt()))),
+        flutter_margin_degree: p.margin.map(|m| m.3),
+        eigen,
+        eigen_curves,
+        margin_points: p.margin_points,
+        margin_fit: p.margin_fit,
+    })
+}
+
+/// The test programme as it flies: the scenario, its model and the noise generator shared by
+/// every test point.
+struct Campaign<'a> {
+    template: &'a Template,
+    opts: &'a Options,
+    base: Scenario,
+    mm: crate::model::matrices::MatrixModel,
+    rho: f64,
+    v_ref: f64,
+    rng: rand_chacha::ChaCha8Rng,
+    normal: Normal<f64>,
+}
+
+impl<'a> Campaign<'a> {
+    fn new(template: &'a Template, opts: &'a Options) -> Result<Self, Error> {
+        let base = template.instantiate(&[]).map_err(Error::Scenario)?;
+        let rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
+        let normal = Normal::new(0.0, 1.0).map_err(|e| Error::Usage(e.to_string()))?;
+        let (mm, _) = crate::sim::general::matrix_model_of(&base);
+        Ok(Campaign {
+            template,
+            opts,
+            rho: base.flight.density,
+            v_ref: mm.reference_speed().unwrap_or(1.0),
+            base,
+            mm,
+            rng,
+            normal,
+        })
+    }
+
+    /// Test point `index` at V / V_ref = `r`: the run with sensor noise, its modes identified
+    /// and paired with the eigenvalues' labels.
+    fn test_point(&mut self, index: usize, r: f64) -> Result<TestPoint, Error> {
+        let opts = self.opts;
+        let mut rec = self.record(index, r)?;
         // Sensor noise, relative to each channel's RMS.
         let p = rec.rows[0].len();
         let rms: Vec<f64> = (0..p)
@@ -231,7 +279,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
             .collect();
         for row in &mut rec.rows {
             for (c, v) in row.iter_mut().enumerate() {
-                *v += opts.noise * rms[c] * normal.sample(&mut rng);
+                *v += opts.noise * rms[c] * self.normal.sample(&mut self.rng);
             }
         }
         let method = if opts.turbulence.is_some() {
@@ -246,27 +294,74 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
                 ..modal::Options::default()
             },
         )?;
-        let v = r * v_ref;
-        let roots = general::labelled_roots(&mm, rho, v)?;
+        let v = r * self.v_ref;
+        let roots = general::labelled_roots(&self.mm, self.rho, v)?;
         let modes = one_per_label(modal::nearest_roots(&id.modes, &roots))
             .into_iter()
             .map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im))
             .collect();
-        points.push(TestPoint {
+        Ok(TestPoint {
             speed_ratio: r,
             speed: v,
             modes,
-        });
+        })
     }
-    let eigen = general::stability(&mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?
-        .flutter
+
+    /// The noiseless run at V / V_ref = `r`: a free decay, or the response to turbulence from
+    /// rest (seed + `index`) without the plunge channel (plunge drifts under turbulence).
+    fn record(&self, index: usize, r: f64) -> Result<Record, Error> {
+        let opts = self.opts;
+        let speed = match self.base.flight.speed {
+            crate::model::SpeedSpec::Ratio(_) => format!("flight.speed_ratio={r:?}"),
+            _ => format!("flight.speed={:?}", r * self.v_ref),
+        };
+        let sc = self
+            .template
+            .instantiate(&[speed, format!("simulation.duration={:?}", opts.duration_s)])
+            .map_err(Error::Scenario)?;
+        let Some(sigma) = opts.turbulence else {
+            return free_decay(&Scenario {
+                gusts: Vec::new(),
+                ..sc
+            });
+        };
+        let scale_length = crate::inputs::default_scale_length(sc.units, true);
+        let gust = crate::inputs::Gust {
+            start: 0.0,
+            shape: crate::inputs::GustShape::Dryden {
+                sigma,
+                scale_length,
+                seed: opts.seed.wrapping_add(index as u64),
+                duration: None,
+            },
+        };
+        let mut rec = free_decay(&Scenario {
+            gusts: vec![gust],
+            initial: Default::default(),
+            ..sc
+        })?;
+        if rec.names.first().is_some_and(|n| n == "plunge") {
+            rec.names.remove(0);
+            rec.rows.iter_mut().for_each(|row| {
+                row.remove(0);
+            });
+        }
+        Ok(rec)
+    }
+}
+
+/// The fastest test point.
+fn fastest(points: &[TestPoint]) -> Option<&TestPoint> {
+    points
         .iter()
-        .find(|f| f.onset)
-        .map(|f| f.speed / v_ref);
-    // The critical mode: least damped at the fastest point; its partner: the other mode seen there.
-    let last = points
-        .iter()
-        .max_by(|a, b| a.speed_ratio.total_cmp(&b.speed_ratio));
+        .max_by(|a, b| a.speed_ratio.total_cmp(&b.speed_ratio))
+}
+
+/// The two modes of the flutter margin. The critical mode: least damped at the fastest point.
+/// Its partner: the other mode identified at the most points (a heavily damped mode can go
+/// unseen at some, above all under turbulence), ties to the least damped at the fastest point.
+fn margin_modes(points: &[TestPoint]) -> [String; 2] {
+    let last = fastest(points);
     let critical = last
         .and_then(|p| {
             p.modes
@@ -275,8 +370,6 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
                 .map(|m| m.0.clone())
         })
         .unwrap_or_default();
-    // The partner: the other mode identified at the most points (a heavily damped mode can go
-    // unseen at some, above all under turbulence), ties to the least damped at the last point.
     let seen = |l: &str| {
         points
             .iter()
@@ -302,67 +395,50 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
                 .then(at_last(a).total_cmp(&at_last(b)))
         })
         .unwrap_or_default();
-    let find = |p: &TestPoint, l: &str| {
-        p.modes
+    [critical, partner]
+}
+
+/// The flutter speed predicted from the test points alone.
+struct Predictions {
+    /// The critical mode's decay rate extrapolated to zero over V / V_ref.
+    damping: Option<Extrapolation>,
+    /// The flutter margin extrapolated to zero over q = (V / V_ref)^2.
+    margin: Option<Extrapolation>,
+    /// The margin's quadratic fit in q (even when it has no root).
+    margin_fit: Option<[f64; 3]>,
+    /// (V / V_ref, F) at each point where both modes were identified.
+    margin_points: Vec<(f64, f64)>,
+}
+
+impl Predictions {
+    fn new(points: &[TestPoint], critical: &str, partner: &str, r_max: f64) -> Self {
+        let find = |p: &TestPoint, l: &str| {
+            p.modes
+                .iter()
+                .find(|m| m.0 == l)
+                .map(|m| (m.1.sigma, m.1.frequency))
+        };
+        let (xs, ys): (Vec<f64>, Vec<f64>) = points
             .iter()
-            .find(|m| m.0 == l)
-            .map(|m| (m.1.sigma, m.1.frequency))
-    };
-    let r_max = last.map_or(0.0, |p| p.speed_ratio);
-    let (xs, ys): (Vec<f64>, Vec<f64>) = points
-        .iter()
-        .filter_map(|p| find(p, &critical).map(|(b, _)| (p.speed_ratio, b)))
-        .unzip();
-    let damping = extrapolate(&xs, &ys, r_max);
-    let (qs, fs): (Vec<f64>, Vec<f64>) = points
-        .iter()
-        .filter_map(|p| {
-            Some((
-                p.speed_ratio * p.speed_ratio,
-                flutter_margin(find(p, &critical)?, find(p, &partner)?),
-            ))
-        })
-        .unzip();
-    let margin = extrapolate(&qs, &fs, r_max * r_max);
-    let flutter_margin_v = margin.map(|m| m.0.sqrt());
-    let flutter_margin_sd = margin.and_then(|(q, sd, _, _)| sd.map(|sd_q| sd_q / (2.0 * q.sqrt())));
-    let margin_fit = margin.map(|m| m.2).or_else(|| poly_fit(&qs, &fs, 2));
-    let margin_points = qs.iter().zip(&fs).map(|(q, f)| (q.sqrt(), *f)).collect();
-    // The two modes' eigenvalues from the slowest test speed to past the flutter speed.
-    let r_min = opts.speeds.iter().copied().fold(f64::INFINITY, f64::min);
-    let r_top = eigen.unwrap_or(r_max).max(r_max) * 1.1;
-    let mut eigen_curves = Vec::new();
-    for pt in general::locus(&mm, rho, r_min * v_ref, r_top * v_ref, 120)? {
-        for r in pt
-            .roots
+            .filter_map(|p| find(p, critical).map(|(b, _)| (p.speed_ratio, b)))
+            .unzip();
+        let (qs, fs): (Vec<f64>, Vec<f64>) = points
             .iter()
-            .filter(|x| x.lambda.im > 0.0 && (x.label == critical || x.label == partner))
-        {
-            eigen_curves.push((
-                pt.speed / v_ref,
-                r.label.clone(),
-                r.damping_ratio(),
-                r.lambda.im,
-            ));
+            .filter_map(|p| {
+                Some((
+                    p.speed_ratio * p.speed_ratio,
+                    flutter_margin(find(p, critical)?, find(p, partner)?),
+                ))
+            })
+            .unzip();
+        let margin = extrapolate(&qs, &fs, r_max * r_max);
+        Predictions {
+            damping: extrapolate(&xs, &ys, r_max),
+            margin,
+            margin_fit: margin.map(|m| m.2).or_else(|| poly_fit(&qs, &fs, 2)),
+            margin_points: qs.iter().zip(&fs).map(|(q, f)| (q.sqrt(), *f)).collect(),
         }
     }
-    Ok(Programme {
-        scenario: base.name.clone(),
-        turbulence: opts.turbulence,
-        duration_s: opts.duration_s,
-        points,
-        modes: [critical, partner],
-        damping_extrapolation: damping.map(|d| d.0),
-        damping_extrapolation_sd: damping.and_then(|d| d.1),
-        damping_extrapolation_degree: damping.map(|d| d.3),
-        flutter_margin: flutter_margin_v,
-        flutter_margin_sd,
-        flutter_margin_degree: margin.map(|m| m.3),
-        eigen,
-        eigen_curves,
-        margin_points,
-        margin_fit,
-    })
 }
 
 /// The run's displacement channels as a record: plunge, pitch and tip deflection for the paper
