@@ -130,6 +130,63 @@ fn bisect(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, tol: f64) -> f64 {
 
 /// Full stability analysis over V/V_DC.
 pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, NumericError> {
+    let (r0, r1) = (opts.from_ratio, opts.to_ratio);
+    let (flutter, divs) = scan_crossings(model, opts)?;
+    let low_roots =
+        eigen::quartic_roots(&eigen::quartic(&model.at_ratio(r0))).ok_or_else(|| {
+            NumericError::Eigen {
+                speed: r0 * model.v_dc,
+                detail: "roots failed".into(),
+            }
+        })?;
+    let unstable_low = low_roots.iter().any(|s| s.re > 0.0);
+    let divergence_static = model.static_divergence_ratio().map(|r| StaticDivergence {
+        speed: r * model.v_dc,
+        speed_ratio: r,
+    });
+    let divergence_dynamic = divs.iter().find(|d| d.onset).cloned();
+    let first_flutter = flutter.iter().find(|f| f.onset);
+    let (critical, critical_speed_ratio) = if unstable_low {
+        (Critical::UnstableAtLowSpeed, Some(r0))
+    } else {
+        match (first_flutter, &divergence_dynamic) {
+            (Some(f), Some(d)) if d.speed_ratio < f.speed_ratio => {
+                (Critical::Divergence, Some(d.speed_ratio))
+            }
+            (Some(f), _) => (Critical::Flutter, Some(f.speed_ratio)),
+            (None, Some(d)) => (Critical::Divergence, Some(d.speed_ratio)),
+            (None, None) => (Critical::None, None),
+        }
+    };
+    let sm = model.static_margin();
+    let summary = summary_text(
+        critical,
+        first_flutter,
+        divergence_dynamic.as_ref(),
+        sm,
+        [r0, r1],
+    );
+    Ok(Stability {
+        v_dc: model.v_dc,
+        flutter,
+        divergence_static,
+        divergence_dynamic,
+        divergence_crossings: divs,
+        static_margin: sm,
+        static_margin_chord: sm / (2.0 * model.aircraft.semichord),
+        critical,
+        critical_speed_ratio,
+        searched: [r0, r1],
+        summary,
+    })
+}
+
+/// Every sign change of H3 (a flutter crossing, where omega^2 = a1 / a3 > 0) and of a0 (a real
+/// root through zero) over `opts.steps` intervals of V/V_DC, each bisected.
+fn scan_crossings(
+    model: &Model,
+    opts: &SearchOptions,
+) -> Result<(Vec<FlutterCrossing>, Vec<DivergenceCrossing>), NumericError> {
     let (r0, r1, n) = (opts.from_ratio, opts.to_ratio, opts.steps.max(2));
     let coeffs = |r: f64| eigen::quartic(&model.at_ratio(r));
     let h3 = |r: f64| hurwitz3(&coeffs(r));
@@ -156,35 +213,13 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
             let a = coeffs(r);
             let w2 = a[1] / a[3];
             if w2 > 0.0 {
-                let omega = w2.sqrt();
-                // Label: the tracked root nearest i*omega at the crossing.
-                let roots = tracker
-                    .advance(model, r)
-                    .ok_or_else(|| NumericError::Eigen {
-                        speed: r * model.v_dc,
-                        detail: "roots failed".into(),
-                    })?;
-                let target = eigen::C64::new(0.0, omega);
-                let mode = roots
-                    .iter()
-                    .min_by(|x, y| {
-                        (x.lambda - target)
-                            .norm()
-                            .total_cmp(&(y.lambda - target).norm())
-                    })
-                    .map(|x| x.label)
-                    .unwrap_or(Label::Pitch);
-                let v = r * model.v_dc;
-                flutter.push(FlutterCrossing {
-                    speed: v,
-                    speed_ratio: r,
-                    frequency: omega,
-                    frequency_hz: omega / (2.0 * std::f64::consts::PI),
-                    frequency_ratio: omega / model.aircraft.bending_frequency_rad_s,
-                    reduced_frequency: omega * model.semichord_len() / v,
-                    onset: h_hi < 0.0,
-                    mode,
-                });
+                flutter.push(flutter_crossing(
+                    model,
+                    &mut tracker,
+                    r,
+                    w2.sqrt(),
+                    h_hi < 0.0,
+                )?);
             }
         }
         if (a_prev > 0.0) != (a_hi > 0.0) {
@@ -198,33 +233,57 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
         h_prev = h_hi;
         a_prev = a_hi;
     }
+    Ok((flutter, divs))
+}
 
-    let low_roots = eigen::quartic_roots(&coeffs(r0)).ok_or_else(|| NumericError::Eigen {
-        speed: r0 * model.v_dc,
-        detail: "roots failed".into(),
-    })?;
-    let unstable_low = low_roots.iter().any(|s| s.re > 0.0);
-    let divergence_static = model.static_divergence_ratio().map(|r| StaticDivergence {
-        speed: r * model.v_dc,
+/// The flutter crossing at V/V_DC = `r` and frequency `omega`, labelled by the tracked root
+/// nearest i omega (`tracker` advanced to `r`).
+fn flutter_crossing(
+    model: &Model,
+    tracker: &mut Tracker,
+    r: f64,
+    omega: f64,
+    onset: bool,
+) -> Result<FlutterCrossing, NumericError> {
+    let roots = tracker
+        .advance(model, r)
+        .ok_or_else(|| NumericError::Eigen {
+            speed: r * model.v_dc,
+            detail: "roots failed".into(),
+        })?;
+    let target = eigen::C64::new(0.0, omega);
+    let mode = roots
+        .iter()
+        .min_by(|x, y| {
+            (x.lambda - target)
+                .norm()
+                .total_cmp(&(y.lambda - target).norm())
+        })
+        .map(|x| x.label)
+        .unwrap_or(Label::Pitch);
+    let v = r * model.v_dc;
+    Ok(FlutterCrossing {
+        speed: v,
         speed_ratio: r,
-    });
-    let divergence_dynamic = divs.iter().find(|d| d.onset).cloned();
-    let first_flutter = flutter.iter().find(|f| f.onset);
-    let (critical, critical_speed_ratio) = if unstable_low {
-        (Critical::UnstableAtLowSpeed, Some(r0))
-    } else {
-        match (first_flutter, &divergence_dynamic) {
-            (Some(f), Some(d)) if d.speed_ratio < f.speed_ratio => {
-                (Critical::Divergence, Some(d.speed_ratio))
-            }
-            (Some(f), _) => (Critical::Flutter, Some(f.speed_ratio)),
-            (None, Some(d)) => (Critical::Divergence, Some(d.speed_ratio)),
-            (None, None) => (Critical::None, None),
-        }
-    };
-    let sm = model.static_margin();
+        frequency: omega,
+        frequency_hz: omega / (2.0 * std::f64::consts::PI),
+        frequency_ratio: omega / model.aircraft.bending_frequency_rad_s,
+        reduced_frequency: omega * model.semichord_len() / v,
+        onset,
+        mode,
+    })
+}
+
+/// The one-sentence verdict of [`analyze`] (speeds in V_DC; `searched` the V/V_DC range).
+fn summary_text(
+    critical: Critical,
+    first_flutter: Option<&FlutterCrossing>,
+    divergence_dynamic: Option<&DivergenceCrossing>,
+    sm: f64,
+    [r0, r1]: [f64; 2],
+) -> String {
     let unit = "";
-    let summary = match critical {
+    match critical {
         Critical::Flutter => {
             let f = first_flutter.unwrap();
             format!(
@@ -233,7 +292,7 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
                 f.speed_ratio,
                 f.speed,
                 f.frequency,
-                match &divergence_dynamic {
+                match divergence_dynamic {
                     Some(d) => format!(", before aircraft divergence at {:.4} V_DC", d.speed_ratio),
                     None => ", with no aircraft divergence in the searched range".to_string(),
                 }
@@ -241,8 +300,8 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
         }
         Critical::Divergence => format!(
             "Aircraft divergence is critical: a real root crosses zero at V = {:.4} V_DC ({:.1}){}.",
-            divergence_dynamic.as_ref().unwrap().speed_ratio,
-            divergence_dynamic.as_ref().unwrap().speed,
+            divergence_dynamic.unwrap().speed_ratio,
+            divergence_dynamic.unwrap().speed,
             match first_flutter {
                 Some(f) => format!(", below the flutter speed {:.4} V_DC", f.speed_ratio),
                 None => ", with no flutter in the searched range".to_string(),
@@ -253,18 +312,5 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
             r0, sm
         ),
         Critical::None => format!("No instability between {:.3} and {:.3} V_DC.", r0, r1),
-    };
-    Ok(Stability {
-        v_dc: model.v_dc,
-        flutter,
-        divergence_static,
-        divergence_dynamic,
-        divergence_crossings: divs,
-        static_margin: sm,
-        static_margin_chord: sm / (2.0 * model.aircraft.semichord),
-        critical,
-        critical_speed_ratio,
-        searched: [r0, r1],
-        summary,
-    })
+    }
 }
