@@ -173,39 +173,62 @@ pub fn stability_text(st: &Stability, units: Units) -> String {
         "searched V/V_DC = {:.3} .. {:.3}",
         st.searched[0], st.searched[1]
     );
+    flutter_table(&mut s, st, sp);
+    divergence_lines(&mut s, st, sp);
+    let _ = writeln!(
+        s,
+        "rigid-aircraft static margin: {:+.4} l = {:+.3} wing chords ({})",
+        st.static_margin,
+        st.static_margin_chord,
+        if st.static_margin > 0.0 {
+            "stable"
+        } else {
+            "unstable"
+        }
+    );
+    let _ = writeln!(s, "\n{}", st.summary);
+    s
+}
+
+/// The flutter crossings as a table (or "none"); `sp` the speed unit.
+fn flutter_table(s: &mut String, st: &Stability, sp: &str) {
     if st.flutter.is_empty() {
         let _ = writeln!(s, "flutter: none");
-    } else {
-        let _ = writeln!(s, "flutter crossings:");
+        return;
+    }
+    let _ = writeln!(s, "flutter crossings:");
+    let _ = writeln!(
+        s,
+        "  {:<14} {:<8} {:>10} {:>12} {:>12} {:>9} {:>8}",
+        "",
+        "mode",
+        "V/V_DC",
+        &format!("V [{sp}]"),
+        "omega [r/s]",
+        "omega/w0",
+        "k"
+    );
+    for f in &st.flutter {
         let _ = writeln!(
             s,
-            "  {:<14} {:<8} {:>10} {:>12} {:>12} {:>9} {:>8}",
-            "",
-            "mode",
-            "V/V_DC",
-            &format!("V [{sp}]"),
-            "omega [r/s]",
-            "omega/w0",
-            "k"
+            "  {:<14} {:<8} {:>10.6} {:>12.2} {:>12.4} {:>9.4} {:>8.4}",
+            if f.onset {
+                "goes unstable"
+            } else {
+                "restabilizes"
+            },
+            f.mode.name(),
+            f.speed_ratio,
+            f.speed,
+            f.frequency,
+            f.frequency_ratio,
+            f.reduced_frequency
         );
-        for f in &st.flutter {
-            let _ = writeln!(
-                s,
-                "  {:<14} {:<8} {:>10.6} {:>12.2} {:>12.4} {:>9.4} {:>8.4}",
-                if f.onset {
-                    "goes unstable"
-                } else {
-                    "restabilizes"
-                },
-                f.mode.name(),
-                f.speed_ratio,
-                f.speed,
-                f.frequency,
-                f.frequency_ratio,
-                f.reduced_frequency
-            );
-        }
     }
+}
+
+/// Static (Eq. 4) and dynamic aircraft divergence; `sp` the speed unit.
+fn divergence_lines(s: &mut String, st: &Stability, sp: &str) {
     match &st.divergence_static {
         Some(d) => {
             _ = writeln!(
@@ -240,19 +263,6 @@ pub fn stability_text(st: &Stability, units: Units) -> String {
             d.speed
         );
     }
-    let _ = writeln!(
-        s,
-        "rigid-aircraft static margin: {:+.4} l = {:+.3} wing chords ({})",
-        st.static_margin,
-        st.static_margin_chord,
-        if st.static_margin > 0.0 {
-            "stable"
-        } else {
-            "unstable"
-        }
-    );
-    let _ = writeln!(s, "\n{}", st.summary);
-    s
 }
 
 /// Root locus over V/V_DC with tracked labels and uncoupled modes.
@@ -555,6 +565,25 @@ pub fn validation_text(
         v.window[0],
         v.window[1]
     );
+    validation_table(&mut s, v);
+    unchecked_roots(&mut s, v);
+    let _ = writeln!(
+        s,
+        "{}",
+        if v.pass {
+            "PASS: the time domain confirms the eigenvalues"
+        } else {
+            "FAIL: the time domain disagrees with the eigenvalues"
+        }
+    );
+    if let Some(f) = fs {
+        flutter_search_line(&mut s, f, v.reference);
+    }
+    s
+}
+
+/// Each checked mode: its eigenvalue, the identified pole, the error against the tolerance.
+fn validation_table(s: &mut String, v: &crate::ident::validate::Validation) {
     let w = v
         .modes
         .iter()
@@ -582,6 +611,11 @@ pub fn validation_text(
             let _ = writeln!(s, "          note: {n}");
         }
     }
+}
+
+/// The roots not checked: not observable in the signals, or not identifiable from this
+/// response.
+fn unchecked_roots(s: &mut String, v: &crate::ident::validate::Validation) {
     if !v.unobservable.is_empty() {
         let list: Vec<String> = v
             .unobservable
@@ -621,39 +655,31 @@ pub fn validation_text(
             list.join(", ")
         );
     }
-    let _ = writeln!(
-        s,
-        "{}",
-        if v.pass {
-            "PASS: the time domain confirms the eigenvalues"
-        } else {
-            "FAIL: the time domain disagrees with the eigenvalues"
+}
+
+/// The time-domain flutter search against the eigen analysis; speeds in `reference` units.
+fn flutter_search_line(s: &mut String, f: &crate::ident::validate::FlutterSearch, reference: &str) {
+    match (f.time_domain, f.eigen) {
+        (Some(t), Some(e)) => {
+            _ = writeln!(
+                s,
+                "flutter speed: time domain {:.5} {r} ({:.3} rad/s), eigen analysis {:.5} {r}, difference {:.1e} ({} runs)",
+                t,
+                f.time_domain_frequency.unwrap_or(0.0),
+                e,
+                f.rel_difference.unwrap_or(0.0),
+                f.runs,
+                r = reference
+            )
         }
-    );
-    if let Some(f) = fs {
-        match (f.time_domain, f.eigen) {
-            (Some(t), Some(e)) => {
-                _ = writeln!(
-                    s,
-                    "flutter speed: time domain {:.5} {r} ({:.3} rad/s), eigen analysis {:.5} {r}, difference {:.1e} ({} runs)",
-                    t,
-                    f.time_domain_frequency.unwrap_or(0.0),
-                    e,
-                    f.rel_difference.unwrap_or(0.0),
-                    f.runs,
-                    r = v.reference
-                )
-            }
-            (t, e) => {
-                _ = writeln!(
-                    s,
-                    "flutter speed: time domain {t:?}, eigen analysis {e:?} ({} runs)",
-                    f.runs
-                )
-            }
+        (t, e) => {
+            _ = writeln!(
+                s,
+                "flutter speed: time domain {t:?}, eigen analysis {e:?} ({} runs)",
+                f.runs
+            )
         }
     }
-    s
 }
 
 /// The side-by-side table of `compare`.
@@ -874,6 +900,33 @@ pub fn identify_text(
         }
         return s;
     }
+    identified_modes_table(&mut s, id);
+    if id.modes.iter().any(|m| m.floor.is_some()) {
+        s.push_str("the record's information floor (Cramer-Rao, one mode under white noise; NExT-ERA scatters ~2.3x it):\n");
+        for m in &id.modes {
+            if let Some((fw, fz)) = m.floor {
+                let _ = writeln!(
+                    s,
+                    "{:>12.4}  omega +-{:.2}%  zeta +-{:.1}%",
+                    m.frequency,
+                    100.0 * fw / m.frequency,
+                    100.0 * fz / m.damping_ratio
+                );
+            }
+        }
+    }
+    if id.modes.iter().any(|m| m.segments.is_some()) {
+        segment_spread_table(&mut s, id);
+    }
+    if let Some(roots) = roots {
+        eigen_comparison_table(&mut s, id, roots);
+    }
+    s
+}
+
+/// The identified modes: frequency, damping and their spreads over orders, stability, amplitude
+/// and shape.
+fn identified_modes_table(s: &mut String, id: &crate::ident::modal::Identification) {
     let _ = writeln!(
         s,
         "{:>12} {:>9} {:>10} {:>9} {:>10} {:>12} {:>7} {:>9}  shape |.|@deg",
@@ -900,61 +953,54 @@ pub fn identify_text(
         );
     }
     s.push_str("+-: standard deviation over the orders where the mode is stable\n");
-    if id.modes.iter().any(|m| m.floor.is_some()) {
-        s.push_str("the record's information floor (Cramer-Rao, one mode under white noise; NExT-ERA scatters ~2.3x it):\n");
-        for m in &id.modes {
-            if let Some((fw, fz)) = m.floor {
-                let _ = writeln!(
-                    s,
-                    "{:>12.4}  omega +-{:.2}%  zeta +-{:.1}%",
-                    m.frequency,
-                    100.0 * fw / m.frequency,
-                    100.0 * fz / m.damping_ratio
-                );
-            }
-        }
-    }
-    if id.modes.iter().any(|m| m.segments.is_some()) {
-        let _ = writeln!(
-            s,
-            "over data segments:\n{:>12} {:>10} {:>12} {:>12}",
-            "omega rad/s", "found", "std omega", "std zeta"
-        );
-        for m in &id.modes {
-            if let Some(g) = &m.segments {
-                let _ = writeln!(
-                    s,
-                    "{:>12.4} {:>10} {:>12.3e} {:>12.3e}",
-                    m.frequency,
-                    format!("{}/{}", g.found, g.segments),
-                    g.frequency_std,
-                    g.damping_std
-                );
-            }
-        }
-    }
-    if let Some(roots) = roots {
-        s.push_str("against the eigenvalues:\n");
-        let _ = writeln!(
-            s,
-            "{:>12} {:>10} {:>10} {:>12} {:>10} {:>12} {:>10}",
-            "mode", "omega", "zeta", "eigen omega", "eigen zeta", "d omega", "d zeta"
-        );
-        for p in identify_pairs(id, roots) {
+}
+
+/// The spread of each mode over data segments.
+fn segment_spread_table(s: &mut String, id: &crate::ident::modal::Identification) {
+    let _ = writeln!(
+        s,
+        "over data segments:\n{:>12} {:>10} {:>12} {:>12}",
+        "omega rad/s", "found", "std omega", "std zeta"
+    );
+    for m in &id.modes {
+        if let Some(g) = &m.segments {
             let _ = writeln!(
                 s,
-                "{:>12} {:>10.4} {:>10.5} {:>12.4} {:>10.5} {:>+11.3}% {:>+10.5}",
-                p.label,
-                p.frequency,
-                p.damping_ratio,
-                p.eigen_frequency,
-                p.eigen_damping_ratio,
-                100.0 * p.frequency_error,
-                p.damping_error
+                "{:>12.4} {:>10} {:>12.3e} {:>12.3e}",
+                m.frequency,
+                format!("{}/{}", g.found, g.segments),
+                g.frequency_std,
+                g.damping_std
             );
         }
     }
-    s
+}
+
+/// Each identified mode against the nearest eigenvalue.
+fn eigen_comparison_table(
+    s: &mut String,
+    id: &crate::ident::modal::Identification,
+    roots: &[crate::analysis::general::GRoot],
+) {
+    s.push_str("against the eigenvalues:\n");
+    let _ = writeln!(
+        s,
+        "{:>12} {:>10} {:>10} {:>12} {:>10} {:>12} {:>10}",
+        "mode", "omega", "zeta", "eigen omega", "eigen zeta", "d omega", "d zeta"
+    );
+    for p in identify_pairs(id, roots) {
+        let _ = writeln!(
+            s,
+            "{:>12} {:>10.4} {:>10.5} {:>12.4} {:>10.5} {:>+11.3}% {:>+10.5}",
+            p.label,
+            p.frequency,
+            p.damping_ratio,
+            p.eigen_frequency,
+            p.eigen_damping_ratio,
+            100.0 * p.frequency_error,
+            p.damping_error
+        );
+    }
 }
 
 pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
