@@ -48,81 +48,20 @@ fn point_json<S: SweepRow>(p: &Point<S>) -> Value {
 /// Joins shard JSON documents (any order) into the unsharded sweep's JSON. Every shard of one
 /// sweep must be present exactly once, and all must describe the same sweep.
 pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
-    let bad = |name: &str, why: String| Error::Usage(format!("{name}: {why}"));
     let Some((first_name, first)) = docs.first() else {
         return Err(Error::Usage(
             "merge: expected at least one shard file".into(),
         ));
     };
-    let header = |v: &Value| {
-        let mut h = v.clone();
-        if let Some(m) = h.as_object_mut() {
-            m.remove("points");
-            m.remove("shard");
-        }
-        h
-    };
-    let shard_of = |name: &str, v: &Value| -> Result<(usize, usize, usize, usize), Error> {
-        let s = &v["shard"];
-        if !v["points"].is_array() {
-            return Err(bad(
-                name,
-                "expected a sweep JSON document (with `points`)".into(),
-            ));
-        }
-        if s.is_null() {
-            return Ok((1, 1, 0, v["points"].as_array().map_or(0, |p| p.len())));
-        }
-        let num = |k: &str| {
-            s[k].as_u64().map(|x| x as usize).ok_or_else(|| {
-                bad(
-                    name,
-                    format!("`shard.{k}`: expected a non-negative integer"),
-                )
-            })
-        };
-        Ok((
-            num("index")?,
-            num("count")?,
-            num("first")?,
-            num("points_total")?,
-        ))
-    };
-    let h0 = header(first);
-    let (_, count, _, total) = shard_of(first_name, first)?;
+    let h0 = sweep_header(first);
+    let whole = shard_of(first_name, first)?;
+    let (count, total) = (whole.count, whole.points_total);
     let mut slots: Vec<Option<(usize, &Value)>> = vec![None; count];
     for (name, doc) in docs {
-        if header(doc) != h0 {
-            return Err(bad(
-                name,
-                format!(
-                    "a different sweep from {first_name} (scenario content, parameters, grid or search differ)"
-                ),
-            ));
-        }
-        let (k, n, first_index, t) = shard_of(name, doc)?;
-        if n != count || t != total || k == 0 || k > n {
-            return Err(bad(
-                name,
-                format!(
-                    "shard {k}/{n} of {t} points does not belong with {count} shards of {total}"
-                ),
-            ));
-        }
-        let expected = Shard { index: k, count: n }.range(total);
-        let pts = doc["points"].as_array().map_or(0, |p| p.len());
-        if first_index != expected.start || pts != expected.len() {
-            return Err(bad(
-                name,
-                format!(
-                    "shard {k}/{n}: expected {} points from index {}, found {pts} from {first_index}",
-                    expected.len(),
-                    expected.start
-                ),
-            ));
-        }
+        let s = check_shard(name, doc, &h0, first_name, (count, total))?;
+        let (k, n) = (s.index, s.count);
         if slots[k - 1].replace((k, doc)).is_some() {
-            return Err(bad(name, format!("shard {k}/{n} given twice")));
+            return Err(merge_error(name, format!("shard {k}/{n} given twice")));
         }
     }
     let missing: Vec<String> = slots
@@ -145,6 +84,103 @@ pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
         .collect();
     out["points"] = Value::Array(points);
     Ok(out)
+}
+
+/// A usage error about the shard file `name`.
+fn merge_error(name: &str, why: String) -> Error {
+    Error::Usage(format!("{name}: {why}"))
+}
+
+/// A sweep document without its points and shard: what every shard of one sweep shares.
+fn sweep_header(v: &Value) -> Value {
+    let mut h = v.clone();
+    if let Some(m) = h.as_object_mut() {
+        m.remove("points");
+        m.remove("shard");
+    }
+    h
+}
+
+/// Where a document sits in its sweep (`"shard"`; an unsharded sweep is shard 1 of 1).
+struct ShardPos {
+    /// 1-based.
+    index: usize,
+    count: usize,
+    /// The index of its first point in the whole sweep.
+    first: usize,
+    points_total: usize,
+}
+
+fn shard_of(name: &str, v: &Value) -> Result<ShardPos, Error> {
+    let s = &v["shard"];
+    if !v["points"].is_array() {
+        return Err(merge_error(
+            name,
+            "expected a sweep JSON document (with `points`)".into(),
+        ));
+    }
+    if s.is_null() {
+        return Ok(ShardPos {
+            index: 1,
+            count: 1,
+            first: 0,
+            points_total: v["points"].as_array().map_or(0, |p| p.len()),
+        });
+    }
+    let num = |k: &str| {
+        s[k].as_u64().map(|x| x as usize).ok_or_else(|| {
+            merge_error(
+                name,
+                format!("`shard.{k}`: expected a non-negative integer"),
+            )
+        })
+    };
+    Ok(ShardPos {
+        index: num("index")?,
+        count: num("count")?,
+        first: num("first")?,
+        points_total: num("points_total")?,
+    })
+}
+
+/// Checks that shard file `name` belongs to the sweep of `first_name` (header `h0`, `count`
+/// shards of `total` points) and holds exactly its share of the points.
+fn check_shard(
+    name: &str,
+    doc: &Value,
+    h0: &Value,
+    first_name: &str,
+    (count, total): (usize, usize),
+) -> Result<ShardPos, Error> {
+    if sweep_header(doc) != *h0 {
+        return Err(merge_error(
+            name,
+            format!(
+                "a different sweep from {first_name} (scenario content, parameters, grid or search differ)"
+            ),
+        ));
+    }
+    let s = shard_of(name, doc)?;
+    let (k, n, first_index, t) = (s.index, s.count, s.first, s.points_total);
+    if n != count || t != total || k == 0 || k > n {
+        return Err(merge_error(
+            name,
+            format!("shard {k}/{n} of {t} points does not belong with {count} shards of {total}"),
+        ));
+    }
+    let expected = Shard { index: k, count: n }.range(total);
+    let pts = doc["points"].as_array().map_or(0, |p| p.len());
+    if first_index != expected.start || pts != expected.len() {
+        return Err(merge_error(
+            name,
+            format!(
+                "shard {k}/{n}: expected {} points from index {}, found {pts} from {first_index}",
+                expected.len(),
+                expected.start
+            ),
+        ));
+    }
+    Ok(s)
 }
 
 /// The sweep back from its JSON (a `merge` result or an unsharded `--json`), so merged shards
