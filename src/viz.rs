@@ -800,10 +800,6 @@ impl FileRecorder {
         exaggerate: f64,
     ) -> Result<Self, Error> {
         use crate::model::Aeroelastic;
-        use rerun::blueprint::{
-            Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView,
-            Vertical,
-        };
         let model = p.model;
         let n = model.n();
         let paths: Vec<String> = p
@@ -811,65 +807,7 @@ impl FileRecorder {
             .iter()
             .map(|c| format!("signals/{}", entity_name(&c.name)))
             .collect();
-        let contents = |r: std::ops::Range<usize>| -> Vec<String> {
-            r.map(|i| format!("/{}", paths[i])).collect()
-        };
-        let mut views: Vec<rerun::blueprint::ContainerLike> = vec![
-            TimeSeriesView::new("coordinates")
-                .with_contents(contents(0..n))
-                .into(),
-            TimeSeriesView::new("rates [1/s]")
-                .with_contents(contents(n..2 * n))
-                .into(),
-        ];
-        // Outputs grouped by unit, one view per unit.
-        let mut units: Vec<&str> = Vec::new();
-        for o in model.outputs() {
-            if !units.contains(&o.unit.as_str()) {
-                units.push(&o.unit);
-            }
-        }
-        for u in &units {
-            let idx: Vec<String> = model
-                .outputs()
-                .iter()
-                .enumerate()
-                .filter(|(_, o)| o.unit == *u)
-                .map(|(i, _)| format!("/{}", paths[2 * n + i]))
-                .collect();
-            views.push(
-                TimeSeriesView::new(format!("outputs [{u}]"))
-                    .with_contents(idx)
-                    .into(),
-            );
-        }
-        views.push(
-            TimeSeriesView::new(format!("gust [{}]", model.units.speed()))
-                .with_contents([format!("/{}", paths[paths.len() - 1])])
-                .into(),
-        );
-        let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
-        let mut shares = Vec::new();
-        if model.geometry().is_some() {
-            right.push(
-                Spatial3DView::new(format!("geometry (deformation x{exaggerate})"))
-                    .with_origin("/geometry")
-                    .into(),
-            );
-            shares.push(3.0);
-        }
-        right.push(TextLogView::new("events").with_origin("/events").into());
-        right.push(
-            TextDocumentView::new("scenario")
-                .with_origin("/scenario")
-                .into(),
-        );
-        shares.extend([1.0, 1.0]);
-        let bp = Blueprint::new(Horizontal::new([
-            Vertical::new(views).into(),
-            Vertical::new(right).with_row_shares(shares).into(),
-        ]));
-        let rec = Recording::open(sink, &sc.name, bp)?;
+        let rec = Recording::open(sink, &sc.name, file_blueprint(p, &paths, exaggerate))?;
         let r = rec.stream();
         for (i, c) in p.channels.iter().enumerate() {
             let name = if c.unit.is_empty() {
@@ -885,25 +823,7 @@ impl FileRecorder {
             )
             .map_err(|e| rr_err("log", e))?;
         }
-        let ratio = model
-            .reference_speed
-            .map_or(String::new(), |vr| format!(" = {:.4} V_ref", p.speed / vr));
-        let doc = format!(
-            "# {}\n\n{}\n\nModel file `{}` ({n} DOF, {} states). V = {:.2} {}{ratio}, rho = {}; deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
-            sc.name,
-            sc.description,
-            model.source.display(),
-            p.sys.states(),
-            p.speed,
-            model.units.speed(),
-            p.density,
-            sc.resolved_text()
-        );
-        r.log_static(
-            "scenario",
-            &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown()),
-        )
-        .map_err(|e| rr_err("log", e))?;
+        log_file_scenario(r, sc, p, exaggerate)?;
         let deformer = model.geometry().cloned().map(|geometry| Deformer {
             geometry,
             ex: exaggerate,
@@ -935,6 +855,113 @@ impl FileRecorder {
     pub fn finish(self, report: Option<&SimReport>) -> Result<(), Error> {
         self.rec.finish_run(report)
     }
+}
+
+/// A model file's recording layout: on the left time series of the coordinates, the rates, the
+/// outputs (one view per unit) and the gust at the entity `paths` of the channels; on the right
+/// the deformed geometry (if any), the events and the scenario.
+fn file_blueprint(
+    p: &crate::sim::general::Prepared,
+    paths: &[String],
+    exaggerate: f64,
+) -> rerun::blueprint::Blueprint {
+    use crate::model::Aeroelastic;
+    use rerun::blueprint::{
+        Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView,
+        Vertical,
+    };
+    let model = p.model;
+    let n = model.n();
+    let contents = |r: std::ops::Range<usize>| -> Vec<String> {
+        r.map(|i| format!("/{}", paths[i])).collect()
+    };
+    let mut views: Vec<rerun::blueprint::ContainerLike> = vec![
+        TimeSeriesView::new("coordinates")
+            .with_contents(contents(0..n))
+            .into(),
+        TimeSeriesView::new("rates [1/s]")
+            .with_contents(contents(n..2 * n))
+            .into(),
+    ];
+    // Outputs grouped by unit, one view per unit.
+    let mut units: Vec<&str> = Vec::new();
+    for o in model.outputs() {
+        if !units.contains(&o.unit.as_str()) {
+            units.push(&o.unit);
+        }
+    }
+    for u in &units {
+        let idx: Vec<String> = model
+            .outputs()
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| o.unit == *u)
+            .map(|(i, _)| format!("/{}", paths[2 * n + i]))
+            .collect();
+        views.push(
+            TimeSeriesView::new(format!("outputs [{u}]"))
+                .with_contents(idx)
+                .into(),
+        );
+    }
+    views.push(
+        TimeSeriesView::new(format!("gust [{}]", model.units.speed()))
+            .with_contents([format!("/{}", paths[paths.len() - 1])])
+            .into(),
+    );
+    let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
+    let mut shares = Vec::new();
+    if model.geometry().is_some() {
+        right.push(
+            Spatial3DView::new(format!("geometry (deformation x{exaggerate})"))
+                .with_origin("/geometry")
+                .into(),
+        );
+        shares.push(3.0);
+    }
+    right.push(TextLogView::new("events").with_origin("/events").into());
+    right.push(
+        TextDocumentView::new("scenario")
+            .with_origin("/scenario")
+            .into(),
+    );
+    shares.extend([1.0, 1.0]);
+    Blueprint::new(Horizontal::new([
+        Vertical::new(views).into(),
+        Vertical::new(right).with_row_shares(shares).into(),
+    ]))
+}
+
+/// The scenario document of a model file's recording: the model, the flight and the resolved
+/// scenario.
+fn log_file_scenario(
+    r: &RecordingStream,
+    sc: &Scenario,
+    p: &crate::sim::general::Prepared,
+    exaggerate: f64,
+) -> Result<(), Error> {
+    use crate::model::Aeroelastic;
+    let model = p.model;
+    let n = model.n();
+    let ratio = model
+        .reference_speed
+        .map_or(String::new(), |vr| format!(" = {:.4} V_ref", p.speed / vr));
+    let doc = format!(
+        "# {}\n\n{}\n\nModel file `{}` ({n} DOF, {} states). V = {:.2} {}{ratio}, rho = {}; deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
+        sc.name,
+        sc.description,
+        model.source.display(),
+        p.sys.states(),
+        p.speed,
+        model.units.speed(),
+        p.density,
+        sc.resolved_text()
+    );
+    r.log_static(
+        "scenario",
+        &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown()),
+    )
+    .map_err(|e| rr_err("log", e))
 }
 
 impl crate::sim::general::Observer for FileRecorder {
