@@ -169,7 +169,6 @@ fn analyze_with(
     };
     let so = model.second_order(&flight);
     let sys = LinearSystem::assemble(&so)?;
-    let ns = sys.states();
     let w_max = 100.0
         * crate::analysis::general::eigenvalues(&sys)?
             .iter()
@@ -184,61 +183,16 @@ fn analyze_with(
         .iter()
         .map(|o| sys.output_row(o))
         .collect();
-    let a = sys.a.map(|x| C64::new(x, 0.0));
-    let g = sys.g.map(|x| C64::new(x, 0.0));
     let t = scale_length / v;
-    let mut output_psd = vec![Vec::with_capacity(n); rows.len()];
-    let mut gust_psd = Vec::with_capacity(n);
-    for &w in &freqs {
-        let m = DMatrix::from_diagonal_element(ns, ns, C64::new(0.0, w)) - &a;
-        let x = m.lu().solve(&g).ok_or_else(|| NumericError::Eigen {
-            speed: v,
-            detail: format!("i w I - A singular at w = {w}"),
-        })?;
-        let phi = psd(t, w);
-        gust_psd.push(phi);
-        for (k, (c, d)) in rows.iter().enumerate() {
-            let h: C64 = c.iter().zip(x.iter()).map(|(ci, xi)| xi * *ci).sum::<C64>() + d;
-            output_psd[k].push(h.norm_sqr() * phi);
-        }
-    }
-    let trap = |y: &dyn Fn(usize) -> f64| {
-        (1..n)
-            .map(|i| 0.5 * (y(i) + y(i - 1)) * (freqs[i] - freqs[i - 1]))
-            .sum::<f64>()
-    };
+    let (output_psd, gust_psd) = response_psds(&sys, &rows, &freqs, v, &|w| psd(t, w))?;
     let outputs = model
         .outputs()
         .iter()
         .zip(&output_psd)
-        .map(|(o, p)| {
-            let m0 = trap(&|i| p[i]);
-            let m2 = trap(&|i| freqs[i] * freqs[i] * p[i]);
-            // Drift: the PSD still rises as 1/w^2 a decade above the lowest frequency.
-            let k = freqs
-                .iter()
-                .position(|&w| w >= 10.0 * freqs[0])
-                .unwrap_or(n - 1);
-            let drift = p[k] > 0.0 && p[0] / p[k] > 30.0;
-            let rms = (!drift).then(|| m0.sqrt());
-            OutputStats {
-                name: o.name.clone(),
-                unit: o.unit.clone(),
-                a_bar: rms.map(|r| r / sigma),
-                n0: rms.map(|_| {
-                    if m0 > 0.0 {
-                        (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI)
-                    } else {
-                        0.0
-                    }
-                }),
-                rms,
-                design_load: None,
-            }
-        })
+        .map(|(o, p)| output_stats(o, &freqs, p, sigma))
         .collect();
     let state_space = StateSpaceRows {
-        a: (0..ns)
+        a: (0..sys.states())
             .map(|i| sys.a.row(i).iter().copied().collect())
             .collect(),
         g: sys.g.iter().copied().collect(),
@@ -261,6 +215,70 @@ fn analyze_with(
         design: None,
         state_space,
     })
+}
+
+/// Each output's PSD |H_y(i w)|^2 Phi(w) (output rows `rows` = (c_y, d_y)) and the gust PSD
+/// Phi(w) = `psd(w)` at every frequency, at speed `v` (for messages).
+fn response_psds(
+    sys: &LinearSystem,
+    rows: &[(DVector<f64>, f64)],
+    freqs: &[f64],
+    v: f64,
+    psd: &dyn Fn(f64) -> f64,
+) -> Result<(Vec<Vec<f64>>, Vec<f64>), NumericError> {
+    let (ns, n) = (sys.states(), freqs.len());
+    let a = sys.a.map(|x| C64::new(x, 0.0));
+    let g = sys.g.map(|x| C64::new(x, 0.0));
+    let mut output_psd = vec![Vec::with_capacity(n); rows.len()];
+    let mut gust_psd = Vec::with_capacity(n);
+    for &w in freqs {
+        let m = DMatrix::from_diagonal_element(ns, ns, C64::new(0.0, w)) - &a;
+        let x = m.lu().solve(&g).ok_or_else(|| NumericError::Eigen {
+            speed: v,
+            detail: format!("i w I - A singular at w = {w}"),
+        })?;
+        let phi = psd(w);
+        gust_psd.push(phi);
+        for (k, (c, d)) in rows.iter().enumerate() {
+            let h: C64 = c.iter().zip(x.iter()).map(|(ci, xi)| xi * *ci).sum::<C64>() + d;
+            output_psd[k].push(h.norm_sqr() * phi);
+        }
+    }
+    Ok((output_psd, gust_psd))
+}
+
+/// An output's RMS, A-bar and N0 from its PSD `p` over `freqs` (trapezoidal), none for an
+/// output that drifts.
+fn output_stats(o: &crate::model::OutputDef, freqs: &[f64], p: &[f64], sigma: f64) -> OutputStats {
+    let n = freqs.len();
+    let trap = |y: &dyn Fn(usize) -> f64| {
+        (1..n)
+            .map(|i| 0.5 * (y(i) + y(i - 1)) * (freqs[i] - freqs[i - 1]))
+            .sum::<f64>()
+    };
+    let m0 = trap(&|i| p[i]);
+    let m2 = trap(&|i| freqs[i] * freqs[i] * p[i]);
+    // Drift: the PSD still rises as 1/w^2 a decade above the lowest frequency.
+    let k = freqs
+        .iter()
+        .position(|&w| w >= 10.0 * freqs[0])
+        .unwrap_or(n - 1);
+    let drift = p[k] > 0.0 && p[0] / p[k] > 30.0;
+    let rms = (!drift).then(|| m0.sqrt());
+    OutputStats {
+        name: o.name.clone(),
+        unit: o.unit.clone(),
+        a_bar: rms.map(|r| r / sigma),
+        n0: rms.map(|_| {
+            if m0 > 0.0 {
+                (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI)
+            } else {
+                0.0
+            }
+        }),
+        rms,
+        design_load: None,
+    }
 }
 
 #[cfg(test)]
