@@ -191,11 +191,13 @@ pub fn flutter(
         .filter(|r| r.lambda.im > 1e-6 && r.shape.is_some())
         .map(|r| (r.label.name().to_string(), r.lambda))
         .collect();
-    let speed = |r: f64| r * model.v_dc;
-    let solve_at =
-        |r: f64, s0: C64| AtSpeed::new(model, speed(r)).solve(s0, c_of_k, opts.k_tol, speed(r));
+    let pk = PkTrack {
+        model,
+        c_of_k,
+        k_tol: opts.k_tol,
+    };
     for m in modes.iter_mut() {
-        m.1 = solve_at(opts.from_ratio, m.1)?;
+        m.1 = pk.solve_at(opts.from_ratio, m.1)?;
     }
     let steps = opts.steps.max(2);
     let mut flutter = Vec::new();
@@ -207,53 +209,19 @@ pub fn flutter(
                 // The mode became aperiodic (a pair of real roots): no flutter past here.
                 continue;
             }
-            let s = match solve_at(r, *s_prev) {
+            let s = match pk.solve_at(r, *s_prev) {
                 Ok(s) => s,
                 // Near the real axis the oscillatory root ceases to exist: stop tracking it.
-                Err(_) if s_prev.im.abs() * AtSpeed::new(model, speed(r)).tau < 1e-3 => {
+                Err(_) if s_prev.im.abs() * AtSpeed::new(model, pk.speed(r)).tau < 1e-3 => {
                     *s_prev = C64::new(s_prev.re, 0.0);
                     continue;
                 }
                 Err(e) => return Err(e),
             };
-            if (s_prev.re < 0.0) != (s.re < 0.0) {
-                // Bisect on V/V_DC, each midpoint solved from the lower end's root.
-                let (mut lo, mut hi, mut s_lo) = (r_prev, r, *s_prev);
-                let below = s_prev.re < 0.0;
-                while hi - lo > 1e-12 * hi {
-                    let mid = 0.5 * (lo + hi);
-                    let sm = solve_at(mid, s_lo)?;
-                    if (sm.re < 0.0) == below {
-                        lo = mid;
-                        s_lo = sm;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                let rc = 0.5 * (lo + hi);
-                let sc = solve_at(rc, s_lo)?;
-                // A crossing at zero frequency (k below 1e-6) is a real root, not flutter: the
-                // neutral rigid-body root at s = 0 wanders across the axis by rounding.
-                if sc.im.abs() * AtSpeed::new(model, speed(rc)).tau <= 1e-6 {
-                    *s_prev = s;
-                    continue;
-                }
-                let at = AtSpeed::new(model, speed(rc));
-                let k = sc.im.abs() * at.tau;
-                let ck = c_of_k(k);
-                let a = &model.aircraft;
-                flutter.push(PkFlutter {
-                    speed_ratio: rc,
-                    speed: speed(rc),
-                    frequency: sc.im.abs(),
-                    reduced_frequency: k,
-                    reduced_frequency_paper: sc.im.abs() * a.semichord * a.semi_span_len
-                        / speed(rc),
-                    c_re: ck.re,
-                    c_im: ck.im,
-                    mode: label.clone(),
-                    onset: below,
-                });
+            if (s_prev.re < 0.0) != (s.re < 0.0)
+                && let Some(f) = pk.crossing(r_prev, r, *s_prev, label)?
+            {
+                flutter.push(f);
             }
             *s_prev = s;
         }
@@ -265,4 +233,66 @@ pub fn flutter(
         flutter,
         searched: [opts.from_ratio, opts.to_ratio],
     })
+}
+
+/// The p-k problem of a model and a lift-deficiency function C(k), solved at any V/V_DC.
+struct PkTrack<'a> {
+    model: &'a Model,
+    c_of_k: &'a dyn Fn(f64) -> C64,
+    k_tol: f64,
+}
+
+impl PkTrack<'_> {
+    fn speed(&self, r: f64) -> f64 {
+        r * self.model.v_dc
+    }
+
+    /// The p-k root at V/V_DC = `r`, from `s0`.
+    fn solve_at(&self, r: f64, s0: C64) -> Result<C64, NumericError> {
+        AtSpeed::new(self.model, self.speed(r)).solve(s0, self.c_of_k, self.k_tol, self.speed(r))
+    }
+
+    /// The crossing of mode `label` between V/V_DC `lo` (root `s_lo`) and `hi`, bisected to
+    /// 1e-12 in V/V_DC with each midpoint solved from the lower end's root. None for a crossing
+    /// at zero frequency (k below 1e-6): a real root, not flutter (the neutral rigid-body root
+    /// at s = 0 wanders across the axis by rounding).
+    fn crossing(
+        &self,
+        mut lo: f64,
+        mut hi: f64,
+        mut s_lo: C64,
+        label: &str,
+    ) -> Result<Option<PkFlutter>, NumericError> {
+        let below = s_lo.re < 0.0;
+        while hi - lo > 1e-12 * hi {
+            let mid = 0.5 * (lo + hi);
+            let sm = self.solve_at(mid, s_lo)?;
+            if (sm.re < 0.0) == below {
+                lo = mid;
+                s_lo = sm;
+            } else {
+                hi = mid;
+            }
+        }
+        let rc = 0.5 * (lo + hi);
+        let sc = self.solve_at(rc, s_lo)?;
+        if sc.im.abs() * AtSpeed::new(self.model, self.speed(rc)).tau <= 1e-6 {
+            return Ok(None);
+        }
+        let at = AtSpeed::new(self.model, self.speed(rc));
+        let k = sc.im.abs() * at.tau;
+        let ck = (self.c_of_k)(k);
+        let a = &self.model.aircraft;
+        Ok(Some(PkFlutter {
+            speed_ratio: rc,
+            speed: self.speed(rc),
+            frequency: sc.im.abs(),
+            reduced_frequency: k,
+            reduced_frequency_paper: sc.im.abs() * a.semichord * a.semi_span_len / self.speed(rc),
+            c_re: ck.re,
+            c_im: ck.im,
+            mode: label.to_string(),
+            onset: below,
+        }))
+    }
 }
