@@ -84,40 +84,70 @@ pub struct WagnerFit {
 /// golden-section line searches, one coordinate at a time, from log-spaced starting poles.
 /// Deterministic.
 pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
-    use nalgebra::{DMatrix, DVector};
     let m = 200;
     let ks: Vec<f64> = (0..m)
         .map(|i| k_max * 10f64.powf(-3.0 * (1.0 - i as f64 / (m - 1) as f64)))
         .collect();
     let target: Vec<C64> = ks.iter().map(|&k| theodorsen(k)).collect();
-    let amplitudes = |theta: &[f64]| -> (DVector<f64>, f64) {
-        let mut a = DMatrix::zeros(2 * m, theta.len());
-        let mut y = DVector::zeros(2 * m);
-        for (i, &k) in ks.iter().enumerate() {
-            let r = C64::new(1.0, 0.0) - target[i];
-            y[2 * i] = r.re;
-            y[2 * i + 1] = r.im;
-            let p = C64::new(0.0, k);
-            for (j, t) in theta.iter().enumerate() {
-                let f = p / (p + t.exp());
-                a[(2 * i, j)] = f.re;
-                a[(2 * i + 1, j)] = f.im;
-            }
+    let theta = wagner_poles(n.max(1), k_max, &|theta| {
+        wagner_amplitudes(&ks, &target, theta).1
+    });
+    let (amps, _) = wagner_amplitudes(&ks, &target, &theta);
+    let mut terms: Vec<(f64, f64)> = theta
+        .iter()
+        .zip(amps.iter())
+        .map(|(t, a)| (*a, t.exp()))
+        .collect();
+    terms.sort_by(|x, y| x.1.total_cmp(&y.1));
+    let max_error = ks
+        .iter()
+        .zip(&target)
+        .map(|(&k, c)| (wagner_rational(&terms, C64::new(0.0, k)) - c).norm())
+        .fold(0.0, f64::max);
+    WagnerFit {
+        terms,
+        max_error,
+        k_max,
+    }
+}
+
+/// For log-poles `theta` (b_j = e^theta_j), the amplitudes A_j fitting 1 - C(ik) = sum A_j p /
+/// (p + b_j), p = ik, at `ks` by linear least squares (real and imaginary parts stacked), and
+/// the squared residual (infinite where the fit fails).
+fn wagner_amplitudes(ks: &[f64], target: &[C64], theta: &[f64]) -> (nalgebra::DVector<f64>, f64) {
+    use nalgebra::{DMatrix, DVector};
+    let m = ks.len();
+    let mut a = DMatrix::zeros(2 * m, theta.len());
+    let mut y = DVector::zeros(2 * m);
+    for (i, &k) in ks.iter().enumerate() {
+        let r = C64::new(1.0, 0.0) - target[i];
+        y[2 * i] = r.re;
+        y[2 * i + 1] = r.im;
+        let p = C64::new(0.0, k);
+        for (j, t) in theta.iter().enumerate() {
+            let f = p / (p + t.exp());
+            a[(2 * i, j)] = f.re;
+            a[(2 * i + 1, j)] = f.im;
         }
-        match a.clone().svd(true, true).solve(&y, 1e-15) {
-            Ok(x) => {
-                let res = (&a * &x - &y).norm_squared();
-                (x, if res.is_finite() { res } else { f64::INFINITY })
-            }
-            Err(_) => (DVector::zeros(theta.len()), f64::INFINITY),
+    }
+    match a.clone().svd(true, true).solve(&y, 1e-15) {
+        Ok(x) => {
+            let res = (&a * &x - &y).norm_squared();
+            (x, if res.is_finite() { res } else { f64::INFINITY })
         }
-    };
-    let n = n.max(1);
+        Err(_) => (DVector::zeros(theta.len()), f64::INFINITY),
+    }
+}
+
+/// The `n` log-poles minimizing `residual`: from log-spaced starting poles, golden-section line
+/// searches one coordinate at a time (40 sweeps at most, narrowing), the poles kept within
+/// [1e-3, 10] `k_max`.
+fn wagner_poles(n: usize, k_max: f64, residual: &dyn Fn(&[f64]) -> f64) -> Vec<f64> {
     let (lo, hi) = ((0.01 * k_max).ln(), (3.0 * k_max).ln());
     let mut theta: Vec<f64> = (0..n)
         .map(|j| lo + (hi - lo) * (j as f64 + 0.5) / n as f64)
         .collect();
-    let mut best = amplitudes(&theta).1;
+    let mut best = residual(&theta);
     let g = (5f64.sqrt() - 1.0) / 2.0;
     for sweep in 0..40 {
         let width = 1.5 / (1.0 + sweep as f64 / 8.0);
@@ -126,7 +156,7 @@ pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
             let eval = |x: f64, th: &mut Vec<f64>| {
                 let old = th[j];
                 th[j] = x;
-                let r = amplitudes(th).1;
+                let r = residual(th);
                 th[j] = old;
                 r
             };
@@ -154,23 +184,7 @@ pub fn fit_wagner(n: usize, k_max: f64) -> WagnerFit {
             break;
         }
     }
-    let (amps, _) = amplitudes(&theta);
-    let mut terms: Vec<(f64, f64)> = theta
-        .iter()
-        .zip(amps.iter())
-        .map(|(t, a)| (*a, t.exp()))
-        .collect();
-    terms.sort_by(|x, y| x.1.total_cmp(&y.1));
-    let max_error = ks
-        .iter()
-        .zip(&target)
-        .map(|(&k, c)| (wagner_rational(&terms, C64::new(0.0, k)) - c).norm())
-        .fold(0.0, f64::max);
-    WagnerFit {
-        terms,
-        max_error,
-        k_max,
-    }
+    theta
 }
 
 /// [`fit_wagner`], computed once per (n, k_max) per process (a sweep builds many scenarios).
