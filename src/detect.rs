@@ -218,18 +218,7 @@ impl Monitor {
     /// window (including a partial one at the end of a short run).
     pub fn report(&self) -> DetectionReport {
         if let Some(c) = &self.confirmed {
-            let mut c = c.clone();
-            if let Some((_, s, w)) = self.last_free.filter(|l| l.1.is_finite() && l.1 > 0.0) {
-                c.growth_rate = s;
-                c.frequency = if c.verdict == Verdict::Flutter {
-                    w
-                } else {
-                    0.0
-                };
-                c.time_to_double = Some(std::f64::consts::LN_2 / s);
-            }
-            c.windows = self.windows;
-            return c;
+            return self.confirmed_report(c);
         }
         let thr = self.settings.growth_threshold;
         let partial = if !self.buf_forced {
@@ -247,27 +236,7 @@ impl Monitor {
         let forced_tail =
             self.buf_forced || (self.last_free.is_none() && !self.last_forced_energy.is_empty());
         let (verdict, sigma, omega) = match latest {
-            _ if forced_tail => {
-                // Driven to the end (continuous turbulence): bounded unless the energy grows.
-                let e = &self.last_forced_energy;
-                let growing = e.len() >= 4
-                    && e[e.len() - 1] > 4.0 * e[e.len() / 2].max(1e-300)
-                    && e.windows(2).rev().take(3).all(|w| w[1] > w[0]);
-                let s = if e.len() >= 2 {
-                    (e[e.len() - 1] / e[e.len() - 2].max(1e-300)).ln() / self.window_s()
-                } else {
-                    0.0
-                };
-                (
-                    if growing {
-                        Verdict::Divergence
-                    } else {
-                        Verdict::Stable
-                    },
-                    s,
-                    0.0,
-                )
-            }
+            _ if forced_tail => self.forced_verdict(),
             Some((s, w)) if s > thr => (
                 if w > 0.0 {
                     Verdict::Flutter
@@ -297,6 +266,46 @@ impl Monitor {
             window_s: self.window_s(),
             windows: self.windows,
         }
+    }
+
+    /// The confirmed growth `c`, with the latest free window's growth rate (and frequency, for
+    /// flutter) when that window still grows.
+    fn confirmed_report(&self, c: &DetectionReport) -> DetectionReport {
+        let mut c = c.clone();
+        if let Some((_, s, w)) = self.last_free.filter(|l| l.1.is_finite() && l.1 > 0.0) {
+            c.growth_rate = s;
+            c.frequency = if c.verdict == Verdict::Flutter {
+                w
+            } else {
+                0.0
+            };
+            c.time_to_double = Some(std::f64::consts::LN_2 / s);
+        }
+        c.windows = self.windows;
+        c
+    }
+
+    /// Driven to the end (continuous turbulence): bounded unless the energy of the forced
+    /// windows grows; (verdict, growth rate of the last window's energy, 0).
+    fn forced_verdict(&self) -> (Verdict, f64, f64) {
+        let e = &self.last_forced_energy;
+        let growing = e.len() >= 4
+            && e[e.len() - 1] > 4.0 * e[e.len() / 2].max(1e-300)
+            && e.windows(2).rev().take(3).all(|w| w[1] > w[0]);
+        let s = if e.len() >= 2 {
+            (e[e.len() - 1] / e[e.len() - 2].max(1e-300)).ln() / self.window_s()
+        } else {
+            0.0
+        };
+        (
+            if growing {
+                Verdict::Divergence
+            } else {
+                Verdict::Stable
+            },
+            s,
+            0.0,
+        )
     }
 }
 
