@@ -149,13 +149,17 @@ impl Error {
                 from,
                 to,
                 steps,
-            } => format!(
-                "{}: expected finite {}/{} and {} >= 1, found {from} .. {to}, {steps}",
-                name(parameter),
-                name("from"),
-                name("to"),
-                name("steps")
-            ),
+            } => {
+                // The second axis's bounds are `from2`, `to2`, `steps2`.
+                let tag = if *parameter == "axis2" { "2" } else { "" };
+                format!(
+                    "{}: expected finite {}/{} and {} >= 1, found {from} .. {to}, {steps}",
+                    name(parameter),
+                    name(&format!("from{tag}")),
+                    name(&format!("to{tag}")),
+                    name(&format!("steps{tag}"))
+                )
+            }
             Error::SameAxisKey { key } => format!(
                 "{}: expected a key other than {}, found `{key}` twice",
                 name("axis2"),

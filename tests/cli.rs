@@ -1248,3 +1248,62 @@ fn regress_bad_scenario_exits_2_in_every_command() {
         assert!(err.contains(args[1]), "{args:?}: {err}");
     }
 }
+
+/// A bad second sweep axis named the first axis's bounds (`--from/--to/--steps`).
+#[test]
+fn regress_second_axis_error_names_its_own_flags() {
+    let out = flexfly()
+        .args([
+            "sweep",
+            "scenarios/case2_x030_d-1.5.toml",
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.4",
+            "--param2",
+            "aircraft.stabilizer_position",
+            "--from2",
+            "-1",
+            "--to2",
+            "nan",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--param2: expected finite --from2/--to2 and --steps2 >= 1"),
+        "{err}"
+    );
+}
+
+/// `--plot-static-margin` on the paper aircraft with lag states said "model files have no static
+/// margin" of a scenario with an `[aircraft]`; it now says which path refuses and what works.
+#[test]
+fn regress_static_margin_refusal_on_the_unsteady_paper_aircraft() {
+    let out = flexfly()
+        .args([
+            "sweep",
+            "scenarios/case1_x045_unsteady.toml",
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.4",
+            "--steps",
+            "3",
+            "--plot",
+            "never.png",
+            "--plot-static-margin",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("the paper aircraft with lag states"), "{err}");
+    assert!(err.contains("quasi-steady paper aircraft"), "{err}");
+    assert!(!std::path::Path::new("never.png").exists());
+}

@@ -68,6 +68,9 @@ pub fn flag(parameter: &str) -> String {
         "from" => "--from",
         "to" => "--to",
         "steps" => "--steps",
+        "from2" => "--from2",
+        "to2" => "--to2",
+        "steps2" => "--steps2",
         "shard" => "--shard",
         "time" => "--time",
         "columns" => "--columns",
@@ -195,8 +198,10 @@ impl SweepOutputs {
         }
         if file_model && self.plot_static_margin {
             return Err(bad(
-                "--plot-static-margin: model files have no static margin (it is the paper \
-                 aircraft's)",
+                "--plot-static-margin: this sweep runs on the model-file path (a model file, or \
+                 the paper aircraft with lag states), whose points carry no static margin; sweep \
+                 the quasi-steady paper aircraft for this figure (its static margin does not \
+                 depend on the aerodynamic theory)",
             ));
         }
         Ok(())
