@@ -7,7 +7,7 @@ omega log-spaced 1 .. 100 rad/s, plus a small symmetric coupling; C = 0.4 M + 2e
 of rho V b / 2); with L > 0, lag poles 0.05 .. 0.4 and small symmetric lag matrices L_j.
 SI, b = 1 m, reference_speed 100 m/s, rho = 1.225. The coupling strength is solved (bisection
 on a numpy eigenvalue problem) so that the flutter crossing lies at 1.1 V_ref; then the model
-is checked with numpy (peers.py's assembly, the state equations of src/sim/assembly.rs):
+is checked with numpy (peers.py's assembly, the state equations of src/model/assembly.rs):
 stable at 0.02 V_ref, and at least one oscillatory pair crossing the imaginary axis in flexfly's
 default stability range 0.02 .. 3.0 V_ref. The numpy-predicted flutter speeds are printed.
 

@@ -2,7 +2,7 @@
 
 Each workload reads the same input flexfly does (a model-file scenario, TOML via tomllib),
 assembles the first-order state matrix in numpy from the equations of scenarios/README.md
-(x = [xi; xi'; x_1 .. x_L], src/sim/assembly.rs), computes the answer and prints a summary
+(x = [xi; xi'; x_1 .. x_L], src/model/assembly.rs), computes the answer and prints a summary
 (`--json`: a document real_sizes.py cross-checks against flexfly's, with `compute_s`, the
 in-process time from reading the input to the result):
 
