@@ -106,6 +106,10 @@ pub enum Error {
         column: String,
         columns: Vec<String>,
     },
+    /// A data file (a CSV record) whose content cannot be used (exit code 2): `what` says where
+    /// (row, column) and what was expected.
+    #[error("{}: {what}", file.display())]
+    BadData { file: PathBuf, what: String },
     /// A figure path whose extension names no format the plots write (.png, .svg; exit code 2).
     #[error("{}", self.named(&str::to_string))]
     FigureFormat { path: PathBuf },

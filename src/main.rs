@@ -131,6 +131,7 @@ fn is_bad_input(e: &anyhow::Error) -> bool {
                     | Error::InvalidAxis { .. }
                     | Error::SameAxisKey { .. }
                     | Error::NoSuchColumn { .. }
+                    | Error::BadData { .. }
                     | Error::FigureFormat { .. }
                     | Error::Unstable { .. }
             )

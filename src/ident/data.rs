@@ -24,7 +24,15 @@ pub const MIN_SAMPLES: usize = 50;
 pub const MAX_JITTER: f64 = 1e-9;
 
 fn bad(path: &Path, what: impl std::fmt::Display) -> Error {
-    Error::Usage(format!("{}: {what}", path.display()))
+    Error::BadData {
+        file: path.to_path_buf(),
+        what: what.to_string(),
+    }
+}
+
+/// At most 60 characters of a column name or field, for messages.
+fn clip(s: &str) -> String {
+    s.chars().take(60).collect()
 }
 
 /// Reads `path`: a header row of names, then numbers. `time`: the time column's name (default
@@ -34,6 +42,29 @@ pub fn read_csv(
     time: Option<&str>,
     columns: Option<&[String]>,
 ) -> Result<Record, Error> {
+    let (mut rdr, header) = open(path)?;
+    let (t_idx, idx) = select(path, &header, time, columns)?;
+    let (t, rows) = read_rows(path, &mut rdr, &header, t_idx, &idx)?;
+    if rows.len() < MIN_SAMPLES {
+        return Err(bad(
+            path,
+            format!(
+                "expected at least {MIN_SAMPLES} samples, found {}",
+                rows.len()
+            ),
+        ));
+    }
+    let dt = uniform_step(path, &t)?;
+    Ok(Record {
+        names: idx.iter().map(|&i| header[i].clone()).collect(),
+        dt,
+        t0: t[0],
+        rows,
+    })
+}
+
+/// The reader past the header row, and the header (a time column and at least one channel).
+fn open(path: &Path) -> Result<(csv::Reader<std::fs::File>, Vec<String>), Error> {
     let meta = std::fs::metadata(path).map_err(|e| bad(path, format!("cannot read: {e}")))?;
     if !meta.is_file() {
         return Err(bad(path, "not a regular file"));
@@ -58,7 +89,16 @@ pub fn read_csv(
             ),
         ));
     }
-    let clip = |s: &str| s.chars().take(60).collect::<String>();
+    Ok((rdr, header))
+}
+
+/// The time column's index and the channels' indices in the header.
+fn select(
+    path: &Path,
+    header: &[String],
+    time: Option<&str>,
+    columns: Option<&[String]>,
+) -> Result<(usize, Vec<usize>), Error> {
     let missing = |parameter: &'static str, name: &str| Error::NoSuchColumn {
         file: path.to_path_buf(),
         parameter,
@@ -87,39 +127,23 @@ pub fn read_csv(
     if idx.is_empty() {
         return Err(bad(path, "no channel columns"));
     }
+    Ok((t_idx, idx))
+}
+
+/// Times (strictly increasing) and the chosen channels of every row, each a finite number.
+fn read_rows(
+    path: &Path,
+    rdr: &mut csv::Reader<std::fs::File>,
+    header: &[String],
+    t_idx: usize,
+    idx: &[usize],
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), Error> {
     let mut t = Vec::new();
     let mut rows = Vec::new();
     for (line, rec) in rdr.records().enumerate() {
         let row = line + 2;
         let rec = rec.map_err(|e| bad(path, format!("row {row}: {e}")))?;
-        let num = |i: usize| -> Result<f64, Error> {
-            let field = rec.get(i).ok_or_else(|| {
-                bad(
-                    path,
-                    format!("row {row}: missing column `{}`", clip(&header[i])),
-                )
-            })?;
-            let v: f64 = field.parse().map_err(|_| {
-                bad(
-                    path,
-                    format!(
-                        "row {row}, column `{}`: expected a number, found `{}`",
-                        clip(&header[i]),
-                        clip(field)
-                    ),
-                )
-            })?;
-            if !v.is_finite() {
-                return Err(bad(
-                    path,
-                    format!(
-                        "row {row}, column `{}`: expected a finite number, found {v}",
-                        clip(&header[i])
-                    ),
-                ));
-            }
-            Ok(v)
-        };
+        let num = |i: usize| field(path, &rec, header, row, i);
         let tk = num(t_idx)?;
         if let Some(&prev) = t.last()
             && tk <= prev
@@ -136,19 +160,51 @@ pub fn read_csv(
                 .collect::<Result<Vec<f64>, Error>>()?,
         );
     }
-    if rows.len() < MIN_SAMPLES {
+    Ok((t, rows))
+}
+
+/// Column `i` of row `row` as a finite number.
+fn field(
+    path: &Path,
+    rec: &csv::StringRecord,
+    header: &[String],
+    row: usize,
+    i: usize,
+) -> Result<f64, Error> {
+    let text = rec.get(i).ok_or_else(|| {
+        bad(
+            path,
+            format!("row {row}: missing column `{}`", clip(&header[i])),
+        )
+    })?;
+    let v: f64 = text.parse().map_err(|_| {
+        bad(
+            path,
+            format!(
+                "row {row}, column `{}`: expected a number, found `{}`",
+                clip(&header[i]),
+                clip(text)
+            ),
+        )
+    })?;
+    if !v.is_finite() {
         return Err(bad(
             path,
             format!(
-                "expected at least {MIN_SAMPLES} samples, found {}",
-                rows.len()
+                "row {row}, column `{}`: expected a finite number, found {v}",
+                clip(&header[i])
             ),
         ));
     }
+    Ok(v)
+}
+
+/// The sampling interval: the median step, every time checked against the uniform grid
+/// t0 + k dt itself (so there is no drift either).
+fn uniform_step(path: &Path, t: &[f64]) -> Result<f64, Error> {
     let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     steps.sort_by(f64::total_cmp);
     let dt = steps[steps.len() / 2];
-    // Uniform sampling, checked against the times themselves (no drift either).
     for (k, &tk) in t.iter().enumerate() {
         let want = t[0] + k as f64 * dt;
         if (tk - want).abs() > MAX_JITTER * tk.abs().max(dt) + 1e-3 * dt {
@@ -161,10 +217,5 @@ pub fn read_csv(
             ));
         }
     }
-    Ok(Record {
-        names: idx.iter().map(|&i| header[i].clone()).collect(),
-        dt,
-        t0: t[0],
-        rows,
-    })
+    Ok(dt)
 }
