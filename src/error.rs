@@ -110,6 +110,16 @@ pub enum Error {
     /// (row, column) and what was expected.
     #[error("{}: {what}", file.display())]
     BadData { file: PathBuf, what: String },
+    /// `merge` given no shard files (exit code 2).
+    #[error("merge: expected at least one shard file")]
+    NoShards,
+    /// `merge` given some shards of a batch but not these, as `K/N` (exit code 2).
+    #[error("merge: missing shard(s) {}", missing.join(", "))]
+    MissingShards { missing: Vec<String> },
+    /// A JSON document that is not the sweep `merge` expects; `what` names the key (exit
+    /// code 2).
+    #[error("merge: expected a sweep JSON document: {what}")]
+    NotASweep { what: String },
     /// A figure path whose extension names no format the plots write (.png, .svg; exit code 2).
     #[error("{}", self.named(&str::to_string))]
     FigureFormat { path: PathBuf },

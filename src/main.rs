@@ -132,6 +132,9 @@ fn is_bad_input(e: &anyhow::Error) -> bool {
                     | Error::SameAxisKey { .. }
                     | Error::NoSuchColumn { .. }
                     | Error::BadData { .. }
+                    | Error::NoShards
+                    | Error::MissingShards { .. }
+                    | Error::NotASweep { .. }
                     | Error::FigureFormat { .. }
                     | Error::Unstable { .. }
             )

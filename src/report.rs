@@ -1235,17 +1235,21 @@ pub fn merge_monte_carlo(docs: &[(String, serde_json::Value)]) -> Result<serde_j
             "settle_s",
         ] {
             if d[k] != first[k] {
-                return Err(Error::Usage(format!(
-                    "{name}: `{k}` is {} but {} in {first_name}: not shards of one Monte Carlo set",
-                    d[k], first[k]
-                )));
+                return Err(Error::BadData {
+                    file: name.into(),
+                    what: format!(
+                        "`{k}` is {} but {} in {first_name}: not shards of one Monte Carlo set",
+                        d[k], first[k]
+                    ),
+                });
             }
         }
         let runs: Runs =
             serde_json::from_value(d["monte_carlo"]["per_run"].clone()).map_err(|e| {
-                Error::Usage(format!(
-                    "{name}: expected `monte_carlo.per_run` of a Monte Carlo shard: {e}"
-                ))
+                Error::BadData {
+                    file: name.into(),
+                    what: format!("expected `monte_carlo.per_run` of a Monte Carlo shard: {e}"),
+                }
             })?;
         parts.push((name.clone(), runs));
     }
@@ -1264,9 +1268,10 @@ pub fn merge_monte_carlo(docs: &[(String, serde_json::Value)]) -> Result<serde_j
         })
         .collect();
     if names.len() != all.mean_square.len() {
-        return Err(Error::Usage(format!(
-            "{first_name}: expected one output row per mean square"
-        )));
+        return Err(Error::BadData {
+            file: first_name.into(),
+            what: "expected one output row per mean square".into(),
+        });
     }
     let mc = monte_carlo::summarize(&names, all);
     let rms: Vec<(Option<f64>, Option<f64>)> = outs

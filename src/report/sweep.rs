@@ -49,9 +49,7 @@ fn point_json<S: SweepRow>(p: &Point<S>) -> Value {
 /// sweep must be present exactly once, and all must describe the same sweep.
 pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
     let Some((first_name, first)) = docs.first() else {
-        return Err(Error::Usage(
-            "merge: expected at least one shard file".into(),
-        ));
+        return Err(Error::NoShards);
     };
     let h0 = sweep_header(first);
     let whole = shard_of(first_name, first)?;
@@ -71,10 +69,7 @@ pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
         .map(|(i, _)| format!("{}/{count}", i + 1))
         .collect();
     if !missing.is_empty() {
-        return Err(Error::Usage(format!(
-            "merge: missing shard(s) {}",
-            missing.join(", ")
-        )));
+        return Err(Error::MissingShards { missing });
     }
     let mut out = h0;
     let points: Vec<Value> = slots
@@ -86,9 +81,12 @@ pub fn merge(docs: &[(String, Value)]) -> Result<Value, Error> {
     Ok(out)
 }
 
-/// A usage error about the shard file `name`.
+/// What is wrong with the shard file `name`.
 fn merge_error(name: &str, why: String) -> Error {
-    Error::Usage(format!("{name}: {why}"))
+    Error::BadData {
+        file: name.into(),
+        what: why,
+    }
 }
 
 /// A sweep document without its points and shard: what every shard of one sweep shares.
@@ -186,7 +184,7 @@ fn check_shard(
 /// The sweep back from its JSON (a `merge` result or an unsharded `--json`), so merged shards
 /// can be tabulated, written as CSV and plotted like a sweep run in one piece.
 pub fn from_json<S: SweepRow>(v: &Value) -> Result<SweepResult<S>, Error> {
-    let bad = |what: &str| Error::Usage(format!("merge: expected a sweep JSON document: {what}"));
+    let bad = |what: &str| Error::NotASweep { what: what.into() };
     let axis = |a: &Value| -> Result<Axis, Error> {
         Ok(Axis {
             key: a["key"]
