@@ -110,6 +110,9 @@ pub enum Error {
     /// (row, column) and what was expected.
     #[error("{}: {what}", file.display())]
     BadData { file: PathBuf, what: String },
+    /// An output path flexfly will not write (exit code 2): `why` is what it is or lacks.
+    #[error("{}: {why}", path.display())]
+    OutputPath { path: PathBuf, why: String },
     /// `merge` given no shard files (exit code 2).
     #[error("merge: expected at least one shard file")]
     NoShards,

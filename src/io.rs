@@ -33,10 +33,11 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile,
     if let Some(md) = &existing
         && !md.file_type().is_file()
     {
-        return Err(Error::Usage(format!(
-            "{}: not a regular file (a symlink, directory or device); refusing to replace it",
-            path.display()
-        )));
+        return Err(Error::OutputPath {
+            path: path.to_path_buf(),
+            why: "not a regular file (a symlink, directory or device); refusing to replace it"
+                .into(),
+        });
     }
     let mut b = tempfile::Builder::new();
     b.prefix(".flexfly-").suffix(suffix);
@@ -49,11 +50,10 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile,
         ));
     }
     if !dir.is_dir() {
-        return Err(Error::Usage(format!(
-            "{}: the directory {} does not exist",
-            path.display(),
-            dir.display()
-        )));
+        return Err(Error::OutputPath {
+            path: path.to_path_buf(),
+            why: format!("the directory {} does not exist", dir.display()),
+        });
     }
     let f = b.tempfile_in(dir).map_err(|e| Error::Io {
         context: format!("cannot create a file beside {}", path.display()),

@@ -132,6 +132,7 @@ fn is_bad_input(e: &anyhow::Error) -> bool {
                     | Error::SameAxisKey { .. }
                     | Error::NoSuchColumn { .. }
                     | Error::BadData { .. }
+                    | Error::OutputPath { .. }
                     | Error::NoShards
                     | Error::MissingShards { .. }
                     | Error::NotASweep { .. }
