@@ -146,6 +146,30 @@ pub enum Error {
 }
 
 impl Error {
+    /// Whether the input is at fault (exit code 2: a bad scenario, parameter or file) rather
+    /// than the computation or the system (exit code 1). Every variant is listed, so a new one
+    /// must be classified.
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            Error::Scenario(_)
+            | Error::Usage(_)
+            | Error::InvalidParameter { .. }
+            | Error::Unsupported { .. }
+            | Error::NoReferenceSpeed { .. }
+            | Error::InvalidAxis { .. }
+            | Error::SameAxisKey { .. }
+            | Error::NoSuchColumn { .. }
+            | Error::BadData { .. }
+            | Error::OutputPath { .. }
+            | Error::NoShards
+            | Error::MissingShards { .. }
+            | Error::NotASweep { .. }
+            | Error::FigureFormat { .. }
+            | Error::Unstable { .. } => true,
+            Error::Numeric(_) | Error::Io { .. } | Error::Output(_) => false,
+        }
+    }
+
     /// The message with each request parameter it names shown as `name(parameter)`: how a
     /// front end puts its own spelling on the library's names (the command line: its flags).
     /// The Display of every error is `named(&str::to_string)`, the library's names.

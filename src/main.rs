@@ -120,26 +120,7 @@ fn is_bad_input(e: &anyhow::Error) -> bool {
     // A scenario error arrives bare (a sweep template's) or wrapped in Error.
     e.downcast_ref::<BadInput>().is_some()
         || e.downcast_ref::<flexfly::ScenarioError>().is_some()
-        || matches!(
-            e.downcast_ref::<Error>(),
-            Some(
-                Error::Scenario(_)
-                    | Error::Usage(_)
-                    | Error::InvalidParameter { .. }
-                    | Error::Unsupported { .. }
-                    | Error::NoReferenceSpeed { .. }
-                    | Error::InvalidAxis { .. }
-                    | Error::SameAxisKey { .. }
-                    | Error::NoSuchColumn { .. }
-                    | Error::BadData { .. }
-                    | Error::OutputPath { .. }
-                    | Error::NoShards
-                    | Error::MissingShards { .. }
-                    | Error::NotASweep { .. }
-                    | Error::FigureFormat { .. }
-                    | Error::Unstable { .. }
-            )
-        )
+        || e.downcast_ref::<Error>().is_some_and(Error::is_bad_input)
 }
 
 /// Reports a failed command on stderr: exit 2 for bad input, 1 for the rest.
