@@ -7,8 +7,8 @@ use flexfly::integrate::Method;
 use flexfly::integrate::{self, Flow, Grid, Settings};
 use flexfly::model::Model;
 use flexfly::model::paper::Aircraft;
-use flexfly::report::CsvObserver;
-use flexfly::simulate::{self, Channel, Observer};
+use flexfly::observe::{CsvWriter, Observer};
+use flexfly::simulate::{self, Channel};
 use flexfly::stability::{self, SearchOptions};
 use flexfly::statespace::{StateSpace, Vec6};
 
@@ -85,8 +85,11 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| {
                     let sc = flexfly::scenario::load(&scen, &[]).unwrap();
                     let mut csv = with_csv.then(|| {
-                        CsvObserver::create(&dir.path().join("b.csv"), sc.units, Some(&cols))
-                            .unwrap()
+                        CsvWriter::create(
+                            &dir.path().join("b.csv"),
+                            &simulate::csv_columns(sc.units, Some(&cols)),
+                        )
+                        .unwrap()
                     });
                     let mut obs: Vec<&mut dyn Observer> = Vec::new();
                     if let Some(c) = csv.as_mut() {

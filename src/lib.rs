@@ -3,7 +3,8 @@
 //!
 //! Data flows one way, each layer using only the ones below it (no module imports upward):
 //! - foundations: [`units`], [`error`], [`io`] (atomic output files, number format),
-//!   [`linalg`] (faer eigendecompositions), [`aero`], [`atmosphere`], [`shard`] (batch slicing);
+//!   [`linalg`] (faer eigendecompositions), [`aero`], [`atmosphere`], [`shard`] (batch slicing),
+//!   [`observe`] (the observer trait every run feeds, its CSV sink and sensor noise);
 //! - models: [`model`] (the [`model::Aeroelastic`] trait, the paper aircraft, model files, their
 //!   first-order assembly [`model::assembly`]) and the paper's fixed-size [`statespace`];
 //!   [`inputs`] (gusts and turbulence);
@@ -29,6 +30,7 @@ pub mod integrate;
 pub mod io;
 pub mod linalg;
 pub mod model;
+pub mod observe;
 pub mod plot;
 pub mod report;
 pub mod scenario;

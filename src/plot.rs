@@ -8,8 +8,9 @@ use plotters::prelude::*;
 
 use crate::eigen::{C64, Label};
 use crate::error::Error;
+use crate::observe::Observer;
 use crate::report::{LocusPoint, ModesResult};
-use crate::simulate::{CHANNELS, Channel, Observer, Sample, SimReport};
+use crate::simulate::{CHANNELS, Channel, SimReport};
 use crate::stability::{Critical, Stability};
 use crate::sweep::SweepResult;
 use crate::units::Units;
@@ -2175,12 +2176,14 @@ fn cycle_panel<DB: DrawingBackend>(
 // Time histories
 // ---------------------------------------------------------------------------------------------
 
-/// Keeps every n-th sample (and the last) so a figure of any run length stays small.
+/// Keeps every n-th row (and the last) of any model's run so a figure of any run length stays
+/// small (at most ~4000 rows), and the events; draws the paper aircraft's or a model file's
+/// time histories.
 pub struct PlotObserver {
     stride: usize,
     seen: usize,
-    kept: Vec<(f64, [f64; 9])>,
-    last: Option<(f64, [f64; 9])>,
+    kept: Vec<(f64, Vec<f64>)>,
+    last: Option<(f64, Vec<f64>)>,
     events: Vec<(f64, String)>,
 }
 
@@ -2196,8 +2199,14 @@ impl PlotObserver {
         }
     }
 
-    /// Draws pitch, tip deflection, plunge and (if non-zero) the gust, with the verdict.
-    pub fn finish(mut self, report: &SimReport, units: Units, path: &Path) -> Result<(), Error> {
+    /// The paper aircraft: draws pitch, tip deflection, plunge and (if non-zero) the gust, with
+    /// the verdict.
+    pub fn finish_paper(
+        mut self,
+        report: &SimReport,
+        units: Units,
+        path: &Path,
+    ) -> Result<(), Error> {
         if let Some(l) = self.last.take()
             && self.kept.last().is_none_or(|k| k.0 < l.0)
         {
@@ -2212,13 +2221,16 @@ impl PlotObserver {
 }
 
 impl Observer for PlotObserver {
-    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
-        for s in samples {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+        let rows = values.chunks_exact(channels.max(1));
+        for (t, row) in t_s.iter().zip(rows.clone()) {
             if self.seen.is_multiple_of(self.stride) {
-                self.kept.push((s.t_s, s.values));
+                self.kept.push((*t, row.to_vec()));
             }
             self.seen += 1;
-            self.last = Some((s.t_s, s.values));
+        }
+        if let (Some(t), Some(row)) = (t_s.last(), rows.last()) {
+            self.last = Some((*t, row.to_vec()));
         }
         Ok(())
     }
@@ -2256,7 +2268,7 @@ fn verdict_text(r: &SimReport) -> String {
 
 fn sim_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    data: &[(f64, [f64; 9])],
+    data: &[(f64, Vec<f64>)],
     events: &[(f64, String)],
     r: &SimReport,
     units: Units,
@@ -2371,29 +2383,10 @@ const TRACE_COLORS: [RGBColor; 6] = [
     RGBColor(140, 86, 75),
 ];
 
-/// Time histories of a model file's run, kept every `stride` samples (at most ~4000 rows).
-pub struct FilePlotObserver {
-    stride: usize,
-    seen: usize,
-    kept: Vec<(f64, Vec<f64>)>,
-    last: Option<(f64, Vec<f64>)>,
-    events: Vec<(f64, String)>,
-}
-
-impl FilePlotObserver {
-    pub fn new(expected_samples: usize) -> Self {
-        FilePlotObserver {
-            stride: expected_samples.div_ceil(4000).max(1),
-            seen: 0,
-            kept: Vec::new(),
-            last: None,
-            events: Vec::new(),
-        }
-    }
-
+impl PlotObserver {
     /// Draws the model's `[[output]]` channels (its DOFs when it has none; at most 5) and the
     /// gust when there is one, with the verdict.
-    pub fn finish(
+    pub fn finish_file(
         mut self,
         report: &SimReport,
         p: &crate::sim::general::Prepared,
@@ -2456,24 +2449,5 @@ impl FilePlotObserver {
             &events,
             report.detection.onset_time
         ))
-    }
-}
-
-impl crate::sim::general::Observer for FilePlotObserver {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
-        for (k, t) in t_s.iter().enumerate() {
-            let row = &values[k * channels..(k + 1) * channels];
-            if self.seen.is_multiple_of(self.stride) {
-                self.kept.push((*t, row.to_vec()));
-            }
-            self.seen += 1;
-            self.last = Some((*t, row.to_vec()));
-        }
-        Ok(())
-    }
-
-    fn event(&mut self, t_s: f64, _warn: bool, message: &str) -> Result<(), Error> {
-        self.events.push((t_s, message.to_string()));
-        Ok(())
     }
 }

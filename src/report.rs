@@ -11,9 +11,9 @@ use serde_json::{Value, json};
 
 use crate::eigen::{self, C64, Label, Root, Tracker};
 use crate::error::{Error, NumericError};
-use crate::io::{AtomicCsv, fmt_f64, write_atomic};
+use crate::io::{fmt_f64, write_atomic};
 use crate::model::Model;
-use crate::simulate::{CHANNELS, Channel, Observer, Sample, SimReport, StopReason};
+use crate::simulate::{SimReport, StopReason};
 use crate::stability::Stability;
 use crate::units::Units;
 
@@ -406,63 +406,6 @@ fn locus_csv_block(points: &[LocusPoint]) -> Vec<u8> {
         }
     }
     out
-}
-
-/// Streams simulation samples into a CSV file (moved into place only when finished, so an
-/// existing file is never left half-written). Floats use Rust's shortest round-trip form.
-pub struct CsvObserver {
-    /// Indices into `CHANNELS` written after `t_s`, in order.
-    columns: Vec<usize>,
-    out: AtomicCsv,
-}
-
-impl CsvObserver {
-    /// A CSV of `t_s` and `channels` (None: all of `CHANNELS`), written to a temporary file
-    /// beside `path` and moved into place by [`finish`](Self::finish).
-    pub fn create(path: &Path, units: Units, channels: Option<&[Channel]>) -> Result<Self, Error> {
-        let columns: Vec<usize> = match channels {
-            Some(list) => list
-                .iter()
-                .filter_map(|c| CHANNELS.iter().position(|k| k == c))
-                .collect(),
-            None => (0..CHANNELS.len()).collect(),
-        };
-        let mut header = vec!["t_s".to_string()];
-        header.extend(columns.iter().map(|&i| CHANNELS[i].column(units)));
-        Ok(CsvObserver {
-            columns,
-            out: AtomicCsv::create(path, &header)?,
-        })
-    }
-
-    /// Flushes and moves the file into place.
-    pub fn finish(self) -> Result<(), Error> {
-        self.out.finish()
-    }
-}
-
-impl Observer for CsvObserver {
-    /// Shortest round-trip formatting (zmij): parsing a value back gives the same f64, at a
-    /// fraction of `Display`'s cost; -0 is written as 0.
-    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
-        let mut fmt = zmij::Buffer::new();
-        let mut line = Vec::with_capacity(256);
-        for s in samples {
-            line.clear();
-            for (i, v) in std::iter::once(s.t_s)
-                .chain(self.columns.iter().map(|&c| s.values[c]))
-                .enumerate()
-            {
-                if i > 0 {
-                    line.push(b',');
-                }
-                line.extend_from_slice(fmt_f64(&mut fmt, v).as_bytes());
-            }
-            line.push(b'\n');
-            self.out.write_line(&line)?;
-        }
-        Ok(())
-    }
 }
 
 pub fn sim_json(r: &SimReport) -> Value {

@@ -8,12 +8,13 @@ use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
 use crate::integrate::{self, Flow, Grid, Settings, WorkStats};
 use crate::model::Model;
+use crate::observe::{Noisy, Observer, Rms};
 use crate::scenario::Scenario;
 use crate::statespace::initial_state;
 use crate::statespace::{StateSpace, Vec6};
 use crate::units::Units;
 
-/// Output channels, in this order in every `Sample`.
+/// Output channels of the paper aircraft, in this order in every row its runs give observers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Channel {
     Plunge,
@@ -107,31 +108,6 @@ impl Channel {
             Channel::LoadFactor => "incremental c.g. load factor -w''/g0, positive up",
             Channel::Gust => "vertical gust velocity, positive up",
         }
-    }
-}
-
-/// One output sample in physical units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sample {
-    pub t_s: f64,
-    /// Values in `CHANNELS` order.
-    pub values: [f64; 9],
-    /// Nondimensional state [w/l, h/l, theta, w'/l, h'/l, theta'].
-    pub state: [f64; 6],
-}
-
-impl Sample {
-    pub fn get(&self, c: Channel) -> f64 {
-        self.values[c as usize]
-    }
-}
-
-/// Receives the run's samples chunk by chunk and its events.
-pub trait Observer {
-    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error>;
-    /// A text event at time t [s] (growth confirmed, amplitude limit, ...).
-    fn event(&mut self, _t_s: f64, _warn: bool, _message: &str) -> Result<(), Error> {
-        Ok(())
     }
 }
 
@@ -231,6 +207,15 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared, NumericError> {
     Ok(Prepared { model, speed, ss })
 }
 
+/// The CSV columns of `select` (None: every channel) in `units`: (index in [`CHANNELS`],
+/// column name), for [`crate::observe::CsvWriter`].
+pub fn csv_columns(units: Units, select: Option<&[Channel]>) -> Vec<(usize, String)> {
+    let list: &[Channel] = select.unwrap_or(&CHANNELS);
+    list.iter()
+        .map(|&c| (c as usize, c.column(units)))
+        .collect()
+}
+
 /// Computes the output channels from the state and gust.
 pub fn channels(ss: &StateSpace, x: &Vec6, w_g: f64, l: f64, units: Units) -> [f64; 9] {
     let xdot = ss.derivative(x, w_g);
@@ -279,7 +264,14 @@ pub fn run_measured(
 ) -> Result<SimReport, Error> {
     let x0 = initial_state(&sc.initial, sc.aircraft.semi_span_len);
     if sc.measurement.noise > 0.0 {
-        let mut noisy = Noisy::new(sc, observers)?;
+        let mut rms = Rms::default();
+        run_from(sc, p, x0, &mut [&mut rms], &mut |_| {})?;
+        let mut sigma = rms.scaled(sc.measurement.noise);
+        // The input stays clean: only responses are measured.
+        if let Some(g) = sigma.get_mut(Channel::Gust as usize) {
+            *g = 0.0;
+        }
+        let mut noisy = Noisy::new(sigma, sc.measurement.seed, observers);
         run_from(sc, p, x0, &mut [&mut noisy], progress)
     } else {
         run_from(sc, p, x0, observers, progress)
@@ -319,7 +311,8 @@ pub fn run_from(
         .collect();
     let omega0 = sc.aircraft.bending_frequency_rad_s;
     let mut monitor = Monitor::new(&sc.detection, dt);
-    let mut chunk: Vec<Sample> = Vec::with_capacity(1024);
+    let mut t_chunk: Vec<f64> = Vec::with_capacity(1024);
+    let mut v_chunk: Vec<f64> = Vec::with_capacity(1024 * CHANNELS.len());
     let mut peaks = [(0.0f64, 0.0f64); 9];
     let mut last = [0.0f64; 9];
     let mut count = 0usize;
@@ -330,21 +323,25 @@ pub fn run_from(
     let stop_on_growth = sc.detection.stop_on_growth;
     let duration = sim.duration_s;
 
-    let flush = |chunk: &mut Vec<Sample>,
+    let flush = |t_chunk: &mut Vec<f64>,
+                 v_chunk: &mut Vec<f64>,
                  events: &mut Vec<(f64, bool, String)>,
                  observers: &mut [&mut dyn Observer]|
      -> Result<(), Error> {
         for o in observers.iter_mut() {
-            o.chunk(chunk)?;
+            o.chunk(t_chunk, v_chunk, CHANNELS.len())?;
         }
         for (t, warn, msg) in events.drain(..) {
             for o in observers.iter_mut() {
                 o.event(t, warn, &msg)?;
             }
         }
-        chunk.clear();
+        t_chunk.clear();
+        v_chunk.clear();
         Ok(())
     };
+    let wants_state = observers.iter().any(|o| o.wants_state());
+    let mut state = nalgebra::DVector::<f64>::zeros(6);
 
     let stats = {
         let mut sink = |_k: usize, t: f64, x: &Vec6, w_g: f64| -> Flow {
@@ -392,13 +389,17 @@ pub fn run_from(
                     flow = Flow::Stop;
                 }
             }
-            chunk.push(Sample {
-                t_s: t,
-                values,
-                state: x.as_slice().try_into().unwrap(),
-            });
-            if chunk.len() >= 1024 || flow == Flow::Stop {
-                if let Err(e) = flush(&mut chunk, &mut pending_events, observers) {
+            if wants_state {
+                state.copy_from_slice(x.as_slice());
+                if let Some(e) = observers.iter_mut().find_map(|o| o.state(t, &state).err()) {
+                    failure = Some(e);
+                    return Flow::Stop;
+                }
+            }
+            t_chunk.push(t);
+            v_chunk.extend_from_slice(&values);
+            if t_chunk.len() >= 1024 || flow == Flow::Stop {
+                if let Err(e) = flush(&mut t_chunk, &mut v_chunk, &mut pending_events, observers) {
                     failure = Some(e);
                     return Flow::Stop;
                 }
@@ -433,7 +434,7 @@ pub fn run_from(
             limit: lim,
         };
     }
-    flush(&mut chunk, &mut pending_events, observers)?;
+    flush(&mut t_chunk, &mut v_chunk, &mut pending_events, observers)?;
     progress(1.0);
     let detection = monitor.report();
     let peaks = crate::simulate::CHANNELS
@@ -465,70 +466,4 @@ pub fn run_from(
         work: stats,
         stepping: None,
     })
-}
-
-/// Sensor noise on what the observers see (`[measurement] noise`): Gaussian, `noise` times each
-/// channel's RMS over the run (from a first, silent run of the same scenario), seeded, the same
-/// noisy samples for every observer. The input channel (gust) and the state (the viewer's
-/// animation) stay clean; the dynamics and the detection never see the noise.
-pub struct Noisy<'a, 'b> {
-    inner: &'a mut [&'b mut dyn Observer],
-    sigma: [f64; 9],
-    rng: rand_chacha::ChaCha8Rng,
-    buf: Vec<Sample>,
-}
-
-impl<'a, 'b> Noisy<'a, 'b> {
-    pub fn new(sc: &Scenario, inner: &'a mut [&'b mut dyn Observer]) -> Result<Self, Error> {
-        struct Rms([f64; 9], usize);
-        impl Observer for Rms {
-            fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
-                for s in samples {
-                    for (a, v) in self.0.iter_mut().zip(&s.values) {
-                        *a += v * v;
-                    }
-                }
-                self.1 += samples.len();
-                Ok(())
-            }
-        }
-        let mut rms = Rms([0.0; 9], 0);
-        run(sc, &mut [&mut rms], &mut |_| {})?;
-        let n = rms.1.max(1) as f64;
-        let mut sigma = rms.0.map(|a| sc.measurement.noise * (a / n).sqrt());
-        sigma[Channel::Gust as usize] = 0.0;
-        use rand::SeedableRng;
-        Ok(Noisy {
-            inner,
-            sigma,
-            rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed),
-            buf: Vec::new(),
-        })
-    }
-}
-
-impl Observer for Noisy<'_, '_> {
-    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
-        use rand_distr::Distribution;
-        self.buf.clear();
-        self.buf.extend_from_slice(samples);
-        for s in &mut self.buf {
-            for (v, sd) in s.values.iter_mut().zip(&self.sigma) {
-                if *sd > 0.0 {
-                    let z: f64 = rand_distr::StandardNormal.sample(&mut self.rng);
-                    *v += sd * z;
-                }
-            }
-        }
-        for o in self.inner.iter_mut() {
-            o.chunk(&self.buf)?;
-        }
-        Ok(())
-    }
-    fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
-        for o in self.inner.iter_mut() {
-            o.event(t_s, warn, message)?;
-        }
-        Ok(())
-    }
 }

@@ -12,9 +12,10 @@ use crate::eigen::{C64, Label};
 use crate::error::Error;
 use crate::model::Model;
 use crate::model::paper::Airframe as Geometry;
+use crate::observe::Observer;
 use crate::report::{LocusPoint, ModesResult};
 use crate::scenario::Scenario;
-use crate::simulate::{CHANNELS, Channel, Observer, Prepared, Sample, SimReport};
+use crate::simulate::{CHANNELS, Channel, Prepared, SimReport};
 
 /// `--connect` without a URL.
 pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
@@ -336,6 +337,9 @@ pub struct SimRecorder {
     geo: Geometry,
     ex: f64,
     next_frame_t: f64,
+    /// The aircraft frames (time, nondimensional state) of the chunk to come.
+    frame_t: Vec<f64>,
+    frame_x: Vec<[f64; 6]>,
     chunks: usize,
 }
 
@@ -411,6 +415,8 @@ impl SimRecorder {
             rec,
             ex: exaggerate,
             next_frame_t: 0.0,
+            frame_t: Vec::new(),
+            frame_x: Vec::new(),
             chunks: 0,
         })
     }
@@ -422,40 +428,49 @@ impl SimRecorder {
 }
 
 impl Observer for SimRecorder {
-    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
-        if samples.is_empty() {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+        if t_s.is_empty() {
             return Ok(());
         }
         let r = self.rec.stream();
-        let times: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
-        for c in CHANNELS {
-            let values: Vec<f64> = samples.iter().map(|s| s.get(c)).collect();
+        for (i, c) in CHANNELS.iter().enumerate().take(channels) {
+            let v: Vec<f64> = (0..t_s.len()).map(|k| values[k * channels + i]).collect();
             r.send_columns(
                 format!("signals/{}", c.name()),
                 [rerun::TimeColumn::new_duration_secs(
                     "sim_time",
-                    times.iter().copied(),
+                    t_s.iter().copied(),
                 )],
-                rerun::Scalars::new(values)
+                rerun::Scalars::new(v)
                     .columns_of_unit_batches()
                     .map_err(|e| rr_err("columns", e))?,
             )
             .map_err(|e| rr_err("send_columns", e))?;
         }
-        let (mut ft, mut fx) = (Vec::new(), Vec::new());
-        for s in samples {
-            if s.t_s + 1e-12 >= self.next_frame_t {
-                ft.push(s.t_s);
-                fx.push(s.state);
-                self.next_frame_t += 1.0 / AIRCRAFT_FPS;
-            }
-        }
-        send_poses(r, &self.geo, &ft, &fx, self.ex)?;
+        send_poses(r, &self.geo, &self.frame_t, &self.frame_x, self.ex)?;
+        self.frame_t.clear();
+        self.frame_x.clear();
         self.chunks += 1;
         if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
             self.rec.flush_bounded()?;
         }
         Ok(())
+    }
+
+    /// Keeps the state at AIRCRAFT_FPS for the next chunk's frames.
+    fn state(&mut self, t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
+        if t_s + 1e-12 >= self.next_frame_t {
+            let mut s = [0.0; 6];
+            s.copy_from_slice(&x.as_slice()[..6]);
+            self.frame_t.push(t_s);
+            self.frame_x.push(s);
+            self.next_frame_t += 1.0 / AIRCRAFT_FPS;
+        }
+        Ok(())
+    }
+
+    fn wants_state(&self) -> bool {
+        true
     }
 
     fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
@@ -964,7 +979,7 @@ fn log_file_scenario(
     .map_err(|e| rr_err("log", e))
 }
 
-impl crate::sim::general::Observer for FileRecorder {
+impl Observer for FileRecorder {
     fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
         if t_s.is_empty() {
             return Ok(());

@@ -96,6 +96,7 @@ fn architecture_models_know_no_scenario_and_numerics_no_output() {
         "units",
         "error",
         "io",
+        "observe",
         "linalg",
         "model",
         "inputs",

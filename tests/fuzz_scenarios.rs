@@ -190,18 +190,18 @@ proptest! {
         // definite, no V_DC): those are validation errors, which is fine.
         let Ok(sc) = flexfly::scenario::from_str(&text, Path::new("valid.toml"), &set) else { return Ok(()) };
         struct Finite(usize, bool);
-        impl flexfly::simulate::Observer for Finite {
-            fn chunk(&mut self, samples: &[flexfly::simulate::Sample]) -> Result<(), flexfly::error::Error> {
-                self.0 += samples.len();
-                self.1 &= samples.iter().all(|s| s.t_s.is_finite() && s.values.iter().chain(&s.state).all(|v| v.is_finite()));
-                Ok(())
-            }
-        }
-        impl flexfly::sim::general::Observer for Finite {
+        impl flexfly::observe::Observer for Finite {
             fn chunk(&mut self, t_s: &[f64], values: &[f64], _channels: usize) -> Result<(), flexfly::error::Error> {
                 self.0 += t_s.len();
                 self.1 &= t_s.iter().chain(values).all(|v| v.is_finite());
                 Ok(())
+            }
+            fn state(&mut self, _t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), flexfly::error::Error> {
+                self.1 &= x.iter().all(|v| v.is_finite());
+                Ok(())
+            }
+            fn wants_state(&self) -> bool {
+                true
             }
         }
         let mut obs = Finite(0, true);

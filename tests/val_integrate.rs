@@ -547,9 +547,10 @@ fn val_exact_first_order_hold_on_turbulence_to_round_off() {
 #[test]
 fn regress_dopri5_long_steps_are_not_stiff() {
     struct Keep(Vec<[f64; 9]>);
-    impl flexfly::simulate::Observer for Keep {
-        fn chunk(&mut self, s: &[flexfly::simulate::Sample]) -> Result<(), flexfly::Error> {
-            self.0.extend(s.iter().map(|s| s.values));
+    impl flexfly::observe::Observer for Keep {
+        fn chunk(&mut self, _t: &[f64], v: &[f64], n: usize) -> Result<(), flexfly::Error> {
+            self.0
+                .extend(v.chunks_exact(n).map(|r| <[f64; 9]>::try_from(r).unwrap()));
             Ok(())
         }
     }

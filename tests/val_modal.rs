@@ -10,7 +10,7 @@ use nalgebra::DVector;
 mod support;
 
 struct Collect(Vec<(f64, Vec<f64>)>);
-impl flexfly::sim::general::Observer for Collect {
+impl flexfly::observe::Observer for Collect {
     fn chunk(
         &mut self,
         t_s: &[f64],

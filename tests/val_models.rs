@@ -495,7 +495,7 @@ fn random_model(n: usize, seed: u64) -> String {
 }
 
 struct Collect(Vec<(f64, Vec<f64>)>);
-impl flexfly::sim::general::Observer for Collect {
+impl flexfly::observe::Observer for Collect {
     fn chunk(
         &mut self,
         t_s: &[f64],

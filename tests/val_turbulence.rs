@@ -29,15 +29,17 @@ fn val_dryden_psd_rms_matches_a_long_time_domain_run() {
     )
     .unwrap();
     struct Sums(Vec<[f64; 2]>, usize);
-    impl flexfly::simulate::Observer for Sums {
+    impl flexfly::observe::Observer for Sums {
         fn chunk(
             &mut self,
-            samples: &[flexfly::simulate::Sample],
+            t_s: &[f64],
+            values: &[f64],
+            channels: usize,
         ) -> Result<(), flexfly::error::Error> {
-            for s in samples {
+            for (t, row) in t_s.iter().zip(values.chunks_exact(channels)) {
                 // Past the first 20 s (the start from rest).
-                if s.t_s >= 20.0 {
-                    for (acc, v) in self.0.iter_mut().zip(&s.values) {
+                if *t >= 20.0 {
+                    for (acc, v) in self.0.iter_mut().zip(row) {
                         acc[0] += v;
                         acc[1] += v * v;
                     }

@@ -170,7 +170,7 @@ fn val_sharp_edged_gust_follows_kussner() {
     };
     let p = flexfly::sim::general::prepare(&sc).unwrap();
     struct Rows(Vec<(f64, Vec<f64>)>);
-    impl flexfly::sim::general::Observer for Rows {
+    impl flexfly::observe::Observer for Rows {
         fn chunk(&mut self, t: &[f64], v: &[f64], n: usize) -> Result<(), flexfly::Error> {
             for (k, t) in t.iter().enumerate() {
                 self.0.push((*t, v[k * n..(k + 1) * n].to_vec()));

@@ -1,9 +1,11 @@
 //! `flexfly simulate`: a perturbed flight integrated in time (initial disturbance and gusts),
 //! streamed to the CSV, the Rerun recording and the figure asked for.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use flexfly::observe::{CsvWriter, Observer};
+use flexfly::plot::PlotObserver;
 use flexfly::report;
 use flexfly::scenario::Scenario;
 use flexfly::sim::general;
@@ -61,29 +63,60 @@ fn samples(sc: &Scenario) -> usize {
     (sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize
 }
 
-/// The paper aircraft's flight. Every sink opens before any work, so a bad path or an absent
-/// viewer fails first; whatever happens, the outputs that hold data are completed.
+/// The paper aircraft's flight.
 fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
     let channels = Channel::all_named(&args.channels)?;
     let prepared = simulate::prepare(sc)?;
     let select = (!channels.is_empty()).then_some(channels.as_slice());
+    fly(
+        args,
+        sc,
+        &simulate::csv_columns(sc.units, select),
+        |s| viz::SimRecorder::new(s, sc, &prepared, args.exaggerate),
+        viz::SimRecorder::finish,
+        |obs, progress| simulate::run_measured(sc, &prepared, obs, progress),
+        |plot, report, path| plot.finish_paper(report, sc.units, path),
+    )
+}
+
+/// A model file's flight.
+fn run_file(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
+    let p = general::prepare(sc)?;
+    let selected = p.channels_named(&args.channels)?;
+    let select = (!selected.is_empty()).then_some(selected.as_slice());
+    fly(
+        args,
+        sc,
+        &p.csv_columns(select),
+        |s| viz::FileRecorder::new(s, sc, &p, args.exaggerate),
+        viz::FileRecorder::finish,
+        |obs, progress| general::run_measured(sc, &p, obs, progress),
+        |plot, report, path| plot.finish_file(report, &p, path),
+    )
+}
+
+/// Flies `run` into the sinks asked for: the CSV of `columns`, the recording `open_rr` opens
+/// and the figure. Every sink opens before any work, so a bad path or an absent viewer fails
+/// first; whatever happens, the outputs that hold data are completed.
+fn fly<R: Observer>(
+    args: &Args,
+    sc: &Scenario,
+    columns: &[(usize, String)],
+    open_rr: impl FnOnce(&viz::RerunSink) -> Result<R, flexfly::Error>,
+    finish_rr: impl FnOnce(R, Option<&SimReport>) -> Result<(), flexfly::Error>,
+    run: impl FnOnce(&mut [&mut dyn Observer], &mut dyn FnMut(f64)) -> Result<SimReport, flexfly::Error>,
+    finish_plot: impl FnOnce(PlotObserver, &SimReport, &Path) -> Result<(), flexfly::Error>,
+) -> anyhow::Result<SimReport> {
     let mut csv = args
         .csv
         .as_ref()
-        .map(|p| report::CsvObserver::create(p, sc.units, select))
+        .map(|path| CsvWriter::create(path, columns))
         .transpose()?;
-    let mut rr = args
-        .rerun
-        .sink()
-        .map(|s| viz::SimRecorder::new(&s, sc, &prepared, args.exaggerate))
-        .transpose()?;
-    let mut plot = args
-        .plot
-        .as_ref()
-        .map(|_| flexfly::plot::PlotObserver::new(samples(sc)));
+    let mut rr = args.rerun.sink().map(|s| open_rr(&s)).transpose()?;
+    let mut plot = args.plot.as_ref().map(|_| PlotObserver::new(samples(sc)));
     let bar = Progress::simulated(args.quiet || args.json);
     let result = {
-        let mut obs: Vec<&mut dyn simulate::Observer> = Vec::new();
+        let mut obs: Vec<&mut dyn Observer> = Vec::new();
         if let Some(c) = csv.as_mut() {
             obs.push(c);
         }
@@ -93,10 +126,10 @@ fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
         if let Some(p) = plot.as_mut() {
             obs.push(p);
         }
-        simulate::run_measured(sc, &prepared, &mut obs, &mut |f| bar.at(f))
+        run(&mut obs, &mut |f| bar.at(f))
     };
     bar.finish();
-    let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
+    let rr_done = rr.map(|r| finish_rr(r, result.as_ref().ok())).transpose();
     let report = result?;
     // A failed recording fails the command: the CSV is then not moved into place.
     rr_done?;
@@ -104,54 +137,7 @@ fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
         c.finish()?;
     }
     if let (Some(path), Some(o)) = (&args.plot, plot) {
-        o.finish(&report, sc.units, path)?;
-    }
-    Ok(report)
-}
-
-/// A model file's flight, with the same sinks as [`run_paper`].
-fn run_file(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
-    let p = general::prepare(sc)?;
-    let selected = p.channels_named(&args.channels)?;
-    let select = (!selected.is_empty()).then_some(selected.as_slice());
-    let mut csv = args
-        .csv
-        .as_ref()
-        .map(|path| general::CsvWriter::create(path, &p, select))
-        .transpose()?;
-    let mut rr = args
-        .rerun
-        .sink()
-        .map(|s| viz::FileRecorder::new(&s, sc, &p, args.exaggerate))
-        .transpose()?;
-    let mut plot = args
-        .plot
-        .as_ref()
-        .map(|_| flexfly::plot::FilePlotObserver::new(samples(sc)));
-    let bar = Progress::simulated(args.quiet || args.json);
-    let result = {
-        let mut obs: Vec<&mut dyn general::Observer> = Vec::new();
-        if let Some(c) = csv.as_mut() {
-            obs.push(c);
-        }
-        if let Some(r) = rr.as_mut() {
-            obs.push(r);
-        }
-        if let Some(o) = plot.as_mut() {
-            obs.push(o);
-        }
-        general::run_measured(sc, &p, &mut obs, &mut |f| bar.at(f))
-    };
-    bar.finish();
-    let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
-    let report = result?;
-    // A failed recording fails the command: the CSV is then not moved into place.
-    rr_done?;
-    if let Some(c) = csv {
-        c.finish()?;
-    }
-    if let (Some(path), Some(o)) = (&args.plot, plot) {
-        o.finish(&report, &p, path)?;
+        finish_plot(o, &report, path)?;
     }
     Ok(report)
 }

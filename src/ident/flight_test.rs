@@ -452,22 +452,22 @@ impl Predictions {
 /// aircraft, every output of a model file.
 fn free_decay(sc: &Scenario) -> Result<Record, Error> {
     let dt = 1.0 / sc.simulation.output_rate_hz;
-    if sc.model_file().is_none() {
-        struct Keep(Vec<Vec<f64>>);
-        impl crate::simulate::Observer for Keep {
-            fn chunk(&mut self, samples: &[crate::simulate::Sample]) -> Result<(), Error> {
-                use crate::simulate::Channel;
-                self.0.extend(samples.iter().map(|s| {
-                    vec![
-                        s.get(Channel::Plunge),
-                        s.get(Channel::Pitch),
-                        s.get(Channel::TipDeflection),
-                    ]
-                }));
-                Ok(())
+    /// The rows of the run, the channels at `select` (None: all).
+    struct Keep(Vec<Vec<f64>>, Option<[usize; 3]>);
+    impl crate::observe::Observer for Keep {
+        fn chunk(&mut self, _t: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+            let rows = values.chunks_exact(channels.max(1));
+            match self.1 {
+                Some(sel) => self.0.extend(rows.map(|r| sel.map(|i| r[i]).to_vec())),
+                None => self.0.extend(rows.map(|r| r.to_vec())),
             }
+            Ok(())
         }
-        let mut k = Keep(Vec::new());
+    }
+    if sc.model_file().is_none() {
+        use crate::simulate::Channel;
+        let sel = [Channel::Plunge, Channel::Pitch, Channel::TipDeflection].map(|c| c as usize);
+        let mut k = Keep(Vec::new(), Some(sel));
         crate::simulate::run(sc, &mut [&mut k], &mut |_| {})?;
         Ok(Record {
             names: vec!["plunge".into(), "pitch".into(), "tip_deflection".into()],
@@ -476,15 +476,8 @@ fn free_decay(sc: &Scenario) -> Result<Record, Error> {
             rows: k.0,
         })
     } else {
-        struct Keep(Vec<Vec<f64>>);
-        impl crate::sim::general::Observer for Keep {
-            fn chunk(&mut self, _t: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
-                self.0.extend(values.chunks(channels).map(|c| c.to_vec()));
-                Ok(())
-            }
-        }
         let p = crate::sim::general::prepare(sc)?;
-        let mut k = Keep(Vec::new());
+        let mut k = Keep(Vec::new(), None);
         crate::sim::general::run(sc, &p, &mut [&mut k], &mut |_| {})?;
         let n = k.0.first().map_or(0, |r| r.len());
         Ok(Record {

@@ -14,8 +14,9 @@ use crate::analysis::general::{self as ga, C64, GRoot, RootKind};
 use crate::error::{Error, NumericError};
 use crate::ident::validate::{ValidateOptions, Validation, check_roots, free_response_run};
 use crate::model::Aeroelastic;
+use crate::observe::Observer;
 use crate::scenario::{Plant, Scenario};
-use crate::sim::general::{self as sg, Observer, Prepared};
+use crate::sim::general::{self as sg, Prepared};
 use crate::sysid::{self, eigenvector};
 
 /// What the free response is made of: each non-zero root with its eigenvector, its shape in

@@ -7,8 +7,9 @@ use crate::eigen::{self, C64, Label};
 use crate::error::{Error, NumericError};
 use crate::model::SpeedSpec;
 use crate::model::paper::Initial;
+use crate::observe::Observer;
 use crate::scenario::{Plant, Scenario};
-use crate::simulate::{self, Observer, Sample};
+use crate::simulate;
 use crate::sysid;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,12 +125,20 @@ struct Collect {
 }
 
 impl Observer for Collect {
-    fn chunk(&mut self, samples: &[Sample]) -> Result<(), Error> {
-        for s in samples.iter().filter(|s| s.t_s >= self.from_t - 1e-12) {
-            self.t.push(s.t_s);
-            self.x.push(s.state);
+    fn chunk(&mut self, _t_s: &[f64], _values: &[f64], _channels: usize) -> Result<(), Error> {
+        Ok(())
+    }
+    fn state(&mut self, t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
+        if t_s >= self.from_t - 1e-12 {
+            let mut s = [0.0; 6];
+            s.copy_from_slice(&x.as_slice()[..6]);
+            self.t.push(t_s);
+            self.x.push(s);
         }
         Ok(())
+    }
+    fn wants_state(&self) -> bool {
+        true
     }
 }
 

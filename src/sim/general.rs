@@ -4,8 +4,6 @@
 //!
 //! Lag and gust states start at zero: the aircraft at rest in the air before the disturbance.
 
-use std::path::Path;
-
 use nalgebra::{DMatrix, DVector};
 
 use crate::detect::Monitor;
@@ -16,6 +14,7 @@ use crate::model::SpeedSpec;
 use crate::model::assembly::LinearSystem;
 use crate::model::matrices::MatrixModel;
 use crate::model::{Aeroelastic, FlightPoint};
+use crate::observe::{Noisy, Observer, Rms};
 use crate::scenario::{Plant, Scenario};
 use crate::simulate::{Peak, RunSettings, SimReport, StopReason};
 
@@ -64,6 +63,24 @@ impl Prepared<'_> {
                     .position(|c| *c == n.trim())
                     .ok_or_else(|| crate::simulate::unknown_channel(&known, n))
             })
+            .collect()
+    }
+}
+
+impl Prepared<'_> {
+    /// The CSV columns of the channels at `select` (None: every channel): (index, column name),
+    /// for [`crate::observe::CsvWriter`].
+    pub fn csv_columns(&self, select: Option<&[usize]>) -> Vec<(usize, String)> {
+        let all: Vec<usize>;
+        let idx = match select {
+            Some(s) => s,
+            None => {
+                all = (0..self.channels.len()).collect();
+                &all
+            }
+        };
+        idx.iter()
+            .map(|&i| (i, self.channels[i].column.clone()))
             .collect()
     }
 }
@@ -238,67 +255,6 @@ fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericErro
         });
     }
     Ok((rows, nm - r))
-}
-
-/// Receives the run's rows chunk by chunk: `t_s` and one value per channel.
-pub trait Observer {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error>;
-    fn event(&mut self, _t_s: f64, _warn: bool, _message: &str) -> Result<(), Error> {
-        Ok(())
-    }
-    /// The full state at each output sample (for identification); ignored by default.
-    fn state(&mut self, _t_s: f64, _x: &DVector<f64>) -> Result<(), Error> {
-        Ok(())
-    }
-    /// Whether [`Self::state`] is wanted: x is formed (x = T z in modal coordinates) only then.
-    fn wants_state(&self) -> bool {
-        false
-    }
-}
-
-/// CSV of `t_s` and every channel (or the selected ones, in the order given), written beside
-/// the target and moved into place on finish.
-pub struct CsvWriter {
-    out: crate::io::AtomicCsv,
-    /// Channel indices of the columns after t_s.
-    columns: Vec<usize>,
-}
-
-impl CsvWriter {
-    pub fn create(path: &Path, p: &Prepared, select: Option<&[usize]>) -> Result<Self, Error> {
-        let columns: Vec<usize> =
-            select.map_or_else(|| (0..p.channels.len()).collect(), |s| s.to_vec());
-        let header: Vec<String> = std::iter::once("t_s".to_string())
-            .chain(columns.iter().map(|&i| p.channels[i].column.clone()))
-            .collect();
-        Ok(CsvWriter {
-            out: crate::io::AtomicCsv::create(path, &header)?,
-            columns,
-        })
-    }
-
-    pub fn finish(self) -> Result<(), Error> {
-        self.out.finish()
-    }
-}
-
-impl Observer for CsvWriter {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
-        let mut fmt = zmij::Buffer::new();
-        let mut line = Vec::with_capacity(32 * (self.columns.len() + 1));
-        for (k, t) in t_s.iter().enumerate() {
-            line.clear();
-            line.extend_from_slice(crate::io::fmt_f64(&mut fmt, *t).as_bytes());
-            let row = &values[k * channels..(k + 1) * channels];
-            for &i in &self.columns {
-                line.push(b',');
-                line.extend_from_slice(crate::io::fmt_f64(&mut fmt, row[i]).as_bytes());
-            }
-            line.push(b'\n');
-            self.out.write_line(&line)?;
-        }
-        Ok(())
-    }
 }
 
 /// The channel and monitor rows in the run's coordinates, the per-chunk products and
@@ -662,96 +618,12 @@ pub fn run_measured(
     progress: &mut dyn FnMut(f64),
 ) -> Result<SimReport, Error> {
     if sc.measurement.noise > 0.0 {
-        let mut noisy = Noisy::new(sc, p, observers)?;
+        let mut rms = Rms::default();
+        run(sc, p, &mut [&mut rms], &mut |_| {})?;
+        let sigma = rms.scaled(sc.measurement.noise);
+        let mut noisy = Noisy::new(sigma, sc.measurement.seed, observers);
         run(sc, p, &mut [&mut noisy], progress)
     } else {
         run(sc, p, observers, progress)
-    }
-}
-
-/// Sensor noise for model files, as [`crate::simulate::Noisy`]: every channel, relative to its
-/// RMS over a first, silent run; the state stays clean.
-pub struct Noisy<'a, 'b> {
-    inner: &'a mut [&'b mut dyn Observer],
-    sigma: Vec<f64>,
-    rng: rand_chacha::ChaCha8Rng,
-    buf: Vec<f64>,
-}
-
-impl<'a, 'b> Noisy<'a, 'b> {
-    pub fn new(
-        sc: &Scenario,
-        p: &Prepared,
-        inner: &'a mut [&'b mut dyn Observer],
-    ) -> Result<Self, Error> {
-        struct Rms(Vec<f64>, usize);
-        impl Observer for Rms {
-            fn chunk(
-                &mut self,
-                _t_s: &[f64],
-                values: &[f64],
-                channels: usize,
-            ) -> Result<(), Error> {
-                if self.0.len() != channels {
-                    self.0 = vec![0.0; channels];
-                }
-                for row in values.chunks(channels) {
-                    for (a, v) in self.0.iter_mut().zip(row) {
-                        *a += v * v;
-                    }
-                    self.1 += 1;
-                }
-                Ok(())
-            }
-        }
-        let mut rms = Rms(Vec::new(), 0);
-        run(sc, p, &mut [&mut rms], &mut |_| {})?;
-        let n = rms.1.max(1) as f64;
-        let sigma = rms
-            .0
-            .iter()
-            .map(|a| sc.measurement.noise * (a / n).sqrt())
-            .collect();
-        use rand::SeedableRng;
-        Ok(Noisy {
-            inner,
-            sigma,
-            rng: rand_chacha::ChaCha8Rng::seed_from_u64(sc.measurement.seed),
-            buf: Vec::new(),
-        })
-    }
-}
-
-impl Observer for Noisy<'_, '_> {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
-        use rand_distr::Distribution;
-        self.buf.clear();
-        self.buf.extend_from_slice(values);
-        for (i, v) in self.buf.iter_mut().enumerate() {
-            let sd = self.sigma.get(i % channels.max(1)).copied().unwrap_or(0.0);
-            if sd > 0.0 {
-                let z: f64 = rand_distr::StandardNormal.sample(&mut self.rng);
-                *v += sd * z;
-            }
-        }
-        for o in self.inner.iter_mut() {
-            o.chunk(t_s, &self.buf, channels)?;
-        }
-        Ok(())
-    }
-    fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
-        for o in self.inner.iter_mut() {
-            o.event(t_s, warn, message)?;
-        }
-        Ok(())
-    }
-    fn state(&mut self, t_s: f64, x: &DVector<f64>) -> Result<(), Error> {
-        for o in self.inner.iter_mut() {
-            o.state(t_s, x)?;
-        }
-        Ok(())
-    }
-    fn wants_state(&self) -> bool {
-        self.inner.iter().any(|o| o.wants_state())
     }
 }
