@@ -518,6 +518,7 @@ where
     OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
 {
     let mut stats = WorkStats::default();
+    let buf: Buf<D> = RefCell::new(Default::default());
     let breaks: Vec<f64> = input
         .breakpoints()
         .into_iter()
@@ -572,7 +573,8 @@ where
             if !on_grid && first_grid <= k_last {
                 let tg = grid.time(first_grid);
                 let (ys, done) = solve(
-                    ss, input, t, tg, 1, &x, settings, limit, hit, &mut hint, &mut stats, false,
+                    ss, input, t, tg, 1, &x, settings, limit, hit, &buf, &mut hint, &mut stats,
+                    false,
                 )?;
                 if ys.len() < 2 || done {
                     return Ok(stats);
@@ -596,6 +598,7 @@ where
                     settings,
                     limit,
                     hit,
+                    &buf,
                     &mut hint,
                     &mut stats,
                     aligned,
@@ -629,7 +632,8 @@ where
             }
             if stop > t {
                 let (ys, done) = solve(
-                    ss, input, t, stop, 1, &x, settings, limit, hit, &mut hint, &mut stats, false,
+                    ss, input, t, stop, 1, &x, settings, limit, hit, &buf, &mut hint, &mut stats,
+                    false,
                 )?;
                 if ys.len() < 2 || done {
                     return Ok(stats);
@@ -644,6 +648,11 @@ where
 }
 
 type Solved<D> = (Vec<OVector<f64, D>>, bool);
+
+/// The adaptive solvers' output buffer, one per run: reused by every solver run of it, so a
+/// run of any length allocates it once (and the allocator is not asked for and handed back
+/// ~100 kB per 2048 samples, which glibc answers by trimming and refaulting the heap).
+type Buf<D> = RefCell<ode_solvers::dop_shared::SolverResult<f64, OVector<f64, D>>>;
 
 /// One solver run from t0 to t1 with n_out equal output intervals; returns the n_out + 1
 /// states (fewer if the limit stopped it) and whether it stopped early.
@@ -667,6 +676,7 @@ fn solve<D: Dim, S: Dynamics<D>>(
     s: &Settings,
     limit: &dyn Fn(&OVector<f64, D>) -> bool,
     hit: &Hit<D>,
+    buf: &Buf<D>,
     hint: &mut Hint,
     stats: &mut WorkStats,
     kinks_on_grid: bool,
@@ -677,7 +687,7 @@ where
 {
     if !kinks_on_grid || n_out == 1 || s.method == Method::Rk4 {
         return Ok(solve_once(
-            ss, input, t0, t1, n_out, x0, s, limit, hit, hint, stats, None,
+            ss, input, t0, t1, n_out, x0, s, limit, hit, buf, hint, stats, None,
         )?
         .done());
     }
@@ -703,6 +713,7 @@ where
                 s,
                 limit,
                 hit,
+                buf,
                 hint,
                 stats,
                 Some(dx),
@@ -733,7 +744,7 @@ where
         let a = t0 + i0 as f64 * dx;
         let b = if i0 + 1 == n_out { t1 } else { a + dx };
         let (ys, done) = solve_once(
-            ss, input, a, b, 1, &out[i0], s, limit, hit, hint, stats, None,
+            ss, input, a, b, 1, &out[i0], s, limit, hit, buf, hint, stats, None,
         )?
         .done();
         out.extend(ys.into_iter().skip(1));
@@ -787,6 +798,7 @@ fn solve_once<D: Dim, S: Dynamics<D>>(
     s: &Settings,
     limit: &dyn Fn(&OVector<f64, D>) -> bool,
     hit: &Hit<D>,
+    buf: &Buf<D>,
     hint: &mut Hint,
     stats: &mut WorkStats,
     align: Option<f64>,
@@ -874,18 +886,26 @@ where
                     let mut solver = Dopri5::from_param(
                         rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, beta, 0.2, 10.0, h_max, h0,
                         1_000_000, 0, out,
-                    );
-                    let st = solver.integrate().map_err(err)?;
-                    take(solver.x_out(), solver.y_out());
-                    Ok(st)
+                    )
+                    .with_results(buf.take());
+                    let st = solver.integrate();
+                    if st.is_ok() {
+                        take(solver.x_out(), solver.y_out());
+                    }
+                    buf.replace(solver.take_results());
+                    st.map_err(err)
                 } else {
                     let mut solver = Dop853::from_param(
                         rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, h_max, h0,
                         1_000_000, 0, out,
-                    );
-                    let st = solver.integrate().map_err(err)?;
-                    take(solver.x_out(), solver.y_out());
-                    Ok(st)
+                    )
+                    .with_results(buf.take());
+                    let st = solver.integrate();
+                    if st.is_ok() {
+                        take(solver.x_out(), solver.y_out());
+                    }
+                    buf.replace(solver.take_results());
+                    st.map_err(err)
                 }
             };
             let (mut accepted, mut rejected) = (0usize, 0usize);
