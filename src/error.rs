@@ -64,9 +64,22 @@ pub enum Error {
     },
     #[error("{0}")]
     Output(String),
-    /// A request that does not make sense for the scenario or options (exit code 2).
-    #[error("{0}")]
-    Usage(String),
+    /// A sweep point whose scenario is invalid (exit code 2): `at` names the point's values.
+    #[error("sweep point {at}: {source}")]
+    AtSweepPoint { at: String, source: ScenarioError },
+    /// What a parameter asks for is not in the result (exit code 2), e.g. `mode` = `pitch` at a
+    /// speed without a pitch root; `what` says what is missing.
+    #[error("{what}")]
+    NotFound {
+        parameter: &'static str,
+        what: String,
+    },
+    /// An analysis of the free response after the gusts, asked of a scenario whose gust
+    /// `gust[index]` never ends (exit code 2).
+    #[error(
+        "validate identifies the free response after the gusts, but gust[{index}] has no end: give it a `duration`"
+    )]
+    EndlessGust { index: usize },
     /// A parameter value the function cannot take (exit code 2), e.g. `shard` = `3/2`.
     /// `parameter` is the library's name (an options field or argument); see [`Error::named`].
     #[error("{}", self.named(&str::to_string))]
@@ -152,7 +165,9 @@ impl Error {
     pub fn is_bad_input(&self) -> bool {
         match self {
             Error::Scenario(_)
-            | Error::Usage(_)
+            | Error::AtSweepPoint { .. }
+            | Error::NotFound { .. }
+            | Error::EndlessGust { .. }
             | Error::InvalidParameter { .. }
             | Error::Unsupported { .. }
             | Error::NoReferenceSpeed { .. }

@@ -2007,12 +2007,13 @@ pub fn mode_shape(m: &ModesResult, label: Label, units: Units, path: &Path) -> R
         .iter()
         .filter(|r| r.label == label && r.shape.is_some())
         .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-        .ok_or_else(|| {
-            Error::Usage(format!(
+        .ok_or_else(|| Error::NotFound {
+            parameter: "mode",
+            what: format!(
                 "no {} mode with a shape at V/V_DC = {:.4}",
                 label.name(),
                 m.speed_ratio
-            ))
+            ),
         })?;
     let shape = root.shape.unwrap_or_default();
     let lambda = root.lambda;

@@ -276,5 +276,5 @@ fn point_error(e: ScenarioError, spec: &SweepSpec, v: f64, v2: Option<f64>) -> E
         (Some(a2), Some(v2)) => format!("{} = {v}, {} = {v2}", spec.axis.key, a2.key),
         _ => format!("{} = {v}", spec.axis.key),
     };
-    Error::Usage(format!("sweep point {at}: {e}"))
+    Error::AtSweepPoint { at, source: e }
 }

@@ -129,7 +129,7 @@ impl Recording {
         match &self.sink {
             RerunSink::Connect(url) => rr_err(
                 &format!(
-                    "no viewer accepted data at {url} (start one with `rerun`, or use --save FILE.rrd)"
+                    "no viewer accepted data at {url} (start one with `rerun`, or save the recording to an .rrd file instead)"
                 ),
                 e,
             ),
@@ -592,10 +592,14 @@ pub fn record_modes(
             .iter()
             .filter(|x| x.label == label && x.lambda.im >= 0.0)
             .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-            .ok_or_else(|| Error::Usage(format!("no {name} root at this speed")))?;
-        let v = root
-            .shape
-            .ok_or_else(|| Error::Usage("mode has no shape".into()))?;
+            .ok_or_else(|| Error::NotFound {
+                parameter: "animate",
+                what: format!("no {name} root at this speed"),
+            })?;
+        let v = root.shape.ok_or_else(|| Error::NotFound {
+            parameter: "animate",
+            what: "mode has no shape".into(),
+        })?;
         let omega = root.lambda.im.abs().max(1e-3);
         let geo = Geometry::new(&sc.aircraft);
         // Scale: largest component to 0.05 (w/l, h/l) or 0.05 rad before exaggeration.

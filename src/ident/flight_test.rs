@@ -10,7 +10,7 @@
 //! quadratic in dynamic pressure: the root of a quadratic fit of F against q predicts q_F.
 
 use rand::SeedableRng;
-use rand_distr::{Distribution, Normal};
+use rand_distr::{Distribution, StandardNormal};
 use serde::Serialize;
 
 use super::data::Record;
@@ -251,14 +251,14 @@ struct Campaign<'a> {
     rho: f64,
     v_ref: f64,
     rng: rand_chacha::ChaCha8Rng,
-    normal: Normal<f64>,
+    normal: StandardNormal,
 }
 
 impl<'a> Campaign<'a> {
     fn new(template: &'a Template, opts: &'a Options) -> Result<Self, Error> {
         let base = template.instantiate(&[]).map_err(Error::Scenario)?;
         let rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
-        let normal = Normal::new(0.0, 1.0).map_err(|e| Error::Usage(e.to_string()))?;
+        let normal = StandardNormal;
         let (mm, _) = crate::sim::general::matrix_model_of(&base);
         Ok(Campaign {
             template,
@@ -286,7 +286,8 @@ impl<'a> Campaign<'a> {
             .collect();
         for row in &mut rec.rows {
             for (c, v) in row.iter_mut().enumerate() {
-                *v += opts.noise * rms[c] * self.normal.sample(&mut self.rng);
+                *v +=
+                    opts.noise * rms[c] * Distribution::<f64>::sample(&self.normal, &mut self.rng);
             }
         }
         let method = if opts.turbulence.is_some() {

@@ -219,9 +219,11 @@ impl Observer for Collect<'_> {
 /// Simulates the model file's free response (after its gusts) and identifies its roots.
 pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
     let Plant::File { model, .. } = &sc.plant else {
-        return Err(Error::Usage(
-            "ident::general validates model files; the paper aircraft has its own path".into(),
-        ));
+        return Err(Error::Unsupported {
+            parameter: "scenario",
+            reason: "ident::general validates model files; the paper aircraft has its own path"
+                .into(),
+        });
     };
     let mut p = sg::prepare(sc)?;
     let roots = ga::labelled_roots(model.as_ref(), p.density, p.speed)?;

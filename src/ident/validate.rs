@@ -157,7 +157,7 @@ pub fn default_initial(l: f64) -> Initial {
 fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
     let mut end: f64 = 0.0;
     for (i, g) in sc.gusts.iter().enumerate() {
-        end = end.max(g.end_s(speed).ok_or_else(|| Error::Usage(format!("validate identifies the free response after the gusts, but gust[{i}] has no end: give it a `duration`")))?);
+        end = end.max(g.end_s(speed).ok_or(Error::EndlessGust { index: i })?);
     }
     Ok(end)
 }

@@ -129,9 +129,10 @@ pub fn require_stable(sc: &Scenario, model: &MatrixModel, v: f64, what: &str) ->
 
 pub fn prepare(sc: &Scenario) -> Result<Prepared<'_>, Error> {
     let Plant::File { model, initial } = &sc.plant else {
-        return Err(Error::Usage(
-            "sim::general runs model files; the paper aircraft has its own path".into(),
-        ));
+        return Err(Error::Unsupported {
+            parameter: "scenario",
+            reason: "sim::general runs model files; the paper aircraft has its own path".into(),
+        });
     };
     let model: &MatrixModel = model;
     let speed = speed_of(model, sc.flight.speed);

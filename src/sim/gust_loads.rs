@@ -162,7 +162,11 @@ pub fn tuned_gust(
                 sc.flight.density,
                 sc.units,
             )
-            .ok_or_else(|| Error::Usage(format!("gradient {h}: expected a gust gradient > 0")))?;
+            .ok_or_else(|| Error::InvalidParameter {
+                parameter: "gradients",
+                expected: "gust gradients > 0".into(),
+                found: format!("{h}"),
+            })?;
             let mut s = base.clone();
             s.gusts = vec![Gust {
                 start: start_s,

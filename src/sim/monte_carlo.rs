@@ -289,16 +289,20 @@ pub fn merge(parts: &[(String, Runs)]) -> Result<Runs, Error> {
         if r.mean_square.len() != all.mean_square.len()
             || r.mean_square.iter().any(|m| m.len() != r.seeds.len())
         {
-            return Err(Error::Usage(format!(
-                "{name}: expected the outputs of the other shards, {} per run",
-                all.mean_square.len()
-            )));
+            return Err(Error::BadData {
+                file: name.into(),
+                what: format!(
+                    "expected the outputs of the other shards, {} per run",
+                    all.mean_square.len()
+                ),
+            });
         }
         for s in &r.seeds {
             if all.seeds.contains(s) {
-                return Err(Error::Usage(format!(
-                    "{name}: seed {s} is already in another shard"
-                )));
+                return Err(Error::BadData {
+                    file: name.into(),
+                    what: format!("seed {s} is already in another shard"),
+                });
             }
         }
         all.seeds.extend(&r.seeds);
