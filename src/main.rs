@@ -58,6 +58,10 @@ enum Command {
     ExportModel(cli::export_model::Args),
     /// Integrate a perturbed flight in time (initial disturbance and gusts)
     Simulate(cli::simulate::Args),
+    /// Print the completion script for a shell (bash, zsh, fish, elvish, powershell)
+    Completions(cli::completions::Args),
+    /// Print the manual page, or write one page per command into a directory
+    Man(cli::man::Args),
 }
 
 impl Command {
@@ -78,6 +82,8 @@ impl Command {
             Command::Merge(a) => merge::run(a, set),
             Command::ExportModel(a) => export_model::run(a, set),
             Command::Simulate(a) => simulate::run(a, set),
+            Command::Completions(a) => completions::run(a),
+            Command::Man(a) => man::run(a),
         }
     }
 }

@@ -1307,3 +1307,91 @@ fn regress_static_margin_refusal_on_the_unsteady_paper_aircraft() {
     assert!(err.contains("quasi-steady paper aircraft"), "{err}");
     assert!(!std::path::Path::new("never.png").exists());
 }
+
+/// The bash completion script parses (`bash -n`) and completes every command; the zsh one
+/// names them too.
+#[test]
+fn completions_cover_every_command() {
+    let commands = [
+        "modes",
+        "stability",
+        "compare",
+        "locus",
+        "validate",
+        "identify",
+        "flight-test",
+        "gust-loads",
+        "turbulence",
+        "sweep",
+        "merge",
+        "export-model",
+        "simulate",
+        "completions",
+        "man",
+    ];
+    let bash = flexfly().args(["completions", "bash"]).output().unwrap();
+    assert!(bash.status.success());
+    let script = String::from_utf8(bash.stdout).unwrap();
+    for c in commands {
+        assert!(script.contains(c), "bash completion lacks `{c}`");
+    }
+    assert!(script.contains("--speed-ratio") && script.contains("--csv"));
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("flexfly.bash");
+    std::fs::write(&path, &script).unwrap();
+    let check = Command::new("bash").arg("-n").arg(&path).output().unwrap();
+    assert!(
+        check.status.success(),
+        "{}",
+        String::from_utf8_lossy(&check.stderr)
+    );
+    let zsh = flexfly().args(["completions", "zsh"]).output().unwrap();
+    let zsh = String::from_utf8(zsh.stdout).unwrap();
+    assert!(
+        zsh.starts_with("#compdef flexfly"),
+        "{}",
+        &zsh[..zsh.len().min(80)]
+    );
+    assert!(commands.iter().all(|c| zsh.contains(c)));
+    let bad = flexfly().args(["completions", "nosh"]).output().unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+}
+
+/// `man` prints flexfly(1); `man --out DIR` writes it and one page per command, each a roff
+/// page titled after its command with that command's flags; a missing DIR exits 2 and writes
+/// nothing.
+#[test]
+fn man_pages_for_every_command() {
+    let page = flexfly().arg("man").output().unwrap();
+    assert!(page.status.success());
+    let page = String::from_utf8(page.stdout).unwrap();
+    assert!(
+        page.contains(".TH flexfly 1"),
+        "{}",
+        &page[..page.len().min(200)]
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = flexfly()
+        .args(["man", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let sim = std::fs::read_to_string(dir.path().join("flexfly-simulate.1")).unwrap();
+    assert!(sim.contains(".TH flexfly-simulate 1"));
+    assert!(sim.contains("csv") && sim.contains("exaggerate"));
+    let pages = std::fs::read_dir(dir.path()).unwrap().count();
+    assert_eq!(pages, 16, "flexfly.1 and 15 commands");
+    let missing = dir.path().join("no-such-dir");
+    let bad = flexfly()
+        .args(["man", "--out"])
+        .arg(&missing)
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(!missing.exists());
+}

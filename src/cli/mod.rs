@@ -4,11 +4,13 @@
 pub mod common;
 
 pub mod compare;
+pub mod completions;
 pub mod export_model;
 pub mod flight_test;
 pub mod gust_loads;
 pub mod identify;
 pub mod locus;
+pub mod man;
 pub mod merge;
 pub mod modes;
 pub mod simulate;
