@@ -1023,9 +1023,12 @@ pub fn turbulence_text(
     use std::fmt::Write as _;
     let w = name_width(r.outputs.iter().map(|o| o.name.as_str()), 16);
     let mut s = format!(
-        "{}: {:?} turbulence, sigma_w = {} {}, L = {} {}, V = {:.2} {}\n",
+        "{}: {} turbulence{}, sigma_w = {} {}, L = {} {}, V = {:.2} {}\n",
         scenario,
-        r.spectrum,
+        r.spectrum.name(),
+        r.source
+            .as_ref()
+            .map_or(String::new(), |s| format!(" ({s})")),
         r.sigma,
         units.speed(),
         r.scale_length,
@@ -1136,6 +1139,7 @@ pub fn monte_carlo_json(
     serde_json::json!({
         "scenario": scenario,
         "spectrum": psd.spectrum, "sigma": psd.sigma, "scale_length": psd.scale_length, "speed": psd.speed,
+        "source": psd.source,
         "seed": opts.seed, "runs_total": opts.runs, "duration_s": opts.duration_s, "settle_s": opts.settle_s,
         "shard": format!("{}/{}", opts.shard.index, opts.shard.count),
         "monte_carlo": { "runs": mc.runs, "outputs": outputs, "per_run": mc.per_run },

@@ -1124,7 +1124,10 @@ fn regress_turbulence_default_scale_follows_the_spectrum() {
         dryden["outputs"],
         turbulence_json(&["--spectrum", "dryden", "--scale", "1750"])["outputs"]
     );
-    assert_eq!(turbulence_json(&[])["scale_length"].as_f64(), Some(2500.0));
+    assert_eq!(
+        turbulence_json(&["--spectrum", "von-karman"])["scale_length"].as_f64(),
+        Some(2500.0)
+    );
 }
 
 /// Bug: `turbulence` printed PSD RMS values and `gust-loads` worst peaks (1e5 deg of pitch) for
@@ -1394,4 +1397,54 @@ fn man_pages_for_every_command() {
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
     assert!(!missing.exists());
+}
+
+/// `turbulence` on a scenario with a Dryden gust (sigma 5 ft/s, L 1750 ft) analysed von Karman
+/// turbulence of sigma 1 and L 2500 ft, its header reading "VonKarman turbulence". It now takes
+/// the scenario's own turbulence unless a flag says otherwise, and says where it came from.
+#[test]
+fn regress_turbulence_defaults_to_the_scenarios_turbulence() {
+    let json = |extra: &[&str]| -> serde_json::Value {
+        let out = flexfly()
+            .args(["turbulence", "scenarios/dryden.toml", "-q", "--json"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let own = json(&[]);
+    let explicit = json(&["--spectrum", "dryden", "--sigma", "5", "--scale", "1750"]);
+    assert_eq!(own["spectrum"], "dryden");
+    assert_eq!(own["sigma"], 5.0);
+    assert_eq!(own["scale_length"], 1750.0);
+    assert_eq!(own["source"], "the scenario's gust[0]");
+    assert_eq!(own["outputs"], explicit["outputs"]);
+    // A flag overrides its value only; L stays the scenario's while the spectrum is its.
+    let sigma2 = json(&["--sigma", "2"]);
+    assert_eq!(sigma2["sigma"], 2.0);
+    assert_eq!(sigma2["scale_length"], 1750.0);
+    assert_eq!(sigma2["source"], "the scenario's gust[0] with --sigma");
+    let vk = json(&["--spectrum", "von-karman"]);
+    assert_eq!(
+        vk["scale_length"], 2500.0,
+        "von Karman's default L, not the Dryden gust's"
+    );
+    let text = flexfly()
+        .args(["turbulence", "scenarios/dryden.toml", "-q"])
+        .output()
+        .unwrap();
+    let head = String::from_utf8_lossy(&text.stdout)
+        .lines()
+        .next()
+        .unwrap_or("")
+        .to_string();
+    assert!(
+        head.contains("Dryden turbulence (the scenario's gust[0]), sigma_w = 5 ft/s, L = 1750 ft"),
+        "{head}"
+    );
 }

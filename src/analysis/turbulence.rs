@@ -25,6 +25,14 @@ pub enum Spectrum {
 }
 
 impl Spectrum {
+    /// The name in text: `Dryden`, `von Karman`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Spectrum::Dryden => "Dryden",
+            Spectrum::VonKarman => "von Karman",
+        }
+    }
+
     /// One-sided Phi(w) [(velocity)^2 s/rad] for intensity `sigma` and T = L / V [s].
     pub fn psd(self, sigma: f64, t: f64, w: f64) -> f64 {
         let x = t * w;
@@ -99,6 +107,9 @@ pub struct TurbulenceResult {
     pub output_psd: Vec<Vec<f64>>,
     /// U_sigma of the design loads, if set.
     pub design: Option<DesignIntensity>,
+    /// Where the spectrum, sigma_w and L come from (e.g. the scenario's turbulence), if said.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
     /// The assembled system x' = A x + g w_g, y = c x + d w_g these come from (for checks
     /// elsewhere, e.g. bench/turbulence_scipy.py).
     pub state_space: StateSpaceRows,
@@ -116,6 +127,12 @@ pub struct StateSpaceRows {
 impl TurbulenceResult {
     /// Sets U_sigma and every output's design load increment U_sigma A-bar (none for a drifting
     /// output).
+    /// The result with where its turbulence comes from ([`Self::source`]).
+    pub fn with_source(mut self, source: String) -> Self {
+        self.source = Some(source);
+        self
+    }
+
     pub fn with_design(mut self, design: DesignIntensity) -> Self {
         for o in &mut self.outputs {
             o.design_load = o.a_bar.map(|a| a * design.u_sigma);
@@ -227,6 +244,7 @@ fn analyze_with(
         gust_psd,
         output_psd,
         design: None,
+        source: None,
         state_space,
     })
 }

@@ -32,12 +32,12 @@ impl From<SpectrumArg> for Spectrum {
 #[derive(clap::Args)]
 pub struct Args {
     scenario: PathBuf,
-    /// dryden or von-karman
-    #[arg(long, default_value = "von-karman", value_parser = common::choice::<SpectrumArg>)]
-    spectrum: SpectrumArg,
-    /// RMS gust velocity sigma_w [ft/s | m/s]
-    #[arg(long, default_value_t = 1.0)]
-    sigma: f64,
+    /// dryden or von-karman [default: the scenario's turbulence gust's, else von-karman]
+    #[arg(long, value_parser = common::choice::<SpectrumArg>)]
+    spectrum: Option<SpectrumArg>,
+    /// RMS gust velocity sigma_w [ft/s | m/s] [default: the scenario's turbulence gust's, else 1]
+    #[arg(long)]
+    sigma: Option<f64>,
     /// Flight profile alleviation factor F_g of the design turbulence intensity, 0 < Fg <= 1
     /// (U_sigma = U_sigma,ref(altitude) Fg, CS-25.341(b)(3) at V_C)
     #[arg(long, default_value_t = 1.0)]
@@ -46,8 +46,9 @@ pub struct Args {
     /// (e.g. half of it at V_D)
     #[arg(long, value_name = "U")]
     u_sigma: Option<f64>,
-    /// Scale length L [ft | m] (default: 1750 ft, 533.4 m for Dryden, MIL-F-8785C; 2500 ft,
-    /// 762 m for von Karman, FAR 25 Appendix G: the defaults of scenario gusts)
+    /// Scale length L [ft | m] (default: the scenario's turbulence gust's when the spectrum is
+    /// its, else 1750 ft, 533.4 m for Dryden, MIL-F-8785C; 2500 ft, 762 m for von Karman,
+    /// FAR 25 Appendix G: the defaults of scenario gusts)
     #[arg(long)]
     scale: Option<f64>,
     /// Frequencies (log-spaced, 1e-3 rad/s to 100x the largest root)
@@ -84,9 +85,63 @@ struct Request {
     frequencies: usize,
 }
 
+/// The scenario's first turbulence gust: its index, spectrum, sigma_w and L.
+fn own_turbulence(sc: &Scenario) -> Option<(usize, Spectrum, f64, f64)> {
+    use flexfly::inputs::GustShape;
+    sc.gusts
+        .iter()
+        .enumerate()
+        .find_map(|(i, g)| match g.shape {
+            GustShape::Dryden {
+                sigma,
+                scale_length,
+                ..
+            } => Some((i, Spectrum::Dryden, sigma, scale_length)),
+            GustShape::VonKarman {
+                sigma,
+                scale_length,
+                ..
+            } => Some((i, Spectrum::VonKarman, sigma, scale_length)),
+            _ => None,
+        })
+}
+
+/// The turbulence analysed: each of spectrum, sigma_w and L from its flag, else from the
+/// scenario's turbulence gust (L only when the spectrum is the gust's), else the default; and
+/// a note of where they come from.
+fn turbulence_of(args: &Args, sc: &Scenario) -> anyhow::Result<(Spectrum, f64, f64, String)> {
+    let own = own_turbulence(sc);
+    let spectrum = args
+        .spectrum
+        .map(Spectrum::from)
+        .or(own.map(|o| o.1))
+        .unwrap_or(Spectrum::VonKarman);
+    let sigma = args.sigma.or(own.map(|o| o.2)).unwrap_or(1.0);
+    common::check_number("--sigma", sigma, 1e-9, 1e4)?;
+    let own_scale = own.filter(|o| o.1 == spectrum).map(|o| o.3);
+    let scale = args.scale.or(own_scale).unwrap_or_else(|| {
+        flexfly::inputs::default_scale_length(sc.units, spectrum == Spectrum::Dryden)
+    });
+    common::check_number("--scale", scale, 1e-3, 1e6)?;
+    let flags: Vec<&str> = [
+        (args.spectrum.is_some(), "--spectrum"),
+        (args.sigma.is_some(), "--sigma"),
+        (args.scale.is_some(), "--scale"),
+    ]
+    .iter()
+    .filter(|f| f.0)
+    .map(|f| f.1)
+    .collect();
+    let source = match (own, flags.is_empty()) {
+        (Some((i, ..)), true) => format!("the scenario's gust[{i}]"),
+        (Some((i, ..)), false) => format!("the scenario's gust[{i}] with {}", flags.join(", ")),
+        (None, true) => "default: the scenario has no turbulence gust".to_string(),
+        (None, false) => flags.join(", "),
+    };
+    Ok((spectrum, sigma, scale, source))
+}
+
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
-    let spectrum = Spectrum::from(args.spectrum);
-    common::check_number("--sigma", args.sigma, 1e-9, 1e4)?;
     if !(100..=1_000_000).contains(&args.frequencies) {
         return Err(bad(format!(
             "--frequencies: expected 100 ..= 1000000, found {}",
@@ -94,10 +149,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         )));
     }
     let sc = common::load(&args.scenario, set)?;
-    let scale = args.scale.unwrap_or_else(|| {
-        flexfly::inputs::default_scale_length(sc.units, matches!(spectrum, Spectrum::Dryden))
-    });
-    common::check_number("--scale", scale, 1e-3, 1e6)?;
+    let (spectrum, sigma, scale, source) = turbulence_of(&args, &sc)?;
     let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
     let design = design(&args, &sc)?;
     let mc = args
@@ -112,13 +164,14 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     flexfly::sim::general::require_stable(&sc, &mm, v, what)?;
     let req = Request {
         spectrum,
-        sigma: args.sigma,
+        sigma,
         scale,
         frequencies: args.frequencies,
     };
     let density = sc.flight.density;
     let r = turbulence::analyze(&mm, density, v, spectrum, req.sigma, scale, req.frequencies)?
-        .with_design(design);
+        .with_design(design)
+        .with_source(source);
     if let Some((runs, shard)) = mc {
         return run_monte_carlo(&args, &sc, (&mm, v), &req, &r, (runs, shard));
     }
