@@ -46,14 +46,20 @@ impl Channel {
         CHANNELS.iter().copied().find(|c| c.name() == name)
     }
 
-    /// The channels called `names` (surrounding spaces ignored), in the order given: the
-    /// columns of a CSV of selected channels. An unknown name is an error of the parameter
-    /// `channels` listing every name.
-    pub fn all_named(names: &[String]) -> Result<Vec<Channel>, Error> {
+    /// The channels called `names` (surrounding spaces ignored), each by its name or its CSV
+    /// column in `units` (`pitch` or `pitch_deg`), in the order given: the columns of a CSV of
+    /// selected channels. An unknown name is an error of the parameter `channels` listing
+    /// every name.
+    pub fn all_named(names: &[String], units: Units) -> Result<Vec<Channel>, Error> {
         let known: Vec<&str> = CHANNELS.iter().map(|c| c.name()).collect();
         names
             .iter()
-            .map(|n| Channel::from_name(n.trim()).ok_or_else(|| unknown_channel(&known, n)))
+            .map(|n| {
+                let n = n.trim();
+                Channel::from_name(n)
+                    .or_else(|| CHANNELS.iter().copied().find(|c| c.column(units) == n))
+                    .ok_or_else(|| unknown_channel(&known, n))
+            })
             .collect()
     }
 

@@ -3,7 +3,7 @@
 Usage: python tests/check_rrd.py RUN.rrd RUN.csv [SIGNAL CSV_COLUMN 3D_ROOT]
 Asserts: the recording loads, /signals/SIGNAL on sim_time equals the CSV's CSV_COLUMN column,
 and entities under 3D_ROOT exist (default: pitch, pitch_deg, /aircraft: the paper aircraft;
-a model file: e.g. pitch_deg pitch_deg_deg /geometry).
+a model file: e.g. pitch_deg pitch_deg /geometry).
 """
 import csv
 import sys

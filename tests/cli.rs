@@ -1448,3 +1448,49 @@ fn regress_turbulence_defaults_to_the_scenarios_turbulence() {
         "{head}"
     );
 }
+
+/// A model output named with its unit (`plunge_mm` in mm) got the unit twice in its CSV column
+/// (`plunge_mm_mm`), and `--channels` took only names. Columns carry the unit once, and
+/// `--channels` takes a channel's name or its column, for model files and the paper aircraft.
+#[test]
+fn regress_csv_columns_carry_the_unit_once() {
+    let csv = |scenario: &str, channels: Option<&str>| -> String {
+        let mut cmd = flexfly();
+        cmd.args(["simulate", scenario, "-q", "--csv", "-"]);
+        if let Some(c) = channels {
+            cmd.args(["--channels", c]);
+        }
+        let out = cmd.output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let head = |text: &str| text.lines().next().unwrap().to_string();
+    let all = csv("scenarios/typical_section.toml", None);
+    let header = head(&all);
+    assert!(header.contains(",plunge_mm,pitch_deg,"), "{header}");
+    assert!(
+        !header.contains("_mm_mm") && !header.contains("_deg_deg"),
+        "{header}"
+    );
+    // By column or by name, the same columns with the same values.
+    let by_column = csv(
+        "scenarios/typical_section.toml",
+        Some("pitch_deg,pitch_rate_1_s"),
+    );
+    let by_name = csv(
+        "scenarios/typical_section.toml",
+        Some("pitch_deg,pitch_rate"),
+    );
+    assert_eq!(head(&by_column), "t_s,pitch_deg,pitch_rate_1_s");
+    assert_eq!(by_column, by_name);
+    let paper = csv("scenarios/case1_x045.toml", Some("pitch_deg,tip_rate"));
+    assert_eq!(head(&paper), "t_s,pitch_deg,tip_rate_ft_s");
+    assert_eq!(
+        paper,
+        csv("scenarios/case1_x045.toml", Some("pitch,tip_rate_ft_s"))
+    );
+}

@@ -65,7 +65,7 @@ fn samples(sc: &Scenario) -> usize {
 
 /// The paper aircraft's flight.
 fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
-    let channels = Channel::all_named(&args.channels)?;
+    let channels = Channel::all_named(&args.channels, sc.units)?;
     let prepared = simulate::prepare(sc)?;
     let select = (!channels.is_empty()).then_some(channels.as_slice());
     fly(

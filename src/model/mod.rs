@@ -138,14 +138,15 @@ impl OutputDef {
         r
     }
 
-    /// The CSV column: `name_unit` with the unit made identifier-safe (`m/s` -> `m_s`).
+    /// The CSV column: `name_unit` with the unit made identifier-safe (`m/s` -> `m_s`), or the
+    /// name alone when it already ends in that unit (`plunge_mm` in mm stays `plunge_mm`).
     pub fn column(&self) -> String {
         let tag: String = self
             .unit
             .chars()
             .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
             .collect();
-        if tag.is_empty() {
+        if tag.is_empty() || self.name.ends_with(&format!("_{tag}")) {
             self.name.clone()
         } else {
             format!("{}_{}", self.name, tag)

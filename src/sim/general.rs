@@ -51,16 +51,20 @@ impl Prepared<'_> {
     }
 
     /// Indices in [`Self::channels`] of the channels called `names` (surrounding spaces
-    /// ignored), in the order given: the columns of a CSV of selected channels ([`CsvWriter`]).
-    /// An unknown name is an error of the parameter `channels` listing every name.
+    /// ignored), each by its name or its CSV column, in the order given: the columns of a CSV
+    /// of selected channels ([`crate::observe::CsvWriter`]). An unknown name is an error of the
+    /// parameter `channels` listing every name.
     pub fn channels_named(&self, names: &[String]) -> Result<Vec<usize>, Error> {
         let known: Vec<&str> = self.channels.iter().map(|c| c.name.as_str()).collect();
         names
             .iter()
             .map(|n| {
+                let n = n.trim();
+                let by_column = || self.channels.iter().position(|c| c.column == n);
                 known
                     .iter()
-                    .position(|c| *c == n.trim())
+                    .position(|c| *c == n)
+                    .or_else(by_column)
                     .ok_or_else(|| crate::simulate::unknown_channel(&known, n))
             })
             .collect()
