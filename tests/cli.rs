@@ -1494,3 +1494,29 @@ fn regress_csv_columns_carry_the_unit_once() {
         csv("scenarios/case1_x045.toml", Some("pitch,tip_rate_ft_s"))
     );
 }
+
+/// `--speed=-3` printed the whole double range in full decimals ("from 0.000...00022250738585072014
+/// to 179769313486231570000...000"). Ranges read as words and short numbers.
+#[test]
+fn regress_number_flag_ranges_read_short() {
+    let err = |args: &[&str]| {
+        let out = flexfly().args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        String::from_utf8(out.stderr).unwrap()
+    };
+    let speed = err(&["modes", "scenarios/case1_x045.toml", "--speed=-3"]);
+    assert_eq!(
+        speed.trim(),
+        "error: --speed: expected a positive number, found -3"
+    );
+    let ratio = err(&["modes", "scenarios/case1_x045.toml", "--speed-ratio=0"]);
+    assert_eq!(
+        ratio.trim(),
+        "error: --speed-ratio: expected a positive number up to 1000, found 0"
+    );
+    let sigma = err(&["turbulence", "scenarios/dryden.toml", "--sigma", "1e-12"]);
+    assert_eq!(
+        sigma.trim(),
+        "error: --sigma: expected a number from 1e-9 to 10000, found 1e-12"
+    );
+}

@@ -265,7 +265,7 @@ fn extreme_and_non_finite_values_are_refused() {
     expect(
         &["modes", S, "--speed-ratio", "1e300"],
         2,
-        "--speed-ratio: expected a number from",
+        "--speed-ratio: expected a positive number up to 1000, found 1e300",
     );
     expect(
         &["modes", S, "--speed", "1e300"],
@@ -281,7 +281,7 @@ fn extreme_and_non_finite_values_are_refused() {
     expect(
         &["validate", S, "--tolerance", "NaN"],
         2,
-        "--tolerance: expected a number",
+        "--tolerance: expected a positive number up to 1, found NaN",
     );
     expect(
         &["simulate", S, "--set", "flight.speed_ratio=1e6"],
@@ -301,7 +301,7 @@ fn extreme_and_non_finite_values_are_refused() {
                 rrd.to_str().unwrap(),
             ],
             2,
-            "--exaggerate: expected a number from 0 to 1000000, found NaN",
+            "--exaggerate: expected a number from 0 to 1e6, found NaN",
         );
     }
     assert!(listing(dir.path()).is_empty());

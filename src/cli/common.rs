@@ -248,10 +248,34 @@ pub fn check_range(flags: &str, from: f64, to: f64, steps: usize) -> anyhow::Res
 pub fn check_number(flag: &str, x: f64, lo: f64, hi: f64) -> anyhow::Result<()> {
     if !(x.is_finite() && x >= lo && x <= hi) {
         return Err(bad(format!(
-            "{flag}: expected a number from {lo} to {hi}, found {x}"
+            "{flag}: expected {}, found {}",
+            range_text(lo, hi),
+            short_number(x)
         )));
     }
     Ok(())
+}
+
+/// The range [lo, hi] in words: the smallest positive double is "positive", the largest
+/// finite one no bound.
+fn range_text(lo: f64, hi: f64) -> String {
+    let open_top = hi == f64::MAX;
+    match (lo == f64::MIN_POSITIVE, lo == 0.0, open_top) {
+        (true, _, true) => "a positive number".into(),
+        (true, _, false) => format!("a positive number up to {}", short_number(hi)),
+        (_, true, true) => "a number >= 0".into(),
+        (_, _, true) => format!("a number >= {}", short_number(lo)),
+        _ => format!("a number from {} to {}", short_number(lo), short_number(hi)),
+    }
+}
+
+/// x as written by hand: plain from 1e-4 to 1e6, else in exponent form (`1e-9`, `2.5e12`).
+pub fn short_number(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
 }
 
 /// Refuses a --plot name that is neither .png nor .svg, before any work.
