@@ -16,6 +16,9 @@ pub enum Verdict {
     Neutral,
     Flutter,
     Divergence,
+    /// The monitored response is zero throughout: nothing excites the aircraft during the run
+    /// (no initial disturbance, no gust before it ends), so there is nothing to judge.
+    Unexcited,
 }
 
 impl Verdict {
@@ -25,6 +28,7 @@ impl Verdict {
             Verdict::Neutral => "neutral",
             Verdict::Flutter => "flutter",
             Verdict::Divergence => "divergence",
+            Verdict::Unexcited => "unexcited",
         }
     }
 }
@@ -219,6 +223,17 @@ impl Monitor {
     pub fn report(&self) -> DetectionReport {
         if let Some(c) = &self.confirmed {
             return self.confirmed_report(c);
+        }
+        if self.peak_rms == 0.0 && self.buf.iter().all(|v| *v == 0.0) {
+            return DetectionReport {
+                verdict: Verdict::Unexcited,
+                growth_rate: 0.0,
+                frequency: 0.0,
+                onset_time: None,
+                time_to_double: None,
+                window_s: self.window_s(),
+                windows: self.windows,
+            };
         }
         let thr = self.settings.growth_threshold;
         let partial = if !self.buf_forced {

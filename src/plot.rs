@@ -2253,6 +2253,9 @@ struct Trace {
 
 fn verdict_text(r: &SimReport) -> String {
     let d = &r.detection;
+    if d.verdict == crate::detect::Verdict::Unexcited {
+        return "detection: none (zero response: nothing excites the aircraft)".into();
+    }
     format!(
         "detection: {} (sigma = {:+.3} 1/s{}{})",
         d.verdict.name(),

@@ -468,6 +468,13 @@ pub fn sim_text(r: &SimReport) -> String {
         );
     }
     let d = &r.detection;
+    if d.verdict == crate::detect::Verdict::Unexcited {
+        let _ = writeln!(
+            s,
+            "\ndetection: none: the response is zero over the run (no initial disturbance, and no gust acts before it ends)"
+        );
+        return s;
+    }
     let _ = writeln!(
         s,
         "\ndetection: {} (sigma = {:+.4} 1/s{}{}{})",
@@ -950,8 +957,12 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
     use std::fmt::Write as _;
     let mut s = match p.turbulence {
         None => format!(
-            "{}: subcritical flight test ({} s free decays, ERA)\n",
-            p.scenario, p.duration_s
+            "{}: subcritical flight test ({} s free decays, ERA{})\n",
+            p.scenario,
+            p.duration_s,
+            p.excitation.as_ref().map_or(String::new(), |e| format!(
+                "; the scenario excites nothing, so each decay starts from {e}"
+            ))
         ),
         Some(sigma) => format!(
             "{}: subcritical flight test ({} s of Dryden turbulence, sigma {sigma}, NExT-ERA)\n",

@@ -169,14 +169,18 @@ impl Recording {
     fn finish_run(self, report: Option<&SimReport>) -> Result<(), Error> {
         if let Some(r) = report {
             let d = &r.detection;
-            let msg = format!(
-                "verdict: {} (sigma = {:+.4} 1/s, omega = {:.3} rad/s{})",
-                d.verdict.name(),
-                d.growth_rate,
-                d.frequency,
-                d.onset_time
-                    .map_or(String::new(), |t| format!(", onset t = {t:.3} s"))
-            );
+            let msg = if d.verdict == crate::detect::Verdict::Unexcited {
+                "verdict: none (the response is zero: nothing excites the aircraft)".to_string()
+            } else {
+                format!(
+                    "verdict: {} (sigma = {:+.4} 1/s, omega = {:.3} rad/s{})",
+                    d.verdict.name(),
+                    d.growth_rate,
+                    d.frequency,
+                    d.onset_time
+                        .map_or(String::new(), |t| format!(", onset t = {t:.3} s"))
+                )
+            };
             let warn = matches!(
                 d.verdict,
                 crate::detect::Verdict::Flutter | crate::detect::Verdict::Divergence

@@ -1520,3 +1520,65 @@ fn regress_number_flag_ranges_read_short() {
         "error: --sigma: expected a number from 1e-9 to 10000, found 1e-12"
     );
 }
+
+/// A scenario with no disturbance: `simulate` printed "detection: stable (sigma = -1000.0000
+/// 1/s)" and `flight-test` failed with "ERA: zero response". The verdict is now `unexcited`
+/// (said in words, growth rate 0), and `flight-test` starts each free decay from `validate`'s
+/// default disturbance and says so: its modes then match the eigenvalues.
+#[test]
+fn regress_nothing_excites_the_aircraft() {
+    let out = flexfly()
+        .args(["simulate", "scenarios/case1_x045.toml", "-q", "--json"])
+        .args(["--set", "initial.pitch_deg=0"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["detection"]["verdict"], "unexcited");
+    assert_eq!(v["detection"]["growth_rate"], 0.0);
+    let text = flexfly()
+        .args(["simulate", "scenarios/case1_x045.toml", "-q"])
+        .args(["--set", "initial.pitch_deg=0"])
+        .output()
+        .unwrap();
+    assert!(
+        String::from_utf8_lossy(&text.stdout).contains("detection: none: the response is zero")
+    );
+    for (scenario, zero) in [
+        ("scenarios/case1_x045.toml", "initial.pitch_deg=0"),
+        ("scenarios/typical_section.toml", "initial.pitch=0"),
+    ] {
+        let ft = flexfly()
+            .args([
+                "flight-test",
+                scenario,
+                "--speeds",
+                "0.5,0.6,0.7",
+                "--json",
+                "--set",
+                zero,
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            ft.status.success(),
+            "{scenario}: {}",
+            String::from_utf8_lossy(&ft.stderr)
+        );
+        let p: serde_json::Value = serde_json::from_slice(&ft.stdout).unwrap();
+        assert!(p["excitation"].is_string(), "{scenario}");
+        let points = p["points"].as_array().unwrap();
+        assert_eq!(points.len(), 3);
+        // Every identified mode within 1 % of its eigen damping ratio (noise-free decays).
+        for pt in points {
+            for m in pt["modes"].as_array().unwrap() {
+                // [label, identified mode, eigen zeta, eigen omega]
+                let (z, ze) = (
+                    m[1]["damping_ratio"].as_f64().unwrap(),
+                    m[2].as_f64().unwrap(),
+                );
+                assert!((z - ze).abs() <= 0.01 * ze.abs(), "{scenario}: {z} vs {ze}");
+            }
+        }
+    }
+}

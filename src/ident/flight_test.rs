@@ -93,6 +93,10 @@ pub struct Programme {
     /// Flutter margin at each test point (V / V_ref, F) and the quadratic fit's coefficients in q.
     pub margin_points: Vec<(f64, f64)>,
     pub margin_fit: Option<[f64; 3]>,
+    /// The disturbance each free decay starts from when the scenario excites nothing (no
+    /// `[initial]`, no gust): `validate`'s default, described; None when the scenario's own.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub excitation: Option<String>,
 }
 
 /// Zimmerman-Weissenburger flutter margin of two modes s = b + i w.
@@ -238,6 +242,14 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         eigen_curves,
         margin_points: p.margin_points,
         margin_fit: p.margin_fit,
+        excitation: (opts.turbulence.is_none() && campaign.unexcited).then(|| {
+            if campaign.base.model_file().is_some() {
+                "every observable root's eigenvector at once, the largest coordinate 0.01".into()
+            } else {
+                "1 deg of pitch, 5 deg/s of pitch rate, tip deflection 0.01 l and tip rate 0.2 l/s"
+                    .into()
+            }
+        }),
     })
 }
 
@@ -252,6 +264,9 @@ struct Campaign<'a> {
     v_ref: f64,
     rng: rand_chacha::ChaCha8Rng,
     normal: StandardNormal,
+    /// The scenario gives no disturbance (no `[initial]`, no gust): free decays start from
+    /// `validate`'s default one.
+    unexcited: bool,
 }
 
 impl<'a> Campaign<'a> {
@@ -260,7 +275,13 @@ impl<'a> Campaign<'a> {
         let rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
         let normal = StandardNormal;
         let (mm, _) = crate::sim::general::matrix_model_of(&base);
+        let unexcited = base.gusts.is_empty()
+            && match &base.plant {
+                crate::scenario::Plant::Paper => base.initial.is_zero(),
+                crate::scenario::Plant::File { initial, .. } => initial.iter().all(|v| *v == 0.0),
+            };
         Ok(Campaign {
+            unexcited,
             template,
             opts,
             rho: base.flight.density,
@@ -328,10 +349,13 @@ impl<'a> Campaign<'a> {
             .instantiate(&[speed, format!("simulation.duration={:?}", opts.duration_s)])
             .map_err(Error::Scenario)?;
         let Some(sigma) = opts.turbulence else {
-            return free_decay(&Scenario {
-                gusts: Vec::new(),
-                ..sc
-            });
+            return free_decay(
+                &Scenario {
+                    gusts: Vec::new(),
+                    ..sc
+                },
+                self.unexcited,
+            );
         };
         let scale_length = crate::inputs::default_scale_length(sc.units, true);
         let gust = crate::inputs::Gust {
@@ -343,11 +367,14 @@ impl<'a> Campaign<'a> {
                 duration: None,
             },
         };
-        let mut rec = free_decay(&Scenario {
-            gusts: vec![gust],
-            initial: Default::default(),
-            ..sc
-        })?;
+        let mut rec = free_decay(
+            &Scenario {
+                gusts: vec![gust],
+                initial: Default::default(),
+                ..sc
+            },
+            false,
+        )?;
         if rec.names.first().is_some_and(|n| n == "plunge") {
             rec.names.remove(0);
             rec.rows.iter_mut().for_each(|row| {
@@ -451,7 +478,8 @@ impl Predictions {
 
 /// The run's displacement channels as a record: plunge, pitch and tip deflection for the paper
 /// aircraft, every output of a model file.
-fn free_decay(sc: &Scenario) -> Result<Record, Error> {
+/// `excite`: start from `validate`'s default disturbance (the scenario gives none).
+fn free_decay(sc: &Scenario, excite: bool) -> Result<Record, Error> {
     let dt = 1.0 / sc.simulation.output_rate_hz;
     /// The rows of the run, the channels at `select` (None: all).
     struct Keep(Vec<Vec<f64>>, Option<[usize; 3]>);
@@ -469,6 +497,17 @@ fn free_decay(sc: &Scenario) -> Result<Record, Error> {
         use crate::simulate::Channel;
         let sel = [Channel::Plunge, Channel::Pitch, Channel::TipDeflection].map(|c| c as usize);
         let mut k = Keep(Vec::new(), Some(sel));
+        let l = sc.aircraft.semi_span_len;
+        let excited;
+        let sc = if excite {
+            excited = Scenario {
+                initial: super::validate::default_initial(l),
+                ..sc.clone()
+            };
+            &excited
+        } else {
+            sc
+        };
         crate::simulate::run(sc, &mut [&mut k], &mut |_| {})?;
         Ok(Record {
             names: vec!["plunge".into(), "pitch".into(), "tip_deflection".into()],
@@ -477,7 +516,10 @@ fn free_decay(sc: &Scenario) -> Result<Record, Error> {
             rows: k.0,
         })
     } else {
-        let p = crate::sim::general::prepare(sc)?;
+        let mut p = crate::sim::general::prepare(sc)?;
+        if excite {
+            p.x0 = super::general::default_excitation(&p)?;
+        }
         let mut k = Keep(Vec::new(), None);
         crate::sim::general::run(sc, &p, &mut [&mut k], &mut |_| {})?;
         let n = k.0.first().map_or(0, |r| r.len());

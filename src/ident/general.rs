@@ -81,6 +81,19 @@ fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64
     if peak > 0.0 { x * (0.01 / peak) } else { x }
 }
 
+/// The disturbance [`validate`] starts a model file's free response from when the scenario
+/// gives none: every observable root at once, equally visible ([`modal_initial`]).
+pub(crate) fn default_excitation(p: &Prepared) -> Result<DVector<f64>, Error> {
+    let roots = ga::labelled_roots(p.model, p.density, p.speed)?;
+    let signals = root_signals(p, &roots)?;
+    let most = signals.iter().map(|s| s.visibility).fold(0.0, f64::max);
+    let seen: Vec<&RootSignal> = signals
+        .iter()
+        .filter(|s| s.visibility > UNOBSERVABLE * most)
+        .collect();
+    Ok(modal_initial(&seen, p.model.n(), p.sys.states()))
+}
+
 /// Each root's part of the monitored signals at the window's start, b = C v c with
 /// c = u^T x(t_0) / u^T v (u the left eigenvector, a right one of A^T): y(t) = sum b e^(s (t - t_0)).
 fn modal_parts(
