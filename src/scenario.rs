@@ -248,6 +248,10 @@ pub struct Scenario {
     /// With `wagner = "fit"`: the fitted terms and their error.
     pub wagner_fit: Option<crate::aero::WagnerFit>,
     pub measurement: Measurement,
+    /// Values that pass validation but look like a slip (e.g. a density in the other unit
+    /// system's units), each naming the file and key; the front end shows them.
+    #[serde(skip)]
+    pub warnings: Vec<String>,
 }
 
 impl Scenario {
@@ -601,7 +605,11 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         }
         (_, p) => p,
     };
+    let warnings = implausible_density(file, flight.density, units)
+        .into_iter()
+        .collect();
     Ok(Scenario {
+        warnings,
         aero,
         wagner_fit,
         source: file.to_path_buf(),
@@ -616,6 +624,32 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         detection,
         plant,
         measurement,
+    })
+}
+
+/// A warning for an air density more than twice sea level's or under a twentieth of it (the
+/// standard atmosphere's 20 km is 0.07 of it): most likely a value in the other unit system's
+/// units (1.225 in a US scenario is 515 times sea level).
+fn implausible_density(file: &Path, rho: f64, units: Units) -> Option<String> {
+    let sea_level = atmosphere::density(0.0, units)?;
+    let ratio = rho / sea_level;
+    let other = match units {
+        Units::Us => Units::Si,
+        Units::Si => Units::Us,
+    };
+    (!(0.05..=2.0).contains(&ratio)).then(|| {
+        format!(
+            "{}: `flight.density` = {rho} {} is {:.3} times the sea-level density ({sea_level:.6} {}): a value in {} with units = \"{}\"?",
+            file.display(),
+            units.density(),
+            ratio,
+            units.density(),
+            other.density(),
+            match units {
+                Units::Us => "us",
+                Units::Si => "si",
+            }
+        )
     })
 }
 

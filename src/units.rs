@@ -25,6 +25,13 @@ impl Units {
             Units::Si => "m/s",
         }
     }
+    /// Density unit text.
+    pub fn density(&self) -> &'static str {
+        match self {
+            Units::Us => "slug/ft^3",
+            Units::Si => "kg/m^3",
+        }
+    }
     /// Speed suffix usable in a column name.
     pub fn speed_tag(&self) -> &'static str {
         match self {

@@ -1582,3 +1582,24 @@ fn regress_nothing_excites_the_aircraft() {
         }
     }
 }
+
+/// `--set flight.density=1.225` in a US-unit scenario (515 times sea level) ran without a
+/// word. A density far from the atmosphere of the scenario's units is warned about on stderr
+/// (the run still goes); a plausible one is not.
+#[test]
+fn regress_implausible_density_is_warned() {
+    let run = |density: &str| {
+        let out = flexfly()
+            .args(["modes", "scenarios/case1_x045.toml", "--set"])
+            .arg(format!("flight.density={density}"))
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        String::from_utf8(out.stderr).unwrap()
+    };
+    let slip = run("1.225");
+    assert!(slip.starts_with("warning: scenarios/case1_x045.toml: `flight.density` = 1.225 slug/ft^3 is 515.379 times"), "{slip}");
+    assert!(slip.contains("kg/m^3"), "{slip}");
+    assert_eq!(run("0.002"), "");
+    assert!(run("0.00005").contains("0.021 times"));
+}

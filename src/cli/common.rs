@@ -208,8 +208,13 @@ impl SweepOutputs {
     }
 }
 
+/// The scenario at `path` with the `--set` overrides, its warnings shown on stderr.
 pub fn load(path: &Path, set: &[String]) -> Result<Scenario, Error> {
-    Ok(scenario::load(path, set)?)
+    let sc = scenario::load(path, set)?;
+    for w in &sc.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(sc)
 }
 
 /// The paper aircraft of a scenario (quasi-steady, or built unsteady from [aircraft]); None for
