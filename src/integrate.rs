@@ -882,30 +882,26 @@ where
                 // spectral radius. In x = [xi; xi'] form ||A|| ~ omega^2 while |lambda| ~ omega,
                 // so a stable aircraft failed as "stiff" once h was long (case 2, output at
                 // 200 Hz). A truly stiff model only takes more steps (max_steps bounds them).
+                // The two solvers share no trait: the same run, written once for both.
+                macro_rules! fly {
+                    ($solver:ident, $beta:expr, $fac_min:expr, $fac_max:expr) => {{
+                        let mut solver = $solver::from_param(
+                            rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, $beta, $fac_min, $fac_max,
+                            h_max, h0, 1_000_000, 0, out,
+                        )
+                        .with_results(buf.take());
+                        let st = solver.integrate();
+                        if st.is_ok() {
+                            take(solver.x_out(), solver.y_out());
+                        }
+                        buf.replace(solver.take_results());
+                        st.map_err(err)
+                    }};
+                }
                 if s.method == Method::Dopri5 {
-                    let mut solver = Dopri5::from_param(
-                        rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, beta, 0.2, 10.0, h_max, h0,
-                        1_000_000, 0, out,
-                    )
-                    .with_results(buf.take());
-                    let st = solver.integrate();
-                    if st.is_ok() {
-                        take(solver.x_out(), solver.y_out());
-                    }
-                    buf.replace(solver.take_results());
-                    st.map_err(err)
+                    fly!(Dopri5, beta, 0.2, 10.0)
                 } else {
-                    let mut solver = Dop853::from_param(
-                        rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, 0.0, 0.333, 6.0, h_max, h0,
-                        1_000_000, 0, out,
-                    )
-                    .with_results(buf.take());
-                    let st = solver.integrate();
-                    if st.is_ok() {
-                        take(solver.x_out(), solver.y_out());
-                    }
-                    buf.replace(solver.take_results());
-                    st.map_err(err)
+                    fly!(Dop853, 0.0, 0.333, 6.0)
                 }
             };
             let (mut accepted, mut rejected) = (0usize, 0usize);

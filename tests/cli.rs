@@ -6,6 +6,17 @@ fn flexfly() -> Command {
     Command::new(env!("CARGO_BIN_EXE_flexfly"))
 }
 
+/// Runs `cmd`, which must succeed (else its stderr is the failure), and parses its stdout as JSON.
+fn success_json(cmd: &mut Command) -> serde_json::Value {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 #[test]
 fn bad_scenario_exits_2_with_file_and_key() {
     let out = flexfly()
@@ -1404,18 +1415,12 @@ fn man_pages_for_every_command() {
 /// the scenario's own turbulence unless a flag says otherwise, and says where it came from.
 #[test]
 fn regress_turbulence_defaults_to_the_scenarios_turbulence() {
-    let json = |extra: &[&str]| -> serde_json::Value {
-        let out = flexfly()
-            .args(["turbulence", "scenarios/dryden.toml", "-q", "--json"])
-            .args(extra)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
+    let json = |extra: &[&str]| {
+        success_json(
+            flexfly()
+                .args(["turbulence", "scenarios/dryden.toml", "-q", "--json"])
+                .args(extra),
+        )
     };
     let own = json(&[]);
     let explicit = json(&["--spectrum", "dryden", "--sigma", "5", "--scale", "1750"]);
@@ -1548,24 +1553,15 @@ fn regress_nothing_excites_the_aircraft() {
         ("scenarios/case1_x045.toml", "initial.pitch_deg=0"),
         ("scenarios/typical_section.toml", "initial.pitch=0"),
     ] {
-        let ft = flexfly()
-            .args([
-                "flight-test",
-                scenario,
-                "--speeds",
-                "0.5,0.6,0.7",
-                "--json",
-                "--set",
-                zero,
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            ft.status.success(),
-            "{scenario}: {}",
-            String::from_utf8_lossy(&ft.stderr)
-        );
-        let p: serde_json::Value = serde_json::from_slice(&ft.stdout).unwrap();
+        let p = success_json(flexfly().args([
+            "flight-test",
+            scenario,
+            "--speeds",
+            "0.5,0.6,0.7",
+            "--json",
+            "--set",
+            zero,
+        ]));
         assert!(p["excitation"].is_string(), "{scenario}");
         let points = p["points"].as_array().unwrap();
         assert_eq!(points.len(), 3);
