@@ -3,6 +3,9 @@
 //! case ends within 10 s with exit 2 (bad input) or 1 (runtime fault), a message naming the flag
 //! or key, no panic (exit 101), no file left behind and no existing file changed.
 
+#[path = "support/skip.rs"]
+mod skip;
+
 use std::io::Read;
 use std::path::Path;
 use std::process::{Command, Stdio};
@@ -78,7 +81,7 @@ fn listing(dir: &Path) -> Vec<String> {
 #[test]
 fn full_stdout_is_exit_1_with_a_message() {
     if !Path::new("/dev/full").exists() {
-        eprintln!("SKIPPED: no /dev/full");
+        skip::skip("full_stdout_is_exit_1_with_a_message", "no /dev/full");
         return;
     }
     for args in [
@@ -788,7 +791,10 @@ fn full_disk_keeps_old_outputs() {
         .status()
         .is_ok_and(|s| s.success());
     if !mounted {
-        eprintln!("SKIPPED: cannot mount a tmpfs here (needs root)");
+        skip::skip(
+            "full_disk_keeps_old_outputs",
+            "cannot mount a tmpfs here (needs root)",
+        );
         return;
     }
     struct Unmount<'a>(&'a Path);

@@ -1,6 +1,9 @@
 //! Rerun recordings decoded in Rust and checked against the CSV output; streaming to a headless
 //! receiver; an unreachable viewer fails fast and clearly.
 
+#[path = "support/skip.rs"]
+mod skip;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -204,7 +207,10 @@ fn rerun_cli() -> Option<PathBuf> {
 #[test]
 fn streams_to_headless_receiver_on_loopback() {
     let Some(cli) = rerun_cli() else {
-        eprintln!("SKIPPED: no `rerun` CLI (set FLEXFLY_RERUN_CLI; .ci/run installs it)");
+        skip::skip(
+            "streams_to_headless_receiver_on_loopback",
+            "no `rerun` CLI (set FLEXFLY_RERUN_CLI; .ci/run installs it)",
+        );
         return;
     };
     let dir = tempfile::tempdir().unwrap();
@@ -375,12 +381,19 @@ fn locus_modes_and_validate_recordings_have_their_entities() {
 #[test]
 fn spawn_starts_a_loopback_viewer_that_receives_everything() {
     use std::os::unix::fs::PermissionsExt;
+    let test = "spawn_starts_a_loopback_viewer_that_receives_everything";
     let Some(cli) = rerun_cli() else {
-        eprintln!("SKIPPED: no `rerun` CLI (set FLEXFLY_RERUN_CLI; .ci/run installs it)");
+        skip::skip(
+            test,
+            "no `rerun` CLI (set FLEXFLY_RERUN_CLI; .ci/run installs it)",
+        );
         return;
     };
     if std::net::TcpStream::connect(("127.0.0.1", 9876)).is_ok() {
-        eprintln!("SKIPPED: a viewer already listens on 9876 (spawn would reuse it)");
+        skip::skip(
+            test,
+            "a viewer already listens on 9876 (spawn would reuse it)",
+        );
         return;
     }
     let dir = tempfile::tempdir().unwrap();
