@@ -10,6 +10,30 @@ use proptest::prelude::*;
 
 const GOOD: &str = include_str!("../scenarios/case1_x045.toml");
 
+/// `cases` cases (`PROPTEST_CASES` raises it). Under CI (`CI` set) a fixed seed, so every CI
+/// run tries the same cases; elsewhere a random one. A failing case is saved in
+/// `tests/fuzz_scenarios.proptest-regressions` (commit it) and replayed first on every run.
+fn config(cases: u32) -> ProptestConfig {
+    use proptest::test_runner::{FileFailurePersistence, RngSeed};
+    let ci = std::env::var("CI").is_ok_and(|v| !v.is_empty() && v != "false" && v != "0");
+    let base = ProptestConfig::default();
+    ProptestConfig {
+        cases: match std::env::var("PROPTEST_CASES") {
+            Ok(_) => base.cases.max(cases),
+            Err(_) => cases,
+        },
+        rng_seed: if ci {
+            RngSeed::Fixed(0xf1e7_f1e7)
+        } else {
+            RngSeed::Random
+        },
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..base
+    }
+}
+
 const KEYS: &[&str] = &[
     "aircraft.sweep_deg",
     "aircraft.mass_ratio",
@@ -88,7 +112,7 @@ fn toml_text() -> impl Strategy<Value = String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(config(300))]
 
     /// Parse, validate, build the model and its state space: errors are values, never panics.
     #[test]
@@ -178,7 +202,7 @@ fn gust_section(set: &[String]) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(config(48))]
 
     /// Any valid scenario simulates to finite samples (or stops with an error value: a blow-up
     /// is reported, never written), and its stability result has finite numbers.
