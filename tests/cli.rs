@@ -1599,3 +1599,47 @@ fn regress_implausible_density_is_warned() {
     assert_eq!(run("0.002"), "");
     assert!(run("0.00005").contains("0.021 times"));
 }
+
+/// `--json`, `<SCENARIO>` and other arguments had no help text. Every argument and option of
+/// every command now says what it is in `--help`.
+#[test]
+fn regress_every_argument_has_help() {
+    let commands = [
+        "modes",
+        "stability",
+        "compare",
+        "locus",
+        "validate",
+        "identify",
+        "flight-test",
+        "gust-loads",
+        "turbulence",
+        "sweep",
+        "merge",
+        "export-model",
+        "simulate",
+        "completions",
+        "man",
+    ];
+    for c in commands {
+        let out = flexfly().args([c, "--help"]).output().unwrap();
+        assert!(out.status.success(), "{c}");
+        let help = String::from_utf8(out.stdout).unwrap();
+        let mut section = false;
+        for line in help.lines() {
+            if line == "Arguments:" || line == "Options:" {
+                section = true;
+                continue;
+            }
+            if !section || !line.starts_with("  ") {
+                continue;
+            }
+            let item = line.trim_start();
+            if !(item.starts_with('-') || item.starts_with('<')) {
+                continue;
+            }
+            let text = item.split_once("  ").map_or("", |(_, t)| t.trim());
+            assert!(!text.is_empty(), "{c}: `{item}` has no help text");
+        }
+    }
+}

@@ -16,6 +16,7 @@ use super::common::{self, MAX_STEPS, Progress, bad, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// Lowest V/V_DC searched
     #[arg(long, default_value_t = 0.1)]
@@ -34,8 +35,10 @@ pub struct Args {
     /// Fig. 6 with both theories) from --sweep-from to --sweep-to in --sweep-steps values
     #[arg(long, value_name = "KEY")]
     sweep: Option<String>,
+    /// First value of the swept key
     #[arg(long, requires = "sweep")]
     sweep_from: Option<f64>,
+    /// Last value of the swept key
     #[arg(long, requires = "sweep")]
     sweep_to: Option<f64>,
     /// Values of the swept key (>= 2)
@@ -44,6 +47,7 @@ pub struct Args {
     /// No progress bar
     #[arg(long, short)]
     quiet: bool,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
 }

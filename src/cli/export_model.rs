@@ -11,6 +11,7 @@ use super::common::{self, bad};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// The model file to write (TOML)
     #[arg(long, value_name = "FILE.toml")]

@@ -13,6 +13,7 @@ use super::common::{self, bad, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// Test speeds V / V_ref (V_DC for the paper aircraft), at least 3
     #[arg(long, value_delimiter = ',', required = true)]
@@ -32,6 +33,7 @@ pub struct Args {
     /// Damping, frequency and flutter margin against speed (PNG or SVG)
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     plot: Option<PathBuf>,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
 }

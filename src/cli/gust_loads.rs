@@ -12,6 +12,7 @@ use super::common::{self, bad, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// Shortest gradient H [ft | m] (CS-25: 30 ft, 9 m)
     #[arg(long)]
@@ -31,6 +32,7 @@ pub struct Args {
     /// Peak against H per channel (PNG or SVG)
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     plot: Option<PathBuf>,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
 }

@@ -30,6 +30,7 @@ impl From<Method> for modal::Method {
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The record: a CSV file with a time column and one column per signal
     data: PathBuf,
     /// Channel columns (default: every column but the time)
     #[arg(long, value_delimiter = ',')]
@@ -61,6 +62,7 @@ pub struct Args {
     /// Draw the stabilization diagram (PNG or SVG)
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     plot: Option<PathBuf>,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
     /// Record the stabilization diagram and the modes to Rerun

@@ -13,6 +13,7 @@ use super::common::{self, RerunArgs, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     #[arg(long, default_value_t = 0.1)]
     from: f64,
@@ -26,6 +27,7 @@ pub struct Args {
     /// Draw the root locus (the paper's Figs. 3, 5, 9) as PNG or SVG
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     plot: Option<PathBuf>,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
     #[command(flatten)]

@@ -11,6 +11,7 @@ use super::common::{SweepOutputs, bad, emit_json, out};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The JSON outputs of the `--shard K/N` runs to join (every shard once)
     #[arg(required = true)]
     files: Vec<PathBuf>,
     #[command(flatten)]

@@ -14,6 +14,7 @@ use super::common::{self, RerunArgs, bad, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// V / V_DC (overrides the scenario's speed)
     #[arg(long, conflicts_with = "speed")]
@@ -21,6 +22,7 @@ pub struct Args {
     /// V [ft/s | m/s] (overrides the scenario's speed)
     #[arg(long)]
     speed: Option<f64>,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
     /// Animate this mode's eigenvector on the 3-D aircraft in Rerun (pitch | bending)

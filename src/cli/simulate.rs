@@ -16,6 +16,7 @@ use super::common::{self, Progress, RerunArgs, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// Write the time histories as CSV
     #[arg(long, value_name = "FILE")]

@@ -20,6 +20,7 @@ pub enum Method {
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// Lowest V/V_DC searched
     #[arg(long, default_value_t = 0.02)]
@@ -35,6 +36,7 @@ pub struct Args {
     /// frequency domain with Theodorsen's C(k) (C = 1 when quasi-steady), paper aircraft only
     #[arg(long, value_enum, default_value = "eigen")]
     method: Method,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
 }

@@ -14,6 +14,7 @@ use super::common::{self, MAX_STEPS, MAX_SWEEP_POINTS, Progress, SweepOutputs, b
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// The swept key, any numeric scenario value, e.g. aircraft.wing_position
     #[arg(long, value_name = "SECTION.KEY")]
@@ -30,10 +31,13 @@ pub struct Args {
     /// A second swept key: a 2-D map (the second key varies fastest)
     #[arg(long, value_name = "SECTION.KEY", requires_all = ["from2", "to2"])]
     param2: Option<String>,
+    /// First value of --param2
     #[arg(long, allow_negative_numbers = true, requires = "param2")]
     from2: Option<f64>,
+    /// Last value of --param2
     #[arg(long, allow_negative_numbers = true, requires = "param2")]
     to2: Option<f64>,
+    /// Number of values from --from2 to --to2, both included
     #[arg(long, default_value_t = 21, requires = "param2")]
     steps2: usize,
     /// Lowest V/V_DC searched at each point
@@ -50,6 +54,7 @@ pub struct Args {
     shard: Option<String>,
     #[command(flatten)]
     outputs: SweepOutputs,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
     /// No progress bar

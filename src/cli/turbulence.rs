@@ -31,6 +31,7 @@ impl From<SpectrumArg> for Spectrum {
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// dryden or von-karman [default: the scenario's turbulence gust's, else von-karman]
     #[arg(long, value_parser = common::choice::<SpectrumArg>)]
@@ -71,8 +72,10 @@ pub struct Args {
     /// Only this shard K/N of the Monte Carlo runs (JSON; join the shards with `merge`)
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
+    /// No progress bar
     #[arg(short, long)]
     quiet: bool,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
 }

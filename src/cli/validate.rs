@@ -12,6 +12,7 @@ use super::common::{self, RerunArgs, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
     /// Relative tolerance on each root
     #[arg(long, default_value_t = 1e-3)]
@@ -27,6 +28,7 @@ pub struct Args {
     /// Also bracket the flutter speed from time-domain runs alone
     #[arg(long)]
     flutter_search: bool,
+    /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
     #[command(flatten)]
