@@ -2,6 +2,25 @@
 
 use std::process::Command;
 
+/// Every command, as spelled on the command line.
+const COMMANDS: [&str; 15] = [
+    "modes",
+    "stability",
+    "compare",
+    "locus",
+    "validate",
+    "identify",
+    "flight-test",
+    "gust-loads",
+    "turbulence",
+    "sweep",
+    "merge",
+    "export-model",
+    "simulate",
+    "completions",
+    "man",
+];
+
 fn flexfly() -> Command {
     Command::new(env!("CARGO_BIN_EXE_flexfly"))
 }
@@ -1326,27 +1345,10 @@ fn regress_static_margin_refusal_on_the_unsteady_paper_aircraft() {
 /// names them too.
 #[test]
 fn completions_cover_every_command() {
-    let commands = [
-        "modes",
-        "stability",
-        "compare",
-        "locus",
-        "validate",
-        "identify",
-        "flight-test",
-        "gust-loads",
-        "turbulence",
-        "sweep",
-        "merge",
-        "export-model",
-        "simulate",
-        "completions",
-        "man",
-    ];
     let bash = flexfly().args(["completions", "bash"]).output().unwrap();
     assert!(bash.status.success());
     let script = String::from_utf8(bash.stdout).unwrap();
-    for c in commands {
+    for c in COMMANDS {
         assert!(script.contains(c), "bash completion lacks `{c}`");
     }
     assert!(script.contains("--speed-ratio") && script.contains("--csv"));
@@ -1366,7 +1368,7 @@ fn completions_cover_every_command() {
         "{}",
         &zsh[..zsh.len().min(80)]
     );
-    assert!(commands.iter().all(|c| zsh.contains(c)));
+    assert!(COMMANDS.iter().all(|c| zsh.contains(c)));
     let bad = flexfly().args(["completions", "nosh"]).output().unwrap();
     assert_eq!(bad.status.code(), Some(2));
 }
@@ -1604,24 +1606,7 @@ fn regress_implausible_density_is_warned() {
 /// every command now says what it is in `--help`.
 #[test]
 fn regress_every_argument_has_help() {
-    let commands = [
-        "modes",
-        "stability",
-        "compare",
-        "locus",
-        "validate",
-        "identify",
-        "flight-test",
-        "gust-loads",
-        "turbulence",
-        "sweep",
-        "merge",
-        "export-model",
-        "simulate",
-        "completions",
-        "man",
-    ];
-    for c in commands {
+    for c in COMMANDS {
         let out = flexfly().args([c, "--help"]).output().unwrap();
         assert!(out.status.success(), "{c}");
         let help = String::from_utf8(out.stdout).unwrap();
