@@ -260,6 +260,16 @@ impl Scenario {
         crate::model::Model::new(&self.aircraft, self.flight.density)
     }
 
+    /// Whether nothing disturbs the aircraft: no gust and a zero initial state (`[initial]` of
+    /// the paper aircraft or of the model file). Free-response analyses then apply their own.
+    pub fn excites_nothing(&self) -> bool {
+        self.gusts.is_empty()
+            && match &self.plant {
+                Plant::Paper => self.initial.is_zero(),
+                Plant::File { initial, .. } => initial.iter().all(|v| *v == 0.0),
+            }
+    }
+
     /// The model file, if the scenario names one.
     pub fn model_file(&self) -> Option<&std::sync::Arc<crate::model::matrices::MatrixModel>> {
         match &self.plant {

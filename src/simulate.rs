@@ -8,7 +8,7 @@ use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
 use crate::integrate::{self, Flow, Grid, Settings, WorkStats};
 use crate::model::Model;
-use crate::observe::{Noisy, Observer, Rms};
+use crate::observe::{Noisy, Observer, Rms, Tee};
 use crate::scenario::Scenario;
 use crate::statespace::initial_state;
 use crate::statespace::{StateSpace, Vec6};
@@ -329,24 +329,21 @@ pub fn run_from(
     let stop_on_growth = sc.detection.stop_on_growth;
     let duration = sim.duration_s;
 
+    let mut observers = Tee(observers);
     let flush = |t_chunk: &mut Vec<f64>,
                  v_chunk: &mut Vec<f64>,
                  events: &mut Vec<(f64, bool, String)>,
-                 observers: &mut [&mut dyn Observer]|
+                 observers: &mut Tee|
      -> Result<(), Error> {
-        for o in observers.iter_mut() {
-            o.chunk(t_chunk, v_chunk, CHANNELS.len())?;
-        }
+        observers.chunk(t_chunk, v_chunk, CHANNELS.len())?;
         for (t, warn, msg) in events.drain(..) {
-            for o in observers.iter_mut() {
-                o.event(t, warn, &msg)?;
-            }
+            observers.event(t, warn, &msg)?;
         }
         t_chunk.clear();
         v_chunk.clear();
         Ok(())
     };
-    let wants_state = observers.iter().any(|o| o.wants_state());
+    let wants_state = observers.wants_state();
     let mut state = nalgebra::DVector::<f64>::zeros(6);
 
     let stats = {
@@ -397,7 +394,7 @@ pub fn run_from(
             }
             if wants_state {
                 state.copy_from_slice(x.as_slice());
-                if let Some(e) = observers.iter_mut().find_map(|o| o.state(t, &state).err()) {
+                if let Err(e) = observers.state(t, &state) {
                     failure = Some(e);
                     return Flow::Stop;
                 }
@@ -405,7 +402,12 @@ pub fn run_from(
             t_chunk.push(t);
             v_chunk.extend_from_slice(&values);
             if t_chunk.len() >= 1024 || flow == Flow::Stop {
-                if let Err(e) = flush(&mut t_chunk, &mut v_chunk, &mut pending_events, observers) {
+                if let Err(e) = flush(
+                    &mut t_chunk,
+                    &mut v_chunk,
+                    &mut pending_events,
+                    &mut observers,
+                ) {
                     failure = Some(e);
                     return Flow::Stop;
                 }
@@ -440,7 +442,12 @@ pub fn run_from(
             limit: lim,
         };
     }
-    flush(&mut t_chunk, &mut v_chunk, &mut pending_events, observers)?;
+    flush(
+        &mut t_chunk,
+        &mut v_chunk,
+        &mut pending_events,
+        &mut observers,
+    )?;
     progress(1.0);
     let detection = monitor.report();
     let peaks = crate::simulate::CHANNELS

@@ -335,6 +335,32 @@ fn log_static_aircraft(rec: &RecordingStream) -> Result<(), Error> {
     .map_err(|e| rr_err("log", e))
 }
 
+/// A chunk of rows (`channels` values each, row-major) as scalar columns on `sim_time`, channel
+/// i at the i-th of `paths` (the channels past the paths are not recorded).
+fn send_signals(
+    r: &RecordingStream,
+    paths: impl Iterator<Item = String>,
+    t_s: &[f64],
+    values: &[f64],
+    channels: usize,
+) -> Result<(), Error> {
+    for (i, path) in paths.enumerate().take(channels) {
+        let v: Vec<f64> = (0..t_s.len()).map(|k| values[k * channels + i]).collect();
+        r.send_columns(
+            path,
+            [rerun::TimeColumn::new_duration_secs(
+                "sim_time",
+                t_s.iter().copied(),
+            )],
+            rerun::Scalars::new(v)
+                .columns_of_unit_batches()
+                .map_err(|e| rr_err("columns", e))?,
+        )
+        .map_err(|e| rr_err("send_columns", e))?;
+    }
+    Ok(())
+}
+
 /// Records a simulation as it runs: signals in batches, the 3-D aircraft at AIRCRAFT_FPS.
 pub struct SimRecorder {
     rec: Recording,
@@ -437,20 +463,8 @@ impl Observer for SimRecorder {
             return Ok(());
         }
         let r = self.rec.stream();
-        for (i, c) in CHANNELS.iter().enumerate().take(channels) {
-            let v: Vec<f64> = (0..t_s.len()).map(|k| values[k * channels + i]).collect();
-            r.send_columns(
-                format!("signals/{}", c.name()),
-                [rerun::TimeColumn::new_duration_secs(
-                    "sim_time",
-                    t_s.iter().copied(),
-                )],
-                rerun::Scalars::new(v)
-                    .columns_of_unit_batches()
-                    .map_err(|e| rr_err("columns", e))?,
-            )
-            .map_err(|e| rr_err("send_columns", e))?;
-        }
+        let paths = CHANNELS.iter().map(|c| format!("signals/{}", c.name()));
+        send_signals(r, paths, t_s, values, channels)?;
         send_poses(r, &self.geo, &self.frame_t, &self.frame_x, self.ex)?;
         self.frame_t.clear();
         self.frame_x.clear();
@@ -993,20 +1007,7 @@ impl Observer for FileRecorder {
             return Ok(());
         }
         let r = self.rec.stream();
-        for (i, path) in self.paths.iter().enumerate().take(channels) {
-            let v: Vec<f64> = (0..t_s.len()).map(|k| values[k * channels + i]).collect();
-            r.send_columns(
-                path.as_str(),
-                [rerun::TimeColumn::new_duration_secs(
-                    "sim_time",
-                    t_s.iter().copied(),
-                )],
-                rerun::Scalars::new(v)
-                    .columns_of_unit_batches()
-                    .map_err(|e| rr_err("columns", e))?,
-            )
-            .map_err(|e| rr_err("send_columns", e))?;
-        }
+        send_signals(r, self.paths.iter().cloned(), t_s, values, channels)?;
         if !self.frame_t.is_empty() {
             let frames = std::mem::take(&mut self.frames);
             let lengths: Vec<usize> = frames.iter().map(|f| f.len()).collect();

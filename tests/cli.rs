@@ -25,15 +25,20 @@ fn flexfly() -> Command {
     Command::new(env!("CARGO_BIN_EXE_flexfly"))
 }
 
-/// Runs `cmd`, which must succeed (else its stderr is the failure), and parses its stdout as JSON.
-fn success_json(cmd: &mut Command) -> serde_json::Value {
+/// Runs `cmd`, which must succeed (else its stderr is the failure).
+fn success(cmd: &mut Command) -> std::process::Output {
     let out = cmd.output().unwrap();
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).unwrap()
+    out
+}
+
+/// [`success`], its stdout parsed as JSON.
+fn success_json(cmd: &mut Command) -> serde_json::Value {
+    serde_json::from_slice(&success(cmd).stdout).unwrap()
 }
 
 #[test]
@@ -1387,16 +1392,7 @@ fn man_pages_for_every_command() {
         &page[..page.len().min(200)]
     );
     let dir = tempfile::tempdir().unwrap();
-    let out = flexfly()
-        .args(["man", "--out"])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    success(flexfly().args(["man", "--out"]).arg(dir.path()));
     let sim = std::fs::read_to_string(dir.path().join("flexfly-simulate.1")).unwrap();
     assert!(sim.contains(".TH flexfly-simulate 1"));
     assert!(sim.contains("csv") && sim.contains("exaggerate"));
@@ -1467,13 +1463,7 @@ fn regress_csv_columns_carry_the_unit_once() {
         if let Some(c) = channels {
             cmd.args(["--channels", c]);
         }
-        let out = cmd.output().unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout).unwrap()
+        String::from_utf8(success(&mut cmd).stdout).unwrap()
     };
     let head = |text: &str| text.lines().next().unwrap().to_string();
     let all = csv("scenarios/typical_section.toml", None);

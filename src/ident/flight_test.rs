@@ -275,11 +275,7 @@ impl<'a> Campaign<'a> {
         let rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
         let normal = StandardNormal;
         let (mm, _) = crate::sim::general::matrix_model_of(&base);
-        let unexcited = base.gusts.is_empty()
-            && match &base.plant {
-                crate::scenario::Plant::Paper => base.initial.is_zero(),
-                crate::scenario::Plant::File { initial, .. } => initial.iter().all(|v| *v == 0.0),
-            };
+        let unexcited = base.excites_nothing();
         Ok(Campaign {
             unexcited,
             template,

@@ -245,7 +245,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let (seen, hidden): (Vec<&RootSignal>, Vec<&RootSignal>) = signals
         .iter()
         .partition(|s| s.visibility > UNOBSERVABLE * most);
-    if sc.gusts.is_empty() && p.x0.iter().all(|v| *v == 0.0) {
+    if sc.excites_nothing() {
         p.x0 = modal_initial(&seen, model.n(), p.sys.states());
     }
     let (t0, run_sc) = free_response_run(sc, p.speed, opts)?;

@@ -185,7 +185,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     }
     let p = simulate::prepare(sc)?;
     let l = sc.aircraft.semi_span_len;
-    let init = if sc.initial.is_zero() && sc.gusts.is_empty() {
+    let init = if sc.excites_nothing() {
         default_initial(l)
     } else {
         sc.initial

@@ -14,7 +14,7 @@ use crate::model::SpeedSpec;
 use crate::model::assembly::LinearSystem;
 use crate::model::matrices::MatrixModel;
 use crate::model::{Aeroelastic, FlightPoint};
-use crate::observe::{Noisy, Observer, Rms};
+use crate::observe::{Noisy, Observer, Rms, Tee};
 use crate::scenario::{Plant, Scenario};
 use crate::simulate::{Peak, RunSettings, SimReport, StopReason};
 
@@ -69,23 +69,15 @@ impl Prepared<'_> {
             })
             .collect()
     }
-}
 
-impl Prepared<'_> {
     /// The CSV columns of the channels at `select` (None: every channel): (index, column name),
     /// for [`crate::observe::CsvWriter`].
     pub fn csv_columns(&self, select: Option<&[usize]>) -> Vec<(usize, String)> {
-        let all: Vec<usize>;
-        let idx = match select {
-            Some(s) => s,
-            None => {
-                all = (0..self.channels.len()).collect();
-                &all
-            }
-        };
-        idx.iter()
-            .map(|&i| (i, self.channels[i].column.clone()))
-            .collect()
+        let column = |i: usize| (i, self.channels[i].column.clone());
+        match select {
+            Some(s) => s.iter().map(|&i| column(i)).collect(),
+            None => (0..self.channels.len()).map(column).collect(),
+        }
     }
 }
 
@@ -268,7 +260,7 @@ fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericErro
 struct Outputs<'o, 'b> {
     sc: &'o Scenario,
     p: &'o Prepared<'o>,
-    observers: &'o mut [&'b mut dyn Observer],
+    observers: Tee<'o, 'b>,
     progress: &'o mut dyn FnMut(f64),
     /// Limits by channel index, in `simulation.limit` order: |c . x| > limit stops the run.
     limits: &'o [(usize, f64)],
@@ -302,13 +294,9 @@ struct Outputs<'o, 'b> {
 impl Outputs<'_, '_> {
     fn flush(&mut self) -> Result<(), Error> {
         let nch = self.d.len();
-        for o in self.observers.iter_mut() {
-            o.chunk(&self.t_chunk, &self.v_chunk, nch)?;
-        }
+        self.observers.chunk(&self.t_chunk, &self.v_chunk, nch)?;
         for (t, warn, msg) in self.events.drain(..) {
-            for o in self.observers.iter_mut() {
-                o.event(t, warn, &msg)?;
-            }
+            self.observers.event(t, warn, &msg)?;
         }
         self.t_chunk.clear();
         self.v_chunk.clear();
@@ -373,11 +361,7 @@ impl Outputs<'_, '_> {
                     Some(tm) => self.x.gemv(1.0, tm, &c.states.column(j), 0.0),
                     None => self.x.copy_from(&c.states.column(j)),
                 }
-                if let Some(e) = self
-                    .observers
-                    .iter_mut()
-                    .find_map(|o| o.state(t, &self.x).err())
-                {
+                if let Err(e) = self.observers.state(t, &self.x) {
                     self.failure = Some(e);
                     (end, flow) = (j, Flow::Stop);
                     break;
@@ -504,7 +488,8 @@ pub fn run(
         Some(p.monitor.clone())
     };
     let width = integrate::CHUNK_COLUMNS;
-    let wants_state = observers.iter().any(|o| o.wants_state());
+    let observers = Tee(observers);
+    let wants_state = observers.wants_state();
     let mut out = Outputs {
         sc,
         p,
