@@ -86,12 +86,17 @@ fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64
 pub(crate) fn default_excitation(p: &Prepared) -> Result<DVector<f64>, Error> {
     let roots = ga::labelled_roots(p.model, p.density, p.speed)?;
     let signals = root_signals(p, &roots)?;
-    let most = signals.iter().map(|s| s.visibility).fold(0.0, f64::max);
-    let seen: Vec<&RootSignal> = signals
-        .iter()
-        .filter(|s| s.visibility > UNOBSERVABLE * most)
-        .collect();
+    let (seen, _) = by_visibility(&signals);
     Ok(modal_initial(&seen, p.model.n(), p.sys.states()))
+}
+
+/// The roots the signals show (visibility above [`UNOBSERVABLE`] of the most visible one's)
+/// and those they do not.
+fn by_visibility(signals: &[RootSignal]) -> (Vec<&RootSignal>, Vec<&RootSignal>) {
+    let most = signals.iter().map(|s| s.visibility).fold(0.0, f64::max);
+    signals
+        .iter()
+        .partition(|s| s.visibility > UNOBSERVABLE * most)
 }
 
 /// Each root's part of the monitored signals at the window's start, b = C v c with
@@ -241,10 +246,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
     let mut p = sg::prepare(sc)?;
     let roots = ga::labelled_roots(model.as_ref(), p.density, p.speed)?;
     let signals = root_signals(&p, &roots)?;
-    let most = signals.iter().map(|s| s.visibility).fold(0.0, f64::max);
-    let (seen, hidden): (Vec<&RootSignal>, Vec<&RootSignal>) = signals
-        .iter()
-        .partition(|s| s.visibility > UNOBSERVABLE * most);
+    let (seen, hidden) = by_visibility(&signals);
     if sc.excites_nothing() {
         p.x0 = modal_initial(&seen, model.n(), p.sys.states());
     }
