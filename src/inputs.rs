@@ -485,7 +485,13 @@ impl Shaped {
                 *out = acc;
             }
             std::mem::swap(&mut self.state, &mut self.next);
-            self.samples.push(self.c.dot(&self.state.transpose()));
+            // c s from 0 in index order: the bits of RowDVector::dot, without the transposed
+            // temporary it needs (one heap allocation a sample).
+            let mut w = 0.0;
+            for (c, s) in self.c.iter().zip(self.state.iter()) {
+                w += c * s;
+            }
+            self.samples.push(w);
         }
     }
 

@@ -7,6 +7,7 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
+use faer::linalg::svd;
 use faer::{Mat, Par};
 use nalgebra::{Complex, DMatrix};
 
@@ -163,21 +164,65 @@ fn complex_vectors(values: &[C64], u: &Mat<f64>) -> DMatrix<C64> {
 /// norm): sigma_max / sigma_min of V. Large (> 1e8) means a defective or nearly defective
 /// matrix, where modal coordinates amplify rounding by that factor.
 pub fn vector_condition(v: &DMatrix<C64>) -> f64 {
-    let n = v.ncols();
+    let norms: Vec<f64> = v.column_iter().map(|c| c.norm()).collect();
+    column_condition(Mat::from_fn(v.nrows(), v.ncols(), |i, j| {
+        v[(i, j)].unscale(nonzero(norms[j]))
+    }))
+}
+
+/// [`vector_condition`] of a real basis (a real modal or Schur basis): the real SVD is about
+/// four times cheaper than the complex one of the same matrix.
+pub fn real_vector_condition(v: &DMatrix<f64>) -> f64 {
+    let norms: Vec<f64> = v.column_iter().map(|c| c.norm()).collect();
+    column_condition(Mat::from_fn(v.nrows(), v.ncols(), |i, j| {
+        v[(i, j)] / nonzero(norms[j])
+    }))
+}
+
+fn nonzero(x: f64) -> f64 {
+    if x > 0.0 { x } else { 1.0 }
+}
+
+/// sigma_max / sigma_min of columns already scaled to unit norm; infinite when singular or
+/// when the SVD fails (faer's, on this thread).
+fn column_condition<T: faer::traits::ComplexField<Real = f64>>(w: Mat<T>) -> f64 {
+    let (m, n) = w.shape();
     if n == 0 {
         return 1.0;
     }
-    let mut w = v.clone();
-    for j in 0..n {
-        let nrm = w.column(j).norm();
-        if nrm > 0.0 {
-            w.column_mut(j).unscale_mut(nrm);
-        }
+    let par = Par::Seq;
+    let mut buf = MemBuffer::new(svd::svd_scratch::<T>(
+        m,
+        n,
+        svd::ComputeSvdVectors::No,
+        svd::ComputeSvdVectors::No,
+        par,
+        Default::default(),
+    ));
+    let mut s = faer::diag::Diag::<T>::zeros(m.min(n));
+    if svd::svd(
+        w.as_ref(),
+        s.as_mut(),
+        None,
+        None,
+        par,
+        MemStack::new(&mut buf),
+        Default::default(),
+    )
+    .is_err()
+    {
+        return f64::INFINITY;
     }
-    let sv = w.singular_values();
+    let sv: Vec<f64> = (0..m.min(n))
+        .map(|i| faer::traits::math_utils::real(&s[i]))
+        .collect();
     let max = sv.iter().copied().fold(0.0, f64::max);
     let min = sv.iter().copied().fold(f64::INFINITY, f64::min);
-    if min > 0.0 { max / min } else { f64::INFINITY }
+    if min > 0.0 && m >= n {
+        max / min
+    } else {
+        f64::INFINITY
+    }
 }
 
 #[cfg(test)]

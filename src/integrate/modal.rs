@@ -178,7 +178,7 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
         }
         sizes.push(cols.len());
     }
-    let condition = linalg::vector_condition(&t.map(|x| C64::new(x, 0.0)));
+    let condition = linalg::real_vector_condition(&t);
     if !(condition <= CONDITION_MAX) {
         return Err(refuse(
             condition,
