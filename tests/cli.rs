@@ -186,7 +186,7 @@ fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
             "--to",
             "0.95",
             "--steps",
-            "15",
+            "16",
             "--csv",
         ])
         .arg(&csv)
@@ -310,7 +310,7 @@ fn plots_are_written_as_png_and_svg() {
     let runs: Vec<(&str, Vec<&str>)> = vec![
         (
             "locus.png",
-            vec!["locus", s, "--from", "0.2", "--to", "1.2", "--steps", "50"],
+            vec!["locus", s, "--from", "0.2", "--to", "1.2", "--steps", "51"],
         ),
         ("modes.svg", vec!["modes", s, "--speed-ratio", "0.867"]),
         (
@@ -1617,4 +1617,47 @@ fn regress_every_argument_has_help() {
             assert!(!text.is_empty(), "{c}: `{item}` has no help text");
         }
     }
+}
+
+/// Fixed bug: `--steps` counted grid intervals for `locus`, `stability` and `compare` ("--steps
+/// 50" gave 51 speeds) but values for `sweep` and `gust-loads`. Every count is now of values,
+/// both ends included: 11 speeds from 0.5 to 1.5 are 0.5, 0.6, .., 1.5, for the paper aircraft
+/// and for a model file alike; a one-speed grid is refused.
+#[test]
+fn regress_steps_counts_values_everywhere() {
+    for s in [
+        "scenarios/case1_x045.toml",
+        "scenarios/typical_section.toml",
+    ] {
+        let locus = success_json(flexfly().args([
+            "locus", s, "--from", "0.5", "--to", "1.5", "--steps", "11", "--json",
+        ]));
+        let pts = locus["points"].as_array().unwrap();
+        assert_eq!(pts.len(), 11, "{s}");
+        let sweep = success_json(flexfly().args([
+            "sweep",
+            s,
+            "--param",
+            "flight.density",
+            "--from",
+            "0.5",
+            "--to",
+            "1.5",
+            "--steps",
+            "11",
+            "--json",
+            "-q",
+        ]));
+        assert_eq!(sweep["points"].as_array().unwrap().len(), 11, "{s}");
+    }
+    let out = flexfly()
+        .args(["stability", "scenarios/case1_x045.toml", "--steps", "1"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("2 ..= 1000001 speeds, found 0.02 .. 3, 1"),
+        "{err}"
+    );
 }

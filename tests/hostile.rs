@@ -148,18 +148,18 @@ fn huge_grids_are_refused_with_the_limit() {
     expect(
         &["stability", S, "--steps", "18446744073709551615"],
         2,
-        "--from/--to/--steps: expected 0 < from < to <= 1000 and 1 <= steps <= 1000000, found 0.02 .. 3, 18446744073709551615",
+        "--from/--to/--steps: expected 0 < from < to <= 1000 and 2 ..= 1000001 speeds, found 0.02 .. 3, 18446744073709551615",
     );
     expect(
         &["locus", S, "--steps", "1000000000"],
         2,
-        "1 <= steps <= 1000000",
+        "2 ..= 1000001 speeds",
     );
-    // Grids that need two intervals keep needing them.
+    // Grids that need two intervals (three speeds) keep needing them.
     expect(
-        &["compare", S, "--steps", "1"],
+        &["compare", S, "--steps", "2"],
         2,
-        "--steps: expected at least 2 grid intervals, found 1",
+        "--steps: expected at least 3 speeds, found 2",
     );
     expect(
         &[
@@ -174,10 +174,10 @@ fn huge_grids_are_refused_with_the_limit() {
             "--steps",
             "2",
             "--speed-steps",
-            "1",
+            "2",
         ],
         2,
-        "--speed-steps: expected at least 2 grid intervals, found 1",
+        "--speed-steps: expected at least 3 speeds, found 2",
     );
     expect(
         &[

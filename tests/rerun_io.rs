@@ -578,7 +578,7 @@ fn model_file_locus_and_modes_recordings() {
             "--to",
             "1.6",
             "--steps",
-            "70",
+            "71",
             "--csv",
         ])
         .arg(dir.path().join("l.csv"))
@@ -626,7 +626,7 @@ fn model_file_locus_and_modes_recordings() {
             ticks.extend(c.times_raw().iter().copied());
         }
     }
-    // V / V_ref x 10^4 from 0.2 to 1.6 in 70 steps.
+    // V / V_ref x 10^4 from 0.2 to 1.6: 71 speeds.
     assert_eq!(ticks.len(), 71);
     assert_eq!(
         (*ticks.first().unwrap(), *ticks.last().unwrap()),

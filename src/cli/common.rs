@@ -230,23 +230,27 @@ pub fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
 pub const MAX_STEPS: usize = 1_000_000;
 pub const MAX_SWEEP_POINTS: usize = 10_000_000;
 
-/// A speed range --from/--to (ratios of the reference speed) with --steps intervals: finite,
-/// 0 < from < to <= 1000, 1 <= steps <= 1e6.
-pub fn check_range(flags: &str, from: f64, to: f64, steps: usize) -> anyhow::Result<()> {
+/// A speed grid --from/--to (ratios of the reference speed) of `speeds` values, both ends
+/// included (every `--steps`-like flag counts values, as `sweep --steps` does): finite,
+/// 0 < from < to <= 1000, 2 <= speeds <= 1e6 + 1. Returns the grid's intervals, speeds - 1,
+/// which is what the library's searches take.
+pub fn speed_grid(flags: &str, from: f64, to: f64, speeds: usize) -> anyhow::Result<usize> {
     if !(from.is_finite()
         && to.is_finite()
         && from > 0.0
         && to > from
         && to <= scenario::MAX_SPEED_RATIO
-        && (1..=MAX_STEPS).contains(&steps))
+        && (2..=MAX_STEPS + 1).contains(&speeds))
     {
         return Err(bad(format!(
-            "{flags}: expected 0 < from < to <= {} and 1 <= steps <= {MAX_STEPS}, found {from} .. \
-             {to}, {steps}",
-            scenario::MAX_SPEED_RATIO
+            "{flags}: expected 0 < from < to <= {} and 2 ..= {} speeds, found {} .. {}, {speeds}",
+            scenario::MAX_SPEED_RATIO,
+            MAX_STEPS + 1,
+            short_number(from),
+            short_number(to),
         )));
     }
-    Ok(())
+    Ok(speeds - 1)
 }
 
 /// A finite number for flag `flag` within `lo ..= hi`.

@@ -24,8 +24,9 @@ pub struct Args {
     /// Highest V/V_DC searched
     #[arg(long, default_value_t = 3.0)]
     to: f64,
-    /// Speed-grid intervals before bisection
-    #[arg(long, default_value_t = 600)]
+    /// Number of speeds from --from to --to, both included, on which crossings are bracketed
+    /// before bisection (>= 3)
+    #[arg(long, default_value_t = 601)]
     steps: usize,
     /// Draw both theories' root loci (pitch and bending) and the three flutter points as PNG or
     /// SVG; with --sweep, the three theories' flutter and divergence speeds against the key
@@ -71,18 +72,12 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
 /// The theories at the scenario's flight condition.
 fn run_point(args: &Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
-    common::check_range("--from/--to/--steps", args.from, args.to, args.steps)?;
-    if args.steps < 2 {
-        return Err(bad(format!(
-            "--steps: expected at least 2 grid intervals, found {}",
-            args.steps
-        )));
-    }
+    let steps = speed_intervals(args)?;
     let model = common::paper_model(&sc).ok_or_else(|| bad(NOT_PAPER))?;
     let opts = CompareOptions {
         from_ratio: args.from,
         to_ratio: args.to,
-        steps: args.steps,
+        steps,
         ..Default::default()
     };
     let c = compare::compare(&model, &sc.aero, sc.wagner_fit.as_ref(), &opts)?;
@@ -119,21 +114,31 @@ fn plot_loci(
     Ok(())
 }
 
+/// The speed grid's intervals from --from/--to/--steps (at least two intervals: three speeds).
+fn speed_intervals(args: &Args) -> anyhow::Result<usize> {
+    let steps = common::speed_grid("--from/--to/--steps", args.from, args.to, args.steps)?;
+    if steps < 2 {
+        return Err(bad(format!(
+            "--steps: expected at least 3 speeds, found {}",
+            args.steps
+        )));
+    }
+    Ok(steps)
+}
+
 /// The sweep's spec from the flags, checked.
 fn sweep_spec(args: &Args, key: String) -> anyhow::Result<SweepSpec> {
-    common::check_range("--from/--to/--steps", args.from, args.to, args.steps)?;
+    let steps = speed_intervals(args)?;
     let (Some(a), Some(b)) = (args.sweep_from, args.sweep_to) else {
         return Err(bad(
             "--sweep: give the range with --sweep-from and --sweep-to",
         ));
     };
     let n = args.sweep_steps;
-    common::check_range("--sweep-from/--sweep-to/--sweep-steps", a, b, n)?;
-    if n < 2 || args.steps < 2 || n > MAX_STEPS {
+    common::speed_grid("--sweep-from/--sweep-to/--sweep-steps", a, b, n)?;
+    if n > MAX_STEPS {
         return Err(bad(format!(
-            "--sweep-steps/--steps: expected 2 ..= {MAX_STEPS} values and at least 2 speed \
-             intervals, found {n} and {}",
-            args.steps
+            "--sweep-steps: expected 2 ..= {MAX_STEPS} values, found {n}"
         )));
     }
     Ok(SweepSpec {
@@ -147,7 +152,7 @@ fn sweep_spec(args: &Args, key: String) -> anyhow::Result<SweepSpec> {
         search: SearchOptions {
             from_ratio: args.from,
             to_ratio: args.to,
-            steps: args.steps,
+            steps,
             ..SearchOptions::default()
         },
     })

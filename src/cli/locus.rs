@@ -15,11 +15,14 @@ use super::common::{self, RerunArgs, out, print_json};
 pub struct Args {
     /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
+    /// Lowest speed of the locus, a ratio of the reference speed (V/V_DC for the paper aircraft)
     #[arg(long, default_value_t = 0.1)]
     from: f64,
+    /// Highest speed of the locus, a ratio of the reference speed
     #[arg(long, default_value_t = 1.5)]
     to: f64,
-    #[arg(long, default_value_t = 140)]
+    /// Number of speeds from --from to --to, both included (>= 2)
+    #[arg(long, default_value_t = 141)]
     steps: usize,
     /// Write the locus as CSV
     #[arg(long, value_name = "FILE")]
@@ -40,20 +43,20 @@ const FIGURE_STABILITY_STEPS: usize = 600;
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     args.rerun.claim_stdout(args.csv.as_deref())?;
     let sc = common::load(&args.scenario, set)?;
-    common::check_range("--from/--to/--steps", args.from, args.to, args.steps)?;
+    let intervals = common::speed_grid("--from/--to/--steps", args.from, args.to, args.steps)?;
     common::check_plot(args.plot.as_deref())?;
     match sc.model_file() {
-        Some(m) => run_file(&args, &sc, m)?,
-        None => run_paper(&args, &sc)?,
+        Some(m) => run_file(&args, &sc, m, intervals)?,
+        None => run_paper(&args, &sc, intervals)?,
     }
     Ok(ExitCode::SUCCESS)
 }
 
 /// The paper aircraft's locus.
-fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<()> {
+fn run_paper(args: &Args, sc: &Scenario, intervals: usize) -> anyhow::Result<()> {
     let (from, to) = (args.from, args.to);
     let model = sc.paper_model();
-    let pts = report::locus(&model, from, to, args.steps)?;
+    let pts = report::locus(&model, from, to, intervals)?;
     if let Some(path) = &args.csv {
         report::locus_csv(&pts, path)?;
     }
@@ -86,10 +89,10 @@ fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<()> {
 }
 
 /// A model file's locus, over speeds (ratios of its reference speed when it has one).
-fn run_file(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<()> {
+fn run_file(args: &Args, sc: &Scenario, m: &MatrixModel, intervals: usize) -> anyhow::Result<()> {
     let (v0, v1) = common::speed_range(m, args.from, args.to);
     let density = sc.flight.density;
-    let pts = flexfly::analysis::general::locus(m, density, v0, v1, args.steps)?;
+    let pts = flexfly::analysis::general::locus(m, density, v0, v1, intervals)?;
     if let Some(path) = &args.csv {
         report::general::locus_csv(m, &pts, path)?;
     }

@@ -28,8 +28,9 @@ pub struct Args {
     /// Highest V/V_DC searched
     #[arg(long, default_value_t = 3.0)]
     to: f64,
-    /// Grid intervals before the crossings are located (default: 600 on the characteristic
-    /// polynomial; a model file above 24 roots is followed by adaptive continuation instead)
+    /// Number of speeds from --from to --to, both included, on which crossings are bracketed
+    /// before they are located (default: 601 on the characteristic polynomial; a model file
+    /// above 24 roots is followed by adaptive continuation instead)
     #[arg(long)]
     steps: Option<usize>,
     /// eigen: eigenvalues of the state matrix (with lag states when unsteady); pk: p-k in the
@@ -43,12 +44,12 @@ pub struct Args {
 
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
-    let steps = args.steps.unwrap_or(general::DEFAULT_STEPS);
-    common::check_range("--from/--to/--steps", args.from, args.to, steps)?;
+    let speeds = args.steps.unwrap_or(general::DEFAULT_STEPS + 1);
+    let steps = common::speed_grid("--from/--to/--steps", args.from, args.to, speeds)?;
     if args.method == Method::Pk {
         run_pk(&args, &sc, steps)?;
     } else if let Some(m) = sc.model_file() {
-        run_file(&args, m, sc.flight.density)?;
+        run_file(&args, m, sc.flight.density, args.steps.map(|_| steps))?;
     } else {
         let model = sc.paper_model();
         let search = SearchOptions {
@@ -94,10 +95,15 @@ fn run_pk(args: &Args, sc: &Scenario, steps: usize) -> anyhow::Result<()> {
     }
 }
 
-/// A model file: --steps on the grid, else its default search.
-fn run_file(args: &Args, m: &MatrixModel, density: f64) -> anyhow::Result<()> {
+/// A model file: a grid of `intervals` when --steps is given, else its default search.
+fn run_file(
+    args: &Args,
+    m: &MatrixModel,
+    density: f64,
+    intervals: Option<usize>,
+) -> anyhow::Result<()> {
     let (v0, v1) = common::speed_range(m, args.from, args.to);
-    let st = match args.steps {
+    let st = match intervals {
         Some(steps) => general::stability(m, density, v0, v1, steps)?,
         None => general::stability_default(m, density, v0, v1)?,
     };

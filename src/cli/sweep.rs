@@ -46,8 +46,9 @@ pub struct Args {
     /// Highest V/V_DC searched at each point
     #[arg(long, default_value_t = 3.0)]
     speed_to: f64,
-    /// Speed-sweep intervals before bisection at each point
-    #[arg(long, default_value_t = 600)]
+    /// Number of speeds from --speed-from to --speed-to, both included, on which each point's
+    /// crossings are bracketed before bisection (>= 3)
+    #[arg(long, default_value_t = 601)]
     speed_steps: usize,
     /// Compute only the K-th of N slices (prints its JSON; join the slices with `merge`)
     #[arg(long, value_name = "K/N")]
@@ -66,10 +67,10 @@ pub struct Args {
 fn spec(args: &Args) -> anyhow::Result<SweepSpec> {
     let (speed_from, speed_to, speed_steps) = (args.speed_from, args.speed_to, args.speed_steps);
     let flags = "--speed-from/--speed-to/--speed-steps";
-    common::check_range(flags, speed_from, speed_to, speed_steps)?;
-    if speed_steps < 2 {
+    let speed_intervals = common::speed_grid(flags, speed_from, speed_to, speed_steps)?;
+    if speed_intervals < 2 {
         return Err(bad(format!(
-            "--speed-steps: expected at least 2 grid intervals, found {speed_steps}"
+            "--speed-steps: expected at least 3 speeds, found {speed_steps}"
         )));
     }
     let (steps, steps2) = (args.steps, args.steps2);
@@ -99,7 +100,7 @@ fn spec(args: &Args) -> anyhow::Result<SweepSpec> {
         search: SearchOptions {
             from_ratio: speed_from,
             to_ratio: speed_to,
-            steps: speed_steps,
+            steps: speed_intervals,
             ..SearchOptions::default()
         },
     })

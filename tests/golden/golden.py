@@ -190,8 +190,8 @@ def build_cases():
                 continue
             cs.append(case(f"{cmd}-{stem}-json", [cmd, path] + q(cmd) + ["--json"]))
         # locus: the text table on 60 intervals; JSON and CSV on 8.
-        cs.append(case(f"locus-{stem}", ["locus", path, "--steps", "60"]))
-        cs.append(case(f"locus-{stem}-json-csv", ["locus", path, "--steps", "8", "--json", "--csv", "locus.csv"],
+        cs.append(case(f"locus-{stem}", ["locus", path, "--steps", "61"]))
+        cs.append(case(f"locus-{stem}-json-csv", ["locus", path, "--steps", "9", "--json", "--csv", "locus.csv"],
                        files=["locus.csv"]))
         # gust-loads: the 33 default gradients at 200 Hz output for 3 s (text); 5 at the
         # scenario's own output rate for 2 s (JSON).
@@ -199,7 +199,7 @@ def build_cases():
                                               "--set", "simulation.duration=3"]))
         cs.append(case(f"gust-loads-{stem}-json", ["gust-loads", path, "--steps", "5", "--json", "--set", "simulation.duration=2"]))
         # sweep (1-D, 4 values, 150 speed intervals): text; JSON to stdout with a CSV.
-        sw = ["sweep", path] + sweep_axis(stem) + ["--speed-steps", "150", "-q"]
+        sw = ["sweep", path] + sweep_axis(stem) + ["--speed-steps", "151", "-q"]
         cs.append(case(f"sweep-{stem}", sw))
         cs.append(case(f"sweep-{stem}-json-csv", sw + ["--json", "--csv", "sweep.csv"], files=["sweep.csv"]))
         # flight-test: three speeds, 3 s decays (JSON, 30 kB each, on a few scenarios).
@@ -241,20 +241,20 @@ def build_cases():
     for stem, path in [("case1_x045", P), ("case1_x045_unsteady", U), ("case2_x030_d-2.0", SCEN["case2_x030_d-2.0"]), ("lag_section", L)]:
         cs.append(case(f"stability-{stem}-pk", ["stability", path, "--method", "pk"]))
         cs.append(case(f"stability-{stem}-pk-json", ["stability", path, "--method", "pk", "--json"]))
-    cs.append(case("stability-case1_x045-range", ["stability", P, "--from", "0.5", "--to", "1.5", "--steps", "50", "--json"]))
-    cs.append(case("stability-lag_section-range", ["stability", L, "--from", "0.5", "--to", "2.0", "--steps", "40", "--json"]))
+    cs.append(case("stability-case1_x045-range", ["stability", P, "--from", "0.5", "--to", "1.5", "--steps", "51", "--json"]))
+    cs.append(case("stability-lag_section-range", ["stability", L, "--from", "0.5", "--to", "2.0", "--steps", "41", "--json"]))
     cs.append(case("stability-case1_x045-set-wing", ["stability", P, "--set", "aircraft.wing_position=0.33"]))
     # compare: over a swept key, with plots.
-    cs.append(case("compare-case1_x045-plot", ["compare", P, "-q", "--from", "0.5", "--to", "1.5", "--steps", "100", "--plot", "compare.png"],
+    cs.append(case("compare-case1_x045-plot", ["compare", P, "-q", "--from", "0.5", "--to", "1.5", "--steps", "101", "--plot", "compare.png"],
                    files=["compare.png"]))
     cs.append(case("compare-case1_x045-sweep-json", ["compare", P, "-q", "--sweep", "aircraft.wing_position", "--sweep-from", "0.3",
                                                      "--sweep-to", "0.5", "--sweep-steps", "3", "--json", "--plot", "compare.svg"],
                    files=["compare.svg"]))
     cs.append(case("compare-case1_x045-fit", ["compare", P, "-q", "--set", 'aerodynamics.theory="unsteady"', "--set", 'aerodynamics.wagner="fit"']))
     # locus: plot and recordings.
-    cs.append(case("locus-case1_x045-plot-rrd", ["locus", P, "--from", "0.05", "--to", "1.2", "--steps", "20", "--plot", "locus.png", "--save", "locus.rrd"],
+    cs.append(case("locus-case1_x045-plot-rrd", ["locus", P, "--from", "0.05", "--to", "1.2", "--steps", "21", "--plot", "locus.png", "--save", "locus.rrd"],
                    files=["locus.png", "locus.rrd"]))
-    cs.append(case("locus-lag_section-rrd-json", ["locus", L, "--steps", "15", "--save", "locus.rrd", "--json", "--plot", "locus.svg"],
+    cs.append(case("locus-lag_section-rrd-json", ["locus", L, "--steps", "16", "--save", "locus.rrd", "--json", "--plot", "locus.svg"],
                    files=["locus.rrd", "locus.svg"]))
     # validate: the flutter search, a recording, a tolerance it fails (exit 1).
     cs.append(case("validate-case1_x045-flutter-search-json", ["validate", P, "--flutter-search", "--json"]))
@@ -324,7 +324,7 @@ def build_cases():
                                                    "--plot", "merged.png"], setup=shards, files=["merged.json", "merged.csv", "merged.png"]))
     cs.append(case("merge-sweep-1d-missing-shard", ["merge", "s1.json"], setup=shards[:1]))
     s2 = ["sweep", P2, "--param", "aircraft.wing_position", "--from", "0.25", "--to", "0.35", "--steps", "3",
-          "--param2", "aircraft.stabilizer_position", "--from2", "-3.0", "--to2", "0.5", "--steps2", "5", "--speed-steps", "200", "-q"]
+          "--param2", "aircraft.stabilizer_position", "--from2", "-3.0", "--to2", "0.5", "--steps2", "5", "--speed-steps", "201", "-q"]
     cs.append(case("sweep-2d-paper-case2_x030", s2))
     cs.append(case("sweep-2d-paper-case2_x030-json-csv-plot", s2 + ["--json", "--csv", "map.csv", "--plot", "map.png"],
                    files=["map.csv", "map.png"]))
@@ -339,10 +339,10 @@ def build_cases():
     cs.append(case("sweep-2d-lag_section-json-csv", s2m + ["--json", "--csv", "map.csv"], files=["map.csv"]))
     cs.append(case("sweep-2d-lag_section-plot-refused", s2m + ["--plot", "map.png"]))
     cs.append(case("sweep-case1_x045_unsteady-static-margin-plot", ["sweep", U, "--param", "aircraft.stabilizer_position", "--from", "0.0",
-                                                                   "--to", "0.5", "--steps", "3", "--speed-steps", "150", "-q",
+                                                                   "--to", "0.5", "--steps", "3", "--speed-steps", "151", "-q",
                                                                    "--plot-static-margin", "--plot", "sm.png"], files=["sm.png"]))
     cs.append(case("sweep-speed-range", ["sweep", P, "--param", "aircraft.sweep_deg", "--from", "-40", "--to", "-20", "--steps", "3",
-                                         "--speed-from", "0.5", "--speed-to", "1.5", "--speed-steps", "100", "-q", "--json"]))
+                                         "--speed-from", "0.5", "--speed-to", "1.5", "--speed-steps", "101", "-q", "--json"]))
     # export-model: --npz, and the round trip (the exported model flown and analysed).
     cs.append(case("export-model-case1_x045-npz", ["export-model", P, "--out", "model.toml", "--npz", "model.npz"],
                    files=["model.toml", "model.npz"]))
