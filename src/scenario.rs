@@ -562,7 +562,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     let c = Checker { file };
     let units = validate_units(&c, raw.units.as_deref())?;
     // The plant: the paper aircraft ([aircraft]) or a model file ([model] file = ...).
-    let model_file = load_plant_file(&c, raw.aircraft.is_some(), raw.model.as_ref())?;
+    let mut model_file = load_plant_file(&c, raw.aircraft.is_some(), raw.model.as_ref())?;
     let units = match &model_file {
         Some(m) => model_file_units(&c, m, raw.units.is_some(), units)?,
         None => units,
@@ -571,6 +571,10 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         None => Aircraft::default(),
         Some(a) => validate_aircraft(&c, a)?,
     };
+    if let Some(m) = model_file.as_mut().filter(|m| m.reference_speed.is_none()) {
+        let density = flight_density(&c, &raw.flight, units)?;
+        std::sync::Arc::make_mut(m).derive_reference_speed(density);
+    }
     let flight = validate_flight(&c, raw.flight, units, model_file.as_deref())?;
     let model_is_file = model_file.is_some();
     let (initial, plant) = match model_file {
@@ -779,21 +783,28 @@ fn validate_flight(
     model_file: Option<&crate::model::matrices::MatrixModel>,
 ) -> Result<Flight, ScenarioError> {
     let altitude = c.finite("flight.altitude", f.altitude.unwrap_or(0.0))?;
-    let density = match f.density {
-        Some(rho) => c.positive("flight.density", rho)?,
+    let density = flight_density(c, &f, units)?;
+    Ok(Flight {
+        altitude,
+        density,
+        speed: validate_speed(c, f.speed, f.speed_ratio, model_file)?,
+    })
+}
+
+/// The flight's air density: `flight.density`, or the standard atmosphere's at
+/// `flight.altitude`.
+fn flight_density(c: &Checker, f: &RawFlight, units: Units) -> Result<f64, ScenarioError> {
+    let altitude = c.finite("flight.altitude", f.altitude.unwrap_or(0.0))?;
+    match f.density {
+        Some(rho) => c.positive("flight.density", rho),
         None => atmosphere::density(altitude, units).ok_or_else(|| {
             c.invalid(
                 "flight.altitude",
                 "an altitude within the standard atmosphere, 0 to 20 km (65,617 ft)",
                 altitude,
             )
-        })?,
-    };
-    Ok(Flight {
-        altitude,
-        density,
-        speed: validate_speed(c, f.speed, f.speed_ratio, model_file)?,
-    })
+        }),
+    }
 }
 
 /// Exactly one of `flight.speed` and `flight.speed_ratio` (a ratio needs the model file's

@@ -1661,3 +1661,46 @@ fn regress_steps_counts_values_everywhere() {
         "{err}"
     );
 }
+
+/// Fixed bug: a model file without `reference_speed` was searched from 0.02 to 3 m/s ("no
+/// instability" for the typical section, whose flutter is at 32.5 m/s) and `flight-test`
+/// refused it. Its reference speed is now derived from the model: V* = sqrt(2 q* / rho) with
+/// q* = 1 / max|eig(K^-1 A0)|, which for the typical section is its torsional divergence speed
+/// (K - q A0 singular), so divergence must come out at exactly 1 V_ref. The defaults then find
+/// the same flutter onset as the file with its reference speed, the outputs say that V_ref was
+/// derived, and `flight-test` takes ratios of it.
+#[test]
+fn regress_model_without_reference_speed_gets_a_derived_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = std::fs::read_to_string("scenarios/models/typical_section.toml").unwrap();
+    let stripped: String = model
+        .lines()
+        .filter(|l| !l.starts_with("reference_speed"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_ne!(stripped.len(), model.len() + 1);
+    std::fs::write(dir.path().join("m.toml"), stripped).unwrap();
+    let scen = std::fs::read_to_string("scenarios/typical_section.toml")
+        .unwrap()
+        .replace("models/typical_section.toml", "m.toml");
+    let s = dir.path().join("s.toml");
+    std::fs::write(&s, scen).unwrap();
+    let with_ref =
+        success_json(flexfly().args(["stability", "scenarios/typical_section.toml", "--json"]));
+    let derived = success_json(flexfly().arg("stability").arg(&s).arg("--json"));
+    assert_eq!(derived["reference_speed_derived"], true);
+    assert!(with_ref.get("reference_speed_derived").is_none());
+    let onset = |j: &serde_json::Value| j["flutter"][0]["speed"].as_f64().unwrap();
+    assert!((onset(&derived) / onset(&with_ref) - 1.0).abs() < 1e-9);
+    let v_ref = derived["reference_speed"].as_f64().unwrap();
+    let v_div = derived["divergence"][0]["speed"].as_f64().unwrap();
+    assert!((v_div / v_ref - 1.0).abs() < 1e-9, "{v_div} vs {v_ref}");
+    let text = String::from_utf8(success(flexfly().arg("stability").arg(&s)).stdout).unwrap();
+    assert!(text.contains("derived from the model"), "{text}");
+    success(
+        flexfly()
+            .arg("flight-test")
+            .arg(&s)
+            .args(["--speeds", "0.3,0.4,0.45"]),
+    );
+}

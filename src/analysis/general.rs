@@ -581,6 +581,10 @@ pub struct GDivergence {
 pub struct GStability {
     pub model: String,
     pub reference_speed: Option<f64>,
+    /// The reference speed is the model's derived speed scale (no `reference_speed` in the file);
+    /// in the JSON only when true.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub reference_speed_derived: bool,
     pub density: f64,
     /// Neutral rigid-body roots at s = 0 (excluded from both criteria).
     pub zero_roots: usize,
@@ -1813,6 +1817,7 @@ fn finish(
     GStability {
         model: model.name().to_string(),
         reference_speed: model.reference_speed(),
+        reference_speed_derived: model.reference_speed_derived(),
         density: rho,
         zero_roots: r,
         flutter,

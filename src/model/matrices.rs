@@ -114,8 +114,14 @@ pub struct MatrixModel {
     pub units: Units,
     /// b_r [ft | m], > 0.
     pub reference_length: f64,
-    /// [ft/s | m/s], > 0, optional.
+    /// [ft/s | m/s], > 0: the file's `reference_speed`, or, for a file without one, the
+    /// model's aeroelastic speed scale at the scenario's density
+    /// ([`MatrixModel::speed_scale`], then `reference_speed_derived`). None only when neither
+    /// exists (no quasi-steady aerodynamic stiffness on a flexible DOF).
     pub reference_speed: Option<f64>,
+    /// `reference_speed` was derived from the matrices, not read from the file (it is then not
+    /// exported, and the reports say so).
+    pub reference_speed_derived: bool,
     pub dofs: Vec<String>,
     pub rigid: Vec<bool>,
     /// Structural M (symmetric, positive definite), C, K.
@@ -137,6 +143,42 @@ pub struct MatrixModel {
 }
 
 impl MatrixModel {
+    /// The model's aeroelastic speed scale at density rho [ft/s | m/s]: V* = sqrt(2 q* / rho),
+    /// where q* = 1 / max |mu| over the eigenvalues mu of K_ff^-1 A0_ff, the quasi-steady
+    /// aerodynamic stiffness per unit dynamic pressure relative to the structural stiffness on
+    /// the flexible DOFs (those not `rigid` and with a stiffness row). At q* the aerodynamic
+    /// stiffness q A0 is as large as K in some direction: static divergence when that mu is real
+    /// and positive, and the order of the dynamic pressure of coalescence flutter otherwise
+    /// (the typical section's torsional divergence speed; V_DC for the paper aircraft's clamped
+    /// wing). None when K_ff is singular or A0 does nothing on the flexible DOFs.
+    pub fn speed_scale(&self, density: f64) -> Option<f64> {
+        let n = self.stiffness.nrows();
+        let flex: Vec<usize> = (0..n)
+            .filter(|&i| !self.rigid[i] && self.stiffness.row(i).iter().any(|&k| k != 0.0))
+            .collect();
+        if flex.is_empty() || !(density > 0.0) {
+            return None;
+        }
+        let pick = |m: &DMatrix<f64>| {
+            DMatrix::from_fn(flex.len(), flex.len(), |i, j| m[(flex[i], flex[j])])
+        };
+        let k_inv_a0 = pick(&self.stiffness).lu().solve(&pick(&self.a0))?;
+        let mu = crate::linalg::eigenvalues(&k_inv_a0).ok()?;
+        let big = mu.iter().map(|m| m.norm()).fold(0.0, f64::max);
+        let v = (2.0 / (big * density)).sqrt();
+        (big > 0.0 && v.is_finite() && v > 0.0).then_some(v)
+    }
+
+    /// A file without `reference_speed` takes [`speed_scale`](Self::speed_scale) at `density`
+    /// as its reference speed, so that speed ratios (and the default search ranges, 0.02 .. 3
+    /// of it) mean the same for every model.
+    pub fn derive_reference_speed(&mut self, density: f64) {
+        if self.reference_speed.is_none() || self.reference_speed_derived {
+            self.reference_speed = self.speed_scale(density);
+            self.reference_speed_derived = self.reference_speed.is_some();
+        }
+    }
+
     /// The mass matrix at density rho, M - (rho b_r^2 / 2) A2 (speed-independent).
     pub fn mass_at(&self, density: f64) -> DMatrix<f64> {
         &self.mass - &self.a2 * (0.5 * density * self.reference_length * self.reference_length)
@@ -433,6 +475,7 @@ impl Loader<'_> {
             units,
             reference_length: b_r,
             reference_speed: raw.reference_speed,
+            reference_speed_derived: false,
             dofs: raw.dofs,
             rigid,
             mass: structure.mass,
@@ -843,6 +886,9 @@ impl Aeroelastic for MatrixModel {
     fn reference_speed(&self) -> Option<f64> {
         self.reference_speed
     }
+    fn reference_speed_derived(&self) -> bool {
+        self.reference_speed_derived
+    }
     fn reference_length(&self) -> f64 {
         self.reference_length
     }
@@ -1067,7 +1113,7 @@ impl TomlWriter<'_> {
             q(if m.units == Units::Si { "si" } else { "us" })
         );
         let _ = writeln!(s, "reference_length = {}", toml_num(m.reference_length));
-        if let Some(v) = m.reference_speed {
+        if let Some(v) = m.reference_speed.filter(|_| !m.reference_speed_derived) {
             let _ = writeln!(s, "reference_speed = {}", toml_num(v));
         }
         let _ = writeln!(

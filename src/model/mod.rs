@@ -180,6 +180,11 @@ pub trait Aeroelastic: Send + Sync {
     }
     /// What `flight.speed_ratio` multiplies [ft/s | m/s] (V_DC for the paper aircraft).
     fn reference_speed(&self) -> Option<f64>;
+    /// The reference speed was derived from the model (a model file without
+    /// `reference_speed`), not given.
+    fn reference_speed_derived(&self) -> bool {
+        false
+    }
     /// b_r [ft | m]: reduced frequency k = omega b_r / V.
     fn reference_length(&self) -> f64;
     fn second_order(&self, flight: &FlightPoint) -> SecondOrder;

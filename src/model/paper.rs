@@ -573,6 +573,7 @@ pub fn to_matrix_model_with(
         units,
         reference_length: b_r,
         reference_speed: Some(v),
+        reference_speed_derived: false,
         dofs: vec!["w_l".into(), "h_l".into(), "theta".into()],
         rigid: vec![true, false, false],
         mass: dm(&m1),

@@ -32,9 +32,14 @@ fn root_json(r: &GRoot, dofs: &[String]) -> Value {
 fn speed_text(model: &dyn Aeroelastic, v: f64) -> String {
     match model.reference_speed() {
         Some(r) => format!(
-            "V = {v:.2} {} = {:.4} V_ref (V_ref = {r:.2})",
-            model.units().speed(),
-            v / r
+            "V = {v:.2} {u} = {:.4} V_ref (V_ref = {r:.2} {u}{})",
+            v / r,
+            if model.reference_speed_derived() {
+                ", derived"
+            } else {
+                ""
+            },
+            u = model.units().speed(),
         ),
         None => format!("V = {v:.2} {}", model.units().speed()),
     }
@@ -108,6 +113,15 @@ pub fn modes_text(model: &dyn Aeroelastic, v: f64, roots: &[GRoot]) -> String {
     s
 }
 
+/// What a derived reference speed is, in one line.
+pub fn derived_reference_text(v_ref: f64, unit: &str) -> String {
+    format!(
+        "V_ref = {v_ref:.2} {unit}, derived from the model (it has no reference_speed): the speed at \
+         which the aerodynamic stiffness q A0 matches the structural stiffness K on the flexible \
+         DOFs (q = 1 / max|eig(K^-1 A0)|); speed ratios and the default ranges refer to it"
+    )
+}
+
 pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
     let mut s = String::new();
     let u = model.units().speed();
@@ -116,6 +130,9 @@ pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
         "{}: searched V = {:.2} .. {:.2} {u}, rho = {}, {} neutral rigid-body root(s)",
         st.model, st.searched[0], st.searched[1], st.density, st.zero_roots
     );
+    if let (true, Some(r)) = (st.reference_speed_derived, st.reference_speed) {
+        let _ = writeln!(s, "{}", derived_reference_text(r, u));
+    }
     let ratio = |r: Option<f64>| r.map_or(String::new(), |r| format!(" ({r:.6} V_ref)"));
     for f in &st.flutter {
         let _ = writeln!(
