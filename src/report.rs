@@ -664,7 +664,7 @@ pub fn comparison_text(
             o(r.reduced_frequency, 4),
             o(r.reduced_frequency_paper, 4),
             o(r.divergence_speed_ratio, 4),
-            r.critical
+            r.critical.words()
         );
     }
     let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
@@ -740,7 +740,7 @@ pub fn comparison_sweep_text(
     let cell = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
     let _ = writeln!(
         s,
-        "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>12} {:>12}",
+        "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>21} {:>21}",
         r.spec.axis.key.rsplit('.').next().unwrap_or(""),
         "V_F qs",
         "V_F ss",
@@ -760,7 +760,7 @@ pub fn comparison_sweep_text(
                     .map_or_else(|| "-".to_string(), |x| format!("{:+.2}%", 100.0 * x));
                 let _ = writeln!(
                     s,
-                    "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>12} {:>12}",
+                    "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>21} {:>21}",
                     crate::scenario::short_number(p.value),
                     cell(q.flutter_speed_ratio),
                     cell(u.flutter_speed_ratio),
@@ -768,8 +768,8 @@ pub fn comparison_sweep_text(
                     cell(q.divergence_speed_ratio),
                     cell(u.divergence_speed_ratio),
                     shift,
-                    q.critical,
-                    u.critical
+                    q.critical.words(),
+                    u.critical.words()
                 );
             }
             Err(e) => {

@@ -70,7 +70,8 @@ pub struct StaticDivergence {
     pub speed_ratio: f64,
 }
 
-/// What limits the aircraft first.
+/// What limits the aircraft (or any model) first: the one verdict of `stability`, `sweep` and
+/// `compare`, for the paper aircraft and model files alike.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
 pub enum Critical {
@@ -79,6 +80,26 @@ pub enum Critical {
     /// Unstable already at the lowest searched speed (e.g. negative static margin).
     UnstableAtLowSpeed,
     None,
+}
+
+impl Critical {
+    /// The JSON and CSV spelling: `flutter`, `divergence`, `unstable-at-low-speed`, `none`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Critical::Flutter => "flutter",
+            Critical::Divergence => "divergence",
+            Critical::UnstableAtLowSpeed => "unstable-at-low-speed",
+            Critical::None => "none",
+        }
+    }
+
+    /// In words, for tables.
+    pub fn words(self) -> &'static str {
+        match self {
+            Critical::UnstableAtLowSpeed => "unstable at low speed",
+            c => c.as_str(),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -1704,3 +1704,34 @@ fn regress_model_without_reference_speed_gets_a_derived_one() {
             .args(["--speeds", "0.3,0.4,0.45"]),
     );
 }
+
+/// Fixed bug: `compare` called a statically unstable aircraft (wing at 0.22 l: negative static
+/// margin) "flutter" critical at 1.26 V_DC and `compare --sweep` called it "none", where
+/// `stability` and `sweep` say it is unstable already at the lowest speed. Every row of
+/// `compare` now gives `stability`'s verdict, and the model-file path spells it the same
+/// (`unstable-at-low-speed`).
+#[test]
+fn regress_compare_gives_the_stability_verdict() {
+    for (wing, expect) in [("0.22", "unstable-at-low-speed"), ("0.45", "flutter")] {
+        let set = format!("aircraft.wing_position={wing}");
+        let st = success_json(flexfly().args([
+            "stability",
+            "scenarios/case1_x045.toml",
+            "--set",
+            &set,
+            "--json",
+        ]));
+        assert_eq!(st["critical"], expect);
+        let c = success_json(flexfly().args([
+            "compare",
+            "scenarios/case1_x045.toml",
+            "-q",
+            "--set",
+            &set,
+            "--json",
+        ]));
+        for row in c["rows"].as_array().unwrap() {
+            assert_eq!(row["critical"], expect, "{wing}: {row}");
+        }
+    }
+}

@@ -117,13 +117,7 @@ fn val_export_roundtrip_eigenvalues_flutter_divergence() {
             );
             assert_eq!(a.onset, b.onset);
         }
-        let critical = match st.critical {
-            stability::Critical::Flutter => "flutter",
-            stability::Critical::Divergence => "divergence",
-            stability::Critical::UnstableAtLowSpeed => "unstable_at_low_speed",
-            stability::Critical::None => "none",
-        };
-        assert_eq!(g.critical, critical, "{scenario}");
+        assert_eq!(g.critical, st.critical, "{scenario}");
     }
 }
 
@@ -358,7 +352,7 @@ fn val_typical_section_flutter_and_divergence() {
         d.speed,
         u_d
     );
-    assert_eq!(st.critical, "flutter");
+    assert_eq!(st.critical, stability::Critical::Flutter);
 }
 
 /// `sweep --param flight.density` on a model file: at every density the flutter speed is the

@@ -6,6 +6,7 @@ use serde::Serialize;
 use crate::aero::{self, Theory};
 use crate::error::NumericError;
 use crate::model::Model;
+use crate::stability::Critical;
 
 /// One theory's flutter and divergence.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -23,8 +24,10 @@ pub struct TheoryRow {
     pub flutter_mode: Option<String>,
     /// First aperiodic (real-root) divergence onset V_DA / V_DC.
     pub divergence_speed_ratio: Option<f64>,
-    /// The critical instability: flutter, divergence, none.
-    pub critical: String,
+    /// The critical instability, the verdict `stability` gives: unstable already at the lowest
+    /// searched speed (e.g. a negative static margin: no theory's flutter or divergence onset is
+    /// then the critical one), else the first onset, or none.
+    pub critical: Critical,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -78,12 +81,17 @@ impl CompareOptions {
     }
 }
 
-fn critical(f: Option<f64>, d: Option<f64>) -> String {
+/// The critical instability of a theory's onsets; an aircraft unstable at the lowest searched
+/// speed is that, whatever follows.
+fn critical(low_speed_unstable: bool, f: Option<f64>, d: Option<f64>) -> Critical {
+    if low_speed_unstable {
+        return Critical::UnstableAtLowSpeed;
+    }
     match (f, d) {
-        (Some(f), Some(d)) if d < f => "divergence".into(),
-        (Some(_), _) => "flutter".into(),
-        (None, Some(_)) => "divergence".into(),
-        (None, None) => "none".into(),
+        (Some(f), Some(d)) if d < f => Critical::Divergence,
+        (Some(_), _) => Critical::Flutter,
+        (None, Some(_)) => Critical::Divergence,
+        (None, None) => Critical::None,
     }
 }
 
@@ -107,6 +115,8 @@ pub fn compare(
         },
     )?;
     let qf = st.flutter.iter().find(|f| f.onset);
+    // The rigid-body static instability comes from k = 0, where every theory has C = 1.
+    let low_qs = st.critical == Critical::UnstableAtLowSpeed;
     let qd = st
         .divergence_crossings
         .iter()
@@ -121,7 +131,7 @@ pub fn compare(
         reduced_frequency_paper: qf.map(|f| f.reduced_frequency),
         flutter_mode: qf.map(|f| f.mode.name().to_string()),
         divergence_speed_ratio: qd,
-        critical: critical(qf.map(|f| f.speed_ratio), qd),
+        critical: critical(low_qs, qf.map(|f| f.speed_ratio), qd),
     };
     let unsteady = opts.unsteady_theory(theory);
     let Theory::Unsteady { wagner, .. } = &unsteady else {
@@ -168,7 +178,11 @@ pub fn compare(
         reduced_frequency_paper: gf.map(|f| f.reduced_frequency * cos),
         flutter_mode: gf.map(|f| f.mode.clone()),
         divergence_speed_ratio: gd,
-        critical: critical(gf.map(|f| f.speed / model.v_dc), gd),
+        critical: critical(
+            g.critical == Critical::UnstableAtLowSpeed,
+            gf.map(|f| f.speed / model.v_dc),
+            gd,
+        ),
     };
     let p = crate::analysis::pk::flutter(
         model,
@@ -191,7 +205,7 @@ pub fn compare(
         reduced_frequency_paper: pf.map(|f| f.reduced_frequency_paper),
         flutter_mode: pf.map(|f| f.mode.clone()),
         divergence_speed_ratio: qd,
-        critical: critical(pf.map(|f| f.speed_ratio), qd),
+        critical: critical(low_qs, pf.map(|f| f.speed_ratio), qd),
     };
     let shift = |r: &TheoryRow| match (r.flutter_speed_ratio, qs.flutter_speed_ratio) {
         (Some(a), Some(b)) => Some((a - b) / b),

@@ -19,6 +19,7 @@ use serde::Serialize;
 use crate::error::NumericError;
 use crate::model::assembly::LinearSystem;
 use crate::model::{Aeroelastic, FlightPoint, SecondOrder};
+use crate::stability::Critical;
 
 use super::charpoly;
 
@@ -590,8 +591,7 @@ pub struct GStability {
     pub zero_roots: usize,
     pub flutter: Vec<GFlutter>,
     pub divergence: Vec<GDivergence>,
-    /// `flutter`, `divergence`, `unstable_at_low_speed` or `none`.
-    pub critical: String,
+    pub critical: Critical,
     pub critical_speed: Option<f64>,
     /// [from, to] speeds searched [ft/s | m/s].
     pub searched: [f64; 2],
@@ -1774,13 +1774,13 @@ fn finish(
     let first_f = flutter.iter().find(|f| f.onset);
     let first_d = divergence.iter().find(|d| d.onset);
     let (critical, critical_speed) = if unstable_low {
-        ("unstable_at_low_speed", Some(v0))
+        (Critical::UnstableAtLowSpeed, Some(v0))
     } else {
         match (first_f, first_d) {
-            (Some(f), Some(d)) if d.speed < f.speed => ("divergence", Some(d.speed)),
-            (Some(f), _) => ("flutter", Some(f.speed)),
-            (None, Some(d)) => ("divergence", Some(d.speed)),
-            (None, None) => ("none", None),
+            (Some(f), Some(d)) if d.speed < f.speed => (Critical::Divergence, Some(d.speed)),
+            (Some(f), _) => (Critical::Flutter, Some(f.speed)),
+            (None, Some(d)) => (Critical::Divergence, Some(d.speed)),
+            (None, None) => (Critical::None, None),
         }
     };
     let units = model.units();
@@ -1789,7 +1789,7 @@ fn finish(
         None => format!("V = {v:.2} {}", units.speed()),
     };
     let summary = match critical {
-        "flutter" => {
+        Critical::Flutter => {
             let f = first_f.expect("flutter");
             format!(
                 "Flutter is critical: the {} mode goes unstable at {} at {:.2} rad/s (k = {:.4}){}.",
@@ -1803,7 +1803,7 @@ fn finish(
                 }
             )
         }
-        "divergence" => format!(
+        Critical::Divergence => format!(
             "Divergence is critical: a real root crosses zero at {}{}.",
             sp(first_d.expect("divergence").speed),
             match first_f {
@@ -1811,8 +1811,10 @@ fn finish(
                 None => ", with no flutter in the searched range".into(),
             }
         ),
-        "unstable_at_low_speed" => format!("The model is unstable already at {}.", sp(v0)),
-        _ => format!("No instability between {} and {}.", sp(v0), sp(v1)),
+        Critical::UnstableAtLowSpeed => {
+            format!("The model is unstable already at {}.", sp(v0))
+        }
+        Critical::None => format!("No instability between {} and {}.", sp(v0), sp(v1)),
     };
     GStability {
         model: model.name().to_string(),
@@ -1822,7 +1824,7 @@ fn finish(
         zero_roots: r,
         flutter,
         divergence,
-        critical: critical.into(),
+        critical,
         critical_speed,
         searched: [v0, v1],
         summary,

@@ -5,7 +5,7 @@ use serde_json::{Value, json};
 use crate::analysis::general::GStability;
 use crate::error::Error;
 use crate::shard::Shard;
-use crate::stability::{self, Stability};
+use crate::stability::{self, Critical, Stability};
 use crate::sweep::{Axis, Point, SweepResult};
 use crate::units::Units;
 
@@ -479,10 +479,7 @@ impl SweepRow for Stability {
             opt_field(self.divergence_dynamic.as_ref().map(|d| d.speed_ratio)),
             format!("{:?}", self.static_margin),
             format!("{:?}", self.static_margin_chord),
-            serde_json::to_value(self.critical)
-                .ok()
-                .and_then(|v| v.as_str().map(String::from))
-                .unwrap_or_default(),
+            self.critical.as_str().into(),
             opt_field(self.critical_speed_ratio),
         ]
     }
@@ -529,10 +526,10 @@ impl SweepRow for GStability {
     }
 
     fn cell(&self) -> String {
-        match (self.critical.as_str(), self.critical_speed) {
-            ("flutter", Some(v)) => format!("F{v:.3}"),
-            ("divergence", Some(v)) => format!("D{v:.3}"),
-            ("unstable_at_low_speed", _) => "U".into(),
+        match (self.critical, self.critical_speed) {
+            (Critical::Flutter, Some(v)) => format!("F{v:.3}"),
+            (Critical::Divergence, Some(v)) => format!("D{v:.3}"),
+            (Critical::UnstableAtLowSpeed, _) => "U".into(),
             _ => "-".into(),
         }
     }
@@ -547,13 +544,12 @@ impl SweepRow for GStability {
     fn table_row(&self) -> String {
         let f = self.flutter.iter().find(|f| f.onset);
         let d = self.divergence.iter().find(|d| d.onset);
-        let critical = match (self.critical.as_str(), self.critical_speed) {
-            ("flutter", Some(v)) => {
+        let critical = match (self.critical, self.critical_speed) {
+            (Critical::Flutter, Some(v)) => {
                 format!("flutter ({}) at {v:.4}", f.map_or("", |f| f.mode.as_str()))
             }
-            ("divergence", Some(v)) => format!("divergence at {v:.4}"),
-            ("unstable_at_low_speed", _) => "unstable at low speed".into(),
-            _ => "none".into(),
+            (Critical::Divergence, Some(v)) => format!("divergence at {v:.4}"),
+            (c, _) => c.words().into(),
         };
         format!(
             "{} {} {} {} {} {}  {critical}",
@@ -577,7 +573,7 @@ impl SweepRow for GStability {
             f.map_or(String::new(), |f| f.mode.clone()),
             opt_field(d.map(|d| d.speed)),
             opt_field(d.and_then(|d| d.speed_ratio)),
-            self.critical.clone(),
+            self.critical.as_str().into(),
             opt_field(self.critical_speed),
         ]
     }
