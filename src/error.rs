@@ -4,8 +4,9 @@ use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
-/// Bad input in a scenario file or a `--set` override. Every variant names the file and the
-/// key; the binary maps these to exit code 2.
+/// Bad input in a scenario file or in an override of one of its values (`section.key=value`,
+/// the CLI's `--set`). Every variant names the file and the key; the binary maps these to exit
+/// code 2.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ScenarioError {
     #[error("{}: cannot read: {message}", file.display())]
@@ -27,7 +28,9 @@ pub enum ScenarioError {
         expected: String,
         found: String,
     },
-    #[error("{}: --set {spec}: expected {expected}", file.display())]
+    /// An override (`spec` = `section.key=value`) that cannot apply, or whose value the key
+    /// refuses.
+    #[error("{}: the override `{spec}`: expected {expected}", file.display())]
     Override {
         file: PathBuf,
         spec: String,
@@ -262,6 +265,41 @@ pub fn clip(s: &str) -> String {
     format!("{head}... ({} characters in all)", s.chars().count())
 }
 
+/// serde's name of an expected type in the words of a scenario's author ("f64" is "a number").
+fn expected_in_words(ex: &str) -> String {
+    match ex.trim() {
+        "f64" | "f32" | "a float" => "a number".into(),
+        "i64" | "i32" | "u64" | "u32" | "u16" | "u8" | "usize" | "an integer" => {
+            "a whole number".into()
+        }
+        "a boolean" | "bool" => "true or false".into(),
+        "a string" | "a borrowed string" | "string" => "text in quotes, e.g. \"dryden\"".into(),
+        "a sequence" => "a list in brackets, e.g. [1.0, 2.0]".into(),
+        "a map" | "struct" => "a table of keys".into(),
+        other if other.starts_with("struct ") => "a table of keys".into(),
+        other => other.to_string(),
+    }
+}
+
+/// serde's description of the value it found, in words: `string "abc"` is `the text "abc"`.
+fn found_in_words(found: &str) -> String {
+    let f = found.trim();
+    let (kind, rest) = f.split_once(' ').unwrap_or((f, ""));
+    let value = rest.trim().trim_matches('`');
+    match kind {
+        "string" => format!("the text {value}"),
+        "integer" => format!("the whole number {value}"),
+        "floating" => format!(
+            "the number {}",
+            value.trim_start_matches("point").trim().trim_matches('`')
+        ),
+        "boolean" => value.to_string(),
+        "sequence" => "a list".into(),
+        "map" => "a table".into(),
+        _ => f.to_string(),
+    }
+}
+
 pub(crate) fn serde_error(
     file: &Path,
     e: serde_path_to_error::Error<toml::de::Error>,
@@ -304,8 +342,8 @@ pub(crate) fn serde_error(
     // Type errors: "invalid type: string \"x\", expected f64"
     let (found, expected) = match msg.split_once(", expected ") {
         Some((f, ex)) => (
-            f.trim_start_matches("invalid type: ").to_string(),
-            ex.to_string(),
+            found_in_words(f.trim_start_matches("invalid type: ")),
+            expected_in_words(ex),
         ),
         None => (String::new(), msg.clone()),
     };

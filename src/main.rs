@@ -138,9 +138,13 @@ fn fail(e: &anyhow::Error) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     // The library's errors name its parameters by their flags.
-    let mut msg = match e.downcast_ref::<Error>() {
-        Some(lib) => cli::common::describe(lib),
-        None => e.to_string(),
+    let mut msg = match (
+        e.downcast_ref::<Error>(),
+        e.downcast_ref::<flexfly::ScenarioError>(),
+    ) {
+        (Some(lib), _) => cli::common::describe(lib),
+        (None, Some(s)) => cli::common::describe_scenario(s),
+        (None, None) => e.to_string(),
     };
     // The chain, each cause once (an error whose message already quotes its source would
     // otherwise print it twice).

@@ -332,6 +332,9 @@ pub fn from_str(text: &str, path: &Path, overrides: &[String]) -> Result<Scenari
 pub struct Template {
     root: toml::Value,
     file: PathBuf,
+    /// The overrides applied at parse time (the user's), to blame them, not the file, for a
+    /// value the validation refuses.
+    overrides: Vec<String>,
 }
 
 impl Template {
@@ -371,7 +374,11 @@ impl Template {
         for o in overrides {
             apply_override(&mut root, o, &file)?;
         }
-        Ok(Template { root, file })
+        Ok(Template {
+            root,
+            file,
+            overrides: overrides.to_vec(),
+        })
     }
 
     /// The validated scenario with `extra` overrides applied on top.
@@ -380,9 +387,42 @@ impl Template {
         for o in extra {
             apply_override(&mut root, o, &self.file)?;
         }
-        let raw: RawScenario =
-            serde_path_to_error::deserialize(root).map_err(|e| serde_error(&self.file, e))?;
-        validate(raw, &self.file)
+        let raw: RawScenario = serde_path_to_error::deserialize(root)
+            .map_err(|e| self.blame_override(serde_error(&self.file, e)))?;
+        validate(raw, &self.file).map_err(|e| self.blame_override(e))
+    }
+
+    /// An error about a key one of the parse-time overrides set is that override's error.
+    fn blame_override(&self, e: ScenarioError) -> ScenarioError {
+        let (key, expected) = match &e {
+            ScenarioError::Invalid {
+                key,
+                expected,
+                found,
+                ..
+            } => (key, format!("{expected}, found {found}")),
+            ScenarioError::Unknown { key, expected, .. } => {
+                (key, format!("a known key ({expected})"))
+            }
+            _ => return e,
+        };
+        let set_key = |o: &String| {
+            o.split_once('=')
+                .map_or(o.as_str(), |(k, _)| k)
+                .trim()
+                .to_string()
+        };
+        match self.overrides.iter().rev().find(|o| {
+            let k = set_key(o);
+            *key == k || key.starts_with(&format!("{k}."))
+        }) {
+            Some(o) => ScenarioError::Override {
+                file: self.file.clone(),
+                spec: clip(o),
+                expected,
+            },
+            None => e,
+        }
     }
 
     /// FNV-1a (64 bit) of the parsed, overridden TOML: equal for the same scenario content and

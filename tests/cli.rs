@@ -54,12 +54,50 @@ fn bad_scenario_exits_2_with_file_and_key() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
+    // The value came from --set, so the message blames --set (and names the scenario).
     assert!(
         err.contains(
-            "scenarios/case1_x045.toml: `aircraft.mass_ratio`: expected a number > 0, found 0"
+            "--set aircraft.mass_ratio=0: expected a number > 0, found 0 (scenario scenarios/case1_x045.toml)"
         ),
         "{err}"
     );
+}
+
+/// Fixed bug: a value of the wrong type read "expected f64, found string \"abc\"" (serde's
+/// words), and a --set mistake was blamed on the scenario file. The message is now in the
+/// author's words, and names the file and key for a file's value, --set for an override's.
+#[test]
+fn regress_type_errors_in_words_and_set_blamed() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dir.path().join("s.toml");
+    let text = std::fs::read_to_string("scenarios/case1_x045.toml")
+        .unwrap()
+        .replace("mass_ratio = 0.11", "mass_ratio = \"abc\"");
+    assert!(text.contains("\"abc\""));
+    std::fs::write(&s, text).unwrap();
+    let out = flexfly().arg("stability").arg(&s).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("s.toml: `aircraft.mass_ratio`: expected a number, found the text \"abc\""),
+        "{err}"
+    );
+    let out = flexfly()
+        .args([
+            "stability",
+            "scenarios/case1_x045.toml",
+            "--set",
+            "simulation.duration=true",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--set simulation.duration=true: expected a number, found true (scenario scenarios/case1_x045.toml)"),
+        "{err}"
+    );
+    assert!(!err.contains("f64"), "{err}");
 }
 
 #[test]

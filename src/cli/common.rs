@@ -87,11 +87,27 @@ pub fn flag(parameter: &str) -> String {
 /// fix is another command, that command.
 pub fn describe(e: &Error) -> String {
     match e {
+        Error::Scenario(s) => describe_scenario(s),
         Error::Unstable { .. } => format!(
             "{e}; fly below the instability (`flexfly stability` gives its speed), or watch the \
              growth with `flexfly simulate`"
         ),
         _ => e.named(&flag),
+    }
+}
+
+/// A scenario error in the CLI's words: an override is the user's `--set`, not the file's.
+pub fn describe_scenario(e: &flexfly::ScenarioError) -> String {
+    match e {
+        flexfly::ScenarioError::Override {
+            file,
+            spec,
+            expected,
+        } => format!(
+            "--set {spec}: expected {expected} (scenario {})",
+            file.display()
+        ),
+        _ => e.to_string(),
     }
 }
 
