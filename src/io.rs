@@ -98,6 +98,27 @@ pub fn write_atomic(
     Ok(())
 }
 
+/// `x` for a table, to `sig` significant digits (>= 1): plain decimals from 1e-3 to 1e6
+/// ("5.536704", "173586.8"), scientific beyond ("1.301901e6", "2.5e-5"), "0" for zero, never
+/// a mantissa with "e0".
+pub fn eng(x: f64, sig: usize) -> String {
+    let sig = sig.max(1);
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let mag = x.abs().log10().floor();
+    if (1e-3..1e6).contains(&x.abs()) {
+        let decimals = (sig as f64 - 1.0 - mag).max(0.0) as usize;
+        let text = format!("{x:.decimals$}");
+        // Rounding can reach the next power of ten (999999.96 at 7 digits): still plain.
+        return text;
+    }
+    format!("{x:.*e}", sig - 1)
+}
+
 /// Shortest round-trip text of `v` (zmij), "0" for either zero: what every CSV writes.
 pub fn fmt_f64(buf: &mut zmij::Buffer, v: f64) -> &str {
     if v == 0.0 { "0" } else { buf.format(v) }

@@ -463,8 +463,12 @@ pub fn sim_text(r: &SimReport) -> String {
     for p in &r.peaks {
         let _ = writeln!(
             s,
-            "{:<16} {:>8} {:>14.6e} {:>10.4} {:>14.6e}",
-            p.channel, p.unit, p.max_abs, p.t_s, p.final_value
+            "{:<16} {:>8} {:>14} {:>10.4} {:>14}",
+            p.channel,
+            p.unit,
+            crate::io::eng(p.max_abs, 7),
+            p.t_s,
+            crate::io::eng(p.final_value, 7)
         );
     }
     let d = &r.detection;
@@ -916,11 +920,11 @@ fn segment_spread_table(s: &mut String, id: &crate::ident::modal::Identification
         if let Some(g) = &m.segments {
             let _ = writeln!(
                 s,
-                "{:>12.4} {:>10} {:>12.3e} {:>12.3e}",
+                "{:>12.4} {:>10} {:>12} {:>12}",
                 m.frequency,
                 format!("{}/{}", g.found, g.segments),
-                g.frequency_std,
-                g.damping_std
+                crate::io::eng(g.frequency_std, 4),
+                crate::io::eng(g.damping_std, 4)
             );
         }
     }
@@ -1057,11 +1061,16 @@ pub fn turbulence_text(
             (Some(a), Some(n0), Some(rms)) => {
                 let design = o
                     .design_load
-                    .map_or_else(|| "-".to_string(), |d| format!("{d:.6e}"));
+                    .map_or_else(|| "-".to_string(), |d| crate::io::eng(d, 7));
                 let _ = writeln!(
                     s,
-                    "{:>w$} {:>8} {:>14.6e} {:>10.4} {:>14.6e} {:>14}",
-                    o.name, o.unit, a, n0, rms, design
+                    "{:>w$} {:>8} {:>14} {:>10.4} {:>14} {:>14}",
+                    o.name,
+                    o.unit,
+                    crate::io::eng(a, 7),
+                    n0,
+                    crate::io::eng(rms, 7),
+                    design
                 );
             }
             _ => {
@@ -1116,10 +1125,10 @@ pub fn gust_loads_text(
     for w in &r.worst {
         let _ = writeln!(
             s,
-            "{:>nw$} {:>10} {:>14.6e} {:>10.1}{}",
+            "{:>nw$} {:>10} {:>14} {:>10.1}{}",
             w.channel,
             w.unit,
-            w.peak,
+            crate::io::eng(w.peak, 7),
             w.gradient,
             if w.at_range_end { "  (range end)" } else { "" }
         );

@@ -1773,3 +1773,34 @@ fn regress_compare_gives_the_stability_verdict() {
         }
     }
 }
+
+/// Fixed bug: tables printed "7.609121e0", "3.890243e-2" and "0.000000e0" (every mantissa in
+/// scientific form). Numbers between 1e-3 and 1e6 are now plain decimals with the same seven
+/// significant digits, zero is "0", and only numbers outside that range use an exponent.
+#[test]
+fn regress_tables_print_plain_numbers() {
+    let sim = success(flexfly().args(["simulate", "scenarios/case1_x045.toml", "-q"]));
+    let gust = success(flexfly().args([
+        "gust-loads",
+        "scenarios/case1_x033.toml",
+        "--steps",
+        "3",
+        "--set",
+        "simulation.duration=2",
+    ]));
+    for out in [sim, gust] {
+        let text = String::from_utf8(out.stdout).unwrap();
+        let scientific: Vec<&str> = text
+            .split_whitespace()
+            .filter(|w| w.parse::<f64>().is_ok() && w.contains('e'))
+            .collect();
+        for w in &scientific {
+            let x: f64 = w.parse().unwrap();
+            assert!(
+                !(1e-3..1e6).contains(&x.abs()) && x != 0.0,
+                "{w} in\n{text}"
+            );
+        }
+        assert!(text.contains("plunge"), "{text}");
+    }
+}
