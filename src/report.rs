@@ -161,6 +161,7 @@ impl ModesResult {
 pub fn stability_json(st: &Stability, units: Units) -> Value {
     let mut v = serde_json::to_value(st).unwrap_or(Value::Null);
     v["units"] = json!(units);
+    v["summary"] = json!(st.summary_in(units));
     v
 }
 
@@ -186,7 +187,7 @@ pub fn stability_text(st: &Stability, units: Units) -> String {
             "unstable"
         }
     );
-    let _ = writeln!(s, "\n{}", st.summary);
+    let _ = writeln!(s, "\n{}", st.summary_in(units));
     s
 }
 
@@ -448,7 +449,11 @@ pub fn sim_text(r: &SimReport) -> String {
         } => {
             let _ = writeln!(
                 s,
-                "stopped: amplitude limit |{channel}| > {limit} at t = {t_s:.4} s"
+                "stopped: amplitude limit |{channel}| > {limit}{} at t = {t_s:.4} s",
+                r.peaks
+                    .iter()
+                    .find(|p| &p.channel == channel)
+                    .map_or(String::new(), |p| format!(" {}", p.unit))
             );
         }
         StopReason::GrowthConfirmed { t_s } => {

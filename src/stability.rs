@@ -120,8 +120,22 @@ pub struct Stability {
     /// V/V_DC of the critical instability.
     pub critical_speed_ratio: Option<f64>,
     pub searched: [f64; 2],
-    /// One sentence.
+    /// One sentence (absolute speeds without their unit: [`Stability::summary_in`] has it).
     pub summary: String,
+}
+
+impl Stability {
+    /// The one-sentence verdict with the absolute speeds in `units`.
+    pub fn summary_in(&self, units: crate::units::Units) -> String {
+        summary_text(
+            self.critical,
+            self.flutter.iter().find(|f| f.onset),
+            self.divergence_dynamic.as_ref(),
+            self.static_margin,
+            self.searched,
+            Some(units.speed()),
+        )
+    }
 }
 
 fn hurwitz3(a: &[f64; 5]) -> f64 {
@@ -186,6 +200,7 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
         divergence_dynamic.as_ref(),
         sm,
         [r0, r1],
+        None,
     );
     Ok(Stability {
         v_dc: model.v_dc,
@@ -302,8 +317,9 @@ fn summary_text(
     divergence_dynamic: Option<&DivergenceCrossing>,
     sm: f64,
     [r0, r1]: [f64; 2],
+    speed_unit: Option<&str>,
 ) -> String {
-    let unit = "";
+    let unit = speed_unit.map_or(String::new(), |u| format!(" {u}"));
     match critical {
         Critical::Flutter => {
             let f = first_flutter.unwrap();
@@ -320,7 +336,7 @@ fn summary_text(
             )
         }
         Critical::Divergence => format!(
-            "Aircraft divergence is critical: a real root crosses zero at V = {:.4} V_DC ({:.1}){}.",
+            "Aircraft divergence is critical: a real root crosses zero at V = {:.4} V_DC ({:.1}{unit}){}.",
             divergence_dynamic.unwrap().speed_ratio,
             divergence_dynamic.unwrap().speed,
             match first_flutter {

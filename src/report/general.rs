@@ -127,8 +127,13 @@ pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
     let u = model.units().speed();
     let _ = writeln!(
         s,
-        "{}: searched V = {:.2} .. {:.2} {u}, rho = {}, {} neutral rigid-body root(s)",
-        st.model, st.searched[0], st.searched[1], st.density, st.zero_roots
+        "{}: searched V = {:.2} .. {:.2} {u}, rho = {} {}, {} neutral rigid-body root(s)",
+        st.model,
+        st.searched[0],
+        st.searched[1],
+        st.density,
+        model.units().density(),
+        st.zero_roots
     );
     if let (true, Some(r)) = (st.reference_speed_derived, st.reference_speed) {
         let _ = writeln!(s, "{}", derived_reference_text(r, u));
