@@ -1618,3 +1618,60 @@ fn regress_every_argument_has_help() {
         }
     }
 }
+
+/// tests/data/two_mode.csv (modes 11.99 and 46.67 rad/s) as (t, channels), its header aside.
+fn two_mode() -> Vec<(f64, Vec<f64>)> {
+    std::fs::read_to_string("tests/data/two_mode.csv")
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (v[0], v[1..].to_vec())
+        })
+        .collect()
+}
+
+/// Writes `rows` as a record with columns time, acc_a, acc_b, acc_c.
+fn write_record(path: &std::path::Path, rows: &[(f64, Vec<f64>)]) {
+    let mut s = String::from("time,acc_a,acc_b,acc_c\n");
+    for (t, y) in rows {
+        let y: Vec<String> = y.iter().map(|v| format!("{v:e}")).collect();
+        s += &format!("{t},{}\n", y.join(","));
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+/// The frequencies identify reports for the record at `path` [rad/s].
+fn identified_frequencies(path: &std::path::Path) -> Vec<f64> {
+    let v = success_json(flexfly().arg("identify").arg(path).arg("--json"));
+    v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["frequency"].as_f64().unwrap())
+        .collect()
+}
+
+/// A record near 1e308 made ERA's SVD spin forever; 1e155 .. 9e307 or below 1e-200 gave exit 1
+/// "ERA: zero response" (the squares overflowed or underflowed). The samples are now scaled by
+/// a power of two first: the same modes as the record at unit scale.
+#[test]
+fn regress_identify_scales_extreme_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let want = identified_frequencies(std::path::Path::new("tests/data/two_mode.csv"));
+    assert_eq!(want.len(), 2);
+    for scale in [1e307, 1e160, 1e-250] {
+        let rows: Vec<_> = two_mode()
+            .into_iter()
+            .map(|(t, y)| (t, y.iter().map(|v| v * scale).collect()))
+            .collect();
+        let path = dir.path().join("scaled.csv");
+        write_record(&path, &rows);
+        let got = identified_frequencies(&path);
+        assert_eq!(got.len(), 2, "x{scale}: {got:?}");
+        for (g, w) in got.iter().zip(&want) {
+            assert!(((g - w) / w).abs() < 1e-6, "x{scale}: {g} vs {w}");
+        }
+    }
+}

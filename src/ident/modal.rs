@@ -250,7 +250,7 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
             .min(MAX_AUTO_DECIMATE),
         )
         .max(1);
-    let rows = decimated(&rec.rows, k);
+    let rows = decimated(&scaled(&rec.rows), k);
     let dt = rec.dt * k as f64;
     if rows.len() < 20 {
         return Err(NumericError::Other(format!(
@@ -289,6 +289,25 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
         diagram,
         note: None,
     })
+}
+
+/// The samples in units of a power of two near their largest magnitude, when that is beyond
+/// 2^+-64: sums of squares in the averaging, the correlations and the SVD then neither overflow
+/// (a record near 1e308) nor underflow (below 1e-200). Every result is invariant to the scale
+/// (poles; amplitudes relative to the largest; shapes normalized), and a power of two is exact.
+fn scaled(rows: &[Vec<f64>]) -> std::borrow::Cow<'_, [Vec<f64>]> {
+    let peak = rows.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if peak == 0.0 || (2f64.powi(-64)..=2f64.powi(64)).contains(&peak) {
+        return std::borrow::Cow::Borrowed(rows);
+    }
+    // 2^-e in two factors, each finite and normal however large or small e is.
+    let e = peak.log2().round() as i32;
+    let (a, b) = (2f64.powi(-e / 2), 2f64.powi(-e + e / 2));
+    std::borrow::Cow::Owned(
+        rows.iter()
+            .map(|r| r.iter().map(|v| v * a * b).collect())
+            .collect(),
+    )
 }
 
 /// Each `k` consecutive samples averaged into one (`k` = 1: the samples as they are).
