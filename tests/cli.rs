@@ -1675,3 +1675,32 @@ fn regress_identify_scales_extreme_values() {
         }
     }
 }
+
+/// 2,000 columns ran for minutes at gigabytes (200,000 under next-era aborted allocating 320
+/// GB). More than 64 channels are now refused before the rows are read: exit 2 naming
+/// `--columns` and the file.
+#[test]
+fn regress_identify_refuses_too_many_channels() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wide.csv");
+    let mut s = String::from("t_s");
+    for c in 0..65 {
+        s += &format!(",c{c}");
+    }
+    s += "\n";
+    for k in 0..200 {
+        s += &format!("{}", k as f64 * 0.01);
+        for c in 0..65 {
+            s += &format!(",{}", ((k * (c + 1)) as f64 * 0.1).sin());
+        }
+        s += "\n";
+    }
+    std::fs::write(&path, s).unwrap();
+    let out = flexfly().arg("identify").arg(&path).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--columns") && err.contains("at most 64") && err.contains("wide.csv"),
+        "{err}"
+    );
+}

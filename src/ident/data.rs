@@ -22,6 +22,9 @@ pub const MIN_SAMPLES: usize = 50;
 /// Time stamps may sit off the uniform grid t0 + k dt by this much relative to t (printed
 /// decimals), plus 1e-3 dt.
 pub const MAX_JITTER: f64 = 1e-9;
+/// Most channels an identification takes: the Hankel matrix has about 10 rows per channel,
+/// NExT p^2 correlations per lag.
+pub const MAX_CHANNELS: usize = 64;
 
 fn bad(path: &Path, what: impl std::fmt::Display) -> Error {
     Error::BadData {
@@ -126,6 +129,13 @@ fn select(
     };
     if idx.is_empty() {
         return Err(bad(path, "no channel columns"));
+    }
+    if idx.len() > MAX_CHANNELS {
+        return Err(Error::InvalidParameter {
+            parameter: "columns",
+            expected: format!("at most {MAX_CHANNELS} channels (choose them by name)"),
+            found: format!("{} channel columns in {}", idx.len(), path.display()),
+        });
     }
     Ok((t_idx, idx))
 }
