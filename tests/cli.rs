@@ -1704,3 +1704,39 @@ fn regress_identify_refuses_too_many_channels() {
         "{err}"
     );
 }
+
+/// Unix-epoch time stamps allowed 1e-9 x |t| = 1.7 s of jitter: 300 missing rows of a
+/// 0.002 s record passed (exit 0, the wrong modes). The allowance is now at most 0.1 dt: the gap
+/// is refused (exit 2), and the whole record, on the mean step, gives the modes of the record at
+/// t = 0.
+#[test]
+fn regress_identify_finds_gaps_in_epoch_timestamps() {
+    let dir = tempfile::tempdir().unwrap();
+    let epoch: Vec<_> = two_mode()
+        .into_iter()
+        .map(|(t, y)| (1.7e9 + t, y))
+        .collect();
+    let whole = dir.path().join("epoch.csv");
+    write_record(&whole, &epoch);
+    let want = identified_frequencies(std::path::Path::new("tests/data/two_mode.csv"));
+    let got = identified_frequencies(&whole);
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!(((g - w) / w).abs() < 1e-6, "{g} vs {w}");
+    }
+    let gap = dir.path().join("gap.csv");
+    let rows: Vec<_> = epoch
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !(1000..1300).contains(k))
+        .map(|(_, r)| r.clone())
+        .collect();
+    write_record(&gap, &rows);
+    let out = flexfly().arg("identify").arg(&gap).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("gap.csv") && err.contains("off the uniform grid"),
+        "{err}"
+    );
+}

@@ -20,8 +20,11 @@ pub struct Record {
 /// Fewest samples an identification can use.
 pub const MIN_SAMPLES: usize = 50;
 /// Time stamps may sit off the uniform grid t0 + k dt by this much relative to t (printed
-/// decimals), plus 1e-3 dt.
+/// decimals), at most [`MAX_JITTER_DT`] dt, plus 1e-3 dt.
 pub const MAX_JITTER: f64 = 1e-9;
+/// The most the printed-decimals allowance of [`MAX_JITTER`] may reach, in sampling intervals:
+/// a gap of one sample is always found, however large the time stamps (Unix epoch seconds).
+pub const MAX_JITTER_DT: f64 = 0.1;
 /// Most channels an identification takes: the Hankel matrix has about 10 rows per channel,
 /// NExT p^2 correlations per lag.
 pub const MAX_CHANNELS: usize = 64;
@@ -210,22 +213,40 @@ fn field(
 }
 
 /// The sampling interval: the median step, every time checked against the uniform grid
-/// t0 + k dt itself (so there is no drift either).
+/// t0 + k dt itself (so there is no drift either). Large time stamps (Unix epoch seconds) hold
+/// their steps to a few ulps of t, so the median step can sit off dt by more than the grid
+/// allows over the record: then the mean step (t_last - t0) / (n - 1) is tried too. Either way a
+/// gap of one sample is found, as the allowance is at most [`MAX_JITTER_DT`] dt.
 fn uniform_step(path: &Path, t: &[f64]) -> Result<f64, Error> {
     let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     steps.sort_by(f64::total_cmp);
-    let dt = steps[steps.len() / 2];
-    for (k, &tk) in t.iter().enumerate() {
-        let want = t[0] + k as f64 * dt;
-        if (tk - want).abs() > MAX_JITTER * tk.abs().max(dt) + 1e-3 * dt {
-            return Err(bad(
-                path,
-                format!(
-                    "row {}: t = {tk} is off the uniform grid t0 + k dt = {want} (dt = {dt}): a gap or uneven sampling; resample first",
-                    k + 2
-                ),
-            ));
+    let median = steps[steps.len() / 2];
+    let dt = match off_grid(t, median) {
+        None => median,
+        Some(first) => {
+            let mean = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
+            if off_grid(t, mean).is_some() {
+                let (k, want) = first;
+                return Err(bad(
+                    path,
+                    format!(
+                        "row {}: t = {} is off the uniform grid t0 + k dt = {want} (dt = {median}): a gap or uneven sampling; resample first",
+                        k + 2,
+                        t[k]
+                    ),
+                ));
+            }
+            mean
         }
-    }
+    };
     Ok(dt)
+}
+
+/// The first sample off the grid t0 + k dt (its index and grid time), if any.
+fn off_grid(t: &[f64], dt: f64) -> Option<(usize, f64)> {
+    t.iter().enumerate().find_map(|(k, &tk)| {
+        let want = t[0] + k as f64 * dt;
+        let allowed = (MAX_JITTER * tk.abs().max(dt)).min(MAX_JITTER_DT * dt) + 1e-3 * dt;
+        ((tk - want).abs() > allowed).then_some((k, want))
+    })
 }
