@@ -1740,3 +1740,21 @@ fn regress_identify_finds_gaps_in_epoch_timestamps() {
         "{err}"
     );
 }
+
+/// `--columns c0,c0` gave no modes or spurious ones (a rank-deficient Hankel matrix). A column
+/// named twice, or the time column as a channel, is now refused: exit 2 naming `--columns`.
+#[test]
+fn regress_identify_refuses_duplicate_columns() {
+    for cols in ["acc_a,acc_a", "acc_b,time"] {
+        let out = flexfly()
+            .args(["identify", "tests/data/two_mode.csv", "--columns", cols])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{cols}: {err}");
+        assert!(
+            err.contains("--columns") && err.contains("two_mode.csv"),
+            "{cols}: {err}"
+        );
+    }
+}

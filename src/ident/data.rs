@@ -140,6 +140,26 @@ fn select(
             found: format!("{} channel columns in {}", idx.len(), path.display()),
         });
     }
+    // A column twice (or the time as a channel) is one signal counted twice: a rank-deficient
+    // Hankel matrix, whose extra poles are spurious.
+    for (k, &i) in idx.iter().enumerate() {
+        if i == t_idx || idx[..k].contains(&i) {
+            return Err(Error::InvalidParameter {
+                parameter: "columns",
+                expected: "distinct channel columns other than the time".into(),
+                found: format!(
+                    "`{}`{} in {}",
+                    clip(&header[i]),
+                    if i == t_idx {
+                        ", the time column"
+                    } else {
+                        " twice"
+                    },
+                    path.display()
+                ),
+            });
+        }
+    }
     Ok((t_idx, idx))
 }
 
