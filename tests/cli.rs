@@ -1758,3 +1758,27 @@ fn regress_identify_refuses_duplicate_columns() {
         );
     }
 }
+
+/// dt = 1e-300 s, 1e300 s or a denormal printed "inf" frequencies, "dt = inf s" or
+/// "dt = 0 s" (and hung with --plot). A sampling interval outside 1 ns ..= 1 day is now
+/// refused: exit 2 naming the file.
+#[test]
+fn regress_identify_refuses_implausible_sampling() {
+    let dir = tempfile::tempdir().unwrap();
+    for dt in [1e-300, 1e300, 5e-324] {
+        let rows: Vec<_> = two_mode()
+            .into_iter()
+            .enumerate()
+            .map(|(k, (_, y))| (k as f64 * dt, y))
+            .collect();
+        let path = dir.path().join("dt.csv");
+        write_record(&path, &rows);
+        let out = flexfly().arg("identify").arg(&path).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "dt {dt}: {err}");
+        assert!(
+            err.contains("dt.csv") && err.contains("implausible"),
+            "dt {dt}: {err}"
+        );
+    }
+}

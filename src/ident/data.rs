@@ -28,6 +28,8 @@ pub const MAX_JITTER_DT: f64 = 0.1;
 /// Most channels an identification takes: the Hankel matrix has about 10 rows per channel,
 /// NExT p^2 correlations per lag.
 pub const MAX_CHANNELS: usize = 64;
+/// The sampling intervals a record may have [s]: 1 ns to a day.
+pub const DT_RANGE_S: (f64, f64) = (1e-9, 86_400.0);
 
 fn bad(path: &Path, what: impl std::fmt::Display) -> Error {
     Error::BadData {
@@ -259,6 +261,15 @@ fn uniform_step(path: &Path, t: &[f64]) -> Result<f64, Error> {
             mean
         }
     };
+    let (lo, hi) = DT_RANGE_S;
+    if !(lo..=hi).contains(&dt) {
+        return Err(bad(
+            path,
+            format!(
+                "the sampling interval dt = {dt:e} s is implausible: expected {lo:e} ..= {hi:e} s (are the times in seconds?)"
+            ),
+        ));
+    }
     Ok(dt)
 }
 
