@@ -1782,3 +1782,27 @@ fn regress_identify_refuses_implausible_sampling() {
         );
     }
 }
+
+/// `--segments 50` on 3000 samples printed "0/50 found, std 0.000e0" (exit 0); `--decimate 1000`
+/// and a too-short `--window` gave exit 1 without the flag named. Each is now refused before
+/// the fit: exit 2 naming the flag and the most it can be.
+#[test]
+fn regress_identify_too_short_settings_name_their_flag() {
+    for (flag, value, needle) in [
+        (
+            "--segments",
+            "50",
+            "--segments: expected at most 44 segments",
+        ),
+        ("--decimate", "1000", "--decimate: expected at most 44"),
+        ("--window", "20", "--window: expected at least 68 samples"),
+    ] {
+        let out = flexfly()
+            .args(["identify", "tests/data/two_mode.csv", flag, value])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{flag}: {err}");
+        assert!(err.contains(needle), "{flag}: {err}");
+    }
+}

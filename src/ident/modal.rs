@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use super::data::Record;
 use crate::eigen::C64;
-use crate::error::NumericError;
+use crate::error::{Error, NumericError};
 use crate::sysid;
 
 /// The most samples the automatic decimation averages (at 1 kHz modes up to 25 Hz stay clear
@@ -238,18 +238,7 @@ fn shortest_window(block_rows: usize, max_order: usize) -> usize {
 /// Identifies the modes of `rec`.
 pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericError> {
     let max_order = opts.max_order.max(4) & !1;
-    let k = opts
-        .decimate
-        .unwrap_or(
-            (rec.rows.len()
-                / if opts.method == Method::Era {
-                    2000
-                } else {
-                    20_000
-                })
-            .min(MAX_AUTO_DECIMATE),
-        )
-        .max(1);
+    let k = decimation(rec.rows.len(), opts);
     let rows = decimated(&scaled(&rec.rows), k);
     let dt = rec.dt * k as f64;
     if rows.len() < 20 {
@@ -289,6 +278,70 @@ pub fn identify(rec: &Record, opts: &Options) -> Result<Identification, NumericE
         diagram,
         note: None,
     })
+}
+
+/// Samples averaged into one for a record of `samples`: `decimate`, or automatic.
+fn decimation(samples: usize, opts: &Options) -> usize {
+    opts.decimate
+        .unwrap_or(
+            (samples
+                / if opts.method == Method::Era {
+                    2000
+                } else {
+                    20_000
+                })
+            .min(MAX_AUTO_DECIMATE),
+        )
+        .max(1)
+}
+
+/// Fewest samples left after decimating that [`identify`] takes.
+pub const MIN_DECIMATED: usize = 20;
+
+/// Refuses, before any work, settings the record is too short for: `decimate` leaving fewer
+/// than [`MIN_DECIMATED`] samples, an ERA `window` shorter than `max_order` needs, or
+/// `segments` (>= 2) too short for either. Each names its parameter (exit code 2).
+pub fn check(rec: &Record, opts: &Options, segments: usize) -> Result<(), Error> {
+    let max_order = opts.max_order.max(4) & !1;
+    let n = rec.rows.len();
+    let k = decimation(n, opts);
+    let per = if segments >= 2 { n / segments } else { n };
+    let left = per / k;
+    let era_need = (opts.method == Method::Era)
+        .then(|| shortest_window(block_rows_for(max_order, rec.names.len()), max_order));
+    let need = era_need.unwrap_or(0).max(MIN_DECIMATED);
+    if let Some(w) = opts.window.filter(|&w| era_need.is_some_and(|e| w < e)) {
+        return Err(Error::InvalidParameter {
+            parameter: "window",
+            expected: format!("at least {need} samples for order {max_order}"),
+            found: w.to_string(),
+        });
+    }
+    if left >= need {
+        return Ok(());
+    }
+    if segments >= 2 && n / k >= need {
+        return Err(Error::InvalidParameter {
+            parameter: "segments",
+            expected: format!(
+                "at most {} segments of the {n}-sample record (each needs {need} samples after averaging {k} into one, for order {max_order})",
+                (n / (need * k)).max(1)
+            ),
+            found: segments.to_string(),
+        });
+    }
+    match opts.decimate {
+        Some(k) => Err(Error::InvalidParameter {
+            parameter: "decimate",
+            expected: format!(
+                "at most {} for the {per}-sample record{} ({need} samples must remain for order {max_order})",
+                (per / need).max(1),
+                if segments >= 2 { " segment" } else { "" }
+            ),
+            found: k.to_string(),
+        }),
+        None => Ok(()),
+    }
 }
 
 /// The samples in units of a power of two near their largest magnitude, when that is beyond
@@ -698,12 +751,9 @@ fn cluster_poles_median(
 /// [`identify`] on the whole record, then again on each of `k` (>= 2) consecutive equal segments
 /// with the same decimation and window (a segment too short is skipped): each whole-record
 /// mode gets the scatter of the segments' estimates nearest in frequency (within 5 %).
-pub fn identify_segments(
-    rec: &Record,
-    opts: &Options,
-    k: usize,
-) -> Result<Identification, NumericError> {
+pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Identification, Error> {
     use rayon::prelude::*;
+    check(rec, opts, k)?;
     let mut whole = identify(rec, opts)?;
     if k < 2 {
         return Ok(whole);
