@@ -10,6 +10,59 @@ use crate::error::Error;
 /// handler can remove them; a path that was already moved into place is simply gone.
 static TEMPORARIES: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
 
+/// Outputs complete as temporaries but not yet moved into place, while the process holds its
+/// outputs back ([`hold_outputs`]): (temporary, target), in the order they were finished.
+static HELD: std::sync::Mutex<Option<Vec<(tempfile::TempPath, std::path::PathBuf)>>> =
+    std::sync::Mutex::new(None);
+
+/// From now on every finished output waits as its temporary until [`commit_outputs`] (a
+/// command that fails later, even on its last write to stdout, then leaves every file as it
+/// was). Without it (a library user) each output moves into place when it is finished.
+pub fn hold_outputs() {
+    if let Ok(mut held) = HELD.lock() {
+        held.get_or_insert_with(Vec::new);
+    }
+}
+
+/// Moves every held output into place, in order, and stops holding. The first failure is the
+/// error; the outputs after it are removed.
+pub fn commit_outputs() -> Result<(), Error> {
+    let held = HELD
+        .lock()
+        .ok()
+        .and_then(|mut h| h.take())
+        .unwrap_or_default();
+    for (tmp, path) in held {
+        rename_into_place(tmp, &path)?;
+    }
+    Ok(())
+}
+
+/// Removes every held output (their targets stay as they were) and stops holding.
+pub fn discard_outputs() {
+    let held = HELD.lock().ok().and_then(|mut h| h.take());
+    drop(held);
+}
+
+/// Moves the finished temporary `tmp` into place at `path`, or holds it there until
+/// [`commit_outputs`] while outputs are held.
+pub fn persist(tmp: tempfile::TempPath, path: &Path) -> Result<(), Error> {
+    if let Ok(mut held) = HELD.lock()
+        && let Some(list) = held.as_mut()
+    {
+        list.push((tmp, path.to_path_buf()));
+        return Ok(());
+    }
+    rename_into_place(tmp, path)
+}
+
+fn rename_into_place(tmp: tempfile::TempPath, path: &Path) -> Result<(), Error> {
+    tmp.persist(path).map_err(|e| Error::Io {
+        context: format!("cannot write {}", path.display()),
+        source: e.error,
+    })
+}
+
 /// Removes every temporary output file not yet moved into place (for a signal handler).
 pub fn remove_temporaries() {
     if let Ok(list) = TEMPORARIES.lock() {
@@ -65,8 +118,8 @@ pub fn temp_beside(path: &Path, suffix: &str) -> Result<tempfile::NamedTempFile,
     Ok(f)
 }
 
-/// Writes a file atomically: into a temporary file beside it, renamed on success, so an
-/// existing file is never left half-written.
+/// Writes a file atomically: into a temporary file beside it, renamed on success (or held,
+/// [`persist`]), so an existing file is never left half-written.
 pub fn write_atomic(
     path: &Path,
     f: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
@@ -91,11 +144,7 @@ pub fn write_atomic(
             source: e,
         })?;
     }
-    tmp.persist(path).map_err(|e| Error::Io {
-        context: ctx("cannot write"),
-        source: e.error,
-    })?;
-    Ok(())
+    persist(tmp.into_temp_path(), path)
 }
 
 /// Shortest round-trip text of `v` (zmij), "0" for either zero: what every CSV writes.
@@ -147,18 +196,14 @@ impl AtomicCsv {
         })
     }
 
-    /// Flushes and moves the file into place.
+    /// Flushes and moves the file into place ([`persist`]).
     pub fn finish(mut self) -> Result<(), Error> {
-        let ctx = format!("cannot write {}", self.path.display());
         self.writer.flush().map_err(|e| Error::Io {
-            context: ctx.clone(),
+            context: format!("cannot write {}", self.path.display()),
             source: e,
         })?;
         if let Some(tmp) = self.tmp.take() {
-            tmp.persist(&self.path).map_err(|e| Error::Io {
-                context: ctx,
-                source: e.error,
-            })?;
+            persist(tmp.into_temp_path(), &self.path)?;
         }
         Ok(())
     }

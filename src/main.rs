@@ -160,8 +160,23 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return parse_error(e),
     };
-    match cli.command.run(&cli.set) {
-        Ok(code) => code,
-        Err(e) => fail(&e),
+    // Every output file waits as its temporary until the whole command has succeeded (its
+    // text written too): a failure at any point, even on stdout, leaves every file as it was.
+    flexfly::io::hold_outputs();
+    let (code, finished) = match cli.command.run(&cli.set) {
+        Ok(code) => (code, true),
+        // A closed pipe ends the command quietly: what it finished stands.
+        Err(e) => {
+            let code = fail(&e);
+            (code, code == ExitCode::SUCCESS)
+        }
+    };
+    if !finished {
+        flexfly::io::discard_outputs();
+        return code;
+    }
+    match flexfly::io::commit_outputs() {
+        Ok(()) => code,
+        Err(e) => fail(&e.into()),
     }
 }

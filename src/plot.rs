@@ -66,7 +66,6 @@ macro_rules! render {
             .and_then(|e| e.to_str())
             .unwrap_or("png")
             .to_ascii_lowercase();
-        let ctx = |what: &str| format!("{what} {}", path.display());
         let tmp = crate::io::temp_beside(path, &format!(".{ext}"))?;
         let tp = tmp.path().to_path_buf();
         let res: Res = if ext == "svg" {
@@ -77,11 +76,7 @@ macro_rules! render {
             $body.and_then(|_| $root.present().map_err(e2s))
         };
         res.map_err(|e| Error::Output(format!("cannot draw {}: {e}", path.display())))?;
-        tmp.persist(path).map_err(|e| Error::Io {
-            context: ctx("cannot write"),
-            source: e.error,
-        })?;
-        Ok(())
+        crate::io::persist(tmp.into_temp_path(), path)
     }};
 }
 

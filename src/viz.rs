@@ -220,10 +220,7 @@ impl Recording {
             return Err(e);
         }
         if let Some((tmp, path)) = self.save {
-            tmp.persist(&path).map_err(|e| Error::Io {
-                context: format!("cannot write {}", path.display()),
-                source: e.error,
-            })?;
+            crate::io::persist(tmp, &path)?;
         }
         Ok(())
     }

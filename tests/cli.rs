@@ -1806,3 +1806,30 @@ fn regress_identify_too_short_settings_name_their_flag() {
         assert!(err.contains(needle), "{flag}: {err}");
     }
 }
+
+/// `identify --plot old.png --save DIR/` refused the directory (exit 2) after old.png had been
+/// replaced by the new figure. Outputs now move into place only when the whole command has
+/// succeeded: old.png stays as it was.
+#[test]
+fn regress_identify_refused_save_keeps_the_old_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let old = dir.path().join("old.png");
+    std::fs::write(&old, "old\n").unwrap();
+    std::fs::create_dir(dir.path().join("sub")).unwrap();
+    let out = flexfly()
+        .args(["identify", "tests/data/two_mode.csv", "--plot"])
+        .arg(&old)
+        .arg("--save")
+        .arg(dir.path().join("sub"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("not a regular file"), "{err}");
+    assert_eq!(std::fs::read(&old).unwrap(), b"old\n");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        2,
+        "a temporary was left"
+    );
+}

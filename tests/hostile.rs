@@ -859,3 +859,69 @@ fn fill_leaving(dir: &Path, pad_bytes: usize) {
     drop(f);
     std::fs::remove_file(&pad).unwrap();
 }
+
+/// With stdout on /dev/full, identify, flight-test, gust-loads, compare, modes, locus and
+/// simulate ended with exit 1 but had already replaced their --plot, --save and --csv files.
+/// Every output now waits as a temporary until the whole command has succeeded: the old files
+/// stay as they were, and no temporary is left.
+#[test]
+fn regress_full_stdout_replaces_no_output() {
+    if !Path::new("/dev/full").exists() {
+        skip::skip("regress_full_stdout_replaces_no_output", "no /dev/full");
+        return;
+    }
+    let root = env!("CARGO_MANIFEST_DIR");
+    let data = format!("{root}/tests/data/two_mode.csv");
+    let sc = format!("{root}/{S}");
+    let decaying = format!("{root}/scenarios/flight_080_decaying.toml");
+    let cases: [Vec<&str>; 7] = [
+        vec!["identify", &data, "--plot", "a.png", "--save", "a.rrd"],
+        vec![
+            "flight-test",
+            &sc,
+            "--speeds",
+            "0.5,0.6,0.7",
+            "--duration",
+            "2",
+            "--plot",
+            "a.png",
+        ],
+        vec!["gust-loads", &decaying, "--steps", "3", "--plot", "a.png"],
+        vec!["compare", &sc, "--plot", "a.png"],
+        vec!["modes", &sc, "--plot", "a.png", "--save", "a.rrd"],
+        vec![
+            "locus", &sc, "--steps", "20", "--csv", "a.csv", "--plot", "a.png",
+        ],
+        vec!["simulate", &sc, "-q", "--csv", "a.csv", "--plot", "a.png"],
+    ];
+    for args in cases {
+        let dir = tempfile::tempdir().unwrap();
+        for f in ["a.png", "a.rrd", "a.csv"] {
+            std::fs::write(dir.path().join(f), "old\n").unwrap();
+        }
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let out = flexfly()
+            .current_dir(dir.path())
+            .args(&args)
+            .stdout(full)
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains("cannot write to stdout"), "{args:?}: {err}");
+        let mut names: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names, ["a.csv", "a.png", "a.rrd"], "{args:?}: left behind");
+        for f in &names {
+            let text = std::fs::read(dir.path().join(f)).unwrap();
+            assert_eq!(text, b"old\n", "{args:?}: {f} was replaced");
+        }
+    }
+}

@@ -326,7 +326,17 @@ pub fn out(text: &str) -> anyhow::Result<()> {
     };
     match res {
         Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        // What the command finished stands (its held outputs move into place).
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            let code = match flexfly::io::commit_outputs() {
+                Ok(()) => 0,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    1
+                }
+            };
+            std::process::exit(code)
+        }
         Err(e) => Err(Error::Io {
             context: "cannot write to stdout".into(),
             source: e,

@@ -91,8 +91,7 @@ fn write(mm: &MatrixModel, out: &Path, npz: Option<&Path>) -> Result<(), Error> 
         .and_then(|_| toml_tmp.as_file().sync_all())
         .map_err(|e| io(out, e))?;
     if let (Some(t), Some(p)) = (npz_tmp, npz) {
-        t.persist(p).map_err(|e| io(p, e.error))?;
+        flexfly::io::persist(t.into_temp_path(), p)?;
     }
-    toml_tmp.persist(out).map_err(|e| io(out, e.error))?;
-    Ok(())
+    flexfly::io::persist(toml_tmp.into_temp_path(), out)
 }
