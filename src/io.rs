@@ -147,6 +147,19 @@ pub fn write_atomic(
     persist(tmp.into_temp_path(), path)
 }
 
+/// Refuses an input that is not a regular file (a FIFO, socket or device would block or never
+/// end) before it is opened: the reason, for the caller's message naming the file.
+pub fn check_regular_input(path: &Path) -> Result<(), String> {
+    let md = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
+    if md.is_file() {
+        Ok(())
+    } else if md.is_dir() {
+        Err("a directory, not a file".into())
+    } else {
+        Err("not a regular file (a FIFO, socket or device); refusing to read it".into())
+    }
+}
+
 /// Shortest round-trip text of `v` (zmij), "0" for either zero: what every CSV writes.
 pub fn fmt_f64(buf: &mut zmij::Buffer, v: f64) -> &str {
     if v == 0.0 { "0" } else { buf.format(v) }

@@ -310,6 +310,7 @@ fn read_limited(path: &Path) -> Result<String, ScenarioError> {
     if md.is_dir() {
         return Err(io("a directory, not a scenario file".into()));
     }
+    crate::io::check_regular_input(path).map_err(io)?;
     if md.len() > MAX_SCENARIO_BYTES {
         return Err(io(format!(
             "{} bytes; a scenario file is at most {} MB",
@@ -1603,6 +1604,7 @@ fn check_gust_keys(gc: &GustChecker, g: &RawGust, allowed: &[&str]) -> Result<()
 }
 
 fn read_gust_table(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
+    crate::io::check_regular_input(path)?;
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(false)
         .comment(Some(b'#'))

@@ -925,3 +925,61 @@ fn regress_full_stdout_replaces_no_output() {
         }
     }
 }
+
+/// A FIFO as the scenario, `--against`, a `merge` input, a gust table or a model's .npz
+/// blocked (waiting for a writer). Each is now refused before it is opened: exit 2, "not a
+/// regular file", naming it.
+#[test]
+fn regress_fifo_inputs_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let fifo = d.join("fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        skip::skip("regress_fifo_inputs_are_refused", "no mkfifo");
+        return;
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // A gust table that is the FIFO.
+    let table = std::fs::read_to_string(root.join("tests/hostile/table_duplicate_t.toml"))
+        .unwrap()
+        .replace("file = \"table_duplicate_t.csv\"", "file = \"fifo\"");
+    std::fs::write(d.join("table.toml"), table).unwrap();
+    // A model whose stiffness is in a .npz that is the FIFO.
+    let model = std::fs::read_to_string(root.join("scenarios/models/typical_section.toml"))
+        .unwrap()
+        .lines()
+        .map(|l| {
+            if l.starts_with("stiffness = ") {
+                "stiffness = \"fifo:K\"".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(d.join("m.toml"), model).unwrap();
+    let sc = std::fs::read_to_string(root.join("scenarios/typical_section.toml"))
+        .unwrap()
+        .replace(
+            "file = \"models/typical_section.toml\"",
+            "file = \"m.toml\"",
+        );
+    std::fs::write(d.join("npz.toml"), sc).unwrap();
+    let data = root.join("tests/data/two_mode.csv");
+    let data = data.to_str().unwrap();
+    for args in [
+        vec!["stability", "fifo"],
+        vec!["identify", data, "--against", "fifo"],
+        vec!["merge", "fifo"],
+        vec!["stability", "table.toml"],
+        vec!["stability", "npz.toml"],
+    ] {
+        let (c, _, err) = run(flexfly().current_dir(d).args(&args));
+        assert_eq!(c, Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("fifo") && err.contains("not a regular file"),
+            "{args:?}: {err}"
+        );
+    }
+}

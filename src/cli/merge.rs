@@ -23,6 +23,7 @@ fn read(files: &[PathBuf]) -> anyhow::Result<Vec<(String, serde_json::Value)>> {
     let mut docs = Vec::new();
     for f in files {
         let name = f.display().to_string();
+        flexfly::io::check_regular_input(f).map_err(|e| bad(format!("{name}: {e}")))?;
         let text =
             std::fs::read_to_string(f).map_err(|e| bad(format!("{name}: cannot read: {e}")))?;
         let v: serde_json::Value = serde_json::from_str(&text)

@@ -247,6 +247,8 @@ impl Loader<'_> {
         }
         let path = self.file.parent().unwrap_or(Path::new(".")).join(file);
         if !self.npz.contains_key(&path) {
+            crate::io::check_regular_input(&path)
+                .map_err(|e| self.invalid(key, expected, format!("{}: {e}", path.display())))?;
             let archive = npyz::npz::NpzArchive::open(&path)
                 .map_err(|e| self.invalid(key, expected, format!("{}: {e}", path.display())))?;
             self.npz.insert(path.clone(), archive);
