@@ -320,3 +320,147 @@ fn amplitude_limit_by_output_name() {
     let pitch: f64 = last.split(',').nth(6).unwrap().parse().unwrap();
     assert!(pitch.abs() <= 10.0 && pitch.abs() > 5.0, "{last}");
 }
+
+/// CRC-32 (IEEE, as zip uses), bit by bit: small and independent of the code under test.
+fn crc32(data: &[u8]) -> u32 {
+    let mut c = 0xFFFF_FFFFu32;
+    for &b in data {
+        c ^= b as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 {
+                (c >> 1) ^ 0xEDB8_8320
+            } else {
+                c >> 1
+            };
+        }
+    }
+    !c
+}
+
+/// A .npy (version 1.0) with `header` (the dict text) and `data` after it.
+fn npy(header: &str, data: &[u8]) -> Vec<u8> {
+    let mut h = header.to_string();
+    while !(10 + h.len() + 1).is_multiple_of(64) {
+        h.push(' ');
+    }
+    h.push('\n');
+    let mut out = b"\x93NUMPY\x01\x00".to_vec();
+    out.extend_from_slice(&(h.len() as u16).to_le_bytes());
+    out.extend_from_slice(h.as_bytes());
+    out.extend_from_slice(data);
+    out
+}
+
+/// A zip of one stored (uncompressed) entry `name`, its CRC-32 in both headers `crc` (None:
+/// the right one).
+fn stored_zip(name: &str, body: &[u8], crc: Option<u32>) -> Vec<u8> {
+    let crc = crc.unwrap_or_else(|| crc32(body));
+    let (n, len) = (name.len() as u16, body.len() as u32);
+    let mut z = Vec::new();
+    let common = |z: &mut Vec<u8>| {
+        z.extend_from_slice(&[20, 0, 0, 0, 0, 0, 0, 0, 0, 0]); // version, flags, stored, time, date
+        z.extend_from_slice(&crc.to_le_bytes());
+        z.extend_from_slice(&len.to_le_bytes());
+        z.extend_from_slice(&len.to_le_bytes());
+        z.extend_from_slice(&n.to_le_bytes());
+        z.extend_from_slice(&0u16.to_le_bytes()); // extra field length
+    };
+    z.extend_from_slice(b"PK\x03\x04");
+    common(&mut z);
+    z.extend_from_slice(name.as_bytes());
+    z.extend_from_slice(body);
+    let cd = z.len() as u32;
+    z.extend_from_slice(b"PK\x01\x02\x14\x00");
+    common(&mut z);
+    z.extend_from_slice(&[0; 6]); // comment length, disk, internal attributes
+    z.extend_from_slice(&[0; 4]); // external attributes
+    z.extend_from_slice(&0u32.to_le_bytes()); // offset of the local header
+    z.extend_from_slice(name.as_bytes());
+    let cd_len = z.len() as u32 - cd;
+    z.extend_from_slice(b"PK\x05\x06\x00\x00\x00\x00\x01\x00\x01\x00");
+    z.extend_from_slice(&cd_len.to_le_bytes());
+    z.extend_from_slice(&cd.to_le_bytes());
+    z.extend_from_slice(&0u16.to_le_bytes());
+    z
+}
+
+/// The typical section with its stiffness in `k.npz` (entry `K`, written as `zip`), loaded.
+fn load_with_npz(zip: &[u8]) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("k.npz"), zip).unwrap();
+    let text = GOOD
+        .lines()
+        .map(|l| {
+            if l.starts_with("stiffness = ") {
+                "stiffness = \"k.npz:K\"".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let model = dir.path().join("m.toml");
+    MatrixModel::from_str(&text, &model)
+        .map(|_| "loaded".to_string())
+        .unwrap_or_else(|e| e.to_string())
+}
+
+/// The typical section's stiffness as float64 bytes.
+fn stiffness_bytes() -> Vec<u8> {
+    [7696.902001294994f64, 0.0, 0.0, 2886.3382504856227]
+        .iter()
+        .flat_map(|v| v.to_le_bytes())
+        .collect()
+}
+
+const F8_2X2: &str = "{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), }";
+
+/// A .npz entry declaring 20000 x 20000 (a 3 MB deflated bomb inflates to 3.2 GB) was read
+/// whole before the shape check. The shape is now checked from the .npy header, before any
+/// data: at most MAX_NPZ_ELEMENTS entries.
+#[test]
+fn regress_npz_declared_shape_checked_before_reading() {
+    // The good archive loads (the writer above is sound).
+    assert_eq!(
+        load_with_npz(&stored_zip("K.npy", &npy(F8_2X2, &stiffness_bytes()), None)),
+        "loaded"
+    );
+    let header = "{'descr': '<f8', 'fortran_order': False, 'shape': (20000, 20000), }";
+    let e = load_with_npz(&stored_zip("K.npy", &npy(header, &stiffness_bytes()), None));
+    assert!(
+        e.contains("`structure.stiffness`")
+            && e.contains("k.npz:K")
+            && e.contains("shape 20000 x 20000 declares more than"),
+        "{e}"
+    );
+}
+
+/// A .npz entry whose dtype nests 12 deep hung the header parser (10 deep: 2.2 s). A header
+/// nested more than 4 deep is now refused before it is parsed.
+#[test]
+fn regress_npz_deeply_nested_dtype_refused() {
+    let descr = format!("{}'<f8'{}", "[".repeat(8), "]".repeat(8));
+    let header = format!("{{'descr': {descr}, 'fortran_order': False, 'shape': (2, 2), }}");
+    let e = load_with_npz(&stored_zip(
+        "K.npy",
+        &npy(&header, &stiffness_bytes()),
+        None,
+    ));
+    assert!(
+        e.contains("`structure.stiffness`") && e.contains("nested more than 4 deep"),
+        "{e}"
+    );
+}
+
+/// A .npz entry with a wrong CRC-32 loaded (exit 0 with 43.6 rad/s instead of 49.8; numpy
+/// refuses the file): the data were read to their declared length, never to the entry's end
+/// where the check is. The entry is now read to its end: refused.
+#[test]
+fn regress_npz_bad_crc_refused() {
+    let body = npy(F8_2X2, &stiffness_bytes());
+    let e = load_with_npz(&stored_zip("K.npy", &body, Some(crc32(&body) ^ 1)));
+    assert!(
+        e.contains("`structure.stiffness`") && e.contains("checksum"),
+        "{e}"
+    );
+}

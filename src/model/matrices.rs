@@ -261,25 +261,22 @@ impl Loader<'_> {
             });
         };
         let names: Vec<String> = archive.array_names().map(String::from).collect();
-        let npy = match archive.by_name(name) {
-            Ok(Some(f)) => f,
-            Ok(None) => {
-                return Err(ScenarioError::Invalid {
-                    file: file_name,
-                    key: key.into(),
-                    expected: format!("an array called `{name}` in {}", path.display()),
-                    found: crate::error::clip(&format!("arrays {}", names.join(", "))),
-                });
-            }
-            Err(e) => {
-                return Err(ScenarioError::Invalid {
-                    file: file_name,
-                    key: key.into(),
-                    expected: expected.into(),
-                    found: crate::error::clip(&format!("{}: {e}", path.display())),
-                });
-            }
+        if !names.iter().any(|n| n == name) {
+            return Err(ScenarioError::Invalid {
+                file: file_name,
+                key: key.into(),
+                expected: format!("an array called `{name}` in {}", path.display()),
+                found: crate::error::clip(&format!("arrays {}", names.join(", "))),
+            });
+        }
+        let bad = |why: String| ScenarioError::Invalid {
+            file: file_name.clone(),
+            key: key.into(),
+            expected: expected.into(),
+            found: crate::error::clip(&format!("{}:{name}: {why}", path.display())),
         };
+        let bytes = npy_bytes(archive, name).map_err(bad)?;
+        let npy = npyz::NpyFile::new(&bytes[..]).map_err(|e| bad(e.to_string()))?;
         let shape: Vec<usize> = npy.shape().iter().map(|&d| d as usize).collect();
         let order = npy.order();
         let mut data: Vec<f64> = npy.into_vec::<f64>().map_err(|e| {
@@ -731,6 +728,93 @@ struct AeroMatrices {
 struct GustForce {
     g0: DVector<f64>,
     lags: Vec<(f64, DVector<f64>)>,
+}
+
+/// Most entries an array in a .npz may declare (8 MB of float64): checked from its .npy header,
+/// before the data are inflated.
+pub const MAX_NPZ_ELEMENTS: usize = 4 * MAX_DOFS * MAX_DOFS;
+/// Longest .npy header read [bytes], and its deepest nesting of brackets: a float64 array's
+/// header nests 2 deep; the header parser takes exponential time in the depth.
+const MAX_NPY_HEADER: usize = 1 << 16;
+const MAX_NPY_DEPTH: usize = 4;
+
+/// The whole .npy entry `name` of `archive`, checked as it is read: the header's length and
+/// nesting, its declared shape against [`MAX_NPZ_ELEMENTS`] before any data, no data past the
+/// shape, and the entry's CRC-32 (checked at its end, which reading only the declared data
+/// never reaches). Errors say what is wrong.
+fn npy_bytes(
+    archive: &mut npyz::npz::NpzArchive<std::io::BufReader<std::fs::File>>,
+    name: &str,
+) -> Result<Vec<u8>, String> {
+    use std::io::Read as _;
+    let mut f = archive
+        .zip_archive()
+        .by_name(&npyz::npz::file_name_from_array_name(name))
+        .map_err(|e| e.to_string())?;
+    let mut bytes = vec![0u8; 8];
+    let eof = |e: std::io::Error| format!("not a .npy array: {e}");
+    f.read_exact(&mut bytes).map_err(eof)?;
+    if &bytes[..6] != b"\x93NUMPY" {
+        return Err("not a .npy array (no NUMPY magic)".into());
+    }
+    let len = if bytes[6] == 1 {
+        let mut l = [0u8; 2];
+        f.read_exact(&mut l).map_err(eof)?;
+        bytes.extend_from_slice(&l);
+        u16::from_le_bytes(l) as usize
+    } else {
+        let mut l = [0u8; 4];
+        f.read_exact(&mut l).map_err(eof)?;
+        bytes.extend_from_slice(&l);
+        u32::from_le_bytes(l) as usize
+    };
+    if len > MAX_NPY_HEADER {
+        return Err(format!(
+            "a .npy header of {len} bytes (at most {MAX_NPY_HEADER})"
+        ));
+    }
+    let start = bytes.len();
+    bytes.resize(start + len, 0);
+    f.read_exact(&mut bytes[start..]).map_err(eof)?;
+    let mut depth = 0usize;
+    for &b in &bytes[start..] {
+        match b {
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        if depth > MAX_NPY_DEPTH {
+            return Err(format!(
+                "a .npy header nested more than {MAX_NPY_DEPTH} deep (a float64 array's nests 2)"
+            ));
+        }
+    }
+    let header = npyz::NpyFile::new(&bytes[..]).map_err(|e| e.to_string())?;
+    let shape = header.shape().to_vec();
+    let elements = shape
+        .iter()
+        .try_fold(1u64, |n, &d| n.checked_mul(d))
+        .filter(|&n| n <= MAX_NPZ_ELEMENTS as u64)
+        .ok_or_else(|| {
+            format!(
+                "shape {} declares more than {MAX_NPZ_ELEMENTS} entries",
+                shape_text(&shape.iter().map(|&d| d as usize).collect::<Vec<_>>())
+            )
+        })?;
+    drop(header);
+    let data = elements * 8;
+    let got = f
+        .by_ref()
+        .take(data + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("corrupt ({e}); numpy refuses it too"))?;
+    if got as u64 > data {
+        return Err(format!(
+            "more data than its shape {} holds",
+            shape_text(&shape.iter().map(|&d| d as usize).collect::<Vec<_>>())
+        ));
+    }
+    Ok(bytes)
 }
 
 fn valid_name(s: &str) -> bool {
