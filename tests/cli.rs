@@ -1833,3 +1833,44 @@ fn regress_identify_refused_save_keeps_the_old_plot() {
         "a temporary was left"
     );
 }
+
+/// `export-model --out x.toml --npz x.toml` exited 0 with a model file naming itself as its
+/// matrices, and `--out -` / `--npz -` wrote files called `-`. The same file twice and a .npz to
+/// stdout are now refused (exit 2 naming the flags); `--out -` writes the TOML to stdout.
+#[test]
+fn regress_export_model_out_and_npz_paths() {
+    let dir = tempfile::tempdir().unwrap();
+    let x = dir.path().join("x.toml");
+    for extra in [vec!["--npz", x.to_str().unwrap()], vec!["--npz", "-"]] {
+        let out = flexfly()
+            .current_dir(dir.path())
+            .args([
+                "export-model",
+                &format!("{}/scenarios/case1_x045.toml", env!("CARGO_MANIFEST_DIR")),
+                "--out",
+            ])
+            .arg(&x)
+            .args(&extra)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains("--npz"), "{extra:?}: {err}");
+    }
+    let out = success(flexfly().current_dir(dir.path()).args([
+        "export-model",
+        &format!("{}/scenarios/case1_x045.toml", env!("CARGO_MANIFEST_DIR")),
+        "--out",
+        "-",
+    ]));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("reference_length") && text.contains("[structure]"),
+        "{text}"
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "files were written"
+    );
+}

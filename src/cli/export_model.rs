@@ -13,7 +13,7 @@ use super::common::{self, bad};
 pub struct Args {
     /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
-    /// The model file to write (TOML)
+    /// The model file to write (TOML; `-` for stdout)
     #[arg(long, value_name = "FILE.toml")]
     out: PathBuf,
     /// Put the matrices in this NumPy .npz beside the TOML instead of inline
@@ -21,7 +21,31 @@ pub struct Args {
     npz: Option<PathBuf>,
 }
 
+/// Refuses, before any work, a .npz to stdout (`-`: the model file names it by path) and a
+/// .npz that is the model file itself (the TOML would name itself as its matrices).
+fn check(out: &Path, npz: Option<&Path>) -> anyhow::Result<()> {
+    let Some(npz) = npz else { return Ok(()) };
+    if flexfly::io::is_stdout(npz) {
+        return Err(bad(
+            "--npz -: the model file names its .npz by path, so it cannot go to stdout; give a \
+             file name",
+        ));
+    }
+    let same = |a: &Path, b: &Path| match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => std::path::absolute(a).ok() == std::path::absolute(b).ok(),
+    };
+    if !flexfly::io::is_stdout(out) && same(out, npz) {
+        return Err(bad(format!(
+            "--out and --npz: expected two different files, found {} for both",
+            out.display()
+        )));
+    }
+    Ok(())
+}
+
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
+    check(&args.out, args.npz.as_deref())?;
     let sc = common::load(&args.scenario, set)?;
     let mm = match sc.model_file() {
         // The paper aircraft with unsteady aerodynamics: already built from [aircraft].
@@ -36,11 +60,16 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         None => flexfly::model::paper::to_matrix_model(&sc.paper_model(), sc.units, &sc.name),
     };
     write(&mm, &args.out, args.npz.as_deref())?;
+    let out = if flexfly::io::is_stdout(&args.out) {
+        "stdout".to_string()
+    } else {
+        args.out.display().to_string()
+    };
     eprintln!(
         "{}: the paper aircraft at rho = {} written to {}{}",
         sc.name,
         sc.flight.density,
-        args.out.display(),
+        out,
         args.npz
             .as_ref()
             .map_or(String::new(), |p| format!(" (matrices in {})", p.display()))
@@ -50,7 +79,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
 
 /// The .npz as the TOML names it: relative to the model file when beside it, else absolute.
 fn npz_name(npz: &Path, out: &Path) -> String {
-    if npz.parent() == out.parent() {
+    if npz.parent() == out.parent() && !flexfly::io::is_stdout(out) {
         npz.file_name()
             .map(|f| f.to_string_lossy().into_owned())
             .unwrap_or_default()
@@ -68,9 +97,9 @@ fn io(p: &Path, e: std::io::Error) -> Error {
     }
 }
 
-/// Writes the model file `out` (and the matrices to `npz`). Both files complete as temporaries
-/// first, then move into place back to back, the .npz first: a failure leaves neither, and the
-/// TOML never names a half-written .npz.
+/// Writes the model file `out` (`-`: stdout; the matrices to `npz`). Both files complete as
+/// temporaries first, then move into place back to back ([`flexfly::io::persist`]), the .npz
+/// first: a failure leaves neither, and the TOML never names a half-written .npz.
 fn write(mm: &MatrixModel, out: &Path, npz: Option<&Path>) -> Result<(), Error> {
     let rel = npz.map(|p| npz_name(p, out));
     let npz_tmp = npz
@@ -84,14 +113,9 @@ fn write(mm: &MatrixModel, out: &Path, npz: Option<&Path>) -> Result<(), Error> 
             .map(|(t, r)| (t.path(), r)),
     )
     .map_err(|e| io(npz.unwrap_or(out), e))?;
-    let mut toml_tmp = flexfly::io::temp_beside(out, ".toml.tmp")?;
-    use std::io::Write as _;
-    toml_tmp
-        .write_all(text.as_bytes())
-        .and_then(|_| toml_tmp.as_file().sync_all())
-        .map_err(|e| io(out, e))?;
     if let (Some(t), Some(p)) = (npz_tmp, npz) {
         flexfly::io::persist(t.into_temp_path(), p)?;
     }
-    flexfly::io::persist(toml_tmp.into_temp_path(), out)
+    // `-`: standard output.
+    flexfly::io::write_atomic(out, |w| w.write_all(text.as_bytes()))
 }
