@@ -1874,3 +1874,21 @@ fn regress_export_model_out_and_npz_paths() {
         "files were written"
     );
 }
+
+/// `flight-test --speeds 5e-324,...` was accepted (a denormal speed ratio, V = inf). Speed
+/// ratios below 0.01 are now refused: exit 2 naming `--speeds`.
+#[test]
+fn regress_flight_test_refuses_a_vanishing_speed() {
+    let out = flexfly()
+        .args([
+            "flight-test",
+            "scenarios/case1_x045.toml",
+            "--speeds",
+            "5e-324,0.5,0.6",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--speeds") && err.contains("0.01"), "{err}");
+}

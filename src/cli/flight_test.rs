@@ -38,6 +38,10 @@ pub struct Args {
     json: bool,
 }
 
+/// The slowest test speed, as a ratio of V_ref: below it a free decay of the run length is a
+/// quasi-static drift (a denormal ratio printed V = inf).
+const MIN_SPEED_RATIO: f64 = 0.01;
+
 /// The programme's options from the flags, checked.
 fn options(args: Args) -> anyhow::Result<flight_test::Options> {
     let speeds = args.speeds;
@@ -48,6 +52,12 @@ fn options(args: Args) -> anyhow::Result<flight_test::Options> {
     {
         return Err(bad(format!(
             "--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}"
+        )));
+    }
+    if let Some(r) = speeds.iter().find(|&&r| r < MIN_SPEED_RATIO) {
+        return Err(bad(format!(
+            "--speeds: expected speed ratios of at least {MIN_SPEED_RATIO}, found {}",
+            common::short_number(*r)
         )));
     }
     let turbulence = args.turbulence;
