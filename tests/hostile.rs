@@ -983,3 +983,28 @@ fn regress_fifo_inputs_are_refused() {
         );
     }
 }
+
+/// `gust-loads --from 100 --to 100.0000000001` never ended: the golden-section search ran to
+/// 1e-4 of the range, below the ulps of H. It now stops at a few ulps of H (and 200 steps).
+#[test]
+fn regress_gust_loads_degenerate_range_ends() {
+    let (c, out, err) = run(flexfly().current_dir(env!("CARGO_MANIFEST_DIR")).args([
+        "gust-loads",
+        "scenarios/flight_080_decaying.toml",
+        "--from",
+        "100",
+        "--to",
+        "100.0000000001",
+        "--steps",
+        "3",
+        "--json",
+    ]));
+    assert_eq!(c, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let worst = v["worst"].as_array().unwrap();
+    assert!(!worst.is_empty());
+    for w in worst {
+        let h = w["gradient"].as_f64().unwrap();
+        assert!((100.0..=100.0000000001).contains(&h), "{w}");
+    }
+}

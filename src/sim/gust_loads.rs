@@ -206,7 +206,8 @@ pub fn tuned_gust(
     );
     let channels = runs.first().map_or(0, |r| r.peaks.len());
     // Each channel's worst: the best grid gradient, then a golden-section search between its
-    // neighbours (to 1e-4 of the range), so the answer does not depend on the grid.
+    // neighbours (to 1e-4 of the range, or a few ulps of H), so the answer does not depend on
+    // the grid.
     let worst: Vec<Worst> = (0..channels)
         .into_par_iter()
         .map(|c| {
@@ -222,7 +223,13 @@ pub fn tuned_gust(
             let peak = |h: f64| fly(h).map(|r| r.peaks[c].2);
             let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
             let (mut f1, mut f2) = (peak(x1)?, peak(x2)?);
-            while b - a > 1e-4 * (hi - lo) {
+            // To 1e-4 of the range, but never below what the gradients can resolve (a range
+            // of 1e-10 ft at 100 ft is under the tolerance's ulps: the loop never ended), and
+            // at most 200 steps (1e-4 takes 20).
+            let tol = (1e-4 * (hi - lo)).max(16.0 * f64::EPSILON * hi.abs());
+            let mut steps = 0;
+            while b - a > tol && steps < 200 {
+                steps += 1;
                 if f1 > f2 {
                     b = x2;
                     (x2, f2) = (x1, f1);
