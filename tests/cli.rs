@@ -1892,3 +1892,34 @@ fn regress_flight_test_refuses_a_vanishing_speed() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("--speeds") && err.contains("0.01"), "{err}");
 }
+
+/// `compare --sweep` refused aircraft.stabilizer_position from -3 and flight.altitude from 0
+/// with the speed-ratio rule `0 < from < to <= 1000`. The swept key's values are now the
+/// scenario's to check at each point, as in `sweep`: both run.
+#[test]
+fn regress_compare_sweep_takes_each_keys_range() {
+    for (key, from, to) in [
+        ("aircraft.stabilizer_position", "-3", "-1"),
+        ("flight.altitude", "0", "30000"),
+    ] {
+        let v = success_json(flexfly().args([
+            "compare",
+            "scenarios/case1_x045.toml",
+            "--sweep",
+            key,
+            &format!("--sweep-from={from}"),
+            &format!("--sweep-to={to}"),
+            "--sweep-steps",
+            "3",
+            "--json",
+        ]));
+        let values: Vec<f64> = v["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["value"].as_f64().unwrap())
+            .collect();
+        let (a, b): (f64, f64) = (from.parse().unwrap(), to.parse().unwrap());
+        assert_eq!(values, [a, 0.5 * (a + b), b], "{key}");
+    }
+}

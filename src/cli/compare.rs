@@ -128,7 +128,13 @@ fn sweep_spec(args: &Args, key: String) -> anyhow::Result<SweepSpec> {
         ));
     };
     let n = args.sweep_steps;
-    common::check_range("--sweep-from/--sweep-to/--sweep-steps", a, b, n)?;
+    // The swept key's own range is the scenario's to check at each point (as in `sweep`): a
+    // stabilizer position from -3, an altitude from 0 are values, not speed ratios.
+    if !(a.is_finite() && b.is_finite()) {
+        return Err(bad(format!(
+            "--sweep-from/--sweep-to: expected finite values, found {a} .. {b}"
+        )));
+    }
     if n < 2 || args.steps < 2 || n > MAX_STEPS {
         return Err(bad(format!(
             "--sweep-steps/--steps: expected 2 ..= {MAX_STEPS} values and at least 2 speed \
