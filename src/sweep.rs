@@ -115,12 +115,22 @@ pub enum Sweep {
 }
 
 fn overrides(spec: &SweepSpec, value: f64, value2: Option<f64>) -> Vec<String> {
-    // `{:?}` prints the shortest string that parses back to the same f64.
-    let mut o = vec![format!("{}={:?}", spec.axis.key, value)];
+    let mut o = vec![format!("{}={}", spec.axis.key, toml_number(value))];
     if let (Some(a2), Some(v2)) = (&spec.axis2, value2) {
-        o.push(format!("{}={:?}", a2.key, v2));
+        o.push(format!("{}={}", a2.key, toml_number(v2)));
     }
     o
+}
+
+/// `v` as a TOML value: a whole number (below 2^53) as an integer, so an integer key
+/// (`aerodynamics.fit_terms`) takes it and a real key reads it as the same f64; otherwise `{:?}`,
+/// the shortest string that parses back to the same f64.
+fn toml_number(v: f64) -> String {
+    if v.fract() == 0.0 && v.abs() < 9.007_199_254_740_992e15 {
+        format!("{}", v as i64)
+    } else {
+        format!("{v:?}")
+    }
 }
 
 /// Evaluates the shard's points of `spec` on the template's model, whichever kind it is.

@@ -1923,3 +1923,31 @@ fn regress_compare_sweep_takes_each_keys_range() {
         assert_eq!(values, [a, 0.5 * (a + b), b], "{key}");
     }
 }
+
+/// Sweeping an integer key (`aerodynamics.fit_terms`) failed at every point: "expected i64,
+/// found floating point 2.0". Whole values now go to the scenario as TOML integers (a real key
+/// reads them as the same number).
+#[test]
+fn regress_sweep_integer_key_takes_whole_numbers() {
+    let v = success_json(flexfly().args([
+        "sweep",
+        "scenarios/case1_x045_unsteady.toml",
+        "--set",
+        "aerodynamics.wagner=\"fit\"",
+        "--param",
+        "aerodynamics.fit_terms",
+        "--from",
+        "2",
+        "--to",
+        "4",
+        "--steps",
+        "3",
+        "-q",
+        "--json",
+    ]));
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3, "{v}");
+    for p in points {
+        assert!(p["error"].is_null(), "{p}");
+    }
+}
