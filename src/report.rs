@@ -982,6 +982,34 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
                 pt.speed_ratio, label, m.frequency, m.damping_ratio, ez, m.sigma
             );
         }
+        for (w, z, sigma) in &pt.unpaired {
+            let _ = writeln!(
+                s,
+                "{:>8.4}  {:>10} {:>10.4} {:>10.5} {:>10} {:>10.4}",
+                pt.speed_ratio, "unpaired", w, z, "-", sigma
+            );
+        }
+    }
+    if p.points.iter().any(|pt| !pt.unpaired.is_empty()) {
+        let _ = writeln!(
+            s,
+            "unpaired: identified, but no eigenvalue within {:.0}% in frequency (not used below)",
+            100.0 * crate::ident::flight_test::PAIR_TOLERANCE
+        );
+    }
+    if p.modes.iter().any(String::is_empty) {
+        let _ = writeln!(
+            s,
+            "flutter speed V_F / V_ref not predicted: the test points do not give two modes paired \
+             with eigenvalues (longer or less noisy runs, or more speeds, may)"
+        );
+        let _ = writeln!(
+            s,
+            "  eigen analysis: {}",
+            p.eigen
+                .map_or_else(|| "-".to_string(), |v| format!("{v:.4}"))
+        );
+        return s;
     }
     let v = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
     let sd = |x: Option<f64>| x.map_or_else(String::new, |v| format!(" +- {v:.4}"));

@@ -1951,3 +1951,41 @@ fn regress_sweep_integer_key_takes_whole_numbers() {
         assert!(p["error"].is_null(), "{p}");
     }
 }
+
+/// flight-test paired every identified pole with the nearest eigenvalue: with a 0.5 s decay
+/// under full noise a 473 rad/s pole was labelled "bending" (eigenvalue near 60 rad/s), and
+/// with fewer than two modes the text read "( and bending)", "sigma of  quadratic". A pole is
+/// now paired only within 25 % of the eigenvalue's frequency, the others are listed as
+/// unpaired, and without two paired modes the text says the flutter speed is not predicted.
+#[test]
+fn regress_flight_test_pairs_modes_within_a_frequency_tolerance() {
+    let args = [
+        "flight-test",
+        "scenarios/case1_x045.toml",
+        "--speeds",
+        "0.5,0.6,0.7",
+        "--noise",
+        "1",
+        "--duration",
+        "0.5",
+    ];
+    let v = success_json(flexfly().args(args).arg("--json"));
+    let mut unpaired = 0;
+    for pt in v["points"].as_array().unwrap() {
+        for m in pt["modes"].as_array().unwrap() {
+            let (w, eigen) = (m[1]["frequency"].as_f64().unwrap(), m[3].as_f64().unwrap());
+            assert!((w - eigen).abs() <= 0.25 * eigen, "{m}");
+        }
+        unpaired += pt["unpaired"].as_array().map_or(0, Vec::len);
+    }
+    assert!(unpaired > 0, "{v}");
+    let text = String::from_utf8(success(flexfly().args(args)).stdout).unwrap();
+    assert!(
+        text.contains("unpaired") && text.contains("not predicted"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("( and") && !text.contains("of  quadratic"),
+        "{text}"
+    );
+}

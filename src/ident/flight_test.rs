@@ -62,7 +62,16 @@ pub struct TestPoint {
     pub speed: f64,
     /// (label, identified mode, eigen damping ratio, eigen frequency)
     pub modes: Vec<(String, IdMode, f64, f64)>,
+    /// Identified modes no eigenvalue is within [`PAIR_TOLERANCE`] of in frequency (or a
+    /// second one nearest the same label): (omega [rad/s], zeta, sigma [1/s]). Not used in the
+    /// predictions.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unpaired: Vec<(f64, f64, f64)>,
 }
+
+/// An identified mode is paired with an eigenvalue only within this fraction of the
+/// eigenvalue's frequency (a 165 rad/s pole was labelled bending for an eigenvalue at 48.8).
+pub const PAIR_TOLERANCE: f64 = 0.25;
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Programme {
@@ -321,7 +330,18 @@ impl<'a> Campaign<'a> {
         )?;
         let v = r * self.v_ref;
         let roots = general::labelled_roots(&self.mm, self.rho, v)?;
-        let modes = one_per_label(modal::nearest_roots(&id.modes, &roots))
+        let near = modal::nearest_roots(&id.modes, &roots)
+            .into_iter()
+            .filter(|(m, e)| (m.frequency - e.lambda.im).abs() <= PAIR_TOLERANCE * e.lambda.im)
+            .collect();
+        let paired = one_per_label(near);
+        let unpaired = id
+            .modes
+            .iter()
+            .filter(|m| !paired.iter().any(|(p, _)| std::ptr::eq(*p, *m)))
+            .map(|m| (m.frequency, m.damping_ratio, m.sigma))
+            .collect();
+        let modes = paired
             .into_iter()
             .map(|(m, e)| (e.label.clone(), m.clone(), e.damping_ratio(), e.lambda.im))
             .collect();
@@ -329,6 +349,7 @@ impl<'a> Campaign<'a> {
             speed_ratio: r,
             speed: v,
             modes,
+            unpaired,
         })
     }
 
