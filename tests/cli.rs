@@ -1989,3 +1989,39 @@ fn regress_flight_test_pairs_modes_within_a_frequency_tolerance() {
         "{text}"
     );
 }
+
+/// NExT-ERA on 32 channels of 20,000 samples ran for minutes (the correlations cost
+/// channels^2 x lags x samples products: 5e10 here, 2e11 on 64 channels). The work is now
+/// bounded before any is done: exit 2 naming `--columns`.
+#[test]
+fn regress_identify_next_era_work_is_bounded() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wide.csv");
+    let mut s = String::from("t_s");
+    for c in 0..32 {
+        s += &format!(",c{c}");
+    }
+    s += "\n";
+    for k in 0..20_000u64 {
+        s += &format!("{}", k as f64 * 0.005);
+        for c in 0..32u64 {
+            // A deterministic pseudo-random signal.
+            let x = (k.wrapping_mul(2_654_435_761).wrapping_add(c * 40_503) % 1000) as f64;
+            s += &format!(",{}", x / 1000.0 - 0.5);
+        }
+        s += "\n";
+    }
+    std::fs::write(&path, s).unwrap();
+    let out = flexfly()
+        .arg("identify")
+        .arg(&path)
+        .args(["--method", "next-era"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--columns") && err.contains("32 channels"),
+        "{err}"
+    );
+}

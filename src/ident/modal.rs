@@ -295,12 +295,16 @@ fn decimation(samples: usize, opts: &Options) -> usize {
         .max(1)
 }
 
+/// Most products the NExT correlations may take (channels^2 x lags x samples; a few seconds).
+pub const MAX_NEXT_PRODUCTS: f64 = 1e10;
+
 /// Fewest samples left after decimating that [`identify`] takes.
 pub const MIN_DECIMATED: usize = 20;
 
 /// Refuses, before any work, settings the record is too short for: `decimate` leaving fewer
 /// than [`MIN_DECIMATED`] samples, an ERA `window` shorter than `max_order` needs, or
-/// `segments` (>= 2) too short for either. Each names its parameter (exit code 2).
+/// `segments` (>= 2) too short for either; and NExT correlations over
+/// [`MAX_NEXT_PRODUCTS`] (`columns`). Each names its parameter (exit code 2).
 pub fn check(rec: &Record, opts: &Options, segments: usize) -> Result<(), Error> {
     let max_order = opts.max_order.max(4) & !1;
     let n = rec.rows.len();
@@ -310,6 +314,24 @@ pub fn check(rec: &Record, opts: &Options, segments: usize) -> Result<(), Error>
     let era_need = (opts.method == Method::Era)
         .then(|| shortest_window(block_rows_for(max_order, rec.names.len()), max_order));
     let need = era_need.unwrap_or(0).max(MIN_DECIMATED);
+    if opts.method == Method::NextEra {
+        // The correlations cost p^2 products per lag and sample: bound them before any.
+        let (p, n_dec) = (rec.names.len(), n / k);
+        let lags = (n_dec / 8)
+            .min(MAX_AUTO_LAGS)
+            .max(opts.window.map_or(0, |w| w.min(n_dec / 4)))
+            + 1;
+        let products = (p * p) as f64 * lags as f64 * n_dec as f64;
+        if products > MAX_NEXT_PRODUCTS {
+            return Err(Error::InvalidParameter {
+                parameter: "columns",
+                expected: format!(
+                    "NExT-ERA work of at most {MAX_NEXT_PRODUCTS:e} products (channels^2 x lags x samples; choose fewer channels, or average samples with decimate)"
+                ),
+                found: format!("{p} channels, {lags} lags, {n_dec} samples: {products:.1e}"),
+            });
+        }
+    }
     if let Some(w) = opts.window.filter(|&w| era_need.is_some_and(|e| w < e)) {
         return Err(Error::InvalidParameter {
             parameter: "window",
