@@ -1804,3 +1804,410 @@ fn regress_tables_print_plain_numbers() {
         assert!(text.contains("plunge"), "{text}");
     }
 }
+
+/// tests/data/two_mode.csv (modes 11.99 and 46.67 rad/s) as (t, channels), its header aside.
+fn two_mode() -> Vec<(f64, Vec<f64>)> {
+    std::fs::read_to_string("tests/data/two_mode.csv")
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (v[0], v[1..].to_vec())
+        })
+        .collect()
+}
+
+/// Writes `rows` as a record with columns time, acc_a, acc_b, acc_c.
+fn write_record(path: &std::path::Path, rows: &[(f64, Vec<f64>)]) {
+    let mut s = String::from("time,acc_a,acc_b,acc_c\n");
+    for (t, y) in rows {
+        let y: Vec<String> = y.iter().map(|v| format!("{v:e}")).collect();
+        s += &format!("{t},{}\n", y.join(","));
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+/// The frequencies identify reports for the record at `path` [rad/s].
+fn identified_frequencies(path: &std::path::Path) -> Vec<f64> {
+    let v = success_json(flexfly().arg("identify").arg(path).arg("--json"));
+    v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["frequency"].as_f64().unwrap())
+        .collect()
+}
+
+/// A record near 1e308 made ERA's SVD spin forever; 1e155 .. 9e307 or below 1e-200 gave exit 1
+/// "ERA: zero response" (the squares overflowed or underflowed). The samples are now scaled by
+/// a power of two first: the same modes as the record at unit scale.
+#[test]
+fn regress_identify_scales_extreme_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let want = identified_frequencies(std::path::Path::new("tests/data/two_mode.csv"));
+    assert_eq!(want.len(), 2);
+    for scale in [1e307, 1e160, 1e-250] {
+        let rows: Vec<_> = two_mode()
+            .into_iter()
+            .map(|(t, y)| (t, y.iter().map(|v| v * scale).collect()))
+            .collect();
+        let path = dir.path().join("scaled.csv");
+        write_record(&path, &rows);
+        let got = identified_frequencies(&path);
+        assert_eq!(got.len(), 2, "x{scale}: {got:?}");
+        for (g, w) in got.iter().zip(&want) {
+            assert!(((g - w) / w).abs() < 1e-6, "x{scale}: {g} vs {w}");
+        }
+    }
+}
+
+/// 2,000 columns ran for minutes at gigabytes (200,000 under next-era aborted allocating 320
+/// GB). More than 64 channels are now refused before the rows are read: exit 2 naming
+/// `--columns` and the file.
+#[test]
+fn regress_identify_refuses_too_many_channels() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wide.csv");
+    let mut s = String::from("t_s");
+    for c in 0..65 {
+        s += &format!(",c{c}");
+    }
+    s += "\n";
+    for k in 0..200 {
+        s += &format!("{}", k as f64 * 0.01);
+        for c in 0..65 {
+            s += &format!(",{}", ((k * (c + 1)) as f64 * 0.1).sin());
+        }
+        s += "\n";
+    }
+    std::fs::write(&path, s).unwrap();
+    let out = flexfly().arg("identify").arg(&path).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--columns") && err.contains("at most 64") && err.contains("wide.csv"),
+        "{err}"
+    );
+}
+
+/// Unix-epoch time stamps allowed 1e-9 x |t| = 1.7 s of jitter: 300 missing rows of a
+/// 0.002 s record passed (exit 0, the wrong modes). The allowance is now at most 0.1 dt: the gap
+/// is refused (exit 2), and the whole record, on the mean step, gives the modes of the record at
+/// t = 0.
+#[test]
+fn regress_identify_finds_gaps_in_epoch_timestamps() {
+    let dir = tempfile::tempdir().unwrap();
+    let epoch: Vec<_> = two_mode()
+        .into_iter()
+        .map(|(t, y)| (1.7e9 + t, y))
+        .collect();
+    let whole = dir.path().join("epoch.csv");
+    write_record(&whole, &epoch);
+    let want = identified_frequencies(std::path::Path::new("tests/data/two_mode.csv"));
+    let got = identified_frequencies(&whole);
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!(((g - w) / w).abs() < 1e-6, "{g} vs {w}");
+    }
+    let gap = dir.path().join("gap.csv");
+    let rows: Vec<_> = epoch
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !(1000..1300).contains(k))
+        .map(|(_, r)| r.clone())
+        .collect();
+    write_record(&gap, &rows);
+    let out = flexfly().arg("identify").arg(&gap).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("gap.csv") && err.contains("off the uniform grid"),
+        "{err}"
+    );
+}
+
+/// `--columns c0,c0` gave no modes or spurious ones (a rank-deficient Hankel matrix). A column
+/// named twice, or the time column as a channel, is now refused: exit 2 naming `--columns`.
+#[test]
+fn regress_identify_refuses_duplicate_columns() {
+    for cols in ["acc_a,acc_a", "acc_b,time"] {
+        let out = flexfly()
+            .args(["identify", "tests/data/two_mode.csv", "--columns", cols])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{cols}: {err}");
+        assert!(
+            err.contains("--columns") && err.contains("two_mode.csv"),
+            "{cols}: {err}"
+        );
+    }
+}
+
+/// dt = 1e-300 s, 1e300 s or a denormal printed "inf" frequencies, "dt = inf s" or
+/// "dt = 0 s" (and hung with --plot). A sampling interval outside 1 ns ..= 1 day is now
+/// refused: exit 2 naming the file.
+#[test]
+fn regress_identify_refuses_implausible_sampling() {
+    let dir = tempfile::tempdir().unwrap();
+    for dt in [1e-300, 1e300, 5e-324] {
+        let rows: Vec<_> = two_mode()
+            .into_iter()
+            .enumerate()
+            .map(|(k, (_, y))| (k as f64 * dt, y))
+            .collect();
+        let path = dir.path().join("dt.csv");
+        write_record(&path, &rows);
+        let out = flexfly().arg("identify").arg(&path).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "dt {dt}: {err}");
+        assert!(
+            err.contains("dt.csv") && err.contains("implausible"),
+            "dt {dt}: {err}"
+        );
+    }
+}
+
+/// `--segments 50` on 3000 samples printed "0/50 found, std 0.000e0" (exit 0); `--decimate 1000`
+/// and a too-short `--window` gave exit 1 without the flag named. Each is now refused before
+/// the fit: exit 2 naming the flag and the most it can be.
+#[test]
+fn regress_identify_too_short_settings_name_their_flag() {
+    for (flag, value, needle) in [
+        (
+            "--segments",
+            "50",
+            "--segments: expected at most 44 segments",
+        ),
+        ("--decimate", "1000", "--decimate: expected at most 44"),
+        ("--window", "20", "--window: expected at least 68 samples"),
+    ] {
+        let out = flexfly()
+            .args(["identify", "tests/data/two_mode.csv", flag, value])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{flag}: {err}");
+        assert!(err.contains(needle), "{flag}: {err}");
+    }
+}
+
+/// `identify --plot old.png --save DIR/` refused the directory (exit 2) after old.png had been
+/// replaced by the new figure. Outputs now move into place only when the whole command has
+/// succeeded: old.png stays as it was.
+#[test]
+fn regress_identify_refused_save_keeps_the_old_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let old = dir.path().join("old.png");
+    std::fs::write(&old, "old\n").unwrap();
+    std::fs::create_dir(dir.path().join("sub")).unwrap();
+    let out = flexfly()
+        .args(["identify", "tests/data/two_mode.csv", "--plot"])
+        .arg(&old)
+        .arg("--save")
+        .arg(dir.path().join("sub"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("not a regular file"), "{err}");
+    assert_eq!(std::fs::read(&old).unwrap(), b"old\n");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        2,
+        "a temporary was left"
+    );
+}
+
+/// `export-model --out x.toml --npz x.toml` exited 0 with a model file naming itself as its
+/// matrices, and `--out -` / `--npz -` wrote files called `-`. The same file twice and a .npz to
+/// stdout are now refused (exit 2 naming the flags); `--out -` writes the TOML to stdout.
+#[test]
+fn regress_export_model_out_and_npz_paths() {
+    let dir = tempfile::tempdir().unwrap();
+    let x = dir.path().join("x.toml");
+    for extra in [vec!["--npz", x.to_str().unwrap()], vec!["--npz", "-"]] {
+        let out = flexfly()
+            .current_dir(dir.path())
+            .args([
+                "export-model",
+                &format!("{}/scenarios/case1_x045.toml", env!("CARGO_MANIFEST_DIR")),
+                "--out",
+            ])
+            .arg(&x)
+            .args(&extra)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains("--npz"), "{extra:?}: {err}");
+    }
+    let out = success(flexfly().current_dir(dir.path()).args([
+        "export-model",
+        &format!("{}/scenarios/case1_x045.toml", env!("CARGO_MANIFEST_DIR")),
+        "--out",
+        "-",
+    ]));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("reference_length") && text.contains("[structure]"),
+        "{text}"
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "files were written"
+    );
+}
+
+/// `flight-test --speeds 5e-324,...` was accepted (a denormal speed ratio, V = inf). Speed
+/// ratios below 0.01 are now refused: exit 2 naming `--speeds`.
+#[test]
+fn regress_flight_test_refuses_a_vanishing_speed() {
+    let out = flexfly()
+        .args([
+            "flight-test",
+            "scenarios/case1_x045.toml",
+            "--speeds",
+            "5e-324,0.5,0.6",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--speeds") && err.contains("0.01"), "{err}");
+}
+
+/// `compare --sweep` refused aircraft.stabilizer_position from -3 and flight.altitude from 0
+/// with the speed-ratio rule `0 < from < to <= 1000`. The swept key's values are now the
+/// scenario's to check at each point, as in `sweep`: both run.
+#[test]
+fn regress_compare_sweep_takes_each_keys_range() {
+    for (key, from, to) in [
+        ("aircraft.stabilizer_position", "-3", "-1"),
+        ("flight.altitude", "0", "30000"),
+    ] {
+        let v = success_json(flexfly().args([
+            "compare",
+            "scenarios/case1_x045.toml",
+            "--sweep",
+            key,
+            &format!("--sweep-from={from}"),
+            &format!("--sweep-to={to}"),
+            "--sweep-steps",
+            "3",
+            "--json",
+        ]));
+        let values: Vec<f64> = v["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["value"].as_f64().unwrap())
+            .collect();
+        let (a, b): (f64, f64) = (from.parse().unwrap(), to.parse().unwrap());
+        assert_eq!(values, [a, 0.5 * (a + b), b], "{key}");
+    }
+}
+
+/// Sweeping an integer key (`aerodynamics.fit_terms`) failed at every point: "expected i64,
+/// found floating point 2.0". Whole values now go to the scenario as TOML integers (a real key
+/// reads them as the same number).
+#[test]
+fn regress_sweep_integer_key_takes_whole_numbers() {
+    let v = success_json(flexfly().args([
+        "sweep",
+        "scenarios/case1_x045_unsteady.toml",
+        "--set",
+        "aerodynamics.wagner=\"fit\"",
+        "--param",
+        "aerodynamics.fit_terms",
+        "--from",
+        "2",
+        "--to",
+        "4",
+        "--steps",
+        "3",
+        "-q",
+        "--json",
+    ]));
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3, "{v}");
+    for p in points {
+        assert!(p["error"].is_null(), "{p}");
+    }
+}
+
+/// flight-test paired every identified pole with the nearest eigenvalue: with a 0.5 s decay
+/// under full noise a 473 rad/s pole was labelled "bending" (eigenvalue near 60 rad/s), and
+/// with fewer than two modes the text read "( and bending)", "sigma of  quadratic". A pole is
+/// now paired only within 25 % of the eigenvalue's frequency, the others are listed as
+/// unpaired, and without two paired modes the text says the flutter speed is not predicted.
+#[test]
+fn regress_flight_test_pairs_modes_within_a_frequency_tolerance() {
+    let args = [
+        "flight-test",
+        "scenarios/case1_x045.toml",
+        "--speeds",
+        "0.5,0.6,0.7",
+        "--noise",
+        "1",
+        "--duration",
+        "0.5",
+    ];
+    let v = success_json(flexfly().args(args).arg("--json"));
+    let mut unpaired = 0;
+    for pt in v["points"].as_array().unwrap() {
+        for m in pt["modes"].as_array().unwrap() {
+            let (w, eigen) = (m[1]["frequency"].as_f64().unwrap(), m[3].as_f64().unwrap());
+            assert!((w - eigen).abs() <= 0.25 * eigen, "{m}");
+        }
+        unpaired += pt["unpaired"].as_array().map_or(0, Vec::len);
+    }
+    assert!(unpaired > 0, "{v}");
+    let text = String::from_utf8(success(flexfly().args(args)).stdout).unwrap();
+    assert!(
+        text.contains("unpaired") && text.contains("not predicted"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("( and") && !text.contains("of  quadratic"),
+        "{text}"
+    );
+}
+
+/// NExT-ERA on 32 channels of 20,000 samples ran for minutes (the correlations cost
+/// channels^2 x lags x samples products: 5e10 here, 2e11 on 64 channels). The work is now
+/// bounded before any is done: exit 2 naming `--columns`.
+#[test]
+fn regress_identify_next_era_work_is_bounded() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wide.csv");
+    let mut s = String::from("t_s");
+    for c in 0..32 {
+        s += &format!(",c{c}");
+    }
+    s += "\n";
+    for k in 0..20_000u64 {
+        s += &format!("{}", k as f64 * 0.005);
+        for c in 0..32u64 {
+            // A deterministic pseudo-random signal.
+            let x = (k.wrapping_mul(2_654_435_761).wrapping_add(c * 40_503) % 1000) as f64;
+            s += &format!(",{}", x / 1000.0 - 0.5);
+        }
+        s += "\n";
+    }
+    std::fs::write(&path, s).unwrap();
+    let out = flexfly()
+        .arg("identify")
+        .arg(&path)
+        .args(["--method", "next-era"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--columns") && err.contains("32 channels"),
+        "{err}"
+    );
+}

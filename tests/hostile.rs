@@ -859,3 +859,152 @@ fn fill_leaving(dir: &Path, pad_bytes: usize) {
     drop(f);
     std::fs::remove_file(&pad).unwrap();
 }
+
+/// With stdout on /dev/full, identify, flight-test, gust-loads, compare, modes, locus and
+/// simulate ended with exit 1 but had already replaced their --plot, --save and --csv files.
+/// Every output now waits as a temporary until the whole command has succeeded: the old files
+/// stay as they were, and no temporary is left.
+#[test]
+fn regress_full_stdout_replaces_no_output() {
+    if !Path::new("/dev/full").exists() {
+        skip::skip("regress_full_stdout_replaces_no_output", "no /dev/full");
+        return;
+    }
+    let root = env!("CARGO_MANIFEST_DIR");
+    let data = format!("{root}/tests/data/two_mode.csv");
+    let sc = format!("{root}/{S}");
+    let decaying = format!("{root}/scenarios/flight_080_decaying.toml");
+    let cases: [Vec<&str>; 7] = [
+        vec!["identify", &data, "--plot", "a.png", "--save", "a.rrd"],
+        vec![
+            "flight-test",
+            &sc,
+            "--speeds",
+            "0.5,0.6,0.7",
+            "--duration",
+            "2",
+            "--plot",
+            "a.png",
+        ],
+        vec!["gust-loads", &decaying, "--steps", "3", "--plot", "a.png"],
+        vec!["compare", &sc, "--plot", "a.png"],
+        vec!["modes", &sc, "--plot", "a.png", "--save", "a.rrd"],
+        vec![
+            "locus", &sc, "--steps", "20", "--csv", "a.csv", "--plot", "a.png",
+        ],
+        vec!["simulate", &sc, "-q", "--csv", "a.csv", "--plot", "a.png"],
+    ];
+    for args in cases {
+        let dir = tempfile::tempdir().unwrap();
+        for f in ["a.png", "a.rrd", "a.csv"] {
+            std::fs::write(dir.path().join(f), "old\n").unwrap();
+        }
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let out = flexfly()
+            .current_dir(dir.path())
+            .args(&args)
+            .stdout(full)
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains("cannot write to stdout"), "{args:?}: {err}");
+        let mut names: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names, ["a.csv", "a.png", "a.rrd"], "{args:?}: left behind");
+        for f in &names {
+            let text = std::fs::read(dir.path().join(f)).unwrap();
+            assert_eq!(text, b"old\n", "{args:?}: {f} was replaced");
+        }
+    }
+}
+
+/// A FIFO as the scenario, `--against`, a `merge` input, a gust table or a model's .npz
+/// blocked (waiting for a writer). Each is now refused before it is opened: exit 2, "not a
+/// regular file", naming it.
+#[test]
+fn regress_fifo_inputs_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let fifo = d.join("fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        skip::skip("regress_fifo_inputs_are_refused", "no mkfifo");
+        return;
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // A gust table that is the FIFO.
+    let table = std::fs::read_to_string(root.join("tests/hostile/table_duplicate_t.toml"))
+        .unwrap()
+        .replace("file = \"table_duplicate_t.csv\"", "file = \"fifo\"");
+    std::fs::write(d.join("table.toml"), table).unwrap();
+    // A model whose stiffness is in a .npz that is the FIFO.
+    let model = std::fs::read_to_string(root.join("scenarios/models/typical_section.toml"))
+        .unwrap()
+        .lines()
+        .map(|l| {
+            if l.starts_with("stiffness = ") {
+                "stiffness = \"fifo:K\"".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(d.join("m.toml"), model).unwrap();
+    let sc = std::fs::read_to_string(root.join("scenarios/typical_section.toml"))
+        .unwrap()
+        .replace(
+            "file = \"models/typical_section.toml\"",
+            "file = \"m.toml\"",
+        );
+    std::fs::write(d.join("npz.toml"), sc).unwrap();
+    let data = root.join("tests/data/two_mode.csv");
+    let data = data.to_str().unwrap();
+    for args in [
+        vec!["stability", "fifo"],
+        vec!["identify", data, "--against", "fifo"],
+        vec!["merge", "fifo"],
+        vec!["stability", "table.toml"],
+        vec!["stability", "npz.toml"],
+    ] {
+        let (c, _, err) = run(flexfly().current_dir(d).args(&args));
+        assert_eq!(c, Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("fifo") && err.contains("not a regular file"),
+            "{args:?}: {err}"
+        );
+    }
+}
+
+/// `gust-loads --from 100 --to 100.0000000001` never ended: the golden-section search ran to
+/// 1e-4 of the range, below the ulps of H. It now stops at a few ulps of H (and 200 steps).
+#[test]
+fn regress_gust_loads_degenerate_range_ends() {
+    let (c, out, err) = run(flexfly().current_dir(env!("CARGO_MANIFEST_DIR")).args([
+        "gust-loads",
+        "scenarios/flight_080_decaying.toml",
+        "--from",
+        "100",
+        "--to",
+        "100.0000000001",
+        "--steps",
+        "3",
+        "--json",
+    ]));
+    assert_eq!(c, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let worst = v["worst"].as_array().unwrap();
+    assert!(!worst.is_empty());
+    for w in worst {
+        let h = w["gradient"].as_f64().unwrap();
+        assert!((100.0..=100.0000000001).contains(&h), "{w}");
+    }
+}

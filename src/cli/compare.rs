@@ -135,8 +135,14 @@ fn sweep_spec(args: &Args, key: String) -> anyhow::Result<SweepSpec> {
         ));
     };
     let n = args.sweep_steps;
-    common::speed_grid("--sweep-from/--sweep-to/--sweep-steps", a, b, n)?;
-    if n > MAX_STEPS {
+    // The swept key's own range is the scenario's to check at each point (as in `sweep`): a
+    // stabilizer position from -3, an altitude from 0 are values, not speed ratios.
+    if !(a.is_finite() && b.is_finite()) {
+        return Err(bad(format!(
+            "--sweep-from/--sweep-to: expected finite values, found {a} .. {b}"
+        )));
+    }
+    if !(2..=MAX_STEPS).contains(&n) {
         return Err(bad(format!(
             "--sweep-steps: expected 2 ..= {MAX_STEPS} values, found {n}"
         )));
