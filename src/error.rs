@@ -287,6 +287,7 @@ fn found_in_words(found: &str) -> String {
     let (kind, rest) = f.split_once(' ').unwrap_or((f, ""));
     let value = rest.trim().trim_matches('`');
     match kind {
+        "string" if value.is_empty() => "text".into(),
         "string" => format!("the text {value}"),
         "integer" => format!("the whole number {value}"),
         "floating" => format!(

@@ -243,22 +243,22 @@ fn huge_runs_are_refused_with_the_key() {
             "simulation.duration=1",
         ],
         2,
-        "`simulation.step`: expected at least 1/1000 of the output interval",
+        "--set simulation.step=1e-9: expected at least 1/1000 of the output interval",
     );
     expect(
         &["simulate", S, "--set", "simulation.output_rate=1e9"],
         2,
-        "`simulation.output_rate`: expected at most 1e6 Hz, found 1000000000",
+        "--set simulation.output_rate=1e9: expected at most 1e6 Hz, found 1000000000",
     );
     expect(
         &["simulate", S, "--set", "simulation.duration=1e7"],
         2,
-        "`simulation.duration`: expected at most 1e8 output samples in a run",
+        "--set simulation.duration=1e7: expected at most 1e8 output samples in a run",
     );
     expect(
         &["simulate", S, "--set", "detection.window=1e12"],
         2,
-        "`detection.window`: expected at most the run's duration (4 s) and 1e6 samples, found 1000000000000",
+        "--set detection.window=1e12: expected at most the run's duration (4 s) and 1e6 samples, found 1000000000000",
     );
 }
 
@@ -289,7 +289,7 @@ fn extreme_and_non_finite_values_are_refused() {
     expect(
         &["simulate", S, "--set", "flight.speed_ratio=1e6"],
         2,
-        "`flight.speed_ratio`: expected at most 1000, found 1000000",
+        "--set flight.speed_ratio=1e6: expected at most 1000, found 1000000",
     );
     let dir = tempfile::tempdir().unwrap();
     let rrd = dir.path().join("x.rrd");

@@ -43,15 +43,15 @@ fn missing_key_is_named() {
 fn out_of_range_values_say_what_was_expected() {
     assert_eq!(
         err(GOOD, &["aircraft.mass_ratio=-0.1"]),
-        "s.toml: `aircraft.mass_ratio`: expected a number > 0, found -0.1"
+        "s.toml: the override `aircraft.mass_ratio=-0.1`: expected a number > 0, found -0.1"
     );
     assert_eq!(
         err(GOOD, &["aircraft.sweep_deg=-95"]),
-        "s.toml: `aircraft.sweep_deg`: expected a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep), found -95"
+        "s.toml: the override `aircraft.sweep_deg=-95`: expected a forward sweep angle, -90 < sweep_deg < 0 (V_DC, the reference speed, exists only for forward sweep), found -95"
     );
     assert_eq!(
         err(GOOD, &["aircraft.bending_frequency=0"]),
-        "s.toml: `aircraft.bending_frequency`: expected a number > 0, found 0"
+        "s.toml: the override `aircraft.bending_frequency=0`: expected a number > 0, found 0"
     );
 }
 
@@ -83,7 +83,7 @@ fn speed_and_speed_ratio_exactly_one() {
     );
     assert_eq!(
         err(GOOD, &["flight.speed=1800", "flight.speed_ratio=0.8"]),
-        "s.toml: --set flight.speed_ratio=0.8: expected one of flight.speed and flight.speed_ratio, not both (`flight.speed` is set too)"
+        "s.toml: the override `flight.speed_ratio=0.8`: expected one of flight.speed and flight.speed_ratio, not both (`flight.speed` is set too)"
     );
     assert_eq!(
         err(&GOOD.replace("speed_ratio = 0.9\n", ""), &[]),
@@ -96,7 +96,7 @@ fn wrong_type_names_key() {
     let e = err(GOOD, &["aircraft.mass_ratio=\"heavy\""]);
     assert_eq!(
         e,
-        "s.toml: `aircraft.mass_ratio`: expected f64, found string \"heavy\""
+        "s.toml: the override `aircraft.mass_ratio=\"heavy\"`: expected a number, found the text \"heavy\""
     );
 }
 
@@ -105,7 +105,7 @@ fn negative_density_is_rejected() {
     let e = err(GOOD, &["flight.density=-1"]);
     assert_eq!(
         e,
-        "s.toml: `flight.density`: expected a number > 0, found -1"
+        "s.toml: the override `flight.density=-1`: expected a number > 0, found -1"
     );
 }
 
@@ -113,11 +113,16 @@ fn negative_density_is_rejected() {
 fn set_override_of_unknown_section_key_is_an_error() {
     let e = err(GOOD, &["aircraft.wingspan=3"]);
     assert!(
-        e.starts_with("s.toml: unknown key `aircraft.wingspan`"),
+        e.starts_with(
+            "s.toml: the override `aircraft.wingspan=3`: expected a known key (one of `sweep_deg`"
+        ),
         "{e}"
     );
     let e = err(GOOD, &["nonsense"]);
-    assert_eq!(e, "s.toml: --set nonsense: expected section.key=value");
+    assert_eq!(
+        e,
+        "s.toml: the override `nonsense`: expected section.key=value"
+    );
 }
 
 #[test]
@@ -251,11 +256,11 @@ fn wagner_fit_keys() {
 fn extreme_aircraft_values_are_out_of_the_physical_range() {
     assert_eq!(
         err(GOOD, &["aircraft.mass_ratio=1e308"]),
-        "s.toml: `aircraft.mass_ratio`: expected a number from 1e-6 to 100 (the physical range flexfly accepts), found 1e308"
+        "s.toml: the override `aircraft.mass_ratio=1e308`: expected a number from 1e-6 to 100 (the physical range flexfly accepts), found 1e308"
     );
     assert_eq!(
         err(GOOD, &["aircraft.mass_per_area=1e-300"]),
-        "s.toml: `aircraft.mass_per_area`: expected a number from 0.001 to 1e6 (the physical range flexfly accepts), found 1e-300"
+        "s.toml: the override `aircraft.mass_per_area=1e-300`: expected a number from 0.001 to 1e6 (the physical range flexfly accepts), found 1e-300"
     );
     for kv in [
         "aircraft.bending_frequency=1e300",
