@@ -59,6 +59,18 @@ fn run_within(cmd: &mut Command, deadline: Duration) -> (Option<i32>, String, St
     )
 }
 
+/// Runs `cmd` with stdout on /dev/full: it must fail (exit 1) saying it cannot write there.
+fn fails_on_full_stdout(cmd: &mut Command, what: &str) {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let out = cmd.stdout(full).stderr(Stdio::piped()).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{what}: {err}");
+    assert!(err.contains("cannot write to stdout"), "{what}: {err}");
+}
+
 fn expect(args: &[&str], code: i32, message: &str) {
     let (c, _, err) = run(flexfly().args(args));
     assert_eq!(c, Some(code), "{args:?}: {err}");
@@ -90,19 +102,7 @@ fn full_stdout_is_exit_1_with_a_message() {
         &["simulate", S, "-q"][..],
         &["locus", S, "--steps", "20"][..],
     ] {
-        let full = std::fs::OpenOptions::new()
-            .write(true)
-            .open("/dev/full")
-            .unwrap();
-        let out = flexfly()
-            .args(args)
-            .stdout(full)
-            .stderr(Stdio::piped())
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
-        assert!(err.contains("cannot write to stdout"), "{args:?}: {err}");
+        fails_on_full_stdout(flexfly().args(args), &format!("{args:?}"));
     }
 }
 
@@ -899,20 +899,10 @@ fn regress_full_stdout_replaces_no_output() {
         for f in ["a.png", "a.rrd", "a.csv"] {
             std::fs::write(dir.path().join(f), "old\n").unwrap();
         }
-        let full = std::fs::OpenOptions::new()
-            .write(true)
-            .open("/dev/full")
-            .unwrap();
-        let out = flexfly()
-            .current_dir(dir.path())
-            .args(&args)
-            .stdout(full)
-            .stderr(Stdio::piped())
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
-        assert!(err.contains("cannot write to stdout"), "{args:?}: {err}");
+        fails_on_full_stdout(
+            flexfly().current_dir(dir.path()).args(&args),
+            &format!("{args:?}"),
+        );
         let mut names: Vec<String> = std::fs::read_dir(dir.path())
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())

@@ -15,7 +15,7 @@ use super::common::{self, RerunArgs, out, print_json};
 pub struct Args {
     /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
-    /// Lowest speed of the locus, a ratio of the reference speed (V/V_DC for the paper aircraft)
+    /// Lowest speed of the locus, a ratio of the reference speed (V_DC for the paper aircraft)
     #[arg(long, default_value_t = 0.1)]
     from: f64,
     /// Highest speed of the locus, a ratio of the reference speed

@@ -16,7 +16,8 @@ use super::common::{self, RerunArgs, bad, out, print_json};
 pub struct Args {
     /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
-    /// V / V_DC (overrides the scenario's speed)
+    /// V / V_ref (V_DC for the paper aircraft, the model's reference speed for a model file;
+    /// overrides the scenario's speed)
     #[arg(long, conflicts_with = "speed")]
     speed_ratio: Option<f64>,
     /// V [ft/s | m/s] (overrides the scenario's speed)
@@ -25,13 +26,15 @@ pub struct Args {
     /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
-    /// Animate this mode's eigenvector on the 3-D aircraft in Rerun (pitch | bending)
+    /// Animate this mode's eigenvector on the 3-D aircraft in Rerun: a mode label of the
+    /// model (`flexfly modes SCENARIO` lists them; pitch or bending for the paper aircraft)
     #[arg(long, value_name = "MODE", num_args = 0..=1, default_missing_value = "pitch")]
     animate: Option<String>,
     /// Draw a mode shape (phasors and one cycle, the paper's Fig. 4) as PNG or SVG
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     plot: Option<PathBuf>,
-    /// Mode drawn by --plot (pitch | bending) [default: the least damped]
+    /// Mode drawn by --plot: a mode label of the model (pitch or bending for the paper
+    /// aircraft) [default: the least damped]
     #[arg(long, value_name = "MODE")]
     mode: Option<String>,
     /// Deformation exaggeration for the 3-D aircraft

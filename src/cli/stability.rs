@@ -22,10 +22,11 @@ pub enum Method {
 pub struct Args {
     /// The scenario file (TOML; `--set` overrides its values)
     scenario: PathBuf,
-    /// Lowest V/V_DC searched
+    /// Lowest speed searched, V / V_ref (V_DC for the paper aircraft, the model's reference
+    /// speed for a model file)
     #[arg(long, default_value_t = 0.02)]
     from: f64,
-    /// Highest V/V_DC searched
+    /// Highest speed searched, V / V_ref
     #[arg(long, default_value_t = 3.0)]
     to: f64,
     /// Number of speeds from --from to --to, both included, on which crossings are bracketed

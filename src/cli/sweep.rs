@@ -40,10 +40,11 @@ pub struct Args {
     /// Number of values from --from2 to --to2, both included
     #[arg(long, default_value_t = 21, requires = "param2")]
     steps2: usize,
-    /// Lowest V/V_DC searched at each point
+    /// Lowest speed searched at each point, V / V_ref (V_DC for the paper aircraft, the
+    /// model's reference speed for a model file)
     #[arg(long, default_value_t = 0.02)]
     speed_from: f64,
-    /// Highest V/V_DC searched at each point
+    /// Highest speed searched at each point, V / V_ref
     #[arg(long, default_value_t = 3.0)]
     speed_to: f64,
     /// Number of speeds from --speed-from to --speed-to, both included, on which each point's
