@@ -2211,3 +2211,54 @@ fn regress_identify_next_era_work_is_bounded() {
         "{err}"
     );
 }
+
+/// Fixed bug: two modes dominated by one coordinate were labelled `q3` and `q3-2`, which reads
+/// as a subtraction. The second is now `q3#2`. The model: M = I and K = Q diag(100, 400, 900) Q^T
+/// with Q's first two columns (0.7071, +-0.5, +-0.5): both modes have 1/2 of their energy in
+/// `a` and 1/4 in each of the others, so both are `a` modes.
+#[test]
+fn regress_repeated_labels_are_numbered_with_a_hash() {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let q = [[h, h, 0.0], [0.5, -0.5, h], [0.5, -0.5, -h]];
+    let w2 = [100.0, 400.0, 900.0];
+    let k: Vec<String> = (0..3)
+        .map(|i| {
+            let row: Vec<String> = (0..3)
+                .map(|j| {
+                    format!(
+                        "{:?}",
+                        (0..3).map(|m| q[i][m] * w2[m] * q[j][m]).sum::<f64>()
+                    )
+                })
+                .collect();
+            format!("[{}]", row.join(", "))
+        })
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("m.toml"),
+        format!(
+            "units = \"si\"\nreference_length = 1.0\ndofs = [\"a\", \"b\", \"c\"]\n[structure]\nmass = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]\nstiffness = [{}]\n",
+            k.join(", ")
+        ),
+    )
+    .unwrap();
+    let s = dir.path().join("s.toml");
+    std::fs::write(
+        &s,
+        "[model]\nfile = \"m.toml\"\n[flight]\ndensity = 1.225\nspeed = 10.0\n",
+    )
+    .unwrap();
+    let modes = success_json(flexfly().arg("modes").arg(&s).arg("--json"));
+    let labels: Vec<&str> = modes["eigenvalues"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["label"].as_str().unwrap())
+        .collect();
+    assert!(
+        labels.contains(&"a") && labels.contains(&"a#2"),
+        "{labels:?}"
+    );
+    assert!(labels.iter().all(|l| !l.contains('-')), "{labels:?}");
+}

@@ -336,7 +336,8 @@ fn clear_pairing(
 }
 
 /// Initial labels: the dominant coordinate, made unique per oscillatory pair (`pitch`,
-/// `pitch-2`, ... by frequency) so that two modes of one coordinate stay apart.
+/// `pitch#2`, ... by frequency) so that two modes of one coordinate stay apart. `#`, not `-`:
+/// "q3-2" read as a subtraction, and DOF names cannot contain `#`.
 fn unique_labels(roots: &mut [GRoot]) {
     let mut order: Vec<usize> = (0..roots.len())
         .filter(|&i| roots[i].kind == RootKind::Mode && roots[i].lambda.im >= 0.0)
@@ -347,7 +348,7 @@ fn unique_labels(roots: &mut [GRoot]) {
         let c = seen.entry(roots[i].label.clone()).or_insert(0);
         *c += 1;
         if *c > 1 {
-            let new = format!("{}-{}", roots[i].label, c);
+            let new = format!("{}#{}", roots[i].label, c);
             let l = roots[i].lambda;
             roots[i].label = new.clone();
             if l.im > 0.0 {
