@@ -109,6 +109,48 @@ type Chart<'a, DB> = ChartContext<'a, DB, Xy>;
 /// A chart with a second vertical axis on the right.
 type DualChart<'a, DB> = plotters::chart::DualCoordChartContext<'a, DB, Xy, Xy>;
 
+/// An axis tick as a reader writes it: at most 6 significant digits, no trailing zeros ("10",
+/// not "10.0"), and never "-0".
+fn tick(x: &f64) -> String {
+    if *x == 0.0 || !x.is_finite() || x.abs() < 1e-12 * (1.0 + x.abs()) {
+        return if x.is_finite() {
+            "0".into()
+        } else {
+            format!("{x}")
+        };
+    }
+    let text = if (1e-4..1e6).contains(&x.abs()) {
+        let decimals = (5.0 - x.abs().log10().floor()).max(0.0) as usize;
+        let t = format!("{x:.decimals$}");
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    } else {
+        format!("{x:.2e}")
+    };
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        "0".into()
+    } else {
+        text
+    }
+}
+
+/// A signed number with `decimals` decimals that never reads "-0.0000": "+0.0000" instead.
+fn signed(x: f64, decimals: usize) -> String {
+    let t = format!("{x:+.decimals$}");
+    if t.starts_with('-') && t[1..].chars().all(|c| c == '0' || c == '.') {
+        format!("+{}", &t[1..])
+    } else {
+        t
+    }
+}
+
 /// The legend box every figure draws: translucent white with a black border.
 fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
     chart: &mut ChartContext<'a, DB, CT>,
@@ -182,6 +224,8 @@ fn s_plane<'a, DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc("Re(s) = sigma [1/s]")
         .y_desc("Im(s) = omega [rad/s]")
         .label_style((FONT, 16))
@@ -757,6 +801,8 @@ fn family_axes<'a, DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(xdesc.as_str())
         .y_desc("instability speed V / V_DC")
         .label_style((FONT, 15))
@@ -966,6 +1012,8 @@ fn instability_axes<'a, DB: DrawingBackend>(
         .set_secondary_coord(x0..x1, s0..s1);
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(key_desc(&r.spec.axis.key))
         .y_desc("instability speed V / V_DC")
         .label_style((FONT, 15))
@@ -1076,6 +1124,8 @@ fn flutter_frequency_panel<DB: DrawingBackend>(
         .build_cartesian_2d(x0..x1, 0.0..f1)
         .map_err(e2s)?;
     c2.configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(key_desc(&r.spec.axis.key))
         .y_desc("flutter frequency omega_F / omega_0")
         .label_style((FONT, 15))
@@ -1218,6 +1268,8 @@ fn onset_speed_panel<DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(key_desc(&r.spec.axis.key))
         .y_desc(ydesc)
         .label_style((FONT, 15))
@@ -1264,6 +1316,8 @@ fn frequency_axes<'a, DB: DrawingBackend, S>(
         .build_cartesian_2d(x0..x1, 0.0..fmax.max(1e-6))
         .map_err(e2s)?;
     fc.configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(key_desc(&r.spec.axis.key))
         .y_desc("flutter frequency [rad/s]")
         .label_style((FONT, 15))
@@ -1370,6 +1424,8 @@ fn theory_onset_panel<DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(key_desc(&r.spec.axis.key))
         .y_desc("onset speed V / V_DC")
         .label_style((FONT, 15))
@@ -1442,6 +1498,8 @@ fn stabilization_chart<DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc("frequency omega [rad/s]")
         .y_desc("model order")
         .label_style((FONT, 15))
@@ -1566,6 +1624,8 @@ fn mode_panel<DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc("V / V_ref")
         .y_desc(ydesc)
         .label_style((FONT, 14))
@@ -1666,6 +1726,8 @@ fn flutter_margin_panel<DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc("V / V_ref")
         .y_desc("flutter margin F / largest F")
         .label_style((FONT, 14))
@@ -1762,6 +1824,8 @@ fn gust_loads_chart<DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc("gust gradient H")
         .y_desc("|peak| / worst |peak|")
         .label_style((FONT, 15))
@@ -1899,6 +1963,8 @@ fn draw_map_cells<DB: DrawingBackend>(
         .map_err(e2s)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .disable_mesh()
         .x_desc(key_desc(&a1.key))
         .y_desc(key_desc(&a2.key))
@@ -1940,6 +2006,8 @@ fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &
         .build_cartesian_2d(0.0..2.0, vmin..vmax)
         .map_err(e2s)?;
     lg.configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .disable_mesh()
         .disable_x_axis()
         .y_desc("critical V / V_DC")
@@ -2013,11 +2081,11 @@ pub fn mode_shape(m: &ModesResult, label: Label, units: Units, path: &Path) -> R
     let shape = root.shape.unwrap_or_default();
     let lambda = root.lambda;
     let title = format!(
-        "{} mode at V = {:.4} V_DC: s = {:+.4} {:+.3}i 1/s ({} units)",
+        "{} mode at V = {:.4} V_DC: s = {} {}i 1/s ({} units)",
         label.name(),
         m.speed_ratio,
-        lambda.re,
-        lambda.im,
+        signed(lambda.re, 4),
+        signed(lambda.im, 3),
         units.length()
     );
     let v = shape;
@@ -2104,6 +2172,8 @@ fn phasor_panel<DB: DrawingBackend>(
         .map_err(e2s)?;
     let re_desc = format!("Re ({reference} = 1)");
     ph.configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(re_desc.as_str())
         .y_desc("Im")
         .label_style((FONT, 14))
@@ -2151,6 +2221,8 @@ fn cycle_panel<DB: DrawingBackend>(
         .map_err(e2s)?;
     let amp_desc = format!("amplitude ({reference} = 1)");
     tc.configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc("fraction of a cycle, t omega / 2 pi")
         .y_desc(amp_desc.as_str())
         .label_style((FONT, 14))
@@ -2331,7 +2403,9 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
             .build_cartesian_2d(0.0..t1, y0..y1)
             .map_err(e2s)?;
         let mut mesh = c.configure_mesh();
-        mesh.y_desc(tr.label.as_str())
+        mesh.x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .y_desc(tr.label.as_str())
             .label_style((FONT, 13))
             .axis_desc_style((FONT, 15));
         if k + 1 == traces.len() {

@@ -2262,3 +2262,27 @@ fn regress_repeated_labels_are_numbered_with_a_hash() {
     );
     assert!(labels.iter().all(|l| !l.contains('-')), "{labels:?}");
 }
+
+/// Fixed bug: axis ticks read "10.0", "-100.0" and "-0.0" (plotters' default float text), and
+/// the mode plot's title could read "s = -0.0000 +35.599i". Ticks are now written as a reader
+/// would ("10", "-100", "0").
+#[test]
+fn regress_axis_ticks_read_as_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("l.svg");
+    success(
+        flexfly()
+            .args(["locus", "scenarios/case1_x045.toml", "--plot"])
+            .arg(&svg),
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let words: Vec<String> = text
+        .split("</text>")
+        .filter_map(|t| t.rsplit('>').next())
+        .map(|t| t.trim().to_string())
+        .collect();
+    assert!(words.iter().any(|w| w == "-100"), "{words:?}");
+    for bad in ["-100.0", "10.0", "-0", "-0.0"] {
+        assert!(!words.iter().any(|w| w == bad), "{bad} in {words:?}");
+    }
+}
