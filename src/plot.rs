@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use crate::eigen::{C64, Label};
@@ -172,9 +173,12 @@ fn line_key(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)>
     move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style)
 }
 
-/// A legend key for a dashed line.
-fn dash_key(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
-    move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y), (x + 14, y), (x + 22, y)], style)
+/// A legend key for a dashed line: 24 px in dashes of 7 with gaps of 5, as the curves (one
+/// polyline through the dash ends was drawn solid).
+fn dash_key(
+    style: ShapeStyle,
+) -> impl Fn((i32, i32)) -> DashedPathElement<std::vec::IntoIter<(i32, i32)>, i32> {
+    move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 7, 5, style)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1089,7 +1093,7 @@ fn draw_instability_curves<DB: DrawingBackend>(
             .map_err(e2s)?;
         if i == 0 {
             s.label("V_DA / V_DC, static (Eq. 4)")
-                .legend(line_key(BENDING.stroke_width(1)));
+                .legend(dash_key(BENDING.stroke_width(1)));
         }
     }
     if !c.dynm.is_empty() {

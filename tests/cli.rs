@@ -2286,3 +2286,56 @@ fn regress_axis_ticks_read_as_written() {
         assert!(!words.iter().any(|w| w == bad), "{bad} in {words:?}");
     }
 }
+
+/// Fixed bug: a dashed curve's legend key was one polyline through the dash ends, drawn solid
+/// (locus, compare, sweep). The key of the locus's dashed uncoupled modes is now two dashes or
+/// more on the key's line, left of its text.
+#[test]
+fn regress_dashed_curves_have_dashed_legend_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("l.svg");
+    success(
+        flexfly()
+            .args(["locus", "scenarios/case1_x045.toml", "--plot"])
+            .arg(&svg),
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let attr = |tag: &str, name: &str| -> Option<i64> {
+        let v = tag
+            .split(&format!(" {name}=\""))
+            .nth(1)?
+            .split('"')
+            .next()?;
+        v.parse().ok()
+    };
+    // The legend entry's text position.
+    let entry = text
+        .split("<text")
+        .find(|t| t.contains("bending mode (uncoupled)"))
+        .expect("legend entry");
+    let (tx, ty) = (attr(entry, "x").unwrap(), attr(entry, "y").unwrap());
+    let dashes = text
+        .split("<polyline")
+        .skip(1)
+        .filter_map(|p| p.split("points=\"").nth(1)?.split('"').next())
+        .map(|pts| {
+            pts.split_whitespace()
+                .map(|xy| {
+                    let (x, y) = xy.split_once(',').unwrap();
+                    (x.parse::<i64>().unwrap(), y.parse::<i64>().unwrap())
+                })
+                .collect::<Vec<_>>()
+        })
+        .filter(|p| {
+            p.len() == 2
+                && p[0].1 == p[1].1
+                && (p[0].1 - ty).abs() <= 12
+                && p[1].0 < tx
+                && tx - p[0].0 <= 40
+        })
+        .count();
+    assert!(
+        dashes >= 2,
+        "{dashes} dashes left of the text at ({tx}, {ty})"
+    );
+}
