@@ -41,6 +41,14 @@ fn success_json(cmd: &mut Command) -> serde_json::Value {
     serde_json::from_slice(&success(cmd).stdout).unwrap()
 }
 
+/// Runs `cmd`, which must be refused as bad input (exit 2); returns its stderr.
+fn bad_input(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    err
+}
+
 #[test]
 fn bad_scenario_exits_2_with_file_and_key() {
     let out = flexfly()
@@ -75,24 +83,17 @@ fn regress_type_errors_in_words_and_set_blamed() {
         .replace("mass_ratio = 0.11", "mass_ratio = \"abc\"");
     assert!(text.contains("\"abc\""));
     std::fs::write(&s, text).unwrap();
-    let out = flexfly().arg("stability").arg(&s).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = bad_input(flexfly().arg("stability").arg(&s));
     assert!(
         err.contains("s.toml: `aircraft.mass_ratio`: expected a number, found the text \"abc\""),
         "{err}"
     );
-    let out = flexfly()
-        .args([
-            "stability",
-            "scenarios/case1_x045.toml",
-            "--set",
-            "simulation.duration=true",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = bad_input(flexfly().args([
+        "stability",
+        "scenarios/case1_x045.toml",
+        "--set",
+        "simulation.duration=true",
+    ]));
     assert!(
         err.contains("--set simulation.duration=true: expected a number, found true (scenario scenarios/case1_x045.toml)"),
         "{err}"
@@ -1688,12 +1689,7 @@ fn regress_steps_counts_values_everywhere() {
         ]));
         assert_eq!(sweep["points"].as_array().unwrap().len(), 11, "{s}");
     }
-    let out = flexfly()
-        .args(["stability", "scenarios/case1_x045.toml", "--steps", "1"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = bad_input(flexfly().args(["stability", "scenarios/case1_x045.toml", "--steps", "1"]));
     assert!(
         err.contains("2 ..= 1000001 speeds, found 0.02 .. 3, 1"),
         "{err}"
