@@ -5,7 +5,7 @@
    flexfly `sweep --param2` (all cores) against a Python loop over the 10,000 points that, per
    point, evaluates the eigenvalues of A at 601 speeds at once (batched numpy) and bisects the
    first flutter crossing with scalar eigenvalue calls.
-2. A root locus at 10,000 speeds (case 1): flexfly `locus --steps 9999 --csv` against a Python
+2. A root locus at 10,000 speeds (case 1): flexfly `locus --steps 10000 --csv` against a Python
    loop of numpy eigenvalue calls writing the same CSV columns (and, for reference, one batched
    call over all speeds).
 
@@ -180,7 +180,7 @@ def main():
     ratios = np.linspace(0.01, 1.5, 10000)
 
     def ff_locus():
-        subprocess.run([exe, "locus", str(CASE1), "--from", "0.01", "--to", "1.5", "--steps", "9999", "--csv", str(tmp / "locus.csv")], check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([exe, "locus", str(CASE1), "--from", "0.01", "--to", "1.5", "--steps", "10000", "--csv", str(tmp / "locus.csv")], check=True, stdout=subprocess.DEVNULL)
 
     def np_locus_loop():
         rows = []
