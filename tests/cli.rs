@@ -45,7 +45,7 @@ fn success_json(cmd: &mut Command) -> serde_json::Value {
 fn bad_input(cmd: &mut Command) -> String {
     let out = cmd.output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(out.status.code(), Some(2), "{cmd:?}: {err}");
     err
 }
 
@@ -1878,9 +1878,7 @@ fn regress_identify_refuses_too_many_channels() {
         s += "\n";
     }
     std::fs::write(&path, s).unwrap();
-    let out = flexfly().arg("identify").arg(&path).output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let err = bad_input(flexfly().arg("identify").arg(&path));
     assert!(
         err.contains("--columns") && err.contains("at most 64") && err.contains("wide.csv"),
         "{err}"
@@ -1914,9 +1912,7 @@ fn regress_identify_finds_gaps_in_epoch_timestamps() {
         .map(|(_, r)| r.clone())
         .collect();
     write_record(&gap, &rows);
-    let out = flexfly().arg("identify").arg(&gap).output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let err = bad_input(flexfly().arg("identify").arg(&gap));
     assert!(
         err.contains("gap.csv") && err.contains("off the uniform grid"),
         "{err}"
@@ -1928,12 +1924,8 @@ fn regress_identify_finds_gaps_in_epoch_timestamps() {
 #[test]
 fn regress_identify_refuses_duplicate_columns() {
     for cols in ["acc_a,acc_a", "acc_b,time"] {
-        let out = flexfly()
-            .args(["identify", "tests/data/two_mode.csv", "--columns", cols])
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{cols}: {err}");
+        let err =
+            bad_input(flexfly().args(["identify", "tests/data/two_mode.csv", "--columns", cols]));
         assert!(
             err.contains("--columns") && err.contains("two_mode.csv"),
             "{cols}: {err}"
@@ -1955,9 +1947,7 @@ fn regress_identify_refuses_implausible_sampling() {
             .collect();
         let path = dir.path().join("dt.csv");
         write_record(&path, &rows);
-        let out = flexfly().arg("identify").arg(&path).output().unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "dt {dt}: {err}");
+        let err = bad_input(flexfly().arg("identify").arg(&path));
         assert!(
             err.contains("dt.csv") && err.contains("implausible"),
             "dt {dt}: {err}"
@@ -1979,12 +1969,7 @@ fn regress_identify_too_short_settings_name_their_flag() {
         ("--decimate", "1000", "--decimate: expected at most 44"),
         ("--window", "20", "--window: expected at least 68 samples"),
     ] {
-        let out = flexfly()
-            .args(["identify", "tests/data/two_mode.csv", flag, value])
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{flag}: {err}");
+        let err = bad_input(flexfly().args(["identify", "tests/data/two_mode.csv", flag, value]));
         assert!(err.contains(needle), "{flag}: {err}");
     }
 }
@@ -1998,15 +1983,13 @@ fn regress_identify_refused_save_keeps_the_old_plot() {
     let old = dir.path().join("old.png");
     std::fs::write(&old, "old\n").unwrap();
     std::fs::create_dir(dir.path().join("sub")).unwrap();
-    let out = flexfly()
-        .args(["identify", "tests/data/two_mode.csv", "--plot"])
-        .arg(&old)
-        .arg("--save")
-        .arg(dir.path().join("sub"))
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let err = bad_input(
+        flexfly()
+            .args(["identify", "tests/data/two_mode.csv", "--plot"])
+            .arg(&old)
+            .arg("--save")
+            .arg(dir.path().join("sub")),
+    );
     assert!(err.contains("not a regular file"), "{err}");
     assert_eq!(std::fs::read(&old).unwrap(), b"old\n");
     assert_eq!(
@@ -2024,19 +2007,17 @@ fn regress_export_model_out_and_npz_paths() {
     let dir = tempfile::tempdir().unwrap();
     let x = dir.path().join("x.toml");
     for extra in [vec!["--npz", x.to_str().unwrap()], vec!["--npz", "-"]] {
-        let out = flexfly()
-            .current_dir(dir.path())
-            .args([
-                "export-model",
-                &format!("{}/scenarios/case1_x045.toml", env!("CARGO_MANIFEST_DIR")),
-                "--out",
-            ])
-            .arg(&x)
-            .args(&extra)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        let err = bad_input(
+            flexfly()
+                .current_dir(dir.path())
+                .args([
+                    "export-model",
+                    &format!("{}/scenarios/case1_x045.toml", env!("CARGO_MANIFEST_DIR")),
+                    "--out",
+                ])
+                .arg(&x)
+                .args(&extra),
+        );
         assert!(err.contains("--npz"), "{extra:?}: {err}");
     }
     let out = success(flexfly().current_dir(dir.path()).args([
@@ -2061,17 +2042,12 @@ fn regress_export_model_out_and_npz_paths() {
 /// ratios below 0.01 are now refused: exit 2 naming `--speeds`.
 #[test]
 fn regress_flight_test_refuses_a_vanishing_speed() {
-    let out = flexfly()
-        .args([
-            "flight-test",
-            "scenarios/case1_x045.toml",
-            "--speeds",
-            "5e-324,0.5,0.6",
-        ])
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let err = bad_input(flexfly().args([
+        "flight-test",
+        "scenarios/case1_x045.toml",
+        "--speeds",
+        "5e-324,0.5,0.6",
+    ]));
     assert!(err.contains("--speeds") && err.contains("0.01"), "{err}");
 }
 
@@ -2194,14 +2170,12 @@ fn regress_identify_next_era_work_is_bounded() {
         s += "\n";
     }
     std::fs::write(&path, s).unwrap();
-    let out = flexfly()
-        .arg("identify")
-        .arg(&path)
-        .args(["--method", "next-era"])
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let err = bad_input(
+        flexfly()
+            .arg("identify")
+            .arg(&path)
+            .args(["--method", "next-era"]),
+    );
     assert!(
         err.contains("--columns") && err.contains("32 channels"),
         "{err}"
