@@ -174,11 +174,19 @@ pub fn eng(x: f64, sig: usize) -> String {
     let mag = x.abs().log10().floor();
     if (1e-3..1e6).contains(&x.abs()) {
         let decimals = (sig as f64 - 1.0 - mag).max(0.0) as usize;
-        let text = format!("{x:.decimals$}");
-        // Rounding can reach the next power of ten (999999.96 at 7 digits): still plain.
-        return text;
+        return format!("{x:.decimals$}");
     }
     format!("{x:.*e}", sig - 1)
+}
+
+/// A number as typed for moderate magnitudes, in exponent form (`1e308`) otherwise: messages
+/// stay short.
+pub fn short_number(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 /// Shortest round-trip text of `v` (zmij), "0" for either zero: what every CSV writes.

@@ -770,7 +770,7 @@ pub fn comparison_sweep_text(
                 let _ = writeln!(
                     s,
                     "{:>10}  {:>9} {:>9} {:>9}  {:>9} {:>9}  {:>9}  {:>21} {:>21}",
-                    crate::scenario::short_number(p.value),
+                    crate::io::short_number(p.value),
                     cell(q.flutter_speed_ratio),
                     cell(u.flutter_speed_ratio),
                     cell(k.flutter_speed_ratio),
@@ -782,11 +782,7 @@ pub fn comparison_sweep_text(
                 );
             }
             Err(e) => {
-                let _ = writeln!(
-                    s,
-                    "{:>10}  error: {e}",
-                    crate::scenario::short_number(p.value)
-                );
+                let _ = writeln!(s, "{:>10}  error: {e}", crate::io::short_number(p.value));
             }
         }
     }

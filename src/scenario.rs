@@ -12,6 +12,7 @@ use crate::detect::Detection;
 use crate::error::{ScenarioError, clip, serde_error};
 use crate::inputs::{Gust, GustShape, default_scale_length};
 use crate::integrate::Method;
+use crate::io::short_number;
 use crate::model::paper::{Aircraft, Initial};
 use crate::model::{Flight, SpeedSpec};
 use crate::units::Units;
@@ -569,16 +570,6 @@ impl Checker<'_> {
                 short_number(v),
             ))
         }
-    }
-}
-
-/// A number as typed for moderate magnitudes, in exponent form (`1e308`) otherwise: messages
-/// stay short.
-pub(crate) fn short_number(v: f64) -> String {
-    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
     }
 }
 

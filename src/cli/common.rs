@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use flexfly::error::Error;
+use flexfly::io::short_number;
 use flexfly::report;
 use flexfly::scenario::{self, Scenario};
 use flexfly::shard::Shard;
@@ -294,15 +295,6 @@ fn range_text(lo: f64, hi: f64) -> String {
         (_, true, true) => "a number >= 0".into(),
         (_, _, true) => format!("a number >= {}", short_number(lo)),
         _ => format!("a number from {} to {}", short_number(lo), short_number(hi)),
-    }
-}
-
-/// x as written by hand: plain from 1e-4 to 1e6, else in exponent form (`1e-9`, `2.5e12`).
-pub fn short_number(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) || !x.is_finite() {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
     }
 }
 

@@ -57,7 +57,7 @@ fn options(args: Args) -> anyhow::Result<flight_test::Options> {
     if let Some(r) = speeds.iter().find(|&&r| r < MIN_SPEED_RATIO) {
         return Err(bad(format!(
             "--speeds: expected speed ratios of at least {MIN_SPEED_RATIO}, found {}",
-            common::short_number(*r)
+            flexfly::io::short_number(*r)
         )));
     }
     let turbulence = args.turbulence;
