@@ -83,6 +83,26 @@ pub enum Critical {
 }
 
 impl Critical {
+    /// What limits first, with its speed: unstable already at the lowest searched speed `low`
+    /// (whatever follows), else the lower of the first flutter and divergence onsets, else
+    /// none. The speeds in any one unit (V/V_DC, ft/s, m/s).
+    pub fn first(
+        unstable_at_low: bool,
+        low: f64,
+        flutter: Option<f64>,
+        divergence: Option<f64>,
+    ) -> (Critical, Option<f64>) {
+        if unstable_at_low {
+            return (Critical::UnstableAtLowSpeed, Some(low));
+        }
+        match (flutter, divergence) {
+            (Some(f), Some(d)) if d < f => (Critical::Divergence, Some(d)),
+            (Some(f), _) => (Critical::Flutter, Some(f)),
+            (None, Some(d)) => (Critical::Divergence, Some(d)),
+            (None, None) => (Critical::None, None),
+        }
+    }
+
     /// The JSON and CSV spelling: `flutter`, `divergence`, `unstable-at-low-speed`, `none`.
     pub fn as_str(self) -> &'static str {
         match self {
@@ -181,18 +201,12 @@ pub fn analyze(model: &Model, opts: &SearchOptions) -> Result<Stability, Numeric
     });
     let divergence_dynamic = divs.iter().find(|d| d.onset).cloned();
     let first_flutter = flutter.iter().find(|f| f.onset);
-    let (critical, critical_speed_ratio) = if unstable_low {
-        (Critical::UnstableAtLowSpeed, Some(r0))
-    } else {
-        match (first_flutter, &divergence_dynamic) {
-            (Some(f), Some(d)) if d.speed_ratio < f.speed_ratio => {
-                (Critical::Divergence, Some(d.speed_ratio))
-            }
-            (Some(f), _) => (Critical::Flutter, Some(f.speed_ratio)),
-            (None, Some(d)) => (Critical::Divergence, Some(d.speed_ratio)),
-            (None, None) => (Critical::None, None),
-        }
-    };
+    let (critical, critical_speed_ratio) = Critical::first(
+        unstable_low,
+        r0,
+        first_flutter.map(|f| f.speed_ratio),
+        divergence_dynamic.as_ref().map(|d| d.speed_ratio),
+    );
     let sm = model.static_margin();
     let summary = summary_text(
         critical,

@@ -81,20 +81,6 @@ impl CompareOptions {
     }
 }
 
-/// The critical instability of a theory's onsets; an aircraft unstable at the lowest searched
-/// speed is that, whatever follows.
-fn critical(low_speed_unstable: bool, f: Option<f64>, d: Option<f64>) -> Critical {
-    if low_speed_unstable {
-        return Critical::UnstableAtLowSpeed;
-    }
-    match (f, d) {
-        (Some(f), Some(d)) if d < f => Critical::Divergence,
-        (Some(_), _) => Critical::Flutter,
-        (None, Some(_)) => Critical::Divergence,
-        (None, None) => Critical::None,
-    }
-}
-
 /// Compares the theories over V/V_DC = `opts.from_ratio .. opts.to_ratio`. The Wagner and
 /// Kussner terms come from `theory` when it is unsteady, else from `opts.unsteady`.
 pub fn compare(
@@ -131,7 +117,7 @@ pub fn compare(
         reduced_frequency_paper: qf.map(|f| f.reduced_frequency),
         flutter_mode: qf.map(|f| f.mode.name().to_string()),
         divergence_speed_ratio: qd,
-        critical: critical(low_qs, qf.map(|f| f.speed_ratio), qd),
+        critical: Critical::first(low_qs, from, qf.map(|f| f.speed_ratio), qd).0,
     };
     let unsteady = opts.unsteady_theory(theory);
     let Theory::Unsteady { wagner, .. } = &unsteady else {
@@ -178,11 +164,13 @@ pub fn compare(
         reduced_frequency_paper: gf.map(|f| f.reduced_frequency * cos),
         flutter_mode: gf.map(|f| f.mode.clone()),
         divergence_speed_ratio: gd,
-        critical: critical(
+        critical: Critical::first(
             g.critical == Critical::UnstableAtLowSpeed,
+            from,
             gf.map(|f| f.speed / model.v_dc),
             gd,
-        ),
+        )
+        .0,
     };
     let p = crate::analysis::pk::flutter(
         model,
@@ -205,7 +193,7 @@ pub fn compare(
         reduced_frequency_paper: pf.map(|f| f.reduced_frequency_paper),
         flutter_mode: pf.map(|f| f.mode.clone()),
         divergence_speed_ratio: qd,
-        critical: critical(low_qs, pf.map(|f| f.speed_ratio), qd),
+        critical: Critical::first(low_qs, from, pf.map(|f| f.speed_ratio), qd).0,
     };
     let shift = |r: &TheoryRow| match (r.flutter_speed_ratio, qs.flutter_speed_ratio) {
         (Some(a), Some(b)) => Some((a - b) / b),

@@ -1774,16 +1774,12 @@ fn finish(
         .any(|x| x.kind != RootKind::Zero && x.lambda.re > 0.0);
     let first_f = flutter.iter().find(|f| f.onset);
     let first_d = divergence.iter().find(|d| d.onset);
-    let (critical, critical_speed) = if unstable_low {
-        (Critical::UnstableAtLowSpeed, Some(v0))
-    } else {
-        match (first_f, first_d) {
-            (Some(f), Some(d)) if d.speed < f.speed => (Critical::Divergence, Some(d.speed)),
-            (Some(f), _) => (Critical::Flutter, Some(f.speed)),
-            (None, Some(d)) => (Critical::Divergence, Some(d.speed)),
-            (None, None) => (Critical::None, None),
-        }
-    };
+    let (critical, critical_speed) = Critical::first(
+        unstable_low,
+        v0,
+        first_f.map(|f| f.speed),
+        first_d.map(|d| d.speed),
+    );
     let units = model.units();
     let sp = |v: f64| match ratio(v) {
         Some(r) => format!("V = {v:.2} {} ({r:.4} V_ref)", units.speed()),
