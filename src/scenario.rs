@@ -357,7 +357,7 @@ impl Template {
         let mut root = toml::Value::Table(table);
         let mut speed_key: Option<&str> = None;
         for o in overrides {
-            let key = o.split_once('=').map_or(o.as_str(), |(k, _)| k).trim();
+            let key = override_key(o);
             if let Some(&k) = SPEED_KEYS.iter().find(|&&k| k == key) {
                 match speed_key {
                     Some(first) if first != k => {
@@ -408,14 +408,8 @@ impl Template {
             }
             _ => return e,
         };
-        let set_key = |o: &String| {
-            o.split_once('=')
-                .map_or(o.as_str(), |(k, _)| k)
-                .trim()
-                .to_string()
-        };
         match self.overrides.iter().rev().find(|o| {
-            let k = set_key(o);
+            let k = override_key(o);
             *key == k || key.starts_with(&format!("{k}."))
         }) {
             Some(o) => ScenarioError::Override {
@@ -603,11 +597,11 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         None => Aircraft::default(),
         Some(a) => validate_aircraft(&c, a)?,
     };
+    let density = flight_density(&c, &raw.flight, units)?;
     if let Some(m) = model_file.as_mut().filter(|m| m.reference_speed.is_none()) {
-        let density = flight_density(&c, &raw.flight, units)?;
         std::sync::Arc::make_mut(m).derive_reference_speed(density);
     }
-    let flight = validate_flight(&c, raw.flight, units, model_file.as_deref())?;
+    let flight = validate_flight(&c, raw.flight, density, model_file.as_deref())?;
     let model_is_file = model_file.is_some();
     let (initial, plant) = match model_file {
         None => (
@@ -806,21 +800,25 @@ fn validate_aircraft(c: &Checker, a: RawAircraft) -> Result<Aircraft, ScenarioEr
     Ok(aircraft)
 }
 
-/// `[flight]`: the altitude, the density (given, or the standard atmosphere's at the altitude)
-/// and the speed.
+/// `[flight]`: the altitude, the density ([`flight_density`], checked before: a model file's
+/// derived reference speed needs it) and the speed.
 fn validate_flight(
     c: &Checker,
     f: RawFlight,
-    units: Units,
+    density: f64,
     model_file: Option<&crate::model::matrices::MatrixModel>,
 ) -> Result<Flight, ScenarioError> {
     let altitude = c.finite("flight.altitude", f.altitude.unwrap_or(0.0))?;
-    let density = flight_density(c, &f, units)?;
     Ok(Flight {
         altitude,
         density,
         speed: validate_speed(c, f.speed, f.speed_ratio, model_file)?,
     })
+}
+
+/// The key an override (`section.key=value`) sets.
+fn override_key(spec: &str) -> &str {
+    spec.split_once('=').map_or(spec, |(k, _)| k).trim()
 }
 
 /// The flight's air density: `flight.density`, or the standard atmosphere's at
