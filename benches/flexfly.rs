@@ -106,8 +106,18 @@ fn bench(c: &mut Criterion) {
     }
     g.finish();
     let model = Model::new(&Aircraft::default(), 0.0023769);
+    // The one analysis every model gets, on the paper aircraft in Roger form, beside the
+    // paper's closed form (Hurwitz on its quartic) that used to be its own path.
+    let qs = flexfly::model::paper::to_matrix_model(&model, flexfly::units::Units::Us, "case1");
+    let v = model.v_dc;
     c.bench_function("stability_analysis_case1", |b| {
-        b.iter(|| stability::analyze(&model, &SearchOptions::default()).unwrap())
+        b.iter(|| {
+            flexfly::analysis::general::stability(&qs, model.derived.rho, 0.02 * v, 3.0 * v, 600)
+                .unwrap()
+        })
+    });
+    c.bench_function("stability_quartic_case1", |b| {
+        b.iter(|| stability::quartic_crossings(&model, &SearchOptions::default()).unwrap())
     });
     // Unsteady: the 12-state lag-state eigen analysis (same 600-point grid) and p-k with
     // Theodorsen's C(k).

@@ -8,11 +8,13 @@
 //! - models: [`model`] (the [`model::Aeroelastic`] trait, the paper aircraft, model files, their
 //!   first-order assembly [`model::assembly`]) and the paper's fixed-size [`statespace`];
 //!   [`inputs`] (gusts and turbulence);
-//! - numerics: [`eigen`] and [`stability`] (paper closed forms), [`analysis`] (any model),
-//!   [`integrate`] (the only user of `ode_solvers`), [`sysid`] (ERA) under [`detect`] (growth);
+//! - numerics: [`eigen`] (paper roots), [`stability`] (the verdict, the quartic oracle),
+//!   [`analysis`] (every model), [`integrate`] (the only user of `ode_solvers`), [`sysid`]
+//!   (ERA) under [`detect`] (growth);
 //! - [`scenario`]: a checked scenario file, which builds its model;
-//! - runs: [`simulate`] and [`sim`] (time histories, gust loads, Monte Carlo), [`sweep`]
-//!   (stability over parameters), [`ident`] (identification, flight tests, validation);
+//! - runs: [`simulate`] and [`sim`] (time histories, gust loads, Monte Carlo), [`sweep`] (the
+//!   one stability analysis of a scenario, and over parameters), [`ident`] (identification,
+//!   flight tests, validation);
 //! - outputs: [`report`] (tables, JSON, CSV), [`plot`] (PNG/SVG, the only user of `plotters`),
 //!   [`viz`] (the only user of `rerun`).
 //!

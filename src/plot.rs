@@ -7,12 +7,13 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
+use crate::analysis::general::Stability;
 use crate::eigen::{C64, Label};
 use crate::error::Error;
 use crate::observe::Observer;
 use crate::report::{LocusPoint, ModesResult};
 use crate::simulate::{CHANNELS, Channel, SimReport};
-use crate::stability::{Critical, Stability};
+use crate::stability::Critical;
 use crate::sweep::SweepResult;
 use crate::units::Units;
 
@@ -304,7 +305,8 @@ fn locus_chart<DB: DrawingBackend>(
     if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
         let lbl = format!(
             "flutter onset V = {:.4} V_DC, omega = {:.2} rad/s",
-            f.speed_ratio, f.frequency
+            f.speed_ratio.unwrap_or(f64::NAN),
+            f.frequency
         );
         draw_onset(&mut chart, f.frequency, lbl)?;
     }
@@ -382,7 +384,7 @@ fn draw_speed_marks<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, points: &[Loc
 /// speed, real roots as small points, the flutter onset marked.
 pub fn locus_general(
     points: &[crate::analysis::general::GLocusPoint],
-    stability: Option<&crate::analysis::general::GStability>,
+    stability: Option<&crate::analysis::general::Stability>,
     title: &str,
     path: &Path,
 ) -> Result<(), Error> {
@@ -394,7 +396,7 @@ pub fn locus_general(
 fn locus_general_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     points: &[crate::analysis::general::GLocusPoint],
-    stability: Option<&crate::analysis::general::GStability>,
+    stability: Option<&crate::analysis::general::Stability>,
     title: &str,
 ) -> Res {
     use crate::analysis::general::RootKind;
@@ -654,6 +656,9 @@ fn draw_theory_flutter<DB: DrawingBackend>(
 /// against the second key instead (the paper's Fig. 8 style), and `against_static_margin` puts
 /// the static margin on the horizontal axis of a 1-D sweep or a family.
 pub fn sweep(r: &SweepResult, against_static_margin: bool, path: &Path) -> Result<(), Error> {
+    if !r.is_paper() {
+        return sweep_general(r, path);
+    }
     match &r.spec.axis2 {
         Some(_) if r.spec.axis.steps > FAMILY_MAX => {
             render!(path, (1000, 800), |root| map_chart(&root, r))
@@ -736,7 +741,7 @@ impl Family<'_> {
     fn x_of(&self, p: &crate::sweep::Point) -> Option<f64> {
         let st = p.result.as_ref().ok()?;
         Some(if self.against_sm {
-            st.static_margin
+            st.static_margin()?
         } else {
             p.value2.unwrap_or(p.value)
         })
@@ -748,12 +753,9 @@ impl Family<'_> {
             return [None; 3];
         };
         [
-            st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio),
-            st.divergence_static
-                .as_ref()
-                .map(|d| d.speed_ratio)
-                .filter(|v| *v <= self.cap),
-            st.divergence_dynamic.as_ref().map(|d| d.speed_ratio),
+            st.first_flutter().and_then(|f| f.speed_ratio),
+            st.static_divergence_ratio().filter(|v| *v <= self.cap),
+            st.first_divergence().and_then(|d| d.speed_ratio),
         ]
     }
 
@@ -926,20 +928,23 @@ impl SweepCurves {
         let flutter: Vec<(f64, f64)> = ok
             .iter()
             .filter_map(|(x, s)| {
-                s.flutter
-                    .iter()
-                    .find(|f| f.onset)
-                    .map(|f| (*x, f.speed_ratio))
+                s.first_flutter()
+                    .and_then(|f| f.speed_ratio)
+                    .map(|v| (*x, v))
             })
             .collect();
         let stat: Vec<(f64, f64)> = ok
             .iter()
-            .filter_map(|(x, s)| s.divergence_static.as_ref().map(|d| (*x, d.speed_ratio)))
+            .filter_map(|(x, s)| s.static_divergence_ratio().map(|v| (*x, v)))
             .filter(|p| p.1 <= cap)
             .collect();
         let dynm: Vec<(f64, f64)> = ok
             .iter()
-            .filter_map(|(x, s)| s.divergence_dynamic.as_ref().map(|d| (*x, d.speed_ratio)))
+            .filter_map(|(x, s)| {
+                s.first_divergence()
+                    .and_then(|d| d.speed_ratio)
+                    .map(|v| (*x, v))
+            })
             .collect();
         // Up to the highest instability shown (plus room for the legend), at most the search
         // range.
@@ -957,15 +962,13 @@ impl SweepCurves {
                 r.spec.axis.from.max(r.spec.axis.to),
             ),
             vmax,
-            sm: ok.iter().map(|(x, s)| (*x, s.static_margin)).collect(),
+            sm: ok
+                .iter()
+                .filter_map(|(x, s)| s.static_margin().map(|m| (*x, m)))
+                .collect(),
             freq: ok
                 .iter()
-                .filter_map(|(x, s)| {
-                    s.flutter
-                        .iter()
-                        .find(|f| f.onset)
-                        .map(|f| (*x, f.frequency_ratio))
-                })
+                .filter_map(|(x, s)| s.flutter_frequency_ratio().map(|v| (*x, v)))
                 .collect(),
             flutter,
             stat,
@@ -1146,8 +1149,8 @@ fn flutter_frequency_panel<DB: DrawingBackend>(
 /// Axis title for a scenario key: the paper's symbol for the usual ones.
 /// A model file's 1-D sweep (the unsteady paper aircraft's too): flutter and divergence onset
 /// speeds (as ratios of the reference speed when the model has one) and the flutter frequency.
-pub fn sweep_general(
-    r: &crate::sweep::SweepResult<crate::analysis::general::GStability>,
+fn sweep_general(
+    r: &crate::sweep::SweepResult<crate::analysis::general::Stability>,
     path: &Path,
 ) -> Result<(), Error> {
     if r.spec.axis2.is_some() {
@@ -1163,7 +1166,7 @@ pub fn sweep_general(
 
 fn sweep_general_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    r: &crate::sweep::SweepResult<crate::analysis::general::GStability>,
+    r: &crate::sweep::SweepResult<crate::analysis::general::Stability>,
 ) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let root = root
@@ -1196,13 +1199,13 @@ struct OnsetCurves {
 }
 
 impl OnsetCurves {
-    fn new(r: &crate::sweep::SweepResult<crate::analysis::general::GStability>) -> Self {
-        let ok: Vec<(f64, &crate::analysis::general::GStability)> = r
+    fn new(r: &crate::sweep::SweepResult<crate::analysis::general::Stability>) -> Self {
+        let ok: Vec<(f64, &crate::analysis::general::Stability)> = r
             .points
             .iter()
             .filter_map(|p| p.result.as_ref().ok().map(|s| (p.value, s)))
             .collect();
-        let sp = |v: f64, s: &crate::analysis::general::GStability| {
+        let sp = |v: f64, s: &crate::analysis::general::Stability| {
             s.reference_speed.map_or(v, |vr| v / vr)
         };
         let (x0, x1) = (
@@ -1247,7 +1250,7 @@ impl OnsetCurves {
 /// onset (points) over the swept key.
 fn onset_speed_panel<DB: DrawingBackend>(
     top: &DrawingArea<DB, Shift>,
-    r: &crate::sweep::SweepResult<crate::analysis::general::GStability>,
+    r: &crate::sweep::SweepResult<crate::analysis::general::Stability>,
     c: &OnsetCurves,
 ) -> Res {
     let (x0, x1) = c.x;
@@ -1920,7 +1923,7 @@ impl Shade {
                     .as_ref()
                     .ok()
                     .filter(|s| matches!(s.critical, Critical::Flutter | Critical::Divergence))
-                    .and_then(|s| s.critical_speed_ratio)
+                    .and_then(|s| s.critical_speed_ratio())
             })
             .collect();
         let (vmin, vmax) = pad(
@@ -1982,7 +1985,7 @@ fn draw_map_cells<DB: DrawingBackend>(
             let color = match p
                 .result
                 .as_ref()
-                .map(|s| (s.critical, s.critical_speed_ratio))
+                .map(|s| (s.critical, s.critical_speed_ratio()))
             {
                 Ok((Critical::Flutter, Some(v))) => shade.color(FLUTTER_SHADE, v),
                 Ok((Critical::Divergence, Some(v))) => shade.color(DIVERGENCE_SHADE, v),

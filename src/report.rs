@@ -14,7 +14,6 @@ use crate::error::{Error, NumericError};
 use crate::io::{fmt_f64, write_atomic};
 use crate::model::Model;
 use crate::simulate::{SimReport, StopReason};
-use crate::stability::Stability;
 use crate::units::Units;
 
 fn mat(m: &Matrix3<f64>) -> Value {
@@ -155,114 +154,6 @@ impl ModesResult {
             );
         }
         s
-    }
-}
-
-pub fn stability_json(st: &Stability, units: Units) -> Value {
-    let mut v = serde_json::to_value(st).unwrap_or(Value::Null);
-    v["units"] = json!(units);
-    v["summary"] = json!(st.summary_in(units));
-    v
-}
-
-pub fn stability_text(st: &Stability, units: Units) -> String {
-    let mut s = String::new();
-    let sp = units.speed();
-    let _ = writeln!(s, "cantilever wing divergence V_DC = {:.2} {sp}", st.v_dc);
-    let _ = writeln!(
-        s,
-        "searched V/V_DC = {:.3} .. {:.3}",
-        st.searched[0], st.searched[1]
-    );
-    flutter_table(&mut s, st, sp);
-    divergence_lines(&mut s, st, sp);
-    let _ = writeln!(
-        s,
-        "rigid-aircraft static margin: {:+.4} l = {:+.3} wing chords ({})",
-        st.static_margin,
-        st.static_margin_chord,
-        if st.static_margin > 0.0 {
-            "stable"
-        } else {
-            "unstable"
-        }
-    );
-    let _ = writeln!(s, "\n{}", st.summary_in(units));
-    s
-}
-
-/// The flutter crossings as a table (or "none"); `sp` the speed unit.
-fn flutter_table(s: &mut String, st: &Stability, sp: &str) {
-    if st.flutter.is_empty() {
-        let _ = writeln!(s, "flutter: none");
-        return;
-    }
-    let _ = writeln!(s, "flutter crossings:");
-    let _ = writeln!(
-        s,
-        "  {:<14} {:<8} {:>10} {:>12} {:>12} {:>9} {:>8}",
-        "",
-        "mode",
-        "V/V_DC",
-        &format!("V [{sp}]"),
-        "omega [r/s]",
-        "omega/w0",
-        "k"
-    );
-    for f in &st.flutter {
-        let _ = writeln!(
-            s,
-            "  {:<14} {:<8} {:>10.6} {:>12.2} {:>12.4} {:>9.4} {:>8.4}",
-            if f.onset {
-                "goes unstable"
-            } else {
-                "restabilizes"
-            },
-            f.mode.name(),
-            f.speed_ratio,
-            f.speed,
-            f.frequency,
-            f.frequency_ratio,
-            f.reduced_frequency
-        );
-    }
-}
-
-/// Static (Eq. 4) and dynamic aircraft divergence; `sp` the speed unit.
-fn divergence_lines(s: &mut String, st: &Stability, sp: &str) {
-    match &st.divergence_static {
-        Some(d) => {
-            _ = writeln!(
-                s,
-                "static aircraft divergence, Eq. (4): V_DA/V_DC = {:.4} ({:.1} {sp})",
-                d.speed_ratio, d.speed
-            )
-        }
-        None => {
-            _ = writeln!(
-                s,
-                "static aircraft divergence, Eq. (4): none (ratio under the root negative or infinite)"
-            )
-        }
-    }
-    if st.divergence_crossings.is_empty() {
-        let _ = writeln!(
-            s,
-            "dynamic aircraft divergence (real root through zero): none"
-        );
-    }
-    for d in &st.divergence_crossings {
-        let _ = writeln!(
-            s,
-            "dynamic aircraft divergence: a real root {} at V/V_DC = {:.6} ({:.1} {sp})",
-            if d.onset {
-                "goes unstable"
-            } else {
-                "restabilizes"
-            },
-            d.speed_ratio,
-            d.speed
-        );
     }
 }
 

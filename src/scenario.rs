@@ -272,6 +272,33 @@ impl Scenario {
     }
 
     /// The model file, if the scenario names one.
+    /// Whether the model is the paper aircraft of `[aircraft]` (either aerodynamic theory).
+    pub fn is_paper(&self) -> bool {
+        match &self.plant {
+            Plant::Paper => true,
+            Plant::File { model, .. } => model.source.as_os_str().is_empty(),
+        }
+    }
+
+    /// The model every analysis runs on: the model file, or the paper aircraft in Roger form
+    /// ([`crate::model::paper::to_matrix_model`]) at the scenario's density.
+    pub fn model(&self) -> std::sync::Arc<crate::model::matrices::MatrixModel> {
+        match &self.plant {
+            Plant::File { model, .. } => model.clone(),
+            Plant::Paper => std::sync::Arc::new(crate::model::paper::to_matrix_model(
+                &self.paper_model(),
+                self.units,
+                &self.name,
+            )),
+        }
+    }
+
+    /// The paper aircraft's closed forms (V_DC, Eq. 4, the static margin), for the paper only.
+    pub fn closed_forms(&self) -> Option<crate::model::paper::ClosedForms> {
+        self.is_paper()
+            .then(|| crate::model::paper::ClosedForms::of(&self.paper_model()))
+    }
+
     pub fn model_file(&self) -> Option<&std::sync::Arc<crate::model::matrices::MatrixModel>> {
         match &self.plant {
             Plant::File { model, .. } => Some(model),

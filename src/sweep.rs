@@ -3,12 +3,11 @@
 
 use rayon::prelude::*;
 
-use crate::analysis::general::GStability;
-use crate::error::{Error, ScenarioError};
-use crate::shard::Shard;
-
+use crate::analysis::general::Stability;
+use crate::error::{Error, NumericError, ScenarioError};
 use crate::scenario::{Scenario, Template};
-use crate::stability::{self, SearchOptions, Stability};
+use crate::shard::Shard;
+use crate::stability::SearchOptions;
 use crate::units::Units;
 
 /// One swept scenario key: `steps` values evenly spaced from `from` to `to`, both included.
@@ -85,7 +84,7 @@ impl SweepSpec {
     }
 }
 
-/// One evaluated point: the paper aircraft's [`Stability`], or a model file's [`GStability`].
+/// One evaluated point.
 #[derive(Debug, Clone)]
 pub struct Point<S = Stability> {
     pub index: usize,
@@ -107,11 +106,14 @@ pub struct SweepResult<S = Stability> {
     pub points: Vec<Point<S>>,
 }
 
-/// A sweep of either kind of model.
-#[derive(Debug, Clone)]
-pub enum Sweep {
-    Paper(SweepResult),
-    File(SweepResult<GStability>),
+impl SweepResult {
+    /// Whether the points are the paper aircraft's (they carry its closed forms).
+    pub fn is_paper(&self) -> bool {
+        self.points
+            .iter()
+            .find_map(|p| p.result.as_ref().ok())
+            .is_some_and(|s| s.paper.is_some())
+    }
 }
 
 fn overrides(spec: &SweepSpec, value: f64, value2: Option<f64>) -> Vec<String> {
@@ -133,25 +135,33 @@ fn toml_number(v: f64) -> String {
     }
 }
 
-/// Evaluates the shard's points of `spec` on the template's model, whichever kind it is.
-pub fn run_any(
-    template: &Template,
-    spec: &SweepSpec,
-    shard: Shard,
-    tick: &(dyn Fn() + Sync),
-) -> Result<Sweep, Error> {
-    let base = template.instantiate(&[]).map_err(Error::Scenario)?;
-    Ok(if base.model_file().is_some() {
-        Sweep::File(run_file(template, spec, shard, tick)?)
+/// The stability analysis of a scenario's model over `search`'s ratios of its reference speed
+/// (speeds when it has none), at the scenario's density: one analysis for every model, the
+/// paper aircraft's closed forms attached ([`Stability::paper`]). `adaptive`: the default
+/// search of a large model (continuation above 24 roots) instead of `search.steps` intervals.
+pub fn analyze(
+    sc: &Scenario,
+    search: &SearchOptions,
+    adaptive: bool,
+) -> Result<Stability, NumericError> {
+    use crate::analysis::general;
+    let m = sc.model();
+    let r = m.reference_speed.unwrap_or(1.0);
+    let (v0, v1) = (search.from_ratio * r, search.to_ratio * r);
+    let st = if adaptive {
+        general::stability_default(m.as_ref(), sc.flight.density, v0, v1)?
     } else {
-        Sweep::Paper(run(template, spec, shard, tick)?)
+        general::stability(m.as_ref(), sc.flight.density, v0, v1, search.steps)?
+    };
+    Ok(match sc.closed_forms() {
+        Some(p) => st.with_paper(p, sc.units),
+        None => st,
     })
 }
 
-/// Evaluates the shard's points of `spec` on `template` (the paper aircraft) in parallel;
-/// `tick` is called once per finished point (from worker threads). Every point's scenario is
-/// validated before any analysis runs, so a bad value fails the whole sweep with the key and
-/// value named.
+/// Evaluates the shard's points of `spec` on `template` in parallel; `tick` is called once per
+/// finished point (from worker threads). Every point's scenario is validated before any
+/// analysis runs, so a bad value fails the whole sweep with the key and value named.
 pub fn run(
     template: &Template,
     spec: &SweepSpec,
@@ -159,37 +169,7 @@ pub fn run(
     tick: &(dyn Fn() + Sync),
 ) -> Result<SweepResult, Error> {
     run_with(template, spec, shard, tick, &|sc| {
-        if sc.model_file().is_some() {
-            return Err(
-                "sweep::run analyses the paper aircraft; this point names a model file".into(),
-            );
-        }
-        stability::analyze(&sc.paper_model(), &spec.search).map_err(|e| e.to_string())
-    })
-}
-
-/// Like [`run`], for a model file: the search range is `spec.search`'s ratios of the model's
-/// reference speed (speeds when it has none), at each point's density.
-pub fn run_file(
-    template: &Template,
-    spec: &SweepSpec,
-    shard: Shard,
-    tick: &(dyn Fn() + Sync),
-) -> Result<SweepResult<GStability>, Error> {
-    run_with(template, spec, shard, tick, &|sc| {
-        let m = sc.model_file().ok_or_else(|| {
-            "sweep::run_file analyses model files; this point is the paper aircraft".to_string()
-        })?;
-        let r = m.reference_speed.unwrap_or(1.0);
-        let (v0, v1) = (spec.search.from_ratio * r, spec.search.to_ratio * r);
-        crate::analysis::general::stability(
-            m.as_ref(),
-            sc.flight.density,
-            v0,
-            v1,
-            spec.search.steps,
-        )
-        .map_err(|e| e.to_string())
+        analyze(sc, &spec.search, false).map_err(|e| e.to_string())
     })
 }
 

@@ -144,15 +144,19 @@ fn stability_json_has_documented_keys() {
         .unwrap();
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert!((v["v_dc"].as_f64().unwrap() - 2036.8).abs() < 0.1);
+    let p = &v["paper"];
+    assert!((p["v_dc"].as_f64().unwrap() - 2036.8).abs() < 0.1);
+    assert_eq!(v["reference_speed"], p["v_dc"]);
     let f = &v["flutter"][0];
     assert!(
         (f["speed_ratio"].as_f64().unwrap() - 0.867).abs() < 1e-3
             && f["frequency"].as_f64().is_some()
             && f["speed"].as_f64().is_some()
     );
-    assert!((v["divergence_static"]["speed_ratio"].as_f64().unwrap() - 2.585).abs() < 1e-3);
-    assert!(v["divergence_dynamic"]["speed_ratio"].as_f64().is_some());
+    assert!((p["divergence_static_ratio"].as_f64().unwrap() - 2.585).abs() < 1e-3);
+    assert!(v["divergence"][0]["speed_ratio"].as_f64().is_some());
+    assert!(p["static_margin"].as_f64().is_some());
+    assert_eq!(v["units"], "us");
 }
 
 #[test]
@@ -1356,14 +1360,18 @@ fn regress_second_axis_error_names_its_own_flags() {
     );
 }
 
-/// `--plot-static-margin` on the paper aircraft with lag states said "model files have no static
-/// margin" of a scenario with an `[aircraft]`; it now says which path refuses and what works.
+/// `--plot-static-margin` on the paper aircraft with lag states was refused (its sweep ran on
+/// another path, without the closed forms); one analysis now carries them for either theory, and
+/// the static margin, a property of the rigid aircraft at k = 0, is the quasi-steady one.
 #[test]
-fn regress_static_margin_refusal_on_the_unsteady_paper_aircraft() {
-    let out = flexfly()
-        .args([
+fn regress_static_margin_plot_of_the_unsteady_paper_aircraft() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("sm.png");
+    let sweep = |scenario: &str, plot: Option<&std::path::Path>| {
+        let mut c = flexfly();
+        c.args([
             "sweep",
-            "scenarios/case1_x045_unsteady.toml",
+            scenario,
             "--param",
             "aircraft.wing_position",
             "--from",
@@ -1372,17 +1380,29 @@ fn regress_static_margin_refusal_on_the_unsteady_paper_aircraft() {
             "0.4",
             "--steps",
             "3",
-            "--plot",
-            "never.png",
-            "--plot-static-margin",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("the paper aircraft with lag states"), "{err}");
-    assert!(err.contains("quasi-steady paper aircraft"), "{err}");
-    assert!(!std::path::Path::new("never.png").exists());
+            "--json",
+            "-q",
+        ]);
+        if let Some(p) = plot {
+            c.arg("--plot").arg(p).arg("--plot-static-margin");
+        }
+        let out = c.output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["paper"]["static_margin"].as_f64().unwrap())
+            .collect::<Vec<f64>>()
+    };
+    let unsteady = sweep("scenarios/case1_x045_unsteady.toml", Some(&png));
+    assert_eq!(unsteady, sweep("scenarios/case1_x045.toml", None));
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
 }
 
 /// The bash completion script parses (`bash -n`) and completes every command; the zsh one

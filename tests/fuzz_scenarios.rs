@@ -5,7 +5,6 @@
 
 use std::path::Path;
 
-use flexfly::model::Aeroelastic;
 use proptest::prelude::*;
 
 const GOOD: &str = include_str!("../scenarios/case1_x045.toml");
@@ -120,10 +119,8 @@ proptest! {
         let set: Vec<String> = set.into_iter().map(|(k, v)| format!("{k}={v}")).collect();
         if let Ok(sc) = flexfly::scenario::from_str(&text, Path::new("fuzz.toml"), &set)
             && sc.model_file().is_none() {
-                let p = flexfly::simulate::prepare(&sc);
-                if let Ok(p) = p {
-                    let _ = flexfly::stability::analyze(&p.model, &flexfly::stability::SearchOptions { steps: 40, ..Default::default() });
-                }
+                let _ = flexfly::simulate::prepare(&sc);
+                let _ = flexfly::sweep::analyze(&sc, &flexfly::stability::SearchOptions { steps: 40, ..Default::default() }, false);
             }
     }
 }
@@ -244,15 +241,9 @@ proptest! {
             prop_assert!(obs.0 > 0);
             prop_assert!(!r.to_string().contains("NaN"));
         }
-        if let Some(m) = sc.model_file() {
-            let vr = m.reference_speed().unwrap_or(1.0);
-            if let Ok(st) = flexfly::analysis::general::stability(m.as_ref(), sc.flight.density, 0.02 * vr, 3.0 * vr, 60) {
-                prop_assert!(st.flutter.iter().all(|f| f.speed.is_finite() && f.frequency.is_finite()));
-                prop_assert!(st.divergence.iter().all(|d| d.speed.is_finite()));
-            }
-        } else if let Ok(p) = flexfly::simulate::prepare(&sc)
-            && let Ok(st) = flexfly::stability::analyze(&p.model, &flexfly::stability::SearchOptions { steps: 60, ..Default::default() }) {
-                prop_assert!(st.flutter.iter().all(|f| f.speed.is_finite() && f.frequency.is_finite()));
-            }
+        if let Ok(st) = flexfly::sweep::analyze(&sc, &flexfly::stability::SearchOptions { steps: 60, ..Default::default() }, false) {
+            prop_assert!(st.flutter.iter().all(|f| f.speed.is_finite() && f.frequency.is_finite()));
+            prop_assert!(st.divergence.iter().all(|d| d.speed.is_finite()));
+        }
     }
 }

@@ -3,7 +3,7 @@
 //! real-Schur eigenvalues at every grid speed, for quasi-steady, lag-state (Jones, fitted N = 6)
 //! and bundled model files, over the paper's speed range.
 
-use flexfly::analysis::general::{self, CrossingMethod, GStability};
+use flexfly::analysis::general::{self, CrossingMethod, Stability};
 use flexfly::model::Aeroelastic;
 use flexfly::model::Model;
 use flexfly::model::matrices::MatrixModel;
@@ -16,7 +16,7 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / a.abs().max(b.abs())
 }
 
-fn agree(name: &str, hurwitz: &GStability, eigen: &GStability) {
+fn agree(name: &str, hurwitz: &Stability, eigen: &Stability) {
     // Every eigenvalue crossing (margin sign changes) is a Hurwitz crossing with the same speed,
     // frequency, direction and label; Hurwitz may also see a second mode crossing while another is
     // already unstable, which the margin cannot.
@@ -69,7 +69,7 @@ fn agree(name: &str, hurwitz: &GStability, eigen: &GStability) {
     );
 }
 
-fn both(name: &str, m: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> GStability {
+fn both(name: &str, m: &dyn Aeroelastic, rho: f64, v0: f64, v1: f64, steps: usize) -> Stability {
     let h = general::stability_with(m, rho, v0, v1, steps, CrossingMethod::Hurwitz).unwrap();
     let e = general::stability_with(m, rho, v0, v1, steps, CrossingMethod::Eigenvalues).unwrap();
     eprintln!("{name}: {}", h.summary);
@@ -130,7 +130,7 @@ fn val_hurwitz_crossings_equal_eigenvalue_crossings() {
             );
             if tname == "quasi-steady" {
                 // And the paper's own quartic analysis.
-                let st = flexfly::stability::analyze(
+                let st = flexfly::stability::quartic_crossings(
                     &model,
                     &flexfly::stability::SearchOptions::default(),
                 )
@@ -138,7 +138,7 @@ fn val_hurwitz_crossings_equal_eigenvalue_crossings() {
                 assert_eq!(h.flutter.len(), st.flutter.len(), "{scenario}");
                 for (a, b) in h.flutter.iter().zip(&st.flutter) {
                     assert!(
-                        rel(a.speed, b.speed) < 1e-9 && a.onset == b.onset,
+                        rel(a.speed, b.0 * model.v_dc) < 1e-9 && a.onset == b.2,
                         "{scenario}: {a:?} vs {b:?}"
                     );
                 }

@@ -1,9 +1,11 @@
 //! Checks the model against MODEL.md's reference table and the paper's numbers.
 
+use flexfly::analysis::general::{self, Stability};
 use flexfly::eigen::{self, Label};
 use flexfly::model::Model;
 use flexfly::model::paper::Aircraft;
-use flexfly::stability::{self, Critical, SearchOptions};
+use flexfly::model::paper::ClosedForms;
+use flexfly::stability::Critical;
 use nalgebra::Matrix3;
 
 const RHO_SL: f64 = 0.0023769;
@@ -27,6 +29,22 @@ fn case2(x: f64, d: f64) -> Model {
         },
         RHO_SL,
     )
+}
+
+/// The one stability analysis every model gets (the paper aircraft in Roger form), searched
+/// over 0.02 .. 3 V_DC on 600 intervals as `flexfly stability` does, the closed forms attached.
+fn analyze(model: &Model) -> Stability {
+    let units = flexfly::units::Units::Us;
+    let mm = flexfly::model::paper::to_matrix_model(model, units, "paper");
+    let v = model.v_dc;
+    general::stability(&mm, model.derived.rho, 0.02 * v, 3.0 * v, 600)
+        .unwrap()
+        .with_paper(ClosedForms::of(model), units)
+}
+
+/// V / V_DC of a crossing.
+fn ratio(speed: f64, model: &Model) -> f64 {
+    speed / model.v_dc
 }
 
 /// MODEL.md prints entries to 6-7 significant digits: each must match to 1e-6 relative or to
@@ -137,33 +155,28 @@ fn val_eigenvalues_at_086_vdc_match_model_md_and_state_matrix() {
 #[test]
 fn val_flutter_case1_x045_paper_086_vdc_23_rad_s() {
     // Paper: V_F = 0.86 V_DC at 23 rad/s; this model: 0.867 and 23.8 rad/s.
-    let s = stability::analyze(&case1(0.45), &SearchOptions::default()).unwrap();
-    let f = s.flutter.iter().find(|f| f.onset).expect("flutter");
-    assert!(
-        (f.speed_ratio - 0.867).abs() < 5e-4,
-        "V_F/V_DC = {}",
-        f.speed_ratio
-    );
+    let model = case1(0.45);
+    let s = analyze(&model);
+    let f = s.first_flutter().expect("flutter");
+    let r = ratio(f.speed, &model);
+    assert!((r - 0.867).abs() < 5e-4, "V_F/V_DC = {r}");
     assert!(
         (f.frequency - 23.8).abs() < 0.05,
         "omega_F = {}",
         f.frequency
     );
     assert_eq!(
-        f.mode,
-        Label::Pitch,
+        f.mode, "pitch",
         "the paper's body-freedom flutter is the pitch mode"
     );
-    // Paper: k = 0.02-0.03.
-    assert!(
-        (f.reduced_frequency - 0.029).abs() < 5e-4,
-        "k = {}",
-        f.reduced_frequency
-    );
+    // Paper: k = 0.02-0.03 on the streamwise semichord b, omega b / V.
+    let k = f.frequency * model.semichord_len() / f.speed;
+    assert!((k - 0.029).abs() < 5e-4, "k = {k}");
+    let p = s.paper.as_ref().expect("the paper's closed forms");
+    assert!((f.reduced_frequency * p.sweep_cosine - k).abs() < 1e-12 * k);
     assert_eq!(s.critical, Critical::Flutter);
     // Bisection to 1e-6 relative: the crossing root's real part is ~0 there.
-    let roots =
-        eigen::quartic_roots(&eigen::quartic(&case1(0.45).at_ratio(f.speed_ratio))).unwrap();
+    let roots = eigen::quartic_roots(&eigen::quartic(&model.at_ratio(r))).unwrap();
     let closest = roots
         .iter()
         .map(|r| r.re.abs())
@@ -179,29 +192,22 @@ fn val_eq4_static_divergence_case1_x045_paper_2_59() {
 
 #[test]
 fn val_flutter_case1_x033_higher_than_x045_paper_trend() {
-    let s = stability::analyze(&case1(0.33), &SearchOptions::default()).unwrap();
-    let f = s.flutter.iter().find(|f| f.onset).expect("flutter");
-    assert!(
-        (f.speed_ratio - 0.967).abs() < 5e-4,
-        "V_F/V_DC = {}",
-        f.speed_ratio
-    );
+    let model = case1(0.33);
+    let f = analyze(&model).first_flutter().cloned().expect("flutter");
+    let r = ratio(f.speed, &model);
+    assert!((r - 0.967).abs() < 5e-4, "V_F/V_DC = {r}");
 }
 
 #[test]
 fn val_case2_x030_flutter_at_d_minus_1_5_not_at_minus_2_0() {
-    let with = stability::analyze(&case2(0.30, -1.5), &SearchOptions::default()).unwrap();
+    let model = case2(0.30, -1.5);
+    let with = analyze(&model);
     let f = with
-        .flutter
-        .iter()
-        .find(|f| f.onset)
+        .first_flutter()
         .expect("paper: flutter before divergence at d = -1.5");
-    assert!(
-        (f.speed_ratio - 1.0).abs() < 0.1,
-        "V_F ~ V_DC, got {}",
-        f.speed_ratio
-    );
-    let without = stability::analyze(&case2(0.30, -2.0), &SearchOptions::default()).unwrap();
+    let r = ratio(f.speed, &model);
+    assert!((r - 1.0).abs() < 0.1, "V_F ~ V_DC, got {r}");
+    let without = analyze(&case2(0.30, -2.0));
     assert!(
         without.flutter.iter().all(|f| !f.onset),
         "paper: no flutter at d = -2.0: {:?}",
@@ -260,13 +266,10 @@ fn val_si_units_give_the_same_aircraft() {
         ms.v_dc,
         mu.v_dc
     );
-    let (a, b) = (
-        stability::analyze(&mu, &SearchOptions::default()).unwrap(),
-        stability::analyze(&ms, &SearchOptions::default()).unwrap(),
-    );
+    let (a, b) = (analyze(&mu), analyze(&ms));
     let (fa, fb) = (&a.flutter[0], &b.flutter[0]);
     assert!(
-        (fa.speed_ratio - fb.speed_ratio).abs() < 1e-6
+        (ratio(fa.speed, &mu) - ratio(fb.speed, &ms)).abs() < 1e-6
             && (fa.frequency - fb.frequency).abs() < 1e-5,
         "{fa:?} vs {fb:?}"
     );

@@ -77,7 +77,8 @@ fn val_export_roundtrip_eigenvalues_flutter_divergence() {
                 "{scenario}: the two neutral roots"
             );
         }
-        let st = stability::analyze(&model, &SearchOptions::default()).unwrap();
+        // The paper's closed form: Hurwitz on the quartic of the 3-DOF model.
+        let st = stability::quartic_crossings(&model, &SearchOptions::default()).unwrap();
         let g = general::stability(&mm, rho, 0.02 * model.v_dc, 3.0 * model.v_dc, 600).unwrap();
         assert_eq!(
             g.flutter.len(),
@@ -86,38 +87,74 @@ fn val_export_roundtrip_eigenvalues_flutter_divergence() {
             g.flutter,
             st.flutter
         );
-        for (a, b) in g.flutter.iter().zip(&st.flutter) {
+        for (a, &(r, omega, onset)) in g.flutter.iter().zip(&st.flutter) {
+            let b = r * model.v_dc;
             assert!(
-                rel(a.speed, b.speed) < 1e-9,
-                "{scenario}: flutter {} vs {}",
-                a.speed,
-                b.speed
+                rel(a.speed, b) < 1e-9,
+                "{scenario}: flutter {} vs {b}",
+                a.speed
             );
             assert!(
-                rel(a.frequency, b.frequency) < 1e-7,
-                "{scenario}: frequency {} vs {}",
-                a.frequency,
-                b.frequency
+                rel(a.frequency, omega) < 1e-7,
+                "{scenario}: frequency {} vs {omega}",
+                a.frequency
             );
-            assert_eq!(a.onset, b.onset);
+            assert_eq!(a.onset, onset);
         }
         assert_eq!(
             g.divergence.len(),
-            st.divergence_crossings.len(),
+            st.divergence.len(),
             "{scenario}: divergence {:?} vs {:?}",
             g.divergence,
-            st.divergence_crossings
+            st.divergence
         );
-        for (a, b) in g.divergence.iter().zip(&st.divergence_crossings) {
+        for (a, &(r, onset)) in g.divergence.iter().zip(&st.divergence) {
+            let b = r * model.v_dc;
             assert!(
-                rel(a.speed, b.speed) < 1e-9,
-                "{scenario}: divergence {} vs {}",
-                a.speed,
-                b.speed
+                rel(a.speed, b) < 1e-9,
+                "{scenario}: divergence {} vs {b}",
+                a.speed
             );
-            assert_eq!(a.onset, b.onset);
+            assert_eq!(a.onset, onset);
         }
-        assert_eq!(g.critical, st.critical, "{scenario}");
+        assert_eq!(g.critical, st.critical(0.02), "{scenario}");
+    }
+}
+
+/// A statically unstable aircraft (negative static margin: a real root in the right half-plane
+/// from the lowest speed) whose unstable root comes back through zero restabilizes there; the
+/// one analysis calls that crossing what the quartic's a0 says, not an onset. Before the fix it
+/// called every real-root crossing away from the low-speed sign an onset.
+#[test]
+fn regress_statically_unstable_aircraft_restabilizes_through_zero() {
+    for x in [0.22, 0.30] {
+        let model = Model::new(
+            &flexfly::model::paper::Aircraft {
+                wing_position: x,
+                ..Default::default()
+            },
+            0.0023769,
+        );
+        assert!(model.static_margin() < 0.0, "x = {x}: statically unstable");
+        let oracle = stability::quartic_crossings(&model, &SearchOptions::default()).unwrap();
+        assert!(oracle.unstable_at_low);
+        let mm = flexfly::model::paper::to_matrix_model(&model, flexfly::units::Units::Us, "x");
+        let v = model.v_dc;
+        let g = general::stability(&mm, 0.0023769, 0.02 * v, 3.0 * v, 600).unwrap();
+        assert!(
+            !g.divergence.is_empty(),
+            "x = {x}: a real root through zero"
+        );
+        assert_eq!(g.divergence.len(), oracle.divergence.len(), "x = {x}");
+        for (a, &(r, onset)) in g.divergence.iter().zip(&oracle.divergence) {
+            assert!(
+                rel(a.speed, r * v) < 1e-9,
+                "x = {x}: {} vs {}",
+                a.speed,
+                r * v
+            );
+            assert_eq!(a.onset, onset, "x = {x}: crossing at {r} V_DC");
+        }
     }
 }
 
@@ -378,8 +415,7 @@ fn val_density_sweep_of_typical_section() {
             ..SearchOptions::default()
         },
     };
-    let r =
-        flexfly::sweep::run_file(&template, &spec, flexfly::shard::Shard::WHOLE, &|| {}).unwrap();
+    let r = flexfly::sweep::run(&template, &spec, flexfly::shard::Shard::WHOLE, &|| {}).unwrap();
     assert_eq!(r.points.len(), 4);
     let u_d0 = 8f64.sqrt() * mm.reference_length * 50.0;
     for p in &r.points {

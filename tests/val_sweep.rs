@@ -276,12 +276,9 @@ fn val_paper_fig6_flutter_speed_rises_as_wing_moves_toward_cg() {
         .iter()
         .map(|p| {
             let st = p.result.as_ref().unwrap();
-            let f = st
-                .flutter
-                .iter()
-                .find(|f| f.onset)
-                .expect("flutter at every x");
-            (p.value, f.speed_ratio, f.frequency_ratio)
+            let f = st.first_flutter().expect("flutter at every x");
+            let w = st.flutter_frequency_ratio().expect("the paper's omega_0");
+            (p.value, f.speed_ratio.expect("V / V_DC"), w)
         })
         .collect();
     for w in vf.windows(2) {
@@ -313,12 +310,7 @@ fn val_paper_fig7_divergence_speed_goes_to_infinity_near_x_035() {
         .map(|p| {
             (
                 p.value,
-                p.result
-                    .as_ref()
-                    .unwrap()
-                    .divergence_static
-                    .as_ref()
-                    .map(|d| d.speed_ratio),
+                p.result.as_ref().unwrap().static_divergence_ratio(),
             )
         })
         .collect();
@@ -345,13 +337,8 @@ fn val_paper_fig10_case2_x030_flutter_vanishes_aft_of_d_about_minus_1_8() {
     );
     for p in &r.points {
         let st = p.result.as_ref().unwrap();
-        let d = st.divergence_static.as_ref().unwrap();
-        assert!(
-            (d.speed_ratio - 1.0).abs() < 1e-12,
-            "d = {}: {}",
-            p.value,
-            d.speed_ratio
-        );
+        let d = st.static_divergence_ratio().unwrap();
+        assert!((d - 1.0).abs() < 1e-12, "d = {}: {d}", p.value);
     }
     let has = |p: &sweep::Point| p.result.as_ref().unwrap().flutter.iter().any(|f| f.onset);
     let first = r.points.iter().position(has).unwrap();
@@ -448,7 +435,7 @@ fn sweep_csv_matches_json() {
             .find(|f| f["onset"] == true)
             .map(|f| f["speed_ratio"].as_f64().unwrap());
         assert_eq!(row[3].parse::<f64>().ok(), vf, "{:?}", row);
-        assert_eq!(&row[11], p["critical"].as_str().unwrap());
+        assert_eq!(&row[9], p["critical"].as_str().unwrap());
     }
 }
 

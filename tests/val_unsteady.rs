@@ -82,16 +82,15 @@ fn val_pk_with_jones_equals_lag_state_eigenvalues() {
 fn val_pk_quasi_steady_equals_eigen_analysis() {
     let (_, model) = case1();
     let p = pk::flutter(&model, &|_| C64::new(1.0, 0.0), &pk::PkOptions::default()).unwrap();
-    let st = stability::analyze(&model, &SearchOptions::default()).unwrap();
+    let st = stability::quartic_crossings(&model, &SearchOptions::default()).unwrap();
     let a = p.flutter.iter().find(|f| f.onset).unwrap();
-    let b = st.flutter.iter().find(|f| f.onset).unwrap();
+    let (ratio, omega) = st.first_flutter().unwrap();
     assert!(
-        rel(a.speed_ratio, b.speed_ratio) < 1e-8,
-        "{} vs {}",
-        a.speed_ratio,
-        b.speed_ratio
+        rel(a.speed_ratio, ratio) < 1e-8,
+        "{} vs {ratio}",
+        a.speed_ratio
     );
-    assert!(rel(a.frequency, b.frequency) < 1e-8);
+    assert!(rel(a.frequency, omega) < 1e-8);
 }
 
 /// Theodorsen p-k at case 1: flutter below the quasi-steady speed (the unsafe side the paper
@@ -101,13 +100,12 @@ fn val_pk_theodorsen_case1() {
     let (sc, model) = case1();
     let p = pk::flutter(&model, &aero::theodorsen, &pk::PkOptions::default()).unwrap();
     let f = p.flutter.iter().find(|f| f.onset).unwrap();
-    let qs = stability::analyze(&model, &SearchOptions::default()).unwrap();
-    let q = qs.flutter.iter().find(|f| f.onset).unwrap();
+    let qs = stability::quartic_crossings(&model, &SearchOptions::default()).unwrap();
+    let (q, _) = qs.first_flutter().unwrap();
     assert!(
-        f.speed_ratio < q.speed_ratio,
-        "p-k {} vs quasi-steady {}",
-        f.speed_ratio,
-        q.speed_ratio
+        f.speed_ratio < q,
+        "p-k {} vs quasi-steady {q}",
+        f.speed_ratio
     );
     let m = sc.model_file().unwrap();
     let ss = general::stability(

@@ -91,33 +91,31 @@ pub fn compare(
 ) -> Result<Comparison, NumericError> {
     let (from, to, steps) = (opts.from_ratio, opts.to_ratio, opts.steps);
     let cos = model.derived.c;
-    let st = crate::stability::analyze(
-        model,
-        &crate::stability::SearchOptions {
-            from_ratio: from,
-            to_ratio: to,
-            steps,
-            ..Default::default()
-        },
-    )?;
-    let qf = st.flutter.iter().find(|f| f.onset);
+    let v_dc = model.v_dc;
+    let one = |theory: &Theory| {
+        let mm = crate::model::paper::to_matrix_model_with(
+            model,
+            crate::units::Units::Us,
+            "compare",
+            theory,
+        );
+        crate::analysis::general::stability(&mm, model.derived.rho, from * v_dc, to * v_dc, steps)
+    };
+    let st = one(&Theory::QuasiSteady)?;
+    let qf = st.first_flutter();
     // The rigid-body static instability comes from k = 0, where every theory has C = 1.
     let low_qs = st.critical == Critical::UnstableAtLowSpeed;
-    let qd = st
-        .divergence_crossings
-        .iter()
-        .find(|d| d.onset)
-        .map(|d| d.speed_ratio);
+    let qd = st.first_divergence().map(|d| d.speed / v_dc);
     let qs = TheoryRow {
         theory: "quasi-steady, C(k) = 1".into(),
         method: "eigenvalues, 6 states".into(),
-        flutter_speed_ratio: qf.map(|f| f.speed_ratio),
+        flutter_speed_ratio: qf.map(|f| f.speed / v_dc),
         flutter_frequency: qf.map(|f| f.frequency),
-        reduced_frequency: qf.map(|f| f.reduced_frequency / cos),
-        reduced_frequency_paper: qf.map(|f| f.reduced_frequency),
-        flutter_mode: qf.map(|f| f.mode.name().to_string()),
+        reduced_frequency: qf.map(|f| f.reduced_frequency),
+        reduced_frequency_paper: qf.map(|f| f.reduced_frequency * cos),
+        flutter_mode: qf.map(|f| f.mode.clone()),
         divergence_speed_ratio: qd,
-        critical: Critical::first(low_qs, from, qf.map(|f| f.speed_ratio), qd).0,
+        critical: Critical::first(low_qs, from, qf.map(|f| f.speed / v_dc), qd).0,
     };
     let unsteady = opts.unsteady_theory(theory);
     let Theory::Unsteady { wagner, .. } = &unsteady else {
@@ -125,19 +123,7 @@ pub fn compare(
             "compare: the unsteady theory to compare is quasi-steady".into(),
         ));
     };
-    let mm = crate::model::paper::to_matrix_model_with(
-        model,
-        crate::units::Units::Us,
-        "compare",
-        &unsteady,
-    );
-    let g = crate::analysis::general::stability(
-        &mm,
-        model.derived.rho,
-        from * model.v_dc,
-        to * model.v_dc,
-        steps,
-    )?;
+    let g = one(&unsteady)?;
     let gf = g.flutter.iter().find(|f| f.onset);
     let gd = g
         .divergence

@@ -18,6 +18,7 @@ use serde::Serialize;
 
 use crate::error::NumericError;
 use crate::model::assembly::LinearSystem;
+use crate::model::paper::ClosedForms;
 use crate::model::{Aeroelastic, FlightPoint, SecondOrder};
 use crate::stability::Critical;
 
@@ -555,7 +556,7 @@ pub fn locus(
 
 /// A root pair crossing the imaginary axis.
 #[derive(Debug, Clone, Serialize, serde::Deserialize, PartialEq)]
-pub struct GFlutter {
+pub struct FlutterCrossing {
     /// V [ft/s | m/s]
     pub speed: f64,
     /// V / reference speed, when the model has one.
@@ -572,7 +573,7 @@ pub struct GFlutter {
 
 /// A real root crossing zero.
 #[derive(Debug, Clone, Serialize, serde::Deserialize, PartialEq)]
-pub struct GDivergence {
+pub struct DivergenceCrossing {
     pub speed: f64,
     pub speed_ratio: Option<f64>,
     pub onset: bool,
@@ -580,7 +581,7 @@ pub struct GDivergence {
 
 /// Stability boundaries of any model over a speed range.
 #[derive(Debug, Clone, Serialize, serde::Deserialize, PartialEq)]
-pub struct GStability {
+pub struct Stability {
     pub model: String,
     pub reference_speed: Option<f64>,
     /// The reference speed is the model's derived speed scale (no `reference_speed` in the file);
@@ -590,13 +591,17 @@ pub struct GStability {
     pub density: f64,
     /// Neutral rigid-body roots at s = 0 (excluded from both criteria).
     pub zero_roots: usize,
-    pub flutter: Vec<GFlutter>,
-    pub divergence: Vec<GDivergence>,
+    pub flutter: Vec<FlutterCrossing>,
+    pub divergence: Vec<DivergenceCrossing>,
     pub critical: Critical,
     pub critical_speed: Option<f64>,
     /// [from, to] speeds searched [ft/s | m/s].
     pub searched: [f64; 2],
     pub summary: String,
+    /// The paper aircraft's closed forms (V_DC, Eq. 4, the static margin): only for the paper
+    /// aircraft, and in the JSON only then.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub paper: Option<ClosedForms>,
 }
 
 /// The sign change of `f` in [lo, hi] (f(lo) = flo and f(hi) = fhi of opposite signs) to `tol`
@@ -776,7 +781,7 @@ pub fn stability(
     v0: f64,
     v1: f64,
     steps: usize,
-) -> Result<GStability, NumericError> {
+) -> Result<Stability, NumericError> {
     stability_with(model, rho, v0, v1, steps, CrossingMethod::Auto)
 }
 
@@ -788,7 +793,7 @@ pub fn stability_default(
     rho: f64,
     v0: f64,
     v1: f64,
-) -> Result<GStability, NumericError> {
+) -> Result<Stability, NumericError> {
     stability_with(
         model,
         rho,
@@ -811,7 +816,7 @@ pub fn stability_with(
     v1: f64,
     steps: usize,
     method: CrossingMethod,
-) -> Result<GStability, NumericError> {
+) -> Result<Stability, NumericError> {
     let steps = steps.max(2);
     let grid: Vec<f64> = (0..=steps)
         .map(|i| v0 + (v1 - v0) * i as f64 / steps as f64)
@@ -854,11 +859,35 @@ pub fn stability_with(
     Ok(finish(model, rho, v0, v1, r, &low, flutter, divergence))
 }
 
-type Crossings = (Vec<GRoot>, Vec<GFlutter>, Vec<GDivergence>);
+/// The sign the divergence coefficient (the product of the non-zero roots, up to a positive
+/// factor and a sign fixed by the model) has where no real root is in the right half-plane: its
+/// sign at the lowest speed, flipped once per unstable real root there. A real root through zero
+/// flips it, so a crossing is an onset when the coefficient leaves this sign (as the paper
+/// aircraft's a0 > 0) and a restabilization when it returns: a statically unstable aircraft whose
+/// unstable root comes back through zero restabilizes.
+fn stable_sign(c_low: f64, low: &[GRoot]) -> bool {
+    let unstable_real = low
+        .iter()
+        .filter(|x| {
+            x.kind != RootKind::Zero
+                && x.lambda.im.abs() <= 1e-9 * x.lambda.norm()
+                && x.lambda.re > 0.0
+        })
+        .count();
+    (c_low > 0.0) != (unstable_real % 2 == 1)
+}
 
-fn flutter_at(model: &dyn Aeroelastic, vc: f64, root: C64, onset: bool, mode: String) -> GFlutter {
+type Crossings = (Vec<GRoot>, Vec<FlutterCrossing>, Vec<DivergenceCrossing>);
+
+fn flutter_at(
+    model: &dyn Aeroelastic,
+    vc: f64,
+    root: C64,
+    onset: bool,
+    mode: String,
+) -> FlutterCrossing {
     let omega = root.im.abs();
-    GFlutter {
+    FlutterCrossing {
         speed: vc,
         speed_ratio: model.reference_speed().map(|r| vc / r),
         frequency: omega,
@@ -1013,7 +1042,7 @@ fn crossings_by_polynomial(
     // trusted above 1e-9; near a sign change the small circle decides (and is refined).
     let mut accurate: Vec<Option<f64>> = vec![None; grid.len()];
     let mut c_exact = |k: usize| cached(&mut accurate, k, || c_at(grid[k]));
-    let c_low = c_exact(0)?;
+    let stable = stable_sign(c_exact(0)?, &low);
     let mut flutter = Vec::new();
     let mut divergence = Vec::new();
     // One Hurwitz determinant per grid speed (each serves two intervals).
@@ -1106,8 +1135,8 @@ fn crossings_by_polynomial(
             if sign_change(c_prev, c) {
                 let mut f = |x: f64| c_at(x);
                 let vc = root_in_bracket(&mut f, grid[k - 1], grid[k], c_prev, c, 1e-13)?;
-                let onset = (c > 0.0) != (c_low > 0.0);
-                divergence.push(GDivergence {
+                let onset = (c > 0.0) != stable;
+                divergence.push(DivergenceCrossing {
                     speed: vc,
                     speed_ratio: model.reference_speed().map(|r| vc / r),
                     onset,
@@ -1743,10 +1772,8 @@ fn crossings_between(
             if sign_change(c_lo, c_hi) {
                 let mut f = |x: f64| divergence_coefficient(model, rho, x, r, radius);
                 let vc = root_in_bracket(&mut f, a.v, b.v, c_lo, c_hi, 1e-13)?;
-                // Onset: the coefficient leaves the sign it has at the lowest speed (as the paper
-                // aircraft's a0 criterion), whatever else is unstable there already.
-                let onset = (c_hi > 0.0) != (c_first > 0.0);
-                divergence.push(GDivergence {
+                let onset = (c_hi > 0.0) != stable_sign(c_first, &low);
+                divergence.push(DivergenceCrossing {
                     speed: vc,
                     speed_ratio: model.reference_speed().map(|r| vc / r),
                     onset,
@@ -1765,10 +1792,9 @@ fn finish(
     v1: f64,
     r: usize,
     low: &[GRoot],
-    flutter: Vec<GFlutter>,
-    divergence: Vec<GDivergence>,
-) -> GStability {
-    let ratio = |v: f64| model.reference_speed().map(|r| v / r);
+    flutter: Vec<FlutterCrossing>,
+    divergence: Vec<DivergenceCrossing>,
+) -> Stability {
     let unstable_low = low
         .iter()
         .any(|x| x.kind != RootKind::Zero && x.lambda.re > 0.0);
@@ -1780,40 +1806,7 @@ fn finish(
         first_f.map(|f| f.speed),
         first_d.map(|d| d.speed),
     );
-    let units = model.units();
-    let sp = |v: f64| match ratio(v) {
-        Some(r) => format!("V = {v:.2} {} ({r:.4} V_ref)", units.speed()),
-        None => format!("V = {v:.2} {}", units.speed()),
-    };
-    let summary = match critical {
-        Critical::Flutter => {
-            let f = first_f.expect("flutter");
-            format!(
-                "Flutter is critical: the {} mode goes unstable at {} at {:.2} rad/s (k = {:.4}){}.",
-                f.mode,
-                sp(f.speed),
-                f.frequency,
-                f.reduced_frequency,
-                match first_d {
-                    Some(d) => format!(", before divergence at {}", sp(d.speed)),
-                    None => ", with no divergence in the searched range".into(),
-                }
-            )
-        }
-        Critical::Divergence => format!(
-            "Divergence is critical: a real root crosses zero at {}{}.",
-            sp(first_d.expect("divergence").speed),
-            match first_f {
-                Some(f) => format!(", below the flutter speed {}", sp(f.speed)),
-                None => ", with no flutter in the searched range".into(),
-            }
-        ),
-        Critical::UnstableAtLowSpeed => {
-            format!("The model is unstable already at {}.", sp(v0))
-        }
-        Critical::None => format!("No instability between {} and {}.", sp(v0), sp(v1)),
-    };
-    GStability {
+    let mut st = Stability {
         model: model.name().to_string(),
         reference_speed: model.reference_speed(),
         reference_speed_derived: model.reference_speed_derived(),
@@ -1824,6 +1817,92 @@ fn finish(
         critical,
         critical_speed,
         searched: [v0, v1],
-        summary,
+        summary: String::new(),
+        paper: None,
+    };
+    st.summary = st.summary_text(model.units(), "V_ref");
+    st
+}
+
+impl Stability {
+    /// The first flutter onset.
+    pub fn first_flutter(&self) -> Option<&FlutterCrossing> {
+        self.flutter.iter().find(|f| f.onset)
+    }
+
+    /// The first divergence onset.
+    pub fn first_divergence(&self) -> Option<&DivergenceCrossing> {
+        self.divergence.iter().find(|d| d.onset)
+    }
+
+    /// The critical speed as a ratio of the reference speed.
+    pub fn critical_speed_ratio(&self) -> Option<f64> {
+        Some(self.critical_speed? / self.reference_speed?)
+    }
+
+    /// The paper aircraft's static margin / l.
+    pub fn static_margin(&self) -> Option<f64> {
+        self.paper.as_ref().map(|p| p.static_margin)
+    }
+
+    /// The paper aircraft's Eq. (4) static divergence V_DA / V_DC.
+    pub fn static_divergence_ratio(&self) -> Option<f64> {
+        self.paper.as_ref()?.divergence_static_ratio
+    }
+
+    /// omega_F / omega_0 of the first flutter onset (the paper aircraft's Fig. 6).
+    pub fn flutter_frequency_ratio(&self) -> Option<f64> {
+        Some(self.first_flutter()?.frequency / self.paper.as_ref()?.bending_frequency)
+    }
+
+    /// The paper aircraft's analysis: its closed forms attached, its speeds named V_DC.
+    pub fn with_paper(mut self, paper: ClosedForms, units: crate::units::Units) -> Self {
+        self.paper = Some(paper);
+        self.summary = self.summary_text(units, "V_DC");
+        self
+    }
+
+    /// The one-sentence verdict, ratios of the reference speed called `reference`.
+    fn summary_text(&self, units: crate::units::Units, reference: &str) -> String {
+        let first_f = self.flutter.iter().find(|f| f.onset);
+        let first_d = self.divergence.iter().find(|d| d.onset);
+        let sp = |v: f64| match self.reference_speed {
+            Some(r) => format!("V = {v:.2} {} ({:.4} {reference})", units.speed(), v / r),
+            None => format!("V = {v:.2} {}", units.speed()),
+        };
+        let [v0, v1] = self.searched;
+        match self.critical {
+            Critical::Flutter => {
+                let f = first_f.expect("flutter");
+                format!(
+                    "Flutter is critical: the {} mode goes unstable at {} at {:.2} rad/s (k = {:.4}){}.",
+                    f.mode,
+                    sp(f.speed),
+                    f.frequency,
+                    f.reduced_frequency,
+                    match first_d {
+                        Some(d) => format!(", before divergence at {}", sp(d.speed)),
+                        None => ", with no divergence in the searched range".into(),
+                    }
+                )
+            }
+            Critical::Divergence => format!(
+                "Divergence is critical: a real root crosses zero at {}{}.",
+                sp(first_d.expect("divergence").speed),
+                match first_f {
+                    Some(f) => format!(", below the flutter speed {}", sp(f.speed)),
+                    None => ", with no flutter in the searched range".into(),
+                }
+            ),
+            Critical::UnstableAtLowSpeed => match &self.paper {
+                Some(p) => format!(
+                    "The aircraft is unstable already at {} (static margin {:+.4} l): a rigid-body instability.",
+                    sp(v0),
+                    p.static_margin
+                ),
+                None => format!("The model is unstable already at {}.", sp(v0)),
+            },
+            Critical::None => format!("No instability between {} and {}.", sp(v0), sp(v1)),
+        }
     }
 }

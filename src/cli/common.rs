@@ -10,7 +10,7 @@ use flexfly::io::short_number;
 use flexfly::report;
 use flexfly::scenario::{self, Scenario};
 use flexfly::shard::Shard;
-use flexfly::sweep::Sweep;
+use flexfly::sweep::SweepResult;
 use flexfly::viz::{self, RerunSink};
 
 /// Bad command-line input the library never sees: a flag out of range, flags that conflict
@@ -192,36 +192,28 @@ impl SweepOutputs {
     }
 
     /// Writes the CSV and the figure, if asked for.
-    pub fn write(&self, result: &Sweep) -> Result<(), Error> {
+    pub fn write(&self, result: &SweepResult) -> Result<(), Error> {
         if let Some(p) = &self.csv {
-            match result {
-                Sweep::Paper(r) => report::sweep::write_csv(r, p)?,
-                Sweep::File(r) => report::sweep::write_csv(r, p)?,
-            }
+            report::sweep::write_csv(result, p)?;
         }
         if let Some(p) = &self.plot {
-            match result {
-                Sweep::Paper(r) => flexfly::plot::sweep(r, self.plot_static_margin, p)?,
-                Sweep::File(r) => flexfly::plot::sweep_general(r, p)?,
-            }
+            flexfly::plot::sweep(result, self.plot_static_margin, p)?;
         }
         Ok(())
     }
 
     /// Refuses, before any work, what this sweep's model cannot give.
-    pub fn check_model(&self, file_model: bool, two_d: bool) -> anyhow::Result<()> {
-        if file_model && two_d && self.plot.is_some() {
+    pub fn check_model(&self, paper: bool, two_d: bool) -> anyhow::Result<()> {
+        if !paper && two_d && self.plot.is_some() {
             return Err(bad(
                 "--plot of a model file's sweep draws 1-D sweeps only so far; use --csv for a 2-D \
                  map",
             ));
         }
-        if file_model && self.plot_static_margin {
+        if !paper && self.plot_static_margin {
             return Err(bad(
-                "--plot-static-margin: this sweep runs on the model-file path (a model file, or \
-                 the paper aircraft with lag states), whose points carry no static margin; sweep \
-                 the quasi-steady paper aircraft for this figure (its static margin does not \
-                 depend on the aerodynamic theory)",
+                "--plot-static-margin: the static margin is the paper aircraft's closed form; a \
+                 model file's points carry none",
             ));
         }
         Ok(())

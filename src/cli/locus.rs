@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use flexfly::model::matrices::MatrixModel;
 use flexfly::report;
 use flexfly::scenario::Scenario;
-use flexfly::stability::{self, SearchOptions};
+use flexfly::stability::SearchOptions;
 use flexfly::viz;
 
 use super::common::{self, RerunArgs, out, print_json};
@@ -66,7 +66,7 @@ fn run_paper(args: &Args, sc: &Scenario, intervals: usize) -> anyhow::Result<()>
             to_ratio: to,
             ..SearchOptions::default()
         };
-        let st = stability::analyze(&model, &search)?;
+        let st = flexfly::sweep::analyze(sc, &search, false)?;
         let title = format!("{}: root locus, V/V_DC = {from} .. {to}", sc.name);
         flexfly::plot::locus(&pts, Some(&st), &title, p)?;
     }

@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use flexfly::report;
-use flexfly::sweep::Sweep;
 
 use super::common::{SweepOutputs, bad, emit_json, out};
 
@@ -48,14 +47,9 @@ pub fn run(args: Args, _set: &[String]) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     let merged = report::sweep::merge(&docs)?;
-    let file_model = report::sweep::is_file_sweep(&merged);
-    outputs.check_model(file_model, !merged["axis2"].is_null())?;
+    let result: flexfly::sweep::SweepResult = report::sweep::from_json(&merged)?;
+    outputs.check_model(result.is_paper(), !merged["axis2"].is_null())?;
     if outputs.csv.is_some() || outputs.plot.is_some() {
-        let result = if file_model {
-            Sweep::File(report::sweep::from_json(&merged)?)
-        } else {
-            Sweep::Paper(report::sweep::from_json(&merged)?)
-        };
         outputs.write(&result)?;
     }
     emit_json(&merged, outputs.out.as_ref())?;

@@ -5,10 +5,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use flexfly::analysis::{general, pk};
-use flexfly::model::matrices::MatrixModel;
 use flexfly::report;
 use flexfly::scenario::Scenario;
-use flexfly::stability::{self, SearchOptions};
+use flexfly::stability::SearchOptions;
 
 use super::common::{self, bad, out, print_json};
 
@@ -49,23 +48,23 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let steps = common::speed_grid("--from/--to/--steps", args.from, args.to, speeds)?;
     if args.method == Method::Pk {
         run_pk(&args, &sc, steps)?;
-    } else if let Some(m) = sc.model_file() {
-        run_file(&args, m, sc.flight.density, args.steps.map(|_| steps))?;
-    } else {
-        let model = sc.paper_model();
-        let search = SearchOptions {
-            from_ratio: args.from,
-            to_ratio: args.to,
-            steps,
-            ..SearchOptions::default()
-        };
-        let st = stability::analyze(&model, &search)?;
-        if args.json {
-            print_json(&report::stability_json(&st, sc.units))?;
-        } else {
-            out(&report::stability_text(&st, sc.units))?;
-        }
+        return Ok(ExitCode::SUCCESS);
     }
+    let search = SearchOptions {
+        from_ratio: args.from,
+        to_ratio: args.to,
+        steps,
+        ..SearchOptions::default()
+    };
+    let m = sc.model();
+    let st = flexfly::sweep::analyze(&sc, &search, args.steps.is_none())?;
+    if args.json {
+        let mut v = serde_json::to_value(&st)?;
+        v["units"] = serde_json::json!(sc.units);
+        print_json(&v)
+    } else {
+        out(&report::general::stability_text(&st, m.as_ref()))
+    }?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -93,24 +92,5 @@ fn run_pk(args: &Args, sc: &Scenario, steps: usize) -> anyhow::Result<()> {
             sc.units,
             sc.aero.is_unsteady(),
         ))
-    }
-}
-
-/// A model file: a grid of `intervals` when --steps is given, else its default search.
-fn run_file(
-    args: &Args,
-    m: &MatrixModel,
-    density: f64,
-    intervals: Option<usize>,
-) -> anyhow::Result<()> {
-    let (v0, v1) = common::speed_range(m, args.from, args.to);
-    let st = match intervals {
-        Some(steps) => general::stability(m, density, v0, v1, steps)?,
-        None => general::stability_default(m, density, v0, v1)?,
-    };
-    if args.json {
-        print_json(&serde_json::to_value(&st)?)
-    } else {
-        out(&report::general::stability_text(&st, m))
     }
 }

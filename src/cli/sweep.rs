@@ -8,7 +8,7 @@ use flexfly::report;
 use flexfly::scenario;
 use flexfly::shard::Shard;
 use flexfly::stability::SearchOptions;
-use flexfly::sweep::{self, Axis, Sweep, SweepSpec};
+use flexfly::sweep::{self, Axis, SweepSpec};
 
 use super::common::{self, MAX_STEPS, MAX_SWEEP_POINTS, Progress, SweepOutputs, bad, out};
 
@@ -114,32 +114,20 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let spec = spec(&args)?;
     outputs.check()?;
     let template = scenario::Template::load(&args.scenario, set)?;
-    let file_model = template.instantiate(&[])?.model_file().is_some();
-    outputs.check_model(file_model, spec.axis2.is_some())?;
+    let paper = template.instantiate(&[])?.is_paper();
+    outputs.check_model(paper, spec.axis2.is_some())?;
     let shard = common::shard(args.shard.as_deref())?;
     let bar = Progress::new(shard.range(spec.len()).len() as u64, args.quiet, "points");
-    let result = sweep::run_any(&template, &spec, shard, &|| bar.tick())?;
+    let result = sweep::run(&template, &spec, shard, &|| bar.tick())?;
     bar.finish();
     outputs.write(&result)?;
     let as_json = args.json || outputs.out.is_some() || shard != Shard::WHOLE;
-    let (doc, text, failed, total) = match &result {
-        Sweep::Paper(r) => (
-            report::sweep::to_json(r),
-            report::sweep::to_text(r),
-            r.points.iter().filter(|p| p.result.is_err()).count(),
-            r.points.len(),
-        ),
-        Sweep::File(r) => (
-            report::sweep::to_json(r),
-            report::sweep::to_text(r),
-            r.points.iter().filter(|p| p.result.is_err()).count(),
-            r.points.len(),
-        ),
-    };
+    let failed = result.points.iter().filter(|p| p.result.is_err()).count();
+    let total = result.points.len();
     if as_json {
-        common::emit_json(&doc, outputs.out.as_ref())?;
+        common::emit_json(&report::sweep::to_json(&result), outputs.out.as_ref())?;
     } else {
-        out(&text)?;
+        out(&report::sweep::to_text(&result))?;
     }
     if failed > 0 {
         eprintln!("error: {failed} of {total} points failed (see their `error` entries)");

@@ -475,32 +475,11 @@ pub fn flutter_search(
 
 /// The eigen analysis's flutter onset over the same ratios of the reference speed.
 fn eigen_flutter_ratio(sc: &Scenario, from: f64, to: f64) -> Result<Option<f64>, Error> {
-    Ok(match sc.model_file() {
-        None => {
-            let model = sc.paper_model();
-            let st = crate::stability::analyze(
-                &model,
-                &crate::stability::SearchOptions {
-                    from_ratio: from,
-                    to_ratio: to,
-                    ..Default::default()
-                },
-            )?;
-            st.flutter.iter().find(|f| f.onset).map(|f| f.speed_ratio)
-        }
-        Some(m) => {
-            let vr = m.reference_speed.unwrap_or(f64::NAN);
-            let st = crate::analysis::general::stability(
-                m.as_ref(),
-                sc.flight.density,
-                from * vr,
-                to * vr,
-                600,
-            )?;
-            st.flutter
-                .iter()
-                .find(|f| f.onset)
-                .and_then(|f| f.speed_ratio)
-        }
-    })
+    let search = crate::stability::SearchOptions {
+        from_ratio: from,
+        to_ratio: to,
+        ..Default::default()
+    };
+    let st = crate::sweep::analyze(sc, &search, false)?;
+    Ok(st.first_flutter().and_then(|f| f.speed_ratio))
 }

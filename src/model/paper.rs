@@ -245,6 +245,39 @@ pub fn static_margin(a: &Aircraft, d: &Derived) -> f64 {
     (d.ybar - a.stabilizer_position * d.e) / (1.0 + d.e)
 }
 
+/// What only the paper aircraft has in closed form, beside the analysis every model gets: the
+/// extras of its stability report and sweeps (and oracles of the test suite).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ClosedForms {
+    /// V_DC [ft/s | m/s], cantilever wing divergence: the reference speed of the paper aircraft.
+    pub v_dc: f64,
+    /// Eq. (4) static aircraft divergence V_DA / V_DC; none when Eq. (4) has no real root.
+    pub divergence_static_ratio: Option<f64>,
+    /// Rigid-aircraft static margin / l (neutral point aft of the c.g.; positive = stable).
+    pub static_margin: f64,
+    /// The static margin as a fraction of the wing chord 2b.
+    pub static_margin_chord: f64,
+    /// omega_0 [rad/s], the cantilever wing's bending frequency (Fig. 6 plots omega_F / omega_0).
+    pub bending_frequency: f64,
+    /// cos(Lambda): the paper's reduced frequency omega b / V (streamwise semichord b) is the
+    /// model's k = omega b_r / V (normal-flow semichord b_r = b / cos(Lambda)) times this.
+    pub sweep_cosine: f64,
+}
+
+impl ClosedForms {
+    pub fn of(model: &Model) -> Self {
+        let sm = model.static_margin();
+        ClosedForms {
+            v_dc: model.v_dc,
+            divergence_static_ratio: model.static_divergence_ratio(),
+            static_margin: sm,
+            static_margin_chord: sm / (2.0 * model.aircraft.semichord),
+            bending_frequency: model.aircraft.bending_frequency_rad_s,
+            sweep_cosine: model.derived.c,
+        }
+    }
+}
+
 /// A scenario's model, ready for any speed.
 #[derive(Debug, Clone)]
 pub struct Model {

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use serde_json::{Value, json};
 
-use crate::analysis::general::{GLocusPoint, GRoot, GStability, RootKind};
+use crate::analysis::general::{GLocusPoint, GRoot, RootKind, Stability};
 use crate::error::Error;
 use crate::model::Aeroelastic;
 
@@ -122,7 +122,7 @@ pub fn derived_reference_text(v_ref: f64, unit: &str) -> String {
     )
 }
 
-pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
+pub fn stability_text(st: &Stability, model: &dyn Aeroelastic) -> String {
     let mut s = String::new();
     let u = model.units().speed();
     let _ = writeln!(
@@ -138,11 +138,27 @@ pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
     if let (true, Some(r)) = (st.reference_speed_derived, st.reference_speed) {
         let _ = writeln!(s, "{}", derived_reference_text(r, u));
     }
-    let ratio = |r: Option<f64>| r.map_or(String::new(), |r| format!(" ({r:.6} V_ref)"));
-    for f in &st.flutter {
+    if let Some(p) = &st.paper {
         let _ = writeln!(
             s,
-            "flutter {}: V = {:.4} {u}{}, omega = {:.4} rad/s ({:.4} Hz), k = {:.5}, mode {}",
+            "the paper aircraft: V_ref = V_DC = {:.2} {u}, the cantilever wing's divergence speed",
+            p.v_dc
+        );
+    }
+    let name = if st.paper.is_some() { "V_DC" } else { "V_ref" };
+    let ratio = |r: Option<f64>| r.map_or(String::new(), |r| format!(" ({r:.6} {name})"));
+    for f in &st.flutter {
+        // The paper's own k is on the streamwise semichord, and its Fig. 6 is omega / omega_0.
+        let paper = st.paper.as_ref().map_or(String::new(), |p| {
+            format!(
+                " ({:.4} on the streamwise semichord), omega/omega_0 = {:.4}",
+                f.reduced_frequency * p.sweep_cosine,
+                f.frequency / p.bending_frequency
+            )
+        });
+        let _ = writeln!(
+            s,
+            "flutter {}: V = {:.4} {u}{}, omega = {:.4} rad/s ({:.4} Hz), k = {:.5}{paper}, mode {}",
             if f.onset {
                 "onset"
             } else {
@@ -167,6 +183,34 @@ pub fn stability_text(st: &GStability, model: &dyn Aeroelastic) -> String {
     }
     if st.flutter.is_empty() && st.divergence.is_empty() {
         let _ = writeln!(s, "no flutter or divergence crossing");
+    }
+    if let Some(p) = &st.paper {
+        match p.divergence_static_ratio {
+            Some(r) => {
+                _ = writeln!(
+                    s,
+                    "static aircraft divergence, Eq. (4): V_DA/V_DC = {r:.4} ({:.1} {u})",
+                    r * p.v_dc
+                )
+            }
+            None => {
+                _ = writeln!(
+                    s,
+                    "static aircraft divergence, Eq. (4): none (ratio under the root negative or infinite)"
+                )
+            }
+        }
+        let _ = writeln!(
+            s,
+            "rigid-aircraft static margin: {:+.4} l = {:+.3} wing chords ({})",
+            p.static_margin,
+            p.static_margin_chord,
+            if p.static_margin > 0.0 {
+                "stable"
+            } else {
+                "unstable"
+            }
+        );
     }
     let _ = writeln!(s, "\n{}", st.summary);
     s

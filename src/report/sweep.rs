@@ -2,10 +2,10 @@
 
 use serde_json::{Value, json};
 
-use crate::analysis::general::GStability;
+use crate::analysis::general::Stability;
 use crate::error::Error;
 use crate::shard::Shard;
-use crate::stability::{self, Critical, Stability};
+use crate::stability::Critical;
 use crate::sweep::{Axis, Point, SweepResult};
 use crate::units::Units;
 
@@ -272,14 +272,15 @@ pub fn to_text<S: SweepRow>(r: &SweepResult<S>) -> String {
         .points
         .first()
         .map_or(crate::units::Units::Us, |p| p.units);
+    let sample = first_ok(r);
     if r.spec.axis2.is_none() {
-        let _ = writeln!(s, "{}", S::legend(units));
+        let _ = writeln!(s, "{}", S::legend(units, sample));
     }
     if let Some(a2) = &r.spec.axis2 {
         let _ = writeln!(
             s,
             "critical instability and {} (F flutter, D divergence, U unstable at low speed, - none); rows {}, columns {}",
-            S::map_speed(units),
+            S::map_speed(units, sample),
             r.spec.axis.key,
             a2.key
         );
@@ -309,7 +310,7 @@ pub fn to_text<S: SweepRow>(r: &SweepResult<S>) -> String {
         }
         s.push('\n');
     } else {
-        let _ = writeln!(s, "{:>12} {}", "value", S::table_header());
+        let _ = writeln!(s, "{:>12} {}", "value", S::table_header(sample));
         for p in &r.points {
             match &p.result {
                 Ok(st) => _ = writeln!(s, "{:>12.6} {}", p.value, st.table_row()),
@@ -320,7 +321,12 @@ pub fn to_text<S: SweepRow>(r: &SweepResult<S>) -> String {
     s
 }
 
-/// Writes the sweep as CSV (atomically): the swept keys, then [`SweepRow::CSV_COLUMNS`].
+/// The first point that succeeded: what decides the columns.
+fn first_ok<S>(r: &SweepResult<S>) -> Option<&S> {
+    r.points.iter().find_map(|p| p.result.as_ref().ok())
+}
+
+/// Writes the sweep as CSV (atomically): the swept keys, then [`SweepRow::csv_columns`].
 pub fn write_csv<S: SweepRow>(r: &SweepResult<S>, path: &std::path::Path) -> Result<(), Error> {
     crate::io::write_atomic(path, |w| {
         let mut c = csv::Writer::from_writer(w);
@@ -331,7 +337,7 @@ pub fn write_csv<S: SweepRow>(r: &SweepResult<S>, path: &std::path::Path) -> Res
                 .as_ref()
                 .map_or("value2".into(), |a| a.key.clone()),
         ];
-        head.extend(S::CSV_COLUMNS.iter().map(|s| s.to_string()));
+        head.extend(S::csv_columns(first_ok(r)).iter().map(|s| s.to_string()));
         c.write_record(&head)?;
         for row in csv_rows(r) {
             c.write_record(&row)?;
@@ -340,7 +346,7 @@ pub fn write_csv<S: SweepRow>(r: &SweepResult<S>, path: &std::path::Path) -> Res
     })
 }
 
-/// The CSV rows (value, value2, then [`SweepRow::CSV_COLUMNS`]; empty fields for absent values).
+/// The CSV rows (value, value2, then [`SweepRow::csv_columns`]; empty fields for absent values).
 pub fn csv_rows<S: SweepRow>(r: &SweepResult<S>) -> Vec<Vec<String>> {
     r.points
         .iter()
@@ -348,16 +354,13 @@ pub fn csv_rows<S: SweepRow>(r: &SweepResult<S>) -> Vec<Vec<String>> {
             let mut row = vec![format!("{:?}", p.value), opt_field(p.value2)];
             match &p.result {
                 Ok(st) => row.extend(st.csv_fields()),
-                Err(_) => {
-                    let k = S::CSV_COLUMNS.len();
-                    row.extend((0..k).map(|i| {
-                        if S::CSV_COLUMNS[i] == "critical" {
-                            "error".to_string()
-                        } else {
-                            String::new()
-                        }
-                    }));
-                }
+                Err(_) => row.extend(S::csv_columns(first_ok(r)).iter().map(|c| {
+                    if *c == "critical" {
+                        "error".to_string()
+                    } else {
+                        String::new()
+                    }
+                })),
             }
             row
         })
@@ -368,26 +371,20 @@ fn opt_field(x: Option<f64>) -> String {
     x.map_or(String::new(), |v| format!("{v:?}"))
 }
 
-/// Whether a sweep JSON document holds a model file's points (they name their `model`).
-pub fn is_file_sweep(v: &Value) -> bool {
-    v["points"]
-        .as_array()
-        .is_some_and(|p| p.iter().any(|p| p.get("model").is_some()))
-}
-
-/// What one point of a sweep is, for the table, the map, the CSV and the JSON.
+/// What one point of a sweep is, for the table, the map, the CSV and the JSON. `sample` is a
+/// point of the sweep (the first that succeeded): what the columns are can depend on the model.
 pub trait SweepRow: Sized {
     /// CSV columns after the two swept keys.
-    const CSV_COLUMNS: &'static [&'static str];
+    fn csv_columns(sample: Option<&Self>) -> Vec<&'static str>;
     fn json(&self, units: Units) -> Value;
     fn parse(v: &Value) -> Result<Self, String>;
     /// The line above a 1-D table.
-    fn legend(units: Units) -> String;
+    fn legend(units: Units, sample: Option<&Self>) -> String;
     /// What a map cell's number is.
-    fn map_speed(units: Units) -> String;
+    fn map_speed(units: Units, sample: Option<&Self>) -> String;
     /// A map cell: `F0.923`, `D1.200`, `U` or `-`.
     fn cell(&self) -> String;
-    fn table_header() -> String;
+    fn table_header(sample: Option<&Self>) -> String;
     fn table_row(&self) -> String;
     fn csv_fields(&self) -> Vec<String>;
 }
@@ -396,107 +393,37 @@ fn opt(x: Option<f64>, w: usize) -> String {
     x.map_or(format!("{:>w$}", "-"), |v| format!("{v:>w$.4}"))
 }
 
-impl SweepRow for Stability {
-    const CSV_COLUMNS: &'static [&'static str] = &[
-        "v_dc",
-        "flutter_speed_ratio",
-        "flutter_frequency_rad_s",
-        "flutter_frequency_ratio",
-        "reduced_frequency",
-        "divergence_static_ratio",
-        "divergence_dynamic_ratio",
-        "static_margin_l",
-        "static_margin_chord",
-        "critical",
-        "critical_speed_ratio",
-    ];
+/// The paper aircraft's columns after every model's (its closed forms, Figs. 6-8).
+const PAPER_CSV_COLUMNS: [&str; 5] = [
+    "v_dc",
+    "flutter_frequency_ratio",
+    "divergence_static_ratio",
+    "static_margin_l",
+    "static_margin_chord",
+];
 
-    fn json(&self, units: Units) -> Value {
-        super::stability_json(self, units)
-    }
-
-    fn parse(v: &Value) -> Result<Self, String> {
-        serde_json::from_value(v.clone()).map_err(|e| e.to_string())
-    }
-
-    fn legend(units: Units) -> String {
-        format!(
-            "(V_DC in {}; speeds as fractions of each point's V_DC)",
-            units.speed()
-        )
-    }
-
-    fn map_speed(_: Units) -> String {
-        "V/V_DC".into()
-    }
-
-    fn cell(&self) -> String {
-        match (self.critical, self.critical_speed_ratio) {
-            (stability::Critical::Flutter, Some(v)) => format!("F{v:.3}"),
-            (stability::Critical::Divergence, Some(v)) => format!("D{v:.3}"),
-            (stability::Critical::UnstableAtLowSpeed, _) => "U".into(),
-            _ => "-".into(),
-        }
-    }
-
-    fn table_header() -> String {
-        format!(
-            "{:>9} {:>9} {:>10} {:>9} {:>8} {:>10} {:>10} {:>9}  critical",
-            "V_DC", "V_F/V_DC", "w_F [r/s]", "w_F/w0", "k", "V_DA st.", "V_DA dyn.", "SM/l"
-        )
-    }
-
-    fn table_row(&self) -> String {
-        let f = self.flutter.iter().find(|f| f.onset);
-        let critical = match (self.critical, self.critical_speed_ratio) {
-            (stability::Critical::Flutter, Some(v)) => format!("flutter at {v:.4}"),
-            (stability::Critical::Divergence, Some(v)) => format!("divergence at {v:.4}"),
-            (stability::Critical::UnstableAtLowSpeed, _) => "unstable at low speed".into(),
-            _ => "none".into(),
-        };
-        format!(
-            "{:>9.2} {} {} {} {} {} {} {:>9.4}  {critical}",
-            self.v_dc,
-            opt(f.map(|f| f.speed_ratio), 9),
-            opt(f.map(|f| f.frequency), 10),
-            opt(f.map(|f| f.frequency_ratio), 9),
-            opt(f.map(|f| f.reduced_frequency), 8),
-            opt(self.divergence_static.as_ref().map(|d| d.speed_ratio), 10),
-            opt(self.divergence_dynamic.as_ref().map(|d| d.speed_ratio), 10),
-            self.static_margin,
-        )
-    }
-
-    fn csv_fields(&self) -> Vec<String> {
-        let f = self.flutter.iter().find(|f| f.onset);
-        vec![
-            format!("{:?}", self.v_dc),
-            opt_field(f.map(|f| f.speed_ratio)),
-            opt_field(f.map(|f| f.frequency)),
-            opt_field(f.map(|f| f.frequency_ratio)),
-            opt_field(f.map(|f| f.reduced_frequency)),
-            opt_field(self.divergence_static.as_ref().map(|d| d.speed_ratio)),
-            opt_field(self.divergence_dynamic.as_ref().map(|d| d.speed_ratio)),
-            format!("{:?}", self.static_margin),
-            format!("{:?}", self.static_margin_chord),
-            self.critical.as_str().into(),
-            opt_field(self.critical_speed_ratio),
-        ]
-    }
+fn is_paper(sample: Option<&Stability>) -> bool {
+    sample.is_some_and(|s| s.paper.is_some())
 }
 
-impl SweepRow for GStability {
-    const CSV_COLUMNS: &'static [&'static str] = &[
-        "flutter_speed",
-        "flutter_speed_ratio",
-        "flutter_frequency_rad_s",
-        "reduced_frequency",
-        "flutter_mode",
-        "divergence_speed",
-        "divergence_speed_ratio",
-        "critical",
-        "critical_speed",
-    ];
+impl SweepRow for Stability {
+    fn csv_columns(sample: Option<&Self>) -> Vec<&'static str> {
+        let mut c = vec![
+            "flutter_speed",
+            "flutter_speed_ratio",
+            "flutter_frequency_rad_s",
+            "reduced_frequency",
+            "flutter_mode",
+            "divergence_speed",
+            "divergence_speed_ratio",
+            "critical",
+            "critical_speed",
+        ];
+        if is_paper(sample) {
+            c.extend(PAPER_CSV_COLUMNS);
+        }
+        c
+    }
 
     fn json(&self, units: Units) -> Value {
         let mut v = serde_json::to_value(self).unwrap_or(Value::Null);
@@ -514,19 +441,35 @@ impl SweepRow for GStability {
         serde_json::from_value(v).map_err(|e| e.to_string())
     }
 
-    fn legend(units: Units) -> String {
-        format!(
-            "(speeds in {}; ratios of the model's reference speed where it has one)",
-            units.speed()
-        )
+    fn legend(units: Units, sample: Option<&Self>) -> String {
+        if is_paper(sample) {
+            format!(
+                "(speeds in {}; ratios of each point's V_DC; V_DA Eq. (4) static divergence, SM static margin)",
+                units.speed()
+            )
+        } else {
+            format!(
+                "(speeds in {}; ratios of the model's reference speed where it has one)",
+                units.speed()
+            )
+        }
     }
 
-    fn map_speed(units: Units) -> String {
-        format!("V [{}]", units.speed())
+    fn map_speed(units: Units, sample: Option<&Self>) -> String {
+        if is_paper(sample) {
+            "V/V_DC".into()
+        } else {
+            format!("V [{}]", units.speed())
+        }
     }
 
     fn cell(&self) -> String {
-        match (self.critical, self.critical_speed) {
+        // The paper aircraft's map reads in V/V_DC, as its figures do.
+        let v = match (&self.paper, self.critical_speed) {
+            (Some(p), Some(v)) => Some(v / p.v_dc),
+            (_, v) => v,
+        };
+        match (self.critical, v) {
             (Critical::Flutter, Some(v)) => format!("F{v:.3}"),
             (Critical::Divergence, Some(v)) => format!("D{v:.3}"),
             (Critical::UnstableAtLowSpeed, _) => "U".into(),
@@ -534,11 +477,24 @@ impl SweepRow for GStability {
         }
     }
 
-    fn table_header() -> String {
-        format!(
-            "{:>10} {:>9} {:>10} {:>8} {:>10} {:>9}  critical",
-            "V_F", "V_F/V_ref", "w_F [r/s]", "k", "V_D", "V_D/V_ref"
-        )
+    fn table_header(sample: Option<&Self>) -> String {
+        let r = if is_paper(sample) { "V_DC" } else { "V_ref" };
+        let mut h = format!(
+            "{:>10} {:>9} {:>10} {:>8} {:>10} {:>9}",
+            "V_F",
+            format!("V_F/{r}"),
+            "w_F [r/s]",
+            "k",
+            "V_D",
+            format!("V_D/{r}")
+        );
+        if is_paper(sample) {
+            h += &format!(
+                " {:>9} {:>8} {:>9} {:>8}",
+                "V_DC", "w_F/w0", "V_DA/V_DC", "SM/l"
+            );
+        }
+        h + "  critical"
     }
 
     fn table_row(&self) -> String {
@@ -551,8 +507,17 @@ impl SweepRow for GStability {
             (Critical::Divergence, Some(v)) => format!("divergence at {v:.4}"),
             (c, _) => c.words().into(),
         };
+        let paper = self.paper.as_ref().map_or(String::new(), |p| {
+            format!(
+                " {:>9.2} {} {} {:>8.4}",
+                p.v_dc,
+                opt(f.map(|f| f.frequency / p.bending_frequency), 8),
+                opt(p.divergence_static_ratio, 9),
+                p.static_margin
+            )
+        });
         format!(
-            "{} {} {} {} {} {}  {critical}",
+            "{} {} {} {} {} {}{paper}  {critical}",
             opt(f.map(|f| f.speed), 10),
             opt(f.and_then(|f| f.speed_ratio), 9),
             opt(f.map(|f| f.frequency), 10),
@@ -565,7 +530,7 @@ impl SweepRow for GStability {
     fn csv_fields(&self) -> Vec<String> {
         let f = self.flutter.iter().find(|f| f.onset);
         let d = self.divergence.iter().find(|d| d.onset);
-        vec![
+        let mut row = vec![
             opt_field(f.map(|f| f.speed)),
             opt_field(f.and_then(|f| f.speed_ratio)),
             opt_field(f.map(|f| f.frequency)),
@@ -575,6 +540,16 @@ impl SweepRow for GStability {
             opt_field(d.and_then(|d| d.speed_ratio)),
             self.critical.as_str().into(),
             opt_field(self.critical_speed),
-        ]
+        ];
+        if let Some(p) = &self.paper {
+            row.extend([
+                format!("{:?}", p.v_dc),
+                opt_field(f.map(|f| f.frequency / p.bending_frequency)),
+                opt_field(p.divergence_static_ratio),
+                format!("{:?}", p.static_margin),
+                format!("{:?}", p.static_margin_chord),
+            ]);
+        }
+        row
     }
 }
