@@ -263,12 +263,123 @@ fn val_unsteady_force_summation_is_c_of_p_on_the_circulatory_strip_load() {
     }
 }
 
-/// Force summation and mode displacement side by side on the tuned gust: the same bending
-/// moment within 10% (one assumed mode: the strip loads are not the ones gamma solves), the
-/// same worst gradient within 5%, and both shears within a factor 1.5 of each other.
+/// Why mode displacement (one assumed mode) and force summation differ, shape by shape. The
+/// strip load per unit eta is exactly p = c0 + c1 eta + c2 gamma + c3 gamma' (MODEL.md's terms:
+/// uniform: gust, plunge, pitch angle, rigid inertia; eta: pitch rate and acceleration at the
+/// swept strips; gamma: bending inertia and rate; gamma': the bending slope's angle of attack
+/// h' tan Lambda). Force summation takes M_fs ~ int eta p and V_fs ~ int p; mode displacement
+/// takes EI h'' from the bending equation k_s h = int gamma p, so M_md ~ (5/4) int gamma p and
+/// V_md = 2 M_md / l (gamma''(0) = 4, -gamma'''(0) = 8). Per shape phi, a = (5/4) int gamma phi
+/// - int eta phi is its M_md - M_fs and b = int eta phi - (1/2) int phi its M_fs - (l/2) V_fs
+/// (in M_T l^2 / 2): both vanish for the uniform load, and a/b = 1/3, 13/36, 1/4 for eta,
+/// gamma, gamma'. So wherever the three non-uniform parts act the same way, kappa = (M_md -
+/// M_fs) / (M_fs - (l/2) V_fs) is a weighted mean of those, in [1/4, 13/36], whatever the
+/// uniform part (the gust's load and the inertia relief) is. The ratios are computed here by
+/// quadrature of gamma, not taken from the library.
+fn shape_ratio_bracket() -> (f64, f64) {
+    let gamma = |e: f64| (6.0 * e * e - 4.0 * e.powi(3) + e.powi(4)) / 3.0;
+    let slope = |e: f64| (12.0 * e - 12.0 * e * e + 4.0 * e.powi(3)) / 3.0;
+    let q = gauss(24);
+    let int = |f: &dyn Fn(f64) -> f64| q.iter().map(|&(e, w)| w * f(e)).sum::<f64>();
+    let shapes: [&dyn Fn(f64) -> f64; 3] = [&|e| e, &gamma, &slope];
+    let ratios: Vec<f64> = shapes
+        .iter()
+        .map(|phi| {
+            let a = 1.25 * int(&|e| gamma(e) * phi(e)) - int(&|e| e * phi(e));
+            let b = int(&|e| e * phi(e)) - 0.5 * int(&|e| phi(e));
+            a / b
+        })
+        .collect();
+    for (r, want) in ratios.iter().zip([1.0 / 3.0, 13.0 / 36.0, 0.25]) {
+        assert!((r - want).abs() < 1e-14, "{r} vs {want}");
+    }
+    (
+        ratios.iter().copied().fold(f64::INFINITY, f64::min),
+        ratios.iter().copied().fold(0.0, f64::max),
+    )
+}
+
+/// The two methods through one tuned-gust encounter (H = 160 ft, near the worst gradient): at
+/// every instant V_md = 2 M_md / l, and at every load peak (local extremum of M_fs above 20 %
+/// of the largest) kappa lies in [1/4, 13/36] (`shape_ratio_bracket`: the non-uniform parts of
+/// the load act together there; measured 0.269 .. 0.292 at five peaks, where M_md/M_fs is
+/// 1.034 .. 1.052 and V_md/V_fs 1.186 .. 1.278). Between peaks, where M_fs - (l/2)
+/// V_fs passes zero, kappa is not bounded.
+#[test]
+fn val_mode_displacement_exceeds_force_summation_by_the_load_shape() {
+    let (lo, hi) = shape_ratio_bracket();
+    let mut sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
+    let l = sc.aircraft.semi_span_len;
+    let (mm, _) = flexfly::sim::general::matrix_model_of(&sc);
+    sc.plant = flexfly::scenario::Plant::File {
+        model: std::sync::Arc::new(mm),
+        initial: vec![0.0; 6],
+    };
+    sc.initial = Default::default();
+    for g in sc.gusts.iter_mut() {
+        g.start = 0.1;
+        if let flexfly::inputs::GustShape::OneMinusCosine { gradient, .. } = &mut g.shape {
+            *gradient = 160.0;
+        }
+    }
+    let p = flexfly::sim::general::prepare(&sc).unwrap();
+    struct Rows(Vec<Vec<f64>>);
+    impl flexfly::observe::Observer for Rows {
+        fn chunk(&mut self, t: &[f64], v: &[f64], n: usize) -> Result<(), flexfly::Error> {
+            for k in 0..t.len() {
+                self.0.push(v[k * n..(k + 1) * n].to_vec());
+            }
+            Ok(())
+        }
+    }
+    let mut rows = Rows(Vec::new());
+    flexfly::sim::general::run(&sc, &p, &mut [&mut rows], &mut |_| {}).unwrap();
+    let col = |n: &str| {
+        let i = p.channels.iter().position(|c| c.name == n).unwrap();
+        rows.0.iter().map(|r| r[i]).collect::<Vec<f64>>()
+    };
+    let (m_md, v_md) = (col("root_bending_moment"), col("root_shear"));
+    let (m_fs, v_fs) = (col("root_bending_moment_fs"), col("root_shear_fs"));
+    let big = m_fs.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    assert!(big > 0.0);
+    for (m, v) in m_md.iter().zip(&v_md) {
+        assert!((m - l / 2.0 * v).abs() <= 1e-12 * big, "{m} vs {v}");
+    }
+    let mut peaks = 0;
+    for i in 1..m_fs.len() - 1 {
+        let m = m_fs[i].abs();
+        if m > 0.2 * big && m >= m_fs[i - 1].abs() && m >= m_fs[i + 1].abs() {
+            let kappa = (m_md[i] - m_fs[i]) / (m_fs[i] - l / 2.0 * v_fs[i]);
+            eprintln!(
+                "peak {i}: M_md/M_fs {:.4}, V_md/V_fs {:.4}, kappa {kappa:.4}",
+                m_md[i] / m_fs[i],
+                v_md[i] / v_fs[i]
+            );
+            assert!(
+                (lo..=hi).contains(&kappa),
+                "sample {i}: kappa {kappa} outside [{lo}, {hi}]"
+            );
+            peaks += 1;
+        }
+    }
+    assert!(peaks >= 3, "{peaks} load peaks");
+}
+
+/// Force summation and mode displacement side by side on the tuned gust (worst peaks over
+/// 30 .. 350 ft). Mode displacement's shear is exactly 2/l times its moment (same H). Each
+/// method's worst peaks sit on the flat top of peak(H) (H = 160 .. 168 ft), so mixing their
+/// gradients changes them only to second order, and the bracket of
+/// `val_mode_displacement_exceeds_force_summation_by_the_load_shape` holds for them:
+/// M_md = M_fs + kappa E and V_md = (2/l) M_md with E = M_fs - (l/2) V_fs and kappa in
+/// [1/4, 13/36], a band of +-0.9 % on each (measured: M_md/M_fs 1.0457 in [1.039, 1.057],
+/// V_md/V_fs 1.241 in [1.233, 1.254]). Mode displacement is the larger, as it must be for a
+/// load whose centre is outboard of mid-span (M_fs / (l V_fs) = 0.59). The worst gradients
+/// agree within 5 % (measured 1.3 %).
 #[test]
 fn val_force_summation_and_mode_displacement_agree_on_the_tuned_gust() {
+    let (lo, hi) = shape_ratio_bracket();
     let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
+    let l = sc.aircraft.semi_span_len;
     let grid: Vec<f64> = (0..33).map(|i| 30.0 + 10.0 * i as f64).collect();
     let r = flexfly::sim::gust_loads::tuned_gust(&sc, &grid, 1.0, 0.1).unwrap();
     let find = |name: &str| {
@@ -277,24 +388,45 @@ fn val_force_summation_and_mode_displacement_agree_on_the_tuned_gust() {
             .find(|w| w.channel == name)
             .unwrap_or_else(|| panic!("{name}"))
     };
-    let (md, fs) = (find("root_bending_moment"), find("root_bending_moment_fs"));
+    let (m_md, m_fs) = (find("root_bending_moment"), find("root_bending_moment_fs"));
+    let (v_md, v_fs) = (find("root_shear"), find("root_shear_fs"));
     assert!(
-        rel(md.peak, fs.peak) < 0.10,
-        "moment {} vs {}",
-        md.peak,
-        fs.peak
+        rel(m_md.peak, l / 2.0 * v_md.peak) < 1e-12 && m_md.gradient == v_md.gradient,
+        "mode displacement: M {} at {} vs V {} at {}",
+        m_md.peak,
+        m_md.gradient,
+        v_md.peak,
+        v_md.gradient
+    );
+    let e = m_fs.peak - l / 2.0 * v_fs.peak;
+    assert!(e > 0.0, "load centre inboard of mid-span: {e}");
+    let (m_lo, m_hi) = (m_fs.peak + lo * e, m_fs.peak + hi * e);
+    assert!(
+        (m_lo..=m_hi).contains(&m_md.peak),
+        "moment {} vs force summation {} (band {m_lo} .. {m_hi})",
+        m_md.peak,
+        m_fs.peak
+    );
+    let (v_lo, v_hi) = (2.0 / l * m_lo, 2.0 / l * m_hi);
+    assert!(
+        (v_lo..=v_hi).contains(&v_md.peak),
+        "shear {} vs force summation {} (band {v_lo} .. {v_hi})",
+        v_md.peak,
+        v_fs.peak
+    );
+    eprintln!(
+        "M_md/M_fs {:.4} in [{:.4}, {:.4}]; V_md/V_fs {:.4} in [{:.4}, {:.4}]",
+        m_md.peak / m_fs.peak,
+        m_lo / m_fs.peak,
+        m_hi / m_fs.peak,
+        v_md.peak / v_fs.peak,
+        v_lo / v_fs.peak,
+        v_hi / v_fs.peak
     );
     assert!(
-        rel(md.gradient, fs.gradient) < 0.05,
+        rel(m_md.gradient, m_fs.gradient) < 0.05,
         "H {} vs {}",
-        md.gradient,
-        fs.gradient
-    );
-    let (md, fs) = (find("root_shear"), find("root_shear_fs"));
-    assert!(
-        md.peak / fs.peak < 1.5 && fs.peak / md.peak < 1.5,
-        "shear {} vs {}",
-        md.peak,
-        fs.peak
+        m_md.gradient,
+        m_fs.gradient
     );
 }
