@@ -31,6 +31,11 @@ fn predict(scenario: &str, fractions: &[f64]) -> (f64, f64) {
     (p.flutter_margin.expect("a flutter-margin prediction"), vf)
 }
 
+/// Within 0.6% of the eigen V_F. The flutter margin is quadratic in q for binary flutter and
+/// its fit is unbiased here (mean error over seeds 0..=16 under 0.02%), so the error is the
+/// identification noise's (2% on 10 s free decays) carried through the extrapolation: over
+/// those 17 seeds RMS 0.067% (case 1) and 0.15% (case 2), at most 0.30%. The bound is 4x case
+/// 2's RMS; seed 1 (fixed): -0.030% and +0.013%.
 #[test]
 fn val_flutter_margin_predicts_case1_and_case2_flutter() {
     for scenario in ["case1_x045.toml", "case2_x030_d-1.5.toml"] {
@@ -40,7 +45,7 @@ fn val_flutter_margin_predicts_case1_and_case2_flutter() {
             100.0 * (pred - vf) / vf
         );
         assert!(
-            (pred - vf).abs() < 0.03 * vf,
+            (pred - vf).abs() < 0.006 * vf,
             "{scenario}: {pred} against {vf}"
         );
     }

@@ -54,8 +54,12 @@ fn val_identify_record_from_numpy() {
             m["frequency"].as_f64().unwrap(),
             m["damping_ratio"].as_f64().unwrap(),
         );
-        assert!(rel(f, wd) < 5e-3, "omega_d {f} vs {wd}");
-        assert!(rel(zeta, z) < 0.05, "zeta {zeta} vs {z}");
+        // One fixed record, 1% noise on 3000 samples: measured 3.0e-5 and 2.3e-4 in frequency,
+        // 5.4e-3 and 1.7e-3 in damping ratio. The noise-driven scatter is that of the free decay
+        // below (half its noise, 3.3x fewer samples: 0.5 sqrt(3.3) = 0.9x), whose seed-to-seed
+        // RMS is 2.8e-4 and 1e-3; the bounds are 4x the worst measured error.
+        assert!(rel(f, wd) < 1e-3, "omega_d {f} vs {wd}");
+        assert!(rel(zeta, z) < 0.02, "zeta {zeta} vs {z}");
         let big = shape.iter().fold(0.0f64, |a, b| a.max(b.abs()));
         for (c, want) in m["shape"].as_array().unwrap().iter().zip(shape) {
             let (mag, phase) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
@@ -93,8 +97,16 @@ fn case1_at_08_vf() -> String {
 }
 
 /// Case 1 at 0.8 V_F from 1 deg of pitch, 2% noise (relative RMS) on plunge, pitch and tip:
-/// body-freedom flutter and bending modes within 0.5% in frequency and 5% in damping ratio of
-/// the eigenvalues.
+/// body-freedom flutter and bending modes within 1e-3 in frequency and 5e-3 (relative) in
+/// damping ratio of the eigenvalues.
+///
+/// The simulation is exact to ~1e-9, so the error is the noise's: it scales as the noise level
+/// over sqrt(samples) (here 10,001 at 1000 Hz; the Cramer-Rao variance of a damped sinusoid's
+/// frequency and decay rate scales as alpha^3 sigma^2 / (A^2 f_s)). Over seeds 1..=24 ERA's
+/// error has RMS 1.4e-4 (pitch) and 2.8e-4 (bending) in frequency, 1.0e-3 (both) in damping
+/// ratio, at most 7.8e-4 and 2.9e-3; the bounds are 3.5x and 5x the RMS so any seed passes.
+/// Seed 7 (fixed, so the test is deterministic): 2.5e-5 / 1.0e-4 (pitch), 1.6e-4 / 7.2e-4
+/// (bending).
 #[test]
 fn val_identify_noisy_free_decay_against_eigenvalues() {
     let dir = tempfile::tempdir().unwrap();
@@ -151,8 +163,8 @@ fn val_identify_noisy_free_decay_against_eigenvalues() {
             p["eigen_damping_ratio"].as_f64().unwrap(),
         );
         eprintln!("{label}: d omega {:+.3e}, zeta {fz:.5} vs {ez:.5}", df);
-        assert!(df.abs() < 5e-3, "{label}: frequency off by {df:e}");
-        assert!(rel(fz, ez) < 0.05, "{label}: zeta {fz} vs {ez}");
+        assert!(df.abs() < 1e-3, "{label}: frequency off by {df:e}");
+        assert!(rel(fz, ez) < 5e-3, "{label}: zeta {fz} vs {ez}");
     }
 }
 
