@@ -13,6 +13,31 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / a.abs().max(b.abs())
 }
 
+/// n-point Gauss-Legendre on [0, 1], by Newton on P_n.
+fn gauss(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut dp = 0.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / dp;
+                x -= dx;
+                if dx.abs() < 1e-16 {
+                    break;
+                }
+            }
+            ((1.0 + x) / 2.0, 1.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .collect()
+}
+
 #[test]
 fn val_worst_peaks_do_not_depend_on_the_gradient_grid() {
     let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
@@ -46,9 +71,10 @@ fn val_worst_peaks_do_not_depend_on_the_gradient_grid() {
 
 /// One gradient's peaks equal `simulate` on the bundled scenario (its CS-25 gust at H = 150 ft,
 /// from 0.5 s, the aircraft at rest) through the paper's own fixed-size path, to 1e-7; the
-/// root bending moment is the mode-displacement constant times the tip deflection.
+/// root bending moment is the beam's EI h''(0) for the tip deflection, EI from the bending
+/// frequency (derived in the test).
 #[test]
-fn each_gradient_run_is_simulate_with_that_gust() {
+fn val_each_gradient_run_is_simulate_with_that_gust() {
     let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
     assert_eq!(sc.initial, flexfly::model::paper::Initial::default());
     let r = tuned_gust(&sc, &[150.0], 1.0, 0.5).unwrap();
@@ -74,16 +100,35 @@ fn each_gradient_run_is_simulate_with_that_gust() {
             q.max_abs
         );
     }
-    // M_root = (13/81) omega0^2 beta' M_T l h (the mode-displacement constant; M_T = 497 slug).
+    // The root moment per unit tip deflection, derived here from MODEL.md's assumptions
+    // without the library's closed form: a uniform cantilever of mass m per unit span (the wing
+    // mass beta' M_T over both halves, M_T = (M_T / 2S) 2 S, S = 2 b l), bending in the shape
+    // gamma at omega0, so by the Rayleigh quotient EI = omega0^2 m l^4 int gamma^2 / int
+    // gamma''^2; M_root = EI h''(0) = EI gamma''(0) h_tip / l^2. gamma'' by central
+    // differences, the integrals by Gauss quadrature. A different constant (the old 52/81 shear
+    // slip, a moment from another shape) fails.
     let a = &sc.aircraft;
-    let m_t = flexfly::model::Model::new(a, sc.flight.density)
-        .derived
-        .total_mass;
+    let l = a.semi_span_len;
+    let s_half = 2.0 * a.semichord * l * l;
+    let m_t = a.mass_per_area * 2.0 * s_half;
     assert!((m_t - 497.0).abs() < 1.0, "M_T = {m_t}");
     let beta_p = a.mass_ratio / (1.0 + a.mass_ratio);
-    let k = 13.0 / 81.0 * a.bending_frequency_rad_s.powi(2) * beta_p * m_t * a.semi_span_len;
+    let m = beta_p * m_t / (2.0 * l);
+    let gamma = |e: f64| (6.0 * e * e - 4.0 * e.powi(3) + e.powi(4)) / 3.0;
+    let d = 1e-3;
+    let curvature = |e: f64| (gamma(e + d) - 2.0 * gamma(e) + gamma(e - d)) / (d * d);
+    let int = |f: &dyn Fn(f64) -> f64| gauss(24).iter().map(|&(e, w)| w * f(e)).sum::<f64>();
+    let (i_gg, i_cc) = (int(&|e| gamma(e).powi(2)), int(&|e| curvature(e).powi(2)));
+    let omega0 = a.bending_frequency_rad_s;
+    let ei = omega0 * omega0 * m * l.powi(4) * i_gg / i_cc;
+    let k = ei * curvature(0.0) / (l * l);
+    // The same EI from the dynamics' own stiffness: k_s (MODEL.md's bending row, per M_T, in
+    // h/l) is the generalized stiffness of both halves, 2 EI int gamma''^2 / (M_T l^3).
+    let model = flexfly::model::Model::new(a, sc.flight.density);
+    let ei_ks = model.derived.k_s * m_t * l.powi(3) / (2.0 * i_cc);
+    assert!(rel(ei, ei_ks) < 1e-6, "EI {ei} vs {ei_ks} from k_s");
     let ratio = find("root_bending_moment") / find("tip_deflection");
-    assert!(rel(ratio, k) < 1e-9, "{ratio} vs {k}");
+    assert!(rel(ratio, k) < 1e-6, "{ratio} vs {k}");
 }
 
 #[test]
@@ -141,7 +186,45 @@ fn gradients_outside_the_cs_range_warn_and_run() {
         "{err}"
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert!(v.is_object());
+    // The runs are the gradients asked for, each at CS-25.341(a)(5)'s U_ds = U_ref F_g (H /
+    // 350 ft)^(1/6), U_ref = 56 ft/s EAS at sea level (= TAS there), F_g = 1.
+    let runs = v["runs"].as_array().unwrap();
+    let num = |x: &serde_json::Value| x.as_f64().unwrap();
+    for (r, h) in runs.iter().zip([10.0, 205.0, 400.0]) {
+        assert_eq!(num(&r["gradient"]), h);
+        let u = 56.0 * (h / 350.0f64).powf(1.0 / 6.0);
+        assert!(
+            rel(num(&r["amplitude"]), u) < 1e-9,
+            "U_ds({h}) = {} vs {u}",
+            r["amplitude"]
+        );
+    }
+    assert_eq!(runs.len(), 3);
+    // Each channel's worst peak is at least every run's (it is refined between them), at a
+    // gradient inside the range flown; the root moment and tip deflection, tuned near 160 ft
+    // inside both ranges, match the CS range's 33-point search to 1e-3 (as 17 vs 161 points).
+    let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
+    let cs = flexfly::sim::gust_loads::run(&sc, &Default::default()).unwrap();
+    for w in v["worst"].as_array().unwrap() {
+        let name = w["channel"].as_str().unwrap();
+        let peak = num(&w["peak"]);
+        for r in runs {
+            let p = r["peaks"].as_array().unwrap();
+            let p = p.iter().find(|p| p[0] == name).unwrap();
+            assert!(
+                peak >= num(&p[2]) * (1.0 - 1e-12),
+                "{name}: {peak} below {}",
+                p[2]
+            );
+        }
+        let h = num(&w["gradient"]);
+        assert!((10.0..=400.0).contains(&h), "{name} at {h}");
+        if name == "root_bending_moment" || name == "tip_deflection" {
+            let c = cs.worst.iter().find(|c| c.channel == name).unwrap();
+            assert!(rel(peak, c.peak) < 1e-3, "{name}: {peak} vs {}", c.peak);
+            assert!((150.0..170.0).contains(&h), "{name} at {h}");
+        }
+    }
     let out = run(&[]);
     assert!(out.status.success());
     assert!(!String::from_utf8_lossy(&out.stderr).contains("warning"));
