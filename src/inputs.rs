@@ -640,9 +640,10 @@ mod tests {
         assert!(((&c * &p * c.transpose())[0] / 9.0 - 1.0).abs() < 1e-9);
     }
 
-    /// The von Karman filter: its stationary variance (Lyapunov) equals the integral of its PSD,
-    /// 0.96 sigma^2 (the rational tail), and its PSD is within 1 % of the exact von Karman
-    /// spectrum for T w <= 1 and 5 % to T w = 10.
+    /// The von Karman filter: its stationary variance (Lyapunov) equals the integral of its PSD
+    /// (quadrature, 1e-3) and the same integral in closed form by residues (1e-9), 0.96 sigma^2
+    /// (the rational tail), and its PSD is within 1 % of the exact von Karman spectrum for
+    /// T w <= 1 and 5 % to T w = 10.
     #[test]
     fn val_von_karman_filter_variance_and_spectrum() {
         let (sigma, t) = (2.0, 1.5);
@@ -662,11 +663,50 @@ mod tests {
             })
             .sum();
         assert!((integral / var - 1.0).abs() < 1e-3, "{integral} vs {var}");
+        // The reference: var / sigma^2 = (1/2 pi) int |H(i u)|^2 du over the whole axis for the
+        // filter H(s) = (1 + 2.7478 s + 0.3398 s^2) / (1 + 2.9958 s + 1.9754 s^2 + 0.1539 s^3)
+        // (u = T w), by residues: closing in the left half-plane, the sum over D's roots p of
+        // N(p) N(-p) / (D'(p) D(-p)). Not 1: the rational fit's spectrum falls below the exact
+        // von Karman spectrum (w^-2 instead of w^-5/3 at high frequency), so it misses 4 %.
+        type C = nalgebra::Complex<f64>;
+        let num = [1.0, 2.7478, 0.3398];
+        let den = [1.0, 2.9958, 1.9754, 0.1539];
+        let poly = |c: &[f64], s: C| c.iter().rev().fold(C::new(0.0, 0.0), |acc, &k| acc * s + k);
+        let dpoly = |c: &[f64], s: C| {
+            (1..c.len())
+                .rev()
+                .fold(C::new(0.0, 0.0), |acc, i| acc * s + c[i] * i as f64)
+        };
+        // D's roots by Durand-Kerner (monic: divided by 0.1539).
+        let mut roots = [
+            C::new(0.4, 0.9),
+            C::new(0.4, 0.9).powu(2),
+            C::new(0.4, 0.9).powu(3),
+        ];
+        for _ in 0..500 {
+            for i in 0..3 {
+                let mut q = C::new(den[3], 0.0);
+                for j in 0..3 {
+                    if j != i {
+                        q *= roots[i] - roots[j];
+                    }
+                }
+                roots[i] -= poly(&den, roots[i]) / q;
+            }
+        }
+        let mut residues = C::new(0.0, 0.0);
+        for &p in &roots {
+            assert!(p.re < 0.0 && poly(&den, p).norm() < 1e-12, "root {p}");
+            residues += poly(&num, p) * poly(&num, -p) / (dpoly(&den, p) * poly(&den, -p));
+        }
+        assert!(residues.im.abs() < 1e-12, "{residues}");
+        let reference = residues.re;
         assert!(
-            (var / (sigma * sigma) - 0.9605).abs() < 2e-3,
-            "{}",
+            (var / (sigma * sigma) / reference - 1.0).abs() < 1e-9,
+            "{} vs {reference} by residues",
             var / (sigma * sigma)
         );
+        assert!((reference - 0.96).abs() < 0.01, "{reference}");
         let exact = |w: f64| {
             let y = 1.339 * t * w;
             sigma * sigma * t / std::f64::consts::PI * (1.0 + 8.0 / 3.0 * y * y)
