@@ -269,8 +269,8 @@ fn val_unsteady_force_summation_is_c_of_p_on_the_circulatory_strip_load() {
 /// swept strips; gamma: bending inertia and rate; gamma': the bending slope's angle of attack
 /// h' tan Lambda). Force summation takes M_fs ~ int eta p and V_fs ~ int p; mode displacement
 /// takes EI h'' from the bending equation k_s h = int gamma p, so M_md ~ (5/4) int gamma p and
-/// V_md = 2 M_md / l (gamma''(0) = 4, -gamma'''(0) = 8). Per shape phi, a = (5/4) int gamma phi
-/// - int eta phi is its M_md - M_fs and b = int eta phi - (1/2) int phi its M_fs - (l/2) V_fs
+/// V_md = 2 M_md / l (gamma''(0) = 4, -gamma'''(0) = 8). Per shape phi, a = (5/4) int gamma
+/// phi minus int eta phi is its M_md - M_fs, b = int eta phi - (1/2) int phi its M_fs - (l/2) V_fs
 /// (in M_T l^2 / 2): both vanish for the uniform load, and a/b = 1/3, 13/36, 1/4 for eta,
 /// gamma, gamma'. So wherever the three non-uniform parts act the same way, kappa = (M_md -
 /// M_fs) / (M_fs - (l/2) V_fs) is a weighted mean of those, in [1/4, 13/36], whatever the
