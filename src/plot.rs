@@ -8,10 +8,9 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use crate::analysis::general::Stability;
-use crate::eigen::{C64, Label};
+use crate::eigen::C64;
 use crate::error::Error;
 use crate::observe::Observer;
-use crate::report::{LocusPoint, ModesResult};
 use crate::simulate::{CHANNELS, Channel, SimReport};
 use crate::stability::Critical;
 use crate::sweep::SweepResult;
@@ -82,14 +81,6 @@ macro_rules! render {
     }};
 }
 
-fn label_color(l: Label) -> RGBColor {
-    match l {
-        Label::Bending => BENDING,
-        Label::Pitch => PITCH,
-        _ => GREY,
-    }
-}
-
 fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
     // No finite data (every point failed): any range will do, the plot shows nothing.
     if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
@@ -143,16 +134,6 @@ fn tick(x: &f64) -> String {
     }
 }
 
-/// A signed number with `decimals` decimals that never reads "-0.0000": "+0.0000" instead.
-fn signed(x: f64, decimals: usize) -> String {
-    let t = format!("{x:+.decimals$}");
-    if t.starts_with('-') && t[1..].chars().all(|c| c == '0' || c == '.') {
-        format!("+{}", &t[1..])
-    } else {
-        t
-    }
-}
-
 /// The legend box every figure draws: translucent white with a black border.
 fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
     chart: &mut ChartContext<'a, DB, CT>,
@@ -185,31 +166,6 @@ fn dash_key(
 // ---------------------------------------------------------------------------------------------
 // Root locus (Figs. 3, 5, 9)
 // ---------------------------------------------------------------------------------------------
-
-/// The upper half of the s-plane over V/V_DC: coupled roots solid (by tracked label), uncoupled
-/// pitch and bending roots dashed, speed marks every 0.2 V_DC, and the flutter onset if any.
-pub fn locus(
-    points: &[LocusPoint],
-    stability: Option<&Stability>,
-    title: &str,
-    path: &Path,
-) -> Result<(), Error> {
-    render!(path, (1000, 760), |root| locus_chart(
-        &root, points, stability, title
-    ))
-}
-
-/// Branch `j` of label `l`: the j-th root of that label ordered by Im, then Re, descending.
-fn branch(p: &LocusPoint, l: Label, j: usize) -> Option<C64> {
-    let mut r: Vec<C64> = p
-        .roots
-        .iter()
-        .filter(|r| r.label == l)
-        .map(|r| r.lambda)
-        .collect();
-    r.sort_by(|a, b| b.im.total_cmp(&a.im).then(b.re.total_cmp(&a.re)));
-    r.get(j).copied()
-}
 
 /// The frame every root-locus figure shares: an s-plane chart (Re, Im) over `x` and `y` with
 /// its axis labels and the imaginary axis drawn.
@@ -279,109 +235,9 @@ fn draw_onset<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, frequency: f64, lab
     Ok(())
 }
 
-fn locus_chart<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    points: &[LocusPoint],
-    stability: Option<&Stability>,
-    title: &str,
-) -> Res {
-    root.fill(&WHITE).map_err(e2s)?;
-    let all: Vec<C64> = points
-        .iter()
-        .flat_map(|p| {
-            p.roots
-                .iter()
-                .map(|r| r.lambda)
-                .chain(p.uncoupled.iter().flat_map(|u| u.1))
-        })
-        .filter(|z| z.im >= 0.0)
-        .collect();
-    let (x, y1) = upper_half_extent(&all);
-    let mut chart = s_plane(root, title, 22, x, (-0.03 * y1, y1))?;
-    for l in [Label::Bending, Label::Pitch] {
-        draw_label_locus(&mut chart, points, l)?;
-    }
-    draw_speed_marks(&mut chart, points)?;
-    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
-        let lbl = format!(
-            "flutter onset V = {:.4} V_DC, omega = {:.2} rad/s",
-            f.speed_ratio.unwrap_or(f64::NAN),
-            f.frequency
-        );
-        draw_onset(&mut chart, f.frequency, lbl)?;
-    }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)
-}
-
-/// One label's roots over speed: its two coupled branches solid (the first in the legend), its
-/// uncoupled root dashed.
-fn draw_label_locus<DB: DrawingBackend>(
-    chart: &mut Chart<'_, DB>,
-    points: &[LocusPoint],
-    l: Label,
-) -> Res {
-    let c = label_color(l);
-    for j in 0..2 {
-        let pts: Vec<(f64, f64)> = points
-            .iter()
-            .filter_map(|p| branch(p, l, j))
-            .filter(|z| z.im >= -1e-9)
-            .map(|z| (z.re, z.im))
-            .collect();
-        if pts.len() < 2 {
-            continue;
-        }
-        let s = chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(3)))
-            .map_err(e2s)?;
-        if j == 0 {
-            s.label(format!("{} mode (coupled)", l.name()))
-                .legend(line_key(c.stroke_width(3)));
-        }
-    }
-    let idx = if l == Label::Pitch { 0 } else { 1 };
-    let un: Vec<(f64, f64)> = points
-        .iter()
-        .map(|p| p.uncoupled[idx].1[0])
-        .map(|z| if z.im < 0.0 { z.conj() } else { z })
-        .map(|z| (z.re, z.im))
-        .collect();
-    chart
-        .draw_series(DashedLineSeries::new(un, 8, 6, c.mix(0.8).stroke_width(2)))
-        .map_err(e2s)?
-        .label(format!("{} mode (uncoupled)", l.name()))
-        .legend(dash_key(c.mix(0.8).stroke_width(1)));
-    Ok(())
-}
-
-/// Speed marks every 0.2 V/V_DC on the upper coupled roots.
-fn draw_speed_marks<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, points: &[LocusPoint]) -> Res {
-    let step = 0.2;
-    let mut marks = Vec::new();
-    for p in points {
-        let q = (p.speed_ratio / step).round() * step;
-        if (p.speed_ratio - q).abs() < 1e-6 && q > 0.0 {
-            for l in [Label::Bending, Label::Pitch] {
-                if let Some(z) = branch(p, l, 0).filter(|z| z.im > 0.0) {
-                    marks.push((z, q));
-                }
-            }
-        }
-    }
-    chart
-        .draw_series(marks.iter().map(|(z, q)| {
-            EmptyElement::at((z.re, z.im))
-                + Circle::new((0, 0), 4, BLACK.filled())
-                + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
-        }))
-        .map_err(e2s)?
-        .label("V/V_DC marks")
-        .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
-    Ok(())
-}
-
-/// A model file's root locus: each labelled oscillatory root (upper half-plane) as a path over
-/// speed, real roots as small points, the flutter onset marked.
+/// The root locus (the paper's Figs. 3, 5, 9 for the paper aircraft): each labelled oscillatory
+/// root (upper half-plane) as a path over speed, the paper aircraft's uncoupled modes dashed,
+/// real roots as small points, marks every 0.2 of the reference speed, the flutter onset.
 pub fn locus_general(
     points: &[crate::analysis::general::GLocusPoint],
     stability: Option<&crate::analysis::general::Stability>,
@@ -413,16 +269,118 @@ fn locus_general_chart<DB: DrawingBackend>(
         .collect();
     let (x, y1) = upper_half_extent(&all);
     let mut chart = s_plane(root, title, 20, x, (-0.03 * y1, y1))?;
-    draw_mode_paths(&mut chart, points)?;
+    let labels = draw_mode_paths(&mut chart, points)?;
+    draw_uncoupled(&mut chart, points, &labels)?;
     draw_real_roots(&mut chart, points)?;
-    if let Some(f) = stability.and_then(|s| s.flutter.iter().find(|f| f.onset)) {
-        let lbl = format!(
-            "flutter onset V = {:.4}, omega = {:.2} rad/s ({})",
-            f.speed, f.frequency, f.mode
-        );
-        draw_onset(&mut chart, f.frequency, lbl)?;
+    if let Some(st) = stability {
+        let symbol = if st.paper.is_some() { "V_DC" } else { "V_ref" };
+        if let Some(r) = st.reference_speed {
+            draw_ratio_marks(&mut chart, points, r, symbol)?;
+        }
+        if let Some(f) = st.first_flutter() {
+            let at = match f.speed_ratio {
+                Some(r) => format!("{r:.4} {symbol}"),
+                None => format!("{:.4}", f.speed),
+            };
+            let lbl = format!(
+                "flutter onset V = {at}, omega = {:.2} rad/s ({})",
+                f.frequency, f.mode
+            );
+            draw_onset(&mut chart, f.frequency, lbl)?;
+        }
     }
     draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)
+}
+
+/// The colour of mode label `l` among the labels in order of first appearance.
+fn label_colour(labels: &[String], l: &str) -> RGBColor {
+    let k = labels.iter().position(|x| x == l).unwrap_or(labels.len());
+    TRACE_COLORS[k % TRACE_COLORS.len()]
+}
+
+/// The paper aircraft's uncoupled roots (upper half-plane) dashed, in their label's colour.
+fn draw_uncoupled<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    points: &[crate::analysis::general::GLocusPoint],
+    labels: &[String],
+) -> Res {
+    let mut names: Vec<&str> = Vec::new();
+    for (l, _) in points.iter().flat_map(|p| &p.uncoupled) {
+        if !names.contains(&l.as_str()) {
+            names.push(l);
+        }
+    }
+    for l in names {
+        let c = label_colour(labels, l);
+        let pts: Vec<(f64, f64)> = points
+            .iter()
+            .filter_map(|p| {
+                p.uncoupled
+                    .iter()
+                    .filter(|(x, z)| x == l && z.im >= 0.0)
+                    .map(|(_, z)| *z)
+                    .max_by(|a, b| a.im.total_cmp(&b.im))
+            })
+            .map(|z| (z.re, z.im))
+            .collect();
+        if pts.len() >= 2 {
+            let style = c.stroke_width(2);
+            chart
+                .draw_series(std::iter::once(DashedPathElement::new(pts, 8, 6, style)))
+                .map_err(e2s)?
+                .label(format!("{l}, uncoupled"))
+                .legend(dash_key(style));
+        }
+    }
+    Ok(())
+}
+
+/// A dot with its value on each label's top root at every 0.2 of the reference speed.
+fn draw_ratio_marks<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    points: &[crate::analysis::general::GLocusPoint],
+    reference: f64,
+    symbol: &str,
+) -> Res {
+    use crate::analysis::general::RootKind;
+    let step = 0.2;
+    let mut marks = Vec::new();
+    for p in points {
+        let r = p.speed / reference;
+        let q = (r / step).round() * step;
+        if (r - q).abs() < 1e-6 && q > 0.0 {
+            let mut seen: Vec<&str> = Vec::new();
+            for x in p
+                .roots
+                .iter()
+                .filter(|x| x.kind == RootKind::Mode && x.lambda.im > 0.0)
+            {
+                if !seen.contains(&x.label.as_str()) {
+                    seen.push(&x.label);
+                    let top = p
+                        .roots
+                        .iter()
+                        .filter(|y| y.label == x.label && y.lambda.im > 0.0)
+                        .map(|y| y.lambda)
+                        .max_by(|a, b| a.im.total_cmp(&b.im));
+                    marks.extend(top.map(|z| (z, q)));
+                }
+            }
+        }
+    }
+    if marks.is_empty() {
+        return Ok(());
+    }
+    chart
+        .draw_series(marks.iter().map(|(z, q)| {
+            EmptyElement::at((z.re, z.im))
+                + Circle::new((0, 0), 4, BLACK.filled())
+                + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
+        }))
+        .map_err(e2s)?
+        .label(format!("V/{symbol} marks"))
+        .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
+    Ok(())
 }
 
 /// Each mode label's highest upper-half-plane root over speed, one colour per label in order of
@@ -430,7 +388,7 @@ fn locus_general_chart<DB: DrawingBackend>(
 fn draw_mode_paths<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     points: &[crate::analysis::general::GLocusPoint],
-) -> Res {
+) -> Result<Vec<String>, String> {
     use crate::analysis::general::RootKind;
     let mut labels: Vec<String> = Vec::new();
     for p in points {
@@ -464,7 +422,7 @@ fn draw_mode_paths<DB: DrawingBackend>(
                 .legend(line_key(c.stroke_width(3)));
         }
     }
-    Ok(())
+    Ok(labels)
 }
 
 /// The real roots (not the zero roots) of every speed as small grey points on the real axis.
@@ -495,7 +453,7 @@ fn draw_real_roots<DB: DrawingBackend>(
 /// `compare --plot`: the quasi-steady locus (solid) and the unsteady lag-state locus (dashed)
 /// of the pitch and bending modes in one s-plane, with each theory's flutter point.
 pub fn compare_locus(
-    qs: &[LocusPoint],
+    qs: &[crate::analysis::general::GLocusPoint],
     us: &[crate::analysis::general::GLocusPoint],
     cmp: &crate::analysis::compare::Comparison,
     title: &str,
@@ -508,7 +466,7 @@ pub fn compare_locus(
 
 fn compare_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    qs: &[LocusPoint],
+    qs: &[crate::analysis::general::GLocusPoint],
     us: &[crate::analysis::general::GLocusPoint],
     cmp: &crate::analysis::compare::Comparison,
     title: &str,
@@ -541,12 +499,14 @@ struct Curve {
     dashed: bool,
 }
 
-/// The upper roots of pitch and bending: quasi-steady (by tracked label) and unsteady (the
-/// highest root of each mode label).
-fn compare_curves(qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint]) -> Vec<Curve> {
+/// The upper roots of pitch and bending of both theories (the highest root of each mode label).
+fn compare_curves(
+    qs: &[crate::analysis::general::GLocusPoint],
+    us: &[crate::analysis::general::GLocusPoint],
+) -> Vec<Curve> {
     use crate::analysis::general::RootKind;
-    let upper_us = |l: &str| -> Vec<(f64, f64)> {
-        us.iter()
+    let upper = |pts: &[crate::analysis::general::GLocusPoint], l: &str| -> Vec<(f64, f64)> {
+        pts.iter()
             .filter_map(|p| {
                 p.roots
                     .iter()
@@ -556,13 +516,8 @@ fn compare_curves(qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint
             .map(|r| (r.lambda.re, r.lambda.im))
             .collect()
     };
-    let upper_qs = |l: Label| -> Vec<(f64, f64)> {
-        qs.iter()
-            .filter_map(|p| branch(p, l, 0))
-            .filter(|z| z.im > 0.0)
-            .map(|z| (z.re, z.im))
-            .collect()
-    };
+    let upper_us = |l: &str| upper(us, l);
+    let upper_qs = |l: &str| upper(qs, l);
     let curve = |name: &str, points, color, dashed| Curve {
         name: name.into(),
         points,
@@ -570,13 +525,8 @@ fn compare_curves(qs: &[LocusPoint], us: &[crate::analysis::general::GLocusPoint
         dashed,
     };
     vec![
-        curve("pitch, quasi-steady", upper_qs(Label::Pitch), PITCH, false),
-        curve(
-            "bending, quasi-steady",
-            upper_qs(Label::Bending),
-            BENDING,
-            false,
-        ),
+        curve("pitch, quasi-steady", upper_qs("pitch"), PITCH, false),
+        curve("bending, quasi-steady", upper_qs("bending"), BENDING, false),
         curve(
             "pitch, unsteady (lag states)",
             upper_us("pitch"),
@@ -2068,48 +2018,6 @@ fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &
 // ---------------------------------------------------------------------------------------------
 // Mode shape (Fig. 4)
 // ---------------------------------------------------------------------------------------------
-
-/// The chosen mode's eigenvector: phasors of plunge w/l, tip bending h/l and pitch theta
-/// (normalized to |theta| = 1 at phase 0), and the motion over one cycle.
-pub fn mode_shape(m: &ModesResult, label: Label, units: Units, path: &Path) -> Result<(), Error> {
-    let root = m
-        .roots
-        .iter()
-        .filter(|r| r.label == label && r.shape.is_some())
-        .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-        .ok_or_else(|| Error::NotFound {
-            parameter: "mode",
-            what: format!(
-                "no {} mode with a shape at V/V_DC = {:.4}",
-                label.name(),
-                m.speed_ratio
-            ),
-        })?;
-    let shape = root.shape.unwrap_or_default();
-    let lambda = root.lambda;
-    let title = format!(
-        "{} mode at V = {:.4} V_DC: s = {} {}i 1/s ({} units)",
-        label.name(),
-        m.speed_ratio,
-        signed(lambda.re, 4),
-        signed(lambda.im, 3),
-        units.length()
-    );
-    let v = shape;
-    let refc = if v[2].norm() > 1e-12 {
-        v[2]
-    } else {
-        C64::new(1.0, 0.0)
-    };
-    let comps = vec![
-        ("plunge w/l (down +)".to_string(), v[0] / refc, GREEN),
-        ("tip bending h/l (down +)".to_string(), v[1] / refc, BENDING),
-        ("pitch theta (nose up +)".to_string(), v[2] / refc, PITCH),
-    ];
-    render!(path, (1100, 560), |area| mode_chart(
-        &area, &comps, lambda, &title, "pitch"
-    ))
-}
 
 /// A model file's mode shape (the root of `label` in the upper half-plane with the highest
 /// frequency): phasors of its largest coordinates (at most 6) relative to the largest, and

@@ -10,10 +10,8 @@ use rerun::{RecordingStream, RecordingStreamBuilder};
 
 use crate::eigen::{C64, Label};
 use crate::error::Error;
-use crate::model::Model;
 use crate::model::paper::Airframe as Geometry;
 use crate::observe::Observer;
-use crate::report::{LocusPoint, ModesResult};
 use crate::scenario::Scenario;
 use crate::simulate::{CHANNELS, Channel, Prepared, SimReport};
 
@@ -268,20 +266,6 @@ fn pose(geo: &Geometry, state: &[f64; 6], ex: f64) -> ([f32; 3], rerun::Rotation
     )
 }
 
-fn log_pose(rec: &RecordingStream, geo: &Geometry, state: &[f64; 6], ex: f64) -> Result<(), Error> {
-    let (t, r) = pose(geo, state, ex);
-    rec.log(
-        "aircraft",
-        &rerun::Transform3D::from_translation_rotation(t, r),
-    )
-    .map_err(|e| rr_err("log", e))?;
-    rec.log(
-        "aircraft/airframe",
-        &rerun::LineStrips3D::new(geo.strips(state[1] * ex)),
-    )
-    .map_err(|e| rr_err("log", e))
-}
-
 /// Airframe frames at times `t_s` from `states`, as one column batch per entity (a row per
 /// frame), instead of two `log` calls per frame through the batcher.
 fn send_poses(
@@ -491,154 +475,6 @@ impl Observer for SimRecorder {
     fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
         self.rec.log_event(t_s, warn, message)
     }
-}
-
-/// Records a root locus on the `airspeed` timeline (sequence, V/V_DC x 10^4): roots as points
-/// in the s-plane coloured by label, plus the whole locus as static paths.
-pub fn record_locus(sink: &RerunSink, sc: &Scenario, pts: &[LocusPoint]) -> Result<(), Error> {
-    use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView};
-    let bp = Blueprint::new(Horizontal::new([Spatial2DView::new(
-        "s-plane (Re, Im) [1/s]",
-    )
-    .with_origin("/locus")
-    .into()]));
-    let rec = Recording::open(sink, &format!("{} — root locus", sc.name), bp)?;
-    let r = rec.stream();
-    let mut paths: Vec<(Label, bool, Vec<[f32; 2]>)> = Vec::new();
-    for l in [Label::Pitch, Label::Bending] {
-        for upper in [true, false] {
-            let path: Vec<[f32; 2]> = pts
-                .iter()
-                .filter_map(|p| {
-                    let mut rs: Vec<C64> = p
-                        .roots
-                        .iter()
-                        .filter(|r| r.label == l)
-                        .map(|r| r.lambda)
-                        .collect();
-                    rs.sort_by(|a, b| b.im.total_cmp(&a.im).then(b.re.total_cmp(&a.re)));
-                    let z = if upper { rs.first() } else { rs.last() }?;
-                    Some([z.re as f32, z.im as f32])
-                })
-                .collect();
-            paths.push((l, upper, path));
-        }
-    }
-    r.log_static(
-        "locus/paths",
-        &rerun::LineStrips2D::new(paths.iter().map(|p| p.2.clone()))
-            .with_colors(paths.iter().map(|p| label_color(p.0)))
-            .with_labels(paths.iter().map(|p| p.0.name())),
-    )
-    .map_err(|e| rr_err("log", e))?;
-    for p in pts {
-        r.set_time_sequence("airspeed", (p.speed_ratio * 1e4).round() as i64);
-        r.log(
-            "locus/roots",
-            &rerun::Points2D::new(
-                p.roots
-                    .iter()
-                    .map(|x| [x.lambda.re as f32, x.lambda.im as f32]),
-            )
-            .with_colors(p.roots.iter().map(|x| label_color(x.label)))
-            .with_labels(p.roots.iter().map(|x| {
-                format!(
-                    "{} {:.3}{:+.3}i @ {:.3} V_DC",
-                    x.label.name(),
-                    x.lambda.re,
-                    x.lambda.im,
-                    p.speed_ratio
-                )
-            }))
-            .with_radii([rerun::Radius::new_ui_points(5.0)]),
-        )
-        .map_err(|e| rr_err("log", e))?;
-        r.log(
-            "locus/uncoupled",
-            &rerun::Points2D::new(
-                p.uncoupled
-                    .iter()
-                    .flat_map(|(_, rs)| rs.iter().map(|z| [z.re as f32, z.im as f32])),
-            )
-            .with_colors([[160, 160, 160]])
-            .with_radii([rerun::Radius::new_ui_points(3.0)]),
-        )
-        .map_err(|e| rr_err("log", e))?;
-    }
-    rec.finish()
-}
-
-/// Records the eigenvalue table and, with `animate`, a mode shape on the 3-D aircraft over two
-/// periods (timeline `mode_time`): xi(t) = Re(v e^{i omega t}), scaled to the exaggeration.
-pub fn record_modes(
-    sink: &RerunSink,
-    sc: &Scenario,
-    model: &Model,
-    res: &ModesResult,
-    animate: Option<&str>,
-    ex: f64,
-) -> Result<(), Error> {
-    use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView};
-    let bp = Blueprint::new(Horizontal::new([
-        Spatial3DView::new("mode shape")
-            .with_origin("/aircraft")
-            .into(),
-        TextDocumentView::new("eigenvalues")
-            .with_origin("/modes")
-            .into(),
-    ]));
-    let rec = Recording::open(sink, &format!("{} — modes", sc.name), bp)?;
-    let r = rec.stream();
-    r.log_static(
-        "modes",
-        &rerun::TextDocument::new(format!("```\n{}\n```", res.to_text(model, sc.units)))
-            .with_media_type(rerun::MediaType::markdown()),
-    )
-    .map_err(|e| rr_err("log", e))?;
-    log_static_aircraft(r)?;
-    if let Some(name) = animate {
-        let label = Label::mode_from_name(name).ok_or_else(|| Error::InvalidParameter {
-            parameter: "animate",
-            expected: "`pitch` or `bending`".into(),
-            found: format!("`{name}`"),
-        })?;
-        let root = res
-            .roots
-            .iter()
-            .filter(|x| x.label == label && x.lambda.im >= 0.0)
-            .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-            .ok_or_else(|| Error::NotFound {
-                parameter: "animate",
-                what: format!("no {name} root at this speed"),
-            })?;
-        let v = root.shape.ok_or_else(|| Error::NotFound {
-            parameter: "animate",
-            what: "mode has no shape".into(),
-        })?;
-        let omega = root.lambda.im.abs().max(1e-3);
-        let geo = Geometry::new(&sc.aircraft);
-        // Scale: largest component to 0.05 (w/l, h/l) or 0.05 rad before exaggeration.
-        let scale = 0.05 / v.iter().map(|c| c.norm()).fold(1e-12, f64::max);
-        let period = 2.0 * std::f64::consts::PI / omega;
-        let frames = 120;
-        for i in 0..=frames {
-            let t = 2.0 * period * i as f64 / frames as f64;
-            let ph = C64::new(0.0, omega * t).exp();
-            let xi = [
-                (v[0] * ph).re * scale,
-                (v[1] * ph).re * scale,
-                (v[2] * ph).re * scale,
-            ];
-            r.set_duration_secs("mode_time", t);
-            log_pose(
-                r,
-                &geo,
-                &[xi[0], xi[1], xi[2], 0.0, 0.0, 0.0],
-                ex / DEFAULT_EXAGGERATION,
-            )?;
-        }
-    }
-    rec.finish()
 }
 
 /// Records a `validate` run: eigenvalues (large, by label) and the roots ERA identified from the
@@ -1055,7 +891,7 @@ fn airspeed_tick(model: &dyn crate::model::Aeroelastic, v: f64) -> i64 {
     }
 }
 
-/// Records a model file's root locus on the `airspeed` timeline: the roots at each speed as
+/// Records a root locus on the `airspeed` timeline: the roots at each speed as
 /// points in the s-plane coloured by label, and each label's upper root path (static).
 pub fn record_locus_general(
     sink: &RerunSink,
@@ -1130,6 +966,17 @@ pub fn record_locus_general(
             .with_radii([rerun::Radius::new_ui_points(5.0)]),
         )
         .map_err(|e| rr_err("log", e))?;
+        if !p.uncoupled.is_empty() {
+            // The paper aircraft's uncoupled modes, grey as its figures' dashed loci.
+            r.log(
+                "locus/uncoupled",
+                &rerun::Points2D::new(p.uncoupled.iter().map(|(_, z)| [z.re as f32, z.im as f32]))
+                    .with_colors([[150u8, 150, 150]])
+                    .with_labels(p.uncoupled.iter().map(|(l, _)| format!("{l} (uncoupled)")))
+                    .with_radii([rerun::Radius::new_ui_points(3.0)]),
+            )
+            .map_err(|e| rr_err("log", e))?;
+        }
     }
     rec.finish()
 }
@@ -1164,7 +1011,27 @@ pub fn record_modes_general(
             .with_media_type(rerun::MediaType::markdown()),
     )
     .map_err(|e| rr_err("log", e))?;
-    if let Some(name) = animate {
+    let Some(name) = animate else {
+        // The undeformed airframe beside the table, where the model has one.
+        if let Some(g) = model.geometry() {
+            r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
+                .map_err(|e| rr_err("log", e))?;
+            let d = Deformer {
+                geometry: g.clone(),
+                ex,
+            };
+            let xi = vec![0.0; model.dofs().len()];
+            r.log_static(
+                "geometry/lines",
+                &rerun::LineStrips3D::new(d.segments(&xi))
+                    .with_colors([[214, 39, 40]])
+                    .with_radii([rerun::Radius::new_ui_points(1.5)]),
+            )
+            .map_err(|e| rr_err("log", e))?;
+        }
+        return rec.finish();
+    };
+    {
         let g = model.geometry().ok_or_else(|| Error::Unsupported {
             parameter: "animate",
             reason: format!(

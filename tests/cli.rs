@@ -124,7 +124,7 @@ fn modes_json_has_documented_keys() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 6);
     assert!((v["speed_ratio"].as_f64().unwrap() - 0.86).abs() < 1e-12);
-    for k in ["speed", "M", "B", "K"] {
+    for k in ["speed", "dofs", "units", "uncoupled"] {
         assert!(!v[k].is_null(), "{k}");
     }
     let pitch = v["eigenvalues"]
@@ -242,15 +242,16 @@ fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
     );
     let mut r = csv::Reader::from_path(&csv).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
-    // 16 speeds x (4 coupled + 4 uncoupled roots).
-    assert_eq!(rows.len(), 16 * 8);
+    // 16 speeds x (4 coupled + 2 neutral rigid-body + 4 uncoupled roots).
+    assert_eq!(rows.len(), 16 * 10);
+    assert_eq!(rows.iter().filter(|x| &x[3] == "uncoupled").count(), 16 * 4);
     // The coupled pitch root with Im > 0 crosses into the right half plane between 0.86 and 0.87.
     let pitch_re = |ratio: f64| -> f64 {
         rows.iter()
             .filter(|x| {
-                x[3] == *"true"
+                x[3] == *"mode"
                     && x[2] == *"pitch"
-                    && (x[0].parse::<f64>().unwrap() - ratio).abs() < 1e-9
+                    && (x[1].parse::<f64>().unwrap() - ratio).abs() < 1e-9
                     && x[5].parse::<f64>().unwrap() > 0.0
             })
             .map(|x| x[4].parse::<f64>().unwrap())
@@ -258,7 +259,10 @@ fn locus_csv_tracks_labels_and_has_uncoupled_modes() {
             .unwrap()
     };
     assert!(pitch_re(0.86) < 0.0 && pitch_re(0.87) > 0.0);
-    assert!(rows.iter().any(|x| x[3] == *"false" && x[2] == *"bending"));
+    assert!(
+        rows.iter()
+            .any(|x| x[3] == *"uncoupled" && x[2] == *"bending")
+    );
 }
 
 /// Fixed bug: the gust channel was written as `-0` in the CSV (and as -0.0 to Rerun).
@@ -2301,7 +2305,7 @@ fn regress_dashed_curves_have_dashed_legend_keys() {
     // The legend entry's text position.
     let entry = text
         .split("<text")
-        .find(|t| t.contains("bending mode (uncoupled)"))
+        .find(|t| t.contains("bending, uncoupled"))
         .expect("legend entry");
     let (tx, ty) = (attr(entry, "x").unwrap(), attr(entry, "y").unwrap());
     let dashes = text

@@ -340,7 +340,7 @@ fn locus_modes_and_validate_recordings_have_their_entities() {
                 "--animate",
                 "pitch",
             ],
-            &["/modes", "/aircraft"],
+            &["/modes", "/geometry/lines"],
         ),
         (
             "validate.rrd",

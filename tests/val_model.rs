@@ -215,29 +215,48 @@ fn val_case2_x030_flutter_at_d_minus_1_5_not_at_minus_2_0() {
     );
 }
 
-/// A long locus is computed in parallel blocks; it equals one tracker running through every
-/// speed: the same labels, roots to 1e-12.
+/// The one locus every model gets, on the paper aircraft in Roger form, against the paper's
+/// own roots (the quartic's, labelled by its fixed-size tracker) at 2,001 speeds from 0.05 to
+/// 1.5 V_DC: every oscillatory root within 1e-9 of a quartic root with the same label.
 #[test]
-fn val_blocked_locus_equals_sequential_tracking() {
-    let model = flexfly::model::Model::new(&flexfly::model::paper::Aircraft::default(), 0.0023769);
-    let n = 5000;
-    let pts = flexfly::report::locus(&model, 0.05, 1.5, n).unwrap();
+fn val_locus_equals_the_quartic_roots_and_labels() {
+    let model = case1(0.45);
+    let mm = flexfly::model::paper::to_matrix_model(&model, flexfly::units::Units::Us, "paper");
+    let n = 2000;
+    let v = model.v_dc;
+    let pts = general::locus(&mm, model.derived.rho, 0.05 * v, 1.5 * v, n).unwrap();
     assert_eq!(pts.len(), n + 1);
-    let mut t = flexfly::eigen::Tracker::new(&model).unwrap();
-    for (i, p) in pts.iter().enumerate() {
-        let r = 0.05 + 1.45 * i as f64 / n as f64;
-        assert_eq!(p.speed_ratio, r);
-        let seq = t.advance(&model, r).unwrap();
-        for (a, b) in p.roots.iter().zip(&seq) {
-            assert_eq!(a.label, b.label, "V/V_DC = {r}");
+    let mut t = eigen::Tracker::new(&model).unwrap();
+    let mut checked = 0;
+    for p in &pts {
+        let r = p.speed / v;
+        let quartic = t.advance(&model, r).unwrap();
+        let scale = quartic.iter().map(|q| q.lambda.norm()).fold(0.0, f64::max);
+        for g in p
+            .roots
+            .iter()
+            .filter(|g| g.kind == general::RootKind::Mode && g.lambda.im > 0.0)
+        {
+            let q = quartic
+                .iter()
+                .min_by(|a, b| {
+                    (a.lambda - g.lambda)
+                        .norm()
+                        .total_cmp(&(b.lambda - g.lambda).norm())
+                })
+                .unwrap();
             assert!(
-                (a.lambda - b.lambda).norm() < 1e-12 * (1.0 + b.lambda.norm()),
+                (q.lambda - g.lambda).norm() < 1e-9 * scale,
                 "V/V_DC = {r}: {} vs {}",
-                a.lambda,
-                b.lambda
+                g.lambda,
+                q.lambda
             );
+            assert_eq!(g.label, q.label.name(), "V/V_DC = {r}: {}", g.lambda);
+            checked += 1;
         }
     }
+    // Pitch is oscillatory over the whole range, bending up to about 1.07 V_DC.
+    assert!(checked > 3 * n / 2, "{checked} oscillatory roots compared");
 }
 
 /// The same aircraft in SI units (m, kg/m^2, m of altitude) gives V_DC converted exactly by

@@ -519,6 +519,17 @@ fn sort_roots(r: &mut [GRoot]) {
 pub struct GLocusPoint {
     pub speed: f64,
     pub roots: Vec<GRoot>,
+    /// The paper aircraft's uncoupled pitch and bending roots (each coordinate alone, the
+    /// dashed loci of its Figs. 3, 5 and 9; [`paper_uncoupled`]); empty for other models.
+    pub uncoupled: Vec<(String, C64)>,
+}
+
+/// The paper aircraft's uncoupled roots at speed `v` [ft/s | m/s], by label.
+pub fn paper_uncoupled(model: &crate::model::Model, v: f64) -> Vec<(String, C64)> {
+    crate::eigen::uncoupled(&model.at_speed(v))
+        .iter()
+        .flat_map(|(l, rs)| rs.iter().map(move |r| (l.name().to_string(), *r)))
+        .collect()
 }
 
 /// Root locus over speeds `v0 .. v1` in `steps` intervals, labels by continuity. The grid's
@@ -548,7 +559,11 @@ pub fn locus(
         for (&v, at_v) in chunk.iter().zip(roots) {
             let mut r = t.advance_onto(v, Some(at_v))?.to_vec();
             sort_roots(&mut r);
-            out.push(GLocusPoint { speed: v, roots: r });
+            out.push(GLocusPoint {
+                speed: v,
+                roots: r,
+                uncoupled: Vec::new(),
+            });
         }
     }
     Ok(out)
@@ -1820,7 +1835,7 @@ fn finish(
         summary: String::new(),
         paper: None,
     };
-    st.summary = st.summary_text(model.units(), "V_ref");
+    st.summary = st.summary_text(model.units(), model.reference_symbol());
     st
 }
 
@@ -1855,7 +1870,8 @@ impl Stability {
         Some(self.first_flutter()?.frequency / self.paper.as_ref()?.bending_frequency)
     }
 
-    /// The paper aircraft's analysis: its closed forms attached, its speeds named V_DC.
+    /// The paper aircraft's analysis: its closed forms attached (the summary then names its
+    /// static margin).
     pub fn with_paper(mut self, paper: ClosedForms, units: crate::units::Units) -> Self {
         self.paper = Some(paper);
         self.summary = self.summary_text(units, "V_DC");

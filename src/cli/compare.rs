@@ -101,11 +101,13 @@ fn plot_loci(
     path: &Path,
 ) -> anyhow::Result<()> {
     let (from, to) = (opts.from_ratio, opts.to_ratio.min(LOCUS_TO_RATIO));
-    let qs = report::locus(model, from, to, LOCUS_STEPS)?;
-    let theory = opts.unsteady_theory(&sc.aero);
-    let mm = flexfly::model::paper::to_matrix_model_with(model, sc.units, &sc.name, &theory);
     let (v0, v1) = (from * model.v_dc, to * model.v_dc);
-    let us = flexfly::analysis::general::locus(&mm, sc.flight.density, v0, v1, LOCUS_STEPS)?;
+    let locus = |theory: &flexfly::aero::Theory| {
+        let mm = flexfly::model::paper::to_matrix_model_with(model, sc.units, &sc.name, theory);
+        flexfly::analysis::general::locus(&mm, sc.flight.density, v0, v1, LOCUS_STEPS)
+    };
+    let qs = locus(&flexfly::aero::Theory::QuasiSteady)?;
+    let us = locus(&opts.unsteady_theory(&sc.aero))?;
     let title = format!(
         "{}: quasi-steady vs unsteady, V/V_DC = {from} .. {to}",
         sc.name

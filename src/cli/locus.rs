@@ -1,11 +1,10 @@
-//! `flexfly locus`: the root locus over V/V_DC with mode labels and the uncoupled modes.
+//! `flexfly locus`: the root locus over speed with mode labels (and the paper aircraft's
+//! uncoupled modes).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use flexfly::model::matrices::MatrixModel;
 use flexfly::report;
-use flexfly::scenario::Scenario;
 use flexfly::stability::SearchOptions;
 use flexfly::viz;
 
@@ -37,7 +36,7 @@ pub struct Args {
     rerun: RerunArgs,
 }
 
-/// Speed intervals of the stability search whose crossings a model file's figure marks.
+/// Speed intervals of the stability search whose crossings the figure marks.
 const FIGURE_STABILITY_STEPS: usize = 600;
 
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
@@ -45,79 +44,60 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
     let intervals = common::speed_grid("--from/--to/--steps", args.from, args.to, args.steps)?;
     common::check_plot(args.plot.as_deref())?;
-    match sc.model_file() {
-        Some(m) => run_file(&args, &sc, m, intervals)?,
-        None => run_paper(&args, &sc, intervals)?,
-    }
-    Ok(ExitCode::SUCCESS)
-}
-
-/// The paper aircraft's locus.
-fn run_paper(args: &Args, sc: &Scenario, intervals: usize) -> anyhow::Result<()> {
-    let (from, to) = (args.from, args.to);
-    let model = sc.paper_model();
-    let pts = report::locus(&model, from, to, intervals)?;
-    if let Some(path) = &args.csv {
-        report::locus_csv(&pts, path)?;
-    }
-    if let Some(p) = &args.plot {
-        let search = SearchOptions {
-            from_ratio: from,
-            to_ratio: to,
-            ..SearchOptions::default()
-        };
-        let st = flexfly::sweep::analyze(sc, &search, false)?;
-        let title = format!("{}: root locus, V/V_DC = {from} .. {to}", sc.name);
-        flexfly::plot::locus(&pts, Some(&st), &title, p)?;
-    }
-    if let Some(sink) = args.rerun.sink() {
-        viz::record_locus(&sink, sc, &pts)?;
-    }
-    if args.json {
-        print_json(&report::locus_json(&pts, &model))
-    } else if let Some(p) = &args.csv {
-        // The CSV holds the locus; the terminal gets a line, not thousands of rows.
-        out(&format!(
-            "{}: {} speeds from {from} to {to} V/V_DC written to {}\n",
-            sc.name,
-            pts.len(),
-            p.display()
-        ))
-    } else {
-        out(&report::locus_text(&pts))
-    }
-}
-
-/// A model file's locus, over speeds (ratios of its reference speed when it has one).
-fn run_file(args: &Args, sc: &Scenario, m: &MatrixModel, intervals: usize) -> anyhow::Result<()> {
-    let (v0, v1) = common::speed_range(m, args.from, args.to);
+    let m = sc.model();
+    let (v0, v1) = common::speed_range(m.as_ref(), args.from, args.to);
     let density = sc.flight.density;
-    let pts = flexfly::analysis::general::locus(m, density, v0, v1, intervals)?;
+    let mut pts = flexfly::analysis::general::locus(m.as_ref(), density, v0, v1, intervals)?;
+    if sc.is_paper() {
+        let paper = sc.paper_model();
+        for p in &mut pts {
+            p.uncoupled = flexfly::analysis::general::paper_uncoupled(&paper, p.speed);
+        }
+    }
+    let reference = if sc.is_paper() { "V_DC" } else { "V_ref" };
     if let Some(path) = &args.csv {
-        report::general::locus_csv(m, &pts, path)?;
+        report::general::locus_csv(m.as_ref(), &pts, path)?;
     }
     if let Some(path) = &args.plot {
-        let st = flexfly::analysis::general::stability(m, density, v0, v1, FIGURE_STABILITY_STEPS)?;
-        let title = format!(
-            "{}: root locus, V = {v0:.4} .. {v1:.4} {}",
-            sc.name,
-            m.units.speed()
-        );
+        let search = SearchOptions {
+            from_ratio: args.from,
+            to_ratio: args.to,
+            steps: FIGURE_STABILITY_STEPS,
+            ..SearchOptions::default()
+        };
+        let st = flexfly::sweep::analyze(&sc, &search, false)?;
+        let title = match m.reference_speed {
+            Some(_) => format!(
+                "{}: root locus, V/{reference} = {} .. {}",
+                sc.name, args.from, args.to
+            ),
+            None => format!(
+                "{}: root locus, V = {v0} .. {v1} {}",
+                sc.name,
+                m.units.speed()
+            ),
+        };
         flexfly::plot::locus_general(&pts, Some(&st), &title, path)?;
     }
     if let Some(sink) = args.rerun.sink() {
-        viz::record_locus_general(&sink, sc, m, &pts)?;
+        viz::record_locus_general(&sink, &sc, m.as_ref(), &pts)?;
     }
     if args.json {
-        print_json(&report::general::locus_json(m, &pts))
+        print_json(&report::general::locus_json(m.as_ref(), &pts))
     } else if let Some(p) = &args.csv {
+        // The CSV holds the locus; the terminal gets a line, not thousands of rows.
         out(&format!(
-            "{}: {} speeds from {v0} to {v1} written to {}\n",
+            "{}: {} speeds from {} written to {}\n",
             sc.name,
             pts.len(),
+            match m.reference_speed {
+                Some(_) => format!("{} to {} {}", args.from, args.to, m.reference_symbol),
+                None => format!("{v0} to {v1} {}", m.units.speed()),
+            },
             p.display()
         ))
     } else {
-        out(&report::general::locus_text(m, &pts))
-    }
+        out(&report::general::locus_text(m.as_ref(), &pts))
+    }?;
+    Ok(ExitCode::SUCCESS)
 }

@@ -4,7 +4,6 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use flexfly::analysis::general::{GRoot, RootKind};
-use flexfly::eigen::Label;
 use flexfly::model::matrices::MatrixModel;
 use flexfly::report;
 use flexfly::scenario::{MAX_SPEED_RATIO, Scenario};
@@ -55,10 +54,8 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     }
     let sc = common::load(&args.scenario, set)?;
     common::check_plot(args.plot.as_deref())?;
-    match sc.model_file() {
-        Some(m) => run_file(&args, &sc, m),
-        None => run_paper(&args, &sc),
-    }
+    let m = sc.model();
+    run_model(&args, &sc, &m)
 }
 
 /// A positive speed from --speed/--speed-ratio.
@@ -71,57 +68,7 @@ fn check_speed(v: f64) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The paper aircraft's modes.
-fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<ExitCode> {
-    let mode = args
-        .mode
-        .as_deref()
-        .map(|m| {
-            Label::mode_from_name(m).ok_or_else(|| {
-                bad(format!(
-                    "--mode: expected `pitch` or `bending`, found `{m}`"
-                ))
-            })
-        })
-        .transpose()?;
-    let model = sc.paper_model();
-    let v = args
-        .speed
-        .or(args.speed_ratio.map(|r| r * model.v_dc))
-        .unwrap_or_else(|| model.speed_of(&sc.flight));
-    if v / model.v_dc > MAX_SPEED_RATIO {
-        return Err(bad(format!(
-            "--speed: expected at most {MAX_SPEED_RATIO} V_DC = {:.1}, found {v}",
-            MAX_SPEED_RATIO * model.v_dc
-        )));
-    }
-    check_speed(v)?;
-    let res = report::modes(&model, v / model.v_dc)?;
-    if let Some(p) = &args.plot {
-        // Without --mode, the least damped mode with a shape.
-        let label = mode.unwrap_or_else(|| {
-            res.roots
-                .iter()
-                .filter(|r| r.shape.is_some() && r.lambda.im > 0.0)
-                .max_by(|a, b| a.lambda.re.total_cmp(&b.lambda.re))
-                .map_or(Label::Pitch, |r| r.label)
-        });
-        flexfly::plot::mode_shape(&res, label, sc.units, p)?;
-    }
-    if let Some(sink) = args.rerun.sink() {
-        let animate = args.animate.as_deref();
-        viz::record_modes(&sink, sc, &model, &res, animate, args.exaggerate)?;
-    }
-    if args.json {
-        print_json(&res.to_json(&model, sc.units))?;
-    } else {
-        out(&res.to_text(&model, sc.units))?;
-    }
-    Ok(ExitCode::SUCCESS)
-}
-
-/// The speed of a model file's modes: --speed, --speed-ratio of its reference speed, or the
-/// scenario's.
+/// The speed of the modes: --speed, --speed-ratio of the reference speed, or the scenario's.
 fn file_speed(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<f64> {
     let v = match (args.speed, args.speed_ratio, m.reference_speed) {
         (Some(v), _, _) => v,
@@ -134,6 +81,14 @@ fn file_speed(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<f64
         (None, None, _) => flexfly::sim::general::speed_of(m, sc.flight.speed),
     };
     check_speed(v)?;
+    if let Some(r) = m.reference_speed.filter(|r| v / r > MAX_SPEED_RATIO) {
+        return Err(bad(format!(
+            "--speed: expected at most {MAX_SPEED_RATIO} {} = {:.1} {}, found {v}",
+            m.reference_symbol,
+            MAX_SPEED_RATIO * r,
+            m.units.speed()
+        )));
+    }
     Ok(v)
 }
 
@@ -184,13 +139,18 @@ impl Roots {
     }
 }
 
-/// A model file's modes.
-fn run_file(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<ExitCode> {
+/// The modes of the scenario's model (the paper aircraft's with its uncoupled modes).
+fn run_model(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<ExitCode> {
     let v = file_speed(args, sc, m)?;
     let density = sc.flight.density;
     let roots = Roots::new(flexfly::analysis::general::labelled_roots(m, density, v)?);
+    let uncoupled = if sc.is_paper() {
+        flexfly::analysis::general::paper_uncoupled(&sc.paper_model(), v)
+    } else {
+        Vec::new()
+    };
     let animate = roots.animated(args.animate.as_deref())?;
-    let text = report::general::modes_text(m, v, &roots.roots);
+    let text = report::general::modes_text(m, v, &roots.roots, &uncoupled);
     if let Some(path) = &args.plot {
         plot_file_mode(&roots, args.mode.as_deref(), m, v, path)?;
     }
@@ -206,7 +166,13 @@ fn run_file(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<ExitC
         )?;
     }
     if args.json {
-        print_json(&report::general::modes_json(m, v, density, &roots.roots))?;
+        print_json(&report::general::modes_json(
+            m,
+            v,
+            density,
+            &roots.roots,
+            &uncoupled,
+        ))?;
     } else {
         out(&text)?;
     }
@@ -234,8 +200,11 @@ fn plot_file_mode(
         .filter(|r| r.label == label && r.lambda.im > 0.0)
         .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
         .ok_or_else(|| bad(format!("--mode: no `{label}` root")))?;
+    let ratio = m.reference_speed.map_or(String::new(), |r| {
+        format!(" ({:.4} {})", v / r, m.reference_symbol)
+    });
     let title = format!(
-        "{label} mode at V = {v:.4} {}: s = {:+.4} {:+.3}i 1/s",
+        "{label} mode at V = {v:.4} {}{ratio}: s = {:+.4} {:+.3}i 1/s",
         m.units.speed(),
         root.lambda.re,
         root.lambda.im

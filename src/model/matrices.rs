@@ -122,6 +122,9 @@ pub struct MatrixModel {
     /// `reference_speed` was derived from the matrices, not read from the file (it is then not
     /// exported, and the reports say so).
     pub reference_speed_derived: bool,
+    /// What the reports call the reference speed: `V_ref`, or `V_DC` for the paper aircraft
+    /// (not part of the file format: an exported paper aircraft is a model file).
+    pub reference_symbol: &'static str,
     pub dofs: Vec<String>,
     pub rigid: Vec<bool>,
     /// Structural M (symmetric, positive definite), C, K.
@@ -475,6 +478,7 @@ impl Loader<'_> {
             reference_length: b_r,
             reference_speed: raw.reference_speed,
             reference_speed_derived: false,
+            reference_symbol: "V_ref",
             dofs: raw.dofs,
             rigid,
             mass: structure.mass,
@@ -971,6 +975,9 @@ impl Aeroelastic for MatrixModel {
     }
     fn reference_speed(&self) -> Option<f64> {
         self.reference_speed
+    }
+    fn reference_symbol(&self) -> &str {
+        self.reference_symbol
     }
     fn reference_speed_derived(&self) -> bool {
         self.reference_speed_derived

@@ -180,6 +180,10 @@ pub trait Aeroelastic: Send + Sync {
     }
     /// What `flight.speed_ratio` multiplies [ft/s | m/s] (V_DC for the paper aircraft).
     fn reference_speed(&self) -> Option<f64>;
+    /// What reports call the reference speed (`V_ref`; `V_DC` for the paper aircraft).
+    fn reference_symbol(&self) -> &str {
+        "V_ref"
+    }
     /// The reference speed was derived from the model (a model file without
     /// `reference_speed`), not given.
     fn reference_speed_derived(&self) -> bool {

@@ -607,6 +607,7 @@ pub fn to_matrix_model_with(
         reference_length: b_r,
         reference_speed: Some(v),
         reference_speed_derived: false,
+        reference_symbol: "V_DC",
         dofs: vec!["w_l".into(), "h_l".into(), "theta".into()],
         rigid: vec![true, false, false],
         mass: dm(&m1),

@@ -6,6 +6,7 @@ use std::path::Path;
 use serde_json::{Value, json};
 
 use crate::analysis::general::{GLocusPoint, GRoot, RootKind, Stability};
+use crate::eigen::C64;
 use crate::error::Error;
 use crate::model::Aeroelastic;
 
@@ -32,7 +33,7 @@ fn root_json(r: &GRoot, dofs: &[String]) -> Value {
 fn speed_text(model: &dyn Aeroelastic, v: f64) -> String {
     match model.reference_speed() {
         Some(r) => format!(
-            "V = {v:.2} {u} = {:.4} V_ref (V_ref = {r:.2} {u}{})",
+            "V = {v:.2} {u} = {:.4} {n} ({n} = {r:.2} {u}{})",
             v / r,
             if model.reference_speed_derived() {
                 ", derived"
@@ -40,13 +41,21 @@ fn speed_text(model: &dyn Aeroelastic, v: f64) -> String {
                 ""
             },
             u = model.units().speed(),
+            n = model.reference_symbol(),
         ),
         None => format!("V = {v:.2} {}", model.units().speed()),
     }
 }
 
-pub fn modes_json(model: &dyn Aeroelastic, v: f64, rho: f64, roots: &[GRoot]) -> Value {
-    json!({
+/// `uncoupled`: the paper aircraft's uncoupled modes (empty for other models).
+pub fn modes_json(
+    model: &dyn Aeroelastic,
+    v: f64,
+    rho: f64,
+    roots: &[GRoot],
+    uncoupled: &[(String, C64)],
+) -> Value {
+    let mut j = json!({
         "model": model.name(),
         "speed": v,
         "speed_ratio": model.reference_speed().map(|r| v / r),
@@ -54,10 +63,25 @@ pub fn modes_json(model: &dyn Aeroelastic, v: f64, rho: f64, roots: &[GRoot]) ->
         "units": model.units(),
         "dofs": model.dofs(),
         "eigenvalues": roots.iter().map(|r| root_json(r, model.dofs())).collect::<Vec<_>>(),
-    })
+    });
+    if !uncoupled.is_empty() {
+        j["uncoupled"] = json!(
+            uncoupled
+                .iter()
+                .map(|(l, z)| json!({"label": l, "re": z.re, "im": z.im}))
+                .collect::<Vec<_>>()
+        );
+    }
+    j
 }
 
-pub fn modes_text(model: &dyn Aeroelastic, v: f64, roots: &[GRoot]) -> String {
+/// `uncoupled`: the paper aircraft's uncoupled modes (empty for other models).
+pub fn modes_text(
+    model: &dyn Aeroelastic,
+    v: f64,
+    roots: &[GRoot],
+    uncoupled: &[(String, C64)],
+) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{}: {}", model.name(), speed_text(model, v));
     let _ = writeln!(
@@ -110,6 +134,12 @@ pub fn modes_text(model: &dyn Aeroelastic, v: f64, roots: &[GRoot]) -> String {
         }
         let _ = writeln!(s);
     }
+    if !uncoupled.is_empty() {
+        let _ = writeln!(s, "\nuncoupled modes (the paper's dashed loci):");
+        for (l, z) in uncoupled {
+            let _ = writeln!(s, "  {l:<8} {:>10.5} {:+10.5}i", z.re, z.im);
+        }
+    }
     s
 }
 
@@ -145,7 +175,7 @@ pub fn stability_text(st: &Stability, model: &dyn Aeroelastic) -> String {
             p.v_dc
         );
     }
-    let name = if st.paper.is_some() { "V_DC" } else { "V_ref" };
+    let name = model.reference_symbol();
     let ratio = |r: Option<f64>| r.map_or(String::new(), |r| format!(" ({r:.6} {name})"));
     for f in &st.flutter {
         // The paper's own k is on the streamwise semichord, and its Fig. 6 is omega / omega_0.
@@ -220,11 +250,17 @@ pub fn locus_json(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> Value {
     json!({
         "model": model.name(),
         "reference_speed": model.reference_speed(),
-        "points": points.iter().map(|p| json!({
-            "speed": p.speed,
-            "speed_ratio": model.reference_speed().map(|r| p.speed / r),
-            "roots": p.roots.iter().map(|r| json!({"label": r.label, "kind": kind_name(r.kind), "re": r.lambda.re, "im": r.lambda.im})).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
+        "points": points.iter().map(|p| {
+            let mut v = json!({
+                "speed": p.speed,
+                "speed_ratio": model.reference_speed().map(|r| p.speed / r),
+                "roots": p.roots.iter().map(|r| json!({"label": r.label, "kind": kind_name(r.kind), "re": r.lambda.re, "im": r.lambda.im})).collect::<Vec<_>>(),
+            });
+            if !p.uncoupled.is_empty() {
+                v["uncoupled"] = json!(p.uncoupled.iter().map(|(l, z)| json!({"label": l, "re": z.re, "im": z.im})).collect::<Vec<_>>());
+            }
+            v
+        }).collect::<Vec<_>>(),
     })
 }
 
@@ -288,15 +324,16 @@ pub fn locus_csv(
                 crate::io::fmt_f64(&mut buf, p.speed / r).to_string()
             });
             let speed = crate::io::fmt_f64(&mut buf, p.speed).to_string();
-            for r in &p.roots {
-                let re = crate::io::fmt_f64(&mut buf, r.lambda.re).to_string();
-                let im = crate::io::fmt_f64(&mut buf, r.lambda.im).to_string();
-                writeln!(
-                    w,
-                    "{speed},{ratio},{},{},{re},{im}",
-                    r.label,
-                    kind_name(r.kind)
-                )?;
+            let rows = p
+                .roots
+                .iter()
+                .map(|r| (&r.label, kind_name(r.kind), r.lambda));
+            // The paper aircraft's uncoupled modes as rows of kind `uncoupled`.
+            let uncoupled = p.uncoupled.iter().map(|(l, z)| (l, "uncoupled", *z));
+            for (label, kind, z) in rows.chain(uncoupled) {
+                let re = crate::io::fmt_f64(&mut buf, z.re).to_string();
+                let im = crate::io::fmt_f64(&mut buf, z.im).to_string();
+                writeln!(w, "{speed},{ratio},{label},{kind},{re},{im}")?;
             }
         }
         Ok(())
