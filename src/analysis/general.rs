@@ -548,7 +548,9 @@ pub fn locus(
         .map(|i| v0 + (v1 - v0) * i as f64 / steps.max(1) as f64)
         .collect();
     let mut out = Vec::with_capacity(steps + 1);
-    for chunk in speeds.chunks(4 * rayon::current_num_threads().max(1)) {
+    // Chunks large enough that the parallel region's start and join (tens of microseconds) are
+    // small against its work; the labels follow in order between chunks.
+    for chunk in speeds.chunks(256 * rayon::current_num_threads().max(1)) {
         // The first failure in speed order, whatever the scheduling (see `crossings_by_eigenvalues`).
         let roots: Vec<Vec<GRoot>> = chunk
             .par_iter()
