@@ -124,7 +124,7 @@ fn modes_json_has_documented_keys() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 6);
     assert!((v["speed_ratio"].as_f64().unwrap() - 0.86).abs() < 1e-12);
-    for k in ["speed", "dofs", "units", "uncoupled"] {
+    for k in ["speed", "dofs", "units", "uncoupled", "M", "B", "K"] {
         assert!(!v[k].is_null(), "{k}");
     }
     let pitch = v["eigenvalues"]

@@ -55,6 +55,17 @@ pub fn modes_json(
     roots: &[GRoot],
     uncoupled: &[(String, C64)],
 ) -> Value {
+    // M, B, K of M xi'' + B xi' + K xi = F at this speed and density (structure plus the
+    // quasi-steady aerodynamics; lag terms are not in them), rows of the DOFs.
+    let so = model.second_order(&crate::model::FlightPoint {
+        speed: v,
+        density: rho,
+    });
+    let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
+        (0..m.nrows())
+            .map(|i| m.row(i).iter().copied().collect())
+            .collect()
+    };
     let mut j = json!({
         "model": model.name(),
         "speed": v,
@@ -63,6 +74,9 @@ pub fn modes_json(
         "units": model.units(),
         "dofs": model.dofs(),
         "eigenvalues": roots.iter().map(|r| root_json(r, model.dofs())).collect::<Vec<_>>(),
+        "M": rows(&so.m),
+        "B": rows(&so.c),
+        "K": rows(&so.k),
     });
     if !uncoupled.is_empty() {
         j["uncoupled"] = json!(
