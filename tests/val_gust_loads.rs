@@ -5,37 +5,16 @@ use std::path::PathBuf;
 
 use flexfly::sim::gust_loads::tuned_gust;
 
+#[path = "support/gauss.rs"]
+mod quadrature;
+use quadrature::gauss;
+
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / a.abs().max(b.abs())
-}
-
-/// n-point Gauss-Legendre on [0, 1], by Newton on P_n.
-fn gauss(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            ((1.0 + x) / 2.0, 1.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
 }
 
 #[test]

@@ -18,6 +18,10 @@ use std::f64::consts::PI;
 
 use nalgebra::Complex;
 
+#[path = "support/gauss.rs"]
+mod quadrature;
+use quadrature::gauss_pm1 as gauss;
+
 type C64 = Complex<f64>;
 
 fn theodorsen(k: f64) -> C64 {
@@ -31,31 +35,6 @@ fn sears_le(k: f64) -> C64 {
     let (j0, j1) = (puruspe::Jn(0, k), puruspe::Jn(1, k));
     let s = C64::new(j0, -j1) * theodorsen(k) + C64::new(0.0, j1);
     s * C64::new(0.0, -k).exp()
-}
-
-/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
-fn gauss(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-15 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
 }
 
 /// Nodes and weights for int_0^k_max: panels of width 0.05 (a tenth of the shortest sine period

@@ -8,6 +8,10 @@ use flexfly::model::paper::{self, MOMENT_WEIGHT, SHEAR_WEIGHT, WingStrip, mode_s
 use flexfly::model::{Aeroelastic, FlightPoint, Model};
 use nalgebra::{DMatrix, DVector, Vector3};
 
+#[path = "support/gauss.rs"]
+mod quadrature;
+use quadrature::gauss;
+
 fn root() -> std::path::PathBuf {
     std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
@@ -20,31 +24,6 @@ fn case1() -> (flexfly::scenario::Scenario, Model) {
     let sc = flexfly::scenario::load(&root().join("scenarios/case1_x045.toml"), &[]).unwrap();
     let model = Model::new(&sc.aircraft, sc.flight.density);
     (sc, model)
-}
-
-/// 24-point Gauss-Legendre on [0, 1] (exact for polynomials of degree 47), by Newton on P_24.
-fn gauss(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            ((1.0 + x) / 2.0, 1.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
 }
 
 /// int_0^1 weight(eta) * (the strip's coefficient picked by `f`) d eta, by quadrature.
