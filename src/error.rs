@@ -41,13 +41,13 @@ pub enum ScenarioError {
 /// Numerical trouble: never a panic, never NaN in an output.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum NumericError {
-    #[error("mass matrix is not positive definite at V = {speed}: {detail}")]
+    #[error("mass matrix is not positive definite at V = {}: {detail}", num(*speed))]
     MassNotPositiveDefinite { speed: f64, detail: String },
-    #[error("integration failed at t = {t_s} s: {detail}")]
+    #[error("integration failed at t = {} s: {detail}", num(*t_s))]
     Integration { t_s: f64, detail: String },
-    #[error("non-finite value in {what} at t = {t_s} s")]
+    #[error("non-finite value in {what} at t = {} s", num(*t_s))]
     NonFinite { what: String, t_s: f64 },
-    #[error("eigenvalue computation failed at V = {speed}: {detail}")]
+    #[error("eigenvalue computation failed at V = {}: {detail}", num(*speed))]
     Eigen { speed: f64, detail: String },
     #[error("{0}")]
     Other(String),
@@ -248,6 +248,16 @@ impl Error {
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// At most 200 characters of user input in a message (a 100 kB key stays readable).
+/// A number in a message: as Rust prints it, or in exponent form where that runs to dozens of
+/// digits (1e80 prints 81 digits; 1e-300 three hundred).
+pub fn num(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e15).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 fn quote(s: &str) -> String {
     match s.char_indices().nth(200) {
         Some((i, _)) => format!("{}...", &s[..i]),

@@ -2333,3 +2333,32 @@ fn regress_dashed_curves_have_dashed_legend_keys() {
         "{dashes} dashes left of the text at ({tx}, {ty})"
     );
 }
+
+/// Fixed bug: messages printed extreme numbers in full (`--speed 1e300` gave a 301-digit
+/// number; a p-k failure near s = 0 printed a 300-digit imaginary part). They are in exponent
+/// form now.
+#[test]
+fn regress_messages_print_extreme_numbers_short() {
+    let out = flexfly()
+        .args(["modes", "scenarios/case1_x045.toml", "--speed", "1e300"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("found 1e300"), "{err}");
+    let e = flexfly::NumericError::Eigen {
+        speed: 2.5e80,
+        detail: "x".into(),
+    };
+    assert_eq!(
+        e.to_string(),
+        "eigenvalue computation failed at V = 2.5e80: x"
+    );
+    let digits = |s: &str| {
+        s.split(|c: char| !c.is_ascii_digit())
+            .map(str::len)
+            .max()
+            .unwrap_or(0)
+    };
+    assert!(digits(&err) < 20 && digits(&e.to_string()) < 20);
+}

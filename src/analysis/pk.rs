@@ -151,7 +151,12 @@ impl AtSpeed {
     ) -> Result<C64, NumericError> {
         let fail = |why: &str| NumericError::Eigen {
             speed: v,
-            detail: format!("p-k: {why} from s = {s0}"),
+            detail: format!(
+                "p-k: {why} from s = {} {} {}i",
+                crate::error::num(s0.re),
+                if s0.im < 0.0 { '-' } else { '+' },
+                crate::error::num(s0.im.abs())
+            ),
         };
         let root = |k: f64, s: C64| {
             self.newton(s, c_of_k(k))

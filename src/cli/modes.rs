@@ -83,10 +83,11 @@ fn file_speed(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<f64
     check_speed(v)?;
     if let Some(r) = m.reference_speed.filter(|r| v / r > MAX_SPEED_RATIO) {
         return Err(bad(format!(
-            "--speed: expected at most {MAX_SPEED_RATIO} {} = {:.1} {}, found {v}",
+            "--speed: expected at most {MAX_SPEED_RATIO} {} = {:.1} {}, found {}",
             m.reference_symbol,
             MAX_SPEED_RATIO * r,
-            m.units.speed()
+            m.units.speed(),
+            flexfly::io::short_number(v)
         )));
     }
     Ok(v)
