@@ -400,3 +400,43 @@ fn pk_reports_no_zero_frequency_flutter() {
         }
     }
 }
+
+/// Fixed bug: p-k on a statically unstable aircraft (x = 0.22) failed with "singular Newton
+/// step" on the CLI's grid (0.02 .. 3 V_DC, 600 intervals): a tracked root turned real and its
+/// crossing was bisected into s = 0, where det D(s) of the free-free aircraft is singular. Such
+/// a crossing is not flutter; p-k with C = 1 now gives the eigen analysis's two crossings.
+#[test]
+fn regress_pk_real_root_through_zero_is_not_an_error() {
+    let sc = flexfly::scenario::load(
+        &root().join("scenarios/case1_x045.toml"),
+        &["aircraft.wing_position=0.22".into()],
+    )
+    .unwrap();
+    let model = Model::new(&sc.aircraft, sc.flight.density);
+    let opts = pk::PkOptions {
+        from_ratio: 0.02,
+        to_ratio: 3.0,
+        steps: 600,
+        ..Default::default()
+    };
+    let p = pk::flutter(&model, &|_| C64::new(1.0, 0.0), &opts).unwrap();
+    let qs = stability::quartic_crossings(&model, &SearchOptions::default()).unwrap();
+    assert_eq!(
+        p.flutter.len(),
+        qs.flutter.len(),
+        "{:?} vs {:?}",
+        p.flutter,
+        qs.flutter
+    );
+    assert!(!qs.flutter.is_empty());
+    for (a, b) in p.flutter.iter().zip(&qs.flutter) {
+        assert!(
+            rel(a.speed_ratio, b.0) < 1e-8,
+            "{} vs {}",
+            a.speed_ratio,
+            b.0
+        );
+        assert!(rel(a.frequency, b.1) < 1e-7, "{} vs {}", a.frequency, b.1);
+        assert_eq!(a.onset, b.2);
+    }
+}

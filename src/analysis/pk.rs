@@ -279,9 +279,18 @@ impl PkTrack<'_> {
         label: &str,
     ) -> Result<Option<PkFlutter>, NumericError> {
         let below = s_lo.re < 0.0;
+        // A root with no frequency left is a real root going through s = 0, where det D(s) of the
+        // free-free aircraft is singular (its neutral rigid-body roots): Newton may fail there,
+        // and the crossing is not flutter either way.
+        let real =
+            |r: f64, s: C64| s.im.abs() * AtSpeed::new(self.model, self.speed(r)).tau <= 1e-6;
         while hi - lo > 1e-12 * hi {
             let mid = 0.5 * (lo + hi);
-            let sm = self.solve_at(mid, s_lo)?;
+            let sm = match self.solve_at(mid, s_lo) {
+                Ok(sm) => sm,
+                Err(_) if real(mid, s_lo) => return Ok(None),
+                Err(e) => return Err(e),
+            };
             if (sm.re < 0.0) == below {
                 lo = mid;
                 s_lo = sm;
@@ -290,8 +299,12 @@ impl PkTrack<'_> {
             }
         }
         let rc = 0.5 * (lo + hi);
-        let sc = self.solve_at(rc, s_lo)?;
-        if sc.im.abs() * AtSpeed::new(self.model, self.speed(rc)).tau <= 1e-6 {
+        let sc = match self.solve_at(rc, s_lo) {
+            Ok(sc) => sc,
+            Err(_) if real(rc, s_lo) => return Ok(None),
+            Err(e) => return Err(e),
+        };
+        if real(rc, sc) {
             return Ok(None);
         }
         let at = AtSpeed::new(self.model, self.speed(rc));
