@@ -294,12 +294,19 @@ pub fn locus_text(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> String {
         }
     }
     let _ = write!(s, "{:>12}", format!("V [{}]", model.units().speed()));
+    let reference = model.reference_speed();
+    if reference.is_some() {
+        let _ = write!(s, " {:>9}", format!("V/{}", model.reference_symbol()));
+    }
     for l in &labels {
         let _ = write!(s, " {:>24}", format!("{l} (+)"));
     }
     let _ = writeln!(s);
     for p in points {
         let _ = write!(s, "{:>12.3}", p.speed);
+        if let Some(r) = reference {
+            let _ = write!(s, " {:>9.4}", p.speed / r);
+        }
         for l in &labels {
             let r = p
                 .roots
