@@ -183,6 +183,9 @@ fn valid_scenario() -> impl Strategy<Value = Vec<String>> {
         )
 }
 
+/// What a scenario inside the documented ranges may still be refused for: the physics.
+const PHYSICS_REFUSALS: &[&str] = &["mass matrix", "V_DC"];
+
 fn gust_section(set: &[String]) -> String {
     match set.iter().find(|s| s.starts_with("gust.0.type=")) {
         Some(s) => {
@@ -208,8 +211,16 @@ proptest! {
         let text = format!("{GOOD}{}", gust_section(&set));
         let set: Vec<String> = set.into_iter().filter(|s| !s.starts_with("gust.")).collect();
         // Some combinations are outside the physics (a mass matrix that is not positive
-        // definite, no V_DC): those are validation errors, which is fine.
-        let Ok(sc) = flexfly::scenario::from_str(&text, Path::new("valid.toml"), &set) else { return Ok(()) };
+        // definite, no V_DC): those are validation errors, which is fine; any other refusal of
+        // values inside the documented ranges is a failure.
+        let sc = match flexfly::scenario::from_str(&text, Path::new("valid.toml"), &set) {
+            Ok(sc) => sc,
+            Err(e) => {
+                let m = e.to_string();
+                prop_assert!(PHYSICS_REFUSALS.iter().any(|r| m.contains(r)), "refused: {m}");
+                return Ok(());
+            }
+        };
         struct Finite(usize, bool);
         impl flexfly::observe::Observer for Finite {
             fn chunk(&mut self, t_s: &[f64], values: &[f64], _channels: usize) -> Result<(), flexfly::error::Error> {
