@@ -41,13 +41,13 @@ pub enum ScenarioError {
 /// Numerical trouble: never a panic, never NaN in an output.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum NumericError {
-    #[error("mass matrix is not positive definite at V = {}: {detail}", num(*speed))]
+    #[error("mass matrix is not positive definite at V = {}: {detail}", short_number(*speed))]
     MassNotPositiveDefinite { speed: f64, detail: String },
-    #[error("integration failed at t = {} s: {detail}", num(*t_s))]
+    #[error("integration failed at t = {} s: {detail}", short_number(*t_s))]
     Integration { t_s: f64, detail: String },
-    #[error("non-finite value in {what} at t = {} s", num(*t_s))]
+    #[error("non-finite value in {what} at t = {} s", short_number(*t_s))]
     NonFinite { what: String, t_s: f64 },
-    #[error("eigenvalue computation failed at V = {}: {detail}", num(*speed))]
+    #[error("eigenvalue computation failed at V = {}: {detail}", short_number(*speed))]
     Eigen { speed: f64, detail: String },
     #[error("{0}")]
     Other(String),
@@ -248,13 +248,14 @@ impl Error {
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// At most 200 characters of user input in a message (a 100 kB key stays readable).
-/// A number in a message: as Rust prints it, or in exponent form where that runs to dozens of
-/// digits (1e80 prints 81 digits; 1e-300 three hundred).
-pub fn num(x: f64) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-4..1e15).contains(&x.abs()) {
-        format!("{x:e}")
+/// A number as typed for moderate magnitudes, in exponent form (`1e308`) otherwise: messages
+/// stay short (1e80 would print 81 digits). Here, not in `io` where the other number formats
+/// are, because `io` uses this module's errors and these messages need it; `io` re-exports it.
+pub fn short_number(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) {
+        format!("{v:e}")
     } else {
-        format!("{x}")
+        format!("{v}")
     }
 }
 

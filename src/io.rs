@@ -179,15 +179,7 @@ pub fn eng(x: f64, sig: usize) -> String {
     format!("{x:.*e}", sig - 1)
 }
 
-/// A number as typed for moderate magnitudes, in exponent form (`1e308`) otherwise: messages
-/// stay short.
-pub fn short_number(v: f64) -> String {
-    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
+pub use crate::error::short_number;
 
 /// Shortest round-trip text of `v` (zmij), "0" for either zero: what every CSV writes.
 pub fn fmt_f64(buf: &mut zmij::Buffer, v: f64) -> &str {

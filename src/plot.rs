@@ -273,7 +273,7 @@ fn locus_general_chart<DB: DrawingBackend>(
     draw_uncoupled(&mut chart, points, &labels)?;
     draw_real_roots(&mut chart, points)?;
     if let Some(st) = stability {
-        let symbol = if st.paper.is_some() { "V_DC" } else { "V_ref" };
+        let symbol = st.reference_symbol();
         if let Some(r) = st.reference_speed {
             draw_ratio_marks(&mut chart, points, r, symbol)?;
         }

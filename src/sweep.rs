@@ -5,6 +5,7 @@ use rayon::prelude::*;
 
 use crate::analysis::general::Stability;
 use crate::error::{Error, NumericError, ScenarioError};
+use crate::model::matrices::MatrixModel;
 use crate::scenario::{Scenario, Template};
 use crate::shard::Shard;
 use crate::stability::SearchOptions;
@@ -144,14 +145,24 @@ pub fn analyze(
     search: &SearchOptions,
     adaptive: bool,
 ) -> Result<Stability, NumericError> {
+    analyze_model(sc, &sc.model(), search, adaptive)
+}
+
+/// [`analyze`] on `m`, the scenario's model ([`Scenario::model`]) when the caller holds it
+/// already (the paper aircraft's is built on each call of `Scenario::model`).
+pub fn analyze_model(
+    sc: &Scenario,
+    m: &MatrixModel,
+    search: &SearchOptions,
+    adaptive: bool,
+) -> Result<Stability, NumericError> {
     use crate::analysis::general;
-    let m = sc.model();
     let r = m.reference_speed.unwrap_or(1.0);
     let (v0, v1) = (search.from_ratio * r, search.to_ratio * r);
     let st = if adaptive {
-        general::stability_default(m.as_ref(), sc.flight.density, v0, v1)?
+        general::stability_default(m, sc.flight.density, v0, v1)?
     } else {
-        general::stability(m.as_ref(), sc.flight.density, v0, v1, search.steps)?
+        general::stability(m, sc.flight.density, v0, v1, search.steps)?
     };
     Ok(match sc.closed_forms() {
         Some(p) => st.with_paper(p, sc.units),

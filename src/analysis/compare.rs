@@ -124,12 +124,8 @@ pub fn compare(
         ));
     };
     let g = one(&unsteady)?;
-    let gf = g.flutter.iter().find(|f| f.onset);
-    let gd = g
-        .divergence
-        .iter()
-        .find(|d| d.onset)
-        .map(|d| d.speed / model.v_dc);
+    let gf = g.first_flutter();
+    let gd = g.first_divergence().map(|d| d.speed / v_dc);
     let nl = wagner.len();
     let ss = TheoryRow {
         theory: match fit {

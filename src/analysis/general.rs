@@ -1872,18 +1872,26 @@ impl Stability {
         Some(self.first_flutter()?.frequency / self.paper.as_ref()?.bending_frequency)
     }
 
+    /// What the ratios are ratios of: `V_DC` for the paper aircraft, else `V_ref`.
+    pub fn reference_symbol(&self) -> &'static str {
+        if self.paper.is_some() {
+            "V_DC"
+        } else {
+            "V_ref"
+        }
+    }
+
     /// The paper aircraft's analysis: its closed forms attached (the summary then names its
     /// static margin).
     pub fn with_paper(mut self, paper: ClosedForms, units: crate::units::Units) -> Self {
         self.paper = Some(paper);
-        self.summary = self.summary_text(units, "V_DC");
+        self.summary = self.summary_text(units, self.reference_symbol());
         self
     }
 
     /// The one-sentence verdict, ratios of the reference speed called `reference`.
     fn summary_text(&self, units: crate::units::Units, reference: &str) -> String {
-        let first_f = self.flutter.iter().find(|f| f.onset);
-        let first_d = self.divergence.iter().find(|d| d.onset);
+        let (first_f, first_d) = (self.first_flutter(), self.first_divergence());
         let sp = |v: f64| match self.reference_speed {
             Some(r) => format!("V = {v:.2} {} ({:.4} {reference})", units.speed(), v / r),
             None => format!("V = {v:.2} {}", units.speed()),

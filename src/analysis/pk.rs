@@ -153,9 +153,9 @@ impl AtSpeed {
             speed: v,
             detail: format!(
                 "p-k: {why} from s = {} {} {}i",
-                crate::error::num(s0.re),
+                crate::io::short_number(s0.re),
                 if s0.im < 0.0 { '-' } else { '+' },
-                crate::error::num(s0.im.abs())
+                crate::io::short_number(s0.im.abs())
             ),
         };
         let root = |k: f64, s: C64| {

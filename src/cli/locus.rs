@@ -54,7 +54,6 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             p.uncoupled = flexfly::analysis::general::paper_uncoupled(&paper, p.speed);
         }
     }
-    let reference = if sc.is_paper() { "V_DC" } else { "V_ref" };
     if let Some(path) = &args.csv {
         report::general::locus_csv(m.as_ref(), &pts, path)?;
     }
@@ -65,11 +64,11 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             steps: FIGURE_STABILITY_STEPS,
             ..SearchOptions::default()
         };
-        let st = flexfly::sweep::analyze(&sc, &search, false)?;
+        let st = flexfly::sweep::analyze_model(&sc, &m, &search, false)?;
         let title = match m.reference_speed {
             Some(_) => format!(
-                "{}: root locus, V/{reference} = {} .. {}",
-                sc.name, args.from, args.to
+                "{}: root locus, V/{} = {} .. {}",
+                sc.name, m.reference_symbol, args.from, args.to
             ),
             None => format!(
                 "{}: root locus, V = {v0} .. {v1} {}",

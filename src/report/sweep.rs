@@ -478,7 +478,7 @@ impl SweepRow for Stability {
     }
 
     fn table_header(sample: Option<&Self>) -> String {
-        let r = if is_paper(sample) { "V_DC" } else { "V_ref" };
+        let r = sample.map_or("V_ref", Stability::reference_symbol);
         let mut h = format!(
             "{:>10} {:>9} {:>10} {:>8} {:>10} {:>9}",
             "V_F",
