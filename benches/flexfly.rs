@@ -8,7 +8,7 @@ use flexfly::integrate::{self, Flow, Grid, Settings};
 use flexfly::model::Model;
 use flexfly::model::paper::Aircraft;
 use flexfly::observe::{CsvWriter, Observer};
-use flexfly::simulate::{self, Channel};
+use flexfly::simulate;
 use flexfly::stability::{self, SearchOptions};
 use flexfly::statespace::{StateSpace, Vec6};
 
@@ -73,7 +73,7 @@ fn bench(c: &mut Criterion) {
     // peaks), with and without the 4-column CSV that bench/compare.py writes.
     let scen = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_086.toml");
     let dir = tempfile::tempdir().unwrap();
-    let cols = [Channel::Plunge, Channel::Pitch, Channel::TipDeflection];
+    let cols: Vec<String> = ["plunge", "pitch", "tip_deflection"].map(String::from).to_vec();
     for with_csv in [false, true] {
         g.bench_function(
             if with_csv {
@@ -84,18 +84,17 @@ fn bench(c: &mut Criterion) {
             |b| {
                 b.iter(|| {
                     let sc = flexfly::scenario::load(&scen, &[]).unwrap();
+                    let p = simulate::prepare(&sc).unwrap();
                     let mut csv = with_csv.then(|| {
-                        CsvWriter::create(
-                            &dir.path().join("b.csv"),
-                            &simulate::csv_columns(sc.units, Some(&cols)),
-                        )
-                        .unwrap()
+                        let select = p.channels_named(&cols).unwrap();
+                        CsvWriter::create(&dir.path().join("b.csv"), &p.csv_columns(Some(&select)))
+                            .unwrap()
                     });
                     let mut obs: Vec<&mut dyn Observer> = Vec::new();
                     if let Some(c) = csv.as_mut() {
                         obs.push(c);
                     }
-                    let r = simulate::run(&sc, &mut obs, &mut |_| {}).unwrap();
+                    let r = simulate::run_prepared(&sc, &p, &mut obs, &mut |_| {}).unwrap();
                     if let Some(c) = csv {
                         c.finish().unwrap();
                     }
@@ -152,7 +151,7 @@ fn bench(c: &mut Criterion) {
 #[path = "../tests/support/random_model.rs"]
 mod support;
 
-/// Time per simulated second of a model file through the general path (`sim::general::run`:
+/// Time per simulated second of a model file through the general path (`simulate::run_prepared`:
 /// assembled n-DOF system, every channel, detection), n = 3 (the exported paper aircraft) and
 /// random models of n = 10, 20, 50 with natural frequencies spread over the same band
 /// (5 .. 60 rad/s), so the step count stays comparable and the per-step O(n^2) cost shows;
@@ -185,11 +184,11 @@ fn bench_general(c: &mut Criterion) {
         let scen = dir.path().join(format!("s{n}.toml"));
         std::fs::write(&scen, format!("[model]\nfile = \"m{n}.toml\"\n[flight]\n{flight}\n[initial]\n{initial}\n[simulation]\nduration = 1.0\nmethod = \"dop853\"\nrtol = 1e-9\natol = 1e-12\n")).unwrap();
         let sc = flexfly::scenario::load(&scen, &[]).unwrap();
-        let p = flexfly::sim::general::prepare(&sc).unwrap();
+        let p = flexfly::simulate::prepare(&sc).unwrap();
         g.bench_function(format!("general_n{n}"), |b| {
             b.iter(|| {
                 std::hint::black_box(
-                    flexfly::sim::general::run(&sc, &p, &mut [], &mut |_| {})
+                    flexfly::simulate::run_prepared(&sc, &p, &mut [], &mut |_| {})
                         .unwrap()
                         .samples,
                 )

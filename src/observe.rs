@@ -132,23 +132,44 @@ impl Observer for Rms {
 /// Sensor noise on what the inner observers see (`[measurement] noise`): Gaussian with the
 /// standard deviation `sigma[i]` on channel i (0: clean), seeded, the same noisy rows for every
 /// observer. Events and the state pass clean; the dynamics and the detection never see noise.
-/// Draws go row by row, channel by channel, one per noisy value.
+/// Each channel draws from its own stream, keyed by the channel's name: its noise is the same
+/// whichever other channels the model has.
 pub struct Noisy<'a, 'b> {
     inner: Tee<'a, 'b>,
     sigma: Vec<f64>,
-    rng: rand_chacha::ChaCha8Rng,
+    rngs: Vec<rand_chacha::ChaCha8Rng>,
     buf: Vec<f64>,
 }
 
+/// A stable 64-bit key of a channel name (FNV-1a), the stream of its noise.
+fn stream_key(name: &str) -> u64 {
+    name.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
 impl<'a, 'b> Noisy<'a, 'b> {
-    /// `sigma` per channel [channel unit] (usually [`Rms::scaled`] of a first, silent run),
-    /// `seed` the generator's seed.
-    pub fn new(sigma: Vec<f64>, seed: u64, inner: &'a mut [&'b mut dyn Observer]) -> Self {
+    /// `sigma` per channel [channel unit] (usually [`Rms::scaled`] of a first, silent run) and
+    /// the channels' `names` (one per sigma), `seed` the generator's seed.
+    pub fn new(
+        sigma: Vec<f64>,
+        names: &[&str],
+        seed: u64,
+        inner: &'a mut [&'b mut dyn Observer],
+    ) -> Self {
         use rand::SeedableRng;
+        let rngs = names
+            .iter()
+            .map(|n| {
+                let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+                r.set_stream(stream_key(n));
+                r
+            })
+            .collect();
         Noisy {
             inner: Tee(inner),
             sigma,
-            rng: rand_chacha::ChaCha8Rng::seed_from_u64(seed),
+            rngs,
             buf: Vec::new(),
         }
     }
@@ -160,9 +181,12 @@ impl Observer for Noisy<'_, '_> {
         self.buf.clear();
         self.buf.extend_from_slice(values);
         for (i, v) in self.buf.iter_mut().enumerate() {
-            let sd = self.sigma.get(i % channels.max(1)).copied().unwrap_or(0.0);
-            if sd > 0.0 {
-                let z: f64 = rand_distr::StandardNormal.sample(&mut self.rng);
+            let c = i % channels.max(1);
+            let sd = self.sigma.get(c).copied().unwrap_or(0.0);
+            if sd > 0.0
+                && let Some(rng) = self.rngs.get_mut(c)
+            {
+                let z: f64 = rand_distr::StandardNormal.sample(rng);
                 *v += sd * z;
             }
         }
@@ -176,5 +200,41 @@ impl Observer for Noisy<'_, '_> {
     }
     fn wants_state(&self) -> bool {
         self.inner.wants_state()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Keep(Vec<f64>);
+    impl Observer for Keep {
+        fn chunk(&mut self, _t: &[f64], values: &[f64], _channels: usize) -> Result<(), Error> {
+            self.0.extend_from_slice(values);
+            Ok(())
+        }
+    }
+
+    /// A channel's noise was drawn from one stream shared by all channels, so adding an output
+    /// to a model (the paper aircraft's angle of attack and root loads) changed the noise on
+    /// pitch: now each channel has its own stream, keyed by its name.
+    #[test]
+    fn regress_noise_on_a_channel_does_not_depend_on_the_other_channels() {
+        let t = [0.0, 0.1, 0.2];
+        let noisy = |names: &[&str], sigma: Vec<f64>| {
+            let mut keep = Keep(Vec::new());
+            let mut inner: [&mut dyn Observer; 1] = [&mut keep];
+            let mut n = Noisy::new(sigma, names, 7, &mut inner);
+            let zeros = vec![0.0; t.len() * names.len()];
+            n.chunk(&t, &zeros, names.len()).unwrap();
+            drop(n);
+            keep.0
+        };
+        let alone = noisy(&["pitch"], vec![1.0]);
+        let among = noisy(&["plunge", "pitch", "gust"], vec![2.0, 1.0, 0.0]);
+        let pitch: Vec<f64> = among.chunks(3).map(|r| r[1]).collect();
+        assert_eq!(alone, pitch);
+        assert!(among.chunks(3).all(|r| r[2] == 0.0 && r[0] != 0.0));
+        assert!(alone.iter().all(|v| *v != 0.0));
     }
 }

@@ -11,10 +11,9 @@ use crate::analysis::general::Stability;
 use crate::eigen::C64;
 use crate::error::Error;
 use crate::observe::Observer;
-use crate::simulate::{CHANNELS, Channel, SimReport};
+use crate::simulate::SimReport;
 use crate::stability::Critical;
 use crate::sweep::SweepResult;
-use crate::units::Units;
 
 const FONT: &str = "sans-serif";
 const BENDING: RGBColor = RGBColor(31, 119, 180);
@@ -2182,25 +2181,6 @@ impl PlotObserver {
         }
     }
 
-    /// The paper aircraft: draws pitch, tip deflection, plunge and (if non-zero) the gust, with
-    /// the verdict.
-    pub fn finish_paper(
-        mut self,
-        report: &SimReport,
-        units: Units,
-        path: &Path,
-    ) -> Result<(), Error> {
-        if let Some(l) = self.last.take()
-            && self.kept.last().is_none_or(|k| k.0 < l.0)
-        {
-            self.kept.push(l);
-        }
-        let data = self.kept;
-        let events = self.events;
-        render!(path, (1100, 900), |root| sim_chart(
-            &root, &data, &events, report, units
-        ))
-    }
 }
 
 impl Observer for PlotObserver {
@@ -2250,44 +2230,6 @@ fn verdict_text(r: &SimReport) -> String {
         d.onset_time
             .map_or(String::new(), |t| format!(", onset t = {t:.2} s"))
     )
-}
-
-fn sim_chart<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    data: &[(f64, Vec<f64>)],
-    events: &[(f64, String)],
-    r: &SimReport,
-    units: Units,
-) -> Res {
-    let title = format!(
-        "{}  |  {:.4} V_DC  |  {}",
-        r.scenario,
-        r.settings.speed_ratio.unwrap_or(0.0),
-        verdict_text(r)
-    );
-    let gust_i = CHANNELS
-        .iter()
-        .position(|c| *c == Channel::Gust)
-        .unwrap_or(8);
-    let has_gust = data.iter().any(|s| s.1[gust_i] != 0.0);
-    let mut chans = vec![Channel::Pitch, Channel::TipDeflection, Channel::Plunge];
-    if has_gust {
-        chans.push(Channel::Gust);
-    }
-    let traces: Vec<Trace> = chans
-        .iter()
-        .map(|ch| Trace {
-            label: format!("{} [{}]", ch.name(), ch.unit(units)),
-            color: match ch {
-                Channel::Pitch => PITCH,
-                Channel::TipDeflection => BENDING,
-                Channel::Plunge => GREEN,
-                _ => GREY,
-            },
-            column: CHANNELS.iter().position(|c| c == ch).unwrap_or(0),
-        })
-        .collect();
-    traces_chart(root, &title, data, &traces, events, r.detection.onset_time)
 }
 
 /// Stacked panels, one per trace, over time, with the events and the growth onset marked.
@@ -2372,12 +2314,12 @@ const TRACE_COLORS: [RGBColor; 6] = [
 ];
 
 impl PlotObserver {
-    /// Draws the model's `[[output]]` channels (its DOFs when it has none; at most 5) and the
-    /// gust when there is one, with the verdict.
-    pub fn finish_file(
+    /// Draws the model's first three outputs (its DOFs when it has none) and the gust when
+    /// there is one, with the verdict.
+    pub fn finish(
         mut self,
         report: &SimReport,
-        p: &crate::sim::general::Prepared,
+        p: &crate::simulate::Prepared,
         path: &Path,
     ) -> Result<(), Error> {
         if let Some(l) = self.last.take()
@@ -2385,14 +2327,14 @@ impl PlotObserver {
         {
             self.kept.push(l);
         }
-        let n = p.model.dofs.len();
-        let outputs = p.channels.len() - 2 * n - 1;
+        let first = p.first_output();
+        let outputs = p.channels.len() - first - 1;
         let mut cols: Vec<usize> = if outputs > 0 {
-            (2 * n..2 * n + outputs).collect()
+            (first..first + outputs).collect()
         } else {
-            (0..n).collect()
+            (0..p.model.dofs.len()).collect()
         };
-        cols.truncate(5);
+        cols.truncate(3);
         let gust = p.channels.len() - 1;
         if self.kept.iter().any(|s| s.1[gust] != 0.0) {
             cols.push(gust);
@@ -2417,10 +2359,9 @@ impl PlotObserver {
                 }
             })
             .collect();
-        let ratio = report
-            .settings
-            .speed_ratio
-            .map_or(String::new(), |r| format!(" = {r:.4} V_ref"));
+        let ratio = report.settings.speed_ratio.map_or(String::new(), |r| {
+            format!(" = {r:.4} {}", report.reference_symbol)
+        });
         let title = format!(
             "{}  |  V = {:.2} {}{ratio}  |  {}",
             report.scenario,

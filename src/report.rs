@@ -27,7 +27,7 @@ pub fn sim_text(r: &SimReport) -> String {
         u.speed(),
         r.settings.speed_ratio.map_or(String::new(), |x| format!(
             " ({x:.4} {})",
-            if r.paper { "V_DC" } else { "V_ref" }
+            r.reference_symbol
         )),
         r.settings.method,
         if matches!(r.settings.method.as_str(), "dopri5" | "dop853") {

@@ -193,35 +193,30 @@ pub struct Measurement {
     pub seed: u64,
 }
 
-/// Which model a scenario flies.
+/// The model a scenario flies and the state it starts from.
 #[derive(Clone, PartialEq)]
-pub enum Plant {
-    /// The paper aircraft of `Scenario::aircraft`.
-    Paper,
-    /// A model file (`[model] file = ...`); `Scenario::aircraft` is then unused (Table A).
-    File {
-        model: std::sync::Arc<crate::model::matrices::MatrixModel>,
-        /// Initial state [xi; xi'] in the model's coordinates (zero where not given).
-        initial: Vec<f64>,
-    },
+pub struct Plant {
+    /// The model file (`[model] file = ...`), or the paper aircraft of `Scenario::aircraft` in
+    /// Roger form ([`crate::model::paper::to_matrix_model_with`], either aerodynamic theory; its
+    /// source path is empty).
+    pub model: std::sync::Arc<crate::model::matrices::MatrixModel>,
+    /// Initial state [xi; xi'] in the model's coordinates (zero where not given; lag states
+    /// always start at zero).
+    pub initial: Vec<f64>,
 }
 
 impl std::fmt::Debug for Plant {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Plant::Paper => write!(f, "Paper"),
-            Plant::File { model, initial } => {
-                write!(f, "File({}, {initial:?})", model.source.display())
-            }
-        }
+        write!(f, "Plant({}, {:?})", self.model.source.display(), self.initial)
     }
 }
 
 impl serde::Serialize for Plant {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        match self {
-            Plant::Paper => s.serialize_str("paper"),
-            Plant::File { model, .. } => s.serialize_str(&model.source.display().to_string()),
+        if self.model.source.as_os_str().is_empty() {
+            s.serialize_str("paper")
+        } else {
+            s.serialize_str(&self.model.source.display().to_string())
         }
     }
 }
@@ -261,36 +256,36 @@ impl Scenario {
         crate::model::Model::new(&self.aircraft, self.flight.density)
     }
 
-    /// Whether nothing disturbs the aircraft: no gust and a zero initial state (`[initial]` of
-    /// the paper aircraft or of the model file). Free-response analyses then apply their own.
+    /// Whether nothing disturbs the aircraft: no gust and a zero initial state. Free-response
+    /// analyses then apply their own.
     pub fn excites_nothing(&self) -> bool {
-        self.gusts.is_empty()
-            && match &self.plant {
-                Plant::Paper => self.initial.is_zero(),
-                Plant::File { initial, .. } => initial.iter().all(|v| *v == 0.0),
-            }
+        self.gusts.is_empty() && self.plant.initial.iter().all(|v| *v == 0.0)
     }
 
-    /// The model file, if the scenario names one.
+    /// The aircraft at rest in the air: a zero initial state (the disturbance is then the
+    /// gusts alone).
+    pub fn at_rest(&mut self) {
+        self.initial = Initial::default();
+        self.plant.initial.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    /// Starts the paper aircraft from `init` (`[initial]`'s physical values); for the paper
+    /// aircraft only (a model file's coordinates are its own).
+    pub fn set_paper_initial(&mut self, init: Initial) {
+        let x0 = crate::statespace::initial_state(&init, self.aircraft.semi_span_len);
+        self.plant.initial = x0.iter().copied().collect();
+        self.initial = init;
+    }
+
     /// Whether the model is the paper aircraft of `[aircraft]` (either aerodynamic theory).
     pub fn is_paper(&self) -> bool {
-        match &self.plant {
-            Plant::Paper => true,
-            Plant::File { model, .. } => model.source.as_os_str().is_empty(),
-        }
+        self.plant.model.source.as_os_str().is_empty()
     }
 
-    /// The model every analysis runs on: the model file, or the paper aircraft in Roger form
-    /// ([`crate::model::paper::to_matrix_model`]) at the scenario's density.
+    /// The model every analysis and run works on: the model file, or the paper aircraft in
+    /// Roger form ([`crate::model::paper::to_matrix_model_with`]) at the scenario's density.
     pub fn model(&self) -> std::sync::Arc<crate::model::matrices::MatrixModel> {
-        match &self.plant {
-            Plant::File { model, .. } => model.clone(),
-            Plant::Paper => std::sync::Arc::new(crate::model::paper::to_matrix_model(
-                &self.paper_model(),
-                self.units,
-                &self.name,
-            )),
-        }
+        self.plant.model.clone()
     }
 
     /// The paper aircraft's closed forms (V_DC, Eq. 4, the static margin), for the paper only.
@@ -299,11 +294,9 @@ impl Scenario {
             .then(|| crate::model::paper::ClosedForms::of(&self.paper_model()))
     }
 
+    /// The model file, if the scenario names one (None for the paper aircraft).
     pub fn model_file(&self) -> Option<&std::sync::Arc<crate::model::matrices::MatrixModel>> {
-        match &self.plant {
-            Plant::File { model, .. } => Some(model),
-            Plant::Paper => None,
-        }
+        (!self.is_paper()).then_some(&self.plant.model)
     }
 }
 
@@ -630,16 +623,18 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     }
     let flight = validate_flight(&c, raw.flight, density, model_file.as_deref())?;
     let model_is_file = model_file.is_some();
+    let (aero, wagner_fit) = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
+    let name = raw.name.unwrap_or_else(|| default_name(file));
     let (initial, plant) = match model_file {
-        None => (
-            validate_paper_initial(&c, &aircraft, flight.density, raw.initial)?,
-            Plant::Paper,
-        ),
+        None => {
+            let initial = validate_paper_initial(&c, &aircraft, flight.density, raw.initial)?;
+            (initial, paper_plant(&aircraft, &flight, &initial, units, &name, &aero))
+        }
         Some(m) => {
             let x0 = validate_file_initial(&c, &m, flight.density, raw.initial)?;
             (
                 Initial::default(),
-                Plant::File {
+                Plant {
                     model: m,
                     initial: x0,
                 },
@@ -663,14 +658,6 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     let measurement = Measurement {
         noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?,
         seed: rm.seed.unwrap_or(0),
-    };
-    let (aero, wagner_fit) = validate_aerodynamics(&c, raw.aerodynamics, model_is_file)?;
-    let name = raw.name.unwrap_or_else(|| default_name(file));
-    let plant = match (&aero, plant) {
-        (crate::aero::Theory::Unsteady { .. }, Plant::Paper) => {
-            unsteady_paper_plant(&aircraft, &flight, &initial, units, &name, &aero)
-        }
-        (_, p) => p,
     };
     let warnings = implausible_density(file, flight.density, units)
         .into_iter()
@@ -1053,6 +1040,12 @@ fn validate_simulation(
     }
     if let Some(t) = rs.limit {
         simulation.limits = validate_limits(c, t, plant)?;
+    } else if plant.model.source.as_os_str().is_empty() {
+        // The paper aircraft's two limits act on its outputs of those names.
+        simulation.limits = vec![
+            ("pitch".into(), simulation.limit_pitch_deg),
+            ("tip_deflection".into(), simulation.limit_tip_deflection),
+        ];
     }
     check_run_size(c, &simulation)?;
     Ok(simulation)
@@ -1064,21 +1057,20 @@ fn validate_limits(
     t: toml::Table,
     plant: &Plant,
 ) -> Result<Vec<(String, f64)>, ScenarioError> {
-    let names: Vec<String> = match plant {
-        Plant::File { model, .. } => model
-            .outputs
-            .iter()
-            .map(|o| o.name.clone())
-            .chain(model.dofs.iter().cloned())
-            .collect(),
-        Plant::Paper => {
-            return Err(c.invalid(
-                "simulation.limit",
-                "simulation.limit_pitch_deg / limit_tip_deflection for the paper aircraft (limit.<name> is for model files)",
-                "a limit table",
-            ));
-        }
-    };
+    if plant.model.source.as_os_str().is_empty() {
+        return Err(c.invalid(
+            "simulation.limit",
+            "simulation.limit_pitch_deg / limit_tip_deflection for the paper aircraft (limit.<name> is for model files)",
+            "a limit table",
+        ));
+    }
+    let model = &plant.model;
+    let names: Vec<String> = model
+        .outputs
+        .iter()
+        .map(|o| o.name.clone())
+        .chain(model.dofs.iter().cloned())
+        .collect();
     let mut limits = Vec::new();
     for (k, v) in t {
         let key = format!("simulation.limit.{k}");
@@ -1179,9 +1171,9 @@ fn validate_detection(
     })
 }
 
-/// The paper aircraft with unsteady aerodynamics flies as a model file built from
-/// `[aircraft]`: lag states need the general path.
-fn unsteady_paper_plant(
+/// The paper aircraft of `[aircraft]` as the model it flies: in Roger form at the flight's
+/// density, with the Wagner and Kussner lags under the unsteady theory.
+fn paper_plant(
     aircraft: &Aircraft,
     flight: &Flight,
     initial: &Initial,
@@ -1191,7 +1183,7 @@ fn unsteady_paper_plant(
 ) -> Plant {
     let model = crate::model::Model::new(aircraft, flight.density);
     let mm = crate::model::paper::to_matrix_model_with(&model, units, name, aero);
-    Plant::File {
+    Plant {
         model: std::sync::Arc::new(mm),
         initial: crate::statespace::initial_state(initial, aircraft.semi_span_len)
             .iter()

@@ -1,121 +1,25 @@
-//! A perturbed flight: initial state and gusts integrated in time, physical output channels,
-//! amplitude limit and growth detection, streamed in chunks to observers.
+//! A perturbed flight of any model (the paper aircraft or a model file): its assembled system
+//! integrated in time (lag and gust states with the rest), every output as a channel, amplitude
+//! limits by name, growth detection, streamed in chunks to observers.
+//!
+//! Lag and gust states start at zero: the aircraft at rest in the air before the disturbance.
 
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use crate::detect::{DetectionReport, Monitor};
 use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
 use crate::integrate::{self, Flow, Grid, Settings, WorkStats};
-use crate::model::Model;
+use crate::model::SpeedSpec;
+use crate::model::assembly::LinearSystem;
+use crate::model::matrices::MatrixModel;
+use crate::model::{Aeroelastic, FlightPoint};
 use crate::observe::{Noisy, Observer, Rms, Tee};
 use crate::scenario::Scenario;
-use crate::statespace::initial_state;
-use crate::statespace::{StateSpace, Vec6};
 use crate::units::Units;
-
-/// Output channels of the paper aircraft, in this order in every row its runs give observers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Channel {
-    Plunge,
-    Pitch,
-    TipDeflection,
-    PlungeRate,
-    PitchRate,
-    TipRate,
-    Alpha,
-    LoadFactor,
-    Gust,
-}
-
-pub const CHANNELS: [Channel; 9] = [
-    Channel::Plunge,
-    Channel::Pitch,
-    Channel::TipDeflection,
-    Channel::PlungeRate,
-    Channel::PitchRate,
-    Channel::TipRate,
-    Channel::Alpha,
-    Channel::LoadFactor,
-    Channel::Gust,
-];
-
-impl Channel {
-    /// The channel called `name` (as in [`name`](Self::name)).
-    pub fn from_name(name: &str) -> Option<Channel> {
-        CHANNELS.iter().copied().find(|c| c.name() == name)
-    }
-
-    /// The channels called `names` (surrounding spaces ignored), each by its name or its CSV
-    /// column in `units` (`pitch` or `pitch_deg`), in the order given: the columns of a CSV of
-    /// selected channels. An unknown name is an error of the parameter `channels` listing
-    /// every name.
-    pub fn all_named(names: &[String], units: Units) -> Result<Vec<Channel>, Error> {
-        let known: Vec<&str> = CHANNELS.iter().map(|c| c.name()).collect();
-        names
-            .iter()
-            .map(|n| {
-                let n = n.trim();
-                Channel::from_name(n)
-                    .or_else(|| CHANNELS.iter().copied().find(|c| c.column(units) == n))
-                    .ok_or_else(|| unknown_channel(&known, n))
-            })
-            .collect()
-    }
-
-    /// Entity-friendly name (`signals/<name>`).
-    pub fn name(&self) -> &'static str {
-        match self {
-            Channel::Plunge => "plunge",
-            Channel::Pitch => "pitch",
-            Channel::TipDeflection => "tip_deflection",
-            Channel::PlungeRate => "plunge_rate",
-            Channel::PitchRate => "pitch_rate",
-            Channel::TipRate => "tip_rate",
-            Channel::Alpha => "alpha",
-            Channel::LoadFactor => "load_factor",
-            Channel::Gust => "gust",
-        }
-    }
-
-    /// Unit text.
-    pub fn unit(&self, u: Units) -> &'static str {
-        match self {
-            Channel::Plunge | Channel::TipDeflection => u.length(),
-            Channel::Pitch | Channel::Alpha => "deg",
-            Channel::PitchRate => "deg/s",
-            Channel::PlungeRate | Channel::TipRate | Channel::Gust => u.speed(),
-            Channel::LoadFactor => "g",
-        }
-    }
-
-    /// CSV column name with the unit: `plunge_ft`, `pitch_deg`, `plunge_rate_ft_s`, ...
-    pub fn column(&self, u: Units) -> String {
-        let tag = match self {
-            Channel::Plunge | Channel::TipDeflection => u.length(),
-            Channel::Pitch | Channel::Alpha => "deg",
-            Channel::PitchRate => "deg_s",
-            Channel::PlungeRate | Channel::TipRate | Channel::Gust => u.speed_tag(),
-            Channel::LoadFactor => "g",
-        };
-        format!("{}_{}", self.name(), tag)
-    }
-
-    /// Sign convention, for labels.
-    pub fn description(&self) -> &'static str {
-        match self {
-            Channel::Plunge => "c.g. plunge, positive down",
-            Channel::Pitch => "pitch attitude, nose up",
-            Channel::TipDeflection => "wing tip bending deflection, positive down",
-            Channel::PlungeRate => "c.g. plunge rate, positive down",
-            Channel::PitchRate => "pitch rate, nose up",
-            Channel::TipRate => "tip bending rate, positive down",
-            Channel::Alpha => "rigid angle of attack theta + w'/V",
-            Channel::LoadFactor => "incremental c.g. load factor -w''/g0, positive up",
-            Channel::Gust => "vertical gust velocity, positive up",
-        }
-    }
-}
 
 /// Why the run ended.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -184,9 +88,9 @@ impl RunSettings {
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct SimReport {
     pub scenario: String,
-    /// The paper aircraft (speed ratios are to V_DC), not a model file.
+    /// What speed ratios are to: `V_DC` for the paper aircraft, else `V_ref`.
     #[serde(skip)]
-    pub paper: bool,
+    pub reference_symbol: &'static str,
     pub settings: RunSettings,
     pub samples: usize,
     pub t_end_s: f64,
@@ -194,61 +98,98 @@ pub struct SimReport {
     pub peaks: Vec<Peak>,
     pub detection: DetectionReport,
     pub work: WorkStats,
-    /// Modal or dense stepping of the `exact` method on a model file (absent otherwise).
+    /// Modal or dense stepping of the `exact` method (absent for the other methods).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stepping: Option<integrate::Stepping>,
 }
 
-/// The model at the scenario's flight condition, in first-order form.
+/// One output channel: y = c . x + d w_g.
+#[derive(Debug, Clone)]
+pub struct Channel {
+    pub name: String,
+    pub unit: String,
+    /// CSV column (`name_unit`).
+    pub column: String,
+    c: DVector<f64>,
+    d: f64,
+}
+
+/// A model file's scenario at its flight condition, ready to integrate.
 pub struct Prepared {
-    pub model: Model,
+    pub model: Arc<MatrixModel>,
     pub speed: f64,
-    pub ss: StateSpace,
+    pub density: f64,
+    pub sys: LinearSystem,
+    /// DOFs and their rates (unless the model says `coordinate_channels = false`), the
+    /// model's outputs, then the gust.
+    pub channels: Vec<Channel>,
+    /// Rows of the growth monitor: the state with the neutral rigid-body subspace projected out.
+    monitor: DMatrix<f64>,
+    monitor_order: usize,
+    pub x0: DVector<f64>,
 }
 
-pub fn prepare(sc: &Scenario) -> Result<Prepared, NumericError> {
-    let model = sc.paper_model();
-    let speed = model.speed_of(&sc.flight);
-    let ss = StateSpace::new(&model.at_speed(speed))?;
-    Ok(Prepared { model, speed, ss })
+impl Prepared {
+    /// The growth monitor's rows (coordinates and rates with the neutral rigid-body part
+    /// projected out) and the number of roots they can show.
+    pub fn monitor(&self) -> (&DMatrix<f64>, usize) {
+        (&self.monitor, self.monitor_order)
+    }
+
+    /// The index in [`Self::channels`] of the first of the model's outputs (after the
+    /// coordinates and rates, where the model shows them).
+    pub fn first_output(&self) -> usize {
+        if self.model.coordinate_channels {
+            2 * self.model.dofs.len()
+        } else {
+            0
+        }
+    }
+
+    /// Indices in [`Self::channels`] of the channels called `names` (surrounding spaces
+    /// ignored), each by its name or its CSV column, in the order given: the columns of a CSV
+    /// of selected channels ([`crate::observe::CsvWriter`]). An unknown name is an error of the
+    /// parameter `channels` listing every name.
+    pub fn channels_named(&self, names: &[String]) -> Result<Vec<usize>, Error> {
+        let known: Vec<&str> = self.channels.iter().map(|c| c.name.as_str()).collect();
+        names
+            .iter()
+            .map(|n| {
+                let n = n.trim();
+                let by_column = || self.channels.iter().position(|c| c.column == n);
+                known
+                    .iter()
+                    .position(|c| *c == n)
+                    .or_else(by_column)
+                    .ok_or_else(|| unknown_channel(&known, n))
+            })
+            .collect()
+    }
+
+    /// The CSV columns of the channels at `select` (None: every channel): (index, column name),
+    /// for [`crate::observe::CsvWriter`].
+    pub fn csv_columns(&self, select: Option<&[usize]>) -> Vec<(usize, String)> {
+        let column = |i: usize| (i, self.channels[i].column.clone());
+        match select {
+            Some(s) => s.iter().map(|&i| column(i)).collect(),
+            None => (0..self.channels.len()).map(column).collect(),
+        }
+    }
 }
 
-/// The CSV columns of `select` (None: every channel) in `units`: (index in [`CHANNELS`],
-/// column name), for [`crate::observe::CsvWriter`].
-pub fn csv_columns(units: Units, select: Option<&[Channel]>) -> Vec<(usize, String)> {
-    let list: &[Channel] = select.unwrap_or(&CHANNELS);
-    list.iter()
-        .map(|&c| (c as usize, c.column(units)))
-        .collect()
+/// The speed of a flight condition of a model [ft/s | m/s].
+pub fn speed_of(model: &MatrixModel, spec: SpeedSpec) -> f64 {
+    match spec {
+        SpeedSpec::Speed(v) => v,
+        SpeedSpec::Ratio(r) => r * model.reference_speed.unwrap_or(f64::NAN),
+    }
 }
 
-/// Computes the output channels from the state and gust.
-pub fn channels(ss: &StateSpace, x: &Vec6, w_g: f64, l: f64, units: Units) -> [f64; 9] {
-    let xdot = ss.derivative(x, w_g);
-    // `+ 0.0` turns -0 into 0, so no output shows a signed zero.
-    [
-        l * x[0],
-        x[2].to_degrees(),
-        l * x[1],
-        l * x[3],
-        x[5].to_degrees(),
-        l * x[4],
-        (x[2] + l * x[3] / ss.speed).to_degrees(),
-        -l * xdot[3] / units.g0(),
-        w_g,
-    ]
-    .map(|v| v + 0.0)
-}
-
-/// Runs the scenario's simulation, feeding every observer.
-pub fn run(
-    sc: &Scenario,
-    observers: &mut [&mut dyn Observer],
-    progress: &mut dyn FnMut(f64),
-) -> Result<SimReport, Error> {
-    let p = prepare(sc)?;
-    let x0 = initial_state(&sc.initial, sc.aircraft.semi_span_len);
-    run_from(sc, &p, x0, observers, progress)
+/// The scenario's model (a copy) and its flight speed [ft/s | m/s].
+pub fn matrix_model_of(sc: &Scenario) -> (MatrixModel, f64) {
+    let model = sc.model();
+    let speed = speed_of(&model, sc.flight.speed);
+    (model.as_ref().clone(), speed)
 }
 
 /// The error for a channel name not among `known` (the parameter `channels`).
@@ -260,44 +201,362 @@ pub(crate) fn unknown_channel(known: &[&str], name: &str) -> Error {
     }
 }
 
-/// Like [`run`] on a prepared model, the observers seeing what is measured: with
-/// `[measurement] noise`, the channels with sensor noise ([`Noisy`]), else as computed.
-pub fn run_measured(
-    sc: &Scenario,
-    p: &Prepared,
-    observers: &mut [&mut dyn Observer],
-    progress: &mut dyn FnMut(f64),
-) -> Result<SimReport, Error> {
-    let x0 = initial_state(&sc.initial, sc.aircraft.semi_span_len);
-    if sc.measurement.noise > 0.0 {
-        let mut rms = Rms::default();
-        run_from(sc, p, x0, &mut [&mut rms], &mut |_| {})?;
-        let mut sigma = rms.scaled(sc.measurement.noise);
-        // The input stays clean: only responses are measured.
-        if let Some(g) = sigma.get_mut(Channel::Gust as usize) {
-            *g = 0.0;
-        }
-        let mut noisy = Noisy::new(sigma, sc.measurement.seed, observers);
-        run_from(sc, p, x0, &mut [&mut noisy], progress)
-    } else {
-        run_from(sc, p, x0, observers, progress)
+/// Refuses a flight condition where the aircraft is unstable (`analysis::general::growing_root`:
+/// the neutral rigid-body roots excluded). `what` (PSD loads, Monte Carlo statistics, tuned-gust
+/// peaks) assumes a response that settles; a growing one has no stationary RMS and no worst
+/// peak, only the length of the run.
+pub fn require_stable(sc: &Scenario, model: &MatrixModel, v: f64, what: &str) -> Result<(), Error> {
+    match crate::analysis::general::growing_root(model, sc.flight.density, v)? {
+        Some((s, oscillates)) => Err(Error::Unstable {
+            file: sc.source.clone(),
+            what: what.to_string(),
+            speed: v,
+            speed_unit: sc.units.speed(),
+            kind: if oscillates { "flutter" } else { "divergence" },
+            root: (s.re, s.im.abs()),
+        }),
+        None => Ok(()),
     }
 }
 
-/// Like [`run`] from a given initial state.
-pub fn run_from(
+/// The scenario's model at its flight condition, assembled, with its channels and the growth
+/// monitor's rows.
+pub fn prepare(sc: &Scenario) -> Result<Prepared, Error> {
+    let model = sc.plant.model.clone();
+    let speed = speed_of(&model, sc.flight.speed);
+    let density = sc.flight.density;
+    let flight = FlightPoint { speed, density };
+    let so = model.second_order(&flight);
+    let sys = LinearSystem::assemble(&so)?;
+    let n = model.n();
+    let total = sys.states();
+    let mut channels = Vec::new();
+    let unit_row = |i: usize| {
+        let mut c = DVector::zeros(total);
+        c[i] = 1.0;
+        c
+    };
+    if model.coordinate_channels {
+        for (i, d) in model.dofs.iter().enumerate() {
+            channels.push(Channel {
+                name: d.clone(),
+                unit: String::new(),
+                column: d.clone(),
+                c: unit_row(i),
+                d: 0.0,
+            });
+        }
+        for (i, d) in model.dofs.iter().enumerate() {
+            let name = format!("{d}_rate");
+            channels.push(Channel {
+                column: format!("{name}_1_s"),
+                name,
+                unit: "1/s".into(),
+                c: unit_row(n + i),
+                d: 0.0,
+            });
+        }
+    }
+    for (o, rows) in model.outputs.iter().zip(model.output_rows(&flight)) {
+        let (c, d) = sys.output_row(&rows);
+        channels.push(Channel {
+            name: o.name.clone(),
+            unit: o.unit.clone(),
+            column: o.column(),
+            c,
+            d,
+        });
+    }
+    channels.push(Channel {
+        name: "gust".into(),
+        unit: model.units.speed().into(),
+        column: format!("gust_{}", model.units.speed_tag()),
+        c: DVector::zeros(total),
+        d: 1.0,
+    });
+    let (monitor, monitor_order) = monitor_rows(&sys)?;
+    let mut x0 = DVector::zeros(total);
+    for (i, v) in sc.plant.initial.iter().enumerate() {
+        x0[i] = *v;
+    }
+    Ok(Prepared {
+        model,
+        speed,
+        density,
+        sys,
+        channels,
+        monitor,
+        monitor_order,
+        x0,
+    })
+}
+
+/// Monitor rows: the coordinates and rates of (I - P0) x, P0 the spectral projector onto the
+/// neutral roots at s = 0 (rigid-body altitude, heading, steady climb): those are constant or
+/// ramp in a free flight and are not growth. P0 = V0 (W0^T V0)^-1 W0^T with V0, W0 the null
+/// spaces of A^r and (A^T)^r, r the number of zero roots. Returns the rows and the number of
+/// roots the monitored signals can show (the ERA order).
+fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericError> {
+    let n = sys.n;
+    let nm = sys.n_motion;
+    let total = sys.states();
+    let a = sys.motion();
+    let ev = crate::analysis::general::eigenvalues(sys)?;
+    let scale = ev
+        .iter()
+        .map(|e| e.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let r = ev
+        .iter()
+        .filter(|e| e.norm() <= crate::analysis::general::ZERO_TOL * scale)
+        .count();
+    let mut proj = DMatrix::<f64>::identity(nm, nm);
+    if r > 0 {
+        let mut ar = a.clone();
+        for _ in 1..r {
+            ar = &ar * &a;
+        }
+        let null = |m: DMatrix<f64>| -> Option<DMatrix<f64>> {
+            let svd = m.svd(false, true);
+            let vt = svd.v_t?;
+            let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
+            idx.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
+            Some(DMatrix::from_fn(vt.ncols(), r, |row, k| vt[(idx[k], row)]))
+        };
+        let bad = || NumericError::Eigen {
+            speed: sys.speed,
+            detail: "rigid-body subspace of the monitor".into(),
+        };
+        let v0 = null(ar.clone()).ok_or_else(bad)?;
+        let w0 = null(ar.transpose()).ok_or_else(bad)?;
+        let g = (w0.transpose() * &v0).try_inverse().ok_or_else(bad)?;
+        proj -= &v0 * g * w0.transpose();
+    }
+    // Coordinates and rates only (lag states are not measured).
+    let mut rows = DMatrix::zeros(2 * n, total);
+    for i in 0..2 * n {
+        for j in 0..nm {
+            rows[(i, j)] = proj[(i, j)];
+        }
+    }
+    if rows.iter().any(|x| !x.is_finite()) {
+        return Err(NumericError::NonFinite {
+            what: "growth monitor projection".into(),
+            t_s: 0.0,
+        });
+    }
+    Ok((rows, nm - r))
+}
+
+/// The channel and monitor rows in the run's coordinates, the per-chunk products and
+/// everything [`run`] accumulates per sample. Outputs are GEMMs over a chunk of states: Y = C X
+/// (C T in modal coordinates z, x = T z) and the monitor's Z = M X, allocated once.
+struct Outputs<'o, 'b> {
+    sc: &'o Scenario,
+    p: &'o Prepared,
+    observers: Tee<'o, 'b>,
+    progress: &'o mut dyn FnMut(f64),
+    /// Limits by channel index, in `simulation.limit` order: |c . x| > limit stops the run.
+    limits: &'o [(usize, f64)],
+    gust_spans: Vec<(f64, f64)>,
+    /// C (channels x states), in run coordinates once `coordinates` ran.
+    c: DMatrix<f64>,
+    d: Vec<f64>,
+    /// Monitor rows in run coordinates; `None`: they are the first rows of C (no rigid-body
+    /// projection), so Z is the top of Y.
+    m: Option<DMatrix<f64>>,
+    /// T where the states are modal (x = T z), for observers of the state.
+    t: Option<DMatrix<f64>>,
+    wants_state: bool,
+    y: DMatrix<f64>,
+    z: DMatrix<f64>,
+    x: DVector<f64>,
+    monitor: Monitor,
+    peaks: Vec<(f64, f64)>,
+    last: Vec<f64>,
+    t_chunk: Vec<f64>,
+    v_chunk: Vec<f64>,
+    count: usize,
+    t_end: f64,
+    stop: StopReason,
+    failure: Option<Error>,
+    events: Vec<(f64, bool, String)>,
+    /// (t, channel index, c . x, limit) of the first sample past a limit.
+    hit: Option<(f64, usize, f64, f64)>,
+}
+
+impl Outputs<'_, '_> {
+    fn flush(&mut self) -> Result<(), Error> {
+        let nch = self.d.len();
+        self.observers.chunk(&self.t_chunk, &self.v_chunk, nch)?;
+        for (t, warn, msg) in self.events.drain(..) {
+            self.observers.event(t, warn, &msg)?;
+        }
+        self.t_chunk.clear();
+        self.v_chunk.clear();
+        Ok(())
+    }
+
+    /// Samples 0..len of the chunk whose Y = C X (and Z = M X) are computed, in bulk: the
+    /// channel values v = y + d w_g (+ 0.0: no negative zeros in the output) go straight into
+    /// the row-major `v_chunk` (column j of Y is row j), peaks are a pass over them. Stops (a
+    /// limit on c . x, a non-finite value, confirmed growth, a failing observer) end the chunk
+    /// at the same sample as one sample at a time would.
+    // `end` is set on the way out of the loop (a `break` follows), not to change its range.
+    #[allow(clippy::mut_range_bound)]
+    fn samples(&mut self, len: usize, c: &integrate::StateChunk<'_>) -> Flow {
+        let nch = self.d.len();
+        let y = self.y.columns(0, len);
+        let mut end = len;
+        if !self.limits.is_empty()
+            && let Some((j, i, v, lim)) = (0..len).find_map(|j| {
+                self.limits
+                    .iter()
+                    .find(|&&(i, lim)| y[(i, j)].abs() > lim)
+                    .map(|&(i, lim)| (j, i, y[(i, j)], lim))
+            })
+        {
+            self.hit = Some((c.t_s[j], i, v, lim));
+            end = j;
+        }
+        let start = self.v_chunk.len();
+        self.v_chunk.resize(start + end * nch, 0.0);
+        let cols = self.y.as_slice().chunks_exact(nch);
+        for ((out, col), &w) in self.v_chunk[start..]
+            .chunks_exact_mut(nch)
+            .zip(cols)
+            .zip(c.w_g)
+        {
+            for ((o, y), d) in out.iter_mut().zip(col).zip(&self.d) {
+                *o = y + d * w + 0.0;
+            }
+        }
+        if let Some(bad) = self.v_chunk[start..].iter().position(|v| !v.is_finite()) {
+            let (j, i) = (bad / nch, bad % nch);
+            self.failure = Some(
+                NumericError::NonFinite {
+                    what: format!("output `{}`", self.p.channels[i].name),
+                    t_s: c.t_s[j],
+                }
+                .into(),
+            );
+            end = j;
+        }
+        let mut flow = if end < len {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        };
+        let rows = self.p.monitor.nrows();
+        for j in 0..end {
+            let t = c.t_s[j];
+            if self.wants_state {
+                match &self.t {
+                    Some(tm) => self.x.gemv(1.0, tm, &c.states.column(j), 0.0),
+                    None => self.x.copy_from(&c.states.column(j)),
+                }
+                if let Err(e) = self.observers.state(t, &self.x) {
+                    self.failure = Some(e);
+                    (end, flow) = (j, Flow::Stop);
+                    break;
+                }
+            }
+            let forced = self
+                .gust_spans
+                .iter()
+                .any(|&(a, b)| t >= a && t <= b + 0.05);
+            let z = match &self.m {
+                Some(_) => &self.z.as_slice()[j * rows..(j + 1) * rows],
+                None => &self.y.as_slice()[j * nch..j * nch + rows],
+            };
+            if let Some(rep) = self.monitor.push(t, z, forced) {
+                self.events.push((t, true, format!("growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)", rep.verdict.name(), rep.growth_rate, rep.frequency, rep.onset_time.unwrap_or(t))));
+                if self.sc.detection.stop_on_growth {
+                    self.stop = StopReason::GrowthConfirmed { t_s: t };
+                    (end, flow) = (j + 1, Flow::Stop);
+                    break;
+                }
+            }
+        }
+        self.v_chunk.truncate(start + end * nch);
+        for (row, &t) in self.v_chunk[start..].chunks_exact(nch).zip(c.t_s) {
+            for (p, v) in self.peaks.iter_mut().zip(row) {
+                if v.abs() > p.0 {
+                    *p = (v.abs(), t);
+                }
+            }
+        }
+        if end > 0 {
+            self.last
+                .copy_from_slice(&self.v_chunk[start + (end - 1) * nch..]);
+            self.t_end = c.t_s[end - 1];
+        }
+        self.t_chunk.extend_from_slice(&c.t_s[..end]);
+        self.count += end;
+        if end > 0 && (self.t_chunk.len() >= 1024 || flow == Flow::Stop) {
+            if let Err(e) = self.flush() {
+                self.failure = Some(e);
+                return Flow::Stop;
+            }
+            (self.progress)(self.t_end / self.sc.simulation.duration_s);
+        }
+        flow
+    }
+}
+
+impl integrate::ChunkSink for Outputs<'_, '_> {
+    fn coordinates(&mut self, t: Option<&DMatrix<f64>>) {
+        if let Some(t) = t {
+            self.c = &self.c * t;
+            self.m = self.m.take().map(|m| m * t);
+            self.t = Some(t.clone());
+        }
+    }
+
+    fn chunk(&mut self, c: &integrate::StateChunk<'_>) -> Flow {
+        let len = c.t_s.len();
+        if self.y.ncols() < len {
+            // Only the first chunk can be wider than the scratch (sized for CHUNK_COLUMNS).
+            self.y = DMatrix::zeros(self.c.nrows(), len);
+            self.z = DMatrix::zeros(self.m.as_ref().map_or(0, |m| m.nrows()), len);
+        }
+        self.y
+            .columns_mut(0, len)
+            .gemm(1.0, &self.c, &c.states, 0.0);
+        if let Some(m) = &self.m {
+            self.z.columns_mut(0, len).gemm(1.0, m, &c.states, 0.0);
+        }
+        self.samples(len, c)
+    }
+
+    fn stops_early(&self) -> bool {
+        self.sc.detection.stop_on_growth
+    }
+}
+
+/// Runs the scenario's simulation, feeding every observer (the run as computed, no sensor
+/// noise): [`prepare`] then [`run_prepared`].
+pub fn run(
+    sc: &Scenario,
+    observers: &mut [&mut dyn Observer],
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimReport, Error> {
+    run_prepared(sc, &prepare(sc)?, observers, progress)
+}
+
+/// Integrates the prepared scenario from `p.x0`, feeding every observer; the report has a
+/// peak per channel.
+pub fn run_prepared(
     sc: &Scenario,
     p: &Prepared,
-    x0: Vec6,
     observers: &mut [&mut dyn Observer],
     progress: &mut dyn FnMut(f64),
 ) -> Result<SimReport, Error> {
     let sim = &sc.simulation;
-    let l = sc.aircraft.semi_span_len;
-    let units = sc.units;
     let dt = 1.0 / sim.output_rate_hz;
-    let n = (sim.duration_s * sim.output_rate_hz + 1e-9).floor() as usize;
-    let grid = Grid { dt, n };
+    let n_samples = (sim.duration_s * sim.output_rate_hz + 1e-9).floor() as usize;
+    let grid = Grid { dt, n: n_samples };
     let mut gusts = GustField::new(&sc.gusts, p.speed, dt);
     let settings = Settings {
         method: sim.method,
@@ -306,177 +565,166 @@ pub fn run_from(
         rk4_step_s: sim.step_s,
         ..Settings::default()
     };
-    let lim_pitch = sim.limit_pitch_deg.to_radians();
-    let lim_tip = sim.limit_tip_deflection / l;
-    let limit = |x: &Vec6| x[2].abs() > lim_pitch || x[1].abs() > lim_tip;
-    // Forced intervals (for detection): each gust from its start to its end.
-    let gust_spans: Vec<(f64, f64)> = sc
-        .gusts
+    let nch = p.channels.len();
+    let total = p.sys.states();
+    // Limits by channel index; a blow-up past 1e150 in any state ends the run too.
+    let limits: Vec<(usize, f64)> = sim
+        .limits
         .iter()
-        .map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY)))
+        .filter_map(|(name, lim)| {
+            p.channels
+                .iter()
+                .position(|c| &c.name == name)
+                .map(|i| (i, *lim))
+        })
         .collect();
-    let omega0 = sc.aircraft.bending_frequency_rad_s;
-    let mut monitor = Monitor::new(&sc.detection, dt);
-    let mut t_chunk: Vec<f64> = Vec::with_capacity(1024);
-    let mut v_chunk: Vec<f64> = Vec::with_capacity(1024 * CHANNELS.len());
-    let mut peaks = [(0.0f64, 0.0f64); 9];
-    let mut last = [0.0f64; 9];
-    let mut count = 0usize;
-    let mut t_end = 0.0;
-    let mut stop = StopReason::Completed;
-    let mut failure: Option<Error> = None;
-    let mut pending_events: Vec<(f64, bool, String)> = Vec::new();
-    let stop_on_growth = sc.detection.stop_on_growth;
-    let duration = sim.duration_s;
-
-    let mut observers = Tee(observers);
-    let flush = |t_chunk: &mut Vec<f64>,
-                 v_chunk: &mut Vec<f64>,
-                 events: &mut Vec<(f64, bool, String)>,
-                 observers: &mut Tee|
-     -> Result<(), Error> {
-        observers.chunk(t_chunk, v_chunk, CHANNELS.len())?;
-        for (t, warn, msg) in events.drain(..) {
-            observers.event(t, warn, &msg)?;
-        }
-        t_chunk.clear();
-        v_chunk.clear();
-        Ok(())
+    let limit_rows: Vec<(DVector<f64>, f64, f64)> = limits
+        .iter()
+        .map(|&(i, lim)| (p.channels[i].c.clone(), p.channels[i].d, lim))
+        .collect();
+    let limit = |x: &DVector<f64>| {
+        x.iter().any(|v| v.abs() > 1e150)
+            || limit_rows.iter().any(|(c, _, lim)| c.dot(x).abs() > *lim)
     };
+    let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
+    let rows = p.monitor.nrows();
+    let m = if rows <= nch && c.rows(0, rows) == p.monitor {
+        None
+    } else {
+        Some(p.monitor.clone())
+    };
+    let width = integrate::CHUNK_COLUMNS;
+    let observers = Tee(observers);
     let wants_state = observers.wants_state();
-    let mut state = nalgebra::DVector::<f64>::zeros(6);
-
-    let stats = {
-        let mut sink = |_k: usize, t: f64, x: &Vec6, w_g: f64| -> Flow {
-            let values = channels(&p.ss, x, w_g, l, units);
-            if values.iter().any(|v| !v.is_finite()) {
-                failure = Some(
-                    NumericError::NonFinite {
-                        what: "output channels".into(),
-                        t_s: t,
-                    }
-                    .into(),
-                );
-                return Flow::Stop;
-            }
-            for (i, v) in values.iter().enumerate() {
-                if v.abs() > peaks[i].0 {
-                    peaks[i] = (v.abs(), t);
-                }
-            }
-            last = values;
-            count += 1;
-            t_end = t;
-            let forced = gust_spans.iter().any(|&(a, b)| t >= a && t <= b + 0.05);
-            let z = [
-                x[2] + l * x[3] / p.ss.speed,
-                x[1],
-                x[5] / omega0,
-                x[4] / omega0,
-            ];
-            let mut flow = Flow::Continue;
-            if let Some(rep) = monitor.push(t, &z, forced) {
-                pending_events.push((
-                    t,
-                    true,
-                    format!(
-                        "growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)",
-                        rep.verdict.name(),
-                        rep.growth_rate,
-                        rep.frequency,
-                        rep.onset_time.unwrap_or(t)
-                    ),
-                ));
-                if stop_on_growth {
-                    stop = StopReason::GrowthConfirmed { t_s: t };
-                    flow = Flow::Stop;
-                }
-            }
-            if wants_state {
-                state.copy_from_slice(x.as_slice());
-                if let Err(e) = observers.state(t, &state) {
-                    failure = Some(e);
-                    return Flow::Stop;
-                }
-            }
-            t_chunk.push(t);
-            v_chunk.extend_from_slice(&values);
-            if t_chunk.len() >= 1024 || flow == Flow::Stop {
-                if let Err(e) = flush(
-                    &mut t_chunk,
-                    &mut v_chunk,
-                    &mut pending_events,
-                    &mut observers,
-                ) {
-                    failure = Some(e);
-                    return Flow::Stop;
-                }
-                progress(t / duration);
-            }
-            flow
-        };
-        integrate::run(&p.ss, &mut gusts, x0, grid, &settings, &limit, &mut sink)
+    let mut out = Outputs {
+        sc,
+        p,
+        observers,
+        progress,
+        limits: &limits,
+        gust_spans: sc
+            .gusts
+            .iter()
+            .map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY)))
+            .collect(),
+        z: DMatrix::zeros(m.as_ref().map_or(0, |m| m.nrows()), width),
+        y: DMatrix::zeros(nch, width),
+        c,
+        d: p.channels.iter().map(|ch| ch.d).collect(),
+        m,
+        t: None,
+        wants_state,
+        x: DVector::zeros(total),
+        monitor: Monitor::with_channels(&sc.detection, dt, rows, p.monitor_order),
+        peaks: vec![(0.0f64, 0.0f64); nch],
+        last: vec![0.0f64; nch],
+        t_chunk: Vec::with_capacity(1024),
+        v_chunk: Vec::with_capacity(1024 * nch),
+        count: 0,
+        t_end: 0.0,
+        stop: StopReason::Completed,
+        failure: None,
+        events: Vec::new(),
+        hit: None,
     };
-    let outcome = stats?;
-    let stats = outcome.stats;
-    if let Some(e) = failure {
+    let outcome = integrate::run_chunked(
+        &p.sys,
+        &mut gusts,
+        p.x0.clone(),
+        grid,
+        &settings,
+        &limit,
+        &mut out,
+    )?;
+    if let Some(e) = out.failure.take() {
         return Err(e);
     }
-    if let Some((t_hit, x)) = outcome.limit_hit {
-        let (pitch_deg, tip) = (x[2].to_degrees(), x[1] * l);
-        let (ch, value, lim) = if pitch_deg.abs() > sim.limit_pitch_deg {
-            ("pitch", pitch_deg, sim.limit_pitch_deg)
-        } else {
-            ("tip_deflection", tip, sim.limit_tip_deflection)
-        };
-        let unit = if ch == "pitch" { "deg" } else { units.length() };
-        pending_events.push((
-            t_hit,
-            true,
-            format!("amplitude limit: |{ch}| = {:.4} {unit} exceeds {lim} {unit} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", value.abs()),
-        ));
-        stop = StopReason::AmplitudeLimit {
+    let t_end = out.t_end;
+    if let Some((t_hit, i, value, lim)) = out.hit {
+        let ch = &p.channels[i];
+        out.events.push((t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
+        out.stop = StopReason::AmplitudeLimit {
             t_s: t_hit,
-            channel: ch.into(),
+            channel: ch.name.clone(),
             value,
             limit: lim,
         };
+    } else if let Some((t_hit, x)) = &outcome.limit_hit {
+        match limit_rows
+            .iter()
+            .zip(&limits)
+            .find(|((c, _, lim), _)| c.dot(x).abs() > *lim)
+        {
+            Some(((c, _, lim), (i, _))) => {
+                let ch = &p.channels[*i];
+                let value = c.dot(x);
+                out.events.push((*t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
+                out.stop = StopReason::AmplitudeLimit {
+                    t_s: *t_hit,
+                    channel: ch.name.clone(),
+                    value,
+                    limit: *lim,
+                };
+            }
+            None => {
+                return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
+            }
+        }
     }
-    flush(
-        &mut t_chunk,
-        &mut v_chunk,
-        &mut pending_events,
-        &mut observers,
-    )?;
-    progress(1.0);
-    let detection = monitor.report();
-    let peaks = crate::simulate::CHANNELS
+    out.flush()?;
+    (out.progress)(1.0);
+    let peaks = p
+        .channels
         .iter()
         .enumerate()
         .map(|(i, c)| Peak {
-            channel: c.name().into(),
-            unit: c.unit(units).into(),
-            max_abs: peaks[i].0,
-            t_s: peaks[i].1,
-            final_value: last[i],
+            channel: c.name.clone(),
+            unit: c.unit.clone(),
+            max_abs: out.peaks[i].0,
+            t_s: out.peaks[i].1,
+            final_value: out.last[i],
         })
         .collect();
     Ok(SimReport {
         scenario: sc.name.clone(),
-        paper: true,
+        reference_symbol: p.model.reference_symbol,
         settings: RunSettings::new(
             sim,
             p.speed,
-            Some(p.speed / p.model.v_dc),
-            sc.flight.density,
-            units,
+            p.model.reference_speed.map(|r| p.speed / r),
+            p.density,
+            p.model.units,
         ),
-        samples: count,
+        samples: out.count,
         t_end_s: t_end,
-        stop,
+        stop: out.stop,
         peaks,
-        detection,
-        work: stats,
-        stepping: None,
+        detection: out.monitor.report(),
+        work: outcome.stats,
+        stepping: outcome.stepping,
     })
+}
+
+/// Like [`run_prepared`], the observers seeing what is measured: with `[measurement] noise`,
+/// the response channels with sensor noise ([`Noisy`]), else as computed.
+pub fn run_measured(
+    sc: &Scenario,
+    p: &Prepared,
+    observers: &mut [&mut dyn Observer],
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimReport, Error> {
+    if sc.measurement.noise > 0.0 {
+        let mut rms = Rms::default();
+        run_prepared(sc, p, &mut [&mut rms], &mut |_| {})?;
+        let mut sigma = rms.scaled(sc.measurement.noise);
+        // The input stays clean: only responses are measured (the gust is the last channel).
+        if let Some(g) = sigma.last_mut() {
+            *g = 0.0;
+        }
+        let names: Vec<&str> = p.channels.iter().map(|c| c.name.as_str()).collect();
+        let mut noisy = Noisy::new(sigma, &names, sc.measurement.seed, observers);
+        run_prepared(sc, p, &mut [&mut noisy], progress)
+    } else {
+        run_prepared(sc, p, observers, progress)
+    }
 }

@@ -193,10 +193,7 @@ pub fn run_compare(
     tick: &(dyn Fn() + Sync),
 ) -> Result<SweepResult<crate::analysis::compare::Comparison>, Error> {
     run_with(template, spec, shard, tick, &|sc| {
-        if sc
-            .model_file()
-            .is_some_and(|m| !m.source.as_os_str().is_empty())
-        {
+        if !sc.is_paper() {
             return Err(
                 "compare: the theories are the paper aircraft's; this point names a model file"
                     .into(),

@@ -13,7 +13,7 @@ use crate::error::Error;
 use crate::model::paper::Airframe as Geometry;
 use crate::observe::Observer;
 use crate::scenario::Scenario;
-use crate::simulate::{CHANNELS, Channel, Prepared, SimReport};
+use crate::simulate::{Prepared, SimReport};
 
 /// `--connect` without a URL.
 pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
@@ -224,20 +224,6 @@ impl Recording {
     }
 }
 
-fn color(c: Channel) -> [u8; 3] {
-    match c {
-        Channel::Plunge => [31, 119, 180],
-        Channel::Pitch => [214, 39, 40],
-        Channel::TipDeflection => [44, 160, 44],
-        Channel::PlungeRate => [100, 160, 220],
-        Channel::PitchRate => [240, 120, 120],
-        Channel::TipRate => [120, 200, 120],
-        Channel::Alpha => [148, 103, 189],
-        Channel::LoadFactor => [140, 86, 75],
-        Channel::Gust => [127, 127, 127],
-    }
-}
-
 fn label_color(l: Label) -> [u8; 3] {
     match l {
         Label::Pitch => [214, 39, 40],
@@ -342,140 +328,9 @@ fn send_signals(
     Ok(())
 }
 
-/// Records a simulation as it runs: signals in batches, the 3-D aircraft at AIRCRAFT_FPS.
-pub struct SimRecorder {
-    rec: Recording,
-    geo: Geometry,
-    ex: f64,
-    next_frame_t: f64,
-    /// The aircraft frames (time, nondimensional state) of the chunk to come.
-    frame_t: Vec<f64>,
-    frame_x: Vec<[f64; 6]>,
-    chunks: usize,
-}
-
 /// Chunks between bounded flushes: the SDK queues what a sink has not taken yet, so a long run
 /// would otherwise hold much of its recording in memory (a 1 h run: ~220 MB without this).
 const FLUSH_EVERY_CHUNKS: usize = 32;
-
-impl SimRecorder {
-    pub fn new(
-        sink: &RerunSink,
-        sc: &Scenario,
-        p: &Prepared,
-        exaggerate: f64,
-    ) -> Result<Self, Error> {
-        use rerun::blueprint::{
-            Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView,
-            Vertical,
-        };
-        let bp = Blueprint::new(Horizontal::new([
-            Vertical::new([
-                TimeSeriesView::new("pitch, alpha [deg]")
-                    .with_contents(["/signals/pitch", "/signals/alpha"])
-                    .into(),
-                TimeSeriesView::new(format!("plunge, tip deflection [{}]", sc.units.length()))
-                    .with_contents(["/signals/plunge", "/signals/tip_deflection"])
-                    .into(),
-                TimeSeriesView::new("load factor [g], gust")
-                    .with_contents(["/signals/load_factor", "/signals/gust"])
-                    .into(),
-            ])
-            .into(),
-            Vertical::new([
-                Spatial3DView::new(format!("aircraft (deformation x{exaggerate})"))
-                    .with_origin("/aircraft")
-                    .into(),
-                TextLogView::new("events").with_origin("/events").into(),
-                TextDocumentView::new("scenario")
-                    .with_origin("/scenario")
-                    .into(),
-            ])
-            .with_row_shares([3.0, 1.0, 1.0])
-            .into(),
-        ]));
-        let rec = Recording::open(sink, &sc.name, bp)?;
-        let r = rec.stream();
-        let u = sc.units;
-        for c in CHANNELS {
-            r.log_static(
-                format!("signals/{}", c.name()),
-                &rerun::SeriesLines::new()
-                    .with_names([format!("{} [{}]", c.name(), c.unit(u))])
-                    .with_colors([color(c)]),
-            )
-            .map_err(|e| rr_err("log", e))?;
-        }
-        let doc = format!(
-            "# {}\n\n{}\n\nV = {:.2} {} = {:.4} V_DC, deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
-            sc.name,
-            sc.description,
-            p.speed,
-            u.speed(),
-            p.speed / p.model.v_dc,
-            sc.resolved_text()
-        );
-        r.log_static(
-            "scenario",
-            &rerun::TextDocument::new(doc).with_media_type(rerun::MediaType::markdown()),
-        )
-        .map_err(|e| rr_err("log", e))?;
-        log_static_aircraft(r)?;
-        Ok(SimRecorder {
-            geo: Geometry::new(&sc.aircraft),
-            rec,
-            ex: exaggerate,
-            next_frame_t: 0.0,
-            frame_t: Vec::new(),
-            frame_x: Vec::new(),
-            chunks: 0,
-        })
-    }
-
-    /// Completes the recording: the verdict as a last event, then flush and footer.
-    pub fn finish(self, report: Option<&SimReport>) -> Result<(), Error> {
-        self.rec.finish_run(report)
-    }
-}
-
-impl Observer for SimRecorder {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
-        if t_s.is_empty() {
-            return Ok(());
-        }
-        let r = self.rec.stream();
-        let paths = CHANNELS.iter().map(|c| format!("signals/{}", c.name()));
-        send_signals(r, paths, t_s, values, channels)?;
-        send_poses(r, &self.geo, &self.frame_t, &self.frame_x, self.ex)?;
-        self.frame_t.clear();
-        self.frame_x.clear();
-        self.chunks += 1;
-        if self.chunks.is_multiple_of(FLUSH_EVERY_CHUNKS) {
-            self.rec.flush_bounded()?;
-        }
-        Ok(())
-    }
-
-    /// Keeps the state at AIRCRAFT_FPS for the next chunk's frames.
-    fn state(&mut self, t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
-        if t_s + 1e-12 >= self.next_frame_t {
-            let mut s = [0.0; 6];
-            s.copy_from_slice(&x.as_slice()[..6]);
-            self.frame_t.push(t_s);
-            self.frame_x.push(s);
-            self.next_frame_t += 1.0 / AIRCRAFT_FPS;
-        }
-        Ok(())
-    }
-
-    fn wants_state(&self) -> bool {
-        true
-    }
-
-    fn event(&mut self, t_s: f64, warn: bool, message: &str) -> Result<(), Error> {
-        self.rec.log_event(t_s, warn, message)
-    }
-}
 
 /// Records a `validate` run: eigenvalues (large, by label) and the roots ERA identified from the
 /// simulated free response (small, black) in the s-plane, and the check table as a document.
@@ -649,35 +504,51 @@ impl Deformer {
     }
 }
 
-/// Records a model file's simulation as it runs: every DOF, rate, `[[output]]` and the gust as
-/// time series, the `[geometry]` deformed by the coordinates at AIRCRAFT_FPS, and the events.
-pub struct FileRecorder {
+/// What the 3-D view of a run animates: the paper aircraft's airframe (rigid-body pose and
+/// bending, a paper extra) or a model's `[geometry]` deformed by its coordinates.
+enum Animation {
+    Airframe(Geometry),
+    Lines(Deformer),
+}
+
+/// Records a simulation as it runs: every channel as a time series, the 3-D view at
+/// AIRCRAFT_FPS, and the events.
+pub struct SimRecorder {
     rec: Recording,
     paths: Vec<String>,
     n: usize,
-    deformer: Option<Deformer>,
+    ex: f64,
+    animation: Option<Animation>,
     next_frame_t: f64,
     frame_t: Vec<f64>,
+    /// Coordinates of the airframe frames of the chunk to come (the paper aircraft).
+    frame_x: Vec<[f64; 6]>,
+    /// Deformed geometry of the frames of the chunk to come (a model's `[geometry]`).
     frames: Vec<Vec<Vec<[f32; 3]>>>,
     chunks: usize,
 }
 
-impl FileRecorder {
+impl SimRecorder {
     pub fn new(
         sink: &RerunSink,
         sc: &Scenario,
-        p: &crate::sim::general::Prepared,
+        p: &Prepared,
         exaggerate: f64,
     ) -> Result<Self, Error> {
         use crate::model::Aeroelastic;
-        let model = p.model;
+        let model = &p.model;
         let n = model.n();
         let paths: Vec<String> = p
             .channels
             .iter()
             .map(|c| format!("signals/{}", entity_name(&c.name)))
             .collect();
-        let rec = Recording::open(sink, &sc.name, file_blueprint(p, &paths, exaggerate))?;
+        let airframe = sc.is_paper();
+        let rec = Recording::open(
+            sink,
+            &sc.name,
+            file_blueprint(p, &paths, exaggerate, airframe),
+        )?;
         let r = rec.stream();
         for (i, c) in p.channels.iter().enumerate() {
             let name = if c.unit.is_empty() {
@@ -694,11 +565,18 @@ impl FileRecorder {
             .map_err(|e| rr_err("log", e))?;
         }
         log_file_scenario(r, sc, p, exaggerate)?;
-        let deformer = model.geometry().cloned().map(|geometry| Deformer {
-            geometry,
-            ex: exaggerate,
-        });
-        if deformer.is_some() {
+        let animation = if airframe {
+            log_static_aircraft(r)?;
+            Some(Animation::Airframe(Geometry::new(&sc.aircraft)))
+        } else {
+            model.geometry().cloned().map(|geometry| {
+                Animation::Lines(Deformer {
+                    geometry,
+                    ex: exaggerate,
+                })
+            })
+        };
+        if matches!(animation, Some(Animation::Lines(_))) {
             r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
                 .map_err(|e| rr_err("log", e))?;
             r.log_static(
@@ -709,13 +587,15 @@ impl FileRecorder {
             )
             .map_err(|e| rr_err("log", e))?;
         }
-        Ok(FileRecorder {
+        Ok(SimRecorder {
             rec,
             paths,
             n,
-            deformer,
+            ex: exaggerate,
+            animation,
             next_frame_t: 0.0,
             frame_t: Vec::new(),
+            frame_x: Vec::new(),
             frames: Vec::new(),
             chunks: 0,
         })
@@ -727,32 +607,40 @@ impl FileRecorder {
     }
 }
 
-/// A model file's recording layout: on the left time series of the coordinates, the rates, the
-/// outputs (one view per unit) and the gust at the entity `paths` of the channels; on the right
-/// the deformed geometry (if any), the events and the scenario.
+/// A run's recording layout: on the left time series of the coordinates and the rates (where
+/// the model shows them), the outputs (one view per unit) and the gust at the entity `paths` of
+/// the channels; on the right the 3-D view (the paper's `airframe` or the model's geometry, if
+/// any), the events and the scenario.
 fn file_blueprint(
-    p: &crate::sim::general::Prepared,
+    p: &Prepared,
     paths: &[String],
     exaggerate: f64,
+    airframe: bool,
 ) -> rerun::blueprint::Blueprint {
     use crate::model::Aeroelastic;
     use rerun::blueprint::{
         Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView,
         Vertical,
     };
-    let model = p.model;
+    let model = &p.model;
     let n = model.n();
     let contents = |r: std::ops::Range<usize>| -> Vec<String> {
         r.map(|i| format!("/{}", paths[i])).collect()
     };
-    let mut views: Vec<rerun::blueprint::ContainerLike> = vec![
-        TimeSeriesView::new("coordinates")
-            .with_contents(contents(0..n))
-            .into(),
-        TimeSeriesView::new("rates [1/s]")
-            .with_contents(contents(n..2 * n))
-            .into(),
-    ];
+    let first = p.first_output();
+    let mut views: Vec<rerun::blueprint::ContainerLike> = Vec::new();
+    if first > 0 {
+        views.push(
+            TimeSeriesView::new("coordinates")
+                .with_contents(contents(0..n))
+                .into(),
+        );
+        views.push(
+            TimeSeriesView::new("rates [1/s]")
+                .with_contents(contents(n..2 * n))
+                .into(),
+        );
+    }
     // Outputs grouped by unit, one view per unit.
     let mut units: Vec<&str> = Vec::new();
     for o in model.outputs() {
@@ -766,7 +654,7 @@ fn file_blueprint(
             .iter()
             .enumerate()
             .filter(|(_, o)| o.unit == *u)
-            .map(|(i, _)| format!("/{}", paths[2 * n + i]))
+            .map(|(i, _)| format!("/{}", paths[first + i]))
             .collect();
         views.push(
             TimeSeriesView::new(format!("outputs [{u}]"))
@@ -781,7 +669,14 @@ fn file_blueprint(
     );
     let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
     let mut shares = Vec::new();
-    if model.geometry().is_some() {
+    if airframe {
+        right.push(
+            Spatial3DView::new(format!("aircraft (deformation x{exaggerate})"))
+                .with_origin("/aircraft")
+                .into(),
+        );
+        shares.push(3.0);
+    } else if model.geometry().is_some() {
         right.push(
             Spatial3DView::new(format!("geometry (deformation x{exaggerate})"))
                 .with_origin("/geometry")
@@ -807,20 +702,24 @@ fn file_blueprint(
 fn log_file_scenario(
     r: &RecordingStream,
     sc: &Scenario,
-    p: &crate::sim::general::Prepared,
+    p: &Prepared,
     exaggerate: f64,
 ) -> Result<(), Error> {
     use crate::model::Aeroelastic;
-    let model = p.model;
+    let model = &p.model;
     let n = model.n();
-    let ratio = model
-        .reference_speed
-        .map_or(String::new(), |vr| format!(" = {:.4} V_ref", p.speed / vr));
+    let ratio = model.reference_speed.map_or(String::new(), |vr| {
+        format!(" = {:.4} {}", p.speed / vr, model.reference_symbol)
+    });
+    let what = if sc.is_paper() {
+        "The paper aircraft (Weisshaar & Zeiler 1983)".to_string()
+    } else {
+        format!("Model file `{}`", model.source.display())
+    };
     let doc = format!(
-        "# {}\n\n{}\n\nModel file `{}` ({n} DOF, {} states). V = {:.2} {}{ratio}, rho = {}; deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
+        "# {}\n\n{}\n\n{what} ({n} DOF, {} states). V = {:.2} {}{ratio}, rho = {}; deformation exaggeration x{exaggerate}\n\n```toml\n{}\n```\n",
         sc.name,
         sc.description,
-        model.source.display(),
         p.sys.states(),
         p.speed,
         model.units.speed(),
@@ -834,14 +733,18 @@ fn log_file_scenario(
     .map_err(|e| rr_err("log", e))
 }
 
-impl Observer for FileRecorder {
+impl Observer for SimRecorder {
     fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
         if t_s.is_empty() {
             return Ok(());
         }
         let r = self.rec.stream();
         send_signals(r, self.paths.iter().cloned(), t_s, values, channels)?;
-        if !self.frame_t.is_empty() {
+        if let Some(Animation::Airframe(geo)) = &self.animation {
+            send_poses(r, geo, &self.frame_t, &self.frame_x, self.ex)?;
+            self.frame_t.clear();
+            self.frame_x.clear();
+        } else if !self.frame_t.is_empty() {
             let frames = std::mem::take(&mut self.frames);
             let lengths: Vec<usize> = frames.iter().map(|f| f.len()).collect();
             let cols = rerun::LineStrips3D::update_fields()
@@ -867,18 +770,27 @@ impl Observer for FileRecorder {
         self.rec.log_event(t_s, warn, message)
     }
 
+    /// Keeps the frames at AIRCRAFT_FPS for the next chunk.
     fn state(&mut self, t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
-        if let Some(d) = &self.deformer
-            && t_s + 1e-12 >= self.next_frame_t
-        {
-            self.frames.push(d.segments(&x.as_slice()[..self.n]));
-            self.frame_t.push(t_s);
-            self.next_frame_t += 1.0 / AIRCRAFT_FPS;
+        if t_s + 1e-12 < self.next_frame_t {
+            return Ok(());
         }
+        match &self.animation {
+            None => return Ok(()),
+            // The paper aircraft's coordinates w/l, h/l, theta and their rates.
+            Some(Animation::Airframe(_)) => {
+                let (n, x) = (self.n, x.as_slice());
+                self.frame_x
+                    .push([x[0], x[1], x[2], x[n], x[n + 1], x[n + 2]]);
+            }
+            Some(Animation::Lines(d)) => self.frames.push(d.segments(&x.as_slice()[..self.n])),
+        }
+        self.frame_t.push(t_s);
+        self.next_frame_t += 1.0 / AIRCRAFT_FPS;
         Ok(())
     }
     fn wants_state(&self) -> bool {
-        self.deformer.is_some()
+        self.animation.is_some()
     }
 }
 

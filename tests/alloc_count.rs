@@ -1,5 +1,5 @@
 //! Heap allocations of a model-file simulation against its duration: a counting global
-//! allocator around `sim::general::run`. Setup (assembly, monitor, chunk buffers) allocates once;
+//! allocator around `simulate::run_prepared`. Setup (assembly, monitor, chunk buffers) allocates once;
 //! what the hot loop allocates shows as growth from a 1 s to a 2 s run.
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -44,9 +44,9 @@ fn allocations(n: usize, method: &str, duration_s: f64) -> u64 {
     let scen = dir.path().join("s.toml");
     std::fs::write(&scen, format!("[model]\nfile = \"m.toml\"\n[flight]\nspeed = 30.0\ndensity = 1.225\n[initial]\nq0 = 0.01\n[simulation]\nduration = {duration_s}\nmethod = \"{method}\"\nrtol = 1e-9\natol = 1e-12\n")).unwrap();
     let sc = flexfly::scenario::load(&scen, &[]).unwrap();
-    let p = flexfly::sim::general::prepare(&sc).unwrap();
+    let p = flexfly::simulate::prepare(&sc).unwrap();
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    let r = flexfly::sim::general::run(&sc, &p, &mut [], &mut |_| {}).unwrap();
+    let r = flexfly::simulate::run_prepared(&sc, &p, &mut [], &mut |_| {}).unwrap();
     let after = ALLOCATIONS.load(Ordering::Relaxed);
     assert_eq!(r.samples, (duration_s * 1000.0).round() as usize + 1);
     after - before

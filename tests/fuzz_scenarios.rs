@@ -237,16 +237,8 @@ proptest! {
             }
         }
         let mut obs = Finite(0, true);
-        let report = match sc.model_file() {
-            None => flexfly::simulate::run(&sc, &mut [&mut obs], &mut |_| {}).map(|r| serde_json::to_value(&r).unwrap()),
-            Some(_) => {
-                let p = flexfly::sim::general::prepare(&sc);
-                match p {
-                    Ok(p) => flexfly::sim::general::run(&sc, &p, &mut [&mut obs], &mut |_| {}).map(|r| serde_json::to_value(&r).unwrap()),
-                    Err(e) => Err(e),
-                }
-            }
-        };
+        let report = flexfly::simulate::run(&sc, &mut [&mut obs], &mut |_| {})
+            .map(|r| serde_json::to_value(&r).unwrap());
         prop_assert!(obs.1, "a non-finite sample reached an observer");
         if let Ok(r) = report {
             prop_assert!(obs.0 > 0);

@@ -103,8 +103,11 @@ fn run_saved(dir: &Path, extra: &[&str]) -> (PathBuf, PathBuf) {
 
 fn assert_series_match_csv(series: &BTreeMap<String, BTreeMap<i64, f64>>, csv: &Path) {
     let (header, rows) = csv_columns(csv);
+    let sc = flexfly::scenario::load(Path::new("scenarios/case1_x045.toml"), &[]).unwrap();
+    let p = flexfly::simulate::prepare(&sc).unwrap();
+    assert_eq!(header.len(), p.channels.len() + 1, "{header:?}");
     for (col, name) in header.iter().enumerate().skip(1) {
-        let entity = format!("/signals/{}", flexfly::simulate::CHANNELS[col - 1].name());
+        let entity = format!("/signals/{}", p.channels[col - 1].name);
         assert!(
             name.starts_with(&entity["/signals/".len()..]),
             "{name} vs {entity}"
@@ -482,7 +485,7 @@ fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
         String::from_utf8_lossy(&out.stderr)
     );
     let sc = flexfly::scenario::load(Path::new(scenario), &[]).unwrap();
-    let p = flexfly::sim::general::prepare(&sc).unwrap();
+    let p = flexfly::simulate::prepare(&sc).unwrap();
     let (series, entities) = decode(&rrd, false);
     let (header, rows) = csv_columns(&csv);
     assert_eq!(header.len(), p.channels.len() + 1);

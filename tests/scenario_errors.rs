@@ -199,7 +199,7 @@ fn aerodynamics_section_errors_name_the_key() {
 }
 
 /// The unsteady paper aircraft flies as a Roger-form model with 2 motion and 2 gust poles;
-/// quasi-steady (the default, or said explicitly) stays the paper's own path.
+/// quasi-steady (the default, or said explicitly) as one without lag states.
 #[test]
 fn unsteady_theory_builds_the_lag_state_model() {
     let sc = scenario::from_str(
@@ -208,7 +208,8 @@ fn unsteady_theory_builds_the_lag_state_model() {
         &[],
     )
     .unwrap();
-    let m = sc.model_file().expect("built model");
+    assert!(sc.is_paper() && sc.model_file().is_none());
+    let m = sc.model();
     assert!(m.source.as_os_str().is_empty());
     assert_eq!((m.lags.len(), m.gust_lags.len()), (2, 2));
     assert_eq!(m.lags[1].0, 0.3);
@@ -218,7 +219,8 @@ fn unsteady_theory_builds_the_lag_state_model() {
         &[],
     )
     .unwrap();
-    assert!(qs.model_file().is_none());
+    assert!(qs.is_paper() && qs.model_file().is_none());
+    assert_eq!((qs.model().lags.len(), qs.model().gust_lags.len()), (0, 0));
 }
 
 #[test]
@@ -247,7 +249,7 @@ fn wagner_fit_keys() {
     .unwrap();
     let fit = sc.wagner_fit.as_ref().expect("fit");
     assert_eq!(fit.terms.len(), 2);
-    assert_eq!(sc.model_file().unwrap().lags.len(), 2);
+    assert_eq!(sc.model().lags.len(), 2);
 }
 
 /// Extreme aircraft values are bad input (exit 2, key named, a short number), not a numerical

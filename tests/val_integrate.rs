@@ -546,11 +546,10 @@ fn val_exact_first_order_hold_on_turbulence_to_round_off() {
 /// methods now finish and agree with the exact discretization.
 #[test]
 fn regress_dopri5_long_steps_are_not_stiff() {
-    struct Keep(Vec<[f64; 9]>);
+    struct Keep(Vec<Vec<f64>>);
     impl flexfly::observe::Observer for Keep {
         fn chunk(&mut self, _t: &[f64], v: &[f64], n: usize) -> Result<(), flexfly::Error> {
-            self.0
-                .extend(v.chunks_exact(n).map(|r| <[f64; 9]>::try_from(r).unwrap()));
+            self.0.extend(v.chunks_exact(n).map(|r| r.to_vec()));
             Ok(())
         }
     }

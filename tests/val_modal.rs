@@ -51,9 +51,9 @@ type Histories = (
 );
 
 fn modal_and_dense(sc: &flexfly::scenario::Scenario) -> Histories {
-    let p = flexfly::sim::general::prepare(sc).unwrap();
+    let p = flexfly::simulate::prepare(sc).unwrap();
     let mut obs = Collect(Vec::new());
-    let report = flexfly::sim::general::run(sc, &p, &mut [&mut obs], &mut |_| {}).unwrap();
+    let report = flexfly::simulate::run_prepared(sc, &p, &mut [&mut obs], &mut |_| {}).unwrap();
     let dt = 1.0 / sc.simulation.output_rate_hz;
     let grid = Grid {
         dt,
@@ -123,7 +123,7 @@ fn val_modal_equals_dense_on_random_models() {
             "n = {n}: modal vs dense {worst:.3e} of max {scale:.3e}"
         );
         // Before the gust: the free response, against nalgebra's expm.
-        let p = flexfly::sim::general::prepare(&sc).unwrap();
+        let p = flexfly::simulate::prepare(&sc).unwrap();
         for k in [1usize, 250, 1000] {
             let exact = (&p.sys.a * (k as f64 * 1e-3)).exp() * &x0;
             for i in 0..2 * n {

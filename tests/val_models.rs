@@ -271,8 +271,8 @@ fn val_export_roundtrip_simulate_csv() {
             }
         }
         assert_eq!(
-            compared, 9,
-            "{scenario}: t_s, 7 outputs and the gust are common"
+            compared, 14,
+            "{scenario}: t_s, the 12 outputs and the gust are common"
         );
     }
 }
@@ -556,9 +556,9 @@ fn val_random_models_against_matrix_exponential() {
         let sc_path = dir.path().join("s.toml");
         std::fs::write(&sc_path, sc_text).unwrap();
         let sc = flexfly::scenario::load(&sc_path, &[]).unwrap();
-        let p = flexfly::sim::general::prepare(&sc).unwrap();
+        let p = flexfly::simulate::prepare(&sc).unwrap();
         let mut obs = Collect(Vec::new());
-        flexfly::sim::general::run(&sc, &p, &mut [&mut obs], &mut |_| {}).unwrap();
+        flexfly::simulate::run_prepared(&sc, &p, &mut [&mut obs], &mut |_| {}).unwrap();
         let x0 = p.x0.clone();
         let scale = x0.amax();
         for t in [0.25, 1.0, 2.0] {
@@ -576,7 +576,7 @@ fn val_random_models_against_matrix_exponential() {
             }
         }
         // And its eigenvalues all decay (the model is stable), as the stability analysis says.
-        let (_, sys) = general::system_at(p.model as &dyn Aeroelastic, 1.0, 10.0).unwrap();
+        let (_, sys) = general::system_at(p.model.as_ref() as &dyn Aeroelastic, 1.0, 10.0).unwrap();
         assert!(
             general::eigenvalues(&sys)
                 .unwrap()

@@ -289,8 +289,8 @@ fn val_mode_displacement_exceeds_force_summation_by_the_load_shape() {
     let (lo, hi) = shape_ratio_bracket();
     let mut sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
     let l = sc.aircraft.semi_span_len;
-    let (mm, _) = flexfly::sim::general::matrix_model_of(&sc);
-    sc.plant = flexfly::scenario::Plant::File {
+    let (mm, _) = flexfly::simulate::matrix_model_of(&sc);
+    sc.plant = flexfly::scenario::Plant {
         model: std::sync::Arc::new(mm),
         initial: vec![0.0; 6],
     };
@@ -301,7 +301,7 @@ fn val_mode_displacement_exceeds_force_summation_by_the_load_shape() {
             *gradient = 160.0;
         }
     }
-    let p = flexfly::sim::general::prepare(&sc).unwrap();
+    let p = flexfly::simulate::prepare(&sc).unwrap();
     struct Rows(Vec<Vec<f64>>);
     impl flexfly::observe::Observer for Rows {
         fn chunk(&mut self, t: &[f64], v: &[f64], n: usize) -> Result<(), flexfly::Error> {
@@ -312,7 +312,7 @@ fn val_mode_displacement_exceeds_force_summation_by_the_load_shape() {
         }
     }
     let mut rows = Rows(Vec::new());
-    flexfly::sim::general::run(&sc, &p, &mut [&mut rows], &mut |_| {}).unwrap();
+    flexfly::simulate::run_prepared(&sc, &p, &mut [&mut rows], &mut |_| {}).unwrap();
     let col = |n: &str| {
         let i = p.channels.iter().position(|c| c.name == n).unwrap();
         rows.0.iter().map(|r| r[i]).collect::<Vec<f64>>()

@@ -49,17 +49,13 @@ fn val_dryden_psd_rms_matches_a_long_time_domain_run() {
             Ok(())
         }
     }
-    let mut sums = Sums(vec![[0.0; 2]; 9], 0);
-    flexfly::simulate::run(&sc, &mut [&mut sums], &mut |_| {}).unwrap();
+    let p = flexfly::simulate::prepare(&sc).unwrap();
+    let mut sums = Sums(vec![[0.0; 2]; p.channels.len()], 0);
+    flexfly::simulate::run_prepared(&sc, &p, &mut [&mut sums], &mut |_| {}).unwrap();
     let n = sums.1 as f64;
-    use flexfly::simulate::Channel;
-    for (channel, name) in [
-        (Channel::Pitch, "pitch"),
-        (Channel::TipDeflection, "tip_deflection"),
-        (Channel::PitchRate, "pitch_rate"),
-        (Channel::LoadFactor, "load_factor"),
-    ] {
-        let [s1, s2] = sums.0[channel as usize];
+    for name in ["pitch", "tip_deflection", "pitch_rate", "load_factor"] {
+        let channel = p.channels.iter().position(|c| c.name == name).unwrap();
+        let [s1, s2] = sums.0[channel];
         let rms_time = (s2 / n - (s1 / n).powi(2)).sqrt();
         let o = psd.outputs.iter().find(|o| o.name == name).unwrap();
         let rms_psd = o.rms.unwrap();
@@ -93,7 +89,7 @@ fn case1(
 ) {
     let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
     let sc = flexfly::scenario::load(&root().join("scenarios/dryden.toml"), &set).unwrap();
-    let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
+    let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
     (sc, mm, v)
 }
 

@@ -48,7 +48,7 @@ fn val_theodorsen_against_table() {
 #[test]
 fn val_pk_with_jones_equals_lag_state_eigenvalues() {
     let (sc, model) = case1();
-    let m = sc.model_file().unwrap();
+    let m = sc.model();
     assert_eq!(m.lags.len(), 2);
     let ss = general::stability(
         m.as_ref(),
@@ -107,7 +107,7 @@ fn val_pk_theodorsen_case1() {
         "p-k {} vs quasi-steady {q}",
         f.speed_ratio
     );
-    let m = sc.model_file().unwrap();
+    let m = sc.model();
     let ss = general::stability(
         m.as_ref(),
         sc.flight.density,
@@ -134,7 +134,7 @@ fn val_pk_theodorsen_case1() {
 fn val_sharp_edged_gust_follows_kussner() {
     use nalgebra::DVector;
     let (mut sc, model) = case1();
-    let mut mm = sc.model_file().unwrap().as_ref().clone();
+    let mut mm = sc.model().as_ref().clone();
     let qs = flexfly::model::paper::to_matrix_model(&model, sc.units, "qs");
     mm.mass *= 1e9;
     mm.outputs = (0..3)
@@ -144,6 +144,7 @@ fn val_sharp_edged_gust_follows_kussner() {
             displacement: DVector::zeros(3),
             velocity: DVector::zeros(3),
             acceleration: DVector::from_fn(3, |j, _| if i == j { 1.0 } else { 0.0 }),
+            velocity_per_speed: DVector::zeros(3),
             aero: None,
         })
         .collect();
@@ -162,11 +163,11 @@ fn val_sharp_edged_gust_follows_kussner() {
     sc.gusts = g.gusts.clone();
     sc.simulation.duration_s = 0.1;
     let m_eff = mm.mass_at(sc.flight.density);
-    sc.plant = flexfly::scenario::Plant::File {
+    sc.plant = flexfly::scenario::Plant {
         model: std::sync::Arc::new(mm),
         initial: vec![0.0; 6],
     };
-    let p = flexfly::sim::general::prepare(&sc).unwrap();
+    let p = flexfly::simulate::prepare(&sc).unwrap();
     struct Rows(Vec<(f64, Vec<f64>)>);
     impl flexfly::observe::Observer for Rows {
         fn chunk(&mut self, t: &[f64], v: &[f64], n: usize) -> Result<(), flexfly::Error> {
@@ -177,11 +178,11 @@ fn val_sharp_edged_gust_follows_kussner() {
         }
     }
     let mut rows = Rows(Vec::new());
-    flexfly::sim::general::run(&sc, &p, &mut [&mut rows], &mut |_| {}).unwrap();
-    let acc0 = 6; // after 3 DOFs and 3 rates
+    flexfly::simulate::run_prepared(&sc, &p, &mut [&mut rows], &mut |_| {}).unwrap();
+    let acc0 = p.first_output();
     let v = p.speed;
     let q = 0.5 * sc.flight.density * v * v;
-    let m = sc.model_file().unwrap();
+    let m = sc.model();
     let g0_c = &qs.g0 - &m.g0; // the circulatory share moved to the gust poles
     let b_r = m.reference_length;
     let mut worst = 0.0f64;
@@ -208,7 +209,7 @@ fn val_sharp_edged_gust_follows_kussner() {
 #[test]
 fn val_validate_unsteady_by_era() {
     let (sc, model) = case1();
-    let m = sc.model_file().unwrap();
+    let m = sc.model();
     let g = general::stability(
         m.as_ref(),
         sc.flight.density,

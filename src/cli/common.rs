@@ -232,10 +232,7 @@ pub fn load(path: &Path, set: &[String]) -> Result<Scenario, Error> {
 /// The paper aircraft of a scenario (quasi-steady, or built unsteady from [aircraft]); None for
 /// a model file of the user's.
 pub fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
-    match sc.model_file() {
-        Some(m) if !m.source.as_os_str().is_empty() => None,
-        _ => Some(sc.paper_model()),
-    }
+    sc.is_paper().then(|| sc.paper_model())
 }
 
 /// Most grid intervals of `stability`, `locus`, `compare` and per sweep axis; most sweep points.

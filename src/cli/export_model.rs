@@ -47,18 +47,15 @@ fn check(out: &Path, npz: Option<&Path>) -> anyhow::Result<()> {
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     check(&args.out, args.npz.as_deref())?;
     let sc = common::load(&args.scenario, set)?;
-    let mm = match sc.model_file() {
-        // The paper aircraft with unsteady aerodynamics: already built from [aircraft].
-        Some(m) if m.source.as_os_str().is_empty() => m.as_ref().clone(),
-        Some(_) => {
-            return Err(bad(format!(
-                "{}: export-model writes the paper aircraft; this scenario already names a model \
-                 file",
-                args.scenario.display()
-            )));
-        }
-        None => flexfly::model::paper::to_matrix_model(&sc.paper_model(), sc.units, &sc.name),
-    };
+    if !sc.is_paper() {
+        return Err(bad(format!(
+            "{}: export-model writes the paper aircraft; this scenario already names a model file",
+            args.scenario.display()
+        )));
+    }
+    // The paper aircraft in Roger form as it flies (with the Wagner and Kussner lags when
+    // unsteady).
+    let mm = sc.model().as_ref().clone();
     write(&mm, &args.out, args.npz.as_deref())?;
     let out = if flexfly::io::is_stdout(&args.out) {
         "stdout".to_string()

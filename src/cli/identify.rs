@@ -146,7 +146,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
 /// The eigenvalues of the scenario at `path` at its speed, labelled.
 fn eigenvalues(path: &Path, set: &[String]) -> anyhow::Result<Vec<GRoot>> {
     let sc = common::load(path, set)?;
-    let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
+    let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
     Ok(flexfly::analysis::general::labelled_roots(
         &mm,
         sc.flight.density,

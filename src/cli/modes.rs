@@ -78,7 +78,7 @@ fn file_speed(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<f64
                 "--speed-ratio: the model file has no reference_speed; give --speed",
             ));
         }
-        (None, None, _) => flexfly::sim::general::speed_of(m, sc.flight.speed),
+        (None, None, _) => flexfly::simulate::speed_of(m, sc.flight.speed),
     };
     check_speed(v)?;
     if let Some(r) = m.reference_speed.filter(|r| v / r > MAX_SPEED_RATIO) {

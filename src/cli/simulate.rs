@@ -1,15 +1,14 @@
 //! `flexfly simulate`: a perturbed flight integrated in time (initial disturbance and gusts),
 //! streamed to the CSV, the Rerun recording and the figure asked for.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use flexfly::observe::{CsvWriter, Observer};
 use flexfly::plot::PlotObserver;
 use flexfly::report;
 use flexfly::scenario::Scenario;
-use flexfly::sim::general;
-use flexfly::simulate::{self, Channel, SimReport};
+use flexfly::simulate::{self, SimReport};
 use flexfly::viz;
 
 use super::common::{self, Progress, RerunArgs, out, print_json};
@@ -21,8 +20,10 @@ pub struct Args {
     /// Write the time histories as CSV
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
-    /// CSV columns after t_s, comma-separated [default: all]: plunge, pitch, tip_deflection,
-    /// plunge_rate, pitch_rate, tip_rate, alpha, load_factor, gust
+    /// CSV columns after t_s, comma-separated, by channel name or column [default: all]; the
+    /// paper aircraft's: plunge, pitch, tip_deflection, plunge_rate, pitch_rate, tip_rate,
+    /// alpha, load_factor, root_bending_moment, root_shear, root_bending_moment_fs,
+    /// root_shear_fs, gust
     #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
     channels: Vec<String>,
     /// Draw the time histories with the detection verdict as PNG or SVG
@@ -46,11 +47,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     common::check_number("--exaggerate", args.exaggerate, 0.0, 1e6)?;
     common::check_plot(args.plot.as_deref())?;
     let sc = common::load(&args.scenario, set)?;
-    let report = if sc.model_file().is_some() {
-        run_file(&args, &sc)?
-    } else {
-        run_paper(&args, &sc)?
-    };
+    let report = fly(&args, &sc)?;
     if args.json {
         print_json(&report::sim_json(&report))?;
     } else {
@@ -64,56 +61,23 @@ fn samples(sc: &Scenario) -> usize {
     (sc.simulation.duration_s * sc.simulation.output_rate_hz) as usize
 }
 
-/// The paper aircraft's flight.
-fn run_paper(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
-    let channels = Channel::all_named(&args.channels, sc.units)?;
-    let prepared = simulate::prepare(sc)?;
-    let select = (!channels.is_empty()).then_some(channels.as_slice());
-    fly(
-        args,
-        sc,
-        &simulate::csv_columns(sc.units, select),
-        |s| viz::SimRecorder::new(s, sc, &prepared, args.exaggerate),
-        viz::SimRecorder::finish,
-        |obs, progress| simulate::run_measured(sc, &prepared, obs, progress),
-        |plot, report, path| plot.finish_paper(report, sc.units, path),
-    )
-}
-
-/// A model file's flight.
-fn run_file(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
-    let p = general::prepare(sc)?;
+/// Flies the scenario into the sinks asked for: the CSV of the selected channels, the Rerun
+/// recording and the figure. Every sink opens before any work, so a bad path or an absent
+/// viewer fails first; whatever happens, the outputs that hold data are completed.
+fn fly(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
+    let p = simulate::prepare(sc)?;
     let selected = p.channels_named(&args.channels)?;
-    let select = (!selected.is_empty()).then_some(selected.as_slice());
-    fly(
-        args,
-        sc,
-        &p.csv_columns(select),
-        |s| viz::FileRecorder::new(s, sc, &p, args.exaggerate),
-        viz::FileRecorder::finish,
-        |obs, progress| general::run_measured(sc, &p, obs, progress),
-        |plot, report, path| plot.finish_file(report, &p, path),
-    )
-}
-
-/// Flies `run` into the sinks asked for: the CSV of `columns`, the recording `open_rr` opens
-/// and the figure. Every sink opens before any work, so a bad path or an absent viewer fails
-/// first; whatever happens, the outputs that hold data are completed.
-fn fly<R: Observer>(
-    args: &Args,
-    sc: &Scenario,
-    columns: &[(usize, String)],
-    open_rr: impl FnOnce(&viz::RerunSink) -> Result<R, flexfly::Error>,
-    finish_rr: impl FnOnce(R, Option<&SimReport>) -> Result<(), flexfly::Error>,
-    run: impl FnOnce(&mut [&mut dyn Observer], &mut dyn FnMut(f64)) -> Result<SimReport, flexfly::Error>,
-    finish_plot: impl FnOnce(PlotObserver, &SimReport, &Path) -> Result<(), flexfly::Error>,
-) -> anyhow::Result<SimReport> {
+    let columns = p.csv_columns((!selected.is_empty()).then_some(selected.as_slice()));
     let mut csv = args
         .csv
         .as_ref()
-        .map(|path| CsvWriter::create(path, columns))
+        .map(|path| CsvWriter::create(path, &columns))
         .transpose()?;
-    let mut rr = args.rerun.sink().map(|s| open_rr(&s)).transpose()?;
+    let mut rr = args
+        .rerun
+        .sink()
+        .map(|s| viz::SimRecorder::new(&s, sc, &p, args.exaggerate))
+        .transpose()?;
     let mut plot = args.plot.as_ref().map(|_| PlotObserver::new(samples(sc)));
     let bar = Progress::simulated(args.quiet || args.json);
     let result = {
@@ -127,10 +91,10 @@ fn fly<R: Observer>(
         if let Some(p) = plot.as_mut() {
             obs.push(p);
         }
-        run(&mut obs, &mut |f| bar.at(f))
+        simulate::run_measured(sc, &p, &mut obs, &mut |f| bar.at(f))
     };
     bar.finish();
-    let rr_done = rr.map(|r| finish_rr(r, result.as_ref().ok())).transpose();
+    let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();
     let report = result?;
     // A failed recording fails the command: the CSV is then not moved into place.
     rr_done?;
@@ -138,7 +102,7 @@ fn fly<R: Observer>(
         c.finish()?;
     }
     if let (Some(path), Some(o)) = (&args.plot, plot) {
-        finish_plot(o, &report, path)?;
+        o.finish(&report, &p, path)?;
     }
     Ok(report)
 }

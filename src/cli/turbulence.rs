@@ -153,7 +153,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     }
     let sc = common::load(&args.scenario, set)?;
     let (spectrum, sigma, scale, source) = turbulence_of(&args, &sc)?;
-    let (mm, v) = flexfly::sim::general::matrix_model_of(&sc);
+    let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
     let design = design(&args, &sc)?;
     let mc = args
         .monte_carlo
@@ -164,7 +164,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     } else {
         "continuous turbulence (PSD loads)"
     };
-    flexfly::sim::general::require_stable(&sc, &mm, v, what)?;
+    flexfly::simulate::require_stable(&sc, &mm, v, what)?;
     let req = Request {
         spectrum,
         sigma,

@@ -252,12 +252,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
         margin_points: p.margin_points,
         margin_fit: p.margin_fit,
         excitation: (opts.turbulence.is_none() && campaign.unexcited).then(|| {
-            if campaign.base.model_file().is_some() {
-                "every observable root's eigenvector at once, the largest coordinate 0.01".into()
-            } else {
-                "1 deg of pitch, 5 deg/s of pitch rate, tip deflection 0.01 l and tip rate 0.2 l/s"
-                    .into()
-            }
+            "every observable root's eigenvector at once, the largest coordinate 0.01".into()
         }),
     })
 }
@@ -283,7 +278,7 @@ impl<'a> Campaign<'a> {
         let base = template.instantiate(&[]).map_err(Error::Scenario)?;
         let rng = rand_chacha::ChaCha8Rng::seed_from_u64(opts.seed);
         let normal = StandardNormal;
-        let (mm, _) = crate::sim::general::matrix_model_of(&base);
+        let (mm, _) = crate::simulate::matrix_model_of(&base);
         let unexcited = base.excites_nothing();
         Ok(Campaign {
             unexcited,
@@ -384,19 +379,20 @@ impl<'a> Campaign<'a> {
                 duration: None,
             },
         };
-        let mut rec = free_decay(
-            &Scenario {
-                gusts: vec![gust],
-                initial: Default::default(),
-                ..sc
-            },
-            false,
-        )?;
-        if rec.names.first().is_some_and(|n| n == "plunge") {
-            rec.names.remove(0);
-            rec.rows.iter_mut().for_each(|row| {
-                row.remove(0);
-            });
+        let mut sc = Scenario {
+            gusts: vec![gust],
+            ..sc
+        };
+        sc.at_rest();
+        let mut rec = free_decay(&sc, false)?;
+        // A rigid-body coordinate wanders under turbulence (a random walk, no mode of its own).
+        let keep: Vec<bool> = sc.plant.model.rigid.iter().map(|r| !r).collect();
+        if keep.iter().any(|k| !k) {
+            let pick = |row: &[f64]| -> Vec<f64> {
+                row.iter().zip(&keep).filter(|(_, k)| **k).map(|(v, _)| *v).collect()
+            };
+            rec.names = rec.names.iter().zip(&keep).filter(|(_, k)| **k).map(|(n, _)| n.clone()).collect();
+            rec.rows.iter_mut().for_each(|row| *row = pick(row));
         }
         Ok(rec)
     }
@@ -493,60 +489,37 @@ impl Predictions {
     }
 }
 
-/// The run's displacement channels as a record: plunge, pitch and tip deflection for the paper
-/// aircraft, every output of a model file.
-/// `excite`: start from `validate`'s default disturbance (the scenario gives none).
+/// The run's coordinates as a record, one channel per DOF (the generalized displacements: for
+/// the paper aircraft w/l, h/l and theta). `excite`: start from `validate`'s default
+/// disturbance, every observable root's eigenvector at once (the scenario gives none).
 fn free_decay(sc: &Scenario, excite: bool) -> Result<Record, Error> {
     let dt = 1.0 / sc.simulation.output_rate_hz;
-    /// The rows of the run, the channels at `select` (None: all).
-    struct Keep(Vec<Vec<f64>>, Option<[usize; 3]>);
+    /// The coordinates of every sample.
+    struct Keep(Vec<Vec<f64>>, usize);
     impl crate::observe::Observer for Keep {
-        fn chunk(&mut self, _t: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
-            let rows = values.chunks_exact(channels.max(1));
-            match self.1 {
-                Some(sel) => self.0.extend(rows.map(|r| sel.map(|i| r[i]).to_vec())),
-                None => self.0.extend(rows.map(|r| r.to_vec())),
-            }
+        fn chunk(&mut self, _t: &[f64], _values: &[f64], _channels: usize) -> Result<(), Error> {
             Ok(())
         }
-    }
-    if sc.model_file().is_none() {
-        use crate::simulate::Channel;
-        let sel = [Channel::Plunge, Channel::Pitch, Channel::TipDeflection].map(|c| c as usize);
-        let mut k = Keep(Vec::new(), Some(sel));
-        let l = sc.aircraft.semi_span_len;
-        let excited;
-        let sc = if excite {
-            excited = Scenario {
-                initial: super::validate::default_initial(l),
-                ..sc.clone()
-            };
-            &excited
-        } else {
-            sc
-        };
-        crate::simulate::run(sc, &mut [&mut k], &mut |_| {})?;
-        Ok(Record {
-            names: vec!["plunge".into(), "pitch".into(), "tip_deflection".into()],
-            dt,
-            t0: 0.0,
-            rows: k.0,
-        })
-    } else {
-        let mut p = crate::sim::general::prepare(sc)?;
-        if excite {
-            p.x0 = super::general::default_excitation(&p)?;
+        fn state(&mut self, _t: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
+            self.0.push(x.as_slice()[..self.1].to_vec());
+            Ok(())
         }
-        let mut k = Keep(Vec::new(), None);
-        crate::sim::general::run(sc, &p, &mut [&mut k], &mut |_| {})?;
-        let n = k.0.first().map_or(0, |r| r.len());
-        Ok(Record {
-            names: (0..n).map(|i| format!("y{i}")).collect(),
-            dt,
-            t0: 0.0,
-            rows: k.0,
-        })
+        fn wants_state(&self) -> bool {
+            true
+        }
     }
+    let mut p = crate::simulate::prepare(sc)?;
+    if excite {
+        p.x0 = super::general::default_excitation(&p)?;
+    }
+    let mut k = Keep(Vec::new(), p.model.dofs.len());
+    crate::simulate::run_prepared(sc, &p, &mut [&mut k], &mut |_| {})?;
+    Ok(Record {
+        names: p.model.dofs.clone(),
+        dt,
+        t0: 0.0,
+        rows: k.0,
+    })
 }
 
 #[cfg(test)]

@@ -15,8 +15,8 @@ use crate::error::{Error, NumericError};
 use crate::ident::validate::{ValidateOptions, Validation, check_roots, free_response_run};
 use crate::model::Aeroelastic;
 use crate::observe::Observer;
-use crate::scenario::{Plant, Scenario};
-use crate::sim::general::{self as sg, Prepared};
+use crate::scenario::Scenario;
+use crate::simulate::{self as sg, Prepared};
 use crate::sysid::{self, eigenvector};
 
 /// What the free response is made of: each non-zero root with its eigenvector, its shape in
@@ -84,7 +84,7 @@ fn modal_initial(signals: &[&RootSignal], n: usize, total: usize) -> DVector<f64
 /// The disturbance [`validate`] starts a model file's free response from when the scenario
 /// gives none: every observable root at once, equally visible ([`modal_initial`]).
 pub(crate) fn default_excitation(p: &Prepared) -> Result<DVector<f64>, Error> {
-    let roots = ga::labelled_roots(p.model, p.density, p.speed)?;
+    let roots = ga::labelled_roots(p.model.as_ref(), p.density, p.speed)?;
     let signals = root_signals(p, &roots)?;
     let (seen, _) = by_visibility(&signals);
     Ok(modal_initial(&seen, p.model.n(), p.sys.states()))
@@ -206,7 +206,7 @@ fn predicted_errors(
 
 /// Collects the monitored signals from `from_t` on.
 struct Collect<'a> {
-    p: &'a Prepared<'a>,
+    p: &'a Prepared,
     from_t: f64,
     t: Vec<f64>,
     y: Vec<Vec<f64>>,
@@ -234,15 +234,9 @@ impl Observer for Collect<'_> {
     }
 }
 
-/// Simulates the model file's free response (after its gusts) and identifies its roots.
+/// Simulates the model's free response (after its gusts) and identifies its roots.
 pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
-    let Plant::File { model, .. } = &sc.plant else {
-        return Err(Error::Unsupported {
-            parameter: "scenario",
-            reason: "ident::general validates model files; the paper aircraft has its own path"
-                .into(),
-        });
-    };
+    let model = &sc.plant.model;
     let mut p = sg::prepare(sc)?;
     let roots = ga::labelled_roots(model.as_ref(), p.density, p.speed)?;
     let signals = root_signals(&p, &roots)?;
@@ -258,7 +252,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         y: Vec::new(),
         x_start: None,
     };
-    sg::run(&run_sc, &p, &mut [&mut col], &mut |_| {})?;
+    sg::run_prepared(&run_sc, &p, &mut [&mut col], &mut |_| {})?;
     let (t, y) = (col.t, col.y);
     let n = y.len();
     let order = seen.len();
@@ -310,7 +304,7 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         window: [t[0], t[n - 1]],
         samples: outputs.len(),
         signals: names,
-        reference: "V_ref",
+        reference: model.reference_symbol,
         modes,
         unobservable: hidden
             .iter()

@@ -3,14 +3,10 @@
 
 use serde::Serialize;
 
-use crate::eigen::{self, C64, Label};
+use crate::eigen::C64;
 use crate::error::{Error, NumericError};
 use crate::model::SpeedSpec;
-use crate::model::paper::Initial;
-use crate::observe::Observer;
-use crate::scenario::{Plant, Scenario};
-use crate::simulate;
-use crate::sysid;
+use crate::scenario::Scenario;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ValidateOptions {
@@ -118,41 +114,6 @@ pub struct Unobserved {
     pub eigen: Complex,
 }
 
-struct Collect {
-    t: Vec<f64>,
-    x: Vec<[f64; 6]>,
-    from_t: f64,
-}
-
-impl Observer for Collect {
-    fn chunk(&mut self, _t_s: &[f64], _values: &[f64], _channels: usize) -> Result<(), Error> {
-        Ok(())
-    }
-    fn state(&mut self, t_s: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
-        if t_s >= self.from_t - 1e-12 {
-            let mut s = [0.0; 6];
-            s.copy_from_slice(&x.as_slice()[..6]);
-            self.t.push(t_s);
-            self.x.push(s);
-        }
-        Ok(())
-    }
-    fn wants_state(&self) -> bool {
-        true
-    }
-}
-
-/// A default disturbance that excites every mode: pitch, bending and their rates.
-pub fn default_initial(l: f64) -> Initial {
-    Initial {
-        pitch_deg: 1.0,
-        tip_deflection: 0.01 * l,
-        tip_rate: 0.2 * l,
-        pitch_rate_deg_s: 5.0,
-        ..Initial::default()
-    }
-}
-
 /// End of the last gust [s] (identification starts after it); error for endless gusts.
 fn gusts_end(sc: &Scenario, speed: f64) -> Result<f64, Error> {
     let mut end: f64 = 0.0;
@@ -180,65 +141,7 @@ pub(crate) fn free_response_run(
 
 /// Simulates the scenario's free response (after its gusts) and identifies the modes.
 pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
-    if sc.model_file().is_some() {
-        return super::general::validate(sc, opts);
-    }
-    let p = simulate::prepare(sc)?;
-    let l = sc.aircraft.semi_span_len;
-    let init = if sc.excites_nothing() {
-        default_initial(l)
-    } else {
-        sc.initial
-    };
-    let (t0, run_sc) = free_response_run(sc, p.speed, opts)?;
-    let mut col = Collect {
-        t: Vec::new(),
-        x: Vec::new(),
-        from_t: t0,
-    };
-    let x0 = crate::statespace::initial_state(&init, l);
-    simulate::run_from(&run_sc, &p, x0, &mut [&mut col], &mut |_| {})?;
-    let n = col.x.len();
-    if n < 60 {
-        return Err(NumericError::Other(format!("only {n} free-response samples before the amplitude limit; too few to identify the modes")).into());
-    }
-    // Decimate to at most ~320 samples: the Hankel matrices stay small, |s| dt stays << pi.
-    let q = (n / 320).max(1);
-    let dt = q as f64 / sc.simulation.output_rate_hz;
-    let outputs: Vec<Vec<f64>> = col
-        .x
-        .iter()
-        .step_by(q)
-        .map(|x| vec![x[0], x[1], x[2]])
-        .collect();
-    let id = sysid::era(&outputs, dt, 6)?;
-    let window_len = col.t[n - 1] - col.t[0];
-    let roots = eigen::labelled_roots(&p.model, p.speed / p.model.v_dc).ok_or_else(|| {
-        NumericError::Eigen {
-            speed: p.speed,
-            detail: "root finding failed".into(),
-        }
-    })?;
-    let named: Vec<(String, C64)> = roots
-        .iter()
-        .filter(|r| !matches!(r.label, Label::Altitude | Label::FlightPath))
-        .map(|r| (r.label.name().to_string(), r.lambda))
-        .collect();
-    let (modes, unidentifiable) = check_roots(&named, None, &id.poles, window_len, opts)?;
-    Ok(Validation {
-        pass: !modes.is_empty() && modes.iter().all(|m| m.pass),
-        speed: p.speed,
-        speed_ratio: Some(p.speed / p.model.v_dc),
-        units: sc.units,
-        window: [col.t[0], col.t[n - 1]],
-        samples: outputs.len(),
-        signals: ["plunge", "bending", "pitch"].map(String::from).to_vec(),
-        reference: "V_DC",
-        modes,
-        unobservable: Vec::new(),
-        unidentifiable,
-        margin: opts.margin,
-    })
+    super::general::validate(sc, opts)
 }
 
 /// Pairs each predicted root with the nearest unused identified pole and grades it:
@@ -337,11 +240,8 @@ pub fn time_domain_growth(
     let mut s = sc.clone();
     s.flight.speed = SpeedSpec::Ratio(r);
     s.gusts.clear();
-    match &mut s.plant {
-        Plant::Paper => s.initial = default_initial(sc.aircraft.semi_span_len),
-        // Zero: the general path then excites every root by its eigenvector.
-        Plant::File { initial, .. } => initial.iter_mut().for_each(|v| *v = 0.0),
-    }
+    // At rest: `validate` then excites every root by its eigenvector.
+    s.at_rest();
     let v = validate(&s, opts)?;
     let best = v
         .modes

@@ -40,6 +40,7 @@ struct RawModel {
     dofs: Vec<String>,
     rigid: Option<Vec<String>>,
     mode_labels: Option<Vec<String>>,
+    coordinate_channels: Option<bool>,
     structure: RawStructure,
     aero: Option<RawAero>,
     gust: Option<RawGustAero>,
@@ -85,6 +86,7 @@ struct RawOutput {
     displacement: Option<toml::Value>,
     velocity: Option<toml::Value>,
     acceleration: Option<toml::Value>,
+    velocity_per_speed: Option<toml::Value>,
     #[serde(rename = "A0")]
     a0: Option<toml::Value>,
     #[serde(rename = "A1")]
@@ -143,6 +145,10 @@ pub struct MatrixModel {
     pub geometry: Option<GeometryDef>,
     /// Per DOF, the name of a mode it dominates (default: the DOF's name).
     pub mode_labels: Vec<String>,
+    /// Whether a run's channels begin with the coordinates and their rates (key
+    /// `coordinate_channels`, default true). The paper aircraft says false: its physical outputs
+    /// (plunge, pitch, tip deflection and their rates) are those coordinates in units.
+    pub coordinate_channels: bool,
 }
 
 impl MatrixModel {
@@ -493,6 +499,7 @@ impl Loader<'_> {
             outputs,
             geometry,
             mode_labels,
+            coordinate_channels: raw.coordinate_channels.unwrap_or(true),
         })
     }
 
@@ -637,7 +644,11 @@ impl Loader<'_> {
             || o.lag.is_some()
             || o.g0.is_some()
             || o.gust_lag.is_some();
-        if o.displacement.is_none() && o.velocity.is_none() && o.acceleration.is_none() && !has_aero
+        if o.displacement.is_none()
+            && o.velocity.is_none()
+            && o.acceleration.is_none()
+            && o.velocity_per_speed.is_none()
+            && !has_aero
         {
             return Err(ScenarioError::Missing {
                 file: self.file.to_path_buf(),
@@ -653,6 +664,11 @@ impl Loader<'_> {
             displacement: self.vector(&key("displacement"), o.displacement.as_ref(), n)?,
             velocity: self.vector(&key("velocity"), o.velocity.as_ref(), n)?,
             acceleration: self.vector(&key("acceleration"), o.acceleration.as_ref(), n)?,
+            velocity_per_speed: self.vector(
+                &key("velocity_per_speed"),
+                o.velocity_per_speed.as_ref(),
+                n,
+            )?,
             aero,
             unit: o.unit.unwrap_or_default(),
             name: o.name,
@@ -1235,6 +1251,9 @@ impl TomlWriter<'_> {
                     .join(", ")
             );
         }
+        if !m.coordinate_channels {
+            let _ = writeln!(s, "coordinate_channels = false");
+        }
     }
 
     /// `[structure]`: M, C, K.
@@ -1310,6 +1329,7 @@ impl TomlWriter<'_> {
             ("displacement", &o.displacement),
             ("velocity", &o.velocity),
             ("acceleration", &o.acceleration),
+            ("velocity_per_speed", &o.velocity_per_speed),
         ] {
             if v.iter().any(|x| *x != 0.0) {
                 let _ = writeln!(s, "{k} = {}", vec_text(v.as_slice()));

@@ -69,7 +69,8 @@ impl SecondOrder {
     }
 }
 
-/// A physical output y = displacement . xi + velocity . xi' + acceleration . xi'' plus, when
+/// A physical output y = displacement . xi + (velocity + velocity_per_speed / V) . xi'
+/// + acceleration . xi'' plus, when
 /// it carries an aerodynamic load (a force-summation load), that load in the model's own
 /// Roger form ([`OutputAero`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -81,6 +82,9 @@ pub struct OutputDef {
     pub displacement: DVector<f64>,
     pub velocity: DVector<f64>,
     pub acceleration: DVector<f64>,
+    /// Divided by the flight speed V before it multiplies xi': an angle of attack
+    /// theta + w'/V, in the output's unit times speed per coordinate rate (zero by default).
+    pub velocity_per_speed: DVector<f64>,
     pub aero: Option<OutputAero>,
 }
 
@@ -125,6 +129,9 @@ impl OutputDef {
             gust: 0.0,
             gust_lags: Vec::new(),
         };
+        if self.velocity_per_speed.iter().any(|x| *x != 0.0) {
+            r.velocity.axpy(1.0 / f.speed, &self.velocity_per_speed, 1.0);
+        }
         if let Some(a) = &self.aero {
             let (v, rho) = (f.speed, f.density);
             let q = 0.5 * rho * v * v;

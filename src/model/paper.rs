@@ -622,6 +622,7 @@ pub fn to_matrix_model_with(
         outputs: paper_outputs(model, units),
         geometry: Some(Airframe::new(a).geometry_def()),
         mode_labels: vec!["pitch".into(), "bending".into(), "pitch".into()],
+        coordinate_channels: false,
     };
     push_force_summation_loads(&mut mm, model, &at, units, theory);
     if let crate::aero::Theory::Unsteady { wagner, kussner } = theory {
@@ -685,6 +686,7 @@ fn paper_outputs(model: &Model, units: crate::units::Units) -> Vec<super::Output
             displacement: row(d),
             velocity: row(vel),
             acceleration: row(acc),
+            velocity_per_speed: DVector::zeros(3),
             aero: None,
         };
     let (len, spd) = (units.length(), units.speed());
@@ -701,6 +703,11 @@ fn paper_outputs(model: &Model, units: crate::units::Units) -> Vec<super::Output
         out("plunge_rate", spd, z, [l, 0.0, 0.0], z),
         out("pitch_rate", "deg/s", z, [0.0, 0.0, deg], z),
         out("tip_rate", spd, z, [0.0, l, 0.0], z),
+        // The rigid angle of attack theta + w'/V (w = l w_l), the stall check of a disturbance.
+        super::OutputDef {
+            velocity_per_speed: row([deg * l, 0.0, 0.0]),
+            ..out("alpha", "deg", [0.0, 0.0, deg], z, z)
+        },
         out("load_factor", "g", z, z, [-l / units.g0(), 0.0, 0.0]),
         // Wing-root loads per wing half by the mode-displacement method: with the assumed shape
         // gamma(eta) = (6 eta^2 - 4 eta^3 + eta^4)/3 and a uniform beam, omega0^2 = (16/5 EI/l^3)
@@ -769,6 +776,7 @@ fn push_force_summation_loads(
             displacement: DVector::zeros(3),
             velocity: DVector::zeros(3),
             acceleration: vec(&col(w.inertia, 1.0)),
+            velocity_per_speed: DVector::zeros(3),
             aero: Some(super::OutputAero {
                 a0: vec(&a0),
                 a1: vec(&a1),

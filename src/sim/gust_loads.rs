@@ -10,7 +10,6 @@ use serde::Serialize;
 
 use crate::error::Error;
 use crate::inputs::{Gust, GustShape};
-use crate::model::paper::Initial;
 use crate::scenario::Scenario;
 use crate::units::{FT, Units};
 
@@ -129,29 +128,13 @@ pub fn tuned_gust(
     fg: f64,
     start_s: f64,
 ) -> Result<TunedGust, Error> {
-    // The paper aircraft flies as its exported model (built once): that one has the wing-root
-    // bending moment and shear outputs.
-    let paper = sc.model_file().is_none();
-    let (mm, v) = crate::sim::general::matrix_model_of(sc);
-    crate::sim::general::require_stable(sc, &mm, v, "the tuned discrete gust (worst peaks)")?;
+    let (mm, v) = crate::simulate::matrix_model_of(sc);
+    crate::simulate::require_stable(sc, &mm, v, "the tuned discrete gust (worst peaks)")?;
     let mut base = sc.clone();
-    base.initial = Initial::default();
-    if paper {
-        base.plant = crate::scenario::Plant::File {
-            model: std::sync::Arc::new(mm),
-            initial: vec![0.0; 6],
-        };
-    }
-    // At rest in the air: the model's own initial state is cleared too.
-    if let crate::scenario::Plant::File { initial, .. } = &mut base.plant {
-        initial.iter_mut().for_each(|x| *x = 0.0);
-    }
-    // The named outputs of the paper aircraft, not its nondimensional coordinates.
-    let names: Option<Vec<String>> = paper.then(|| {
-        base.model_file()
-            .map(|m| m.outputs.iter().map(|o| o.name.clone()).collect())
-            .unwrap_or_default()
-    });
+    // At rest in the air: the gust is the only disturbance.
+    base.at_rest();
+    // The peaks of the whole linear response: an amplitude limit would cut them short.
+    base.simulation.limits.clear();
     let fly = |h: f64| -> Result<GradientRun, Error> {
         {
             // Past the CS range 30 ..= 350 ft the caller has warned; the formula extends.
@@ -175,12 +158,8 @@ pub fn tuned_gust(
                     gradient: h,
                 },
             }];
-            let p = crate::sim::general::prepare(&s)?;
-            let mut peaks = crate::sim::general::run(&s, &p, &mut [], &mut |_| {})?.peaks;
-            if let Some(names) = &names {
-                peaks.retain(|p| names.contains(&p.channel));
-            }
-            let peaks = peaks
+            let peaks = crate::simulate::run(&s, &mut [], &mut |_| {})?
+                .peaks
                 .into_iter()
                 .filter(|p| !p.channel.starts_with("gust"))
                 .map(|p| (p.channel, p.unit, p.max_abs, p.t_s))

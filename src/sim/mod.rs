@@ -1,6 +1,4 @@
-//! Simulation of any model: the general time integration loop ([`general`]), gust loads and
-//! Monte Carlo batches.
+//! Batches of simulations on top of [`crate::simulate`]: gust loads and Monte Carlo.
 
-pub mod general;
 pub mod gust_loads;
 pub mod monte_carlo;
