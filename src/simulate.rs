@@ -114,7 +114,23 @@ pub struct Channel {
     d: f64,
 }
 
-/// A model file's scenario at its flight condition, ready to integrate.
+impl Channel {
+    /// Whether the gust velocity reaches this channel directly (d != 0: an acceleration or an
+    /// aerodynamic load).
+    pub fn feeds_gust(&self) -> bool {
+        self.d != 0.0
+    }
+
+    /// Whether this channel is a constant multiple of `other` (parallel rows [c, d], to 1e-12).
+    pub fn parallel_to(&self, other: &Channel) -> bool {
+        let dot = self.c.dot(&other.c) + self.d * other.d;
+        let na = (self.c.norm_squared() + self.d * self.d).sqrt();
+        let nb = (other.c.norm_squared() + other.d * other.d).sqrt();
+        na > 0.0 && nb > 0.0 && (dot.abs() / (na * nb) - 1.0).abs() <= 1e-12
+    }
+}
+
+/// A scenario's model at its flight condition, ready to integrate.
 pub struct Prepared {
     pub model: Arc<MatrixModel>,
     pub speed: f64,
@@ -144,6 +160,17 @@ impl Prepared {
         } else {
             0
         }
+    }
+
+    /// Whether channel `i` reads only rigid-body displacements (the paper aircraft's plunge):
+    /// neutral coordinates that wander as a random walk under turbulence.
+    pub fn reads_only_rigid_displacement(&self, i: usize) -> bool {
+        let ch = &self.channels[i];
+        let n = self.model.dofs.len();
+        let rigid = |j: usize| j < n && self.model.rigid[j];
+        ch.d == 0.0
+            && ch.c.iter().any(|v| *v != 0.0)
+            && ch.c.iter().enumerate().all(|(j, v)| *v == 0.0 || rigid(j))
     }
 
     /// Indices in [`Self::channels`] of the channels called `names` (surrounding spaces

@@ -367,6 +367,7 @@ impl<'a> Campaign<'a> {
                     ..sc
                 },
                 self.unexcited,
+                false,
             );
         };
         let scale_length = crate::inputs::default_scale_length(sc.units, true);
@@ -384,17 +385,7 @@ impl<'a> Campaign<'a> {
             ..sc
         };
         sc.at_rest();
-        let mut rec = free_decay(&sc, false)?;
-        // A rigid-body coordinate wanders under turbulence (a random walk, no mode of its own).
-        let keep: Vec<bool> = sc.plant.model.rigid.iter().map(|r| !r).collect();
-        if keep.iter().any(|k| !k) {
-            let pick = |row: &[f64]| -> Vec<f64> {
-                row.iter().zip(&keep).filter(|(_, k)| **k).map(|(v, _)| *v).collect()
-            };
-            rec.names = rec.names.iter().zip(&keep).filter(|(_, k)| **k).map(|(n, _)| n.clone()).collect();
-            rec.rows.iter_mut().for_each(|row| *row = pick(row));
-        }
-        Ok(rec)
+        free_decay(&sc, false, true)
     }
 }
 
@@ -489,33 +480,42 @@ impl Predictions {
     }
 }
 
-/// The run's coordinates as a record, one channel per DOF (the generalized displacements: for
-/// the paper aircraft w/l, h/l and theta). `excite`: start from `validate`'s default
-/// disturbance, every observable root's eigenvector at once (the scenario gives none).
-fn free_decay(sc: &Scenario, excite: bool) -> Result<Record, Error> {
+/// The run's response channels as a record (every channel but the gust and multiples of an
+/// earlier one; `modal::identify` scales each to unit RMS). `excite`: start from `validate`'s default disturbance, every
+/// observable root's eigenvector at once (the scenario gives none). `turbulence`: without the
+/// channels that read only rigid-body displacements (they wander as a random walk under
+/// turbulence, with no mode of their own) and those that carry the gust itself (a direct
+/// feedthrough: NExT takes the correlations of the response for free decays).
+fn free_decay(sc: &Scenario, excite: bool, turbulence: bool) -> Result<Record, Error> {
     let dt = 1.0 / sc.simulation.output_rate_hz;
-    /// The coordinates of every sample.
-    struct Keep(Vec<Vec<f64>>, usize);
+    /// The rows of the run, the channels at `select`.
+    struct Keep(Vec<Vec<f64>>, Vec<usize>);
     impl crate::observe::Observer for Keep {
-        fn chunk(&mut self, _t: &[f64], _values: &[f64], _channels: usize) -> Result<(), Error> {
+        fn chunk(&mut self, _t: &[f64], values: &[f64], channels: usize) -> Result<(), Error> {
+            let rows = values.chunks_exact(channels.max(1));
+            self.0
+                .extend(rows.map(|r| self.1.iter().map(|&i| r[i]).collect::<Vec<f64>>()));
             Ok(())
-        }
-        fn state(&mut self, _t: f64, x: &nalgebra::DVector<f64>) -> Result<(), Error> {
-            self.0.push(x.as_slice()[..self.1].to_vec());
-            Ok(())
-        }
-        fn wants_state(&self) -> bool {
-            true
         }
     }
     let mut p = crate::simulate::prepare(sc)?;
     if excite {
         p.x0 = super::general::default_excitation(&p)?;
     }
-    let mut k = Keep(Vec::new(), p.model.dofs.len());
+    let mut select: Vec<usize> = Vec::new();
+    for i in 0..p.channels.len() - 1 {
+        let skip = turbulence && (p.reads_only_rigid_displacement(i) || p.channels[i].feeds_gust());
+        // A multiple of a channel already kept measures nothing new (the paper aircraft's
+        // mode-displacement root loads are its tip deflection scaled).
+        if !skip && !select.iter().any(|&j| p.channels[i].parallel_to(&p.channels[j])) {
+            select.push(i);
+        }
+    }
+    let names = select.iter().map(|&i| p.channels[i].name.clone()).collect();
+    let mut k = Keep(Vec::new(), select);
     crate::simulate::run_prepared(sc, &p, &mut [&mut k], &mut |_| {})?;
     Ok(Record {
-        names: p.model.dofs.clone(),
+        names,
         dt,
         t0: 0.0,
         rows: k.0,
