@@ -291,11 +291,7 @@ impl ChunkBuffer {
             self.k0 = k;
         }
         let j = self.t_s.len();
-        self.states
-            .column_mut(j)
-            .iter_mut()
-            .zip(x.iter())
-            .for_each(|(a, b)| *a = *b);
+        self.states.column_mut(j).copy_from_slice(x.as_slice());
         self.t_s.push(t);
         self.w_g.push(w);
         if self.t_s.len() == self.states.ncols() {
@@ -346,7 +342,7 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
     x0: DVector<f64>,
     grid: Grid,
     settings: &Settings,
-    limit: &dyn Fn(&DVector<f64>) -> bool,
+    limit: &dyn Fn(&[f64]) -> bool,
     sink: &mut dyn ChunkSink,
 ) -> Result<Outcome<DVector<f64>>, NumericError> {
     if settings.method == Method::Exact {
@@ -364,7 +360,7 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
         };
     }
     fixed!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 18 20 22 24);
-    run_buffered(ss, input, x0, grid, settings, limit, sink)
+    run_buffered(ss, input, x0, grid, settings, &|x: &DVector<f64>| limit(x.as_slice()), sink)
 }
 
 /// The largest state dimension [`run_chunked`] integrates fixed-size.
@@ -406,23 +402,17 @@ impl<const N: usize> Dynamics<nalgebra::Const<N>> for Fixed<N> {
     }
 }
 
-/// [`run_buffered`] on a fixed-size copy of the system; `limit` sees the state through one
-/// preallocated dynamic vector.
+/// [`run_buffered`] on a fixed-size copy of the system.
 fn run_fixed<const N: usize>(
     ss: &Fixed<N>,
     input: &mut GustField,
     x0: &DVector<f64>,
     grid: Grid,
     settings: &Settings,
-    limit: &dyn Fn(&DVector<f64>) -> bool,
+    limit: &dyn Fn(&[f64]) -> bool,
     sink: &mut dyn ChunkSink,
 ) -> Result<Outcome<DVector<f64>>, NumericError> {
-    let scratch = RefCell::new(DVector::zeros(N));
-    let limit_n = |x: &nalgebra::SVector<f64, N>| {
-        let mut s = scratch.borrow_mut();
-        s.copy_from_slice(x.as_slice());
-        limit(&s)
-    };
+    let limit_n = |x: &nalgebra::SVector<f64, N>| limit(x.as_slice());
     let out = run_buffered(
         ss,
         input,

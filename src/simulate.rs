@@ -609,9 +609,19 @@ pub fn run_prepared(
         .iter()
         .map(|&(i, lim)| (p.channels[i].c.clone(), p.channels[i].d, lim))
         .collect();
-    let limit = |x: &DVector<f64>| {
-        x.iter().any(|v| v.abs() > 1e150)
-            || limit_rows.iter().any(|(c, _, lim)| c.dot(x).abs() > *lim)
+    // Checked at every accepted step and sample: the rows' non-zeros only (a limit usually
+    // reads one or two states).
+    let sparse: Vec<(Vec<(usize, f64)>, f64)> = limit_rows
+        .iter()
+        .map(|(c, _, lim)| {
+            let nz = c.iter().enumerate().filter(|(_, v)| **v != 0.0);
+            (nz.map(|(j, v)| (j, *v)).collect(), *lim)
+        })
+        .collect();
+    let limit = |x: &[f64]| {
+        sparse.iter().any(|(row, lim)| {
+            row.iter().map(|&(j, v)| v * x[j]).sum::<f64>().abs() > *lim
+        }) || x.iter().any(|v| v.abs() > 1e150)
     };
     let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
     let rows = p.monitor.nrows();
@@ -628,7 +638,13 @@ pub fn run_prepared(
         p,
         observers,
         progress,
-        limits: &limits,
+        // The adaptive methods and rk4 stop at a limit in the integrator (at accepted steps
+        // and samples); `exact` leaves its outputs to the sink.
+        limits: if settings.method == integrate::Method::Exact {
+            &limits
+        } else {
+            &[]
+        },
         gust_spans: sc
             .gusts
             .iter()
