@@ -73,7 +73,9 @@ fn bench(c: &mut Criterion) {
     // peaks), with and without the 4-column CSV that bench/compare.py writes.
     let scen = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_086.toml");
     let dir = tempfile::tempdir().unwrap();
-    let cols: Vec<String> = ["plunge", "pitch", "tip_deflection"].map(String::from).to_vec();
+    let cols: Vec<String> = ["plunge", "pitch", "tip_deflection"]
+        .map(String::from)
+        .to_vec();
     for with_csv in [false, true] {
         g.bench_function(
             if with_csv {

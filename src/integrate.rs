@@ -360,7 +360,15 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
         };
     }
     fixed!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 18 20 22 24);
-    run_buffered(ss, input, x0, grid, settings, &|x: &DVector<f64>| limit(x.as_slice()), sink)
+    run_buffered(
+        ss,
+        input,
+        x0,
+        grid,
+        settings,
+        &|x: &DVector<f64>| limit(x.as_slice()),
+        sink,
+    )
 }
 
 /// The largest state dimension [`run_chunked`] integrates fixed-size.

@@ -2180,7 +2180,6 @@ impl PlotObserver {
             events: Vec::new(),
         }
     }
-
 }
 
 impl Observer for PlotObserver {

@@ -207,7 +207,12 @@ pub struct Plant {
 
 impl std::fmt::Debug for Plant {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Plant({}, {:?})", self.model.source.display(), self.initial)
+        write!(
+            f,
+            "Plant({}, {:?})",
+            self.model.source.display(),
+            self.initial
+        )
     }
 }
 
@@ -628,7 +633,10 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     let (initial, plant) = match model_file {
         None => {
             let initial = validate_paper_initial(&c, &aircraft, flight.density, raw.initial)?;
-            (initial, paper_plant(&aircraft, &flight, &initial, units, &name, &aero))
+            (
+                initial,
+                paper_plant(&aircraft, &flight, &initial, units, &name, &aero),
+            )
         }
         Some(m) => {
             let x0 = validate_file_initial(&c, &m, flight.density, raw.initial)?;

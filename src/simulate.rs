@@ -619,9 +619,10 @@ pub fn run_prepared(
         })
         .collect();
     let limit = |x: &[f64]| {
-        sparse.iter().any(|(row, lim)| {
-            row.iter().map(|&(j, v)| v * x[j]).sum::<f64>().abs() > *lim
-        }) || x.iter().any(|v| v.abs() > 1e150)
+        sparse
+            .iter()
+            .any(|(row, lim)| row.iter().map(|&(j, v)| v * x[j]).sum::<f64>().abs() > *lim)
+            || x.iter().any(|v| v.abs() > 1e150)
     };
     let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
     let rows = p.monitor.nrows();

@@ -507,7 +507,11 @@ fn free_decay(sc: &Scenario, excite: bool, turbulence: bool) -> Result<Record, E
         let skip = turbulence && (p.reads_only_rigid_displacement(i) || p.channels[i].feeds_gust());
         // A multiple of a channel already kept measures nothing new (the paper aircraft's
         // mode-displacement root loads are its tip deflection scaled).
-        if !skip && !select.iter().any(|&j| p.channels[i].parallel_to(&p.channels[j])) {
+        if !skip
+            && !select
+                .iter()
+                .any(|&j| p.channels[i].parallel_to(&p.channels[j]))
+        {
             select.push(i);
         }
     }

@@ -69,8 +69,8 @@ impl SecondOrder {
     }
 }
 
-/// A physical output y = displacement . xi + (velocity + velocity_per_speed / V) . xi'
-/// + acceleration . xi'' plus, when
+/// A physical output y = displacement . xi + (velocity + velocity_per_speed / V) . xi' plus
+/// acceleration . xi'' and, when
 /// it carries an aerodynamic load (a force-summation load), that load in the model's own
 /// Roger form ([`OutputAero`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -130,7 +130,8 @@ impl OutputDef {
             gust_lags: Vec::new(),
         };
         if self.velocity_per_speed.iter().any(|x| *x != 0.0) {
-            r.velocity.axpy(1.0 / f.speed, &self.velocity_per_speed, 1.0);
+            r.velocity
+                .axpy(1.0 / f.speed, &self.velocity_per_speed, 1.0);
         }
         if let Some(a) = &self.aero {
             let (v, rho) = (f.speed, f.density);
