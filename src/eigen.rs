@@ -199,14 +199,14 @@ pub fn mode_shape_at(mbk: &Mbk, s: C64) -> Vector3<C64> {
 
 /// One root of the coupled system with its shape and label.
 #[derive(Debug, Clone)]
-pub struct Root {
+pub struct PaperRoot {
     pub lambda: C64,
     /// [w/l, h/l, theta]; None for the altitude / flight-path roots.
     pub shape: Option<Vector3<C64>>,
     pub label: Label,
 }
 
-impl Root {
+impl PaperRoot {
     /// Undamped natural frequency |s| [rad/s].
     pub fn natural_frequency(&self) -> f64 {
         self.lambda.norm()
@@ -272,7 +272,7 @@ fn raw_roots_near(mbk: &Mbk, near: &[C64; 4]) -> Option<[(C64, Vector3<C64>); 4]
 
 /// Follows the four non-zero roots over increasing speed, labelling them by continuity.
 #[derive(Debug, Clone)]
-pub struct Tracker {
+pub struct PaperTracker {
     prev: [(C64, Vector3<C64>, Label); 4],
     pub ratio: f64,
 }
@@ -280,11 +280,11 @@ pub struct Tracker {
 /// Speed ratio V/V_DC at which labels are first assigned, and the first tracking step.
 pub const LABEL_RATIO: f64 = 0.02;
 pub const TRACK_STEP: f64 = 0.005;
-/// Adaptive tracking bounds (see [`Tracker::advance`]).
+/// Adaptive tracking bounds (see [`PaperTracker::advance`]).
 pub const TRACK_STEP_MAX: f64 = 0.04;
 pub const TRACK_STEP_MIN: f64 = 0.000625;
 
-impl Tracker {
+impl PaperTracker {
     /// Starts at V/V_DC = LABEL_RATIO: the pair of higher frequency is the bending mode.
     pub fn new(model: &Model) -> Option<Self> {
         let r = raw_roots(&model.at_ratio(LABEL_RATIO))?;
@@ -300,7 +300,7 @@ impl Tracker {
         for &i in &idx[2..] {
             prev[i].2 = Label::Bending;
         }
-        Some(Tracker {
+        Some(PaperTracker {
             prev,
             ratio: LABEL_RATIO,
         })
@@ -309,7 +309,7 @@ impl Tracker {
     /// Moves to `ratio` and returns the labelled roots. Steps adapt: up to TRACK_STEP_MAX while
     /// the pairing of old and new roots is unambiguous (the best permutation far cheaper than
     /// the next), halved down to TRACK_STEP_MIN where roots approach each other.
-    pub fn advance(&mut self, model: &Model, ratio: f64) -> Option<[Root; 4]> {
+    pub fn advance(&mut self, model: &Model, ratio: f64) -> Option<[PaperRoot; 4]> {
         let dir = if ratio >= self.ratio { 1.0 } else { -1.0 };
         let mut h = TRACK_STEP;
         while (ratio - self.ratio) * dir > 1e-15 {
@@ -333,7 +333,7 @@ impl Tracker {
                 h = (step * 2.0).min(TRACK_STEP_MAX);
             }
         }
-        Some(self.prev.map(|(s, v, l)| Root {
+        Some(self.prev.map(|(s, v, l)| PaperRoot {
             lambda: s,
             shape: Some(v),
             label: l,
@@ -376,11 +376,11 @@ fn assign(
 
 /// All six roots at V/V_DC = `ratio`, labelled by continuity from low speed, sorted by label
 /// then by imaginary part (positive first).
-pub fn labelled_roots(model: &Model, ratio: f64) -> Option<Vec<Root>> {
-    let mut t = Tracker::new(model)?;
+pub fn labelled_roots(model: &Model, ratio: f64) -> Option<Vec<PaperRoot>> {
+    let mut t = PaperTracker::new(model)?;
     let four = t.advance(model, ratio)?;
     let mut all = vec![
-        Root {
+        PaperRoot {
             lambda: C64::new(0.0, 0.0),
             shape: Some(Vector3::new(
                 C64::new(1.0, 0.0),
@@ -389,7 +389,7 @@ pub fn labelled_roots(model: &Model, ratio: f64) -> Option<Vec<Root>> {
             )),
             label: Label::Altitude,
         },
-        Root {
+        PaperRoot {
             lambda: C64::new(0.0, 0.0),
             shape: None,
             label: Label::FlightPath,
@@ -447,7 +447,7 @@ mod tests {
             },
         ] {
             let model = Model::new(&ac, 0.0023769);
-            let mut t = Tracker::new(&model).unwrap();
+            let mut t = PaperTracker::new(&model).unwrap();
             for i in 0..300 {
                 let r = 0.03 + 0.005 * i as f64;
                 let tracked = t.advance(&model, r).unwrap();

@@ -238,7 +238,7 @@ fn draw_onset<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, frequency: f64, lab
 /// root (upper half-plane) as a path over speed, the paper aircraft's uncoupled modes dashed,
 /// real roots as small points, marks every 0.2 of the reference speed, the flutter onset.
 pub fn locus_general(
-    points: &[crate::analysis::general::GLocusPoint],
+    points: &[crate::analysis::general::LocusPoint],
     stability: Option<&crate::analysis::general::Stability>,
     title: &str,
     path: &Path,
@@ -250,7 +250,7 @@ pub fn locus_general(
 
 fn locus_general_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    points: &[crate::analysis::general::GLocusPoint],
+    points: &[crate::analysis::general::LocusPoint],
     stability: Option<&crate::analysis::general::Stability>,
     title: &str,
 ) -> Res {
@@ -300,7 +300,7 @@ fn label_colour(labels: &[String], l: &str) -> RGBColor {
 /// The paper aircraft's uncoupled roots (upper half-plane) dashed, in their label's colour.
 fn draw_uncoupled<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
-    points: &[crate::analysis::general::GLocusPoint],
+    points: &[crate::analysis::general::LocusPoint],
     labels: &[String],
 ) -> Res {
     let mut names: Vec<&str> = Vec::new();
@@ -337,7 +337,7 @@ fn draw_uncoupled<DB: DrawingBackend>(
 /// A dot with its value on each label's top root at every 0.2 of the reference speed.
 fn draw_ratio_marks<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
-    points: &[crate::analysis::general::GLocusPoint],
+    points: &[crate::analysis::general::LocusPoint],
     reference: f64,
     symbol: &str,
 ) -> Res {
@@ -386,7 +386,7 @@ fn draw_ratio_marks<DB: DrawingBackend>(
 /// first appearance.
 fn draw_mode_paths<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
-    points: &[crate::analysis::general::GLocusPoint],
+    points: &[crate::analysis::general::LocusPoint],
 ) -> Result<Vec<String>, String> {
     use crate::analysis::general::RootKind;
     let mut labels: Vec<String> = Vec::new();
@@ -427,7 +427,7 @@ fn draw_mode_paths<DB: DrawingBackend>(
 /// The real roots (not the zero roots) of every speed as small grey points on the real axis.
 fn draw_real_roots<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
-    points: &[crate::analysis::general::GLocusPoint],
+    points: &[crate::analysis::general::LocusPoint],
 ) -> Res {
     use crate::analysis::general::RootKind;
     let real: Vec<(f64, f64)> = points
@@ -452,8 +452,8 @@ fn draw_real_roots<DB: DrawingBackend>(
 /// `compare --plot`: the quasi-steady locus (solid) and the unsteady lag-state locus (dashed)
 /// of the pitch and bending modes in one s-plane, with each theory's flutter point.
 pub fn compare_locus(
-    qs: &[crate::analysis::general::GLocusPoint],
-    us: &[crate::analysis::general::GLocusPoint],
+    qs: &[crate::analysis::general::LocusPoint],
+    us: &[crate::analysis::general::LocusPoint],
     cmp: &crate::analysis::compare::Comparison,
     title: &str,
     path: &Path,
@@ -465,8 +465,8 @@ pub fn compare_locus(
 
 fn compare_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    qs: &[crate::analysis::general::GLocusPoint],
-    us: &[crate::analysis::general::GLocusPoint],
+    qs: &[crate::analysis::general::LocusPoint],
+    us: &[crate::analysis::general::LocusPoint],
     cmp: &crate::analysis::compare::Comparison,
     title: &str,
 ) -> Res {
@@ -500,11 +500,11 @@ struct Curve {
 
 /// The upper roots of pitch and bending of both theories (the highest root of each mode label).
 fn compare_curves(
-    qs: &[crate::analysis::general::GLocusPoint],
-    us: &[crate::analysis::general::GLocusPoint],
+    qs: &[crate::analysis::general::LocusPoint],
+    us: &[crate::analysis::general::LocusPoint],
 ) -> Vec<Curve> {
     use crate::analysis::general::RootKind;
-    let upper = |pts: &[crate::analysis::general::GLocusPoint], l: &str| -> Vec<(f64, f64)> {
+    let upper = |pts: &[crate::analysis::general::LocusPoint], l: &str| -> Vec<(f64, f64)> {
         pts.iter()
             .filter_map(|p| {
                 p.roots
@@ -2023,7 +2023,7 @@ fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &
 /// one cycle of each.
 pub fn mode_shape_general(
     dofs: &[String],
-    root: &crate::analysis::general::GRoot,
+    root: &crate::analysis::general::Root,
     title: &str,
     path: &Path,
 ) -> Result<(), Error> {

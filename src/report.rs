@@ -410,7 +410,7 @@ pub struct IdPair {
 /// Pairs each identified mode with the nearest oscillatory eigenvalue (upper half-plane).
 pub fn identify_pairs(
     id: &crate::ident::modal::Identification,
-    roots: &[crate::analysis::general::GRoot],
+    roots: &[crate::analysis::general::Root],
 ) -> Vec<IdPair> {
     crate::ident::modal::nearest_roots(&id.modes, roots)
         .into_iter()
@@ -429,7 +429,7 @@ pub fn identify_pairs(
 pub fn identify_text(
     name: &str,
     id: &crate::ident::modal::Identification,
-    roots: Option<&[crate::analysis::general::GRoot]>,
+    roots: Option<&[crate::analysis::general::Root]>,
 ) -> String {
     use std::fmt::Write as _;
     let method = match id.method {
@@ -538,7 +538,7 @@ fn segment_spread_table(s: &mut String, id: &crate::ident::modal::Identification
 fn eigen_comparison_table(
     s: &mut String,
     id: &crate::ident::modal::Identification,
-    roots: &[crate::analysis::general::GRoot],
+    roots: &[crate::analysis::general::Root],
 ) {
     s.push_str("against the eigenvalues:\n");
     let _ = writeln!(

@@ -809,7 +809,7 @@ pub fn record_locus_general(
     sink: &RerunSink,
     sc: &Scenario,
     model: &dyn crate::model::Aeroelastic,
-    pts: &[crate::analysis::general::GLocusPoint],
+    pts: &[crate::analysis::general::LocusPoint],
 ) -> Result<(), Error> {
     use crate::analysis::general::RootKind;
     use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView};
@@ -856,7 +856,7 @@ pub fn record_locus_general(
     let unit = model.units().speed();
     for p in pts {
         r.set_time_sequence("airspeed", airspeed_tick(model, p.speed));
-        let shown: Vec<&crate::analysis::general::GRoot> = p
+        let shown: Vec<&crate::analysis::general::Root> = p
             .roots
             .iter()
             .filter(|x| x.kind != RootKind::Zero)
@@ -900,7 +900,7 @@ pub fn record_modes_general(
     sink: &RerunSink,
     sc: &Scenario,
     model: &crate::model::matrices::MatrixModel,
-    roots: &[crate::analysis::general::GRoot],
+    roots: &[crate::analysis::general::Root],
     table: &str,
     animate: Option<&str>,
     ex: f64,
@@ -992,7 +992,7 @@ pub fn record_modes_general(
 }
 
 /// Labels of the oscillatory roots (upper half-plane), once each.
-pub fn oscillatory_labels(roots: &[crate::analysis::general::GRoot]) -> Vec<String> {
+pub fn oscillatory_labels(roots: &[crate::analysis::general::Root]) -> Vec<String> {
     let mut v: Vec<String> = Vec::new();
     for r in roots
         .iter()

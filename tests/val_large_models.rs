@@ -175,7 +175,7 @@ fn val_adaptive_labels_match_fine_steps() {
     let v = 9.0;
     let adaptive = general::labelled_roots(&m, 1.0, v).unwrap();
     let v0 = general::label_speed(&m, v);
-    let mut t = general::GTracker::new(&m, 1.0, v0).unwrap();
+    let mut t = general::Tracker::new(&m, 1.0, v0).unwrap();
     let steps = ((v / v0).ln() / 2e-3).ceil() as usize;
     for k in 1..=steps {
         t.advance(v0 * (v / v0).powf(k as f64 / steps as f64))
@@ -198,7 +198,7 @@ fn val_adaptive_labels_match_fine_steps() {
     }
     assert!(checked >= 40);
     // The point of adapting: far fewer decompositions than fixed 2 % steps (196 here).
-    let mut t = general::GTracker::new(&m, 1.0, v0).unwrap();
+    let mut t = general::Tracker::new(&m, 1.0, v0).unwrap();
     t.advance(v).unwrap();
     assert!(t.decompositions < 60, "{} decompositions", t.decompositions);
 }

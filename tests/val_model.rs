@@ -226,7 +226,7 @@ fn val_locus_equals_the_quartic_roots_and_labels() {
     let v = model.v_dc;
     let pts = general::locus(&mm, model.derived.rho, 0.05 * v, 1.5 * v, n).unwrap();
     assert_eq!(pts.len(), n + 1);
-    let mut t = eigen::Tracker::new(&model).unwrap();
+    let mut t = eigen::PaperTracker::new(&model).unwrap();
     let mut checked = 0;
     for p in &pts {
         let r = p.speed / v;

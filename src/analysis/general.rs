@@ -40,7 +40,7 @@ pub enum RootKind {
 
 /// One root with its mode shape over the coordinates.
 #[derive(Debug, Clone, PartialEq)]
-pub struct GRoot {
+pub struct Root {
     pub lambda: C64,
     pub kind: RootKind,
     /// Name carried by continuity (a DOF name, `lag` or `rigid`).
@@ -49,7 +49,7 @@ pub struct GRoot {
     pub shape: Vec<C64>,
 }
 
-impl GRoot {
+impl Root {
     pub fn natural_frequency(&self) -> f64 {
         self.lambda.norm()
     }
@@ -105,7 +105,7 @@ pub fn dynamic_matrix(so: &SecondOrder, s: C64) -> DMatrix<C64> {
 }
 
 /// Roots at one speed with kinds and shapes (labels: dominant coordinate, not yet tracked).
-pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>, NumericError> {
+pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<Root>, NumericError> {
     let (so, sys) = system_at(model, rho, v)?;
     let e = crate::linalg::eigen(&sys.motion(), false).map_err(|e| NumericError::Eigen {
         speed: v,
@@ -145,7 +145,7 @@ pub fn roots_at(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<Vec<GRoot>,
             RootKind::Lag => "lag".to_string(),
             RootKind::Mode => dominant(model, &so, &shape),
         };
-        out.push(GRoot {
+        out.push(Root {
             lambda,
             kind,
             label,
@@ -205,7 +205,7 @@ const CANDIDATES: usize = 4;
 /// [`CANDIDATES`] roots nearest each prediction (all pairs among any left over). `predicted[i]`
 /// is where `prev[i]` is expected now. Returns `next[j]`'s partner in `prev`, and whether every
 /// oscillatory pairing was clear ([`clear_pairing`]; nearly real pairs exempt).
-pub fn carry_labels(prev: &[GRoot], predicted: &[C64], next: &mut [GRoot]) -> (Vec<usize>, bool) {
+pub fn carry_labels(prev: &[Root], predicted: &[C64], next: &mut [Root]) -> (Vec<usize>, bool) {
     let scale = prev
         .iter()
         .chain(next.iter())
@@ -216,7 +216,7 @@ pub fn carry_labels(prev: &[GRoot], predicted: &[C64], next: &mut [GRoot]) -> (V
     let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(prev.len() * k);
     let mut clear = true;
     let mut near: Vec<(f64, usize)> = Vec::with_capacity(next.len());
-    let cost = |p: &GRoot, q: &GRoot, d: f64| {
+    let cost = |p: &Root, q: &Root, d: f64| {
         d / scale + 0.2 * (1.0 - mac(&p.shape, &q.shape)) + if p.kind == q.kind { 0.0 } else { 0.5 }
     };
     let mut nearest = vec![usize::MAX; prev.len()];
@@ -298,10 +298,10 @@ fn fold(s: C64) -> C64 {
 /// of it (a longer, poorly predicted move can jump branches where two roots veer past each
 /// other); or it moved by rounding only.
 fn clear_pairing(
-    prev: &[GRoot],
+    prev: &[Root],
     i: usize,
     predicted: C64,
-    next: &[GRoot],
+    next: &[Root],
     scale: f64,
 ) -> (bool, usize) {
     let p = fold(predicted);
@@ -339,7 +339,7 @@ fn clear_pairing(
 /// Initial labels: the dominant coordinate, made unique per oscillatory pair (`pitch`,
 /// `pitch#2`, ... by frequency) so that two modes of one coordinate stay apart. `#`, not `-`:
 /// "q3-2" read as a subtraction, and DOF names cannot contain `#`.
-fn unique_labels(roots: &mut [GRoot]) {
+fn unique_labels(roots: &mut [Root]) {
     let mut order: Vec<usize> = (0..roots.len())
         .filter(|&i| roots[i].kind == RootKind::Mode && roots[i].lambda.im >= 0.0)
         .collect();
@@ -376,10 +376,10 @@ fn unique_labels(roots: &mut [GRoot]) {
 /// where the greedy pairing is taken as it is). Each root's rate dlambda/dV from its last step
 /// predicts where it will be.
 #[derive(Clone)]
-pub struct GTracker<'a> {
+pub struct Tracker<'a> {
     model: &'a dyn Aeroelastic,
     rho: f64,
-    prev: Vec<GRoot>,
+    prev: Vec<Root>,
     /// dlambda/dV of each root of `prev`, from its last step (0 before the first).
     rate: Vec<C64>,
     v_prev: f64,
@@ -394,13 +394,13 @@ pub const MAX_STEP: f64 = 0.25;
 /// The shortest: below it a pairing that is still unclear is taken as the greedy gives it.
 pub const MIN_STEP: f64 = 1e-3;
 
-impl<'a> GTracker<'a> {
+impl<'a> Tracker<'a> {
     /// Labels at speed `v0` by dominant coordinate.
     pub fn new(model: &'a dyn Aeroelastic, rho: f64, v0: f64) -> Result<Self, NumericError> {
         let mut prev = roots_at(model, rho, v0)?;
         unique_labels(&mut prev);
         let rate = vec![C64::new(0.0, 0.0); prev.len()];
-        Ok(GTracker {
+        Ok(Tracker {
             model,
             rho,
             prev,
@@ -411,12 +411,12 @@ impl<'a> GTracker<'a> {
         })
     }
 
-    pub fn roots(&self) -> &[GRoot] {
+    pub fn roots(&self) -> &[Root] {
         &self.prev
     }
 
     /// Roots at `v`, labels carried by continuity.
-    pub fn advance(&mut self, v: f64) -> Result<&[GRoot], NumericError> {
+    pub fn advance(&mut self, v: f64) -> Result<&[Root], NumericError> {
         self.advance_onto(v, None)
     }
 
@@ -425,8 +425,8 @@ impl<'a> GTracker<'a> {
     pub fn advance_onto(
         &mut self,
         v: f64,
-        at_v: Option<Vec<GRoot>>,
-    ) -> Result<&[GRoot], NumericError> {
+        at_v: Option<Vec<Root>>,
+    ) -> Result<&[Root], NumericError> {
         let mut at_v = at_v;
         while self.v_prev != v {
             let remaining = (v / self.v_prev).ln();
@@ -489,14 +489,14 @@ pub fn labelled_roots(
     model: &dyn Aeroelastic,
     rho: f64,
     v: f64,
-) -> Result<Vec<GRoot>, NumericError> {
-    let mut t = GTracker::new(model, rho, label_speed(model, v))?;
+) -> Result<Vec<Root>, NumericError> {
+    let mut t = Tracker::new(model, rho, label_speed(model, v))?;
     let mut r = t.advance(v)?.to_vec();
     sort_roots(&mut r);
     Ok(r)
 }
 
-fn sort_roots(r: &mut [GRoot]) {
+fn sort_roots(r: &mut [Root]) {
     r.sort_by(|a, b| {
         let ka = (
             a.kind != RootKind::Mode,
@@ -516,9 +516,9 @@ fn sort_roots(r: &mut [GRoot]) {
 
 /// A locus point: speed and its labelled roots.
 #[derive(Debug, Clone)]
-pub struct GLocusPoint {
+pub struct LocusPoint {
     pub speed: f64,
-    pub roots: Vec<GRoot>,
+    pub roots: Vec<Root>,
     /// The paper aircraft's uncoupled pitch and bending roots (each coordinate alone, the
     /// dashed loci of its Figs. 3, 5 and 9; [`paper_uncoupled`]); empty for other models.
     pub uncoupled: Vec<(String, C64)>,
@@ -541,9 +541,9 @@ pub fn locus(
     v0: f64,
     v1: f64,
     steps: usize,
-) -> Result<Vec<GLocusPoint>, NumericError> {
+) -> Result<Vec<LocusPoint>, NumericError> {
     use rayon::prelude::*;
-    let mut t = GTracker::new(model, rho, label_speed(model, v0))?;
+    let mut t = Tracker::new(model, rho, label_speed(model, v0))?;
     let speeds: Vec<f64> = (0..=steps)
         .map(|i| v0 + (v1 - v0) * i as f64 / steps.max(1) as f64)
         .collect();
@@ -552,7 +552,7 @@ pub fn locus(
     // small against its work; the labels follow in order between chunks.
     for chunk in speeds.chunks(256 * rayon::current_num_threads().max(1)) {
         // The first failure in speed order, whatever the scheduling (see `crossings_by_eigenvalues`).
-        let roots: Vec<Vec<GRoot>> = chunk
+        let roots: Vec<Vec<Root>> = chunk
             .par_iter()
             .map(|&v| roots_at(model, rho, v))
             .collect::<Vec<_>>()
@@ -561,7 +561,7 @@ pub fn locus(
         for (&v, at_v) in chunk.iter().zip(roots) {
             let mut r = t.advance_onto(v, Some(at_v))?.to_vec();
             sort_roots(&mut r);
-            out.push(GLocusPoint {
+            out.push(LocusPoint {
                 speed: v,
                 roots: r,
                 uncoupled: Vec::new(),
@@ -838,7 +838,7 @@ pub fn stability_with(
     let grid: Vec<f64> = (0..=steps)
         .map(|i| v0 + (v1 - v0) * i as f64 / steps as f64)
         .collect();
-    let tracker = GTracker::new(model, rho, label_speed(model, v0))?;
+    let tracker = Tracker::new(model, rho, label_speed(model, v0))?;
     let r = tracker
         .roots()
         .iter()
@@ -882,7 +882,7 @@ pub fn stability_with(
 /// flips it, so a crossing is an onset when the coefficient leaves this sign (as the paper
 /// aircraft's a0 > 0) and a restabilization when it returns: a statically unstable aircraft whose
 /// unstable root comes back through zero restabilizes.
-fn stable_sign(c_low: f64, low: &[GRoot]) -> bool {
+fn stable_sign(c_low: f64, low: &[Root]) -> bool {
     let unstable_real = low
         .iter()
         .filter(|x| {
@@ -894,7 +894,7 @@ fn stable_sign(c_low: f64, low: &[GRoot]) -> bool {
     (c_low > 0.0) != (unstable_real % 2 == 1)
 }
 
-type Crossings = (Vec<GRoot>, Vec<FlutterCrossing>, Vec<DivergenceCrossing>);
+type Crossings = (Vec<Root>, Vec<FlutterCrossing>, Vec<DivergenceCrossing>);
 
 fn flutter_at(
     model: &dyn Aeroelastic,
@@ -924,7 +924,7 @@ fn crossings_by_polynomial(
     model: &dyn Aeroelastic,
     rho: f64,
     grid: &[f64],
-    tracker: GTracker,
+    tracker: Tracker,
     r: usize,
 ) -> Result<Option<Crossings>, NumericError> {
     let v0 = grid[0];
@@ -1373,8 +1373,8 @@ fn polish_on_polynomial(
 }
 
 /// The label of the upper-half-plane root of `roots` nearest to `root` or its conjugate.
-fn nearest_label(roots: &[GRoot], root: C64) -> String {
-    let dist = |x: &GRoot| {
+fn nearest_label(roots: &[Root], root: C64) -> String {
+    let dist = |x: &Root| {
         (x.lambda - root)
             .norm()
             .min((x.lambda - root.conj()).norm())
@@ -1400,7 +1400,7 @@ fn degenerate(v: f64) -> NumericError {
 fn label_back(
     polys: &[charpoly::ScaledPoly],
     grid: &[f64],
-    low: &[GRoot],
+    low: &[Root],
     root: C64,
     poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
 ) -> Result<Option<String>, NumericError> {
@@ -1532,7 +1532,7 @@ fn crossings_by_eigenvalues(
     model: &dyn Aeroelastic,
     rho: f64,
     grid: &[f64],
-    tracker: GTracker,
+    tracker: Tracker,
     r: usize,
 ) -> Result<Crossings, NumericError> {
     use rayon::prelude::*;
@@ -1562,7 +1562,7 @@ fn crossings_by_continuation(
     rho: f64,
     v0: f64,
     v1: f64,
-    tracker: GTracker,
+    tracker: Tracker,
     r: usize,
 ) -> Result<Crossings, NumericError> {
     let span = v1 - v0;
@@ -1726,7 +1726,7 @@ fn crossings_between(
     model: &dyn Aeroelastic,
     rho: f64,
     samples: &[Sample],
-    tracker: GTracker,
+    tracker: Tracker,
     r: usize,
 ) -> Result<Crossings, NumericError> {
     let v0 = samples[0].v;
@@ -1808,7 +1808,7 @@ fn finish(
     v0: f64,
     v1: f64,
     r: usize,
-    low: &[GRoot],
+    low: &[Root],
     flutter: Vec<FlutterCrossing>,
     divergence: Vec<DivergenceCrossing>,
 ) -> Stability {

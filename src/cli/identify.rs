@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use flexfly::analysis::general::GRoot;
+use flexfly::analysis::general::Root;
 use flexfly::ident::modal;
 use flexfly::report;
 use flexfly::viz;
@@ -144,7 +144,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
 }
 
 /// The eigenvalues of the scenario at `path` at its speed, labelled.
-fn eigenvalues(path: &Path, set: &[String]) -> anyhow::Result<Vec<GRoot>> {
+fn eigenvalues(path: &Path, set: &[String]) -> anyhow::Result<Vec<Root>> {
     let sc = common::load(path, set)?;
     let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
     Ok(flexfly::analysis::general::labelled_roots(

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use flexfly::analysis::general::{GRoot, RootKind};
+use flexfly::analysis::general::{Root, RootKind};
 use flexfly::model::matrices::MatrixModel;
 use flexfly::report;
 use flexfly::scenario::{MAX_SPEED_RATIO, Scenario};
@@ -95,7 +95,7 @@ fn file_speed(args: &Args, sc: &Scenario, m: &MatrixModel) -> anyhow::Result<f64
 
 /// The oscillatory roots of a model file at one speed, by label.
 struct Roots {
-    roots: Vec<GRoot>,
+    roots: Vec<Root>,
     labels: Vec<String>,
     /// The least damped oscillatory mode's label: what --animate without a name and --plot
     /// without --mode show.
@@ -103,7 +103,7 @@ struct Roots {
 }
 
 impl Roots {
-    fn new(roots: Vec<GRoot>) -> Self {
+    fn new(roots: Vec<Root>) -> Self {
         let labels = viz::oscillatory_labels(&roots);
         let least_damped = roots
             .iter()

@@ -188,9 +188,9 @@ fn extrapolate(xs: &[f64], ys: &[f64], x_min: f64) -> Option<Extrapolation> {
 /// One identified mode per eigenvalue label, the nearest to it, in order of frequency: a spurious
 /// pole nearest to the same eigenvalue would otherwise pose as a second body-freedom mode.
 fn one_per_label<'a, 'r>(
-    mut pairs: Vec<(&'a IdMode, &'r general::GRoot)>,
-) -> Vec<(&'a IdMode, &'r general::GRoot)> {
-    let d = |(m, e): &(&IdMode, &general::GRoot)| {
+    mut pairs: Vec<(&'a IdMode, &'r general::Root)>,
+) -> Vec<(&'a IdMode, &'r general::Root)> {
+    let d = |(m, e): &(&IdMode, &general::Root)| {
         (crate::eigen::C64::new(m.sigma, m.frequency) - e.lambda).norm()
     };
     pairs.sort_by(|a, b| a.1.label.cmp(&b.1.label).then(d(a).total_cmp(&d(b))));
@@ -547,7 +547,7 @@ mod tests {
             segments: None,
             floor: None,
         };
-        let root = |label: &str, w: f64, z: f64| general::GRoot {
+        let root = |label: &str, w: f64, z: f64| general::Root {
             lambda: crate::eigen::C64::new(-z * w, w),
             kind: general::RootKind::Mode,
             label: label.into(),

@@ -10,7 +10,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::analysis::general::{self as ga, C64, GRoot, RootKind};
+use crate::analysis::general::{self as ga, C64, Root, RootKind};
 use crate::error::{Error, NumericError};
 use crate::ident::validate::{ValidateOptions, Validation, check_roots, free_response_run};
 use crate::model::Aeroelastic;
@@ -37,7 +37,7 @@ const UNOBSERVABLE: f64 = 1e-8;
 /// the validate runs' integration tolerance (rtol 1e-11).
 const INTEGRATION_NOISE: f64 = 1e-11;
 
-fn root_signals(p: &Prepared, roots: &[GRoot]) -> Result<Vec<RootSignal>, Error> {
+fn root_signals(p: &Prepared, roots: &[Root]) -> Result<Vec<RootSignal>, Error> {
     let a = p.sys.motion();
     let nm = a.nrows();
     let (c, _) = p.monitor();

@@ -833,8 +833,8 @@ pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Ident
 /// Each identified mode with the nearest oscillatory eigenvalue (upper half-plane) of `roots`.
 pub fn nearest_roots<'a, 'r>(
     modes: &'a [IdMode],
-    roots: &'r [crate::analysis::general::GRoot],
-) -> Vec<(&'a IdMode, &'r crate::analysis::general::GRoot)> {
+    roots: &'r [crate::analysis::general::Root],
+) -> Vec<(&'a IdMode, &'r crate::analysis::general::Root)> {
     modes
         .iter()
         .filter_map(|m| {

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use serde_json::{Value, json};
 
-use crate::analysis::general::{GLocusPoint, GRoot, RootKind, Stability};
+use crate::analysis::general::{LocusPoint, Root, RootKind, Stability};
 use crate::eigen::C64;
 use crate::error::Error;
 use crate::model::Aeroelastic;
@@ -18,7 +18,7 @@ fn kind_name(k: RootKind) -> &'static str {
     }
 }
 
-fn root_json(r: &GRoot, dofs: &[String]) -> Value {
+fn root_json(r: &Root, dofs: &[String]) -> Value {
     json!({
         "label": r.label,
         "kind": kind_name(r.kind),
@@ -52,7 +52,7 @@ pub fn modes_json(
     model: &dyn Aeroelastic,
     v: f64,
     rho: f64,
-    roots: &[GRoot],
+    roots: &[Root],
     uncoupled: &[(String, C64)],
 ) -> Value {
     // M, B, K of M xi'' + B xi' + K xi = F at this speed and density (structure plus the
@@ -93,7 +93,7 @@ pub fn modes_json(
 pub fn modes_text(
     model: &dyn Aeroelastic,
     v: f64,
-    roots: &[GRoot],
+    roots: &[Root],
     uncoupled: &[(String, C64)],
 ) -> String {
     let mut s = String::new();
@@ -260,7 +260,7 @@ pub fn stability_text(st: &Stability, model: &dyn Aeroelastic) -> String {
     s
 }
 
-pub fn locus_json(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> Value {
+pub fn locus_json(model: &dyn Aeroelastic, points: &[LocusPoint]) -> Value {
     json!({
         "model": model.name(),
         "reference_speed": model.reference_speed(),
@@ -279,7 +279,7 @@ pub fn locus_json(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> Value {
 }
 
 /// One line per speed: each oscillatory mode (upper half-plane) by label.
-pub fn locus_text(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> String {
+pub fn locus_text(model: &dyn Aeroelastic, points: &[LocusPoint]) -> String {
     let mut s = String::new();
     let mut labels: Vec<String> = Vec::new();
     for p in points {
@@ -330,7 +330,7 @@ pub fn locus_text(model: &dyn Aeroelastic, points: &[GLocusPoint]) -> String {
 /// The locus as CSV: one row per speed and root (speed, speed_ratio, label, kind, re, im).
 pub fn locus_csv(
     model: &dyn Aeroelastic,
-    points: &[GLocusPoint],
+    points: &[LocusPoint],
     path: &Path,
 ) -> Result<(), Error> {
     crate::io::write_atomic(path, |w| {
