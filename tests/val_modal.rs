@@ -140,11 +140,29 @@ fn val_modal_equals_dense_on_random_models() {
 
 /// A free-free model: plunge h is a rigid DOF with no stiffness and no aerodynamics, so A has a
 /// defective double zero (h'' = 0: a Jordan block; its eigenvectors are parallel). The block
-/// form keeps it as one 2x2 block beside the pitch pair; h(t) = h0 + h0' t exactly.
+/// form keeps it as one 2x2 block beside the pitch pair; h(t) = h0 + h0' t exactly. Three
+/// uncoupled oscillators take it past the 8 states that `exact` steps dense.
 #[test]
 fn val_jordan_block_is_kept_as_one_block() {
     let dir = tempfile::tempdir().unwrap();
-    let model = "name = \"free plunge\"\nunits = \"si\"\nreference_length = 1.0\ndofs = [\"h\", \"theta\"]\nrigid = [\"h\"]\n[structure]\nmass = [[2.0, 0.0], [0.0, 1.0]]\ndamping = [[0.0, 0.0], [0.0, 0.2]]\nstiffness = [[0.0, 0.0], [0.0, 100.0]]\n[aero]\nA0 = [[0.0, 0.0], [0.0, 0.0]]\nA1 = [[0.0, 0.0], [0.0, 0.0]]\n";
+    let diag = |v: [f64; 5]| {
+        let rows: Vec<String> = (0..5)
+            .map(|i| {
+                let r: Vec<String> = (0..5)
+                    .map(|j| format!("{:?}", if i == j { v[i] } else { 0.0 }))
+                    .collect();
+                format!("[{}]", r.join(", "))
+            })
+            .collect();
+        format!("[{}]", rows.join(", "))
+    };
+    let model = format!(
+        "name = \"free plunge\"\nunits = \"si\"\nreference_length = 1.0\ndofs = [\"h\", \"theta\", \"q1\", \"q2\", \"q3\"]\nrigid = [\"h\"]\n[structure]\nmass = {}\ndamping = {}\nstiffness = {}\n",
+        diag([2.0, 1.0, 1.0, 1.0, 1.0]),
+        diag([0.0, 0.2, 0.1, 0.1, 0.1]),
+        diag([0.0, 100.0, 400.0, 900.0, 1600.0])
+    );
+    let model = model.as_str();
     let sc = scenario(
         dir.path(),
         model,
@@ -163,7 +181,7 @@ fn val_jordan_block_is_kept_as_one_block() {
             "h at t = {t}: {}",
             y[0]
         );
-        for i in 0..4 {
+        for i in 0..10 {
             assert!(
                 (y[i] - x[i]).abs() < 1e-12,
                 "state {i} at t = {t}: {} vs {}",
@@ -232,6 +250,41 @@ fn val_fallback_to_dense_is_reported() {
     for (y, x) in modal.iter().zip(&dense) {
         for i in 0..2 * n {
             assert_eq!(y[i], x[i] + 0.0);
+        }
+    }
+}
+
+/// Up to 8 states `exact` steps the dense e^{A dt} fixed-size (the paper aircraft has 6): the
+/// run says so and equals the dynamic dense stepping.
+#[test]
+fn val_small_system_steps_dense_fixed_size() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/case1_x045.toml");
+    let sc = flexfly::scenario::load(
+        &path,
+        &[
+            "simulation.method=exact".into(),
+            "simulation.duration=1.0".into(),
+        ],
+    )
+    .unwrap();
+    let (fixed, dense, report, _) = modal_and_dense(&sc);
+    let st = report.stepping.as_ref().expect("stepping reported");
+    assert_eq!(st.kind, SteppingKind::Dense, "{st:?}");
+    assert!(
+        st.note.as_deref().unwrap_or("").contains("6 states"),
+        "{st:?}"
+    );
+    assert_eq!(fixed.len(), dense.len());
+    // The channels plunge, pitch and tip deflection against the dense states w/l, h/l, theta.
+    let l = sc.aircraft.semi_span_len;
+    for (y, x) in fixed.iter().zip(&dense) {
+        let want = [l * x[0], x[2].to_degrees(), l * x[1]];
+        for (i, w) in want.iter().enumerate() {
+            assert!(
+                (y[i] - w).abs() <= 1e-12 * (1e-3 + w.abs()),
+                "{} vs {w}",
+                y[i]
+            );
         }
     }
 }

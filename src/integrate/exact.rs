@@ -476,6 +476,50 @@ where
 /// A state past this magnitude (or non-finite) ends a chunked exact run: the blow-up guard.
 pub const GUARD: f64 = 1e150;
 
+/// Up to this many states [`run_chunked`] steps the dense e^{A dt} in fixed-size arithmetic
+/// (n^2 stack products a step cost less than the modal blocks' loops and the transform at
+/// that size; the paper aircraft has 6).
+pub const DENSE_FIXED_MAX: usize = 8;
+
+/// Dense stepping of an N-state system in fixed-size arithmetic, samples into `buf`; the
+/// state where the guard tripped, if it did.
+#[allow(clippy::too_many_arguments)]
+fn dense_fixed<const N: usize>(
+    a: &DMatrix<f64>,
+    g: &DVector<f64>,
+    x0: &DVector<f64>,
+    input: &mut GustField,
+    grid: Grid,
+    chunk: usize,
+    buf: &mut ChunkBuffer,
+    sink: &mut dyn ChunkSink,
+) -> Result<(WorkStats, Option<(f64, DVector<f64>)>), NumericError> {
+    let dim = nalgebra::Const::<N>;
+    let full = Step::new(dim, a, g, grid.dt);
+    if !full.finite() {
+        return Err(NumericError::Integration {
+            t_s: 0.0,
+            detail: "the transition matrix e^{A dt} is not finite".into(),
+        });
+    }
+    let mut step = Dense { full, dim, a, g };
+    let guard = |x: &nalgebra::SVector<f64, N>| x.iter().any(|v| !(v.abs() <= GUARD));
+    let x0 = nalgebra::SVector::<f64, N>::from_column_slice(x0.as_slice());
+    let (stats, hit) = march(
+        &mut step,
+        input,
+        x0,
+        grid,
+        chunk,
+        &guard,
+        &mut |k, t, x, w| buf.push(sink, k, t, x, w),
+    );
+    Ok((
+        stats,
+        hit.map(|(t, x)| (t, DVector::from_column_slice(x.as_slice()))),
+    ))
+}
+
 /// [`super::run_chunked`] for the `exact` method: modal stepping where A block-diagonalizes
 /// with cond(T) <= [`super::modal::CONDITION_MAX`], dense otherwise.
 pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
@@ -490,6 +534,35 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
     let n = x0.len();
     let width = chunk.clamp(1, CHUNK_COLUMNS);
     let mut buf = ChunkBuffer::new(n, width);
+    if n <= DENSE_FIXED_MAX {
+        sink.coordinates(None);
+        macro_rules! fixed {
+            ($($n:literal)*) => {
+                match n {
+                    $($n => dense_fixed::<$n>(&a, &g, &x0, input, grid, chunk, &mut buf, sink)?,)*
+                    _ => unreachable!("n <= DENSE_FIXED_MAX"),
+                }
+            };
+        }
+        let (stats, hit) = fixed!(1 2 3 4 5 6 7 8);
+        let hit = if buf.finish(sink) == Flow::Stop {
+            None
+        } else {
+            hit
+        };
+        return Ok(Outcome {
+            stats,
+            limit_hit: hit,
+            stepping: Some(Stepping {
+                kind: SteppingKind::Dense,
+                condition: f64::INFINITY,
+                largest_block: n,
+                note: Some(format!(
+                    "{n} states: the fixed-size e^(A dt) costs less than modal blocks"
+                )),
+            }),
+        });
+    }
     let guard = |x: &DVector<f64>| x.iter().any(|v| !(v.abs() <= GUARD));
     let (stats, hit, stepping) = match super::modal::decompose(&a, &g) {
         Ok(m) => {

@@ -328,11 +328,7 @@ pub fn locus_text(model: &dyn Aeroelastic, points: &[LocusPoint]) -> String {
 }
 
 /// The locus as CSV: one row per speed and root (speed, speed_ratio, label, kind, re, im).
-pub fn locus_csv(
-    model: &dyn Aeroelastic,
-    points: &[LocusPoint],
-    path: &Path,
-) -> Result<(), Error> {
+pub fn locus_csv(model: &dyn Aeroelastic, points: &[LocusPoint], path: &Path) -> Result<(), Error> {
     crate::io::write_atomic(path, |w| {
         writeln!(
             w,
