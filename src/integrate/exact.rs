@@ -493,7 +493,7 @@ fn dense_fixed<const N: usize>(
     chunk: usize,
     buf: &mut ChunkBuffer,
     sink: &mut dyn ChunkSink,
-) -> Result<(WorkStats, Option<(f64, DVector<f64>)>), NumericError> {
+) -> Result<(WorkStats, Stopped<nalgebra::Dyn>), NumericError> {
     let dim = nalgebra::Const::<N>;
     let full = Step::new(dim, a, g, grid.dt);
     if !full.finite() {
