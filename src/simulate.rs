@@ -117,6 +117,11 @@ pub struct Channel {
 impl Channel {
     /// Whether the gust velocity reaches this channel directly (d != 0: an acceleration or an
     /// aerodynamic load).
+    /// The row of y = c . x + d w_g over the run's states, and d.
+    pub fn row(&self) -> (&DVector<f64>, f64) {
+        (&self.c, self.d)
+    }
+
     pub fn feeds_gust(&self) -> bool {
         self.d != 0.0
     }

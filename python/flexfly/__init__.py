@@ -1,0 +1,40 @@
+"""flexfly: time-domain flight simulation of flexible aircraft (body-freedom flutter and
+aeroelastic divergence), the same Rust library as the `flexfly` command line.
+
+Units are the scenario's: "us" (ft, ft/s, slug/ft^3, lbf) or "si" (m, m/s, kg/m^3, N); angles
+in degrees where a channel says so, eigenvalues in 1/s.
+
+    import flexfly
+    sc = flexfly.Scenario.load("scenarios/case1_x045.toml")
+    st = flexfly.stability(sc)                 # flutter and divergence crossings (a dict)
+    m = flexfly.modes(sc, speed_ratio=0.8)     # m.eigenvalues, m.shapes, m.labels
+    run = flexfly.simulate(sc)                 # run.time, run.channels["pitch"], run.units
+    A, B, C, D = flexfly.state_space(sc)       # control.ss(A, B, C, D)
+"""
+
+from ._core import (
+    FlexflyError,
+    Modes,
+    Scenario,
+    Simulation,
+    channel_names,
+    modes,
+    simulate,
+    stability,
+    state_space,
+    version,
+)
+
+__all__ = [
+    "FlexflyError",
+    "Modes",
+    "Scenario",
+    "Simulation",
+    "channel_names",
+    "modes",
+    "simulate",
+    "stability",
+    "state_space",
+    "version",
+]
+__version__ = version()

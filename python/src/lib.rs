@@ -1,0 +1,432 @@
+//! `flexfly._core`: the flexfly library for Python (scenarios, modes, stability, simulation and
+//! the state space), NumPy in and out; errors as `flexfly.FlexflyError`.
+
+use std::path::PathBuf;
+
+use numpy::{IntoPyArray, PyArray1, PyArray2};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use flexfly::model::SpeedSpec;
+use flexfly::scenario::Scenario;
+
+pyo3::create_exception!(
+    _core,
+    FlexflyError,
+    PyValueError,
+    "A flexfly error: bad input (the file, the key and what was expected) or numerical trouble."
+);
+
+fn fail(e: impl std::fmt::Display) -> PyErr {
+    FlexflyError::new_err(e.to_string())
+}
+
+/// A serde value as Python objects (dicts, lists, numbers), through `json.loads`.
+fn to_py<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
+    let text = serde_json::to_string(v).map_err(fail)?;
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+/// A checked scenario: a file (or TOML text) and the `--set` overrides applied to it.
+#[pyclass(name = "Scenario", module = "flexfly", from_py_object)]
+#[derive(Clone)]
+pub struct PyScenario {
+    path: PathBuf,
+    /// The TOML text when made from text (else the file is read).
+    text: Option<String>,
+    sets: Vec<String>,
+    sc: Scenario,
+}
+
+impl PyScenario {
+    fn build(path: PathBuf, text: Option<String>, sets: Vec<String>) -> PyResult<Self> {
+        let sc = match &text {
+            Some(t) => flexfly::scenario::from_str(t, &path, &sets),
+            None => flexfly::scenario::load(&path, &sets),
+        }
+        .map_err(fail)?;
+        Ok(PyScenario {
+            path,
+            text,
+            sets,
+            sc,
+        })
+    }
+
+    /// The scenario at another speed [ft/s | m/s] or speed ratio (V / V_ref).
+    fn at(&self, speed: Option<f64>, speed_ratio: Option<f64>) -> PyResult<Scenario> {
+        let mut sc = self.sc.clone();
+        match (speed, speed_ratio) {
+            (Some(_), Some(_)) => {
+                return Err(fail("give speed or speed_ratio, not both"));
+            }
+            (Some(v), None) => sc.flight.speed = SpeedSpec::Speed(positive("speed", v)?),
+            (None, Some(r)) => {
+                if sc.model().reference_speed.is_none() {
+                    return Err(fail(
+                        "speed_ratio: the model has no reference speed; give speed",
+                    ));
+                }
+                sc.flight.speed = SpeedSpec::Ratio(positive("speed_ratio", r)?)
+            }
+            (None, None) => {}
+        }
+        Ok(sc)
+    }
+}
+
+fn positive(name: &str, v: f64) -> PyResult<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(fail(format!("{name}: expected a positive number, found {v}")))
+    }
+}
+
+#[pymethods]
+impl PyScenario {
+    /// Loads a scenario file (TOML). Raises FlexflyError naming the file and key on bad input.
+    #[staticmethod]
+    fn load(path: PathBuf) -> PyResult<Self> {
+        Self::build(path, None, Vec::new())
+    }
+
+    /// A scenario from TOML text; `path` is where it would live (model files are found
+    /// relative to it; default: a file in the working directory).
+    #[staticmethod]
+    #[pyo3(signature = (text, path = None))]
+    fn from_toml(text: String, path: Option<PathBuf>) -> PyResult<Self> {
+        Self::build(
+            path.unwrap_or_else(|| PathBuf::from("scenario.toml")),
+            Some(text),
+            Vec::new(),
+        )
+    }
+
+    /// A copy with `key` (e.g. "flight.speed_ratio", "gust.0.amplitude") set to `value`,
+    /// checked as the CLI's `--set key=value` is.
+    fn set(&self, key: &str, value: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = if let Ok(b) = value.extract::<bool>() {
+            b.to_string()
+        } else if let Ok(i) = value.extract::<i64>() {
+            i.to_string()
+        } else if let Ok(x) = value.extract::<f64>() {
+            format!("{x:?}")
+        } else if let Ok(s) = value.extract::<String>() {
+            format!("{s:?}")
+        } else {
+            return Err(fail(format!(
+                "set {key}: expected a bool, number or string, found {}",
+                value.get_type().name()?
+            )));
+        };
+        let mut sets = self.sets.clone();
+        sets.push(format!("{key}={text}"));
+        Self::build(self.path.clone(), self.text.clone(), sets)
+    }
+
+    #[getter]
+    fn name(&self) -> String {
+        self.sc.name.clone()
+    }
+
+    /// Whether the model is the paper aircraft (Weisshaar & Zeiler 1983).
+    #[getter]
+    fn is_paper(&self) -> bool {
+        self.sc.is_paper()
+    }
+
+    /// "us" (ft, slug, lbf) or "si" (m, kg, N).
+    #[getter]
+    fn units(&self) -> String {
+        serde_json::to_value(self.sc.model().units)
+            .ok()
+            .and_then(|v| v.as_str().map(String::from))
+            .unwrap_or_default()
+    }
+
+    /// The flight speed [ft/s | m/s].
+    #[getter]
+    fn speed(&self) -> f64 {
+        flexfly::simulate::speed_of(&self.sc.model(), self.sc.flight.speed)
+    }
+
+    /// The reference speed (V_DC for the paper aircraft) [ft/s | m/s], if the model has one.
+    #[getter]
+    fn reference_speed(&self) -> Option<f64> {
+        self.sc.model().reference_speed
+    }
+
+    /// The DOF names of the model.
+    #[getter]
+    fn dofs(&self) -> Vec<String> {
+        self.sc.model().dofs.clone()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Scenario({:?}, {}{})",
+            self.sc.name,
+            self.path.display(),
+            if self.sets.is_empty() {
+                String::new()
+            } else {
+                format!(", set {}", self.sets.join(" "))
+            }
+        )
+    }
+}
+
+/// The roots at one speed: `eigenvalues` (complex, 1/s), `shapes` (complex, DOFs x roots, the
+/// largest entry 1), `labels`, `kinds`, the speed, and `json` (the CLI's `modes --json`).
+#[pyclass(name = "Modes", module = "flexfly", get_all)]
+pub struct PyModes {
+    eigenvalues: Py<PyArray1<numpy::Complex64>>,
+    shapes: Py<PyArray2<numpy::Complex64>>,
+    labels: Vec<String>,
+    kinds: Vec<String>,
+    speed: f64,
+    json: Py<PyAny>,
+}
+
+/// The roots of the scenario's model at its flight speed, or at `speed` [ft/s | m/s] or
+/// `speed_ratio` (V / V_ref; V / V_DC for the paper aircraft).
+#[pyfunction]
+#[pyo3(signature = (scenario, speed = None, speed_ratio = None))]
+fn modes(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    speed: Option<f64>,
+    speed_ratio: Option<f64>,
+) -> PyResult<PyModes> {
+    let sc = scenario.at(speed, speed_ratio)?;
+    let m = sc.model();
+    let v = flexfly::simulate::speed_of(&m, sc.flight.speed);
+    let density = sc.flight.density;
+    let (roots, json) = py
+        .detach(|| -> Result<_, flexfly::Error> {
+            let roots = flexfly::analysis::general::labelled_roots(m.as_ref(), density, v)?;
+            let uncoupled = if sc.is_paper() {
+                flexfly::analysis::general::paper_uncoupled(&sc.paper_model(), v)
+            } else {
+                Vec::new()
+            };
+            let json = flexfly::report::general::modes_json(m.as_ref(), v, density, &roots, &uncoupled);
+            Ok((roots, json))
+        })
+        .map_err(fail)?;
+    let c = |z: flexfly::analysis::general::C64| numpy::Complex64::new(z.re, z.im);
+    let n = m.dofs.len();
+    let eig: Vec<numpy::Complex64> = roots.iter().map(|r| c(r.lambda)).collect();
+    let shapes = nalgebra::DMatrix::from_fn(n, roots.len(), |i, j| {
+        roots[j].shape.get(i).copied().map_or(numpy::Complex64::new(0.0, 0.0), c)
+    });
+    let rows: Vec<Vec<numpy::Complex64>> = (0..n)
+        .map(|i| shapes.row(i).iter().copied().collect())
+        .collect();
+    Ok(PyModes {
+        eigenvalues: eig.into_pyarray(py).unbind(),
+        shapes: PyArray2::from_vec2(py, &rows).map_err(fail)?.unbind(),
+        labels: roots.iter().map(|r| r.label.clone()).collect(),
+        kinds: roots.iter().map(|r| format!("{:?}", r.kind).to_lowercase()).collect(),
+        speed: v,
+        json: to_py(py, &json)?.unbind(),
+    })
+}
+
+/// Flutter and divergence crossings between `from_ratio` and `to_ratio` of the reference
+/// speed (V_DC for the paper aircraft): the CLI's `stability --json` as a dict. `steps`: grid
+/// speeds (both ends included); without it a large model uses adaptive continuation.
+#[pyfunction]
+#[pyo3(signature = (scenario, from_ratio = 0.02, to_ratio = 3.0, steps = None))]
+fn stability(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    from_ratio: f64,
+    to_ratio: f64,
+    steps: Option<usize>,
+) -> PyResult<Py<PyAny>> {
+    if !(from_ratio > 0.0 && to_ratio > from_ratio && to_ratio.is_finite()) {
+        return Err(fail(format!(
+            "from_ratio/to_ratio: expected 0 < from_ratio < to_ratio, found {from_ratio} .. {to_ratio}"
+        )));
+    }
+    let speeds = steps.unwrap_or(flexfly::analysis::general::DEFAULT_STEPS + 1);
+    if speeds < 2 {
+        return Err(fail(format!("steps: expected at least 2 speeds, found {speeds}")));
+    }
+    let search = flexfly::stability::SearchOptions {
+        from_ratio,
+        to_ratio,
+        steps: speeds - 1,
+        ..Default::default()
+    };
+    let sc = &scenario.sc;
+    let st = py
+        .detach(|| flexfly::sweep::analyze_model(sc, &sc.model(), &search, steps.is_none()))
+        .map_err(fail)?;
+    let mut v = serde_json::to_value(&st).map_err(fail)?;
+    v["units"] = serde_json::json!(sc.units);
+    Ok(to_py(py, &v)?.unbind())
+}
+
+/// Collects every channel of a run, column by column.
+struct Columns {
+    t: Vec<f64>,
+    cols: Vec<Vec<f64>>,
+}
+
+impl flexfly::observe::Observer for Columns {
+    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), flexfly::Error> {
+        self.t.extend_from_slice(t_s);
+        for row in values.chunks_exact(channels.max(1)) {
+            for (c, v) in self.cols.iter_mut().zip(row) {
+                c.push(*v);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A run: `time` [s] and every channel as NumPy arrays (`channels[name]`), their `units`, the
+/// CSV `columns`, and `report` (the CLI's `simulate --json`).
+#[pyclass(name = "Simulation", module = "flexfly", get_all)]
+pub struct PySimulation {
+    time: Py<PyArray1<f64>>,
+    channels: Py<PyDict>,
+    units: Py<PyDict>,
+    columns: Vec<String>,
+    report: Py<PyAny>,
+}
+
+#[pymethods]
+impl PySimulation {
+    /// The run as a pandas DataFrame indexed by time (pandas must be installed), columns named
+    /// as in the CLI's CSV (`pitch_deg`).
+    fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let pd = py.import("pandas")?;
+        let data = PyDict::new(py);
+        let ch = self.channels.bind(py);
+        for (name, col) in ch.iter().zip(&self.columns) {
+            data.set_item(col, name.1)?;
+        }
+        let df = pd.call_method1("DataFrame", (data,))?;
+        df.call_method1("set_index", (pd.call_method1("Index", (self.time.bind(py),))?,))
+            .and_then(|df| {
+                df.getattr("index")?.setattr("name", "t_s")?;
+                Ok(df)
+            })
+    }
+}
+
+/// Flies the scenario (its initial state and gusts; `[measurement]` noise included) and
+/// returns every channel. `save`: also write the Rerun recording there (`.rrd`).
+#[pyfunction]
+#[pyo3(signature = (scenario, save = None))]
+fn simulate(py: Python<'_>, scenario: &PyScenario, save: Option<PathBuf>) -> PyResult<PySimulation> {
+    let sc = &scenario.sc;
+    let (cols, report, names, units, columns) = py
+        .detach(|| -> Result<_, flexfly::Error> {
+            let p = flexfly::simulate::prepare(sc)?;
+            let mut cols = Columns {
+                t: Vec::new(),
+                cols: vec![Vec::new(); p.channels.len()],
+            };
+            let mut rr = match &save {
+                Some(path) => Some(flexfly::viz::SimRecorder::new(
+                    &flexfly::viz::RerunSink::Save(path.clone()),
+                    sc,
+                    &p,
+                    flexfly::viz::DEFAULT_EXAGGERATION,
+                )?),
+                None => None,
+            };
+            let result = {
+                let mut obs: Vec<&mut dyn flexfly::observe::Observer> = vec![&mut cols];
+                if let Some(r) = rr.as_mut() {
+                    obs.push(r);
+                }
+                flexfly::simulate::run_measured(sc, &p, &mut obs, &mut |_| {})
+            };
+            if let Some(r) = rr {
+                r.finish(result.as_ref().ok())?;
+            }
+            let report = result?;
+            let names: Vec<String> = p.channels.iter().map(|c| c.name.clone()).collect();
+            let units: Vec<String> = p.channels.iter().map(|c| c.unit.clone()).collect();
+            let columns: Vec<String> = p.channels.iter().map(|c| c.column.clone()).collect();
+            Ok((cols, report, names, units, columns))
+        })
+        .map_err(fail)?;
+    let channels = PyDict::new(py);
+    let unit_map = PyDict::new(py);
+    for ((name, unit), col) in names.iter().zip(&units).zip(cols.cols) {
+        channels.set_item(name, col.into_pyarray(py))?;
+        unit_map.set_item(name, unit)?;
+    }
+    Ok(PySimulation {
+        time: cols.t.into_pyarray(py).unbind(),
+        channels: channels.unbind(),
+        units: unit_map.unbind(),
+        columns,
+        report: to_py(py, &flexfly::report::sim_json(&report))?.unbind(),
+    })
+}
+
+/// The first-order system at the flight speed (or `speed` [ft/s | m/s] / `speed_ratio`):
+/// x' = A x + B w_g, y = C x + D w_g with the gust velocity w_g as the input and every run
+/// channel as an output (in `simulate`'s order), so `control.ss(*flexfly.state_space(sc))`
+/// works. Returns (A, B, C, D).
+#[pyfunction]
+#[pyo3(signature = (scenario, speed = None, speed_ratio = None))]
+fn state_space<'py>(
+    py: Python<'py>,
+    scenario: &PyScenario,
+    speed: Option<f64>,
+    speed_ratio: Option<f64>,
+) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    let sc = scenario.at(speed, speed_ratio)?;
+    let p = flexfly::simulate::prepare(&sc).map_err(fail)?;
+    let n = p.sys.states();
+    let a = &p.sys.a;
+    let rows = |m: usize, f: &dyn Fn(usize, usize) -> f64| -> Vec<Vec<f64>> {
+        (0..m).map(|i| (0..n).map(|j| f(i, j)).collect()).collect()
+    };
+    let am = PyArray2::from_vec2(py, &rows(n, &|i, j| a[(i, j)])).map_err(fail)?;
+    let bm = PyArray2::from_vec2(py, &(0..n).map(|i| vec![p.sys.g[i]]).collect::<Vec<_>>())
+        .map_err(fail)?;
+    let ch = &p.channels;
+    let cm = PyArray2::from_vec2(py, &rows(ch.len(), &|i, j| ch[i].row().0[j])).map_err(fail)?;
+    let dm = PyArray2::from_vec2(py, &ch.iter().map(|c| vec![c.row().1]).collect::<Vec<_>>())
+        .map_err(fail)?;
+    pyo3::types::PyTuple::new(py, [am.into_any(), bm.into_any(), cm.into_any(), dm.into_any()])
+}
+
+/// The output names of `state_space`'s C rows, in order.
+#[pyfunction]
+fn channel_names(scenario: &PyScenario) -> PyResult<Vec<String>> {
+    let p = flexfly::simulate::prepare(&scenario.sc).map_err(fail)?;
+    Ok(p.channels.iter().map(|c| c.name.clone()).collect())
+}
+
+/// The version of the flexfly library inside.
+#[pyfunction]
+fn version() -> &'static str {
+    env!("CARGO_PKG_VERSION")
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("FlexflyError", m.py().get_type::<FlexflyError>())?;
+    m.add_class::<PyScenario>()?;
+    m.add_class::<PyModes>()?;
+    m.add_class::<PySimulation>()?;
+    m.add_function(wrap_pyfunction!(modes, m)?)?;
+    m.add_function(wrap_pyfunction!(stability, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(state_space, m)?)?;
+    m.add_function(wrap_pyfunction!(channel_names, m)?)?;
+    m.add_function(wrap_pyfunction!(version, m)?)?;
+    Ok(())
+}
