@@ -80,7 +80,9 @@ fn positive(name: &str, v: f64) -> PyResult<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(fail(format!("{name}: expected a positive number, found {v}")))
+        Err(fail(format!(
+            "{name}: expected a positive number, found {v}"
+        )))
     }
 }
 
@@ -212,7 +214,8 @@ fn modes(
             } else {
                 Vec::new()
             };
-            let json = flexfly::report::general::modes_json(m.as_ref(), v, density, &roots, &uncoupled);
+            let json =
+                flexfly::report::general::modes_json(m.as_ref(), v, density, &roots, &uncoupled);
             Ok((roots, json))
         })
         .map_err(fail)?;
@@ -220,7 +223,11 @@ fn modes(
     let n = m.dofs.len();
     let eig: Vec<numpy::Complex64> = roots.iter().map(|r| c(r.lambda)).collect();
     let shapes = nalgebra::DMatrix::from_fn(n, roots.len(), |i, j| {
-        roots[j].shape.get(i).copied().map_or(numpy::Complex64::new(0.0, 0.0), c)
+        roots[j]
+            .shape
+            .get(i)
+            .copied()
+            .map_or(numpy::Complex64::new(0.0, 0.0), c)
     });
     let rows: Vec<Vec<numpy::Complex64>> = (0..n)
         .map(|i| shapes.row(i).iter().copied().collect())
@@ -229,7 +236,10 @@ fn modes(
         eigenvalues: eig.into_pyarray(py).unbind(),
         shapes: PyArray2::from_vec2(py, &rows).map_err(fail)?.unbind(),
         labels: roots.iter().map(|r| r.label.clone()).collect(),
-        kinds: roots.iter().map(|r| format!("{:?}", r.kind).to_lowercase()).collect(),
+        kinds: roots
+            .iter()
+            .map(|r| format!("{:?}", r.kind).to_lowercase())
+            .collect(),
         speed: v,
         json: to_py(py, &json)?.unbind(),
     })
@@ -254,7 +264,9 @@ fn stability(
     }
     let speeds = steps.unwrap_or(flexfly::analysis::general::DEFAULT_STEPS + 1);
     if speeds < 2 {
-        return Err(fail(format!("steps: expected at least 2 speeds, found {speeds}")));
+        return Err(fail(format!(
+            "steps: expected at least 2 speeds, found {speeds}"
+        )));
     }
     let search = flexfly::stability::SearchOptions {
         from_ratio,
@@ -278,7 +290,12 @@ struct Columns {
 }
 
 impl flexfly::observe::Observer for Columns {
-    fn chunk(&mut self, t_s: &[f64], values: &[f64], channels: usize) -> Result<(), flexfly::Error> {
+    fn chunk(
+        &mut self,
+        t_s: &[f64],
+        values: &[f64],
+        channels: usize,
+    ) -> Result<(), flexfly::Error> {
         self.t.extend_from_slice(t_s);
         for row in values.chunks_exact(channels.max(1)) {
             for (c, v) in self.cols.iter_mut().zip(row) {
@@ -312,11 +329,14 @@ impl PySimulation {
             data.set_item(col, name.1)?;
         }
         let df = pd.call_method1("DataFrame", (data,))?;
-        df.call_method1("set_index", (pd.call_method1("Index", (self.time.bind(py),))?,))
-            .and_then(|df| {
-                df.getattr("index")?.setattr("name", "t_s")?;
-                Ok(df)
-            })
+        df.call_method1(
+            "set_index",
+            (pd.call_method1("Index", (self.time.bind(py),))?,),
+        )
+        .and_then(|df| {
+            df.getattr("index")?.setattr("name", "t_s")?;
+            Ok(df)
+        })
     }
 }
 
@@ -324,7 +344,11 @@ impl PySimulation {
 /// returns every channel. `save`: also write the Rerun recording there (`.rrd`).
 #[pyfunction]
 #[pyo3(signature = (scenario, save = None))]
-fn simulate(py: Python<'_>, scenario: &PyScenario, save: Option<PathBuf>) -> PyResult<PySimulation> {
+fn simulate(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    save: Option<PathBuf>,
+) -> PyResult<PySimulation> {
     let sc = &scenario.sc;
     let (cols, report, names, units, columns) = py
         .detach(|| -> Result<_, flexfly::Error> {
@@ -400,7 +424,10 @@ fn state_space<'py>(
     let cm = PyArray2::from_vec2(py, &rows(ch.len(), &|i, j| ch[i].row().0[j])).map_err(fail)?;
     let dm = PyArray2::from_vec2(py, &ch.iter().map(|c| vec![c.row().1]).collect::<Vec<_>>())
         .map_err(fail)?;
-    pyo3::types::PyTuple::new(py, [am.into_any(), bm.into_any(), cm.into_any(), dm.into_any()])
+    pyo3::types::PyTuple::new(
+        py,
+        [am.into_any(), bm.into_any(), cm.into_any(), dm.into_any()],
+    )
 }
 
 /// The output names of `state_space`'s C rows, in order.
