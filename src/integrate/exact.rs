@@ -481,10 +481,11 @@ pub const GUARD: f64 = 1e150;
 /// that size; the paper aircraft has 6).
 pub const DENSE_FIXED_MAX: usize = 8;
 
-/// Dense stepping of an N-state system in fixed-size arithmetic, samples into `buf`; the
-/// state where the guard tripped, if it did.
+/// Dense stepping in the dimension `dim` (fixed-size `Const<N>` or `Dyn`), samples into
+/// `buf`; the state where the guard tripped, if it did.
 #[allow(clippy::too_many_arguments)]
-fn dense_fixed<const N: usize>(
+fn dense<D: Dim>(
+    dim: D,
     a: &DMatrix<f64>,
     g: &DVector<f64>,
     x0: &DVector<f64>,
@@ -493,8 +494,10 @@ fn dense_fixed<const N: usize>(
     chunk: usize,
     buf: &mut ChunkBuffer,
     sink: &mut dyn ChunkSink,
-) -> Result<(WorkStats, Stopped<nalgebra::Dyn>), NumericError> {
-    let dim = nalgebra::Const::<N>;
+) -> Result<(WorkStats, Stopped<nalgebra::Dyn>), NumericError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     let full = Step::new(dim, a, g, grid.dt);
     if !full.finite() {
         return Err(NumericError::Integration {
@@ -503,8 +506,8 @@ fn dense_fixed<const N: usize>(
         });
     }
     let mut step = Dense { full, dim, a, g };
-    let guard = |x: &nalgebra::SVector<f64, N>| x.iter().any(|v| !(v.abs() <= GUARD));
-    let x0 = nalgebra::SVector::<f64, N>::from_column_slice(x0.as_slice());
+    let guard = |x: &OVector<f64, D>| x.iter().any(|v| !(v.abs() <= GUARD));
+    let x0 = OVector::<f64, D>::from_iterator_generic(dim, U1, x0.iter().copied());
     let (stats, hit) = march(
         &mut step,
         input,
@@ -516,7 +519,7 @@ fn dense_fixed<const N: usize>(
     );
     Ok((
         stats,
-        hit.map(|(t, x)| (t, DVector::from_column_slice(x.as_slice()))),
+        hit.map(|(t, x)| (t, DVector::from_iterator(x.len(), x.iter().copied()))),
     ))
 }
 
@@ -539,7 +542,7 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
         macro_rules! fixed {
             ($($n:literal)*) => {
                 match n {
-                    $($n => dense_fixed::<$n>(&a, &g, &x0, input, grid, chunk, &mut buf, sink)?,)*
+                    $($n => dense(nalgebra::Const::<$n>, &a, &g, &x0, input, grid, chunk, &mut buf, sink)?,)*
                     _ => unreachable!("n <= DENSE_FIXED_MAX"),
                 }
             };
@@ -602,35 +605,15 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
             (stats, hit.map(|(t, z)| (t, &m.t * z)), stepping)
         }
         Err(r) => {
-            let full = Step::new(nalgebra::Dyn(n), &a, &g, grid.dt);
-            if !full.finite() {
-                return Err(NumericError::Integration {
-                    t_s: 0.0,
-                    detail: "the transition matrix e^{A dt} is not finite".into(),
-                });
-            }
+            sink.coordinates(None);
+            let dyn_n = nalgebra::Dyn(n);
+            let (stats, hit) = dense(dyn_n, &a, &g, &x0, input, grid, chunk, &mut buf, sink)?;
             let stepping = Stepping {
                 kind: SteppingKind::Dense,
                 condition: r.condition,
                 largest_block: n,
                 note: Some(r.reason),
             };
-            sink.coordinates(None);
-            let mut step = Dense {
-                full,
-                dim: nalgebra::Dyn(n),
-                a: &a,
-                g: &g,
-            };
-            let (stats, hit) = march(
-                &mut step,
-                input,
-                x0,
-                grid,
-                chunk,
-                &guard,
-                &mut |k, t, x, w| buf.push(sink, k, t, x, w),
-            );
             (stats, hit, stepping)
         }
     };
