@@ -63,15 +63,18 @@ pub fn sim_text(r: &SimReport) -> String {
             _ = writeln!(s, "stopped: growth confirmed at t = {t_s:.4} s")
         }
     }
+    // Columns as wide as the longest channel name and unit (`root_bending_moment_fs`, `lbf ft`).
+    let wn = r.peaks.iter().map(|p| p.channel.len()).max().unwrap_or(0).max(16);
+    let wu = r.peaks.iter().map(|p| p.unit.len()).max().unwrap_or(0).max(8);
     let _ = writeln!(
         s,
-        "\n{:<16} {:>8} {:>14} {:>10} {:>14}",
+        "\n{:<wn$} {:>wu$} {:>14} {:>10} {:>14}",
         "channel", "unit", "peak |x|", "at t [s]", "final"
     );
     for p in &r.peaks {
         let _ = writeln!(
             s,
-            "{:<16} {:>8} {:>14} {:>10.4} {:>14}",
+            "{:<wn$} {:>wu$} {:>14} {:>10.4} {:>14}",
             p.channel,
             p.unit,
             crate::io::eng(p.max_abs, 7),

@@ -325,7 +325,7 @@ pub fn flutter_search(
         rel_tol,
         ..
     } = *search;
-    if sc.model_file().is_some_and(|m| m.reference_speed.is_none()) {
+    if sc.model().reference_speed.is_none() {
         return Err(Error::NoReferenceSpeed {
             parameter: "flutter_search",
         });
