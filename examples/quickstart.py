@@ -39,14 +39,24 @@ ax[1].set_ylabel(f"tip deflection [{run.units['tip_deflection']}]")
 ax[1].set_xlabel("t [s]")
 fig.savefig(OUT / "quickstart_run.png", dpi=100)
 
-# %% Your own model: a pitch-plunge typical section as a model file (the format of
-# docs/model-files.md), flown at 80 % of its flutter speed
-model = ROOT / "scenarios" / "models" / "typical_section.toml"
-own = flexfly.Scenario.from_toml(
-    f'[model]\nfile = "{model}"\n[flight]\nspeed_ratio = 0.8\ndensity = 1.225\n'
-    "[initial]\npitch = 0.02\n[simulation]\nduration = 2.0\n",
-    path=ROOT / "scenarios" / "own.toml",
+# %% Your own model from NumPy arrays: a pitch-plunge typical section (b = 0.5 m,
+# Hodges & Pierce parameters) in the Roger form of docs/model-files.md, at 80 % of b omega_theta
+pi = np.pi
+section = flexfly.Model.from_arrays(
+    mass=np.array([[19.242255003237485, 0.9621127501618743], [0.9621127501618743, 1.154535300194249]]),
+    stiffness=np.diag([7696.902001294994, 2886.3382504856227]),
+    A0=np.array([[0.0, -2 * pi], [0.0, 0.3 * pi]]),
+    A1=np.array([[-4 * pi, -1.4 * pi], [0.6 * pi, -0.14 * pi]]),
+    G0=np.array([-2 * pi, 0.3 * pi]),
+    reference_length=0.5,
+    reference_speed=25.0,
+    dofs=["plunge", "pitch"],
+    units="si",
 )
+own = flexfly.Scenario.from_model(
+    section, density=1.225, speed_ratio=0.8, extra="[initial]\npitch = 0.02\n"
+)
+print("own model: flutter at", [round(f["speed"], 3) for f in flexfly.stability(own)["flutter"]], "m/s")
 m = flexfly.modes(own)
 for s, label in zip(m.eigenvalues, m.labels):
     if s.imag > 0:

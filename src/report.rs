@@ -64,8 +64,20 @@ pub fn sim_text(r: &SimReport) -> String {
         }
     }
     // Columns as wide as the longest channel name and unit (`root_bending_moment_fs`, `lbf ft`).
-    let wn = r.peaks.iter().map(|p| p.channel.len()).max().unwrap_or(0).max(16);
-    let wu = r.peaks.iter().map(|p| p.unit.len()).max().unwrap_or(0).max(8);
+    let wn = r
+        .peaks
+        .iter()
+        .map(|p| p.channel.len())
+        .max()
+        .unwrap_or(0)
+        .max(16);
+    let wu = r
+        .peaks
+        .iter()
+        .map(|p| p.unit.len())
+        .max()
+        .unwrap_or(0)
+        .max(8);
     let _ = writeln!(
         s,
         "\n{:<wn$} {:>wu$} {:>14} {:>10} {:>14}",

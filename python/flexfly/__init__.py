@@ -14,6 +14,7 @@ in degrees where a channel says so, eigenvalues in 1/s.
 
 from ._core import (
     FlexflyError,
+    Model,
     Modes,
     Scenario,
     Simulation,
@@ -27,6 +28,7 @@ from ._core import (
 
 __all__ = [
     "FlexflyError",
+    "Model",
     "Modes",
     "Scenario",
     "Simulation",

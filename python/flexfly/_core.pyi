@@ -9,6 +9,38 @@ import numpy.typing as npt
 class FlexflyError(ValueError):
     """Bad input (naming the file, the key and what was expected) or numerical trouble."""
 
+class Model:
+    """A checked model file (docs/model-files.md)."""
+
+    @staticmethod
+    def load(path: Union[str, PathLike[str]]) -> "Model": ...
+    @staticmethod
+    def from_toml(text: str) -> "Model": ...
+    @staticmethod
+    def from_arrays(
+        mass: npt.ArrayLike,
+        stiffness: npt.ArrayLike,
+        damping: Optional[npt.ArrayLike] = None,
+        A0: Optional[npt.ArrayLike] = None,
+        A1: Optional[npt.ArrayLike] = None,
+        A2: Optional[npt.ArrayLike] = None,
+        lag_poles: Optional[list[float]] = None,
+        lag: Optional[list[npt.ArrayLike]] = None,
+        G0: Optional[npt.ArrayLike] = None,
+        *,
+        reference_length: float,
+        reference_speed: Optional[float] = None,
+        dofs: Optional[list[str]] = None,
+        units: str = "si",
+        name: str = "from_arrays",
+    ) -> "Model":
+        """A model in Roger form from NumPy arrays (n x n matrices, G0 of n; SI or US units)."""
+    def to_toml(self) -> str: ...
+    @property
+    def dofs(self) -> list[str]: ...
+    @property
+    def reference_speed(self) -> Optional[float]: ...
+
 class Scenario:
     """A checked scenario: a TOML file or text with `set` overrides applied."""
 
@@ -16,6 +48,9 @@ class Scenario:
     def load(path: Union[str, PathLike[str]]) -> "Scenario": ...
     @staticmethod
     def from_toml(text: str, path: Optional[Union[str, PathLike[str]]] = None) -> "Scenario": ...
+    @staticmethod
+    def from_model(model: Model, density: float, speed: Optional[float] = None, speed_ratio: Optional[float] = None, extra: str = "") -> "Scenario":
+        """`model` at a speed [m/s | ft/s] or speed ratio and density; `extra`: more scenario TOML."""
     def set(self, key: str, value: Union[bool, int, float, str]) -> "Scenario":
         """A copy with `key` set to `value`, checked as the CLI's `--set key=value`."""
     @property

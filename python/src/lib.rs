@@ -28,6 +28,166 @@ fn to_py<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult<Bound<'py,
     py.import("json")?.call_method1("loads", (text,))
 }
 
+/// A checked model file (the format of docs/model-files.md), from TOML text or a file.
+#[pyclass(name = "Model", module = "flexfly", from_py_object)]
+#[derive(Clone)]
+pub struct PyModel {
+    text: String,
+    model: std::sync::Arc<flexfly::model::matrices::MatrixModel>,
+}
+
+#[pymethods]
+impl PyModel {
+    /// Loads a model file (TOML; `.npz` matrices next to it are read as the file says).
+    #[staticmethod]
+    fn load(path: PathBuf) -> PyResult<Self> {
+        let model = flexfly::model::matrices::MatrixModel::load(&path).map_err(fail)?;
+        let text = flexfly::model::matrices::to_toml(&model, None).map_err(fail)?;
+        Ok(PyModel {
+            text,
+            model: std::sync::Arc::new(model),
+        })
+    }
+
+    /// A model from TOML text (`Model.from_arrays` writes it from NumPy arrays).
+    #[staticmethod]
+    fn from_toml(text: String) -> PyResult<Self> {
+        let model =
+            flexfly::model::matrices::MatrixModel::from_str(&text, &PathBuf::from("model.toml"))
+                .map_err(fail)?;
+        Ok(PyModel {
+            text,
+            model: std::sync::Arc::new(model),
+        })
+    }
+
+    /// A model from NumPy arrays in the Roger form of docs/model-files.md:
+    /// M xi'' + B xi' + K xi = q (A0 xi + (b_r/V) A1 xi' + (b_r/V)^2 A2 xi'' + sum_j L_j x_j)
+    /// + (q/V) G0 w_g, lag states x_j' = -(V/b_r) gamma_j x_j + xi'. `mass`, `stiffness`,
+    /// `damping`, `A0`, `A1`, `A2`: n x n; `lag_poles` gamma_j > 0 with `lag[j]` (n x n); `G0`:
+    /// n; `reference_length` b_r [m | ft]; `reference_speed` optional [m/s | ft/s]; `dofs`
+    /// (default q0 .. q{n-1}); `units` "si" or "us". Written as a model file's text and read by
+    /// the same parser, with the same checks (a FlexflyError names the key).
+    #[staticmethod]
+    #[allow(non_snake_case, clippy::too_many_arguments)]
+    #[pyo3(signature = (mass, stiffness, damping = None, A0 = None, A1 = None, A2 = None,
+        lag_poles = None, lag = None, G0 = None, *, reference_length, reference_speed = None,
+        dofs = None, units = "si", name = "from_arrays"))]
+    fn from_arrays(
+        mass: numpy::PyReadonlyArray2<'_, f64>,
+        stiffness: numpy::PyReadonlyArray2<'_, f64>,
+        damping: Option<numpy::PyReadonlyArray2<'_, f64>>,
+        A0: Option<numpy::PyReadonlyArray2<'_, f64>>,
+        A1: Option<numpy::PyReadonlyArray2<'_, f64>>,
+        A2: Option<numpy::PyReadonlyArray2<'_, f64>>,
+        lag_poles: Option<Vec<f64>>,
+        lag: Option<Vec<numpy::PyReadonlyArray2<'_, f64>>>,
+        G0: Option<numpy::PyReadonlyArray1<'_, f64>>,
+        reference_length: f64,
+        reference_speed: Option<f64>,
+        dofs: Option<Vec<String>>,
+        units: &str,
+        name: &str,
+    ) -> PyResult<Self> {
+        let n = mass.as_array().nrows();
+        let mat = |key: &str, a: &numpy::PyReadonlyArray2<'_, f64>| -> PyResult<String> {
+            let a = a.as_array();
+            if a.dim() != (n, n) {
+                return Err(fail(format!(
+                    "{key}: expected an array of shape ({n}, {n}), found {:?}",
+                    a.dim()
+                )));
+            }
+            let rows: Vec<String> = a
+                .rows()
+                .into_iter()
+                .map(|r| {
+                    let v: Vec<String> = r.iter().map(|x| format!("{x:?}")).collect();
+                    format!("[{}]", v.join(", "))
+                })
+                .collect();
+            Ok(format!("[{}]", rows.join(", ")))
+        };
+        let vec = |v: &[f64]| -> String {
+            let v: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
+            format!("[{}]", v.join(", "))
+        };
+        let dofs = dofs.unwrap_or_else(|| (0..n).map(|i| format!("q{i}")).collect());
+        let quoted: Vec<String> = dofs.iter().map(|d| format!("{d:?}")).collect();
+        let mut t = format!(
+            "name = {name:?}\nunits = {units:?}\nreference_length = {reference_length:?}\n"
+        );
+        if let Some(v) = reference_speed {
+            t += &format!("reference_speed = {v:?}\n");
+        }
+        t += &format!("dofs = [{}]\n[structure]\n", quoted.join(", "));
+        t += &format!(
+            "mass = {}\nstiffness = {}\n",
+            mat("mass", &mass)?,
+            mat("stiffness", &stiffness)?
+        );
+        if let Some(d) = &damping {
+            t += &format!("damping = {}\n", mat("damping", d)?);
+        }
+        let aero = [("A0", &A0), ("A1", &A1), ("A2", &A2)];
+        if aero.iter().any(|(_, a)| a.is_some()) || lag_poles.is_some() {
+            t += "[aero]\n";
+            for (k, a) in aero {
+                if let Some(a) = a {
+                    t += &format!("{k} = {}\n", mat(k, a)?);
+                }
+            }
+            if let Some(p) = &lag_poles {
+                let l = lag.as_deref().unwrap_or(&[]);
+                if l.len() != p.len() {
+                    return Err(fail(format!(
+                        "lag: expected {} matrices (one per lag pole), found {}",
+                        p.len(),
+                        l.len()
+                    )));
+                }
+                let ls: Vec<String> = l
+                    .iter()
+                    .enumerate()
+                    .map(|(j, a)| mat(&format!("lag[{j}]"), a))
+                    .collect::<PyResult<_>>()?;
+                t += &format!("lag_poles = {}\nlag = [{}]\n", vec(p), ls.join(", "));
+            }
+        }
+        if let Some(g) = &G0 {
+            let g = g.as_array();
+            if g.len() != n {
+                return Err(fail(format!("G0: expected {n} numbers, found {}", g.len())));
+            }
+            t += &format!("[gust]\nG0 = {}\n", vec(&g.to_vec()));
+        }
+        Self::from_toml(t)
+    }
+
+    /// The model as a model file's TOML text.
+    fn to_toml(&self) -> String {
+        self.text.clone()
+    }
+
+    #[getter]
+    fn dofs(&self) -> Vec<String> {
+        self.model.dofs.clone()
+    }
+
+    #[getter]
+    fn reference_speed(&self) -> Option<f64> {
+        self.model.reference_speed
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Model({:?}, {} DOF)",
+            self.model.name,
+            self.model.dofs.len()
+        )
+    }
+}
+
 /// A checked scenario: a file (or TOML text) and the `--set` overrides applied to it.
 #[pyclass(name = "Scenario", module = "flexfly", from_py_object)]
 #[derive(Clone)]
@@ -37,6 +197,8 @@ pub struct PyScenario {
     text: Option<String>,
     sets: Vec<String>,
     sc: Scenario,
+    /// The directory holding the model file of `Scenario.from_model`, kept while in use.
+    _dir: Option<std::sync::Arc<tempfile::TempDir>>,
 }
 
 impl PyScenario {
@@ -51,6 +213,7 @@ impl PyScenario {
             text,
             sets,
             sc,
+            _dir: None,
         })
     }
 
@@ -125,7 +288,39 @@ impl PyScenario {
         };
         let mut sets = self.sets.clone();
         sets.push(format!("{key}={text}"));
-        Self::build(self.path.clone(), self.text.clone(), sets)
+        let mut next = Self::build(self.path.clone(), self.text.clone(), sets)?;
+        next._dir = self._dir.clone();
+        Ok(next)
+    }
+
+    /// A scenario flying `model` at `speed` [ft/s | m/s] or `speed_ratio` (of its reference
+    /// speed) and air density `density` [slug/ft^3 | kg/m^3]; `extra`: more scenario TOML
+    /// (`[initial]`, `[[gust]]`, `[simulation]` tables).
+    #[staticmethod]
+    #[pyo3(signature = (model, density, speed = None, speed_ratio = None, extra = ""))]
+    fn from_model(
+        model: &PyModel,
+        density: f64,
+        speed: Option<f64>,
+        speed_ratio: Option<f64>,
+        extra: &str,
+    ) -> PyResult<Self> {
+        let flight = match (speed, speed_ratio) {
+            (Some(v), None) => format!("speed = {:?}", positive("speed", v)?),
+            (None, Some(r)) => format!("speed_ratio = {:?}", positive("speed_ratio", r)?),
+            _ => return Err(fail("give speed or speed_ratio (one of them)")),
+        };
+        let dir = tempfile::tempdir().map_err(fail)?;
+        let file = dir.path().join("model.toml");
+        std::fs::write(&file, &model.text).map_err(fail)?;
+        let text = format!(
+            "name = {:?}\n[model]\nfile = \"model.toml\"\n[flight]\n{flight}\ndensity = {:?}\n{extra}\n",
+            model.model.name,
+            positive("density", density)?
+        );
+        let mut sc = Self::build(dir.path().join("scenario.toml"), Some(text), Vec::new())?;
+        sc._dir = Some(std::sync::Arc::new(dir));
+        Ok(sc)
     }
 
     #[getter]
@@ -447,6 +642,7 @@ fn version() -> &'static str {
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("FlexflyError", m.py().get_type::<FlexflyError>())?;
     m.add_class::<PyScenario>()?;
+    m.add_class::<PyModel>()?;
     m.add_class::<PyModes>()?;
     m.add_class::<PySimulation>()?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;

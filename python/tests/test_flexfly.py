@@ -140,3 +140,37 @@ def test_to_pandas_has_the_csv_columns():
     assert isinstance(df, pd.DataFrame)
     assert list(df.columns) == run.columns and df.index.name == "t_s"
     np.testing.assert_array_equal(df["pitch_deg"].to_numpy(), run.channels["pitch"])
+
+
+def test_model_from_arrays_equals_the_model_file():
+    """The typical section from NumPy arrays against the same model read from its file:
+    equal roots and crossings (no outputs: the arrays carry the dynamics only)."""
+    import tomllib
+
+    path = ROOT / "scenarios" / "models" / "typical_section.toml"
+    t = tomllib.loads(path.read_text())
+    arr = flexfly.Model.from_arrays(
+        mass=np.array(t["structure"]["mass"]),
+        stiffness=np.array(t["structure"]["stiffness"]),
+        A0=np.array(t["aero"]["A0"]),
+        A1=np.array(t["aero"]["A1"]),
+        G0=np.array(t["gust"]["G0"]),
+        reference_length=t["reference_length"],
+        reference_speed=t["reference_speed"],
+        dofs=t["dofs"],
+        units="si",
+    )
+    assert arr.dofs == ["plunge", "pitch"]
+    a = flexfly.Scenario.from_model(arr, density=1.225, speed_ratio=0.8)
+    f = flexfly.Scenario.from_model(flexfly.Model.load(path), density=1.225, speed_ratio=0.8)
+    np.testing.assert_array_equal(flexfly.modes(a).eigenvalues, flexfly.modes(f).eigenvalues)
+    sa, sf = flexfly.stability(a), flexfly.stability(f)
+    close(sa["flutter"], sf["flutter"], rel=0)
+    close(sa["divergence"], sf["divergence"], rel=0)
+    # And against the bundled scenario's CLI answer (same model, its file path).
+    cli_st = json.loads(cli("stability", ROOT / "scenarios" / "typical_section.toml", "--json"))
+    close(sa["flutter"], cli_st["flutter"], rel=1e-12)
+    with pytest.raises(flexfly.FlexflyError, match="stiffness"):
+        flexfly.Model.from_arrays(mass=np.eye(2), stiffness=np.eye(3), reference_length=1.0)
+    with pytest.raises(flexfly.FlexflyError, match="mass"):
+        flexfly.Model.from_arrays(mass=-np.eye(2), stiffness=np.eye(2), reference_length=1.0)
