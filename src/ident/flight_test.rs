@@ -500,7 +500,7 @@ fn free_decay(sc: &Scenario, excite: bool, turbulence: bool) -> Result<Record, E
     }
     let mut p = crate::simulate::prepare(sc)?;
     if excite {
-        p.x0 = super::general::default_excitation(&p)?;
+        p.x0 = super::validate::default_excitation(&p)?;
     }
     let mut select: Vec<usize> = Vec::new();
     for i in 0..p.channels.len() - 1 {

@@ -3,6 +3,5 @@
 
 pub mod data;
 pub mod flight_test;
-pub mod general;
 pub mod modal;
 pub mod validate;
