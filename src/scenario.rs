@@ -159,12 +159,15 @@ pub struct Simulation {
     pub atol: f64,
     /// rk4 step [s], default 1 / output_rate; rounded down to divide the output interval.
     pub step_s: Option<f64>,
-    /// Amplitude limit on |pitch| [deg], default 90.
+    /// The paper aircraft's amplitude limit on |pitch| [deg], default 90 (as given; validation
+    /// puts it into `limits` as the `pitch` output's, which is what a run reads).
     pub limit_pitch_deg: f64,
-    /// Amplitude limit on |tip deflection| [ft | m], default the semi-span.
+    /// The paper aircraft's amplitude limit on |tip deflection| [ft | m], default the
+    /// semi-span (into `limits` as the `tip_deflection` output's).
     pub limit_tip_deflection: f64,
-    /// Amplitude limits on a model file's outputs or DOFs by name (`limit.<name> = value`,
-    /// > 0, in the output's unit): the run stops once |value| exceeds it. Default none.
+    /// Amplitude limits by output or DOF name, > 0 in the output's unit: the run stops once
+    /// |value| exceeds one. A model file's `limit.<name> = value` (default none); the paper
+    /// aircraft's pitch and tip limits.
     pub limits: Vec<(String, f64)>,
 }
 
@@ -272,14 +275,6 @@ impl Scenario {
     pub fn at_rest(&mut self) {
         self.initial = Initial::default();
         self.plant.initial.iter_mut().for_each(|v| *v = 0.0);
-    }
-
-    /// Starts the paper aircraft from `init` (`[initial]`'s physical values); for the paper
-    /// aircraft only (a model file's coordinates are its own).
-    pub fn set_paper_initial(&mut self, init: Initial) {
-        let x0 = crate::statespace::initial_state(&init, self.aircraft.semi_span_len);
-        self.plant.initial = x0.iter().copied().collect();
-        self.initial = init;
     }
 
     /// Whether the model is the paper aircraft of `[aircraft]` (either aerodynamic theory).
