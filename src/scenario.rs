@@ -208,6 +208,13 @@ pub struct Plant {
     pub initial: Vec<f64>,
 }
 
+impl Plant {
+    /// Whether the model is the paper aircraft of `[aircraft]` (built, not read: no source).
+    pub fn is_paper(&self) -> bool {
+        self.model.source.as_os_str().is_empty()
+    }
+}
+
 impl std::fmt::Debug for Plant {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
@@ -221,7 +228,7 @@ impl std::fmt::Debug for Plant {
 
 impl serde::Serialize for Plant {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        if self.model.source.as_os_str().is_empty() {
+        if self.is_paper() {
             s.serialize_str("paper")
         } else {
             s.serialize_str(&self.model.source.display().to_string())
@@ -279,7 +286,7 @@ impl Scenario {
 
     /// Whether the model is the paper aircraft of `[aircraft]` (either aerodynamic theory).
     pub fn is_paper(&self) -> bool {
-        self.plant.model.source.as_os_str().is_empty()
+        self.plant.is_paper()
     }
 
     /// The model every analysis and run works on: the model file, or the paper aircraft in
@@ -1043,7 +1050,7 @@ fn validate_simulation(
     }
     if let Some(t) = rs.limit {
         simulation.limits = validate_limits(c, t, plant)?;
-    } else if plant.model.source.as_os_str().is_empty() {
+    } else if plant.is_paper() {
         // The paper aircraft's two limits act on its outputs of those names.
         simulation.limits = vec![
             ("pitch".into(), simulation.limit_pitch_deg),
@@ -1060,7 +1067,7 @@ fn validate_limits(
     t: toml::Table,
     plant: &Plant,
 ) -> Result<Vec<(String, f64)>, ScenarioError> {
-    if plant.model.source.as_os_str().is_empty() {
+    if plant.is_paper() {
         return Err(c.invalid(
             "simulation.limit",
             "simulation.limit_pitch_deg / limit_tip_deflection for the paper aircraft (limit.<name> is for model files)",

@@ -115,13 +115,13 @@ pub struct Channel {
 }
 
 impl Channel {
-    /// Whether the gust velocity reaches this channel directly (d != 0: an acceleration or an
-    /// aerodynamic load).
     /// The row of y = c . x + d w_g over the run's states, and d.
     pub fn row(&self) -> (&DVector<f64>, f64) {
         (&self.c, self.d)
     }
 
+    /// Whether the gust velocity reaches this channel directly (d != 0: an acceleration or an
+    /// aerodynamic load).
     pub fn feeds_gust(&self) -> bool {
         self.d != 0.0
     }
@@ -209,6 +209,9 @@ impl Prepared {
     }
 }
 
+/// The non-zeros (state index, coefficient) of an output row.
+type SparseRow = Vec<(usize, f64)>;
+
 /// The speed of a flight condition of a model [ft/s | m/s].
 pub fn speed_of(model: &MatrixModel, spec: SpeedSpec) -> f64 {
     match spec {
@@ -217,11 +220,11 @@ pub fn speed_of(model: &MatrixModel, spec: SpeedSpec) -> f64 {
     }
 }
 
-/// The scenario's model (a copy) and its flight speed [ft/s | m/s].
-pub fn matrix_model_of(sc: &Scenario) -> (MatrixModel, f64) {
+/// The scenario's model and its flight speed [ft/s | m/s].
+pub fn matrix_model_of(sc: &Scenario) -> (Arc<MatrixModel>, f64) {
     let model = sc.model();
     let speed = speed_of(&model, sc.flight.speed);
-    (model.as_ref().clone(), speed)
+    (model, speed)
 }
 
 /// The error for a channel name not among `known` (the parameter `channels`).
@@ -599,35 +602,35 @@ pub fn run_prepared(
     };
     let nch = p.channels.len();
     let total = p.sys.states();
-    // Limits by channel index; a blow-up past 1e150 in any state ends the run too.
-    let limits: Vec<(usize, f64)> = sim
+    // Limits as (channel index, the non-zeros of its row, bound), checked at every accepted
+    // step and sample (a limit usually reads one or two states); a blow-up past 1e150 in any
+    // state ends the run too.
+    let limits: Vec<(usize, SparseRow, f64)> = sim
         .limits
         .iter()
         .filter_map(|(name, lim)| {
-            p.channels
+            let i = p.channels.iter().position(|c| &c.name == name)?;
+            let nz = p.channels[i]
+                .c
                 .iter()
-                .position(|c| &c.name == name)
-                .map(|i| (i, *lim))
+                .enumerate()
+                .filter(|(_, v)| **v != 0.0);
+            Some((i, nz.map(|(j, v)| (j, *v)).collect(), *lim))
         })
         .collect();
-    let limit_rows: Vec<(DVector<f64>, f64, f64)> = limits
-        .iter()
-        .map(|&(i, lim)| (p.channels[i].c.clone(), p.channels[i].d, lim))
-        .collect();
-    // Checked at every accepted step and sample: the rows' non-zeros only (a limit usually
-    // reads one or two states).
-    let sparse: Vec<(Vec<(usize, f64)>, f64)> = limit_rows
-        .iter()
-        .map(|(c, _, lim)| {
-            let nz = c.iter().enumerate().filter(|(_, v)| **v != 0.0);
-            (nz.map(|(j, v)| (j, *v)).collect(), *lim)
-        })
-        .collect();
+    let value = |row: &[(usize, f64)], x: &[f64]| row.iter().map(|&(j, v)| v * x[j]).sum::<f64>();
     let limit = |x: &[f64]| {
-        sparse
+        limits
             .iter()
-            .any(|(row, lim)| row.iter().map(|&(j, v)| v * x[j]).sum::<f64>().abs() > *lim)
+            .any(|(_, row, lim)| value(row, x).abs() > *lim)
             || x.iter().any(|v| v.abs() > 1e150)
+    };
+    // The adaptive methods and rk4 stop at a limit in the integrator (at accepted steps and
+    // samples); `exact` leaves its outputs to the sink.
+    let sink_limits: Vec<(usize, f64)> = if settings.method == integrate::Method::Exact {
+        limits.iter().map(|(i, _, lim)| (*i, *lim)).collect()
+    } else {
+        Vec::new()
     };
     let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
     let rows = p.monitor.nrows();
@@ -644,13 +647,7 @@ pub fn run_prepared(
         p,
         observers,
         progress,
-        // The adaptive methods and rk4 stop at a limit in the integrator (at accepted steps
-        // and samples); `exact` leaves its outputs to the sink.
-        limits: if settings.method == integrate::Method::Exact {
-            &limits
-        } else {
-            &[]
-        },
+        limits: &sink_limits,
         gust_spans: sc
             .gusts
             .iter()
@@ -689,36 +686,29 @@ pub fn run_prepared(
         return Err(e);
     }
     let t_end = out.t_end;
-    if let Some((t_hit, i, value, lim)) = out.hit {
-        let ch = &p.channels[i];
-        out.events.push((t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
-        out.stop = StopReason::AmplitudeLimit {
-            t_s: t_hit,
-            channel: ch.name.clone(),
-            value,
-            limit: lim,
-        };
-    } else if let Some((t_hit, x)) = &outcome.limit_hit {
-        match limit_rows
-            .iter()
-            .zip(&limits)
-            .find(|((c, _, lim), _)| c.dot(x).abs() > *lim)
-        {
-            Some(((c, _, lim), (i, _))) => {
-                let ch = &p.channels[*i];
-                let value = c.dot(x);
-                out.events.push((*t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
-                out.stop = StopReason::AmplitudeLimit {
-                    t_s: *t_hit,
-                    channel: ch.name.clone(),
-                    value,
-                    limit: *lim,
-                };
-            }
-            None => {
-                return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
-            }
+    // The first sample past a limit (the sink's), else the integrator's stop at a limit.
+    let hit = out.hit.or_else(|| {
+        let (t, x) = outcome.limit_hit.as_ref()?;
+        limits.iter().find_map(|(i, row, lim)| {
+            let v = value(row, x.as_slice());
+            (v.abs() > *lim).then_some((*t, *i, v, *lim))
+        })
+    });
+    match (hit, &outcome.limit_hit) {
+        (Some((t_hit, i, value, lim)), _) => {
+            let ch = &p.channels[i];
+            out.events.push((t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
+            out.stop = StopReason::AmplitudeLimit {
+                t_s: t_hit,
+                channel: ch.name.clone(),
+                value,
+                limit: lim,
+            };
         }
+        (None, Some((t_hit, _))) => {
+            return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
+        }
+        (None, None) => {}
     }
     out.flush()?;
     (out.progress)(1.0);

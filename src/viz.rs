@@ -547,7 +547,7 @@ impl SimRecorder {
         let rec = Recording::open(
             sink,
             &sc.name,
-            file_blueprint(p, &paths, exaggerate, airframe),
+            sim_blueprint(p, &paths, exaggerate, airframe),
         )?;
         let r = rec.stream();
         for (i, c) in p.channels.iter().enumerate() {
@@ -564,7 +564,7 @@ impl SimRecorder {
             )
             .map_err(|e| rr_err("log", e))?;
         }
-        log_file_scenario(r, sc, p, exaggerate)?;
+        log_sim_scenario(r, sc, p, exaggerate)?;
         let animation = if airframe {
             log_static_aircraft(r)?;
             Some(Animation::Airframe(Geometry::new(&sc.aircraft)))
@@ -611,7 +611,7 @@ impl SimRecorder {
 /// the model shows them), the outputs (one view per unit) and the gust at the entity `paths` of
 /// the channels; on the right the 3-D view (the paper's `airframe` or the model's geometry, if
 /// any), the events and the scenario.
-fn file_blueprint(
+fn sim_blueprint(
     p: &Prepared,
     paths: &[String],
     exaggerate: f64,
@@ -697,9 +697,9 @@ fn file_blueprint(
     ]))
 }
 
-/// The scenario document of a model file's recording: the model, the flight and the resolved
+/// The scenario document of a run's recording: the model, the flight and the resolved
 /// scenario.
-fn log_file_scenario(
+fn log_sim_scenario(
     r: &RecordingStream,
     sc: &Scenario,
     p: &Prepared,

@@ -289,12 +289,8 @@ fn val_mode_displacement_exceeds_force_summation_by_the_load_shape() {
     let (lo, hi) = shape_ratio_bracket();
     let mut sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
     let l = sc.aircraft.semi_span_len;
-    let (mm, _) = flexfly::simulate::matrix_model_of(&sc);
-    sc.plant = flexfly::scenario::Plant {
-        model: std::sync::Arc::new(mm),
-        initial: vec![0.0; 6],
-    };
-    sc.initial = Default::default();
+    // The paper aircraft flies its Roger-form model (with the root-load outputs), at rest.
+    sc.at_rest();
     for g in sc.gusts.iter_mut() {
         g.start = 0.1;
         if let flexfly::inputs::GustShape::OneMinusCosine { gradient, .. } = &mut g.shape {

@@ -90,7 +90,7 @@ fn case1(
     let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
     let sc = flexfly::scenario::load(&root().join("scenarios/dryden.toml"), &set).unwrap();
     let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
-    (sc, mm, v)
+    (sc, mm.as_ref().clone(), v)
 }
 
 /// Monte Carlo (N = 200 seeds, dopri5, 30 s each after 10 s settling) against the frequency

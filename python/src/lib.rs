@@ -417,15 +417,15 @@ fn modes(
     let c = |z: flexfly::analysis::general::C64| numpy::Complex64::new(z.re, z.im);
     let n = m.dofs.len();
     let eig: Vec<numpy::Complex64> = roots.iter().map(|r| c(r.lambda)).collect();
-    let shapes = nalgebra::DMatrix::from_fn(n, roots.len(), |i, j| {
-        roots[j]
-            .shape
-            .get(i)
-            .copied()
-            .map_or(numpy::Complex64::new(0.0, 0.0), c)
-    });
+    // DOFs x roots: column j is root j's shape.
+    let zero = numpy::Complex64::new(0.0, 0.0);
     let rows: Vec<Vec<numpy::Complex64>> = (0..n)
-        .map(|i| shapes.row(i).iter().copied().collect())
+        .map(|i| {
+            roots
+                .iter()
+                .map(|r| r.shape.get(i).copied().map_or(zero, c))
+                .collect()
+        })
         .collect();
     Ok(PyModes {
         eigenvalues: eig.into_pyarray(py).unbind(),
@@ -520,8 +520,8 @@ impl PySimulation {
         let pd = py.import("pandas")?;
         let data = PyDict::new(py);
         let ch = self.channels.bind(py);
-        for (name, col) in ch.iter().zip(&self.columns) {
-            data.set_item(col, name.1)?;
+        for ((_, values), column) in ch.iter().zip(&self.columns) {
+            data.set_item(column, values)?;
         }
         let df = pd.call_method1("DataFrame", (data,))?;
         df.call_method1(

@@ -147,8 +147,9 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
 fn eigenvalues(path: &Path, set: &[String]) -> anyhow::Result<Vec<Root>> {
     let sc = common::load(path, set)?;
     let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
+    let mm = mm.as_ref();
     Ok(flexfly::analysis::general::labelled_roots(
-        &mm,
+        mm,
         sc.flight.density,
         v,
     )?)

@@ -154,6 +154,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
     let (spectrum, sigma, scale, source) = turbulence_of(&args, &sc)?;
     let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
+    let mm = mm.as_ref();
     let design = design(&args, &sc)?;
     let mc = args
         .monte_carlo
@@ -164,7 +165,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     } else {
         "continuous turbulence (PSD loads)"
     };
-    flexfly::simulate::require_stable(&sc, &mm, v, what)?;
+    flexfly::simulate::require_stable(&sc, mm, v, what)?;
     let req = Request {
         spectrum,
         sigma,
@@ -172,11 +173,11 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         frequencies: args.frequencies,
     };
     let density = sc.flight.density;
-    let r = turbulence::analyze(&mm, density, v, spectrum, req.sigma, scale, req.frequencies)?
+    let r = turbulence::analyze(mm, density, v, spectrum, req.sigma, scale, req.frequencies)?
         .with_design(design)
         .with_source(source);
     if let Some((runs, shard)) = mc {
-        return run_monte_carlo(&args, &sc, (&mm, v), &req, &r, (runs, shard));
+        return run_monte_carlo(&args, &sc, (mm, v), &req, &r, (runs, shard));
     }
     if args.json {
         print_json(&serde_json::to_value(&r)?)?;

@@ -206,7 +206,7 @@ pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
     for (index, &r) in opts.speeds.iter().enumerate() {
         points.push(campaign.test_point(index, r)?);
     }
-    let (mm, rho, v_ref) = (&campaign.mm, campaign.rho, campaign.v_ref);
+    let (mm, rho, v_ref) = (campaign.mm.as_ref(), campaign.rho, campaign.v_ref);
     let eigen = general::stability(mm, rho, 0.02 * v_ref, 3.0 * v_ref, 600)?
         .flutter
         .iter()
@@ -263,7 +263,7 @@ struct Campaign<'a> {
     template: &'a Template,
     opts: &'a Options,
     base: Scenario,
-    mm: crate::model::matrices::MatrixModel,
+    mm: std::sync::Arc<crate::model::matrices::MatrixModel>,
     rho: f64,
     v_ref: f64,
     rng: rand_chacha::ChaCha8Rng,
@@ -324,7 +324,7 @@ impl<'a> Campaign<'a> {
             },
         )?;
         let v = r * self.v_ref;
-        let roots = general::labelled_roots(&self.mm, self.rho, v)?;
+        let roots = general::labelled_roots(self.mm.as_ref(), self.rho, v)?;
         let near = modal::nearest_roots(&id.modes, &roots)
             .into_iter()
             .filter(|(m, e)| (m.frequency - e.lambda.im).abs() <= PAIR_TOLERANCE * e.lambda.im)
