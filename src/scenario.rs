@@ -15,6 +15,8 @@ use crate::integrate::Method;
 use crate::io::short_number;
 use crate::model::paper::{Aircraft, Initial};
 use crate::model::{Flight, SpeedSpec};
+
+mod control;
 use crate::units::Units;
 
 // ---------------------------------------------------------------------------------------------
@@ -36,6 +38,7 @@ struct RawScenario {
     detection: Option<RawDetection>,
     aerodynamics: Option<RawAerodynamics>,
     measurement: Option<RawMeasurement>,
+    control: Option<control::RawControl>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -206,12 +209,50 @@ pub struct Plant {
     /// Initial state [xi; xi'] in the model's coordinates (zero where not given; lag states
     /// always start at zero).
     pub initial: Vec<f64>,
+    /// With a `[control]` loop: the loop and the open-loop model it closes (`model` is then
+    /// the closed loop, [`crate::model::control::close`]).
+    pub control: Option<(
+        std::sync::Arc<crate::model::control::Loop>,
+        std::sync::Arc<crate::model::matrices::MatrixModel>,
+    )>,
 }
 
 impl Plant {
     /// Whether the model is the paper aircraft of `[aircraft]` (built, not read: no source).
     pub fn is_paper(&self) -> bool {
         self.model.source.as_os_str().is_empty()
+    }
+
+    /// The model without its control loop (the model itself when there is none).
+    pub fn open_model(&self) -> &std::sync::Arc<crate::model::matrices::MatrixModel> {
+        self.control.as_ref().map_or(&self.model, |(_, open)| open)
+    }
+
+    /// Closes `lp` on the (open) model: the closed model, the initial state with the
+    /// actuators at rest.
+    fn close(&mut self, lp: crate::model::control::Loop) {
+        let open = self.model.clone();
+        let closed = crate::model::control::close(&open, &lp);
+        let (n, na) = (open.dofs.len(), closed.dofs.len());
+        let mut x0 = vec![0.0; 2 * na];
+        x0[..n].copy_from_slice(&self.initial[..n]);
+        x0[na..na + n].copy_from_slice(&self.initial[n..2 * n]);
+        self.initial = x0;
+        self.model = std::sync::Arc::new(closed);
+        self.control = Some((std::sync::Arc::new(lp), open));
+    }
+
+    /// The loop opened: the open-loop model, its initial state (what `--open-loop` flies).
+    pub fn open_loop(&mut self) {
+        let Some((_, open)) = self.control.take() else {
+            return;
+        };
+        let (n, na) = (open.dofs.len(), self.model.dofs.len());
+        let mut x0 = vec![0.0; 2 * n];
+        x0[..n].copy_from_slice(&self.initial[..n]);
+        x0[n..].copy_from_slice(&self.initial[na..na + n]);
+        self.initial = x0;
+        self.model = open;
     }
 }
 
@@ -562,6 +603,12 @@ impl Checker<'_> {
             Err(self.invalid(key, "a finite number", v))
         }
     }
+    fn missing(&self, key: &str) -> ScenarioError {
+        ScenarioError::Missing {
+            file: self.file.to_path_buf(),
+            key: key.to_string(),
+        }
+    }
     fn positive(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
         if v.is_finite() && v > 0.0 {
             Ok(v)
@@ -647,10 +694,17 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
                 Plant {
                     model: m,
                     initial: x0,
+                    control: None,
                 },
             )
         }
     };
+    let mut plant = plant;
+    if let Some(rc) = raw.control
+        && let Some(lp) = control::validate_control(&c, rc, &plant.model, plant.is_paper())?
+    {
+        plant.close(lp);
+    }
 
     let mut gusts = Vec::new();
     for (i, g) in raw.gust.unwrap_or_default().into_iter().enumerate() {
@@ -1199,6 +1253,7 @@ fn paper_plant(
             .iter()
             .copied()
             .collect(),
+        control: None,
     }
 }
 

@@ -9,12 +9,61 @@
 //! ```
 //!
 //! The first 2n + nL states are the motion (their eigenvalues are the aircraft's roots); the
-//! gust states are input filters. M^-1 is applied by Cholesky solves, never formed.
+//! gust states are input filters. M^-1 is applied by Cholesky solves (by LU where M is not
+//! symmetric: a closed control loop that feeds accelerations back), never formed.
 
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::NumericError;
 use crate::model::{OutputRows, SecondOrder};
+
+/// M^-1 by Cholesky (M symmetric), or by LU (M not symmetric: a control loop's acceleration
+/// feedback); either refuses a singular M.
+enum MassSolver {
+    Cholesky(nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>),
+    Lu(nalgebra::linalg::LU<f64, nalgebra::Dyn, nalgebra::Dyn>),
+}
+
+impl MassSolver {
+    fn new(m: &DMatrix<f64>, speed: f64) -> Result<Self, NumericError> {
+        let symmetric = (0..m.nrows()).all(|i| (0..i).all(|j| m[(i, j)] == m[(j, i)]));
+        if symmetric {
+            return m.clone().cholesky().map(MassSolver::Cholesky).ok_or_else(|| {
+                NumericError::MassNotPositiveDefinite {
+                    speed,
+                    detail: "M (with the aerodynamic mass A2) has no Cholesky factor".into(),
+                }
+            });
+        }
+        let lu = m.clone().lu();
+        let scale = m.amax();
+        let u = lu.u();
+        let smallest = (0..m.nrows()).map(|i| u[(i, i)].abs()).fold(f64::INFINITY, f64::min);
+        if !(smallest > 1e-14 * scale) {
+            return Err(NumericError::MassNotPositiveDefinite {
+                speed,
+                detail: format!(
+                    "M (with the aerodynamic mass A2 and the control loop's acceleration feedback) is singular: smallest LU pivot {smallest:e} of {scale:e}"
+                ),
+            });
+        }
+        Ok(MassSolver::Lu(lu))
+    }
+
+    fn solve<C: nalgebra::Dim, S: nalgebra::Storage<f64, nalgebra::Dyn, C>>(
+        &self,
+        b: &nalgebra::Matrix<f64, nalgebra::Dyn, C, S>,
+    ) -> nalgebra::OMatrix<f64, nalgebra::Dyn, C>
+    where
+        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<nalgebra::Dyn, C>,
+    {
+        match self {
+            MassSolver::Cholesky(c) => c.solve(b),
+            // Checked non-singular when made.
+            MassSolver::Lu(lu) => lu.solve(b).unwrap_or_else(|| b.clone_owned() * f64::NAN),
+        }
+    }
+}
 
 /// The assembled linear system at one flight condition.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,13 +85,7 @@ impl LinearSystem {
         let ng = so.gust_lags.len();
         let n_motion = 2 * n + n * nl;
         let total = n_motion + ng;
-        let chol =
-            so.m.clone()
-                .cholesky()
-                .ok_or_else(|| NumericError::MassNotPositiveDefinite {
-                    speed: so.speed,
-                    detail: "M (with the aerodynamic mass A2) has no Cholesky factor".into(),
-                })?;
+        let chol = MassSolver::new(&so.m, so.speed)?;
         let mut a = DMatrix::zeros(total, total);
         let mut g = DVector::zeros(total);
         let mk = chol.solve(&so.k);

@@ -45,7 +45,22 @@ struct RawModel {
     aero: Option<RawAero>,
     gust: Option<RawGustAero>,
     output: Option<Vec<RawOutput>>,
+    control: Option<Vec<RawControl>>,
     geometry: Option<RawGeometry>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawControl {
+    name: String,
+    unit: Option<String>,
+    #[serde(rename = "B0")]
+    b0: Option<toml::Value>,
+    #[serde(rename = "B1")]
+    b1: Option<toml::Value>,
+    #[serde(rename = "B2")]
+    b2: Option<toml::Value>,
+    lag: Option<Vec<toml::Value>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -149,6 +164,11 @@ pub struct MatrixModel {
     /// `coordinate_channels`, default true). The paper aircraft says false: its physical outputs
     /// (plunge, pitch, tip deflection and their rates) are those coordinates in units.
     pub coordinate_channels: bool,
+    /// Control inputs (`[[control]]`): surfaces a scenario's control law can drive.
+    pub controls: Vec<super::ControlDef>,
+    /// The terms of a feedback loop closed on the model ([`super::control::close`]); None for
+    /// an open-loop model (every model file).
+    pub feedback: Option<std::sync::Arc<super::control::Feedback>>,
 }
 
 impl MatrixModel {
@@ -470,6 +490,21 @@ impl Loader<'_> {
             None => None,
             Some(g) => Some(self.geometry(g, n)?),
         };
+        let mut controls: Vec<super::ControlDef> = Vec::new();
+        for (i, c) in raw.control.unwrap_or_default().into_iter().enumerate() {
+            let control = self.control(i, c, n, aero.lags.len())?;
+            let taken = raw.dofs.contains(&control.name)
+                || outputs.iter().any(|o| o.name == control.name)
+                || controls.iter().any(|o| o.name == control.name);
+            if taken {
+                return Err(self.invalid(
+                    &format!("control[{i}].name"),
+                    "a name no DOF, output or other control has",
+                    format!("\"{}\"", control.name),
+                ));
+            }
+            controls.push(control);
+        }
 
         Ok(MatrixModel {
             source: self.file.to_path_buf(),
@@ -500,7 +535,63 @@ impl Loader<'_> {
             geometry,
             mode_labels,
             coordinate_channels: raw.coordinate_channels.unwrap_or(true),
+            controls,
+            feedback: None,
         })
+    }
+
+    /// `[[control]]` number `i`: a name, a unit and the Roger columns B0, B1, B2 (n each) and
+    /// one lag column per motion lag pole; at least one column not zero.
+    fn control(
+        &mut self,
+        i: usize,
+        c: RawControl,
+        n: usize,
+        lags: usize,
+    ) -> Result<super::ControlDef, ScenarioError> {
+        let key = |k: &str| format!("control[{i}].{k}");
+        if !valid_name(&c.name) || c.name.ends_with("_rate") || c.name.ends_with("_command") {
+            return Err(self.invalid(
+                &key("name"),
+                "a name of letters, digits and _, not ending in `_rate` or `_command` (it names the surface's channels)",
+                format!("\"{}\"", c.name),
+            ));
+        }
+        let unit = c.unit.unwrap_or_else(|| "rad".into());
+        if unit.trim().is_empty() {
+            return Err(self.invalid(&key("unit"), "a unit text such as \"rad\"", "\"\""));
+        }
+        let b0 = self.vector(&key("B0"), c.b0.as_ref(), n)?;
+        let b1 = self.vector(&key("B1"), c.b1.as_ref(), n)?;
+        let b2 = self.vector(&key("B2"), c.b2.as_ref(), n)?;
+        let raw_lags = c.lag.unwrap_or_default();
+        if !raw_lags.is_empty() && raw_lags.len() != lags {
+            return Err(self.invalid(
+                &key("lag"),
+                &format!("one column per motion lag pole ({lags}), or none"),
+                format!("{} columns", raw_lags.len()),
+            ));
+        }
+        let mut lag_cols = Vec::with_capacity(raw_lags.len());
+        for (j, v) in raw_lags.iter().enumerate() {
+            lag_cols.push(self.vector(&key(&format!("lag[{j}]")), Some(v), n)?);
+        }
+        let control = super::ControlDef {
+            name: c.name,
+            unit,
+            b0,
+            b1,
+            b2,
+            lags: lag_cols,
+        };
+        if control.b0.iter().all(|x| *x == 0.0) && control.is_static() {
+            return Err(self.invalid(
+                &key("B0"),
+                "a control with a force: B0, B1, B2 or a lag column not all zero",
+                "no non-zero column",
+            ));
+        }
+        Ok(control)
     }
 
     /// `dofs`: 1 to [`MAX_DOFS`] distinct names, none ending in `_rate`.
@@ -1067,6 +1158,9 @@ impl Aeroelastic for MatrixModel {
             }
         }
         out.speed = v;
+        if let Some(fb) = &self.feedback {
+            fb.apply(f, b, out);
+        }
     }
     fn outputs(&self) -> &[OutputDef] {
         &self.outputs
@@ -1086,6 +1180,11 @@ impl Aeroelastic for MatrixModel {
 /// relative to the model file) when given. Numbers are written in shortest round-trip form, so
 /// reading the file back gives the same bits.
 pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, std::io::Error> {
+    if m.feedback.is_some() {
+        return Err(std::io::Error::other(
+            "a model with a closed control loop has no model-file form (its feedback terms are not Roger form): write the open loop",
+        ));
+    }
     let mut w = TomlWriter {
         s: String::new(),
         npz: match npz {
@@ -1100,6 +1199,9 @@ pub fn to_toml(m: &MatrixModel, npz: Option<(&Path, &str)>) -> Result<String, st
     w.gust(m)?;
     for o in &m.outputs {
         w.output(o);
+    }
+    for c in &m.controls {
+        w.control(c)?;
     }
     if let Some(g) = &m.geometry {
         w.geometry(g)?;
@@ -1316,6 +1418,30 @@ impl TomlWriter<'_> {
 
     /// One `[[output]]` table (always inline): its non-zero motion rows and its aerodynamic
     /// rows.
+    fn control(&mut self, c: &super::ControlDef) -> Result<(), std::io::Error> {
+        use std::fmt::Write as _;
+        let mut text = format!(
+            "\n[[control]]\nname = {}\nunit = {}\n",
+            toml_str(&c.name),
+            toml_str(&c.unit)
+        );
+        for (k, v) in [("B0", &c.b0), ("B1", &c.b1), ("B2", &c.b2)] {
+            if v.iter().any(|x| *x != 0.0) {
+                let value = self.vect(&format!("control_{}_{k}", c.name), v)?;
+                let _ = writeln!(text, "{k} = {value}");
+            }
+        }
+        if !c.lags.is_empty() {
+            let mut cols = Vec::with_capacity(c.lags.len());
+            for (j, l) in c.lags.iter().enumerate() {
+                cols.push(self.vect(&format!("control_{}_lag{j}", c.name), l)?);
+            }
+            let _ = writeln!(text, "lag = [{}]", cols.join(", "));
+        }
+        self.s.push_str(&text);
+        Ok(())
+    }
+
     fn output(&mut self, o: &OutputDef) {
         use std::fmt::Write as _;
         let s = &mut self.s;

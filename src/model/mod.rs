@@ -13,6 +13,7 @@
 //! with the aerodynamics already folded into M, C, K (quasi-steady terms) and the lag gains.
 
 pub mod assembly;
+pub mod control;
 pub mod matrices;
 pub mod paper;
 
@@ -88,6 +89,37 @@ pub struct OutputDef {
     pub aero: Option<OutputAero>,
 }
 
+/// A control input delta of a model (a surface deflection, in `unit`), in the Roger form of the
+/// model's aerodynamics: its generalized force is
+///
+/// ```text
+/// q (B0 delta + (b_r/V) B1 delta' + (b_r/V)^2 B2 delta'' + sum_j Ld_j xd_j),
+/// xd_j' = -r_j xd_j + delta'   (on the model's motion lag poles r_j = gamma_j V / b_r)
+/// ```
+///
+/// the columns an aeroservoelastic tool exports per control (`B0`, `B1`, `B2`, `lag`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlDef {
+    /// The name a scenario's `control.surface.kind` gives.
+    pub name: String,
+    /// The unit of delta (`rad`, `deg`, ...): the columns are per unit of it.
+    pub unit: String,
+    pub b0: DVector<f64>,
+    pub b1: DVector<f64>,
+    pub b2: DVector<f64>,
+    /// One column per motion lag pole (empty: none).
+    pub lags: Vec<DVector<f64>>,
+}
+
+impl ControlDef {
+    /// Whether the force depends on delta alone (no B1, B2 or lag column): what an ideal
+    /// actuator (delta = command, no rate) can drive.
+    pub fn is_static(&self) -> bool {
+        self.b1.iter().chain(self.b2.iter()).all(|x| *x == 0.0)
+            && self.lags.iter().all(|l| l.iter().all(|x| *x == 0.0))
+    }
+}
+
 /// The aerodynamic part of an output, scaled like the model's generalized aerodynamic force:
 ///
 /// ```text
@@ -144,6 +176,80 @@ impl OutputDef {
             r.gust_lags = a.gust_lags.iter().map(|g| g * q / v).collect();
         }
         r
+    }
+
+    /// sum_k w_k y_k over outputs on the same coordinates (named `name`, in `unit`): every
+    /// row, including the aerodynamic part, is linear in the outputs.
+    pub fn combination(name: &str, unit: &str, terms: &[(f64, &OutputDef)], n: usize) -> OutputDef {
+        let mut out = OutputDef {
+            name: name.into(),
+            unit: unit.into(),
+            displacement: DVector::zeros(n),
+            velocity: DVector::zeros(n),
+            acceleration: DVector::zeros(n),
+            velocity_per_speed: DVector::zeros(n),
+            aero: None,
+        };
+        for (w, o) in terms {
+            out.displacement.axpy(*w, &o.displacement, 1.0);
+            out.velocity.axpy(*w, &o.velocity, 1.0);
+            out.acceleration.axpy(*w, &o.acceleration, 1.0);
+            out.velocity_per_speed
+                .axpy(*w, &o.velocity_per_speed, 1.0);
+            if let Some(a) = &o.aero {
+                let t = out.aero.get_or_insert_with(|| OutputAero {
+                    a0: DVector::zeros(n),
+                    a1: DVector::zeros(n),
+                    a2: DVector::zeros(n),
+                    lags: Vec::new(),
+                    g0: 0.0,
+                    gust_lags: Vec::new(),
+                });
+                t.a0.axpy(*w, &a.a0, 1.0);
+                t.a1.axpy(*w, &a.a1, 1.0);
+                t.a2.axpy(*w, &a.a2, 1.0);
+                t.g0 += w * a.g0;
+                if t.lags.len() < a.lags.len() {
+                    t.lags.resize(a.lags.len(), DVector::zeros(n));
+                }
+                for (t, l) in t.lags.iter_mut().zip(&a.lags) {
+                    t.axpy(*w, l, 1.0);
+                }
+                if t.gust_lags.len() < a.gust_lags.len() {
+                    t.gust_lags.resize(a.gust_lags.len(), 0.0);
+                }
+                for (t, g) in t.gust_lags.iter_mut().zip(&a.gust_lags) {
+                    *t += w * g;
+                }
+            }
+        }
+        out
+    }
+
+    /// The same output on `n` coordinates, the ones past the current count zero (coordinates
+    /// appended to a model, such as actuator deflections).
+    pub fn padded(&self, n: usize) -> OutputDef {
+        let pad = |v: &DVector<f64>| {
+            let mut p = DVector::zeros(n);
+            p.rows_mut(0, v.len()).copy_from(v);
+            p
+        };
+        OutputDef {
+            name: self.name.clone(),
+            unit: self.unit.clone(),
+            displacement: pad(&self.displacement),
+            velocity: pad(&self.velocity),
+            acceleration: pad(&self.acceleration),
+            velocity_per_speed: pad(&self.velocity_per_speed),
+            aero: self.aero.as_ref().map(|a| OutputAero {
+                a0: pad(&a.a0),
+                a1: pad(&a.a1),
+                a2: pad(&a.a2),
+                lags: a.lags.iter().map(pad).collect(),
+                g0: a.g0,
+                gust_lags: a.gust_lags.clone(),
+            }),
+        }
     }
 
     /// The CSV column: `name_unit` with the unit made identifier-safe (`m/s` -> `m_s`), or the

@@ -623,12 +623,34 @@ pub fn to_matrix_model_with(
         geometry: Some(Airframe::new(a).geometry_def()),
         mode_labels: vec!["pitch".into(), "bending".into(), "pitch".into()],
         coordinate_channels: false,
+        controls: vec![stabilizer_control(model, &at)],
+        feedback: None,
     };
     push_force_summation_loads(&mut mm, model, &at, units, theory);
     if let crate::aero::Theory::Unsteady { wagner, kussner } = theory {
         add_unsteady_lags(&mut mm, model, &at, wagner, kussner);
     }
     mm
+}
+
+/// The stabilizer deflection delta_s [rad, leading edge up] as a control: it adds to the
+/// stabilizer's angle of attack as pitch does, so its generalized force is the stabilizer's
+/// part of K's pitch column moved to the right-hand side, F = -(Q/c) e [1, 0, -d] delta_s,
+/// which is q B0 delta_s with B0 independent of speed (Q is proportional to V^2). Quasi-steady
+/// under either theory, as the stabilizer's own lift is.
+fn stabilizer_control(model: &Model, at: &ExportPoint) -> super::ControlDef {
+    use nalgebra::DVector;
+    let (a, d) = (&model.aircraft, &model.derived);
+    let k_can = d.q_factor(a, at.v) / d.c * d.e;
+    let b0 = DVector::from_row_slice(&[-k_can, 0.0, k_can * a.stabilizer_position]) / at.q;
+    super::ControlDef {
+        name: "stabilizer".into(),
+        unit: "rad".into(),
+        b0,
+        b1: DVector::zeros(3),
+        b2: DVector::zeros(3),
+        lags: Vec::new(),
+    }
 }
 
 /// The flight condition a paper model is exported at: V_DC at the model's density, with the

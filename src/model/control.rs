@@ -1,0 +1,299 @@
+//! Closing a feedback loop on a model: control surfaces, their actuators and an output-feedback
+//! law folded into a larger model whose extra coordinates are the actuator deflections.
+//!
+//! With sensors y (outputs of the model) and the law u = -G y, a surface with a second-order
+//! actuator adds a coordinate delta (in its control's unit) and the row
+//!
+//! ```text
+//! delta'' + 2 zeta omega delta' + omega^2 delta = omega^2 u_c,    u_c = -k G y
+//! ```
+//!
+//! (k: control units per surface unit), and the control's Roger columns B0, B1, B2, Ld_j become
+//! the columns of delta in A0, A1, A2, L_j. An ideal actuator (delta = u_c) adds no coordinate:
+//! its force q B0 u_c moves to the left-hand side, q B0 k G (rows of y) added to M, C, K and
+//! subtracted from the lag and gust gains. The sensor rows depend on the flight condition (an
+//! angle of attack theta + w'/V, an aerodynamic load), so the feedback terms are not Roger
+//! form: [`Feedback::apply`] adds them at each flight point, after the Roger terms.
+//!
+//! The result is an ordinary [`MatrixModel`] with a non-symmetric M where the loop feeds
+//! accelerations back; every analysis and run takes it as it takes the open loop.
+
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector};
+
+use super::matrices::MatrixModel;
+use super::{FlightPoint, OutputDef, SecondOrder};
+
+/// A surface's actuator: from the commanded deflection u_c to the deflection delta.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub enum Actuator {
+    /// delta = u_c: only for a control whose force depends on delta alone
+    /// ([`super::ControlDef::is_static`]).
+    Ideal,
+    /// delta'' + 2 zeta omega delta' + omega^2 delta = omega^2 u_c.
+    SecondOrder {
+        /// omega [rad/s], > 0.
+        natural_frequency_rad_s: f64,
+        /// zeta [-], > 0.
+        damping: f64,
+    },
+}
+
+/// A control surface the law drives.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Surface {
+    /// Its channel names: `name` (deflection), `name_rate`, `name_command`.
+    pub name: String,
+    /// Index into the model's controls.
+    pub control: usize,
+    /// The unit of the law's output and of the surface's channels (e.g. `deg`).
+    pub unit: String,
+    /// Control units per surface unit (pi/180 for a `deg` surface on a `rad` control).
+    pub to_control: f64,
+    pub actuator: Actuator,
+}
+
+/// A checked loop: surfaces, sensors and the static output-feedback gain u = -G y.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Loop {
+    pub surfaces: Vec<Surface>,
+    /// The sensors, outputs on the open model's coordinates (their names are the law's
+    /// `sensors`).
+    #[serde(skip)]
+    pub sensors: Vec<OutputDef>,
+    /// G [surface unit per sensor unit]: surfaces x sensors.
+    #[serde(serialize_with = "serialize_matrix")]
+    pub gain: DMatrix<f64>,
+}
+
+fn serialize_matrix<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
+    use serde::Serialize as _;
+    let rows: Vec<Vec<f64>> = (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect();
+    rows.serialize(s)
+}
+
+/// The flight-condition-dependent terms of a closed loop (see the module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Feedback {
+    /// The sensors on the closed model's coordinates.
+    sensors: Vec<OutputDef>,
+    /// k G: control units per sensor unit.
+    gain: DMatrix<f64>,
+    surfaces: Vec<Closed>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct Closed {
+    /// The actuator's coordinate and omega^2, or None for an ideal actuator.
+    actuator: Option<(usize, f64)>,
+    /// B0 on the closed model's coordinates (what an ideal actuator's force is per delta).
+    b0: DVector<f64>,
+}
+
+/// The closed-loop model: `open` with one coordinate per surface with actuator dynamics, the
+/// surfaces' channels as outputs (deflection, rate and command in the surface's unit; an ideal
+/// surface has its deflection only), and the feedback terms.
+pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
+    let n = open.dofs.len();
+    let dynamic: Vec<usize> = (0..lp.surfaces.len())
+        .filter(|&i| lp.surfaces[i].actuator != Actuator::Ideal)
+        .collect();
+    let na = n + dynamic.len();
+    let grow = |m: &DMatrix<f64>| {
+        let mut g = DMatrix::zeros(na, na);
+        g.view_mut((0, 0), (n, n)).copy_from(m);
+        g
+    };
+    let grow_v = |v: &DVector<f64>| {
+        let mut g = DVector::zeros(na);
+        g.rows_mut(0, n).copy_from(v);
+        g
+    };
+    let mut cl = open.clone();
+    cl.mass = grow(&open.mass);
+    cl.damping = grow(&open.damping);
+    cl.stiffness = grow(&open.stiffness);
+    cl.a0 = grow(&open.a0);
+    cl.a1 = grow(&open.a1);
+    cl.a2 = grow(&open.a2);
+    cl.lags = open.lags.iter().map(|(g, l)| (*g, grow(l))).collect();
+    cl.g0 = grow_v(&open.g0);
+    cl.gust_lags = open
+        .gust_lags
+        .iter()
+        .map(|(g, l)| (*g, grow_v(l)))
+        .collect();
+    cl.controls = open
+        .controls
+        .iter()
+        .map(|c| super::ControlDef {
+            b0: grow_v(&c.b0),
+            b1: grow_v(&c.b1),
+            b2: grow_v(&c.b2),
+            lags: c.lags.iter().map(grow_v).collect(),
+            ..c.clone()
+        })
+        .collect();
+    let mut closed = Vec::with_capacity(lp.surfaces.len());
+    let mut next = n;
+    for s in &lp.surfaces {
+        let c = &open.controls[s.control];
+        let actuator = match s.actuator {
+            Actuator::Ideal => None,
+            Actuator::SecondOrder {
+                natural_frequency_rad_s: w,
+                damping: z,
+            } => {
+                let p = next;
+                next += 1;
+                cl.mass[(p, p)] = 1.0;
+                cl.damping[(p, p)] = 2.0 * z * w;
+                cl.stiffness[(p, p)] = w * w;
+                for i in 0..n {
+                    cl.a0[(i, p)] = c.b0[i];
+                    cl.a1[(i, p)] = c.b1[i];
+                    cl.a2[(i, p)] = c.b2[i];
+                }
+                for ((_, l), col) in cl.lags.iter_mut().zip(&c.lags) {
+                    l.view_mut((0, p), (n, 1)).copy_from(col);
+                }
+                cl.dofs.push(s.name.clone());
+                cl.rigid.push(false);
+                cl.mode_labels.push(format!("{} actuator", s.name));
+                Some((p, w * w))
+            }
+        };
+        closed.push(Closed {
+            actuator,
+            b0: grow_v(&c.b0),
+        });
+    }
+    let sensors: Vec<OutputDef> = lp.sensors.iter().map(|o| o.padded(na)).collect();
+    cl.outputs = open.outputs.iter().map(|o| o.padded(na)).collect();
+    for (i, (s, c)) in lp.surfaces.iter().zip(&closed).enumerate() {
+        let terms: Vec<(f64, &OutputDef)> = sensors
+            .iter()
+            .enumerate()
+            .map(|(k, o)| (-lp.gain[(i, k)], o))
+            .collect();
+        let command = OutputDef::combination(&s.name, &s.unit, &terms, na);
+        match c.actuator {
+            None => cl.outputs.push(command),
+            Some((p, _)) => {
+                let mut unit_row = DVector::zeros(na);
+                unit_row[p] = 1.0 / s.to_control;
+                let zero = DVector::zeros(na);
+                let row = |name: String, unit: String, d: &DVector<f64>, v: &DVector<f64>| {
+                    OutputDef {
+                        name,
+                        unit,
+                        displacement: d.clone(),
+                        velocity: v.clone(),
+                        acceleration: zero.clone(),
+                        velocity_per_speed: zero.clone(),
+                        aero: None,
+                    }
+                };
+                cl.outputs
+                    .push(row(s.name.clone(), s.unit.clone(), &unit_row, &zero));
+                cl.outputs.push(row(
+                    format!("{}_rate", s.name),
+                    format!("{}/s", s.unit),
+                    &zero,
+                    &unit_row,
+                ));
+                cl.outputs.push(OutputDef {
+                    name: format!("{}_command", s.name),
+                    ..command
+                });
+            }
+        }
+    }
+    if let Some(g) = &mut cl.geometry {
+        let points = g.points.len();
+        g.shapes.resize(na, DMatrix::zeros(points, 3));
+    }
+    let gain = DMatrix::from_fn(lp.gain.nrows(), lp.gain.ncols(), |i, k| {
+        lp.gain[(i, k)] * lp.surfaces[i].to_control
+    });
+    cl.feedback = Some(Arc::new(Feedback {
+        sensors,
+        gain,
+        surfaces: closed,
+    }));
+    cl
+}
+
+impl Feedback {
+    /// Adds the loop's terms to the Roger-form system `out` of the closed model at `f` (b_r the
+    /// model's reference length): per surface, the command rows k G (rows of y) times omega^2
+    /// into its actuator's row, or times q B0 (an ideal actuator) into every row.
+    pub fn apply(&self, f: &FlightPoint, b_r: f64, out: &mut SecondOrder) {
+        let rows: Vec<_> = self.sensors.iter().map(|o| o.at(f, b_r)).collect();
+        let q = 0.5 * f.density * f.speed * f.speed;
+        for (i, s) in self.surfaces.iter().enumerate() {
+            let terms: Vec<(f64, &super::OutputRows)> = rows
+                .iter()
+                .enumerate()
+                .map(|(k, r)| (self.gain[(i, k)], r))
+                .filter(|(g, _)| *g != 0.0)
+                .collect();
+            if terms.is_empty() {
+                continue;
+            }
+            let c = combine_rows(&terms, out.n(), out.lags.len(), out.gust_lags.len());
+            // Rows scaled by `col` (one entry per coordinate row of the system).
+            let col: DVector<f64> = match s.actuator {
+                Some((p, w2)) => {
+                    let mut e = DVector::zeros(out.n());
+                    e[p] = w2;
+                    e
+                }
+                None => &s.b0 * q,
+            };
+            out.m.ger(1.0, &col, &c.acceleration, 1.0);
+            out.c.ger(1.0, &col, &c.velocity, 1.0);
+            out.k.ger(1.0, &col, &c.displacement, 1.0);
+            for (l, row) in out.lags.iter_mut().zip(&c.lags) {
+                l.gain.ger(-1.0, &col, row, 1.0);
+            }
+            out.gust.axpy(-c.gust, &col, 1.0);
+            for (l, g) in out.gust_lags.iter_mut().zip(&c.gust_lags) {
+                l.gain.axpy(-g, &col, 1.0);
+            }
+        }
+    }
+}
+
+/// sum_k w_k rows_k, with absent lag rows as zeros.
+fn combine_rows(
+    terms: &[(f64, &super::OutputRows)],
+    n: usize,
+    lags: usize,
+    gust_lags: usize,
+) -> super::OutputRows {
+    let mut c = super::OutputRows {
+        displacement: DVector::zeros(n),
+        velocity: DVector::zeros(n),
+        acceleration: DVector::zeros(n),
+        lags: vec![DVector::zeros(n); lags],
+        gust: 0.0,
+        gust_lags: vec![0.0; gust_lags],
+    };
+    for (w, r) in terms {
+        c.displacement.axpy(*w, &r.displacement, 1.0);
+        c.velocity.axpy(*w, &r.velocity, 1.0);
+        c.acceleration.axpy(*w, &r.acceleration, 1.0);
+        for (c, l) in c.lags.iter_mut().zip(&r.lags) {
+            c.axpy(*w, l, 1.0);
+        }
+        c.gust += w * r.gust;
+        for (c, g) in c.gust_lags.iter_mut().zip(&r.gust_lags) {
+            *c += w * g;
+        }
+    }
+    c
+}

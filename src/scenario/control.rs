@@ -1,0 +1,333 @@
+//! `[control]`: the scenario's control surfaces and law, checked into a [`Loop`].
+
+use serde::Deserialize;
+
+use super::Checker;
+use crate::error::ScenarioError;
+use crate::model::OutputDef;
+use crate::model::control::{Actuator, Loop, Surface};
+use crate::model::matrices::MatrixModel;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawControl {
+    surface: Option<Vec<RawSurface>>,
+    law: Option<RawLaw>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSurface {
+    name: String,
+    kind: String,
+    unit: Option<String>,
+    actuator: Option<RawActuator>,
+    position_limit: Option<f64>,
+    rate_limit: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawActuator {
+    natural_frequency: Option<f64>,
+    damping: Option<f64>,
+    time_constant: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLaw {
+    kind: String,
+    sensors: Option<Vec<String>>,
+    gain: Option<Vec<Vec<f64>>>,
+}
+
+/// Most control surfaces in one loop.
+pub const MAX_SURFACES: usize = 32;
+/// Most sensors in one law.
+pub const MAX_SENSORS: usize = 256;
+
+/// Control units per `unit`: 1 for the control's own unit, the degree-radian factor between
+/// angle units; None when they do not convert.
+fn unit_factor(unit: &str, control_unit: &str) -> Option<f64> {
+    let deg = std::f64::consts::PI / 180.0;
+    let angle = |u: &str| match u {
+        "rad" => Some(1.0),
+        "deg" => Some(deg),
+        _ => None,
+    };
+    if unit == control_unit {
+        return Some(1.0);
+    }
+    Some(angle(unit)? / angle(control_unit)?)
+}
+
+/// The checked loop on `open` (None without surfaces).
+pub(super) fn validate_control(
+    c: &Checker,
+    raw: RawControl,
+    open: &MatrixModel,
+    paper: bool,
+) -> Result<Option<Loop>, ScenarioError> {
+    let raw_surfaces = raw.surface.unwrap_or_default();
+    if raw_surfaces.is_empty() {
+        if raw.law.is_some() {
+            return Err(c.invalid(
+                "control.surface",
+                "at least one [[control.surface]] for the law to drive",
+                "none",
+            ));
+        }
+        return Ok(None);
+    }
+    if raw_surfaces.len() > MAX_SURFACES {
+        return Err(c.invalid(
+            "control.surface",
+            &format!("at most {MAX_SURFACES} surfaces"),
+            raw_surfaces.len(),
+        ));
+    }
+    let (plant_names, sensors_available) = sensor_catalogue(open);
+    let mut surfaces: Vec<Surface> = Vec::with_capacity(raw_surfaces.len());
+    for (i, s) in raw_surfaces.into_iter().enumerate() {
+        let surface = validate_surface(c, i, s, open, paper)?;
+        let clash = plant_names.iter().any(|n| {
+            *n == surface.name
+                || *n == format!("{}_rate", surface.name)
+                || *n == format!("{}_command", surface.name)
+        }) || surfaces.iter().any(|o| o.name == surface.name);
+        if clash {
+            return Err(c.invalid(
+                &format!("control.surface[{i}].name"),
+                "a name no channel of the model and no other surface has (it names the surface's channels)",
+                format!("\"{}\"", surface.name),
+            ));
+        }
+        surfaces.push(surface);
+    }
+    let (sensors, gain) = match raw.law {
+        None => (Vec::new(), nalgebra::DMatrix::zeros(surfaces.len(), 0)),
+        Some(law) => validate_law(c, law, surfaces.len(), &sensors_available)?,
+    };
+    Ok(Some(Loop {
+        surfaces,
+        sensors,
+        gain,
+    }))
+}
+
+/// `control.surface[i]`.
+fn validate_surface(
+    c: &Checker,
+    i: usize,
+    s: RawSurface,
+    open: &MatrixModel,
+    paper: bool,
+) -> Result<Surface, ScenarioError> {
+    let key = |k: &str| format!("control.surface[{i}].{k}");
+    let valid_name = !s.name.is_empty()
+        && s.name.len() <= 64
+        && s.name.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+        && !s.name.starts_with(|ch: char| ch.is_ascii_digit());
+    if !valid_name {
+        return Err(c.invalid(
+            &key("name"),
+            "a name of letters, digits and _ (it names the surface's channels)",
+            format!("\"{}\"", s.name),
+        ));
+    }
+    let names: Vec<&str> = open.controls.iter().map(|k| k.name.as_str()).collect();
+    let Some(control) = names.iter().position(|k| *k == s.kind) else {
+        let expected = if paper {
+            "\"stabilizer\" (the paper aircraft's canard or tail; a wing flap is not modelled yet)"
+                .to_string()
+        } else if names.is_empty() {
+            "the name of one of the model file's [[control]] entries (it has none)".to_string()
+        } else {
+            format!(
+                "the name of one of the model file's [[control]] entries ({})",
+                names.join(", ")
+            )
+        };
+        return Err(c.invalid(&key("kind"), &expected, format!("\"{}\"", s.kind)));
+    };
+    let def = &open.controls[control];
+    let unit = s.unit.unwrap_or_else(|| def.unit.clone());
+    let to_control = unit_factor(&unit, &def.unit).ok_or_else(|| {
+        c.invalid(
+            &key("unit"),
+            &format!(
+                "the control's unit (\"{}\") or an angle unit that converts to it (\"deg\", \"rad\")",
+                def.unit
+            ),
+            format!("\"{unit}\""),
+        )
+    })?;
+    for (k, v) in [
+        ("position_limit", s.position_limit),
+        ("rate_limit", s.rate_limit),
+    ] {
+        if let Some(v) = v {
+            return Err(c.invalid(
+                &key(k),
+                "no limit: flexfly closes linear loops only so far (a saturating actuator is not simulated yet)",
+                v,
+            ));
+        }
+    }
+    let actuator = match s.actuator {
+        None => Actuator::Ideal,
+        Some(a) => {
+            if let Some(t) = a.time_constant {
+                return Err(c.invalid(
+                    &key("actuator.time_constant"),
+                    "a second-order actuator (natural_frequency [rad/s] and damping); first-order actuators are not modelled yet",
+                    t,
+                ));
+            }
+            let w = a
+                .natural_frequency
+                .ok_or_else(|| c.missing(&key("actuator.natural_frequency")))?;
+            let z = a
+                .damping
+                .ok_or_else(|| c.missing(&key("actuator.damping")))?;
+            let w = c.positive(&key("actuator.natural_frequency"), w)?;
+            let w = c.within(&key("actuator.natural_frequency"), w, 1e-3, 1e6)?;
+            let z = c.positive(&key("actuator.damping"), z)?;
+            let z = c.within(&key("actuator.damping"), z, 1e-3, 100.0)?;
+            Actuator::SecondOrder {
+                natural_frequency_rad_s: w,
+                damping: z,
+            }
+        }
+    };
+    if actuator == Actuator::Ideal && !def.is_static() {
+        return Err(c.invalid(
+            &key("actuator"),
+            &format!(
+                "an actuator (natural_frequency, damping): the control `{}` has B1, B2 or lag columns, which need the deflection's rate",
+                def.name
+            ),
+            "none (ideal)",
+        ));
+    }
+    Ok(Surface {
+        name: s.name,
+        control,
+        unit,
+        to_control,
+        actuator,
+    })
+}
+
+/// The channels of the open model a law can read: its outputs, and its coordinates and their
+/// rates where the model shows them. Returns every channel name and the sensor outputs.
+fn sensor_catalogue(open: &MatrixModel) -> (Vec<String>, Vec<OutputDef>) {
+    let n = open.dofs.len();
+    let mut sensors: Vec<OutputDef> = Vec::new();
+    if open.coordinate_channels {
+        for (rate, suffix) in [(false, ""), (true, "_rate")] {
+            for (i, d) in open.dofs.iter().enumerate() {
+                let mut e = nalgebra::DVector::zeros(n);
+                e[i] = 1.0;
+                let zero = nalgebra::DVector::zeros(n);
+                sensors.push(OutputDef {
+                    name: format!("{d}{suffix}"),
+                    unit: String::new(),
+                    displacement: if rate { zero.clone() } else { e.clone() },
+                    velocity: if rate { e } else { zero.clone() },
+                    acceleration: zero.clone(),
+                    velocity_per_speed: zero,
+                    aero: None,
+                });
+            }
+        }
+    }
+    sensors.extend(open.outputs.iter().cloned());
+    let mut names: Vec<String> = sensors.iter().map(|o| o.name.clone()).collect();
+    names.extend(open.dofs.iter().cloned());
+    names.push("gust".into());
+    (names, sensors)
+}
+
+/// `[control.law]`: kind `gain`, sensors by name, G surfaces x sensors.
+fn validate_law(
+    c: &Checker,
+    law: RawLaw,
+    surfaces: usize,
+    available: &[OutputDef],
+) -> Result<(Vec<OutputDef>, nalgebra::DMatrix<f64>), ScenarioError> {
+    if law.kind != "gain" {
+        return Err(c.invalid(
+            "control.law.kind",
+            "\"gain\" (static output feedback u = -G y; state-space laws are not available yet)",
+            format!("\"{}\"", law.kind),
+        ));
+    }
+    let names = law.sensors.ok_or_else(|| c.missing("control.law.sensors"))?;
+    if names.is_empty() || names.len() > MAX_SENSORS {
+        return Err(c.invalid(
+            "control.law.sensors",
+            &format!("1 to {MAX_SENSORS} channel names"),
+            names.len(),
+        ));
+    }
+    let mut sensors = Vec::with_capacity(names.len());
+    for (k, name) in names.iter().enumerate() {
+        let Some(o) = available.iter().find(|o| o.name == *name) else {
+            let list: Vec<&str> = available.iter().map(|o| o.name.as_str()).collect();
+            return Err(c.invalid(
+                &format!("control.law.sensors[{k}]"),
+                &crate::error::clip(&format!(
+                    "a channel of the open-loop model ({})",
+                    list.join(", ")
+                )),
+                format!("\"{name}\""),
+            ));
+        };
+        if names[..k].contains(name) {
+            return Err(c.invalid(
+                &format!("control.law.sensors[{k}]"),
+                "distinct sensors",
+                format!("\"{name}\" twice"),
+            ));
+        }
+        sensors.push(o.clone());
+    }
+    let rows = law.gain.ok_or_else(|| c.missing("control.law.gain"))?;
+    if rows.len() != surfaces {
+        return Err(c.invalid(
+            "control.law.gain",
+            &format!("{surfaces} row(s), one per surface"),
+            format!("{} rows", rows.len()),
+        ));
+    }
+    let mut gain = nalgebra::DMatrix::zeros(surfaces, sensors.len());
+    for (i, row) in rows.iter().enumerate() {
+        if row.len() != sensors.len() {
+            return Err(c.invalid(
+                &format!("control.law.gain[{i}]"),
+                &format!("{} number(s), one per sensor", sensors.len()),
+                format!("{} numbers", row.len()),
+            ));
+        }
+        for (k, g) in row.iter().enumerate() {
+            gain[(i, k)] = c.finite(&format!("control.law.gain[{i}][{k}]"), *g)?;
+        }
+    }
+    Ok((sensors, gain))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::unit_factor;
+
+    #[test]
+    fn val_degrees_convert_to_radians_and_back() {
+        let f = unit_factor("deg", "rad").unwrap();
+        assert!((f - std::f64::consts::PI / 180.0).abs() < 1e-18);
+        assert!((unit_factor("rad", "deg").unwrap() * f - 1.0).abs() < 1e-15);
+        assert_eq!(unit_factor("mm", "mm"), Some(1.0));
+        assert_eq!(unit_factor("mm", "rad"), None);
+    }
+}

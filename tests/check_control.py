@@ -1,0 +1,147 @@
+"""Independent check of flexfly's closed control loop on the paper aircraft: numpy assembles the
+loop in first-order form from the model's equations (docs/model.md, docs/control.md) and its
+eigenvalues and flutter speed are compared with flexfly's.
+
+The plant is bench/sweep_compare.py's numpy implementation of the paper model (M, B, K). The
+canard deflection delta [rad] enters as the force F = -(Q/c) e [1, 0, -d] delta. The sensors
+are pitch [deg], pitch_rate [deg/s], tip_deflection [ft], tip_rate [ft/s], alpha [deg] and
+load_factor [g], the law u = -G y [deg], and the actuator either second order
+(delta'' = w^2 (u_c - delta) - 2 z w delta', states [xi, xi', delta, delta']) or ideal
+(delta = u_c, solved with xi'' = a + m delta as an algebraic loop: a different route from
+flexfly's, which moves the feedback into M, C, K).
+
+usage: python tests/check_control.py FLEXFLY_EXE
+"""
+import json
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench"))
+from sweep_compare import RHO, TABLE_A, model  # noqa: E402
+
+exe = sys.argv[1]
+X, D = 0.45, 0.30
+DEG = 180.0 / math.pi
+G0 = 9.80665 / 0.3048
+W, Z = 125.0, 0.7
+SENSORS = ["pitch", "pitch_rate", "tip_deflection", "tip_rate", "alpha", "load_factor"]
+GAIN = [0.3, 0.04, -0.5, 0.02, 0.2, -0.6]  # deg per sensor unit: every kind of row fed back
+
+M, B1, K0, K2, v_dc = model(X, D)
+lam = math.radians(TABLE_A["sweep_deg"])
+c, l = math.cos(lam), TABLE_A["l"]
+e = TABLE_A["f"] / c
+S = 2 * TABLE_A["b"] * l * l
+MT = TABLE_A["mpa"] * 2 * S
+Qk = RHO * S * TABLE_A["cla"] * c * c / (MT * l)  # Q = Qk V^2
+
+
+def closed_loop(v, gain, actuator):
+    """The closed-loop state matrix at speed v: [xi, xi', (delta, delta')]."""
+    B, K = v * B1, K0 + v * v * K2
+    F = -(Qk * v * v / c) * e * np.array([1.0, 0.0, -D])
+    Mi = np.linalg.inv(M)
+    # Sensor rows: y = Cd xi + Cv xi' + Ca xi''.
+    Cd = np.zeros((6, 3))
+    Cv = np.zeros((6, 3))
+    Ca = np.zeros((6, 3))
+    Cd[0, 2] = DEG
+    Cv[1, 2] = DEG
+    Cd[2, 1] = l
+    Cv[3, 1] = l
+    Cd[4, 2] = DEG
+    Cv[4, 0] = DEG * l / v
+    Ca[5, 0] = -l / G0
+    g = np.array(gain) / DEG  # rad of command per sensor unit
+    # xi'' = a + m delta with a = -Mi K xi - Mi B xi' (rows over [xi, xi']).
+    a = np.hstack([-Mi @ K, -Mi @ B])
+    m = Mi @ F
+    yrow = np.hstack([Cd, Cv]) + Ca @ a  # y over [xi, xi'], plus Ca m per unit delta
+    if actuator == "ideal":
+        # delta = -g (yrow x + Ca m delta)  =>  delta (1 + g Ca m) = -g yrow x
+        dl = -(g @ yrow) / (1.0 + g @ Ca @ m)
+        A = np.zeros((6, 6))
+        A[:3, 3:] = np.eye(3)
+        A[3:, :] = a + np.outer(m, dl)
+        return A
+    A = np.zeros((8, 8))
+    A[:3, 3:6] = np.eye(3)
+    A[3:6, :6] = a
+    A[3:6, 6] = m
+    A[6, 7] = 1.0
+    u_c = -(g @ yrow)  # command over [xi, xi'] ...
+    u_d = -(g @ Ca @ m)  # ... and per unit delta
+    A[7, :6] = W * W * u_c
+    A[7, 6] = W * W * (u_d - 1.0)
+    A[7, 7] = -2 * Z * W
+    return A
+
+
+def scenario(dirname, gain, actuator):
+    base = (ROOT / "scenarios" / "case1_x045.toml").read_text()
+    act = f"actuator = {{ natural_frequency = {W}, damping = {Z} }}\n" if actuator == "second_order" else ""
+    text = base + (
+        "\n[[control.surface]]\nname = \"canard\"\nkind = \"stabilizer\"\nunit = \"deg\"\n" + act
+        + "\n[control.law]\nkind = \"gain\"\nsensors = " + json.dumps(SENSORS)
+        + "\ngain = [" + json.dumps(gain) + "]\n"
+    )
+    p = Path(dirname) / f"loop_{actuator}.toml"
+    p.write_text(text)
+    return p
+
+
+def flexfly_roots(path, ratio):
+    out = subprocess.run([exe, "modes", str(path), "--speed-ratio", repr(ratio), "--json"], check=True, capture_output=True, text=True).stdout
+    return np.array([complex(r["re"], r["im"]) for r in json.loads(out)["eigenvalues"]])
+
+
+def growth(A):
+    ev = np.linalg.eigvals(A)
+    osc = np.abs(ev.imag) > 1e-6 * np.abs(ev).max()
+    return ev[osc].real.max() if osc.any() else -np.inf
+
+
+def flutter_ratio(gain, actuator, lo=0.3, hi=2.0, steps=340):
+    r = np.linspace(lo, hi, steps + 1)
+    gr = [growth(closed_loop(x * v_dc, gain, actuator)) for x in r]
+    up = [i for i in range(steps) if gr[i] < 0 <= gr[i + 1]]
+    if not up:
+        return None
+    a, b = r[up[0]], r[up[0] + 1]
+    while b - a > 1e-12:
+        mid = 0.5 * (a + b)
+        if growth(closed_loop(mid * v_dc, gain, actuator)) < 0:
+            a = mid
+        else:
+            b = mid
+    return 0.5 * (a + b)
+
+
+worst = 0.0
+with tempfile.TemporaryDirectory() as tmp:
+    for actuator in ("second_order", "ideal"):
+        path = scenario(tmp, GAIN, actuator)
+        for ratio in (0.5, 0.86, 1.1):
+            ev = np.linalg.eigvals(closed_loop(ratio * v_dc, GAIN, actuator))
+            ff = flexfly_roots(path, ratio)
+            assert len(ff) == len(ev), (actuator, ratio, len(ff), len(ev))
+            scale = np.abs(ev).max()
+            d = max(np.abs(ff - x).min() for x in ev) / scale
+            worst = max(worst, d)
+            print(f"{actuator:12s} V = {ratio:4.2f} V_DC: {len(ev)} roots, max |flexfly - numpy| / max|root| = {d:.1e}")
+        ref = flutter_ratio(GAIN, actuator)
+        out = subprocess.run([exe, "stability", str(path), "--json"], check=True, capture_output=True, text=True).stdout
+        fl = [f for f in json.loads(out)["flutter"] if f["onset"]]
+        got = fl[0]["speed_ratio"] if fl else None
+        print(f"{actuator:12s} closed-loop flutter onset: numpy {ref}, flexfly {got} V_DC")
+        assert (ref is None) == (got is None), (ref, got)
+        if ref is not None:
+            assert abs(got - ref) < 1e-7 * ref, (got, ref)
+assert worst < 1e-9, worst
+print(f"closed-loop eigenvalues agree with the numpy assembly to {worst:.1e}")
