@@ -20,6 +20,9 @@ struct Cli {
     /// Override a scenario value before validation, e.g. --set aircraft.wing_position=0.33 (repeatable)
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE", global = true)]
     set: Vec<String>,
+    /// Fly the scenario's aircraft without its [control] loop (the same as --set control.closed=false)
+    #[arg(long = "open-loop", global = true)]
+    open_loop: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -167,7 +170,11 @@ fn main() -> ExitCode {
     // Every output file waits as its temporary until the whole command has succeeded (its
     // text written too): a failure at any point, even on stdout, leaves every file as it was.
     flexfly::io::hold_outputs();
-    let (code, finished) = match cli.command.run(&cli.set) {
+    let mut set = cli.set;
+    if cli.open_loop {
+        set.push("control.closed=false".into());
+    }
+    let (code, finished) = match cli.command.run(&set) {
         Ok(code) => (code, true),
         // A closed pipe ends the command quietly: what it finished stands.
         Err(e) => {

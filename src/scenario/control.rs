@@ -11,6 +11,8 @@ use crate::model::matrices::MatrixModel;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawControl {
+    /// false: check the loop but fly the open loop (the CLI's `--open-loop`); default true.
+    closed: Option<bool>,
     surface: Option<Vec<RawSurface>>,
     law: Option<RawLaw>,
 }
@@ -62,7 +64,7 @@ fn unit_factor(unit: &str, control_unit: &str) -> Option<f64> {
     Some(angle(unit)? / angle(control_unit)?)
 }
 
-/// The checked loop on `open` (None without surfaces).
+/// The checked loop on `open` (None without surfaces, or with `closed = false`).
 pub(super) fn validate_control(
     c: &Checker,
     raw: RawControl,
@@ -109,7 +111,7 @@ pub(super) fn validate_control(
         None => (Vec::new(), nalgebra::DMatrix::zeros(surfaces.len(), 0)),
         Some(law) => validate_law(c, law, surfaces.len(), &sensors_available)?,
     };
-    Ok(Some(Loop {
+    Ok(raw.closed.unwrap_or(true).then_some(Loop {
         surfaces,
         sensors,
         gain,
