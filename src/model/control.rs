@@ -8,7 +8,9 @@
 //! delta'' + 2 zeta omega delta' + omega^2 delta = omega^2 u_c,    u_c = -k G y
 //! ```
 //!
-//! (k: control units per surface unit), and the control's Roger columns B0, B1, B2, Ld_j become
+//! (k: control units per surface unit; the row is divided by omega^2, so that its inertia
+//! 1/omega^2 weighs the actuator against the airframe's coordinates as its lag behind the
+//! command does: roots are labelled by the coordinate with the most kinetic energy), and the control's Roger columns B0, B1, B2, Ld_j become
 //! the columns of delta in A0, A1, A2, L_j. An ideal actuator (delta = u_c) adds no coordinate:
 //! its force q B0 u_c moves to the left-hand side, q B0 k G (rows of y) added to M, C, K and
 //! subtracted from the lag and gust gains. The sensor rows depend on the flight condition (an
@@ -87,8 +89,8 @@ pub struct Feedback {
 
 #[derive(Debug, Clone, PartialEq)]
 struct Closed {
-    /// The actuator's coordinate and omega^2, or None for an ideal actuator.
-    actuator: Option<(usize, f64)>,
+    /// The actuator's coordinate, or None for an ideal actuator.
+    actuator: Option<usize>,
     /// B0 on the closed model's coordinates (what an ideal actuator's force is per delta).
     b0: DVector<f64>,
 }
@@ -149,9 +151,9 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
             } => {
                 let p = next;
                 next += 1;
-                cl.mass[(p, p)] = 1.0;
-                cl.damping[(p, p)] = 2.0 * z * w;
-                cl.stiffness[(p, p)] = w * w;
+                cl.mass[(p, p)] = 1.0 / (w * w);
+                cl.damping[(p, p)] = 2.0 * z / w;
+                cl.stiffness[(p, p)] = 1.0;
                 for i in 0..n {
                     cl.a0[(i, p)] = c.b0[i];
                     cl.a1[(i, p)] = c.b1[i];
@@ -163,7 +165,7 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
                 cl.dofs.push(s.name.clone());
                 cl.rigid.push(false);
                 cl.mode_labels.push(format!("{} actuator", s.name));
-                Some((p, w * w))
+                Some(p)
             }
         };
         closed.push(Closed {
@@ -182,7 +184,7 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
         let command = OutputDef::combination(&s.name, &s.unit, &terms, na);
         match c.actuator {
             None => cl.outputs.push(command),
-            Some((p, _)) => {
+            Some(p) => {
                 let mut unit_row = DVector::zeros(na);
                 unit_row[p] = 1.0 / s.to_control;
                 let zero = DVector::zeros(na);
@@ -229,8 +231,8 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
 
 impl Feedback {
     /// Adds the loop's terms to the Roger-form system `out` of the closed model at `f` (b_r the
-    /// model's reference length): per surface, the command rows k G (rows of y) times omega^2
-    /// into its actuator's row, or times q B0 (an ideal actuator) into every row.
+    /// model's reference length): per surface, the command rows k G (rows of y) into its
+    /// actuator's row, or times q B0 (an ideal actuator) into every row.
     pub fn apply(&self, f: &FlightPoint, b_r: f64, out: &mut SecondOrder) {
         let rows: Vec<_> = self.sensors.iter().map(|o| o.at(f, b_r)).collect();
         let q = 0.5 * f.density * f.speed * f.speed;
@@ -247,9 +249,9 @@ impl Feedback {
             let c = combine_rows(&terms, out.n(), out.lags.len(), out.gust_lags.len());
             // Rows scaled by `col` (one entry per coordinate row of the system).
             let col: DVector<f64> = match s.actuator {
-                Some((p, w2)) => {
+                Some(p) => {
                     let mut e = DVector::zeros(out.n());
-                    e[p] = w2;
+                    e[p] = 1.0;
                     e
                 }
                 None => &s.b0 * q,
