@@ -38,6 +38,9 @@ enum Command {
     Compare(cli::compare::Args),
     /// Root locus over V/V_DC with mode labels and the uncoupled modes
     Locus(cli::locus::Args),
+    /// Gain and phase margins of the control loop broken at each actuator input, over speed,
+    /// against MIL-F-9490D (+-6 dB / +-45 deg up to the limit speed)
+    Margins(cli::margins::Args),
     /// Check the eigenvalues against modes identified (ERA) from a simulated free response
     Validate(cli::validate::Args),
     /// Modes from a time history in a CSV file (any source): ERA on a free decay, NExT-ERA on a
@@ -76,6 +79,7 @@ impl Command {
             Command::Stability(a) => stability::run(a, set),
             Command::Compare(a) => compare::run(a, set),
             Command::Locus(a) => locus::run(a, set),
+            Command::Margins(a) => margins::run(a, set),
             Command::Validate(a) => validate::run(a, set),
             Command::Identify(a) => identify::run(a, set),
             Command::FlightTest(a) => flight_test::run(a, set),

@@ -2379,3 +2379,111 @@ impl PlotObserver {
         ))
     }
 }
+
+/// Loop margins over speed (`flexfly margins --plot`): gain margins (both signs) and the phase
+/// margin of each surface's loop against V / V_ref, the MIL-F-9490D requirement shaded.
+pub fn margins(s: &crate::analysis::margins::MarginStudy, title: &str, path: &Path) -> Result<(), Error> {
+    render!(path, (1000, 800), |root| margins_chart(&root, s, title))
+}
+
+fn margins_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &crate::analysis::margins::MarginStudy,
+    title: &str,
+) -> Res {
+    root.fill(&WHITE).map_err(e2s)?;
+    let root = root.titled(title, (FONT, 20)).map_err(e2s)?;
+    let panels = root.split_evenly((2, 1));
+    let r = s.reference_speed.unwrap_or(1.0);
+    let x: Vec<f64> = s.points.iter().map(|p| p.margins.speed / r).collect();
+    let (x0, x1) = pad(
+        x.iter().copied().fold(f64::INFINITY, f64::min),
+        x.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        0.03,
+    );
+    let surfaces: Vec<String> = {
+        let mut v: Vec<String> = Vec::new();
+        for p in &s.points {
+            if !v.contains(&p.margins.surface) {
+                v.push(p.margins.surface.clone());
+            }
+        }
+        v
+    };
+    let xdesc = match s.reference_speed {
+        Some(_) => format!("V / {}", s.reference_symbol),
+        None => "V".to_string(),
+    };
+    let limit = s.limit_speed / r;
+    for (k, panel) in panels.iter().enumerate() {
+        let gain = k == 0;
+        let (lim, ydesc) = if gain {
+            (40.0, "gain margin [dB]")
+        } else {
+            (180.0, "phase margin [deg]")
+        };
+        let mut chart = ChartBuilder::on(panel)
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0..x1, -lim..lim)
+            .map_err(e2s)?;
+        chart
+            .configure_mesh()
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .x_desc(xdesc.as_str())
+            .y_desc(ydesc)
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .draw()
+            .map_err(e2s)?;
+        // The requirement: the band a margin must stay out of, to V_L and above it.
+        for (a, b, req) in [(x0, limit.min(x1), if gain { 6.0 } else { 45.0 }), (limit.max(x0), x1, if gain { 3.0 } else { 30.0 })] {
+            if b > a {
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(a, -req), (b, req)],
+                        RGBColor(255, 200, 200).mix(0.5).filled(),
+                    )))
+                    .map_err(e2s)?;
+            }
+        }
+        chart
+            .draw_series(LineSeries::new(vec![(limit, -lim), (limit, lim)], BLACK.stroke_width(1)))
+            .map_err(e2s)?
+            .label("V_L (the requirement's limit speed)")
+            .legend(line_key(BLACK.stroke_width(1)));
+        for (j, name) in surfaces.iter().enumerate() {
+            let colour = Palette99::pick(j).to_rgba();
+            let pts = s.points.iter().filter(|p| &p.margins.surface == name);
+            let series: Vec<Vec<(f64, f64)>> = if gain {
+                vec![
+                    pts.clone()
+                        .filter_map(|p| p.gain_margin_up_db.map(|g| (p.margins.speed / r, g.min(lim))))
+                        .collect(),
+                    pts.filter_map(|p| p.gain_margin_down_db.map(|g| (p.margins.speed / r, g.max(-lim))))
+                        .collect(),
+                ]
+            } else {
+                vec![pts
+                    .filter_map(|p| p.phase_margin_deg.map(|m| (p.margins.speed / r, m)))
+                    .collect()]
+            };
+            for (i, pts) in series.into_iter().enumerate() {
+                let style = colour.stroke_width(2);
+                let drawn = chart
+                    .draw_series(LineSeries::new(pts.clone(), style))
+                    .map_err(e2s)?;
+                if i == 0 {
+                    drawn.label(name.as_str()).legend(line_key(style));
+                }
+                chart
+                    .draw_series(pts.iter().map(|&(a, b)| Circle::new((a, b), 3, colour.filled())))
+                    .map_err(e2s)?;
+            }
+        }
+        draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 13)?;
+    }
+    Ok(())
+}

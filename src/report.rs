@@ -960,3 +960,83 @@ pub fn monte_carlo_text(doc: &serde_json::Value) -> String {
     s.push_str("PSD RMS: the exact spectrum; filter RMS: the spectrum of the simulated shaping filter (for von Karman its rational approximation), which the Monte Carlo RMS estimates\n");
     s
 }
+
+/// `flexfly margins`: per surface and speed, the gain margins (up, down), the phase margin, the
+/// crossover frequencies and whether MIL-F-9490D's requirement at that speed is met.
+pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> String {
+    use std::fmt::Write as _;
+    let r = s.reference_speed.unwrap_or(1.0);
+    let sym = &s.reference_symbol;
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "{name}: loop margins, the loop broken at each actuator input (every other loop closed)"
+    );
+    if s.limit_speed.is_finite() {
+        let _ = writeln!(
+            t,
+            "requirement (MIL-F-9490D): +-6 dB and +-45 deg up to V_L = {:.2} {} ({:.4} {sym}, {}), +-3 dB and +-30 deg above",
+            s.limit_speed,
+            s.speed_unit,
+            s.limit_speed / r,
+            s.limit_speed_source
+        );
+    } else {
+        let _ = writeln!(t, "requirement (MIL-F-9490D): +-6 dB and +-45 deg at every speed (no limit speed: {})", s.limit_speed_source);
+    }
+    let w = name_width(s.points.iter().map(|p| p.margins.surface.as_str()), 8);
+    let _ = writeln!(
+        t,
+        "\n{:<w$} {:>8} {:>10} {:>19} {:>19} {:>19} {:>9} {:>6}",
+        "surface",
+        format!("V/{sym}"),
+        format!("V [{}]", s.speed_unit),
+        "GM up [dB] @ rad/s",
+        "GM down [dB] @ rad/s",
+        "PM [deg] @ rad/s",
+        "unstable",
+        "meets"
+    );
+    let cell = |x: Option<(f64, f64)>| match x {
+        Some((m, w)) => format!("{m:>8.2} @ {w:>8.3}"),
+        None => format!("{:>19}", "none"),
+    };
+    for p in &s.points {
+        let m = &p.margins;
+        let at = |v: Option<f64>, list: &[crate::analysis::margins::Crossing]| {
+            v.and_then(|v| list.iter().find(|c| c.margin == v).map(|c| (v, c.omega)))
+        };
+        let _ = writeln!(
+            t,
+            "{:<w$} {:>8.4} {:>10.2} {} {} {} {:>9} {:>6}",
+            m.surface,
+            m.speed / r,
+            m.speed,
+            cell(at(p.gain_margin_up_db, &m.gain_crossings)),
+            cell(at(p.gain_margin_down_db, &m.gain_crossings)),
+            cell(at(p.phase_margin_deg, &m.phase_crossings)),
+            m.open_loop_unstable,
+            if p.meets { "yes" } else { "NO" }
+        );
+    }
+    let failing: Vec<String> = s
+        .points
+        .iter()
+        .filter(|p| !p.meets)
+        .map(|p| format!("{} at {:.4} {sym}", p.margins.surface, p.margins.speed / r))
+        .collect();
+    let _ = writeln!(
+        t,
+        "\n{}",
+        if failing.is_empty() {
+            "every loop meets the requirement at every speed listed".to_string()
+        } else {
+            format!("below the requirement: {}", failing.join(", "))
+        }
+    );
+    let _ = writeln!(
+        t,
+        "'unstable' counts the roots with Re s > 0 of the loop broken there: the closed loop is stable when the Nyquist plot of L encircles -1 that many times counter-clockwise"
+    );
+    t
+}

@@ -4,5 +4,6 @@
 pub mod charpoly;
 pub mod compare;
 pub mod general;
+pub mod margins;
 pub mod pk;
 pub mod turbulence;

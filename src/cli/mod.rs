@@ -11,6 +11,7 @@ pub mod gust_loads;
 pub mod identify;
 pub mod locus;
 pub mod man;
+pub mod margins;
 pub mod merge;
 pub mod modes;
 pub mod simulate;

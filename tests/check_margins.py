@@ -1,0 +1,74 @@
+"""Independent check of `flexfly margins`: python-control's stability_margins on the return ratio
+that numpy assembles (tests/check_control.py's closed loop with the canard loop broken at the
+actuator input) against flexfly's gain and phase crossings, at several speeds.
+
+L(s) = c (sI - A)^-1 b with A the loop at zero gain, b the actuator input (omega^2 on the
+actuator's acceleration row) and c the command row k G (sensor rows): closing u = -r gives the
+closed loop of tests/check_control.py.
+
+usage: python tests/check_margins.py FLEXFLY_EXE
+"""
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import control
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+exe = sys.argv[1]
+# check_control.py's model and loop, without running its checks.
+src = (ROOT / "tests" / "check_control.py").read_text().split("\nworst = 0.0\n")[0]
+ns = {"__file__": str(ROOT / "tests" / "check_control.py"), "__name__": "check_control"}
+sys.argv = [sys.argv[0], exe]
+exec(compile(src, "check_control.py", "exec"), ns)
+closed_loop, scenario, v_dc, W, GAIN = ns["closed_loop"], ns["scenario"], ns["v_dc"], ns["W"], ns["GAIN"]
+# The bundled suppression law (scenarios/control/) and check_control.py's law on six sensors
+# (an acceleration among them).
+LAWS = ([0.0, 0.2, 5.6, 0.08, 0.0, 0.0], GAIN)
+
+
+def return_ratio(ratio, gain):
+    v = ratio * v_dc
+    a = closed_loop(v, [0.0] * 6, "second_order")
+    acl = closed_loop(v, gain, "second_order")
+    crow = (acl[7] - a[7]) / (W * W)  # the actuator row gains W^2 u_c, u_c = crow x
+    b = np.zeros((8, 1))
+    b[7, 0] = W * W
+    return control.ss(a, b, -crow.reshape(1, 8), np.zeros((1, 1)))
+
+
+RATIOS = (0.3, 0.6, 0.8, 0.86, 0.95)
+worst_w = worst_gm = worst_pm = 0.0
+for law in LAWS:
+  with tempfile.TemporaryDirectory() as tmp:
+    path = scenario(tmp, law, "second_order")
+    for ratio in RATIOS:
+        out = subprocess.run(
+            [exe, "margins", str(path), "--from", repr(ratio), "--to", repr(ratio * 1.0000001), "--steps", "2", "--json"],
+            check=True, capture_output=True, text=True,
+        ).stdout
+        p = json.loads(out)["points"][0]
+        sys_l = return_ratio(ratio, law)
+        gm, pm, _, wpc, wgc, _ = control.stability_margins(sys_l, returnall=True)
+        # flexfly searches up to 100 times the largest root; python-control's polynomial route
+        # also reports round-off crossings far above it (|L| ~ 1e-29 at 1e9 rad/s).
+        top = 100 * np.abs(np.linalg.eigvals(sys_l.A)).max()
+        ours_g = [(c["omega"], c["margin"]) for c in p["gain_crossings"]]
+        ours_p = [(c["omega"], c["margin"]) for c in p["phase_crossings"]]
+        theirs_g = [(w, 20 * np.log10(g)) for g, w in zip(np.atleast_1d(gm), np.atleast_1d(wpc)) if np.isfinite(g) and 1e-2 < w < top]
+        theirs_p = [(w, m) for m, w in zip(np.atleast_1d(pm), np.atleast_1d(wgc)) if np.isfinite(m) and 1e-2 < w < top]
+        print(f"V = {ratio:.2f} V_DC: python-control GM {[(round(w, 3), round(g, 3)) for w, g in theirs_g]} PM {[(round(w, 3), round(m, 3)) for w, m in theirs_p]}")
+        print(f"{'':15s} flexfly        GM {[(round(w, 3), round(g, 3)) for w, g in ours_g]} PM {[(round(w, 3), round(m, 3)) for w, m in ours_p]}")
+        assert len(ours_g) == len(theirs_g) and len(ours_p) == len(theirs_p), (ratio, ours_g, theirs_g, ours_p, theirs_p)
+        for (w1, g1), (w2, g2) in zip(sorted(ours_g), sorted(theirs_g)):
+            worst_w = max(worst_w, abs(w1 - w2) / w2)
+            worst_gm = max(worst_gm, abs(g1 - g2))
+        for (w1, m1), (w2, m2) in zip(sorted(ours_p), sorted(theirs_p)):
+            worst_w = max(worst_w, abs(w1 - w2) / w2)
+            # python-control's phase margin is 180 + phase in (-180, 180] too, up to a turn.
+            worst_pm = max(worst_pm, abs((m1 - m2 + 180) % 360 - 180))
+print(f"margins agree with python-control: crossover frequencies to {worst_w:.1e} relative, gain margins to {worst_gm:.1e} dB, phase margins to {worst_pm:.1e} deg")
+assert worst_w < 1e-6 and worst_gm < 1e-6 and worst_pm < 1e-5, (worst_w, worst_gm, worst_pm)
