@@ -231,6 +231,18 @@ pub fn load(path: &Path, set: &[String]) -> Result<Scenario, Error> {
 
 /// The paper aircraft of a scenario (quasi-steady, or built unsteady from [aircraft]); None for
 /// a model file of the user's.
+/// Refuses a scenario with a closed control loop for `what`, an analysis of the paper
+/// aircraft's own equations that has no control input (p-k, the theories of `compare`).
+pub fn refuse_loop(sc: &Scenario, what: &str) -> anyhow::Result<()> {
+    if sc.plant.control.is_some() {
+        return Err(bad(format!(
+            "{}: {what} analyses the paper aircraft without a control loop; the scenario closes one ([control]): add --open-loop to analyse the open loop",
+            sc.source.display()
+        )));
+    }
+    Ok(())
+}
+
 pub fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
     sc.is_paper().then(|| sc.paper_model())
 }

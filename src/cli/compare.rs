@@ -74,6 +74,7 @@ fn run_point(args: &Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
     let steps = speed_intervals(args)?;
     let model = common::paper_model(&sc).ok_or_else(|| bad(NOT_PAPER))?;
+    common::refuse_loop(&sc, "compare")?;
     let opts = CompareOptions {
         from_ratio: args.from,
         to_ratio: args.to,
@@ -170,9 +171,11 @@ fn sweep_spec(args: &Args, key: String) -> anyhow::Result<SweepSpec> {
 fn run_sweep(args: &Args, key: String, set: &[String]) -> anyhow::Result<ExitCode> {
     let spec = sweep_spec(args, key)?;
     let template = scenario::Template::load(&args.scenario, set)?;
-    if common::paper_model(&template.instantiate(&[])?).is_none() {
+    let first = template.instantiate(&[])?;
+    if common::paper_model(&first).is_none() {
         return Err(bad(NOT_PAPER));
     }
+    common::refuse_loop(&first, "compare")?;
     let bar = Progress::new(spec.len() as u64, args.quiet, "points");
     let r = sweep::run_compare(&template, &spec, Shard::WHOLE, &|| bar.tick())?;
     bar.finish();

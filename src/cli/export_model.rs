@@ -54,8 +54,9 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         )));
     }
     // The paper aircraft in Roger form as it flies (with the Wagner and Kussner lags when
-    // unsteady).
-    let mm = sc.model().as_ref().clone();
+    // unsteady), without a control loop: its surfaces are [[control]] entries, the law stays in
+    // the scenario.
+    let mm = sc.plant.open_model().as_ref().clone();
     write(&mm, &args.out, args.npz.as_deref())?;
     let out = if flexfly::io::is_stdout(&args.out) {
         "stdout".to_string()
@@ -71,6 +72,12 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             .as_ref()
             .map_or(String::new(), |p| format!(" (matrices in {})", p.display()))
     );
+    if sc.plant.control.is_some() {
+        eprintln!(
+            "{}: the open loop, its surfaces as [[control]] entries; the [control] law is the scenario's, not the model's",
+            sc.name
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -76,6 +76,7 @@ fn run_pk(args: &Args, sc: &Scenario, steps: usize) -> anyhow::Result<()> {
              has no Theodorsen function",
         )
     })?;
+    common::refuse_loop(sc, "--method pk")?;
     let opts = pk::PkOptions {
         from_ratio: args.from,
         to_ratio: args.to,

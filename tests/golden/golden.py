@@ -80,6 +80,7 @@ TOP = ["bench_086", "case1_x033", "case1_x045", "case1_x045_unsteady", "case2_x0
 PAPER = ["case1_x033", "case1_x045", "case2_x025", "case2_x030", "case2_x035"]
 SCEN = {s: f"scenarios/{s}.toml" for s in TOP}
 SCEN.update({f"paper-{s}": f"scenarios/paper/{s}.toml" for s in PAPER})
+SCEN["control-case1_canard"] = "scenarios/control/case1_canard.toml"
 # The model files themselves are not scenarios: every command refuses them (exit 2, a message).
 MODELS = {f"models-{s}": f"scenarios/models/{s}.toml" for s in ["lag_section", "typical_section"]}
 MODEL_SCEN = {"lag_section", "typical_section"}  # scenarios flying a model file
@@ -223,6 +224,13 @@ def build_cases():
             rec = ("run", ["simulate", path, "-q", "--csv", "rec.csv", "--set", "simulation.duration=2"] + disturb)
             cs.append(case(f"identify-{stem}-json", ["identify", "rec.csv", "--against", path, "--json"], setup=[rec]))
 
+    # margins: the bundled loop (text, JSON, figure), open loop refused, a given limit speed.
+    C = SCEN["control-case1_canard"]
+    cs.append(case("margins-control-case1_canard", ["margins", C, "--plot", "margins.png"], files=["margins.png"]))
+    cs.append(case("margins-control-case1_canard-json", ["margins", C, "--steps", "5", "--json"]))
+    cs.append(case("margins-control-case1_canard-limit", ["margins", C, "--limit-speed-ratio", "0.8", "--to", "1.0", "--steps", "6"]))
+    cs.append(case("margins-control-case1_canard-open-loop", ["margins", C, "--open-loop"]))
+    cs.append(case("stability-control-case1_canard-open-loop", ["stability", C, "--open-loop", "--json"]))
     P = SCEN["case1_x045"]
     U = SCEN["case1_x045_unsteady"]
     L = SCEN["lag_section"]
