@@ -1,0 +1,228 @@
+//! The control loop: what closing it must leave alone and what it must change, against analytic
+//! results and limits; bad laws are refused naming the key.
+
+use std::path::Path;
+
+use flexfly::analysis::general::{self, C64};
+use flexfly::model::matrices::MatrixModel;
+use flexfly::scenario::{self, Scenario};
+
+const CANARD: &str = include_str!("../scenarios/control/case1_canard.toml");
+const CASE1: &str = include_str!("../scenarios/case1_x045.toml");
+const UNSTEADY: &str = include_str!("../scenarios/case1_x045_unsteady.toml");
+
+fn load(text: &str, set: &[&str]) -> Scenario {
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    scenario::from_str(text, Path::new("s.toml"), &set).unwrap()
+}
+
+fn err(text: &str, set: &[&str]) -> String {
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    scenario::from_str(text, Path::new("s.toml"), &set)
+        .unwrap_err()
+        .to_string()
+}
+
+fn roots(m: &MatrixModel, rho: f64, v: f64) -> Vec<C64> {
+    let (_, sys) = general::system_at(m, rho, v).unwrap();
+    general::eigenvalues(&sys).unwrap()
+}
+
+/// Every root of `a` within `tol` (relative to the largest) of one of `b`, and as many.
+fn same_roots(a: &[C64], b: &[C64], tol: f64) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let scale = a.iter().map(|x| x.norm()).fold(0.0, f64::max);
+    let worst = a
+        .iter()
+        .map(|x| b.iter().map(|y| (x - y).norm()).fold(f64::INFINITY, f64::min))
+        .fold(0.0, f64::max)
+        / scale;
+    assert!(worst < tol, "roots differ by {worst:e} relative");
+    worst
+}
+
+/// A loop with a second-order actuator (omega, zeta) and the given gains on pitch, pitch rate,
+/// tip deflection and tip rate, appended to `base`.
+fn with_loop(base: &str, omega: Option<f64>, gain: [f64; 4]) -> String {
+    let actuator = omega.map_or(String::new(), |w| {
+        format!("actuator = {{ natural_frequency = {w:?}, damping = 0.7 }}\n")
+    });
+    format!(
+        "{base}\n[[control.surface]]\nname = \"canard\"\nkind = \"stabilizer\"\nunit = \"deg\"\n{actuator}\n[control.law]\nkind = \"gain\"\nsensors = [\"pitch\", \"pitch_rate\", \"tip_deflection\", \"tip_rate\"]\ngain = [[{:?}, {:?}, {:?}, {:?}]]\n",
+        gain[0], gain[1], gain[2], gain[3]
+    )
+}
+
+#[test]
+fn val_zero_gain_leaves_the_airframe_roots_and_adds_the_actuator_pair() {
+    // Analytic: with G = 0 the actuator row is decoupled (delta'' + 2 zeta w delta' + w^2
+    // delta = 0) and the airframe rows see a delta that stays zero, so the closed loop's roots
+    // are the open loop's and -zeta w +- i w sqrt(1 - zeta^2); under either aerodynamic theory.
+    // With lag states the actuator's coordinate has its own, fed by delta' = 0: one more root
+    // per lag pole, at its rate -gamma_j V / b_r.
+    for base in [CASE1, UNSTEADY] {
+        let sc = load(&with_loop(base, Some(125.0), [0.0; 4]), &[]);
+        let open = sc.plant.open_model().clone();
+        let rho = sc.flight.density;
+        for ratio in [0.3, 0.8669, 1.2] {
+            let v = ratio * open.reference_speed.unwrap();
+            let mut expected = roots(&open, rho, v);
+            let (w, z) = (125.0_f64, 0.7_f64);
+            let wd = w * (1.0 - z * z).sqrt();
+            expected.push(C64::new(-z * w, wd));
+            expected.push(C64::new(-z * w, -wd));
+            for (gamma, _) in &open.lags {
+                expected.push(C64::new(-gamma * v / open.reference_length, 0.0));
+            }
+            let got = roots(&sc.model(), rho, v);
+            same_roots(&got, &expected, 1e-11);
+        }
+    }
+}
+
+#[test]
+fn val_an_ideal_actuator_is_the_limit_of_ever_faster_ones() {
+    // delta = u_c is the limit omega -> infinity of the second-order actuator: the closed-loop
+    // flutter onset converges to the ideal actuator's (as 1/omega: the actuator's lag
+    // 2 zeta / omega is what separates them).
+    let gain = [0.0, 0.2, 5.6, 0.08];
+    let rho = load(CASE1, &[]).flight.density;
+    let onset = |omega: Option<f64>| {
+        let sc = load(&with_loop(CASE1, omega, gain), &[]);
+        let m = sc.model();
+        let r = m.reference_speed.unwrap();
+        let st = general::stability(m.as_ref(), rho, 0.3 * r, 2.0 * r, 400).unwrap();
+        st.critical_speed.unwrap() / r
+    };
+    let ideal = onset(None);
+    let errs: Vec<f64> = [1e3, 1e4, 1e5]
+        .iter()
+        .map(|w| (onset(Some(*w)) - ideal).abs())
+        .collect();
+    // Each tenfold faster actuator brings the onset at least five times closer.
+    assert!(errs[0] > 5.0 * errs[1] && errs[1] > 5.0 * errs[2], "{errs:?}");
+    assert!(errs[2] < 1e-4 * ideal, "{errs:?} against {ideal}");
+    // And the loop does something: the ideal loop's first instability is not the open loop's.
+    let open = onset(None).max(0.0);
+    let sc = load(CASE1, &[]);
+    let m = sc.model();
+    let r = m.reference_speed.unwrap();
+    let st = general::stability(m.as_ref(), rho, 0.3 * r, 2.0 * r, 400).unwrap();
+    assert!((st.critical_speed.unwrap() / r - open).abs() > 0.1);
+}
+
+#[test]
+fn val_the_bundled_law_raises_the_first_instability_by_more_than_30_percent() {
+    // The open loop's body-freedom flutter onset is 0.8669 V_DC (the paper: 0.86); the issue's
+    // requirement for the bundled law is 30 % above it.
+    let sc = load(CANARD, &[]);
+    let rho = sc.flight.density;
+    let m = sc.model();
+    let r = m.reference_speed.unwrap();
+    let closed = general::stability(m.as_ref(), rho, 0.02 * r, 3.0 * r, 600)
+        .unwrap()
+        .critical_speed
+        .unwrap()
+        / r;
+    let open = sc.plant.open_model();
+    let open_onset = general::stability(open.as_ref(), rho, 0.02 * r, 3.0 * r, 600)
+        .unwrap()
+        .critical_speed
+        .unwrap()
+        / r;
+    assert!((open_onset - 0.8669).abs() < 1e-4, "{open_onset}");
+    assert!(closed > 1.3 * open_onset, "{closed} against {open_onset}");
+}
+
+#[test]
+fn val_era_confirms_the_closed_loop_roots() {
+    // The time domain flies the closed loop: ERA on its simulated free response finds the
+    // closed loop's eigenvalues, not the open loop's (which flutter at this speed).
+    let sc = load(CANARD, &[]);
+    let v = flexfly::ident::validate::validate(&sc, &Default::default()).unwrap();
+    assert!(v.pass, "{v:?}");
+    // The slowest-decaying oscillation (the one that would flutter open loop) is checked at the
+    // strict tolerance, and it decays: sigma < 0.
+    let strict: Vec<_> = v.modes.iter().filter(|m| m.tolerance <= 1e-3).collect();
+    assert!(!strict.is_empty(), "{v:?}");
+    assert!(strict.iter().all(|m| m.pass && m.identified.re < 0.0 && m.rel_error < 1e-6), "{strict:?}");
+}
+
+#[test]
+fn val_the_open_loop_flag_flies_the_model_without_its_loop() {
+    let closed = load(CANARD, &[]);
+    let open = load(CANARD, &["control.closed=false"]);
+    assert!(closed.plant.control.is_some() && open.plant.control.is_none());
+    assert_eq!(open.model().dofs.len(), 3);
+    assert_eq!(closed.model().dofs.len(), 4);
+    // The same initial disturbance on the airframe; the actuator starts at rest.
+    assert_eq!(open.plant.initial[..3], closed.plant.initial[..3]);
+    assert_eq!(open.plant.initial[3..6], closed.plant.initial[4..7]);
+    assert_eq!((closed.plant.initial[3], closed.plant.initial[7]), (0.0, 0.0));
+    let rho = open.flight.density;
+    let v = 0.9536 * open.model().reference_speed.unwrap();
+    let growing = |m: &MatrixModel| general::growing_root(m, rho, v).unwrap().is_some();
+    assert!(growing(&open.model()), "the open loop flutters at 1.1 V_F");
+    assert!(!growing(&closed.model()), "the closed loop does not");
+}
+
+#[test]
+fn bad_laws_are_refused_naming_the_key() {
+    let sc = with_loop(CASE1, Some(125.0), [0.0, 0.2, 5.6, 0.08]);
+    let cases: [(&[&str], &str); 8] = [
+        (
+            &["control.law.gain=[[1.0, 2.0]]"],
+            "expected 4 number(s), one per sensor, found 2 numbers",
+        ),
+        (
+            &["control.law.gain=[[1.0, 2.0, 3.0, 4.0], [1.0, 2.0, 3.0, 4.0]]"],
+            "expected 1 row(s), one per surface, found 2 rows",
+        ),
+        (
+            &["control.law.sensors=[\"pitch\", \"yaw\", \"tip_deflection\", \"tip_rate\"]"],
+            "expected a channel of the open-loop model (plunge, pitch, ",
+        ),
+        (
+            &["control.surface.0.kind=\"flap\""],
+            "expected \"stabilizer\" (the paper aircraft's canard or tail; a wing flap is not modelled yet), found \"flap\"",
+        ),
+        (
+            &["control.surface.0.unit=\"mm\""],
+            "expected the control's unit (\"rad\") or an angle unit that converts to it (\"deg\", \"rad\"), found \"mm\"",
+        ),
+        (
+            &["control.surface.0.name=\"pitch\""],
+            "expected a name no channel of the model and no other surface has",
+        ),
+        (
+            &["control.surface.0.actuator.damping=-0.5"],
+            "expected a number > 0, found -0.5",
+        ),
+        (
+            &["control.law.kind=\"lqr\""],
+            "expected \"gain\"",
+        ),
+    ];
+    // The key is named as the file spells it, or as the override did.
+    for (set, expected) in cases {
+        let e = err(&sc, set);
+        assert!(e.contains(expected), "{set:?}: {e}");
+        let key = set[0].split('=').next().unwrap().replace(".0.", "[0].");
+        assert!(
+            e.starts_with(&format!("s.toml: `{key}")) || e.starts_with(&format!("s.toml: the override `{}`", set[0])),
+            "{e}"
+        );
+    }
+    // A NaN gain (TOML `nan`) names its entry.
+    let e = err(&sc.replace("5.6", "nan"), &[]);
+    assert!(
+        e.contains("`control.law.gain[0][2]`: expected a finite number, found NaN"),
+        "{e}"
+    );
+    // A limit is refused, not ignored: the loop is linear.
+    let e = err(&sc.replace("damping = 0.7 }", "damping = 0.7 }\nrate_limit = 150.0"), &[]);
+    assert!(e.contains("`control.surface[0].rate_limit`: expected no limit"), "{e}");
+    // In the file, the key itself is named.
+    let e = err(&sc.replace("unit = \"deg\"", "unit = \"mm\""), &[]);
+    assert!(e.starts_with("s.toml: `control.surface[0].unit`: expected"), "{e}");
+}
