@@ -143,5 +143,86 @@ with tempfile.TemporaryDirectory() as tmp:
         assert (ref is None) == (got is None), (ref, got)
         if ref is not None:
             assert abs(got - ref) < 1e-7 * ref, (got, ref)
+
+# A model file's [[control]] with every Roger column (B0, B1, B2, one lag column per pole) on
+# scenarios/models/lag_section.toml (the lag-state typical section), a second-order actuator
+# and a law on an output and a coordinate rate: numpy's first-order assembly with the
+# control's own lag states xd_j' = -r_j xd_j + delta'.
+import tomllib  # noqa: E402
+
+MODEL = ROOT / "scenarios" / "models" / "lag_section.toml"
+mf = tomllib.loads(MODEL.read_text())
+FLAP = dict(B0=[-2.0, -0.35], B1=[-0.8, -0.05], B2=[-0.1, 0.02], lag=[[0.3, -0.04], [0.5, -0.07]])
+WF, ZF = 60.0, 0.6
+LAW = (["pitch_deg", "plunge_mm", "pitch_rate"], [0.4, -0.02, 0.3])  # deg per deg, mm, rad/s
+
+
+def file_loop(V, rho):
+    n = 2
+    b = mf["reference_length"]
+    M = np.array(mf["structure"]["mass"])
+    K = np.array(mf["structure"]["stiffness"])
+    A0, A1 = (np.array(mf["aero"][k]) for k in ("A0", "A1"))
+    poles, lags = mf["aero"]["lag_poles"], [np.array(x) for x in mf["aero"]["lag"]]
+    q = 0.5 * rho * V * V
+    B0, B1, B2 = (np.array(FLAP[k]) for k in ("B0", "B1", "B2"))
+    Ld = [np.array(x) for x in FLAP["lag"]]
+    Me, Ce, Ke = M, -0.5 * rho * V * b * A1, K - q * A0
+    Mi = np.linalg.inv(Me)
+    # states: xi (2), xi' (2), x_1, x_2 (2 each), delta, delta', xd_1, xd_2
+    N = 12
+    I_d, I_r = 8, 9
+    cmd = np.zeros(N)  # u_c [rad] over the states: -k G y
+    k = math.pi / 180.0
+    cmd[1] = -k * LAW[1][0] * DEG  # pitch_deg = DEG * theta
+    cmd[0] = -k * LAW[1][1] * 1000.0  # plunge_mm = 1000 h
+    cmd[3] = -k * LAW[1][2]  # pitch_rate = theta'
+    dd = WF * WF * cmd  # delta'' over the states ...
+    dd[I_d] -= WF * WF
+    dd[I_r] -= 2 * ZF * WF
+    A = np.zeros((N, N))
+    A[0:2, 2:4] = np.eye(2)
+    force = np.zeros((n, N))  # the right-hand side over the states
+    force[:, 0:2] = -Ke
+    force[:, 2:4] = -Ce
+    for j, (g, L) in enumerate(zip(poles, lags)):
+        force[:, 4 + 2 * j:6 + 2 * j] = q * L
+        A[4 + 2 * j:6 + 2 * j, 2:4] = np.eye(2)
+        A[4 + 2 * j:6 + 2 * j, 4 + 2 * j:6 + 2 * j] = -g * V / b * np.eye(2)
+    force[:, I_d] += q * B0
+    force[:, I_r] += q * (b / V) * B1
+    force += np.outer(q * (b / V) ** 2 * B2, dd)
+    for j, (g, L) in enumerate(zip(poles, Ld)):
+        force[:, 10 + j] += q * L
+        A[10 + j, I_r] = 1.0
+        A[10 + j, 10 + j] = -g * V / b
+    A[2:4, :] = Mi @ force
+    A[I_d, I_r] = 1.0
+    A[I_r, :] = dd
+    return A
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    t = Path(tmp)
+    ctl = "\n[[control]]\nname = \"flap\"\nunit = \"rad\"\n" + "".join(
+        f"{k} = {json.dumps(FLAP[k])}\n" for k in ("B0", "B1", "B2", "lag"))
+    text = MODEL.read_text().replace("\n[geometry]", ctl + "\n[geometry]")
+    (t / "models").mkdir()
+    (t / "models" / "lag_section.toml").write_text(text)
+    scen = (ROOT / "scenarios" / "lag_section.toml").read_text() + (
+        "\n[[control.surface]]\nname = \"flap\"\nkind = \"flap\"\nunit = \"deg\"\n"
+        f"actuator = {{ natural_frequency = {WF}, damping = {ZF} }}\n"
+        "\n[control.law]\nkind = \"gain\"\nsensors = " + json.dumps(LAW[0]) + "\ngain = [" + json.dumps(LAW[1]) + "]\n")
+    (t / "loop.toml").write_text(scen)
+    rho = 1.225
+    for V in (10.0, 25.0, 40.0):
+        ev = np.linalg.eigvals(file_loop(V, rho))
+        out = subprocess.run([exe, "modes", str(t / "loop.toml"), "--speed", repr(V), "--json"], check=True, capture_output=True, text=True).stdout
+        ff = np.array([complex(r["re"], r["im"]) for r in json.loads(out)["eigenvalues"]])
+        assert len(ff) == len(ev), (len(ff), len(ev))
+        scale = np.abs(ev).max()
+        d = max(np.abs(ff - x).min() for x in ev) / scale
+        worst = max(worst, d)
+        print(f"model file   V = {V:4.1f} m/s: {len(ev)} roots, max |flexfly - numpy| / max|root| = {d:.1e}")
 assert worst < 1e-9, worst
 print(f"closed-loop eigenvalues agree with the numpy assembly to {worst:.1e}")
