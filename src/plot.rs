@@ -2417,16 +2417,18 @@ fn margins_chart<DB: DrawingBackend>(
     let limit = s.limit_speed / r;
     for (k, panel) in panels.iter().enumerate() {
         let gain = k == 0;
-        let (lim, ydesc) = if gain {
-            (40.0, "gain margin [dB]")
+        // Phase margins by magnitude (the smallest |PM| at each speed): a sign flip between
+        // two crossovers of similar margin is not a change in robustness.
+        let (lim, low, ydesc) = if gain {
+            (40.0, -40.0, "gain margin [dB]")
         } else {
-            (180.0, "phase margin [deg]")
+            (180.0, 0.0, "phase margin |PM| [deg]")
         };
         let mut chart = ChartBuilder::on(panel)
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, -lim..lim)
+            .build_cartesian_2d(x0..x1, low..lim)
             .map_err(e2s)?;
         chart
             .configure_mesh()
@@ -2443,14 +2445,14 @@ fn margins_chart<DB: DrawingBackend>(
             if b > a {
                 chart
                     .draw_series(std::iter::once(Rectangle::new(
-                        [(a, -req), (b, req)],
+                        [(a, if gain { -req } else { 0.0 }), (b, req)],
                         RGBColor(255, 200, 200).mix(0.5).filled(),
                     )))
                     .map_err(e2s)?;
             }
         }
         chart
-            .draw_series(LineSeries::new(vec![(limit, -lim), (limit, lim)], BLACK.stroke_width(1)))
+            .draw_series(LineSeries::new(vec![(limit, low), (limit, lim)], BLACK.stroke_width(1)))
             .map_err(e2s)?
             .label("V_L (the requirement's limit speed)")
             .legend(line_key(BLACK.stroke_width(1)));
@@ -2467,7 +2469,7 @@ fn margins_chart<DB: DrawingBackend>(
                 ]
             } else {
                 vec![pts
-                    .filter_map(|p| p.phase_margin_deg.map(|m| (p.margins.speed / r, m)))
+                    .filter_map(|p| p.phase_margin_deg.map(|m| (p.margins.speed / r, m.abs())))
                     .collect()]
             };
             for (i, pts) in series.into_iter().enumerate() {
@@ -2483,7 +2485,12 @@ fn margins_chart<DB: DrawingBackend>(
                     .map_err(e2s)?;
             }
         }
-        draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 13)?;
+        let corner = if gain {
+            SeriesLabelPosition::LowerRight
+        } else {
+            SeriesLabelPosition::UpperRight
+        };
+        draw_legend(&mut chart, corner, 13)?;
     }
     Ok(())
 }

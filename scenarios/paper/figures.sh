@@ -45,3 +45,11 @@ ff sweep $P/case2_x030.toml --set 'name="Case 2 map"' --param aircraft.wing_posi
 # A perturbed flight: case 1 at 0.90 V_DC, body-freedom flutter growing from a 0.02 deg pitch.
 ff simulate scenarios/case1_x045.toml --quiet --plot $OUT/sim_case1_x045_090.png
 echo "figures in $OUT/" >&2
+
+# Not the paper's: the canard flutter-suppression loop of scenarios/control/ (open and closed
+# loci, loop margins, a closed-loop run at 1.1 V_F).
+C=scenarios/control/case1_canard.toml
+ff locus $C --open-loop --from 0.05 --to 1.4 --steps 270 --plot $OUT/control_locus_open.png --set 'name="Case 1, open loop"'
+ff locus $C --from 0.05 --to 1.4 --steps 270 --plot $OUT/control_locus_closed.png --set 'name="Case 1, canard loop closed"'
+ff margins $C --plot $OUT/control_margins.png
+ff simulate $C -q --plot $OUT/control_sim_closed.png
