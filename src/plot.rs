@@ -2382,7 +2382,11 @@ impl PlotObserver {
 
 /// Loop margins over speed (`flexfly margins --plot`): gain margins (both signs) and the phase
 /// margin of each surface's loop against V / V_ref, the MIL-F-9490D requirement shaded.
-pub fn margins(s: &crate::analysis::margins::MarginStudy, title: &str, path: &Path) -> Result<(), Error> {
+pub fn margins(
+    s: &crate::analysis::margins::MarginStudy,
+    title: &str,
+    path: &Path,
+) -> Result<(), Error> {
     render!(path, (1000, 800), |root| margins_chart(&root, s, title))
 }
 
@@ -2441,7 +2445,10 @@ fn margins_chart<DB: DrawingBackend>(
             .draw()
             .map_err(e2s)?;
         // The requirement: the band a margin must stay out of, to V_L and above it.
-        for (a, b, req) in [(x0, limit.min(x1), if gain { 6.0 } else { 45.0 }), (limit.max(x0), x1, if gain { 3.0 } else { 30.0 })] {
+        for (a, b, req) in [
+            (x0, limit.min(x1), if gain { 6.0 } else { 45.0 }),
+            (limit.max(x0), x1, if gain { 3.0 } else { 30.0 }),
+        ] {
             if b > a {
                 chart
                     .draw_series(std::iter::once(Rectangle::new(
@@ -2452,7 +2459,10 @@ fn margins_chart<DB: DrawingBackend>(
             }
         }
         chart
-            .draw_series(LineSeries::new(vec![(limit, low), (limit, lim)], BLACK.stroke_width(1)))
+            .draw_series(LineSeries::new(
+                vec![(limit, low), (limit, lim)],
+                BLACK.stroke_width(1),
+            ))
             .map_err(e2s)?
             .label("V_L (the requirement's limit speed)")
             .legend(line_key(BLACK.stroke_width(1)));
@@ -2462,15 +2472,22 @@ fn margins_chart<DB: DrawingBackend>(
             let series: Vec<Vec<(f64, f64)>> = if gain {
                 vec![
                     pts.clone()
-                        .filter_map(|p| p.gain_margin_up_db.map(|g| (p.margins.speed / r, g.min(lim))))
+                        .filter_map(|p| {
+                            p.gain_margin_up_db
+                                .map(|g| (p.margins.speed / r, g.min(lim)))
+                        })
                         .collect(),
-                    pts.filter_map(|p| p.gain_margin_down_db.map(|g| (p.margins.speed / r, g.max(-lim))))
-                        .collect(),
+                    pts.filter_map(|p| {
+                        p.gain_margin_down_db
+                            .map(|g| (p.margins.speed / r, g.max(-lim)))
+                    })
+                    .collect(),
                 ]
             } else {
-                vec![pts
-                    .filter_map(|p| p.phase_margin_deg.map(|m| (p.margins.speed / r, m.abs())))
-                    .collect()]
+                vec![
+                    pts.filter_map(|p| p.phase_margin_deg.map(|m| (p.margins.speed / r, m.abs())))
+                        .collect(),
+                ]
             };
             for (i, pts) in series.into_iter().enumerate() {
                 let style = colour.stroke_width(2);
@@ -2481,7 +2498,10 @@ fn margins_chart<DB: DrawingBackend>(
                     drawn.label(name.as_str()).legend(line_key(style));
                 }
                 chart
-                    .draw_series(pts.iter().map(|&(a, b)| Circle::new((a, b), 3, colour.filled())))
+                    .draw_series(
+                        pts.iter()
+                            .map(|&(a, b)| Circle::new((a, b), 3, colour.filled())),
+                    )
                     .map_err(e2s)?;
             }
         }

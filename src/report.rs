@@ -982,7 +982,11 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
             s.limit_speed_source
         );
     } else {
-        let _ = writeln!(t, "requirement (MIL-F-9490D): +-6 dB and +-45 deg at every speed (no limit speed: {})", s.limit_speed_source);
+        let _ = writeln!(
+            t,
+            "requirement (MIL-F-9490D): +-6 dB and +-45 deg at every speed (no limit speed: {})",
+            s.limit_speed_source
+        );
     }
     let w = name_width(s.points.iter().map(|p| p.margins.surface.as_str()), 8);
     let _ = writeln!(

@@ -34,7 +34,11 @@ fn same_roots(a: &[C64], b: &[C64], tol: f64) -> f64 {
     let scale = a.iter().map(|x| x.norm()).fold(0.0, f64::max);
     let worst = a
         .iter()
-        .map(|x| b.iter().map(|y| (x - y).norm()).fold(f64::INFINITY, f64::min))
+        .map(|x| {
+            b.iter()
+                .map(|y| (x - y).norm())
+                .fold(f64::INFINITY, f64::min)
+        })
         .fold(0.0, f64::max)
         / scale;
     assert!(worst < tol, "roots differ by {worst:e} relative");
@@ -100,7 +104,10 @@ fn val_an_ideal_actuator_is_the_limit_of_ever_faster_ones() {
         .map(|w| (onset(Some(*w)) - ideal).abs())
         .collect();
     // Each tenfold faster actuator brings the onset at least five times closer.
-    assert!(errs[0] > 5.0 * errs[1] && errs[1] > 5.0 * errs[2], "{errs:?}");
+    assert!(
+        errs[0] > 5.0 * errs[1] && errs[1] > 5.0 * errs[2],
+        "{errs:?}"
+    );
     assert!(errs[2] < 1e-4 * ideal, "{errs:?} against {ideal}");
     // And the loop does something: the ideal loop's first instability is not the open loop's.
     let open = onset(None).max(0.0);
@@ -145,7 +152,12 @@ fn val_era_confirms_the_closed_loop_roots() {
     // strict tolerance, and it decays: sigma < 0.
     let strict: Vec<_> = v.modes.iter().filter(|m| m.tolerance <= 1e-3).collect();
     assert!(!strict.is_empty(), "{v:?}");
-    assert!(strict.iter().all(|m| m.pass && m.identified.re < 0.0 && m.rel_error < 1e-6), "{strict:?}");
+    assert!(
+        strict
+            .iter()
+            .all(|m| m.pass && m.identified.re < 0.0 && m.rel_error < 1e-6),
+        "{strict:?}"
+    );
 }
 
 #[test]
@@ -158,7 +170,10 @@ fn val_the_open_loop_flag_flies_the_model_without_its_loop() {
     // The same initial disturbance on the airframe; the actuator starts at rest.
     assert_eq!(open.plant.initial[..3], closed.plant.initial[..3]);
     assert_eq!(open.plant.initial[3..6], closed.plant.initial[4..7]);
-    assert_eq!((closed.plant.initial[3], closed.plant.initial[7]), (0.0, 0.0));
+    assert_eq!(
+        (closed.plant.initial[3], closed.plant.initial[7]),
+        (0.0, 0.0)
+    );
     let rho = open.flight.density;
     let v = 0.9536 * open.model().reference_speed.unwrap();
     let growing = |m: &MatrixModel| general::growing_root(m, rho, v).unwrap().is_some();
@@ -198,10 +213,7 @@ fn bad_laws_are_refused_naming_the_key() {
             &["control.surface.0.actuator.damping=-0.5"],
             "expected a number > 0, found -0.5",
         ),
-        (
-            &["control.law.kind=\"lqr\""],
-            "expected \"gain\"",
-        ),
+        (&["control.law.kind=\"lqr\""], "expected \"gain\""),
     ];
     // The key is named as the file spells it, or as the override did.
     for (set, expected) in cases {
@@ -209,7 +221,8 @@ fn bad_laws_are_refused_naming_the_key() {
         assert!(e.contains(expected), "{set:?}: {e}");
         let key = set[0].split('=').next().unwrap().replace(".0.", "[0].");
         assert!(
-            e.starts_with(&format!("s.toml: `{key}")) || e.starts_with(&format!("s.toml: the override `{}`", set[0])),
+            e.starts_with(&format!("s.toml: `{key}"))
+                || e.starts_with(&format!("s.toml: the override `{}`", set[0])),
             "{e}"
         );
     }
@@ -220,9 +233,18 @@ fn bad_laws_are_refused_naming_the_key() {
         "{e}"
     );
     // A limit is refused, not ignored: the loop is linear.
-    let e = err(&sc.replace("damping = 0.7 }", "damping = 0.7 }\nrate_limit = 150.0"), &[]);
-    assert!(e.contains("`control.surface[0].rate_limit`: expected no limit"), "{e}");
+    let e = err(
+        &sc.replace("damping = 0.7 }", "damping = 0.7 }\nrate_limit = 150.0"),
+        &[],
+    );
+    assert!(
+        e.contains("`control.surface[0].rate_limit`: expected no limit"),
+        "{e}"
+    );
     // In the file, the key itself is named.
     let e = err(&sc.replace("unit = \"deg\"", "unit = \"mm\""), &[]);
-    assert!(e.starts_with("s.toml: `control.surface[0].unit`: expected"), "{e}");
+    assert!(
+        e.starts_with("s.toml: `control.surface[0].unit`: expected"),
+        "{e}"
+    );
 }

@@ -166,6 +166,7 @@ fn val_sharp_edged_gust_follows_kussner() {
     sc.plant = flexfly::scenario::Plant {
         model: std::sync::Arc::new(mm),
         initial: vec![0.0; 6],
+        control: None,
     };
     let p = flexfly::simulate::prepare(&sc).unwrap();
     struct Rows(Vec<(f64, Vec<f64>)>);

@@ -284,7 +284,10 @@ pub fn margins(
         .map(|i| lo * 10f64.powf(decades * i as f64 / points as f64))
         .collect();
     let values: Vec<C64> = grid.iter().map(|w| rr.at(*w)).collect();
-    if values.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+    if values
+        .iter()
+        .any(|v| !(v.re.is_finite() && v.im.is_finite()))
+    {
         return Err(NumericError::NonFinite {
             what: format!("the return ratio at V = {}", f.speed),
             t_s: 0.0,

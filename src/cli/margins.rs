@@ -59,14 +59,26 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let (limit, source) = match (args.limit_speed_ratio, open_st.critical_speed) {
         (Some(x), _) => {
             if !(x.is_finite() && x > 0.0) {
-                return Err(bad(format!("--limit-speed-ratio: expected a ratio > 0, found {x}")));
+                return Err(bad(format!(
+                    "--limit-speed-ratio: expected a ratio > 0, found {x}"
+                )));
             }
             (x * r, "given".to_string())
         }
-        (None, Some(v)) => (v, format!("the open loop's {} onset", open_st.critical.words())),
-        (None, None) => (f64::INFINITY, "none (the open loop is stable over the search)".into()),
+        (None, Some(v)) => (
+            v,
+            format!("the open loop's {} onset", open_st.critical.words()),
+        ),
+        (None, None) => (
+            f64::INFINITY,
+            "none (the open loop is stable over the search)".into(),
+        ),
     };
-    let to = args.to.unwrap_or(if limit.is_finite() { 1.2 * limit / r } else { 1.5 });
+    let to = args.to.unwrap_or(if limit.is_finite() {
+        1.2 * limit / r
+    } else {
+        1.5
+    });
     let intervals = common::speed_grid("--from/--to/--steps", args.from, to, args.steps)?;
     let (v0, v1) = common::speed_range(open.as_ref(), args.from, to);
     let speeds: Vec<f64> = (0..=intervals)
@@ -76,7 +88,15 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         points_per_decade: args.points_per_decade,
         ..MarginOptions::default()
     };
-    let study = margins::study(&open, &lp, sc.flight.density, &speeds, limit, &source, &opts)?;
+    let study = margins::study(
+        &open,
+        &lp,
+        sc.flight.density,
+        &speeds,
+        limit,
+        &source,
+        &opts,
+    )?;
     if let Some(path) = &args.plot {
         let title = format!("{}: loop margins at the actuator inputs", sc.name);
         flexfly::plot::margins(&study, &title, path)?;

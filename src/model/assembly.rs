@@ -28,17 +28,21 @@ impl MassSolver {
     fn new(m: &DMatrix<f64>, speed: f64) -> Result<Self, NumericError> {
         let symmetric = (0..m.nrows()).all(|i| (0..i).all(|j| m[(i, j)] == m[(j, i)]));
         if symmetric {
-            return m.clone().cholesky().map(MassSolver::Cholesky).ok_or_else(|| {
-                NumericError::MassNotPositiveDefinite {
+            return m
+                .clone()
+                .cholesky()
+                .map(MassSolver::Cholesky)
+                .ok_or_else(|| NumericError::MassNotPositiveDefinite {
                     speed,
                     detail: "M (with the aerodynamic mass A2) has no Cholesky factor".into(),
-                }
-            });
+                });
         }
         let lu = m.clone().lu();
         let scale = m.amax();
         let u = lu.u();
-        let smallest = (0..m.nrows()).map(|i| u[(i, i)].abs()).fold(f64::INFINITY, f64::min);
+        let smallest = (0..m.nrows())
+            .map(|i| u[(i, i)].abs())
+            .fold(f64::INFINITY, f64::min);
         if !(smallest > 1e-14 * scale) {
             return Err(NumericError::MassNotPositiveDefinite {
                 speed,

@@ -188,8 +188,8 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
                 let mut unit_row = DVector::zeros(na);
                 unit_row[p] = 1.0 / s.to_control;
                 let zero = DVector::zeros(na);
-                let row = |name: String, unit: String, d: &DVector<f64>, v: &DVector<f64>| {
-                    OutputDef {
+                let row =
+                    |name: String, unit: String, d: &DVector<f64>, v: &DVector<f64>| OutputDef {
                         name,
                         unit,
                         displacement: d.clone(),
@@ -197,8 +197,7 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
                         acceleration: zero.clone(),
                         velocity_per_speed: zero.clone(),
                         aero: None,
-                    }
-                };
+                    };
                 cl.outputs
                     .push(row(s.name.clone(), s.unit.clone(), &unit_row, &zero));
                 cl.outputs.push(row(

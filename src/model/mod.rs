@@ -194,8 +194,7 @@ impl OutputDef {
             out.displacement.axpy(*w, &o.displacement, 1.0);
             out.velocity.axpy(*w, &o.velocity, 1.0);
             out.acceleration.axpy(*w, &o.acceleration, 1.0);
-            out.velocity_per_speed
-                .axpy(*w, &o.velocity_per_speed, 1.0);
+            out.velocity_per_speed.axpy(*w, &o.velocity_per_speed, 1.0);
             if let Some(a) = &o.aero {
                 let t = out.aero.get_or_insert_with(|| OutputAero {
                     a0: DVector::zeros(n),

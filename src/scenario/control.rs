@@ -129,7 +129,9 @@ fn validate_surface(
     let key = |k: &str| format!("control.surface[{i}].{k}");
     let valid_name = !s.name.is_empty()
         && s.name.len() <= 64
-        && s.name.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+        && s.name
+            .chars()
+            .all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
         && !s.name.starts_with(|ch: char| ch.is_ascii_digit());
     if !valid_name {
         return Err(c.invalid(
@@ -266,7 +268,9 @@ fn validate_law(
             format!("\"{}\"", law.kind),
         ));
     }
-    let names = law.sensors.ok_or_else(|| c.missing("control.law.sensors"))?;
+    let names = law
+        .sensors
+        .ok_or_else(|| c.missing("control.law.sensors"))?;
     if names.is_empty() || names.len() > MAX_SENSORS {
         return Err(c.invalid(
             "control.law.sensors",
