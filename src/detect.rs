@@ -19,6 +19,10 @@ pub enum Verdict {
     /// The monitored response is zero throughout: nothing excites the aircraft during the run
     /// (no initial disturbance, no gust before it ends), so there is nothing to judge.
     Unexcited,
+    /// A saturating loop (a control surface's position limit) ends in a bounded oscillation
+    /// that neither grows nor decays: the last two free windows neutral, oscillatory, and not
+    /// decayed from the run's peak. Its amplitude per channel is in the report.
+    LimitCycle,
 }
 
 impl Verdict {
@@ -29,6 +33,7 @@ impl Verdict {
             Verdict::Flutter => "flutter",
             Verdict::Divergence => "divergence",
             Verdict::Unexcited => "unexcited",
+            Verdict::LimitCycle => "limit cycle",
         }
     }
 }
@@ -49,6 +54,10 @@ pub struct DetectionReport {
     pub window_s: f64,
     /// Windows evaluated.
     pub windows: usize,
+    /// A limit cycle's amplitude: per channel, the largest |value| over the last window and the
+    /// samples after it (filled in by the run, which sees the channels).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub amplitudes: Vec<(String, f64)>,
 }
 
 /// Sliding-window growth monitor, fed sample by sample.
@@ -71,8 +80,18 @@ pub struct Monitor {
     streak: Vec<(f64, Verdict, f64, f64)>,
     confirmed: Option<DetectionReport>,
     last_free: Option<(f64, f64, f64)>,
+    /// RMS of the free windows since the last forced one, in order (a limit cycle's
+    /// envelope).
+    free_rms: Vec<f64>,
+    /// The system saturates: a neutral oscillation at the end is a limit cycle.
+    nonlinear: bool,
     last_forced_energy: Vec<f64>,
 }
+
+/// Free windows a limit cycle's envelope is judged over (the last ones).
+const LCO_WINDOWS: usize = 6;
+/// Largest |growth rate| of a limit cycle's RMS envelope [1/s]: 10 % a second.
+const LCO_RATE: f64 = 0.1;
 
 /// Default window [s]: long enough for ERA to separate the modes (several pitch periods at
 /// flutter), short enough to confirm growth within a second or two.
@@ -116,8 +135,16 @@ impl Monitor {
             streak: Vec::new(),
             confirmed: None,
             last_free: None,
+            free_rms: Vec::new(),
+            nonlinear: false,
             last_forced_energy: Vec::new(),
         }
+    }
+
+    /// The monitored system saturates (a loop with position limits): growth may stop in a
+    /// limit cycle, which the final report then says.
+    pub fn set_nonlinear(&mut self, nonlinear: bool) {
+        self.nonlinear = nonlinear;
     }
 
     pub fn window_s(&self) -> f64 {
@@ -143,9 +170,11 @@ impl Monitor {
         let mut out = None;
         if self.buf_forced {
             self.last_forced_energy.push(rms);
+            self.free_rms.clear();
             self.streak.clear();
         } else if let Some((sigma, omega)) = self.identify() {
             self.last_free = Some((self.buf_t0, sigma, omega));
+            self.free_rms.push(rms);
             if sigma > self.settings.growth_threshold && self.confirmed.is_none() {
                 let kind = if omega > 0.0 {
                     Verdict::Flutter
@@ -221,6 +250,9 @@ impl Monitor {
     /// The verdict so far (final once the run ended): confirmed growth, or the latest free
     /// window (including a partial one at the end of a short run).
     pub fn report(&self) -> DetectionReport {
+        if let Some(lc) = self.limit_cycle() {
+            return lc;
+        }
         if let Some(c) = &self.confirmed {
             return self.confirmed_report(c);
         }
@@ -233,6 +265,7 @@ impl Monitor {
                 time_to_double: None,
                 window_s: self.window_s(),
                 windows: self.windows,
+                amplitudes: Vec::new(),
             };
         }
         let thr = self.settings.growth_threshold;
@@ -270,6 +303,17 @@ impl Monitor {
             None => (Verdict::Neutral, 0.0, 0.0),
         };
         let sigma = if sigma.is_finite() { sigma } else { -1e3 };
+        // A saturating system's window poles do not describe it: a response still at a fifth of
+        // its peak RMS has not decayed, whatever ERA fits.
+        let still_large = self
+            .free_rms
+            .last()
+            .is_some_and(|r| *r >= 0.2 * self.peak_rms);
+        let verdict = if self.nonlinear && verdict == Verdict::Stable && still_large {
+            Verdict::Neutral
+        } else {
+            verdict
+        };
         DetectionReport {
             verdict,
             growth_rate: sigma,
@@ -280,7 +324,49 @@ impl Monitor {
                 .then(|| std::f64::consts::LN_2 / sigma),
             window_s: self.window_s(),
             windows: self.windows,
+            amplitudes: Vec::new(),
         }
+    }
+
+    /// A saturating system's end in a limit cycle, judged on the envelope (ERA's poles do not
+    /// describe a nonlinear oscillation): over the last [`LCO_WINDOWS`] complete free windows
+    /// (at least 3), the RMS's log-linear growth rate within [`LCO_RATE`], its spread within a
+    /// factor 1.5, and its level at least a fifth of the run's peak. Growth confirmed earlier
+    /// (the linear loop's instability at small amplitude) has then stopped; the frequency is
+    /// the last window's dominant one.
+    fn limit_cycle(&self) -> Option<DetectionReport> {
+        if !self.nonlinear || self.buf_forced {
+            return None;
+        }
+        let (_, _, w) = self.last_free?;
+        let k = self.free_rms.len().min(LCO_WINDOWS);
+        if k < 3 || w <= 0.0 {
+            return None;
+        }
+        let r = &self.free_rms[self.free_rms.len() - k..];
+        let (lo, hi) = r
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), x| (a.min(*x), b.max(*x)));
+        // Least-squares slope of ln RMS against window index, per second.
+        let n = k as f64;
+        let mean_i = (n - 1.0) / 2.0;
+        let mean_l = r.iter().map(|x| x.ln()).sum::<f64>() / n;
+        let (num, den) = r.iter().enumerate().fold((0.0, 0.0), |(a, b), (i, x)| {
+            let di = i as f64 - mean_i;
+            (a + di * (x.ln() - mean_l), b + di * di)
+        });
+        let rate = num / den / self.window_s();
+        let sustained = lo > 0.0 && hi <= 1.5 * lo && lo >= 0.2 * self.peak_rms;
+        (sustained && rate.abs() <= LCO_RATE).then(|| DetectionReport {
+            verdict: Verdict::LimitCycle,
+            growth_rate: rate,
+            frequency: w,
+            onset_time: self.confirmed.as_ref().and_then(|c| c.onset_time),
+            time_to_double: None,
+            window_s: self.window_s(),
+            windows: self.windows,
+            amplitudes: Vec::new(),
+        })
     }
 
     /// The confirmed growth `c`, with the latest free window's growth rate (and frequency, for
@@ -345,6 +431,7 @@ fn growth_report(
         time_to_double: Some(std::f64::consts::LN_2 / sigma),
         window_s,
         windows,
+        amplitudes: Vec::new(),
     }
 }
 
@@ -369,5 +456,47 @@ impl Default for Detection {
             growth_threshold: 0.02,
             confirm_windows: 3,
         }
+    }
+}
+
+#[cfg(test)]
+mod limit_cycle_tests {
+    use super::*;
+
+    /// A monitor of one channel fed x(t) = a(t) sin(omega t) at 1 kHz for `t_end` seconds.
+    fn run(nonlinear: bool, amplitude: impl Fn(f64) -> f64, t_end: f64) -> DetectionReport {
+        let dt = 1e-3;
+        let mut m = Monitor::with_channels(&Detection::default(), dt, 1, 2);
+        m.set_nonlinear(nonlinear);
+        let omega = 30.0;
+        for k in 0..=(t_end / dt) as usize {
+            let t = k as f64 * dt;
+            m.push(t, &[amplitude(t) * (omega * t).sin()], false);
+        }
+        m.report()
+    }
+
+    #[test]
+    fn val_a_sustained_oscillation_of_a_saturating_system_is_a_limit_cycle() {
+        // Growth (sigma = 3 1/s) that levels off at amplitude 1 after t = 2 s: the shape of a
+        // loop unstable at small amplitude and saturated at large.
+        let a = |t: f64| (3.0 * (t - 2.0)).exp().min(1.0);
+        let r = run(true, a, 6.0);
+        assert_eq!(r.verdict, Verdict::LimitCycle, "{r:?}");
+        assert!((r.frequency - 30.0).abs() < 0.3, "{r:?}");
+        assert!(r.growth_rate.abs() <= LCO_RATE);
+        // The same record from a linear system is not a limit cycle (it is neutral there).
+        assert_ne!(run(false, a, 6.0).verdict, Verdict::LimitCycle);
+    }
+
+    #[test]
+    fn val_growth_and_decay_are_told_from_a_limit_cycle() {
+        let grows = run(true, |t: f64| (2.0 * t).exp() * 1e-6, 6.0);
+        assert_eq!(grows.verdict, Verdict::Flutter, "{grows:?}");
+        let decays = run(true, |t: f64| (-2.0 * t).exp(), 6.0);
+        assert_eq!(decays.verdict, Verdict::Stable, "{decays:?}");
+        // Slow growth (0.3 1/s, 35 % over the last six windows) is growth, not a cycle.
+        let slow = run(true, |t: f64| (0.3 * t).exp(), 6.0);
+        assert_ne!(slow.verdict, Verdict::LimitCycle, "{slow:?}");
     }
 }

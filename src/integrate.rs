@@ -66,6 +66,10 @@ where
     fn derivative_into(&self, x: &OVector<f64, D>, w_g: f64, dx: &mut OVector<f64, D>);
     /// (A, g) for the `exact` method.
     fn matrices(&self) -> (DMatrix<f64>, DVector<f64>);
+    /// Saturating inputs added to A x + g w_g (none: the system is linear).
+    fn saturations(&self) -> &[crate::model::assembly::Saturation] {
+        &[]
+    }
 }
 
 impl Dynamics<nalgebra::U6> for StateSpace {
@@ -93,6 +97,9 @@ impl Dynamics<nalgebra::Dyn> for crate::model::assembly::LinearSystem {
     }
     fn matrices(&self) -> (DMatrix<f64>, DVector<f64>) {
         (self.a.clone(), self.g.clone())
+    }
+    fn saturations(&self) -> &[crate::model::assembly::Saturation] {
+        &self.saturations
     }
 }
 
@@ -346,6 +353,11 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
     sink: &mut dyn ChunkSink,
 ) -> Result<Outcome<DVector<f64>>, NumericError> {
     if settings.method == Method::Exact {
+        if !ss.saturations().is_empty() {
+            return Err(NumericError::Other(
+                "method exact steps a linear system exactly, and this one saturates (a control surface's position_limit): use dopri5, dop853 or rk4".into(),
+            ));
+        }
         return exact::run_chunked(ss, input, x0, grid, settings.chunk_samples, sink);
     }
     sink.coordinates(None);
@@ -374,18 +386,41 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
 /// The largest state dimension [`run_chunked`] integrates fixed-size.
 pub const FIXED_SIZE_MAX: usize = 24;
 
-/// x' = A x + g w_g with A and g as fixed-size (N x N, N) matrices, copied from a dynamic system.
+/// x' = A x + g w_g with A and g as fixed-size (N x N, N) matrices, copied from a dynamic
+/// system, with its saturations.
 struct Fixed<const N: usize> {
     a: nalgebra::SMatrix<f64, N, N>,
     g: nalgebra::SVector<f64, N>,
+    /// (b, c, d, limit) of each saturation.
+    sats: Vec<FixedSaturation<N>>,
+    /// The saturations as given (what [`Dynamics::saturations`] reports).
+    given: Vec<crate::model::assembly::Saturation>,
+}
+
+struct FixedSaturation<const N: usize> {
+    b: nalgebra::SVector<f64, N>,
+    c: nalgebra::SVector<f64, N>,
+    d: f64,
+    limit: f64,
 }
 
 impl<const N: usize> Fixed<N> {
     fn new<S: Dynamics<nalgebra::Dyn>>(ss: &S) -> Self {
         let (a, g) = ss.matrices();
+        let given = ss.saturations().to_vec();
         Fixed {
             a: nalgebra::SMatrix::from_column_slice(a.as_slice()),
             g: nalgebra::SVector::from_column_slice(g.as_slice()),
+            sats: given
+                .iter()
+                .map(|s| FixedSaturation {
+                    b: nalgebra::SVector::from_column_slice(s.b.as_slice()),
+                    c: nalgebra::SVector::from_column_slice(s.c.as_slice()),
+                    d: s.d,
+                    limit: s.limit,
+                })
+                .collect(),
+            given,
         }
     }
 }
@@ -401,12 +436,22 @@ impl<const N: usize> Dynamics<nalgebra::Const<N>> for Fixed<N> {
     ) {
         dx.gemv(1.0, &self.a, x, 0.0);
         dx.axpy(w_g, &self.g, 1.0);
+        for s in &self.sats {
+            let u = s.c.dot(x) + s.d * w_g;
+            let e = u.clamp(-s.limit, s.limit) - u;
+            if e != 0.0 {
+                dx.axpy(e, &s.b, 1.0);
+            }
+        }
     }
     fn matrices(&self) -> (DMatrix<f64>, DVector<f64>) {
         (
             DMatrix::from_column_slice(N, N, self.a.as_slice()),
             DVector::from_column_slice(self.g.as_slice()),
         )
+    }
+    fn saturations(&self) -> &[crate::model::assembly::Saturation] {
+        &self.given
     }
 }
 

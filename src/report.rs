@@ -117,6 +117,31 @@ pub fn sim_text(r: &SimReport) -> String {
         d.time_to_double
             .map_or(String::new(), |t| format!(", doubles every {t:.3} s"))
     );
+    if !d.amplitudes.is_empty() {
+        let units: std::collections::HashMap<&str, &str> = r
+            .peaks
+            .iter()
+            .map(|p| (p.channel.as_str(), p.unit.as_str()))
+            .collect();
+        let list: Vec<String> = d
+            .amplitudes
+            .iter()
+            .map(|(c, a)| {
+                format!(
+                    "{c} {} {}",
+                    crate::io::eng(*a, 5),
+                    units.get(c.as_str()).copied().unwrap_or("")
+                )
+                .trim_end()
+                .to_string()
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "limit-cycle amplitude (largest |value| over the last window): {}",
+            list.join(", ")
+        );
+    }
     s
 }
 

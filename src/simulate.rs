@@ -262,7 +262,11 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared, Error> {
     let density = sc.flight.density;
     let flight = FlightPoint { speed, density };
     let so = model.second_order(&flight);
-    let sys = LinearSystem::assemble(&so)?;
+    let mut sys = LinearSystem::assemble(&so)?;
+    if let Some((lp, open)) = &sc.plant.control {
+        sys.saturations =
+            crate::model::control::saturations(lp, open, &model, &so, &sys, &flight)?;
+    }
     let n = model.n();
     let total = sys.states();
     let mut channels = Vec::new();
@@ -409,6 +413,7 @@ struct Outputs<'o, 'b> {
     x: DVector<f64>,
     monitor: Monitor,
     peaks: Vec<(f64, f64)>,
+    recent: Recent,
     last: Vec<f64>,
     t_chunk: Vec<f64>,
     v_chunk: Vec<f64>,
@@ -521,6 +526,7 @@ impl Outputs<'_, '_> {
                     *p = (v.abs(), t);
                 }
             }
+            self.recent.push(row);
         }
         if end > 0 {
             self.last
@@ -661,8 +667,13 @@ pub fn run_prepared(
         t: None,
         wants_state,
         x: DVector::zeros(total),
-        monitor: Monitor::with_channels(&sc.detection, dt, rows, p.monitor_order),
+        monitor: {
+            let mut m = Monitor::with_channels(&sc.detection, dt, rows, p.monitor_order);
+            m.set_nonlinear(!p.sys.saturations.is_empty());
+            m
+        },
         peaks: vec![(0.0f64, 0.0f64); nch],
+        recent: Recent::new(nch, ((sc.detection.window_s.unwrap_or(crate::detect::DEFAULT_WINDOW_S) / dt).round() as usize).max(16)),
         last: vec![0.0f64; nch],
         t_chunk: Vec::with_capacity(1024),
         v_chunk: Vec::with_capacity(1024 * nch),
@@ -712,6 +723,16 @@ pub fn run_prepared(
     }
     out.flush()?;
     (out.progress)(1.0);
+    let mut detection = out.monitor.report();
+    if detection.verdict == crate::detect::Verdict::LimitCycle {
+        detection.amplitudes = p
+            .channels
+            .iter()
+            .zip(out.recent.max_abs())
+            .filter(|(c, _)| c.name != "gust")
+            .map(|(c, a)| (c.name.clone(), a))
+            .collect();
+    }
     let peaks = p
         .channels
         .iter()
@@ -738,10 +759,50 @@ pub fn run_prepared(
         t_end_s: t_end,
         stop: out.stop,
         peaks,
-        detection: out.monitor.report(),
+        detection,
         work: outcome.stats,
         stepping: outcome.stepping,
     })
+}
+
+/// Per channel, the largest |value| over the last complete window of `per_window` samples and
+/// the samples since: a limit cycle's amplitude.
+struct Recent {
+    per_window: usize,
+    count: usize,
+    current: Vec<f64>,
+    previous: Vec<f64>,
+}
+
+impl Recent {
+    fn new(channels: usize, per_window: usize) -> Self {
+        Recent {
+            per_window,
+            count: 0,
+            current: vec![0.0; channels],
+            previous: vec![0.0; channels],
+        }
+    }
+
+    fn push(&mut self, row: &[f64]) {
+        for (c, v) in self.current.iter_mut().zip(row) {
+            *c = c.max(v.abs());
+        }
+        self.count += 1;
+        if self.count == self.per_window {
+            std::mem::swap(&mut self.current, &mut self.previous);
+            self.current.iter_mut().for_each(|c| *c = 0.0);
+            self.count = 0;
+        }
+    }
+
+    fn max_abs(&self) -> Vec<f64> {
+        self.current
+            .iter()
+            .zip(&self.previous)
+            .map(|(a, b)| a.max(*b))
+            .collect()
+    }
 }
 
 /// Like [`run_prepared`], the observers seeing what is measured: with `[measurement] noise`,

@@ -226,3 +226,45 @@ with tempfile.TemporaryDirectory() as tmp:
         print(f"model file   V = {V:4.1f} m/s: {len(ev)} roots, max |flexfly - numpy| / max|root| = {d:.1e}")
 assert worst < 1e-9, worst
 print(f"closed-loop eigenvalues agree with the numpy assembly to {worst:.1e}")
+
+# The saturating loop in the time domain: the bundled law with a 2 deg position limit on the
+# command, released with 0.5 deg of pitch at 0.9536 V_DC (it saturates, and the flutter the
+# loop held off grows). scipy integrates numpy's loop with the clamp on the actuator's input,
+# x' = A0 x + b clip(u_c), against flexfly's dopri5 run.
+from scipy.integrate import solve_ivp  # noqa: E402
+
+LAW4 = [0.0, 0.2, 5.6, 0.08, 0.0, 0.0]
+LIMIT = math.radians(2.0)
+v = 0.9536 * v_dc
+A0 = closed_loop(v, [0.0] * 6, "second_order")
+crow = (closed_loop(v, LAW4, "second_order")[7] - A0[7]) / (W * W)
+
+
+def rhs(t, x):
+    dx = A0 @ x
+    dx[7] += W * W * np.clip(crow @ x, -LIMIT, LIMIT)
+    return dx
+
+
+x0 = np.zeros(8)
+x0[2] = math.radians(0.5)
+t_out = np.linspace(0.0, 1.5, 1501)
+ref = solve_ivp(rhs, (0.0, 1.5), x0, method="DOP853", rtol=1e-11, atol=1e-14, t_eval=t_out, max_step=2e-4)
+with tempfile.TemporaryDirectory() as tmp:
+    csv_path = Path(tmp) / "sat.csv"
+    subprocess.run([exe, "simulate", str(ROOT / "scenarios" / "control" / "case1_canard.toml"), "-q", "--csv", str(csv_path),
+                    "--set", "control.surface.0.position_limit=2.0", "--set", "simulation.duration=1.5"],
+                   check=True, capture_output=True, text=True)
+    data = np.genfromtxt(csv_path, delimiter=",", names=True)
+sat_worst = 0.0
+for col, row in (("pitch_deg", np.degrees(ref.y[2])), ("canard_deg", np.degrees(ref.y[6]))):
+    # flexfly stops the run at the paper aircraft's amplitude limit: compare what it kept.
+    k = len(data[col])
+    assert k > 500, k
+    d = np.abs(data[col] - row[:k]).max() / np.abs(row[:k]).max()
+    sat_worst = max(sat_worst, d)
+    print(f"saturating loop, {col}: max |flexfly - scipy| / max|scipy| = {d:.1e} to t = {t_out[k - 1]:.3f} s (peak {np.abs(row[:k]).max():.4f})")
+saturated = np.mean(np.abs(np.degrees(crow @ ref.y[:, :k])) > 2.0)
+print(f"the command is past its limit {100 * saturated:.0f} % of the time")
+assert saturated > 0.1, saturated
+assert sat_worst < 1e-6, sat_worst

@@ -56,13 +56,23 @@ for law in LAWS:
         # flexfly searches up to 100 times the largest root; python-control's polynomial route
         # also reports round-off crossings far above it (|L| ~ 1e-29 at 1e9 rad/s).
         top = 100 * np.abs(np.linalg.eigvals(sys_l.A)).max()
-        ours_g = [(c["omega"], c["margin"]) for c in p["gain_crossings"]]
+        # python-control leaves out omega = 0 (its epsw): compare the crossings above it.
+        ours_g = [(c["omega"], c["margin"]) for c in p["gain_crossings"] if c["omega"] > 0]
         ours_p = [(c["omega"], c["margin"]) for c in p["phase_crossings"]]
         theirs_g = [(w, 20 * np.log10(g)) for g, w in zip(np.atleast_1d(gm), np.atleast_1d(wpc)) if np.isfinite(g) and 1e-2 < w < top]
         theirs_p = [(w, m) for m, w in zip(np.atleast_1d(pm), np.atleast_1d(wgc)) if np.isfinite(m) and 1e-2 < w < top]
         print(f"V = {ratio:.2f} V_DC: python-control GM {[(round(w, 3), round(g, 3)) for w, g in theirs_g]} PM {[(round(w, 3), round(m, 3)) for w, m in theirs_p]}")
         print(f"{'':15s} flexfly        GM {[(round(w, 3), round(g, 3)) for w, g in ours_g]} PM {[(round(w, 3), round(m, 3)) for w, m in ours_p]}")
         assert len(ours_g) == len(theirs_g) and len(ours_p) == len(theirs_p), (ratio, ours_g, theirs_g, ours_p, theirs_p)
+        # The static crossing (omega = 0), against numpy's L at omega -> 0.
+        l0 = complex(np.squeeze(sys_l(1e-9j)))
+        static = [c["margin"] for c in p["gain_crossings"] if c["omega"] == 0]
+        if l0 is not None and l0.real < 0 and abs(l0.imag) < 1e-3 * abs(l0.real):
+            assert len(static) == 1, (ratio, static, l0)
+            worst_gm = max(worst_gm, abs(static[0] - 20 * np.log10(-1 / l0.real)))
+            print(f"{'':15s} static gain margin: numpy {20 * np.log10(-1 / l0.real):.6f} dB, flexfly {static[0]:.6f} dB")
+        else:
+            assert not static, (ratio, static, l0)
         for (w1, g1), (w2, g2) in zip(sorted(ours_g), sorted(theirs_g)):
             worst_w = max(worst_w, abs(w1 - w2) / w2)
             worst_gm = max(worst_gm, abs(g1 - g2))

@@ -12,8 +12,9 @@
 //! (A: the motion block with surface i's feedback removed; b: u's column, the actuator row's
 //! force or the ideal surface's q B0 through M^-1; c, e: r's rows, e from the acceleration
 //! rows). L is evaluated on the Hessenberg form of A, O(n^2) a frequency. A gain margin is
-//! -1/L(j omega) [dB] where L crosses the negative real axis (positive: the gain may rise by
-//! that much; negative: fall); a phase margin is 180 deg + arg L where |L| = 1.
+//! -1/L(j omega) [dB] where L crosses the negative real axis, or starts on it at omega -> 0
+//! (the static margin against divergence); positive: the gain may rise by that much; negative:
+//! fall. A phase margin is 180 deg + arg L where |L| = 1.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -295,6 +296,17 @@ pub fn margins(
     }
     let mut gain_crossings = Vec::new();
     let mut phase_crossings = Vec::new();
+    // The static crossing: L(0) on the negative real axis is a gain margin at omega = 0 (the
+    // gain that makes a real root cross s = 0, aircraft divergence). L(j omega) there is real
+    // to first order in omega, so it is taken 1e-7 of the smallest root's |s| above 0 (an
+    // integrator in L makes it imaginary there instead: no static crossing).
+    let l0 = rr.at(1e-7 * small.min(top));
+    if l0.re < 0.0 && l0.im.abs() <= 1e-3 * l0.re.abs() {
+        gain_crossings.push(Crossing {
+            omega: 0.0,
+            margin: 20.0 * (-1.0 / l0.re).log10(),
+        });
+    }
     for i in 0..points {
         let (w0, w1) = (grid[i], grid[i + 1]);
         let (l0, l1) = (values[i], values[i + 1]);

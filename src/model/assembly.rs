@@ -69,11 +69,35 @@ impl MassSolver {
     }
 }
 
-/// The assembled linear system at one flight condition.
+/// A saturating input of the system: with u = c . x + d w_g, the right-hand side gains
+/// (clamp(u, -limit, limit) - u) b. A control loop's position limit: u is a surface's command,
+/// b the column of a unit force at its actuator input ([`LinearSystem::force_column`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Saturation {
+    pub b: DVector<f64>,
+    pub c: DVector<f64>,
+    pub d: f64,
+    /// > 0, in u's unit.
+    pub limit: f64,
+}
+
+impl Saturation {
+    /// clamp(u, -limit, limit) - u at (x, w_g): zero inside the limit.
+    #[inline]
+    pub fn excess(&self, x: &[f64], w_g: f64) -> f64 {
+        let u = self.c.iter().zip(x).map(|(c, x)| c * x).sum::<f64>() + self.d * w_g;
+        u.clamp(-self.limit, self.limit) - u
+    }
+}
+
+/// The assembled system at one flight condition: linear, x' = A x + g w_g, unless
+/// `saturations` are given.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearSystem {
     pub a: DMatrix<f64>,
     pub g: DVector<f64>,
+    /// Saturating inputs (a control loop's position limits); empty: linear.
+    pub saturations: Vec<Saturation>,
     /// Generalized coordinates.
     pub n: usize,
     /// Motion states 2n + nL.
@@ -132,6 +156,7 @@ impl LinearSystem {
         Ok(LinearSystem {
             a,
             g,
+            saturations: Vec::new(),
             n,
             n_motion,
             speed: so.speed,
@@ -149,11 +174,32 @@ impl LinearSystem {
             .into_owned()
     }
 
-    /// dx = A x + g w_g.
+    /// dx = A x + g w_g, plus the saturations' excess.
     #[inline]
     pub fn derivative_into(&self, x: &DVector<f64>, w_g: f64, dx: &mut DVector<f64>) {
         dx.gemv(1.0, &self.a, x, 0.0);
         dx.axpy(w_g, &self.g, 1.0);
+        for s in &self.saturations {
+            let e = s.excess(x.as_slice(), w_g);
+            if e != 0.0 {
+                dx.axpy(e, &s.b, 1.0);
+            }
+        }
+    }
+
+    /// The first-order column of a generalized force `force` (per unit input) on the
+    /// second-order rows of `so`: M^-1 force in the acceleration block, zero elsewhere.
+    pub fn force_column(so: &SecondOrder, force: &DVector<f64>) -> Result<DVector<f64>, NumericError> {
+        let mut so = so.clone();
+        so.gust = force.clone();
+        for g in &mut so.gust_lags {
+            g.gain.fill(0.0);
+        }
+        let mut col = LinearSystem::assemble(&so)?.g;
+        // The gust filter states' own input (rg w_g) is not part of the force.
+        let n_motion = 2 * so.n() + so.n() * so.lags.len();
+        col.rows_mut(n_motion, col.len() - n_motion).fill(0.0);
+        Ok(col)
     }
 
     /// Output rows y = c . x + d w_g for an output at this flight condition (xi'' from the

@@ -54,6 +54,9 @@ pub struct Surface {
     /// Control units per surface unit (pi/180 for a `deg` surface on a `rad` control).
     pub to_control: f64,
     pub actuator: Actuator,
+    /// The command's limit [surface unit], > 0 (a second-order actuator only): the actuator
+    /// receives clamp(u, -limit, limit). None: unlimited.
+    pub position_limit: Option<f64>,
 }
 
 /// A checked loop: surfaces, sensors and the static output-feedback gain u = -G y.
@@ -226,6 +229,55 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
         surfaces: closed,
     }));
     cl
+}
+
+/// The position limits of `lp` closed on `open` (`closed` = [`close`]`(open, lp)`), as
+/// saturations of the closed system `sys` at `f` (`so` its second-order form there): per
+/// limited surface, the command u_c = -k G_i y [control units] as a row of the state and the
+/// gust, and the column of a unit force on its actuator row.
+pub fn saturations(
+    lp: &Loop,
+    open: &MatrixModel,
+    closed: &MatrixModel,
+    so: &SecondOrder,
+    sys: &super::assembly::LinearSystem,
+    f: &FlightPoint,
+) -> Result<Vec<super::assembly::Saturation>, crate::error::NumericError> {
+    let na = closed.dofs.len();
+    let mut out = Vec::new();
+    let mut next = open.dofs.len();
+    for (i, s) in lp.surfaces.iter().enumerate() {
+        let p = match s.actuator {
+            Actuator::Ideal => continue,
+            Actuator::SecondOrder { .. } => {
+                next += 1;
+                next - 1
+            }
+        };
+        let Some(limit) = s.position_limit else {
+            continue;
+        };
+        let mut force = DVector::zeros(na);
+        force[p] = 1.0;
+        let b = super::assembly::LinearSystem::force_column(so, &force)?;
+        let mut c = DVector::zeros(sys.states());
+        let mut d = 0.0;
+        for (k, o) in lp.sensors.iter().enumerate() {
+            let g = -lp.gain[(i, k)] * s.to_control;
+            if g != 0.0 {
+                let (ck, dk) = sys.output_row(&o.padded(na).at(f, closed.reference_length));
+                c.axpy(g, &ck, 1.0);
+                d += g * dk;
+            }
+        }
+        out.push(super::assembly::Saturation {
+            b,
+            c,
+            d,
+            limit: limit * s.to_control,
+        });
+    }
+    Ok(out)
 }
 
 impl Feedback {

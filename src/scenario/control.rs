@@ -111,6 +111,25 @@ pub(super) fn validate_control(
         None => (Vec::new(), nalgebra::DMatrix::zeros(surfaces.len(), 0)),
         Some(law) => validate_law(c, law, surfaces.len(), &sensors_available)?,
     };
+    // A limited command that read accelerations would depend on itself (the clamp changes
+    // the accelerations it reads).
+    for (i, s) in surfaces.iter().enumerate() {
+        if s.position_limit.is_none() {
+            continue;
+        }
+        let reads = sensors.iter().enumerate().find(|(k, o)| {
+            gain[(i, *k)] != 0.0
+                && (o.acceleration.iter().any(|x| *x != 0.0)
+                    || o.aero.as_ref().is_some_and(|a| a.a2.iter().any(|x| *x != 0.0)))
+        });
+        if let Some((_, o)) = reads {
+            return Err(c.invalid(
+                &format!("control.surface[{i}].position_limit"),
+                "no limit on a surface whose command reads accelerations: the limited command would depend on itself",
+                format!("a law on `{}`", o.name),
+            ));
+        }
+    }
     Ok(raw.closed.unwrap_or(true).then_some(Loop {
         surfaces,
         sensors,
@@ -167,18 +186,17 @@ fn validate_surface(
             format!("\"{unit}\""),
         )
     })?;
-    for (k, v) in [
-        ("position_limit", s.position_limit),
-        ("rate_limit", s.rate_limit),
-    ] {
-        if let Some(v) = v {
-            return Err(c.invalid(
-                &key(k),
-                "no limit: flexfly closes linear loops only so far (a saturating actuator is not simulated yet)",
-                v,
-            ));
-        }
+    if let Some(v) = s.rate_limit {
+        return Err(c.invalid(
+            &key("rate_limit"),
+            "no rate limit: rate-limited actuators are not simulated yet (position_limit is)",
+            v,
+        ));
     }
+    let position_limit = s
+        .position_limit
+        .map(|v| c.positive(&key("position_limit"), v))
+        .transpose()?;
     let actuator = match s.actuator {
         None => Actuator::Ideal,
         Some(a) => {
@@ -215,12 +233,20 @@ fn validate_surface(
             "none (ideal)",
         ));
     }
+    if position_limit.is_some() && actuator == Actuator::Ideal {
+        return Err(c.invalid(
+            &key("position_limit"),
+            "a surface with an actuator (natural_frequency, damping): an ideal surface's deflection is its command, which a limit would cut",
+            "an ideal actuator",
+        ));
+    }
     Ok(Surface {
         name: s.name,
         control,
         unit,
         to_control,
         actuator,
+        position_limit,
     })
 }
 
