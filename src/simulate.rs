@@ -264,8 +264,7 @@ pub fn prepare(sc: &Scenario) -> Result<Prepared, Error> {
     let so = model.second_order(&flight);
     let mut sys = LinearSystem::assemble(&so)?;
     if let Some((lp, open)) = &sc.plant.control {
-        sys.saturations =
-            crate::model::control::saturations(lp, open, &model, &so, &sys, &flight)?;
+        sys.saturations = crate::model::control::saturations(lp, open, &model, &so, &sys, &flight)?;
     }
     let n = model.n();
     let total = sys.states();
@@ -673,7 +672,15 @@ pub fn run_prepared(
             m
         },
         peaks: vec![(0.0f64, 0.0f64); nch],
-        recent: Recent::new(nch, ((sc.detection.window_s.unwrap_or(crate::detect::DEFAULT_WINDOW_S) / dt).round() as usize).max(16)),
+        recent: Recent::new(
+            nch,
+            ((sc.detection
+                .window_s
+                .unwrap_or(crate::detect::DEFAULT_WINDOW_S)
+                / dt)
+                .round() as usize)
+                .max(16),
+        ),
         last: vec![0.0f64; nch],
         t_chunk: Vec::with_capacity(1024),
         v_chunk: Vec::with_capacity(1024 * nch),

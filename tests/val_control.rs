@@ -238,7 +238,7 @@ fn bad_laws_are_refused_naming_the_key() {
         &[],
     );
     assert!(
-        e.contains("`control.surface[0].rate_limit`: expected no limit"),
+        e.contains("`control.surface[0].rate_limit`: expected no rate limit"),
         "{e}"
     );
     // In the file, the key itself is named.
@@ -247,4 +247,27 @@ fn bad_laws_are_refused_naming_the_key() {
         e.starts_with("s.toml: `control.surface[0].unit`: expected"),
         "{e}"
     );
+    // A position limit needs an actuator, a positive value, and a law without accelerations.
+    let ideal = with_loop(CASE1, None, [0.0, 0.2, 5.6, 0.08]);
+    let e = err(
+        &ideal.replace("unit = \"deg\"", "unit = \"deg\"\nposition_limit = 2.0"),
+        &[],
+    );
+    assert!(
+        e.contains("`control.surface[0].position_limit`: expected a surface with an actuator"),
+        "{e}"
+    );
+    let e = err(
+        &sc.replace("damping = 0.7 }", "damping = 0.7 }\nposition_limit = -1.0"),
+        &[],
+    );
+    assert!(
+        e.contains("`control.surface[0].position_limit`: expected a number > 0, found -1"),
+        "{e}"
+    );
+    let accel = sc
+        .replace("damping = 0.7 }", "damping = 0.7 }\nposition_limit = 2.0")
+        .replace("\"tip_rate\"]", "\"load_factor\"]");
+    let e = err(&accel, &[]);
+    assert!(e.contains("`control.surface[0].position_limit`: expected no limit on a surface whose command reads accelerations"), "{e}");
 }

@@ -152,6 +152,17 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         )));
     }
     let sc = common::load(&args.scenario, set)?;
+    let limited = sc
+        .plant
+        .control
+        .as_ref()
+        .is_some_and(|(lp, _)| lp.surfaces.iter().any(|s| s.position_limit.is_some()));
+    if limited && args.monte_carlo.is_none() {
+        eprintln!(
+            "warning: {}: the frequency domain is the linear loop's: its position limits act in the time domain only (--monte-carlo)",
+            args.scenario.display()
+        );
+    }
     let (spectrum, sigma, scale, source) = turbulence_of(&args, &sc)?;
     let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
     let mm = mm.as_ref();

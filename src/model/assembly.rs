@@ -189,7 +189,10 @@ impl LinearSystem {
 
     /// The first-order column of a generalized force `force` (per unit input) on the
     /// second-order rows of `so`: M^-1 force in the acceleration block, zero elsewhere.
-    pub fn force_column(so: &SecondOrder, force: &DVector<f64>) -> Result<DVector<f64>, NumericError> {
+    pub fn force_column(
+        so: &SecondOrder,
+        force: &DVector<f64>,
+    ) -> Result<DVector<f64>, NumericError> {
         let mut so = so.clone();
         so.gust = force.clone();
         for g in &mut so.gust_lags {

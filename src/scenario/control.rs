@@ -120,7 +120,9 @@ pub(super) fn validate_control(
         let reads = sensors.iter().enumerate().find(|(k, o)| {
             gain[(i, *k)] != 0.0
                 && (o.acceleration.iter().any(|x| *x != 0.0)
-                    || o.aero.as_ref().is_some_and(|a| a.a2.iter().any(|x| *x != 0.0)))
+                    || o.aero
+                        .as_ref()
+                        .is_some_and(|a| a.a2.iter().any(|x| *x != 0.0)))
         });
         if let Some((_, o)) = reads {
             return Err(c.invalid(

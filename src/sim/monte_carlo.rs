@@ -133,7 +133,13 @@ pub fn run(
         density: sc.flight.density,
     };
     let so = model.second_order(&flight);
-    let sys = LinearSystem::assemble(&so)?;
+    let mut sys = LinearSystem::assemble(&so)?;
+    // The loop's position limits: the runs are nonlinear then (the scenario's model is the
+    // one flown here).
+    if let Some((lp, open)) = &sc.plant.control {
+        sys.saturations =
+            crate::model::control::saturations(lp, open, &sc.model(), &so, &sys, &flight)?;
+    }
     let rows: Vec<(DVector<f64>, f64)> = model
         .output_rows(&flight)
         .iter()
@@ -159,7 +165,7 @@ pub fn run(
         .collect();
     // Six states (the paper aircraft, quasi-steady) fly the fixed-size system: ~5x faster than
     // the heap-allocated one under ode_solvers.
-    let per_seed = if sys.states() == 6 {
+    let per_seed = if sys.states() == 6 && sys.saturations.is_empty() {
         let ss = StateSpace {
             a: Mat6::from_iterator(sys.a.iter().copied()),
             g: Vec6::from_iterator(sys.g.iter().copied()),
