@@ -224,6 +224,67 @@ with tempfile.TemporaryDirectory() as tmp:
         d = max(np.abs(ff - x).min() for x in ev) / scale
         worst = max(worst, d)
         print(f"model file   V = {V:4.1f} m/s: {len(ev)} roots, max |flexfly - numpy| / max|root| = {d:.1e}")
+
+# A state-space law (two controller states, reading all six sensors) on the second-order
+# actuator: numpy's first-order assembly with the states x_c' = A_c x_c + B_c y as they are;
+# flexfly carries x_c as the velocities of neutral coordinates, so it has one more root at
+# s = 0 per state.
+AC = np.array([[-20.0, 3.0], [0.0, -5.0]])
+BC = np.array([[0.5, 0.01, -1.0, 0.02, 0.3, 0.0], [0.0, 0.05, 2.0, 0.0, -0.2, 0.1]])
+CC = np.array([[1.0, -0.5]])
+DC = np.array([[0.2, 0.02, -0.3, 0.01, 0.1, -0.3]])
+
+
+def state_space_loop(v):
+    A8 = closed_loop(v, [0.0] * 6, "second_order")
+    # Sensor rows over the 8 states (xi'' from A8's rows; delta's force rides on them).
+    yrow = np.zeros((6, 8))
+    B, K = v * B1, K0 + v * v * K2
+    Mi = np.linalg.inv(M)
+    yrow[0, 2] = DEG
+    yrow[1, 5] = DEG
+    yrow[2, 1] = l
+    yrow[3, 4] = l
+    yrow[4, 2] = DEG
+    yrow[4, 3] = DEG * l / v
+    yrow[5, :] = -l / G0 * A8[3, :]
+    nc = AC.shape[0]
+    A = np.zeros((8 + nc, 8 + nc))
+    A[:8, :8] = A8
+    k = 1.0 / DEG
+    # u_c [rad] = -k (C_c x_c + D y); the actuator row gains W^2 u_c.
+    A[7, :8] += -W * W * k * (DC @ yrow)[0]
+    A[7, 8:] += -W * W * k * CC[0]
+    A[8:, :8] = BC @ yrow
+    A[8:, 8:] = AC
+    return A
+
+
+def mat(m):
+    return "[" + ", ".join(json.dumps(list(map(float, r))) for r in m) + "]"
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    base = (ROOT / "scenarios" / "case1_x045.toml").read_text()
+    text = base + (
+        "\n[[control.surface]]\nname = \"canard\"\nkind = \"stabilizer\"\nunit = \"deg\"\n"
+        f"actuator = {{ natural_frequency = {W}, damping = {Z} }}\n"
+        "\n[control.law]\nkind = \"state_space\"\nsensors = " + json.dumps(SENSORS)
+        + f"\nA = {mat(AC)}\nB = {mat(BC)}\nC = {mat(CC)}\nD = {mat(DC)}\n")
+    path = Path(tmp) / "ss.toml"
+    path.write_text(text)
+    for ratio in (0.5, 0.86, 1.1):
+        ev = np.linalg.eigvals(state_space_loop(ratio * v_dc))
+        ff = flexfly_roots(path, ratio)
+        scale = np.abs(ev).max()
+        nz_ff = ff[np.abs(ff) > 1e-6 * scale]
+        nz_ev = ev[np.abs(ev) > 1e-6 * scale]
+        assert len(ff) == len(ev) + AC.shape[0], (len(ff), len(ev))
+        assert len(nz_ff) == len(nz_ev), (nz_ff, nz_ev)
+        d = max(np.abs(nz_ff - x).min() for x in nz_ev) / scale
+        worst = max(worst, d)
+        print(f"state-space  V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0 (numpy {len(ev) - len(nz_ev)}), max |flexfly - numpy| / max|root| = {d:.1e}")
+
 assert worst < 1e-9, worst
 print(f"closed-loop eigenvalues agree with the numpy assembly to {worst:.1e}")
 

@@ -150,6 +150,9 @@ impl ReturnRatio {
     ) -> Result<Self, NumericError> {
         let mut broken = lp.clone();
         broken.gain.row_mut(surface).fill(0.0);
+        if let Some(c) = &mut broken.controller {
+            c.c.row_mut(surface).fill(0.0);
+        }
         let model = crate::model::control::close(open, &broken);
         let mut so = model.second_order(f);
         let na = so.n();
@@ -194,6 +197,13 @@ impl ReturnRatio {
             let (ck, dk) = sys.output_row(&rows);
             c.axpy(gain[k], &ck, 1.0);
             e += gain[k] * dk;
+        }
+        // The controller's part of the command, k C_c,i zeta' (zeta_j' is state na + zeta0 + j).
+        if let Some(ctl) = &lp.controller {
+            let zeta0 = na - ctl.a.nrows();
+            for j in 0..ctl.a.nrows() {
+                c[na + zeta0 + j] += lp.surfaces[surface].to_control * ctl.c[(surface, j)];
+            }
         }
         let a = sys.motion();
         let roots = crate::linalg::eigenvalues(&a).map_err(|x| NumericError::Eigen {

@@ -59,7 +59,8 @@ pub struct Surface {
     pub position_limit: Option<f64>,
 }
 
-/// A checked loop: surfaces, sensors and the static output-feedback gain u = -G y.
+/// A checked loop: surfaces, sensors and the law u = -(C_c x_c + G y), x_c' = A_c x_c + B_c y
+/// (a static output feedback has no controller states: u = -G y).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Loop {
     pub surfaces: Vec<Surface>,
@@ -67,9 +68,33 @@ pub struct Loop {
     /// `sensors`).
     #[serde(skip)]
     pub sensors: Vec<OutputDef>,
-    /// G [surface unit per sensor unit]: surfaces x sensors.
+    /// G (the state-space law's D) [surface unit per sensor unit]: surfaces x sensors.
     #[serde(serialize_with = "serialize_matrix")]
     pub gain: DMatrix<f64>,
+    /// The law's states, if it has any.
+    #[serde(skip)]
+    pub controller: Option<Controller>,
+}
+
+/// A linear controller's state equations x_c' = A_c x_c + B_c y and its output part C_c x_c
+/// (u = -(C_c x_c + D y), D the loop's gain). In the closed model each state x_c,j is the
+/// velocity of a coordinate zeta_j (zeta'' = A_c zeta' + B_c y): zeta itself is a neutral
+/// (rigid) coordinate, one root at s = 0 each, that nothing reads.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Controller {
+    /// A_c: states x states [1/s].
+    pub a: DMatrix<f64>,
+    /// B_c: states x sensors.
+    pub b: DMatrix<f64>,
+    /// C_c: surfaces x states [surface unit per state unit].
+    pub c: DMatrix<f64>,
+}
+
+impl Loop {
+    /// The controller's state count (0 for a static law).
+    pub fn controller_states(&self) -> usize {
+        self.controller.as_ref().map_or(0, |c| c.a.nrows())
+    }
 }
 
 fn serialize_matrix<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
@@ -85,9 +110,22 @@ fn serialize_matrix<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::O
 pub struct Feedback {
     /// The sensors on the closed model's coordinates.
     sensors: Vec<OutputDef>,
-    /// k G: control units per sensor unit.
-    gain: DMatrix<f64>,
-    surfaces: Vec<Closed>,
+    rows: Vec<FeedbackRow>,
+}
+
+/// A term w . y (rows of the sensors) added to the left-hand side of a row (an actuator's or
+/// a controller state's), or times q B0 to every row (an ideal surface's force), with, for
+/// the latter, q B0 times its controller-state velocities.
+#[derive(Debug, Clone, PartialEq)]
+struct FeedbackRow {
+    /// The coordinate whose row it is, or None: an ideal surface, by `b0`.
+    row: Option<usize>,
+    /// B0 on the closed model's coordinates (an ideal surface's force per delta).
+    b0: DVector<f64>,
+    /// w: per sensor.
+    weights: DVector<f64>,
+    /// (coordinate, coefficient) of the controller velocities an ideal surface's force reads.
+    controller: Vec<(usize, f64)>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -106,7 +144,10 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
     let dynamic: Vec<usize> = (0..lp.surfaces.len())
         .filter(|&i| lp.surfaces[i].actuator != Actuator::Ideal)
         .collect();
-    let na = n + dynamic.len();
+    let nc = lp.controller_states();
+    let na = n + dynamic.len() + nc;
+    // The controller's coordinates follow the actuators'.
+    let zeta0 = n + dynamic.len();
     let grow = |m: &DMatrix<f64>| {
         let mut g = DMatrix::zeros(na, na);
         g.view_mut((0, 0), (n, n)).copy_from(m);
@@ -176,6 +217,27 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
             b0: grow_v(&c.b0),
         });
     }
+    if let Some(ctl) = &lp.controller {
+        for j in 0..nc {
+            let z = zeta0 + j;
+            cl.mass[(z, z)] = 1.0;
+            for l in 0..nc {
+                cl.damping[(z, zeta0 + l)] = -ctl.a[(j, l)];
+            }
+            cl.dofs.push(format!("controller_{j}"));
+            cl.rigid.push(true);
+            cl.mode_labels.push("controller".into());
+        }
+        // A surface with an actuator reads the controller's velocities in its own row:
+        // delta'' / omega^2 + ... + delta + k C_c zeta' + k D y = 0.
+        for (i, (s, c)) in lp.surfaces.iter().zip(&closed).enumerate() {
+            if let Some(p) = c.actuator {
+                for j in 0..nc {
+                    cl.damping[(p, zeta0 + j)] = s.to_control * ctl.c[(i, j)];
+                }
+            }
+        }
+    }
     let sensors: Vec<OutputDef> = lp.sensors.iter().map(|o| o.padded(na)).collect();
     cl.outputs = open.outputs.iter().map(|o| o.padded(na)).collect();
     for (i, (s, c)) in lp.surfaces.iter().zip(&closed).enumerate() {
@@ -184,7 +246,12 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
             .enumerate()
             .map(|(k, o)| (-lp.gain[(i, k)], o))
             .collect();
-        let command = OutputDef::combination(&s.name, &s.unit, &terms, na);
+        let mut command = OutputDef::combination(&s.name, &s.unit, &terms, na);
+        if let Some(ctl) = &lp.controller {
+            for j in 0..nc {
+                command.velocity[zeta0 + j] -= ctl.c[(i, j)];
+            }
+        }
         match c.actuator {
             None => cl.outputs.push(command),
             Some(p) => {
@@ -220,14 +287,32 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
         let points = g.points.len();
         g.shapes.resize(na, DMatrix::zeros(points, 3));
     }
-    let gain = DMatrix::from_fn(lp.gain.nrows(), lp.gain.ncols(), |i, k| {
-        lp.gain[(i, k)] * lp.surfaces[i].to_control
-    });
-    cl.feedback = Some(Arc::new(Feedback {
-        sensors,
-        gain,
-        surfaces: closed,
-    }));
+    let mut rows = Vec::new();
+    for (i, (s, c)) in lp.surfaces.iter().zip(&closed).enumerate() {
+        let k = s.to_control;
+        let controller = match (&lp.controller, c.actuator) {
+            (Some(ctl), None) => (0..nc).map(|j| (zeta0 + j, k * ctl.c[(i, j)])).collect(),
+            _ => Vec::new(),
+        };
+        rows.push(FeedbackRow {
+            row: c.actuator,
+            b0: c.b0.clone(),
+            weights: DVector::from_fn(lp.gain.ncols(), |m, _| k * lp.gain[(i, m)]),
+            controller,
+        });
+    }
+    if let Some(ctl) = &lp.controller {
+        // zeta'' - A_c zeta' - B_c y = 0.
+        for j in 0..nc {
+            rows.push(FeedbackRow {
+                row: Some(zeta0 + j),
+                b0: DVector::zeros(na),
+                weights: DVector::from_fn(ctl.b.ncols(), |m, _| -ctl.b[(j, m)]),
+                controller: Vec::new(),
+            });
+        }
+    }
+    cl.feedback = Some(Arc::new(Feedback { sensors, rows }));
     cl
 }
 
@@ -270,6 +355,13 @@ pub fn saturations(
                 d += g * dk;
             }
         }
+        if let Some(ctl) = &lp.controller {
+            let zeta0 = na - ctl.a.nrows();
+            for j in 0..ctl.a.nrows() {
+                // zeta_j' is state na + zeta0 + j.
+                c[na + zeta0 + j] -= s.to_control * ctl.c[(i, j)];
+            }
+        }
         out.push(super::assembly::Saturation {
             b,
             c,
@@ -287,26 +379,29 @@ impl Feedback {
     pub fn apply(&self, f: &FlightPoint, b_r: f64, out: &mut SecondOrder) {
         let rows: Vec<_> = self.sensors.iter().map(|o| o.at(f, b_r)).collect();
         let q = 0.5 * f.density * f.speed * f.speed;
-        for (i, s) in self.surfaces.iter().enumerate() {
-            let terms: Vec<(f64, &super::OutputRows)> = rows
-                .iter()
-                .enumerate()
-                .map(|(k, r)| (self.gain[(i, k)], r))
-                .filter(|(g, _)| *g != 0.0)
-                .collect();
-            if terms.is_empty() {
-                continue;
-            }
-            let c = combine_rows(&terms, out.n(), out.lags.len(), out.gust_lags.len());
+        for t in &self.rows {
             // Rows scaled by `col` (one entry per coordinate row of the system).
-            let col: DVector<f64> = match s.actuator {
+            let col: DVector<f64> = match t.row {
                 Some(p) => {
                     let mut e = DVector::zeros(out.n());
                     e[p] = 1.0;
                     e
                 }
-                None => &s.b0 * q,
+                None => &t.b0 * q,
             };
+            for &(z, g) in &t.controller {
+                out.c.column_mut(z).axpy(g, &col, 1.0);
+            }
+            let terms: Vec<(f64, &super::OutputRows)> = rows
+                .iter()
+                .zip(t.weights.iter())
+                .map(|(r, w)| (*w, r))
+                .filter(|(w, _)| *w != 0.0)
+                .collect();
+            if terms.is_empty() {
+                continue;
+            }
+            let c = combine_rows(&terms, out.n(), out.lags.len(), out.gust_lags.len());
             out.m.ger(1.0, &col, &c.acceleration, 1.0);
             out.c.ger(1.0, &col, &c.velocity, 1.0);
             out.k.ger(1.0, &col, &c.displacement, 1.0);

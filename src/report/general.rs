@@ -98,15 +98,22 @@ pub fn modes_text(
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{}: {}", model.name(), speed_text(model, v));
+    // Labels as wide as the longest ("canard actuator#2"), at least the 14 of the paper's.
+    let w = roots
+        .iter()
+        .map(|r| r.label.len())
+        .max()
+        .unwrap_or(0)
+        .max(14);
     let _ = writeln!(
         s,
-        "\n{:<14} {:>6} {:>13} {:>13} {:>10} {:>9} {:>9}",
+        "\n{:<w$} {:>6} {:>13} {:>13} {:>10} {:>9} {:>9}",
         "mode", "kind", "Re [1/s]", "Im [rad/s]", "f [Hz]", "zeta", "stable"
     );
     for r in roots {
         let _ = writeln!(
             s,
-            "{:<14} {:>6} {:>13.6} {:>13.6} {:>10.4} {:>9.4} {:>9}",
+            "{:<w$} {:>6} {:>13.6} {:>13.6} {:>10.4} {:>9.4} {:>9}",
             r.label,
             kind_name(r.kind),
             r.lambda.re,
@@ -129,7 +136,7 @@ pub fn modes_text(
         "\nmode shapes (magnitude @ phase, first {shown} of {} coordinates):",
         dofs.len()
     );
-    let _ = write!(s, "{:<14} {:>11}", "mode", "Im [rad/s]");
+    let _ = write!(s, "{:<w$} {:>11}", "mode", "Im [rad/s]");
     for d in &dofs[..shown] {
         let _ = write!(s, " {:>20}", d);
     }
@@ -138,7 +145,7 @@ pub fn modes_text(
         .iter()
         .filter(|r| r.kind == RootKind::Mode && r.lambda.im >= 0.0)
     {
-        let _ = write!(s, "{:<14} {:>11.4}", r.label, r.lambda.im);
+        let _ = write!(s, "{:<w$} {:>11.4}", r.label, r.lambda.im);
         for c in &r.shape[..shown] {
             let _ = write!(
                 s,

@@ -42,6 +42,51 @@ struct RawLaw {
     kind: String,
     sensors: Option<Vec<String>>,
     gain: Option<Vec<Vec<f64>>>,
+    #[serde(rename = "A")]
+    a: Option<Vec<Vec<f64>>>,
+    #[serde(rename = "B")]
+    b: Option<Vec<Vec<f64>>>,
+    #[serde(rename = "C")]
+    c: Option<Vec<Vec<f64>>>,
+    #[serde(rename = "D")]
+    d: Option<Vec<Vec<f64>>>,
+}
+
+/// Most states of a state-space law.
+pub const MAX_CONTROLLER_STATES: usize = 64;
+
+/// `control.law.KEY` as a rows x cols matrix of finite numbers.
+fn law_matrix(
+    c: &Checker,
+    key: &str,
+    v: Option<Vec<Vec<f64>>>,
+    rows: usize,
+    cols: usize,
+    what: &str,
+) -> Result<nalgebra::DMatrix<f64>, ScenarioError> {
+    let full = format!("control.law.{key}");
+    let v = v.ok_or_else(|| c.missing(&full))?;
+    if v.len() != rows {
+        return Err(c.invalid(
+            &full,
+            &format!("{rows} row(s), {what}"),
+            format!("{} rows", v.len()),
+        ));
+    }
+    let mut m = nalgebra::DMatrix::zeros(rows, cols);
+    for (i, row) in v.iter().enumerate() {
+        if row.len() != cols {
+            return Err(c.invalid(
+                &format!("{full}[{i}]"),
+                &format!("{cols} number(s)"),
+                format!("{} numbers", row.len()),
+            ));
+        }
+        for (j, x) in row.iter().enumerate() {
+            m[(i, j)] = c.finite(&format!("{full}[{i}][{j}]"), *x)?;
+        }
+    }
+    Ok(m)
 }
 
 /// Most control surfaces in one loop.
@@ -107,8 +152,12 @@ pub(super) fn validate_control(
         }
         surfaces.push(surface);
     }
-    let (sensors, gain) = match raw.law {
-        None => (Vec::new(), nalgebra::DMatrix::zeros(surfaces.len(), 0)),
+    let (sensors, gain, controller) = match raw.law {
+        None => (
+            Vec::new(),
+            nalgebra::DMatrix::zeros(surfaces.len(), 0),
+            None,
+        ),
         Some(law) => validate_law(c, law, surfaces.len(), &sensors_available)?,
     };
     // A limited command that read accelerations would depend on itself (the clamp changes
@@ -118,7 +167,13 @@ pub(super) fn validate_control(
             continue;
         }
         let reads = sensors.iter().enumerate().find(|(k, o)| {
-            gain[(i, *k)] != 0.0
+            let read_by_states =
+                controller
+                    .as_ref()
+                    .is_some_and(|ctl: &crate::model::control::Controller| {
+                        ctl.b.column(*k).iter().any(|x| *x != 0.0)
+                    });
+            (gain[(i, *k)] != 0.0 || read_by_states)
                 && (o.acceleration.iter().any(|x| *x != 0.0)
                     || o.aero
                         .as_ref()
@@ -136,6 +191,7 @@ pub(super) fn validate_control(
         surfaces,
         sensors,
         gain,
+        controller,
     }))
 }
 
@@ -282,19 +338,50 @@ fn sensor_catalogue(open: &MatrixModel) -> (Vec<String>, Vec<OutputDef>) {
     (names, sensors)
 }
 
-/// `[control.law]`: kind `gain`, sensors by name, G surfaces x sensors.
+type Law = (
+    Vec<OutputDef>,
+    nalgebra::DMatrix<f64>,
+    Option<crate::model::control::Controller>,
+);
+
+/// `[control.law]`: kind `gain` (G surfaces x sensors) or `state_space` (A, B, C, D), sensors
+/// by name.
 fn validate_law(
     c: &Checker,
     law: RawLaw,
     surfaces: usize,
     available: &[OutputDef],
-) -> Result<(Vec<OutputDef>, nalgebra::DMatrix<f64>), ScenarioError> {
-    if law.kind != "gain" {
-        return Err(c.invalid(
-            "control.law.kind",
-            "\"gain\" (static output feedback u = -G y; state-space laws are not available yet)",
-            format!("\"{}\"", law.kind),
-        ));
+) -> Result<Law, ScenarioError> {
+    let state_space = match law.kind.as_str() {
+        "gain" => false,
+        "state_space" => true,
+        other => {
+            return Err(c.invalid(
+                "control.law.kind",
+                "\"gain\" (u = -G y) or \"state_space\" (x' = A x + B y, u = -(C x + D y))",
+                format!("\"{other}\""),
+            ));
+        }
+    };
+    let keys = [
+        ("gain", law.gain.is_some()),
+        ("A", law.a.is_some()),
+        ("B", law.b.is_some()),
+        ("C", law.c.is_some()),
+        ("D", law.d.is_some()),
+    ];
+    for (k, given) in keys {
+        if given && (k == "gain") == state_space {
+            return Err(c.invalid(
+                &format!("control.law.{k}"),
+                if state_space {
+                    "A, B, C and D for a state_space law (no gain)"
+                } else {
+                    "gain for a gain law (A, B, C, D belong to kind = \"state_space\")"
+                },
+                "the key given",
+            ));
+        }
     }
     let names = law
         .sensors
@@ -328,6 +415,47 @@ fn validate_law(
         }
         sensors.push(o.clone());
     }
+    if state_space {
+        let ns = sensors.len();
+        let nc = law.a.as_ref().map_or(0, |a| a.len());
+        if nc == 0 || nc > MAX_CONTROLLER_STATES {
+            return Err(c.invalid(
+                "control.law.A",
+                &format!("a square matrix of 1 to {MAX_CONTROLLER_STATES} states"),
+                format!("{nc} rows"),
+            ));
+        }
+        let a = law_matrix(c, "A", law.a, nc, nc, "one per state")?;
+        let b = law_matrix(
+            c,
+            "B",
+            law.b,
+            nc,
+            ns,
+            "one per state, one column per sensor",
+        )?;
+        let cm = law_matrix(
+            c,
+            "C",
+            law.c,
+            surfaces,
+            nc,
+            "one per surface, one column per state",
+        )?;
+        let d = law_matrix(
+            c,
+            "D",
+            law.d,
+            surfaces,
+            ns,
+            "one per surface, one column per sensor",
+        )?;
+        return Ok((
+            sensors,
+            d,
+            Some(crate::model::control::Controller { a, b, c: cm }),
+        ));
+    }
     let rows = law.gain.ok_or_else(|| c.missing("control.law.gain"))?;
     if rows.len() != surfaces {
         return Err(c.invalid(
@@ -349,7 +477,7 @@ fn validate_law(
             gain[(i, k)] = c.finite(&format!("control.law.gain[{i}][{k}]"), *g)?;
         }
     }
-    Ok((sensors, gain))
+    Ok((sensors, gain, None))
 }
 
 #[cfg(test)]
