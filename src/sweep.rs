@@ -276,3 +276,105 @@ fn point_error(e: ScenarioError, spec: &SweepSpec, v: f64, v2: Option<f64>) -> E
     };
     Error::AtSweepPoint { at, source: e }
 }
+
+/// What `margins` studies: speeds as ratios of the reference speed, the requirement's limit
+/// speed, the frequency grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MarginRequest {
+    /// Lowest speed, V / V_ref (> 0, default 0.1).
+    pub from_ratio: f64,
+    /// Highest speed, V / V_ref; None: 1.2 times the limit speed, or 1.5 without one.
+    pub to_ratio: Option<f64>,
+    /// Speeds from `from_ratio` to `to_ratio`, both included (>= 2, default 21).
+    pub speeds: usize,
+    /// V_L / V_ref; None: the open loop's first flutter or divergence onset.
+    pub limit_speed_ratio: Option<f64>,
+    pub options: crate::analysis::margins::MarginOptions,
+}
+
+impl Default for MarginRequest {
+    fn default() -> Self {
+        MarginRequest {
+            from_ratio: 0.1,
+            to_ratio: None,
+            speeds: 21,
+            limit_speed_ratio: None,
+            options: Default::default(),
+        }
+    }
+}
+
+/// The margins of the scenario's control loop ([`crate::analysis::margins::study`]) over the
+/// request's speeds; the limit speed defaults to the open loop's first instability. A
+/// scenario without a loop, or a bad range, is an error naming the parameter.
+pub fn margins(
+    sc: &Scenario,
+    req: &MarginRequest,
+) -> Result<crate::analysis::margins::MarginStudy, crate::error::Error> {
+    use crate::error::Error;
+    let bad = |parameter: &'static str, what: String| Error::NotFound { parameter, what };
+    let Some((lp, open)) = sc.plant.control.clone() else {
+        return Err(bad(
+            "scenario",
+            format!(
+                "{}: no control loop to break: margins need [[control.surface]] and [control.law] (and the loop closed)",
+                sc.source.display()
+            ),
+        ));
+    };
+    let r = open.reference_speed.unwrap_or(1.0);
+    let (limit, source) = match req.limit_speed_ratio {
+        Some(x) if x.is_finite() && x > 0.0 => (x * r, "given".to_string()),
+        Some(x) => {
+            return Err(bad(
+                "limit_speed_ratio",
+                format!("limit_speed_ratio: expected a ratio > 0, found {x}"),
+            ));
+        }
+        None => {
+            let st = analyze_model(sc, &open, &SearchOptions::default(), true)?;
+            match st.critical_speed {
+                Some(v) => (v, format!("the open loop's {} onset", st.critical.words())),
+                None => (
+                    f64::INFINITY,
+                    "none (the open loop is stable over the search)".into(),
+                ),
+            }
+        }
+    };
+    let to = req.to_ratio.unwrap_or(if limit.is_finite() {
+        1.2 * limit / r
+    } else {
+        1.5
+    });
+    let from = req.from_ratio;
+    if !(from.is_finite() && from > 0.0 && to.is_finite() && to > from && req.speeds >= 2) {
+        return Err(bad(
+            "speeds",
+            format!(
+                "from_ratio/to_ratio/speeds: expected 0 < from < to and at least 2 speeds, found {from} .. {to}, {}",
+                req.speeds
+            ),
+        ));
+    }
+    let points = req.options.points_per_decade;
+    if !(10..=100_000).contains(&points) {
+        return Err(bad(
+            "points_per_decade",
+            format!("points_per_decade: expected 10 to 100000, found {points}"),
+        ));
+    }
+    let n = req.speeds - 1;
+    let speeds: Vec<f64> = (0..=n)
+        .map(|i| (from + (to - from) * i as f64 / n as f64) * r)
+        .collect();
+    Ok(crate::analysis::margins::study(
+        &open,
+        &lp,
+        sc.flight.density,
+        &speeds,
+        limit,
+        &source,
+        &req.options,
+    )?)
+}

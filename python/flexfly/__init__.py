@@ -7,6 +7,7 @@ in degrees where a channel says so, eigenvalues in 1/s.
     import flexfly
     sc = flexfly.Scenario.load("scenarios/case1_x045.toml")
     st = flexfly.stability(sc)                 # flutter and divergence crossings (a dict)
+    mg = flexfly.margins(sc)                   # a [control] loop's gain and phase margins (a dict)
     m = flexfly.modes(sc, speed_ratio=0.8)     # m.eigenvalues, m.shapes, m.labels
     run = flexfly.simulate(sc)                 # run.time, run.channels["pitch"], run.units
     A, B, C, D = flexfly.state_space(sc)       # control.ss(A, B, C, D)
@@ -19,6 +20,7 @@ from ._core import (
     Scenario,
     Simulation,
     channel_names,
+    margins,
     modes,
     simulate,
     stability,
@@ -33,6 +35,7 @@ __all__ = [
     "Scenario",
     "Simulation",
     "channel_names",
+    "margins",
     "modes",
     "simulate",
     "stability",

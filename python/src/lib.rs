@@ -478,6 +478,32 @@ fn stability(
     Ok(to_py(py, &v)?.unbind())
 }
 
+/// Loop margins of the scenario's control loop, broken at each actuator input, over speed.
+#[pyfunction]
+#[pyo3(signature = (scenario, from_ratio = 0.1, to_ratio = None, steps = 21, limit_speed_ratio = None))]
+fn margins(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    from_ratio: f64,
+    to_ratio: Option<f64>,
+    steps: usize,
+    limit_speed_ratio: Option<f64>,
+) -> PyResult<Py<PyAny>> {
+    let req = flexfly::sweep::MarginRequest {
+        from_ratio,
+        to_ratio,
+        speeds: steps,
+        limit_speed_ratio,
+        ..Default::default()
+    };
+    let sc = &scenario.sc;
+    let study = py
+        .detach(|| flexfly::sweep::margins(sc, &req))
+        .map_err(fail)?;
+    let v = serde_json::to_value(&study).map_err(fail)?;
+    Ok(to_py(py, &v)?.unbind())
+}
+
 /// Collects every channel of a run, column by column.
 struct Columns {
     t: Vec<f64>,
@@ -647,6 +673,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySimulation>()?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add_function(wrap_pyfunction!(stability, m)?)?;
+    m.add_function(wrap_pyfunction!(margins, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(state_space, m)?)?;
     m.add_function(wrap_pyfunction!(channel_names, m)?)?;

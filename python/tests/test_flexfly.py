@@ -174,3 +174,17 @@ def test_model_from_arrays_equals_the_model_file():
         flexfly.Model.from_arrays(mass=np.eye(2), stiffness=np.eye(3), reference_length=1.0)
     with pytest.raises(flexfly.FlexflyError, match="mass"):
         flexfly.Model.from_arrays(mass=-np.eye(2), stiffness=np.eye(2), reference_length=1.0)
+
+
+def test_margins_of_the_bundled_canard_loop_and_its_open_loop():
+    """The bundled suppression law meets +-6 dB / +-45 deg below the open loop's flutter speed
+    (0.8669 V_DC, the paper's 0.86); the open loop has no loop to break."""
+    import flexfly
+    path = Path(__file__).resolve().parents[2] / "scenarios" / "control" / "case1_canard.toml"
+    sc = flexfly.Scenario.load(str(path))
+    m = flexfly.margins(sc, to_ratio=0.86, steps=8)
+    assert abs(m["limit_speed"] / m["reference_speed"] - 0.8669) < 1e-3
+    assert len(m["points"]) == 8 and all(p["meets"] for p in m["points"])
+    assert all(p["gain_margin_up_db"] >= 6.0 for p in m["points"])
+    with pytest.raises(flexfly.FlexflyError, match="no control loop"):
+        flexfly.margins(sc.set("control.closed", False))

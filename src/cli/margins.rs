@@ -4,9 +4,9 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use flexfly::analysis::margins::{self, MarginOptions};
+use flexfly::analysis::margins::MarginOptions;
 use flexfly::report;
-use flexfly::stability::SearchOptions;
+use flexfly::sweep::MarginRequest;
 
 use super::common::{self, bad, out, print_json};
 
@@ -42,61 +42,29 @@ pub struct Args {
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
     common::check_plot(args.plot.as_deref())?;
-    if args.points_per_decade < 10 || args.points_per_decade > 100_000 {
-        return Err(bad(format!(
-            "--points-per-decade: expected 10 to 100000, found {}",
-            args.points_per_decade
-        )));
+    if let Some(to) = args.to {
+        common::speed_grid("--from/--to/--steps", args.from, to, args.steps)?;
     }
-    let Some((lp, open)) = sc.plant.control.clone() else {
-        return Err(bad(format!(
-            "{}: no control loop to break: margins need [[control.surface]] and [control.law] (and no --open-loop)",
-            args.scenario.display()
-        )));
+    let req = MarginRequest {
+        from_ratio: args.from,
+        to_ratio: args.to,
+        speeds: args.steps,
+        limit_speed_ratio: args.limit_speed_ratio,
+        options: MarginOptions {
+            points_per_decade: args.points_per_decade,
+            ..MarginOptions::default()
+        },
     };
-    let r = open.reference_speed.unwrap_or(1.0);
-    let open_st = flexfly::sweep::analyze_model(&sc, &open, &SearchOptions::default(), true)?;
-    let (limit, source) = match (args.limit_speed_ratio, open_st.critical_speed) {
-        (Some(x), _) => {
-            if !(x.is_finite() && x > 0.0) {
-                return Err(bad(format!(
-                    "--limit-speed-ratio: expected a ratio > 0, found {x}"
-                )));
-            }
-            (x * r, "given".to_string())
-        }
-        (None, Some(v)) => (
-            v,
-            format!("the open loop's {} onset", open_st.critical.words()),
-        ),
-        (None, None) => (
-            f64::INFINITY,
-            "none (the open loop is stable over the search)".into(),
-        ),
-    };
-    let to = args.to.unwrap_or(if limit.is_finite() {
-        1.2 * limit / r
-    } else {
-        1.5
-    });
-    let intervals = common::speed_grid("--from/--to/--steps", args.from, to, args.steps)?;
-    let (v0, v1) = common::speed_range(open.as_ref(), args.from, to);
-    let speeds: Vec<f64> = (0..=intervals)
-        .map(|i| v0 + (v1 - v0) * i as f64 / intervals as f64)
-        .collect();
-    let opts = MarginOptions {
-        points_per_decade: args.points_per_decade,
-        ..MarginOptions::default()
-    };
-    let study = margins::study(
-        &open,
-        &lp,
-        sc.flight.density,
-        &speeds,
-        limit,
-        &source,
-        &opts,
-    )?;
+    let study = flexfly::sweep::margins(&sc, &req).map_err(|e| match e {
+        // The library names its parameters; here they are flags.
+        flexfly::Error::NotFound { parameter, what } => bad(match parameter {
+            "limit_speed_ratio" => what.replace("limit_speed_ratio:", "--limit-speed-ratio:"),
+            "points_per_decade" => what.replace("points_per_decade:", "--points-per-decade:"),
+            "speeds" => what.replace("from_ratio/to_ratio/speeds:", "--from/--to/--steps:"),
+            _ => what,
+        }),
+        e => e.into(),
+    })?;
     if let Some(path) = &args.plot {
         let title = format!("{}: loop margins at the actuator inputs", sc.name);
         flexfly::plot::margins(&study, &title, path)?;
