@@ -20,8 +20,8 @@ pub enum Verdict {
     /// (no initial disturbance, no gust before it ends), so there is nothing to judge.
     Unexcited,
     /// A saturating loop (a control surface's position limit) ends in a bounded oscillation
-    /// that neither grows nor decays: the last two free windows neutral, oscillatory, and not
-    /// decayed from the run's peak. Its amplitude per channel is in the report.
+    /// that neither grows nor decays (see `Monitor::limit_cycle`). Its amplitude per channel is in the report.
+    #[serde(rename = "limit_cycle")]
     LimitCycle,
 }
 
@@ -83,6 +83,8 @@ pub struct Monitor {
     /// RMS of the free windows since the last forced one, in order (a limit cycle's
     /// envelope).
     free_rms: Vec<f64>,
+    /// The last complete window's samples (a limit cycle's frequency).
+    last_window: Vec<f64>,
     /// The system saturates: a neutral oscillation at the end is a limit cycle.
     nonlinear: bool,
     last_forced_energy: Vec<f64>,
@@ -136,6 +138,7 @@ impl Monitor {
             confirmed: None,
             last_free: None,
             free_rms: Vec::new(),
+            last_window: Vec::new(),
             nonlinear: false,
             last_forced_energy: Vec::new(),
         }
@@ -175,6 +178,7 @@ impl Monitor {
         } else if let Some((sigma, omega)) = self.identify() {
             self.last_free = Some((self.buf_t0, sigma, omega));
             self.free_rms.push(rms);
+            self.last_window.clone_from(&self.buf);
             if sigma > self.settings.growth_threshold && self.confirmed.is_none() {
                 let kind = if omega > 0.0 {
                     Verdict::Flutter
@@ -333,14 +337,15 @@ impl Monitor {
     /// (at least 3), the RMS's log-linear growth rate within [`LCO_RATE`], its spread within a
     /// factor 1.5, and its level at least a fifth of the run's peak. Growth confirmed earlier
     /// (the linear loop's instability at small amplitude) has then stopped; the frequency is
-    /// the last window's dominant one.
+    /// the last window's, from its zero crossings.
     fn limit_cycle(&self) -> Option<DetectionReport> {
         if !self.nonlinear || self.buf_forced {
             return None;
         }
-        let (_, _, w) = self.last_free?;
+        self.last_free?;
+        let w = self.crossing_frequency()?;
         let k = self.free_rms.len().min(LCO_WINDOWS);
-        if k < 3 || w <= 0.0 {
+        if k < 3 {
             return None;
         }
         let r = &self.free_rms[self.free_rms.len() - k..];
@@ -367,6 +372,34 @@ impl Monitor {
             windows: self.windows,
             amplitudes: Vec::new(),
         })
+    }
+
+    /// The frequency of the last complete window's largest channel from its zero crossings
+    /// about its mean [rad/s]: pi per crossing, over the time between the first and the last
+    /// (ERA's poles do not describe a nonlinear oscillation). None below two cycles.
+    fn crossing_frequency(&self) -> Option<f64> {
+        let ch = self.channels;
+        let w = &self.last_window;
+        let samples = w.len() / ch;
+        let col = (0..ch).max_by(|&a, &b| {
+            let e = |c: usize| w.iter().skip(c).step_by(ch).map(|x| x * x).sum::<f64>();
+            e(a).total_cmp(&e(b))
+        })?;
+        let x: Vec<f64> = w.iter().skip(col).step_by(ch).copied().collect();
+        let mean = x.iter().sum::<f64>() / samples.max(1) as f64;
+        // Crossing times by linear interpolation between samples.
+        let mut times = Vec::new();
+        for j in 1..x.len() {
+            let (a, b) = (x[j - 1] - mean, x[j] - mean);
+            if (a < 0.0) != (b < 0.0) && a != b {
+                times.push((j - 1) as f64 + a / (a - b));
+            }
+        }
+        if times.len() < 5 {
+            return None;
+        }
+        let span = (times[times.len() - 1] - times[0]) * self.dt;
+        (span > 0.0).then(|| std::f64::consts::PI * (times.len() - 1) as f64 / span)
     }
 
     /// The confirmed growth `c`, with the latest free window's growth rate (and frequency, for

@@ -206,7 +206,7 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
                 for ((_, l), col) in cl.lags.iter_mut().zip(&c.lags) {
                     l.view_mut((0, p), (n, 1)).copy_from(col);
                 }
-                cl.dofs.push(s.name.clone());
+                cl.dofs.push(format!("{}_actuator", s.name));
                 cl.rigid.push(false);
                 cl.mode_labels.push(format!("{} actuator", s.name));
                 Some(p)

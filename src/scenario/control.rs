@@ -138,11 +138,11 @@ pub(super) fn validate_control(
     let mut surfaces: Vec<Surface> = Vec::with_capacity(raw_surfaces.len());
     for (i, s) in raw_surfaces.into_iter().enumerate() {
         let surface = validate_surface(c, i, s, open, paper)?;
-        let clash = plant_names.iter().any(|n| {
-            *n == surface.name
-                || *n == format!("{}_rate", surface.name)
-                || *n == format!("{}_command", surface.name)
-        }) || surfaces.iter().any(|o| o.name == surface.name);
+        // Its channels, and its actuator's coordinate and rate on a model that shows them.
+        let own = ["", "_rate", "_command", "_actuator", "_actuator_rate"]
+            .map(|x| format!("{}{x}", surface.name));
+        let clash = plant_names.iter().any(|n| own.contains(n))
+            || surfaces.iter().any(|o| o.name == surface.name);
         if clash {
             return Err(c.invalid(
                 &format!("control.surface[{i}].name"),
