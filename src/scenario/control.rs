@@ -204,13 +204,7 @@ fn validate_surface(
     paper: bool,
 ) -> Result<Surface, ScenarioError> {
     let key = |k: &str| format!("control.surface[{i}].{k}");
-    let valid_name = !s.name.is_empty()
-        && s.name.len() <= 64
-        && s.name
-            .chars()
-            .all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
-        && !s.name.starts_with(|ch: char| ch.is_ascii_digit());
-    if !valid_name {
+    if !crate::model::matrices::valid_name(&s.name) {
         return Err(c.invalid(
             &key("name"),
             "a name of letters, digits and _ (it names the surface's channels)",
