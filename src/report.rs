@@ -94,6 +94,13 @@ pub fn sim_text(r: &SimReport) -> String {
             crate::io::eng(p.final_value, 7)
         );
     }
+    for sat in &r.saturation {
+        let _ = writeln!(
+            s,
+            "\nsaturation: the {} command passed its position limit (+-{}) at t = {:.4} s, and was past it in {:.1} % of the samples",
+            sat.surface, sat.limit, sat.first_t_s, sat.percent_of_samples
+        );
+    }
     let d = &r.detection;
     if d.verdict == crate::detect::Verdict::Unexcited {
         let _ = writeln!(

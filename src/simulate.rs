@@ -97,10 +97,25 @@ pub struct SimReport {
     pub stop: StopReason,
     pub peaks: Vec<Peak>,
     pub detection: DetectionReport,
+    /// Per surface with a position limit that its command passed: when first, and how often.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub saturation: Vec<SaturationSummary>,
     pub work: WorkStats,
     /// Modal or dense stepping of the `exact` method (absent for the other methods).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stepping: Option<integrate::Stepping>,
+}
+
+/// A surface's command past its position limit during a run.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SaturationSummary {
+    pub surface: String,
+    /// [the surface's unit]
+    pub limit: f64,
+    /// When the command first passed it [s].
+    pub first_t_s: f64,
+    /// Share of the samples past it [%].
+    pub percent_of_samples: f64,
 }
 
 /// One output channel: y = c . x + d w_g.
@@ -413,6 +428,8 @@ struct Outputs<'o, 'b> {
     monitor: Monitor,
     peaks: Vec<(f64, f64)>,
     recent: Recent,
+    /// Per position limit: (surface, its limit in its unit, samples past it, the first).
+    saturated: Vec<(String, f64, usize, Option<f64>)>,
     last: Vec<f64>,
     t_chunk: Vec<f64>,
     v_chunk: Vec<f64>,
@@ -499,6 +516,16 @@ impl Outputs<'_, '_> {
                     self.failure = Some(e);
                     (end, flow) = (j, Flow::Stop);
                     break;
+                }
+            }
+            if !self.saturated.is_empty() {
+                let x = c.states.column(j);
+                for (s, (_, _, n, first)) in self.p.sys.saturations.iter().zip(&mut self.saturated)
+                {
+                    if s.excess(x.as_slice(), c.w_g[j]) != 0.0 {
+                        *n += 1;
+                        first.get_or_insert(t);
+                    }
                 }
             }
             let forced = self
@@ -672,6 +699,7 @@ pub fn run_prepared(
             m
         },
         peaks: vec![(0.0f64, 0.0f64); nch],
+        saturated: limited_surfaces(sc),
         recent: Recent::new(
             nch,
             ((sc.detection
@@ -728,6 +756,19 @@ pub fn run_prepared(
         }
         (None, None) => {}
     }
+    let mut saturation = Vec::new();
+    for (name, limit, n, first) in &out.saturated {
+        if let Some(t0) = first {
+            let share = 100.0 * *n as f64 / out.count.max(1) as f64;
+            out.events.push((*t0, true, format!("saturation: the {name} command passed its position limit (+-{limit}) at t = {t0:.4} s; past it in {share:.1} % of the samples")));
+            saturation.push(SaturationSummary {
+                surface: name.clone(),
+                limit: *limit,
+                first_t_s: *t0,
+                percent_of_samples: share,
+            });
+        }
+    }
     out.flush()?;
     (out.progress)(1.0);
     let mut detection = out.monitor.report();
@@ -767,9 +808,24 @@ pub fn run_prepared(
         stop: out.stop,
         peaks,
         detection,
+        saturation,
         work: outcome.stats,
         stepping: outcome.stepping,
     })
+}
+
+/// The surfaces whose position limits are the prepared system's saturations, in their order
+/// ([`crate::model::control::saturations`]): name, limit [surface unit], no samples yet.
+fn limited_surfaces(sc: &Scenario) -> Vec<(String, f64, usize, Option<f64>)> {
+    use crate::model::control::Actuator;
+    let Some((lp, _)) = &sc.plant.control else {
+        return Vec::new();
+    };
+    lp.surfaces
+        .iter()
+        .filter(|s| s.actuator != Actuator::Ideal)
+        .filter_map(|s| s.position_limit.map(|l| (s.name.clone(), l, 0, None)))
+        .collect()
 }
 
 /// Per channel, the largest |value| over the last complete window of `per_window` samples and

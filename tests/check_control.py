@@ -313,9 +313,10 @@ t_out = np.linspace(0.0, 1.5, 1501)
 ref = solve_ivp(rhs, (0.0, 1.5), x0, method="DOP853", rtol=1e-11, atol=1e-14, t_eval=t_out, max_step=2e-4)
 with tempfile.TemporaryDirectory() as tmp:
     csv_path = Path(tmp) / "sat.csv"
-    subprocess.run([exe, "simulate", str(ROOT / "scenarios" / "control" / "case1_canard.toml"), "-q", "--csv", str(csv_path),
-                    "--set", "control.surface.0.position_limit=2.0", "--set", "simulation.duration=1.5"],
-                   check=True, capture_output=True, text=True)
+    run = subprocess.run([exe, "simulate", str(ROOT / "scenarios" / "control" / "case1_canard.toml"), "-q", "--json", "--csv", str(csv_path),
+                          "--set", "control.surface.0.position_limit=2.0", "--set", "simulation.duration=1.5"],
+                         check=True, capture_output=True, text=True)
+    reported = json.loads(run.stdout)["saturation"][0]
     data = np.genfromtxt(csv_path, delimiter=",", names=True)
 sat_worst = 0.0
 for col, row in (("pitch_deg", np.degrees(ref.y[2])), ("canard_deg", np.degrees(ref.y[6]))):
@@ -329,3 +330,5 @@ saturated = np.mean(np.abs(np.degrees(crow @ ref.y[:, :k])) > 2.0)
 print(f"the command is past its limit {100 * saturated:.0f} % of the time")
 assert saturated > 0.1, saturated
 assert sat_worst < 1e-6, sat_worst
+print(f"flexfly reports the canard command past its limit in {reported['percent_of_samples']:.2f} % of the samples, scipy {100 * saturated:.2f} %")
+assert abs(reported["percent_of_samples"] - 100 * saturated) < 0.5, (reported, saturated)
