@@ -699,7 +699,12 @@ pub fn run_prepared(
             m
         },
         peaks: vec![(0.0f64, 0.0f64); nch],
-        saturated: limited_surfaces(sc),
+        saturated: p
+            .sys
+            .saturations
+            .iter()
+            .map(|s| (s.name.clone(), s.shown_limit, 0, None))
+            .collect(),
         recent: Recent::new(
             nch,
             ((sc.detection
@@ -812,20 +817,6 @@ pub fn run_prepared(
         work: outcome.stats,
         stepping: outcome.stepping,
     })
-}
-
-/// The surfaces whose position limits are the prepared system's saturations, in their order
-/// ([`crate::model::control::saturations`]): name, limit [surface unit], no samples yet.
-fn limited_surfaces(sc: &Scenario) -> Vec<(String, f64, usize, Option<f64>)> {
-    use crate::model::control::Actuator;
-    let Some((lp, _)) = &sc.plant.control else {
-        return Vec::new();
-    };
-    lp.surfaces
-        .iter()
-        .filter(|s| s.actuator != Actuator::Ideal)
-        .filter_map(|s| s.position_limit.map(|l| (s.name.clone(), l, 0, None)))
-        .collect()
 }
 
 /// Per channel, the largest |value| over the last complete window of `per_window` samples and

@@ -42,12 +42,8 @@ MT = TABLE_A["mpa"] * 2 * S
 Qk = RHO * S * TABLE_A["cla"] * c * c / (MT * l)  # Q = Qk V^2
 
 
-def closed_loop(v, gain, actuator):
-    """The closed-loop state matrix at speed v: [xi, xi', (delta, delta')]."""
-    B, K = v * B1, K0 + v * v * K2
-    F = -(Qk * v * v / c) * e * np.array([1.0, 0.0, -D])
-    Mi = np.linalg.inv(M)
-    # Sensor rows: y = Cd xi + Cv xi' + Ca xi''.
+def sensor_rows(v):
+    """The six sensors' rows at speed v: y = Cd xi + Cv xi' + Ca xi''."""
     Cd = np.zeros((6, 3))
     Cv = np.zeros((6, 3))
     Ca = np.zeros((6, 3))
@@ -58,6 +54,15 @@ def closed_loop(v, gain, actuator):
     Cd[4, 2] = DEG
     Cv[4, 0] = DEG * l / v
     Ca[5, 0] = -l / G0
+    return Cd, Cv, Ca
+
+
+def closed_loop(v, gain, actuator):
+    """The closed-loop state matrix at speed v: [xi, xi', (delta, delta')]."""
+    B, K = v * B1, K0 + v * v * K2
+    F = -(Qk * v * v / c) * e * np.array([1.0, 0.0, -D])
+    Mi = np.linalg.inv(M)
+    Cd, Cv, Ca = sensor_rows(v)
     g = np.array(gain) / DEG  # rad of command per sensor unit
     # xi'' = a + m delta with a = -Mi K xi - Mi B xi' (rows over [xi, xi']).
     a = np.hstack([-Mi @ K, -Mi @ B])
@@ -238,16 +243,8 @@ DC = np.array([[0.2, 0.02, -0.3, 0.01, 0.1, -0.3]])
 def state_space_loop(v):
     A8 = closed_loop(v, [0.0] * 6, "second_order")
     # Sensor rows over the 8 states (xi'' from A8's rows; delta's force rides on them).
-    yrow = np.zeros((6, 8))
-    B, K = v * B1, K0 + v * v * K2
-    Mi = np.linalg.inv(M)
-    yrow[0, 2] = DEG
-    yrow[1, 5] = DEG
-    yrow[2, 1] = l
-    yrow[3, 4] = l
-    yrow[4, 2] = DEG
-    yrow[4, 3] = DEG * l / v
-    yrow[5, :] = -l / G0 * A8[3, :]
+    Cd, Cv, Ca = sensor_rows(v)
+    yrow = np.hstack([Cd, Cv, np.zeros((6, 2))]) + Ca @ A8[3:6, :]
     nc = AC.shape[0]
     A = np.zeros((8 + nc, 8 + nc))
     A[:8, :8] = A8

@@ -21,7 +21,7 @@ use nalgebra::{DMatrix, DVector};
 use crate::analysis::general::C64;
 use crate::error::NumericError;
 use crate::model::assembly::LinearSystem;
-use crate::model::control::{Actuator, Loop};
+use crate::model::control::Loop;
 use crate::model::matrices::MatrixModel;
 use crate::model::{Aeroelastic, FlightPoint};
 
@@ -159,52 +159,23 @@ impl ReturnRatio {
         let s = &lp.surfaces[surface];
         // The force of a unit u on the second-order rows.
         let mut force = DVector::zeros(na);
-        match s.actuator {
-            Actuator::Ideal => {
+        match lp.actuator_coordinate(open.dofs.len(), surface) {
+            Some(p) => force[p] = 1.0,
+            None => {
                 let q = 0.5 * f.density * f.speed * f.speed;
                 let b0 = &open.controls[s.control].b0;
                 force.rows_mut(0, b0.len()).axpy(q, b0, 0.0);
             }
-            Actuator::SecondOrder { .. } => {
-                let p = open.dofs.len()
-                    + lp.surfaces[..surface]
-                        .iter()
-                        .filter(|x| x.actuator != Actuator::Ideal)
-                        .count();
-                force[p] = 1.0;
-            }
         }
         // The injection rides on the gust input's column (M^-1 force), the gust's own terms
-        // cleared.
+        // cleared; the command's direct part is then its feedthrough.
         so.gust = force;
         for g in &mut so.gust_lags {
             g.gain.fill(0.0);
         }
         let sys = LinearSystem::assemble(&so)?;
         let nm = sys.n_motion;
-        let gain = DVector::from_fn(lp.gain.ncols(), |k, _| {
-            lp.gain[(surface, k)] * lp.surfaces[surface].to_control
-        });
-        let mut c = DVector::zeros(sys.states());
-        let mut e = 0.0;
-        for (k, o) in lp.sensors.iter().enumerate() {
-            if gain[k] == 0.0 {
-                continue;
-            }
-            let mut rows = o.padded(na).at(f, model.reference_length);
-            rows.gust = 0.0;
-            rows.gust_lags.iter_mut().for_each(|g| *g = 0.0);
-            let (ck, dk) = sys.output_row(&rows);
-            c.axpy(gain[k], &ck, 1.0);
-            e += gain[k] * dk;
-        }
-        // The controller's part of the command, k C_c,i zeta' (zeta_j' is state na + zeta0 + j).
-        if let Some(ctl) = &lp.controller {
-            let zeta0 = na - ctl.a.nrows();
-            for j in 0..ctl.a.nrows() {
-                c[na + zeta0 + j] += lp.surfaces[surface].to_control * ctl.c[(surface, j)];
-            }
-        }
+        let (c, e) = lp.command_row(surface, &sys, f, model.reference_length, false);
         let a = sys.motion();
         let roots = crate::linalg::eigenvalues(&a).map_err(|x| NumericError::Eigen {
             speed: f.speed,

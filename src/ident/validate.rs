@@ -414,6 +414,17 @@ const UNOBSERVABLE: f64 = 1e-8;
 /// the validate runs' integration tolerance (rtol 1e-11).
 const INTEGRATION_NOISE: f64 = 1e-11;
 
+/// The error of an eigenvector (`kind` "" or "left ") that inverse iteration could not find.
+fn no_eigenvector(p: &Prepared, kind: &str, lambda: C64) -> NumericError {
+    NumericError::Eigen {
+        speed: p.speed,
+        detail: format!(
+            "no {kind}eigenvector for the root {:.6}{:+.6}i",
+            lambda.re, lambda.im
+        ),
+    }
+}
+
 fn root_signals(p: &Prepared, roots: &[Root]) -> Result<Vec<RootSignal>, Error> {
     let a = p.sys.motion();
     let nm = a.nrows();
@@ -421,13 +432,7 @@ fn root_signals(p: &Prepared, roots: &[Root]) -> Result<Vec<RootSignal>, Error> 
     let c = c.columns(0, nm).map(|x| C64::new(x, 0.0));
     let mut out = Vec::new();
     for r in roots.iter().filter(|r| r.kind != RootKind::Zero) {
-        let v = eigenvector(&a, r.lambda).ok_or_else(|| NumericError::Eigen {
-            speed: p.speed,
-            detail: format!(
-                "no eigenvector for the root {:.6}{:+.6}i",
-                r.lambda.re, r.lambda.im
-            ),
-        })?;
+        let v = eigenvector(&a, r.lambda).ok_or_else(|| no_eigenvector(p, "", r.lambda))?;
         let cv = &c * &v;
         let visibility = cv.norm();
         out.push(RootSignal {
@@ -487,13 +492,7 @@ fn modal_parts(
     let x = x_start.rows(0, at.nrows()).map(|v| C64::new(v, 0.0));
     let mut out = Vec::with_capacity(signals.len());
     for s in signals {
-        let u = eigenvector(&at, s.lambda).ok_or_else(|| NumericError::Eigen {
-            speed: p.speed,
-            detail: format!(
-                "no left eigenvector for the root {:.6}{:+.6}i",
-                s.lambda.re, s.lambda.im
-            ),
-        })?;
+        let u = eigenvector(&at, s.lambda).ok_or_else(|| no_eigenvector(p, "left ", s.lambda))?;
         let coef = (u.transpose() * &x)[0] / (u.transpose() * &s.v)[0];
         out.push(&s.cv * coef);
     }

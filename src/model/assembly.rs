@@ -74,6 +74,10 @@ impl MassSolver {
 /// b the column of a unit force at its actuator input ([`LinearSystem::force_column`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Saturation {
+    /// What saturates (a surface's name), for reports.
+    pub name: String,
+    /// The limit in the unit reports give it (the surface's).
+    pub shown_limit: f64,
     pub b: DVector<f64>,
     pub c: DVector<f64>,
     pub d: f64,
@@ -193,15 +197,10 @@ impl LinearSystem {
         so: &SecondOrder,
         force: &DVector<f64>,
     ) -> Result<DVector<f64>, NumericError> {
-        let mut so = so.clone();
-        so.gust = force.clone();
-        for g in &mut so.gust_lags {
-            g.gain.fill(0.0);
-        }
-        let mut col = LinearSystem::assemble(&so)?.g;
-        // The gust filter states' own input (rg w_g) is not part of the force.
-        let n_motion = 2 * so.n() + so.n() * so.lags.len();
-        col.rows_mut(n_motion, col.len() - n_motion).fill(0.0);
+        let n = so.n();
+        let mf = MassSolver::new(&so.m, so.speed)?.solve(force);
+        let mut col = DVector::zeros(2 * n + n * so.lags.len() + so.gust_lags.len());
+        col.rows_mut(n, n).copy_from(&mf);
         Ok(col)
     }
 

@@ -95,6 +95,59 @@ impl Loop {
     pub fn controller_states(&self) -> usize {
         self.controller.as_ref().map_or(0, |c| c.a.nrows())
     }
+
+    /// The coordinate of surface `i`'s actuator in the closed model of an open model with `n`
+    /// coordinates ([`close`] appends them in surface order), or None for an ideal surface.
+    pub fn actuator_coordinate(&self, n: usize, i: usize) -> Option<usize> {
+        (self.surfaces[i].actuator != Actuator::Ideal).then(|| {
+            n + self.surfaces[..i]
+                .iter()
+                .filter(|s| s.actuator != Actuator::Ideal)
+                .count()
+        })
+    }
+
+    /// The command r = k (G_i y + C_c,i x_c) surface `i`'s law computes [control units] (the
+    /// actuator receives -r), as a row of the first-order system `sys` of the closed model at
+    /// `f` (`b_r` its reference length), and its direct part d (the command is c . x + d u):
+    /// the gust's when `with_gust`, else the feedthrough of whatever input `sys.g` carries,
+    /// the sensors' own gust terms left out.
+    pub fn command_row(
+        &self,
+        i: usize,
+        sys: &super::assembly::LinearSystem,
+        f: &FlightPoint,
+        b_r: f64,
+        with_gust: bool,
+    ) -> (DVector<f64>, f64) {
+        let na = sys.n;
+        let k = self.surfaces[i].to_control;
+        let mut c = DVector::zeros(sys.states());
+        let mut d = 0.0;
+        for (m, o) in self.sensors.iter().enumerate() {
+            let g = k * self.gain[(i, m)];
+            if g == 0.0 {
+                continue;
+            }
+            let mut rows = o.padded(na).at(f, b_r);
+            if !with_gust {
+                rows.gust = 0.0;
+                rows.gust_lags.iter_mut().for_each(|x| *x = 0.0);
+            }
+            let (cm, dm) = sys.output_row(&rows);
+            c.axpy(g, &cm, 1.0);
+            d += g * dm;
+        }
+        // The controller's states are the velocities of its coordinates, the last ones: zeta_j'
+        // is state na + zeta0 + j.
+        if let Some(ctl) = &self.controller {
+            let zeta0 = na - ctl.a.nrows();
+            for j in 0..ctl.a.nrows() {
+                c[na + zeta0 + j] += k * ctl.c[(i, j)];
+            }
+        }
+        (c, d)
+    }
 }
 
 fn serialize_matrix<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
@@ -184,17 +237,17 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
         })
         .collect();
     let mut closed = Vec::with_capacity(lp.surfaces.len());
-    let mut next = n;
-    for s in &lp.surfaces {
+    for (si, s) in lp.surfaces.iter().enumerate() {
         let c = &open.controls[s.control];
-        let actuator = match s.actuator {
-            Actuator::Ideal => None,
-            Actuator::SecondOrder {
-                natural_frequency_rad_s: w,
-                damping: z,
-            } => {
-                let p = next;
-                next += 1;
+        // Appended in surface order, as the dofs are pushed below.
+        let actuator = match (s.actuator, lp.actuator_coordinate(n, si)) {
+            (
+                Actuator::SecondOrder {
+                    natural_frequency_rad_s: w,
+                    damping: z,
+                },
+                Some(p),
+            ) => {
                 cl.mass[(p, p)] = 1.0 / (w * w);
                 cl.damping[(p, p)] = 2.0 * z / w;
                 cl.stiffness[(p, p)] = 1.0;
@@ -211,6 +264,7 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
                 cl.mode_labels.push(format!("{} actuator", s.name));
                 Some(p)
             }
+            _ => None,
         };
         closed.push(Closed {
             actuator,
@@ -328,44 +382,23 @@ pub fn saturations(
     sys: &super::assembly::LinearSystem,
     f: &FlightPoint,
 ) -> Result<Vec<super::assembly::Saturation>, crate::error::NumericError> {
-    let na = closed.dofs.len();
     let mut out = Vec::new();
-    let mut next = open.dofs.len();
     for (i, s) in lp.surfaces.iter().enumerate() {
-        let p = match s.actuator {
-            Actuator::Ideal => continue,
-            Actuator::SecondOrder { .. } => {
-                next += 1;
-                next - 1
-            }
-        };
-        let Some(limit) = s.position_limit else {
+        let (Some(p), Some(limit)) = (lp.actuator_coordinate(open.dofs.len(), i), s.position_limit)
+        else {
             continue;
         };
-        let mut force = DVector::zeros(na);
+        let mut force = DVector::zeros(closed.dofs.len());
         force[p] = 1.0;
         let b = super::assembly::LinearSystem::force_column(so, &force)?;
-        let mut c = DVector::zeros(sys.states());
-        let mut d = 0.0;
-        for (k, o) in lp.sensors.iter().enumerate() {
-            let g = -lp.gain[(i, k)] * s.to_control;
-            if g != 0.0 {
-                let (ck, dk) = sys.output_row(&o.padded(na).at(f, closed.reference_length));
-                c.axpy(g, &ck, 1.0);
-                d += g * dk;
-            }
-        }
-        if let Some(ctl) = &lp.controller {
-            let zeta0 = na - ctl.a.nrows();
-            for j in 0..ctl.a.nrows() {
-                // zeta_j' is state na + zeta0 + j.
-                c[na + zeta0 + j] -= s.to_control * ctl.c[(i, j)];
-            }
-        }
+        // u_c = -r.
+        let (c, d) = lp.command_row(i, sys, f, closed.reference_length, true);
         out.push(super::assembly::Saturation {
+            name: s.name.clone(),
+            shown_limit: limit,
             b,
-            c,
-            d,
+            c: -c,
+            d: -d,
             limit: limit * s.to_control,
         });
     }
