@@ -427,7 +427,10 @@ struct Outputs<'o, 'b> {
     x: DVector<f64>,
     monitor: Monitor,
     peaks: Vec<(f64, f64)>,
-    recent: Recent,
+    /// A saturating run's per-channel amplitude over the last window (a limit cycle's).
+    recent: Option<Recent>,
+    /// Per channel, scratch for the chunk's sums and largest values.
+    scratch: Vec<f64>,
     /// Per position limit: (surface, its limit in its unit, samples past it, the first).
     saturated: Vec<(String, f64, usize, Option<f64>)>,
     last: Vec<f64>,
@@ -452,6 +455,34 @@ impl Outputs<'_, '_> {
         self.t_chunk.clear();
         self.v_chunk.clear();
         Ok(())
+    }
+
+    /// The peaks (the first sample of each channel's largest |value|) over the rows of
+    /// `v_chunk` from `start`, at times `t_s`: the chunk's largest |value| per channel in one
+    /// pass, and a search for its first sample only in the channels whose peak it raised.
+    fn peaks(&mut self, start: usize, t_s: &[f64]) {
+        let nch = self.d.len();
+        let rows = &self.v_chunk[start..];
+        let top = &mut self.scratch;
+        top.iter_mut().for_each(|m| *m = 0.0);
+        for row in rows.chunks_exact(nch) {
+            for (m, v) in top.iter_mut().zip(row) {
+                let a = v.abs();
+                *m = if a > *m { a } else { *m };
+            }
+        }
+        for (i, (p, &m)) in self.peaks.iter_mut().zip(top.iter()).enumerate() {
+            if m > p.0
+                && let Some(j) = rows.chunks_exact(nch).position(|r| r[i].abs() == m)
+            {
+                *p = (m, t_s[j]);
+            }
+        }
+        if let Some(recent) = &mut self.recent {
+            for row in rows.chunks_exact(nch) {
+                recent.push(row);
+            }
+        }
     }
 
     /// Samples 0..len of the chunk whose Y = C X (and Z = M X) are computed, in bulk: the
@@ -488,7 +519,17 @@ impl Outputs<'_, '_> {
                 *o = y + d * w + 0.0;
             }
         }
-        if let Some(bad) = self.v_chunk[start..].iter().position(|v| !v.is_finite()) {
+        // Per channel, the sum of the chunk's values is finite when every value is (|v| stays
+        // below the 1e150 guard): one vectorised pass instead of a branch per value.
+        self.scratch.iter_mut().for_each(|s| *s = 0.0);
+        for row in self.v_chunk[start..].chunks_exact(nch) {
+            for (s, v) in self.scratch.iter_mut().zip(row) {
+                *s += v;
+            }
+        }
+        if self.scratch.iter().any(|s| !s.is_finite())
+            && let Some(bad) = self.v_chunk[start..].iter().position(|v| !v.is_finite())
+        {
             let (j, i) = (bad / nch, bad % nch);
             self.failure = Some(
                 NumericError::NonFinite {
@@ -546,14 +587,7 @@ impl Outputs<'_, '_> {
             }
         }
         self.v_chunk.truncate(start + end * nch);
-        for (row, &t) in self.v_chunk[start..].chunks_exact(nch).zip(c.t_s) {
-            for (p, v) in self.peaks.iter_mut().zip(row) {
-                if v.abs() > p.0 {
-                    *p = (v.abs(), t);
-                }
-            }
-            self.recent.push(row);
-        }
+        self.peaks(start, &c.t_s[..end]);
         if end > 0 {
             self.last
                 .copy_from_slice(&self.v_chunk[start + (end - 1) * nch..]);
@@ -705,15 +739,18 @@ pub fn run_prepared(
             .iter()
             .map(|s| (s.name.clone(), s.shown_limit, 0, None))
             .collect(),
-        recent: Recent::new(
-            nch,
-            ((sc.detection
-                .window_s
-                .unwrap_or(crate::detect::DEFAULT_WINDOW_S)
-                / dt)
-                .round() as usize)
-                .max(16),
-        ),
+        recent: (!p.sys.saturations.is_empty()).then(|| {
+            Recent::new(
+                nch,
+                ((sc.detection
+                    .window_s
+                    .unwrap_or(crate::detect::DEFAULT_WINDOW_S)
+                    / dt)
+                    .round() as usize)
+                    .max(16),
+            )
+        }),
+        scratch: vec![0.0; nch],
         last: vec![0.0f64; nch],
         t_chunk: Vec::with_capacity(1024),
         v_chunk: Vec::with_capacity(1024 * nch),
@@ -777,11 +814,13 @@ pub fn run_prepared(
     out.flush()?;
     (out.progress)(1.0);
     let mut detection = out.monitor.report();
-    if detection.verdict == crate::detect::Verdict::LimitCycle {
+    if detection.verdict == crate::detect::Verdict::LimitCycle
+        && let Some(recent) = &out.recent
+    {
         detection.amplitudes = p
             .channels
             .iter()
-            .zip(out.recent.max_abs())
+            .zip(recent.max_abs())
             .filter(|(c, _)| c.name != "gust")
             .map(|(c, a)| (c.name.clone(), a))
             .collect();
