@@ -504,16 +504,34 @@ where
         settings.chunk_samples.clamp(1, CHUNK_COLUMNS)
     };
     let mut buf = ChunkBuffer::new(x0.len(), width);
-    let out = run(ss, input, x0, grid, settings, limit, &mut |k, t, x, w| {
-        buf.push(sink, k, t, x, w)
-    })?;
-    // A sink that stopped inside the last chunk stopped before any later limit hit.
-    let limit_hit = if buf.finish(sink) == Flow::Stop {
-        None
-    } else {
-        out.limit_hit
+    // The sink checks the samples against the limits (it has the outputs); `limit` stops the
+    // solver at the first accepted step past one.
+    let hit = RefCell::new(None);
+    let mut stats = WorkStats::default();
+    let ran = run_inner(
+        ss,
+        input,
+        x0,
+        grid,
+        settings,
+        limit,
+        false,
+        &hit,
+        &mut |k, t, x, w| buf.push(sink, k, t, x, w),
+        &mut stats,
+    );
+    // A sink that stopped inside the last chunk stopped before any later limit hit, and
+    // before the solver, running on to the chunk's end, could fail.
+    let limit_hit = match (buf.finish(sink), ran) {
+        (Flow::Stop, _) => None,
+        (Flow::Continue, Ok(())) => hit.into_inner(),
+        (Flow::Continue, Err(e)) => return Err(e),
     };
-    Ok(Outcome { limit_hit, ..out })
+    Ok(Outcome {
+        stats,
+        limit_hit,
+        stepping: None,
+    })
 }
 
 /// Integrates x' = A x + G w_g(t) from x(0) = x0 and calls `sink(k, t_k, x_k, w_g(t_k))` for
@@ -537,7 +555,10 @@ where
         return exact::run(ss, input, x0, grid, settings.chunk_samples, limit, sink);
     }
     let hit = RefCell::new(None);
-    let stats = run_inner(ss, input, x0, grid, settings, limit, &hit, sink)?;
+    let mut stats = WorkStats::default();
+    run_inner(
+        ss, input, x0, grid, settings, limit, true, &hit, sink, &mut stats,
+    )?;
     Ok(Outcome {
         stats,
         limit_hit: hit.into_inner(),
@@ -553,14 +574,15 @@ fn run_inner<D: Dim, S: Dynamics<D>>(
     grid: Grid,
     settings: &Settings,
     limit: &dyn Fn(&OVector<f64, D>) -> bool,
+    check_samples: bool,
     hit: &Hit<D>,
     sink: &mut Sink<D>,
-) -> Result<WorkStats, NumericError>
+    stats: &mut WorkStats,
+) -> Result<(), NumericError>
 where
     DefaultAllocator: Allocator<D>,
     OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
 {
-    let mut stats = WorkStats::default();
     let buf: Buf<D> = RefCell::new(Default::default());
     let breaks: Vec<f64> = input
         .breakpoints()
@@ -570,10 +592,10 @@ where
     input.prepare(grid.time(settings.chunk_samples.min(grid.n)) + grid.dt);
     if limit(&x0) {
         *hit.borrow_mut() = Some((0.0, x0));
-        return Ok(stats);
+        return Ok(());
     }
     if sink(0, 0.0, &x0, input.velocity(0.0)) == Flow::Stop {
-        return Ok(stats);
+        return Ok(());
     }
     let mut x = x0;
     let mut k = 0usize;
@@ -616,17 +638,16 @@ where
             if !on_grid && first_grid <= k_last {
                 let tg = grid.time(first_grid);
                 let (ys, done) = solve(
-                    ss, input, t, tg, 1, &x, settings, limit, hit, &buf, &mut hint, &mut stats,
-                    false,
+                    ss, input, t, tg, 1, &x, settings, limit, hit, &buf, &mut hint, stats, false,
                 )?;
                 if ys.len() < 2 || done {
-                    return Ok(stats);
+                    return Ok(());
                 }
                 x = ys[1].clone();
                 t = tg;
                 k = first_grid;
                 if sink(k, t, &x, input.velocity(t)) == Flow::Stop {
-                    return Ok(stats);
+                    return Ok(());
                 }
             }
             if k_last > k {
@@ -643,25 +664,25 @@ where
                     hit,
                     &buf,
                     &mut hint,
-                    &mut stats,
+                    stats,
                     aligned,
                 )?;
                 for (i, y) in ys.iter().enumerate().skip(1) {
                     let kk = k + i;
                     let tk = grid.time(kk);
-                    if limit(y) || y.iter().any(|v| !v.is_finite()) {
+                    if (check_samples && limit(y)) || y.iter().any(|v| !v.is_finite()) {
                         // The first sample beyond the limit is earlier than the step end.
                         if hit.borrow().as_ref().is_none_or(|(th, _)| tk < *th) {
                             *hit.borrow_mut() = Some((tk, y.clone()));
                         }
-                        return Ok(stats);
+                        return Ok(());
                     }
                     if sink(kk, tk, y, input.velocity(tk)) == Flow::Stop {
-                        return Ok(stats);
+                        return Ok(());
                     }
                 }
                 if done || ys.len() < n_out + 1 {
-                    return Ok(stats);
+                    return Ok(());
                 }
                 x = ys[n_out].clone();
                 k = k_last;
@@ -675,11 +696,10 @@ where
             }
             if stop > t {
                 let (ys, done) = solve(
-                    ss, input, t, stop, 1, &x, settings, limit, hit, &buf, &mut hint, &mut stats,
-                    false,
+                    ss, input, t, stop, 1, &x, settings, limit, hit, &buf, &mut hint, stats, false,
                 )?;
                 if ys.len() < 2 || done {
-                    return Ok(stats);
+                    return Ok(());
                 }
                 x = ys[1].clone();
                 t = stop;
@@ -687,7 +707,7 @@ where
         }
         input.forget_before(t);
     }
-    Ok(stats)
+    Ok(())
 }
 
 type Solved<D> = (Vec<OVector<f64, D>>, bool);

@@ -429,7 +429,7 @@ struct Outputs<'o, 'b> {
     peaks: Vec<(f64, f64)>,
     /// A saturating run's per-channel amplitude over the last window (a limit cycle's).
     recent: Option<Recent>,
-    /// Per channel, scratch for the chunk's sums and largest values.
+    /// Per channel, the chunk's largest |value| (scratch).
     scratch: Vec<f64>,
     /// Per position limit: (surface, its limit in its unit, samples past it, the first).
     saturated: Vec<(String, f64, usize, Option<f64>)>,
@@ -458,20 +458,12 @@ impl Outputs<'_, '_> {
     }
 
     /// The peaks (the first sample of each channel's largest |value|) over the rows of
-    /// `v_chunk` from `start`, at times `t_s`: the chunk's largest |value| per channel in one
-    /// pass, and a search for its first sample only in the channels whose peak it raised.
-    fn peaks(&mut self, start: usize, t_s: &[f64]) {
+    /// `v_chunk` from `start`, at times `t_s`, given `top`, each channel's largest |value| over
+    /// them: a search for its first sample only in the channels whose peak it raised.
+    fn peaks(&mut self, start: usize, t_s: &[f64], top: &[f64]) {
         let nch = self.d.len();
         let rows = &self.v_chunk[start..];
-        let top = &mut self.scratch;
-        top.iter_mut().for_each(|m| *m = 0.0);
-        for row in rows.chunks_exact(nch) {
-            for (m, v) in top.iter_mut().zip(row) {
-                let a = v.abs();
-                *m = if a > *m { a } else { *m };
-            }
-        }
-        for (i, (p, &m)) in self.peaks.iter_mut().zip(top.iter()).enumerate() {
+        for (i, (p, &m)) in self.peaks.iter_mut().zip(top).enumerate() {
             if m > p.0
                 && let Some(j) = rows.chunks_exact(nch).position(|r| r[i].abs() == m)
             {
@@ -510,24 +502,23 @@ impl Outputs<'_, '_> {
         let start = self.v_chunk.len();
         self.v_chunk.resize(start + end * nch, 0.0);
         let cols = self.y.as_slice().chunks_exact(nch);
+        // Each channel's largest |value| over the chunk, while writing it (for the peaks).
+        let top = &mut self.scratch;
+        top.iter_mut().for_each(|m| *m = 0.0);
         for ((out, col), &w) in self.v_chunk[start..]
             .chunks_exact_mut(nch)
             .zip(cols)
             .zip(c.w_g)
         {
-            for ((o, y), d) in out.iter_mut().zip(col).zip(&self.d) {
+            for (((o, y), d), m) in out.iter_mut().zip(col).zip(&self.d).zip(top.iter_mut()) {
                 *o = y + d * w + 0.0;
+                let a = o.abs();
+                *m = if a > *m { a } else { *m };
             }
         }
-        // Per channel, the sum of the chunk's values is finite when every value is (|v| stays
-        // below the 1e150 guard): one vectorised pass instead of a branch per value.
-        self.scratch.iter_mut().for_each(|s| *s = 0.0);
-        for row in self.v_chunk[start..].chunks_exact(nch) {
-            for (s, v) in self.scratch.iter_mut().zip(row) {
-                *s += v;
-            }
-        }
-        if self.scratch.iter().any(|s| !s.is_finite())
+        // The sum is finite when every value is (|v| stays below the 1e150 guard): one
+        // vectorised pass instead of a branch per value.
+        if !lane_sum(&self.v_chunk[start..]).is_finite()
             && let Some(bad) = self.v_chunk[start..].iter().position(|v| !v.is_finite())
         {
             let (j, i) = (bad / nch, bad % nch);
@@ -586,8 +577,19 @@ impl Outputs<'_, '_> {
                 }
             }
         }
-        self.v_chunk.truncate(start + end * nch);
-        self.peaks(start, &c.t_s[..end]);
+        if start + end * nch < self.v_chunk.len() {
+            // Stopped inside the chunk: the maxima of the samples kept.
+            self.v_chunk.truncate(start + end * nch);
+            self.scratch.iter_mut().for_each(|m| *m = 0.0);
+            for row in self.v_chunk[start..].chunks_exact(nch) {
+                for (m, v) in self.scratch.iter_mut().zip(row) {
+                    *m = m.max(v.abs());
+                }
+            }
+        }
+        let top = std::mem::take(&mut self.scratch);
+        self.peaks(start, &c.t_s[..end], &top);
+        self.scratch = top;
         if end > 0 {
             self.last
                 .copy_from_slice(&self.v_chunk[start + (end - 1) * nch..]);
@@ -668,9 +670,9 @@ pub fn run_prepared(
     };
     let nch = p.channels.len();
     let total = p.sys.states();
-    // Limits as (channel index, the non-zeros of its row, bound), checked at every accepted
-    // step and sample (a limit usually reads one or two states); a blow-up past 1e150 in any
-    // state ends the run too.
+    // Limits as (channel index, the non-zeros of its row, bound), checked by the solver at
+    // every accepted step (a limit usually reads one or two states); a blow-up past 1e150 in
+    // any state ends the run too.
     let limits: Vec<(usize, SparseRow, f64)> = sim
         .limits
         .iter()
@@ -691,13 +693,10 @@ pub fn run_prepared(
             .any(|(_, row, lim)| value(row, x).abs() > *lim)
             || x.iter().any(|v| v.abs() > 1e150)
     };
-    // The adaptive methods and rk4 stop at a limit in the integrator (at accepted steps and
-    // samples); `exact` leaves its outputs to the sink.
-    let sink_limits: Vec<(usize, f64)> = if settings.method == integrate::Method::Exact {
-        limits.iter().map(|(i, _, lim)| (*i, *lim)).collect()
-    } else {
-        Vec::new()
-    };
+    // The sink checks every sample's outputs against the limits (it has them as one product
+    // per chunk); the adaptive methods and rk4 also stop the solver at the first accepted step
+    // past one, `exact` at its guard.
+    let sink_limits: Vec<(usize, f64)> = limits.iter().map(|(i, _, lim)| (*i, *lim)).collect();
     let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
     let rows = p.monitor.nrows();
     let m = if rows <= nch && c.rows(0, rows) == p.monitor {
@@ -856,6 +855,18 @@ pub fn run_prepared(
         work: outcome.stats,
         stepping: outcome.stepping,
     })
+}
+
+/// The sum of `xs` in eight independent lanes (vectorised; not one serial chain of adds).
+fn lane_sum(xs: &[f64]) -> f64 {
+    let mut lanes = [0.0f64; 8];
+    let mut blocks = xs.chunks_exact(8);
+    for b in &mut blocks {
+        for (l, x) in lanes.iter_mut().zip(b) {
+            *l += x;
+        }
+    }
+    lanes.iter().sum::<f64>() + blocks.remainder().iter().sum::<f64>()
 }
 
 /// Per channel, the largest |value| over the last complete window of `per_window` samples and
