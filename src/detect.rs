@@ -164,7 +164,8 @@ impl Monitor {
         debug_assert_eq!(z.len(), self.channels);
         self.buf.extend_from_slice(z);
         self.buf_forced |= forced;
-        if self.samples() < self.per_window {
+        // Compared in values, not samples: no division at every sample.
+        if self.buf.len() < self.per_window * self.channels {
             return None;
         }
         self.windows += 1;

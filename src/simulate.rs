@@ -486,32 +486,31 @@ impl Outputs<'_, '_> {
     #[allow(clippy::mut_range_bound)]
     fn samples(&mut self, len: usize, c: &integrate::StateChunk<'_>) -> Flow {
         let nch = self.d.len();
-        let y = self.y.columns(0, len);
         let mut end = len;
-        if !self.limits.is_empty()
-            && let Some((j, i, v, lim)) = (0..len).find_map(|j| {
-                self.limits
-                    .iter()
-                    .find(|&&(i, lim)| y[(i, j)].abs() > lim)
-                    .map(|&(i, lim)| (j, i, y[(i, j)], lim))
+        // Per limit, the first sample past it (a strided pass along its row of Y); the run
+        // stops at the earliest, naming the first limit in order that it passes.
+        let ys = self.y.as_slice();
+        let first = self
+            .limits
+            .iter()
+            .filter_map(|&(i, lim)| {
+                let j = (0..len).find(|&j| ys[j * nch + i].abs() > lim)?;
+                Some((j, i, ys[j * nch + i], lim))
             })
-        {
+            .min_by_key(|&(j, ..)| j);
+        if let Some((j, i, v, lim)) = first {
             self.hit = Some((c.t_s[j], i, v, lim));
             end = j;
         }
         let start = self.v_chunk.len();
-        self.v_chunk.resize(start + end * nch, 0.0);
-        let cols = self.y.as_slice().chunks_exact(nch);
+        // Column j of Y is row j of the row-major chunk: a copy, then d w_g per value.
+        self.v_chunk.extend_from_slice(&ys[..end * nch]);
         // Each channel's largest |value| over the chunk, while writing it (for the peaks).
         let top = &mut self.scratch;
         top.iter_mut().for_each(|m| *m = 0.0);
-        for ((out, col), &w) in self.v_chunk[start..]
-            .chunks_exact_mut(nch)
-            .zip(cols)
-            .zip(c.w_g)
-        {
-            for (((o, y), d), m) in out.iter_mut().zip(col).zip(&self.d).zip(top.iter_mut()) {
-                *o = y + d * w + 0.0;
+        for (out, &w) in self.v_chunk[start..].chunks_exact_mut(nch).zip(c.w_g) {
+            for ((o, d), m) in out.iter_mut().zip(&self.d).zip(top.iter_mut()) {
+                *o = *o + d * w + 0.0;
                 let a = o.abs();
                 *m = if a > *m { a } else { *m };
             }
