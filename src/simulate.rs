@@ -482,13 +482,24 @@ impl Outputs<'_, '_> {
     /// the row-major `v_chunk` (column j of Y is row j), peaks are a pass over them. Stops (a
     /// limit on c . x, a non-finite value, confirmed growth, a failing observer) end the chunk
     /// at the same sample as one sample at a time would.
-    // `end` is set on the way out of the loop (a `break` follows), not to change its range.
-    #[allow(clippy::mut_range_bound)]
     fn samples(&mut self, len: usize, c: &integrate::StateChunk<'_>) -> Flow {
+        let start = self.v_chunk.len();
+        let end = self.first_past_limit(len, c);
+        let end = self.write_values(start, end, c);
+        let flow = if end < len {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        };
+        let (end, flow) = self.each_sample(end, flow, c);
+        self.keep(start, end, flow, c)
+    }
+
+    /// The chunk's samples before the first past a limit (all of them if none is): per limit,
+    /// the first sample past it (a strided pass along its row of Y); the run stops at the
+    /// earliest, naming the first limit in order that it passes.
+    fn first_past_limit(&mut self, len: usize, c: &integrate::StateChunk<'_>) -> usize {
         let nch = self.d.len();
-        let mut end = len;
-        // Per limit, the first sample past it (a strided pass along its row of Y); the run
-        // stops at the earliest, naming the first limit in order that it passes.
         let ys = self.y.as_slice();
         let first = self
             .limits
@@ -498,14 +509,22 @@ impl Outputs<'_, '_> {
                 Some((j, i, ys[j * nch + i], lim))
             })
             .min_by_key(|&(j, ..)| j);
-        if let Some((j, i, v, lim)) = first {
-            self.hit = Some((c.t_s[j], i, v, lim));
-            end = j;
+        match first {
+            Some((j, i, v, lim)) => {
+                self.hit = Some((c.t_s[j], i, v, lim));
+                j
+            }
+            None => len,
         }
-        let start = self.v_chunk.len();
+    }
+
+    /// Appends the values of samples 0..end to `v_chunk` from `start`, each channel's largest
+    /// |value| into `scratch`; returns the samples before the first non-finite one.
+    fn write_values(&mut self, start: usize, end: usize, c: &integrate::StateChunk<'_>) -> usize {
+        let nch = self.d.len();
         // Column j of Y is row j of the row-major chunk: a copy, then d w_g per value.
-        self.v_chunk.extend_from_slice(&ys[..end * nch]);
-        // Each channel's largest |value| over the chunk, while writing it (for the peaks).
+        self.v_chunk
+            .extend_from_slice(&self.y.as_slice()[..end * nch]);
         let top = &mut self.scratch;
         top.iter_mut().for_each(|m| *m = 0.0);
         for (out, &w) in self.v_chunk[start..].chunks_exact_mut(nch).zip(c.w_g) {
@@ -528,13 +547,23 @@ impl Outputs<'_, '_> {
                 }
                 .into(),
             );
-            end = j;
+            return j;
         }
-        let mut flow = if end < len {
-            Flow::Stop
-        } else {
-            Flow::Continue
-        };
+        end
+    }
+
+    /// What each sample 0..end feeds in turn: the state observers, the saturation counts and
+    /// the growth monitor. Returns the samples kept and the flow (a failing observer or
+    /// confirmed growth with `stop_on_growth` ends the chunk there).
+    // `end` is set on the way out of the loop (a `break` follows), not to change its range.
+    #[allow(clippy::mut_range_bound)]
+    fn each_sample(
+        &mut self,
+        mut end: usize,
+        mut flow: Flow,
+        c: &integrate::StateChunk<'_>,
+    ) -> (usize, Flow) {
+        let nch = self.d.len();
         let rows = self.p.monitor.nrows();
         for j in 0..end {
             let t = c.t_s[j];
@@ -545,8 +574,7 @@ impl Outputs<'_, '_> {
                 }
                 if let Err(e) = self.observers.state(t, &self.x) {
                     self.failure = Some(e);
-                    (end, flow) = (j, Flow::Stop);
-                    break;
+                    return (j, Flow::Stop);
                 }
             }
             if !self.saturated.is_empty() {
@@ -576,6 +604,19 @@ impl Outputs<'_, '_> {
                 }
             }
         }
+        (end, flow)
+    }
+
+    /// Keeps samples 0..end of the chunk written from `start`: their peaks, the last values,
+    /// their times; flushes to the observers every 1,024 samples and at a stop.
+    fn keep(
+        &mut self,
+        start: usize,
+        end: usize,
+        flow: Flow,
+        c: &integrate::StateChunk<'_>,
+    ) -> Flow {
+        let nch = self.d.len();
         if start + end * nch < self.v_chunk.len() {
             // Stopped inside the chunk: the maxima of the samples kept.
             self.v_chunk.truncate(start + end * nch);
@@ -647,6 +688,191 @@ pub fn run(
     run_prepared(sc, &prepare(sc)?, observers, progress)
 }
 
+/// Amplitude limits as (channel index, the non-zeros of its row, bound): a limit usually reads
+/// one or two states.
+type Limits = Vec<(usize, SparseRow, f64)>;
+
+/// The scenario's amplitude limits on the prepared outputs, in `simulation.limit` order.
+fn amplitude_limits(sc: &Scenario, p: &Prepared) -> Limits {
+    sc.simulation
+        .limits
+        .iter()
+        .filter_map(|(name, lim)| {
+            let i = p.channels.iter().position(|c| &c.name == name)?;
+            let nz = p.channels[i]
+                .c
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| **v != 0.0);
+            Some((i, nz.map(|(j, v)| (j, *v)).collect(), *lim))
+        })
+        .collect()
+}
+
+/// c . x over a limit row's non-zeros.
+fn row_value(row: &[(usize, f64)], x: &[f64]) -> f64 {
+    row.iter().map(|&(j, v)| v * x[j]).sum::<f64>()
+}
+
+impl<'o, 'b> Outputs<'o, 'b> {
+    /// The sink of one run: the channel and monitor rows, the monitor, and scratch sized for a
+    /// chunk of `width` samples.
+    fn new(
+        sc: &'o Scenario,
+        p: &'o Prepared,
+        observers: Tee<'o, 'b>,
+        progress: &'o mut dyn FnMut(f64),
+        limits: &'o [(usize, f64)],
+        dt: f64,
+    ) -> Self {
+        let nch = p.channels.len();
+        let total = p.sys.states();
+        let width = integrate::CHUNK_COLUMNS;
+        let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
+        let rows = p.monitor.nrows();
+        let m = if rows <= nch && c.rows(0, rows) == p.monitor {
+            None
+        } else {
+            Some(p.monitor.clone())
+        };
+        let wants_state = observers.wants_state();
+        let nonlinear = !p.sys.saturations.is_empty();
+        let mut monitor = Monitor::with_channels(&sc.detection, dt, rows, p.monitor_order);
+        monitor.set_nonlinear(nonlinear);
+        let window_s = sc
+            .detection
+            .window_s
+            .unwrap_or(crate::detect::DEFAULT_WINDOW_S);
+        Outputs {
+            sc,
+            p,
+            observers,
+            progress,
+            limits,
+            gust_spans: sc
+                .gusts
+                .iter()
+                .map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY)))
+                .collect(),
+            z: DMatrix::zeros(m.as_ref().map_or(0, |m| m.nrows()), width),
+            y: DMatrix::zeros(nch, width),
+            c,
+            d: p.channels.iter().map(|ch| ch.d).collect(),
+            m,
+            t: None,
+            wants_state,
+            x: DVector::zeros(total),
+            monitor,
+            peaks: vec![(0.0f64, 0.0f64); nch],
+            saturated: p
+                .sys
+                .saturations
+                .iter()
+                .map(|s| (s.name.clone(), s.shown_limit, 0, None))
+                .collect(),
+            recent: nonlinear.then(|| Recent::new(nch, ((window_s / dt).round() as usize).max(16))),
+            scratch: vec![0.0; nch],
+            last: vec![0.0f64; nch],
+            t_chunk: Vec::with_capacity(1024),
+            v_chunk: Vec::with_capacity(1024 * nch),
+            count: 0,
+            t_end: 0.0,
+            stop: StopReason::Completed,
+            failure: None,
+            events: Vec::new(),
+            hit: None,
+        }
+    }
+
+    /// Why the run stopped at a limit, if it did: the first sample past one (the sink's),
+    /// else the solver's stop at an accepted step past one; a solver stop past no limit is
+    /// the 1e150 guard, an error.
+    fn limit_stop(
+        &mut self,
+        limits: &Limits,
+        solver_hit: Option<&(f64, DVector<f64>)>,
+    ) -> Result<(), Error> {
+        let t_end = self.t_end;
+        let hit = self.hit.or_else(|| {
+            let (t, x) = solver_hit?;
+            limits.iter().find_map(|(i, row, lim)| {
+                let v = row_value(row, x.as_slice());
+                (v.abs() > *lim).then_some((*t, *i, v, *lim))
+            })
+        });
+        match (hit, solver_hit) {
+            (Some((t_hit, i, value, lim)), _) => {
+                let ch = &self.p.channels[i];
+                self.events.push((t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
+                self.stop = StopReason::AmplitudeLimit {
+                    t_s: t_hit,
+                    channel: ch.name.clone(),
+                    value,
+                    limit: lim,
+                };
+            }
+            (None, Some((t_hit, _))) => {
+                return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
+            }
+            (None, None) => {}
+        }
+        Ok(())
+    }
+
+    /// Each position limit the run passed: when first, and the share of samples past it (also
+    /// an event for the observers).
+    fn saturation(&mut self) -> Vec<SaturationSummary> {
+        let mut saturation = Vec::new();
+        for (name, limit, n, first) in &self.saturated {
+            if let Some(t0) = first {
+                let share = 100.0 * *n as f64 / self.count.max(1) as f64;
+                self.events.push((*t0, true, format!("saturation: the {name} command passed its position limit (+-{limit}) at t = {t0:.4} s; past it in {share:.1} % of the samples")));
+                saturation.push(SaturationSummary {
+                    surface: name.clone(),
+                    limit: *limit,
+                    first_t_s: *t0,
+                    percent_of_samples: share,
+                });
+            }
+        }
+        saturation
+    }
+
+    /// The monitor's verdict, with a limit cycle's amplitude per channel.
+    fn detection(&self) -> DetectionReport {
+        let mut detection = self.monitor.report();
+        if detection.verdict == crate::detect::Verdict::LimitCycle
+            && let Some(recent) = &self.recent
+        {
+            detection.amplitudes = self
+                .p
+                .channels
+                .iter()
+                .zip(recent.max_abs())
+                .filter(|(c, _)| c.name != "gust")
+                .map(|(c, a)| (c.name.clone(), a))
+                .collect();
+        }
+        detection
+    }
+
+    /// Per channel, its peak and final value.
+    fn peak_table(&self) -> Vec<Peak> {
+        self.p
+            .channels
+            .iter()
+            .enumerate()
+            .map(|(i, c)| Peak {
+                channel: c.name.clone(),
+                unit: c.unit.clone(),
+                max_abs: self.peaks[i].0,
+                t_s: self.peaks[i].1,
+                final_value: self.last[i],
+            })
+            .collect()
+    }
+}
+
 /// Integrates the prepared scenario from `p.x0`, feeding every observer; the report has a
 /// peak per channel.
 pub fn run_prepared(
@@ -667,98 +893,20 @@ pub fn run_prepared(
         rk4_step_s: sim.step_s,
         ..Settings::default()
     };
-    let nch = p.channels.len();
-    let total = p.sys.states();
-    // Limits as (channel index, the non-zeros of its row, bound), checked by the solver at
-    // every accepted step (a limit usually reads one or two states); a blow-up past 1e150 in
-    // any state ends the run too.
-    let limits: Vec<(usize, SparseRow, f64)> = sim
-        .limits
-        .iter()
-        .filter_map(|(name, lim)| {
-            let i = p.channels.iter().position(|c| &c.name == name)?;
-            let nz = p.channels[i]
-                .c
-                .iter()
-                .enumerate()
-                .filter(|(_, v)| **v != 0.0);
-            Some((i, nz.map(|(j, v)| (j, *v)).collect(), *lim))
-        })
-        .collect();
-    let value = |row: &[(usize, f64)], x: &[f64]| row.iter().map(|&(j, v)| v * x[j]).sum::<f64>();
+    // The solver checks the limits at every accepted step; a blow-up past 1e150 in any state
+    // ends the run too.
+    let limits = amplitude_limits(sc, p);
     let limit = |x: &[f64]| {
         limits
             .iter()
-            .any(|(_, row, lim)| value(row, x).abs() > *lim)
+            .any(|(_, row, lim)| row_value(row, x).abs() > *lim)
             || x.iter().any(|v| v.abs() > 1e150)
     };
     // The sink checks every sample's outputs against the limits (it has them as one product
     // per chunk); the adaptive methods and rk4 also stop the solver at the first accepted step
     // past one, `exact` at its guard.
     let sink_limits: Vec<(usize, f64)> = limits.iter().map(|(i, _, lim)| (*i, *lim)).collect();
-    let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
-    let rows = p.monitor.nrows();
-    let m = if rows <= nch && c.rows(0, rows) == p.monitor {
-        None
-    } else {
-        Some(p.monitor.clone())
-    };
-    let width = integrate::CHUNK_COLUMNS;
-    let observers = Tee(observers);
-    let wants_state = observers.wants_state();
-    let mut out = Outputs {
-        sc,
-        p,
-        observers,
-        progress,
-        limits: &sink_limits,
-        gust_spans: sc
-            .gusts
-            .iter()
-            .map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY)))
-            .collect(),
-        z: DMatrix::zeros(m.as_ref().map_or(0, |m| m.nrows()), width),
-        y: DMatrix::zeros(nch, width),
-        c,
-        d: p.channels.iter().map(|ch| ch.d).collect(),
-        m,
-        t: None,
-        wants_state,
-        x: DVector::zeros(total),
-        monitor: {
-            let mut m = Monitor::with_channels(&sc.detection, dt, rows, p.monitor_order);
-            m.set_nonlinear(!p.sys.saturations.is_empty());
-            m
-        },
-        peaks: vec![(0.0f64, 0.0f64); nch],
-        saturated: p
-            .sys
-            .saturations
-            .iter()
-            .map(|s| (s.name.clone(), s.shown_limit, 0, None))
-            .collect(),
-        recent: (!p.sys.saturations.is_empty()).then(|| {
-            Recent::new(
-                nch,
-                ((sc.detection
-                    .window_s
-                    .unwrap_or(crate::detect::DEFAULT_WINDOW_S)
-                    / dt)
-                    .round() as usize)
-                    .max(16),
-            )
-        }),
-        scratch: vec![0.0; nch],
-        last: vec![0.0f64; nch],
-        t_chunk: Vec::with_capacity(1024),
-        v_chunk: Vec::with_capacity(1024 * nch),
-        count: 0,
-        t_end: 0.0,
-        stop: StopReason::Completed,
-        failure: None,
-        events: Vec::new(),
-        hit: None,
-    };
+    let mut out = Outputs::new(sc, p, Tee(observers), progress, &sink_limits, dt);
     let outcome = integrate::run_chunked(
         &p.sys,
         &mut gusts,
@@ -771,70 +919,10 @@ pub fn run_prepared(
     if let Some(e) = out.failure.take() {
         return Err(e);
     }
-    let t_end = out.t_end;
-    // The first sample past a limit (the sink's), else the integrator's stop at a limit.
-    let hit = out.hit.or_else(|| {
-        let (t, x) = outcome.limit_hit.as_ref()?;
-        limits.iter().find_map(|(i, row, lim)| {
-            let v = value(row, x.as_slice());
-            (v.abs() > *lim).then_some((*t, *i, v, *lim))
-        })
-    });
-    match (hit, &outcome.limit_hit) {
-        (Some((t_hit, i, value, lim)), _) => {
-            let ch = &p.channels[i];
-            out.events.push((t_hit, true, format!("amplitude limit: |{}| = {:.4} {} exceeds {lim} at t = {t_hit:.4} s; run stopped, samples to t = {t_end:.4} s kept", ch.name, value.abs(), ch.unit)));
-            out.stop = StopReason::AmplitudeLimit {
-                t_s: t_hit,
-                channel: ch.name.clone(),
-                value,
-                limit: lim,
-            };
-        }
-        (None, Some((t_hit, _))) => {
-            return Err(NumericError::Integration { t_s: *t_hit, detail: "the state grew past 1e150 (an unstable model without an amplitude limit: set simulation.limit.<output>)".into() }.into());
-        }
-        (None, None) => {}
-    }
-    let mut saturation = Vec::new();
-    for (name, limit, n, first) in &out.saturated {
-        if let Some(t0) = first {
-            let share = 100.0 * *n as f64 / out.count.max(1) as f64;
-            out.events.push((*t0, true, format!("saturation: the {name} command passed its position limit (+-{limit}) at t = {t0:.4} s; past it in {share:.1} % of the samples")));
-            saturation.push(SaturationSummary {
-                surface: name.clone(),
-                limit: *limit,
-                first_t_s: *t0,
-                percent_of_samples: share,
-            });
-        }
-    }
+    out.limit_stop(&limits, outcome.limit_hit.as_ref())?;
+    let saturation = out.saturation();
     out.flush()?;
     (out.progress)(1.0);
-    let mut detection = out.monitor.report();
-    if detection.verdict == crate::detect::Verdict::LimitCycle
-        && let Some(recent) = &out.recent
-    {
-        detection.amplitudes = p
-            .channels
-            .iter()
-            .zip(recent.max_abs())
-            .filter(|(c, _)| c.name != "gust")
-            .map(|(c, a)| (c.name.clone(), a))
-            .collect();
-    }
-    let peaks = p
-        .channels
-        .iter()
-        .enumerate()
-        .map(|(i, c)| Peak {
-            channel: c.name.clone(),
-            unit: c.unit.clone(),
-            max_abs: out.peaks[i].0,
-            t_s: out.peaks[i].1,
-            final_value: out.last[i],
-        })
-        .collect();
     Ok(SimReport {
         scenario: sc.name.clone(),
         reference_symbol: p.model.reference_symbol,
@@ -846,10 +934,10 @@ pub fn run_prepared(
             p.model.units,
         ),
         samples: out.count,
-        t_end_s: t_end,
-        stop: out.stop,
-        peaks,
-        detection,
+        t_end_s: out.t_end,
+        stop: out.stop.clone(),
+        peaks: out.peak_table(),
+        detection: out.detection(),
         saturation,
         work: outcome.stats,
         stepping: outcome.stepping,
