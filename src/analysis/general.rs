@@ -270,13 +270,25 @@ pub fn carry_labels(prev: &[Root], predicted: &[C64], next: &mut [Root]) -> (Vec
         rest.sort_by(|a, b| a.0.total_cmp(&b.0));
         assign(&rest, &mut used_p, &mut partner);
     }
+    give_partner_labels(prev, next, &partner, &nearest, &mut clear);
+    (partner, clear)
+}
+
+/// [`carry_labels`]' last step: partners' labels onto `next`'s modes, `clear` checked on `nearest`.
+fn give_partner_labels(
+    prev: &[Root],
+    next: &mut [Root],
+    partner: &[usize],
+    nearest: &[usize],
+    clear: &mut bool,
+) {
     for (j, &i) in partner.iter().enumerate() {
         if i == usize::MAX {
             continue;
         }
         if prev[i].kind == RootKind::Mode {
             // Taking the nearest root's conjugate instead gives the same label.
-            clear &= (nearest[i] != usize::MAX
+            *clear &= (nearest[i] != usize::MAX
                 && fold(next[nearest[i]].lambda) == fold(next[j].lambda))
                 || prev[i].lambda.im.abs() < 0.05 * prev[i].lambda.re.abs();
             if next[j].kind == RootKind::Mode {
@@ -284,7 +296,6 @@ pub fn carry_labels(prev: &[Root], predicted: &[C64], next: &mut [Root]) -> (Vec
             }
         }
     }
-    (partner, clear)
 }
 
 /// A root folded into the upper half-plane: a pair and its conjugate carry one label.
@@ -932,72 +943,174 @@ fn crossings_by_polynomial(
     let mut tracker = tracker;
     let low = tracker.advance(v0)?.to_vec();
     let degree = low.len() - r;
+    let radius0 = mean_radius(&low);
+    let src = PolySource::new(model, rho, r, degree, &low, v0);
+    let Some(gp) = grid_polys(&src, grid, radius0)? else {
+        return Ok(None);
+    };
+    let polys = &gp.polys;
+    // c_r from the balanced circle is exact to ~1e-14 of the largest coefficient: its sign is
+    // trusted above 1e-9; near a sign change the small circle decides (and is refined).
+    let mut accurate: Vec<Option<f64>> = vec![None; grid.len()];
+    let mut c_exact = |k: usize| cached(&mut accurate, k, || src.c_at(grid[k]));
+    let stable = stable_sign(c_exact(0)?, &low);
+    let mut flutter = Vec::new();
+    let mut divergence = Vec::new();
+    // One Hurwitz determinant per grid speed (each serves two intervals).
+    let mut scratch = Vec::new();
+    let hs: Vec<f64> = polys.iter().map(|p| p.hurwitz_with(&mut scratch)).collect();
+    // A patch's H is exact to rounding, which can flip its sign right at a crossing: a sign
+    // change there is confirmed on the exact polynomials of its interval and both neighbours
+    // (off patches they are the grid's own, so this changes nothing).
+    let mut exact_h: Vec<Option<f64>> = vec![None; grid.len()];
+    let mut exact = |i: usize| {
+        cached(&mut exact_h, i, || {
+            src.poly(grid[i], polys[i].radius)?
+                .map(|p| p.hurwitz())
+                .ok_or_else(|| degenerate(grid[i]))
+        })
+    };
+    let scan = PolyScan {
+        src: &src,
+        grid,
+        gp: &gp,
+        hs: &hs,
+        low: &low,
+        start: &start,
+    };
+    for k in 1..grid.len() {
+        let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1))
+            .any(|j| sign_change(hs[j - 1], hs[j]));
+        let (h_lo, h_hi) = if near {
+            (exact(k - 1)?, exact(k)?)
+        } else {
+            (hs[k - 1], hs[k])
+        };
+        if near && sign_change(h_lo, h_hi) {
+            let Some(crossing) = scan.flutter_crossing(k, h_lo, h_hi, &mut scratch)? else {
+                continue;
+            };
+            flutter.push(crossing);
+        }
+        if let Some(crossing) = scan.divergence_crossing(k, stable, &mut c_exact)? {
+            divergence.push(crossing);
+        }
+    }
+    Ok(Some((low, flutter, divergence)))
+}
+
+/// The first polynomial's circle: the geometric mean of the lowest speed's non-zero |s| (or 1).
+fn mean_radius(low: &[Root]) -> f64 {
     let mags: Vec<f64> = low
         .iter()
         .filter(|x| x.kind != RootKind::Zero)
         .map(|x| x.lambda.norm().ln())
         .collect();
-    let radius0 = if mags.is_empty() {
+    if mags.is_empty() {
         1.0
     } else {
         (mags.iter().sum::<f64>() / mags.len() as f64).exp()
-    };
-    let circle = std::cell::RefCell::new(charpoly::Circle::new(model.n(), model.motion_lags()));
-    let so = std::cell::RefCell::new(model.second_order(&FlightPoint {
-        speed: v0,
-        density: rho,
-    }));
+    }
+}
+
+/// The characteristic polynomial of [`crossings_by_polynomial`] at any speed: the model, the
+/// rigid-body root count `r`, the degree of a usable polynomial, and the workspaces reused.
+struct PolySource<'m> {
+    model: &'m dyn Aeroelastic,
+    rho: f64,
+    r: usize,
+    degree: usize,
+    /// The small circle's radius for c_r: 1e-3 of the median non-zero |s| at the lowest speed.
+    small: f64,
+    circle: std::cell::RefCell<charpoly::Circle>,
+    so: std::cell::RefCell<SecondOrder>,
+}
+
+impl<'m> PolySource<'m> {
+    /// The source for `model` whose lowest speed `v0` has the roots `low`.
+    fn new(
+        model: &'m dyn Aeroelastic,
+        rho: f64,
+        r: usize,
+        degree: usize,
+        low: &[Root],
+        v0: f64,
+    ) -> Self {
+        let circle = std::cell::RefCell::new(charpoly::Circle::new(model.n(), model.motion_lags()));
+        let so = std::cell::RefCell::new(model.second_order(&FlightPoint {
+            speed: v0,
+            density: rho,
+        }));
+        let small = {
+            let mut m: Vec<f64> = low
+                .iter()
+                .filter(|x| x.kind != RootKind::Zero)
+                .map(|x| x.lambda.norm())
+                .collect();
+            m.sort_by(f64::total_cmp);
+            1e-3 * m.get(m.len() / 2).copied().unwrap_or(1.0)
+        };
+        PolySource {
+            model,
+            rho,
+            r,
+            degree,
+            small,
+            circle,
+            so,
+        }
+    }
+
     // The coefficients at one speed, before and after charpoly::scaled's normalization.
-    let raw = |v: f64, radius: f64| -> Option<Vec<f64>> {
-        let mut so = so.borrow_mut();
-        model.second_order_into(
+    /// The raw coefficients at `v` on the circle of `radius`.
+    fn raw(&self, v: f64, radius: f64) -> Option<Vec<f64>> {
+        let mut so = self.so.borrow_mut();
+        self.model.second_order_into(
             &FlightPoint {
                 speed: v,
-                density: rho,
+                density: self.rho,
             },
             &mut so,
         );
-        charpoly::coefficients(&so, radius, r, &mut circle.borrow_mut())
-    };
-    let poly = |v: f64, radius: f64| -> Result<Option<charpoly::ScaledPoly>, NumericError> {
+        charpoly::coefficients(&so, radius, self.r, &mut self.circle.borrow_mut())
+    }
+
+    /// The normalized polynomial at `v`, None unless usable.
+    fn poly(&self, v: f64, radius: f64) -> Result<Option<charpoly::ScaledPoly>, NumericError> {
         if !(v.is_finite() && v > 0.0) {
             return Err(NumericError::Eigen {
                 speed: v,
                 detail: "speed must be positive and finite".into(),
             });
         }
-        Ok(raw(v, radius)
+        Ok(self
+            .raw(v, radius)
             .and_then(|a| charpoly::normalized(radius, a))
-            .filter(|p| usable(p, degree)))
-    };
-    let refine = |v: f64, guess: C64| -> Option<(C64, f64)> {
-        let mut so = so.borrow_mut();
-        model.second_order_into(
+            .filter(|p| usable(p, self.degree)))
+    }
+
+    /// A root of det D(s) at `v` by Newton from `guess`.
+    fn refine(&self, v: f64, guess: C64) -> Option<(C64, f64)> {
+        let mut so = self.so.borrow_mut();
+        self.model.second_order_into(
             &FlightPoint {
                 speed: v,
-                density: rho,
+                density: self.rho,
             },
             &mut so,
         );
         charpoly::refine_root(&so, guess)
-    };
-    let small = {
-        let mut m: Vec<f64> = low
-            .iter()
-            .filter(|x| x.kind != RootKind::Zero)
-            .map(|x| x.lambda.norm())
-            .collect();
-        m.sort_by(f64::total_cmp);
-        1e-3 * m.get(m.len() / 2).copied().unwrap_or(1.0)
-    };
-    let c_at = |v: f64| -> Result<f64, NumericError> {
+    }
+
+    /// c_r at `v` on the small circle; an error where it is not finite.
+    fn c_at(&self, v: f64) -> Result<f64, NumericError> {
         let c = charpoly::low_coefficient(
-            &model.second_order(&FlightPoint {
+            &self.model.second_order(&FlightPoint {
                 speed: v,
-                density: rho,
+                density: self.rho,
             }),
-            r,
-            small,
+            self.r,
+            self.small,
         );
         if c.is_finite() {
             Ok(c)
@@ -1007,7 +1120,26 @@ fn crossings_by_polynomial(
                 detail: "divergence determinant not finite".into(),
             })
         }
-    };
+    }
+}
+
+/// The grid's polynomials: one per grid speed, the patches, and which one each speed was taken
+/// from.
+struct GridPolys {
+    polys: Vec<charpoly::ScaledPoly>,
+    patches: Vec<charpoly::SpeedPatch>,
+    patch_of: Vec<Option<usize>>,
+}
+
+/// The polynomial at every grid speed, from patches where they hold; None where one is unusable.
+fn grid_polys(
+    src: &PolySource,
+    grid: &[f64],
+    radius0: f64,
+) -> Result<Option<GridPolys>, NumericError> {
+    let (model, r, degree) = (src.model, src.r, src.degree);
+    let poly = |v: f64, radius: f64| src.poly(v, radius);
+    let raw = |v: f64, radius: f64| src.raw(v, radius);
     let mut polys: Vec<charpoly::ScaledPoly> = Vec::with_capacity(grid.len());
     let mut radius = radius0;
     // c_j has degree N - j in V (charpoly::SpeedPatch), the kept ones N - r at most.
@@ -1055,113 +1187,126 @@ fn crossings_by_polynomial(
         }
         k = end;
     }
-    // c_r from the balanced circle is exact to ~1e-14 of the largest coefficient: its sign is
-    // trusted above 1e-9; near a sign change the small circle decides (and is refined).
-    let mut accurate: Vec<Option<f64>> = vec![None; grid.len()];
-    let mut c_exact = |k: usize| cached(&mut accurate, k, || c_at(grid[k]));
-    let stable = stable_sign(c_exact(0)?, &low);
-    let mut flutter = Vec::new();
-    let mut divergence = Vec::new();
-    // One Hurwitz determinant per grid speed (each serves two intervals).
-    let mut scratch = Vec::new();
-    let hs: Vec<f64> = polys.iter().map(|p| p.hurwitz_with(&mut scratch)).collect();
-    // A patch's H is exact to rounding, which can flip its sign right at a crossing: a sign
-    // change there is confirmed on the exact polynomials of its interval and both neighbours
-    // (off patches they are the grid's own, so this changes nothing).
-    let mut exact_h: Vec<Option<f64>> = vec![None; grid.len()];
-    let mut exact = |i: usize| {
-        cached(&mut exact_h, i, || {
-            poly(grid[i], polys[i].radius)?
-                .map(|p| p.hurwitz())
-                .ok_or_else(|| degenerate(grid[i]))
-        })
-    };
-    for k in 1..grid.len() {
+    Ok(Some(GridPolys {
+        polys,
+        patches,
+        patch_of,
+    }))
+}
+
+/// What a flutter crossing found on the polynomial grid reads: the source, the grid with its
+/// polynomials and Hurwitz determinants `hs`, the lowest speed's roots and its tracker.
+struct PolyScan<'a, 'm> {
+    src: &'a PolySource<'m>,
+    grid: &'a [f64],
+    gp: &'a GridPolys,
+    hs: &'a [f64],
+    low: &'a [Root],
+    start: &'a Tracker<'m>,
+}
+
+impl PolyScan<'_, '_> {
+    /// The labelled crossing where H changes sign over grid interval k (None: no pair on the axis).
+    fn flutter_crossing(
+        &self,
+        k: usize,
+        h_lo: f64,
+        h_hi: f64,
+        scratch: &mut Vec<f64>,
+    ) -> Result<Option<FlutterCrossing>, NumericError> {
+        let (src, grid, hs) = (self.src, self.grid, self.hs);
+        let (model, rho, degree) = (src.model, src.rho, src.degree);
+        let (polys, patches, patch_of) = (&self.gp.polys, &self.gp.patches, &self.gp.patch_of);
+        let poly = |v: f64, radius: f64| src.poly(v, radius);
+        let refine = |v: f64, guess: C64| src.refine(v, guess);
         let lo = &polys[k - 1];
-        let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1))
-            .any(|j| sign_change(hs[j - 1], hs[j]));
-        let (h_lo, h_hi) = if near {
-            (exact(k - 1)?, exact(k)?)
-        } else {
-            (hs[k - 1], hs[k])
+        // To 1e-9: the polish's secant steps in speed take the rest.
+        // Inside a patch whose H changes sign here too, on the patch (its H is that of the
+        // exact polynomials to their rounding), else on exact polynomials.
+        let inside = match (patch_of[k - 1], patch_of[k]) {
+            (Some(a), Some(b)) if a == b && sign_change(hs[k - 1], hs[k]) => Some(&patches[a]),
+            _ => None,
         };
-        if near && sign_change(h_lo, h_hi) {
-            // To 1e-9: the polish's secant steps in speed take the rest.
-            // Inside a patch whose H changes sign here too, on the patch (its H is that of the
-            // exact polynomials to their rounding), else on exact polynomials.
-            let inside = match (patch_of[k - 1], patch_of[k]) {
-                (Some(a), Some(b)) if a == b && sign_change(hs[k - 1], hs[k]) => Some(&patches[a]),
-                _ => None,
-            };
-            let v_h = match inside {
-                Some(patch) => {
-                    let mut f = |x: f64| {
-                        patch
-                            .at(x)
-                            .filter(|p| usable(p, degree))
-                            .map(|p| p.hurwitz_with(&mut scratch))
-                            .ok_or_else(|| degenerate(x))
-                    };
-                    root_in_bracket(&mut f, grid[k - 1], grid[k], hs[k - 1], hs[k], 1e-9)?
+        let v_h = match inside {
+            Some(patch) => {
+                let mut f = |x: f64| {
+                    patch
+                        .at(x)
+                        .filter(|p| usable(p, degree))
+                        .map(|p| p.hurwitz_with(scratch))
+                        .ok_or_else(|| degenerate(x))
+                };
+                root_in_bracket(&mut f, grid[k - 1], grid[k], hs[k - 1], hs[k], 1e-9)?
+            }
+            None => {
+                let mut f = |x: f64| {
+                    poly(x, lo.radius)?
+                        .map(|p| p.hurwitz())
+                        .ok_or_else(|| degenerate(x))
+                };
+                root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi, 1e-9)?
+            }
+        };
+        // H also vanishes where two real roots are opposite; only a pair on the axis counts.
+        // The crossing is then polished on det D(s) itself (Newton from the polynomial's
+        // root, secant steps in speed), so its accuracy does not depend on the
+        // interpolated coefficients; where that cannot vouch for itself, on the eigenvalues.
+        let polished = match polish_on_polynomial(
+            &poly,
+            &refine,
+            v_h,
+            grid[k - 1],
+            grid[k],
+            lo.radius,
+            scratch,
+        )? {
+            Some(x) => x,
+            None => polish(model, rho, v_h, grid[k - 1], grid[k])?,
+        };
+        let Some((vc, root, rising)) = polished else {
+            return Ok(None);
+        };
+        // Newton cannot follow a pair back through the double real root it was born from;
+        // then the labels are carried over the grid by eigenvectors, as the eigenvalue path does.
+        let mode = match label_back(&polys[..k], grid, self.low, root, &poly)? {
+            Some(m) => m,
+            None => {
+                let mut t = self.start.clone();
+                for &v in &grid[..k] {
+                    t.advance(v)?;
                 }
-                None => {
-                    let mut f = |x: f64| {
-                        poly(x, lo.radius)?
-                            .map(|p| p.hurwitz())
-                            .ok_or_else(|| degenerate(x))
-                    };
-                    root_in_bracket(&mut f, grid[k - 1], grid[k], h_lo, h_hi, 1e-9)?
-                }
-            };
-            // H also vanishes where two real roots are opposite; only a pair on the axis counts.
-            // The crossing is then polished on det D(s) itself (Newton from the polynomial's
-            // root, secant steps in speed), so its accuracy does not depend on the
-            // interpolated coefficients; where that cannot vouch for itself, on the eigenvalues.
-            let polished = match polish_on_polynomial(
-                &poly,
-                &refine,
-                v_h,
-                grid[k - 1],
-                grid[k],
-                lo.radius,
-                &mut scratch,
-            )? {
-                Some(x) => x,
-                None => polish(model, rho, v_h, grid[k - 1], grid[k])?,
-            };
-            let Some((vc, root, rising)) = polished else {
-                continue;
-            };
-            // Newton cannot follow a pair back through the double real root it was born from;
-            // then the labels are carried over the grid by eigenvectors, as the eigenvalue path does.
-            let mode = match label_back(&polys[..k], grid, &low, root, &poly)? {
-                Some(m) => m,
-                None => {
-                    let mut t = start.clone();
-                    for &v in &grid[..k] {
-                        t.advance(v)?;
-                    }
-                    nearest_label(t.advance(vc)?, root)
-                }
-            };
-            flutter.push(flutter_at(model, vc, root, rising, mode));
-        }
+                nearest_label(t.advance(vc)?, root)
+            }
+        };
+        Ok(Some(flutter_at(model, vc, root, rising, mode)))
+    }
+
+    /// The divergence crossing where c_r (`c_exact`) changes sign over grid interval k, if any.
+    fn divergence_crossing(
+        &self,
+        k: usize,
+        stable: bool,
+        c_exact: &mut dyn FnMut(usize) -> Result<f64, NumericError>,
+    ) -> Result<Option<DivergenceCrossing>, NumericError> {
+        let (src, grid, polys) = (self.src, self.grid, &self.gp.polys);
+        let model = src.model;
+        let lo = &polys[k - 1];
         let (a_lo, a_hi) = (lo.a[0], polys[k].a[0]);
         if (a_lo > 0.0) != (a_hi > 0.0) || a_lo.abs().min(a_hi.abs()) < 1e-9 {
             let (c_prev, c) = (c_exact(k - 1)?, c_exact(k)?);
             if sign_change(c_prev, c) {
-                let mut f = |x: f64| c_at(x);
+                let mut f = |x: f64| src.c_at(x);
                 let vc = root_in_bracket(&mut f, grid[k - 1], grid[k], c_prev, c, 1e-13)?;
                 let onset = (c > 0.0) != stable;
-                divergence.push(DivergenceCrossing {
+                return Ok(Some(DivergenceCrossing {
                     speed: vc,
                     speed_ratio: model.reference_speed().map(|r| vc / r),
                     onset,
-                });
+                }));
             }
         }
+        Ok(None)
     }
-    Ok(Some((low, flutter, divergence)))
 }
 
 /// a and b are non-zero and of opposite signs.
@@ -1393,25 +1538,27 @@ fn degenerate(v: f64) -> NumericError {
     }
 }
 
-/// The low-speed label of the root `root` found between `grid[polys.len() - 1]` and the next grid
-/// speed: Newton continuation on the stored polynomials down to `grid[0]` (sub-steps where a grid
-/// step exceeds 5% of speed and the straight-line prediction does not hold over it), then the
-/// nearest labelled root there.
-fn label_back(
-    polys: &[charpoly::ScaledPoly],
-    grid: &[f64],
-    low: &[Root],
-    root: C64,
-    poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
-) -> Result<Option<String>, NumericError> {
-    let mut s = root;
+/// Where [`label_back`]'s walk down in speed stands, for its Newton steps' predictions.
+struct Walk {
     // The previous (speed, root) of the walk: Newton starts from the straight-line prediction
     // through the last two, and its answer is kept only when the correction is small against the
     // predicted move (the same branch; near a collision of two real roots it is not), else
     // Newton starts again from the last root, as without a prediction.
-    let mut last: Option<(f64, C64)> = None;
-    let mut v_s = grid[polys.len()];
-    let mut step = |p: &charpoly::ScaledPoly, v: f64, s: &mut C64, predicted_only: bool| -> bool {
+    last: Option<(f64, C64)>,
+    /// The speed of the walk's current root.
+    v_s: f64,
+}
+
+impl Walk {
+    /// Moves `s` onto `p` at `v` (by the prediction alone if `predicted_only`); false: `s` kept.
+    fn step(
+        &mut self,
+        p: &charpoly::ScaledPoly,
+        v: f64,
+        s: &mut C64,
+        predicted_only: bool,
+    ) -> bool {
+        let (last, v_s) = (self.last, self.v_s);
         let predicted = match last {
             Some((v_l, s_l)) if v_l != v_s => Some(*s + (*s - s_l) * ((v - v_s) / (v_s - v_l))),
             _ => None,
@@ -1434,10 +1581,28 @@ fn label_back(
         if next.im.abs() < 0.05 * next.re.abs() {
             return false;
         }
-        last = Some((v_s, *s));
-        v_s = v;
+        self.last = Some((v_s, *s));
+        self.v_s = v;
         *s = next;
         true
+    }
+}
+
+/// The low-speed label of the root `root` found between `grid[polys.len() - 1]` and the next grid
+/// speed: Newton continuation on the stored polynomials down to `grid[0]` (sub-steps where a grid
+/// step exceeds 5% of speed and the straight-line prediction does not hold over it), then the
+/// nearest labelled root there.
+fn label_back(
+    polys: &[charpoly::ScaledPoly],
+    grid: &[f64],
+    low: &[Root],
+    root: C64,
+    poly: &dyn Fn(f64, f64) -> Result<Option<charpoly::ScaledPoly>, NumericError>,
+) -> Result<Option<String>, NumericError> {
+    let mut s = root;
+    let mut walk = Walk {
+        last: None,
+        v_s: grid[polys.len()],
     };
     // Down the grid with a stride that doubles (to 16 grid speeds, 5 % of speed) while the
     // prediction holds and falls back to single grid steps where it does not: where the root
@@ -1447,7 +1612,7 @@ fn label_back(
     while k > 0 {
         if stride > 1 {
             let j = k.saturating_sub(stride);
-            let ok = grid[j] * 1.05 >= grid[k] && step(&polys[j], grid[j], &mut s, true);
+            let ok = grid[j] * 1.05 >= grid[k] && walk.step(&polys[j], grid[j], &mut s, true);
             if ok {
                 k = j;
                 stride = (2 * stride).min(16);
@@ -1460,7 +1625,7 @@ fn label_back(
         let v_above = grid[k];
         let sub = ((v_above / grid[k1]).ln() / 0.05).ceil().max(1.0) as usize;
         // Where the prediction holds, a grid step longer than 5 % needs no sub-steps either.
-        if sub > 1 && step(&polys[k1], grid[k1], &mut s, true) {
+        if sub > 1 && walk.step(&polys[k1], grid[k1], &mut s, true) {
             k = k1;
             stride = 2;
             continue;
@@ -1470,11 +1635,11 @@ fn label_back(
             let Some(p) = poly(v, polys[k1].radius)? else {
                 return Ok(None);
             };
-            if !step(&p, v, &mut s, false) {
+            if !walk.step(&p, v, &mut s, false) {
                 return Ok(None);
             }
         }
-        if !step(&polys[k1], grid[k1], &mut s, false) {
+        if !walk.step(&polys[k1], grid[k1], &mut s, false) {
             return Ok(None);
         }
         k = k1;
