@@ -4,6 +4,7 @@
 use serde::Serialize;
 
 use crate::aero::{self, Theory};
+use crate::analysis::general::Stability;
 use crate::error::NumericError;
 use crate::model::Model;
 use crate::stability::Critical;
@@ -102,21 +103,16 @@ pub fn compare(
         crate::analysis::general::stability(&mm, model.derived.rho, from * v_dc, to * v_dc, steps)
     };
     let st = one(&Theory::QuasiSteady)?;
-    let qf = st.first_flutter();
     // The rigid-body static instability comes from k = 0, where every theory has C = 1.
     let low_qs = st.critical == Critical::UnstableAtLowSpeed;
     let qd = st.first_divergence().map(|d| d.speed / v_dc);
-    let qs = TheoryRow {
-        theory: "quasi-steady, C(k) = 1".into(),
-        method: "eigenvalues, 6 states".into(),
-        flutter_speed_ratio: qf.map(|f| f.speed / v_dc),
-        flutter_frequency: qf.map(|f| f.frequency),
-        reduced_frequency: qf.map(|f| f.reduced_frequency),
-        reduced_frequency_paper: qf.map(|f| f.reduced_frequency * cos),
-        flutter_mode: qf.map(|f| f.mode.clone()),
-        divergence_speed_ratio: qd,
-        critical: Critical::first(low_qs, from, qf.map(|f| f.speed / v_dc), qd).0,
-    };
+    let scale = RowScale { v_dc, cos, from };
+    let qs = eigen_row(
+        &st,
+        "quasi-steady, C(k) = 1".into(),
+        "eigenvalues, 6 states".into(),
+        scale,
+    );
     let unsteady = opts.unsteady_theory(theory);
     let Theory::Unsteady { wagner, .. } = &unsteady else {
         return Err(NumericError::Other(
@@ -124,36 +120,85 @@ pub fn compare(
         ));
     };
     let g = one(&unsteady)?;
-    let gf = g.first_flutter();
-    let gd = g.first_divergence().map(|d| d.speed / v_dc);
     let nl = wagner.len();
-    let ss = TheoryRow {
-        theory: match fit {
-            Some(f) => format!("unsteady, fit ({nl} terms, err {:.1e})", f.max_error),
-            None => format!(
-                "unsteady, Wagner ({nl} terms{})",
-                if wagner.as_slice() == aero::JONES_WAGNER {
-                    ", R.T. Jones"
-                } else {
-                    ""
-                }
-            ),
-        },
-        method: format!("eigenvalues, {} states", 6 + 3 * nl),
-        flutter_speed_ratio: gf.map(|f| f.speed / model.v_dc),
-        flutter_frequency: gf.map(|f| f.frequency),
-        reduced_frequency: gf.map(|f| f.reduced_frequency),
-        reduced_frequency_paper: gf.map(|f| f.reduced_frequency * cos),
-        flutter_mode: gf.map(|f| f.mode.clone()),
-        divergence_speed_ratio: gd,
+    let ss = eigen_row(
+        &g,
+        unsteady_name(wagner, fit),
+        format!("eigenvalues, {} states", 6 + 3 * nl),
+        scale,
+    );
+    let pk_row = pk_row(model, opts, low_qs, qd)?;
+    let shift = |r: &TheoryRow| match (r.flutter_speed_ratio, qs.flutter_speed_ratio) {
+        (Some(a), Some(b)) => Some((a - b) / b),
+        _ => None,
+    };
+    let (shift_state_space, shift_pk) = (shift(&ss), shift(&pk_row));
+    Ok(Comparison {
+        v_dc: model.v_dc,
+        searched: [from, to],
+        rows: vec![qs, ss, pk_row],
+        shift_state_space,
+        shift_pk,
+    })
+}
+
+/// What turns an eigenvalue sweep's onsets into a row's ratios: V_DC, the sweep's cosine (the
+/// paper's k from the normal-flow one) and the lowest ratio searched (the critical verdict's).
+#[derive(Debug, Clone, Copy)]
+struct RowScale {
+    v_dc: f64,
+    cos: f64,
+    from: f64,
+}
+
+/// One eigenvalue sweep's row: the quasi-steady and unsteady state-space rows read theirs alike.
+fn eigen_row(st: &Stability, theory: String, method: String, s: RowScale) -> TheoryRow {
+    let RowScale { v_dc, cos, from } = s;
+    let f = st.first_flutter();
+    let d = st.first_divergence().map(|d| d.speed / v_dc);
+    TheoryRow {
+        theory,
+        method,
+        flutter_speed_ratio: f.map(|f| f.speed / v_dc),
+        flutter_frequency: f.map(|f| f.frequency),
+        reduced_frequency: f.map(|f| f.reduced_frequency),
+        reduced_frequency_paper: f.map(|f| f.reduced_frequency * cos),
+        flutter_mode: f.map(|f| f.mode.clone()),
+        divergence_speed_ratio: d,
         critical: Critical::first(
-            g.critical == Critical::UnstableAtLowSpeed,
+            st.critical == Critical::UnstableAtLowSpeed,
             from,
-            gf.map(|f| f.speed / model.v_dc),
-            gd,
+            f.map(|f| f.speed / v_dc),
+            d,
         )
         .0,
-    };
+    }
+}
+
+/// The unsteady state-space row's name: the fit's terms and error, else the Wagner terms'.
+fn unsteady_name(wagner: &[(f64, f64)], fit: Option<&aero::WagnerFit>) -> String {
+    let nl = wagner.len();
+    match fit {
+        Some(f) => format!("unsteady, fit ({nl} terms, err {:.1e})", f.max_error),
+        None => format!(
+            "unsteady, Wagner ({nl} terms{})",
+            if wagner == aero::JONES_WAGNER {
+                ", R.T. Jones"
+            } else {
+                ""
+            }
+        ),
+    }
+}
+
+/// The p-k row (Theodorsen's C(k)); its divergence and low-speed verdict are the quasi-steady's.
+fn pk_row(
+    model: &Model,
+    opts: &CompareOptions,
+    low_qs: bool,
+    qd: Option<f64>,
+) -> Result<TheoryRow, NumericError> {
+    let (from, to, steps) = (opts.from_ratio, opts.to_ratio, opts.steps);
     let p = crate::analysis::pk::flutter(
         model,
         &aero::theodorsen,
@@ -166,7 +211,7 @@ pub fn compare(
     )?;
     let pf = p.flutter.iter().find(|f| f.onset);
     // At k = 0, C = 1: the p-k divergence is the quasi-steady one.
-    let pk_row = TheoryRow {
+    Ok(TheoryRow {
         theory: "unsteady, Theodorsen C(k)".into(),
         method: "p-k".into(),
         flutter_speed_ratio: pf.map(|f| f.speed_ratio),
@@ -176,17 +221,5 @@ pub fn compare(
         flutter_mode: pf.map(|f| f.mode.clone()),
         divergence_speed_ratio: qd,
         critical: Critical::first(low_qs, from, pf.map(|f| f.speed_ratio), qd).0,
-    };
-    let shift = |r: &TheoryRow| match (r.flutter_speed_ratio, qs.flutter_speed_ratio) {
-        (Some(a), Some(b)) => Some((a - b) / b),
-        _ => None,
-    };
-    let (shift_state_space, shift_pk) = (shift(&ss), shift(&pk_row));
-    Ok(Comparison {
-        v_dc: model.v_dc,
-        searched: [from, to],
-        rows: vec![qs, ss, pk_row],
-        shift_state_space,
-        shift_pk,
     })
 }
