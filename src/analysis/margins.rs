@@ -245,13 +245,7 @@ pub fn margins(
     opts: &MarginOptions,
 ) -> Result<Margins, NumericError> {
     let rr = ReturnRatio::new(open, lp, surface, f)?;
-    let mags: Vec<f64> = rr.roots.iter().map(|r| r.norm()).collect();
-    let top = mags.iter().copied().fold(0.0, f64::max).max(1e-300);
-    let small = mags
-        .iter()
-        .copied()
-        .filter(|m| *m > 1e-6 * top)
-        .fold(f64::INFINITY, f64::min);
+    let (top, small) = root_scale(&rr);
     let lo = opts.omega_min.unwrap_or(1e-3 * small.min(top));
     let hi = opts.omega_max.unwrap_or(100.0 * top);
     if !(lo > 0.0 && hi > lo && lo.is_finite() && hi.is_finite()) {
@@ -288,6 +282,44 @@ pub fn margins(
             margin: 20.0 * (-1.0 / l0.re).log10(),
         });
     }
+    grid_crossings(
+        &rr,
+        &grid,
+        &values,
+        &mut gain_crossings,
+        &mut phase_crossings,
+    );
+    let open_loop_unstable = rr.roots.iter().filter(|r| r.re > 1e-9 * top).count();
+    Ok(Margins {
+        surface: lp.surfaces[surface].name.clone(),
+        speed: f.speed,
+        gain_crossings,
+        phase_crossings,
+        open_loop_unstable,
+    })
+}
+
+/// The largest root |s| (at least 1e-300) and the smallest above 1e-6 of it: the range's scale.
+fn root_scale(rr: &ReturnRatio) -> (f64, f64) {
+    let mags: Vec<f64> = rr.roots.iter().map(|r| r.norm()).collect();
+    let top = mags.iter().copied().fold(0.0, f64::max).max(1e-300);
+    let small = mags
+        .iter()
+        .copied()
+        .filter(|m| *m > 1e-6 * top)
+        .fold(f64::INFINITY, f64::min);
+    (top, small)
+}
+
+/// The gain and phase crossings between the grid's points (`values` = L there), in grid order.
+fn grid_crossings(
+    rr: &ReturnRatio,
+    grid: &[f64],
+    values: &[C64],
+    gain_crossings: &mut Vec<Crossing>,
+    phase_crossings: &mut Vec<Crossing>,
+) {
+    let points = grid.len() - 1;
     for i in 0..points {
         let (w0, w1) = (grid[i], grid[i + 1]);
         let (l0, l1) = (values[i], values[i + 1]);
@@ -315,14 +347,6 @@ pub fn margins(
             });
         }
     }
-    let open_loop_unstable = rr.roots.iter().filter(|r| r.re > 1e-9 * top).count();
-    Ok(Margins {
-        surface: lp.surfaces[surface].name.clone(),
-        speed: f.speed,
-        gain_crossings,
-        phase_crossings,
-        open_loop_unstable,
-    })
 }
 
 /// A sign change of `f` in [a, b], bisected on log omega to 1e-13 relative.
