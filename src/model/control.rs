@@ -201,16 +201,54 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
     let na = n + dynamic.len() + nc;
     // The controller's coordinates follow the actuators'.
     let zeta0 = n + dynamic.len();
-    let grow = |m: &DMatrix<f64>| {
-        let mut g = DMatrix::zeros(na, na);
-        g.view_mut((0, 0), (n, n)).copy_from(m);
+    let lay = Layout { n, nc, na, zeta0 };
+    let mut cl = grown(open, lay);
+    let closed = add_actuators(&mut cl, open, lp, lay);
+    if let Some(ctl) = &lp.controller {
+        add_controller(&mut cl, lp, ctl, &closed, lay);
+    }
+    let sensors: Vec<OutputDef> = lp.sensors.iter().map(|o| o.padded(na)).collect();
+    cl.outputs = open.outputs.iter().map(|o| o.padded(na)).collect();
+    add_surface_outputs(&mut cl, lp, &closed, &sensors, lay);
+    if let Some(g) = &mut cl.geometry {
+        let points = g.points.len();
+        g.shapes.resize(na, DMatrix::zeros(points, 3));
+    }
+    let rows = feedback_rows(lp, &closed, lay);
+    cl.feedback = Some(Arc::new(Feedback { sensors, rows }));
+    cl
+}
+
+/// Where [`close`]'s coordinates lie: the open model's `n`, the `nc` controller states from
+/// `zeta0` on (after the actuators), `na` in all.
+#[derive(Debug, Clone, Copy)]
+struct Layout {
+    n: usize,
+    nc: usize,
+    na: usize,
+    zeta0: usize,
+}
+
+impl Layout {
+    /// An open model's n x n matrix in the top-left corner of an na x na zero one.
+    fn grow(&self, m: &DMatrix<f64>) -> DMatrix<f64> {
+        let mut g = DMatrix::zeros(self.na, self.na);
+        g.view_mut((0, 0), (self.n, self.n)).copy_from(m);
         g
-    };
-    let grow_v = |v: &DVector<f64>| {
-        let mut g = DVector::zeros(na);
-        g.rows_mut(0, n).copy_from(v);
+    }
+
+    /// An open model's n-vector in the first rows of an na zero vector.
+    fn grow_v(&self, v: &DVector<f64>) -> DVector<f64> {
+        let mut g = DVector::zeros(self.na);
+        g.rows_mut(0, self.n).copy_from(v);
         g
-    };
+    }
+}
+
+/// `open` grown to the closed model's coordinates (zeros in the new ones), before the loop's terms.
+fn grown(open: &MatrixModel, lay: Layout) -> MatrixModel {
+    let grow = |m: &DMatrix<f64>| lay.grow(m);
+    let grow_v = |v: &DVector<f64>| lay.grow_v(v);
     let mut cl = open.clone();
     cl.mass = grow(&open.mass);
     cl.damping = grow(&open.damping);
@@ -236,6 +274,12 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
             ..c.clone()
         })
         .collect();
+    cl
+}
+
+/// Each second-order actuator's coordinate and row in `cl`, and what the later steps read of it.
+fn add_actuators(cl: &mut MatrixModel, open: &MatrixModel, lp: &Loop, lay: Layout) -> Vec<Closed> {
+    let n = lay.n;
     let mut closed = Vec::with_capacity(lp.surfaces.len());
     for (si, s) in lp.surfaces.iter().enumerate() {
         let c = &open.controls[s.control];
@@ -268,33 +312,52 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
         };
         closed.push(Closed {
             actuator,
-            b0: grow_v(&c.b0),
+            b0: lay.grow_v(&c.b0),
         });
     }
-    if let Some(ctl) = &lp.controller {
-        for j in 0..nc {
-            let z = zeta0 + j;
-            cl.mass[(z, z)] = 1.0;
-            for l in 0..nc {
-                cl.damping[(z, zeta0 + l)] = -ctl.a[(j, l)];
-            }
-            cl.dofs.push(format!("controller_{j}"));
-            cl.rigid.push(true);
-            cl.mode_labels.push("controller".into());
+    closed
+}
+
+/// The controller's neutral coordinates in `cl`, and its velocities in the actuators' rows.
+fn add_controller(
+    cl: &mut MatrixModel,
+    lp: &Loop,
+    ctl: &Controller,
+    closed: &[Closed],
+    lay: Layout,
+) {
+    let Layout { nc, zeta0, .. } = lay;
+    for j in 0..nc {
+        let z = zeta0 + j;
+        cl.mass[(z, z)] = 1.0;
+        for l in 0..nc {
+            cl.damping[(z, zeta0 + l)] = -ctl.a[(j, l)];
         }
-        // A surface with an actuator reads the controller's velocities in its own row:
-        // delta'' / omega^2 + ... + delta + k C_c zeta' + k D y = 0.
-        for (i, (s, c)) in lp.surfaces.iter().zip(&closed).enumerate() {
-            if let Some(p) = c.actuator {
-                for j in 0..nc {
-                    cl.damping[(p, zeta0 + j)] = s.to_control * ctl.c[(i, j)];
-                }
+        cl.dofs.push(format!("controller_{j}"));
+        cl.rigid.push(true);
+        cl.mode_labels.push("controller".into());
+    }
+    // A surface with an actuator reads the controller's velocities in its own row:
+    // delta'' / omega^2 + ... + delta + k C_c zeta' + k D y = 0.
+    for (i, (s, c)) in lp.surfaces.iter().zip(closed).enumerate() {
+        if let Some(p) = c.actuator {
+            for j in 0..nc {
+                cl.damping[(p, zeta0 + j)] = s.to_control * ctl.c[(i, j)];
             }
         }
     }
-    let sensors: Vec<OutputDef> = lp.sensors.iter().map(|o| o.padded(na)).collect();
-    cl.outputs = open.outputs.iter().map(|o| o.padded(na)).collect();
-    for (i, (s, c)) in lp.surfaces.iter().zip(&closed).enumerate() {
+}
+
+/// Each surface's channels on `cl`'s outputs: its command (ideal), or deflection, rate, command.
+fn add_surface_outputs(
+    cl: &mut MatrixModel,
+    lp: &Loop,
+    closed: &[Closed],
+    sensors: &[OutputDef],
+    lay: Layout,
+) {
+    let Layout { nc, na, zeta0, .. } = lay;
+    for (i, (s, c)) in lp.surfaces.iter().zip(closed).enumerate() {
         let terms: Vec<(f64, &OutputDef)> = sensors
             .iter()
             .enumerate()
@@ -337,12 +400,13 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
             }
         }
     }
-    if let Some(g) = &mut cl.geometry {
-        let points = g.points.len();
-        g.shapes.resize(na, DMatrix::zeros(points, 3));
-    }
+}
+
+/// The terms [`Feedback::apply`] adds at each flight point: per surface, then per controller state.
+fn feedback_rows(lp: &Loop, closed: &[Closed], lay: Layout) -> Vec<FeedbackRow> {
+    let Layout { nc, na, zeta0, .. } = lay;
     let mut rows = Vec::new();
-    for (i, (s, c)) in lp.surfaces.iter().zip(&closed).enumerate() {
+    for (i, (s, c)) in lp.surfaces.iter().zip(closed).enumerate() {
         let k = s.to_control;
         let controller = match (&lp.controller, c.actuator) {
             (Some(ctl), None) => (0..nc).map(|j| (zeta0 + j, k * ctl.c[(i, j)])).collect(),
@@ -366,8 +430,7 @@ pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
             });
         }
     }
-    cl.feedback = Some(Arc::new(Feedback { sensors, rows }));
-    cl
+    rows
 }
 
 /// The position limits of `lp` closed on `open` (`closed` = [`close`]`(open, lp)`), as
