@@ -447,64 +447,27 @@ impl Loader<'_> {
     }
 
     fn check(mut self, raw: RawModel) -> Result<MatrixModel, ScenarioError> {
-        let units = match raw.units.as_deref() {
-            None | Some("us") => Units::Us,
-            Some("si") => Units::Si,
-            Some(other) => {
-                return Err(self.invalid("units", "\"us\" or \"si\"", format!("\"{other}\"")));
-            }
-        };
+        let units = self.units_and_scales(&raw)?;
         let b_r = raw.reference_length;
-        if !(b_r.is_finite() && b_r > 0.0) {
-            return Err(self.invalid("reference_length", "a length b_r > 0 [m | ft]", b_r));
-        }
-        if let Some(v) = raw.reference_speed
-            && !(v.is_finite() && v > 0.0)
-        {
-            return Err(self.invalid("reference_speed", "a speed > 0 [m/s | ft/s]", v));
-        }
         self.check_dofs(&raw.dofs)?;
         let n = raw.dofs.len();
         let rigid = self.rigid(&raw.rigid.unwrap_or_default(), &raw.dofs)?;
-        let mode_labels = match raw.mode_labels {
-            None => raw.dofs.clone(),
-            Some(l) if l.len() == n && l.iter().all(|x| !x.trim().is_empty()) => l,
-            Some(l) => {
-                return Err(self.invalid(
-                    "mode_labels",
-                    &format!("{n} non-empty names, one per DOF"),
-                    format!("{} names", l.len()),
-                ));
-            }
-        };
+        let mode_labels = self.mode_labels(raw.mode_labels, &raw.dofs)?;
         let structure = self.structure(&raw.structure, n)?;
         let aero = self.aero(raw.aero.unwrap_or_default(), n)?;
         let gust = self.gust(raw.gust.unwrap_or_default(), n)?;
-        let mut outputs: Vec<OutputDef> = Vec::new();
-        for (i, o) in raw.output.unwrap_or_default().into_iter().enumerate() {
-            let lags = (aero.lags.len(), gust.lags.len());
-            let output = self.output(i, o, &raw.dofs, &outputs, lags)?;
-            outputs.push(output);
-        }
+        let lags = (aero.lags.len(), gust.lags.len());
+        let outputs = self.outputs(raw.output.unwrap_or_default(), &raw.dofs, lags)?;
         let geometry = match raw.geometry {
             None => None,
             Some(g) => Some(self.geometry(g, n)?),
         };
-        let mut controls: Vec<super::ControlDef> = Vec::new();
-        for (i, c) in raw.control.unwrap_or_default().into_iter().enumerate() {
-            let control = self.control(i, c, n, aero.lags.len())?;
-            let taken = raw.dofs.contains(&control.name)
-                || outputs.iter().any(|o| o.name == control.name)
-                || controls.iter().any(|o| o.name == control.name);
-            if taken {
-                return Err(self.invalid(
-                    &format!("control[{i}].name"),
-                    "a name no DOF, output or other control has",
-                    format!("\"{}\"", control.name),
-                ));
-            }
-            controls.push(control);
-        }
+        let controls = self.controls(
+            raw.control.unwrap_or_default(),
+            &raw.dofs,
+            &outputs,
+            aero.lags.len(),
+        )?;
 
         Ok(MatrixModel {
             source: self.file.to_path_buf(),
@@ -538,6 +501,90 @@ impl Loader<'_> {
             controls,
             feedback: None,
         })
+    }
+
+    /// The units and the reference length and speed: the checks that come before the DOFs'.
+    fn units_and_scales(&self, raw: &RawModel) -> Result<Units, ScenarioError> {
+        let units = match raw.units.as_deref() {
+            None | Some("us") => Units::Us,
+            Some("si") => Units::Si,
+            Some(other) => {
+                return Err(self.invalid("units", "\"us\" or \"si\"", format!("\"{other}\"")));
+            }
+        };
+        let b_r = raw.reference_length;
+        if !(b_r.is_finite() && b_r > 0.0) {
+            return Err(self.invalid("reference_length", "a length b_r > 0 [m | ft]", b_r));
+        }
+        if let Some(v) = raw.reference_speed
+            && !(v.is_finite() && v > 0.0)
+        {
+            return Err(self.invalid("reference_speed", "a speed > 0 [m/s | ft/s]", v));
+        }
+        Ok(units)
+    }
+
+    /// `mode_labels`, one non-empty name per DOF; the DOFs' names where not given.
+    fn mode_labels(
+        &self,
+        labels: Option<Vec<String>>,
+        dofs: &[String],
+    ) -> Result<Vec<String>, ScenarioError> {
+        let n = dofs.len();
+        let mode_labels = match labels {
+            None => dofs.to_vec(),
+            Some(l) if l.len() == n && l.iter().all(|x| !x.trim().is_empty()) => l,
+            Some(l) => {
+                return Err(self.invalid(
+                    "mode_labels",
+                    &format!("{n} non-empty names, one per DOF"),
+                    format!("{} names", l.len()),
+                ));
+            }
+        };
+        Ok(mode_labels)
+    }
+
+    /// Every `[[output]]` in order, each checked against those before it (`lags`: as `output`'s).
+    fn outputs(
+        &mut self,
+        raw: Vec<RawOutput>,
+        dofs: &[String],
+        lags: (usize, usize),
+    ) -> Result<Vec<OutputDef>, ScenarioError> {
+        let mut outputs: Vec<OutputDef> = Vec::new();
+        for (i, o) in raw.into_iter().enumerate() {
+            let output = self.output(i, o, dofs, &outputs, lags)?;
+            outputs.push(output);
+        }
+        Ok(outputs)
+    }
+
+    /// Every `[[control]]` in order, its name unique among the DOFs, outputs and other controls.
+    fn controls(
+        &mut self,
+        raw: Vec<RawControl>,
+        dofs: &[String],
+        outputs: &[OutputDef],
+        lags: usize,
+    ) -> Result<Vec<super::ControlDef>, ScenarioError> {
+        let n = dofs.len();
+        let mut controls: Vec<super::ControlDef> = Vec::new();
+        for (i, c) in raw.into_iter().enumerate() {
+            let control = self.control(i, c, n, lags)?;
+            let taken = dofs.contains(&control.name)
+                || outputs.iter().any(|o| o.name == control.name)
+                || controls.iter().any(|o| o.name == control.name);
+            if taken {
+                return Err(self.invalid(
+                    &format!("control[{i}].name"),
+                    "a name no DOF, output or other control has",
+                    format!("\"{}\"", control.name),
+                ));
+            }
+            controls.push(control);
+        }
+        Ok(controls)
     }
 
     /// `[[control]]` number `i`: a name, a unit and the Roger columns B0, B1, B2 (n each) and
