@@ -135,47 +135,17 @@ pub fn tuned_gust(
     base.at_rest();
     // The peaks of the whole linear response: an amplitude limit would cut them short.
     base.simulation.limits.clear();
-    let fly = |h: f64| -> Result<GradientRun, Error> {
-        {
-            // Past the CS range 30 ..= 350 ft the caller has warned; the formula extends.
-            let u = crate::atmosphere::design_gust_formula(
-                sc.flight.altitude,
-                h,
-                fg,
-                sc.flight.density,
-                sc.units,
-            )
-            .ok_or_else(|| Error::InvalidParameter {
-                parameter: "gradients",
-                expected: "gust gradients > 0".into(),
-                found: format!("{h}"),
-            })?;
-            let mut s = base.clone();
-            s.gusts = vec![Gust {
-                start: start_s,
-                shape: GustShape::OneMinusCosine {
-                    amplitude: u,
-                    gradient: h,
-                },
-            }];
-            let peaks = crate::simulate::run(&s, &mut [], &mut |_| {})?
-                .peaks
-                .into_iter()
-                .filter(|p| !p.channel.starts_with("gust"))
-                .map(|p| (p.channel, p.unit, p.max_abs, p.t_s))
-                .collect();
-            Ok(GradientRun {
-                gradient: h,
-                amplitude: u,
-                peaks,
-            })
-        }
+    let flight = GustFlight {
+        sc,
+        base,
+        fg,
+        start_s,
     };
     // Collected whole, then the first failure in gradient order: a parallel collect into Result
     // returns whichever failure a thread met first, and the message changed with the scheduling.
     let runs: Vec<GradientRun> = gradients
         .par_iter()
-        .map(|&h| fly(h))
+        .map(|&h| flight.fly(h))
         .collect::<Vec<_>>()
         .into_iter()
         .collect::<Result<_, Error>>()?;
@@ -189,54 +159,7 @@ pub fn tuned_gust(
     // the grid.
     let worst: Vec<Worst> = (0..channels)
         .into_par_iter()
-        .map(|c| {
-            let i = (0..runs.len())
-                .max_by(|&a, &b| runs[a].peaks[c].2.total_cmp(&runs[b].peaks[c].2))
-                .expect("runs");
-            let (mut a, mut b) = (
-                runs[i.saturating_sub(1)].gradient,
-                runs[(i + 1).min(runs.len() - 1)].gradient,
-            );
-            let (mut best_h, mut best) = (runs[i].gradient, runs[i].peaks[c].2);
-            let g = 0.5 * (5f64.sqrt() - 1.0);
-            let peak = |h: f64| fly(h).map(|r| r.peaks[c].2);
-            let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
-            let (mut f1, mut f2) = (peak(x1)?, peak(x2)?);
-            // To 1e-4 of the range, but never below what the gradients can resolve (a range
-            // of 1e-10 ft at 100 ft is under the tolerance's ulps: the loop never ended), and
-            // at most 200 steps (1e-4 takes 20).
-            let tol = (1e-4 * (hi - lo)).max(16.0 * f64::EPSILON * hi.abs());
-            let mut steps = 0;
-            while b - a > tol && steps < 200 {
-                steps += 1;
-                if f1 > f2 {
-                    b = x2;
-                    (x2, f2) = (x1, f1);
-                    x1 = b - g * (b - a);
-                    f1 = peak(x1)?;
-                } else {
-                    a = x1;
-                    (x1, f1) = (x2, f2);
-                    x2 = a + g * (b - a);
-                    f2 = peak(x2)?;
-                }
-            }
-            for (x, f) in [(x1, f1), (x2, f2)] {
-                if f > best {
-                    (best_h, best) = (x, f);
-                }
-            }
-            let (name, unit) = (runs[0].peaks[c].0.clone(), runs[0].peaks[c].1.clone());
-            let end =
-                (best_h - lo).abs() <= 1e-3 * (hi - lo) || (best_h - hi).abs() <= 1e-3 * (hi - lo);
-            Ok(Worst {
-                channel: name,
-                unit,
-                peak: best,
-                gradient: best_h,
-                at_range_end: end,
-            })
-        })
+        .map(|c| worst_of(&flight, &runs, c, lo, hi))
         .collect::<Vec<_>>()
         .into_iter()
         .collect::<Result<_, Error>>()?;
@@ -245,5 +168,108 @@ pub fn tuned_gust(
         fg,
         runs,
         worst,
+    })
+}
+
+/// What one gradient's run needs, shared by the grid and the searches: the scenario, its
+/// at-rest copy without limits whose gusts each run replaces, F_g and the gust start [s].
+struct GustFlight<'a> {
+    sc: &'a Scenario,
+    base: Scenario,
+    fg: f64,
+    start_s: f64,
+}
+
+impl GustFlight<'_> {
+    /// The run under the 1-cosine gust of gradient `h` [ft | m] and its U_ds.
+    fn fly(&self, h: f64) -> Result<GradientRun, Error> {
+        let sc = self.sc;
+        // Past the CS range 30 ..= 350 ft the caller has warned; the formula extends.
+        let u = crate::atmosphere::design_gust_formula(
+            sc.flight.altitude,
+            h,
+            self.fg,
+            sc.flight.density,
+            sc.units,
+        )
+        .ok_or_else(|| Error::InvalidParameter {
+            parameter: "gradients",
+            expected: "gust gradients > 0".into(),
+            found: format!("{h}"),
+        })?;
+        let mut s = self.base.clone();
+        s.gusts = vec![Gust {
+            start: self.start_s,
+            shape: GustShape::OneMinusCosine {
+                amplitude: u,
+                gradient: h,
+            },
+        }];
+        let peaks = crate::simulate::run(&s, &mut [], &mut |_| {})?
+            .peaks
+            .into_iter()
+            .filter(|p| !p.channel.starts_with("gust"))
+            .map(|p| (p.channel, p.unit, p.max_abs, p.t_s))
+            .collect();
+        Ok(GradientRun {
+            gradient: h,
+            amplitude: u,
+            peaks,
+        })
+    }
+}
+
+/// Channel `c`'s worst over `lo ..= hi`: the best of `runs`, refined by golden-section search.
+fn worst_of(
+    flight: &GustFlight,
+    runs: &[GradientRun],
+    c: usize,
+    lo: f64,
+    hi: f64,
+) -> Result<Worst, Error> {
+    let i = (0..runs.len())
+        .max_by(|&a, &b| runs[a].peaks[c].2.total_cmp(&runs[b].peaks[c].2))
+        .expect("runs");
+    let (mut a, mut b) = (
+        runs[i.saturating_sub(1)].gradient,
+        runs[(i + 1).min(runs.len() - 1)].gradient,
+    );
+    let (mut best_h, mut best) = (runs[i].gradient, runs[i].peaks[c].2);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let peak = |h: f64| flight.fly(h).map(|r| r.peaks[c].2);
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (peak(x1)?, peak(x2)?);
+    // To 1e-4 of the range, but never below what the gradients can resolve (a range
+    // of 1e-10 ft at 100 ft is under the tolerance's ulps: the loop never ended), and
+    // at most 200 steps (1e-4 takes 20).
+    let tol = (1e-4 * (hi - lo)).max(16.0 * f64::EPSILON * hi.abs());
+    let mut steps = 0;
+    while b - a > tol && steps < 200 {
+        steps += 1;
+        if f1 > f2 {
+            b = x2;
+            (x2, f2) = (x1, f1);
+            x1 = b - g * (b - a);
+            f1 = peak(x1)?;
+        } else {
+            a = x1;
+            (x1, f1) = (x2, f2);
+            x2 = a + g * (b - a);
+            f2 = peak(x2)?;
+        }
+    }
+    for (x, f) in [(x1, f1), (x2, f2)] {
+        if f > best {
+            (best_h, best) = (x, f);
+        }
+    }
+    let (name, unit) = (runs[0].peaks[c].0.clone(), runs[0].peaks[c].1.clone());
+    let end = (best_h - lo).abs() <= 1e-3 * (hi - lo) || (best_h - hi).abs() <= 1e-3 * (hi - lo);
+    Ok(Worst {
+        channel: name,
+        unit,
+        peak: best,
+        gradient: best_h,
+        at_range_end: end,
     })
 }
