@@ -163,44 +163,16 @@ pub fn run(
         .range(opts.runs)
         .map(|i| opts.seed.wrapping_add(i as u64))
         .collect();
-    // Six states (the paper aircraft, quasi-steady) fly the fixed-size system: ~5x faster than
-    // the heap-allocated one under ode_solvers.
-    let per_seed = if sys.states() == 6 && sys.saturations.is_empty() {
-        let ss = StateSpace {
-            a: Mat6::from_iterator(sys.a.iter().copied()),
-            g: Vec6::from_iterator(sys.g.iter().copied()),
-            speed: v,
-        };
-        let rows6: Vec<(Vec6, f64)> = rows
-            .iter()
-            .map(|(c, d)| (Vec6::from_iterator(c.iter().copied()), *d))
-            .collect();
-        fly_all(
-            &ss,
-            Vec6::zeros(),
-            &rows6,
-            &seeds,
-            opts,
-            v,
-            grid,
-            first,
-            &settings,
-            tick,
-        )
-    } else {
-        fly_all(
-            &sys,
-            DVector::zeros(sys.states()),
-            &rows,
-            &seeds,
-            opts,
-            v,
-            grid,
-            first,
-            &settings,
-            tick,
-        )
+    let batch = Batch {
+        seeds: &seeds,
+        opts,
+        v,
+        grid,
+        first,
+        settings: &settings,
+        tick,
     };
+    let per_seed = fly_seeds(&sys, &rows, &batch);
     let mut mean_square = vec![Vec::with_capacity(seeds.len()); rows.len()];
     for r in per_seed {
         for (k, m) in r?.into_iter().enumerate() {
@@ -210,24 +182,63 @@ pub fn run(
     Ok(summarize(&output_names(model), Runs { seeds, mean_square }))
 }
 
+/// What every seed's run shares, one argument for [`fly_all`]: the seeds, the field's options
+/// and speed, the output grid, the first sample averaged, the settings and the progress tick.
+#[derive(Clone, Copy)]
+struct Batch<'a> {
+    seeds: &'a [u64],
+    opts: &'a Options,
+    v: f64,
+    grid: Grid,
+    first: usize,
+    settings: &'a Settings,
+    tick: &'a (dyn Fn() + Sync),
+}
+
+/// Which system the seeds fly: the fixed-size one for six states without limits, else `sys`.
+fn fly_seeds(
+    sys: &LinearSystem,
+    rows: &[(DVector<f64>, f64)],
+    b: &Batch,
+) -> Vec<Result<Vec<f64>, NumericError>> {
+    // Six states (the paper aircraft, quasi-steady) fly the fixed-size system: ~5x faster than
+    // the heap-allocated one under ode_solvers.
+    if sys.states() == 6 && sys.saturations.is_empty() {
+        let ss = StateSpace {
+            a: Mat6::from_iterator(sys.a.iter().copied()),
+            g: Vec6::from_iterator(sys.g.iter().copied()),
+            speed: b.v,
+        };
+        let rows6: Vec<(Vec6, f64)> = rows
+            .iter()
+            .map(|(c, d)| (Vec6::from_iterator(c.iter().copied()), *d))
+            .collect();
+        fly_all(&ss, Vec6::zeros(), &rows6, b)
+    } else {
+        fly_all(sys, DVector::zeros(sys.states()), rows, b)
+    }
+}
+
 /// Every seed's mean squares of y = c . x + d w_g, in parallel.
-#[allow(clippy::too_many_arguments)]
 fn fly_all<D: Dim, S: Dynamics<D> + Sync>(
     sys: &S,
     x0: OVector<f64, D>,
     rows: &[(OVector<f64, D>, f64)],
-    seeds: &[u64],
-    opts: &Options,
-    v: f64,
-    grid: Grid,
-    first: usize,
-    settings: &Settings,
-    tick: &(dyn Fn() + Sync),
+    b: &Batch,
 ) -> Vec<Result<Vec<f64>, NumericError>>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
     OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>> + Sync,
 {
+    let Batch {
+        seeds,
+        opts,
+        v,
+        grid,
+        first,
+        settings,
+        tick,
+    } = *b;
     let dt = grid.dt;
     seeds
         .par_iter()
