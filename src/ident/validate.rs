@@ -610,6 +610,27 @@ impl Observer for Collect<'_> {
     }
 }
 
+/// How far ERA's `n` samples `dt0` apart are decimated: a rule of its own, speed against aliasing.
+fn decimation(roots: &[Root], n: usize, dt0: f64) -> usize {
+    // Decimate to about 320 samples (small Hankel matrices), but keep |s| dt <= 1 for the
+    // fastest root: ERA cannot tell s from s + 2 pi i / dt.
+    let fastest = roots.iter().map(|r| r.lambda.norm()).fold(0.0, f64::max);
+    let alias_cap = if fastest > 0.0 {
+        (1.0 / (fastest * dt0)).floor().max(1.0) as usize
+    } else {
+        usize::MAX
+    };
+    (n / 320).clamp(1, alias_cap)
+}
+
+/// ERA's Hankel block rows for the decimated `outputs` (None: square), identifying `order` roots.
+fn hankel_block_rows(outputs: &[Vec<f64>], order: usize) -> Option<usize> {
+    // A fast root caps the decimation, and a square Hankel of 2000 samples costs a 1700 x 1700
+    // SVD (40 s); past 400 samples a wide one of about 400 scalar rows keeps it to about a second.
+    let channels = outputs.first().map_or(1, |y| y.len()).max(1);
+    (outputs.len() > 400).then(|| (400 / channels).max(order.div_ceil(channels) + 2))
+}
+
 /// Simulates the model's free response (after its gusts) and identifies its roots.
 pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
     let model = &sc.plant.model;
@@ -640,27 +661,15 @@ pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Err
         .as_ref()
         .ok_or_else(|| NumericError::Other("no free-response sample in the window".into()))?;
     let parts = modal_parts(&p, &seen, x_start)?;
-    // Decimate to about 320 samples (small Hankel matrices), but keep |s| dt <= 1 for the
-    // fastest root: ERA cannot tell s from s + 2 pi i / dt.
     let dt0 = 1.0 / sc.simulation.output_rate_hz;
-    let fastest = roots.iter().map(|r| r.lambda.norm()).fold(0.0, f64::max);
-    let alias_cap = if fastest > 0.0 {
-        (1.0 / (fastest * dt0)).floor().max(1.0) as usize
-    } else {
-        usize::MAX
-    };
-    let q = (n / 320).clamp(1, alias_cap);
+    let q = decimation(&roots, n, dt0);
     let rms = (y.iter().flatten().map(|v| v * v).sum::<f64>()
         / (y.len() * y[0].len()).max(1) as f64)
         .sqrt();
     let outputs: Vec<Vec<f64>> = y.into_iter().step_by(q).collect();
     let td: Vec<f64> = t.iter().copied().step_by(q).collect();
     let predicted = predicted_errors(&parts, &seen, &td, INTEGRATION_NOISE * rms);
-    // A fast root caps the decimation, and a square Hankel of 2000 samples costs a 1700 x 1700
-    // SVD (40 s); past 400 samples a wide one of about 400 scalar rows keeps it to about a second.
-    let channels = outputs.first().map_or(1, |y| y.len()).max(1);
-    let block_rows =
-        (outputs.len() > 400).then(|| (400 / channels).max(order.div_ceil(channels) + 2));
+    let block_rows = hankel_block_rows(&outputs, order);
     let id = sysid::era_shaped(&outputs, q as f64 * dt0, order, block_rows)?;
     let window_len = t[n - 1] - t[0];
     let named: Vec<(String, C64)> = seen.iter().map(|r| (r.label.clone(), r.lambda)).collect();
