@@ -18,6 +18,21 @@ pub fn sim_json(r: &SimReport) -> Value {
 
 pub fn sim_text(r: &SimReport) -> String {
     let mut s = String::new();
+    sim_head(&mut s, r);
+    sim_peaks(&mut s, r);
+    for sat in &r.saturation {
+        let _ = writeln!(
+            s,
+            "\nsaturation: the {} command passed its position limit (+-{}) at t = {:.4} s, and was past it in {:.1} % of the samples",
+            sat.surface, sat.limit, sat.first_t_s, sat.percent_of_samples
+        );
+    }
+    sim_detection(&mut s, r);
+    s
+}
+
+/// The run's header: the scenario, the settings, the stepping and why the run stopped.
+fn sim_head(s: &mut String, r: &SimReport) {
     let u = r.settings.units;
     let _ = writeln!(s, "{}", r.scenario);
     let _ = writeln!(
@@ -63,6 +78,10 @@ pub fn sim_text(r: &SimReport) -> String {
             _ = writeln!(s, "stopped: growth confirmed at t = {t_s:.4} s")
         }
     }
+}
+
+/// The peaks table, one row per channel.
+fn sim_peaks(s: &mut String, r: &SimReport) {
     // Columns as wide as the longest channel name and unit (`root_bending_moment_fs`, `lbf ft`).
     let wn = r
         .peaks
@@ -94,20 +113,17 @@ pub fn sim_text(r: &SimReport) -> String {
             crate::io::eng(p.final_value, 7)
         );
     }
-    for sat in &r.saturation {
-        let _ = writeln!(
-            s,
-            "\nsaturation: the {} command passed its position limit (+-{}) at t = {:.4} s, and was past it in {:.1} % of the samples",
-            sat.surface, sat.limit, sat.first_t_s, sat.percent_of_samples
-        );
-    }
+}
+
+/// The detection verdict and, where there is one, the limit-cycle amplitudes.
+fn sim_detection(s: &mut String, r: &SimReport) {
     let d = &r.detection;
     if d.verdict == crate::detect::Verdict::Unexcited {
         let _ = writeln!(
             s,
             "\ndetection: none: the response is zero over the run (no initial disturbance, and no gust acts before it ends)"
         );
-        return s;
+        return;
     }
     let _ = writeln!(
         s,
@@ -149,7 +165,6 @@ pub fn sim_text(r: &SimReport) -> String {
             list.join(", ")
         );
     }
-    s
 }
 
 pub fn validation_text(
@@ -624,6 +639,27 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
             p.scenario, p.duration_s
         ),
     };
+    flight_test_table(&mut s, p);
+    if p.modes.iter().any(String::is_empty) {
+        let _ = writeln!(
+            s,
+            "flutter speed V_F / V_ref not predicted: the test points do not give two modes paired \
+             with eigenvalues (longer or less noisy runs, or more speeds, may)"
+        );
+        let _ = writeln!(
+            s,
+            "  eigen analysis: {}",
+            p.eigen
+                .map_or_else(|| "-".to_string(), |v| format!("{v:.4}"))
+        );
+        return s;
+    }
+    flight_test_prediction(&mut s, p);
+    s
+}
+
+/// The identified modes per test point, and the note on unpaired ones.
+fn flight_test_table(s: &mut String, p: &crate::ident::flight_test::Programme) {
     let _ = writeln!(
         s,
         "{:>8}  {:>10} {:>10} {:>10} {:>10} {:>10}",
@@ -652,20 +688,10 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
             100.0 * crate::ident::flight_test::PAIR_TOLERANCE
         );
     }
-    if p.modes.iter().any(String::is_empty) {
-        let _ = writeln!(
-            s,
-            "flutter speed V_F / V_ref not predicted: the test points do not give two modes paired \
-             with eigenvalues (longer or less noisy runs, or more speeds, may)"
-        );
-        let _ = writeln!(
-            s,
-            "  eigen analysis: {}",
-            p.eigen
-                .map_or_else(|| "-".to_string(), |v| format!("{v:.4}"))
-        );
-        return s;
-    }
+}
+
+/// The flutter speed predicted from the test points, by both methods, against the eigen value.
+fn flight_test_prediction(s: &mut String, p: &crate::ident::flight_test::Programme) {
     let v = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.4}"));
     let sd = |x: Option<f64>| x.map_or_else(String::new, |v| format!(" +- {v:.4}"));
     let err = |x: Option<f64>| match (x, p.eigen) {
@@ -705,7 +731,6 @@ pub fn flight_test_text(p: &crate::ident::flight_test::Programme) -> String {
         s.push_str("  +-: one standard deviation from the fit's residuals (delta method)\n");
     }
     let _ = writeln!(s, "  eigen analysis: {}", v(p.eigen));
-    s
 }
 
 /// The `turbulence` table: A-bar, N0, RMS and the design load per output.
@@ -1004,22 +1029,7 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
         t,
         "{name}: loop margins, the loop broken at each actuator input (every other loop closed)"
     );
-    if s.limit_speed.is_finite() {
-        let _ = writeln!(
-            t,
-            "requirement (MIL-F-9490D): +-6 dB and +-45 deg up to V_L = {:.2} {} ({:.4} {sym}, {}), +-3 dB and +-30 deg above",
-            s.limit_speed,
-            s.speed_unit,
-            s.limit_speed / r,
-            s.limit_speed_source
-        );
-    } else {
-        let _ = writeln!(
-            t,
-            "requirement (MIL-F-9490D): +-6 dB and +-45 deg at every speed (no limit speed: {})",
-            s.limit_speed_source
-        );
-    }
+    margins_requirement(&mut t, s);
     let w = name_width(s.points.iter().map(|p| p.margins.surface.as_str()), 8);
     let _ = writeln!(
         t,
@@ -1075,4 +1085,26 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
         "'unstable' counts the roots with Re s > 0 of the loop broken there: the closed loop is stable when the Nyquist plot of L encircles -1 that many times counter-clockwise"
     );
     t
+}
+
+/// The MIL-F-9490D requirement line: the margins below and above the limit speed, if any.
+fn margins_requirement(t: &mut String, s: &crate::analysis::margins::MarginStudy) {
+    let r = s.reference_speed.unwrap_or(1.0);
+    let sym = &s.reference_symbol;
+    if s.limit_speed.is_finite() {
+        let _ = writeln!(
+            t,
+            "requirement (MIL-F-9490D): +-6 dB and +-45 deg up to V_L = {:.2} {} ({:.4} {sym}, {}), +-3 dB and +-30 deg above",
+            s.limit_speed,
+            s.speed_unit,
+            s.limit_speed / r,
+            s.limit_speed_source
+        );
+    } else {
+        let _ = writeln!(
+            t,
+            "requirement (MIL-F-9490D): +-6 dB and +-45 deg at every speed (no limit speed: {})",
+            s.limit_speed_source
+        );
+    }
 }
