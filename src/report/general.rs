@@ -196,6 +196,15 @@ pub fn stability_text(st: &Stability, model: &dyn Aeroelastic) -> String {
             p.v_dc
         );
     }
+    stability_crossings(&mut s, st, model);
+    stability_paper(&mut s, st, u);
+    let _ = writeln!(s, "\n{}", st.summary);
+    s
+}
+
+/// The flutter and divergence crossings, each with its speed ratio where the model has one.
+fn stability_crossings(s: &mut String, st: &Stability, model: &dyn Aeroelastic) {
+    let u = model.units().speed();
     let name = model.reference_symbol();
     let ratio = |r: Option<f64>| r.map_or(String::new(), |r| format!(" ({r:.6} {name})"));
     for f in &st.flutter {
@@ -235,6 +244,10 @@ pub fn stability_text(st: &Stability, model: &dyn Aeroelastic) -> String {
     if st.flutter.is_empty() && st.divergence.is_empty() {
         let _ = writeln!(s, "no flutter or divergence crossing");
     }
+}
+
+/// The paper aircraft's static divergence and rigid-aircraft static margin.
+fn stability_paper(s: &mut String, st: &Stability, u: &str) {
     if let Some(p) = &st.paper {
         match p.divergence_static_ratio {
             Some(r) => {
@@ -263,8 +276,6 @@ pub fn stability_text(st: &Stability, model: &dyn Aeroelastic) -> String {
             }
         );
     }
-    let _ = writeln!(s, "\n{}", st.summary);
-    s
 }
 
 pub fn locus_json(model: &dyn Aeroelastic, points: &[LocusPoint]) -> Value {
