@@ -2419,98 +2419,143 @@ fn margins_chart<DB: DrawingBackend>(
         None => "V".to_string(),
     };
     let limit = s.limit_speed / r;
+    let ax = MarginsAxes {
+        s,
+        r,
+        x0,
+        x1,
+        surfaces,
+        xdesc,
+        limit,
+    };
     for (k, panel) in panels.iter().enumerate() {
-        let gain = k == 0;
-        // Phase margins by magnitude (the smallest |PM| at each speed): a sign flip between
-        // two crossovers of similar margin is not a change in robustness.
-        let (lim, low, ydesc) = if gain {
-            (40.0, -40.0, "gain margin [dB]")
-        } else {
-            (180.0, 0.0, "phase margin |PM| [deg]")
-        };
-        let mut chart = ChartBuilder::on(panel)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, low..lim)
-            .map_err(e2s)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .x_desc(xdesc.as_str())
-            .y_desc(ydesc)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
-            .draw()
-            .map_err(e2s)?;
-        // The requirement: the band a margin must stay out of, to V_L and above it.
-        for (a, b, req) in [
-            (x0, limit.min(x1), if gain { 6.0 } else { 45.0 }),
-            (limit.max(x0), x1, if gain { 3.0 } else { 30.0 }),
-        ] {
-            if b > a {
-                chart
-                    .draw_series(std::iter::once(Rectangle::new(
-                        [(a, if gain { -req } else { 0.0 }), (b, req)],
-                        RGBColor(255, 200, 200).mix(0.5).filled(),
-                    )))
-                    .map_err(e2s)?;
-            }
+        margins_panel(panel, &ax, k == 0)?;
+    }
+    Ok(())
+}
+
+/// What the two panels of the margins chart share: the study, the speed axis (V / V_ref from
+/// x0 to x1, V_L at `limit`) and the surfaces in the order they first appear.
+struct MarginsAxes<'a> {
+    s: &'a crate::analysis::margins::MarginStudy,
+    r: f64,
+    x0: f64,
+    x1: f64,
+    surfaces: Vec<String>,
+    xdesc: String,
+    limit: f64,
+}
+
+/// One panel of the margins chart (gain margins with `gain`, else phase margins): its axes,
+/// the requirement, V_L, the surfaces' margins and the legend.
+fn margins_panel<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    ax: &MarginsAxes,
+    gain: bool,
+) -> Res {
+    let (x0, x1, xdesc, limit) = (ax.x0, ax.x1, &ax.xdesc, ax.limit);
+    // Phase margins by magnitude (the smallest |PM| at each speed): a sign flip between
+    // two crossovers of similar margin is not a change in robustness.
+    let (lim, low, ydesc) = if gain {
+        (40.0, -40.0, "gain margin [dB]")
+    } else {
+        (180.0, 0.0, "phase margin |PM| [deg]")
+    };
+    let mut chart = ChartBuilder::on(panel)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, low..lim)
+        .map_err(e2s)?;
+    chart
+        .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .x_desc(xdesc.as_str())
+        .y_desc(ydesc)
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 16))
+        .draw()
+        .map_err(e2s)?;
+    // The requirement: the band a margin must stay out of, to V_L and above it.
+    for (a, b, req) in [
+        (x0, limit.min(x1), if gain { 6.0 } else { 45.0 }),
+        (limit.max(x0), x1, if gain { 3.0 } else { 30.0 }),
+    ] {
+        if b > a {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(a, if gain { -req } else { 0.0 }), (b, req)],
+                    RGBColor(255, 200, 200).mix(0.5).filled(),
+                )))
+                .map_err(e2s)?;
         }
-        chart
-            .draw_series(LineSeries::new(
-                vec![(limit, low), (limit, lim)],
-                BLACK.stroke_width(1),
-            ))
-            .map_err(e2s)?
-            .label("V_L (the requirement's limit speed)")
-            .legend(line_key(BLACK.stroke_width(1)));
-        for (j, name) in surfaces.iter().enumerate() {
-            let colour = Palette99::pick(j).to_rgba();
-            let pts = s.points.iter().filter(|p| &p.margins.surface == name);
-            let series: Vec<Vec<(f64, f64)>> = if gain {
-                vec![
-                    pts.clone()
-                        .filter_map(|p| {
-                            p.gain_margin_up_db
-                                .map(|g| (p.margins.speed / r, g.min(lim)))
-                        })
-                        .collect(),
-                    pts.filter_map(|p| {
-                        p.gain_margin_down_db
-                            .map(|g| (p.margins.speed / r, g.max(-lim)))
+    }
+    chart
+        .draw_series(LineSeries::new(
+            vec![(limit, low), (limit, lim)],
+            BLACK.stroke_width(1),
+        ))
+        .map_err(e2s)?
+        .label("V_L (the requirement's limit speed)")
+        .legend(line_key(BLACK.stroke_width(1)));
+    margins_series(&mut chart, ax, gain, lim)?;
+    let corner = if gain {
+        SeriesLabelPosition::LowerRight
+    } else {
+        SeriesLabelPosition::UpperRight
+    };
+    draw_legend(&mut chart, corner, 13)?;
+    Ok(())
+}
+
+/// Each surface's margins over speed (up and down for the gain, |PM| for the phase), clipped
+/// to the panel's `lim`, as lines with a point per speed.
+fn margins_series<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    ax: &MarginsAxes,
+    gain: bool,
+    lim: f64,
+) -> Res {
+    let (s, r, surfaces) = (ax.s, ax.r, &ax.surfaces);
+    for (j, name) in surfaces.iter().enumerate() {
+        let colour = Palette99::pick(j).to_rgba();
+        let pts = s.points.iter().filter(|p| &p.margins.surface == name);
+        let series: Vec<Vec<(f64, f64)>> = if gain {
+            vec![
+                pts.clone()
+                    .filter_map(|p| {
+                        p.gain_margin_up_db
+                            .map(|g| (p.margins.speed / r, g.min(lim)))
                     })
                     .collect(),
-                ]
-            } else {
-                vec![
-                    pts.filter_map(|p| p.phase_margin_deg.map(|m| (p.margins.speed / r, m.abs())))
-                        .collect(),
-                ]
-            };
-            for (i, pts) in series.into_iter().enumerate() {
-                let style = colour.stroke_width(2);
-                let drawn = chart
-                    .draw_series(LineSeries::new(pts.clone(), style))
-                    .map_err(e2s)?;
-                if i == 0 {
-                    drawn.label(name.as_str()).legend(line_key(style));
-                }
-                chart
-                    .draw_series(
-                        pts.iter()
-                            .map(|&(a, b)| Circle::new((a, b), 3, colour.filled())),
-                    )
-                    .map_err(e2s)?;
-            }
-        }
-        let corner = if gain {
-            SeriesLabelPosition::LowerRight
+                pts.filter_map(|p| {
+                    p.gain_margin_down_db
+                        .map(|g| (p.margins.speed / r, g.max(-lim)))
+                })
+                .collect(),
+            ]
         } else {
-            SeriesLabelPosition::UpperRight
+            vec![
+                pts.filter_map(|p| p.phase_margin_deg.map(|m| (p.margins.speed / r, m.abs())))
+                    .collect(),
+            ]
         };
-        draw_legend(&mut chart, corner, 13)?;
+        for (i, pts) in series.into_iter().enumerate() {
+            let style = colour.stroke_width(2);
+            let drawn = chart
+                .draw_series(LineSeries::new(pts.clone(), style))
+                .map_err(e2s)?;
+            if i == 0 {
+                drawn.label(name.as_str()).legend(line_key(style));
+            }
+            chart
+                .draw_series(
+                    pts.iter()
+                        .map(|&(a, b)| Circle::new((a, b), 3, colour.filled())),
+                )
+                .map_err(e2s)?;
+        }
     }
     Ok(())
 }
