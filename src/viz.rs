@@ -619,9 +619,45 @@ fn sim_blueprint(
 ) -> rerun::blueprint::Blueprint {
     use crate::model::Aeroelastic;
     use rerun::blueprint::{
-        Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, TimeSeriesView,
-        Vertical,
+        Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, Vertical,
     };
+    let model = &p.model;
+    let views = sim_time_series_views(p, paths);
+    let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
+    let mut shares = Vec::new();
+    if airframe {
+        right.push(
+            Spatial3DView::new(format!("aircraft (deformation x{exaggerate})"))
+                .with_origin("/aircraft")
+                .into(),
+        );
+        shares.push(3.0);
+    } else if model.geometry().is_some() {
+        right.push(
+            Spatial3DView::new(format!("geometry (deformation x{exaggerate})"))
+                .with_origin("/geometry")
+                .into(),
+        );
+        shares.push(3.0);
+    }
+    right.push(TextLogView::new("events").with_origin("/events").into());
+    right.push(
+        TextDocumentView::new("scenario")
+            .with_origin("/scenario")
+            .into(),
+    );
+    shares.extend([1.0, 1.0]);
+    Blueprint::new(Horizontal::new([
+        Vertical::new(views).into(),
+        Vertical::new(right).with_row_shares(shares).into(),
+    ]))
+}
+
+/// The left column of a run's layout: the coordinates and the rates (where the model shows
+/// them), the outputs (one view per unit) and the gust, at the channels' entity `paths`.
+fn sim_time_series_views(p: &Prepared, paths: &[String]) -> Vec<rerun::blueprint::ContainerLike> {
+    use crate::model::Aeroelastic;
+    use rerun::blueprint::TimeSeriesView;
     let model = &p.model;
     let n = model.n();
     let contents = |r: std::ops::Range<usize>| -> Vec<String> {
@@ -667,34 +703,7 @@ fn sim_blueprint(
             .with_contents([format!("/{}", paths[paths.len() - 1])])
             .into(),
     );
-    let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
-    let mut shares = Vec::new();
-    if airframe {
-        right.push(
-            Spatial3DView::new(format!("aircraft (deformation x{exaggerate})"))
-                .with_origin("/aircraft")
-                .into(),
-        );
-        shares.push(3.0);
-    } else if model.geometry().is_some() {
-        right.push(
-            Spatial3DView::new(format!("geometry (deformation x{exaggerate})"))
-                .with_origin("/geometry")
-                .into(),
-        );
-        shares.push(3.0);
-    }
-    right.push(TextLogView::new("events").with_origin("/events").into());
-    right.push(
-        TextDocumentView::new("scenario")
-            .with_origin("/scenario")
-            .into(),
-    );
-    shares.extend([1.0, 1.0]);
-    Blueprint::new(Horizontal::new([
-        Vertical::new(views).into(),
-        Vertical::new(right).with_row_shares(shares).into(),
-    ]))
+    views
 }
 
 /// The scenario document of a run's recording: the model, the flight and the resolved
@@ -820,32 +829,9 @@ pub fn record_locus_general(
     .into()]));
     let rec = Recording::open(sink, &format!("{} — root locus", sc.name), bp)?;
     let r = rec.stream();
-    let mut labels: Vec<String> = Vec::new();
-    for p in pts {
-        for x in &p.roots {
-            if !labels.contains(&x.label) {
-                labels.push(x.label.clone());
-            }
-        }
-    }
+    let labels = locus_labels(pts);
     let color = |l: &str| PALETTE[labels.iter().position(|x| x == l).unwrap_or(0) % PALETTE.len()];
-    let paths: Vec<(String, Vec<[f32; 2]>)> = labels
-        .iter()
-        .map(|l| {
-            let path = pts
-                .iter()
-                .filter_map(|p| {
-                    p.roots
-                        .iter()
-                        .filter(|x| &x.label == l && x.kind == RootKind::Mode && x.lambda.im > 0.0)
-                        .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-                })
-                .map(|x| [x.lambda.re as f32, x.lambda.im as f32])
-                .collect();
-            (l.clone(), path)
-        })
-        .filter(|(_, p): &(String, Vec<[f32; 2]>)| p.len() >= 2)
-        .collect();
+    let paths = locus_paths(pts, &labels);
     r.log_static(
         "locus/paths",
         &rerun::LineStrips2D::new(paths.iter().map(|p| p.1.clone()))
@@ -893,6 +879,45 @@ pub fn record_locus_general(
     rec.finish()
 }
 
+/// Each root label once, in the order they first appear: the index of a label's colour.
+fn locus_labels(pts: &[crate::analysis::general::LocusPoint]) -> Vec<String> {
+    let mut labels: Vec<String> = Vec::new();
+    for p in pts {
+        for x in &p.roots {
+            if !labels.contains(&x.label) {
+                labels.push(x.label.clone());
+            }
+        }
+    }
+    labels
+}
+
+/// Each label's upper root path (its mode root of largest Im at each speed), for the labels
+/// with at least two such roots.
+fn locus_paths(
+    pts: &[crate::analysis::general::LocusPoint],
+    labels: &[String],
+) -> Vec<(String, Vec<[f32; 2]>)> {
+    use crate::analysis::general::RootKind;
+    labels
+        .iter()
+        .map(|l| {
+            let path = pts
+                .iter()
+                .filter_map(|p| {
+                    p.roots
+                        .iter()
+                        .filter(|x| &x.label == l && x.kind == RootKind::Mode && x.lambda.im > 0.0)
+                        .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+                })
+                .map(|x| [x.lambda.re as f32, x.lambda.im as f32])
+                .collect();
+            (l.clone(), path)
+        })
+        .filter(|(_, p): &(String, Vec<[f32; 2]>)| p.len() >= 2)
+        .collect()
+}
+
 /// Records a model file's eigenvalue table and, with `animate` (a root label), that mode on the
 /// `[geometry]` over two periods (timeline `mode_time`): xi(t) = Re(phi e^{i omega t}), the
 /// largest coordinate scaled to `ex` x 0.01.
@@ -905,7 +930,6 @@ pub fn record_modes_general(
     animate: Option<&str>,
     ex: f64,
 ) -> Result<(), Error> {
-    use crate::model::Aeroelastic;
     use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, TextDocumentView};
     let bp = Blueprint::new(Horizontal::new([
         Spatial3DView::new("mode shape")
@@ -924,71 +948,93 @@ pub fn record_modes_general(
     )
     .map_err(|e| rr_err("log", e))?;
     let Some(name) = animate else {
-        // The undeformed airframe beside the table, where the model has one.
-        if let Some(g) = model.geometry() {
-            r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
-                .map_err(|e| rr_err("log", e))?;
-            let d = Deformer {
-                geometry: g.clone(),
-                ex,
-            };
-            let xi = vec![0.0; model.dofs().len()];
-            r.log_static(
-                "geometry/lines",
-                &rerun::LineStrips3D::new(d.segments(&xi))
-                    .with_colors([[214, 39, 40]])
-                    .with_radii([rerun::Radius::new_ui_points(1.5)]),
-            )
-            .map_err(|e| rr_err("log", e))?;
-        }
+        log_undeformed(r, model, ex)?;
         return rec.finish();
     };
-    {
-        let g = model.geometry().ok_or_else(|| Error::Unsupported {
-            parameter: "animate",
-            reason: format!(
-                "the model file {} has no [geometry] to draw",
-                model.source.display()
-            ),
-        })?;
-        let root = roots
-            .iter()
-            .filter(|x| x.label == name && x.lambda.im > 0.0)
-            .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
-            .ok_or_else(|| Error::InvalidParameter {
-                parameter: "animate",
-                expected: format!(
-                    "the label of an oscillatory root ({})",
-                    oscillatory_labels(roots).join(", ")
-                ),
-                found: format!("`{name}`"),
-            })?;
+    log_mode_animation(r, model, roots, name, ex)?;
+    rec.finish()
+}
+
+/// The undeformed airframe beside the table, where the model has one.
+fn log_undeformed(
+    r: &RecordingStream,
+    model: &crate::model::matrices::MatrixModel,
+    ex: f64,
+) -> Result<(), Error> {
+    use crate::model::Aeroelastic;
+    if let Some(g) = model.geometry() {
         r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
             .map_err(|e| rr_err("log", e))?;
-        r.log_static(
-            "geometry/lines",
-            &rerun::LineStrips3D::update_fields()
-                .with_colors([[214, 39, 40]])
-                .with_radii([rerun::Radius::new_ui_points(1.5)]),
-        )
-        .map_err(|e| rr_err("log", e))?;
         let d = Deformer {
             geometry: g.clone(),
             ex,
         };
-        let omega = root.lambda.im;
-        let period = 2.0 * std::f64::consts::PI / omega;
-        let frames = 120;
-        for i in 0..=frames {
-            let t = 2.0 * period * i as f64 / frames as f64;
-            let ph = C64::new(0.0, omega * t).exp();
-            let xi: Vec<f64> = root.shape.iter().map(|c| (c * ph).re * 0.01).collect();
-            r.set_duration_secs("mode_time", t);
-            r.log("geometry/lines", &rerun::LineStrips3D::new(d.segments(&xi)))
-                .map_err(|e| rr_err("log", e))?;
-        }
+        let xi = vec![0.0; model.dofs().len()];
+        r.log_static(
+            "geometry/lines",
+            &rerun::LineStrips3D::new(d.segments(&xi))
+                .with_colors([[214, 39, 40]])
+                .with_radii([rerun::Radius::new_ui_points(1.5)]),
+        )
+        .map_err(|e| rr_err("log", e))?;
     }
-    rec.finish()
+    Ok(())
+}
+
+/// The root labelled `name` on the model's `[geometry]` over two periods, 120 frames on the
+/// `mode_time` timeline; an error where there is no geometry or no such oscillatory root.
+fn log_mode_animation(
+    r: &RecordingStream,
+    model: &crate::model::matrices::MatrixModel,
+    roots: &[crate::analysis::general::Root],
+    name: &str,
+    ex: f64,
+) -> Result<(), Error> {
+    use crate::model::Aeroelastic;
+    let g = model.geometry().ok_or_else(|| Error::Unsupported {
+        parameter: "animate",
+        reason: format!(
+            "the model file {} has no [geometry] to draw",
+            model.source.display()
+        ),
+    })?;
+    let root = roots
+        .iter()
+        .filter(|x| x.label == name && x.lambda.im > 0.0)
+        .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+        .ok_or_else(|| Error::InvalidParameter {
+            parameter: "animate",
+            expected: format!(
+                "the label of an oscillatory root ({})",
+                oscillatory_labels(roots).join(", ")
+            ),
+            found: format!("`{name}`"),
+        })?;
+    r.log_static("geometry", &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())
+        .map_err(|e| rr_err("log", e))?;
+    r.log_static(
+        "geometry/lines",
+        &rerun::LineStrips3D::update_fields()
+            .with_colors([[214, 39, 40]])
+            .with_radii([rerun::Radius::new_ui_points(1.5)]),
+    )
+    .map_err(|e| rr_err("log", e))?;
+    let d = Deformer {
+        geometry: g.clone(),
+        ex,
+    };
+    let omega = root.lambda.im;
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let frames = 120;
+    for i in 0..=frames {
+        let t = 2.0 * period * i as f64 / frames as f64;
+        let ph = C64::new(0.0, omega * t).exp();
+        let xi: Vec<f64> = root.shape.iter().map(|c| (c * ph).re * 0.01).collect();
+        r.set_duration_secs("mode_time", t);
+        r.log("geometry/lines", &rerun::LineStrips3D::new(d.segments(&xi)))
+            .map_err(|e| rr_err("log", e))?;
+    }
+    Ok(())
 }
 
 /// Labels of the oscillatory roots (upper half-plane), once each.
