@@ -706,10 +706,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         plant.close(lp);
     }
 
-    let mut gusts = Vec::new();
-    for (i, g) in raw.gust.unwrap_or_default().into_iter().enumerate() {
-        gusts.push(validate_gust(&c, i, g, units, &flight)?);
-    }
+    let gusts = validate_gusts(&c, raw.gust, units, &flight)?;
     let simulation = validate_simulation(
         &c,
         raw.simulation.unwrap_or_default(),
@@ -718,11 +715,7 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         &plant,
     )?;
     let detection = validate_detection(&c, raw.detection.unwrap_or_default(), &simulation)?;
-    let rm = raw.measurement.unwrap_or_default();
-    let measurement = Measurement {
-        noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?,
-        seed: rm.seed.unwrap_or(0),
-    };
+    let measurement = validate_measurement(&c, raw.measurement)?;
     let warnings = implausible_density(file, flight.density, units)
         .into_iter()
         .collect();
@@ -742,6 +735,32 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
         detection,
         plant,
         measurement,
+    })
+}
+
+/// `[[gust]]`: each entry checked in order, the first failing one reported.
+fn validate_gusts(
+    c: &Checker,
+    raw: Option<Vec<RawGust>>,
+    units: Units,
+    flight: &Flight,
+) -> Result<Vec<Gust>, ScenarioError> {
+    let mut gusts = Vec::new();
+    for (i, g) in raw.unwrap_or_default().into_iter().enumerate() {
+        gusts.push(validate_gust(c, i, g, units, flight)?);
+    }
+    Ok(gusts)
+}
+
+/// `[measurement]`: the output noise (relative, 0 ..= 1) and its seed.
+fn validate_measurement(
+    c: &Checker,
+    raw: Option<RawMeasurement>,
+) -> Result<Measurement, ScenarioError> {
+    let rm = raw.unwrap_or_default();
+    Ok(Measurement {
+        noise: c.within("measurement.noise", rm.noise.unwrap_or(0.0), 0.0, 1.0)?,
+        seed: rm.seed.unwrap_or(0),
     })
 }
 
