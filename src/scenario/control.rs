@@ -160,6 +160,24 @@ pub(super) fn validate_control(
         ),
         Some(law) => validate_law(c, law, surfaces.len(), &sensors_available)?,
     };
+    check_limited_reads(c, &surfaces, &sensors, &gain, &controller)?;
+    Ok(raw.closed.unwrap_or(true).then_some(Loop {
+        surfaces,
+        sensors,
+        gain,
+        controller,
+    }))
+}
+
+/// No position limit on a surface whose command reads an acceleration, directly or through the
+/// controller's states: the first such surface is reported.
+fn check_limited_reads(
+    c: &Checker,
+    surfaces: &[Surface],
+    sensors: &[OutputDef],
+    gain: &nalgebra::DMatrix<f64>,
+    controller: &Option<crate::model::control::Controller>,
+) -> Result<(), ScenarioError> {
     // A limited command that read accelerations would depend on itself (the clamp changes
     // the accelerations it reads).
     for (i, s) in surfaces.iter().enumerate() {
@@ -187,12 +205,7 @@ pub(super) fn validate_control(
             ));
         }
     }
-    Ok(raw.closed.unwrap_or(true).then_some(Loop {
-        surfaces,
-        sensors,
-        gain,
-        controller,
-    }))
+    Ok(())
 }
 
 /// `control.surface[i]`.
@@ -211,21 +224,7 @@ fn validate_surface(
             format!("\"{}\"", s.name),
         ));
     }
-    let names: Vec<&str> = open.controls.iter().map(|k| k.name.as_str()).collect();
-    let Some(control) = names.iter().position(|k| *k == s.kind) else {
-        let expected = if paper {
-            "\"stabilizer\" (the paper aircraft's canard or tail; a wing flap is not modelled yet)"
-                .to_string()
-        } else if names.is_empty() {
-            "the name of one of the model file's [[control]] entries (it has none)".to_string()
-        } else {
-            format!(
-                "the name of one of the model file's [[control]] entries ({})",
-                names.join(", ")
-            )
-        };
-        return Err(c.invalid(&key("kind"), &expected, format!("\"{}\"", s.kind)));
-    };
+    let control = surface_control(c, i, &s.kind, open, paper)?;
     let def = &open.controls[control];
     let unit = s.unit.unwrap_or_else(|| def.unit.clone());
     let to_control = unit_factor(&unit, &def.unit).ok_or_else(|| {
@@ -249,32 +248,7 @@ fn validate_surface(
         .position_limit
         .map(|v| c.positive(&key("position_limit"), v))
         .transpose()?;
-    let actuator = match s.actuator {
-        None => Actuator::Ideal,
-        Some(a) => {
-            if let Some(t) = a.time_constant {
-                return Err(c.invalid(
-                    &key("actuator.time_constant"),
-                    "a second-order actuator (natural_frequency [rad/s] and damping); first-order actuators are not modelled yet",
-                    t,
-                ));
-            }
-            let w = a
-                .natural_frequency
-                .ok_or_else(|| c.missing(&key("actuator.natural_frequency")))?;
-            let z = a
-                .damping
-                .ok_or_else(|| c.missing(&key("actuator.damping")))?;
-            let w = c.positive(&key("actuator.natural_frequency"), w)?;
-            let w = c.within(&key("actuator.natural_frequency"), w, 1e-3, 1e6)?;
-            let z = c.positive(&key("actuator.damping"), z)?;
-            let z = c.within(&key("actuator.damping"), z, 1e-3, 100.0)?;
-            Actuator::SecondOrder {
-                natural_frequency_rad_s: w,
-                damping: z,
-            }
-        }
-    };
+    let actuator = validate_actuator(c, i, s.actuator)?;
     if actuator == Actuator::Ideal && !def.is_static() {
         return Err(c.invalid(
             &key("actuator"),
@@ -299,6 +273,69 @@ fn validate_surface(
         to_control,
         actuator,
         position_limit,
+    })
+}
+
+/// `control.surface[i].kind`: the index of the model's control it names.
+fn surface_control(
+    c: &Checker,
+    i: usize,
+    kind: &str,
+    open: &MatrixModel,
+    paper: bool,
+) -> Result<usize, ScenarioError> {
+    let key = |k: &str| format!("control.surface[{i}].{k}");
+    let names: Vec<&str> = open.controls.iter().map(|k| k.name.as_str()).collect();
+    let Some(control) = names.iter().position(|k| *k == kind) else {
+        let expected = if paper {
+            "\"stabilizer\" (the paper aircraft's canard or tail; a wing flap is not modelled yet)"
+                .to_string()
+        } else if names.is_empty() {
+            "the name of one of the model file's [[control]] entries (it has none)".to_string()
+        } else {
+            format!(
+                "the name of one of the model file's [[control]] entries ({})",
+                names.join(", ")
+            )
+        };
+        return Err(c.invalid(&key("kind"), &expected, format!("\"{kind}\"")));
+    };
+    Ok(control)
+}
+
+/// `control.surface[i].actuator`: ideal without one, else second order (its keys checked in
+/// order).
+fn validate_actuator(
+    c: &Checker,
+    i: usize,
+    actuator: Option<RawActuator>,
+) -> Result<Actuator, ScenarioError> {
+    let key = |k: &str| format!("control.surface[{i}].{k}");
+    Ok(match actuator {
+        None => Actuator::Ideal,
+        Some(a) => {
+            if let Some(t) = a.time_constant {
+                return Err(c.invalid(
+                    &key("actuator.time_constant"),
+                    "a second-order actuator (natural_frequency [rad/s] and damping); first-order actuators are not modelled yet",
+                    t,
+                ));
+            }
+            let w = a
+                .natural_frequency
+                .ok_or_else(|| c.missing(&key("actuator.natural_frequency")))?;
+            let z = a
+                .damping
+                .ok_or_else(|| c.missing(&key("actuator.damping")))?;
+            let w = c.positive(&key("actuator.natural_frequency"), w)?;
+            let w = c.within(&key("actuator.natural_frequency"), w, 1e-3, 1e6)?;
+            let z = c.positive(&key("actuator.damping"), z)?;
+            let z = c.within(&key("actuator.damping"), z, 1e-3, 100.0)?;
+            Actuator::SecondOrder {
+                natural_frequency_rad_s: w,
+                damping: z,
+            }
+        }
     })
 }
 
@@ -346,6 +383,16 @@ fn validate_law(
     surfaces: usize,
     available: &[OutputDef],
 ) -> Result<Law, ScenarioError> {
+    let state_space = law_kind(c, &law)?;
+    let sensors = law_sensors(c, law.sensors.as_deref(), available)?;
+    if state_space {
+        return state_space_law(c, law, surfaces, sensors);
+    }
+    gain_law(c, law.gain, surfaces, sensors)
+}
+
+/// `control.law.kind`, true for `state_space`, and no key of the other kind.
+fn law_kind(c: &Checker, law: &RawLaw) -> Result<bool, ScenarioError> {
     let state_space = match law.kind.as_str() {
         "gain" => false,
         "state_space" => true,
@@ -377,9 +424,16 @@ fn validate_law(
             ));
         }
     }
-    let names = law
-        .sensors
-        .ok_or_else(|| c.missing("control.law.sensors"))?;
+    Ok(state_space)
+}
+
+/// `control.law.sensors`: 1 to MAX_SENSORS distinct channels of the open model, by name.
+fn law_sensors(
+    c: &Checker,
+    names: Option<&[String]>,
+    available: &[OutputDef],
+) -> Result<Vec<OutputDef>, ScenarioError> {
+    let names = names.ok_or_else(|| c.missing("control.law.sensors"))?;
     if names.is_empty() || names.len() > MAX_SENSORS {
         return Err(c.invalid(
             "control.law.sensors",
@@ -409,48 +463,65 @@ fn validate_law(
         }
         sensors.push(o.clone());
     }
-    if state_space {
-        let ns = sensors.len();
-        let nc = law.a.as_ref().map_or(0, |a| a.len());
-        if nc == 0 || nc > MAX_CONTROLLER_STATES {
-            return Err(c.invalid(
-                "control.law.A",
-                &format!("a square matrix of 1 to {MAX_CONTROLLER_STATES} states"),
-                format!("{nc} rows"),
-            ));
-        }
-        let a = law_matrix(c, "A", law.a, nc, nc, "one per state")?;
-        let b = law_matrix(
-            c,
-            "B",
-            law.b,
-            nc,
-            ns,
-            "one per state, one column per sensor",
-        )?;
-        let cm = law_matrix(
-            c,
-            "C",
-            law.c,
-            surfaces,
-            nc,
-            "one per surface, one column per state",
-        )?;
-        let d = law_matrix(
-            c,
-            "D",
-            law.d,
-            surfaces,
-            ns,
-            "one per surface, one column per sensor",
-        )?;
-        return Ok((
-            sensors,
-            d,
-            Some(crate::model::control::Controller { a, b, c: cm }),
+    Ok(sensors)
+}
+
+/// A `state_space` law's A, B, C and D, sized by its states, the surfaces and the sensors.
+fn state_space_law(
+    c: &Checker,
+    law: RawLaw,
+    surfaces: usize,
+    sensors: Vec<OutputDef>,
+) -> Result<Law, ScenarioError> {
+    let ns = sensors.len();
+    let nc = law.a.as_ref().map_or(0, |a| a.len());
+    if nc == 0 || nc > MAX_CONTROLLER_STATES {
+        return Err(c.invalid(
+            "control.law.A",
+            &format!("a square matrix of 1 to {MAX_CONTROLLER_STATES} states"),
+            format!("{nc} rows"),
         ));
     }
-    let rows = law.gain.ok_or_else(|| c.missing("control.law.gain"))?;
+    let a = law_matrix(c, "A", law.a, nc, nc, "one per state")?;
+    let b = law_matrix(
+        c,
+        "B",
+        law.b,
+        nc,
+        ns,
+        "one per state, one column per sensor",
+    )?;
+    let cm = law_matrix(
+        c,
+        "C",
+        law.c,
+        surfaces,
+        nc,
+        "one per surface, one column per state",
+    )?;
+    let d = law_matrix(
+        c,
+        "D",
+        law.d,
+        surfaces,
+        ns,
+        "one per surface, one column per sensor",
+    )?;
+    Ok((
+        sensors,
+        d,
+        Some(crate::model::control::Controller { a, b, c: cm }),
+    ))
+}
+
+/// A `gain` law's G, one row per surface and one column per sensor.
+fn gain_law(
+    c: &Checker,
+    raw_gain: Option<Vec<Vec<f64>>>,
+    surfaces: usize,
+    sensors: Vec<OutputDef>,
+) -> Result<Law, ScenarioError> {
+    let rows = raw_gain.ok_or_else(|| c.missing("control.law.gain"))?;
     if rows.len() != surfaces {
         return Err(c.invalid(
             "control.law.gain",
