@@ -8,6 +8,7 @@ in degrees where a channel says so, eigenvalues in 1/s.
     sc = flexfly.Scenario.load("scenarios/case1_x045.toml")
     st = flexfly.stability(sc)                 # flutter and divergence crossings (a dict)
     mg = flexfly.margins(sc)                   # a [control] loop's gain and phase margins (a dict)
+    gl = flexfly.gust_loads(sc)                # CS-25 tuned 1-cosine gust: worst peak per channel
     m = flexfly.modes(sc, speed_ratio=0.8)     # m.eigenvalues, m.shapes, m.labels
     run = flexfly.simulate(sc)                 # run.time, run.channels["pitch"], run.units
     A, B, C, D = flexfly.state_space(sc)       # control.ss(A, B, C, D)
@@ -20,6 +21,7 @@ from ._core import (
     Scenario,
     Simulation,
     channel_names,
+    gust_loads,
     margins,
     modes,
     simulate,
@@ -35,6 +37,7 @@ __all__ = [
     "Scenario",
     "Simulation",
     "channel_names",
+    "gust_loads",
     "margins",
     "modes",
     "simulate",

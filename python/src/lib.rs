@@ -504,6 +504,47 @@ fn margins(
     Ok(to_py(py, &v)?.unbind())
 }
 
+/// The tuned discrete gust (CS-25.341(a)): the scenario flown from rest under 1-cosine gusts
+/// of U_ds(H) for `steps` gradients H from `from_gradient` to `to_gradient` [ft | m, the
+/// scenario's units; default CS-25's 30 ..= 350 ft], with alleviation factor `fg` (0 < fg <= 1)
+/// and the gust starting at `start` [s]. A dict: `runs` (per gradient H, U_ds and every
+/// channel's peak) and `worst` (per channel, its worst peak and the H giving it, refined
+/// between grid points), as `flexfly gust-loads --json`.
+#[pyfunction]
+#[pyo3(signature = (scenario, from_gradient = None, to_gradient = None, steps = 33, fg = 1.0, start = 0.1))]
+fn gust_loads(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    from_gradient: Option<f64>,
+    to_gradient: Option<f64>,
+    steps: usize,
+    fg: f64,
+    start: f64,
+) -> PyResult<Py<PyAny>> {
+    use flexfly::sim::gust_loads::{self, TunedGustOptions};
+    let opts = TunedGustOptions {
+        from: from_gradient,
+        to: to_gradient,
+        steps,
+        fg,
+        start_s: start,
+    };
+    let sc = &scenario.sc;
+    let r = py
+        .detach(|| gust_loads::run(sc, &opts))
+        .map_err(|e| {
+            fail(e.named(&|p| {
+                match p {
+                    "from" => "from_gradient",
+                    "start_s" => "start",
+                    other => other,
+                }
+                .to_string()
+            }))
+        })?;
+    Ok(to_py(py, &r)?.unbind())
+}
+
 /// Collects every channel of a run, column by column.
 struct Columns {
     t: Vec<f64>,
@@ -674,6 +715,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add_function(wrap_pyfunction!(stability, m)?)?;
     m.add_function(wrap_pyfunction!(margins, m)?)?;
+    m.add_function(wrap_pyfunction!(gust_loads, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(state_space, m)?)?;
     m.add_function(wrap_pyfunction!(channel_names, m)?)?;

@@ -188,3 +188,18 @@ def test_margins_of_the_bundled_canard_loop_and_its_open_loop():
     assert all(p["gain_margin_up_db"] >= 6.0 for p in m["points"])
     with pytest.raises(flexfly.FlexflyError, match="no control loop"):
         flexfly.margins(sc.set("control.closed", False))
+
+
+def test_gust_loads_equal_the_cli_json_and_refuse_bad_options():
+    gust = ROOT / "scenarios" / "gust_1cos.toml"
+    sc = flexfly.Scenario.load(gust)
+    got = flexfly.gust_loads(sc, from_gradient=50.0, to_gradient=300.0, steps=4, fg=0.5, start=0.2)
+    want = json.loads(cli("gust-loads", gust, "--from", "50", "--to", "300", "--steps", "4",
+                          "--fg", "0.5", "--start", "0.2", "--json"))
+    close(json.loads(json.dumps(got, sort_keys=True)), want)  # the CLI prints keys sorted
+    assert np.allclose([r["gradient"] for r in got["runs"]], np.linspace(50.0, 300.0, 4), rtol=1e-12)
+    for kwargs, key in [({"steps": 1}, "steps"), ({"fg": 0.0}, "fg"),
+                        ({"from_gradient": 200.0, "to_gradient": 100.0}, "from_gradient"),
+                        ({"start": float("nan")}, "start")]:
+        with pytest.raises(flexfly.FlexflyError, match=key):
+            flexfly.gust_loads(sc, **kwargs)

@@ -82,6 +82,8 @@ pub fn flag(parameter: &str) -> String {
         "animate" => "--animate",
         "figure" => "--plot",
         "flutter_search" => "--flutter-search",
+        "fg" => "--fg",
+        "start_s" => "--start",
         other => other,
     }
     .to_string()

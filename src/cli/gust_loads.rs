@@ -8,7 +8,7 @@ use flexfly::report;
 use flexfly::sim::gust_loads::{self, TunedGustOptions};
 use flexfly::units::Units;
 
-use super::common::{self, bad, out, print_json};
+use super::common::{self, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -37,19 +37,10 @@ pub struct Args {
     json: bool,
 }
 
-/// Refuses a gradient range outside 0 < from < to <= ten times CS-25's longest; warns of one
-/// reaching outside CS-25's.
-fn check_range(opts: &TunedGustOptions, units: Units) -> anyhow::Result<()> {
+/// Warns of a gradient range reaching outside CS-25's (the library refuses one outside its own).
+fn warn_range(opts: &TunedGustOptions, units: Units) {
     let (lo, hi) = TunedGustOptions::cs25_range(units);
     let (from, to) = opts.range(units);
-    let max = TunedGustOptions::max_gradient(units);
-    if !(from.is_finite() && to.is_finite() && from > 0.0 && from < to && to <= max) {
-        return Err(bad(format!(
-            "--from/--to: expected gradients 0 < --from < --to <= {max} {} (the CS-25 range is \
-             {lo} ..= {hi}), found {from} .. {to}",
-            units.length()
-        )));
-    }
     if opts.outside_cs25(units) {
         eprintln!(
             "warning: --from/--to: gradients {from} .. {to} {u} reach outside the CS-25.341(a)(3) \
@@ -57,7 +48,6 @@ fn check_range(opts: &TunedGustOptions, units: Units) -> anyhow::Result<()> {
             u = units.length()
         );
     }
-    Ok(())
 }
 
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
@@ -70,15 +60,8 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         fg: args.fg,
         start_s: args.start,
     };
-    check_range(&opts, sc.units)?;
-    if !(2..=10_000).contains(&opts.steps) {
-        return Err(bad(format!(
-            "--steps: expected 2 ..= 10000 gradients, found {}",
-            opts.steps
-        )));
-    }
-    common::check_number("--fg", opts.fg, 1e-6, 1.0)?;
-    common::check_number("--start", opts.start_s, 0.0, sc.simulation.duration_s)?;
+    opts.check(sc.units, sc.simulation.duration_s)?;
+    warn_range(&opts, sc.units);
     let r = gust_loads::run(&sc, &opts)?;
     if let Some(path) = &args.plot {
         flexfly::plot::gust_loads(&r, path)?;

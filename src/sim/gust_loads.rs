@@ -105,6 +105,46 @@ impl TunedGustOptions {
         from < lo - 1e-9 || to > hi + 1e-9
     }
 
+    /// Refuses options outside their ranges: 0 < from < to <= [`Self::max_gradient`],
+    /// 2 ..= 10,000 gradients, 1e-6 <= fg <= 1, 0 <= start_s <= `duration_s` (the scenario's).
+    pub fn check(&self, units: Units, duration_s: f64) -> Result<(), Error> {
+        let (lo, hi) = Self::cs25_range(units);
+        let (from, to) = self.range(units);
+        let max = Self::max_gradient(units);
+        if !(from.is_finite() && to.is_finite() && from > 0.0 && from < to && to <= max) {
+            return Err(Error::InvalidParameter {
+                parameter: "from",
+                expected: format!(
+                    "gradients 0 < from < to <= {max} {} (the CS-25 range is {lo} ..= {hi})",
+                    units.length()
+                ),
+                found: format!("{from} .. {to}"),
+            });
+        }
+        if !(2..=10_000).contains(&self.steps) {
+            return Err(Error::InvalidParameter {
+                parameter: "steps",
+                expected: "2 ..= 10000 gradients".into(),
+                found: self.steps.to_string(),
+            });
+        }
+        if !(self.fg.is_finite() && (1e-6..=1.0).contains(&self.fg)) {
+            return Err(Error::InvalidParameter {
+                parameter: "fg",
+                expected: "an alleviation factor from 1e-6 to 1".into(),
+                found: crate::io::short_number(self.fg),
+            });
+        }
+        if !(self.start_s.is_finite() && (0.0..=duration_s).contains(&self.start_s)) {
+            return Err(Error::InvalidParameter {
+                parameter: "start_s",
+                expected: format!("a gust start [s] from 0 to the duration, {duration_s}"),
+                found: crate::io::short_number(self.start_s),
+            });
+        }
+        Ok(())
+    }
+
     /// The gradients flown [ft | m]: `steps` values evenly spaced over [`Self::range`].
     pub fn gradients(&self, units: Units) -> Vec<f64> {
         let (from, to) = self.range(units);
@@ -115,8 +155,9 @@ impl TunedGustOptions {
     }
 }
 
-/// [`tuned_gust`] over the gradients of `opts`.
+/// [`tuned_gust`] over the gradients of `opts`, once [`TunedGustOptions::check`] passed them.
 pub fn run(sc: &Scenario, opts: &TunedGustOptions) -> Result<TunedGust, Error> {
+    opts.check(sc.units, sc.simulation.duration_s)?;
     tuned_gust(sc, &opts.gradients(sc.units), opts.fg, opts.start_s)
 }
 
