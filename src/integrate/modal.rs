@@ -43,21 +43,62 @@ pub struct Refused {
     pub reason: String,
 }
 
+/// Why modal coordinates were not used: the [`Refused`] every check of [`decompose`] returns.
+fn refuse(condition: f64, reason: String) -> Refused {
+    Refused { condition, reason }
+}
+
 /// Block-diagonalizes A; refuses where T is ill-conditioned or the blocks do not decouple.
 pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
     let n = a.nrows();
-    let refuse = |condition: f64, reason: String| Refused { condition, reason };
     let e = linalg::eigen(a, true)
         .map_err(|f| refuse(f64::INFINITY, format!("eigendecomposition: {f}")))?;
     let left = e
         .left
         .as_ref()
         .ok_or_else(|| refuse(f64::INFINITY, "no left eigenvectors".into()))?;
+    let units = units_of(&e.values, n);
+    let clusters = clusters_of(&units, &e.values, left, &e.right);
+    let (t, sizes) = basis(&units, &clusters, left, &e.right, n)?;
+    let condition = linalg::real_vector_condition(&t);
+    if !(condition <= CONDITION_MAX) {
+        return Err(refuse(
+            condition,
+            format!(
+                "cond(T) = {condition:.2e} exceeds {CONDITION_MAX:.0e} (a defective or nearly defective state matrix)"
+            ),
+        ));
+    }
+    let lu = t.clone().lu();
+    let b = lu
+        .solve(&(a * &t))
+        .ok_or_else(|| refuse(condition, "T is singular".into()))?;
+    let g_z = lu
+        .solve(g)
+        .ok_or_else(|| refuse(condition, "T is singular".into()))?;
+    let (blocks, rel) = diagonal_blocks(&b, &sizes);
+    if !(rel <= OFF_BLOCK_MAX) || !g_z.iter().all(|x| x.is_finite()) {
+        return Err(refuse(
+            condition,
+            format!("the blocks do not decouple (off-block part {rel:.1e} of T^-1 A T)"),
+        ));
+    }
+    Ok(Modal {
+        t,
+        lu,
+        blocks,
+        g_z,
+        condition,
+    })
+}
+
+/// The roots grouped into units, the indices a block is built from.
+fn units_of(values: &[C64], n: usize) -> Vec<Vec<usize>> {
     // Units: a real root or a conjugate pair (upper half-plane first, as linalg returns them).
     let mut units: Vec<Vec<usize>> = Vec::new();
     let mut j = 0;
     while j < n {
-        if e.values[j].im != 0.0 && j + 1 < n {
+        if values[j].im != 0.0 && j + 1 < n {
             units.push(vec![j, j + 1]);
             j += 2;
         } else {
@@ -65,13 +106,22 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
             j += 1;
         }
     }
-    let scale = e
-        .values
+    units
+}
+
+/// The units grouped into clusters (near-equal roots, ill-conditioned roots with their nearest
+/// neighbour), each a list of unit indices in order of first appearance.
+fn clusters_of(
+    units: &[Vec<usize>],
+    values: &[C64],
+    left: &DMatrix<C64>,
+    right: &DMatrix<C64>,
+) -> Vec<Vec<usize>> {
+    let scale = values
         .iter()
         .map(|s| s.norm())
         .fold(0.0, f64::max)
         .max(f64::MIN_POSITIVE);
-    let values = &e.values;
     let dist = |p: usize, q: usize| -> f64 {
         let mut d = f64::INFINITY;
         for &i in &units[p] {
@@ -100,7 +150,7 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
     }
     for p in 0..units.len() {
         let i = units[p][0];
-        let (u, v) = (left.column(i), e.right.column(i));
+        let (u, v) = (left.column(i), right.column(i));
         let kappa = u.norm() * v.norm() / u.dotc(&v).norm().max(f64::MIN_POSITIVE);
         if kappa > ROOT_CONDITION_MAX && units.len() > 1 {
             let q = (0..units.len())
@@ -121,56 +171,35 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
         });
         clusters[c].push(p);
     }
-    let unit_columns = |vecs: &DMatrix<C64>, p: usize| -> Vec<DVector<f64>> {
-        let v = vecs.column(units[p][0]);
-        let mut cols = vec![v.map(|c| c.re)];
-        if units[p].len() == 2 {
-            cols.push(v.map(|c| c.im));
-        }
-        cols.into_iter().map(|c| c.normalize()).collect()
-    };
+    clusters
+}
+
+/// Unit `p`'s real basis vectors from `vecs` (Re v, and Im v for a pair), each of unit norm.
+fn unit_columns(units: &[Vec<usize>], vecs: &DMatrix<C64>, p: usize) -> Vec<DVector<f64>> {
+    let v = vecs.column(units[p][0]);
+    let mut cols = vec![v.map(|c| c.re)];
+    if units[p].len() == 2 {
+        cols.push(v.map(|c| c.im));
+    }
+    cols.into_iter().map(|c| c.normalize()).collect()
+}
+
+/// T, cluster by cluster in z order, and each cluster's block size.
+fn basis(
+    units: &[Vec<usize>],
+    clusters: &[Vec<usize>],
+    left: &DMatrix<C64>,
+    right: &DMatrix<C64>,
+    n: usize,
+) -> Result<(DMatrix<f64>, Vec<usize>), Refused> {
     let mut t = DMatrix::<f64>::zeros(n, n);
     let mut sizes = Vec::new();
     let mut col = 0;
-    for c in &clusters {
+    for c in clusters {
         let cols: Vec<DVector<f64>> = if c.len() == 1 {
-            unit_columns(&e.right, c[0])
+            unit_columns(units, right, c[0])
         } else {
-            // The cluster's invariant subspace: orthogonal to every other root's left vectors.
-            let m: usize = c.iter().map(|&p| units[p].len()).sum();
-            if m > BLOCK_MAX {
-                return Err(refuse(
-                    f64::INFINITY,
-                    format!(
-                        "a cluster of {m} near-equal roots exceeds the {BLOCK_MAX}-root block limit"
-                    ),
-                ));
-            }
-            let others: Vec<DVector<f64>> = (0..units.len())
-                .filter(|p| !c.contains(p))
-                .flat_map(|p| unit_columns(left, p))
-                .collect();
-            let mut w = DMatrix::<f64>::zeros(n, n);
-            for (r, o) in others.iter().enumerate() {
-                w.row_mut(r).copy_from(&o.transpose());
-            }
-            let svd = w.svd(false, true);
-            let vt = svd
-                .v_t
-                .ok_or_else(|| refuse(f64::INFINITY, "cluster subspace SVD".into()))?;
-            let mut idx: Vec<usize> = (0..n).collect();
-            idx.sort_by(|&x, &y| svd.singular_values[x].total_cmp(&svd.singular_values[y]));
-            let gap = svd.singular_values[idx[m.min(n - 1)]]
-                / svd.singular_values.max().max(f64::MIN_POSITIVE);
-            if m < n && gap < 1e-8 {
-                return Err(refuse(
-                    f64::INFINITY,
-                    format!(
-                        "a cluster of {m} roots is not separable from the rest (gap {gap:.1e})"
-                    ),
-                ));
-            }
-            idx[..m].iter().map(|&k| vt.row(k).transpose()).collect()
+            cluster_columns(units, c, left, n)?
         };
         for v in &cols {
             t.column_mut(col).copy_from(v);
@@ -178,44 +207,61 @@ pub fn decompose(a: &DMatrix<f64>, g: &DVector<f64>) -> Result<Modal, Refused> {
         }
         sizes.push(cols.len());
     }
-    let condition = linalg::real_vector_condition(&t);
-    if !(condition <= CONDITION_MAX) {
+    Ok((t, sizes))
+}
+
+/// The basis of a cluster of several units, refused where it is too large or not separable.
+fn cluster_columns(
+    units: &[Vec<usize>],
+    c: &[usize],
+    left: &DMatrix<C64>,
+    n: usize,
+) -> Result<Vec<DVector<f64>>, Refused> {
+    // The cluster's invariant subspace: orthogonal to every other root's left vectors.
+    let m: usize = c.iter().map(|&p| units[p].len()).sum();
+    if m > BLOCK_MAX {
         return Err(refuse(
-            condition,
-            format!(
-                "cond(T) = {condition:.2e} exceeds {CONDITION_MAX:.0e} (a defective or nearly defective state matrix)"
-            ),
+            f64::INFINITY,
+            format!("a cluster of {m} near-equal roots exceeds the {BLOCK_MAX}-root block limit"),
         ));
     }
-    let lu = t.clone().lu();
-    let b = lu
-        .solve(&(a * &t))
-        .ok_or_else(|| refuse(condition, "T is singular".into()))?;
-    let g_z = lu
-        .solve(g)
-        .ok_or_else(|| refuse(condition, "T is singular".into()))?;
+    let others: Vec<DVector<f64>> = (0..units.len())
+        .filter(|p| !c.contains(p))
+        .flat_map(|p| unit_columns(units, left, p))
+        .collect();
+    let mut w = DMatrix::<f64>::zeros(n, n);
+    for (r, o) in others.iter().enumerate() {
+        w.row_mut(r).copy_from(&o.transpose());
+    }
+    let svd = w.svd(false, true);
+    let vt = svd
+        .v_t
+        .ok_or_else(|| refuse(f64::INFINITY, "cluster subspace SVD".into()))?;
+    let mut idx: Vec<usize> = (0..n).collect();
+    idx.sort_by(|&x, &y| svd.singular_values[x].total_cmp(&svd.singular_values[y]));
+    let gap =
+        svd.singular_values[idx[m.min(n - 1)]] / svd.singular_values.max().max(f64::MIN_POSITIVE);
+    if m < n && gap < 1e-8 {
+        return Err(refuse(
+            f64::INFINITY,
+            format!("a cluster of {m} roots is not separable from the rest (gap {gap:.1e})"),
+        ));
+    }
+    Ok(idx[..m].iter().map(|&k| vt.row(k).transpose()).collect())
+}
+
+/// B's diagonal blocks (first row, size, block) and its off-block part's norm relative to B's.
+fn diagonal_blocks(b: &DMatrix<f64>, sizes: &[usize]) -> (Vec<(usize, usize, DMatrix<f64>)>, f64) {
     let mut blocks = Vec::with_capacity(sizes.len());
     let mut off = b.clone();
     let mut at = 0;
-    for &m in &sizes {
+    for &m in sizes {
         blocks.push((at, m, b.view((at, at), (m, m)).into_owned()));
         off.view_mut((at, at), (m, m)).fill(0.0);
         at += m;
     }
     let rel = off.norm() / b.norm().max(f64::MIN_POSITIVE);
-    if !(rel <= OFF_BLOCK_MAX) || !g_z.iter().all(|x| x.is_finite()) {
-        return Err(refuse(
-            condition,
-            format!("the blocks do not decouple (off-block part {rel:.1e} of T^-1 A T)"),
-        ));
-    }
-    Ok(Modal {
-        t,
-        lu,
-        blocks,
-        g_z,
-        condition,
-    })
+    (blocks, rel)
 }
 
 /// e^{B h} of a real 2x2 block b = [b00, b10, b01, b11] (column-major): with mu = tr/2 and
