@@ -331,15 +331,65 @@ fn advance_modal(
     std::mem::swap(z, tmp);
 }
 
-/// The stepping loop shared by [`run`] and [`run_chunked`]: `emit(k, t_k, x_k, w_g(t_k))` for
-/// every sample from k = 0 until the grid ends or it says stop; a state where `stop_at` holds is
-/// not emitted and ends the run, returned with its time.
 /// Called with each sample's index, time, state and gust velocity; says whether to go on.
 type Emit<'a, D> = &'a mut dyn FnMut(usize, f64, &OVector<f64, D>, f64) -> Flow;
 
 /// The time and state where `stop_at` held, if it did.
 type Stopped<D> = Option<(f64, OVector<f64, D>)>;
 
+/// Whether `b` is the time `a` to within rounding (relative to `a`).
+fn near(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * (1.0 + a.abs())
+}
+
+/// Where [`march`] cuts a grid interval: the input's breakpoints (the next one not yet passed
+/// tracked across intervals) and, off the grid, its kinks; `cuts` is reused from step to step.
+struct Cuts {
+    breaks: Vec<f64>,
+    next_break: usize,
+    kinks_on_grid: bool,
+    cuts: Vec<f64>,
+}
+
+impl Cuts {
+    /// The ends of the pieces of the interval (t0, t1): empty where it steps whole, else its
+    /// cuts in order and then t1.
+    fn of(&mut self, input: &GustField, t0: f64, t1: f64) -> &[f64] {
+        let breaks = &self.breaks;
+        // Input breakpoints strictly inside this interval (on a grid time they need nothing:
+        // the quadrature never evaluates the input at an interval's ends).
+        while self.next_break < breaks.len()
+            && (breaks[self.next_break] < t0 || near(breaks[self.next_break], t0))
+        {
+            self.next_break += 1;
+        }
+        self.cuts.clear();
+        self.cuts.extend(
+            breaks[self.next_break..]
+                .iter()
+                .copied()
+                .take_while(|&b| b < t1 && !near(b, t1)),
+        );
+        if !self.kinks_on_grid {
+            self.cuts.extend(
+                input
+                    .kinks_in(t0, t1)
+                    .into_iter()
+                    .filter(|&b| !near(b, t0) && !near(b, t1)),
+            );
+        }
+        if !self.cuts.is_empty() {
+            self.cuts.sort_by(f64::total_cmp);
+            self.cuts.dedup_by(|b, a| near(*a, *b));
+            self.cuts.push(t1);
+        }
+        &self.cuts
+    }
+}
+
+/// The stepping loop shared by [`run`] and [`run_chunked`]: `emit(k, t_k, x_k, w_g(t_k))` for
+/// every sample from k = 0 until the grid ends or it says stop; a state where `stop_at` holds is
+/// not emitted and ends the run, returned with its time.
 fn march<D: Dim, St: Stepper<D>>(
     step: &mut St,
     input: &mut GustField,
@@ -373,9 +423,12 @@ where
     }
     let mut x = x0;
     let mut tmp = x.clone();
-    let mut next_break = 0usize;
-    let near = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + a.abs());
-    let mut cuts: Vec<f64> = Vec::new();
+    let mut pieces = Cuts {
+        breaks,
+        next_break: 0,
+        kinks_on_grid,
+        cuts: Vec::new(),
+    };
     for k in 0..grid.n {
         let (t0, t1) = (grid.time(k), grid.time(k + 1));
         if k % chunk == 0 {
@@ -387,37 +440,13 @@ where
             step.advance_linear(w0, w1, &mut x, &mut tmp);
             stats.accepted_steps += 1;
         } else {
-            // Input breakpoints strictly inside this interval (on a grid time they need nothing:
-            // the quadrature never evaluates the input at an interval's ends).
-            while next_break < breaks.len()
-                && (breaks[next_break] < t0 || near(breaks[next_break], t0))
-            {
-                next_break += 1;
-            }
-            cuts.clear();
-            cuts.extend(
-                breaks[next_break..]
-                    .iter()
-                    .copied()
-                    .take_while(|&b| b < t1 && !near(b, t1)),
-            );
-            if !kinks_on_grid {
-                cuts.extend(
-                    input
-                        .kinks_in(t0, t1)
-                        .into_iter()
-                        .filter(|&b| !near(b, t0) && !near(b, t1)),
-                );
-            }
+            let cuts = pieces.of(input, t0, t1);
             if cuts.is_empty() {
                 step.advance(input, t0, &mut x, &mut tmp);
                 stats.accepted_steps += 1;
             } else {
-                cuts.sort_by(f64::total_cmp);
-                cuts.dedup_by(|b, a| near(*a, *b));
-                cuts.push(t1);
                 let mut p = t0;
-                for &c in &cuts {
+                for &c in cuts {
                     step.advance_piece(input, p, c - p, &mut x, &mut tmp);
                     stats.accepted_steps += 1;
                     p = c;
@@ -481,39 +510,49 @@ pub const GUARD: f64 = 1e150;
 /// that size; the paper aircraft has 6).
 pub const DENSE_FIXED_MAX: usize = 8;
 
-/// Dense stepping in the dimension `dim` (fixed-size `Const<N>` or `Dyn`), samples into
-/// `buf`; the state where the guard tripped, if it did.
-#[allow(clippy::too_many_arguments)]
-fn dense<D: Dim>(
-    dim: D,
-    a: &DMatrix<f64>,
-    g: &DVector<f64>,
-    x0: &DVector<f64>,
-    input: &mut GustField,
+/// What a chunked exact run steps: the system, its initial state and its grid, shared by the
+/// dense and modal ways of stepping it.
+struct Problem<'a> {
+    a: &'a DMatrix<f64>,
+    g: &'a DVector<f64>,
+    x0: &'a DVector<f64>,
     grid: Grid,
     chunk: usize,
+}
+
+/// Dense stepping in the dimension `dim` (fixed-size `Const<N>` or `Dyn`), samples into
+/// `buf`; the state where the guard tripped, if it did.
+fn dense<D: Dim>(
+    dim: D,
+    p: &Problem<'_>,
+    input: &mut GustField,
     buf: &mut ChunkBuffer,
     sink: &mut dyn ChunkSink,
 ) -> Result<(WorkStats, Stopped<nalgebra::Dyn>), NumericError>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
-    let full = Step::new(dim, a, g, grid.dt);
+    let full = Step::new(dim, p.a, p.g, p.grid.dt);
     if !full.finite() {
         return Err(NumericError::Integration {
             t_s: 0.0,
             detail: "the transition matrix e^{A dt} is not finite".into(),
         });
     }
-    let mut step = Dense { full, dim, a, g };
+    let mut step = Dense {
+        full,
+        dim,
+        a: p.a,
+        g: p.g,
+    };
     let guard = |x: &OVector<f64, D>| x.iter().any(|v| !(v.abs() <= GUARD));
-    let x0 = OVector::<f64, D>::from_iterator_generic(dim, U1, x0.iter().copied());
+    let x0 = OVector::<f64, D>::from_iterator_generic(dim, U1, p.x0.iter().copied());
     let (stats, hit) = march(
         &mut step,
         input,
         x0,
-        grid,
-        chunk,
+        p.grid,
+        p.chunk,
         &guard,
         &mut |k, t, x, w| buf.push(sink, k, t, x, w),
     );
@@ -521,6 +560,70 @@ where
         stats,
         hit.map(|(t, x)| (t, DVector::from_iterator(x.len(), x.iter().copied()))),
     ))
+}
+
+/// [`dense`] in the fixed-size dimension of the state (at most [`DENSE_FIXED_MAX`]).
+fn dense_fixed(
+    p: &Problem<'_>,
+    input: &mut GustField,
+    buf: &mut ChunkBuffer,
+    sink: &mut dyn ChunkSink,
+) -> Result<(WorkStats, Stopped<nalgebra::Dyn>), NumericError> {
+    macro_rules! fixed {
+        ($($n:literal)*) => {
+            match p.x0.len() {
+                $($n => dense(nalgebra::Const::<$n>, p, input, buf, sink),)*
+                _ => unreachable!("n <= DENSE_FIXED_MAX"),
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8)
+}
+
+/// Modal stepping in z (x = T z) of `m`, samples into `buf`: the state where the guard
+/// tripped (as x), if it did, and how it stepped.
+fn run_modal(
+    m: &super::modal::Modal,
+    p: &Problem<'_>,
+    input: &mut GustField,
+    buf: &mut ChunkBuffer,
+    sink: &mut dyn ChunkSink,
+) -> Result<(WorkStats, Stopped<nalgebra::Dyn>, Stepping), NumericError> {
+    let guard = |x: &DVector<f64>| x.iter().any(|v| !(v.abs() <= GUARD));
+    let full = ModalStep::new(m, p.grid.dt);
+    if !full.finite() {
+        return Err(NumericError::Integration {
+            t_s: 0.0,
+            detail: "the modal transition e^{B dt} is not finite".into(),
+        });
+    }
+    let z0 = m.lu.solve(p.x0).ok_or_else(|| NumericError::Integration {
+        t_s: 0.0,
+        detail: "modal basis T is singular".into(),
+    })?;
+    let largest = m.blocks.iter().map(|b| b.1).max().unwrap_or(0);
+    let stepping = Stepping {
+        kind: SteppingKind::Modal,
+        condition: m.condition,
+        largest_block: largest,
+        note: None,
+    };
+    sink.coordinates(Some(&m.t));
+    let mut step = Modal {
+        piece: ModalStep::new(m, p.grid.dt),
+        full,
+    };
+    let (stats, hit) = march(
+        &mut step,
+        input,
+        z0,
+        p.grid,
+        p.chunk,
+        &guard,
+        &mut |k, t, z, w| buf.push(sink, k, t, z, w),
+    );
+    // Identification and limits downstream read x: the one state formed here.
+    Ok((stats, hit.map(|(t, z)| (t, &m.t * z)), stepping))
 }
 
 /// [`super::run_chunked`] for the `exact` method: modal stepping where A block-diagonalizes
@@ -537,17 +640,16 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
     let n = x0.len();
     let width = chunk.clamp(1, CHUNK_COLUMNS);
     let mut buf = ChunkBuffer::new(n, width);
+    let p = Problem {
+        a: &a,
+        g: &g,
+        x0: &x0,
+        grid,
+        chunk,
+    };
     if n <= DENSE_FIXED_MAX {
         sink.coordinates(None);
-        macro_rules! fixed {
-            ($($n:literal)*) => {
-                match n {
-                    $($n => dense(nalgebra::Const::<$n>, &a, &g, &x0, input, grid, chunk, &mut buf, sink)?,)*
-                    _ => unreachable!("n <= DENSE_FIXED_MAX"),
-                }
-            };
-        }
-        let (stats, hit) = fixed!(1 2 3 4 5 6 7 8);
+        let (stats, hit) = dense_fixed(&p, input, &mut buf, sink)?;
         let hit = if buf.finish(sink) == Flow::Stop {
             None
         } else {
@@ -566,48 +668,12 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
             }),
         });
     }
-    let guard = |x: &DVector<f64>| x.iter().any(|v| !(v.abs() <= GUARD));
     let (stats, hit, stepping) = match super::modal::decompose(&a, &g) {
-        Ok(m) => {
-            let full = ModalStep::new(&m, grid.dt);
-            if !full.finite() {
-                return Err(NumericError::Integration {
-                    t_s: 0.0,
-                    detail: "the modal transition e^{B dt} is not finite".into(),
-                });
-            }
-            let z0 = m.lu.solve(&x0).ok_or_else(|| NumericError::Integration {
-                t_s: 0.0,
-                detail: "modal basis T is singular".into(),
-            })?;
-            let largest = m.blocks.iter().map(|b| b.1).max().unwrap_or(0);
-            let stepping = Stepping {
-                kind: SteppingKind::Modal,
-                condition: m.condition,
-                largest_block: largest,
-                note: None,
-            };
-            sink.coordinates(Some(&m.t));
-            let mut step = Modal {
-                piece: ModalStep::new(&m, grid.dt),
-                full,
-            };
-            let (stats, hit) = march(
-                &mut step,
-                input,
-                z0,
-                grid,
-                chunk,
-                &guard,
-                &mut |k, t, z, w| buf.push(sink, k, t, z, w),
-            );
-            // Identification and limits downstream read x: the one state formed here.
-            (stats, hit.map(|(t, z)| (t, &m.t * z)), stepping)
-        }
+        Ok(m) => run_modal(&m, &p, input, &mut buf, sink)?,
         Err(r) => {
             sink.coordinates(None);
             let dyn_n = nalgebra::Dyn(n);
-            let (stats, hit) = dense(dyn_n, &a, &g, &x0, input, grid, chunk, &mut buf, sink)?;
+            let (stats, hit) = dense(dyn_n, &p, input, &mut buf, sink)?;
             let stepping = Stepping {
                 kind: SteppingKind::Dense,
                 condition: r.condition,
