@@ -597,117 +597,213 @@ where
     if sink(0, 0.0, &x0, input.velocity(0.0)) == Flow::Stop {
         return Ok(());
     }
-    let mut x = x0;
-    let mut k = 0usize;
-    let mut t = 0.0f64; // current time, possibly off-grid at a breakpoint
-    let mut hint = Hint {
+    let hint = Hint {
         h: 0.0,
         per_interval: false,
         clean: false,
     };
     let aligned = input.kinks_on_grid(grid.dt);
-    while k < grid.n {
-        let k_end = (k + settings.chunk_samples.max(1)).min(grid.n);
+    let mut m = March {
+        cx: Ctx {
+            ss,
+            s: settings,
+            limit,
+            hit,
+            buf: &buf,
+            hint,
+            stats,
+        },
+        grid,
+        aligned,
+        check_samples,
+        x: x0,
+        k: 0,
+        t: 0.0, // current time, possibly off-grid at a breakpoint
+    };
+    while m.k < grid.n {
+        let k_end = (m.k + settings.chunk_samples.max(1)).min(grid.n);
         let t_chunk_end = grid.time(k_end);
         input.prepare(t_chunk_end + grid.dt);
         // Pieces between breakpoints inside this chunk.
-        let mut stops: Vec<f64> = breaks
-            .iter()
-            .copied()
-            .filter(|&b| b > t && b < t_chunk_end)
-            .collect();
-        if !aligned {
-            stops.extend(input.kinks_in(t, t_chunk_end));
-        }
-        stops.sort_by(f64::total_cmp);
-        // Kinks on the grid come out within rounding of the grid times: one stop each.
-        stops.dedup_by(|b, a| (*b - *a).abs() <= 1e-12 * (1.0 + a.abs()));
-        stops.retain(|&x| (t_chunk_end - x).abs() > 1e-12 * (1.0 + x.abs()));
-        stops.push(t_chunk_end);
-        for stop in stops {
-            // Grid samples in (t, stop]: k+1 ..= k_last.
-            let k_last = if stop == t_chunk_end {
-                k_end
-            } else {
-                grid.last_index_at_or_before(stop)
-            }
-            .min(k_end);
-            let first_grid = k + 1;
-            let on_grid = (t - grid.time(k)).abs() <= 1e-12 * (1.0 + t.abs());
-            // Off-grid start (after a breakpoint): step to the next grid point first.
-            if !on_grid && first_grid <= k_last {
-                let tg = grid.time(first_grid);
-                let (ys, done) = solve(
-                    ss, input, t, tg, 1, &x, settings, limit, hit, &buf, &mut hint, stats, false,
-                )?;
-                if ys.len() < 2 || done {
-                    return Ok(());
-                }
-                x = ys[1].clone();
-                t = tg;
-                k = first_grid;
-                if sink(k, t, &x, input.velocity(t)) == Flow::Stop {
-                    return Ok(());
-                }
-            }
-            if k_last > k {
-                let n_out = k_last - k;
-                let (ys, done) = solve(
-                    ss,
-                    input,
-                    grid.time(k),
-                    grid.time(k_last),
-                    n_out,
-                    &x,
-                    settings,
-                    limit,
-                    hit,
-                    &buf,
-                    &mut hint,
-                    stats,
-                    aligned,
-                )?;
-                for (i, y) in ys.iter().enumerate().skip(1) {
-                    let kk = k + i;
-                    let tk = grid.time(kk);
-                    if (check_samples && limit(y)) || y.iter().any(|v| !v.is_finite()) {
-                        // The first sample beyond the limit is earlier than the step end.
-                        if hit.borrow().as_ref().is_none_or(|(th, _)| tk < *th) {
-                            *hit.borrow_mut() = Some((tk, y.clone()));
-                        }
-                        return Ok(());
-                    }
-                    if sink(kk, tk, y, input.velocity(tk)) == Flow::Stop {
-                        return Ok(());
-                    }
-                }
-                if done || ys.len() < n_out + 1 {
-                    return Ok(());
-                }
-                x = ys[n_out].clone();
-                k = k_last;
-                t = grid.time(k);
-            }
-            // Off-grid end (a breakpoint): integrate to it without output.
-            if stop < grid.time(k_last.max(k)) + 1e-12
-                || (stop - t).abs() <= 1e-12 * (1.0 + t.abs())
-            {
-                continue;
-            }
-            if stop > t {
-                let (ys, done) = solve(
-                    ss, input, t, stop, 1, &x, settings, limit, hit, &buf, &mut hint, stats, false,
-                )?;
-                if ys.len() < 2 || done {
-                    return Ok(());
-                }
-                x = ys[1].clone();
-                t = stop;
+        for stop in chunk_stops(&breaks, input, m.t, t_chunk_end, aligned) {
+            if m.piece(input, sink, stop, t_chunk_end, k_end)? == Flow::Stop {
+                return Ok(());
             }
         }
-        input.forget_before(t);
+        input.forget_before(m.t);
     }
     Ok(())
+}
+
+/// The ends of a chunk's pieces from `t`: the breakpoints inside it (and, where they are off
+/// the grid, the input's kinks) in order, then the chunk's end.
+fn chunk_stops(
+    breaks: &[f64],
+    input: &GustField,
+    t: f64,
+    t_chunk_end: f64,
+    aligned: bool,
+) -> Vec<f64> {
+    let mut stops: Vec<f64> = breaks
+        .iter()
+        .copied()
+        .filter(|&b| b > t && b < t_chunk_end)
+        .collect();
+    if !aligned {
+        stops.extend(input.kinks_in(t, t_chunk_end));
+    }
+    stops.sort_by(f64::total_cmp);
+    // Kinks on the grid come out within rounding of the grid times: one stop each.
+    stops.dedup_by(|b, a| (*b - *a).abs() <= 1e-12 * (1.0 + a.abs()));
+    stops.retain(|&x| (t_chunk_end - x).abs() > 1e-12 * (1.0 + x.abs()));
+    stops.push(t_chunk_end);
+    stops
+}
+
+/// What the solver runs of one [`run_inner`] share and carry from run to run: the system, the
+/// settings, the limit and where it first held, the output buffer, the step hint and the work
+/// counters.
+struct Ctx<'a, D: Dim, S>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    ss: &'a S,
+    s: &'a Settings,
+    limit: &'a dyn Fn(&OVector<f64, D>) -> bool,
+    hit: &'a Hit<D>,
+    buf: &'a Buf<D>,
+    hint: Hint,
+    stats: &'a mut WorkStats,
+}
+
+/// One [`run_inner`] on its way along the grid: the state `x` at time `t` and the grid sample
+/// `k` at or before it, kept between the pieces of a chunk and from chunk to chunk.
+struct March<'a, D: Dim, S>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    cx: Ctx<'a, D, S>,
+    grid: Grid,
+    /// The input's kinks are on the grid (see [`solve`]).
+    aligned: bool,
+    check_samples: bool,
+    x: OVector<f64, D>,
+    k: usize,
+    t: f64,
+}
+
+impl<D: Dim, S: Dynamics<D>> March<'_, D, S>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
+    /// On from `t` to `stop` (a breakpoint, or the chunk's end at sample `k_end`), delivering
+    /// the grid samples on the way; `Stop` where the run ends.
+    fn piece(
+        &mut self,
+        input: &GustField,
+        sink: &mut Sink<'_, D>,
+        stop: f64,
+        t_chunk_end: f64,
+        k_end: usize,
+    ) -> Result<Flow, NumericError> {
+        // Grid samples in (t, stop]: k+1 ..= k_last.
+        let k_last = if stop == t_chunk_end {
+            k_end
+        } else {
+            self.grid.last_index_at_or_before(stop)
+        }
+        .min(k_end);
+        let first_grid = self.k + 1;
+        let on_grid = (self.t - self.grid.time(self.k)).abs() <= 1e-12 * (1.0 + self.t.abs());
+        // Off-grid start (after a breakpoint): step to the next grid point first.
+        if !on_grid
+            && first_grid <= k_last
+            && self.onto_grid(input, sink, first_grid)? == Flow::Stop
+        {
+            return Ok(Flow::Stop);
+        }
+        if k_last > self.k && self.along_grid(input, sink, k_last)? == Flow::Stop {
+            return Ok(Flow::Stop);
+        }
+        // Off-grid end (a breakpoint): integrate to it without output.
+        if stop < self.grid.time(k_last.max(self.k)) + 1e-12
+            || (stop - self.t).abs() <= 1e-12 * (1.0 + self.t.abs())
+        {
+            return Ok(Flow::Continue);
+        }
+        if stop > self.t {
+            let (ys, done) = solve(&mut self.cx, input, self.t, stop, 1, &self.x, false)?;
+            if ys.len() < 2 || done {
+                return Ok(Flow::Stop);
+            }
+            self.x = ys[1].clone();
+            self.t = stop;
+        }
+        Ok(Flow::Continue)
+    }
+
+    /// From an off-grid `t` to the grid sample `first_grid`, delivered to the sink.
+    fn onto_grid(
+        &mut self,
+        input: &GustField,
+        sink: &mut Sink<'_, D>,
+        first_grid: usize,
+    ) -> Result<Flow, NumericError> {
+        let tg = self.grid.time(first_grid);
+        let (ys, done) = solve(&mut self.cx, input, self.t, tg, 1, &self.x, false)?;
+        if ys.len() < 2 || done {
+            return Ok(Flow::Stop);
+        }
+        self.x = ys[1].clone();
+        self.t = tg;
+        self.k = first_grid;
+        if sink(self.k, self.t, &self.x, input.velocity(self.t)) == Flow::Stop {
+            return Ok(Flow::Stop);
+        }
+        Ok(Flow::Continue)
+    }
+
+    /// The grid samples k+1 ..= `k_last` in one [`solve`], each to the sink unless it is past
+    /// the limit (where samples are checked) or not finite.
+    fn along_grid(
+        &mut self,
+        input: &GustField,
+        sink: &mut Sink<'_, D>,
+        k_last: usize,
+    ) -> Result<Flow, NumericError> {
+        let n_out = k_last - self.k;
+        let (ys, done) = solve(
+            &mut self.cx,
+            input,
+            self.grid.time(self.k),
+            self.grid.time(k_last),
+            n_out,
+            &self.x,
+            self.aligned,
+        )?;
+        for (i, y) in ys.iter().enumerate().skip(1) {
+            let kk = self.k + i;
+            let tk = self.grid.time(kk);
+            if (self.check_samples && (self.cx.limit)(y)) || y.iter().any(|v| !v.is_finite()) {
+                // The first sample beyond the limit is earlier than the step end.
+                if self.cx.hit.borrow().as_ref().is_none_or(|(th, _)| tk < *th) {
+                    *self.cx.hit.borrow_mut() = Some((tk, y.clone()));
+                }
+                return Ok(Flow::Stop);
+            }
+            if sink(kk, tk, y, input.velocity(tk)) == Flow::Stop {
+                return Ok(Flow::Stop);
+            }
+        }
+        if done || ys.len() < n_out + 1 {
+            return Ok(Flow::Stop);
+        }
+        self.x = ys[n_out].clone();
+        self.k = k_last;
+        self.t = self.grid.time(self.k);
+        Ok(Flow::Continue)
+    }
 }
 
 type Solved<D> = (Vec<OVector<f64, D>>, bool);
@@ -728,37 +824,27 @@ type Buf<D> = RefCell<ode_solvers::dop_shared::SolverResult<f64, OVector<f64, D>
 /// turn the rest of the span into one run per interval. (Aligned substeps of dt/2, dt/4 were
 /// tried: dopri5 at rtol 1e-9 needs ~0.5 ms in turbulence, and 2.5 steps per sample in one run
 /// cost more than 1.1 per sample in a run each, 33 against 23 ms for 60 s.)
-#[allow(clippy::too_many_arguments)]
 fn solve<D: Dim, S: Dynamics<D>>(
-    ss: &S,
+    cx: &mut Ctx<'_, D, S>,
     input: &GustField,
     t0: f64,
     t1: f64,
     n_out: usize,
     x0: &OVector<f64, D>,
-    s: &Settings,
-    limit: &dyn Fn(&OVector<f64, D>) -> bool,
-    hit: &Hit<D>,
-    buf: &Buf<D>,
-    hint: &mut Hint,
-    stats: &mut WorkStats,
     kinks_on_grid: bool,
 ) -> Result<Solved<D>, NumericError>
 where
     DefaultAllocator: Allocator<D>,
     OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
 {
-    if !kinks_on_grid || n_out == 1 || s.method == Method::Rk4 {
-        return Ok(solve_once(
-            ss, input, t0, t1, n_out, x0, s, limit, hit, buf, hint, stats, None,
-        )?
-        .done());
+    if !kinks_on_grid || n_out == 1 || cx.s.method == Method::Rk4 {
+        return Ok(solve_once(cx, input, t0, t1, n_out, x0, None)?.done());
     }
     let dx = (t1 - t0) / n_out as f64;
     // One run per interval if the last span ended so and ran without a cut (it made no aligned
     // attempt); otherwise aligned runs are tried again.
-    let mut per_interval = hint.per_interval && !hint.clean;
-    hint.clean = true;
+    let mut per_interval = cx.hint.per_interval && !cx.hint.clean;
+    cx.hint.clean = true;
     let mut out = vec![x0.clone()];
     while out.len() <= n_out {
         let i0 = out.len() - 1;
@@ -767,31 +853,25 @@ where
             None
         } else {
             Some(solve_once(
-                ss,
+                cx,
                 input,
                 a,
                 t1,
                 n_out - i0,
                 &out[i0],
-                s,
-                limit,
-                hit,
-                buf,
-                hint,
-                stats,
                 Some(dx),
             )?)
         };
         match attempt {
             Some(Attempt::Done((ys, done))) => {
                 out.extend(ys.into_iter().skip(1));
-                hint.per_interval = false;
+                cx.hint.per_interval = false;
                 return Ok((out, done));
             }
             Some(Attempt::Cut(ys)) => {
                 let got = ys.len() - 1;
                 out.extend(ys.into_iter().skip(1));
-                hint.clean = false;
+                cx.hint.clean = false;
                 // Cuts closer than this many intervals cost more restarts than one run saves.
                 if got < 32 {
                     per_interval = true;
@@ -806,16 +886,13 @@ where
         }
         let a = t0 + i0 as f64 * dx;
         let b = if i0 + 1 == n_out { t1 } else { a + dx };
-        let (ys, done) = solve_once(
-            ss, input, a, b, 1, &out[i0], s, limit, hit, buf, hint, stats, None,
-        )?
-        .done();
+        let (ys, done) = solve_once(cx, input, a, b, 1, &out[i0], None)?.done();
         out.extend(ys.into_iter().skip(1));
         if done || out.len() < i0 + 2 {
             return Ok((out, true));
         }
     }
-    hint.per_interval = per_interval;
+    cx.hint.per_interval = per_interval;
     Ok((out, false))
 }
 
@@ -849,21 +926,64 @@ where
     }
 }
 
+/// The output grid of one [`solve_once`] in local time: `n_out` intervals of `dx` over
+/// [0, `span`] from `t0`, and what [`Rhs::solout`] recorded of its steps' ends.
+struct RunGrid {
+    t0: f64,
+    span: f64,
+    n_out: usize,
+    dx: f64,
+    late: std::cell::Cell<bool>,
+    misaligned: std::cell::Cell<Option<f64>>,
+}
+
+impl RunGrid {
+    /// Appends to `out` the states of every `stride`-th output that is on the grid, up to where
+    /// an aligned run was cut.
+    fn keep<D: Dim>(
+        &self,
+        out: &mut Vec<OVector<f64, D>>,
+        taus: &[f64],
+        ys: &[OVector<f64, D>],
+        stride: usize,
+    ) where
+        DefaultAllocator: Allocator<D>,
+    {
+        let (n_out, dx) = (self.n_out, self.dx);
+        let mut next = 0usize;
+        for (tau, y) in taus.iter().step_by(stride).zip(ys.iter().step_by(stride)) {
+            if next > n_out
+                || self
+                    .misaligned
+                    .get()
+                    .is_some_and(|cut| *tau > cut + 1e-7 * dx)
+            {
+                break;
+            }
+            if (tau - next as f64 * dx).abs() <= 1e-7 * dx {
+                out.push(y.clone());
+                next += 1;
+            }
+        }
+    }
+}
+
+/// A solver failure in the run from `t_s` [s].
+fn integration_error(t_s: f64, e: ode_solvers::dop_shared::IntegrationError) -> NumericError {
+    NumericError::Integration {
+        t_s,
+        detail: e.to_string(),
+    }
+}
+
 /// [`solve`] with steps free (`align` None) or capped at and aligned to `align` [s].
-#[allow(clippy::too_many_arguments)]
 fn solve_once<D: Dim, S: Dynamics<D>>(
-    ss: &S,
+    cx: &mut Ctx<'_, D, S>,
     input: &GustField,
     t0: f64,
     t1: f64,
     n_out: usize,
     x0: &OVector<f64, D>,
-    s: &Settings,
-    limit: &dyn Fn(&OVector<f64, D>) -> bool,
-    hit: &Hit<D>,
-    buf: &Buf<D>,
-    hint: &mut Hint,
-    stats: &mut WorkStats,
     align: Option<f64>,
 ) -> Result<Attempt<D>, NumericError>
 where
@@ -872,183 +992,278 @@ where
 {
     let span = t1 - t0;
     let dx = span / n_out as f64;
-    let late = std::cell::Cell::new(false);
+    let rg = RunGrid {
+        t0,
+        span,
+        n_out,
+        dx,
+        late: std::cell::Cell::new(false),
+        misaligned: std::cell::Cell::new(None),
+    };
     // From the last-but-one grid point on: a step ending exactly there (aligned steps) also
     // leaves the end point extrapolated.
     let window = ((n_out as f64 - 1.0 - 1e-9) * dx, span * (1.0 - 1e-12));
-    let misaligned = std::cell::Cell::new(None);
     let align_dt = align.unwrap_or(0.0);
     let rhs = Rhs {
-        ss,
+        ss: cx.ss,
         input,
         t_offset: t0,
-        limit,
-        hit,
+        limit: cx.limit,
+        hit: cx.hit,
         late_window: window,
-        late: &late,
+        late: &rg.late,
         align_dt,
-        misaligned: &misaligned,
+        misaligned: &rg.misaligned,
     };
-    let err = |e: ode_solvers::dop_shared::IntegrationError| NumericError::Integration {
-        t_s: t0,
-        detail: e.to_string(),
-    };
-    stats.solver_runs += 1;
+    cx.stats.solver_runs += 1;
     // Keep one state per output time (dense output may repeat the endpoint).
     let mut out: Vec<OVector<f64, D>> = Vec::with_capacity(n_out + 1);
-    let mut keep = |taus: &[f64], ys: &[OVector<f64, D>], stride: usize| {
-        let mut next = 0usize;
-        for (tau, y) in taus.iter().step_by(stride).zip(ys.iter().step_by(stride)) {
-            if next > n_out || misaligned.get().is_some_and(|cut| *tau > cut + 1e-7 * dx) {
-                break;
-            }
-            if (tau - next as f64 * dx).abs() <= 1e-7 * dx {
-                out.push(y.clone());
-                next += 1;
-            }
-        }
-    };
-    match s.method {
+    match cx.s.method {
         Method::Dopri5 | Method::Dop853 => {
-            let (h_max, h0) = match align {
-                Some(h) => (h.min(span), h.min(span)),
-                None => (span, hint.h.min(span)),
-            };
-            // Grid points from the dense output. ode_solvers' dense output extrapolates the step
-            // before the last one to the end point whenever that step ends inside the last output
-            // interval (its end-point test runs at every step): a wrong state at the end of the
-            // run, common once steps are no longer than the output interval (sampled
-            // turbulence). `solout` sees that step end; then the end point comes from a separate
-            // run over the last interval.
-            // Aligned steps: Hairer's PI controller (beta 0.04) shrinks a step below h_max after
-            // a smaller error even at err ~ 0.06, which cuts the alignment; the plain controller
-            // keeps h_max unless err > 0.9^5.
-            let beta = if align.is_some() { 0.0 } else { 0.04 };
-            // Receives each batch of output times and states.
-            type Take<'a, D> = &'a mut dyn FnMut(&[f64], &[OVector<f64, D>]);
-            let one_run = |rhs: Rhs<'_, D, S>,
-                           from: f64,
-                           to: f64,
-                           dense: bool,
-                           y0: OVector<f64, D>,
-                           take: Take<'_, D>|
-             -> Result<ode_solvers::dop_shared::Stats, NumericError> {
-                let out = if dense {
-                    ode_solvers::OutputType::Dense
-                } else {
-                    ode_solvers::OutputType::Sparse
-                };
-                let len = to - from;
-                let (h_max, h0) = (h_max.min(len), h0.min(len));
-                // Hairer's stiffness test is off (n_stiff = 0, vendor patch): it estimates
-                // |lambda| by |A d| / |d| along a round-off direction d, which is ||A||, not the
-                // spectral radius. In x = [xi; xi'] form ||A|| ~ omega^2 while |lambda| ~ omega,
-                // so a stable aircraft failed as "stiff" once h was long (case 2, output at
-                // 200 Hz). A truly stiff model only takes more steps (max_steps bounds them).
-                // The two solvers share no trait: the same run, written once for both.
-                macro_rules! fly {
-                    ($solver:ident, $beta:expr, $fac_min:expr, $fac_max:expr) => {{
-                        let mut solver = $solver::from_param(
-                            rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, $beta, $fac_min, $fac_max,
-                            h_max, h0, 1_000_000, 0, out,
-                        )
-                        .with_results(buf.take());
-                        let st = solver.integrate();
-                        if st.is_ok() {
-                            take(solver.x_out(), solver.y_out());
-                        }
-                        buf.replace(solver.take_results());
-                        st.map_err(err)
-                    }};
-                }
-                if s.method == Method::Dopri5 {
-                    fly!(Dopri5, beta, 0.2, 10.0)
-                } else {
-                    fly!(Dop853, 0.0, 0.333, 6.0)
-                }
-            };
-            let (mut accepted, mut rejected) = (0usize, 0usize);
-            let mut add = |a: &ode_solvers::dop_shared::Stats| {
-                stats.evaluations += a.num_eval as u64;
-                stats.accepted_steps += a.accepted_steps as u64;
-                stats.rejected_steps += a.rejected_steps as u64;
-                accepted += a.accepted_steps as usize;
-                rejected += a.rejected_steps as usize;
-            };
-            let mut out_end = None;
-            if n_out > 1 {
-                let st1 = one_run(rhs, 0.0, span, true, x0.clone(), &mut |xs, ys| {
-                    keep(xs, ys, 1)
-                })?;
-                add(&st1);
-                if misaligned.get().is_some() {
-                    return Ok(Attempt::Cut(out));
-                }
-                if out.len() > n_out {
-                    out_end = out.pop();
-                }
-            } else {
-                out.push(x0.clone());
-            }
-            // The dense end point is right unless a step ended inside the last interval.
-            if n_out > 1 && out.len() == n_out && !late.get() {
-                out.extend(out_end);
-            } else if out.len() == n_out && !out.last().is_some_and(&limit) {
-                let from = (n_out - 1) as f64 * dx;
-                let (no_late, no_cut) = (std::cell::Cell::new(false), std::cell::Cell::new(None));
-                let tail = Rhs {
-                    ss,
-                    input,
-                    t_offset: t0,
-                    limit,
-                    hit,
-                    late_window: (0.0, 0.0),
-                    late: &no_late,
-                    align_dt: 0.0,
-                    misaligned: &no_cut,
-                };
-                let mut end = None;
-                let st2 = one_run(
-                    tail,
-                    from,
-                    span,
-                    false,
-                    out[n_out - 1].clone(),
-                    &mut |_, ys| end = ys.last().cloned(),
-                )?;
-                add(&st2);
-                out.extend(end);
-            }
-            if accepted > 0 && align.is_none() {
-                // A one-interval run (between turbulence samples) ends on a truncated step, so
-                // its mean step understates the natural one and would stick there from run to
-                // run: without a rejection, offer the next run twice as much.
-                let probe = if n_out == 1 && rejected == 0 {
-                    2.0
-                } else {
-                    1.0
-                };
-                hint.h = probe * span / accepted as f64;
+            if solve_adaptive(cx, input, rhs, &rg, x0, align, &mut out)? {
+                return Ok(Attempt::Cut(out));
             }
         }
         Method::Exact => unreachable!("exact::run"),
-        Method::Rk4 => {
-            let h_target = s.rk4_step_s.unwrap_or(dx).min(dx);
-            let sub = (dx / h_target - 1e-9).ceil().max(1.0) as usize;
-            let n_steps = sub * n_out;
-            let mut step = span / n_steps as f64;
-            if ((span / step).ceil() as usize) > n_steps {
-                step *= 1.0 + 4.0 * f64::EPSILON;
-            }
-            let mut solver = Rk4::new(rhs, 0.0, x0.clone(), span, step);
-            let st = solver.integrate().map_err(err)?;
-            stats.evaluations += st.num_eval as u64;
-            stats.accepted_steps += st.accepted_steps as u64;
-            keep(solver.x_out(), solver.y_out(), sub);
+        Method::Rk4 => solve_rk4(cx, rhs, &rg, x0, &mut out)?,
+    }
+    let stopped = out.len() < n_out + 1 || out.last().is_some_and(&cx.limit);
+    Ok(Attempt::Done((out, stopped)))
+}
+
+/// Receives each batch of output times and states.
+type Take<'a, D> = &'a mut dyn FnMut(&[f64], &[OVector<f64, D>]);
+
+/// The step control of the dopri5 or dop853 calls of one [`solve_adaptive`].
+struct Adaptive<'a, D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    s: &'a Settings,
+    buf: &'a Buf<D>,
+    /// The run's start [s], for its errors.
+    t0: f64,
+    dx: f64,
+    h_max: f64,
+    h0: f64,
+    beta: f64,
+}
+
+impl<D: Dim> Adaptive<'_, D>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
+    /// One solver call from `from` to `to` (local time), dense output on the grid or only the
+    /// end point, its output handed to `take`.
+    fn run<S: Dynamics<D>>(
+        &self,
+        rhs: Rhs<'_, D, S>,
+        from: f64,
+        to: f64,
+        dense: bool,
+        y0: OVector<f64, D>,
+        take: Take<'_, D>,
+    ) -> Result<ode_solvers::dop_shared::Stats, NumericError> {
+        let out = if dense {
+            ode_solvers::OutputType::Dense
+        } else {
+            ode_solvers::OutputType::Sparse
+        };
+        let len = to - from;
+        let (h_max, h0) = (self.h_max.min(len), self.h0.min(len));
+        let (s, buf, dx) = (self.s, self.buf, self.dx);
+        // Hairer's stiffness test is off (n_stiff = 0, vendor patch): it estimates
+        // |lambda| by |A d| / |d| along a round-off direction d, which is ||A||, not the
+        // spectral radius. In x = [xi; xi'] form ||A|| ~ omega^2 while |lambda| ~ omega,
+        // so a stable aircraft failed as "stiff" once h was long (case 2, output at
+        // 200 Hz). A truly stiff model only takes more steps (max_steps bounds them).
+        // The two solvers share no trait: the same run, written once for both.
+        macro_rules! fly {
+            ($solver:ident, $beta:expr, $fac_min:expr, $fac_max:expr) => {{
+                let mut solver = $solver::from_param(
+                    rhs, from, to, dx, y0, s.rtol, s.atol, 0.9, $beta, $fac_min, $fac_max, h_max,
+                    h0, 1_000_000, 0, out,
+                )
+                .with_results(buf.take());
+                let st = solver.integrate();
+                if st.is_ok() {
+                    take(solver.x_out(), solver.y_out());
+                }
+                buf.replace(solver.take_results());
+                st.map_err(|e| integration_error(self.t0, e))
+            }};
+        }
+        if s.method == Method::Dopri5 {
+            fly!(Dopri5, self.beta, 0.2, 10.0)
+        } else {
+            fly!(Dop853, 0.0, 0.333, 6.0)
         }
     }
-    let stopped = out.len() < n_out + 1 || out.last().is_some_and(&limit);
-    Ok(Attempt::Done((out, stopped)))
+}
+
+/// The steps of the solver calls of one [`solve_adaptive`], which set the next run's first step.
+#[derive(Default)]
+struct Steps {
+    accepted: usize,
+    rejected: usize,
+}
+
+impl Steps {
+    /// Counts one solver call here and in the run's totals.
+    fn add(&mut self, stats: &mut WorkStats, a: &ode_solvers::dop_shared::Stats) {
+        stats.evaluations += a.num_eval as u64;
+        stats.accepted_steps += a.accepted_steps as u64;
+        stats.rejected_steps += a.rejected_steps as u64;
+        self.accepted += a.accepted_steps as usize;
+        self.rejected += a.rejected_steps as usize;
+    }
+}
+
+/// The dopri5 or dop853 run of [`solve_once`] into `out`; true where an aligned run was cut
+/// (`out` then holds the grid states before the cut).
+fn solve_adaptive<D: Dim, S: Dynamics<D>>(
+    cx: &mut Ctx<'_, D, S>,
+    input: &GustField,
+    rhs: Rhs<'_, D, S>,
+    rg: &RunGrid,
+    x0: &OVector<f64, D>,
+    align: Option<f64>,
+    out: &mut Vec<OVector<f64, D>>,
+) -> Result<bool, NumericError>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
+    let (span, n_out) = (rg.span, rg.n_out);
+    let (h_max, h0) = match align {
+        Some(h) => (h.min(span), h.min(span)),
+        None => (span, cx.hint.h.min(span)),
+    };
+    // Grid points from the dense output. ode_solvers' dense output extrapolates the step
+    // before the last one to the end point whenever that step ends inside the last output
+    // interval (its end-point test runs at every step): a wrong state at the end of the
+    // run, common once steps are no longer than the output interval (sampled
+    // turbulence). `solout` sees that step end; then the end point comes from a separate
+    // run over the last interval.
+    // Aligned steps: Hairer's PI controller (beta 0.04) shrinks a step below h_max after
+    // a smaller error even at err ~ 0.06, which cuts the alignment; the plain controller
+    // keeps h_max unless err > 0.9^5.
+    let beta = if align.is_some() { 0.0 } else { 0.04 };
+    let run = Adaptive {
+        s: cx.s,
+        buf: cx.buf,
+        t0: rg.t0,
+        dx: rg.dx,
+        h_max,
+        h0,
+        beta,
+    };
+    let mut steps = Steps::default();
+    let mut out_end = None;
+    if n_out > 1 {
+        let st1 = run.run(rhs, 0.0, span, true, x0.clone(), &mut |xs, ys| {
+            rg.keep(out, xs, ys, 1)
+        })?;
+        steps.add(cx.stats, &st1);
+        if rg.misaligned.get().is_some() {
+            return Ok(true);
+        }
+        if out.len() > n_out {
+            out_end = out.pop();
+        }
+    } else {
+        out.push(x0.clone());
+    }
+    // The dense end point is right unless a step ended inside the last interval.
+    if n_out > 1 && out.len() == n_out && !rg.late.get() {
+        out.extend(out_end);
+    } else if out.len() == n_out && !out.last().is_some_and(&cx.limit) {
+        let st2 = end_point(cx, input, &run, rg, out)?;
+        steps.add(cx.stats, &st2);
+    }
+    if steps.accepted > 0 && align.is_none() {
+        // A one-interval run (between turbulence samples) ends on a truncated step, so
+        // its mean step understates the natural one and would stick there from run to
+        // run: without a rejection, offer the next run twice as much.
+        let probe = if n_out == 1 && steps.rejected == 0 {
+            2.0
+        } else {
+            1.0
+        };
+        cx.hint.h = probe * span / steps.accepted as f64;
+    }
+    Ok(false)
+}
+
+/// The end point of [`solve_adaptive`] from a run of its own over the last interval, appended
+/// to `out` (which holds the grid states before it).
+fn end_point<D: Dim, S: Dynamics<D>>(
+    cx: &Ctx<'_, D, S>,
+    input: &GustField,
+    run: &Adaptive<'_, D>,
+    rg: &RunGrid,
+    out: &mut Vec<OVector<f64, D>>,
+) -> Result<ode_solvers::dop_shared::Stats, NumericError>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
+    let n_out = rg.n_out;
+    let from = (n_out - 1) as f64 * rg.dx;
+    let (no_late, no_cut) = (std::cell::Cell::new(false), std::cell::Cell::new(None));
+    let tail = Rhs {
+        ss: cx.ss,
+        input,
+        t_offset: rg.t0,
+        limit: cx.limit,
+        hit: cx.hit,
+        late_window: (0.0, 0.0),
+        late: &no_late,
+        align_dt: 0.0,
+        misaligned: &no_cut,
+    };
+    let mut end = None;
+    let st2 = run.run(
+        tail,
+        from,
+        rg.span,
+        false,
+        out[n_out - 1].clone(),
+        &mut |_, ys| end = ys.last().cloned(),
+    )?;
+    out.extend(end);
+    Ok(st2)
+}
+
+/// The rk4 run of [`solve_once`] into `out`: `sub` equal steps per output interval.
+fn solve_rk4<D: Dim, S: Dynamics<D>>(
+    cx: &mut Ctx<'_, D, S>,
+    rhs: Rhs<'_, D, S>,
+    rg: &RunGrid,
+    x0: &OVector<f64, D>,
+    out: &mut Vec<OVector<f64, D>>,
+) -> Result<(), NumericError>
+where
+    DefaultAllocator: Allocator<D>,
+    OVector<f64, D>: std::ops::Mul<f64, Output = OVector<f64, D>>,
+{
+    let (span, n_out, dx) = (rg.span, rg.n_out, rg.dx);
+    let h_target = cx.s.rk4_step_s.unwrap_or(dx).min(dx);
+    let sub = (dx / h_target - 1e-9).ceil().max(1.0) as usize;
+    let n_steps = sub * n_out;
+    let mut step = span / n_steps as f64;
+    if ((span / step).ceil() as usize) > n_steps {
+        step *= 1.0 + 4.0 * f64::EPSILON;
+    }
+    let mut solver = Rk4::new(rhs, 0.0, x0.clone(), span, step);
+    let st = solver
+        .integrate()
+        .map_err(|e| integration_error(rg.t0, e))?;
+    cx.stats.evaluations += st.num_eval as u64;
+    cx.stats.accepted_steps += st.accepted_steps as u64;
+    rg.keep(out, solver.x_out(), solver.y_out(), sub);
+    Ok(())
 }
 
 /// Integration method.
