@@ -201,14 +201,12 @@ fn add_noise(from: &Path, to: &Path, level: f64, seed: u64) {
     std::fs::write(to, out).unwrap();
 }
 
-/// Bad data files: exit 2 naming the file and what is wrong, no panic.
-#[test]
-fn bad_data_files_are_refused() {
-    let dir = tempfile::tempdir().unwrap();
+/// The bad data files: (file name, contents, what the refusal must name).
+fn bad_data_cases() -> Vec<(&'static str, String, &'static str)> {
     let good: String = (0..100)
         .map(|k| format!("{},{}\n", k as f64 * 0.01, (k as f64 * 0.3).sin()))
         .collect();
-    let cases: Vec<(&str, String, &str)> = vec![
+    vec![
         ("empty.csv", String::new(), "header"),
         (
             "one_column.csv",
@@ -256,8 +254,14 @@ fn bad_data_files_are_refused() {
             "off the uniform grid",
         ),
         ("short_row.csv", format!("t_s,y\n{good}0.99\n"), "row"),
-    ];
-    for (name, text, needle) in cases {
+    ]
+}
+
+/// Bad data files: exit 2 naming the file and what is wrong, no panic.
+#[test]
+fn bad_data_files_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, text, needle) in bad_data_cases() {
         let path = dir.path().join(name);
         std::fs::write(&path, text).unwrap();
         let out = flexfly().args(["identify"]).arg(&path).output().unwrap();
@@ -479,28 +483,25 @@ fn val_identify_segment_spread_covers_the_error() {
     assert_eq!(out.status.code(), Some(2));
 }
 
-/// NExT-ERA on turbulence only: case 1 at 0.8 V_F, 120 s of Dryden turbulence (12 seeds), 2%
-/// sensor noise on pitch and tip deflection, default settings. A single 120 s record holds the
-/// body-freedom frequency only to about +-1.1% (the Cramer-Rao floor sqrt(zeta / (omega T)),
-/// which the identification reports; even the optimal estimator is within 1% on ~60% of such
-/// records), so the check is statistical: the mode is found in every record, without bias
-/// (mean frequency error < 2%, three standard errors of a 12-record mean; mean damping error
-/// < 10%), its scatter under 3x the floor, the median damping error under 15%, and its shape
-/// (tip over pitch) that of ERA on a free decay within 10% and 10 deg.
-#[test]
-fn val_next_era_turbulence_against_eigenvalues_and_cramer_rao_floor() {
-    let dir = tempfile::tempdir().unwrap();
-    let set = case1_at_08_vf();
-    let channels = "pitch_deg,tip_deflection_ft";
+/// The body-freedom mode's shape: tip over pitch (magnitude ratio, phase difference in deg).
+fn tip_over_pitch(m: &serde_json::Value) -> (f64, f64) {
+    (
+        m["shape"][1][0].as_f64().unwrap() / m["shape"][0][0].as_f64().unwrap(),
+        m["shape"][1][1].as_f64().unwrap() - m["shape"][0][1].as_f64().unwrap(),
+    )
+}
+
+/// The shape of reference: ERA on a noise-free free decay of `set`, its lowest mode.
+fn free_decay_era_shape(dir: &Path, set: &str, channels: &str) -> (f64, f64) {
     // The shape of reference: ERA on a noise-free free decay (exact to 1e-5 in the test above).
-    let free = dir.path().join("free.csv");
+    let free = dir.join("free.csv");
     let out = flexfly()
         .args([
             "simulate",
             "scenarios/flight_080_decaying.toml",
             "-q",
             "--set",
-            &set,
+            set,
             "--channels",
             "pitch,tip_deflection",
             "--csv",
@@ -528,103 +529,111 @@ fn val_next_era_turbulence_against_eigenvalues_and_cramer_rao_floor() {
         })
         .unwrap()
         .clone();
-    let shape = |m: &serde_json::Value| {
-        (
-            m["shape"][1][0].as_f64().unwrap() / m["shape"][0][0].as_f64().unwrap(),
-            m["shape"][1][1].as_f64().unwrap() - m["shape"][0][1].as_f64().unwrap(),
-        )
-    };
-    let (ref_ratio, ref_phase) = shape(&era_bff);
+    tip_over_pitch(&era_bff)
+}
 
-    type SeedResult = (f64, f64, f64, f64, (f64, f64));
+/// Per seed: frequency error, signed damping error, relative floors (frequency, damping), shape.
+type SeedResult = (f64, f64, f64, f64, (f64, f64));
+
+/// One seed's 120 s turbulence record, 2% noise, identified by NExT-ERA against the eigenvalues.
+fn turbulence_seed(dir: &Path, set: &str, channels: &str, seed: u64) -> SeedResult {
+    let csv = dir.join(format!("turb{seed}.csv"));
+    let (gs, ms) = (
+        format!("gust.0.seed={seed}"),
+        format!("measurement.seed={seed}"),
+    );
+    let args = [
+        "simulate",
+        "scenarios/dryden.toml",
+        "-q",
+        "--set",
+        set,
+        "--set",
+        "simulation.duration=120",
+        "--set",
+        &gs,
+        "--set",
+        "measurement.noise=0.02",
+        "--set",
+        &ms,
+        "--channels",
+        "pitch,tip_deflection",
+        "--csv",
+    ];
+    let out = flexfly().args(args).arg(&csv).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&[
+        "identify",
+        csv.to_str().unwrap(),
+        "--columns",
+        channels,
+        "--method",
+        "next-era",
+        "--against",
+        "scenarios/dryden.toml",
+        "--set",
+        set,
+        "--json",
+    ]);
+    let p = v["against"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["label"] == "pitch" && p["frequency_error"].as_f64().unwrap().abs() < 0.1)
+        .unwrap_or_else(|| panic!("seed {seed}: no body-freedom mode in {}", v["against"]))
+        .clone();
+    let m = v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| {
+            (m["frequency"].as_f64().unwrap() - p["frequency"].as_f64().unwrap()).abs() < 1e-12
+        })
+        .unwrap()
+        .clone();
+    let (fz, ez) = (
+        p["damping_ratio"].as_f64().unwrap(),
+        p["eigen_damping_ratio"].as_f64().unwrap(),
+    );
+    let floor = (
+        m["floor"][0].as_f64().unwrap() / m["frequency"].as_f64().unwrap(),
+        m["floor"][1].as_f64().unwrap() / fz,
+    );
+    (
+        p["frequency_error"].as_f64().unwrap(),
+        rel(fz, ez) * (fz - ez).signum(),
+        floor.0,
+        floor.1,
+        tip_over_pitch(&m),
+    )
+}
+
+/// NExT-ERA on turbulence only: case 1 at 0.8 V_F, 120 s of Dryden turbulence (12 seeds), 2%
+/// sensor noise on pitch and tip deflection, default settings. A single 120 s record holds the
+/// body-freedom frequency only to about +-1.1% (the Cramer-Rao floor sqrt(zeta / (omega T)),
+/// which the identification reports; even the optimal estimator is within 1% on ~60% of such
+/// records), so the check is statistical: the mode is found in every record, without bias
+/// (mean frequency error < 2%, three standard errors of a 12-record mean; mean damping error
+/// < 10%), its scatter under 3x the floor, the median damping error under 15%, and its shape
+/// (tip over pitch) that of ERA on a free decay within 10% and 10 deg.
+#[test]
+fn val_next_era_turbulence_against_eigenvalues_and_cramer_rao_floor() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = case1_at_08_vf();
+    let channels = "pitch_deg,tip_deflection_ft";
+    let (ref_ratio, ref_phase) = free_decay_era_shape(dir.path(), &set, channels);
+
     let seeds: Vec<u64> = (1..=12).collect();
     let results: Vec<SeedResult> = std::thread::scope(|s| {
         let handles: Vec<_> = seeds
             .iter()
             .map(|&seed| {
                 let (dir, set) = (dir.path().to_path_buf(), set.clone());
-                s.spawn(move || {
-                    let csv = dir.join(format!("turb{seed}.csv"));
-                    let (gs, ms) = (
-                        format!("gust.0.seed={seed}"),
-                        format!("measurement.seed={seed}"),
-                    );
-                    let args = [
-                        "simulate",
-                        "scenarios/dryden.toml",
-                        "-q",
-                        "--set",
-                        &set,
-                        "--set",
-                        "simulation.duration=120",
-                        "--set",
-                        &gs,
-                        "--set",
-                        "measurement.noise=0.02",
-                        "--set",
-                        &ms,
-                        "--channels",
-                        "pitch,tip_deflection",
-                        "--csv",
-                    ];
-                    let out = flexfly().args(args).arg(&csv).output().unwrap();
-                    assert!(
-                        out.status.success(),
-                        "{}",
-                        String::from_utf8_lossy(&out.stderr)
-                    );
-                    let v = json(&[
-                        "identify",
-                        csv.to_str().unwrap(),
-                        "--columns",
-                        channels,
-                        "--method",
-                        "next-era",
-                        "--against",
-                        "scenarios/dryden.toml",
-                        "--set",
-                        &set,
-                        "--json",
-                    ]);
-                    let p = v["against"]
-                        .as_array()
-                        .unwrap()
-                        .iter()
-                        .find(|p| {
-                            p["label"] == "pitch"
-                                && p["frequency_error"].as_f64().unwrap().abs() < 0.1
-                        })
-                        .unwrap_or_else(|| {
-                            panic!("seed {seed}: no body-freedom mode in {}", v["against"])
-                        })
-                        .clone();
-                    let m = v["modes"]
-                        .as_array()
-                        .unwrap()
-                        .iter()
-                        .find(|m| {
-                            (m["frequency"].as_f64().unwrap() - p["frequency"].as_f64().unwrap())
-                                .abs()
-                                < 1e-12
-                        })
-                        .unwrap()
-                        .clone();
-                    let (fz, ez) = (
-                        p["damping_ratio"].as_f64().unwrap(),
-                        p["eigen_damping_ratio"].as_f64().unwrap(),
-                    );
-                    let floor = (
-                        m["floor"][0].as_f64().unwrap() / m["frequency"].as_f64().unwrap(),
-                        m["floor"][1].as_f64().unwrap() / fz,
-                    );
-                    (
-                        p["frequency_error"].as_f64().unwrap(),
-                        rel(fz, ez) * (fz - ez).signum(),
-                        floor.0,
-                        floor.1,
-                        shape(&m),
-                    )
-                })
+                s.spawn(move || turbulence_seed(&dir, &set, channels, seed))
             })
             .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
