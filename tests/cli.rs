@@ -348,13 +348,9 @@ fn simulate_channels_selects_csv_columns_in_order() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("found `yaw`"));
 }
 
-/// Every `--plot` writes a real PNG or SVG (checked by signature and size), and a bad file
-/// name is refused with exit code 2 before any work, leaving nothing behind.
-#[test]
-fn plots_are_written_as_png_and_svg() {
-    let dir = tempfile::tempdir().unwrap();
-    let s = "scenarios/paper/case1_x045.toml";
-    let runs: Vec<(&str, Vec<&str>)> = vec![
+/// The `--plot` runs on scenario `s`: (file written, command line before `--plot`).
+fn plot_runs(s: &str) -> Vec<(&'static str, Vec<&str>)> {
+    vec![
         (
             "locus.png",
             vec!["locus", s, "--from", "0.2", "--to", "1.2", "--steps", "51"],
@@ -426,8 +422,16 @@ fn plots_are_written_as_png_and_svg() {
             "sim.png",
             vec!["simulate", "scenarios/case1_x045.toml", "-q"],
         ),
-    ];
-    for (file, args) in runs {
+    ]
+}
+
+/// Every `--plot` writes a real PNG or SVG (checked by signature and size), and a bad file
+/// name is refused with exit code 2 before any work, leaving nothing behind.
+#[test]
+fn plots_are_written_as_png_and_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = "scenarios/paper/case1_x045.toml";
+    for (file, args) in plot_runs(s) {
         let path = dir.path().join(file);
         let out = flexfly()
             .args(&args)
