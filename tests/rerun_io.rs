@@ -455,6 +455,44 @@ fn spawn_starts_a_loopback_viewer_that_receives_everything() {
     assert!(entities.iter().any(|e| e == "/aircraft/airframe"));
 }
 
+/// sim_time (ns) -> z of the trailing-edge point of the chord drawn on `/geometry/lines`.
+fn trailing_edge_frames(rrd: &Path) -> BTreeMap<i64, f32> {
+    let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
+    let mut frames: BTreeMap<i64, f32> = BTreeMap::new();
+    for msg in DecoderApp::decode_lazy(file) {
+        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else {
+            continue;
+        };
+        if store.kind() != rerun::StoreKind::Recording {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+        if chunk.entity_path().to_string() != "/geometry/lines" {
+            continue;
+        }
+        let Some(times) = chunk
+            .timelines()
+            .iter()
+            .find(|(n, _)| n.as_str() == "sim_time")
+            .map(|(_, c)| c.times_raw().to_vec())
+        else {
+            continue;
+        };
+        let id = chunk
+            .components_identifiers()
+            .find(|c| c.as_str().contains("strips"))
+            .expect("strips component");
+        for (t, strips) in times
+            .iter()
+            .zip(chunk.iter_component::<rerun::components::LineStrip3D>(id))
+        {
+            let te = strips.as_slice()[1].0[1];
+            frames.insert(*t, te.z());
+        }
+    }
+    frames
+}
+
 /// A model file's recording: every CSV column (DOFs, rates, outputs, gust) equals its
 /// `/signals/<name>` series bit for bit, and the `[geometry]` is drawn at 50 frames per second
 /// with the chord's trailing-edge point moving as the `trailing_edge` output says.
@@ -514,39 +552,7 @@ fn model_file_rrd_series_equal_csv_and_geometry_is_drawn() {
     }
     // The drawn chord: strips [[LE, EA], [EA, TE]]; the TE point's z is -(trailing_edge output)
     // (deflection down, z up), exaggeration 1.
-    let file = std::io::BufReader::new(std::fs::File::open(&rrd).unwrap());
-    let mut frames: BTreeMap<i64, f32> = BTreeMap::new();
-    for msg in DecoderApp::decode_lazy(file) {
-        let LogMsg::ArrowMsg(store, arrow) = msg.unwrap() else {
-            continue;
-        };
-        if store.kind() != rerun::StoreKind::Recording {
-            continue;
-        }
-        let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
-        if chunk.entity_path().to_string() != "/geometry/lines" {
-            continue;
-        }
-        let Some(times) = chunk
-            .timelines()
-            .iter()
-            .find(|(n, _)| n.as_str() == "sim_time")
-            .map(|(_, c)| c.times_raw().to_vec())
-        else {
-            continue;
-        };
-        let id = chunk
-            .components_identifiers()
-            .find(|c| c.as_str().contains("strips"))
-            .expect("strips component");
-        for (t, strips) in times
-            .iter()
-            .zip(chunk.iter_component::<rerun::components::LineStrip3D>(id))
-        {
-            let te = strips.as_slice()[1].0[1];
-            frames.insert(*t, te.z());
-        }
-    }
+    let frames = trailing_edge_frames(&rrd);
     assert!(
         (49..=51).contains(&frames.len()),
         "{} frames for 1 s at 50 fps",
