@@ -168,6 +168,84 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
+/// `src` with `[model]` (file m.toml) for `[aircraft]` and `[initial]` in model coordinates.
+fn model_file_scenario(src: &Path, sets: &[&str]) -> String {
+    // The same scenario with [model] in place of [aircraft].
+    let text = std::fs::read_to_string(src).unwrap();
+    let start = text.find("[aircraft]").unwrap();
+    let end = text[start..].find("\n[").map(|i| start + i + 1).unwrap();
+    let mut file_sc = format!(
+        "{}[model]\nfile = \"m.toml\"\n\n{}",
+        &text[..start],
+        &text[end..]
+    );
+    // [initial] in the model's coordinates (w/l, h/l, theta and their rates).
+    if let Some(i0) = file_sc.find("[initial]") {
+        let i1 = file_sc[i0 + 1..]
+            .find("\n[")
+            .map_or(file_sc.len(), |i| i0 + 2 + i);
+        file_sc.replace_range(i0..i1, "");
+    }
+    let sets_ref: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let paper = flexfly::scenario::load(src, &sets_ref).unwrap();
+    let x0 = flexfly::statespace::initial_state(&paper.initial, paper.aircraft.semi_span_len);
+    let names = ["w_l", "h_l", "theta", "w_l_rate", "h_l_rate", "theta_rate"];
+    file_sc.push_str("\n[initial]\n");
+    for (k, v) in names.iter().zip(x0.iter()) {
+        file_sc.push_str(&format!("{k} = {v:?}\n"));
+    }
+    file_sc
+}
+
+/// `simulate s -q --csv csv` with `sets`, which must succeed.
+fn simulate_csv(s: &Path, csv: &Path, sets: &[&str]) {
+    let mut c = Command::new(exe());
+    c.args([
+        "simulate",
+        s.to_str().unwrap(),
+        "-q",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    for x in sets {
+        c.args(["--set", x]);
+    }
+    let o = c.output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// The 14 columns common to CSVs `pa` (paper) and `fa` (model file) agree to 1e-9 of the peak.
+fn assert_common_columns_match(scenario: &str, pa: &Path, fa: &Path) {
+    let (hp, rp) = read_csv(pa);
+    let (hf, rf) = read_csv(fa);
+    assert_eq!(rp.len(), rf.len(), "{scenario}: sample count");
+    let mut compared = 0;
+    for (ip, name) in hp.iter().enumerate() {
+        let Some(jf) = hf.iter().position(|h| h == name) else {
+            continue;
+        };
+        compared += 1;
+        let peak = rp
+            .iter()
+            .map(|r| r[ip].abs())
+            .fold(0.0, f64::max)
+            .max(1e-300);
+        for (a, b) in rp.iter().zip(&rf) {
+            assert!(
+                (a[ip] - b[jf]).abs() <= 1e-9 * peak,
+                "{scenario}: {name} at t = {}: {} vs {}",
+                a[0],
+                a[ip],
+                b[jf]
+            );
+        }
+    }
+    assert_eq!(
+        compared, 14,
+        "{scenario}: t_s, the 12 outputs and the gust are common"
+    );
+}
+
 /// The exported paper aircraft flies the same gust encounter (and free responses) as the
 /// paper model: every common CSV column within 1e-9 of its peak.
 #[test]
@@ -197,83 +275,18 @@ fn val_export_roundtrip_simulate_csv() {
             cmd.args(["--set", s]);
         }
         assert!(cmd.output().unwrap().status.success());
-        // The same scenario with [model] in place of [aircraft].
-        let text = std::fs::read_to_string(&src).unwrap();
-        let start = text.find("[aircraft]").unwrap();
-        let end = text[start..].find("\n[").map(|i| start + i + 1).unwrap();
-        let mut file_sc = format!(
-            "{}[model]\nfile = \"m.toml\"\n\n{}",
-            &text[..start],
-            &text[end..]
-        );
-        // [initial] in the model's coordinates (w/l, h/l, theta and their rates).
-        if let Some(i0) = file_sc.find("[initial]") {
-            let i1 = file_sc[i0 + 1..]
-                .find("\n[")
-                .map_or(file_sc.len(), |i| i0 + 2 + i);
-            file_sc.replace_range(i0..i1, "");
-        }
-        let sets_ref: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        let paper = flexfly::scenario::load(&src, &sets_ref).unwrap();
-        let x0 = flexfly::statespace::initial_state(&paper.initial, paper.aircraft.semi_span_len);
-        let names = ["w_l", "h_l", "theta", "w_l_rate", "h_l_rate", "theta_rate"];
-        file_sc.push_str("\n[initial]\n");
-        for (k, v) in names.iter().zip(x0.iter()) {
-            file_sc.push_str(&format!("{k} = {v:?}\n"));
-        }
+        let file_sc = model_file_scenario(&src, &sets);
         let sc_path = dir.path().join("s.toml");
         std::fs::write(&sc_path, &file_sc).unwrap();
-        let run = |s: &Path, csv: &Path, sets: &[&str]| {
-            let mut c = Command::new(exe());
-            c.args([
-                "simulate",
-                s.to_str().unwrap(),
-                "-q",
-                "--csv",
-                csv.to_str().unwrap(),
-            ]);
-            for x in sets {
-                c.args(["--set", x]);
-            }
-            let o = c.output().unwrap();
-            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        };
         let (pa, fa) = (dir.path().join("p.csv"), dir.path().join("f.csv"));
-        run(&src, &pa, &sets);
+        simulate_csv(&src, &pa, &sets);
         let file_sets: Vec<&str> = sets
             .iter()
             .copied()
             .filter(|s| s.starts_with("simulation."))
             .collect();
-        run(&sc_path, &fa, &file_sets);
-        let (hp, rp) = read_csv(&pa);
-        let (hf, rf) = read_csv(&fa);
-        assert_eq!(rp.len(), rf.len(), "{scenario}: sample count");
-        let mut compared = 0;
-        for (ip, name) in hp.iter().enumerate() {
-            let Some(jf) = hf.iter().position(|h| h == name) else {
-                continue;
-            };
-            compared += 1;
-            let peak = rp
-                .iter()
-                .map(|r| r[ip].abs())
-                .fold(0.0, f64::max)
-                .max(1e-300);
-            for (a, b) in rp.iter().zip(&rf) {
-                assert!(
-                    (a[ip] - b[jf]).abs() <= 1e-9 * peak,
-                    "{scenario}: {name} at t = {}: {} vs {}",
-                    a[0],
-                    a[ip],
-                    b[jf]
-                );
-            }
-        }
-        assert_eq!(
-            compared, 14,
-            "{scenario}: t_s, the 12 outputs and the gust are common"
-        );
+        simulate_csv(&sc_path, &fa, &file_sets);
+        assert_common_columns_match(scenario, &pa, &fa);
     }
 }
 
