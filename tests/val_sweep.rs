@@ -1,6 +1,7 @@
 //! Sweeps: point for point equal to single `stability` runs, sharded + merged equal to the
 //! unsharded run, and the paper's parameter trends (Figs. 6, 7, 10, 12).
 
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use flexfly::scenario::Template;
@@ -83,31 +84,71 @@ fn sweep_points_equal_single_stability_runs() {
     );
 }
 
+/// The sharded two-parameter sweep: case 2, 5 wing x 4 stabilizer positions.
+const SHARDED_SWEEP: [&str; 20] = [
+    "sweep",
+    "scenarios/paper/case2_x030.toml",
+    "--param",
+    "aircraft.wing_position",
+    "--from",
+    "0.25",
+    "--to",
+    "0.45",
+    "--steps",
+    "5",
+    "--param2",
+    "aircraft.stabilizer_position",
+    "--from2",
+    "-2.5",
+    "--to2",
+    "0.0",
+    "--steps2",
+    "4",
+    "--speed-steps",
+    "200",
+];
+
+/// `merge` refuses a missing or repeated shard, or a shard of another sweep, with exit code 2.
+fn assert_bad_merges_refused(dir: &Path, base: [&str; 20], files: &[PathBuf]) {
+    // A missing or repeated shard, or a shard of another sweep, is refused with exit code 2.
+    let missing = flexfly()
+        .arg("merge")
+        .args([&files[0], &files[2]])
+        .output()
+        .unwrap();
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("missing shard(s) 2/3"));
+    let twice = flexfly()
+        .arg("merge")
+        .args([&files[0], &files[1], &files[1], &files[2]])
+        .output()
+        .unwrap();
+    assert_eq!(twice.status.code(), Some(2));
+    let other = dir.join("other.json");
+    let out = flexfly()
+        .args(base)
+        .args(["--set", "aircraft.sweep_deg=-25", "--shard", "2/3", "--out"])
+        .arg(&other)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let mixed = flexfly()
+        .arg("merge")
+        .args([&files[0], &other, &files[2]])
+        .output()
+        .unwrap();
+    assert_eq!(mixed.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&mixed.stderr).contains("a different sweep"),
+        "{}",
+        String::from_utf8_lossy(&mixed.stderr)
+    );
+}
+
 #[test]
 fn sharded_and_merged_equals_unsharded() {
     let dir = tempfile::tempdir().unwrap();
-    let base = [
-        "sweep",
-        "scenarios/paper/case2_x030.toml",
-        "--param",
-        "aircraft.wing_position",
-        "--from",
-        "0.25",
-        "--to",
-        "0.45",
-        "--steps",
-        "5",
-        "--param2",
-        "aircraft.stabilizer_position",
-        "--from2",
-        "-2.5",
-        "--to2",
-        "0.0",
-        "--steps2",
-        "4",
-        "--speed-steps",
-        "200",
-    ];
+    let base = SHARDED_SWEEP;
     let whole = flexfly().args(base).arg("--json").output().unwrap();
     assert!(whole.status.success());
     let v: Value = serde_json::from_slice(&whole.stdout).unwrap();
@@ -152,39 +193,7 @@ fn sharded_and_merged_equals_unsharded() {
         String::from_utf8(whole.stdout).unwrap()
     );
 
-    // A missing or repeated shard, or a shard of another sweep, is refused with exit code 2.
-    let missing = flexfly()
-        .arg("merge")
-        .args([&files[0], &files[2]])
-        .output()
-        .unwrap();
-    assert_eq!(missing.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&missing.stderr).contains("missing shard(s) 2/3"));
-    let twice = flexfly()
-        .arg("merge")
-        .args([&files[0], &files[1], &files[1], &files[2]])
-        .output()
-        .unwrap();
-    assert_eq!(twice.status.code(), Some(2));
-    let other = dir.path().join("other.json");
-    let out = flexfly()
-        .args(base)
-        .args(["--set", "aircraft.sweep_deg=-25", "--shard", "2/3", "--out"])
-        .arg(&other)
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let mixed = flexfly()
-        .arg("merge")
-        .args([&files[0], &other, &files[2]])
-        .output()
-        .unwrap();
-    assert_eq!(mixed.status.code(), Some(2));
-    assert!(
-        String::from_utf8_lossy(&mixed.stderr).contains("a different sweep"),
-        "{}",
-        String::from_utf8_lossy(&mixed.stderr)
-    );
+    assert_bad_merges_refused(dir.path(), base, &files);
 }
 
 #[test]
