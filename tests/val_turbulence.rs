@@ -156,17 +156,77 @@ fn val_monte_carlo_rms_interval_contains_the_psd_rms() {
     }
 }
 
+/// The output `c x + d w` of a 420 s Dryden run from rest (sigma 5, L 1750, seed 77), step `dt`.
+fn dryden_output(
+    sys: &flexfly::model::assembly::LinearSystem,
+    c: &nalgebra::DVector<f64>,
+    d: f64,
+    v: f64,
+    dt: f64,
+) -> Vec<f64> {
+    use flexfly::inputs::GustField;
+    use flexfly::inputs::{Gust, GustShape};
+    use flexfly::integrate::{self, Flow, Grid, Settings};
+    use nalgebra::DVector;
+    let grid = Grid { dt, n: 420_000 };
+    let gust = Gust {
+        start: 0.0,
+        shape: GustShape::Dryden {
+            sigma: 5.0,
+            scale_length: 1750.0,
+            seed: 77,
+            duration: None,
+        },
+    };
+    let mut field = GustField::new(&[gust], v, dt);
+    let mut y = Vec::with_capacity(grid.n + 1);
+    integrate::run(
+        sys,
+        &mut field,
+        DVector::zeros(sys.states()),
+        grid,
+        &Settings::default(),
+        &|_: &DVector<f64>| false,
+        &mut |_, _, x, w| {
+            y.push(c.dot(x) + d * w);
+            Flow::Continue
+        },
+    )
+    .unwrap();
+    y
+}
+
+/// Welch's PSD estimate of `y` at `w`: Hann window `hann` (power sum `u`) on segments at `starts`.
+fn welch(y: &[f64], starts: &[usize], hann: &[f64], u: f64, w: f64, dt: f64) -> f64 {
+    let m = hann.len();
+    let mut est = 0.0;
+    for &s in starts {
+        let (mut re, mut im) = (0.0, 0.0);
+        for (j, (yj, hj)) in y[s..s + m].iter().zip(hann).enumerate() {
+            let ph = w * j as f64 * dt;
+            re += yj * hj * ph.cos();
+            im -= yj * hj * ph.sin();
+        }
+        est += (re * re + im * im) * dt / (std::f64::consts::PI * u);
+    }
+    est /= starts.len() as f64;
+    est
+}
+
+/// `p` (sampled at frequencies `f`) interpolated log-log at `w`.
+fn log_log_at(f: &[f64], p: &[f64], w: f64) -> f64 {
+    let j = f.partition_point(|&x| x < w).clamp(1, f.len() - 1);
+    let t = (w.ln() - f[j - 1].ln()) / (f[j].ln() - f[j - 1].ln());
+    (p[j - 1].ln() + t * (p[j].ln() - p[j - 1].ln())).exp()
+}
+
 /// The spectrum of one long time-domain run (Welch: Hann segments of 16.4 s, half overlapping)
 /// against the analytic output PSD |H_y|^2 Phi_w, at 40 frequencies over 1 .. 100 rad/s: each
 /// estimate within its 99.9 % band (chi-square with ~1.9 K degrees of freedom for K segments).
 #[test]
 fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
     use flexfly::analysis::turbulence::{Spectrum, analyze_filter};
-    use flexfly::inputs::GustField;
-    use flexfly::inputs::{Gust, GustShape};
-    use flexfly::integrate::{self, Flow, Grid, Settings};
     use flexfly::model::{Aeroelastic, FlightPoint};
-    use nalgebra::DVector;
     let (sc, mm, v) = case1(&[]);
     let so = mm.second_order(&FlightPoint {
         speed: v,
@@ -193,31 +253,7 @@ fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
             })[k],
         );
         let dt = 1e-3;
-        let grid = Grid { dt, n: 420_000 };
-        let gust = Gust {
-            start: 0.0,
-            shape: GustShape::Dryden {
-                sigma: 5.0,
-                scale_length: 1750.0,
-                seed: 77,
-                duration: None,
-            },
-        };
-        let mut field = GustField::new(&[gust], v, dt);
-        let mut y = Vec::with_capacity(grid.n + 1);
-        integrate::run(
-            &sys,
-            &mut field,
-            DVector::zeros(sys.states()),
-            grid,
-            &Settings::default(),
-            &|_: &DVector<f64>| false,
-            &mut |_, _, x, w| {
-                y.push(c.dot(x) + d * w);
-                Flow::Continue
-            },
-        )
-        .unwrap();
+        let y = dryden_output(&sys, &c, d, v, dt);
         let y = &y[20_000..]; // past the start from rest
         let m = 16_384;
         let hann: Vec<f64> = (0..m)
@@ -234,23 +270,9 @@ fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
         let (lo, hi) = (1f64.ln(), 100f64.ln());
         for i in 0..40 {
             let w = (lo + (hi - lo) * i as f64 / 39.0).exp();
-            let mut est = 0.0;
-            for &s in &starts {
-                let (mut re, mut im) = (0.0, 0.0);
-                for (j, (yj, hj)) in y[s..s + m].iter().zip(&hann).enumerate() {
-                    let ph = w * j as f64 * dt;
-                    re += yj * hj * ph.cos();
-                    im -= yj * hj * ph.sin();
-                }
-                est += (re * re + im * im) * dt / (std::f64::consts::PI * u);
-            }
-            est /= starts.len() as f64;
+            let est = welch(y, &starts, &hann, u, w, dt);
             // The analytic PSD, interpolated log-log on the analysis grid.
-            let f = &psd.frequencies;
-            let j = f.partition_point(|&x| x < w).clamp(1, f.len() - 1);
-            let p = &psd.output_psd[k];
-            let t = (w.ln() - f[j - 1].ln()) / (f[j].ln() - f[j - 1].ln());
-            let exact = (p[j - 1].ln() + t * (p[j].ln() - p[j - 1].ln())).exp();
+            let exact = log_log_at(&psd.frequencies, &psd.output_psd[k], w);
             let r = est / exact;
             assert!(
                 (r - 1.0).abs() < band,
