@@ -181,40 +181,43 @@ fn val_the_open_loop_flag_flies_the_model_without_its_loop() {
     assert!(!growing(&closed.model()), "the closed loop does not");
 }
 
+/// Bad laws as overrides: (the `--set`, what the refusal must contain).
+const BAD_LAWS: [(&[&str], &str); 8] = [
+    (
+        &["control.law.gain=[[1.0, 2.0]]"],
+        "expected 4 number(s), one per sensor, found 2 numbers",
+    ),
+    (
+        &["control.law.gain=[[1.0, 2.0, 3.0, 4.0], [1.0, 2.0, 3.0, 4.0]]"],
+        "expected 1 row(s), one per surface, found 2 rows",
+    ),
+    (
+        &["control.law.sensors=[\"pitch\", \"yaw\", \"tip_deflection\", \"tip_rate\"]"],
+        "expected a channel of the open-loop model (plunge, pitch, ",
+    ),
+    (
+        &["control.surface.0.kind=\"flap\""],
+        "expected \"stabilizer\" (the paper aircraft's canard or tail; a wing flap is not modelled yet), found \"flap\"",
+    ),
+    (
+        &["control.surface.0.unit=\"mm\""],
+        "expected the control's unit (\"rad\") or an angle unit that converts to it (\"deg\", \"rad\"), found \"mm\"",
+    ),
+    (
+        &["control.surface.0.name=\"pitch\""],
+        "expected a name no channel of the model and no other surface has",
+    ),
+    (
+        &["control.surface.0.actuator.damping=-0.5"],
+        "expected a number > 0, found -0.5",
+    ),
+    (&["control.law.kind=\"lqr\""], "expected \"gain\""),
+];
+
 #[test]
 fn bad_laws_are_refused_naming_the_key() {
     let sc = with_loop(CASE1, Some(125.0), [0.0, 0.2, 5.6, 0.08]);
-    let cases: [(&[&str], &str); 8] = [
-        (
-            &["control.law.gain=[[1.0, 2.0]]"],
-            "expected 4 number(s), one per sensor, found 2 numbers",
-        ),
-        (
-            &["control.law.gain=[[1.0, 2.0, 3.0, 4.0], [1.0, 2.0, 3.0, 4.0]]"],
-            "expected 1 row(s), one per surface, found 2 rows",
-        ),
-        (
-            &["control.law.sensors=[\"pitch\", \"yaw\", \"tip_deflection\", \"tip_rate\"]"],
-            "expected a channel of the open-loop model (plunge, pitch, ",
-        ),
-        (
-            &["control.surface.0.kind=\"flap\""],
-            "expected \"stabilizer\" (the paper aircraft's canard or tail; a wing flap is not modelled yet), found \"flap\"",
-        ),
-        (
-            &["control.surface.0.unit=\"mm\""],
-            "expected the control's unit (\"rad\") or an angle unit that converts to it (\"deg\", \"rad\"), found \"mm\"",
-        ),
-        (
-            &["control.surface.0.name=\"pitch\""],
-            "expected a name no channel of the model and no other surface has",
-        ),
-        (
-            &["control.surface.0.actuator.damping=-0.5"],
-            "expected a number > 0, found -0.5",
-        ),
-        (&["control.law.kind=\"lqr\""], "expected \"gain\""),
-    ];
+    let cases = BAD_LAWS;
     // The key is named as the file spells it, or as the override did.
     for (set, expected) in cases {
         let e = err(&sc, set);
