@@ -143,42 +143,8 @@ fn closed_pipe_ends_quietly() {
     assert!(err.is_empty(), "{err}");
 }
 
-#[test]
-fn huge_grids_are_refused_with_the_limit() {
-    expect(
-        &["stability", S, "--steps", "18446744073709551615"],
-        2,
-        "--from/--to/--steps: expected 0 < from < to <= 1000 and 2 ..= 1000001 speeds, found 0.02 .. 3, 18446744073709551615",
-    );
-    expect(
-        &["locus", S, "--steps", "1000000000"],
-        2,
-        "2 ..= 1000001 speeds",
-    );
-    // Grids that need two intervals (three speeds) keep needing them.
-    expect(
-        &["compare", S, "--steps", "2"],
-        2,
-        "--steps: expected at least 3 speeds, found 2",
-    );
-    expect(
-        &[
-            "sweep",
-            S,
-            "--param",
-            "aircraft.wing_position",
-            "--from",
-            "0.3",
-            "--to",
-            "0.5",
-            "--steps",
-            "2",
-            "--speed-steps",
-            "2",
-        ],
-        2,
-        "--speed-steps: expected at least 3 speeds, found 2",
-    );
+/// Two-parameter sweeps too large per axis or in all are refused with the limit.
+fn expect_huge_2d_sweeps_refused() {
     expect(
         &[
             "sweep",
@@ -227,6 +193,45 @@ fn huge_grids_are_refused_with_the_limit() {
         2,
         "10000000 points in all, found 5000 x 5000",
     );
+}
+
+#[test]
+fn huge_grids_are_refused_with_the_limit() {
+    expect(
+        &["stability", S, "--steps", "18446744073709551615"],
+        2,
+        "--from/--to/--steps: expected 0 < from < to <= 1000 and 2 ..= 1000001 speeds, found 0.02 .. 3, 18446744073709551615",
+    );
+    expect(
+        &["locus", S, "--steps", "1000000000"],
+        2,
+        "2 ..= 1000001 speeds",
+    );
+    // Grids that need two intervals (three speeds) keep needing them.
+    expect(
+        &["compare", S, "--steps", "2"],
+        2,
+        "--steps: expected at least 3 speeds, found 2",
+    );
+    expect(
+        &[
+            "sweep",
+            S,
+            "--param",
+            "aircraft.wing_position",
+            "--from",
+            "0.3",
+            "--to",
+            "0.5",
+            "--steps",
+            "2",
+            "--speed-steps",
+            "2",
+        ],
+        2,
+        "--speed-steps: expected at least 3 speeds, found 2",
+    );
+    expect_huge_2d_sweeps_refused();
 }
 
 #[test]
@@ -686,6 +691,64 @@ fn outputs_are_identical_with_one_and_two_threads() {
     }
 }
 
+/// Runs one corpus row (name, args, code, needles) in a fresh scratch directory: what is wrong.
+fn corpus_case(corpus: &Path, row: &[String]) -> Option<String> {
+    let [name, args, code, needles] = row else {
+        panic!("bad row {row:?}")
+    };
+    let scratch = tempfile::tempdir().unwrap();
+    let d = scratch.path().to_str().unwrap().to_string();
+    std::fs::write(scratch.path().join("old.csv"), "t_s,pitch_rad\n0,1\n").unwrap();
+    std::fs::write(scratch.path().join("old.json"), "{\"old\": true}\n").unwrap();
+    let argv: Vec<String> = args
+        .split(' ')
+        .map(|a| a.replace("{f}", name).replace("{d}", &d))
+        .collect();
+    let (c, _, err) = run(flexfly().current_dir(corpus).args(&argv));
+    let code: i32 = code.parse().unwrap();
+    let mut why = Vec::new();
+    if c != Some(code) {
+        why.push(format!("exit {c:?}, expected {code}"));
+    }
+    if err.contains("panicked") {
+        why.push("panicked".into());
+    }
+    for n in needles.split(" && ").filter(|n| !n.is_empty()) {
+        let n = n.replace("{d}", &d);
+        if !err.contains(&n) {
+            why.push(format!("message lacks `{n}`"));
+        }
+    }
+    let names_a_file = needles.split(" && ").any(|n| {
+        [".toml", ".csv", ".npz", ".json"]
+            .iter()
+            .any(|e| n.ends_with(e))
+    });
+    if code == 2 && args.contains("{f}") && !names_a_file && !err.contains(name.as_str()) {
+        why.push(format!("message does not name `{name}`"));
+    }
+    if err.len() > 2000 {
+        why.push(format!("message of {} bytes", err.len()));
+    }
+    if listing(scratch.path()) != ["old.csv", "old.json"] {
+        why.push(format!(
+            "scratch directory now {:?}",
+            listing(scratch.path())
+        ));
+    }
+    if std::fs::read_to_string(scratch.path().join("old.csv")).unwrap() != "t_s,pitch_rad\n0,1\n" {
+        why.push("old.csv changed".into());
+    }
+    if !why.is_empty() {
+        return Some(format!(
+            "{name} ({args}): {}\n    stderr: {}",
+            why.join("; "),
+            err.chars().take(300).collect::<String>().trim_end()
+        ));
+    }
+    None
+}
+
 /// The corpus (`tests/hostile/cases.tsv`, written by `make_corpus.py`): malformed scenarios,
 /// gust tables, model files, merge inputs and flag sets. Each ends within 10 s with the stated
 /// exit code, no panic, a bounded message that names the file (or flag) and the key, and
@@ -703,60 +766,8 @@ fn corpus_cases_fail_cleanly() {
     let files_before = listing(&corpus);
     let mut failures = Vec::new();
     for row in &rows {
-        let [name, args, code, needles] = &row[..] else {
-            panic!("bad row {row:?}")
-        };
-        let scratch = tempfile::tempdir().unwrap();
-        let d = scratch.path().to_str().unwrap().to_string();
-        std::fs::write(scratch.path().join("old.csv"), "t_s,pitch_rad\n0,1\n").unwrap();
-        std::fs::write(scratch.path().join("old.json"), "{\"old\": true}\n").unwrap();
-        let argv: Vec<String> = args
-            .split(' ')
-            .map(|a| a.replace("{f}", name).replace("{d}", &d))
-            .collect();
-        let (c, _, err) = run(flexfly().current_dir(&corpus).args(&argv));
-        let code: i32 = code.parse().unwrap();
-        let mut why = Vec::new();
-        if c != Some(code) {
-            why.push(format!("exit {c:?}, expected {code}"));
-        }
-        if err.contains("panicked") {
-            why.push("panicked".into());
-        }
-        for n in needles.split(" && ").filter(|n| !n.is_empty()) {
-            let n = n.replace("{d}", &d);
-            if !err.contains(&n) {
-                why.push(format!("message lacks `{n}`"));
-            }
-        }
-        let names_a_file = needles.split(" && ").any(|n| {
-            [".toml", ".csv", ".npz", ".json"]
-                .iter()
-                .any(|e| n.ends_with(e))
-        });
-        if code == 2 && args.contains("{f}") && !names_a_file && !err.contains(name.as_str()) {
-            why.push(format!("message does not name `{name}`"));
-        }
-        if err.len() > 2000 {
-            why.push(format!("message of {} bytes", err.len()));
-        }
-        if listing(scratch.path()) != ["old.csv", "old.json"] {
-            why.push(format!(
-                "scratch directory now {:?}",
-                listing(scratch.path())
-            ));
-        }
-        if std::fs::read_to_string(scratch.path().join("old.csv")).unwrap()
-            != "t_s,pitch_rad\n0,1\n"
-        {
-            why.push("old.csv changed".into());
-        }
-        if !why.is_empty() {
-            failures.push(format!(
-                "{name} ({args}): {}\n    stderr: {}",
-                why.join("; "),
-                err.chars().take(300).collect::<String>().trim_end()
-            ));
+        if let Some(failure) = corpus_case(&corpus, row) {
+            failures.push(failure);
         }
     }
     assert_eq!(
