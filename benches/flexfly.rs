@@ -1,7 +1,8 @@
 //! Benchmarks: the 20 s case-1 run at 0.86 V_DC (dopri5, dop853) against stepping the exact
 //! discrete transition matrix on the same grid; the stability analysis of one configuration.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, criterion_group, criterion_main};
 use flexfly::inputs::GustField;
 use flexfly::integrate::Method;
 use flexfly::integrate::{self, Flow, Grid, Settings};
@@ -26,9 +27,8 @@ fn setup() -> (StateSpace, Vec6, Grid) {
     )
 }
 
-fn bench(c: &mut Criterion) {
-    let (ss, x0, grid) = setup();
-    let mut g = c.benchmark_group("case1_086_20s_1khz");
+/// The 20 s case-1 run by dopri5 and dop853, and by stepping the exact transition matrix.
+fn bench_integration(g: &mut BenchmarkGroup<'_, WallTime>, ss: &StateSpace, x0: Vec6, grid: Grid) {
     for method in [Method::Dopri5, Method::Dop853] {
         g.bench_function(format!("integrate_{}_rtol1e-9", method.name()), |b| {
             b.iter(|| {
@@ -39,7 +39,7 @@ fn bench(c: &mut Criterion) {
                     Flow::Continue
                 };
                 integrate::run(
-                    &ss,
+                    ss,
                     &mut field,
                     x0,
                     grid,
@@ -69,6 +69,10 @@ fn bench(c: &mut Criterion) {
             std::hint::black_box(acc)
         })
     });
+}
+
+/// The whole `simulate` job in-process, with and without a 4-column CSV.
+fn bench_simulate_end_to_end(g: &mut BenchmarkGroup<'_, WallTime>) {
     // The whole `simulate` job in-process (scenario parse, integration, channels, detection,
     // peaks), with and without the 4-column CSV that bench/compare.py writes.
     let scen = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_086.toml");
@@ -105,7 +109,10 @@ fn bench(c: &mut Criterion) {
             },
         );
     }
-    g.finish();
+}
+
+/// The stability analyses of case 1: quasi-steady (general and quartic), lag states and p-k.
+fn bench_stability(c: &mut Criterion) {
     let model = Model::new(&Aircraft::default(), 0.0023769);
     // The one analysis every model gets, on the paper aircraft in Roger form, beside the
     // paper's closed form (Hurwitz on its quartic) that used to be its own path.
@@ -148,6 +155,15 @@ fn bench(c: &mut Criterion) {
             .unwrap()
         })
     });
+}
+
+fn bench(c: &mut Criterion) {
+    let (ss, x0, grid) = setup();
+    let mut g = c.benchmark_group("case1_086_20s_1khz");
+    bench_integration(&mut g, &ss, x0, grid);
+    bench_simulate_end_to_end(&mut g);
+    g.finish();
+    bench_stability(c);
 }
 
 #[path = "../tests/support/random_model.rs"]
