@@ -28,6 +28,32 @@ fn to_py<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult<Bound<'py,
     py.import("json")?.call_method1("loads", (text,))
 }
 
+/// An n x n array as a TOML array of rows (exact `{:?}` numbers); its shape checked under `key`.
+fn toml_matrix(n: usize, key: &str, a: &numpy::PyReadonlyArray2<'_, f64>) -> PyResult<String> {
+    let a = a.as_array();
+    if a.dim() != (n, n) {
+        return Err(fail(format!(
+            "{key}: expected an array of shape ({n}, {n}), found {:?}",
+            a.dim()
+        )));
+    }
+    let rows: Vec<String> = a
+        .rows()
+        .into_iter()
+        .map(|r| {
+            let v: Vec<String> = r.iter().map(|x| format!("{x:?}")).collect();
+            format!("[{}]", v.join(", "))
+        })
+        .collect();
+    Ok(format!("[{}]", rows.join(", ")))
+}
+
+/// Numbers as a TOML array (exact `{:?}` numbers).
+fn toml_vector(v: &[f64]) -> String {
+    let v: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
+    format!("[{}]", v.join(", "))
+}
+
 /// A checked model file (the format of docs/model-files.md), from TOML text or a file.
 #[pyclass(name = "Model", module = "flexfly", from_py_object)]
 #[derive(Clone)]
@@ -90,28 +116,7 @@ impl PyModel {
         name: &str,
     ) -> PyResult<Self> {
         let n = mass.as_array().nrows();
-        let mat = |key: &str, a: &numpy::PyReadonlyArray2<'_, f64>| -> PyResult<String> {
-            let a = a.as_array();
-            if a.dim() != (n, n) {
-                return Err(fail(format!(
-                    "{key}: expected an array of shape ({n}, {n}), found {:?}",
-                    a.dim()
-                )));
-            }
-            let rows: Vec<String> = a
-                .rows()
-                .into_iter()
-                .map(|r| {
-                    let v: Vec<String> = r.iter().map(|x| format!("{x:?}")).collect();
-                    format!("[{}]", v.join(", "))
-                })
-                .collect();
-            Ok(format!("[{}]", rows.join(", ")))
-        };
-        let vec = |v: &[f64]| -> String {
-            let v: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
-            format!("[{}]", v.join(", "))
-        };
+        let mat = |key: &str, a: &numpy::PyReadonlyArray2<'_, f64>| toml_matrix(n, key, a);
         let dofs = dofs.unwrap_or_else(|| (0..n).map(|i| format!("q{i}")).collect());
         let quoted: Vec<String> = dofs.iter().map(|d| format!("{d:?}")).collect();
         let mut t = format!(
@@ -151,7 +156,11 @@ impl PyModel {
                     .enumerate()
                     .map(|(j, a)| mat(&format!("lag[{j}]"), a))
                     .collect::<PyResult<_>>()?;
-                t += &format!("lag_poles = {}\nlag = [{}]\n", vec(p), ls.join(", "));
+                t += &format!(
+                    "lag_poles = {}\nlag = [{}]\n",
+                    toml_vector(p),
+                    ls.join(", ")
+                );
             }
         }
         if let Some(g) = &G0 {
@@ -159,7 +168,7 @@ impl PyModel {
             if g.len() != n {
                 return Err(fail(format!("G0: expected {n} numbers, found {}", g.len())));
             }
-            t += &format!("[gust]\nG0 = {}\n", vec(&g.to_vec()));
+            t += &format!("[gust]\nG0 = {}\n", toml_vector(&g.to_vec()));
         }
         Self::from_toml(t)
     }
