@@ -539,18 +539,16 @@ fn gust_loads(
         start_s: start,
     };
     let sc = &scenario.sc;
-    let r = py
-        .detach(|| gust_loads::run(sc, &opts))
-        .map_err(|e| {
-            fail(e.named(&|p| {
-                match p {
-                    "from" => "from_gradient",
-                    "start_s" => "start",
-                    other => other,
-                }
-                .to_string()
-            }))
-        })?;
+    let r = py.detach(|| gust_loads::run(sc, &opts)).map_err(|e| {
+        fail(e.named(&|p| {
+            match p {
+                "from" => "from_gradient",
+                "start_s" => "start",
+                other => other,
+            }
+            .to_string()
+        }))
+    })?;
     Ok(to_py(py, &r)?.unbind())
 }
 
