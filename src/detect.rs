@@ -446,21 +446,10 @@ impl Monitor {
     }
 }
 
-/// RMS over samples of the channel vector's length (`buf` flat, `channels` per sample).
-/// RMS per sample of the flat buffer: sum of squares over all channels per sample count. The
-/// sum runs in eight independent lanes, so it is not one serial chain of additions (a window's
-/// ~3,000 dependent adds cost as much as the rest of the sample's bookkeeping).
+/// RMS over samples of the channel vector's length (`buf` flat, `channels` per sample): the
+/// sum of squares over all channels per sample count.
 fn rms(buf: &[f64], channels: usize) -> f64 {
-    let mut lanes = [0.0f64; 8];
-    let mut blocks = buf.chunks_exact(8);
-    for b in &mut blocks {
-        for (l, x) in lanes.iter_mut().zip(b) {
-            *l += x * x;
-        }
-    }
-    let tail: f64 = blocks.remainder().iter().map(|x| x * x).sum();
-    let sum = lanes.iter().sum::<f64>() + tail;
-    (sum / (buf.len() / channels).max(1) as f64).sqrt()
+    (crate::linalg::lane_sum(buf, |x| x * x) / (buf.len() / channels).max(1) as f64).sqrt()
 }
 
 fn growth_report(

@@ -1,4 +1,5 @@
-//! Dense non-symmetric eigendecompositions (faer), converted at the boundary to nalgebra types.
+//! Dense non-symmetric eigendecompositions (faer), converted at the boundary to nalgebra types;
+//! and the hot loops' vectorised sum ([`lane_sum`]).
 //!
 //! nalgebra's real Schur has no eigenvectors and is slow past ~50 states; faer's Hessenberg +
 //! multishift QR gives eigenvalues and left/right eigenvectors in one O(n^3) decomposition.
@@ -223,6 +224,20 @@ fn column_condition<T: faer::traits::ComplexField<Real = f64>>(w: Mat<T>) -> f64
     } else {
         f64::INFINITY
     }
+}
+
+/// The sum of f(x) over `xs` in eight independent lanes, then the remainder: LLVM vectorises
+/// it, where one running sum is a serial chain of dependent adds (a window of ~3,000 values in
+/// the growth monitor, every chunk of outputs in a run).
+pub fn lane_sum(xs: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let mut lanes = [0.0f64; 8];
+    let mut blocks = xs.chunks_exact(8);
+    for b in &mut blocks {
+        for (l, x) in lanes.iter_mut().zip(b) {
+            *l += f(*x);
+        }
+    }
+    lanes.iter().sum::<f64>() + blocks.remainder().iter().map(|x| f(*x)).sum::<f64>()
 }
 
 #[cfg(test)]

@@ -536,7 +536,7 @@ impl Outputs<'_, '_> {
         }
         // The sum is finite when every value is (|v| stays below the 1e150 guard): one
         // vectorised pass instead of a branch per value.
-        if !lane_sum(&self.v_chunk[start..]).is_finite()
+        if !crate::linalg::lane_sum(&self.v_chunk[start..], |v| v).is_finite()
             && let Some(bad) = self.v_chunk[start..].iter().position(|v| !v.is_finite())
         {
             let (j, i) = (bad / nch, bad % nch);
@@ -942,18 +942,6 @@ pub fn run_prepared(
         work: outcome.stats,
         stepping: outcome.stepping,
     })
-}
-
-/// The sum of `xs` in eight independent lanes (vectorised; not one serial chain of adds).
-fn lane_sum(xs: &[f64]) -> f64 {
-    let mut lanes = [0.0f64; 8];
-    let mut blocks = xs.chunks_exact(8);
-    for b in &mut blocks {
-        for (l, x) in lanes.iter_mut().zip(b) {
-            *l += x;
-        }
-    }
-    lanes.iter().sum::<f64>() + blocks.remainder().iter().sum::<f64>()
 }
 
 /// Per channel, the largest |value| over the last complete window of `per_window` samples and

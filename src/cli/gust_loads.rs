@@ -60,6 +60,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         fg: args.fg,
         start_s: args.start,
     };
+    // Checked before the warning (run checks again): a refused range is not also warned of.
     opts.check(sc.units, sc.simulation.duration_s)?;
     warn_range(&opts, sc.units);
     let r = gust_loads::run(&sc, &opts)?;
