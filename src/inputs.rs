@@ -225,6 +225,37 @@ impl GustField {
     pub fn velocity(&self, t: f64) -> f64 {
         self.parts.iter().fold(0.0, |acc, p| acc + p.velocity(t))
     }
+
+    /// w_g(t) [ft/s | m/s] of every field at one `t` into `out`, each the bits of
+    /// [`Self::velocity`]. Fields of one turbulence part on one grid (the seeds of a Monte Carlo
+    /// batch) share the position on it: one division for all of them instead of one each.
+    pub fn velocities(fields: &[GustField], t: f64, out: &mut [f64]) {
+        let lead = match fields.first().map(|f| f.parts.as_slice()) {
+            Some([Part::Turbulence(d)]) => d,
+            _ => {
+                for (f, w) in fields.iter().zip(out.iter_mut()) {
+                    *w = f.velocity(t);
+                }
+                return;
+            }
+        };
+        if t < lead.start || t >= lead.end {
+            for (f, w) in fields.iter().zip(out.iter_mut()) {
+                *w = f.velocity(t);
+            }
+            return;
+        }
+        // Shaped::at's position, once: x >= 0 here, so truncation is floor.
+        let x = (t - lead.start) / lead.dt;
+        let k = x as usize;
+        let frac = x - k as f64;
+        for (f, w) in fields.iter().zip(out.iter_mut()) {
+            *w = match f.parts.as_slice() {
+                [Part::Turbulence(d)] if d.same_grid(lead) => 0.0 + d.at_index(k, frac),
+                _ => f.velocity(t),
+            };
+        }
+    }
 }
 
 impl Part {
@@ -458,15 +489,72 @@ impl Shaped {
             self.samples
                 .reserve((want as usize + 1).saturating_sub(have));
         }
-        while self.start + (self.first_index + self.samples.len()) as f64 * self.dt
-            <= t_end + self.dt
-        {
+        let target = t_end + self.dt;
+        match self.state.len() {
+            1 => self.extend_fixed::<1>(target),
+            2 => self.extend_fixed::<2>(target),
+            3 => self.extend_fixed::<3>(target),
+            4 => self.extend_fixed::<4>(target),
+            _ => self.extend_dyn(target),
+        }
+    }
+
+    /// Whether the grid sample after the last one held is still at or before `target` [s].
+    fn wants_more(&self, target: f64) -> bool {
+        self.start + (self.first_index + self.samples.len()) as f64 * self.dt <= target
+    }
+
+    /// [`Self::extend_dyn`] for a filter of `N` states, on the stack: the filters have 1 to 4
+    /// states, where loops of run-time length and heap vectors cost more than the arithmetic.
+    /// The sums run in the same order, so the samples are the same bits.
+    fn extend_fixed<const N: usize>(&mut self, target: f64) {
+        let mut phi = [[0.0; N]; N];
+        let mut q = [[0.0; N]; N];
+        let mut c = [0.0; N];
+        let mut s = [0.0; N];
+        for i in 0..N {
+            for j in 0..N {
+                phi[j][i] = self.phi[(i, j)];
+                q[j][i] = self.q_sqrt[(i, j)];
+            }
+            c[i] = self.c[i];
+            s[i] = self.state[i];
+        }
+        let mut z = [0.0; N];
+        while self.wants_more(target) {
+            for v in z.iter_mut() {
+                *v = StandardNormal.sample(&mut self.rng);
+            }
+            let mut next = [0.0; N];
+            for (i, out) in next.iter_mut().enumerate() {
+                let mut acc = phi[0][i] * s[0];
+                for j in 1..N {
+                    acc += phi[j][i] * s[j];
+                }
+                for j in 0..N {
+                    acc += q[j][i] * z[j];
+                }
+                *out = acc;
+            }
+            s = next;
+            let mut w = 0.0;
+            for (c, s) in c.iter().zip(s.iter()) {
+                w += c * s;
+            }
+            self.samples.push(w);
+        }
+        self.state.copy_from_slice(&s);
+    }
+
+    /// Samples the filter on the grid until [`Self::wants_more`] says stop:
+    /// state' = phi state + q_sqrt noise, w = c state.
+    fn extend_dyn(&mut self, target: f64) {
+        while self.wants_more(target) {
             for v in self.noise.iter_mut() {
                 *v = StandardNormal.sample(&mut self.rng);
             }
-            // next = phi state + q_sqrt noise in place, by index: the filter has 1 to 4 states,
-            // where two gemv calls cost more than the arithmetic (and heap vectors, half the
-            // time of `exact`). The sums run in gemv's order, so the samples are the same bits.
+            // next = phi state + q_sqrt noise in place, by index (two gemv calls cost more than
+            // the arithmetic). The sums run in gemv's order, so the samples are the same bits.
             let n = self.state.len();
             let (phi, q, s, z) = (
                 self.phi.as_slice(),
@@ -495,6 +583,12 @@ impl Shaped {
         }
     }
 
+    /// Whether `other` samples on the same grid over the same span.
+    #[inline]
+    fn same_grid(&self, other: &Shaped) -> bool {
+        self.start == other.start && self.dt == other.dt && self.end == other.end
+    }
+
     fn forget_before(&mut self, t: f64) {
         let k = ((t - self.start) / self.dt).floor() as isize - 1;
         if k > self.first_index as isize {
@@ -508,12 +602,23 @@ impl Shaped {
         if t < self.start || t >= self.end {
             return 0.0;
         }
-        let x = (t - self.start) / self.dt;
+        self.at((t - self.start) / self.dt)
+    }
+
+    /// The samples interpolated at `x` >= 0 sample intervals from the start.
+    #[inline]
+    fn at(&self, x: f64) -> f64 {
         // x >= 0 here, so truncation is floor (and no libm call: the solvers ask 6-15 times a step).
         let k = x as usize;
+        self.at_index(k, x - k as f64)
+    }
+
+    /// [`Self::at`] with x split into its sample index `k` and the fraction `frac` after it.
+    #[inline]
+    fn at_index(&self, k: usize, frac: f64) -> f64 {
         let i = k.saturating_sub(self.first_index);
         match (self.samples.get(i), self.samples.get(i + 1)) {
-            (Some(a), Some(b)) => a + (b - a) * (x - k as f64),
+            (Some(a), Some(b)) => a + (b - a) * frac,
             (Some(a), None) => *a,
             _ => 0.0,
         }

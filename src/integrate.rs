@@ -7,6 +7,7 @@
 use std::cell::RefCell;
 
 mod exact;
+pub use exact::{BATCH_LANES, BatchStop, lanes, run_batch};
 pub mod modal;
 
 use nalgebra::allocator::Allocator;

@@ -94,6 +94,38 @@ where
         std::mem::swap(x, tmp);
     }
 
+    /// [`Self::advance_linear`] for the runs of [`run_batch`] at once (state i of run r at
+    /// i R + r, R a multiple of [`BATCH_LANES`]): each run's sums in gemv's and axpy's order,
+    /// [`BATCH_LANES`] runs at a time in registers.
+    fn advance_batch(&self, x: &[f64], next: &mut [f64], w0: &[f64], w1: &[f64]) {
+        const L: usize = BATCH_LANES;
+        let runs = w0.len();
+        let n = self.phi.nrows();
+        for (i, out) in next.chunks_exact_mut(runs).enumerate() {
+            let (h0, h1) = (self.hold[0][i], self.hold[1][i]);
+            let row: Vec<f64> = (0..n).map(|j| self.phi[(i, j)]).collect();
+            for (b, out) in out.chunks_exact_mut(L).enumerate() {
+                let r = b * L;
+                let mut acc = [0.0; L];
+                let x0 = lanes(x, r);
+                for l in 0..L {
+                    acc[l] = row[0] * x0[l];
+                }
+                for (j, &pij) in row.iter().enumerate().skip(1) {
+                    let xj = lanes(x, j * runs + r);
+                    for l in 0..L {
+                        acc[l] += pij * xj[l];
+                    }
+                }
+                let (a, c) = (lanes(w0, r), lanes(w1, r));
+                let out: &mut [f64; L] = out.try_into().expect("a block of lanes");
+                for l in 0..L {
+                    out[l] = acc[l] + a[l] * h0 + c[l] * h1;
+                }
+            }
+        }
+    }
+
     /// [`Self::advance`] for an input linear over the step from `w0` to `w1`.
     fn advance_linear(&self, w0: f64, w1: f64, x: &mut OVector<f64, D>, tmp: &mut OVector<f64, D>) {
         tmp.gemv(1.0, &self.phi, x, 0.0);
@@ -500,6 +532,114 @@ where
         limit_hit,
         stepping: None,
     })
+}
+
+/// Runs a batch kernel steps together in registers; a batch's state rows are whole blocks of it.
+pub const BATCH_LANES: usize = 8;
+
+/// Where a batch of runs ended early: the first run (by index) whose state was not finite, and
+/// the time [s] of the first sample where that was seen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BatchStop {
+    pub run: usize,
+    pub t_s: f64,
+}
+
+/// `emit(k, x, w)` of [`run_batch`]: sample k's states and gust velocities of every run.
+pub type BatchEmit<'a> = &'a mut dyn FnMut(usize, &[f64], &[f64]);
+
+/// Many runs of one system from one initial state `x0`, run r under `fields[r]`, stepped
+/// together: state i of run r lives at i R + r (R the runs rounded up to whole blocks of
+/// [`BATCH_LANES`]; w has R entries, zero past the last run), so a step is n^2 + 2n multiply-adds
+/// over R contiguous numbers and w_g's position on the grid is found once for all runs. Each
+/// run's arithmetic is [`run`]'s in the same order (Phi x by columns, then the two hold
+/// terms): the same bits as flying the runs one by one. `emit(k, x, w)` receives sample k's
+/// states (that layout) and gust velocities, for every k from 0 while the states are finite.
+/// `None` (nothing run) unless every field is turbulence alone, sampled on the grid (the
+/// first-order hold is then exact): the caller flies such runs one by one.
+pub fn run_batch<S: Dynamics<nalgebra::Dyn>>(
+    ss: &S,
+    fields: &mut [GustField],
+    x0: &DVector<f64>,
+    grid: Grid,
+    chunk: usize,
+    emit: BatchEmit<'_>,
+) -> Result<Option<Option<BatchStop>>, NumericError> {
+    let t_end = grid.time(grid.n);
+    let linear = |f: &GustField| {
+        f.only_turbulence()
+            && f.kinks_on_grid(grid.dt)
+            && f.breakpoints().iter().all(|&b| !(b > 0.0 && b < t_end))
+    };
+    if !fields.iter().all(linear) {
+        return Ok(None);
+    }
+    let (a, g) = ss.matrices();
+    let n = x0.len();
+    let step = Step::new(nalgebra::Dyn(n), &a, &g, grid.dt);
+    if !step.finite() {
+        return Err(NumericError::Integration {
+            t_s: 0.0,
+            detail: "the transition matrix e^{A dt} is not finite".into(),
+        });
+    }
+    let runs = fields.len();
+    // Whole blocks of lanes: the runs past the last are zeros, under no gust.
+    let stride = runs.div_ceil(BATCH_LANES) * BATCH_LANES;
+    let chunk = chunk.max(1);
+    let mut x = vec![0.0; n * stride];
+    for (row, &v) in x.chunks_exact_mut(stride).zip(x0.iter()) {
+        row[..runs].fill(v);
+    }
+    let mut next = vec![0.0; n * stride];
+    let (mut w0, mut w1) = (vec![0.0; stride], vec![0.0; stride]);
+    let prepare = |fields: &mut [GustField], k: usize| {
+        for f in fields.iter_mut() {
+            f.prepare(grid.time((k + chunk).min(grid.n)) + grid.dt);
+            f.forget_before(grid.time(k));
+        }
+    };
+    prepare(fields, 0);
+    if let Some(stop) = first_not_finite(&x, stride, 0.0) {
+        return Ok(Some(Some(stop)));
+    }
+    GustField::velocities(fields, 0.0, &mut w0[..runs]);
+    emit(0, &x, &w0);
+    for k in 0..grid.n {
+        if k % chunk == 0 {
+            prepare(fields, k);
+        }
+        let t1 = grid.time(k + 1);
+        GustField::velocities(fields, t1, &mut w1[..runs]);
+        step.advance_batch(&x, &mut next, &w0, &w1);
+        std::mem::swap(&mut x, &mut next);
+        if let Some(stop) = first_not_finite(&x, stride, t1) {
+            return Ok(Some(Some(stop)));
+        }
+        emit(k + 1, &x, &w1);
+        std::mem::swap(&mut w0, &mut w1);
+    }
+    Ok(Some(None))
+}
+
+/// The [`BATCH_LANES`] numbers of `v` from `at` on, as an array (so that loops over them have a
+/// length known at compile time and vectorize).
+#[inline(always)]
+pub fn lanes(v: &[f64], at: usize) -> &[f64; BATCH_LANES] {
+    v[at..at + BATCH_LANES]
+        .try_into()
+        .expect("a block of lanes")
+}
+
+/// The first run with a state that is not finite, in the layout of [`run_batch`].
+fn first_not_finite(x: &[f64], runs: usize, t_s: f64) -> Option<BatchStop> {
+    // One sum per state row first: finite rows (every step of a healthy batch) cost one pass.
+    if crate::linalg::lane_sum(x, |v| v * 0.0).is_finite() {
+        return None;
+    }
+    (0..runs)
+        .find(|&r| x.iter().skip(r).step_by(runs).any(|v| !v.is_finite()))
+        .map(|run| BatchStop { run, t_s })
 }
 
 /// A state past this magnitude (or non-finite) ends a chunked exact run: the blow-up guard.
