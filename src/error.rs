@@ -259,6 +259,31 @@ pub fn short_number(v: f64) -> String {
     }
 }
 
+/// The range [lo, hi] in words: the smallest positive double is "positive", the largest
+/// finite one no bound.
+pub fn range_text(lo: f64, hi: f64) -> String {
+    let open_top = hi == f64::MAX;
+    match (lo == f64::MIN_POSITIVE, lo == 0.0, open_top) {
+        (true, _, true) => "a positive number".into(),
+        (true, _, false) => format!("a positive number up to {}", short_number(hi)),
+        (_, true, true) => "a number >= 0".into(),
+        (_, _, true) => format!("a number >= {}", short_number(lo)),
+        _ => format!("a number from {} to {}", short_number(lo), short_number(hi)),
+    }
+}
+
+/// `x` in [lo, hi] and finite, or [`Error::InvalidParameter`] naming `parameter`.
+pub fn check_range(parameter: &'static str, x: f64, lo: f64, hi: f64) -> Result<()> {
+    if x.is_finite() && x >= lo && x <= hi {
+        return Ok(());
+    }
+    Err(Error::InvalidParameter {
+        parameter,
+        expected: range_text(lo, hi),
+        found: short_number(x),
+    })
+}
+
 fn quote(s: &str) -> String {
     match s.char_indices().nth(200) {
         Some((i, _)) => format!("{}...", &s[..i]),

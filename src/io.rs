@@ -179,7 +179,7 @@ pub fn eng(x: f64, sig: usize) -> String {
     format!("{x:.*e}", sig - 1)
 }
 
-pub use crate::error::short_number;
+pub use crate::error::{range_text, short_number};
 
 /// Shortest round-trip text of `v` (zmij), "0" for either zero: what every CSV writes.
 pub fn fmt_f64(buf: &mut zmij::Buffer, v: f64) -> &str {

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use flexfly::error::Error;
-use flexfly::io::short_number;
+use flexfly::io::{range_text, short_number};
 use flexfly::report;
 use flexfly::scenario::{self, Scenario};
 use flexfly::shard::Shard;
@@ -84,6 +84,10 @@ pub fn flag(parameter: &str) -> String {
         "flutter_search" => "--flutter-search",
         "fg" => "--fg",
         "start_s" => "--start",
+        "speeds" => "--speeds",
+        "duration_s" => "--duration",
+        "turbulence" => "--turbulence",
+        "noise" => "--noise",
         other => other,
     }
     .to_string()
@@ -286,19 +290,6 @@ pub fn check_number(flag: &str, x: f64, lo: f64, hi: f64) -> anyhow::Result<()> 
         )));
     }
     Ok(())
-}
-
-/// The range [lo, hi] in words: the smallest positive double is "positive", the largest
-/// finite one no bound.
-fn range_text(lo: f64, hi: f64) -> String {
-    let open_top = hi == f64::MAX;
-    match (lo == f64::MIN_POSITIVE, lo == 0.0, open_top) {
-        (true, _, true) => "a positive number".into(),
-        (true, _, false) => format!("a positive number up to {}", short_number(hi)),
-        (_, true, true) => "a number >= 0".into(),
-        (_, _, true) => format!("a number >= {}", short_number(lo)),
-        _ => format!("a number from {} to {}", short_number(lo), short_number(hi)),
-    }
 }
 
 /// Refuses a --plot name that is neither .png nor .svg, before any work.

@@ -9,7 +9,7 @@ use flexfly::ident::flight_test;
 use flexfly::report;
 use flexfly::scenario;
 
-use super::common::{self, bad, out, print_json};
+use super::common::{self, out, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -38,46 +38,23 @@ pub struct Args {
     json: bool,
 }
 
-/// The slowest test speed, as a ratio of V_ref: below it a free decay of the run length is a
-/// quasi-static drift (a denormal ratio printed V = inf).
-const MIN_SPEED_RATIO: f64 = 0.01;
-
-/// The programme's options from the flags, checked.
+/// The programme's options from the flags, checked (the library names the parameters; the
+/// message names the flags).
 fn options(args: Args) -> anyhow::Result<flight_test::Options> {
-    let speeds = args.speeds;
-    if speeds.len() < 3
-        || speeds
-            .iter()
-            .any(|r| !(r.is_finite() && *r > 0.0 && *r <= 10.0))
-    {
-        return Err(bad(format!(
-            "--speeds: expected at least 3 speed ratios in (0, 10], found {speeds:?}"
-        )));
-    }
-    if let Some(r) = speeds.iter().find(|&&r| r < MIN_SPEED_RATIO) {
-        return Err(bad(format!(
-            "--speeds: expected speed ratios of at least {MIN_SPEED_RATIO}, found {}",
-            flexfly::io::short_number(*r)
-        )));
-    }
     let turbulence = args.turbulence;
-    let duration = args
-        .duration
-        .unwrap_or(flight_test::Options::default_duration_s(
-            turbulence.is_some(),
-        ));
-    common::check_number("--duration", duration, 0.5, 3600.0)?;
-    if let Some(sigma) = turbulence {
-        common::check_number("--turbulence", sigma, 1e-9, 1e4)?;
-    }
-    common::check_number("--noise", args.noise, 0.0, 1.0)?;
-    Ok(flight_test::Options {
-        speeds,
-        duration_s: duration,
+    let opts = flight_test::Options {
+        speeds: args.speeds,
+        duration_s: args
+            .duration
+            .unwrap_or(flight_test::Options::default_duration_s(
+                turbulence.is_some(),
+            )),
         turbulence,
         noise: args.noise,
         seed: args.seed,
-    })
+    };
+    opts.check()?;
+    Ok(opts)
 }
 
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {

@@ -48,7 +48,36 @@ impl Default for Options {
     }
 }
 
+/// The slowest test speed, as a ratio of V_ref: below it a free decay of the run length is a
+/// quasi-static drift (a denormal ratio printed V = inf).
+pub const MIN_SPEED_RATIO: f64 = 0.01;
+/// The fastest test speed, as a ratio of V_ref.
+pub const MAX_SPEED_RATIO: f64 = 10.0;
+
 impl Options {
+    /// Refuses options outside their ranges: at least 3 speeds from [`MIN_SPEED_RATIO`] to
+    /// [`MAX_SPEED_RATIO`], 0.5 s <= duration <= 3600 s, 1e-9 <= turbulence sigma <= 1e4,
+    /// 0 <= noise <= 1.
+    pub fn check(&self) -> Result<(), Error> {
+        let speeds = &self.speeds;
+        let ok = |r: &f64| r.is_finite() && (MIN_SPEED_RATIO..=MAX_SPEED_RATIO).contains(r);
+        if speeds.len() < 3 || !speeds.iter().all(ok) {
+            let found: Vec<String> = speeds.iter().map(|r| crate::io::short_number(*r)).collect();
+            return Err(Error::InvalidParameter {
+                parameter: "speeds",
+                expected: format!(
+                    "at least 3 speed ratios from {MIN_SPEED_RATIO} to {MAX_SPEED_RATIO}"
+                ),
+                found: format!("[{}]", found.join(", ")),
+            });
+        }
+        crate::error::check_range("duration_s", self.duration_s, 0.5, 3600.0)?;
+        if let Some(sigma) = self.turbulence {
+            crate::error::check_range("turbulence", sigma, 1e-9, 1e4)?;
+        }
+        crate::error::check_range("noise", self.noise, 0.0, 1.0)
+    }
+
     /// The usual run length [s]: 10 for a free decay, 120 for a turbulence record (`turbulent`).
     pub fn default_duration_s(turbulent: bool) -> f64 {
         if turbulent { 120.0 } else { 10.0 }
@@ -201,6 +230,7 @@ fn one_per_label<'a, 'r>(
 
 /// Runs the programme on `template` at `opts.speeds`.
 pub fn run(template: &Template, opts: &Options) -> Result<Programme, Error> {
+    opts.check()?;
     let mut campaign = Campaign::new(template, opts)?;
     let mut points = Vec::new();
     for (index, &r) in opts.speeds.iter().enumerate() {
@@ -562,5 +592,29 @@ mod tests {
             .map(|(m, e)| (e.label.as_str(), m.frequency))
             .collect();
         assert_eq!(got, vec![("pitch", 8.1), ("bending", 59.4)]);
+    }
+
+    #[test]
+    fn options_out_of_range_name_their_parameter() {
+        let good = Options {
+            speeds: vec![0.5, 0.7, 0.9],
+            ..Options::default()
+        };
+        assert!(good.check().is_ok());
+        let named = |o: Options| match o.check() {
+            Err(Error::InvalidParameter { parameter, .. }) => parameter,
+            other => panic!("{other:?}"),
+        };
+        let with = |f: fn(&mut Options)| {
+            let mut o = good.clone();
+            f(&mut o);
+            named(o)
+        };
+        assert_eq!(with(|o| o.speeds.truncate(2)), "speeds");
+        assert_eq!(with(|o| o.speeds[1] = 0.005), "speeds");
+        assert_eq!(with(|o| o.speeds[2] = f64::NAN), "speeds");
+        assert_eq!(with(|o| o.duration_s = 0.2), "duration_s");
+        assert_eq!(with(|o| o.turbulence = Some(0.0)), "turbulence");
+        assert_eq!(with(|o| o.noise = 1.5), "noise");
     }
 }
