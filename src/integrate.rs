@@ -356,7 +356,7 @@ pub fn run_chunked<S: Dynamics<nalgebra::Dyn>>(
     if settings.method == Method::Exact {
         if !ss.saturations().is_empty() {
             return Err(NumericError::Other(
-                "method exact steps a linear system exactly, and this one saturates (a control surface's position_limit): use dopri5, dop853 or rk4".into(),
+                "method exact steps a linear system exactly, and this one saturates (a control surface's position_limit or rate_limit): use dopri5, dop853 or rk4".into(),
             ));
         }
         return exact::run_chunked(ss, input, x0, grid, settings.chunk_samples, sink);
@@ -402,6 +402,7 @@ struct FixedSaturation<const N: usize> {
     b: nalgebra::SVector<f64, N>,
     c: nalgebra::SVector<f64, N>,
     d: f64,
+    inner: Option<(usize, f64)>,
     limit: f64,
 }
 
@@ -418,6 +419,7 @@ impl<const N: usize> Fixed<N> {
                     b: nalgebra::SVector::from_column_slice(s.b.as_slice()),
                     c: nalgebra::SVector::from_column_slice(s.c.as_slice()),
                     d: s.d,
+                    inner: s.inner,
                     limit: s.limit,
                 })
                 .collect(),
@@ -437,9 +439,15 @@ impl<const N: usize> Dynamics<nalgebra::Const<N>> for Fixed<N> {
     ) {
         dx.gemv(1.0, &self.a, x, 0.0);
         dx.axpy(w_g, &self.g, 1.0);
-        for s in &self.sats {
-            let u = s.c.dot(x) + s.d * w_g;
+        // In order: a rate limit reads its surface's position limit's excess.
+        let mut excess = [0.0; crate::model::assembly::MAX_SATURATIONS];
+        for (k, s) in self.sats.iter().enumerate() {
+            let mut u = s.c.dot(x) + s.d * w_g;
+            if let Some((j, weight)) = s.inner {
+                u += weight * excess[j];
+            }
             let e = u.clamp(-s.limit, s.limit) - u;
+            excess[k] = e;
             if e != 0.0 {
                 dx.axpy(e, &s.b, 1.0);
             }

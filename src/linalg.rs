@@ -180,6 +180,72 @@ pub fn real_vector_condition(v: &DMatrix<f64>) -> f64 {
     }))
 }
 
+/// The SVD of `m` with U and V: nalgebra's (the bits every caller had), whose implicit-shift
+/// iteration has no bound of its own and spun forever on an ERA Hankel matrix of a
+/// rate-limited run; past [`SVD_MAX_SWEEPS`] per singular value it is abandoned for faer's.
+/// `None` where neither converges or `m` is not finite.
+pub fn svd(m: DMatrix<f64>) -> Option<nalgebra::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>> {
+    if m.is_empty() || !m.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    bounded_svd(m.clone()).or_else(|| svd_faer(&m))
+}
+
+/// nalgebra's ordered SVD with U and V (its bits where it converges) after at most
+/// [`SVD_MAX_SWEEPS`] sweeps per singular value; `None` past them. For the complex
+/// least-squares fits, whose callers have a way out; [`svd`] is the real one with a fallback.
+pub fn bounded_svd<T>(m: DMatrix<T>) -> Option<nalgebra::SVD<T, nalgebra::Dyn, nalgebra::Dyn>>
+where
+    T: nalgebra::ComplexField<RealField = f64>,
+{
+    if m.is_empty() {
+        return None;
+    }
+    let sweeps = SVD_MAX_SWEEPS * m.nrows().min(m.ncols()).max(1);
+    nalgebra::SVD::try_new(m, true, true, f64::EPSILON * 5.0, sweeps)
+}
+
+/// Implicit-shift QR sweeps allowed per singular value in [`svd`] before faer takes over (two
+/// or three is usual).
+pub const SVD_MAX_SWEEPS: usize = 100;
+
+/// [`svd`] by faer (thin: k = min(rows, cols) columns of U, rows of V^T), singular values in
+/// decreasing order as nalgebra's ordered SVD gives them.
+fn svd_faer(m: &DMatrix<f64>) -> Option<nalgebra::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>> {
+    let (r, c) = m.shape();
+    let k = r.min(c);
+    let a = Mat::from_fn(r, c, |i, j| m[(i, j)]);
+    let par = Par::Seq;
+    let mut buf = MemBuffer::new(svd::svd_scratch::<f64>(
+        r,
+        c,
+        svd::ComputeSvdVectors::Thin,
+        svd::ComputeSvdVectors::Thin,
+        par,
+        Default::default(),
+    ));
+    let mut s = faer::diag::Diag::<f64>::zeros(k);
+    let mut u = Mat::<f64>::zeros(r, k);
+    let mut v = Mat::<f64>::zeros(c, k);
+    svd::svd(
+        a.as_ref(),
+        s.as_mut(),
+        Some(u.as_mut()),
+        Some(v.as_mut()),
+        par,
+        MemStack::new(&mut buf),
+        Default::default(),
+    )
+    .ok()?;
+    let mut order: Vec<usize> = (0..k).collect();
+    order.sort_by(|&a, &b| s[b].total_cmp(&s[a]));
+    Some(nalgebra::SVD {
+        u: Some(DMatrix::from_fn(r, k, |i, j| u[(i, order[j])])),
+        v_t: Some(DMatrix::from_fn(k, c, |i, j| v[(j, order[i])])),
+        singular_values: nalgebra::DVector::from_fn(k, |i, _| s[order[i]]),
+    })
+}
+
 fn nonzero(x: f64) -> f64 {
     if x > 0.0 { x } else { 1.0 }
 }
@@ -243,6 +309,29 @@ pub fn lane_sum(xs: &[f64], f: impl Fn(f64) -> f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn val_faer_svd_reconstructs_the_matrix_as_nalgebra_does() {
+        let m = DMatrix::from_fn(7, 4, |i, j| {
+            ((i * 3 + j * 5) % 7) as f64 - 2.5 + 0.1 * i as f64
+        });
+        let f = svd_faer(&m).unwrap();
+        let n = nalgebra::SVD::new(m.clone(), true, true);
+        let back = f.u.as_ref().unwrap()
+            * DMatrix::from_diagonal(&f.singular_values)
+            * f.v_t.as_ref().unwrap();
+        assert!((back - &m).amax() < 1e-13 * m.amax());
+        for (a, b) in f.singular_values.iter().zip(n.singular_values.iter()) {
+            assert!((a - b).abs() < 1e-13 * n.singular_values[0], "{a} vs {b}");
+        }
+        assert!(
+            f.singular_values
+                .as_slice()
+                .windows(2)
+                .all(|w| w[0] >= w[1])
+        );
+        assert!(svd(DMatrix::from_element(2, 2, f64::NAN)).is_none());
+    }
 
     #[test]
     fn val_eigen_pairs_satisfy_the_definition() {

@@ -23,8 +23,10 @@ pub fn sim_text(r: &SimReport) -> String {
     for sat in &r.saturation {
         let _ = writeln!(
             s,
-            "\nsaturation: the {} command passed its position limit (+-{}) at t = {:.4} s, and was past it in {:.1} % of the samples",
-            sat.surface, sat.limit, sat.first_t_s, sat.percent_of_samples
+            "\nsaturation: {} at t = {:.4} s, and was past it in {:.1} % of the samples",
+            sat.what(),
+            sat.first_t_s,
+            sat.percent_of_samples
         );
     }
     sim_detection(&mut s, r);

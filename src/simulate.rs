@@ -14,7 +14,7 @@ use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
 use crate::integrate::{self, Flow, Grid, Settings, WorkStats};
 use crate::model::SpeedSpec;
-use crate::model::assembly::LinearSystem;
+use crate::model::assembly::{LimitKind, LinearSystem};
 use crate::model::matrices::MatrixModel;
 use crate::model::{Aeroelastic, FlightPoint};
 use crate::observe::{Noisy, Observer, Rms, Tee};
@@ -106,16 +106,35 @@ pub struct SimReport {
     pub stepping: Option<integrate::Stepping>,
 }
 
-/// A surface's command past its position limit during a run.
+/// A surface's command past its position limit, or the rate its actuator asks for past its rate
+/// limit, during a run.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct SaturationSummary {
     pub surface: String,
-    /// [the surface's unit]
+    /// A position limit (on the command) or a rate limit (on the actuator's motion).
+    pub limit_kind: LimitKind,
+    /// [the surface's unit; per second for a rate]
     pub limit: f64,
-    /// When the command first passed it [s].
+    /// When the command (or the rate asked for) first passed it [s].
     pub first_t_s: f64,
     /// Share of the samples past it [%].
     pub percent_of_samples: f64,
+}
+
+impl SaturationSummary {
+    /// What passed which limit, in words ("the canard command passed its position limit
+    /// (+-2)").
+    pub fn what(&self) -> String {
+        let (name, limit) = (&self.surface, self.limit);
+        match self.limit_kind {
+            LimitKind::Position => {
+                format!("the {name} command passed its position limit (+-{limit})")
+            }
+            LimitKind::Rate => {
+                format!("the {name} actuator asked for more than its rate limit (+-{limit} per s)")
+            }
+        }
+    }
 }
 
 /// One output channel: y = c . x + d w_g.
@@ -432,7 +451,7 @@ struct Outputs<'o, 'b> {
     /// Per channel, the chunk's largest |value| (scratch).
     scratch: Vec<f64>,
     /// Per position limit: (surface, its limit in its unit, samples past it, the first).
-    saturated: Vec<(String, f64, usize, Option<f64>)>,
+    saturated: Vec<(String, LimitKind, f64, usize, Option<f64>)>,
     last: Vec<f64>,
     t_chunk: Vec<f64>,
     v_chunk: Vec<f64>,
@@ -579,9 +598,10 @@ impl Outputs<'_, '_> {
             }
             if !self.saturated.is_empty() {
                 let x = c.states.column(j);
-                for (s, (_, _, n, first)) in self.p.sys.saturations.iter().zip(&mut self.saturated)
-                {
-                    if s.excess(x.as_slice(), c.w_g[j]) != 0.0 {
+                let sats = &self.p.sys.saturations;
+                let e = crate::model::assembly::excesses(sats, x.as_slice(), c.w_g[j]);
+                for (e, (_, _, _, n, first)) in e.iter().zip(&mut self.saturated) {
+                    if *e != 0.0 {
                         *n += 1;
                         first.get_or_insert(t);
                     }
@@ -768,7 +788,7 @@ impl<'o, 'b> Outputs<'o, 'b> {
                 .sys
                 .saturations
                 .iter()
-                .map(|s| (s.name.clone(), s.shown_limit, 0, None))
+                .map(|s| (s.name.clone(), s.kind, s.shown_limit, 0, None))
                 .collect(),
             recent: nonlinear.then(|| Recent::new(nch, ((window_s / dt).round() as usize).max(16))),
             scratch: vec![0.0; nch],
@@ -823,16 +843,19 @@ impl<'o, 'b> Outputs<'o, 'b> {
     /// an event for the observers).
     fn saturation(&mut self) -> Vec<SaturationSummary> {
         let mut saturation = Vec::new();
-        for (name, limit, n, first) in &self.saturated {
+        for (name, kind, limit, n, first) in &self.saturated {
             if let Some(t0) = first {
                 let share = 100.0 * *n as f64 / self.count.max(1) as f64;
-                self.events.push((*t0, true, format!("saturation: the {name} command passed its position limit (+-{limit}) at t = {t0:.4} s; past it in {share:.1} % of the samples")));
-                saturation.push(SaturationSummary {
+                let summary = SaturationSummary {
                     surface: name.clone(),
+                    limit_kind: *kind,
                     limit: *limit,
                     first_t_s: *t0,
                     percent_of_samples: share,
-                });
+                };
+                let what = summary.what();
+                self.events.push((*t0, true, format!("saturation: {what} at t = {t0:.4} s; past it in {share:.1} % of the samples")));
+                saturation.push(summary);
             }
         }
         saturation

@@ -90,13 +90,9 @@ fn balanced(
     c_rows: usize,
 ) -> Result<Balanced, NumericError> {
     let (rows, cols) = h0.shape();
-    let svd = h0.svd(true, true);
-    let (u, vt) = (
-        svd.u
-            .ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?,
-        svd.v_t
-            .ok_or_else(|| NumericError::Other("ERA: SVD failed".into()))?,
-    );
+    let failed = || NumericError::Other("ERA: the SVD of the Hankel matrix failed".into());
+    let svd = crate::linalg::svd(h0).ok_or_else(failed)?;
+    let (u, vt) = (svd.u.ok_or_else(failed)?, svd.v_t.ok_or_else(failed)?);
     // Sort singular values descending (nalgebra does not guarantee order).
     let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
     idx.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
@@ -275,7 +271,7 @@ fn modal_amplitudes(outputs: &[Vec<f64>], scale: &[f64], z: &[C64]) -> Vec<f64> 
     }
     let v = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
     let y = DMatrix::from_fn(n, p, |k, c| C64::new(outputs[k][c] * scale[c], 0.0));
-    let Ok(c) = v.clone().svd(true, true).solve(&y, 1e-14) else {
+    let Some(Ok(c)) = crate::linalg::bounded_svd(v.clone()).map(|s| s.solve(&y, 1e-14)) else {
         return vec![f64::NAN; m];
     };
     (0..m)

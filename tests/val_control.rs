@@ -235,13 +235,22 @@ fn bad_laws_are_refused_naming_the_key() {
         e.contains("`control.law.gain[0][2]`: expected a finite number, found NaN"),
         "{e}"
     );
-    // A limit is refused, not ignored: the loop is linear.
+    // A rate limit needs an actuator (an ideal surface has no rate of its own) and a value > 0.
     let e = err(
-        &sc.replace("damping = 0.7 }", "damping = 0.7 }\nrate_limit = 150.0"),
+        &with_loop(CASE1, None, [0.0, 0.2, 5.6, 0.08])
+            .replace("unit = \"deg\"", "unit = \"deg\"\nrate_limit = 50.0"),
         &[],
     );
     assert!(
-        e.contains("`control.surface[0].rate_limit`: expected no rate limit"),
+        e.contains("`control.surface[0].rate_limit`: expected a surface with an actuator"),
+        "{e}"
+    );
+    let e = err(
+        &sc.replace("damping = 0.7 }", "damping = 0.7 }\nrate_limit = 0.0"),
+        &[],
+    );
+    assert!(
+        e.contains("`control.surface[0].rate_limit`: expected a number > 0, found 0"),
         "{e}"
     );
     // In the file, the key itself is named.
@@ -273,4 +282,89 @@ fn bad_laws_are_refused_naming_the_key() {
         .replace("\"tip_rate\"]", "\"load_factor\"]");
     let e = err(&accel, &[]);
     assert!(e.contains("`control.surface[0].position_limit`: expected no limit on a surface whose command reads accelerations"), "{e}");
+}
+
+/// The bundled run with `set` applied, flown to its end.
+fn fly(set: &[&str]) -> flexfly::simulate::SimReport {
+    let sc = load(CANARD, set);
+    flexfly::simulate::run(&sc, &mut [], &mut |_| {}).unwrap()
+}
+
+fn peak(r: &flexfly::simulate::SimReport, channel: &str) -> f64 {
+    r.peaks
+        .iter()
+        .find(|p| p.channel == channel)
+        .unwrap()
+        .max_abs
+}
+
+#[test]
+fn val_a_rate_limit_the_run_never_reaches_changes_nothing() {
+    // The bundled run's actuator peaks at 90.4 deg/s: a limit of 100 is never reached, the
+    // cascade is the linear actuator there, and every channel's peak is the unlimited run's.
+    let free = fly(&[]);
+    let limited = fly(&["control.surface.0.rate_limit=100"]);
+    assert!((peak(&free, "canard_rate") - 90.41).abs() < 0.01);
+    assert!(limited.saturation.is_empty(), "{:?}", limited.saturation);
+    for (a, b) in free.peaks.iter().zip(&limited.peaks) {
+        assert_eq!(a.channel, b.channel);
+        assert!(
+            (a.max_abs - b.max_abs).abs() <= 1e-9 * a.max_abs.max(1e-12),
+            "{}: {} vs {}",
+            a.channel,
+            a.max_abs,
+            b.max_abs
+        );
+    }
+    assert_eq!(free.detection.verdict, limited.detection.verdict);
+}
+
+#[test]
+fn val_a_rate_limited_actuator_moves_no_faster_than_its_limit() {
+    // At 50 deg/s the actuator cannot follow the law (it asks for 90): |delta'| is held at the
+    // limit (the cascade's delta'' = 2 zeta omega (+-R - delta') makes |delta'| <= R invariant),
+    // the loop loses authority, and the flutter it held off grows.
+    let r = fly(&["control.surface.0.rate_limit=50", "simulation.duration=3"]);
+    let rate = peak(&r, "canard_rate");
+    assert!(rate <= 50.0 * (1.0 + 1e-7) && rate > 49.9, "{rate}");
+    assert_eq!(r.saturation.len(), 1, "{:?}", r.saturation);
+    let s = &r.saturation[0];
+    assert_eq!(s.limit_kind, flexfly::model::assembly::LimitKind::Rate);
+    assert!(s.first_t_s < 0.05 && s.percent_of_samples > 10.0, "{s:?}");
+    assert_eq!(r.detection.verdict, flexfly::detect::Verdict::Flutter);
+    // Both limits at once: the rate limit reads the position-limited command, and each reports.
+    // The position limit bounds the command: the deflection may pass it by the actuator's
+    // overshoot, which for zeta = 0.7 is at most the L1 norm of its impulse response, 1.096
+    // (the linear actuator's bound; rate limiting only slows the surface).
+    let both = fly(&[
+        "control.surface.0.rate_limit=50",
+        "control.surface.0.position_limit=2",
+        "simulation.duration=3",
+    ]);
+    let canard = peak(&both, "canard");
+    assert!(canard > 1.9 && canard <= 2.0 * 1.096, "{canard}");
+    assert!(peak(&both, "canard_rate") <= 50.0 * (1.0 + 1e-7));
+    use flexfly::model::assembly::LimitKind;
+    let kinds: Vec<LimitKind> = both.saturation.iter().map(|s| s.limit_kind).collect();
+    assert_eq!(
+        kinds,
+        [LimitKind::Position, LimitKind::Rate],
+        "{:?}",
+        both.saturation
+    );
+}
+
+/// nalgebra's SVD iterated forever on the ERA Hankel matrix of this rate-limited run (a
+/// stronger tip-rate gain, a 5 deg/s limit, 0.01 deg of pitch): `simulate` never finished.
+/// The SVD now gives up after a bounded number of sweeps and faer's takes over.
+#[test]
+fn regress_the_growth_monitor_of_a_rate_limited_run_finishes() {
+    let r = fly(&[
+        "control.law.gain=[[0.0, 1.0, 5.6, 0.6]]",
+        "control.surface.0.rate_limit=5",
+        "initial.pitch_deg=0.01",
+        "simulation.duration=6",
+    ]);
+    assert!((r.t_end_s - 6.0).abs() < 1e-9, "{}", r.t_end_s);
+    assert!(peak(&r, "canard_rate") <= 5.0 * (1.0 + 1e-7));
 }

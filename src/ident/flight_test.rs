@@ -157,7 +157,7 @@ fn poly_fit(xs: &[f64], ys: &[f64], degree: usize) -> Option<[f64; 3]> {
     }
     let a = nalgebra::DMatrix::from_fn(xs.len(), degree + 1, |i, j| xs[i].powi(j as i32));
     let b = nalgebra::DVector::from_column_slice(ys);
-    let c = a.svd(true, true).solve(&b, 1e-14).ok()?;
+    let c = crate::linalg::svd(a)?.solve(&b, 1e-14).ok()?;
     Some([c[0], c[1], if degree == 2 { c[2] } else { 0.0 }])
 }
 

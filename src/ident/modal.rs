@@ -866,7 +866,7 @@ fn shapes(data: &[Vec<f64>], z: &[C64]) -> Vec<Vec<(f64, f64)>> {
     }
     let v = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
     let y = DMatrix::from_fn(n, p, |k, c| C64::new(data[k][c], 0.0));
-    let Ok(c) = v.svd(true, true).solve(&y, 1e-14) else {
+    let Some(Ok(c)) = crate::linalg::bounded_svd(v).map(|s| s.solve(&y, 1e-14)) else {
         return vec![vec![(0.0, 0.0); p]; m];
     };
     (0..m)

@@ -69,29 +69,74 @@ impl MassSolver {
     }
 }
 
-/// A saturating input of the system: with u = c . x + d w_g, the right-hand side gains
-/// (clamp(u, -limit, limit) - u) b. A control loop's position limit: u is a surface's command,
-/// b the column of a unit force at its actuator input ([`LinearSystem::force_column`]).
+/// A saturating input of the system: with u = c . x + d w_g (+ weight x the excess of an
+/// earlier saturation, `inner`), the right-hand side gains (clamp(u, -limit, limit) - u) b.
+/// A control loop's position limit: u is a surface's command, b the column of a unit force at
+/// its actuator input ([`LinearSystem::force_column`]). Its rate limit: u is the rate the
+/// actuator asks for, omega / (2 zeta) (u_c - delta), from the position-limited command (the
+/// position limit's excess is `inner`), b that column times 2 zeta / omega.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Saturation {
     /// What saturates (a surface's name), for reports.
     pub name: String,
-    /// The limit in the unit reports give it (the surface's).
+    pub kind: LimitKind,
+    /// The limit in the unit reports give it (the surface's, per second for a rate).
     pub shown_limit: f64,
     pub b: DVector<f64>,
     pub c: DVector<f64>,
     pub d: f64,
+    /// (index, weight): u also holds weight x the excess of saturation `index`, which comes
+    /// before this one in the system's list.
+    pub inner: Option<(usize, f64)>,
     /// > 0, in u's unit.
     pub limit: f64,
 }
 
+/// What a [`Saturation`] limits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LimitKind {
+    /// The command an actuator receives.
+    Position,
+    /// The rate an actuator moves at.
+    Rate,
+}
+
+impl LimitKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitKind::Position => "position",
+            LimitKind::Rate => "rate",
+        }
+    }
+}
+
+/// Most saturations of one system: a position and a rate limit on each of the 32 surfaces a
+/// loop may have. [`excesses`] works on a stack array of this size.
+pub const MAX_SATURATIONS: usize = 64;
+
 impl Saturation {
-    /// clamp(u, -limit, limit) - u at (x, w_g): zero inside the limit.
+    /// clamp(u, -limit, limit) - u at (x, w_g), `earlier` the excesses of the saturations
+    /// before this one: zero inside the limit.
     #[inline]
-    pub fn excess(&self, x: &[f64], w_g: f64) -> f64 {
-        let u = self.c.iter().zip(x).map(|(c, x)| c * x).sum::<f64>() + self.d * w_g;
+    pub fn excess(&self, x: &[f64], w_g: f64, earlier: &[f64]) -> f64 {
+        let mut u = self.c.iter().zip(x).map(|(c, x)| c * x).sum::<f64>() + self.d * w_g;
+        if let Some((k, weight)) = self.inner {
+            u += weight * earlier[k];
+        }
         u.clamp(-self.limit, self.limit) - u
     }
+}
+
+/// Every saturation's excess at (x, w_g), in order (each may read the ones before it), into
+/// the first `sats.len()` entries of a stack array.
+#[inline]
+pub fn excesses(sats: &[Saturation], x: &[f64], w_g: f64) -> [f64; MAX_SATURATIONS] {
+    let mut e = [0.0; MAX_SATURATIONS];
+    for (k, s) in sats.iter().enumerate().take(MAX_SATURATIONS) {
+        e[k] = s.excess(x, w_g, &e[..k]);
+    }
+    e
 }
 
 /// The assembled system at one flight condition: linear, x' = A x + g w_g, unless
@@ -183,8 +228,11 @@ impl LinearSystem {
     pub fn derivative_into(&self, x: &DVector<f64>, w_g: f64, dx: &mut DVector<f64>) {
         dx.gemv(1.0, &self.a, x, 0.0);
         dx.axpy(w_g, &self.g, 1.0);
-        for s in &self.saturations {
-            let e = s.excess(x.as_slice(), w_g);
+        if self.saturations.is_empty() {
+            return;
+        }
+        let e = excesses(&self.saturations, x.as_slice(), w_g);
+        for (s, e) in self.saturations.iter().zip(e) {
             if e != 0.0 {
                 dx.axpy(e, &s.b, 1.0);
             }

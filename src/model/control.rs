@@ -57,6 +57,11 @@ pub struct Surface {
     /// The command's limit [surface unit], > 0 (a second-order actuator only): the actuator
     /// receives clamp(u, -limit, limit). None: unlimited.
     pub position_limit: Option<f64>,
+    /// The actuator's rate limit [surface unit / s], > 0 (a second-order actuator only): the
+    /// actuator is the cascade delta'' = 2 zeta omega (clamp(r, -limit, limit) - delta') with
+    /// r = omega / (2 zeta) (u - delta), the linear actuator while |r| <= limit, and |delta'|
+    /// never passes the limit. None: unlimited.
+    pub rate_limit: Option<f64>,
 }
 
 /// A checked loop: surfaces, sensors and the law u = -(C_c x_c + G y), x_c' = A_c x_c + B_c y
@@ -433,10 +438,11 @@ fn feedback_rows(lp: &Loop, closed: &[Closed], lay: Layout) -> Vec<FeedbackRow> 
     rows
 }
 
-/// The position limits of `lp` closed on `open` (`closed` = [`close`]`(open, lp)`), as
-/// saturations of the closed system `sys` at `f` (`so` its second-order form there): per
-/// limited surface, the command u_c = -k G_i y [control units] as a row of the state and the
-/// gust, and the column of a unit force on its actuator row.
+/// The position and rate limits of `lp` closed on `open` (`closed` = [`close`]`(open, lp)`),
+/// as saturations of the closed system `sys` at `f` (`so` its second-order form there): per
+/// limited surface, the command u_c = -k G y [control units] as a row of the state and the
+/// gust, and the column of a unit force on its actuator row. A rate limit follows its
+/// surface's position limit, whose excess it reads.
 pub fn saturations(
     lp: &Loop,
     open: &MatrixModel,
@@ -445,25 +451,59 @@ pub fn saturations(
     sys: &super::assembly::LinearSystem,
     f: &FlightPoint,
 ) -> Result<Vec<super::assembly::Saturation>, crate::error::NumericError> {
+    use super::assembly::{LimitKind, Saturation};
     let mut out = Vec::new();
     for (i, s) in lp.surfaces.iter().enumerate() {
-        let (Some(p), Some(limit)) = (lp.actuator_coordinate(open.dofs.len(), i), s.position_limit)
-        else {
+        let Some(p) = lp.actuator_coordinate(open.dofs.len(), i) else {
             continue;
         };
+        if s.position_limit.is_none() && s.rate_limit.is_none() {
+            continue;
+        }
         let mut force = DVector::zeros(closed.dofs.len());
         force[p] = 1.0;
         let b = super::assembly::LinearSystem::force_column(so, &force)?;
         // u_c = -r.
         let (c, d) = lp.command_row(i, sys, f, closed.reference_length, true);
-        out.push(super::assembly::Saturation {
-            name: s.name.clone(),
-            shown_limit: limit,
-            b,
-            c: -c,
-            d: -d,
-            limit: limit * s.to_control,
-        });
+        let (c, d) = (-c, -d);
+        let mut position = None;
+        if let Some(limit) = s.position_limit {
+            position = Some(out.len());
+            out.push(Saturation {
+                name: s.name.clone(),
+                kind: LimitKind::Position,
+                shown_limit: limit,
+                b: b.clone(),
+                c: c.clone(),
+                d,
+                inner: None,
+                limit: limit * s.to_control,
+            });
+        }
+        if let (
+            Some(limit),
+            Actuator::SecondOrder {
+                natural_frequency_rad_s: w,
+                damping: z,
+            },
+        ) = (s.rate_limit, s.actuator)
+        {
+            // r = omega / (2 zeta) (u_s - delta), u_s the position-limited command; delta is
+            // state p. The excess enters the row (divided by omega^2) times 2 zeta / omega.
+            let gain = w / (2.0 * z);
+            let mut cr = c * gain;
+            cr[p] -= gain;
+            out.push(Saturation {
+                name: s.name.clone(),
+                kind: LimitKind::Rate,
+                shown_limit: limit,
+                b: b * (2.0 * z / w),
+                c: cr,
+                d: d * gain,
+                inner: position.map(|k| (k, gain)),
+                limit: limit * s.to_control,
+            });
+        }
     }
     Ok(out)
 }

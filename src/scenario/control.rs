@@ -181,9 +181,11 @@ fn check_limited_reads(
     // A limited command that read accelerations would depend on itself (the clamp changes
     // the accelerations it reads).
     for (i, s) in surfaces.iter().enumerate() {
-        if s.position_limit.is_none() {
-            continue;
-        }
+        let limit = match (s.position_limit, s.rate_limit) {
+            (Some(_), _) => "position_limit",
+            (None, Some(_)) => "rate_limit",
+            (None, None) => continue,
+        };
         let reads = sensors.iter().enumerate().find(|(k, o)| {
             let read_by_states =
                 controller
@@ -199,7 +201,7 @@ fn check_limited_reads(
         });
         if let Some((_, o)) = reads {
             return Err(c.invalid(
-                &format!("control.surface[{i}].position_limit"),
+                &format!("control.surface[{i}].{limit}"),
                 "no limit on a surface whose command reads accelerations: the limited command would depend on itself",
                 format!("a law on `{}`", o.name),
             ));
@@ -237,13 +239,6 @@ fn validate_surface(
             format!("\"{unit}\""),
         )
     })?;
-    if let Some(v) = s.rate_limit {
-        return Err(c.invalid(
-            &key("rate_limit"),
-            "no rate limit: rate-limited actuators are not simulated yet (position_limit is)",
-            v,
-        ));
-    }
     let position_limit = s
         .position_limit
         .map(|v| c.positive(&key("position_limit"), v))
@@ -257,6 +252,17 @@ fn validate_surface(
                 def.name
             ),
             "none (ideal)",
+        ));
+    }
+    let rate_limit = s
+        .rate_limit
+        .map(|v| c.positive(&key("rate_limit"), v))
+        .transpose()?;
+    if rate_limit.is_some() && actuator == Actuator::Ideal {
+        return Err(c.invalid(
+            &key("rate_limit"),
+            "a surface with an actuator (natural_frequency, damping): an ideal surface moves with its command, at any rate",
+            "an ideal actuator",
         ));
     }
     if position_limit.is_some() && actuator == Actuator::Ideal {
@@ -273,6 +279,7 @@ fn validate_surface(
         to_control,
         actuator,
         position_limit,
+        rate_limit,
     })
 }
 
