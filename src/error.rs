@@ -83,6 +83,10 @@ pub enum Error {
         "validate identifies the free response after the gusts, but gust[{index}] has no end: give it a `duration`"
     )]
     EndlessGust { index: usize },
+    /// A computation stopped because its caller raised its [`crate::cancel::Cancel`] flag
+    /// (e.g. Ctrl-C in Python); what it had computed is dropped.
+    #[error("cancelled")]
+    Cancelled,
     /// A parameter value the function cannot take (exit code 2), e.g. `shard` = `3/2`.
     /// `parameter` is the library's name (an options field or argument); see [`Error::named`].
     #[error("{}", self.named(&str::to_string))]
@@ -184,7 +188,7 @@ impl Error {
             | Error::NotASweep { .. }
             | Error::FigureFormat { .. }
             | Error::Unstable { .. } => true,
-            Error::Numeric(_) | Error::Io { .. } | Error::Output(_) => false,
+            Error::Numeric(_) | Error::Io { .. } | Error::Output(_) | Error::Cancelled => false,
         }
     }
 

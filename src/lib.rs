@@ -4,7 +4,8 @@
 //! Data flows one way, each layer using only the ones below it (no module imports upward):
 //! - foundations: [`units`], [`error`], [`io`] (atomic output files, number format),
 //!   [`linalg`] (faer eigendecompositions), [`aero`], [`atmosphere`], [`shard`] (batch slicing),
-//!   [`observe`] (the observer trait every run feeds, its CSV sink and sensor noise);
+//!   [`observe`] (the observer trait every run feeds, its CSV sink and sensor noise),
+//!   [`cancel`] (the flag a caller raises to stop a long run);
 //! - models: [`model`] (the [`model::Aeroelastic`] trait, the paper aircraft, model files, their
 //!   first-order assembly [`model::assembly`]) and the paper's fixed-size [`statespace`];
 //!   [`inputs`] (gusts and turbulence);
@@ -23,6 +24,7 @@
 pub mod aero;
 pub mod analysis;
 pub mod atmosphere;
+pub mod cancel;
 pub mod detect;
 pub mod eigen;
 pub mod error;

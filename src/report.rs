@@ -488,6 +488,20 @@ pub fn identify_pairs(
         .collect()
 }
 
+/// `identify --json`: the identification and, given eigenvalues (`against`), each identified
+/// mode paired with the nearest ([`identify_pairs`]).
+pub fn identify_json(
+    id: &crate::ident::modal::Identification,
+    roots: Option<&[crate::analysis::general::Root]>,
+) -> Result<Value, Error> {
+    let mut v = serde_json::to_value(id).map_err(|e| Error::Output(e.to_string()))?;
+    if let Some(roots) = roots {
+        let pairs = serde_json::to_value(identify_pairs(id, roots));
+        v["against"] = pairs.map_err(|e| Error::Output(e.to_string()))?;
+    }
+    Ok(v)
+}
+
 pub fn identify_text(
     name: &str,
     id: &crate::ident::modal::Identification,
@@ -886,6 +900,18 @@ fn monte_carlo_rows(
             })
         })
         .collect()
+}
+
+/// `turbulence --json`: the frequency-domain loads, or with a Monte Carlo set its document
+/// ([`monte_carlo_json`]).
+pub fn turbulence_json(
+    scenario: &str,
+    loads: &crate::sim::turbulence::TurbulenceLoads,
+) -> Result<Value, Error> {
+    Ok(match &loads.monte_carlo {
+        Some(mc) => monte_carlo_json(scenario, &loads.psd, &mc.filter, &mc.runs, &mc.options),
+        None => serde_json::to_value(&loads.psd).map_err(|e| Error::Output(e.to_string()))?,
+    })
 }
 
 /// Joins `turbulence --monte-carlo --shard` JSON documents of one set.

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+use crate::cancel::Cancel;
 use crate::detect::{DetectionReport, Monitor};
 use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
@@ -985,16 +986,19 @@ impl Recent {
 }
 
 /// Like [`run_prepared`], the observers seeing what is measured: with `[measurement] noise`,
-/// the response channels with sensor noise ([`Noisy`]), else as computed.
+/// the response channels with sensor noise ([`Noisy`]), else as computed. A raised `cancel`
+/// stops the run at its next output chunk (every 1,024 samples) with [`Error::Cancelled`].
 pub fn run_measured(
     sc: &Scenario,
     p: &Prepared,
     observers: &mut [&mut dyn Observer],
     progress: &mut dyn FnMut(f64),
+    cancel: &Cancel,
 ) -> Result<SimReport, Error> {
+    let mut stop = cancel;
     if sc.measurement.noise > 0.0 {
         let mut rms = Rms::default();
-        run_prepared(sc, p, &mut [&mut rms], &mut |_| {})?;
+        run_prepared(sc, p, &mut [&mut rms, &mut stop], &mut |_| {})?;
         let mut sigma = rms.scaled(sc.measurement.noise);
         // The input stays clean: only responses are measured (the gust is the last channel).
         if let Some(g) = sigma.last_mut() {
@@ -1002,8 +1006,9 @@ pub fn run_measured(
         }
         let names: Vec<&str> = p.channels.iter().map(|c| c.name.as_str()).collect();
         let mut noisy = Noisy::new(sigma, &names, sc.measurement.seed, observers);
-        run_prepared(sc, p, &mut [&mut noisy], progress)
+        run_prepared(sc, p, &mut [&mut noisy, &mut stop], progress)
     } else {
-        run_prepared(sc, p, observers, progress)
+        let mut all = Tee(observers);
+        run_prepared(sc, p, &mut [&mut all, &mut stop], progress)
     }
 }

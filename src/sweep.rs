@@ -4,6 +4,7 @@
 use rayon::prelude::*;
 
 use crate::analysis::general::Stability;
+use crate::cancel::Cancel;
 use crate::error::{Error, NumericError, ScenarioError};
 use crate::model::matrices::MatrixModel;
 use crate::scenario::{Scenario, Template};
@@ -82,6 +83,75 @@ impl SweepSpec {
             ),
             None => (self.axis.value(index), None),
         }
+    }
+}
+
+/// Most values per sweep axis (and intervals of a speed search).
+pub const MAX_AXIS_STEPS: usize = 1_000_000;
+/// Most points of a sweep.
+pub const MAX_POINTS: usize = 10_000_000;
+
+/// The speed search at each sweep point: `speeds` ratios of the reference speed from
+/// `from_ratio` to `to_ratio`, both included, on which the crossings are bracketed before
+/// bisection. Refuses (`search`) any but finite 0 < from < to <= [`crate::scenario::MAX_SPEED_RATIO`]
+/// and 2 ..= [`MAX_AXIS_STEPS`] + 1 speeds, then (`speed_steps`) fewer than 3 speeds.
+pub fn search(from_ratio: f64, to_ratio: f64, speeds: usize) -> Result<SearchOptions, Error> {
+    use crate::io::short_number;
+    let max = crate::scenario::MAX_SPEED_RATIO;
+    if !(from_ratio.is_finite()
+        && to_ratio.is_finite()
+        && from_ratio > 0.0
+        && to_ratio > from_ratio
+        && to_ratio <= max
+        && (2..=MAX_AXIS_STEPS + 1).contains(&speeds))
+    {
+        return Err(Error::InvalidParameter {
+            parameter: "search",
+            expected: format!(
+                "0 < from < to <= {max} and 2 ..= {} speeds",
+                MAX_AXIS_STEPS + 1
+            ),
+            found: format!(
+                "{} .. {}, {speeds}",
+                short_number(from_ratio),
+                short_number(to_ratio)
+            ),
+        });
+    }
+    if speeds < 3 {
+        return Err(Error::InvalidParameter {
+            parameter: "speed_steps",
+            expected: "at least 3 speeds".into(),
+            found: speeds.to_string(),
+        });
+    }
+    Ok(SearchOptions {
+        from_ratio,
+        to_ratio,
+        steps: speeds - 1,
+        ..SearchOptions::default()
+    })
+}
+
+impl SweepSpec {
+    /// Refuses (`points`) more than [`MAX_AXIS_STEPS`] values on an axis or [`MAX_POINTS`] in
+    /// all, before any work; [`run`] checks the axes' bounds.
+    pub fn check(&self) -> Result<(), Error> {
+        let steps = self.axis.steps;
+        let steps2 = self.axis2.as_ref().map_or(1, |a| a.steps);
+        let points = steps
+            .checked_mul(steps2)
+            .filter(|&p| p <= MAX_POINTS && steps <= MAX_AXIS_STEPS && steps2 <= MAX_AXIS_STEPS);
+        if points.is_none() {
+            return Err(Error::InvalidParameter {
+                parameter: "points",
+                expected: format!(
+                    "at most {MAX_AXIS_STEPS} per axis and {MAX_POINTS} points in all"
+                ),
+                found: format!("{steps} x {steps2}"),
+            });
+        }
+        Ok(())
     }
 }
 
@@ -170,16 +240,20 @@ pub fn analyze_model(
     })
 }
 
-/// Evaluates the shard's points of `spec` on `template` in parallel; `tick` is called once per
-/// finished point (from worker threads). Every point's scenario is validated before any
-/// analysis runs, so a bad value fails the whole sweep with the key and value named.
+/// Evaluates the shard's points of `spec` ([`SweepSpec::check`]ed) on `template` in parallel;
+/// `tick` is called once per finished point (from worker threads). Every point's scenario is
+/// validated before any analysis runs, so a bad value fails the whole sweep with the key and
+/// value named. A raised `cancel` stops the sweep before its next point with
+/// [`Error::Cancelled`].
 pub fn run(
     template: &Template,
     spec: &SweepSpec,
     shard: Shard,
     tick: &(dyn Fn() + Sync),
+    cancel: &Cancel,
 ) -> Result<SweepResult, Error> {
-    run_with(template, spec, shard, tick, &|sc| {
+    spec.check()?;
+    run_with(template, spec, shard, (tick, cancel), &|sc| {
         analyze(sc, &spec.search, false).map_err(|e| e.to_string())
     })
 }
@@ -192,7 +266,7 @@ pub fn run_compare(
     shard: Shard,
     tick: &(dyn Fn() + Sync),
 ) -> Result<SweepResult<crate::analysis::compare::Comparison>, Error> {
-    run_with(template, spec, shard, tick, &|sc| {
+    run_with(template, spec, shard, (tick, &Cancel::new()), &|sc| {
         if !sc.is_paper() {
             return Err(
                 "compare: the theories are the paper aircraft's; this point names a model file"
@@ -215,11 +289,14 @@ pub fn run_compare(
     })
 }
 
+/// The progress tick (once per finished point) and the cancellation flag of a sweep.
+type Watch<'a> = (&'a (dyn Fn() + Sync), &'a Cancel);
+
 fn run_with<S: Send>(
     template: &Template,
     spec: &SweepSpec,
     shard: Shard,
-    tick: &(dyn Fn() + Sync),
+    (tick, cancel): Watch<'_>,
     analyze: &(dyn Fn(&Scenario) -> Result<S, String> + Sync),
 ) -> Result<SweepResult<S>, Error> {
     spec.axis.check("axis")?;
@@ -236,6 +313,7 @@ fn run_with<S: Send>(
     let checked: Vec<Checked> = range
         .into_par_iter()
         .map(|i| {
+            cancel.check()?;
             let (v, v2) = spec.coords(i);
             let sc = template
                 .instantiate(&overrides(spec, v, v2))
@@ -249,17 +327,18 @@ fn run_with<S: Send>(
     let points = scenarios
         .into_par_iter()
         .map(|(index, value, value2, sc)| {
+            cancel.check()?;
             let result = analyze(&sc);
             tick();
-            Point {
+            Ok(Point {
                 index,
                 value,
                 value2,
                 units: sc.units,
                 result,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_, Error>>()?;
     Ok(SweepResult {
         scenario: template.name(),
         fingerprint: template.fingerprint(),

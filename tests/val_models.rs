@@ -428,7 +428,14 @@ fn val_density_sweep_of_typical_section() {
             ..SearchOptions::default()
         },
     };
-    let r = flexfly::sweep::run(&template, &spec, flexfly::shard::Shard::WHOLE, &|| {}).unwrap();
+    let r = flexfly::sweep::run(
+        &template,
+        &spec,
+        flexfly::shard::Shard::WHOLE,
+        &|| {},
+        &flexfly::cancel::Cancel::new(),
+    )
+    .unwrap();
     assert_eq!(r.points.len(), 4);
     let u_d0 = 8f64.sqrt() * mm.reference_length * 50.0;
     for p in &r.points {

@@ -39,7 +39,7 @@ fn spec(key: &str, from: f64, to: f64, steps: usize) -> SweepSpec {
 
 fn run(file: &str, s: &SweepSpec) -> sweep::SweepResult {
     let t = Template::load(std::path::Path::new(file), &[]).unwrap();
-    sweep::run(&t, s, Shard::WHOLE, &|| {}).unwrap()
+    sweep::run(&t, s, Shard::WHOLE, &|| {}, &flexfly::cancel::Cancel::new()).unwrap()
 }
 
 #[test]

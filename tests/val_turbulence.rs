@@ -120,7 +120,8 @@ fn val_monte_carlo_rms_interval_contains_the_psd_rms() {
                 settle_s: 10.0,
                 ..Options::default()
             };
-            let mc = monte_carlo::run(sc, &mm, v, &opts, &|| {}).unwrap();
+            let mc = monte_carlo::run(sc, &mm, v, &opts, &|| {}, &flexfly::cancel::Cancel::new())
+                .unwrap();
             assert_eq!(mc.runs, 200);
             let mut checked = 0;
             for (m, p) in mc.outputs.iter().zip(&psd.outputs) {

@@ -640,7 +640,13 @@ fn simulate(
                 if let Some(r) = rr.as_mut() {
                     obs.push(r);
                 }
-                flexfly::simulate::run_measured(sc, &p, &mut obs, &mut |_| {})
+                flexfly::simulate::run_measured(
+                    sc,
+                    &p,
+                    &mut obs,
+                    &mut |_| {},
+                    &flexfly::cancel::Cancel::new(),
+                )
             };
             if let Some(r) = rr {
                 r.finish(result.as_ref().ok())?;

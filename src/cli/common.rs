@@ -88,6 +88,17 @@ pub fn flag(parameter: &str) -> String {
         "duration_s" => "--duration",
         "turbulence" => "--turbulence",
         "noise" => "--noise",
+        "search" => "--speed-from/--speed-to/--speed-steps",
+        "speed_steps" => "--speed-steps",
+        "points" => "--steps/--steps2",
+        "spectrum" => "--spectrum",
+        "sigma" => "--sigma",
+        "scale" => "--scale",
+        "u_sigma" => "--u-sigma",
+        "frequencies" => "--frequencies",
+        "monte_carlo" => "--monte-carlo",
+        "settle_s" => "--settle",
+        "max_order" => "--max-order",
         other => other,
     }
     .to_string()
@@ -253,9 +264,8 @@ pub fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
     sc.is_paper().then(|| sc.paper_model())
 }
 
-/// Most grid intervals of `stability`, `locus`, `compare` and per sweep axis; most sweep points.
-pub const MAX_STEPS: usize = 1_000_000;
-pub const MAX_SWEEP_POINTS: usize = 10_000_000;
+/// Most grid intervals of `stability`, `locus`, `compare` (the library's most per sweep axis).
+pub const MAX_STEPS: usize = flexfly::sweep::MAX_AXIS_STEPS;
 
 /// A speed grid --from/--to (ratios of the reference speed) of `speeds` values, both ends
 /// included (every `--steps`-like flag counts values, as `sweep --steps` does): finite,

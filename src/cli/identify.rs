@@ -9,7 +9,7 @@ use flexfly::ident::modal;
 use flexfly::report;
 use flexfly::viz;
 
-use super::common::{self, RerunArgs, bad, out, print_json};
+use super::common::{self, RerunArgs, out, print_json};
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Method {
@@ -70,44 +70,18 @@ pub struct Args {
     rerun: RerunArgs,
 }
 
-/// The flags checked before the file is read.
-fn check(args: &Args) -> anyhow::Result<()> {
-    if args.segments == 1 || args.segments > 100 {
-        return Err(bad(format!(
-            "--segments: expected 0 (off) or 2 ..= 100, found {}",
-            args.segments
-        )));
-    }
-    if !(4..=200).contains(&args.max_order) {
-        return Err(bad(format!(
-            "--max-order: expected 4 ..= 200, found {}",
-            args.max_order
-        )));
-    }
-    if args.window.is_some_and(|w| !(20..=100_000).contains(&w)) {
-        return Err(bad(format!(
-            "--window: expected 20 ..= 100000 samples, found {}",
-            args.window.unwrap_or(0)
-        )));
-    }
-    common::check_plot(args.plot.as_deref())?;
-    Ok(())
-}
-
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     args.rerun.claim_stdout(None)?;
-    check(&args)?;
-    let rec =
-        flexfly::ident::data::read_csv(&args.data, args.time.as_deref(), args.columns.as_deref())?;
-    if let Some(k) = args.decimate.filter(|k| !(1..=10_000).contains(k)) {
-        return Err(bad(format!("--decimate: expected 1 ..= 10000, found {k}")));
-    }
     let opts = modal::Options {
         method: args.method.into(),
         max_order: args.max_order,
         window: args.window,
         decimate: args.decimate,
     };
+    opts.check(args.segments)?;
+    common::check_plot(args.plot.as_deref())?;
+    let rec =
+        flexfly::ident::data::read_csv(&args.data, args.time.as_deref(), args.columns.as_deref())?;
     let id = modal::identify_segments(&rec, &opts, args.segments)?;
     let eig = args
         .against
@@ -127,16 +101,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         viz::record_identification(&sink, &data.display().to_string(), &id, &text)?;
     }
     if args.json {
-        let mut v = serde_json::to_value(&id)?;
-        if let Some(roots) = &eig {
-            v["against"] = serde_json::Value::Array(
-                report::identify_pairs(&id, roots)
-                    .into_iter()
-                    .map(|p| serde_json::to_value(p).unwrap_or_default())
-                    .collect(),
-            );
-        }
-        print_json(&v)?;
+        print_json(&report::identify_json(&id, eig.as_deref())?)?;
     } else {
         out(&text)?;
     }

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use flexfly::cancel::Cancel;
 use flexfly::observe::{CsvWriter, Observer};
 use flexfly::plot::PlotObserver;
 use flexfly::report;
@@ -91,7 +92,7 @@ fn fly(args: &Args, sc: &Scenario) -> anyhow::Result<SimReport> {
         if let Some(p) = plot.as_mut() {
             obs.push(p);
         }
-        simulate::run_measured(sc, &p, &mut obs, &mut |f| bar.at(f))
+        simulate::run_measured(sc, &p, &mut obs, &mut |f| bar.at(f), &Cancel::new())
     };
     bar.finish();
     let rr_done = rr.map(|r| r.finish(result.as_ref().ok())).transpose();

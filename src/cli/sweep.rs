@@ -4,13 +4,13 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use flexfly::cancel::Cancel;
 use flexfly::report;
 use flexfly::scenario;
 use flexfly::shard::Shard;
-use flexfly::stability::SearchOptions;
 use flexfly::sweep::{self, Axis, SweepSpec};
 
-use super::common::{self, MAX_STEPS, MAX_SWEEP_POINTS, Progress, SweepOutputs, bad, out};
+use super::common::{self, Progress, SweepOutputs, out};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -64,47 +64,26 @@ pub struct Args {
     quiet: bool,
 }
 
-/// The sweep's spec from the flags, checked (the axes' values are the library's to check).
-fn spec(args: &Args) -> anyhow::Result<SweepSpec> {
-    let (speed_from, speed_to, speed_steps) = (args.speed_from, args.speed_to, args.speed_steps);
-    let flags = "--speed-from/--speed-to/--speed-steps";
-    let speed_intervals = common::speed_grid(flags, speed_from, speed_to, speed_steps)?;
-    if speed_intervals < 2 {
-        return Err(bad(format!(
-            "--speed-steps: expected at least 3 speeds, found {speed_steps}"
-        )));
-    }
-    let (steps, steps2) = (args.steps, args.steps2);
-    let per_key2 = if args.param2.is_some() { steps2 } else { 1 };
-    let points = steps
-        .checked_mul(per_key2)
-        .filter(|&p| p <= MAX_SWEEP_POINTS && steps <= MAX_STEPS && steps2 <= MAX_STEPS);
-    if points.is_none() {
-        return Err(bad(format!(
-            "--steps/--steps2: expected at most {MAX_STEPS} per axis and {MAX_SWEEP_POINTS} \
-             points in all, found {steps} x {per_key2}"
-        )));
-    }
-    Ok(SweepSpec {
+/// The sweep's spec from the flags, checked ([`sweep::search`], [`SweepSpec::check`]; the
+/// axes' values are checked by the run).
+fn spec(args: &Args) -> Result<SweepSpec, flexfly::Error> {
+    let spec = SweepSpec {
         axis: Axis {
             key: args.param.clone(),
             from: args.from,
             to: args.to,
-            steps,
+            steps: args.steps,
         },
         axis2: args.param2.clone().map(|key| Axis {
             key,
             from: args.from2.unwrap_or(0.0),
             to: args.to2.unwrap_or(0.0),
-            steps: steps2,
+            steps: args.steps2,
         }),
-        search: SearchOptions {
-            from_ratio: speed_from,
-            to_ratio: speed_to,
-            steps: speed_intervals,
-            ..SearchOptions::default()
-        },
-    })
+        search: sweep::search(args.speed_from, args.speed_to, args.speed_steps)?,
+    };
+    spec.check()?;
+    Ok(spec)
 }
 
 /// Exit 1 when some points failed.
@@ -118,7 +97,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     outputs.check_model(paper, spec.axis2.is_some())?;
     let shard = common::shard(args.shard.as_deref())?;
     let bar = Progress::new(shard.range(spec.len()).len() as u64, args.quiet, "points");
-    let result = sweep::run(&template, &spec, shard, &|| bar.tick())?;
+    let result = sweep::run(&template, &spec, shard, &|| bar.tick(), &Cancel::new())?;
     bar.finish();
     outputs.write(&result)?;
     let as_json = args.json || outputs.out.is_some() || shard != Shard::WHOLE;

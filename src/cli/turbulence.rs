@@ -5,14 +5,13 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use flexfly::analysis::turbulence::{self, DesignIntensity, Spectrum, TurbulenceResult};
-use flexfly::model::matrices::MatrixModel;
+use flexfly::analysis::turbulence::Spectrum;
+use flexfly::cancel::Cancel;
 use flexfly::report;
-use flexfly::scenario::Scenario;
 use flexfly::shard::Shard;
-use flexfly::sim::monte_carlo;
+use flexfly::sim::turbulence::{self, TurbulenceOptions};
 
-use super::common::{self, Progress, bad, out, print_json};
+use super::common::{self, Progress, out, print_json};
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum SpectrumArg {
@@ -80,77 +79,31 @@ pub struct Args {
     json: bool,
 }
 
-/// The turbulence analysed, checked: the spectrum, sigma_w, L and the frequencies.
-struct Request {
-    spectrum: Spectrum,
-    sigma: f64,
-    scale: f64,
-    frequencies: usize,
-}
-
-/// The scenario's first turbulence gust: its index, spectrum, sigma_w and L.
-fn own_turbulence(sc: &Scenario) -> Option<(usize, Spectrum, f64, f64)> {
-    use flexfly::inputs::GustShape;
-    sc.gusts
-        .iter()
-        .enumerate()
-        .find_map(|(i, g)| match g.shape {
-            GustShape::Dryden {
-                sigma,
-                scale_length,
-                ..
-            } => Some((i, Spectrum::Dryden, sigma, scale_length)),
-            GustShape::VonKarman {
-                sigma,
-                scale_length,
-                ..
-            } => Some((i, Spectrum::VonKarman, sigma, scale_length)),
-            _ => None,
-        })
-}
-
-/// The turbulence analysed: each of spectrum, sigma_w and L from its flag, else from the
-/// scenario's turbulence gust (L only when the spectrum is the gust's), else the default; and
-/// a note of where they come from.
-fn turbulence_of(args: &Args, sc: &Scenario) -> anyhow::Result<(Spectrum, f64, f64, String)> {
-    let own = own_turbulence(sc);
-    let spectrum = args
-        .spectrum
-        .map(Spectrum::from)
-        .or(own.map(|o| o.1))
-        .unwrap_or(Spectrum::VonKarman);
-    let sigma = args.sigma.or(own.map(|o| o.2)).unwrap_or(1.0);
-    common::check_number("--sigma", sigma, 1e-9, 1e4)?;
-    let own_scale = own.filter(|o| o.1 == spectrum).map(|o| o.3);
-    let scale = args.scale.or(own_scale).unwrap_or_else(|| {
-        flexfly::inputs::default_scale_length(sc.units, spectrum == Spectrum::Dryden)
-    });
-    common::check_number("--scale", scale, 1e-3, 1e6)?;
-    let flags: Vec<&str> = [
-        (args.spectrum.is_some(), "--spectrum"),
-        (args.sigma.is_some(), "--sigma"),
-        (args.scale.is_some(), "--scale"),
-    ]
-    .iter()
-    .filter(|f| f.0)
-    .map(|f| f.1)
-    .collect();
-    let source = match (own, flags.is_empty()) {
-        (Some((i, ..)), true) => format!("the scenario's gust[{i}]"),
-        (Some((i, ..)), false) => format!("the scenario's gust[{i}] with {}", flags.join(", ")),
-        (None, true) => "default: the scenario has no turbulence gust".to_string(),
-        (None, false) => flags.join(", "),
-    };
-    Ok((spectrum, sigma, scale, source))
+/// The library's options from the flags (checked by the library, which names the fields;
+/// [`common::flag`] names their flags).
+fn options(args: &Args) -> Result<TurbulenceOptions, flexfly::Error> {
+    Ok(TurbulenceOptions {
+        spectrum: args.spectrum.map(Spectrum::from),
+        sigma: args.sigma,
+        scale: args.scale,
+        fg: args.fg,
+        u_sigma: args.u_sigma,
+        frequencies: args.frequencies,
+        monte_carlo: args.monte_carlo,
+        seed: args.seed,
+        duration_s: args.duration,
+        settle_s: args.settle,
+        // --shard slices the Monte Carlo runs only (ignored without them).
+        shard: match args.monte_carlo {
+            Some(_) => common::shard(args.shard.as_deref())?,
+            None => Shard::WHOLE,
+        },
+    })
 }
 
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
-    if !(100..=1_000_000).contains(&args.frequencies) {
-        return Err(bad(format!(
-            "--frequencies: expected 100 ..= 1000000, found {}",
-            args.frequencies
-        )));
-    }
+    let opts = options(&args)?;
+    opts.check()?;
     let sc = common::load(&args.scenario, set)?;
     let limited = sc
         .plant
@@ -163,97 +116,17 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             args.scenario.display()
         );
     }
-    let (spectrum, sigma, scale, source) = turbulence_of(&args, &sc)?;
-    let (mm, v) = flexfly::simulate::matrix_model_of(&sc);
-    let mm = mm.as_ref();
-    let design = design(&args, &sc)?;
-    let mc = args
-        .monte_carlo
-        .map(|runs| mc_options(&args, runs))
-        .transpose()?;
-    let what = if mc.is_some() {
-        "continuous turbulence (Monte Carlo statistics)"
-    } else {
-        "continuous turbulence (PSD loads)"
-    };
-    flexfly::simulate::require_stable(&sc, mm, v, what)?;
-    let req = Request {
-        spectrum,
-        sigma,
-        scale,
-        frequencies: args.frequencies,
-    };
-    let density = sc.flight.density;
-    let r = turbulence::analyze(mm, density, v, spectrum, req.sigma, scale, req.frequencies)?
-        .with_design(design)
-        .with_source(source);
-    if let Some((runs, shard)) = mc {
-        return run_monte_carlo(&args, &sc, (mm, v), &req, &r, (runs, shard));
-    }
-    if args.json {
-        print_json(&serde_json::to_value(&r)?)?;
-    } else {
-        out(&report::turbulence_text(&sc.name, sc.units, &r))?;
-    }
-    Ok(ExitCode::SUCCESS)
-}
-
-/// U_sigma of the design loads: --u-sigma, else CS-25.341(b)(3)'s at the scenario's altitude.
-fn design(args: &Args, sc: &Scenario) -> anyhow::Result<DesignIntensity> {
-    common::check_number("--fg", args.fg, 1e-6, 1.0)?;
-    Ok(match args.u_sigma {
-        Some(u) => {
-            common::check_number("--u-sigma", u, 1e-9, 1e4)?;
-            DesignIntensity {
-                u_sigma: u,
-                source: "--u-sigma".into(),
-            }
-        }
-        None => DesignIntensity::cs25(sc.flight.altitude, args.fg, sc.units),
-    })
-}
-
-/// The Monte Carlo runs and the shard of them flown, checked.
-fn mc_options(args: &Args, runs: usize) -> anyhow::Result<(usize, Shard)> {
-    if !(2..=1_000_000).contains(&runs) {
-        return Err(bad(format!(
-            "--monte-carlo: expected 2 ..= 1000000 runs, found {runs}"
-        )));
-    }
-    common::check_number("--duration", args.duration, 1e-3, 1e6)?;
-    common::check_number("--settle", args.settle, 0.0, 1e6)?;
-    Ok((runs, common::shard(args.shard.as_deref())?))
-}
-
-/// The turbulence flown `runs` times (this shard of them) beside the PSD results `psd`.
-fn run_monte_carlo(
-    args: &Args,
-    sc: &Scenario,
-    (mm, v): (&MatrixModel, f64),
-    req: &Request,
-    psd: &TurbulenceResult,
-    (runs, shard): (usize, Shard),
-) -> anyhow::Result<ExitCode> {
-    let opts = monte_carlo::Options {
-        filter: req.spectrum.filter(),
-        sigma: req.sigma,
-        scale_length: req.scale,
-        runs,
-        seed: args.seed,
-        duration_s: args.duration,
-        settle_s: args.settle,
-        shard,
-    };
-    let bar = Progress::new(shard.range(runs).len() as u64, args.quiet, "runs");
-    let mc = monte_carlo::run(sc, mm, v, &opts, &|| bar.tick())?;
+    let runs = opts.monte_carlo.map_or(0, |n| opts.shard.range(n).len());
+    let bar = Progress::new(runs as u64, args.quiet || runs == 0, "runs");
+    let loads = turbulence::run(&sc, &opts, &common::flag, &|| bar.tick(), &Cancel::new())?;
     bar.finish();
-    let (rho, n) = (sc.flight.density, req.frequencies);
-    let filt = turbulence::analyze_filter(mm, rho, v, req.spectrum, req.sigma, req.scale, n)?;
-    let doc = report::monte_carlo_json(&sc.name, psd, &filt, &mc, &opts);
-    if args.json || shard != Shard::WHOLE {
+    let doc = report::turbulence_json(&sc.name, &loads)?;
+    if args.json || (loads.monte_carlo.is_some() && opts.shard != Shard::WHOLE) {
         print_json(&doc)?;
-    } else {
+    } else if loads.monte_carlo.is_some() {
         out(&report::monte_carlo_text(&doc))?;
+    } else {
+        out(&report::turbulence_text(&sc.name, sc.units, &loads.psd))?;
     }
     Ok(ExitCode::SUCCESS)
 }

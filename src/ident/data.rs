@@ -62,7 +62,7 @@ pub fn read_csv(
             ),
         ));
     }
-    let dt = uniform_step(path, &t)?;
+    let dt = csv_step(path, &t)?;
     Ok(Record {
         names: idx.iter().map(|&i| header[i].clone()).collect(),
         dt,
@@ -234,43 +234,200 @@ fn field(
     Ok(v)
 }
 
+/// Why times are not a uniform grid ([`uniform_step`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum StepError {
+    /// Sample `k` (time `t`) is off the grid t0 + k dt, at `want`, of the median step `dt`.
+    OffGrid {
+        k: usize,
+        t: f64,
+        want: f64,
+        dt: f64,
+    },
+    /// The step `dt` [s] is outside [`DT_RANGE_S`].
+    Implausible { dt: f64 },
+}
+
 /// The sampling interval: the median step, every time checked against the uniform grid
 /// t0 + k dt itself (so there is no drift either). Large time stamps (Unix epoch seconds) hold
 /// their steps to a few ulps of t, so the median step can sit off dt by more than the grid
 /// allows over the record: then the mean step (t_last - t0) / (n - 1) is tried too. Either way a
 /// gap of one sample is found, as the allowance is at most [`MAX_JITTER_DT`] dt.
-fn uniform_step(path: &Path, t: &[f64]) -> Result<f64, Error> {
+fn uniform_step(t: &[f64]) -> Result<f64, StepError> {
     let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     steps.sort_by(f64::total_cmp);
     let median = steps[steps.len() / 2];
     let dt = match off_grid(t, median) {
         None => median,
-        Some(first) => {
+        Some((k, want)) => {
             let mean = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
             if off_grid(t, mean).is_some() {
-                let (k, want) = first;
-                return Err(bad(
-                    path,
-                    format!(
-                        "row {}: t = {} is off the uniform grid t0 + k dt = {want} (dt = {median}): a gap or uneven sampling; resample first",
-                        k + 2,
-                        t[k]
-                    ),
-                ));
+                return Err(StepError::OffGrid {
+                    k,
+                    t: t[k],
+                    want,
+                    dt: median,
+                });
             }
             mean
         }
     };
     let (lo, hi) = DT_RANGE_S;
     if !(lo..=hi).contains(&dt) {
-        return Err(bad(
+        return Err(StepError::Implausible { dt });
+    }
+    Ok(dt)
+}
+
+/// [`uniform_step`] of a CSV file's times (row k + 2 holds sample k).
+fn csv_step(path: &Path, t: &[f64]) -> Result<f64, Error> {
+    let (lo, hi) = DT_RANGE_S;
+    uniform_step(t).map_err(|e| match e {
+        StepError::OffGrid { k, t, want, dt } => bad(
+            path,
+            format!(
+                "row {}: t = {t} is off the uniform grid t0 + k dt = {want} (dt = {dt}): a gap or uneven sampling; resample first",
+                k + 2
+            ),
+        ),
+        StepError::Implausible { dt } => bad(
             path,
             format!(
                 "the sampling interval dt = {dt:e} s is implausible: expected {lo:e} ..= {hi:e} s (are the times in seconds?)"
             ),
+        ),
+    })
+}
+
+/// The times of [`Record::from_samples`]: a sampling interval and the first time [s], or the
+/// time of every sample (strictly increasing and uniform, checked as a CSV file's are).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Times<'a> {
+    Interval { dt: f64, t0: f64 },
+    Stamps(&'a [f64]),
+}
+
+impl Record {
+    /// A record from samples in memory, with the checks of [`read_csv`]: `rows[k][channel]`
+    /// of the channels `names` (distinct, at most [`MAX_CHANNELS`]), at least [`MIN_SAMPLES`]
+    /// rows of finite numbers, at `times`. Errors name the parameter at fault: `data` (the
+    /// samples), `names`, `dt` or `time`.
+    pub fn from_samples(
+        names: Vec<String>,
+        rows: Vec<Vec<f64>>,
+        times: Times<'_>,
+    ) -> Result<Record, Error> {
+        let invalid =
+            |parameter: &'static str, expected: &str, found: String| Error::InvalidParameter {
+                parameter,
+                expected: expected.to_string(),
+                found,
+            };
+        check_samples(&names, &rows)?;
+        let (dt, t0) = match times {
+            Times::Interval { dt, t0 } => (dt, t0),
+            Times::Stamps(t) => (stamps_step(t, rows.len())?, t[0]),
+        };
+        let (lo, hi) = DT_RANGE_S;
+        if !(dt.is_finite() && (lo..=hi).contains(&dt) && t0.is_finite()) {
+            return Err(invalid(
+                "dt",
+                &format!("a sampling interval from {lo:e} to {hi:e} s (are the times in seconds?)"),
+                format!("dt = {dt:e} s, t0 = {t0}"),
+            ));
+        }
+        Ok(Record {
+            names,
+            dt,
+            t0,
+            rows,
+        })
+    }
+}
+
+/// The samples of [`Record::from_samples`]: enough rows, each of every channel, all finite;
+/// distinct names, not too many.
+fn check_samples(names: &[String], rows: &[Vec<f64>]) -> Result<(), Error> {
+    let invalid =
+        |parameter: &'static str, expected: String, found: String| Error::InvalidParameter {
+            parameter,
+            expected,
+            found,
+        };
+    if names.is_empty() || names.len() > MAX_CHANNELS {
+        return Err(invalid(
+            "data",
+            format!("1 ..= {MAX_CHANNELS} channels"),
+            format!("{} channels", names.len()),
         ));
     }
-    Ok(dt)
+    if let Some(k) = (0..names.len()).find(|&k| names[..k].contains(&names[k])) {
+        return Err(invalid(
+            "names",
+            "distinct channel names".into(),
+            format!("`{}` twice", clip(&names[k])),
+        ));
+    }
+    if rows.len() < MIN_SAMPLES {
+        return Err(invalid(
+            "data",
+            format!("at least {MIN_SAMPLES} samples"),
+            rows.len().to_string(),
+        ));
+    }
+    for (k, row) in rows.iter().enumerate() {
+        if row.len() != names.len() {
+            return Err(invalid(
+                "data",
+                format!("{} values per sample", names.len()),
+                format!("{} at sample {k}", row.len()),
+            ));
+        }
+        if let Some(c) = row.iter().position(|v| !v.is_finite()) {
+            return Err(invalid(
+                "data",
+                "finite numbers".into(),
+                format!("{} at sample {k} of `{}`", row[c], clip(&names[c])),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The sampling interval of `n` samples' times `t` (strictly increasing, uniform; parameter
+/// `time`).
+fn stamps_step(t: &[f64], n: usize) -> Result<f64, Error> {
+    let invalid = |expected: &str, found: String| Error::InvalidParameter {
+        parameter: "time",
+        expected: expected.to_string(),
+        found,
+    };
+    if t.len() != n {
+        return Err(invalid(
+            "one time per sample",
+            format!("{} times for {n} samples", t.len()),
+        ));
+    }
+    if let Some(k) = t.iter().position(|v| !v.is_finite()) {
+        return Err(invalid("finite times [s]", format!("time[{k}] = {}", t[k])));
+    }
+    if let Some(k) = (1..n).find(|&k| t[k] <= t[k - 1]) {
+        return Err(invalid(
+            "strictly increasing times",
+            format!("time[{k}] = {} after time[{}] = {}", t[k], k - 1, t[k - 1]),
+        ));
+    }
+    let (lo, hi) = DT_RANGE_S;
+    uniform_step(t).map_err(|e| match e {
+        StepError::OffGrid { k, t, want, dt } => invalid(
+            "uniformly sampled times (a gap or uneven sampling: resample first)",
+            format!("time[{k}] = {t}, off the grid t0 + k dt = {want} (dt = {dt})"),
+        ),
+        StepError::Implausible { dt } => invalid(
+            &format!("a sampling interval from {lo:e} to {hi:e} s (are the times in seconds?)"),
+            format!("dt = {dt:e} s"),
+        ),
+    })
 }
 
 /// The first sample off the grid t0 + k dt (its index and grid time), if any.

@@ -60,6 +60,34 @@ impl Default for Options {
     }
 }
 
+impl Options {
+    /// Refuses settings outside their ranges before any data are read: `max_order` 4 ..= 200,
+    /// `window` 20 ..= 100,000, `decimate` 1 ..= 10,000 and `segments` (of
+    /// [`identify_segments`]) 0 (off) or 2 ..= 100; [`check`] then fits them to the record.
+    pub fn check(&self, segments: usize) -> Result<(), Error> {
+        let bad = |parameter: &'static str, expected: &str, found: usize| {
+            Err(Error::InvalidParameter {
+                parameter,
+                expected: expected.into(),
+                found: found.to_string(),
+            })
+        };
+        if segments == 1 || segments > 100 {
+            return bad("segments", "0 (off) or 2 ..= 100", segments);
+        }
+        if !(4..=200).contains(&self.max_order) {
+            return bad("max_order", "4 ..= 200", self.max_order);
+        }
+        if let Some(w) = self.window.filter(|w| !(20..=100_000).contains(w)) {
+            return bad("window", "20 ..= 100000 samples", w);
+        }
+        if let Some(k) = self.decimate.filter(|k| !(1..=10_000).contains(k)) {
+            return bad("decimate", "1 ..= 10000", k);
+        }
+        Ok(())
+    }
+}
+
 /// One identified mode.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct IdMode {
@@ -775,6 +803,7 @@ fn cluster_poles_median(
 /// mode gets the scatter of the segments' estimates nearest in frequency (within 5 %).
 pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Identification, Error> {
     use rayon::prelude::*;
+    opts.check(k)?;
     check(rec, opts, k)?;
     let mut whole = identify(rec, opts)?;
     if k < 2 {

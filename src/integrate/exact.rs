@@ -545,8 +545,10 @@ pub struct BatchStop {
     pub t_s: f64,
 }
 
-/// `emit(k, x, w)` of [`run_batch`]: sample k's states and gust velocities of every run.
-pub type BatchEmit<'a> = &'a mut dyn FnMut(usize, &[f64], &[f64]);
+/// `emit(k, x, w)` of [`run_batch`]: sample k's states and gust velocities of every run;
+/// [`Flow::Stop`] ends every run at that sample (the caller knows why: [`run_batch`] returns as
+/// for a completed batch).
+pub type BatchEmit<'a> = &'a mut dyn FnMut(usize, &[f64], &[f64]) -> Flow;
 
 /// Many runs of one system from one initial state `x0`, run r under `fields[r]`, stepped
 /// together: state i of run r lives at i R + r (R the runs rounded up to whole blocks of
@@ -604,7 +606,9 @@ pub fn run_batch<S: Dynamics<nalgebra::Dyn>>(
         return Ok(Some(Some(stop)));
     }
     GustField::velocities(fields, 0.0, &mut w0[..runs]);
-    emit(0, &x, &w0);
+    if emit(0, &x, &w0) == Flow::Stop {
+        return Ok(Some(None));
+    }
     for k in 0..grid.n {
         if k % chunk == 0 {
             prepare(fields, k);
@@ -616,7 +620,9 @@ pub fn run_batch<S: Dynamics<nalgebra::Dyn>>(
         if let Some(stop) = first_not_finite(&x, stride, t1) {
             return Ok(Some(Some(stop)));
         }
-        emit(k + 1, &x, &w1);
+        if emit(k + 1, &x, &w1) == Flow::Stop {
+            return Ok(Some(None));
+        }
         std::mem::swap(&mut w0, &mut w1);
     }
     Ok(Some(None))

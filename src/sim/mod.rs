@@ -1,4 +1,6 @@
-//! Batches of simulations on top of [`crate::simulate`]: gust loads and Monte Carlo.
+//! Batches of simulations on top of [`crate::simulate`]: gust loads, Monte Carlo and the
+//! turbulence loads of a scenario.
 
 pub mod gust_loads;
 pub mod monte_carlo;
+pub mod turbulence;

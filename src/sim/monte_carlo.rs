@@ -6,6 +6,7 @@ use nalgebra::{DVector, DefaultAllocator, Dim, OVector};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use crate::cancel::Cancel;
 use crate::error::{Error, NumericError};
 use crate::inputs::{Filter, GustField};
 use crate::inputs::{Gust, GustShape};
@@ -119,16 +120,19 @@ pub fn output_names(model: &dyn Aeroelastic) -> Vec<(String, String)> {
 }
 
 /// Flies this shard's runs of `opts` for `model` at speed `v` [ft/s | m/s] with the scenario's
-/// density, output rate and integration settings, in parallel.
+/// density, output rate and integration settings, in parallel. `tick` is called once per
+/// finished run (from worker threads); a raised `cancel` stops every run within 1,024 samples
+/// and the set with [`Error::Cancelled`].
 pub fn run(
     sc: &Scenario,
     model: &dyn Aeroelastic,
     v: f64,
     opts: &Options,
     tick: &(dyn Fn() + Sync),
+    cancel: &Cancel,
 ) -> Result<McResult, Error> {
     let plan = Plan::new(sc, model, v, opts)?;
-    let batch = plan.batch(opts, v, tick);
+    let batch = plan.batch(opts, v, (tick, cancel));
     let per_seed = fly_seeds(&plan.sys, &plan.rows, &batch);
     let mut mean_square = vec![Vec::with_capacity(plan.seeds.len()); plan.rows.len()];
     for r in per_seed {
@@ -198,7 +202,7 @@ impl Plan {
         })
     }
 
-    fn batch<'a>(&'a self, opts: &'a Options, v: f64, tick: &'a (dyn Fn() + Sync)) -> Batch<'a> {
+    fn batch<'a>(&'a self, opts: &'a Options, v: f64, (tick, cancel): Watch<'a>) -> Batch<'a> {
         Batch {
             seeds: &self.seeds,
             opts,
@@ -207,12 +211,17 @@ impl Plan {
             first: self.first,
             settings: &self.settings,
             tick,
+            cancel,
         }
     }
 }
 
+/// The progress tick (once per finished run) and the cancellation flag of a set.
+type Watch<'a> = (&'a (dyn Fn() + Sync), &'a Cancel);
+
 /// What every seed's run shares, one argument for [`fly_all`]: the seeds, the field's options
-/// and speed, the output grid, the first sample averaged, the settings and the progress tick.
+/// and speed, the output grid, the first sample averaged, the settings, the progress tick and
+/// the cancellation flag.
 #[derive(Clone, Copy)]
 struct Batch<'a> {
     seeds: &'a [u64],
@@ -222,6 +231,7 @@ struct Batch<'a> {
     first: usize,
     settings: &'a Settings,
     tick: &'a (dyn Fn() + Sync),
+    cancel: &'a Cancel,
 }
 
 /// Which system the seeds fly: the fixed-size one for six states without limits, else `sys`.
@@ -378,18 +388,25 @@ fn fly_batch(
     // cache (200 seeds x 2048 samples was 3 MB); where chunks end changes no sample.
     let chunk = b.settings.chunk_samples.min(BATCH_CHUNK);
     let mut emit = |k: usize, x: &[f64], w: &[f64]| {
+        if k.is_multiple_of(1024) && b.cancel.is_cancelled() {
+            return Flow::Stop;
+        }
         if k > first {
             sums.add(x, w);
         }
+        Flow::Continue
     };
     let outcome = integrate::run_batch(sys, &mut fields, &x0, grid, chunk, &mut emit);
+    if b.cancel.is_cancelled() {
+        return Some(vec![Err(Error::Cancelled)]);
+    }
     let stop = match outcome {
         Ok(None) => return None,
         Ok(Some(stop)) => stop,
-        Err(e) => return Some(vec![Err(e)]),
+        Err(e) => return Some(vec![Err(e.into())]),
     };
     if let Some(s) = stop {
-        return Some(vec![Err(not_finite(seeds[s.run], s.t_s))]);
+        return Some(vec![Err(not_finite(seeds[s.run], s.t_s).into())]);
     }
     let m = (grid.n - first) as f64;
     let means = sums.means(m);
@@ -398,7 +415,7 @@ fn fly_batch(
 }
 
 /// Every seed's mean squares (one per output), or why its run failed.
-type SeedResults = Vec<Result<Vec<f64>, NumericError>>;
+type SeedResults = Vec<Result<Vec<f64>, Error>>;
 
 /// Samples of turbulence a batch generates per seed at a time.
 const BATCH_CHUNK: usize = 128;
@@ -509,14 +526,19 @@ where
         first,
         settings,
         tick,
+        cancel,
     } = *b;
     let dt = grid.dt;
     seeds
         .par_iter()
         .map(|&seed| {
+            cancel.check()?;
             let mut field = turbulence(opts, seed, v, dt);
             let mut acc = SquareSums::new(rows);
             let mut sink = |k: usize, _t: f64, x: &OVector<f64, D>, w: f64| {
+                if k.is_multiple_of(1024) && cancel.is_cancelled() {
+                    return Flow::Stop;
+                }
                 if k > first {
                     acc.add(x.as_slice(), w);
                 }
@@ -531,8 +553,9 @@ where
                 &|_: &OVector<f64, D>| false,
                 &mut sink,
             )?;
+            cancel.check()?;
             if let Some((t, _)) = out.limit_hit {
-                return Err(not_finite(seed, t));
+                return Err(not_finite(seed, t).into());
             }
             tick();
             let m = (grid.n - first) as f64;
@@ -608,7 +631,8 @@ mod tests {
     /// Both ways of flying the seeds: all together, and one by one on the heap-allocated path.
     fn both(path: &str, sets: &[&str], runs: usize) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
         let (plan, opts, v) = plan(path, sets, runs, 3.0);
-        let b = plan.batch(&opts, v, &|| {});
+        let cancel = Cancel::new();
+        let b = plan.batch(&opts, v, (&|| {}, &cancel));
         let together =
             fly_batched(&plan.sys, &plan.rows, &b).expect("turbulence alone on the grid");
         let x0 = DVector::zeros(plan.sys.states());
@@ -651,7 +675,8 @@ mod tests {
             4,
             20.0,
         );
-        let b = plan.batch(&opts, v, &|| {});
+        let cancel = Cancel::new();
+        let b = plan.batch(&opts, v, (&|| {}, &cancel));
         let out = fly_batched(&plan.sys, &plan.rows, &b).unwrap();
         let err = out
             .into_iter()
