@@ -9,9 +9,14 @@ in degrees where a channel says so, eigenvalues in 1/s.
     st = flexfly.stability(sc)                 # flutter and divergence crossings (a dict)
     mg = flexfly.margins(sc)                   # a [control] loop's gain and phase margins (a dict)
     gl = flexfly.gust_loads(sc)                # CS-25 tuned 1-cosine gust: worst peak per channel
+    tb = flexfly.turbulence(sc, monte_carlo=200)  # PSD loads, A-bar, N0; Monte Carlo RMS beside
+    sw = flexfly.sweep(sc, "aircraft.wing_position", 0.3, 0.5, steps=11)  # stability per value
     m = flexfly.modes(sc, speed_ratio=0.8)     # m.eigenvalues, m.shapes, m.labels
     run = flexfly.simulate(sc)                 # run.time, run.channels["pitch"], run.units
+    ident = flexfly.identify({"pitch": run.channels["pitch"]}, time=run.time)  # ERA modes
     A, B, C, D = flexfly.state_space(sc)       # control.ss(A, B, C, D)
+
+Ctrl-C interrupts a long `simulate`, `turbulence(monte_carlo=...)` or `sweep` (KeyboardInterrupt).
 """
 
 from ._core import (
@@ -22,11 +27,14 @@ from ._core import (
     Simulation,
     channel_names,
     gust_loads,
+    identify,
     margins,
     modes,
     simulate,
     stability,
     state_space,
+    sweep,
+    turbulence,
     version,
 )
 
@@ -38,11 +46,14 @@ __all__ = [
     "Simulation",
     "channel_names",
     "gust_loads",
+    "identify",
     "margins",
     "modes",
     "simulate",
     "stability",
     "state_space",
+    "sweep",
+    "turbulence",
     "version",
 ]
 __version__ = version()

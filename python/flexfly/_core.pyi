@@ -1,7 +1,7 @@
 """Type stubs of flexfly's compiled core."""
 
 from os import PathLike
-from typing import Any, Optional, Union
+from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -78,8 +78,9 @@ class Modes:
     kinds: list[str]
     speed: float
     """[ft/s | m/s]."""
-    json: dict[str, Any]
-    """The CLI's `modes --json`."""
+    @property
+    def json(self) -> dict[str, Any]:
+        """The CLI's `modes --json` (made on first use)."""
 
 class Simulation:
     time: npt.NDArray[np.float64]
@@ -96,7 +97,55 @@ def modes(scenario: Scenario, speed: Optional[float] = None, speed_ratio: Option
 def gust_loads(scenario: Scenario, from_gradient: Optional[float] = None, to_gradient: Optional[float] = None, steps: int = 33, fg: float = 1.0, start: float = 0.1) -> dict[str, Any]: ...
 def margins(scenario: Scenario, from_ratio: float = 0.1, to_ratio: Optional[float] = None, steps: int = 21, limit_speed_ratio: Optional[float] = None) -> dict[str, Any]: ...
 def stability(scenario: Scenario, from_ratio: float = 0.02, to_ratio: float = 3.0, steps: Optional[int] = None) -> dict[str, Any]: ...
+def turbulence(
+    scenario: Scenario,
+    spectrum: Optional[str] = None,
+    sigma: Optional[float] = None,
+    scale: Optional[float] = None,
+    fg: float = 1.0,
+    u_sigma: Optional[float] = None,
+    frequencies: int = 2000,
+    monte_carlo: Optional[int] = None,
+    seed: int = 0,
+    duration: float = 60.0,
+    settle: float = 10.0,
+) -> dict[str, Any]:
+    """Continuous turbulence ("dryden" | "von-karman", sigma [ft/s | m/s], L [ft | m]): PSD loads,
+    A-bar, N0, design loads; `monte_carlo=N` also flies N seeds (`duration`, `settle` [s]).
+    As `flexfly turbulence --json`; Ctrl-C interrupts."""
+def identify(
+    data: Union[npt.ArrayLike, Mapping[str, npt.ArrayLike]],
+    dt: Optional[float] = None,
+    time: Optional[npt.ArrayLike] = None,
+    method: str = "era",
+    max_order: int = 20,
+    window: Optional[int] = None,
+    decimate: Optional[int] = None,
+    segments: int = 0,
+    against: Optional[Scenario] = None,
+    names: Optional[list[str]] = None,
+) -> dict[str, Any]:
+    """Modes from a time history (samples x channels, or name -> samples; `dt` or `time` [s]):
+    ERA ("era") or NExT-ERA ("next-era"). As `flexfly identify --json` on the same data."""
+def sweep(
+    scenario: Scenario,
+    param: str,
+    from_value: float,
+    to_value: float,
+    steps: int = 21,
+    param2: Optional[str] = None,
+    from_value2: Optional[float] = None,
+    to_value2: Optional[float] = None,
+    steps2: int = 21,
+    speed_from: float = 0.02,
+    speed_to: float = 3.0,
+    speed_steps: int = 601,
+) -> dict[str, Any]:
+    """Stability over one scenario key (or a 2-D map over two); speeds as ratios of V_ref.
+    As `flexfly sweep --json`; Ctrl-C interrupts."""
 def simulate(scenario: Scenario, save: Optional[Union[str, PathLike[str]]] = None) -> Simulation: ...
 def state_space(scenario: Scenario, speed: Optional[float] = None, speed_ratio: Optional[float] = None) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def channel_names(scenario: Scenario) -> list[str]: ...
+def _modes_compute_ns(scenario: Scenario, calls: int) -> float:
+    """Benchmark hook: the median [ns] of `calls` runs of `modes`' Rust work, timed in Rust."""
 def version() -> str: ...

@@ -8,6 +8,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use flexfly::cancel::Cancel;
 use flexfly::model::SpeedSpec;
 use flexfly::scenario::Scenario;
 
@@ -26,6 +27,50 @@ fn fail(e: impl std::fmt::Display) -> PyErr {
 fn to_py<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
     let text = serde_json::to_string(v).map_err(fail)?;
     py.import("json")?.call_method1("loads", (text,))
+}
+
+/// How often a waiting call runs Python's signal handlers (Ctrl-C).
+const SIGNAL_POLL: std::time::Duration = std::time::Duration::from_millis(20);
+
+/// Runs `work` on a worker thread while this thread waits with the GIL released and runs
+/// Python's signal handlers every [`SIGNAL_POLL`]: a handler's exception (Ctrl-C's
+/// KeyboardInterrupt) raises the worker's cancel flag, and is raised here once the worker has
+/// stopped (within one output chunk, Monte Carlo run or sweep point). Handlers run on the main
+/// thread only: from another thread the call simply waits.
+fn interruptible<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce(&Cancel) -> Result<T, flexfly::Error> + Send,
+) -> PyResult<Result<T, flexfly::Error>> {
+    use std::sync::mpsc::{self, RecvTimeoutError};
+    let cancel = Cancel::new();
+    std::thread::scope(|s| {
+        let (tx, mut rx) = mpsc::channel();
+        let flag = &cancel;
+        let worker = s.spawn(move || {
+            // Only a panic drops the sender unsent.
+            let _ = tx.send(work(flag));
+        });
+        let interrupt = loop {
+            let (got, back) = py.detach(move || (rx.recv_timeout(SIGNAL_POLL), rx));
+            rx = back;
+            match got {
+                Ok(result) => return Ok(result),
+                Err(RecvTimeoutError::Timeout) => match py.check_signals() {
+                    Ok(()) => continue,
+                    Err(e) => break Some(e),
+                },
+                Err(RecvTimeoutError::Disconnected) => break None,
+            }
+        };
+        cancel.cancel();
+        let joined = py.detach(move || worker.join());
+        match (interrupt, joined) {
+            (Some(e), _) => Err(e),
+            // The worker panicked: its panic goes on here (PyO3 raises it as PanicException).
+            (None, Err(panic)) => std::panic::resume_unwind(panic),
+            (None, Ok(())) => Err(fail("the computation ended without a result")),
+        }
+    })
 }
 
 /// An n x n array as a TOML array of rows (exact `{:?}` numbers); its shape checked under `key`.
@@ -226,6 +271,15 @@ impl PyScenario {
         })
     }
 
+    /// The scenario as a sweep template: the same file or text and overrides.
+    fn template(&self) -> PyResult<flexfly::scenario::Template> {
+        match &self.text {
+            Some(t) => flexfly::scenario::Template::parse(t, &self.path, &self.sets),
+            None => flexfly::scenario::Template::load(&self.path, &self.sets),
+        }
+        .map_err(fail)
+    }
+
     /// The scenario at another speed [ft/s | m/s] or speed ratio (V / V_ref).
     fn at(&self, speed: Option<f64>, speed_ratio: Option<f64>) -> PyResult<Scenario> {
         let mut sc = self.sc.clone();
@@ -385,15 +439,51 @@ impl PyScenario {
 }
 
 /// The roots at one speed: `eigenvalues` (complex, 1/s), `shapes` (complex, DOFs x roots, the
-/// largest entry 1), `labels`, `kinds`, the speed, and `json` (the CLI's `modes --json`).
-#[pyclass(name = "Modes", module = "flexfly", get_all)]
+/// largest entry 1), `labels`, `kinds`, the speed, and `json` (the CLI's `modes --json`, made
+/// into Python objects on first use).
+#[pyclass(name = "Modes", module = "flexfly")]
 pub struct PyModes {
+    #[pyo3(get)]
     eigenvalues: Py<PyArray1<numpy::Complex64>>,
+    #[pyo3(get)]
     shapes: Py<PyArray2<numpy::Complex64>>,
+    #[pyo3(get)]
     labels: Vec<String>,
+    #[pyo3(get)]
     kinds: Vec<String>,
+    #[pyo3(get)]
     speed: f64,
-    json: Py<PyAny>,
+    doc: serde_json::Value,
+    json: pyo3::sync::PyOnceLock<Py<PyAny>>,
+}
+
+#[pymethods]
+impl PyModes {
+    /// The CLI's `modes --json` (a dict).
+    #[getter]
+    fn json(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        self.json
+            .get_or_try_init(py, || Ok(to_py(py, &self.doc)?.unbind()))
+            .map(|j| j.clone_ref(py))
+    }
+}
+
+/// What `modes` computes: the labelled roots of the scenario's model at `v` [ft/s | m/s] and
+/// the CLI's `modes --json` of them (with the paper aircraft's uncoupled modes).
+fn modes_of(
+    sc: &Scenario,
+    v: f64,
+) -> Result<(Vec<flexfly::analysis::general::Root>, serde_json::Value), flexfly::Error> {
+    use flexfly::analysis::general;
+    let (m, density) = (sc.model(), sc.flight.density);
+    let roots = general::labelled_roots(m.as_ref(), density, v)?;
+    let uncoupled = if sc.is_paper() {
+        general::paper_uncoupled(&sc.paper_model(), v)
+    } else {
+        Vec::new()
+    };
+    let json = flexfly::report::general::modes_json(m.as_ref(), v, density, &roots, &uncoupled);
+    Ok((roots, json))
 }
 
 /// The roots of the scenario's model at its flight speed, or at `speed` [ft/s | m/s] or
@@ -406,47 +496,60 @@ fn modes(
     speed: Option<f64>,
     speed_ratio: Option<f64>,
 ) -> PyResult<PyModes> {
-    let sc = scenario.at(speed, speed_ratio)?;
-    let m = sc.model();
-    let v = flexfly::simulate::speed_of(&m, sc.flight.speed);
-    let density = sc.flight.density;
-    let (roots, json) = py
-        .detach(|| -> Result<_, flexfly::Error> {
-            let roots = flexfly::analysis::general::labelled_roots(m.as_ref(), density, v)?;
-            let uncoupled = if sc.is_paper() {
-                flexfly::analysis::general::paper_uncoupled(&sc.paper_model(), v)
-            } else {
-                Vec::new()
-            };
-            let json =
-                flexfly::report::general::modes_json(m.as_ref(), v, density, &roots, &uncoupled);
-            Ok((roots, json))
-        })
-        .map_err(fail)?;
+    let moved;
+    let sc = if speed.is_none() && speed_ratio.is_none() {
+        &scenario.sc
+    } else {
+        moved = scenario.at(speed, speed_ratio)?;
+        &moved
+    };
+    let n = sc.model().dofs.len();
+    let v = flexfly::simulate::speed_of(&sc.model(), sc.flight.speed);
+    let (roots, doc) = py.detach(|| modes_of(sc, v)).map_err(fail)?;
     let c = |z: flexfly::analysis::general::C64| numpy::Complex64::new(z.re, z.im);
-    let n = m.dofs.len();
     let eig: Vec<numpy::Complex64> = roots.iter().map(|r| c(r.lambda)).collect();
     // DOFs x roots: column j is root j's shape.
     let zero = numpy::Complex64::new(0.0, 0.0);
-    let rows: Vec<Vec<numpy::Complex64>> = (0..n)
-        .map(|i| {
+    let shapes: Vec<numpy::Complex64> = (0..n)
+        .flat_map(|i| {
             roots
                 .iter()
-                .map(|r| r.shape.get(i).copied().map_or(zero, c))
-                .collect()
+                .map(move |r| r.shape.get(i).copied().map_or(zero, c))
         })
         .collect();
+    let shapes = numpy::ndarray::Array2::from_shape_vec((n, roots.len()), shapes).map_err(fail)?;
     Ok(PyModes {
         eigenvalues: eig.into_pyarray(py).unbind(),
-        shapes: PyArray2::from_vec2(py, &rows).map_err(fail)?.unbind(),
+        shapes: shapes.into_pyarray(py).unbind(),
         labels: roots.iter().map(|r| r.label.clone()).collect(),
         kinds: roots
             .iter()
             .map(|r| format!("{:?}", r.kind).to_lowercase())
             .collect(),
         speed: v,
-        json: to_py(py, &json)?.unbind(),
+        doc,
+        json: pyo3::sync::PyOnceLock::new(),
     })
+}
+
+/// Benchmark hook (bench/python_overhead.py): the median time [ns] of `calls` runs of what
+/// `modes(scenario)` computes in Rust ([`modes_of`]), timed in Rust with the GIL released, so
+/// the binding's own cost is `modes`' time from Python minus this.
+#[pyfunction]
+fn _modes_compute_ns(py: Python<'_>, scenario: &PyScenario, calls: usize) -> PyResult<f64> {
+    let sc = &scenario.sc;
+    let v = flexfly::simulate::speed_of(&sc.model(), sc.flight.speed);
+    py.detach(|| -> Result<f64, flexfly::Error> {
+        let mut t = Vec::with_capacity(calls.max(1));
+        for _ in 0..calls.max(1) {
+            let t0 = std::time::Instant::now();
+            std::hint::black_box(modes_of(std::hint::black_box(sc), v)?);
+            t.push(t0.elapsed().as_nanos() as f64);
+        }
+        t.sort_by(f64::total_cmp);
+        Ok(t[t.len() / 2])
+    })
+    .map_err(fail)
 }
 
 /// Flutter and divergence crossings between `from_ratio` and `to_ratio` of the reference
@@ -552,6 +655,318 @@ fn gust_loads(
     Ok(to_py(py, &r)?.unbind())
 }
 
+/// The Python argument of each library parameter `turbulence` names.
+fn turbulence_arg(p: &str) -> String {
+    match p {
+        "duration_s" => "duration",
+        "settle_s" => "settle",
+        other => other,
+    }
+    .to_string()
+}
+
+/// Continuous turbulence at the scenario's flight condition: exact transfer functions from the
+/// gust to every output, their PSDs, A-bar (RMS per unit RMS gust), N0 and the design loads
+/// U_sigma A-bar, as `flexfly turbulence --json` (a dict). `spectrum` "dryden" or
+/// "von-karman", `sigma` sigma_w [ft/s | m/s] and `scale` L [ft | m] default to the scenario's
+/// turbulence gust's (L only when the spectrum is its), else von Karman, 1 and 1750 ft /
+/// 533.4 m (Dryden) or 2500 ft / 762 m (von Karman); `source` says where they come from,
+/// naming the arguments given. `fg`: the alleviation factor of CS-25.341(b)(3)'s design
+/// intensity, or `u_sigma` [ft/s | m/s TAS] instead; `frequencies`: log-spaced, 1e-3 rad/s to
+/// 100x the largest root. `monte_carlo=N`: also fly N seeds (`seed`, `seed` + 1, ...) from
+/// rest, each averaged over `duration` [s] after `settle` [s], every output's RMS with a 95 %
+/// interval beside the PSD RMS (Ctrl-C stops them: KeyboardInterrupt). Options outside their
+/// ranges raise FlexflyError naming the argument.
+#[pyfunction]
+#[pyo3(signature = (scenario, spectrum = None, sigma = None, scale = None, fg = 1.0,
+    u_sigma = None, frequencies = 2000, monte_carlo = None, seed = 0, duration = 60.0,
+    settle = 10.0))]
+#[allow(clippy::too_many_arguments)]
+fn turbulence(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    spectrum: Option<&str>,
+    sigma: Option<f64>,
+    scale: Option<f64>,
+    fg: f64,
+    u_sigma: Option<f64>,
+    frequencies: usize,
+    monte_carlo: Option<usize>,
+    seed: u64,
+    duration: f64,
+    settle: f64,
+) -> PyResult<Py<PyAny>> {
+    use flexfly::analysis::turbulence::Spectrum;
+    use flexfly::sim::turbulence::{self, TurbulenceOptions};
+    let spectrum = match spectrum {
+        None => None,
+        Some("dryden") => Some(Spectrum::Dryden),
+        Some("von-karman") => Some(Spectrum::VonKarman),
+        Some(other) => {
+            return Err(fail(format!(
+                "spectrum: expected \"dryden\" or \"von-karman\", found {other:?}"
+            )));
+        }
+    };
+    let opts = TurbulenceOptions {
+        spectrum,
+        sigma,
+        scale,
+        fg,
+        u_sigma,
+        frequencies,
+        monte_carlo,
+        seed,
+        duration_s: duration,
+        settle_s: settle,
+        ..Default::default()
+    };
+    let sc = &scenario.sc;
+    let doc = interruptible(py, |cancel| {
+        let loads = turbulence::run(sc, &opts, &turbulence_arg, &|| {}, cancel)?;
+        flexfly::report::turbulence_json(&sc.name, &loads)
+    })?
+    .map_err(|e| fail(e.named(&turbulence_arg)))?;
+    Ok(to_py(py, &doc)?.unbind())
+}
+
+/// A record's channels from `data`: a mapping of names to 1-D arrays (a dict, a pandas
+/// DataFrame), or a 2-D array (samples x channels; a 1-D array is one channel) named by
+/// `names` (default y0, y1, ...). Returns the names and rows[k][channel].
+fn record_data(
+    data: &Bound<'_, PyAny>,
+    names: Option<Vec<String>>,
+) -> PyResult<(Vec<String>, Vec<Vec<f64>>)> {
+    use numpy::{AllowTypeChange, PyArrayLike1, PyArrayLike2};
+    // A dict, a pandas DataFrame (it has a shape too) or another mapping of names to columns.
+    let mapping = data.is_instance_of::<PyDict>()
+        || data.hasattr("columns")?
+        || (data.hasattr("items")? && !data.hasattr("shape")?);
+    if mapping {
+        if names.is_some() {
+            return Err(fail(
+                "names: name the columns of a 2-D array only (a mapping names its own)",
+            ));
+        }
+        let mut keys = Vec::new();
+        let mut cols: Vec<Vec<f64>> = Vec::new();
+        for item in data.call_method0("items")?.try_iter()? {
+            let (k, v): (Bound<'_, PyAny>, Bound<'_, PyAny>) = item?.extract()?;
+            let col: PyArrayLike1<'_, f64, AllowTypeChange> = v.extract().map_err(|_| {
+                fail(format!(
+                    "data[{}]: expected a 1-D array of numbers",
+                    k.str().map_or_else(|_| "?".into(), |s| s.to_string())
+                ))
+            })?;
+            keys.push(k.str()?.to_string());
+            cols.push(col.as_array().to_vec());
+        }
+        let n = cols.first().map_or(0, Vec::len);
+        if let Some(j) = cols.iter().position(|c| c.len() != n) {
+            return Err(fail(format!(
+                "data: expected channels of one length, found {n} samples of `{}` and {} of `{}`",
+                keys[0],
+                cols[j].len(),
+                keys[j]
+            )));
+        }
+        let rows = (0..n)
+            .map(|k| cols.iter().map(|c| c[k]).collect())
+            .collect();
+        return Ok((keys, rows));
+    }
+    let rows: Vec<Vec<f64>> =
+        if let Ok(a) = data.extract::<PyArrayLike2<'_, f64, AllowTypeChange>>() {
+            a.as_array()
+                .rows()
+                .into_iter()
+                .map(|r| r.to_vec())
+                .collect()
+        } else if let Ok(a) = data.extract::<PyArrayLike1<'_, f64, AllowTypeChange>>() {
+            a.as_array().iter().map(|&v| vec![v]).collect()
+        } else {
+            return Err(fail(format!(
+                "data: expected a 2-D array (samples x channels) or a dict of 1-D arrays, found {}",
+                data.get_type().name()?
+            )));
+        };
+    let width = rows.first().map_or(0, Vec::len);
+    let names = names.unwrap_or_else(|| (0..width).map(|i| format!("y{i}")).collect());
+    if names.len() != width {
+        return Err(fail(format!(
+            "names: expected {width} names (one per column of data), found {}",
+            names.len()
+        )));
+    }
+    Ok((names, rows))
+}
+
+/// The Python argument of each library parameter `identify` names.
+fn identify_arg(p: &str) -> String {
+    match p {
+        "columns" => "data",
+        other => other,
+    }
+    .to_string()
+}
+
+/// Modes identified from a time history: ERA on a free decay or impulse response
+/// (`method="era"`), NExT-ERA on an output-only, turbulence-excited one (`"next-era"`), the
+/// model order chosen by a stabilization diagram up to `max_order` (even, 4 ..= 200). `data`: a
+/// 2-D array (samples x channels, named by `names`, default y0, y1, ...) or a dict of name ->
+/// 1-D array, uniformly sampled every `dt` [s] (or at the times `time` [s], checked as the
+/// CLI checks a CSV's time column). `window`: samples (era, default 4000) or correlation lags
+/// (next-era, default 1000) in the Hankel window; `decimate`: average each K samples into one
+/// first (default from the record's length); `segments=K`: identify again on K consecutive
+/// segments for each mode's scatter. `against`: a Scenario whose eigenvalues at its speed are
+/// paired with the modes (`against` in the result). A dict, as `flexfly identify --json` on the
+/// same data as a CSV file; bad input raises FlexflyError naming the argument.
+#[pyfunction]
+#[pyo3(signature = (data, dt = None, time = None, method = "era", max_order = 20, window = None,
+    decimate = None, segments = 0, against = None, names = None))]
+#[allow(clippy::too_many_arguments)]
+fn identify(
+    py: Python<'_>,
+    data: &Bound<'_, PyAny>,
+    dt: Option<f64>,
+    time: Option<numpy::PyArrayLike1<'_, f64, numpy::AllowTypeChange>>,
+    method: &str,
+    max_order: usize,
+    window: Option<usize>,
+    decimate: Option<usize>,
+    segments: usize,
+    against: Option<&PyScenario>,
+    names: Option<Vec<String>>,
+) -> PyResult<Py<PyAny>> {
+    use flexfly::ident::data::{Record, Times};
+    use flexfly::ident::modal;
+    let method = match method {
+        "era" => modal::Method::Era,
+        "next-era" => modal::Method::NextEra,
+        other => {
+            return Err(fail(format!(
+                "method: expected \"era\" or \"next-era\", found {other:?}"
+            )));
+        }
+    };
+    let (names, rows) = record_data(data, names)?;
+    let stamps = time.map(|t| t.as_array().to_vec());
+    let times = match (dt, &stamps) {
+        (Some(dt), None) => Times::Interval { dt, t0: 0.0 },
+        (None, Some(t)) => Times::Stamps(t),
+        (Some(_), Some(_)) => return Err(fail("dt/time: give dt or time, not both")),
+        (None, None) => {
+            return Err(fail(
+                "dt: give the sample interval dt [s] or the sample times time [s]",
+            ));
+        }
+    };
+    let opts = modal::Options {
+        method,
+        max_order,
+        window,
+        decimate,
+    };
+    let against = against.map(|a| &a.sc);
+    let doc = py
+        .detach(|| -> Result<_, flexfly::Error> {
+            let rec = Record::from_samples(names, rows, times)?;
+            let id = modal::identify_segments(&rec, &opts, segments)?;
+            let roots = match against {
+                Some(sc) => {
+                    let (mm, v) = flexfly::simulate::matrix_model_of(sc);
+                    let rho = sc.flight.density;
+                    Some(flexfly::analysis::general::labelled_roots(
+                        mm.as_ref(),
+                        rho,
+                        v,
+                    )?)
+                }
+                None => None,
+            };
+            flexfly::report::identify_json(&id, roots.as_deref())
+        })
+        .map_err(|e| fail(e.named(&identify_arg)))?;
+    Ok(to_py(py, &doc)?.unbind())
+}
+
+/// The Python argument of each library parameter `sweep` names.
+fn sweep_arg(p: &str) -> String {
+    match p {
+        "axis" => "param",
+        "axis2" => "param2",
+        "from" => "from_value",
+        "to" => "to_value",
+        "from2" => "from_value2",
+        "to2" => "to_value2",
+        "search" => "speed_from/speed_to/speed_steps",
+        "points" => "steps/steps2",
+        other => other,
+    }
+    .to_string()
+}
+
+/// Stability over a swept scenario key `param` (any numeric key, e.g.
+/// "aircraft.wing_position"): `steps` values from `from_value` to `to_value`, both included;
+/// with `param2` a 2-D map (`steps2` values from `from_value2` to `to_value2`, the second key
+/// varying fastest). At each point the flutter and divergence crossings are searched between
+/// `speed_from` and `speed_to` (ratios of the reference speed, V_DC for the paper aircraft) on
+/// `speed_steps` speeds before bisection. A dict, as `flexfly sweep --json`; a point whose
+/// analysis failed carries its `error` (the CLI then exits 1). Ctrl-C stops it
+/// (KeyboardInterrupt); bad options raise FlexflyError naming the argument.
+#[pyfunction]
+#[pyo3(signature = (scenario, param, from_value, to_value, steps = 21, param2 = None,
+    from_value2 = None, to_value2 = None, steps2 = 21, speed_from = 0.02, speed_to = 3.0,
+    speed_steps = 601))]
+#[allow(clippy::too_many_arguments)]
+fn sweep(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    param: String,
+    from_value: f64,
+    to_value: f64,
+    steps: usize,
+    param2: Option<String>,
+    from_value2: Option<f64>,
+    to_value2: Option<f64>,
+    steps2: usize,
+    speed_from: f64,
+    speed_to: f64,
+    speed_steps: usize,
+) -> PyResult<Py<PyAny>> {
+    use flexfly::sweep::{self, Axis, SweepSpec};
+    let named = |e: flexfly::Error| fail(e.named(&sweep_arg));
+    let axis2 = match (param2, from_value2, to_value2) {
+        (Some(key), Some(from), Some(to)) => Some(Axis {
+            key,
+            from,
+            to,
+            steps: steps2,
+        }),
+        (None, None, None) => None,
+        (Some(_), _, _) => return Err(fail("param2: give from_value2 and to_value2 with it")),
+        (None, _, _) => return Err(fail("from_value2/to_value2: give param2 with them")),
+    };
+    let spec = SweepSpec {
+        axis: Axis {
+            key: param,
+            from: from_value,
+            to: to_value,
+            steps,
+        },
+        axis2,
+        search: sweep::search(speed_from, speed_to, speed_steps).map_err(named)?,
+    };
+    spec.check().map_err(named)?;
+    let template = scenario.template()?;
+    let shard = flexfly::shard::Shard::WHOLE;
+    let result = interruptible(py, |cancel| {
+        sweep::run(&template, &spec, shard, &|| {}, cancel)
+    })?
+    .map_err(named)?;
+    Ok(to_py(py, &flexfly::report::sweep::to_json(&result))?.unbind())
+}
+
 /// Collects every channel of a run, column by column.
 struct Columns {
     t: Vec<f64>,
@@ -610,7 +1025,8 @@ impl PySimulation {
 }
 
 /// Flies the scenario (its initial state and gusts; `[measurement]` noise included) and
-/// returns every channel. `save`: also write the Rerun recording there (`.rrd`).
+/// returns every channel. `save`: also write the Rerun recording there (`.rrd`). Ctrl-C stops
+/// the run (KeyboardInterrupt).
 #[pyfunction]
 #[pyo3(signature = (scenario, save = None))]
 fn simulate(
@@ -619,8 +1035,8 @@ fn simulate(
     save: Option<PathBuf>,
 ) -> PyResult<PySimulation> {
     let sc = &scenario.sc;
-    let (cols, report, names, units, columns) = py
-        .detach(|| -> Result<_, flexfly::Error> {
+    let (cols, report, names, units, columns) =
+        interruptible(py, |cancel| -> Result<_, flexfly::Error> {
             let p = flexfly::simulate::prepare(sc)?;
             let mut cols = Columns {
                 t: Vec::new(),
@@ -640,13 +1056,7 @@ fn simulate(
                 if let Some(r) = rr.as_mut() {
                     obs.push(r);
                 }
-                flexfly::simulate::run_measured(
-                    sc,
-                    &p,
-                    &mut obs,
-                    &mut |_| {},
-                    &flexfly::cancel::Cancel::new(),
-                )
+                flexfly::simulate::run_measured(sc, &p, &mut obs, &mut |_| {}, cancel)
             };
             if let Some(r) = rr {
                 r.finish(result.as_ref().ok())?;
@@ -656,7 +1066,7 @@ fn simulate(
             let units: Vec<String> = p.channels.iter().map(|c| c.unit.clone()).collect();
             let columns: Vec<String> = p.channels.iter().map(|c| c.column.clone()).collect();
             Ok((cols, report, names, units, columns))
-        })
+        })?
         .map_err(fail)?;
     let channels = PyDict::new(py);
     let unit_map = PyDict::new(py);
@@ -726,9 +1136,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyModes>()?;
     m.add_class::<PySimulation>()?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;
+    m.add_function(wrap_pyfunction!(_modes_compute_ns, m)?)?;
     m.add_function(wrap_pyfunction!(stability, m)?)?;
     m.add_function(wrap_pyfunction!(margins, m)?)?;
     m.add_function(wrap_pyfunction!(gust_loads, m)?)?;
+    m.add_function(wrap_pyfunction!(turbulence, m)?)?;
+    m.add_function(wrap_pyfunction!(identify, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(state_space, m)?)?;
     m.add_function(wrap_pyfunction!(channel_names, m)?)?;

@@ -26,18 +26,19 @@ def cli(*args):
     return out.stdout
 
 
-def close(a, b, rel=1e-12, path="$"):
-    """JSON values equal: same keys and lengths, numbers within `rel` (relative)."""
+def close(a, b, rel=1e-12, path="$", abs_tol=0.0):
+    """JSON values equal: same keys and lengths, numbers within `rel` (relative) or `abs_tol`."""
     if isinstance(a, dict):
         assert isinstance(b, dict) and list(a) == list(b), f"{path}: keys {list(a)} vs {list(b)}"
         for k in a:
-            close(a[k], b[k], rel, f"{path}.{k}")
+            close(a[k], b[k], rel, f"{path}.{k}", abs_tol)
     elif isinstance(a, list):
         assert isinstance(b, list) and len(a) == len(b), f"{path}: lengths"
         for i, (x, y) in enumerate(zip(a, b)):
-            close(x, y, rel, f"{path}[{i}]")
+            close(x, y, rel, f"{path}[{i}]", abs_tol)
     elif isinstance(a, (int, float)) and not isinstance(a, bool):
-        assert abs(a - b) <= rel * max(abs(a), abs(b), 1e-300), f"{path}: {a} vs {b}"
+        tol = max(rel * max(abs(a), abs(b), 1e-300), abs_tol)
+        assert abs(a - b) <= tol, f"{path}: {a} vs {b}"
     else:
         assert a == b, f"{path}: {a!r} vs {b!r}"
 
@@ -203,3 +204,257 @@ def test_gust_loads_equal_the_cli_json_and_refuse_bad_options():
                         ({"start": float("nan")}, "start")]:
         with pytest.raises(flexfly.FlexflyError, match=key):
             flexfly.gust_loads(sc, **kwargs)
+
+
+DRYDEN = ROOT / "scenarios" / "dryden.toml"
+TWO_MODE = ROOT / "tests" / "data" / "two_mode.csv"
+
+
+def sorted_json(v):
+    """A JSON value with its keys sorted, as the CLI prints them."""
+    return json.loads(json.dumps(v, sort_keys=True))
+
+
+def test_turbulence_equals_the_cli_json():
+    sc = flexfly.Scenario.load(DRYDEN)
+    got = sorted_json(flexfly.turbulence(sc, frequencies=400))
+    want = json.loads(cli("turbulence", DRYDEN, "--frequencies", "400", "--json"))
+    close(got, want)
+    assert got["spectrum"] == "dryden" and got["sigma"] == 5.0 and got["scale_length"] == 1750.0
+    assert got["source"] == "the scenario's gust[0]" and len(got["frequencies"]) == 400
+    # Given options: `source` names them as each front end spells them, the rest is equal.
+    got = sorted_json(flexfly.turbulence(sc, spectrum="von-karman", sigma=2.0, fg=0.5,
+                                         frequencies=300))
+    want = json.loads(cli("turbulence", DRYDEN, "--spectrum", "von-karman", "--sigma", "2",
+                          "--fg", "0.5", "--frequencies", "300", "--json"))
+    assert got.pop("source") == "the scenario's gust[0] with spectrum, sigma"
+    assert want.pop("source") == "the scenario's gust[0] with --spectrum, --sigma"
+    close(got, want)
+    assert got["scale_length"] == 2500.0, "von Karman's default L, not the Dryden gust's"
+    got = sorted_json(flexfly.turbulence(sc, u_sigma=42.5, frequencies=200))
+    want = json.loads(cli("turbulence", DRYDEN, "--u-sigma", "42.5", "--frequencies", "200",
+                          "--json"))
+    assert (got["design"].pop("source"), want["design"].pop("source")) == ("u_sigma", "--u-sigma")
+    close(got, want)
+    assert got["design"]["u_sigma"] == 42.5
+
+
+def test_turbulence_monte_carlo_equals_the_cli_json():
+    sc = flexfly.Scenario.load(DRYDEN)
+    got = sorted_json(flexfly.turbulence(sc, monte_carlo=6, duration=4.0, settle=1.0, seed=3,
+                                         frequencies=200))
+    want = json.loads(cli("turbulence", DRYDEN, "--monte-carlo", "6", "--duration", "4",
+                          "--settle", "1", "--seed", "3", "--frequencies", "200", "-q", "--json"))
+    close(got, want)
+    mc = got["monte_carlo"]
+    assert mc["runs"] == 6 and mc["per_run"]["seeds"] == [3, 4, 5, 6, 7, 8]
+    assert all(o["ci_low"] <= o["rms"] <= o["ci_high"] for o in mc["outputs"])
+
+
+@pytest.mark.parametrize("kwargs, arg", [
+    ({"frequencies": 10}, "frequencies"), ({"fg": 1.5}, "fg"), ({"sigma": 0.0}, "sigma"),
+    ({"scale": -1.0}, "scale"), ({"u_sigma": float("inf")}, "u_sigma"),
+    ({"monte_carlo": 1}, "monte_carlo"), ({"monte_carlo": 2, "duration": 0.0}, "duration"),
+    ({"monte_carlo": 2, "settle": -1.0}, "settle"), ({"spectrum": "pink"}, "spectrum"),
+])
+def test_turbulence_refuses_bad_options_naming_the_argument(kwargs, arg):
+    with pytest.raises(flexfly.FlexflyError, match=f"^{arg}: expected"):
+        flexfly.turbulence(flexfly.Scenario.load(DRYDEN), **kwargs)
+
+
+def two_mode_record():
+    """tests/data/two_mode.csv as numpy reads it: the times and the channels by name."""
+    with open(TWO_MODE) as f:
+        rows = list(csv.reader(f))
+    data = np.array(rows[1:], dtype=float)
+    return data[:, 0], {name: data[:, j + 1] for j, name in enumerate(rows[0][1:])}
+
+
+def test_identify_equals_the_cli_json_on_the_same_record():
+    t, channels = two_mode_record()
+    want = json.loads(cli("identify", TWO_MODE, "--json"))
+    got = sorted_json(flexfly.identify(channels, time=t))
+    close(got, want)
+    assert got["channels"] == ["acc_a", "acc_b", "acc_c"] and len(got["modes"]) >= 2
+    # The same samples as a 2-D array with names, against a scenario's eigenvalues, in segments.
+    array = np.column_stack(list(channels.values()))
+    got = sorted_json(flexfly.identify(array, time=t, names=list(channels), segments=3,
+                                       max_order=16, against=flexfly.Scenario.load(CASE1)))
+    want = json.loads(cli("identify", TWO_MODE, "--segments", "3", "--max-order", "16",
+                          "--against", CASE1, "--json"))
+    close(got, want)
+    assert got["against"] and all(m["segments"]["segments"] == 3 for m in got["modes"])
+
+
+def test_identify_with_dt_equals_the_cli_on_a_csv_it_writes(tmp_path):
+    """A record made here (two decaying modes, sampled every dt) written as CSV for the CLI and
+    given to Python as an array with its times (equal to 1e-12) or with `dt` (the CLI takes dt
+    as the median step of the printed times, an ulp off: equal to 1e-9, noise-level spreads
+    to 1e-12 absolute)."""
+    dt, n = 0.004, 1500
+    t = np.arange(n) * dt
+    y = np.column_stack([
+        np.exp(-0.3 * t) * np.cos(9.0 * t) + 0.4 * np.exp(-0.8 * t) * np.sin(23.0 * t),
+        0.7 * np.exp(-0.3 * t) * np.sin(9.0 * t + 0.2) - np.exp(-0.8 * t) * np.cos(23.0 * t),
+    ])
+    path = tmp_path / "rec.csv"
+    with open(path, "w") as f:
+        f.write("t_s,y0,y1\n")
+        for k in range(n):
+            f.write(f"{float(t[k])!r},{float(y[k, 0])!r},{float(y[k, 1])!r}\n")
+    for method in ["era", "next-era"]:
+        want = json.loads(cli("identify", path, "--method", method, "--max-order", "8", "--json"))
+        got = sorted_json(flexfly.identify(y, time=t, method=method, max_order=8))
+        close(got, want, rel=1e-12)
+        got = sorted_json(flexfly.identify(y, dt=dt, method=method, max_order=8))
+        close(got, want, rel=1e-9, abs_tol=1e-12)
+    got = flexfly.identify(y, dt=dt, max_order=8)
+    freqs = sorted(m["frequency"] for m in got["modes"])
+    assert min(abs(f - 9.0) for f in freqs) < 1e-6 and min(abs(f - 23.0) for f in freqs) < 1e-6
+
+
+@pytest.mark.parametrize("kwargs, arg", [
+    ({"max_order": 2}, "max_order"), ({"segments": 1}, "segments"), ({"window": 5}, "window"),
+    ({"decimate": 0}, "decimate"), ({"method": "prony"}, "method"),
+    ({"dt": 0.002, "time": np.arange(3000) * 0.002}, "dt"), ({"time": None}, "dt"),
+    ({"time": np.arange(3000)[::-1] * 0.002}, "time"), ({"time": np.arange(2999) * 0.002}, "time"),
+    ({"dt": -1.0, "time": None}, "dt"), ({"names": ["a"]}, "names"),
+])
+def test_identify_refuses_bad_input_naming_the_argument(kwargs, arg):
+    t, channels = two_mode_record()
+    args = {"time": t, **kwargs}
+    data = np.column_stack(list(channels.values())) if "names" in kwargs else channels
+    with pytest.raises(flexfly.FlexflyError, match=f"^{arg}"):
+        flexfly.identify(data, **args)
+
+
+def test_identify_refuses_bad_data_naming_it():
+    t, channels = two_mode_record()
+    with pytest.raises(flexfly.FlexflyError, match="^data: expected at least 50 samples"):
+        flexfly.identify({"a": channels["acc_a"][:20]}, dt=0.002)
+    bad = channels["acc_a"].copy()
+    bad[7] = np.nan
+    with pytest.raises(flexfly.FlexflyError, match="^data: expected finite numbers, found NaN at sample 7"):
+        flexfly.identify({"a": bad}, time=t)
+    with pytest.raises(flexfly.FlexflyError, match="^data: expected channels of one length"):
+        flexfly.identify({"a": bad, "b": bad[:100]}, time=t)
+    with pytest.raises(flexfly.FlexflyError, match="^data: expected a 2-D array"):
+        flexfly.identify("samples", dt=0.002)
+
+
+def test_sweep_equals_the_cli_json():
+    sc = flexfly.Scenario.load(CASE1)
+    got = flexfly.sweep(sc, "aircraft.wing_position", 0.3, 0.5, steps=3, speed_steps=151)
+    want = json.loads(cli("sweep", CASE1, "--param", "aircraft.wing_position", "--from", "0.3",
+                          "--to", "0.5", "--steps", "3", "--speed-steps", "151", "-q", "--json"))
+    close(sorted_json(got), want)
+    assert [p["value"] for p in got["points"]] == [0.3, 0.4, 0.5]
+    # A 2-D map with overrides set on the scenario (the CLI's --set), second key fastest.
+    sc2 = sc.set("aircraft.stabilizer_effectiveness", 0.2)
+    got = flexfly.sweep(sc2, "aircraft.wing_position", 0.35, 0.45, steps=2,
+                        param2="aircraft.sweep_deg", from_value2=-35.0, to_value2=-25.0, steps2=3,
+                        speed_from=0.1, speed_to=2.5, speed_steps=101)
+    want = json.loads(cli("sweep", CASE1, "--set", "aircraft.stabilizer_effectiveness=0.2",
+                          "--param", "aircraft.wing_position", "--from", "0.35", "--to", "0.45",
+                          "--steps", "2", "--param2", "aircraft.sweep_deg", "--from2", "-35",
+                          "--to2", "-25", "--steps2", "3", "--speed-from", "0.1",
+                          "--speed-to", "2.5", "--speed-steps", "101", "-q", "--json"))
+    close(sorted_json(got), want)
+    assert [(p["value"], p["value2"]) for p in got["points"]][:3] == [
+        (0.35, -35.0), (0.35, -30.0), (0.35, -25.0)]
+
+
+def test_sweep_of_a_model_file_equals_the_cli_json():
+    got = flexfly.sweep(flexfly.Scenario.load(TYPICAL), "flight.density", 0.8, 1.2, steps=3,
+                        speed_steps=101)
+    want = json.loads(cli("sweep", TYPICAL, "--param", "flight.density", "--from", "0.8",
+                          "--to", "1.2", "--steps", "3", "--speed-steps", "101", "-q", "--json"))
+    close(sorted_json(got), want)
+    assert all(p["flutter"] for p in got["points"])
+
+
+@pytest.mark.parametrize("kwargs, arg", [
+    ({"steps": 0}, "param"), ({"to_value": float("nan")}, "param"),
+    ({"speed_steps": 2}, "speed_steps"), ({"speed_from": 2.0, "speed_to": 1.0}, "speed_from"),
+    ({"param2": "aircraft.wing_position", "from_value2": 0.3, "to_value2": 0.4}, "param2"),
+    ({"param2": "aircraft.sweep_deg"}, "param2"), ({"from_value2": 1.0}, "from_value2"),
+    ({"steps": 10_000, "param2": "aircraft.sweep_deg", "from_value2": -30.0, "to_value2": -20.0,
+      "steps2": 10_000}, "steps/steps2"),
+])
+def test_sweep_refuses_bad_options_naming_the_argument(kwargs, arg):
+    args = {"param": "aircraft.wing_position", "from_value": 0.3, "to_value": 0.5, **kwargs}
+    with pytest.raises(flexfly.FlexflyError, match=f"^{arg}"):
+        flexfly.sweep(flexfly.Scenario.load(CASE1), **args)
+
+
+LONG_CALLS = {
+    # Stable turbulence flown by rk4 at 1000 steps per sample for 1e5 s: half an hour of work.
+    "simulate": "flexfly.simulate(flexfly.Scenario.load(DRYDEN).set('simulation.duration', 1e5)"
+                ".set('simulation.method', 'rk4').set('simulation.output_rate', 100.0)"
+                ".set('simulation.step', 1e-5))",
+    "monte_carlo": "flexfly.turbulence(flexfly.Scenario.load(DRYDEN), monte_carlo=100000, "
+                   "duration=1000.0)",
+    "sweep": "flexfly.sweep(sc, 'aircraft.wing_position', 0.3, 0.5, steps=20000, "
+             "speed_steps=100001)",
+}
+
+
+@pytest.mark.parametrize("call", sorted(LONG_CALLS))
+def test_ctrl_c_interrupts_a_long_call(call):
+    """SIGINT to a Python process inside a long call: KeyboardInterrupt, promptly (the call
+    alone would take minutes)."""
+    import signal
+    import sys
+    import time
+
+    child = (
+        "import sys, time, flexfly\n"
+        f"DRYDEN = {str(DRYDEN)!r}\n"
+        f"sc = flexfly.Scenario.load({str(CASE1)!r})\n"
+        "print('ready', flush=True)\n"
+        "t0 = time.monotonic()\n"
+        "try:\n"
+        f"    {LONG_CALLS[call]}\n"
+        "except KeyboardInterrupt:\n"
+        "    print(f'interrupted after {time.monotonic() - t0:.2f} s', flush=True)\n"
+        "    sys.exit(3)\n"
+        "print('finished', flush=True)\n"
+    )
+    p = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().strip() == "ready", p.stderr.read()
+        time.sleep(1.0)
+        assert p.poll() is None, "the long call ended by itself"
+        sent = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=20)
+        waited = time.monotonic() - sent
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert p.returncode == 3, (p.returncode, out, err)
+    assert out.startswith("interrupted after"), out
+    assert waited < 20.0, waited
+
+
+def test_interruptible_calls_run_from_another_thread_too():
+    """Off the main thread no signal handler runs: the call just waits for its worker and
+    gives what the main thread's call gives."""
+    import threading
+
+    sc = flexfly.Scenario.load(CASE1)
+    args = ("aircraft.wing_position", 0.3, 0.5)
+    kw = {"steps": 3, "speed_steps": 151}
+    out = {}
+    th = threading.Thread(target=lambda: out.update(r=flexfly.sweep(sc, *args, **kw)))
+    th.start()
+    th.join()
+    assert out["r"] == flexfly.sweep(sc, *args, **kw)
+    run = flexfly.simulate(sc.set("simulation.duration", 0.5))
+    got = []
+    th = threading.Thread(target=lambda: got.append(flexfly.simulate(sc.set("simulation.duration", 0.5))))
+    th.start()
+    th.join()
+    np.testing.assert_array_equal(got[0].channels["pitch"], run.channels["pitch"])
