@@ -174,6 +174,19 @@ pub struct Simulation {
     pub limits: Vec<(String, f64)>,
 }
 
+impl Simulation {
+    /// The integrator's settings for these values (method, tolerances, the rk4 step).
+    pub fn settings(&self) -> crate::integrate::Settings {
+        crate::integrate::Settings {
+            method: self.method,
+            rtol: self.rtol,
+            atol: self.atol,
+            rk4_step_s: self.step_s,
+            ..crate::integrate::Settings::default()
+        }
+    }
+}
+
 impl Default for Simulation {
     fn default() -> Self {
         Simulation {

@@ -13,7 +13,7 @@ use crate::cancel::Cancel;
 use crate::detect::{DetectionReport, Monitor};
 use crate::error::{Error, NumericError};
 use crate::inputs::GustField;
-use crate::integrate::{self, Flow, Grid, Settings, WorkStats};
+use crate::integrate::{self, Flow, Grid, WorkStats};
 use crate::model::SpeedSpec;
 use crate::model::assembly::{LimitKind, LinearSystem};
 use crate::model::matrices::MatrixModel;
@@ -910,13 +910,7 @@ pub fn run_prepared(
     let n_samples = (sim.duration_s * sim.output_rate_hz + 1e-9).floor() as usize;
     let grid = Grid { dt, n: n_samples };
     let mut gusts = GustField::new(&sc.gusts, p.speed, dt);
-    let settings = Settings {
-        method: sim.method,
-        rtol: sim.rtol,
-        atol: sim.atol,
-        rk4_step_s: sim.step_s,
-        ..Settings::default()
-    };
+    let settings = sim.settings();
     // The solver checks the limits at every accepted step; a blow-up past 1e150 in any state
     // ends the run too.
     let limits = amplitude_limits(sc, p);

@@ -180,13 +180,7 @@ impl Plan {
             dt,
             n: ((opts.settle_s + opts.duration_s) / dt).round() as usize,
         };
-        let settings = Settings {
-            method: sim.method,
-            rtol: sim.rtol,
-            atol: sim.atol,
-            rk4_step_s: sim.step_s,
-            ..Settings::default()
-        };
+        let settings = sim.settings();
         let seeds: Vec<u64> = opts
             .shard
             .range(opts.runs)
