@@ -261,7 +261,9 @@ impl Monitor {
             return lc;
         }
         if let Some(c) = &self.confirmed {
-            return self.confirmed_report(c);
+            return self
+                .bounded_after_growth(c)
+                .unwrap_or_else(|| self.confirmed_report(c));
         }
         if self.peak_rms == 0.0 && self.buf.iter().all(|v| *v == 0.0) {
             return DetectionReport {
@@ -347,7 +349,29 @@ impl Monitor {
         }
         self.last_free?;
         let w = self.crossing_frequency()?;
-        let k = self.free_rms.len().min(LCO_WINDOWS);
+        let (rate, lo, hi) = self.envelope()?;
+        let sustained = lo > 0.0 && hi <= 1.5 * lo && lo >= 0.2 * self.peak_rms;
+        (sustained && rate.abs() <= LCO_RATE).then(|| DetectionReport {
+            verdict: Verdict::LimitCycle,
+            growth_rate: rate,
+            frequency: w,
+            onset_time: self.confirmed.as_ref().and_then(|c| c.onset_time),
+            time_to_double: None,
+            window_s: self.window_s(),
+            windows: self.windows,
+            amplitudes: Vec::new(),
+        })
+    }
+
+    /// The last (up to [`LCO_WINDOWS`], at least 3) free windows' RMS envelope: its
+    /// least-squares growth rate of ln RMS [1/s], its smallest and its largest RMS.
+    fn envelope(&self) -> Option<(f64, f64, f64)> {
+        self.envelope_over(LCO_WINDOWS)
+    }
+
+    /// [`Self::envelope`] over the last `k` free windows (fewer if there are fewer, at least 3).
+    fn envelope_over(&self, k: usize) -> Option<(f64, f64, f64)> {
+        let k = self.free_rms.len().min(k);
         if k < 3 {
             return None;
         }
@@ -355,7 +379,9 @@ impl Monitor {
         let (lo, hi) = r
             .iter()
             .fold((f64::INFINITY, 0.0f64), |(a, b), x| (a.min(*x), b.max(*x)));
-        // Least-squares slope of ln RMS against window index, per second.
+        if !(lo > 0.0) {
+            return None;
+        }
         let n = k as f64;
         let mean_i = (n - 1.0) / 2.0;
         let mean_l = r.iter().map(|x| x.ln()).sum::<f64>() / n;
@@ -363,13 +389,31 @@ impl Monitor {
             let di = i as f64 - mean_i;
             (a + di * (x.ln() - mean_l), b + di * di)
         });
-        let rate = num / den / self.window_s();
-        let sustained = lo > 0.0 && hi <= 1.5 * lo && lo >= 0.2 * self.peak_rms;
-        (sustained && rate.abs() <= LCO_RATE).then(|| DetectionReport {
-            verdict: Verdict::LimitCycle,
+        Some((num / den / self.window_s(), lo, hi))
+    }
+
+    /// A saturating system whose growth (confirmed as `c`) stopped: over the later half of the
+    /// free windows since the confirmation (at least [`LCO_WINDOWS`]) the envelope neither
+    /// grows nor decays by more than [`LCO_RATE`], without the regularity of a limit cycle.
+    /// The verdict is then `neutral` (bounded), not the flutter or divergence that began it.
+    fn bounded_after_growth(&self, c: &DetectionReport) -> Option<DetectionReport> {
+        if !self.nonlinear || self.buf_forced {
+            return None;
+        }
+        let after = self
+            .windows
+            .saturating_sub(c.windows)
+            .min(self.free_rms.len());
+        let k = after / 2;
+        if k < LCO_WINDOWS {
+            return None;
+        }
+        let (rate, _, _) = self.envelope_over(k)?;
+        (rate.abs() <= LCO_RATE).then(|| DetectionReport {
+            verdict: Verdict::Neutral,
             growth_rate: rate,
-            frequency: w,
-            onset_time: self.confirmed.as_ref().and_then(|c| c.onset_time),
+            frequency: self.crossing_frequency().unwrap_or(c.frequency),
+            onset_time: c.onset_time,
             time_to_double: None,
             window_s: self.window_s(),
             windows: self.windows,
@@ -535,5 +579,28 @@ mod limit_cycle_tests {
         // Slow growth (0.3 1/s, 35 % over the last six windows) is growth, not a cycle.
         let slow = run(true, |t: f64| (0.3 * t).exp(), 6.0);
         assert_ne!(slow.verdict, Verdict::LimitCycle, "{slow:?}");
+    }
+
+    #[test]
+    fn val_growth_that_stops_short_of_a_regular_cycle_is_neutral_not_flutter() {
+        // Growth (sigma = 3 1/s) to a bounded but irregular oscillation (amplitude 1.25 to
+        // 2.25, a spread no limit cycle has): the run ends bounded, so its verdict is not the
+        // flutter that began it. A linear system's record keeps its flutter.
+        let a = |t: f64| {
+            let grow = 1.75 * (3.0 * (t - 2.0)).exp();
+            if t < 2.0 {
+                grow
+            } else {
+                1.75 + 0.5 * (5.0 * (t - 2.0)).sin()
+            }
+        };
+        let r = run(true, a, 12.0);
+        assert_eq!(r.verdict, Verdict::Neutral, "{r:?}");
+        assert!(r.growth_rate.abs() <= LCO_RATE, "{r:?}");
+        assert!(r.onset_time.is_some(), "{r:?}");
+        assert_eq!(run(false, a, 12.0).verdict, Verdict::Flutter);
+        // Growth to the end stays flutter.
+        let grows = run(true, |t: f64| (0.8 * t).exp() * 1e-3, 10.0);
+        assert_eq!(grows.verdict, Verdict::Flutter, "{grows:?}");
     }
 }

@@ -368,3 +368,43 @@ fn regress_the_growth_monitor_of_a_rate_limited_run_finishes() {
     assert!((r.t_end_s - 6.0).abs() < 1e-9, "{}", r.t_end_s);
     assert!(peak(&r, "canard_rate") <= 5.0 * (1.0 + 1e-7));
 }
+
+#[test]
+fn val_a_rate_limit_holds_an_unstable_loop_to_a_bounded_oscillation() {
+    // A stronger tip-rate gain makes the linear loop unstable (a root at +0.69 +- 19.2i 1/s,
+    // `flexfly modes`); a 5 deg/s rate limit takes authority away as the oscillation grows, and
+    // it stops growing: over 40 s the tip stays within 0.1 ft (the linear growth would multiply
+    // it by e^27). Growth was confirmed early and then stopped, so the verdict is neutral.
+    let gain = "control.law.gain=[[0.0, 1.0, 5.6, 0.6]]";
+    let sc = load(CANARD, &[gain]);
+    let rho = sc.flight.density;
+    let v = 0.9536 * sc.model().reference_speed.unwrap();
+    let worst = roots(&sc.model(), rho, v)
+        .into_iter()
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .unwrap();
+    assert!(
+        worst.re > 0.5 && (worst.im.abs() - 19.2).abs() < 0.1,
+        "{worst}"
+    );
+    let r = fly(&[
+        gain,
+        "control.surface.0.rate_limit=5",
+        "initial.pitch_deg=0.01",
+        "simulation.duration=40",
+    ]);
+    assert!((r.t_end_s - 40.0).abs() < 1e-9);
+    assert!(peak(&r, "canard_rate") <= 5.0 * (1.0 + 1e-7));
+    assert!(
+        peak(&r, "tip_deflection") < 0.1,
+        "{}",
+        peak(&r, "tip_deflection")
+    );
+    assert_eq!(
+        r.detection.verdict,
+        flexfly::detect::Verdict::Neutral,
+        "{:?}",
+        r.detection
+    );
+    assert!(r.detection.onset_time.is_some());
+}
