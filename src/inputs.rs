@@ -406,8 +406,6 @@ pub struct Shaped {
     q_sqrt: DMatrix<f64>,
     c: RowDVector<f64>,
     state: DVector<f64>,
-    next: DVector<f64>,
-    noise: DVector<f64>,
     rng: ChaCha8Rng,
     /// Index of samples[0] on the grid start + k dt.
     first_index: usize,
@@ -440,8 +438,6 @@ impl Shaped {
             q_sqrt: sym_sqrt(&qd),
             c,
             state,
-            next: DVector::zeros(n),
-            noise: DVector::zeros(n),
             rng,
             first_index: 0,
             samples: Vec::new(),
@@ -491,11 +487,9 @@ impl Shaped {
         }
         let target = t_end + self.dt;
         match self.state.len() {
-            1 => self.extend_fixed::<1>(target),
             2 => self.extend_fixed::<2>(target),
             3 => self.extend_fixed::<3>(target),
-            4 => self.extend_fixed::<4>(target),
-            _ => self.extend_dyn(target),
+            n => unreachable!("a turbulence filter of {n} states: Dryden's has 2, von Karman's 3"),
         }
     }
 
@@ -504,9 +498,10 @@ impl Shaped {
         self.start + (self.first_index + self.samples.len()) as f64 * self.dt <= target
     }
 
-    /// [`Self::extend_dyn`] for a filter of `N` states, on the stack: the filters have 1 to 4
-    /// states, where loops of run-time length and heap vectors cost more than the arithmetic.
-    /// The sums run in the same order, so the samples are the same bits.
+    /// Samples the filter of `N` states on the grid until [`Self::wants_more`] says stop:
+    /// state' = phi state + q_sqrt noise, w = c state, on the stack (loops of run-time length
+    /// and heap vectors cost more than the arithmetic at 2 or 3 states). The sums run in
+    /// gemv's order, and c . state from 0 in index order as RowDVector::dot does.
     fn extend_fixed<const N: usize>(&mut self, target: f64) {
         let mut phi = [[0.0; N]; N];
         let mut q = [[0.0; N]; N];
@@ -544,43 +539,6 @@ impl Shaped {
             self.samples.push(w);
         }
         self.state.copy_from_slice(&s);
-    }
-
-    /// Samples the filter on the grid until [`Self::wants_more`] says stop:
-    /// state' = phi state + q_sqrt noise, w = c state.
-    fn extend_dyn(&mut self, target: f64) {
-        while self.wants_more(target) {
-            for v in self.noise.iter_mut() {
-                *v = StandardNormal.sample(&mut self.rng);
-            }
-            // next = phi state + q_sqrt noise in place, by index (two gemv calls cost more than
-            // the arithmetic). The sums run in gemv's order, so the samples are the same bits.
-            let n = self.state.len();
-            let (phi, q, s, z) = (
-                self.phi.as_slice(),
-                self.q_sqrt.as_slice(),
-                self.state.as_slice(),
-                self.noise.as_slice(),
-            );
-            for (i, out) in self.next.iter_mut().enumerate() {
-                let mut acc = phi[i] * s[0];
-                for j in 1..n {
-                    acc += phi[i + j * n] * s[j];
-                }
-                for j in 0..n {
-                    acc += q[i + j * n] * z[j];
-                }
-                *out = acc;
-            }
-            std::mem::swap(&mut self.state, &mut self.next);
-            // c s from 0 in index order: the bits of RowDVector::dot, without the transposed
-            // temporary it needs (one heap allocation a sample).
-            let mut w = 0.0;
-            for (c, s) in self.c.iter().zip(self.state.iter()) {
-                w += c * s;
-            }
-            self.samples.push(w);
-        }
     }
 
     /// Whether `other` samples on the same grid over the same span.
