@@ -188,7 +188,34 @@ pub fn svd(m: DMatrix<f64>) -> Option<nalgebra::SVD<f64, nalgebra::Dyn, nalgebra
     if m.is_empty() || !m.iter().all(|v| v.is_finite()) {
         return None;
     }
+    let (r, c) = m.shape();
+    if c >= 2 * r {
+        return svd_wide(&m);
+    }
+    if r >= 2 * c {
+        return svd_wide(&m.transpose()).map(|s| nalgebra::SVD {
+            u: s.v_t.map(|vt| vt.transpose()),
+            v_t: s.u.map(|u| u.transpose()),
+            singular_values: s.singular_values,
+        });
+    }
+    square_svd(m)
+}
+
+fn square_svd(m: DMatrix<f64>) -> Option<nalgebra::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>> {
     bounded_svd(m.clone()).or_else(|| svd_faer(&m))
+}
+
+/// The SVD of a wide `m` (r x c, c >= 2r) through the QR factors of its transpose, as
+/// LAPACK's `dgesvd` does: m^T = Q R gives m = R^T Q^T, so with R^T = U S W^T the SVD is
+/// U S (Q W)^T. The iteration then runs on r x r instead of carrying c-long rotations: an ERA
+/// Hankel matrix of a growth monitor window is 12 x 60.
+fn svd_wide(m: &DMatrix<f64>) -> Option<nalgebra::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>> {
+    let qr = m.transpose().qr();
+    let (q, rt) = (qr.q(), qr.r().transpose());
+    let mut s = square_svd(rt)?;
+    s.v_t = s.v_t.map(|wt| wt * q.transpose());
+    Some(s)
 }
 
 /// nalgebra's ordered SVD with U and V (its bits where it converges) after at most
@@ -203,6 +230,32 @@ where
     }
     let sweeps = SVD_MAX_SWEEPS * m.nrows().min(m.ncols()).max(1);
     nalgebra::SVD::try_new(m, true, true, f64::EPSILON * 5.0, sweeps)
+}
+
+/// The least-squares solution of a tall `a` x = `b`: by Householder QR where `a` has full
+/// column rank (|R_ii| above 1e-10 of the largest), which costs a fraction of the SVD a
+/// Vandermonde fit of 64 samples used to take in every growth-monitor window; otherwise the
+/// SVD's minimum-norm solution (singular values below 1e-14 of the largest dropped).
+pub fn least_squares<T>(a: DMatrix<T>, b: DMatrix<T>) -> Option<DMatrix<T>>
+where
+    T: nalgebra::ComplexField<RealField = f64>,
+{
+    let (r, c) = a.shape();
+    if r >= c && c > 0 {
+        let qr = a.clone().qr();
+        let rr = qr.r();
+        let diag: Vec<f64> = (0..c).map(|i| rr[(i, i)].clone().modulus()).collect();
+        let big = diag.iter().copied().fold(0.0, f64::max);
+        if big.is_finite() && diag.iter().all(|&d| d > 1e-10 * big) {
+            let mut qtb = b.clone();
+            qr.q_tr_mul(&mut qtb);
+            let top = qtb.rows(0, c).into_owned();
+            if let Some(x) = rr.solve_upper_triangular(&top) {
+                return Some(x);
+            }
+        }
+    }
+    bounded_svd(a).and_then(|s| s.solve(&b, 1e-14).ok())
 }
 
 /// Implicit-shift QR sweeps allowed per singular value in [`svd`] before faer takes over (two
@@ -331,6 +384,60 @@ mod tests {
                 .all(|w| w[0] >= w[1])
         );
         assert!(svd(DMatrix::from_element(2, 2, f64::NAN)).is_none());
+    }
+
+    /// The QR-first SVD of a wide or tall matrix (a rank-3 12 x 60 Hankel-like one, as ERA's)
+    /// against nalgebra's direct SVD: the same singular values, U S V^T = m, orthonormal
+    /// factors.
+    #[test]
+    fn val_wide_and_tall_svd_agree_with_the_direct_one() {
+        let m = DMatrix::from_fn(12, 60, |i, j| {
+            let t = (i + j) as f64 * 0.05;
+            (-0.3 * t).exp() * (7.0 * t).cos() + 0.2 * (-1.1 * t).exp() + 1e-3 * (i * j % 5) as f64
+        });
+        for m in [m.clone(), m.transpose()] {
+            let q = svd(m.clone()).unwrap();
+            let n = nalgebra::SVD::new(m.clone(), true, true);
+            let (u, vt) = (q.u.as_ref().unwrap(), q.v_t.as_ref().unwrap());
+            let back = u * DMatrix::from_diagonal(&q.singular_values) * vt;
+            assert!((back - &m).amax() < 1e-13 * m.amax());
+            let k = q.singular_values.len();
+            assert!((u.transpose() * u - DMatrix::identity(k, k)).amax() < 1e-13);
+            assert!((vt * vt.transpose() - DMatrix::identity(k, k)).amax() < 1e-13);
+            let mut a: Vec<f64> = q.singular_values.iter().copied().collect();
+            let mut b: Vec<f64> = n.singular_values.iter().copied().collect();
+            a.sort_by(|x, y| y.total_cmp(x));
+            b.sort_by(|x, y| y.total_cmp(x));
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x - y).abs() < 1e-13 * b[0], "{x} vs {y}");
+            }
+        }
+    }
+
+    /// QR least squares against the SVD's solution of a full-rank complex Vandermonde fit, and
+    /// the SVD's minimum-norm one where the columns repeat.
+    #[test]
+    fn val_least_squares_matches_the_svd_solution() {
+        let z = [C64::new(0.9, 0.3), C64::new(0.9, -0.3), C64::new(0.5, 0.0)];
+        let v = DMatrix::from_fn(64, 3, |k, i| z[i].powu(k as u32));
+        let y = DMatrix::from_fn(64, 2, |k, c| {
+            C64::new(((k * (c + 2)) % 7) as f64 - 3.0, 0.0)
+        });
+        let qr = least_squares(v.clone(), y.clone()).unwrap();
+        let sv = nalgebra::SVD::new(v.clone(), true, true)
+            .solve(&y, 1e-14)
+            .unwrap();
+        assert!(
+            (&qr - &sv).camax() < 1e-12 * sv.camax(),
+            "{}",
+            (&qr - &sv).camax()
+        );
+        let rep = DMatrix::from_fn(64, 2, |k, _| z[0].powu(k as u32));
+        let x = least_squares(rep.clone(), y.clone()).unwrap();
+        let sv = nalgebra::SVD::new(rep, true, true)
+            .solve(&y, 1e-14)
+            .unwrap();
+        assert!((&x - &sv).camax() < 1e-10 * sv.camax());
     }
 
     #[test]

@@ -179,7 +179,8 @@ pub struct Prepared {
     /// DOFs and their rates (unless the model says `coordinate_channels = false`), the
     /// model's outputs, then the gust.
     pub channels: Vec<Channel>,
-    /// Rows of the growth monitor: the state with the neutral rigid-body subspace projected out.
+    /// Rows of the growth monitor: the independent ones of the coordinates and rates with the
+    /// neutral rigid-body subspace projected out.
     monitor: DMatrix<f64>,
     monitor_order: usize,
     pub x0: DVector<f64>,
@@ -419,7 +420,46 @@ fn monitor_rows(sys: &LinearSystem) -> Result<(DMatrix<f64>, usize), NumericErro
             t_s: 0.0,
         });
     }
+    if r > 0 {
+        rows = independent_rows(&rows);
+    }
     Ok((rows, nm - r))
+}
+
+/// Relative residual below which a projected row adds no new signal.
+const DEPENDENT_ROW: f64 = 1e-8;
+
+/// The rows of `m` (in their order) that pivoted Gram-Schmidt on the unit-scaled rows keeps:
+/// projecting out the r neutral roots leaves 2n coordinate and rate rows of rank 2n - r (four
+/// of six for the paper aircraft), and the dependent ones only enlarge the monitor's Hankel
+/// matrix without adding a root.
+fn independent_rows(m: &DMatrix<f64>) -> DMatrix<f64> {
+    let unit: Vec<DVector<f64>> = m
+        .row_iter()
+        .map(|r| {
+            let v = r.transpose();
+            let n = v.norm();
+            if n > 0.0 { v / n } else { v }
+        })
+        .collect();
+    let mut resid = unit.clone();
+    let mut keep = Vec::new();
+    loop {
+        let best = (0..resid.len())
+            .filter(|i| !keep.contains(i))
+            .max_by(|&a, &b| resid[a].norm().total_cmp(&resid[b].norm()));
+        let Some(b) = best.filter(|&b| resid[b].norm() > DEPENDENT_ROW) else {
+            break;
+        };
+        keep.push(b);
+        let q = &resid[b] / resid[b].norm();
+        for v in resid.iter_mut() {
+            let d = q.dot(v);
+            *v -= &q * d;
+        }
+    }
+    keep.sort_unstable();
+    DMatrix::from_fn(keep.len(), m.ncols(), |i, j| m[(keep[i], j)])
 }
 
 /// The channel and monitor rows in the run's coordinates, the per-chunk products and
@@ -433,17 +473,17 @@ struct Outputs<'o, 'b> {
     /// Limits by channel index, in `simulation.limit` order: |c . x| > limit stops the run.
     limits: &'o [(usize, f64)],
     gust_spans: Vec<(f64, f64)>,
-    /// C (channels x states), in run coordinates once `coordinates` ran.
+    /// C (channels x states) with the monitor rows M below it unless they are C's first rows
+    /// (no rigid-body projection), in run coordinates once `coordinates` ran: one product
+    /// [C; M] X per chunk gives the values and the monitored signals.
     c: DMatrix<f64>,
     d: Vec<f64>,
-    /// Monitor rows in run coordinates; `None`: they are the first rows of C (no rigid-body
-    /// projection), so Z is the top of Y.
-    m: Option<DMatrix<f64>>,
+    /// The first row of the monitored signals in Y (0 or the channel count).
+    monitor_row: usize,
     /// T where the states are modal (x = T z), for observers of the state.
     t: Option<DMatrix<f64>>,
     wants_state: bool,
     y: DMatrix<f64>,
-    z: DMatrix<f64>,
     x: DVector<f64>,
     monitor: Monitor,
     peaks: Vec<(f64, f64)>,
@@ -519,14 +559,14 @@ impl Outputs<'_, '_> {
     /// the first sample past it (a strided pass along its row of Y); the run stops at the
     /// earliest, naming the first limit in order that it passes.
     fn first_past_limit(&mut self, len: usize, c: &integrate::StateChunk<'_>) -> usize {
-        let nch = self.d.len();
+        let ld = self.y.nrows();
         let ys = self.y.as_slice();
         let first = self
             .limits
             .iter()
             .filter_map(|&(i, lim)| {
-                let j = (0..len).find(|&j| ys[j * nch + i].abs() > lim)?;
-                Some((j, i, ys[j * nch + i], lim))
+                let j = (0..len).find(|&j| ys[j * ld + i].abs() > lim)?;
+                Some((j, i, ys[j * ld + i], lim))
             })
             .min_by_key(|&(j, ..)| j);
         match first {
@@ -543,8 +583,14 @@ impl Outputs<'_, '_> {
     fn write_values(&mut self, start: usize, end: usize, c: &integrate::StateChunk<'_>) -> usize {
         let nch = self.d.len();
         // Column j of Y is row j of the row-major chunk: a copy, then d w_g per value.
-        self.v_chunk
-            .extend_from_slice(&self.y.as_slice()[..end * nch]);
+        let ys = self.y.as_slice();
+        if self.y.nrows() == nch {
+            self.v_chunk.extend_from_slice(&ys[..end * nch]);
+        } else {
+            for col in ys.chunks_exact(self.y.nrows()).take(end) {
+                self.v_chunk.extend_from_slice(&col[..nch]);
+            }
+        }
         let top = &mut self.scratch;
         top.iter_mut().for_each(|m| *m = 0.0);
         for (out, &w) in self.v_chunk[start..].chunks_exact_mut(nch).zip(c.w_g) {
@@ -583,7 +629,7 @@ impl Outputs<'_, '_> {
         mut flow: Flow,
         c: &integrate::StateChunk<'_>,
     ) -> (usize, Flow) {
-        let nch = self.d.len();
+        let (ld, at) = (self.y.nrows(), self.monitor_row);
         let rows = self.p.monitor.nrows();
         for j in 0..end {
             let t = c.t_s[j];
@@ -612,10 +658,7 @@ impl Outputs<'_, '_> {
                 .gust_spans
                 .iter()
                 .any(|&(a, b)| t >= a && t <= b + 0.05);
-            let z = match &self.m {
-                Some(_) => &self.z.as_slice()[j * rows..(j + 1) * rows],
-                None => &self.y.as_slice()[j * nch..j * nch + rows],
-            };
+            let z = &self.y.as_slice()[j * ld + at..j * ld + at + rows];
             if let Some(rep) = self.monitor.push(t, z, forced) {
                 self.events.push((t, true, format!("growth confirmed: {} (sigma = {:+.3} 1/s, omega = {:.2} rad/s, onset t = {:.3} s)", rep.verdict.name(), rep.growth_rate, rep.frequency, rep.onset_time.unwrap_or(t))));
                 if self.sc.detection.stop_on_growth {
@@ -673,7 +716,6 @@ impl integrate::ChunkSink for Outputs<'_, '_> {
     fn coordinates(&mut self, t: Option<&DMatrix<f64>>) {
         if let Some(t) = t {
             self.c = &self.c * t;
-            self.m = self.m.take().map(|m| m * t);
             self.t = Some(t.clone());
         }
     }
@@ -683,14 +725,10 @@ impl integrate::ChunkSink for Outputs<'_, '_> {
         if self.y.ncols() < len {
             // Only the first chunk can be wider than the scratch (sized for CHUNK_COLUMNS).
             self.y = DMatrix::zeros(self.c.nrows(), len);
-            self.z = DMatrix::zeros(self.m.as_ref().map_or(0, |m| m.nrows()), len);
         }
         self.y
             .columns_mut(0, len)
             .gemm(1.0, &self.c, &c.states, 0.0);
-        if let Some(m) = &self.m {
-            self.z.columns_mut(0, len).gemm(1.0, m, &c.states, 0.0);
-        }
         self.samples(len, c)
     }
 
@@ -751,10 +789,19 @@ impl<'o, 'b> Outputs<'o, 'b> {
         let width = integrate::CHUNK_COLUMNS;
         let c = DMatrix::from_fn(nch, total, |i, j| p.channels[i].c[j]);
         let rows = p.monitor.nrows();
-        let m = if rows <= nch && c.rows(0, rows) == p.monitor {
-            None
+        let (c, monitor_row) = if rows <= nch && c.rows(0, rows) == p.monitor {
+            (c, 0)
         } else {
-            Some(p.monitor.clone())
+            (
+                DMatrix::from_fn(nch + rows, total, |i, j| {
+                    if i < nch {
+                        c[(i, j)]
+                    } else {
+                        p.monitor[(i - nch, j)]
+                    }
+                }),
+                nch,
+            )
         };
         let wants_state = observers.wants_state();
         let nonlinear = !p.sys.saturations.is_empty();
@@ -775,11 +822,10 @@ impl<'o, 'b> Outputs<'o, 'b> {
                 .iter()
                 .map(|g| (g.start, g.end_s(p.speed).unwrap_or(f64::INFINITY)))
                 .collect(),
-            z: DMatrix::zeros(m.as_ref().map_or(0, |m| m.nrows()), width),
-            y: DMatrix::zeros(nch, width),
+            y: DMatrix::zeros(c.nrows(), width),
             c,
             d: p.channels.iter().map(|ch| ch.d).collect(),
-            m,
+            monitor_row,
             t: None,
             wants_state,
             x: DVector::zeros(total),

@@ -271,7 +271,7 @@ fn modal_amplitudes(outputs: &[Vec<f64>], scale: &[f64], z: &[C64]) -> Vec<f64> 
     }
     let v = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
     let y = DMatrix::from_fn(n, p, |k, c| C64::new(outputs[k][c] * scale[c], 0.0));
-    let Some(Ok(c)) = crate::linalg::bounded_svd(v.clone()).map(|s| s.solve(&y, 1e-14)) else {
+    let Some(c) = crate::linalg::least_squares(v, y) else {
         return vec![f64::NAN; m];
     };
     (0..m)

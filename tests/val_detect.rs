@@ -145,3 +145,34 @@ fn stop_on_growth_ends_the_run_and_keeps_the_history() {
     }
     assert_eq!(rep.detection.verdict, Verdict::Flutter);
 }
+
+/// The monitor of the free-free paper aircraft: the three coordinates and their rates with the
+/// double zero root (altitude and steady climb) projected out have rank 2n - 2 = 4, and the
+/// monitor keeps four independent rows that do not see that root: M v = 0 for every vector of
+/// the null space of A^2 (computed here by an SVD of A^2, independently of the projector).
+#[test]
+fn val_monitor_rows_are_independent_and_blind_to_the_rigid_body_roots() {
+    let sc = at(0.8);
+    let p = simulate::prepare(&sc).unwrap();
+    let (m, order) = p.monitor();
+    assert_eq!((m.nrows(), order), (4, 4), "rows and ERA order");
+    let nm = p.sys.motion().nrows();
+    let mm = m.columns(0, nm).into_owned();
+    let sv = mm.clone().svd(false, false).singular_values;
+    let (big, small) = (sv.max(), sv.min());
+    assert!(small > 1e-6 * big, "rank 4: singular values {sv}");
+    let a = p.sys.motion();
+    let a2 = &a * &a;
+    let svd = a2.clone().svd(false, true);
+    let vt = svd.v_t.unwrap();
+    let scale = a2.amax();
+    let null: Vec<_> = (0..vt.nrows())
+        .filter(|&i| svd.singular_values[i] < 1e-10 * scale)
+        .map(|i| vt.row(i).transpose())
+        .collect();
+    assert_eq!(null.len(), 2, "the double zero root's null space of A^2");
+    for v in null {
+        let seen = (&mm * &v).amax();
+        assert!(seen < 1e-9 * mm.amax(), "M v = {seen}");
+    }
+}
