@@ -91,11 +91,21 @@ pub const MAX_AXIS_STEPS: usize = 1_000_000;
 /// Most points of a sweep.
 pub const MAX_POINTS: usize = 10_000_000;
 
-/// The speed search at each sweep point: `speeds` ratios of the reference speed from
-/// `from_ratio` to `to_ratio`, both included, on which the crossings are bracketed before
-/// bisection. Refuses (`search`) any but finite 0 < from < to <= [`crate::scenario::MAX_SPEED_RATIO`]
-/// and 2 ..= [`MAX_AXIS_STEPS`] + 1 speeds, then (`speed_steps`) fewer than 3 speeds.
-pub fn search(from_ratio: f64, to_ratio: f64, speeds: usize) -> Result<SearchOptions, Error> {
+/// A speed grid of `speeds` ratios of the reference speed from `from_ratio` to `to_ratio`,
+/// both ends included (every count of a range is a number of values): finite,
+/// 0 < from < to <= [`crate::scenario::MAX_SPEED_RATIO`], 2 ..= [`MAX_AXIS_STEPS`] + 1
+/// speeds, or [`Error::InvalidParameter`] naming `speed_grid`. Returns the grid's intervals,
+/// speeds - 1, which is what the searches and loci take.
+pub fn speed_grid(from_ratio: f64, to_ratio: f64, speeds: usize) -> Result<usize, Error> {
+    grid("speed_grid", from_ratio, to_ratio, speeds)
+}
+
+fn grid(
+    parameter: &'static str,
+    from_ratio: f64,
+    to_ratio: f64,
+    speeds: usize,
+) -> Result<usize, Error> {
     use crate::io::short_number;
     let max = crate::scenario::MAX_SPEED_RATIO;
     if !(from_ratio.is_finite()
@@ -106,7 +116,7 @@ pub fn search(from_ratio: f64, to_ratio: f64, speeds: usize) -> Result<SearchOpt
         && (2..=MAX_AXIS_STEPS + 1).contains(&speeds))
     {
         return Err(Error::InvalidParameter {
-            parameter: "search",
+            parameter,
             expected: format!(
                 "0 < from < to <= {max} and 2 ..= {} speeds",
                 MAX_AXIS_STEPS + 1
@@ -118,6 +128,15 @@ pub fn search(from_ratio: f64, to_ratio: f64, speeds: usize) -> Result<SearchOpt
             ),
         });
     }
+    Ok(speeds - 1)
+}
+
+/// The speed search at each sweep point: `speeds` ratios of the reference speed from
+/// `from_ratio` to `to_ratio`, both included, on which the crossings are bracketed before
+/// bisection. Refuses (`search`) what [`speed_grid`] refuses, then (`speed_steps`) fewer than
+/// 3 speeds.
+pub fn search(from_ratio: f64, to_ratio: f64, speeds: usize) -> Result<SearchOptions, Error> {
+    let steps = grid("search", from_ratio, to_ratio, speeds)?;
     if speeds < 3 {
         return Err(Error::InvalidParameter {
             parameter: "speed_steps",
@@ -128,7 +147,7 @@ pub fn search(from_ratio: f64, to_ratio: f64, speeds: usize) -> Result<SearchOpt
     Ok(SearchOptions {
         from_ratio,
         to_ratio,
-        steps: speeds - 1,
+        steps,
         ..SearchOptions::default()
     })
 }

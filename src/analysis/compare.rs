@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::aero::{self, Theory};
-use crate::analysis::general::Stability;
+use crate::analysis::general::{LocusPoint, Stability};
 use crate::error::NumericError;
 use crate::model::Model;
 use crate::stability::Critical;
@@ -70,7 +70,48 @@ impl Default for CompareOptions {
     }
 }
 
+/// The compare figure's root loci end at this V/V_DC (or at `to_ratio`, below it) ...
+pub const FIGURE_LOCUS_TO_RATIO: f64 = 1.5;
+/// ... in this many speed intervals: enough for the loci to read as curves.
+pub const FIGURE_LOCUS_STEPS: usize = 280;
+
+/// Both theories' root loci for the compare figure: quasi-steady and the unsteady theory
+/// compared, from `from_ratio` to min(`to_ratio`, [`FIGURE_LOCUS_TO_RATIO`]) V_DC in
+/// [`FIGURE_LOCUS_STEPS`] intervals. Returns (quasi-steady, unsteady, the upper V/V_DC).
+pub fn figure_loci(
+    model: &Model,
+    units: crate::units::Units,
+    name: &str,
+    theory: &Theory,
+    opts: &CompareOptions,
+) -> Result<(Vec<LocusPoint>, Vec<LocusPoint>, f64), NumericError> {
+    let to = opts.to_ratio.min(FIGURE_LOCUS_TO_RATIO);
+    let (v0, v1) = (opts.from_ratio * model.v_dc, to * model.v_dc);
+    let locus = |theory: &Theory| {
+        let mm = crate::model::paper::to_matrix_model_with(model, units, name, theory);
+        crate::analysis::general::locus(&mm, model.derived.rho, v0, v1, FIGURE_LOCUS_STEPS)
+    };
+    Ok((
+        locus(&Theory::QuasiSteady)?,
+        locus(&opts.unsteady_theory(theory))?,
+        to,
+    ))
+}
+
 impl CompareOptions {
+    /// Refuses (`steps`) a grid of fewer than 3 speeds: the crossings are bracketed between
+    /// grid speeds, the first of which is the search's lower end.
+    pub fn check(&self) -> Result<(), crate::error::Error> {
+        if self.steps < 2 {
+            return Err(crate::error::Error::InvalidParameter {
+                parameter: "steps",
+                expected: "at least 3 speeds".into(),
+                found: (self.steps + 1).to_string(),
+            });
+        }
+        Ok(())
+    }
+
     /// The unsteady theory compared for a scenario flying `theory`: its own when unsteady,
     /// else [`Self::unsteady`].
     pub fn unsteady_theory(&self, theory: &Theory) -> Theory {

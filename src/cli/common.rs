@@ -89,6 +89,10 @@ pub fn flag(parameter: &str) -> String {
         "turbulence" => "--turbulence",
         "noise" => "--noise",
         "search" => "--speed-from/--speed-to/--speed-steps",
+        "speed_grid" => "--from/--to/--steps",
+        "tolerance" => "--tolerance",
+        "window_s" => "--window",
+        "margin" => "--margin",
         "speed_steps" => "--speed-steps",
         "points" => "--steps/--steps2",
         "spectrum" => "--spectrum",
@@ -266,29 +270,6 @@ pub fn paper_model(sc: &Scenario) -> Option<flexfly::model::Model> {
 
 /// Most grid intervals of `stability`, `locus`, `compare` (the library's most per sweep axis).
 pub const MAX_STEPS: usize = flexfly::sweep::MAX_AXIS_STEPS;
-
-/// A speed grid --from/--to (ratios of the reference speed) of `speeds` values, both ends
-/// included (every `--steps`-like flag counts values, as `sweep --steps` does): finite,
-/// 0 < from < to <= 1000, 2 <= speeds <= 1e6 + 1. Returns the grid's intervals, speeds - 1,
-/// which is what the library's searches take.
-pub fn speed_grid(flags: &str, from: f64, to: f64, speeds: usize) -> anyhow::Result<usize> {
-    if !(from.is_finite()
-        && to.is_finite()
-        && from > 0.0
-        && to > from
-        && to <= scenario::MAX_SPEED_RATIO
-        && (2..=MAX_STEPS + 1).contains(&speeds))
-    {
-        return Err(bad(format!(
-            "{flags}: expected 0 < from < to <= {} and 2 ..= {} speeds, found {} .. {}, {speeds}",
-            scenario::MAX_SPEED_RATIO,
-            MAX_STEPS + 1,
-            short_number(from),
-            short_number(to),
-        )));
-    }
-    Ok(speeds - 1)
-}
 
 /// A finite number for flag `flag` within `lo ..= hi`.
 pub fn check_number(flag: &str, x: f64, lo: f64, hi: f64) -> anyhow::Result<()> {

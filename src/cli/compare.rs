@@ -53,11 +53,6 @@ pub struct Args {
     json: bool,
 }
 
-/// The figure's root loci end at this V/V_DC (or at --to, below it) ...
-const LOCUS_TO_RATIO: f64 = 1.5;
-/// ... in this many speed intervals.
-const LOCUS_STEPS: usize = 280;
-
 const NOT_PAPER: &str = "compare: the theories are the paper aircraft's ([aircraft]); a model \
                          file carries its own aerodynamics";
 
@@ -101,14 +96,9 @@ fn plot_loci(
     opts: &CompareOptions,
     path: &Path,
 ) -> anyhow::Result<()> {
-    let (from, to) = (opts.from_ratio, opts.to_ratio.min(LOCUS_TO_RATIO));
-    let (v0, v1) = (from * model.v_dc, to * model.v_dc);
-    let locus = |theory: &flexfly::aero::Theory| {
-        let mm = flexfly::model::paper::to_matrix_model_with(model, sc.units, &sc.name, theory);
-        flexfly::analysis::general::locus(&mm, sc.flight.density, v0, v1, LOCUS_STEPS)
-    };
-    let qs = locus(&flexfly::aero::Theory::QuasiSteady)?;
-    let us = locus(&opts.unsteady_theory(&sc.aero))?;
+    let (qs, us, to) =
+        flexfly::analysis::compare::figure_loci(model, sc.units, &sc.name, &sc.aero, opts)?;
+    let from = opts.from_ratio;
     let title = format!(
         "{}: quasi-steady vs unsteady, V/V_DC = {from} .. {to}",
         sc.name
@@ -117,15 +107,14 @@ fn plot_loci(
     Ok(())
 }
 
-/// The speed grid's intervals from --from/--to/--steps (at least two intervals: three speeds).
+/// The speed grid's intervals from --from/--to/--steps, checked as the comparison checks them.
 fn speed_intervals(args: &Args) -> anyhow::Result<usize> {
-    let steps = common::speed_grid("--from/--to/--steps", args.from, args.to, args.steps)?;
-    if steps < 2 {
-        return Err(bad(format!(
-            "--steps: expected at least 3 speeds, found {}",
-            args.steps
-        )));
+    let steps = flexfly::sweep::speed_grid(args.from, args.to, args.steps)?;
+    CompareOptions {
+        steps,
+        ..Default::default()
     }
+    .check()?;
     Ok(steps)
 }
 

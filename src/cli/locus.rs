@@ -36,13 +36,10 @@ pub struct Args {
     rerun: RerunArgs,
 }
 
-/// Speed intervals of the stability search whose crossings the figure marks.
-const FIGURE_STABILITY_STEPS: usize = 600;
-
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     args.rerun.claim_stdout(args.csv.as_deref())?;
     let sc = common::load(&args.scenario, set)?;
-    let intervals = common::speed_grid("--from/--to/--steps", args.from, args.to, args.steps)?;
+    let intervals = flexfly::sweep::speed_grid(args.from, args.to, args.steps)?;
     common::check_plot(args.plot.as_deref())?;
     let m = sc.model();
     let (v0, v1) = common::speed_range(m.as_ref(), args.from, args.to);
@@ -61,7 +58,6 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         let search = SearchOptions {
             from_ratio: args.from,
             to_ratio: args.to,
-            steps: FIGURE_STABILITY_STEPS,
             ..SearchOptions::default()
         };
         let st = flexfly::sweep::analyze_model(&sc, &m, &search, false)?;

@@ -43,7 +43,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
     common::check_plot(args.plot.as_deref())?;
     if let Some(to) = args.to {
-        common::speed_grid("--from/--to/--steps", args.from, to, args.steps)?;
+        flexfly::sweep::speed_grid(args.from, to, args.steps)?;
     }
     let req = MarginRequest {
         from_ratio: args.from,

@@ -45,7 +45,7 @@ pub struct Args {
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
     let speeds = args.steps.unwrap_or(general::DEFAULT_STEPS + 1);
-    let steps = common::speed_grid("--from/--to/--steps", args.from, args.to, speeds)?;
+    let steps = flexfly::sweep::speed_grid(args.from, args.to, speeds)?;
     if args.method == Method::Pk {
         run_pk(&args, &sc, steps)?;
         return Ok(ExitCode::SUCCESS);

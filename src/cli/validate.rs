@@ -39,15 +39,13 @@ pub struct Args {
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     args.rerun.claim_stdout(None)?;
     let sc = common::load(&args.scenario, set)?;
-    common::check_number("--tolerance", args.tolerance, f64::MIN_POSITIVE, 1.0)?;
-    common::check_number("--window", args.window, 1e-3, 1e4)?;
-    common::check_number("--margin", args.margin, 0.0, 1e12)?;
     let opts = ValidateOptions {
         tolerance: args.tolerance,
         window_s: args.window,
         margin: args.margin,
         ..Default::default()
     };
+    opts.check()?;
     let search = FlutterSearchOptions::default();
     let v = validate::validate(&sc, &opts)?;
     let fs = args

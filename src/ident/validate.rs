@@ -42,6 +42,22 @@ impl Default for ValidateOptions {
     }
 }
 
+impl ValidateOptions {
+    /// Refuses, naming the field: a tolerance outside (0, 1], a window outside 1 ms .. 10^4 s
+    /// (`window_s`), a margin outside 0 .. 1e12. [`validate`] calls it.
+    pub fn check(&self) -> Result<(), Error> {
+        crate::error::check_range("tolerance", self.tolerance, f64::MIN_POSITIVE, 1.0)?;
+        crate::error::check_range(
+            "faded_tolerance",
+            self.faded_tolerance,
+            f64::MIN_POSITIVE,
+            1.0,
+        )?;
+        crate::error::check_range("window_s", self.window_s, 1e-3, 1e4)?;
+        crate::error::check_range("margin", self.margin, 0.0, 1e12)
+    }
+}
+
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Complex {
     pub re: f64,
@@ -633,6 +649,7 @@ fn hankel_block_rows(outputs: &[Vec<f64>], order: usize) -> Option<usize> {
 
 /// Simulates the model's free response (after its gusts) and identifies its roots.
 pub fn validate(sc: &Scenario, opts: &ValidateOptions) -> Result<Validation, Error> {
+    opts.check()?;
     let model = &sc.plant.model;
     let mut p = sg::prepare(sc)?;
     let roots = ga::labelled_roots(model.as_ref(), p.density, p.speed)?;
