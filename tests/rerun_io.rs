@@ -198,13 +198,18 @@ fn rerun_cli() -> Option<PathBuf> {
     if let Ok(p) = std::env::var("FLEXFLY_RERUN_CLI") {
         return Some(PathBuf::from(p));
     }
-    let ok = Command::new("rerun")
+    // An absolute path: the spawn test puts a wrapper named `rerun` first on PATH that execs
+    // this one, and a bare name would exec the wrapper itself, forever.
+    let found = std::env::split_paths(&std::env::var_os("PATH")?)
+        .map(|d| d.join("rerun"))
+        .find(|p| p.is_file())?;
+    let ok = Command::new(&found)
         .arg("--version")
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .status()
         .is_ok_and(|s| s.success());
-    ok.then(|| PathBuf::from("rerun"))
+    ok.then_some(found)
 }
 
 #[test]
