@@ -14,7 +14,7 @@ if [ -z "${FLEXFLY:-}" ]; then
   FLEXFLY="$CARGO_TARGET_DIR/release/flexfly"
 fi
 P=scenarios/paper
-OUT=assets/figures
+OUT="${OUT:-assets/figures}"
 mkdir -p "$OUT"
 ff() { echo "flexfly $*" >&2; "$FLEXFLY" "$@" > /dev/null; }
 

@@ -65,7 +65,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     warn_range(&opts, sc.units);
     let r = gust_loads::run(&sc, &opts)?;
     if let Some(path) = &args.plot {
-        flexfly::plot::gust_loads(&r, path)?;
+        flexfly::plot::gust_loads(&r, sc.units.length(), path)?;
     }
     if args.json {
         print_json(&serde_json::to_value(&r)?)?;

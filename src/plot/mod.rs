@@ -15,23 +15,10 @@ use crate::simulate::SimReport;
 use crate::stability::Critical;
 use crate::sweep::SweepResult;
 
-const FONT: &str = "sans-serif";
-const BENDING: RGBColor = RGBColor(31, 119, 180);
-const PITCH: RGBColor = RGBColor(214, 39, 40);
-const GREEN: RGBColor = RGBColor(44, 160, 44);
-const GREY: RGBColor = RGBColor(120, 120, 120);
-
-fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    // DejaVu Sans is bundled, so figures render the same on every machine (no system fonts).
-    ONCE.call_once(|| {
-        let _ = plotters::style::register_font(
-            FONT,
-            FontStyle::Normal,
-            include_bytes!("../assets/fonts/DejaVuSans.ttf"),
-        );
-    });
-}
+pub mod style;
+use style::*;
+// The palette's green, not plotters' pure (0, 255, 0).
+use style::GREEN;
 
 /// Checks that `path` ends in .png or .svg (before any work is done).
 pub fn check_path(path: &Path) -> Result<(), Error> {
@@ -101,67 +88,6 @@ type Chart<'a, DB> = ChartContext<'a, DB, Xy>;
 /// A chart with a second vertical axis on the right.
 type DualChart<'a, DB> = plotters::chart::DualCoordChartContext<'a, DB, Xy, Xy>;
 
-/// An axis tick as a reader writes it: at most 6 significant digits, no trailing zeros ("10",
-/// not "10.0"), and never "-0".
-fn tick(x: &f64) -> String {
-    if *x == 0.0 || !x.is_finite() || x.abs() < 1e-12 * (1.0 + x.abs()) {
-        return if x.is_finite() {
-            "0".into()
-        } else {
-            format!("{x}")
-        };
-    }
-    let text = if (1e-4..1e6).contains(&x.abs()) {
-        let decimals = (5.0 - x.abs().log10().floor()).max(0.0) as usize;
-        let t = format!("{x:.decimals$}");
-        if t.contains('.') {
-            t.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            t
-        }
-    } else {
-        format!("{x:.2e}")
-    };
-    if text
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        "0".into()
-    } else {
-        text
-    }
-}
-
-/// The legend box every figure draws: translucent white with a black border.
-fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    position: SeriesLabelPosition,
-    font_size: u32,
-) -> Res {
-    chart
-        .configure_series_labels()
-        .position(position)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, font_size))
-        .draw()
-        .map_err(e2s)
-}
-
-/// A legend key for a solid line: 24 px of `style`.
-fn line_key(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
-    move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style)
-}
-
-/// A legend key for a dashed line: 24 px in dashes of 7 with gaps of 5, as the curves (one
-/// polyline through the dash ends was drawn solid).
-fn dash_key(
-    style: ShapeStyle,
-) -> impl Fn((i32, i32)) -> DashedPathElement<std::vec::IntoIter<(i32, i32)>, i32> {
-    move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 7, 5, style)
-}
-
 // ---------------------------------------------------------------------------------------------
 // Root locus (Figs. 3, 5, 9)
 // ---------------------------------------------------------------------------------------------
@@ -202,6 +128,10 @@ fn s_plane<'a, DB: DrawingBackend>(
     Ok(chart)
 }
 
+/// The vertical pixels of an s-plane figure outside its plotting area: margins (2 x 16), the
+/// x label area (48) and the caption (about 30).
+const S_PLANE_FRAME_PX: i32 = 2 * 16 + 48 + 30;
+
 /// The s-plane extent of roots in the upper half-plane: Re padded by 5 % around them and the
 /// imaginary axis, and the top of Im (8 % above the highest root, + 1 rad/s).
 fn upper_half_extent(all: &[C64]) -> ((f64, f64), f64) {
@@ -221,7 +151,13 @@ fn upper_half_extent(all: &[C64]) -> ((f64, f64), f64) {
 }
 
 /// The flutter onset on the imaginary axis, a cross at `frequency`.
-fn draw_onset<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, frequency: f64, label: String) -> Res {
+fn draw_onset<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
+    frequency: f64,
+    label: String,
+) -> Res {
+    let label = keys.add(label, &[(0.0, frequency)]);
     chart
         .draw_series(std::iter::once(Cross::new(
             (0.0, frequency),
@@ -268,13 +204,14 @@ fn locus_general_chart<DB: DrawingBackend>(
         .collect();
     let (x, y1) = upper_half_extent(&all);
     let mut chart = s_plane(root, title, 20, x, (-0.03 * y1, y1))?;
-    let labels = draw_mode_paths(&mut chart, points)?;
-    draw_uncoupled(&mut chart, points, &labels)?;
-    draw_real_roots(&mut chart, points)?;
+    let mut keys = Keys::default();
+    let labels = draw_mode_paths(&mut chart, &mut keys, points)?;
+    draw_uncoupled(&mut chart, &mut keys, points, &labels)?;
+    draw_real_roots(&mut chart, &mut keys, points)?;
     if let Some(st) = stability {
         let symbol = st.reference_symbol();
         if let Some(r) = st.reference_speed {
-            draw_ratio_marks(&mut chart, points, r, symbol)?;
+            draw_ratio_marks(&mut chart, &mut keys, points, r, symbol)?;
         }
         if let Some(f) = st.first_flutter() {
             let at = match f.speed_ratio {
@@ -285,21 +222,22 @@ fn locus_general_chart<DB: DrawingBackend>(
                 "flutter onset V = {at}, omega = {:.2} rad/s ({})",
                 f.frequency, f.mode
             );
-            draw_onset(&mut chart, f.frequency, lbl)?;
+            draw_onset(&mut chart, &mut keys, f.frequency, lbl)?;
         }
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The colour of mode label `l` among the labels in order of first appearance.
 fn label_colour(labels: &[String], l: &str) -> RGBColor {
     let k = labels.iter().position(|x| x == l).unwrap_or(labels.len());
-    TRACE_COLORS[k % TRACE_COLORS.len()]
+    categorical(k)
 }
 
 /// The paper aircraft's uncoupled roots (upper half-plane) dashed, in their label's colour.
 fn draw_uncoupled<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
     labels: &[String],
 ) -> Res {
@@ -324,10 +262,11 @@ fn draw_uncoupled<DB: DrawingBackend>(
             .collect();
         if pts.len() >= 2 {
             let style = c.stroke_width(2);
+            let label = keys.add(format!("{l}, uncoupled"), &pts);
             chart
                 .draw_series(std::iter::once(DashedPathElement::new(pts, 8, 6, style)))
                 .map_err(e2s)?
-                .label(format!("{l}, uncoupled"))
+                .label(label)
                 .legend(dash_key(style));
         }
     }
@@ -337,6 +276,7 @@ fn draw_uncoupled<DB: DrawingBackend>(
 /// A dot with its value on each label's top root at every 0.2 of the reference speed.
 fn draw_ratio_marks<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
     reference: f64,
     symbol: &str,
@@ -370,6 +310,12 @@ fn draw_ratio_marks<DB: DrawingBackend>(
     if marks.is_empty() {
         return Ok(());
     }
+    let xy: Vec<(f64, f64)> = marks.iter().map(|(z, _)| (z.re, z.im)).collect();
+    let label = keys.add(format!("V/{symbol} marks"), &[]);
+    // Each mark with its number: the number's box is data the legend must not cover.
+    for &p in &xy {
+        keys.data(&[p]);
+    }
     chart
         .draw_series(marks.iter().map(|(z, q)| {
             EmptyElement::at((z.re, z.im))
@@ -377,7 +323,7 @@ fn draw_ratio_marks<DB: DrawingBackend>(
                 + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
         }))
         .map_err(e2s)?
-        .label(format!("V/{symbol} marks"))
+        .label(label)
         .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
     Ok(())
 }
@@ -386,6 +332,7 @@ fn draw_ratio_marks<DB: DrawingBackend>(
 /// first appearance.
 fn draw_mode_paths<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
 ) -> Result<Vec<String>, String> {
     use crate::analysis::general::RootKind;
@@ -402,7 +349,7 @@ fn draw_mode_paths<DB: DrawingBackend>(
         }
     }
     for (k, l) in labels.iter().enumerate() {
-        let c = TRACE_COLORS[k % TRACE_COLORS.len()];
+        let c = categorical(k);
         let pts: Vec<(f64, f64)> = points
             .iter()
             .filter_map(|p| {
@@ -414,10 +361,11 @@ fn draw_mode_paths<DB: DrawingBackend>(
             .map(|r| (r.lambda.re, r.lambda.im))
             .collect();
         if pts.len() >= 2 {
+            let label = keys.add(l.clone(), &pts);
             chart
                 .draw_series(LineSeries::new(pts, c.stroke_width(3)))
                 .map_err(e2s)?
-                .label(l.clone())
+                .label(label)
                 .legend(line_key(c.stroke_width(3)));
         }
     }
@@ -427,6 +375,7 @@ fn draw_mode_paths<DB: DrawingBackend>(
 /// The real roots (not the zero roots) of every speed as small grey points on the real axis.
 fn draw_real_roots<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
 ) -> Res {
     use crate::analysis::general::RootKind;
@@ -440,10 +389,14 @@ fn draw_real_roots<DB: DrawingBackend>(
         })
         .collect();
     if !real.is_empty() {
+        let label = keys.add("real roots (all speeds)", &[]);
+        for &p in &real {
+            keys.data(&[p]);
+        }
         chart
             .draw_series(real.into_iter().map(|xy| Circle::new(xy, 2, GREY.filled())))
             .map_err(e2s)?
-            .label("real roots (all speeds)")
+            .label(label)
             .legend(|(x, y)| Circle::new((x + 12, y), 3, GREY.filled()));
     }
     Ok(())
@@ -481,13 +434,26 @@ fn compare_chart<DB: DrawingBackend>(
         all.iter().map(|z| z.0).fold(0.0, f64::max),
         0.05,
     );
-    let y1 = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.08 + 1.0;
+    // Room above the loci for the legend (its entries are long: no corner of the data is
+    // free): the curves, and the flutter rows of the first three theories.
+    let entries = curves.iter().filter(|c| c.points.len() >= 2).count()
+        + cmp
+            .rows
+            .iter()
+            .take(3)
+            .filter(|r| r.flutter_speed_ratio.is_some() && r.flutter_frequency.is_some())
+            .count();
+    let (_, legend_h) = legend_size(&vec![String::from("x"); entries], LEGEND);
+    let plot_h = root.dim_in_pixel().1 as i32 - S_PLANE_FRAME_PX;
+    let ymax = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.04 + 1.0;
+    let y1 = headroom(0.0, ymax, legend_h + 12, plot_h);
     let mut chart = s_plane(root, title, 20, (x0, x1), (0.0, y1))?;
+    let mut keys = Keys::default();
     for curve in curves {
-        draw_compare_curve(&mut chart, curve)?;
+        draw_compare_curve(&mut chart, &mut keys, curve)?;
     }
-    draw_theory_flutter(&mut chart, cmp)?;
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)
+    draw_theory_flutter(&mut chart, &mut keys, cmp)?;
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// One curve of the `compare` locus.
@@ -542,7 +508,11 @@ fn compare_curves(
 }
 
 /// A curve of two points or more: dashed (unsteady) or solid (quasi-steady).
-fn draw_compare_curve<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, curve: Curve) -> Res {
+fn draw_compare_curve<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
+    curve: Curve,
+) -> Res {
     let Curve {
         name,
         points,
@@ -552,6 +522,7 @@ fn draw_compare_curve<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, curve: Curv
     if points.len() < 2 {
         return Ok(());
     }
+    let name = keys.add(name, &points);
     if dashed {
         chart
             .draw_series(DashedLineSeries::new(points, 8, 6, c.stroke_width(3)))
@@ -571,23 +542,24 @@ fn draw_compare_curve<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, curve: Curv
 /// Each theory's flutter point (of the first three rows) as a cross on the imaginary axis.
 fn draw_theory_flutter<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     cmp: &crate::analysis::compare::Comparison,
 ) -> Res {
-    let marks = [
-        (0usize, BLACK),
-        (1, RGBColor(148, 103, 189)),
-        (2, RGBColor(255, 127, 14)),
-    ];
+    let marks = [(0usize, BLACK), (1, PURPLE), (2, ORANGE)];
     for (i, c) in marks {
         let Some(r) = cmp.rows.get(i) else { continue };
         if let (Some(v), Some(w)) = (r.flutter_speed_ratio, r.flutter_frequency) {
+            let label = keys.add(
+                format!(
+                    "flutter, {}: {v:.4} V_DC, {w:.2} rad/s ({})",
+                    r.theory, r.method
+                ),
+                &[(0.0, w)],
+            );
             chart
                 .draw_series(std::iter::once(Cross::new((0.0, w), 9, c.stroke_width(3))))
                 .map_err(e2s)?
-                .label(format!(
-                    "flutter, {}: {v:.4} V_DC, {w:.2} rad/s ({})",
-                    r.theory, r.method
-                ))
+                .label(label)
                 .legend(move |(x, y)| Cross::new((x + 12, y), 6, c.stroke_width(2)));
         }
     }
@@ -627,14 +599,7 @@ pub fn sweep(r: &SweepResult, against_static_margin: bool, path: &Path) -> Resul
 /// Most curves in a family plot; more values of the first key make a map.
 pub const FAMILY_MAX: usize = 6;
 
-const FAMILY: [RGBColor; FAMILY_MAX] = [
-    PITCH,
-    BENDING,
-    GREEN,
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(140, 86, 75),
-];
+const FAMILY: [RGBColor; FAMILY_MAX] = CATEGORICAL;
 
 /// Instability speeds against the inner key (or the static margin), one colour per value of the
 /// outer key: V_F solid, V_DA (Eq. 4) dashed, the dynamic divergence as circles.
@@ -665,10 +630,11 @@ fn family_chart<DB: DrawingBackend>(
     } else {
         r.points.len().max(1)
     };
+    let mut keys = Keys::default();
     for (row, pts) in r.points.chunks(per_row).enumerate() {
-        draw_family_member(&mut chart, &fam, row, pts)?;
+        draw_family_member(&mut chart, &mut keys, &fam, row, pts)?;
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+    draw_legend(&mut chart, &keys, &[], SMALL).map(|_| ())
 }
 
 /// A family plot of a sweep: one curve set per value of the outer key.
@@ -779,6 +745,7 @@ fn family_axes<'a, DB: DrawingBackend>(
 /// dynamic divergence as circles, in the row's colour.
 fn draw_family_member<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     fam: &Family,
     row: usize,
     pts: &[crate::sweep::Point],
@@ -794,33 +761,38 @@ fn draw_family_member<DB: DrawingBackend>(
         _ => String::new(),
     };
     for (i, run) in fam.runs(pts, 0).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(LineSeries::new(run, c.stroke_width(3)))
             .map_err(e2s)?;
         if i == 0 {
-            s.label(format!("{name} V_F / V_DC").trim().to_string())
+            s.label(keys.add(format!("{name} V_F / V_DC").trim(), &[]))
                 .legend(line_key(c.stroke_width(3)));
         }
     }
     for (i, run) in fam.runs(pts, 1).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(DashedLineSeries::new(run, 8, 5, c.stroke_width(2)))
             .map_err(e2s)?;
         if i == 0 {
-            s.label(format!("{name} V_DA / V_DC, Eq. (4)").trim().to_string())
+            s.label(keys.add(format!("{name} V_DA / V_DC, Eq. (4)").trim(), &[]))
                 .legend(dash_key(c.stroke_width(1)));
         }
     }
     let dynm: Vec<(f64, f64)> = fam.runs(pts, 2).into_iter().flatten().collect();
     if !dynm.is_empty() {
+        let label = keys.add(
+            format!("{name} V_DA / V_DC, real root through zero").trim(),
+            &[],
+        );
+        for &p in &dynm {
+            keys.data(&[p]);
+        }
         chart
             .draw_series(dynm.iter().map(|&p| Circle::new(p, 3, c.stroke_width(1))))
             .map_err(e2s)?
-            .label(
-                format!("{name} V_DA / V_DC, real root through zero")
-                    .trim()
-                    .to_string(),
-            )
+            .label(label)
             .legend(move |(x, y)| Circle::new((x + 12, y), 3, c.stroke_width(1)));
     }
     Ok(())
@@ -834,13 +806,27 @@ fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResul
     let curves = SweepCurves::new(r);
     let mut chart = instability_axes(&top, r, &curves)?;
     draw_statically_unstable(&mut chart, &curves)?;
-    draw_instability_curves(&mut chart, &curves)?;
+    let mut keys = draw_instability_curves(&mut chart, &curves)?;
     chart
         .draw_secondary_series(LineSeries::new(curves.sm.clone(), GREEN.stroke_width(2)))
         .map_err(e2s)?
-        .label("static margin / l (right axis)")
+        .label(keys.add("static margin / l (right axis)", &[]))
         .legend(line_key(GREEN.stroke_width(2)));
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)?;
+    // The static margin is in the right axis' coordinates: its pixels, for the legend.
+    let sm: Vec<(i32, i32)> = {
+        let base = chart.plotting_area().get_base_pixel();
+        let sec = chart.borrow_secondary();
+        let line: Vec<(i32, i32)> = curves
+            .sm
+            .iter()
+            .map(|p| {
+                let q = sec.backend_coord(p);
+                (q.0 - base.0, q.1 - base.1)
+            })
+            .collect();
+        densify(&[line])
+    };
+    draw_legend(&mut chart, &keys, &sm, LEGEND)?;
     flutter_frequency_panel(&bottom, r, &curves)
 }
 
@@ -1028,27 +1014,34 @@ fn draw_statically_unstable<DB: DrawingBackend>(
 fn draw_instability_curves<DB: DrawingBackend>(
     chart: &mut DualChart<'_, DB>,
     c: &SweepCurves,
-) -> Res {
+) -> Result<Keys, String> {
+    let mut keys = Keys::default();
     let marker = c.marker;
     for (i, run) in c.runs(&c.flutter).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(marker))
             .map_err(e2s)?;
         if i == 0 {
-            s.label("V_F / V_DC, body-freedom flutter")
+            s.label(keys.add("V_F / V_DC, body-freedom flutter", &[]))
                 .legend(line_key(PITCH.stroke_width(3)));
         }
     }
     for (i, run) in c.runs(&c.stat).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(DashedLineSeries::new(run, 8, 5, BENDING.stroke_width(3)))
             .map_err(e2s)?;
         if i == 0 {
-            s.label("V_DA / V_DC, static (Eq. 4)")
+            s.label(keys.add("V_DA / V_DC, static (Eq. 4)", &[]))
                 .legend(dash_key(BENDING.stroke_width(1)));
         }
     }
     if !c.dynm.is_empty() {
+        let label = keys.add("V_DA / V_DC, real root through zero", &[]);
+        for &p in &c.dynm {
+            keys.data(&[p]);
+        }
         chart
             .draw_series(c.dynm.iter().map(|&p| {
                 Circle::new(
@@ -1058,10 +1051,10 @@ fn draw_instability_curves<DB: DrawingBackend>(
                 )
             }))
             .map_err(e2s)?
-            .label("V_DA / V_DC, real root through zero")
+            .label(label)
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.stroke_width(2)));
     }
-    Ok(())
+    Ok(keys)
 }
 
 /// The lower panel: omega_F / omega_0 over the swept key.
@@ -1232,11 +1225,12 @@ fn onset_speed_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     if !c.flutter.is_empty() {
         chart
             .draw_series(LineSeries::new(c.flutter.clone(), PITCH.stroke_width(3)))
             .map_err(e2s)?
-            .label("flutter onset")
+            .label(keys.add("flutter onset", &c.flutter))
             .legend(line_key(PITCH.stroke_width(3)));
         chart
             .draw_series(c.flutter.iter().map(|&p| Circle::new(p, 3, PITCH.filled())))
@@ -1251,10 +1245,13 @@ fn onset_speed_panel<DB: DrawingBackend>(
                     .map(|&p| Circle::new(p, 4, BENDING.filled())),
             )
             .map_err(e2s)?
-            .label("divergence onset")
+            .label(keys.add("divergence onset", &[]))
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.filled()));
+        for &p in &c.diverg {
+            keys.data(&[p]);
+        }
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The lower panel of a model file's or a comparison's sweep: flutter frequency [rad/s] from 0
@@ -1388,6 +1385,7 @@ fn theory_onset_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     for (i, (name, color)) in THEORIES.iter().enumerate() {
         let color = *color;
         let fl = theory_series(ok, i, &|t| t.flutter_speed_ratio);
@@ -1395,7 +1393,7 @@ fn theory_onset_panel<DB: DrawingBackend>(
             chart
                 .draw_series(LineSeries::new(fl.clone(), color.stroke_width(3)))
                 .map_err(e2s)?
-                .label(format!("flutter, {name}"))
+                .label(keys.add(format!("flutter, {name}"), &fl))
                 .legend(line_key(color.stroke_width(3)));
         }
         // p-k's divergence is the quasi-steady one (C(0) = 1): drawn once.
@@ -1403,18 +1401,21 @@ fn theory_onset_panel<DB: DrawingBackend>(
             let dv = theory_series(ok, i, &|t| t.divergence_speed_ratio);
             if !dv.is_empty() {
                 let size = if i == 0 { 6 } else { 3 };
+                for &p in &dv {
+                    keys.data(&[p]);
+                }
                 chart
                     .draw_series(
                         dv.iter()
                             .map(|&p| TriangleMarker::new(p, size, color.filled())),
                     )
                     .map_err(e2s)?
-                    .label(format!("divergence, {name}"))
+                    .label(keys.add(format!("divergence, {name}"), &[]))
                     .legend(move |(x, y)| TriangleMarker::new((x + 12, y), size, color.filled()));
             }
         }
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The stabilization diagram: every oscillatory pole by model order against frequency, stable
@@ -1455,42 +1456,60 @@ fn stabilization_chart<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .x_desc("frequency omega [rad/s]")
+        .y_label_formatter(&integer_tick)
+        .x_desc("frequency ω [rad/s]")
         .y_desc("model order")
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 17))
+        .label_style((FONT, TICK))
+        .axis_desc_style((FONT, AXIS_DESC))
         .draw()
         .map_err(e2s)?;
-    for m in &id.modes {
-        chart
-            .draw_series(LineSeries::new(
-                vec![(m.frequency, 0.0), (m.frequency, omax)],
-                GREEN.mix(0.6).stroke_width(2),
-            ))
+    draw_stabilization_series(&mut chart, id, omax)
+}
+
+/// The diagram's series in the colours of its Rerun recording (viz::record_identification):
+/// identified modes red (lines over every order), stable poles green, the others grey.
+fn draw_stabilization_series<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    id: &crate::ident::modal::Identification,
+    omax: f64,
+) -> Res {
+    let mut keys = Keys::default();
+    let at = |p: &crate::ident::modal::DiagramPole| (p.frequency, p.order as f64);
+    for (k, m) in id.modes.iter().enumerate() {
+        let line = vec![(m.frequency, 0.0), (m.frequency, omax)];
+        keys.data(&line);
+        let s = chart
+            .draw_series(LineSeries::new(line, IDENTIFIED.mix(0.6).stroke_width(2)))
             .map_err(e2s)?;
+        if k == 0 {
+            s.label(keys.add("identified mode", &[])).legend(|(x, y)| {
+                PathElement::new(
+                    vec![(x + 12, y - 7), (x + 12, y + 7)],
+                    IDENTIFIED.stroke_width(2),
+                )
+            });
+        }
+    }
+    let unstable: Vec<(f64, f64)> = id.diagram.iter().filter(|p| !p.stable).map(at).collect();
+    let stable: Vec<(f64, f64)> = id.diagram.iter().filter(|p| p.stable).map(at).collect();
+    for &p in unstable.iter().chain(&stable) {
+        keys.data(&[p]);
     }
     chart
         .draw_series(
-            id.diagram
+            unstable
                 .iter()
-                .filter(|p| !p.stable)
-                .map(|p| Circle::new((p.frequency, p.order as f64), 3, BLACK.mix(0.5))),
+                .map(|&p| Circle::new(p, 3, UNSTABLE.stroke_width(1))),
         )
         .map_err(e2s)?
-        .label("pole")
-        .legend(|(x, y)| Circle::new((x + 12, y), 3, BLACK.mix(0.5)));
+        .label(keys.add("pole", &[]))
+        .legend(|(x, y)| Circle::new((x + 12, y), 3, UNSTABLE.stroke_width(1)));
     chart
-        .draw_series(
-            id.diagram
-                .iter()
-                .filter(|p| p.stable)
-                .map(|p| Circle::new((p.frequency, p.order as f64), 4, RED.filled())),
-        )
+        .draw_series(stable.iter().map(|&p| Circle::new(p, 4, STABLE.filled())))
         .map_err(e2s)?
-        .label("stable (frequency 1%, damping 5%)")
-        .legend(|(x, y)| Circle::new((x + 12, y), 4, RED.filled()));
-    draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 15)
+        .label(keys.add("stable pole (frequency 1 %, damping 5 %)", &[]))
+        .legend(|(x, y)| Circle::new((x + 12, y), 4, STABLE.filled()));
+    draw_legend(chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The flight-test figure: damping ratio and frequency of the two modes against speed (eigen
@@ -1568,10 +1587,18 @@ fn mode_panel<DB: DrawingBackend>(
         .iter()
         .map(|c| quantity.of(c.2, c.3))
         .collect();
-    let (lo, hi) = (
+    // From zero (or the lowest value, 6 % of the span below it, so a curve that goes
+    // negative is not cut by the axis) to 10 % above the highest.
+    let (ymin, ymax) = (
         ys.iter().copied().fold(0.0f64, f64::min),
-        ys.iter().copied().fold(0.0f64, f64::max) * 1.1 + 1e-9,
+        ys.iter().copied().fold(0.0f64, f64::max),
     );
+    let lo = if ymin < 0.0 {
+        ymin - 0.06 * (ymax - ymin)
+    } else {
+        0.0
+    };
+    let hi = ymax * 1.1 + 1e-9;
     let mut chart = ChartBuilder::on(panel)
         .margin(10)
         .x_label_area_size(36)
@@ -1588,8 +1615,9 @@ fn mode_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 16))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     for (mode, color) in p.modes.iter().zip([PITCH, BENDING]) {
-        draw_mode_estimates(&mut chart, p, mode, color, quantity)?;
+        draw_mode_estimates(&mut chart, &mut keys, p, mode, color, quantity)?;
     }
     if let Some(vf) = p.eigen {
         chart
@@ -1599,13 +1627,14 @@ fn mode_panel<DB: DrawingBackend>(
             ))
             .map_err(e2s)?;
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 13)
+    draw_legend(&mut chart, &keys, &[], SMALL).map(|_| ())
 }
 
 /// One mode: its eigenvalue curve, and the identified points with error bars of one standard
 /// deviation (IdMode::uncertainty).
 fn draw_mode_estimates<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     p: &crate::ident::flight_test::Programme,
     mode: &str,
     color: RGBColor,
@@ -1617,10 +1646,11 @@ fn draw_mode_estimates<DB: DrawingBackend>(
         .filter(|c| c.1 == mode)
         .map(|c| (c.0, quantity.of(c.2, c.3)))
         .collect();
+    let label = keys.add(format!("{mode}: eigenvalues"), &curve);
     chart
         .draw_series(LineSeries::new(curve, color.stroke_width(2)))
         .map_err(e2s)?
-        .label(format!("{mode}: eigenvalues"))
+        .label(label)
         .legend(line_key(color.stroke_width(2)));
     let pts: Vec<(f64, f64)> = p
         .points
@@ -1653,10 +1683,13 @@ fn draw_mode_estimates<DB: DrawingBackend>(
             }),
         )
         .map_err(e2s)?;
+    for &(x, lo, hi) in &bars {
+        keys.data(&[(x, lo), (x, hi)]);
+    }
     chart
         .draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled())))
         .map_err(e2s)?
-        .label(format!("{mode}: identified, +-1 sd"))
+        .label(keys.add(format!("{mode}: identified, ±1 sd"), &[]))
         .legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
     Ok(())
 }
@@ -1690,16 +1723,18 @@ fn flutter_margin_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 16))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     if let Some([c0, c1, c2]) = p.margin_fit {
         let fit: Vec<(f64, f64)> = (0..=100)
             .map(|i| x0 + (x1 - x0) * i as f64 / 100.0)
             .map(|v| (v, (c0 + c1 * v * v + c2 * v.powi(4)) / scale))
             .filter(|c| c.1 > -0.15)
             .collect();
+        let label = keys.add("quadratic in q = V²", &fit);
         chart
             .draw_series(LineSeries::new(fit, GREEN.stroke_width(2)))
             .map_err(e2s)?
-            .label("quadratic in q = V^2")
+            .label(label)
             .legend(line_key(GREEN.stroke_width(2)));
     }
     chart
@@ -1709,7 +1744,7 @@ fn flutter_margin_panel<DB: DrawingBackend>(
                 .map(|&(v, f)| Circle::new((v, f / scale), 5, BLACK.filled())),
         )
         .map_err(e2s)?
-        .label("from the identified modes")
+        .label(keys.add("from the identified modes", &[]))
         .legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.filled()));
     chart
         .draw_series(LineSeries::new(
@@ -1717,13 +1752,17 @@ fn flutter_margin_panel<DB: DrawingBackend>(
             BLACK.stroke_width(1),
         ))
         .map_err(e2s)?;
-    draw_flutter_speeds(&mut chart, p)?;
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+    for &(v, f) in &p.margin_points {
+        keys.data(&[(v, f / scale)]);
+    }
+    draw_flutter_speeds(&mut chart, &mut keys, p)?;
+    draw_legend(&mut chart, &keys, &[], SMALL).map(|_| ())
 }
 
 /// The flutter margin's predicted V_F (triangle) and the eigen analysis' (cross) at F = 0.
 fn draw_flutter_speeds<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     p: &crate::ident::flight_test::Programme,
 ) -> Res {
     if let Some(vf) = p.flutter_margin {
@@ -1734,7 +1773,7 @@ fn draw_flutter_speeds<DB: DrawingBackend>(
                 RED.filled(),
             )))
             .map_err(e2s)?
-            .label(format!("predicted V_F = {vf:.4}"))
+            .label(keys.add(format!("predicted V_F = {vf:.4}"), &[(vf, 0.0)]))
             .legend(|(x, y)| TriangleMarker::new((x + 12, y), 6, RED.filled()));
     }
     if let Some(vf) = p.eigen {
@@ -1745,54 +1784,67 @@ fn draw_flutter_speeds<DB: DrawingBackend>(
                 BLACK.stroke_width(2),
             )))
             .map_err(e2s)?
-            .label(format!("eigen V_F = {vf:.4}"))
+            .label(keys.add(format!("eigen V_F = {vf:.4}"), &[(vf, 0.0)]))
             .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
     }
     Ok(())
 }
 
-/// Each channel's peak against the gust gradient, normalised by its worst (the classic tuned-
-/// gust figure), the worst H marked.
-pub fn gust_loads(r: &crate::sim::gust_loads::TunedGust, path: &Path) -> Result<(), Error> {
-    render!(path, (1000, 640), |root| gust_loads_chart(&root, r))
+/// Each channel's peak against the gust gradient H [`length_unit`], normalised by its worst
+/// (the classic tuned-gust figure), the worst H marked; the channels in the sequential colours
+/// of their order, keyed beside the plot (eleven curves would cover any corner).
+pub fn gust_loads(
+    r: &crate::sim::gust_loads::TunedGust,
+    length_unit: &str,
+    path: &Path,
+) -> Result<(), Error> {
+    render!(path, (1100, 640), |root| gust_loads_chart(
+        &root,
+        r,
+        length_unit
+    ))
 }
 
 fn gust_loads_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &crate::sim::gust_loads::TunedGust,
+    length_unit: &str,
 ) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let root = root
         .titled(
             &format!("{}: tuned discrete gust, peak against gradient", r.scenario),
-            (FONT, 22),
+            (FONT, TITLE),
         )
         .map_err(e2s)?;
-    let (x0, x1) = (
+    let (main, key) = root.split_horizontally((70).percent_width());
+    // 2 % beyond the range each side: the worst-H markers at its ends stay whole.
+    let (x0, x1) = pad(
         r.runs.first().map_or(0.0, |x| x.gradient),
         r.runs.last().map_or(1.0, |x| x.gradient),
+        0.02,
     );
-    let mut chart = ChartBuilder::on(&root)
+    let mut chart = ChartBuilder::on(&main)
         .margin(12)
-        .x_label_area_size(40)
+        .x_label_area_size(44)
         .y_label_area_size(60)
-        .build_cartesian_2d(x0..x1, 0.0..1.05)
+        .build_cartesian_2d(x0..x1, 0.0..1.06)
         .map_err(e2s)?;
     chart
         .configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
-        .x_desc("gust gradient H")
+        .x_desc(format!("gust gradient H [{length_unit}]"))
         .y_desc("|peak| / worst |peak|")
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 17))
+        .label_style((FONT, TICK))
+        .axis_desc_style((FONT, AXIS_DESC))
         .draw()
         .map_err(e2s)?;
-    for (c, w) in r.worst.iter().enumerate() {
-        if w.peak <= 0.0 {
-            continue;
-        }
-        let color = Palette99::pick(c).to_rgba();
+    let shown: Vec<usize> = (0..r.worst.len())
+        .filter(|&c| r.worst[c].peak > 0.0)
+        .collect();
+    for (k, &c) in shown.iter().enumerate() {
+        let (w, color) = (&r.worst[c], sequential(k, shown.len()));
         let line: Vec<(f64, f64)> = r
             .runs
             .iter()
@@ -1800,9 +1852,7 @@ fn gust_loads_chart<DB: DrawingBackend>(
             .collect();
         chart
             .draw_series(LineSeries::new(line, color.stroke_width(2)))
-            .map_err(e2s)?
-            .label(format!("{} (worst at H = {:.0})", w.channel, w.gradient))
-            .legend(line_key(color.stroke_width(2)));
+            .map_err(e2s)?;
         chart
             .draw_series(std::iter::once(Circle::new(
                 (w.gradient, 1.0),
@@ -1811,7 +1861,47 @@ fn gust_loads_chart<DB: DrawingBackend>(
             )))
             .map_err(e2s)?;
     }
-    draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 14)
+    let entries: Vec<(String, RGBColor)> = shown
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| {
+            let w = &r.worst[c];
+            (
+                format!(
+                    "{} (worst at H = {:.0} {length_unit})",
+                    w.channel, w.gradient
+                ),
+                sequential(k, shown.len()),
+            )
+        })
+        .collect();
+    draw_key_column(&key, "channel (dot: worst H)", &entries)
+}
+
+/// A colour key beside a plot: a heading, then one line swatch and label per entry.
+fn draw_key_column<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    heading: &str,
+    entries: &[(String, RGBColor)],
+) -> Res {
+    let line = (LEGEND as i32 * 3) / 2;
+    let y0 = 24;
+    area.draw(&Text::new(heading, (8, y0), (FONT, LEGEND)))
+        .map_err(e2s)?;
+    for (i, (label, c)) in entries.iter().enumerate() {
+        let y = y0 + line * (i as i32 + 1) + LEGEND as i32 / 2;
+        area.draw(&PathElement::new(vec![(8, y), (36, y)], c.stroke_width(3)))
+            .map_err(e2s)?;
+        area.draw(&Circle::new((22, y), 4, c.filled()))
+            .map_err(e2s)?;
+        area.draw(&Text::new(
+            label.as_str(),
+            (44, y - LEGEND as i32 / 2),
+            (FONT, LEGEND),
+        ))
+        .map_err(e2s)?;
+    }
+    Ok(())
 }
 
 fn key_desc(key: &str) -> String {
@@ -2029,7 +2119,7 @@ pub fn mode_shape_general(
 ) -> Result<(), Error> {
     let mut idx: Vec<usize> = (0..root.shape.len()).collect();
     idx.sort_by(|&a, &b| root.shape[b].norm().total_cmp(&root.shape[a].norm()));
-    idx.truncate(TRACE_COLORS.len());
+    idx.truncate(CATEGORICAL.len());
     let refc = root
         .shape
         .get(idx[0])
@@ -2039,7 +2129,7 @@ pub fn mode_shape_general(
     let comps: Vec<(String, C64, RGBColor)> = idx
         .iter()
         .enumerate()
-        .map(|(k, &i)| (dofs[i].clone(), root.shape[i] / refc, TRACE_COLORS[k]))
+        .map(|(k, &i)| (dofs[i].clone(), root.shape[i] / refc, categorical(k)))
         .collect();
     let reference = dofs[idx[0]].clone();
     render!(path, (1100, 560), |area| mode_chart(
@@ -2109,7 +2199,7 @@ fn phasor_panel<DB: DrawingBackend>(
         ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled())))
             .map_err(e2s)?;
     }
-    draw_legend(&mut ph, SeriesLabelPosition::LowerLeft, 13)
+    draw_legend_at(&mut ph, SeriesLabelPosition::LowerLeft, 13)
 }
 
 /// The motion over one cycle, Re(v e^{s t}) over the period 2 pi / omega: the envelope grows or
@@ -2303,15 +2393,6 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
     Ok(())
 }
 
-const TRACE_COLORS: [RGBColor; 6] = [
-    PITCH,
-    BENDING,
-    GREEN,
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(140, 86, 75),
-];
-
 impl PlotObserver {
     /// Draws the model's first three outputs (its DOFs when it has none) and the gust when
     /// there is one, with the verdict.
@@ -2349,11 +2430,7 @@ impl PlotObserver {
                     } else {
                         format!("{} [{}]", c.name, c.unit)
                     },
-                    color: if i == gust {
-                        GREY
-                    } else {
-                        TRACE_COLORS[k % TRACE_COLORS.len()]
-                    },
+                    color: if i == gust { GREY } else { categorical(k) },
                     column: i,
                 }
             })
@@ -2505,7 +2582,7 @@ fn margins_panel<DB: DrawingBackend>(
     } else {
         SeriesLabelPosition::UpperRight
     };
-    draw_legend(&mut chart, corner, 13)?;
+    draw_legend_at(&mut chart, corner, 13)?;
     Ok(())
 }
 
@@ -2519,7 +2596,7 @@ fn margins_series<DB: DrawingBackend>(
 ) -> Res {
     let (s, r, surfaces) = (ax.s, ax.r, &ax.surfaces);
     for (j, name) in surfaces.iter().enumerate() {
-        let colour = Palette99::pick(j).to_rgba();
+        let colour = categorical(j);
         let pts = s.points.iter().filter(|p| &p.margins.surface == name);
         let series: Vec<Vec<(f64, f64)>> = if gain {
             vec![
