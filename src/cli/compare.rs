@@ -109,9 +109,10 @@ fn plot_loci(
     };
     let qs = locus(&flexfly::aero::Theory::QuasiSteady)?;
     let us = locus(&opts.unsteady_theory(&sc.aero))?;
+    // The name without the scenario's own speed: the loci span a range of speeds.
     let title = format!(
         "{}: quasi-steady vs unsteady, V/V_DC = {from} .. {to}",
-        sc.name
+        flexfly::plot::style::range_title(&sc.name, &[])
     );
     flexfly::plot::compare_locus(&qs, &us, c, &title, path)?;
     Ok(())

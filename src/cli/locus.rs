@@ -65,18 +65,16 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             ..SearchOptions::default()
         };
         let st = flexfly::sweep::analyze_model(&sc, &m, &search, false)?;
+        // The name without the scenario's own speed ("0.90 V_DC"): the figure spans a range.
+        let name = flexfly::plot::style::range_title(&sc.name, &[]);
         let title = match m.reference_speed {
             Some(_) => format!(
-                "{}: root locus, V/{} = {} .. {}",
-                sc.name, m.reference_symbol, args.from, args.to
+                "{name}: root locus, V/{} = {} .. {}",
+                m.reference_symbol, args.from, args.to
             ),
-            None => format!(
-                "{}: root locus, V = {v0} .. {v1} {}",
-                sc.name,
-                m.units.speed()
-            ),
+            None => format!("{name}: root locus, V = {v0} .. {v1} {}", m.units.speed()),
         };
-        flexfly::plot::locus_general(&pts, Some(&st), &title, path)?;
+        flexfly::plot::locus_general(&pts, Some(&st), &title, m.units.speed(), path)?;
     }
     if let Some(sink) = args.rerun.sink() {
         viz::record_locus_general(&sink, &sc, m.as_ref(), &pts)?;

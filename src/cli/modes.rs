@@ -205,10 +205,9 @@ fn plot_file_mode(
         format!(" ({:.4} {})", v / r, m.reference_symbol)
     });
     let title = format!(
-        "{label} mode at V = {v:.4} {}{ratio}: s = {:+.4} {:+.3}i 1/s",
+        "{label} mode at V = {v:.4} {}{ratio}: s = {} 1/s",
         m.units.speed(),
-        root.lambda.re,
-        root.lambda.im
+        flexfly::plot::style::complex(root.lambda, 4, 3)
     );
     flexfly::plot::mode_shape_general(&m.dofs, root, &title, path)?;
     Ok(())

@@ -112,8 +112,8 @@ fn s_plane<'a, DB: DrawingBackend>(
         .configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
-        .x_desc("Re(s) = sigma [1/s]")
-        .y_desc("Im(s) = omega [rad/s]")
+        .x_desc("Re(s) = σ [1/s]")
+        .y_desc("Im(s) = ω [rad/s]")
         .label_style((FONT, 16))
         .axis_desc_style((FONT, 18))
         .light_line_style(WHITE.mix(0.0))
@@ -177,10 +177,14 @@ pub fn locus_general(
     points: &[crate::analysis::general::LocusPoint],
     stability: Option<&crate::analysis::general::Stability>,
     title: &str,
+    speed_unit: &str,
     path: &Path,
 ) -> Result<(), Error> {
     render!(path, (1000, 760), |root| locus_general_chart(
-        &root, points, stability, title
+        &root,
+        points,
+        stability,
+        (title, speed_unit)
     ))
 }
 
@@ -188,7 +192,7 @@ fn locus_general_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     points: &[crate::analysis::general::LocusPoint],
     stability: Option<&crate::analysis::general::Stability>,
-    title: &str,
+    (title, speed_unit): (&str, &str),
 ) -> Res {
     use crate::analysis::general::RootKind;
     root.fill(&WHITE).map_err(e2s)?;
@@ -210,16 +214,18 @@ fn locus_general_chart<DB: DrawingBackend>(
     draw_real_roots(&mut chart, &mut keys, points)?;
     if let Some(st) = stability {
         let symbol = st.reference_symbol();
-        if let Some(r) = st.reference_speed {
-            draw_ratio_marks(&mut chart, &mut keys, points, r, symbol)?;
-        }
+        let marks = match st.reference_speed {
+            Some(r) => (r, format!("V/{symbol}")),
+            None => (1.0, format!("V [{speed_unit}]")),
+        };
+        draw_speed_marks(&mut chart, &mut keys, points, &labels, (marks.0, &marks.1))?;
         if let Some(f) = st.first_flutter() {
             let at = match f.speed_ratio {
                 Some(r) => format!("{r:.4} {symbol}"),
                 None => format!("{:.4}", f.speed),
             };
             let lbl = format!(
-                "flutter onset V = {at}, omega = {:.2} rad/s ({})",
+                "flutter onset V = {at}, ω = {:.2} rad/s ({})",
                 f.frequency, f.mode
             );
             draw_onset(&mut chart, &mut keys, f.frequency, lbl)?;
@@ -273,57 +279,113 @@ fn draw_uncoupled<DB: DrawingBackend>(
     Ok(())
 }
 
-/// A dot with its value on each label's top root at every 0.2 of the reference speed.
-fn draw_ratio_marks<DB: DrawingBackend>(
-    chart: &mut Chart<'_, DB>,
-    keys: &mut Keys,
+/// A round step for about five marks over `range`: 1, 2, 2.5 or 5 times a power of ten.
+pub(crate) fn nice_step(range: f64) -> f64 {
+    if !(range.is_finite() && range > 0.0) {
+        return 1.0;
+    }
+    let raw = range / 5.0;
+    let p = 10f64.powf(raw.log10().floor());
+    let m = raw / p;
+    // The nearest on a log scale: about five marks, never fewer than three.
+    let f = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .into_iter()
+        .min_by(|a: &f64, b: &f64| (a / m).ln().abs().total_cmp(&(b / m).ln().abs()))
+        .unwrap_or(1.0);
+    f * p
+}
+
+/// Where each label's top root is at the round speeds `step` apart (speeds / `scale`, between
+/// the computed speeds linearly: the locus' speeds are adaptive, so rarely on a round value),
+/// as (root, speed / scale).
+fn speed_marks(
     points: &[crate::analysis::general::LocusPoint],
-    reference: f64,
-    symbol: &str,
-) -> Res {
-    use crate::analysis::general::RootKind;
-    let step = 0.2;
+    labels: &[String],
+    scale: f64,
+    step: f64,
+) -> Vec<(C64, f64)> {
     let mut marks = Vec::new();
-    for p in points {
-        let r = p.speed / reference;
-        let q = (r / step).round() * step;
-        if (r - q).abs() < 1e-6 && q > 0.0 {
-            let mut seen: Vec<&str> = Vec::new();
-            for x in p
-                .roots
-                .iter()
-                .filter(|x| x.kind == RootKind::Mode && x.lambda.im > 0.0)
-            {
-                if !seen.contains(&x.label.as_str()) {
-                    seen.push(&x.label);
-                    let top = p
-                        .roots
-                        .iter()
-                        .filter(|y| y.label == x.label && y.lambda.im > 0.0)
-                        .map(|y| y.lambda)
-                        .max_by(|a, b| a.im.total_cmp(&b.im));
-                    marks.extend(top.map(|z| (z, q)));
+    for l in labels {
+        let path: Vec<(f64, C64)> = points
+            .iter()
+            .filter_map(|p| {
+                p.roots
+                    .iter()
+                    .filter(|r| &r.label == l && r.lambda.im > 0.0)
+                    .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+                    .map(|r| (p.speed / scale, r.lambda))
+            })
+            .collect();
+        for w in path.windows(2) {
+            let ((ra, za), (rb, zb)) = (w[0], w[1]);
+            if rb <= ra {
+                continue;
+            }
+            let mut q = (ra / step).floor() * step + step;
+            while q <= rb + 1e-9 * step {
+                if q > ra + 1e-9 * step && q > 0.0 {
+                    let f = (q - ra) / (rb - ra);
+                    marks.push((za + (zb - za) * f, q));
                 }
+                q += step;
             }
         }
     }
+    marks
+}
+
+/// Marks with their speed on each label's top root every round step of the speed (V / V_ref
+/// with a reference speed, else V in `unit`), and an open square at each path's lowest speed:
+/// the direction of increasing speed reads off the numbers.
+fn draw_speed_marks<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
+    points: &[crate::analysis::general::LocusPoint],
+    labels: &[String],
+    (scale, name): (f64, &str),
+) -> Res {
+    let (lo, hi) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| {
+        (a.min(p.speed), b.max(p.speed))
+    });
+    let step = nice_step((hi - lo) / scale);
+    let marks = speed_marks(points, labels, scale, step);
+    let starts: Vec<(f64, f64)> = labels
+        .iter()
+        .filter_map(|l| {
+            points.iter().find_map(|p| {
+                p.roots
+                    .iter()
+                    .filter(|r| &r.label == l && r.lambda.im > 0.0)
+                    .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+                    .map(|r| (r.lambda.re, r.lambda.im))
+            })
+        })
+        .collect();
+    for &p in &starts {
+        keys.data(&[p]);
+    }
+    chart
+        .draw_series(starts.iter().map(|&p| {
+            EmptyElement::at(p) + Rectangle::new([(-5, -5), (5, 5)], BLACK.stroke_width(2))
+        }))
+        .map_err(e2s)?
+        .label(keys.add(format!("lowest speed, {}", tick(&(lo / scale))), &[]))
+        .legend(|(x, y)| Rectangle::new([(x + 7, y - 5), (x + 17, y + 5)], BLACK.stroke_width(2)));
     if marks.is_empty() {
         return Ok(());
     }
-    let xy: Vec<(f64, f64)> = marks.iter().map(|(z, _)| (z.re, z.im)).collect();
-    let label = keys.add(format!("V/{symbol} marks"), &[]);
     // Each mark with its number: the number's box is data the legend must not cover.
-    for &p in &xy {
-        keys.data(&[p]);
+    for (z, _) in &marks {
+        keys.data(&[(z.re, z.im)]);
     }
     chart
         .draw_series(marks.iter().map(|(z, q)| {
             EmptyElement::at((z.re, z.im))
                 + Circle::new((0, 0), 4, BLACK.filled())
-                + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
+                + Text::new(tick(q), (6, -18), (FONT, LEGEND))
         }))
         .map_err(e2s)?
-        .label(label)
+        .label(keys.add(format!("{name} every {}", tick(&step)), &[]))
         .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
     Ok(())
 }
@@ -616,11 +678,11 @@ fn family_chart<DB: DrawingBackend>(
     };
     let title = format!(
         "{}: instability speeds against {}",
-        r.scenario,
+        sweep_title_name(r),
         if against_sm {
-            "static margin"
+            "static margin".to_string()
         } else {
-            fam.inner().key.as_str()
+            key_title(&fam.inner().key)
         }
     );
     let root = root.titled(&title, (FONT, 20)).map_err(e2s)?;
@@ -800,7 +862,11 @@ fn draw_family_member<DB: DrawingBackend>(
 
 fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let title = format!("{}: stability against {}", r.scenario, r.spec.axis.key);
+    let title = format!(
+        "{}: stability against {}",
+        sweep_title_name(r),
+        key_title(&r.spec.axis.key)
+    );
     let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
     let (top, bottom) = root.split_vertically((62).percent_height());
     let curves = SweepCurves::new(r);
@@ -1076,7 +1142,7 @@ fn flutter_frequency_panel<DB: DrawingBackend>(
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
         .x_desc(key_desc(&r.spec.axis.key))
-        .y_desc("flutter frequency omega_F / omega_0")
+        .y_desc("flutter frequency ω_F / ω_0")
         .label_style((FONT, 15))
         .axis_desc_style((FONT, 17))
         .draw()
@@ -1113,7 +1179,11 @@ fn sweep_general_chart<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(e2s)?;
     let root = root
         .titled(
-            &format!("{}: stability against {}", r.scenario, r.spec.axis.key),
+            &format!(
+                "{}: stability against {}",
+                sweep_title_name(r),
+                key_title(&r.spec.axis.key)
+            ),
             (FONT, 22),
         )
         .map_err(e2s)?;
@@ -1298,7 +1368,8 @@ fn compare_sweep_chart<DB: DrawingBackend>(
         .titled(
             &format!(
                 "{}: quasi-steady vs unsteady against {}",
-                r.scenario, r.spec.axis.key
+                sweep_title_name(r),
+                key_title(&r.spec.axis.key)
             ),
             (FONT, 22),
         )
@@ -1334,9 +1405,9 @@ fn compare_sweep_chart<DB: DrawingBackend>(
 
 /// The theories of a comparison's rows, in order, with their colours.
 const THEORIES: [(&str, RGBColor); 3] = [
-    ("quasi-steady", RGBColor(40, 90, 200)),
-    ("unsteady, lag states", RGBColor(220, 90, 20)),
-    ("unsteady, p-k Theodorsen", RGBColor(30, 150, 60)),
+    ("quasi-steady", BENDING),
+    ("unsteady, lag states", ORANGE),
+    ("unsteady, p-k Theodorsen", GREEN),
 ];
 
 /// Quantity `f` of theory `i` at every swept value where it has one.
@@ -1525,7 +1596,7 @@ fn flight_test_chart<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(e2s)?;
     let root = root
         .titled(
-            &format!("{}: subcritical flight test", p.scenario),
+            &format!("{}: subcritical flight test", range_title(&p.scenario, &[])),
             (FONT, 22),
         )
         .map_err(e2s)?;
@@ -1579,8 +1650,8 @@ fn mode_panel<DB: DrawingBackend>(
     quantity: ModeQuantity,
 ) -> Res {
     let ydesc = match quantity {
-        ModeQuantity::Damping => "damping ratio",
-        ModeQuantity::Frequency => "frequency [rad/s]",
+        ModeQuantity::Damping => "damping ratio ζ",
+        ModeQuantity::Frequency => "frequency ω [rad/s]",
     };
     let ys: Vec<f64> = p
         .eigen_curves
@@ -1904,16 +1975,44 @@ fn draw_key_column<DB: DrawingBackend>(
     Ok(())
 }
 
+/// A swept key's symbol in scenario names ("x = 0.45"), for the keys that have one.
+fn key_symbol(key: &str) -> Option<&'static str> {
+    match key {
+        "aircraft.wing_position" => Some("x"),
+        "aircraft.stabilizer_position" => Some("d"),
+        _ => None,
+    }
+}
+
+/// A swept key in a title: its last part in words, with its symbol ("wing position x").
+fn key_title(key: &str) -> String {
+    let words = key.rsplit('.').next().unwrap_or(key).replace('_', " ");
+    match key_symbol(key) {
+        Some(sym) => format!("{words} {sym}"),
+        None => words,
+    }
+}
+
+/// A sweep's scenario name for its title: without the one value of a swept key or a speed
+/// the name gives (style::range_title), as the figure spans them.
+fn sweep_title_name<S>(r: &crate::sweep::SweepResult<S>) -> String {
+    let syms: Vec<&str> = std::iter::once(&r.spec.axis)
+        .chain(r.spec.axis2.as_ref())
+        .filter_map(|a| key_symbol(&a.key))
+        .collect();
+    range_title(&r.scenario, &syms)
+}
+
 fn key_desc(key: &str) -> String {
     match key {
         "aircraft.wing_position" => "wing position x / l (wing root aft of the c.g.)".into(),
         "aircraft.stabilizer_position" => {
             "stabilizer position d / l (ahead of the c.g.; < 0: tail)".into()
         }
-        "aircraft.sweep_deg" => "wing sweep Lambda [deg]".into(),
-        "aircraft.mass_ratio" => "wing / fuselage mass ratio beta".into(),
+        "aircraft.sweep_deg" => "wing sweep Λ [deg]".into(),
+        "aircraft.mass_ratio" => "wing / fuselage mass ratio β".into(),
         "aircraft.stabilizer_effectiveness" => "stabilizer effectiveness".into(),
-        "aircraft.bending_frequency" => "bending frequency omega_0 [rad/s]".into(),
+        "aircraft.bending_frequency" => "bending frequency ω_0 [rad/s]".into(),
         "flight.altitude" => "altitude".into(),
         other => other.to_string(),
     }
@@ -1925,9 +2024,14 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
     let Some(a2) = r.spec.axis2.as_ref() else {
         return Ok(());
     };
-    let title = format!("{}: the critical instability", r.scenario);
+    let title = format!(
+        "{}: the critical instability over {} and {}",
+        sweep_title_name(r),
+        key_title(&a1.key),
+        key_title(&a2.key)
+    );
     let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
-    let (main, legend) = root.split_horizontally((86).percent_width());
+    let (main, legend) = root.split_horizontally((82).percent_width());
     let half = |a: &crate::sweep::Axis| {
         if a.steps > 1 {
             (a.to - a.from).abs() / (a.steps - 1) as f64 / 2.0
@@ -1947,6 +2051,11 @@ struct Shade {
     vmin: f64,
     vmax: f64,
 }
+
+/// A map cell with no instability in the searched range: pale yellow, a hue apart from both
+/// scales (light grey read as the palest blue), and one unstable from the lowest speed.
+const NONE_CELL: RGBColor = RGBColor(250, 238, 180);
+const LOW_SPEED_CELL: RGBColor = RGBColor(40, 40, 40);
 
 /// The base colours of the flutter and divergence scales.
 const FLUTTER_SHADE: (f64, f64, f64) = (200.0, 20.0, 30.0);
@@ -1982,7 +2091,9 @@ impl Shade {
     /// `base` lightened towards white the higher the critical speed `v`.
     fn color(&self, base: (f64, f64, f64), v: f64) -> RGBColor {
         let (vmin, vmax) = (self.vmin, self.vmax);
-        let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.85 + 0.15;
+        // At least 25 % of the base colour: the palest shade stays apart from white and from
+        // the pale yellow of "none".
+        let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.75 + 0.25;
         RGBColor(
             (255.0 - (255.0 - base.0) * t) as u8,
             (255.0 - (255.0 - base.1) * t) as u8,
@@ -2028,8 +2139,8 @@ fn draw_map_cells<DB: DrawingBackend>(
             {
                 Ok((Critical::Flutter, Some(v))) => shade.color(FLUTTER_SHADE, v),
                 Ok((Critical::Divergence, Some(v))) => shade.color(DIVERGENCE_SHADE, v),
-                Ok((Critical::UnstableAtLowSpeed, _)) => RGBColor(40, 40, 40),
-                Ok(_) => RGBColor(235, 235, 235),
+                Ok((Critical::UnstableAtLowSpeed, _)) => LOW_SPEED_CELL,
+                Ok(_) => NONE_CELL,
                 Err(_) => RGBColor(255, 0, 255),
             };
             Rectangle::new(
@@ -2041,12 +2152,14 @@ fn draw_map_cells<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The map's legend: the two colour scales side by side and the special cells explained.
+/// The map's legend: the two colour scales side by side, each headed by what it shows, and
+/// swatches for the cells without a critical speed.
 fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &Shade) -> Res {
     let (vmin, vmax) = (shade.vmin, shade.vmax);
     let mut lg = ChartBuilder::on(legend)
         .margin(16)
-        .margin_bottom(90)
+        .margin_top(44)
+        .margin_bottom(86)
         .x_label_area_size(10)
         .y_label_area_size(52)
         .build_cartesian_2d(0.0..2.0, vmin..vmax)
@@ -2057,8 +2170,8 @@ fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &
         .disable_mesh()
         .disable_x_axis()
         .y_desc("critical V / V_DC")
-        .label_style((FONT, 13))
-        .axis_desc_style((FONT, 15))
+        .label_style((FONT, SMALL))
+        .axis_desc_style((FONT, LEGEND))
         .draw()
         .map_err(e2s)?;
     let n = 60;
@@ -2082,25 +2195,66 @@ fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &
         BLACK.stroke_width(1),
     )))
     .map_err(e2s)?;
-    let (_, lh) = legend.dim_in_pixel();
-    for (i, line) in [
-        "left: flutter",
-        "right: divergence",
-        "light grey: none",
-        "black: unstable",
-        "at low speed",
-    ]
-    .iter()
-    .enumerate()
-    {
+    draw_map_legend_labels(legend, &lg)
+}
+
+/// The map legend's words: the two bars' headings over the scale `lg`, and swatches for the
+/// cells without a critical speed below it.
+fn draw_map_legend_labels<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    lg: &Chart<'_, DB>,
+) -> Res {
+    // The bars' headings, staggered (they do not fit side by side over two 48 px bars):
+    // "flutter" from the left bar's left edge, "divergence" to the right bar's right edge,
+    // each with a tick down to its bar.
+    let (bx, by) = lg.plotting_area().get_base_pixel();
+    let (lx, ly) = legend.get_base_pixel();
+    let (w, _) = lg.plotting_area().dim_in_pixel();
+    let (x0, y0, w) = (bx - lx, by - ly, w as i32);
+    let font: TextStyle = (FONT, SMALL).into();
+    let (dw, _) = legend
+        .estimate_text_size("divergence", &font)
+        .map_err(e2s)?;
+    for (text, x, y, tick_x) in [
+        ("flutter", x0, y0 - 38, x0 + 6),
+        ("divergence", x0 + w - dw as i32, y0 - 20, x0 + 3 * w / 4),
+    ] {
         legend
-            .draw(&Text::new(
-                *line,
-                (8, lh as i32 - 80 + 14 * i as i32),
-                (FONT, 12),
+            .draw(&Text::new(text, (x, y), font.clone()))
+            .map_err(e2s)?;
+        legend
+            .draw(&PathElement::new(
+                vec![(tick_x, y + 15), (tick_x, y0 - 2)],
+                BLACK.stroke_width(1),
             ))
             .map_err(e2s)?;
     }
+    let (_, lh) = legend.dim_in_pixel();
+    for (i, (c, line)) in [(NONE_CELL, "none"), (LOW_SPEED_CELL, "unstable at")]
+        .iter()
+        .enumerate()
+    {
+        let y = lh as i32 - 70 + 24 * i as i32;
+        legend
+            .draw(&Rectangle::new([(8, y), (24, y + 14)], c.filled()))
+            .map_err(e2s)?;
+        legend
+            .draw(&Rectangle::new(
+                [(8, y), (24, y + 14)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(e2s)?;
+        legend
+            .draw(&Text::new(*line, (30, y), (FONT, SMALL)))
+            .map_err(e2s)?;
+    }
+    legend
+        .draw(&Text::new(
+            "low speed",
+            (30, lh as i32 - 46 + 16),
+            (FONT, SMALL),
+        ))
+        .map_err(e2s)?;
     Ok(())
 }
 
@@ -2174,7 +2328,8 @@ fn phasor_panel<DB: DrawingBackend>(
         .y_label_area_size(56)
         .build_cartesian_2d(-big..big, -big..big)
         .map_err(e2s)?;
-    let re_desc = format!("Re ({reference} = 1)");
+    // The table's normalization (modes): the largest component is 1 at 0 deg.
+    let re_desc = format!("Re ({} = 1, the largest component)", greek(reference));
     ph.configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
@@ -2191,9 +2346,10 @@ fn phasor_panel<DB: DrawingBackend>(
         )))
         .map_err(e2s)?
         .label(format!(
-            "{name}: |{:.3}| at {:+.0} deg",
+            "{}: {:.3} at {}°",
+            greek(&name),
             z.norm(),
-            z.arg().to_degrees()
+            tick(&z.arg().to_degrees().round())
         ))
         .legend(line_key(c.stroke_width(4)));
         ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled())))
@@ -2223,11 +2379,11 @@ fn cycle_panel<DB: DrawingBackend>(
         .y_label_area_size(76)
         .build_cartesian_2d(0.0..1.0, -big * grow..big * grow)
         .map_err(e2s)?;
-    let amp_desc = format!("amplitude ({reference} = 1)");
+    let amp_desc = format!("amplitude ({} = 1, the largest)", greek(reference));
     tc.configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
-        .x_desc("fraction of a cycle, t omega / 2 pi")
+        .x_desc("fraction of a cycle, t ω / 2π")
         .y_desc(amp_desc.as_str())
         .label_style((FONT, 14))
         .axis_desc_style((FONT, 16))
@@ -2308,11 +2464,11 @@ fn verdict_text(r: &SimReport) -> String {
         return "detection: none (zero response: nothing excites the aircraft)".into();
     }
     format!(
-        "detection: {} (sigma = {:+.3} 1/s{}{})",
+        "detection: {} (σ = {:+.3} 1/s{}{})",
         d.verdict.name(),
         d.growth_rate,
         if d.frequency > 0.0 {
-            format!(", omega = {:.2} rad/s", d.frequency)
+            format!(", ω = {:.2} rad/s", d.frequency)
         } else {
             String::new()
         },
@@ -2331,7 +2487,10 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
     onset: Option<f64>,
 ) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let root = root.titled(title, (FONT, 18)).map_err(e2s)?;
+    let mut root = root.clone();
+    for line in title.lines() {
+        root = root.titled(line, (FONT, 18)).map_err(e2s)?;
+    }
     let panels = root.split_evenly((traces.len().max(1), 1));
     let t1 = data.last().map_or(1.0, |s| s.0).max(1e-6);
     for (k, (panel, tr)) in panels.iter().zip(traces).enumerate() {
@@ -2382,7 +2541,7 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
         if k == 0 {
             for (j, (t, msg)) in events.iter().enumerate() {
                 c.draw_series(std::iter::once(Text::new(
-                    format!("t = {t:.2} s: {msg}"),
+                    greek(&format!("t = {t:.2} s: {msg}")),
                     (0.01 * t1, y1 - (y1 - y0) * (0.1 + 0.12 * j as f64)),
                     (FONT, 13),
                 )))
@@ -2426,9 +2585,9 @@ impl PlotObserver {
                 let c = &p.channels[i];
                 Trace {
                     label: if c.unit.is_empty() {
-                        c.name.clone()
+                        greek(&c.name)
                     } else {
-                        format!("{} [{}]", c.name, c.unit)
+                        format!("{} [{}]", greek(&c.name), c.unit)
                     },
                     color: if i == gust { GREY } else { categorical(k) },
                     column: i,
@@ -2438,8 +2597,9 @@ impl PlotObserver {
         let ratio = report.settings.speed_ratio.map_or(String::new(), |r| {
             format!(" = {r:.4} {}", report.reference_symbol)
         });
+        // Two lines: the scenario and speed, then the verdict (one line ran past both edges).
         let title = format!(
-            "{}  |  V = {:.2} {}{ratio}  |  {}",
+            "{}  |  V = {:.2} {}{ratio}\n{}",
             report.scenario,
             p.speed,
             p.model.units.speed(),
@@ -2635,4 +2795,26 @@ fn margins_series<DB: DrawingBackend>(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn regress_locus_marks_at_round_speeds() {
+        // Five or so marks over the range, at 1, 2, 2.5 or 5 times a power of ten.
+        assert_eq!(nice_step(1.15), 0.25);
+        assert_eq!(nice_step(1.4), 0.25);
+        assert_eq!(nice_step(1.0), 0.2);
+        assert_eq!(nice_step(270.0), 50.0);
+        assert_eq!(nice_step(40.0), 10.0);
+        assert_eq!(nice_step(0.0), 1.0);
+    }
+
+    #[test]
+    fn regress_titles_name_the_swept_keys() {
+        assert_eq!(key_title("aircraft.wing_position"), "wing position x");
+        assert_eq!(key_title("flight.altitude"), "altitude");
+    }
 }
