@@ -99,9 +99,10 @@ fn plot_loci(
     let (qs, us, to) =
         flexfly::analysis::compare::figure_loci(model, sc.units, &sc.name, &sc.aero, opts)?;
     let from = opts.from_ratio;
+    // The name without the scenario's own speed: the loci span a range of speeds.
     let title = format!(
         "{}: quasi-steady vs unsteady, V/V_DC = {from} .. {to}",
-        sc.name
+        flexfly::plot::style::range_title(&sc.name, &[])
     );
     flexfly::plot::compare_locus(&qs, &us, c, &title, path)?;
     Ok(())

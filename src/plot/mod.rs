@@ -15,23 +15,10 @@ use crate::simulate::SimReport;
 use crate::stability::Critical;
 use crate::sweep::SweepResult;
 
-const FONT: &str = "sans-serif";
-const BENDING: RGBColor = RGBColor(31, 119, 180);
-const PITCH: RGBColor = RGBColor(214, 39, 40);
-const GREEN: RGBColor = RGBColor(44, 160, 44);
-const GREY: RGBColor = RGBColor(120, 120, 120);
-
-fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    // DejaVu Sans is bundled, so figures render the same on every machine (no system fonts).
-    ONCE.call_once(|| {
-        let _ = plotters::style::register_font(
-            FONT,
-            FontStyle::Normal,
-            include_bytes!("../assets/fonts/DejaVuSans.ttf"),
-        );
-    });
-}
+pub mod style;
+use style::*;
+// The palette's green, not plotters' pure (0, 255, 0).
+use style::GREEN;
 
 /// Checks that `path` ends in .png or .svg (before any work is done).
 pub fn check_path(path: &Path) -> Result<(), Error> {
@@ -101,67 +88,6 @@ type Chart<'a, DB> = ChartContext<'a, DB, Xy>;
 /// A chart with a second vertical axis on the right.
 type DualChart<'a, DB> = plotters::chart::DualCoordChartContext<'a, DB, Xy, Xy>;
 
-/// An axis tick as a reader writes it: at most 6 significant digits, no trailing zeros ("10",
-/// not "10.0"), and never "-0".
-fn tick(x: &f64) -> String {
-    if *x == 0.0 || !x.is_finite() || x.abs() < 1e-12 * (1.0 + x.abs()) {
-        return if x.is_finite() {
-            "0".into()
-        } else {
-            format!("{x}")
-        };
-    }
-    let text = if (1e-4..1e6).contains(&x.abs()) {
-        let decimals = (5.0 - x.abs().log10().floor()).max(0.0) as usize;
-        let t = format!("{x:.decimals$}");
-        if t.contains('.') {
-            t.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            t
-        }
-    } else {
-        format!("{x:.2e}")
-    };
-    if text
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        "0".into()
-    } else {
-        text
-    }
-}
-
-/// The legend box every figure draws: translucent white with a black border.
-fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    position: SeriesLabelPosition,
-    font_size: u32,
-) -> Res {
-    chart
-        .configure_series_labels()
-        .position(position)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, font_size))
-        .draw()
-        .map_err(e2s)
-}
-
-/// A legend key for a solid line: 24 px of `style`.
-fn line_key(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
-    move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style)
-}
-
-/// A legend key for a dashed line: 24 px in dashes of 7 with gaps of 5, as the curves (one
-/// polyline through the dash ends was drawn solid).
-fn dash_key(
-    style: ShapeStyle,
-) -> impl Fn((i32, i32)) -> DashedPathElement<std::vec::IntoIter<(i32, i32)>, i32> {
-    move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 7, 5, style)
-}
-
 // ---------------------------------------------------------------------------------------------
 // Root locus (Figs. 3, 5, 9)
 // ---------------------------------------------------------------------------------------------
@@ -186,8 +112,8 @@ fn s_plane<'a, DB: DrawingBackend>(
         .configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
-        .x_desc("Re(s) = sigma [1/s]")
-        .y_desc("Im(s) = omega [rad/s]")
+        .x_desc("Re(s) = σ [1/s]")
+        .y_desc("Im(s) = ω [rad/s]")
         .label_style((FONT, 16))
         .axis_desc_style((FONT, 18))
         .light_line_style(WHITE.mix(0.0))
@@ -201,6 +127,10 @@ fn s_plane<'a, DB: DrawingBackend>(
         .map_err(e2s)?;
     Ok(chart)
 }
+
+/// The vertical pixels of an s-plane figure outside its plotting area: margins (2 x 16), the
+/// x label area (48) and the caption (about 30).
+const S_PLANE_FRAME_PX: i32 = 2 * 16 + 48 + 30;
 
 /// The s-plane extent of roots in the upper half-plane: Re padded by 5 % around them and the
 /// imaginary axis, and the top of Im (8 % above the highest root, + 1 rad/s).
@@ -221,7 +151,13 @@ fn upper_half_extent(all: &[C64]) -> ((f64, f64), f64) {
 }
 
 /// The flutter onset on the imaginary axis, a cross at `frequency`.
-fn draw_onset<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, frequency: f64, label: String) -> Res {
+fn draw_onset<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
+    frequency: f64,
+    label: String,
+) -> Res {
+    let label = keys.add(label, &[(0.0, frequency)]);
     chart
         .draw_series(std::iter::once(Cross::new(
             (0.0, frequency),
@@ -241,10 +177,14 @@ pub fn locus_general(
     points: &[crate::analysis::general::LocusPoint],
     stability: Option<&crate::analysis::general::Stability>,
     title: &str,
+    speed_unit: &str,
     path: &Path,
 ) -> Result<(), Error> {
     render!(path, (1000, 760), |root| locus_general_chart(
-        &root, points, stability, title
+        &root,
+        points,
+        stability,
+        (title, speed_unit)
     ))
 }
 
@@ -252,7 +192,7 @@ fn locus_general_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     points: &[crate::analysis::general::LocusPoint],
     stability: Option<&crate::analysis::general::Stability>,
-    title: &str,
+    (title, speed_unit): (&str, &str),
 ) -> Res {
     use crate::analysis::general::RootKind;
     root.fill(&WHITE).map_err(e2s)?;
@@ -268,38 +208,42 @@ fn locus_general_chart<DB: DrawingBackend>(
         .collect();
     let (x, y1) = upper_half_extent(&all);
     let mut chart = s_plane(root, title, 20, x, (-0.03 * y1, y1))?;
-    let labels = draw_mode_paths(&mut chart, points)?;
-    draw_uncoupled(&mut chart, points, &labels)?;
-    draw_real_roots(&mut chart, points)?;
+    let mut keys = Keys::default();
+    let labels = draw_mode_paths(&mut chart, &mut keys, points)?;
+    draw_uncoupled(&mut chart, &mut keys, points, &labels)?;
+    draw_real_roots(&mut chart, &mut keys, points)?;
     if let Some(st) = stability {
         let symbol = st.reference_symbol();
-        if let Some(r) = st.reference_speed {
-            draw_ratio_marks(&mut chart, points, r, symbol)?;
-        }
+        let marks = match st.reference_speed {
+            Some(r) => (r, format!("V/{symbol}")),
+            None => (1.0, format!("V [{speed_unit}]")),
+        };
+        draw_speed_marks(&mut chart, &mut keys, points, &labels, (marks.0, &marks.1))?;
         if let Some(f) = st.first_flutter() {
             let at = match f.speed_ratio {
                 Some(r) => format!("{r:.4} {symbol}"),
                 None => format!("{:.4}", f.speed),
             };
             let lbl = format!(
-                "flutter onset V = {at}, omega = {:.2} rad/s ({})",
+                "flutter onset V = {at}, ω = {:.2} rad/s ({})",
                 f.frequency, f.mode
             );
-            draw_onset(&mut chart, f.frequency, lbl)?;
+            draw_onset(&mut chart, &mut keys, f.frequency, lbl)?;
         }
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The colour of mode label `l` among the labels in order of first appearance.
 fn label_colour(labels: &[String], l: &str) -> RGBColor {
     let k = labels.iter().position(|x| x == l).unwrap_or(labels.len());
-    TRACE_COLORS[k % TRACE_COLORS.len()]
+    categorical(k)
 }
 
 /// The paper aircraft's uncoupled roots (upper half-plane) dashed, in their label's colour.
 fn draw_uncoupled<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
     labels: &[String],
 ) -> Res {
@@ -324,60 +268,124 @@ fn draw_uncoupled<DB: DrawingBackend>(
             .collect();
         if pts.len() >= 2 {
             let style = c.stroke_width(2);
+            let label = keys.add(format!("{l}, uncoupled"), &pts);
             chart
                 .draw_series(std::iter::once(DashedPathElement::new(pts, 8, 6, style)))
                 .map_err(e2s)?
-                .label(format!("{l}, uncoupled"))
+                .label(label)
                 .legend(dash_key(style));
         }
     }
     Ok(())
 }
 
-/// A dot with its value on each label's top root at every 0.2 of the reference speed.
-fn draw_ratio_marks<DB: DrawingBackend>(
-    chart: &mut Chart<'_, DB>,
+/// A round step for about five marks over `range`: 1, 2, 2.5 or 5 times a power of ten.
+pub(crate) fn nice_step(range: f64) -> f64 {
+    if !(range.is_finite() && range > 0.0) {
+        return 1.0;
+    }
+    let raw = range / 5.0;
+    let p = 10f64.powf(raw.log10().floor());
+    let m = raw / p;
+    // The nearest on a log scale: about five marks, never fewer than three.
+    let f = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .into_iter()
+        .min_by(|a: &f64, b: &f64| (a / m).ln().abs().total_cmp(&(b / m).ln().abs()))
+        .unwrap_or(1.0);
+    f * p
+}
+
+/// Where each label's top root is at the round speeds `step` apart (speeds / `scale`, between
+/// the computed speeds linearly: the locus' speeds are adaptive, so rarely on a round value),
+/// as (root, speed / scale).
+fn speed_marks(
     points: &[crate::analysis::general::LocusPoint],
-    reference: f64,
-    symbol: &str,
-) -> Res {
-    use crate::analysis::general::RootKind;
-    let step = 0.2;
+    labels: &[String],
+    scale: f64,
+    step: f64,
+) -> Vec<(C64, f64)> {
     let mut marks = Vec::new();
-    for p in points {
-        let r = p.speed / reference;
-        let q = (r / step).round() * step;
-        if (r - q).abs() < 1e-6 && q > 0.0 {
-            let mut seen: Vec<&str> = Vec::new();
-            for x in p
-                .roots
-                .iter()
-                .filter(|x| x.kind == RootKind::Mode && x.lambda.im > 0.0)
-            {
-                if !seen.contains(&x.label.as_str()) {
-                    seen.push(&x.label);
-                    let top = p
-                        .roots
-                        .iter()
-                        .filter(|y| y.label == x.label && y.lambda.im > 0.0)
-                        .map(|y| y.lambda)
-                        .max_by(|a, b| a.im.total_cmp(&b.im));
-                    marks.extend(top.map(|z| (z, q)));
+    for l in labels {
+        let path: Vec<(f64, C64)> = points
+            .iter()
+            .filter_map(|p| {
+                p.roots
+                    .iter()
+                    .filter(|r| &r.label == l && r.lambda.im > 0.0)
+                    .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+                    .map(|r| (p.speed / scale, r.lambda))
+            })
+            .collect();
+        for w in path.windows(2) {
+            let ((ra, za), (rb, zb)) = (w[0], w[1]);
+            if rb <= ra {
+                continue;
+            }
+            let mut q = (ra / step).floor() * step + step;
+            while q <= rb + 1e-9 * step {
+                if q > ra + 1e-9 * step && q > 0.0 {
+                    let f = (q - ra) / (rb - ra);
+                    marks.push((za + (zb - za) * f, q));
                 }
+                q += step;
             }
         }
     }
+    marks
+}
+
+/// Marks with their speed on each label's top root every round step of the speed (V / V_ref
+/// with a reference speed, else V in `unit`), and an open square at each path's lowest speed:
+/// the direction of increasing speed reads off the numbers.
+fn draw_speed_marks<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
+    points: &[crate::analysis::general::LocusPoint],
+    labels: &[String],
+    (scale, name): (f64, &str),
+) -> Res {
+    let (lo, hi) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| {
+        (a.min(p.speed), b.max(p.speed))
+    });
+    let step = nice_step((hi - lo) / scale);
+    let marks = speed_marks(points, labels, scale, step);
+    let starts: Vec<(f64, f64)> = labels
+        .iter()
+        .filter_map(|l| {
+            points.iter().find_map(|p| {
+                p.roots
+                    .iter()
+                    .filter(|r| &r.label == l && r.lambda.im > 0.0)
+                    .max_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im))
+                    .map(|r| (r.lambda.re, r.lambda.im))
+            })
+        })
+        .collect();
+    for &p in &starts {
+        keys.data(&[p]);
+    }
+    chart
+        .draw_series(starts.iter().map(|&p| {
+            EmptyElement::at(p) + Rectangle::new([(-5, -5), (5, 5)], BLACK.stroke_width(2))
+        }))
+        .map_err(e2s)?
+        .label(keys.add(format!("lowest speed, {}", tick(&(lo / scale))), &[]))
+        .legend(|(x, y)| Rectangle::new([(x + 7, y - 5), (x + 17, y + 5)], BLACK.stroke_width(2)));
     if marks.is_empty() {
         return Ok(());
+    }
+    // Each mark with its number: the number's box is data the legend must not cover.
+    for (z, _) in &marks {
+        keys.data(&[(z.re, z.im)]);
     }
     chart
         .draw_series(marks.iter().map(|(z, q)| {
             EmptyElement::at((z.re, z.im))
                 + Circle::new((0, 0), 4, BLACK.filled())
-                + Text::new(format!("{q:.1}"), (6, -16), (FONT, 14))
+                + Text::new(tick(q), (6, -18), (FONT, LEGEND))
         }))
         .map_err(e2s)?
-        .label(format!("V/{symbol} marks"))
+        .label(keys.add(format!("{name} every {}", tick(&step)), &[]))
         .legend(|(x, y)| Circle::new((x + 12, y), 4, BLACK.filled()));
     Ok(())
 }
@@ -386,6 +394,7 @@ fn draw_ratio_marks<DB: DrawingBackend>(
 /// first appearance.
 fn draw_mode_paths<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
 ) -> Result<Vec<String>, String> {
     use crate::analysis::general::RootKind;
@@ -402,7 +411,7 @@ fn draw_mode_paths<DB: DrawingBackend>(
         }
     }
     for (k, l) in labels.iter().enumerate() {
-        let c = TRACE_COLORS[k % TRACE_COLORS.len()];
+        let c = categorical(k);
         let pts: Vec<(f64, f64)> = points
             .iter()
             .filter_map(|p| {
@@ -414,10 +423,11 @@ fn draw_mode_paths<DB: DrawingBackend>(
             .map(|r| (r.lambda.re, r.lambda.im))
             .collect();
         if pts.len() >= 2 {
+            let label = keys.add(l.clone(), &pts);
             chart
                 .draw_series(LineSeries::new(pts, c.stroke_width(3)))
                 .map_err(e2s)?
-                .label(l.clone())
+                .label(label)
                 .legend(line_key(c.stroke_width(3)));
         }
     }
@@ -427,6 +437,7 @@ fn draw_mode_paths<DB: DrawingBackend>(
 /// The real roots (not the zero roots) of every speed as small grey points on the real axis.
 fn draw_real_roots<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
 ) -> Res {
     use crate::analysis::general::RootKind;
@@ -440,10 +451,14 @@ fn draw_real_roots<DB: DrawingBackend>(
         })
         .collect();
     if !real.is_empty() {
+        let label = keys.add("real roots (all speeds)", &[]);
+        for &p in &real {
+            keys.data(&[p]);
+        }
         chart
             .draw_series(real.into_iter().map(|xy| Circle::new(xy, 2, GREY.filled())))
             .map_err(e2s)?
-            .label("real roots (all speeds)")
+            .label(label)
             .legend(|(x, y)| Circle::new((x + 12, y), 3, GREY.filled()));
     }
     Ok(())
@@ -481,13 +496,26 @@ fn compare_chart<DB: DrawingBackend>(
         all.iter().map(|z| z.0).fold(0.0, f64::max),
         0.05,
     );
-    let y1 = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.08 + 1.0;
+    // Room above the loci for the legend (its entries are long: no corner of the data is
+    // free): the curves, and the flutter rows of the first three theories.
+    let entries = curves.iter().filter(|c| c.points.len() >= 2).count()
+        + cmp
+            .rows
+            .iter()
+            .take(3)
+            .filter(|r| r.flutter_speed_ratio.is_some() && r.flutter_frequency.is_some())
+            .count();
+    let (_, legend_h) = legend_size(&vec![String::from("x"); entries], LEGEND);
+    let plot_h = root.dim_in_pixel().1 as i32 - S_PLANE_FRAME_PX;
+    let ymax = all.iter().map(|z| z.1).fold(0.0, f64::max) * 1.04 + 1.0;
+    let y1 = headroom(0.0, ymax, legend_h + 12, plot_h);
     let mut chart = s_plane(root, title, 20, (x0, x1), (0.0, y1))?;
+    let mut keys = Keys::default();
     for curve in curves {
-        draw_compare_curve(&mut chart, curve)?;
+        draw_compare_curve(&mut chart, &mut keys, curve)?;
     }
-    draw_theory_flutter(&mut chart, cmp)?;
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)
+    draw_theory_flutter(&mut chart, &mut keys, cmp)?;
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// One curve of the `compare` locus.
@@ -542,7 +570,11 @@ fn compare_curves(
 }
 
 /// A curve of two points or more: dashed (unsteady) or solid (quasi-steady).
-fn draw_compare_curve<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, curve: Curve) -> Res {
+fn draw_compare_curve<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
+    curve: Curve,
+) -> Res {
     let Curve {
         name,
         points,
@@ -552,6 +584,7 @@ fn draw_compare_curve<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, curve: Curv
     if points.len() < 2 {
         return Ok(());
     }
+    let name = keys.add(name, &points);
     if dashed {
         chart
             .draw_series(DashedLineSeries::new(points, 8, 6, c.stroke_width(3)))
@@ -571,23 +604,24 @@ fn draw_compare_curve<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, curve: Curv
 /// Each theory's flutter point (of the first three rows) as a cross on the imaginary axis.
 fn draw_theory_flutter<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     cmp: &crate::analysis::compare::Comparison,
 ) -> Res {
-    let marks = [
-        (0usize, BLACK),
-        (1, RGBColor(148, 103, 189)),
-        (2, RGBColor(255, 127, 14)),
-    ];
+    let marks = [(0usize, BLACK), (1, PURPLE), (2, ORANGE)];
     for (i, c) in marks {
         let Some(r) = cmp.rows.get(i) else { continue };
         if let (Some(v), Some(w)) = (r.flutter_speed_ratio, r.flutter_frequency) {
+            let label = keys.add(
+                format!(
+                    "flutter, {}: {v:.4} V_DC, {w:.2} rad/s ({})",
+                    r.theory, r.method
+                ),
+                &[(0.0, w)],
+            );
             chart
                 .draw_series(std::iter::once(Cross::new((0.0, w), 9, c.stroke_width(3))))
                 .map_err(e2s)?
-                .label(format!(
-                    "flutter, {}: {v:.4} V_DC, {w:.2} rad/s ({})",
-                    r.theory, r.method
-                ))
+                .label(label)
                 .legend(move |(x, y)| Cross::new((x + 12, y), 6, c.stroke_width(2)));
         }
     }
@@ -627,14 +661,7 @@ pub fn sweep(r: &SweepResult, against_static_margin: bool, path: &Path) -> Resul
 /// Most curves in a family plot; more values of the first key make a map.
 pub const FAMILY_MAX: usize = 6;
 
-const FAMILY: [RGBColor; FAMILY_MAX] = [
-    PITCH,
-    BENDING,
-    GREEN,
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(140, 86, 75),
-];
+const FAMILY: [RGBColor; FAMILY_MAX] = CATEGORICAL;
 
 /// Instability speeds against the inner key (or the static margin), one colour per value of the
 /// outer key: V_F solid, V_DA (Eq. 4) dashed, the dynamic divergence as circles.
@@ -651,11 +678,11 @@ fn family_chart<DB: DrawingBackend>(
     };
     let title = format!(
         "{}: instability speeds against {}",
-        r.scenario,
+        sweep_title_name(r),
         if against_sm {
-            "static margin"
+            "static margin".to_string()
         } else {
-            fam.inner().key.as_str()
+            key_title(&fam.inner().key)
         }
     );
     let root = root.titled(&title, (FONT, 20)).map_err(e2s)?;
@@ -665,10 +692,11 @@ fn family_chart<DB: DrawingBackend>(
     } else {
         r.points.len().max(1)
     };
+    let mut keys = Keys::default();
     for (row, pts) in r.points.chunks(per_row).enumerate() {
-        draw_family_member(&mut chart, &fam, row, pts)?;
+        draw_family_member(&mut chart, &mut keys, &fam, row, pts)?;
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+    draw_legend(&mut chart, &keys, &[], SMALL).map(|_| ())
 }
 
 /// A family plot of a sweep: one curve set per value of the outer key.
@@ -779,6 +807,7 @@ fn family_axes<'a, DB: DrawingBackend>(
 /// dynamic divergence as circles, in the row's colour.
 fn draw_family_member<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     fam: &Family,
     row: usize,
     pts: &[crate::sweep::Point],
@@ -794,33 +823,38 @@ fn draw_family_member<DB: DrawingBackend>(
         _ => String::new(),
     };
     for (i, run) in fam.runs(pts, 0).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(LineSeries::new(run, c.stroke_width(3)))
             .map_err(e2s)?;
         if i == 0 {
-            s.label(format!("{name} V_F / V_DC").trim().to_string())
+            s.label(keys.add(format!("{name} V_F / V_DC").trim(), &[]))
                 .legend(line_key(c.stroke_width(3)));
         }
     }
     for (i, run) in fam.runs(pts, 1).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(DashedLineSeries::new(run, 8, 5, c.stroke_width(2)))
             .map_err(e2s)?;
         if i == 0 {
-            s.label(format!("{name} V_DA / V_DC, Eq. (4)").trim().to_string())
+            s.label(keys.add(format!("{name} V_DA / V_DC, Eq. (4)").trim(), &[]))
                 .legend(dash_key(c.stroke_width(1)));
         }
     }
     let dynm: Vec<(f64, f64)> = fam.runs(pts, 2).into_iter().flatten().collect();
     if !dynm.is_empty() {
+        let label = keys.add(
+            format!("{name} V_DA / V_DC, real root through zero").trim(),
+            &[],
+        );
+        for &p in &dynm {
+            keys.data(&[p]);
+        }
         chart
             .draw_series(dynm.iter().map(|&p| Circle::new(p, 3, c.stroke_width(1))))
             .map_err(e2s)?
-            .label(
-                format!("{name} V_DA / V_DC, real root through zero")
-                    .trim()
-                    .to_string(),
-            )
+            .label(label)
             .legend(move |(x, y)| Circle::new((x + 12, y), 3, c.stroke_width(1)));
     }
     Ok(())
@@ -828,19 +862,37 @@ fn draw_family_member<DB: DrawingBackend>(
 
 fn sweep_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let title = format!("{}: stability against {}", r.scenario, r.spec.axis.key);
+    let title = format!(
+        "{}: stability against {}",
+        sweep_title_name(r),
+        key_title(&r.spec.axis.key)
+    );
     let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
     let (top, bottom) = root.split_vertically((62).percent_height());
     let curves = SweepCurves::new(r);
     let mut chart = instability_axes(&top, r, &curves)?;
     draw_statically_unstable(&mut chart, &curves)?;
-    draw_instability_curves(&mut chart, &curves)?;
+    let mut keys = draw_instability_curves(&mut chart, &curves)?;
     chart
         .draw_secondary_series(LineSeries::new(curves.sm.clone(), GREEN.stroke_width(2)))
         .map_err(e2s)?
-        .label("static margin / l (right axis)")
+        .label(keys.add("static margin / l (right axis)", &[]))
         .legend(line_key(GREEN.stroke_width(2)));
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)?;
+    // The static margin is in the right axis' coordinates: its pixels, for the legend.
+    let sm: Vec<(i32, i32)> = {
+        let base = chart.plotting_area().get_base_pixel();
+        let sec = chart.borrow_secondary();
+        let line: Vec<(i32, i32)> = curves
+            .sm
+            .iter()
+            .map(|p| {
+                let q = sec.backend_coord(p);
+                (q.0 - base.0, q.1 - base.1)
+            })
+            .collect();
+        densify(&[line])
+    };
+    draw_legend(&mut chart, &keys, &sm, LEGEND)?;
     flutter_frequency_panel(&bottom, r, &curves)
 }
 
@@ -1028,27 +1080,34 @@ fn draw_statically_unstable<DB: DrawingBackend>(
 fn draw_instability_curves<DB: DrawingBackend>(
     chart: &mut DualChart<'_, DB>,
     c: &SweepCurves,
-) -> Res {
+) -> Result<Keys, String> {
+    let mut keys = Keys::default();
     let marker = c.marker;
     for (i, run) in c.runs(&c.flutter).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(LineSeries::new(run.clone(), PITCH.stroke_width(3)).point_size(marker))
             .map_err(e2s)?;
         if i == 0 {
-            s.label("V_F / V_DC, body-freedom flutter")
+            s.label(keys.add("V_F / V_DC, body-freedom flutter", &[]))
                 .legend(line_key(PITCH.stroke_width(3)));
         }
     }
     for (i, run) in c.runs(&c.stat).into_iter().enumerate() {
+        keys.data(&run);
         let s = chart
             .draw_series(DashedLineSeries::new(run, 8, 5, BENDING.stroke_width(3)))
             .map_err(e2s)?;
         if i == 0 {
-            s.label("V_DA / V_DC, static (Eq. 4)")
+            s.label(keys.add("V_DA / V_DC, static (Eq. 4)", &[]))
                 .legend(dash_key(BENDING.stroke_width(1)));
         }
     }
     if !c.dynm.is_empty() {
+        let label = keys.add("V_DA / V_DC, real root through zero", &[]);
+        for &p in &c.dynm {
+            keys.data(&[p]);
+        }
         chart
             .draw_series(c.dynm.iter().map(|&p| {
                 Circle::new(
@@ -1058,10 +1117,10 @@ fn draw_instability_curves<DB: DrawingBackend>(
                 )
             }))
             .map_err(e2s)?
-            .label("V_DA / V_DC, real root through zero")
+            .label(label)
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.stroke_width(2)));
     }
-    Ok(())
+    Ok(keys)
 }
 
 /// The lower panel: omega_F / omega_0 over the swept key.
@@ -1083,7 +1142,7 @@ fn flutter_frequency_panel<DB: DrawingBackend>(
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
         .x_desc(key_desc(&r.spec.axis.key))
-        .y_desc("flutter frequency omega_F / omega_0")
+        .y_desc("flutter frequency ω_F / ω_0")
         .label_style((FONT, 15))
         .axis_desc_style((FONT, 17))
         .draw()
@@ -1120,7 +1179,11 @@ fn sweep_general_chart<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(e2s)?;
     let root = root
         .titled(
-            &format!("{}: stability against {}", r.scenario, r.spec.axis.key),
+            &format!(
+                "{}: stability against {}",
+                sweep_title_name(r),
+                key_title(&r.spec.axis.key)
+            ),
             (FONT, 22),
         )
         .map_err(e2s)?;
@@ -1232,11 +1295,12 @@ fn onset_speed_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     if !c.flutter.is_empty() {
         chart
             .draw_series(LineSeries::new(c.flutter.clone(), PITCH.stroke_width(3)))
             .map_err(e2s)?
-            .label("flutter onset")
+            .label(keys.add("flutter onset", &c.flutter))
             .legend(line_key(PITCH.stroke_width(3)));
         chart
             .draw_series(c.flutter.iter().map(|&p| Circle::new(p, 3, PITCH.filled())))
@@ -1251,10 +1315,13 @@ fn onset_speed_panel<DB: DrawingBackend>(
                     .map(|&p| Circle::new(p, 4, BENDING.filled())),
             )
             .map_err(e2s)?
-            .label("divergence onset")
+            .label(keys.add("divergence onset", &[]))
             .legend(|(x, y)| Circle::new((x + 12, y), 4, BENDING.filled()));
+        for &p in &c.diverg {
+            keys.data(&[p]);
+        }
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The lower panel of a model file's or a comparison's sweep: flutter frequency [rad/s] from 0
@@ -1301,7 +1368,8 @@ fn compare_sweep_chart<DB: DrawingBackend>(
         .titled(
             &format!(
                 "{}: quasi-steady vs unsteady against {}",
-                r.scenario, r.spec.axis.key
+                sweep_title_name(r),
+                key_title(&r.spec.axis.key)
             ),
             (FONT, 22),
         )
@@ -1337,9 +1405,9 @@ fn compare_sweep_chart<DB: DrawingBackend>(
 
 /// The theories of a comparison's rows, in order, with their colours.
 const THEORIES: [(&str, RGBColor); 3] = [
-    ("quasi-steady", RGBColor(40, 90, 200)),
-    ("unsteady, lag states", RGBColor(220, 90, 20)),
-    ("unsteady, p-k Theodorsen", RGBColor(30, 150, 60)),
+    ("quasi-steady", BENDING),
+    ("unsteady, lag states", ORANGE),
+    ("unsteady, p-k Theodorsen", GREEN),
 ];
 
 /// Quantity `f` of theory `i` at every swept value where it has one.
@@ -1388,6 +1456,7 @@ fn theory_onset_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     for (i, (name, color)) in THEORIES.iter().enumerate() {
         let color = *color;
         let fl = theory_series(ok, i, &|t| t.flutter_speed_ratio);
@@ -1395,7 +1464,7 @@ fn theory_onset_panel<DB: DrawingBackend>(
             chart
                 .draw_series(LineSeries::new(fl.clone(), color.stroke_width(3)))
                 .map_err(e2s)?
-                .label(format!("flutter, {name}"))
+                .label(keys.add(format!("flutter, {name}"), &fl))
                 .legend(line_key(color.stroke_width(3)));
         }
         // p-k's divergence is the quasi-steady one (C(0) = 1): drawn once.
@@ -1403,18 +1472,21 @@ fn theory_onset_panel<DB: DrawingBackend>(
             let dv = theory_series(ok, i, &|t| t.divergence_speed_ratio);
             if !dv.is_empty() {
                 let size = if i == 0 { 6 } else { 3 };
+                for &p in &dv {
+                    keys.data(&[p]);
+                }
                 chart
                     .draw_series(
                         dv.iter()
                             .map(|&p| TriangleMarker::new(p, size, color.filled())),
                     )
                     .map_err(e2s)?
-                    .label(format!("divergence, {name}"))
+                    .label(keys.add(format!("divergence, {name}"), &[]))
                     .legend(move |(x, y)| TriangleMarker::new((x + 12, y), size, color.filled()));
             }
         }
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)
+    draw_legend(&mut chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The stabilization diagram: every oscillatory pole by model order against frequency, stable
@@ -1455,42 +1527,60 @@ fn stabilization_chart<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .x_desc("frequency omega [rad/s]")
+        .y_label_formatter(&integer_tick)
+        .x_desc("frequency ω [rad/s]")
         .y_desc("model order")
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 17))
+        .label_style((FONT, TICK))
+        .axis_desc_style((FONT, AXIS_DESC))
         .draw()
         .map_err(e2s)?;
-    for m in &id.modes {
-        chart
-            .draw_series(LineSeries::new(
-                vec![(m.frequency, 0.0), (m.frequency, omax)],
-                GREEN.mix(0.6).stroke_width(2),
-            ))
+    draw_stabilization_series(&mut chart, id, omax)
+}
+
+/// The diagram's series in the colours of its Rerun recording (viz::record_identification):
+/// identified modes red (lines over every order), stable poles green, the others grey.
+fn draw_stabilization_series<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    id: &crate::ident::modal::Identification,
+    omax: f64,
+) -> Res {
+    let mut keys = Keys::default();
+    let at = |p: &crate::ident::modal::DiagramPole| (p.frequency, p.order as f64);
+    for (k, m) in id.modes.iter().enumerate() {
+        let line = vec![(m.frequency, 0.0), (m.frequency, omax)];
+        keys.data(&line);
+        let s = chart
+            .draw_series(LineSeries::new(line, IDENTIFIED.mix(0.6).stroke_width(2)))
             .map_err(e2s)?;
+        if k == 0 {
+            s.label(keys.add("identified mode", &[])).legend(|(x, y)| {
+                PathElement::new(
+                    vec![(x + 12, y - 7), (x + 12, y + 7)],
+                    IDENTIFIED.stroke_width(2),
+                )
+            });
+        }
+    }
+    let unstable: Vec<(f64, f64)> = id.diagram.iter().filter(|p| !p.stable).map(at).collect();
+    let stable: Vec<(f64, f64)> = id.diagram.iter().filter(|p| p.stable).map(at).collect();
+    for &p in unstable.iter().chain(&stable) {
+        keys.data(&[p]);
     }
     chart
         .draw_series(
-            id.diagram
+            unstable
                 .iter()
-                .filter(|p| !p.stable)
-                .map(|p| Circle::new((p.frequency, p.order as f64), 3, BLACK.mix(0.5))),
+                .map(|&p| Circle::new(p, 3, UNSTABLE.stroke_width(1))),
         )
         .map_err(e2s)?
-        .label("pole")
-        .legend(|(x, y)| Circle::new((x + 12, y), 3, BLACK.mix(0.5)));
+        .label(keys.add("pole", &[]))
+        .legend(|(x, y)| Circle::new((x + 12, y), 3, UNSTABLE.stroke_width(1)));
     chart
-        .draw_series(
-            id.diagram
-                .iter()
-                .filter(|p| p.stable)
-                .map(|p| Circle::new((p.frequency, p.order as f64), 4, RED.filled())),
-        )
+        .draw_series(stable.iter().map(|&p| Circle::new(p, 4, STABLE.filled())))
         .map_err(e2s)?
-        .label("stable (frequency 1%, damping 5%)")
-        .legend(|(x, y)| Circle::new((x + 12, y), 4, RED.filled()));
-    draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 15)
+        .label(keys.add("stable pole (frequency 1 %, damping 5 %)", &[]))
+        .legend(|(x, y)| Circle::new((x + 12, y), 4, STABLE.filled()));
+    draw_legend(chart, &keys, &[], LEGEND).map(|_| ())
 }
 
 /// The flight-test figure: damping ratio and frequency of the two modes against speed (eigen
@@ -1506,7 +1596,7 @@ fn flight_test_chart<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(e2s)?;
     let root = root
         .titled(
-            &format!("{}: subcritical flight test", p.scenario),
+            &format!("{}: subcritical flight test", range_title(&p.scenario, &[])),
             (FONT, 22),
         )
         .map_err(e2s)?;
@@ -1560,18 +1650,26 @@ fn mode_panel<DB: DrawingBackend>(
     quantity: ModeQuantity,
 ) -> Res {
     let ydesc = match quantity {
-        ModeQuantity::Damping => "damping ratio",
-        ModeQuantity::Frequency => "frequency [rad/s]",
+        ModeQuantity::Damping => "damping ratio ζ",
+        ModeQuantity::Frequency => "frequency ω [rad/s]",
     };
     let ys: Vec<f64> = p
         .eigen_curves
         .iter()
         .map(|c| quantity.of(c.2, c.3))
         .collect();
-    let (lo, hi) = (
+    // From zero (or the lowest value, 6 % of the span below it, so a curve that goes
+    // negative is not cut by the axis) to 10 % above the highest.
+    let (ymin, ymax) = (
         ys.iter().copied().fold(0.0f64, f64::min),
-        ys.iter().copied().fold(0.0f64, f64::max) * 1.1 + 1e-9,
+        ys.iter().copied().fold(0.0f64, f64::max),
     );
+    let lo = if ymin < 0.0 {
+        ymin - 0.06 * (ymax - ymin)
+    } else {
+        0.0
+    };
+    let hi = ymax * 1.1 + 1e-9;
     let mut chart = ChartBuilder::on(panel)
         .margin(10)
         .x_label_area_size(36)
@@ -1588,8 +1686,9 @@ fn mode_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 16))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     for (mode, color) in p.modes.iter().zip([PITCH, BENDING]) {
-        draw_mode_estimates(&mut chart, p, mode, color, quantity)?;
+        draw_mode_estimates(&mut chart, &mut keys, p, mode, color, quantity)?;
     }
     if let Some(vf) = p.eigen {
         chart
@@ -1599,13 +1698,14 @@ fn mode_panel<DB: DrawingBackend>(
             ))
             .map_err(e2s)?;
     }
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 13)
+    draw_legend(&mut chart, &keys, &[], SMALL).map(|_| ())
 }
 
 /// One mode: its eigenvalue curve, and the identified points with error bars of one standard
 /// deviation (IdMode::uncertainty).
 fn draw_mode_estimates<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     p: &crate::ident::flight_test::Programme,
     mode: &str,
     color: RGBColor,
@@ -1617,10 +1717,11 @@ fn draw_mode_estimates<DB: DrawingBackend>(
         .filter(|c| c.1 == mode)
         .map(|c| (c.0, quantity.of(c.2, c.3)))
         .collect();
+    let label = keys.add(format!("{mode}: eigenvalues"), &curve);
     chart
         .draw_series(LineSeries::new(curve, color.stroke_width(2)))
         .map_err(e2s)?
-        .label(format!("{mode}: eigenvalues"))
+        .label(label)
         .legend(line_key(color.stroke_width(2)));
     let pts: Vec<(f64, f64)> = p
         .points
@@ -1653,10 +1754,13 @@ fn draw_mode_estimates<DB: DrawingBackend>(
             }),
         )
         .map_err(e2s)?;
+    for &(x, lo, hi) in &bars {
+        keys.data(&[(x, lo), (x, hi)]);
+    }
     chart
         .draw_series(pts.iter().map(|&c| Circle::new(c, 5, color.filled())))
         .map_err(e2s)?
-        .label(format!("{mode}: identified, +-1 sd"))
+        .label(keys.add(format!("{mode}: identified, ±1 sd"), &[]))
         .legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
     Ok(())
 }
@@ -1690,16 +1794,18 @@ fn flutter_margin_panel<DB: DrawingBackend>(
         .axis_desc_style((FONT, 16))
         .draw()
         .map_err(e2s)?;
+    let mut keys = Keys::default();
     if let Some([c0, c1, c2]) = p.margin_fit {
         let fit: Vec<(f64, f64)> = (0..=100)
             .map(|i| x0 + (x1 - x0) * i as f64 / 100.0)
             .map(|v| (v, (c0 + c1 * v * v + c2 * v.powi(4)) / scale))
             .filter(|c| c.1 > -0.15)
             .collect();
+        let label = keys.add("quadratic in q = V²", &fit);
         chart
             .draw_series(LineSeries::new(fit, GREEN.stroke_width(2)))
             .map_err(e2s)?
-            .label("quadratic in q = V^2")
+            .label(label)
             .legend(line_key(GREEN.stroke_width(2)));
     }
     chart
@@ -1709,7 +1815,7 @@ fn flutter_margin_panel<DB: DrawingBackend>(
                 .map(|&(v, f)| Circle::new((v, f / scale), 5, BLACK.filled())),
         )
         .map_err(e2s)?
-        .label("from the identified modes")
+        .label(keys.add("from the identified modes", &[]))
         .legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.filled()));
     chart
         .draw_series(LineSeries::new(
@@ -1717,13 +1823,17 @@ fn flutter_margin_panel<DB: DrawingBackend>(
             BLACK.stroke_width(1),
         ))
         .map_err(e2s)?;
-    draw_flutter_speeds(&mut chart, p)?;
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+    for &(v, f) in &p.margin_points {
+        keys.data(&[(v, f / scale)]);
+    }
+    draw_flutter_speeds(&mut chart, &mut keys, p)?;
+    draw_legend(&mut chart, &keys, &[], SMALL).map(|_| ())
 }
 
 /// The flutter margin's predicted V_F (triangle) and the eigen analysis' (cross) at F = 0.
 fn draw_flutter_speeds<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
+    keys: &mut Keys,
     p: &crate::ident::flight_test::Programme,
 ) -> Res {
     if let Some(vf) = p.flutter_margin {
@@ -1734,7 +1844,7 @@ fn draw_flutter_speeds<DB: DrawingBackend>(
                 RED.filled(),
             )))
             .map_err(e2s)?
-            .label(format!("predicted V_F = {vf:.4}"))
+            .label(keys.add(format!("predicted V_F = {vf:.4}"), &[(vf, 0.0)]))
             .legend(|(x, y)| TriangleMarker::new((x + 12, y), 6, RED.filled()));
     }
     if let Some(vf) = p.eigen {
@@ -1745,54 +1855,67 @@ fn draw_flutter_speeds<DB: DrawingBackend>(
                 BLACK.stroke_width(2),
             )))
             .map_err(e2s)?
-            .label(format!("eigen V_F = {vf:.4}"))
+            .label(keys.add(format!("eigen V_F = {vf:.4}"), &[(vf, 0.0)]))
             .legend(|(x, y)| Cross::new((x + 12, y), 6, BLACK.stroke_width(2)));
     }
     Ok(())
 }
 
-/// Each channel's peak against the gust gradient, normalised by its worst (the classic tuned-
-/// gust figure), the worst H marked.
-pub fn gust_loads(r: &crate::sim::gust_loads::TunedGust, path: &Path) -> Result<(), Error> {
-    render!(path, (1000, 640), |root| gust_loads_chart(&root, r))
+/// Each channel's peak against the gust gradient H [`length_unit`], normalised by its worst
+/// (the classic tuned-gust figure), the worst H marked; the channels in the sequential colours
+/// of their order, keyed beside the plot (eleven curves would cover any corner).
+pub fn gust_loads(
+    r: &crate::sim::gust_loads::TunedGust,
+    length_unit: &str,
+    path: &Path,
+) -> Result<(), Error> {
+    render!(path, (1100, 640), |root| gust_loads_chart(
+        &root,
+        r,
+        length_unit
+    ))
 }
 
 fn gust_loads_chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &crate::sim::gust_loads::TunedGust,
+    length_unit: &str,
 ) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
     let root = root
         .titled(
             &format!("{}: tuned discrete gust, peak against gradient", r.scenario),
-            (FONT, 22),
+            (FONT, TITLE),
         )
         .map_err(e2s)?;
-    let (x0, x1) = (
+    let (main, key) = root.split_horizontally((70).percent_width());
+    // 2 % beyond the range each side: the worst-H markers at its ends stay whole.
+    let (x0, x1) = pad(
         r.runs.first().map_or(0.0, |x| x.gradient),
         r.runs.last().map_or(1.0, |x| x.gradient),
+        0.02,
     );
-    let mut chart = ChartBuilder::on(&root)
+    let mut chart = ChartBuilder::on(&main)
         .margin(12)
-        .x_label_area_size(40)
+        .x_label_area_size(44)
         .y_label_area_size(60)
-        .build_cartesian_2d(x0..x1, 0.0..1.05)
+        .build_cartesian_2d(x0..x1, 0.0..1.06)
         .map_err(e2s)?;
     chart
         .configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
-        .x_desc("gust gradient H")
+        .x_desc(format!("gust gradient H [{length_unit}]"))
         .y_desc("|peak| / worst |peak|")
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 17))
+        .label_style((FONT, TICK))
+        .axis_desc_style((FONT, AXIS_DESC))
         .draw()
         .map_err(e2s)?;
-    for (c, w) in r.worst.iter().enumerate() {
-        if w.peak <= 0.0 {
-            continue;
-        }
-        let color = Palette99::pick(c).to_rgba();
+    let shown: Vec<usize> = (0..r.worst.len())
+        .filter(|&c| r.worst[c].peak > 0.0)
+        .collect();
+    for (k, &c) in shown.iter().enumerate() {
+        let (w, color) = (&r.worst[c], sequential(k, shown.len()));
         let line: Vec<(f64, f64)> = r
             .runs
             .iter()
@@ -1800,9 +1923,7 @@ fn gust_loads_chart<DB: DrawingBackend>(
             .collect();
         chart
             .draw_series(LineSeries::new(line, color.stroke_width(2)))
-            .map_err(e2s)?
-            .label(format!("{} (worst at H = {:.0})", w.channel, w.gradient))
-            .legend(line_key(color.stroke_width(2)));
+            .map_err(e2s)?;
         chart
             .draw_series(std::iter::once(Circle::new(
                 (w.gradient, 1.0),
@@ -1811,7 +1932,75 @@ fn gust_loads_chart<DB: DrawingBackend>(
             )))
             .map_err(e2s)?;
     }
-    draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 14)
+    let entries: Vec<(String, RGBColor)> = shown
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| {
+            let w = &r.worst[c];
+            (
+                format!(
+                    "{} (worst at H = {:.0} {length_unit})",
+                    w.channel, w.gradient
+                ),
+                sequential(k, shown.len()),
+            )
+        })
+        .collect();
+    draw_key_column(&key, "channel (dot: worst H)", &entries)
+}
+
+/// A colour key beside a plot: a heading, then one line swatch and label per entry.
+fn draw_key_column<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    heading: &str,
+    entries: &[(String, RGBColor)],
+) -> Res {
+    let line = (LEGEND as i32 * 3) / 2;
+    let y0 = 24;
+    area.draw(&Text::new(heading, (8, y0), (FONT, LEGEND)))
+        .map_err(e2s)?;
+    for (i, (label, c)) in entries.iter().enumerate() {
+        let y = y0 + line * (i as i32 + 1) + LEGEND as i32 / 2;
+        area.draw(&PathElement::new(vec![(8, y), (36, y)], c.stroke_width(3)))
+            .map_err(e2s)?;
+        area.draw(&Circle::new((22, y), 4, c.filled()))
+            .map_err(e2s)?;
+        area.draw(&Text::new(
+            label.as_str(),
+            (44, y - LEGEND as i32 / 2),
+            (FONT, LEGEND),
+        ))
+        .map_err(e2s)?;
+    }
+    Ok(())
+}
+
+/// A swept key's symbol in scenario names ("x = 0.45"), for the keys that have one.
+fn key_symbol(key: &str) -> Option<&'static str> {
+    match key {
+        "aircraft.wing_position" => Some("x"),
+        "aircraft.stabilizer_position" => Some("d"),
+        _ => None,
+    }
+}
+
+/// A swept key in a title: its last part in words, with its symbol ("wing position x").
+fn key_title(key: &str) -> String {
+    let words = key.rsplit('.').next().unwrap_or(key).replace('_', " ");
+    match key_symbol(key) {
+        Some(sym) => format!("{words} {sym}"),
+        None => words,
+    }
+}
+
+/// A sweep's scenario name for its title: without the one value of a swept key or a speed
+/// the name gives (style::range_title), as the figure spans them.
+fn sweep_title_name<S>(r: &crate::sweep::SweepResult<S>) -> String {
+    let syms: Vec<&str> = std::iter::once(&r.spec.axis)
+        .chain(r.spec.axis2.as_ref())
+        .filter_map(|a| key_symbol(&a.key))
+        .collect();
+    range_title(&r.scenario, &syms)
 }
 
 fn key_desc(key: &str) -> String {
@@ -1820,10 +2009,10 @@ fn key_desc(key: &str) -> String {
         "aircraft.stabilizer_position" => {
             "stabilizer position d / l (ahead of the c.g.; < 0: tail)".into()
         }
-        "aircraft.sweep_deg" => "wing sweep Lambda [deg]".into(),
-        "aircraft.mass_ratio" => "wing / fuselage mass ratio beta".into(),
+        "aircraft.sweep_deg" => "wing sweep Λ [deg]".into(),
+        "aircraft.mass_ratio" => "wing / fuselage mass ratio β".into(),
         "aircraft.stabilizer_effectiveness" => "stabilizer effectiveness".into(),
-        "aircraft.bending_frequency" => "bending frequency omega_0 [rad/s]".into(),
+        "aircraft.bending_frequency" => "bending frequency ω_0 [rad/s]".into(),
         "flight.altitude" => "altitude".into(),
         other => other.to_string(),
     }
@@ -1835,9 +2024,14 @@ fn map_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r: &SweepResult)
     let Some(a2) = r.spec.axis2.as_ref() else {
         return Ok(());
     };
-    let title = format!("{}: the critical instability", r.scenario);
+    let title = format!(
+        "{}: the critical instability over {} and {}",
+        sweep_title_name(r),
+        key_title(&a1.key),
+        key_title(&a2.key)
+    );
     let root = root.titled(&title, (FONT, 22)).map_err(e2s)?;
-    let (main, legend) = root.split_horizontally((86).percent_width());
+    let (main, legend) = root.split_horizontally((82).percent_width());
     let half = |a: &crate::sweep::Axis| {
         if a.steps > 1 {
             (a.to - a.from).abs() / (a.steps - 1) as f64 / 2.0
@@ -1857,6 +2051,11 @@ struct Shade {
     vmin: f64,
     vmax: f64,
 }
+
+/// A map cell with no instability in the searched range: pale yellow, a hue apart from both
+/// scales (light grey read as the palest blue), and one unstable from the lowest speed.
+const NONE_CELL: RGBColor = RGBColor(250, 238, 180);
+const LOW_SPEED_CELL: RGBColor = RGBColor(40, 40, 40);
 
 /// The base colours of the flutter and divergence scales.
 const FLUTTER_SHADE: (f64, f64, f64) = (200.0, 20.0, 30.0);
@@ -1892,7 +2091,9 @@ impl Shade {
     /// `base` lightened towards white the higher the critical speed `v`.
     fn color(&self, base: (f64, f64, f64), v: f64) -> RGBColor {
         let (vmin, vmax) = (self.vmin, self.vmax);
-        let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.85 + 0.15;
+        // At least 25 % of the base colour: the palest shade stays apart from white and from
+        // the pale yellow of "none".
+        let t = (1.0 - ((v - vmin) / (vmax - vmin)).clamp(0.0, 1.0)) * 0.75 + 0.25;
         RGBColor(
             (255.0 - (255.0 - base.0) * t) as u8,
             (255.0 - (255.0 - base.1) * t) as u8,
@@ -1938,8 +2139,8 @@ fn draw_map_cells<DB: DrawingBackend>(
             {
                 Ok((Critical::Flutter, Some(v))) => shade.color(FLUTTER_SHADE, v),
                 Ok((Critical::Divergence, Some(v))) => shade.color(DIVERGENCE_SHADE, v),
-                Ok((Critical::UnstableAtLowSpeed, _)) => RGBColor(40, 40, 40),
-                Ok(_) => RGBColor(235, 235, 235),
+                Ok((Critical::UnstableAtLowSpeed, _)) => LOW_SPEED_CELL,
+                Ok(_) => NONE_CELL,
                 Err(_) => RGBColor(255, 0, 255),
             };
             Rectangle::new(
@@ -1951,12 +2152,14 @@ fn draw_map_cells<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The map's legend: the two colour scales side by side and the special cells explained.
+/// The map's legend: the two colour scales side by side, each headed by what it shows, and
+/// swatches for the cells without a critical speed.
 fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &Shade) -> Res {
     let (vmin, vmax) = (shade.vmin, shade.vmax);
     let mut lg = ChartBuilder::on(legend)
         .margin(16)
-        .margin_bottom(90)
+        .margin_top(44)
+        .margin_bottom(86)
         .x_label_area_size(10)
         .y_label_area_size(52)
         .build_cartesian_2d(0.0..2.0, vmin..vmax)
@@ -1967,8 +2170,8 @@ fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &
         .disable_mesh()
         .disable_x_axis()
         .y_desc("critical V / V_DC")
-        .label_style((FONT, 13))
-        .axis_desc_style((FONT, 15))
+        .label_style((FONT, SMALL))
+        .axis_desc_style((FONT, LEGEND))
         .draw()
         .map_err(e2s)?;
     let n = 60;
@@ -1992,25 +2195,66 @@ fn draw_map_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>, shade: &
         BLACK.stroke_width(1),
     )))
     .map_err(e2s)?;
-    let (_, lh) = legend.dim_in_pixel();
-    for (i, line) in [
-        "left: flutter",
-        "right: divergence",
-        "light grey: none",
-        "black: unstable",
-        "at low speed",
-    ]
-    .iter()
-    .enumerate()
-    {
+    draw_map_legend_labels(legend, &lg)
+}
+
+/// The map legend's words: the two bars' headings over the scale `lg`, and swatches for the
+/// cells without a critical speed below it.
+fn draw_map_legend_labels<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    lg: &Chart<'_, DB>,
+) -> Res {
+    // The bars' headings, staggered (they do not fit side by side over two 48 px bars):
+    // "flutter" from the left bar's left edge, "divergence" to the right bar's right edge,
+    // each with a tick down to its bar.
+    let (bx, by) = lg.plotting_area().get_base_pixel();
+    let (lx, ly) = legend.get_base_pixel();
+    let (w, _) = lg.plotting_area().dim_in_pixel();
+    let (x0, y0, w) = (bx - lx, by - ly, w as i32);
+    let font: TextStyle = (FONT, SMALL).into();
+    let (dw, _) = legend
+        .estimate_text_size("divergence", &font)
+        .map_err(e2s)?;
+    for (text, x, y, tick_x) in [
+        ("flutter", x0, y0 - 38, x0 + 6),
+        ("divergence", x0 + w - dw as i32, y0 - 20, x0 + 3 * w / 4),
+    ] {
         legend
-            .draw(&Text::new(
-                *line,
-                (8, lh as i32 - 80 + 14 * i as i32),
-                (FONT, 12),
+            .draw(&Text::new(text, (x, y), font.clone()))
+            .map_err(e2s)?;
+        legend
+            .draw(&PathElement::new(
+                vec![(tick_x, y + 15), (tick_x, y0 - 2)],
+                BLACK.stroke_width(1),
             ))
             .map_err(e2s)?;
     }
+    let (_, lh) = legend.dim_in_pixel();
+    for (i, (c, line)) in [(NONE_CELL, "none"), (LOW_SPEED_CELL, "unstable at")]
+        .iter()
+        .enumerate()
+    {
+        let y = lh as i32 - 70 + 24 * i as i32;
+        legend
+            .draw(&Rectangle::new([(8, y), (24, y + 14)], c.filled()))
+            .map_err(e2s)?;
+        legend
+            .draw(&Rectangle::new(
+                [(8, y), (24, y + 14)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(e2s)?;
+        legend
+            .draw(&Text::new(*line, (30, y), (FONT, SMALL)))
+            .map_err(e2s)?;
+    }
+    legend
+        .draw(&Text::new(
+            "low speed",
+            (30, lh as i32 - 46 + 16),
+            (FONT, SMALL),
+        ))
+        .map_err(e2s)?;
     Ok(())
 }
 
@@ -2029,7 +2273,7 @@ pub fn mode_shape_general(
 ) -> Result<(), Error> {
     let mut idx: Vec<usize> = (0..root.shape.len()).collect();
     idx.sort_by(|&a, &b| root.shape[b].norm().total_cmp(&root.shape[a].norm()));
-    idx.truncate(TRACE_COLORS.len());
+    idx.truncate(CATEGORICAL.len());
     let refc = root
         .shape
         .get(idx[0])
@@ -2039,7 +2283,7 @@ pub fn mode_shape_general(
     let comps: Vec<(String, C64, RGBColor)> = idx
         .iter()
         .enumerate()
-        .map(|(k, &i)| (dofs[i].clone(), root.shape[i] / refc, TRACE_COLORS[k]))
+        .map(|(k, &i)| (dofs[i].clone(), root.shape[i] / refc, categorical(k)))
         .collect();
     let reference = dofs[idx[0]].clone();
     render!(path, (1100, 560), |area| mode_chart(
@@ -2084,7 +2328,8 @@ fn phasor_panel<DB: DrawingBackend>(
         .y_label_area_size(56)
         .build_cartesian_2d(-big..big, -big..big)
         .map_err(e2s)?;
-    let re_desc = format!("Re ({reference} = 1)");
+    // The table's normalization (modes): the largest component is 1 at 0 deg.
+    let re_desc = format!("Re ({} = 1, the largest component)", greek(reference));
     ph.configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
@@ -2101,15 +2346,16 @@ fn phasor_panel<DB: DrawingBackend>(
         )))
         .map_err(e2s)?
         .label(format!(
-            "{name}: |{:.3}| at {:+.0} deg",
+            "{}: {:.3} at {}°",
+            greek(&name),
             z.norm(),
-            z.arg().to_degrees()
+            tick(&z.arg().to_degrees().round())
         ))
         .legend(line_key(c.stroke_width(4)));
         ph.draw_series(std::iter::once(Circle::new((z.re, z.im), 5, c.filled())))
             .map_err(e2s)?;
     }
-    draw_legend(&mut ph, SeriesLabelPosition::LowerLeft, 13)
+    draw_legend_at(&mut ph, SeriesLabelPosition::LowerLeft, 13)
 }
 
 /// The motion over one cycle, Re(v e^{s t}) over the period 2 pi / omega: the envelope grows or
@@ -2133,11 +2379,11 @@ fn cycle_panel<DB: DrawingBackend>(
         .y_label_area_size(76)
         .build_cartesian_2d(0.0..1.0, -big * grow..big * grow)
         .map_err(e2s)?;
-    let amp_desc = format!("amplitude ({reference} = 1)");
+    let amp_desc = format!("amplitude ({} = 1, the largest)", greek(reference));
     tc.configure_mesh()
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
-        .x_desc("fraction of a cycle, t omega / 2 pi")
+        .x_desc("fraction of a cycle, t ω / 2π")
         .y_desc(amp_desc.as_str())
         .label_style((FONT, 14))
         .axis_desc_style((FONT, 16))
@@ -2218,11 +2464,11 @@ fn verdict_text(r: &SimReport) -> String {
         return "detection: none (zero response: nothing excites the aircraft)".into();
     }
     format!(
-        "detection: {} (sigma = {:+.3} 1/s{}{})",
+        "detection: {} (σ = {:+.3} 1/s{}{})",
         d.verdict.name(),
         d.growth_rate,
         if d.frequency > 0.0 {
-            format!(", omega = {:.2} rad/s", d.frequency)
+            format!(", ω = {:.2} rad/s", d.frequency)
         } else {
             String::new()
         },
@@ -2241,7 +2487,10 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
     onset: Option<f64>,
 ) -> Res {
     root.fill(&WHITE).map_err(e2s)?;
-    let root = root.titled(title, (FONT, 18)).map_err(e2s)?;
+    let mut root = root.clone();
+    for line in title.lines() {
+        root = root.titled(line, (FONT, 18)).map_err(e2s)?;
+    }
     let panels = root.split_evenly((traces.len().max(1), 1));
     let t1 = data.last().map_or(1.0, |s| s.0).max(1e-6);
     for (k, (panel, tr)) in panels.iter().zip(traces).enumerate() {
@@ -2292,7 +2541,7 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
         if k == 0 {
             for (j, (t, msg)) in events.iter().enumerate() {
                 c.draw_series(std::iter::once(Text::new(
-                    format!("t = {t:.2} s: {msg}"),
+                    greek(&format!("t = {t:.2} s: {msg}")),
                     (0.01 * t1, y1 - (y1 - y0) * (0.1 + 0.12 * j as f64)),
                     (FONT, 13),
                 )))
@@ -2302,15 +2551,6 @@ fn traces_chart<DB: DrawingBackend, R: AsRef<[f64]>>(
     }
     Ok(())
 }
-
-const TRACE_COLORS: [RGBColor; 6] = [
-    PITCH,
-    BENDING,
-    GREEN,
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(140, 86, 75),
-];
 
 impl PlotObserver {
     /// Draws the model's first three outputs (its DOFs when it has none) and the gust when
@@ -2345,15 +2585,11 @@ impl PlotObserver {
                 let c = &p.channels[i];
                 Trace {
                     label: if c.unit.is_empty() {
-                        c.name.clone()
+                        greek(&c.name)
                     } else {
-                        format!("{} [{}]", c.name, c.unit)
+                        format!("{} [{}]", greek(&c.name), c.unit)
                     },
-                    color: if i == gust {
-                        GREY
-                    } else {
-                        TRACE_COLORS[k % TRACE_COLORS.len()]
-                    },
+                    color: if i == gust { GREY } else { categorical(k) },
                     column: i,
                 }
             })
@@ -2361,8 +2597,9 @@ impl PlotObserver {
         let ratio = report.settings.speed_ratio.map_or(String::new(), |r| {
             format!(" = {r:.4} {}", report.reference_symbol)
         });
+        // Two lines: the scenario and speed, then the verdict (one line ran past both edges).
         let title = format!(
-            "{}  |  V = {:.2} {}{ratio}  |  {}",
+            "{}  |  V = {:.2} {}{ratio}\n{}",
             report.scenario,
             p.speed,
             p.model.units.speed(),
@@ -2505,7 +2742,7 @@ fn margins_panel<DB: DrawingBackend>(
     } else {
         SeriesLabelPosition::UpperRight
     };
-    draw_legend(&mut chart, corner, 13)?;
+    draw_legend_at(&mut chart, corner, 13)?;
     Ok(())
 }
 
@@ -2519,7 +2756,7 @@ fn margins_series<DB: DrawingBackend>(
 ) -> Res {
     let (s, r, surfaces) = (ax.s, ax.r, &ax.surfaces);
     for (j, name) in surfaces.iter().enumerate() {
-        let colour = Palette99::pick(j).to_rgba();
+        let colour = categorical(j);
         let pts = s.points.iter().filter(|p| &p.margins.surface == name);
         let series: Vec<Vec<(f64, f64)>> = if gain {
             vec![
@@ -2558,4 +2795,26 @@ fn margins_series<DB: DrawingBackend>(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn regress_locus_marks_at_round_speeds() {
+        // Five or so marks over the range, at 1, 2, 2.5 or 5 times a power of ten.
+        assert_eq!(nice_step(1.15), 0.25);
+        assert_eq!(nice_step(1.4), 0.25);
+        assert_eq!(nice_step(1.0), 0.2);
+        assert_eq!(nice_step(270.0), 50.0);
+        assert_eq!(nice_step(40.0), 10.0);
+        assert_eq!(nice_step(0.0), 1.0);
+    }
+
+    #[test]
+    fn regress_titles_name_the_swept_keys() {
+        assert_eq!(key_title("aircraft.wing_position"), "wing position x");
+        assert_eq!(key_title("flight.altitude"), "altitude");
+    }
 }
