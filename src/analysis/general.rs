@@ -535,6 +535,24 @@ pub struct LocusPoint {
     pub uncoupled: Vec<(String, C64)>,
 }
 
+/// The labels of a locus's oscillatory modes (upper half-plane), in order of first appearance:
+/// the columns of the locus table and the curves of its figure.
+pub fn mode_labels(points: &[LocusPoint]) -> Vec<String> {
+    let mut labels: Vec<String> = Vec::new();
+    for p in points {
+        for r in p
+            .roots
+            .iter()
+            .filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0)
+        {
+            if !labels.contains(&r.label) {
+                labels.push(r.label.clone());
+            }
+        }
+    }
+    labels
+}
+
 /// The paper aircraft's uncoupled roots at speed `v` [ft/s | m/s], by label.
 pub fn paper_uncoupled(model: &crate::model::Model, v: f64) -> Vec<(String, C64)> {
     crate::eigen::uncoupled(&model.at_speed(v))

@@ -397,19 +397,7 @@ fn draw_mode_paths<DB: DrawingBackend>(
     keys: &mut Keys,
     points: &[crate::analysis::general::LocusPoint],
 ) -> Result<Vec<String>, String> {
-    use crate::analysis::general::RootKind;
-    let mut labels: Vec<String> = Vec::new();
-    for p in points {
-        for r in p
-            .roots
-            .iter()
-            .filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0)
-        {
-            if !labels.contains(&r.label) {
-                labels.push(r.label.clone());
-            }
-        }
-    }
+    let labels = crate::analysis::general::mode_labels(points);
     for (k, l) in labels.iter().enumerate() {
         let c = categorical(k);
         let pts: Vec<(f64, f64)> = points

@@ -299,18 +299,7 @@ pub fn locus_json(model: &dyn Aeroelastic, points: &[LocusPoint]) -> Value {
 /// One line per speed: each oscillatory mode (upper half-plane) by label.
 pub fn locus_text(model: &dyn Aeroelastic, points: &[LocusPoint]) -> String {
     let mut s = String::new();
-    let mut labels: Vec<String> = Vec::new();
-    for p in points {
-        for r in p
-            .roots
-            .iter()
-            .filter(|r| r.kind == RootKind::Mode && r.lambda.im > 0.0)
-        {
-            if !labels.contains(&r.label) {
-                labels.push(r.label.clone());
-            }
-        }
-    }
+    let labels = crate::analysis::general::mode_labels(points);
     let _ = write!(s, "{:>12}", format!("V [{}]", model.units().speed()));
     let reference = model.reference_speed();
     if reference.is_some() {
