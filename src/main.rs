@@ -6,9 +6,6 @@ mod cli;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use flexfly::error::Error;
-
-use cli::common::{BadChoice, BadInput};
 
 #[derive(Parser)]
 #[command(
@@ -95,81 +92,11 @@ impl Command {
     }
 }
 
-/// SIGINT/SIGTERM: remove the temporary outputs (targets stay as they were) and exit 128 + signal.
-fn install_signal_cleanup() {
-    use signal_hook::consts::{SIGINT, SIGTERM};
-    if let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) {
-        std::thread::spawn(move || {
-            if let Some(sig) = signals.forever().next() {
-                flexfly::io::remove_temporaries();
-                eprintln!(
-                    "flexfly: interrupted (signal {sig}); temporary outputs removed, existing files unchanged"
-                );
-                std::process::exit(128 + sig);
-            }
-        });
-    }
-}
-
-/// A parse error: an enum-valued flag's value that is none of its values as
-/// `error: FLAG: expected A or B, found `X`` (exit 2); any other as clap reports it (`--help`
-/// and `--version` exit 0, the rest 2).
-fn parse_error(e: clap::Error) -> ExitCode {
-    use clap::error::{ContextKind, ContextValue};
-    use std::error::Error as _;
-    if let Some(choice) = e.source().and_then(|s| s.downcast_ref::<BadChoice>()) {
-        let flag = match e.get(ContextKind::InvalidArg) {
-            Some(ContextValue::String(arg)) => arg.split(' ').next().unwrap_or_default(),
-            _ => "",
-        };
-        eprintln!("error: {flag}: {choice}");
-        return ExitCode::from(2);
-    }
-    e.exit()
-}
-
-/// Bad input (exit 2): a scenario error, a request the library refuses, a bad flag.
-fn is_bad_input(e: &anyhow::Error) -> bool {
-    // A scenario error arrives bare (a sweep template's) or wrapped in Error.
-    e.downcast_ref::<BadInput>().is_some()
-        || e.downcast_ref::<flexfly::ScenarioError>().is_some()
-        || e.downcast_ref::<Error>().is_some_and(Error::is_bad_input)
-}
-
-/// Reports a failed command on stderr: exit 2 for bad input, 1 for the rest.
-fn fail(e: &anyhow::Error) -> ExitCode {
-    // A closed pipe on a `-` output: the reader is gone, nothing to say.
-    if let Some(Error::Io { source, .. }) = e.downcast_ref::<Error>()
-        && source.kind() == std::io::ErrorKind::BrokenPipe
-    {
-        return ExitCode::SUCCESS;
-    }
-    // The library's errors name its parameters by their flags.
-    let mut msg = match (
-        e.downcast_ref::<Error>(),
-        e.downcast_ref::<flexfly::ScenarioError>(),
-    ) {
-        (Some(lib), _) => cli::common::describe(lib),
-        (None, Some(s)) => cli::common::describe_scenario(s),
-        (None, None) => e.to_string(),
-    };
-    // The chain, each cause once (an error whose message already quotes its source would
-    // otherwise print it twice).
-    for cause in e.chain().skip(1) {
-        let c = cause.to_string();
-        if !msg.contains(&c) {
-            msg = format!("{msg}: {c}");
-        }
-    }
-    eprintln!("error: {msg}");
-    ExitCode::from(if is_bad_input(e) { 2 } else { 1 })
-}
-
 fn main() -> ExitCode {
-    install_signal_cleanup();
+    cli::exit::install_signal_cleanup();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
-        Err(e) => return parse_error(e),
+        Err(e) => return cli::exit::parse_error(e),
     };
     // Every output file waits as its temporary until the whole command has succeeded (its
     // text written too): a failure at any point, even on stdout, leaves every file as it was.
@@ -182,7 +109,7 @@ fn main() -> ExitCode {
         Ok(code) => (code, true),
         // A closed pipe ends the command quietly: what it finished stands.
         Err(e) => {
-            let code = fail(&e);
+            let code = cli::exit::fail(&e);
             (code, code == ExitCode::SUCCESS)
         }
     };
@@ -192,6 +119,6 @@ fn main() -> ExitCode {
     }
     match flexfly::io::commit_outputs() {
         Ok(()) => code,
-        Err(e) => fail(&e.into()),
+        Err(e) => cli::exit::fail(&e.into()),
     }
 }
