@@ -28,6 +28,18 @@ pub fn density(altitude: f64, units: Units) -> Option<f64> {
     })
 }
 
+/// Speed of sound [ft/s | m/s] at geometric altitude [ft | m], 0..20 km; None outside:
+/// a = sqrt(gamma R T) with the temperature of [`density`]'s atmosphere (T0 - a h to 11 km,
+/// isothermal above), gamma = 1.4.
+pub fn speed_of_sound(altitude: f64, units: Units) -> Option<f64> {
+    let h_m = altitude * units.metres_per_length();
+    if !(-0.5..=20_000.0).contains(&h_m) {
+        return None;
+    }
+    let t = 288.15 - 0.0065 * h_m.min(11_000.0);
+    Some((1.4 * 287.052_87 * t).sqrt() / units.metres_per_length())
+}
+
 /// CS-25.341(a) design gust velocity, true airspeed [ft/s | m/s]:
 /// U_ds = U_ref F_g (H / 350 ft)^(1/6), U_ref (EAS) 56 ft/s at sea level to 44 ft/s at
 /// 15,000 ft, then to 20.86 ft/s at 60,000 ft (linear), converted to TAS with sqrt(rho0/rho).
@@ -89,6 +101,18 @@ pub fn cs25_turbulence_intensity(altitude: f64, fg: f64, units: Units) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The 1976 standard atmosphere's tabulated speed of sound: 340.294 m/s (1116.45 ft/s) at
+    /// sea level, 295.070 m/s from 11 to 20 km.
+    #[test]
+    fn val_speed_of_sound_is_the_standard_atmospheres() {
+        let a0 = speed_of_sound(0.0, Units::Si).unwrap();
+        assert!((a0 - 340.294).abs() < 2e-3, "{a0}");
+        assert!((speed_of_sound(0.0, Units::Us).unwrap() - 1116.45).abs() < 1e-2);
+        let a11 = speed_of_sound(15_000.0, Units::Si).unwrap();
+        assert!((a11 - 295.070).abs() < 2e-3, "{a11}");
+        assert!(speed_of_sound(30_000.0, Units::Si).is_none());
+    }
 
     #[test]
     fn val_cs25_turbulence_intensity_table() {

@@ -729,8 +729,13 @@ fn validate(raw: RawScenario, file: &Path) -> Result<Scenario, ScenarioError> {
     )?;
     let detection = validate_detection(&c, raw.detection.unwrap_or_default(), &simulation)?;
     let measurement = validate_measurement(&c, raw.measurement)?;
+    let speed = match flight.speed {
+        SpeedSpec::Speed(v) => Some(v),
+        SpeedSpec::Ratio(r) => plant.model.reference_speed.map(|v| r * v),
+    };
     let warnings = implausible_density(file, flight.density, units)
         .into_iter()
+        .chain(speed.and_then(|v| implausible_speed(file, v, flight.altitude, units)))
         .collect();
     Ok(Scenario {
         warnings,
@@ -799,6 +804,26 @@ fn implausible_density(file: &Path, rho: f64, units: Units) -> Option<String> {
                 Units::Us => "us",
                 Units::Si => "si",
             }
+        )
+    })
+}
+
+/// Past this Mach number a flight speed is taken for a unit mistake (knots or km/h for ft/s or
+/// m/s, or the other unit system's): no aircraft this tool models flies hypersonically.
+const IMPLAUSIBLE_MACH: f64 = 5.0;
+
+/// A warning for a flight speed above [`IMPLAUSIBLE_MACH`] at the scenario's altitude.
+fn implausible_speed(file: &Path, v: f64, altitude: f64, units: Units) -> Option<String> {
+    let a = atmosphere::speed_of_sound(altitude, units)?;
+    let mach = v / a;
+    (mach > IMPLAUSIBLE_MACH).then(|| {
+        format!(
+            "{}: the flight speed V = {v:.1} {} is Mach {mach:.1} at {} {} (speed of sound {a:.1} {}): a speed in other units?",
+            file.display(),
+            units.speed(),
+            crate::io::short_number(altitude),
+            units.length(),
+            units.speed()
         )
     })
 }

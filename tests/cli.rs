@@ -1659,6 +1659,32 @@ fn regress_implausible_density_is_warned() {
     assert!(run("0.00005").contains("0.021 times"));
 }
 
+/// A flight speed far outside what an aircraft flies (a unit slip: knots or km/h for ft/s, or
+/// m/s for a US-unit scenario's ft/s) ran without a word. Above Mach 5 at the scenario's
+/// altitude it is warned about; the paper aircraft at 0.9 and 2.5 V_DC (Mach 1.6 and 4.5 at sea
+/// level) is not. Mach numbers from the standard atmosphere's speed of sound, 1116.45 ft/s at
+/// sea level (ISA table).
+#[test]
+fn regress_implausible_speed_is_warned() {
+    let run = |set: &str| {
+        let out = flexfly()
+            .args(["modes", "scenarios/case1_x045.toml", "--set", set])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        String::from_utf8(out.stderr).unwrap()
+    };
+    assert_eq!(run("flight.speed_ratio=0.9"), "");
+    assert_eq!(run("flight.speed_ratio=2.5"), "");
+    let slip = run("flight.speed_ratio=3");
+    // 3 x 2036.83 ft/s / 1116.45 ft/s = Mach 5.47.
+    assert!(slip.contains("Mach 5.5 at 0 ft"), "{slip}");
+    assert!(
+        slip.starts_with("warning: scenarios/case1_x045.toml: the flight speed"),
+        "{slip}"
+    );
+}
+
 /// `--json`, `<SCENARIO>` and other arguments had no help text. Every argument and option of
 /// every command now says what it is in `--help`.
 #[test]
