@@ -2,24 +2,8 @@
 
 use std::process::Command;
 
-/// Every command, as spelled on the command line.
-const COMMANDS: [&str; 15] = [
-    "modes",
-    "stability",
-    "compare",
-    "locus",
-    "validate",
-    "identify",
-    "flight-test",
-    "gust-loads",
-    "turbulence",
-    "sweep",
-    "merge",
-    "export-model",
-    "simulate",
-    "completions",
-    "man",
-];
+#[path = "support/commands.rs"]
+mod commands;
 
 fn flexfly() -> Command {
     Command::new(env!("CARGO_BIN_EXE_flexfly"))
@@ -1420,8 +1404,8 @@ fn completions_cover_every_command() {
     let bash = flexfly().args(["completions", "bash"]).output().unwrap();
     assert!(bash.status.success());
     let script = String::from_utf8(bash.stdout).unwrap();
-    for c in COMMANDS {
-        assert!(script.contains(c), "bash completion lacks `{c}`");
+    for c in commands::commands() {
+        assert!(script.contains(&c), "bash completion lacks `{c}`");
     }
     assert!(script.contains("--speed-ratio") && script.contains("--csv"));
     let dir = tempfile::tempdir().unwrap();
@@ -1440,7 +1424,11 @@ fn completions_cover_every_command() {
         "{}",
         &zsh[..zsh.len().min(80)]
     );
-    assert!(COMMANDS.iter().all(|c| zsh.contains(c)));
+    assert!(
+        commands::commands()
+            .iter()
+            .all(|c| zsh.contains(c.as_str()))
+    );
     let bad = flexfly().args(["completions", "nosh"]).output().unwrap();
     assert_eq!(bad.status.code(), Some(2));
 }
@@ -1689,13 +1677,14 @@ fn regress_implausible_speed_is_warned() {
 /// every command now says what it is in `--help`.
 #[test]
 fn regress_every_argument_has_help() {
-    for c in COMMANDS {
-        let out = flexfly().args([c, "--help"]).output().unwrap();
+    for c in commands::commands() {
+        let out = flexfly().args([&c, "--help"]).output().unwrap();
         assert!(out.status.success(), "{c}");
         let help = String::from_utf8(out.stdout).unwrap();
         let mut section = false;
-        for line in help.lines() {
-            if line == "Arguments:" || line == "Options:" {
+        let lines: Vec<&str> = help.lines().collect();
+        for (i, line) in lines.iter().enumerate() {
+            if *line == "Arguments:" || *line == "Options:" {
                 section = true;
                 continue;
             }
@@ -1706,8 +1695,22 @@ fn regress_every_argument_has_help() {
             if !(item.starts_with('-') || item.starts_with('<')) {
                 continue;
             }
-            let text = item.split_once("  ").map_or("", |(_, t)| t.trim());
-            assert!(!text.is_empty(), "{c}: `{item}` has no help text");
+            let inline = item.split_once("  ").map_or("", |(_, t)| t.trim());
+            // Where some help is long, clap puts every text on the line below its flag, indented
+            // deeper (as `margins --help` does).
+            let indent = line.len() - item.len();
+            let below = lines.get(i + 1).map_or("", |next| {
+                let t = next.trim_start();
+                if next.len() - t.len() > indent && !t.starts_with('-') {
+                    t
+                } else {
+                    ""
+                }
+            });
+            assert!(
+                !inline.is_empty() || !below.is_empty(),
+                "{c}: `{item}` has no help text"
+            );
         }
     }
 }

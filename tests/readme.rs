@@ -5,6 +5,9 @@
 use std::path::Path;
 use std::process::Command;
 
+#[path = "support/commands.rs"]
+mod commands;
+
 fn flexfly() -> Command {
     Command::new(env!("CARGO_BIN_EXE_flexfly"))
 }
@@ -48,24 +51,7 @@ fn flags(text: &str) -> Vec<String> {
 /// The row's code spans that are about its own command: a span that starts with another
 /// command (`sweep --shard` in `merge`'s row) names that command's flags.
 fn own_spans(row: &str, cmd: &str) -> Vec<String> {
-    const COMMANDS: [&str; 16] = [
-        "modes",
-        "stability",
-        "compare",
-        "locus",
-        "margins",
-        "validate",
-        "identify",
-        "flight-test",
-        "gust-loads",
-        "turbulence",
-        "sweep",
-        "merge",
-        "export-model",
-        "simulate",
-        "completions",
-        "man",
-    ];
+    let commands = commands::commands();
     row.split('`')
         .skip(1)
         .step_by(2)
@@ -74,7 +60,7 @@ fn own_spans(row: &str, cmd: &str) -> Vec<String> {
                 .split_whitespace()
                 .find(|w| *w != "flexfly")
                 .unwrap_or("");
-            !(COMMANDS.contains(&first) && first != cmd)
+            !(commands.iter().any(|c| c == first) && first != cmd)
         })
         .map(String::from)
         .collect()
