@@ -447,12 +447,13 @@ fn independent_rows(m: &DMatrix<f64>) -> DMatrix<f64> {
     loop {
         let best = (0..resid.len())
             .filter(|i| !keep.contains(i))
-            .max_by(|&a, &b| resid[a].norm().total_cmp(&resid[b].norm()));
-        let Some(b) = best.filter(|&b| resid[b].norm() > DEPENDENT_ROW) else {
+            .map(|i| (i, resid[i].norm()))
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        let Some((b, norm)) = best.filter(|&(_, n)| n > DEPENDENT_ROW) else {
             break;
         };
         keep.push(b);
-        let q = &resid[b] / resid[b].norm();
+        let q = &resid[b] / norm;
         for v in resid.iter_mut() {
             let d = q.dot(v);
             *v -= &q * d;

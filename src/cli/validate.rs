@@ -45,7 +45,6 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         margin: args.margin,
         ..Default::default()
     };
-    opts.check()?;
     let search = FlutterSearchOptions::default();
     let v = validate::validate(&sc, &opts)?;
     let fs = args
