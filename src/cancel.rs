@@ -5,7 +5,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::error::Error;
+use crate::error::{Error, NumericError};
 use crate::observe::Observer;
 
 /// A cancellation flag, shared by reference (`&Cancel` is `Send`); [`Cancel::new`] is not
@@ -32,6 +32,16 @@ impl Cancel {
     pub fn check(&self) -> Result<(), Error> {
         if self.is_cancelled() {
             Err(Error::Cancelled)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// [`NumericError::Cancelled`] once the flag is raised: the check of an analysis whose
+    /// errors are numeric.
+    pub fn check_numeric(&self) -> Result<(), NumericError> {
+        if self.is_cancelled() {
+            Err(NumericError::Cancelled)
         } else {
             Ok(())
         }

@@ -51,6 +51,10 @@ pub enum NumericError {
     Eigen { speed: f64, detail: String },
     #[error("{0}")]
     Other(String),
+    /// An analysis stopped because its caller raised its [`crate::cancel::Cancel`] flag; it
+    /// becomes [`Error::Cancelled`] as an [`Error`].
+    #[error("cancelled")]
+    Cancelled,
 }
 
 /// Any library error.
@@ -59,7 +63,7 @@ pub enum Error {
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
     #[error(transparent)]
-    Numeric(#[from] NumericError),
+    Numeric(NumericError),
     #[error("{context}: {source}")]
     Io {
         context: String,
@@ -163,6 +167,16 @@ pub enum Error {
         kind: &'static str,
         root: (f64, f64),
     },
+}
+
+/// A cancelled analysis is [`Error::Cancelled`], whatever raised it.
+impl From<NumericError> for Error {
+    fn from(e: NumericError) -> Self {
+        match e {
+            NumericError::Cancelled => Error::Cancelled,
+            e => Error::Numeric(e),
+        }
+    }
 }
 
 impl Error {

@@ -234,25 +234,28 @@ pub fn analyze(
     search: &SearchOptions,
     adaptive: bool,
 ) -> Result<Stability, NumericError> {
-    analyze_model(sc, &sc.model(), search, adaptive)
+    analyze_model(sc, &sc.model(), search, adaptive, &Cancel::new())
 }
 
 /// [`analyze`] on `m`, the scenario's model ([`Scenario::model`]) when the caller holds it
-/// already (the paper aircraft's is built on each call of `Scenario::model`).
+/// already (the paper aircraft's is built on each call of `Scenario::model`). A raised
+/// `cancel` stops it within one speed of the search with [`NumericError::Cancelled`].
 pub fn analyze_model(
     sc: &Scenario,
     m: &MatrixModel,
     search: &SearchOptions,
     adaptive: bool,
+    cancel: &Cancel,
 ) -> Result<Stability, NumericError> {
-    use crate::analysis::general;
+    use crate::analysis::general::{self, CrossingMethod};
     let r = m.reference_speed.unwrap_or(1.0);
     let (v0, v1) = (search.from_ratio * r, search.to_ratio * r);
-    let st = if adaptive {
-        general::stability_default(m, sc.flight.density, v0, v1)?
+    let (steps, method) = if adaptive {
+        (general::DEFAULT_STEPS, CrossingMethod::AutoAdaptive)
     } else {
-        general::stability(m, sc.flight.density, v0, v1, search.steps)?
+        (search.steps, CrossingMethod::Auto)
     };
+    let st = general::stability_cancellable(m, sc.flight.density, v0, v1, steps, method, cancel)?;
     Ok(match sc.closed_forms() {
         Some(p) => st.with_paper(p, sc.units),
         None => st,
@@ -404,10 +407,12 @@ impl Default for MarginRequest {
 
 /// The margins of the scenario's control loop ([`crate::analysis::margins::study`]) over the
 /// request's speeds; the limit speed defaults to the open loop's first instability. A
-/// scenario without a loop, or a bad range, is an error naming the parameter.
+/// scenario without a loop, or a bad range, is an error naming the parameter. A raised
+/// `cancel` stops it within one speed with [`crate::error::Error::Cancelled`].
 pub fn margins(
     sc: &Scenario,
     req: &MarginRequest,
+    cancel: &Cancel,
 ) -> Result<crate::analysis::margins::MarginStudy, crate::error::Error> {
     use crate::error::Error;
     let bad = |parameter: &'static str, what: String| Error::NotFound { parameter, what };
@@ -430,7 +435,7 @@ pub fn margins(
             ));
         }
         None => {
-            let st = analyze_model(sc, &open, &SearchOptions::default(), true)?;
+            let st = analyze_model(sc, &open, &SearchOptions::default(), true, cancel)?;
             match st.critical_speed {
                 Some(v) => (v, format!("the open loop's {} onset", st.critical.words())),
                 None => (
@@ -474,5 +479,6 @@ pub fn margins(
         limit,
         &source,
         &req.options,
+        cancel,
     )?)
 }

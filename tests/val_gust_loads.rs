@@ -183,7 +183,9 @@ fn gradients_outside_the_cs_range_warn_and_run() {
     // gradient inside the range flown; the root moment and tip deflection, tuned near 160 ft
     // inside both ranges, match the CS range's 33-point search to 1e-3 (as 17 vs 161 points).
     let sc = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
-    let cs = flexfly::sim::gust_loads::run(&sc, &Default::default()).unwrap();
+    let cs =
+        flexfly::sim::gust_loads::run(&sc, &Default::default(), &flexfly::cancel::Cancel::new())
+            .unwrap();
     for w in v["worst"].as_array().unwrap() {
         let name = w["channel"].as_str().unwrap();
         let peak = num(&w["peak"]);

@@ -126,7 +126,8 @@ def identify(
     names: Optional[list[str]] = None,
 ) -> dict[str, Any]:
     """Modes from a time history (samples x channels, or name -> samples; `dt` or `time` [s]):
-    ERA ("era") or NExT-ERA ("next-era"). As `flexfly identify --json` on the same data."""
+    ERA ("era") or NExT-ERA ("next-era"). As `flexfly identify --json` on the same data; Ctrl-C
+    interrupts."""
 def sweep(
     scenario: Scenario,
     param: str,

@@ -554,7 +554,8 @@ fn _modes_compute_ns(py: Python<'_>, scenario: &PyScenario, calls: usize) -> PyR
 
 /// Flutter and divergence crossings between `from_ratio` and `to_ratio` of the reference
 /// speed (V_DC for the paper aircraft): the CLI's `stability --json` as a dict. `steps`: grid
-/// speeds (both ends included); without it a large model uses adaptive continuation.
+/// speeds (both ends included); without it a large model uses adaptive continuation. Ctrl-C
+/// stops it within one speed of the search (KeyboardInterrupt).
 #[pyfunction]
 #[pyo3(signature = (scenario, from_ratio = 0.02, to_ratio = 3.0, steps = None))]
 fn stability(
@@ -582,15 +583,24 @@ fn stability(
         ..Default::default()
     };
     let sc = &scenario.sc;
-    let st = py
-        .detach(|| flexfly::sweep::analyze_model(sc, &sc.model(), &search, steps.is_none()))
-        .map_err(fail)?;
+    let adaptive = steps.is_none();
+    let st = interruptible(py, |cancel| {
+        Ok(flexfly::sweep::analyze_model(
+            sc,
+            &sc.model(),
+            &search,
+            adaptive,
+            cancel,
+        )?)
+    })?
+    .map_err(fail)?;
     let mut v = serde_json::to_value(&st).map_err(fail)?;
     v["units"] = serde_json::json!(sc.units);
     Ok(to_py(py, &v)?.unbind())
 }
 
 /// Loop margins of the scenario's control loop, broken at each actuator input, over speed.
+/// Ctrl-C stops it within one speed (KeyboardInterrupt).
 #[pyfunction]
 #[pyo3(signature = (scenario, from_ratio = 0.1, to_ratio = None, steps = 21, limit_speed_ratio = None))]
 fn margins(
@@ -609,9 +619,8 @@ fn margins(
         ..Default::default()
     };
     let sc = &scenario.sc;
-    let study = py
-        .detach(|| flexfly::sweep::margins(sc, &req))
-        .map_err(fail)?;
+    let study =
+        interruptible(py, |cancel| flexfly::sweep::margins(sc, &req, cancel))?.map_err(fail)?;
     let v = serde_json::to_value(&study).map_err(fail)?;
     Ok(to_py(py, &v)?.unbind())
 }
@@ -621,7 +630,8 @@ fn margins(
 /// scenario's units; default CS-25's 30 ..= 350 ft], with alleviation factor `fg` (0 < fg <= 1)
 /// and the gust starting at `start` [s]. A dict: `runs` (per gradient H, U_ds and every
 /// channel's peak) and `worst` (per channel, its worst peak and the H giving it, refined
-/// between grid points), as `flexfly gust-loads --json`.
+/// between grid points), as `flexfly gust-loads --json`. Ctrl-C stops it within 1,024
+/// samples of a gradient's run (KeyboardInterrupt).
 #[pyfunction]
 #[pyo3(signature = (scenario, from_gradient = None, to_gradient = None, steps = 33, fg = 1.0, start = 0.1))]
 fn gust_loads(
@@ -642,7 +652,7 @@ fn gust_loads(
         start_s: start,
     };
     let sc = &scenario.sc;
-    let r = py.detach(|| gust_loads::run(sc, &opts)).map_err(|e| {
+    let r = interruptible(py, |cancel| gust_loads::run(sc, &opts, cancel))?.map_err(|e| {
         fail(e.named(&|p| {
             match p {
                 "from" => "from_gradient",
@@ -820,7 +830,8 @@ fn identify_arg(p: &str) -> String {
 /// first (default from the record's length); `segments=K`: identify again on K consecutive
 /// segments for each mode's scatter. `against`: a Scenario whose eigenvalues at its speed are
 /// paired with the modes (`against` in the result). A dict, as `flexfly identify --json` on the
-/// same data as a CSV file; bad input raises FlexflyError naming the argument.
+/// same data as a CSV file; bad input raises FlexflyError naming the argument. Ctrl-C stops it
+/// before its next identification, the whole record's or a segment's (KeyboardInterrupt).
 #[pyfunction]
 #[pyo3(signature = (data, dt = None, time = None, method = "era", max_order = 20, window = None,
     decimate = None, segments = 0, against = None, names = None))]
@@ -868,25 +879,24 @@ fn identify(
         decimate,
     };
     let against = against.map(|a| &a.sc);
-    let doc = py
-        .detach(|| -> Result<_, flexfly::Error> {
-            let rec = Record::from_samples(names, rows, times)?;
-            let id = modal::identify_segments(&rec, &opts, segments)?;
-            let roots = match against {
-                Some(sc) => {
-                    let (mm, v) = flexfly::simulate::matrix_model_of(sc);
-                    let rho = sc.flight.density;
-                    Some(flexfly::analysis::general::labelled_roots(
-                        mm.as_ref(),
-                        rho,
-                        v,
-                    )?)
-                }
-                None => None,
-            };
-            flexfly::report::identify_json(&id, roots.as_deref())
-        })
-        .map_err(|e| fail(e.named(&identify_arg)))?;
+    let doc = interruptible(py, |cancel| -> Result<_, flexfly::Error> {
+        let rec = Record::from_samples(names, rows, times)?;
+        let id = modal::identify_segments(&rec, &opts, segments, cancel)?;
+        let roots = match against {
+            Some(sc) => {
+                let (mm, v) = flexfly::simulate::matrix_model_of(sc);
+                let rho = sc.flight.density;
+                Some(flexfly::analysis::general::labelled_roots(
+                    mm.as_ref(),
+                    rho,
+                    v,
+                )?)
+            }
+            None => None,
+        };
+        flexfly::report::identify_json(&id, roots.as_deref())
+    })?
+    .map_err(|e| fail(e.named(&identify_arg)))?;
     Ok(to_py(py, &doc)?.unbind())
 }
 

@@ -207,6 +207,7 @@ def test_gust_loads_equal_the_cli_json_and_refuse_bad_options():
 
 
 DRYDEN = ROOT / "scenarios" / "dryden.toml"
+CANARD = ROOT / "scenarios" / "control" / "case1_canard.toml"
 TWO_MODE = ROOT / "tests" / "data" / "two_mode.csv"
 
 
@@ -396,7 +397,32 @@ LONG_CALLS = {
                    "duration=1000.0)",
     "sweep": "flexfly.sweep(sc, 'aircraft.wing_position', 0.3, 0.5, steps=20000, "
              "speed_steps=100001)",
+    # The eigenvalues of a 60-mode model (120 states) at 200001 speeds.
+    "stability": "flexfly.stability(big(60), from_ratio=0.1, to_ratio=2.0, steps=200001)",
+    # 2000 gradients, each flown for 1e4 s.
+    "gust_loads": "flexfly.gust_loads(flexfly.Scenario.load(DRYDEN)"
+                  ".set('simulation.duration', 1e4), steps=2000)",
+    # The canard loop broken at 200000 speeds.
+    "margins": "flexfly.margins(flexfly.Scenario.load(CANARD), steps=200000)",
+    # Order-200 ERA on the whole record and on each of its 100 segments (2.5 s each).
+    "identify": "flexfly.identify(np.random.default_rng(0).standard_normal((400_000, 2)), "
+                "dt=1e-3, max_order=200, segments=100, decimate=1)",
 }
+
+CHILD_PRELUDE = """\
+import sys, time, flexfly
+import numpy as np
+
+
+def big(n):
+    \"\"\"A stable n-mode model with a weak random aerodynamic coupling.\"\"\"
+    rng = np.random.default_rng(1)
+    model = flexfly.Model.from_arrays(
+        mass=np.eye(n), stiffness=np.diag((1.0 + np.arange(n)) ** 2),
+        damping=0.01 * np.eye(n), A0=1e-3 * rng.standard_normal((n, n)),
+        reference_length=1.0, reference_speed=100.0)
+    return flexfly.Scenario.from_model(model, density=1.225, speed=50.0)
+"""
 
 
 @pytest.mark.parametrize("call", sorted(LONG_CALLS))
@@ -408,8 +434,9 @@ def test_ctrl_c_interrupts_a_long_call(call):
     import time
 
     child = (
-        "import sys, time, flexfly\n"
-        f"DRYDEN = {str(DRYDEN)!r}\n"
+        CHILD_PRELUDE
+        + f"DRYDEN = {str(DRYDEN)!r}\n"
+        f"CANARD = {str(CANARD)!r}\n"
         f"sc = flexfly.Scenario.load({str(CASE1)!r})\n"
         "print('ready', flush=True)\n"
         "t0 = time.monotonic()\n"

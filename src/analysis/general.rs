@@ -16,6 +16,7 @@
 use nalgebra::{Complex, DMatrix};
 use serde::Serialize;
 
+use crate::cancel::Cancel;
 use crate::error::NumericError;
 use crate::model::assembly::LinearSystem;
 use crate::model::paper::ClosedForms;
@@ -863,6 +864,20 @@ pub fn stability_with(
     steps: usize,
     method: CrossingMethod,
 ) -> Result<Stability, NumericError> {
+    stability_cancellable(model, rho, v0, v1, steps, method, &Cancel::new())
+}
+
+/// [`stability_with`] that stops with [`NumericError::Cancelled`] within one speed of its
+/// search (one grid speed, continuation step or crossing) once `cancel` is raised.
+pub fn stability_cancellable(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v0: f64,
+    v1: f64,
+    steps: usize,
+    method: CrossingMethod,
+    cancel: &Cancel,
+) -> Result<Stability, NumericError> {
     let steps = steps.max(2);
     let grid: Vec<f64> = (0..=steps)
         .map(|i| v0 + (v1 - v0) * i as f64 / steps as f64)
@@ -880,7 +895,7 @@ pub fn stability_with(
         CrossingMethod::Hurwitz => true,
     };
     let found = if use_poly {
-        crossings_by_polynomial(model, rho, &grid, tracker.clone(), r)?
+        crossings_by_polynomial(model, rho, &grid, tracker.clone(), r, cancel)?
     } else {
         None
     };
@@ -898,9 +913,9 @@ pub fn stability_with(
             CrossingMethod::Continuation | CrossingMethod::AutoAdaptive
         ) =>
         {
-            crossings_by_continuation(model, rho, v0, v1, tracker, r)?
+            crossings_by_continuation(model, rho, v0, v1, tracker, r, cancel)?
         }
-        None => crossings_by_eigenvalues(model, rho, &grid, tracker, r)?,
+        None => crossings_by_eigenvalues(model, rho, &grid, tracker, r, cancel)?,
     };
     Ok(finish(model, rho, v0, v1, r, &low, flutter, divergence))
 }
@@ -955,6 +970,7 @@ fn crossings_by_polynomial(
     grid: &[f64],
     tracker: Tracker,
     r: usize,
+    cancel: &Cancel,
 ) -> Result<Option<Crossings>, NumericError> {
     let v0 = grid[0];
     let start = tracker.clone();
@@ -963,7 +979,7 @@ fn crossings_by_polynomial(
     let degree = low.len() - r;
     let radius0 = mean_radius(&low);
     let src = PolySource::new(model, rho, r, degree, &low, v0);
-    let Some(gp) = grid_polys(&src, grid, radius0)? else {
+    let Some(gp) = grid_polys(&src, grid, radius0, cancel)? else {
         return Ok(None);
     };
     let polys = &gp.polys;
@@ -997,6 +1013,7 @@ fn crossings_by_polynomial(
         start: &start,
     };
     for k in 1..grid.len() {
+        cancel.check_numeric()?;
         let near = (k.saturating_sub(1).max(1)..=(k + 1).min(grid.len() - 1))
             .any(|j| sign_change(hs[j - 1], hs[j]));
         let (h_lo, h_hi) = if near {
@@ -1154,6 +1171,7 @@ fn grid_polys(
     src: &PolySource,
     grid: &[f64],
     radius0: f64,
+    cancel: &Cancel,
 ) -> Result<Option<GridPolys>, NumericError> {
     let (model, r, degree) = (src.model, src.r, src.degree);
     let poly = |v: f64, radius: f64| src.poly(v, radius);
@@ -1174,6 +1192,7 @@ fn grid_polys(
     let mut patch_of: Vec<Option<usize>> = vec![None; grid.len()];
     let mut k = 0;
     while k < grid.len() {
+        cancel.check_numeric()?;
         let mut end = k + 1;
         while end < grid.len() && grid[end] <= span * grid[k] {
             end += 1;
@@ -1717,17 +1736,21 @@ fn crossings_by_eigenvalues(
     grid: &[f64],
     tracker: Tracker,
     r: usize,
+    cancel: &Cancel,
 ) -> Result<Crossings, NumericError> {
     use rayon::prelude::*;
     // Collected whole, then the first failure in speed order: a parallel collect into Result
     // returns whichever failure a thread met first.
     let samples: Vec<Sample> = grid
         .par_iter()
-        .map(|&v| Ok(sample(&eigenvalues_at(model, rho, v)?, v, r)))
+        .map(|&v| {
+            cancel.check_numeric()?;
+            Ok(sample(&eigenvalues_at(model, rho, v)?, v, r))
+        })
         .collect::<Vec<_>>()
         .into_iter()
         .collect::<Result<_, NumericError>>()?;
-    crossings_between(model, rho, &samples, tracker, r)
+    crossings_between(model, rho, &samples, tracker, r, cancel)
 }
 
 /// Fewest steps of [`crossings_by_continuation`] over the speed range (its longest step).
@@ -1747,6 +1770,7 @@ fn crossings_by_continuation(
     v1: f64,
     tracker: Tracker,
     r: usize,
+    cancel: &Cancel,
 ) -> Result<Crossings, NumericError> {
     let span = v1 - v0;
     let (h_max, h_min) = (span / CONTINUATION_MIN_STEPS as f64, span * 1e-7);
@@ -1758,6 +1782,7 @@ fn crossings_by_continuation(
     let mut v = v0;
     let mut pred: Vec<C64> = Vec::new();
     while v < v1 {
+        cancel.check_numeric()?;
         let vn = if v1 - (v + h) < 0.1 * h { v1 } else { v + h };
         let ev = eigenvalues_at(model, rho, vn)?;
         predict(&hist, vn, &mut pred);
@@ -1774,7 +1799,7 @@ fn crossings_by_continuation(
         h = ((vn - v) * (0.8 * q.max(1e-12).powf(-1.0 / 3.0)).min(2.0)).clamp(h_min, h_max);
         v = vn;
     }
-    crossings_between(model, rho, &samples, tracker, r)
+    crossings_between(model, rho, &samples, tracker, r, cancel)
 }
 
 /// Each root's value at `v` by Lagrange extrapolation through the accepted speeds in `hist`.
@@ -1911,6 +1936,7 @@ fn crossings_between(
     samples: &[Sample],
     tracker: Tracker,
     r: usize,
+    cancel: &Cancel,
 ) -> Result<Crossings, NumericError> {
     let v0 = samples[0].v;
     let mut tracker = tracker;
@@ -1932,6 +1958,7 @@ fn crossings_between(
         density: rho,
     });
     for w in samples.windows(2) {
+        cancel.check_numeric()?;
         let (a, b) = (w[0], w[1]);
         let (g_prev, g) = (a.margin, b.margin);
         if g.is_finite() && g_prev.is_finite() && (g > 0.0) != (g_prev > 0.0) {

@@ -396,7 +396,8 @@ pub struct MarginPoint {
 }
 
 /// Margins of each of `lp`'s surfaces on `open` at each speed [ft/s | m/s] (in parallel), the
-/// MIL-F-9490D requirement taken at `limit_speed` (`source` says what it is).
+/// MIL-F-9490D requirement taken at `limit_speed` (`source` says what it is). A raised
+/// `cancel` stops it before its next speed with [`NumericError::Cancelled`].
 #[allow(clippy::too_many_arguments)]
 pub fn study(
     open: &MatrixModel,
@@ -406,6 +407,7 @@ pub fn study(
     limit_speed: f64,
     source: &str,
     opts: &MarginOptions,
+    cancel: &crate::cancel::Cancel,
 ) -> Result<MarginStudy, NumericError> {
     use rayon::prelude::*;
     let jobs: Vec<(usize, f64)> = speeds
@@ -415,6 +417,7 @@ pub fn study(
     let points = jobs
         .par_iter()
         .map(|&(i, v)| {
+            cancel.check_numeric()?;
             let f = FlightPoint { speed: v, density };
             let m = margins(open, lp, i, &f, opts)?;
             let requirement = mil_requirement(v, limit_speed);

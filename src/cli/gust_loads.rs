@@ -63,7 +63,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     // Checked before the warning (run checks again): a refused range is not also warned of.
     opts.check(sc.units, sc.simulation.duration_s)?;
     warn_range(&opts, sc.units);
-    let r = gust_loads::run(&sc, &opts)?;
+    let r = gust_loads::run(&sc, &opts, &flexfly::cancel::Cancel::new())?;
     if let Some(path) = &args.plot {
         flexfly::plot::gust_loads(&r, sc.units.length(), path)?;
     }

@@ -82,7 +82,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     common::check_plot(args.plot.as_deref())?;
     let rec =
         flexfly::ident::data::read_csv(&args.data, args.time.as_deref(), args.columns.as_deref())?;
-    let id = modal::identify_segments(&rec, &opts, args.segments)?;
+    let id = modal::identify_segments(&rec, &opts, args.segments, &flexfly::cancel::Cancel::new())?;
     let eig = args
         .against
         .as_deref()

@@ -60,7 +60,13 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             to_ratio: args.to,
             ..SearchOptions::default()
         };
-        let st = flexfly::sweep::analyze_model(&sc, &m, &search, false)?;
+        let st = flexfly::sweep::analyze_model(
+            &sc,
+            &m,
+            &search,
+            false,
+            &flexfly::cancel::Cancel::new(),
+        )?;
         // The name without the scenario's own speed ("0.90 V_DC"): the figure spans a range.
         let name = flexfly::plot::style::range_title(&sc.name, &[]);
         let title = match m.reference_speed {

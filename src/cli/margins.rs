@@ -55,16 +55,18 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             ..MarginOptions::default()
         },
     };
-    let study = flexfly::sweep::margins(&sc, &req).map_err(|e| match e {
-        // The library names its parameters; here they are flags.
-        flexfly::Error::NotFound { parameter, what } => bad(match parameter {
-            "limit_speed_ratio" => what.replace("limit_speed_ratio:", "--limit-speed-ratio:"),
-            "points_per_decade" => what.replace("points_per_decade:", "--points-per-decade:"),
-            "speeds" => what.replace("from_ratio/to_ratio/speeds:", "--from/--to/--steps:"),
-            _ => what,
-        }),
-        e => e.into(),
-    })?;
+    let study = flexfly::sweep::margins(&sc, &req, &flexfly::cancel::Cancel::new()).map_err(
+        |e| match e {
+            // The library names its parameters; here they are flags.
+            flexfly::Error::NotFound { parameter, what } => bad(match parameter {
+                "limit_speed_ratio" => what.replace("limit_speed_ratio:", "--limit-speed-ratio:"),
+                "points_per_decade" => what.replace("points_per_decade:", "--points-per-decade:"),
+                "speeds" => what.replace("from_ratio/to_ratio/speeds:", "--from/--to/--steps:"),
+                _ => what,
+            }),
+            e => e.into(),
+        },
+    )?;
     if let Some(path) = &args.plot {
         let title = format!("{}: loop margins at the actuator inputs", sc.name);
         flexfly::plot::margins(&study, &title, path)?;

@@ -57,7 +57,13 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         ..SearchOptions::default()
     };
     let m = sc.model();
-    let st = flexfly::sweep::analyze_model(&sc, &m, &search, args.steps.is_none())?;
+    let st = flexfly::sweep::analyze_model(
+        &sc,
+        &m,
+        &search,
+        args.steps.is_none(),
+        &flexfly::cancel::Cancel::new(),
+    )?;
     if args.json {
         let mut v = serde_json::to_value(&st)?;
         v["units"] = serde_json::json!(sc.units);

@@ -800,11 +800,19 @@ fn cluster_poles_median(
 
 /// [`identify`] on the whole record, then again on each of `k` (>= 2) consecutive equal segments
 /// with the same decimation and window (a segment too short is skipped): each whole-record
-/// mode gets the scatter of the segments' estimates nearest in frequency (within 5 %).
-pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Identification, Error> {
+/// mode gets the scatter of the segments' estimates nearest in frequency (within 5 %). A raised
+/// `cancel` stops it before its next identification (the whole record's or a segment's) with
+/// [`Error::Cancelled`].
+pub fn identify_segments(
+    rec: &Record,
+    opts: &Options,
+    k: usize,
+    cancel: &crate::cancel::Cancel,
+) -> Result<Identification, Error> {
     use rayon::prelude::*;
     opts.check(k)?;
     check(rec, opts, k)?;
+    cancel.check()?;
     let mut whole = identify(rec, opts)?;
     if k < 2 {
         return Ok(whole);
@@ -817,6 +825,9 @@ pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Ident
     let parts: Vec<Option<Identification>> = (0..k)
         .into_par_iter()
         .map(|j| {
+            if cancel.is_cancelled() {
+                return None;
+            }
             let part = Record {
                 rows: rec.rows[j * len..(j + 1) * len].to_vec(),
                 names: rec.names.clone(),
@@ -826,6 +837,7 @@ pub fn identify_segments(rec: &Record, opts: &Options, k: usize) -> Result<Ident
             identify(&part, &sub).ok()
         })
         .collect();
+    cancel.check()?;
     for m in &mut whole.modes {
         let hits: Vec<&IdMode> = parts
             .iter()

@@ -8,6 +8,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::cancel::Cancel;
 use crate::error::Error;
 use crate::inputs::{Gust, GustShape};
 use crate::scenario::Scenario;
@@ -156,9 +157,11 @@ impl TunedGustOptions {
 }
 
 /// [`tuned_gust`] over the gradients of `opts`, once [`TunedGustOptions::check`] passed them.
-pub fn run(sc: &Scenario, opts: &TunedGustOptions) -> Result<TunedGust, Error> {
+/// A raised `cancel` stops it within one output chunk of a gradient's run with
+/// [`Error::Cancelled`].
+pub fn run(sc: &Scenario, opts: &TunedGustOptions, cancel: &Cancel) -> Result<TunedGust, Error> {
     opts.check(sc.units, sc.simulation.duration_s)?;
-    tuned_gust(sc, &opts.gradients(sc.units), opts.fg, opts.start_s)
+    flown(sc, &opts.gradients(sc.units), opts.fg, opts.start_s, cancel)
 }
 
 /// Flies `sc` (its gusts and initial state replaced) under 1-cosine gusts of U_ds(H), starting
@@ -168,6 +171,17 @@ pub fn tuned_gust(
     gradients: &[f64],
     fg: f64,
     start_s: f64,
+) -> Result<TunedGust, Error> {
+    flown(sc, gradients, fg, start_s, &Cancel::new())
+}
+
+/// [`tuned_gust`], stopped by a raised `cancel`.
+fn flown(
+    sc: &Scenario,
+    gradients: &[f64],
+    fg: f64,
+    start_s: f64,
+    cancel: &Cancel,
 ) -> Result<TunedGust, Error> {
     let (mm, v) = crate::simulate::matrix_model_of(sc);
     crate::simulate::require_stable(sc, &mm, v, "the tuned discrete gust (worst peaks)")?;
@@ -181,6 +195,7 @@ pub fn tuned_gust(
         base,
         fg,
         start_s,
+        cancel,
     };
     // Collected whole, then the first failure in gradient order: a parallel collect into Result
     // returns whichever failure a thread met first, and the message changed with the scheduling.
@@ -213,12 +228,14 @@ pub fn tuned_gust(
 }
 
 /// What one gradient's run needs, shared by the grid and the searches: the scenario, its
-/// at-rest copy without limits whose gusts each run replaces, F_g and the gust start [s].
+/// at-rest copy without limits whose gusts each run replaces, F_g, the gust start [s], and the
+/// flag that stops every run.
 struct GustFlight<'a> {
     sc: &'a Scenario,
     base: Scenario,
     fg: f64,
     start_s: f64,
+    cancel: &'a Cancel,
 }
 
 impl GustFlight<'_> {
@@ -246,7 +263,8 @@ impl GustFlight<'_> {
                 gradient: h,
             },
         }];
-        let peaks = crate::simulate::run(&s, &mut [], &mut |_| {})?
+        let mut cancel = self.cancel;
+        let peaks = crate::simulate::run(&s, &mut [&mut cancel], &mut |_| {})?
             .peaks
             .into_iter()
             .filter(|p| !p.channel.starts_with("gust"))
