@@ -1,7 +1,7 @@
 """Type stubs of flexfly's compiled core."""
 
 from os import PathLike
-from typing import Any, Mapping, Optional, Union
+from typing import Any, Mapping, Optional, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -51,8 +51,14 @@ class Scenario:
     @staticmethod
     def from_model(model: Model, density: float, speed: Optional[float] = None, speed_ratio: Optional[float] = None, extra: str = "") -> "Scenario":
         """`model` at a speed [m/s | ft/s] or speed ratio and density; `extra`: more scenario TOML."""
-    def set(self, key: str, value: Union[bool, int, float, str]) -> "Scenario":
-        """A copy with `key` set to `value`, checked as the CLI's `--set key=value`."""
+    @overload
+    def set(self, key: str, value: Any) -> "Scenario": ...
+    @overload
+    def set(self, key: dict[str, Any]) -> "Scenario": ...
+    def set(self, key: Any, value: Any = None) -> "Scenario":
+        """A copy with `key` set to `value` (a bool, number, string, a list, tuple or NumPy
+        array of values, or a dict as an inline table), checked as the CLI's `--set key=value`;
+        or, given a dict {key: value} alone, every key set at once and checked together."""
     @property
     def name(self) -> str: ...
     @property

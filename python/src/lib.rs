@@ -73,6 +73,54 @@ fn interruptible<T: Send>(
     })
 }
 
+/// A Python value as TOML value text (`--set`'s right-hand side), or the name of the type
+/// that has none.
+fn toml_value(value: &Bound<'_, PyAny>) -> Result<String, String> {
+    use pyo3::types::{PyDict, PyList, PyTuple};
+    let type_name = || {
+        value
+            .get_type()
+            .name()
+            .map_or_else(|_| "a value".to_string(), |n| n.to_string())
+    };
+    if let Ok(b) = value.extract::<bool>() {
+        return Ok(b.to_string());
+    }
+    if let Ok(i) = value.extract::<i64>() {
+        return Ok(i.to_string());
+    }
+    if let Ok(x) = value.extract::<f64>() {
+        return Ok(format!("{x:?}"));
+    }
+    if let Ok(s) = value.extract::<String>() {
+        return Ok(format!("{s:?}"));
+    }
+    if let Ok(d) = value.cast::<PyDict>() {
+        let mut parts = Vec::with_capacity(d.len());
+        for (k, v) in d.iter() {
+            let k = k.extract::<String>().map_err(|_| type_name())?;
+            parts.push(format!("{k:?} = {}", toml_value(&v)?));
+        }
+        return Ok(format!("{{ {} }}", parts.join(", ")));
+    }
+    // A NumPy array (or anything with tolist) as its nested lists.
+    let items = if value.cast::<PyList>().is_ok() || value.cast::<PyTuple>().is_ok() {
+        value.clone()
+    } else if let Ok(list) = value.call_method0("tolist") {
+        if list.cast::<PyList>().is_err() {
+            return toml_value(&list);
+        }
+        list
+    } else {
+        return Err(type_name());
+    };
+    let mut parts = Vec::new();
+    for v in items.try_iter().map_err(|_| type_name())? {
+        parts.push(toml_value(&v.map_err(|_| type_name())?)?);
+    }
+    Ok(format!("[{}]", parts.join(", ")))
+}
+
 /// An n x n array as a TOML array of rows (exact `{:?}` numbers); its shape checked under `key`.
 fn toml_matrix(n: usize, key: &str, a: &numpy::PyReadonlyArray2<'_, f64>) -> PyResult<String> {
     let a = a.as_array();
@@ -332,25 +380,34 @@ impl PyScenario {
         )
     }
 
-    /// A copy with `key` (e.g. "flight.speed_ratio", "gust.0.amplitude") set to `value`,
-    /// checked as the CLI's `--set key=value` is.
-    fn set(&self, key: &str, value: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let text = if let Ok(b) = value.extract::<bool>() {
-            b.to_string()
-        } else if let Ok(i) = value.extract::<i64>() {
-            i.to_string()
-        } else if let Ok(x) = value.extract::<f64>() {
-            format!("{x:?}")
-        } else if let Ok(s) = value.extract::<String>() {
-            format!("{s:?}")
-        } else {
-            return Err(fail(format!(
-                "set {key}: expected a bool, number or string, found {}",
-                value.get_type().name()?
-            )));
+    /// A copy with `key` (e.g. "flight.speed_ratio", "gust.0.amplitude",
+    /// "control.law.gain") set to `value`, checked as the CLI's `--set key=value` is; or, given
+    /// a dict {key: value} alone, every key set at once, checked together (as repeated
+    /// `--set`s: a law's sensors and gain change together). A value is a bool, number or
+    /// string, a list, tuple or NumPy array of values (a gain matrix as rows), or a dict of
+    /// values (an inline table, e.g. an actuator).
+    #[pyo3(signature = (key, value = None))]
+    fn set(&self, key: &Bound<'_, PyAny>, value: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let pairs: Vec<(String, Bound<'_, PyAny>)> = match value {
+            Some(v) => vec![(key.extract::<String>()?, v.clone())],
+            None => {
+                let d = key.cast::<pyo3::types::PyDict>().map_err(|_| {
+                    fail("set: expected set(key, value) or set({key: value, ...})")
+                })?;
+                d.iter()
+                    .map(|(k, v)| Ok((k.extract::<String>()?, v)))
+                    .collect::<PyResult<_>>()?
+            }
         };
         let mut sets = self.sets.clone();
-        sets.push(format!("{key}={text}"));
+        for (key, value) in pairs {
+            let text = toml_value(&value).map_err(|found| {
+                fail(format!(
+                    "set {key}: expected a bool, number, string, list, array or dict of them, found {found}"
+                ))
+            })?;
+            sets.push(format!("{key}={text}"));
+        }
         let mut next = Self::build(self.path.clone(), self.text.clone(), sets)?;
         next._dir = self._dir.clone();
         Ok(next)

@@ -191,6 +191,30 @@ def test_margins_of_the_bundled_canard_loop_and_its_open_loop():
         flexfly.margins(sc.set("control.closed", False))
 
 
+def test_a_law_set_from_numpy_equals_the_cli_set():
+    """A gain matrix, a sensor list and an actuator table set from Python give the CLI's
+    `--set` result; a value with no TOML form is refused naming the key."""
+    sets = {
+        "control.law.sensors": (["pitch_rate", "tip_rate"], '["pitch_rate", "tip_rate"]'),
+        "control.law.gain": (np.array([[0.3, 0.05]]), "[[0.3, 0.05]]"),
+        "control.surface.0.actuator": ({"natural_frequency": 90.0, "damping": 0.5},
+                                       "{ natural_frequency = 90.0, damping = 0.5 }"),
+    }
+    sc = flexfly.Scenario.load(CANARD).set({k: v for k, (v, _) in sets.items()})
+    args = [a for k, (_, text) in sets.items() for a in ("--set", f"{k}={text}")]
+    want = json.loads(cli("stability", CANARD, "--json", *args))
+    got = flexfly.stability(sc)
+    close(got, want)
+    # One at a time, a law's sensors and gain cannot pass the check apart.
+    with pytest.raises(flexfly.FlexflyError, match="control.law.gain"):
+        flexfly.Scenario.load(CANARD).set("control.law.sensors", ["pitch_rate", "tip_rate"])
+    # The law changed: the bundled one's flutter onset is 1.175 V_DC (divergence).
+    base = json.loads(cli("stability", CANARD, "--json"))
+    assert got["critical_speed"] != base["critical_speed"]
+    with pytest.raises(flexfly.FlexflyError, match="^set control.law.gain: expected"):
+        sc.set("control.law.gain", [[object()]])
+
+
 def test_gust_loads_equal_the_cli_json_and_refuse_bad_options():
     gust = ROOT / "scenarios" / "gust_1cos.toml"
     sc = flexfly.Scenario.load(gust)
