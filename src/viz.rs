@@ -547,7 +547,7 @@ impl SimRecorder {
         let rec = Recording::open(
             sink,
             &sc.name,
-            sim_blueprint(p, &paths, exaggerate, airframe),
+            sim_blueprint(p, &paths, exaggerate, airframe, !sc.gusts.is_empty()),
         )?;
         let r = rec.stream();
         for (i, c) in p.channels.iter().enumerate() {
@@ -608,21 +608,30 @@ impl SimRecorder {
 }
 
 /// A run's recording layout: on the left time series of the coordinates and the rates (where
-/// the model shows them), the outputs (one view per unit) and the gust at the entity `paths` of
-/// the channels; on the right the 3-D view (the paper's `airframe` or the model's geometry, if
-/// any), the events and the scenario.
+/// the model shows them), the outputs (one view per unit) and the gust (when the run has one)
+/// at the entity `paths` of the channels, in two columns when there are more than four views
+/// (each tall enough for its axis labels); on the right the 3-D view (the paper's `airframe`
+/// or the model's geometry, if any), the events and the scenario.
 fn sim_blueprint(
     p: &Prepared,
     paths: &[String],
     exaggerate: f64,
     airframe: bool,
+    gusty: bool,
 ) -> rerun::blueprint::Blueprint {
     use crate::model::Aeroelastic;
+    use rerun::blueprint::components::PanelState;
     use rerun::blueprint::{
-        Blueprint, Horizontal, Spatial3DView, TextDocumentView, TextLogView, Vertical,
+        Blueprint, BlueprintPanel, Grid, Horizontal, SelectionPanel, Spatial3DView,
+        TextDocumentView, TextLogView, TimePanel, Vertical,
     };
     let model = &p.model;
-    let views = sim_time_series_views(p, paths);
+    let views = sim_time_series_views(p, paths, gusty);
+    let left: rerun::blueprint::ContainerLike = if views.len() > 4 {
+        Grid::new(views).with_grid_columns(2).into()
+    } else {
+        Vertical::new(views).into()
+    };
     let mut right: Vec<rerun::blueprint::ContainerLike> = Vec::new();
     let mut shares = Vec::new();
     if airframe {
@@ -647,15 +656,29 @@ fn sim_blueprint(
             .into(),
     );
     shares.extend([1.0, 1.0]);
+    // The views get the window: the side panels and the time panel's stream tree start
+    // collapsed (the viewer's top-right buttons open them), the timeline stays.
     Blueprint::new(Horizontal::new([
-        Vertical::new(views).into(),
+        left,
         Vertical::new(right).with_row_shares(shares).into(),
     ]))
+    .with_blueprint_panel(BlueprintPanel::from_state(PanelState::Collapsed))
+    .with_selection_panel(SelectionPanel::from_state(PanelState::Collapsed))
+    .with_time_panel(
+        TimePanel::new()
+            .with_state(PanelState::Collapsed)
+            .with_timeline("sim_time"),
+    )
 }
 
 /// The left column of a run's layout: the coordinates and the rates (where the model shows
-/// them), the outputs (one view per unit) and the gust, at the channels' entity `paths`.
-fn sim_time_series_views(p: &Prepared, paths: &[String]) -> Vec<rerun::blueprint::ContainerLike> {
+/// them), the outputs (one view per unit) and the gust if `gusty`, at the channels' entity
+/// `paths`.
+fn sim_time_series_views(
+    p: &Prepared,
+    paths: &[String],
+    gusty: bool,
+) -> Vec<rerun::blueprint::ContainerLike> {
     use crate::model::Aeroelastic;
     use rerun::blueprint::TimeSeriesView;
     let model = &p.model;
@@ -698,11 +721,13 @@ fn sim_time_series_views(p: &Prepared, paths: &[String]) -> Vec<rerun::blueprint
                 .into(),
         );
     }
-    views.push(
-        TimeSeriesView::new(format!("gust [{}]", model.units.speed()))
-            .with_contents([format!("/{}", paths[paths.len() - 1])])
-            .into(),
-    );
+    if gusty {
+        views.push(
+            TimeSeriesView::new(format!("gust [{}]", model.units.speed()))
+                .with_contents([format!("/{}", paths[paths.len() - 1])])
+                .into(),
+        );
+    }
     views
 }
 
