@@ -3,6 +3,9 @@
 import puppeteer from 'puppeteer-core';
 
 const [url, out, waitS = '45'] = process.argv.slice(2);
+// The window: tall enough that each of the eight time-series views labels its ticks.
+const width = Number(process.env.WIDTH || 1600);
+const height = Number(process.env.HEIGHT || 1400);
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
   headless: true,
@@ -10,9 +13,9 @@ const browser = await puppeteer.launch({
     '--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
     '--disable-background-networking', '--disable-component-update', '--disable-sync',
     '--no-first-run', '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-    '--window-size=1600,1000',
+    `--window-size=${width},${height}`,
   ],
-  defaultViewport: { width: 1600, height: 1000 },
+  defaultViewport: { width, height },
 });
 try {
   const page = await browser.newPage();
