@@ -391,9 +391,9 @@ impl PyScenario {
         let pairs: Vec<(String, Bound<'_, PyAny>)> = match value {
             Some(v) => vec![(key.extract::<String>()?, v.clone())],
             None => {
-                let d = key.cast::<pyo3::types::PyDict>().map_err(|_| {
-                    fail("set: expected set(key, value) or set({key: value, ...})")
-                })?;
+                let d = key
+                    .cast::<pyo3::types::PyDict>()
+                    .map_err(|_| fail("set: expected set(key, value) or set({key: value, ...})"))?;
                 d.iter()
                     .map(|(k, v)| Ok((k.extract::<String>()?, v)))
                     .collect::<PyResult<_>>()?

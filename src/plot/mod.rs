@@ -222,7 +222,7 @@ fn locus_general_chart<DB: DrawingBackend>(
         if let Some(f) = st.first_flutter() {
             let at = match f.speed_ratio {
                 Some(r) => format!("{r:.4} {symbol}"),
-                None => format!("{:.4}", f.speed),
+                None => format!("{:.4} {speed_unit}", f.speed),
             };
             let lbl = format!(
                 "flutter onset V = {at}, ω = {:.2} rad/s ({})",
@@ -2798,6 +2798,43 @@ mod tests {
         assert_eq!(nice_step(270.0), 50.0);
         assert_eq!(nice_step(40.0), 10.0);
         assert_eq!(nice_step(0.0), 1.0);
+    }
+
+    /// Fixed bug: the flutter onset of a locus without a reference speed printed a bare number
+    /// ("V = 11.4876"). The marks and the onset name the speed unit.
+    #[test]
+    fn regress_a_locus_without_a_reference_speed_marks_speeds_in_units() {
+        use crate::analysis::general;
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut m = crate::model::matrices::MatrixModel::load(
+            &root.join("scenarios/models/typical_section.toml"),
+        )
+        .unwrap();
+        m.reference_speed = None;
+        let (rho, v0, v1) = (1.225, 2.5, 37.5);
+        let pts = general::locus(&m, rho, v0, v1, 140).unwrap();
+        let st = general::stability(&m, rho, v0, v1, 140).unwrap();
+        let f = st
+            .first_flutter()
+            .expect("the typical section flutters below 37.5 m/s");
+        let dir = tempfile::tempdir().unwrap();
+        let svg = dir.path().join("l.svg");
+        locus_general(&pts, Some(&st), "t", "m/s", &svg).unwrap();
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let words: Vec<&str> = text
+            .split("</text>")
+            .filter_map(|t| t.rsplit('>').next())
+            .map(str::trim)
+            .collect();
+        assert!(
+            words.iter().any(|w| w.starts_with("V [m/s] every ")),
+            "{words:?}"
+        );
+        let onset = format!("flutter onset V = {:.4} m/s,", f.speed);
+        assert!(
+            words.iter().any(|w| w.starts_with(&onset)),
+            "{onset} in {words:?}"
+        );
     }
 
     #[test]

@@ -231,12 +231,15 @@ pub fn complex(z: crate::eigen::C64, re: usize, im: usize) -> String {
 /// A scenario's name for a figure over a range of `symbols` (e.g. "x", "d") and speeds: the
 /// parts that name one value of them dropped ("x = 0.45", "tail d = -1.5", "0.90 V_DC",
 /// "at 0.80 V_DC"), as the figure shows a whole range. "Case 1: wing/canard, x = 0.45, 0.90
-/// V_DC" over speed and x is "Case 1: wing/canard".
+/// V_DC" over speed and x is "Case 1: wing/canard". A speed in units goes too, with a
+/// parenthetical right after it that starts with a number: "Typical section at 30 m/s (0.92 of
+/// its flutter speed), released" is "Typical section, released".
 pub fn range_title(name: &str, symbols: &[&str]) -> String {
     let is_num = |w: &str| {
         let w = w.trim_end_matches([',', ':', ')']);
         !w.is_empty() && w.parse::<f64>().is_ok()
     };
+    let name = without_speeds(name, &is_num);
     let words: Vec<&str> = name.split(' ').collect();
     let mut keep = vec![true; words.len()];
     let mut i = 0;
@@ -303,6 +306,50 @@ pub fn range_title(name: &str, symbols: &[&str]) -> String {
     s.trim_end_matches([',', ' '])
         .replace("( ", "(")
         .replace(" )", ")")
+}
+
+/// Speed units a scenario name may give a speed in.
+const SPEED_UNITS: [&str; 6] = ["m/s", "ft/s", "kn", "kt", "km/h", "mph"];
+
+/// `name` without each "[at] <number> <speed unit>" and a "(<number> ...)" right after it; the
+/// punctuation after the dropped part stays ("at 30 m/s, a" is ", a").
+fn without_speeds(name: &str, is_num: &dyn Fn(&str) -> bool) -> String {
+    let words: Vec<&str> = name.split(' ').collect();
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < words.len() {
+        let unit = words
+            .get(i + 1)
+            .map(|u| u.trim_end_matches([',', ':', ';']));
+        if !(is_num(words[i]) && unit.is_some_and(|u| SPEED_UNITS.contains(&u))) {
+            out.push(words[i].to_string());
+            i += 1;
+            continue;
+        }
+        if out.last().is_some_and(|w| w == "at") {
+            out.pop();
+        }
+        let unit_word = words[i + 1];
+        let mut tail = unit_word[unit.map_or(0, str::len)..].to_string();
+        i += 2;
+        let opens = words
+            .get(i)
+            .is_some_and(|w| w.starts_with('(') && is_num(w.trim_start_matches('(')));
+        if tail.is_empty()
+            && opens
+            && let Some(k) = (i..words.len()).find(|&k| words[k].contains(')'))
+        {
+            let close = words[k];
+            tail = close[close.find(')').map_or(close.len(), |p| p + 1)..].to_string();
+            i = k + 1;
+        }
+        match out.last_mut() {
+            Some(last) => last.push_str(&tail),
+            None if !tail.is_empty() => out.push(tail),
+            None => {}
+        }
+    }
+    out.join(" ")
 }
 
 /// A legend key for a solid line: 24 px of `style`.
@@ -559,6 +606,24 @@ mod tests {
             "Case 2: wing/tail, d = -1.5"
         );
         assert_eq!(range_title("Typical section", s), "Typical section");
+        // A speed in units, with the parenthetical that qualifies it.
+        assert_eq!(
+            range_title(
+                "Typical section at 30 m/s (0.92 of its flutter speed), released with 1 deg of pitch",
+                &[]
+            ),
+            "Typical section, released with 1 deg of pitch"
+        );
+        assert_eq!(
+            range_title("Lag section at 25.5 m/s: a gust", &[]),
+            "Lag section: a gust"
+        );
+        assert_eq!(range_title("Glider, 120 kn", &[]), "Glider");
+        // Numbers in other units stay.
+        assert_eq!(
+            range_title("Wing of 30 m span (1 deg twist)", &[]),
+            "Wing of 30 m span (1 deg twist)"
+        );
     }
 
     #[test]
