@@ -15,6 +15,17 @@
 //! -1/L(j omega) [dB] where L crosses the negative real axis, or starts on it at omega -> 0
 //! (the static margin against divergence); positive: the gain may rise by that much; negative:
 //! fall. A phase margin is 180 deg + arg L where |L| = 1.
+//!
+//! The balanced disk margin (Seiler, Packard & Gahinet 2020, skew 0) covers simultaneous gain
+//! and phase changes: the closed loop stays stable for every loop-gain factor in the disk with
+//! real-axis diameter [(1 - a/2)/(1 + a/2), (1 + a/2)/(1 - a/2)], where
+//!
+//! ```text
+//! a = 1 / max_omega |S - T| / 2 = 1 / max_omega |(1 - L) / (2 (1 + L))|
+//! ```
+//!
+//! so the gain may change by +-20 log10((1 + a/2)/(1 - a/2)) dB alone (unbounded for a >= 2)
+//! or the phase by +-2 atan(a/2) alone. It is a margin of a stable closed loop only.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -68,6 +79,37 @@ pub struct Margins {
     /// Roots of the loop broken here with Re s > 0 (Nyquist: the closed loop is stable when
     /// L encircles -1 that many times counter-clockwise).
     pub open_loop_unstable: usize,
+    /// Whether every root of the closed loop has Re s <= 0 (to 1e-9 of the largest |s|).
+    pub closed_loop_stable: bool,
+    /// The balanced disk margin, for a stable closed loop (None otherwise).
+    pub disk: Option<DiskMargin>,
+}
+
+/// The balanced (skew 0) disk margin of a loop: see the module's documentation.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct DiskMargin {
+    /// a = 1 / max |S - T| / 2 [-] (> 0).
+    pub alpha: f64,
+    /// Where |S - T| / 2 peaks [rad/s] (0: at omega -> 0).
+    pub omega: f64,
+    /// +-20 log10((1 + a/2)/(1 - a/2)) [dB]; None (unbounded) for a >= 2.
+    pub gain_margin_db: Option<f64>,
+    /// +-2 atan(a/2) [deg].
+    pub phase_margin_deg: f64,
+}
+
+impl DiskMargin {
+    /// The disk margin whose |S - T| / 2 peaks at `peak` (> 0) at `omega`.
+    fn from_peak(peak: f64, omega: f64) -> Self {
+        let alpha = 1.0 / peak;
+        let h = 0.5 * alpha;
+        DiskMargin {
+            alpha,
+            omega,
+            gain_margin_db: (h < 1.0).then(|| 20.0 * ((1.0 + h) / (1.0 - h)).log10()),
+            phase_margin_deg: (2.0 * h.atan()).to_degrees(),
+        }
+    }
 }
 
 impl Margins {
@@ -139,6 +181,8 @@ pub struct ReturnRatio {
     e: f64,
     /// Eigenvalues of A (the loop broken here).
     pub roots: Vec<C64>,
+    /// Eigenvalues of the closed loop.
+    pub closed_roots: Vec<C64>,
 }
 
 impl ReturnRatio {
@@ -181,10 +225,24 @@ impl ReturnRatio {
             speed: f.speed,
             detail: x.to_string(),
         })?;
+        let closed = crate::model::control::close(open, lp);
+        let closed_sys = LinearSystem::assemble(&closed.second_order(f))?;
+        let closed_roots =
+            crate::linalg::eigenvalues(&closed_sys.motion()).map_err(|x| NumericError::Eigen {
+                speed: f.speed,
+                detail: x.to_string(),
+            })?;
         let (q, h) = a.hessenberg().unpack();
         let b = q.transpose() * sys.g.rows(0, nm);
         let c = q.transpose() * c.rows(0, nm);
-        Ok(ReturnRatio { h, b, c, e, roots })
+        Ok(ReturnRatio {
+            h,
+            b,
+            c,
+            e,
+            roots,
+            closed_roots,
+        })
     }
 
     /// L(j omega), omega [rad/s].
@@ -290,13 +348,62 @@ pub fn margins(
         &mut phase_crossings,
     );
     let open_loop_unstable = rr.roots.iter().filter(|r| r.re > 1e-9 * top).count();
+    let closed_top = rr.closed_roots.iter().map(|r| r.norm()).fold(top, f64::max);
+    let closed_loop_stable = rr.closed_roots.iter().all(|r| r.re <= 1e-9 * closed_top);
+    let disk = closed_loop_stable
+        .then(|| disk_margin(&rr, &grid, &values, l0))
+        .flatten();
     Ok(Margins {
         surface: lp.surfaces[surface].name.clone(),
         speed: f.speed,
         gain_crossings,
         phase_crossings,
         open_loop_unstable,
+        closed_loop_stable,
+        disk,
     })
+}
+
+/// |S - T| / 2 = |(1 - L) / (2 (1 + L))| of a return ratio value.
+fn half_s_minus_t(l: C64) -> f64 {
+    ((C64::new(1.0, 0.0) - l) / (2.0 * (C64::new(1.0, 0.0) + l))).norm()
+}
+
+/// The balanced disk margin from |S - T| / 2 on the grid (`values` = L there) and near
+/// omega = 0 (`l0`), its largest grid value refined by golden-section search on log omega
+/// between the neighbours (to 1e-10 relative in omega); None where it vanishes everywhere.
+fn disk_margin(rr: &ReturnRatio, grid: &[f64], values: &[C64], l0: C64) -> Option<DiskMargin> {
+    let f: Vec<f64> = values.iter().map(|l| half_s_minus_t(*l)).collect();
+    let k = (0..f.len()).max_by(|&a, &b| f[a].total_cmp(&f[b]))?;
+    let at_zero = half_s_minus_t(l0);
+    if at_zero >= f[k] {
+        return (at_zero > 0.0).then(|| DiskMargin::from_peak(at_zero, 0.0));
+    }
+    let (mut a, mut b) = (
+        grid[k.saturating_sub(1)].ln(),
+        grid[(k + 1).min(grid.len() - 1)].ln(),
+    );
+    let g = |x: f64| half_s_minus_t(rr.at(x.exp()));
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut x1, mut x2) = (b - r * (b - a), a + r * (b - a));
+    let (mut f1, mut f2) = (g(x1), g(x2));
+    while b - a > 1e-10 {
+        if f1 > f2 {
+            b = x2;
+            (x2, f2) = (x1, f1);
+            x1 = b - r * (b - a);
+            f1 = g(x1);
+        } else {
+            a = x1;
+            (x1, f1) = (x2, f2);
+            x2 = a + r * (b - a);
+            f2 = g(x2);
+        }
+    }
+    let (w, peak) = [(grid[k].ln(), f[k]), (x1, f1), (x2, f2)]
+        .into_iter()
+        .max_by(|p, q| p.1.total_cmp(&q.1))?;
+    (peak > 0.0).then(|| DiskMargin::from_peak(peak, w.exp()))
 }
 
 /// The largest root |s| (at least 1e-300) and the smallest above 1e-6 of it: the range's scale.
