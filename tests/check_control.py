@@ -282,6 +282,80 @@ with tempfile.TemporaryDirectory() as tmp:
         worst = max(worst, d)
         print(f"state-space  V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0 (numpy {len(ev) - len(nz_ev)}), max |flexfly - numpy| / max|root| = {d:.1e}")
 
+
+# A sensor delay (control.law.delay, delay_order): numpy builds each sensor's (n, n) Pade
+# filter of e^{-s tau} itself, from scipy's Pade approximant of the Taylor series of e^{-x}
+# (x = s tau) realized by scipy's tf2ss, and assembles the loop in first-order form with the
+# filters' states as they are: x_f' = A_f x_f + B_f y, y_d = C_f x_f + D_f y, the law reading
+# y_d. flexfly composes the filters into a state-space law whose states are velocities of
+# neutral coordinates: one more root at s = 0 per filter state (and per law state).
+from scipy.interpolate import pade  # noqa: E402
+from scipy.signal import tf2ss  # noqa: E402
+
+
+def pade_filter(tau, n):
+    taylor = [(-1.0) ** k / math.factorial(k) for k in range(2 * n + 1)]
+    p, q = pade(taylor, n, n)  # numerator and denominator in x = s tau
+    num = p.coeffs * tau ** np.arange(n, -1, -1)  # in s, highest power first
+    den = q.coeffs * tau ** np.arange(n, -1, -1)
+    return tf2ss(num, den)
+
+
+def delayed_loop(v, tau, n, law):
+    """[plant 8; per-sensor filters; law states]: law = (A, B, C, D) or a gain row (D only)."""
+    A8 = closed_loop(v, [0.0] * 6, "second_order")
+    Cd, Cv, Ca = sensor_rows(v)
+    yrow = np.hstack([Cd, Cv, np.zeros((6, 2))]) + Ca @ A8[3:6, :]
+    af, bf, cf, df = pade_filter(tau, n)
+    ns = len(SENSORS)
+    AF = np.kron(np.eye(ns), af)
+    BF = np.kron(np.eye(ns), bf)
+    CF = np.kron(np.eye(ns), cf)
+    DF = df[0, 0] * np.eye(ns)
+    ac, bc, cc, dc = law if isinstance(law, tuple) else (np.zeros((0, 0)), np.zeros((0, ns)), np.zeros((1, 0)), np.array([law]))
+    nf, nc = AF.shape[0], ac.shape[0]
+    N = 8 + nf + nc
+    # y_d over the states [plant, filters, law].
+    yd = np.hstack([DF @ yrow, CF, np.zeros((ns, nc))])
+    A = np.zeros((N, N))
+    A[:8, :8] = A8
+    A[8:8 + nf, :8] = BF @ yrow
+    A[8:8 + nf, 8:8 + nf] = AF
+    A[8 + nf:, :] = bc @ yd
+    A[8 + nf:, 8 + nf:] += ac
+    u = -(dc @ yd)[0] / DEG  # the command [rad] over the states
+    u[8 + nf:] -= cc[0] / DEG
+    A[7, :] += W * W * u
+    return A, nf + nc
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    base = (ROOT / "scenarios" / "case1_x045.toml").read_text()
+    surface = ("\n[[control.surface]]\nname = \"canard\"\nkind = \"stabilizer\"\nunit = \"deg\"\n"
+               f"actuator = {{ natural_frequency = {W}, damping = {Z} }}\n")
+    cases = [
+        ("gain, delay 0.01 s, order 2", 0.01, 2, GAIN,
+         "\n[control.law]\nkind = \"gain\"\nsensors = " + json.dumps(SENSORS) + "\ngain = [" + json.dumps(GAIN) + "]\n"),
+        ("state space, delay 0.005 s, order 3", 0.005, 3, (AC, BC, CC, DC),
+         "\n[control.law]\nkind = \"state_space\"\nsensors = " + json.dumps(SENSORS)
+         + f"\nA = {mat(AC)}\nB = {mat(BC)}\nC = {mat(CC)}\nD = {mat(DC)}\n"),
+    ]
+    for i, (what, tau, n, law, text) in enumerate(cases):
+        path = Path(tmp) / f"delay{i}.toml"
+        path.write_text(base + surface + text + f"delay = {tau}\ndelay_order = {n}\n")
+        for ratio in (0.5, 0.86, 1.1):
+            A, extra = delayed_loop(ratio * v_dc, tau, n, law)
+            ev = np.linalg.eigvals(A)
+            ff = flexfly_roots(path, ratio)
+            scale = np.abs(ev).max()
+            nz_ff = ff[np.abs(ff) > 1e-6 * scale]
+            nz_ev = ev[np.abs(ev) > 1e-6 * scale]
+            assert len(ff) == len(ev) + extra, (len(ff), len(ev), extra)
+            assert len(nz_ff) == len(nz_ev), (len(nz_ff), len(nz_ev))
+            d = max(np.abs(nz_ff - x).min() for x in nz_ev) / scale
+            worst = max(worst, d)
+            print(f"{what}: V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0, max |flexfly - numpy| / max|root| = {d:.1e}")
+
 assert worst < 1e-9, worst
 print(f"closed-loop eigenvalues agree with the numpy assembly to {worst:.1e}")
 

@@ -182,7 +182,19 @@ fn val_the_open_loop_flag_flies_the_model_without_its_loop() {
 }
 
 /// Bad laws as overrides: (the `--set`, what the refusal must contain).
-const BAD_LAWS: [(&[&str], &str); 8] = [
+const BAD_LAWS: [(&[&str], &str); 11] = [
+    (
+        &["control.law.delay=-0.01"],
+        "expected a number >= 0, found -0.01",
+    ),
+    (
+        &["control.law.delay=20"],
+        "expected 0, or a delay from 1e-6 to 10 s, found 20",
+    ),
+    (
+        &["control.law.delay_order=7"],
+        "expected an integer from 1 to 6 (the Pade approximant's order), found 7",
+    ),
     (
         &["control.law.gain=[[1.0, 2.0]]"],
         "expected 4 number(s), one per sensor, found 2 numbers",
@@ -407,4 +419,145 @@ fn val_a_rate_limit_holds_an_unstable_loop_to_a_bounded_oscillation() {
         r.detection
     );
     assert!(r.detection.onset_time.is_some());
+}
+
+/// H(i omega) = c (i omega I - A)^-1 b + d of a single-input filter.
+fn response(
+    a: &nalgebra::DMatrix<f64>,
+    b: &nalgebra::DVector<f64>,
+    c: &nalgebra::DVector<f64>,
+    d: f64,
+    omega: f64,
+) -> C64 {
+    let n = a.nrows();
+    let m = nalgebra::DMatrix::<C64>::from_fn(n, n, |i, j| {
+        let s = if i == j {
+            C64::new(0.0, omega)
+        } else {
+            C64::new(0.0, 0.0)
+        };
+        s - a[(i, j)]
+    });
+    let z = m
+        .lu()
+        .solve(&b.map(|x| C64::new(x, 0.0)))
+        .expect("s I - A is regular off its poles");
+    c.iter().zip(z.iter()).map(|(ci, zi)| zi * *ci).sum::<C64>() + d
+}
+
+#[test]
+fn val_the_pade_filter_is_an_all_pass_with_the_known_phase_error() {
+    // Reference, from the formula and independently of flexfly's realization: the (n, n) Pade
+    // approximant of e^{-p} is Q(-p) / Q(p) with Q(p) = sum_k (2n-k)! n! / ((2n)! k! (n-k)!) p^k.
+    // It is all-pass (Q(-ix) is the conjugate of Q(ix)), 1 at p = 0, and its error
+    // e^{-p} - Q(-p)/Q(p) starts at (n!)^2 / ((2n)! (2n+1)!) p^{2n+1}: on p = ix, with |H| = 1,
+    // that is the phase error to leading order. The series alternates (the error is below its
+    // leading term; at x = 1 it is 87 to 98 % of it, at x = 3 46 to 84 %).
+    let fact = |k: usize| (1..=k).map(|x| x as f64).product::<f64>();
+    let tau = 0.01;
+    for n in 1..=6 {
+        let (a, b, c, d) = flexfly::model::control::pade_delay(tau, n);
+        assert_eq!((a.nrows(), b.len(), c.len()), (n, n, n));
+        let q = |x: f64| -> C64 {
+            (0..=n)
+                .map(|k| {
+                    let ck = fact(2 * n - k) * fact(n) / (fact(2 * n) * fact(k) * fact(n - k));
+                    ck * C64::new(0.0, x).powi(k as i32)
+                })
+                .sum()
+        };
+        // DC gain 1: c (-A)^-1 b + d, solved (response at omega = 0).
+        let dc = response(&a, &b, &c, d, 0.0);
+        assert!((dc - 1.0).norm() < 1e-13, "order {n}: H(0) = {dc}");
+        for x in [0.01, 0.3, 1.0, 3.0, 10.0, 100.0] {
+            let h = response(&a, &b, &c, d, x / tau);
+            let reference = q(-x) / q(x);
+            assert!(
+                (h - reference).norm() < 1e-12,
+                "order {n}, x {x}: {h} vs {reference}"
+            );
+            assert!(
+                (h.norm() - 1.0).abs() < 1e-12,
+                "order {n}, x {x}: |H| = {}",
+                h.norm()
+            );
+        }
+        for (x, low) in [(1.0, 0.8), (3.0, 0.4)] {
+            let h = response(&a, &b, &c, d, x / tau);
+            let err = (h * C64::new(0.0, x).exp()).arg().abs();
+            let lead = fact(n) * fact(n) / (fact(2 * n) * fact(2 * n + 1))
+                * f64::powi(x, 2 * n as i32 + 1);
+            assert!(
+                err <= lead * (1.0 + 1e-9) + 1e-15 && err >= low * lead,
+                "order {n}, x {x}: phase error {err:e} against the leading term {lead:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn val_a_zero_delay_leaves_the_loop_exactly() {
+    // delay = 0 is no filter: the same loop, the same roots to the last bit, whatever the order.
+    let plain = load(CANARD, &[]);
+    let zero = load(
+        CANARD,
+        &["control.law.delay=0", "control.law.delay_order=5"],
+    );
+    assert_eq!(plain.plant.control, zero.plant.control);
+    let rho = plain.flight.density;
+    let v = 0.9536 * plain.model().reference_speed.unwrap();
+    assert_eq!(roots(&plain.model(), rho, v), roots(&zero.model(), rho, v));
+    // A delay adds order x sensors states, each the velocity of a neutral coordinate.
+    let delayed = load(
+        CANARD,
+        &["control.law.delay=0.01", "control.law.delay_order=3"],
+    );
+    assert_eq!(delayed.model().dofs.len(), plain.model().dofs.len() + 3 * 4);
+}
+
+#[test]
+fn val_a_sensor_delay_lowers_the_phase_margin_by_omega_tau() {
+    // A delay tau on every sensor multiplies the return ratio by e^{-s tau}: |L| is unchanged,
+    // so the gain crossover omega_c is the same, and the phase margin falls by omega_c tau
+    // (analytic for a pure delay), at each crossover. The Pade filter is all-pass (the
+    // crossovers are the same to rounding) and its phase differs from omega tau by about
+    // (omega tau)^5 / 720 at order 2: 3e-9 rad at omega_c tau = 0.074, so each drop matches to
+    // the crossings' bisection.
+    use flexfly::analysis::margins::{MarginOptions, study};
+    let at = |set: &[&str]| {
+        let sc = load(CANARD, set);
+        let (lp, open) = sc.plant.control.clone().unwrap();
+        let v = 0.8522 * open.reference_speed.unwrap();
+        let s = study(
+            &open,
+            &lp,
+            sc.flight.density,
+            &[v],
+            1e9,
+            "given",
+            &MarginOptions::default(),
+        )
+        .unwrap();
+        s.points[0].margins.phase_crossings.clone()
+    };
+    let plain = at(&[]);
+    let tau = 0.002;
+    let delayed = at(&["control.law.delay=0.002"]);
+    // Two crossovers at 0.8522 V_DC: 13.3 rad/s (-76 deg) and 37.0 rad/s (59.2 deg, the margin).
+    assert_eq!(plain.len(), 2, "{plain:?}");
+    assert_eq!(delayed.len(), plain.len(), "{delayed:?}");
+    for (p, d) in plain.iter().zip(&delayed) {
+        assert!(
+            (p.omega - d.omega).abs() < 1e-9 * p.omega,
+            "{plain:?} vs {delayed:?}"
+        );
+        let drop = (p.omega * tau).to_degrees();
+        assert!(drop > 1.5, "{drop}");
+        assert!(
+            (p.margin - d.margin - drop).abs() < 1e-6,
+            "{} - {} against {drop}",
+            p.margin,
+            d.margin
+        );
+    }
 }

@@ -176,14 +176,28 @@ impl ReturnRatio {
         let sys = LinearSystem::assemble(&so)?;
         let nm = sys.n_motion;
         let (c, e) = lp.command_row(surface, &sys, f, model.reference_length, false);
-        let a = sys.motion();
+        // The law's neutral coordinates zeta (their velocities are its states) are neither
+        // driven nor read: their displacement states have zero columns in A and c, and each is
+        // a root at exactly 0 that L does not have. Left in, a cluster of them (a delay filter
+        // per sensor) breaks the near-zero evaluation of the static margin, so they go.
+        let nc = lp.controller_states();
+        let zeta0 = na - nc;
+        let keep: Vec<usize> = (0..nm)
+            .filter(|&j| {
+                !(j >= zeta0 && j < na && c[j] == 0.0 && sys.a.column(j).iter().all(|x| *x == 0.0))
+            })
+            .collect();
+        let full = sys.motion();
+        let a = DMatrix::from_fn(keep.len(), keep.len(), |i, j| full[(keep[i], keep[j])]);
+        let g = DVector::from_fn(keep.len(), |i, _| sys.g[keep[i]]);
+        let c = DVector::from_fn(keep.len(), |i, _| c[keep[i]]);
         let roots = crate::linalg::eigenvalues(&a).map_err(|x| NumericError::Eigen {
             speed: f.speed,
             detail: x.to_string(),
         })?;
         let (q, h) = a.hessenberg().unpack();
-        let b = q.transpose() * sys.g.rows(0, nm);
-        let c = q.transpose() * c.rows(0, nm);
+        let b = q.transpose() * g;
+        let c = q.transpose() * c;
         Ok(ReturnRatio { h, b, c, e, roots })
     }
 

@@ -33,6 +33,13 @@ pub enum Actuator {
     /// delta = u_c: only for a control whose force depends on delta alone
     /// ([`super::ControlDef::is_static`]).
     Ideal,
+    /// T delta' + delta = u_c: only for a control whose force depends on delta alone. The
+    /// surface is ideal in the closed model and delta a state of the law
+    /// ([`first_order_law`], [`Surface::lag_state`]).
+    FirstOrder {
+        /// T [s], > 0.
+        time_constant_s: f64,
+    },
     /// delta'' + 2 zeta omega delta' + omega^2 delta = omega^2 u_c.
     SecondOrder {
         /// omega [rad/s], > 0.
@@ -62,6 +69,17 @@ pub struct Surface {
     /// r = omega / (2 zeta) (u - delta), the linear actuator while |r| <= limit, and |delta'|
     /// never passes the limit. None: unlimited.
     pub rate_limit: Option<f64>,
+    /// A first-order actuator's deflection [surface unit]: the index of the law's state that
+    /// carries it ([`first_order_law`]); None for the other actuators.
+    #[serde(skip)]
+    pub lag_state: Option<usize>,
+}
+
+impl Actuator {
+    /// Whether the actuator is a coordinate of the closed model (second order).
+    pub fn is_coordinate(&self) -> bool {
+        matches!(self, Actuator::SecondOrder { .. })
+    }
 }
 
 /// A checked loop: surfaces, sensors and the law u = -(C_c x_c + G y), x_c' = A_c x_c + B_c y
@@ -104,10 +122,10 @@ impl Loop {
     /// The coordinate of surface `i`'s actuator in the closed model of an open model with `n`
     /// coordinates ([`close`] appends them in surface order), or None for an ideal surface.
     pub fn actuator_coordinate(&self, n: usize, i: usize) -> Option<usize> {
-        (self.surfaces[i].actuator != Actuator::Ideal).then(|| {
+        self.surfaces[i].actuator.is_coordinate().then(|| {
             n + self.surfaces[..i]
                 .iter()
-                .filter(|s| s.actuator != Actuator::Ideal)
+                .filter(|s| s.actuator.is_coordinate())
                 .count()
         })
     }
@@ -200,7 +218,7 @@ struct Closed {
 pub fn close(open: &MatrixModel, lp: &Loop) -> MatrixModel {
     let n = open.dofs.len();
     let dynamic: Vec<usize> = (0..lp.surfaces.len())
-        .filter(|&i| lp.surfaces[i].actuator != Actuator::Ideal)
+        .filter(|&i| lp.surfaces[i].actuator.is_coordinate())
         .collect();
     let nc = lp.controller_states();
     let na = n + dynamic.len() + nc;
@@ -374,9 +392,29 @@ fn add_surface_outputs(
                 command.velocity[zeta0 + j] -= ctl.c[(i, j)];
             }
         }
-        match c.actuator {
-            None => cl.outputs.push(command),
-            Some(p) => {
+        match (c.actuator, s.lag_state, s.actuator) {
+            (None, Some(j), Actuator::FirstOrder { time_constant_s: t }) => {
+                // The command (an ideal surface's) is delta = x_a = zeta_a'; its rate is
+                // zeta_a'' and the actuator's command delta + T delta'.
+                let z = zeta0 + j;
+                let mut rate = OutputDef {
+                    name: format!("{}_rate", s.name),
+                    unit: format!("{}/s", s.unit),
+                    ..command.clone()
+                };
+                rate.velocity.fill(0.0);
+                rate.acceleration[z] = 1.0;
+                let mut cmd = OutputDef {
+                    name: format!("{}_command", s.name),
+                    ..command.clone()
+                };
+                cmd.acceleration[z] += t;
+                cl.outputs.push(command);
+                cl.outputs.push(rate);
+                cl.outputs.push(cmd);
+            }
+            (None, _, _) => cl.outputs.push(command),
+            (Some(p), _, _) => {
                 let mut unit_row = DVector::zeros(na);
                 unit_row[p] = 1.0 / s.to_control;
                 let zero = DVector::zeros(na);
@@ -580,4 +618,141 @@ fn combine_rows(
         }
     }
     c
+}
+
+/// The (n, n) Pade approximant of a pure delay e^{-s tau} as a state-space filter
+/// x_p' = A_p x_p + b_p y, y_d = c_p . x_p + d_p y (n = `order` states, tau [s] > 0):
+///
+/// ```text
+/// H(s) = P(s tau) / Q(s tau),   Q(p) = sum_k c_k p^k,   P(p) = Q(-p),
+/// c_k = (2n - k)! n! / ((2n)! k! (n - k)!)
+/// ```
+///
+/// H(0) = 1 and |H(i omega)| = 1 (P(i x) is the conjugate of Q(i x)): an all-pass whose phase
+/// is -omega tau + O((omega tau)^(2n+1)). The realization is the controllable canonical form
+/// in q = p / r with r = c_n^(-1/n), the geometric mean of the poles' magnitudes in p: the
+/// polynomial in q is monic with coefficients of order one (from 1 to 12 for n = 6, where the
+/// plain companion form in p has them up to 6.7e5). A_p = (r / tau) A_q, b_p = (r / tau) e_n,
+/// c_p the numerator's part past the feedthrough d_p = (-1)^n.
+pub fn pade_delay(tau: f64, order: usize) -> (DMatrix<f64>, DVector<f64>, DVector<f64>, f64) {
+    let n = order;
+    let fact = |k: usize| (1..=k).map(|x| x as f64).product::<f64>();
+    let ck: Vec<f64> = (0..=n)
+        .map(|k| fact(2 * n - k) * fact(n) / (fact(2 * n) * fact(k) * fact(n - k)))
+        .collect();
+    let r = ck[n].powf(-1.0 / n as f64);
+    // Monic in q: a_k = c_k r^k / (c_n r^n), the last factor 1 up to rounding.
+    let lead = ck[n] * r.powi(n as i32);
+    let a: Vec<f64> = (0..n).map(|k| ck[k] * r.powi(k as i32) / lead).collect();
+    let sign = if n.is_multiple_of(2) { 1.0 } else { -1.0 };
+    let scale = r / tau;
+    let mut am = DMatrix::zeros(n, n);
+    for i in 0..n - 1 {
+        am[(i, i + 1)] = scale;
+    }
+    for k in 0..n {
+        am[(n - 1, k)] = -scale * a[k];
+    }
+    let mut b = DVector::zeros(n);
+    b[n - 1] = scale;
+    // P~(q) - d Q~(q) = sum_k a_k ((-1)^k - (-1)^n) q^k: 2 (-1)^k a_k where k and n differ in
+    // parity, zero where they agree.
+    let c = DVector::from_fn(n, |k, _| {
+        let s = if k.is_multiple_of(2) { 1.0 } else { -1.0 };
+        a[k] * (s - sign)
+    });
+    (am, b, c, sign)
+}
+
+/// A law that reads its sensors through [`pade_delay`] filters, one per sensor, as one
+/// state-space law: with the filters (A_p, B_p, C_p, d I) in front of the law (A, B, C, D)
+/// (no states for a gain law, D = G), the composed law has the states [x_c; x_p] and
+///
+/// ```text
+/// A' = [A, B C_p; 0, A_p],  B' = [d B; B_p],  C' = [C, D C_p],  D' = d D
+/// ```
+///
+/// Returns (D', the composed controller).
+pub fn delay_law(
+    gain: &DMatrix<f64>,
+    controller: Option<&Controller>,
+    tau: f64,
+    order: usize,
+) -> (DMatrix<f64>, Controller) {
+    let (ap, bp, cp, d) = pade_delay(tau, order);
+    let (nu, ns) = gain.shape();
+    let nc = controller.map_or(0, |c| c.a.nrows());
+    let np = ns * order;
+    let nt = nc + np;
+    // C_p: sensors x filter states.
+    let mut cpm = DMatrix::zeros(ns, np);
+    let mut a = DMatrix::zeros(nt, nt);
+    let mut b = DMatrix::zeros(nt, ns);
+    for k in 0..ns {
+        let o = nc + k * order;
+        a.view_mut((o, o), (order, order)).copy_from(&ap);
+        b.view_mut((o, k), (order, 1)).copy_from(&bp);
+        cpm.view_mut((k, o - nc), (1, order))
+            .copy_from(&cp.transpose());
+    }
+    let mut c = DMatrix::zeros(nu, nt);
+    c.view_mut((0, nc), (nu, np)).copy_from(&(gain * &cpm));
+    if let Some(ctl) = controller {
+        a.view_mut((0, 0), (nc, nc)).copy_from(&ctl.a);
+        a.view_mut((0, nc), (nc, np)).copy_from(&(&ctl.b * &cpm));
+        b.view_mut((0, 0), (nc, ns)).copy_from(&(&ctl.b * d));
+        c.view_mut((0, 0), (nu, nc)).copy_from(&ctl.c);
+    }
+    (gain * d, Controller { a, b, c })
+}
+
+/// A law whose surfaces `first_order` (index, T [s] > 0) have first-order actuators
+/// T delta' + delta = u_i, as one state-space law on ideal surfaces. Each such delta becomes a
+/// controller state x_a (surface units), appended in order after the law's states:
+///
+/// ```text
+/// x_a' = (u_i - x_a) / T = -(C_i x_c + D_i y + x_a) / T,    surface i's command: delta = x_a
+/// ```
+///
+/// that is, in the law's convention u = -(C' x + D' y): row i of C' is -1 at x_a and row i of
+/// D' is zero. Returns (D', the composed controller, each surface's state or None).
+pub fn first_order_law(
+    gain: &DMatrix<f64>,
+    controller: Option<&Controller>,
+    first_order: &[(usize, f64)],
+) -> (DMatrix<f64>, Controller, Vec<Option<usize>>) {
+    let (nu, ns) = gain.shape();
+    let nc = controller.map_or(0, |c| c.a.nrows());
+    let nt = nc + first_order.len();
+    let mut a = DMatrix::zeros(nt, nt);
+    let mut b = DMatrix::zeros(nt, ns);
+    let mut c = DMatrix::zeros(nu, nt);
+    if let Some(ctl) = controller {
+        a.view_mut((0, 0), (nc, nc)).copy_from(&ctl.a);
+        b.view_mut((0, 0), (nc, ns)).copy_from(&ctl.b);
+        c.view_mut((0, 0), (nu, nc)).copy_from(&ctl.c);
+    }
+    let mut d = gain.clone();
+    let mut states = vec![None; nu];
+    for (j, &(i, t)) in first_order.iter().enumerate() {
+        let s = nc + j;
+        for l in 0..nc {
+            a[(s, l)] = -c[(i, l)] / t;
+        }
+        a[(s, s)] = -1.0 / t;
+        for k in 0..ns {
+            b[(s, k)] = -gain[(i, k)] / t;
+        }
+        states[i] = Some(s);
+    }
+    for &(i, _) in first_order {
+        c.row_mut(i).fill(0.0);
+        d.row_mut(i).fill(0.0);
+    }
+    for (i, s) in states.iter().enumerate() {
+        if let Some(s) = s {
+            c[(i, *s)] = -1.0;
+        }
+    }
+    (d, Controller { a, b, c }, states)
 }

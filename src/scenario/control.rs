@@ -50,10 +50,20 @@ struct RawLaw {
     c: Option<Vec<Vec<f64>>>,
     #[serde(rename = "D")]
     d: Option<Vec<Vec<f64>>>,
+    delay: Option<f64>,
+    delay_order: Option<i64>,
 }
 
 /// Most states of a state-space law.
 pub const MAX_CONTROLLER_STATES: usize = 64;
+/// Most states of the law as flown: its own, its sensors' delay filters and its first-order
+/// actuators'.
+pub const MAX_LAW_STATES: usize = 256;
+/// Pade orders of a sensor delay.
+pub const DELAY_ORDERS: std::ops::RangeInclusive<i64> = 1..=6;
+/// A sensor delay's range [s] (besides 0): the filter's poles lie at about 2 n / tau, so a
+/// shorter delay only adds roots far beyond any airframe's.
+pub const DELAY_RANGE_S: (f64, f64) = (1e-6, 10.0);
 
 /// `control.law.KEY` as a rows x cols matrix of finite numbers.
 fn law_matrix(
@@ -160,7 +170,9 @@ pub(super) fn validate_control(
         ),
         Some(law) => validate_law(c, law, surfaces.len(), &sensors_available)?,
     };
+    // On the law as written: the delay filters and first-order actuators read nothing new.
     check_limited_reads(c, &surfaces, &sensors, &gain, &controller)?;
+    let (gain, controller) = first_order_actuators(c, &mut surfaces, gain, controller)?;
     Ok(raw.closed.unwrap_or(true).then_some(Loop {
         surfaces,
         sensors,
@@ -244,6 +256,30 @@ fn validate_surface(
         .map(|v| c.positive(&key("position_limit"), v))
         .transpose()?;
     let actuator = validate_actuator(c, i, s.actuator)?;
+    if matches!(actuator, Actuator::FirstOrder { .. }) {
+        if !def.is_static() {
+            return Err(c.invalid(
+                &key("actuator.time_constant"),
+                &format!(
+                    "a second-order actuator (natural_frequency, damping): the control `{}` has B1, B2 or lag columns, which need the deflection's rate as a coordinate, and a first-order actuator's deflection is a state of the law",
+                    def.name
+                ),
+                "a first-order actuator",
+            ));
+        }
+        for (k, v) in [
+            ("position_limit", s.position_limit),
+            ("rate_limit", s.rate_limit),
+        ] {
+            if v.is_some() {
+                return Err(c.invalid(
+                    &key(k),
+                    "a second-order actuator (natural_frequency, damping): limits on a first-order actuator are not modelled",
+                    "a first-order actuator (time_constant)",
+                ));
+            }
+        }
+    }
     if actuator == Actuator::Ideal && !def.is_static() {
         return Err(c.invalid(
             &key("actuator"),
@@ -280,6 +316,7 @@ fn validate_surface(
         actuator,
         position_limit,
         rate_limit,
+        lag_state: None,
     })
 }
 
@@ -310,8 +347,8 @@ fn surface_control(
     Ok(control)
 }
 
-/// `control.surface[i].actuator`: ideal without one, else second order (its keys checked in
-/// order).
+/// `control.surface[i].actuator`: ideal without one, first order with `time_constant`, else
+/// second order (its keys checked in order).
 fn validate_actuator(
     c: &Checker,
     i: usize,
@@ -322,11 +359,16 @@ fn validate_actuator(
         None => Actuator::Ideal,
         Some(a) => {
             if let Some(t) = a.time_constant {
-                return Err(c.invalid(
-                    &key("actuator.time_constant"),
-                    "a second-order actuator (natural_frequency [rad/s] and damping); first-order actuators are not modelled yet",
-                    t,
-                ));
+                if a.natural_frequency.is_some() || a.damping.is_some() {
+                    return Err(c.invalid(
+                        &key("actuator"),
+                        "either time_constant (first order) or natural_frequency and damping (second order)",
+                        "both",
+                    ));
+                }
+                let t = c.positive(&key("actuator.time_constant"), t)?;
+                let t = c.within(&key("actuator.time_constant"), t, 1e-6, 1e3)?;
+                return Ok(Actuator::FirstOrder { time_constant_s: t });
             }
             let w = a
                 .natural_frequency
@@ -392,10 +434,103 @@ fn validate_law(
 ) -> Result<Law, ScenarioError> {
     let state_space = law_kind(c, &law)?;
     let sensors = law_sensors(c, law.sensors.as_deref(), available)?;
-    if state_space {
-        return state_space_law(c, law, surfaces, sensors);
+    let delay = law_delay(c, &law)?;
+    let (sensors, gain, controller) = if state_space {
+        state_space_law(c, law, surfaces, sensors)?
+    } else {
+        gain_law(c, law.gain, surfaces, sensors)?
+    };
+    let Some((tau, order)) = delay else {
+        return Ok((sensors, gain, controller));
+    };
+    let states = controller.as_ref().map_or(0, |k| k.a.nrows()) + sensors.len() * order;
+    if states > MAX_LAW_STATES {
+        return Err(c.invalid(
+            "control.law.delay_order",
+            &format!(
+                "at most {MAX_LAW_STATES} law states in all (the law's own and `delay_order` per sensor)"
+            ),
+            format!("{states} states"),
+        ));
     }
-    gain_law(c, law.gain, surfaces, sensors)
+    let (gain, ctl) = crate::model::control::delay_law(&gain, controller.as_ref(), tau, order);
+    Ok((sensors, gain, Some(ctl)))
+}
+
+/// `control.law.delay` [s] and `control.law.delay_order`: Some((tau, n)) for a delay, None
+/// for none (delay absent or 0).
+fn law_delay(c: &Checker, law: &RawLaw) -> Result<Option<(f64, usize)>, ScenarioError> {
+    let order = law.delay_order.unwrap_or(2);
+    if !DELAY_ORDERS.contains(&order) {
+        return Err(c.invalid(
+            "control.law.delay_order",
+            &format!(
+                "an integer from {} to {} (the Pade approximant's order)",
+                DELAY_ORDERS.start(),
+                DELAY_ORDERS.end()
+            ),
+            order,
+        ));
+    }
+    let Some(tau) = law.delay else {
+        return Ok(None);
+    };
+    let tau = c.non_negative("control.law.delay", tau)?;
+    if tau == 0.0 {
+        return Ok(None);
+    }
+    let (lo, hi) = DELAY_RANGE_S;
+    if !(lo..=hi).contains(&tau) {
+        return Err(c.invalid(
+            "control.law.delay",
+            &format!("0, or a delay from {lo:e} to {hi} s"),
+            tau,
+        ));
+    }
+    Ok(Some((tau, order as usize)))
+}
+
+/// The surfaces with first-order actuators folded into the law ([`crate::model::control::first_order_law`]):
+/// the law as flown, and each such surface's state in `surfaces`.
+fn first_order_actuators(
+    c: &Checker,
+    surfaces: &mut [Surface],
+    gain: nalgebra::DMatrix<f64>,
+    controller: Option<crate::model::control::Controller>,
+) -> Result<
+    (
+        nalgebra::DMatrix<f64>,
+        Option<crate::model::control::Controller>,
+    ),
+    ScenarioError,
+> {
+    let first: Vec<(usize, f64)> = surfaces
+        .iter()
+        .enumerate()
+        .filter_map(|(i, s)| match s.actuator {
+            Actuator::FirstOrder { time_constant_s } => Some((i, time_constant_s)),
+            _ => None,
+        })
+        .collect();
+    if first.is_empty() {
+        return Ok((gain, controller));
+    }
+    let states = controller.as_ref().map_or(0, |k| k.a.nrows()) + first.len();
+    if states > MAX_LAW_STATES {
+        return Err(c.invalid(
+            &format!("control.surface[{}].actuator.time_constant", first[0].0),
+            &format!(
+                "at most {MAX_LAW_STATES} law states in all (the law's own, its delay filters' and one per first-order actuator)"
+            ),
+            format!("{states} states"),
+        ));
+    }
+    let (gain, ctl, lag) =
+        crate::model::control::first_order_law(&gain, controller.as_ref(), &first);
+    for (s, l) in surfaces.iter_mut().zip(lag) {
+        s.lag_state = l;
+    }
+    Ok((gain, Some(ctl)))
 }
 
 /// `control.law.kind`, true for `state_space`, and no key of the other kind.
