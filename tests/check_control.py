@@ -229,6 +229,12 @@ with tempfile.TemporaryDirectory() as tmp:
         d = max(np.abs(ff - x).min() for x in ev) / scale
         worst = max(worst, d)
         print(f"model file   V = {V:4.1f} m/s: {len(ev)} roots, max |flexfly - numpy| / max|root| = {d:.1e}")
+    # A first-order actuator on this control is refused (exit 2, naming the key): its B1, B2
+    # and lag columns need delta' as a coordinate's rate.
+    (t / "fo.toml").write_text(scen.replace(f"actuator = {{ natural_frequency = {WF}, damping = {ZF} }}", "actuator = { time_constant = 0.02 }"))
+    bad = subprocess.run([exe, "modes", str(t / "fo.toml")], capture_output=True, text=True)
+    assert bad.returncode == 2 and "`control.surface[0].actuator.time_constant`: expected a second-order actuator" in bad.stderr, (bad.returncode, bad.stderr)
+    print("model file   a first-order actuator on a control with B1, B2 and lag columns: refused (exit 2)")
 
 # A state-space law (two controller states, reading all six sensors) on the second-order
 # actuator: numpy's first-order assembly with the states x_c' = A_c x_c + B_c y as they are;
@@ -355,6 +361,42 @@ with tempfile.TemporaryDirectory() as tmp:
             d = max(np.abs(nz_ff - x).min() for x in nz_ev) / scale
             worst = max(worst, d)
             print(f"{what}: V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0, max |flexfly - numpy| / max|root| = {d:.1e}")
+
+
+# A first-order actuator (actuator = { time_constant = T }): numpy's states [xi, xi', delta]
+# with T delta' = u_c - delta, u_c = -g y and y = yrow x + Ca m delta (the load factor reads
+# xi'', which delta moves). flexfly folds delta into the law as the velocity of a neutral
+# coordinate: one more root at s = 0.
+TF = 0.015
+
+
+def first_order_loop(v, gain):
+    A8 = closed_loop(v, [0.0] * 6, "second_order")
+    Cd, Cv, Ca = sensor_rows(v)
+    g = np.array(gain) / DEG
+    A = np.zeros((7, 7))
+    A[:6, :7] = A8[:6, :7]  # xi' and xi'' = a x + m delta (no actuator rate in them)
+    yrow = np.hstack([Cd, Cv, np.zeros((6, 1))]) + Ca @ A[3:6, :]
+    A[6, :] = -(g @ yrow) / TF
+    A[6, 6] -= 1.0 / TF
+    return A
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    path = scenario(tmp, GAIN, "second_order")
+    path.write_text(path.read_text().replace(f"actuator = {{ natural_frequency = {W}, damping = {Z} }}",
+                                             f"actuator = {{ time_constant = {TF} }}"))
+    for ratio in (0.5, 0.86, 1.1):
+        ev = np.linalg.eigvals(first_order_loop(ratio * v_dc, GAIN))
+        ff = flexfly_roots(path, ratio)
+        scale = np.abs(ev).max()
+        nz_ff = ff[np.abs(ff) > 1e-6 * scale]
+        nz_ev = ev[np.abs(ev) > 1e-6 * scale]
+        assert len(ff) == len(ev) + 1, (len(ff), len(ev))
+        assert len(nz_ff) == len(nz_ev), (nz_ff, nz_ev)
+        d = max(np.abs(nz_ff - x).min() for x in nz_ev) / scale
+        worst = max(worst, d)
+        print(f"first order  V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0 (numpy {len(ev) - len(nz_ev)}), max |flexfly - numpy| / max|root| = {d:.1e}")
 
 assert worst < 1e-9, worst
 print(f"closed-loop eigenvalues agree with the numpy assembly to {worst:.1e}")

@@ -84,6 +84,77 @@ fn val_zero_gain_leaves_the_airframe_roots_and_adds_the_actuator_pair() {
     }
 }
 
+/// `with_loop` with a first-order actuator of time constant `t` [s].
+fn with_first_order(base: &str, t: f64, gain: [f64; 4]) -> String {
+    with_loop(base, Some(125.0), gain).replace(
+        "actuator = { natural_frequency = 125.0, damping = 0.7 }",
+        &format!("actuator = {{ time_constant = {t:?} }}"),
+    )
+}
+
+#[test]
+fn val_zero_gain_on_a_first_order_actuator_adds_its_pole_and_a_neutral_root() {
+    // Analytic: with G = 0, T delta' + delta = 0 is decoupled: one real root at -1/T. delta is
+    // a state of the law, the velocity of a neutral coordinate: one root at s = 0, and (with
+    // lag states) that coordinate's own lag states, fed by delta = 0: -gamma_j V / b_r each.
+    let t = 0.02;
+    for base in [CASE1, UNSTEADY] {
+        let sc = load(&with_first_order(base, t, [0.0; 4]), &[]);
+        let open = sc.plant.open_model().clone();
+        assert_eq!(sc.model().dofs.len(), open.dofs.len() + 1);
+        let rho = sc.flight.density;
+        for ratio in [0.3, 0.8669, 1.2] {
+            let v = ratio * open.reference_speed.unwrap();
+            let mut expected = roots(&open, rho, v);
+            expected.push(C64::new(-1.0 / t, 0.0));
+            expected.push(C64::new(0.0, 0.0));
+            for (gamma, _) in &open.lags {
+                expected.push(C64::new(-gamma * v / open.reference_length, 0.0));
+            }
+            same_roots(&roots(&sc.model(), rho, v), &expected, 1e-11);
+        }
+    }
+}
+
+#[test]
+fn val_a_first_order_actuator_is_the_overdamped_limit_of_second_order_ones() {
+    // omega^2 / (s^2 + 2 zeta omega s + omega^2) with omega = 2 zeta / T is, as zeta grows,
+    // 1 / (T s + 1 + (T s)^2 / (4 zeta^2)): its slow pole tends to -1/T and the fast one
+    // (-4 zeta^2 / T) leaves. The closed loop's roots tend to the first-order loop's as
+    // 1 / zeta^2 (each tenfold zeta, a hundredfold closer); the first order's extra neutral
+    // root matches the airframe's rigid one.
+    let t = 0.01;
+    let gain = [0.0, 0.2, 5.6, 0.08];
+    let first = load(&with_first_order(CASE1, t, gain), &[]);
+    let rho = first.flight.density;
+    let v = 0.9536 * first.model().reference_speed.unwrap();
+    let fo = roots(&first.model(), rho, v);
+    let errs: Vec<f64> = [10.0, 100.0]
+        .iter()
+        .map(|z: &f64| {
+            let text = with_loop(CASE1, Some(2.0 * z / t), gain)
+                .replace("damping = 0.7", &format!("damping = {z:?}"));
+            let so = roots(&load(&text, &[]).model(), rho, v);
+            fo.iter()
+                .map(|x| {
+                    so.iter()
+                        .map(|y| (x - y).norm())
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .fold(0.0, f64::max)
+                * t
+        })
+        .collect();
+    assert!(errs[0] > 50.0 * errs[1], "{errs:?}");
+    assert!(errs[1] < 3e-5, "{errs:?}");
+    // And it is a loop: the first-order actuator keeps the bundled law stable at 1.1 V_F.
+    assert!(
+        general::growing_root(first.model().as_ref(), rho, v)
+            .unwrap()
+            .is_none()
+    );
+}
+
 #[test]
 fn val_an_ideal_actuator_is_the_limit_of_ever_faster_ones() {
     // delta = u_c is the limit omega -> infinity of the second-order actuator: the closed-loop
@@ -247,6 +318,29 @@ fn bad_laws_are_refused_naming_the_key() {
         e.contains("`control.law.gain[0][2]`: expected a finite number, found NaN"),
         "{e}"
     );
+    // A first-order actuator: T > 0, not with a second-order actuator's keys, and no limits.
+    let fo = with_first_order(CASE1, 0.02, [0.0, 0.2, 5.6, 0.08]);
+    for (text, expected) in [
+        (
+            fo.replace("0.02 }", "0.0 }"),
+            "`control.surface[0].actuator.time_constant`: expected a number > 0, found 0",
+        ),
+        (
+            fo.replace("0.02 }", "0.02, damping = 0.7 }"),
+            "`control.surface[0].actuator`: expected either time_constant (first order) or natural_frequency and damping",
+        ),
+        (
+            fo.replace("0.02 }", "0.02 }\nrate_limit = 50.0"),
+            "`control.surface[0].rate_limit`: expected a second-order actuator (natural_frequency, damping): limits on a first-order actuator are not modelled",
+        ),
+        (
+            fo.replace("0.02 }", "0.02 }\nposition_limit = 2.0"),
+            "`control.surface[0].position_limit`: expected a second-order actuator",
+        ),
+    ] {
+        let e = err(&text, &[]);
+        assert!(e.contains(expected), "{e}");
+    }
     // A rate limit needs an actuator (an ideal surface has no rate of its own) and a value > 0.
     let e = err(
         &with_loop(CASE1, None, [0.0, 0.2, 5.6, 0.08])

@@ -111,6 +111,12 @@ pub struct Controller {
     pub b: DMatrix<f64>,
     /// C_c: surfaces x states [surface unit per state unit].
     pub c: DMatrix<f64>,
+    /// w_j > 0: each state's row in the closed model, w_j (zeta_j'' - A_c zeta' - B_c y) = 0,
+    /// is scaled by it, which changes no root but weighs the state's kinetic energy
+    /// w_j x_c,j^2 / 2 against the airframe's when roots are labelled: 1 for a law's own states,
+    /// the time scale squared (tau^2, T^2) for delay filters and first-order actuators, which
+    /// otherwise name the airframe modes that pass through them.
+    pub inertia: DVector<f64>,
 }
 
 impl Loop {
@@ -352,13 +358,21 @@ fn add_controller(
     let Layout { nc, zeta0, .. } = lay;
     for j in 0..nc {
         let z = zeta0 + j;
-        cl.mass[(z, z)] = 1.0;
+        let w = ctl.inertia[j];
+        cl.mass[(z, z)] = w;
         for l in 0..nc {
-            cl.damping[(z, zeta0 + l)] = -ctl.a[(j, l)];
+            cl.damping[(z, zeta0 + l)] = -w * ctl.a[(j, l)];
         }
         cl.dofs.push(format!("controller_{j}"));
         cl.rigid.push(true);
         cl.mode_labels.push("controller".into());
+    }
+    // A first-order actuator's state is named as a second-order actuator's coordinate is.
+    for s in &lp.surfaces {
+        if let Some(j) = s.lag_state {
+            cl.dofs[zeta0 + j] = format!("{}_actuator", s.name);
+            cl.mode_labels[zeta0 + j] = format!("{} actuator", s.name);
+        }
     }
     // A surface with an actuator reads the controller's velocities in its own row:
     // delta'' / omega^2 + ... + delta + k C_c zeta' + k D y = 0.
@@ -468,7 +482,7 @@ fn feedback_rows(lp: &Loop, closed: &[Closed], lay: Layout) -> Vec<FeedbackRow> 
             rows.push(FeedbackRow {
                 row: Some(zeta0 + j),
                 b0: DVector::zeros(na),
-                weights: DVector::from_fn(ctl.b.ncols(), |m, _| -ctl.b[(j, m)]),
+                weights: DVector::from_fn(ctl.b.ncols(), |m, _| -ctl.inertia[j] * ctl.b[(j, m)]),
                 controller: Vec::new(),
             });
         }
@@ -703,7 +717,11 @@ pub fn delay_law(
         b.view_mut((0, 0), (nc, ns)).copy_from(&(&ctl.b * d));
         c.view_mut((0, 0), (nu, nc)).copy_from(&ctl.c);
     }
-    (gain * d, Controller { a, b, c })
+    let inertia = DVector::from_fn(nt, |j, _| match controller {
+        Some(ctl) if j < nc => ctl.inertia[j],
+        _ => tau * tau,
+    });
+    (gain * d, Controller { a, b, c, inertia })
 }
 
 /// A law whose surfaces `first_order` (index, T [s] > 0) have first-order actuators
@@ -734,12 +752,17 @@ pub fn first_order_law(
     }
     let mut d = gain.clone();
     let mut states = vec![None; nu];
+    let mut inertia = DVector::from_element(nt, 1.0);
+    if let Some(ctl) = controller {
+        inertia.rows_mut(0, nc).copy_from(&ctl.inertia);
+    }
     for (j, &(i, t)) in first_order.iter().enumerate() {
         let s = nc + j;
         for l in 0..nc {
             a[(s, l)] = -c[(i, l)] / t;
         }
         a[(s, s)] = -1.0 / t;
+        inertia[s] = t * t;
         for k in 0..ns {
             b[(s, k)] = -gain[(i, k)] / t;
         }
@@ -754,5 +777,5 @@ pub fn first_order_law(
             c[(i, *s)] = -1.0;
         }
     }
-    (d, Controller { a, b, c }, states)
+    (d, Controller { a, b, c, inertia }, states)
 }

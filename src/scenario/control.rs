@@ -652,7 +652,12 @@ fn state_space_law(
     Ok((
         sensors,
         d,
-        Some(crate::model::control::Controller { a, b, c: cm }),
+        Some(crate::model::control::Controller {
+            inertia: nalgebra::DVector::from_element(nc, 1.0),
+            a,
+            b,
+            c: cm,
+        }),
     ))
 }
 
