@@ -229,6 +229,12 @@ with tempfile.TemporaryDirectory() as tmp:
         d = max(np.abs(ff - x).min() for x in ev) / scale
         worst = max(worst, d)
         print(f"model file   V = {V:4.1f} m/s: {len(ev)} roots, max |flexfly - numpy| / max|root| = {d:.1e}")
+    # A first-order actuator on this control is refused (exit 2, naming the key): its B1, B2
+    # and lag columns need delta' as a coordinate's rate.
+    (t / "fo.toml").write_text(scen.replace(f"actuator = {{ natural_frequency = {WF}, damping = {ZF} }}", "actuator = { time_constant = 0.02 }"))
+    bad = subprocess.run([exe, "modes", str(t / "fo.toml")], capture_output=True, text=True)
+    assert bad.returncode == 2 and "`control.surface[0].actuator.time_constant`: expected a second-order actuator" in bad.stderr, (bad.returncode, bad.stderr)
+    print("model file   a first-order actuator on a control with B1, B2 and lag columns: refused (exit 2)")
 
 # A state-space law (two controller states, reading all six sensors) on the second-order
 # actuator: numpy's first-order assembly with the states x_c' = A_c x_c + B_c y as they are;
@@ -281,6 +287,116 @@ with tempfile.TemporaryDirectory() as tmp:
         d = max(np.abs(nz_ff - x).min() for x in nz_ev) / scale
         worst = max(worst, d)
         print(f"state-space  V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0 (numpy {len(ev) - len(nz_ev)}), max |flexfly - numpy| / max|root| = {d:.1e}")
+
+
+# A sensor delay (control.law.delay, delay_order): numpy builds each sensor's (n, n) Pade
+# filter of e^{-s tau} itself, from scipy's Pade approximant of the Taylor series of e^{-x}
+# (x = s tau) realized by scipy's tf2ss, and assembles the loop in first-order form with the
+# filters' states as they are: x_f' = A_f x_f + B_f y, y_d = C_f x_f + D_f y, the law reading
+# y_d. flexfly composes the filters into a state-space law whose states are velocities of
+# neutral coordinates: one more root at s = 0 per filter state (and per law state).
+from scipy.interpolate import pade  # noqa: E402
+from scipy.signal import tf2ss  # noqa: E402
+
+
+def pade_filter(tau, n):
+    taylor = [(-1.0) ** k / math.factorial(k) for k in range(2 * n + 1)]
+    p, q = pade(taylor, n, n)  # numerator and denominator in x = s tau
+    num = p.coeffs * tau ** np.arange(n, -1, -1)  # in s, highest power first
+    den = q.coeffs * tau ** np.arange(n, -1, -1)
+    return tf2ss(num, den)
+
+
+def delayed_loop(v, tau, n, law):
+    """[plant 8; per-sensor filters; law states]: law = (A, B, C, D) or a gain row (D only)."""
+    A8 = closed_loop(v, [0.0] * 6, "second_order")
+    Cd, Cv, Ca = sensor_rows(v)
+    yrow = np.hstack([Cd, Cv, np.zeros((6, 2))]) + Ca @ A8[3:6, :]
+    af, bf, cf, df = pade_filter(tau, n)
+    ns = len(SENSORS)
+    AF = np.kron(np.eye(ns), af)
+    BF = np.kron(np.eye(ns), bf)
+    CF = np.kron(np.eye(ns), cf)
+    DF = df[0, 0] * np.eye(ns)
+    ac, bc, cc, dc = law if isinstance(law, tuple) else (np.zeros((0, 0)), np.zeros((0, ns)), np.zeros((1, 0)), np.array([law]))
+    nf, nc = AF.shape[0], ac.shape[0]
+    N = 8 + nf + nc
+    # y_d over the states [plant, filters, law].
+    yd = np.hstack([DF @ yrow, CF, np.zeros((ns, nc))])
+    A = np.zeros((N, N))
+    A[:8, :8] = A8
+    A[8:8 + nf, :8] = BF @ yrow
+    A[8:8 + nf, 8:8 + nf] = AF
+    A[8 + nf:, :] = bc @ yd
+    A[8 + nf:, 8 + nf:] += ac
+    u = -(dc @ yd)[0] / DEG  # the command [rad] over the states
+    u[8 + nf:] -= cc[0] / DEG
+    A[7, :] += W * W * u
+    return A, nf + nc
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    base = (ROOT / "scenarios" / "case1_x045.toml").read_text()
+    surface = ("\n[[control.surface]]\nname = \"canard\"\nkind = \"stabilizer\"\nunit = \"deg\"\n"
+               f"actuator = {{ natural_frequency = {W}, damping = {Z} }}\n")
+    cases = [
+        ("gain, delay 0.01 s, order 2", 0.01, 2, GAIN,
+         "\n[control.law]\nkind = \"gain\"\nsensors = " + json.dumps(SENSORS) + "\ngain = [" + json.dumps(GAIN) + "]\n"),
+        ("state space, delay 0.005 s, order 3", 0.005, 3, (AC, BC, CC, DC),
+         "\n[control.law]\nkind = \"state_space\"\nsensors = " + json.dumps(SENSORS)
+         + f"\nA = {mat(AC)}\nB = {mat(BC)}\nC = {mat(CC)}\nD = {mat(DC)}\n"),
+    ]
+    for i, (what, tau, n, law, text) in enumerate(cases):
+        path = Path(tmp) / f"delay{i}.toml"
+        path.write_text(base + surface + text + f"delay = {tau}\ndelay_order = {n}\n")
+        for ratio in (0.5, 0.86, 1.1):
+            A, extra = delayed_loop(ratio * v_dc, tau, n, law)
+            ev = np.linalg.eigvals(A)
+            ff = flexfly_roots(path, ratio)
+            scale = np.abs(ev).max()
+            nz_ff = ff[np.abs(ff) > 1e-6 * scale]
+            nz_ev = ev[np.abs(ev) > 1e-6 * scale]
+            assert len(ff) == len(ev) + extra, (len(ff), len(ev), extra)
+            assert len(nz_ff) == len(nz_ev), (len(nz_ff), len(nz_ev))
+            d = max(np.abs(nz_ff - x).min() for x in nz_ev) / scale
+            worst = max(worst, d)
+            print(f"{what}: V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0, max |flexfly - numpy| / max|root| = {d:.1e}")
+
+
+# A first-order actuator (actuator = { time_constant = T }): numpy's states [xi, xi', delta]
+# with T delta' = u_c - delta, u_c = -g y and y = yrow x + Ca m delta (the load factor reads
+# xi'', which delta moves). flexfly folds delta into the law as the velocity of a neutral
+# coordinate: one more root at s = 0.
+TF = 0.015
+
+
+def first_order_loop(v, gain):
+    A8 = closed_loop(v, [0.0] * 6, "second_order")
+    Cd, Cv, Ca = sensor_rows(v)
+    g = np.array(gain) / DEG
+    A = np.zeros((7, 7))
+    A[:6, :7] = A8[:6, :7]  # xi' and xi'' = a x + m delta (no actuator rate in them)
+    yrow = np.hstack([Cd, Cv, np.zeros((6, 1))]) + Ca @ A[3:6, :]
+    A[6, :] = -(g @ yrow) / TF
+    A[6, 6] -= 1.0 / TF
+    return A
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    path = scenario(tmp, GAIN, "second_order")
+    path.write_text(path.read_text().replace(f"actuator = {{ natural_frequency = {W}, damping = {Z} }}",
+                                             f"actuator = {{ time_constant = {TF} }}"))
+    for ratio in (0.5, 0.86, 1.1):
+        ev = np.linalg.eigvals(first_order_loop(ratio * v_dc, GAIN))
+        ff = flexfly_roots(path, ratio)
+        scale = np.abs(ev).max()
+        nz_ff = ff[np.abs(ff) > 1e-6 * scale]
+        nz_ev = ev[np.abs(ev) > 1e-6 * scale]
+        assert len(ff) == len(ev) + 1, (len(ff), len(ev))
+        assert len(nz_ff) == len(nz_ev), (nz_ff, nz_ev)
+        d = max(np.abs(nz_ff - x).min() for x in nz_ev) / scale
+        worst = max(worst, d)
+        print(f"first order  V = {ratio:4.2f} V_DC: {len(nz_ev)} non-zero roots, {len(ff) - len(nz_ff)} at 0 (numpy {len(ev) - len(nz_ev)}), max |flexfly - numpy| / max|root| = {d:.1e}")
 
 assert worst < 1e-9, worst
 print(f"closed-loop eigenvalues agree with the numpy assembly to {worst:.1e}")

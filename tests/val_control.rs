@@ -84,6 +84,77 @@ fn val_zero_gain_leaves_the_airframe_roots_and_adds_the_actuator_pair() {
     }
 }
 
+/// `with_loop` with a first-order actuator of time constant `t` [s].
+fn with_first_order(base: &str, t: f64, gain: [f64; 4]) -> String {
+    with_loop(base, Some(125.0), gain).replace(
+        "actuator = { natural_frequency = 125.0, damping = 0.7 }",
+        &format!("actuator = {{ time_constant = {t:?} }}"),
+    )
+}
+
+#[test]
+fn val_zero_gain_on_a_first_order_actuator_adds_its_pole_and_a_neutral_root() {
+    // Analytic: with G = 0, T delta' + delta = 0 is decoupled: one real root at -1/T. delta is
+    // a state of the law, the velocity of a neutral coordinate: one root at s = 0, and (with
+    // lag states) that coordinate's own lag states, fed by delta = 0: -gamma_j V / b_r each.
+    let t = 0.02;
+    for base in [CASE1, UNSTEADY] {
+        let sc = load(&with_first_order(base, t, [0.0; 4]), &[]);
+        let open = sc.plant.open_model().clone();
+        assert_eq!(sc.model().dofs.len(), open.dofs.len() + 1);
+        let rho = sc.flight.density;
+        for ratio in [0.3, 0.8669, 1.2] {
+            let v = ratio * open.reference_speed.unwrap();
+            let mut expected = roots(&open, rho, v);
+            expected.push(C64::new(-1.0 / t, 0.0));
+            expected.push(C64::new(0.0, 0.0));
+            for (gamma, _) in &open.lags {
+                expected.push(C64::new(-gamma * v / open.reference_length, 0.0));
+            }
+            same_roots(&roots(&sc.model(), rho, v), &expected, 1e-11);
+        }
+    }
+}
+
+#[test]
+fn val_a_first_order_actuator_is_the_overdamped_limit_of_second_order_ones() {
+    // omega^2 / (s^2 + 2 zeta omega s + omega^2) with omega = 2 zeta / T is, as zeta grows,
+    // 1 / (T s + 1 + (T s)^2 / (4 zeta^2)): its slow pole tends to -1/T and the fast one
+    // (-4 zeta^2 / T) leaves. The closed loop's roots tend to the first-order loop's as
+    // 1 / zeta^2 (each tenfold zeta, a hundredfold closer); the first order's extra neutral
+    // root matches the airframe's rigid one.
+    let t = 0.01;
+    let gain = [0.0, 0.2, 5.6, 0.08];
+    let first = load(&with_first_order(CASE1, t, gain), &[]);
+    let rho = first.flight.density;
+    let v = 0.9536 * first.model().reference_speed.unwrap();
+    let fo = roots(&first.model(), rho, v);
+    let errs: Vec<f64> = [10.0, 100.0]
+        .iter()
+        .map(|z: &f64| {
+            let text = with_loop(CASE1, Some(2.0 * z / t), gain)
+                .replace("damping = 0.7", &format!("damping = {z:?}"));
+            let so = roots(&load(&text, &[]).model(), rho, v);
+            fo.iter()
+                .map(|x| {
+                    so.iter()
+                        .map(|y| (x - y).norm())
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .fold(0.0, f64::max)
+                * t
+        })
+        .collect();
+    assert!(errs[0] > 50.0 * errs[1], "{errs:?}");
+    assert!(errs[1] < 3e-5, "{errs:?}");
+    // And it is a loop: the first-order actuator keeps the bundled law stable at 1.1 V_F.
+    assert!(
+        general::growing_root(first.model().as_ref(), rho, v)
+            .unwrap()
+            .is_none()
+    );
+}
+
 #[test]
 fn val_an_ideal_actuator_is_the_limit_of_ever_faster_ones() {
     // delta = u_c is the limit omega -> infinity of the second-order actuator: the closed-loop
@@ -182,7 +253,19 @@ fn val_the_open_loop_flag_flies_the_model_without_its_loop() {
 }
 
 /// Bad laws as overrides: (the `--set`, what the refusal must contain).
-const BAD_LAWS: [(&[&str], &str); 8] = [
+const BAD_LAWS: [(&[&str], &str); 11] = [
+    (
+        &["control.law.delay=-0.01"],
+        "expected a number >= 0, found -0.01",
+    ),
+    (
+        &["control.law.delay=20"],
+        "expected 0, or a delay from 1e-6 to 10 s, found 20",
+    ),
+    (
+        &["control.law.delay_order=7"],
+        "expected an integer from 1 to 6 (the Pade approximant's order), found 7",
+    ),
     (
         &["control.law.gain=[[1.0, 2.0]]"],
         "expected 4 number(s), one per sensor, found 2 numbers",
@@ -235,6 +318,29 @@ fn bad_laws_are_refused_naming_the_key() {
         e.contains("`control.law.gain[0][2]`: expected a finite number, found NaN"),
         "{e}"
     );
+    // A first-order actuator: T > 0, not with a second-order actuator's keys, and no limits.
+    let fo = with_first_order(CASE1, 0.02, [0.0, 0.2, 5.6, 0.08]);
+    for (text, expected) in [
+        (
+            fo.replace("0.02 }", "0.0 }"),
+            "`control.surface[0].actuator.time_constant`: expected a number > 0, found 0",
+        ),
+        (
+            fo.replace("0.02 }", "0.02, damping = 0.7 }"),
+            "`control.surface[0].actuator`: expected either time_constant (first order) or natural_frequency and damping",
+        ),
+        (
+            fo.replace("0.02 }", "0.02 }\nrate_limit = 50.0"),
+            "`control.surface[0].rate_limit`: expected a second-order actuator (natural_frequency, damping): limits on a first-order actuator are not modelled",
+        ),
+        (
+            fo.replace("0.02 }", "0.02 }\nposition_limit = 2.0"),
+            "`control.surface[0].position_limit`: expected a second-order actuator",
+        ),
+    ] {
+        let e = err(&text, &[]);
+        assert!(e.contains(expected), "{e}");
+    }
     // A rate limit needs an actuator (an ideal surface has no rate of its own) and a value > 0.
     let e = err(
         &with_loop(CASE1, None, [0.0, 0.2, 5.6, 0.08])
@@ -407,4 +513,145 @@ fn val_a_rate_limit_holds_an_unstable_loop_to_a_bounded_oscillation() {
         r.detection
     );
     assert!(r.detection.onset_time.is_some());
+}
+
+/// H(i omega) = c (i omega I - A)^-1 b + d of a single-input filter.
+fn response(
+    a: &nalgebra::DMatrix<f64>,
+    b: &nalgebra::DVector<f64>,
+    c: &nalgebra::DVector<f64>,
+    d: f64,
+    omega: f64,
+) -> C64 {
+    let n = a.nrows();
+    let m = nalgebra::DMatrix::<C64>::from_fn(n, n, |i, j| {
+        let s = if i == j {
+            C64::new(0.0, omega)
+        } else {
+            C64::new(0.0, 0.0)
+        };
+        s - a[(i, j)]
+    });
+    let z = m
+        .lu()
+        .solve(&b.map(|x| C64::new(x, 0.0)))
+        .expect("s I - A is regular off its poles");
+    c.iter().zip(z.iter()).map(|(ci, zi)| zi * *ci).sum::<C64>() + d
+}
+
+#[test]
+fn val_the_pade_filter_is_an_all_pass_with_the_known_phase_error() {
+    // Reference, from the formula and independently of flexfly's realization: the (n, n) Pade
+    // approximant of e^{-p} is Q(-p) / Q(p) with Q(p) = sum_k (2n-k)! n! / ((2n)! k! (n-k)!) p^k.
+    // It is all-pass (Q(-ix) is the conjugate of Q(ix)), 1 at p = 0, and its error
+    // e^{-p} - Q(-p)/Q(p) starts at (n!)^2 / ((2n)! (2n+1)!) p^{2n+1}: on p = ix, with |H| = 1,
+    // that is the phase error to leading order. The series alternates (the error is below its
+    // leading term; at x = 1 it is 87 to 98 % of it, at x = 3 46 to 84 %).
+    let fact = |k: usize| (1..=k).map(|x| x as f64).product::<f64>();
+    let tau = 0.01;
+    for n in 1..=6 {
+        let (a, b, c, d) = flexfly::model::control::pade_delay(tau, n);
+        assert_eq!((a.nrows(), b.len(), c.len()), (n, n, n));
+        let q = |x: f64| -> C64 {
+            (0..=n)
+                .map(|k| {
+                    let ck = fact(2 * n - k) * fact(n) / (fact(2 * n) * fact(k) * fact(n - k));
+                    ck * C64::new(0.0, x).powi(k as i32)
+                })
+                .sum()
+        };
+        // DC gain 1: c (-A)^-1 b + d, solved (response at omega = 0).
+        let dc = response(&a, &b, &c, d, 0.0);
+        assert!((dc - 1.0).norm() < 1e-13, "order {n}: H(0) = {dc}");
+        for x in [0.01, 0.3, 1.0, 3.0, 10.0, 100.0] {
+            let h = response(&a, &b, &c, d, x / tau);
+            let reference = q(-x) / q(x);
+            assert!(
+                (h - reference).norm() < 1e-12,
+                "order {n}, x {x}: {h} vs {reference}"
+            );
+            assert!(
+                (h.norm() - 1.0).abs() < 1e-12,
+                "order {n}, x {x}: |H| = {}",
+                h.norm()
+            );
+        }
+        for (x, low) in [(1.0, 0.8), (3.0, 0.4)] {
+            let h = response(&a, &b, &c, d, x / tau);
+            let err = (h * C64::new(0.0, x).exp()).arg().abs();
+            let lead = fact(n) * fact(n) / (fact(2 * n) * fact(2 * n + 1))
+                * f64::powi(x, 2 * n as i32 + 1);
+            assert!(
+                err <= lead * (1.0 + 1e-9) + 1e-15 && err >= low * lead,
+                "order {n}, x {x}: phase error {err:e} against the leading term {lead:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn val_a_zero_delay_leaves_the_loop_exactly() {
+    // delay = 0 is no filter: the same loop, the same roots to the last bit, whatever the order.
+    let plain = load(CANARD, &[]);
+    let zero = load(
+        CANARD,
+        &["control.law.delay=0", "control.law.delay_order=5"],
+    );
+    assert_eq!(plain.plant.control, zero.plant.control);
+    let rho = plain.flight.density;
+    let v = 0.9536 * plain.model().reference_speed.unwrap();
+    assert_eq!(roots(&plain.model(), rho, v), roots(&zero.model(), rho, v));
+    // A delay adds order x sensors states, each the velocity of a neutral coordinate.
+    let delayed = load(
+        CANARD,
+        &["control.law.delay=0.01", "control.law.delay_order=3"],
+    );
+    assert_eq!(delayed.model().dofs.len(), plain.model().dofs.len() + 3 * 4);
+}
+
+#[test]
+fn val_a_sensor_delay_lowers_the_phase_margin_by_omega_tau() {
+    // A delay tau on every sensor multiplies the return ratio by e^{-s tau}: |L| is unchanged,
+    // so the gain crossover omega_c is the same, and the phase margin falls by omega_c tau
+    // (analytic for a pure delay), at each crossover. The Pade filter is all-pass (the
+    // crossovers are the same to rounding) and its phase differs from omega tau by about
+    // (omega tau)^5 / 720 at order 2: 3e-9 rad at omega_c tau = 0.074, so each drop matches to
+    // the crossings' bisection.
+    use flexfly::analysis::margins::{MarginOptions, study};
+    let at = |set: &[&str]| {
+        let sc = load(CANARD, set);
+        let (lp, open) = sc.plant.control.clone().unwrap();
+        let v = 0.8522 * open.reference_speed.unwrap();
+        let s = study(
+            &open,
+            &lp,
+            sc.flight.density,
+            &[v],
+            1e9,
+            "given",
+            &MarginOptions::default(),
+        )
+        .unwrap();
+        s.points[0].margins.phase_crossings.clone()
+    };
+    let plain = at(&[]);
+    let tau = 0.002;
+    let delayed = at(&["control.law.delay=0.002"]);
+    // Two crossovers at 0.8522 V_DC: 13.3 rad/s (-76 deg) and 37.0 rad/s (59.2 deg, the margin).
+    assert_eq!(plain.len(), 2, "{plain:?}");
+    assert_eq!(delayed.len(), plain.len(), "{delayed:?}");
+    for (p, d) in plain.iter().zip(&delayed) {
+        assert!(
+            (p.omega - d.omega).abs() < 1e-9 * p.omega,
+            "{plain:?} vs {delayed:?}"
+        );
+        let drop = (p.omega * tau).to_degrees();
+        assert!(drop > 1.5, "{drop}");
+        assert!(
+            (p.margin - d.margin - drop).abs() < 1e-6,
+            "{} - {} against {drop}",
+            p.margin,
+            d.margin
+        );
+    }
 }
