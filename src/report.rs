@@ -1061,7 +1061,7 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
     let w = name_width(s.points.iter().map(|p| p.margins.surface.as_str()), 8);
     let _ = writeln!(
         t,
-        "\n{:<w$} {:>8} {:>10} {:>19} {:>19} {:>19} {:>9} {:>6}",
+        "\n{:<w$} {:>8} {:>10} {:>19} {:>19} {:>19} {:>9} {:>6} {:>27}",
         "surface",
         format!("V/{sym}"),
         format!("V [{}]", s.speed_unit),
@@ -1069,8 +1069,20 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
         "GM down [dB] @ rad/s",
         "PM [deg] @ rad/s",
         "unstable",
-        "meets"
+        "meets",
+        "disk: +-dB +-deg @ rad/s"
     );
+    let disk = |m: &crate::analysis::margins::Margins| match m.disk {
+        Some(d) => format!(
+            "{:>7} {:>6.2} @ {:>8.3}",
+            d.gain_margin_db
+                .map_or("inf".to_string(), |g| format!("{g:.2}")),
+            d.phase_margin_deg,
+            d.omega
+        ),
+        None if !m.closed_loop_stable => format!("{:>27}", "closed loop unstable"),
+        None => format!("{:>27}", "none"),
+    };
     let cell = |x: Option<(f64, f64)>| match x {
         Some((m, w)) => format!("{m:>8.2} @ {w:>8.3}"),
         None => format!("{:>19}", "none"),
@@ -1082,7 +1094,7 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
         };
         let _ = writeln!(
             t,
-            "{:<w$} {:>8.4} {:>10.2} {} {} {} {:>9} {:>6}",
+            "{:<w$} {:>8.4} {:>10.2} {} {} {} {:>9} {:>6} {}",
             m.surface,
             m.speed / r,
             m.speed,
@@ -1090,7 +1102,8 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
             cell(at(p.gain_margin_down_db, &m.gain_crossings)),
             cell(at(p.phase_margin_deg, &m.phase_crossings)),
             m.open_loop_unstable,
-            if p.meets { "yes" } else { "NO" }
+            if p.meets { "yes" } else { "NO" },
+            disk(m)
         );
     }
     let failing: Vec<String> = s
@@ -1111,6 +1124,10 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
     let _ = writeln!(
         t,
         "'unstable' counts the roots with Re s > 0 of the loop broken there: the closed loop is stable when the Nyquist plot of L encircles -1 that many times counter-clockwise"
+    );
+    let _ = writeln!(
+        t,
+        "'disk': the balanced disk margin, a = 1/max|S - T|/2: the loop stays stable for a gain change of up to +-dB alone, a phase change of up to +-deg alone, or any mix inside that disk"
     );
     t
 }

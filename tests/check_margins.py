@@ -40,8 +40,10 @@ def return_ratio(ratio, gain):
     return control.ss(a, b, -crow.reshape(1, 8), np.zeros((1, 1)))
 
 
-RATIOS = (0.3, 0.6, 0.8, 0.86, 0.95)
+RATIOS = (0.3, 0.6, 0.8, 0.86, 0.95, 1.25)
 worst_w = worst_gm = worst_pm = 0.0
+worst_disk_value = worst_disk_grid = 0.0
+disks = 0
 for law in LAWS:
   with tempfile.TemporaryDirectory() as tmp:
     path = scenario(tmp, law, "second_order")
@@ -52,6 +54,26 @@ for law in LAWS:
         ).stdout
         p = json.loads(out)["points"][0]
         sys_l = return_ratio(ratio, law)
+        # The disk margin (skew 0) of a stable closed loop: python-control's disk_margins on a
+        # dense grid is a minimum over its grid, so at least flexfly's refined margin and within
+        # the grid's resolution of it; numpy's |S - T|/2 at flexfly's peak is 1/a.
+        stable = bool(np.all(np.linalg.eigvals(closed_loop(ratio * v_dc, law, "second_order")).real <= 1e-9))
+        assert p["closed_loop_stable"] == stable, (ratio, p["closed_loop_stable"], stable)
+        assert (p["disk"] is not None) == stable, (ratio, p["disk"])
+        if stable:
+            d = p["disk"]
+            ev = np.abs(np.linalg.eigvals(sys_l.A))
+            grid = np.logspace(np.log10(1e-3 * ev[ev > 1e-6 * ev.max()].min()), np.log10(100 * ev.max()), 40001)
+            dm, dgm, dpm = control.disk_margins(sys_l, grid, skew=0.0)
+            l = complex(np.squeeze(sys_l(1j * d["omega"])))
+            worst_disk_value = max(worst_disk_value, abs(abs((1 - l) / (2 * (1 + l))) * d["alpha"] - 1))
+            assert d["alpha"] <= dm * (1 + 1e-9), (ratio, d["alpha"], dm)
+            worst_disk_grid = max(worst_disk_grid, (dm - d["alpha"]) / dm)
+            assert abs(d["phase_margin_deg"] - np.degrees(2 * np.arctan(d["alpha"] / 2))) < 1e-9
+            if dm < 2:
+                assert abs(d["gain_margin_db"] - 20 * np.log10((1 + d["alpha"] / 2) / (1 - d["alpha"] / 2))) < 1e-9
+            disks += 1
+            print(f"{'':15s} disk margin: python-control {dm:.6f} ({dgm:.3f} dB, {dpm:.3f} deg), flexfly {d['alpha']:.6f} at {d['omega']:.3f} rad/s")
         gm, pm, _, wpc, wgc, _ = control.stability_margins(sys_l, returnall=True)
         # flexfly searches up to 100 times the largest root; python-control's polynomial route
         # also reports round-off crossings far above it (|L| ~ 1e-29 at 1e9 rad/s).
@@ -82,3 +104,6 @@ for law in LAWS:
             worst_pm = max(worst_pm, abs((m1 - m2 + 180) % 360 - 180))
 print(f"margins agree with python-control: crossover frequencies to {worst_w:.1e} relative, gain margins to {worst_gm:.1e} dB, phase margins to {worst_pm:.1e} deg")
 assert worst_w < 1e-6 and worst_gm < 1e-6 and worst_pm < 1e-5, (worst_w, worst_gm, worst_pm)
+print(f"disk margins of {disks} stable loops: |S - T|/2 at flexfly's peak is 1/a to {worst_disk_value:.1e}; python-control's grid minimum is at most {worst_disk_grid:.1e} above flexfly's refined one")
+# The grid has 40001 points over about seven decades: its minimum is within ~1e-6 of the peak.
+assert disks >= 8 and worst_disk_value < 1e-9 and worst_disk_grid < 1e-5, (disks, worst_disk_value, worst_disk_grid)

@@ -630,6 +630,7 @@ fn val_a_sensor_delay_lowers_the_phase_margin_by_omega_tau() {
             1e9,
             "given",
             &MarginOptions::default(),
+            &flexfly::cancel::Cancel::new(),
         )
         .unwrap();
         s.points[0].margins.phase_crossings.clone()
