@@ -1132,6 +1132,46 @@ pub fn margins_table(name: &str, s: &crate::analysis::margins::MarginStudy) -> S
     t
 }
 
+/// `flexfly margins --response`: L(j omega) of each surface's broken loop at each speed, one
+/// row per frequency (written atomically): surface, V [ft/s | m/s], V / V_ref, omega [rad/s],
+/// Re L, Im L, |L| [dB], arg L [deg] in (-180, 180]. Needs the study's responses
+/// ([`crate::analysis::margins::MarginOptions::keep_response`]).
+pub fn write_margins_response(
+    s: &crate::analysis::margins::MarginStudy,
+    path: &std::path::Path,
+) -> Result<(), Error> {
+    let r = s.reference_speed.unwrap_or(1.0);
+    crate::io::write_atomic(path, |w| {
+        let mut c = csv::Writer::from_writer(w);
+        c.write_record([
+            "surface".to_string(),
+            format!("speed_{}", s.speed_unit.replace('/', "_per_")),
+            format!("speed_ratio_{}", s.reference_symbol),
+            "omega_rad_s".into(),
+            "re".into(),
+            "im".into(),
+            "magnitude_db".into(),
+            "phase_deg".into(),
+        ])?;
+        for p in &s.points {
+            let m = &p.margins;
+            for (w, l) in m.response.iter().flatten() {
+                c.write_record([
+                    m.surface.clone(),
+                    format!("{:?}", m.speed),
+                    format!("{:?}", m.speed / r),
+                    format!("{w:?}"),
+                    format!("{:?}", l.re),
+                    format!("{:?}", l.im),
+                    format!("{:?}", 20.0 * l.norm().log10()),
+                    format!("{:?}", l.arg().to_degrees()),
+                ])?;
+            }
+        }
+        c.flush()
+    })
+}
+
 /// The MIL-F-9490D requirement line: the margins below and above the limit speed, if any.
 fn margins_requirement(t: &mut String, s: &crate::analysis::margins::MarginStudy) {
     let r = s.reference_speed.unwrap_or(1.0);

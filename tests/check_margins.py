@@ -42,18 +42,29 @@ def return_ratio(ratio, gain):
 
 RATIOS = (0.3, 0.6, 0.8, 0.86, 0.95, 1.25)
 worst_w = worst_gm = worst_pm = 0.0
-worst_disk_value = worst_disk_grid = 0.0
+worst_disk_value = worst_disk_grid = worst_response = 0.0
 disks = 0
 for law in LAWS:
   with tempfile.TemporaryDirectory() as tmp:
     path = scenario(tmp, law, "second_order")
     for ratio in RATIOS:
+        csv_path = Path(tmp) / "response.csv"
         out = subprocess.run(
-            [exe, "margins", str(path), "--from", repr(ratio), "--to", repr(ratio * 1.0000001), "--steps", "2", "--json"],
+            [exe, "margins", str(path), "--from", repr(ratio), "--to", repr(ratio * 1.0000001), "--steps", "2", "--json",
+             "--response", str(csv_path)],
             check=True, capture_output=True, text=True,
         ).stdout
         p = json.loads(out)["points"][0]
         sys_l = return_ratio(ratio, law)
+        # The response table: L(j omega) at its frequencies against numpy's, and its dB and
+        # degree columns against L itself.
+        rows = np.genfromtxt(csv_path, delimiter=",", skip_header=1, usecols=range(1, 8))
+        rows = rows[np.isclose(rows[:, 1], ratio, rtol=1e-12)]
+        lw = np.array([complex(np.squeeze(sys_l(1j * w))) for w in rows[::97, 2]])
+        ours = rows[::97, 3] + 1j * rows[::97, 4]
+        worst_response = max(worst_response, float(np.max(np.abs(ours - lw) / np.abs(lw))))
+        assert np.allclose(rows[:, 5], 20 * np.log10(np.abs(rows[:, 3] + 1j * rows[:, 4])), rtol=0, atol=1e-9)
+        assert np.allclose(rows[:, 6], np.degrees(np.angle(rows[:, 3] + 1j * rows[:, 4])), rtol=0, atol=1e-9)
         # The disk margin (skew 0) of a stable closed loop: python-control's disk_margins on a
         # dense grid is a minimum over its grid, so at least flexfly's refined margin and within
         # the grid's resolution of it; numpy's |S - T|/2 at flexfly's peak is 1/a.
@@ -104,6 +115,10 @@ for law in LAWS:
             worst_pm = max(worst_pm, abs((m1 - m2 + 180) % 360 - 180))
 print(f"margins agree with python-control: crossover frequencies to {worst_w:.1e} relative, gain margins to {worst_gm:.1e} dB, phase margins to {worst_pm:.1e} deg")
 assert worst_w < 1e-6 and worst_gm < 1e-6 and worst_pm < 1e-5, (worst_w, worst_gm, worst_pm)
+print(f"margins --response: L(j omega) agrees with numpy's return ratio to {worst_response:.1e} relative")
+# The two assemblies of A agree to rounding; near the lightly damped resonances L amplifies that
+# (3e-9 observed), hence 1e-7, not 1e-12.
+assert worst_response < 1e-7, worst_response
 print(f"disk margins of {disks} stable loops: |S - T|/2 at flexfly's peak is 1/a to {worst_disk_value:.1e}; python-control's grid minimum is at most {worst_disk_grid:.1e} above flexfly's refined one")
 # The grid has 40001 points over about seven decades: its minimum is within ~1e-6 of the peak.
 assert disks >= 8 and worst_disk_value < 1e-9 and worst_disk_grid < 1e-5, (disks, worst_disk_value, worst_disk_grid)

@@ -2395,3 +2395,56 @@ fn regress_messages_print_extreme_numbers_short() {
     };
     assert!(digits(&err) < 20 && digits(&e.to_string()) < 20);
 }
+
+/// `margins --bode/--nyquist/--response`: the figures name the speeds drawn, the table has every
+/// frequency of every speed, and a figure with a wrong extension is refused before any work.
+#[test]
+fn margins_draw_bode_and_nyquist_and_write_the_response() {
+    let dir = tempfile::tempdir().unwrap();
+    let (bode, nyq, csv) = (
+        dir.path().join("b.svg"),
+        dir.path().join("n.svg"),
+        dir.path().join("r.csv"),
+    );
+    success(
+        flexfly()
+            .args([
+                "margins",
+                "scenarios/control/case1_canard.toml",
+                "--from",
+                "0.2",
+                "--to",
+                "0.8",
+                "--steps",
+                "3",
+                "--bode",
+            ])
+            .arg(&bode)
+            .arg("--nyquist")
+            .arg(&nyq)
+            .arg("--response")
+            .arg(&csv),
+    );
+    for svg in [&bode, &nyq] {
+        let text = std::fs::read_to_string(svg).unwrap();
+        for label in ["V/V_DC = 0.200", "V/V_DC = 0.500", "V/V_DC = 0.800"] {
+            assert!(text.contains(label), "{label} in {}", svg.display());
+        }
+    }
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = table.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "surface,speed_ft_per_s,speed_ratio_V_DC,omega_rad_s,re,im,magnitude_db,phase_deg"
+    );
+    let ratios: std::collections::BTreeSet<String> = lines
+        .map(|l| l.split(',').nth(2).unwrap().to_string())
+        .collect();
+    assert_eq!(ratios.len(), 3, "{ratios:?}");
+    let out = flexfly()
+        .args(["margins", "scenarios/control/case1_canard.toml", "--bode"])
+        .arg(dir.path().join("b.pdf"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -39,6 +39,9 @@ ff flight-test scenarios/flight_080_decaying.toml --speeds 0.4,0.5,0.6,0.7,0.78 
   --plot "$OUT/flight_test_case1.png"
 ff flight-test scenarios/case1_x045.toml --speeds 0.4334,0.5201,0.6068,0.6935,0.7802 --turbulence 5 \
   --seed 3 --duration 600 --plot "$OUT/flight_test_turbulence.png"
+# margins: the canard loop's return ratio at six speeds, Bode and Nyquist.
+ff margins scenarios/control/case1_canard.toml --steps 6 --bode "$OUT/control_bode.png" \
+  --nyquist "$OUT/control_nyquist.png"
 # gust-loads: the CS-25 tuned discrete gust over 30 .. 350 ft.
 ff gust-loads scenarios/gust_1cos.toml --plot "$OUT/gust_loads_case1.png"
 echo "gallery in $OUT/" >&2

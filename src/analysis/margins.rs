@@ -45,6 +45,9 @@ pub struct MarginOptions {
     pub omega_min: Option<f64>,
     /// Highest frequency [rad/s]; default: 100 times the largest root's |s|.
     pub omega_max: Option<f64>,
+    /// Keep L(j omega) on the grid in [`Margins::response`] (for Bode and Nyquist figures and
+    /// the response table); default false.
+    pub keep_response: bool,
 }
 
 impl Default for MarginOptions {
@@ -53,6 +56,7 @@ impl Default for MarginOptions {
             points_per_decade: 200,
             omega_min: None,
             omega_max: None,
+            keep_response: false,
         }
     }
 }
@@ -83,6 +87,10 @@ pub struct Margins {
     pub closed_loop_stable: bool,
     /// The balanced disk margin, for a stable closed loop (None otherwise).
     pub disk: Option<DiskMargin>,
+    /// (omega [rad/s], L(j omega)) on the frequency grid, with
+    /// [`MarginOptions::keep_response`].
+    #[serde(skip)]
+    pub response: Option<Vec<(f64, C64)>>,
 }
 
 /// The balanced (skew 0) disk margin of a loop: see the module's documentation.
@@ -381,6 +389,9 @@ pub fn margins(
         open_loop_unstable,
         closed_loop_stable,
         disk,
+        response: opts
+            .keep_response
+            .then(|| grid.iter().copied().zip(values.iter().copied()).collect()),
     })
 }
 

@@ -34,6 +34,18 @@ pub struct Args {
     /// Draw the margins against speed as PNG or SVG
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     plot: Option<PathBuf>,
+    /// Draw the Bode diagram of each broken loop's return ratio L at every speed listed
+    /// (|L| in dB and arg L in deg against frequency) as PNG or SVG
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    bode: Option<PathBuf>,
+    /// Draw the Nyquist diagram of each return ratio near -1 at every speed listed, as PNG or
+    /// SVG
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    nyquist: Option<PathBuf>,
+    /// Write each return ratio L(j omega) at every speed listed as CSV: surface, speed, speed
+    /// ratio, omega [rad/s], Re L, Im L, |L| [dB], arg L [deg] (`-` for stdout)
+    #[arg(long, value_name = "FILE.csv")]
+    response: Option<PathBuf>,
     /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
@@ -41,7 +53,9 @@ pub struct Args {
 
 pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     let sc = common::load(&args.scenario, set)?;
-    common::check_plot(args.plot.as_deref())?;
+    for p in [&args.plot, &args.bode, &args.nyquist] {
+        common::check_plot(p.as_deref())?;
+    }
     if let Some(to) = args.to {
         flexfly::sweep::speed_grid(args.from, to, args.steps)?;
     }
@@ -52,6 +66,7 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
         limit_speed_ratio: args.limit_speed_ratio,
         options: MarginOptions {
             points_per_decade: args.points_per_decade,
+            keep_response: args.bode.is_some() || args.nyquist.is_some() || args.response.is_some(),
             ..MarginOptions::default()
         },
     };
@@ -67,9 +82,22 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             e => e.into(),
         },
     )?;
+    // The figures span the study's speeds: the name without the scenario's own.
+    let name = flexfly::plot::style::range_title(&sc.name, &[]);
     if let Some(path) = &args.plot {
-        let title = format!("{}: loop margins at the actuator inputs", sc.name);
+        let title = format!("{name}: loop margins at the actuator inputs");
         flexfly::plot::margins(&study, &title, path)?;
+    }
+    if let Some(path) = &args.bode {
+        let title = format!("{name}: return ratios at the actuator inputs (Bode)");
+        flexfly::plot::bode(&study, &title, path)?;
+    }
+    if let Some(path) = &args.nyquist {
+        let title = format!("{name}: return ratios at the actuator inputs (Nyquist)");
+        flexfly::plot::nyquist(&study, &title, path)?;
+    }
+    if let Some(path) = &args.response {
+        report::write_margins_response(&study, path)?;
     }
     if args.json {
         print_json(&serde_json::to_value(&study)?)?;

@@ -67,6 +67,9 @@ macro_rules! render {
     }};
 }
 
+mod loop_response;
+pub use loop_response::{bode, nyquist};
+
 fn pad(lo: f64, hi: f64, frac: f64) -> (f64, f64) {
     // No finite data (every point failed): any range will do, the plot shows nothing.
     if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
