@@ -859,6 +859,55 @@ pub fn gust_loads_text(
     s
 }
 
+/// `flexfly gust-loads --alleviation`: per channel both loops have, the worst |peak| with the
+/// loop closed and open, the reduction and the gradients giving them.
+pub fn alleviation_text(
+    a: &crate::sim::gust_loads::Alleviation,
+    units: crate::units::Units,
+) -> String {
+    use std::fmt::Write as _;
+    let r = &a.closed;
+    let nw = name_width(a.channels.iter().map(|w| w.channel.as_str()), 20);
+    let len = units.length();
+    let mut s = format!(
+        "{}: gust-load alleviation, the tuned discrete gust (CS-25.341(a), F_g = {}) with the control loop closed and open, {} gradients {} .. {} {len}\n",
+        r.scenario,
+        r.fg,
+        r.runs.len(),
+        r.runs.first().map_or(0.0, |x| x.gradient),
+        r.runs.last().map_or(0.0, |x| x.gradient),
+    );
+    let _ = writeln!(
+        s,
+        "{:>nw$} {:>10} {:>14} {:>10} {:>14} {:>10} {:>10}",
+        "channel",
+        "unit",
+        "closed |peak|",
+        format!("at H [{len}]"),
+        "open |peak|",
+        format!("at H [{len}]"),
+        "reduction"
+    );
+    for c in &a.channels {
+        let _ = writeln!(
+            s,
+            "{:>nw$} {:>10} {:>14} {:>10.1} {:>14} {:>10.1} {:>10}",
+            c.channel,
+            c.unit,
+            crate::io::eng(c.closed_peak, 7),
+            c.closed_gradient,
+            crate::io::eng(c.open_peak, 7),
+            c.open_gradient,
+            c.reduction_percent
+                .map_or("-".to_string(), |p| format!("{p:+.1} %"))
+        );
+    }
+    s.push_str(
+        "reduction: 100 (1 - closed / open); negative where the loop raises the load. Each loop's worst peak is searched over H on its own\n",
+    );
+    s
+}
+
 /// The JSON of `turbulence --monte-carlo` (also one shard's, and `merge`'s): the set, the
 /// per-run mean squares, and per output the Monte Carlo RMS and interval beside the PSD RMS of
 /// the exact spectrum and of the simulated shaping filter.

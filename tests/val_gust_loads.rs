@@ -239,3 +239,77 @@ fn regress_gust_loads_failure_does_not_depend_on_the_thread_count() {
         }
     }
 }
+
+/// With zero gain the loop's actuator is driven by nothing: the airframe flies as the open loop
+/// does, so the alleviation is zero on every airframe channel (stepped exactly, both to
+/// rounding). With the bundled law at 0.8 V_DC the loop alleviates the wing's root loads and
+/// the pitch response, and each reported reduction is 1 - closed / open of the two loops' own
+/// worst peaks.
+#[test]
+fn val_zero_gain_alleviates_nothing_and_the_canard_law_alleviates_the_root_loads() {
+    use flexfly::sim::gust_loads::{TunedGustOptions, alleviation};
+    let file = root().join("scenarios/control/case1_canard.toml");
+    let base = [
+        "flight.speed_ratio=0.8".to_string(),
+        "simulation.duration=3".to_string(),
+        "simulation.method=\"exact\"".to_string(),
+    ];
+    let opts = TunedGustOptions {
+        steps: 9,
+        ..Default::default()
+    };
+    let cancel = flexfly::cancel::Cancel::new();
+    let mut zero = base.to_vec();
+    zero.push("control.law.gain=[[0.0, 0.0, 0.0, 0.0]]".into());
+    let sc = flexfly::scenario::load(&file, &zero).unwrap();
+    let a = alleviation(&sc, &opts, &cancel).unwrap();
+    assert_eq!(a.channels.len(), a.open.worst.len());
+    for c in &a.channels {
+        assert!(
+            rel(c.closed_peak, c.open_peak) < 1e-9,
+            "{}: {} vs {}",
+            c.channel,
+            c.closed_peak,
+            c.open_peak
+        );
+    }
+    let sc = flexfly::scenario::load(&file, &base).unwrap();
+    let a = alleviation(&sc, &opts, &cancel).unwrap();
+    let mut open_sc = sc.clone();
+    open_sc.plant.open_loop();
+    let open = flexfly::sim::gust_loads::run(&open_sc, &opts, &cancel).unwrap();
+    let closed = flexfly::sim::gust_loads::run(&sc, &opts, &cancel).unwrap();
+    for c in &a.channels {
+        let o = open.worst.iter().find(|w| w.channel == c.channel).unwrap();
+        let k = closed
+            .worst
+            .iter()
+            .find(|w| w.channel == c.channel)
+            .unwrap();
+        let want = 100.0 * (1.0 - k.peak / o.peak);
+        assert!(
+            (c.reduction_percent.unwrap() - want).abs() < 1e-9,
+            "{}",
+            c.channel
+        );
+    }
+    let reduction = |name: &str| {
+        a.channels
+            .iter()
+            .find(|c| c.channel == name)
+            .and_then(|c| c.reduction_percent)
+            .unwrap()
+    };
+    for name in ["root_bending_moment", "root_shear", "pitch", "pitch_rate"] {
+        assert!(reduction(name) > 10.0, "{name}: {:+.1} %", reduction(name));
+    }
+    // The canard's own channels are the closed loop's only.
+    assert!(a.closed.worst.iter().any(|w| w.channel == "canard"));
+    assert!(!a.channels.iter().any(|c| c.channel == "canard"));
+    // A scenario without a loop has nothing to alleviate.
+    let plain = flexfly::scenario::load(&root().join("scenarios/gust_1cos.toml"), &[]).unwrap();
+    assert!(matches!(
+        alleviation(&plain, &opts, &cancel),
+        Err(flexfly::Error::NotFound { .. })
+    ));
+}

@@ -687,10 +687,13 @@ fn margins(
 /// scenario's units; default CS-25's 30 ..= 350 ft], with alleviation factor `fg` (0 < fg <= 1)
 /// and the gust starting at `start` [s]. A dict: `runs` (per gradient H, U_ds and every
 /// channel's peak) and `worst` (per channel, its worst peak and the H giving it, refined
-/// between grid points), as `flexfly gust-loads --json`. Ctrl-C stops it within 1,024
+/// between grid points), as `flexfly gust-loads --json`; with `alleviation=True`, as
+/// `gust-loads --alleviation --json`: `closed`, `open` and per channel `channels` (both worst
+/// peaks and `reduction_percent`). Ctrl-C stops it within 1,024
 /// samples of a gradient's run (KeyboardInterrupt).
 #[pyfunction]
-#[pyo3(signature = (scenario, from_gradient = None, to_gradient = None, steps = 33, fg = 1.0, start = 0.1))]
+#[pyo3(signature = (scenario, from_gradient = None, to_gradient = None, steps = 33, fg = 1.0, start = 0.1, alleviation = false))]
+#[allow(clippy::too_many_arguments)]
 fn gust_loads(
     py: Python<'_>,
     scenario: &PyScenario,
@@ -699,6 +702,7 @@ fn gust_loads(
     steps: usize,
     fg: f64,
     start: f64,
+    alleviation: bool,
 ) -> PyResult<Py<PyAny>> {
     use flexfly::sim::gust_loads::{self, TunedGustOptions};
     let opts = TunedGustOptions {
@@ -709,7 +713,16 @@ fn gust_loads(
         start_s: start,
     };
     let sc = &scenario.sc;
-    let r = interruptible(py, |cancel| gust_loads::run(sc, &opts, cancel))?.map_err(|e| {
+    let r = interruptible(py, |cancel| {
+        if alleviation {
+            let a = gust_loads::alleviation(sc, &opts, cancel)?;
+            serde_json::to_value(&a).map_err(|e| flexfly::Error::Output(e.to_string()))
+        } else {
+            let r = gust_loads::run(sc, &opts, cancel)?;
+            serde_json::to_value(&r).map_err(|e| flexfly::Error::Output(e.to_string()))
+        }
+    })?
+    .map_err(|e| {
         fail(e.named(&|p| {
             match p {
                 "from" => "from_gradient",

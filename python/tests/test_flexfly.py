@@ -215,6 +215,17 @@ def test_a_law_set_from_numpy_equals_the_cli_set():
         sc.set("control.law.gain", [[object()]])
 
 
+def test_gust_load_alleviation_equals_the_cli_json():
+    sets = ["flight.speed_ratio=0.8", "simulation.duration=3"]
+    sc = flexfly.Scenario.load(CANARD).set({k: float(v) for k, v in (x.split("=") for x in sets)})
+    got = flexfly.gust_loads(sc, steps=9, alleviation=True)
+    want = json.loads(cli("gust-loads", CANARD, "--steps", "9", "--alleviation", "--json",
+                          *[a for x in sets for a in ("--set", x)]))
+    close(got, want)
+    moment = next(c for c in got["channels"] if c["channel"] == "root_bending_moment")
+    assert moment["reduction_percent"] > 10.0
+
+
 def test_gust_loads_equal_the_cli_json_and_refuse_bad_options():
     gust = ROOT / "scenarios" / "gust_1cos.toml"
     sc = flexfly.Scenario.load(gust)

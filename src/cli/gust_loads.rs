@@ -32,6 +32,10 @@ pub struct Args {
     /// Peak against H per channel (PNG or SVG)
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     plot: Option<PathBuf>,
+    /// Gust-load alleviation: fly the gusts with the scenario's control loop closed and open,
+    /// and report each channel's worst peak in both and the reduction
+    #[arg(long)]
+    alleviation: bool,
     /// Print JSON instead of the table
     #[arg(long)]
     json: bool,
@@ -63,6 +67,18 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
     // Checked before the warning (run checks again): a refused range is not also warned of.
     opts.check(sc.units, sc.simulation.duration_s)?;
     warn_range(&opts, sc.units);
+    if args.alleviation {
+        let a = gust_loads::alleviation(&sc, &opts, &flexfly::cancel::Cancel::new())?;
+        if let Some(path) = &args.plot {
+            flexfly::plot::gust_loads(&a.closed, sc.units.length(), path)?;
+        }
+        if args.json {
+            print_json(&serde_json::to_value(&a)?)?;
+        } else {
+            out(&report::alleviation_text(&a, sc.units))?;
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
     let r = gust_loads::run(&sc, &opts, &flexfly::cancel::Cancel::new())?;
     if let Some(path) = &args.plot {
         flexfly::plot::gust_loads(&r, sc.units.length(), path)?;

@@ -227,6 +227,93 @@ fn flown(
     })
 }
 
+/// Gust-load alleviation: the tuned discrete gust flown with the scenario's control loop closed
+/// and again with it open, and each airframe channel's worst peak in both.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Alleviation {
+    pub closed: TunedGust,
+    pub open: TunedGust,
+    /// The channels both loops have (the surfaces' own channels are the closed loop's only).
+    pub channels: Vec<Reduction>,
+}
+
+/// One channel's worst peak with the loop closed and open.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Reduction {
+    pub channel: String,
+    pub unit: String,
+    /// Worst |peak| with the loop closed and open [the channel's unit].
+    pub closed_peak: f64,
+    pub open_peak: f64,
+    /// 100 (1 - closed / open) [%]: positive where the loop alleviates the load, negative where
+    /// it raises it; None where the open-loop peak is 0.
+    pub reduction_percent: Option<f64>,
+    /// The gradients H giving the worst peaks [ft | m].
+    pub closed_gradient: f64,
+    pub open_gradient: f64,
+}
+
+/// [`run`] with the scenario's loop closed and opened (the open loop flown as `--open-loop`
+/// flies it), paired by channel. A scenario without a closed loop is an error naming
+/// `scenario`; an open loop unstable at the flight condition is the error of [`run`] on it.
+pub fn alleviation(
+    sc: &Scenario,
+    opts: &TunedGustOptions,
+    cancel: &Cancel,
+) -> Result<Alleviation, Error> {
+    if sc.plant.control.is_none() {
+        return Err(Error::NotFound {
+            parameter: "scenario",
+            what: format!(
+                "{}: no closed control loop to alleviate the loads ([[control.surface]] and [control.law], the loop closed)",
+                sc.source.display()
+            ),
+        });
+    }
+    let mut open_sc = sc.clone();
+    open_sc.plant.open_loop();
+    let closed = run(sc, opts, cancel)?;
+    let open = run(&open_sc, opts, cancel).map_err(|e| match e {
+        Error::Unstable {
+            file,
+            what,
+            speed,
+            speed_unit,
+            kind,
+            root,
+        } => Error::Unstable {
+            file,
+            what: format!("the alleviation, measured against {what} of the open loop,"),
+            speed,
+            speed_unit,
+            kind,
+            root,
+        },
+        e => e,
+    })?;
+    let channels = open
+        .worst
+        .iter()
+        .filter_map(|o| {
+            let c = closed.worst.iter().find(|c| c.channel == o.channel)?;
+            Some(Reduction {
+                channel: o.channel.clone(),
+                unit: o.unit.clone(),
+                closed_peak: c.peak,
+                open_peak: o.peak,
+                reduction_percent: (o.peak > 0.0).then(|| 100.0 * (1.0 - c.peak / o.peak)),
+                closed_gradient: c.gradient,
+                open_gradient: o.gradient,
+            })
+        })
+        .collect();
+    Ok(Alleviation {
+        closed,
+        open,
+        channels,
+    })
+}
+
 /// What one gradient's run needs, shared by the grid and the searches: the scenario, its
 /// at-rest copy without limits whose gusts each run replaces, F_g, the gust start [s], and the
 /// flag that stops every run.
