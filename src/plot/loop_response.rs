@@ -174,25 +174,37 @@ fn bode_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Curves, tit
                 .zip(phase)
                 .map(|((w, z), ph)| (*w, if magnitude { db(z).clamp(lo, hi) } else { *ph }))
                 .collect();
-            let style = colour.stroke_width(2);
-            if *dashed {
-                let drawn = chart
-                    .draw_series(DashedLineSeries::new(pts, 9, 5, style))
-                    .map_err(e2s)?;
-                if let Some(l) = label.as_ref().filter(|_| magnitude) {
-                    drawn.label(l.as_str()).legend(dash_key(style));
-                }
-            } else {
-                let drawn = chart
-                    .draw_series(LineSeries::new(pts, style))
-                    .map_err(e2s)?;
-                if let Some(l) = label.as_ref().filter(|_| magnitude) {
-                    drawn.label(l.as_str()).legend(line_key(style));
-                }
-            }
+            let key = label.as_deref().filter(|_| magnitude);
+            draw_curve(&mut chart, pts, colour.stroke_width(2), *dashed, key)?;
         }
         if magnitude {
             draw_legend_at(&mut chart, SeriesLabelPosition::LowerLeft, LEGEND)?;
+        }
+    }
+    Ok(())
+}
+
+/// A curve, dashed (a later surface) or solid, keyed in the legend as `key` if given.
+fn draw_curve<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    pts: Vec<(f64, f64)>,
+    style: ShapeStyle,
+    dashed: bool,
+    key: Option<&str>,
+) -> Res {
+    if dashed {
+        let drawn = chart
+            .draw_series(DashedLineSeries::new(pts, 9, 5, style))
+            .map_err(e2s)?;
+        if let Some(l) = key {
+            drawn.label(l).legend(dash_key(style));
+        }
+    } else {
+        let drawn = chart
+            .draw_series(LineSeries::new(pts, style))
+            .map_err(e2s)?;
+        if let Some(l) = key {
+            drawn.label(l).legend(line_key(style));
         }
     }
     Ok(())
@@ -278,22 +290,8 @@ fn nyquist_chart<DB: DrawingBackend>(
             colour.stroke_width(2)
         };
         for (k, run) in runs.into_iter().enumerate() {
-            let key = (!mirror && k == 0).then_some(()).and(label.as_ref());
-            if dashed {
-                let drawn = chart
-                    .draw_series(DashedLineSeries::new(run, 9, 5, style))
-                    .map_err(e2s)?;
-                if let Some(l) = key {
-                    drawn.label(l.as_str()).legend(dash_key(style));
-                }
-            } else {
-                let drawn = chart
-                    .draw_series(LineSeries::new(run, style))
-                    .map_err(e2s)?;
-                if let Some(l) = key {
-                    drawn.label(l.as_str()).legend(line_key(style));
-                }
-            }
+            let key = label.as_deref().filter(|_| !mirror && k == 0);
+            draw_curve(&mut chart, run, style, dashed, key)?;
         }
     }
     chart
