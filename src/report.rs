@@ -908,6 +908,52 @@ pub fn alleviation_text(
     s
 }
 
+/// `flexfly turbulence --alleviation`: per output both loops have, A-bar and N0 with the loop
+/// closed and open and the RMS reduction.
+pub fn turbulence_alleviation_text(
+    name: &str,
+    units: Units,
+    a: &crate::sim::turbulence::Alleviation,
+) -> String {
+    use std::fmt::Write as _;
+    let c = &a.closed;
+    let nw = name_width(a.outputs.iter().map(|o| o.name.as_str()), 20);
+    let mut s = format!(
+        "{name}: gust-load alleviation in {} turbulence, sigma_w = {} {}, L = {} {}, the control loop closed and open\n",
+        c.spectrum.name(),
+        crate::io::short_number(c.sigma),
+        units.speed(),
+        crate::io::short_number(c.scale_length),
+        units.length(),
+    );
+    if let Some(src) = &c.source {
+        let _ = writeln!(s, "turbulence: {src}");
+    }
+    let _ = writeln!(
+        s,
+        "{:>nw$} {:>10} {:>14} {:>14} {:>10} {:>9} {:>9}",
+        "output", "unit", "A-bar closed", "A-bar open", "reduction", "N0 closed", "N0 open"
+    );
+    let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| crate::io::eng(v, 7));
+    let hz = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.4}"));
+    for o in &a.outputs {
+        let _ = writeln!(
+            s,
+            "{:>nw$} {:>10} {:>14} {:>14} {:>10} {:>9} {:>9}",
+            o.name,
+            o.unit,
+            opt(o.closed_a_bar),
+            opt(o.open_a_bar),
+            o.reduction_percent
+                .map_or("-".to_string(), |p| format!("{p:+.1} %")),
+            hz(o.closed_n0),
+            hz(o.open_n0)
+        );
+    }
+    s.push_str("A-bar: RMS per unit RMS gust [unit per (ft/s | m/s)]; reduction: 100 (1 - closed / open), the RMS and design-load reduction, negative where the loop raises it; '-' for an output that drifts\n");
+    s
+}
+
 /// The JSON of `turbulence --monte-carlo` (also one shard's, and `merge`'s): the set, the
 /// per-run mean squares, and per output the Monte Carlo RMS and interval beside the PSD RMS of
 /// the exact spectrum and of the simulated shaping filter.

@@ -282,3 +282,50 @@ fn val_welch_spectrum_of_a_long_run_matches_the_output_psd() {
         }
     }
 }
+
+/// With zero gain the loop's actuator is driven by nothing and the airframe's transfer
+/// functions are the open loop's: on one frequency grid every A-bar and N0 agrees to rounding.
+/// The bundled canard law at 0.8 V_DC lowers the RMS wing-root loads.
+#[test]
+fn val_zero_gain_alleviates_no_turbulence_load_and_the_canard_law_lowers_the_root_loads() {
+    use flexfly::sim::turbulence::{TurbulenceOptions, alleviation};
+    let file = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios/control/case1_canard.toml");
+    let name = |p: &str| p.to_string();
+    let opts = TurbulenceOptions::default();
+    let zero = [
+        "flight.speed_ratio=0.8".to_string(),
+        "control.law.gain=[[0.0, 0.0, 0.0, 0.0]]".to_string(),
+    ];
+    let a = alleviation(
+        &flexfly::scenario::load(&file, &zero).unwrap(),
+        &opts,
+        &name,
+    )
+    .unwrap();
+    assert!(a.outputs.len() >= 10);
+    for o in &a.outputs {
+        let (Some(c), Some(p)) = (o.closed_a_bar, o.open_a_bar) else {
+            assert_eq!(o.closed_a_bar, o.open_a_bar, "{}", o.name);
+            continue;
+        };
+        assert!((c - p).abs() <= 1e-9 * p, "{}: {c} vs {p}", o.name);
+        let (cn, pn) = (o.closed_n0.unwrap(), o.open_n0.unwrap());
+        assert!((cn - pn).abs() <= 1e-9 * pn, "{}: N0 {cn} vs {pn}", o.name);
+    }
+    let sc = flexfly::scenario::load(&file, &zero[..1]).unwrap();
+    let a = alleviation(&sc, &opts, &name).unwrap();
+    for n in ["root_bending_moment", "root_shear_fs", "pitch_rate"] {
+        let o = a.outputs.iter().find(|o| o.name == n).unwrap();
+        assert!(o.reduction_percent.unwrap() > 10.0, "{n}: {o:?}");
+    }
+    let plain = flexfly::scenario::load(
+        &std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/dryden.toml"),
+        &[],
+    )
+    .unwrap();
+    assert!(matches!(
+        alleviation(&plain, &opts, &name),
+        Err(flexfly::Error::NotFound { .. })
+    ));
+}

@@ -115,6 +115,7 @@ def turbulence(
     seed: int = 0,
     duration: float = 60.0,
     settle: float = 10.0,
+    alleviation: bool = False,
 ) -> dict[str, Any]:
     """Continuous turbulence ("dryden" | "von-karman", sigma [ft/s | m/s], L [ft | m]): PSD loads,
     A-bar, N0, design loads; `monte_carlo=N` also flies N seeds (`duration`, `settle` [s]).

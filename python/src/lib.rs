@@ -755,12 +755,14 @@ fn turbulence_arg(p: &str) -> String {
 /// intensity, or `u_sigma` [ft/s | m/s TAS] instead; `frequencies`: log-spaced, 1e-3 rad/s to
 /// 100x the largest root. `monte_carlo=N`: also fly N seeds (`seed`, `seed` + 1, ...) from
 /// rest, each averaged over `duration` [s] after `settle` [s], every output's RMS with a 95 %
-/// interval beside the PSD RMS (Ctrl-C stops them: KeyboardInterrupt). Options outside their
-/// ranges raise FlexflyError naming the argument.
+/// interval beside the PSD RMS (Ctrl-C stops them: KeyboardInterrupt). `alleviation=True`
+/// (not with `monte_carlo`): as `turbulence --alleviation --json`, the PSD loads with the
+/// control loop closed and open on one grid and each output's RMS reduction. Options outside
+/// their ranges raise FlexflyError naming the argument.
 #[pyfunction]
 #[pyo3(signature = (scenario, spectrum = None, sigma = None, scale = None, fg = 1.0,
     u_sigma = None, frequencies = 2000, monte_carlo = None, seed = 0, duration = 60.0,
-    settle = 10.0))]
+    settle = 10.0, alleviation = false))]
 #[allow(clippy::too_many_arguments)]
 fn turbulence(
     py: Python<'_>,
@@ -775,6 +777,7 @@ fn turbulence(
     seed: u64,
     duration: f64,
     settle: f64,
+    alleviation: bool,
 ) -> PyResult<Py<PyAny>> {
     use flexfly::analysis::turbulence::Spectrum;
     use flexfly::sim::turbulence::{self, TurbulenceOptions};
@@ -803,6 +806,10 @@ fn turbulence(
     };
     let sc = &scenario.sc;
     let doc = interruptible(py, |cancel| {
+        if alleviation {
+            let a = turbulence::alleviation(sc, &opts, &turbulence_arg)?;
+            return serde_json::to_value(&a).map_err(|e| flexfly::Error::Output(e.to_string()));
+        }
         let loads = turbulence::run(sc, &opts, &turbulence_arg, &|| {}, cancel)?;
         flexfly::report::turbulence_json(&sc.name, &loads)
     })?

@@ -226,6 +226,16 @@ def test_gust_load_alleviation_equals_the_cli_json():
     assert moment["reduction_percent"] > 10.0
 
 
+def test_turbulence_alleviation_equals_the_cli_json_and_refuses_monte_carlo():
+    sc = flexfly.Scenario.load(CANARD).set("flight.speed_ratio", 0.8)
+    got = flexfly.turbulence(sc, alleviation=True)
+    want = json.loads(cli("turbulence", CANARD, "--alleviation", "--json",
+                          "--set", "flight.speed_ratio=0.8"))
+    close(got, want)
+    with pytest.raises(flexfly.FlexflyError, match="^monte_carlo"):
+        flexfly.turbulence(sc, alleviation=True, monte_carlo=3)
+
+
 def test_gust_loads_equal_the_cli_json_and_refuse_bad_options():
     gust = ROOT / "scenarios" / "gust_1cos.toml"
     sc = flexfly.Scenario.load(gust)

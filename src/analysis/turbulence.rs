@@ -162,9 +162,63 @@ pub fn analyze(
     scale_length: f64,
     n: usize,
 ) -> Result<TurbulenceResult, NumericError> {
-    analyze_with(model, rho, v, spectrum, sigma, scale_length, n, &|t, w| {
-        spectrum.psd(sigma, t, w)
-    })
+    analyze_with(
+        model,
+        rho,
+        v,
+        spectrum,
+        sigma,
+        scale_length,
+        n,
+        None,
+        &|t, w| spectrum.psd(sigma, t, w),
+    )
+}
+
+/// [`analyze`] on the frequencies from 1e-3 rad/s to `w_max` [rad/s] instead of 100 times the
+/// largest root: two models compared on one grid (a loop closed and open) differ by their
+/// responses only, not by the quadrature.
+#[allow(clippy::too_many_arguments)]
+pub fn analyze_to(
+    model: &dyn Aeroelastic,
+    rho: f64,
+    v: f64,
+    spectrum: Spectrum,
+    sigma: f64,
+    scale_length: f64,
+    n: usize,
+    w_max: f64,
+) -> Result<TurbulenceResult, NumericError> {
+    analyze_with(
+        model,
+        rho,
+        v,
+        spectrum,
+        sigma,
+        scale_length,
+        n,
+        Some(w_max),
+        &|t, w| spectrum.psd(sigma, t, w),
+    )
+}
+
+/// The top of [`analyze`]'s frequency grid for `model` at V = `v`, rho: 100 times its largest
+/// root |s| (at least 100 rad/s) [rad/s].
+pub fn frequency_top(model: &dyn Aeroelastic, rho: f64, v: f64) -> Result<f64, NumericError> {
+    let flight = FlightPoint {
+        speed: v,
+        density: rho,
+    };
+    top_of(&LinearSystem::assemble(&model.second_order(&flight))?)
+}
+
+/// 100 times the largest root |s| of `sys` (at least 100 rad/s) [rad/s].
+fn top_of(sys: &LinearSystem) -> Result<f64, NumericError> {
+    Ok(100.0
+        * crate::analysis::general::eigenvalues(sys)?
+            .iter()
+            .map(|e| e.norm())
+            .fold(1.0, f64::max))
 }
 
 /// [`analyze`] with the PSD of the time-domain shaping filter (for von Karman its rational
@@ -178,9 +232,17 @@ pub fn analyze_filter(
     scale_length: f64,
     n: usize,
 ) -> Result<TurbulenceResult, NumericError> {
-    analyze_with(model, rho, v, spectrum, sigma, scale_length, n, &|t, w| {
-        spectrum.filter().psd(sigma, t, w)
-    })
+    analyze_with(
+        model,
+        rho,
+        v,
+        spectrum,
+        sigma,
+        scale_length,
+        n,
+        None,
+        &|t, w| spectrum.filter().psd(sigma, t, w),
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -192,6 +254,7 @@ fn analyze_with(
     sigma: f64,
     scale_length: f64,
     n: usize,
+    w_max: Option<f64>,
     psd: &dyn Fn(f64, f64) -> f64,
 ) -> Result<TurbulenceResult, NumericError> {
     let flight = FlightPoint {
@@ -200,11 +263,10 @@ fn analyze_with(
     };
     let so = model.second_order(&flight);
     let sys = LinearSystem::assemble(&so)?;
-    let w_max = 100.0
-        * crate::analysis::general::eigenvalues(&sys)?
-            .iter()
-            .map(|e| e.norm())
-            .fold(1.0, f64::max);
+    let w_max = match w_max {
+        Some(w) => w,
+        None => top_of(&sys)?,
+    };
     let (lo, hi) = (1e-3f64.ln(), w_max.ln());
     let freqs: Vec<f64> = (0..n)
         .map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).exp())

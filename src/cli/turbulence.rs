@@ -59,6 +59,10 @@ pub struct Args {
     /// confidence interval beside the PSD RMS
     #[arg(long, value_name = "N")]
     monte_carlo: Option<usize>,
+    /// Gust-load alleviation: the PSD loads with the scenario's control loop closed and open,
+    /// on one frequency grid, and each output's RMS reduction (not with --monte-carlo)
+    #[arg(long, conflicts_with = "monte_carlo")]
+    alleviation: bool,
     /// First seed of --monte-carlo (runs use seed, seed + 1, ...)
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -115,6 +119,15 @@ pub fn run(args: Args, set: &[String]) -> anyhow::Result<ExitCode> {
             "warning: {}: the frequency domain is the linear loop's: its position limits act in the time domain only (--monte-carlo)",
             args.scenario.display()
         );
+    }
+    if args.alleviation {
+        let a = turbulence::alleviation(&sc, &opts, &common::flag)?;
+        if args.json {
+            print_json(&serde_json::to_value(&a)?)?;
+        } else {
+            out(&report::turbulence_alleviation_text(&sc.name, sc.units, &a))?;
+        }
+        return Ok(ExitCode::SUCCESS);
     }
     let runs = opts.monte_carlo.map_or(0, |n| opts.shard.range(n).len());
     let bar = Progress::new(runs as u64, args.quiet || runs == 0, "runs");

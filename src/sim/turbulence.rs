@@ -247,3 +247,109 @@ pub fn run(
         }),
     })
 }
+
+/// The PSD loads with the scenario's control loop closed and open (as `--open-loop` flies it),
+/// on one frequency grid (up to 100 times the larger of the two loops' largest roots), and per
+/// output both loops have its A-bar in each.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Alleviation {
+    pub closed: TurbulenceResult,
+    pub open: TurbulenceResult,
+    pub outputs: Vec<RmsReduction>,
+}
+
+/// One output's RMS per unit RMS gust with the loop closed and open.
+#[derive(Debug, Clone, serde::Serialize, PartialEq)]
+pub struct RmsReduction {
+    pub name: String,
+    pub unit: String,
+    /// A-bar = sigma_y / sigma_w with the loop closed and open [output unit per (ft/s | m/s)];
+    /// None for an output that drifts.
+    pub closed_a_bar: Option<f64>,
+    pub open_a_bar: Option<f64>,
+    /// 100 (1 - closed / open) [%]: the RMS (and design-load) reduction; negative where the
+    /// loop raises it.
+    pub reduction_percent: Option<f64>,
+    /// N0 with the loop closed and open [Hz].
+    pub closed_n0: Option<f64>,
+    pub open_n0: Option<f64>,
+}
+
+/// [`run`]'s PSD loads with the scenario's loop closed and open ([`Alleviation`]); Monte Carlo
+/// runs are not part of it (`opts.monte_carlo` must be None). A scenario without a closed loop
+/// is an error naming `scenario`; both loops must be stable at the flight condition.
+pub fn alleviation(
+    sc: &Scenario,
+    opts: &TurbulenceOptions,
+    name: &dyn Fn(&str) -> String,
+) -> Result<Alleviation, Error> {
+    if opts.monte_carlo.is_some() {
+        return Err(Error::InvalidParameter {
+            parameter: "monte_carlo",
+            expected: "none: the alleviation compares the PSD loads".into(),
+            found: format!("{:?}", opts.monte_carlo),
+        });
+    }
+    if sc.plant.control.is_none() {
+        return Err(Error::NotFound {
+            parameter: "scenario",
+            what: format!(
+                "{}: no closed control loop to alleviate the loads ([[control.surface]] and [control.law], the loop closed)",
+                sc.source.display()
+            ),
+        });
+    }
+    opts.check()?;
+    let mut open_sc = sc.clone();
+    open_sc.plant.open_loop();
+    let t = opts.resolve(sc, name)?;
+    let rho = sc.flight.density;
+    let (closed_m, v) = crate::simulate::matrix_model_of(sc);
+    let (open_m, _) = crate::simulate::matrix_model_of(&open_sc);
+    crate::simulate::require_stable(sc, &closed_m, v, "continuous turbulence (PSD loads)")?;
+    crate::simulate::require_stable(
+        &open_sc,
+        &open_m,
+        v,
+        "the alleviation, measured against the PSD loads of the open loop,",
+    )?;
+    let top = turbulence::frequency_top(closed_m.as_ref(), rho, v)?.max(turbulence::frequency_top(
+        open_m.as_ref(),
+        rho,
+        v,
+    )?);
+    let n = opts.frequencies;
+    let at = |m: &crate::model::matrices::MatrixModel| -> Result<TurbulenceResult, Error> {
+        Ok(
+            turbulence::analyze_to(m, rho, v, t.spectrum, t.sigma, t.scale, n, top)?
+                .with_design(opts.design(sc, name))
+                .with_source(t.source.clone()),
+        )
+    };
+    let closed = at(&closed_m)?;
+    let open = at(&open_m)?;
+    let outputs = open
+        .outputs
+        .iter()
+        .filter_map(|o| {
+            let c = closed.outputs.iter().find(|c| c.name == o.name)?;
+            Some(RmsReduction {
+                name: o.name.clone(),
+                unit: o.unit.clone(),
+                closed_a_bar: c.a_bar,
+                open_a_bar: o.a_bar,
+                reduction_percent: match (c.a_bar, o.a_bar) {
+                    (Some(c), Some(o)) if o > 0.0 => Some(100.0 * (1.0 - c / o)),
+                    _ => None,
+                },
+                closed_n0: c.n0,
+                open_n0: o.n0,
+            })
+        })
+        .collect();
+    Ok(Alleviation {
+        closed,
+        open,
+        outputs,
+    })
+}
