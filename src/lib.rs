@@ -15,7 +15,7 @@
 //! - [`scenario`]: a checked scenario file, which builds its model;
 //! - runs: [`simulate`] and [`sim`] (time histories, gust loads, Monte Carlo), [`sweep`] (the
 //!   one stability analysis of a scenario, and over parameters), [`ident`] (identification,
-//!   flight tests, validation);
+//!   flight tests, validation), [`design`] (LQR laws for a scenario's surfaces);
 //! - outputs: [`report`] (tables, JSON, CSV), [`plot`] (PNG/SVG, the only user of `plotters`),
 //!   [`viz`] (the only user of `rerun`).
 //!
@@ -25,6 +25,7 @@ pub mod aero;
 pub mod analysis;
 pub mod atmosphere;
 pub mod cancel;
+pub mod design;
 pub mod detect;
 pub mod eigen;
 pub mod error;

@@ -38,6 +38,10 @@ enum Command {
     /// Gain and phase margins of the control loop broken at each actuator input, over speed,
     /// against MIL-F-9490D (+-6 dB / +-45 deg up to the limit speed)
     Margins(cli::margins::Args),
+    /// An LQR law for the control surfaces at the scenario's speed (weights on named outputs),
+    /// written as a [control.law] the scenario can fly, with what it does to the first
+    /// instability over speed
+    Design(cli::design::Args),
     /// Check the eigenvalues against modes identified (ERA) from a simulated free response
     Validate(cli::validate::Args),
     /// Modes from a time history in a CSV file (any source): ERA on a free decay, NExT-ERA on a
@@ -77,6 +81,7 @@ impl Command {
             Command::Compare(a) => compare::run(a, set),
             Command::Locus(a) => locus::run(a, set),
             Command::Margins(a) => margins::run(a, set),
+            Command::Design(a) => design::run(a, set),
             Command::Validate(a) => validate::run(a, set),
             Command::Identify(a) => identify::run(a, set),
             Command::FlightTest(a) => flight_test::run(a, set),

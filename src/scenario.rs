@@ -18,6 +18,7 @@ use crate::model::{Flight, SpeedSpec};
 
 mod control;
 use crate::units::Units;
+pub(crate) use control::sensor_catalogue;
 
 // ---------------------------------------------------------------------------------------------
 // Raw file format
@@ -243,7 +244,7 @@ impl Plant {
 
     /// Closes `lp` on the (open) model: the closed model, the initial state with the
     /// actuators at rest.
-    fn close(&mut self, lp: crate::model::control::Loop) {
+    pub fn close(&mut self, lp: crate::model::control::Loop) {
         let open = self.model.clone();
         let closed = crate::model::control::close(&open, &lp);
         let (n, na) = (open.dofs.len(), closed.dofs.len());

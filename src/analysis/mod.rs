@@ -6,4 +6,5 @@ pub mod compare;
 pub mod general;
 pub mod margins;
 pub mod pk;
+pub mod riccati;
 pub mod turbulence;

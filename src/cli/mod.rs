@@ -5,6 +5,7 @@ pub mod common;
 
 pub mod compare;
 pub mod completions;
+pub mod design;
 pub mod exit;
 pub mod export_model;
 pub mod flight_test;

@@ -390,7 +390,7 @@ fn validate_actuator(
 
 /// The channels of the open model a law can read: its outputs, and its coordinates and their
 /// rates where the model shows them. Returns every channel name and the sensor outputs.
-fn sensor_catalogue(open: &MatrixModel) -> (Vec<String>, Vec<OutputDef>) {
+pub(crate) fn sensor_catalogue(open: &MatrixModel) -> (Vec<String>, Vec<OutputDef>) {
     let n = open.dofs.len();
     let mut sensors: Vec<OutputDef> = Vec::new();
     if open.coordinate_channels {
