@@ -161,6 +161,8 @@ fn regress_readme_table_commands_run_as_written() {
         for w in &words[1..] {
             let filled = match w.as_str() {
                 "SCENARIO" if cmd == "margins" => "scenarios/control/case1_canard.toml".into(),
+                "SCENARIO" if cmd == "design" => "scenarios/control/case1_ideal_canard.toml".into(),
+                "NAME=W" => "plunge=1".into(),
                 "SCENARIO" => paper.into(),
                 "KEY" => "aircraft.wing_position".into(),
                 "A" => "0.3".into(),
