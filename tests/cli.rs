@@ -1452,7 +1452,7 @@ fn man_pages_for_every_command() {
     assert!(sim.contains(".TH flexfly-simulate 1"));
     assert!(sim.contains("csv") && sim.contains("exaggerate"));
     let pages = std::fs::read_dir(dir.path()).unwrap().count();
-    assert_eq!(pages, 17, "flexfly.1 and 16 commands");
+    assert_eq!(pages, 18, "flexfly.1 and 17 commands");
     let missing = dir.path().join("no-such-dir");
     let bad = flexfly()
         .args(["man", "--out"])
