@@ -8,6 +8,7 @@ in degrees where a channel says so, eigenvalues in 1/s.
     sc = flexfly.Scenario.load("scenarios/case1_x045.toml")
     st = flexfly.stability(sc)                 # flutter and divergence crossings (a dict)
     mg = flexfly.margins(sc)                   # a [control] loop's gain and phase margins (a dict)
+    lq = flexfly.design(sc, {"pitch": 1.0})    # an LQR law for its surfaces: K, roots, lq["toml"]
     gl = flexfly.gust_loads(sc)                # CS-25 tuned 1-cosine gust: worst peak per channel
     tb = flexfly.turbulence(sc, monte_carlo=200)  # PSD loads, A-bar, N0; Monte Carlo RMS beside
     sw = flexfly.sweep(sc, "aircraft.wing_position", 0.3, 0.5, steps=11)  # stability per value
@@ -16,7 +17,7 @@ in degrees where a channel says so, eigenvalues in 1/s.
     ident = flexfly.identify({"pitch": run.channels["pitch"]}, time=run.time)  # ERA modes
     A, B, C, D = flexfly.state_space(sc)       # control.ss(A, B, C, D)
 
-Ctrl-C interrupts a long `simulate`, `turbulence(monte_carlo=...)` or `sweep` (KeyboardInterrupt).
+Ctrl-C interrupts a long call (KeyboardInterrupt).
 """
 
 from ._core import (
@@ -28,6 +29,7 @@ from ._core import (
     channel_names,
     gust_loads,
     identify,
+    design,
     margins,
     modes,
     simulate,
@@ -45,6 +47,7 @@ __all__ = [
     "Scenario",
     "Simulation",
     "channel_names",
+    "design",
     "gust_loads",
     "identify",
     "margins",

@@ -735,6 +735,47 @@ fn gust_loads(
     Ok(to_py(py, &r)?.unbind())
 }
 
+/// An LQR law for the scenario's control surfaces at its flight condition (`flexfly design`):
+/// `weights` {output name: W >= 0 [per output unit squared]} on named outputs, `state_weight`
+/// e >= 0 on every state, `control_weight` r > 0 [per surface unit squared], `sensors` the law's
+/// channels (default: displacements and rates that measure every state). A dict, as
+/// `flexfly design --json` (A, B, Q, R, N, P, K, the gain G on the sensors, the roots, the first
+/// instabilities without and with the law), with `toml`: the `[[control.surface]]` and
+/// `[control.law]` tables that fly it (as `--out` writes them). Bad input raises FlexflyError
+/// naming the argument.
+#[pyfunction]
+#[pyo3(signature = (scenario, weights, state_weight = 0.0, control_weight = 1.0, sensors = None))]
+fn design(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    weights: &Bound<'_, PyDict>,
+    state_weight: f64,
+    control_weight: f64,
+    sensors: Option<Vec<String>>,
+) -> PyResult<Py<PyAny>> {
+    let weights = weights
+        .iter()
+        .map(|(k, v)| Ok((k.extract::<String>()?, v.extract::<f64>()?)))
+        .collect::<PyResult<Vec<_>>>()?;
+    let req = flexfly::design::DesignRequest {
+        weights,
+        state_weight,
+        control_weight,
+        sensors,
+    };
+    let sc = &scenario.sc;
+    let doc = py
+        .detach(|| -> Result<_, flexfly::Error> {
+            let d = flexfly::design::design(sc, &req)?;
+            let mut v =
+                serde_json::to_value(&d).map_err(|e| flexfly::Error::Output(e.to_string()))?;
+            v["toml"] = serde_json::Value::String(d.toml.clone());
+            Ok(v)
+        })
+        .map_err(fail)?;
+    Ok(to_py(py, &doc)?.unbind())
+}
+
 /// The Python argument of each library parameter `turbulence` names.
 fn turbulence_arg(p: &str) -> String {
     match p {
@@ -1226,6 +1267,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_modes_compute_ns, m)?)?;
     m.add_function(wrap_pyfunction!(stability, m)?)?;
     m.add_function(wrap_pyfunction!(margins, m)?)?;
+    m.add_function(wrap_pyfunction!(design, m)?)?;
     m.add_function(wrap_pyfunction!(gust_loads, m)?)?;
     m.add_function(wrap_pyfunction!(turbulence, m)?)?;
     m.add_function(wrap_pyfunction!(identify, m)?)?;

@@ -236,6 +236,24 @@ def test_turbulence_alleviation_equals_the_cli_json_and_refuses_monte_carlo():
         flexfly.turbulence(sc, alleviation=True, monte_carlo=3)
 
 
+def test_design_equals_the_cli_json_and_its_law_flies():
+    ideal = ROOT / "scenarios" / "control" / "case1_ideal_canard.toml"
+    weights = {"plunge": 1.0, "pitch": 1.0, "tip_deflection": 10.0}
+    got = flexfly.design(flexfly.Scenario.load(ideal), weights)
+    want = json.loads(cli("design", ideal, "--json",
+                          *[a for k, w in weights.items() for a in ("--weight", f"{k}={w}")]))
+    toml = got.pop("toml")
+    close(got, want)
+    # The law flown: the scenario without its [control] tables, plus the designed ones.
+    text = ideal.read_text().split("[[control.surface]]")[0] + toml
+    flown = flexfly.modes(flexfly.Scenario.from_toml(text, path=str(ideal)))
+    roots = np.array([complex(re, im) for re, im in got["closed_roots"]])
+    for r in roots:
+        assert np.min(np.abs(flown.eigenvalues - r)) <= 1e-8 * np.abs(roots).max(), r
+    with pytest.raises(flexfly.FlexflyError, match="weights"):
+        flexfly.design(flexfly.Scenario.load(ideal), {"no_such_output": 1.0})
+
+
 def test_gust_loads_equal_the_cli_json_and_refuse_bad_options():
     gust = ROOT / "scenarios" / "gust_1cos.toml"
     sc = flexfly.Scenario.load(gust)
