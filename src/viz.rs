@@ -14,6 +14,7 @@ use crate::model::paper::Airframe as Geometry;
 use crate::observe::Observer;
 use crate::scenario::Scenario;
 use crate::simulate::{Prepared, SimReport};
+use nalgebra::DVector;
 
 /// `--connect` without a URL.
 pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
@@ -242,7 +243,7 @@ const STRIP_COLORS: [[u8; 3]; 4] = [
 
 /// Logs the airframe pose: plunge w/l (down) and pitch theta, exaggerated, at the current time.
 /// The rigid-body pose of the airframe: plunge (down) and pitch (nose up), exaggerated.
-fn pose(geo: &Geometry, state: &[f64; 6], ex: f64) -> ([f32; 3], rerun::RotationAxisAngle) {
+fn pose(geo: &Geometry, state: &[f64; 7], ex: f64) -> ([f32; 3], rerun::RotationAxisAngle) {
     let z = -(state[0] * geo.l * ex) as f32;
     let theta = (state[2] * ex) as f32;
     // Nose-up pitch is a rotation about -y (y points left).
@@ -252,13 +253,26 @@ fn pose(geo: &Geometry, state: &[f64; 6], ex: f64) -> ([f32; 3], rerun::Rotation
     )
 }
 
+/// The paper aircraft's stabilizer deflection [rad] as a row of the run's state: its surface's
+/// deflection channel (in the surface's unit, without a gust's direct part) times the surface's
+/// control units per unit. None without a loop on the stabilizer.
+fn stabilizer_row(sc: &Scenario, p: &Prepared) -> Option<DVector<f64>> {
+    let (lp, open) = sc.plant.control.as_ref()?;
+    let s = lp
+        .surfaces
+        .iter()
+        .find(|s| open.controls[s.control].name == "stabilizer")?;
+    let ch = p.channels.iter().find(|c| c.name == s.name)?;
+    Some(ch.row().0 * s.to_control)
+}
+
 /// Airframe frames at times `t_s` from `states`, as one column batch per entity (a row per
 /// frame), instead of two `log` calls per frame through the batcher.
 fn send_poses(
     rec: &RecordingStream,
     geo: &Geometry,
     t_s: &[f64],
-    states: &[[f64; 6]],
+    states: &[[f64; 7]],
     ex: f64,
 ) -> Result<(), Error> {
     if t_s.is_empty() {
@@ -279,7 +293,10 @@ fn send_poses(
         .map_err(|e| rr_err("columns", e))?;
     rec.send_columns("aircraft", time(), cols)
         .map_err(|e| rr_err("send_columns", e))?;
-    let frames: Vec<Vec<Vec<[f32; 3]>>> = states.iter().map(|x| geo.strips(x[1] * ex)).collect();
+    let frames: Vec<Vec<Vec<[f32; 3]>>> = states
+        .iter()
+        .map(|x| geo.strips(x[1] * ex, x[6] * ex))
+        .collect();
     let lengths: Vec<usize> = frames.iter().map(|f| f.len()).collect();
     let cols = rerun::LineStrips3D::update_fields()
         .with_strips(frames.into_iter().flatten())
@@ -521,8 +538,11 @@ pub struct SimRecorder {
     animation: Option<Animation>,
     next_frame_t: f64,
     frame_t: Vec<f64>,
-    /// Coordinates of the airframe frames of the chunk to come (the paper aircraft).
-    frame_x: Vec<[f64; 6]>,
+    /// Coordinates of the airframe frames of the chunk to come (the paper aircraft): w/l, h/l,
+    /// theta, their rates, and the stabilizer's deflection [rad].
+    frame_x: Vec<[f64; 7]>,
+    /// The stabilizer's deflection [rad] as a row of the state, when a loop drives it.
+    stabilizer: Option<DVector<f64>>,
     /// Deformed geometry of the frames of the chunk to come (a model's `[geometry]`).
     frames: Vec<Vec<Vec<[f32; 3]>>>,
     chunks: usize,
@@ -597,6 +617,7 @@ impl SimRecorder {
             frame_t: Vec::new(),
             frame_x: Vec::new(),
             frames: Vec::new(),
+            stabilizer: stabilizer_row(sc, p),
             chunks: 0,
         })
     }
@@ -813,9 +834,10 @@ impl Observer for SimRecorder {
             None => return Ok(()),
             // The paper aircraft's coordinates w/l, h/l, theta and their rates.
             Some(Animation::Airframe(_)) => {
+                let delta = self.stabilizer.as_ref().map_or(0.0, |row| row.dot(x));
                 let (n, x) = (self.n, x.as_slice());
                 self.frame_x
-                    .push([x[0], x[1], x[2], x[n], x[n + 1], x[n + 2]]);
+                    .push([x[0], x[1], x[2], x[n], x[n + 1], x[n + 2], delta]);
             }
             Some(Animation::Lines(d)) => self.frames.push(d.segments(&x.as_slice()[..self.n])),
         }

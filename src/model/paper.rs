@@ -360,8 +360,10 @@ impl Airframe {
         }
     }
 
-    /// Closed outlines: fuselage, right wing, left wing, stabilizer.
-    pub fn strips(&self, h_tip: f64) -> Vec<Vec<[f32; 3]>> {
+    /// Closed outlines: fuselage, right wing, left wing, stabilizer; the wing bent to the tip
+    /// deflection `h_tip` (h/l) and the stabilizer deflected by `delta` [rad] about its quarter
+    /// chord, leading edge up for delta > 0.
+    pub fn strips(&self, h_tip: f64, delta: f64) -> Vec<Vec<[f32; 3]>> {
         let (s, c) = self.sweep.sin_cos();
         let n = 16;
         let wing = |side: f64| {
@@ -400,12 +402,15 @@ impl Airframe {
             [self.nose_x as f32, 0.0, 0.0],
         ];
         let (sx, ss, sc) = (self.stab_x, self.stab_span, 0.12 * self.l);
+        // A chord point `f` chords ahead of the quarter chord, rotated leading edge up by delta.
+        let (sd, cd) = delta.sin_cos();
+        let at = |f: f64, y: f64| [(sx + f * sc * cd) as f32, y as f32, (f * sc * sd) as f32];
         let stab = vec![
-            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
-            [(sx + 0.25 * sc) as f32, -ss as f32, 0.0],
-            [(sx - 0.75 * sc) as f32, -ss as f32, 0.0],
-            [(sx - 0.75 * sc) as f32, ss as f32, 0.0],
-            [(sx + 0.25 * sc) as f32, ss as f32, 0.0],
+            at(0.25, ss),
+            at(0.25, -ss),
+            at(-0.75, -ss),
+            at(-0.75, ss),
+            at(0.25, ss),
         ];
         vec![fus, wing(1.0), wing(-1.0), stab]
     }
@@ -416,7 +421,7 @@ impl Airframe {
     /// w/l moves every point by (0, 0, -l); h/l bends the wing by -l phi(eta) (fuselage and
     /// stabilizer stay); theta (nose up, about -y) moves (x, y, z) by (-z, 0, x).
     pub fn geometry_def(&self) -> super::GeometryDef {
-        let strips = self.strips(0.0);
+        let strips = self.strips(0.0, 0.0);
         let mut points: Vec<[f64; 3]> = Vec::new();
         let mut lines = Vec::new();
         let mut bend = Vec::new();
@@ -905,5 +910,29 @@ pub struct Initial {
 impl Initial {
     pub fn is_zero(&self) -> bool {
         *self == Initial::default()
+    }
+}
+
+#[cfg(test)]
+mod airframe_tests {
+    use super::*;
+
+    /// The stabilizer outline turns about its quarter chord by delta, leading edge up; the rest
+    /// of the airframe does not move.
+    #[test]
+    fn val_the_stabilizer_outline_turns_about_its_quarter_chord() {
+        let a = Aircraft::default();
+        let f = Airframe::new(&a);
+        let (flat, turned) = (f.strips(0.1, 0.0), f.strips(0.1, 0.2));
+        assert_eq!(flat[..3], turned[..3]);
+        let chord = 0.12 * a.semi_span_len;
+        let (le, te) = (turned[3][0], turned[3][2]);
+        let (s, c) = 0.2f64.sin_cos();
+        let close = |x: f32, y: f64| ((x as f64) - y).abs() < 1e-5 * a.semi_span_len;
+        assert!(close(le[2], 0.25 * chord * s) && close(te[2], -0.75 * chord * s));
+        let stab_x = a.stabilizer_position * a.semi_span_len;
+        assert!(close(le[0], stab_x + 0.25 * chord * c));
+        assert!(close(te[0], stab_x - 0.75 * chord * c));
+        assert!(flat[3].iter().all(|p| p[2] == 0.0));
     }
 }
