@@ -162,22 +162,12 @@ pub fn analyze(
     scale_length: f64,
     n: usize,
 ) -> Result<TurbulenceResult, NumericError> {
-    analyze_with(
-        model,
-        rho,
-        v,
-        spectrum,
-        sigma,
-        scale_length,
-        n,
-        None,
-        &|t, w| spectrum.psd(sigma, t, w),
-    )
+    analyze_to(model, rho, v, spectrum, sigma, scale_length, n, None)
 }
 
-/// [`analyze`] on the frequencies from 1e-3 rad/s to `w_max` [rad/s] instead of 100 times the
-/// largest root: two models compared on one grid (a loop closed and open) differ by their
-/// responses only, not by the quadrature.
+/// [`analyze`] on the frequencies from 1e-3 rad/s to `w_max` [rad/s] (None: 100 times the
+/// largest root, [`frequency_top`]): two models compared on one grid (a loop closed and open)
+/// differ by their responses only, not by the quadrature.
 #[allow(clippy::too_many_arguments)]
 pub fn analyze_to(
     model: &dyn Aeroelastic,
@@ -187,7 +177,7 @@ pub fn analyze_to(
     sigma: f64,
     scale_length: f64,
     n: usize,
-    w_max: f64,
+    w_max: Option<f64>,
 ) -> Result<TurbulenceResult, NumericError> {
     analyze_with(
         model,
@@ -197,7 +187,7 @@ pub fn analyze_to(
         sigma,
         scale_length,
         n,
-        Some(w_max),
+        w_max,
         &|t, w| spectrum.psd(sigma, t, w),
     )
 }

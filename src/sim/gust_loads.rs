@@ -261,17 +261,7 @@ pub fn alleviation(
     opts: &TunedGustOptions,
     cancel: &Cancel,
 ) -> Result<Alleviation, Error> {
-    if sc.plant.control.is_none() {
-        return Err(Error::NotFound {
-            parameter: "scenario",
-            what: format!(
-                "{}: no closed control loop to alleviate the loads ([[control.surface]] and [control.law], the loop closed)",
-                sc.source.display()
-            ),
-        });
-    }
-    let mut open_sc = sc.clone();
-    open_sc.plant.open_loop();
+    let open_sc = super::open_loop_of(sc)?;
     let closed = run(sc, opts, cancel)?;
     let open = run(&open_sc, opts, cancel).map_err(|e| match e {
         Error::Unstable {

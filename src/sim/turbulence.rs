@@ -290,18 +290,8 @@ pub fn alleviation(
             found: format!("{:?}", opts.monte_carlo),
         });
     }
-    if sc.plant.control.is_none() {
-        return Err(Error::NotFound {
-            parameter: "scenario",
-            what: format!(
-                "{}: no closed control loop to alleviate the loads ([[control.surface]] and [control.law], the loop closed)",
-                sc.source.display()
-            ),
-        });
-    }
+    let open_sc = super::open_loop_of(sc)?;
     opts.check()?;
-    let mut open_sc = sc.clone();
-    open_sc.plant.open_loop();
     let t = opts.resolve(sc, name)?;
     let rho = sc.flight.density;
     let (closed_m, v) = crate::simulate::matrix_model_of(sc);
@@ -321,7 +311,7 @@ pub fn alleviation(
     let n = opts.frequencies;
     let at = |m: &crate::model::matrices::MatrixModel| -> Result<TurbulenceResult, Error> {
         Ok(
-            turbulence::analyze_to(m, rho, v, t.spectrum, t.sigma, t.scale, n, top)?
+            turbulence::analyze_to(m, rho, v, t.spectrum, t.sigma, t.scale, n, Some(top))?
                 .with_design(opts.design(sc, name))
                 .with_source(t.source.clone()),
         )
