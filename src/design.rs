@@ -68,6 +68,9 @@ pub struct Design {
     /// V [ft/s | m/s] of the design.
     pub speed: f64,
     pub speed_ratio: Option<f64>,
+    /// The speed's unit (`ft/s`, `m/s`) and the reference speed's symbol (`V_DC`, `V_ref`).
+    pub speed_unit: String,
+    pub reference_symbol: String,
     /// [slug/ft^3 | kg/m^3]
     pub density: f64,
     pub surfaces: Vec<String>,
@@ -364,6 +367,8 @@ pub fn design(sc: &Scenario, req: &DesignRequest) -> Result<Design, Error> {
         scenario: sc.name.clone(),
         speed: plant.f.speed,
         speed_ratio: plant.open.reference_speed.map(|v| plant.f.speed / v),
+        speed_unit: plant.open.units.speed().to_string(),
+        reference_symbol: plant.open.reference_symbol.to_string(),
         density: plant.f.density,
         surfaces: plant.zero.surfaces.iter().map(|s| s.name.clone()).collect(),
         surface_units: plant.zero.surfaces.iter().map(|s| s.unit.clone()).collect(),
@@ -667,12 +672,12 @@ impl Design {
         let mut t = String::new();
         let ratio = self
             .speed_ratio
-            .map(|r| format!(" ({r:.4} V_ref)"))
+            .map(|r| format!(" ({r:.4} {})", self.reference_symbol))
             .unwrap_or_default();
         let _ = writeln!(
             t,
-            "{}: LQR design at V = {:.4}{ratio}",
-            self.scenario, self.speed
+            "{}: LQR design at V = {:.4} {}{ratio}",
+            self.scenario, self.speed, self.speed_unit
         );
         let w: Vec<String> = self
             .weights
@@ -716,7 +721,11 @@ impl Design {
             }
             let _ = writeln!(t);
         }
-        let _ = writeln!(t, "\nroots at V = {:.4} [1/s]:", self.speed);
+        let _ = writeln!(
+            t,
+            "\nroots at V = {:.4} {} [1/s]:",
+            self.speed, self.speed_unit
+        );
         let _ = writeln!(t, "{:>30} {:>30}", "open loop (A)", "closed loop (A - B K)");
         let sorted = |v: &[C64]| {
             let mut v: Vec<C64> = v.to_vec();
@@ -737,11 +746,12 @@ impl Design {
             "the scenario flown with the law has these roots to {:.1e} of the largest",
             self.flown_roots_mismatch
         );
+        let (u, sym) = (&self.speed_unit, &self.reference_symbol);
         let line = |f: &FirstInstability| match (f.speed, f.speed_ratio) {
-            (Some(v), Some(r)) => format!("{} at V = {v:.4} ({r:.4} V_ref)", f.kind),
-            (Some(v), None) => format!("{} at V = {v:.4}", f.kind),
+            (Some(v), Some(r)) => format!("{} at V = {v:.4} {u} ({r:.4} {sym})", f.kind),
+            (Some(v), None) => format!("{} at V = {v:.4} {u}", f.kind),
             _ => format!(
-                "{} (searched V = {:.4} to {:.4})",
+                "{} (searched V = {:.4} to {:.4} {u})",
                 f.kind, f.searched[0], f.searched[1]
             ),
         };
