@@ -11,10 +11,10 @@ import control
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-src = (ROOT / "tests" / "check_control.py").read_text().split("\nworst = 0.0\n")[0]
-ns = {"__file__": str(ROOT / "tests" / "check_control.py"), "__name__": "peer"}
-sys.argv = [sys.argv[0], "flexfly"]
-exec(compile(src, "check_control.py", "exec"), ns)
+sys.path.insert(0, str(ROOT / "tests"))
+import control_model  # noqa: E402
+
+ns = control_model.load("flexfly")
 closed_loop, v_dc, W = ns["closed_loop"], ns["v_dc"], ns["W"]
 LAW = [0.0, 0.2, 5.6, 0.08, 0.0, 0.0]
 V_F = 0.8668654947310841  # the open loop's flutter onset, V / V_DC

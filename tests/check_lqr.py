@@ -20,13 +20,12 @@ from pathlib import Path
 import control
 import numpy as np
 
+import control_model
+
 ROOT = Path(__file__).resolve().parent.parent
 exe = sys.argv[1]
-# check_control.py's model, without running its checks.
-src = (ROOT / "tests" / "check_control.py").read_text().split("\nworst = 0.0\n")[0]
-ns = {"__file__": str(ROOT / "tests" / "check_control.py"), "__name__": "check_control"}
-sys.argv = [sys.argv[0], exe]
-exec(compile(src, "check_control.py", "exec"), ns)
+# check_control.py's model and loop, without running its checks.
+ns = control_model.load(exe)
 closed_loop, sensor_rows, v_dc, DEG = ns["closed_loop"], ns["sensor_rows"], ns["v_dc"], ns["DEG"]
 M, B1, K0, K2, Qk, c, e, D = (ns[k] for k in ("M", "B1", "K0", "K2", "Qk", "c", "e", "D"))
 CHANNELS = ["pitch", "pitch_rate", "tip_deflection", "tip_rate", "alpha", "load_factor"]

@@ -17,13 +17,11 @@ from pathlib import Path
 import control
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
+import control_model
+
 exe = sys.argv[1]
 # check_control.py's model and loop, without running its checks.
-src = (ROOT / "tests" / "check_control.py").read_text().split("\nworst = 0.0\n")[0]
-ns = {"__file__": str(ROOT / "tests" / "check_control.py"), "__name__": "check_control"}
-sys.argv = [sys.argv[0], exe]
-exec(compile(src, "check_control.py", "exec"), ns)
+ns = control_model.load(exe)
 closed_loop, scenario, v_dc, W, GAIN = ns["closed_loop"], ns["scenario"], ns["v_dc"], ns["W"], ns["GAIN"]
 # The bundled suppression law (scenarios/control/) and check_control.py's law on six sensors
 # (an acceleration among them).
