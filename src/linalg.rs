@@ -1,5 +1,5 @@
 //! Dense non-symmetric eigendecompositions (faer), converted at the boundary to nalgebra types;
-//! and the hot loops' vectorised sum ([`lane_sum`]).
+//! the hot loops' vectorised sum ([`lane_sum`]) and a golden-section search ([`golden_max`]).
 //!
 //! nalgebra's real Schur has no eigenvectors and is slow past ~50 states; faer's Hessenberg +
 //! multishift QR gives eigenvalues and left/right eigenvectors in one O(n^3) decomposition.
@@ -343,6 +343,38 @@ fn column_condition<T: faer::traits::ComplexField<Real = f64>>(w: Mat<T>) -> f64
     } else {
         f64::INFINITY
     }
+}
+
+/// A golden-section search for a maximum of `f` in [a, b]: the bracket shrinks by the golden
+/// ratio per step, one evaluation each, until it is at most `tol` wide or `max_steps` steps
+/// were taken. Returns the last two interior points and their values; the caller compares them
+/// with what it already knows (a grid's best point). An error of `f` ends the search.
+pub fn golden_max<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    mut a: f64,
+    mut b: f64,
+    tol: f64,
+    max_steps: usize,
+) -> Result<[(f64, f64); 2], E> {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
+    let mut steps = 0;
+    while b - a > tol && steps < max_steps {
+        steps += 1;
+        if f1 > f2 {
+            b = x2;
+            (x2, f2) = (x1, f1);
+            x1 = b - g * (b - a);
+            f1 = f(x1)?;
+        } else {
+            a = x1;
+            (x1, f1) = (x2, f2);
+            x2 = a + g * (b - a);
+            f2 = f(x2)?;
+        }
+    }
+    Ok([(x1, f1), (x2, f2)])
 }
 
 /// The sum of f(x) over `xs` in eight independent lanes, then the remainder: LLVM vectorises

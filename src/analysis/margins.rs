@@ -410,28 +410,14 @@ fn disk_margin(rr: &ReturnRatio, grid: &[f64], values: &[C64], l0: C64) -> Optio
     if at_zero >= f[k] {
         return (at_zero > 0.0).then(|| DiskMargin::from_peak(at_zero, 0.0));
     }
-    let (mut a, mut b) = (
+    let (a, b) = (
         grid[k.saturating_sub(1)].ln(),
         grid[(k + 1).min(grid.len() - 1)].ln(),
     );
-    let g = |x: f64| half_s_minus_t(rr.at(x.exp()));
-    let r = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut x1, mut x2) = (b - r * (b - a), a + r * (b - a));
-    let (mut f1, mut f2) = (g(x1), g(x2));
-    while b - a > 1e-10 {
-        if f1 > f2 {
-            b = x2;
-            (x2, f2) = (x1, f1);
-            x1 = b - r * (b - a);
-            f1 = g(x1);
-        } else {
-            a = x1;
-            (x1, f1) = (x2, f2);
-            x2 = a + r * (b - a);
-            f2 = g(x2);
-        }
-    }
-    let (w, peak) = [(grid[k].ln(), f[k]), (x1, f1), (x2, f2)]
+    let g = |x: f64| Ok::<_, std::convert::Infallible>(half_s_minus_t(rr.at(x.exp())));
+    // The bracket is a grid interval (a 200th of a decade by default): 1e-10 takes ~40 steps.
+    let Ok([p1, p2]) = crate::linalg::golden_max(g, a, b, 1e-10, 200);
+    let (w, peak) = [(grid[k].ln(), f[k]), p1, p2]
         .into_iter()
         .max_by(|p, q| p.1.total_cmp(&q.1))?;
     (peak > 0.0).then(|| DiskMargin::from_peak(peak, w.exp()))

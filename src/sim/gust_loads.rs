@@ -366,35 +366,17 @@ fn worst_of(
     let i = (0..runs.len())
         .max_by(|&a, &b| runs[a].peaks[c].2.total_cmp(&runs[b].peaks[c].2))
         .expect("runs");
-    let (mut a, mut b) = (
+    let (a, b) = (
         runs[i.saturating_sub(1)].gradient,
         runs[(i + 1).min(runs.len() - 1)].gradient,
     );
     let (mut best_h, mut best) = (runs[i].gradient, runs[i].peaks[c].2);
-    let g = 0.5 * (5f64.sqrt() - 1.0);
     let peak = |h: f64| flight.fly(h).map(|r| r.peaks[c].2);
-    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
-    let (mut f1, mut f2) = (peak(x1)?, peak(x2)?);
     // To 1e-4 of the range, but never below what the gradients can resolve (a range
     // of 1e-10 ft at 100 ft is under the tolerance's ulps: the loop never ended), and
     // at most 200 steps (1e-4 takes 20).
     let tol = (1e-4 * (hi - lo)).max(16.0 * f64::EPSILON * hi.abs());
-    let mut steps = 0;
-    while b - a > tol && steps < 200 {
-        steps += 1;
-        if f1 > f2 {
-            b = x2;
-            (x2, f2) = (x1, f1);
-            x1 = b - g * (b - a);
-            f1 = peak(x1)?;
-        } else {
-            a = x1;
-            (x1, f1) = (x2, f2);
-            x2 = a + g * (b - a);
-            f2 = peak(x2)?;
-        }
-    }
-    for (x, f) in [(x1, f1), (x2, f2)] {
+    for (x, f) in crate::linalg::golden_max(peak, a, b, tol, 200)? {
         if f > best {
             (best_h, best) = (x, f);
         }
