@@ -82,22 +82,22 @@ pub struct Design {
     pub weights: Vec<Weight>,
     pub state_weight: f64,
     pub control_weight: f64,
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub a: DMatrix<f64>,
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub b: DMatrix<f64>,
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub q: DMatrix<f64>,
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub r: DMatrix<f64>,
     /// N, the cross weight (zero unless a weighted output reads u directly).
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub n: DMatrix<f64>,
     /// The Riccati solution P.
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub p: DMatrix<f64>,
     /// K: surfaces x states [surface unit per state unit].
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub k: DMatrix<f64>,
     /// The Riccati equation's relative residual.
     pub residual: f64,
@@ -110,7 +110,7 @@ pub struct Design {
     /// The law's sensors.
     pub sensors: Vec<String>,
     /// G = K C_s^+: surfaces x sensors [surface unit per sensor unit]; u = -G y.
-    #[serde(serialize_with = "rows")]
+    #[serde(serialize_with = "crate::model::control::serialize_matrix")]
     pub gain: DMatrix<f64>,
     /// ||G C_s - K||_F / ||K||_F.
     pub gain_fit: f64,
@@ -124,14 +124,6 @@ pub struct Design {
     /// The `[[control.surface]]` and `[control.law]` tables to fly the law.
     #[serde(skip)]
     pub toml: String,
-}
-
-fn rows<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
-    use serde::Serialize as _;
-    let r: Vec<Vec<f64>> = (0..m.nrows())
-        .map(|i| m.row(i).iter().copied().collect())
-        .collect();
-    r.serialize(s)
 }
 
 fn roots<S: serde::Serializer>(v: &[C64], s: S) -> Result<S::Ok, S::Error> {

@@ -179,7 +179,11 @@ impl Loop {
     }
 }
 
-fn serialize_matrix<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
+/// A matrix as JSON rows (for `serialize_with`).
+pub(crate) fn serialize_matrix<S: serde::Serializer>(
+    m: &DMatrix<f64>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
     use serde::Serialize as _;
     let rows: Vec<Vec<f64>> = (0..m.nrows())
         .map(|i| m.row(i).iter().copied().collect())
