@@ -30,11 +30,8 @@ impl Cancel {
 
     /// [`Error::Cancelled`] once the flag is raised.
     pub fn check(&self) -> Result<(), Error> {
-        if self.is_cancelled() {
-            Err(Error::Cancelled)
-        } else {
-            Ok(())
-        }
+        // NumericError::Cancelled converts to Error::Cancelled.
+        Ok(self.check_numeric()?)
     }
 
     /// [`NumericError::Cancelled`] once the flag is raised: the check of an analysis whose
